@@ -1,0 +1,17 @@
+"""p2geom — the geometry of the projective plane P².
+
+Points and lines are homogeneous 3-vectors, homographies, conics and dual
+conics are 3×3 arrays (row-major, float64).  Every function takes array-likes
+and returns new numpy arrays; a C status code other than P2_OK becomes an
+exception, a subclass of :class:`p2geom.Error` per code.  The C library's man
+pages (``man p2geom``) are the reference for the mathematics.
+"""
+# In a build tree the compiled module lives in another directory than these
+# sources; extend_path joins the two into one package (a no-op when installed).
+__path__ = __import__("pkgutil").extend_path(__path__, __name__)
+
+from ._core import (  # noqa: E402,F401
+    Error, InvalidArgument, NonFinite, Degenerate, IdealPoint, NoConvergence,
+    OutOfMemory, DEFAULT_TOL, strerror, version, __version__,
+)
+from .linalg import *  # noqa: E402,F401,F403

@@ -1,0 +1,111 @@
+/*
+ * p2geom.h — the geometry of the projective plane P^2.
+ *
+ * The one public header of libp2geom.  C99, and C++11 through extern "C".
+ *
+ * Conventions (see p2geom(3)):
+ *   - a point or a line of P^2 is a p2_vec3 of homogeneous coordinates;
+ *   - a homography H, a conic C and a dual conic C* are row-major p2_mat3;
+ *   - output first, const inputs after;
+ *   - every call that can fail returns P2_OK (0) or a negative P2_E* code,
+ *     and leaves its outputs untouched on failure;
+ *   - tolerances are explicit, relative and scale-invariant;
+ *   - arrays of measured points are (size_t n, const double *xy) with x, y
+ *     interleaved: the layout of a C-contiguous (n, 2) float64 numpy array;
+ *   - no global state: every function is reentrant and thread-safe.
+ *
+ * Between the P2_CDEF markers the header is also the cffi cdef of the
+ * Python binding: keep it to plain declarations (no macros with arguments,
+ * no inline functions, one declaration per statement).
+ */
+#ifndef P2GEOM_H
+#define P2GEOM_H
+
+#include <stddef.h>
+
+#define P2_VERSION_MAJOR 1
+#define P2_VERSION_MINOR 0
+#define P2_VERSION_MICRO 0
+#define P2_VERSION_STRING "1.0.0"
+
+#ifndef P2_API
+#  if defined(_WIN32) && defined(P2GEOM_BUILDING)
+#    define P2_API __declspec(dllexport)
+#  elif defined(__GNUC__) && __GNUC__ >= 4
+#    define P2_API __attribute__((visibility("default")))
+#  else
+#    define P2_API
+#  endif
+#endif
+
+#ifndef P2_NODISCARD
+#  if defined(__GNUC__) && __GNUC__ >= 4
+#    define P2_NODISCARD __attribute__((warn_unused_result))
+#  else
+#    define P2_NODISCARD
+#  endif
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* P2_CDEF_BEGIN */
+
+/* ---- types --------------------------------------------------------- */
+
+typedef struct p2_vec3 { double v[3]; } p2_vec3;    /* point or line of P^2 */
+typedef struct p2_mat3 { double m[3][3]; } p2_mat3; /* row-major H, C or C* */
+typedef struct p2_mat2 { double m[2][2]; } p2_mat2; /* row-major, P^1 maps  */
+
+/* ---- status codes (status.c) -------------------------------------- */
+
+enum p2_status {
+    P2_OK = 0,
+    P2_EINVAL = -1,      /* NULL pointer, n too small, bad option or tolerance */
+    P2_ENONFINITE = -2,  /* NaN or Inf in an input */
+    P2_EDEGENERATE = -3, /* the configuration does not determine the answer */
+    P2_EIDEAL = -4,      /* a point at infinity where a finite one is needed */
+    P2_ENOCONV = -5,     /* an iteration or LAPACK did not converge */
+    P2_ENOMEM = -6       /* memory could not be allocated */
+};
+
+P2_API const char *p2_strerror(int code);
+P2_API const char *p2_version(void);
+
+/* ---- 3x3 algebra (mat3.c) ----------------------------------------- */
+
+P2_API P2_NODISCARD int p2_mat3_identity(p2_mat3 *out);
+P2_API P2_NODISCARD int p2_mat3_mul(p2_mat3 *out, const p2_mat3 *a, const p2_mat3 *b);
+P2_API P2_NODISCARD int p2_mat3_transpose(p2_mat3 *out, const p2_mat3 *a);
+P2_API P2_NODISCARD int p2_mat3_det(double *det, const p2_mat3 *a);
+P2_API P2_NODISCARD int p2_mat3_adjugate(p2_mat3 *out, const p2_mat3 *a);
+P2_API P2_NODISCARD int p2_mat3_inverse(p2_mat3 *out, const p2_mat3 *a, double tol);
+P2_API P2_NODISCARD int p2_mat3_normalize(p2_mat3 *out, const p2_mat3 *a);
+P2_API P2_NODISCARD int p2_mat3_normalize_h33(p2_mat3 *out, const p2_mat3 *a, double tol);
+P2_API P2_NODISCARD int p2_mat3_proportional(int *equal, const p2_mat3 *a, const p2_mat3 *b, double tol);
+P2_API P2_NODISCARD int p2_mat3_mul_vec(p2_vec3 *out, const p2_mat3 *a, const p2_vec3 *x);
+
+/* ---- points and lines (incidence.c) -------------------------------- */
+
+/* ---- applying a homography (map.c) --------------------------------- */
+
+/* ---- the hierarchy of transformations (hierarchy.c) ---------------- */
+
+/* ---- invariants and 1D geometry (invariant.c, p1.c) ---------------- */
+
+/* ---- decompositions (decompose.c) ---------------------------------- */
+
+/* ---- conics and dual conics (conic*.c) ----------------------------- */
+
+/* ---- conditioning and estimation (normalize.c, estimate*.c) -------- */
+
+/* ---- residuals and refinement (residual.c, refine.c) --------------- */
+
+/* P2_CDEF_END */
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* P2GEOM_H */

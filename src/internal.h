@@ -1,0 +1,67 @@
+/*
+ * internal.h — private helpers shared by the library's sources.
+ * Nothing here is part of the ABI.
+ */
+#ifndef P2_INTERNAL_H
+#define P2_INTERNAL_H
+
+#include <math.h>
+#include <stddef.h>
+
+#include "p2geom.h"
+
+/* Return P2_EINVAL from the calling function when a pointer is NULL. */
+#define P2_REQUIRE(cond) do { if (!(cond)) return P2_EINVAL; } while (0)
+
+/* Return P2_ENONFINITE when any of n doubles is NaN or infinite. */
+#define P2_REQUIRE_FINITE(p, n) \
+    do { if (!p2__all_finite((const double *)(p), (n))) return P2_ENONFINITE; } while (0)
+
+/* A tolerance is a finite number >= 0. */
+#define P2_REQUIRE_TOL(tol) \
+    do { if (!(isfinite(tol) && (tol) >= 0.0)) return P2_EINVAL; } while (0)
+
+static inline int p2__all_finite(const double *a, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        if (!isfinite(a[i]))
+            return 0;
+    return 1;
+}
+
+static inline double p2__dot3(const double a[3], const double b[3])
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+/* a x b */
+static inline void p2__cross3(double out[3], const double a[3], const double b[3])
+{
+    double c0 = a[1] * b[2] - a[2] * b[1];
+    double c1 = a[2] * b[0] - a[0] * b[2];
+    double c2 = a[0] * b[1] - a[1] * b[0];
+    out[0] = c0;
+    out[1] = c1;
+    out[2] = c2;
+}
+
+/* Euclidean norm of n doubles, safe from overflow and underflow. */
+static inline double p2__norm(const double *a, size_t n)
+{
+    double scale = 0.0;
+    for (size_t i = 0; i < n; i++)
+        if (fabs(a[i]) > scale)
+            scale = fabs(a[i]);
+    if (scale == 0.0)
+        return 0.0;
+    double s = 0.0;
+    for (size_t i = 0; i < n; i++) {
+        double q = a[i] / scale;
+        s += q * q;
+    }
+    return scale * sqrt(s);
+}
+
+static inline double p2__norm3(const double a[3]) { return p2__norm(a, 3); }
+
+#endif /* P2_INTERNAL_H */

@@ -1,0 +1,211 @@
+/* mat3.c — the algebra of 3x3 matrices: products, adjugate, inverse, scale. */
+#include <string.h>
+
+#include "internal.h"
+
+#define M(a, i, j) ((a)->m[i][j])
+
+P2_API int p2_mat3_identity(p2_mat3 *out)
+{
+    P2_REQUIRE(out);
+    static const p2_mat3 eye = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+    *out = eye;
+    return P2_OK;
+}
+
+/* out = a b; out may alias a or b. */
+P2_API int p2_mat3_mul(p2_mat3 *out, const p2_mat3 *a, const p2_mat3 *b)
+{
+    P2_REQUIRE(out && a && b);
+    P2_REQUIRE_FINITE(a->m, 9);
+    P2_REQUIRE_FINITE(b->m, 9);
+    p2_mat3 c;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            M(&c, i, j) = M(a, i, 0) * M(b, 0, j) + M(a, i, 1) * M(b, 1, j)
+                        + M(a, i, 2) * M(b, 2, j);
+    *out = c;
+    return P2_OK;
+}
+
+P2_API int p2_mat3_transpose(p2_mat3 *out, const p2_mat3 *a)
+{
+    P2_REQUIRE(out && a);
+    P2_REQUIRE_FINITE(a->m, 9);
+    p2_mat3 t;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            M(&t, i, j) = M(a, j, i);
+    *out = t;
+    return P2_OK;
+}
+
+/* adj(a) = cof(a)^T, so that a adj(a) = det(a) I. */
+static void adjugate(p2_mat3 *adj, const p2_mat3 *a)
+{
+    for (int i = 0; i < 3; i++) {
+        int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+        for (int j = 0; j < 3; j++) {
+            int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+            /* cofactor (i, j), placed at (j, i) */
+            M(adj, j, i) = M(a, i1, j1) * M(a, i2, j2) - M(a, i1, j2) * M(a, i2, j1);
+        }
+    }
+}
+
+static double det3(const p2_mat3 *a)
+{
+    return M(a, 0, 0) * (M(a, 1, 1) * M(a, 2, 2) - M(a, 1, 2) * M(a, 2, 1))
+         - M(a, 0, 1) * (M(a, 1, 0) * M(a, 2, 2) - M(a, 1, 2) * M(a, 2, 0))
+         + M(a, 0, 2) * (M(a, 1, 0) * M(a, 2, 1) - M(a, 1, 1) * M(a, 2, 0));
+}
+
+P2_API int p2_mat3_det(double *det, const p2_mat3 *a)
+{
+    P2_REQUIRE(det && a);
+    P2_REQUIRE_FINITE(a->m, 9);
+    *det = det3(a);
+    return P2_OK;
+}
+
+P2_API int p2_mat3_adjugate(p2_mat3 *out, const p2_mat3 *a)
+{
+    P2_REQUIRE(out && a);
+    P2_REQUIRE_FINITE(a->m, 9);
+    p2_mat3 adj;
+    adjugate(&adj, a);
+    *out = adj;
+    return P2_OK;
+}
+
+/*
+ * a^-1 = adj(a) / det(a).  The singularity test is scale-invariant: by the
+ * inequality of arithmetic and geometric means on the singular values,
+ * |det a| = s1 s2 s3 <= (|a|_F^2 / 3)^(3/2), so
+ *     r = 3^(3/2) |det a| / |a|_F^3
+ * lies in [0, 1] for every a and every multiple of it, is 1 for a multiple
+ * of a rotation, and behaves like 1/cond(a) as a nears a singular matrix.
+ */
+P2_API int p2_mat3_inverse(p2_mat3 *out, const p2_mat3 *a, double tol)
+{
+    P2_REQUIRE(out && a);
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(a->m, 9);
+    /* rescale first so that neither the determinant nor the norms overflow */
+    double scale = 0.0;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            if (fabs(M(a, i, j)) > scale)
+                scale = fabs(M(a, i, j));
+    if (scale == 0.0)
+        return P2_EDEGENERATE;
+    p2_mat3 b;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            M(&b, i, j) = M(a, i, j) / scale;
+    double det = det3(&b);
+    double norm = p2__norm(&b.m[0][0], 9);
+    double bound = norm * norm * norm / (3.0 * sqrt(3.0));
+    if (!(fabs(det) > tol * bound) || det == 0.0)
+        return P2_EDEGENERATE;
+    p2_mat3 adj;
+    adjugate(&adj, &b);
+    /* a^-1 = (b scale)^-1 = adj(b) / (det(b) scale) */
+    double k = 1.0 / (det * scale);
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            M(out, i, j) = M(&adj, i, j) * k;
+    return P2_OK;
+}
+
+/* Index of the entry of largest magnitude (the first one on ties). */
+static int largest_entry(const p2_mat3 *a)
+{
+    int best = 0;
+    for (int k = 1; k < 9; k++)
+        if (fabs(a->m[k / 3][k % 3]) > fabs(a->m[best / 3][best % 3]))
+            best = k;
+    return best;
+}
+
+/*
+ * The canonical representative of a homogeneous matrix: unit Frobenius
+ * norm, and the entry of largest magnitude (the first in row-major order on
+ * ties) positive.  Never divides by h33.
+ */
+P2_API int p2_mat3_normalize(p2_mat3 *out, const p2_mat3 *a)
+{
+    P2_REQUIRE(out && a);
+    P2_REQUIRE_FINITE(a->m, 9);
+    double norm = p2__norm(&a->m[0][0], 9);
+    if (norm == 0.0)
+        return P2_EDEGENERATE;
+    int big = largest_entry(a);
+    double k = (a->m[big / 3][big % 3] < 0.0 ? -1.0 : 1.0) / norm;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            M(out, i, j) = M(a, i, j) * k;
+    return P2_OK;
+}
+
+/*
+ * The h33 = 1 view of a homography.  It exists only when the origin does not
+ * map to infinity: |h33| <= tol |a|_F gives P2_EIDEAL.
+ */
+P2_API int p2_mat3_normalize_h33(p2_mat3 *out, const p2_mat3 *a, double tol)
+{
+    P2_REQUIRE(out && a);
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(a->m, 9);
+    double norm = p2__norm(&a->m[0][0], 9);
+    if (norm == 0.0)
+        return P2_EDEGENERATE;
+    double h33 = M(a, 2, 2);
+    if (!(fabs(h33) > tol * norm) || h33 == 0.0)
+        return P2_EIDEAL;
+    p2_mat3 r;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            M(&r, i, j) = M(a, i, j) / h33;
+    M(&r, 2, 2) = 1.0;
+    *out = r;
+    return P2_OK;
+}
+
+/*
+ * a ~ b: || a/|a| - s b/|b| ||_F <= tol with s = sign(<a, b>), the Frobenius
+ * distance between the two points of the projective space of matrices.
+ */
+P2_API int p2_mat3_proportional(int *equal, const p2_mat3 *a, const p2_mat3 *b, double tol)
+{
+    P2_REQUIRE(equal && a && b);
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(a->m, 9);
+    P2_REQUIRE_FINITE(b->m, 9);
+    double na = p2__norm(&a->m[0][0], 9), nb = p2__norm(&b->m[0][0], 9);
+    if (na == 0.0 || nb == 0.0)
+        return P2_EDEGENERATE;
+    double dot = 0.0;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            dot += (M(a, i, j) / na) * (M(b, i, j) / nb);
+    double s = dot < 0.0 ? -1.0 : 1.0;
+    double d[9];
+    for (int k = 0; k < 9; k++)
+        d[k] = a->m[k / 3][k % 3] / na - s * b->m[k / 3][k % 3] / nb;
+    *equal = p2__norm(d, 9) <= tol;
+    return P2_OK;
+}
+
+/* out = a x; out may alias x. */
+P2_API int p2_mat3_mul_vec(p2_vec3 *out, const p2_mat3 *a, const p2_vec3 *x)
+{
+    P2_REQUIRE(out && a && x);
+    P2_REQUIRE_FINITE(a->m, 9);
+    P2_REQUIRE_FINITE(x->v, 3);
+    double y[3];
+    for (int i = 0; i < 3; i++)
+        y[i] = p2__dot3(a->m[i], x->v);
+    memcpy(out->v, y, sizeof y);
+    return P2_OK;
+}

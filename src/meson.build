@@ -1,0 +1,29 @@
+p2geom_sources = files(
+  'mat3.c',
+  'status.c',
+)
+
+map_file = files('libp2geom.map')
+map_path = meson.current_source_dir() / 'libp2geom.map'
+
+p2geom_lib = both_libraries('p2geom',
+  p2geom_sources,
+  include_directories : inc,
+  c_args : ['-DP2GEOM_BUILDING'],
+  gnu_symbol_visibility : 'hidden',
+  dependencies : [lapacke_dep, m_dep],
+  link_args : ['-Wl,--version-script=' + map_path],
+  link_depends : map_file,
+  version : meson.project_version(),
+  soversion : soversion,
+  install : true)
+
+p2geom_dep = declare_dependency(
+  link_with : p2geom_lib.get_shared_lib(),
+  include_directories : inc)
+
+# the static archive, for tests that must see hidden helpers
+p2geom_static_dep = declare_dependency(
+  link_with : p2geom_lib.get_static_lib(),
+  include_directories : inc,
+  dependencies : [lapacke_dep, m_dep])

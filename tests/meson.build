@@ -1,0 +1,77 @@
+cunit_dep = dependency('cunit')
+
+# every tests/test_<name>.c listed in suites.def
+suite_names = []
+foreach line : import('fs').read('suites.def').split('\n')
+  if line.startswith('P2_SUITE(')
+    suite_names += line.substring(9, -1)
+  endif
+endforeach
+
+suite_sources = []
+foreach s : suite_names
+  suite_sources += 'test_' + s + '.c'
+endforeach
+
+runner = executable('runner',
+  ['runner.c'] + suite_sources,
+  include_directories : inc,
+  dependencies : [p2geom_dep, cunit_dep, m_dep])
+
+foreach s : suite_names
+  test('cunit-' + s, runner, args : [s], suite : 'cunit', timeout : 300)
+endforeach
+
+# The whole runner again with each LAPACK provider Debian ships loaded in
+# front of whatever the alternatives system points at.
+multiarch = run_command(cc, '-print-multiarch', check : false).stdout().strip()
+lapack_providers = {
+  'reference' : '/usr/lib' / multiarch / 'lapack:' + '/usr/lib' / multiarch / 'blas',
+  'openblas' : '/usr/lib' / multiarch / 'openblas-pthread',
+}
+foreach name, dirs : lapack_providers
+  if import('fs').is_dir(dirs.split(':')[0])
+    test('cunit-all-' + name + '-lapack', runner,
+      env : {'LD_LIBRARY_PATH' : dirs},
+      suite : 'lapack', timeout : 600)
+  endif
+endforeach
+
+sh = find_program('sh')
+python3 = find_program('python3')
+mandoc = find_program('mandoc', required : false)
+
+test('man-lint', sh,
+  args : [files('check_man.sh'), meson.project_source_root() / 'man'],
+  suite : 'docs')
+
+test('symbols', python3,
+  args : [files('check_symbols.py'),
+          '--lib', p2geom_lib.get_shared_lib().full_path(),
+          '--source-root', meson.project_source_root()],
+  depends : p2geom_lib.get_shared_lib(),
+  suite : 'abi')
+
+abidiff = find_program('abidiff', required : false)
+test('abi-baseline', sh,
+  args : [files('check_abi.sh'), meson.project_source_root(),
+          p2geom_lib.get_shared_lib().full_path()],
+  depends : p2geom_lib.get_shared_lib(),
+  suite : 'abi')
+
+# the header compiles as C++11 and a C++ program links the library
+if add_languages('cpp', required : false, native : false)
+  cxx_prog = executable('cxx_link', 'cxx_link.cpp',
+    include_directories : inc,
+    dependencies : p2geom_dep,
+    override_options : ['cpp_std=c++11', 'warning_level=3', 'werror=true'])
+  test('cxx-link', cxx_prog, suite : 'abi')
+endif
+
+test('install-pkgconfig-ctypes', sh,
+  args : [files('check_install.sh'), meson.project_build_root(),
+          meson.project_source_root()],
+  depends : p2geom_lib,
+  suite : 'install',
+  is_parallel : false,
+  timeout : 300)

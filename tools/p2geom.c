@@ -1,0 +1,52 @@
+/* p2geom — the command-line face of libp2geom: one subcommand per job. */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+
+struct command {
+    const char *name;
+    const char *summary;
+    int (*run)(int argc, char **argv);
+};
+
+static const struct command commands[] = {
+#define P2_COMMAND(name, summary) {#name, summary, cmd_##name},
+#include "commands.def"
+#undef P2_COMMAND
+};
+
+#define N_COMMANDS (sizeof commands / sizeof commands[0])
+
+int cli_fail(const char *what, int status)
+{
+    fprintf(stderr, "p2geom %s: %s\n", what, p2_strerror(status));
+    return CLI_FAIL;
+}
+
+static void usage(FILE *f)
+{
+    fprintf(f, "usage: p2geom COMMAND [ARGS]\n\ncommands:\n");
+    for (size_t i = 0; i < N_COMMANDS; i++)
+        fprintf(f, "  %-10s %s\n", commands[i].name, commands[i].summary);
+    fprintf(f, "\nSee p2geom(1).\n");
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        usage(stderr);
+        return CLI_USAGE;
+    }
+    if (strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "--help") == 0 ||
+        strcmp(argv[1], "help") == 0) {
+        usage(stdout);
+        return CLI_OK;
+    }
+    for (size_t i = 0; i < N_COMMANDS; i++)
+        if (strcmp(argv[1], commands[i].name) == 0)
+            return commands[i].run(argc - 1, argv + 1);
+    fprintf(stderr, "p2geom: unknown command '%s'\n", argv[1]);
+    usage(stderr);
+    return CLI_USAGE;
+}
