@@ -98,6 +98,67 @@ P2_API P2_NODISCARD int p2_mat3_mul_vec(p2_vec3 *out, const p2_mat3 *a, const p2
 
 /* ---- conics and dual conics (conic*.c) ----------------------------- */
 
+/* The projective class of a real conic (p2_conic_classify); the last three
+ * are also the kinds of p2_conic_split. */
+enum p2_conic_projective_class {
+    P2_CONIC_PROJ_REAL = 1,          /* non-degenerate, with real points */
+    P2_CONIC_PROJ_IMAGINARY = 2,     /* non-degenerate, no real point */
+    P2_CONIC_PROJ_LINE_PAIR = 3,     /* rank 2: two real lines */
+    P2_CONIC_PROJ_COMPLEX_PAIR = 4,  /* rank 2: two complex lines, one real point */
+    P2_CONIC_PROJ_REPEATED_LINE = 5  /* rank 1: a line counted twice */
+};
+
+/* The affine class of a real conic, relative to the line at infinity
+ * (0, 0, 1) (p2_conic_classify, p2_conic_axes). */
+enum p2_conic_affine_class {
+    P2_CONIC_ELLIPSE = 1,
+    P2_CONIC_CIRCLE = 2,
+    P2_CONIC_PARABOLA = 3,
+    P2_CONIC_HYPERBOLA = 4,
+    P2_CONIC_IMAGINARY = 5,               /* no real point */
+    P2_CONIC_LINES_CROSSING = 6,          /* two real lines, finite meet */
+    P2_CONIC_LINES_PARALLEL = 7,          /* two real finite lines, ideal meet */
+    P2_CONIC_LINE_AND_INFINITY = 8,       /* a finite line and the line at infinity */
+    P2_CONIC_COMPLEX_LINES_CROSSING = 9,  /* complex pair, finite real point */
+    P2_CONIC_COMPLEX_LINES_PARALLEL = 10, /* complex pair, ideal real point */
+    P2_CONIC_REPEATED_LINE = 11,          /* a finite line counted twice */
+    P2_CONIC_REPEATED_INFINITY = 12       /* the line at infinity counted twice */
+};
+
+/* representation, evaluation, tangents and polarity (conic.c) */
+P2_API P2_NODISCARD int p2_conic_from_coeffs(p2_mat3 *c, const double coef[6]);
+P2_API P2_NODISCARD int p2_conic_to_coeffs(double coef[6], const p2_mat3 *c);
+P2_API P2_NODISCARD int p2_conic_symmetrize(p2_mat3 *out, const p2_mat3 *a);
+P2_API P2_NODISCARD int p2_conic_eval(double *value, const p2_mat3 *c, const p2_vec3 *x);
+P2_API P2_NODISCARD int p2_conic_contains(int *on, const p2_mat3 *c, const p2_vec3 *x, double tol);
+P2_API P2_NODISCARD int p2_conic_polar(p2_vec3 *l, const p2_mat3 *c, const p2_vec3 *x, double tol);
+P2_API P2_NODISCARD int p2_conic_tangent(p2_vec3 *l, const p2_mat3 *c, const p2_vec3 *x, double tol);
+P2_API P2_NODISCARD int p2_conic_pole(p2_vec3 *x, const p2_mat3 *c, const p2_vec3 *l, double tol);
+/* duality (conic.c) */
+P2_API P2_NODISCARD int p2_conic_dual(p2_mat3 *dual, const p2_mat3 *c);
+P2_API P2_NODISCARD int p2_dual_conic_from_points(p2_mat3 *dual, const p2_vec3 *x, const p2_vec3 *y);
+P2_API P2_NODISCARD int p2_dual_conic_circular_points(p2_mat3 *dual);
+/* through points, fits (conic_fit.c) */
+P2_API P2_NODISCARD int p2_conic_through_points(p2_mat3 *c, const p2_vec3 x[5], double tol);
+P2_API P2_NODISCARD int p2_dual_conic_through_lines(p2_mat3 *dual, const p2_vec3 l[5], double tol);
+P2_API P2_NODISCARD int p2_conic_fit(p2_mat3 *c, size_t n, const double *xy, double tol);
+P2_API P2_NODISCARD int p2_conic_fit_ellipse(p2_mat3 *c, size_t n, const double *xy, double tol);
+/* degenerate conics (conic_degenerate.c) */
+P2_API P2_NODISCARD int p2_conic_from_lines(p2_mat3 *c, const p2_vec3 *l, const p2_vec3 *m);
+P2_API P2_NODISCARD int p2_conic_rank(int *rank, const p2_mat3 *c, double tol);
+P2_API P2_NODISCARD int p2_conic_split(int *kind, p2_vec3 *l, p2_vec3 *m, const p2_mat3 *c, double tol);
+P2_API P2_NODISCARD int p2_conic_vertex(p2_vec3 *x, const p2_mat3 *c, double tol);
+/* classification and metric properties (conic_classify.c) */
+P2_API P2_NODISCARD int p2_conic_classify(int *projective, int *affine, const p2_mat3 *c, double tol);
+P2_API P2_NODISCARD int p2_conic_center(p2_vec3 *x, const p2_mat3 *c, double tol);
+P2_API P2_NODISCARD int p2_conic_axes(int *kind, double params[5], const p2_mat3 *c, double tol);
+P2_API P2_NODISCARD int p2_conic_from_axes(p2_mat3 *c, int kind, const double params[5]);
+/* intersections (conic_intersect.c) */
+P2_API P2_NODISCARD int p2_conic_intersect_line(int *count, p2_vec3 x[2], const p2_mat3 *c, const p2_vec3 *l, double tol);
+P2_API P2_NODISCARD int p2_conic_is_tangent_line(int *tangent, const p2_mat3 *c, const p2_vec3 *l, double tol);
+P2_API P2_NODISCARD int p2_conic_tangents_from_point(int *count, p2_vec3 l[2], const p2_mat3 *c, const p2_vec3 *x, double tol);
+P2_API P2_NODISCARD int p2_conic_intersect(int *count, p2_vec3 x[4], int mult[4], const p2_mat3 *c1, const p2_mat3 *c2, double tol);
+
 /* ---- conditioning and estimation (normalize.c, estimate*.c) -------- */
 
 /* ---- residuals and refinement (residual.c, refine.c) --------------- */

@@ -1,4 +1,10 @@
 p2geom_sources = files(
+  'conic.c',
+  'conic_classify.c',
+  'conic_degenerate.c',
+  'conic_eigen.c',
+  'conic_fit.c',
+  'conic_intersect.c',
   'mat3.c',
   'status.c',
 )

@@ -1,0 +1,211 @@
+/*
+ * conic.c — conics and dual conics: representation, evaluation, tangents,
+ * polarity and duality (section 2.2.3).
+ *
+ * A conic is the symmetric p2_mat3 C of x^T C x = 0 (2.2); only the
+ * symmetric part of an input matrix matters.  Every scale-invariant test
+ * works on the unit representative C^ = sym(C) / |sym(C)|_F and on unit
+ * homogeneous vectors, so C and kC (k != 0, negative too), x and kx give
+ * the same answer.  Homogeneous outputs are unit vectors.
+ */
+#include <string.h>
+
+#include "conic_internal.h"
+
+/* C of ax^2 + bxy + cy^2 + dx + ey + f = 0 (2.1):
+ *     [ a   b/2 d/2 ]
+ *     [ b/2 c   e/2 ]
+ *     [ d/2 e/2 f   ]                                         (2.2) */
+P2_API int p2_conic_from_coeffs(p2_mat3 *c, const double coef[6])
+{
+    P2_REQUIRE(c && coef);
+    P2_REQUIRE_FINITE(coef, 6);
+    const double a = coef[0], b = coef[1], cc = coef[2], d = coef[3], e = coef[4], f = coef[5];
+    p2_mat3 m = {{{a, 0.5 * b, 0.5 * d}, {0.5 * b, cc, 0.5 * e}, {0.5 * d, 0.5 * e, f}}};
+    *c = m;
+    return P2_OK;
+}
+
+/* The coefficients a..f of (2.1) from any C: b = c12 + c21, and so on, so
+ * that the symmetric part is what is read. */
+P2_API int p2_conic_to_coeffs(double coef[6], const p2_mat3 *c)
+{
+    P2_REQUIRE(coef && c);
+    P2_REQUIRE_FINITE(c->m, 9);
+    const double (*m)[3] = c->m;
+    double k[6] = {m[0][0], m[0][1] + m[1][0], m[1][1], m[0][2] + m[2][0], m[1][2] + m[2][1],
+                   m[2][2]};
+    memcpy(coef, k, sizeof k);
+    return P2_OK;
+}
+
+/* (A + A^T) / 2, halved before the sum so that it cannot overflow. */
+P2_API int p2_conic_symmetrize(p2_mat3 *out, const p2_mat3 *a)
+{
+    P2_REQUIRE(out && a);
+    P2_REQUIRE_FINITE(a->m, 9);
+    p2_mat3 s;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            s.m[i][j] = 0.5 * a->m[i][j] + 0.5 * a->m[j][i];
+    *out = s;
+    return P2_OK;
+}
+
+/* x^T C x (2.2), as given: not normalised. */
+P2_API int p2_conic_eval(double *value, const p2_mat3 *c, const p2_vec3 *x)
+{
+    P2_REQUIRE(value && c && x);
+    P2_REQUIRE_FINITE(c->m, 9);
+    P2_REQUIRE_FINITE(x->v, 3);
+    double s = 0.0;
+    for (int i = 0; i < 3; i++)
+        s += x->v[i] * p2__dot3(c->m[i], x->v);
+    *value = s;
+    return P2_OK;
+}
+
+/* Unit representatives of a conic and a point or line, or P2_EDEGENERATE
+ * for the zero matrix or the zero vector. */
+static int unit_inputs(double q[3][3], double u[3], const p2_mat3 *c, const p2_vec3 *x)
+{
+    if (!p2__conic_unit(q, c) || p2__unit3(u, x->v) == 0.0)
+        return P2_EDEGENERATE;
+    return P2_OK;
+}
+
+/* x on C: |x^T C^ x| <= tol with |x| = |C^|_F = 1. */
+P2_API int p2_conic_contains(int *on, const p2_mat3 *c, const p2_vec3 *x, double tol)
+{
+    P2_REQUIRE(on && c && x);
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(c->m, 9);
+    P2_REQUIRE_FINITE(x->v, 3);
+    double q[3][3], u[3];
+    int rc = unit_inputs(q, u, c, x);
+    if (rc != P2_OK)
+        return rc;
+    *on = fabs(p2__form(q, u, u)) <= tol;
+    return P2_OK;
+}
+
+/* l = C x, the polar line of x; |C^ x^| <= tol: x is a singular point (the
+ * vertex of a degenerate conic) and has no polar. */
+static int polar(double l[3], double q[3][3], const double u[3], double tol)
+{
+    double y[3];
+    for (int i = 0; i < 3; i++)
+        y[i] = p2__dot3(q[i], u);
+    if (!(p2__norm3(y) > tol))
+        return P2_EDEGENERATE;
+    p2__unit3(l, y);
+    return P2_OK;
+}
+
+P2_API int p2_conic_polar(p2_vec3 *l, const p2_mat3 *c, const p2_vec3 *x, double tol)
+{
+    P2_REQUIRE(l && c && x);
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(c->m, 9);
+    P2_REQUIRE_FINITE(x->v, 3);
+    double q[3][3], u[3], y[3];
+    int rc = unit_inputs(q, u, c, x);
+    if (rc == P2_OK)
+        rc = polar(y, q, u, tol);
+    if (rc != P2_OK)
+        return rc;
+    memcpy(l->v, y, sizeof y);
+    return P2_OK;
+}
+
+/* The tangent l = C x at a point x of C (result 2.7): the polar of x,
+ * refused (P2_EDEGENERATE) when x is not on C to tol. */
+P2_API int p2_conic_tangent(p2_vec3 *l, const p2_mat3 *c, const p2_vec3 *x, double tol)
+{
+    P2_REQUIRE(l && c && x);
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(c->m, 9);
+    P2_REQUIRE_FINITE(x->v, 3);
+    double q[3][3], u[3], y[3];
+    int rc = unit_inputs(q, u, c, x);
+    if (rc != P2_OK)
+        return rc;
+    if (!(fabs(p2__form(q, u, u)) <= tol))
+        return P2_EDEGENERATE;
+    rc = polar(y, q, u, tol);
+    if (rc != P2_OK)
+        return rc;
+    memcpy(l->v, y, sizeof y);
+    return P2_OK;
+}
+
+/* The smallest |eigenvalue| of C^: C is degenerate to tol when it is <= tol
+ * (the rank tolerance of p2_conic_rank). */
+static double smallest_eigenvalue(double q[3][3])
+{
+    double w[3], v[3][3];
+    p2__sym3_eigen(w, v, q);
+    return fabs(w[2]);
+}
+
+/* The pole x = C^-1 l of a line, computed as adj(C^) l, which is C^-1 l up
+ * to the factor det C^; C must be non-degenerate to tol. */
+P2_API int p2_conic_pole(p2_vec3 *x, const p2_mat3 *c, const p2_vec3 *l, double tol)
+{
+    P2_REQUIRE(x && c && l);
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(c->m, 9);
+    P2_REQUIRE_FINITE(l->v, 3);
+    double q[3][3], u[3], adj[3][3], y[3];
+    int rc = unit_inputs(q, u, c, l);
+    if (rc != P2_OK)
+        return rc;
+    if (!(smallest_eigenvalue(q) > tol))
+        return P2_EDEGENERATE;
+    p2__adj3(adj, q);
+    for (int i = 0; i < 3; i++)
+        y[i] = p2__dot3(adj[i], u);
+    if (p2__unit3(x->v, y) == 0.0) /* cannot happen for a regular C^ */
+        return P2_EDEGENERATE;
+    return P2_OK;
+}
+
+/* C* = adj(C) (the dual conic, C^-1 up to scale when C is regular, defined
+ * for a degenerate C too); computed as adj(C^), a positive multiple of
+ * adj(C), so that it cannot overflow.  For a degenerate C, (C*)* != C. */
+P2_API int p2_conic_dual(p2_mat3 *dual, const p2_mat3 *c)
+{
+    P2_REQUIRE(dual && c);
+    P2_REQUIRE_FINITE(c->m, 9);
+    double q[3][3];
+    if (!p2__conic_unit(q, c))
+        return P2_EDEGENERATE;
+    p2__adj3(q, q);
+    memcpy(dual->m, q, sizeof q);
+    return P2_OK;
+}
+
+/* The degenerate dual conic C* = x y^T + y x^T of the lines through x or
+ * y (the unit vectors of x and y are used); y = x gives 2 x x^T. */
+P2_API int p2_dual_conic_from_points(p2_mat3 *dual, const p2_vec3 *x, const p2_vec3 *y)
+{
+    P2_REQUIRE(dual && x && y);
+    P2_REQUIRE_FINITE(x->v, 3);
+    P2_REQUIRE_FINITE(y->v, 3);
+    double u[3], v[3];
+    if (p2__unit3(u, x->v) == 0.0 || p2__unit3(v, y->v) == 0.0)
+        return P2_EDEGENERATE;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            dual->m[i][j] = u[i] * v[j] + v[i] * u[j];
+    return P2_OK;
+}
+
+/* C*_inf = I J^T + J I^T = diag(1, 1, 0), I, J = (1, +-i, 0) up to 1/2. */
+P2_API int p2_dual_conic_circular_points(p2_mat3 *dual)
+{
+    P2_REQUIRE(dual);
+    static const p2_mat3 c = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 0}}};
+    *dual = c;
+    return P2_OK;
+}

@@ -1,0 +1,220 @@
+/*
+ * conic_eigen.c — the small fixed-size algebra behind the conic files:
+ * Jacobi eigen-decompositions of symmetric 3 x 3 and 6 x 6 matrices, the
+ * unit representative of a conic, and the points of a conic on a line.
+ * No allocation, no LAPACK: every size here is fixed and at most 6.
+ */
+#include <float.h>
+#include <string.h>
+
+#include "conic_internal.h"
+
+int p2__conic_unit(double q[3][3], const p2_mat3 *c)
+{
+    double big = 0.0;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            big = fmax(big, fabs(c->m[i][j]));
+    if (big == 0.0)
+        return 0;
+    double s[3][3];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            s[i][j] = 0.5 * (c->m[i][j] / big) + 0.5 * (c->m[j][i] / big);
+    double norm = p2__norm(&s[0][0], 9);
+    if (norm == 0.0)
+        return 0;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            q[i][j] = s[i][j] / norm;
+    return 1;
+}
+
+void p2__jacobi(int n, double *a, double *w, double *v)
+{
+#define A(i, j) a[(i) * n + (j)]
+#define V(i, j) v[(i) * n + (j)]
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++)
+            V(i, j) = i == j ? 1.0 : 0.0;
+    for (int sweep = 0; sweep < 100; sweep++) {
+        double off = 0.0;
+        for (int p = 0; p < n; p++)
+            for (int q = p + 1; q < n; q++)
+                off += fabs(A(p, q));
+        if (off == 0.0)
+            break;
+        for (int p = 0; p < n; p++)
+            for (int q = p + 1; q < n; q++) {
+                double apq = A(p, q);
+                if (apq == 0.0)
+                    continue;
+                double app = A(p, p), aqq = A(q, q), g = 100.0 * fabs(apq);
+                /* negligible against both diagonal entries: exactly zero */
+                if (sweep > 3 && fabs(app) + g == fabs(app) && fabs(aqq) + g == fabs(aqq)) {
+                    A(p, q) = A(q, p) = 0.0;
+                    continue;
+                }
+                /* the rotation J^T A J that zeroes a_pq: t = tan(phi) is the
+                 * smaller root of t^2 + 2 theta t - 1 = 0 */
+                double theta = (aqq - app) / (2.0 * apq), t;
+                if (fabs(theta) > 1e150)
+                    t = 0.5 / theta;
+                else
+                    t = (theta >= 0 ? 1.0 : -1.0) / (fabs(theta) + sqrt(theta * theta + 1.0));
+                double c = 1.0 / sqrt(t * t + 1.0), s = t * c;
+                for (int k = 0; k < n; k++) {
+                    double akp = A(k, p), akq = A(k, q);
+                    A(k, p) = c * akp - s * akq;
+                    A(k, q) = s * akp + c * akq;
+                }
+                for (int k = 0; k < n; k++) {
+                    double apk = A(p, k), aqk = A(q, k);
+                    A(p, k) = c * apk - s * aqk;
+                    A(q, k) = s * apk + c * aqk;
+                }
+                A(p, q) = A(q, p) = 0.0;
+                for (int k = 0; k < n; k++) {
+                    double vkp = V(k, p), vkq = V(k, q);
+                    V(k, p) = c * vkp - s * vkq;
+                    V(k, q) = s * vkp + c * vkq;
+                }
+            }
+    }
+    for (int i = 0; i < n; i++)
+        w[i] = A(i, i);
+    /* sort by decreasing magnitude (selection sort, n <= 6) */
+    for (int i = 0; i < n; i++) {
+        int best = i;
+        for (int k = i + 1; k < n; k++)
+            if (fabs(w[k]) > fabs(w[best]))
+                best = k;
+        if (best != i) {
+            double t = w[i];
+            w[i] = w[best];
+            w[best] = t;
+            for (int k = 0; k < n; k++) {
+                t = V(k, i);
+                V(k, i) = V(k, best);
+                V(k, best) = t;
+            }
+        }
+    }
+#undef A
+#undef V
+}
+
+void p2__sym3_eigen(double w[3], double v[3][3], double a[3][3])
+{
+    double b[9];
+    memcpy(b, a, sizeof b);
+    p2__jacobi(3, b, w, &v[0][0]);
+}
+
+double p2__unit3(double out[3], const double in[3])
+{
+    double n = p2__norm3(in);
+    if (n == 0.0)
+        return 0.0;
+    for (int i = 0; i < 3; i++)
+        out[i] = in[i] / n;
+    return n;
+}
+
+void p2__plane_basis(double p[3], double q[3], const double n[3])
+{
+    int k = 0;
+    for (int i = 1; i < 3; i++)
+        if (fabs(n[i]) < fabs(n[k]))
+            k = i;
+    double e[3] = {0, 0, 0}, t[3];
+    e[k] = 1.0;
+    p2__cross3(t, n, e);
+    p2__unit3(p, t);
+    p2__cross3(t, n, p);
+    p2__unit3(q, t);
+}
+
+double p2__form(double q[3][3], const double x[3], const double y[3])
+{
+    double s = 0.0;
+    for (int i = 0; i < 3; i++)
+        s += x[i] * p2__dot3(q[i], y);
+    return s;
+}
+
+int p2__pencil_points(double pts[2][3], double q[3][3], const double p[3],
+                      const double r[3], double tol)
+{
+    double alpha = p2__form(q, p, p), beta = p2__form(q, p, r), gamma = p2__form(q, r, r);
+    double half = 0.5 * (alpha + gamma), rad = hypot(0.5 * (alpha - gamma), beta);
+    double m1 = half + (half >= 0 ? rad : -rad);
+    double det = alpha * gamma - beta * beta;
+    if (!(fabs(m1) > tol))
+        return -1;
+    double m2 = det / m1;
+    double st[2][2];
+    int count;
+    if (fabs(m2) <= tol) {
+        /* the eigenvector of m2: the null direction of M - m2 I */
+        double u0 = beta, u1 = m2 - alpha, v0 = m2 - gamma, v1 = beta;
+        if (hypot(u0, u1) >= hypot(v0, v1)) {
+            st[0][0] = u0;
+            st[0][1] = u1;
+        } else {
+            st[0][0] = v0;
+            st[0][1] = v1;
+        }
+        count = 1;
+    } else if (det < 0.0) {
+        /* roots (gamma, k) and (k, alpha), k = -(beta + sign(beta) sqrt(disc)):
+         * no cancellation, no division */
+        double disc = beta * beta - alpha * gamma;
+        double k = -(beta + (beta >= 0 ? sqrt(disc) : -sqrt(disc)));
+        st[0][0] = gamma;
+        st[0][1] = k;
+        st[1][0] = k;
+        st[1][1] = alpha;
+        count = 2;
+    } else {
+        return 0;
+    }
+    for (int i = 0; i < count; i++) {
+        double x[3];
+        for (int j = 0; j < 3; j++)
+            x[j] = st[i][0] * p[j] + st[i][1] * r[j];
+        p2__unit3(pts[i], x);
+    }
+    return count;
+}
+
+void p2__point_out(p2_vec3 *out, const double x[3])
+{
+    double u[3];
+    if (p2__unit3(u, x) == 0.0) {
+        memset(out->v, 0, sizeof out->v);
+        return;
+    }
+    double s = 1.0;
+    if (u[2] != 0.0)
+        s = u[2] < 0 ? -1.0 : 1.0;
+    else if (u[0] != 0.0)
+        s = u[0] < 0 ? -1.0 : 1.0;
+    else
+        s = u[1] < 0 ? -1.0 : 1.0;
+    for (int i = 0; i < 3; i++)
+        out->v[i] = s * u[i] + 0.0;
+}
+
+void p2__adj3(double out[3][3], double a[3][3])
+{
+    double t[3][3];
+    for (int i = 0; i < 3; i++) {
+        int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+        for (int j = 0; j < 3; j++) {
+            int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+            t[j][i] = a[i1][j1] * a[i2][j2] - a[i1][j2] * a[i2][j1];
+        }
+    }
+    memcpy(out, t, sizeof t);
+}

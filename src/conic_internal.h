@@ -1,0 +1,61 @@
+/*
+ * conic_internal.h — private helpers shared by the conic sources
+ * (conic*.c).  Nothing here is part of the ABI: the functions are hidden.
+ */
+#ifndef P2_CONIC_INTERNAL_H
+#define P2_CONIC_INTERNAL_H
+
+#include "internal.h"
+
+/*
+ * q = sym(c) / |sym(c)|_F, sym(c) = (c + c^T) / 2, the representative of a
+ * conic every scale-invariant test of these files works on.  Returns 0 when
+ * sym(c) = 0 (no conic), 1 otherwise.  Never overflows.
+ */
+int p2__conic_unit(double q[3][3], const p2_mat3 *c);
+
+/*
+ * Eigen-decomposition of a symmetric n x n matrix (n <= 6) by cyclic
+ * Jacobi rotations: a (row-major, n*n) is destroyed, w receives the
+ * eigenvalues sorted by decreasing magnitude, v (row-major, n*n) the unit
+ * eigenvectors as columns: v[i*n + k] is component i of vector k.
+ */
+void p2__jacobi(int n, double *a, double *w, double *v);
+
+/* The 3 x 3 case of p2__jacobi, a left intact. */
+void p2__sym3_eigen(double w[3], double v[3][3], double a[3][3]);
+
+/* out = in / |in|; returns |in| (0: out untouched). */
+double p2__unit3(double out[3], const double in[3]);
+
+/* p, q: an orthonormal basis of the plane n^T x = 0 (n a unit vector), so
+ * that (p, q, n) is a right-handed orthonormal frame. */
+void p2__plane_basis(double p[3], double q[3], const double n[3]);
+
+/*
+ * The real points s p + t r (p, r orthonormal) of the quadratic form q,
+ * q of unit Frobenius norm: the roots of
+ *     alpha s^2 + 2 beta s t + gamma t^2 = 0,
+ * alpha = p^T q p, beta = p^T q r, gamma = r^T q r.  With m1, m2 the
+ * eigenvalues of M = [alpha beta; beta gamma], |m1| >= |m2|:
+ *   |m1| <= tol        -> -1, the line lies in the form (M = 0);
+ *   |m2| <= tol        ->  1, a double point (tangency), pts[0];
+ *   det M < 0          ->  2, two points, pts[0], pts[1];
+ *   det M > 0          ->  0, no real point.
+ * The points are unit vectors.  -det M = -(m1 m2) is the discriminant,
+ * and for a line l with unit normal n, det M = n^T adj(q) n (2.4).
+ */
+int p2__pencil_points(double pts[2][3], double q[3][3], const double p[3],
+                      const double r[3], double tol);
+
+/* x^T q y */
+double p2__form(double q[3][3], const double x[3], const double y[3]);
+
+/* a unit homogeneous point with the sign rule of the conic outputs:
+ * x3 > 0 when x3 != 0, else the first non-zero coordinate positive */
+void p2__point_out(p2_vec3 *out, const double x[3]);
+
+/* adj(a) of a 3 x 3 array, a adj(a) = det(a) I */
+void p2__adj3(double out[3][3], double a[3][3]);
+
+#endif

@@ -1,0 +1,338 @@
+/*
+ * conic_intersect.c — where lines and conics meet: the points of a conic on
+ * a line, the tangent test l^T C* l = 0, the tangents from a point, and the
+ * real intersection points of two conics by the pencil method.
+ *
+ * The tolerance of a line against a conic is the one of p2__pencil_points:
+ * on the line l with unit normal n and orthonormal basis p, r, the form
+ * restricted to the line is M = [p r]^T C^ [p r] (C^ of unit Frobenius
+ * norm), with eigenvalues |m1| >= |m2|; |m2| <= tol is a tangency (one
+ * double point), and det M = n^T adj(C^) n is the dual-conic test (2.4).
+ * By Weyl's inequality a perturbation of C of relative size rho moves m1
+ * and m2 by at most rho.
+ */
+#include <float.h>
+#include <string.h>
+
+#include "conic_internal.h"
+
+static int line_frame(double p[3], double r[3], const p2_vec3 *l)
+{
+    double n[3];
+    if (p2__unit3(n, l->v) == 0.0)
+        return 0;
+    p2__plane_basis(p, r, n);
+    return 1;
+}
+
+P2_API int p2_conic_intersect_line(int *count, p2_vec3 x[2], const p2_mat3 *c,
+                                   const p2_vec3 *l, double tol)
+{
+    P2_REQUIRE(count && x && c && l);
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(c->m, 9);
+    P2_REQUIRE_FINITE(l->v, 3);
+    double q[3][3], p[3], r[3], pts[2][3];
+    if (!p2__conic_unit(q, c) || !line_frame(p, r, l))
+        return P2_EDEGENERATE;
+    int k = p2__pencil_points(pts, q, p, r, tol);
+    if (k < 0)
+        return P2_EDEGENERATE; /* the line is a component of C */
+    for (int i = 0; i < k; i++)
+        p2__point_out(&x[i], pts[i]);
+    *count = k;
+    return P2_OK;
+}
+
+/* l^T C* l = 0 (2.4) with C* = adj C: a double point on l, or l a
+ * component of C (then every point of l is a double point). */
+P2_API int p2_conic_is_tangent_line(int *tangent, const p2_mat3 *c, const p2_vec3 *l, double tol)
+{
+    P2_REQUIRE(tangent && c && l);
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(c->m, 9);
+    P2_REQUIRE_FINITE(l->v, 3);
+    double q[3][3], p[3], r[3], pts[2][3];
+    if (!p2__conic_unit(q, c) || !line_frame(p, r, l))
+        return P2_EDEGENERATE;
+    int k = p2__pencil_points(pts, q, p, r, tol);
+    *tangent = k == 1 || k < 0;
+    return P2_OK;
+}
+
+/* The tangents through x are the lines of the pencil through x on the dual
+ * conic C* = adj C^: the same computation, with lines for points. */
+P2_API int p2_conic_tangents_from_point(int *count, p2_vec3 l[2], const p2_mat3 *c,
+                                        const p2_vec3 *x, double tol)
+{
+    P2_REQUIRE(count && l && c && x);
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(c->m, 9);
+    P2_REQUIRE_FINITE(x->v, 3);
+    double q[3][3], w[3], v[3][3], p[3], r[3], lines[2][3];
+    if (!p2__conic_unit(q, c) || !line_frame(p, r, x))
+        return P2_EDEGENERATE;
+    p2__sym3_eigen(w, v, q);
+    if (!(fabs(w[2]) > tol))
+        return P2_EDEGENERATE;
+    p2__adj3(q, q);
+    p2_mat3 dual;
+    memcpy(dual.m, q, sizeof q);
+    if (!p2__conic_unit(q, &dual))
+        return P2_EDEGENERATE;
+    int k = p2__pencil_points(lines, q, p, r, tol);
+    if (k < 0)
+        return P2_EDEGENERATE;
+    for (int i = 0; i < k; i++)
+        p2__unit3(l[i].v, lines[i]);
+    *count = k;
+    return P2_OK;
+}
+
+/* ---- two conics --------------------------------------------------- */
+
+/* Real roots of t^3 + b t^2 + c t + d, each polished by Newton steps;
+ * returns how many (1 or 3). */
+static int monic_cubic(double t[3], double b, double c, double d)
+{
+    double Q = (b * b - 3.0 * c) / 9.0, R = (2.0 * b * b * b - 9.0 * b * c + 27.0 * d) / 54.0;
+    int n;
+    if (R * R < Q * Q * Q) {
+        double sq = sqrt(Q), th = acos(fmax(-1.0, fmin(1.0, R / (sq * sq * sq))));
+        t[0] = -2.0 * sq * cos(th / 3.0) - b / 3.0;
+        t[1] = -2.0 * sq * cos((th + 2.0 * 3.14159265358979323846) / 3.0) - b / 3.0;
+        t[2] = -2.0 * sq * cos((th - 2.0 * 3.14159265358979323846) / 3.0) - b / 3.0;
+        n = 3;
+    } else {
+        double A = -copysign(cbrt(fabs(R) + sqrt(R * R - Q * Q * Q)), R);
+        double B = A != 0.0 ? Q / A : 0.0;
+        t[0] = A + B - b / 3.0;
+        n = 1;
+    }
+    for (int i = 0; i < n; i++)
+        for (int it = 0; it < 3; it++) {
+            double x = t[i], f = ((x + b) * x + c) * x + d, fp = (3.0 * x + 2.0 * b) * x + c;
+            if (fp == 0.0)
+                break;
+            double y = x - f / fp, fy = ((y + b) * y + c) * y + d;
+            if (!(fabs(fy) < fabs(f)))
+                break;
+            t[i] = y;
+        }
+    return n;
+}
+
+/* The real roots (mu, lambda), unit, of det(mu A + lambda B) =
+ * k3 mu^3 + k2 mu^2 lambda + k1 mu lambda^2 + k0 lambda^3, a binary cubic:
+ * always at least one.  The variable whose leading coefficient is larger
+ * is the one solved for. */
+static int pencil_roots(double ml[3][2], double a[3][3], double b[3][3])
+{
+    double adja[3][3], adjb[3][3], k3 = 0, k0 = 0, k2 = 0, k1 = 0;
+    p2__adj3(adja, a);
+    p2__adj3(adjb, b);
+    for (int i = 0; i < 3; i++) {
+        k3 += a[0][i] * adja[i][0];
+        k0 += b[0][i] * adjb[i][0];
+        for (int j = 0; j < 3; j++) {
+            k2 += adja[i][j] * b[j][i];
+            k1 += a[i][j] * adjb[j][i];
+        }
+    }
+    double t[3];
+    int n;
+    if (fabs(k0) >= fabs(k3) && k0 != 0.0) {
+        n = monic_cubic(t, k1 / k0, k2 / k0, k3 / k0); /* t = lambda / mu */
+        for (int i = 0; i < n; i++) {
+            double h = hypot(1.0, t[i]);
+            ml[i][0] = 1.0 / h;
+            ml[i][1] = t[i] / h;
+        }
+    } else if (k3 != 0.0) {
+        n = monic_cubic(t, k2 / k3, k1 / k3, k0 / k3); /* t = mu / lambda */
+        for (int i = 0; i < n; i++) {
+            double h = hypot(1.0, t[i]);
+            ml[i][0] = t[i] / h;
+            ml[i][1] = 1.0 / h;
+        }
+    } else {
+        /* both degenerate: mu lambda (k2 mu + k1 lambda) */
+        ml[0][0] = 1, ml[0][1] = 0;
+        ml[1][0] = 0, ml[1][1] = 1;
+        n = 2;
+        double h = hypot(k1, k2);
+        if (h > 0) {
+            ml[2][0] = k1 / h;
+            ml[2][1] = -k2 / h;
+            n = 3;
+        }
+    }
+    return n;
+}
+
+typedef struct {
+    int n;
+    double x[4][3];
+    int mult[4];
+} hits;
+
+static void add_hit(hits *h, const double x[3], int mult)
+{
+    if (h->n < 4) {
+        memcpy(h->x[h->n], x, sizeof h->x[0]);
+        h->mult[h->n] = mult;
+        h->n++;
+    }
+}
+
+/* The points of the unit form q on the line through the point v of q and
+ * the unit direction w (v, w orthonormal): v, and s v + t w with
+ * (s, t) = (gamma, -2 beta), gamma = w^T q w, beta = v^T q w.  Returns -1
+ * when the line lies in q, 1 when it touches q at v (the second point is v),
+ * 0 otherwise with y the second point. */
+static int second_point(double y[3], double q[3][3], const double v[3],
+                        const double w[3], double tol)
+{
+    double beta = p2__form(q, v, w), gamma = p2__form(q, w, w);
+    double half = 0.5 * gamma, rad = hypot(half, beta);
+    double m1 = half + (half >= 0 ? rad : -rad);
+    if (!(fabs(m1) > tol))
+        return -1;
+    if (fabs(beta * beta / m1) <= tol)
+        return 1;
+    for (int i = 0; i < 3; i++)
+        y[i] = gamma * v[i] - 2.0 * beta * w[i];
+    p2__unit3(y, y);
+    return 0;
+}
+
+/* The real points of the degenerate member d (eigen-decomposition w, v) on
+ * the unit form q: 0 on success, -1 when a line of d lies in q. */
+static int member_points(hits *h, const double w[3], double v[3][3],
+                         double q[3][3], double tol)
+{
+    double u1[3], u2[3], vx[3], pts[2][3];
+    for (int i = 0; i < 3; i++) {
+        u1[i] = v[i][0];
+        u2[i] = v[i][1];
+        vx[i] = v[i][2];
+    }
+    if (!(fabs(w[1]) > tol)) { /* the line u1 counted twice */
+        double p[3], r[3];
+        p2__plane_basis(p, r, u1);
+        int k = p2__pencil_points(pts, q, p, r, tol);
+        if (k < 0)
+            return -1;
+        for (int i = 0; i < k; i++)
+            add_hit(h, pts[i], k == 1 ? 4 : 2);
+        return 0;
+    }
+    int vertex_on = fabs(p2__form(q, vx, vx)) <= tol;
+    if (w[0] * w[1] > 0) { /* complex lines: only their real meet */
+        if (vertex_on)
+            add_hit(h, vx, 2);
+        return 0;
+    }
+    double sa = sqrt(fabs(w[0])), sb = sqrt(fabs(w[1])), lines[2][3];
+    for (int i = 0; i < 3; i++) {
+        lines[0][i] = sa * u1[i] + sb * u2[i];
+        lines[1][i] = sa * u1[i] - sb * u2[i];
+    }
+    if (vertex_on) {
+        int mv = 2;
+        double y[2][3];
+        int ny = 0;
+        for (int k = 0; k < 2; k++) {
+            double n[3], dir[3];
+            p2__unit3(n, lines[k]);
+            p2__cross3(dir, n, vx);
+            p2__unit3(dir, dir);
+            int s = second_point(y[ny], q, vx, dir, tol);
+            if (s < 0)
+                return -1;
+            if (s == 1)
+                mv++;
+            else
+                ny++;
+        }
+        add_hit(h, vx, mv);
+        for (int k = 0; k < ny; k++)
+            add_hit(h, y[k], 1);
+        return 0;
+    }
+    for (int k = 0; k < 2; k++) {
+        double n[3], p[3], r[3];
+        p2__unit3(n, lines[k]);
+        p2__plane_basis(p, r, n);
+        int c = p2__pencil_points(pts, q, p, r, tol);
+        if (c < 0)
+            return -1;
+        for (int i = 0; i < c; i++)
+            add_hit(h, pts[i], c == 1 ? 2 : 1);
+    }
+    return 0;
+}
+
+/*
+ * C1 and C2 meet where any degenerate member D = mu C1^ + lambda C2^ of
+ * their pencil meets either of them.  The roots of the cubic det D = 0 give
+ * up to three members; the one used is a real line pair when there is one
+ * (there always is unless every base point is complex or a vertex is a base
+ * point), the best separated (largest |w2| of D^); its lines are met with
+ * the conic that weighs less in D.
+ */
+P2_API int p2_conic_intersect(int *count, p2_vec3 x[4], int mult[4], const p2_mat3 *c1,
+                              const p2_mat3 *c2, double tol)
+{
+    P2_REQUIRE(count && x && mult && c1 && c2);
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(c1->m, 9);
+    P2_REQUIRE_FINITE(c2->m, 9);
+    double a[3][3], b[3][3];
+    if (!p2__conic_unit(a, c1) || !p2__conic_unit(b, c2))
+        return P2_EDEGENERATE;
+    /* coincident conics: C1^ = +-C2^ to tol (Frobenius) */
+    double dp = 0, dm = 0;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) {
+            dp += (a[i][j] - b[i][j]) * (a[i][j] - b[i][j]);
+            dm += (a[i][j] + b[i][j]) * (a[i][j] + b[i][j]);
+        }
+    if (sqrt(fmin(dp, dm)) <= tol)
+        return P2_EDEGENERATE;
+    double ml[3][2];
+    int nr = pencil_roots(ml, a, b);
+    int best = -1, best_real = 0;
+    double best_w[3], best_v[3][3], best_gap = -1.0;
+    for (int k = 0; k < nr; k++) {
+        p2_mat3 d;
+        double dq[3][3], w[3], v[3][3];
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                d.m[i][j] = ml[k][0] * a[i][j] + ml[k][1] * b[i][j];
+        if (!p2__conic_unit(dq, &d))
+            continue;
+        p2__sym3_eigen(w, v, dq);
+        int real = w[0] * w[1] < 0 && fabs(w[1]) > tol;
+        double gap = fabs(w[1]);
+        if (best < 0 || real > best_real || (real == best_real && gap > best_gap)) {
+            best = k;
+            best_real = real;
+            best_gap = gap;
+            memcpy(best_w, w, sizeof w);
+            memcpy(best_v, v, sizeof v);
+        }
+    }
+    if (best < 0)
+        return P2_EDEGENERATE;
+    hits h = {0, {{0}}, {0}};
+    double (*other)[3] = fabs(ml[best][0]) >= fabs(ml[best][1]) ? b : a;
+    if (member_points(&h, best_w, best_v, other, tol) < 0)
+        return P2_EDEGENERATE; /* a common component */
+    for (int i = 0; i < h.n; i++) {
+        p2__point_out(&x[i], h.x[i]);
+        mult[i] = h.mult[i];
+    }
+    *count = h.n;
+    return P2_OK;
+}
