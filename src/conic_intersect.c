@@ -273,6 +273,41 @@ static int member_points(hits *h, const double w[3], double v[3][3],
     return 0;
 }
 
+/* roots of the pencil's cubic closer than this (sine of the angle between
+ * the (mu, lambda) directions) count as a multiple root: a double root is
+ * perturbed by about sqrt(eps) ~ 1e-8, far below it */
+#define SIMPLE_ROOT 1e-5
+
+/* Newton steps on x^T a x = x^T b x = 0 for a simple intersection point,
+ * the step d in the plane orthogonal to x: a few ulps for transversal
+ * intersections whatever the conditioning of the degenerate member. */
+static void polish(double x[3], double a[3][3], double b[3][3])
+{
+    for (int it = 0; it < 3; it++) {
+        double p[3], r[3], ax[3], bx[3];
+        p2__plane_basis(p, r, x);
+        for (int i = 0; i < 3; i++) {
+            ax[i] = p2__dot3(a[i], x);
+            bx[i] = p2__dot3(b[i], x);
+        }
+        double f1 = p2__dot3(ax, x), f2 = p2__dot3(bx, x);
+        double j11 = 2 * p2__dot3(ax, p), j12 = 2 * p2__dot3(ax, r);
+        double j21 = 2 * p2__dot3(bx, p), j22 = 2 * p2__dot3(bx, r);
+        double det = j11 * j22 - j12 * j21;
+        if (!(fabs(det) > 0))
+            return;
+        double s = -(j22 * f1 - j12 * f2) / det, t = -(j11 * f2 - j21 * f1) / det;
+        double y[3];
+        for (int i = 0; i < 3; i++)
+            y[i] = x[i] + s * p[i] + t * r[i];
+        p2__unit3(y, y);
+        double g1 = p2__form(a, y, y), g2 = p2__form(b, y, y);
+        if (!(hypot(g1, g2) < hypot(f1, f2)))
+            return;
+        memcpy(x, y, sizeof y);
+    }
+}
+
 /*
  * C1 and C2 meet where any degenerate member D = mu C1^ + lambda C2^ of
  * their pencil meets either of them.  The roots of the cubic det D = 0 give
@@ -302,7 +337,7 @@ P2_API int p2_conic_intersect(int *count, p2_vec3 x[4], int mult[4], const p2_ma
         return P2_EDEGENERATE;
     double ml[3][2];
     int nr = pencil_roots(ml, a, b);
-    int best = -1, best_real = 0;
+    int best = -1, best_key = -1;
     double best_w[3], best_v[3][3], best_gap = -1.0;
     for (int k = 0; k < nr; k++) {
         p2_mat3 d;
@@ -313,11 +348,18 @@ P2_API int p2_conic_intersect(int *count, p2_vec3 x[4], int mult[4], const p2_ma
         if (!p2__conic_unit(dq, &d))
             continue;
         p2__sym3_eigen(w, v, dq);
+        /* a root close to another is a near-multiple root, known to
+         * sqrt(eps) only (a tangency): the simple ones come first */
+        int simple = 1;
+        for (int j = 0; j < nr; j++)
+            if (j != k && fabs(ml[k][0] * ml[j][1] - ml[k][1] * ml[j][0]) < SIMPLE_ROOT)
+                simple = 0;
         int real = w[0] * w[1] < 0 && fabs(w[1]) > tol;
+        int key = 2 * simple + real;
         double gap = fabs(w[1]);
-        if (best < 0 || real > best_real || (real == best_real && gap > best_gap)) {
+        if (key > best_key || (key == best_key && gap > best_gap)) {
             best = k;
-            best_real = real;
+            best_key = key;
             best_gap = gap;
             memcpy(best_w, w, sizeof w);
             memcpy(best_v, v, sizeof v);
@@ -330,6 +372,8 @@ P2_API int p2_conic_intersect(int *count, p2_vec3 x[4], int mult[4], const p2_ma
     if (member_points(&h, best_w, best_v, other, tol) < 0)
         return P2_EDEGENERATE; /* a common component */
     for (int i = 0; i < h.n; i++) {
+        if (h.mult[i] == 1)
+            polish(h.x[i], a, b);
         p2__point_out(&x[i], h.x[i]);
         mult[i] = h.mult[i];
     }

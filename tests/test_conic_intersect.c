@@ -168,6 +168,46 @@ static void test_conics_random_four(void)
     }
 }
 
+/*
+ * Random tangencies: C2 = C1 + s (t m^T + m t^T), t the tangent at P, m the
+ * secant QR (Q, R well away from P): the pencil of C1 and the line pair, so
+ * the base points are P (twice), Q and R.  A double point is the double root
+ * of a quadratic: known to about sqrt(eps) times the conditioning, so its
+ * residual bound is 1e-8; the simple points are polished to full precision.
+ */
+static void test_conics_random_tangency(void)
+{
+    t_rng r = {44};
+    for (int k = 0; k < N_RANDOM; k++) {
+        double p[5], tp = t_uniform(&r, 0, 6.28);
+        p2_mat3 c1 = tc_ellipse(&r, p), pair;
+        p2_vec3 P = tc_on_axes(p, tp, 0), t, x[4];
+        p2_vec3 Q = tc_on_axes(p, tp + t_uniform(&r, 0.3, 2.8), 0);
+        p2_vec3 R = tc_on_axes(p, tp + t_uniform(&r, 3.4, 6.0), 0);
+        p2_vec3 m = {{Q.v[1] * R.v[2] - Q.v[2] * R.v[1], Q.v[2] * R.v[0] - Q.v[0] * R.v[2],
+                      Q.v[0] * R.v[1] - Q.v[1] * R.v[0]}};
+        CU_ASSERT_EQUAL_FATAL(p2_conic_tangent(&t, &c1, &P, 1e-9), P2_OK);
+        CU_ASSERT_EQUAL_FATAL(p2_conic_from_lines(&pair, &t, &m), P2_OK);
+        double s = (k % 2 ? 1 : -1) * t_uniform(&r, 0.1, 2) * t_norm_mat3(&c1);
+        p2_mat3 c2 = tc_add(&c1, &pair, s);
+        int count = -1, mult[4];
+        CU_ASSERT_EQUAL_FATAL(p2_conic_intersect(&count, x, mult, &c1, &c2, ITOL), P2_OK);
+        CU_ASSERT_EQUAL_FATAL(count, 3);
+        int sum = 0;
+        for (int i = 0; i < count; i++) {
+            double bound = mult[i] == 2 ? 1e-8 : 1e-12;
+            CU_ASSERT(tc_residual(&c1, &x[i]) < bound);
+            CU_ASSERT(tc_residual(&c2, &x[i]) < bound);
+            sum += mult[i];
+            if (mult[i] == 2)
+                CU_ASSERT(T_PROJ_DIST_VEC3(&x[i], &P) < 1e-7);
+        }
+        CU_ASSERT_EQUAL(sum, 4);
+        CU_ASSERT(has_point(count, x, &Q, 1e-10));
+        CU_ASSERT(has_point(count, x, &R, 1e-10));
+    }
+}
+
 static void test_conics_constructed(void)
 {
     p2_vec3 x[4];
@@ -328,6 +368,7 @@ static CU_TestInfo tests[] = {
     {"a line meets a conic in 0, 1 or 2 points", test_line},
     {"tangents from outside, on and inside", test_tangents_from_point},
     {"4 points: random conics through 4 common points, under H", test_conics_random_four},
+    {"random tangencies: 3 points, one double", test_conics_random_tangency},
     {"constructed cases: 4, 2, 3 (tangency), 1, double contact, 0", test_conics_constructed},
     {"coincident conics and common components", test_conics_degenerate},
     {"NULL, NaN, Inf, bad tolerances, degenerate input", test_errors},
