@@ -1,0 +1,460 @@
+"""Conics and dual conics (conic*.c): representation, polarity, duality,
+degenerate conics, classification, metric properties, fits, intersections.
+
+A conic is a symmetric 3×3 array C of xᵀCx = 0; only its symmetric part
+matters.  Homogeneous results are unit vectors, points with x3 ≥ 0.  The
+immutable :class:`Conic` wraps a matrix with all the operations as methods.
+"""
+from __future__ import annotations
+
+import enum
+from typing import Any, Optional, Tuple
+
+import numpy as np
+
+from ._core import (DEFAULT_TOL, array, check, ffi, lib, mat3_in,
+                    mat3_out, points, ptr, vec3_in, vec3_out)
+
+__all__ = ["ProjectiveClass", "AffineClass", "Conic",
+           "conic_from_coeffs", "conic_to_coeffs", "conic_symmetrize", "conic_eval",
+           "conic_contains", "conic_polar", "conic_tangent", "conic_pole", "conic_dual",
+           "dual_conic_from_points", "dual_conic_circular_points",
+           "conic_through_points", "dual_conic_through_lines", "conic_fit",
+           "conic_fit_ellipse", "conic_from_lines", "conic_rank", "conic_split",
+           "conic_vertex", "conic_classify", "conic_center", "conic_axes",
+           "conic_from_axes", "conic_intersect_line", "conic_is_tangent_line",
+           "conic_tangents_from_point", "conic_intersect", "INTERSECT_TOL"]
+
+#: The default tolerance of :func:`conic_intersect`: the degenerate members
+#: of the pencil come from the roots of a cubic, and a double root (a
+#: tangency) is known to about sqrt(eps) only.
+INTERSECT_TOL = 1e-9
+
+
+class ProjectiveClass(enum.IntEnum):
+    """The projective class of a real conic (enum p2_conic_projective_class)."""
+    REAL = lib.P2_CONIC_PROJ_REAL
+    IMAGINARY = lib.P2_CONIC_PROJ_IMAGINARY
+    LINE_PAIR = lib.P2_CONIC_PROJ_LINE_PAIR
+    COMPLEX_PAIR = lib.P2_CONIC_PROJ_COMPLEX_PAIR
+    REPEATED_LINE = lib.P2_CONIC_PROJ_REPEATED_LINE
+
+
+class AffineClass(enum.IntEnum):
+    """The affine class of a real conic (enum p2_conic_affine_class)."""
+    ELLIPSE = lib.P2_CONIC_ELLIPSE
+    CIRCLE = lib.P2_CONIC_CIRCLE
+    PARABOLA = lib.P2_CONIC_PARABOLA
+    HYPERBOLA = lib.P2_CONIC_HYPERBOLA
+    IMAGINARY = lib.P2_CONIC_IMAGINARY
+    LINES_CROSSING = lib.P2_CONIC_LINES_CROSSING
+    LINES_PARALLEL = lib.P2_CONIC_LINES_PARALLEL
+    LINE_AND_INFINITY = lib.P2_CONIC_LINE_AND_INFINITY
+    COMPLEX_LINES_CROSSING = lib.P2_CONIC_COMPLEX_LINES_CROSSING
+    COMPLEX_LINES_PARALLEL = lib.P2_CONIC_COMPLEX_LINES_PARALLEL
+    REPEATED_LINE = lib.P2_CONIC_REPEATED_LINE
+    REPEATED_INFINITY = lib.P2_CONIC_REPEATED_INFINITY
+
+
+def _int() -> Any:
+    return ffi.new("int *")
+
+
+def _homogeneous5(x: Any, name: str) -> np.ndarray:
+    a = np.asarray(x, dtype=np.float64)
+    if a.shape == (5, 2):
+        a = np.hstack([a, np.ones((5, 1))])
+    return array(a, (5, 3), name)
+
+
+# ---- representation, evaluation, polarity (conic.c) ----------------------
+
+def conic_from_coeffs(coef: Any) -> np.ndarray:
+    """C of ax² + bxy + cy² + dx + ey + f = 0 from (a, b, c, d, e, f)
+    (p2_conic_from_coeffs)."""
+    k = array(coef, (6,), "coef")
+    out, po = mat3_out()
+    check(lib.p2_conic_from_coeffs(po, ptr("double *", k)))
+    return out
+
+
+def conic_to_coeffs(c: Any) -> np.ndarray:
+    """(a, b, c, d, e, f) of a conic matrix, read from its symmetric part
+    (p2_conic_to_coeffs)."""
+    c_, pc = mat3_in(c, "C")
+    out = np.empty(6)
+    check(lib.p2_conic_to_coeffs(ptr("double *", out), pc))
+    return out
+
+
+def conic_symmetrize(a: Any) -> np.ndarray:
+    """(A + Aᵀ)/2 (p2_conic_symmetrize)."""
+    a_, pa = mat3_in(a, "A")
+    out, po = mat3_out()
+    check(lib.p2_conic_symmetrize(po, pa))
+    return out
+
+
+def conic_eval(c: Any, x: Any) -> float:
+    """xᵀCx, unnormalised (p2_conic_eval)."""
+    c_, pc = mat3_in(c, "C")
+    x_, px = vec3_in(x, "x")
+    v = ffi.new("double *")
+    check(lib.p2_conic_eval(v, pc, px))
+    return v[0]
+
+
+def conic_contains(c: Any, x: Any, tol: float = DEFAULT_TOL) -> bool:
+    """Whether |x̂ᵀĈx̂| ≤ tol for the unit representatives of C and x
+    (p2_conic_contains)."""
+    c_, pc = mat3_in(c, "C")
+    x_, px = vec3_in(x, "x")
+    on = _int()
+    check(lib.p2_conic_contains(on, pc, px, tol))
+    return bool(on[0])
+
+
+def conic_polar(c: Any, x: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
+    """The polar line Cx of a point; Degenerate at a singular point
+    (p2_conic_polar)."""
+    c_, pc = mat3_in(c, "C")
+    x_, px = vec3_in(x, "x")
+    out, po = vec3_out()
+    check(lib.p2_conic_polar(po, pc, px, tol))
+    return out
+
+
+def conic_tangent(c: Any, x: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
+    """The tangent l = Cx at a point x of C; Degenerate when x is not on C
+    (p2_conic_tangent)."""
+    c_, pc = mat3_in(c, "C")
+    x_, px = vec3_in(x, "x")
+    out, po = vec3_out()
+    check(lib.p2_conic_tangent(po, pc, px, tol))
+    return out
+
+
+def conic_pole(c: Any, l: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
+    """The pole C⁻¹l of a line; Degenerate for a degenerate C (p2_conic_pole)."""
+    c_, pc = mat3_in(c, "C")
+    l_, pl = vec3_in(l, "l")
+    out, po = vec3_out()
+    check(lib.p2_conic_pole(po, pc, pl, tol))
+    return out
+
+
+def conic_dual(c: Any) -> np.ndarray:
+    """The dual conic C* = adj(C), a positive multiple of it (p2_conic_dual)."""
+    c_, pc = mat3_in(c, "C")
+    out, po = mat3_out()
+    check(lib.p2_conic_dual(po, pc))
+    return out
+
+
+def dual_conic_from_points(x: Any, y: Optional[Any] = None) -> np.ndarray:
+    """The degenerate dual conic xyᵀ + yxᵀ (2xxᵀ when y is omitted)
+    (p2_dual_conic_from_points)."""
+    x_, px = vec3_in(x, "x")
+    y_, py = vec3_in(x if y is None else y, "y")
+    out, po = mat3_out()
+    check(lib.p2_dual_conic_from_points(po, px, py))
+    return out
+
+
+def dual_conic_circular_points() -> np.ndarray:
+    """C*∞ = diag(1, 1, 0) (p2_dual_conic_circular_points)."""
+    out, po = mat3_out()
+    check(lib.p2_dual_conic_circular_points(po))
+    return out
+
+
+# ---- through points (conic_fit.c) -----------------------------------------
+
+def conic_through_points(x: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
+    """The conic through 5 points, (5, 2) or homogeneous (5, 3)
+    (p2_conic_through_points)."""
+    a = _homogeneous5(x, "x")
+    out, po = mat3_out()
+    check(lib.p2_conic_through_points(po, ptr("p2_vec3 *", a), tol))
+    return out
+
+
+def dual_conic_through_lines(lines: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
+    """The dual conic tangent to 5 lines, (5, 3) (p2_dual_conic_through_lines)."""
+    a = array(lines, (5, 3), "lines")
+    out, po = mat3_out()
+    check(lib.p2_dual_conic_through_lines(po, ptr("p2_vec3 *", a), tol))
+    return out
+
+
+def conic_fit(xy: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
+    """The algebraic least-squares conic through n ≥ 5 points (n, 2), with
+    Hartley conditioning (p2_conic_fit)."""
+    a = points(xy, 2, "xy")
+    out, po = mat3_out()
+    check(lib.p2_conic_fit(po, a.shape[0], ptr("double *", a), tol))
+    return out
+
+
+def conic_fit_ellipse(xy: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
+    """The direct ellipse-specific fit through n ≥ 6 points (n, 2)
+    (p2_conic_fit_ellipse)."""
+    a = points(xy, 2, "xy")
+    out, po = mat3_out()
+    check(lib.p2_conic_fit_ellipse(po, a.shape[0], ptr("double *", a), tol))
+    return out
+
+
+# ---- degenerate conics (conic_degenerate.c) -------------------------------
+
+def conic_from_lines(l: Any, m: Optional[Any] = None) -> np.ndarray:
+    """The line pair lmᵀ + mlᵀ (2llᵀ when m is omitted) (p2_conic_from_lines)."""
+    l_, pl = vec3_in(l, "l")
+    m_, pm = vec3_in(l if m is None else m, "m")
+    out, po = mat3_out()
+    check(lib.p2_conic_from_lines(po, pl, pm))
+    return out
+
+
+def conic_rank(c: Any, tol: float = DEFAULT_TOL) -> int:
+    """The rank: eigenvalues |λ| ≤ tol·‖C‖_F count as zero (p2_conic_rank)."""
+    c_, pc = mat3_in(c, "C")
+    r = _int()
+    check(lib.p2_conic_rank(r, pc, tol))
+    return r[0]
+
+
+def conic_split(c: Any, tol: float = DEFAULT_TOL) -> Tuple[ProjectiveClass, np.ndarray, np.ndarray]:
+    """Split a degenerate conic: (LINE_PAIR, l, m), (COMPLEX_PAIR, a, b) for the
+    lines a ± ib, or (REPEATED_LINE, l, l); Degenerate for rank 3
+    (p2_conic_split)."""
+    c_, pc = mat3_in(c, "C")
+    kind = _int()
+    l, pl = vec3_out()
+    m, pm = vec3_out()
+    check(lib.p2_conic_split(kind, pl, pm, pc, tol))
+    return ProjectiveClass(kind[0]), l, m
+
+
+def conic_vertex(c: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
+    """The null vector of a rank-2 conic, the meet of its lines (p2_conic_vertex)."""
+    c_, pc = mat3_in(c, "C")
+    out, po = vec3_out()
+    check(lib.p2_conic_vertex(po, pc, tol))
+    return out
+
+
+# ---- classification and metric properties (conic_classify.c) --------------
+
+def conic_classify(c: Any, tol: float = DEFAULT_TOL) -> Tuple[ProjectiveClass, AffineClass]:
+    """The projective and affine classes (p2_conic_classify)."""
+    c_, pc = mat3_in(c, "C")
+    p, a = _int(), _int()
+    check(lib.p2_conic_classify(p, a, pc, tol))
+    return ProjectiveClass(p[0]), AffineClass(a[0])
+
+
+def conic_center(c: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
+    """The centre, pole of the line at infinity; ideal for a parabola
+    (p2_conic_center)."""
+    c_, pc = mat3_in(c, "C")
+    out, po = vec3_out()
+    check(lib.p2_conic_center(po, pc, tol))
+    return out
+
+
+def conic_axes(c: Any, tol: float = DEFAULT_TOL) -> Tuple[AffineClass, np.ndarray]:
+    """(kind, [x0, y0, a, b, theta]) of an ellipse, circle or hyperbola;
+    IdealPoint for a parabola (p2_conic_axes)."""
+    c_, pc = mat3_in(c, "C")
+    kind = _int()
+    out = np.empty(5)
+    check(lib.p2_conic_axes(kind, ptr("double *", out), pc, tol))
+    return AffineClass(kind[0]), out
+
+
+def conic_from_axes(kind: int, params: Any) -> np.ndarray:
+    """The conic of [x0, y0, a, b, theta] for kind ELLIPSE, CIRCLE or
+    HYPERBOLA (p2_conic_from_axes)."""
+    p = array(params, (5,), "params")
+    out, po = mat3_out()
+    check(lib.p2_conic_from_axes(po, int(kind), ptr("double *", p)))
+    return out
+
+
+# ---- intersections (conic_intersect.c) -------------------------------------
+
+def conic_intersect_line(c: Any, l: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
+    """The 0, 1 (tangency) or 2 real points of C on l, shape (k, 3);
+    Degenerate when l is a component of C (p2_conic_intersect_line)."""
+    c_, pc = mat3_in(c, "C")
+    l_, pl = vec3_in(l, "l")
+    out = np.empty((2, 3))
+    n = _int()
+    check(lib.p2_conic_intersect_line(n, ptr("p2_vec3 *", out), pc, pl, tol))
+    return out[:n[0]].copy()
+
+
+def conic_is_tangent_line(c: Any, l: Any, tol: float = DEFAULT_TOL) -> bool:
+    """Whether lᵀC*l = 0 to tol (p2_conic_is_tangent_line)."""
+    c_, pc = mat3_in(c, "C")
+    l_, pl = vec3_in(l, "l")
+    t = _int()
+    check(lib.p2_conic_is_tangent_line(t, pc, pl, tol))
+    return bool(t[0])
+
+
+def conic_tangents_from_point(c: Any, x: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
+    """The 2 (outside), 1 (on C) or 0 (inside) tangent lines through x,
+    shape (k, 3) (p2_conic_tangents_from_point)."""
+    c_, pc = mat3_in(c, "C")
+    x_, px = vec3_in(x, "x")
+    out = np.empty((2, 3))
+    n = _int()
+    check(lib.p2_conic_tangents_from_point(n, ptr("p2_vec3 *", out), pc, px, tol))
+    return out[:n[0]].copy()
+
+
+def conic_intersect(c1: Any, c2: Any, tol: float = INTERSECT_TOL) -> Tuple[np.ndarray, np.ndarray]:
+    """The real intersection points of two conics, (k, 3), and their
+    multiplicities, (k,); Degenerate for coincident conics or a common
+    component (p2_conic_intersect)."""
+    a_, pa = mat3_in(c1, "C1")
+    b_, pb = mat3_in(c2, "C2")
+    out = np.empty((4, 3))
+    mult = ffi.new("int[4]")
+    n = _int()
+    check(lib.p2_conic_intersect(n, ptr("p2_vec3 *", out), mult, pa, pb, tol))
+    k = n[0]
+    return out[:k].copy(), np.array([mult[i] for i in range(k)], dtype=np.int64)
+
+
+# ---- the class -------------------------------------------------------------
+
+class Conic:
+    """An immutable conic xᵀCx = 0 holding its symmetric 3×3 matrix.
+
+    ``Conic(m)`` takes any 3×3 array-like (its symmetric part is kept);
+    the class methods build one from coefficients, points, lines or axes.
+    """
+
+    __slots__ = ("_m",)
+
+    def __init__(self, matrix: Any):
+        m = conic_symmetrize(matrix)
+        m.setflags(write=False)
+        object.__setattr__(self, "_m", m)
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        raise AttributeError("Conic is immutable")
+
+    # construction
+    @classmethod
+    def from_coeffs(cls, coef: Any) -> "Conic":
+        return cls(conic_from_coeffs(coef))
+
+    @classmethod
+    def through_points(cls, x: Any, tol: float = DEFAULT_TOL) -> "Conic":
+        return cls(conic_through_points(x, tol))
+
+    @classmethod
+    def fit(cls, xy: Any, tol: float = DEFAULT_TOL) -> "Conic":
+        return cls(conic_fit(xy, tol))
+
+    @classmethod
+    def fit_ellipse(cls, xy: Any, tol: float = DEFAULT_TOL) -> "Conic":
+        return cls(conic_fit_ellipse(xy, tol))
+
+    @classmethod
+    def from_lines(cls, l: Any, m: Optional[Any] = None) -> "Conic":
+        return cls(conic_from_lines(l, m))
+
+    @classmethod
+    def from_axes(cls, kind: int, params: Any) -> "Conic":
+        return cls(conic_from_axes(kind, params))
+
+    # views
+    @property
+    def matrix(self) -> np.ndarray:
+        """The symmetric matrix (read-only)."""
+        return self._m
+
+    @property
+    def coeffs(self) -> np.ndarray:
+        return conic_to_coeffs(self._m)
+
+    def __array__(self, dtype: Any = None, copy: Any = None) -> np.ndarray:
+        return np.array(self._m, dtype=dtype)
+
+    def __repr__(self) -> str:
+        return f"Conic({self._m.tolist()!r})"
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, Conic) and bool(np.array_equal(self._m, other._m))
+
+    def __hash__(self) -> int:
+        return hash(self._m.tobytes())
+
+    # operations
+    def eval(self, x: Any) -> float:
+        return conic_eval(self._m, x)
+
+    def contains(self, x: Any, tol: float = DEFAULT_TOL) -> bool:
+        return conic_contains(self._m, x, tol)
+
+    def polar(self, x: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
+        return conic_polar(self._m, x, tol)
+
+    def tangent(self, x: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
+        return conic_tangent(self._m, x, tol)
+
+    def pole(self, l: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
+        return conic_pole(self._m, l, tol)
+
+    def dual(self) -> np.ndarray:
+        """C* = adj C, as a matrix (a dual conic is a conic of lines)."""
+        return conic_dual(self._m)
+
+    def rank(self, tol: float = DEFAULT_TOL) -> int:
+        return conic_rank(self._m, tol)
+
+    def split(self, tol: float = DEFAULT_TOL) -> Tuple[ProjectiveClass, np.ndarray, np.ndarray]:
+        return conic_split(self._m, tol)
+
+    def vertex(self, tol: float = DEFAULT_TOL) -> np.ndarray:
+        return conic_vertex(self._m, tol)
+
+    def classify(self, tol: float = DEFAULT_TOL) -> Tuple[ProjectiveClass, AffineClass]:
+        return conic_classify(self._m, tol)
+
+    def center(self, tol: float = DEFAULT_TOL) -> np.ndarray:
+        return conic_center(self._m, tol)
+
+    def axes(self, tol: float = DEFAULT_TOL) -> Tuple[AffineClass, np.ndarray]:
+        return conic_axes(self._m, tol)
+
+    def intersect_line(self, l: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
+        return conic_intersect_line(self._m, l, tol)
+
+    def is_tangent_line(self, l: Any, tol: float = DEFAULT_TOL) -> bool:
+        return conic_is_tangent_line(self._m, l, tol)
+
+    def tangents_from_point(self, x: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
+        return conic_tangents_from_point(self._m, x, tol)
+
+    def intersect(self, other: Any, tol: float = INTERSECT_TOL) -> Tuple[np.ndarray, np.ndarray]:
+        o = other._m if isinstance(other, Conic) else other
+        return conic_intersect(self._m, o, tol)
+
+    def map(self, h: Any) -> "Conic":
+        """The image under x' = Hx: C' = H⁻ᵀ C H⁻¹ (result 2.13); raises
+        Degenerate for a singular H (checked by p2_mat3_inverse)."""
+        hi = _inverse(h)
+        return Conic(hi.T @ self._m @ hi)
+
+
+def _inverse(h: Any) -> np.ndarray:
+    h_, ph = mat3_in(h, "H")
+    out, po = mat3_out()
+    check(lib.p2_mat3_inverse(po, ph, DEFAULT_TOL))
+    return out
