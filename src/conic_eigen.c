@@ -14,19 +14,23 @@ int p2__conic_unit(double q[3][3], const p2_mat3 *c)
     double big = 0.0;
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++)
-            big = fmax(big, fabs(c->m[i][j]));
+            big = p2__max(big, fabs(c->m[i][j]));
     if (big == 0.0)
         return 0;
-    double s[3][3];
+    /* scaled by the largest entry first: the sums below cannot overflow,
+     * and what underflows is negligible against the entry of size 1/2..1 */
+    double inv = 0.5 / big, s[3][3], ss = 0.0;
     for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            s[i][j] = 0.5 * (c->m[i][j] / big) + 0.5 * (c->m[j][i] / big);
-    double norm = p2__norm(&s[0][0], 9);
-    if (norm == 0.0)
+        for (int j = 0; j < 3; j++) {
+            s[i][j] = (c->m[i][j] * inv) + (c->m[j][i] * inv);
+            ss += s[i][j] * s[i][j];
+        }
+    if (ss == 0.0)
         return 0;
+    double k = 1.0 / sqrt(ss);
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++)
-            q[i][j] = s[i][j] / norm;
+            q[i][j] = s[i][j] * k;
     return 1;
 }
 
@@ -34,15 +38,20 @@ void p2__jacobi(int n, double *a, double *w, double *v)
 {
 #define A(i, j) a[(i) * n + (j)]
 #define V(i, j) v[(i) * n + (j)]
+    double fro = 0.0;
     for (int i = 0; i < n; i++)
-        for (int j = 0; j < n; j++)
+        for (int j = 0; j < n; j++) {
             V(i, j) = i == j ? 1.0 : 0.0;
+            fro += A(i, j) * A(i, j);
+        }
     for (int sweep = 0; sweep < 100; sweep++) {
+        /* done when the off-diagonal part is below rounding of |A|_F: the
+         * eigenvalues are then exact to a few eps |A|_F */
         double off = 0.0;
         for (int p = 0; p < n; p++)
             for (int q = p + 1; q < n; q++)
-                off += fabs(A(p, q));
-        if (off == 0.0)
+                off += A(p, q) * A(p, q);
+        if (off == 0.0 || off <= 1e-36 * fro)
             break;
         for (int p = 0; p < n; p++)
             for (int q = p + 1; q < n; q++) {
@@ -113,12 +122,14 @@ void p2__sym3_eigen(double w[3], double v[3][3], double a[3][3])
 
 double p2__unit3(double out[3], const double in[3])
 {
-    double n = p2__norm3(in);
-    if (n == 0.0)
+    double big = p2__max(fabs(in[0]), p2__max(fabs(in[1]), fabs(in[2])));
+    if (big == 0.0)
         return 0.0;
+    double inv = 1.0 / big, y[3] = {in[0] * inv, in[1] * inv, in[2] * inv};
+    double n = sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]), k = 1.0 / n;
     for (int i = 0; i < 3; i++)
-        out[i] = in[i] / n;
-    return n;
+        out[i] = y[i] * k;
+    return big * n;
 }
 
 void p2__plane_basis(double p[3], double q[3], const double n[3])
@@ -131,8 +142,7 @@ void p2__plane_basis(double p[3], double q[3], const double n[3])
     e[k] = 1.0;
     p2__cross3(t, n, e);
     p2__unit3(p, t);
-    p2__cross3(t, n, p);
-    p2__unit3(q, t);
+    p2__cross3(q, n, p); /* unit: n and p are orthonormal */
 }
 
 double p2__form(double q[3][3], const double x[3], const double y[3])
@@ -147,7 +157,9 @@ int p2__pencil_points(double pts[2][3], double q[3][3], const double p[3],
                       const double r[3], double tol)
 {
     double alpha = p2__form(q, p, p), beta = p2__form(q, p, r), gamma = p2__form(q, r, r);
-    double half = 0.5 * (alpha + gamma), rad = hypot(0.5 * (alpha - gamma), beta);
+    /* q and p, r are of unit size: no overflow in the squares */
+    double dag = 0.5 * (alpha - gamma);
+    double half = 0.5 * (alpha + gamma), rad = sqrt(dag * dag + beta * beta);
     double m1 = half + (half >= 0 ? rad : -rad);
     double det = alpha * gamma - beta * beta;
     if (!(fabs(m1) > tol))
@@ -158,7 +170,7 @@ int p2__pencil_points(double pts[2][3], double q[3][3], const double p[3],
     if (fabs(m2) <= tol) {
         /* the eigenvector of m2: the null direction of M - m2 I */
         double u0 = beta, u1 = m2 - alpha, v0 = m2 - gamma, v1 = beta;
-        if (hypot(u0, u1) >= hypot(v0, v1)) {
+        if (u0 * u0 + u1 * u1 >= v0 * v0 + v1 * v1) {
             st[0][0] = u0;
             st[0][1] = u1;
         } else {
@@ -188,13 +200,8 @@ int p2__pencil_points(double pts[2][3], double q[3][3], const double p[3],
     return count;
 }
 
-void p2__point_out(p2_vec3 *out, const double x[3])
+void p2__point_sign(p2_vec3 *out, const double u[3])
 {
-    double u[3];
-    if (p2__unit3(u, x) == 0.0) {
-        memset(out->v, 0, sizeof out->v);
-        return;
-    }
     double s = 1.0;
     if (u[2] != 0.0)
         s = u[2] < 0 ? -1.0 : 1.0;
@@ -204,6 +211,16 @@ void p2__point_out(p2_vec3 *out, const double x[3])
         s = u[1] < 0 ? -1.0 : 1.0;
     for (int i = 0; i < 3; i++)
         out->v[i] = s * u[i] + 0.0;
+}
+
+void p2__point_out(p2_vec3 *out, const double x[3])
+{
+    double u[3];
+    if (p2__unit3(u, x) == 0.0) {
+        memset(out->v, 0, sizeof out->v);
+        return;
+    }
+    p2__point_sign(out, u);
 }
 
 void p2__adj3(double out[3][3], double a[3][3])

@@ -7,6 +7,9 @@
 
 #include "internal.h"
 
+/* max(a, b) for numbers known not to be NaN, inlined (fmax is a call) */
+static inline double p2__max(double a, double b) { return a > b ? a : b; }
+
 /*
  * q = sym(c) / |sym(c)|_F, sym(c) = (c + c^T) / 2, the representative of a
  * conic every scale-invariant test of these files works on.  Returns 0 when
@@ -54,6 +57,9 @@ double p2__form(double q[3][3], const double x[3], const double y[3]);
 /* a unit homogeneous point with the sign rule of the conic outputs:
  * x3 > 0 when x3 != 0, else the first non-zero coordinate positive */
 void p2__point_out(p2_vec3 *out, const double x[3]);
+
+/* the same sign rule for a point already of unit norm */
+void p2__point_sign(p2_vec3 *out, const double u[3]);
 
 /* adj(a) of a 3 x 3 array, a adj(a) = det(a) I */
 void p2__adj3(double out[3][3], double a[3][3]);

@@ -39,7 +39,7 @@ P2_API int p2_conic_intersect_line(int *count, p2_vec3 x[2], const p2_mat3 *c,
     if (k < 0)
         return P2_EDEGENERATE; /* the line is a component of C */
     for (int i = 0; i < k; i++)
-        p2__point_out(&x[i], pts[i]);
+        p2__point_sign(&x[i], pts[i]);
     *count = k;
     return P2_OK;
 }

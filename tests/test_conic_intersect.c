@@ -264,6 +264,25 @@ static void test_conics_constructed(void)
     b = coeffs(0.5, 0.1, 0.8, 0.05, 0, -0.1);
     CU_ASSERT_EQUAL(p2_conic_intersect(&count, x, mult, &unit, &b, ITOL), P2_OK);
     CU_ASSERT_EQUAL(count, 0);
+    /* the same answer for k1 C1 and k2 C2, any scales and signs */
+    const double ks[] = {1.0, -1e-100, 1e100, -3.0};
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++) {
+            p2_mat3 sa = tc_scale(&a, ks[i]), sb = tc_scale(&unit, ks[j]);
+            CU_ASSERT_EQUAL(p2_conic_intersect(&count, x, mult, &sa, &sb, ITOL), P2_OK);
+            CU_ASSERT_EQUAL(count, 0); /* radius 2 and radius 1, concentric */
+            sb = tc_scale(&b, ks[j]);
+            CU_ASSERT_EQUAL(p2_conic_intersect(&count, x, mult, &sb, &sa, ITOL), P2_OK);
+        }
+    a = coeffs(1, 0, 1, 0, 0, -4);
+    b = coeffs(1.0 / 9, 0, 1, 0, 0, -1);
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++) {
+            p2_mat3 sa = tc_scale(&a, ks[i]), sb = tc_scale(&b, ks[j]);
+            CU_ASSERT_EQUAL(p2_conic_intersect(&count, x, mult, &sa, &sb, ITOL), P2_OK);
+            CU_ASSERT_EQUAL(count, 4);
+            check_points(count, x, mult, &a, &b, 1e-15, 4);
+        }
     /* a conic and a line pair: the lines' points */
     p2_vec3 l1 = {{1, 0, 0}}, l2 = {{0, 1, 0}};
     CU_ASSERT_EQUAL(p2_conic_from_lines(&pair, &l1, &l2), P2_OK);
