@@ -283,7 +283,10 @@ static int member_points(hits *h, const double w[3], double v[3][3],
  * intersections whatever the conditioning of the degenerate member. */
 static void polish(double x[3], double a[3][3], double b[3][3])
 {
-    for (int it = 0; it < 3; it++) {
+    /* quadratic convergence from a good start; more steps only when the
+     * degenerate member was poorly conditioned, and never once the
+     * residual stops decreasing */
+    for (int it = 0; it < 10; it++) {
         double p[3], r[3], ax[3], bx[3];
         p2__plane_basis(p, r, x);
         for (int i = 0; i < 3; i++) {
