@@ -211,6 +211,35 @@ static void test_split(void)
     }
 }
 
+/* A line pair perturbed below the tolerance still splits into two lines,
+ * each moved by about rho / gap (gap = |w2| of the pair, >= 0.1 here). */
+static void test_split_perturbed(void)
+{
+    t_rng r = {24};
+    for (int t = 0; t < N_RANDOM; t++) {
+        p2_vec3 l = {{1, 0.2, -0.5}}, m = {{-0.3, 1, 0.4}}, a, b;
+        p2_mat3 c, e = random_sym(&r);
+        CU_ASSERT_EQUAL_FATAL(p2_conic_from_lines(&c, &l, &m), P2_OK);
+        c = tc_scale(&c, 1.0 / t_norm_mat3(&c));
+        p2_mat3 cp = tc_add(&c, &e, 0.4 * PTOL);
+        int kind = 0;
+        CU_ASSERT_EQUAL_FATAL(p2_conic_split(&kind, &a, &b, &cp, PTOL), P2_OK);
+        CU_ASSERT_EQUAL(kind, P2_CONIC_PROJ_LINE_PAIR);
+        double d1 = fmax(T_PROJ_DIST_VEC3(&a, &l), T_PROJ_DIST_VEC3(&b, &m));
+        double d2 = fmax(T_PROJ_DIST_VEC3(&a, &m), T_PROJ_DIST_VEC3(&b, &l));
+        CU_ASSERT(fmin(d1, d2) < 10 * PTOL);
+        /* above the tolerance it has rank 3 and no longer splits */
+        p2_vec3 v;
+        CU_ASSERT_EQUAL(p2_conic_vertex(&v, &c, PTOL), P2_OK);
+        p2_mat3 vv;
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                vv.m[i][j] = v.v[i] * v.v[j];
+        p2_mat3 up = tc_add(&c, &vv, 100 * PTOL);
+        T_STATUS(p2_conic_split(&kind, &a, &b, &up, PTOL), P2_EDEGENERATE);
+    }
+}
+
 static void test_center_axes(void)
 {
     t_rng r = {23};
@@ -384,6 +413,7 @@ static CU_TestInfo tests[] = {
     {"perturbed below the tolerance: same class; above: not", test_perturbed_classes},
     {"rank, below and above the tolerance", test_rank},
     {"split: line pairs, complex pairs, repeated lines; vertex", test_split},
+    {"split a perturbed line pair, below and above tol", test_split_perturbed},
     {"centre, semi-axes, orientation and back", test_center_axes},
     {"NULL, NaN, Inf, bad tolerances, degenerate input", test_errors},
     CU_TEST_INFO_NULL,

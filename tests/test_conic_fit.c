@@ -67,6 +67,27 @@ static void test_five_points_degenerate(void)
     T_UNTOUCHED(&c, &keep);
 }
 
+/* Four points collinear up to an offset d: the fifth pivot of the system is
+ * of the order of d, so the call refuses it for tol well above d and
+ * accepts it below, and the conic found still contains the five points to
+ * rounding (the null vector is backward stable whatever the conditioning). */
+static void test_five_points_near_degenerate(void)
+{
+    const double ds[] = {1e-4, 1e-7};
+    for (int k = 0; k < 2; k++) {
+        double d = ds[k];
+        p2_vec3 x[5] = {{{0, 0, 1}}, {{1, d, 1}}, {{2, -d, 1}}, {{3, 0.5 * d, 1}}, {{1, 1, 1}}};
+        p2_mat3 c, keep;
+        memset(&c, 0x5a, sizeof c);
+        keep = c;
+        T_STATUS(p2_conic_through_points(&c, x, 1e3 * d), P2_EDEGENERATE);
+        T_UNTOUCHED(&c, &keep);
+        CU_ASSERT_EQUAL_FATAL(p2_conic_through_points(&c, x, 1e-3 * d), P2_OK);
+        for (int i = 0; i < 5; i++)
+            CU_ASSERT(tc_residual(&c, &x[i]) < 1e-14);
+    }
+}
+
 static void test_five_lines(void)
 {
     t_rng r = {32};
@@ -219,6 +240,7 @@ static void test_fit_errors(void)
 static CU_TestInfo tests[] = {
     {"the conic through 5 points contains them to 1e-12", test_five_points},
     {"4 collinear or coincident points are degenerate", test_five_points_degenerate},
+    {"near-collinear points below and above the tolerance", test_five_points_near_degenerate},
     {"the dual conic tangent to 5 lines is adj C", test_five_lines},
     {"least-squares fits recover exact conics", test_fit},
     {"the direct fit is always an ellipse", test_fit_ellipse_is_ellipse},
