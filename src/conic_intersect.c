@@ -91,6 +91,10 @@ P2_API int p2_conic_tangents_from_point(int *count, p2_vec3 l[2], const p2_mat3 
 
 /* ---- two conics --------------------------------------------------- */
 
+/* roots closer than these (relative) are taken as one multiple root */
+#define DOUBLE_ROOT 1e-6
+#define TRIPLE_ROOT 1e-4
+
 /* Real roots of t^3 + b t^2 + c t + d, each polished by Newton steps;
  * returns how many (1 or 3). */
 static int monic_cubic(double t[3], double b, double c, double d)
@@ -119,6 +123,26 @@ static int monic_cubic(double t[3], double b, double c, double d)
                 break;
             t[i] = y;
         }
+    /* multiple roots: a root of multiplicity k is perturbed by about
+     * eps^(1/k) (1e-8 for a double one, 6e-6 for a triple one), but the
+     * mean of the cluster is accurate (Vieta): clusters are merged */
+    double third = -b / 3.0;
+    if (n == 3) {
+        double lo = fmin(t[0], fmin(t[1], t[2])), hi = fmax(t[0], fmax(t[1], t[2]));
+        if (hi - lo <= TRIPLE_ROOT * (1.0 + fmax(fabs(lo), fabs(hi)))) {
+            t[0] = t[1] = t[2] = third;
+        } else {
+            for (int i = 0; i < 3; i++)
+                for (int j = i + 1; j < 3; j++)
+                    if (fabs(t[i] - t[j]) <= DOUBLE_ROOT * (1.0 + fabs(t[i]))) {
+                        double m = 0.5 * (t[i] + t[j]);
+                        t[i] = t[j] = m;
+                    }
+        }
+    } else if (fabs(t[0] - third) <= TRIPLE_ROOT * (1.0 + fabs(t[0]))
+               && sqrt(fabs(Q)) <= TRIPLE_ROOT * (1.0 + fabs(t[0]))) {
+        t[0] = third; /* a triple root seen as a single real one */
+    }
     return n;
 }
 

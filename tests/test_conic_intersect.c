@@ -208,6 +208,43 @@ static void test_conics_random_tangency(void)
     }
 }
 
+/*
+ * Higher contact: C2 = C1 + s (t m^T + m t^T), m through P and Q, has base
+ * points P (three times: osculating conics) and Q; C2 = C1 + s t t^T touches
+ * C1 four times at P.  The pencil's cubic has a triple root, perturbed by
+ * about eps^(1/3); merged into its exact mean, the member is exact.
+ */
+static void test_conics_higher_contact(void)
+{
+    t_rng r = {45};
+    for (int k = 0; k < N_RANDOM; k++) {
+        double p[5], tp = t_uniform(&r, 0, 6.28);
+        p2_mat3 c1 = tc_ellipse(&r, p), tm, tt;
+        p2_vec3 P = tc_on_axes(p, tp, 0), t, x[4];
+        p2_vec3 Q = tc_on_axes(p, tp + t_uniform(&r, 0.5, 5.8), 0);
+        p2_vec3 m = {{P.v[1] * Q.v[2] - P.v[2] * Q.v[1], P.v[2] * Q.v[0] - P.v[0] * Q.v[2],
+                      P.v[0] * Q.v[1] - P.v[1] * Q.v[0]}};
+        CU_ASSERT_EQUAL_FATAL(p2_conic_tangent(&t, &c1, &P, 1e-9), P2_OK);
+        CU_ASSERT_EQUAL_FATAL(p2_conic_from_lines(&tm, &t, &m), P2_OK);
+        CU_ASSERT_EQUAL_FATAL(p2_conic_from_lines(&tt, &t, &t), P2_OK);
+        double s = (k % 2 ? 1 : -1) * t_uniform(&r, 0.1, 2) * t_norm_mat3(&c1);
+        p2_mat3 osc = tc_add(&c1, &tm, s), hyp = tc_add(&c1, &tt, s);
+        int count = -1, mult[4];
+        CU_ASSERT_EQUAL_FATAL(p2_conic_intersect(&count, x, mult, &c1, &osc, ITOL), P2_OK);
+        CU_ASSERT_EQUAL_FATAL(count, 2);
+        for (int i = 0; i < 2; i++) {
+            const p2_vec3 *want = mult[i] == 3 ? &P : &Q;
+            CU_ASSERT(mult[i] == 3 || mult[i] == 1);
+            CU_ASSERT(T_PROJ_DIST_VEC3(&x[i], want) < 1e-9);
+        }
+        CU_ASSERT_EQUAL(mult[0] + mult[1], 4);
+        CU_ASSERT_EQUAL_FATAL(p2_conic_intersect(&count, x, mult, &c1, &hyp, ITOL), P2_OK);
+        CU_ASSERT_EQUAL_FATAL(count, 1);
+        CU_ASSERT_EQUAL(mult[0], 4);
+        CU_ASSERT(T_PROJ_DIST_VEC3(&x[0], &P) < 1e-7);
+    }
+}
+
 static void test_conics_constructed(void)
 {
     p2_vec3 x[4];
@@ -388,6 +425,7 @@ static CU_TestInfo tests[] = {
     {"tangents from outside, on and inside", test_tangents_from_point},
     {"4 points: random conics through 4 common points, under H", test_conics_random_four},
     {"random tangencies: 3 points, one double", test_conics_random_tangency},
+    {"osculating and 4-fold contact", test_conics_higher_contact},
     {"constructed cases: 4, 2, 3 (tangency), 1, double contact, 0", test_conics_constructed},
     {"coincident conics and common components", test_conics_degenerate},
     {"NULL, NaN, Inf, bad tolerances, degenerate input", test_errors},
