@@ -76,6 +76,8 @@ static void test_tangent(void)
         double p[5];
         p2_mat3 c = tc_ellipse(&r, p);
         p2_vec3 x = tc_on_axes(p, t_uniform(&r, 0, 6.283), 0), l, pts[2];
+        /* x from the parametrisation is on C to a few eps; 1e-10 leaves room
+         * and is far below the residual of any point off C by > 1e-9 */
         CU_ASSERT_EQUAL_FATAL(p2_conic_tangent(&l, &c, &x, 1e-10), P2_OK);
         /* the tangent passes through x, is tangent (l^T C* l = 0) and meets
          * C only at x; the double point is the eigenvector of a simple
@@ -137,12 +139,14 @@ static void test_dual(void)
     for (int n = 0; n < N_RANDOM; n++) {
         p2_mat3 c = tc_real_conic(&r), d, prod;
         CU_ASSERT_EQUAL_FATAL(p2_conic_dual(&d, &c), P2_OK);
-        /* C C* = det(C^) I, a multiple of I: C* = C^-1 up to scale */
+        /* C C* = det(C^) I, a multiple of I: C* = C^-1 up to scale; the
+         * cofactors of a matrix of condition <= ~30 carry ~30 eps */
         CU_ASSERT_EQUAL(p2_mat3_mul(&prod, &c, &d), P2_OK);
         const p2_mat3 eye = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
         CU_ASSERT(T_PROJ_DIST_MAT3(&prod, &eye) < 1e-13);
         /* under x' = Hx: C' = H^-T C H^-1 (result 2.13), C*' = H C* H^T
-         * (result 2.14), and C*' ~ adj(C') */
+         * (result 2.14), and C*' ~ adj(C'); H has condition <= ~3 and
+         * enters twice on each side: a few hundred eps */
         p2_mat3 h = t_homography(&r), hi, hit, ht;
         CU_ASSERT_EQUAL(p2_mat3_inverse(&hi, &h, TOL), P2_OK);
         CU_ASSERT_EQUAL(p2_mat3_transpose(&hit, &hi), P2_OK);
