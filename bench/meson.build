@@ -6,3 +6,13 @@ bench_targets += executable('bench_conic', 'bench_conic.c',
   include_directories : inc,
   dependencies : [p2geom_dep, lapacke_dep, m_dep],
   build_by_default : false)
+
+# against OpenCV's ellipse fits, when OpenCV and C++ are there
+opencv_dep = dependency('opencv4', required : false)
+if opencv_dep.found() and add_languages('cpp', required : false, native : false)
+  bench_targets += executable('bench_conic_opencv', 'bench_conic_opencv.cpp',
+    include_directories : inc,
+    dependencies : [p2geom_dep, opencv_dep],
+    override_options : ['cpp_std=c++11'],
+    build_by_default : false)
+endif
