@@ -92,9 +92,115 @@ P2_API P2_NODISCARD int p2_mat3_mul_vec(p2_vec3 *out, const p2_mat3 *a, const p2
 
 /* ---- the hierarchy of transformations (hierarchy.c) ---------------- */
 
+/* The groups of table 2.1, smallest first: class c is contained in every
+ * class c' >= c. */
+enum p2_class {
+    P2_CLASS_EUCLIDEAN = 1,  /* orientation-preserving isometry, 3 dof */
+    P2_CLASS_ISOMETRY = 2,   /* isometry that reverses orientation, 3 dof */
+    P2_CLASS_SIMILARITY = 3, /* 4 dof */
+    P2_CLASS_AFFINE = 4,     /* 6 dof */
+    P2_CLASS_PROJECTIVE = 5  /* 8 dof */
+};
+
+/* Orientation of an affine map (sign of det A); undefined for P^2 maps. */
+enum p2_orientation {
+    P2_ORIENTATION_REVERSING = -1,
+    P2_ORIENTATION_UNDEFINED = 0,
+    P2_ORIENTATION_PRESERVING = 1
+};
+
+/* The invariant properties of table 2.1, as bits. */
+enum p2_invariant {
+    P2_INV_CONCURRENCY = 0x0001,
+    P2_INV_COLLINEARITY = 0x0002,
+    P2_INV_ORDER_OF_CONTACT = 0x0004,   /* intersection, tangency, inflection */
+    P2_INV_CROSS_RATIO = 0x0008,
+    P2_INV_PARALLELISM = 0x0010,
+    P2_INV_AREA_RATIO = 0x0020,
+    P2_INV_PARALLEL_LENGTH_RATIO = 0x0040, /* on collinear or parallel lines */
+    P2_INV_CENTROID = 0x0080,           /* linear combinations of vectors */
+    P2_INV_LINE_AT_INFINITY = 0x0100,
+    P2_INV_LENGTH_RATIO = 0x0200,
+    P2_INV_ANGLE = 0x0400,
+    P2_INV_CIRCULAR_POINTS = 0x0800,
+    P2_INV_LENGTH = 0x1000,
+    P2_INV_AREA = 0x2000
+};
+
+/* The parameters of A = R(theta) R(-phi) D R(phi), D = diag(lambda1,
+ * lambda2) (2.12), and the translation t of H_A (2.11).  Frozen in 1.0;
+ * the caller sets size = sizeof(p2_affine_parts). */
+typedef struct p2_affine_parts {
+    size_t size;
+    double theta;   /* (-pi, pi] */
+    double phi;     /* [0, pi) */
+    double lambda1; /* lambda1 >= |lambda2| > 0 */
+    double lambda2; /* its sign is the sign of det A */
+    double t[2];
+} p2_affine_parts;
+
+P2_API P2_NODISCARD int p2_classify(int *cls, int *orientation, const p2_mat3 *h, double tol);
+P2_API P2_NODISCARD int p2_class_dof(int *dof, int cls);
+P2_API const char *p2_class_name(int cls);
+P2_API P2_NODISCARD int p2_invariants_preserved(unsigned *flags, int cls);
+
+P2_API P2_NODISCARD int p2_isometry_make(p2_mat3 *h, double theta, const double t[2], int eps);
+P2_API P2_NODISCARD int p2_isometry_params(double *theta, double t[2], int *eps, const p2_mat3 *h, double tol);
+P2_API P2_NODISCARD int p2_similarity_make(p2_mat3 *h, double s, double theta, const double t[2], int eps);
+P2_API P2_NODISCARD int p2_similarity_params(double *s, double *theta, double t[2], int *eps, const p2_mat3 *h, double tol);
+P2_API P2_NODISCARD int p2_affine_make(p2_mat3 *h, const p2_mat2 *a, const double t[2]);
+P2_API P2_NODISCARD int p2_affine_params(p2_mat2 *a, double t[2], const p2_mat3 *h, double tol);
+P2_API P2_NODISCARD int p2_affine_compose(p2_mat3 *h, const p2_affine_parts *parts);
+P2_API P2_NODISCARD int p2_affine_decompose(p2_affine_parts *parts, const p2_mat3 *h, double tol);
+P2_API P2_NODISCARD int p2_projective_make(p2_mat3 *h, const p2_mat2 *a, const double t[2], const double v[2], double v33);
+P2_API P2_NODISCARD int p2_projective_blocks(p2_mat2 *a, double t[2], double v[2], double *v33, const p2_mat3 *h);
+P2_API P2_NODISCARD int p2_elation_make(p2_mat3 *h, const double v[2], double v33);
+P2_API P2_NODISCARD int p2_elation_params(double v[2], double *v33, const p2_mat3 *h, double tol);
+
 /* ---- invariants and 1D geometry (invariant.c, p1.c) ---------------- */
 
+P2_API P2_NODISCARD int p2_cross_ratio(double *cr, const p2_vec3 x[4], double tol);
+P2_API P2_NODISCARD int p2_cross_ratio_lines(double *cr, const p2_vec3 l[4], double tol);
+P2_API P2_NODISCARD int p2_length_ratio(double *ratio, const p2_vec3 x[4], double tol);
+P2_API P2_NODISCARD int p2_area_ratio(double *ratio, const p2_vec3 x[6], double tol);
+P2_API P2_NODISCARD int p2_angle(double *angle, const p2_vec3 *l, const p2_vec3 *m, double tol);
+
+/* The fixed points of a homography of P^1. */
+enum p2_p1_fixed {
+    P2_P1_FIXED_REAL = 1,    /* two distinct real points */
+    P2_P1_FIXED_DOUBLE = 2,  /* one real point, counted twice */
+    P2_P1_FIXED_COMPLEX = 3, /* a complex conjugate pair */
+    P2_P1_FIXED_ALL = 4      /* H is a multiple of I: every point */
+};
+
+P2_API P2_NODISCARD int p2_p1_cross_ratio(double *cr, const double x[8], double tol);
+P2_API P2_NODISCARD int p2_p1_map(double *y, const p2_mat2 *h, size_t n, const double *x);
+P2_API P2_NODISCARD int p2_p1_from_3pt(p2_mat2 *h, const double x[6], const double y[6], double tol);
+P2_API P2_NODISCARD int p2_p1_fixed_points(int *kind, double f[4], const p2_mat2 *h, double tol);
+
 /* ---- decompositions (decompose.c) ---------------------------------- */
+
+/* H = scale * hs * ha * hp (2.16) or H = scale * hp * ha * hs (2.17), with
+ * hs = [s R t; 0 1], R = R(theta) diag(eps, 1), s > 0; ha = [K 0; 0 1], K
+ * upper-triangular, det K = 1, k11 > 0; hp = [I 0; v^T v33].  Frozen in
+ * 1.0; the caller sets size = sizeof(p2_decomposition). */
+typedef struct p2_decomposition {
+    size_t size;
+    double scale;   /* 1 for 2.16; det H / det A for 2.17 */
+    p2_mat3 hs;
+    p2_mat3 ha;
+    p2_mat3 hp;
+    double s;       /* > 0 */
+    double theta;   /* (-pi, pi] */
+    int eps;        /* +1, or -1 when det H / h33 < 0 (2.16), det A < 0 (2.17) */
+    double t[2];
+    p2_mat2 k;
+    double v[2];
+    double v33;     /* h33 for 2.16, 1 for 2.17 */
+} p2_decomposition;
+
+P2_API P2_NODISCARD int p2_decompose_sap(p2_decomposition *d, const p2_mat3 *h, double tol);
+P2_API P2_NODISCARD int p2_decompose_pas(p2_decomposition *d, const p2_mat3 *h, double tol);
 
 /* ---- conics and dual conics (conic*.c) ----------------------------- */
 

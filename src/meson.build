@@ -1,5 +1,9 @@
 p2geom_sources = files(
+  'decompose.c',
+  'hierarchy.c',
+  'invariant.c',
   'mat3.c',
+  'p1.c',
   'status.c',
 )
 

@@ -1,0 +1,219 @@
+/*
+ * decompose.c — the affine decomposition A = R(theta) R(-phi) D R(phi)
+ * (2.12) through a closed-form 2x2 SVD, and the decompositions of a
+ * projectivity H = H_S H_A H_P (2.16) and H = H_P H_A H_S (2.17).
+ */
+#include <string.h>
+
+#include "hierarchy_internal.h"
+
+/* ---- 2.12 ------------------------------------------------------------ */
+
+/* r = R(x) */
+static p2_mat2 rot2(double x)
+{
+    double c = cos(x), s = sin(x);
+    p2_mat2 r = {{{c, -s}, {s, c}}};
+    return r;
+}
+
+static p2_mat2 mul2(p2_mat2 a, p2_mat2 b)
+{
+    p2_mat2 c;
+    for (int i = 0; i < 2; i++)
+        for (int j = 0; j < 2; j++)
+            c.m[i][j] = a.m[i][0] * b.m[0][j] + a.m[i][1] * b.m[1][j];
+    return c;
+}
+
+/* A = R(theta) R(-phi) diag(lambda1, lambda2) R(phi) (2.12) */
+P2_API int p2_affine_compose(p2_mat3 *h, const p2_affine_parts *p)
+{
+    P2_REQUIRE(h && p);
+    P2_REQUIRE(p->size >= sizeof(p2_affine_parts));
+    if (!isfinite(p->theta) || !isfinite(p->phi) || !isfinite(p->lambda1)
+        || !isfinite(p->lambda2))
+        return P2_ENONFINITE;
+    P2_REQUIRE_FINITE(p->t, 2);
+    if (p->lambda1 == 0.0 || p->lambda2 == 0.0)
+        return P2_EDEGENERATE;
+    p2_mat2 d = {{{p->lambda1, 0}, {0, p->lambda2}}};
+    p2_mat2 a = mul2(rot2(p->theta), mul2(rot2(-p->phi), mul2(d, rot2(p->phi))));
+    p2_mat3 out = {{{a.m[0][0], a.m[0][1], p->t[0]}, {a.m[1][0], a.m[1][1], p->t[1]}, {0, 0, 1}}};
+    *h = out;
+    return P2_OK;
+}
+
+/*
+ * The closed-form SVD.  With A = P + Q, P = rho_p R(alpha) conformal and
+ * Q = rho_q [cos b, sin b; sin b, -cos b] anticonformal,
+ *     A = R(alpha) (rho_p I + R(-alpha) Q),
+ * and the bracket is symmetric, with eigenvalues rho_p +- rho_q along the
+ * directions (beta - alpha)/2 and that + pi/2.  So theta = alpha,
+ * -phi = (beta - alpha)/2, lambda1 = rho_p + rho_q >= |lambda2| =
+ * |rho_p - rho_q|, and the sign of lambda2 is the sign of det A.
+ * When rho_q = 0 (a similarity, D = lambda I) phi is free: phi = 0; when
+ * rho_p = 0 theta is free: theta = 0.
+ */
+P2_API int p2_affine_decompose(p2_affine_parts *parts, const p2_mat3 *h, double tol)
+{
+    P2_REQUIRE(parts && h);
+    P2_REQUIRE(parts->size >= sizeof(p2_affine_parts));
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(h->m, 9);
+    int cls, orient;
+    int rc = p2__classify(&cls, &orient, h, tol);
+    if (rc != P2_OK)
+        return rc;
+    if (cls > P2_CLASS_AFFINE)
+        return P2_EINVAL;
+    double w = h->m[2][2];
+    if (w == 0.0)
+        return P2_EDEGENERATE;
+    p2__conformal c = p2__split2(h->m[0][0] / w, h->m[0][1] / w, h->m[1][0] / w, h->m[1][1] / w);
+    double theta = c.rho_p > 0.0 ? c.alpha : 0.0;
+    double phi = 0.0;
+    if (c.rho_q > 0.0) {
+        phi = remainder(0.5 * (theta - c.beta), M_PI); /* [-pi/2, pi/2] */
+        if (phi < 0.0)
+            phi += M_PI;
+        if (phi >= M_PI)
+            phi = 0.0;
+    }
+    parts->theta = theta;
+    parts->phi = phi;
+    parts->lambda1 = c.rho_p + c.rho_q;
+    parts->lambda2 = c.rho_p - c.rho_q;
+    parts->t[0] = h->m[0][2] / w;
+    parts->t[1] = h->m[1][2] / w;
+    return P2_OK;
+}
+
+/* ---- 2.16 and 2.17 --------------------------------------------------- */
+
+static int decomposition_size_ok(const p2_decomposition *d)
+{
+    return d->size >= sizeof(p2_decomposition);
+}
+
+/* Fill d from s, theta, eps, t, U = s K, v, v33 (every member but size and scale). */
+static void fill(p2_decomposition *d, double theta, int eps, const p2_mat2 *um,
+                 const double t[2], const double v[2], double v33)
+{
+    const double (*u)[2] = um->m;
+    double s = sqrt(u[0][0] * u[1][1]); /* det K = 1 */
+    d->s = s;
+    d->theta = p2__wrap_pi(theta);
+    d->eps = eps;
+    d->t[0] = t[0];
+    d->t[1] = t[1];
+    d->k.m[0][0] = u[0][0] / s;
+    d->k.m[0][1] = u[0][1] / s;
+    d->k.m[1][0] = 0.0;
+    d->k.m[1][1] = u[1][1] / s;
+    d->v[0] = v[0];
+    d->v[1] = v[1];
+    d->v33 = v33;
+    p2__similarity(&d->hs, s, d->theta, t, eps);
+    p2_mat3 ha = {{{d->k.m[0][0], d->k.m[0][1], 0}, {0, d->k.m[1][1], 0}, {0, 0, 1}}};
+    p2_mat3 hp = {{{1, 0, 0}, {0, 1, 0}, {v[0], v[1], v33}}};
+    d->ha = ha;
+    d->hp = hp;
+}
+
+/*
+ * H = H_S H_A H_P (2.16): the product's last row is (v^T, v33), so H_P
+ * takes H's own last row and the equality is exact, whatever the scale of
+ * H; t = (h13, h23) / v33, and s R K = A - t v^T = M.  M = R U by a QR
+ * factorisation with u11 > 0 and R = R(theta) diag(eps, 1), eps = sign det M
+ * (= sign det H / v33), which makes u22 > 0; then s = sqrt(det U), K = U/s.
+ */
+P2_API int p2_decompose_sap(p2_decomposition *d, const p2_mat3 *h, double tol)
+{
+    P2_REQUIRE(d && h);
+    P2_REQUIRE(decomposition_size_ok(d));
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(h->m, 9);
+    p2_mat3 b;
+    if (!p2__rescale(&b, h) || p2__singular3(&b, tol))
+        return P2_EDEGENERATE;
+    double n = p2__frob3(&b);
+    double v33 = h->m[2][2];
+    if (!(fabs(b.m[2][2]) > tol * n) || v33 == 0.0)
+        return P2_EDEGENERATE; /* 2.16 needs v != 0 */
+    double t[2] = {h->m[0][2] / v33, h->m[1][2] / v33};
+    double v[2] = {h->m[2][0], h->m[2][1]};
+    double m[2][2];
+    for (int i = 0; i < 2; i++)
+        for (int j = 0; j < 2; j++)
+            m[i][j] = h->m[i][j] - t[i] * v[j];
+    double det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+    int eps = det < 0.0 ? -1 : 1;
+    double u11 = hypot(m[0][0], m[1][0]);
+    if (det == 0.0 || u11 == 0.0)
+        return P2_EDEGENERATE;
+    /* first column of R: eps (cos theta, sin theta) = m1 / u11 */
+    double theta = atan2(eps * m[1][0], eps * m[0][0]);
+    double c = cos(theta), s = sin(theta);
+    double r1[2] = {eps * c, eps * s}, r2[2] = {-s, c};
+    p2_mat2 u = {{{u11, r1[0] * m[0][1] + r1[1] * m[1][1]},
+                  {0.0, r2[0] * m[0][1] + r2[1] * m[1][1]}}};
+    if (!(u.m[1][1] > 0.0))
+        return P2_EDEGENERATE;
+    p2_decomposition out = *d;
+    out.scale = 1.0;
+    fill(&out, theta, eps, &u, t, v, v33);
+    *d = out;
+    return P2_OK;
+}
+
+/*
+ * H = lambda H_P H_A H_S (2.17), H_P = [I 0; v^T 1]:
+ *   lambda s K R = A,  lambda K t = (h13, h23),  v^T A = (h31, h32),
+ *   lambda = h33 - v^T (h13, h23) = det H / det A (Schur complement).
+ * A / lambda = U R is an RQ factorisation with R = R(theta) diag(eps, 1),
+ * u22 = |second row| > 0, eps = sign det A so that u11 > 0.  It needs
+ * det A != 0: 2 |det A| <= tol |H|_F^2 gives P2_EDEGENERATE.
+ */
+P2_API int p2_decompose_pas(p2_decomposition *d, const p2_mat3 *h, double tol)
+{
+    P2_REQUIRE(d && h);
+    P2_REQUIRE(decomposition_size_ok(d));
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(h->m, 9);
+    p2_mat3 b;
+    if (!p2__rescale(&b, h) || p2__singular3(&b, tol))
+        return P2_EDEGENERATE;
+    double n = p2__frob3(&b);
+    double det_b = b.m[0][0] * b.m[1][1] - b.m[0][1] * b.m[1][0];
+    if (!(2.0 * fabs(det_b) > tol * n * n) || det_b == 0.0)
+        return P2_EDEGENERATE;
+    /* on the rescaled b, then back: lambda(H) = lambda(b) * max|h| */
+    double lambda_b = p2__det3(&b) / det_b;
+    double scale = lambda_b * p2__max_abs9(h);
+    /* v^T A = w: v = A^-T w by Cramer, on b (v does not depend on the scale) */
+    double v[2] = {(b.m[2][0] * b.m[1][1] - b.m[2][1] * b.m[1][0]) / det_b,
+                   (b.m[2][1] * b.m[0][0] - b.m[2][0] * b.m[0][1]) / det_b};
+    double nm[2][2] = {{b.m[0][0] / lambda_b, b.m[0][1] / lambda_b},
+                       {b.m[1][0] / lambda_b, b.m[1][1] / lambda_b}};
+    int eps = det_b < 0.0 ? -1 : 1;
+    double u22 = hypot(nm[1][0], nm[1][1]);
+    /* second row of R: (eps sin theta, cos theta) = n2 / u22 */
+    double theta = atan2(eps * nm[1][0], nm[1][1]);
+    double c = cos(theta), s = sin(theta);
+    double q1[2] = {eps * c, -s}, q2[2] = {eps * s, c};
+    p2_mat2 u = {{{nm[0][0] * q1[0] + nm[0][1] * q1[1], nm[0][0] * q2[0] + nm[0][1] * q2[1]},
+                  {0.0, u22}}};
+    if (!(u.m[0][0] > 0.0) || !(u22 > 0.0))
+        return P2_EDEGENERATE;
+    /* t = K^-1 (h13, h23) / lambda, with K = U / s: t = s U^-1 (b13, b23) / lambda_b */
+    double sk = sqrt(u.m[0][0] * u22);
+    double y1 = b.m[1][2] / lambda_b / u22;
+    double y0 = (b.m[0][2] / lambda_b - u.m[0][1] * y1) / u.m[0][0];
+    double t[2] = {sk * y0, sk * y1};
+    p2_decomposition out = *d;
+    out.scale = scale;
+    fill(&out, theta, eps, &u, t, v, 1.0);
+    *d = out;
+    return P2_OK;
+}

@@ -1,0 +1,157 @@
+/*
+ * invariant.c — the invariants of table 2.1: cross ratio of four collinear
+ * points or four concurrent lines (2.5), ratio of lengths, ratio of areas,
+ * angle between lines.
+ */
+#include "hierarchy_internal.h"
+
+/*
+ * Cross(x1, x2; x3, x4) = |x1 x2| |x3 x4| / (|x1 x3| |x2 x4|) (2.5), with
+ * |xi xj| the bracket of the points' coordinates on their common line l.
+ * Taking l itself as the third column, det[xi xj l] = (xi x xj) . l is such
+ * a bracket (l is not on l), so no basis of the line is chosen and ideal
+ * points need no special case.  l is the join of the pair that is the
+ * furthest apart, |xi x xj| / (|xi| |xj|) being the sine of their angle as
+ * rays of R^3; collinearity is |l . xk| <= tol |l| |xk| for the others.
+ */
+static int cross_ratio4(double *cr, const p2_vec3 x[4], double tol)
+{
+    double u[4][3];
+    for (int k = 0; k < 4; k++) {
+        double nk = p2__norm3(x[k].v);
+        if (nk == 0.0)
+            return P2_EDEGENERATE;
+        for (int i = 0; i < 3; i++)
+            u[k][i] = x[k].v[i] / nk;
+    }
+    double l[3] = {0, 0, 0}, best = 0.0;
+    for (int i = 0; i < 4; i++)
+        for (int j = i + 1; j < 4; j++) {
+            double c[3];
+            p2__cross3(c, u[i], u[j]);
+            double nc = p2__norm3(c);
+            if (nc > best) {
+                best = nc;
+                for (int k = 0; k < 3; k++)
+                    l[k] = c[k] / nc;
+            }
+        }
+    if (!(best > tol) || best == 0.0)
+        return P2_EDEGENERATE; /* all four coincide */
+    for (int k = 0; k < 4; k++)
+        if (fabs(p2__dot3(l, u[k])) > tol)
+            return P2_EDEGENERATE; /* not on one line */
+    double br[4][4];
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++) {
+            double c[3];
+            p2__cross3(c, u[i], u[j]);
+            br[i][j] = p2__dot3(c, l);
+        }
+    /* an infinite cross ratio (x1 = x3 or x2 = x4) is not a number */
+    if (!(fabs(br[0][2]) > tol) || !(fabs(br[1][3]) > tol))
+        return P2_EDEGENERATE;
+    *cr = br[0][1] * br[2][3] / (br[0][2] * br[1][3]);
+    return P2_OK;
+}
+
+P2_API int p2_cross_ratio(double *cr, const p2_vec3 x[4], double tol)
+{
+    P2_REQUIRE(cr && x);
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(x, 12);
+    return cross_ratio4(cr, x, tol);
+}
+
+/* Four concurrent lines: by duality the same formula on their coordinates. */
+P2_API int p2_cross_ratio_lines(double *cr, const p2_vec3 l[4], double tol)
+{
+    P2_REQUIRE(cr && l);
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(l, 12);
+    return cross_ratio4(cr, l, tol);
+}
+
+/* A finite point: |x3| > tol |x|. */
+static int finite_point(const p2_vec3 *x, double tol)
+{
+    double n = p2__norm3(x->v);
+    return n > 0.0 && fabs(x->v[2]) > tol * n && x->v[2] != 0.0;
+}
+
+/* |x1 x2| / |x3 x4|, the Euclidean lengths of two segments. */
+P2_API int p2_length_ratio(double *ratio, const p2_vec3 x[4], double tol)
+{
+    P2_REQUIRE(ratio && x);
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(x, 12);
+    double p[4][2];
+    for (int k = 0; k < 4; k++) {
+        if (p2__norm3(x[k].v) == 0.0)
+            return P2_EDEGENERATE;
+        if (!finite_point(&x[k], tol))
+            return P2_EIDEAL;
+        p[k][0] = x[k].v[0] / x[k].v[2];
+        p[k][1] = x[k].v[1] / x[k].v[2];
+    }
+    double d12 = hypot(p[0][0] - p[1][0], p[0][1] - p[1][1]);
+    double d34 = hypot(p[2][0] - p[3][0], p[2][1] - p[3][1]);
+    double ref = hypot(p[2][0], p[2][1]) + hypot(p[3][0], p[3][1]);
+    if (!(d34 > tol * ref) || d34 == 0.0)
+        return P2_EDEGENERATE;
+    *ratio = d12 / d34;
+    return P2_OK;
+}
+
+/*
+ * Signed area of the triangle x1 x2 x3: det[x1 x2 x3] / (2 x13 x23 x33),
+ * the determinant of the points scaled to x3 = 1.  The ratio of two signed
+ * areas is an affine invariant, orientation-reversing maps included.
+ */
+P2_API int p2_area_ratio(double *ratio, const p2_vec3 x[6], double tol)
+{
+    P2_REQUIRE(ratio && x);
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(x, 18);
+    p2_mat3 t[2];
+    for (int k = 0; k < 6; k++) {
+        double n = p2__norm3(x[k].v);
+        if (n == 0.0)
+            return P2_EDEGENERATE;
+        if (!finite_point(&x[k], tol))
+            return P2_EIDEAL;
+        /* rows x / x3 */
+        for (int i = 0; i < 3; i++)
+            t[k / 3].m[k % 3][i] = x[k].v[i] / x[k].v[2];
+    }
+    double a1 = p2__det3(&t[0]), a2 = p2__det3(&t[1]);
+    /* the second triangle is flat when its area is negligible next to the
+     * square of its longest side */
+    double side = 0.0;
+    for (int i = 0; i < 3; i++) {
+        int j = (i + 1) % 3;
+        side = fmax(side, hypot(t[1].m[i][0] - t[1].m[j][0], t[1].m[i][1] - t[1].m[j][1]));
+    }
+    if (!(fabs(a2) > tol * side * side) || a2 == 0.0)
+        return P2_EDEGENERATE;
+    *ratio = a1 / a2;
+    return P2_OK;
+}
+
+/* The angle between two lines, in [0, pi/2]: lines are not oriented. */
+P2_API int p2_angle(double *angle, const p2_vec3 *l, const p2_vec3 *m, double tol)
+{
+    P2_REQUIRE(angle && l && m);
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(l->v, 3);
+    P2_REQUIRE_FINITE(m->v, 3);
+    double nl = p2__norm3(l->v), nm = p2__norm3(m->v);
+    if (nl == 0.0 || nm == 0.0)
+        return P2_EDEGENERATE;
+    double dl = hypot(l->v[0], l->v[1]) , dm = hypot(m->v[0], m->v[1]);
+    if (!(dl > tol * nl) || !(dm > tol * nm) || dl == 0.0 || dm == 0.0)
+        return P2_EIDEAL; /* the line at infinity has no direction */
+    double a[2] = {l->v[0] / dl, l->v[1] / dl}, b[2] = {m->v[0] / dm, m->v[1] / dm};
+    *angle = atan2(fabs(a[0] * b[1] - a[1] * b[0]), fabs(a[0] * b[0] + a[1] * b[1]));
+    return P2_OK;
+}
