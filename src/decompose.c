@@ -96,13 +96,14 @@ static int decomposition_size_ok(const p2_decomposition *d)
     return d->size >= sizeof(p2_decomposition);
 }
 
-/* Fill d from s, theta, eps, t, U = s K, v, v33 (every member but size and scale). */
-static void fill(p2_decomposition *d, double theta, int eps, const p2_mat2 *um,
+/* Fill d from theta, eps, U = s K / mx, t, v, v33 (every member but size
+ * and scale). */
+static void fill(p2_decomposition *d, double theta, int eps, const p2_mat2 *um, double mx,
                  const double t[2], const double v[2], double v33)
 {
     const double (*u)[2] = um->m;
-    double s = sqrt(u[0][0] * u[1][1]); /* det K = 1 */
-    d->s = s;
+    double s = sqrt(u[0][0]) * sqrt(u[1][1]); /* det K = 1 */
+    d->s = s * mx;
     d->theta = p2__wrap_pi(theta);
     d->eps = eps;
     d->t[0] = t[0];
@@ -114,7 +115,7 @@ static void fill(p2_decomposition *d, double theta, int eps, const p2_mat2 *um,
     d->v[0] = v[0];
     d->v[1] = v[1];
     d->v33 = v33;
-    p2__similarity(&d->hs, s, d->theta, t, eps);
+    p2__similarity(&d->hs, d->s, d->theta, t, eps);
     p2_mat3 ha = {{{d->k.m[0][0], d->k.m[0][1], 0}, {0, d->k.m[1][1], 0}, {0, 0, 1}}};
     p2_mat3 hp = {{{1, 0, 0}, {0, 1, 0}, {v[0], v[1], v33}}};
     d->ha = ha;
@@ -138,15 +139,16 @@ P2_API int p2_decompose_sap(p2_decomposition *d, const p2_mat3 *h, double tol)
     if (!p2__rescale(&b, h) || p2__singular3(&b, tol))
         return P2_EDEGENERATE;
     double n = p2__frob3(&b);
-    double v33 = h->m[2][2];
-    if (!(fabs(b.m[2][2]) > tol * n) || v33 == 0.0)
+    if (!(fabs(b.m[2][2]) > tol * n) || b.m[2][2] == 0.0)
         return P2_EDEGENERATE; /* 2.16 needs v != 0 */
-    double t[2] = {h->m[0][2] / v33, h->m[1][2] / v33};
-    double v[2] = {h->m[2][0], h->m[2][1]};
+    /* on the rescaled b = H / mx: t and K do not depend on the scale,
+     * s(H) = mx s(b), and v, v33 are H's own */
+    double mx = p2__max_abs9(h);
+    double t[2] = {b.m[0][2] / b.m[2][2], b.m[1][2] / b.m[2][2]};
     double m[2][2];
     for (int i = 0; i < 2; i++)
         for (int j = 0; j < 2; j++)
-            m[i][j] = h->m[i][j] - t[i] * v[j];
+            m[i][j] = b.m[i][j] - t[i] * b.m[2][j];
     double det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
     int eps = det < 0.0 ? -1 : 1;
     double u11 = hypot(m[0][0], m[1][0]);
@@ -160,9 +162,10 @@ P2_API int p2_decompose_sap(p2_decomposition *d, const p2_mat3 *h, double tol)
                   {0.0, r2[0] * m[0][1] + r2[1] * m[1][1]}}};
     if (!(u.m[1][1] > 0.0))
         return P2_EDEGENERATE;
+    double v[2] = {h->m[2][0], h->m[2][1]};
     p2_decomposition out = *d;
     out.scale = 1.0;
-    fill(&out, theta, eps, &u, t, v, v33);
+    fill(&out, theta, eps, &u, mx, t, v, h->m[2][2]);
     *d = out;
     return P2_OK;
 }
@@ -207,13 +210,13 @@ P2_API int p2_decompose_pas(p2_decomposition *d, const p2_mat3 *h, double tol)
     if (!(u.m[0][0] > 0.0) || !(u22 > 0.0))
         return P2_EDEGENERATE;
     /* t = K^-1 (h13, h23) / lambda, with K = U / s: t = s U^-1 (b13, b23) / lambda_b */
-    double sk = sqrt(u.m[0][0] * u22);
+    double sk = sqrt(u.m[0][0]) * sqrt(u22);
     double y1 = b.m[1][2] / lambda_b / u22;
     double y0 = (b.m[0][2] / lambda_b - u.m[0][1] * y1) / u.m[0][0];
     double t[2] = {sk * y0, sk * y1};
     p2_decomposition out = *d;
     out.scale = scale;
-    fill(&out, theta, eps, &u, t, v, 1.0);
+    fill(&out, theta, eps, &u, 1.0, t, v, 1.0);
     *d = out;
     return P2_OK;
 }

@@ -32,8 +32,15 @@ P2_API int p2_p1_cross_ratio(double *cr, const double x[8], double tol)
 
 static int singular2(const p2_mat2 *h, double tol)
 {
-    double n = p2__norm(&h->m[0][0], 4);
-    double det = h->m[0][0] * h->m[1][1] - h->m[0][1] * h->m[1][0];
+    double mx = 0.0, b[4];
+    for (int k = 0; k < 4; k++)
+        mx = fmax(mx, fabs(h->m[k / 2][k % 2]));
+    if (mx == 0.0)
+        return 1;
+    for (int k = 0; k < 4; k++)
+        b[k] = h->m[k / 2][k % 2] / mx; /* no overflow in det */
+    double n = p2__norm(b, 4);
+    double det = b[0] * b[3] - b[1] * b[2];
     /* 2 |det| / |H|_F^2 = 2 s1 s2 / (s1^2 + s2^2) lies in [0, 1] */
     return n == 0.0 || det == 0.0 || !(2.0 * fabs(det / n) > tol * n);
 }

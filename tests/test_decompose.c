@@ -118,7 +118,10 @@ static void test_affine_exact(void)
     CU_ASSERT_EQUAL(p.t[1], 2.0);
 }
 
-static void check_sap(const p2_mat3 *h)
+/* full = 0 for H scaled by 1e+-150: then H_S carries s ~ 1e+-150 and is
+ * ill-conditioned as a homography (its classification would say
+ * singular), and det H overflows; only the recomposition is checked */
+static void check_sap_full(const p2_mat3 *h, int full)
 {
     p2_decomposition d;
     memset(&d, 0, sizeof d);
@@ -137,6 +140,8 @@ static void check_sap(const p2_mat3 *h)
     CU_ASSERT_EQUAL(d.v33, h->m[2][2]);
     CU_ASSERT_EQUAL(d.v[0], h->m[2][0]);
     CU_ASSERT_EQUAL(d.v[1], h->m[2][1]);
+    if (!full)
+        return;
     double det;
     CU_ASSERT_EQUAL(p2_mat3_det(&det, h), P2_OK);
     CU_ASSERT_EQUAL(d.eps, det / h->m[2][2] > 0 ? 1 : -1);
@@ -151,7 +156,9 @@ static void check_sap(const p2_mat3 *h)
     CU_ASSERT_EQUAL(p2_elation_params(v, &v33, &d.hp, 1e-12), P2_OK);
 }
 
-static void check_pas(const p2_mat3 *h)
+static void check_sap(const p2_mat3 *h) { check_sap_full(h, 1); }
+
+static void check_pas_full(const p2_mat3 *h, int full)
 {
     p2_decomposition d;
     memset(&d, 0, sizeof d);
@@ -166,11 +173,15 @@ static void check_pas(const p2_mat3 *h)
     CU_ASSERT(d.k.m[0][0] > 0 && d.k.m[1][1] > 0);
     CU_ASSERT_EQUAL(d.v33, 1.0);
     CU_ASSERT_EQUAL(d.hp.m[2][2], 1.0);
+    if (!full)
+        return;
     double deta = h->m[0][0] * h->m[1][1] - h->m[0][1] * h->m[1][0], det;
     CU_ASSERT_EQUAL(d.eps, deta > 0 ? 1 : -1);
     CU_ASSERT_EQUAL(p2_mat3_det(&det, h), P2_OK);
     CU_ASSERT_DOUBLE_EQUAL(d.scale, det / deta, 1e-13 * fabs(d.scale));
 }
+
+static void check_pas(const p2_mat3 *h) { check_pas_full(h, 1); }
 
 static void test_projective_random(void)
 {
@@ -195,6 +206,22 @@ static void test_projective_random(void)
         CU_ASSERT_DOUBLE_EQUAL(d.k.m[0][1], d1.k.m[0][1], 1e-13);
         CU_ASSERT_DOUBLE_EQUAL(d.s, d1.s * fabs(kk), 1e-13 * d.s);
         CU_ASSERT_DOUBLE_EQUAL(remainder(d.theta - d1.theta - (kk < 0 ? T_PI : 0), 2 * T_PI), 0, 1e-13);
+    }
+    /* over 300 decades: nothing overflows or underflows */
+    const double extreme[] = {1e-150, -1e-150, 1e150, -1e150};
+    for (int k = 0; k < 100; k++) {
+        p2_mat3 h = t_member(&r, P2_CLASS_PROJECTIVE);
+        p2_decomposition d = {sizeof d, 0, {{{0}}}, {{{0}}}, {{{0}}}, 0, 0, 0, {0}, {{{0}}}, {0}, 0};
+        p2_decomposition d1 = d;
+        CU_ASSERT_EQUAL(p2_decompose_sap(&d1, &h, TOL), P2_OK);
+        for (int e = 0; e < 4; e++) {
+            p2_mat3 hk = h;
+            t_scale_mat3(&hk, extreme[e]);
+            check_sap_full(&hk, 0);
+            check_pas_full(&hk, 0);
+            CU_ASSERT_EQUAL(p2_decompose_sap(&d, &hk, TOL), P2_OK);
+            CU_ASSERT_DOUBLE_EQUAL(d.s / fabs(extreme[e]), d1.s, 1e-14 * d1.s);
+        }
     }
     /* affine H: H_P = I (vector v = 0, v33 = 1) */
     for (int k = 0; k < 100; k++) {

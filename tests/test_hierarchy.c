@@ -29,10 +29,10 @@ static void test_classify_members(void)
             int want = classes[c] == P2_CLASS_PROJECTIVE ? P2_ORIENTATION_UNDEFINED
                      : det > 0 ? P2_ORIENTATION_PRESERVING : P2_ORIENTATION_REVERSING;
             CU_ASSERT_EQUAL(o, want);
-            /* H and kH, k < 0 included, classify alike */
-            for (int s = 0; s < 4; s++) {
+            /* H and kH, k < 0 included, classify alike, over 300 decades */
+            for (int s = 0; s < 6; s++) {
                 p2_mat3 hk = h;
-                t_scale_mat3(&hk, t_scale(&r));
+                t_scale_mat3(&hk, s == 4 ? -1e150 : s == 5 ? 1e-150 : t_scale(&r));
                 int ck = 0, ok = 7;
                 CU_ASSERT_EQUAL(p2_classify(&ck, &ok, &hk, TOL), P2_OK);
                 CU_ASSERT_EQUAL(ck, cls);

@@ -136,6 +136,16 @@ static void test_fixed_points(void)
         CU_ASSERT_EQUAL(kind2, kind);
         for (int i = 0; i < 4; i++)
             CU_ASSERT_DOUBLE_EQUAL(f2[i], f[i], 1e-14);
+        /* and over 300 decades */
+        for (int e = -150; e <= 150; e += 300) {
+            hk = h;
+            for (int i = 0; i < 4; i++)
+                (&hk.m[0][0])[i] *= pow(10.0, e);
+            CU_ASSERT_EQUAL(p2_p1_fixed_points(&kind2, f2, &hk, 1e-9), P2_OK);
+            CU_ASSERT_EQUAL(kind2, kind);
+            for (int i = 0; i < 4; i++)
+                CU_ASSERT_DOUBLE_EQUAL(f2[i], f[i], 1e-14);
+        }
         double disc = (h.m[0][0] - h.m[1][1]) * (h.m[0][0] - h.m[1][1]) + 4 * h.m[0][1] * h.m[1][0];
         if (kind == P2_P1_FIXED_REAL) {
             CU_ASSERT(disc > 0);
