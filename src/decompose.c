@@ -71,7 +71,7 @@ P2_API int p2_affine_decompose(p2_affine_parts *parts, const p2_mat3 *h, double 
     if (w == 0.0)
         return P2_EDEGENERATE;
     p2__conformal c = p2__split2(h->m[0][0] / w, h->m[0][1] / w, h->m[1][0] / w, h->m[1][1] / w);
-    double theta = c.rho_p > 0.0 ? c.alpha : 0.0;
+    double theta = c.rho_p > 0.0 ? p2__wrap_pi(c.alpha) : 0.0; /* atan2 may give -pi */
     double phi = 0.0;
     if (c.rho_q > 0.0) {
         phi = remainder(0.5 * (theta - c.beta), M_PI); /* [-pi/2, pi/2] */

@@ -216,7 +216,7 @@ static void similarity_angle(double *s, double *theta, int *eps, const p2_mat2 *
     if (c.rho_p >= c.rho_q) {
         *eps = 1;
         *s = c.rho_p;
-        *theta = c.alpha;
+        *theta = p2__wrap_pi(c.alpha); /* atan2(-0, -1) = -pi */
     } else {
         *eps = -1;
         *s = c.rho_q;

@@ -106,6 +106,14 @@ static void test_affine_exact(void)
     CU_ASSERT_DOUBLE_EQUAL(p.phi, T_PI / 2, 1e-15);
     CU_ASSERT_EQUAL(p.lambda1, 1.0);
     CU_ASSERT_EQUAL(p.lambda2, -1.0);
+    /* -I with a negative zero: theta = pi, not -pi */
+    p2_mat3 mi = {{{-1, -0.0, 0}, {0.0, -1, 0}, {0, 0, 1}}};
+    CU_ASSERT_EQUAL(p2_affine_decompose(&p, &mi, TOL), P2_OK);
+    CU_ASSERT_EQUAL(p.theta, T_PI);
+    mi.m[0][1] = 0.0;
+    mi.m[1][0] = -0.0;
+    CU_ASSERT_EQUAL(p2_affine_decompose(&p, &mi, TOL), P2_OK);
+    CU_ASSERT_EQUAL(p.theta, T_PI);
     /* a similarity: D = 2 I, phi free and set to 0, theta the rotation */
     double t[2] = {1, 2};
     CU_ASSERT_EQUAL(p2_similarity_make(&h, 2.0, 0.5, t, 1), P2_OK);
