@@ -3,7 +3,8 @@
   exported symbols (nm -D)  ==  src/libp2geom.map  ==  the header's P2_API
   prototypes  ==  the man pages' .Nm names; and every exported function has
   its own man/man3/<name>.3, a Python wrapper (lib.<name> in the binding)
-  and a C test that calls it.
+  and a C test that calls it; every name a Python module exports in __all__
+  is used by a Python test.
 """
 import argparse
 import pathlib
@@ -57,6 +58,21 @@ def python_wrapped(pydir):
     return set(re.findall(r"\blib\.(p2_\w+)", text))
 
 
+def python_untested(pydir, testdir):
+    """Names in a module's __all__ that no pytest file mentions."""
+    import ast
+    tests = "".join(p.read_text() for p in testdir.glob("test_*.py"))
+    missing = []
+    for mod in sorted(pydir.glob("*.py")):
+        for node in ast.parse(mod.read_text()).body:
+            if (isinstance(node, ast.Assign) and any(
+                    isinstance(t, ast.Name) and t.id == "__all__" for t in node.targets)):
+                for name in ast.literal_eval(node.value):
+                    if not re.search(r"\b%s\b" % re.escape(name), tests):
+                        missing.append(f"{mod.name}: {name} is not called by any Python test")
+    return missing
+
+
 def c_tested(testdir):
     text = "".join(p.read_text() for p in testdir.glob("test_*.c"))
     return set(re.findall(r"\b(p2_\w+)\s*\(", text))
@@ -98,6 +114,9 @@ def main():
             problems.append(f"{s}: no Python wrapper calls lib.{s}")
         if s not in tested:
             problems.append(f"{s}: no tests/test_*.c calls it")
+
+    problems += python_untested(root / "bindings" / "python" / "p2geom",
+                                root / "bindings" / "python" / "tests")
 
     for p in problems:
         print(p)
