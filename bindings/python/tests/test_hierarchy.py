@@ -25,6 +25,7 @@ def test_classify_members_and_scale(rng):
         for cls, h in members(rng):
             for k in (1.0, -1.0, -3e-7, 2e9):
                 c = p2.classify(k * h, tol=1e-9)
+                assert isinstance(c, p2.Classification)
                 assert c.cls == cls
                 assert c.dof == p2.class_dof(cls)
                 assert c.invariants == p2.invariants_preserved(cls)
@@ -79,6 +80,7 @@ def test_affine_decompose_convention(rng):
             continue
         h = -7 * p2.affine(a, [1, 2])
         p = p2.affine_decompose(h)
+        assert isinstance(p, p2.AffineParts)
         sv = np.linalg.svd(a, compute_uv=False)
         assert -np.pi < p.theta <= np.pi and 0 <= p.phi < np.pi
         assert p.lambda1 >= abs(p.lambda2) > 0
@@ -90,6 +92,7 @@ def test_affine_decompose_convention(rng):
 
 def test_example_2_15():
     d = p2.decompose(EX_2_15)
+    assert isinstance(d, p2.Decomposition) and d.order == "SAP"
     c = 2 * math.cos(math.pi / 4)
     np.testing.assert_allclose(d.hs, [[c, -c, 1], [c, c, 2], [0, 0, 1]], atol=5e-4)
     np.testing.assert_allclose(d.ha, [[0.5, 1, 0], [0, 2, 0], [0, 0, 1]], atol=5e-4)
