@@ -5,7 +5,11 @@ p2geom_sources = files(
   'conic_eigen.c',
   'conic_fit.c',
   'conic_intersect.c',
+  'decompose.c',
+  'hierarchy.c',
+  'invariant.c',
   'mat3.c',
+  'p1.c',
   'status.c',
 )
 

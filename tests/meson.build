@@ -52,6 +52,11 @@ test('symbols', python3,
   depends : p2geom_lib.get_shared_lib(),
   suite : 'abi')
 
+test('cli-hierarchy', sh,
+  args : [files('check_cli_hierarchy.sh'), p2geom_cli.full_path()],
+  depends : p2geom_cli,
+  suite : 'cli')
+
 abidiff = find_program('abidiff', required : false)
 test('abi-baseline', sh,
   args : [files('check_abi.sh'), meson.project_source_root(),
@@ -71,8 +76,6 @@ endif
 test('install-pkgconfig-ctypes', sh,
   args : [files('check_install.sh'), meson.project_build_root(),
           meson.project_source_root()],
-  # everything `meson install --no-rebuild` installs: `meson test` builds
-  # only the tests' dependencies once some target is not built by default
   depends : [p2geom_lib.get_shared_lib(), p2geom_lib.get_static_lib(), p2geom_cli],
   suite : 'install',
   is_parallel : false,

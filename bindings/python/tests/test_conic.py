@@ -73,6 +73,15 @@ def test_tangent_polar_pole_dual(rng):
         assert k2.contains(h @ x, tol=1e-12)
 
 
+def test_polar_exact():
+    # the polar of the centre of a circle is the line at infinity, and back
+    c = p2.conic_from_coeffs([1, 0, 1, -2, 0, -3])  # (x - 1)^2 + y^2 = 4
+    assert proj_dist(p2.conic_polar(c, [1, 0, 1]), [0, 0, 1]) < 1e-15
+    assert proj_dist(p2.conic_pole(c, [0, 0, 1]), [1, 0, 1]) < 1e-15
+    with pytest.raises(p2.Degenerate):  # the vertex of a line pair has no polar
+        p2.conic_polar(p2.conic_from_lines([1, 0, 0], [0, 1, 0]), [0, 0, 1])
+
+
 def test_tangents_from_point():
     ls = p2.conic_tangents_from_point(CIRCLE, [2, 0, 1])
     assert ls.shape == (2, 3)
@@ -181,6 +190,7 @@ def test_dual_constructions():
 
 
 def test_conic_conic():
+    assert p2.INTERSECT_TOL == 1e-9
     a = p2.conic_from_coeffs([1, 0, 1, 0, 0, -4])
     b = p2.conic_from_coeffs([1 / 9, 0, 1, 0, 0, -1])
     x, mult = p2.conic_intersect(a, b)
