@@ -301,6 +301,25 @@ static void test_conics_constructed(void)
     b = coeffs(0.5, 0.1, 0.8, 0.05, 0, -0.1);
     CU_ASSERT_EQUAL(p2_conic_intersect(&count, x, mult, &unit, &b, ITOL), P2_OK);
     CU_ASSERT_EQUAL(count, 0);
+    /* ideal intersections: hyperbolas with the same asymptotes touch at
+     * their two ideal points; y = x^2 and y = x^2 - 1 meet only at (0, 1, 0),
+     * four times; x^2 - y^2 = 1 and x^2 - 4 y^2 = 1 touch at (+-1, 0) */
+    p2_mat3 h1 = coeffs(1, 0, -1, 0, 0, -1), h2 = coeffs(1, 0, -1, 0, 0, -4);
+    CU_ASSERT_EQUAL(p2_conic_intersect(&count, x, mult, &h1, &h2, ITOL), P2_OK);
+    CU_ASSERT_EQUAL_FATAL(count, 2);
+    p2_vec3 i1 = {{1, 1, 0}}, i2 = {{1, -1, 0}};
+    CU_ASSERT(has_point(count, x, &i1, 1e-7) && has_point(count, x, &i2, 1e-7));
+    CU_ASSERT(mult[0] == 2 && mult[1] == 2);
+    p2_mat3 pa = coeffs(1, 0, 0, 0, -1, 0), pb = coeffs(1, 0, 0, 0, -1, -1);
+    CU_ASSERT_EQUAL(p2_conic_intersect(&count, x, mult, &pa, &pb, ITOL), P2_OK);
+    CU_ASSERT_EQUAL_FATAL(count, 1);
+    CU_ASSERT_EQUAL(mult[0], 4);
+    p2_vec3 iy = {{0, 1, 0}};
+    CU_ASSERT(T_PROJ_DIST_VEC3(&x[0], &iy) < 1e-7);
+    p2_mat3 h3 = coeffs(1, 0, -4, 0, 0, -1);
+    CU_ASSERT_EQUAL(p2_conic_intersect(&count, x, mult, &h1, &h3, ITOL), P2_OK);
+    CU_ASSERT_EQUAL_FATAL(count, 2);
+    CU_ASSERT(mult[0] == 2 && mult[1] == 2);
     /* the same answer for k1 C1 and k2 C2, any scales and signs */
     const double ks[] = {1.0, -1e-100, 1e100, -3.0};
     for (int i = 0; i < 4; i++)
