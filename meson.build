@@ -33,6 +33,9 @@ subdir('tools')
 subdir('bindings/python')
 subdir('tests')
 subdir('bench')
+if bench_targets.length() > 0
+  alias_target('bench', bench_targets) # ninja -C build bench
+endif
 
 install_subdir('man/man3', install_dir : get_option('mandir'))
 install_subdir('man/man1', install_dir : get_option('mandir'))

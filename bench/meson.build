@@ -1,3 +1,19 @@
 # Benchmarks: programs, never tests.  `ninja -C build bench` builds them;
 # bench/README.md says how to run them and read their figures.
 bench_targets = []
+
+bench_map = executable('bench_map', 'bench_map.c',
+  include_directories : inc,
+  dependencies : [p2geom_dep, m_dep],
+  build_by_default : false)
+bench_targets += bench_map
+
+opencv_dep = dependency('opencv4', required : get_option('opencv_bench'))
+if opencv_dep.found() and add_languages('cpp', required : get_option('opencv_bench'), native : false)
+  bench_map_opencv = executable('bench_map_opencv', 'bench_map_opencv.cpp',
+    include_directories : inc,
+    dependencies : [p2geom_dep, opencv_dep],
+    override_options : ['cpp_std=c++11'],
+    build_by_default : false)
+  bench_targets += bench_map_opencv
+endif

@@ -88,7 +88,29 @@ P2_API P2_NODISCARD int p2_mat3_mul_vec(p2_vec3 *out, const p2_mat3 *a, const p2
 
 /* ---- points and lines (incidence.c) -------------------------------- */
 
+P2_API P2_NODISCARD int p2_join(p2_vec3 *l, const p2_vec3 *x, const p2_vec3 *y, double tol);
+P2_API P2_NODISCARD int p2_meet(p2_vec3 *x, const p2_vec3 *l, const p2_vec3 *m, double tol);
+P2_API P2_NODISCARD int p2_point_normalize(p2_vec3 *out, const p2_vec3 *x, double tol);
+P2_API P2_NODISCARD int p2_line_normalize(p2_vec3 *out, const p2_vec3 *l, double tol);
+P2_API P2_NODISCARD int p2_point_is_ideal(int *ideal, const p2_vec3 *x, double tol);
+P2_API P2_NODISCARD int p2_line_at_infinity(p2_vec3 *l);
+P2_API P2_NODISCARD int p2_incident(int *on, const p2_vec3 *x, const p2_vec3 *l, double tol);
+P2_API P2_NODISCARD int p2_collinear(int *yes, const p2_vec3 *x, const p2_vec3 *y, const p2_vec3 *z, double tol);
+P2_API P2_NODISCARD int p2_concurrent(int *yes, const p2_vec3 *l, const p2_vec3 *m, const p2_vec3 *n, double tol);
+P2_API P2_NODISCARD int p2_point_line_distance(double *d, const p2_vec3 *x, const p2_vec3 *l, double tol);
+P2_API P2_NODISCARD int p2_line_angle(double *theta, const p2_vec3 *l, const p2_vec3 *m, double tol);
+P2_API P2_NODISCARD int p2_line_direction(p2_vec3 *d, const p2_vec3 *l, double tol);
+P2_API P2_NODISCARD int p2_line_parallel_through(p2_vec3 *out, const p2_vec3 *l, const p2_vec3 *x, double tol);
+P2_API P2_NODISCARD int p2_line_perpendicular_through(p2_vec3 *out, const p2_vec3 *l, const p2_vec3 *x, double tol);
+
 /* ---- applying a homography (map.c) --------------------------------- */
+
+P2_API P2_NODISCARD int p2_map_point(p2_vec3 *out, const p2_mat3 *h, const p2_vec3 *x, double tol);
+P2_API P2_NODISCARD int p2_map_line(p2_vec3 *out, const p2_mat3 *h, const p2_vec3 *l, double tol);
+P2_API P2_NODISCARD int p2_map_conic(p2_mat3 *out, const p2_mat3 *h, const p2_mat3 *c, double tol);
+P2_API P2_NODISCARD int p2_map_dual_conic(p2_mat3 *out, const p2_mat3 *h, const p2_mat3 *cs);
+P2_API P2_NODISCARD int p2_map_points(double *out, size_t *n_ideal, unsigned char *ideal, const p2_mat3 *h, size_t n, const double *xy, double tol);
+P2_API P2_NODISCARD int p2_map_points_h(double *out, const p2_mat3 *h, size_t n, const double *xyw);
 
 /* ---- the hierarchy of transformations (hierarchy.c) ---------------- */
 

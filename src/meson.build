@@ -1,4 +1,7 @@
 p2geom_sources = files(
+  'incidence.c',
+  'map.c',
+  'map_batch.c',
   'mat3.c',
   'status.c',
 )

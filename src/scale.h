@@ -1,0 +1,83 @@
+/*
+ * scale.h — exact rescaling by powers of two (private).
+ *
+ * Homogeneous quantities may be given at any scale, 1e-200 as well as
+ * 1e200.  The geometry routines compute on copies scaled by a power of two
+ * (exact: only the exponent changes), so that products neither overflow nor
+ * underflow, and scale the result back by the matching power of two, which
+ * gives bit for bit the product of the unscaled inputs whenever that product
+ * is representable, and a positive power-of-two multiple of it otherwise.
+ */
+#ifndef P2_SCALE_H
+#define P2_SCALE_H
+
+#include <float.h>
+#include <math.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <string.h>
+
+static inline double p2__maxabs(const double *a, size_t n)
+{
+    double m = 0.0;
+    for (size_t i = 0; i < n; i++)
+        if (fabs(a[i]) > m)
+            m = fabs(a[i]);
+    return m;
+}
+
+/* 2^k for -1022 <= k <= 1023, built from its bits */
+static inline double p2__pow2(int k)
+{
+    uint64_t bits = (uint64_t)(k + 1023) << 52;
+    double r;
+    memcpy(&r, &bits, sizeof r);
+    return r;
+}
+
+/* 2^k a, exact unless the result overflows or is subnormal (ldexp's rule) */
+static inline double p2__ldexp(double a, int k)
+{
+    if (k >= -1022 && k <= 1023)
+        return a * p2__pow2(k);
+    return ldexp(a, k);
+}
+
+/* The e with max |a_i| 2^-e in [0.5, 1) (frexp's); 0 for a zero vector. */
+static inline int p2__exponent(const double *a, size_t n)
+{
+    double m = p2__maxabs(a, n);
+    if (m >= DBL_MIN) { /* normal: read the exponent field */
+        uint64_t bits;
+        memcpy(&bits, &m, sizeof bits);
+        return (int)((bits >> 52) & 0x7ff) - 1022;
+    }
+    int e = 0;
+    if (m > 0.0)
+        (void)frexp(m, &e);
+    return e;
+}
+
+/* out = 2^-e a (out may be a) */
+static inline void p2__scale_down(double *out, const double *a, size_t n, int e)
+{
+    for (size_t i = 0; i < n; i++)
+        out[i] = p2__ldexp(a[i], -e);
+}
+
+/*
+ * out = 2^e y, with e clamped so that the largest entry of the result
+ * stays a normal finite number (out may be y).
+ */
+static inline void p2__scale_up(double *out, const double *y, size_t n, int e)
+{
+    int ey = p2__exponent(y, n);
+    if (ey + e > DBL_MAX_EXP)
+        e = DBL_MAX_EXP - ey;
+    if (ey + e < DBL_MIN_EXP)
+        e = DBL_MIN_EXP - ey;
+    for (size_t i = 0; i < n; i++)
+        out[i] = p2__ldexp(y[i], e);
+}
+
+#endif /* P2_SCALE_H */
