@@ -8,12 +8,14 @@
  *
  * Every input is validated before anything is written (outputs untouched on
  * failure, and out may be the input array), so the finiteness check is a
- * pass of its own over the input; it reads the input once more but keeps the
- * map itself free of branches.  The map is memory-bound: one reciprocal per
- * point, no branch but the loop's.  On x86-64 an AVX2 version of both
- * passes is chosen at run time; its arithmetic is the portable loop's,
- * operation for operation (no fused multiply-add), so the results are the
- * same bit for bit on every machine.
+ * pass of its own over the input.  That pass costs a read of the input:
+ * for arrays larger than the caches the batch moves 48 bytes a point where
+ * a memcpy moves 32, which bounds it at about 1.5 times a memcpy.  The map
+ * itself is branch-free, one reciprocal per point.  On x86-64 an AVX-512 or
+ * AVX2 version of both passes is chosen at run time; its arithmetic is the
+ * portable loop's, operation for operation (no fused multiply-add, a true
+ * division), so the results are the same bit for bit on every machine
+ * (tests/map_kernels.c checks each kernel against the portable loop).
  */
 #include <stdint.h>
 #include <string.h>
@@ -134,6 +136,67 @@ static size_t map_xy_avx2(double *out, unsigned char *flag, const double *h,
                                    xy + 2 * i, tol);
 }
 
+/* The same with eight points a step: unpacking (x0 y0 .. x3 y3) and
+ * (x4 y4 .. x7 y7) within 128-bit lanes gives x = (x0 x4 x1 x5 x2 x6 x3 x7). */
+__attribute__((target("avx512f,bmi2")))
+static int all_finite_avx512(const double *a, size_t m)
+{
+    const __m512d inf = _mm512_set1_pd(INFINITY);
+    size_t i = 0;
+    for (; i + 32 <= m; i += 32) {
+        __mmask8 bad = _mm512_cmp_pd_mask(_mm512_abs_pd(_mm512_loadu_pd(a + i)), inf, _CMP_NLT_UQ)
+                     | _mm512_cmp_pd_mask(_mm512_abs_pd(_mm512_loadu_pd(a + i + 8)), inf, _CMP_NLT_UQ)
+                     | _mm512_cmp_pd_mask(_mm512_abs_pd(_mm512_loadu_pd(a + i + 16)), inf, _CMP_NLT_UQ)
+                     | _mm512_cmp_pd_mask(_mm512_abs_pd(_mm512_loadu_pd(a + i + 24)), inf, _CMP_NLT_UQ);
+        if (bad)
+            return 0;
+    }
+    return p2__all_finite(a + i, m - i);
+}
+
+__attribute__((target("avx512f,bmi2")))
+static size_t map_xy_avx512(double *out, unsigned char *flag, const double *h,
+                            size_t n, const double *xy, double tol)
+{
+    const __m512d h0 = _mm512_set1_pd(h[0]), h1 = _mm512_set1_pd(h[1]), h2 = _mm512_set1_pd(h[2]);
+    const __m512d h3 = _mm512_set1_pd(h[3]), h4 = _mm512_set1_pd(h[4]), h5 = _mm512_set1_pd(h[5]);
+    const __m512d h6 = _mm512_set1_pd(h[6]), h7 = _mm512_set1_pd(h[7]), h8 = _mm512_set1_pd(h[8]);
+    const __m512d vtol = _mm512_set1_pd(tol), one = _mm512_set1_pd(1.0);
+    const __m512d big = _mm512_set1_pd(DBL_MAX), nan = _mm512_set1_pd(NAN);
+    size_t count = 0, i = 0;
+    for (; i + 8 <= n; i += 8) {
+        __m512d pa = _mm512_loadu_pd(xy + 2 * i), pb = _mm512_loadu_pd(xy + 2 * i + 8);
+        __m512d x = _mm512_unpacklo_pd(pa, pb), y = _mm512_unpackhi_pd(pa, pb);
+        __m512d u = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(h0, x), _mm512_mul_pd(h1, y)), h2);
+        __m512d v = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(h3, x), _mm512_mul_pd(h4, y)), h5);
+        __m512d w = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(h6, x), _mm512_mul_pd(h7, y)), h8);
+        __m512d r = _mm512_div_pd(one, w);
+        __m512d ox = _mm512_mul_pd(u, r), oy = _mm512_mul_pd(v, r);
+        __m512d m = _mm512_max_pd(_mm512_abs_pd(u), _mm512_abs_pd(v));
+        __mmask8 ideal = _mm512_cmp_pd_mask(_mm512_abs_pd(w), _mm512_mul_pd(vtol, m), _CMP_NGT_UQ)
+                       | _mm512_cmp_pd_mask(_mm512_abs_pd(ox), big, _CMP_NLE_UQ)
+                       | _mm512_cmp_pd_mask(_mm512_abs_pd(oy), big, _CMP_NLE_UQ);
+        ox = _mm512_mask_mov_pd(ox, ideal, nan);
+        oy = _mm512_mask_mov_pd(oy, ideal, nan);
+        _mm512_storeu_pd(out + 2 * i, _mm512_unpacklo_pd(ox, oy));
+        _mm512_storeu_pd(out + 2 * i + 8, _mm512_unpackhi_pd(ox, oy));
+        unsigned bits = ideal; /* lane 2k holds point k, lane 2k + 1 point k + 4 */
+        if (flag) {
+            unsigned in_order = _pext_u32(bits, 0x55) | (_pext_u32(bits, 0xAA) << 4);
+            uint64_t bytes = _pdep_u64(in_order, 0x0101010101010101ull);
+            memcpy(flag + i, &bytes, 8);
+        }
+        count += (size_t)__builtin_popcount(bits);
+    }
+    return count + map_xy_portable(out + 2 * i, flag ? flag + i : NULL, h, n - i,
+                                   xy + 2 * i, tol);
+}
+
+static int have_avx512(void)
+{
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("bmi2");
+}
+
 static int have_avx2(void)
 {
     return __builtin_cpu_supports("avx2");
@@ -144,6 +207,8 @@ static int have_avx2(void)
 static int inputs_finite(const double *a, size_t m)
 {
 #ifdef P2_X86_DISPATCH
+    if (have_avx512())
+        return all_finite_avx512(a, m);
     if (have_avx2())
         return all_finite_avx2(a, m);
 #endif
@@ -158,6 +223,50 @@ static int scaled_h(double h[9], const p2_mat3 *hm)
         return P2_EDEGENERATE;
     p2__scale_down(h, &hm->m[0][0], 9, p2__exponent(&hm->m[0][0], 9));
     return P2_OK;
+}
+
+/*
+ * For tests/map_kernels.c only (hidden, reached through the static
+ * archive): run one kernel, 0 the portable loop, 1 AVX2, 2 AVX-512, on a
+ * scaled h[9]; the number of ideal images, or -1 when this processor (or
+ * build) lacks the kernel.
+ */
+long p2__map_xy_kernel(int kernel, double *out, unsigned char *flag, const double *h,
+                       size_t n, const double *xy, double tol);
+long p2__map_xy_kernel(int kernel, double *out, unsigned char *flag, const double *h,
+                       size_t n, const double *xy, double tol)
+{
+    switch (kernel) {
+    case 0:
+        return (long)map_xy_portable(out, flag, h, n, xy, tol);
+#ifdef P2_X86_DISPATCH
+    case 1:
+        return have_avx2() ? (long)map_xy_avx2(out, flag, h, n, xy, tol) : -1;
+    case 2:
+        return have_avx512() ? (long)map_xy_avx512(out, flag, h, n, xy, tol) : -1;
+#endif
+    default:
+        return -1;
+    }
+}
+
+/* For tests/map_kernels.c: the finiteness check of one kernel; 1 all
+ * finite, 0 not, -1 kernel not available. */
+int p2__all_finite_kernel(int kernel, const double *a, size_t m);
+int p2__all_finite_kernel(int kernel, const double *a, size_t m)
+{
+    switch (kernel) {
+    case 0:
+        return p2__all_finite(a, m);
+#ifdef P2_X86_DISPATCH
+    case 1:
+        return have_avx2() ? all_finite_avx2(a, m) : -1;
+    case 2:
+        return have_avx512() ? all_finite_avx512(a, m) : -1;
+#endif
+    default:
+        return -1;
+    }
 }
 
 P2_API int p2_map_points(double *out, size_t *n_ideal, unsigned char *ideal,
@@ -176,7 +285,9 @@ P2_API int p2_map_points(double *out, size_t *n_ideal, unsigned char *ideal,
         return P2_ENONFINITE;
     size_t count;
 #ifdef P2_X86_DISPATCH
-    if (have_avx2())
+    if (have_avx512())
+        count = map_xy_avx512(out, ideal, hs, n, xy, tol);
+    else if (have_avx2())
         count = map_xy_avx2(out, ideal, hs, n, xy, tol);
     else
 #endif

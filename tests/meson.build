@@ -22,6 +22,13 @@ foreach s : suite_names
   test('cunit-' + s, runner, args : [s], suite : 'cunit', timeout : 300)
 endforeach
 
+# the vector kernels of p2_map_points against its portable loop (hidden
+# symbols: linked against the static archive)
+test('cunit-map-kernels', executable('map_kernels', 'map_kernels.c',
+    include_directories : inc,
+    dependencies : [p2geom_static_dep, cunit_dep, m_dep]),
+  suite : 'cunit')
+
 # The whole runner again with each LAPACK provider Debian ships loaded in
 # front of whatever the alternatives system points at.
 multiarch = run_command(cc, '-print-multiarch', check : false).stdout().strip()
