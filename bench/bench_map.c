@@ -6,9 +6,9 @@
  *   bench_map [runs]        (default 15 runs; median and minimum reported)
  *
  * Each figure is the median (and minimum) over the runs of the time of one
- * run divided by the calls it made.  The batch ratio "vs memcpy" is the map's
- * median over memcpy's median: 16 bytes are read and 16 written per point in
- * both.
+ * run divided by the calls it made.  The batch ratio "x memcpy" is the map's
+ * median over memcpy's median (and min over min): 16 bytes are read and 16
+ * written per point in both.  bench_map_opencv adds cv::perspectiveTransform.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -107,18 +107,6 @@ static void b_map_points_flags(long reps)
     }
 }
 
-static void b_map_points_inplace(long reps)
-{
-    for (long k = 0; k < reps; k++) {
-        size_t n_ideal;
-        /* the same points each time: map back and forth would drift, so map
-         * with the identity-like pure translation... no: just map in place;
-         * the values stay finite for this H and these points */
-        check(p2_map_points(batch_out, &n_ideal, NULL, &H, batch_n, batch_out, 1e-12));
-        sink = batch_out[batch_n] + (double)n_ideal;
-    }
-}
-
 static void b_memcpy_h(long reps)
 {
     for (long k = 0; k < reps; k++) {
@@ -199,20 +187,20 @@ int main(int argc, char **argv)
         printf("\n%zu points (%zu bytes in, %zu out)\n", batch_n,
                2 * batch_n * sizeof(double), 2 * batch_n * sizeof(double));
         printf("  %-34s %10.3f ns/point (min %8.3f)\n", "memcpy (n,2)", m_cpy * per, n_cpy * per);
-        printf("  %-34s %10.3f ns/point (min %8.3f)  %.2fx memcpy\n", "p2_map_points",
-               m_map * per, n_map * per, m_map / m_cpy);
-        printf("  %-34s %10.3f ns/point (min %8.3f)  %.2fx memcpy\n", "p2_map_points + flags",
-               m_flag * per, n_flag * per, m_flag / m_cpy);
+        printf("  %-34s %10.3f ns/point (min %8.3f)  %.2fx memcpy (min/min %.2fx)\n",
+               "p2_map_points", m_map * per, n_map * per, m_map / m_cpy, n_map / n_cpy);
+        printf("  %-34s %10.3f ns/point (min %8.3f)  %.2fx memcpy (min/min %.2fx)\n",
+               "p2_map_points + flags", m_flag * per, n_flag * per, m_flag / m_cpy,
+               n_flag / n_cpy);
         printf("  %-34s %10.3f ns/point (min %8.3f)\n", "memcpy (n,3)", m_cpyh * per, n_cpyh * per);
-        printf("  %-34s %10.3f ns/point (min %8.3f)  %.2fx memcpy\n", "p2_map_points_h",
-               m_h * per, n_h * per, m_h / m_cpyh);
+        printf("  %-34s %10.3f ns/point (min %8.3f)  %.2fx memcpy (min/min %.2fx)\n",
+               "p2_map_points_h", m_h * per, n_h * per, m_h / m_cpyh, n_h / n_cpyh);
         free(batch_in);
         free(batch_out);
         free(batch_hom_in);
         free(batch_hom_out);
         free(batch_flags);
     }
-    (void)b_map_points_inplace;
     if (failures) {
         fprintf(stderr, "%d calls failed\n", failures);
         return 1;

@@ -79,8 +79,9 @@ int main(int argc, char **argv)
         std::printf("\n%zu points (%zu bytes in, %zu out); largest relative difference %.1e\n", n,
                     2 * n * sizeof(double), 2 * n * sizeof(double), worst);
         std::printf("  %-28s %9.3f ns/point (min %8.3f)\n", "memcpy", mc * per, nc * per);
-        std::printf("  %-28s %9.3f ns/point (min %8.3f)  %.2fx memcpy  %.2fx OpenCV\n",
-                    "p2_map_points", mp * per, np * per, mp / mc, mp / mo);
+        std::printf("  %-28s %9.3f ns/point (min %8.3f)  %.2fx memcpy  %.2fx OpenCV"
+                    "  (min/min %.2fx, %.2fx)\n",
+                    "p2_map_points", mp * per, np * per, mp / mc, mp / mo, np / nc, np / no);
         std::printf("  %-28s %9.3f ns/point (min %8.3f)  %.2fx memcpy\n",
                     "cv::perspectiveTransform", mo * per, no * per, mo / mc);
     }

@@ -65,8 +65,8 @@ static int cross_distinct(p2_vec3 *out, const p2_vec3 *a, const p2_vec3 *b, doub
     p2__scale_down(as, a->v, 3, ea);
     p2__scale_down(bs, b->v, 3, eb);
     p2__cross3(c, as, bs);
-    double n = p2__norm3(c);
-    if (!(n > tol * p2__norm3(as) * p2__norm3(bs)) || n == 0.0)
+    double n = p2__norm_scaled(c, 3);
+    if (!(n > tol * p2__norm_scaled(as, 3) * p2__norm_scaled(bs, 3)) || n == 0.0)
         return P2_EDEGENERATE;
     p2__scale_up(c, c, 3, ea + eb);
     store3(out, c);

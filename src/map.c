@@ -75,7 +75,7 @@ static int scaled_adjugate(p2_mat3 *adj, int *eh, double *dm, int *de,
     int rc = p2_mat3_det(&det, &hs);
     if (rc != P2_OK)
         return rc;
-    double norm = p2__norm(&hs.m[0][0], 9);
+    double norm = p2__norm_scaled(&hs.m[0][0], 9);
     if (!(fabs(det) > tol * (norm * norm * norm / (3.0 * sqrt(3.0)))) || det == 0.0)
         return P2_EDEGENERATE;
     *dm = frexp(det, de);
@@ -99,8 +99,8 @@ P2_API int p2_map_point(p2_vec3 *out, const p2_mat3 *h, const p2_vec3 *x, double
     for (int i = 0; i < 3; i++)
         y[i] = p2__dot3(hs.m[i], xs);
     /* Hx = 0: x is the null vector of a singular H, to the tolerance */
-    double ny = p2__norm3(y);
-    if (!(ny > tol * p2__norm(&hs.m[0][0], 9) * p2__norm3(xs)) || ny == 0.0)
+    double ny = p2__norm_scaled(y, 3);
+    if (!(ny > tol * p2__norm_scaled(&hs.m[0][0], 9) * p2__norm_scaled(xs, 3)) || ny == 0.0)
         return P2_EDEGENERATE;
     p2__scale_up(out->v, y, 3, eh + ex);
     return P2_OK;

@@ -80,4 +80,19 @@ static inline void p2__scale_up(double *out, const double *y, size_t n, int e)
         out[i] = p2__ldexp(y[i], e);
 }
 
+/*
+ * The Euclidean norm of a vector already scaled by p2__exponent (entries at
+ * most 1 in magnitude, so the sum of squares cannot overflow): a plain
+ * square root, unless the sum is so small that squares may have underflowed.
+ */
+static inline double p2__norm_scaled(const double *a, size_t n)
+{
+    double s = 0.0;
+    for (size_t i = 0; i < n; i++)
+        s += a[i] * a[i];
+    if (s < 0x1p-900)
+        return p2__norm(a, n);
+    return sqrt(s);
+}
+
 #endif /* P2_SCALE_H */
