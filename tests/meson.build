@@ -78,7 +78,8 @@ endif
 test('install-pkgconfig-ctypes', sh,
   args : [files('check_install.sh'), meson.project_build_root(),
           meson.project_source_root()],
-  depends : p2geom_lib,
+  # everything `meson install` copies, or a fresh `meson test` fails here
+  depends : [p2geom_lib.get_shared_lib(), p2geom_lib.get_static_lib(), p2geom_cli],
   suite : 'install',
   is_parallel : false,
   timeout : 300)
