@@ -23,6 +23,12 @@
 #include "internal.h"
 #include "scale.h"
 
+/* Bit-for-bit results need a x + b y + c rounded after each operation:
+ * GCC does not contract in ISO C mode, clang must be told. */
+#if defined(__clang__)
+#  pragma STDC FP_CONTRACT OFF
+#endif
+
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
 #  define P2_X86_DISPATCH 1
 #  include <immintrin.h>
@@ -277,12 +283,12 @@ P2_API int p2_map_points(double *out, size_t *n_ideal, unsigned char *ideal,
     P2_REQUIRE(n <= SIZE_MAX / (2 * sizeof(double)));
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(h->m, 9);
+    if (!inputs_finite(xy, 2 * n))
+        return P2_ENONFINITE;
     double hs[9];
     int rc = scaled_h(hs, h);
     if (rc != P2_OK)
         return rc;
-    if (!inputs_finite(xy, 2 * n))
-        return P2_ENONFINITE;
     size_t count;
 #ifdef P2_X86_DISPATCH
     if (have_avx512())
@@ -302,10 +308,10 @@ P2_API int p2_map_points_h(double *out, const p2_mat3 *h, size_t n, const double
     P2_REQUIRE(n == 0 || (out && xyw));
     P2_REQUIRE(n <= SIZE_MAX / (3 * sizeof(double)));
     P2_REQUIRE_FINITE(h->m, 9);
-    if (p2__maxabs(&h->m[0][0], 9) == 0.0)
-        return P2_EDEGENERATE;
     if (!inputs_finite(xyw, 3 * n))
         return P2_ENONFINITE;
+    if (p2__maxabs(&h->m[0][0], 9) == 0.0)
+        return P2_EDEGENERATE;
     map_xyw_portable(out, &h->m[0][0], n, xyw);
     return P2_OK;
 }

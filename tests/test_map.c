@@ -451,6 +451,32 @@ static void test_batch_bad_input(void)
     p2_mat3 hz = {{{0}}};
     T_STATUS(p2_map_points(out, &n_ideal, flags, &hz, N, xy, TOL), P2_EDEGENERATE);
     T_STATUS(p2_map_points_h(out, &hz, N, xyw), P2_EDEGENERATE);
+    /* NaN is reported first, before a degenerate H */
+    double nan_xy[2] = {NAN, 1}, nan_xyw[3] = {1, NAN, 1};
+    T_STATUS(p2_map_points(out, &n_ideal, flags, &hz, 1, nan_xy, TOL), P2_ENONFINITE);
+    T_STATUS(p2_map_points_h(out, &hz, 1, nan_xyw), P2_ENONFINITE);
+    /* a bad coordinate deep inside a long array, where the vector loops
+     * look for it */
+    enum { LONG = 1000 };
+    double *big = malloc(3 * LONG * sizeof(double)), *bout = malloc(3 * LONG * sizeof(double));
+    CU_ASSERT_FATAL(big && bout);
+    for (int i = 0; i < 3 * LONG; i++)
+        big[i] = 1.0;
+    for (int pos = 0; pos < 3 * LONG; pos += 97) {
+        big[pos] = INFINITY;
+        memset(bout, 0, 3 * LONG * sizeof(double));
+        if (pos < 2 * LONG)
+            T_STATUS(p2_map_points(bout, &n_ideal, NULL, h, LONG, big, TOL), P2_ENONFINITE);
+        T_STATUS(p2_map_points_h(bout, h, LONG, big), P2_ENONFINITE);
+        for (int i = 0; i < 3 * LONG; i++)
+            if (bout[i] != 0.0) {
+                CU_FAIL("output written on failure");
+                break;
+            }
+        big[pos] = 1.0;
+    }
+    free(big);
+    free(bout);
 
     const double bad[] = {NAN, INFINITY, -INFINITY};
     for (int b = 0; b < 3; b++) {
