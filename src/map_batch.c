@@ -77,22 +77,27 @@ static void map_xyw_portable(double *out, const double *h, size_t n, const doubl
 
 #ifdef P2_X86_DISPATCH
 
+/*
+ * The finiteness check: s += a 0 is 0 while every a is finite and NaN for
+ * good once an infinity or a NaN is seen (inf 0 = NaN), two cheap
+ * operations a vector and no branch but one every block of 1024 values.
+ */
 __attribute__((target("avx2")))
 static int all_finite_avx2(const double *a, size_t m)
 {
-    const __m256d abs_mask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffffLL));
-    const __m256d inf = _mm256_set1_pd(INFINITY);
+    const __m256d zero = _mm256_setzero_pd();
     size_t i = 0;
-    for (; i + 16 <= m; i += 16) {
-        __m256d a0 = _mm256_and_pd(_mm256_loadu_pd(a + i), abs_mask);
-        __m256d a1 = _mm256_and_pd(_mm256_loadu_pd(a + i + 4), abs_mask);
-        __m256d a2 = _mm256_and_pd(_mm256_loadu_pd(a + i + 8), abs_mask);
-        __m256d a3 = _mm256_and_pd(_mm256_loadu_pd(a + i + 12), abs_mask);
-        /* not (|a| < inf): NaN or infinite */
-        __m256d bad = _mm256_or_pd(
-            _mm256_or_pd(_mm256_cmp_pd(a0, inf, _CMP_NLT_UQ), _mm256_cmp_pd(a1, inf, _CMP_NLT_UQ)),
-            _mm256_or_pd(_mm256_cmp_pd(a2, inf, _CMP_NLT_UQ), _mm256_cmp_pd(a3, inf, _CMP_NLT_UQ)));
-        if (_mm256_movemask_pd(bad))
+    while (i + 16 <= m) {
+        __m256d s0 = zero, s1 = zero, s2 = zero, s3 = zero;
+        size_t end = m - i > 1024 ? i + 1024 : m;
+        for (; i + 16 <= end; i += 16) {
+            s0 = _mm256_add_pd(s0, _mm256_mul_pd(_mm256_loadu_pd(a + i), zero));
+            s1 = _mm256_add_pd(s1, _mm256_mul_pd(_mm256_loadu_pd(a + i + 4), zero));
+            s2 = _mm256_add_pd(s2, _mm256_mul_pd(_mm256_loadu_pd(a + i + 8), zero));
+            s3 = _mm256_add_pd(s3, _mm256_mul_pd(_mm256_loadu_pd(a + i + 12), zero));
+        }
+        __m256d s = _mm256_add_pd(_mm256_add_pd(s0, s1), _mm256_add_pd(s2, s3));
+        if (_mm256_movemask_pd(_mm256_cmp_pd(s, s, _CMP_UNORD_Q)))
             return 0;
     }
     return p2__all_finite(a + i, m - i);
@@ -147,14 +152,19 @@ static size_t map_xy_avx2(double *out, unsigned char *flag, const double *h,
 __attribute__((target("avx512f,bmi2")))
 static int all_finite_avx512(const double *a, size_t m)
 {
-    const __m512d inf = _mm512_set1_pd(INFINITY);
+    const __m512d zero = _mm512_setzero_pd();
     size_t i = 0;
-    for (; i + 32 <= m; i += 32) {
-        __mmask8 bad = _mm512_cmp_pd_mask(_mm512_abs_pd(_mm512_loadu_pd(a + i)), inf, _CMP_NLT_UQ)
-                     | _mm512_cmp_pd_mask(_mm512_abs_pd(_mm512_loadu_pd(a + i + 8)), inf, _CMP_NLT_UQ)
-                     | _mm512_cmp_pd_mask(_mm512_abs_pd(_mm512_loadu_pd(a + i + 16)), inf, _CMP_NLT_UQ)
-                     | _mm512_cmp_pd_mask(_mm512_abs_pd(_mm512_loadu_pd(a + i + 24)), inf, _CMP_NLT_UQ);
-        if (bad)
+    while (i + 32 <= m) {
+        __m512d s0 = zero, s1 = zero, s2 = zero, s3 = zero;
+        size_t end = m - i > 1024 ? i + 1024 : m;
+        for (; i + 32 <= end; i += 32) {
+            s0 = _mm512_fmadd_pd(_mm512_loadu_pd(a + i), zero, s0);
+            s1 = _mm512_fmadd_pd(_mm512_loadu_pd(a + i + 8), zero, s1);
+            s2 = _mm512_fmadd_pd(_mm512_loadu_pd(a + i + 16), zero, s2);
+            s3 = _mm512_fmadd_pd(_mm512_loadu_pd(a + i + 24), zero, s3);
+        }
+        __m512d s = _mm512_add_pd(_mm512_add_pd(s0, s1), _mm512_add_pd(s2, s3));
+        if (_mm512_cmp_pd_mask(s, s, _CMP_UNORD_Q))
             return 0;
     }
     return p2__all_finite(a + i, m - i);
