@@ -5,6 +5,7 @@
 //
 // Built only when OpenCV 4 is found (meson option opencv_bench).
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
