@@ -13,9 +13,10 @@
  * a memcpy moves 32, which bounds it at about 1.5 times a memcpy.  The map
  * itself is branch-free, one reciprocal per point.  On x86-64 an AVX-512 or
  * AVX2 version of both passes is chosen at run time; its arithmetic is the
- * portable loop's, operation for operation (no fused multiply-add, a true
- * division), so the results are the same bit for bit on every machine
- * (tests/map_kernels.c checks each kernel against the portable loop).
+ * portable loop's, operation for operation (no fused multiply-add in the
+ * map, a true division), so the results are the same bit for bit on every
+ * machine (tests/map_kernels.c checks each kernel against the portable
+ * loop).
  */
 #include <stdint.h>
 #include <string.h>
