@@ -4,7 +4,7 @@
  * p2_map_points maps n inhomogeneous points (x, y) to (x', y') =
  * (u/w, v/w), (u, v, w) = H (x, y, 1) (2.5 in inhomogeneous form, example
  * 2.12), and reports the images at infinity; p2_map_points_h maps n
- * homogeneous points.
+ * homogeneous points (an AVX-512 version of it too).
  *
  * Every input is validated before anything is written (outputs untouched on
  * failure, and out may be the input array), so the finiteness check is a
@@ -50,7 +50,9 @@ static size_t map_xy_portable(double *out, unsigned char *flag, const double *h,
         double w = h[6] * x + h[7] * y + h[8];
         double r = 1.0 / w;
         double ox = u * r, oy = v * r;
-        int ideal = !(fabs(w) > tol * fmax(fabs(u), fabs(v)))
+        double au = fabs(u), av = fabs(v);
+        double m = au > av ? au : av; /* as the vector max instructions */
+        int ideal = !(fabs(w) > tol * m)
                   || !(fabs(ox) <= DBL_MAX) || !(fabs(oy) <= DBL_MAX);
         if (ideal)
             ox = oy = NAN;
@@ -209,6 +211,65 @@ static size_t map_xy_avx512(double *out, unsigned char *flag, const double *h,
                                    xy + 2 * i, tol);
 }
 
+/*
+ * (n, 3) rows, eight points (24 doubles, three vectors a, b, c) a step:
+ * lane l of output vector j is coordinate k = (8j + l) mod 3 of point
+ * (8j + l) / 3, so it needs that point's x, y, w (gathered by permutes) and
+ * row k of H (constant vectors).
+ */
+__attribute__((target("avx512f")))
+static void map_xyw_avx512(double *out, const double *h, size_t n, const double *p)
+{
+    static const int64_t ix[3][8] = {{0, 0, 0, 3, 3, 3, 6, 6},    /* a */
+                                     {6, 9, 9, 9, 12, 12, 12, 15}, /* a:b */
+                                     {7, 7, 10, 10, 10, 13, 13, 13}}; /* b:c */
+    static const int64_t iy[3][8] = {{1, 1, 1, 4, 4, 4, 7, 7},    /* a */
+                                     {0, 2, 2, 2, 5, 5, 5, 8},    /* b:c, lane 0 from a */
+                                     {0, 0, 3, 3, 3, 6, 6, 6}};   /* c */
+    static const int64_t iw[3][8] = {{2, 2, 2, 5, 5, 5, 8, 8},    /* a:b */
+                                     {0, 3, 3, 3, 6, 6, 6, 9},    /* b:c */
+                                     {1, 1, 4, 4, 4, 7, 7, 7}};   /* c */
+    double lane[3][3][8];
+    for (int j = 0; j < 3; j++)
+        for (int col = 0; col < 3; col++)
+            for (int l = 0; l < 8; l++)
+                lane[j][col][l] = h[3 * ((8 * j + l) % 3) + col];
+    const __m512d c00 = _mm512_loadu_pd(lane[0][0]), c01 = _mm512_loadu_pd(lane[0][1]);
+    const __m512d c02 = _mm512_loadu_pd(lane[0][2]), c10 = _mm512_loadu_pd(lane[1][0]);
+    const __m512d c11 = _mm512_loadu_pd(lane[1][1]), c12 = _mm512_loadu_pd(lane[1][2]);
+    const __m512d c20 = _mm512_loadu_pd(lane[2][0]), c21 = _mm512_loadu_pd(lane[2][1]);
+    const __m512d c22 = _mm512_loadu_pd(lane[2][2]);
+    const __m512i x0 = _mm512_loadu_si512((const void *)ix[0]);
+    const __m512i x1 = _mm512_loadu_si512((const void *)ix[1]);
+    const __m512i x2 = _mm512_loadu_si512((const void *)ix[2]);
+    const __m512i y0 = _mm512_loadu_si512((const void *)iy[0]);
+    const __m512i y1 = _mm512_loadu_si512((const void *)iy[1]);
+    const __m512i y2 = _mm512_loadu_si512((const void *)iy[2]);
+    const __m512i w0 = _mm512_loadu_si512((const void *)iw[0]);
+    const __m512i w1 = _mm512_loadu_si512((const void *)iw[1]);
+    const __m512i w2 = _mm512_loadu_si512((const void *)iw[2]);
+    const __m512i seven = _mm512_set1_epi64(7);
+    size_t i = 0;
+#define P2_ROW3(c0, c1, c2, x, y, w) \
+    _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(c0, x), _mm512_mul_pd(c1, y)), _mm512_mul_pd(c2, w))
+    for (; i + 8 <= n; i += 8) {
+        const double *q = p + 3 * i;
+        __m512d a = _mm512_loadu_pd(q), b = _mm512_loadu_pd(q + 8), c = _mm512_loadu_pd(q + 16);
+        __m512d r0 = P2_ROW3(c00, c01, c02, _mm512_permutexvar_pd(x0, a),
+                             _mm512_permutexvar_pd(y0, a), _mm512_permutex2var_pd(a, w0, b));
+        __m512d yb = _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(b, y1, c), 1, seven, a);
+        __m512d r1 = P2_ROW3(c10, c11, c12, _mm512_permutex2var_pd(a, x1, b), yb,
+                             _mm512_permutex2var_pd(b, w1, c));
+        __m512d r2 = P2_ROW3(c20, c21, c22, _mm512_permutex2var_pd(b, x2, c),
+                             _mm512_permutexvar_pd(y2, c), _mm512_permutexvar_pd(w2, c));
+        _mm512_storeu_pd(out + 3 * i, r0);
+        _mm512_storeu_pd(out + 3 * i + 8, r1);
+        _mm512_storeu_pd(out + 3 * i + 16, r2);
+    }
+#undef P2_ROW3
+    map_xyw_portable(out + 3 * i, h, n - i, p + 3 * i);
+}
+
 static int have_avx512(void)
 {
     return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("bmi2");
@@ -261,6 +322,27 @@ long p2__map_xy_kernel(int kernel, double *out, unsigned char *flag, const doubl
         return have_avx2() ? (long)map_xy_avx2(out, flag, h, n, xy, tol) : -1;
     case 2:
         return have_avx512() ? (long)map_xy_avx512(out, flag, h, n, xy, tol) : -1;
+#endif
+    default:
+        return -1;
+    }
+}
+
+/* For tests/map_kernels.c: the (n, 3) map of one kernel (0 portable,
+ * 2 AVX-512); 0, or -1 when the kernel is not available. */
+int p2__map_xyw_kernel(int kernel, double *out, const double *h, size_t n, const double *p);
+int p2__map_xyw_kernel(int kernel, double *out, const double *h, size_t n, const double *p)
+{
+    switch (kernel) {
+    case 0:
+        map_xyw_portable(out, h, n, p);
+        return 0;
+#ifdef P2_X86_DISPATCH
+    case 2:
+        if (!have_avx512())
+            return -1;
+        map_xyw_avx512(out, h, n, p);
+        return 0;
 #endif
     default:
         return -1;
@@ -323,6 +405,11 @@ P2_API int p2_map_points_h(double *out, const p2_mat3 *h, size_t n, const double
         return P2_ENONFINITE;
     if (p2__maxabs(&h->m[0][0], 9) == 0.0)
         return P2_EDEGENERATE;
-    map_xyw_portable(out, &h->m[0][0], n, xyw);
+#ifdef P2_X86_DISPATCH
+    if (have_avx512())
+        map_xyw_avx512(out, &h->m[0][0], n, xyw);
+    else
+#endif
+        map_xyw_portable(out, &h->m[0][0], n, xyw);
     return P2_OK;
 }

@@ -17,6 +17,31 @@ long p2__map_xy_kernel(int kernel, double *out, unsigned char *flag, const doubl
                        size_t n, const double *xy, double tol);
 
 int p2__all_finite_kernel(int kernel, const double *a, size_t m);
+int p2__map_xyw_kernel(int kernel, double *out, const double *h, size_t n, const double *p);
+
+static void test_homogeneous_kernels(void)
+{
+    t_rng r = {302};
+    for (int trial = 0; trial < 200; trial++) {
+        size_t n = (size_t)(t_next(&r) % 70);
+        double h[9], *p = malloc(24 * n + 8), *ref = malloc(24 * n + 8), *out = malloc(24 * n + 8);
+        CU_ASSERT_FATAL(p && ref && out);
+        for (int k = 0; k < 9; k++)
+            h[k] = t_uniform(&r, -2, 2);
+        for (size_t i = 0; i < 3 * n; i++)
+            p[i] = t_uniform(&r, -3, 3);
+        CU_ASSERT_EQUAL(p2__map_xyw_kernel(0, ref, h, n, p), 0);
+        if (p2__map_xyw_kernel(2, out, h, n, p) == 0) {
+            CU_ASSERT(memcmp(out, ref, 24 * n) == 0);
+            /* in place */
+            CU_ASSERT_EQUAL(p2__map_xyw_kernel(2, p, h, n, p), 0);
+            CU_ASSERT(memcmp(p, ref, 24 * n) == 0);
+        }
+        free(p);
+        free(ref);
+        free(out);
+    }
+}
 
 static void test_finite_check(void)
 {
@@ -106,6 +131,7 @@ int main(void)
     static CU_TestInfo tests[] = {
         {"vector kernels = portable loop, bit for bit", test_kernels_agree},
         {"finiteness check of every kernel, every position", test_finite_check},
+        {"(n, 3) kernels = portable loop, bit for bit, in place", test_homogeneous_kernels},
         CU_TEST_INFO_NULL,
     };
     CU_SuiteInfo suites[] = {{"map_kernels", NULL, NULL, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
