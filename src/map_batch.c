@@ -50,9 +50,10 @@ static size_t map_xy_portable(double *out, unsigned char *flag, const double *h,
         double w = h[6] * x + h[7] * y + h[8];
         double r = 1.0 / w;
         double ox = u * r, oy = v * r;
-        double au = fabs(u), av = fabs(v);
-        double m = au > av ? au : av; /* as the vector max instructions */
-        int ideal = !(fabs(w) > tol * m)
+        /* u and v are finite or infinite, never NaN (H is scaled to entries
+         * below 1, the inputs are finite), so fmax agrees with the vector
+         * max instructions */
+        int ideal = !(fabs(w) > tol * fmax(fabs(u), fabs(v)))
                   || !(fabs(ox) <= DBL_MAX) || !(fabs(oy) <= DBL_MAX);
         if (ideal)
             ox = oy = NAN;
