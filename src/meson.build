@@ -1,7 +1,10 @@
 p2geom_sources = files(
   'decompose.c',
   'hierarchy.c',
+  'incidence.c',
   'invariant.c',
+  'map.c',
+  'map_batch.c',
   'mat3.c',
   'p1.c',
   'status.c',

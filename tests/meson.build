@@ -22,6 +22,13 @@ foreach s : suite_names
   test('cunit-' + s, runner, args : [s], suite : 'cunit', timeout : 300)
 endforeach
 
+# the vector kernels of p2_map_points against its portable loop (hidden
+# symbols: linked against the static archive)
+test('cunit-map-kernels', executable('map_kernels', 'map_kernels.c',
+    include_directories : inc,
+    dependencies : [p2geom_static_dep, cunit_dep, m_dep]),
+  suite : 'cunit')
+
 # The whole runner again with each LAPACK provider Debian ships loaded in
 # front of whatever the alternatives system points at.
 multiarch = run_command(cc, '-print-multiarch', check : false).stdout().strip()
@@ -76,6 +83,7 @@ endif
 test('install-pkgconfig-ctypes', sh,
   args : [files('check_install.sh'), meson.project_build_root(),
           meson.project_source_root()],
+  # everything `meson install` copies, or a fresh `meson test` fails here
   depends : [p2geom_lib.get_shared_lib(), p2geom_lib.get_static_lib(), p2geom_cli],
   suite : 'install',
   is_parallel : false,
