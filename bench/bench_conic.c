@@ -8,8 +8,9 @@
  *   conic-line intersection         vs the textbook quadratic in x + t d
  *                                     (no tolerance, no tangency test);
  * and, without a peer, the fits over 100 points and the conic-conic
- * intersection.  Each figure is the best of 7 trials.
- * Usage: bench_conic [repetitions]
+ * intersection.  Each figure is the median over the runs of the time of a
+ * run divided by its calls, the minimum in brackets; the ratios are
+ * median/median and min/min.  Usage: bench_conic [runs]
  */
 #include <lapacke.h>
 #include <math.h>
@@ -17,25 +18,13 @@
 #include <stdlib.h>
 #include <time.h>
 
+#include "bench_common.h"
 #include "p2geom.h"
 
 #define N_INPUT 256
 
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static unsigned long long state = 88172645463325252ull;
-static double uniform(double lo, double hi)
-{
-    state ^= state << 13;
-    state ^= state >> 7;
-    state ^= state << 17;
-    return lo + (hi - lo) * (double)(state >> 11) * 0x1.0p-53;
-}
+static uint64_t seed = 20261212;
+static double uniform(double lo, double hi) { return bench_uniform(&seed, lo, hi); }
 
 static volatile double sink;
 
@@ -90,20 +79,22 @@ static void peer_line(const p2_mat3 *c, const p2_vec3 *l)
 
 typedef void (*job)(int);
 
-/* the best of 7 trials: the figure least disturbed by the rest of the
- * machine */
-static double time_ns(job f, long reps)
+#define CALLS 20000 /* calls per run */
+
+typedef struct { double median, min; } timing;
+
+static timing time_ns(job f, long calls, int runs)
 {
-    double best = HUGE_VAL;
-    for (int trial = 0; trial < 7; trial++) {
-        double t0 = now();
-        for (long r = 0; r < reps; r++)
+    double t[64];
+    for (int k = 0; k < runs; k++) {
+        double t0 = bench_now();
+        for (long r = 0; r < calls; r++)
             f((int)(r % N_INPUT));
-        double t = (now() - t0) * 1e9 / (double)reps;
-        if (t < best)
-            best = t;
+        t[k] = (bench_now() - t0) * 1e9 / (double)calls;
     }
-    return best;
+    qsort(t, (size_t)runs, sizeof t[0], bench_cmp_double);
+    timing out = {t[runs / 2], t[0]};
+    return out;
 }
 
 static void j_five(int i)
@@ -150,9 +141,9 @@ static void j_intersect(int i)
 
 int main(int argc, char **argv)
 {
-    long reps = argc > 1 ? atol(argv[1]) : 200000;
-    if (reps <= 0)
-        reps = 200000;
+    int runs = argc > 1 ? atoi(argv[1]) : 15;
+    if (runs <= 0 || runs > 64)
+        runs = 15;
     for (int i = 0; i < N_INPUT; i++) {
         for (int k = 0; k < 5; k++) {
             p2_vec3 x = {{uniform(-1, 1), uniform(-1, 1), 1}};
@@ -184,17 +175,19 @@ int main(int argc, char **argv)
         {"direct ellipse fit, n = 100", j_fit_ellipse, NULL, NULL, 20},
         {"conic-conic intersection", j_intersect, NULL, NULL, 4},
     };
-    printf("%-30s %12s %12s  %s\n", "operation", "ns/call", "ratio", "peer (ns/call)");
+    printf("%-28s %22s %16s  %s\n", "operation", "ns/call median [min]", "ratio [min]",
+           "peer: ns/call median [min]");
     for (size_t k = 0; k < sizeof rows / sizeof rows[0]; k++) {
-        long n = reps / rows[k].div;
+        long n = CALLS / rows[k].div;
         rows[k].ours(0); /* warm up */
-        double ours = time_ns(rows[k].ours, n);
+        timing ours = time_ns(rows[k].ours, n, runs);
+        printf("%-28s %12.1f [%7.1f]", rows[k].name, ours.median, ours.min);
         if (rows[k].peer) {
-            double peer = time_ns(rows[k].peer, n);
-            printf("%-30s %12.1f %11.2fx  %s (%.1f)\n", rows[k].name, ours, ours / peer,
-                   rows[k].peer_name, peer);
+            timing peer = time_ns(rows[k].peer, n, runs);
+            printf(" %7.2fx [%5.2fx]  %s: %.1f [%.1f]\n", ours.median / peer.median,
+                   ours.min / peer.min, rows[k].peer_name, peer.median, peer.min);
         } else {
-            printf("%-30s %12.1f %12s  -\n", rows[k].name, ours, "");
+            printf("\n");
         }
     }
     return sink == 12345.678 ? 2 : 0;

@@ -2,7 +2,9 @@
 // cv::fitEllipseDirect (the same constrained problem) and cv::fitEllipse,
 // ns per call on the same noisy points (rounded to float for OpenCV, which
 // fits only float or integer points), and the agreement of the centres.
-// Each figure is the best of 7 trials.  Usage: bench_conic_opencv [reps]
+// Each figure is the median over the runs of the time of a run divided by
+// its calls, the minimum in brackets.  Usage: bench_conic_opencv [runs]
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -15,28 +17,34 @@
 
 static volatile double sink;
 
-template <class F> static double best_ns(F f, long reps)
+struct timing {
+    double median, min;
+};
+
+template <class F> static timing time_ns(F f, long calls, int runs)
 {
-    double best = 1e300;
-    for (int trial = 0; trial < 7; trial++) {
+    std::vector<double> t;
+    for (int k = 0; k < runs; k++) {
         auto t0 = std::chrono::steady_clock::now();
-        for (long r = 0; r < reps; r++)
+        for (long r = 0; r < calls; r++)
             f(r);
         std::chrono::duration<double, std::nano> d = std::chrono::steady_clock::now() - t0;
-        best = std::fmin(best, d.count() / (double)reps);
+        t.push_back(d.count() / (double)calls);
     }
-    return best;
+    std::sort(t.begin(), t.end());
+    return timing{t[t.size() / 2], t[0]};
 }
 
 int main(int argc, char **argv)
 {
-    long reps = argc > 1 ? std::atol(argv[1]) : 20000;
-    if (reps <= 0)
-        reps = 20000;
+    int runs = argc > 1 ? std::atoi(argv[1]) : 15;
+    if (runs <= 0)
+        runs = 15;
     const int sets = 64;
     const int sizes[] = {20, 100, 1000};
-    std::printf("%-6s %14s %14s %8s %14s %8s  %s\n", "n", "p2geom ns", "fitEllipseDirect",
-                "ratio", "fitEllipse", "ratio", "max centre difference");
+    std::printf("ns per call, median [min]; ratios median/median [min/min]\n");
+    std::printf("%-5s %20s %20s %16s %20s %16s  %s\n", "n", "p2_conic_fit_ellipse",
+                "cv::fitEllipseDirect", "ratio", "cv::fitEllipse", "ratio", "max centre diff");
     for (int n : sizes) {
         std::vector<std::vector<cv::Point2d>> pts(sets);
         unsigned long long s = 42;
@@ -59,21 +67,21 @@ int main(int argc, char **argv)
         for (int k = 0; k < sets; k++)
             for (const cv::Point2d &q : pts[k])
                 ptsf[k].push_back(cv::Point2f((float)q.x, (float)q.y));
-        long r = reps * 100 / n;
-        double ours = best_ns([&](long i) {
+        long r = 2000000 / (n * 10);
+        timing ours = time_ns([&](long i) {
             const std::vector<cv::Point2d> &p = pts[i % sets];
             p2_mat3 c;
             if (p2_conic_fit_ellipse(&c, p.size(), &p[0].x, 1e-12) == P2_OK)
                 sink = sink + c.m[0][0];
-        }, r);
-        double direct = best_ns([&](long i) {
+        }, r, runs);
+        timing direct = time_ns([&](long i) {
             cv::RotatedRect e = cv::fitEllipseDirect(ptsf[i % sets]);
             sink = sink + e.center.x;
-        }, r);
-        double plain = best_ns([&](long i) {
+        }, r, runs);
+        timing plain = time_ns([&](long i) {
             cv::RotatedRect e = cv::fitEllipse(ptsf[i % sets]);
             sink = sink + e.center.x;
-        }, r);
+        }, r, runs);
         double diff = 0;
         for (int k = 0; k < sets; k++) {
             p2_mat3 c;
@@ -85,8 +93,10 @@ int main(int argc, char **argv)
             cv::RotatedRect e = cv::fitEllipseDirect(ptsf[k]);
             diff = std::fmax(diff, std::hypot(q[0] - e.center.x, q[1] - e.center.y));
         }
-        std::printf("%-6d %14.1f %14.1f %7.2fx %14.1f %7.2fx  %.2e\n", n, ours, direct,
-                    ours / direct, plain, ours / plain, diff);
+        std::printf("%-5d %10.1f [%7.1f] %10.1f [%7.1f] %6.2fx [%5.2fx] %10.1f [%7.1f] %6.2fx [%5.2fx]  %.2e\n",
+                    n, ours.median, ours.min, direct.median, direct.min, ours.median / direct.median,
+                    ours.min / direct.min, plain.median, plain.min, ours.median / plain.median,
+                    ours.min / plain.min, diff);
     }
     return 0;
 }

@@ -8,15 +8,28 @@ bench_targets += executable('bench_hierarchy', 'bench_hierarchy.c',
   include_directories : inc,
   dependencies : [p2geom_dep, m_dep],
   build_by_default : false)
+bench_map = executable('bench_map', 'bench_map.c',
+  include_directories : inc,
+  dependencies : [p2geom_dep, m_dep],
+  build_by_default : false)
+bench_targets += bench_map
 
+# ns per call of the conic toolkit (conic*.c), against LAPACKE and the
+# textbook formulas
 bench_targets += executable('bench_conic', 'bench_conic.c',
   include_directories : inc,
   dependencies : [p2geom_dep, lapacke_dep, m_dep],
   build_by_default : false)
 
-# against OpenCV's ellipse fits, when OpenCV and C++ are there
-opencv_dep = dependency('opencv4', required : false)
-if opencv_dep.found() and add_languages('cpp', required : false, native : false)
+opencv_dep = dependency('opencv4', required : get_option('opencv_bench'))
+if opencv_dep.found() and add_languages('cpp', required : get_option('opencv_bench'), native : false)
+  bench_map_opencv = executable('bench_map_opencv', 'bench_map_opencv.cpp',
+    include_directories : inc,
+    dependencies : [p2geom_dep, opencv_dep],
+    override_options : ['cpp_std=c++11'],
+    build_by_default : false)
+  bench_targets += bench_map_opencv
+  # the direct ellipse fit against cv::fitEllipseDirect and cv::fitEllipse
   bench_targets += executable('bench_conic_opencv', 'bench_conic_opencv.cpp',
     include_directories : inc,
     dependencies : [p2geom_dep, opencv_dep],

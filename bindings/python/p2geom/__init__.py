@@ -17,3 +17,4 @@ from ._core import (  # noqa: E402,F401
 from .linalg import *  # noqa: E402,F401,F403
 from .conic import *  # noqa: E402,F401,F403
 from .hierarchy import *  # noqa: E402,F401,F403
+from .geometry import *  # noqa: E402,F401,F403

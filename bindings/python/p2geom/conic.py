@@ -446,15 +446,19 @@ class Conic:
         o = other._m if isinstance(other, Conic) else other
         return conic_intersect(self._m, o, tol)
 
-    def map(self, h: Any) -> "Conic":
+    def map(self, h: Any, tol: float = DEFAULT_TOL) -> "Conic":
         """The image under x' = Hx: C' = H⁻ᵀ C H⁻¹ (result 2.13); raises
-        Degenerate for a singular H (checked by p2_mat3_inverse)."""
-        hi = _inverse(h)
-        return Conic(hi.T @ self._m @ hi)
+        Degenerate for a singular H (p2_map_conic)."""
+        h_, ph = mat3_in(h, "H")
+        out, po = mat3_out()
+        check(lib.p2_map_conic(po, ph, ptr("p2_mat3 *", self._m), tol))
+        return Conic(out)
 
-
-def _inverse(h: Any) -> np.ndarray:
-    h_, ph = mat3_in(h, "H")
-    out, po = mat3_out()
-    check(lib.p2_mat3_inverse(po, ph, DEFAULT_TOL))
-    return out
+    def map_dual(self, h: Any) -> np.ndarray:
+        """The dual conic of the image, C*' = H C* Hᵀ (result 2.14)
+        (p2_map_dual_conic)."""
+        h_, ph = mat3_in(h, "H")
+        d = conic_dual(self._m)
+        out, po = mat3_out()
+        check(lib.p2_map_dual_conic(po, ph, ptr("p2_mat3 *", d)))
+        return out

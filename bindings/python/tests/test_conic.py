@@ -69,7 +69,9 @@ def test_tangent_polar_pole_dual(rng):
         # under H: C' = H^-T C H^-1 and C*' = H C* H^T ~ adj(C')
         h = random_h(rng)
         k2 = k.map(h)
+        assert proj_dist(k2.matrix, np.linalg.inv(h).T @ k.matrix @ np.linalg.inv(h)) < 1e-13
         assert proj_dist(k2.dual(), h @ d @ h.T) < 1e-11
+        assert proj_dist(k2.dual(), k.map_dual(h)) < 1e-11
         assert k2.contains(h @ x, tol=1e-12)
 
 
@@ -206,6 +208,8 @@ def test_conic_conic():
 
 def test_immutable():
     k = Conic(CIRCLE)
+    with pytest.raises(p2.Degenerate):  # a singular H
+        k.map(np.zeros((3, 3)))
     with pytest.raises(AttributeError):
         k.foo = 1
     with pytest.raises(ValueError):

@@ -1,0 +1,416 @@
+/*
+ * map_batch.c — applying a homography to arrays of points.
+ *
+ * p2_map_points maps n inhomogeneous points (x, y) to (x', y') =
+ * (u/w, v/w), (u, v, w) = H (x, y, 1) (2.5 in inhomogeneous form, example
+ * 2.12), and reports the images at infinity; p2_map_points_h maps n
+ * homogeneous points (an AVX-512 version of it too).
+ *
+ * Every input is validated before anything is written (outputs untouched on
+ * failure, and out may be the input array), so the finiteness check is a
+ * pass of its own over the input.  That pass costs a read of the input:
+ * for arrays larger than the caches the batch moves 48 bytes a point where
+ * a memcpy moves 32, which bounds it at about 1.5 times a memcpy.  The map
+ * itself is branch-free, one reciprocal per point.  On x86-64 an AVX-512 or
+ * AVX2 version of both passes is chosen at run time; its arithmetic is the
+ * portable loop's, operation for operation (no fused multiply-add in the
+ * map, a true division), so the results are the same bit for bit on every
+ * machine (tests/map_kernels.c checks each kernel against the portable
+ * loop).
+ */
+#include <stdint.h>
+#include <string.h>
+
+#include "internal.h"
+#include "scale.h"
+
+/* Bit-for-bit results need a x + b y + c rounded after each operation:
+ * GCC does not contract in ISO C mode, clang must be told. */
+#if defined(__clang__)
+#  pragma STDC FP_CONTRACT OFF
+#endif
+
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#  define P2_X86_DISPATCH 1
+#  include <immintrin.h>
+#endif
+
+/*
+ * One point: the ideal test |w| <= tol max(|u|, |v|) (or an overflowing
+ * quotient) is the one of p2_point_is_ideal on (u, v, w).
+ */
+static size_t map_xy_portable(double *out, unsigned char *flag, const double *h,
+                              size_t n, const double *xy, double tol)
+{
+    size_t count = 0;
+    for (size_t i = 0; i < n; i++) {
+        double x = xy[2 * i], y = xy[2 * i + 1];
+        double u = h[0] * x + h[1] * y + h[2];
+        double v = h[3] * x + h[4] * y + h[5];
+        double w = h[6] * x + h[7] * y + h[8];
+        double r = 1.0 / w;
+        double ox = u * r, oy = v * r;
+        /* u and v are finite or infinite, never NaN (H is scaled to entries
+         * below 1, the inputs are finite), so fmax agrees with the vector
+         * max instructions */
+        int ideal = !(fabs(w) > tol * fmax(fabs(u), fabs(v)))
+                  || !(fabs(ox) <= DBL_MAX) || !(fabs(oy) <= DBL_MAX);
+        if (ideal)
+            ox = oy = NAN;
+        out[2 * i] = ox;
+        out[2 * i + 1] = oy;
+        if (flag)
+            flag[i] = (unsigned char)ideal;
+        count += (size_t)ideal;
+    }
+    return count;
+}
+
+static void map_xyw_portable(double *out, const double *h, size_t n, const double *p)
+{
+    for (size_t i = 0; i < n; i++) {
+        double x = p[3 * i], y = p[3 * i + 1], w = p[3 * i + 2];
+        double u = h[0] * x + h[1] * y + h[2] * w;
+        double v = h[3] * x + h[4] * y + h[5] * w;
+        double t = h[6] * x + h[7] * y + h[8] * w;
+        out[3 * i] = u;
+        out[3 * i + 1] = v;
+        out[3 * i + 2] = t;
+    }
+}
+
+#ifdef P2_X86_DISPATCH
+
+/*
+ * The finiteness check: s += a 0 is 0 while every a is finite and NaN for
+ * good once an infinity or a NaN is seen (inf 0 = NaN), two cheap
+ * operations a vector and no branch but one every block of 1024 values.
+ */
+__attribute__((target("avx2")))
+static int all_finite_avx2(const double *a, size_t m)
+{
+    const __m256d zero = _mm256_setzero_pd();
+    size_t i = 0;
+    while (i + 16 <= m) {
+        __m256d s0 = zero, s1 = zero, s2 = zero, s3 = zero;
+        size_t end = m - i > 1024 ? i + 1024 : m;
+        for (; i + 16 <= end; i += 16) {
+            s0 = _mm256_add_pd(s0, _mm256_mul_pd(_mm256_loadu_pd(a + i), zero));
+            s1 = _mm256_add_pd(s1, _mm256_mul_pd(_mm256_loadu_pd(a + i + 4), zero));
+            s2 = _mm256_add_pd(s2, _mm256_mul_pd(_mm256_loadu_pd(a + i + 8), zero));
+            s3 = _mm256_add_pd(s3, _mm256_mul_pd(_mm256_loadu_pd(a + i + 12), zero));
+        }
+        __m256d s = _mm256_add_pd(_mm256_add_pd(s0, s1), _mm256_add_pd(s2, s3));
+        if (_mm256_movemask_pd(_mm256_cmp_pd(s, s, _CMP_UNORD_Q)))
+            return 0;
+    }
+    return p2__all_finite(a + i, m - i);
+}
+
+/*
+ * Four points a step: (x0 y0 x1 y1) (x2 y2 x3 y3) become the lanes
+ * x = (x0 x2 x1 x3), y = (y0 y2 y1 y3); unpacking (x' y') back undoes it.
+ */
+__attribute__((target("avx2")))
+static size_t map_xy_avx2(double *out, unsigned char *flag, const double *h,
+                          size_t n, const double *xy, double tol)
+{
+    const __m256d h0 = _mm256_set1_pd(h[0]), h1 = _mm256_set1_pd(h[1]), h2 = _mm256_set1_pd(h[2]);
+    const __m256d h3 = _mm256_set1_pd(h[3]), h4 = _mm256_set1_pd(h[4]), h5 = _mm256_set1_pd(h[5]);
+    const __m256d h6 = _mm256_set1_pd(h[6]), h7 = _mm256_set1_pd(h[7]), h8 = _mm256_set1_pd(h[8]);
+    const __m256d abs_mask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffffLL));
+    const __m256d vtol = _mm256_set1_pd(tol), one = _mm256_set1_pd(1.0);
+    const __m256d big = _mm256_set1_pd(DBL_MAX), nan = _mm256_set1_pd(NAN);
+    size_t count = 0, i = 0;
+    for (; i + 4 <= n; i += 4) {
+        __m256d p01 = _mm256_loadu_pd(xy + 2 * i), p23 = _mm256_loadu_pd(xy + 2 * i + 4);
+        __m256d x = _mm256_unpacklo_pd(p01, p23), y = _mm256_unpackhi_pd(p01, p23);
+        __m256d u = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(h0, x), _mm256_mul_pd(h1, y)), h2);
+        __m256d v = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(h3, x), _mm256_mul_pd(h4, y)), h5);
+        __m256d w = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(h6, x), _mm256_mul_pd(h7, y)), h8);
+        __m256d r = _mm256_div_pd(one, w);
+        __m256d ox = _mm256_mul_pd(u, r), oy = _mm256_mul_pd(v, r);
+        __m256d m = _mm256_max_pd(_mm256_and_pd(u, abs_mask), _mm256_and_pd(v, abs_mask));
+        __m256d ideal = _mm256_cmp_pd(_mm256_and_pd(w, abs_mask), _mm256_mul_pd(vtol, m), _CMP_NGT_UQ);
+        ideal = _mm256_or_pd(ideal, _mm256_cmp_pd(_mm256_and_pd(ox, abs_mask), big, _CMP_NLE_UQ));
+        ideal = _mm256_or_pd(ideal, _mm256_cmp_pd(_mm256_and_pd(oy, abs_mask), big, _CMP_NLE_UQ));
+        ox = _mm256_blendv_pd(ox, nan, ideal);
+        oy = _mm256_blendv_pd(oy, nan, ideal);
+        _mm256_storeu_pd(out + 2 * i, _mm256_unpacklo_pd(ox, oy));
+        _mm256_storeu_pd(out + 2 * i + 4, _mm256_unpackhi_pd(ox, oy));
+        int bits = _mm256_movemask_pd(ideal); /* lanes hold points 0 2 1 3 */
+        if (flag) {
+            flag[i] = (unsigned char)(bits & 1);
+            flag[i + 1] = (unsigned char)((bits >> 2) & 1);
+            flag[i + 2] = (unsigned char)((bits >> 1) & 1);
+            flag[i + 3] = (unsigned char)((bits >> 3) & 1);
+        }
+        count += (size_t)((bits & 1) + ((bits >> 1) & 1) + ((bits >> 2) & 1) + ((bits >> 3) & 1));
+    }
+    return count + map_xy_portable(out + 2 * i, flag ? flag + i : NULL, h, n - i,
+                                   xy + 2 * i, tol);
+}
+
+/* The same with eight points a step: unpacking (x0 y0 .. x3 y3) and
+ * (x4 y4 .. x7 y7) within 128-bit lanes gives x = (x0 x4 x1 x5 x2 x6 x3 x7). */
+__attribute__((target("avx512f,bmi2")))
+static int all_finite_avx512(const double *a, size_t m)
+{
+    const __m512d zero = _mm512_setzero_pd();
+    size_t i = 0;
+    while (i + 32 <= m) {
+        __m512d s0 = zero, s1 = zero, s2 = zero, s3 = zero;
+        size_t end = m - i > 1024 ? i + 1024 : m;
+        for (; i + 32 <= end; i += 32) {
+            s0 = _mm512_fmadd_pd(_mm512_loadu_pd(a + i), zero, s0);
+            s1 = _mm512_fmadd_pd(_mm512_loadu_pd(a + i + 8), zero, s1);
+            s2 = _mm512_fmadd_pd(_mm512_loadu_pd(a + i + 16), zero, s2);
+            s3 = _mm512_fmadd_pd(_mm512_loadu_pd(a + i + 24), zero, s3);
+        }
+        __m512d s = _mm512_add_pd(_mm512_add_pd(s0, s1), _mm512_add_pd(s2, s3));
+        if (_mm512_cmp_pd_mask(s, s, _CMP_UNORD_Q))
+            return 0;
+    }
+    return p2__all_finite(a + i, m - i);
+}
+
+__attribute__((target("avx512f,bmi2")))
+static size_t map_xy_avx512(double *out, unsigned char *flag, const double *h,
+                            size_t n, const double *xy, double tol)
+{
+    const __m512d h0 = _mm512_set1_pd(h[0]), h1 = _mm512_set1_pd(h[1]), h2 = _mm512_set1_pd(h[2]);
+    const __m512d h3 = _mm512_set1_pd(h[3]), h4 = _mm512_set1_pd(h[4]), h5 = _mm512_set1_pd(h[5]);
+    const __m512d h6 = _mm512_set1_pd(h[6]), h7 = _mm512_set1_pd(h[7]), h8 = _mm512_set1_pd(h[8]);
+    const __m512d vtol = _mm512_set1_pd(tol), one = _mm512_set1_pd(1.0);
+    const __m512d big = _mm512_set1_pd(DBL_MAX), nan = _mm512_set1_pd(NAN);
+    size_t count = 0, i = 0;
+    for (; i + 8 <= n; i += 8) {
+        __m512d pa = _mm512_loadu_pd(xy + 2 * i), pb = _mm512_loadu_pd(xy + 2 * i + 8);
+        __m512d x = _mm512_unpacklo_pd(pa, pb), y = _mm512_unpackhi_pd(pa, pb);
+        __m512d u = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(h0, x), _mm512_mul_pd(h1, y)), h2);
+        __m512d v = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(h3, x), _mm512_mul_pd(h4, y)), h5);
+        __m512d w = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(h6, x), _mm512_mul_pd(h7, y)), h8);
+        __m512d r = _mm512_div_pd(one, w);
+        __m512d ox = _mm512_mul_pd(u, r), oy = _mm512_mul_pd(v, r);
+        __m512d m = _mm512_max_pd(_mm512_abs_pd(u), _mm512_abs_pd(v));
+        __mmask8 ideal = _mm512_cmp_pd_mask(_mm512_abs_pd(w), _mm512_mul_pd(vtol, m), _CMP_NGT_UQ)
+                       | _mm512_cmp_pd_mask(_mm512_abs_pd(ox), big, _CMP_NLE_UQ)
+                       | _mm512_cmp_pd_mask(_mm512_abs_pd(oy), big, _CMP_NLE_UQ);
+        ox = _mm512_mask_mov_pd(ox, ideal, nan);
+        oy = _mm512_mask_mov_pd(oy, ideal, nan);
+        _mm512_storeu_pd(out + 2 * i, _mm512_unpacklo_pd(ox, oy));
+        _mm512_storeu_pd(out + 2 * i + 8, _mm512_unpackhi_pd(ox, oy));
+        unsigned bits = ideal; /* lane 2k holds point k, lane 2k + 1 point k + 4 */
+        if (flag) {
+            unsigned in_order = _pext_u32(bits, 0x55) | (_pext_u32(bits, 0xAA) << 4);
+            uint64_t bytes = _pdep_u64(in_order, 0x0101010101010101ull);
+            memcpy(flag + i, &bytes, 8);
+        }
+        count += (size_t)__builtin_popcount(bits);
+    }
+    return count + map_xy_portable(out + 2 * i, flag ? flag + i : NULL, h, n - i,
+                                   xy + 2 * i, tol);
+}
+
+/*
+ * (n, 3) rows, eight points (24 doubles, three vectors a, b, c) a step:
+ * lane l of output vector j is coordinate k = (8j + l) mod 3 of point
+ * (8j + l) / 3, so it needs that point's x, y, w (gathered by permutes) and
+ * row k of H (constant vectors).
+ */
+__attribute__((target("avx512f")))
+static void map_xyw_avx512(double *out, const double *h, size_t n, const double *p)
+{
+    static const int64_t ix[3][8] = {{0, 0, 0, 3, 3, 3, 6, 6},    /* a */
+                                     {6, 9, 9, 9, 12, 12, 12, 15}, /* a:b */
+                                     {7, 7, 10, 10, 10, 13, 13, 13}}; /* b:c */
+    static const int64_t iy[3][8] = {{1, 1, 1, 4, 4, 4, 7, 7},    /* a */
+                                     {0, 2, 2, 2, 5, 5, 5, 8},    /* b:c, lane 0 from a */
+                                     {0, 0, 3, 3, 3, 6, 6, 6}};   /* c */
+    static const int64_t iw[3][8] = {{2, 2, 2, 5, 5, 5, 8, 8},    /* a:b */
+                                     {0, 3, 3, 3, 6, 6, 6, 9},    /* b:c */
+                                     {1, 1, 4, 4, 4, 7, 7, 7}};   /* c */
+    double lane[3][3][8];
+    for (int j = 0; j < 3; j++)
+        for (int col = 0; col < 3; col++)
+            for (int l = 0; l < 8; l++)
+                lane[j][col][l] = h[3 * ((8 * j + l) % 3) + col];
+    const __m512d c00 = _mm512_loadu_pd(lane[0][0]), c01 = _mm512_loadu_pd(lane[0][1]);
+    const __m512d c02 = _mm512_loadu_pd(lane[0][2]), c10 = _mm512_loadu_pd(lane[1][0]);
+    const __m512d c11 = _mm512_loadu_pd(lane[1][1]), c12 = _mm512_loadu_pd(lane[1][2]);
+    const __m512d c20 = _mm512_loadu_pd(lane[2][0]), c21 = _mm512_loadu_pd(lane[2][1]);
+    const __m512d c22 = _mm512_loadu_pd(lane[2][2]);
+    const __m512i x0 = _mm512_loadu_si512((const void *)ix[0]);
+    const __m512i x1 = _mm512_loadu_si512((const void *)ix[1]);
+    const __m512i x2 = _mm512_loadu_si512((const void *)ix[2]);
+    const __m512i y0 = _mm512_loadu_si512((const void *)iy[0]);
+    const __m512i y1 = _mm512_loadu_si512((const void *)iy[1]);
+    const __m512i y2 = _mm512_loadu_si512((const void *)iy[2]);
+    const __m512i w0 = _mm512_loadu_si512((const void *)iw[0]);
+    const __m512i w1 = _mm512_loadu_si512((const void *)iw[1]);
+    const __m512i w2 = _mm512_loadu_si512((const void *)iw[2]);
+    const __m512i seven = _mm512_set1_epi64(7);
+    size_t i = 0;
+#define P2_ROW3(c0, c1, c2, x, y, w) \
+    _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(c0, x), _mm512_mul_pd(c1, y)), _mm512_mul_pd(c2, w))
+    for (; i + 8 <= n; i += 8) {
+        const double *q = p + 3 * i;
+        __m512d a = _mm512_loadu_pd(q), b = _mm512_loadu_pd(q + 8), c = _mm512_loadu_pd(q + 16);
+        __m512d r0 = P2_ROW3(c00, c01, c02, _mm512_permutexvar_pd(x0, a),
+                             _mm512_permutexvar_pd(y0, a), _mm512_permutex2var_pd(a, w0, b));
+        __m512d yb = _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(b, y1, c), 1, seven, a);
+        __m512d r1 = P2_ROW3(c10, c11, c12, _mm512_permutex2var_pd(a, x1, b), yb,
+                             _mm512_permutex2var_pd(b, w1, c));
+        __m512d r2 = P2_ROW3(c20, c21, c22, _mm512_permutex2var_pd(b, x2, c),
+                             _mm512_permutexvar_pd(y2, c), _mm512_permutexvar_pd(w2, c));
+        _mm512_storeu_pd(out + 3 * i, r0);
+        _mm512_storeu_pd(out + 3 * i + 8, r1);
+        _mm512_storeu_pd(out + 3 * i + 16, r2);
+    }
+#undef P2_ROW3
+    map_xyw_portable(out + 3 * i, h, n - i, p + 3 * i);
+}
+
+static int have_avx512(void)
+{
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("bmi2");
+}
+
+static int have_avx2(void)
+{
+    return __builtin_cpu_supports("avx2");
+}
+
+#endif /* P2_X86_DISPATCH */
+
+static int inputs_finite(const double *a, size_t m)
+{
+#ifdef P2_X86_DISPATCH
+    if (have_avx512())
+        return all_finite_avx512(a, m);
+    if (have_avx2())
+        return all_finite_avx2(a, m);
+#endif
+    return p2__all_finite(a, m);
+}
+
+/* H scaled by a power of two into row-major h[9]: exact, and the quotients
+ * u/w, v/w are unchanged bit for bit, but no product overflows. */
+static int scaled_h(double h[9], const p2_mat3 *hm)
+{
+    if (p2__maxabs(&hm->m[0][0], 9) == 0.0)
+        return P2_EDEGENERATE;
+    p2__scale_down(h, &hm->m[0][0], 9, p2__exponent(&hm->m[0][0], 9));
+    return P2_OK;
+}
+
+/*
+ * For tests/map_kernels.c only (hidden, reached through the static
+ * archive): run one kernel, 0 the portable loop, 1 AVX2, 2 AVX-512, on a
+ * scaled h[9]; the number of ideal images, or -1 when this processor (or
+ * build) lacks the kernel.
+ */
+long p2__map_xy_kernel(int kernel, double *out, unsigned char *flag, const double *h,
+                       size_t n, const double *xy, double tol);
+long p2__map_xy_kernel(int kernel, double *out, unsigned char *flag, const double *h,
+                       size_t n, const double *xy, double tol)
+{
+    switch (kernel) {
+    case 0:
+        return (long)map_xy_portable(out, flag, h, n, xy, tol);
+#ifdef P2_X86_DISPATCH
+    case 1:
+        return have_avx2() ? (long)map_xy_avx2(out, flag, h, n, xy, tol) : -1;
+    case 2:
+        return have_avx512() ? (long)map_xy_avx512(out, flag, h, n, xy, tol) : -1;
+#endif
+    default:
+        return -1;
+    }
+}
+
+/* For tests/map_kernels.c: the (n, 3) map of one kernel (0 portable,
+ * 2 AVX-512); 0, or -1 when the kernel is not available. */
+int p2__map_xyw_kernel(int kernel, double *out, const double *h, size_t n, const double *p);
+int p2__map_xyw_kernel(int kernel, double *out, const double *h, size_t n, const double *p)
+{
+    switch (kernel) {
+    case 0:
+        map_xyw_portable(out, h, n, p);
+        return 0;
+#ifdef P2_X86_DISPATCH
+    case 2:
+        if (!have_avx512())
+            return -1;
+        map_xyw_avx512(out, h, n, p);
+        return 0;
+#endif
+    default:
+        return -1;
+    }
+}
+
+/* For tests/map_kernels.c: the finiteness check of one kernel; 1 all
+ * finite, 0 not, -1 kernel not available. */
+int p2__all_finite_kernel(int kernel, const double *a, size_t m);
+int p2__all_finite_kernel(int kernel, const double *a, size_t m)
+{
+    switch (kernel) {
+    case 0:
+        return p2__all_finite(a, m);
+#ifdef P2_X86_DISPATCH
+    case 1:
+        return have_avx2() ? all_finite_avx2(a, m) : -1;
+    case 2:
+        return have_avx512() ? all_finite_avx512(a, m) : -1;
+#endif
+    default:
+        return -1;
+    }
+}
+
+P2_API int p2_map_points(double *out, size_t *n_ideal, unsigned char *ideal,
+                         const p2_mat3 *h, size_t n, const double *xy, double tol)
+{
+    P2_REQUIRE(n_ideal && h);
+    P2_REQUIRE(n == 0 || (out && xy));
+    P2_REQUIRE(n <= SIZE_MAX / (2 * sizeof(double)));
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(h->m, 9);
+    if (!inputs_finite(xy, 2 * n))
+        return P2_ENONFINITE;
+    double hs[9];
+    int rc = scaled_h(hs, h);
+    if (rc != P2_OK)
+        return rc;
+    size_t count;
+#ifdef P2_X86_DISPATCH
+    if (have_avx512())
+        count = map_xy_avx512(out, ideal, hs, n, xy, tol);
+    else if (have_avx2())
+        count = map_xy_avx2(out, ideal, hs, n, xy, tol);
+    else
+#endif
+        count = map_xy_portable(out, ideal, hs, n, xy, tol);
+    *n_ideal = count;
+    return P2_OK;
+}
+
+P2_API int p2_map_points_h(double *out, const p2_mat3 *h, size_t n, const double *xyw)
+{
+    P2_REQUIRE(h);
+    P2_REQUIRE(n == 0 || (out && xyw));
+    P2_REQUIRE(n <= SIZE_MAX / (3 * sizeof(double)));
+    P2_REQUIRE_FINITE(h->m, 9);
+    if (!inputs_finite(xyw, 3 * n))
+        return P2_ENONFINITE;
+    if (p2__maxabs(&h->m[0][0], 9) == 0.0)
+        return P2_EDEGENERATE;
+#ifdef P2_X86_DISPATCH
+    if (have_avx512())
+        map_xyw_avx512(out, &h->m[0][0], n, xyw);
+    else
+#endif
+        map_xyw_portable(out, &h->m[0][0], n, xyw);
+    return P2_OK;
+}
