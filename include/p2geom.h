@@ -102,6 +102,53 @@ P2_API P2_NODISCARD int p2_mat3_mul_vec(p2_vec3 *out, const p2_mat3 *a, const p2
 
 /* ---- residuals and refinement (residual.c, refine.c) --------------- */
 
+/* The error of a correspondence x <-> x' under H (p2_residuals(3)). */
+enum p2_metric {
+    P2_METRIC_ALGEBRAIC = 0,    /* |first two rows of x' x (H/|H|_F) x| (DLT) */
+    P2_METRIC_TRANSFER = 1,     /* d(x', H x) */
+    P2_METRIC_SYMMETRIC = 2,    /* sqrt(d(x, H^-1 x')^2 + d(x', H x)^2) */
+    P2_METRIC_SAMPSON = 3,      /* first-order geometric error, both images */
+    P2_METRIC_REPROJECTION = 4  /* sqrt(d(x, xhat)^2 + d(x', H xhat)^2) */
+};
+
+/* The cost a refinement minimises, i.e. the noise model (p2_homography_refine(3)). */
+enum p2_cost {
+    P2_COST_NONE = 0,      /* no refinement: the DLT alone (estimate only) */
+    P2_COST_TRANSFER = 1,  /* noise in the second image only: ML exactly */
+    P2_COST_SAMPSON = 2,   /* noise in both images: ML to first order */
+    P2_COST_GOLD = 3       /* noise in both images: ML, corrected points too */
+};
+
+/* Why a refinement stopped (p2_refine_info.stop). */
+enum p2_stop {
+    P2_STOP_NONE = 0,      /* no iteration ran (P2_COST_NONE) */
+    P2_STOP_FTOL = 1,      /* relative decrease of the cost below ftol */
+    P2_STOP_XTOL = 2,      /* relative step below xtol */
+    P2_STOP_ZERO = 3,      /* the cost is zero: exact data */
+    P2_STOP_STALLED = 4,   /* no step decreases the cost in double precision */
+    P2_STOP_MAXITER = 5    /* the iteration cap was reached: not converged */
+};
+
+typedef struct p2_refine_options {
+    size_t size;       /* sizeof(p2_refine_options) */
+    int max_iter;      /* iteration cap, >= 1 (0: default 100) */
+    double ftol;       /* relative decrease to stop at, >= 0 (default 1e-10) */
+    double xtol;       /* relative step to stop at, >= 0 (default 1e-12) */
+} p2_refine_options;
+
+typedef struct p2_refine_info {
+    size_t size;          /* sizeof(p2_refine_info), set by the caller */
+    int iterations;       /* accepted and rejected steps taken */
+    int stop;             /* an enum p2_stop */
+    int converged;        /* 1 unless stop is P2_STOP_MAXITER */
+    double initial_rms;   /* RMS residual of the start, in the cost's metric */
+    double final_rms;     /* RMS residual of the result */
+} p2_refine_info;
+
+P2_API P2_NODISCARD int p2_residuals(double *rms, double *per_point, const p2_mat3 *h, size_t n, const double *src, const double *dst, const double *src_hat, int metric);
+P2_API P2_NODISCARD int p2_homography_refine_work_size(size_t *bytes, size_t n, int cost);
+P2_API P2_NODISCARD int p2_homography_refine(p2_mat3 *h, double *src_hat, p2_refine_info *info, const p2_mat3 *h0, size_t n, const double *src, const double *dst, int cost, const p2_refine_options *opt, void *work, size_t work_size);
+
 /* P2_CDEF_END */
 
 #ifdef __cplusplus

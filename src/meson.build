@@ -1,5 +1,8 @@
 p2geom_sources = files(
   'mat3.c',
+  'refine.c',
+  'refine_lm.c',
+  'residual.c',
   'status.c',
 )
 

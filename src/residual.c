@@ -1,0 +1,106 @@
+/* residual.c — the error of correspondences under a homography. */
+#include <string.h>
+
+#include "residual.h"
+
+/* Squared distance from (u, v) to the image (a/c, b/c) of a mapped point. */
+static double dist2(const double hx[3], double u, double v)
+{
+    double du = hx[0] / hx[2] - u, dv = hx[1] / hx[2] - v;
+    return du * du + dv * dv;
+}
+
+/*
+ * The squared residual of correspondence i, or -1 when a point it needs
+ * is mapped to infinity.  hn is H / |H|_F, adj = adj(H) maps the second
+ * image back (adj(H) = det(H) H^-1 is H^-1 as a map of P^2).
+ */
+static double residual2(int metric, const double hn[9], const double adj[9],
+                        const double *s, const double *d, const double *shat)
+{
+    double x = s[0], y = s[1], u = d[0], v = d[1], hx[3], back[3], e[2], r2;
+    switch (metric) {
+    case P2_METRIC_ALGEBRAIC:
+        p2__algebraic(e, NULL, hn, x, y, u, v);
+        return e[0] * e[0] + e[1] * e[1];
+    case P2_METRIC_TRANSFER:
+        p2__map_xy(hx, hn, x, y);
+        return p2__is_ideal(hx[2], hn + 6, x, y) ? -1.0 : dist2(hx, u, v);
+    case P2_METRIC_SYMMETRIC:
+        p2__map_xy(hx, hn, x, y);
+        p2__map_xy(back, adj, u, v);
+        if (p2__is_ideal(hx[2], hn + 6, x, y) || p2__is_ideal(back[2], adj + 6, u, v))
+            return -1.0;
+        return dist2(hx, u, v) + dist2(back, x, y);
+    case P2_METRIC_SAMPSON:
+        p2__map_xy(hx, hn, x, y);
+        if (p2__is_ideal(hx[2], hn + 6, x, y))
+            return -1.0;
+        r2 = p2__sampson2(hn, x, y, u, v);
+        return r2;
+    default: /* P2_METRIC_REPROJECTION */
+        p2__map_xy(hx, hn, shat[0], shat[1]);
+        if (p2__is_ideal(hx[2], hn + 6, shat[0], shat[1]))
+            return -1.0;
+        return (shat[0] - x) * (shat[0] - x) + (shat[1] - y) * (shat[1] - y)
+             + dist2(hx, u, v);
+    }
+}
+
+/* adj(H), row-major: the cofactors transposed, so that H adj(H) = det(H) I. */
+static void adjugate9(double adj[9], const double h[9])
+{
+    for (int i = 0; i < 3; i++) {
+        int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+        for (int j = 0; j < 3; j++) {
+            int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+            adj[3 * j + i] = h[3 * i1 + j1] * h[3 * i2 + j2] - h[3 * i1 + j2] * h[3 * i2 + j1];
+        }
+    }
+}
+
+P2_API int p2_residuals(double *rms, double *per_point, const p2_mat3 *h, size_t n,
+                        const double *src, const double *dst, const double *src_hat,
+                        int metric)
+{
+    P2_REQUIRE(rms && h && src && dst && n >= 1);
+    P2_REQUIRE(metric >= P2_METRIC_ALGEBRAIC && metric <= P2_METRIC_REPROJECTION);
+    P2_REQUIRE(metric != P2_METRIC_REPROJECTION || src_hat);
+    P2_REQUIRE(n <= ((size_t)-1) / (2 * sizeof(double)));
+    P2_REQUIRE_FINITE(h->m, 9);
+    P2_REQUIRE_FINITE(src, 2 * n);
+    P2_REQUIRE_FINITE(dst, 2 * n);
+    if (metric == P2_METRIC_REPROJECTION)
+        P2_REQUIRE_FINITE(src_hat, 2 * n);
+
+    /* every metric is a property of H as a point of P^8: work with H/|H|_F */
+    double norm = p2__norm(&h->m[0][0], 9), hn[9], adj[9];
+    if (norm == 0.0)
+        return P2_EDEGENERATE;
+    for (int k = 0; k < 9; k++)
+        hn[k] = h->m[k / 3][k % 3] / norm;
+    adjugate9(adj, hn);
+    if (metric == P2_METRIC_SYMMETRIC) {
+        /* H^-1 must exist: 3^(3/2) |det| / |H|_F^3 (= |det hn| scaled) is
+         * 1/cond-like and zero to rounding means singular (p2_mat3_inverse) */
+        double det = hn[0] * adj[0] + hn[1] * adj[3] + hn[2] * adj[6];
+        if (!(fabs(det) * 3.0 * sqrt(3.0) > 16.0 * DBL_EPSILON))
+            return P2_EDEGENERATE;
+    }
+
+    /* two passes, so that per_point is written only on success */
+    double sum = 0.0;
+    for (size_t i = 0; i < n; i++) {
+        double r2 = residual2(metric, hn, adj, src + 2 * i, dst + 2 * i,
+                              src_hat ? src_hat + 2 * i : NULL);
+        if (r2 < 0.0)
+            return P2_EIDEAL;
+        sum += r2;
+    }
+    if (per_point)
+        for (size_t i = 0; i < n; i++)
+            per_point[i] = sqrt(residual2(metric, hn, adj, src + 2 * i, dst + 2 * i,
+                                          src_hat ? src_hat + 2 * i : NULL));
+    *rms = sqrt(sum / (double)n);
+    return P2_OK;
+}

@@ -1,0 +1,79 @@
+/*
+ * residual.h — private per-correspondence error kernels shared by
+ * residual.c (the public metrics) and refine.c (the costs it minimises).
+ * Nothing here is part of the ABI.
+ *
+ * A correspondence is x = (x, y, 1) in the first image and x' = (u, v, 1)
+ * in the second; H x = (a, b, c).
+ */
+#ifndef P2_RESIDUAL_H
+#define P2_RESIDUAL_H
+
+#include <float.h>
+
+#include "internal.h"
+
+/*
+ * Whether the third coordinate c of a mapped point is zero to rounding:
+ * c = h31 x + h32 y + h33 is computed with an error of a few ulps of
+ * |h31 x| + |h32 y| + |h33|, so below that bound its sign and size mean
+ * nothing and the image is (numerically) a point at infinity.  The test is
+ * invariant under H -> kH and needs no tolerance of the caller's.
+ */
+static inline int p2__is_ideal(double c, const double row3[3], double x, double y)
+{
+    double bound = fabs(row3[0] * x) + fabs(row3[1] * y) + fabs(row3[2]);
+    return !(fabs(c) > 8.0 * DBL_EPSILON * bound);
+}
+
+/* (a, b, c) = H (x, y, 1)  (2.5) */
+static inline void p2__map_xy(double out[3], const double h[9], double x, double y)
+{
+    out[0] = h[0] * x + h[1] * y + h[2];
+    out[1] = h[3] * x + h[4] * y + h[5];
+    out[2] = h[6] * x + h[7] * y + h[8];
+}
+
+/*
+ * The algebraic error of the DLT: the first two rows of x' x H x,
+ *     e1 = v c - b,   e2 = a - u c,
+ * and the Jacobian J of (e1, e2) with respect to (x, y, u, v), whose
+ * Gram matrix M = J J^T weighs the Sampson error.
+ */
+static inline void p2__algebraic(double e[2], double m[3], const double h[9],
+                                 double x, double y, double u, double v)
+{
+    double hx[3];
+    p2__map_xy(hx, h, x, y);
+    e[0] = v * hx[2] - hx[1];
+    e[1] = hx[0] - u * hx[2];
+    if (m) {
+        /* J = [ v h31 - h21   v h32 - h22   0   c ]
+         *     [ h11 - u h31   h12 - u h32  -c   0 ]   */
+        double j11 = v * h[6] - h[3], j12 = v * h[7] - h[4];
+        double j21 = h[0] - u * h[6], j22 = h[1] - u * h[7];
+        double c2 = hx[2] * hx[2];
+        m[0] = j11 * j11 + j12 * j12 + c2;
+        m[1] = j11 * j21 + j12 * j22;
+        m[2] = j21 * j21 + j22 * j22 + c2;
+    }
+}
+
+/*
+ * The squared Sampson error e^T (J J^T)^-1 e, the squared distance from
+ * (x, y, u, v) to the first-order approximation of the variety of
+ * correspondences of H.  Returns a negative number when J J^T is singular
+ * (this happens only when H x is ideal: det(J J^T) >= c^4).
+ */
+static inline double p2__sampson2(const double h[9], double x, double y, double u, double v)
+{
+    double e[2], m[3];
+    p2__algebraic(e, m, h, x, y, u, v);
+    double det = m[0] * m[2] - m[1] * m[1];
+    if (!(det > 0.0))
+        return -1.0;
+    /* e^T M^-1 e with M^-1 = [m22 -m12; -m12 m11] / det */
+    return (m[2] * e[0] * e[0] - 2.0 * m[1] * e[0] * e[1] + m[0] * e[1] * e[1]) / det;
+}
+
+#endif /* P2_RESIDUAL_H */
