@@ -100,6 +100,32 @@ P2_API P2_NODISCARD int p2_mat3_mul_vec(p2_vec3 *out, const p2_mat3 *a, const p2
 
 /* ---- conditioning and estimation (normalize.c, estimate*.c) -------- */
 
+/*
+ * What a linear estimator says about its fit: the singular values of the
+ * conditioned design matrix.  The caller sets size = sizeof(p2_dlt_info).
+ */
+typedef struct p2_dlt_info {
+    size_t size;        /* sizeof(p2_dlt_info), set by the caller */
+    double sigma_min;   /* smallest singular value of the conditioned system */
+    double sigma_next;  /* the second smallest: sigma_min / sigma_next says */
+                        /* how well the data determine the estimate         */
+    double sigma_max;   /* the largest */
+    int rank;           /* singular values > tol * sigma_max: the number of  */
+                        /* unknowns minus 1 for exact data, all of them with */
+                        /* noise; less gives P2_EDEGENERATE                  */
+} p2_dlt_info;
+
+/* Orientation of a similarity or an isometry (the sign of det of its 2x2 part). */
+enum p2_orientation {
+    P2_ORIENT_PRESERVE = 0, /* a rotation: det R = +1 */
+    P2_ORIENT_REVERSE = 1,  /* a reflection: det R = -1 */
+    P2_ORIENT_BEST = 2      /* whichever fits the data better */
+};
+
+P2_API P2_NODISCARD int p2_normalize_points(p2_mat3 *t, size_t n, const double *xy, const double *w);
+P2_API P2_NODISCARD int p2_homography_4pt(p2_mat3 *h, const double *src, const double *dst, double tol);
+P2_API P2_NODISCARD int p2_homography_dlt(p2_mat3 *h, p2_dlt_info *info, size_t n, const double *src, const double *dst, const double *w, double tol);
+
 /* ---- residuals and refinement (residual.c, refine.c) --------------- */
 
 /* P2_CDEF_END */

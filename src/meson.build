@@ -1,6 +1,10 @@
 p2geom_sources = files(
+  'estimate.c',
   'mat3.c',
+  'normalize.c',
+  'qr.c',
   'status.c',
+  'svd.c',
 )
 
 map_file = files('libp2geom.map')

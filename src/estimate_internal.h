@@ -1,0 +1,52 @@
+/*
+ * estimate_internal.h — helpers shared by the estimators (normalize.c,
+ * estimate*.c).  Private: nothing here is part of the ABI.
+ */
+#ifndef P2_ESTIMATE_INTERNAL_H
+#define P2_ESTIMATE_INTERNAL_H
+
+#include <stddef.h>
+
+#include "p2geom.h"
+
+/*
+ * Hartley conditioning of n points (x, y interleaved) with optional weights
+ * w (NULL: all 1; the caller has checked them finite and >= 0): the
+ * weighted centroid (cx, cy) and the scale s that brings the weighted mean
+ * distance to the centroid to sqrt(2), so that the conditioned point is
+ * s (x - c).  P2_EDEGENERATE when the points with positive weight coincide
+ * (exactly, or to rounding: spread <= 8 eps |c|).
+ */
+int p2__condition(double *cx, double *cy, double *s,
+                  size_t n, const double *xy, const double *w);
+
+/* The same for n scalars of P^1, the mean distance brought to 1. */
+int p2__condition1(double *c, double *s, size_t n, const double *x, const double *w);
+
+/* P2_EINVAL if a weight is negative, P2_ENONFINITE if one is NaN or Inf. */
+int p2__check_weights(size_t n, const double *w);
+
+/*
+ * h = Td^-1 hc Ts for the similarities Ts: x -> s (x - c) and Td: x' -> s' (x' - c'),
+ * normalised to unit Frobenius norm with the sign rule of p2_mat3_normalize.
+ */
+int p2__denormalize(p2_mat3 *h, const p2_mat3 *hc,
+                    double cx, double cy, double s,
+                    double dcx, double dcy, double ds);
+
+/* 3^(3/2) |det a| / |a|_F^3, in [0, 1]: 0 for a singular a (see p2_mat3_inverse). */
+double p2__det_ratio(const p2_mat3 *a);
+
+/*
+ * The common end of the homography DLTs (estimate.c): sv the 9 singular
+ * values of the conditioned system, v the vector of the smallest; checks
+ * the rank and the conditioned H, denormalises, fills info.
+ */
+int p2__dlt_finish(p2_mat3 *h, p2_dlt_info *info, const double *sv, const double *v,
+                   int unknowns, double tol,
+                   double cx, double cy, double s, double dcx, double dcy, double ds);
+
+/* The info struct of version 1.0 ends with its member rank. */
+#define P2_DLT_INFO_V1_SIZE (offsetof(p2_dlt_info, rank) + sizeof(int))
+
+#endif
