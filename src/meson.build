@@ -1,9 +1,13 @@
 p2geom_sources = files(
+  'estimate.c',
   'mat3.c',
+  'normalize.c',
+  'qr.c',
   'refine.c',
   'refine_lm.c',
   'residual.c',
   'status.c',
+  'svd.c',
 )
 
 map_file = files('libp2geom.map')
