@@ -174,6 +174,7 @@ typedef struct p2_refine_info {
 P2_API P2_NODISCARD int p2_residuals(double *rms, double *per_point, const p2_mat3 *h, size_t n, const double *src, const double *dst, const double *src_hat, int metric);
 P2_API P2_NODISCARD int p2_homography_refine_work_size(size_t *bytes, size_t n, int cost);
 P2_API P2_NODISCARD int p2_homography_refine(p2_mat3 *h, double *src_hat, p2_refine_info *info, const p2_mat3 *h0, size_t n, const double *src, const double *dst, int cost, const p2_refine_options *opt, void *work, size_t work_size);
+P2_API P2_NODISCARD int p2_homography_estimate(p2_mat3 *h, double *src_hat, p2_refine_info *info, size_t n, const double *src, const double *dst, int cost, const p2_refine_options *opt, double tol, void *work, size_t work_size);
 
 /* P2_CDEF_END */
 

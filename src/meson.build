@@ -1,5 +1,6 @@
 p2geom_sources = files(
   'estimate.c',
+  'estimate_ml.c',
   'mat3.c',
   'normalize.c',
   'qr.c',

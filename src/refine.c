@@ -423,9 +423,78 @@ reject:
 P2_API int p2_homography_refine_work_size(size_t *bytes, size_t n, int cost)
 {
     P2_REQUIRE(bytes && n >= 4);
-    P2_REQUIRE(cost >= P2_COST_TRANSFER && cost <= P2_COST_GOLD);
+    P2_REQUIRE(cost >= P2_COST_NONE && cost <= P2_COST_GOLD);
     P2_REQUIRE(n <= SIZE_MAX / (4 * sizeof(double)));
     *bytes = cost == P2_COST_GOLD ? 4 * n * sizeof(double) : 0;
+    return P2_OK;
+}
+
+/* The refinement proper, once the arguments are checked and the
+ * workspace (4 n doubles for the gold standard, else none) is in buf. */
+static int refine(p2_mat3 *h, double *src_hat, p2_refine_info *info, const p2_mat3 *h0,
+                  size_t n, const double *src, const double *dst, int cost, int max_iter,
+                  double ftol, double xtol, double *buf)
+{
+    P2_REQUIRE_FINITE(h0->m, 9);
+    P2_REQUIRE_FINITE(src, 2 * n);
+    P2_REQUIRE_FINITE(dst, 2 * n);
+
+    struct problem p = {n, src, dst, {{0, 0}, {0, 0}, 0, 0, 0}, cost};
+    int rc = make_frame(&p.f, n, src, dst, cost != P2_COST_TRANSFER);
+    if (rc != P2_OK)
+        return rc;
+    double hn[9], q[4];
+    memcpy(hn, h0->m, sizeof hn);
+    p2__frame_apply(hn, hn, &p.f, 0);
+    if (!unit(hn))
+        return P2_EDEGENERATE;
+
+    /* the gold standard starts from the first-order corrected points */
+    double *xhat = buf, *trial = buf ? buf + 2 * n : NULL;
+    if (buf)
+        for (size_t i = 0; i < n; i++) {
+            cond_point(q, &p, i);
+            sampson_correct(xhat + 2 * i, hn, q);
+        }
+    if (!isfinite(eval_cost(hn, &p, xhat)))
+        return P2_EIDEAL;
+
+    struct lm_result res;
+    levenberg_marquardt(&res, hn, &xhat, &trial, &p, max_iter, ftol, xtol);
+
+    double hb[9];
+    p2_mat3 out;
+    p2__frame_apply(hb, hn, &p.f, 1);
+    memcpy(out.m, hb, sizeof hb);
+    rc = p2_mat3_normalize(&out, &out);
+    if (rc != P2_OK)
+        return rc;
+    if (src_hat)
+        for (size_t i = 0; i < n; i++) {
+            double c[2];
+            if (cost == P2_COST_GOLD) {
+                c[0] = xhat[2 * i];
+                c[1] = xhat[2 * i + 1];
+            } else if (cost == P2_COST_SAMPSON) {
+                cond_point(q, &p, i);
+                sampson_correct(c, hn, q);
+            } else {
+                src_hat[2 * i] = src[2 * i];
+                src_hat[2 * i + 1] = src[2 * i + 1];
+                continue;
+            }
+            src_hat[2 * i] = p.f.c1[0] + c[0] / p.f.s1;
+            src_hat[2 * i + 1] = p.f.c1[1] + c[1] / p.f.s1;
+        }
+    *h = out;
+    if (info) {
+        double k = 1.0 / (p.f.cost_scale * sqrt((double)n));
+        info->iterations = res.iterations;
+        info->stop = res.stop;
+        info->converged = res.stop != P2_STOP_MAXITER;
+        info->initial_rms = sqrt(res.cost0) * k;
+        info->final_rms = sqrt(res.cost) * k;
+    }
     return P2_OK;
 }
 
@@ -435,7 +504,7 @@ P2_API int p2_homography_refine(p2_mat3 *h, double *src_hat, p2_refine_info *inf
                                 void *work, size_t work_size)
 {
     size_t need;
-    P2_REQUIRE(h && h0 && src && dst);
+    P2_REQUIRE(h && h0 && src && dst && cost != P2_COST_NONE);
     int rc = p2_homography_refine_work_size(&need, n, cost);
     if (rc != P2_OK)
         return rc;
@@ -454,76 +523,14 @@ P2_API int p2_homography_refine(p2_mat3 *h, double *src_hat, p2_refine_info *inf
             xtol = opt->xtol;
     }
     P2_REQUIRE(!work || work_size >= need);
-    P2_REQUIRE_FINITE(h0->m, 9);
-    P2_REQUIRE_FINITE(src, 2 * n);
-    P2_REQUIRE_FINITE(dst, 2 * n);
-
-    struct problem p = {n, src, dst, {{0, 0}, {0, 0}, 0, 0, 0}, cost};
-    rc = make_frame(&p.f, n, src, dst, cost != P2_COST_TRANSFER);
-    if (rc != P2_OK)
-        return rc;
-    double hn[9];
-    memcpy(hn, h0->m, sizeof hn);
-    p2__frame_apply(hn, hn, &p.f, 0);
-    if (!unit(hn))
-        return P2_EDEGENERATE;
-
-    double *buf = NULL, *xhat = NULL, *trial = NULL, q[4];
+    double *buf = NULL;
     if (need > 0) {
         buf = work ? (double *)work : malloc(need);
         if (!buf)
             return P2_ENOMEM;
-        xhat = buf;
-        trial = buf + 2 * n;
-        for (size_t i = 0; i < n; i++) {
-            cond_point(q, &p, i);
-            sampson_correct(xhat + 2 * i, hn, q);
-        }
     }
-    if (!isfinite(eval_cost(hn, &p, xhat))) {
-        if (!work)
-            free(buf);
-        return P2_EIDEAL;
-    }
-
-    struct lm_result res;
-    levenberg_marquardt(&res, hn, &xhat, &trial, &p, max_iter, ftol, xtol);
-
-    double hb[9];
-    p2_mat3 out;
-    p2__frame_apply(hb, hn, &p.f, 1);
-    memcpy(&out.m[0][0], hb, sizeof hb);
-    rc = p2_mat3_normalize(&out, &out);
-    if (rc == P2_OK && src_hat) {
-        for (size_t i = 0; i < n; i++) {
-            double c[2];
-            if (cost == P2_COST_GOLD) {
-                c[0] = xhat[2 * i];
-                c[1] = xhat[2 * i + 1];
-            } else if (cost == P2_COST_SAMPSON) {
-                cond_point(q, &p, i);
-                sampson_correct(c, hn, q);
-            } else {
-                src_hat[2 * i] = src[2 * i];
-                src_hat[2 * i + 1] = src[2 * i + 1];
-                continue;
-            }
-            src_hat[2 * i] = p.f.c1[0] + c[0] / p.f.s1;
-            src_hat[2 * i + 1] = p.f.c1[1] + c[1] / p.f.s1;
-        }
-    }
+    rc = refine(h, src_hat, info, h0, n, src, dst, cost, max_iter, ftol, xtol, buf);
     if (!work)
         free(buf);
-    if (rc != P2_OK)
-        return rc;
-    *h = out;
-    if (info) {
-        double k = 1.0 / (p.f.cost_scale * sqrt((double)n));
-        info->iterations = res.iterations;
-        info->stop = res.stop;
-        info->converged = res.stop != P2_STOP_MAXITER;
-        info->initial_rms = sqrt(res.cost0) * k;
-        info->final_rms = sqrt(res.cost) * k;
-    }
-    return P2_OK;
+    return rc;
 }

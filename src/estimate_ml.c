@@ -1,0 +1,38 @@
+/* estimate_ml.c — the one call most users want: the normalised DLT, then
+ * the maximum-likelihood refinement of the chosen noise model. */
+#include <stddef.h>
+#include <string.h>
+
+#include "internal.h"
+
+P2_API int p2_homography_estimate(p2_mat3 *h, double *src_hat, p2_refine_info *info,
+                                  size_t n, const double *src, const double *dst, int cost,
+                                  const p2_refine_options *opt, double tol, void *work,
+                                  size_t work_size)
+{
+    P2_REQUIRE(h && src && dst);
+    P2_REQUIRE(cost >= P2_COST_NONE && cost <= P2_COST_GOLD);
+    P2_REQUIRE(!info || info->size >= offsetof(p2_refine_info, final_rms) + sizeof(double));
+    p2_mat3 h0;
+    int rc = p2_homography_dlt(&h0, NULL, n, src, dst, NULL, tol);
+    if (rc != P2_OK)
+        return rc;
+    if (cost != P2_COST_NONE)
+        return p2_homography_refine(h, src_hat, info, &h0, n, src, dst, cost, opt, work,
+                                    work_size);
+    /* the DLT alone: its transfer error, infinite when a point maps to
+     * infinity (the DLT's algebraic fit does not exclude that) */
+    double rms;
+    if (p2_residuals(&rms, NULL, &h0, n, src, dst, NULL, P2_METRIC_TRANSFER) != P2_OK)
+        rms = INFINITY;
+    if (src_hat)
+        memcpy(src_hat, src, 2 * n * sizeof *src);
+    if (info) {
+        info->iterations = 0;
+        info->stop = P2_STOP_NONE;
+        info->converged = 1;
+        info->initial_rms = info->final_rms = rms;
+    }
+    *h = h0;
+    return P2_OK;
+}
