@@ -268,7 +268,10 @@ static void test_errors(void)
     exact_data(&r, &h, N, src, dst);
     memset(&out, 0x5a, sizeof out);
     keep = out;
-    p2_refine_info info = {sizeof info, 0, 0, 0, 0, 0}, info_keep = info;
+    p2_refine_info info, info_keep;
+    memset(&info, 0, sizeof info); /* padding too: compared bytewise below */
+    info.size = sizeof info;
+    memcpy(&info_keep, &info, sizeof info);
     p2_refine_options opt = {sizeof opt, 0, 0, 0};
     const int G = P2_COST_GOLD;
 #define REF(...) p2_homography_refine(__VA_ARGS__)
