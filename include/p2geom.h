@@ -125,6 +125,12 @@ enum p2_orientation {
 P2_API P2_NODISCARD int p2_normalize_points(p2_mat3 *t, size_t n, const double *xy, const double *w);
 P2_API P2_NODISCARD int p2_homography_4pt(p2_mat3 *h, const double *src, const double *dst, double tol);
 P2_API P2_NODISCARD int p2_homography_dlt(p2_mat3 *h, p2_dlt_info *info, size_t n, const double *src, const double *dst, const double *w, double tol);
+P2_API P2_NODISCARD int p2_homography_lines(p2_mat3 *h, p2_dlt_info *info, size_t n, const double *src, const double *dst, double tol);
+P2_API P2_NODISCARD int p2_homography_mixed(p2_mat3 *h, p2_dlt_info *info, size_t np, const double *src_xy, const double *dst_xy, size_t nl, const double *src_lines, const double *dst_lines, double tol);
+P2_API P2_NODISCARD int p2_affine_fit(p2_mat3 *h, size_t n, const double *src, const double *dst, const double *w, double tol);
+P2_API P2_NODISCARD int p2_similarity_fit(p2_mat3 *h, size_t n, const double *src, const double *dst, const double *w, int orientation, double tol);
+P2_API P2_NODISCARD int p2_euclidean_fit(p2_mat3 *h, size_t n, const double *src, const double *dst, const double *w, int orientation, double tol);
+P2_API P2_NODISCARD int p2_p1_homography_dlt(p2_mat2 *h, p2_dlt_info *info, size_t n, const double *src, const double *dst, const double *w, double tol);
 
 /* ---- residuals and refinement (residual.c, refine.c) --------------- */
 

@@ -1,5 +1,8 @@
 p2geom_sources = files(
   'estimate.c',
+  'estimate_affine.c',
+  'estimate_lines.c',
+  'estimate_p1.c',
   'mat3.c',
   'normalize.c',
   'qr.c',

@@ -1,0 +1,202 @@
+/*
+ * estimate_affine.c — the subgroups of the hierarchy (section 2.4) from
+ * point correspondences, by least squares in conditioned coordinates:
+ * affinities (2.10) from n >= 3, similarities (2.9) from n >= 2 (Umeyama's
+ * method, with the orientation an explicit choice), isometries (2.7) from
+ * n >= 2.  Each returns H in its block form, last row (0, 0, 1).
+ */
+#include <string.h>
+
+#include "internal.h"
+#include "estimate_internal.h"
+#include "svd.h"
+
+static int check_fit_args(const p2_mat3 *h, size_t n, size_t nmin, const double *src,
+                          const double *dst, const double *w, double tol)
+{
+    P2_REQUIRE(h && src && dst);
+    P2_REQUIRE(n >= nmin);
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(src, 2 * n);
+    P2_REQUIRE_FINITE(dst, 2 * n);
+    return p2__check_weights(n, w);
+}
+
+/*
+ * Affine: (u, v) = A (x, y) + t for the conditioned pairs, in the least
+ * squares sense.  The streaming QR of the rows [x y 1 | u v] gives
+ * R = [R11 R12; 0 R22], and the solution [A | t]^T = R11^-1 R12: the QR
+ * solution, which unlike the normal equations does not square the
+ * condition number.  A nearly singular R11 (the source points on a line)
+ * or a nearly singular A (the destination points on a line) is degenerate.
+ */
+P2_API int p2_affine_fit(p2_mat3 *h, size_t n, const double *src, const double *dst,
+                         const double *w, double tol)
+{
+    int rc = check_fit_args(h, n, 3, src, dst, w, tol);
+    if (rc != P2_OK)
+        return rc;
+    double cx, cy, s, dcx, dcy, ds;
+    if ((rc = p2__condition(&cx, &cy, &s, n, src, w)) != P2_OK)
+        return rc;
+    if ((rc = p2__condition(&dcx, &dcy, &ds, n, dst, w)) != P2_OK)
+        return rc;
+    p2__qr q;
+    p2__qr_init(&q, 5);
+    for (size_t i = 0; i < n; i++) {
+        double sw = 1.0;
+        if (w) {
+            if (w[i] == 0.0)
+                continue;
+            sw = sqrt(w[i]);
+        }
+        double row[5] = {sw * s * (src[2 * i] - cx), sw * s * (src[2 * i + 1] - cy), sw,
+                         sw * ds * (dst[2 * i] - dcx), sw * ds * (dst[2 * i + 1] - dcy)};
+        p2__qr_add(&q, row);
+    }
+    p2__qr_flush(&q);
+    double dmax = 0.0, dmin = INFINITY;
+    for (int k = 0; k < 3; k++) {
+        dmax = fmax(dmax, fabs(q.r[k][k]));
+        dmin = fmin(dmin, fabs(q.r[k][k]));
+    }
+    if (!(dmin > tol * dmax) || dmin == 0.0)
+        return P2_EDEGENERATE;
+    /* back substitution R11 X = R12, X = [a11 a21; a12 a22; t1 t2] */
+    double x[3][2];
+    for (int c = 0; c < 2; c++)
+        for (int k = 2; k >= 0; k--) {
+            double acc = q.r[k][3 + c];
+            for (int j = k + 1; j < 3; j++)
+                acc -= q.r[k][j] * x[j][c];
+            x[k][c] = acc / q.r[k][k];
+        }
+    double a11 = x[0][0], a12 = x[1][0], a21 = x[0][1], a22 = x[1][1];
+    double t1 = x[2][0], t2 = x[2][1];
+    /* 2 |det A| / |A|_F^2 in [0, 1], the 2x2 analogue of p2__det_ratio */
+    double fro2 = a11 * a11 + a12 * a12 + a21 * a21 + a22 * a22;
+    double det = a11 * a22 - a12 * a21;
+    if (!(2.0 * fabs(det) > tol * fro2) || det == 0.0)
+        return P2_EDEGENERATE;
+    /* x' = dc + (A s (x - c) + t) / ds */
+    double k = s / ds;
+    p2_mat3 r = {{{k * a11, k * a12, 0.0}, {k * a21, k * a22, 0.0}, {0.0, 0.0, 1.0}}};
+    r.m[0][2] = dcx + t1 / ds - (r.m[0][0] * cx + r.m[0][1] * cy);
+    r.m[1][2] = dcy + t2 / ds - (r.m[1][0] * cx + r.m[1][1] * cy);
+    *h = r;
+    return P2_OK;
+}
+
+/*
+ * The rotation (or reflection) R and the ratio of the least-squares
+ * problem  min sum w |y - c R x|^2  over centred, conditioned coordinates
+ * (Umeyama): with S = sum w y x^T = [a b; c d], the best rotation by theta
+ * maximises tr(R^T S) = (a + d) cos + (c - b) sin, value hypot(a + d, c - b);
+ * the best reflection [cos sin; sin -cos] maximises
+ * (a - d) cos + (b + c) sin, value hypot(a - d, b + c).  The 2x2 SVD of
+ * Umeyama's method in closed form: the value is tr(D S) of his paper.
+ */
+typedef struct {
+    double cx, cy, s, dcx, dcy, ds; /* conditioning of both sides */
+    double r[2][2];                 /* rotation or reflection */
+    double value;                   /* tr(R^T S) / sum w */
+    double varx;                    /* sum w |x|^2 / sum w (conditioned) */
+} orthofit;
+
+static int ortho_fit(orthofit *f, size_t n, const double *src, const double *dst,
+                     const double *w, int orientation, double tol)
+{
+    if (orientation != P2_ORIENT_PRESERVE && orientation != P2_ORIENT_REVERSE
+        && orientation != P2_ORIENT_BEST)
+        return P2_EINVAL;
+    int rc;
+    if ((rc = p2__condition(&f->cx, &f->cy, &f->s, n, src, w)) != P2_OK)
+        return rc;
+    if ((rc = p2__condition(&f->dcx, &f->dcy, &f->ds, n, dst, w)) != P2_OK)
+        return rc;
+    double a = 0, b = 0, c = 0, d = 0, vx = 0, vy = 0, sw = 0;
+    for (size_t i = 0; i < n; i++) {
+        double wi = w ? w[i] : 1.0;
+        if (wi == 0.0)
+            continue;
+        double x = f->s * (src[2 * i] - f->cx), y = f->s * (src[2 * i + 1] - f->cy);
+        double u = f->ds * (dst[2 * i] - f->dcx), v = f->ds * (dst[2 * i + 1] - f->dcy);
+        a += wi * u * x;
+        b += wi * u * y;
+        c += wi * v * x;
+        d += wi * v * y;
+        vx += wi * (x * x + y * y);
+        vy += wi * (u * u + v * v);
+        sw += wi;
+    }
+    double rot = hypot(a + d, c - b), ref = hypot(a - d, b + c);
+    int reflect = orientation == P2_ORIENT_REVERSE
+               || (orientation == P2_ORIENT_BEST && ref > rot);
+    double value = reflect ? ref : rot;
+    /* the correlation tr(R^T S) / sqrt(vx vy) lies in [0, 1]: near 0, no
+     * rotation is preferred over another */
+    if (!(value > tol * sqrt(vx * vy)) || value == 0.0)
+        return P2_EDEGENERATE;
+    double co, si;
+    if (reflect) {
+        co = (a - d) / ref;
+        si = (b + c) / ref;
+        f->r[0][0] = co; f->r[0][1] = si;
+        f->r[1][0] = si; f->r[1][1] = -co;
+    } else {
+        co = (a + d) / rot;
+        si = (c - b) / rot;
+        f->r[0][0] = co; f->r[0][1] = -si;
+        f->r[1][0] = si; f->r[1][1] = co;
+    }
+    f->value = value / sw;
+    f->varx = vx / sw;
+    return P2_OK;
+}
+
+/* H = [k R  t; 0 0 1] with t = c' - k R c, so that the centroids match */
+static void block_form(p2_mat3 *h, const orthofit *f, double k)
+{
+    p2_mat3 r = {{{k * f->r[0][0], k * f->r[0][1], 0.0},
+                  {k * f->r[1][0], k * f->r[1][1], 0.0},
+                  {0.0, 0.0, 1.0}}};
+    r.m[0][2] = f->dcx - (r.m[0][0] * f->cx + r.m[0][1] * f->cy);
+    r.m[1][2] = f->dcy - (r.m[1][0] * f->cx + r.m[1][1] * f->cy);
+    *h = r;
+}
+
+/*
+ * Similarity (2.9): x' = k R x + t.  In conditioned coordinates the scale
+ * is tr(R^T S) / sum w |x|^2 (Umeyama), and undoing the conditioning
+ * multiplies it by s / s'.
+ */
+P2_API int p2_similarity_fit(p2_mat3 *h, size_t n, const double *src, const double *dst,
+                             const double *w, int orientation, double tol)
+{
+    int rc = check_fit_args(h, n, 2, src, dst, w, tol);
+    if (rc != P2_OK)
+        return rc;
+    orthofit f;
+    if ((rc = ortho_fit(&f, n, src, dst, w, orientation, tol)) != P2_OK)
+        return rc;
+    block_form(h, &f, f.value / f.varx * f.s / f.ds);
+    return P2_OK;
+}
+
+/*
+ * Isometry (2.7): x' = R x + t, R a rotation (a Euclidean transformation)
+ * or, by choice, a reflection.  The best R is the similarity's; with the
+ * scale fixed to 1 the best t still matches the centroids.
+ */
+P2_API int p2_euclidean_fit(p2_mat3 *h, size_t n, const double *src, const double *dst,
+                            const double *w, int orientation, double tol)
+{
+    int rc = check_fit_args(h, n, 2, src, dst, w, tol);
+    if (rc != P2_OK)
+        return rc;
+    orthofit f;
+    if ((rc = ortho_fit(&f, n, src, dst, w, orientation, tol)) != P2_OK)
+        return rc;
+    block_form(h, &f, 1.0);
+    return P2_OK;
+}

@@ -1,0 +1,513 @@
+/* test_estimate.c — conditioning, the 4-point homography and the DLT. */
+#include <float.h>
+#include <string.h>
+
+#include "testutil.h"
+
+/*
+ * Exact data: the conditioned system's condition number sigma_1 / sigma_8
+ * is below 1e3 for the configurations drawn here, so the recovered H is
+ * exact to about 1e3 eps ~ 2e-13; the bound required of every estimator
+ * is 1e-9 (relative, as points of P^8), which leaves room for the
+ * denormalisation at extreme scales without being loose enough to hide a
+ * wrong equation (an error there is O(1)).
+ */
+#define TOL_EXACT 1e-9
+#define TOL_RANK 1e-10 /* rank threshold passed to the estimators */
+
+static const size_t sizes[] = {4, 8, 64, 1024};
+
+/* x' = H x for n points; 0 if one maps to (or near) infinity */
+static int t_map(const p2_mat3 *h, size_t n, const double *src, double *dst)
+{
+    for (size_t i = 0; i < n; i++) {
+        double x = src[2 * i], y = src[2 * i + 1];
+        double u = h->m[0][0] * x + h->m[0][1] * y + h->m[0][2];
+        double v = h->m[1][0] * x + h->m[1][1] * y + h->m[1][2];
+        double z = h->m[2][0] * x + h->m[2][1] * y + h->m[2][2];
+        if (fabs(z) < 1e-3 * (fabs(u) + fabs(v) + fabs(z)))
+            return 0;
+        dst[2 * i] = u / z;
+        dst[2 * i + 1] = v / z;
+    }
+    return 1;
+}
+
+static void t_points(t_rng *r, size_t n, double *xy, double lo, double hi)
+{
+    for (size_t i = 0; i < 2 * n; i++)
+        xy[i] = t_uniform(r, lo, hi);
+}
+
+/* a random homography and n source points in [-1, 1]^2 whose images are finite */
+static void t_problem(t_rng *r, p2_mat3 *h, size_t n, double *src, double *dst)
+{
+    do {
+        *h = t_homography(r);
+        t_points(r, n, src, -1, 1);
+    } while (!t_map(h, n, src, dst));
+}
+
+static p2_mat3 t_inverse(const p2_mat3 *h)
+{
+    p2_mat3 inv;
+    CU_ASSERT_EQUAL_FATAL(p2_mat3_inverse(&inv, h, 1e-12), P2_OK);
+    return inv;
+}
+
+/* ---- conditioning --------------------------------------------------- */
+
+static void test_normalize_points(void)
+{
+    t_rng r = {101};
+    const double scales[] = {1e-6, 1.0, 1e8};
+    for (size_t k = 0; k < 3; k++)
+        for (int trial = 0; trial < 50; trial++) {
+            double xy[2 * 40], w[40];
+            t_points(&r, 40, xy, -scales[k], scales[k]);
+            for (int i = 0; i < 80; i++)
+                xy[i] += 3.0 * scales[k];
+            for (int i = 0; i < 40; i++)
+                w[i] = t_uniform(&r, 0.5, 2.0);
+            for (int weighted = 0; weighted < 2; weighted++) {
+                const double *wp = weighted ? w : NULL;
+                p2_mat3 t;
+                CU_ASSERT_EQUAL_FATAL(p2_normalize_points(&t, 40, xy, wp), P2_OK);
+                /* a similarity: t = [s 0 tx; 0 s ty; 0 0 1] */
+                CU_ASSERT_EQUAL(t.m[0][0], t.m[1][1]);
+                CU_ASSERT_EQUAL(t.m[0][1], 0.0);
+                CU_ASSERT_EQUAL(t.m[2][2], 1.0);
+                /* weighted centroid -> 0, weighted mean distance -> sqrt 2
+                 * (to rounding of sums of 40 terms of magnitude ~4) */
+                double sw = 0, mx = 0, my = 0, d = 0;
+                for (int i = 0; i < 40; i++) {
+                    double wi = wp ? wp[i] : 1.0;
+                    double u = t.m[0][0] * xy[2 * i] + t.m[0][2];
+                    double v = t.m[1][1] * xy[2 * i + 1] + t.m[1][2];
+                    sw += wi;
+                    mx += wi * u;
+                    my += wi * v;
+                    d += wi * sqrt(u * u + v * v);
+                }
+                CU_ASSERT(fabs(mx / sw) < 1e-12);
+                CU_ASSERT(fabs(my / sw) < 1e-12);
+                CU_ASSERT_DOUBLE_EQUAL(d / sw, sqrt(2.0), 1e-12);
+            }
+        }
+}
+
+static void test_normalize_points_bad(void)
+{
+    double xy[8] = {1, 2, 1, 2, 1, 2, 1, 2}, w[4] = {1, 1, 1, 1};
+    p2_mat3 t, keep;
+    memset(&t, 0x42, sizeof t);
+    keep = t;
+    /* all points coincide, at any scale */
+    T_STATUS(p2_normalize_points(&t, 4, xy, NULL), P2_EDEGENERATE);
+    double big[8] = {1e8, 1e8, 1e8, 1e8, 1e8, 1e8, 1e8, 1e8};
+    T_STATUS(p2_normalize_points(&t, 4, big, NULL), P2_EDEGENERATE);
+    /* spread below the rounding level of the position */
+    double tight[4] = {1e8, 1e8, 1e8 + 1e-9, 1e8};
+    T_STATUS(p2_normalize_points(&t, 2, tight, NULL), P2_EDEGENERATE);
+    /* a tiny valid cloud is not degenerate */
+    double tiny[4] = {1e-6, 2e-6, 3e-6, 1e-6};
+    CU_ASSERT_EQUAL(p2_normalize_points(&t, 2, tiny, NULL), P2_OK);
+    /* centroid (2e-6, 1.5e-6), both points at sqrt(1.25) 1e-6 from it */
+    CU_ASSERT(fabs(t.m[0][0] / (sqrt(2.0) / (sqrt(1.25) * 1e-6)) - 1.0) < 1e-14);
+    t = keep;
+    /* only one point has positive weight, or none */
+    double two[8] = {0, 0, 1, 0, 0, 1, 1, 1}, w1[4] = {0, 3, 0, 0}, w0[4] = {0};
+    T_STATUS(p2_normalize_points(&t, 4, two, w1), P2_EDEGENERATE);
+    T_STATUS(p2_normalize_points(&t, 4, two, w0), P2_EDEGENERATE);
+    T_STATUS(p2_normalize_points(NULL, 4, two, NULL), P2_EINVAL);
+    T_STATUS(p2_normalize_points(&t, 4, NULL, NULL), P2_EINVAL);
+    T_STATUS(p2_normalize_points(&t, 0, two, NULL), P2_EINVAL);
+    w[2] = -1.0;
+    T_STATUS(p2_normalize_points(&t, 4, two, w), P2_EINVAL);
+    w[2] = NAN;
+    T_STATUS(p2_normalize_points(&t, 4, two, w), P2_ENONFINITE);
+    two[5] = INFINITY;
+    T_STATUS(p2_normalize_points(&t, 4, two, NULL), P2_ENONFINITE);
+    T_UNTOUCHED(&t, &keep);
+}
+
+/* ---- the 4-point homography ---------------------------------------- */
+
+static void test_4pt_exact(void)
+{
+    t_rng r = {102};
+    for (int k = 0; k < 1000; k++) {
+        p2_mat3 h, e, inv;
+        double src[8], dst[8];
+        t_problem(&r, &h, 4, src, dst);
+        int rc = p2_homography_4pt(&e, src, dst, TOL_RANK);
+        CU_ASSERT_EQUAL_FATAL(rc, P2_OK);
+        CU_ASSERT(T_PROJ_DIST_MAT3(&e, &h) < TOL_EXACT);
+        /* unit Frobenius norm, as p2_mat3_normalize */
+        CU_ASSERT_DOUBLE_EQUAL(t_norm_mat3(&e), 1.0, 4 * DBL_EPSILON);
+        /* swapping src and dst gives the inverse */
+        CU_ASSERT_EQUAL_FATAL(p2_homography_4pt(&inv, dst, src, TOL_RANK), P2_OK);
+        p2_mat3 hinv = t_inverse(&h);
+        CU_ASSERT(T_PROJ_DIST_MAT3(&inv, &hinv) < TOL_EXACT);
+    }
+}
+
+/* Example 2.12's configuration: a unit square onto a quadrilateral */
+static void test_4pt_vector(void)
+{
+    const double sq[8] = {0, 0, 1, 0, 1, 1, 0, 1};
+    const double same[8] = {0, 0, 1, 0, 1, 1, 0, 1};
+    p2_mat3 e, eye = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+    CU_ASSERT_EQUAL(p2_homography_4pt(&e, sq, same, TOL_RANK), P2_OK);
+    CU_ASSERT(T_PROJ_DIST_MAT3(&e, &eye) < 1e-15);
+    /* x' = 2x / (x + 1), y' = 2y / (x + 1): H = [2 0 0; 0 2 0; 1 0 1] */
+    const double img[8] = {0, 0, 1, 0, 1, 1, 0, 2};
+    p2_mat3 h = {{{2, 0, 0}, {0, 2, 0}, {1, 0, 1}}};
+    CU_ASSERT_EQUAL(p2_homography_4pt(&e, sq, img, TOL_RANK), P2_OK);
+    CU_ASSERT(T_PROJ_DIST_MAT3(&e, &h) < 1e-15);
+}
+
+static void test_4pt_degenerate(void)
+{
+    const double good[8] = {0, 0, 1, 0, 1, 1, 0, 1};
+    /* three collinear: (0,0), (1,0), (2,0) */
+    const double col[8] = {0, 0, 1, 0, 2, 0, 0, 1};
+    const double coin[8] = {0, 0, 1, 0, 1, 0, 0, 1};
+    const double near[8] = {0, 0, 1, 0, 2, 1e-9, 0, 1};
+    p2_mat3 e, keep;
+    memset(&e, 0x11, sizeof e);
+    keep = e;
+    T_STATUS(p2_homography_4pt(&e, col, good, TOL_RANK), P2_EDEGENERATE);
+    T_STATUS(p2_homography_4pt(&e, good, col, TOL_RANK), P2_EDEGENERATE);
+    T_STATUS(p2_homography_4pt(&e, coin, good, 0.0), P2_EDEGENERATE);
+    T_STATUS(p2_homography_4pt(&e, good, coin, 0.0), P2_EDEGENERATE);
+    /* nearly collinear: refused at tol 1e-8 (area ratio ~5e-10), not at 1e-11 */
+    T_STATUS(p2_homography_4pt(&e, near, good, 1e-8), P2_EDEGENERATE);
+    T_UNTOUCHED(&e, &keep);
+    CU_ASSERT_EQUAL(p2_homography_4pt(&e, near, good, 1e-11), P2_OK);
+    /* the test is a ratio of areas: scale and translation do not change it */
+    double colbig[8];
+    for (int i = 0; i < 8; i++)
+        colbig[i] = 1e8 + 1e8 * col[i];
+    T_STATUS(p2_homography_4pt(&e, colbig, good, TOL_RANK), P2_EDEGENERATE);
+}
+
+static void test_4pt_bad_input(void)
+{
+    double a[8] = {0, 0, 1, 0, 1, 1, 0, 1}, b[8] = {0, 0, 2, 0, 2, 2, 0, 2};
+    p2_mat3 e, keep;
+    memset(&e, 0x22, sizeof e);
+    keep = e;
+    T_STATUS(p2_homography_4pt(NULL, a, b, 0.0), P2_EINVAL);
+    T_STATUS(p2_homography_4pt(&e, NULL, b, 0.0), P2_EINVAL);
+    T_STATUS(p2_homography_4pt(&e, a, NULL, 0.0), P2_EINVAL);
+    T_STATUS(p2_homography_4pt(&e, a, b, -1.0), P2_EINVAL);
+    T_STATUS(p2_homography_4pt(&e, a, b, NAN), P2_EINVAL);
+    for (int k = 0; k < 8; k++) {
+        double c[8];
+        memcpy(c, a, sizeof c);
+        c[k] = k % 2 ? NAN : -INFINITY;
+        T_STATUS(p2_homography_4pt(&e, c, b, 0.0), P2_ENONFINITE);
+        T_STATUS(p2_homography_4pt(&e, b, c, 0.0), P2_ENONFINITE);
+    }
+    T_UNTOUCHED(&e, &keep);
+}
+
+/* ---- the DLT -------------------------------------------------------- */
+
+static void test_dlt_exact(void)
+{
+    t_rng r = {103};
+    static double src[2 * 1024], dst[2 * 1024];
+    for (size_t k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
+        size_t n = sizes[k];
+        for (int trial = 0; trial < 50; trial++) {
+            p2_mat3 h, e, inv;
+            t_problem(&r, &h, n, src, dst);
+            p2_dlt_info info = {sizeof info, -1, -1, -1, -1};
+            CU_ASSERT_EQUAL_FATAL(p2_homography_dlt(&e, &info, n, src, dst, NULL, TOL_RANK), P2_OK);
+            CU_ASSERT(T_PROJ_DIST_MAT3(&e, &h) < TOL_EXACT);
+            /* exact data: one vanishing singular value, rank 8 */
+            CU_ASSERT(info.sigma_min <= 1e-12 * info.sigma_max);
+            CU_ASSERT(info.sigma_next > 1e-4 * info.sigma_max);
+            CU_ASSERT(info.sigma_next >= info.sigma_min);
+            CU_ASSERT_EQUAL(info.rank, 8);
+            CU_ASSERT_EQUAL_FATAL(p2_homography_dlt(&inv, NULL, n, dst, src, NULL, TOL_RANK), P2_OK);
+            p2_mat3 hinv = t_inverse(&h);
+            CU_ASSERT(T_PROJ_DIST_MAT3(&inv, &hinv) < TOL_EXACT);
+            if (n == 4) {
+                p2_mat3 f;
+                CU_ASSERT_EQUAL_FATAL(p2_homography_4pt(&f, src, dst, TOL_RANK), P2_OK);
+                CU_ASSERT(T_PROJ_DIST_MAT3(&e, &f) < TOL_EXACT);
+            }
+        }
+    }
+}
+
+/* the source scaled by k: H_k = H diag(1/k, 1/k, 1); dst by k too: S H S^-1 */
+static void test_dlt_scales(void)
+{
+    t_rng r = {104};
+    const double ks[] = {1e-6, 1e8};
+    static double src[2 * 200], dst[2 * 200], ss[2 * 200], sd[2 * 200];
+    for (int kk = 0; kk < 2; kk++)
+        for (int trial = 0; trial < 50; trial++) {
+            double k = ks[kk];
+            size_t n = trial % 2 ? 200 : 4;
+            p2_mat3 h, e, f;
+            t_problem(&r, &h, n, src, dst);
+            for (size_t i = 0; i < 2 * n; i++) {
+                ss[i] = k * src[i];
+                sd[i] = k * dst[i];
+            }
+            CU_ASSERT_EQUAL_FATAL(p2_homography_dlt(&e, NULL, n, ss, sd, NULL, TOL_RANK), P2_OK);
+            if (n == 4)
+                CU_ASSERT_EQUAL_FATAL(p2_homography_4pt(&f, ss, sd, TOL_RANK), P2_OK);
+            /* back to unit scale: S^-1 E S with S = diag(k, k, 1) */
+            for (int i = 0; i < 3; i++)
+                for (int j = 0; j < 3; j++) {
+                    double c = (i < 2 ? 1.0 / k : 1.0) * (j < 2 ? k : 1.0);
+                    e.m[i][j] *= c;
+                    f.m[i][j] *= c;
+                }
+            CU_ASSERT(T_PROJ_DIST_MAT3(&e, &h) < TOL_EXACT);
+            if (n == 4)
+                CU_ASSERT(T_PROJ_DIST_MAT3(&f, &h) < TOL_EXACT);
+        }
+}
+
+/* the largest coordinate error of x' = H x over n points, evaluated in double */
+static double t_transfer(const p2_mat3 *e, size_t n, const double *src, const double *dst)
+{
+    double worst = 0;
+    for (size_t i = 0; i < n; i++) {
+        const double *x = src + 2 * i;
+        double z = e->m[2][0] * x[0] + e->m[2][1] * x[1] + e->m[2][2];
+        double u = (e->m[0][0] * x[0] + e->m[0][1] * x[1] + e->m[0][2]) / z;
+        double v = (e->m[1][0] * x[0] + e->m[1][1] * x[1] + e->m[1][2]) / z;
+        worst = fmax(worst, fmax(fabs(u - dst[2 * i]), fabs(v - dst[2 * i + 1])));
+    }
+    return worst;
+}
+
+/*
+ * Far from the origin: a unit cloud around (1e6, -1e6).  The truth there,
+ * T H T^-1, has entries from 1 to 1e12; merely rounding its entries to
+ * double and applying it to points of magnitude 1e6 costs ~eps 1e12 / 1e6
+ * ~ 1e-4 in the image, so neither an entry-wise comparison nor an absolute
+ * bound measures the estimator.  The fair bound is the truth's own: the
+ * estimate must transfer the points within a few times the error of the
+ * exact H rounded to this frame (a 10x margin for the DLT's own rounding).
+ */
+static void test_dlt_offset(void)
+{
+    t_rng r = {105};
+    double src[2 * 50], dst[2 * 50];
+    const p2_mat3 t = {{{1, 0, 1e6}, {0, 1, -1e6}, {0, 0, 1}}};
+    const p2_mat3 tinv = {{{1, 0, -1e6}, {0, 1, 1e6}, {0, 0, 1}}};
+    for (int trial = 0; trial < 50; trial++) {
+        p2_mat3 h, e, ht, th;
+        t_problem(&r, &h, 50, src, dst);
+        for (int i = 0; i < 50; i++) {
+            src[2 * i] += 1e6;
+            src[2 * i + 1] -= 1e6;
+            dst[2 * i] += 1e6;
+            dst[2 * i + 1] -= 1e6;
+        }
+        CU_ASSERT_EQUAL(p2_mat3_mul(&ht, &h, &tinv), P2_OK);
+        CU_ASSERT_EQUAL(p2_mat3_mul(&th, &t, &ht), P2_OK);
+        CU_ASSERT_EQUAL_FATAL(p2_homography_dlt(&e, NULL, 50, src, dst, NULL, TOL_RANK), P2_OK);
+        double floor = t_transfer(&th, 50, src, dst);
+        CU_ASSERT(t_transfer(&e, 50, src, dst) <= 10 * floor + 1e-9);
+    }
+}
+
+/* h33 = 0: the origin maps to infinity; H is still recovered exactly */
+static void test_dlt_h33_zero(void)
+{
+    p2_mat3 h = {{{1, 0, 1}, {0, 1, 0}, {1, 1, 0}}}, e, f;
+    t_rng r = {106};
+    double src[2 * 64], dst[2 * 64];
+    for (int i = 0; i < 64; i++) {
+        src[2 * i] = t_uniform(&r, 0.5, 2);
+        src[2 * i + 1] = t_uniform(&r, 0.5, 2);
+    }
+    CU_ASSERT_FATAL(t_map(&h, 64, src, dst));
+    CU_ASSERT_EQUAL_FATAL(p2_homography_dlt(&e, NULL, 64, src, dst, NULL, TOL_RANK), P2_OK);
+    CU_ASSERT(T_PROJ_DIST_MAT3(&e, &h) < TOL_EXACT);
+    CU_ASSERT(fabs(e.m[2][2]) < TOL_EXACT);
+    CU_ASSERT_EQUAL_FATAL(p2_homography_4pt(&f, src, dst, TOL_RANK), P2_OK);
+    CU_ASSERT(T_PROJ_DIST_MAT3(&f, &h) < TOL_EXACT);
+}
+
+static void test_dlt_weights(void)
+{
+    t_rng r = {107};
+    double src[2 * 30], dst[2 * 30], w[30];
+    for (int trial = 0; trial < 50; trial++) {
+        p2_mat3 h, e1, e2, e3, e4;
+        t_problem(&r, &h, 30, src, dst);
+        /* noise, so that the weights matter */
+        for (int i = 0; i < 60; i++)
+            dst[i] += 1e-3 * t_normal(&r);
+        for (int i = 0; i < 30; i++)
+            w[i] = 1.0;
+        CU_ASSERT_EQUAL_FATAL(p2_homography_dlt(&e1, NULL, 30, src, dst, NULL, TOL_RANK), P2_OK);
+        CU_ASSERT_EQUAL_FATAL(p2_homography_dlt(&e2, NULL, 30, src, dst, w, TOL_RANK), P2_OK);
+        /* unit weights are no weights */
+        CU_ASSERT(T_PROJ_DIST_MAT3(&e1, &e2) < 1e-14);
+        /* only the ratios of the weights matter */
+        for (int i = 0; i < 30; i++)
+            w[i] = t_uniform(&r, 0.1, 10);
+        CU_ASSERT_EQUAL_FATAL(p2_homography_dlt(&e3, NULL, 30, src, dst, w, TOL_RANK), P2_OK);
+        for (int i = 0; i < 30; i++)
+            w[i] *= 1e6;
+        CU_ASSERT_EQUAL_FATAL(p2_homography_dlt(&e4, NULL, 30, src, dst, w, TOL_RANK), P2_OK);
+        CU_ASSERT(T_PROJ_DIST_MAT3(&e3, &e4) < 1e-12);
+        /* a zero weight removes a point: a gross outlier does not matter */
+        t_problem(&r, &h, 30, src, dst);
+        dst[0] += 5.0;
+        for (int i = 0; i < 30; i++)
+            w[i] = i == 0 ? 0.0 : 1.0;
+        CU_ASSERT_EQUAL_FATAL(p2_homography_dlt(&e1, NULL, 30, src, dst, w, TOL_RANK), P2_OK);
+        CU_ASSERT(T_PROJ_DIST_MAT3(&e1, &h) < TOL_EXACT);
+    }
+}
+
+static void test_dlt_noise_rank(void)
+{
+    t_rng r = {108};
+    double src[2 * 100], dst[2 * 100];
+    p2_mat3 h, e;
+    t_problem(&r, &h, 100, src, dst);
+    for (int i = 0; i < 200; i++)
+        dst[i] += 1e-3 * t_normal(&r);
+    p2_dlt_info info = {sizeof info, 0, 0, 0, 0};
+    CU_ASSERT_EQUAL_FATAL(p2_homography_dlt(&e, &info, 100, src, dst, NULL, TOL_RANK), P2_OK);
+    /* noisy data: no exact solution, full rank 9; sigma_min of the order
+     * of the noise in conditioned units times sqrt(n) */
+    CU_ASSERT_EQUAL(info.rank, 9);
+    CU_ASSERT(info.sigma_min > 1e-6 * info.sigma_max);
+    CU_ASSERT(info.sigma_min < info.sigma_next);
+    CU_ASSERT(T_PROJ_DIST_MAT3(&e, &h) < 1e-2);
+}
+
+static void test_dlt_degenerate(void)
+{
+    t_rng r = {109};
+    double src[2 * 12], dst[2 * 12];
+    p2_mat3 h, e, keep;
+    p2_dlt_info info = {sizeof info, 7, 7, 7, 7}, ikeep = info;
+    memset(&e, 0x33, sizeof e);
+    keep = e;
+    t_problem(&r, &h, 3, src, dst);
+    /* three distinct points plus copies: rank 6 < 8 */
+    for (int i = 3; i < 12; i++) {
+        src[2 * i] = src[2 * (i % 3)];
+        src[2 * i + 1] = src[2 * (i % 3) + 1];
+        dst[2 * i] = dst[2 * (i % 3)];
+        dst[2 * i + 1] = dst[2 * (i % 3) + 1];
+    }
+    T_STATUS(p2_homography_dlt(&e, &info, 12, src, dst, NULL, TOL_RANK), P2_EDEGENERATE);
+    T_STATUS(p2_homography_dlt(&e, &info, 12, src, dst, NULL, 1e-14), P2_EDEGENERATE);
+    /* all points on one line */
+    for (int i = 0; i < 12; i++) {
+        double t = t_uniform(&r, -1, 1);
+        src[2 * i] = t;
+        src[2 * i + 1] = 2 * t - 1;
+    }
+    CU_ASSERT_FATAL(t_map(&h, 12, src, dst));
+    T_STATUS(p2_homography_dlt(&e, &info, 12, src, dst, NULL, TOL_RANK), P2_EDEGENERATE);
+    /* four points, three collinear in the source only */
+    const double col[8] = {0, 0, 1, 0, 2, 0, 0, 1}, sq[8] = {0, 0, 1, 0, 1, 1, 0, 1};
+    T_STATUS(p2_homography_dlt(&e, &info, 4, col, sq, NULL, TOL_RANK), P2_EDEGENERATE);
+    T_STATUS(p2_homography_dlt(&e, &info, 4, sq, col, NULL, TOL_RANK), P2_EDEGENERATE);
+    /* all coincide */
+    const double same[8] = {3, 3, 3, 3, 3, 3, 3, 3};
+    T_STATUS(p2_homography_dlt(&e, &info, 4, same, sq, NULL, TOL_RANK), P2_EDEGENERATE);
+    T_STATUS(p2_homography_dlt(&e, &info, 4, sq, same, NULL, TOL_RANK), P2_EDEGENERATE);
+    /* only three points with a positive weight */
+    const double w3[4] = {1, 1, 1, 0};
+    const double quad[8] = {0, 0, 1, 0, 1, 1, 0, 2};
+    T_STATUS(p2_homography_dlt(&e, &info, 4, sq, quad, w3, TOL_RANK), P2_EDEGENERATE);
+    T_UNTOUCHED(&e, &keep);
+    T_UNTOUCHED(&info, &ikeep);
+}
+
+static void test_dlt_bad_input(void)
+{
+    double a[8] = {0, 0, 1, 0, 1, 1, 0, 1}, b[8] = {0, 0, 2, 0, 2, 2, 0, 3}, w[4] = {1, 1, 1, 1};
+    double a_copy[8], b_copy[8], w_copy[4];
+    memcpy(a_copy, a, sizeof a);
+    memcpy(b_copy, b, sizeof b);
+    memcpy(w_copy, w, sizeof w);
+    p2_mat3 e, keep;
+    p2_dlt_info info = {sizeof info, 5, 5, 5, 5}, ikeep = info;
+    memset(&e, 0x44, sizeof e);
+    keep = e;
+    T_STATUS(p2_homography_dlt(NULL, NULL, 4, a, b, NULL, 0.0), P2_EINVAL);
+    T_STATUS(p2_homography_dlt(&e, &info, 4, NULL, b, NULL, 0.0), P2_EINVAL);
+    T_STATUS(p2_homography_dlt(&e, &info, 4, a, NULL, NULL, 0.0), P2_EINVAL);
+    T_STATUS(p2_homography_dlt(&e, &info, 3, a, b, NULL, 0.0), P2_EINVAL);
+    T_STATUS(p2_homography_dlt(&e, &info, 0, a, b, NULL, 0.0), P2_EINVAL);
+    T_STATUS(p2_homography_dlt(&e, &info, 4, a, b, NULL, -1e-3), P2_EINVAL);
+    T_STATUS(p2_homography_dlt(&e, &info, 4, a, b, NULL, INFINITY), P2_EINVAL);
+    p2_dlt_info small = {sizeof(size_t), 0, 0, 0, 0};
+    T_STATUS(p2_homography_dlt(&e, &small, 4, a, b, NULL, 0.0), P2_EINVAL);
+    w[1] = -2.0;
+    T_STATUS(p2_homography_dlt(&e, &info, 4, a, b, w, 0.0), P2_EINVAL);
+    w[1] = NAN;
+    T_STATUS(p2_homography_dlt(&e, &info, 4, a, b, w, 0.0), P2_ENONFINITE);
+    w[1] = 1.0;
+    for (int k = 0; k < 8; k++) {
+        double c[8];
+        memcpy(c, a, sizeof c);
+        c[k] = k % 2 ? INFINITY : NAN;
+        T_STATUS(p2_homography_dlt(&e, &info, 4, c, b, NULL, 0.0), P2_ENONFINITE);
+        T_STATUS(p2_homography_dlt(&e, &info, 4, a, c, NULL, 0.0), P2_ENONFINITE);
+    }
+    T_UNTOUCHED(&e, &keep);
+    T_UNTOUCHED(&info, &ikeep);
+    /* the inputs are never modified */
+    CU_ASSERT_EQUAL(p2_homography_dlt(&e, &info, 4, a, b, w, 0.0), P2_OK);
+    CU_ASSERT(memcmp(a, a_copy, sizeof a) == 0);
+    CU_ASSERT(memcmp(b, b_copy, sizeof b) == 0);
+    CU_ASSERT(memcmp(w, w_copy, sizeof w) == 0);
+    /* a larger struct from a later version is accepted */
+    struct { p2_dlt_info v1; double more[4]; } big = {{sizeof big, 0, 0, 0, 0}, {0}};
+    CU_ASSERT_EQUAL(p2_homography_dlt(&e, &big.v1, 4, a, b, NULL, TOL_RANK), P2_OK);
+    CU_ASSERT_EQUAL(big.v1.rank, 8);
+}
+
+/* a large n streams through a fixed memory; the answer stays exact */
+static void test_dlt_large(void)
+{
+    t_rng r = {110};
+    size_t n = 100000;
+    static double src[2 * 100000], dst[2 * 100000];
+    p2_mat3 h, e;
+    t_problem(&r, &h, n, src, dst);
+    CU_ASSERT_EQUAL_FATAL(p2_homography_dlt(&e, NULL, n, src, dst, NULL, TOL_RANK), P2_OK);
+    CU_ASSERT(T_PROJ_DIST_MAT3(&e, &h) < TOL_EXACT);
+}
+
+static CU_TestInfo tests[] = {
+    {"Hartley conditioning, weighted, at scales 1e-6..1e8", test_normalize_points},
+    {"conditioning: coincident points and bad input", test_normalize_points_bad},
+    {"4-point: exact recovery, swap gives the inverse", test_4pt_exact},
+    {"4-point: exact vectors", test_4pt_vector},
+    {"4-point: collinear and coincident points", test_4pt_degenerate},
+    {"4-point: NULL, NaN, Inf, bad tolerance", test_4pt_bad_input},
+    {"DLT: exact for n = 4, 8, 64, 1024; = 4-point; swap = inverse", test_dlt_exact},
+    {"DLT and 4-point: coordinates scaled by 1e-6 and 1e8", test_dlt_scales},
+    {"DLT: a unit cloud at 1e6 from the origin", test_dlt_offset},
+    {"DLT and 4-point: h33 = 0", test_dlt_h33_zero},
+    {"DLT: weights", test_dlt_weights},
+    {"DLT: noisy data have full rank", test_dlt_noise_rank},
+    {"DLT: rank deficiency and degenerate configurations", test_dlt_degenerate},
+    {"DLT: bad input, untouched outputs and inputs", test_dlt_bad_input},
+    {"DLT: n = 1e5", test_dlt_large},
+    CU_TEST_INFO_NULL,
+};
+
+CU_SuiteInfo suite_estimate = {"estimate", NULL, NULL, NULL, NULL, tests};
