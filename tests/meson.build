@@ -52,6 +52,11 @@ test('symbols', python3,
   depends : p2geom_lib.get_shared_lib(),
   suite : 'abi')
 
+test('cli-estimate', sh,
+  args : [files('check_cli_estimate.sh'), p2geom_cli.full_path()],
+  depends : p2geom_cli,
+  suite : 'cli')
+
 abidiff = find_program('abidiff', required : false)
 test('abi-baseline', sh,
   args : [files('check_abi.sh'), meson.project_source_root(),

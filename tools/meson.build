@@ -1,5 +1,5 @@
 # every tools/cmd_<name>.c listed in commands.def
-cli_sources = ['p2geom.c']
+cli_sources = ['p2geom.c', 'readpts.c']
 foreach line : import('fs').read('commands.def').split('\n')
   if line.startswith('P2_COMMAND(')
     cli_sources += 'cmd_' + line.substring(11).split(',')[0] + '.c'

@@ -1,0 +1,118 @@
+#!/bin/sh
+# p2geom estimate, map and demo: outputs and exit statuses.
+set -u
+p2geom=$1
+tmp=${TMPDIR:-/tmp}/p2geom-cli-$$
+mkdir -p "$tmp"
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+
+# run CMD...: stdout in $tmp/out, stderr in $tmp/err, status in $rc
+run() { "$@" >"$tmp/out" 2>"$tmp/err"; rc=$?; }
+
+# exact correspondences of H = [2 0 1; 0 2 0; 0 0 1], with commas, comments
+# and blank lines
+cat >"$tmp/exact.txt" <<'END'
+# x y x' y'
+0 0 1 0
+1, 0, 3, 0
+
+0 1 1 2   # a comment
+1 1 3 2
+2 3 5 6
+END
+
+for refine in none transfer sampson gold; do
+    run "$p2geom" estimate --refine "$refine" "$tmp/exact.txt"
+    [ "$rc" -eq 0 ] || fail "estimate --refine $refine: exit $rc"
+    # the h33 = 1 view of H, printed to 10 digits
+    sed -n '5,7p' "$tmp/out" | awk '{ for (i = 1; i <= 3; i++) printf "%.6f ", $i; print "" }' \
+        >"$tmp/h"
+    printf '2.000000 0.000000 1.000000 \n0.000000 2.000000 0.000000 \n0.000000 0.000000 1.000000 \n' \
+        | sed 's/-0.000000/0.000000/g' >"$tmp/want"
+    sed -i 's/-0.000000/0.000000/g' "$tmp/h"
+    cmp -s "$tmp/h" "$tmp/want" || fail "estimate --refine $refine: H is $(cat "$tmp/h")"
+done
+
+# the subgroups fit the same data (an affine H, a similarity even)
+for model in affine similarity euclidean; do
+    run "$p2geom" estimate --model "$model" <"$tmp/exact.txt"
+    [ "$rc" -eq 0 ] || fail "estimate --model $model: exit $rc"
+    grep -q "^model $model\$" "$tmp/out" || fail "estimate --model $model: no model line"
+done
+
+# per-point residuals, plain and JSON
+run "$p2geom" estimate --residuals "$tmp/exact.txt"
+[ "$(grep -c '^residual ' "$tmp/out")" -eq 5 ] || fail "--residuals: not 5 residual lines"
+run "$p2geom" estimate --json --residuals --refine gold "$tmp/exact.txt"
+[ "$rc" -eq 0 ] || fail "--json: exit $rc"
+python3 - "$tmp/out" <<'END' || fail "--json: not the JSON expected"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["model"] == "homography" and d["refine"] == "gold" and d["points"] == 5
+assert d["metric"] == "reprojection" and d["converged"] is True
+assert len(d["residuals"]) == 5 and d["rms"] < 1e-9
+h = d["H"]
+assert abs(h[0][0] - 2) < 1e-9 and abs(h[0][2] - 1) < 1e-9 and abs(h[2][2] - 1) < 1e-15
+END
+
+# a bad line: its number in the message, exit 2
+printf '0 0 1 0\n1 0 3 0\n0 1 1 two\n' >"$tmp/bad.txt"
+run "$p2geom" estimate "$tmp/bad.txt"
+[ "$rc" -eq 2 ] || fail "bad line: exit $rc, not 2"
+grep -q "bad.txt:3: expected 4 numbers" "$tmp/err" || fail "bad line: message $(cat "$tmp/err")"
+printf '0 0 1 0 7\n' | { "$p2geom" estimate >/dev/null 2>"$tmp/err"; echo $? >"$tmp/rc"; }
+[ "$(cat "$tmp/rc")" -eq 2 ] || fail "five numbers: exit $(cat "$tmp/rc")"
+grep -q "<stdin>:1:" "$tmp/err" || fail "five numbers: message $(cat "$tmp/err")"
+# too few points, bad options, a degenerate configuration
+printf '0 0 1 0\n1 0 3 0\n' | { "$p2geom" estimate >/dev/null 2>&1; echo $? >"$tmp/rc"; }
+[ "$(cat "$tmp/rc")" -eq 2 ] || fail "two points: exit $(cat "$tmp/rc")"
+run "$p2geom" estimate --model conic "$tmp/exact.txt"
+[ "$rc" -eq 2 ] || fail "--model conic: exit $rc"
+run "$p2geom" estimate --model affine --refine gold "$tmp/exact.txt"
+[ "$rc" -eq 2 ] || fail "affine with --refine gold: exit $rc"
+run "$p2geom" estimate "$tmp/missing.txt"
+[ "$rc" -eq 2 ] || fail "missing file: exit $rc"
+printf '0 0 0 0\n1 1 1 1\n2 2 2 2\n3 3 3 3\n4 4 4 4\n' >"$tmp/line.txt"
+run "$p2geom" estimate "$tmp/line.txt"
+[ "$rc" -eq 1 ] || fail "collinear points: exit $rc, not 1"
+grep -q "degenerate" "$tmp/err" || fail "collinear points: message $(cat "$tmp/err")"
+
+# map: x' = H x, an ideal image reported, bad lines
+printf '0 0\n1,1\n# c\n\n2 3\n' | "$p2geom" map 2 0 1 0 2 0 0 0 1 >"$tmp/out" 2>"$tmp/err"
+rc=$?
+[ "$rc" -eq 0 ] || fail "map: exit $rc"
+printf '1 0\n3 2\n5 6\n' | cmp -s - "$tmp/out" || fail "map: output $(cat "$tmp/out")"
+printf '1 1\n0 0\n' | "$p2geom" map 1 0 0 0 1 0 0 0 -1e-300 >"$tmp/out" 2>"$tmp/err"
+rc=$?
+[ "$rc" -eq 0 ] || fail "map with h33 tiny: exit $rc"
+printf '0 0\n1 1\n' | "$p2geom" map 1 0 1 0 1 0 1 0 0 >"$tmp/out" 2>"$tmp/err"
+rc=$?
+[ "$rc" -eq 1 ] || fail "map to infinity: exit $rc, not 1"
+head -n 1 "$tmp/out" | grep -q '^ideal 1 0$' || fail "map to infinity: $(cat "$tmp/out")"
+grep -q "point 1 maps to a point at infinity" "$tmp/err" || fail "map to infinity: message"
+printf '0 0\n1\n' | "$p2geom" map 1 0 0 0 1 0 0 0 1 >/dev/null 2>"$tmp/err"
+rc=$?
+[ "$rc" -eq 2 ] || fail "map bad line: exit $rc"
+grep -q "<stdin>:2: expected 2 numbers" "$tmp/err" || fail "map bad line: $(cat "$tmp/err")"
+run "$p2geom" map 1 0 0 0 1 0 0 0
+[ "$rc" -eq 2 ] || fail "map with 8 numbers: exit $rc"
+run "$p2geom" map 1 0 0 0 1 0 0 0 nan
+[ "$rc" -eq 2 ] || fail "map with nan: exit $rc"
+
+# demo: the true and estimated H, the errors of the four refinements
+run "$p2geom" demo
+[ "$rc" -eq 0 ] || fail "demo: exit $rc"
+grep -q '^true H' "$tmp/out" || fail "demo: no true H"
+grep -q '^estimated H' "$tmp/out" || fail "demo: no estimated H"
+[ "$(grep -cE '^(none|transfer|sampson|gold) ' "$tmp/out")" -eq 4 ] || fail "demo: not 4 rows"
+# with 0.5 pixel of noise on 48 points the errors to the truth are a
+# fraction of a pixel (sigma sqrt(8/48) = 0.2 for the ML estimate)
+awk '/^(none|transfer|sampson|gold) / { if ($4 > 1.0) bad = 1 } END { exit bad }' \
+    "$tmp/out" || fail "demo: an error to the truth above 1 pixel"
+run "$p2geom" demo extra
+[ "$rc" -eq 2 ] || fail "demo extra: exit $rc"
+
+[ "$fails" -eq 0 ] && echo "cli estimate/map/demo: all checks passed"
+exit "$fails"

@@ -1,0 +1,196 @@
+/* p2geom estimate [--model M] [--refine R] [--residuals] [--json] [FILE] */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "readpts.h"
+
+#define TOL 1e-12
+
+static const char *const models[] = {"homography", "affine", "similarity", "euclidean"};
+static const char *const refines[] = {"none", "transfer", "sampson", "gold"};
+/* the metric each refinement minimises, and its name */
+static const int metric_of[] = {P2_METRIC_TRANSFER, P2_METRIC_TRANSFER, P2_METRIC_SAMPSON,
+                                P2_METRIC_REPROJECTION};
+static const char *const metric_names[] = {"algebraic", "transfer", "symmetric", "sampson",
+                                           "reprojection"};
+
+static int usage(void)
+{
+    fprintf(stderr, "usage: p2geom estimate [--model homography|affine|similarity|euclidean]\n"
+                    "         [--refine none|transfer|sampson|gold] [--residuals] [--json]"
+                    " [FILE]\n");
+    return CLI_USAGE;
+}
+
+static int lookup(const char *const *names, int count, const char *s)
+{
+    for (int i = 0; i < count; i++)
+        if (strcmp(names[i], s) == 0)
+            return i;
+    return -1;
+}
+
+/* The h33 = 1 view when h33 is not zero to rounding, else |H|_F = 1. */
+static p2_mat3 view(const p2_mat3 *h)
+{
+    p2_mat3 v;
+    if (p2_mat3_normalize_h33(&v, h, TOL) != P2_OK && p2_mat3_normalize(&v, h) != P2_OK)
+        v = *h;
+    return v;
+}
+
+struct fit {
+    p2_mat3 h;
+    double rms, *res;
+    int metric, iterations, converged;
+};
+
+static int fit(struct fit *out, int model, int refine, size_t n, const double *src,
+               const double *dst)
+{
+    int rc;
+    double *shat = NULL;
+    out->iterations = 0;
+    out->converged = 1;
+    out->metric = metric_of[refine];
+    if (model == 0) {
+        p2_refine_info info = {sizeof info, 0, 0, 0, 0, 0};
+        if (refine == P2_COST_GOLD && !(shat = malloc(2 * n * sizeof *shat)))
+            return P2_ENOMEM;
+        rc = p2_homography_estimate(&out->h, shat, &info, n, src, dst, refine, NULL, TOL, NULL,
+                                    0);
+        out->iterations = info.iterations;
+        out->converged = info.converged;
+    } else if (model == 1) {
+        rc = p2_affine_fit(&out->h, n, src, dst, NULL, TOL);
+    } else if (model == 2) {
+        rc = p2_similarity_fit(&out->h, n, src, dst, NULL, P2_ORIENT_BEST, TOL);
+    } else {
+        rc = p2_euclidean_fit(&out->h, n, src, dst, NULL, P2_ORIENT_BEST, TOL);
+    }
+    if (rc == P2_OK)
+        rc = p2_residuals(&out->rms, out->res, &out->h, n, src, dst, shat, out->metric);
+    free(shat);
+    return rc;
+}
+
+static void print_plain(const struct fit *f, int model, int refine, size_t n, int residuals)
+{
+    p2_mat3 v = view(&f->h);
+    printf("model %s\nrefine %s\npoints %zu\nH\n", models[model], refines[refine], n);
+    for (int i = 0; i < 3; i++)
+        printf("  %.10g %.10g %.10g\n", v.m[i][0], v.m[i][1], v.m[i][2]);
+    printf("rms %.6g (%s)\n", f->rms, metric_names[f->metric]);
+    if (model == 0 && refine != 0)
+        printf("iterations %d%s\n", f->iterations, f->converged ? "" : " (not converged)");
+    if (residuals)
+        for (size_t i = 0; i < n; i++)
+            printf("residual %zu %.6g\n", i + 1, f->res[i]);
+}
+
+static void print_json(const struct fit *f, int model, int refine, size_t n, int residuals)
+{
+    p2_mat3 v = view(&f->h);
+    printf("{\"model\": \"%s\", \"refine\": \"%s\", \"points\": %zu, \"H\": [", models[model],
+           refines[refine], n);
+    for (int i = 0; i < 3; i++)
+        printf("%s[%.17g, %.17g, %.17g]", i ? ", " : "", v.m[i][0], v.m[i][1], v.m[i][2]);
+    printf("], \"metric\": \"%s\", \"rms\": %.17g, \"iterations\": %d, \"converged\": %s",
+           metric_names[f->metric], f->rms, f->iterations, f->converged ? "true" : "false");
+    if (residuals) {
+        printf(", \"residuals\": [");
+        for (size_t i = 0; i < n; i++)
+            printf("%s%.17g", i ? ", " : "", f->res[i]);
+        printf("]");
+    }
+    printf("}\n");
+}
+
+int cmd_estimate(int argc, char **argv)
+{
+    int model = 0, refine = -1, residuals = 0, json = 0;
+    const char *path = NULL;
+    for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--model") == 0 && i + 1 < argc) {
+            if ((model = lookup(models, 4, argv[++i])) < 0)
+                return usage();
+        } else if (strcmp(argv[i], "--refine") == 0 && i + 1 < argc) {
+            if ((refine = lookup(refines, 4, argv[++i])) < 0)
+                return usage();
+        } else if (strcmp(argv[i], "--residuals") == 0) {
+            residuals = 1;
+        } else if (strcmp(argv[i], "--json") == 0) {
+            json = 1;
+        } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
+            return usage();
+        } else if (!path) {
+            path = argv[i];
+        } else {
+            return usage();
+        }
+    }
+    /* the subgroups' least-squares fits are not refined */
+    if (refine < 0)
+        refine = model == 0 ? P2_COST_SAMPSON : P2_COST_NONE;
+    if (model != 0 && refine != P2_COST_NONE) {
+        fprintf(stderr, "p2geom estimate: --refine applies to --model homography only\n");
+        return CLI_USAGE;
+    }
+
+    FILE *f = stdin;
+    const char *name = "<stdin>";
+    if (path && strcmp(path, "-") != 0) {
+        if (!(f = fopen(path, "r"))) {
+            fprintf(stderr, "p2geom estimate: cannot open %s\n", path);
+            return CLI_USAGE;
+        }
+        name = path;
+    }
+    double *rows = NULL;
+    size_t n = 0;
+    int status = read_rows(&rows, &n, f, 4, "estimate", name);
+    if (f != stdin)
+        fclose(f);
+    if (status != CLI_OK)
+        return status;
+
+    static const size_t min_points[] = {4, 3, 2, 2};
+    if (n < min_points[model]) {
+        fprintf(stderr, "p2geom estimate: %s: %zu correspondences, %s needs %zu\n", name, n,
+                models[model], min_points[model]);
+        free(rows);
+        return CLI_USAGE;
+    }
+
+    /* the rows are x y x' y': split them into the two images */
+    double *src = malloc((2 * n + 1) * sizeof *src), *dst = malloc((2 * n + 1) * sizeof *dst);
+    struct fit r = {{{{0}}}, 0, malloc((n + 1) * sizeof(double)), 0, 0, 0};
+    if (!src || !dst || !r.res) {
+        status = cli_fail("estimate", P2_ENOMEM);
+        goto done;
+    }
+    for (size_t i = 0; i < n; i++) {
+        src[2 * i] = rows[4 * i];
+        src[2 * i + 1] = rows[4 * i + 1];
+        dst[2 * i] = rows[4 * i + 2];
+        dst[2 * i + 1] = rows[4 * i + 3];
+    }
+    int rc = fit(&r, model, refine, n, src, dst);
+    if (rc != P2_OK) {
+        status = cli_fail("estimate", rc);
+        goto done;
+    }
+    if (json)
+        print_json(&r, model, refine, n, residuals);
+    else
+        print_plain(&r, model, refine, n, residuals);
+    status = CLI_OK;
+done:
+    free(rows);
+    free(src);
+    free(dst);
+    free(r.res);
+    return status;
+}
