@@ -54,7 +54,8 @@ static double spread(double c[2], size_t n, const double *xy)
     cx /= (double)n;
     cy /= (double)n;
     for (size_t i = 0; i < n; i++) {
-        d += hypot(xy[2 * i] - cx, xy[2 * i + 1] - cy);
+        double dx = xy[2 * i] - cx, dy = xy[2 * i + 1] - cy;
+        d += sqrt(dx * dx + dy * dy);
         big = fmax(big, fmax(fabs(xy[2 * i]), fabs(xy[2 * i + 1])));
     }
     d /= (double)n;
@@ -160,21 +161,84 @@ static void symmetrize(double a[81])
             a[9 * k + l] = a[9 * l + k];
 }
 
-/* Normal equations J^T J, J^T r of the transfer or Sampson cost at h. */
-static void build_h_only(double a9[81], double g9[9], const double h[9], const struct problem *p)
+/*
+ * Normal equations of the transfer cost, by blocks: with p = (x, y, 1) / c,
+ * the rows of J are [p, 0, -(a/c) p] and [0, p, -(b/c) p], so J^T J is made
+ * of four weighted sums of p p^T (a quarter of the work of the 9 x 9 sum).
+ */
+static double build_transfer(double a9[81], double g9[9], const double h[9],
+                             const struct problem *p)
 {
-    double q[4], r[2], jh[18];
+    /* the sums in named scalars, so that they live in registers */
+    double s0[6] = {0}, s1[6] = {0}, s2[6] = {0}, s3[6] = {0}, g[9] = {0}, cost = 0.0;
+    const double c1x = p->f.c1[0], c1y = p->f.c1[1], c2x = p->f.c2[0], c2y = p->f.c2[1];
+    const double k1 = p->f.s1, k2 = p->f.s2;
+    for (size_t i = 0; i < p->n; i++) {
+        double x = k1 * (p->src[2 * i] - c1x), y = k1 * (p->src[2 * i + 1] - c1y);
+        double u = k2 * (p->dst[2 * i] - c2x), v = k2 * (p->dst[2 * i + 1] - c2y);
+        double c = h[6] * x + h[7] * y + h[8];
+        if (!(fabs(c) > 8.0 * DBL_EPSILON * (fabs(h[6] * x) + fabs(h[7] * y) + fabs(h[8]))))
+            return INFINITY; /* p2__is_ideal */
+        double ic = 1.0 / c;
+        double pa = (h[0] * x + h[1] * y + h[2]) * ic, pb = (h[3] * x + h[4] * y + h[5]) * ic;
+        double r0 = pa - u, r1 = pb - v;
+        double v0 = x * ic, v1 = y * ic, v2 = ic;
+        double pp[6] = {v0 * v0, v0 * v1, v0 * v2, v1 * v1, v1 * v2, v2 * v2};
+        double w3 = pa * pa + pb * pb, t = pa * r0 + pb * r1;
+        cost += r0 * r0 + r1 * r1;
+        for (int l = 0; l < 6; l++) {
+            s0[l] += pp[l];
+            s1[l] += pa * pp[l];
+            s2[l] += pb * pp[l];
+            s3[l] += w3 * pp[l];
+        }
+        g[0] += r0 * v0;
+        g[1] += r0 * v1;
+        g[2] += r0 * v2;
+        g[3] += r1 * v0;
+        g[4] += r1 * v1;
+        g[5] += r1 * v2;
+        g[6] -= t * v0;
+        g[7] -= t * v1;
+        g[8] -= t * v2;
+    }
+    const double *s[4] = {s0, s1, s2, s3};
+    static const int idx[3][3] = {{0, 1, 2}, {1, 3, 4}, {2, 4, 5}};
+    memset(a9, 0, 81 * sizeof *a9);
+    for (int k = 0; k < 3; k++)
+        for (int l = 0; l < 3; l++) {
+            double p0 = s[0][idx[k][l]];
+            a9[9 * k + l] = p0;                          /* (h1, h1) */
+            a9[9 * (3 + k) + 3 + l] = p0;                /* (h2, h2) */
+            a9[9 * k + 6 + l] = -s[1][idx[k][l]];        /* (h1, h3) */
+            a9[9 * (6 + l) + k] = -s[1][idx[k][l]];
+            a9[9 * (3 + k) + 6 + l] = -s[2][idx[k][l]];  /* (h2, h3) */
+            a9[9 * (6 + l) + 3 + k] = -s[2][idx[k][l]];
+            a9[9 * (6 + k) + 6 + l] = s[3][idx[k][l]];   /* (h3, h3) */
+        }
+    memcpy(g9, g, sizeof g);
+    return cost;
+}
+
+/* Normal equations J^T J, J^T r of the transfer or Sampson cost at h, and
+ * the cost |r|^2 (infinity when a point maps to infinity). */
+static double build_h_only(double a9[81], double g9[9], const double h[9],
+                           const struct problem *p)
+{
+    double q[4], r[2], jh[18], cost = 0.0;
+    if (p->cost == P2_COST_TRANSFER)
+        return build_transfer(a9, g9, h, p);
     memset(a9, 0, 81 * sizeof *a9);
     memset(g9, 0, 9 * sizeof *g9);
     for (size_t i = 0; i < p->n; i++) {
         cond_point(q, p, i);
-        int ok = p->cost == P2_COST_TRANSFER
-               ? p2__transfer_jac(r, jh, NULL, h, q[0], q[1], q[2], q[3])
-               : p2__sampson_jac(r, jh, h, q[0], q[1], q[2], q[3]);
-        if (ok) /* always: h has a finite cost */
-            accumulate(a9, g9, jh, r);
+        if (!p2__sampson_jac(r, jh, h, q[0], q[1], q[2], q[3]))
+            return INFINITY;
+        accumulate(a9, g9, jh, r);
+        cost += r[0] * r[0] + r[1] * r[1];
     }
     symmetrize(a9);
+    return cost;
 }
 
 /*
@@ -313,12 +377,16 @@ static void levenberg_marquardt(struct lm_result *res, double h[9], double **xha
 {
     const int gold = p->cost == P2_COST_GOLD;
     double a9[81], g9[9], s9[81], rhs9[9], a8[64], g8[8], d8[8], dh[9], ht[9];
+    double a9t[81], g9t[9];
     double *xhat = gold ? *xhat_p : NULL, *trial = gold ? *trial_p : NULL;
-    double cost = eval_cost(h, p, xhat), lambda = -1.0, nu = 2.0;
+    /* without the gold standard's points, one pass gives the cost and the
+     * normal equations together, at the start and at every trial */
+    double cost = gold ? eval_cost(h, p, xhat) : build_h_only(a9, g9, h, p);
+    double lambda = -1.0, nu = 2.0;
     int built = 0, it = 0, stop = P2_STOP_MAXITER;
     struct p2__tangent t;
     res->cost0 = cost;
-    for (;;) {
+    while (isfinite(cost)) {
         if (cost == 0.0) {
             stop = P2_STOP_ZERO;
             break;
@@ -327,8 +395,6 @@ static void levenberg_marquardt(struct lm_result *res, double h[9], double **xha
             break;
         if (!built) {
             p2__tangent_at(&t, h);
-            if (!gold)
-                build_h_only(a9, g9, h, p);
             built = 1;
         }
         if (lambda < 0.0) {
@@ -382,8 +448,15 @@ static void levenberg_marquardt(struct lm_result *res, double h[9], double **xha
         if (!unit(ht))
             goto reject;
         {
-            double cost_t = eval_cost(ht, p, trial);
             double pred = lambda * step2 - dot_g; /* L(0) - L(delta) */
+            /* at the minimum to ftol by the linear model, right after a
+             * successful step (so that heavy damping cannot fake it): the
+             * trial would cost a pass over the points for nothing */
+            if (nu == 2.0 && pred >= 0.0 && pred <= ftol * cost) {
+                stop = P2_STOP_FTOL;
+                break;
+            }
+            double cost_t = gold ? eval_cost(ht, p, trial) : build_h_only(a9t, g9t, ht, p);
             if (cost_t < cost && pred > 0.0) {
                 double rho = (cost - cost_t) / pred, rel = (cost - cost_t) / cost;
                 memcpy(h, ht, sizeof ht);
@@ -392,6 +465,9 @@ static void levenberg_marquardt(struct lm_result *res, double h[9], double **xha
                     double *tmp = xhat;
                     xhat = trial;
                     trial = tmp;
+                } else {
+                    memcpy(a9, a9t, sizeof a9);
+                    memcpy(g9, g9t, sizeof g9);
                 }
                 built = 0;
                 lambda *= fmax(1.0 / 3.0, 1.0 - pow(2.0 * rho - 1.0, 3));
@@ -456,11 +532,10 @@ static int refine(p2_mat3 *h, double *src_hat, p2_refine_info *info, const p2_ma
             cond_point(q, &p, i);
             sampson_correct(xhat + 2 * i, hn, q);
         }
-    if (!isfinite(eval_cost(hn, &p, xhat)))
-        return P2_EIDEAL;
-
     struct lm_result res;
     levenberg_marquardt(&res, hn, &xhat, &trial, &p, max_iter, ftol, xtol);
+    if (!isfinite(res.cost0))
+        return P2_EIDEAL;
 
     double hb[9];
     p2_mat3 out;
