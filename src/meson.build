@@ -8,6 +8,7 @@ p2geom_sources = files(
   'normalize.c',
   'qr.c',
   'refine.c',
+  'refine_cost.c',
   'refine_lm.c',
   'residual.c',
   'status.c',

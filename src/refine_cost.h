@@ -44,113 +44,48 @@ static inline int p2__transfer_jac(double r[2], double jh[18], double jp[4],
     return 1;
 }
 
-/* Forward-mode derivatives: a value and its gradient in the 9 entries of H. */
-typedef struct { double v, d[9]; } p2__dual;
-
-static inline p2__dual p2__dlin(double ka, const p2__dual *a, double kb, const p2__dual *b)
-{
-    p2__dual r;
-    r.v = ka * a->v + kb * b->v;
-    for (int k = 0; k < 9; k++)
-        r.d[k] = ka * a->d[k] + kb * b->d[k];
-    return r;
-}
-
-static inline p2__dual p2__dmul(const p2__dual *a, const p2__dual *b)
-{
-    p2__dual r;
-    r.v = a->v * b->v;
-    for (int k = 0; k < 9; k++)
-        r.d[k] = a->d[k] * b->v + a->v * b->d[k];
-    return r;
-}
-
-/* a b + c d */
-static inline p2__dual p2__ddot2(const p2__dual *a, const p2__dual *b,
-                                 const p2__dual *c, const p2__dual *d)
-{
-    p2__dual r;
-    r.v = a->v * b->v + c->v * d->v;
-    for (int k = 0; k < 9; k++)
-        r.d[k] = a->d[k] * b->v + a->v * b->d[k] + c->d[k] * d->v + c->v * d->d[k];
-    return r;
-}
-
-static inline p2__dual p2__ddiv(const p2__dual *a, const p2__dual *b)
-{
-    p2__dual r;
-    double ib = 1.0 / b->v;
-    r.v = a->v * ib;
-    for (int k = 0; k < 9; k++)
-        r.d[k] = (a->d[k] - r.v * b->d[k]) * ib;
-    return r;
-}
-
-static inline p2__dual p2__dsqrt(const p2__dual *a)
-{
-    p2__dual r;
-    r.v = sqrt(a->v);
-    double k2 = 0.5 / r.v;
-    for (int k = 0; k < 9; k++)
-        r.d[k] = a->d[k] * k2;
-    return r;
-}
-
 /*
  * Sampson residual r = L^-1 e, where e is the algebraic error (first two
- * rows of x' x H x) and L L^T = J J^T its Gram matrix over the point
- * coordinates (Cholesky), so that |r|^2 = e^T (J J^T)^-1 e is the squared
- * Sampson error; and its exact 2 x 9 Jacobian in h.  Returns 0 when H x is
- * ideal (J J^T singular).
+ * rows of x' x H x) and L L^T = M = J J^T its Gram matrix over the point
+ * coordinates (Cholesky), so that |r|^2 = e^T M^-1 e is the squared Sampson
+ * error; and its exact 2 x 9 Jacobian in h.  In closed form, with
+ * D = m11 m22 - m12^2,
+ *     r1 = e1 / sqrt(m11),   r2 = (m11 e2 - m12 e1) / sqrt(m11 D),
+ * and dr1 = (de1 - r1 dm11 / (2 m11)) / sqrt(m11),
+ *     dr2 = (dN - N (dm11 / m11 + dD / D) / 2) / sqrt(m11 D),
+ * N = m11 e2 - m12 e1, from the gradients of e1, e2 (linear in h) and of
+ * m11, m12, m22 (quadratic in h).  Returns 0 when H x is ideal (M singular).
  */
 static inline int p2__sampson_jac(double r[2], double jh[18], const double h[9],
-                                  double x, double y, double u, double v)
+                                       double x, double y, double u, double v)
 {
-    p2__dual hd[9];
-    for (int i = 0; i < 9; i++) {
-        memset(&hd[i], 0, sizeof hd[i]);
-        hd[i].v = h[i];
-        hd[i].d[i] = 1.0;
+    double c = h[6] * x + h[7] * y + h[8];
+    if (p2__is_ideal(c, h + 6, x, y))
+        return 0;
+    double a = h[0] * x + h[1] * y + h[2], b = h[3] * x + h[4] * y + h[5];
+    double e1 = v * c - b, e2 = a - u * c;
+    double j11 = v * h[6] - h[3], j12 = v * h[7] - h[4];
+    double j21 = h[0] - u * h[6], j22 = h[1] - u * h[7];
+    double m11 = j11 * j11 + j12 * j12 + c * c, m22 = j21 * j21 + j22 * j22 + c * c;
+    double m12 = j11 * j21 + j12 * j22, d = m11 * m22 - m12 * m12;
+    if (!(m11 > 0.0) || !(d > 0.0))
+        return 0;
+    double de1[9] = {0, 0, 0, -x, -y, -1, v * x, v * y, v};
+    double de2[9] = {x, y, 1, 0, 0, 0, -u * x, -u * y, -u};
+    double dm11[9] = {0, 0, 0, -2 * j11, -2 * j12, 0, 2 * (j11 * v + c * x),
+                      2 * (j12 * v + c * y), 2 * c};
+    double dm22[9] = {2 * j21, 2 * j22, 0, 0, 0, 0, 2 * (c * x - u * j21),
+                      2 * (c * y - u * j22), 2 * c};
+    double dm12[9] = {j11, j12, 0, -j21, -j22, 0, v * j21 - u * j11, v * j22 - u * j12, 0};
+    double s11 = sqrt(m11), k2 = 1.0 / sqrt(m11 * d), nn = m11 * e2 - m12 * e1;
+    r[0] = e1 / s11;
+    r[1] = nn * k2;
+    for (int k = 0; k < 9; k++) {
+        double dd = m22 * dm11[k] + m11 * dm22[k] - 2.0 * m12 * dm12[k];
+        double dn = e2 * dm11[k] + m11 * de2[k] - e1 * dm12[k] - m12 * de1[k];
+        jh[k] = (de1[k] - 0.5 * e1 * dm11[k] / m11) / s11;
+        jh[9 + k] = (dn - 0.5 * nn * (dm11[k] / m11 + dd / d)) * k2;
     }
-    double c0 = h[6] * x + h[7] * y + h[8];
-    if (p2__is_ideal(c0, h + 6, x, y))
-        return 0;
-    p2__dual a, b, c, t;
-    a = p2__dlin(x, &hd[0], y, &hd[1]);
-    a = p2__dlin(1.0, &a, 1.0, &hd[2]);
-    b = p2__dlin(x, &hd[3], y, &hd[4]);
-    b = p2__dlin(1.0, &b, 1.0, &hd[5]);
-    c = p2__dlin(x, &hd[6], y, &hd[7]);
-    c = p2__dlin(1.0, &c, 1.0, &hd[8]);
-    p2__dual e1 = p2__dlin(v, &c, -1.0, &b);   /* v c - b */
-    p2__dual e2 = p2__dlin(1.0, &a, -u, &c);   /* a - u c */
-    p2__dual j11 = p2__dlin(v, &hd[6], -1.0, &hd[3]);
-    p2__dual j12 = p2__dlin(v, &hd[7], -1.0, &hd[4]);
-    p2__dual j21 = p2__dlin(1.0, &hd[0], -u, &hd[6]);
-    p2__dual j22 = p2__dlin(1.0, &hd[1], -u, &hd[7]);
-    p2__dual cc = p2__dmul(&c, &c);
-    p2__dual m11 = p2__ddot2(&j11, &j11, &j12, &j12);
-    m11 = p2__dlin(1.0, &m11, 1.0, &cc);
-    p2__dual m12 = p2__ddot2(&j11, &j21, &j12, &j22);
-    p2__dual m22 = p2__ddot2(&j21, &j21, &j22, &j22);
-    m22 = p2__dlin(1.0, &m22, 1.0, &cc);
-    if (!(m11.v > 0.0))
-        return 0;
-    p2__dual l11 = p2__dsqrt(&m11);
-    p2__dual l21 = p2__ddiv(&m12, &l11);
-    t = p2__dmul(&l21, &l21);
-    t = p2__dlin(1.0, &m22, -1.0, &t);
-    if (!(t.v > 0.0))
-        return 0;
-    p2__dual l22 = p2__dsqrt(&t);
-    p2__dual r1 = p2__ddiv(&e1, &l11);
-    t = p2__dmul(&l21, &r1);
-    t = p2__dlin(1.0, &e2, -1.0, &t);
-    p2__dual r2 = p2__ddiv(&t, &l22);
-    r[0] = r1.v;
-    r[1] = r2.v;
-    memcpy(jh, r1.d, sizeof r1.d);
-    memcpy(jh + 9, r2.d, sizeof r2.d);
     return 1;
 }
 

@@ -45,4 +45,43 @@ void p2__tangent_lift(double dh[9], const struct p2__tangent *t, const double d8
  * Cholesky; returns 0 when a is not positive definite to rounding. */
 int p2__spd_solve(double *x, const double *a, const double *b, int m);
 
+/* A refinement problem: the correspondences, their frame, the cost. */
+struct problem {
+    size_t n;
+    const double *src, *dst;
+    struct p2__frame f;
+    int cost;
+};
+
+/* the conditioned correspondence i: (x, y, u, v) */
+static inline void p2__cond_point(double q[4], const struct problem *p, size_t i)
+{
+    q[0] = p->f.s1 * (p->src[2 * i] - p->f.c1[0]);
+    q[1] = p->f.s1 * (p->src[2 * i + 1] - p->f.c1[1]);
+    q[2] = p->f.s2 * (p->dst[2 * i] - p->f.c2[0]);
+    q[3] = p->f.s2 * (p->dst[2 * i + 1] - p->f.c2[1]);
+}
+
+/* The frame of the points (both images at one scale when common), 0 or
+ * P2_EDEGENERATE when the points of an image coincide. */
+int p2__make_frame(struct p2__frame *f, size_t n, const double *src, const double *dst,
+                   int common);
+/* h /= |h|; 0 when h is zero or not finite */
+int p2__unit(double h[9]);
+/* the first-order (Sampson) correction of the point (q[0], q[1]) */
+void p2__sampson_correct(double out[2], const double h[9], const double q[4]);
+/* the cost |r|^2 at h (and xhat for the gold standard), infinity when a
+ * point it needs maps to infinity */
+double p2__eval_cost(const double h[9], const struct problem *p, const double *xhat);
+/* J^T J, J^T r and the cost of the transfer or Sampson error at h */
+double p2__build_h_only(double a9[81], double g9[9], const double h[9],
+                        const struct problem *p);
+/* the gold standard's reduced normal equations and its back-substitution */
+void p2__build_gold(double s9[81], double rhs9[9], double g9[9], double a9[81],
+                    const double h[9], const struct problem *p, const double *xhat,
+                    double lambda);
+void p2__gold_points_step(double *trial, double *step2, double *dot_g, const double h[9],
+                          const double dh[9], const struct problem *p, const double *xhat,
+                          double lambda);
+
 #endif /* P2_REFINE_LM_H */

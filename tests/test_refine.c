@@ -259,6 +259,54 @@ static void test_nonconvergence(void)
     CU_ASSERT(memcmp(&he1, &he, sizeof he) == 0);
 }
 
+/*
+ * The result is a stationary point of the cost it reports, measured
+ * independently through p2_residuals: along random directions D of P^8,
+ * with f(t) = n rms(H + t D)^2, the central difference f(e) - f(-e) (the
+ * gradient, times 2e) is negligible against f(e) + f(-e) - 2 f(0) (the
+ * curvature, times e^2): at an exact minimum their ratio is of order e
+ * times the third derivative over the second, ~1e-5 here; ftol = 1e-15
+ * makes the iteration run to rounding.  A wrong Jacobian stops it
+ * elsewhere, where the ratio is |grad| / (e curvature), of order 1 or more.
+ * (And rounding: f^2 to 1e-16 against a curvature term of 1e-10 f^2.)
+ */
+static void test_stationary(void)
+{
+    t_rng r = {110};
+    enum { N = 60 };
+    double src[2 * N], dst[2 * N], shat[2 * N];
+    const int metric[] = {0, P2_METRIC_TRANSFER, P2_METRIC_SAMPSON, P2_METRIC_REPROJECTION};
+    for (int t = 0; t < 20; t++) {
+        p2_mat3 h = t_homography(&r), he;
+        exact_data(&r, &h, N, src, dst);
+        add_noise(&r, src, N, 0.05);
+        add_noise(&r, dst, N, 0.05);
+        for (int c = P2_COST_TRANSFER; c <= P2_COST_GOLD; c++) {
+            p2_refine_options opt = {sizeof opt, 0, 1e-15, 1e-15};
+            CU_ASSERT_EQUAL_FATAL(p2_homography_estimate(&he, shat, NULL, N, src, dst, c, &opt,
+                                                         TOL, NULL, 0), P2_OK);
+            for (int d = 0; d < 4; d++) {
+                p2_mat3 dir = t_mat3(&r), hp = he, hm = he;
+                const double e = 1e-5;
+                double f0, fp, fm;
+                for (int i = 0; i < 9; i++) {
+                    hp.m[i / 3][i % 3] += e * dir.m[i / 3][i % 3];
+                    hm.m[i / 3][i % 3] -= e * dir.m[i / 3][i % 3];
+                }
+                CU_ASSERT_EQUAL_FATAL(p2_residuals(&f0, NULL, &he, N, src, dst, shat, metric[c]),
+                                      P2_OK);
+                CU_ASSERT_EQUAL_FATAL(p2_residuals(&fp, NULL, &hp, N, src, dst, shat, metric[c]),
+                                      P2_OK);
+                CU_ASSERT_EQUAL_FATAL(p2_residuals(&fm, NULL, &hm, N, src, dst, shat, metric[c]),
+                                      P2_OK);
+                double grad = fabs(fp * fp - fm * fm), curv = fp * fp + fm * fm - 2 * f0 * f0;
+                CU_ASSERT(curv > 0);
+                CU_ASSERT(grad < 1e-3 * curv);
+            }
+        }
+    }
+}
+
 static void test_errors(void)
 {
     t_rng r = {108};
@@ -396,6 +444,7 @@ static CU_TestInfo tests[] = {
     {"exact data: every cost recovers H", test_exact_recovery},
     {"h33 = 0, and coordinates at 1e8 and 1e-6", test_h33_zero_and_scale},
     {"iteration cap, monotone cost, workspace", test_nonconvergence},
+    {"the result is a stationary point of its cost", test_stationary},
     {"refine: every error code", test_errors},
     {"estimate: every error code", test_estimate_errors},
     CU_TEST_INFO_NULL,
