@@ -14,6 +14,7 @@ int main(void)
     printf("p2_homography_estimate, sigma = %g pixel (second image for none/transfer, both "
            "for sampson/gold)\n", sigma);
     printf("%8s %-9s %12s %6s %14s\n", "n", "cost", "us/call", "steps", "err to truth");
+    double first[4] = {0}, last[4] = {0};
     for (size_t k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
         size_t n = sizes[k];
         double *truth = malloc(2 * n * sizeof *truth), *src = malloc(2 * n * sizeof *src),
@@ -36,10 +37,16 @@ int main(void)
             }
             printf("%8zu %-9s %12.1f %6d %14.4f\n", n, names[c], 1e6 * best, info.iterations,
                    br_error(&e, &h, n, truth));
+            if (k == 0)
+                first[c] = best / (info.iterations + 1);
+            last[c] = best / (info.iterations + 1);
         }
         free(truth);
         free(src);
         free(dst);
     }
+    printf("time per step (one pass over the points), t(n = 1e5) / t(n = 1e3):");
+    for (int c = P2_COST_NONE; c <= P2_COST_GOLD; c++)
+        printf(" %s %.0f%s", names[c], last[c] / first[c], c < P2_COST_GOLD ? "," : "\n");
     return 0;
 }
