@@ -20,7 +20,7 @@
 #define DEFAULT_MAX_ITER 100
 #define DEFAULT_FTOL 1e-10
 #define DEFAULT_XTOL 1e-12
-#define LAMBDA_TAU 1e-3   /* first damping, relative to the largest curvature */
+#define LAMBDA_TAU 1e-3   /* first damping, relative to the curvatures */
 #define LAMBDA_MAX 1e16   /* damping beyond which no step can decrease the cost */
 
 /* size of version 1.0 of the structs */
@@ -47,13 +47,13 @@ static void levenberg_marquardt(struct lm_result *res, double h[9], double **xha
                                 int max_iter, double ftol, double xtol)
 {
     const int gold = p->cost == P2_COST_GOLD;
-    double a9[81], g9[9], s9[81], rhs9[9], a8[64], g8[8], d8[8], dh[9], ht[9];
+    double a9[81], g9[9], s9[81], rhs9[9], a8[64], a8u[64], g8[8], d8[8], dh[9], ht[9];
     double a9t[81], g9t[9];
     double *xhat = gold ? *xhat_p : NULL, *trial = gold ? *trial_p : NULL;
     /* without the gold standard's points, one pass gives the cost and the
      * normal equations together, at the start and at every trial */
     double cost = gold ? p2__eval_cost(h, p, xhat) : p2__build_h_only(a9, g9, h, p);
-    double lambda = -1.0, nu = 2.0;
+    double lambda = LAMBDA_TAU, nu = 2.0;
     int built = 0, it = 0, stop = P2_STOP_MAXITER;
     struct p2__tangent t;
     res->cost0 = cost;
@@ -68,44 +68,41 @@ static void levenberg_marquardt(struct lm_result *res, double h[9], double **xha
             p2__tangent_at(&t, h);
             built = 1;
         }
-        if (lambda < 0.0) {
-            if (gold)
-                p2__build_gold(s9, rhs9, g9, a9, h, p, xhat, 0.0);
-            p2__tangent_project(a8, g8, &t, a9, g9);
-            lambda = LAMBDA_TAU * fmax(largest_diag(a8, 8), gold ? 1.0 : 0.0);
-            if (!(lambda > 0.0))
-                lambda = LAMBDA_TAU;
-        }
         it++;
+        /* Marquardt's damping, lambda times the diagonal of J^T J, so that
+         * H (curvature ~ n) and each corrected point (~ 1) are damped
+         * alike; the reduced system of the gold standard has the points'
+         * damping folded in by p2__build_gold */
+        double rhs[8], dsc[8];
         if (gold) {
-            double rhs[8];
-            p2__build_gold(s9, rhs9, g9, NULL, h, p, xhat, lambda);
+            p2__build_gold(s9, rhs9, g9, a9, h, p, xhat, lambda);
             p2__tangent_project(a8, rhs, &t, s9, rhs9);
-            p2__tangent_vec(g8, &t, g9);
-            for (int i = 0; i < 8; i++)
-                a8[9 * i] += lambda;
-            if (!p2__spd_solve(d8, a8, rhs, 8))
-                goto reject;
+            p2__tangent_project(a8u, g8, &t, a9, g9);
         } else {
             p2__tangent_project(a8, g8, &t, a9, g9);
-            double rhs[8];
-            for (int i = 0; i < 8; i++) {
-                a8[9 * i] += lambda;
+            memcpy(a8u, a8, sizeof a8);
+            for (int i = 0; i < 8; i++)
                 rhs[i] = -g8[i];
-            }
-            if (!p2__spd_solve(d8, a8, rhs, 8))
-                goto reject;
         }
+        double big = largest_diag(a8u, 8);
+        for (int i = 0; i < 8; i++) {
+            dsc[i] = fmax(a8u[9 * i], 1e-9 * big);
+            a8[9 * i] += lambda * dsc[i];
+        }
+        if (!p2__spd_solve(d8, a8, rhs, 8))
+            goto reject;
         p2__tangent_lift(dh, &t, d8);
-        double step2 = 0.0, dot_g = 0.0, size2 = 1.0;
+        double step2 = 0.0, wstep2 = 0.0, dot_g = 0.0, size2 = 1.0;
         for (int i = 0; i < 8; i++) {
             step2 += d8[i] * d8[i];
+            wstep2 += dsc[i] * d8[i] * d8[i];
             dot_g += d8[i] * g8[i];
         }
         if (gold) {
-            double s2b, dgb;
-            p2__gold_points_step(trial, &s2b, &dgb, h, dh, p, xhat, lambda);
+            double s2b, ws2b, dgb;
+            p2__gold_points_step(trial, &s2b, &ws2b, &dgb, h, dh, p, xhat, lambda);
             step2 += s2b;
+            wstep2 += ws2b;
             dot_g += dgb;
             for (size_t i = 0; i < 2 * p->n; i++)
                 size2 += xhat[i] * xhat[i];
@@ -119,7 +116,7 @@ static void levenberg_marquardt(struct lm_result *res, double h[9], double **xha
         if (!p2__unit(ht))
             goto reject;
         {
-            double pred = lambda * step2 - dot_g; /* L(0) - L(delta) */
+            double pred = lambda * wstep2 - dot_g; /* L(0) - L(delta) */
             /* at the minimum to ftol by the linear model, right after a
              * successful step (so that heavy damping cannot fake it): the
              * trial would cost a pass over the points for nothing */

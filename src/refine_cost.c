@@ -212,12 +212,14 @@ double p2__build_h_only(double a9[81], double g9[9], const double h[9],
  * Jacobian of the last two in h has the rows [p, 0, -pa p] and
  * [0, p, -pb p] with p = xhat / c (as for the transfer error), jp is theirs
  * in xhat; the point's block of the damped normal equations is
- * W = (1 + lambda) I + jp^T jp and its gradient g_b = r12 + jp^T r34.
+ * W = V + lambda diag(V), V = I + jp^T jp, and its gradient
+ * g_b = r12 + jp^T r34.
  */
 struct gold_piece {
     double p[3], pa, pb;
     double r[4], jp[4]; /* jp row-major 2 x 2 */
     double w[3];        /* W^-1: 00, 01, 11 */
+    double vd[2];       /* the diagonal of V = I + jp^T jp, undamped */
     double gb[2];
 };
 
@@ -244,9 +246,11 @@ static int gold_piece(struct gold_piece *g, const double h[9], const double q[4]
     jp[1] = (h[1] - pa * h[7]) * ic;
     jp[2] = (h[3] - pb * h[6]) * ic;
     jp[3] = (h[4] - pb * h[7]) * ic;
-    double v00 = 1.0 + lambda + jp[0] * jp[0] + jp[2] * jp[2];
+    /* W = V + lambda diag(V) (Marquardt) */
+    g->vd[0] = 1.0 + jp[0] * jp[0] + jp[2] * jp[2];
+    g->vd[1] = 1.0 + jp[1] * jp[1] + jp[3] * jp[3];
+    double v00 = (1.0 + lambda) * g->vd[0], v11 = (1.0 + lambda) * g->vd[1];
     double v01 = jp[0] * jp[1] + jp[2] * jp[3];
-    double v11 = 1.0 + lambda + jp[1] * jp[1] + jp[3] * jp[3];
     double det = v00 * v11 - v01 * v01; /* >= 1: W >= I */
     g->w[0] = v11 / det;
     g->w[1] = -v01 / det;
@@ -341,15 +345,17 @@ void p2__build_gold(double s9[81], double rhs9[9], double g9[9], double a9[81],
 /*
  * The back-substitution of the gold standard: delta_b,i = -W_i^-1 (g_b,i +
  * B_i^T dh) with B_i^T dh = jp^T (J_h dh), the trial points xhat + delta_b
- * into trial, and the parts of |delta|^2 and delta^T g of the points.
+ * into trial, and the parts of |delta|^2, delta^T diag(V) delta and
+ * delta^T g of the points.
  */
-void p2__gold_points_step(double *trial, double *step2, double *dot_g, const double h[9],
-                             const double dh[9], const struct problem *p, const double *xhat,
-                             double lambda)
+void p2__gold_points_step(double *trial, double *step2, double *wstep2, double *dot_g,
+                          const double h[9], const double dh[9], const struct problem *p,
+                          const double *xhat, double lambda)
 {
     struct gold_piece g;
     double q[4];
     *step2 = 0.0;
+    *wstep2 = 0.0;
     *dot_g = 0.0;
     for (size_t i = 0; i < p->n; i++) {
         p2__cond_point(q, p, i);
@@ -364,6 +370,7 @@ void p2__gold_points_step(double *trial, double *step2, double *dot_g, const dou
             d0 = -(g.w[0] * t0 + g.w[1] * t1);
             d1 = -(g.w[1] * t0 + g.w[2] * t1);
             *dot_g += d0 * g.gb[0] + d1 * g.gb[1];
+            *wstep2 += g.vd[0] * d0 * d0 + g.vd[1] * d1 * d1;
         }
         trial[2 * i] = xhat[2 * i] + d0;
         trial[2 * i + 1] = xhat[2 * i + 1] + d1;

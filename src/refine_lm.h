@@ -80,8 +80,8 @@ double p2__build_h_only(double a9[81], double g9[9], const double h[9],
 void p2__build_gold(double s9[81], double rhs9[9], double g9[9], double a9[81],
                     const double h[9], const struct problem *p, const double *xhat,
                     double lambda);
-void p2__gold_points_step(double *trial, double *step2, double *dot_g, const double h[9],
-                          const double dh[9], const struct problem *p, const double *xhat,
-                          double lambda);
+void p2__gold_points_step(double *trial, double *step2, double *wstep2, double *dot_g,
+                          const double h[9], const double dh[9], const struct problem *p,
+                          const double *xhat, double lambda);
 
 #endif /* P2_REFINE_LM_H */
