@@ -10,99 +10,221 @@
 
 /* ---- the exact 4-point homography: projective bases ----------------- */
 
-/* det [a b c] of three points (x, y, 1): twice the signed triangle area */
-static double area2(const double *a, const double *b, const double *c)
+/*
+ * The canonical frame e1, e2, e3, (1, 1, 1) is mapped to four points
+ * q0..q3 (homogeneous, last coordinate 1) by F = X diag(l), X = [q0 q1 q2]
+ * and l = adj(X) q3 (Cramer's rule): l_k and det X are the doubled areas
+ * of the four triangles of the quadruple.  Then F^-1 ~ diag(l1 l2, l0 l2,
+ * l0 l1) adj(X), without a division, and H = B A^-1 for the frames A of the
+ * source and B of the destination.
+ *
+ * The points are first translated so that q0 is the origin: X's columns
+ * are then (0, 0, 1), (x1, y1, 1), (x2, y2, 1), adj(X) has the rows
+ * (y1 - y2, x2 - x1, det X), (y2, -x2, 0), (-y1, x1, 0), and the areas are
+ * differences of like magnitudes at any distance from the origin.
+ */
+#if defined(__GNUC__)
+#  define P2_INLINE static inline __attribute__((always_inline))
+#else
+#  define P2_INLINE static inline
+#endif
+
+typedef struct {
+    double x1, y1, x2, y2;  /* q1, q2 relative to q0 */
+    double l[3];            /* l = adj(X) q3 */
+    double det;             /* det X */
+} quad;
+
+/* The quadruple p (8 doubles) relative to p0 scaled by k; its four areas */
+P2_INLINE void quad_frame(quad *f, const double *p, double k)
 {
-    return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+    double x1 = k * (p[2] - p[0]), y1 = k * (p[3] - p[1]);
+    double x2 = k * (p[4] - p[0]), y2 = k * (p[5] - p[1]);
+    double x3 = k * (p[6] - p[0]), y3 = k * (p[7] - p[1]);
+    f->x1 = x1, f->y1 = y1, f->x2 = x2, f->y2 = y2;
+    f->det = x1 * y2 - y1 * x2;
+    f->l[0] = (x1 - x3) * (y2 - y3) - (y1 - y3) * (x2 - x3);
+    f->l[1] = x3 * y2 - y3 * x2;
+    f->l[2] = x1 * y3 - y1 * x3;
 }
 
 /*
- * The frame of four points p (8 doubles): their centroid c and spread sp
- * (largest coordinate distance to c), the conditioned points
- * q_i = (p_i - c) / sp, and the matrix F = X diag(l) that maps the
- * canonical frame e1, e2, e3, (1, 1, 1) to q1..q4 (up to scale), where
- * X = [q1 q2 q3] and l = adj(X) q4 (Cramer's rule).
- * l_i and det X are the doubled areas of the four triangles of the
- * quadruple; it is in general position when none of them vanishes.  The
- * test compares the smallest with the largest: a ratio of areas, invariant
- * under every affinity, hence under scale and translation.
+ * General position: no three of the four points collinear, that is none of
+ * the four areas vanishes.  The smallest is compared with the largest: a
+ * ratio of areas, invariant under every affinity (so under scale and
+ * translation); tol = 0 refuses exact zeros only.
  */
-static int frame(double f[3][3], double adjx[3][3], double *cx, double *cy, double *sp,
-                 const double *p, double tol, int want_adj)
+P2_INLINE int quad_general(const quad *f, double tol)
 {
-    double mx = 0.25 * (p[0] + p[2] + p[4] + p[6]);
-    double my = 0.25 * (p[1] + p[3] + p[5] + p[7]);
-    double s = 0.0;
-    for (int i = 0; i < 4; i++)
-        s = fmax(s, fmax(fabs(p[2 * i] - mx), fabs(p[2 * i + 1] - my)));
-    if (!(s > 0.0))
-        return P2_EDEGENERATE;
-    double q[8], k = 1.0 / s;
-    for (int i = 0; i < 4; i++) {
-        q[2 * i] = (p[2 * i] - mx) * k;
-        q[2 * i + 1] = (p[2 * i + 1] - my) * k;
+    double a = fabs(f->det), b = fabs(f->l[0]), c = fabs(f->l[1]), d = fabs(f->l[2]);
+    double lo = a < b ? a : b, hi = a > b ? a : b;
+    lo = lo < c ? lo : c;
+    hi = hi > c ? hi : c;
+    lo = lo < d ? lo : d;
+    hi = hi > d ? hi : d;
+    return lo > tol * hi && lo > 0.0;
+}
+
+/*
+ * H = B A^-1 in the translated frames, then undone: Td^-1 Hc Ts with Ts
+ * the translation by -p0 and Td^-1 the one by +p0'.  k and kd scale the
+ * translated coordinates (1, or powers of 2 when the products would leave
+ * the range of double).
+ */
+P2_INLINE void quad_solve(p2_mat3 *h, const quad *a, const quad *b, const double *src,
+                          const double *dst, double ks, double kd)
+{
+    /* rows of diag(mu) diag(nu) adj(X), mu the destination's l, nu = (l1 l2, l0 l2, l0 l1) */
+    double k0 = b->l[0] * (a->l[1] * a->l[2]);
+    double k1 = b->l[1] * (a->l[0] * a->l[2]);
+    double k2 = b->l[2] * (a->l[0] * a->l[1]);
+    double r0[3] = {k0 * (a->y1 - a->y2), k0 * (a->x2 - a->x1), k0 * a->det};
+    double r1[3] = {k1 * a->y2, -k1 * a->x2, 0.0};
+    double r2[3] = {-k2 * a->y1, k2 * a->x1, 0.0};
+    /* Hc = Y (those rows), Y = [(0,0,1) (u1,v1,1) (u2,v2,1)] */
+    p2_mat3 c;
+    for (int j = 0; j < 3; j++) {
+        c.m[0][j] = b->x1 * r1[j] + b->x2 * r2[j];
+        c.m[1][j] = b->y1 * r1[j] + b->y2 * r2[j];
+        c.m[2][j] = r0[j] + r1[j] + r2[j];
     }
-    const double *q1 = q, *q2 = q + 2, *q3 = q + 4, *q4 = q + 6;
-    double d = area2(q1, q2, q3);
-    double l1 = area2(q4, q2, q3), l2 = area2(q1, q4, q3), l3 = area2(q1, q2, q4);
-    double lo = fmin(fmin(fabs(d), fabs(l1)), fmin(fabs(l2), fabs(l3)));
-    double hi = fmax(fmax(fabs(d), fabs(l1)), fmax(fabs(l2), fabs(l3)));
-    if (!(lo > tol * hi) || lo == 0.0)
-        return P2_EDEGENERATE;
-    if (want_adj) {
-        /* adj(F) = adj(diag l) adj(X) ∝ diag(l2 l3, l1 l3, l1 l2) adj(X):
-         * the inverse of F up to scale, no division */
-        const double n1 = l2 * l3, n2 = l1 * l3, n3 = l1 * l2;
-        /* row i of adj X is the cross product of the other two columns
-         * of X, (q_j, 1) x (q_k, 1), in cyclic order */
-        double c23[3] = {q2[1] - q3[1], q3[0] - q2[0], q2[0] * q3[1] - q3[0] * q2[1]};
-        double c31[3] = {q3[1] - q1[1], q1[0] - q3[0], q3[0] * q1[1] - q1[0] * q3[1]};
-        double c12[3] = {q1[1] - q2[1], q2[0] - q1[0], q1[0] * q2[1] - q2[0] * q1[1]};
-        for (int j = 0; j < 3; j++) {
-            adjx[0][j] = n1 * c23[j];
-            adjx[1][j] = n2 * c31[j];
-            adjx[2][j] = n3 * c12[j];
-        }
-    } else {
-        const double l[3] = {l1, l2, l3};
-        const double *col[3] = {q1, q2, q3};
-        for (int j = 0; j < 3; j++) {
-            f[0][j] = col[j][0] * l[j];
-            f[1][j] = col[j][1] * l[j];
-            f[2][j] = l[j];
-        }
+    /* Ts ~ [1 0 -p0x; 0 1 -p0y; 0 0 1/ks], kd Td^-1 = [1 0 kd p0x'; 0 1 kd p0y'; 0 0 kd] */
+    for (int i = 0; i < 3; i++)
+        c.m[i][2] = c.m[i][2] / ks - (src[0] * c.m[i][0] + src[1] * c.m[i][1]);
+    for (int j = 0; j < 3; j++) {
+        c.m[0][j] += kd * dst[0] * c.m[2][j];
+        c.m[1][j] += kd * dst[1] * c.m[2][j];
+        c.m[2][j] *= kd;
     }
-    *cx = mx;
-    *cy = my;
-    *sp = s;
+    *h = c;
+}
+
+/* The largest |p_i - p_0| coordinate, as a power of 2, and its inverse */
+static double quad_scale(const double *p)
+{
+    double m = 0.0;
+    for (int i = 2; i < 8; i++) {
+        double d = fabs(p[i] - p[i % 2]);
+        m = d > m ? d : m;
+    }
+    int e;
+    frexp(m, &e);
+    return ldexp(1.0, -e);
+}
+
+/*
+ * NaN or infinity anywhere in a quadruple poisons at least one of its
+ * areas (every area involves q0 and two of the others), and a poisoned
+ * area fails the general-position test, as an infinite or NaN H fails the
+ * range test: so the finite check, which must decide the code of a
+ * failure, is needed only once the fast path has failed.  The codes are
+ * those of checking first.
+ */
+#if defined(__GNUC__)
+#  define P2_COLD __attribute__((noinline, cold))
+#  define P2_LIKELY(x) __builtin_expect(!!(x), 1)
+#else
+#  define P2_COLD
+#  define P2_LIKELY(x) (x)
+#endif
+
+/* the slow path: the translated quadruples scaled by powers of 2 (exact) */
+P2_COLD static int quad_rescaled(p2_mat3 *h, const double *src, const double *dst, double tol)
+{
+    if (!p2__all_finite(src, 8) || !p2__all_finite(dst, 8))
+        return P2_ENONFINITE;
+    quad a, b;
+    double ks = quad_scale(src), kd = quad_scale(dst);
+    quad_frame(&a, src, ks);
+    quad_frame(&b, dst, kd);
+    if (!quad_general(&a, tol) || !quad_general(&b, tol))
+        return P2_EDEGENERATE;
+    quad_solve(h, &a, &b, src, dst, ks, kd);
     return P2_OK;
 }
 
+#if defined(__GNUC__) && !defined(P2_NO_VECTOR_EXT)
 /*
- * H = B A^-1 (the projective-basis method): A and B map the canonical frame
- * to the source and the destination quadruples; computed on the
- * conditioned quadruples and denormalised.  No allocation, no LAPACK.
+ * The fast path with the two quadruples side by side in the two lanes of
+ * a vector of doubles (the compilers' portable vector extension; SSE2 on
+ * x86-64, NEON on arm64): the same operations as quad_frame and
+ * quad_general, done for the source and the destination at once.
  */
+typedef double v2 __attribute__((vector_size(16)));
+typedef long long v2l __attribute__((vector_size(16)));
+
+P2_INLINE v2 v2_min(v2 a, v2 b)
+{
+    v2l m = a < b;
+    return (v2)((m & (v2l)a) | (~m & (v2l)b));
+}
+
+P2_INLINE v2 v2_max(v2 a, v2 b)
+{
+    v2l m = a > b;
+    return (v2)((m & (v2l)a) | (~m & (v2l)b));
+}
+
+/* The squared areas stand for the areas in the ratio test; they may
+ * overflow far from unit scale, and then the test fails and the rescaled
+ * slow path decides. */
+P2_INLINE int quad_pair(quad *a, quad *b, const double *src, const double *dst, double tol)
+{
+    v2 p0x = {src[0], dst[0]}, p0y = {src[1], dst[1]};
+    v2 x1 = (v2){src[2], dst[2]} - p0x, y1 = (v2){src[3], dst[3]} - p0y;
+    v2 x2 = (v2){src[4], dst[4]} - p0x, y2 = (v2){src[5], dst[5]} - p0y;
+    v2 x3 = (v2){src[6], dst[6]} - p0x, y3 = (v2){src[7], dst[7]} - p0y;
+    v2 det = x1 * y2 - y1 * x2;
+    v2 l0 = (x1 - x3) * (y2 - y3) - (y1 - y3) * (x2 - x3);
+    v2 l1 = x3 * y2 - y3 * x2;
+    v2 l2 = x1 * y3 - y1 * x3;
+    v2 sd = det * det, s0 = l0 * l0, s1 = l1 * l1, s2 = l2 * l2;
+    v2 lo = v2_min(v2_min(sd, s0), v2_min(s1, s2));
+    v2 hi = v2_max(v2_max(sd, s0), v2_max(s1, s2));
+    a->x1 = x1[0], a->y1 = y1[0], a->x2 = x2[0], a->y2 = y2[0];
+    b->x1 = x1[1], b->y1 = y1[1], b->x2 = x2[1], b->y2 = y2[1];
+    a->det = det[0], a->l[0] = l0[0], a->l[1] = l1[0], a->l[2] = l2[0];
+    b->det = det[1], b->l[0] = l0[1], b->l[1] = l1[1], b->l[2] = l2[1];
+    double t2 = tol * tol;
+    return lo[0] > t2 * hi[0] && lo[0] > 0.0 && lo[1] > t2 * hi[1] && lo[1] > 0.0
+        && hi[0] < INFINITY && hi[1] < INFINITY;
+}
+#else
+P2_INLINE int quad_pair(quad *a, quad *b, const double *src, const double *dst, double tol)
+{
+    quad_frame(a, src, 1.0);
+    quad_frame(b, dst, 1.0);
+    return quad_general(a, tol) && quad_general(b, tol);
+}
+#endif
+
 P2_API int p2_homography_4pt(p2_mat3 *h, const double *src, const double *dst, double tol)
 {
     P2_REQUIRE(h && src && dst);
     P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(src, 8);
-    P2_REQUIRE_FINITE(dst, 8);
-    double a_inv[3][3], b[3][3], unused[3][3];
-    double cx, cy, s, dcx, dcy, ds;
-    int rc = frame(unused, a_inv, &cx, &cy, &s, src, tol, 1);
-    if (rc != P2_OK)
-        return rc;
-    rc = frame(b, unused, &dcx, &dcy, &ds, dst, tol, 0);
-    if (rc != P2_OK)
-        return rc;
-    p2_mat3 hc;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            hc.m[i][j] = b[i][0] * a_inv[0][j] + b[i][1] * a_inv[1][j] + b[i][2] * a_inv[2][j];
-    /* conditioned x^ = (x - c) / s: the scale of Ts is 1/s */
-    return p2__denormalize(h, &hc, cx, cy, 1.0 / s, dcx, dcy, 1.0 / ds);
+    quad a, b;
+    p2_mat3 r;
+    if (!P2_LIKELY(quad_pair(&a, &b, src, dst, tol))) {
+        int rc = quad_rescaled(&r, src, dst, tol);
+        if (rc != P2_OK)
+            return rc;
+        *h = r;
+        return P2_OK;
+    }
+    quad_solve(&r, &a, &b, src, dst, 1.0, 1.0);
+    /* the entries are products of up to eight coordinates: far from unit
+     * scale they may overflow or underflow (then the sum of their squares
+     * is infinite, NaN or below the normal range): solve again, rescaled */
+    const double *e = &r.m[0][0];
+    double ss = ((e[0] * e[0] + e[1] * e[1]) + (e[2] * e[2] + e[3] * e[3]))
+              + ((e[4] * e[4] + e[5] * e[5]) + (e[6] * e[6] + e[7] * e[7])) + e[8] * e[8];
+    if (!P2_LIKELY(ss < INFINITY && ss > 1e-290)) {
+        int rc = quad_rescaled(&r, src, dst, tol);
+        if (rc != P2_OK)
+            return rc;
+    }
+    *h = r;
+    return P2_OK;
 }
 
 /* ---- the normalised DLT ------------------------------------------- */
@@ -120,34 +242,60 @@ P2_API int p2_homography_4pt(p2_mat3 *h, const double *src, const double *dst, d
  * (15 x 9): the singular values and vectors of A are those of M.  Time
  * O(n), memory O(1), and no normal equations.
  */
-static void dlt_rows(p2__qr *q, size_t n, const double *src, const double *dst,
-                     const double *w, double cx, double cy, double s,
-                     double dcx, double dcy, double ds)
+P2_CLONES static void dlt_rows(p2__qr *q, size_t n, const double *src, const double *dst,
+                               const double *w, double cx, double cy, double s,
+                               double dcx, double dcy, double ds)
 {
-    for (size_t i = 0; i < n; i++) {
-        double sw = 1.0;
-        if (w) {
-            if (w[i] == 0.0)
-                continue;
-            sw = sqrt(w[i]);
+    for (size_t base = 0; base < n; base += P2_QR_BLOCK) {
+        size_t m = n - base < P2_QR_BLOCK ? n - base : P2_QR_BLOCK;
+        const double *a = src + 2 * base, *b = dst + 2 * base;
+        int r = 0;
+        if (!w && m == P2_QR_BLOCK) {
+            /* a full block without weights: one column at a time, so that
+             * the loops are uniform and vectorise */
+            double u[P2_QR_BLOCK], v[P2_QR_BLOCK];
+            for (int i = 0; i < P2_QR_BLOCK; i++) {
+                q->blk[0][i] = s * (a[2 * i] - cx);
+                q->blk[1][i] = s * (a[2 * i + 1] - cy);
+                q->blk[2][i] = 1.0;
+                u[i] = -ds * (b[2 * i] - dcx);
+                v[i] = -ds * (b[2 * i + 1] - dcy);
+            }
+            for (int i = 0; i < P2_QR_BLOCK; i++) {
+                q->blk[3][i] = u[i] * q->blk[0][i];
+                q->blk[4][i] = u[i] * q->blk[1][i];
+                q->blk[5][i] = u[i];
+                q->blk[6][i] = v[i] * q->blk[0][i];
+                q->blk[7][i] = v[i] * q->blk[1][i];
+                q->blk[8][i] = v[i];
+            }
+            r = P2_QR_BLOCK;
+        } else {
+            for (size_t i = 0; i < m; i++) {
+                double sw = 1.0;
+                if (w) {
+                    if (w[base + i] == 0.0)
+                        continue;
+                    sw = sqrt(w[base + i]);
+                }
+                double x = s * (a[2 * i] - cx), y = s * (a[2 * i + 1] - cy);
+                double u = ds * (b[2 * i] - dcx), v = ds * (b[2 * i + 1] - dcy);
+                double px = sw * x, py = sw * y;
+                q->blk[0][r] = px;
+                q->blk[1][r] = py;
+                q->blk[2][r] = sw;
+                q->blk[3][r] = -u * px;
+                q->blk[4][r] = -u * py;
+                q->blk[5][r] = -u * sw;
+                q->blk[6][r] = -v * px;
+                q->blk[7][r] = -v * py;
+                q->blk[8][r] = -v * sw;
+                r++;
+            }
         }
-        double x = s * (src[2 * i] - cx), y = s * (src[2 * i + 1] - cy);
-        double u = ds * (dst[2 * i] - dcx), v = ds * (dst[2 * i + 1] - dcy);
-        double px = sw * x, py = sw * y;
-        const int r = q->rows;
-        q->blk[0][r] = px;
-        q->blk[1][r] = py;
-        q->blk[2][r] = sw;
-        q->blk[3][r] = -u * px;
-        q->blk[4][r] = -u * py;
-        q->blk[5][r] = -u * sw;
-        q->blk[6][r] = -v * px;
-        q->blk[7][r] = -v * py;
-        q->blk[8][r] = -v * sw;
-        if (++q->rows == P2_QR_BLOCK)
-            p2__qr_flush(q);
+        q->rows = r;
+        p2__qr_flush(q);
     }
-    p2__qr_flush(q);
 }
 
 static void dlt_system(double m[15][9], const p2__qr *q)
@@ -222,7 +370,12 @@ P2_API int p2_homography_dlt(p2_mat3 *h, p2_dlt_info *info, size_t n,
     dlt_rows(&q, n, src, dst, w, cx, cy, s, dcx, dcy, ds);
     double m[15][9], sv[9], v[9];
     dlt_system(m, &q);
-    if ((rc = p2__svd_smallest(v, sv, 15, 9, &m[0][0])) != P2_OK)
+    /* M has the singular values of A; so has its 9 x 9 R, a smaller SVD */
+    p2__qr_init(&q, 9);
+    for (int i = 0; i < 15; i++)
+        p2__qr_add(&q, m[i]);
+    p2__qr_flush(&q);
+    if ((rc = p2__svd_smallest(v, sv, 9, 9, &q.r[0][0])) != P2_OK)
         return rc;
     return p2__dlt_finish(h, info, sv, v, 9, tol, cx, cy, s, dcx, dcy, ds);
 }

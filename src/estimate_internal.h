@@ -10,6 +10,18 @@
 #include "p2geom.h"
 
 /*
+ * The hot loops over the points (conditioning, the DLT's rows, the
+ * streaming QR) are compiled twice on x86-64 Linux with GCC, for the
+ * baseline and for x86-64-v3 (AVX2, FMA), the right one chosen when the
+ * library is loaded; elsewhere once, for the baseline.
+ */
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__gnu_linux__) && !defined(__clang__)
+#  define P2_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#  define P2_CLONES
+#endif
+
+/*
  * Hartley conditioning of n points (x, y interleaved) with optional weights
  * w (NULL: all 1; the caller has checked them finite and >= 0): the
  * weighted centroid (cx, cy) and the scale s that brings the weighted mean

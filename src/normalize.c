@@ -9,6 +9,7 @@
 #include "internal.h"
 #include "estimate_internal.h"
 
+
 int p2__check_weights(size_t n, const double *w)
 {
     if (!w)
@@ -27,44 +28,98 @@ int p2__check_weights(size_t n, const double *w)
  * points coincide when all of them equal the first one exactly, or when
  * their spread is at the rounding level of their position.
  */
-int p2__condition(double *cx, double *cy, double *s,
-                  size_t n, const double *xy, const double *w)
+static int condition_weighted(double *cx, double *cy, double *s,
+                              size_t n, const double *xy, const double *w)
 {
     double sw = 0.0, sx = 0.0, sy = 0.0;
     size_t first = n;
     for (size_t i = 0; i < n; i++) {
-        double wi = w ? w[i] : 1.0;
-        if (wi == 0.0)
+        if (w[i] == 0.0)
             continue;
         if (first == n)
             first = i;
-        sw += wi;
-        sx += wi * xy[2 * i];
-        sy += wi * xy[2 * i + 1];
+        sw += w[i];
+        sx += w[i] * xy[2 * i];
+        sy += w[i] * xy[2 * i + 1];
     }
     if (first == n || !(sw > 0.0) || !isfinite(sx) || !isfinite(sy))
         return P2_EDEGENERATE;
     double mx = sx / sw, my = sy / sw;
-    double dx = 0.0, dy = 0.0, dist = 0.0;
-    int distinct = 0;
+    double dx = 0.0, dy = 0.0, dist = 0.0, off = 0.0;
     const double fx = xy[2 * first], fy = xy[2 * first + 1];
     for (size_t i = 0; i < n; i++) {
-        double wi = w ? w[i] : 1.0;
-        if (wi == 0.0)
+        if (w[i] == 0.0)
             continue;
         double ex = xy[2 * i] - mx, ey = xy[2 * i + 1] - my;
-        dx += wi * ex;
-        dy += wi * ey;
-        dist += wi * sqrt(ex * ex + ey * ey);
-        distinct |= xy[2 * i] != fx || xy[2 * i + 1] != fy;
+        dx += w[i] * ex;
+        dy += w[i] * ey;
+        dist += w[i] * sqrt(ex * ex + ey * ey);
+        off += fabs(xy[2 * i] - fx) + fabs(xy[2 * i + 1] - fy);
     }
     dist /= sw;
-    double pos = fmax(fabs(mx), fabs(my));
-    if (!distinct || !(dist > 8.0 * DBL_EPSILON * pos) || !isfinite(dist))
+    double pos = fabs(mx) > fabs(my) ? fabs(mx) : fabs(my);
+    if (off == 0.0 || !(dist > 8.0 * DBL_EPSILON * pos) || !isfinite(dist))
         return P2_EDEGENERATE;
     *cx = mx + dx / sw;
     *cy = my + dy / sw;
     *s = sqrt(2.0) / dist;
+    return P2_OK;
+}
+
+/*
+ * The same without weights, the hot path of every estimator: the sums are
+ * split in four interleaved partial sums (x, y of even and odd points) so
+ * that the additions overlap and vectorise.
+ */
+P2_CLONES int p2__condition(double *cx, double *cy, double *s,
+                            size_t n, const double *xy, const double *w)
+{
+    if (w)
+        return condition_weighted(cx, cy, s, n, xy, w);
+    if (n == 0)
+        return P2_EDEGENERATE;
+    double acc[8] = {0};
+    size_t m = 2 * n, k = 0;
+    for (; k + 8 <= m; k += 8)
+        for (int l = 0; l < 8; l++)
+            acc[l] += xy[k + l];
+    for (; k < m; k++)
+        acc[k % 2] += xy[k];
+    double mx = ((acc[0] + acc[2]) + (acc[4] + acc[6])) / (double)n;
+    double my = ((acc[1] + acc[3]) + (acc[5] + acc[7])) / (double)n;
+    if (!isfinite(mx) || !isfinite(my))
+        return P2_EDEGENERATE;
+    const double fx = xy[0], fy = xy[1];
+    double dx[4] = {0}, dy[4] = {0}, dist[4] = {0}, off[4] = {0};
+    size_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+        double ex[4], ey[4];
+        for (int l = 0; l < 4; l++) {
+            ex[l] = xy[2 * (i + l)] - mx;
+            ey[l] = xy[2 * (i + l) + 1] - my;
+        }
+        for (int l = 0; l < 4; l++) {
+            dx[l] += ex[l];
+            dy[l] += ey[l];
+            dist[l] += sqrt(ex[l] * ex[l] + ey[l] * ey[l]);
+            off[l] += fabs(xy[2 * (i + l)] - fx) + fabs(xy[2 * (i + l) + 1] - fy);
+        }
+    }
+    for (; i < n; i++) {
+        double ex = xy[2 * i] - mx, ey = xy[2 * i + 1] - my;
+        dx[0] += ex;
+        dy[0] += ey;
+        dist[0] += sqrt(ex * ex + ey * ey);
+        off[0] += fabs(xy[2 * i] - fx) + fabs(xy[2 * i + 1] - fy);
+    }
+    double d = ((dist[0] + dist[1]) + (dist[2] + dist[3])) / (double)n;
+    double pos = fabs(mx) > fabs(my) ? fabs(mx) : fabs(my);
+    if ((off[0] + off[1]) + (off[2] + off[3]) == 0.0 || !(d > 8.0 * DBL_EPSILON * pos)
+        || !isfinite(d))
+        return P2_EDEGENERATE;
+    *cx = mx + ((dx[0] + dx[1]) + (dx[2] + dx[3])) / (double)n;
+    *cy = my + ((dy[0] + dy[1]) + (dy[2] + dy[3])) / (double)n;
+    *s = sqrt(2.0) / d;
     return P2_OK;
 }
 

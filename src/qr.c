@@ -6,47 +6,118 @@
  * [R; B], column by column.  Column j of the stack is non-zero only in R's
  * row j and in B, so each reflector touches R's row j and the block only.
  * The singular values of the stack's R are those of all the rows: QR is
- * orthogonal, unlike the normal equations A^T A, it does not square the
+ * orthogonal and, unlike the normal equations A^T A, does not square the
  * condition number.
+ *
+ * The block always holds P2_QR_BLOCK rows (a partial block is completed
+ * with zero rows, which change nothing), stored by column, so that the
+ * inner loops run over fixed, contiguous, aligned stretches.  With GCC or
+ * Clang they are written with the compilers' portable vector extension
+ * (4 doubles, lowered to whatever the target has), and compiled for AVX2
+ * too where P2_CLONES says so.
  */
 #include <string.h>
 
 #include "internal.h"
 #include "svd.h"
+#include "estimate_internal.h"
 
 void p2__qr_init(p2__qr *q, int n)
 {
-    memset(q, 0, sizeof *q);
     q->n = n;
+    q->rows = 0;
+    memset(q->r, 0, sizeof q->r);
 }
 
-void p2__qr_flush(p2__qr *q)
+/* v^T v; v = (v0 at R's row j, cj in the block); H = I - scale v v^T */
+typedef struct { double v0, scale; } reflector;
+
+/* The Householder reflector that zeroes the block's column j into R[j][j]. */
+static int make_reflector(reflector *h, double *rjj, double sigma)
 {
-    const int n = q->n, b = q->rows;
+    if (sigma == 0.0)
+        return 0;
+    double x0 = *rjj;
+    double norm = sqrt(x0 * x0 + sigma);
+    double alpha = x0 > 0.0 ? -norm : norm;
+    h->v0 = x0 - alpha;
+    h->scale = 2.0 / (h->v0 * h->v0 + sigma);
+    *rjj = alpha;
+    return 1;
+}
+
+#if defined(__GNUC__) && !defined(P2_QR_SCALAR)
+
+typedef double v4 __attribute__((vector_size(32), aligned(32), may_alias));
+
+
+/* sum a[i] b[i] over a block, in four independent vector partial sums */
+static inline double v4_dot(const v4 *a, const v4 *b)
+{
+    v4 s0 = a[0] * b[0], s1 = a[1] * b[1], s2 = a[2] * b[2], s3 = a[3] * b[3];
+    for (int i = 4; i < P2_QR_BLOCK / 4; i += 4) {
+        s0 += a[i] * b[i];
+        s1 += a[i + 1] * b[i + 1];
+        s2 += a[i + 2] * b[i + 2];
+        s3 += a[i + 3] * b[i + 3];
+    }
+    v4 s = (s0 + s1) + (s2 + s3);
+    return (s[0] + s[2]) + (s[1] + s[3]);
+}
+
+P2_CLONES void p2__qr_flush(p2__qr *q)
+{
+    const int n = q->n;
+    if (q->rows == 0)
+        return;
+    for (int k = 0; k < n; k++)
+        for (int i = q->rows; i < P2_QR_BLOCK; i++)
+            q->blk[k][i] = 0.0;
     for (int j = 0; j < n; j++) {
-        double *cj = q->blk[j];
-        double sigma = 0.0;
-        for (int i = 0; i < b; i++)
-            sigma += cj[i] * cj[i];
-        if (sigma == 0.0)
+        const v4 *cj = (const v4 *)q->blk[j];
+        reflector h;
+        if (!make_reflector(&h, &q->r[j][j], v4_dot(cj, cj)))
             continue;
-        double x0 = q->r[j][j];
-        double norm = sqrt(x0 * x0 + sigma);
-        double alpha = x0 > 0.0 ? -norm : norm;
-        /* reflector I - 2 v v^T / (v^T v), v = (x0 - alpha, cj) */
-        double v0 = x0 - alpha;
-        double scale = 2.0 / (v0 * v0 + sigma);
-        q->r[j][j] = alpha;
         for (int k = j + 1; k < n; k++) {
-            double *ck = q->blk[k];
-            double d = v0 * q->r[j][k];
-            for (int i = 0; i < b; i++)
-                d += cj[i] * ck[i];
-            double f = d * scale;
-            q->r[j][k] -= f * v0;
-            for (int i = 0; i < b; i++)
+            v4 *ck = (v4 *)q->blk[k];
+            double f = (h.v0 * q->r[j][k] + v4_dot(cj, ck)) * h.scale;
+            q->r[j][k] -= f * h.v0;
+            for (int i = 0; i < P2_QR_BLOCK / 4; i++)
                 ck[i] -= f * cj[i];
         }
     }
     q->rows = 0;
 }
+
+#else /* plain C99 */
+
+void p2__qr_flush(p2__qr *q)
+{
+    const int n = q->n;
+    if (q->rows == 0)
+        return;
+    for (int k = 0; k < n; k++)
+        for (int i = q->rows; i < P2_QR_BLOCK; i++)
+            q->blk[k][i] = 0.0;
+    for (int j = 0; j < n; j++) {
+        const double *cj = q->blk[j];
+        double d[P2_QR_MAXCOL] = {0};
+        for (int i = 0; i < P2_QR_BLOCK; i++)
+            for (int k = j; k < n; k++)
+                d[k] += cj[i] * q->blk[k][i];
+        reflector h;
+        if (!make_reflector(&h, &q->r[j][j], d[j]))
+            continue;
+        double f[P2_QR_MAXCOL];
+        for (int k = j + 1; k < n; k++) {
+            f[k] = (h.v0 * q->r[j][k] + d[k]) * h.scale;
+            q->r[j][k] -= f[k] * h.v0;
+        }
+        for (int i = 0; i < P2_QR_BLOCK; i++)
+            for (int k = j + 1; k < n; k++)
+                q->blk[k][i] -= f[k] * cj[i];
+    }
+    q->rows = 0;
+}
+
+#endif

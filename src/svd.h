@@ -46,11 +46,17 @@ int p2__svd_null(double *basis, double *s, int k, int m, int n, const double *a)
 #define P2_QR_MAXCOL 9
 #define P2_QR_BLOCK 64
 
+#if defined(__GNUC__)
+#  define P2_QR_ALIGNED __attribute__((aligned(32)))
+#else
+#  define P2_QR_ALIGNED
+#endif
+
 typedef struct p2__qr {
+    double blk[P2_QR_MAXCOL][P2_QR_BLOCK] P2_QR_ALIGNED; /* buffered rows, by column */
+    double r[P2_QR_MAXCOL][P2_QR_MAXCOL];     /* row-major R              */
     int n;                                    /* columns, <= P2_QR_MAXCOL */
     int rows;                                 /* rows buffered in blk     */
-    double r[P2_QR_MAXCOL][P2_QR_MAXCOL];     /* row-major R              */
-    double blk[P2_QR_MAXCOL][P2_QR_BLOCK];    /* buffered rows, by column */
 } p2__qr;
 
 void p2__qr_init(p2__qr *q, int n);

@@ -48,6 +48,17 @@ static void t_problem(t_rng *r, p2_mat3 *h, size_t n, double *src, double *dst)
     } while (!t_map(h, n, src, dst));
 }
 
+static int t_finite_nonzero(const p2_mat3 *e)
+{
+    double s = 0;
+    for (int k = 0; k < 9; k++) {
+        if (!isfinite(e->m[k / 3][k % 3]))
+            return 0;
+        s += fabs(e->m[k / 3][k % 3]);
+    }
+    return s > 0;
+}
+
 static p2_mat3 t_inverse(const p2_mat3 *h)
 {
     p2_mat3 inv;
@@ -143,12 +154,36 @@ static void test_4pt_exact(void)
         int rc = p2_homography_4pt(&e, src, dst, TOL_RANK);
         CU_ASSERT_EQUAL_FATAL(rc, P2_OK);
         CU_ASSERT(T_PROJ_DIST_MAT3(&e, &h) < TOL_EXACT);
-        /* unit Frobenius norm, as p2_mat3_normalize */
-        CU_ASSERT_DOUBLE_EQUAL(t_norm_mat3(&e), 1.0, 4 * DBL_EPSILON);
+        /* a representative of finite, non-zero scale (not normalised) */
+        CU_ASSERT(t_norm_mat3(&e) > 0 && t_norm_mat3(&e) < INFINITY);
         /* swapping src and dst gives the inverse */
         CU_ASSERT_EQUAL_FATAL(p2_homography_4pt(&inv, dst, src, TOL_RANK), P2_OK);
         p2_mat3 hinv = t_inverse(&h);
         CU_ASSERT(T_PROJ_DIST_MAT3(&inv, &hinv) < TOL_EXACT);
+    }
+}
+
+/* far from unit scale the products of eight coordinates leave the range
+ * of double: the rescaled path must take over, exactly */
+static void test_4pt_extreme_scales(void)
+{
+    t_rng r = {111};
+    const double ks[] = {1e-150, 1e-40, 1e40, 1e150};
+    for (int trial = 0; trial < 100; trial++) {
+        p2_mat3 h, e;
+        double src[8], dst[8], ss[8], sd[8];
+        t_problem(&r, &h, 4, src, dst);
+        double k = ks[trial % 4];
+        for (int i = 0; i < 8; i++) {
+            ss[i] = k * src[i];
+            sd[i] = k * dst[i];
+        }
+        CU_ASSERT_EQUAL_FATAL(p2_homography_4pt(&e, ss, sd, TOL_RANK), P2_OK);
+        CU_ASSERT(t_finite_nonzero(&e));
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                e.m[i][j] *= (i < 2 ? 1.0 / k : 1.0) * (j < 2 ? k : 1.0);
+        CU_ASSERT(T_PROJ_DIST_MAT3(&e, &h) < TOL_EXACT);
     }
 }
 
@@ -496,6 +531,7 @@ static CU_TestInfo tests[] = {
     {"conditioning: coincident points and bad input", test_normalize_points_bad},
     {"4-point: exact recovery, swap gives the inverse", test_4pt_exact},
     {"4-point: exact vectors", test_4pt_vector},
+    {"4-point: coordinates at 1e-150 .. 1e150", test_4pt_extreme_scales},
     {"4-point: collinear and coincident points", test_4pt_degenerate},
     {"4-point: NULL, NaN, Inf, bad tolerance", test_4pt_bad_input},
     {"DLT: exact for n = 4, 8, 64, 1024; = 4-point; swap = inverse", test_dlt_exact},
