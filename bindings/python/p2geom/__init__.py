@@ -15,3 +15,4 @@ from ._core import (  # noqa: E402,F401
     OutOfMemory, DEFAULT_TOL, strerror, version, __version__,
 )
 from .linalg import *  # noqa: E402,F401,F403
+from .estimate import *  # noqa: E402,F401,F403
