@@ -50,19 +50,15 @@ P2_INLINE void quad_frame(quad *f, const double *p, double k)
 
 /*
  * General position: no three of the four points collinear, that is none of
- * the four areas vanishes.  The smallest is compared with the largest: a
- * ratio of areas, invariant under every affinity (so under scale and
- * translation); tol = 0 refuses exact zeros only.
+ * the four areas vanishes.  Each is compared with their sum: a ratio of
+ * areas, invariant under every affinity (so under scale and translation);
+ * tol = 0 refuses exact zeros only, and NaN fails every comparison.
  */
 P2_INLINE int quad_general(const quad *f, double tol)
 {
     double a = fabs(f->det), b = fabs(f->l[0]), c = fabs(f->l[1]), d = fabs(f->l[2]);
-    double lo = a < b ? a : b, hi = a > b ? a : b;
-    lo = lo < c ? lo : c;
-    hi = hi > c ? hi : c;
-    lo = lo < d ? lo : d;
-    hi = hi > d ? hi : d;
-    return lo > tol * hi && lo > 0.0;
+    double t = tol * ((a + b) + (c + d));
+    return a > t && b > t && c > t && d > t;
 }
 
 /*
@@ -79,15 +75,18 @@ P2_INLINE void quad_solve(p2_mat3 *h, const quad *a, const quad *b, const double
     double k1 = b->l[1] * (a->l[0] * a->l[2]);
     double k2 = b->l[2] * (a->l[0] * a->l[1]);
     double r0[3] = {k0 * (a->y1 - a->y2), k0 * (a->x2 - a->x1), k0 * a->det};
-    double r1[3] = {k1 * a->y2, -k1 * a->x2, 0.0};
-    double r2[3] = {-k2 * a->y1, k2 * a->x1, 0.0};
+    double r1[2] = {k1 * a->y2, -k1 * a->x2};   /* r1[2] = 0 */
+    double r2[2] = {-k2 * a->y1, k2 * a->x1};   /* r2[2] = 0 */
     /* Hc = Y (those rows), Y = [(0,0,1) (u1,v1,1) (u2,v2,1)] */
     p2_mat3 c;
-    for (int j = 0; j < 3; j++) {
+    for (int j = 0; j < 2; j++) {
         c.m[0][j] = b->x1 * r1[j] + b->x2 * r2[j];
         c.m[1][j] = b->y1 * r1[j] + b->y2 * r2[j];
         c.m[2][j] = r0[j] + r1[j] + r2[j];
     }
+    c.m[0][2] = 0.0;
+    c.m[1][2] = 0.0;
+    c.m[2][2] = r0[2];
     /* Ts ~ [1 0 -p0x; 0 1 -p0y; 0 0 1/ks], kd Td^-1 = [1 0 kd p0x'; 0 1 kd p0y'; 0 0 kd] */
     for (int i = 0; i < 3; i++)
         c.m[i][2] = c.m[i][2] / ks - (src[0] * c.m[i][0] + src[1] * c.m[i][1]);
@@ -153,21 +152,6 @@ P2_COLD static int quad_rescaled(p2_mat3 *h, const double *src, const double *ds
 typedef double v2 __attribute__((vector_size(16)));
 typedef long long v2l __attribute__((vector_size(16)));
 
-P2_INLINE v2 v2_min(v2 a, v2 b)
-{
-    v2l m = a < b;
-    return (v2)((m & (v2l)a) | (~m & (v2l)b));
-}
-
-P2_INLINE v2 v2_max(v2 a, v2 b)
-{
-    v2l m = a > b;
-    return (v2)((m & (v2l)a) | (~m & (v2l)b));
-}
-
-/* The squared areas stand for the areas in the ratio test; they may
- * overflow far from unit scale, and then the test fails and the rescaled
- * slow path decides. */
 P2_INLINE int quad_pair(quad *a, quad *b, const double *src, const double *dst, double tol)
 {
     v2 p0x = {src[0], dst[0]}, p0y = {src[1], dst[1]};
@@ -178,16 +162,16 @@ P2_INLINE int quad_pair(quad *a, quad *b, const double *src, const double *dst, 
     v2 l0 = (x1 - x3) * (y2 - y3) - (y1 - y3) * (x2 - x3);
     v2 l1 = x3 * y2 - y3 * x2;
     v2 l2 = x1 * y3 - y1 * x3;
-    v2 sd = det * det, s0 = l0 * l0, s1 = l1 * l1, s2 = l2 * l2;
-    v2 lo = v2_min(v2_min(sd, s0), v2_min(s1, s2));
-    v2 hi = v2_max(v2_max(sd, s0), v2_max(s1, s2));
+    const v2l abs = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL};
+    v2 ad = (v2)((v2l)det & abs), a0 = (v2)((v2l)l0 & abs);
+    v2 a1 = (v2)((v2l)l1 & abs), a2 = (v2)((v2l)l2 & abs);
+    v2 lim = tol * ((ad + a0) + (a1 + a2));
+    v2l ok = (ad > lim) & (a0 > lim) & (a1 > lim) & (a2 > lim);
     a->x1 = x1[0], a->y1 = y1[0], a->x2 = x2[0], a->y2 = y2[0];
     b->x1 = x1[1], b->y1 = y1[1], b->x2 = x2[1], b->y2 = y2[1];
     a->det = det[0], a->l[0] = l0[0], a->l[1] = l1[0], a->l[2] = l2[0];
     b->det = det[1], b->l[0] = l0[1], b->l[1] = l1[1], b->l[2] = l2[1];
-    double t2 = tol * tol;
-    return lo[0] > t2 * hi[0] && lo[0] > 0.0 && lo[1] > t2 * hi[1] && lo[1] > 0.0
-        && hi[0] < INFINITY && hi[1] < INFINITY;
+    return ok[0] && ok[1];
 }
 #else
 P2_INLINE int quad_pair(quad *a, quad *b, const double *src, const double *dst, double tol)
