@@ -359,7 +359,7 @@ P2_API int p2_homography_dlt(p2_mat3 *h, p2_dlt_info *info, size_t n,
     for (int i = 0; i < 15; i++)
         p2__qr_add(&q, m[i]);
     p2__qr_flush(&q);
-    if ((rc = p2__svd_smallest(v, sv, 9, 9, &q.r[0][0])) != P2_OK)
+    if ((rc = p2__svd_smallest_tri(v, sv, 9, &q.r[0][0])) != P2_OK)
         return rc;
     return p2__dlt_finish(h, info, sv, v, 9, tol, cx, cy, s, dcx, dcy, ds);
 }

@@ -155,7 +155,7 @@ P2_API int p2_homography_mixed(p2_mat3 *h, p2_dlt_info *info,
     }
     p2__qr_flush(&q);
     double sv[9], v[9];
-    if ((rc = p2__svd_smallest(v, sv, 9, 9, &q.r[0][0])) != P2_OK)
+    if ((rc = p2__svd_smallest_tri(v, sv, 9, &q.r[0][0])) != P2_OK)
         return rc;
     return p2__dlt_finish(h, info, sv, v, 9, tol, cx, cy, s, dcx, dcy, ds);
 }

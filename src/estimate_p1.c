@@ -51,7 +51,7 @@ P2_API int p2_p1_homography_dlt(p2_mat2 *h, p2_dlt_info *info, size_t n,
     for (int i = 0; i < 4; i++)
         for (int j = 0; j < 4; j++)
             r[4 * i + j] = q.r[i][j];
-    if ((rc = p2__svd_smallest(v, sv, 4, 4, r)) != P2_OK)
+    if ((rc = p2__svd_smallest_tri(v, sv, 4, r)) != P2_OK)
         return rc;
     /* a pencil of solutions (rank < 3), or only a singular map */
     if (!(sv[0] > 0.0) || !(sv[2] > tol * sv[0]))

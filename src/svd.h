@@ -30,6 +30,14 @@ int p2__svd(double *s, double *vt, int m, int n, const double *a);
 int p2__svd_smallest(double *v, double *s, int m, int n, const double *a);
 
 /*
+ * p2__svd_smallest for a square upper-triangular r (n x n, row-major), as
+ * the streaming QR gives it: the n singular values from LAPACK, the vector
+ * by inverse iteration with triangular solves when the smallest singular
+ * value is well separated, else from the full SVD.
+ */
+int p2__svd_smallest_tri(double *v, double *s, int n, const double *r);
+
+/*
  * An orthonormal basis of the k-dimensional space spanned by the right
  * singular vectors of the k smallest singular values: k rows of n values
  * into basis (row-major k x n), the n singular values into s (may be NULL).

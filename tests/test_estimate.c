@@ -515,6 +515,66 @@ static void test_dlt_bad_input(void)
 }
 
 /* a large n streams through a fixed memory; the answer stays exact */
+/* |A h| / |h| for the conditioned 2n x 9 system (section 2.3's rows) */
+static double t_algebraic(const double h[9], size_t n, const double *src, const double *dst,
+                          const p2_mat3 *ts, const p2_mat3 *td)
+{
+    double nh = 0, s = 0;
+    for (int k = 0; k < 9; k++)
+        nh += h[k] * h[k];
+    for (size_t i = 0; i < n; i++) {
+        double x = ts->m[0][0] * src[2 * i] + ts->m[0][2], y = ts->m[1][1] * src[2 * i + 1] + ts->m[1][2];
+        double u = td->m[0][0] * dst[2 * i] + td->m[0][2], v = td->m[1][1] * dst[2 * i + 1] + td->m[1][2];
+        double p[3] = {x, y, 1};
+        double r1 = 0, r2 = 0;
+        for (int j = 0; j < 3; j++) {
+            r1 += h[j] * p[j] - u * h[6 + j] * p[j];
+            r2 += h[3 + j] * p[j] - v * h[6 + j] * p[j];
+        }
+        s += r1 * r1 + r2 * r2;
+    }
+    return sqrt(s / nh);
+}
+
+/*
+ * With noise the DLT is the minimiser of |A h| / |h| over the conditioned
+ * system, and sigma_min is that minimum: checked directly at noise levels
+ * where the smallest singular value is well separated (the vector then
+ * comes from inverse iteration) and where it is not (from the full SVD).
+ */
+static void test_dlt_minimises(void)
+{
+    t_rng r = {112};
+    const double sigmas[] = {1e-6, 1e-3, 0.3};
+    double src[2 * 20], dst[2 * 20];
+    for (int k = 0; k < 3; k++)
+        for (int trial = 0; trial < 30; trial++) {
+            p2_mat3 h, e, ts, td, tsi, m1, hc;
+            t_problem(&r, &h, 20, src, dst);
+            for (int i = 0; i < 40; i++)
+                dst[i] += sigmas[k] * t_normal(&r);
+            p2_dlt_info info = {sizeof info, 0, 0, 0, 0};
+            CU_ASSERT_EQUAL_FATAL(p2_homography_dlt(&e, &info, 20, src, dst, NULL, TOL_RANK), P2_OK);
+            CU_ASSERT_EQUAL_FATAL(p2_normalize_points(&ts, 20, src, NULL), P2_OK);
+            CU_ASSERT_EQUAL_FATAL(p2_normalize_points(&td, 20, dst, NULL), P2_OK);
+            CU_ASSERT_EQUAL_FATAL(p2_mat3_inverse(&tsi, &ts, 1e-14), P2_OK);
+            /* the estimate in conditioned coordinates: Td H Ts^-1 */
+            CU_ASSERT_EQUAL(p2_mat3_mul(&m1, &e, &tsi), P2_OK);
+            CU_ASSERT_EQUAL(p2_mat3_mul(&hc, &td, &m1), P2_OK);
+            double hv[9];
+            memcpy(hv, &hc, sizeof hv);
+            double best = t_algebraic(hv, 20, src, dst, &ts, &td);
+            /* sigma_min is the minimum, to rounding of the sigma_max scale */
+            CU_ASSERT(fabs(best - info.sigma_min) <= 1e-12 * info.sigma_max);
+            for (int q = 0; q < 18; q++) {
+                double g[9];
+                memcpy(g, hv, sizeof g);
+                g[q / 2] += q % 2 ? 1e-4 : -1e-4;
+                CU_ASSERT(t_algebraic(g, 20, src, dst, &ts, &td) >= best * (1 - 1e-12));
+            }
+        }
+}
+
 static void test_dlt_large(void)
 {
     t_rng r = {110};
@@ -542,6 +602,7 @@ static CU_TestInfo tests[] = {
     {"DLT: noisy data have full rank", test_dlt_noise_rank},
     {"DLT: rank deficiency and degenerate configurations", test_dlt_degenerate},
     {"DLT: bad input, untouched outputs and inputs", test_dlt_bad_input},
+    {"DLT: minimises the algebraic error; sigma_min is its minimum", test_dlt_minimises},
     {"DLT: n = 1e5", test_dlt_large},
     CU_TEST_INFO_NULL,
 };
