@@ -44,7 +44,7 @@ def main():
     src = np.array([[0.0, 0], [640, 0], [640, 480], [0, 480]])
     dst = src + rng.uniform(-40, 40, (4, 2))
     s32, d32 = src.astype(np.float32), dst.astype(np.float32)
-    h4 = p2geom.homography(src, dst, method="4pt")
+    h4, _ = p2geom.homography(src, dst, method="4pt")
     hc = cv2.getPerspectiveTransform(s32, d32)
     assert np.allclose(h4 / h4[2, 2], hc, rtol=1e-4, atol=1e-4)
     n = 100000
@@ -63,8 +63,7 @@ def main():
     print(f"n = {m}   cv2.findHomography(..., 0) {1e6 * t_cv:8.1f} us/call   error to truth {e_cv:.5f} px")
     for method, kw in (("dlt", {}), ("ml", {"noise": "second"})):
         t = best(lambda: p2geom.homography(x, xp, method=method, **kw), reps)
-        he = p2geom.homography(x, xp, method=method, **kw)
-        he = he[0] if isinstance(he, tuple) else he
+        he, _ = p2geom.homography(x, xp, method=method, **kw)
         e = np.sqrt(np.mean(np.sum((apply(he, x) - apply(h, x)) ** 2, 1)))
         print(f"n = {m}   p2geom.homography(method='{method}') {1e6 * t:8.1f} us/call   "
               f"error to truth {e:.5f} px   ratio {t / t_cv:.2f}")

@@ -29,10 +29,34 @@ def cdef_from_header(text):
     return re.sub(r"\b(P2_API|P2_NODISCARD)\b", "", body)
 
 
+# Helpers compiled into the extension only (not the library, not its ABI):
+# one C call where the Python fast paths would otherwise make two, since a
+# call through cffi costs more than the work of the small solves.
+BINDING_HELPERS_CDEF = """
+int p2py_homography_4pt_normalized(p2_mat3 *h, const double *src, const double *dst,
+                                   double tol);
+"""
+BINDING_HELPERS_SOURCE = """
+#include "p2geom.h"
+/* p2_homography_4pt, then p2_mat3_normalize: H at |H|_F = 1, largest entry
+ * positive; h is written only on success */
+static int p2py_homography_4pt_normalized(p2_mat3 *h, const double *src,
+                                          const double *dst, double tol)
+{
+    p2_mat3 r;
+    int rc = p2_homography_4pt(&r, src, dst, tol);
+    if (rc == P2_OK)
+        rc = p2_mat3_normalize(h, &r);
+    return rc;
+}
+"""
+
+
 def make_ffi(header, include_dirs=(), library_dirs=(), rpath=()):
     ffi = cffi.FFI()
     ffi.cdef(cdef_from_header(pathlib.Path(header).read_text()))
-    ffi.set_source(MODULE, '#include "p2geom.h"',
+    ffi.cdef(BINDING_HELPERS_CDEF)
+    ffi.set_source(MODULE, BINDING_HELPERS_SOURCE,
                    include_dirs=list(include_dirs),
                    library_dirs=list(library_dirs),
                    runtime_library_dirs=list(rpath),

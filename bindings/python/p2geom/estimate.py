@@ -10,12 +10,13 @@ import numpy as np
 
 from ._core import (DEFAULT_TOL, InvalidArgument, check, ffi, lib, mat2_out, mat3_out,
                     points, ptr)
+from .refine import _homography_ml
 
 __all__ = ["EstimateInfo", "normalize_points", "homography", "homography_from_lines",
            "homography_mixed", "affine", "similarity", "euclidean", "p1_homography_dlt"]
 
 
-@dataclass
+@dataclass(frozen=True)
 class EstimateInfo:
     """What an estimator says about its fit.
 
@@ -104,14 +105,30 @@ def _homography_dlt(src: np.ndarray, dst: np.ndarray, weights: Any, tol: float,
 #: The estimators behind homography(), by method name.  Each takes the
 #: (n, 2) float64 arrays src and dst, the weights (or None), the tolerance
 #: and the method's own keyword options, and returns (H, EstimateInfo).
-_METHODS: Dict[str, Callable[..., Tuple[np.ndarray, EstimateInfo]]] = {
+_METHODS: Dict[str, Callable[..., Tuple[np.ndarray, Any]]] = {
     "4pt": _homography_4pt,
     "dlt": _homography_dlt,
+    "ml": _homography_ml,
 }
 
 
+# The 4-point solve is the inner loop of robust estimation: when it is given
+# what it needs (two (4, 2) float64 C-contiguous arrays, no weights, no
+# options) it skips the general path's conversions and returns one shared
+# (frozen) info; anything else, a failure included, takes the general path.
+_F64 = np.dtype(np.float64)
+_S42 = (4, 2)
+_S33 = (3, 3)
+_DOUBLES = ffi.typeof("double[]")
+_MAT3_PTR = ffi.typeof("p2_mat3 *")
+_INFO_4PT = EstimateInfo("4pt", 4)
+_fb = ffi.from_buffer
+_solve_4pt = lib.p2py_homography_4pt_normalized  # p2_homography_4pt + p2_mat3_normalize
+_empty = np.empty
+
+
 def homography(src: Any, dst: Any, method: str = "dlt", weights: Any = None,
-               tol: float = DEFAULT_TOL, **options: Any) -> Tuple[np.ndarray, EstimateInfo]:
+               tol: float = DEFAULT_TOL, **options: Any) -> Tuple[np.ndarray, Any]:
     """The homography H with H·src ~ dst, from (n, 2) arrays of corresponding
     points; returns (H, info), H normalised to unit Frobenius norm with its
     largest entry positive (never divided by h33).
@@ -121,9 +138,29 @@ def homography(src: Any, dst: Any, method: str = "dlt", weights: Any = None,
     method="dlt": the normalised DLT from n ≥ 4, with optional per-point
     weights on the squared residuals (p2_homography_dlt); info holds the
     singular values of the conditioned system.
+    method="ml": the normalised DLT, then the maximum-likelihood refinement
+    by Levenberg-Marquardt (p2_homography_estimate) for the noise model
+    ``noise``: "second" (noise in dst only, the transfer error; the
+    default), "both" (noise in both, the Sampson error), "gold" (noise in
+    both, the gold standard, which also estimates the corrected src points)
+    or "none" (the DLT alone); options max_iter, ftol, xtol as for
+    homography_refine().  info is then a RefineInfo: steps, stop reason,
+    converged (False when the iteration cap was reached: H is still the best
+    estimate), RMS residual before and after, the corrected points src_hat.
 
     Raises Degenerate when the configuration does not determine H.
     """
+    if method == "4pt" and weights is None and not options:
+        try:
+            if (src.shape == _S42 and dst.shape == _S42 and src.dtype is _F64
+                    and dst.dtype is _F64):
+                out = _empty(_S33)
+                po = _fb(_MAT3_PTR, out)
+                # from_buffer refuses an array that is not C-contiguous
+                if _solve_4pt(po, _fb(_DOUBLES, src), _fb(_DOUBLES, dst), tol) == 0:
+                    return out, _INFO_4PT
+        except (AttributeError, TypeError, ValueError, BufferError):
+            pass
     try:
         solve = _METHODS[method]
     except (KeyError, TypeError):

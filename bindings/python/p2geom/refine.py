@@ -47,7 +47,8 @@ _STOPS = {lib.P2_STOP_NONE: "none", lib.P2_STOP_FTOL: "ftol", lib.P2_STOP_XTOL: 
 class RefineInfo:
     """What a refinement did (struct p2_refine_info).
 
-    ``stop`` is one of "none" (no refinement), "ftol", "xtol", "zero",
+    ``method`` is "ml", ``n`` the correspondences used, ``noise`` the noise
+    model ("none", "second", "both" or "gold").  ``stop`` is one of "none" (no refinement), "ftol", "xtol", "zero",
     "stalled" and "maxiter"; ``converged`` is False only for "maxiter", and
     the estimate is then the best found.  ``initial_rms`` and ``final_rms``
     are in the units of the coordinates, in ``metric`` (see
@@ -56,6 +57,9 @@ class RefineInfo:
     error).
     """
 
+    method: str
+    n: int
+    noise: str
     iterations: int
     stop: str
     converged: bool
@@ -135,8 +139,13 @@ def _info_out():
     return info
 
 
+_NOISE_OF_COST = {lib.P2_COST_NONE: "none", lib.P2_COST_TRANSFER: "second",
+                  lib.P2_COST_SAMPSON: "both", lib.P2_COST_GOLD: "gold"}
+
+
 def _info(info, cost: int, src_hat: np.ndarray) -> RefineInfo:
-    return RefineInfo(iterations=info.iterations, stop=_STOPS.get(info.stop, str(info.stop)),
+    return RefineInfo(method="ml", n=src_hat.shape[0], noise=_NOISE_OF_COST.get(cost, str(cost)),
+                      iterations=info.iterations, stop=_STOPS.get(info.stop, str(info.stop)),
                       converged=bool(info.converged), initial_rms=info.initial_rms,
                       final_rms=info.final_rms, metric=_METRIC_OF_COST[cost], src_hat=src_hat)
 
@@ -190,3 +199,14 @@ def homography_estimate(src: Any, dst: Any, noise: str = "second", tol: float = 
                                      ffi.cast("double *", ffi.from_buffer(d)), cost,
                                      _options(max_iter, ftol, xtol), tol, ffi.NULL, 0))
     return out, _info(info, cost, shat)
+
+
+def _homography_ml(src: np.ndarray, dst: np.ndarray, weights: Any, tol: float,
+                   noise: str = "second", max_iter: int = 0, ftol: float = 0.0,
+                   xtol: float = 0.0) -> Tuple[np.ndarray, RefineInfo]:
+    """homography(..., method="ml"): the normalised DLT, then the
+    maximum-likelihood refinement of the noise model (p2_homography_estimate)."""
+    if weights is not None:
+        raise InvalidArgument("method 'ml' takes no weights")
+    return homography_estimate(src, dst, noise=noise, tol=tol, max_iter=max_iter, ftol=ftol,
+                               xtol=xtol)

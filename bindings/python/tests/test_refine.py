@@ -143,3 +143,58 @@ def test_refine_errors(rng):
         p2.homography_estimate(np.c_[np.arange(10.0), 2 * np.arange(10.0)], xp)
     with pytest.raises(p2.NonFinite):
         p2.homography_estimate(np.full((10, 2), np.nan), xp)
+
+
+def test_homography_method_ml(rng):
+    h, x, xs, xp = data(rng, 80, 0.01, both=True)
+    for noise, metric in (("second", "transfer"), ("both", "sampson"), ("gold", "reprojection")):
+        he, info = p2.homography(xs, xp, method="ml", noise=noise)
+        assert isinstance(info, p2.RefineInfo) and info.method == "ml" and info.n == 80
+        assert info.noise == noise and info.metric == metric and info.converged
+        # the same as the C call behind it
+        he2, info2 = p2.homography_estimate(xs, xp, noise=noise)
+        np.testing.assert_array_equal(he, he2)
+        assert info.final_rms == info2.final_rms <= info.initial_rms
+    he, info = p2.homography(xs, xp, method="ml")          # noise="second" by default
+    assert info.noise == "second"
+    he, info = p2.homography(xs, xp, method="ml", noise="none")
+    assert info.iterations == 0 and info.stop == "none"
+    he, info = p2.homography(xs, xp, method="ml", noise="gold", max_iter=1)
+    assert not info.converged and info.stop == "maxiter"
+    with pytest.raises(p2.InvalidArgument):
+        p2.homography(xs, xp, method="ml", weights=np.ones(80))
+    with pytest.raises(p2.InvalidArgument):
+        p2.homography(xs, xp, method="ml", noise="pink")
+    with pytest.raises(TypeError):
+        p2.homography(xs, xp, method="dlt", noise="gold")
+    with pytest.raises(p2.Degenerate):
+        p2.homography(np.c_[np.arange(10.0), np.arange(10.0)], xp[:10], method="ml")
+
+
+def test_4pt_lean_path_agrees_with_the_general_one(rng):
+    # the fast path takes (4, 2) float64 C-contiguous arrays; every other
+    # input goes the general way, with the same result or the same error
+    h = random_h(rng)
+    src = np.array([[0.0, 0], [1, 0], [1, 1], [0, 1]])
+    dst = apply(h, src)
+    ref, info = p2.homography(src, dst, method="4pt")
+    assert info.method == "4pt" and info.n == 4
+    assert np.isclose(np.linalg.norm(ref), 1.0) and proj_dist(ref, h) < 1e-12
+    variants = [src.tolist(), src.astype(np.float32), np.asfortranarray(src),
+                np.c_[src, src][:, :2]]  # a strided view
+    for v in variants:
+        e, _ = p2.homography(v, dst, method="4pt")
+        assert proj_dist(e, ref) < 1e-6 if np.asarray(v).dtype == np.float32 else \
+            np.array_equal(e, ref)
+    ref2, _ = p2.homography(src, dst, method="4pt", tol=1e-10)
+    np.testing.assert_array_equal(ref2, ref)
+    with pytest.raises(p2.InvalidArgument):
+        p2.homography(src, dst, method="4pt", tol=-1.0)
+    with pytest.raises(p2.InvalidArgument):
+        p2.homography(np.r_[src, src[:1]], np.r_[dst, dst[:1]], method="4pt")
+    with pytest.raises(p2.InvalidArgument):
+        p2.homography(src.reshape(2, 4), dst.reshape(2, 4), method="4pt")
+    with pytest.raises(p2.Degenerate):
+        p2.homography(np.array([[0.0, 0], [1, 1], [2, 2], [0, 1]]), dst, method="4pt")
+    with pytest.raises(p2.NonFinite):
+        p2.homography(np.where(src == 1, np.nan, src), dst, method="4pt")
