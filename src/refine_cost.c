@@ -15,18 +15,23 @@ static double spread(double c[2], size_t n, const double *xy)
     for (size_t i = 0; i < n; i++) {
         cx += xy[2 * i];
         cy += xy[2 * i + 1];
+        big = fmax(big, fmax(fabs(xy[2 * i]), fabs(xy[2 * i + 1])));
     }
+    if (!(big > 0.0))
+        return 0.0;
     cx /= (double)n;
     cy /= (double)n;
+    /* the distances in units of the largest coordinate: no overflow or
+     * underflow of the squares whatever the scale */
+    double k = 1.0 / big;
     for (size_t i = 0; i < n; i++) {
-        double dx = xy[2 * i] - cx, dy = xy[2 * i + 1] - cy;
+        double dx = (xy[2 * i] - cx) * k, dy = (xy[2 * i + 1] - cy) * k;
         d += sqrt(dx * dx + dy * dy);
-        big = fmax(big, fmax(fabs(xy[2 * i]), fabs(xy[2 * i + 1])));
     }
     d /= (double)n;
     c[0] = cx;
     c[1] = cy;
-    return d > 4.0 * DBL_EPSILON * big ? d : 0.0;
+    return d > 4.0 * DBL_EPSILON ? d * big : 0.0;
 }
 
 int p2__make_frame(struct p2__frame *f, size_t n, const double *src, const double *dst,
