@@ -52,6 +52,11 @@ def main():
     t_cv = best(lambda: cv2.getPerspectiveTransform(s32, d32), n)
     print(f"4 points  p2geom.homography(method='4pt') {1e6 * t_p2:7.3f} us/call   "
           f"cv2.getPerspectiveTransform {1e6 * t_cv:7.3f} us/call   ratio {t_p2 / t_cv:.2f}")
+    # the same float64 arrays given to both: OpenCV needs them as float32
+    t_cv64 = best(lambda: cv2.getPerspectiveTransform(src.astype(np.float32),
+                                                      dst.astype(np.float32)), n)
+    print(f"4 points  cv2.getPerspectiveTransform from float64 arrays {1e6 * t_cv64:7.3f} us/call"
+          f"   ratio {t_p2 / t_cv64:.2f}")
 
     m = 1000
     h = np.array([[1.05, 0.04, 12.0], [-0.03, 0.97, -8.0], [1.5e-4, -1e-4, 1.0]])
