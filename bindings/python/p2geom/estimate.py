@@ -15,7 +15,7 @@ __all__ = ["EstimateInfo", "normalize_points", "homography", "homography_from_li
            "homography_mixed", "affine", "similarity", "euclidean", "p1_homography_dlt"]
 
 
-@dataclass
+@dataclass(frozen=True)
 class EstimateInfo:
     """What an estimator says about its fit.
 
@@ -74,18 +74,26 @@ def normalize_points(xy: Any, weights: Any = None) -> np.ndarray:
     return out
 
 
+_INFO_4PT = EstimateInfo("4pt", 4)
+
+
 def _homography_4pt(src: np.ndarray, dst: np.ndarray, weights: Any, tol: float,
                     **options: Any) -> Tuple[np.ndarray, EstimateInfo]:
-    if options:
-        raise TypeError(f"method '4pt' takes no option {sorted(options)}")
-    if weights is not None:
-        raise InvalidArgument("method '4pt' takes no weights")
-    if src.shape != (4, 2):
+    # the inner loop of robust estimation: kept to the fewest Python steps
+    if options or weights is not None or src.shape != (4, 2):
+        if options:
+            raise TypeError(f"method '4pt' takes no option {sorted(options)}")
+        if weights is not None:
+            raise InvalidArgument("method '4pt' takes no weights")
         raise InvalidArgument(f"method '4pt' needs 4 points, not {src.shape[0]}")
-    out, po = mat3_out()
-    check(lib.p2_homography_4pt(po, ptr("double *", src), ptr("double *", dst), tol))
-    check(lib.p2_mat3_normalize(po, po))
-    return out, EstimateInfo("4pt", 4)
+    out = np.empty((3, 3))
+    po = ffi.from_buffer("p2_mat3 *", out)
+    rc = lib.p2_homography_4pt(po, ffi.from_buffer("double[]", src),
+                               ffi.from_buffer("double[]", dst), tol)
+    if rc:
+        check(rc)
+    lib.p2_mat3_normalize(po, po)  # H is finite and non-zero: cannot fail
+    return out, _INFO_4PT
 
 
 def _homography_dlt(src: np.ndarray, dst: np.ndarray, weights: Any, tol: float,
@@ -124,11 +132,25 @@ def homography(src: Any, dst: Any, method: str = "dlt", weights: Any = None,
 
     Raises Degenerate when the configuration does not determine H.
     """
+    s = np.ascontiguousarray(src, dtype=np.float64)
+    d = np.ascontiguousarray(dst, dtype=np.float64)
+    if method == "4pt" and s.shape == (4, 2) and d.shape == (4, 2) and weights is None \
+            and not options:
+        # the inner loop of robust estimation, inline: the fewest Python steps
+        out = np.empty((3, 3))
+        po = ffi.from_buffer("p2_mat3 *", out)
+        rc = lib.p2_homography_4pt(po, ffi.from_buffer("double[]", s),
+                                   ffi.from_buffer("double[]", d), tol)
+        if rc:
+            check(rc)
+        lib.p2_mat3_normalize(po, po)  # H is finite and non-zero: cannot fail
+        return out, _INFO_4PT
+    if s.shape != d.shape or s.ndim != 2 or s.shape[1] != 2:
+        s, d = _pair(src, dst)
     try:
         solve = _METHODS[method]
     except (KeyError, TypeError):
         raise InvalidArgument(f"unknown method {method!r}; one of {sorted(_METHODS)}") from None
-    s, d = _pair(src, dst)
     return solve(s, d, weights, tol, **options)
 
 
