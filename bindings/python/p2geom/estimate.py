@@ -76,6 +76,14 @@ def normalize_points(xy: Any, weights: Any = None) -> np.ndarray:
 
 _INFO_4PT = EstimateInfo("4pt", 4)
 
+# bound once: the 4-point path is called in loops, where each lookup counts
+_from_buffer = ffi.from_buffer
+_empty = np.empty
+_DOUBLES = ffi.typeof("double[]")
+_MAT3_P = ffi.typeof("p2_mat3 *")
+_4pt = lib.p2_homography_4pt
+_normalize = lib.p2_mat3_normalize
+
 
 def _homography_4pt(src: np.ndarray, dst: np.ndarray, weights: Any, tol: float,
                     **options: Any) -> Tuple[np.ndarray, EstimateInfo]:
@@ -137,13 +145,12 @@ def homography(src: Any, dst: Any, method: str = "dlt", weights: Any = None,
     if method == "4pt" and s.shape == (4, 2) and d.shape == (4, 2) and weights is None \
             and not options:
         # the inner loop of robust estimation, inline: the fewest Python steps
-        out = np.empty((3, 3))
-        po = ffi.from_buffer("p2_mat3 *", out)
-        rc = lib.p2_homography_4pt(po, ffi.from_buffer("double[]", s),
-                                   ffi.from_buffer("double[]", d), tol)
+        out = _empty((3, 3))
+        po = _from_buffer(_MAT3_P, out)
+        rc = _4pt(po, _from_buffer(_DOUBLES, s), _from_buffer(_DOUBLES, d), tol)
         if rc:
             check(rc)
-        lib.p2_mat3_normalize(po, po)  # H is finite and non-zero: cannot fail
+        _normalize(po, po)  # H is finite and non-zero: cannot fail
         return out, _INFO_4PT
     if s.shape != d.shape or s.ndim != 2 or s.shape[1] != 2:
         s, d = _pair(src, dst)
