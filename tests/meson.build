@@ -75,3 +75,10 @@ test('install-pkgconfig-ctypes', sh,
   suite : 'install',
   is_parallel : false,
   timeout : 300)
+
+# the private SVD door and streaming QR (src/svd.h), against the static
+# archive where the hidden helpers are visible
+internal_svd = executable('internal_svd', 'internal_svd.c',
+  include_directories : inc,
+  dependencies : [p2geom_static_dep, cunit_dep, m_dep])
+test('internal-svd', internal_svd, suite : 'cunit')
