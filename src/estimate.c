@@ -182,19 +182,26 @@ P2_INLINE int quad_pair(quad *a, quad *b, const double *src, const double *dst, 
 }
 #endif
 
+/* the rescaled slow path, into h directly when it succeeds */
+P2_COLD static int quad_retry(p2_mat3 *h, const double *src, const double *dst, double tol)
+{
+    p2_mat3 r;
+    int rc = quad_rescaled(&r, src, dst, tol);
+    if (rc == P2_OK)
+        *h = r;
+    return rc;
+}
+
 P2_API int p2_homography_4pt(p2_mat3 *h, const double *src, const double *dst, double tol)
 {
     P2_REQUIRE(h && src && dst);
     P2_REQUIRE_TOL(tol);
     quad a, b;
+    if (!P2_LIKELY(quad_pair(&a, &b, src, dst, tol)))
+        return quad_retry(h, src, dst, tol);
+    /* r stays a local whose address is never taken, so that it lives in
+     * registers and goes to *h in one set of stores */
     p2_mat3 r;
-    if (!P2_LIKELY(quad_pair(&a, &b, src, dst, tol))) {
-        int rc = quad_rescaled(&r, src, dst, tol);
-        if (rc != P2_OK)
-            return rc;
-        *h = r;
-        return P2_OK;
-    }
     quad_solve(&r, &a, &b, src, dst, 1.0, 1.0);
     /* the entries are products of up to eight coordinates: far from unit
      * scale they may overflow or underflow (then the sum of their squares
@@ -202,11 +209,8 @@ P2_API int p2_homography_4pt(p2_mat3 *h, const double *src, const double *dst, d
     const double *e = &r.m[0][0];
     double ss = ((e[0] * e[0] + e[1] * e[1]) + (e[2] * e[2] + e[3] * e[3]))
               + ((e[4] * e[4] + e[5] * e[5]) + (e[6] * e[6] + e[7] * e[7])) + e[8] * e[8];
-    if (!P2_LIKELY(ss < INFINITY && ss > 1e-290)) {
-        int rc = quad_rescaled(&r, src, dst, tol);
-        if (rc != P2_OK)
-            return rc;
-    }
+    if (!P2_LIKELY(ss < INFINITY && ss > 1e-290))
+        return quad_retry(h, src, dst, tol);
     *h = r;
     return P2_OK;
 }
