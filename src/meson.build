@@ -16,7 +16,9 @@ map_path = meson.current_source_dir() / 'libp2geom.map'
 p2geom_lib = both_libraries('p2geom',
   p2geom_sources,
   include_directories : inc,
-  c_args : ['-DP2GEOM_BUILDING'],
+  # no errno from libm: the library never reads it (no global state), and
+  # without it the compiler vectorises the square roots of the hot loops
+  c_args : ['-DP2GEOM_BUILDING'] + cc.get_supported_arguments('-fno-math-errno'),
   gnu_symbol_visibility : 'hidden',
   dependencies : [lapacke_dep, m_dep],
   link_args : ['-Wl,--version-script=' + map_path],

@@ -93,15 +93,19 @@ P2_CLONES int p2__condition(double *cx, double *cy, double *s,
     double dx[4] = {0}, dy[4] = {0}, dist[4] = {0}, off[4] = {0};
     size_t i = 0;
     for (; i + 4 <= n; i += 4) {
-        double ex[4], ey[4];
+        /* separate loops of four: each one vectorises (the roots too, as
+         * the library is built without errno from libm) */
+        double ex[4], ey[4], r[4];
         for (int l = 0; l < 4; l++) {
             ex[l] = xy[2 * (i + l)] - mx;
             ey[l] = xy[2 * (i + l) + 1] - my;
         }
+        for (int l = 0; l < 4; l++)
+            r[l] = sqrt(ex[l] * ex[l] + ey[l] * ey[l]);
         for (int l = 0; l < 4; l++) {
             dx[l] += ex[l];
             dy[l] += ey[l];
-            dist[l] += sqrt(ex[l] * ex[l] + ey[l] * ey[l]);
+            dist[l] += r[l];
             off[l] += fabs(xy[2 * (i + l)] - fx) + fabs(xy[2 * (i + l) + 1] - fy);
         }
     }
