@@ -343,8 +343,8 @@ P2_API int p2_homography_dlt(p2_mat3 *h, p2_dlt_info *info, size_t n,
     P2_REQUIRE(n >= 4);
     P2_REQUIRE(!info || info->size >= P2_DLT_INFO_V1_SIZE);
     P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(src, 2 * n);
-    P2_REQUIRE_FINITE(dst, 2 * n);
+    P2_REQUIRE_FINITE_ARRAY(src, 2 * n);
+    P2_REQUIRE_FINITE_ARRAY(dst, 2 * n);
     int rc = p2__check_weights(n, w);
     if (rc != P2_OK)
         return rc;

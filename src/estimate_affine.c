@@ -17,8 +17,8 @@ static int check_fit_args(const p2_mat3 *h, size_t n, size_t nmin, const double 
     P2_REQUIRE(h && src && dst);
     P2_REQUIRE(n >= nmin);
     P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(src, 2 * n);
-    P2_REQUIRE_FINITE(dst, 2 * n);
+    P2_REQUIRE_FINITE_ARRAY(src, 2 * n);
+    P2_REQUIRE_FINITE_ARRAY(dst, 2 * n);
     return p2__check_weights(n, w);
 }
 

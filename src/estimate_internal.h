@@ -35,6 +35,11 @@ int p2__condition(double *cx, double *cy, double *s,
 /* The same for n scalars of P^1, the mean distance brought to 1. */
 int p2__condition1(double *c, double *s, size_t n, const double *x, const double *w);
 
+/* 1 when the n doubles are all finite: P2_REQUIRE_FINITE for long arrays */
+int p2__finite_array(const double *a, size_t n);
+#define P2_REQUIRE_FINITE_ARRAY(p, n) \
+    do { if (!p2__finite_array((p), (n))) return P2_ENONFINITE; } while (0)
+
 /* P2_EINVAL if a weight is negative, P2_ENONFINITE if one is NaN or Inf. */
 int p2__check_weights(size_t n, const double *w);
 

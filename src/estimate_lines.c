@@ -127,12 +127,12 @@ P2_API int p2_homography_mixed(p2_mat3 *h, p2_dlt_info *info,
     P2_REQUIRE(!info || info->size >= P2_DLT_INFO_V1_SIZE);
     P2_REQUIRE_TOL(tol);
     if (np) {
-        P2_REQUIRE_FINITE(src_xy, 2 * np);
-        P2_REQUIRE_FINITE(dst_xy, 2 * np);
+        P2_REQUIRE_FINITE_ARRAY(src_xy, 2 * np);
+        P2_REQUIRE_FINITE_ARRAY(dst_xy, 2 * np);
     }
     if (nl) {
-        P2_REQUIRE_FINITE(src_lines, 3 * nl);
-        P2_REQUIRE_FINITE(dst_lines, 3 * nl);
+        P2_REQUIRE_FINITE_ARRAY(src_lines, 3 * nl);
+        P2_REQUIRE_FINITE_ARRAY(dst_lines, 3 * nl);
     }
     double cx, cy, s, dcx, dcy, ds;
     int rc;

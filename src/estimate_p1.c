@@ -23,8 +23,8 @@ P2_API int p2_p1_homography_dlt(p2_mat2 *h, p2_dlt_info *info, size_t n,
     P2_REQUIRE(n >= 3);
     P2_REQUIRE(!info || info->size >= P2_DLT_INFO_V1_SIZE);
     P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(src, n);
-    P2_REQUIRE_FINITE(dst, n);
+    P2_REQUIRE_FINITE_ARRAY(src, n);
+    P2_REQUIRE_FINITE_ARRAY(dst, n);
     int rc = p2__check_weights(n, w);
     if (rc != P2_OK)
         return rc;

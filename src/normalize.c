@@ -10,11 +10,28 @@
 #include "estimate_internal.h"
 
 
+/*
+ * x - x is 0 for a finite x and NaN for NaN and infinities, and a sum with
+ * a NaN is NaN: eight independent partial sums, no branch per element, so
+ * that the check of a long array vectorises.
+ */
+P2_CLONES int p2__finite_array(const double *a, size_t n)
+{
+    double s[8] = {0};
+    size_t i = 0;
+    for (; i + 8 <= n; i += 8)
+        for (int l = 0; l < 8; l++)
+            s[l] += a[i + l] - a[i + l];
+    for (; i < n; i++)
+        s[0] += a[i] - a[i];
+    return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7])) == 0.0;
+}
+
 int p2__check_weights(size_t n, const double *w)
 {
     if (!w)
         return P2_OK;
-    P2_REQUIRE_FINITE(w, n);
+    P2_REQUIRE_FINITE_ARRAY(w, n);
     for (size_t i = 0; i < n; i++)
         if (w[i] < 0.0)
             return P2_EINVAL;
@@ -164,7 +181,7 @@ int p2__condition1(double *c, double *s, size_t n, const double *x, const double
 P2_API int p2_normalize_points(p2_mat3 *t, size_t n, const double *xy, const double *w)
 {
     P2_REQUIRE(t && xy && n >= 1);
-    P2_REQUIRE_FINITE(xy, 2 * n);
+    P2_REQUIRE_FINITE_ARRAY(xy, 2 * n);
     int rc = p2__check_weights(n, w);
     if (rc != P2_OK)
         return rc;
