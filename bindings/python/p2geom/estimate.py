@@ -75,18 +75,34 @@ def normalize_points(xy: Any, weights: Any = None) -> np.ndarray:
     return out
 
 
+_INFO_4PT = EstimateInfo("4pt", 4)
+
+# bound once: the 4-point path is called in loops, where each lookup counts
+_from_buffer = ffi.from_buffer
+_empty = np.empty
+_DOUBLES = ffi.typeof("double[]")
+_MAT3_P = ffi.typeof("p2_mat3 *")
+_4pt = lib.p2_homography_4pt
+_normalize = lib.p2_mat3_normalize
+
+
 def _homography_4pt(src: np.ndarray, dst: np.ndarray, weights: Any, tol: float,
                     **options: Any) -> Tuple[np.ndarray, EstimateInfo]:
-    if options:
-        raise TypeError(f"method '4pt' takes no option {sorted(options)}")
-    if weights is not None:
-        raise InvalidArgument("method '4pt' takes no weights")
-    if src.shape != (4, 2):
+    # the inner loop of robust estimation: kept to the fewest Python steps
+    if options or weights is not None or src.shape != (4, 2):
+        if options:
+            raise TypeError(f"method '4pt' takes no option {sorted(options)}")
+        if weights is not None:
+            raise InvalidArgument("method '4pt' takes no weights")
         raise InvalidArgument(f"method '4pt' needs 4 points, not {src.shape[0]}")
-    out, po = mat3_out()
-    check(lib.p2_homography_4pt(po, ptr("double *", src), ptr("double *", dst), tol))
-    check(lib.p2_mat3_normalize(po, po))
-    return out, EstimateInfo("4pt", 4)
+    out = np.empty((3, 3))
+    po = ffi.from_buffer("p2_mat3 *", out)
+    rc = lib.p2_homography_4pt(po, ffi.from_buffer("double[]", src),
+                               ffi.from_buffer("double[]", dst), tol)
+    if rc:
+        check(rc)
+    lib.p2_mat3_normalize(po, po)  # H is finite and non-zero: cannot fail
+    return out, _INFO_4PT
 
 
 def _homography_dlt(src: np.ndarray, dst: np.ndarray, weights: Any, tol: float,
@@ -112,19 +128,15 @@ _METHODS: Dict[str, Callable[..., Tuple[np.ndarray, Any]]] = {
 }
 
 
-# The 4-point solve is the inner loop of robust estimation: when it is given
-# what it needs (two (4, 2) float64 C-contiguous arrays, no weights, no
-# options) it skips the general path's conversions and returns one shared
-# (frozen) info; anything else, a failure included, takes the general path.
+# When the 4-point solve is given what it needs as it is (two (4, 2)
+# float64 C-contiguous arrays, no weights, no options), homography() skips
+# even the conversions and makes one C call, the solve and the
+# normalisation together; anything else, a failure included, goes on to
+# the general path, which converts and raises.
 _F64 = np.dtype(np.float64)
 _S42 = (4, 2)
 _S33 = (3, 3)
-_DOUBLES = ffi.typeof("double[]")
-_MAT3_PTR = ffi.typeof("p2_mat3 *")
-_INFO_4PT = EstimateInfo("4pt", 4)
-_fb = ffi.from_buffer
-_solve_4pt = lib.p2py_homography_4pt_normalized  # p2_homography_4pt + p2_mat3_normalize
-_empty = np.empty
+_4pt_normalized = lib.p2py_homography_4pt_normalized  # p2_homography_4pt + p2_mat3_normalize
 
 
 def homography(src: Any, dst: Any, method: str = "dlt", weights: Any = None,
@@ -155,17 +167,30 @@ def homography(src: Any, dst: Any, method: str = "dlt", weights: Any = None,
             if (src.shape == _S42 and dst.shape == _S42 and src.dtype is _F64
                     and dst.dtype is _F64):
                 out = _empty(_S33)
-                po = _fb(_MAT3_PTR, out)
                 # from_buffer refuses an array that is not C-contiguous
-                if _solve_4pt(po, _fb(_DOUBLES, src), _fb(_DOUBLES, dst), tol) == 0:
+                if _4pt_normalized(_from_buffer(_MAT3_P, out), _from_buffer(_DOUBLES, src),
+                                   _from_buffer(_DOUBLES, dst), tol) == 0:
                     return out, _INFO_4PT
         except (AttributeError, TypeError, ValueError, BufferError):
             pass
+    s = np.ascontiguousarray(src, dtype=np.float64)
+    d = np.ascontiguousarray(dst, dtype=np.float64)
+    if method == "4pt" and s.shape == (4, 2) and d.shape == (4, 2) and weights is None \
+            and not options:
+        # the inner loop of robust estimation, inline: the fewest Python steps
+        out = _empty((3, 3))
+        po = _from_buffer(_MAT3_P, out)
+        rc = _4pt(po, _from_buffer(_DOUBLES, s), _from_buffer(_DOUBLES, d), tol)
+        if rc:
+            check(rc)
+        _normalize(po, po)  # H is finite and non-zero: cannot fail
+        return out, _INFO_4PT
+    if s.shape != d.shape or s.ndim != 2 or s.shape[1] != 2:
+        s, d = _pair(src, dst)
     try:
         solve = _METHODS[method]
     except (KeyError, TypeError):
         raise InvalidArgument(f"unknown method {method!r}; one of {sorted(_METHODS)}") from None
-    s, d = _pair(src, dst)
     return solve(s, d, weights, tol, **options)
 
 
