@@ -132,7 +132,7 @@ P2_API P2_NODISCARD int p2_similarity_fit(p2_mat3 *h, size_t n, const double *sr
 P2_API P2_NODISCARD int p2_euclidean_fit(p2_mat3 *h, size_t n, const double *src, const double *dst, const double *w, int orientation, double tol);
 P2_API P2_NODISCARD int p2_p1_homography_dlt(p2_mat2 *h, p2_dlt_info *info, size_t n, const double *src, const double *dst, const double *w, double tol);
 
-/* ---- residuals and refinement (residual.c, refine.c) --------------- */
+/* ---- residuals and refinement (residual.c, refine*.c, estimate_ml.c) */
 
 /* The error of a correspondence x <-> x' under H (p2_residuals(3)). */
 enum p2_metric {
@@ -163,14 +163,14 @@ enum p2_stop {
 
 typedef struct p2_refine_options {
     size_t size;       /* sizeof(p2_refine_options) */
-    int max_iter;      /* iteration cap, >= 1 (0: default 100) */
-    double ftol;       /* relative decrease to stop at, >= 0 (default 1e-10) */
-    double xtol;       /* relative step to stop at, >= 0 (default 1e-12) */
+    int max_iter;      /* cap on the trial steps, >= 0 (0: default 100) */
+    double ftol;       /* relative decrease to stop at, >= 0 (0: default 1e-10) */
+    double xtol;       /* relative step to stop at, >= 0 (0: default 1e-12) */
 } p2_refine_options;
 
 typedef struct p2_refine_info {
     size_t size;          /* sizeof(p2_refine_info), set by the caller */
-    int iterations;       /* accepted and rejected steps taken */
+    int iterations;       /* trial steps, accepted or rejected */
     int stop;             /* an enum p2_stop */
     int converged;        /* 1 unless stop is P2_STOP_MAXITER */
     double initial_rms;   /* RMS residual of the start, in the cost's metric */
