@@ -8,11 +8,12 @@ bench_targets += executable('bench_hierarchy', 'bench_hierarchy.c',
   include_directories : inc,
   dependencies : [p2geom_dep, m_dep],
   build_by_default : false)
-bench_map = executable('bench_map', 'bench_map.c',
+
+# the 3x3 routines, points and lines, and the batch map against memcpy
+bench_targets += executable('bench_map', 'bench_map.c',
   include_directories : inc,
   dependencies : [p2geom_dep, m_dep],
   build_by_default : false)
-bench_targets += bench_map
 
 # ns per call of the conic toolkit (conic*.c), against LAPACKE and the
 # textbook formulas
@@ -21,18 +22,27 @@ bench_targets += executable('bench_conic', 'bench_conic.c',
   dependencies : [p2geom_dep, lapacke_dep, m_dep],
   build_by_default : false)
 
+# estimation: scaling in n and memory
+bench_targets += executable('bench_estimate', 'bench_estimate.c',
+  include_directories : inc,
+  dependencies : [p2geom_dep, m_dep],
+  build_by_default : false)
+
+# refinement: every cost at n = 10^3..10^5
+bench_targets += executable('bench_refine', 'bench_refine.c',
+  include_directories : inc,
+  dependencies : [p2geom_dep, m_dep],
+  build_by_default : false)
+
+# the comparisons with OpenCV, when it is found (single thread)
 opencv_dep = dependency('opencv4', required : get_option('opencv_bench'))
 if opencv_dep.found() and add_languages('cpp', required : get_option('opencv_bench'), native : false)
-  bench_map_opencv = executable('bench_map_opencv', 'bench_map_opencv.cpp',
-    include_directories : inc,
-    dependencies : [p2geom_dep, opencv_dep],
-    override_options : ['cpp_std=c++11'],
-    build_by_default : false)
-  bench_targets += bench_map_opencv
-  # the direct ellipse fit against cv::fitEllipseDirect and cv::fitEllipse
-  bench_targets += executable('bench_conic_opencv', 'bench_conic_opencv.cpp',
-    include_directories : inc,
-    dependencies : [p2geom_dep, opencv_dep],
-    override_options : ['cpp_std=c++11'],
-    build_by_default : false)
+  foreach b : ['bench_map_opencv', 'bench_conic_opencv', 'bench_estimate_opencv',
+               'bench_refine_opencv']
+    bench_targets += executable(b, b + '.cpp',
+      include_directories : inc,
+      dependencies : [p2geom_dep, opencv_dep, m_dep],
+      override_options : ['cpp_std=c++11'],
+      build_by_default : false)
+  endforeach
 endif

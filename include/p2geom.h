@@ -289,7 +289,87 @@ P2_API P2_NODISCARD int p2_conic_intersect(int *count, p2_vec3 x[4], int mult[4]
 
 /* ---- conditioning and estimation (normalize.c, estimate*.c) -------- */
 
-/* ---- residuals and refinement (residual.c, refine.c) --------------- */
+/*
+ * What a linear estimator says about its fit: the singular values of the
+ * conditioned design matrix.  The caller sets size = sizeof(p2_dlt_info).
+ */
+typedef struct p2_dlt_info {
+    size_t size;        /* sizeof(p2_dlt_info), set by the caller */
+    double sigma_min;   /* smallest singular value of the conditioned system */
+    double sigma_next;  /* the second smallest: sigma_min / sigma_next says */
+                        /* how well the data determine the estimate         */
+    double sigma_max;   /* the largest */
+    int rank;           /* singular values > tol * sigma_max: the number of  */
+                        /* unknowns minus 1 for exact data, all of them with */
+                        /* noise; less gives P2_EDEGENERATE                  */
+} p2_dlt_info;
+
+/* Orientation of a similarity or an isometry (the sign of det of its 2x2 part). */
+enum p2_fit_orientation {
+    P2_ORIENT_PRESERVE = 0, /* a rotation: det R = +1 */
+    P2_ORIENT_REVERSE = 1,  /* a reflection: det R = -1 */
+    P2_ORIENT_BEST = 2      /* whichever fits the data better */
+};
+
+P2_API P2_NODISCARD int p2_normalize_points(p2_mat3 *t, size_t n, const double *xy, const double *w);
+P2_API P2_NODISCARD int p2_homography_4pt(p2_mat3 *h, const double *src, const double *dst, double tol);
+P2_API P2_NODISCARD int p2_homography_dlt(p2_mat3 *h, p2_dlt_info *info, size_t n, const double *src, const double *dst, const double *w, double tol);
+P2_API P2_NODISCARD int p2_homography_lines(p2_mat3 *h, p2_dlt_info *info, size_t n, const double *src, const double *dst, double tol);
+P2_API P2_NODISCARD int p2_homography_mixed(p2_mat3 *h, p2_dlt_info *info, size_t np, const double *src_xy, const double *dst_xy, size_t nl, const double *src_lines, const double *dst_lines, double tol);
+P2_API P2_NODISCARD int p2_affine_fit(p2_mat3 *h, size_t n, const double *src, const double *dst, const double *w, double tol);
+P2_API P2_NODISCARD int p2_similarity_fit(p2_mat3 *h, size_t n, const double *src, const double *dst, const double *w, int orientation, double tol);
+P2_API P2_NODISCARD int p2_euclidean_fit(p2_mat3 *h, size_t n, const double *src, const double *dst, const double *w, int orientation, double tol);
+P2_API P2_NODISCARD int p2_p1_homography_dlt(p2_mat2 *h, p2_dlt_info *info, size_t n, const double *src, const double *dst, const double *w, double tol);
+
+/* ---- residuals and refinement (residual.c, refine*.c, estimate_ml.c) */
+
+/* The error of a correspondence x <-> x' under H (p2_residuals(3)). */
+enum p2_metric {
+    P2_METRIC_ALGEBRAIC = 0,    /* |first two rows of x' x (H/|H|_F) x| (DLT) */
+    P2_METRIC_TRANSFER = 1,     /* d(x', H x) */
+    P2_METRIC_SYMMETRIC = 2,    /* sqrt(d(x, H^-1 x')^2 + d(x', H x)^2) */
+    P2_METRIC_SAMPSON = 3,      /* first-order geometric error, both images */
+    P2_METRIC_REPROJECTION = 4  /* sqrt(d(x, xhat)^2 + d(x', H xhat)^2) */
+};
+
+/* The cost a refinement minimises, i.e. the noise model (p2_homography_refine(3)). */
+enum p2_cost {
+    P2_COST_NONE = 0,      /* no refinement: the DLT alone (estimate only) */
+    P2_COST_TRANSFER = 1,  /* noise in the second image only: ML exactly */
+    P2_COST_SAMPSON = 2,   /* noise in both images: ML to first order */
+    P2_COST_GOLD = 3       /* noise in both images: ML, corrected points too */
+};
+
+/* Why a refinement stopped (p2_refine_info.stop). */
+enum p2_stop {
+    P2_STOP_NONE = 0,      /* no iteration ran (P2_COST_NONE) */
+    P2_STOP_FTOL = 1,      /* relative decrease of the cost below ftol */
+    P2_STOP_XTOL = 2,      /* relative step below xtol */
+    P2_STOP_ZERO = 3,      /* the cost is zero: exact data */
+    P2_STOP_STALLED = 4,   /* no step decreases the cost in double precision */
+    P2_STOP_MAXITER = 5    /* the iteration cap was reached: not converged */
+};
+
+typedef struct p2_refine_options {
+    size_t size;       /* sizeof(p2_refine_options) */
+    int max_iter;      /* cap on the trial steps, >= 0 (0: default 100) */
+    double ftol;       /* relative decrease to stop at, >= 0 (0: default 1e-10) */
+    double xtol;       /* relative step to stop at, >= 0 (0: default 1e-12) */
+} p2_refine_options;
+
+typedef struct p2_refine_info {
+    size_t size;          /* sizeof(p2_refine_info), set by the caller */
+    int iterations;       /* trial steps, accepted or rejected */
+    int stop;             /* an enum p2_stop */
+    int converged;        /* 1 unless stop is P2_STOP_MAXITER */
+    double initial_rms;   /* RMS residual of the start, in the cost's metric */
+    double final_rms;     /* RMS residual of the result */
+} p2_refine_info;
+
+P2_API P2_NODISCARD int p2_residuals(double *rms, double *per_point, const p2_mat3 *h, size_t n, const double *src, const double *dst, const double *src_hat, int metric);
+P2_API P2_NODISCARD int p2_homography_refine_work_size(size_t *bytes, size_t n, int cost);
+P2_API P2_NODISCARD int p2_homography_refine(p2_mat3 *h, double *src_hat, p2_refine_info *info, const p2_mat3 *h0, size_t n, const double *src, const double *dst, int cost, const p2_refine_options *opt, void *work, size_t work_size);
+P2_API P2_NODISCARD int p2_homography_estimate(p2_mat3 *h, double *src_hat, p2_refine_info *info, size_t n, const double *src, const double *dst, int cost, const p2_refine_options *opt, double tol, void *work, size_t work_size);
 
 /* P2_CDEF_END */
 

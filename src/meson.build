@@ -6,14 +6,26 @@ p2geom_sources = files(
   'conic_fit.c',
   'conic_intersect.c',
   'decompose.c',
+  'estimate.c',
+  'estimate_affine.c',
+  'estimate_lines.c',
+  'estimate_ml.c',
+  'estimate_p1.c',
   'hierarchy.c',
   'incidence.c',
   'invariant.c',
   'map.c',
   'map_batch.c',
   'mat3.c',
+  'normalize.c',
   'p1.c',
+  'qr.c',
+  'refine.c',
+  'refine_cost.c',
+  'refine_lm.c',
+  'residual.c',
   'status.c',
+  'svd.c',
 )
 
 map_file = files('libp2geom.map')
@@ -22,7 +34,9 @@ map_path = meson.current_source_dir() / 'libp2geom.map'
 p2geom_lib = both_libraries('p2geom',
   p2geom_sources,
   include_directories : inc,
-  c_args : ['-DP2GEOM_BUILDING'],
+  # no errno from libm: the library never reads it (no global state), and
+  # without it the compiler vectorises the square roots of the hot loops
+  c_args : ['-DP2GEOM_BUILDING'] + cc.get_supported_arguments('-fno-math-errno'),
   gnu_symbol_visibility : 'hidden',
   dependencies : [lapacke_dep, m_dep],
   link_args : ['-Wl,--version-script=' + map_path],

@@ -64,6 +64,11 @@ test('cli-hierarchy', sh,
   depends : p2geom_cli,
   suite : 'cli')
 
+test('cli-estimate', sh,
+  args : [files('check_cli_estimate.sh'), p2geom_cli.full_path()],
+  depends : p2geom_cli,
+  suite : 'cli')
+
 abidiff = find_program('abidiff', required : false)
 test('abi-baseline', sh,
   args : [files('check_abi.sh'), meson.project_source_root(),
@@ -88,3 +93,10 @@ test('install-pkgconfig-ctypes', sh,
   suite : 'install',
   is_parallel : false,
   timeout : 300)
+
+# the private SVD door and streaming QR (src/svd.h), against the static
+# archive where the hidden helpers are visible
+internal_svd = executable('internal_svd', 'internal_svd.c',
+  include_directories : inc,
+  dependencies : [p2geom_static_dep, cunit_dep, m_dep])
+test('internal-svd', internal_svd, suite : 'cunit')

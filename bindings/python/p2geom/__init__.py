@@ -18,3 +18,5 @@ from .linalg import *  # noqa: E402,F401,F403
 from .conic import *  # noqa: E402,F401,F403
 from .hierarchy import *  # noqa: E402,F401,F403
 from .geometry import *  # noqa: E402,F401,F403
+from .estimate import *  # noqa: E402,F401,F403
+from .refine import *  # noqa: E402,F401,F403

@@ -1,0 +1,369 @@
+/*
+ * estimate.c — homographies from point correspondences: the exact
+ * 4-point solve and the normalised direct linear transformation (DLT).
+ */
+#include <string.h>
+
+#include "internal.h"
+#include "estimate_internal.h"
+#include "svd.h"
+
+/* ---- the exact 4-point homography: projective bases ----------------- */
+
+/*
+ * The canonical frame e1, e2, e3, (1, 1, 1) is mapped to four points
+ * q0..q3 (homogeneous, last coordinate 1) by F = X diag(l), X = [q0 q1 q2]
+ * and l = adj(X) q3 (Cramer's rule): l_k and det X are the doubled areas
+ * of the four triangles of the quadruple.  Then F^-1 ~ diag(l1 l2, l0 l2,
+ * l0 l1) adj(X), without a division, and H = B A^-1 for the frames A of the
+ * source and B of the destination.
+ *
+ * The points are first translated so that q0 is the origin: X's columns
+ * are then (0, 0, 1), (x1, y1, 1), (x2, y2, 1), adj(X) has the rows
+ * (y1 - y2, x2 - x1, det X), (y2, -x2, 0), (-y1, x1, 0), and the areas are
+ * differences of like magnitudes at any distance from the origin.
+ */
+#if defined(__GNUC__)
+#  define P2_INLINE static inline __attribute__((always_inline))
+#else
+#  define P2_INLINE static inline
+#endif
+
+typedef struct {
+    double x1, y1, x2, y2;  /* q1, q2 relative to q0 */
+    double l[3];            /* l = adj(X) q3 */
+    double det;             /* det X */
+} quad;
+
+/* The quadruple p (8 doubles) relative to p0 scaled by k; its four areas */
+P2_INLINE void quad_frame(quad *f, const double *p, double k)
+{
+    double x1 = k * (p[2] - p[0]), y1 = k * (p[3] - p[1]);
+    double x2 = k * (p[4] - p[0]), y2 = k * (p[5] - p[1]);
+    double x3 = k * (p[6] - p[0]), y3 = k * (p[7] - p[1]);
+    f->x1 = x1, f->y1 = y1, f->x2 = x2, f->y2 = y2;
+    f->det = x1 * y2 - y1 * x2;
+    f->l[0] = (x1 - x3) * (y2 - y3) - (y1 - y3) * (x2 - x3);
+    f->l[1] = x3 * y2 - y3 * x2;
+    f->l[2] = x1 * y3 - y1 * x3;
+}
+
+/*
+ * General position: no three of the four points collinear, that is none of
+ * the four areas vanishes.  Each is compared with their sum: a ratio of
+ * areas, invariant under every affinity (so under scale and translation);
+ * tol = 0 refuses exact zeros only, and NaN fails every comparison.
+ */
+P2_INLINE int quad_general(const quad *f, double tol)
+{
+    double a = fabs(f->det), b = fabs(f->l[0]), c = fabs(f->l[1]), d = fabs(f->l[2]);
+    double t = tol * ((a + b) + (c + d));
+    return a > t && b > t && c > t && d > t;
+}
+
+/*
+ * H = B A^-1 in the translated frames, then undone: Td^-1 Hc Ts with Ts
+ * the translation by -p0 and Td^-1 the one by +p0'.  k and kd scale the
+ * translated coordinates (1, or powers of 2 when the products would leave
+ * the range of double).
+ */
+P2_INLINE void quad_solve(p2_mat3 *h, const quad *a, const quad *b, const double *src,
+                          const double *dst, double ks, double kd)
+{
+    /* rows of diag(mu) diag(nu) adj(X), mu the destination's l, nu = (l1 l2, l0 l2, l0 l1) */
+    double k0 = b->l[0] * (a->l[1] * a->l[2]);
+    double k1 = b->l[1] * (a->l[0] * a->l[2]);
+    double k2 = b->l[2] * (a->l[0] * a->l[1]);
+    double r0[3] = {k0 * (a->y1 - a->y2), k0 * (a->x2 - a->x1), k0 * a->det};
+    double r1[2] = {k1 * a->y2, -k1 * a->x2};   /* r1[2] = 0 */
+    double r2[2] = {-k2 * a->y1, k2 * a->x1};   /* r2[2] = 0 */
+    /* Hc = Y (those rows), Y = [(0,0,1) (u1,v1,1) (u2,v2,1)] */
+    p2_mat3 c;
+    for (int j = 0; j < 2; j++) {
+        c.m[0][j] = b->x1 * r1[j] + b->x2 * r2[j];
+        c.m[1][j] = b->y1 * r1[j] + b->y2 * r2[j];
+        c.m[2][j] = r0[j] + r1[j] + r2[j];
+    }
+    c.m[0][2] = 0.0;
+    c.m[1][2] = 0.0;
+    c.m[2][2] = r0[2];
+    /* Ts ~ [1 0 -p0x; 0 1 -p0y; 0 0 1/ks], kd Td^-1 = [1 0 kd p0x'; 0 1 kd p0y'; 0 0 kd] */
+    for (int i = 0; i < 3; i++)
+        c.m[i][2] = c.m[i][2] / ks - (src[0] * c.m[i][0] + src[1] * c.m[i][1]);
+    for (int j = 0; j < 3; j++) {
+        c.m[0][j] += kd * dst[0] * c.m[2][j];
+        c.m[1][j] += kd * dst[1] * c.m[2][j];
+        c.m[2][j] *= kd;
+    }
+    *h = c;
+}
+
+/* The largest |p_i - p_0| coordinate, as a power of 2, and its inverse */
+static double quad_scale(const double *p)
+{
+    double m = 0.0;
+    for (int i = 2; i < 8; i++) {
+        double d = fabs(p[i] - p[i % 2]);
+        m = d > m ? d : m;
+    }
+    int e;
+    frexp(m, &e);
+    return ldexp(1.0, -e);
+}
+
+/*
+ * NaN or infinity anywhere in a quadruple poisons at least one of its
+ * areas (every area involves q0 and two of the others), and a poisoned
+ * area fails the general-position test, as an infinite or NaN H fails the
+ * range test: so the finite check, which must decide the code of a
+ * failure, is needed only once the fast path has failed.  The codes are
+ * those of checking first.
+ */
+#if defined(__GNUC__)
+#  define P2_COLD __attribute__((noinline, cold))
+#  define P2_LIKELY(x) __builtin_expect(!!(x), 1)
+#else
+#  define P2_COLD
+#  define P2_LIKELY(x) (x)
+#endif
+
+/* the slow path: the translated quadruples scaled by powers of 2 (exact) */
+P2_COLD static int quad_rescaled(p2_mat3 *h, const double *src, const double *dst, double tol)
+{
+    if (!p2__all_finite(src, 8) || !p2__all_finite(dst, 8))
+        return P2_ENONFINITE;
+    quad a, b;
+    double ks = quad_scale(src), kd = quad_scale(dst);
+    quad_frame(&a, src, ks);
+    quad_frame(&b, dst, kd);
+    if (!quad_general(&a, tol) || !quad_general(&b, tol))
+        return P2_EDEGENERATE;
+    quad_solve(h, &a, &b, src, dst, ks, kd);
+    return P2_OK;
+}
+
+#if defined(__GNUC__) && !defined(P2_NO_VECTOR_EXT)
+/*
+ * The fast path with the two quadruples side by side in the two lanes of
+ * a vector of doubles (the compilers' portable vector extension; SSE2 on
+ * x86-64, NEON on arm64): the same operations as quad_frame and
+ * quad_general, done for the source and the destination at once.
+ */
+typedef double v2 __attribute__((vector_size(16)));
+typedef long long v2l __attribute__((vector_size(16)));
+
+P2_INLINE int quad_pair(quad *a, quad *b, const double *src, const double *dst, double tol)
+{
+    v2 p0x = {src[0], dst[0]}, p0y = {src[1], dst[1]};
+    v2 x1 = (v2){src[2], dst[2]} - p0x, y1 = (v2){src[3], dst[3]} - p0y;
+    v2 x2 = (v2){src[4], dst[4]} - p0x, y2 = (v2){src[5], dst[5]} - p0y;
+    v2 x3 = (v2){src[6], dst[6]} - p0x, y3 = (v2){src[7], dst[7]} - p0y;
+    v2 det = x1 * y2 - y1 * x2;
+    v2 l0 = (x1 - x3) * (y2 - y3) - (y1 - y3) * (x2 - x3);
+    v2 l1 = x3 * y2 - y3 * x2;
+    v2 l2 = x1 * y3 - y1 * x3;
+    const v2l abs = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL};
+    v2 ad = (v2)((v2l)det & abs), a0 = (v2)((v2l)l0 & abs);
+    v2 a1 = (v2)((v2l)l1 & abs), a2 = (v2)((v2l)l2 & abs);
+    v2 lim = tol * ((ad + a0) + (a1 + a2));
+    v2l ok = (ad > lim) & (a0 > lim) & (a1 > lim) & (a2 > lim);
+    a->x1 = x1[0], a->y1 = y1[0], a->x2 = x2[0], a->y2 = y2[0];
+    b->x1 = x1[1], b->y1 = y1[1], b->x2 = x2[1], b->y2 = y2[1];
+    a->det = det[0], a->l[0] = l0[0], a->l[1] = l1[0], a->l[2] = l2[0];
+    b->det = det[1], b->l[0] = l0[1], b->l[1] = l1[1], b->l[2] = l2[1];
+    return ok[0] && ok[1];
+}
+#else
+P2_INLINE int quad_pair(quad *a, quad *b, const double *src, const double *dst, double tol)
+{
+    quad_frame(a, src, 1.0);
+    quad_frame(b, dst, 1.0);
+    return quad_general(a, tol) && quad_general(b, tol);
+}
+#endif
+
+/* the rescaled slow path, into h directly when it succeeds */
+P2_COLD static int quad_retry(p2_mat3 *h, const double *src, const double *dst, double tol)
+{
+    p2_mat3 r;
+    int rc = quad_rescaled(&r, src, dst, tol);
+    if (rc == P2_OK)
+        *h = r;
+    return rc;
+}
+
+P2_API int p2_homography_4pt(p2_mat3 *h, const double *src, const double *dst, double tol)
+{
+    P2_REQUIRE(h && src && dst);
+    P2_REQUIRE_TOL(tol);
+    quad a, b;
+    if (!P2_LIKELY(quad_pair(&a, &b, src, dst, tol)))
+        return quad_retry(h, src, dst, tol);
+    /* r stays a local whose address is never taken, so that it lives in
+     * registers and goes to *h in one set of stores */
+    p2_mat3 r;
+    quad_solve(&r, &a, &b, src, dst, 1.0, 1.0);
+    /* the entries are products of up to eight coordinates: far from unit
+     * scale they may overflow or underflow (then the sum of their squares
+     * is infinite, NaN or below the normal range): solve again, rescaled */
+    const double *e = &r.m[0][0];
+    double ss = ((e[0] * e[0] + e[1] * e[1]) + (e[2] * e[2] + e[3] * e[3]))
+              + ((e[4] * e[4] + e[5] * e[5]) + (e[6] * e[6] + e[7] * e[7])) + e[8] * e[8];
+    if (!P2_LIKELY(ss < INFINITY && ss > 1e-290))
+        return quad_retry(h, src, dst, tol);
+    *h = r;
+    return P2_OK;
+}
+
+/* ---- the normalised DLT ------------------------------------------- */
+
+/*
+ * x'_i = H x_i gives, for the conditioned pair (x, y, 1) -> (x', y', 1),
+ * the two rows of section 2.3's equations
+ *     [p^T  0^T  -x' p^T]  h = 0,     [0^T  p^T  -y' p^T]  h = 0,
+ * with p = (x, y, 1) and h the rows of H.  Both rows share p, so the
+ * 2n x 9 matrix A = [P 0 -XP; 0 P -YP] (X, Y the diagonals of x', y') is
+ * determined by the n x 9 matrix B = [P  -XP  -YP].  Its streaming QR gives
+ * R = [R11 R12 R13; 0 R22 R23; 0 0 R33], and since P, -XP, -YP are
+ * Q [R11; 0; 0], Q [R12; R22; 0], Q [R13; R23; R33],
+ *     A^T A = M^T M,   M = [R11 0 R12; 0 0 R22; 0 R11 R13; 0 0 R23; 0 0 R33]
+ * (15 x 9): the singular values and vectors of A are those of M.  Time
+ * O(n), memory O(1), and no normal equations.
+ */
+P2_CLONES static void dlt_rows(p2__qr *q, size_t n, const double *src, const double *dst,
+                               const double *w, double cx, double cy, double s,
+                               double dcx, double dcy, double ds)
+{
+    for (size_t base = 0; base < n; base += P2_QR_BLOCK) {
+        size_t m = n - base < P2_QR_BLOCK ? n - base : P2_QR_BLOCK;
+        const double *a = src + 2 * base, *b = dst + 2 * base;
+        int r = 0;
+        if (!w && m == P2_QR_BLOCK) {
+            /* a full block without weights: one column at a time, so that
+             * the loops are uniform and vectorise */
+            double u[P2_QR_BLOCK], v[P2_QR_BLOCK];
+            for (int i = 0; i < P2_QR_BLOCK; i++) {
+                q->blk[0][i] = s * (a[2 * i] - cx);
+                q->blk[1][i] = s * (a[2 * i + 1] - cy);
+                q->blk[2][i] = 1.0;
+                u[i] = -ds * (b[2 * i] - dcx);
+                v[i] = -ds * (b[2 * i + 1] - dcy);
+            }
+            for (int i = 0; i < P2_QR_BLOCK; i++) {
+                q->blk[3][i] = u[i] * q->blk[0][i];
+                q->blk[4][i] = u[i] * q->blk[1][i];
+                q->blk[5][i] = u[i];
+                q->blk[6][i] = v[i] * q->blk[0][i];
+                q->blk[7][i] = v[i] * q->blk[1][i];
+                q->blk[8][i] = v[i];
+            }
+            r = P2_QR_BLOCK;
+        } else {
+            for (size_t i = 0; i < m; i++) {
+                double sw = 1.0;
+                if (w) {
+                    if (w[base + i] == 0.0)
+                        continue;
+                    sw = sqrt(w[base + i]);
+                }
+                double x = s * (a[2 * i] - cx), y = s * (a[2 * i + 1] - cy);
+                double u = ds * (b[2 * i] - dcx), v = ds * (b[2 * i + 1] - dcy);
+                double px = sw * x, py = sw * y;
+                q->blk[0][r] = px;
+                q->blk[1][r] = py;
+                q->blk[2][r] = sw;
+                q->blk[3][r] = -u * px;
+                q->blk[4][r] = -u * py;
+                q->blk[5][r] = -u * sw;
+                q->blk[6][r] = -v * px;
+                q->blk[7][r] = -v * py;
+                q->blk[8][r] = -v * sw;
+                r++;
+            }
+        }
+        q->rows = r;
+        p2__qr_flush(q);
+    }
+}
+
+static void dlt_system(double m[15][9], const p2__qr *q)
+{
+    memset(m, 0, 15 * 9 * sizeof m[0][0]);
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) {
+            m[i][j] = q->r[i][j];              /* R11 */
+            m[i][6 + j] = q->r[i][3 + j];      /* R12 */
+            m[3 + i][6 + j] = q->r[3 + i][3 + j]; /* R22 */
+            m[6 + i][3 + j] = q->r[i][j];      /* R11 */
+            m[6 + i][6 + j] = q->r[i][6 + j];  /* R13 */
+            m[9 + i][6 + j] = q->r[3 + i][6 + j]; /* R23 */
+            m[12 + i][6 + j] = q->r[6 + i][6 + j]; /* R33 */
+        }
+}
+
+/*
+ * The common end of the homography DLTs: sv are the 9 singular values of
+ * the conditioned system, v the singular vector of the smallest.  A second
+ * vanishing singular value (rank < 8) means the data leave a pencil of
+ * solutions; a singular conditioned H means they admit only a degenerate
+ * map (e.g. three collinear points sent to non-collinear ones).
+ */
+int p2__dlt_finish(p2_mat3 *h, p2_dlt_info *info, const double *sv, const double *v,
+                   int unknowns, double tol,
+                   double cx, double cy, double s, double dcx, double dcy, double ds)
+{
+    if (!(sv[0] > 0.0) || !(sv[unknowns - 2] > tol * sv[0]))
+        return P2_EDEGENERATE;
+    p2_mat3 hc;
+    memcpy(&hc.m[0][0], v, 9 * sizeof *v);
+    double r = p2__det_ratio(&hc);
+    if (!(r > tol) || r == 0.0)
+        return P2_EDEGENERATE;
+    p2_mat3 out;
+    int rc = p2__denormalize(&out, &hc, cx, cy, s, dcx, dcy, ds);
+    if (rc != P2_OK)
+        return rc;
+    if (info) {
+        int rank = 0;
+        for (int i = 0; i < unknowns; i++)
+            rank += sv[i] > tol * sv[0];
+        info->sigma_min = sv[unknowns - 1];
+        info->sigma_next = sv[unknowns - 2];
+        info->sigma_max = sv[0];
+        info->rank = rank;
+    }
+    *h = out;
+    return P2_OK;
+}
+
+P2_API int p2_homography_dlt(p2_mat3 *h, p2_dlt_info *info, size_t n,
+                             const double *src, const double *dst, const double *w, double tol)
+{
+    P2_REQUIRE(h && src && dst);
+    P2_REQUIRE(n >= 4);
+    P2_REQUIRE(!info || info->size >= P2_DLT_INFO_V1_SIZE);
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE_ARRAY(src, 2 * n);
+    P2_REQUIRE_FINITE_ARRAY(dst, 2 * n);
+    int rc = p2__check_weights(n, w);
+    if (rc != P2_OK)
+        return rc;
+    double cx, cy, s, dcx, dcy, ds;
+    if ((rc = p2__condition(&cx, &cy, &s, n, src, w)) != P2_OK)
+        return rc;
+    if ((rc = p2__condition(&dcx, &dcy, &ds, n, dst, w)) != P2_OK)
+        return rc;
+    p2__qr q;
+    p2__qr_init(&q, 9);
+    dlt_rows(&q, n, src, dst, w, cx, cy, s, dcx, dcy, ds);
+    double m[15][9], sv[9], v[9];
+    dlt_system(m, &q);
+    /* M has the singular values of A; so has its 9 x 9 R, a smaller SVD */
+    p2__qr_init(&q, 9);
+    for (int i = 0; i < 15; i++)
+        p2__qr_add(&q, m[i]);
+    p2__qr_flush(&q);
+    if ((rc = p2__svd_smallest_tri(v, sv, 9, &q.r[0][0])) != P2_OK)
+        return rc;
+    return p2__dlt_finish(h, info, sv, v, 9, tol, cx, cy, s, dcx, dcy, ds);
+}
