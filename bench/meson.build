@@ -2,14 +2,50 @@
 # bench/README.md says how to run them and read their figures.
 bench_targets = []
 
-# estimation (bench_estimate: scaling and memory; the OpenCV comparison
-# when OpenCV is found)
-bench_targets += executable('bench_estimate', 'bench_estimate.c',
+# ns per call of classification and the decompositions (hierarchy.c,
+# decompose.c); also checks that they do not allocate
+bench_targets += executable('bench_hierarchy', 'bench_hierarchy.c',
+  include_directories : inc,
   dependencies : [p2geom_dep, m_dep],
   build_by_default : false)
-opencv_dep = dependency('opencv4', required : false)
-if opencv_dep.found() and add_languages('cpp', required : false, native : false)
+bench_map = executable('bench_map', 'bench_map.c',
+  include_directories : inc,
+  dependencies : [p2geom_dep, m_dep],
+  build_by_default : false)
+bench_targets += bench_map
+
+# ns per call of the conic toolkit (conic*.c), against LAPACKE and the
+# textbook formulas
+bench_targets += executable('bench_conic', 'bench_conic.c',
+  include_directories : inc,
+  dependencies : [p2geom_dep, lapacke_dep, m_dep],
+  build_by_default : false)
+
+# the estimators: the 4-point solve, the DLT from 1e3 to 1e6 points, growth
+# and peak memory
+bench_targets += executable('bench_estimate', 'bench_estimate.c',
+  include_directories : inc,
+  dependencies : [p2geom_dep, m_dep],
+  build_by_default : false)
+
+opencv_dep = dependency('opencv4', required : get_option('opencv_bench'))
+if opencv_dep.found() and add_languages('cpp', required : get_option('opencv_bench'), native : false)
+  bench_map_opencv = executable('bench_map_opencv', 'bench_map_opencv.cpp',
+    include_directories : inc,
+    dependencies : [p2geom_dep, opencv_dep],
+    override_options : ['cpp_std=c++11'],
+    build_by_default : false)
+  bench_targets += bench_map_opencv
+  # the direct ellipse fit against cv::fitEllipseDirect and cv::fitEllipse
+  bench_targets += executable('bench_conic_opencv', 'bench_conic_opencv.cpp',
+    include_directories : inc,
+    dependencies : [p2geom_dep, opencv_dep],
+    override_options : ['cpp_std=c++11'],
+    build_by_default : false)
+  # p2_homography_4pt against cv::getPerspectiveTransform, the DLT against
+  # cv::findHomography(..., 0)
   bench_targets += executable('bench_estimate_opencv', 'bench_estimate_opencv.cpp',
+    include_directories : inc,
     dependencies : [p2geom_dep, opencv_dep, m_dep],
     override_options : ['cpp_std=c++11'],
     build_by_default : false)

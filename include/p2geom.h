@@ -88,15 +88,204 @@ P2_API P2_NODISCARD int p2_mat3_mul_vec(p2_vec3 *out, const p2_mat3 *a, const p2
 
 /* ---- points and lines (incidence.c) -------------------------------- */
 
+P2_API P2_NODISCARD int p2_join(p2_vec3 *l, const p2_vec3 *x, const p2_vec3 *y, double tol);
+P2_API P2_NODISCARD int p2_meet(p2_vec3 *x, const p2_vec3 *l, const p2_vec3 *m, double tol);
+P2_API P2_NODISCARD int p2_point_normalize(p2_vec3 *out, const p2_vec3 *x, double tol);
+P2_API P2_NODISCARD int p2_line_normalize(p2_vec3 *out, const p2_vec3 *l, double tol);
+P2_API P2_NODISCARD int p2_point_is_ideal(int *ideal, const p2_vec3 *x, double tol);
+P2_API P2_NODISCARD int p2_line_at_infinity(p2_vec3 *l);
+P2_API P2_NODISCARD int p2_incident(int *on, const p2_vec3 *x, const p2_vec3 *l, double tol);
+P2_API P2_NODISCARD int p2_collinear(int *yes, const p2_vec3 *x, const p2_vec3 *y, const p2_vec3 *z, double tol);
+P2_API P2_NODISCARD int p2_concurrent(int *yes, const p2_vec3 *l, const p2_vec3 *m, const p2_vec3 *n, double tol);
+P2_API P2_NODISCARD int p2_point_line_distance(double *d, const p2_vec3 *x, const p2_vec3 *l, double tol);
+P2_API P2_NODISCARD int p2_line_angle(double *theta, const p2_vec3 *l, const p2_vec3 *m, double tol);
+P2_API P2_NODISCARD int p2_line_direction(p2_vec3 *d, const p2_vec3 *l, double tol);
+P2_API P2_NODISCARD int p2_line_parallel_through(p2_vec3 *out, const p2_vec3 *l, const p2_vec3 *x, double tol);
+P2_API P2_NODISCARD int p2_line_perpendicular_through(p2_vec3 *out, const p2_vec3 *l, const p2_vec3 *x, double tol);
+
 /* ---- applying a homography (map.c) --------------------------------- */
+
+P2_API P2_NODISCARD int p2_map_point(p2_vec3 *out, const p2_mat3 *h, const p2_vec3 *x, double tol);
+P2_API P2_NODISCARD int p2_map_line(p2_vec3 *out, const p2_mat3 *h, const p2_vec3 *l, double tol);
+P2_API P2_NODISCARD int p2_map_conic(p2_mat3 *out, const p2_mat3 *h, const p2_mat3 *c, double tol);
+P2_API P2_NODISCARD int p2_map_dual_conic(p2_mat3 *out, const p2_mat3 *h, const p2_mat3 *cs);
+P2_API P2_NODISCARD int p2_map_points(double *out, size_t *n_ideal, unsigned char *ideal, const p2_mat3 *h, size_t n, const double *xy, double tol);
+P2_API P2_NODISCARD int p2_map_points_h(double *out, const p2_mat3 *h, size_t n, const double *xyw);
 
 /* ---- the hierarchy of transformations (hierarchy.c) ---------------- */
 
+/* The groups of table 2.1, smallest first: class c is contained in every
+ * class c' >= c. */
+enum p2_class {
+    P2_CLASS_EUCLIDEAN = 1,  /* orientation-preserving isometry, 3 dof */
+    P2_CLASS_ISOMETRY = 2,   /* isometry that reverses orientation, 3 dof */
+    P2_CLASS_SIMILARITY = 3, /* 4 dof */
+    P2_CLASS_AFFINE = 4,     /* 6 dof */
+    P2_CLASS_PROJECTIVE = 5  /* 8 dof */
+};
+
+/* Orientation of an affine map (sign of det A); undefined for P^2 maps. */
+enum p2_orientation {
+    P2_ORIENTATION_REVERSING = -1,
+    P2_ORIENTATION_UNDEFINED = 0,
+    P2_ORIENTATION_PRESERVING = 1
+};
+
+/* The invariant properties of table 2.1, as bits. */
+enum p2_invariant {
+    P2_INV_CONCURRENCY = 0x0001,
+    P2_INV_COLLINEARITY = 0x0002,
+    P2_INV_ORDER_OF_CONTACT = 0x0004,   /* intersection, tangency, inflection */
+    P2_INV_CROSS_RATIO = 0x0008,
+    P2_INV_PARALLELISM = 0x0010,
+    P2_INV_AREA_RATIO = 0x0020,
+    P2_INV_PARALLEL_LENGTH_RATIO = 0x0040, /* on collinear or parallel lines */
+    P2_INV_CENTROID = 0x0080,           /* linear combinations of vectors */
+    P2_INV_LINE_AT_INFINITY = 0x0100,
+    P2_INV_LENGTH_RATIO = 0x0200,
+    P2_INV_ANGLE = 0x0400,
+    P2_INV_CIRCULAR_POINTS = 0x0800,
+    P2_INV_LENGTH = 0x1000,
+    P2_INV_AREA = 0x2000
+};
+
+/* The parameters of A = R(theta) R(-phi) D R(phi), D = diag(lambda1,
+ * lambda2) (2.12), and the translation t of H_A (2.11).  Frozen in 1.0;
+ * the caller sets size = sizeof(p2_affine_parts). */
+typedef struct p2_affine_parts {
+    size_t size;
+    double theta;   /* (-pi, pi] */
+    double phi;     /* [0, pi) */
+    double lambda1; /* lambda1 >= |lambda2| > 0 */
+    double lambda2; /* its sign is the sign of det A */
+    double t[2];
+} p2_affine_parts;
+
+P2_API P2_NODISCARD int p2_classify(int *cls, int *orientation, const p2_mat3 *h, double tol);
+P2_API P2_NODISCARD int p2_class_dof(int *dof, int cls);
+P2_API const char *p2_class_name(int cls);
+P2_API P2_NODISCARD int p2_invariants_preserved(unsigned *flags, int cls);
+
+P2_API P2_NODISCARD int p2_isometry_make(p2_mat3 *h, double theta, const double t[2], int eps);
+P2_API P2_NODISCARD int p2_isometry_params(double *theta, double t[2], int *eps, const p2_mat3 *h, double tol);
+P2_API P2_NODISCARD int p2_similarity_make(p2_mat3 *h, double s, double theta, const double t[2], int eps);
+P2_API P2_NODISCARD int p2_similarity_params(double *s, double *theta, double t[2], int *eps, const p2_mat3 *h, double tol);
+P2_API P2_NODISCARD int p2_affine_make(p2_mat3 *h, const p2_mat2 *a, const double t[2]);
+P2_API P2_NODISCARD int p2_affine_params(p2_mat2 *a, double t[2], const p2_mat3 *h, double tol);
+P2_API P2_NODISCARD int p2_affine_compose(p2_mat3 *h, const p2_affine_parts *parts);
+P2_API P2_NODISCARD int p2_affine_decompose(p2_affine_parts *parts, const p2_mat3 *h, double tol);
+P2_API P2_NODISCARD int p2_projective_make(p2_mat3 *h, const p2_mat2 *a, const double t[2], const double v[2], double v33);
+P2_API P2_NODISCARD int p2_projective_blocks(p2_mat2 *a, double t[2], double v[2], double *v33, const p2_mat3 *h);
+P2_API P2_NODISCARD int p2_elation_make(p2_mat3 *h, const double v[2], double v33);
+P2_API P2_NODISCARD int p2_elation_params(double v[2], double *v33, const p2_mat3 *h, double tol);
+
 /* ---- invariants and 1D geometry (invariant.c, p1.c) ---------------- */
+
+P2_API P2_NODISCARD int p2_cross_ratio(double *cr, const p2_vec3 x[4], double tol);
+P2_API P2_NODISCARD int p2_cross_ratio_lines(double *cr, const p2_vec3 l[4], double tol);
+P2_API P2_NODISCARD int p2_length_ratio(double *ratio, const p2_vec3 x[4], double tol);
+P2_API P2_NODISCARD int p2_area_ratio(double *ratio, const p2_vec3 x[6], double tol);
+P2_API P2_NODISCARD int p2_angle(double *angle, const p2_vec3 *l, const p2_vec3 *m, double tol);
+
+/* The fixed points of a homography of P^1. */
+enum p2_p1_fixed {
+    P2_P1_FIXED_REAL = 1,    /* two distinct real points */
+    P2_P1_FIXED_DOUBLE = 2,  /* one real point, counted twice */
+    P2_P1_FIXED_COMPLEX = 3, /* a complex conjugate pair */
+    P2_P1_FIXED_ALL = 4      /* H is a multiple of I: every point */
+};
+
+P2_API P2_NODISCARD int p2_p1_cross_ratio(double *cr, const double x[8], double tol);
+P2_API P2_NODISCARD int p2_p1_map(double *y, const p2_mat2 *h, size_t n, const double *x);
+P2_API P2_NODISCARD int p2_p1_from_3pt(p2_mat2 *h, const double x[6], const double y[6], double tol);
+P2_API P2_NODISCARD int p2_p1_fixed_points(int *kind, double f[4], const p2_mat2 *h, double tol);
 
 /* ---- decompositions (decompose.c) ---------------------------------- */
 
+/* H = scale * hs * ha * hp (2.16) or H = scale * hp * ha * hs (2.17), with
+ * hs = [s R t; 0 1], R = R(theta) diag(eps, 1), s > 0; ha = [K 0; 0 1], K
+ * upper-triangular, det K = 1, k11 > 0; hp = [I 0; v^T v33].  Frozen in
+ * 1.0; the caller sets size = sizeof(p2_decomposition). */
+typedef struct p2_decomposition {
+    size_t size;
+    double scale;   /* 1 for 2.16; det H / det A for 2.17 */
+    p2_mat3 hs;
+    p2_mat3 ha;
+    p2_mat3 hp;
+    double s;       /* > 0 */
+    double theta;   /* (-pi, pi] */
+    int eps;        /* +1, or -1 when det H / h33 < 0 (2.16), det A < 0 (2.17) */
+    double t[2];
+    p2_mat2 k;
+    double v[2];
+    double v33;     /* h33 for 2.16, 1 for 2.17 */
+} p2_decomposition;
+
+P2_API P2_NODISCARD int p2_decompose_sap(p2_decomposition *d, const p2_mat3 *h, double tol);
+P2_API P2_NODISCARD int p2_decompose_pas(p2_decomposition *d, const p2_mat3 *h, double tol);
+
 /* ---- conics and dual conics (conic*.c) ----------------------------- */
+
+/* The projective class of a real conic (p2_conic_classify); the last three
+ * are also the kinds of p2_conic_split. */
+enum p2_conic_projective_class {
+    P2_CONIC_PROJ_REAL = 1,          /* non-degenerate, with real points */
+    P2_CONIC_PROJ_IMAGINARY = 2,     /* non-degenerate, no real point */
+    P2_CONIC_PROJ_LINE_PAIR = 3,     /* rank 2: two real lines */
+    P2_CONIC_PROJ_COMPLEX_PAIR = 4,  /* rank 2: two complex lines, one real point */
+    P2_CONIC_PROJ_REPEATED_LINE = 5  /* rank 1: a line counted twice */
+};
+
+/* The affine class of a real conic, relative to the line at infinity
+ * (0, 0, 1) (p2_conic_classify, p2_conic_axes). */
+enum p2_conic_affine_class {
+    P2_CONIC_ELLIPSE = 1,
+    P2_CONIC_CIRCLE = 2,
+    P2_CONIC_PARABOLA = 3,
+    P2_CONIC_HYPERBOLA = 4,
+    P2_CONIC_IMAGINARY = 5,               /* no real point */
+    P2_CONIC_LINES_CROSSING = 6,          /* two real lines, finite meet */
+    P2_CONIC_LINES_PARALLEL = 7,          /* two real finite lines, ideal meet */
+    P2_CONIC_LINE_AND_INFINITY = 8,       /* a finite line and the line at infinity */
+    P2_CONIC_COMPLEX_LINES_CROSSING = 9,  /* complex pair, finite real point */
+    P2_CONIC_COMPLEX_LINES_PARALLEL = 10, /* complex pair, ideal real point */
+    P2_CONIC_REPEATED_LINE = 11,          /* a finite line counted twice */
+    P2_CONIC_REPEATED_INFINITY = 12       /* the line at infinity counted twice */
+};
+
+/* representation, evaluation, tangents and polarity (conic.c) */
+P2_API P2_NODISCARD int p2_conic_from_coeffs(p2_mat3 *c, const double coef[6]);
+P2_API P2_NODISCARD int p2_conic_to_coeffs(double coef[6], const p2_mat3 *c);
+P2_API P2_NODISCARD int p2_conic_symmetrize(p2_mat3 *out, const p2_mat3 *a);
+P2_API P2_NODISCARD int p2_conic_eval(double *value, const p2_mat3 *c, const p2_vec3 *x);
+P2_API P2_NODISCARD int p2_conic_contains(int *on, const p2_mat3 *c, const p2_vec3 *x, double tol);
+P2_API P2_NODISCARD int p2_conic_polar(p2_vec3 *l, const p2_mat3 *c, const p2_vec3 *x, double tol);
+P2_API P2_NODISCARD int p2_conic_tangent(p2_vec3 *l, const p2_mat3 *c, const p2_vec3 *x, double tol);
+P2_API P2_NODISCARD int p2_conic_pole(p2_vec3 *x, const p2_mat3 *c, const p2_vec3 *l, double tol);
+/* duality (conic.c) */
+P2_API P2_NODISCARD int p2_conic_dual(p2_mat3 *dual, const p2_mat3 *c);
+P2_API P2_NODISCARD int p2_dual_conic_from_points(p2_mat3 *dual, const p2_vec3 *x, const p2_vec3 *y);
+P2_API P2_NODISCARD int p2_dual_conic_circular_points(p2_mat3 *dual);
+/* through points, fits (conic_fit.c) */
+P2_API P2_NODISCARD int p2_conic_through_points(p2_mat3 *c, const p2_vec3 x[5], double tol);
+P2_API P2_NODISCARD int p2_dual_conic_through_lines(p2_mat3 *dual, const p2_vec3 l[5], double tol);
+P2_API P2_NODISCARD int p2_conic_fit(p2_mat3 *c, size_t n, const double *xy, double tol);
+P2_API P2_NODISCARD int p2_conic_fit_ellipse(p2_mat3 *c, size_t n, const double *xy, double tol);
+/* degenerate conics (conic_degenerate.c) */
+P2_API P2_NODISCARD int p2_conic_from_lines(p2_mat3 *c, const p2_vec3 *l, const p2_vec3 *m);
+P2_API P2_NODISCARD int p2_conic_rank(int *rank, const p2_mat3 *c, double tol);
+P2_API P2_NODISCARD int p2_conic_split(int *kind, p2_vec3 *l, p2_vec3 *m, const p2_mat3 *c, double tol);
+P2_API P2_NODISCARD int p2_conic_vertex(p2_vec3 *x, const p2_mat3 *c, double tol);
+/* classification and metric properties (conic_classify.c) */
+P2_API P2_NODISCARD int p2_conic_classify(int *projective, int *affine, const p2_mat3 *c, double tol);
+P2_API P2_NODISCARD int p2_conic_center(p2_vec3 *x, const p2_mat3 *c, double tol);
+P2_API P2_NODISCARD int p2_conic_axes(int *kind, double params[5], const p2_mat3 *c, double tol);
+P2_API P2_NODISCARD int p2_conic_from_axes(p2_mat3 *c, int kind, const double params[5]);
+/* intersections (conic_intersect.c) */
+P2_API P2_NODISCARD int p2_conic_intersect_line(int *count, p2_vec3 x[2], const p2_mat3 *c, const p2_vec3 *l, double tol);
+P2_API P2_NODISCARD int p2_conic_is_tangent_line(int *tangent, const p2_mat3 *c, const p2_vec3 *l, double tol);
+P2_API P2_NODISCARD int p2_conic_tangents_from_point(int *count, p2_vec3 l[2], const p2_mat3 *c, const p2_vec3 *x, double tol);
+P2_API P2_NODISCARD int p2_conic_intersect(int *count, p2_vec3 x[4], int mult[4], const p2_mat3 *c1, const p2_mat3 *c2, double tol);
 
 /* ---- conditioning and estimation (normalize.c, estimate*.c) -------- */
 
@@ -115,13 +304,10 @@ typedef struct p2_dlt_info {
                         /* noise; less gives P2_EDEGENERATE                  */
 } p2_dlt_info;
 
-/* Orientation of a similarity or an isometry (the sign of det of its 2x2 part). */
-enum p2_orientation {
-    P2_ORIENT_PRESERVE = 0, /* a rotation: det R = +1 */
-    P2_ORIENT_REVERSE = 1,  /* a reflection: det R = -1 */
-    P2_ORIENT_BEST = 2      /* whichever fits the data better */
-};
-
+/* The orientation argument of p2_similarity_fit and p2_euclidean_fit is an
+ * enum p2_orientation: P2_ORIENTATION_PRESERVING (a rotation),
+ * P2_ORIENTATION_REVERSING (a reflection), or P2_ORIENTATION_UNDEFINED
+ * (whichever fits the data better). */
 P2_API P2_NODISCARD int p2_normalize_points(p2_mat3 *t, size_t n, const double *xy, const double *w);
 P2_API P2_NODISCARD int p2_homography_4pt(p2_mat3 *h, const double *src, const double *dst, double tol);
 P2_API P2_NODISCARD int p2_homography_dlt(p2_mat3 *h, p2_dlt_info *info, size_t n, const double *src, const double *dst, const double *w, double tol);

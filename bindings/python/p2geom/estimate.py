@@ -12,7 +12,7 @@ from ._core import (DEFAULT_TOL, InvalidArgument, check, ffi, lib, mat2_out, mat
                     points, ptr)
 
 __all__ = ["EstimateInfo", "normalize_points", "homography", "homography_from_lines",
-           "homography_mixed", "affine", "similarity", "euclidean", "p1_homography_dlt"]
+           "homography_mixed", "affine_fit", "similarity_fit", "euclidean_fit", "p1_homography_dlt"]
 
 
 @dataclass(frozen=True)
@@ -189,7 +189,7 @@ def homography_mixed(src_points: Any, dst_points: Any, src_lines: Any, dst_lines
     return out, _info("mixed", sp.shape[0] + sl.shape[0], info)
 
 
-def affine(src: Any, dst: Any, weights: Any = None, tol: float = DEFAULT_TOL) -> np.ndarray:
+def affine_fit(src: Any, dst: Any, weights: Any = None, tol: float = DEFAULT_TOL) -> np.ndarray:
     """The least-squares affinity [A t; 0 0 1] from n ≥ 3 correspondences,
     exact for 3 (p2_affine_fit)."""
     s, d = _pair(src, dst)
@@ -199,8 +199,9 @@ def affine(src: Any, dst: Any, weights: Any = None, tol: float = DEFAULT_TOL) ->
     return out
 
 
-_ORIENTATIONS = {"preserve": lib.P2_ORIENT_PRESERVE, "reverse": lib.P2_ORIENT_REVERSE,
-                 "best": lib.P2_ORIENT_BEST}
+_ORIENTATIONS = {"preserve": lib.P2_ORIENTATION_PRESERVING,
+                 "reverse": lib.P2_ORIENTATION_REVERSING,
+                 "best": lib.P2_ORIENTATION_UNDEFINED}
 
 
 def _orientation(orientation: str) -> int:
@@ -211,7 +212,7 @@ def _orientation(orientation: str) -> int:
                               f"not {orientation!r}") from None
 
 
-def similarity(src: Any, dst: Any, weights: Any = None, orientation: str = "preserve",
+def similarity_fit(src: Any, dst: Any, weights: Any = None, orientation: str = "preserve",
                tol: float = DEFAULT_TOL) -> np.ndarray:
     """The least-squares similarity [k·R t; 0 0 1] from n ≥ 2 correspondences
     (Umeyama); orientation "preserve" (a rotation), "reverse" (a reflection)
@@ -224,10 +225,10 @@ def similarity(src: Any, dst: Any, weights: Any = None, orientation: str = "pres
     return out
 
 
-def euclidean(src: Any, dst: Any, weights: Any = None, orientation: str = "preserve",
+def euclidean_fit(src: Any, dst: Any, weights: Any = None, orientation: str = "preserve",
               tol: float = DEFAULT_TOL) -> np.ndarray:
     """The least-squares isometry [R t; 0 0 1] from n ≥ 2 correspondences;
-    orientation as for similarity() (p2_euclidean_fit)."""
+    orientation as for similarity_fit() (p2_euclidean_fit)."""
     s, d = _pair(src, dst)
     w, pw = _weights(weights, s.shape[0])
     out, po = mat3_out()

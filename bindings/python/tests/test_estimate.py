@@ -158,17 +158,17 @@ def test_lines_and_mixed(rng):
 def test_affine(rng):
     a = np.array([[2.0, 0.5, 3], [-0.3, 1.5, -1], [0, 0, 1]])
     src = rng.uniform(-1, 1, (3, 2))
-    np.testing.assert_allclose(p2.affine(src, apply(a, src)), a, atol=1e-12)
+    np.testing.assert_allclose(p2.affine_fit(src, apply(a, src)), a, atol=1e-12)
     src = rng.uniform(-1, 1, (100, 2))
     dst = apply(a, src) + 0.01 * rng.standard_normal((100, 2))
-    e = p2.affine(src, dst)
+    e = p2.affine_fit(src, dst)
     # the least-squares solution of [x y 1] X = [x' y']
     x, *_ = np.linalg.lstsq(np.c_[src, np.ones(100)], dst, rcond=None)
     np.testing.assert_allclose(e[:2], x.T, atol=1e-12)
     with pytest.raises(p2.Degenerate):
-        p2.affine([[0, 0], [1, 1], [2, 2]], src[:3])
+        p2.affine_fit([[0, 0], [1, 1], [2, 2]], src[:3])
     with pytest.raises(p2.InvalidArgument):
-        p2.affine(src[:2], dst[:2])
+        p2.affine_fit(src[:2], dst[:2])
 
 
 def test_similarity_and_euclidean(rng):
@@ -181,20 +181,20 @@ def test_similarity_and_euclidean(rng):
         s[:2, 2] = [1, -2]
         src = rng.uniform(-1, 1, (10, 2))
         orient = "reverse" if refl else "preserve"
-        np.testing.assert_allclose(p2.similarity(src, apply(s, src), orientation=orient), s,
+        np.testing.assert_allclose(p2.similarity_fit(src, apply(s, src), orientation=orient), s,
                                    atol=1e-12)
-        np.testing.assert_allclose(p2.similarity(src, apply(s, src), orientation="best"), s,
+        np.testing.assert_allclose(p2.similarity_fit(src, apply(s, src), orientation="best"), s,
                                    atol=1e-12)
         e = s.copy()
         e[:2, :2] = rr
-        np.testing.assert_allclose(p2.euclidean(src, apply(e, src), orientation=orient), e,
+        np.testing.assert_allclose(p2.euclidean_fit(src, apply(e, src), orientation=orient), e,
                                    atol=1e-12)
     with pytest.raises(p2.InvalidArgument):
-        p2.similarity(src, src, orientation="sideways")
+        p2.similarity_fit(src, src, orientation="sideways")
     with pytest.raises(p2.Degenerate):
-        p2.euclidean(np.ones((3, 2)), src[:3])
+        p2.euclidean_fit(np.ones((3, 2)), src[:3])
     with pytest.raises(p2.InvalidArgument):
-        p2.euclidean(src[:1], src[:1])
+        p2.euclidean_fit(src[:1], src[:1])
 
 
 def test_p1(rng):
