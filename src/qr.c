@@ -65,6 +65,28 @@ static inline double v4_dot(const v4 *a, const v4 *b)
     return (s[0] + s[2]) + (s[1] + s[3]);
 }
 
+/*
+ * b -= f a over a block, returning c . b of the updated b: the update of
+ * column k by reflector j and the product column j+1 needs of it at step
+ * j+1, in one pass (c is column j+1, already updated).
+ */
+static inline double v4_axpy_dot(v4 *b, double f, const v4 *a, const v4 *c)
+{
+    v4 s0 = {0, 0, 0, 0}, s1 = s0, s2 = s0, s3 = s0;
+    for (int i = 0; i < P2_QR_BLOCK / 4; i += 4) {
+        b[i] -= f * a[i];
+        b[i + 1] -= f * a[i + 1];
+        b[i + 2] -= f * a[i + 2];
+        b[i + 3] -= f * a[i + 3];
+        s0 += c[i] * b[i];
+        s1 += c[i + 1] * b[i + 1];
+        s2 += c[i + 2] * b[i + 2];
+        s3 += c[i + 3] * b[i + 3];
+    }
+    v4 s = (s0 + s1) + (s2 + s3);
+    return (s[0] + s[2]) + (s[1] + s[3]);
+}
+
 P2_CLONES void p2__qr_flush(p2__qr *q)
 {
     const int n = q->n;
@@ -73,18 +95,33 @@ P2_CLONES void p2__qr_flush(p2__qr *q)
     for (int k = 0; k < n; k++)
         for (int i = q->rows; i < P2_QR_BLOCK; i++)
             q->blk[k][i] = 0.0;
+    /* d[k] = c_j . c_k for the current j and k >= j */
+    double d[P2_QR_MAXCOL];
+    for (int k = 0; k < n; k++)
+        d[k] = v4_dot((const v4 *)q->blk[0], (const v4 *)q->blk[k]);
     for (int j = 0; j < n; j++) {
         const v4 *cj = (const v4 *)q->blk[j];
         reflector h;
-        if (!make_reflector(&h, &q->r[j][j], v4_dot(cj, cj)))
+        if (!make_reflector(&h, &q->r[j][j], d[j])) {
+            /* column j of the block is zero: nothing to fold */
+            if (j + 1 < n)
+                for (int k = j + 1; k < n; k++)
+                    d[k] = v4_dot((const v4 *)q->blk[j + 1], (const v4 *)q->blk[k]);
             continue;
-        for (int k = j + 1; k < n; k++) {
-            v4 *ck = (v4 *)q->blk[k];
-            double f = (h.v0 * q->r[j][k] + v4_dot(cj, ck)) * h.scale;
-            q->r[j][k] -= f * h.v0;
-            for (int i = 0; i < P2_QR_BLOCK / 4; i++)
-                ck[i] -= f * cj[i];
         }
+        double f[P2_QR_MAXCOL];
+        for (int k = j + 1; k < n; k++) {
+            f[k] = (h.v0 * q->r[j][k] + d[k]) * h.scale;
+            q->r[j][k] -= f[k] * h.v0;
+        }
+        if (j + 1 == n)
+            break;
+        /* column j+1 first, then each later column with its product with
+         * the updated column j+1: the next step's d, without another pass */
+        v4 *c1 = (v4 *)q->blk[j + 1];
+        d[j + 1] = v4_axpy_dot(c1, f[j + 1], cj, c1);
+        for (int k = j + 2; k < n; k++)
+            d[k] = v4_axpy_dot((v4 *)q->blk[k], f[k], cj, c1);
     }
     q->rows = 0;
 }
