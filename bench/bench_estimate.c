@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <sys/resource.h>
 
-#include "bench_estimate_common.h"
+#include "bench_estimate.h"
 
 static long maxrss_kb(void)
 {

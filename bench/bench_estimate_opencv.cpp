@@ -10,7 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 extern "C" {
-#include "bench_estimate_common.h"
+#include "bench_estimate.h"
 }
 
 template <class F> static double best_per_call(F f, int batch)

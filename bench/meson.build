@@ -22,7 +22,8 @@ bench_targets += executable('bench_conic', 'bench_conic.c',
   dependencies : [p2geom_dep, lapacke_dep, m_dep],
   build_by_default : false)
 
-# estimation: scaling in n and memory
+# the estimators: the 4-point solve, the DLT from 1e3 to 1e6 points, growth
+# and peak memory
 bench_targets += executable('bench_estimate', 'bench_estimate.c',
   include_directories : inc,
   dependencies : [p2geom_dep, m_dep],

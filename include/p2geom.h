@@ -304,13 +304,10 @@ typedef struct p2_dlt_info {
                         /* noise; less gives P2_EDEGENERATE                  */
 } p2_dlt_info;
 
-/* Orientation of a similarity or an isometry (the sign of det of its 2x2 part). */
-enum p2_fit_orientation {
-    P2_ORIENT_PRESERVE = 0, /* a rotation: det R = +1 */
-    P2_ORIENT_REVERSE = 1,  /* a reflection: det R = -1 */
-    P2_ORIENT_BEST = 2      /* whichever fits the data better */
-};
-
+/* The orientation argument of p2_similarity_fit and p2_euclidean_fit is an
+ * enum p2_orientation: P2_ORIENTATION_PRESERVING (a rotation),
+ * P2_ORIENTATION_REVERSING (a reflection), or P2_ORIENTATION_UNDEFINED
+ * (whichever fits the data better). */
 P2_API P2_NODISCARD int p2_normalize_points(p2_mat3 *t, size_t n, const double *xy, const double *w);
 P2_API P2_NODISCARD int p2_homography_4pt(p2_mat3 *h, const double *src, const double *dst, double tol);
 P2_API P2_NODISCARD int p2_homography_dlt(p2_mat3 *h, p2_dlt_info *info, size_t n, const double *src, const double *dst, const double *w, double tol);

@@ -106,8 +106,8 @@ typedef struct {
 static int ortho_fit(orthofit *f, size_t n, const double *src, const double *dst,
                      const double *w, int orientation, double tol)
 {
-    if (orientation != P2_ORIENT_PRESERVE && orientation != P2_ORIENT_REVERSE
-        && orientation != P2_ORIENT_BEST)
+    if (orientation != P2_ORIENTATION_PRESERVING && orientation != P2_ORIENTATION_REVERSING
+        && orientation != P2_ORIENTATION_UNDEFINED)
         return P2_EINVAL;
     int rc;
     if ((rc = p2__condition(&f->cx, &f->cy, &f->s, n, src, w)) != P2_OK)
@@ -130,8 +130,8 @@ static int ortho_fit(orthofit *f, size_t n, const double *src, const double *dst
         sw += wi;
     }
     double rot = hypot(a + d, c - b), ref = hypot(a - d, b + c);
-    int reflect = orientation == P2_ORIENT_REVERSE
-               || (orientation == P2_ORIENT_BEST && ref > rot);
+    int reflect = orientation == P2_ORIENTATION_REVERSING
+               || (orientation == P2_ORIENTATION_UNDEFINED && ref > rot);
     double value = reflect ? ref : rot;
     /* the correlation tr(R^T S) / sqrt(vx vy) lies in [0, 1]: near 0, no
      * rotation is preferred over another */

@@ -317,7 +317,7 @@ static void test_similarity_exact(void)
             p2_mat3 h = t_similarity(&r, t_uniform(&r, 0.1, 10), reflect), e, inv;
             t_points(&r, n, src, -1, 1);
             t_map(&h, n, src, dst);
-            int orient = reflect ? P2_ORIENT_REVERSE : P2_ORIENT_PRESERVE;
+            int orient = reflect ? P2_ORIENTATION_REVERSING : P2_ORIENTATION_PRESERVING;
             CU_ASSERT_EQUAL_FATAL(p2_similarity_fit(&e, n, src, dst, NULL, orient, TOL_RANK), P2_OK);
             CU_ASSERT(t_rel_diff_mat3(&e, &h) < TOL_EXACT);
             CU_ASSERT_EQUAL(e.m[2][2], 1.0);
@@ -326,10 +326,10 @@ static void test_similarity_exact(void)
             CU_ASSERT(t_rel_diff_mat3(&inv, &hinv) < TOL_EXACT);
             if (n > 2) {
                 /* the best orientation is the true one (two points fit both) */
-                CU_ASSERT_EQUAL_FATAL(p2_similarity_fit(&e, n, src, dst, NULL, P2_ORIENT_BEST, TOL_RANK), P2_OK);
+                CU_ASSERT_EQUAL_FATAL(p2_similarity_fit(&e, n, src, dst, NULL, P2_ORIENTATION_UNDEFINED, TOL_RANK), P2_OK);
                 CU_ASSERT(t_rel_diff_mat3(&e, &h) < TOL_EXACT);
                 /* the other orientation is a different, worse fit */
-                CU_ASSERT_EQUAL_FATAL(p2_similarity_fit(&e, n, src, dst, NULL, 1 - orient, TOL_RANK), P2_OK);
+                CU_ASSERT_EQUAL_FATAL(p2_similarity_fit(&e, n, src, dst, NULL, -orient, TOL_RANK), P2_OK);
                 double det = e.m[0][0] * e.m[1][1] - e.m[0][1] * e.m[1][0];
                 CU_ASSERT(reflect ? det > 0 : det < 0);
                 CU_ASSERT(t_cost(&e, n, src, dst) > 1e-6);
@@ -349,8 +349,8 @@ static void test_similarity_euclidean_least_squares(void)
         for (int i = 0; i < 60; i++)
             dst[i] += 0.02 * t_normal(&r);
         for (int euclid = 0; euclid < 2; euclid++) {
-            int rc = euclid ? p2_euclidean_fit(&e, 30, src, dst, NULL, P2_ORIENT_PRESERVE, TOL_RANK)
-                            : p2_similarity_fit(&e, 30, src, dst, NULL, P2_ORIENT_PRESERVE, TOL_RANK);
+            int rc = euclid ? p2_euclidean_fit(&e, 30, src, dst, NULL, P2_ORIENTATION_PRESERVING, TOL_RANK)
+                            : p2_similarity_fit(&e, 30, src, dst, NULL, P2_ORIENTATION_PRESERVING, TOL_RANK);
             CU_ASSERT_EQUAL_FATAL(rc, P2_OK);
             double sc = hypot(e.m[0][0], e.m[1][0]), th = atan2(e.m[1][0], e.m[0][0]);
             /* a proper rotation times a scale; scale exactly 1 for an isometry */
@@ -385,14 +385,14 @@ static void test_euclidean_exact(void)
             p2_mat3 h = t_similarity(&r, 1.0, reflect), e, inv;
             t_points(&r, n, src, -1, 1);
             t_map(&h, n, src, dst);
-            int orient = reflect ? P2_ORIENT_REVERSE : P2_ORIENT_PRESERVE;
+            int orient = reflect ? P2_ORIENTATION_REVERSING : P2_ORIENTATION_PRESERVING;
             CU_ASSERT_EQUAL_FATAL(p2_euclidean_fit(&e, n, src, dst, NULL, orient, TOL_RANK), P2_OK);
             CU_ASSERT(t_rel_diff_mat3(&e, &h) < TOL_EXACT);
             CU_ASSERT_EQUAL_FATAL(p2_euclidean_fit(&inv, n, dst, src, NULL, orient, TOL_RANK), P2_OK);
             p2_mat3 hinv = t_inverse(&h);
             CU_ASSERT(t_rel_diff_mat3(&inv, &hinv) < TOL_EXACT);
             if (n > 2) {
-                CU_ASSERT_EQUAL_FATAL(p2_euclidean_fit(&e, n, src, dst, NULL, P2_ORIENT_BEST, TOL_RANK), P2_OK);
+                CU_ASSERT_EQUAL_FATAL(p2_euclidean_fit(&e, n, src, dst, NULL, P2_ORIENTATION_UNDEFINED, TOL_RANK), P2_OK);
                 CU_ASSERT(t_rel_diff_mat3(&e, &h) < TOL_EXACT);
             }
             /* scaled by 1e8 (a similarity conjugate: t scales, R does not) */
@@ -418,15 +418,15 @@ static void test_similarity_euclidean_bad(void)
     for (int euclid = 0; euclid < 2; euclid++) {
         int (*fit)(p2_mat3 *, size_t, const double *, const double *, const double *, int, double)
             = euclid ? p2_euclidean_fit : p2_similarity_fit;
-        T_STATUS(fit(&e, 2, same, b, NULL, P2_ORIENT_PRESERVE, TOL_RANK), P2_EDEGENERATE);
-        T_STATUS(fit(&e, 2, a, same, NULL, P2_ORIENT_PRESERVE, TOL_RANK), P2_EDEGENERATE);
-        T_STATUS(fit(&e, 4, sq, un, NULL, P2_ORIENT_BEST, TOL_RANK), P2_EDEGENERATE);
+        T_STATUS(fit(&e, 2, same, b, NULL, P2_ORIENTATION_PRESERVING, TOL_RANK), P2_EDEGENERATE);
+        T_STATUS(fit(&e, 2, a, same, NULL, P2_ORIENTATION_PRESERVING, TOL_RANK), P2_EDEGENERATE);
+        T_STATUS(fit(&e, 4, sq, un, NULL, P2_ORIENTATION_UNDEFINED, TOL_RANK), P2_EDEGENERATE);
         T_STATUS(fit(NULL, 2, a, b, NULL, 0, 0), P2_EINVAL);
         T_STATUS(fit(&e, 2, NULL, b, NULL, 0, 0), P2_EINVAL);
         T_STATUS(fit(&e, 2, a, NULL, NULL, 0, 0), P2_EINVAL);
         T_STATUS(fit(&e, 1, a, b, NULL, 0, 0), P2_EINVAL);
         T_STATUS(fit(&e, 2, a, b, NULL, 3, 0), P2_EINVAL);
-        T_STATUS(fit(&e, 2, a, b, NULL, -1, 0), P2_EINVAL);
+        T_STATUS(fit(&e, 2, a, b, NULL, 2, 0), P2_EINVAL);
         T_STATUS(fit(&e, 2, a, b, NULL, 0, -1), P2_EINVAL);
         w[1] = -1;
         T_STATUS(fit(&e, 2, a, b, w, 0, 0), P2_EINVAL);
@@ -439,12 +439,12 @@ static void test_similarity_euclidean_bad(void)
     }
     T_UNTOUCHED(&e, &keep);
     /* two points: rotation and reflection fit equally; BEST takes the rotation */
-    CU_ASSERT_EQUAL(p2_similarity_fit(&e, 2, a, b, NULL, P2_ORIENT_BEST, TOL_RANK), P2_OK);
+    CU_ASSERT_EQUAL(p2_similarity_fit(&e, 2, a, b, NULL, P2_ORIENTATION_UNDEFINED, TOL_RANK), P2_OK);
     CU_ASSERT(e.m[0][0] * e.m[1][1] - e.m[0][1] * e.m[1][0] > 0);
     /* (0,0)->(2,2), (1,0)->(2,3): rotation by 90 degrees, unit scale */
     p2_mat3 want = {{{0, -1, 2}, {1, 0, 2}, {0, 0, 1}}};
     CU_ASSERT(t_rel_diff_mat3(&e, &want) < 1e-15);
-    CU_ASSERT_EQUAL(p2_euclidean_fit(&e, 2, a, b, NULL, P2_ORIENT_PRESERVE, TOL_RANK), P2_OK);
+    CU_ASSERT_EQUAL(p2_euclidean_fit(&e, 2, a, b, NULL, P2_ORIENTATION_PRESERVING, TOL_RANK), P2_OK);
     CU_ASSERT(t_rel_diff_mat3(&e, &want) < 1e-15);
 }
 

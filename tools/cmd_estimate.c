@@ -66,9 +66,9 @@ static int fit(struct fit *out, int model, int refine, size_t n, const double *s
     } else if (model == 1) {
         rc = p2_affine_fit(&out->h, n, src, dst, NULL, TOL);
     } else if (model == 2) {
-        rc = p2_similarity_fit(&out->h, n, src, dst, NULL, P2_ORIENT_BEST, TOL);
+        rc = p2_similarity_fit(&out->h, n, src, dst, NULL, P2_ORIENTATION_UNDEFINED, TOL);
     } else {
-        rc = p2_euclidean_fit(&out->h, n, src, dst, NULL, P2_ORIENT_BEST, TOL);
+        rc = p2_euclidean_fit(&out->h, n, src, dst, NULL, P2_ORIENTATION_UNDEFINED, TOL);
     }
     if (rc == P2_OK)
         rc = p2_residuals(&out->rms, out->res, &out->h, n, src, dst, shat, out->metric);

@@ -232,8 +232,9 @@ def affine_fit(src: Any, dst: Any, weights: Any = None, tol: float = DEFAULT_TOL
     return out
 
 
-_ORIENTATIONS = {"preserve": lib.P2_ORIENT_PRESERVE, "reverse": lib.P2_ORIENT_REVERSE,
-                 "best": lib.P2_ORIENT_BEST}
+_ORIENTATIONS = {"preserve": lib.P2_ORIENTATION_PRESERVING,
+                 "reverse": lib.P2_ORIENTATION_REVERSING,
+                 "best": lib.P2_ORIENTATION_UNDEFINED}
 
 
 def _orientation(orientation: str) -> int:

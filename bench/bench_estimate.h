@@ -1,29 +1,20 @@
-/* bench_estimate_common.h — seeded estimation problems for the estimation benchmarks. */
-#ifndef P2_BENCH_ESTIMATE_COMMON_H
-#define P2_BENCH_ESTIMATE_COMMON_H
+/* bench_estimate.h — seeded correspondences for the estimation benchmarks. */
+#ifndef P2_BENCH_ESTIMATE_H
+#define P2_BENCH_ESTIMATE_H
 
 #include <math.h>
 #include <stdint.h>
-#include <time.h>
 
 #include "p2geom.h"
+#include "bench_common.h"
 
-static inline double b_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
+static inline double b_now(void) { return bench_now(); }
 
 typedef struct { uint64_t s; } b_rng;
 
 static inline double b_uniform(b_rng *r, double lo, double hi)
 {
-    uint64_t z = (r->s += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return lo + (hi - lo) * (double)(z >> 11) * 1.1102230246251565e-16;
+    return bench_uniform(&r->s, lo, hi);
 }
 
 static inline double b_normal(b_rng *r)
