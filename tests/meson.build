@@ -52,6 +52,11 @@ test('man-lint', sh,
   args : [files('check_man.sh'), meson.project_source_root() / 'man'],
   suite : 'docs')
 
+test('errors-documented', python3,
+  args : [files('check_errors_documented.py'),
+          '--source-root', meson.project_source_root()],
+  suite : 'docs')
+
 test('symbols', python3,
   args : [files('check_symbols.py'),
           '--lib', p2geom_lib.get_shared_lib().full_path(),
