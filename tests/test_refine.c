@@ -398,7 +398,8 @@ static void test_estimate_errors(void)
     exact_data(&r, &h, N, src, dst);
     memset(&out, 0x5a, sizeof out);
     keep = out;
-    p2_refine_info info = {sizeof info, 0, 0, 0, 0, 0}, small = {1, 0, 0, 0, 0, 0};
+    p2_refine_info info = {sizeof info, 0, 0, 0, 0, 0}, small = {1, 0, 0, 0, 0, 0}, info_keep;
+    memcpy(&info_keep, &info, sizeof info);
     const int T1 = P2_COST_TRANSFER;
     T_STATUS(p2_homography_estimate(NULL, NULL, &info, N, src, dst, T1, NULL, TOL, NULL, 0),
              P2_EINVAL);
@@ -425,7 +426,31 @@ static void test_estimate_errors(void)
     }
     T_STATUS(p2_homography_estimate(&out, NULL, &info, N, bad, dst, T1, NULL, TOL, NULL, 0),
              P2_EDEGENERATE);
+    T_STATUS(p2_homography_estimate(&out, NULL, &info, N, src, dst, T1, NULL, NAN, NULL, 0),
+             P2_EINVAL);
+    /* A DLT that maps a point to infinity: exact data of
+     * G = [1 0 0; 0 1 0; 1 0 -1], which sends the line x = 1 to infinity,
+     * with one point an ulp off that line (its image near 4.5e15, finite).
+     * The DLT recovers G to rounding, so h3 . x of that point is a few
+     * ulps of its terms: ideal to the refinement's test (8 eps).  The rank
+     * test is off (tol = 0): conditioned with the far image, the others
+     * nearly coincide. */
+    double fs[16] = {0, 0, 3, 0, 0, 3, 3, 3, -2, 1, 2, -3, 0.5, 2, 1 + DBL_EPSILON, 0.25}, fd[16];
+    for (int i = 0; i < 8; i++) {
+        double w = fs[2 * i] - 1.0;
+        fd[2 * i] = fs[2 * i] / w;
+        fd[2 * i + 1] = fs[2 * i + 1] / w;
+    }
+    double fshat[16];
+    memset(fshat, 0x33, sizeof fshat);
+    double fshat_keep[16];
+    memcpy(fshat_keep, fshat, sizeof fshat);
+    for (int c = P2_COST_TRANSFER; c <= P2_COST_GOLD; c++)
+        T_STATUS(p2_homography_estimate(&out, fshat, &info, 8, fs, fd, c, NULL, 0.0, NULL, 0),
+                 P2_EIDEAL);
+    CU_ASSERT(memcmp(fshat, fshat_keep, sizeof fshat) == 0);
     T_UNTOUCHED(&out, &keep);
+    CU_ASSERT(memcmp(&info, &info_keep, sizeof info) == 0);
     /* the DLT alone reports its transfer error and no iteration */
     double shat[2 * N];
     CU_ASSERT_EQUAL(p2_homography_estimate(&out, shat, &info, N, src, dst, P2_COST_NONE, NULL,
