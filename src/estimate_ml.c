@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "internal.h"
+#include "refine_lm.h"
 
 P2_API int p2_homography_estimate(p2_mat3 *h, double *src_hat, p2_refine_info *info,
                                   size_t n, const double *src, const double *dst, int cost,
@@ -13,6 +14,13 @@ P2_API int p2_homography_estimate(p2_mat3 *h, double *src_hat, p2_refine_info *i
     P2_REQUIRE(h && src && dst);
     P2_REQUIRE(cost >= P2_COST_NONE && cost <= P2_COST_GOLD);
     P2_REQUIRE(!info || info->size >= offsetof(p2_refine_info, final_rms) + sizeof(double));
+    if (cost != P2_COST_NONE) {
+        /* every argument checked before the DLT does any work */
+        struct p2__refine_args a;
+        int rc = p2__refine_args(&a, n, cost, info, opt, work, work_size);
+        if (rc != P2_OK)
+            return rc;
+    }
     p2_mat3 h0;
     int rc = p2_homography_dlt(&h0, NULL, n, src, dst, NULL, tol);
     if (rc != P2_OK)

@@ -241,31 +241,45 @@ static int refine(p2_mat3 *h, double *src_hat, p2_refine_info *info, const p2_ma
     return P2_OK;
 }
 
-P2_API int p2_homography_refine(p2_mat3 *h, double *src_hat, p2_refine_info *info,
-                                const p2_mat3 *h0, size_t n, const double *src,
-                                const double *dst, int cost, const p2_refine_options *opt,
-                                void *work, size_t work_size)
+int p2__refine_args(struct p2__refine_args *a, size_t n, int cost, const p2_refine_info *info,
+                    const p2_refine_options *opt, const void *work, size_t work_size)
 {
-    size_t need;
-    P2_REQUIRE(h && h0 && src && dst && cost != P2_COST_NONE);
-    int rc = p2_homography_refine_work_size(&need, n, cost);
+    P2_REQUIRE(cost != P2_COST_NONE);
+    int rc = p2_homography_refine_work_size(&a->need, n, cost);
     if (rc != P2_OK)
         return rc;
     P2_REQUIRE(!info || info->size >= INFO_SIZE_1_0);
-    int max_iter = DEFAULT_MAX_ITER;
-    double ftol = DEFAULT_FTOL, xtol = DEFAULT_XTOL;
+    a->max_iter = DEFAULT_MAX_ITER;
+    a->ftol = DEFAULT_FTOL;
+    a->xtol = DEFAULT_XTOL;
     if (opt) {
         P2_REQUIRE(opt->size >= OPTIONS_SIZE_1_0 && opt->max_iter >= 0);
         P2_REQUIRE_TOL(opt->ftol);
         P2_REQUIRE_TOL(opt->xtol);
         if (opt->max_iter > 0)
-            max_iter = opt->max_iter;
+            a->max_iter = opt->max_iter;
         if (opt->ftol > 0)
-            ftol = opt->ftol;
+            a->ftol = opt->ftol;
         if (opt->xtol > 0)
-            xtol = opt->xtol;
+            a->xtol = opt->xtol;
     }
-    P2_REQUIRE(!work || work_size >= need);
+    P2_REQUIRE(!work || work_size >= a->need);
+    return P2_OK;
+}
+
+P2_API int p2_homography_refine(p2_mat3 *h, double *src_hat, p2_refine_info *info,
+                                const p2_mat3 *h0, size_t n, const double *src,
+                                const double *dst, int cost, const p2_refine_options *opt,
+                                void *work, size_t work_size)
+{
+    struct p2__refine_args a;
+    P2_REQUIRE(h && h0 && src && dst);
+    int rc = p2__refine_args(&a, n, cost, info, opt, work, work_size);
+    if (rc != P2_OK)
+        return rc;
+    size_t need = a.need;
+    int max_iter = a.max_iter;
+    double ftol = a.ftol, xtol = a.xtol;
     double *buf = NULL;
     if (need > 0) {
         buf = work ? (double *)work : malloc(need);

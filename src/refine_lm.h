@@ -84,4 +84,16 @@ void p2__gold_points_step(double *trial, double *step2, double *wstep2, double *
                           const double h[9], const double dh[9], const struct problem *p,
                           const double *xhat, double lambda);
 
+/* The arguments of the refinement other than the data, checked (P2_OK or
+ * P2_EINVAL) and resolved: the workspace size, the defaults for the zeros
+ * of opt.  Shared with p2_homography_estimate, which checks them before
+ * its DLT runs. */
+struct p2__refine_args {
+    size_t need;
+    int max_iter;
+    double ftol, xtol;
+};
+int p2__refine_args(struct p2__refine_args *a, size_t n, int cost, const p2_refine_info *info,
+                    const p2_refine_options *opt, const void *work, size_t work_size);
+
 #endif /* P2_REFINE_LM_H */

@@ -428,6 +428,19 @@ static void test_estimate_errors(void)
              P2_EDEGENERATE);
     T_STATUS(p2_homography_estimate(&out, NULL, &info, N, src, dst, T1, NULL, NAN, NULL, 0),
              P2_EINVAL);
+    /* the refinement's arguments are checked before the DLT runs: a bad
+     * option is P2_EINVAL even when the points are degenerate too */
+    p2_refine_options opt = {sizeof opt, 0, NAN, 0};
+    T_STATUS(p2_homography_estimate(&out, NULL, &info, N, bad, dst, T1, &opt, TOL, NULL, 0),
+             P2_EINVAL);
+    opt.ftol = 0;
+    opt.size = 1;
+    T_STATUS(p2_homography_estimate(&out, NULL, &info, N, bad, dst, T1, &opt, TOL, NULL, 0),
+             P2_EINVAL);
+    double work[4 * N];
+    T_STATUS(p2_homography_estimate(&out, NULL, &info, N, bad, dst, P2_COST_GOLD, NULL, TOL,
+                                    work, sizeof work - 1), P2_EINVAL);
+
     /* A DLT that maps a point to infinity: exact data of
      * G = [1 0 0; 0 1 0; 1 0 -1], which sends the line x = 1 to infinity,
      * with one point an ulp off that line (its image near 4.5e15, finite).
