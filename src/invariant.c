@@ -93,6 +93,8 @@ P2_API int p2_length_ratio(double *ratio, const p2_vec3 x[4], double tol)
             return P2_EIDEAL;
         p[k][0] = x[k].v[0] / x[k].v[2];
         p[k][1] = x[k].v[1] / x[k].v[2];
+        if (!p2__all_finite(p[k], 2)) /* tol so small that x/x3 overflows */
+            return P2_EIDEAL;
     }
     double d12 = hypot(p[0][0] - p[1][0], p[0][1] - p[1][1]);
     double d34 = hypot(p[2][0] - p[3][0], p[2][1] - p[3][1]);
@@ -123,6 +125,8 @@ P2_API int p2_area_ratio(double *ratio, const p2_vec3 x[6], double tol)
         /* rows x / x3 */
         for (int i = 0; i < 3; i++)
             t[k / 3].m[k % 3][i] = x[k].v[i] / x[k].v[2];
+        if (!p2__all_finite(t[k / 3].m[k % 3], 2)) /* x/x3 overflows */
+            return P2_EIDEAL;
     }
     double a1 = p2__det3(&t[0]), a2 = p2__det3(&t[1]);
     /* the second triangle is flat when its area is negligible next to the
