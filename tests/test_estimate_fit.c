@@ -124,7 +124,13 @@ static void test_lines_degenerate(void)
     t_rng r = {203};
     double src[3 * 6], dst[3 * 6], sp[8], dp[8];
     p2_mat3 h = t_homography(&r), e, keep;
-    p2_dlt_info info = {sizeof info, 1, 1, 1, 1}, ikeep = info;
+    /* zeroed first: T_UNTOUCHED compares the padding bytes too */
+    p2_dlt_info info, ikeep;
+    memset(&info, 0, sizeof info);
+    info.size = sizeof info;
+    info.sigma_min = info.sigma_next = info.sigma_max = 1;
+    info.rank = 1;
+    memcpy(&ikeep, &info, sizeof info);
     memset(&e, 0x55, sizeof e);
     keep = e;
     /* all lines through one point (the dual of collinear points) */
@@ -508,7 +514,13 @@ static void test_p1_bad(void)
     double x[4] = {0, 1, 0, 1}, y[4] = {2, 3, 2, 3}, z[4] = {5, 5, 5, 5}, w[4] = {1, 1, 1, 1};
     double good[3] = {0, 1, 2};
     p2_mat2 e, keep;
-    p2_dlt_info info = {sizeof info, 3, 3, 3, 3}, ikeep = info;
+    /* zeroed first: T_UNTOUCHED compares the padding bytes too */
+    p2_dlt_info info, ikeep;
+    memset(&info, 0, sizeof info);
+    info.size = sizeof info;
+    info.sigma_min = info.sigma_next = info.sigma_max = 3;
+    info.rank = 3;
+    memcpy(&ikeep, &info, sizeof info);
     memset(&e, 0x79, sizeof e);
     keep = e;
     /* two distinct points plus a copy: a pencil of solutions */

@@ -398,7 +398,9 @@ static void test_estimate_errors(void)
     exact_data(&r, &h, N, src, dst);
     memset(&out, 0x5a, sizeof out);
     keep = out;
-    p2_refine_info info = {sizeof info, 0, 0, 0, 0, 0}, small = {1, 0, 0, 0, 0, 0}, info_keep;
+    p2_refine_info info, small = {1, 0, 0, 0, 0, 0}, info_keep;
+    memset(&info, 0, sizeof info); /* padding too: compared bytewise below */
+    info.size = sizeof info;
     memcpy(&info_keep, &info, sizeof info);
     const int T1 = P2_COST_TRANSFER;
     T_STATUS(p2_homography_estimate(NULL, NULL, &info, N, src, dst, T1, NULL, TOL, NULL, 0),
