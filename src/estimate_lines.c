@@ -14,7 +14,17 @@
 
 #include "internal.h"
 #include "estimate_internal.h"
+#include "scale.h"
 #include "svd.h"
+
+/* A line is homogeneous: l and k l are the same line.  Each one is used
+ * scaled by a power of two (exact) to a largest entry in [0.5, 1), so that
+ * a^2 + b^2 and the conditioned line neither overflow nor underflow at any
+ * scale of the input. */
+static void line_scaled(double out[3], const double *l)
+{
+    p2__scale_down(out, l, 3, p2__exponent(l, 3));
+}
 
 /* The foot of the perpendicular from the origin to l = (a, b, c); 0 if l is
  * the line at infinity (or the zero vector, already refused). */
@@ -42,12 +52,15 @@ static int condition_mixed(double *cx, double *cy, double *s, size_t np, const d
         sx += xy[2 * i];
         sy += xy[2 * i + 1];
     }
-    for (size_t i = 0; i < nl; i++)
-        if (foot(&x, &y, l + 3 * i)) {
+    double ls[3];
+    for (size_t i = 0; i < nl; i++) {
+        line_scaled(ls, l + 3 * i);
+        if (foot(&x, &y, ls)) {
             sx += x;
             sy += y;
             count++;
         }
+    }
     if (count == 0)
         return P2_EDEGENERATE;
     double mx = sx / (double)count, my = sy / (double)count, dist = 0.0;
@@ -55,9 +68,11 @@ static int condition_mixed(double *cx, double *cy, double *s, size_t np, const d
         return P2_EDEGENERATE;
     for (size_t i = 0; i < np; i++)
         dist += hypot(xy[2 * i] - mx, xy[2 * i + 1] - my);
-    for (size_t i = 0; i < nl; i++)
-        if (foot(&x, &y, l + 3 * i))
+    for (size_t i = 0; i < nl; i++) {
+        line_scaled(ls, l + 3 * i);
+        if (foot(&x, &y, ls))
             dist += hypot(x - mx, y - my);
+    }
     dist /= (double)count;
     if (!(dist > 8.0 * DBL_EPSILON * fmax(fabs(mx), fabs(my))) || !isfinite(dist))
         return P2_EDEGENERATE;
@@ -69,8 +84,10 @@ static int condition_mixed(double *cx, double *cy, double *s, size_t np, const d
 
 /* l^ = T^-T l for T = [s 0 -s cx; 0 s -s cy; 0 0 1], scaled to unit norm:
  * T^-T = [1/s 0 0; 0 1/s 0; cx cy 1], and s T^-T l = (a, b, s (a cx + b cy + c)). */
-static int condition_line(double out[3], const double *l, double cx, double cy, double s)
+static int condition_line(double out[3], const double *line, double cx, double cy, double s)
 {
+    double l[3];
+    line_scaled(l, line);
     double m[3] = {l[0], l[1], s * (l[0] * cx + l[1] * cy + l[2])};
     double norm = p2__norm3(m);
     if (norm == 0.0)

@@ -80,6 +80,33 @@ static void test_lines_exact(void)
     CU_ASSERT(T_PROJ_DIST_MAT3(&e, &a) < TOL_EXACT);
 }
 
+/* A line is homogeneous: each line given as k l, any k != 0 from 1e-200 to
+ * 1e200 and of either sign, is the same line and gives the same H.  The
+ * powers of two change nothing but exponents, so that answer is the same
+ * bit for bit; the others to rounding (TOL_EXACT, as for the exact data). */
+static void test_lines_homogeneous_scale(void)
+{
+    t_rng r = {206};
+    const double ks[] = {0x1p-600, 0x1p600, -0x1p-600, 1e-200, 1e200, -1e200, -3.0};
+    double src[3 * 8], dst[3 * 8], ss[3 * 8], ds[3 * 8];
+    for (int trial = 0; trial < 20; trial++) {
+        p2_mat3 h = t_homography(&r), e0, e;
+        t_lines(&r, &h, 8, src, dst);
+        CU_ASSERT_EQUAL_FATAL(p2_homography_lines(&e0, NULL, 8, src, dst, TOL_RANK), P2_OK);
+        for (size_t k = 0; k < sizeof ks / sizeof ks[0]; k++) {
+            /* every other line scaled, in each image a different set */
+            for (int i = 0; i < 3 * 8; i++) {
+                ss[i] = src[i] * ((i / 3) % 2 ? ks[k] : 1.0);
+                ds[i] = dst[i] * ((i / 3) % 2 ? 1.0 : ks[k]);
+            }
+            CU_ASSERT_EQUAL_FATAL(p2_homography_lines(&e, NULL, 8, ss, ds, TOL_RANK), P2_OK);
+            if (k < 3)
+                CU_ASSERT(memcmp(&e, &e0, sizeof e) == 0);
+            CU_ASSERT(T_PROJ_DIST_MAT3(&e, &h) < TOL_EXACT);
+        }
+    }
+}
+
 static void test_mixed_exact(void)
 {
     t_rng r = {202};
@@ -552,6 +579,7 @@ static void test_p1_bad(void)
 static CU_TestInfo tests[] = {
     {"lines: exact for n = 4, 8, 64, 1024; swap = inverse", test_lines_exact},
     {"points and lines: exact, and at scale 1e8", test_mixed_exact},
+    {"lines: k l is the same line, k from 1e-200 to 1e200", test_lines_homogeneous_scale},
     {"lines: concurrent, zero, repeated", test_lines_degenerate},
     {"lines and mixed: bad input", test_lines_bad_input},
     {"affine: exact for n = 3..1024, swap, scale 1e-6", test_affine_exact},
