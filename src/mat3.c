@@ -1,4 +1,5 @@
 /* mat3.c — the algebra of 3x3 matrices: products, adjugate, inverse, scale. */
+#include <float.h>
 #include <string.h>
 
 #include "internal.h"
@@ -137,14 +138,20 @@ P2_API int p2_mat3_normalize(p2_mat3 *out, const p2_mat3 *a)
 {
     P2_REQUIRE(out && a);
     P2_REQUIRE_FINITE(a->m, 9);
-    double norm = p2__norm(&a->m[0][0], 9);
+    int big = largest_entry(a);
+    /* a subnormal matrix is first brought up by 2^600 (exact), or its
+     * norm would keep only the few bits of a subnormal, and 1 / norm
+     * overflow */
+    double pre = fabs(a->m[big / 3][big % 3]) < DBL_MIN ? 0x1p600 : 1.0, b[9];
+    for (int k = 0; k < 9; k++)
+        b[k] = a->m[k / 3][k % 3] * pre;
+    double norm = p2__norm(b, 9);
     if (norm == 0.0)
         return P2_EDEGENERATE;
-    int big = largest_entry(a);
-    double k = (a->m[big / 3][big % 3] < 0.0 ? -1.0 : 1.0) / norm;
+    double k = (b[big] < 0.0 ? -1.0 : 1.0) / norm;
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++)
-            M(out, i, j) = M(a, i, j) * k;
+            M(out, i, j) = b[3 * i + j] * k;
     return P2_OK;
 }
 

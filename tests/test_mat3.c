@@ -280,6 +280,23 @@ static void test_bad_input(void)
     CU_ASSERT_EQUAL(eq, 42);
 }
 
+/* A homogeneous matrix at a subnormal scale is the same element of P^8:
+ * small integers times 2^-1070 are exact subnormals, and the normalised
+ * result is that of the integers up to the rounding of a division per
+ * entry (4 eps). */
+static void test_normalize_subnormal(void)
+{
+    const p2_mat3 a = {{{3, -1, 2}, {0, 5, -4}, {1, 1, -7}}};
+    p2_mat3 tiny, n0, n1;
+    for (int k = -1; k <= 1; k += 2) {
+        for (int i = 0; i < 9; i++)
+            tiny.m[i / 3][i % 3] = k * a.m[i / 3][i % 3] * 0x1p-1070;
+        CU_ASSERT_EQUAL_FATAL(p2_mat3_normalize(&n0, &a), P2_OK);
+        CU_ASSERT_EQUAL_FATAL(p2_mat3_normalize(&n1, &tiny), P2_OK);
+        CU_ASSERT(t_rel_diff_mat3(&n0, &n1) < 4 * DBL_EPSILON);
+    }
+}
+
 static CU_TestInfo tests[] = {
     {"identity", test_identity},
     {"product and transpose, aliasing", test_mul_and_transpose},
@@ -289,6 +306,7 @@ static CU_TestInfo tests[] = {
     {"singular and nearly singular H", test_inverse_singular},
     {"Frobenius normalisation and sign rule", test_normalize},
     {"h33 = 1 view and P2_EIDEAL", test_normalize_h33},
+    {"normalisation at a subnormal scale", test_normalize_subnormal},
     {"equality up to scale", test_proportional},
     {"matrix-vector product", test_mul_vec},
     {"NULL, NaN, Inf and bad tolerances", test_bad_input},
