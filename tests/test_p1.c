@@ -267,10 +267,31 @@ static void test_bad_input(void)
     CU_ASSERT_EQUAL(kind, 42);
 }
 
+/* H and k H have the same fixed points for k at a subnormal scale too
+ * (small integers times 2^-1070 are exact; 8 eps: one normalisation more) */
+static void test_fixed_points_subnormal(void)
+{
+    const p2_mat2 hs[] = {{{{3, 1}, {1, 2}}}, {{{1, 1}, {0, 1}}}, {{{1, -2}, {2, 1}}}};
+    for (size_t t = 0; t < sizeof hs / sizeof hs[0]; t++)
+        for (int k = -1; k <= 1; k += 2) {
+            p2_mat2 tiny;
+            for (int i = 0; i < 4; i++)
+                tiny.m[i / 2][i % 2] = k * hs[t].m[i / 2][i % 2] * 0x1p-1070;
+            int kind0, kind1;
+            double f0[4], f1[4];
+            CU_ASSERT_EQUAL_FATAL(p2_p1_fixed_points(&kind0, f0, &hs[t], 1e-12), P2_OK);
+            CU_ASSERT_EQUAL_FATAL(p2_p1_fixed_points(&kind1, f1, &tiny, 1e-12), P2_OK);
+            CU_ASSERT_EQUAL(kind0, kind1);
+            for (int i = 0; i < 4; i++)
+                CU_ASSERT_DOUBLE_EQUAL(f0[i], f1[i], 8 * DBL_EPSILON);
+        }
+}
+
 static CU_TestInfo tests[] = {
     {"map, ideal points, cross ratio under H", test_map_and_cross_ratio},
     {"three correspondences", test_from_3pt},
     {"fixed points: real, double, complex, all", test_fixed_points},
+    {"fixed points at a subnormal scale", test_fixed_points_subnormal},
     {"NULL, NaN, tolerances, degenerate", test_bad_input},
     CU_TEST_INFO_NULL,
 };
