@@ -18,11 +18,14 @@ int p2__conic_unit(double q[3][3], const p2_mat3 *c)
     if (big == 0.0)
         return 0;
     /* scaled by the largest entry first: the sums below cannot overflow,
-     * and what underflows is negligible against the entry of size 1/2..1 */
-    double inv = 0.5 / big, s[3][3], ss = 0.0;
+     * and what underflows is negligible against the entry of size 1/2..1.
+     * A subnormal largest entry is first brought up by 2^600 (exact), as
+     * 0.5 / big would overflow. */
+    double pre = big < DBL_MIN ? 0x1p600 : 1.0;
+    double inv = 0.5 / (big * pre), s[3][3], ss = 0.0;
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++) {
-            s[i][j] = (c->m[i][j] * inv) + (c->m[j][i] * inv);
+            s[i][j] = (c->m[i][j] * pre * inv) + (c->m[j][i] * pre * inv);
             ss += s[i][j] * s[i][j];
         }
     if (ss == 0.0)
@@ -125,7 +128,9 @@ double p2__unit3(double out[3], const double in[3])
     double big = p2__max(fabs(in[0]), p2__max(fabs(in[1]), fabs(in[2])));
     if (big == 0.0)
         return 0.0;
-    double inv = 1.0 / big, y[3] = {in[0] * inv, in[1] * inv, in[2] * inv};
+    /* a subnormal big first brought up by 2^600 (exact): 1 / big overflows */
+    double pre = big < DBL_MIN ? 0x1p600 : 1.0, inv = 1.0 / (big * pre);
+    double y[3] = {in[0] * pre * inv, in[1] * pre * inv, in[2] * pre * inv};
     double n = sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]), k = 1.0 / n;
     for (int i = 0; i < 3; i++)
         out[i] = y[i] * k;

@@ -317,6 +317,40 @@ static void test_errors(void)
     CU_ASSERT_EQUAL(flag, 42);
 }
 
+/* Conics, points and lines are homogeneous: at a subnormal scale
+ * (small integers times 2^-1070, exact) they are the same, and so are the
+ * unit outputs, up to the rounding of the unit representative (8 eps). */
+static void test_subnormal_scale(void)
+{
+    const double u = 0x1p-1070;
+    const p2_mat3 c = {{{1, 0, 0}, {0, 2, 0}, {0, 0, -3}}};
+    const p2_vec3 l = {{1, 2, 3}}, m = {{-2, 1, 1}};
+    p2_mat3 ct;
+    p2_vec3 lt, mt;
+    for (int i = 0; i < 9; i++)
+        ct.m[i / 3][i % 3] = c.m[i / 3][i % 3] * u;
+    for (int i = 0; i < 3; i++) {
+        lt.v[i] = -l.v[i] * u;
+        mt.v[i] = m.v[i] * u;
+    }
+    p2_mat3 d0, d1;
+    CU_ASSERT_EQUAL_FATAL(p2_conic_dual(&d0, &c), P2_OK);
+    CU_ASSERT_EQUAL_FATAL(p2_conic_dual(&d1, &ct), P2_OK);
+    CU_ASSERT(T_PROJ_DIST_MAT3(&d0, &d1) < 8 * DBL_EPSILON);
+    p2_vec3 x0, x1;
+    CU_ASSERT_EQUAL_FATAL(p2_conic_pole(&x0, &c, &l, TOL), P2_OK);
+    CU_ASSERT_EQUAL_FATAL(p2_conic_pole(&x1, &c, &lt, TOL), P2_OK);
+    CU_ASSERT(T_PROJ_DIST_VEC3(&x0, &x1) < 8 * DBL_EPSILON);
+    CU_ASSERT_EQUAL_FATAL(p2_conic_pole(&x1, &ct, &l, TOL), P2_OK);
+    CU_ASSERT(T_PROJ_DIST_VEC3(&x0, &x1) < 8 * DBL_EPSILON);
+    CU_ASSERT_EQUAL_FATAL(p2_dual_conic_from_points(&d0, &l, &m), P2_OK);
+    CU_ASSERT_EQUAL_FATAL(p2_dual_conic_from_points(&d1, &lt, &mt), P2_OK);
+    CU_ASSERT(T_PROJ_DIST_MAT3(&d0, &d1) < 8 * DBL_EPSILON);
+    CU_ASSERT_EQUAL_FATAL(p2_conic_from_lines(&d0, &l, &m), P2_OK);
+    CU_ASSERT_EQUAL_FATAL(p2_conic_from_lines(&d1, &lt, &mt), P2_OK);
+    CU_ASSERT(T_PROJ_DIST_MAT3(&d0, &d1) < 8 * DBL_EPSILON);
+}
+
 static CU_TestInfo tests[] = {
     {"coefficients a..f and back, symmetric part", test_coeffs},
     {"x^T C x and the scale-invariant point test", test_eval_contains},
@@ -324,6 +358,7 @@ static CU_TestInfo tests[] = {
     {"pole-polar round trips", test_pole_polar},
     {"C* = adj C, and C, C* under H", test_dual},
     {"x y^T + y x^T and C*_inf", test_degenerate_duals},
+    {"conics, points and lines at a subnormal scale", test_subnormal_scale},
     {"NULL, NaN, Inf, bad tolerances, degenerate input", test_errors},
     CU_TEST_INFO_NULL,
 };
