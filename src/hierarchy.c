@@ -139,7 +139,15 @@ P2_API int p2_affine_make(p2_mat3 *h, const p2_mat2 *a, const double t[2])
     P2_REQUIRE(h && a && t);
     P2_REQUIRE_FINITE(a->m, 4);
     P2_REQUIRE_FINITE(t, 2);
-    if (a->m[0][0] * a->m[1][1] - a->m[0][1] * a->m[1][0] == 0.0)
+    /* det A on A / max|a_ij|: the products of tiny (or huge) entries would
+     * underflow to 0 (or overflow) for a regular A */
+    double mx = fmax(fmax(fabs(a->m[0][0]), fabs(a->m[0][1])),
+                     fmax(fabs(a->m[1][0]), fabs(a->m[1][1])));
+    if (mx == 0.0)
+        return P2_EDEGENERATE;
+    double b00 = a->m[0][0] / mx, b01 = a->m[0][1] / mx, b10 = a->m[1][0] / mx,
+           b11 = a->m[1][1] / mx;
+    if (b00 * b11 - b01 * b10 == 0.0)
         return P2_EDEGENERATE;
     p2_mat3 r = {{{a->m[0][0], a->m[0][1], t[0]}, {a->m[1][0], a->m[1][1], t[1]}, {0, 0, 1}}};
     *h = r;

@@ -346,6 +346,17 @@ static void test_bad_input(void)
     T_STATUS(p2_elation_params(tt, &v33, &s3, TOL), P2_EDEGENERATE);
     T_STATUS(p2_similarity_make(&h, 0.0, 0, t, 1), P2_EDEGENERATE);
     T_STATUS(p2_affine_make(&h, &sing, t), P2_EDEGENERATE);
+    /* a regular A of tiny or huge entries: det A underflows or overflows
+     * as a product, it is not 0 */
+    const double kk[] = {1e-200, 1e200, 0x1p-1070};
+    for (int i = 0; i < 3; i++) {
+        p2_mat2 small = {{{2 * kk[i], kk[i]}, {-kk[i], 3 * kk[i]}}};
+        p2_mat3 hk;
+        CU_ASSERT_EQUAL(p2_affine_make(&hk, &small, t), P2_OK);
+        CU_ASSERT_EQUAL(hk.m[1][1], 3 * kk[i]);
+    }
+    p2_mat2 sing_small = {{{1e-200, 2e-200}, {2e-200, 4e-200}}};
+    T_STATUS(p2_affine_make(&h, &sing_small, t), P2_EDEGENERATE);
     double vz[2] = {1, 1};
     T_STATUS(p2_projective_make(&h, &sing, t, vz, 2.0), P2_EDEGENERATE); /* rank 2 */
     T_STATUS(p2_elation_make(&h, t, 0.0), P2_EDEGENERATE);
