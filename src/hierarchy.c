@@ -321,6 +321,10 @@ P2_API int p2_elation_params(double v[2], double *v33, const p2_mat3 *h, double 
     double off[4] = {b.m[0][0] - k, b.m[0][1], b.m[1][0], b.m[1][1] - k};
     if (p2__norm(off, 4) > tol * n || hypot(b.m[0][2], b.m[1][2]) > tol * n)
         return P2_EINVAL;
+    /* A = k I with k = 0 to the tolerance is no elation (and v = b / k
+     * would be NaN or Inf): possible only with a tolerance near 1 */
+    if (!(fabs(k) > tol * n))
+        return P2_EINVAL;
     v[0] = b.m[2][0] / k;
     v[1] = b.m[2][1] / k;
     *v33 = b.m[2][2] / k;

@@ -369,6 +369,10 @@ static void test_bad_input(void)
     T_STATUS(p2_affine_params(&aout, tt, &proj, TOL), P2_EINVAL);
     T_STATUS(p2_elation_params(tt, &v33, &aff, TOL), P2_EINVAL);
     T_STATUS(p2_elation_params(tt, &v33, &tr, TOL), P2_EINVAL);
+    /* a tolerance near 1 takes A = diag(1, -1) for k I with k = 0: no
+     * elation, not v = 0/0 */
+    const p2_mat3 flip = {{{1, 0, 0}, {0, -1, 0}, {0, 0, 1}}};
+    T_STATUS(p2_elation_params(tt, &v33, &flip, 0.99), P2_EINVAL);
 
     /* every output untouched */
     T_UNTOUCHED(&h, &keep);
