@@ -7,7 +7,9 @@ For each function exported by src/libp2geom.map:
     line (the items `.It Bq Er P2_E...`; a page shared by several
     functions promises its codes to each of them unless an item is scoped,
     see below);
-  * the codes asserted in tests/test_*.c on a call of that function: the
+  * the codes asserted on a call of that function in the suites the runner
+    runs (tests/suites.def), inside a test of a CU_TestInfo table or a
+    function it calls: the
     first argument of T_STATUS, CU_ASSERT_EQUAL or CU_ASSERT_EQUAL_FATAL
     is a call of the function (directly, through a function-like macro
     `#define X(...) p2_name(__VA_ARGS__)`, or through a function pointer
@@ -110,12 +112,51 @@ def aliases(text):
     return alias
 
 
+def registered_suites(testdir):
+    """The test files the runner runs: test_<name>.c for P2_SUITE(name) in
+    tests/suites.def."""
+    text = strip_c_comments((testdir / "suites.def").read_text())
+    return [testdir / f"test_{n}.c" for n in re.findall(r"^P2_SUITE\((\w+)\)", text, re.M)]
+
+
+def live_ranges(text):
+    """The (start, end) spans of the function bodies a registered test
+    reaches: the functions named in a CU_TestInfo table, and, transitively,
+    the functions of the file they call.  An assertion elsewhere (a test
+    function left out of the table, code under #if 0) does not count."""
+    text = re.sub(r"^#if 0\b.*?^#endif", lambda m: " " * len(m.group(0)), text, flags=re.M | re.S)
+    bodies = {}
+    for m in re.finditer(r"^(?:static\s+)?(?:inline\s+)?[\w\s\*]*?\b(\w+)\s*\([^;{)]*\)\s*\{",
+                         text, re.M):
+        start = m.end()
+        depth, i = 1, start
+        while depth and i < len(text):
+            depth += {"{": 1, "}": -1}.get(text[i], 0)
+            i += 1
+        bodies[m.group(1)] = (start, i)
+    roots = set()
+    for t in re.finditer(r"CU_TestInfo\s+\w+\s*\[\s*\]\s*=\s*\{(.*?)\};", text, re.S):
+        roots |= set(re.findall(r"\{\s*\"(?:[^\"\\]|\\.)*\"\s*,\s*(\w+)\s*\}", t.group(1)))
+    live, todo = set(), [r for r in roots if r in bodies]
+    while todo:
+        f = todo.pop()
+        if f in live:
+            continue
+        live.add(f)
+        a, b = bodies[f]
+        for callee in re.findall(r"\b(\w+)\s*\(", text[a:b]):
+            if callee in bodies and callee not in live:
+                todo.append(callee)
+    return [bodies[f] for f in live]
+
+
 def asserted(testdir):
-    """{function: {code: [file:line, ...]}} from every tests/test_*.c."""
+    """{function: {code: [file:line, ...]}} from the registered suites."""
     found = {}
-    for path in sorted(testdir.glob("test_*.c")):
+    for path in registered_suites(testdir):
         text = strip_c_comments(path.read_text())
         alias = aliases(text)
+        live = live_ranges(text)
 
         def callee(expr):
             m = re.match(r"\s*(\w+)\s*\(", expr)
@@ -127,6 +168,8 @@ def asserted(testdir):
             return alias.get(name, set())
 
         def record(fns, code, pos):
+            if not any(a <= pos < b for a, b in live):
+                return
             where = f"{path.name}:{text.count(chr(10), 0, pos) + 1}"
             for fn in fns:
                 found.setdefault(fn, {}).setdefault(code, []).append(where)
