@@ -110,9 +110,20 @@ static void coeff_matrix(double m[3][3], const double k[6])
     m[2][2] = k[5];
 }
 
-/* C = T^T C~ T, T = [s 0 -s cx; 0 s -s cy; 0 0 1], normalised */
+/*
+ * C = T^T C~ T, T = [s 0 -s cx; 0 s -s cy; 0 0 1], normalised.  The
+ * quadratic part of C is s^2 times that of C~ and its constant term of the
+ * order of 1 + s^2 |c|^2: for points spread much beyond 1e150 or below
+ * 1e-150 (s^2 outside 2^+-1000), or centred so far that s^2 |c|^2
+ * overflows, the coefficients of the conic span more than a double can
+ * hold, and a unit-norm C would lose its quadratic part or overflow.  The
+ * fit is then not representable: P2_EDEGENERATE (the ENONFINITE of an
+ * overflowing normalisation would blame the input).
+ */
 static int uncondition(p2_mat3 *c, const double k[6], double s, double cx, double cy)
 {
+    if (!(s >= 0x1p-500 && s <= 0x1p500))
+        return P2_EDEGENERATE;
     double ct[3][3], t[3][3] = {{s, 0, -s * cx}, {0, s, -s * cy}, {0, 0, 1}};
     coeff_matrix(ct, k);
     p2_mat3 r;
@@ -124,6 +135,8 @@ static int uncondition(p2_mat3 *c, const double k[6], double s, double cx, doubl
                     acc += t[a][i] * ct[a][b] * t[b][j];
             r.m[i][j] = acc;
         }
+    if (!p2__all_finite(&r.m[0][0], 9))
+        return P2_EDEGENERATE;
     return p2_mat3_normalize(c, &r);
 }
 

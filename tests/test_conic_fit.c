@@ -210,6 +210,30 @@ static void test_fit_errors(void)
     T_STATUS(p2_conic_fit_ellipse(&c, 6, ok, NAN), P2_EINVAL);
     T_STATUS(p2_conic_fit_ellipse(&c, 10, line, TOL), P2_EDEGENERATE);
     T_STATUS(p2_conic_fit_ellipse(&c, 10, same, TOL), P2_EDEGENERATE);
+    /* finite points whose conic a double cannot hold: x^2 + y^2 = r^2 has
+     * r^2 / 1 beyond the range for r = 1e200 or 1e-200 (1e100 is fine) */
+    const double scales[] = {1e100, 1e-100, 1e200, 1e-200};
+    for (int k = 0; k < 4; k++) {
+        double circ[16];
+        for (int i = 0; i < 8; i++) {
+            circ[2 * i] = scales[k] * cos(0.785398163397448 * i);
+            circ[2 * i + 1] = scales[k] * sin(0.785398163397448 * i);
+        }
+        if (k < 2) {
+            /* exact points: the circle to the rounding of the fit (1e-9,
+             * the tolerance of the exact-data tests of this suite) */
+            const p2_mat3 want = {{{1, 0, 0}, {0, 1, 0}, {0, 0, -scales[k] * scales[k]}}};
+            p2_mat3 f;
+            int eq = 0;
+            CU_ASSERT_EQUAL(p2_conic_fit(&f, 8, circ, TOL), P2_OK);
+            CU_ASSERT(p2_mat3_proportional(&eq, &f, &want, 1e-9) == P2_OK && eq);
+            CU_ASSERT_EQUAL(p2_conic_fit_ellipse(&f, 8, circ, TOL), P2_OK);
+            CU_ASSERT(p2_mat3_proportional(&eq, &f, &want, 1e-9) == P2_OK && eq);
+        } else {
+            T_STATUS(p2_conic_fit(&c, 8, circ, TOL), P2_EDEGENERATE);
+            T_STATUS(p2_conic_fit_ellipse(&c, 8, circ, TOL), P2_EDEGENERATE);
+        }
+    }
     p2_vec3 x[5] = {{{1, 0, 1}}, {{0, 1, 1}}, {{-1, 0, 1}}, {{0, -1, 1}}, {{0.6, 0.8, 1}}};
     T_STATUS(p2_conic_through_points(NULL, x, TOL), P2_EINVAL);
     T_STATUS(p2_conic_through_points(&c, NULL, TOL), P2_EINVAL);
