@@ -39,6 +39,33 @@ int p2__check_weights(size_t n, const double *w)
 }
 
 /*
+ * The weighted mean distance to (mx, my) in units of the largest offset,
+ * for spreads where ex^2 + ey^2 overflows (beyond about 1e154) or
+ * underflows (below about 1e-154): the slow path of the conditioning.
+ */
+static double mean_distance_scaled(size_t n, const double *xy, const double *w,
+                                   double mx, double my)
+{
+    double big = 0.0, sw = 0.0, d = 0.0;
+    for (size_t i = 0; i < n; i++)
+        if (!w || w[i] != 0.0)
+            big = fmax(big, fmax(fabs(xy[2 * i] - mx), fabs(xy[2 * i + 1] - my)));
+    if (!(big > 0.0) || !isfinite(big))
+        return big;
+    /* a subnormal big is brought up by 2^600 first (exact): 1/big overflows */
+    double pre = big < DBL_MIN ? 0x1p600 : 1.0, k = 1.0 / (big * pre);
+    for (size_t i = 0; i < n; i++) {
+        double wi = w ? w[i] : 1.0;
+        if (wi == 0.0)
+            continue;
+        double ex = (xy[2 * i] - mx) * pre * k, ey = (xy[2 * i + 1] - my) * pre * k;
+        d += wi * sqrt(ex * ex + ey * ey);
+        sw += wi;
+    }
+    return d / sw * big;
+}
+
+/*
  * Two passes: the first sums the weighted coordinates, the second measures
  * the spread around that centroid and corrects the centroid by the weighted
  * mean residual (which removes most of the first pass's rounding).  The
@@ -74,8 +101,11 @@ static int condition_weighted(double *cx, double *cy, double *s,
         off += fabs(xy[2 * i] - fx) + fabs(xy[2 * i + 1] - fy);
     }
     dist /= sw;
+    if (off != 0.0 && !(dist >= DBL_MIN && dist <= DBL_MAX))
+        dist = mean_distance_scaled(n, xy, w, mx, my);
     double pos = fabs(mx) > fabs(my) ? fabs(mx) : fabs(my);
-    if (off == 0.0 || !(dist > 8.0 * DBL_EPSILON * pos) || !isfinite(dist))
+    if (off == 0.0 || !(dist > 8.0 * DBL_EPSILON * pos) || !isfinite(dist)
+        || !isfinite(sqrt(2.0) / dist))
         return P2_EDEGENERATE;
     *cx = mx + dx / sw;
     *cy = my + dy / sw;
@@ -134,9 +164,13 @@ P2_CLONES int p2__condition(double *cx, double *cy, double *s,
         off[0] += fabs(xy[2 * i] - fx) + fabs(xy[2 * i + 1] - fy);
     }
     double d = ((dist[0] + dist[1]) + (dist[2] + dist[3])) / (double)n;
+    double spread = (off[0] + off[1]) + (off[2] + off[3]);
+    /* the squares overflowed or underflowed: the distances again, scaled */
+    if (spread != 0.0 && !(d >= DBL_MIN && d <= DBL_MAX))
+        d = mean_distance_scaled(n, xy, NULL, mx, my);
     double pos = fabs(mx) > fabs(my) ? fabs(mx) : fabs(my);
-    if ((off[0] + off[1]) + (off[2] + off[3]) == 0.0 || !(d > 8.0 * DBL_EPSILON * pos)
-        || !isfinite(d))
+    if (spread == 0.0 || !(d > 8.0 * DBL_EPSILON * pos) || !isfinite(d)
+        || !isfinite(sqrt(2.0) / d))
         return P2_EDEGENERATE;
     *cx = mx + ((dx[0] + dx[1]) + (dx[2] + dx[3])) / (double)n;
     *cy = my + ((dy[0] + dy[1]) + (dy[2] + dy[3])) / (double)n;

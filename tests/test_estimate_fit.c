@@ -290,6 +290,59 @@ static double t_cost(const p2_mat3 *h, size_t n, const double *src, const double
     return c;
 }
 
+/* Units are arbitrary: points at scale k, from 1e-300 to 1e300, give the
+ * conjugate S A S^-1 (S = diag(k, k, 1)) of the estimate at unit scale.
+ * Beyond about 1e154 or below 1e-154 the squares of the conditioning's
+ * distances overflow or underflow: the conditioning must not take that
+ * for coincident points.  The truth is affine, so that S A S^-1 = [A, k t;
+ * 0 1] is representable at every k (a projective one would need h31 / k
+ * next to k t).  The DLT, which does not know that, estimates it too; for
+ * k < 1 its h31 and h32 carry the rounding of the conditioned solution
+ * times 1/k, which is below rounding on the data (h31 x ~ eps h33) but
+ * not in the entries, so there only its status is checked. */
+static void test_extreme_scales(void)
+{
+    t_rng r = {207};
+    enum { N = 12 };
+    const double ks[] = {1e-300, 1e-250, 1e-200, 1e200, 1e250, 1e300};
+    double src[2 * N], dst[2 * N], ss[2 * N], ds[2 * N];
+    for (int trial = 0; trial < 10; trial++) {
+        p2_mat3 a = t_affine(&r), e;
+        for (size_t k = 0; k < sizeof ks / sizeof ks[0]; k++) {
+            const double s = ks[k];
+            for (int which = 0; which < 2; which++) {
+                t_points(&r, N, src, -1, 1);
+                t_map(&a, N, src, dst);
+                for (int i = 0; i < 2 * N; i++) {
+                    ss[i] = s * src[i];
+                    ds[i] = s * dst[i];
+                }
+                int rc = which ? p2_homography_dlt(&e, NULL, N, ss, ds, NULL, TOL_RANK)
+                               : p2_affine_fit(&e, N, ss, ds, NULL, TOL_RANK);
+                CU_ASSERT_EQUAL_FATAL(rc, P2_OK);
+                if (which && s < 1)
+                    continue;
+                /* S^-1 E S, brought back to unit scale (|E|_F = 1 puts A
+                 * near 1/k: its squares would underflow in the distance) */
+                for (int i = 0; i < 2; i++) {
+                    e.m[i][2] /= s;
+                    e.m[2][i] *= s;
+                }
+                CU_ASSERT_EQUAL_FATAL(p2_mat3_normalize(&e, &e), P2_OK);
+                CU_ASSERT(T_PROJ_DIST_MAT3(&e, &a) < TOL_EXACT);
+            }
+            p2_mat3 t;
+            CU_ASSERT_EQUAL(p2_normalize_points(&t, N, ss, NULL), P2_OK);
+            double w[N];
+            for (int i = 0; i < N; i++)
+                w[i] = 1.0 + i;
+            CU_ASSERT_EQUAL(p2_normalize_points(&t, N, ss, w), P2_OK);
+            CU_ASSERT_EQUAL(p2_similarity_fit(&e, N, ss, ss, NULL, P2_ORIENTATION_UNDEFINED,
+                                              TOL_RANK), P2_OK);
+        }
+    }
+}
+
 static void test_affine_least_squares(void)
 {
     t_rng r = {206};
@@ -584,6 +637,7 @@ static CU_TestInfo tests[] = {
     {"lines and mixed: bad input", test_lines_bad_input},
     {"affine: exact for n = 3..1024, swap, scale 1e-6", test_affine_exact},
     {"affine: least squares", test_affine_least_squares},
+    {"DLT, affine, conditioning: points at 1e-300 to 1e300", test_extreme_scales},
     {"affine: collinear, coincident, bad input", test_affine_degenerate},
     {"similarity: exact, orientations, swap", test_similarity_exact},
     {"similarity and isometry: least squares", test_similarity_euclidean_least_squares},
