@@ -64,6 +64,16 @@ test('symbols', python3,
   depends : p2geom_lib.get_shared_lib(),
   suite : 'abi')
 
+# NaN, Inf, bad tolerances and NULL in every argument of every exported
+# status function, and untouched outputs on failure, through ctypes
+test('contract', python3,
+  args : [files('check_contract.py'),
+          '--lib', p2geom_lib.get_shared_lib().full_path(),
+          '--header', meson.project_source_root() / 'include' / 'p2geom.h'],
+  depends : p2geom_lib.get_shared_lib(),
+  suite : 'abi',
+  timeout : 120)
+
 test('cli-hierarchy', sh,
   args : [files('check_cli_hierarchy.sh'), p2geom_cli.full_path()],
   depends : p2geom_cli,

@@ -1,0 +1,193 @@
+"""The contract of every exported status function, checked on the shared
+library through ctypes with arguments built from the header's prototypes:
+
+  * a NaN or an infinity in any element of a fixed-size input (a p2_mat3,
+    p2_vec3, p2_mat2, double[k] or the doubles of an input struct), in the
+    first elements of an input array, or in a double argument, gives
+    P2_ENONFINITE (P2_EINVAL for a tolerance);
+  * a tolerance that is NaN, infinite or negative gives P2_EINVAL;
+  * NULL for a pointer the function needs gives P2_EINVAL;
+  * whenever a call fails, every output is left untouched (each output is a
+    buffer of sentinel bytes, compared after the call), also for inputs
+    that are zero, constant, tiny or huge.
+
+The arguments are random numbers of [-1, 1] (n = 8 points), the enum
+arguments the first valid value; a few functions get inputs of their class
+(OVERRIDES), as random ones fail before what is tested here.
+"""
+import argparse
+import ctypes as C
+import itertools
+import math
+import random
+import re
+import sys
+
+EINVAL, ENONFINITE = -1, -2
+SENTINEL = 0xA5
+OUT_BYTES = 4096
+NPTS = 8
+# pointers that may be NULL by the documentation
+OPTIONAL = {"info", "w", "ideal", "per_point", "src_hat", "opt", "work"}
+# the first value of each enum argument is the one used
+INTS = {"eps": [1, -1], "cls": [4, 0], "kind": [1, 2, 3], "orientation": [0, 1, -1],
+        "metric": [4, 1, 0, 2, 3], "cost": [3, 1, 2, 0]}
+ISOMETRY = [0.0, -1.0, 1.0, 1.0, 0.0, 3.0, 0.0, 0.0, 1.0]
+OVERRIDES = {
+    ("p2_isometry_params", "h"): ISOMETRY,
+    ("p2_similarity_params", "h"): [0.0, -2.0, 1.0, 2.0, 0.0, 3.0, 0.0, 0.0, 1.0],
+    ("p2_affine_params", "h"): [2.0, 0.5, 3.0, -0.4, 1.5, -1.0, 0.0, 0.0, 1.0],
+    ("p2_affine_decompose", "h"): [2.0, 0.5, 3.0, -0.4, 1.5, -1.0, 0.0, 0.0, 1.0],
+    ("p2_elation_params", "h"): [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.3, -0.2, 1.5],
+    ("p2_conic_from_axes", "params"): [0.5, -1.0, 2.0, 1.0, 0.3],
+}
+
+
+def prototypes(header):
+    text = re.sub(r"/\*.*?\*/", "", open(header).read(), flags=re.S)
+    return re.findall(r"P2_API\s+P2_NODISCARD\s+int\s+(p2_\w+)\s*\(([^)]*)\);", text)
+
+
+def parse(args):
+    out = []
+    for a in args.split(","):
+        a = a.strip()
+        if a == "void":
+            continue
+        m = re.fullmatch(r"(const\s+)?([\w ]+?)\s*(\*?)\s*(\w+)\s*(\[(\d*)\])?", a)
+        out.append(dict(const=bool(m.group(1)), typ=m.group(2).strip(),
+                        ptr=bool(m.group(3) or m.group(5)), name=m.group(4),
+                        k=int(m.group(6)) if m.group(6) else None))
+    return out
+
+
+def input_length(p):
+    per = {"p2_mat3": 9, "p2_vec3": 3, "p2_mat2": 4, "double": 1}[p["typ"]]
+    if p["k"]:
+        return per * p["k"]
+    return per if p["typ"] != "double" else 3 * NPTS  # an array of n points
+
+
+class Call:
+    """One call of fname with fresh arguments; mutate(call) changes them."""
+
+    def __init__(self, lib, fname, params, ints, seed, tol=1e-9):
+        rnd = random.Random(seed)
+        self.f = getattr(lib, fname)
+        self.f.restype = C.c_int
+        self.args, self.inputs, self.scalars, self.outputs = [], {}, {}, {}
+        for i, p in enumerate(params):
+            n, t = p["name"], p["typ"]
+            if not p["ptr"]:
+                if t == "double":
+                    self.scalars[n] = i
+                    self.args.append(C.c_double(tol if n == "tol" else 0.7))
+                elif t == "size_t":
+                    v = 0 if n == "work_size" else 4 if n in ("np", "nl") else NPTS
+                    self.args.append(C.c_size_t(v))
+                else:
+                    self.args.append(C.c_int(ints.get(n, 0)))
+            elif p["const"] and t in ("p2_mat3", "p2_vec3", "p2_mat2", "double"):
+                m = input_length(p)
+                vals = OVERRIDES.get((fname, n))
+                if vals is None:
+                    lo = 0.2 if n == "w" else -1.0
+                    vals = [rnd.uniform(lo, 1.0) for _ in range(m)]
+                arr = (C.c_double * m)(*vals)
+                self.inputs[n] = (arr, False)
+                self.args.append(C.cast(arr, C.c_void_p))
+            elif p["const"] and t == "p2_affine_parts":
+                arr = (C.c_double * 8)()
+                C.memmove(arr, C.byref(C.c_size_t(OUT_BYTES)), 8)
+                for j in range(1, 8):
+                    arr[j] = rnd.uniform(0.5, 1.5)
+                self.inputs[n] = (arr, True)
+                self.args.append(C.cast(arr, C.c_void_p))
+            elif p["const"] or t == "void":
+                self.args.append(None)  # options, workspace: the defaults
+            else:
+                b = (C.c_ubyte * OUT_BYTES)(*([SENTINEL] * OUT_BYTES))
+                if t in ("p2_decomposition", "p2_affine_parts", "p2_dlt_info", "p2_refine_info"):
+                    C.memmove(b, C.byref(C.c_size_t(OUT_BYTES)), 8)  # size >= version 1.0
+                self.outputs[n] = b
+                self.args.append(C.cast(b, C.c_void_p))
+        self.before = {n: bytes(b) for n, b in self.outputs.items()}
+
+    def run(self):
+        rc = self.f(*self.args)
+        touched = [n for n, b in self.outputs.items() if bytes(b) != self.before[n]]
+        return rc, touched
+
+
+def check(lib, fname, params):
+    problems = []
+    names = [p["name"] for p in params if p["typ"] == "int" and not p["ptr"]]
+    seed = sum(map(ord, fname))
+    ints = None
+    for combo in itertools.product(*[INTS.get(n, [0]) for n in names]):
+        trial = dict(zip(names, combo))
+        if Call(lib, fname, params, trial, seed).run()[0] != EINVAL:
+            ints = trial
+            break
+    if ints is None:
+        return [f"{fname}: the arguments built for it give P2_EINVAL: nothing checked"]
+
+    def expect(label, mutate, want):
+        c = Call(lib, fname, params, ints, seed)
+        mutate(c)
+        rc, touched = c.run()
+        if want is not None and rc != want:
+            problems.append(f"{fname}: {label}: returned {rc}, not {want}")
+        if rc != 0 and touched:
+            problems.append(f"{fname}: {label}: returned {rc} but wrote {touched}")
+
+    for n in [p["name"] for p in params]:
+        c0 = Call(lib, fname, params, ints, seed)
+        if n in c0.scalars:
+            for v in (math.nan, math.inf, -math.inf) + ((-1e-12,) if n == "tol" else ()):
+                def m(c, n=n, v=v):
+                    c.args[c.scalars[n]] = C.c_double(v)
+                expect(f"{n} = {v}", m, EINVAL if n == "tol" else ENONFINITE)
+        elif n in c0.inputs:
+            arr, is_struct = c0.inputs[n]
+            p = next(q for q in params if q["name"] == n)
+            idx = range(1, 7) if is_struct else (
+                range(len(arr)) if p["k"] or p["typ"] != "double" else range(3))
+            for i in idx:
+                for v in (math.nan, math.inf):
+                    def m(c, n=n, i=i, v=v):
+                        c.inputs[n][0][i] = v
+                    expect(f"{n}[{i}] = {v}", m, ENONFINITE)
+            if not is_struct:
+                for fill in (0.0, 1.0, 1e-300, 1e300):
+                    def m(c, n=n, fill=fill):
+                        a = c.inputs[n][0]
+                        for i in range(len(a)):
+                            a[i] = fill
+                    expect(f"{n} filled with {fill}", m, None)
+    for i, p in enumerate(params):
+        if p["ptr"] and p["name"] not in OPTIONAL and not (p["const"] and p["typ"] == "p2_refine_options"):
+            def m(c, i=i):
+                c.args[i] = None
+            expect(f"{p['name']} = NULL", m, EINVAL)
+    return problems
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--lib", required=True)
+    ap.add_argument("--header", required=True)
+    a = ap.parse_args()
+    lib = C.CDLL(a.lib)
+    problems, count = [], 0
+    for fname, args in prototypes(a.header):
+        count += 1
+        problems += check(lib, fname, parse(args))
+    for line in problems:
+        print(line)
+    print(f"{count} functions checked, {len(problems)} problems")
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
