@@ -52,12 +52,27 @@ test('man-lint', sh,
   args : [files('check_man.sh'), meson.project_source_root() / 'man'],
   suite : 'docs')
 
+test('errors-documented', python3,
+  args : [files('check_errors_documented.py'),
+          '--source-root', meson.project_source_root()],
+  suite : 'docs')
+
 test('symbols', python3,
   args : [files('check_symbols.py'),
           '--lib', p2geom_lib.get_shared_lib().full_path(),
           '--source-root', meson.project_source_root()],
   depends : p2geom_lib.get_shared_lib(),
   suite : 'abi')
+
+# NaN, Inf, bad tolerances and NULL in every argument of every exported
+# status function, and untouched outputs on failure, through ctypes
+test('contract', python3,
+  args : [files('check_contract.py'),
+          '--lib', p2geom_lib.get_shared_lib().full_path(),
+          '--header', meson.project_source_root() / 'include' / 'p2geom.h'],
+  depends : p2geom_lib.get_shared_lib(),
+  suite : 'abi',
+  timeout : 120)
 
 test('cli-hierarchy', sh,
   args : [files('check_cli_hierarchy.sh'), p2geom_cli.full_path()],

@@ -80,6 +80,33 @@ static void test_lines_exact(void)
     CU_ASSERT(T_PROJ_DIST_MAT3(&e, &a) < TOL_EXACT);
 }
 
+/* A line is homogeneous: each line given as k l, any k != 0 from 1e-200 to
+ * 1e200 and of either sign, is the same line and gives the same H.  The
+ * powers of two change nothing but exponents, so that answer is the same
+ * bit for bit; the others to rounding (TOL_EXACT, as for the exact data). */
+static void test_lines_homogeneous_scale(void)
+{
+    t_rng r = {206};
+    const double ks[] = {0x1p-600, 0x1p600, -0x1p-600, 1e-200, 1e200, -1e200, -3.0};
+    double src[3 * 8], dst[3 * 8], ss[3 * 8], ds[3 * 8];
+    for (int trial = 0; trial < 20; trial++) {
+        p2_mat3 h = t_homography(&r), e0, e;
+        t_lines(&r, &h, 8, src, dst);
+        CU_ASSERT_EQUAL_FATAL(p2_homography_lines(&e0, NULL, 8, src, dst, TOL_RANK), P2_OK);
+        for (size_t k = 0; k < sizeof ks / sizeof ks[0]; k++) {
+            /* every other line scaled, in each image a different set */
+            for (int i = 0; i < 3 * 8; i++) {
+                ss[i] = src[i] * ((i / 3) % 2 ? ks[k] : 1.0);
+                ds[i] = dst[i] * ((i / 3) % 2 ? 1.0 : ks[k]);
+            }
+            CU_ASSERT_EQUAL_FATAL(p2_homography_lines(&e, NULL, 8, ss, ds, TOL_RANK), P2_OK);
+            if (k < 3)
+                CU_ASSERT(memcmp(&e, &e0, sizeof e) == 0);
+            CU_ASSERT(T_PROJ_DIST_MAT3(&e, &h) < TOL_EXACT);
+        }
+    }
+}
+
 static void test_mixed_exact(void)
 {
     t_rng r = {202};
@@ -124,7 +151,13 @@ static void test_lines_degenerate(void)
     t_rng r = {203};
     double src[3 * 6], dst[3 * 6], sp[8], dp[8];
     p2_mat3 h = t_homography(&r), e, keep;
-    p2_dlt_info info = {sizeof info, 1, 1, 1, 1}, ikeep = info;
+    /* zeroed first: T_UNTOUCHED compares the padding bytes too */
+    p2_dlt_info info, ikeep;
+    memset(&info, 0, sizeof info);
+    info.size = sizeof info;
+    info.sigma_min = info.sigma_next = info.sigma_max = 1;
+    info.rank = 1;
+    memcpy(&ikeep, &info, sizeof info);
     memset(&e, 0x55, sizeof e);
     keep = e;
     /* all lines through one point (the dual of collinear points) */
@@ -255,6 +288,59 @@ static double t_cost(const p2_mat3 *h, size_t n, const double *src, const double
         c += u * u + v * v;
     }
     return c;
+}
+
+/* Units are arbitrary: points at scale k, from 1e-300 to 1e300, give the
+ * conjugate S A S^-1 (S = diag(k, k, 1)) of the estimate at unit scale.
+ * Beyond about 1e154 or below 1e-154 the squares of the conditioning's
+ * distances overflow or underflow: the conditioning must not take that
+ * for coincident points.  The truth is affine, so that S A S^-1 = [A, k t;
+ * 0 1] is representable at every k (a projective one would need h31 / k
+ * next to k t).  The DLT, which does not know that, estimates it too; for
+ * k < 1 its h31 and h32 carry the rounding of the conditioned solution
+ * times 1/k, which is below rounding on the data (h31 x ~ eps h33) but
+ * not in the entries, so there only its status is checked. */
+static void test_extreme_scales(void)
+{
+    t_rng r = {207};
+    enum { N = 12 };
+    const double ks[] = {1e-300, 1e-250, 1e-200, 1e200, 1e250, 1e300};
+    double src[2 * N], dst[2 * N], ss[2 * N], ds[2 * N];
+    for (int trial = 0; trial < 10; trial++) {
+        p2_mat3 a = t_affine(&r), e;
+        for (size_t k = 0; k < sizeof ks / sizeof ks[0]; k++) {
+            const double s = ks[k];
+            for (int which = 0; which < 2; which++) {
+                t_points(&r, N, src, -1, 1);
+                t_map(&a, N, src, dst);
+                for (int i = 0; i < 2 * N; i++) {
+                    ss[i] = s * src[i];
+                    ds[i] = s * dst[i];
+                }
+                int rc = which ? p2_homography_dlt(&e, NULL, N, ss, ds, NULL, TOL_RANK)
+                               : p2_affine_fit(&e, N, ss, ds, NULL, TOL_RANK);
+                CU_ASSERT_EQUAL_FATAL(rc, P2_OK);
+                if (which && s < 1)
+                    continue;
+                /* S^-1 E S, brought back to unit scale (|E|_F = 1 puts A
+                 * near 1/k: its squares would underflow in the distance) */
+                for (int i = 0; i < 2; i++) {
+                    e.m[i][2] /= s;
+                    e.m[2][i] *= s;
+                }
+                CU_ASSERT_EQUAL_FATAL(p2_mat3_normalize(&e, &e), P2_OK);
+                CU_ASSERT(T_PROJ_DIST_MAT3(&e, &a) < TOL_EXACT);
+            }
+            p2_mat3 t;
+            CU_ASSERT_EQUAL(p2_normalize_points(&t, N, ss, NULL), P2_OK);
+            double w[N];
+            for (int i = 0; i < N; i++)
+                w[i] = 1.0 + i;
+            CU_ASSERT_EQUAL(p2_normalize_points(&t, N, ss, w), P2_OK);
+            CU_ASSERT_EQUAL(p2_similarity_fit(&e, N, ss, ss, NULL, P2_ORIENTATION_UNDEFINED,
+                                              TOL_RANK), P2_OK);
+        }
+    }
 }
 
 static void test_affine_least_squares(void)
@@ -508,7 +594,13 @@ static void test_p1_bad(void)
     double x[4] = {0, 1, 0, 1}, y[4] = {2, 3, 2, 3}, z[4] = {5, 5, 5, 5}, w[4] = {1, 1, 1, 1};
     double good[3] = {0, 1, 2};
     p2_mat2 e, keep;
-    p2_dlt_info info = {sizeof info, 3, 3, 3, 3}, ikeep = info;
+    /* zeroed first: T_UNTOUCHED compares the padding bytes too */
+    p2_dlt_info info, ikeep;
+    memset(&info, 0, sizeof info);
+    info.size = sizeof info;
+    info.sigma_min = info.sigma_next = info.sigma_max = 3;
+    info.rank = 3;
+    memcpy(&ikeep, &info, sizeof info);
     memset(&e, 0x79, sizeof e);
     keep = e;
     /* two distinct points plus a copy: a pencil of solutions */
@@ -540,10 +632,12 @@ static void test_p1_bad(void)
 static CU_TestInfo tests[] = {
     {"lines: exact for n = 4, 8, 64, 1024; swap = inverse", test_lines_exact},
     {"points and lines: exact, and at scale 1e8", test_mixed_exact},
+    {"lines: k l is the same line, k from 1e-200 to 1e200", test_lines_homogeneous_scale},
     {"lines: concurrent, zero, repeated", test_lines_degenerate},
     {"lines and mixed: bad input", test_lines_bad_input},
     {"affine: exact for n = 3..1024, swap, scale 1e-6", test_affine_exact},
     {"affine: least squares", test_affine_least_squares},
+    {"DLT, affine, conditioning: points at 1e-300 to 1e300", test_extreme_scales},
     {"affine: collinear, coincident, bad input", test_affine_degenerate},
     {"similarity: exact, orientations, swap", test_similarity_exact},
     {"similarity and isometry: least squares", test_similarity_euclidean_least_squares},
