@@ -111,11 +111,15 @@ P2_API int p2_mat3_inverse(p2_mat3 *out, const p2_mat3 *a, double tol)
         return P2_EDEGENERATE;
     p2_mat3 adj;
     adjugate(&adj, &b);
-    /* a^-1 = (b scale)^-1 = adj(b) / (det(b) scale) */
-    double k = 1.0 / (det * scale);
+    /* a^-1 = (b scale)^-1 = (adj(b) / det(b)) / scale; for a subnormal
+     * scale the inverse may exceed the range of a double */
+    p2_mat3 inv;
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++)
-            M(out, i, j) = M(&adj, i, j) * k;
+            M(&inv, i, j) = M(&adj, i, j) / det / scale;
+    if (!p2__all_finite(&inv.m[0][0], 9))
+        return P2_EDEGENERATE;
+    *out = inv;
     return P2_OK;
 }
 

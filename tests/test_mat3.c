@@ -125,6 +125,13 @@ static void test_inverse_singular(void)
     }
     p2_mat3 zero = {{{0}}};
     T_STATUS(p2_mat3_inverse(&out, &zero, 0.0), P2_EDEGENERATE);
+    /* entries near 1e-320: the inverse, near 1e320, is not a double */
+    p2_mat3 sub = {{{1e-320, 0, 0}, {0, 1e-320, 0}, {0, 0, 1e-320}}};
+    T_STATUS(p2_mat3_inverse(&out, &sub, 1e-12), P2_EDEGENERATE);
+    /* entries near 1e-300: the inverse, near 1e300, is */
+    p2_mat3 tiny = {{{1e-300, 0, 0}, {0, 2e-300, 0}, {0, 0, 4e-300}}}, tinv;
+    CU_ASSERT_EQUAL(p2_mat3_inverse(&tinv, &tiny, 1e-12), P2_OK);
+    CU_ASSERT_DOUBLE_EQUAL(tinv.m[2][2] * 4e-300, 1.0, 1e-15);
     /* tol = 0 still refuses an exactly singular matrix */
     T_STATUS(p2_mat3_inverse(&out, &s, 0.0), P2_EDEGENERATE);
 }
