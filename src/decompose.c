@@ -61,16 +61,12 @@ P2_API int p2_affine_decompose(p2_affine_parts *parts, const p2_mat3 *h, double 
     P2_REQUIRE(parts->size >= sizeof(p2_affine_parts));
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(h->m, 9);
-    int cls, orient;
-    int rc = p2__classify(&cls, &orient, h, tol);
+    p2_mat2 a;
+    double t[2];
+    int rc = p2__affine_view(&a, t, h, tol, P2_CLASS_AFFINE);
     if (rc != P2_OK)
         return rc;
-    if (cls > P2_CLASS_AFFINE)
-        return P2_EINVAL;
-    double w = h->m[2][2];
-    if (w == 0.0)
-        return P2_EDEGENERATE;
-    p2__conformal c = p2__split2(h->m[0][0] / w, h->m[0][1] / w, h->m[1][0] / w, h->m[1][1] / w);
+    p2__conformal c = p2__split2(a.m[0][0], a.m[0][1], a.m[1][0], a.m[1][1]);
     double theta = c.rho_p > 0.0 ? p2__wrap_pi(c.alpha) : 0.0; /* atan2 may give -pi */
     double phi = 0.0;
     if (c.rho_q > 0.0) {
@@ -84,8 +80,8 @@ P2_API int p2_affine_decompose(p2_affine_parts *parts, const p2_mat3 *h, double 
     parts->phi = phi;
     parts->lambda1 = c.rho_p + c.rho_q;
     parts->lambda2 = c.rho_p - c.rho_q;
-    parts->t[0] = h->m[0][2] / w;
-    parts->t[1] = h->m[1][2] / w;
+    parts->t[0] = t[0];
+    parts->t[1] = t[1];
     return P2_OK;
 }
 

@@ -194,7 +194,7 @@ P2_API int p2_elation_make(p2_mat3 *h, const double v[2], double v33)
  * only if h33 != 0, so dividing by it is safe here (it is not for a general
  * homography).  a = A / h33, t = (h13, h23) / h33.
  */
-static int affine_view(p2_mat2 *a, double t[2], const p2_mat3 *h, double tol, int most)
+int p2__affine_view(p2_mat2 *a, double t[2], const p2_mat3 *h, double tol, int most)
 {
     int cls, orient;
     int rc = p2__classify(&cls, &orient, h, tol);
@@ -240,7 +240,7 @@ P2_API int p2_isometry_params(double *theta, double t[2], int *eps, const p2_mat
     p2_mat2 a;
     double tt[2], s, th;
     int e;
-    int rc = affine_view(&a, tt, h, tol, P2_CLASS_ISOMETRY);
+    int rc = p2__affine_view(&a, tt, h, tol, P2_CLASS_ISOMETRY);
     if (rc != P2_OK)
         return rc;
     similarity_angle(&s, &th, &e, &a);
@@ -260,7 +260,7 @@ P2_API int p2_similarity_params(double *s, double *theta, double t[2], int *eps,
     p2_mat2 a;
     double tt[2], ss, th;
     int e;
-    int rc = affine_view(&a, tt, h, tol, P2_CLASS_SIMILARITY);
+    int rc = p2__affine_view(&a, tt, h, tol, P2_CLASS_SIMILARITY);
     if (rc != P2_OK)
         return rc;
     similarity_angle(&ss, &th, &e, &a);
@@ -279,7 +279,7 @@ P2_API int p2_affine_params(p2_mat2 *a, double t[2], const p2_mat3 *h, double to
     P2_REQUIRE_FINITE(h->m, 9);
     p2_mat2 aa;
     double tt[2];
-    int rc = affine_view(&aa, tt, h, tol, P2_CLASS_AFFINE);
+    int rc = p2__affine_view(&aa, tt, h, tol, P2_CLASS_AFFINE);
     if (rc != P2_OK)
         return rc;
     *a = aa;

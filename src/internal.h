@@ -64,4 +64,47 @@ static inline double p2__norm(const double *a, size_t n)
 
 static inline double p2__norm3(const double a[3]) { return p2__norm(a, 3); }
 
+/* |x| of the largest entry of a 3x3 matrix (0 for the zero matrix). */
+static inline double p2__max_abs9(const p2_mat3 *a)
+{
+    double m = 0.0;
+    for (int k = 0; k < 9; k++)
+        m = fmax(m, fabs(a->m[k / 3][k % 3]));
+    return m;
+}
+
+/* b = a / (its largest entry): every test below is scale-invariant, and
+ * working on b keeps squares and determinants clear of overflow.  Returns
+ * 0 for the zero matrix. */
+static inline int p2__rescale(p2_mat3 *b, const p2_mat3 *a)
+{
+    double m = p2__max_abs9(a);
+    if (m == 0.0)
+        return 0;
+    for (int k = 0; k < 9; k++)
+        b->m[k / 3][k % 3] = a->m[k / 3][k % 3] / m;
+    return 1;
+}
+
+static inline double p2__det3(const p2_mat3 *a)
+{
+    const double (*m)[3] = a->m;
+    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+         - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+         + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+}
+
+static inline double p2__frob3(const p2_mat3 *a) { return p2__norm(&a->m[0][0], 9); }
+
+/*
+ * The scale-invariant singularity test of p2_mat3_inverse(3):
+ * r = 3^(3/2) |det a| / |a|_F^3 lies in [0, 1] and behaves like 1/cond(a).
+ * a must already be rescaled.
+ */
+static inline int p2__singular3(const p2_mat3 *a, double tol)
+{
+    double det = p2__det3(a), n = p2__frob3(a);
+    return det == 0.0 || !(fabs(det) > tol * n * n * n / (3.0 * sqrt(3.0)));
+}
+
 #endif /* P2_INTERNAL_H */

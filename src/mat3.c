@@ -54,18 +54,11 @@ static void adjugate(p2_mat3 *adj, const p2_mat3 *a)
     }
 }
 
-static double det3(const p2_mat3 *a)
-{
-    return M(a, 0, 0) * (M(a, 1, 1) * M(a, 2, 2) - M(a, 1, 2) * M(a, 2, 1))
-         - M(a, 0, 1) * (M(a, 1, 0) * M(a, 2, 2) - M(a, 1, 2) * M(a, 2, 0))
-         + M(a, 0, 2) * (M(a, 1, 0) * M(a, 2, 1) - M(a, 1, 1) * M(a, 2, 0));
-}
-
 P2_API int p2_mat3_det(double *det, const p2_mat3 *a)
 {
     P2_REQUIRE(det && a);
     P2_REQUIRE_FINITE(a->m, 9);
-    *det = det3(a);
+    *det = p2__det3(a);
     return P2_OK;
 }
 
@@ -92,23 +85,12 @@ P2_API int p2_mat3_inverse(p2_mat3 *out, const p2_mat3 *a, double tol)
     P2_REQUIRE(out && a);
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(a->m, 9);
-    /* rescale first so that neither the determinant nor the norms overflow */
-    double scale = 0.0;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            if (fabs(M(a, i, j)) > scale)
-                scale = fabs(M(a, i, j));
-    if (scale == 0.0)
-        return P2_EDEGENERATE;
+    /* rescaled first, so that neither the determinant nor the norms
+     * overflow or underflow */
     p2_mat3 b;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            M(&b, i, j) = M(a, i, j) / scale;
-    double det = det3(&b);
-    double norm = p2__norm(&b.m[0][0], 9);
-    double bound = norm * norm * norm / (3.0 * sqrt(3.0));
-    if (!(fabs(det) > tol * bound) || det == 0.0)
+    if (!p2__rescale(&b, a) || p2__singular3(&b, tol))
         return P2_EDEGENERATE;
+    double scale = p2__max_abs9(a), det = p2__det3(&b);
     p2_mat3 adj;
     adjugate(&adj, &b);
     /* a^-1 = (b scale)^-1 = (adj(b) / det(b)) / scale; for a subnormal
