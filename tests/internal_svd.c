@@ -117,21 +117,12 @@ static void test_streaming_qr(void)
     }
 }
 
-int main(void)
-{
-    static CU_TestInfo tests[] = {
-        {"SVD: values, vectors, null spaces; input untouched", test_svd_values_vectors},
-        {"SVD: EINVAL and ENONFINITE before LAPACK", test_svd_codes},
-        {"inverse iteration = SVD vector", test_smallest_tri},
-        {"streaming QR: R^T R = A^T A", test_streaming_qr},
-        CU_TEST_INFO_NULL,
-    };
-    CU_SuiteInfo suites[] = {{"svd-internal", NULL, NULL, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
-    if (CU_initialize_registry() != CUE_SUCCESS || CU_register_suites(suites) != CUE_SUCCESS)
-        return 2;
-    CU_basic_set_mode(CU_BRM_VERBOSE);
-    CU_basic_run_tests();
-    unsigned failed = CU_get_number_of_failures() + CU_get_number_of_tests_failed();
-    CU_cleanup_registry();
-    return failed ? 1 : 0;
-}
+static CU_TestInfo tests[] = {
+    {"SVD: values, vectors, null spaces; input untouched", test_svd_values_vectors},
+    {"SVD: EINVAL and ENONFINITE before LAPACK", test_svd_codes},
+    {"inverse iteration = SVD vector", test_smallest_tri},
+    {"streaming QR: R^T R = A^T A", test_streaming_qr},
+    CU_TEST_INFO_NULL,
+};
+
+CU_SuiteInfo suite_svd_internal = {"svd_internal", NULL, NULL, NULL, NULL, tests};

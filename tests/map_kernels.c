@@ -126,20 +126,11 @@ static void test_kernels_agree(void)
     printf("(kernels run: avx2 %d, avx512 %d) ", ran[1], ran[2]);
 }
 
-int main(void)
-{
-    static CU_TestInfo tests[] = {
-        {"vector kernels = portable loop, bit for bit", test_kernels_agree},
-        {"finiteness check of every kernel, every position", test_finite_check},
-        {"(n, 3) kernels = portable loop, bit for bit, in place", test_homogeneous_kernels},
-        CU_TEST_INFO_NULL,
-    };
-    CU_SuiteInfo suites[] = {{"map_kernels", NULL, NULL, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
-    if (CU_initialize_registry() != CUE_SUCCESS || CU_register_suites(suites) != CUE_SUCCESS)
-        return 2;
-    CU_basic_set_mode(CU_BRM_VERBOSE);
-    CU_basic_run_tests();
-    unsigned failed = CU_get_number_of_failures() + CU_get_number_of_tests_failed();
-    CU_cleanup_registry();
-    return failed ? 1 : 0;
-}
+static CU_TestInfo tests[] = {
+    {"vector kernels = portable loop, bit for bit", test_kernels_agree},
+    {"finiteness check of every kernel, every position", test_finite_check},
+    {"(n, 3) kernels = portable loop, bit for bit, in place", test_homogeneous_kernels},
+    CU_TEST_INFO_NULL,
+};
+
+CU_SuiteInfo suite_map_kernels = {"map_kernels", NULL, NULL, NULL, NULL, tests};

@@ -22,12 +22,17 @@ foreach s : suite_names
   test('cunit-' + s, runner, args : [s], suite : 'cunit', timeout : 300)
 endforeach
 
-# the vector kernels of p2_map_points against its portable loop (hidden
-# symbols: linked against the static archive)
-test('cunit-map-kernels', executable('map_kernels', 'map_kernels.c',
-    include_directories : inc,
-    dependencies : [p2geom_static_dep, cunit_dep, m_dep]),
-  suite : 'cunit')
+# The hidden helpers, through the same runner linked against the static
+# archive: the vector kernels of p2_map_points against its portable loop,
+# and the private SVD door and streaming QR (src/svd.h).
+internal_runner = executable('internal_runner',
+  ['runner.c', 'map_kernels.c', 'internal_svd.c'],
+  c_args : ['-DP2_SUITES_DEF="internal_suites.def"'],
+  include_directories : inc,
+  dependencies : [p2geom_static_dep, cunit_dep, m_dep])
+foreach s : ['map_kernels', 'svd_internal']
+  test('internal-' + s, internal_runner, args : [s], suite : 'cunit')
+endforeach
 
 # The whole runner again with each LAPACK provider Debian ships loaded in
 # front of whatever the alternatives system points at.
@@ -109,9 +114,3 @@ test('install-pkgconfig-ctypes', sh,
   is_parallel : false,
   timeout : 300)
 
-# the private SVD door and streaming QR (src/svd.h), against the static
-# archive where the hidden helpers are visible
-internal_svd = executable('internal_svd', 'internal_svd.c',
-  include_directories : inc,
-  dependencies : [p2geom_static_dep, cunit_dep, m_dep])
-test('internal-svd', internal_svd, suite : 'cunit')

@@ -6,13 +6,18 @@
 #include <string.h>
 #include <CUnit/Basic.h>
 
+/* the list of suites: tests/suites.def, or another list for another runner */
+#ifndef P2_SUITES_DEF
+#define P2_SUITES_DEF "suites.def"
+#endif
+
 #define P2_SUITE(name) extern CU_SuiteInfo suite_##name;
-#include "suites.def"
+#include P2_SUITES_DEF
 #undef P2_SUITE
 
 static CU_SuiteInfo *all_suites[] = {
 #define P2_SUITE(name) &suite_##name,
-#include "suites.def"
+#include P2_SUITES_DEF
 #undef P2_SUITE
 };
 
