@@ -70,32 +70,30 @@ P2_INLINE int quad_general(const quad *f, double tol)
 P2_INLINE void quad_solve(p2_mat3 *h, const quad *a, const quad *b, const double *src,
                           const double *dst, double ks, double kd)
 {
+    /* straight-line code on named scalars, so that everything stays in
+     * registers (an array indexed in a loop went through the stack) */
+    double x1 = a->x1, y1 = a->y1, x2 = a->x2, y2 = a->y2;
+    double u1 = b->x1, v1 = b->y1, u2 = b->x2, v2 = b->y2;
     /* rows of diag(mu) diag(nu) adj(X), mu the destination's l, nu = (l1 l2, l0 l2, l0 l1) */
     double k0 = b->l[0] * (a->l[1] * a->l[2]);
     double k1 = b->l[1] * (a->l[0] * a->l[2]);
     double k2 = b->l[2] * (a->l[0] * a->l[1]);
-    double r0[3] = {k0 * (a->y1 - a->y2), k0 * (a->x2 - a->x1), k0 * a->det};
-    double r1[2] = {k1 * a->y2, -k1 * a->x2};   /* r1[2] = 0 */
-    double r2[2] = {-k2 * a->y1, k2 * a->x1};   /* r2[2] = 0 */
+    double r00 = k0 * (y1 - y2), r01 = k0 * (x2 - x1), r02 = k0 * a->det;
+    double r10 = k1 * y2, r11 = -k1 * x2;   /* r12 = 0 */
+    double r20 = -k2 * y1, r21 = k2 * x1;   /* r22 = 0 */
     /* Hc = Y (those rows), Y = [(0,0,1) (u1,v1,1) (u2,v2,1)] */
-    p2_mat3 c;
-    for (int j = 0; j < 2; j++) {
-        c.m[0][j] = b->x1 * r1[j] + b->x2 * r2[j];
-        c.m[1][j] = b->y1 * r1[j] + b->y2 * r2[j];
-        c.m[2][j] = r0[j] + r1[j] + r2[j];
-    }
-    c.m[0][2] = 0.0;
-    c.m[1][2] = 0.0;
-    c.m[2][2] = r0[2];
+    double c00 = u1 * r10 + u2 * r20, c01 = u1 * r11 + u2 * r21;
+    double c10 = v1 * r10 + v2 * r20, c11 = v1 * r11 + v2 * r21;
+    double c20 = r00 + r10 + r20, c21 = r01 + r11 + r21;
     /* Ts ~ [1 0 -p0x; 0 1 -p0y; 0 0 1/ks], kd Td^-1 = [1 0 kd p0x'; 0 1 kd p0y'; 0 0 kd] */
-    for (int i = 0; i < 3; i++)
-        c.m[i][2] = c.m[i][2] / ks - (src[0] * c.m[i][0] + src[1] * c.m[i][1]);
-    for (int j = 0; j < 3; j++) {
-        c.m[0][j] += kd * dst[0] * c.m[2][j];
-        c.m[1][j] += kd * dst[1] * c.m[2][j];
-        c.m[2][j] *= kd;
-    }
-    *h = c;
+    double px = src[0], py = src[1];
+    double c02 = 0.0 - (px * c00 + py * c01);
+    double c12 = 0.0 - (px * c10 + py * c11);
+    double c22 = r02 / ks - (px * c20 + py * c21);
+    double qx = kd * dst[0], qy = kd * dst[1];
+    h->m[0][0] = c00 + qx * c20, h->m[0][1] = c01 + qx * c21, h->m[0][2] = c02 + qx * c22;
+    h->m[1][0] = c10 + qy * c20, h->m[1][1] = c11 + qy * c21, h->m[1][2] = c12 + qy * c22;
+    h->m[2][0] = kd * c20, h->m[2][1] = kd * c21, h->m[2][2] = kd * c22;
 }
 
 /* The largest |p_i - p_0| coordinate, as a power of 2, and its inverse */
@@ -111,14 +109,7 @@ static double quad_scale(const double *p)
     return ldexp(1.0, -e);
 }
 
-/*
- * NaN or infinity anywhere in a quadruple poisons at least one of its
- * areas (every area involves q0 and two of the others), and a poisoned
- * area fails the general-position test, as an infinite or NaN H fails the
- * range test: so the finite check, which must decide the code of a
- * failure, is needed only once the fast path has failed.  The codes are
- * those of checking first.
- */
+/* the slow path is out of line, and out of the way of the fast one */
 #if defined(__GNUC__)
 #  define P2_COLD __attribute__((noinline, cold))
 #  define P2_LIKELY(x) __builtin_expect(!!(x), 1)
@@ -142,9 +133,45 @@ P2_COLD static int quad_rescaled(p2_mat3 *h, const double *src, const double *ds
     return P2_OK;
 }
 
+/*
+ * The fast path: the solve without rescaling, when the data are in a range
+ * where that is as accurate as the rescaled path.  Per quadruple, with
+ * S = |c_0| + ... + |c_7| its 8 coordinates and a the area sum of
+ * quad_general, it is taken when
+ *
+ *     S <= 2^66   and   every |area| > tol a + 2^-64,
+ *
+ * the second being the general-position test with a floor added (it
+ * implies that test, so a failure of the fast test only sends the decision
+ * to the slow path, which makes it again exactly).  Why these bounds:
+ *
+ *  - Overflow.  Every |c| <= B = 2^67 (S itself may have rounded up to
+ *    2^66), the translated coordinates are <= D = 2B, the areas <= 8 D^2,
+ *    the k of quad_solve <= 32 D^6, its rows r <= 64 D^7, Hc <= 128 D^8
+ *    and the entries of H <= 160 D^9 < 2^621: nothing can overflow.
+ *  - Underflow.  A result that underflows is off by less than 2^-1074.
+ *    Carried to H through the later factors (two areas, a coordinate of
+ *    each side and the two translations) that is at most 2^10 D^8 2^-1074
+ *    per operation, below 2^-500 for all of them together.  The rounding
+ *    error bound of H is already at least eps |k0 det| >= eps (2^-64)^4 =
+ *    2^-309 (h22 sums r02 = k0 det, a product of four areas each above
+ *    2^-64): the underflows add less than 2^-190 of it.
+ *
+ * So on the fast path the result is that of the rescaled path up to a
+ * power of 2 and rounding, without the check of the result that it would
+ * otherwise need.  NaN or infinity anywhere in a quadruple poisons at
+ * least one of its areas (every area involves q0 and two of the others),
+ * a NaN area fails every comparison and an infinite coordinate fails the
+ * bound on S: so the finite check, which must decide the code of a
+ * failure, is needed only on the slow path.  The codes are those of
+ * checking first.
+ */
+#define P2_4PT_SUM_MAX 0x1p66
+#define P2_4PT_AREA_MIN 0x1p-64
+
 #if defined(__GNUC__) && !defined(P2_NO_VECTOR_EXT)
 /*
- * The fast path with the two quadruples side by side in the two lanes of
+ * The fast test with the two quadruples side by side in the two lanes of
  * a vector of doubles (the compilers' portable vector extension; SSE2 on
  * x86-64, NEON on arm64): the same operations as quad_frame and
  * quad_general, done for the source and the destination at once.
@@ -152,33 +179,53 @@ P2_COLD static int quad_rescaled(p2_mat3 *h, const double *src, const double *ds
 typedef double v2 __attribute__((vector_size(16)));
 typedef long long v2l __attribute__((vector_size(16)));
 
+P2_INLINE v2 v2_abs(v2 x)
+{
+    const v2l mask = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL};
+    return (v2)((v2l)x & mask);
+}
+
 P2_INLINE int quad_pair(quad *a, quad *b, const double *src, const double *dst, double tol)
 {
     v2 p0x = {src[0], dst[0]}, p0y = {src[1], dst[1]};
-    v2 x1 = (v2){src[2], dst[2]} - p0x, y1 = (v2){src[3], dst[3]} - p0y;
-    v2 x2 = (v2){src[4], dst[4]} - p0x, y2 = (v2){src[5], dst[5]} - p0y;
-    v2 x3 = (v2){src[6], dst[6]} - p0x, y3 = (v2){src[7], dst[7]} - p0y;
+    v2 c1x = {src[2], dst[2]}, c1y = {src[3], dst[3]};
+    v2 c2x = {src[4], dst[4]}, c2y = {src[5], dst[5]};
+    v2 c3x = {src[6], dst[6]}, c3y = {src[7], dst[7]};
+    v2 sum = ((v2_abs(p0x) + v2_abs(p0y)) + (v2_abs(c1x) + v2_abs(c1y)))
+           + ((v2_abs(c2x) + v2_abs(c2y)) + (v2_abs(c3x) + v2_abs(c3y)));
+    v2 x1 = c1x - p0x, y1 = c1y - p0y;
+    v2 x2 = c2x - p0x, y2 = c2y - p0y;
+    v2 x3 = c3x - p0x, y3 = c3y - p0y;
     v2 det = x1 * y2 - y1 * x2;
     v2 l0 = (x1 - x3) * (y2 - y3) - (y1 - y3) * (x2 - x3);
     v2 l1 = x3 * y2 - y3 * x2;
     v2 l2 = x1 * y3 - y1 * x3;
-    const v2l abs = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL};
-    v2 ad = (v2)((v2l)det & abs), a0 = (v2)((v2l)l0 & abs);
-    v2 a1 = (v2)((v2l)l1 & abs), a2 = (v2)((v2l)l2 & abs);
-    v2 lim = tol * ((ad + a0) + (a1 + a2));
-    v2l ok = (ad > lim) & (a0 > lim) & (a1 > lim) & (a2 > lim);
+    v2 ad = v2_abs(det), a0 = v2_abs(l0), a1 = v2_abs(l1), a2 = v2_abs(l2);
+    v2 lim = tol * ((ad + a0) + (a1 + a2)) + P2_4PT_AREA_MIN;
+    v2l ok = (ad > lim) & (a0 > lim) & (a1 > lim) & (a2 > lim) & (sum <= P2_4PT_SUM_MAX);
     a->x1 = x1[0], a->y1 = y1[0], a->x2 = x2[0], a->y2 = y2[0];
     b->x1 = x1[1], b->y1 = y1[1], b->x2 = x2[1], b->y2 = y2[1];
     a->det = det[0], a->l[0] = l0[0], a->l[1] = l1[0], a->l[2] = l2[0];
     b->det = det[1], b->l[0] = l0[1], b->l[1] = l1[1], b->l[2] = l2[1];
-    return ok[0] && ok[1];
+    return (ok[0] & ok[1]) != 0;
 }
 #else
+/* the same test, one quadruple at a time */
+P2_INLINE int quad_fast(const quad *f, const double *p, double tol)
+{
+    double s = 0.0;
+    for (int i = 0; i < 8; i++)
+        s += fabs(p[i]);
+    double a = fabs(f->det), b = fabs(f->l[0]), c = fabs(f->l[1]), d = fabs(f->l[2]);
+    double t = tol * ((a + b) + (c + d)) + P2_4PT_AREA_MIN;
+    return s <= P2_4PT_SUM_MAX && a > t && b > t && c > t && d > t;
+}
+
 P2_INLINE int quad_pair(quad *a, quad *b, const double *src, const double *dst, double tol)
 {
     quad_frame(a, src, 1.0);
     quad_frame(b, dst, 1.0);
-    return quad_general(a, tol) && quad_general(b, tol);
+    return quad_fast(a, src, tol) && quad_fast(b, dst, tol);
 }
 #endif
 
@@ -192,26 +239,16 @@ P2_COLD static int quad_retry(p2_mat3 *h, const double *src, const double *dst, 
     return rc;
 }
 
-P2_API int p2_homography_4pt(p2_mat3 *h, const double *src, const double *dst, double tol)
+__attribute__((optimize("no-tree-slp-vectorize"))) P2_API int p2_homography_4pt(p2_mat3 *h, const double *src, const double *dst, double tol)
 {
     P2_REQUIRE(h && src && dst);
     P2_REQUIRE_TOL(tol);
     quad a, b;
     if (!P2_LIKELY(quad_pair(&a, &b, src, dst, tol)))
         return quad_retry(h, src, dst, tol);
-    /* r stays a local whose address is never taken, so that it lives in
-     * registers and goes to *h in one set of stores */
-    p2_mat3 r;
-    quad_solve(&r, &a, &b, src, dst, 1.0, 1.0);
-    /* the entries are products of up to eight coordinates: far from unit
-     * scale they may overflow or underflow (then the sum of their squares
-     * is infinite, NaN or below the normal range): solve again, rescaled */
-    const double *e = &r.m[0][0];
-    double ss = ((e[0] * e[0] + e[1] * e[1]) + (e[2] * e[2] + e[3] * e[3]))
-              + ((e[4] * e[4] + e[5] * e[5]) + (e[6] * e[6] + e[7] * e[7])) + e[8] * e[8];
-    if (!P2_LIKELY(ss < INFINITY && ss > 1e-290))
-        return quad_retry(h, src, dst, tol);
-    *h = r;
+    /* nothing can fail from here: the solve writes h directly (after its
+     * last read of src and dst) */
+    quad_solve(h, &a, &b, src, dst, 1.0, 1.0);
     return P2_OK;
 }
 
