@@ -139,7 +139,9 @@ P2_COLD static int quad_rescaled(p2_mat3 *h, const double *src, const double *ds
  * S = |c_0| + ... + |c_7| its 8 coordinates and a the area sum of
  * quad_general, it is taken when
  *
- *     S <= 2^66   and   every |area| > tol a + 2^-64,
+ *     S <= 2^66   and   every |area| > tol a + 2^-64
+ *
+ * (the areas are the doubled ones, det X and l, as everywhere here),
  *
  * the second being the general-position test with a floor added (it
  * implies that test, so a failure of the fast test only sends the decision
@@ -229,6 +231,17 @@ P2_INLINE int quad_pair(quad *a, quad *b, const double *src, const double *dst, 
 }
 #endif
 
+/*
+ * GCC's superword vectoriser pairs the scalars of the solve into vectors
+ * at the cost of more shuffles than it saves (and of spills): off for the
+ * one function, which is 1.1 ns (7 %) faster for it.
+ */
+#if defined(__GNUC__) && !defined(__clang__)
+#  define P2_NO_SLP __attribute__((optimize("no-tree-slp-vectorize")))
+#else
+#  define P2_NO_SLP
+#endif
+
 /* the rescaled slow path, into h directly when it succeeds */
 P2_COLD static int quad_retry(p2_mat3 *h, const double *src, const double *dst, double tol)
 {
@@ -239,7 +252,7 @@ P2_COLD static int quad_retry(p2_mat3 *h, const double *src, const double *dst, 
     return rc;
 }
 
-__attribute__((optimize("no-tree-slp-vectorize"))) P2_API int p2_homography_4pt(p2_mat3 *h, const double *src, const double *dst, double tol)
+P2_NO_SLP P2_API int p2_homography_4pt(p2_mat3 *h, const double *src, const double *dst, double tol)
 {
     P2_REQUIRE(h && src && dst);
     P2_REQUIRE_TOL(tol);

@@ -187,6 +187,120 @@ static void test_4pt_extreme_scales(void)
     }
 }
 
+/*
+ * e, estimated from src scaled by ks and dst by kd (powers of 2), back to
+ * the frame of the unscaled data: diag(1/kd, 1/kd, 1) e diag(ks, ks, 1),
+ * first brought to a largest entry in [1/2, 1) by a power of 2 so that
+ * nothing overflows.  All exact.
+ */
+static void t_unscale(p2_mat3 *e, double ks, double kd)
+{
+    double m = 0;
+    for (int k = 0; k < 9; k++)
+        m = fmax(m, fabs(e->m[k / 3][k % 3]));
+    int x;
+    frexp(m, &x);
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            e->m[i][j] = ldexp(e->m[i][j], -x) * (i < 2 ? 1.0 / kd : 1.0) * (j < 2 ? ks : 1.0);
+}
+
+static void t_scaled(double *out, const double *p, double k)
+{
+    for (int i = 0; i < 8; i++)
+        out[i] = k * p[i];
+}
+
+/*
+ * The solve without rescaling is taken when each quadruple's 8 coordinates
+ * sum to at most 2^66 in magnitude and every triangle area is above
+ * tol (sum of the areas) + 2^-64; otherwise the rescaled path.  Scaling
+ * the data by powers of 2 across those edges, on either side, must give
+ * the same H (up to the scaling, undone exactly) and the same codes.
+ * The unit square has coordinate sum 4 and its four areas are 1: scaled by
+ * 2^64 it sits exactly on the first edge (sum 2^66, fast path), by 2^65
+ * beyond it (sum 2^67); scaled by 2^-31 its areas are 2^-62, above the
+ * floor (fast path), by 2^-32 they are 2^-64, on the floor (refused by the
+ * strict test: rescaled path).  The data are small integers and the
+ * scalings exact, so every path computes H = [2 0 0; 0 2 0; 1 0 1] to
+ * within rounding of a few operations: 1e-15.
+ */
+static void test_4pt_range_edges(void)
+{
+    const double sq[8] = {0, 0, 1, 0, 1, 1, 0, 1};
+    const double img[8] = {0, 0, 1, 0, 1, 1, 0, 2};
+    const double col[8] = {0, 0, 1, 0, 2, 0, 0, 1};
+    const p2_mat3 h = {{{2, 0, 0}, {0, 2, 0}, {1, 0, 1}}};
+    const p2_mat3 hinv = t_inverse(&h);
+    const double ks[] = {0x1p64, 0x1p65, 0x1p-31, 0x1p-32};
+    const double tols[] = {0.0, TOL_RANK};
+    for (size_t k = 0; k < sizeof ks / sizeof ks[0]; k++)
+        for (size_t t = 0; t < 2; t++) {
+            double s[8], bad[8];
+            p2_mat3 e, keep;
+            t_scaled(s, sq, ks[k]);
+            /* the source side at the edge */
+            CU_ASSERT_EQUAL_FATAL(p2_homography_4pt(&e, s, img, tols[t]), P2_OK);
+            CU_ASSERT(t_finite_nonzero(&e));
+            t_unscale(&e, ks[k], 1.0);
+            CU_ASSERT(T_PROJ_DIST_MAT3(&e, &h) < 1e-15);
+            /* the destination side at the edge */
+            CU_ASSERT_EQUAL_FATAL(p2_homography_4pt(&e, img, s, tols[t]), P2_OK);
+            CU_ASSERT(t_finite_nonzero(&e));
+            t_unscale(&e, 1.0, ks[k]);
+            CU_ASSERT(T_PROJ_DIST_MAT3(&e, &hinv) < 1e-15);
+            /* both sides at the edge */
+            CU_ASSERT_EQUAL_FATAL(p2_homography_4pt(&e, s, s, tols[t]), P2_OK);
+            t_unscale(&e, ks[k], ks[k]);
+            const p2_mat3 eye = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+            CU_ASSERT(T_PROJ_DIST_MAT3(&e, &eye) < 1e-15);
+            /* the codes: collinear, NaN and infinity at the same scales */
+            memset(&e, 0x33, sizeof e);
+            keep = e;
+            t_scaled(bad, col, ks[k]);
+            T_STATUS(p2_homography_4pt(&e, bad, s, tols[t]), P2_EDEGENERATE);
+            T_STATUS(p2_homography_4pt(&e, s, bad, tols[t]), P2_EDEGENERATE);
+            for (int i = 0; i < 8; i++) {
+                memcpy(bad, s, sizeof bad);
+                bad[i] = i % 2 ? NAN : INFINITY;
+                T_STATUS(p2_homography_4pt(&e, bad, s, tols[t]), P2_ENONFINITE);
+                T_STATUS(p2_homography_4pt(&e, s, bad, tols[t]), P2_ENONFINITE);
+                /* a collinear quadruple with a NaN: the NaN decides */
+                t_scaled(bad, col, ks[k]);
+                bad[i] = NAN;
+                T_STATUS(p2_homography_4pt(&e, bad, s, tols[t]), P2_ENONFINITE);
+                T_STATUS(p2_homography_4pt(&e, s, bad, tols[t]), P2_ENONFINITE);
+            }
+            T_UNTOUCHED(&e, &keep);
+        }
+}
+
+/*
+ * Random problems (source in [-1, 1]^2) with each side scaled by its own
+ * power of 2 from 2^-80 to 2^80: the sweep crosses both edges of the
+ * unrescaled path on each side, and every combination must recover H.
+ * The scalings are exact, so the bound is that of test_4pt_exact.
+ */
+static void test_4pt_scale_sweep(void)
+{
+    t_rng r = {112};
+    for (int trial = 0; trial < 8; trial++) {
+        p2_mat3 h, e;
+        double src[8], dst[8], ss[8], sd[8];
+        t_problem(&r, &h, 4, src, dst);
+        for (int es = -80; es <= 80; es += 4)
+            for (int ed = -80; ed <= 80; ed += 4) {
+                double ks = ldexp(1.0, es + trial % 4), kd = ldexp(1.0, ed - trial % 4);
+                t_scaled(ss, src, ks);
+                t_scaled(sd, dst, kd);
+                CU_ASSERT_EQUAL_FATAL(p2_homography_4pt(&e, ss, sd, TOL_RANK), P2_OK);
+                CU_ASSERT(t_finite_nonzero(&e));
+                t_unscale(&e, ks, kd);
+                CU_ASSERT(T_PROJ_DIST_MAT3(&e, &h) < TOL_EXACT);
+            }
+    }
+}
+
 /* Example 2.12's configuration: a unit square onto a quadrilateral */
 static void test_4pt_vector(void)
 {
@@ -592,6 +706,8 @@ static CU_TestInfo tests[] = {
     {"4-point: exact recovery, swap gives the inverse", test_4pt_exact},
     {"4-point: exact vectors", test_4pt_vector},
     {"4-point: coordinates at 1e-150 .. 1e150", test_4pt_extreme_scales},
+    {"4-point: the edges of the unrescaled path, both sides", test_4pt_range_edges},
+    {"4-point: each side scaled from 2^-80 to 2^80", test_4pt_scale_sweep},
     {"4-point: collinear and coincident points", test_4pt_degenerate},
     {"4-point: NULL, NaN, Inf, bad tolerance", test_4pt_bad_input},
     {"DLT: exact for n = 4, 8, 64, 1024; = 4-point; swap = inverse", test_dlt_exact},
