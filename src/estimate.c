@@ -177,7 +177,7 @@ P2_COLD static int quad_rescaled(p2_mat3 *h, const double *src, const double *ds
  * The fast test with the two quadruples side by side in the two lanes of
  * a vector of doubles (the compilers' portable vector extension; SSE2 on
  * x86-64, NEON on arm64): the same operations as quad_frame and
- * quad_general, done for the source and the destination at once.
+ * quad_fast below, done for the source and the destination at once.
  */
 typedef double v2 __attribute__((vector_size(16)));
 typedef long long v2l __attribute__((vector_size(16)));
