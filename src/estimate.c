@@ -97,12 +97,12 @@ P2_INLINE void quad_solve(p2_mat3 *h, const quad *a, const quad *b, const double
     h->m[2][0] = kd * c20, h->m[2][1] = kd * c21, h->m[2][2] = kd * c22;
 }
 
-/* The largest |p_i - p_0| coordinate, as a power of 2, and its inverse */
-static double quad_scale(const double *p)
+/* 1 / the largest |p_i - p_0| along one axis (0: x, 1: y), as a power of 2 */
+static double quad_scale(const double *p, int axis)
 {
     double m = 0.0;
-    for (int i = 2; i < 8; i++) {
-        double d = fabs(p[i] - p[i % 2]);
+    for (int i = 2 + axis; i < 8; i += 2) {
+        double d = fabs(p[i] - p[axis]);
         m = d > m ? d : m;
     }
     int e;
@@ -119,20 +119,54 @@ static double quad_scale(const double *p)
 #  define P2_LIKELY(x) (x)
 #endif
 
-/* the slow path: the translated quadruples scaled by powers of 2 (exact) */
+/*
+ * The slow path: each quadruple translated to q0 and scaled along x and y
+ * separately by powers of 2 (exact), so that it spans about [-1, 1] on
+ * both axes whatever its size and its shape (a rectangle 1e-200 thin
+ * included), solved there, and undone:  H = Sd^-1 Hc Ss, with
+ * Ss = [kx 0 -kx p0x; 0 ky -ky p0y; 0 0 1] and Sd likewise.  The test of
+ * general position is a ratio of areas, invariant under these affinities.
+ * An H whose entries leave the range of double is P2_EDEGENERATE.
+ */
 P2_COLD static int quad_rescaled(p2_mat3 *h, const double *src, const double *dst, double tol)
 {
     if (!p2__all_finite(src, 8) || !p2__all_finite(dst, 8))
         return P2_ENONFINITE;
+    const double *pts[2] = {src, dst};
+    double k[2][2], q[2][8];
+    for (int side = 0; side < 2; side++) {
+        const double *p = pts[side];
+        k[side][0] = quad_scale(p, 0);
+        k[side][1] = quad_scale(p, 1);
+        for (int i = 0; i < 8; i++)
+            q[side][i] = k[side][i % 2] * (p[i] - p[i % 2]);
+    }
     quad a, b;
-    double ks = quad_scale(src), kd = quad_scale(dst);
-    quad_frame(&a, src, ks);
-    quad_frame(&b, dst, kd);
+    quad_frame(&a, q[0], 1.0);
+    quad_frame(&b, q[1], 1.0);
     if (!quad_general(&a, tol) || !quad_general(&b, tol))
         return P2_EDEGENERATE;
-    quad_solve(h, &a, &b, src, dst, ks, kd);
+    p2_mat3 hc;
+    quad_solve(&hc, &a, &b, q[0], q[1], 1.0, 1.0);
+    const double ks[2] = {k[0][0], k[0][1]}, kd[2] = {k[1][0], k[1][1]};
+    /* Hc Ss: column j < 2 scaled by ks[j]; column 2 = Hc (-ks p0, 1) */
+    p2_mat3 r;
+    for (int i = 0; i < 3; i++) {
+        r.m[i][0] = hc.m[i][0] * ks[0];
+        r.m[i][1] = hc.m[i][1] * ks[1];
+        r.m[i][2] = hc.m[i][2] - r.m[i][0] * src[0] - r.m[i][1] * src[1];
+    }
+    /* Sd^-1 (Hc Ss): row i < 2 = row i / kd[i] + p0'_i row 2 */
+    for (int i = 0; i < 2; i++)
+        for (int j = 0; j < 3; j++)
+            r.m[i][j] = r.m[i][j] / kd[i] + dst[i] * r.m[2][j];
+    double big = p2__max_abs9(&r);
+    if (!(big > 0.0) || !p2__all_finite(&r.m[0][0], 9))
+        return P2_EDEGENERATE;
+    *h = r;
     return P2_OK;
 }
+
 
 /*
  * The fast path: the solve without rescaling, when the data are in a range

@@ -316,6 +316,29 @@ static void test_4pt_vector(void)
     CU_ASSERT(T_PROJ_DIST_MAT3(&e, &h) < 1e-15);
 }
 
+/* a rectangle 1e-200 thin onto the unit square and back: the slow path
+ * scales x and y separately, so the areas do not underflow to a zero H */
+static void test_4pt_thin_rectangle(void)
+{
+    const double thin[8] = {0, 0, 1, 0, 1, 1e-200, 0, 1e-200};
+    const double square[8] = {0, 0, 1, 0, 1, 1, 0, 1};
+    const double tols[2] = {0.0, 1e-10};
+    for (int t = 0; t < 2; t++)
+        for (int dir = 0; dir < 2; dir++) {
+            const double *src = dir ? square : thin, *dst = dir ? thin : square;
+            p2_mat3 h;
+            CU_ASSERT_EQUAL_FATAL(p2_homography_4pt(&h, src, dst, tols[t]), P2_OK);
+            for (int i = 0; i < 4; i++) {
+                p2_vec3 x = {{src[2 * i], src[2 * i + 1], 1}}, y;
+                CU_ASSERT_EQUAL_FATAL(p2_mat3_mul_vec(&y, &h, &x), P2_OK);
+                CU_ASSERT(y.v[2] != 0.0);
+                /* each coordinate to a few ulps of its own size */
+                CU_ASSERT(fabs(y.v[0] / y.v[2] - dst[2 * i]) <= 1e-15 * fmax(1.0, fabs(dst[2 * i])));
+                CU_ASSERT(fabs(y.v[1] / y.v[2] - dst[2 * i + 1]) <= 1e-14 * fabs(dst[2 * i + 1]) + 1e-300);
+            }
+        }
+}
+
 static void test_4pt_degenerate(void)
 {
     const double good[8] = {0, 0, 1, 0, 1, 1, 0, 1};
@@ -546,7 +569,13 @@ static void test_dlt_degenerate(void)
     t_rng r = {109};
     double src[2 * 12], dst[2 * 12];
     p2_mat3 h, e, keep;
-    p2_dlt_info info = {sizeof info, 7, 7, 7, 7}, ikeep = info;
+    /* compared bytewise below: the padding is zeroed too */
+    p2_dlt_info info, ikeep;
+    memset(&info, 0, sizeof info);
+    info.size = sizeof info;
+    info.sigma_min = info.sigma_next = info.sigma_max = 7;
+    info.rank = 7;
+    memcpy(&ikeep, &info, sizeof info);
     memset(&e, 0x33, sizeof e);
     keep = e;
     t_problem(&r, &h, 3, src, dst);
@@ -591,7 +620,13 @@ static void test_dlt_bad_input(void)
     memcpy(b_copy, b, sizeof b);
     memcpy(w_copy, w, sizeof w);
     p2_mat3 e, keep;
-    p2_dlt_info info = {sizeof info, 5, 5, 5, 5}, ikeep = info;
+    /* compared bytewise below: the padding is zeroed too */
+    p2_dlt_info info, ikeep;
+    memset(&info, 0, sizeof info);
+    info.size = sizeof info;
+    info.sigma_min = info.sigma_next = info.sigma_max = 5;
+    info.rank = 5;
+    memcpy(&ikeep, &info, sizeof info);
     memset(&e, 0x44, sizeof e);
     keep = e;
     T_STATUS(p2_homography_dlt(NULL, NULL, 4, a, b, NULL, 0.0), P2_EINVAL);
@@ -701,6 +736,7 @@ static void test_dlt_large(void)
 }
 
 static CU_TestInfo tests[] = {
+    {"4-point: a rectangle 1e-200 thin, both ways", test_4pt_thin_rectangle},
     {"Hartley conditioning, weighted, at scales 1e-6..1e8", test_normalize_points},
     {"conditioning: coincident points and bad input", test_normalize_points_bad},
     {"4-point: exact recovery, swap gives the inverse", test_4pt_exact},
