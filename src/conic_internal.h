@@ -7,9 +7,6 @@
 
 #include "internal.h"
 
-/* max(a, b) for numbers known not to be NaN, inlined (fmax is a call) */
-static inline double p2__max(double a, double b) { return a > b ? a : b; }
-
 /*
  * q = sym(c) / |sym(c)|_F, sym(c) = (c + c^T) / 2, the representative of a
  * conic every scale-invariant test of these files works on.  Returns 0 when

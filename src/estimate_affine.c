@@ -57,7 +57,7 @@ P2_API int p2_affine_fit(p2_mat3 *h, size_t n, const double *src, const double *
     p2__qr_flush(&q);
     double dmax = 0.0, dmin = INFINITY;
     for (int k = 0; k < 3; k++) {
-        dmax = fmax(dmax, fabs(q.r[k][k]));
+        dmax = p2__max(dmax, fabs(q.r[k][k]));
         dmin = fmin(dmin, fabs(q.r[k][k]));
     }
     if (!(dmin > tol * dmax) || dmin == 0.0)

@@ -29,12 +29,12 @@ static int is_zero(const double a[3])
 
 static int point_is_ideal(const double x[3], double tol)
 {
-    return fabs(x[2]) <= tol * fmax(fabs(x[0]), fabs(x[1]));
+    return fabs(x[2]) <= tol * p2__max(fabs(x[0]), fabs(x[1]));
 }
 
 static int line_is_at_infinity(const double l[3], double tol)
 {
-    return fmax(fabs(l[0]), fabs(l[1])) <= tol * fabs(l[2]);
+    return p2__max(fabs(l[0]), fabs(l[1])) <= tol * fabs(l[2]);
 }
 
 /* u = a / |a| for a non-zero, finite a */

@@ -64,26 +64,38 @@ static inline double p2__norm(const double *a, size_t n)
 
 static inline double p2__norm3(const double a[3]) { return p2__norm(a, 3); }
 
+/* The larger of two numbers neither of which is NaN: fmax without its
+ * libm call (GCC keeps fmax a call unless NaN semantics are given up). */
+static inline double p2__max(double a, double b) { return a > b ? a : b; }
+
 /* |x| of the largest entry of a 3x3 matrix (0 for the zero matrix). */
 static inline double p2__max_abs9(const p2_mat3 *a)
 {
+    const double *p = &a->m[0][0];
     double m = 0.0;
     for (int k = 0; k < 9; k++)
-        m = fmax(m, fabs(a->m[k / 3][k % 3]));
+        m = p2__max(m, fabs(p[k]));
     return m;
 }
 
-/* b = a / (its largest entry): every test below is scale-invariant, and
+/* b = a / (its largest |entry|): every test below is scale-invariant, and
  * working on b keeps squares and determinants clear of overflow.  Returns
- * 0 for the zero matrix. */
-static inline int p2__rescale(p2_mat3 *b, const p2_mat3 *a)
+ * that largest |entry|, 0 for the zero matrix (b is then not written). */
+static inline double p2__rescale(p2_mat3 *b, const p2_mat3 *a)
 {
     double m = p2__max_abs9(a);
     if (m == 0.0)
-        return 0;
-    for (int k = 0; k < 9; k++)
-        b->m[k / 3][k % 3] = a->m[k / 3][k % 3] / m;
-    return 1;
+        return 0.0;
+    const double *p = &a->m[0][0];
+    double *q = &b->m[0][0];
+    double k = 1.0 / m;
+    if (isfinite(k))
+        for (int i = 0; i < 9; i++)
+            q[i] = p[i] * k;
+    else /* a subnormal m */
+        for (int i = 0; i < 9; i++)
+            q[i] = p[i] / m;
+    return m;
 }
 
 static inline double p2__det3(const p2_mat3 *a)
@@ -94,17 +106,31 @@ static inline double p2__det3(const p2_mat3 *a)
          + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
 }
 
-static inline double p2__frob3(const p2_mat3 *a) { return p2__norm(&a->m[0][0], 9); }
+/* |a|_F of a rescaled matrix (entries in [-1, 1], one of them +-1): no
+ * overflow, and no underflow that matters */
+static inline double p2__frob3(const p2_mat3 *a)
+{
+    const double *p = &a->m[0][0];
+    double s = 0.0;
+    for (int i = 0; i < 9; i++)
+        s += p[i] * p[i];
+    return sqrt(s);
+}
 
 /*
  * The scale-invariant singularity test of p2_mat3_inverse(3):
  * r = 3^(3/2) |det a| / |a|_F^3 lies in [0, 1] and behaves like 1/cond(a).
  * a must already be rescaled.
  */
+static inline int p2__singular3_det(const p2_mat3 *a, double tol, double det)
+{
+    double n = p2__frob3(a);
+    return det == 0.0 || !(fabs(det) > tol * n * n * n / (3.0 * sqrt(3.0)));
+}
+
 static inline int p2__singular3(const p2_mat3 *a, double tol)
 {
-    double det = p2__det3(a), n = p2__frob3(a);
-    return det == 0.0 || !(fabs(det) > tol * n * n * n / (3.0 * sqrt(3.0)));
+    return p2__singular3_det(a, tol, p2__det3(a));
 }
 
 #endif /* P2_INTERNAL_H */

@@ -88,17 +88,28 @@ P2_API int p2_mat3_inverse(p2_mat3 *out, const p2_mat3 *a, double tol)
     /* rescaled first, so that neither the determinant nor the norms
      * overflow or underflow */
     p2_mat3 b;
-    if (!p2__rescale(&b, a) || p2__singular3(&b, tol))
+    double scale = p2__rescale(&b, a);
+    if (scale == 0.0)
         return P2_EDEGENERATE;
-    double scale = p2__max_abs9(a), det = p2__det3(&b);
+    double det = p2__det3(&b);
+    if (p2__singular3_det(&b, tol, det))
+        return P2_EDEGENERATE;
     p2_mat3 adj;
     adjugate(&adj, &b);
-    /* a^-1 = (b scale)^-1 = (adj(b) / det(b)) / scale; for a subnormal
-     * scale the inverse may exceed the range of a double */
+    /* a^-1 = (b scale)^-1 = adj(b) / (det(b) scale), by one reciprocal; for
+     * a subnormal scale 1/scale overflows, and the inverse itself may
+     * exceed the range of a double */
     p2_mat3 inv;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            M(&inv, i, j) = M(&adj, i, j) / det / scale;
+    double k = 1.0 / (det * scale);
+    if (isfinite(k)) {
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                M(&inv, i, j) = M(&adj, i, j) * k;
+    } else {
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                M(&inv, i, j) = M(&adj, i, j) / det / scale;
+    }
     if (!p2__all_finite(&inv.m[0][0], 9))
         return P2_EDEGENERATE;
     *out = inv;

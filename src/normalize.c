@@ -49,7 +49,7 @@ static double mean_distance_scaled(size_t n, const double *xy, const double *w,
     double big = 0.0, sw = 0.0, d = 0.0;
     for (size_t i = 0; i < n; i++)
         if (!w || w[i] != 0.0)
-            big = fmax(big, fmax(fabs(xy[2 * i] - mx), fabs(xy[2 * i + 1] - my)));
+            big = p2__max(big, p2__max(fabs(xy[2 * i] - mx), fabs(xy[2 * i + 1] - my)));
     if (!(big > 0.0) || !isfinite(big))
         return big;
     /* a subnormal big is brought up by 2^600 first (exact): 1/big overflows */
@@ -232,7 +232,7 @@ double p2__det_ratio(const p2_mat3 *a)
 {
     double scale = 0.0;
     for (int k = 0; k < 9; k++)
-        scale = fmax(scale, fabs(a->m[k / 3][k % 3]));
+        scale = p2__max(scale, fabs(a->m[k / 3][k % 3]));
     if (scale == 0.0)
         return 0.0;
     p2_mat3 b;

@@ -35,7 +35,7 @@ static int singular2(const p2_mat2 *h, double tol)
 {
     double mx = 0.0, b[4];
     for (int k = 0; k < 4; k++)
-        mx = fmax(mx, fabs(h->m[k / 2][k % 2]));
+        mx = p2__max(mx, fabs(h->m[k / 2][k % 2]));
     if (mx == 0.0)
         return 1;
     for (int k = 0; k < 4; k++)
