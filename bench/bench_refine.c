@@ -22,18 +22,18 @@ int main(void)
         if (!truth || !src || !dst)
             return 1;
         for (int c = P2_COST_NONE; c <= P2_COST_GOLD; c++) {
-            br_rng r = {1000 + n};
+            b_rng r = {1000 + n};
             p2_mat3 h = br_homography(&r), e;
             br_problem(&r, &h, n, truth, src, dst, sigma, c >= P2_COST_SAMPSON);
             p2_refine_info info = {sizeof info, 0, 0, 0, 0, 0};
             double best = INFINITY;
             int reps = n >= 100000 ? 3 : 20;
             for (int round = 0; round < reps; round++) {
-                double t0 = br_now();
+                double t0 = b_now();
                 if (p2_homography_estimate(&e, NULL, &info, n, src, dst, c, NULL, 1e-12, NULL, 0)
                     != P2_OK)
                     return 1;
-                best = fmin(best, br_now() - t0);
+                best = fmin(best, b_now() - t0);
             }
             printf("%8zu %-9s %12.1f %6d %14.4f\n", n, names[c], 1e6 * best, info.iterations,
                    br_error(&e, &h, n, truth));

@@ -32,7 +32,7 @@ int main()
     std::vector<double> truth(2 * n * problems), src(2 * n * problems), dst(2 * n * problems);
     std::vector<std::vector<cv::Point2d>> cs(problems), cd(problems);
     std::vector<p2_mat3> hs(problems);
-    br_rng r = {77};
+    b_rng r = {77};
     for (int k = 0; k < problems; k++) {
         hs[k] = br_homography(&r);
         br_problem(&r, &hs[k], n, &truth[2 * n * k], &src[2 * n * k], &dst[2 * n * k], sigma, 0);
@@ -47,16 +47,16 @@ int main()
     const char *names[] = {"p2_homography_dlt (no refinement)", "p2 DLT + transfer refinement"};
     double t_cv = INFINITY, e_cv = 0, t_p2[2] = {INFINITY, INFINITY}, e_p2[2] = {0, 0};
     for (int round = 0; round < rounds; round++) {
-        double t0 = br_now(), e = 0;
+        double t0 = b_now(), e = 0;
         for (int k = 0; k < problems; k++) {
             cv::Mat m = cv::findHomography(cs[k], cd[k], 0);
             p2_mat3 h = from_cv(m);
             e += br_error(&h, &hs[k], n, &truth[2 * n * k]);
         }
-        t_cv = std::fmin(t_cv, (br_now() - t0) / problems);
+        t_cv = std::fmin(t_cv, (b_now() - t0) / problems);
         e_cv = e / problems;
         for (int c = 0; c < 2; c++) {
-            t0 = br_now();
+            t0 = b_now();
             e = 0;
             for (int k = 0; k < problems; k++) {
                 p2_mat3 h;
@@ -65,7 +65,7 @@ int main()
                     return 1;
                 e += br_error(&h, &hs[k], n, &truth[2 * n * k]);
             }
-            t_p2[c] = std::fmin(t_p2[c], (br_now() - t0) / problems);
+            t_p2[c] = std::fmin(t_p2[c], (b_now() - t0) / problems);
             e_p2[c] = e / problems;
         }
     }

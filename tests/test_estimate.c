@@ -59,13 +59,6 @@ static int t_finite_nonzero(const p2_mat3 *e)
     return s > 0;
 }
 
-static p2_mat3 t_inverse(const p2_mat3 *h)
-{
-    p2_mat3 inv;
-    CU_ASSERT_EQUAL_FATAL(p2_mat3_inverse(&inv, h, 1e-12), P2_OK);
-    return inv;
-}
-
 /* ---- conditioning --------------------------------------------------- */
 
 static void test_normalize_points(void)

@@ -44,13 +44,6 @@ static void t_lines(t_rng *r, const p2_mat3 *h, size_t n, double *src, double *d
     }
 }
 
-static p2_mat3 t_inverse(const p2_mat3 *h)
-{
-    p2_mat3 inv;
-    CU_ASSERT_EQUAL_FATAL(p2_mat3_inverse(&inv, h, 1e-12), P2_OK);
-    return inv;
-}
-
 /* ---- lines and mixed ------------------------------------------------ */
 
 static void test_lines_exact(void)

@@ -98,6 +98,14 @@ static inline double t_proj_dist(const double *a, const double *b, int n)
 #define T_PROJ_DIST_MAT3(a, b) t_proj_dist(&(a)->m[0][0], &(b)->m[0][0], 9)
 #define T_PROJ_DIST_VEC3(a, b) t_proj_dist((a)->v, (b)->v, 3)
 
+/* H^-1 of a test homography known to be invertible */
+static inline p2_mat3 t_inverse(const p2_mat3 *h)
+{
+    p2_mat3 inv;
+    CU_ASSERT_EQUAL_FATAL(p2_mat3_inverse(&inv, h, 1e-12), P2_OK);
+    return inv;
+}
+
 /* assert an exact status code */
 #define T_STATUS(expr, code) CU_ASSERT_EQUAL((expr), (code))
 
