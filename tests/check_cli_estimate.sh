@@ -61,7 +61,7 @@ END
 printf '0 0 1 0\n1 0 3 0\n0 1 1 two\n' >"$tmp/bad.txt"
 run "$p2geom" estimate "$tmp/bad.txt"
 [ "$rc" -eq 2 ] || fail "bad line: exit $rc, not 2"
-grep -q "bad.txt:3: expected 4 numbers" "$tmp/err" || fail "bad line: message $(cat "$tmp/err")"
+grep -q "bad.txt:3: 'two' is not a finite number" "$tmp/err" || fail "bad line: message $(cat "$tmp/err")"
 printf '0 0 1 0 7\n' | { "$p2geom" estimate >/dev/null 2>"$tmp/err"; echo $? >"$tmp/rc"; }
 [ "$(cat "$tmp/rc")" -eq 2 ] || fail "five numbers: exit $(cat "$tmp/rc")"
 grep -q "<stdin>:1:" "$tmp/err" || fail "five numbers: message $(cat "$tmp/err")"

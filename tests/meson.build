@@ -89,6 +89,14 @@ test('cli-estimate', sh,
   depends : p2geom_cli,
   suite : 'cli')
 
+# --help, --version, --json, the number grammar and checked writes of every
+# subcommand in tools/commands.def
+test('cli-common', sh,
+  args : [files('check_cli_common.sh'), p2geom_cli.full_path(),
+          meson.project_source_root()],
+  depends : p2geom_cli,
+  suite : 'cli')
+
 abidiff = find_program('abidiff', required : false)
 test('abi-baseline', sh,
   args : [files('check_abi.sh'), meson.project_source_root(),

@@ -1,18 +1,30 @@
-/* p2geom classify [--tol T] [h11 h12 ... h33] */
+/* p2geom classify [--tol T] [--json] [h11 h12 ... h33] */
 #include "cli_homography.h"
 
 int cmd_classify(int argc, char **argv)
 {
     double tol = 1e-9;
-    int i = 1, r;
-    while (i < argc && (r = cli_tol(&tol, &i, argc, argv)) != 0)
-        if (r < 0)
-            return CLI_USAGE;
+    int json = 0, n;
+    char **operands;
+    const struct cli_option opts[] = {
+        CLI_NUMBER("--tol", &tol, "T", "relative tolerance (default 1e-9)"),
+        CLI_JSON(&json),
+    };
+    const struct cli_spec spec = CLI_SPEC("classify", "[h11 h12 h13 h21 h22 h23 h31 h32 h33]",
+        "Print the smallest group of table 2.1 that contains H (p2_classify(3)): its\n"
+        "class, degrees of freedom, orientation and the invariants it preserves.\n"
+        "H is nine numbers, row by row, given as arguments or on stdin.",
+        opts, 0, -1);
+    int rc = cli_parse(&spec, argc, argv, &operands, &n);
+    if (rc != CLI_CONTINUE)
+        return rc;
     p2_mat3 h;
-    if (!cli_read_mat3(&h, argc, argv, i)) {
-        fprintf(stderr, "usage: p2geom classify [--tol T] [h11 h12 h13 h21 ... h33]\n");
+    if (!cli_read_mat3(&h, n, operands, "classify"))
         return CLI_USAGE;
-    }
-    int rc = cli_print_class(&h, tol);
-    return rc == P2_OK ? CLI_OK : cli_fail("classify", rc);
+    rc = cli_print_class(&h, tol, json);
+    if (rc != P2_OK)
+        return cli_fail("classify", rc);
+    if (json)
+        printf("}\n");
+    return CLI_OK;
 }

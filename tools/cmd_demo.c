@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "cli_args.h"
 
 #define N_DEMO 48     /* an 8 x 6 grid over a 640 x 480 image */
 #define SIGMA 0.5     /* pixels, in both images */
@@ -32,11 +33,16 @@ static void apply(double out[2], const p2_mat3 *h, const double x[2])
     out[1] = (h->m[1][0] * x[0] + h->m[1][1] * x[1] + h->m[1][2]) / w;
 }
 
-static void print_h(const char *title, const p2_mat3 *h)
+static void print_h(const char *title, const p2_mat3 *h, int json)
 {
     p2_mat3 v;
     if (p2_mat3_normalize_h33(&v, h, 1e-12) != P2_OK)
         v = *h;
+    if (json) {
+        printf("\"%s\": ", title);
+        cli_json_mat3(&v);
+        return;
+    }
     printf("%s (h33 = 1)\n", title);
     for (int i = 0; i < 3; i++)
         printf("  %14.8g %14.8g %14.8g\n", v.m[i][0], v.m[i][1], v.m[i][2]);
@@ -44,11 +50,18 @@ static void print_h(const char *title, const p2_mat3 *h)
 
 int cmd_demo(int argc, char **argv)
 {
-    (void)argv;
-    if (argc != 1) {
-        fprintf(stderr, "usage: p2geom demo\n");
-        return CLI_USAGE;
-    }
+    int json = 0, n;
+    char **operands;
+    const struct cli_option opts[] = {CLI_JSON(&json)};
+    const struct cli_spec spec = CLI_SPEC("demo", "",
+        "Estimate a homography on a built-in example: 48 correspondences on a grid\n"
+        "over 640 x 480 pixels with Gaussian noise of 0.5 pixel in both images; print\n"
+        "the true H, then for each refinement its RMS residual and its error to the\n"
+        "truth, then the estimated H of the gold standard.",
+        opts, 0, 0);
+    int status = cli_parse(&spec, argc, argv, &operands, &n);
+    if (status != CLI_CONTINUE)
+        return status;
     /* a plane seen obliquely: a projective map of the 640 x 480 image */
     const p2_mat3 truth = {{{0.9, 0.05, 30.0}, {-0.04, 1.1, 20.0}, {2e-4, -1e-4, 1.0}}};
     double clean[2 * N_DEMO], src[2 * N_DEMO], dst[2 * N_DEMO], shat[2 * N_DEMO];
@@ -62,11 +75,17 @@ int cmd_demo(int argc, char **argv)
         dst[2 * i] += SIGMA * normal(&seed);
         dst[2 * i + 1] += SIGMA * normal(&seed);
     }
-    printf("%d correspondences x <-> x' = H x on a grid over 640 x 480 pixels,\n"
-           "Gaussian noise of %g pixel in both images\n\n", N_DEMO, SIGMA);
-    print_h("true H", &truth);
-    printf("\n%-9s %14s %12s   %s\n", "refine", "RMS residual", "metric",
-           "error to the truth, RMS |H x - H_true x| (pixels)");
+    if (json) {
+        printf("{\"points\": %d, \"sigma\": %g, ", N_DEMO, SIGMA);
+        print_h("truth", &truth, 1);
+        printf(", \"runs\": [");
+    } else {
+        printf("%d correspondences x <-> x' = H x on a grid over 640 x 480 pixels,\n"
+               "Gaussian noise of %g pixel in both images\n\n", N_DEMO, SIGMA);
+        print_h("true H", &truth, 0);
+        printf("\n%-9s %14s %12s   %s\n", "refine", "RMS residual", "metric",
+               "error to the truth, RMS |H x - H_true x| (pixels)");
+    }
     static const char *const names[] = {"none", "transfer", "sampson", "gold"};
     static const int metrics[] = {P2_METRIC_TRANSFER, P2_METRIC_TRANSFER, P2_METRIC_SAMPSON,
                                   P2_METRIC_REPROJECTION};
@@ -88,12 +107,23 @@ int cmd_demo(int argc, char **argv)
             apply(b, &truth, clean + 2 * i);
             err += (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]);
         }
-        printf("%-9s %14.6f %12s   %.6f\n", names[c], rms, metric_names[c],
-               sqrt(err / N_DEMO));
+        if (json)
+            printf("%s{\"refine\": \"%s\", \"metric\": \"%s\", \"rms\": %.17g, "
+                   "\"error\": %.17g}", c ? ", " : "", names[c], metric_names[c], rms,
+                   sqrt(err / N_DEMO));
+        else
+            printf("%-9s %14.6f %12s   %.6f\n", names[c], rms, metric_names[c],
+                   sqrt(err / N_DEMO));
         if (c == P2_COST_GOLD)
             best = h;
     }
-    printf("\n");
-    print_h("estimated H (gold standard)", &best);
+    if (json) {
+        printf("], ");
+        print_h("estimated", &best, 1);
+        printf("}\n");
+    } else {
+        printf("\n");
+        print_h("estimated H (gold standard)", &best, 0);
+    }
     return CLI_OK;
 }

@@ -1,36 +1,22 @@
 /* p2geom estimate [--model M] [--refine R] [--residuals] [--json] [FILE] */
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
+#include "cli_args.h"
 #include "readpts.h"
 
 #define TOL 1e-12
 
-static const char *const models[] = {"homography", "affine", "similarity", "euclidean"};
-static const char *const refines[] = {"none", "transfer", "sampson", "gold"};
+static const char *const models[] = {"homography", "affine", "similarity", "euclidean", NULL};
+static const char *const refines[] = {"none", "transfer", "sampson", "gold", NULL};
 /* the metric each refinement minimises, and its name */
 static const int metric_of[] = {P2_METRIC_TRANSFER, P2_METRIC_TRANSFER, P2_METRIC_SAMPSON,
                                 P2_METRIC_REPROJECTION};
 static const char *const metric_names[] = {"algebraic", "transfer", "symmetric", "sampson",
                                            "reprojection"};
-
-static int usage(void)
-{
-    fprintf(stderr, "usage: p2geom estimate [--model homography|affine|similarity|euclidean]\n"
-                    "         [--refine none|transfer|sampson|gold] [--residuals] [--json]"
-                    " [FILE]\n");
-    return CLI_USAGE;
-}
-
-static int lookup(const char *const *names, int count, const char *s)
-{
-    for (int i = 0; i < count; i++)
-        if (strcmp(names[i], s) == 0)
-            return i;
-    return -1;
-}
 
 /* The h33 = 1 view when h33 is not zero to rounding, else |H|_F = 1. */
 static p2_mat3 view(const p2_mat3 *h)
@@ -110,27 +96,24 @@ static void print_json(const struct fit *f, int model, int refine, size_t n, int
 
 int cmd_estimate(int argc, char **argv)
 {
-    int model = 0, refine = -1, residuals = 0, json = 0;
-    const char *path = NULL;
-    for (int i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--model") == 0 && i + 1 < argc) {
-            if ((model = lookup(models, 4, argv[++i])) < 0)
-                return usage();
-        } else if (strcmp(argv[i], "--refine") == 0 && i + 1 < argc) {
-            if ((refine = lookup(refines, 4, argv[++i])) < 0)
-                return usage();
-        } else if (strcmp(argv[i], "--residuals") == 0) {
-            residuals = 1;
-        } else if (strcmp(argv[i], "--json") == 0) {
-            json = 1;
-        } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
-            return usage();
-        } else if (!path) {
-            path = argv[i];
-        } else {
-            return usage();
-        }
-    }
+    int model = 0, refine = -1, residuals = 0, json = 0, n_operands;
+    char **operands;
+    const struct cli_option opts[] = {
+        CLI_CHOICE("--model", &model, models, "the group to fit (default homography)"),
+        CLI_CHOICE("--refine", &refine, refines,
+                   "the cost a homography is refined in (default sampson)"),
+        CLI_FLAG("--residuals", &residuals, "print each correspondence's residual"),
+        CLI_JSON(&json),
+    };
+    const struct cli_spec spec = CLI_SPEC("estimate", "[FILE]",
+        "Estimate x' = H x from correspondences, one 'x y x' y'' a line, read from\n"
+        "FILE or stdin; print H (h33 = 1), the RMS residual in the metric of the\n"
+        "refinement, and with --residuals each point's.",
+        opts, 0, 1);
+    int status = cli_parse(&spec, argc, argv, &operands, &n_operands);
+    if (status != CLI_CONTINUE)
+        return status;
+    const char *path = n_operands ? operands[0] : NULL;
     /* the subgroups' least-squares fits are not refined */
     if (refine < 0)
         refine = model == 0 ? P2_COST_SAMPSON : P2_COST_NONE;
@@ -143,14 +126,14 @@ int cmd_estimate(int argc, char **argv)
     const char *name = "<stdin>";
     if (path && strcmp(path, "-") != 0) {
         if (!(f = fopen(path, "r"))) {
-            fprintf(stderr, "p2geom estimate: cannot open %s\n", path);
+            fprintf(stderr, "p2geom estimate: cannot open %s: %s\n", path, strerror(errno));
             return CLI_USAGE;
         }
         name = path;
     }
     double *rows = NULL;
     size_t n = 0;
-    int status = read_rows(&rows, &n, f, 4, "estimate", name);
+    status = read_rows(&rows, &n, f, 4, "estimate", name);
     if (f != stdin)
         fclose(f);
     if (status != CLI_OK)

@@ -29,10 +29,11 @@ static void usage(FILE *f)
     fprintf(f, "usage: p2geom COMMAND [ARGS]\n\ncommands:\n");
     for (size_t i = 0; i < N_COMMANDS; i++)
         fprintf(f, "  %-10s %s\n", commands[i].name, commands[i].summary);
-    fprintf(f, "\nSee p2geom(1).\n");
+    fprintf(f, "\nEvery command takes --help and --json; p2geom --version prints the version.\n"
+               "See p2geom(1).\n");
 }
 
-int main(int argc, char **argv)
+static int run(int argc, char **argv)
 {
     if (argc < 2) {
         usage(stderr);
@@ -43,10 +44,20 @@ int main(int argc, char **argv)
         usage(stdout);
         return CLI_OK;
     }
+    if (strcmp(argv[1], "--version") == 0 || strcmp(argv[1], "-V") == 0) {
+        printf("p2geom %s\n", p2_version());
+        return CLI_OK;
+    }
     for (size_t i = 0; i < N_COMMANDS; i++)
         if (strcmp(argv[1], commands[i].name) == 0)
             return commands[i].run(argc - 1, argv + 1);
-    fprintf(stderr, "p2geom: unknown command '%s'\n", argv[1]);
+    fprintf(stderr, "p2geom: unknown %s '%s'\n", argv[1][0] == '-' ? "option" : "command",
+            argv[1]);
     usage(stderr);
     return CLI_USAGE;
+}
+
+int main(int argc, char **argv)
+{
+    return cli_close_stdout(run(argc, argv));
 }

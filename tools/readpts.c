@@ -1,91 +1,196 @@
-/* readpts.c — reading tables of numbers for p2geom(1). */
+/* readpts.c — the number grammar of p2geom(1) and its readers (readpts.h). */
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include "cli.h"
 #include "readpts.h"
 
-int parse_number(double *x, const char *s)
+#define SEPARATORS " \t,\r\n\v\f"
+#define FIELD_MAX 512 /* longer than any double needs */
+
+int cli_number(double *x, const char *s)
 {
+    const char *p = s + (*s == '+' || *s == '-');
+    /* strtod's nan and inf are refused here, not by the library: the same
+     * answer on every subcommand; so is its leading white space */
+    if (*s == '\0' || strchr(SEPARATORS, *s) || strncasecmp(p, "nan", 3) == 0 ||
+        strncasecmp(p, "inf", 3) == 0)
+        return -1;
     char *end;
     errno = 0;
     double v = strtod(s, &end);
-    if (end == s || *end != '\0' || errno == ERANGE || !isfinite(v))
+    if (end == s || *end != '\0')
         return -1;
+    /* ERANGE is an overflow (HUGE_VAL) or an underflow, whose rounded
+     * result, subnormal or zero, is the double nearest the text */
+    if (!isfinite(v))
+        return -2;
     *x = v;
     return 0;
 }
 
-/* Split one line into at most cols numbers; returns the count found, or
- * -1 when a field is not a number or there are too many. */
-static long parse_line(double *out, char *line, size_t cols)
+int parse_number(double *x, const char *s)
 {
-    char *hash = strchr(line, '#');
-    if (hash)
-        *hash = '\0';
-    size_t k = 0;
-    char *p = line;
+    return cli_number(x, s);
+}
+
+/* What went wrong in a field, for the messages. */
+struct field_error {
+    char field[64]; /* its start, cut to fit */
+    int why;        /* -1 not a number, -2 out of range, -3 too many fields */
+};
+
+/* Parse the fields of text (up to '#' when comments) into out[*k..max-1].
+ * 0, or a negative why with err filled. */
+static int parse_fields(double *out, size_t max, size_t *k, const char *text, int comments,
+                        struct field_error *err)
+{
+    const char *p = text;
     for (;;) {
-        while (*p == ' ' || *p == '\t' || *p == ',' || *p == '\r' || *p == '\n')
-            p++;
-        if (*p == '\0')
-            break;
-        char *end;
-        errno = 0;
-        double v = strtod(p, &end);
-        if (end == p || errno == ERANGE || !isfinite(v) || k == cols)
-            return -1;
-        if (*end != '\0' && strchr(" \t,\r\n", *end) == NULL)
-            return -1;
-        out[k++] = v;
-        p = end;
+        p += strspn(p, SEPARATORS);
+        if (*p == '\0' || (comments && *p == '#'))
+            return 0;
+        size_t len = strcspn(p, comments ? SEPARATORS "#" : SEPARATORS);
+        char buf[FIELD_MAX];
+        int why = -1;
+        if (len < sizeof buf) {
+            memcpy(buf, p, len);
+            buf[len] = '\0';
+            why = *k == max ? -3 : cli_number(&out[*k], buf);
+        }
+        if (why != 0) {
+            snprintf(err->field, sizeof err->field, "%.*s%s", len < 48 ? (int)len : 48, p,
+                     len < 48 ? "" : "...");
+            err->why = why;
+            return why;
+        }
+        ++*k;
+        p += len;
     }
-    return (long)k;
+}
+
+static void report(const char *cmd, const char *name, size_t lineno, size_t cols,
+                   const struct field_error *err)
+{
+    fprintf(stderr, "p2geom %s: %s:%zu: ", cmd, name, lineno);
+    if (err->why == -3)
+        fprintf(stderr, "more than %zu numbers (at '%s')\n", cols, err->field);
+    else
+        fprintf(stderr, "'%s' is %s\n", err->field,
+                err->why == -2 ? "out of the range of a double" : "not a finite number");
 }
 
 int read_rows(double **rows, size_t *n, FILE *f, size_t cols, const char *cmd,
               const char *name)
 {
-    size_t cap = 64, count = 0, lineno = 0, len = 0;
+    size_t cap = 64, count = 0, lineno = 0, len = 0, headers = 0;
     double *buf = malloc(cap * cols * sizeof *buf);
     char *line = NULL;
+    ssize_t got;
+    int status = CLI_OK;
     if (!buf)
         return CLI_FAIL;
-    while (getline(&line, &len, f) != -1) {
+    while ((got = getline(&line, &len, f)) != -1) {
         lineno++;
-        double vals[8];
-        long k = parse_line(vals, line, cols);
-        if (k == 0)
-            continue;
-        if (k != (long)cols) {
-            fprintf(stderr, "p2geom %s: %s:%zu: expected %zu numbers\n", cmd, name, lineno,
-                    cols);
-            free(line);
-            free(buf);
-            return CLI_USAGE;
+        if (strlen(line) != (size_t)got) {
+            fprintf(stderr, "p2geom %s: %s:%zu: a NUL byte inside the line\n", cmd, name,
+                    lineno);
+            status = CLI_USAGE;
+            break;
         }
         if (count == cap) {
             double *bigger = realloc(buf, 2 * cap * cols * sizeof *buf);
             if (!bigger) {
-                free(line);
-                free(buf);
-                return CLI_FAIL;
+                status = CLI_FAIL;
+                break;
             }
             buf = bigger;
             cap *= 2;
         }
-        memcpy(buf + count * cols, vals, cols * sizeof *vals);
+        size_t k = 0;
+        struct field_error err;
+        if (parse_fields(buf + count * cols, cols, &k, line, 1, &err) != 0) {
+            /* a header: before the first row, a first field that is no number */
+            if (count == 0 && k == 0 && err.why == -1) {
+                if (headers++ == 0)
+                    fprintf(stderr, "p2geom %s: %s:%zu: skipping a header line\n", cmd, name,
+                            lineno);
+                continue;
+            }
+            report(cmd, name, lineno, cols, &err);
+            status = CLI_USAGE;
+            break;
+        }
+        if (k == 0)
+            continue;
+        if (k != cols) {
+            fprintf(stderr, "p2geom %s: %s:%zu: expected %zu numbers, got %zu\n", cmd, name,
+                    lineno, cols, k);
+            status = CLI_USAGE;
+            break;
+        }
         count++;
     }
+    if (status == CLI_OK && ferror(f)) {
+        fprintf(stderr, "p2geom %s: %s: read error: %s\n", cmd, name, strerror(errno));
+        status = CLI_USAGE;
+    }
     free(line);
-    if (ferror(f)) {
-        fprintf(stderr, "p2geom %s: %s: read error\n", cmd, name);
+    if (status != CLI_OK) {
         free(buf);
-        return CLI_USAGE;
+        return status;
     }
     *rows = buf;
     *n = count;
+    return CLI_OK;
+}
+
+int cli_read_numbers(double *out, size_t count, int argc, char **argv, const char *cmd)
+{
+    double v[64];
+    size_t k = 0;
+    struct field_error err;
+    if (count > sizeof v / sizeof v[0])
+        return CLI_FAIL;
+    if (argc > 0) {
+        for (int i = 0; i < argc; i++)
+            if (parse_fields(v, count, &k, argv[i], 0, &err) != 0) {
+                if (err.why == -3)
+                    fprintf(stderr, "p2geom %s: expected %zu numbers, got more (at '%s')\n",
+                            cmd, count, err.field);
+                else
+                    fprintf(stderr, "p2geom %s: argument '%s' is %s\n", cmd, err.field,
+                            err.why == -2 ? "out of the range of a double"
+                                          : "not a finite number");
+                return CLI_USAGE;
+            }
+    } else {
+        char *line = NULL;
+        size_t len = 0, lineno = 0;
+        ssize_t got;
+        int status = CLI_OK;
+        while (status == CLI_OK && (got = getline(&line, &len, stdin)) != -1) {
+            lineno++;
+            if (strlen(line) != (size_t)got) {
+                fprintf(stderr, "p2geom %s: <stdin>:%zu: a NUL byte inside the line\n", cmd,
+                        lineno);
+                status = CLI_USAGE;
+            } else if (parse_fields(v, count, &k, line, 1, &err) != 0) {
+                report(cmd, "<stdin>", lineno, count, &err);
+                status = CLI_USAGE;
+            }
+        }
+        free(line);
+        if (status != CLI_OK)
+            return status;
+    }
+    if (k != count) {
+        fprintf(stderr, "p2geom %s: expected %zu numbers, got %zu\n", cmd, count, k);
+        return CLI_USAGE;
+    }
+    memcpy(out, v, count * sizeof *v);
     return CLI_OK;
 }
