@@ -30,3 +30,8 @@ p2geom_cli = executable('p2geom', cli_sources,
   dependencies : [p2geom_dep, m_dep],
   install_rpath : cli_rpath,
   install : true)
+
+# ldconfig after an install as root (meson 1.0 runs none)
+if host_machine.system() == 'linux'
+  meson.add_install_script('ldconfig.sh')
+endif

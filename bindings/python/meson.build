@@ -4,7 +4,19 @@ py_mod = import('python')
 py = py_mod.find_installation('python3', required : get_option('python'),
   modules : ['cffi', 'numpy', 'pytest'])
 
-if py.found()
+# the headers too (python3-dev), for the extension module
+py_ok = py.found()
+if py_ok
+  py_ok = py.dependency(required : get_option('python')).found()
+endif
+summary('Python suite (pytest)', py_ok ? 'yes' : 'NO: SKIPPED', section : 'Tests')
+
+if not py_ok
+  warning('''the Python suite is SKIPPED: python3 with cffi, numpy and pytest, or its
+  headers, were not found (on Debian: apt-get install python3-dev python3-cffi python3-numpy
+  python3-pytest). `meson test` will not test the binding; -Dpython=enabled
+  makes this an error.''')
+else
   subdir('p2geom')
   test('pytest', py,
     args : ['-m', 'pytest', '-q', '-p', 'no:cacheprovider',

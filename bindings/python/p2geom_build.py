@@ -4,10 +4,18 @@ The cdef is read from the real p2geom.h, between its P2_CDEF markers, so
 the binding and the header cannot drift; set_source includes the same
 header, so the C compiler checks every declaration cffi was told about.
 
-Used two ways:
+Used three ways:
   - by meson (gen_cffi.py) to emit the C source of the in-tree module;
-  - by setuptools (``pip install ./bindings/python``) against an installed
-    library, found with ``pkg-config p2geom`` or under $P2GEOM_PREFIX.
+  - by setuptools (``pip install ./bindings/python``, a wheel, an sdist):
+    the library's C sources, from this source tree (or the copy an sdist
+    carries in libp2geom/), are compiled into the extension module itself,
+    so that the package needs nothing at run time but LAPACKE.  The
+    extension uses the limited C API (abi3): one wheel for every CPython
+    >= 3.9;
+  - the same with P2GEOM_LINK=installed (or P2GEOM_PREFIX set): the
+    extension links the installed libp2geom instead, found with
+    ``pkg-config p2geom`` or under $P2GEOM_PREFIX, its directory recorded
+    as the run path.
 """
 import os
 import pathlib
@@ -52,53 +60,80 @@ static int p2py_homography_4pt_normalized(p2_mat3 *h, const double *src,
 """
 
 
-def make_ffi(header, include_dirs=(), library_dirs=(), rpath=()):
+def make_ffi(header, include_dirs=(), library_dirs=(), rpath=(), **source_args):
+    """The FFI of the binding; source_args go to set_source and replace
+    its default of linking libp2geom."""
     ffi = cffi.FFI()
     ffi.cdef(cdef_from_header(pathlib.Path(header).read_text()))
     ffi.cdef(BINDING_HELPERS_CDEF)
-    ffi.set_source(MODULE, BINDING_HELPERS_SOURCE,
-                   include_dirs=list(include_dirs),
-                   library_dirs=list(library_dirs),
-                   runtime_library_dirs=list(rpath),
-                   libraries=["p2geom"])
+    args = dict(include_dirs=list(include_dirs),
+                library_dirs=list(library_dirs),
+                runtime_library_dirs=list(rpath),
+                libraries=["p2geom"])
+    args.update(source_args)
+    ffi.set_source(MODULE, BINDING_HELPERS_SOURCE, **args)
     return ffi
 
 
-def _installed():
-    """Include and library directories of the installed p2geom."""
-    prefix = os.environ.get("P2GEOM_PREFIX")
-    if prefix:
-        inc = [os.path.join(prefix, "include")]
-        libs = [os.path.join(prefix, d) for d in ("lib", "lib64", "lib/x86_64-linux-gnu")
-                if os.path.isdir(os.path.join(prefix, d))]
-        return inc, libs
+HERE = pathlib.Path(__file__).resolve().parent
+
+
+def library_source_root():
+    """The directory holding include/p2geom.h and src/*.c: the copy an
+    sdist carries, else the source tree this binding lives in."""
+    for root in (HERE / "libp2geom", HERE.parent.parent):
+        if (root / "include" / "p2geom.h").is_file() and (root / "src").is_dir():
+            return root
+    raise RuntimeError("the libp2geom sources are not found next to %s; build from the "
+                       "p2geom source tree or its sdist, or set P2GEOM_LINK=installed" % HERE)
+
+
+def _pkg_config(*args):
     try:
-        cflags = subprocess.run(["pkg-config", "--cflags-only-I", "p2geom"], check=True,
-                                capture_output=True, text=True).stdout
-        ldflags = subprocess.run(["pkg-config", "--libs-only-L", "p2geom"], check=True,
-                                 capture_output=True, text=True).stdout
-        inc = [f[2:] for f in shlex.split(cflags) if f.startswith("-I")]
-        libs = [f[2:] for f in shlex.split(ldflags) if f.startswith("-L")]
-        if not inc:
-            inc = [subprocess.run(["pkg-config", "--variable=includedir", "p2geom"],
-                                  check=True, capture_output=True, text=True).stdout.strip()]
-        if not libs:
-            libs = [subprocess.run(["pkg-config", "--variable=libdir", "p2geom"],
-                                   check=True, capture_output=True, text=True).stdout.strip()]
-        return inc, libs
+        out = subprocess.run(["pkg-config", *args], check=True, capture_output=True,
+                             text=True).stdout
+        return shlex.split(out)
     except (OSError, subprocess.CalledProcessError):
-        return ["/usr/local/include"], ["/usr/local/lib", "/usr/local/lib/x86_64-linux-gnu"]
+        return None
 
 
-def _header_in(dirs):
-    for d in dirs:
-        h = pathlib.Path(d) / "p2geom.h"
-        if h.is_file():
-            return h
-    raise RuntimeError("p2geom.h not found in %s: install libp2geom first "
-                       "(meson install), or set P2GEOM_PREFIX or PKG_CONFIG_PATH" % dirs)
+# The library's own compile flags (those of src/meson.build that matter):
+# its symbols hidden inside the extension, whose one export is PyInit.
+LIBRARY_MACROS = [("P2GEOM_BUILDING", None), ("P2_API", ""), ("_POSIX_C_SOURCE", "200809L")]
+LIBRARY_CFLAGS = ["-std=c99", "-fvisibility=hidden", "-fno-math-errno"]
+
+
+def library_sources():
+    """Absolute paths of the library's C sources: setup.py compiles them
+    into a static archive that the extension links (setuptools refuses
+    absolute paths as an extension's own sources)."""
+    return [str(c) for c in sorted((library_source_root() / "src").glob("*.c"))]
+
+
+def bundled_ffi():
+    """The extension of the bundled library: its header, LAPACKE and libm;
+    the archive of library_sources() is added by setup.py's build_ext."""
+    root = library_source_root()
+    lapacke = _pkg_config("--libs", "lapacke") or ["-llapacke"]
+    return make_ffi(
+        root / "include" / "p2geom.h",
+        include_dirs=[str(root / "include")]
+        + [f[2:] for f in (_pkg_config("--cflags-only-I", "lapacke") or [])],
+        define_macros=[("P2_API", "")],
+        libraries=[f[2:] for f in lapacke if f.startswith("-l")] + ["m"],
+        library_dirs=[f[2:] for f in lapacke if f.startswith("-L")],
+        py_limited_api=True)
+
+
+def link_installed():
+    """Whether to link the installed libp2geom rather than build it in."""
+    return os.environ.get("P2GEOM_LINK") == "installed" or bool(os.environ.get("P2GEOM_PREFIX"))
 
 
 if __name__ != "__main__" and os.environ.get("P2GEOM_NO_SETUPTOOLS_FFI") is None:
-    _inc, _libs = _installed()
-    ffibuilder = make_ffi(_header_in(_inc), _inc, _libs, rpath=_libs)
+    if link_installed():
+        _inc, _libs = _installed()
+        ffibuilder = make_ffi(_header_in(_inc), _inc, _libs, rpath=_libs,
+                              py_limited_api=True)
+    else:
+        ffibuilder = bundled_ffi()
