@@ -57,6 +57,11 @@ test('man-lint', sh,
   args : [files('check_man.sh'), meson.project_source_root() / 'man'],
   suite : 'docs')
 
+# every EXAMPLES display compiles without a warning as C99 and C++11
+test('man-examples', sh,
+  args : [files('check_man_examples.sh'), meson.project_source_root()],
+  suite : 'docs')
+
 test('errors-documented', python3,
   args : [files('check_errors_documented.py'),
           '--source-root', meson.project_source_root()],
