@@ -1,0 +1,3 @@
+module example.invalid/p2geom-example
+
+go 1.19
