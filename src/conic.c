@@ -162,7 +162,7 @@ P2_API int p2_conic_pole(p2_vec3 *x, const p2_mat3 *c, const p2_vec3 *l, double 
         return rc;
     if (!(smallest_eigenvalue(q) > tol))
         return P2_EDEGENERATE;
-    p2__adj3(adj, q);
+    p2__adj3(&adj[0][0], &q[0][0]);
     for (int i = 0; i < 3; i++)
         y[i] = p2__dot3(adj[i], u);
     if (p2__unit3(x->v, y) == 0.0) /* cannot happen for a regular C^ */
@@ -180,7 +180,7 @@ P2_API int p2_conic_dual(p2_mat3 *dual, const p2_mat3 *c)
     double q[3][3];
     if (!p2__conic_unit(q, c))
         return P2_EDEGENERATE;
-    p2__adj3(q, q);
+    p2__adj3(&q[0][0], &q[0][0]);
     memcpy(dual->m, q, sizeof q);
     return P2_OK;
 }

@@ -24,8 +24,7 @@
 
 #include "conic_internal.h"
 
-#define HALF_PI 1.57079632679489661923
-#define PI 3.14159265358979323846
+#define HALF_PI (0.5 * P2_PI)
 
 /* eigenvalues of the symmetric 2 x 2 [a b; b c], |m1| >= |m2| */
 static void eig2(double *m1, double *m2, double a, double b, double c)
@@ -104,7 +103,7 @@ P2_API int p2_conic_center(p2_vec3 *x, const p2_mat3 *c, double tol)
     p2__sym3_eigen(w, v, q);
     if (!(fabs(w[2]) > tol))
         return P2_EDEGENERATE;
-    p2__adj3(adj, q);
+    p2__adj3(&adj[0][0], &q[0][0]);
     eig2(&mu1, &mu2, q[0][0], q[0][1], q[1][1]);
     double y[3] = {adj[0][2], adj[1][2], fabs(mu2) > tol ? adj[2][2] : 0.0};
     p2__point_out(x, y);
@@ -170,9 +169,9 @@ P2_API int p2_conic_axes(int *kind, double params[5], const p2_mat3 *c, double t
         theta = 0.0;
     /* the axis is a direction: theta in (-pi/2, pi/2] */
     while (theta > HALF_PI)
-        theta -= PI;
+        theta -= P2_PI;
     while (theta <= -HALF_PI)
-        theta += PI;
+        theta += P2_PI;
     double out[5] = {x0, y0, sa, sb, theta};
     if (!p2__all_finite(out, 5))
         return P2_EDEGENERATE;

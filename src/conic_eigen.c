@@ -11,17 +11,13 @@
 
 int p2__conic_unit(double q[3][3], const p2_mat3 *c)
 {
-    double big = 0.0;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            big = p2__max(big, fabs(c->m[i][j]));
+    double big = p2__max_abs9(c);
     if (big == 0.0)
         return 0;
     /* scaled by the largest entry first: the sums below cannot overflow,
-     * and what underflows is negligible against the entry of size 1/2..1.
-     * A subnormal largest entry is first brought up by 2^600 (exact), as
-     * 0.5 / big would overflow. */
-    double pre = big < DBL_MIN ? 0x1p600 : 1.0;
+     * and what underflows is negligible against the entry of size 1/2..1
+     * (p2__prescale for a subnormal one). */
+    double pre = p2__prescale(big);
     double inv = 0.5 / (big * pre), s[3][3], ss = 0.0;
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++) {
@@ -123,20 +119,6 @@ void p2__sym3_eigen(double w[3], double v[3][3], double a[3][3])
     p2__jacobi(3, b, w, &v[0][0]);
 }
 
-double p2__unit3(double out[3], const double in[3])
-{
-    double big = p2__max(fabs(in[0]), p2__max(fabs(in[1]), fabs(in[2])));
-    if (big == 0.0)
-        return 0.0;
-    /* a subnormal big first brought up by 2^600 (exact): 1 / big overflows */
-    double pre = big < DBL_MIN ? 0x1p600 : 1.0, inv = 1.0 / (big * pre);
-    double y[3] = {in[0] * pre * inv, in[1] * pre * inv, in[2] * pre * inv};
-    double n = sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]), k = 1.0 / n;
-    for (int i = 0; i < 3; i++)
-        out[i] = y[i] * k;
-    return big * n;
-}
-
 void p2__plane_basis(double p[3], double q[3], const double n[3])
 {
     int k = 0;
@@ -226,17 +208,4 @@ void p2__point_out(p2_vec3 *out, const double x[3])
         return;
     }
     p2__point_sign(out, u);
-}
-
-void p2__adj3(double out[3][3], double a[3][3])
-{
-    double t[3][3];
-    for (int i = 0; i < 3; i++) {
-        int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
-        for (int j = 0; j < 3; j++) {
-            int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
-            t[j][i] = a[i1][j1] * a[i2][j2] - a[i1][j2] * a[i2][j1];
-        }
-    }
-    memcpy(out, t, sizeof t);
 }

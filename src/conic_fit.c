@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "conic_internal.h"
+#include "condition.h"
 
 /* the row of (2.3) for a homogeneous point: (x^2, xy, y^2, xw, yw, w^2) */
 static void design_row(double row[6], const double u[3])
@@ -120,8 +121,9 @@ static void coeff_matrix(double m[3][3], const double k[6])
  * fit is then not representable: P2_EDEGENERATE (the ENONFINITE of an
  * overflowing normalisation would blame the input).
  */
-static int uncondition(p2_mat3 *c, const double k[6], double s, double cx, double cy)
+static int uncondition(p2_mat3 *c, const double k[6], const p2__sim2 *tc)
 {
+    double s = tc->s, cx = tc->cx, cy = tc->cy;
     if (!(s >= 0x1p-500 && s <= 0x1p500))
         return P2_EDEGENERATE;
     double ct[3][3], t[3][3] = {{s, 0, -s * cx}, {0, s, -s * cy}, {0, 0, 1}};
@@ -140,44 +142,20 @@ static int uncondition(p2_mat3 *c, const double k[6], double s, double cx, doubl
     return p2_mat3_normalize(c, &r);
 }
 
-/* Hartley's conditioning of the finite points among homogeneous ones (a
- * point counts as finite when |w| >= sqrt(eps) |x|; ideal points stay
- * ideal under the affine T).  With no finite point T = I. */
-static void condition_homogeneous(double *s, double *cx, double *cy, double u[5][3])
-{
-    double sx = 0, sy = 0, xs[5], ys[5];
-    int m = 0;
-    for (int i = 0; i < 5; i++)
-        if (fabs(u[i][2]) >= sqrt(DBL_EPSILON)) {
-            xs[m] = u[i][0] / u[i][2];
-            ys[m] = u[i][1] / u[i][2];
-            sx += xs[m];
-            sy += ys[m];
-            m++;
-        }
-    *s = 1.0;
-    *cx = *cy = 0.0;
-    if (m == 0)
-        return;
-    *cx = sx / m;
-    *cy = sy / m;
-    double md = 0;
-    for (int i = 0; i < m; i++)
-        md += hypot(xs[i] - *cx, ys[i] - *cy);
-    md /= m;
-    if (md > 0)
-        *s = sqrt(2.0) / md;
-}
-
 static int five(p2_mat3 *out, const p2_vec3 x[5], double tol, int conditioned)
 {
     double u[5][3], rows[5][6], k[6];
     for (int i = 0; i < 5; i++)
         if (p2__unit3(u[i], x[i].v) == 0.0)
             return P2_EDEGENERATE;
-    double s = 1.0, cx = 0.0, cy = 0.0;
-    if (conditioned)
-        condition_homogeneous(&s, &cx, &cy, u);
+    /* Hartley's conditioning of the finite points (|w| > sqrt(eps) max(|x|,
+     * |y|) of the unit vectors); ideal points stay ideal under the affine
+     * T.  T = I for lines, and when there is no conditioning (no finite
+     * point, or all of them one) */
+    p2__sim2 tc = {0.0, 0.0, 1.0};
+    if (conditioned && p2__sim2_homogeneous(&tc, 5, &u[0][0], sqrt(DBL_EPSILON)) != P2_OK)
+        tc.cx = tc.cy = 0.0, tc.s = 1.0;
+    const double s = tc.s, cx = tc.cx, cy = tc.cy;
     for (int i = 0; i < 5; i++) {
         double t[3] = {s * (u[i][0] - cx * u[i][2]), s * (u[i][1] - cy * u[i][2]), u[i][2]};
         p2__unit3(t, t);
@@ -185,7 +163,7 @@ static int five(p2_mat3 *out, const p2_vec3 x[5], double tol, int conditioned)
     }
     if (!null_vector5(k, rows, tol))
         return P2_EDEGENERATE;
-    return uncondition(out, k, s, cx, cy);
+    return uncondition(out, k, &tc);
 }
 
 /* The conic through five points: c = (a..f) with rows (2.3) c = 0. */
@@ -209,29 +187,10 @@ P2_API int p2_dual_conic_through_lines(p2_mat3 *dual, const p2_vec3 l[5], double
     return five(dual, l, tol, 0);
 }
 
-/* Hartley conditioning of n inhomogeneous points: centroid and scale. */
-static int condition(double *s, double *cx, double *cy, size_t n, const double *xy)
-{
-    double sx = 0, sy = 0;
-    for (size_t i = 0; i < n; i++) {
-        sx += xy[2 * i];
-        sy += xy[2 * i + 1];
-    }
-    *cx = sx / (double)n;
-    *cy = sy / (double)n;
-    double md = 0;
-    for (size_t i = 0; i < n; i++)
-        md += hypot(xy[2 * i] - *cx, xy[2 * i + 1] - *cy);
-    md /= (double)n;
-    if (!(md > 0) || !isfinite(md))
-        return 0;
-    *s = sqrt(2.0) / md;
-    return 1;
-}
-
 /* S = sum d d^T over the conditioned design rows d (O(n), no allocation) */
-static void scatter(double S[6][6], size_t n, const double *xy, double s, double cx, double cy)
+static void scatter(double S[6][6], size_t n, const double *xy, const p2__sim2 *t)
 {
+    const double s = t->s, cx = t->cx, cy = t->cy;
     memset(S, 0, 36 * sizeof(double));
     for (size_t i = 0; i < n; i++) {
         double u[3] = {s * (xy[2 * i] - cx), s * (xy[2 * i + 1] - cy), 1.0}, d[6];
@@ -254,16 +213,17 @@ P2_API int p2_conic_fit(p2_mat3 *c, size_t n, const double *xy, double tol)
     P2_REQUIRE(n >= 5);
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(xy, 2 * n);
-    double s, cx, cy, S[6][6], w[6], v[36], k[6];
-    if (!condition(&s, &cx, &cy, n, xy))
+    double S[6][6], w[6], v[36], k[6];
+    p2__sim2 t;
+    if (p2__sim2_points(&t, n, xy, NULL) != P2_OK)
         return P2_EDEGENERATE;
-    scatter(S, n, xy, s, cx, cy);
+    scatter(S, n, xy, &t);
     p2__jacobi(6, &S[0][0], w, v);
     if (!(w[4] > tol * w[0]))
         return P2_EDEGENERATE;
     for (int i = 0; i < 6; i++)
         k[i] = v[i * 6 + 5];
-    return uncondition(c, k, s, cx, cy);
+    return uncondition(c, k, &t);
 }
 
 /* 3 x 3 inverse of a symmetric positive definite matrix by its eigen-
@@ -299,10 +259,11 @@ P2_API int p2_conic_fit_ellipse(p2_mat3 *c, size_t n, const double *xy, double t
     P2_REQUIRE(n >= 6);
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(xy, 2 * n);
-    double s, cx, cy, S[6][6];
-    if (!condition(&s, &cx, &cy, n, xy))
+    double S[6][6];
+    p2__sim2 t;
+    if (p2__sim2_points(&t, n, xy, NULL) != P2_OK)
         return P2_EDEGENERATE;
-    scatter(S, n, xy, s, cx, cy);
+    scatter(S, n, xy, &t);
     double S1[3][3], S2[3][3], S3[3][3], S3i[3][3], T[3][3], R[3][3];
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++) {
@@ -362,5 +323,5 @@ P2_API int p2_conic_fit_ellipse(p2_mat3 *c, size_t n, const double *xy, double t
         k[3 + i] = T[i][0] * k[0] + T[i][1] * k[1] + T[i][2] * k[2];
     if (!p2__all_finite(k, 6))
         return P2_EDEGENERATE;
-    return uncondition(c, k, s, cx, cy);
+    return uncondition(c, k, &t);
 }

@@ -25,9 +25,6 @@ void p2__jacobi(int n, double *a, double *w, double *v);
 /* The 3 x 3 case of p2__jacobi, a left intact. */
 void p2__sym3_eigen(double w[3], double v[3][3], double a[3][3]);
 
-/* out = in / |in|; returns |in| (0: out untouched). */
-double p2__unit3(double out[3], const double in[3]);
-
 /* p, q: an orthonormal basis of the plane n^T x = 0 (n a unit vector), so
  * that (p, q, n) is a right-handed orthonormal frame. */
 void p2__plane_basis(double p[3], double q[3], const double n[3]);
@@ -57,8 +54,5 @@ void p2__point_out(p2_vec3 *out, const double x[3]);
 
 /* the same sign rule for a point already of unit norm */
 void p2__point_sign(p2_vec3 *out, const double u[3]);
-
-/* adj(a) of a 3 x 3 array, a adj(a) = det(a) I */
-void p2__adj3(double out[3][3], double a[3][3]);
 
 #endif

@@ -75,7 +75,7 @@ P2_API int p2_conic_tangents_from_point(int *count, p2_vec3 l[2], const p2_mat3 
     p2__sym3_eigen(w, v, q);
     if (!(fabs(w[2]) > tol))
         return P2_EDEGENERATE;
-    p2__adj3(q, q);
+    p2__adj3(&q[0][0], &q[0][0]);
     p2_mat3 dual;
     memcpy(dual.m, q, sizeof q);
     if (!p2__conic_unit(q, &dual))
@@ -104,8 +104,8 @@ static int monic_cubic(double t[3], double b, double c, double d)
     if (R * R < Q * Q * Q) {
         double sq = sqrt(Q), th = acos(fmax(-1.0, fmin(1.0, R / (sq * sq * sq))));
         t[0] = -2.0 * sq * cos(th / 3.0) - b / 3.0;
-        t[1] = -2.0 * sq * cos((th + 2.0 * 3.14159265358979323846) / 3.0) - b / 3.0;
-        t[2] = -2.0 * sq * cos((th - 2.0 * 3.14159265358979323846) / 3.0) - b / 3.0;
+        t[1] = -2.0 * sq * cos((th + 2.0 * P2_PI) / 3.0) - b / 3.0;
+        t[2] = -2.0 * sq * cos((th - 2.0 * P2_PI) / 3.0) - b / 3.0;
         n = 3;
     } else {
         double A = -copysign(cbrt(fabs(R) + sqrt(R * R - Q * Q * Q)), R);
@@ -153,8 +153,8 @@ static int monic_cubic(double t[3], double b, double c, double d)
 static int pencil_roots(double ml[3][2], double a[3][3], double b[3][3])
 {
     double adja[3][3], adjb[3][3], k3 = 0, k0 = 0, k2 = 0, k1 = 0;
-    p2__adj3(adja, a);
-    p2__adj3(adjb, b);
+    p2__adj3(&adja[0][0], &a[0][0]);
+    p2__adj3(&adjb[0][0], &b[0][0]);
     for (int i = 0; i < 3; i++) {
         k3 += a[0][i] * adja[i][0];
         k0 += b[0][i] * adjb[i][0];

@@ -70,10 +70,10 @@ P2_API int p2_affine_decompose(p2_affine_parts *parts, const p2_mat3 *h, double 
     double theta = c.rho_p > 0.0 ? p2__wrap_pi(c.alpha) : 0.0; /* atan2 may give -pi */
     double phi = 0.0;
     if (c.rho_q > 0.0) {
-        phi = remainder(0.5 * (theta - c.beta), M_PI); /* [-pi/2, pi/2] */
+        phi = remainder(0.5 * (theta - c.beta), P2_PI); /* [-pi/2, pi/2] */
         if (phi < 0.0)
-            phi += M_PI;
-        if (phi >= M_PI)
+            phi += P2_PI;
+        if (phi >= P2_PI)
             phi = 0.0;
     }
     parts->theta = theta;

@@ -5,11 +5,8 @@
  * method, with the orientation an explicit choice), isometries (2.7) from
  * n >= 2.  Each returns H in its block form, last row (0, 0, 1).
  */
-#include <string.h>
-
 #include "internal.h"
-#include "estimate_internal.h"
-#include "svd.h"
+#include "estimate_dlt.h"
 
 static int check_fit_args(const p2_mat3 *h, size_t n, size_t nmin, const double *src,
                           const double *dst, const double *w, double tol)
@@ -30,31 +27,39 @@ static int check_fit_args(const p2_mat3 *h, size_t n, size_t nmin, const double 
  * condition number.  A nearly singular R11 (the source points on a line)
  * or a nearly singular A (the destination points on a line) is degenerate.
  */
+static int affine_rows(p2__qr *q, const p2__dlt *d, size_t lo, size_t hi)
+{
+    const p2__sim2 *ts = &d->ts, *td = &d->td;
+    for (size_t k = lo; k < hi; k++) {
+        size_t i = p2__sel_at(&d->sel, k);
+        double sw = 1.0;
+        if (d->sel.w) {
+            if (d->sel.w[i] == 0.0)
+                continue;
+            sw = sqrt(d->sel.w[i]);
+        }
+        double row[5] = {sw * ts->s * (d->src[2 * i] - ts->cx),
+                         sw * ts->s * (d->src[2 * i + 1] - ts->cy), sw,
+                         sw * td->s * (d->dst[2 * i] - td->cx),
+                         sw * td->s * (d->dst[2 * i + 1] - td->cy)};
+        p2__qr_add(q, row);
+    }
+    return P2_OK;
+}
+
+static const p2__dlt_model affine_model = {2, 0, 5, 5, NULL, affine_rows, NULL};
+
 P2_API int p2_affine_fit(p2_mat3 *h, size_t n, const double *src, const double *dst,
                          const double *w, double tol)
 {
-    int rc = check_fit_args(h, n, 3, src, dst, w, tol);
+    P2_REQUIRE(h && src && dst);
+    P2_REQUIRE(n >= 3);
+    P2_REQUIRE_TOL(tol);
+    p2__dlt d = p2__dlt_all(n, src, dst, w);
+    p2__qr q;
+    int rc = p2__dlt_run(&q, &d, &affine_model);
     if (rc != P2_OK)
         return rc;
-    double cx, cy, s, dcx, dcy, ds;
-    if ((rc = p2__condition(&cx, &cy, &s, n, src, w)) != P2_OK)
-        return rc;
-    if ((rc = p2__condition(&dcx, &dcy, &ds, n, dst, w)) != P2_OK)
-        return rc;
-    p2__qr q;
-    p2__qr_init(&q, 5);
-    for (size_t i = 0; i < n; i++) {
-        double sw = 1.0;
-        if (w) {
-            if (w[i] == 0.0)
-                continue;
-            sw = sqrt(w[i]);
-        }
-        double row[5] = {sw * s * (src[2 * i] - cx), sw * s * (src[2 * i + 1] - cy), sw,
-                         sw * ds * (dst[2 * i] - dcx), sw * ds * (dst[2 * i + 1] - dcy)};
-        p2__qr_add(&q, row);
-    }
-    p2__qr_flush(&q);
     double dmax = 0.0, dmin = INFINITY;
     for (int k = 0; k < 3; k++) {
         dmax = p2__max(dmax, fabs(q.r[k][k]));
@@ -79,10 +84,11 @@ P2_API int p2_affine_fit(p2_mat3 *h, size_t n, const double *src, const double *
     if (!(2.0 * fabs(det) > tol * fro2) || det == 0.0)
         return P2_EDEGENERATE;
     /* x' = dc + (A s (x - c) + t) / ds */
-    double k = s / ds;
+    const p2__sim2 *ts = &d.ts, *td = &d.td;
+    double k = ts->s / td->s;
     p2_mat3 r = {{{k * a11, k * a12, 0.0}, {k * a21, k * a22, 0.0}, {0.0, 0.0, 1.0}}};
-    r.m[0][2] = dcx + t1 / ds - (r.m[0][0] * cx + r.m[0][1] * cy);
-    r.m[1][2] = dcy + t2 / ds - (r.m[1][0] * cx + r.m[1][1] * cy);
+    r.m[0][2] = td->cx + t1 / td->s - (r.m[0][0] * ts->cx + r.m[0][1] * ts->cy);
+    r.m[1][2] = td->cy + t2 / td->s - (r.m[1][0] * ts->cx + r.m[1][1] * ts->cy);
     *h = r;
     return P2_OK;
 }
@@ -97,7 +103,7 @@ P2_API int p2_affine_fit(p2_mat3 *h, size_t n, const double *src, const double *
  * Umeyama's method in closed form: the value is tr(D S) of his paper.
  */
 typedef struct {
-    double cx, cy, s, dcx, dcy, ds; /* conditioning of both sides */
+    p2__sim2 ts, td;                /* conditioning of both sides */
     double r[2][2];                 /* rotation or reflection */
     double value;                   /* tr(R^T S) / sum w */
     double varx;                    /* sum w |x|^2 / sum w (conditioned) */
@@ -110,17 +116,18 @@ static int ortho_fit(orthofit *f, size_t n, const double *src, const double *dst
         && orientation != P2_ORIENTATION_UNDEFINED)
         return P2_EINVAL;
     int rc;
-    if ((rc = p2__condition(&f->cx, &f->cy, &f->s, n, src, w)) != P2_OK)
+    if ((rc = p2__sim2_points(&f->ts, n, src, w)) != P2_OK)
         return rc;
-    if ((rc = p2__condition(&f->dcx, &f->dcy, &f->ds, n, dst, w)) != P2_OK)
+    if ((rc = p2__sim2_points(&f->td, n, dst, w)) != P2_OK)
         return rc;
+    const p2__sim2 ts = f->ts, td = f->td;
     double a = 0, b = 0, c = 0, d = 0, vx = 0, vy = 0, sw = 0;
     for (size_t i = 0; i < n; i++) {
         double wi = w ? w[i] : 1.0;
         if (wi == 0.0)
             continue;
-        double x = f->s * (src[2 * i] - f->cx), y = f->s * (src[2 * i + 1] - f->cy);
-        double u = f->ds * (dst[2 * i] - f->dcx), v = f->ds * (dst[2 * i + 1] - f->dcy);
+        double x = ts.s * (src[2 * i] - ts.cx), y = ts.s * (src[2 * i + 1] - ts.cy);
+        double u = td.s * (dst[2 * i] - td.cx), v = td.s * (dst[2 * i + 1] - td.cy);
         a += wi * u * x;
         b += wi * u * y;
         c += wi * v * x;
@@ -160,8 +167,8 @@ static void block_form(p2_mat3 *h, const orthofit *f, double k)
     p2_mat3 r = {{{k * f->r[0][0], k * f->r[0][1], 0.0},
                   {k * f->r[1][0], k * f->r[1][1], 0.0},
                   {0.0, 0.0, 1.0}}};
-    r.m[0][2] = f->dcx - (r.m[0][0] * f->cx + r.m[0][1] * f->cy);
-    r.m[1][2] = f->dcy - (r.m[1][0] * f->cx + r.m[1][1] * f->cy);
+    r.m[0][2] = f->td.cx - (r.m[0][0] * f->ts.cx + r.m[0][1] * f->ts.cy);
+    r.m[1][2] = f->td.cy - (r.m[1][0] * f->ts.cx + r.m[1][1] * f->ts.cy);
     *h = r;
 }
 
@@ -179,7 +186,7 @@ P2_API int p2_similarity_fit(p2_mat3 *h, size_t n, const double *src, const doub
     orthofit f;
     if ((rc = ortho_fit(&f, n, src, dst, w, orientation, tol)) != P2_OK)
         return rc;
-    block_form(h, &f, f.value / f.varx * f.s / f.ds);
+    block_form(h, &f, f.value / f.varx * f.ts.s / f.td.s);
     return P2_OK;
 }
 

@@ -228,7 +228,7 @@ static void similarity_angle(double *s, double *theta, int *eps, const p2_mat2 *
     } else {
         *eps = -1;
         *s = c.rho_q;
-        *theta = p2__wrap_pi(c.beta - M_PI);
+        *theta = p2__wrap_pi(c.beta - P2_PI);
     }
 }
 

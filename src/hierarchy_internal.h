@@ -7,9 +7,6 @@
 
 #include "internal.h"
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
 
 /*
  * The split of a 2x2 matrix [a b; c d] into a conformal part
@@ -39,9 +36,9 @@ static inline p2__conformal p2__split2(double a, double b, double c, double d)
 /* an angle brought into (-pi, pi] */
 static inline double p2__wrap_pi(double a)
 {
-    a = remainder(a, 2.0 * M_PI);
-    if (a <= -M_PI)
-        a += 2.0 * M_PI;
+    a = remainder(a, 2.0 * P2_PI);
+    if (a <= -P2_PI)
+        a += 2.0 * P2_PI;
     return a;
 }
 

@@ -27,22 +27,9 @@ static int is_zero(const double a[3])
     return a[0] == 0.0 && a[1] == 0.0 && a[2] == 0.0;
 }
 
-static int point_is_ideal(const double x[3], double tol)
-{
-    return fabs(x[2]) <= tol * p2__max(fabs(x[0]), fabs(x[1]));
-}
-
 static int line_is_at_infinity(const double l[3], double tol)
 {
     return p2__max(fabs(l[0]), fabs(l[1])) <= tol * fabs(l[2]);
-}
-
-/* u = a / |a| for a non-zero, finite a */
-static void unit3(double u[3], const double a[3])
-{
-    double n = p2__norm3(a);
-    for (int i = 0; i < 3; i++)
-        u[i] = a[i] / n;
 }
 
 static void store3(p2_vec3 *out, const double y[3])
@@ -101,7 +88,7 @@ P2_API int p2_point_normalize(p2_vec3 *out, const p2_vec3 *x, double tol)
     P2_REQUIRE_FINITE(x->v, 3);
     if (is_zero(x->v))
         return P2_EDEGENERATE;
-    if (point_is_ideal(x->v, tol))
+    if (p2__ideal_point(x->v, tol))
         return P2_EIDEAL;
     double y[3] = {x->v[0] / x->v[2], x->v[1] / x->v[2], 1.0};
     if (!p2__all_finite(y, 2)) /* tol so small that x/x3 overflows */
@@ -135,7 +122,7 @@ P2_API int p2_point_is_ideal(int *ideal, const p2_vec3 *x, double tol)
     P2_REQUIRE_FINITE(x->v, 3);
     if (is_zero(x->v))
         return P2_EDEGENERATE;
-    *ideal = point_is_ideal(x->v, tol);
+    *ideal = p2__ideal_point(x->v, tol);
     return P2_OK;
 }
 
@@ -159,8 +146,8 @@ P2_API int p2_incident(int *on, const p2_vec3 *x, const p2_vec3 *l, double tol)
     if (is_zero(x->v) || is_zero(l->v))
         return P2_EDEGENERATE;
     double ux[3], ul[3];
-    unit3(ux, x->v);
-    unit3(ul, l->v);
+    p2__unit3(ux, x->v);
+    p2__unit3(ul, l->v);
     *on = fabs(p2__dot3(ux, ul)) <= tol;
     return P2_OK;
 }
@@ -173,9 +160,9 @@ static int dependent3(int *yes, const p2_vec3 *a, const p2_vec3 *b, const p2_vec
     if (is_zero(a->v) || is_zero(b->v) || is_zero(c->v))
         return P2_EDEGENERATE;
     double ua[3], ub[3], uc[3], ab[3];
-    unit3(ua, a->v);
-    unit3(ub, b->v);
-    unit3(uc, c->v);
+    p2__unit3(ua, a->v);
+    p2__unit3(ub, b->v);
+    p2__unit3(uc, c->v);
     p2__cross3(ab, ua, ub);
     *yes = fabs(p2__dot3(ab, uc)) <= tol;
     return P2_OK;
@@ -209,7 +196,7 @@ static int finite_point_and_line(const p2_vec3 *x, const p2_vec3 *l, double tol)
 {
     if (is_zero(x->v) || is_zero(l->v))
         return P2_EDEGENERATE;
-    if (point_is_ideal(x->v, tol) || line_is_at_infinity(l->v, tol))
+    if (p2__ideal_point(x->v, tol) || line_is_at_infinity(l->v, tol))
         return P2_EIDEAL;
     return P2_OK;
 }

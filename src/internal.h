@@ -1,6 +1,24 @@
 /*
- * internal.h — private helpers shared by the library's sources.
- * Nothing here is part of the ABI.
+ * internal.h — the private header every source of the library includes
+ * first.  Nothing here is part of the ABI.
+ *
+ * The layers of src/ (src/README.md says more).  A file includes only
+ * headers of its own layer or of the layers below it; no circles.
+ *
+ *   1. kernel        compiler.h (attribute and clone macros), kernel3.h
+ *                    (3-vectors and 3x3 arrays, the finite and ideal
+ *                    tests, rounding bounds, pre-scale), scale.h (exact
+ *                    powers of two), this header (argument checks)
+ *   2. linear algebra svd.h / svd.c (the one door to LAPACKE), qr.h / qr.c
+ *                    (streaming Householder QR)
+ *   3. conditioning  condition.h / normalize.c: the one similarity object
+ *                    p2__sim2 and its constructors
+ *   4. geometry      mat3.c, incidence.c, map.c, map_batch.c, hierarchy*.c,
+ *                    invariant.c, decompose.c, p1.c, conic*.c
+ *   5. estimation    estimate_dlt.h / estimate_dlt.c (the DLT driver) and
+ *                    its row functions (estimate_dlt.c, estimate_affine.c,
+ *                    estimate_p1.c, estimate_lines.c), estimate_4pt.c,
+ *                    residual*.c, refine*.c, estimate_ml.c
  */
 #ifndef P2_INTERNAL_H
 #define P2_INTERNAL_H
@@ -9,6 +27,8 @@
 #include <stddef.h>
 
 #include "p2geom.h"
+#include "compiler.h"
+#include "kernel3.h"
 
 /* Return P2_EINVAL from the calling function when a pointer is NULL. */
 #define P2_REQUIRE(cond) do { if (!(cond)) return P2_EINVAL; } while (0)
@@ -17,120 +37,14 @@
 #define P2_REQUIRE_FINITE(p, n) \
     do { if (!p2__all_finite((const double *)(p), (n))) return P2_ENONFINITE; } while (0)
 
+/* p2__all_finite compiled for the vector units of the machine
+ * (P2_CLONES), for the long arrays of the batches and the estimators */
+int p2__finite_array(const double *a, size_t n);
+#define P2_REQUIRE_FINITE_ARRAY(p, n) \
+    do { if (!p2__finite_array((p), (n))) return P2_ENONFINITE; } while (0)
+
 /* A tolerance is a finite number >= 0. */
 #define P2_REQUIRE_TOL(tol) \
     do { if (!(isfinite(tol) && (tol) >= 0.0)) return P2_EINVAL; } while (0)
-
-static inline int p2__all_finite(const double *a, size_t n)
-{
-    for (size_t i = 0; i < n; i++)
-        if (!isfinite(a[i]))
-            return 0;
-    return 1;
-}
-
-static inline double p2__dot3(const double a[3], const double b[3])
-{
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-/* a x b */
-static inline void p2__cross3(double out[3], const double a[3], const double b[3])
-{
-    double c0 = a[1] * b[2] - a[2] * b[1];
-    double c1 = a[2] * b[0] - a[0] * b[2];
-    double c2 = a[0] * b[1] - a[1] * b[0];
-    out[0] = c0;
-    out[1] = c1;
-    out[2] = c2;
-}
-
-/* Euclidean norm of n doubles, safe from overflow and underflow. */
-static inline double p2__norm(const double *a, size_t n)
-{
-    double scale = 0.0;
-    for (size_t i = 0; i < n; i++)
-        if (fabs(a[i]) > scale)
-            scale = fabs(a[i]);
-    if (scale == 0.0)
-        return 0.0;
-    double s = 0.0;
-    for (size_t i = 0; i < n; i++) {
-        double q = a[i] / scale;
-        s += q * q;
-    }
-    return scale * sqrt(s);
-}
-
-static inline double p2__norm3(const double a[3]) { return p2__norm(a, 3); }
-
-/* The larger of two numbers neither of which is NaN: fmax without its
- * libm call (GCC keeps fmax a call unless NaN semantics are given up). */
-static inline double p2__max(double a, double b) { return a > b ? a : b; }
-
-/* |x| of the largest entry of a 3x3 matrix (0 for the zero matrix). */
-static inline double p2__max_abs9(const p2_mat3 *a)
-{
-    const double *p = &a->m[0][0];
-    double m = 0.0;
-    for (int k = 0; k < 9; k++)
-        m = p2__max(m, fabs(p[k]));
-    return m;
-}
-
-/* b = a / (its largest |entry|): every test below is scale-invariant, and
- * working on b keeps squares and determinants clear of overflow.  Returns
- * that largest |entry|, 0 for the zero matrix (b is then not written). */
-static inline double p2__rescale(p2_mat3 *b, const p2_mat3 *a)
-{
-    double m = p2__max_abs9(a);
-    if (m == 0.0)
-        return 0.0;
-    const double *p = &a->m[0][0];
-    double *q = &b->m[0][0];
-    double k = 1.0 / m;
-    if (isfinite(k))
-        for (int i = 0; i < 9; i++)
-            q[i] = p[i] * k;
-    else /* a subnormal m */
-        for (int i = 0; i < 9; i++)
-            q[i] = p[i] / m;
-    return m;
-}
-
-static inline double p2__det3(const p2_mat3 *a)
-{
-    const double (*m)[3] = a->m;
-    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
-         - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
-         + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-}
-
-/* |a|_F of a rescaled matrix (entries in [-1, 1], one of them +-1): no
- * overflow, and no underflow that matters */
-static inline double p2__frob3(const p2_mat3 *a)
-{
-    const double *p = &a->m[0][0];
-    double s = 0.0;
-    for (int i = 0; i < 9; i++)
-        s += p[i] * p[i];
-    return sqrt(s);
-}
-
-/*
- * The scale-invariant singularity test of p2_mat3_inverse(3):
- * r = 3^(3/2) |det a| / |a|_F^3 lies in [0, 1] and behaves like 1/cond(a).
- * a must already be rescaled.
- */
-static inline int p2__singular3_det(const p2_mat3 *a, double tol, double det)
-{
-    double n = p2__frob3(a);
-    return det == 0.0 || !(fabs(det) > tol * n * n * n / (3.0 * sqrt(3.0)));
-}
-
-static inline int p2__singular3(const p2_mat3 *a, double tol)
-{
-    return p2__singular3_det(a, tol, p2__det3(a));
-}
 
 #endif /* P2_INTERNAL_H */

@@ -72,11 +72,11 @@ P2_API int p2_cross_ratio_lines(double *cr, const p2_vec3 l[4], double tol)
     return cross_ratio4(cr, l, tol);
 }
 
-/* A finite point: |x3| > tol |x|. */
+/* A finite point: not ideal at tol relative to |x| (p2__ideal). */
 static int finite_point(const p2_vec3 *x, double tol)
 {
     double n = p2__norm3(x->v);
-    return n > 0.0 && fabs(x->v[2]) > tol * n && x->v[2] != 0.0;
+    return n > 0.0 && !p2__ideal(x->v[2], n, tol) && x->v[2] != 0.0;
 }
 
 /* |x1 x2| / |x3 x4|, the Euclidean lengths of two segments. */

@@ -26,37 +26,9 @@ static int vec_is_zero(const p2_vec3 *x)
     return p2__maxabs(x->v, 3) == 0.0;
 }
 
-/* c = a b */
-static void mul(p2_mat3 *c, const p2_mat3 *a, const p2_mat3 *b)
-{
-    p2_mat3 r;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            E(&r, i, j) = E(a, i, 0) * E(b, 0, j) + E(a, i, 1) * E(b, 1, j)
-                        + E(a, i, 2) * E(b, 2, j);
-    *c = r;
-}
-
-static void transpose(p2_mat3 *t, const p2_mat3 *a)
-{
-    p2_mat3 r;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            E(&r, i, j) = E(a, j, i);
-    *t = r;
-}
-
 static int is_symmetric(const p2_mat3 *a)
 {
     return E(a, 0, 1) == E(a, 1, 0) && E(a, 0, 2) == E(a, 2, 0) && E(a, 1, 2) == E(a, 2, 1);
-}
-
-/* a symmetric input gives an exactly symmetric output */
-static void symmetrize(p2_mat3 *a)
-{
-    for (int i = 0; i < 3; i++)
-        for (int j = i + 1; j < 3; j++)
-            E(a, i, j) = E(a, j, i) = 0.5 * (E(a, i, j) + E(a, j, i));
 }
 
 /*
@@ -148,13 +120,13 @@ P2_API int p2_map_conic(p2_mat3 *out, const p2_mat3 *h, const p2_mat3 *c, double
         return P2_EDEGENERATE;
     int ec = p2__exponent(&c->m[0][0], 9);
     p2__scale_down(&cs.m[0][0], &c->m[0][0], 9, ec);
-    transpose(&adjt, &adj);
-    mul(&r, &adjt, &cs);
-    mul(&r, &r, &adj);
+    p2__transpose3(&adjt.m[0][0], &adj.m[0][0]);
+    p2__mul3(&r.m[0][0], &adjt.m[0][0], &cs.m[0][0]);
+    p2__mul3(&r.m[0][0], &r.m[0][0], &adj.m[0][0]);
     for (int k = 0; k < 9; k++)
         r.m[k / 3][k % 3] = r.m[k / 3][k % 3] / dm / dm;
     if (is_symmetric(c))
-        symmetrize(&r);
+        p2__symmetrize(&r.m[0][0], 3);
     p2__scale_up(&out->m[0][0], &r.m[0][0], 9, ec - 2 * eh - 2 * de);
     return P2_OK;
 }
@@ -171,11 +143,11 @@ P2_API int p2_map_dual_conic(p2_mat3 *out, const p2_mat3 *h, const p2_mat3 *cs)
     p2_mat3 hs, hst, css, r;
     p2__scale_down(&hs.m[0][0], &h->m[0][0], 9, eh);
     p2__scale_down(&css.m[0][0], &cs->m[0][0], 9, ec);
-    transpose(&hst, &hs);
-    mul(&r, &hs, &css);
-    mul(&r, &r, &hst);
+    p2__transpose3(&hst.m[0][0], &hs.m[0][0]);
+    p2__mul3(&r.m[0][0], &hs.m[0][0], &css.m[0][0]);
+    p2__mul3(&r.m[0][0], &r.m[0][0], &hst.m[0][0]);
     if (is_symmetric(cs))
-        symmetrize(&r);
+        p2__symmetrize(&r.m[0][0], 3);
     p2__scale_up(&out->m[0][0], &r.m[0][0], 9, 2 * eh + ec);
     return P2_OK;
 }

@@ -51,9 +51,9 @@ static size_t map_xy_portable(double *out, unsigned char *flag, const double *h,
         double r = 1.0 / w;
         double ox = u * r, oy = v * r;
         /* u and v are finite or infinite, never NaN (H is scaled to entries
-         * below 1, the inputs are finite), so fmax agrees with the vector
-         * max instructions */
-        int ideal = !(fabs(w) > tol * fmax(fabs(u), fabs(v)))
+         * below 1, the inputs are finite), so p2__max agrees with the
+         * vector max instructions */
+        int ideal = p2__ideal(w, p2__max(fabs(u), fabs(v)), tol)
                   || !(fabs(ox) <= DBL_MAX) || !(fabs(oy) <= DBL_MAX);
         if (ideal)
             ox = oy = NAN;

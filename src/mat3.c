@@ -1,5 +1,4 @@
 /* mat3.c — the algebra of 3x3 matrices: products, adjugate, inverse, scale. */
-#include <float.h>
 #include <string.h>
 
 #include "internal.h"
@@ -20,12 +19,7 @@ P2_API int p2_mat3_mul(p2_mat3 *out, const p2_mat3 *a, const p2_mat3 *b)
     P2_REQUIRE(out && a && b);
     P2_REQUIRE_FINITE(a->m, 9);
     P2_REQUIRE_FINITE(b->m, 9);
-    p2_mat3 c;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            M(&c, i, j) = M(a, i, 0) * M(b, 0, j) + M(a, i, 1) * M(b, 1, j)
-                        + M(a, i, 2) * M(b, 2, j);
-    *out = c;
+    p2__mul3(&out->m[0][0], &a->m[0][0], &b->m[0][0]);
     return P2_OK;
 }
 
@@ -33,25 +27,8 @@ P2_API int p2_mat3_transpose(p2_mat3 *out, const p2_mat3 *a)
 {
     P2_REQUIRE(out && a);
     P2_REQUIRE_FINITE(a->m, 9);
-    p2_mat3 t;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            M(&t, i, j) = M(a, j, i);
-    *out = t;
+    p2__transpose3(&out->m[0][0], &a->m[0][0]);
     return P2_OK;
-}
-
-/* adj(a) = cof(a)^T, so that a adj(a) = det(a) I. */
-static void adjugate(p2_mat3 *adj, const p2_mat3 *a)
-{
-    for (int i = 0; i < 3; i++) {
-        int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
-        for (int j = 0; j < 3; j++) {
-            int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
-            /* cofactor (i, j), placed at (j, i) */
-            M(adj, j, i) = M(a, i1, j1) * M(a, i2, j2) - M(a, i1, j2) * M(a, i2, j1);
-        }
-    }
 }
 
 P2_API int p2_mat3_det(double *det, const p2_mat3 *a)
@@ -67,7 +44,7 @@ P2_API int p2_mat3_adjugate(p2_mat3 *out, const p2_mat3 *a)
     P2_REQUIRE(out && a);
     P2_REQUIRE_FINITE(a->m, 9);
     p2_mat3 adj;
-    adjugate(&adj, a);
+    p2__adj3(&adj.m[0][0], &a->m[0][0]);
     *out = adj;
     return P2_OK;
 }
@@ -95,7 +72,7 @@ P2_API int p2_mat3_inverse(p2_mat3 *out, const p2_mat3 *a, double tol)
     if (p2__singular3_det(&b, tol, det))
         return P2_EDEGENERATE;
     p2_mat3 adj;
-    adjugate(&adj, &b);
+    p2__adj3(&adj.m[0][0], &b.m[0][0]);
     /* a^-1 = (b scale)^-1 = adj(b) / (det(b) scale), by one reciprocal; for
      * a subnormal scale 1/scale overflows, and the inverse itself may
      * exceed the range of a double */
@@ -117,15 +94,6 @@ P2_API int p2_mat3_inverse(p2_mat3 *out, const p2_mat3 *a, double tol)
 }
 
 /* Index of the entry of largest magnitude (the first one on ties). */
-static int largest_entry(const p2_mat3 *a)
-{
-    int best = 0;
-    for (int k = 1; k < 9; k++)
-        if (fabs(a->m[k / 3][k % 3]) > fabs(a->m[best / 3][best % 3]))
-            best = k;
-    return best;
-}
-
 /*
  * The canonical representative of a homogeneous matrix: unit Frobenius
  * norm, and the entry of largest magnitude (the first in row-major order on
@@ -135,20 +103,10 @@ P2_API int p2_mat3_normalize(p2_mat3 *out, const p2_mat3 *a)
 {
     P2_REQUIRE(out && a);
     P2_REQUIRE_FINITE(a->m, 9);
-    int big = largest_entry(a);
-    /* a subnormal matrix is first brought up by 2^600 (exact), or its
-     * norm would keep only the few bits of a subnormal, and 1 / norm
-     * overflow */
-    double pre = fabs(a->m[big / 3][big % 3]) < DBL_MIN ? 0x1p600 : 1.0, b[9];
-    for (int k = 0; k < 9; k++)
-        b[k] = a->m[k / 3][k % 3] * pre;
-    double norm = p2__norm(b, 9);
-    if (norm == 0.0)
+    p2_mat3 r;
+    if (!p2__normalize_n(&r.m[0][0], &a->m[0][0], 9))
         return P2_EDEGENERATE;
-    double k = (b[big] < 0.0 ? -1.0 : 1.0) / norm;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            M(out, i, j) = b[3 * i + j] * k;
+    *out = r;
     return P2_OK;
 }
 

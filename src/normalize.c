@@ -1,31 +1,12 @@
 /*
- * normalize.c — Hartley conditioning: the similarity that moves a point set's
- * centroid to the origin and its mean distance from it to sqrt(2).  Every
- * linear estimator works on conditioned coordinates, so that the entries of
- * its design matrix are of one magnitude whatever the units of the data.
+ * normalize.c — Hartley conditioning (condition.h): the similarity that
+ * moves a point set's centroid to the origin and its mean distance from it
+ * to sqrt(2), for every kind of point set the estimators condition, with
+ * one degeneracy rule and one overflow-safe slow path.
  */
-#include <float.h>
-
 #include "internal.h"
-#include "estimate_internal.h"
-
-
-/*
- * x - x is 0 for a finite x and NaN for NaN and infinities, and a sum with
- * a NaN is NaN: eight independent partial sums, no branch per element, so
- * that the check of a long array vectorises.
- */
-P2_CLONES int p2__finite_array(const double *a, size_t n)
-{
-    double s[8] = {0};
-    size_t i = 0;
-    for (; i + 8 <= n; i += 8)
-        for (int l = 0; l < 8; l++)
-            s[l] += a[i + l] - a[i + l];
-    for (; i < n; i++)
-        s[0] += a[i] - a[i];
-    return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7])) == 0.0;
-}
+#include "condition.h"
+#include "scale.h"
 
 int p2__check_weights(size_t n, const double *w)
 {
@@ -39,90 +20,124 @@ int p2__check_weights(size_t n, const double *w)
 }
 
 /*
+ * The general path, over any point set: point k of m is (x, y) of weight
+ * the return of at(ctx, k, &x, &y) (0: left out).  Inlined into each
+ * constructor, at() with it.
+ */
+typedef double point_at(const void *ctx, size_t k, double *x, double *y);
+
+/*
  * The weighted mean distance to (mx, my) in units of the largest offset,
  * for spreads where ex^2 + ey^2 overflows (beyond about 1e154) or
- * underflows (below about 1e-154): the slow path of the conditioning.
+ * underflows (below about 1e-154): the one slow path of the conditioning.
  */
-static double mean_distance_scaled(size_t n, const double *xy, const double *w,
-                                   double mx, double my)
+P2_INLINE double mean_distance_scaled(point_at *at, const void *ctx, size_t m,
+                                      double mx, double my)
 {
-    double big = 0.0, sw = 0.0, d = 0.0;
-    for (size_t i = 0; i < n; i++)
-        if (!w || w[i] != 0.0)
-            big = p2__max(big, p2__max(fabs(xy[2 * i] - mx), fabs(xy[2 * i + 1] - my)));
+    double big = 0.0, sw = 0.0, d = 0.0, x, y;
+    for (size_t k = 0; k < m; k++)
+        if (at(ctx, k, &x, &y) != 0.0)
+            big = p2__max(big, p2__max(fabs(x - mx), fabs(y - my)));
     if (!(big > 0.0) || !isfinite(big))
         return big;
-    /* a subnormal big is brought up by 2^600 first (exact): 1/big overflows */
-    double pre = big < DBL_MIN ? 0x1p600 : 1.0, k = 1.0 / (big * pre);
-    for (size_t i = 0; i < n; i++) {
-        double wi = w ? w[i] : 1.0;
-        if (wi == 0.0)
+    double pre = p2__prescale(big), inv = 1.0 / (big * pre);
+    for (size_t k = 0; k < m; k++) {
+        double wk = at(ctx, k, &x, &y);
+        if (wk == 0.0)
             continue;
-        double ex = (xy[2 * i] - mx) * pre * k, ey = (xy[2 * i + 1] - my) * pre * k;
-        d += wi * sqrt(ex * ex + ey * ey);
-        sw += wi;
+        double ex = (x - mx) * pre * inv, ey = (y - my) * pre * inv;
+        d += wk * sqrt(ex * ex + ey * ey);
+        sw += wk;
     }
     return d / sw * big;
 }
 
 /*
- * Two passes: the first sums the weighted coordinates, the second measures
- * the spread around that centroid and corrects the centroid by the weighted
- * mean residual (which removes most of the first pass's rounding).  The
- * points coincide when all of them equal the first one exactly, or when
- * their spread is at the rounding level of their position.
+ * The rule of condition.h, for the mean distance d of the points to the
+ * centroid (mx, my), spread the sum of their offsets from the first point:
+ * s = target / d, or 0 when the points coincide.
  */
-static int condition_weighted(double *cx, double *cy, double *s,
-                              size_t n, const double *xy, const double *w)
+static inline double scale_of(double d, double spread, double mx, double my, double target)
 {
-    double sw = 0.0, sx = 0.0, sy = 0.0;
-    size_t first = n;
-    for (size_t i = 0; i < n; i++) {
-        if (w[i] == 0.0)
-            continue;
-        if (first == n)
-            first = i;
-        sw += w[i];
-        sx += w[i] * xy[2 * i];
-        sy += w[i] * xy[2 * i + 1];
-    }
-    if (first == n || !(sw > 0.0) || !isfinite(sx) || !isfinite(sy))
-        return P2_EDEGENERATE;
-    double mx = sx / sw, my = sy / sw;
-    double dx = 0.0, dy = 0.0, dist = 0.0, off = 0.0;
-    const double fx = xy[2 * first], fy = xy[2 * first + 1];
-    for (size_t i = 0; i < n; i++) {
-        if (w[i] == 0.0)
-            continue;
-        double ex = xy[2 * i] - mx, ey = xy[2 * i + 1] - my;
-        dx += w[i] * ex;
-        dy += w[i] * ey;
-        dist += w[i] * sqrt(ex * ex + ey * ey);
-        off += fabs(xy[2 * i] - fx) + fabs(xy[2 * i + 1] - fy);
-    }
-    dist /= sw;
-    if (off != 0.0 && !(dist >= DBL_MIN && dist <= DBL_MAX))
-        dist = mean_distance_scaled(n, xy, w, mx, my);
-    double pos = fabs(mx) > fabs(my) ? fabs(mx) : fabs(my);
-    if (off == 0.0 || !(dist > 8.0 * DBL_EPSILON * pos) || !isfinite(dist)
-        || !isfinite(sqrt(2.0) / dist))
-        return P2_EDEGENERATE;
-    *cx = mx + dx / sw;
-    *cy = my + dy / sw;
-    *s = sqrt(2.0) / dist;
-    return P2_OK;
+    double pos = p2__max(fabs(mx), fabs(my));
+    if (spread == 0.0 || !(d > P2_ROUND_SUM * pos) || !isfinite(d) || !isfinite(target / d))
+        return 0.0;
+    return target / d;
 }
 
 /*
- * The same without weights, the hot path of every estimator: the sums are
- * split in four interleaved partial sums (x, y of even and odd points) so
- * that the additions overlap and vectorise.
+ * Two passes: the first sums the weighted coordinates, the second measures
+ * the spread around that centroid and corrects the centroid by the weighted
+ * mean residual (which removes most of the first pass's rounding).
  */
-P2_CLONES int p2__condition(double *cx, double *cy, double *s,
-                            size_t n, const double *xy, const double *w)
+P2_INLINE int condition_general(p2__sim2 *t, point_at *at, const void *ctx, size_t m,
+                                double target)
 {
-    if (w)
-        return condition_weighted(cx, cy, s, n, xy, w);
+    double sw = 0.0, sx = 0.0, sy = 0.0, x, y, fx = 0.0, fy = 0.0;
+    int any = 0;
+    for (size_t k = 0; k < m; k++) {
+        double wk = at(ctx, k, &x, &y);
+        if (wk == 0.0)
+            continue;
+        if (!any)
+            fx = x, fy = y, any = 1;
+        sw += wk;
+        sx += wk * x;
+        sy += wk * y;
+    }
+    if (!any || !(sw > 0.0) || !isfinite(sx) || !isfinite(sy))
+        return P2_EDEGENERATE;
+    double mx = sx / sw, my = sy / sw;
+    double dx = 0.0, dy = 0.0, dist = 0.0, off = 0.0;
+    for (size_t k = 0; k < m; k++) {
+        double wk = at(ctx, k, &x, &y);
+        if (wk == 0.0)
+            continue;
+        double ex = x - mx, ey = y - my;
+        dx += wk * ex;
+        dy += wk * ey;
+        dist += wk * sqrt(ex * ex + ey * ey);
+        off += fabs(x - fx) + fabs(y - fy);
+    }
+    dist /= sw;
+    if (off != 0.0 && !(dist >= DBL_MIN && dist <= DBL_MAX))
+        dist = mean_distance_scaled(at, ctx, m, mx, my);
+    double s = scale_of(dist, off, mx, my, target);
+    if (s == 0.0)
+        return P2_EDEGENERATE;
+    t->cx = mx + dx / sw;
+    t->cy = my + dy / sw;
+    t->s = s;
+    return P2_OK;
+}
+
+struct points { const double *xy, *w; const size_t *idx; };
+
+static inline double at_point(const void *ctx, size_t k, double *x, double *y)
+{
+    const struct points *p = ctx;
+    size_t i = p->idx ? p->idx[k] : k;
+    *x = p->xy[2 * i];
+    *y = p->xy[2 * i + 1];
+    return p->w ? p->w[i] : 1.0;
+}
+
+static inline double at_p1(const void *ctx, size_t k, double *x, double *y)
+{
+    const struct points *p = ctx;
+    *x = p->xy[k];
+    *y = 0.0;
+    return p->w ? p->w[k] : 1.0;
+}
+
+/*
+ * The unweighted (n, 2) points, the hot path of every estimator: the rule
+ * and the passes of condition_general, with the sums split in four
+ * interleaved partial sums (x, y of even and odd points) so that the
+ * additions overlap and vectorise.
+ */
+P2_CLONES static int condition_plain(p2__sim2 *t, size_t n, const double *xy)
+{
     if (n == 0)
         return P2_EDEGENERATE;
     double acc[8] = {0};
@@ -165,50 +180,117 @@ P2_CLONES int p2__condition(double *cx, double *cy, double *s,
     }
     double d = ((dist[0] + dist[1]) + (dist[2] + dist[3])) / (double)n;
     double spread = (off[0] + off[1]) + (off[2] + off[3]);
-    /* the squares overflowed or underflowed: the distances again, scaled */
-    if (spread != 0.0 && !(d >= DBL_MIN && d <= DBL_MAX))
-        d = mean_distance_scaled(n, xy, NULL, mx, my);
-    double pos = fabs(mx) > fabs(my) ? fabs(mx) : fabs(my);
-    if (spread == 0.0 || !(d > 8.0 * DBL_EPSILON * pos) || !isfinite(d)
-        || !isfinite(sqrt(2.0) / d))
+    if (spread != 0.0 && !(d >= DBL_MIN && d <= DBL_MAX)) {
+        struct points p = {xy, NULL, NULL};
+        d = mean_distance_scaled(at_point, &p, n, mx, my);
+    }
+    double s = scale_of(d, spread, mx, my, sqrt(2.0));
+    if (s == 0.0)
         return P2_EDEGENERATE;
-    *cx = mx + ((dx[0] + dx[1]) + (dx[2] + dx[3])) / (double)n;
-    *cy = my + ((dy[0] + dy[1]) + (dy[2] + dy[3])) / (double)n;
-    *s = sqrt(2.0) / d;
+    t->cx = mx + ((dx[0] + dx[1]) + (dx[2] + dx[3])) / (double)n;
+    t->cy = my + ((dy[0] + dy[1]) + (dy[2] + dy[3])) / (double)n;
+    t->s = s;
     return P2_OK;
 }
 
-int p2__condition1(double *c, double *s, size_t n, const double *x, const double *w)
+int p2__sim2_points(p2__sim2 *t, size_t n, const double *xy, const double *w)
 {
-    double sw = 0.0, sx = 0.0;
-    size_t first = n;
-    for (size_t i = 0; i < n; i++) {
-        double wi = w ? w[i] : 1.0;
-        if (wi == 0.0)
-            continue;
-        if (first == n)
-            first = i;
-        sw += wi;
-        sx += wi * x[i];
+    if (!w)
+        return condition_plain(t, n, xy);
+    struct points p = {xy, w, NULL};
+    return condition_general(t, at_point, &p, n, sqrt(2.0));
+}
+
+int p2__sim2_select(p2__sim2 *t, const p2__sel *sel, const double *xy)
+{
+    if (!sel->idx)
+        return p2__sim2_points(t, sel->m, xy, sel->w);
+    struct points p = {xy, sel->w, sel->idx};
+    return condition_general(t, at_point, &p, sel->m, sqrt(2.0));
+}
+
+int p2__sim2_line(p2__sim2 *t, size_t n, const double *x, const double *w)
+{
+    struct points p = {x, w, NULL};
+    p2__sim2 r;
+    int rc = condition_general(&r, at_p1, &p, n, 1.0);
+    if (rc == P2_OK)
+        r.cy = 0.0, *t = r;
+    return rc;
+}
+
+struct homogeneous { const double *x; double tol; };
+
+static inline double at_homogeneous(const void *ctx, size_t k, double *x, double *y)
+{
+    const struct homogeneous *p = ctx;
+    const double *u = p->x + 3 * k;
+    if (p2__ideal_point(u, p->tol))
+        return *x = *y = 0.0;
+    *x = u[0] / u[2];
+    *y = u[1] / u[2];
+    return isfinite(*x) && isfinite(*y) ? 1.0 : 0.0;
+}
+
+int p2__sim2_homogeneous(p2__sim2 *t, size_t n, const double *x, double tol)
+{
+    struct homogeneous p = {x, tol};
+    return condition_general(t, at_homogeneous, &p, n, sqrt(2.0));
+}
+
+struct mixed { const double *xy, *l; size_t np; };
+
+/* A point, or the foot of the perpendicular from the origin to a line
+ * l = (a, b, c), l first scaled by a power of two (exact) to a largest
+ * entry in [0.5, 1) so that a^2 + b^2 neither overflows nor underflows;
+ * none (weight 0) for the line at infinity (or the zero vector). */
+static inline double at_mixed(const void *ctx, size_t k, double *x, double *y)
+{
+    const struct mixed *p = ctx;
+    if (k < p->np) {
+        *x = p->xy[2 * k];
+        *y = p->xy[2 * k + 1];
+        return 1.0;
     }
-    if (first == n || !(sw > 0.0) || !isfinite(sx))
-        return P2_EDEGENERATE;
-    double m = sx / sw, d = 0.0, dist = 0.0;
-    int distinct = 0;
-    for (size_t i = 0; i < n; i++) {
-        double wi = w ? w[i] : 1.0;
-        if (wi == 0.0)
-            continue;
-        d += wi * (x[i] - m);
-        dist += wi * fabs(x[i] - m);
-        distinct |= x[i] != x[first];
+    double l[3];
+    p2__scale_down(l, p->l + 3 * (k - p->np), 3, p2__exponent(p->l + 3 * (k - p->np), 3));
+    double n2 = l[0] * l[0] + l[1] * l[1];
+    *x = *y = 0.0;
+    if (n2 == 0.0)
+        return 0.0;
+    *x = -l[2] * l[0] / n2;
+    *y = -l[2] * l[1] / n2;
+    return isfinite(*x) && isfinite(*y) ? 1.0 : 0.0;
+}
+
+int p2__sim2_points_lines(p2__sim2 *t, size_t np, const double *xy, size_t nl,
+                          const double *l)
+{
+    struct mixed p = {xy, l, np};
+    return condition_general(t, at_mixed, &p, np + nl, sqrt(2.0));
+}
+
+void p2__sim2_unmap(double *out, const double *hc, const p2__sim2 *ts,
+                    const p2__sim2 *td)
+{
+    double a[9];
+    for (int i = 0; i < 3; i++) {
+        a[3 * i] = hc[3 * i];
+        a[3 * i + 1] = hc[3 * i + 1];
+        a[3 * i + 2] = hc[3 * i + 2] / ts->s - ts->cx * hc[3 * i] - ts->cy * hc[3 * i + 1];
     }
-    dist /= sw;
-    if (!distinct || !(dist > 8.0 * DBL_EPSILON * fabs(m)) || !isfinite(dist))
-        return P2_EDEGENERATE;
-    *c = m + d / sw;
-    *s = 1.0 / dist;
-    return P2_OK;
+    for (int j = 0; j < 3; j++) {
+        out[j] = a[j] + td->s * td->cx * a[6 + j];
+        out[3 + j] = a[3 + j] + td->s * td->cy * a[6 + j];
+        out[6 + j] = td->s * a[6 + j];
+    }
+}
+
+int p2__denormalize(p2_mat3 *h, const p2_mat3 *hc, const p2__sim2 *ts, const p2__sim2 *td)
+{
+    p2_mat3 b;
+    p2__sim2_unmap(&b.m[0][0], &hc->m[0][0], ts, td);
+    return p2_mat3_normalize(h, &b);
 }
 
 /* T = [s 0 -s cx; 0 s -s cy; 0 0 1]: x^ = T x */
@@ -219,51 +301,9 @@ P2_API int p2_normalize_points(p2_mat3 *t, size_t n, const double *xy, const dou
     int rc = p2__check_weights(n, w);
     if (rc != P2_OK)
         return rc;
-    double cx, cy, s;
-    rc = p2__condition(&cx, &cy, &s, n, xy, w);
-    if (rc != P2_OK)
+    p2__sim2 r;
+    if ((rc = p2__sim2_points(&r, n, xy, w)) != P2_OK)
         return rc;
-    p2_mat3 r = {{{s, 0.0, -s * cx}, {0.0, s, -s * cy}, {0.0, 0.0, 1.0}}};
-    *t = r;
+    p2__sim2_matrix(t, &r);
     return P2_OK;
-}
-
-double p2__det_ratio(const p2_mat3 *a)
-{
-    double scale = 0.0;
-    for (int k = 0; k < 9; k++)
-        scale = p2__max(scale, fabs(a->m[k / 3][k % 3]));
-    if (scale == 0.0)
-        return 0.0;
-    p2_mat3 b;
-    for (int k = 0; k < 9; k++)
-        b.m[k / 3][k % 3] = a->m[k / 3][k % 3] / scale;
-    double det;
-    if (p2_mat3_det(&det, &b) != P2_OK)
-        return 0.0;
-    double norm = p2__norm(&b.m[0][0], 9);
-    return fabs(det) * 3.0 * sqrt(3.0) / (norm * norm * norm);
-}
-
-/*
- * Td^-1 hc Ts with Ts = [s 0 -s cx; 0 s -s cy; 0 0 1] and
- * Td^-1 = [1/ds 0 dcx; 0 1/ds dcy; 0 0 1]; as h is homogeneous, Ts is used
- * as Ts / s = [1 0 -cx; 0 1 -cy; 0 0 1/s] and Td^-1 as ds Td^-1.
- */
-int p2__denormalize(p2_mat3 *h, const p2_mat3 *hc,
-                    double cx, double cy, double s,
-                    double dcx, double dcy, double ds)
-{
-    p2_mat3 a, b;
-    for (int i = 0; i < 3; i++) {
-        a.m[i][0] = hc->m[i][0];
-        a.m[i][1] = hc->m[i][1];
-        a.m[i][2] = hc->m[i][2] / s - cx * hc->m[i][0] - cy * hc->m[i][1];
-    }
-    for (int j = 0; j < 3; j++) {
-        b.m[0][j] = a.m[0][j] + ds * dcx * a.m[2][j];
-        b.m[1][j] = a.m[1][j] + ds * dcy * a.m[2][j];
-        b.m[2][j] = ds * a.m[2][j];
-    }
-    return p2_mat3_normalize(h, &b);
 }

@@ -70,19 +70,7 @@ P2_API int p2_p1_map(double *y, const p2_mat2 *h, size_t n, const double *x)
  * positive (as p2_mat3_normalize(3)). */
 static void normalize(double *a, int n)
 {
-    int big = 0;
-    for (int k = 1; k < n; k++)
-        if (fabs(a[k]) > fabs(a[big]))
-            big = k;
-    /* subnormal entries are first brought up by 2^600 (exact): their norm
-     * would keep only a few bits, and 1 / norm overflow */
-    if (fabs(a[big]) < DBL_MIN)
-        for (int k = 0; k < n; k++)
-            a[k] *= 0x1p600;
-    double nr = p2__norm(a, (size_t)n);
-    double s = (a[big] < 0.0 ? -1.0 : 1.0) / nr;
-    for (int k = 0; k < n; k++)
-        a[k] *= s;
+    p2__normalize_n(a, a, n);
 }
 
 /*

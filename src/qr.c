@@ -19,8 +19,7 @@
 #include <string.h>
 
 #include "internal.h"
-#include "svd.h"
-#include "estimate_internal.h"
+#include "qr.h"
 
 void p2__qr_init(p2__qr *q, int n)
 {

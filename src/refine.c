@@ -183,13 +183,15 @@ static int refine(p2_mat3 *h, double *src_hat, p2_refine_info *info, const p2_ma
     P2_REQUIRE_FINITE(src, 2 * n);
     P2_REQUIRE_FINITE(dst, 2 * n);
 
-    struct problem p = {n, src, dst, {{0, 0}, {0, 0}, 0, 0, 0}, cost};
+    struct problem p = {n, src, dst, {{0, 0, 1}, {0, 0, 1}}, cost};
     int rc = p2__make_frame(&p.f, n, src, dst, cost != P2_COST_TRANSFER);
     if (rc != P2_OK)
         return rc;
     double hn[9], q[4];
     memcpy(hn, h0->m, sizeof hn);
-    p2__frame_apply(hn, hn, &p.f, 0);
+    /* H_n ~ T2 H T1^-1 */
+    p2__sim2 i1 = p2__sim2_inverse(&p.f.t1), i2 = p2__sim2_inverse(&p.f.t2);
+    p2__sim2_unmap(hn, hn, &i1, &i2);
     if (!p2__unit(hn))
         return P2_EDEGENERATE;
 
@@ -207,7 +209,7 @@ static int refine(p2_mat3 *h, double *src_hat, p2_refine_info *info, const p2_ma
 
     double hb[9];
     p2_mat3 out;
-    p2__frame_apply(hb, hn, &p.f, 1);
+    p2__sim2_unmap(hb, hn, &p.f.t1, &p.f.t2); /* H ~ T2^-1 H_n T1 */
     memcpy(out.m, hb, sizeof hb);
     rc = p2_mat3_normalize(&out, &out);
     if (rc != P2_OK)
@@ -226,12 +228,12 @@ static int refine(p2_mat3 *h, double *src_hat, p2_refine_info *info, const p2_ma
                 src_hat[2 * i + 1] = src[2 * i + 1];
                 continue;
             }
-            src_hat[2 * i] = p.f.c1[0] + c[0] / p.f.s1;
-            src_hat[2 * i + 1] = p.f.c1[1] + c[1] / p.f.s1;
+            src_hat[2 * i] = p.f.t1.cx + c[0] / p.f.t1.s;
+            src_hat[2 * i + 1] = p.f.t1.cy + c[1] / p.f.t1.s;
         }
     *h = out;
     if (info) {
-        double k = 1.0 / (p.f.cost_scale * sqrt((double)n));
+        double k = 1.0 / (p.f.t2.s * sqrt((double)n));
         info->iterations = res.iterations;
         info->stop = res.stop;
         info->converged = res.stop != P2_STOP_MAXITER;

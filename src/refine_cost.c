@@ -8,45 +8,19 @@
 #include "refine_cost.h"
 #include "refine_lm.h"
 
-/* centroid and mean distance to it; 0 when the points coincide to rounding */
-static double spread(double c[2], size_t n, const double *xy)
-{
-    double cx = 0, cy = 0, d = 0, big = 0;
-    for (size_t i = 0; i < n; i++) {
-        cx += xy[2 * i];
-        cy += xy[2 * i + 1];
-        big = fmax(big, fmax(fabs(xy[2 * i]), fabs(xy[2 * i + 1])));
-    }
-    if (!(big > 0.0))
-        return 0.0;
-    cx /= (double)n;
-    cy /= (double)n;
-    /* the distances in units of the largest coordinate: no overflow or
-     * underflow of the squares whatever the scale */
-    double k = 1.0 / big;
-    for (size_t i = 0; i < n; i++) {
-        double dx = (xy[2 * i] - cx) * k, dy = (xy[2 * i + 1] - cy) * k;
-        d += sqrt(dx * dx + dy * dy);
-    }
-    d /= (double)n;
-    c[0] = cx;
-    c[1] = cy;
-    return d > 4.0 * DBL_EPSILON ? d * big : 0.0;
-}
-
+/* Hartley's frame of each image; when common, both at the harmonic mean
+ * of the two scales, s = 2 / (1/s1 + 1/s2) (the mean distance sqrt(2) of
+ * the two images together) */
 int p2__make_frame(struct p2__frame *f, size_t n, const double *src, const double *dst,
-                      int common)
+                   int common)
 {
-    double d1 = spread(f->c1, n, src), d2 = spread(f->c2, n, dst);
-    if (d1 == 0.0 || d2 == 0.0)
+    if (p2__sim2_points(&f->t1, n, src, NULL) != P2_OK
+        || p2__sim2_points(&f->t2, n, dst, NULL) != P2_OK)
         return P2_EDEGENERATE;
-    f->s1 = sqrt(2.0) / d1;
-    f->s2 = sqrt(2.0) / d2;
     if (common)
-        f->s1 = f->s2 = 2.0 * sqrt(2.0) / (d1 + d2);
-    if (!isfinite(f->s1) || !isfinite(f->s2))
+        f->t1.s = f->t2.s = 2.0 / (1.0 / f->t1.s + 1.0 / f->t2.s);
+    if (!isfinite(f->t1.s) || !isfinite(f->t2.s))
         return P2_EDEGENERATE;
-    f->cost_scale = f->s2;
     return P2_OK;
 }
 
@@ -90,13 +64,13 @@ double p2__eval_cost(const double h[9], const struct problem *p, const double *x
         if (p->cost == P2_COST_GOLD) {
             double xh = xhat[2 * i], yh = xhat[2 * i + 1];
             p2__map_xy(hx, h, xh, yh);
-            if (p2__is_ideal(hx[2], h + 6, xh, yh))
+            if (p2__ideal_mapped(hx[2], h + 6, xh, yh))
                 return INFINITY;
             sum += sq(xh - q[0]) + sq(yh - q[1]) + sq(hx[0] / hx[2] - q[2])
                  + sq(hx[1] / hx[2] - q[3]);
         } else {
             p2__map_xy(hx, h, q[0], q[1]);
-            if (p2__is_ideal(hx[2], h + 6, q[0], q[1]))
+            if (p2__ideal_mapped(hx[2], h + 6, q[0], q[1]))
                 return INFINITY;
             if (p->cost == P2_COST_TRANSFER) {
                 sum += sq(hx[0] / hx[2] - q[2]) + sq(hx[1] / hx[2] - q[3]);
@@ -124,13 +98,6 @@ static inline void accumulate(double a[81], double g[9], const double jh[18], co
     }
 }
 
-static void symmetrize(double a[81])
-{
-    for (int k = 0; k < 9; k++)
-        for (int l = 0; l < k; l++)
-            a[9 * k + l] = a[9 * l + k];
-}
-
 /*
  * Normal equations of the transfer cost, by blocks: with p = (x, y, 1) / c,
  * the rows of J are [p, 0, -(a/c) p] and [0, p, -(b/c) p], so J^T J is made
@@ -141,14 +108,14 @@ static double build_transfer(double a9[81], double g9[9], const double h[9],
 {
     /* the sums in named scalars, so that they live in registers */
     double s0[6] = {0}, s1[6] = {0}, s2[6] = {0}, s3[6] = {0}, g[9] = {0}, cost = 0.0;
-    const double c1x = p->f.c1[0], c1y = p->f.c1[1], c2x = p->f.c2[0], c2y = p->f.c2[1];
-    const double k1 = p->f.s1, k2 = p->f.s2;
+    const double c1x = p->f.t1.cx, c1y = p->f.t1.cy, c2x = p->f.t2.cx, c2y = p->f.t2.cy;
+    const double k1 = p->f.t1.s, k2 = p->f.t2.s;
     for (size_t i = 0; i < p->n; i++) {
         double x = k1 * (p->src[2 * i] - c1x), y = k1 * (p->src[2 * i + 1] - c1y);
         double u = k2 * (p->dst[2 * i] - c2x), v = k2 * (p->dst[2 * i + 1] - c2y);
         double c = h[6] * x + h[7] * y + h[8];
-        if (!(fabs(c) > 8.0 * DBL_EPSILON * (fabs(h[6] * x) + fabs(h[7] * y) + fabs(h[8]))))
-            return INFINITY; /* p2__is_ideal */
+        if (p2__ideal_mapped(c, h + 6, x, y))
+            return INFINITY;
         double ic = 1.0 / c;
         double pa = (h[0] * x + h[1] * y + h[2]) * ic, pb = (h[3] * x + h[4] * y + h[5]) * ic;
         double r0 = pa - u, r1 = pb - v;
@@ -207,7 +174,7 @@ double p2__build_h_only(double a9[81], double g9[9], const double h[9],
         accumulate(a9, g9, jh, r);
         cost += r[0] * r[0] + r[1] * r[1];
     }
-    symmetrize(a9);
+    p2__mirror_upper(a9, 9);
     return cost;
 }
 
@@ -233,7 +200,7 @@ static int gold_piece(struct gold_piece *g, const double h[9], const double q[4]
 {
     double hx[3];
     p2__map_xy(hx, h, xh[0], xh[1]);
-    if (p2__is_ideal(hx[2], h + 6, xh[0], xh[1]))
+    if (p2__ideal_mapped(hx[2], h + 6, xh[0], xh[1]))
         return 0;
     double ic = 1.0 / hx[2], pa = hx[0] * ic, pb = hx[1] * ic;
     double *jp = g->jp;

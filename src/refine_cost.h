@@ -20,7 +20,7 @@ static inline int p2__transfer_jac(double r[2], double jh[18], double jp[4],
 {
     double hx[3];
     p2__map_xy(hx, h, x, y);
-    if (p2__is_ideal(hx[2], h + 6, x, y))
+    if (p2__ideal_mapped(hx[2], h + 6, x, y))
         return 0;
     double ic = 1.0 / hx[2], pa = hx[0] * ic, pb = hx[1] * ic;
     r[0] = pa - u;
@@ -60,7 +60,7 @@ static inline int p2__sampson_jac(double r[2], double jh[18], const double h[9],
                                        double x, double y, double u, double v)
 {
     double c = h[6] * x + h[7] * y + h[8];
-    if (p2__is_ideal(c, h + 6, x, y))
+    if (p2__ideal_mapped(c, h + 6, x, y))
         return 0;
     double a = h[0] * x + h[1] * y + h[2], b = h[3] * x + h[4] * y + h[5];
     double e1 = v * c - b, e2 = a - u * c;

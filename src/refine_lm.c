@@ -3,42 +3,9 @@
 
 #include "refine_lm.h"
 
-static void mul3(double out[9], const double a[9], const double b[9])
-{
-    double c[9];
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            c[3 * i + j] = a[3 * i] * b[j] + a[3 * i + 1] * b[3 + j] + a[3 * i + 2] * b[6 + j];
-    memcpy(out, c, sizeof c);
-}
-
-void p2__frame_apply(double out[9], const double h[9], const struct p2__frame *f, int back)
-{
-    const double *c1 = f->c1, *c2 = f->c2;
-    double s1 = f->s1, s2 = f->s2, left[9], right[9];
-    if (!back) {
-        /* T2 = [s2 0 -s2 c2x; 0 s2 -s2 c2y; 0 0 1], T1^-1 = [1/s1 0 c1x; ...] */
-        double l[9] = {s2, 0, -s2 * c2[0], 0, s2, -s2 * c2[1], 0, 0, 1};
-        double r[9] = {1 / s1, 0, c1[0], 0, 1 / s1, c1[1], 0, 0, 1};
-        memcpy(left, l, sizeof l);
-        memcpy(right, r, sizeof r);
-    } else {
-        double l[9] = {1 / s2, 0, c2[0], 0, 1 / s2, c2[1], 0, 0, 1};
-        double r[9] = {s1, 0, -s1 * c1[0], 0, s1, -s1 * c1[1], 0, 0, 1};
-        memcpy(left, l, sizeof l);
-        memcpy(right, r, sizeof r);
-    }
-    double t[9];
-    mul3(t, h, right);
-    mul3(out, left, t);
-}
-
 void p2__tangent_at(struct p2__tangent *t, const double h[9])
 {
-    int k = 0;
-    for (int i = 1; i < 9; i++)
-        if (fabs(h[i]) > fabs(h[k]))
-            k = i;
+    int k = p2__argmax_abs(h, 9);
     /* w = h + sign(h_k) e_k avoids cancellation; |w|^2 = 2 (1 + |h_k|) */
     memcpy(t->w, h, sizeof t->w);
     t->w[k] += h[k] < 0 ? -1.0 : 1.0;
@@ -120,7 +87,7 @@ int p2__spd_solve(double *x, const double *a, const double *b, int m)
         double d = a[m * j + j];
         for (int p = 0; p < j; p++)
             d -= l[m * j + p] * l[m * j + p];
-        if (!(d > 64.0 * DBL_EPSILON * big))
+        if (!(d > P2_ROUND_PIVOT * big))
             return 0;
         d = sqrt(d);
         l[m * j + j] = d;

@@ -7,6 +7,7 @@
 #define P2_REFINE_LM_H
 
 #include "residual.h"
+#include "condition.h"
 
 /*
  * Conditioning: x_n = s1 (x - c1) in the first image, x'_n = s2 (x' - c2)
@@ -15,13 +16,8 @@
  * pixels in both and the minimiser does not move.
  */
 struct p2__frame {
-    double c1[2], c2[2];
-    double s1, s2;
-    double cost_scale; /* distances in the cost are this times the original */
+    p2__sim2 t1, t2; /* distances in the cost are t2.s times the original */
 };
-
-/* H_n = T2 H T1^-1 (conditioned) or H = T2^-1 H_n T1 (back), as 9 doubles. */
-void p2__frame_apply(double out[9], const double h[9], const struct p2__frame *f, int back);
 
 /* Householder reflection Q = I - 2 w w^T / |w|^2 with Q h = -+e_k, h unit:
  * the columns j != k of Q are an orthonormal basis of the tangent space
@@ -56,10 +52,11 @@ struct problem {
 /* the conditioned correspondence i: (x, y, u, v) */
 static inline void p2__cond_point(double q[4], const struct problem *p, size_t i)
 {
-    q[0] = p->f.s1 * (p->src[2 * i] - p->f.c1[0]);
-    q[1] = p->f.s1 * (p->src[2 * i + 1] - p->f.c1[1]);
-    q[2] = p->f.s2 * (p->dst[2 * i] - p->f.c2[0]);
-    q[3] = p->f.s2 * (p->dst[2 * i + 1] - p->f.c2[1]);
+    const p2__sim2 *t1 = &p->f.t1, *t2 = &p->f.t2;
+    q[0] = t1->s * (p->src[2 * i] - t1->cx);
+    q[1] = t1->s * (p->src[2 * i + 1] - t1->cy);
+    q[2] = t2->s * (p->dst[2 * i] - t2->cx);
+    q[3] = t2->s * (p->dst[2 * i + 1] - t2->cy);
 }
 
 /* The frame of the points (both images at one scale when common), 0 or

@@ -25,37 +25,25 @@ static double residual2(int metric, const double hn[9], const double adj[9],
         return e[0] * e[0] + e[1] * e[1];
     case P2_METRIC_TRANSFER:
         p2__map_xy(hx, hn, x, y);
-        return p2__is_ideal(hx[2], hn + 6, x, y) ? -1.0 : dist2(hx, u, v);
+        return p2__ideal_mapped(hx[2], hn + 6, x, y) ? -1.0 : dist2(hx, u, v);
     case P2_METRIC_SYMMETRIC:
         p2__map_xy(hx, hn, x, y);
         p2__map_xy(back, adj, u, v);
-        if (p2__is_ideal(hx[2], hn + 6, x, y) || p2__is_ideal(back[2], adj + 6, u, v))
+        if (p2__ideal_mapped(hx[2], hn + 6, x, y) || p2__ideal_mapped(back[2], adj + 6, u, v))
             return -1.0;
         return dist2(hx, u, v) + dist2(back, x, y);
     case P2_METRIC_SAMPSON:
         p2__map_xy(hx, hn, x, y);
-        if (p2__is_ideal(hx[2], hn + 6, x, y))
+        if (p2__ideal_mapped(hx[2], hn + 6, x, y))
             return -1.0;
         r2 = p2__sampson2(hn, x, y, u, v);
         return r2;
     default: /* P2_METRIC_REPROJECTION */
         p2__map_xy(hx, hn, shat[0], shat[1]);
-        if (p2__is_ideal(hx[2], hn + 6, shat[0], shat[1]))
+        if (p2__ideal_mapped(hx[2], hn + 6, shat[0], shat[1]))
             return -1.0;
         return (shat[0] - x) * (shat[0] - x) + (shat[1] - y) * (shat[1] - y)
              + dist2(hx, u, v);
-    }
-}
-
-/* adj(H), row-major: the cofactors transposed, so that H adj(H) = det(H) I. */
-static void adjugate9(double adj[9], const double h[9])
-{
-    for (int i = 0; i < 3; i++) {
-        int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
-        for (int j = 0; j < 3; j++) {
-            int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
-            adj[3 * j + i] = h[3 * i1 + j1] * h[3 * i2 + j2] - h[3 * i1 + j2] * h[3 * i2 + j1];
-        }
     }
 }
 
@@ -79,12 +67,12 @@ P2_API int p2_residuals(double *rms, double *per_point, const p2_mat3 *h, size_t
         return P2_EDEGENERATE;
     for (int k = 0; k < 9; k++)
         hn[k] = h->m[k / 3][k % 3] / norm;
-    adjugate9(adj, hn);
+    p2__adj3(adj, hn);
     if (metric == P2_METRIC_SYMMETRIC) {
         /* H^-1 must exist: 3^(3/2) |det| / |H|_F^3 (= |det hn| scaled) is
          * 1/cond-like and zero to rounding means singular (p2_mat3_inverse) */
         double det = hn[0] * adj[0] + hn[1] * adj[3] + hn[2] * adj[6];
-        if (!(fabs(det) * 3.0 * sqrt(3.0) > 16.0 * DBL_EPSILON))
+        if (!(fabs(det) * 3.0 * sqrt(3.0) > P2_ROUND_DET3))
             return P2_EDEGENERATE;
     }
 

@@ -13,19 +13,6 @@
 
 #include "internal.h"
 
-/*
- * Whether the third coordinate c of a mapped point is zero to rounding:
- * c = h31 x + h32 y + h33 is computed with an error of a few ulps of
- * |h31 x| + |h32 y| + |h33|, so below that bound its sign and size mean
- * nothing and the image is (numerically) a point at infinity.  The test is
- * invariant under H -> kH and needs no tolerance of the caller's.
- */
-static inline int p2__is_ideal(double c, const double row3[3], double x, double y)
-{
-    double bound = fabs(row3[0] * x) + fabs(row3[1] * y) + fabs(row3[2]);
-    return !(fabs(c) > 8.0 * DBL_EPSILON * bound);
-}
-
 /* (a, b, c) = H (x, y, 1)  (2.5) */
 static inline void p2__map_xy(double out[3], const double h[9], double x, double y)
 {

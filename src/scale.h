@@ -1,5 +1,5 @@
 /*
- * scale.h — exact rescaling by powers of two (private).
+ * scale.h — exact rescaling by powers of two (private; layer 1, the kernel).
  *
  * Homogeneous quantities may be given at any scale, 1e-200 as well as
  * 1e200.  The geometry routines compute on copies scaled by a power of two
@@ -17,14 +17,7 @@
 #include <stdint.h>
 #include <string.h>
 
-static inline double p2__maxabs(const double *a, size_t n)
-{
-    double m = 0.0;
-    for (size_t i = 0; i < n; i++)
-        if (fabs(a[i]) > m)
-            m = fabs(a[i]);
-    return m;
-}
+#include "kernel3.h"
 
 /* 2^k for -1022 <= k <= 1023, built from its bits */
 static inline double p2__pow2(int k)

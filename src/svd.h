@@ -1,12 +1,14 @@
 /*
- * svd.h — the library's one door to LAPACK (svd.c) and the streaming QR
- * factorisation (qr.c) that keeps the least-squares estimators O(1) in
- * memory.  Private: nothing here is part of the ABI.
+ * svd.h — the library's one door to LAPACK (svd.c), layer 2.  Private:
+ * nothing here is part of the ABI.  The streaming QR beside it is qr.h,
+ * included here for the callers that use both.
  */
 #ifndef P2_SVD_H
 #define P2_SVD_H
 
 #include <stddef.h>
+
+#include "qr.h"
 
 /* The largest m and n the SVD door accepts: its workspace is static. */
 #define P2_SVD_MAX 16
@@ -43,40 +45,5 @@ int p2__svd_smallest_tri(double *v, double *s, int n, const double *r);
  * into basis (row-major k x n), the n singular values into s (may be NULL).
  */
 int p2__svd_null(double *basis, double *s, int k, int m, int n, const double *a);
-
-/*
- * Streaming Householder QR of a tall matrix given row by row: after any
- * number of rows, r is the n x n upper-triangular R of A = QR, so that
- * A^T A = R^T R and the singular values of A are those of R.  Rows are
- * buffered in a block and folded into R a block at a time; the memory is
- * fixed, whatever the number of rows.
- */
-#define P2_QR_MAXCOL 9
-#define P2_QR_BLOCK 64
-
-#if defined(__GNUC__)
-#  define P2_QR_ALIGNED __attribute__((aligned(32)))
-#else
-#  define P2_QR_ALIGNED
-#endif
-
-typedef struct p2__qr {
-    double blk[P2_QR_MAXCOL][P2_QR_BLOCK] P2_QR_ALIGNED; /* buffered rows, by column */
-    double r[P2_QR_MAXCOL][P2_QR_MAXCOL];     /* row-major R              */
-    int n;                                    /* columns, <= P2_QR_MAXCOL */
-    int rows;                                 /* rows buffered in blk     */
-} p2__qr;
-
-void p2__qr_init(p2__qr *q, int n);
-void p2__qr_flush(p2__qr *q);
-
-/* Append one row of q->n values. */
-static inline void p2__qr_add(p2__qr *q, const double *row)
-{
-    for (int k = 0; k < q->n; k++)
-        q->blk[k][q->rows] = row[k];
-    if (++q->rows == P2_QR_BLOCK)
-        p2__qr_flush(q);
-}
 
 #endif /* P2_SVD_H */

@@ -1,15 +1,8 @@
 /*
- * estimate.c — homographies from point correspondences: the exact
- * 4-point solve and the normalised direct linear transformation (DLT).
+ * estimate_4pt.c — the exact homography of four point correspondences,
+ * by projective bases: the minimal solver of the point DLT.
  */
-#include <float.h>
-#include <string.h>
-
 #include "internal.h"
-#include "estimate_internal.h"
-#include "svd.h"
-
-/* ---- the exact 4-point homography: projective bases ----------------- */
 
 /*
  * The canonical frame e1, e2, e3, (1, 1, 1) is mapped to four points
@@ -24,12 +17,6 @@
  * (y1 - y2, x2 - x1, det X), (y2, -x2, 0), (-y1, x1, 0), and the areas are
  * differences of like magnitudes at any distance from the origin.
  */
-#if defined(__GNUC__)
-#  define P2_INLINE static inline __attribute__((always_inline))
-#else
-#  define P2_INLINE static inline
-#endif
-
 typedef struct {
     double x1, y1, x2, y2;  /* q1, q2 relative to q0 */
     double l[3];            /* l = adj(X) q3 */
@@ -110,15 +97,7 @@ static double quad_scale(const double *p, int axis)
     return ldexp(1.0, -e);
 }
 
-/* the slow path is out of line, and out of the way of the fast one */
-#if defined(__GNUC__)
-#  define P2_COLD __attribute__((noinline, cold))
-#  define P2_LIKELY(x) __builtin_expect(!!(x), 1)
-#else
-#  define P2_COLD
-#  define P2_LIKELY(x) (x)
-#endif
-
+/* the slow path is out of line, and out of the way of the fast one (P2_COLD) */
 /*
  * The slow path: each quadruple translated to q0 and scaled along x and y
  * separately by powers of 2 (exact), so that it spans about [-1, 1] on
@@ -269,28 +248,12 @@ P2_INLINE int quad_pair(quad *a, quad *b, const double *src, const double *dst, 
 /*
  * GCC's superword vectoriser pairs the scalars of the solve into vectors
  * at the cost of more shuffles than it saves (and of spills): off for the
- * one function, which is 1.1 ns (7 %) faster for it.
+ * one function (P2_NO_SLP), which is 1.1 ns (7 %) faster for it.  And the
+ * whole function is compiled three times on x86-64 Linux with GCC
+ * (P2_CLONES_V4): for x86-64-v4 (the AVX-512 encodings: 32 vector
+ * registers, no spill; 15.2 ns instead of 16.6 in bench_estimate_opencv),
+ * x86-64-v3 and the baseline, with the same bits.
  */
-#if defined(__GNUC__) && !defined(__clang__)
-#  define P2_NO_SLP __attribute__((optimize("no-tree-slp-vectorize")))
-#else
-#  define P2_NO_SLP
-#endif
-
-/*
- * And the whole function is compiled three times on x86-64 Linux with GCC,
- * the right one chosen when the library is loaded: for x86-64-v4 (the
- * AVX-512 encodings: 32 vector registers, no spill; 15.2 ns instead of
- * 16.6 in bench_estimate_opencv), x86-64-v3 and the baseline.  C99 mode
- * contracts no a * b + c into a fused multiply-add, so the three compute
- * the same operations and give the same bits.
- */
-#if defined(__GNUC__) && defined(__x86_64__) && defined(__gnu_linux__) && !defined(__clang__)
-#  define P2_CLONES_4PT \
-    __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#else
-#  define P2_CLONES_4PT
-#endif
 
 /* the rescaled slow path, into h directly when it succeeds */
 P2_COLD static int quad_retry(p2_mat3 *h, const double *src, const double *dst, double tol)
@@ -302,7 +265,7 @@ P2_COLD static int quad_retry(p2_mat3 *h, const double *src, const double *dst, 
     return rc;
 }
 
-P2_NO_SLP P2_CLONES_4PT P2_API int p2_homography_4pt(p2_mat3 *h, const double *src, const double *dst, double tol)
+P2_NO_SLP P2_CLONES_V4 P2_API int p2_homography_4pt(p2_mat3 *h, const double *src, const double *dst, double tol)
 {
     P2_REQUIRE(h && src && dst);
     /* P2_REQUIRE_TOL in two comparisons: NaN fails both */
@@ -314,157 +277,4 @@ P2_NO_SLP P2_CLONES_4PT P2_API int p2_homography_4pt(p2_mat3 *h, const double *s
      * last read of src and dst) */
     quad_solve(h, &a, &b, src, dst, 1.0, 1.0);
     return P2_OK;
-}
-
-/* ---- the normalised DLT ------------------------------------------- */
-
-/*
- * x'_i = H x_i gives, for the conditioned pair (x, y, 1) -> (x', y', 1),
- * the two rows of section 2.3's equations
- *     [p^T  0^T  -x' p^T]  h = 0,     [0^T  p^T  -y' p^T]  h = 0,
- * with p = (x, y, 1) and h the rows of H.  Both rows share p, so the
- * 2n x 9 matrix A = [P 0 -XP; 0 P -YP] (X, Y the diagonals of x', y') is
- * determined by the n x 9 matrix B = [P  -XP  -YP].  Its streaming QR gives
- * R = [R11 R12 R13; 0 R22 R23; 0 0 R33], and since P, -XP, -YP are
- * Q [R11; 0; 0], Q [R12; R22; 0], Q [R13; R23; R33],
- *     A^T A = M^T M,   M = [R11 0 R12; 0 0 R22; 0 R11 R13; 0 0 R23; 0 0 R33]
- * (15 x 9): the singular values and vectors of A are those of M.  Time
- * O(n), memory O(1), and no normal equations.
- */
-P2_CLONES static void dlt_rows(p2__qr *q, size_t n, const double *src, const double *dst,
-                               const double *w, double cx, double cy, double s,
-                               double dcx, double dcy, double ds)
-{
-    for (size_t base = 0; base < n; base += P2_QR_BLOCK) {
-        size_t m = n - base < P2_QR_BLOCK ? n - base : P2_QR_BLOCK;
-        const double *a = src + 2 * base, *b = dst + 2 * base;
-        int r = 0;
-        if (!w && m == P2_QR_BLOCK) {
-            /* a full block without weights: one column at a time, so that
-             * the loops are uniform and vectorise */
-            double u[P2_QR_BLOCK], v[P2_QR_BLOCK];
-            for (int i = 0; i < P2_QR_BLOCK; i++) {
-                q->blk[0][i] = s * (a[2 * i] - cx);
-                q->blk[1][i] = s * (a[2 * i + 1] - cy);
-                q->blk[2][i] = 1.0;
-                u[i] = -ds * (b[2 * i] - dcx);
-                v[i] = -ds * (b[2 * i + 1] - dcy);
-            }
-            for (int i = 0; i < P2_QR_BLOCK; i++) {
-                q->blk[3][i] = u[i] * q->blk[0][i];
-                q->blk[4][i] = u[i] * q->blk[1][i];
-                q->blk[5][i] = u[i];
-                q->blk[6][i] = v[i] * q->blk[0][i];
-                q->blk[7][i] = v[i] * q->blk[1][i];
-                q->blk[8][i] = v[i];
-            }
-            r = P2_QR_BLOCK;
-        } else {
-            for (size_t i = 0; i < m; i++) {
-                double sw = 1.0;
-                if (w) {
-                    if (w[base + i] == 0.0)
-                        continue;
-                    sw = sqrt(w[base + i]);
-                }
-                double x = s * (a[2 * i] - cx), y = s * (a[2 * i + 1] - cy);
-                double u = ds * (b[2 * i] - dcx), v = ds * (b[2 * i + 1] - dcy);
-                double px = sw * x, py = sw * y;
-                q->blk[0][r] = px;
-                q->blk[1][r] = py;
-                q->blk[2][r] = sw;
-                q->blk[3][r] = -u * px;
-                q->blk[4][r] = -u * py;
-                q->blk[5][r] = -u * sw;
-                q->blk[6][r] = -v * px;
-                q->blk[7][r] = -v * py;
-                q->blk[8][r] = -v * sw;
-                r++;
-            }
-        }
-        q->rows = r;
-        p2__qr_flush(q);
-    }
-}
-
-static void dlt_system(double m[15][9], const p2__qr *q)
-{
-    memset(m, 0, 15 * 9 * sizeof m[0][0]);
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++) {
-            m[i][j] = q->r[i][j];              /* R11 */
-            m[i][6 + j] = q->r[i][3 + j];      /* R12 */
-            m[3 + i][6 + j] = q->r[3 + i][3 + j]; /* R22 */
-            m[6 + i][3 + j] = q->r[i][j];      /* R11 */
-            m[6 + i][6 + j] = q->r[i][6 + j];  /* R13 */
-            m[9 + i][6 + j] = q->r[3 + i][6 + j]; /* R23 */
-            m[12 + i][6 + j] = q->r[6 + i][6 + j]; /* R33 */
-        }
-}
-
-/*
- * The common end of the homography DLTs: sv are the 9 singular values of
- * the conditioned system, v the singular vector of the smallest.  A second
- * vanishing singular value (rank < 8) means the data leave a pencil of
- * solutions; a singular conditioned H means they admit only a degenerate
- * map (e.g. three collinear points sent to non-collinear ones).
- */
-int p2__dlt_finish(p2_mat3 *h, p2_dlt_info *info, const double *sv, const double *v,
-                   int unknowns, double tol,
-                   double cx, double cy, double s, double dcx, double dcy, double ds)
-{
-    if (!(sv[0] > 0.0) || !(sv[unknowns - 2] > tol * sv[0]))
-        return P2_EDEGENERATE;
-    p2_mat3 hc;
-    memcpy(&hc.m[0][0], v, 9 * sizeof *v);
-    double r = p2__det_ratio(&hc);
-    if (!(r > tol) || r == 0.0)
-        return P2_EDEGENERATE;
-    p2_mat3 out;
-    int rc = p2__denormalize(&out, &hc, cx, cy, s, dcx, dcy, ds);
-    if (rc != P2_OK)
-        return rc;
-    if (info) {
-        int rank = 0;
-        for (int i = 0; i < unknowns; i++)
-            rank += sv[i] > tol * sv[0];
-        info->sigma_min = sv[unknowns - 1];
-        info->sigma_next = sv[unknowns - 2];
-        info->sigma_max = sv[0];
-        info->rank = rank;
-    }
-    *h = out;
-    return P2_OK;
-}
-
-P2_API int p2_homography_dlt(p2_mat3 *h, p2_dlt_info *info, size_t n,
-                             const double *src, const double *dst, const double *w, double tol)
-{
-    P2_REQUIRE(h && src && dst);
-    P2_REQUIRE(n >= 4);
-    P2_REQUIRE(!info || info->size >= P2_DLT_INFO_V1_SIZE);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE_ARRAY(src, 2 * n);
-    P2_REQUIRE_FINITE_ARRAY(dst, 2 * n);
-    int rc = p2__check_weights(n, w);
-    if (rc != P2_OK)
-        return rc;
-    double cx, cy, s, dcx, dcy, ds;
-    if ((rc = p2__condition(&cx, &cy, &s, n, src, w)) != P2_OK)
-        return rc;
-    if ((rc = p2__condition(&dcx, &dcy, &ds, n, dst, w)) != P2_OK)
-        return rc;
-    p2__qr q;
-    p2__qr_init(&q, 9);
-    dlt_rows(&q, n, src, dst, w, cx, cy, s, dcx, dcy, ds);
-    double m[15][9], sv[9], v[9];
-    dlt_system(m, &q);
-    /* M has the singular values of A; so has its 9 x 9 R, a smaller SVD */
-    p2__qr_init(&q, 9);
-    for (int i = 0; i < 15; i++)
-        p2__qr_add(&q, m[i]);
-    p2__qr_flush(&q);
-    if ((rc = p2__svd_smallest_tri(v, sv, 9, &q.r[0][0])) != P2_OK)
-        return rc;
-    return p2__dlt_finish(h, info, sv, v, 9, tol, cx, cy, s, dcx, dcy, ds);
 }

@@ -1,0 +1,120 @@
+/*
+ * condition.h — Hartley conditioning (normalize.c), layer 3: the ONE
+ * similarity object of the library, its constructors and its uses.
+ * Private: nothing here is part of the ABI.
+ *
+ * A p2__sim2 {cx, cy, s} is the similarity T: x -> s (x - c) of the plane,
+ *     T = [s 0 -s cx; 0 s -s cy; 0 0 1],
+ * that moves a point set's (weighted) centroid c to the origin and its
+ * mean distance from it to sqrt(2) (to 1 on the line P^1, where cy = 0).
+ * Every linear estimator, fit and refinement frame works on the
+ * conditioned coordinates T x, so that the entries of its design matrix
+ * are of one magnitude whatever the units of the data.
+ *
+ * The one degeneracy rule of every constructor: P2_EDEGENERATE when no
+ * point has a positive weight, when the points of positive weight all
+ * equal the first of them exactly, or when their mean distance d to the
+ * centroid is zero to rounding of their position (d <= P2_ROUND_SUM
+ * max(|cx|, |cy|)), or when s would not be finite.  The distances are
+ * computed in one pass; where their squares overflow or underflow (spreads
+ * beyond about 1e154 or below 1e-154) one overflow-safe slow path measures
+ * them again in units of the largest offset.
+ */
+#ifndef P2_CONDITION_H
+#define P2_CONDITION_H
+
+#include <stddef.h>
+
+#include "internal.h"
+
+typedef struct p2__sim2 {
+    double cx, cy; /* the centroid c */
+    double s;      /* the scale: x^ = s (x - c) */
+} p2__sim2;
+
+/*
+ * A selection of the correspondences of arrays of n: m positions, the
+ * position k standing for the index p2__sel_at(sel, k) = idx[k] (idx NULL:
+ * k, and m = n), of weight p2__sel_w(sel, i) = w[i] (w NULL: 1).  w is
+ * indexed by the array index, not by the position, so that a weight array
+ * of n entries of 0 and 1 is a mask over the arrays.  A weight of 0 leaves
+ * its correspondence out.  Nothing is copied.
+ */
+typedef struct p2__sel {
+    size_t m;           /* positions */
+    const size_t *idx;  /* NULL: all, in order */
+    const double *w;    /* NULL: all 1; checked finite and >= 0 */
+} p2__sel;
+
+static inline size_t p2__sel_at(const p2__sel *sel, size_t k)
+{
+    return sel->idx ? sel->idx[k] : k;
+}
+
+static inline double p2__sel_w(const p2__sel *sel, size_t i)
+{
+    return sel->w ? sel->w[i] : 1.0;
+}
+
+/* P2_EINVAL if a weight is negative, P2_ENONFINITE if one is NaN or Inf
+ * (w NULL: P2_OK). */
+int p2__check_weights(size_t n, const double *w);
+
+/* The constructors.  Each returns P2_OK or P2_EDEGENERATE (the rule
+ * above) and writes t only on success. */
+
+/* n points (x, y interleaved), weights w (NULL: all 1) */
+int p2__sim2_points(p2__sim2 *t, size_t n, const double *xy, const double *w);
+
+/* the selected points xy[2 i], xy[2 i + 1] of a selection */
+int p2__sim2_select(p2__sim2 *t, const p2__sel *sel, const double *xy);
+
+/* n points of P^1 (one double each), weights w: cy = 0, and the mean
+ * distance brought to 1 */
+int p2__sim2_line(p2__sim2 *t, size_t n, const double *x, const double *w);
+
+/*
+ * n homogeneous points (x, y, w) (3 doubles each): the finite ones, those
+ * that are not ideal at tol (p2__ideal_point), as the points (x/w, y/w).
+ * Ideal points stay ideal under the affine T.
+ */
+int p2__sim2_homogeneous(p2__sim2 *t, size_t n, const double *x, double tol);
+
+/*
+ * np points (x, y) and nl homogeneous lines (a, b, c) together: each line
+ * stands for the foot of the perpendicular from the origin, its point
+ * nearest the origin (a line through the origin, or the line at infinity,
+ * for none).
+ */
+int p2__sim2_points_lines(p2__sim2 *t, size_t np, const double *xy, size_t nl,
+                          const double *l);
+
+/* The inverse similarity, x -> x / s + c, as a p2__sim2: {-s cx, -s cy, 1/s}. */
+static inline p2__sim2 p2__sim2_inverse(const p2__sim2 *t)
+{
+    p2__sim2 r = {-t->s * t->cx, -t->s * t->cy, 1.0 / t->s};
+    return r;
+}
+
+/* The 3x3 matrix T */
+static inline void p2__sim2_matrix(p2_mat3 *m, const p2__sim2 *t)
+{
+    p2_mat3 r = {{{t->s, 0.0, -t->s * t->cx}, {0.0, t->s, -t->s * t->cy}, {0.0, 0.0, 1.0}}};
+    *m = r;
+}
+
+/*
+ * out ~ Td^-1 hc Ts, up to a positive factor: the map hc between
+ * conditioned frames taken back to the frames of the data (and, with the
+ * inverses p2__sim2_inverse, from the data to the conditioned frames).  As
+ * h is homogeneous, Ts is used as Ts / s = [1 0 -cx; 0 1 -cy; 0 0 1/s]
+ * and Td^-1 as ds Td^-1 = [1 0 ds dcx; 0 1 ds dcy; 0 0 ds].  out may be hc.
+ */
+void p2__sim2_unmap(double *out, const double *hc, const p2__sim2 *ts,
+                    const p2__sim2 *td);
+
+/* h = Td^-1 hc Ts normalised to unit Frobenius norm with the sign rule of
+ * p2_mat3_normalize */
+int p2__denormalize(p2_mat3 *h, const p2_mat3 *hc, const p2__sim2 *ts, const p2__sim2 *td);
+
+#endif /* P2_CONDITION_H */
