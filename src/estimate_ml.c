@@ -4,7 +4,7 @@
 #include <string.h>
 
 #include "internal.h"
-#include "refine_lm.h"
+#include "refine.h"
 
 P2_API int p2_homography_estimate(p2_mat3 *h, double *src_hat, p2_refine_info *info,
                                   size_t n, const double *src, const double *dst, int cost,

@@ -14,155 +14,16 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "refine_cost.h"
+#include "refine.h"
 #include "refine_lm.h"
 
 #define DEFAULT_MAX_ITER 100
 #define DEFAULT_FTOL 1e-10
 #define DEFAULT_XTOL 1e-12
-#define LAMBDA_TAU 1e-3   /* first damping, relative to the curvatures */
-#define LAMBDA_MAX 1e16   /* damping beyond which no step can decrease the cost */
 
 /* size of version 1.0 of the structs */
 #define OPTIONS_SIZE_1_0 (offsetof(p2_refine_options, xtol) + sizeof(double))
 #define INFO_SIZE_1_0 (offsetof(p2_refine_info, final_rms) + sizeof(double))
-
-static double largest_diag(const double *a, int m)
-{
-    double big = 0.0;
-    for (int i = 0; i < m; i++)
-        big = fmax(big, a[m * i + i]);
-    return big;
-}
-
-struct lm_result {
-    int iterations, stop;
-    double cost0, cost;
-};
-
-/* Levenberg-Marquardt with Nielsen's damping update, from h (unit) and,
- * for the gold standard, xhat (the n corrected points; trial: n more). */
-static void levenberg_marquardt(struct lm_result *res, double h[9], double **xhat_p,
-                                double **trial_p, const struct problem *p,
-                                int max_iter, double ftol, double xtol)
-{
-    const int gold = p->cost == P2_COST_GOLD;
-    double a9[81], g9[9], s9[81], rhs9[9], a8[64], a8u[64], g8[8], d8[8], dh[9], ht[9];
-    double a9t[81], g9t[9];
-    double *xhat = gold ? *xhat_p : NULL, *trial = gold ? *trial_p : NULL;
-    /* without the gold standard's points, one pass gives the cost and the
-     * normal equations together, at the start and at every trial */
-    double cost = gold ? p2__eval_cost(h, p, xhat) : p2__build_h_only(a9, g9, h, p);
-    double lambda = LAMBDA_TAU, nu = 2.0;
-    int built = 0, it = 0, stop = P2_STOP_MAXITER;
-    struct p2__tangent t;
-    res->cost0 = cost;
-    while (isfinite(cost)) {
-        if (cost == 0.0) {
-            stop = P2_STOP_ZERO;
-            break;
-        }
-        if (it >= max_iter)
-            break;
-        if (!built) {
-            p2__tangent_at(&t, h);
-            built = 1;
-        }
-        it++;
-        /* Marquardt's damping, lambda times the diagonal of J^T J, so that
-         * H (curvature ~ n) and each corrected point (~ 1) are damped
-         * alike; the reduced system of the gold standard has the points'
-         * damping folded in by p2__build_gold */
-        double rhs[8], dsc[8];
-        if (gold) {
-            p2__build_gold(s9, rhs9, g9, a9, h, p, xhat, lambda);
-            p2__tangent_project(a8, rhs, &t, s9, rhs9);
-            p2__tangent_project(a8u, g8, &t, a9, g9);
-        } else {
-            p2__tangent_project(a8, g8, &t, a9, g9);
-            memcpy(a8u, a8, sizeof a8);
-            for (int i = 0; i < 8; i++)
-                rhs[i] = -g8[i];
-        }
-        double big = largest_diag(a8u, 8);
-        for (int i = 0; i < 8; i++) {
-            dsc[i] = fmax(a8u[9 * i], 1e-9 * big);
-            a8[9 * i] += lambda * dsc[i];
-        }
-        if (!p2__spd_solve(d8, a8, rhs, 8))
-            goto reject;
-        p2__tangent_lift(dh, &t, d8);
-        double step2 = 0.0, wstep2 = 0.0, dot_g = 0.0, size2 = 1.0;
-        for (int i = 0; i < 8; i++) {
-            step2 += d8[i] * d8[i];
-            wstep2 += dsc[i] * d8[i] * d8[i];
-            dot_g += d8[i] * g8[i];
-        }
-        if (gold) {
-            double s2b, ws2b, dgb;
-            p2__gold_points_step(trial, &s2b, &ws2b, &dgb, h, dh, p, xhat, lambda);
-            step2 += s2b;
-            wstep2 += ws2b;
-            dot_g += dgb;
-            for (size_t i = 0; i < 2 * p->n; i++)
-                size2 += xhat[i] * xhat[i];
-        }
-        if (step2 <= xtol * xtol * size2) {
-            stop = P2_STOP_XTOL;
-            break;
-        }
-        for (int k = 0; k < 9; k++)
-            ht[k] = h[k] + dh[k];
-        if (!p2__unit(ht))
-            goto reject;
-        {
-            double pred = lambda * wstep2 - dot_g; /* L(0) - L(delta) */
-            /* at the minimum to ftol by the linear model, right after a
-             * successful step (so that heavy damping cannot fake it): the
-             * trial would cost a pass over the points for nothing */
-            if (nu == 2.0 && pred >= 0.0 && pred <= ftol * cost) {
-                stop = P2_STOP_FTOL;
-                break;
-            }
-            double cost_t = gold ? p2__eval_cost(ht, p, trial) : p2__build_h_only(a9t, g9t, ht, p);
-            if (cost_t < cost && pred > 0.0) {
-                double rho = (cost - cost_t) / pred, rel = (cost - cost_t) / cost;
-                memcpy(h, ht, sizeof ht);
-                cost = cost_t;
-                if (gold) {
-                    double *tmp = xhat;
-                    xhat = trial;
-                    trial = tmp;
-                } else {
-                    memcpy(a9, a9t, sizeof a9);
-                    memcpy(g9, g9t, sizeof g9);
-                }
-                built = 0;
-                lambda *= fmax(1.0 / 3.0, 1.0 - pow(2.0 * rho - 1.0, 3));
-                nu = 2.0;
-                if (rel <= ftol) {
-                    stop = P2_STOP_FTOL;
-                    break;
-                }
-                continue;
-            }
-        }
-reject:
-        lambda *= nu;
-        nu *= 2.0;
-        if (lambda > LAMBDA_MAX) {
-            stop = P2_STOP_STALLED;
-            break;
-        }
-    }
-    if (gold) {
-        *xhat_p = xhat;
-        *trial_p = trial;
-    }
-    res->iterations = it;
-    res->stop = stop;
-    res->cost = cost;
-}
 
 P2_API int p2_homography_refine_work_size(size_t *bytes, size_t n, int cost)
 {
@@ -183,7 +44,7 @@ static int refine(p2_mat3 *h, double *src_hat, p2_refine_info *info, const p2_ma
     P2_REQUIRE_FINITE(src, 2 * n);
     P2_REQUIRE_FINITE(dst, 2 * n);
 
-    struct problem p = {n, src, dst, {{0, 0, 1}, {0, 0, 1}}, cost};
+    struct p2__refine_problem p = {n, src, dst, {{0, 0, 1}, {0, 0, 1}}, cost};
     int rc = p2__make_frame(&p.f, n, src, dst, cost != P2_COST_TRANSFER);
     if (rc != P2_OK)
         return rc;
@@ -202,8 +63,8 @@ static int refine(p2_mat3 *h, double *src_hat, p2_refine_info *info, const p2_ma
             p2__cond_point(q, &p, i);
             p2__sampson_correct(xhat + 2 * i, hn, q);
         }
-    struct lm_result res;
-    levenberg_marquardt(&res, hn, &xhat, &trial, &p, max_iter, ftol, xtol);
+    struct p2__lm_result res;
+    p2__levenberg_marquardt(&res, hn, &xhat, &trial, &p, max_iter, ftol, xtol);
     if (!isfinite(res.cost0))
         return P2_EIDEAL;
 

@@ -6,7 +6,6 @@
 #include <string.h>
 
 #include "refine_cost.h"
-#include "refine_lm.h"
 
 /* Hartley's frame of each image; when common, both at the harmonic mean
  * of the two scales, s = 2 / (1/s1 + 1/s2) (the mean distance sqrt(2) of
@@ -37,26 +36,24 @@ int p2__unit(double h[9])
 /* The first-order (Sampson) correction of (x, y) towards the variety of H. */
 void p2__sampson_correct(double out[2], const double h[9], const double q[4])
 {
-    double e[2], m[3];
-    p2__algebraic(e, m, h, q[0], q[1], q[2], q[3]);
-    double det = m[0] * m[2] - m[1] * m[1];
+    struct p2__sampson t;
+    p2__sampson_terms(&t, h, q[0], q[1], q[2], q[3]);
+    double det = t.m11 * t.m22 - t.m12 * t.m12;
     out[0] = q[0];
     out[1] = q[1];
     if (!(det > 0.0))
         return;
-    double w0 = (m[2] * e[0] - m[1] * e[1]) / det, w1 = (m[0] * e[1] - m[1] * e[0]) / det;
-    double j11 = q[3] * h[6] - h[3], j12 = q[3] * h[7] - h[4];
-    double j21 = h[0] - q[2] * h[6], j22 = h[1] - q[2] * h[7];
+    double w0 = (t.m22 * t.e1 - t.m12 * t.e2) / det, w1 = (t.m11 * t.e2 - t.m12 * t.e1) / det;
     /* delta = -J^T (J J^T)^-1 e, its (x, y) part */
-    out[0] -= j11 * w0 + j21 * w1;
-    out[1] -= j12 * w0 + j22 * w1;
+    out[0] -= t.j11 * w0 + t.j21 * w1;
+    out[1] -= t.j12 * w0 + t.j22 * w1;
 }
 
 static double sq(double a) { return a * a; }
 
 /* The cost: the sum of squared residuals in conditioned coordinates, or
  * infinity when a point it needs maps to infinity. */
-double p2__eval_cost(const double h[9], const struct problem *p, const double *xhat)
+double p2__eval_cost(const double h[9], const struct p2__refine_problem *p, const double *xhat)
 {
     double sum = 0.0, q[4], hx[3];
     for (size_t i = 0; i < p->n; i++) {
@@ -85,6 +82,49 @@ double p2__eval_cost(const double h[9], const struct problem *p, const double *x
     return sum;
 }
 
+/*
+ * Sampson residual r = L^-1 e, where e is the algebraic error and
+ * L L^T = M = J J^T its Gram matrix over the point coordinates (Cholesky;
+ * p2__sampson_terms), so that |r|^2 = e^T M^-1 e is the squared Sampson
+ * error; and its exact 2 x 9 Jacobian in h.  In closed form, with
+ * D = m11 m22 - m12^2,
+ *     r1 = e1 / sqrt(m11),   r2 = (m11 e2 - m12 e1) / sqrt(m11 D),
+ * and dr1 = (de1 - r1 dm11 / (2 m11)) / sqrt(m11),
+ *     dr2 = (dN - N (dm11 / m11 + dD / D) / 2) / sqrt(m11 D),
+ * N = m11 e2 - m12 e1, from the gradients of e1, e2 (linear in h) and of
+ * m11, m12, m22 (quadratic in h).  Returns 0 when H x is ideal (M singular).
+ */
+static int sampson_jac(double r[2], double jh[18], const double h[9],
+                       double x, double y, double u, double v)
+{
+    struct p2__sampson t;
+    p2__sampson_terms(&t, h, x, y, u, v);
+    if (p2__ideal_mapped(t.c, h + 6, x, y))
+        return 0;
+    const double c = t.c, e1 = t.e1, e2 = t.e2, j11 = t.j11, j12 = t.j12;
+    const double j21 = t.j21, j22 = t.j22, m11 = t.m11, m12 = t.m12, m22 = t.m22;
+    double d = m11 * m22 - m12 * m12;
+    if (!(m11 > 0.0) || !(d > 0.0))
+        return 0;
+    double de1[9] = {0, 0, 0, -x, -y, -1, v * x, v * y, v};
+    double de2[9] = {x, y, 1, 0, 0, 0, -u * x, -u * y, -u};
+    double dm11[9] = {0, 0, 0, -2 * j11, -2 * j12, 0, 2 * (j11 * v + c * x),
+                      2 * (j12 * v + c * y), 2 * c};
+    double dm22[9] = {2 * j21, 2 * j22, 0, 0, 0, 0, 2 * (c * x - u * j21),
+                      2 * (c * y - u * j22), 2 * c};
+    double dm12[9] = {j11, j12, 0, -j21, -j22, 0, v * j21 - u * j11, v * j22 - u * j12, 0};
+    double s11 = sqrt(m11), k2 = 1.0 / sqrt(m11 * d), nn = m11 * e2 - m12 * e1;
+    r[0] = e1 / s11;
+    r[1] = nn * k2;
+    for (int k = 0; k < 9; k++) {
+        double dd = m22 * dm11[k] + m11 * dm22[k] - 2.0 * m12 * dm12[k];
+        double dn = e2 * dm11[k] + m11 * de2[k] - e1 * dm12[k] - m12 * de1[k];
+        jh[k] = (de1[k] - 0.5 * e1 * dm11[k] / m11) / s11;
+        jh[9 + k] = (dn - 0.5 * nn * (dm11[k] / m11 + dd / d)) * k2;
+    }
+    return 1;
+}
+
 /* a += J^T J, g += J^T r for a 2 x 9 Jacobian (upper triangle of a only) */
 static inline void accumulate(double a[81], double g[9], const double jh[18], const double r[2])
 {
@@ -104,7 +144,7 @@ static inline void accumulate(double a[81], double g[9], const double jh[18], co
  * of four weighted sums of p p^T (a quarter of the work of the 9 x 9 sum).
  */
 static double build_transfer(double a9[81], double g9[9], const double h[9],
-                             const struct problem *p)
+                             const struct p2__refine_problem *p)
 {
     /* the sums in named scalars, so that they live in registers */
     double s0[6] = {0}, s1[6] = {0}, s2[6] = {0}, s3[6] = {0}, g[9] = {0}, cost = 0.0;
@@ -160,7 +200,7 @@ static double build_transfer(double a9[81], double g9[9], const double h[9],
 /* Normal equations J^T J, J^T r of the transfer or Sampson cost at h, and
  * the cost |r|^2 (infinity when a point maps to infinity). */
 double p2__build_h_only(double a9[81], double g9[9], const double h[9],
-                           const struct problem *p)
+                           const struct p2__refine_problem *p)
 {
     double q[4], r[2], jh[18], cost = 0.0;
     if (p->cost == P2_COST_TRANSFER)
@@ -169,7 +209,7 @@ double p2__build_h_only(double a9[81], double g9[9], const double h[9],
     memset(g9, 0, 9 * sizeof *g9);
     for (size_t i = 0; i < p->n; i++) {
         p2__cond_point(q, p, i);
-        if (!p2__sampson_jac(r, jh, h, q[0], q[1], q[2], q[3]))
+        if (!sampson_jac(r, jh, h, q[0], q[1], q[2], q[3]))
             return INFINITY;
         accumulate(a9, g9, jh, r);
         cost += r[0] * r[0] + r[1] * r[1];
@@ -283,7 +323,7 @@ static void assemble(double a9[81], double sums[6][6])
  * g9 = sum g_a,i = sum J_h^T r34, and a9 = sum A_i when asked.
  */
 void p2__build_gold(double s9[81], double rhs9[9], double g9[9], double a9[81],
-                       const double h[9], const struct problem *p, const double *xhat,
+                       const double h[9], const struct p2__refine_problem *p, const double *xhat,
                        double lambda)
 {
     struct gold_piece g;
@@ -321,7 +361,7 @@ void p2__build_gold(double s9[81], double rhs9[9], double g9[9], double a9[81],
  * delta^T g of the points.
  */
 void p2__gold_points_step(double *trial, double *step2, double *wstep2, double *dot_g,
-                          const double h[9], const double dh[9], const struct problem *p,
+                          const double h[9], const double dh[9], const struct p2__refine_problem *p,
                           const double *xhat, double lambda)
 {
     struct gold_piece g;

@@ -9,8 +9,6 @@
 #ifndef P2_RESIDUAL_H
 #define P2_RESIDUAL_H
 
-#include <float.h>
-
 #include "internal.h"
 
 /* (a, b, c) = H (x, y, 1)  (2.5) */
@@ -22,27 +20,50 @@ static inline void p2__map_xy(double out[3], const double h[9], double x, double
 }
 
 /*
- * The algebraic error of the DLT: the first two rows of x' x H x,
- *     e1 = v c - b,   e2 = a - u c,
- * and the Jacobian J of (e1, e2) with respect to (x, y, u, v), whose
- * Gram matrix M = J J^T weighs the Sampson error.
+ * The algebraic error of the DLT and its Jacobian, the one copy of the
+ * Sampson pieces: with (a, b, c) = H (x, y, 1),
+ *     e1 = v c - b,   e2 = a - u c       (the first two rows of x' x H x),
+ *     J = [ v h31 - h21   v h32 - h22   0   c ]  = [ j11 j12  0  c ]
+ *         [ h11 - u h31   h12 - u h32  -c   0 ]    [ j21 j22 -c  0 ]
+ * the Jacobian of (e1, e2) with respect to (x, y, u, v), and its Gram
+ * matrix M = J J^T = [m11 m12; m12 m22], which weighs the Sampson error.
  */
-static inline void p2__algebraic(double e[2], double m[3], const double h[9],
-                                 double x, double y, double u, double v)
+struct p2__sampson {
+    double c, e1, e2;
+    double j11, j12, j21, j22;
+    double m11, m12, m22;
+};
+
+static inline void p2__sampson_terms(struct p2__sampson *s, const double h[9],
+                                     double x, double y, double u, double v)
 {
     double hx[3];
     p2__map_xy(hx, h, x, y);
-    e[0] = v * hx[2] - hx[1];
-    e[1] = hx[0] - u * hx[2];
+    s->c = hx[2];
+    s->e1 = v * hx[2] - hx[1];
+    s->e2 = hx[0] - u * hx[2];
+    s->j11 = v * h[6] - h[3];
+    s->j12 = v * h[7] - h[4];
+    s->j21 = h[0] - u * h[6];
+    s->j22 = h[1] - u * h[7];
+    double c2 = hx[2] * hx[2];
+    s->m11 = s->j11 * s->j11 + s->j12 * s->j12 + c2;
+    s->m12 = s->j11 * s->j21 + s->j12 * s->j22;
+    s->m22 = s->j21 * s->j21 + s->j22 * s->j22 + c2;
+}
+
+/* e = (e1, e2) and, when m is not NULL, M as (m11, m12, m22) */
+static inline void p2__algebraic(double e[2], double m[3], const double h[9],
+                                 double x, double y, double u, double v)
+{
+    struct p2__sampson s;
+    p2__sampson_terms(&s, h, x, y, u, v);
+    e[0] = s.e1;
+    e[1] = s.e2;
     if (m) {
-        /* J = [ v h31 - h21   v h32 - h22   0   c ]
-         *     [ h11 - u h31   h12 - u h32  -c   0 ]   */
-        double j11 = v * h[6] - h[3], j12 = v * h[7] - h[4];
-        double j21 = h[0] - u * h[6], j22 = h[1] - u * h[7];
-        double c2 = hx[2] * hx[2];
-        m[0] = j11 * j11 + j12 * j12 + c2;
-        m[1] = j11 * j21 + j12 * j22;
-        m[2] = j21 * j21 + j22 * j22 + c2;
+        m[0] = s.m11;
+        m[1] = s.m12;
+        m[2] = s.m22;
     }
 }
 
