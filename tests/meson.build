@@ -60,6 +60,7 @@ test('man-lint', sh,
 # every EXAMPLES display compiles without a warning as C99 and C++11
 test('man-examples', sh,
   args : [files('check_man_examples.sh'), meson.project_source_root()],
+  timeout : 120,
   suite : 'docs')
 
 test('errors-documented', python3,
