@@ -368,6 +368,61 @@ P2_API P2_NODISCARD int p2_homography_refine_work_size(size_t *bytes, size_t n, 
 P2_API P2_NODISCARD int p2_homography_refine(p2_mat3 *h, double *src_hat, p2_refine_info *info, const p2_mat3 *h0, size_t n, const double *src, const double *dst, int cost, const p2_refine_options *opt, void *work, size_t work_size);
 P2_API P2_NODISCARD int p2_homography_estimate(p2_mat3 *h, double *src_hat, p2_refine_info *info, size_t n, const double *src, const double *dst, int cost, const p2_refine_options *opt, double tol, void *work, size_t work_size);
 
+/* ---- robust estimation (robust*.c) --------------------------------- */
+
+/* The score a robust estimator minimises over the hypotheses
+ * (p2_homography_robust(3)); r is a match's transfer error d(x', H x) and
+ * t the threshold, and an outlier (r >= t, or x mapped behind the camera)
+ * costs 1 under every score. */
+enum p2_score {
+    P2_SCORE_MSAC = 1,   /* truncated quadratic: min(r^2 / t^2, 1) (default) */
+    P2_SCORE_COUNT = 2,  /* 0 for an inlier: the number of outliers (RANSAC) */
+    P2_SCORE_MAGSAC = 3  /* marginalised over sigma in (0, t / 3.03]: MAGSAC++-style */
+};
+
+/* Why a robust estimator stopped drawing samples (p2_robust_info.stop). */
+enum p2_robust_stop {
+    P2_ROBUST_STOP_CONFIDENCE = 1, /* enough samples for the confidence */
+    P2_ROBUST_STOP_MAXITER = 2     /* max_iter samples drawn before that */
+};
+
+/* P2_ROBUST_OFF in p2_robust_options.lo_iter or .refine turns that step off. */
+enum p2_robust_flag { P2_ROBUST_OFF = -1 };
+
+/* 0 in any field means its default. */
+typedef struct p2_robust_options {
+    size_t size;            /* sizeof(p2_robust_options) */
+    double confidence;      /* in (0, 1) (0: 0.999) */
+    int max_iter;           /* cap on the samples drawn, >= 0 (0: 10000) */
+    int min_iter;           /* samples drawn at least, 0 <= min_iter <= max_iter (0: none) */
+    int scoring;            /* an enum p2_score (0: P2_SCORE_MSAC) */
+    int lo_iter;            /* local-optimisation refits per new best model, */
+                            /* 0..100 (0: 8; P2_ROBUST_OFF: none)            */
+    int refine;             /* the final refinement of a homography, an enum  */
+                            /* p2_cost (0: P2_COST_TRANSFER; P2_ROBUST_OFF:  */
+                            /* the DLT on the inliers alone)                  */
+    const double *quality;  /* NULL, or n finite match qualities, higher     */
+                            /* better: PROSAC's ordered sampling              */
+    unsigned long long seed; /* the generator's seed: same seed, same result */
+} p2_robust_options;
+
+typedef struct p2_robust_info {
+    size_t size;        /* sizeof(p2_robust_info), set by the caller */
+    int iterations;     /* samples drawn */
+    int degenerate;     /* samples rejected as degenerate */
+    int lo_runs;        /* local optimisations run */
+    int stop;           /* an enum p2_robust_stop */
+    size_t inliers;     /* matches with r < threshold under the result */
+    double score;       /* the result's score over all n matches, an outlier counting 1 */
+    double rms;         /* RMS transfer error of the inliers, in pixels of the second image */
+    double threshold;   /* the inlier threshold applied, in pixels of the second image */
+} p2_robust_info;
+
+P2_API P2_NODISCARD int p2_robust_work_size(size_t *bytes, size_t n, const p2_robust_options *opt);
+P2_API P2_NODISCARD int p2_homography_robust(p2_mat3 *h, p2_robust_info *info, unsigned char *inliers, size_t n, const double *src, const double *dst, double threshold, const p2_robust_options *opt, void *work, size_t work_size);
+P2_API P2_NODISCARD int p2_affine_robust(p2_mat3 *h, p2_robust_info *info, unsigned char *inliers, size_t n, const double *src, const double *dst, double threshold, const p2_robust_options *opt, void *work, size_t work_size);
+P2_API P2_NODISCARD int p2_similarity_robust(p2_mat3 *h, p2_robust_info *info, unsigned char *inliers, size_t n, const double *src, const double *dst, double threshold, const p2_robust_options *opt, void *work, size_t work_size);
+
 /* P2_CDEF_END */
 
 #ifdef __cplusplus

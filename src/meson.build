@@ -24,6 +24,11 @@ p2geom_sources = files(
   'refine_cost.c',
   'refine_lm.c',
   'residual.c',
+  # robust estimation: the driver, its models, sampler and scorer
+  'robust.c',
+  'robust_models.c',
+  'robust_sample.c',
+  'robust_score.c',
   'status.c',
   'svd.c',
 )

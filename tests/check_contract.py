@@ -28,7 +28,9 @@ SENTINEL = 0xA5
 OUT_BYTES = 4096
 NPTS = 8
 # pointers that may be NULL by the documentation
-OPTIONAL = {"info", "w", "ideal", "per_point", "src_hat", "opt", "work"}
+OPTIONAL = {"info", "w", "ideal", "per_point", "src_hat", "opt", "work", "inliers"}
+# scalars whose NaN, infinity or negative value is P2_EINVAL (a bad option), not P2_ENONFINITE
+BAD_OPTION = {"tol", "threshold"}
 # the first value of each enum argument is the one used
 INTS = {"eps": [1, -1], "cls": [4, 0], "kind": [1, 2, 3], "orientation": [0, 1, -1],
         "metric": [4, 1, 0, 2, 3], "cost": [3, 1, 2, 0]}
@@ -144,10 +146,10 @@ def check(lib, fname, params):
     for n in [p["name"] for p in params]:
         c0 = Call(lib, fname, params, ints, seed)
         if n in c0.scalars:
-            for v in (math.nan, math.inf, -math.inf) + ((-1e-12,) if n == "tol" else ()):
+            for v in (math.nan, math.inf, -math.inf) + ((-1e-12,) if n in BAD_OPTION else ()):
                 def m(c, n=n, v=v):
                     c.args[c.scalars[n]] = C.c_double(v)
-                expect(f"{n} = {v}", m, EINVAL if n == "tol" else ENONFINITE)
+                expect(f"{n} = {v}", m, EINVAL if n in BAD_OPTION else ENONFINITE)
         elif n in c0.inputs:
             arr, is_struct = c0.inputs[n]
             p = next(q for q in params if q["name"] == n)

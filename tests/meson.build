@@ -16,7 +16,8 @@ endforeach
 runner = executable('runner',
   ['runner.c'] + suite_sources,
   include_directories : inc,
-  dependencies : [p2geom_dep, cunit_dep, m_dep])
+  # threads: the robust suite runs one estimate from two threads at once
+  dependencies : [p2geom_dep, cunit_dep, m_dep, dependency('threads')])
 
 foreach s : suite_names
   test('cunit-' + s, runner, args : [s], suite : 'cunit', timeout : 300)

@@ -11,6 +11,7 @@ import numpy as np
 from ._core import (DEFAULT_TOL, InvalidArgument, check, ffi, lib, mat2_out, mat3_out,
                     points, ptr)
 from .refine import _homography_ml
+from .robust import _homography_robust
 
 __all__ = ["EstimateInfo", "normalize_points", "homography", "homography_from_lines",
            "homography_mixed", "affine_fit", "similarity_fit", "euclidean_fit", "p1_homography_dlt"]
@@ -125,6 +126,7 @@ _METHODS: Dict[str, Callable[..., Tuple[np.ndarray, Any]]] = {
     "4pt": _homography_4pt,
     "dlt": _homography_dlt,
     "ml": _homography_ml,
+    "robust": _homography_robust,
 }
 
 
@@ -159,6 +161,10 @@ def homography(src: Any, dst: Any, method: str = "dlt", weights: Any = None,
     homography_refine().  info is then a RefineInfo: steps, stop reason,
     converged (False when the iteration cap was reached: H is still the best
     estimate), RMS residual before and after, the corrected points src_hat.
+
+    method="robust": from matches with outliers (p2_homography_robust),
+    with the required option ``threshold`` (pixels of dst) and those of
+    homography_robust(); info is then a RobustInfo with the inlier mask.
 
     Raises Degenerate when the configuration does not determine H.
     """

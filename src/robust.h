@@ -1,0 +1,102 @@
+/*
+ * robust.h — the robust estimators' private pieces: the model table, the
+ * in-call random generator, the sampler and the scorer.  One driver
+ * (robust.c) runs every model; a model is its sample size, its minimal
+ * solver and its refit, and all of them share the residual, the transfer
+ * error d(x', H x) in the second image.  Private: not part of the ABI.
+ */
+#ifndef P2_ROBUST_H
+#define P2_ROBUST_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "p2geom.h"
+
+/* ---- the model table ---------------------------------------------- */
+
+typedef struct p2__robust_model {
+    int m;  /* the minimal sample size */
+    /* the model through the m matches (2m doubles each side, conditioned
+     * coordinates), or P2_EDEGENERATE for a degenerate sample */
+    int (*minimal)(p2_mat3 *h, const double *src, const double *dst);
+    /* the least-squares model of n weighted matches (the DLT or the fit) */
+    int (*refit)(p2_mat3 *h, size_t n, const double *src, const double *dst, const double *w);
+    int refines;  /* 1 when the P2_COST_* refinement applies (homographies) */
+    /* the inliers a result needs off any one line (0: a line determines it) */
+    int off_line;
+} p2__robust_model;
+
+extern const p2__robust_model p2__robust_homography;
+extern const p2__robust_model p2__robust_affine;
+extern const p2__robust_model p2__robust_similarity;
+
+/* ---- the generator: xoshiro256**, seeded by splitmix64 -------------- */
+
+typedef struct { uint64_t s[4]; } p2__rng;
+
+void p2__rng_seed(p2__rng *r, uint64_t seed);
+/* uniform in [0, k), k >= 1, without modulo bias */
+size_t p2__rng_below(p2__rng *r, size_t k);
+
+/*
+ * The matches of the k points xy off the most populated line through two
+ * of them (distance >= tol), over 64 lines drawn at random: a result whose
+ * inliers are all but a few on one line is not determined by them.
+ */
+size_t p2__off_line(p2__rng *r, size_t k, const double *xy, double tol);
+
+/* ---- the sampler: uniform, or PROSAC over matches sorted by quality -- */
+
+typedef struct {
+    p2__rng rng;
+    size_t n;            /* matches */
+    int m;               /* sample size */
+    const size_t *order; /* NULL (uniform), or the matches by decreasing quality */
+    /* PROSAC's growth: the pool is order[0 .. pool), T_n and T'_n of
+     * Chum and Matas (2005) for the current pool size */
+    size_t pool;
+    double t_n, t_prime;
+} p2__sampler;
+
+void p2__sampler_init(p2__sampler *s, uint64_t seed, size_t n, int m, const size_t *order,
+                      int max_iter);
+/* the t-th sample (t = 1, 2, ...): m distinct indices into the matches */
+void p2__sampler_draw(p2__sampler *s, size_t *idx, int t);
+
+/* ---- the scorer ---------------------------------------------------- */
+
+typedef struct {
+    int scoring;   /* enum p2_score */
+    double t2;     /* threshold^2, conditioned units */
+    double a;      /* MAGSAC: sqrt(2) sigma_max */
+    double rho_t;  /* MAGSAC: rho(t), the cost of an outlier before scaling */
+} p2__scorer;
+
+void p2__scorer_init(p2__scorer *sc, int scoring, double threshold);
+
+/*
+ * The score of H over the n matches (an outlier counts 1), and its inlier
+ * count in *count; scoring stops early, returning a value > bound, once
+ * the partial sum exceeds bound.  H must be oriented: an inlier has
+ * w = (H x)_3 > 0.
+ */
+double p2__score(size_t *count, const p2__scorer *sc, const p2_mat3 *h, size_t n,
+                 const double *src, const double *dst, double bound);
+
+/* mask[i] = 1 for the inliers of H, 0 for the others; returns their count */
+size_t p2__mark(unsigned char *mask, const p2__scorer *sc, const p2_mat3 *h, size_t n,
+                const double *src, const double *dst);
+
+/* The inliers of mask copied to cs, cd (2k doubles each) with their
+ * weights in cw (1, or MAGSAC's sigma-marginalised weight when weighted);
+ * returns k. */
+size_t p2__gather(double *cs, double *cd, double *cw, const unsigned char *mask,
+                  const p2__scorer *sc, const p2_mat3 *h, size_t n, const double *src,
+                  const double *dst, int weighted);
+
+/* Flip H when most of the k matches map to w < 0 (the orientation rule:
+ * the images of the inputs in front, w > 0). */
+void p2__orient(p2_mat3 *h, size_t k, const double *src);
+
+#endif
