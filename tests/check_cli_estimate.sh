@@ -101,6 +101,44 @@ run "$p2geom" map 1 0 0 0 1 0 0 0
 run "$p2geom" map 1 0 0 0 1 0 0 0 nan
 [ "$rc" -eq 2 ] || fail "map with nan: exit $rc"
 
+# --robust: the exact matches of H = [2 0 1; 0 2 0; 0 0 1] with every
+# third one an outlier; the mask of --residuals and the JSON's
+awk 'BEGIN { for (i = 0; i < 30; i++) { x = (i * 37) % 101; y = (i * 59) % 97;
+    u = 2 * x + 1; v = 2 * y; if (i % 3 == 0) { u += 40 + i; v -= 25 }
+    print x, y, u, v } }' >"$tmp/outliers.txt"
+run "$p2geom" estimate --robust 0.5 --seed 7 --residuals "$tmp/outliers.txt"
+[ "$rc" -eq 0 ] || fail "estimate --robust: exit $rc"
+grep -q '^inliers 20 of 30 ' "$tmp/out" || fail "estimate --robust: not 20 inliers of 30"
+[ "$(grep -c ' outlier$' "$tmp/out")" -eq 10 ] || fail "--robust --residuals: not 10 outliers"
+awk '/^residual / { if (($2 - 1) % 3 == 0 && $4 != "outlier") bad = 1 } END { exit bad }' \
+    "$tmp/out" || fail "--robust --residuals: an outlier marked inlier"
+sed -n '5,7p' "$tmp/out" | awk '{ for (i = 1; i <= 3; i++) printf "%.6f ", $i; print "" }' \
+    | sed 's/-0.000000/0.000000/g' >"$tmp/h"
+printf '2.000000 0.000000 1.000000 \n0.000000 2.000000 0.000000 \n0.000000 0.000000 1.000000 \n' \
+    >"$tmp/want"
+cmp -s "$tmp/h" "$tmp/want" || fail "estimate --robust: H is $(cat "$tmp/h")"
+for model in affine similarity; do
+    run "$p2geom" estimate --robust 0.5 --model "$model" "$tmp/outliers.txt"
+    grep -q '^inliers 20 of 30 ' "$tmp/out" || fail "--robust --model $model: not 20 inliers"
+done
+run "$p2geom" estimate --robust 0.5 --json --residuals "$tmp/outliers.txt"
+python3 - "$tmp/out" <<'END' || fail "--robust --json: not the JSON expected"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["inliers"] == 20 and d["threshold"] == 0.5
+assert d["inlier"] == [i % 3 != 0 for i in range(30)]
+END
+for bad in "--robust 0" "--robust -1" "--robust x" "--seed 3" "--robust 1 --seed -2" \
+        "--robust 1 --model euclidean"; do
+    run "$p2geom" estimate $bad "$tmp/outliers.txt"
+    [ "$rc" -eq 2 ] || fail "estimate $bad: exit $rc, not 2"
+done
+# all matches random: no model, the library's code
+awk 'BEGIN { srand(5); for (i = 0; i < 30; i++) print 1000 * rand(), 1000 * rand(), 1000 * rand(), 1000 * rand() }' \
+    >"$tmp/random.txt"
+run "$p2geom" estimate --robust 0.1 "$tmp/random.txt"
+[ "$rc" -ne 0 ] && [ "$rc" -ne 2 ] || fail "estimate --robust on random matches: exit $rc"
+
 # demo: the true and estimated H, the errors of the four refinements
 run "$p2geom" demo
 [ "$rc" -eq 0 ] || fail "demo: exit $rc"

@@ -1,4 +1,4 @@
-/* p2geom estimate [--model M] [--refine R] [--residuals] [--json] [FILE] */
+/* p2geom estimate [--model M] [--refine R] [--robust T [--seed S]] [--residuals] [--json] [FILE] */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -19,8 +19,8 @@ static const char *const metric_names[] = {"algebraic", "transfer", "symmetric",
 static int usage(void)
 {
     fprintf(stderr, "usage: p2geom estimate [--model homography|affine|similarity|euclidean]\n"
-                    "         [--refine none|transfer|sampson|gold] [--residuals] [--json]"
-                    " [FILE]\n");
+                    "         [--refine none|transfer|sampson|gold] [--robust THRESHOLD [--seed S]]\n"
+                    "         [--residuals] [--json] [FILE]\n");
     return CLI_USAGE;
 }
 
@@ -45,7 +45,40 @@ struct fit {
     p2_mat3 h;
     double rms, *res;
     int metric, iterations, converged;
+    /* --robust: the threshold (0: not robust), the seed, the inlier mask */
+    double threshold;
+    unsigned long long seed;
+    unsigned char *in;
+    size_t inliers;
 };
+
+/*
+ * The robust fit of the model: the result's inliers in f->in, and the
+ * transfer error of each match (infinite for one mapped to infinity).
+ */
+static int fit_robust(struct fit *f, int model, int refine, size_t n, const double *src,
+                      const double *dst)
+{
+    p2_robust_options opt = {sizeof opt, 0, 0, 0, 0, 0, 0, NULL, 0};
+    p2_robust_info info = {sizeof info, 0, 0, 0, 0, 0, 0, 0, 0};
+    opt.seed = f->seed;
+    opt.refine = refine == P2_COST_NONE ? P2_ROBUST_OFF : refine;
+    int (*const fns[])(p2_mat3 *, p2_robust_info *, unsigned char *, size_t, const double *,
+                       const double *, double, const p2_robust_options *, void *, size_t) = {
+        p2_homography_robust, p2_affine_robust, p2_similarity_robust};
+    int rc = fns[model](&f->h, &info, f->in, n, src, dst, f->threshold, &opt, NULL, 0);
+    if (rc != P2_OK)
+        return rc;
+    f->metric = P2_METRIC_TRANSFER;
+    f->rms = info.rms;
+    f->iterations = info.iterations;
+    f->inliers = info.inliers;
+    for (size_t i = 0; i < n; i++)
+        if (p2_residuals(&f->res[i], NULL, &f->h, 1, src + 2 * i, dst + 2 * i, NULL,
+                         P2_METRIC_TRANSFER) != P2_OK)
+            f->res[i] = INFINITY;
+    return P2_OK;
+}
 
 static int fit(struct fit *out, int model, int refine, size_t n, const double *src,
                const double *dst)
@@ -55,6 +88,8 @@ static int fit(struct fit *out, int model, int refine, size_t n, const double *s
     out->iterations = 0;
     out->converged = 1;
     out->metric = metric_of[refine];
+    if (out->threshold > 0)
+        return fit_robust(out, model, refine, n, src, dst);
     if (model == 0) {
         p2_refine_info info = {sizeof info, 0, 0, 0, 0, 0};
         if (refine == P2_COST_GOLD && !(shat = malloc(2 * n * sizeof *shat)))
@@ -82,12 +117,17 @@ static void print_plain(const struct fit *f, int model, int refine, size_t n, in
     printf("model %s\nrefine %s\npoints %zu\nH\n", models[model], refines[refine], n);
     for (int i = 0; i < 3; i++)
         printf("  %.10g %.10g %.10g\n", v.m[i][0], v.m[i][1], v.m[i][2]);
-    printf("rms %.6g (%s)\n", f->rms, metric_names[f->metric]);
-    if (model == 0 && refine != 0)
+    printf("rms %.6g (%s%s)\n", f->rms, metric_names[f->metric],
+           f->threshold > 0 ? ", inliers" : "");
+    if (f->threshold > 0)
+        printf("inliers %zu of %zu (threshold %.6g, %d samples)\n", f->inliers, n, f->threshold,
+               f->iterations);
+    else if (model == 0 && refine != 0)
         printf("iterations %d%s\n", f->iterations, f->converged ? "" : " (not converged)");
     if (residuals)
         for (size_t i = 0; i < n; i++)
-            printf("residual %zu %.6g\n", i + 1, f->res[i]);
+            printf("residual %zu %.6g%s\n", i + 1, f->res[i],
+                   f->threshold > 0 ? (f->in[i] ? " inlier" : " outlier") : "");
 }
 
 static void print_json(const struct fit *f, int model, int refine, size_t n, int residuals)
@@ -99,11 +139,20 @@ static void print_json(const struct fit *f, int model, int refine, size_t n, int
         printf("%s[%.17g, %.17g, %.17g]", i ? ", " : "", v.m[i][0], v.m[i][1], v.m[i][2]);
     printf("], \"metric\": \"%s\", \"rms\": %.17g, \"iterations\": %d, \"converged\": %s",
            metric_names[f->metric], f->rms, f->iterations, f->converged ? "true" : "false");
+    if (f->threshold > 0)
+        printf(", \"threshold\": %.17g, \"inliers\": %zu", f->threshold, f->inliers);
     if (residuals) {
+        /* JSON has no infinity: a match mapped to infinity has null */
         printf(", \"residuals\": [");
         for (size_t i = 0; i < n; i++)
-            printf("%s%.17g", i ? ", " : "", f->res[i]);
+            printf(isfinite(f->res[i]) ? "%s%.17g" : "%snull", i ? ", " : "", f->res[i]);
         printf("]");
+        if (f->threshold > 0) {
+            printf(", \"inlier\": [");
+            for (size_t i = 0; i < n; i++)
+                printf("%s%s", i ? ", " : "", f->in[i] ? "true" : "false");
+            printf("]");
+        }
     }
     printf("}\n");
 }
@@ -111,6 +160,9 @@ static void print_json(const struct fit *f, int model, int refine, size_t n, int
 int cmd_estimate(int argc, char **argv)
 {
     int model = 0, refine = -1, residuals = 0, json = 0;
+    double threshold = 0;
+    unsigned long long seed = 0;
+    int seeded = 0;
     const char *path = NULL;
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--model") == 0 && i + 1 < argc) {
@@ -119,6 +171,18 @@ int cmd_estimate(int argc, char **argv)
         } else if (strcmp(argv[i], "--refine") == 0 && i + 1 < argc) {
             if ((refine = lookup(refines, 4, argv[++i])) < 0)
                 return usage();
+        } else if (strcmp(argv[i], "--robust") == 0 && i + 1 < argc) {
+            char *end;
+            threshold = strtod(argv[++i], &end);
+            if (*end || !(threshold > 0) || !isfinite(threshold))
+                return usage();
+        } else if (strcmp(argv[i], "--seed") == 0 && i + 1 < argc) {
+            char *end;
+            const char *a = argv[++i];
+            seed = strtoull(a, &end, 0);
+            if (*end || *a == '-' || !*a)
+                return usage();
+            seeded = 1;
         } else if (strcmp(argv[i], "--residuals") == 0) {
             residuals = 1;
         } else if (strcmp(argv[i], "--json") == 0) {
@@ -131,9 +195,18 @@ int cmd_estimate(int argc, char **argv)
             return usage();
         }
     }
-    /* the subgroups' least-squares fits are not refined */
+    if (seeded && !(threshold > 0)) {
+        fprintf(stderr, "p2geom estimate: --seed needs --robust\n");
+        return CLI_USAGE;
+    }
+    if (threshold > 0 && model == 3) {
+        fprintf(stderr, "p2geom estimate: --robust takes --model homography, affine or similarity\n");
+        return CLI_USAGE;
+    }
+    /* the subgroups' least-squares fits are not refined; the robust
+     * homography is refined by the transfer error its threshold measures */
     if (refine < 0)
-        refine = model == 0 ? P2_COST_SAMPSON : P2_COST_NONE;
+        refine = model != 0 ? P2_COST_NONE : threshold > 0 ? P2_COST_TRANSFER : P2_COST_SAMPSON;
     if (model != 0 && refine != P2_COST_NONE) {
         fprintf(stderr, "p2geom estimate: --refine applies to --model homography only\n");
         return CLI_USAGE;
@@ -157,17 +230,19 @@ int cmd_estimate(int argc, char **argv)
         return status;
 
     static const size_t min_points[] = {4, 3, 2, 2};
-    if (n < min_points[model]) {
+    /* a robust model needs more matches than its sample */
+    if (n < min_points[model] + (threshold > 0)) {
         fprintf(stderr, "p2geom estimate: %s: %zu correspondences, %s needs %zu\n", name, n,
-                models[model], min_points[model]);
+                models[model], min_points[model] + (threshold > 0));
         free(rows);
         return CLI_USAGE;
     }
 
     /* the rows are x y x' y': split them into the two images */
     double *src = malloc((2 * n + 1) * sizeof *src), *dst = malloc((2 * n + 1) * sizeof *dst);
-    struct fit r = {{{{0}}}, 0, malloc((n + 1) * sizeof(double)), 0, 0, 0};
-    if (!src || !dst || !r.res) {
+    struct fit r = {{{{0}}}, 0, malloc((n + 1) * sizeof(double)), 0, 0, 0, threshold, seed,
+                    malloc(n + 1), 0};
+    if (!src || !dst || !r.res || !r.in) {
         status = cli_fail("estimate", P2_ENOMEM);
         goto done;
     }
@@ -192,5 +267,6 @@ done:
     free(src);
     free(dst);
     free(r.res);
+    free(r.in);
     return status;
 }
