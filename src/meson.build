@@ -29,6 +29,7 @@ p2geom_sources = files(
   'robust_models.c',
   'robust_sample.c',
   'robust_score.c',
+  'robust_sprt.c',
   'status.c',
   'svd.c',
 )

@@ -1,7 +1,8 @@
 /*
  * robust.c — models from matches with outliers: one driver over the model
  * table of robust.h (RANSAC with MSAC or MAGSAC++-style scoring, PROSAC
- * ordering, local optimisation, final refit), and the public entry points.
+ * ordering, the SPRT, local optimisation, final refit), and the public
+ * entry points.
  *
  * Everything happens in the conditioned frames of the two point sets
  * (x^ = s (x - c), Hartley's similarity, which maps distances by s): the
@@ -152,12 +153,13 @@ static void prosac_order(struct state *st)
 
 /*
  * The samples needed to draw one all-inlier sample with the given
- * confidence p when a fraction e of the matches are inliers:
- *     k = log(1 - p) / log(1 - e^m).
+ * confidence p when a fraction e of the matches are inliers and the test
+ * keeps a share `keep` of the good models:
+ *     k = log(1 - p) / log(1 - keep e^m).
  */
-static int samples_needed(size_t inliers, size_t n, int m, double p, int cap)
+static int samples_needed(size_t inliers, size_t n, int m, double p, double keep, int cap)
 {
-    double good = pow((double)inliers / (double)n, m);
+    double good = keep * pow((double)inliers / (double)n, m);
     if (good >= 1.0)
         return 1;
     double k = log1p(-p) / log1p(-good);
@@ -182,7 +184,7 @@ static void local_opt(struct state *st, p2_mat3 *g, double *cost, size_t *count)
             return;
         p2__orient(&f, k, st->cs);
         size_t c;
-        double s = p2__score(&c, &st->sc, &f, st->n, st->xs, st->xd, *cost);
+        double s = p2__score(&c, &st->sc, &f, st->n, st->xs, st->xd, *cost, NULL, 0);
         if (!(s < *cost))
             return;
         *g = f, *cost = s, *count = c;
@@ -203,6 +205,8 @@ static void search(struct search *r, struct state *st)
     const int m = st->mdl->m;
     p2__sampler smp;
     p2__sampler_init(&smp, set->seed, st->n, m, st->order, set->max_iter);
+    p2__sprt test;
+    p2__sprt_init(&test);
     r->cost = INFINITY;
     r->count = 0;
     r->degenerate = 0;
@@ -226,13 +230,19 @@ static void search(struct search *r, struct state *st)
             continue;
         }
         size_t count;
-        double cost = p2__score(&count, &st->sc, &g, st->n, st->xs, st->xd, r->cost);
+        /* the test visits the matches from a random start: a bad model is
+         * judged on a random subset, whatever the order of the input */
+        size_t start = p2__rng_below(&smp.rng, st->n);
+        double cost = p2__score(&count, &st->sc, &g, st->n, st->xs, st->xd, r->cost, &test,
+                                start);
         if (!(cost < r->cost))
             continue;
         if (count > (size_t)m && set->lo_iter > 0)
             local_opt(st, &g, &cost, &count);
         r->g = g, r->cost = cost, r->count = count;
-        needed = samples_needed(count, st->n, m, set->confidence, set->max_iter);
+        p2__sprt_good(&test, (double)count / (double)st->n);
+        needed = samples_needed(count, st->n, m, set->confidence, p2__sprt_keep(&test),
+                                set->max_iter);
     }
     r->iterations = t - 1;
 }
@@ -347,7 +357,7 @@ static int run(struct state *st, p2_mat3 *h, p2_robust_info *info, unsigned char
     if (p2_residuals(&rms, NULL, &g, k, st->cs, st->cd, NULL, P2_METRIC_TRANSFER) != P2_OK)
         return P2_EDEGENERATE;
     size_t c;
-    double score = p2__score(&c, &st->sc, &g, n, st->xs, st->xd, INFINITY);
+    double score = p2__score(&c, &st->sc, &g, n, st->xs, st->xd, INFINITY, NULL, 0);
     *h = out;
     if (inliers)
         memcpy(inliers, st->mask, n);

@@ -76,13 +76,40 @@ typedef struct {
 void p2__scorer_init(p2__scorer *sc, int scoring, double threshold);
 
 /*
+ * Wald's sequential probability ratio test of a hypothesis (Matas and
+ * Chum 2008): with e the inlier ratio of a good model (the best so far) and
+ * d that of a bad one, each inlier multiplies the likelihood ratio
+ * lambda = P(data | bad) / P(data | good) by d / e and each outlier by
+ * (1 - d) / (1 - e); the model is rejected once lambda > A, A the optimum
+ * of the test's cost.  A good model is then lost with probability <= 1/A.
+ */
+typedef struct {
+    int on;                   /* 0 until a good model gives e > d */
+    double delta, eps;
+    double step_in, step_out; /* log(d / e), log((1 - d) / (1 - e)) */
+    double log_a;
+    double tested, found;     /* points and inliers seen in rejected models */
+    int rejected;
+} p2__sprt;
+
+void p2__sprt_init(p2__sprt *t);
+/* e: the inlier ratio of a new best model */
+void p2__sprt_good(p2__sprt *t, double eps);
+/* a model rejected after `tested` points with `found` inliers among them */
+void p2__sprt_reject(p2__sprt *t, size_t tested, size_t found);
+/* 1 - 1/A: the share of good models the test keeps */
+double p2__sprt_keep(const p2__sprt *t);
+
+/*
  * The score of H over the n matches (an outlier counts 1), and its inlier
  * count in *count; scoring stops early, returning a value > bound, once
- * the partial sum exceeds bound.  H must be oriented: an inlier has
- * w = (H x)_3 > 0.
+ * the partial sum exceeds bound, or INFINITY when the test t (NULL: none)
+ * rejects H.  The matches are visited from `start` on, cyclically.  H must
+ * be oriented: an inlier has w = (H x)_3 > 0.
  */
 double p2__score(size_t *count, const p2__scorer *sc, const p2_mat3 *h, size_t n,
-                 const double *src, const double *dst, double bound);
+                 const double *src, const double *dst, double bound, p2__sprt *t,
+                 size_t start);
 
 /* mask[i] = 1 for the inliers of H, 0 for the others; returns their count */
 size_t p2__mark(unsigned char *mask, const p2__scorer *sc, const p2_mat3 *h, size_t n,

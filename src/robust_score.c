@@ -25,6 +25,7 @@
 #include <math.h>
 
 #include "internal.h"
+#include "estimate_internal.h"
 #include "robust.h"
 
 #define MAGSAC_QUANTILE 3.0348542587702925 /* sqrt(-2 ln 0.01) */
@@ -75,39 +76,134 @@ static void unit_copy(double hm[9], const p2_mat3 *h)
         hm[i] = p[i] * k;
 }
 
-#define SCORE_BLOCK 64
+/* a block of matches between two checks of the bound and the test */
+#define SCORE_BLOCK 32
 
-double p2__score(size_t *count, const p2__scorer *sc, const p2_mat3 *h, size_t n,
-                 const double *src, const double *dst, double bound)
+struct tally {
+    double cost;
+    size_t in, seen;
+    double log_lambda;
+};
+
+/* one match of block_linear: its cost added to *c, 1 returned for an inlier */
+static inline size_t one_linear(double *c, const double *hm, double t2, double keep,
+                                const double *s, const double *d)
 {
-    double hm[9], cost = 0.0;
+    double q = ratio(hm, t2, s, d);
+    int is_in = q < 1.0;
+    *c += is_in ? keep * q : 1.0;
+    return (size_t)is_in;
+}
+
+#if defined(__GNUC__) && !defined(P2_NO_VECTOR_EXT)
+/*
+ * Four matches at once in the compilers' portable vector extension (two
+ * SSE2 registers, or one AVX2 register in the x86-64-v3 clone): the same
+ * operations as ratio() lane by lane, the select done on masks.
+ */
+typedef double v4 __attribute__((vector_size(32)));
+typedef long long v4l __attribute__((vector_size(32)));
+#endif
+
+/*
+ * The inlier count and the MSAC (keep = 1) or COUNT (keep = 0) cost of the
+ * matches [lo, hi), in four lanes summed in a fixed order: the same bits
+ * whether the lanes run as vectors or not, on every machine.
+ */
+P2_CLONES static double block_linear(size_t *count, const double *hm, double t2, double keep,
+                                     size_t lo, size_t hi, const double *src, const double *dst)
+{
+    double c[4] = {0.0, 0.0, 0.0, 0.0};
+    size_t k[4] = {0, 0, 0, 0}, i = lo;
+#if defined(__GNUC__) && !defined(P2_NO_VECTOR_EXT)
+    const v4 one = {1.0, 1.0, 1.0, 1.0}, zero = {0.0, 0.0, 0.0, 0.0};
+    v4 cv = zero, t2v = {t2, t2, t2, t2}, kv = {keep, keep, keep, keep};
+    v4l kl = {0, 0, 0, 0};
+    for (; i + 4 <= hi; i += 4) {
+        const double *s = src + 2 * i, *d = dst + 2 * i;
+        v4 x = {s[0], s[2], s[4], s[6]}, y = {s[1], s[3], s[5], s[7]};
+        v4 u0 = {d[0], d[2], d[4], d[6]}, v0 = {d[1], d[3], d[5], d[7]};
+        v4 u = hm[0] * x + hm[1] * y + hm[2];
+        v4 v = hm[3] * x + hm[4] * y + hm[5];
+        v4 w = hm[6] * x + hm[7] * y + hm[8];
+        v4 du = u - u0 * w, dv = v - v0 * w;
+        v4 q = (du * du + dv * dv) / (t2v * w * w);
+        v4l in = (q < one) & (w > zero);
+        /* cost += in ? keep q : 1, on the lanes' bits */
+        cv += (v4)((in & (v4l)(kv * q)) | (~in & (v4l)one));
+        kl -= in; /* a true lane is -1 */
+    }
+    for (int l = 0; l < 4; l++) {
+        c[l] = cv[l];
+        k[l] = (size_t)kl[l];
+    }
+#else
+    for (; i + 4 <= hi; i += 4)
+        for (int l = 0; l < 4; l++)
+            k[l] += one_linear(&c[l], hm, t2, keep, src + 2 * (i + l), dst + 2 * (i + l));
+#endif
+    for (int l = 0; i < hi; i++, l++)
+        k[l] += one_linear(&c[l], hm, t2, keep, src + 2 * i, dst + 2 * i);
+    *count = (k[0] + k[1]) + (k[2] + k[3]);
+    return (c[0] + c[1]) + (c[2] + c[3]);
+}
+
+/* the same for MAGSAC's cost, one match at a time (erfc and exp) */
+static double block_magsac(size_t *count, const p2__scorer *sc, const double *hm, size_t lo,
+                           size_t hi, const double *src, const double *dst)
+{
+    double cost = 0.0;
     size_t in = 0;
-    unit_copy(hm, h);
-    for (size_t base = 0; base < n; base += SCORE_BLOCK) {
-        size_t end = n - base < SCORE_BLOCK ? n : base + SCORE_BLOCK;
-        if (sc->scoring == P2_SCORE_MAGSAC) {
-            for (size_t i = base; i < end; i++) {
-                double q = ratio(hm, sc->t2, src + 2 * i, dst + 2 * i);
-                int is_in = q < 1.0;
-                in += (size_t)is_in;
-                cost += is_in ? inlier_cost(sc, q) : 1.0;
-            }
-        } else {
-            /* branch-free, so that it vectorises: an inlier costs q (MSAC)
-             * or 0 (COUNT), an outlier 1 */
-            double keep = sc->scoring == P2_SCORE_MSAC ? 1.0 : 0.0;
-            for (size_t i = base; i < end; i++) {
-                double q = ratio(hm, sc->t2, src + 2 * i, dst + 2 * i);
-                int is_in = q < 1.0;
-                in += (size_t)is_in;
-                cost += is_in ? keep * q : 1.0;
-            }
-        }
-        if (cost > bound)
-            break;
+    for (size_t i = lo; i < hi; i++) {
+        double q = ratio(hm, sc->t2, src + 2 * i, dst + 2 * i);
+        int is_in = q < 1.0;
+        in += (size_t)is_in;
+        cost += is_in ? inlier_cost(sc, q) : 1.0;
     }
     *count = in;
     return cost;
+}
+
+/* matches [lo, hi); 0 when the bound or the test stopped the scoring */
+static int score_range(struct tally *a, const p2__scorer *sc, const double *hm, size_t lo,
+                       size_t hi, const double *src, const double *dst, double bound,
+                       const p2__sprt *t)
+{
+    double keep = sc->scoring == P2_SCORE_MSAC ? 1.0 : 0.0;
+    for (size_t base = lo; base < hi; base += SCORE_BLOCK) {
+        size_t end = hi - base < SCORE_BLOCK ? hi : base + SCORE_BLOCK, in;
+        double cost = sc->scoring == P2_SCORE_MAGSAC
+                          ? block_magsac(&in, sc, hm, base, end, src, dst)
+                          : block_linear(&in, hm, sc->t2, keep, base, end, src, dst);
+        a->cost += cost;
+        a->in += in;
+        a->seen += end - base;
+        if (a->cost > bound)
+            return 0;
+        if (t && t->on) {
+            a->log_lambda += (double)in * t->step_in + (double)(end - base - in) * t->step_out;
+            if (a->log_lambda > t->log_a)
+                return 0;
+        }
+    }
+    return 1;
+}
+
+double p2__score(size_t *count, const p2__scorer *sc, const p2_mat3 *h, size_t n,
+                 const double *src, const double *dst, double bound, p2__sprt *t,
+                 size_t start)
+{
+    double hm[9];
+    struct tally a = {0.0, 0, 0, 0.0};
+    unit_copy(hm, h);
+    int done = score_range(&a, sc, hm, start, n, src, dst, bound, t) &&
+               score_range(&a, sc, hm, 0, start, src, dst, bound, t);
+    *count = a.in;
+    if (!done && t && t->on && a.log_lambda > t->log_a) {
+        p2__sprt_reject(t, a.seen, a.in);
+        return INFINITY;
+    }
+    return a.cost;
 }
 
 size_t p2__mark(unsigned char *mask, const p2__scorer *sc, const p2_mat3 *h, size_t n,

@@ -57,6 +57,7 @@ static void test_exact_outliers(void)
                 p2_robust_options o = opts();
                 p2_robust_info info = info0();
                 o.scoring = scorings[sc];
+                o.max_iter = 100000; /* 80 % of 300: as few as 16 % inliers, 10^4 samples */
                 o.seed = (unsigned long long)trial;
                 CU_ASSERT_EQUAL_FATAL(p2_homography_robust(&e, &info, mask, n, src, dst, 2.0, &o,
                                                            NULL, 0), P2_OK);
