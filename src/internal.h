@@ -18,7 +18,10 @@
  *   5. estimation    estimate_dlt.h / estimate_dlt.c (the DLT driver) and
  *                    its row functions (estimate_dlt.c, estimate_affine.c,
  *                    estimate_p1.c, estimate_lines.c), estimate_4pt.c,
- *                    residual*.c, refine*.c, estimate_ml.c
+ *                    residual*.c, refine*.c, estimate_ml.c, and the robust
+ *                    driver robust.c over its model table (robust.h:
+ *                    robust_models.c, robust_sample.c, robust_score.c,
+ *                    robust_sprt.c)
  */
 #ifndef P2_INTERNAL_H
 #define P2_INTERNAL_H

@@ -14,7 +14,7 @@
 #include <string.h>
 
 #include "internal.h"
-#include "estimate_internal.h"
+#include "condition.h"
 #include "robust.h"
 
 #define DEFAULT_CONFIDENCE 0.999
@@ -303,15 +303,15 @@ static size_t finish(struct state *st, p2_mat3 *g, int *rc)
 }
 
 /*
- * H = Td^-1 G Ts, unit Frobenius norm, with the sign of G: the third row of
- * H is ds (g20 s, g21 s, g22 - s (g20 cx + g21 cy)) before the normalisation
- * (p2__denormalize), whose sign rule may flip it; an entry g20 or g21 that
+ * H = Td^-1 G Ts, unit Frobenius norm, with the sign of G: p2__denormalize
+ * undoes the frames with a positive factor, making the third row of H a
+ * positive multiple of (g20 s, g21 s, g22 - s (g20 cx + g21 cy)), then
+ * normalises with a sign rule that may flip it; an entry g20 or g21 that
  * is not zero, or else g22, tells which sign came out.
  */
-static int bring_back(p2_mat3 *h, const p2_mat3 *g, double cx, double cy, double s,
-                      double dcx, double dcy, double ds)
+static int bring_back(p2_mat3 *h, const p2_mat3 *g, const p2__sim2 *ts, const p2__sim2 *td)
 {
-    int rc = p2__denormalize(h, g, cx, cy, s, dcx, dcy, ds);
+    int rc = p2__denormalize(h, g, ts, td);
     if (rc != P2_OK)
         return rc;
     int j = fabs(g->m[2][0]) >= fabs(g->m[2][1]) ? 0 : 1;
@@ -328,15 +328,19 @@ static int run(struct state *st, p2_mat3 *h, p2_robust_info *info, unsigned char
                const double *src, const double *dst, double threshold)
 {
     size_t n = st->n;
-    double cx, cy, s, dcx, dcy, ds;
+    p2__sim2 ts, td;
     int rc;
-    if ((rc = p2__condition(&cx, &cy, &s, n, src, NULL)) != P2_OK ||
-        (rc = p2__condition(&dcx, &dcy, &ds, n, dst, NULL)) != P2_OK)
+    if ((rc = p2__sim2_points(&ts, n, src, NULL)) != P2_OK ||
+        (rc = p2__sim2_points(&td, n, dst, NULL)) != P2_OK)
         return rc;
+    /* x^ = s (x - c) */
     for (size_t i = 0; i < n; i++) {
-        st->xs[2 * i] = s * (src[2 * i] - cx), st->xs[2 * i + 1] = s * (src[2 * i + 1] - cy);
-        st->xd[2 * i] = ds * (dst[2 * i] - dcx), st->xd[2 * i + 1] = ds * (dst[2 * i + 1] - dcy);
+        st->xs[2 * i] = ts.s * (src[2 * i] - ts.cx);
+        st->xs[2 * i + 1] = ts.s * (src[2 * i + 1] - ts.cy);
+        st->xd[2 * i] = td.s * (dst[2 * i] - td.cx);
+        st->xd[2 * i + 1] = td.s * (dst[2 * i + 1] - td.cy);
     }
+    const double ds = td.s;
     p2__scorer_init(&st->sc, st->set->scoring, threshold * ds);
     st->t_src = threshold * ds;
     if (st->order)
@@ -350,7 +354,7 @@ static int run(struct state *st, p2_mat3 *h, p2_robust_info *info, unsigned char
     size_t count = finish(st, &g, &rc);
     if (rc != P2_OK)
         return rc;
-    if ((rc = bring_back(&out, &g, cx, cy, s, dcx, dcy, ds)) != P2_OK)
+    if ((rc = bring_back(&out, &g, &ts, &td)) != P2_OK)
         return rc;
     double rms = 0.0;
     size_t k = p2__gather(st->cs, st->cd, st->cw, st->mask, &st->sc, &g, n, st->xs, st->xd, 0);

@@ -9,7 +9,7 @@
 #include <math.h>
 
 #include "internal.h"
-#include "estimate_internal.h"
+#include "estimate_dlt.h"
 #include "robust.h"
 
 /*
@@ -53,10 +53,18 @@ static int homography_minimal(p2_mat3 *h, const double *src, const double *dst)
     return P2_OK;
 }
 
+/* the library's one DLT driver, on arrays the driver need not check again
+ * (finite, conditioned, the weights W(r) in (0, 1]) */
 static int homography_refit(p2_mat3 *h, size_t n, const double *src, const double *dst,
                             const double *w)
 {
-    return p2_homography_dlt(h, NULL, n, src, dst, w, TOL_FIT);
+    p2__dlt d = p2__dlt_all(n, src, dst, w);
+    d.checked = 1;
+    double v[9], sv[9];
+    int rc = p2__dlt_solve(v, sv, &d, &p2__dlt_points);
+    if (rc != P2_OK)
+        return rc;
+    return p2__dlt_finish(h, NULL, sv, v, 9, TOL_FIT, &d.ts, &d.td);
 }
 
 /* three points collinear in the source (R11 singular) or the destination

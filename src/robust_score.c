@@ -25,7 +25,6 @@
 #include <math.h>
 
 #include "internal.h"
-#include "estimate_internal.h"
 #include "robust.h"
 
 #define MAGSAC_QUANTILE 3.0348542587702925 /* sqrt(-2 ln 0.01) */
