@@ -11,7 +11,12 @@ for this bench only, not for the tests or CI.  Prints the time per call of
   - p2geom.homography(..., method="dlt") and method="ml" at n = 1000
     against cv2.findHomography(..., 0), with the RMS error to the truth
     |H x - H_true x| over the true points (noise of 1 pixel in the second
-    image).
+    image);
+  - p2geom.homography_robust at n = 1000 with 50 % outliers against
+    cv2.findHomography with RANSAC, USAC_MAGSAC and USAC_ACCURATE, the same
+    threshold (3 px), confidence (0.999) and cap (10000): median time over
+    seeds, RMS to the truth over the true inliers, inlier precision and
+    recall.
 
 Each figure is the best of several rounds; the ratios are p2geom / OpenCV.
 """
@@ -72,6 +77,45 @@ def main():
         e = np.sqrt(np.mean(np.sum((apply(he, x) - apply(h, x)) ** 2, 1)))
         print(f"n = {m}   p2geom.homography(method='{method}') {1e6 * t:8.1f} us/call   "
               f"error to truth {e:.5f} px   ratio {t / t_cv:.2f}")
+
+    robust(rng)
+
+
+def robust(rng, n=1000, outliers=0.5, seeds=20):
+    """Robust estimation at n = 1000, 50 % outliers, sigma = 1 px."""
+    methods = [("p2geom.homography_robust", None)] + [
+        (f"cv2 {name}", getattr(cv2, name)) for name in ("RANSAC", "USAC_MAGSAC", "USAC_ACCURATE")
+        if hasattr(cv2, name)]
+    rows = {name: ([], [], [], []) for name, _ in methods}
+    for seed in range(seeds):
+        r = np.random.default_rng(seed)
+        h = np.eye(3) + np.diag([0.05, -0.04, 0.0])
+        h[:2, 2] = r.uniform(-50, 50, 2)
+        h[2, :2] = r.uniform(-2e-4, 2e-4, 2)
+        x = r.uniform(0, 1000, (n, 2))
+        truth = r.uniform(0, 1, n) >= outliers
+        xp = apply(h, x) + r.standard_normal((n, 2))
+        xp[~truth] = r.uniform(0, 1000, ((~truth).sum(), 2))
+        for name, code in methods:
+            if code is None:
+                f = lambda: p2geom.homography_robust(x, xp, 3.0, seed=seed)  # noqa: E731
+            else:
+                f = lambda: cv2.findHomography(x, xp, code, 3.0, maxIters=10000,  # noqa: E731
+                                               confidence=0.999)
+            t = best(f, 1, repeat=3)
+            he, info = f()
+            mask = info.inliers if code is None else info.ravel().astype(bool)
+            err = np.sqrt(np.mean(np.sum((apply(he, x[truth]) - apply(h, x[truth])) ** 2, 1)))
+            tp = (mask & truth).sum()
+            for lst, v in zip(rows[name], (t, err, tp / max(mask.sum(), 1), tp / truth.sum())):
+                lst.append(v)
+    t_ref = np.median(rows["cv2 RANSAC"][0]) if "cv2 RANSAC" in rows else 1.0
+    bound = np.sqrt(8.0 / (n * (1 - outliers)))
+    print(f"n = {n}, {100 * outliers:.0f} % outliers, sigma 1 px, {seeds} seeds "
+          f"(ML bound sigma sqrt(8 / n_in) = {bound:.4f} px)")
+    for name, (t, e, p, rc) in rows.items():
+        print(f"  {name:28s} median {1e3 * np.median(t):7.2f} ms  x RANSAC {np.median(t) / t_ref:5.2f}"
+              f"  RMS {np.median(e):.4f} px  precision {np.mean(p):.4f}  recall {np.mean(rc):.4f}")
 
 
 if __name__ == "__main__":
