@@ -39,7 +39,7 @@ bench_targets += executable('bench_refine', 'bench_refine.c',
 opencv_dep = dependency('opencv4', required : get_option('opencv_bench'))
 if opencv_dep.found() and add_languages('cpp', required : get_option('opencv_bench'), native : false)
   foreach b : ['bench_map_opencv', 'bench_conic_opencv', 'bench_estimate_opencv',
-               'bench_refine_opencv']
+               'bench_refine_opencv', 'bench_warp_opencv']
     bench_targets += executable(b, b + '.cpp',
       include_directories : inc,
       dependencies : [p2geom_dep, opencv_dep, m_dep],

@@ -368,6 +368,65 @@ P2_API P2_NODISCARD int p2_homography_refine_work_size(size_t *bytes, size_t n, 
 P2_API P2_NODISCARD int p2_homography_refine(p2_mat3 *h, double *src_hat, p2_refine_info *info, const p2_mat3 *h0, size_t n, const double *src, const double *dst, int cost, const p2_refine_options *opt, void *work, size_t work_size);
 P2_API P2_NODISCARD int p2_homography_estimate(p2_mat3 *h, double *src_hat, p2_refine_info *info, size_t n, const double *src, const double *dst, int cost, const p2_refine_options *opt, double tol, void *work, size_t work_size);
 
+/* ---- images: warping and rectification (warp*.c, rectify*.c) ------- */
+
+/* The sample type of a p2_image. */
+enum p2_sample {
+    P2_SAMPLE_U8 = 1,   /* unsigned char, 0..255 */
+    P2_SAMPLE_U16 = 2,  /* unsigned short, 0..65535 */
+    P2_SAMPLE_F32 = 3   /* float */
+};
+
+/* A row-major image of width x height pixels of `channels` interleaved
+ * samples; row y starts at (char *)data + y * stride.  Pixel (x, y) has
+ * its centre at the point (x, y) (OpenCV's convention); it covers
+ * [x - 1/2, x + 1/2) x [y - 1/2, y + 1/2).  Frozen in 1.1. */
+typedef struct p2_image {
+    size_t width;
+    size_t height;
+    size_t stride;   /* bytes from one row to the next, >= width * channels * sample size */
+    int channels;    /* 1 to 4 */
+    int type;        /* an enum p2_sample */
+    void *data;
+} p2_image;
+
+enum p2_interp {
+    P2_INTERP_DEFAULT = 0,  /* bilinear */
+    P2_INTERP_NEAREST = 1,
+    P2_INTERP_BILINEAR = 2,
+    P2_INTERP_BICUBIC = 3   /* cubic convolution, a = -0.75 (OpenCV's) */
+};
+
+enum p2_border {
+    P2_BORDER_CONSTANT = 0,    /* taps outside the source read fill[] */
+    P2_BORDER_REPLICATE = 1,   /* taps outside the source read its nearest edge pixel */
+    P2_BORDER_TRANSPARENT = 2  /* pixels whose preimage is outside are left */
+};
+
+/* p2_warp_options.flags */
+#define P2_WARP_INVERSE 1u /* h maps destination to source coordinates */
+
+/* Frozen in 1.1; the caller sets size = sizeof(p2_warp_options), and 0 in
+ * a field is its default. */
+typedef struct p2_warp_options {
+    size_t size;
+    int interpolation;  /* an enum p2_interp */
+    int border;         /* an enum p2_border */
+    unsigned flags;     /* P2_WARP_INVERSE */
+    double fill[4];     /* the constant border, per channel, in sample units */
+    size_t row_begin;   /* the destination rows [row_begin, row_end) */
+    size_t row_end;     /* 0: the destination's height */
+    double tol;         /* singularity tolerance of the inverse (0: 1e-13) */
+} p2_warp_options;
+
+P2_API P2_NODISCARD int p2_warp(const p2_image *dst, const p2_image *src, const p2_mat3 *h, const p2_warp_options *opt);
+P2_API P2_NODISCARD int p2_warp_bounds(double box[4], const p2_mat3 *h, double width, double height);
+P2_API P2_NODISCARD int p2_warp_fit(p2_mat3 *out, const p2_mat3 *h, double width, double height, double out_width, double out_height);
+P2_API P2_NODISCARD int p2_rectify_corners(p2_mat3 *h, size_t size[2], const double corners[8], size_t width, size_t height, double tol);
+P2_API P2_NODISCARD int p2_rectify_affine(p2_mat3 *h, const p2_vec3 *l, const double inside[2], double tol);
+P2_API P2_NODISCARD int p2_rectify_metric(p2_mat3 *h, const p2_mat3 *dual, const double inside[2], double tol);
+P2_API P2_NODISCARD int p2_dual_conic_from_orthogonal_lines(p2_mat3 *dual, size_t n, const double *lines, double tol);
+
 /* P2_CDEF_END */
 
 #ifdef __cplusplus

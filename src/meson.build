@@ -26,6 +26,11 @@ p2geom_sources = files(
   'residual.c',
   'status.c',
   'svd.c',
+  # images: warping and rectification
+  'warp.c',
+  'warp_bounds.c',
+  'warp_coords.c',
+  'warp_sample.c',
 )
 
 map_file = files('libp2geom.map')
