@@ -124,7 +124,6 @@ P2_API int p2_warp(const p2_image *dst, const p2_image *src, const p2_mat3 *h,
     for (int c = 0; c < 4; c++)
         job.fill[c] = (float)o.fill[c];
     const size_t px = sample_bytes(dst->type) * (size_t)dst->channels;
-    const int round = interp == P2_INTERP_NEAREST;
     /* bands of P2_WARP_BAND rows, a chunk wide at a time: the taps of a
      * band's chunk lie in a small patch of the source, which stays in the
      * cache whatever the rotation of H */
@@ -135,7 +134,7 @@ P2_API int p2_warp(const p2_image *dst, const p2_image *src, const p2_mat3 *h,
             size_t n = dst->width - x0 < P2_WARP_CHUNK ? dst->width - x0 : P2_WARP_CHUNK;
             for (size_t y = y0; y < y1; y++) {
                 unsigned char *row = (unsigned char *)dst->data + y * dst->stride;
-                p2__warp_coords(&taps, g, (double)x0, (double)y, job.sw, job.sh, round);
+                p2__warp_coords(&taps, g, (double)x0, (double)y, job.sw, job.sh, interp);
                 sample(row + x0 * px, &job, &taps, (int)n);
             }
         }

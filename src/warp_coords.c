@@ -19,6 +19,8 @@
 #  define P2_WARP_X86 1
 #  include <immintrin.h>
 #endif
+#include "estimate_internal.h" /* P2_CLONES */
+#define P2_WARP_CLONES P2_CLONES
 
 /* Clamped to [-4, side + 4] before the conversion to int: every tap of a
  * clamped point is still outside when the point was, and the conversion
@@ -82,9 +84,29 @@ static void coords_avx2(p2__warp_taps *t, const double g[9], double X0, double Y
 }
 #endif
 
-void p2__warp_coords(p2__warp_taps *t, const double g[9], double x0, double y,
-                     int32_t sw, int32_t sh, int round)
+/* The cubic convolution weights (a = -0.75, OpenCV's) of the taps -1, 0,
+ * 1, 2 at offset t, a chunk at a time: w0 + w1 + w2 + w3 = 1, and at t = 0
+ * exactly (0, 1, 0, 0). */
+P2_WARP_CLONES
+static void cubic_weights(float (*restrict w)[P2_WARP_CHUNK], const float *restrict f)
 {
+    const float a = -0.75f;
+    for (int i = 0; i < P2_WARP_CHUNK; i++) {
+        float t = f[i], s = t + 1.0f, r = 1.0f - t;
+        float w0 = ((a * s - 5.0f * a) * s + 8.0f * a) * s - 4.0f * a;
+        float w1 = ((a + 2.0f) * t - (a + 3.0f)) * t * t + 1.0f;
+        float w2 = ((a + 2.0f) * r - (a + 3.0f)) * r * r + 1.0f;
+        w[0][i] = w0;
+        w[1][i] = w1;
+        w[2][i] = w2;
+        w[3][i] = 1.0f - w0 - w1 - w2;
+    }
+}
+
+void p2__warp_coords(p2__warp_taps *t, const double g[9], double x0, double y,
+                     int32_t sw, int32_t sh, int interp)
+{
+    const int round = interp == P2_INTERP_NEAREST;
     const double X0 = g[0] * x0 + g[1] * y + g[2];
     const double Y0 = g[3] * x0 + g[4] * y + g[5];
     const double W0 = g[6] * x0 + g[7] * y + g[8];
@@ -92,8 +114,12 @@ void p2__warp_coords(p2__warp_taps *t, const double g[9], double x0, double y,
 #ifdef P2_WARP_X86
     if (__builtin_cpu_supports("avx2")) {
         coords_avx2(t, g, X0, Y0, W0, uhi, vhi, round);
-        return;
     }
+    else
 #endif
-    coords_portable(t, g, X0, Y0, W0, uhi, vhi, round);
+        coords_portable(t, g, X0, Y0, W0, uhi, vhi, round);
+    if (interp == P2_INTERP_BICUBIC) {
+        cubic_weights(t->wx, t->fx);
+        cubic_weights(t->wy, t->fy);
+    }
 }

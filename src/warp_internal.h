@@ -31,6 +31,8 @@ typedef struct p2__warp_taps {
     int32_t iy[P2_WARP_CHUNK];
     float fx[P2_WARP_CHUNK];
     float fy[P2_WARP_CHUNK];
+    float wx[4][P2_WARP_CHUNK]; /* bicubic only: the weights of the taps */
+    float wy[4][P2_WARP_CHUNK]; /* ix - 1 .. ix + 2 and iy - 1 .. iy + 2 */
 } p2__warp_taps;
 
 /* What every sampler needs besides the taps of its chunk. */
@@ -53,10 +55,11 @@ p2__warp_sampler p2__warp_sampler_for(int type, int channels, int interp);
 /*
  * The taps of the P2_WARP_CHUNK pixels x0, x0 + 1, ... of row y, under the
  * rescaled inverse g (row-major 3x3, dst -> src).  For nearest
- * interpolation (round = 1) ix = floor(u + 1/2) and fx = 0.
+ * interpolation ix = floor(u + 1/2) and fx = 0; for bicubic the weights
+ * of the taps too.
  * sw, sh: the source size, which bounds the clamped taps.
  */
 void p2__warp_coords(p2__warp_taps *t, const double g[9], double x0, double y,
-                     int32_t sw, int32_t sh, int round);
+                     int32_t sw, int32_t sh, int interp);
 
 #endif /* P2_WARP_INTERNAL_H */

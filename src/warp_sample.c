@@ -31,8 +31,6 @@
 #  define P2_NOINLINE static
 #endif
 
-#define CUBIC_A (-0.75f)
-
 P2_ALWAYS_INLINE size_t sample_size(int type)
 {
     return type == P2_SAMPLE_U8 ? 1 : type == P2_SAMPLE_U16 ? 2 : 4;
@@ -70,19 +68,18 @@ P2_ALWAYS_INLINE void store(unsigned char *p, int type, int k, float v)
     }
 }
 
-/* The cubic convolution weights of the taps -1, 0, 1, 2 at offset t. */
-P2_ALWAYS_INLINE void cubic_weights(float w[4], float t)
+/* sum_i wx_i (sum_j wy_j p_ji): the column sums first, four lanes */
+P2_ALWAYS_INLINE float cubic_combine(float p[4][4], const float wx[4], const float wy[4])
 {
-    const float a = CUBIC_A;
-    float s = t + 1.0f, r = 1.0f - t;
-    w[0] = ((a * s - 5.0f * a) * s + 8.0f * a) * s - 4.0f * a;
-    w[1] = ((a + 2.0f) * t - (a + 3.0f)) * t * t + 1.0f;
-    w[2] = ((a + 2.0f) * r - (a + 3.0f)) * r * r + 1.0f;
-    w[3] = 1.0f - w[0] - w[1] - w[2];
+    float col[4];
+    for (int i = 0; i < 4; i++)
+        col[i] = wy[0] * p[0][i] + wy[1] * p[1][i] + wy[2] * p[2][i] + wy[3] * p[3][i];
+    return wx[0] * col[0] + wx[1] * col[1] + wx[2] * col[2] + wx[3] * col[3];
 }
 
 /* The value of channel c from the K x K taps v[j][i][c]. */
-P2_ALWAYS_INLINE float combine(float v[4][4][4], int K, int c, float fx, float fy)
+P2_ALWAYS_INLINE float combine(float v[4][4][4], int K, int c, float fx, float fy,
+                               const float wx[4], const float wy[4])
 {
     if (K == 1)
         return v[0][0][c];
@@ -91,16 +88,11 @@ P2_ALWAYS_INLINE float combine(float v[4][4][4], int K, int c, float fx, float f
         float b = v[1][0][c] + (v[1][1][c] - v[1][0][c]) * fx;
         return t + (b - t) * fy;
     }
-    float wx[4], wy[4];
-    cubic_weights(wx, fx);
-    cubic_weights(wy, fy);
-    float s = 0.0f;
-    for (int j = 0; j < 4; j++) {
-        float r = wx[0] * v[j][0][c] + wx[1] * v[j][1][c]
-                + wx[2] * v[j][2][c] + wx[3] * v[j][3][c];
-        s += wy[j] * r;
-    }
-    return s;
+    float tap[4][4];
+    for (int b = 0; b < 4; b++)
+        for (int a = 0; a < 4; a++)
+            tap[b][a] = v[b][a][c];
+    return cubic_combine(tap, wx, wy);
 }
 
 P2_ALWAYS_INLINE int taps_of(int interp)
@@ -113,9 +105,20 @@ P2_ALWAYS_INLINE int taps_of(int interp)
  * transparent pixel is written only if its preimage lies in the source:
  * the nearest pixel inside (nearest), or the point in the hull
  * [0, w-1] x [0, h-1] of the pixel centres (the others). */
-P2_NOINLINE void border_pixel(unsigned char *o, const p2__warp_job *j, int32_t ix,
-                              int32_t iy, float fx, float fy, int type, int C, int interp)
+/* the weights of pixel i of a chunk */
+P2_ALWAYS_INLINE void weights_of(float wx[4], float wy[4], const p2__warp_taps *t, int i)
 {
+    for (int k = 0; k < 4; k++) {
+        wx[k] = t->wx[k][i];
+        wy[k] = t->wy[k][i];
+    }
+}
+
+P2_NOINLINE void border_pixel(unsigned char *o, const p2__warp_job *j, const p2__warp_taps *t,
+                              int i, int type, int C, int interp)
+{
+    const int32_t ix = t->ix[i], iy = t->iy[i];
+    const float fx = t->fx[i], fy = t->fy[i];
     const int K = taps_of(interp), lo = K == 4 ? 1 : 0;
     const int32_t sw = j->sw, sh = j->sh;
     if (ix == P2_WARP_BEHIND) {
@@ -160,8 +163,11 @@ P2_NOINLINE void border_pixel(unsigned char *o, const p2__warp_job *j, int32_t i
             }
         }
     }
+    float wx[4] = {0, 0, 0, 0}, wy[4] = {0, 0, 0, 0};
+    if (K == 4)
+        weights_of(wx, wy, t, i);
     for (int c = 0; c < C; c++)
-        store(o, type, c, combine(v, K, c, fx, fy));
+        store(o, type, c, combine(v, K, c, fx, fy, wx, wy));
 }
 
 /* bilinear, the taps p00 = p[c], p10 = p[C + c], p01 = q[c], p11 = q[C + c] */
@@ -179,20 +185,23 @@ P2_ALWAYS_INLINE void bilinear_pixel(unsigned char *o, const unsigned char *p,
 
 /* bicubic, p the first tap of the first of 4 rows */
 P2_ALWAYS_INLINE void bicubic_pixel(unsigned char *o, const unsigned char *p, size_t stride,
-                                    float fx, float fy, int type, int C)
+                                    const p2__warp_taps *t, int i, int type, int C)
 {
     float wx[4], wy[4];
-    cubic_weights(wx, fx);
-    cubic_weights(wy, fy);
+    weights_of(wx, wy, t, i);
+    const unsigned char *r0 = p, *r1 = p + stride, *r2 = r1 + stride, *r3 = r2 + stride;
     for (int c = 0; c < C; c++) {
-        float s = 0.0f;
-        for (int j = 0; j < 4; j++) {
-            const unsigned char *r = p + (size_t)j * stride;
-            float row = wx[0] * load(r, type, c) + wx[1] * load(r, type, C + c)
-                      + wx[2] * load(r, type, 2 * C + c) + wx[3] * load(r, type, 3 * C + c);
-            s += wy[j] * row;
-        }
-        store(o, type, c, s);
+        /* cubic_combine, unrolled: the column sums, then across */
+        float col[4];
+        col[0] = wy[0] * load(r0, type, c) + wy[1] * load(r1, type, c)
+               + wy[2] * load(r2, type, c) + wy[3] * load(r3, type, c);
+        col[1] = wy[0] * load(r0, type, C + c) + wy[1] * load(r1, type, C + c)
+               + wy[2] * load(r2, type, C + c) + wy[3] * load(r3, type, C + c);
+        col[2] = wy[0] * load(r0, type, 2 * C + c) + wy[1] * load(r1, type, 2 * C + c)
+               + wy[2] * load(r2, type, 2 * C + c) + wy[3] * load(r3, type, 2 * C + c);
+        col[3] = wy[0] * load(r0, type, 3 * C + c) + wy[1] * load(r1, type, 3 * C + c)
+               + wy[2] * load(r2, type, 3 * C + c) + wy[3] * load(r3, type, 3 * C + c);
+        store(o, type, c, wx[0] * col[0] + wx[1] * col[1] + wx[2] * col[2] + wx[3] * col[3]);
     }
 }
 
@@ -218,7 +227,7 @@ P2_ALWAYS_INLINE void run(void *out, const p2__warp_job *j, const p2__warp_taps 
             if (constant && (x0 >= j->sw || y0 >= j->sh || x0 + K <= 0 || y0 + K <= 0))
                 memcpy(o, fill, px);
             else
-                border_pixel(o, j, t->ix[i], t->iy[i], t->fx[i], t->fy[i], type, C, interp);
+                border_pixel(o, j, t, i, type, C, interp);
             continue;
         }
         const unsigned char *p = j->src + (size_t)y0 * stride + (size_t)x0 * px;
@@ -227,7 +236,7 @@ P2_ALWAYS_INLINE void run(void *out, const p2__warp_job *j, const p2__warp_taps 
         else if (K == 2)
             bilinear_pixel(o, p, p + stride, t->fx[i], t->fy[i], type, C);
         else
-            bicubic_pixel(o, p, stride, t->fx[i], t->fy[i], type, C);
+            bicubic_pixel(o, p, stride, t, i, type, C);
     }
 }
 
