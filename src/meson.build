@@ -27,6 +27,8 @@ p2geom_sources = files(
   'status.c',
   'svd.c',
   # images: warping and rectification
+  'rectify.c',
+  'rectify_lines.c',
   'warp.c',
   'warp_bounds.c',
   'warp_coords.c',

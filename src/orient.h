@@ -1,0 +1,44 @@
+/*
+ * orient.h — the sign rule of oriented maps: H and -H are one projective
+ * map, but only one of them puts a given picture in front of the camera.
+ * The image (u, v, w) = H (x, y, 1) of a point is in front when w > 0;
+ * p2_warp covers exactly the pixels whose preimage is in front.  Every H
+ * the library computes from data goes through p2__orient, the one place
+ * where its sign is chosen.  Private: nothing here is part of the ABI.
+ */
+#ifndef P2_ORIENT_H
+#define P2_ORIENT_H
+
+#include <stddef.h>
+
+#include "internal.h"
+
+/* (number of points with w > 0) - (number with w < 0), w = h3 . (x, y, 1) */
+static inline long p2__orient_balance(const p2_mat3 *h, size_t n, const double *xy)
+{
+    long b = 0;
+    for (size_t i = 0; i < n; i++) {
+        double w = h->m[2][0] * xy[2 * i] + h->m[2][1] * xy[2 * i + 1] + h->m[2][2];
+        b += (w > 0.0) - (w < 0.0);
+    }
+    return b;
+}
+
+static inline void p2__negate3(p2_mat3 *h)
+{
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            h->m[i][j] = -h->m[i][j];
+}
+
+/* H -> -H when the images of most of the n points would have w < 0 (a
+ * tie keeps H); returns the balance after the choice, >= 0 */
+static inline long p2__orient(p2_mat3 *h, size_t n, const double *xy)
+{
+    long b = p2__orient_balance(h, n, xy);
+    if (b < 0)
+        p2__negate3(h);
+    return b < 0 ? -b : b;
+}
+
+#endif /* P2_ORIENT_H */
