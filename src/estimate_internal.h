@@ -33,6 +33,15 @@ int p2__condition(double *cx, double *cy, double *s,
                   size_t n, const double *xy, const double *w);
 
 /* The same for n scalars of P^1, the mean distance brought to 1. */
+/* The same for the union of np points and the feet of nl lines (3 doubles
+ * each; the point of each line nearest the origin stands for it). */
+int p2__condition_mixed(double *cx, double *cy, double *s, size_t np, const double *xy,
+                        size_t nl, const double *l);
+
+/* l^ = T^-T l / |T^-T l| for T = [s 0 -s cx; 0 s -s cy; 0 0 1], at any
+ * scale of l; P2_EDEGENERATE for l = 0. */
+int p2__condition_line(double out[3], const double *line, double cx, double cy, double s);
+
 int p2__condition1(double *c, double *s, size_t n, const double *x, const double *w);
 
 /* 1 when the n doubles are all finite: P2_REQUIRE_FINITE for long arrays */

@@ -43,8 +43,8 @@ static int foot(double *x, double *y, const double *l)
  * lines (the point of each line nearest the origin stands for it): the
  * centroid c and the scale s of the mean distance sqrt(2).
  */
-static int condition_mixed(double *cx, double *cy, double *s, size_t np, const double *xy,
-                           size_t nl, const double *l)
+int p2__condition_mixed(double *cx, double *cy, double *s, size_t np, const double *xy,
+                        size_t nl, const double *l)
 {
     double sx = 0.0, sy = 0.0, x, y;
     size_t count = 0;
@@ -84,7 +84,7 @@ static int condition_mixed(double *cx, double *cy, double *s, size_t np, const d
 
 /* l^ = T^-T l for T = [s 0 -s cx; 0 s -s cy; 0 0 1], scaled to unit norm:
  * T^-T = [1/s 0 0; 0 1/s 0; cx cy 1], and s T^-T l = (a, b, s (a cx + b cy + c)). */
-static int condition_line(double out[3], const double *line, double cx, double cy, double s)
+int p2__condition_line(double out[3], const double *line, double cx, double cy, double s)
 {
     double l[3];
     line_scaled(l, line);
@@ -153,9 +153,9 @@ P2_API int p2_homography_mixed(p2_mat3 *h, p2_dlt_info *info,
     }
     double cx, cy, s, dcx, dcy, ds;
     int rc;
-    if ((rc = condition_mixed(&cx, &cy, &s, np, src_xy, nl, src_lines)) != P2_OK)
+    if ((rc = p2__condition_mixed(&cx, &cy, &s, np, src_xy, nl, src_lines)) != P2_OK)
         return rc;
-    if ((rc = condition_mixed(&dcx, &dcy, &ds, np, dst_xy, nl, dst_lines)) != P2_OK)
+    if ((rc = p2__condition_mixed(&dcx, &dcy, &ds, np, dst_xy, nl, dst_lines)) != P2_OK)
         return rc;
     p2__qr q;
     p2__qr_init(&q, 9);
@@ -165,8 +165,8 @@ P2_API int p2_homography_mixed(p2_mat3 *h, p2_dlt_info *info,
     for (size_t i = 0; i < nl; i++) {
         double a[3], b[3];
         /* a zero vector is not a line */
-        if (condition_line(a, src_lines + 3 * i, cx, cy, s) != P2_OK
-            || condition_line(b, dst_lines + 3 * i, dcx, dcy, ds) != P2_OK)
+        if (p2__condition_line(a, src_lines + 3 * i, cx, cy, s) != P2_OK
+            || p2__condition_line(b, dst_lines + 3 * i, dcx, dcy, ds) != P2_OK)
             return P2_EDEGENERATE;
         line_rows(&q, a, b); /* l^ ~ H^^T l^' */
     }

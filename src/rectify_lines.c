@@ -16,32 +16,8 @@
  * C*' = T^-1 C*_T T^-T.
  */
 #include "internal.h"
-#include <stdlib.h>
-
+#include "estimate_internal.h"
 #include "svd.h"
-
-/* the foot of the perpendicular from the origin, -l3 (l1, l2) / (l1^2 + l2^2) */
-static int foot(double out[2], const double *l)
-{
-    double n = hypot(l[0], l[1]);
-    if (!(n > 0.0))
-        return P2_EIDEAL; /* the line at infinity: no finite point */
-    double a = l[0] / n, b = l[1] / n, c = l[2] / n;
-    out[0] = -c * a;
-    out[1] = -c * b;
-    return P2_OK;
-}
-
-/* l' = T^-T l for T = [s 0 -s cx; 0 s -s cy; 0 0 1]: T^-T = [1/s 0 0; 0 1/s 0;
- * cx cy 1], scaled by s, then l' / |l'| */
-static void condition_line(double out[3], const p2_mat3 *t, const double *l)
-{
-    double s = t->m[0][0], cx = -t->m[0][2] / s, cy = -t->m[1][2] / s;
-    double r[3] = {l[0], l[1], s * (cx * l[0] + cy * l[1] + l[2])};
-    double n = p2__norm3(r);
-    for (int i = 0; i < 3; i++)
-        out[i] = r[i] / n;
-}
 
 P2_API int p2_dual_conic_from_orthogonal_lines(p2_mat3 *dual, size_t n, const double *lines,
                                                double tol)
@@ -49,25 +25,21 @@ P2_API int p2_dual_conic_from_orthogonal_lines(p2_mat3 *dual, size_t n, const do
     P2_REQUIRE(dual && lines && n >= 5);
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(lines, 6 * n);
-    /* the feet, for the conditioning similarity */
-    double *feet = malloc(4 * n * sizeof *feet);
-    if (!feet)
-        return P2_ENOMEM;
-    int rc = P2_OK;
-    for (size_t i = 0; i < 2 * n && rc == P2_OK; i++)
-        rc = foot(feet + 2 * i, lines + 3 * i);
-    p2_mat3 t;
-    if (rc == P2_OK)
-        rc = p2_normalize_points(&t, 2 * n, feet, NULL);
-    free(feet);
+    /* a line at infinity has no foot to condition it by */
+    for (size_t i = 0; i < 2 * n; i++)
+        if (lines[3 * i] == 0.0 && lines[3 * i + 1] == 0.0)
+            return P2_EIDEAL;
+    double cx, cy, sc;
+    int rc = p2__condition_mixed(&cx, &cy, &sc, 0, NULL, 2 * n, lines);
     if (rc != P2_OK)
         return rc;
     p2__qr q;
     p2__qr_init(&q, 6);
     for (size_t i = 0; i < n; i++) {
         double l[3], m[3];
-        condition_line(l, &t, lines + 6 * i);
-        condition_line(m, &t, lines + 6 * i + 3);
+        if (p2__condition_line(l, lines + 6 * i, cx, cy, sc) != P2_OK
+            || p2__condition_line(m, lines + 6 * i + 3, cx, cy, sc) != P2_OK)
+            return P2_EIDEAL; /* unreachable: l1 = l2 = 0 was refused */
         const double row[6] = {l[0] * m[0], 0.5 * (l[0] * m[1] + l[1] * m[0]), l[1] * m[1],
                                0.5 * (l[0] * m[2] + l[2] * m[0]),
                                0.5 * (l[1] * m[2] + l[2] * m[1]), l[2] * m[2]};
@@ -91,7 +63,6 @@ P2_API int p2_dual_conic_from_orthogonal_lines(p2_mat3 *dual, size_t n, const do
     if (rc != P2_OK)
         return rc;
     /* C*' = T^-1 C*_T T^-T, T^-1 = [1/s 0 cx; 0 1/s cy; 0 0 1] */
-    double sc = t.m[0][0], cx = -t.m[0][2] / sc, cy = -t.m[1][2] / sc;
     const p2_mat3 ti = {{{1.0 / sc, 0, cx}, {0, 1.0 / sc, cy}, {0, 0, 1}}};
     p2_mat3 tit, a, c;
     if (p2_mat3_transpose(&tit, &ti) != P2_OK || p2_mat3_mul(&a, &ti, &ct) != P2_OK

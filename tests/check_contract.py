@@ -61,11 +61,22 @@ def parse(args):
     return out
 
 
+# arrays of n items that are not 3 doubles each
+PER_ITEM = {"lines": 6}  # p2_dual_conic_from_orthogonal_lines: n line pairs
+
+
+class Image(C.Structure):
+    _fields_ = [("width", C.c_size_t), ("height", C.c_size_t), ("stride", C.c_size_t),
+                ("channels", C.c_int), ("type", C.c_int), ("data", C.c_void_p)]
+
+
 def input_length(p):
     per = {"p2_mat3": 9, "p2_vec3": 3, "p2_mat2": 4, "double": 1}[p["typ"]]
     if p["k"]:
         return per * p["k"]
-    return per if p["typ"] != "double" else 3 * NPTS  # an array of n points
+    if p["typ"] != "double":
+        return per
+    return PER_ITEM.get(p["name"], 3) * NPTS  # an array of n points
 
 
 class Call:
@@ -103,6 +114,15 @@ class Call:
                     arr[j] = rnd.uniform(0.5, 1.5)
                 self.inputs[n] = (arr, True)
                 self.args.append(C.cast(arr, C.c_void_p))
+            elif t == "p2_image":
+                # an 8 x 8 u8 picture; the pixels of dst are an output
+                pix = (C.c_ubyte * 64)(*[rnd.randrange(256) for _ in range(64)])
+                im = Image(8, 8, 8, 1, 1, C.cast(pix, C.c_void_p))
+                self.keep = getattr(self, "keep", []) + [pix, im]
+                if n == "dst":
+                    C.memset(pix, SENTINEL, 64)
+                    self.outputs[n] = pix
+                self.args.append(C.cast(C.pointer(im), C.c_void_p))
             elif p["const"] or t == "void":
                 self.args.append(None)  # options, workspace: the defaults
             else:

@@ -458,6 +458,74 @@ static void test_bad_input(void)
     CU_ASSERT(memcmp(dbuf, copy, sizeof dbuf) != 0);
 }
 
+/* the box of a translation; the vanishing line across the picture; -H */
+static void test_bounds(void)
+{
+    const p2_mat3 t = {{{2, 0, 5}, {0, 2, -3}, {0, 0, 1}}};
+    double box[4] = {9, 9, 9, 9}, copy[4];
+    CU_ASSERT_EQUAL_FATAL(p2_warp_bounds(box, &t, 10, 20), P2_OK);
+    const double want[4] = {4, -4, 24, 36};
+    for (int i = 0; i < 4; i++)
+        CU_ASSERT_DOUBLE_EQUAL(box[i], want[i], 1e-13 * 36);
+    /* any positive multiple, at any scale */
+    p2_mat3 k = t;
+    for (int i = 0; i < 9; i++)
+        (&k.m[0][0])[i] *= 1e-300;
+    double b2[4];
+    CU_ASSERT_EQUAL_FATAL(p2_warp_bounds(b2, &k, 10, 20), P2_OK);
+    for (int i = 0; i < 4; i++)
+        CU_ASSERT_DOUBLE_EQUAL(b2[i], box[i], 1e-13 * 36);
+    memcpy(copy, box, sizeof box);
+    /* w = 1 - x/5 vanishes inside a 10-wide picture */
+    const p2_mat3 cross = {{{1, 0, 0}, {0, 1, 0}, {-0.2, 0, 1}}};
+    T_STATUS(p2_warp_bounds(box, &cross, 10, 20), P2_EIDEAL);
+    for (int i = 0; i < 9; i++)
+        (&k.m[0][0])[i] = -(&t.m[0][0])[i];
+    T_STATUS(p2_warp_bounds(box, &k, 10, 20), P2_EIDEAL);
+    const p2_mat3 zero = {{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}};
+    T_STATUS(p2_warp_bounds(box, &zero, 10, 20), P2_EIDEAL);
+    /* so near the vanishing line that the box overflows */
+    const p2_mat3 near = {{{1e300, 0, 0}, {0, 1, 0}, {0, 0, 1e-300}}};
+    T_STATUS(p2_warp_bounds(box, &near, 10, 20), P2_EIDEAL);
+    T_STATUS(p2_warp_bounds(NULL, &t, 10, 20), P2_EINVAL);
+    T_STATUS(p2_warp_bounds(box, NULL, 10, 20), P2_EINVAL);
+    T_STATUS(p2_warp_bounds(box, &t, 0, 20), P2_EINVAL);
+    T_STATUS(p2_warp_bounds(box, &t, 10, -1), P2_EINVAL);
+    T_STATUS(p2_warp_bounds(box, &t, NAN, 20), P2_ENONFINITE);
+    T_STATUS(p2_warp_bounds(box, &t, 10, INFINITY), P2_ENONFINITE);
+    k = t;
+    k.m[1][1] = NAN;
+    T_STATUS(p2_warp_bounds(box, &k, 10, 20), P2_ENONFINITE);
+    CU_ASSERT(memcmp(box, copy, sizeof box) == 0);
+}
+
+/* the fitted H puts the picture in the output, touching two of its sides */
+static void test_fit(void)
+{
+    p2_mat3 f, copy;
+    double box[4];
+    CU_ASSERT_EQUAL_FATAL(p2_warp_fit(&f, &h_persp, 200, 150, 640, 480), P2_OK);
+    CU_ASSERT_EQUAL_FATAL(p2_warp_bounds(box, &f, 200, 150), P2_OK);
+    CU_ASSERT(box[0] >= -0.5 - 1e-9 && box[1] >= -0.5 - 1e-9);
+    CU_ASSERT(box[2] <= 639.5 + 1e-9 && box[3] <= 479.5 + 1e-9);
+    CU_ASSERT(fabs(box[0] + 0.5) < 1e-9 || fabs(box[1] + 0.5) < 1e-9);
+    CU_ASSERT(fabs(box[0] + box[2] - 639) < 1e-9 && fabs(box[1] + box[3] - 479) < 1e-9);
+    CU_ASSERT(f.m[2][0] * 100 + f.m[2][1] * 75 + f.m[2][2] > 0);
+    copy = f;
+    const p2_mat3 flat = {{{1, 0, 0}, {0, 0, 0}, {0, 0, 1}}};
+    T_STATUS(p2_warp_fit(&f, &flat, 200, 150, 640, 480), P2_EDEGENERATE);
+    const p2_mat3 cross = {{{1, 0, 0}, {0, 1, 0}, {-0.02, 0, 1}}};
+    T_STATUS(p2_warp_fit(&f, &cross, 200, 150, 640, 480), P2_EIDEAL);
+    T_STATUS(p2_warp_fit(NULL, &h_persp, 200, 150, 640, 480), P2_EINVAL);
+    T_STATUS(p2_warp_fit(&f, NULL, 200, 150, 640, 480), P2_EINVAL);
+    T_STATUS(p2_warp_fit(&f, &h_persp, 200, 150, 0, 480), P2_EINVAL);
+    T_STATUS(p2_warp_fit(&f, &h_persp, 200, 150, 640, NAN), P2_ENONFINITE);
+    p2_mat3 bad = h_persp;
+    bad.m[0][2] = INFINITY;
+    T_STATUS(p2_warp_fit(&f, &bad, 200, 150, 640, 480), P2_ENONFINITE);
+    T_UNTOUCHED(&f, &copy);
+}
+
 static CU_TestInfo tests[] = {
     {"identity is bit-exact for every type and channel count", test_identity_exact},
     {"an integer translation is exact", test_translation_exact},
@@ -468,6 +536,8 @@ static CU_TestInfo tests[] = {
     {"row ranges compose", test_row_range},
     {"replicate, transparent and constant borders", test_borders},
     {"every bad input and its code", test_bad_input},
+    {"p2_warp_bounds: boxes, the vanishing line, -H", test_bounds},
+    {"p2_warp_fit: the picture in the output size", test_fit},
     CU_TEST_INFO_NULL,
 };
 

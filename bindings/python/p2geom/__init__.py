@@ -20,3 +20,4 @@ from .hierarchy import *  # noqa: E402,F401,F403
 from .geometry import *  # noqa: E402,F401,F403
 from .estimate import *  # noqa: E402,F401,F403
 from .refine import *  # noqa: E402,F401,F403
+from .image import *  # noqa: E402,F401,F403

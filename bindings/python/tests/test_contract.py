@@ -137,6 +137,24 @@ CASES = [
     ("homography_refine", lambda h, s, d: p2.homography_refine(h, s, d), [H, SRC, DST], False),
     ("homography_estimate", lambda s, d, tol=1e-12: p2.homography_estimate(s, d, tol=tol),
      [SRC, DST], True),
+    # images (image.py)
+    ("warp", lambda h: p2.warp(np.zeros((6, 7), np.uint8), h), [H], False),
+    ("warp fill", lambda f: p2.warp(np.zeros((6, 7, 2), np.uint8), np.eye(3), fill=f),
+     [np.array([1.0, 2.0])], False),
+    ("warp_bounds", lambda h: p2.warp_bounds(h, 10, 20), [np.eye(3)], False),
+    ("warp_fit", lambda h: p2.warp_fit(h, 10, 20, 30, 40), [np.eye(3)], False),
+    ("rectify_corners", lambda c, tol=1e-12: p2.rectify_corners(c, tol=tol),
+     [np.array([[0.0, 0.0], [10.0, 1.0], [11.0, 9.0], [-1.0, 8.0]])], True),
+    ("rectify_affine", lambda l, x, tol=1e-12: p2.rectify_affine(l, x, tol),
+     [np.array([1e-3, 2e-3, -1.0]), np.array([5.0, 7.0])], True),
+    ("rectify_metric", lambda c, x, tol=1e-9: p2.rectify_metric(c, x, tol),
+     [np.diag([1.0, 2.0, 0.0]), np.array([5.0, 7.0])], True),
+    ("dual_conic_from_orthogonal_lines",
+     lambda p, tol=1e-12: p2.dual_conic_from_orthogonal_lines(p, tol),
+     [np.array([[[1.0, 0.2, -3.0], [-0.2, 1.0, 1.0]], [[0.3, 1.0, 2.0], [1.0, -0.3, -5.0]],
+                [[1.0, 1.0, -1.0], [1.0, -1.1, 4.0]], [[0.5, -1.0, 7.0], [1.0, 0.45, -2.0]],
+                [[1.0, 3.0, 0.5], [3.1, -1.0, 1.5]], [[2.0, 0.1, -8.0], [-0.1, 2.05, 3.0]]])],
+     True),
 ]
 IDS = [c[0] for c in CASES]
 

@@ -1,0 +1,207 @@
+"""Images: warping under an oriented homography and the rectifications of
+the plane (warp.c, warp_bounds.c, rectify.c, rectify_lines.c).
+
+Images are numpy arrays of shape (h, w) or (h, w, c), c = 1..4, of uint8,
+uint16 or float32; pixel (x, y) is ``image[y, x]`` and is centred on the
+point (x, y), OpenCV's convention.  A homography maps source to destination
+coordinates and is oriented: only the pixels whose preimage has w > 0 are
+drawn (see ``man p2_warp``).
+"""
+from __future__ import annotations
+
+from typing import Any, Optional, Sequence, Tuple, Union
+
+import numpy as np
+
+from ._core import (DEFAULT_TOL, InvalidArgument, check, ffi, lib, mat3_in, mat3_out,
+                    points, vec3_in)
+
+__all__ = ["warp", "warp_bounds", "warp_fit", "rectify_corners", "rectify_affine",
+           "rectify_metric", "dual_conic_from_orthogonal_lines"]
+
+_TYPES = {np.dtype(np.uint8): lib.P2_SAMPLE_U8, np.dtype(np.uint16): lib.P2_SAMPLE_U16,
+          np.dtype(np.float32): lib.P2_SAMPLE_F32}
+_INTERP = {"nearest": lib.P2_INTERP_NEAREST, "bilinear": lib.P2_INTERP_BILINEAR,
+           "bicubic": lib.P2_INTERP_BICUBIC}
+_BORDER = {"constant": lib.P2_BORDER_CONSTANT, "replicate": lib.P2_BORDER_REPLICATE,
+           "transparent": lib.P2_BORDER_TRANSPARENT}
+P2_WARP_INVERSE = 1  # p2geom.h's #define, which cffi does not see
+
+
+def _pixels_contiguous(a: np.ndarray) -> bool:
+    """Each row of a is one run of samples (rows may be apart: a crop)."""
+    item = a.dtype.itemsize
+    c = a.shape[2] if a.ndim == 3 else 1
+    if a.ndim == 3 and a.strides[2] != item:
+        return False
+    return a.strides[1] == c * item and a.strides[0] >= a.shape[1] * c * item
+
+
+def _check_image(a: np.ndarray, name: str) -> None:
+    if a.ndim not in (2, 3) or (a.ndim == 3 and not 1 <= a.shape[2] <= 4):
+        raise InvalidArgument(f"{name} must have shape (h, w) or (h, w, c) with c in 1..4, "
+                              f"not {a.shape}")
+    if a.dtype.newbyteorder("=") not in _TYPES:
+        raise InvalidArgument(f"{name} must be uint8, uint16 or float32, not {a.dtype}")
+
+
+def _image(a: np.ndarray, name: str, writable: bool):
+    """The p2_image of a (h, w[, c]) array, without a copy: the descriptor
+    points into the array's own buffer."""
+    _check_image(a, name)
+    if writable and not a.flags.writeable:
+        raise InvalidArgument(f"{name} must be writable")
+    im = ffi.new("p2_image *")
+    im.height, im.width = a.shape[0], a.shape[1]
+    im.channels = a.shape[2] if a.ndim == 3 else 1
+    im.type = _TYPES[a.dtype.newbyteorder("=")]
+    im.stride = a.strides[0]
+    im.data = ffi.cast("void *", a.ctypes.data)
+    return im
+
+
+def _source(image: Any) -> np.ndarray:
+    a = np.asarray(image)
+    if a.dtype.newbyteorder("=") in _TYPES:
+        a = a.astype(a.dtype.newbyteorder("="), copy=False)
+    if a.ndim in (2, 3) and a.size and not _pixels_contiguous(a):
+        a = np.ascontiguousarray(a)
+    return a
+
+
+def warp(image: Any, H: Any, shape: Optional[Tuple[int, int]] = None, *,
+         interpolation: str = "bilinear", border: str = "constant",
+         fill: Union[float, Sequence[float]] = 0, out: Optional[np.ndarray] = None,
+         inverse: bool = False, rows: Optional[Tuple[int, int]] = None,
+         tol: float = 0.0) -> np.ndarray:
+    """The image resampled under H (source to destination; ``inverse=True``
+    for destination to source), into a new (h, w[, c]) array of ``shape``
+    (h, w) (default the source's) or into ``out``.
+
+    ``interpolation``: "nearest", "bilinear" or "bicubic" (a = -0.75);
+    ``border``: "constant" (``fill``, a number or one per channel),
+    "replicate" or "transparent" (pixels outside are left as in ``out``);
+    ``rows``: (begin, end), only those destination rows.  A C-contiguous
+    array, or a view whose rows are apart (a crop), is read in place
+    (p2_warp)."""
+    src = _source(image)
+    _check_image(src, "image")
+    if interpolation not in _INTERP:
+        raise InvalidArgument(f"interpolation must be one of {sorted(_INTERP)}, not {interpolation!r}")
+    if border not in _BORDER:
+        raise InvalidArgument(f"border must be one of {sorted(_BORDER)}, not {border!r}")
+    hk, hp = mat3_in(H, "H")
+    c = src.shape[2] if src.ndim == 3 else 1
+    if out is None:
+        if shape is None:
+            shape = src.shape[:2]
+        if len(shape) != 2 or min(shape) < 1:
+            raise InvalidArgument(f"shape must be (h, w) with h, w >= 1, not {shape}")
+        out = np.zeros(tuple(shape) + src.shape[2:], dtype=src.dtype)
+    elif out.dtype != src.dtype or out.shape[2:] != src.shape[2:]:
+        raise InvalidArgument(f"out must be {src.dtype} with {c} channels like the image, "
+                              f"not {out.dtype} of shape {out.shape}")
+    if not _pixels_contiguous(out):
+        raise InvalidArgument("out must have contiguous rows")
+    fills = np.asarray(fill, dtype=np.float64)
+    if fills.ndim == 0:
+        fills = np.full(c, float(fills))
+    if fills.shape != (c,):
+        raise InvalidArgument(f"fill must be a number or {c} numbers, not {np.shape(fill)}")
+    opt = ffi.new("p2_warp_options *")
+    opt.size = ffi.sizeof("p2_warp_options")
+    opt.interpolation = _INTERP[interpolation]
+    opt.border = _BORDER[border]
+    opt.flags = P2_WARP_INVERSE if inverse else 0
+    for k in range(c):
+        opt.fill[k] = float(fills[k])
+    if rows is not None:
+        b, e = int(rows[0]), int(rows[1])
+        if not 0 <= b <= e <= out.shape[0]:
+            raise InvalidArgument(f"rows must be (begin, end) within 0..{out.shape[0]}, not {rows}")
+        if b == e:  # nothing to do (and row_end 0 would mean every row in C)
+            return out
+        opt.row_begin, opt.row_end = b, e
+    opt.tol = tol
+    di, si = _image(out, "out", True), _image(src, "image", False)
+    check(lib.p2_warp(di, si, hp, opt))
+    return out
+
+
+def warp_bounds(H: Any, width: float, height: float) -> np.ndarray:
+    """(xmin, ymin, xmax, ymax) of the image of a width x height picture
+    under H; raises IdealPoint when the picture crosses the vanishing line
+    or lies behind it (p2_warp_bounds)."""
+    hk, hp = mat3_in(H, "H")
+    box = np.empty(4)
+    check(lib.p2_warp_bounds(ffi.from_buffer("double[]", box), hp, float(width), float(height)))
+    return box
+
+
+def warp_fit(H: Any, width: float, height: float, out_width: float,
+             out_height: float) -> np.ndarray:
+    """S H, S the scale and translation that fit the image of the picture
+    into an out_width x out_height one, centred (p2_warp_fit)."""
+    hk, hp = mat3_in(H, "H")
+    out, po = mat3_out()
+    check(lib.p2_warp_fit(po, hp, float(width), float(height), float(out_width),
+                          float(out_height)))
+    return out
+
+
+def rectify_corners(corners: Any, size: Optional[Tuple[int, int]] = None,
+                    tol: float = DEFAULT_TOL) -> Tuple[np.ndarray, Tuple[int, int]]:
+    """H and (width, height) that rectify a photographed rectangle from its
+    four corners (4, 2): top-left, top-right, bottom-right, bottom-left.
+    ``size`` (width, height), 0 or None for the mean side lengths
+    (p2_rectify_corners)."""
+    c = points(corners, 2, "corners")
+    if c.shape[0] != 4:
+        raise InvalidArgument(f"corners must have shape (4, 2), not {c.shape}")
+    w, h = (0, 0) if size is None else (int(size[0]), int(size[1]))
+    if w < 0 or h < 0:
+        raise InvalidArgument(f"size must be >= 0, not {size}")
+    out, po = mat3_out()
+    got = ffi.new("size_t[2]")
+    check(lib.p2_rectify_corners(po, got, ffi.from_buffer("double[]", c), w, h, tol))
+    return out, (int(got[0]), int(got[1]))
+
+
+def rectify_affine(l: Any, inside: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
+    """H sending the imaged line at infinity l back to (0, 0, 1), fixing the
+    point ``inside`` (x, y) of the picture and keeping it in front
+    (p2_rectify_affine)."""
+    lk, lp = vec3_in(l, "l")
+    x = points(inside, 2, "inside")
+    if x.shape[0] != 1:
+        raise InvalidArgument(f"inside must have shape (2,), not {np.shape(inside)}")
+    out, po = mat3_out()
+    check(lib.p2_rectify_affine(po, lp, ffi.from_buffer("double[]", x), tol))
+    return out
+
+
+def rectify_metric(dual: Any, inside: Any, tol: float = 1e-9) -> np.ndarray:
+    """H sending the imaged dual conic of the circular points back to
+    diag(1, 1, 0), with ``inside`` in front and no mirror
+    (p2_rectify_metric)."""
+    ck, cp = mat3_in(dual, "dual")
+    x = points(inside, 2, "inside")
+    if x.shape[0] != 1:
+        raise InvalidArgument(f"inside must have shape (2,), not {np.shape(inside)}")
+    out, po = mat3_out()
+    check(lib.p2_rectify_metric(po, cp, ffi.from_buffer("double[]", x), tol))
+    return out
+
+
+def dual_conic_from_orthogonal_lines(pairs: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
+    """The imaged C*inf from n >= 5 imaged pairs of world-orthogonal lines,
+    an (n, 2, 3) or (n, 6) array (p2_dual_conic_from_orthogonal_lines)."""
+    a = np.ascontiguousarray(pairs, dtype=np.float64)
+    if a.ndim == 3 and a.shape[1:] == (2, 3):
+        a = a.reshape(-1, 6)
+    if a.ndim != 2 or a.shape[1] != 6:
+        raise InvalidArgument(f"pairs must have shape (n, 2, 3) or (n, 6), not {np.shape(pairs)}")
+    out, po = mat3_out()
+    check(lib.p2_dual_conic_from_orthogonal_lines(po, a.shape[0], ffi.from_buffer("double[]", a),
+                                                  tol))
+    return out

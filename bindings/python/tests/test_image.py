@@ -1,0 +1,163 @@
+"""p2geom.warp and the rectifications: exactness, OpenCV's pixel grid,
+orientation, views without copies, errors."""
+import math
+
+import numpy as np
+import pytest
+
+import p2geom as p2
+
+H = np.array([[0.92, 0.11, 12.0], [-0.06, 1.05, 6.0], [2e-4, 4e-4, 1.0]])
+
+
+def smooth(h, w, c=None, dtype=np.uint8):
+    y, x = np.mgrid[0:h, 0:w].astype(float)
+    chans = [0.5 + 0.25 * np.sin(x / 6.0 + k) * np.cos(y / 8.5) + 0.2 * np.sin((x + 0.7 * y) / 11.0)
+             for k in range(c or 1)]
+    a = np.stack(chans, axis=-1) if c else chans[0]
+    if dtype == np.float32:
+        return a.astype(np.float32)
+    top = np.iinfo(dtype).max
+    return np.round(a * top).astype(dtype)
+
+
+@pytest.mark.parametrize("dtype", [np.uint8, np.uint16, np.float32])
+@pytest.mark.parametrize("c", [None, 1, 2, 3, 4])
+@pytest.mark.parametrize("interp", ["nearest", "bilinear", "bicubic"])
+def test_identity_and_translation_exact(dtype, c, interp):
+    a = smooth(23, 31, c, dtype)
+    np.testing.assert_array_equal(p2.warp(a, np.eye(3), interpolation=interp), a)
+    t = np.array([[1.0, 0, 3], [0, 1, -2], [0, 0, 1]])
+    b = p2.warp(a, t, interpolation=interp, fill=7)
+    np.testing.assert_array_equal(b[:21, 3:], a[2:, :28])
+    assert (b[21:] == 7).all() and (b[:, :3] == 7).all()
+
+
+def test_lines_up_with_opencv():
+    cv2 = pytest.importorskip("cv2")
+    a = smooth(150, 200, 3)
+    for interp, flag in [("nearest", cv2.INTER_NEAREST), ("bilinear", cv2.INTER_LINEAR),
+                         ("bicubic", cv2.INTER_CUBIC)]:
+        ours = p2.warp(a, H, (180, 230), interpolation=interp).astype(int)
+        theirs = cv2.warpPerspective(a, H, (230, 180), flags=flag).astype(int)
+        inner = np.abs(ours - theirs)[20:160, 20:200]
+        # OpenCV quantises the sub-pixel position to 1/32: a level or two
+        assert np.percentile(inner, 99) <= (0 if interp == "nearest" else 2)
+
+
+def test_behind_the_camera_is_border():
+    a = smooth(60, 60)
+    out = p2.warp(a, -np.eye(3), fill=9)
+    assert (out == 9).all()
+    g = np.array([[-1.0, 0, 50], [0, -1, 0], [0, -0.02, 1]])
+    out = p2.warp(a, g, (110, 200), inverse=True, fill=9, border="replicate")
+    assert (out[51:] == 9).all()
+
+
+def test_view_without_copy_and_out():
+    a = smooth(50, 60, 3)
+    crop = a[5:45, 7:50]
+    assert not crop.flags.c_contiguous
+    np.testing.assert_array_equal(p2.warp(crop, np.eye(3)), crop)
+    out = np.full((40, 43, 3), 5, np.uint8)
+    r = p2.warp(crop, np.eye(3), out=out, rows=(10, 20))
+    assert r is out
+    np.testing.assert_array_equal(out[10:20], crop[10:20])
+    assert (out[:10] == 5).all() and (out[20:] == 5).all()
+    # strided columns are copied, not refused
+    np.testing.assert_array_equal(p2.warp(a[:, ::2], np.eye(3)), a[:, ::2])
+
+
+def test_transparent_and_fill_per_channel():
+    a = smooth(20, 20, 2, np.float32)
+    t = np.array([[1.0, 0, 10], [0, 1, 0], [0, 0, 1]])
+    out = np.full((20, 20, 2), -1, np.float32)
+    p2.warp(a, t, out=out, border="transparent")
+    assert (out[:, :10] == -1).all()
+    b = p2.warp(a, t, fill=(0.25, 0.75))
+    assert (b[:, :9, 0] == 0.25).all() and (b[:, :9, 1] == 0.75).all()
+
+
+def test_warp_errors():
+    a = smooth(10, 10)
+    with pytest.raises(p2.InvalidArgument):
+        p2.warp(a.astype(np.int32), np.eye(3))
+    with pytest.raises(p2.InvalidArgument):
+        p2.warp(np.zeros((4, 4, 5), np.uint8), np.eye(3))
+    with pytest.raises(p2.InvalidArgument):
+        p2.warp(a, np.eye(3), interpolation="lanczos")
+    with pytest.raises(p2.InvalidArgument):
+        p2.warp(a, np.eye(3), border="wrap")
+    with pytest.raises(p2.InvalidArgument):
+        p2.warp(a, np.eye(3), out=np.zeros((10, 10), np.uint16))
+    with pytest.raises(p2.InvalidArgument):
+        p2.warp(a, np.eye(3), out=a)  # overlapping buffers
+    with pytest.raises(p2.InvalidArgument):
+        p2.warp(a, np.eye(3), rows=(5, 20))
+    with pytest.raises(p2.Degenerate):
+        p2.warp(a, np.zeros((3, 3)))
+    with pytest.raises(p2.NonFinite):
+        p2.warp(a, np.eye(3), fill=math.nan)
+
+
+def test_bounds_and_fit():
+    box = p2.warp_bounds(np.array([[2.0, 0, 5], [0, 2, -3], [0, 0, 1]]), 10, 20)
+    np.testing.assert_allclose(box, [4, -4, 24, 36], atol=1e-12)
+    with pytest.raises(p2.IdealPoint):
+        p2.warp_bounds(np.array([[1.0, 0, 0], [0, 1, 0], [-0.2, 0, 1]]), 10, 20)
+    f = p2.warp_fit(H, 200, 150, 640, 480)
+    b = p2.warp_bounds(f, 200, 150)
+    assert b[0] >= -0.5 - 1e-9 and b[2] <= 639.5 + 1e-9 and b[3] <= 479.5 + 1e-9
+
+
+def test_rectify_corners_round_trip():
+    world = smooth(100, 160, None, np.float32)
+    photo = p2.warp(world, H, (260, 300), interpolation="bicubic")
+    c = p2.map_points(H, np.array([[-0.5, -0.5], [159.5, -0.5], [159.5, 99.5], [-0.5, 99.5]]))[0]
+    h, size = p2.rectify_corners(c, (160, 100))
+    assert size == (160, 100)
+    back = p2.warp(photo, h, (100, 160), interpolation="bicubic")
+    err = (back - world)[4:96, 4:156]
+    assert 10 * math.log10(1 / np.mean(err ** 2)) >= 40
+    h0, size0 = p2.rectify_corners(c)
+    assert size0[0] > 100 and size0[1] > 50
+    with pytest.raises(p2.Degenerate):
+        p2.rectify_corners(c[[0, 1, 3, 2]])
+    with pytest.raises(p2.InvalidArgument):
+        p2.rectify_corners(c[:3])
+
+
+def test_affine_and_metric():
+    world_lines = np.array([[1.0, 0, 0], [1, 0, -160], [0, 1, 0], [0, 1, -100]])
+    img = np.array([p2.map_line(H, l) for l in world_lines])
+    v1, v2 = p2.meet(img[0], img[1]), p2.meet(img[2], img[3])
+    inside = p2.map_points(H, np.array([[80.0, 50.0]]))[0][0]
+    ha = p2.rectify_affine(p2.join(v1, v2), inside)
+    m = [p2.map_line(ha, l) for l in img]
+    for a, b in [(m[0], m[1]), (m[2], m[3])]:
+        assert abs(a[0] * b[1] - a[1] * b[0]) / (np.hypot(*a[:2]) * np.hypot(*b[:2])) < 1e-12
+    cs = p2.map_dual_conic(H, np.diag([1.0, 1.0, 0.0]))
+    hm = p2.rectify_metric(cs, inside)
+    g = hm @ H
+    p = p2.map_points(g, np.array([[0.0, 0], [160, 0], [0, 100]]))[0]
+    u, v = p[1] - p[0], p[2] - p[0]
+    assert abs(u @ v) / (np.linalg.norm(u) * np.linalg.norm(v)) < 1e-9
+    assert abs(np.linalg.norm(u) / np.linalg.norm(v) - 1.6) < 1e-9
+    # C* from five orthogonal pairs
+    rng = np.random.default_rng(5)
+    pairs = []
+    for _ in range(6):
+        x, y, t = rng.uniform(0, 160), rng.uniform(0, 100), rng.uniform(0, 3)
+        l = np.array([math.cos(t), math.sin(t), -(math.cos(t) * x + math.sin(t) * y)])
+        n = np.array([-math.sin(t), math.cos(t), -(-math.sin(t) * x + math.cos(t) * y)])
+        pairs.append([p2.map_line(H, l), p2.map_line(H, n)])
+    ce = p2.dual_conic_from_orthogonal_lines(np.array(pairs))
+    assert np.linalg.norm(ce / np.linalg.norm(ce) - cs / np.linalg.norm(cs)) < 1e-9
+    with pytest.raises(p2.InvalidArgument):
+        p2.dual_conic_from_orthogonal_lines(np.array(pairs)[:4])
+    vl = p2.join(v1, v2)
+    with pytest.raises(p2.IdealPoint):
+        p2.rectify_affine(vl, np.array([0.0, -vl[2] / vl[1]]))  # a point on the line
+    with pytest.raises(p2.Degenerate):
+        p2.rectify_metric(np.eye(3), inside)
+
