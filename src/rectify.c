@@ -10,8 +10,8 @@
  */
 #include <string.h>
 
-#include "conic_internal.h"
 #include "internal.h"
+#include "conic_internal.h"
 #include "orient.h"
 #include "warp_internal.h" /* P2_WARP_MAX_SIDE */
 

@@ -16,7 +16,7 @@
  * C*' = T^-1 C*_T T^-T.
  */
 #include "internal.h"
-#include "estimate_internal.h"
+#include "condition.h"
 #include "svd.h"
 
 P2_API int p2_dual_conic_from_orthogonal_lines(p2_mat3 *dual, size_t n, const double *lines,
@@ -29,16 +29,16 @@ P2_API int p2_dual_conic_from_orthogonal_lines(p2_mat3 *dual, size_t n, const do
     for (size_t i = 0; i < 2 * n; i++)
         if (lines[3 * i] == 0.0 && lines[3 * i + 1] == 0.0)
             return P2_EIDEAL;
-    double cx, cy, sc;
-    int rc = p2__condition_mixed(&cx, &cy, &sc, 0, NULL, 2 * n, lines);
+    p2__sim2 t;
+    int rc = p2__sim2_points_lines(&t, 0, NULL, 2 * n, lines);
     if (rc != P2_OK)
         return rc;
     p2__qr q;
     p2__qr_init(&q, 6);
     for (size_t i = 0; i < n; i++) {
         double l[3], m[3];
-        if (p2__condition_line(l, lines + 6 * i, cx, cy, sc) != P2_OK
-            || p2__condition_line(m, lines + 6 * i + 3, cx, cy, sc) != P2_OK)
+        if (p2__sim2_apply_line(l, lines + 6 * i, &t) != P2_OK
+            || p2__sim2_apply_line(m, lines + 6 * i + 3, &t) != P2_OK)
             return P2_EIDEAL; /* unreachable: l1 = l2 = 0 was refused */
         const double row[6] = {l[0] * m[0], 0.5 * (l[0] * m[1] + l[1] * m[0]), l[1] * m[1],
                                0.5 * (l[0] * m[2] + l[2] * m[0]),
@@ -62,12 +62,13 @@ P2_API int p2_dual_conic_from_orthogonal_lines(p2_mat3 *dual, size_t n, const do
     rc = p2_conic_from_coeffs(&ct, v);
     if (rc != P2_OK)
         return rc;
-    /* C*' = T^-1 C*_T T^-T, T^-1 = [1/s 0 cx; 0 1/s cy; 0 0 1] */
-    const p2_mat3 ti = {{{1.0 / sc, 0, cx}, {0, 1.0 / sc, cy}, {0, 0, 1}}};
-    p2_mat3 tit, a, c;
-    if (p2_mat3_transpose(&tit, &ti) != P2_OK || p2_mat3_mul(&a, &ti, &ct) != P2_OK
-        || p2_mat3_mul(&c, &a, &tit) != P2_OK)
-        return P2_EDEGENERATE;
+    /* C*' = T^-1 C*_T T^-T */
+    p2__sim2 inv = p2__sim2_inverse(&t);
+    p2_mat3 ti, tit, a, c;
+    p2__sim2_matrix(&ti, &inv);
+    p2__transpose3(&tit.m[0][0], &ti.m[0][0]);
+    p2__mul3(&a.m[0][0], &ti.m[0][0], &ct.m[0][0]);
+    p2__mul3(&c.m[0][0], &a.m[0][0], &tit.m[0][0]);
     /* unit Frobenius norm, the sign of positive trace (positive
      * semi-definite for exact data) */
     rc = p2_mat3_normalize(&a, &c);

@@ -19,8 +19,7 @@
 #  define P2_WARP_X86 1
 #  include <immintrin.h>
 #endif
-#include "estimate_internal.h" /* P2_CLONES */
-#define P2_WARP_CLONES P2_CLONES
+#include "compiler.h"
 
 /* Clamped to [-4, side + 4] before the conversion to int: every tap of a
  * clamped point is still outside when the point was, and the conversion
@@ -87,7 +86,7 @@ static void coords_avx2(p2__warp_taps *t, const double g[9], double X0, double Y
 /* The cubic convolution weights (a = -0.75, OpenCV's) of the taps -1, 0,
  * 1, 2 at offset t, a chunk at a time: w0 + w1 + w2 + w3 = 1, and at t = 0
  * exactly (0, 1, 0, 0). */
-P2_WARP_CLONES
+P2_CLONES
 static void cubic_weights(float (*restrict w)[P2_WARP_CHUNK], const float *restrict f)
 {
     const float a = -0.75f;

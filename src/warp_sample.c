@@ -21,22 +21,15 @@
  */
 #include <string.h>
 
+#include "compiler.h"
 #include "warp_internal.h"
 
-#if defined(__GNUC__)
-#  define P2_ALWAYS_INLINE static inline __attribute__((always_inline))
-#  define P2_NOINLINE static __attribute__((noinline))
-#else
-#  define P2_ALWAYS_INLINE static inline
-#  define P2_NOINLINE static
-#endif
-
-P2_ALWAYS_INLINE size_t sample_size(int type)
+P2_INLINE size_t sample_size(int type)
 {
     return type == P2_SAMPLE_U8 ? 1 : type == P2_SAMPLE_U16 ? 2 : 4;
 }
 
-P2_ALWAYS_INLINE float load(const unsigned char *p, int type, int k)
+P2_INLINE float load(const unsigned char *p, int type, int k)
 {
     if (type == P2_SAMPLE_U8)
         return (float)p[k];
@@ -50,7 +43,7 @@ P2_ALWAYS_INLINE float load(const unsigned char *p, int type, int k)
     return f;
 }
 
-P2_ALWAYS_INLINE void store(unsigned char *p, int type, int k, float v)
+P2_INLINE void store(unsigned char *p, int type, int k, float v)
 {
     if (type == P2_SAMPLE_F32) {
         memcpy(p + 4 * k, &v, 4);
@@ -69,7 +62,7 @@ P2_ALWAYS_INLINE void store(unsigned char *p, int type, int k, float v)
 }
 
 /* sum_i wx_i (sum_j wy_j p_ji): the column sums first, four lanes */
-P2_ALWAYS_INLINE float cubic_combine(float p[4][4], const float wx[4], const float wy[4])
+P2_INLINE float cubic_combine(float p[4][4], const float wx[4], const float wy[4])
 {
     float col[4];
     for (int i = 0; i < 4; i++)
@@ -78,7 +71,7 @@ P2_ALWAYS_INLINE float cubic_combine(float p[4][4], const float wx[4], const flo
 }
 
 /* The value of channel c from the K x K taps v[j][i][c]. */
-P2_ALWAYS_INLINE float combine(float v[4][4][4], int K, int c, float fx, float fy,
+P2_INLINE float combine(float v[4][4][4], int K, int c, float fx, float fy,
                                const float wx[4], const float wy[4])
 {
     if (K == 1)
@@ -95,7 +88,7 @@ P2_ALWAYS_INLINE float combine(float v[4][4][4], int K, int c, float fx, float f
     return cubic_combine(tap, wx, wy);
 }
 
-P2_ALWAYS_INLINE int taps_of(int interp)
+P2_INLINE int taps_of(int interp)
 {
     return interp == P2_INTERP_BICUBIC ? 4 : interp == P2_INTERP_BILINEAR ? 2 : 1;
 }
@@ -106,7 +99,7 @@ P2_ALWAYS_INLINE int taps_of(int interp)
  * the nearest pixel inside (nearest), or the point in the hull
  * [0, w-1] x [0, h-1] of the pixel centres (the others). */
 /* the weights of pixel i of a chunk */
-P2_ALWAYS_INLINE void weights_of(float wx[4], float wy[4], const p2__warp_taps *t, int i)
+P2_INLINE void weights_of(float wx[4], float wy[4], const p2__warp_taps *t, int i)
 {
     for (int k = 0; k < 4; k++) {
         wx[k] = t->wx[k][i];
@@ -114,7 +107,7 @@ P2_ALWAYS_INLINE void weights_of(float wx[4], float wy[4], const p2__warp_taps *
     }
 }
 
-P2_NOINLINE void border_pixel(unsigned char *o, const p2__warp_job *j, const p2__warp_taps *t,
+P2_COLD static void border_pixel(unsigned char *o, const p2__warp_job *j, const p2__warp_taps *t,
                               int i, int type, int C, int interp)
 {
     const int32_t ix = t->ix[i], iy = t->iy[i];
@@ -171,7 +164,7 @@ P2_NOINLINE void border_pixel(unsigned char *o, const p2__warp_job *j, const p2_
 }
 
 /* bilinear, the taps p00 = p[c], p10 = p[C + c], p01 = q[c], p11 = q[C + c] */
-P2_ALWAYS_INLINE void bilinear_pixel(unsigned char *o, const unsigned char *p,
+P2_INLINE void bilinear_pixel(unsigned char *o, const unsigned char *p,
                                      const unsigned char *q, float fx, float fy,
                                      int type, int C)
 {
@@ -184,7 +177,7 @@ P2_ALWAYS_INLINE void bilinear_pixel(unsigned char *o, const unsigned char *p,
 }
 
 /* bicubic, p the first tap of the first of 4 rows */
-P2_ALWAYS_INLINE void bicubic_pixel(unsigned char *o, const unsigned char *p, size_t stride,
+P2_INLINE void bicubic_pixel(unsigned char *o, const unsigned char *p, size_t stride,
                                     const p2__warp_taps *t, int i, int type, int C)
 {
     float wx[4], wy[4];
@@ -205,7 +198,7 @@ P2_ALWAYS_INLINE void bicubic_pixel(unsigned char *o, const unsigned char *p, si
     }
 }
 
-P2_ALWAYS_INLINE void run(void *out, const p2__warp_job *j, const p2__warp_taps *t, int n,
+P2_INLINE void run(void *out, const p2__warp_job *j, const p2__warp_taps *t, int n,
                           int type, int C, int interp)
 {
     const int K = taps_of(interp), lo = K == 4 ? 1 : 0;
