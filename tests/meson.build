@@ -89,6 +89,18 @@ test('cli-estimate', sh,
   depends : p2geom_cli,
   suite : 'cli')
 
+# p2geom rectify, warp and demo --image; the README's pictures in docs/ are
+# what the demo draws
+test('cli-image', sh,
+  args : [files('check_cli_image.sh'), p2geom_cli.full_path()],
+  depends : p2geom_cli,
+  suite : 'cli')
+test('docs-images', python3,
+  args : [files('check_docs_images.py'), '--cli', p2geom_cli.full_path(),
+          '--docs', meson.project_source_root() / 'docs'],
+  depends : p2geom_cli,
+  suite : 'docs')
+
 abidiff = find_program('abidiff', required : false)
 test('abi-baseline', sh,
   args : [files('check_abi.sh'), meson.project_source_root(),

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "image_cli.h"
 
 #define N_DEMO 48     /* an 8 x 6 grid over a 640 x 480 image */
 #define SIGMA 0.5     /* pixels, in both images */
@@ -44,9 +45,10 @@ static void print_h(const char *title, const p2_mat3 *h)
 
 int cmd_demo(int argc, char **argv)
 {
-    (void)argv;
+    if (argc == 3 && strcmp(argv[1], "--image") == 0)
+        return demo_image(argv[2]); /* the pictures of example 2.12 */
     if (argc != 1) {
-        fprintf(stderr, "usage: p2geom demo\n");
+        fprintf(stderr, "usage: p2geom demo [--image DIR]\n");
         return CLI_USAGE;
     }
     /* a plane seen obliquely: a projective map of the 640 x 480 image */

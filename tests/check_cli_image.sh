@@ -1,0 +1,63 @@
+#!/bin/sh
+# p2geom rectify, warp and demo --image: pictures, exit statuses, errors.
+set -u
+cli=$1
+fail=0
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+check() { # name, expected status, expected line (grep -F) or "", command...
+    name=$1 want=$2 line=$3
+    shift 3
+    out=$("$@" 2>&1)
+    got=$?
+    if [ "$got" -ne "$want" ]; then
+        echo "FAIL $name: exit $got, expected $want"; echo "$out"; fail=1; return
+    fi
+    if [ -n "$line" ] && ! printf '%s\n' "$out" | grep -qF -- "$line"; then
+        echo "FAIL $name: no '$line' in:"; echo "$out"; fail=1; return
+    fi
+    echo "ok $name"
+}
+
+# a 6 x 4 PPM and a 5 x 3 PGM written by hand
+printf 'P6\n6 4\n255\n' > "$tmp/a.ppm"
+i=0
+while [ $i -lt 24 ]; do printf "\\$(printf %o $((i * 10 % 256)))\\$(printf %o $((i * 3 % 256)))\\$(printf %o $((255 - i)))" >> "$tmp/a.ppm"; i=$((i + 1)); done
+printf 'P5\n# a comment\n5 3\n255\n' > "$tmp/g.pgm"
+printf 'abcdefghijklmno' >> "$tmp/g.pgm"
+
+# the identity and an integer translation are exact: the same bytes back
+check warp-identity 0 "" "$cli" warp "$tmp/a.ppm" "$tmp/b.ppm" --h 1,0,0,0,1,0,0,0,1
+cmp -s "$tmp/a.ppm" "$tmp/b.ppm" && echo "ok warp-identity-bytes" || { echo "FAIL warp-identity-bytes"; fail=1; }
+check warp-gray 0 "" "$cli" warp "$tmp/g.pgm" "$tmp/g1.pgm" --h 1,0,0,0,1,0,0,0,1
+check warp-gray-bicubic 0 "" "$cli" warp "$tmp/g.pgm" "$tmp/g2.pgm" --h 2,0,0,0,2,0,0,0,2 --interp bicubic
+tail -c 15 "$tmp/g1.pgm" | grep -q abcdefghijklmno && cmp -s "$tmp/g1.pgm" "$tmp/g2.pgm" && echo "ok warp-scaled-identity-bytes" || { echo "FAIL warp-scaled-identity-bytes"; fail=1; }
+check warp-size 0 "" "$cli" warp "$tmp/a.ppm" "$tmp/c.ppm" --h 1,0,1,0,1,0,0,0,1 --size 7x5
+head -c 11 "$tmp/c.ppm" | grep -q "7 5" && echo "ok warp-size-header" || { echo "FAIL warp-size-header"; fail=1; }
+
+# the demo's pictures, then the photograph rectified from the demo's corners
+check demo-image 0 "wrote $tmp/" "$cli" demo --image "$tmp"
+photo=$(ls "$tmp"/photo.* | head -n 1)
+ext=${photo##*.}
+check rectify 0 ": 455x340" "$cli" rectify "$photo" "$tmp/r.$ext" \
+  --corners 118,52,566,118,548,402,92,446
+check rectify-size 0 ": 240x180" "$cli" rectify "$photo" "$tmp/r2.$ext" \
+  --corners 118,52,566,118,548,402,92,446 --size 240x180 --interp nearest
+
+# errors: usage 2, a failed computation 1
+check rectify-no-corners 2 "usage: p2geom rectify" "$cli" rectify "$photo" "$tmp/x.$ext"
+check rectify-7-numbers 2 "--corners needs 8 numbers" "$cli" rectify "$photo" "$tmp/x.$ext" --corners 1,2,3,4,5,6,7
+check rectify-nan 2 "--corners needs 8 numbers" "$cli" rectify "$photo" "$tmp/x.$ext" --corners 1,2,3,4,5,6,7,nan
+check rectify-crossing 1 "degenerate" "$cli" rectify "$photo" "$tmp/x.$ext" \
+  --corners 118,52,566,118,92,446,548,402
+check rectify-collinear 1 "degenerate" "$cli" rectify "$photo" "$tmp/x.$ext" --corners 0,0,1,0,2,0,0,5
+check rectify-bad-size 2 "--size needs WxH" "$cli" rectify "$photo" "$tmp/x.$ext" --corners 118,52,566,118,548,402,92,446 --size 0x5
+check warp-missing 2 "cannot open" "$cli" warp "$tmp/none.ppm" "$tmp/x.ppm" --h 1,0,0,0,1,0,0,0,1
+check warp-singular 1 "degenerate" "$cli" warp "$tmp/a.ppm" "$tmp/x.ppm" --h 1,2,3,2,4,6,0,0,1
+check warp-bad-name 2 "must end in" "$cli" warp "$tmp/a.ppm" "$tmp/x.jpg" --h 1,0,0,0,1,0,0,0,1
+check warp-bad-interp 2 "usage: p2geom warp" "$cli" warp "$tmp/a.ppm" "$tmp/x.ppm" --h 1,0,0,0,1,0,0,0,1 --interp lanczos
+printf 'P6\n6 4\n255\nabc' > "$tmp/short.ppm"
+check warp-truncated 2 "truncated" "$cli" warp "$tmp/short.ppm" "$tmp/x.ppm" --h 1,0,0,0,1,0,0,0,1
+check demo-bad 2 "usage: p2geom demo" "$cli" demo --image
+exit $fail
