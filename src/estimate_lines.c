@@ -15,7 +15,7 @@
 
 /* l^ = T^-T l for T = [s 0 -s cx; 0 s -s cy; 0 0 1], scaled to unit norm:
  * T^-T = [1/s 0 0; 0 1/s 0; cx cy 1], and s T^-T l = (a, b, s (a cx + b cy + c)). */
-static int condition_line(double out[3], const double *line, const p2__sim2 *t)
+int p2__sim2_apply_line(double out[3], const double *line, const p2__sim2 *t)
 {
     double l[3];
     p2__scale_down(l, line, 3, p2__exponent(line, 3));
@@ -74,8 +74,8 @@ static int mixed_rows(p2__qr *q, const p2__dlt *d, size_t lo, size_t hi)
         double a[3], b[3];
         i -= d->n;
         /* a zero vector is not a line */
-        if (condition_line(a, d->src2 + 3 * i, ts) != P2_OK
-            || condition_line(b, d->dst2 + 3 * i, td) != P2_OK)
+        if (p2__sim2_apply_line(a, d->src2 + 3 * i, ts) != P2_OK
+            || p2__sim2_apply_line(b, d->dst2 + 3 * i, td) != P2_OK)
             return P2_EDEGENERATE;
         line_rows(q, a, b); /* l^ ~ H^^T l^' */
     }

@@ -34,6 +34,13 @@ p2geom_sources = files(
   'robust_sprt.c',
   'status.c',
   'svd.c',
+  # images: warping and rectification
+  'rectify.c',
+  'rectify_lines.c',
+  'warp.c',
+  'warp_bounds.c',
+  'warp_coords.c',
+  'warp_sample.c',
 )
 
 map_file = files('libp2geom.map')

@@ -6,6 +6,7 @@
 
 #include "cli.h"
 #include "cli_args.h"
+#include "image_cli.h"
 
 #define N_DEMO 48     /* an 8 x 6 grid over a 640 x 480 image */
 #define SIGMA 0.5     /* pixels, in both images */
@@ -51,17 +52,28 @@ static void print_h(const char *title, const p2_mat3 *h, int json)
 int cmd_demo(int argc, char **argv)
 {
     int json = 0, n;
+    const char *image_dir = NULL;
     char **operands;
-    const struct cli_option opts[] = {CLI_JSON(&json)};
+    const struct cli_option opts[] = {
+        CLI_STRING("--image", &image_dir, "DIR",
+                   "write example 2.12's photo.png and rectified.png into DIR"),
+        CLI_JSON(&json),
+    };
     const struct cli_spec spec = CLI_SPEC("demo", "",
         "Estimate a homography on a built-in example: 48 correspondences on a grid\n"
         "over 640 x 480 pixels with Gaussian noise of 0.5 pixel in both images; print\n"
         "the true H, then for each refinement its RMS residual and its error to the\n"
-        "truth, then the estimated H of the gold standard.",
+        "truth, then the estimated H of the gold standard.  With --image DIR, the\n"
+        "pictures of example 2.12 instead.",
         opts, 0, 0);
     int status = cli_parse(&spec, argc, argv, &operands, &n);
     if (status != CLI_CONTINUE)
         return status;
+    if (image_dir) {
+        if (json)
+            return cli_usage_error("demo", "--image writes pictures: --json does not apply");
+        return demo_image(image_dir); /* the pictures of example 2.12 */
+    }
     /* a plane seen obliquely: a projective map of the 640 x 480 image */
     const p2_mat3 truth = {{{0.9, 0.05, 30.0}, {-0.04, 1.1, 20.0}, {2e-4, -1e-4, 1.0}}};
     double clean[2 * N_DEMO], src[2 * N_DEMO], dst[2 * N_DEMO], shat[2 * N_DEMO];

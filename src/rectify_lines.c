@@ -1,0 +1,82 @@
+/*
+ * rectify_lines.c — the imaged dual conic of the circular points C*' from
+ * imaged pairs of lines that are orthogonal in the world plane.
+ *
+ * Lines l, m orthogonal in the world satisfy l^T C* m = 0 with
+ * C* = diag(1, 1, 0); in the image, l'^T C*' m' = 0, one linear equation in
+ * the six entries of the symmetric C*' = [a b/2 d/2; b/2 c e/2; d/2 e/2 f]:
+ *     (l1 m1, (l1 m2 + l2 m1)/2, l2 m2, (l1 m3 + l3 m1)/2, (l2 m3 + l3 m2)/2,
+ *      l3 m3) . (a, b, c, d, e, f) = 0.
+ * Five pairs in general position give C*' as the null vector of the 5 x 6
+ * system; more give the least-squares one (smallest singular vector).
+ *
+ * Conditioned: with T the similarity that centres and scales the feet of
+ * the lines (the points of each line nearest the origin), lines become
+ * T^-T l (each then of unit norm), the solution C*_T = T C*' T^T, and
+ * C*' = T^-1 C*_T T^-T.
+ */
+#include "internal.h"
+#include "condition.h"
+#include "svd.h"
+
+P2_API int p2_dual_conic_from_orthogonal_lines(p2_mat3 *dual, size_t n, const double *lines,
+                                               double tol)
+{
+    P2_REQUIRE(dual && lines && n >= 5);
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(lines, 6 * n);
+    /* a line at infinity has no foot to condition it by */
+    for (size_t i = 0; i < 2 * n; i++)
+        if (lines[3 * i] == 0.0 && lines[3 * i + 1] == 0.0)
+            return P2_EIDEAL;
+    p2__sim2 t;
+    int rc = p2__sim2_points_lines(&t, 0, NULL, 2 * n, lines);
+    if (rc != P2_OK)
+        return rc;
+    p2__qr q;
+    p2__qr_init(&q, 6);
+    for (size_t i = 0; i < n; i++) {
+        double l[3], m[3];
+        if (p2__sim2_apply_line(l, lines + 6 * i, &t) != P2_OK
+            || p2__sim2_apply_line(m, lines + 6 * i + 3, &t) != P2_OK)
+            return P2_EIDEAL; /* unreachable: l1 = l2 = 0 was refused */
+        const double row[6] = {l[0] * m[0], 0.5 * (l[0] * m[1] + l[1] * m[0]), l[1] * m[1],
+                               0.5 * (l[0] * m[2] + l[2] * m[0]),
+                               0.5 * (l[1] * m[2] + l[2] * m[1]), l[2] * m[2]};
+        p2__qr_add(&q, row);
+    }
+    p2__qr_flush(&q);
+    double v[6], s[6];
+    /* the full SVD of R: with five pairs R is exactly singular */
+    double rr[36];
+    for (int i = 0; i < 6; i++)
+        for (int j = 0; j < 6; j++)
+            rr[6 * i + j] = q.r[i][j];
+    rc = p2__svd_smallest(v, s, 6, 6, rr);
+    if (rc != P2_OK)
+        return rc;
+    /* a second null direction: the pairs do not determine C*' */
+    if (!(s[4] > tol * s[0]))
+        return P2_EDEGENERATE;
+    p2_mat3 ct;
+    rc = p2_conic_from_coeffs(&ct, v);
+    if (rc != P2_OK)
+        return rc;
+    /* C*' = T^-1 C*_T T^-T */
+    p2__sim2 inv = p2__sim2_inverse(&t);
+    p2_mat3 ti, tit, a, c;
+    p2__sim2_matrix(&ti, &inv);
+    p2__transpose3(&tit.m[0][0], &ti.m[0][0]);
+    p2__mul3(&a.m[0][0], &ti.m[0][0], &ct.m[0][0]);
+    p2__mul3(&c.m[0][0], &a.m[0][0], &tit.m[0][0]);
+    /* unit Frobenius norm, the sign of positive trace (positive
+     * semi-definite for exact data) */
+    rc = p2_mat3_normalize(&a, &c);
+    if (rc != P2_OK)
+        return rc;
+    if (a.m[0][0] + a.m[1][1] + a.m[2][2] < 0.0)
+        for (int i = 0; i < 9; i++)
+            (&a.m[0][0])[i] = -(&a.m[0][0])[i];
+    *dual = a;
+    return P2_OK;
+}
