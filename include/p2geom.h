@@ -111,6 +111,8 @@ P2_API P2_NODISCARD int p2_map_conic(p2_mat3 *out, const p2_mat3 *h, const p2_ma
 P2_API P2_NODISCARD int p2_map_dual_conic(p2_mat3 *out, const p2_mat3 *h, const p2_mat3 *cs);
 P2_API P2_NODISCARD int p2_map_points(double *out, size_t *n_ideal, unsigned char *ideal, const p2_mat3 *h, size_t n, const double *xy, double tol);
 P2_API P2_NODISCARD int p2_map_points_h(double *out, const p2_mat3 *h, size_t n, const double *xyw);
+/* k sets of n points, set j mapped by h[j] (1.1) */
+P2_API P2_NODISCARD int p2_map_points_stack(double *out, size_t *n_ideal, unsigned char *ideal, size_t k, const p2_mat3 *h, size_t n, const double *xy, double tol);
 
 /* ---- the hierarchy of transformations (hierarchy.c) ---------------- */
 
@@ -310,6 +312,8 @@ typedef struct p2_dlt_info {
  * (whichever fits the data better). */
 P2_API P2_NODISCARD int p2_normalize_points(p2_mat3 *t, size_t n, const double *xy, const double *w);
 P2_API P2_NODISCARD int p2_homography_4pt(p2_mat3 *h, const double *src, const double *dst, double tol);
+/* k quadruples, status[j] the outcome of quadruple j (1.1) */
+P2_API P2_NODISCARD int p2_homography_4pt_batch(p2_mat3 *h, int *status, size_t k, const double *src, const double *dst, double tol);
 P2_API P2_NODISCARD int p2_homography_dlt(p2_mat3 *h, p2_dlt_info *info, size_t n, const double *src, const double *dst, const double *w, double tol);
 P2_API P2_NODISCARD int p2_homography_lines(p2_mat3 *h, p2_dlt_info *info, size_t n, const double *src, const double *dst, double tol);
 P2_API P2_NODISCARD int p2_homography_mixed(p2_mat3 *h, p2_dlt_info *info, size_t np, const double *src_xy, const double *dst_xy, size_t nl, const double *src_lines, const double *dst_lines, double tol);

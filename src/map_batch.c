@@ -294,16 +294,6 @@ static int inputs_finite(const double *a, size_t m)
     return p2__all_finite(a, m);
 }
 
-/* H scaled by a power of two into row-major h[9]: exact, and the quotients
- * u/w, v/w are unchanged bit for bit, but no product overflows. */
-static int scaled_h(double h[9], const p2_mat3 *hm)
-{
-    if (p2__maxabs(&hm->m[0][0], 9) == 0.0)
-        return P2_EDEGENERATE;
-    p2__scale_down(h, &hm->m[0][0], 9, p2__exponent(&hm->m[0][0], 9));
-    return P2_OK;
-}
-
 /*
  * For tests/map_kernels.c only (hidden, reached through the static
  * archive): run one kernel, 0 the portable loop, 1 AVX2, 2 AVX-512, on a
@@ -369,29 +359,52 @@ int p2__all_finite_kernel(int kernel, const double *a, size_t m)
     }
 }
 
+/* The map of n points by a checked H (finite, not zero): the number of ideal
+ * images.  The one dispatch of p2_map_points and p2_map_points_stack. */
+static size_t map_xy_checked(double *out, unsigned char *ideal, const p2_mat3 *h, size_t n,
+                             const double *xy, double tol)
+{
+    /* H scaled by a power of two: exact, and the quotients u/w, v/w are
+     * unchanged bit for bit, but no product overflows */
+    double hs[9];
+    p2__scale_down(hs, &h->m[0][0], 9, p2__exponent(&h->m[0][0], 9));
+    if (n == 0)
+        return 0; /* out and xy may be NULL: no pointer arithmetic on them */
+#ifdef P2_X86_DISPATCH
+    if (have_avx512())
+        return map_xy_avx512(out, ideal, hs, n, xy, tol);
+    if (have_avx2())
+        return map_xy_avx2(out, ideal, hs, n, xy, tol);
+#endif
+    return map_xy_portable(out, ideal, hs, n, xy, tol);
+}
+
 P2_API int p2_map_points(double *out, size_t *n_ideal, unsigned char *ideal,
                          const p2_mat3 *h, size_t n, const double *xy, double tol)
 {
-    P2_REQUIRE(n_ideal && h);
-    P2_REQUIRE(n == 0 || (out && xy));
-    P2_REQUIRE(n <= SIZE_MAX / (2 * sizeof(double)));
+    return p2_map_points_stack(out, n_ideal, ideal, 1, h, n, xy, tol);
+}
+
+/* set j, the n points xy[2 n j ...], by h[j]: out[2 n j ...] */
+P2_API int p2_map_points_stack(double *out, size_t *n_ideal, unsigned char *ideal, size_t k,
+                               const p2_mat3 *h, size_t n, const double *xy, double tol)
+{
+    P2_REQUIRE(n_ideal && (k == 0 || h));
+    P2_REQUIRE(n == 0 || k == 0 || (out && xy));
+    P2_REQUIRE(k == 0 || n <= SIZE_MAX / (2 * sizeof(double)) / k);
+    P2_REQUIRE(k <= SIZE_MAX / sizeof(p2_mat3));
     P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(h->m, 9);
-    if (!inputs_finite(xy, 2 * n))
+    /* every input is checked before anything is written: out may be xy */
+    P2_REQUIRE_FINITE(h, 9 * k);
+    if (n != 0 && !inputs_finite(xy, 2 * n * k))
         return P2_ENONFINITE;
-    double hs[9];
-    int rc = scaled_h(hs, h);
-    if (rc != P2_OK)
-        return rc;
-    size_t count;
-#ifdef P2_X86_DISPATCH
-    if (have_avx512())
-        count = map_xy_avx512(out, ideal, hs, n, xy, tol);
-    else if (have_avx2())
-        count = map_xy_avx2(out, ideal, hs, n, xy, tol);
-    else
-#endif
-        count = map_xy_portable(out, ideal, hs, n, xy, tol);
+    for (size_t j = 0; j < k; j++)
+        if (p2__maxabs(&h[j].m[0][0], 9) == 0.0)
+            return P2_EDEGENERATE;
+    size_t count = 0;
+    for (size_t j = 0; j < k; j++)
+        count += map_xy_checked(n ? out + 2 * n * j : out, ideal ? ideal + n * j : ideal, h + j,
+                                n, n ? xy + 2 * n * j : xy, tol);
     *n_ideal = count;
     return P2_OK;
 }

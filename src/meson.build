@@ -8,6 +8,7 @@ p2geom_sources = files(
   'decompose.c',
   'estimate.c',
   'estimate_affine.c',
+  'estimate_batch.c',
   'estimate_lines.c',
   'estimate_ml.c',
   'estimate_p1.c',

@@ -27,6 +27,7 @@ EINVAL, ENONFINITE = -1, -2
 SENTINEL = 0xA5
 OUT_BYTES = 4096
 NPTS = 8
+KBATCH = 2  # the problems of a batch function (its size_t k)
 # pointers that may be NULL by the documentation
 OPTIONAL = {"info", "w", "ideal", "per_point", "src_hat", "opt", "work"}
 # the first value of each enum argument is the one used
@@ -61,11 +62,13 @@ def parse(args):
     return out
 
 
-def input_length(p):
+def input_length(p, batch=1):
+    """The doubles of an input; a batch function (one with a size_t k, the
+    number of problems) reads `batch` of each of its inputs."""
     per = {"p2_mat3": 9, "p2_vec3": 3, "p2_mat2": 4, "double": 1}[p["typ"]]
     if p["k"]:
         return per * p["k"]
-    return per if p["typ"] != "double" else 3 * NPTS  # an array of n points
+    return batch * (per if p["typ"] != "double" else 3 * NPTS)  # an array of n points
 
 
 class Call:
@@ -76,6 +79,8 @@ class Call:
         self.f = getattr(lib, fname)
         self.f.restype = C.c_int
         self.args, self.inputs, self.scalars, self.outputs = [], {}, {}, {}
+        batch = KBATCH if any(p["name"] == "k" and p["typ"] == "size_t" and not p["ptr"]
+                              for p in params) else 1
         for i, p in enumerate(params):
             n, t = p["name"], p["typ"]
             if not p["ptr"]:
@@ -83,12 +88,13 @@ class Call:
                     self.scalars[n] = i
                     self.args.append(C.c_double(tol if n == "tol" else 0.7))
                 elif t == "size_t":
-                    v = 0 if n == "work_size" else 4 if n in ("np", "nl") else NPTS
+                    v = 0 if n == "work_size" else 4 if n in ("np", "nl") else \
+                        KBATCH if n == "k" else NPTS
                     self.args.append(C.c_size_t(v))
                 else:
                     self.args.append(C.c_int(ints.get(n, 0)))
             elif p["const"] and t in ("p2_mat3", "p2_vec3", "p2_mat2", "double"):
-                m = input_length(p)
+                m = input_length(p, batch)
                 vals = OVERRIDES.get((fname, n))
                 if vals is None:
                     lo = 0.2 if n == "w" else -1.0

@@ -2,7 +2,8 @@
 
   exported symbols (nm -D)  ==  src/libp2geom.map  ==  the header's P2_API
   prototypes  ==  the man pages' .Nm names; and every exported function has
-  its own man/man3/<name>.3, a Python wrapper (lib.<name> in the binding)
+  its own man/man3/<name>.3, a Python wrapper (lib.<name> in the binding,
+  or a call from its C helpers)
   and a C test that calls it; every name a Python module exports in __all__
   is used by a Python test.
 """
@@ -54,8 +55,11 @@ def man_names(mandir):
 
 
 def python_wrapped(pydir):
+    """lib.<name> in the modules, or a call from the binding's own C helpers
+    (*.c beside them, compiled into the extension)."""
     text = "".join(p.read_text() for p in pydir.glob("*.py"))
-    return set(re.findall(r"\blib\.(p2_\w+)", text))
+    helpers = "".join(p.read_text() for p in pydir.glob("*.c"))
+    return set(re.findall(r"\blib\.(p2_\w+)", text)) | set(re.findall(r"\b(p2_\w+)\(", helpers))
 
 
 def python_untested(pydir, testdir):

@@ -29,27 +29,11 @@ def cdef_from_header(text):
     return re.sub(r"\b(P2_API|P2_NODISCARD)\b", "", body)
 
 
-# Helpers compiled into the extension only (not the library, not its ABI):
-# one C call where the Python fast paths would otherwise make two, since a
-# call through cffi costs more than the work of the small solves.
-BINDING_HELPERS_CDEF = """
-int p2py_homography_4pt_normalized(p2_mat3 *h, const double *src, const double *dst,
-                                   double tol);
-"""
-BINDING_HELPERS_SOURCE = """
-#include "p2geom.h"
-/* p2_homography_4pt, then p2_mat3_normalize: H at |H|_F = 1, largest entry
- * positive; h is written only on success */
-static int p2py_homography_4pt_normalized(p2_mat3 *h, const double *src,
-                                          const double *dst, double tol)
-{
-    p2_mat3 r;
-    int rc = p2_homography_4pt(&r, src, dst, tol);
-    if (rc == P2_OK)
-        rc = p2_mat3_normalize(h, &r);
-    return rc;
-}
-"""
+# Helpers compiled into the extension only (not the library, not its ABI),
+# in p2geom/_binding.c with their declarations (the cdef) in _binding.h.
+_HERE = pathlib.Path(__file__).resolve().parent
+BINDING_HELPERS_CDEF = (_HERE / "p2geom" / "_binding.h").read_text()
+BINDING_HELPERS_SOURCE = (_HERE / "p2geom" / "_binding.c").read_text()
 
 
 def make_ffi(header, include_dirs=(), library_dirs=(), rpath=()):

@@ -3,8 +3,12 @@
 Points and lines are homogeneous 3-vectors, homographies, conics and dual
 conics are 3×3 arrays (row-major, float64).  Every function takes array-likes
 and returns new numpy arrays; a C status code other than P2_OK becomes an
-exception, a subclass of :class:`p2geom.Error` per code.  The C library's man
-pages (``man p2geom``) are the reference for the mathematics.
+exception, a subclass of :class:`p2geom.Error` per code, whose message names
+the function, the argument and the rule.  The C library's man pages
+(``man p2geom``) are the reference for the mathematics.
+
+The implementation lives in private modules (``p2geom._estimate`` …): the
+public namespace is the API and nothing else.
 """
 # In a build tree the compiled module lives in another directory than these
 # sources; extend_path joins the two into one package (a no-op when installed).
@@ -14,9 +18,9 @@ from ._core import (  # noqa: E402,F401
     Error, InvalidArgument, NonFinite, Degenerate, IdealPoint, NoConvergence,
     OutOfMemory, DEFAULT_TOL, strerror, version, __version__,
 )
-from .linalg import *  # noqa: E402,F401,F403
-from .conic import *  # noqa: E402,F401,F403
-from .hierarchy import *  # noqa: E402,F401,F403
-from .geometry import *  # noqa: E402,F401,F403
-from .estimate import *  # noqa: E402,F401,F403
-from .refine import *  # noqa: E402,F401,F403
+from ._linalg import *  # noqa: E402,F401,F403
+from ._conic import *  # noqa: E402,F401,F403
+from ._hierarchy import *  # noqa: E402,F401,F403
+from ._geometry import *  # noqa: E402,F401,F403
+from ._estimate import *  # noqa: E402,F401,F403
+from ._refine import *  # noqa: E402,F401,F403

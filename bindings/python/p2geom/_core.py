@@ -79,10 +79,31 @@ def version() -> str:
 __version__ = version()
 
 
+_REAL_KINDS = frozenset("fiu")  # float, signed and unsigned integers
+_F64 = np.dtype(np.float64)
+
+
+def real(x: Any, name: str, fn: str = "") -> np.ndarray:
+    """x as a C-contiguous float64 array (no copy when it already is one).
+    Complex, bool, object, string, bytes, void and date data raise a
+    TypeError naming the argument: they are not coordinates, and a cast
+    would drop an imaginary part or read True as 1 silently."""
+    if type(x) is np.ndarray and x.dtype is _F64 and x.flags.c_contiguous:
+        return x
+    where = f"{fn}: " if fn else ""
+    try:
+        a = np.asarray(x)
+    except (TypeError, ValueError) as e:  # ragged lists, unconvertible objects
+        raise TypeError(f"{where}{name} must be an array of real numbers ({e})") from None
+    if a.dtype.kind not in _REAL_KINDS:
+        raise TypeError(f"{where}{name} must be real numbers (float or int), not {a.dtype} data")
+    return np.ascontiguousarray(a, dtype=_F64)
+
+
 def array(x: Any, shape: Tuple[int, ...], name: str) -> np.ndarray:
     """x as a C-contiguous float64 array of the given shape (no copy when it
-    already is one)."""
-    a = np.ascontiguousarray(x, dtype=np.float64)
+    already is one); see real()."""
+    a = real(x, name)
     if a.shape != shape:
         raise InvalidArgument(f"{name} must have shape {shape}, not {a.shape}")
     return a
@@ -90,8 +111,8 @@ def array(x: Any, shape: Tuple[int, ...], name: str) -> np.ndarray:
 
 def points(x: Any, cols: int, name: str) -> np.ndarray:
     """x as a C-contiguous float64 (n, cols) array (no copy when it already
-    is one); a single point of shape (cols,) is taken as n = 1."""
-    a = np.ascontiguousarray(x, dtype=np.float64)
+    is one); a single point of shape (cols,) is taken as n = 1; see real()."""
+    a = real(x, name)
     if a.ndim == 1 and a.shape[0] == cols:
         a = a.reshape(1, cols)
     if a.ndim != 2 or a.shape[1] != cols:

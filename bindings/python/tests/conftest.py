@@ -6,3 +6,17 @@ import pytest
 def rng():
     """A seeded generator: every test's random data is reproducible."""
     return np.random.default_rng(20261212)
+
+
+def assert_natural(h, src, tol=1e-12):
+    """H in the natural form of the README: the images of src at w > 0
+    (for most of them), and |h33| = 1 unless h33 is negligible
+    (|h33| <= tol max|h_ij|), then |H|_F = 1."""
+    h = np.asarray(h)
+    src = np.asarray(src)
+    w = src @ h[2, :2] + h[2, 2]
+    assert np.sum(w > 0) >= np.sum(w < 0)
+    if abs(h[2, 2]) > tol * np.abs(h).max():
+        assert abs(abs(h[2, 2]) - 1.0) <= 2 * np.finfo(float).eps
+    else:
+        assert abs(np.linalg.norm(h) - 1.0) <= 8 * np.finfo(float).eps

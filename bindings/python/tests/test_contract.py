@@ -36,7 +36,7 @@ t = np.linspace(0.0, 2.0 * math.pi, 12, endpoint=False)
 ELLIPSE_XY = np.stack([3.0 + 2.0 * np.cos(t), -1.0 + np.sin(t)], axis=1)
 rng = np.random.default_rng(20261212)
 SRC = rng.uniform(-1.0, 1.0, (10, 2))
-DST = p2.map_points(H, SRC)[0]
+DST = p2.map_points(H, SRC)
 P1X = np.array([[1.0, 1.0], [2.0, 1.0], [3.0, 1.0]])
 P1Y = np.array([[1.0, 2.0], [0.0, 1.0], [5.0, 1.0]])
 P1X4 = np.array([[0.0, 1.0], [1.0, 1.0], [2.0, 1.0], [3.0, 1.0]])

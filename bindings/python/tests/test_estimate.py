@@ -2,6 +2,7 @@ import numpy as np
 import pytest
 
 import p2geom as p2
+from conftest import assert_natural
 
 
 def random_h(rng):
@@ -57,7 +58,7 @@ def test_dlt_exact(rng, n):
     assert info.method == "dlt" and info.n == n and info.rank == 8
     assert info.sigma_min <= 1e-12 * info.sigma_max < info.sigma_next
     assert proj_dist(e, h) < EXACT
-    assert np.isclose(np.linalg.norm(e), 1.0)
+    assert_natural(e, src)
     inv, _ = p2.homography(dst, src, method="dlt")
     assert proj_dist(inv, np.linalg.inv(h)) < EXACT
 

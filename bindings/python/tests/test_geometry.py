@@ -112,7 +112,7 @@ def test_map_point_line_conic(rng):
 def test_map_points_batch(rng):
     H = random_h(rng)
     xy = rng.uniform(-2, 2, (1001, 2))
-    out, ideal = p2.map_points(H, xy)
+    out, ideal = p2.map_points(H, xy, return_ideal=True)
     assert out.shape == (1001, 2) and ideal.dtype == np.bool_ and ideal.shape == (1001,)
     # the arithmetic of p2_map_points written out, elementwise: bit for bit
     x, y = xy[:, 0], xy[:, 1]
@@ -131,12 +131,12 @@ def test_map_points_batch(rng):
         assert np.array_equal(hm[i], p2.mat3_mul_vec(H, xyw[i]))
     # in place, and zero-copy output
     buf = xy.copy()
-    res, ideal2 = p2.map_points(H, buf, out=buf)
+    res, ideal2 = p2.map_points(H, buf, out=buf, return_ideal=True)
     assert res is buf
     np.testing.assert_array_equal(buf[finite], out[finite])
     assert np.array_equal(ideal2, ideal)
     # an empty batch
-    e, f = p2.map_points(H, np.zeros((0, 2)))
+    e, f = p2.map_points(H, np.zeros((0, 2)), return_ideal=True)
     assert e.shape == (0, 2) and f.shape == (0,)
 
 
@@ -144,7 +144,7 @@ def test_map_points_flags_ideal(rng):
     # h33 = 0: (x, y) -> (1/x, y/x); x = 0 is the vanishing line
     H = np.array([[0.0, 0, 1], [0, 1, 0], [1, 0, 0]])
     xy = np.array([[2.0, 3], [0, 1], [-4, 8], [0, -5]])
-    out, ideal = p2.map_points(H, xy, tol=0.0)
+    out, ideal = p2.map_points(H, xy, tol=0.0, return_ideal=True)
     assert ideal.tolist() == [False, True, False, True]
     assert np.array_equal(out[0], [0.5, 1.5])
     assert np.isnan(out[1]).all() and np.isnan(out[3]).all()
@@ -153,12 +153,12 @@ def test_map_points_flags_ideal(rng):
         H = random_h(rng)
         x = rng.uniform(-3, 3, 50)
         y = -(H[2, 0] * x + H[2, 2]) / H[2, 1]
-        _, ideal = p2.map_points(H, np.c_[x, y])
+        _, ideal = p2.map_points(H, np.c_[x, y], return_ideal=True)
         assert ideal.all()
         # an affine H never does
         A = H.copy()
         A[2, :2] = 0
-        _, ideal = p2.map_points(A, rng.uniform(-3, 3, (50, 2)))
+        _, ideal = p2.map_points(A, rng.uniform(-3, 3, (50, 2)), return_ideal=True)
         assert not ideal.any()
 
 

@@ -11,4 +11,4 @@ def test_readme_python_example_runs(capsys):
     for code in blocks:
         exec(compile(code, str(README), "exec"), {})
     out = capsys.readouterr().out
-    assert "degenerate configuration" in out
+    assert "join: x and y coincide" in out  # the function, the rule

@@ -2,6 +2,7 @@ import numpy as np
 import pytest
 
 import p2geom as p2
+from conftest import assert_natural
 
 
 def random_h(rng):
@@ -179,7 +180,8 @@ def test_4pt_lean_path_agrees_with_the_general_one(rng):
     dst = apply(h, src)
     ref, info = p2.homography(src, dst, method="4pt")
     assert info.method == "4pt" and info.n == 4
-    assert np.isclose(np.linalg.norm(ref), 1.0) and proj_dist(ref, h) < 1e-12
+    assert proj_dist(ref, h) < 1e-12
+    assert_natural(ref, src)
     variants = [src.tolist(), src.astype(np.float32), np.asfortranarray(src),
                 np.c_[src, src][:, :2]]  # a strided view
     for v in variants:

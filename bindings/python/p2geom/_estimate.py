@@ -8,9 +8,12 @@ from typing import Any, Callable, Dict, Optional, Tuple
 
 import numpy as np
 
-from ._core import (DEFAULT_TOL, InvalidArgument, check, ffi, lib, mat2_out, mat3_out,
-                    points, ptr)
-from .refine import _homography_ml
+from numpy.typing import ArrayLike, NDArray
+
+from . import _fast
+from ._core import (DEFAULT_TOL, Degenerate, InvalidArgument, check, ffi, lib, mat2_out,
+                    mat3_out, points, ptr, real)
+from ._refine import _homography_ml
 
 __all__ = ["EstimateInfo", "normalize_points", "homography", "homography_from_lines",
            "homography_mixed", "affine_fit", "similarity_fit", "euclidean_fit", "p1_homography_dlt"]
@@ -36,17 +39,18 @@ class EstimateInfo:
     rank: Optional[int] = None
 
 
-def _weights(weights: Any, n: int):
+def _weights(weights: ArrayLike, n: int, fn: str = ""):
     """The optional weights as a C-contiguous float64 (n,) array and its pointer."""
     if weights is None:
         return None, ffi.NULL
-    w = np.ascontiguousarray(weights, dtype=np.float64)
+    w = real(weights, "weights", fn)
     if w.shape != (n,):
-        raise InvalidArgument(f"weights must have shape ({n},), not {w.shape}")
+        raise InvalidArgument(f"{fn + ': ' if fn else ''}weights must have shape ({n},), "
+                              f"not {w.shape}")
     return w, ptr("double *", w)
 
 
-def _pair(src: Any, dst: Any, cols: int = 2):
+def _pair(src: ArrayLike, dst: ArrayLike, cols: int = 2):
     s = points(src, cols, "src")
     d = points(dst, cols, "dst")
     if s.shape != d.shape:
@@ -64,7 +68,7 @@ def _info(method: str, n: int, info) -> EstimateInfo:
     return EstimateInfo(method, n, info.sigma_min, info.sigma_next, info.sigma_max, info.rank)
 
 
-def normalize_points(xy: Any, weights: Any = None) -> np.ndarray:
+def normalize_points(xy: ArrayLike, weights: Optional[ArrayLike] = None) -> np.ndarray:
     """The Hartley conditioning T = [s 0 -s·cx; 0 s -s·cy; 0 0 1] of an (n, 2)
     point set: its (weighted) centroid to the origin, its mean distance from
     it to √2 (p2_normalize_points)."""
@@ -76,51 +80,80 @@ def normalize_points(xy: Any, weights: Any = None) -> np.ndarray:
 
 
 _INFO_4PT = EstimateInfo("4pt", 4)
+_F64 = np.dtype(np.float64)
+_S42, _S33 = (4, 2), (3, 3)
+_empty, _from_buffer = np.empty, ffi.from_buffer
+_DOUBLES, _MAT3_P = ffi.typeof("double[]"), ffi.typeof("p2_mat3 *")
+_4pt_one = lib.p2py_homography_4pt_one  # the solve and the natural form, one call
 
-# bound once: the 4-point path is called in loops, where each lookup counts
-_from_buffer = ffi.from_buffer
-_empty = np.empty
-_DOUBLES = ffi.typeof("double[]")
-_MAT3_P = ffi.typeof("p2_mat3 *")
-_4pt = lib.p2_homography_4pt
-_normalize = lib.p2_mat3_normalize
+_RULES_4PT = {Degenerate: "three of the four points of src or dst are collinear, or two "
+                          "coincide, to tol"}
+_RULES_DLT = {Degenerate: "the correspondences do not determine H (coincident or collinear "
+                          "points, rank below 8 to tol)",
+              InvalidArgument: "a weight is negative"}
 
 
-def _homography_4pt(src: np.ndarray, dst: np.ndarray, weights: Any, tol: float,
+def _natural(h: np.ndarray, src: np.ndarray, tol: float) -> np.ndarray:
+    """H in the natural form of the README: oriented (the images of src at
+    w > 0), |h33| = 1 unless h33 is negligible (then |H|_F = 1)."""
+    lib.p2py_natural(_from_buffer(_MAT3_P, h), src.shape[0], _from_buffer(_DOUBLES, src), tol)
+    return h
+
+
+def _homography_4pt(src: np.ndarray, dst: np.ndarray, weights: ArrayLike, tol: float,
                     **options: Any) -> Tuple[np.ndarray, EstimateInfo]:
-    # the inner loop of robust estimation: kept to the fewest Python steps
-    if options or weights is not None or src.shape != (4, 2):
-        if options:
-            raise TypeError(f"method '4pt' takes no option {sorted(options)}")
-        if weights is not None:
-            raise InvalidArgument("method '4pt' takes no weights")
-        raise InvalidArgument(f"method '4pt' needs 4 points, not {src.shape[0]}")
-    out = np.empty((3, 3))
-    po = ffi.from_buffer("p2_mat3 *", out)
-    rc = lib.p2_homography_4pt(po, ffi.from_buffer("double[]", src),
-                               ffi.from_buffer("double[]", dst), tol)
+    """The 4-point solves of a (..., 4, 2) stack, one call into C for all
+    (p2_homography_4pt_batch)."""
+    fn = "homography"
+    if options:
+        raise TypeError(f"{fn}: method '4pt' takes no option {sorted(options)}")
+    if weights is not None:
+        raise InvalidArgument(f"{fn}: method '4pt' takes no weights")
+    for name, a in (("src", src), ("dst", dst)):
+        if a.ndim == 2 and a.shape[1] == 2 and a.shape[0] != 4:
+            raise InvalidArgument(f"{fn}: method '4pt' needs 4 correspondences, not "
+                                  f"{a.shape[0]} in {name}")
+    ls, ld = _fast.core(src, _S42, fn, "src"), _fast.core(dst, _S42, fn, "dst")
+    batch = _fast.broadcast(fn, (("src", ls), ("dst", ld)))
+    s = src if ls == batch else np.ascontiguousarray(np.broadcast_to(src, batch + _S42))
+    d = dst if ld == batch else np.ascontiguousarray(np.broadcast_to(dst, batch + _S42))
+    out = _empty(batch + _S33)
+    status = np.empty(batch, dtype=np.intc)
+    rc = lib.p2py_homography_4pt_natural(_from_buffer(_MAT3_P, out),
+                                         _from_buffer("int[]", status), status.size,
+                                         _from_buffer(_DOUBLES, s), _from_buffer(_DOUBLES, d), tol)
     if rc:
-        check(rc)
-    lib.p2_mat3_normalize(po, po)  # H is finite and non-zero: cannot fail
+        raise _fast.error(fn, rc, _RULES_4PT, None, {"src": src, "dst": dst})
+    bad = np.flatnonzero(status)
+    if bad.size:
+        e = _fast.error(fn, int(status.flat[bad[0]]), _RULES_4PT,
+                        _fast.index_of(batch, int(bad[0])))
+        if batch:
+            e.args = (f"{e.args[0]}; {bad.size} of {status.size} quadruples",)
+        e.failed = bad
+        raise e
     return out, _INFO_4PT
 
 
-def _homography_dlt(src: np.ndarray, dst: np.ndarray, weights: Any, tol: float,
+def _homography_dlt(src: np.ndarray, dst: np.ndarray, weights: ArrayLike, tol: float,
                     **options: Any) -> Tuple[np.ndarray, EstimateInfo]:
     if options:
-        raise TypeError(f"method 'dlt' takes no option {sorted(options)}")
+        raise TypeError(f"homography: method 'dlt' takes no option {sorted(options)}")
     n = src.shape[0]
-    w, pw = _weights(weights, n)
+    w, pw = _weights(weights, n, "homography")
     out, po = mat3_out()
     info = _dlt_info()
-    check(lib.p2_homography_dlt(po, info, n, ptr("double *", src), ptr("double *", dst),
-                                pw, tol))
-    return out, _info("dlt", n, info)
+    rc = lib.p2_homography_dlt(po, info, n, ptr("double *", src), ptr("double *", dst), pw, tol)
+    if rc:
+        raise _fast.error("homography", rc, _RULES_DLT, None,
+                          {"src": src, "dst": dst, "weights": w})
+    return _natural(out, src, tol), _info("dlt", n, info)
 
 
 #: The estimators behind homography(), by method name.  Each takes the
-#: (n, 2) float64 arrays src and dst, the weights (or None), the tolerance
-#: and the method's own keyword options, and returns (H, EstimateInfo).
+#: float64 arrays src and dst ((n, 2); (..., 4, 2) for "4pt"), the weights
+#: (or None), the checked tolerance and the method's own keyword options,
+#: and returns (H in its natural form, info).
 _METHODS: Dict[str, Callable[..., Tuple[np.ndarray, Any]]] = {
     "4pt": _homography_4pt,
     "dlt": _homography_dlt,
@@ -128,25 +161,21 @@ _METHODS: Dict[str, Callable[..., Tuple[np.ndarray, Any]]] = {
 }
 
 
-# When the 4-point solve is given what it needs as it is (two (4, 2)
-# float64 C-contiguous arrays, no weights, no options), homography() skips
-# even the conversions and makes one C call, the solve and the
-# normalisation together; anything else, a failure included, goes on to
-# the general path, which converts and raises.
-_F64 = np.dtype(np.float64)
-_S42 = (4, 2)
-_S33 = (3, 3)
-_4pt_normalized = lib.p2py_homography_4pt_normalized  # p2_homography_4pt + p2_mat3_normalize
-
-
-def homography(src: Any, dst: Any, method: str = "dlt", weights: Any = None,
-               tol: float = DEFAULT_TOL, **options: Any) -> Tuple[np.ndarray, Any]:
+def homography(src: ArrayLike, dst: ArrayLike, method: str = "dlt", weights: Optional[ArrayLike] = None,
+               tol: float = DEFAULT_TOL, **options: Any) -> Tuple[NDArray[np.float64], Any]:
     """The homography H with H·src ~ dst, from (n, 2) arrays of corresponding
-    points; returns (H, info), H normalised to unit Frobenius norm with its
-    largest entry positive (never divided by h33).
+    points; returns (H, info).
+
+    H is in its natural form (README, "Semantics"): oriented, so that the
+    images of src have w > 0 (the sign most of them agree on), and scaled
+    to |h33| = 1 unless |h33| <= tol·max|h_ij| (h33 negligible or 0, when
+    the origin maps to infinity or nearly): H is then at unit Frobenius
+    norm.  H is never divided by a zero h33.
 
     method="4pt": the exact solve from 4 correspondences, no three points
-    collinear on either side (p2_homography_4pt).
+    collinear on either side (p2_homography_4pt); src and dst may be
+    (..., 4, 2) stacks, broadcast, solved in one call into C
+    (p2_homography_4pt_batch), H then (..., 3, 3).
     method="dlt": the normalised DLT from n ≥ 4, with optional per-point
     weights on the squared residuals (p2_homography_dlt); info holds the
     singular values of the conditioned system.
@@ -156,45 +185,40 @@ def homography(src: Any, dst: Any, method: str = "dlt", weights: Any = None,
     default), "both" (noise in both, the Sampson error), "gold" (noise in
     both, the gold standard, which also estimates the corrected src points)
     or "none" (the DLT alone); options max_iter, ftol, xtol as for
-    homography_refine().  info is then a RefineInfo: steps, stop reason,
-    converged (False when the iteration cap was reached: H is still the best
-    estimate), RMS residual before and after, the corrected points src_hat.
+    homography_refine().  info is then a RefineInfo.
 
-    Raises Degenerate when the configuration does not determine H.
+    Raises Degenerate when the configuration does not determine H; every
+    error names the argument and the rule.
     """
-    if method == "4pt" and weights is None and not options:
+    # the fast path: one 4-point solve given as it is, one call into C
+    if (method == "4pt" and type(src) is np.ndarray and type(dst) is np.ndarray
+            and src.dtype is _F64 and dst.dtype is _F64 and src.shape == _S42
+            and dst.shape == _S42 and weights is None and not options):
+        out = _empty(_S33)
         try:
-            if (src.shape == _S42 and dst.shape == _S42 and src.dtype is _F64
-                    and dst.dtype is _F64):
-                out = _empty(_S33)
-                # from_buffer refuses an array that is not C-contiguous
-                if _4pt_normalized(_from_buffer(_MAT3_P, out), _from_buffer(_DOUBLES, src),
-                                   _from_buffer(_DOUBLES, dst), tol) == 0:
-                    return out, _INFO_4PT
-        except (AttributeError, TypeError, ValueError, BufferError):
+            if _4pt_one(_from_buffer(_MAT3_P, out), _from_buffer(_DOUBLES, src),
+                        _from_buffer(_DOUBLES, dst), tol) == 0:
+                return out, _INFO_4PT
+        except (TypeError, ValueError, OverflowError):  # not contiguous, a bad tol
             pass
-    s = np.ascontiguousarray(src, dtype=np.float64)
-    d = np.ascontiguousarray(dst, dtype=np.float64)
-    if method == "4pt" and s.shape == (4, 2) and d.shape == (4, 2) and weights is None \
-            and not options:
-        # the inner loop of robust estimation, inline: the fewest Python steps
-        out = _empty((3, 3))
-        po = _from_buffer(_MAT3_P, out)
-        rc = _4pt(po, _from_buffer(_DOUBLES, s), _from_buffer(_DOUBLES, d), tol)
-        if rc:
-            check(rc)
-        _normalize(po, po)  # H is finite and non-zero: cannot fail
-        return out, _INFO_4PT
-    if s.shape != d.shape or s.ndim != 2 or s.shape[1] != 2:
-        s, d = _pair(src, dst)
-    try:
-        solve = _METHODS[method]
-    except (KeyError, TypeError):
-        raise InvalidArgument(f"unknown method {method!r}; one of {sorted(_METHODS)}") from None
-    return solve(s, d, weights, tol, **options)
+    fn = "homography"
+    if not isinstance(method, str) or method not in _METHODS:
+        raise InvalidArgument(f"{fn}: method must be one of {sorted(_METHODS)}, "
+                              f"not {method!r}")
+    s, d = _fast.real_array(src, fn, "src"), _fast.real_array(dst, fn, "dst")
+    t = _fast.check_tol(tol, fn)
+    if method != "4pt":
+        for name, a in (("src", s), ("dst", d)):
+            if a.ndim != 2 or a.shape[1] != 2:
+                raise InvalidArgument(f"{fn}: {name} must have shape (n, 2), not {a.shape}")
+        if s.shape != d.shape:
+            raise InvalidArgument(f"{fn}: src and dst differ in shape: {s.shape} and {d.shape}")
+        if s.shape[0] < 4:
+            raise InvalidArgument(f"{fn}: {s.shape[0]} correspondences, at least 4 needed")
+    return _METHODS[method](s, d, weights, t, **options)
 
 
-def homography_from_lines(src: Any, dst: Any,
+def homography_from_lines(src: ArrayLike, dst: ArrayLike,
                           tol: float = DEFAULT_TOL) -> Tuple[np.ndarray, EstimateInfo]:
     """The homography H of the point map x' = H·x under which the (n, 3)
     homogeneous lines src map to dst (l' = H⁻ᵀ·l), n ≥ 4, by the normalised
@@ -207,7 +231,7 @@ def homography_from_lines(src: Any, dst: Any,
     return out, _info("lines", n, info)
 
 
-def homography_mixed(src_points: Any, dst_points: Any, src_lines: Any, dst_lines: Any,
+def homography_mixed(src_points: ArrayLike, dst_points: ArrayLike, src_lines: ArrayLike, dst_lines: ArrayLike,
                      tol: float = DEFAULT_TOL) -> Tuple[np.ndarray, EstimateInfo]:
     """The homography from (np, 2) point and (nl, 3) line correspondences
     together, np + nl ≥ 4 (two points and two lines never suffice), by the
@@ -222,7 +246,7 @@ def homography_mixed(src_points: Any, dst_points: Any, src_lines: Any, dst_lines
     return out, _info("mixed", sp.shape[0] + sl.shape[0], info)
 
 
-def affine_fit(src: Any, dst: Any, weights: Any = None, tol: float = DEFAULT_TOL) -> np.ndarray:
+def affine_fit(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLike] = None, tol: float = DEFAULT_TOL) -> np.ndarray:
     """The least-squares affinity [A t; 0 0 1] from n ≥ 3 correspondences,
     exact for 3 (p2_affine_fit)."""
     s, d = _pair(src, dst)
@@ -245,7 +269,7 @@ def _orientation(orientation: str) -> int:
                               f"not {orientation!r}") from None
 
 
-def similarity_fit(src: Any, dst: Any, weights: Any = None, orientation: str = "preserve",
+def similarity_fit(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLike] = None, orientation: str = "preserve",
                tol: float = DEFAULT_TOL) -> np.ndarray:
     """The least-squares similarity [k·R t; 0 0 1] from n ≥ 2 correspondences
     (Umeyama); orientation "preserve" (a rotation), "reverse" (a reflection)
@@ -258,7 +282,7 @@ def similarity_fit(src: Any, dst: Any, weights: Any = None, orientation: str = "
     return out
 
 
-def euclidean_fit(src: Any, dst: Any, weights: Any = None, orientation: str = "preserve",
+def euclidean_fit(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLike] = None, orientation: str = "preserve",
               tol: float = DEFAULT_TOL) -> np.ndarray:
     """The least-squares isometry [R t; 0 0 1] from n ≥ 2 correspondences;
     orientation as for similarity_fit() (p2_euclidean_fit)."""
@@ -270,7 +294,7 @@ def euclidean_fit(src: Any, dst: Any, weights: Any = None, orientation: str = "p
     return out
 
 
-def p1_homography_dlt(src: Any, dst: Any, weights: Any = None,
+def p1_homography_dlt(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLike] = None,
                       tol: float = DEFAULT_TOL) -> Tuple[np.ndarray, EstimateInfo]:
     """The 2×2 homography of the projective line, x' = (h11·x + h12)/(h21·x + h22),
     from n ≥ 3 finite points (1-D arrays), by the normalised DLT; exact for 3

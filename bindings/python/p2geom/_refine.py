@@ -7,8 +7,14 @@ from dataclasses import dataclass
 from typing import Any, Optional, Tuple
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
-from ._core import DEFAULT_TOL, InvalidArgument, check, ffi, lib, mat3_in, mat3_out, points
+from . import _fast
+from ._core import (DEFAULT_TOL, Degenerate, IdealPoint, InvalidArgument, ffi, lib, mat3_in,
+                    mat3_out, points)
+
+_SIZE_MAX = 2 ** (8 * ffi.sizeof("size_t")) - 1
+_INT_MAX = 2 ** (8 * ffi.sizeof("int") - 1) - 1
 
 __all__ = ["RefineInfo", "residuals", "homography_refine", "homography_refine_work_size",
            "homography_estimate", "NOISE_MODELS", "METRICS"]
@@ -68,33 +74,60 @@ class RefineInfo:
     metric: str
     src_hat: np.ndarray
 
-
-def _metric(metric: Any) -> int:
-    if isinstance(metric, str):
-        if metric not in METRICS:
-            raise InvalidArgument(f"metric must be one of {sorted(METRICS)}, not {metric!r}")
-        return METRICS[metric]
-    return int(metric)
-
-
-def _cost(noise: Any) -> int:
-    if isinstance(noise, str):
-        if noise not in NOISE_MODELS:
-            raise InvalidArgument(f"noise must be one of {sorted(NOISE_MODELS)}, not {noise!r}")
-        return NOISE_MODELS[noise]
-    return int(noise)
+    def __repr__(self) -> str:
+        # every field but the corrected points, which are summarised
+        fields = ", ".join(f"{k}={getattr(self, k)!r}" for k in
+                           ("method", "n", "noise", "iterations", "stop", "converged",
+                            "initial_rms", "final_rms", "metric"))
+        sh = self.src_hat
+        shat = f"<{sh.shape} {sh.dtype}>" if isinstance(sh, np.ndarray) else repr(sh)
+        return f"RefineInfo({fields}, src_hat={shat})"
 
 
-def _pairs(src: Any, dst: Any) -> Tuple[np.ndarray, np.ndarray]:
+def _enum(value: Any, names: dict, fn: str, arg: str, hi: int) -> int:
+    """A name of ``names`` or an integer enum value in [0, hi], never
+    truncated (2.7 and "1" are refused)."""
+    if isinstance(value, str):
+        if value not in names:
+            raise InvalidArgument(f"{fn}: {arg} must be one of {sorted(names)}, not {value!r}")
+        return names[value]
+    return _fast.integer(value, fn, arg, 0, hi)
+
+
+def _metric(metric: Any, fn: str = "residuals") -> int:
+    return _enum(metric, METRICS, fn, "metric", max(METRICS.values()))
+
+
+def _cost(noise: Any, fn: str = "homography_refine") -> int:
+    return _enum(noise, NOISE_MODELS, fn, "noise", max(NOISE_MODELS.values()))
+
+
+def _pairs(src: Any, dst: Any, fn: str = "") -> Tuple[np.ndarray, np.ndarray]:
     s = points(src, 2, "src")
     d = points(dst, 2, "dst")
+    where = f"{fn}: " if fn else ""
     if s.shape != d.shape:
-        raise InvalidArgument(f"src and dst must have the same shape, not {s.shape} and {d.shape}")
+        raise InvalidArgument(f"{where}src and dst must have the same shape, not {s.shape} "
+                              f"and {d.shape}")
     return s, d
 
 
-def residuals(h: Any, src: Any, dst: Any, metric: str = "transfer",
-              src_hat: Optional[Any] = None) -> Tuple[float, np.ndarray]:
+_RULES = {Degenerate: "the configuration does not determine H (coincident or collinear "
+                      "points, or a zero H)",
+          IdealPoint: "H maps a point the cost needs to infinity",
+          InvalidArgument: "an argument is out of its range (see the man page)"}
+
+
+def _natural(h: np.ndarray, src: np.ndarray, tol: float = DEFAULT_TOL) -> np.ndarray:
+    """H oriented (the images of src at w > 0) and at |h33| = 1 unless h33
+    is negligible (then |H|_F = 1): the natural form of the README."""
+    lib.p2py_natural(ffi.from_buffer("p2_mat3 *", h), src.shape[0],
+                     ffi.from_buffer("double[]", src), tol)
+    return h
+
+
+def residuals(h: ArrayLike, src: ArrayLike, dst: ArrayLike, metric: str = "transfer",
+              src_hat: Optional[ArrayLike] = None) -> Tuple[float, np.ndarray]:
     """The RMS and the per-point residuals of the correspondences
     src[i] <-> dst[i] under H (p2_residuals).
 
@@ -104,7 +137,7 @@ def residuals(h: Any, src: Any, dst: Any, metric: str = "transfer",
     point the metric maps has its image at infinity.
     """
     h_, ph = mat3_in(h)
-    s, d = _pairs(src, dst)
+    s, d = _pairs(src, dst, "residuals")
     m = _metric(metric)
     if src_hat is not None:
         sh = points(src_hat, 2, "src_hat")
@@ -116,13 +149,22 @@ def residuals(h: Any, src: Any, dst: Any, metric: str = "transfer",
     n = s.shape[0]
     per = np.empty(n)
     rms = ffi.new("double *")
-    check(lib.p2_residuals(rms, ffi.cast("double *", ffi.from_buffer(per)), ph, n,
-                           ffi.cast("double *", ffi.from_buffer(s)),
-                           ffi.cast("double *", ffi.from_buffer(d)), psh, m))
+    rc = lib.p2_residuals(rms, ffi.cast("double *", ffi.from_buffer(per)), ph, n,
+                          ffi.cast("double *", ffi.from_buffer(s)),
+                          ffi.cast("double *", ffi.from_buffer(d)), psh, m)
+    if rc:
+        raise _fast.error("residuals", rc, {Degenerate: "H is zero, or singular for the "
+                                            "symmetric metric",
+                                            IdealPoint: "a point the metric maps has its "
+                                            "image at infinity",
+                                            InvalidArgument: "n must be > 0"},
+                          None, {"H": h_, "src": s, "dst": d})
     return rms[0], per
 
 
-def _options(max_iter: int, ftol: float, xtol: float):
+def _options(max_iter: int, ftol: float, xtol: float, fn: str):
+    max_iter = _fast.integer(max_iter, fn, "max_iter", 0, _INT_MAX)
+    ftol, xtol = _fast.check_tol(ftol, fn, "ftol"), _fast.check_tol(xtol, fn, "xtol")
     if max_iter == 0 and ftol == 0 and xtol == 0:
         return ffi.NULL
     opt = ffi.new("p2_refine_options *")
@@ -150,26 +192,32 @@ def _info(info, cost: int, src_hat: np.ndarray) -> RefineInfo:
                       final_rms=info.final_rms, metric=_METRIC_OF_COST[cost], src_hat=src_hat)
 
 
-def homography_refine(h0: Any, src: Any, dst: Any, noise: str = "second", max_iter: int = 0,
+def homography_refine(h0: ArrayLike, src: ArrayLike, dst: ArrayLike, noise: str = "second", max_iter: int = 0,
                       ftol: float = 0.0, xtol: float = 0.0) -> Tuple[np.ndarray, RefineInfo]:
     """Maximum-likelihood refinement of H from the start h0 by
     Levenberg-Marquardt (p2_homography_refine): ``noise`` is "second" (the
     transfer error), "both" (Sampson) or "gold" (the gold standard).
     ``max_iter``, ``ftol`` and ``xtol`` of 0 take the library's defaults.
-    Returns H (unit Frobenius norm) and a :class:`RefineInfo`; not
+    Returns H in its natural form (oriented, |h33| = 1) and a :class:`RefineInfo`; not
     converging is not an error (``info.converged`` is False)."""
+    fn = "homography_refine"
     h_, ph = mat3_in(h0, "h0")
-    s, d = _pairs(src, dst)
-    cost = _cost(noise)
+    s, d = _pairs(src, dst, fn)
+    cost = _cost(noise, fn)
     n = s.shape[0]
+    if n < 4:
+        raise InvalidArgument(f"{fn}: {n} correspondences, at least 4 needed")
+    opt = _options(max_iter, ftol, xtol, fn)
     out, po = mat3_out()
     shat = np.empty((n, 2))
     info = _info_out()
-    check(lib.p2_homography_refine(po, ffi.cast("double *", ffi.from_buffer(shat)), info, ph, n,
-                                   ffi.cast("double *", ffi.from_buffer(s)),
-                                   ffi.cast("double *", ffi.from_buffer(d)), cost,
-                                   _options(max_iter, ftol, xtol), ffi.NULL, 0))
-    return out, _info(info, cost, shat)
+    rc = lib.p2_homography_refine(po, ffi.cast("double *", ffi.from_buffer(shat)), info, ph, n,
+                                  ffi.cast("double *", ffi.from_buffer(s)),
+                                  ffi.cast("double *", ffi.from_buffer(d)), cost, opt,
+                                  ffi.NULL, 0)
+    if rc:
+        raise _fast.error(fn, rc, _RULES, None, {"h0": h_, "src": s, "dst": d})
+    return _natural(out, s), _info(info, cost, shat)
 
 
 def homography_refine_work_size(n: int, noise: str = "gold") -> int:
@@ -177,28 +225,40 @@ def homography_refine_work_size(n: int, noise: str = "gold") -> int:
     doubles for the gold standard, none otherwise
     (p2_homography_refine_work_size).  The Python functions let the
     library allocate it."""
+    fn = "homography_refine_work_size"
+    n = _fast.integer(n, fn, "n", 0, _SIZE_MAX)
     out = ffi.new("size_t *")
-    check(lib.p2_homography_refine_work_size(out, int(n), _cost(noise)))
+    rc = lib.p2_homography_refine_work_size(out, n, _cost(noise, fn))
+    if rc:
+        raise _fast.error(fn, rc, {InvalidArgument: f"n = {n} needs a workspace larger than "
+                                                    "a size_t (or fewer than 4 points)"})
     return int(out[0])
 
 
-def homography_estimate(src: Any, dst: Any, noise: str = "second", tol: float = DEFAULT_TOL,
+def homography_estimate(src: ArrayLike, dst: ArrayLike, noise: str = "second", tol: float = DEFAULT_TOL,
                         max_iter: int = 0, ftol: float = 0.0,
                         xtol: float = 0.0) -> Tuple[np.ndarray, RefineInfo]:
     """The normalised DLT, then the maximum-likelihood refinement of the
     noise model (p2_homography_estimate); ``noise="none"`` is the DLT
     alone.  Returns H and a :class:`RefineInfo`."""
-    s, d = _pairs(src, dst)
-    cost = _cost(noise)
+    fn = "homography_estimate"
+    s, d = _pairs(src, dst, fn)
+    cost = _cost(noise, fn)
     n = s.shape[0]
+    if n < 4:
+        raise InvalidArgument(f"{fn}: {n} correspondences, at least 4 needed")
+    tol = _fast.check_tol(tol, fn)
+    opt = _options(max_iter, ftol, xtol, fn)
     out, po = mat3_out()
     shat = np.empty((n, 2))
     info = _info_out()
-    check(lib.p2_homography_estimate(po, ffi.cast("double *", ffi.from_buffer(shat)), info, n,
-                                     ffi.cast("double *", ffi.from_buffer(s)),
-                                     ffi.cast("double *", ffi.from_buffer(d)), cost,
-                                     _options(max_iter, ftol, xtol), tol, ffi.NULL, 0))
-    return out, _info(info, cost, shat)
+    rc = lib.p2_homography_estimate(po, ffi.cast("double *", ffi.from_buffer(shat)), info, n,
+                                    ffi.cast("double *", ffi.from_buffer(s)),
+                                    ffi.cast("double *", ffi.from_buffer(d)), cost, opt, tol,
+                                    ffi.NULL, 0)
+    if rc:
+        raise _fast.error(fn, rc, _RULES, None, {"src": s, "dst": d})
+    return _natural(out, s, tol), _info(info, cost, shat)
 
 
 def _homography_ml(src: np.ndarray, dst: np.ndarray, weights: Any, tol: float,
@@ -207,6 +267,6 @@ def _homography_ml(src: np.ndarray, dst: np.ndarray, weights: Any, tol: float,
     """homography(..., method="ml"): the normalised DLT, then the
     maximum-likelihood refinement of the noise model (p2_homography_estimate)."""
     if weights is not None:
-        raise InvalidArgument("method 'ml' takes no weights")
+        raise InvalidArgument("homography: method 'ml' takes no weights")
     return homography_estimate(src, dst, noise=noise, tol=tol, max_iter=max_iter, ftol=ftol,
                                xtol=xtol)

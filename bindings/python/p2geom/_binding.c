@@ -1,0 +1,169 @@
+/*
+ * _binding.c — C helpers compiled into the Python extension only (not the
+ * library, not its ABI): one crossing into C where the wrappers would
+ * otherwise make several, since a call through cffi costs more than the
+ * work of the small functions.  Declarations in _binding.h (the cdef).
+ */
+#include <math.h>
+#include "p2geom.h"
+
+/*
+ * The natural form of an estimated H (README, "Semantics"): with the
+ * images' third coordinates w_i = h31 x_i + h32 y_i + h33 of the n source
+ * points,
+ *     sigma = +1 when at least as many w_i are > 0 as < 0 (a tie: the sign
+ *             of h33, +1 for h33 = 0), else -1,
+ *     H <- sigma H / |h33|       when |h33| > tol max|h_ij| and H/|h33|
+ *                                is finite,
+ *     H <- sigma H / |H|_F       otherwise (h33 negligible or 0).
+ * The orientation is the one under which the inputs' images have w > 0.
+ */
+int p2py_natural(p2_mat3 *h, size_t n, const double *src, double tol)
+{
+    double *a = &h->m[0][0], m = 0.0;
+    for (int i = 0; i < 9; i++)
+        m = fabs(a[i]) > m ? fabs(a[i]) : m;
+    if (!(m > 0.0) || !isfinite(m))
+        return P2_EDEGENERATE;
+    int e;
+    (void)frexp(m, &e);
+    double u[9]; /* H 2^-e, exact: the votes neither overflow nor underflow */
+    for (int i = 0; i < 9; i++)
+        u[i] = ldexp(a[i], -e);
+    long votes = 0;
+    for (size_t i = 0; i < n; i++) {
+        double w = u[6] * src[2 * i] + u[7] * src[2 * i + 1] + u[8];
+        votes += (w > 0.0) - (w < 0.0);
+    }
+    double sigma = votes > 0 || (votes == 0 && !(u[8] < 0.0)) ? 1.0 : -1.0;
+    double h33 = fabs(a[8]), k = 0.0;
+    if (h33 > tol * m) {
+        k = sigma / h33;
+        for (int i = 0; i < 9; i++)
+            if (!isfinite(a[i] * k))
+                k = 0.0;
+    }
+    if (k == 0.0) { /* |H|_F of H 2^-e, then the exponent back */
+        double s = 0.0;
+        for (int i = 0; i < 9; i++)
+            s += u[i] * u[i];
+        for (int i = 0; i < 9; i++)
+            a[i] = sigma * u[i] / sqrt(s);
+        return P2_OK;
+    }
+    for (int i = 0; i < 9; i++)
+        a[i] *= k;
+    return P2_OK;
+}
+
+/* the k 4-point solves (p2_homography_4pt_batch), each in its natural form */
+int p2py_homography_4pt_natural(p2_mat3 *h, int *status, size_t k, const double *src,
+                                const double *dst, double tol)
+{
+    int rc = p2_homography_4pt_batch(h, status, k, src, dst, tol);
+    if (rc != P2_OK)
+        return rc;
+    for (size_t j = 0; j < k; j++)
+        if (status[j] == P2_OK)
+            status[j] = p2py_natural(h + j, 4, src + 8 * j, tol);
+    return P2_OK;
+}
+
+/* k sets of n points by one H (sh = 0) or by k of them (sh = 1): the number
+ * of ideal images, or a negative status; no size_t to allocate in Python */
+long p2py_map_points(double *out, unsigned char *ideal, size_t k, const p2_mat3 *h, size_t sh,
+                     size_t n, const double *xy, double tol)
+{
+    size_t count = 0;
+    int rc = sh == 0 && (n == 0 || k <= (size_t)-1 / n)
+           ? p2_map_points(out, &count, ideal, h, n * k, xy, tol)
+           : p2_map_points_stack(out, &count, ideal, k, h, n, xy, tol);
+    return rc == P2_OK ? (long)count : rc;
+}
+
+/*
+ * The stack loops: out[j] = f(a[j sa], b[j sb]) for j < k, where a stride
+ * is 1, or 0 for an operand broadcast over the stack; the first failure
+ * stops the loop and its index goes to *failed.
+ */
+#define P2PY_LOOP(call)                                 \
+    for (size_t j = 0; j < k; j++) {                    \
+        int rc = (call);                                \
+        if (rc != P2_OK) {                              \
+            *failed = j;                                \
+            return rc;                                  \
+        }                                               \
+    }                                                   \
+    return P2_OK
+
+int p2py_join_stack(size_t k, p2_vec3 *out, const p2_vec3 *x, size_t sx, const p2_vec3 *y,
+                    size_t sy, double tol, size_t *failed)
+{
+    P2PY_LOOP(p2_join(out + j, x + j * sx, y + j * sy, tol));
+}
+
+int p2py_meet_stack(size_t k, p2_vec3 *out, const p2_vec3 *x, size_t sx, const p2_vec3 *y,
+                    size_t sy, double tol, size_t *failed)
+{
+    P2PY_LOOP(p2_meet(out + j, x + j * sx, y + j * sy, tol));
+}
+
+int p2py_map_point_stack(size_t k, p2_vec3 *out, const p2_mat3 *h, size_t sh, const p2_vec3 *x,
+                         size_t sx, double tol, size_t *failed)
+{
+    P2PY_LOOP(p2_map_point(out + j, h + j * sh, x + j * sx, tol));
+}
+
+int p2py_map_line_stack(size_t k, p2_vec3 *out, const p2_mat3 *h, size_t sh, const p2_vec3 *x,
+                        size_t sx, double tol, size_t *failed)
+{
+    P2PY_LOOP(p2_map_line(out + j, h + j * sh, x + j * sx, tol));
+}
+
+int p2py_map_conic_stack(size_t k, p2_mat3 *out, const p2_mat3 *h, size_t sh, const p2_mat3 *c,
+                         size_t sc, double tol, size_t *failed)
+{
+    P2PY_LOOP(p2_map_conic(out + j, h + j * sh, c + j * sc, tol));
+}
+
+/* tol is unused: the product takes none (one signature for the binary loops) */
+int p2py_mat3_mul_stack(size_t k, p2_mat3 *out, const p2_mat3 *a, size_t sa, const p2_mat3 *b,
+                        size_t sb, double tol, size_t *failed)
+{
+    (void)tol;
+    P2PY_LOOP(p2_mat3_mul(out + j, a + j * sa, b + j * sb));
+}
+
+int p2py_mat3_inverse_stack(size_t k, p2_mat3 *out, const p2_mat3 *a, size_t sa, double tol,
+                            size_t *failed)
+{
+    P2PY_LOOP(p2_mat3_inverse(out + j, a + j * sa, tol));
+}
+
+int p2py_classify_stack(size_t k, int *cls, int *orientation, const p2_mat3 *h, size_t sh,
+                        double tol, size_t *failed)
+{
+    P2PY_LOOP(p2_classify(cls + j, orientation + j, h + j * sh, tol));
+}
+
+static int decompose_one(p2_decomposition *d, int pas, const p2_mat3 *h, double tol)
+{
+    d->size = sizeof *d;
+    return pas ? p2_decompose_pas(d, h, tol) : p2_decompose_sap(d, h, tol);
+}
+
+int p2py_decompose_stack(size_t k, p2_decomposition *d, int pas, const p2_mat3 *h, size_t sh,
+                         double tol, size_t *failed)
+{
+    P2PY_LOOP(decompose_one(d + j, pas, h + j * sh, tol));
+}
+
+/* one 4-point solve in its natural form, h written only on success */
+int p2py_homography_4pt_one(p2_mat3 *h, const double *src, const double *dst, double tol)
+{
+    p2_mat3 r;
+    int rc = p2_homography_4pt(&r, src, dst, tol);
+    if (rc == P2_OK && (rc = p2py_natural(&r, 4, src, tol)) == P2_OK)
+        *h = r;
+    return rc;
+}
