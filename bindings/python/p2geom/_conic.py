@@ -12,6 +12,7 @@ from typing import Any, Optional, Tuple
 
 import numpy as np
 
+from . import _fast
 from ._core import (DEFAULT_TOL, array, check, ffi, lib, mat3_in,
                     mat3_out, points, ptr, vec3_in, vec3_out)
 
@@ -278,7 +279,8 @@ def conic_from_axes(kind: int, params: Any) -> np.ndarray:
     HYPERBOLA (p2_conic_from_axes)."""
     p = array(params, (5,), "params")
     out, po = mat3_out()
-    check(lib.p2_conic_from_axes(po, int(kind), ptr("double *", p)))
+    k = _fast.integer(kind, "conic_from_axes", "kind", -2 ** 31, 2 ** 31 - 1)  # not truncated
+    check(lib.p2_conic_from_axes(po, k, ptr("double *", p)))
     return out
 
 

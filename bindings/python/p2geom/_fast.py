@@ -125,12 +125,12 @@ def stack_operand(a: np.ndarray, lead: Tuple[int, ...], batch: Tuple[int, ...],
     (prod(batch), *shape) array and its stride in elements: 0 when a is one
     element broadcast over the whole stack (no copy), 1 otherwise (a copy
     only when a is broadcast along some dimensions but not all)."""
-    if math.prod(lead) == 1:
+    if math.prod(lead) == 1 and math.prod(batch) != 0:
         return a.reshape((1,) + shape), 0
     if lead == batch:
         return a.reshape((-1,) + shape), 1
     b = np.ascontiguousarray(np.broadcast_to(a, batch + shape))
-    return b.reshape((-1,) + shape), 1
+    return b.reshape((math.prod(batch),) + shape), 1
 
 
 def out_array(out: Any, shape: Tuple[int, ...], fn: str, inputs: Dict[str, np.ndarray],

@@ -247,10 +247,9 @@ def map_points(H: ArrayLike, xy: ArrayLike, tol: float = DEFAULT_TOL,
     k = math.prod(batch)
     res = _fast.out_array(out, batch + (n, 2), fn, {"xy": a, "H": h}, same_ok=a)
     h2, sh = _fast.stack_operand(h, lh, batch, (3, 3))
-    if sh == 0:  # one H for all: the points of every set are one array
-        a2 = a if la == batch else np.ascontiguousarray(np.broadcast_to(a, batch + (n, 2)))
-    else:
-        a2, _ = _fast.stack_operand(a, la, batch, (n, 2))
+    # one H for all (sh = 0): the points of every set are one array; else
+    # k sets by k H's; either way the points are there for every set
+    a2 = a if la == batch else np.ascontiguousarray(np.broadcast_to(a, batch + (n, 2)))
     flags = np.empty(batch + (n,), dtype=np.bool_) if return_ideal else None
     rc = _map_points(_from_buffer(_DOUBLES, res, require_writable=True),
                      _from_buffer(_BYTES, flags) if flags is not None else ffi.NULL, k,

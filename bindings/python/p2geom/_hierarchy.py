@@ -11,9 +11,11 @@ import enum
 from typing import Any, NamedTuple, Tuple
 
 import numpy as np
+from numpy.typing import ArrayLike
 
-from ._core import (DEFAULT_TOL, InvalidArgument, array, check, ffi, lib, mat2_in, mat2_out,
-                    mat3_in, mat3_out, points, ptr, vec3_in)
+from . import _fast
+from ._core import (DEFAULT_TOL, Degenerate, InvalidArgument, array, check, ffi, lib, mat2_in,
+                    mat2_out, mat3_in, mat3_out, points, ptr, vec3_in)
 
 __all__ = ["Class", "Orientation", "Invariant", "P1Fixed", "Classification", "AffineParts",
            "Decomposition", "classify", "class_dof", "class_name", "invariants_preserved",
@@ -102,7 +104,7 @@ class Decomposition(NamedTuple):
     v33: float
 
 
-def _vec2(x: Any, name: str):
+def _vec2(x: ArrayLike, name: str):
     a = array(x, (2,), name)
     return a, ptr("double *", a)
 
@@ -114,27 +116,64 @@ def _copy(cdata, shape) -> np.ndarray:
 
 # ---- classification -------------------------------------------------------
 
-def classify(h: Any, tol: float = DEFAULT_TOL) -> Classification:
+_RULES_SINGULAR = {Degenerate: "H is singular to tol"}
+_INT_MAX = 2 ** (8 * ffi.sizeof("int") - 1) - 1
+_INT_MIN = -_INT_MAX - 1
+
+
+def classify(h: ArrayLike, tol: float = DEFAULT_TOL) -> Classification:
     """The smallest group of table 2.1 containing H, with its orientation,
     dof and preserved invariants; the same for H and k·H, k ≠ 0; raises
-    Degenerate for a singular H (p2_classify)."""
+    Degenerate for a singular H (p2_classify).
+
+    A (..., 3, 3) stack gives a Classification of arrays of the stack's
+    shape (int codes of Class, Orientation and Invariant), in one call.
+    """
+    fn = "classify"
+    if not (type(h) is np.ndarray and h.shape == (3, 3) and h.dtype == np.float64):
+        A, lead, t = _fast.mat3_stack(h, fn, "H", tol)
+        if lead:
+            k = A.shape[0]
+            cls, orient = np.empty(lead, np.intc), np.empty(lead, np.intc)
+            failed = ffi.new("size_t *")
+            rc = lib.p2py_classify_stack(k, ffi.from_buffer("int[]", cls),
+                                         ffi.from_buffer("int[]", orient),
+                                         ffi.from_buffer("p2_mat3 *", A), 1, t, failed)
+            if rc:
+                raise _fast.error(fn, rc, _RULES_SINGULAR, _fast.index_of(lead, failed[0]),
+                                  {"H": A})
+            dof, inv = _class_tables()
+            return Classification(cls.astype(int), orient.astype(int), dof[cls], inv[cls])
+        h = A.reshape(3, 3)
+        tol = t
     _, ph = mat3_in(h)
     c, o = ffi.new("int *"), ffi.new("int *")
-    check(lib.p2_classify(c, o, ph, tol))
+    rc = lib.p2_classify(c, o, ph, tol)
+    if rc:
+        raise _fast.error(fn, rc, _RULES_SINGULAR, None, {"H": h})
     cls = Class(c[0])
     return Classification(cls, Orientation(o[0]), class_dof(cls), invariants_preserved(cls))
+
+
+def _class_tables() -> Tuple[np.ndarray, np.ndarray]:
+    """dof and invariants of each class code, as arrays indexed by it."""
+    top = max(int(c) for c in Class) + 1
+    dof, inv = np.zeros(top, int), np.zeros(top, int)
+    for c in Class:
+        dof[c], inv[c] = class_dof(c), int(invariants_preserved(c))
+    return dof, inv
 
 
 def class_dof(cls: int) -> int:
     """Degrees of freedom of a class: 3, 3, 4, 6, 8 (p2_class_dof)."""
     d = ffi.new("int *")
-    check(lib.p2_class_dof(d, int(cls)))
+    check(lib.p2_class_dof(d, _fast.integer(cls, "class_dof", "cls", _INT_MIN, _INT_MAX)))
     return d[0]
 
 
 def class_name(cls: int) -> str:
     """The name of a class, e.g. "similarity" (p2_class_name)."""
-    s = lib.p2_class_name(int(cls))
+    s = lib.p2_class_name(_fast.integer(cls, "class_name", "cls", _INT_MIN, _INT_MAX))
     if s == ffi.NULL:
         raise InvalidArgument(f"no class {cls}")
     return ffi.string(s).decode()
@@ -143,7 +182,8 @@ def class_name(cls: int) -> str:
 def invariants_preserved(cls: int) -> Invariant:
     """The invariant properties table 2.1 gives a class (p2_invariants_preserved)."""
     f = ffi.new("unsigned *")
-    check(lib.p2_invariants_preserved(f, int(cls)))
+    check(lib.p2_invariants_preserved(f, _fast.integer(cls, "invariants_preserved", "cls",
+                                                       _INT_MIN, _INT_MAX)))
     return Invariant(f[0])
 
 
@@ -153,11 +193,11 @@ def isometry(theta: float, t: Any = (0.0, 0.0), eps: int = 1) -> np.ndarray:
     """[ε cos θ, −sin θ, tx; ε sin θ, cos θ, ty; 0 0 1] (2.4.1) (p2_isometry_make)."""
     _, pt = _vec2(t, "t")
     out, po = mat3_out()
-    check(lib.p2_isometry_make(po, theta, pt, int(eps)))
+    check(lib.p2_isometry_make(po, theta, pt, _fast.integer(eps, "isometry", "eps", -1, 1)))
     return out
 
 
-def isometry_params(h: Any, tol: float = DEFAULT_TOL) -> Tuple[float, np.ndarray, int]:
+def isometry_params(h: ArrayLike, tol: float = DEFAULT_TOL) -> Tuple[float, np.ndarray, int]:
     """(θ, t, ε) of an isometry H, any scale; raises InvalidArgument when H
     is not one (p2_isometry_params)."""
     _, ph = mat3_in(h)
@@ -171,11 +211,11 @@ def similarity(s: float, theta: float, t: Any = (0.0, 0.0), eps: int = 1) -> np.
     """[s R(θ) diag(ε, 1), t; 0 1] (2.8), s > 0 (p2_similarity_make)."""
     _, pt = _vec2(t, "t")
     out, po = mat3_out()
-    check(lib.p2_similarity_make(po, s, theta, pt, int(eps)))
+    check(lib.p2_similarity_make(po, s, theta, pt, _fast.integer(eps, "similarity", "eps", -1, 1)))
     return out
 
 
-def similarity_params(h: Any, tol: float = DEFAULT_TOL) -> Tuple[float, float, np.ndarray, int]:
+def similarity_params(h: ArrayLike, tol: float = DEFAULT_TOL) -> Tuple[float, float, np.ndarray, int]:
     """(s, θ, t, ε) of a similarity H, any scale (p2_similarity_params)."""
     _, ph = mat3_in(h)
     s, th, eps = ffi.new("double *"), ffi.new("double *"), ffi.new("int *")
@@ -184,7 +224,7 @@ def similarity_params(h: Any, tol: float = DEFAULT_TOL) -> Tuple[float, float, n
     return s[0], th[0], t, eps[0]
 
 
-def affine(a: Any, t: Any = (0.0, 0.0)) -> np.ndarray:
+def affine(a: ArrayLike, t: Any = (0.0, 0.0)) -> np.ndarray:
     """[A t; 0 1] (2.10) (p2_affine_make)."""
     _, pa = mat2_in(a, "A")
     _, pt = _vec2(t, "t")
@@ -193,7 +233,7 @@ def affine(a: Any, t: Any = (0.0, 0.0)) -> np.ndarray:
     return out
 
 
-def affine_params(h: Any, tol: float = DEFAULT_TOL) -> Tuple[np.ndarray, np.ndarray]:
+def affine_params(h: ArrayLike, tol: float = DEFAULT_TOL) -> Tuple[np.ndarray, np.ndarray]:
     """(A, t) of an affine H scaled to h33 = 1 (p2_affine_params)."""
     _, ph = mat3_in(h)
     a, pa = mat2_out()
@@ -215,7 +255,7 @@ def affine_compose(theta: float, phi: float, lambda1: float, lambda2: float,
     return out
 
 
-def affine_decompose(h: Any, tol: float = DEFAULT_TOL) -> AffineParts:
+def affine_decompose(h: ArrayLike, tol: float = DEFAULT_TOL) -> AffineParts:
     """The parameters of 2.12 by a closed-form SVD, under the convention of
     :class:`AffineParts` (p2_affine_decompose)."""
     _, ph = mat3_in(h)
@@ -225,7 +265,7 @@ def affine_decompose(h: Any, tol: float = DEFAULT_TOL) -> AffineParts:
     return AffineParts(p.theta, p.phi, p.lambda1, p.lambda2, np.array([p.t[0], p.t[1]]))
 
 
-def projective(a: Any, t: Any, v: Any, v33: float) -> np.ndarray:
+def projective(a: ArrayLike, t: ArrayLike, v: ArrayLike, v33: float) -> np.ndarray:
     """[A t; vᵀ v33] (2.13); raises Degenerate when singular (p2_projective_make)."""
     _, pa = mat2_in(a, "A")
     _, pt = _vec2(t, "t")
@@ -235,7 +275,7 @@ def projective(a: Any, t: Any, v: Any, v33: float) -> np.ndarray:
     return out
 
 
-def projective_blocks(h: Any) -> Tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+def projective_blocks(h: ArrayLike) -> Tuple[np.ndarray, np.ndarray, np.ndarray, float]:
     """(A, t, v, v33) of H as given, no scale chosen (p2_projective_blocks)."""
     _, ph = mat3_in(h)
     a, pa = mat2_out()
@@ -244,7 +284,7 @@ def projective_blocks(h: Any) -> Tuple[np.ndarray, np.ndarray, np.ndarray, float
     return a, t, v, v33[0]
 
 
-def elation(v: Any, v33: float = 1.0) -> np.ndarray:
+def elation(v: ArrayLike, v33: float = 1.0) -> np.ndarray:
     """H_P = [I 0; vᵀ v33] of 2.16 (p2_elation_make)."""
     _, pv = _vec2(v, "v")
     out, po = mat3_out()
@@ -252,7 +292,7 @@ def elation(v: Any, v33: float = 1.0) -> np.ndarray:
     return out
 
 
-def elation_params(h: Any, tol: float = DEFAULT_TOL) -> Tuple[np.ndarray, float]:
+def elation_params(h: ArrayLike, tol: float = DEFAULT_TOL) -> Tuple[np.ndarray, float]:
     """(v, v33) of H ∝ [I 0; vᵀ v33], scaled so the I block is I (p2_elation_params)."""
     _, ph = mat3_in(h)
     v, v33 = np.empty(2), ffi.new("double *")
@@ -262,32 +302,57 @@ def elation_params(h: Any, tol: float = DEFAULT_TOL) -> Tuple[np.ndarray, float]
 
 # ---- decompositions ---------------------------------------------------------
 
-def decompose(h: Any, order: str = "SAP", tol: float = DEFAULT_TOL) -> Decomposition:
+def _decomposition_dtype() -> np.dtype:
+    """The numpy dtype of struct p2_decomposition, from cffi's offsets."""
+    f = [("size", np.uintp, ()), ("scale", np.float64, ()), ("hs", np.float64, (3, 3)),
+         ("ha", np.float64, (3, 3)), ("hp", np.float64, (3, 3)), ("s", np.float64, ()),
+         ("theta", np.float64, ()), ("eps", np.intc, ()), ("t", np.float64, (2,)),
+         ("k", np.float64, (2, 2)), ("v", np.float64, (2,)), ("v33", np.float64, ())]
+    return np.dtype({"names": [n for n, _, _ in f], "formats": [(t, s) for _, t, s in f],
+                     "offsets": [ffi.offsetof("p2_decomposition", n) for n, _, _ in f],
+                     "itemsize": ffi.sizeof("p2_decomposition")})
+
+
+_DECOMPOSITION = _decomposition_dtype()
+_ORDERS = {"SAP": 0, "PAS": 1}
+
+
+def decompose(h: ArrayLike, order: str = "SAP", tol: float = DEFAULT_TOL) -> Decomposition:
     """H = H_S H_A H_P (order "SAP", 2.16; p2_decompose_sap) or
-    H = scale · H_P H_A H_S (order "PAS", 2.17; p2_decompose_pas)."""
-    _, ph = mat3_in(h)
-    d = ffi.new("p2_decomposition *")
-    d.size = ffi.sizeof("p2_decomposition")
-    if order == "SAP":
-        check(lib.p2_decompose_sap(d, ph, tol))
-    elif order == "PAS":
-        check(lib.p2_decompose_pas(d, ph, tol))
-    else:
-        raise InvalidArgument(f'order must be "SAP" or "PAS", not {order!r}')
-    m3 = lambda m: _copy(ffi.addressof(m), (3, 3))  # noqa: E731
-    return Decomposition(order, d.scale, m3(d.hs), m3(d.ha), m3(d.hp), d.s, d.theta, d.eps,
-                         np.array([d.t[0], d.t[1]]), _copy(ffi.addressof(d.k), (2, 2)),
-                         np.array([d.v[0], d.v[1]]), d.v33)
+    H = scale · H_P H_A H_S (order "PAS", 2.17; p2_decompose_pas).
+
+    A (..., 3, 3) stack gives a Decomposition whose fields are stacked
+    arrays (scale of shape (...), hs of shape (..., 3, 3), …), in one call.
+    """
+    fn = "decompose"
+    if not isinstance(order, str) or order not in _ORDERS:
+        raise InvalidArgument(f'{fn}: order must be "SAP" or "PAS", not {order!r}')
+    A, lead, t = _fast.mat3_stack(h, fn, "H", tol)
+    d = np.zeros(lead, dtype=_DECOMPOSITION)
+    failed = ffi.new("size_t *")
+    rc = lib.p2py_decompose_stack(A.shape[0], ffi.cast("p2_decomposition *", ffi.from_buffer(d)),
+                                  _ORDERS[order], ffi.from_buffer("p2_mat3 *", A), 1, t, failed)
+    if rc:
+        raise _fast.error(fn, rc, {Degenerate: "H is singular, or its affine part is, to tol"},
+                          _fast.index_of(lead, failed[0]), {"H": A})
+    def get(f: str) -> Any:  # a Python scalar for one H, an array for a stack
+        return d[f].copy() if lead else d[f].item()
+
+    def arr(f: str) -> np.ndarray:
+        return d[f].copy()
+
+    return Decomposition(order, get("scale"), arr("hs"), arr("ha"), arr("hp"), get("s"),
+                         get("theta"), get("eps"), arr("t"), arr("k"), arr("v"), get("v33"))
 
 
 # ---- invariants ---------------------------------------------------------------
 
-def _vec3s(x: Any, n: int, name: str):
+def _vec3s(x: ArrayLike, n: int, name: str):
     a = array(x, (n, 3), name)
     return a, ptr("p2_vec3 *", a)
 
 
-def cross_ratio(x: Any, tol: float = DEFAULT_TOL) -> float:
+def cross_ratio(x: ArrayLike, tol: float = DEFAULT_TOL) -> float:
     """Cross(x1, x2; x3, x4) = |x1x2||x3x4| / (|x1x3||x2x4|) of four
     collinear homogeneous points, shape (4, 3); ideal points are fine
     (p2_cross_ratio)."""
@@ -297,7 +362,7 @@ def cross_ratio(x: Any, tol: float = DEFAULT_TOL) -> float:
     return cr[0]
 
 
-def cross_ratio_lines(lines: Any, tol: float = DEFAULT_TOL) -> float:
+def cross_ratio_lines(lines: ArrayLike, tol: float = DEFAULT_TOL) -> float:
     """The cross ratio of four concurrent lines, shape (4, 3) (p2_cross_ratio_lines)."""
     _, pl = _vec3s(lines, 4, "lines")
     cr = ffi.new("double *")
@@ -305,7 +370,7 @@ def cross_ratio_lines(lines: Any, tol: float = DEFAULT_TOL) -> float:
     return cr[0]
 
 
-def length_ratio(x: Any, tol: float = DEFAULT_TOL) -> float:
+def length_ratio(x: ArrayLike, tol: float = DEFAULT_TOL) -> float:
     """|x1 x2| / |x3 x4| for four finite homogeneous points (p2_length_ratio)."""
     _, px = _vec3s(x, 4, "x")
     r = ffi.new("double *")
@@ -313,7 +378,7 @@ def length_ratio(x: Any, tol: float = DEFAULT_TOL) -> float:
     return r[0]
 
 
-def area_ratio(x: Any, tol: float = DEFAULT_TOL) -> float:
+def area_ratio(x: ArrayLike, tol: float = DEFAULT_TOL) -> float:
     """Signed area of triangle x1 x2 x3 over that of x4 x5 x6, shape (6, 3)
     (p2_area_ratio)."""
     _, px = _vec3s(x, 6, "x")
@@ -322,7 +387,7 @@ def area_ratio(x: Any, tol: float = DEFAULT_TOL) -> float:
     return r[0]
 
 
-def angle(l: Any, m: Any, tol: float = DEFAULT_TOL) -> float:
+def angle(l: ArrayLike, m: ArrayLike, tol: float = DEFAULT_TOL) -> float:
     """The angle in [0, π/2] between two lines (p2_angle)."""
     _, pl = vec3_in(l, "l")
     _, pm = vec3_in(m, "m")
@@ -333,7 +398,7 @@ def angle(l: Any, m: Any, tol: float = DEFAULT_TOL) -> float:
 
 # ---- the projective line --------------------------------------------------------
 
-def p1_cross_ratio(x: Any, tol: float = DEFAULT_TOL) -> float:
+def p1_cross_ratio(x: ArrayLike, tol: float = DEFAULT_TOL) -> float:
     """The cross ratio of four points of P¹, shape (4, 2) (p2_p1_cross_ratio)."""
     a = array(x, (4, 2), "x")
     cr = ffi.new("double *")
@@ -341,7 +406,7 @@ def p1_cross_ratio(x: Any, tol: float = DEFAULT_TOL) -> float:
     return cr[0]
 
 
-def p1_map(h: Any, x: Any) -> np.ndarray:
+def p1_map(h: ArrayLike, x: ArrayLike) -> np.ndarray:
     """H x for homogeneous points of P¹, shape (n, 2) (p2_p1_map)."""
     _, ph = mat2_in(h)
     a = points(x, 2, "x")
@@ -350,7 +415,7 @@ def p1_map(h: Any, x: Any) -> np.ndarray:
     return out
 
 
-def p1_from_3pt(x: Any, y: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
+def p1_from_3pt(x: ArrayLike, y: ArrayLike, tol: float = DEFAULT_TOL) -> np.ndarray:
     """The projectivity of P¹ with H x_i ∝ y_i, shapes (3, 2); unit Frobenius
     norm, largest entry positive (p2_p1_from_3pt)."""
     a, b = array(x, (3, 2), "x"), array(y, (3, 2), "y")
@@ -359,7 +424,7 @@ def p1_from_3pt(x: Any, y: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
     return out
 
 
-def p1_fixed_points(h: Any, tol: float = DEFAULT_TOL) -> Tuple[P1Fixed, np.ndarray]:
+def p1_fixed_points(h: ArrayLike, tol: float = DEFAULT_TOL) -> Tuple[P1Fixed, np.ndarray]:
     """(kind, points): the fixed points of H as the rows of a (2, 2) array —
     real (the larger |eigenvalue| first), a double point twice, a complex
     conjugate pair (complex array), or for ALL the basis (1, 0), (0, 1)
