@@ -5,20 +5,20 @@ rule.  Private; every wrapper module may use it.
 How a wrapper uses it
 ---------------------
 A function of fixed-size arguments (3-vectors, 3×3 matrices) that the C
-library computes one at a time is declared once, with its scalar C function
-and the stack loop of ``_binding.c`` that calls it k times::
+library computes one at a time is declared by its signature and docstring,
+with its scalar C function and the stack loop of ``_binding.c`` that calls
+it k times::
 
-    _JOIN = _fast.Binary("join", lib.p2_join, lib.p2py_join_stack,
-                         ("x", VEC3), ("y", VEC3), VEC3,
-                         rules={Degenerate: "x and y coincide"})
-
+    @_fast.binary(lib.p2_join, lib.p2py_join_stack, VEC3, VEC3, VEC3,
+                  rules={Degenerate: "x and y coincide"})
     def join(x: ArrayLike, y: ArrayLike, tol: float = DEFAULT_TOL) -> NDArray[np.float64]:
-        return _JOIN(x, y, tol)
+        # the docstring, in triple quotes, is the function's
 
-``_JOIN(x, y, tol)`` then
+The decorator returns a function of that same signature and docstring
+(the stub's body is never run) which
 
 * takes the *fast path* when both are float64 ndarrays of exactly the core
-  shapes: one output allocation, one C call, nothing else (about 1.5 µs);
+  shapes: one output allocation, one C call, nothing else;
 * otherwise converts each argument with :func:`real_array` (refusing
   complex, bool, object and string data with a TypeError naming it),
   broadcasts the leading dimensions as ``numpy.linalg`` does, and makes one
@@ -27,6 +27,11 @@ and the stack loop of ``_binding.c`` that calls it k times::
   function's name, the rule of the code (``rules``, or the generic ones
   below), the index of the failing element of a stack, and for NaN/Inf the
   argument that holds it.
+
+The fast path is generated from one template (:func:`_compile`), with the
+parameter names of the stub, so that a call costs what its C call and its
+arrays cost and keywords still work.  :func:`unary` is the same for
+f(out, a, tol).
 
 Functions of their own shape (point sets, estimators) call
 :func:`real_array`, :func:`check_tol`, :func:`integer`, :func:`out_array`
@@ -180,34 +185,86 @@ def _index(batch: Tuple[int, ...], flat: int) -> Optional[Tuple[int, ...]]:
     return tuple(int(i) for i in np.unravel_index(flat, batch)) if batch else None
 
 
+_TEMPLATE = """
+def {name}({params}):
+    if ({checks}):
+        out = _empty(_oshape)
+        try:
+            if _single(_fb(_otype, out), {pointers}{tol}) == 0:
+                return out
+        except (TypeError, ValueError, OverflowError):  # not contiguous, a bad tol
+            pass
+    return _general({args})
+"""
+
+
+def _compile(stub: Any, single: Any, general: Any, specs: Sequence[Tuple[Tuple, Any]],
+             out: Tuple, has_tol: bool) -> Any:
+    """The fast function of the stub's signature: the template above with
+    its parameter names, its constants bound as the function's globals."""
+    import inspect
+    sig = inspect.signature(stub)
+    names = list(sig.parameters)
+    arrays = names[:len(specs)]
+    ns: Dict[str, Any] = {"_empty": _empty, "_fb": _from_buffer, "_nd": _ndarray, "_F64": F64,
+                          "_single": single, "_general": general, "_oshape": out[0],
+                          "_otype": out[1]}
+    checks, pointers = [], []
+    for i, (a, (shape, ctype)) in enumerate(zip(arrays, specs)):
+        ns[f"_s{i}"], ns[f"_t{i}"] = shape, ctype
+        checks.append(f"type({a}) is _nd and {a}.dtype is _F64 and {a}.shape == _s{i}")
+        pointers.append(f"_fb(_t{i}, {a})")
+    params = ", ".join(arrays + ([f"{names[len(specs)]}=_tol_default"] if has_tol else []))
+    if has_tol:
+        ns["_tol_default"] = sig.parameters[names[len(specs)]].default
+    tol = f", {names[len(specs)]}" if has_tol else ""
+    src = _TEMPLATE.format(name=stub.__name__, params=params, checks=" and ".join(checks),
+                           pointers=", ".join(pointers), tol=tol,
+                           args=", ".join(arrays + ([names[len(specs)]] if has_tol else [])))
+    exec(compile(src, f"<p2geom fast path of {stub.__name__}>", "exec"), ns)
+    f = ns[stub.__name__]
+    for attr in ("__doc__", "__module__", "__qualname__", "__annotations__"):
+        setattr(f, attr, getattr(stub, attr))
+    return f
+
+
+def binary(single: Any, stack: Any, a: Tuple, b: Tuple, out: Tuple,
+           rules: Optional[Dict[type, str]] = None, tol: bool = True,
+           name: Optional[str] = None) -> Any:
+    """The decorator of a function f(a, b[, tol]) over stacks (see the
+    module docstring); a, b and out are (core shape, cffi pointer type);
+    name is the function the errors name (the stub's name by default)."""
+    def make(stub: Any) -> Any:
+        import inspect
+        names = list(inspect.signature(stub).parameters)
+        op = Binary(name or stub.__name__, single, stack, (names[0], a), (names[1], b), out,
+                    rules, tol)
+        general = op.general if tol else (lambda x, y: op.general(x, y, 0.0))
+        return _compile(stub, single, general, (a, b), out, tol)
+    return make
+
+
+def unary(single: Any, stack: Any, a: Tuple, out: Tuple,
+          rules: Optional[Dict[type, str]] = None) -> Any:
+    """The decorator of a function f(a, tol) over stacks."""
+    def make(stub: Any) -> Any:
+        import inspect
+        names = list(inspect.signature(stub).parameters)
+        op = Unary(stub.__name__, single, stack, (names[0], a), out, rules)
+        return _compile(stub, single, op.general, (a,), out, True)
+    return make
+
+
 class Binary:
-    """out = f(a, b, tol) over stacks, for a scalar C function
-    f(out*, a*, b*, tol) and its stack loop (k, out*, a*, sa, b*, sb, tol,
-    failed*) of _binding.c.  See the module docstring."""
+    """The general path of out = f(a, b, tol) over stacks, for a scalar C
+    function f(out*, a*, b*, tol) and its stack loop (k, out*, a*, sa, b*,
+    sb, tol, failed*) of _binding.c."""
 
     def __init__(self, fn: str, single: Any, stack: Any, a: Tuple[str, Tuple], b: Tuple[str, Tuple],
                  out: Tuple, rules: Optional[Dict[type, str]] = None, tol: bool = True):
         self.fn, self.single, self.stack, self.rules, self.has_tol = fn, single, stack, rules, tol
         (self.an, (self.ashape, self.atype)), (self.bn, (self.bshape, self.btype)) = a, b
         self.oshape, self.otype = out
-
-    def __call__(self, a: Any, b: Any, tol: float = 0.0) -> np.ndarray:
-        # the fast path: exact float64 arrays of the core shapes, one C call
-        if (type(a) is _ndarray and type(b) is _ndarray and a.dtype is F64 and b.dtype is F64
-                and a.shape == self.ashape and b.shape == self.bshape):
-            out = _empty(self.oshape)
-            try:
-                if self.has_tol:
-                    rc = self.single(_from_buffer(self.otype, out), _from_buffer(self.atype, a),
-                                     _from_buffer(self.btype, b), tol)
-                else:
-                    rc = self.single(_from_buffer(self.otype, out), _from_buffer(self.atype, a),
-                                     _from_buffer(self.btype, b))
-                if rc == 0:
-                    return out
-            except (TypeError, ValueError, OverflowError):  # not contiguous, a bad tol
-                pass
-        return self.general(a, b, tol)
 
     def general(self, a: Any, b: Any, tol: float) -> np.ndarray:
         fn = self.fn
@@ -228,8 +285,8 @@ class Binary:
 
 
 class Unary:
-    """out = f(a, tol) over stacks: a C function f(out*, a*, tol) and its
-    loop (k, out*, a*, sa, tol, failed*)."""
+    """The general path of out = f(a, tol) over stacks: a C function
+    f(out*, a*, tol) and its loop (k, out*, a*, sa, tol, failed*)."""
 
     def __init__(self, fn: str, single: Any, stack: Any, a: Tuple[str, Tuple], out: Tuple,
                  rules: Optional[Dict[type, str]] = None):
@@ -237,14 +294,7 @@ class Unary:
         self.an, (self.ashape, self.atype) = a
         self.oshape, self.otype = out
 
-    def __call__(self, a: Any, tol: float) -> np.ndarray:
-        if type(a) is _ndarray and a.dtype is F64 and a.shape == self.ashape:
-            out = _empty(self.oshape)
-            try:
-                if self.single(_from_buffer(self.otype, out), _from_buffer(self.atype, a), tol) == 0:
-                    return out
-            except (TypeError, ValueError, OverflowError):
-                pass
+    def general(self, a: Any, tol: float) -> np.ndarray:
         fn = self.fn
         A = real_array(a, fn, self.an)
         la = core(A, self.ashape, fn, self.an)

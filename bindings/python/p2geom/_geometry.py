@@ -49,23 +49,19 @@ def _scalar_op(fn, *vectors: ArrayLike, names: Tuple[str, ...], tol: float) -> f
     return r[0]
 
 
-_JOIN = _fast.Binary("join", lib.p2_join, lib.p2py_join_stack, ("x", VEC3), ("y", VEC3), VEC3,
-                     {Degenerate: "x and y coincide (|x × y| <= tol·|x|·|y|)"})
-_MEET = _fast.Binary("meet", lib.p2_meet, lib.p2py_meet_stack, ("l", VEC3), ("m", VEC3), VEC3,
-                     {Degenerate: "l and m coincide (|l × m| <= tol·|l|·|m|)"})
-
-
+@_fast.binary(lib.p2_join, lib.p2py_join_stack, VEC3, VEC3, VEC3,
+              {Degenerate: "x and y coincide (|x × y| <= tol·|x|·|y|)"})
 def join(x: ArrayLike, y: ArrayLike, tol: float = DEFAULT_TOL) -> NDArray[np.float64]:
     """The line x × y through two points, (..., 3) stacks broadcast; raises
     Degenerate when |x × y| <= tol·|x|·|y| (the points coincide) (p2_join)."""
-    return _JOIN(x, y, tol)
 
 
+@_fast.binary(lib.p2_meet, lib.p2py_meet_stack, VEC3, VEC3, VEC3,
+              {Degenerate: "l and m coincide (|l × m| <= tol·|l|·|m|)"})
 def meet(l: ArrayLike, m: ArrayLike, tol: float = DEFAULT_TOL) -> NDArray[np.float64]:
     """The point l × m where two lines meet (ideal for parallel lines),
     (..., 3) stacks broadcast; raises Degenerate when the lines coincide
     (p2_meet)."""
-    return _MEET(l, m, tol)
 
 
 def point_normalize(x: ArrayLike, tol: float = DEFAULT_TOL) -> np.ndarray:
@@ -137,12 +133,13 @@ def line_perpendicular_through(l: ArrayLike, x: ArrayLike, tol: float = DEFAULT_
     return _vec_op(lib.p2_line_perpendicular_through, l, x, names=("l", "x"), tol=tol)
 
 
-_MAP_POINT = _fast.Binary("map_point", lib.p2_map_point, lib.p2py_map_point_stack, ("H", MAT3),
-                          ("x", VEC3), VEC3, {Degenerate: "H·x vanishes: x is in the null space of H"})
-_MAP_LINE = _fast.Binary("map_line", lib.p2_map_line, lib.p2py_map_line_stack, ("H", MAT3),
-                         ("l", VEC3), VEC3, {Degenerate: "H is singular to tol"})
-_MAP_CONIC = _fast.Binary("map_conic", lib.p2_map_conic, lib.p2py_map_conic_stack, ("H", MAT3),
-                          ("C", MAT3), MAT3, {Degenerate: "H is singular to tol"})
+@_fast.binary(lib.p2_map_point, lib.p2py_map_point_stack, MAT3, VEC3, VEC3,
+              {Degenerate: "H·x vanishes: x is in the null space of H"}, name="map_point")
+def _map_point_h(H: ArrayLike, x: ArrayLike, tol: float = DEFAULT_TOL) -> NDArray[np.float64]:
+    """x' = H·x of homogeneous points."""
+
+
+_MAP_POINT = _map_point_h
 
 
 def map_point(H: ArrayLike, x: ArrayLike, tol: float = DEFAULT_TOL,
@@ -178,16 +175,18 @@ def _ideal3(y: np.ndarray, tol: float) -> np.ndarray:
     return ~(np.abs(y[..., 2]) > tol * np.maximum(np.abs(y[..., 0]), np.abs(y[..., 1])))
 
 
+@_fast.binary(lib.p2_map_line, lib.p2py_map_line_stack, MAT3, VEC3, VEC3,
+              {Degenerate: "H is singular to tol"})
 def map_line(H: ArrayLike, l: ArrayLike, tol: float = DEFAULT_TOL) -> NDArray[np.float64]:
     """l' = H⁻ᵀ·l (2.6), through the adjugate, (..., 3, 3) and (..., 3)
     stacks broadcast; raises Degenerate for a singular H (p2_map_line)."""
-    return _MAP_LINE(H, l, tol)
 
 
+@_fast.binary(lib.p2_map_conic, lib.p2py_map_conic_stack, MAT3, MAT3, MAT3,
+              {Degenerate: "H is singular to tol"})
 def map_conic(H: ArrayLike, C: ArrayLike, tol: float = DEFAULT_TOL) -> NDArray[np.float64]:
     """C' = H⁻ᵀ·C·H⁻¹ (result 2.13), (..., 3, 3) stacks broadcast; raises
     Degenerate for a singular H (p2_map_conic)."""
-    return _MAP_CONIC(H, C, tol)
 
 
 def map_dual_conic(H: ArrayLike, Cs: ArrayLike) -> np.ndarray:

@@ -8,11 +8,6 @@ from . import _fast
 from ._core import DEFAULT_TOL, Degenerate, check, ffi, lib, mat3_in, mat3_out, vec3_in, vec3_out
 from ._fast import MAT3
 
-_MUL = _fast.Binary("mat3_mul", lib.p2_mat3_mul, lib.p2py_mat3_mul_stack, ("a", MAT3), ("b", MAT3),
-                    MAT3, tol=False)
-_INVERSE = _fast.Unary("mat3_inverse", lib.p2_mat3_inverse, lib.p2py_mat3_inverse_stack,
-                       ("a", MAT3), MAT3,
-                       {Degenerate: "a is singular: 3^(3/2)·|det a|/‖a‖_F³ <= tol"})
 
 __all__ = ["mat3_identity", "mat3_mul", "mat3_transpose", "mat3_det", "mat3_adjugate",
            "mat3_inverse", "mat3_normalize", "mat3_normalize_h33", "mat3_proportional",
@@ -26,10 +21,10 @@ def mat3_identity() -> NDArray[np.float64]:
     return out
 
 
+@_fast.binary(lib.p2_mat3_mul, lib.p2py_mat3_mul_stack, MAT3, MAT3, MAT3, tol=False)
 def mat3_mul(a: ArrayLike, b: ArrayLike) -> NDArray[np.float64]:
     """The product a·b of (..., 3, 3) stacks, broadcast as numpy.matmul
     does (p2_mat3_mul)."""
-    return _MUL(a, b)
 
 
 def mat3_transpose(a: ArrayLike) -> NDArray[np.float64]:
@@ -56,11 +51,12 @@ def mat3_adjugate(a: ArrayLike) -> NDArray[np.float64]:
     return out
 
 
+@_fast.unary(lib.p2_mat3_inverse, lib.p2py_mat3_inverse_stack, MAT3, MAT3,
+             {Degenerate: "a is singular: 3^(3/2)·|det a|/‖a‖_F³ <= tol"})
 def mat3_inverse(a: ArrayLike, tol: float = DEFAULT_TOL) -> NDArray[np.float64]:
     """a⁻¹ of a (..., 3, 3) stack; raises Degenerate when
     3^(3/2)·|det a|/‖a‖_F³ ≤ tol, a ratio in [0, 1] that behaves like
     1/cond(a) and does not depend on the scale of a (p2_mat3_inverse)."""
-    return _INVERSE(a, tol)
 
 
 def mat3_normalize(a: ArrayLike) -> NDArray[np.float64]:
