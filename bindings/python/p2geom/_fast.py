@@ -225,6 +225,7 @@ def _compile(stub: Any, single: Any, general: Any, specs: Sequence[Tuple[Tuple, 
     f = ns[stub.__name__]
     for attr in ("__doc__", "__module__", "__qualname__", "__annotations__"):
         setattr(f, attr, getattr(stub, attr))
+    f.__wrapped__ = stub  # typing.get_type_hints resolves the hints in the stub's module
     return f
 
 

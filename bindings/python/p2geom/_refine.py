@@ -49,7 +49,11 @@ _STOPS = {lib.P2_STOP_NONE: "none", lib.P2_STOP_FTOL: "ftol", lib.P2_STOP_XTOL: 
           lib.P2_STOP_MAXITER: "maxiter"}
 
 
-@dataclass(frozen=True)
+_SCALAR_FIELDS = ("method", "n", "noise", "iterations", "stop", "converged", "initial_rms",
+                  "final_rms", "metric")
+
+
+@dataclass(frozen=True, eq=False)
 class RefineInfo:
     """What a refinement did (struct p2_refine_info).
 
@@ -74,11 +78,17 @@ class RefineInfo:
     metric: str
     src_hat: np.ndarray
 
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, RefineInfo):
+            return NotImplemented
+        return all(getattr(self, k) == getattr(other, k) for k in _SCALAR_FIELDS) and \
+            np.array_equal(self.src_hat, other.src_hat)
+
+    __hash__ = None  # type: ignore[assignment]  # it holds an array
+
     def __repr__(self) -> str:
         # every field but the corrected points, which are summarised
-        fields = ", ".join(f"{k}={getattr(self, k)!r}" for k in
-                           ("method", "n", "noise", "iterations", "stop", "converged",
-                            "initial_rms", "final_rms", "metric"))
+        fields = ", ".join(f"{k}={getattr(self, k)!r}" for k in _SCALAR_FIELDS)
         sh = self.src_hat
         shat = f"<{sh.shape} {sh.dtype}>" if isinstance(sh, np.ndarray) else repr(sh)
         return f"RefineInfo({fields}, src_hat={shat})"

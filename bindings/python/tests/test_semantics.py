@@ -1,0 +1,110 @@
+"""The natural forms of the README's "Semantics": arrays out, ideal flags on
+request, H oriented (its inputs' images at w > 0) and at |h33| = 1 unless
+h33 is negligible."""
+import numpy as np
+import pytest
+
+import p2geom as p2
+from conftest import assert_natural
+
+EPS = np.finfo(float).eps
+
+
+def w_of(h, src):
+    return src @ h[2, :2] + h[2, 2]
+
+
+def document_case(rng):
+    """A document photographed from the side: pixel coordinates, so that at
+    unit Frobenius norm h33 is about 0.005 (the reported surprise)."""
+    src = np.array([[0.0, 0], [2100, 0], [2100, 2970], [0, 2970]])  # an A4 page at 0.1 mm
+    h = np.array([[0.3, 0.05, 410.0], [-0.02, 0.35, 220.0], [-2e-5, 1e-5, 1.0]])
+    dst = p2.map_points(h, src)
+    more = rng.uniform(0, [2100, 2970], (40, 2))
+    return h, src, dst, more, p2.map_points(h, more)
+
+
+@pytest.mark.parametrize("method", ["4pt", "dlt", "ml"])
+def test_h33_is_one_in_the_document_case(rng, method):
+    h, src, dst, more, mdst = document_case(rng)
+    s, d = (src, dst) if method == "4pt" else (np.r_[src, more], np.r_[dst, mdst])
+    e, _ = p2.homography(s, d, method=method)
+    assert abs(e[2, 2] - 1.0) <= 2 * EPS  # h33 of the truth is positive at the inputs
+    np.testing.assert_allclose(e, h, rtol=1e-6, atol=1e-9 * np.abs(h).max())
+    assert_natural(e, s)
+    assert abs(np.linalg.norm(e)) > 100  # not the unit-norm representative
+
+
+@pytest.mark.parametrize("method", ["4pt", "dlt", "ml"])
+def test_sign_puts_the_images_in_front(rng, method):
+    # w = x - 0.5: positive at the inputs (x > 1), negative at the origin, so
+    # the oriented H has h33 = -1: |h33| = 1 with the sign of orientation
+    h = np.array([[1.0, 0.2, 0.0], [0.1, 1.0, 0.0], [1.0, 0.0, -0.5]])
+    src = rng.uniform(1.0, 3.0, (4 if method == "4pt" else 30, 2))
+    dst = p2.map_points(h, src)
+    e, _ = p2.homography(src, dst, method=method)
+    assert (w_of(e, src) > 0).all()
+    assert e[2, 2] == pytest.approx(-1.0, abs=2 * EPS)
+    np.testing.assert_allclose(e, h / abs(h[2, 2]), rtol=1e-8, atol=1e-8)
+    # the same from the other representative of the truth, refined from it
+    r, _ = p2.homography_refine(-7.0 * h, src, dst)
+    assert (w_of(r, src) > 0).all() and r[2, 2] == pytest.approx(-1.0, abs=2 * EPS)
+
+
+def test_h33_zero_keeps_unit_norm(rng):
+    # (x, y) -> (1/x, y/x): h33 = 0 is a homography like another; never divided by
+    h = np.array([[0.0, 0, 1], [0, 1, 0], [1, 0, 0]])
+    src = rng.uniform(1.0, 2.0, (4, 2))
+    e, _ = p2.homography(src, p2.map_points(h, src), method="4pt")
+    assert abs(e[2, 2]) <= 1e-12 * np.abs(e).max()
+    assert np.linalg.norm(e) == pytest.approx(1.0, abs=8 * EPS)
+    assert (w_of(e, src) > 0).all()
+
+
+def test_stacks_are_each_natural(rng):
+    src = rng.uniform(-1, 1, (50, 4, 2))
+    h = np.tile(np.eye(3), (50, 1, 1))
+    h[:, 2, :2] = rng.normal(0, 0.2, (50, 2))
+    h[::2] *= -3.0  # half the truths given with the other sign and scale
+    dst = p2.map_points(h, src)
+    e, _ = p2.homography(src, dst, method="4pt")
+    for i in range(50):
+        assert_natural(e[i], src[i])
+        assert (w_of(e[i], src[i]) > 0).all()
+
+
+def test_map_points_returns_an_array():
+    h = np.array([[1.0, 0, 2], [0, 1, 3], [0, 0, 1]])
+    y = p2.map_points(h, [[0.0, 0.0], [1.0, 1.0]]) + 1  # the cv2 user's first line
+    assert isinstance(y, np.ndarray) and y.tolist() == [[3.0, 4.0], [4.0, 5.0]]
+    y, ideal = p2.map_points(h, [[0.0, 0.0]], return_ideal=True)
+    assert ideal.dtype == np.bool_ and ideal.tolist() == [False]
+
+
+def test_map_point_inhomogeneous_in_and_out():
+    h = np.array([[2.0, 0, 0], [0, 2, 0], [0, 0, 1]])
+    assert p2.map_point(h, (1.0, 3.0)).tolist() == [2.0, 6.0]  # (x, y) in, (x', y') out
+    assert p2.map_point(h, (1.0, 3.0, 1.0)).tolist() == [2.0, 6.0, 1.0]  # homogeneous stays
+    swap = np.array([[0.0, 0, 1], [0, 1, 0], [1, 0, 0]])
+    y, ideal = p2.map_point(swap, (0.0, 3.0), return_ideal=True, tol=0.0)
+    assert ideal and np.isnan(y).all()  # the image at infinity is reported, never 0 or huge
+
+
+def test_public_namespace_is_the_api():
+    import types
+    for name in ("estimate", "conic", "refine", "geometry", "linalg", "hierarchy"):
+        assert not isinstance(getattr(p2, name, None), types.ModuleType), name
+    modules = [n for n, v in vars(p2).items()
+               if isinstance(v, types.ModuleType) and not n.startswith("_")]
+    assert modules == []
+    assert callable(p2.homography_estimate) and callable(p2.homography_refine)
+
+
+def test_hints_are_numpy_typing():
+    import typing
+    hints = typing.get_type_hints(p2.map_points)
+    assert "ArrayLike" in str(hints["xy"]) or "Sequence" in str(hints["xy"])
+    for f in (p2.join, p2.homography, p2.map_line, p2.mat3_inverse, p2.classify):
+        hints = typing.get_type_hints(f)
+        assert all(v is not typing.Any for k, v in hints.items()
+                   if k not in ("return", "options")), f
