@@ -348,6 +348,18 @@ class Conic:
     def __setattr__(self, name: str, value: Any) -> None:
         raise AttributeError("Conic is immutable")
 
+    # pickle, copy and deepcopy: with __slots__ and a refusing __setattr__
+    # the default protocol would restore the state by setattr and fail, so a
+    # Conic is rebuilt from its matrix instead.
+    def __reduce__(self) -> Tuple[Any, Tuple[np.ndarray]]:
+        return (Conic, (np.array(self._m),))
+
+    def __copy__(self) -> "Conic":
+        return self  # immutable: a copy is the same value
+
+    def __deepcopy__(self, memo: Any) -> "Conic":
+        return self
+
     # construction
     @classmethod
     def from_coeffs(cls, coef: Any) -> "Conic":
