@@ -67,7 +67,8 @@ enum p2_status {
     P2_EDEGENERATE = -3, /* the configuration does not determine the answer */
     P2_EIDEAL = -4,      /* a point at infinity where a finite one is needed */
     P2_ENOCONV = -5,     /* an iteration or LAPACK did not converge */
-    P2_ENOMEM = -6       /* memory could not be allocated */
+    P2_ENOMEM = -6,      /* memory could not be allocated */
+    P2_ERANGE = -7       /* the answer is beyond what the input's doubles hold */
 };
 
 P2_API const char *p2_strerror(int code);

@@ -3,149 +3,94 @@
  * and the metric properties of a central conic: centre, semi-axes,
  * orientation, and the conic from them.
  *
- * Every test works on the unit representative C^ = sym(C) / |sym(C)|_F
- * with one tolerance tol:
- *   - the rank and the signature come from the eigenvalues of C^, zero when
- *     |lambda_i| <= tol (see conic_degenerate.c for the perturbation bound);
+ * Every answer is read on the conic in its own frame (conic_frame.h):
+ * translated to its centre and scaled by the size of its centred form, so
+ * that C and H^T C H, H any similarity, have one class, one centre, the
+ * same axes.  There tol is relative to the conic of the frame C_f (largest
+ * entries +-1), whose tests are those of the unit representative:
+ *   - the rank and the signature come from the eigenvalues of C_f, zero when
+ *     |lambda_i| <= tol;
  *   - the affine class from the eigenvalues mu_1, mu_2 (|mu_1| >= |mu_2|) of
- *     the upper-left 2 x 2 block A^ of C^, which is the restriction of C^ to
- *     the line at infinity l_inf = (0, 0, 1) in the orthonormal basis
- *     (1, 0, 0), (0, 1, 0): |mu_1| <= tol, l_inf lies in C; |mu_2| <= tol,
- *     l_inf is tangent to C (parabola) or passes through its vertex
- *     (parallel lines); mu_1 mu_2 < 0, l_inf meets C twice (hyperbola).
- *     These are exactly the counts of p2_conic_intersect_line on l_inf;
+ *     the upper-left 2 x 2 block of C_f, the restriction of C_f to l_inf:
+ *     |mu_2| <= tol, l_inf passes through the vertex of two parallel lines
+ *     (a thin ellipse or hyperbola); mu_1 mu_2 < 0, l_inf meets C twice
+ *     (hyperbola);
  *   - a circle is an ellipse through the circular points I, J = (1, +-i, 0):
- *     |I^T C^ I| / |I|^2 = |mu_1 - mu_2| / 2 <= tol, the point test of
- *     p2_conic_contains applied to I.
- * By Weyl's inequality (A^ is a compression of C^) a perturbation of C of
- * relative Frobenius size rho moves the mu_i by at most rho as well.
+ *     |I^T C_f I| / |I|^2 = |mu_1 - mu_2| / 2 <= tol.
+ * A parabola is a conic whose block A is singular to its rounding, with a
+ * linear part off the axis of A (conic_frame.h).
  */
 #include <string.h>
 
-#include "conic_internal.h"
+#include "conic_frame.h"
 
 #define HALF_PI 1.57079632679489661923
 #define PI 3.14159265358979323846
-
-/* eigenvalues of the symmetric 2 x 2 [a b; b c], |m1| >= |m2| */
-static void eig2(double *m1, double *m2, double a, double b, double c)
-{
-    double half = 0.5 * (a + c), rad = hypot(0.5 * (a - c), b);
-    *m1 = half + (half >= 0 ? rad : -rad);
-    *m2 = *m1 != 0.0 ? (a * c - b * b) / *m1 : 0.0;
-}
-
-static void classify(int *proj, int *aff, double q[3][3], double tol)
-{
-    double w[3], v[3][3], mu1, mu2;
-    p2__sym3_eigen(w, v, q);
-    eig2(&mu1, &mu2, q[0][0], q[0][1], q[1][1]);
-    int rank = (fabs(w[0]) > tol) + (fabs(w[1]) > tol) + (fabs(w[2]) > tol);
-    int l_inf_in = !(fabs(mu1) > tol), l_inf_tangent = !(fabs(mu2) > tol);
-    if (rank == 3) {
-        if ((w[0] > 0) == (w[1] > 0) && (w[1] > 0) == (w[2] > 0)) {
-            *proj = P2_CONIC_PROJ_IMAGINARY;
-            *aff = P2_CONIC_IMAGINARY;
-            return;
-        }
-        *proj = P2_CONIC_PROJ_REAL;
-        if (l_inf_tangent)
-            *aff = P2_CONIC_PARABOLA;
-        else if (mu1 * mu2 < 0)
-            *aff = P2_CONIC_HYPERBOLA;
-        else if (0.5 * fabs(mu1 - mu2) <= tol)
-            *aff = P2_CONIC_CIRCLE;
-        else
-            *aff = P2_CONIC_ELLIPSE;
-    } else if (rank == 2) {
-        if (w[0] * w[1] < 0) {
-            *proj = P2_CONIC_PROJ_LINE_PAIR;
-            *aff = l_inf_in        ? P2_CONIC_LINE_AND_INFINITY
-                   : l_inf_tangent ? P2_CONIC_LINES_PARALLEL
-                                   : P2_CONIC_LINES_CROSSING;
-        } else {
-            *proj = P2_CONIC_PROJ_COMPLEX_PAIR;
-            *aff = l_inf_tangent ? P2_CONIC_COMPLEX_LINES_PARALLEL
-                                 : P2_CONIC_COMPLEX_LINES_CROSSING;
-        }
-    } else {
-        *proj = P2_CONIC_PROJ_REPEATED_LINE;
-        *aff = l_inf_in ? P2_CONIC_REPEATED_INFINITY : P2_CONIC_REPEATED_LINE;
-    }
-}
 
 P2_API int p2_conic_classify(int *projective, int *affine, const p2_mat3 *c, double tol)
 {
     P2_REQUIRE(projective && affine && c);
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(c->m, 9);
-    double q[3][3];
-    if (!p2__conic_unit(q, c))
-        return P2_EDEGENERATE;
-    int p, a;
-    classify(&p, &a, q, tol);
-    *projective = p;
-    *affine = a;
+    p2__conic_frame f;
+    int rc = p2__conic_frame_make(&f, c, tol);
+    if (rc != P2_OK)
+        return rc;
+    *projective = f.proj;
+    *affine = f.aff;
     return P2_OK;
 }
 
-/* The centre, the pole of l_inf: adj(C^) (0, 0, 1)^T, the third column of
- * the adjugate.  Its third coordinate is det A^; for a parabola (|mu_2| <=
- * tol) it is set to 0 exactly, so that the class and the centre agree: the
- * centre of a parabola is the ideal point of its axis. */
+/* The centre, the pole of l_inf: x0 = -A^-1 b of the frame; the centre of
+ * a parabola is the ideal point (e2, 0) of its axis, exactly ideal. */
 P2_API int p2_conic_center(p2_vec3 *x, const p2_mat3 *c, double tol)
 {
     P2_REQUIRE(x && c);
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(c->m, 9);
-    double q[3][3], w[3], v[3][3], adj[3][3], mu1, mu2;
-    if (!p2__conic_unit(q, c))
+    p2__conic_frame f;
+    int rc = p2__conic_frame_make(&f, c, tol);
+    if (rc != P2_OK)
+        return rc;
+    if (f.rank != 3 && p2__conic_frame_lost(&f))
+        return P2_ERANGE;
+    if (f.rank != 3)
         return P2_EDEGENERATE;
-    p2__sym3_eigen(w, v, q);
-    if (!(fabs(w[2]) > tol))
-        return P2_EDEGENERATE;
-    p2__adj3(adj, q);
-    eig2(&mu1, &mu2, q[0][0], q[0][1], q[1][1]);
-    double y[3] = {adj[0][2], adj[1][2], fabs(mu2) > tol ? adj[2][2] : 0.0};
+    double y[3] = {f.e2[0], f.e2[1], 0.0};
+    if (f.family == P2__FAMILY_CENTRAL) {
+        y[0] = f.x0[0];
+        y[1] = f.x0[1];
+        y[2] = 1.0;
+    }
     p2__point_out(x, y);
     return P2_OK;
 }
 
 /*
- * Centred form: with C^ = [A b; b^T f], the centre x0 = -A^-1 b and
- *     (x - x0)^T A (x - x0) + f' = 0,   f' = f + b^T x0 = det C^ / det A.
- * A = R diag(la, lb) R^T, R the rotation by theta0; the semi-axis along an
- * eigenvector of eigenvalue l is sqrt(-f'/l) when -f'/l > 0.
+ * Centred form (conic_frame.h): (x - x0)^T A (x - x0) + f' = 0, A =
+ * mu1 e1 e1^T + mu2 e2 e2^T; the semi-axis along the eigenvector of
+ * eigenvalue l is sqrt(-f'/l) when -f'/l > 0.  f' must be known to HOLD
+ * relative (P2_ERANGE otherwise): the axes have half its relative error.
  */
 P2_API int p2_conic_axes(int *kind, double params[5], const p2_mat3 *c, double tol)
 {
     P2_REQUIRE(kind && params && c);
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(c->m, 9);
-    double q[3][3];
-    if (!p2__conic_unit(q, c))
-        return P2_EDEGENERATE;
-    int proj, aff;
-    classify(&proj, &aff, q, tol);
+    p2__conic_frame f;
+    int rc = p2__conic_frame_make(&f, c, tol);
+    if (rc != P2_OK)
+        return rc;
+    const int aff = f.aff;
+    if (p2__conic_frame_lost(&f))
+        return P2_ERANGE;
     if (aff == P2_CONIC_PARABOLA)
         return P2_EIDEAL;
     if (aff != P2_CONIC_ELLIPSE && aff != P2_CONIC_CIRCLE && aff != P2_CONIC_HYPERBOLA)
         return P2_EDEGENERATE;
-    const double a00 = q[0][0], a01 = q[0][1], a11 = q[1][1];
-    const double b0 = q[0][2], b1 = q[1][2];
-    double det = a00 * a11 - a01 * a01;
-    double x0 = -(a11 * b0 - a01 * b1) / det, y0 = -(a00 * b1 - a01 * b0) / det;
-    double fp = q[2][2] + b0 * x0 + b1 * y0;
-    /* la along theta0, lb along theta0 + pi/2, the smaller in magnitude
-     * from det / the larger (no cancellation) */
-    double theta0 = 0.5 * atan2(2.0 * a01, a00 - a11);
-    double half = 0.5 * (a00 + a11), rad = hypot(0.5 * (a00 - a11), a01);
-    double la = half + rad, lb = half - rad;
-    if (fabs(la) >= fabs(lb))
-        lb = det / la;
-    else
-        la = det / lb;
-    double ra = -fp / la, rb = -fp / lb, sa, sb, theta;
+    /* la along theta0 = angle of e1, lb along theta0 + pi/2 = angle of e2 */
+    double theta0 = atan2(f.e1[1], f.e1[0]);
+    double ra = -f.fc / f.mu1, rb = -f.fc / f.mu2, sa, sb, theta;
     if (aff == P2_CONIC_HYPERBOLA) {
         /* transverse axis: the one the curve crosses, -f'/l > 0 */
         if (ra > 0) {
@@ -173,7 +118,7 @@ P2_API int p2_conic_axes(int *kind, double params[5], const p2_mat3 *c, double t
         theta -= PI;
     while (theta <= -HALF_PI)
         theta += PI;
-    double out[5] = {x0, y0, sa, sb, theta};
+    double out[5] = {f.x0[0], f.x0[1], sa, sb, theta};
     if (!p2__all_finite(out, 5))
         return P2_EDEGENERATE;
     *kind = aff;

@@ -3,20 +3,18 @@
  * (example 2.8), the rank, splitting a rank-2 or rank-1 conic into its lines,
  * and the vertex (null vector) of a line pair.
  *
- * The rank tolerance.  With lambda_1..3 the eigenvalues of the symmetric
- * part of C, |lambda_1| >= |lambda_2| >= |lambda_3|, an eigenvalue counts
- * as zero when
- *     |lambda_i| <= tol |C|_F      (|C|_F^2 = sum lambda_i^2),
- * i.e. on the unit representative C^, |lambda_i(C^)| <= tol.  It does not
- * depend on the scale of C nor on its sign.  By Weyl's inequality a
- * perturbation E of relative size rho = |E|_F / |C|_F moves every
- * eigenvalue by at most rho |C|_F, so a conic of rank r perturbed by
- * rho <= tol / (1 + tol) is still of rank r, and an eigenvalue with
- * |lambda_i| > (tol (1 + rho) + rho) |C|_F stays non-zero.
+ * The rank is read on the conic in its own frame (conic_frame.h): C and
+ * H^T C H, H any similarity, have the same rank.  A conic is degenerate
+ * when its block A is singular to its rounding with the linear part on the
+ * axis of A (parallel lines), when its centred constant f' vanishes to its
+ * rounding (two lines through the centre), when l_inf is a component
+ * (A = 0), or when its shape in the frame is within tol of one of these
+ * (a thin ellipse or hyperbola, |mu2 / mu1| <= ~tol: two parallel lines;
+ * two lines at an angle below ~tol: one line twice).
  */
 #include <string.h>
 
-#include "conic_internal.h"
+#include "conic_frame.h"
 
 /* C = l m^T + m l^T (example 2.8), from the unit vectors of l and m. */
 P2_API int p2_conic_from_lines(p2_mat3 *c, const p2_vec3 *l, const p2_vec3 *m)
@@ -33,96 +31,160 @@ P2_API int p2_conic_from_lines(p2_mat3 *c, const p2_vec3 *l, const p2_vec3 *m)
     return P2_OK;
 }
 
-/* the eigen-decomposition of C^ and its rank to tol */
-static int decompose(double w[3], double v[3][3], const p2_mat3 *c, double tol)
-{
-    double q[3][3];
-    if (!p2__conic_unit(q, c))
-        return -1;
-    p2__sym3_eigen(w, v, q);
-    int rank = 0;
-    for (int i = 0; i < 3; i++)
-        rank += fabs(w[i]) > tol;
-    return rank;
-}
-
 P2_API int p2_conic_rank(int *rank, const p2_mat3 *c, double tol)
 {
     P2_REQUIRE(rank && c);
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(c->m, 9);
-    double w[3], v[3][3];
-    int r = decompose(w, v, c, tol);
-    if (r < 0)
-        return P2_EDEGENERATE;
-    *rank = r;
+    p2__conic_frame f;
+    int rc = p2__conic_frame_make(&f, c, tol);
+    if (rc != P2_OK)
+        return rc;
+    *rank = f.rank;
     return P2_OK;
 }
 
-static void column(double out[3], double v[3][3], int k)
+/* the line k0 x + k1 y + k2 w (unit) into out */
+static void line_out(p2_vec3 *out, double k0, double k1, double k2)
 {
-    for (int i = 0; i < 3; i++)
-        out[i] = v[i][k];
+    const double k[3] = {k0, k1, k2};
+    p2__unit3(out->v, k);
 }
 
 /*
- * C^ = w1 u1 u1^T + w2 u2 u2^T (+ w3 u3 u3^T, |w3| <= tol, dropped).
- *   w1 w2 < 0: with a = sqrt|w1| u1, b = sqrt|w2| u2,
- *       C^ = sign(w1) (a a^T - b b^T) = sign(w1)/2 (l m^T + m l^T),
- *       l = a + b, m = a - b: two real lines;
- *   w1 w2 > 0: C^ = sign(w1) (a a^T + b b^T), the complex lines a +- i b,
- *       returned as l = a / |a|, m = b / |a| (real and imaginary parts);
- *       their one real point is l x m, the vertex u3;
- *   rank 1: C^ = w1 u1 u1^T, the line u1 twice.
+ * Parallel lines from mu1 (p.X)^2 + g w^2, p = (e, c) a line of unit normal
+ * e: with d = sqrt|g / mu1|, real: (p.X - d w)(p.X + d w); complex:
+ * (p.X)^2 + (d w)^2, returned as the real and imaginary parts a = p,
+ * b = (0, 0, d) scaled by 1/|a|; g = 0: p twice.
+ */
+static int parallel_lines(p2_vec3 *l, p2_vec3 *m, double mu1, const double e[2], double c,
+                          double g, int zero)
+{
+    if (zero) {
+        line_out(l, e[0], e[1], c);
+        *m = *l;
+        return P2_CONIC_PROJ_REPEATED_LINE;
+    }
+    double d = sqrt(fabs(g / mu1));
+    if (g * mu1 < 0) {
+        line_out(l, e[0], e[1], c - d);
+        line_out(m, e[0], e[1], c + d);
+        return P2_CONIC_PROJ_LINE_PAIR;
+    }
+    double na = p2__norm3((const double[3]){e[0], e[1], c});
+    line_out(l, e[0], e[1], c);
+    m->v[0] = m->v[1] = 0.0;
+    m->v[2] = d / na;
+    return P2_CONIC_PROJ_COMPLEX_PAIR;
+}
+
+/*
+ * Two lines through the centre: C^ = w1 u1 u1^T + w2 u2 u2^T (+ w3 u3 u3^T,
+ * zero to rounding, dropped), the eigen-decomposition of C^ itself, whose
+ * lines are accurate to eps |C^| even when the centre is ill-determined
+ * (nearly parallel lines):
+ * w1 w2 < 0: a = sqrt|w1| u1, b = sqrt|w2| u2, lines a + b, a - b;
+ * w1 w2 > 0: the complex lines a +- i b, returned as a / |a|, b / |a|.
+ */
+static int crossing_lines(p2_vec3 *l, p2_vec3 *m, const p2__conic_frame *f)
+{
+    double w[3], v[3][3], q[3][3], a[3], b[3];
+    memcpy(q, f->q, sizeof q);
+    p2__sym3_eigen(w, v, q);
+    double sa = sqrt(fabs(w[0])), sb = sqrt(fabs(w[1]));
+    for (int i = 0; i < 3; i++) {
+        a[i] = sa * v[i][0];
+        b[i] = sb * v[i][1];
+    }
+    if (w[0] * w[1] < 0) {
+        line_out(l, a[0] + b[0], a[1] + b[1], a[2] + b[2]);
+        line_out(m, a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+        return P2_CONIC_PROJ_LINE_PAIR;
+    }
+    double na = p2__norm3(a);
+    for (int i = 0; i < 3; i++) {
+        l->v[i] = a[i] / na;
+        m->v[i] = b[i] / na;
+    }
+    return P2_CONIC_PROJ_COMPLEX_PAIR;
+}
+
+/* The lines of a degenerate conic of the frame f into l, m (see above). */
+static int split_frame(p2_vec3 *l, p2_vec3 *m, const p2__conic_frame *f)
+{
+    const double (*q)[3] = f->q;
+    if (f->family == P2__FAMILY_INFINITY) {
+        /* C = l_inf m^T + m l_inf^T, m = (b, f/2) */
+        line_out(l, 0.0, 0.0, 1.0);
+        if (f->proj == P2_CONIC_PROJ_REPEATED_LINE)
+            *m = *l;
+        else
+            line_out(m, q[0][2], q[1][2], 0.5 * q[2][2]);
+        return f->proj;
+    }
+    if (f->family == P2__FAMILY_PARALLEL)
+        return parallel_lines(l, m, f->mu1, f->e1, f->gamma / f->mu1, f->fc, f->fc_zero);
+    /* CENTRAL: through the centre, or (a thin central conic) parallel to
+     * its long axis e2, p1 = (e1, -e1.x0) its mid-line; at an angle below
+     * tol, the lines are p1 twice */
+    double c1 = -(f->e1[0] * f->x0[0] + f->e1[1] * f->x0[1]);
+    if (f->rank == 1)
+        return parallel_lines(l, m, f->mu1, f->e1, c1, 0.0, 1);
+    if (f->fc_zero)
+        return crossing_lines(l, m, f);
+    return parallel_lines(l, m, f->mu1, f->e1, c1, f->fc, 0);
+}
+
+/*
+ * C in its frame is one of: the line pair l m^T + m l^T (real lines), the
+ * complex pair a a^T + b b^T (a +- i b, returned as l = a / |a|,
+ * m = b / |a|, their one real point l x m is the vertex), or a line twice.
  */
 P2_API int p2_conic_split(int *kind, p2_vec3 *l, p2_vec3 *m, const p2_mat3 *c, double tol)
 {
     P2_REQUIRE(kind && l && m && c);
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(c->m, 9);
-    double w[3], v[3][3], u1[3], u2[3], a[3], b[3];
-    int r = decompose(w, v, c, tol);
-    if (r != 1 && r != 2)
+    p2__conic_frame f;
+    int rc = p2__conic_frame_make(&f, c, tol);
+    if (rc != P2_OK)
+        return rc;
+    if (f.rank == 3)
         return P2_EDEGENERATE;
-    column(u1, v, 0);
-    column(u2, v, 1);
-    if (r == 1) {
-        *kind = P2_CONIC_PROJ_REPEATED_LINE;
-        memcpy(l->v, u1, sizeof u1);
-        memcpy(m->v, u1, sizeof u1);
-        return P2_OK;
-    }
-    if (w[0] * w[1] < 0.0) {
-        double sa = sqrt(fabs(w[0])), sb = sqrt(fabs(w[1]));
-        for (int i = 0; i < 3; i++) {
-            a[i] = sa * u1[i] + sb * u2[i];
-            b[i] = sa * u1[i] - sb * u2[i];
-        }
-        *kind = P2_CONIC_PROJ_LINE_PAIR;
-        p2__unit3(l->v, a);
-        p2__unit3(m->v, b);
-        return P2_OK;
-    }
-    double ratio = sqrt(w[1] / w[0]);
-    *kind = P2_CONIC_PROJ_COMPLEX_PAIR;
-    for (int i = 0; i < 3; i++) {
-        l->v[i] = u1[i];
-        m->v[i] = ratio * u2[i];
-    }
+    p2_vec3 a, b;
+    *kind = split_frame(&a, &b, &f);
+    *l = a;
+    *m = b;
     return P2_OK;
 }
 
-/* The null vector of a rank-2 conic: the meet of its two lines, real or
- * complex (example 2.8: l x m for C = l m^T + m l^T). */
+/* The vertex of a rank-2 conic: the meet of its two lines, real or complex
+ * (example 2.8: l x m for C = l m^T + m l^T): the centre x0 of two crossing
+ * lines, the ideal point (e2, 0) of parallel ones, l_inf x m for a line and
+ * l_inf. */
 P2_API int p2_conic_vertex(p2_vec3 *x, const p2_mat3 *c, double tol)
 {
     P2_REQUIRE(x && c);
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(c->m, 9);
-    double w[3], v[3][3], u3[3];
-    if (decompose(w, v, c, tol) != 2)
+    p2__conic_frame f;
+    int rc = p2__conic_frame_make(&f, c, tol);
+    if (rc != P2_OK)
+        return rc;
+    if (f.rank != 2)
         return P2_EDEGENERATE;
-    column(u3, v, 2);
-    p2__point_out(x, u3);
+    double y[3] = {f.e2[0], f.e2[1], 0.0};
+    if (f.family == P2__FAMILY_INFINITY) {
+        y[0] = -f.q[1][2];
+        y[1] = f.q[0][2];
+    } else if (f.family == P2__FAMILY_CENTRAL && f.fc_zero) {
+        /* the null vector of C^, accurate for nearly parallel lines too */
+        double w[3], v[3][3], q[3][3];
+        memcpy(q, f.q, sizeof q);
+        p2__sym3_eigen(w, v, q);
+        for (int i = 0; i < 3; i++)
+            y[i] = v[i][2];
+    }
+    p2__point_out(x, y);
     return P2_OK;
 }

@@ -16,6 +16,7 @@ typedef struct {
     p2_mat3 c;     /* exact construction */
     int proj, aff; /* its classes */
     p2_mat3 away;  /* a unit direction that leaves the class */
+    int shape;     /* the boundary is one of shape, decided by tol (else by rounding) */
 } conic_case;
 
 static p2_mat3 coeffs(double a, double b, double c, double d, double e, double f)
@@ -50,31 +51,31 @@ static int make_cases(conic_case *k)
     /* away = 0: an open class, no boundary within reach */
     const p2_mat3 none = {{{0}}};
     k[n++] = (conic_case){"ellipse", coeffs(0.25, 0, 1, 0, 0, -1), P2_CONIC_PROJ_REAL,
-                          P2_CONIC_ELLIPSE, none};
+                          P2_CONIC_ELLIPSE, none, 0};
     k[n++] = (conic_case){"circle", coeffs(1, 0, 1, 0, 0, -1), P2_CONIC_PROJ_REAL,
-                          P2_CONIC_CIRCLE, outer(1, 0, 0)};
+                          P2_CONIC_CIRCLE, outer(1, 0, 0), 1};
     k[n++] = (conic_case){"parabola", coeffs(1, 0, 0, 0, -1, 0), P2_CONIC_PROJ_REAL,
-                          P2_CONIC_PARABOLA, outer(0, 1, 0)};
+                          P2_CONIC_PARABOLA, outer(0, 1, 0), 0};
     k[n++] = (conic_case){"hyperbola", coeffs(1, 0, -1, 0, 0, -1), P2_CONIC_PROJ_REAL,
-                          P2_CONIC_HYPERBOLA, none};
+                          P2_CONIC_HYPERBOLA, none, 0};
     k[n++] = (conic_case){"imaginary", coeffs(1, 0, 1, 0, 0, 1), P2_CONIC_PROJ_IMAGINARY,
-                          P2_CONIC_IMAGINARY, none};
+                          P2_CONIC_IMAGINARY, none, 0};
     k[n++] = (conic_case){"crossing lines", lines(1, 0, -1, 0, 1, -2), P2_CONIC_PROJ_LINE_PAIR,
-                          P2_CONIC_LINES_CROSSING, outer(1, 2, 1)};
+                          P2_CONIC_LINES_CROSSING, outer(1, 2, 1), 0};
     k[n++] = (conic_case){"parallel lines", lines(1, 0, -1, 1, 0, 1), P2_CONIC_PROJ_LINE_PAIR,
-                          P2_CONIC_LINES_PARALLEL, outer(0, 1, 0)};
+                          P2_CONIC_LINES_PARALLEL, outer(0, 1, 0), 1};
     k[n++] = (conic_case){"line and l_inf", lines(1, -1, 2, 0, 0, 1), P2_CONIC_PROJ_LINE_PAIR,
-                          P2_CONIC_LINE_AND_INFINITY, outer(1, 1, 0)};
+                          P2_CONIC_LINE_AND_INFINITY, outer(1, 1, 0), 0};
     k[n++] = (conic_case){"complex lines, finite point", coeffs(1, 0, 2, 0, 0, 0),
                           P2_CONIC_PROJ_COMPLEX_PAIR, P2_CONIC_COMPLEX_LINES_CROSSING,
-                          outer(0, 0, 1)};
+                          outer(0, 0, 1), 0};
     k[n++] = (conic_case){"complex lines, ideal point", coeffs(1, 0, 0, 0, 0, 1),
                           P2_CONIC_PROJ_COMPLEX_PAIR, P2_CONIC_COMPLEX_LINES_PARALLEL,
-                          outer(0, 1, 0)};
+                          outer(0, 1, 0), 1};
     k[n++] = (conic_case){"repeated line", lines(1, 2, -1, 1, 2, -1), P2_CONIC_PROJ_REPEATED_LINE,
-                          P2_CONIC_REPEATED_LINE, outer(2, -1, 0)};
+                          P2_CONIC_REPEATED_LINE, outer(2, -1, 0), 0};
     k[n++] = (conic_case){"repeated l_inf", outer(0, 0, 1), P2_CONIC_PROJ_REPEATED_LINE,
-                          P2_CONIC_REPEATED_INFINITY, outer(1, 0, 0)};
+                          P2_CONIC_REPEATED_INFINITY, outer(1, 0, 0), 0};
     return n;
 }
 
@@ -106,12 +107,18 @@ static void test_exact_classes(void)
 }
 
 /*
- * A perturbation E of relative Frobenius size rho <= tol / (1 + tol) moves
- * every eigenvalue (of C^ and of its 2 x 2 block) by at most ~rho, so a
- * zero stays below tol and the non-zero ones (all >= 0.1 here) stay far
- * above it: the class is kept, for random E.  Along the direction `away`
- * with rho = 100 tol the zero that defines the class becomes 100 tol > tol
- * and the class changes.
+ * The classes are read in the conic's frame (conic_frame.h): tol decides
+ * the boundaries of shape (roundness, a thin central conic against two
+ * parallel lines, two lines at a small angle against one line twice);
+ * the exact facts (a singular block A, a vanishing centred constant, l_inf
+ * a component, so also a line twice against two parallel lines) are
+ * decided at rounding, as no similarity changes them.
+ * So a perturbation E of relative Frobenius size rho = 0.4 tol keeps the
+ * open classes (ellipse, hyperbola, imaginary) and the shape classes, and
+ * one of a few eps of each entry (the rounding of a computed C) keeps
+ * every class.  Along the direction `away` with
+ * rho = 100 tol the class changes, and for a shape boundary a tolerance
+ * 1000x larger takes it back.
  */
 static void test_perturbed_classes(void)
 {
@@ -120,24 +127,30 @@ static void test_perturbed_classes(void)
     int n = make_cases(k);
     for (int i = 0; i < n; i++) {
         p2_mat3 c = tc_scale(&k[i].c, 1.0 / t_norm_mat3(&k[i].c));
+        int open_class = t_norm_mat3(&k[i].away) == 0.0;
+        int by_tol = open_class || k[i].shape;
         for (int t = 0; t < 200; t++) {
             p2_mat3 e = random_sym(&r);
-            p2_mat3 below = tc_add(&c, &e, 0.4 * PTOL);
+            if (!by_tol) /* relative to each entry */
+                for (int a = 0; a < 9; a++)
+                    e.m[a / 3][a % 3] = 10.0 * e.m[a / 3][a % 3] * fabs(c.m[a / 3][a % 3]);
+            p2_mat3 below = tc_add(&c, &e, by_tol ? 0.4 * PTOL : 4 * DBL_EPSILON);
             int proj = 0, aff = 0;
             CU_ASSERT_EQUAL_FATAL(p2_conic_classify(&proj, &aff, &below, PTOL), P2_OK);
             CU_ASSERT_EQUAL(proj, k[i].proj);
             CU_ASSERT_EQUAL(aff, k[i].aff);
+            if (aff != k[i].aff && t < 2)
+                fprintf(stderr, "%s: below gives %d\n", k[i].name, aff);
         }
         p2_mat3 above = tc_add(&c, &k[i].away, 100 * PTOL);
         int proj = 0, aff = 0;
         CU_ASSERT_EQUAL(p2_conic_classify(&proj, &aff, &above, PTOL), P2_OK);
-        int open_class = t_norm_mat3(&k[i].away) == 0.0;
         CU_ASSERT(open_class || aff != k[i].aff);
         if (!open_class && aff == k[i].aff)
             fprintf(stderr, "%s: still %d above tol\n", k[i].name, aff);
-        /* and the same perturbation is still below a tolerance 1000x larger */
+        /* and a shape perturbation is still below a tolerance 1000x larger */
         CU_ASSERT_EQUAL(p2_conic_classify(&proj, &aff, &above, 1000 * PTOL), P2_OK);
-        CU_ASSERT_EQUAL(aff, k[i].aff);
+        CU_ASSERT(!(open_class || k[i].shape) || aff == k[i].aff);
     }
 }
 
@@ -150,14 +163,25 @@ static void test_rank(void)
         CU_ASSERT_EQUAL(p2_conic_rank(&rank, &k[i].c, TOL), P2_OK);
         CU_ASSERT_EQUAL(rank, want);
     }
-    /* below and above the tolerance, whatever the scale */
+    /* below and above the tolerance, whatever the scale of C and of the
+     * plane: a thin ellipse x^2 + 1e-9 y^2 = 1 is two parallel lines to
+     * tol 1e-8, an ellipse to 1e-10; a small hyperbola x^2 - y^2 = 1e-9 is
+     * a hyperbola to every tol (its shape is that of x^2 - y^2 = 1) */
     for (int e = -100; e <= 100; e += 50) {
         double s = pow(10.0, e);
-        p2_mat3 c = {{{s, 0, 0}, {0, -s, 0}, {0, 0, s * 1e-9}}};
-        CU_ASSERT_EQUAL(p2_conic_rank(&rank, &c, 1e-8), P2_OK);
-        CU_ASSERT_EQUAL(rank, 2);
-        CU_ASSERT_EQUAL(p2_conic_rank(&rank, &c, 1e-10), P2_OK);
-        CU_ASSERT_EQUAL(rank, 3);
+        for (int ep = -50; ep <= 50; ep += 25) {
+            double k = pow(10.0, ep), k2 = k * k;
+            p2_mat3 thin = {{{s * k2, 0, 0}, {0, s * k2 * 1e-9, 0}, {0, 0, -s}}};
+            p2_mat3 hyp = {{{s * k2, 0, 0}, {0, -s * k2, 0}, {0, 0, s * 1e-9}}};
+            CU_ASSERT_EQUAL(p2_conic_rank(&rank, &thin, 1e-8), P2_OK);
+            CU_ASSERT_EQUAL(rank, 2);
+            CU_ASSERT_EQUAL(p2_conic_rank(&rank, &thin, 1e-10), P2_OK);
+            CU_ASSERT_EQUAL(rank, 3);
+            CU_ASSERT_EQUAL(p2_conic_rank(&rank, &hyp, 1e-8), P2_OK);
+            CU_ASSERT_EQUAL(rank, 3);
+            CU_ASSERT_EQUAL(p2_conic_rank(&rank, &hyp, 0.1), P2_OK);
+            CU_ASSERT_EQUAL(rank, 3);
+        }
     }
 }
 
@@ -211,8 +235,9 @@ static void test_split(void)
     }
 }
 
-/* A line pair perturbed below the tolerance still splits into two lines,
- * each moved by about rho / gap (gap = |w2| of the pair, >= 0.1 here). */
+/* A line pair perturbed at rounding still splits into two lines, each
+ * moved by about rho / gap (gap = |w2| of the pair, >= 0.1 here); moved
+ * off its vertex by 100 tol it is a hyperbola and no longer splits. */
 static void test_split_perturbed(void)
 {
     t_rng r = {24};
@@ -221,13 +246,13 @@ static void test_split_perturbed(void)
         p2_mat3 c, e = random_sym(&r);
         CU_ASSERT_EQUAL_FATAL(p2_conic_from_lines(&c, &l, &m), P2_OK);
         c = tc_scale(&c, 1.0 / t_norm_mat3(&c));
-        p2_mat3 cp = tc_add(&c, &e, 0.4 * PTOL);
+        p2_mat3 cp = tc_add(&c, &e, 4 * DBL_EPSILON);
         int kind = 0;
         CU_ASSERT_EQUAL_FATAL(p2_conic_split(&kind, &a, &b, &cp, PTOL), P2_OK);
         CU_ASSERT_EQUAL(kind, P2_CONIC_PROJ_LINE_PAIR);
         double d1 = fmax(T_PROJ_DIST_VEC3(&a, &l), T_PROJ_DIST_VEC3(&b, &m));
         double d2 = fmax(T_PROJ_DIST_VEC3(&a, &m), T_PROJ_DIST_VEC3(&b, &l));
-        CU_ASSERT(fmin(d1, d2) < 10 * PTOL);
+        CU_ASSERT(fmin(d1, d2) < 1e-13);
         /* above the tolerance it has rank 3 and no longer splits */
         p2_vec3 v;
         CU_ASSERT_EQUAL(p2_conic_vertex(&v, &c, PTOL), P2_OK);

@@ -38,12 +38,13 @@ static void test_five_points(void)
     const p2_mat3 xy1 = {{{0, 0.5, 0}, {0.5, 0, 0}, {0, 0, -1}}};
     CU_ASSERT_EQUAL(p2_conic_through_points(&c, h, TOL), P2_OK);
     CU_ASSERT(T_PROJ_DIST_MAT3(&c, &xy1) < 1e-15);
-    /* three collinear points: the unique conic is a line pair */
+    /* three collinear points: the unique conic is a line pair, y (y - x - 1),
+     * to rounding (its noise is of eps |C|; p2_conic_rank decides exact
+     * zeros relative to the entries, so it is checked here directly) */
     p2_vec3 y[5] = {{{0, 0, 1}}, {{1, 0, 1}}, {{2, 0, 1}}, {{0, 1, 1}}, {{1, 2, 1}}};
-    int rank;
+    const p2_mat3 pair = {{{0, -0.5, 0}, {-0.5, 1, -0.5}, {0, -0.5, 0}}};
     CU_ASSERT_EQUAL(p2_conic_through_points(&c, y, TOL), P2_OK);
-    CU_ASSERT_EQUAL(p2_conic_rank(&rank, &c, 1e-10), P2_OK);
-    CU_ASSERT_EQUAL(rank, 2);
+    CU_ASSERT(T_PROJ_DIST_MAT3(&c, &pair) < 1e-14);
 }
 
 static void test_five_points_degenerate(void)

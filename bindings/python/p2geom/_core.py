@@ -53,8 +53,15 @@ class OutOfMemory(Error, MemoryError):
     code = lib.P2_ENOMEM
 
 
+class OutOfRange(Error):
+    """P2_ERANGE: the answer is beyond what the input's doubles hold (e.g. a
+    conic far from the origin whose centred constant cancelled)."""
+    code = lib.P2_ERANGE
+
+
 _BY_CODE = {cls.code: cls for cls in
-            (InvalidArgument, NonFinite, Degenerate, IdealPoint, NoConvergence, OutOfMemory)}
+            (InvalidArgument, NonFinite, Degenerate, IdealPoint, NoConvergence, OutOfMemory,
+             OutOfRange)}
 
 
 def check(rc: int) -> None:

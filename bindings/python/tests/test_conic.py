@@ -125,11 +125,25 @@ def test_classes_exact_and_perturbed(coef, proj, aff, rng):
     c = c / np.linalg.norm(c)
     for k in (1.0, -1e100, 1e-100):
         assert Conic(k * c).classify() == (proj, aff)
+    # tol decides the boundaries of shape (conic_frame): those classes keep
+    # under a perturbation below tol; the exact facts (a singular block, a
+    # vanishing centred constant, l_inf a component) under rounding of
+    # each entry
     tol = 1e-8
+    by_tol = aff in (A.ELLIPSE, A.CIRCLE, A.HYPERBOLA, A.IMAGINARY, A.LINES_PARALLEL,
+                     A.COMPLEX_LINES_PARALLEL)
     for _ in range(50):
         e = rng.normal(size=(3, 3))
         e = (e + e.T) / np.linalg.norm(e + e.T)
-        assert p2.conic_classify(c + 0.4 * tol * e, tol) == (proj, aff)
+        d = 0.4 * tol * e if by_tol else 4 * np.finfo(float).eps * e * np.abs(c)
+        assert p2.conic_classify(c + d, tol) == (proj, aff)
+    # and the class is the same in every frame: H^T C H, H a similarity
+    for _ in range(20):
+        s = 10.0 ** rng.uniform(-100, 100)
+        # x = s R x' + t: the conic scaled by 1/s, its centre moved by ~|t|/s,
+        # 1e3 times its size
+        h = p2.similarity(s, rng.uniform(-np.pi, np.pi), rng.uniform(-1e3, 1e3, 2))
+        assert p2.conic_classify(h.T @ c @ h, tol) == (proj, aff)
 
 
 def test_split_round_trip(rng):
