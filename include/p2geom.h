@@ -287,6 +287,9 @@ P2_API P2_NODISCARD int p2_conic_intersect_line(int *count, p2_vec3 x[2], const 
 P2_API P2_NODISCARD int p2_conic_is_tangent_line(int *tangent, const p2_mat3 *c, const p2_vec3 *l, double tol);
 P2_API P2_NODISCARD int p2_conic_tangents_from_point(int *count, p2_vec3 l[2], const p2_mat3 *c, const p2_vec3 *x, double tol);
 P2_API P2_NODISCARD int p2_conic_intersect(int *count, p2_vec3 x[4], int mult[4], const p2_mat3 *c1, const p2_mat3 *c2, double tol);
+/* conics from geometry, fits in the data's frame, distances, small tools
+ * (conic_tools.c, conic_ellipse.c, conic_circle.c, conic_distance.c) */
+P2_API P2_NODISCARD int p2_conic_parabola(p2_mat3 *c, const double vertex[2], const double axis[2], double focal);
 
 /* ---- conditioning and estimation (normalize.c, estimate*.c) -------- */
 

@@ -66,7 +66,7 @@ static int parallel_lines(p2_vec3 *l, p2_vec3 *m, double mu1, const double e[2],
         return P2_CONIC_PROJ_REPEATED_LINE;
     }
     double d = sqrt(fabs(g / mu1));
-    if (g * mu1 < 0) {
+    if (g != 0.0 && (g < 0) != (mu1 < 0)) {
         line_out(l, e[0], e[1], c - d);
         line_out(m, e[0], e[1], c + d);
         return P2_CONIC_PROJ_LINE_PAIR;
@@ -79,24 +79,19 @@ static int parallel_lines(p2_vec3 *l, p2_vec3 *m, double mu1, const double e[2],
 }
 
 /*
- * Two lines through the centre: C^ = w1 u1 u1^T + w2 u2 u2^T (+ w3 u3 u3^T,
- * zero to rounding, dropped), the eigen-decomposition of C^ itself, whose
- * lines are accurate to eps |C^| even when the centre is ill-determined
- * (nearly parallel lines):
- * w1 w2 < 0: a = sqrt|w1| u1, b = sqrt|w2| u2, lines a + b, a - b;
- * w1 w2 > 0: the complex lines a +- i b, returned as a / |a|, b / |a|.
+ * Two lines through the centre x0: with x0 = -(gamma / mu1) e1 -
+ * (beta / mu2) e2, the lines p1 = (e1, gamma / mu1), p2 = (e2, beta / mu2)
+ * through it (no x0 needed, so nearly parallel lines keep their accuracy),
+ *     mu1 (p1.X)^2 + mu2 (p2.X)^2 = 0:
+ * mu1 mu2 < 0: a = sqrt|mu1| p1, b = sqrt|mu2| p2, lines a + b, a - b;
+ * mu1 mu2 > 0: the complex lines a +- i b, returned as a / |a|, b / |a|.
  */
 static int crossing_lines(p2_vec3 *l, p2_vec3 *m, const p2__conic_frame *f)
 {
-    double w[3], v[3][3], q[3][3], a[3], b[3];
-    memcpy(q, f->q, sizeof q);
-    p2__sym3_eigen(w, v, q);
-    double sa = sqrt(fabs(w[0])), sb = sqrt(fabs(w[1]));
-    for (int i = 0; i < 3; i++) {
-        a[i] = sa * v[i][0];
-        b[i] = sb * v[i][1];
-    }
-    if (w[0] * w[1] < 0) {
+    double sa = sqrt(fabs(f->mu1)), sb = sqrt(fabs(f->mu2));
+    double a[3] = {sa * f->e1[0], sa * f->e1[1], f->gamma / f->mu1 * sa};
+    double b[3] = {sb * f->e2[0], sb * f->e2[1], f->beta / (f->mu2 > 0 ? sb : -sb)};
+    if ((f->mu1 < 0) != (f->mu2 < 0)) { /* signs: the product may underflow */
         line_out(l, a[0] + b[0], a[1] + b[1], a[2] + b[2]);
         line_out(m, a[0] - b[0], a[1] - b[1], a[2] - b[2]);
         return P2_CONIC_PROJ_LINE_PAIR;
@@ -107,6 +102,72 @@ static int crossing_lines(p2_vec3 *l, p2_vec3 *m, const p2__conic_frame *f)
         m->v[i] = b[i] / na;
     }
     return P2_CONIC_PROJ_COMPLEX_PAIR;
+}
+
+/* |q - k M|_F for the best k, M = l m^T + m l^T (real) or l l^T + m m^T
+ * (complex): how well a split reproduces the conic */
+static double split_residual(const p2__conic_frame *f, const p2_vec3 *l, const p2_vec3 *m,
+                             int complex_pair)
+{
+    double mm[3][3], qm = 0.0, m2 = 0.0, r = 0.0;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) {
+            mm[i][j] = complex_pair ? l->v[i] * l->v[j] + m->v[i] * m->v[j]
+                                    : l->v[i] * m->v[j] + m->v[i] * l->v[j];
+            qm += f->q[i][j] * mm[i][j];
+            m2 += mm[i][j] * mm[i][j];
+        }
+    double k = qm / m2;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            r += (f->q[i][j] - k * mm[i][j]) * (f->q[i][j] - k * mm[i][j]);
+    return sqrt(r);
+}
+
+/* The lines from the eigen-decomposition of C^ = w1 u1 u1^T + w2 u2 u2^T
+ * (+ w3 u3 u3^T dropped): accurate to eps / |w2| near the origin, where
+ * the pair's two eigenvalues are apart; kind 0 when its signs disagree
+ * with the frame's class. */
+static int eigen_lines(p2_vec3 *l, p2_vec3 *m, const p2__conic_frame *f, int want)
+{
+    double w[3], v[3][3], q[3][3], a[3], b[3];
+    memcpy(q, f->q, sizeof q);
+    p2__sym3_eigen(w, v, q);
+    int real = (w[0] < 0) != (w[1] < 0);
+    if (real != (want == P2_CONIC_PROJ_LINE_PAIR))
+        return 0;
+    double sa = sqrt(fabs(w[0])), sb = sqrt(fabs(w[1]));
+    for (int i = 0; i < 3; i++) {
+        a[i] = sa * v[i][0];
+        b[i] = sb * v[i][1];
+    }
+    if (real) {
+        line_out(l, a[0] + b[0], a[1] + b[1], a[2] + b[2]);
+        line_out(m, a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+    } else {
+        double na = p2__norm3(a);
+        for (int i = 0; i < 3; i++) {
+            l->v[i] = a[i] / na;
+            m->v[i] = b[i] / na;
+        }
+    }
+    return want;
+}
+
+/* Two lines through the centre: from the frame, or from the eigen-
+ * decomposition of C^ when that reproduces C^ better (lines near the
+ * origin: the frame's beta / mu2 loses digits for nearly parallel ones) */
+static int centre_lines(p2_vec3 *l, p2_vec3 *m, const p2__conic_frame *f)
+{
+    int kind = crossing_lines(l, m, f);
+    p2_vec3 l2, m2;
+    int cx = kind == P2_CONIC_PROJ_COMPLEX_PAIR;
+    if (eigen_lines(&l2, &m2, f, kind)
+        && split_residual(f, &l2, &m2, cx) < split_residual(f, l, m, cx)) {
+        *l = l2;
+        *m = m2;
+    }
+    return kind;
 }
 
 /* The lines of a degenerate conic of the frame f into l, m (see above). */
@@ -131,7 +192,7 @@ static int split_frame(p2_vec3 *l, p2_vec3 *m, const p2__conic_frame *f)
     if (f->rank == 1)
         return parallel_lines(l, m, f->mu1, f->e1, c1, 0.0, 1);
     if (f->fc_zero)
-        return crossing_lines(l, m, f);
+        return centre_lines(l, m, f);
     return parallel_lines(l, m, f->mu1, f->e1, c1, f->fc, 0);
 }
 
@@ -178,12 +239,12 @@ P2_API int p2_conic_vertex(p2_vec3 *x, const p2_mat3 *c, double tol)
         y[0] = -f.q[1][2];
         y[1] = f.q[0][2];
     } else if (f.family == P2__FAMILY_CENTRAL && f.fc_zero) {
-        /* the null vector of C^, accurate for nearly parallel lines too */
-        double w[3], v[3][3], q[3][3];
-        memcpy(q, f.q, sizeof q);
-        p2__sym3_eigen(w, v, q);
-        for (int i = 0; i < 3; i++)
-            y[i] = v[i][2];
+        /* p1 x p2 of crossing_lines: (x0, 1) up to the factor 1 / mu1 mu2,
+         * without dividing by the small mu2 of nearly parallel lines */
+        const double g1 = f.gamma / f.mu1;
+        y[0] = f.e1[1] * f.beta - g1 * f.mu2 * f.e2[1];
+        y[1] = g1 * f.mu2 * f.e2[0] - f.e1[0] * f.beta;
+        y[2] = f.mu2 * (f.e1[0] * f.e2[1] - f.e1[1] * f.e2[0]);
     }
     p2__point_out(x, y);
     return P2_OK;

@@ -108,7 +108,7 @@ static void parallel(p2__conic_frame *f)
     } else if (f->fc_zero) {
         f->proj = P2_CONIC_PROJ_REPEATED_LINE;
         f->aff = P2_CONIC_REPEATED_LINE;
-    } else if (f->fc * f->mu1 < 0) {
+    } else if ((f->fc < 0) != (f->mu1 < 0)) { /* signs: no underflow */
         f->proj = P2_CONIC_PROJ_LINE_PAIR;
         f->aff = P2_CONIC_LINES_PARALLEL;
     } else {

@@ -5,6 +5,7 @@ p2geom_sources = files(
   'conic_eigen.c',
   'conic_fit.c',
   'conic_frame.c',
+  'conic_tools.c',
   'conic_intersect.c',
   'decompose.c',
   'estimate.c',

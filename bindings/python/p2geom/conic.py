@@ -23,7 +23,8 @@ __all__ = ["ProjectiveClass", "AffineClass", "Conic",
            "conic_fit_ellipse", "conic_from_lines", "conic_rank", "conic_split",
            "conic_vertex", "conic_classify", "conic_center", "conic_axes",
            "conic_from_axes", "conic_intersect_line", "conic_is_tangent_line",
-           "conic_tangents_from_point", "conic_intersect", "INTERSECT_TOL"]
+           "conic_tangents_from_point", "conic_intersect", "INTERSECT_TOL",
+           "conic_parabola"]
 
 #: The default tolerance of :func:`conic_intersect`: the degenerate members
 #: of the pencil come from the roots of a cubic, and a double root (a
@@ -329,6 +330,22 @@ def conic_intersect(c1: Any, c2: Any, tol: float = INTERSECT_TOL) -> Tuple[np.nd
     return out[:k].copy(), np.array([mult[i] for i in range(k)], dtype=np.int64)
 
 
+# ---- conics from geometry, fits in the data's frame, tools (1.1) --------
+
+def _vec2(x: Any, name: str) -> np.ndarray:
+    return array(x, (2,), name)
+
+
+def conic_parabola(vertex: Any, axis: Any, focal: float) -> np.ndarray:
+    """The parabola (n.(x - v))² = 4f d.(x - v) of vertex v, axis direction
+    d (towards the focus) and focal length f > 0 (p2_conic_parabola)."""
+    v = _vec2(vertex, "vertex")
+    d = _vec2(axis, "axis")
+    out, po = mat3_out()
+    check(lib.p2_conic_parabola(po, ptr("double *", v), ptr("double *", d), float(focal)))
+    return out
+
+
 # ---- the class -------------------------------------------------------------
 
 class Conic:
@@ -384,6 +401,10 @@ class Conic:
     @classmethod
     def from_axes(cls, kind: int, params: Any) -> "Conic":
         return cls(conic_from_axes(kind, params))
+
+    @classmethod
+    def parabola(cls, vertex: Any, axis: Any, focal: float) -> "Conic":
+        return cls(conic_parabola(vertex, axis, focal))
 
     # views
     @property
