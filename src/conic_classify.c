@@ -24,8 +24,7 @@
 
 #include "conic_frame.h"
 
-#define HALF_PI 1.57079632679489661923
-#define PI 3.14159265358979323846
+#define HALF_PI (0.5 * P2_PI)
 
 P2_API int p2_conic_classify(int *projective, int *affine, const p2_mat3 *c, double tol)
 {
@@ -115,9 +114,9 @@ P2_API int p2_conic_axes(int *kind, double params[5], const p2_mat3 *c, double t
         theta = 0.0;
     /* the axis is a direction: theta in (-pi/2, pi/2] */
     while (theta > HALF_PI)
-        theta -= PI;
+        theta -= P2_PI;
     while (theta <= -HALF_PI)
-        theta += PI;
+        theta += P2_PI;
     double out[5] = {f.x0[0], f.x0[1], sa, sb, theta};
     if (!p2__all_finite(out, 5))
         return P2_EDEGENERATE;

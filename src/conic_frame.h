@@ -44,7 +44,7 @@
 
 /* the rounding bound of the quantities above, relative to the sum of the
  * magnitudes they are computed from */
-#define P2__CONIC_ROUND (32.0 * 2.220446049250313e-16)
+#define P2__CONIC_ROUND (4.0 * P2_ROUND_SUM)
 /* f' must be known to this relative precision for the metric outputs */
 #define P2__CONIC_HOLD 0x1p-20
 
