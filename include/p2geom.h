@@ -290,6 +290,12 @@ P2_API P2_NODISCARD int p2_conic_intersect(int *count, p2_vec3 x[4], int mult[4]
 /* conics from geometry, fits in the data's frame, distances, small tools
  * (conic_tools.c, conic_ellipse.c, conic_circle.c, conic_distance.c) */
 P2_API P2_NODISCARD int p2_conic_parabola(p2_mat3 *c, const double vertex[2], const double axis[2], double focal);
+P2_API P2_NODISCARD int p2_ellipse_fit(double params[5], size_t n, const double *xy, double tol);
+P2_API P2_NODISCARD int p2_ellipse_fit_geometric(double params[5], double *rms, size_t n, const double *xy, double tol);
+P2_API P2_NODISCARD int p2_circle_fit(double circle[3], size_t n, const double *xy, double tol);
+P2_API P2_NODISCARD int p2_circle_fit_geometric(double circle[3], double *rms, size_t n, const double *xy, double tol);
+P2_API P2_NODISCARD int p2_ellipse_distances(double *d, double *foot, size_t n, const double *xy, const double params[5]);
+P2_API P2_NODISCARD int p2_conic_distance(double *d, double foot[2], const p2_mat3 *c, const double xy[2], double tol);
 
 /* ---- conditioning and estimation (normalize.c, estimate*.c) -------- */
 

@@ -253,17 +253,10 @@ static int spd_inverse(double inv[3][3], double a[3][3], double tol)
  * (c1^T F c1 = y^T K y > 0).  D is clamped at eps max(D) so that exact data
  * (R singular) is the limit of the general case.
  */
-P2_API int p2_conic_fit_ellipse(p2_mat3 *c, size_t n, const double *xy, double tol)
+static int direct_fit(double k[6], const p2__sim2 *t, size_t n, const double *xy, double tol)
 {
-    P2_REQUIRE(c && xy);
-    P2_REQUIRE(n >= 6);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(xy, 2 * n);
     double S[6][6];
-    p2__sim2 t;
-    if (p2__sim2_points(&t, n, xy, NULL) != P2_OK)
-        return P2_EDEGENERATE;
-    scatter(S, n, xy, &t);
+    scatter(S, n, xy, t);
     double S1[3][3], S2[3][3], S3[3][3], S3i[3][3], T[3][3], R[3][3];
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++) {
@@ -312,7 +305,6 @@ P2_API int p2_conic_fit_ellipse(p2_mat3 *c, size_t n, const double *xy, double t
             pos = i;
     if (pos < 0)
         return P2_EDEGENERATE;
-    double k[6];
     for (int i = 0; i < 3; i++) {
         double acc = 0.0;
         for (int j = 0; j < 3; j++)
@@ -323,5 +315,49 @@ P2_API int p2_conic_fit_ellipse(p2_mat3 *c, size_t n, const double *xy, double t
         k[3 + i] = T[i][0] * k[0] + T[i][1] * k[1] + T[i][2] * k[2];
     if (!p2__all_finite(k, 6))
         return P2_EDEGENERATE;
+    return P2_OK;
+}
+
+/* Five points: the conic through them in the conditioned frame, kept when
+ * it is an ellipse (or circle) to tol there. */
+static int five_ellipse(double k[6], const p2__sim2 *t, const double *xy, double tol)
+{
+    p2_vec3 x[5];
+    for (int i = 0; i < 5; i++) {
+        x[i].v[0] = t->s * (xy[2 * i] - t->cx);
+        x[i].v[1] = t->s * (xy[2 * i + 1] - t->cy);
+        x[i].v[2] = 1.0;
+    }
+    p2_mat3 c;
+    int rc = p2_conic_through_points(&c, x, tol), proj, aff;
+    if (rc == P2_OK)
+        rc = p2_conic_classify(&proj, &aff, &c, tol);
+    if (rc != P2_OK)
+        return rc;
+    if (aff != P2_CONIC_ELLIPSE && aff != P2_CONIC_CIRCLE)
+        return P2_EDEGENERATE;
+    return p2_conic_to_coeffs(k, &c);
+}
+
+int p2__ellipse_conditioned(double k[6], p2__sim2 *t, size_t n, const double *xy, double tol)
+{
+    if (p2__sim2_points(t, n, xy, NULL) != P2_OK)
+        return P2_EDEGENERATE;
+    return n == 5 ? five_ellipse(k, t, xy, tol) : direct_fit(k, t, n, xy, tol);
+}
+
+/* n = 5: the conic through the points when it is an ellipse; n >= 6: the
+ * direct fit above. */
+P2_API int p2_conic_fit_ellipse(p2_mat3 *c, size_t n, const double *xy, double tol)
+{
+    P2_REQUIRE(c && xy);
+    P2_REQUIRE(n >= 5);
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(xy, 2 * n);
+    double k[6];
+    p2__sim2 t;
+    int rc = p2__ellipse_conditioned(k, &t, n, xy, tol);
+    if (rc != P2_OK)
+        return rc;
     return uncondition(c, k, &t);
 }

@@ -83,4 +83,10 @@ int p2__conic_frame_lost(const p2__conic_frame *f);
  * its eigenvalues and those of its upper-left block */
 void p2__conic_classes(int *proj, int *aff, double q[3][3], double tol);
 
+/* The signed orthogonal distance of x to the ellipse p = (x0, y0, a, b,
+ * theta), negative inside, and its foot; y is x in the ellipse's frame
+ * (centred, rotated by -theta) and ft the foot there (conic_distance.c). */
+double p2__ellipse_foot(double foot[2], double y[2], double ft[2], const double p[5],
+                        const double x[2]);
+
 #endif

@@ -28,7 +28,7 @@ SENTINEL = 0xA5
 OUT_BYTES = 4096
 NPTS = 8
 # pointers that may be NULL by the documentation
-OPTIONAL = {"info", "w", "ideal", "per_point", "src_hat", "opt", "work"}
+OPTIONAL = {"info", "w", "ideal", "per_point", "src_hat", "opt", "work", "rms", "foot"}
 # the first value of each enum argument is the one used
 INTS = {"eps": [1, -1], "cls": [4, 0], "kind": [1, 2, 3], "orientation": [0, 1, -1],
         "metric": [4, 1, 0, 2, 3], "cost": [3, 1, 2, 0]}
@@ -40,6 +40,8 @@ OVERRIDES = {
     ("p2_affine_decompose", "h"): [2.0, 0.5, 3.0, -0.4, 1.5, -1.0, 0.0, 0.0, 1.0],
     ("p2_elation_params", "h"): [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.3, -0.2, 1.5],
     ("p2_conic_from_axes", "params"): [0.5, -1.0, 2.0, 1.0, 0.3],
+    ("p2_ellipse_distances", "params"): [0.5, -1.0, 2.0, 1.0, 0.3],
+    ("p2_conic_distance", "c"): [1.0, 0.0, 0.0, 0.0, 4.0, 0.0, 0.0, 0.0, -1.0],
 }
 
 

@@ -207,7 +207,7 @@ static void test_fit_errors(void)
     T_STATUS(p2_conic_fit(&c, 10, same, TOL), P2_EDEGENERATE);
     T_STATUS(p2_conic_fit_ellipse(NULL, 6, ok, TOL), P2_EINVAL);
     T_STATUS(p2_conic_fit_ellipse(&c, 6, NULL, TOL), P2_EINVAL);
-    T_STATUS(p2_conic_fit_ellipse(&c, 5, ok, TOL), P2_EINVAL);
+    T_STATUS(p2_conic_fit_ellipse(&c, 4, ok, TOL), P2_EINVAL); /* 5 is the ellipse through them */
     T_STATUS(p2_conic_fit_ellipse(&c, 6, ok, NAN), P2_EINVAL);
     T_STATUS(p2_conic_fit_ellipse(&c, 10, line, TOL), P2_EDEGENERATE);
     T_STATUS(p2_conic_fit_ellipse(&c, 10, same, TOL), P2_EDEGENERATE);

@@ -12,7 +12,7 @@ from typing import Any, Optional, Tuple
 
 import numpy as np
 
-from ._core import (DEFAULT_TOL, array, check, ffi, lib, mat3_in,
+from ._core import (DEFAULT_TOL, InvalidArgument, array, check, ffi, lib, mat3_in,
                     mat3_out, points, ptr, vec3_in, vec3_out)
 
 __all__ = ["ProjectiveClass", "AffineClass", "Conic",
@@ -24,7 +24,8 @@ __all__ = ["ProjectiveClass", "AffineClass", "Conic",
            "conic_vertex", "conic_classify", "conic_center", "conic_axes",
            "conic_from_axes", "conic_intersect_line", "conic_is_tangent_line",
            "conic_tangents_from_point", "conic_intersect", "INTERSECT_TOL",
-           "conic_parabola"]
+           "conic_parabola", "ellipse_fit", "ellipse_fit_geometric", "circle_fit",
+           "circle_fit_geometric", "ellipse_distances", "conic_distance"]
 
 #: The default tolerance of :func:`conic_intersect`: the degenerate members
 #: of the pencil come from the roots of a cubic, and a double root (a
@@ -198,7 +199,8 @@ def conic_fit(xy: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
 
 
 def conic_fit_ellipse(xy: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
-    """The direct ellipse-specific fit through n ≥ 6 points (n, 2)
+    """The direct ellipse-specific fit through n ≥ 6 points (n, 2); for n = 5
+    the ellipse through them
     (p2_conic_fit_ellipse)."""
     a = points(xy, 2, "xy")
     out, po = mat3_out()
@@ -346,6 +348,77 @@ def conic_parabola(vertex: Any, axis: Any, focal: float) -> np.ndarray:
     return out
 
 
+def ellipse_fit(xy: Any, tol: float = DEFAULT_TOL, method: str = "direct"):
+    """(x0, y0, a, b, theta) of the ellipse fitted to (n, 2) points, n >= 5,
+    computed in the data's conditioned frame (p2_ellipse_fit): ``method``
+    "direct" (the direct fit; for n = 5 the ellipse through them) or
+    "geometric" (refined on the orthogonal distances,
+    p2_ellipse_fit_geometric; then (params, rms) is returned)."""
+    a = points(xy, 2, "xy")
+    out = np.empty(5)
+    if method == "direct":
+        check(lib.p2_ellipse_fit(ptr("double *", out), a.shape[0], ptr("double *", a), tol))
+        return out
+    if method != "geometric":
+        raise InvalidArgument(f"method must be 'direct' or 'geometric', not {method!r}")
+    rms = ffi.new("double *")
+    check(lib.p2_ellipse_fit_geometric(ptr("double *", out), rms, a.shape[0],
+                                       ptr("double *", a), tol))
+    return out, rms[0]
+
+
+def ellipse_fit_geometric(xy: Any, tol: float = DEFAULT_TOL) -> Tuple[np.ndarray, float]:
+    """The geometric ellipse fit and its rms distance
+    (p2_ellipse_fit_geometric)."""
+    return ellipse_fit(xy, tol, method="geometric")
+
+
+def circle_fit(xy: Any, tol: float = DEFAULT_TOL, method: str = "kasa"):
+    """(x0, y0, r) of the circle fitted to (n, 2) points, n >= 3: ``method``
+    "kasa" (algebraic, p2_circle_fit) or "geometric" (least squares on the
+    distances, p2_circle_fit_geometric; then (circle, rms) is returned)."""
+    a = points(xy, 2, "xy")
+    out = np.empty(3)
+    if method == "kasa":
+        check(lib.p2_circle_fit(ptr("double *", out), a.shape[0], ptr("double *", a), tol))
+        return out
+    if method != "geometric":
+        raise InvalidArgument(f"method must be 'kasa' or 'geometric', not {method!r}")
+    rms = ffi.new("double *")
+    check(lib.p2_circle_fit_geometric(ptr("double *", out), rms, a.shape[0],
+                                      ptr("double *", a), tol))
+    return out, rms[0]
+
+
+def circle_fit_geometric(xy: Any, tol: float = DEFAULT_TOL) -> Tuple[np.ndarray, float]:
+    """The geometric circle fit and its rms distance (p2_circle_fit_geometric)."""
+    return circle_fit(xy, tol, method="geometric")
+
+
+def ellipse_distances(params: Any, xy: Any) -> Tuple[np.ndarray, np.ndarray]:
+    """Signed orthogonal distances (n,) of (n, 2) points to the ellipse
+    (x0, y0, a, b, theta), negative inside, and the closest points (n, 2)
+    (p2_ellipse_distances)."""
+    p = array(params, (5,), "params")
+    a = points(xy, 2, "xy")
+    n = a.shape[0]
+    d, foot = np.empty(n), np.empty((n, 2))
+    check(lib.p2_ellipse_distances(ptr("double *", d), ptr("double *", foot), n,
+                                   ptr("double *", a), ptr("double *", p)))
+    return d, foot
+
+
+def conic_distance(c: Any, xy: Any, tol: float = DEFAULT_TOL) -> Tuple[float, np.ndarray]:
+    """The signed orthogonal distance of a point to an ellipse or circle
+    given by its matrix, and the closest point (p2_conic_distance)."""
+    c_, pc = mat3_in(c, "C")
+    x = _vec2(xy, "xy")
+    d = ffi.new("double *")
+    foot = np.empty(2)
+    check(lib.p2_conic_distance(d, ptr("double *", foot), pc, ptr("double *", x), tol))
+    return d[0], foot
+
+
 # ---- the class -------------------------------------------------------------
 
 class Conic:
@@ -405,6 +478,22 @@ class Conic:
     @classmethod
     def parabola(cls, vertex: Any, axis: Any, focal: float) -> "Conic":
         return cls(conic_parabola(vertex, axis, focal))
+
+    @classmethod
+    def ellipse(cls, params: Any) -> "Conic":
+        """The ellipse (x0, y0, a, b, theta), as from ellipse_fit."""
+        p = array(params, (5,), "params")
+        kind = AffineClass.CIRCLE if p[2] == p[3] else AffineClass.ELLIPSE
+        return cls(conic_from_axes(kind, p))
+
+    @classmethod
+    def circle(cls, circle: Any) -> "Conic":
+        """The circle (x0, y0, r), as from circle_fit."""
+        c = array(circle, (3,), "circle")
+        return cls(conic_from_axes(AffineClass.CIRCLE, [c[0], c[1], c[2], c[2], 0.0]))
+
+    def distance(self, xy: Any, tol: float = DEFAULT_TOL) -> Tuple[float, np.ndarray]:
+        return conic_distance(self._m, xy, tol)
 
     # views
     @property

@@ -193,7 +193,7 @@ def test_fits(rng):
     with pytest.raises(p2.Degenerate):
         p2.conic_fit_ellipse(line)
     with pytest.raises(p2.InvalidArgument):
-        p2.conic_fit_ellipse(line[:5])
+        p2.conic_fit_ellipse(line[:4])
 
 
 def test_dual_constructions():

@@ -63,3 +63,64 @@ def test_parabola():
         p2.conic_parabola([np.nan, 0], [0, 1], 1.0)
     with pytest.raises(p2.OutOfRange):
         p2.conic_parabola([1e300, 1e300], [0, 1], 1.0)
+
+
+def _ellipse_points(p, n, t0=0.0, span=2 * np.pi):
+    t = t0 + span * np.arange(n) / n
+    u, v = p[2] * np.cos(t), p[3] * np.sin(t)
+    c, s = np.cos(p[4]), np.sin(p[4])
+    return np.stack([p[0] + c * u - s * v, p[1] + s * u + c * v], axis=1)
+
+
+def test_fits_far_shifted():
+    p = np.array([1e6, 2e6, 0.5, 0.1, 0.3])
+    xy = _ellipse_points(p, 24, 0.1)
+    for q in (p2.ellipse_fit(xy), p2.ellipse_fit(xy, method="geometric")[0],
+              p2.ellipse_fit(xy[::5])):
+        np.testing.assert_allclose(q[:2], p[:2], rtol=0, atol=1e-7 * p[3])
+        np.testing.assert_allclose(q[2:4], p[2:4], rtol=1e-7)
+    c = Conic.ellipse(p2.ellipse_fit(xy[:8] - p[:2]))
+    assert c.classify() == (P.REAL, A.ELLIPSE)
+    with pytest.raises(p2.InvalidArgument):
+        p2.ellipse_fit(xy, method="ams?")
+
+
+def test_circle_fits(rng):
+    c0 = np.array([3e5, -1e5, 2.0])
+    t = rng.uniform(0, 1.5, 40)
+    xy = c0[:2] + c0[2] * np.stack([np.cos(t), np.sin(t)], 1) + 1e-3 * rng.normal(size=(40, 2))
+    k = p2.circle_fit(xy)
+    g, rms = p2.circle_fit_geometric(xy)
+    d = np.hypot(*(xy - k[:2]).T) - k[2]
+    assert rms <= np.sqrt(np.mean(d ** 2)) * (1 + 1e-12)
+    np.testing.assert_allclose(g, c0, atol=0.05)
+    exact = p2.circle_fit([[1, 0], [0, 1], [-1, 0]])
+    np.testing.assert_allclose(exact, [0, 0, 1], atol=1e-15)
+    with pytest.raises(p2.Degenerate):
+        p2.circle_fit([[0, 0], [1, 1], [2, 2]])
+    with pytest.raises(p2.InvalidArgument):
+        p2.circle_fit(xy, method="x")
+    assert Conic.circle(g).classify()[1] == A.CIRCLE
+
+
+def test_distances_and_class_method():
+    p = np.array([0, 0, 2, 1, 0])
+    d, foot = p2.ellipse_distances(p, [[0, 3], [0, 0], [5, 0]])
+    np.testing.assert_allclose(d, [2, -1, 3], atol=1e-15)
+    np.testing.assert_allclose(foot, [[0, 1], [0, 1], [2, 0]], atol=1e-15)
+    e = Conic.ellipse(p)
+    dd, ff = e.distance([0, 3])
+    assert abs(dd - 2) < 1e-14
+    with pytest.raises(p2.Degenerate):
+        Conic(np.diag([1.0, -1.0, -1.0])).distance([0, 3])
+
+
+def test_plain_functions():
+    p = np.array([3.0, -1.0, 2.0, 1.0, 0.2])
+    xy = _ellipse_points(p, 12)
+    q, rms = p2.ellipse_fit_geometric(xy)
+    np.testing.assert_allclose(q, p, atol=1e-9)
+    assert rms < 1e-9
+    d, foot = p2.conic_distance(p2.conic_from_axes(A.ELLIPSE, p), xy[0] + [0.0, 0.0])
+    assert abs(d) < 1e-12
+    np.testing.assert_allclose(foot, xy[0], atol=1e-12)
