@@ -1,24 +1,18 @@
 /*
  * condition.h — Hartley conditioning (normalize.c), layer 3: the ONE
- * similarity object of the library, its constructors and its uses.
- * Private: nothing here is part of the ABI.
+ * similarity object of the library.  Private.
  *
- * A p2__sim2 {cx, cy, s} is the similarity T: x -> s (x - c) of the plane,
- *     T = [s 0 -s cx; 0 s -s cy; 0 0 1],
- * that moves a point set's (weighted) centroid c to the origin and its
- * mean distance from it to sqrt(2) (to 1 on the line P^1, where cy = 0).
- * Every linear estimator, fit and refinement frame works on the
- * conditioned coordinates T x, so that the entries of its design matrix
- * are of one magnitude whatever the units of the data.
+ * p2__sim2 {cx, cy, s} is T: x -> s (x - c), T = [s 0 -s cx; 0 s -s cy;
+ * 0 0 1], moving a point set's weighted centroid c to the origin and its
+ * mean distance from it to sqrt(2) (1 on the line P^1, where cy = 0).
+ * Every linear estimator, fit and refinement frame works in T x.
  *
- * The one degeneracy rule of every constructor: P2_EDEGENERATE when no
- * point has a positive weight, when the points of positive weight all
- * equal the first of them exactly, or when their mean distance d to the
- * centroid is zero to rounding of their position (d <= P2_ROUND_SUM
- * max(|cx|, |cy|)), or when s would not be finite.  The distances are
- * computed in one pass; where their squares overflow or underflow (spreads
- * beyond about 1e154 or below 1e-154) one overflow-safe slow path measures
- * them again in units of the largest offset.
+ * The one degeneracy rule of every constructor (P2_EDEGENERATE, t then
+ * untouched): no point of positive weight; all of them equal to the first
+ * exactly; their mean distance d to the centroid zero to rounding of their
+ * position, d <= P2_ROUND_SUM max(|cx|, |cy|); or s not finite.  Where the
+ * squared distances overflow or underflow (spreads beyond about 1e154 or
+ * below 1e-154) one slow path measures them in units of the largest offset.
  */
 #ifndef P2_CONDITION_H
 #define P2_CONDITION_H
@@ -33,12 +27,10 @@ typedef struct p2__sim2 {
 } p2__sim2;
 
 /*
- * A selection of the correspondences of arrays of n: m positions, the
- * position k standing for the index p2__sel_at(sel, k) = idx[k] (idx NULL:
- * k, and m = n), of weight p2__sel_w(sel, i) = w[i] (w NULL: 1).  w is
- * indexed by the array index, not by the position, so that a weight array
- * of n entries of 0 and 1 is a mask over the arrays.  A weight of 0 leaves
- * its correspondence out.  Nothing is copied.
+ * A selection over arrays of n items, nothing copied: m positions, position
+ * k the index p2__sel_at(sel, k) = idx[k] (idx NULL: k, m = n), of weight
+ * p2__sel_w(sel, i) = w[i] (w NULL: 1) indexed by the array index, so that
+ * n weights of 0 and 1 are a mask.  Weight 0 leaves the item out.
  */
 typedef struct p2__sel {
     size_t m;           /* positions */
@@ -60,10 +52,8 @@ static inline double p2__sel_w(const p2__sel *sel, size_t i)
  * (w NULL: P2_OK). */
 int p2__check_weights(size_t n, const double *w);
 
-/* The constructors.  Each returns P2_OK or P2_EDEGENERATE (the rule
- * above) and writes t only on success. */
-
-/* n points (x, y interleaved), weights w (NULL: all 1) */
+/* The constructors, P2_OK or P2_EDEGENERATE by the rule above.
+ * n points (x, y interleaved), weights w (NULL: all 1): */
 int p2__sim2_points(p2__sim2 *t, size_t n, const double *xy, const double *w);
 
 /* the selected points xy[2 i], xy[2 i + 1] of a selection */
@@ -73,19 +63,12 @@ int p2__sim2_select(p2__sim2 *t, const p2__sel *sel, const double *xy);
  * distance brought to 1 */
 int p2__sim2_line(p2__sim2 *t, size_t n, const double *x, const double *w);
 
-/*
- * n homogeneous points (x, y, w) (3 doubles each): the finite ones, those
- * that are not ideal at tol (p2__ideal_point), as the points (x/w, y/w).
- * Ideal points stay ideal under the affine T.
- */
+/* n homogeneous points (x, y, w): those not ideal at tol (p2__ideal_point)
+ * as (x/w, y/w); ideal points stay ideal under the affine T */
 int p2__sim2_homogeneous(p2__sim2 *t, size_t n, const double *x, double tol);
 
-/*
- * np points (x, y) and nl homogeneous lines (a, b, c) together: each line
- * stands for the foot of the perpendicular from the origin, its point
- * nearest the origin (a line through the origin, or the line at infinity,
- * for none).
- */
+/* np points (x, y) and nl lines (a, b, c) together, a line standing for
+ * its point nearest the origin (the line at infinity for none) */
 int p2__sim2_points_lines(p2__sim2 *t, size_t np, const double *xy, size_t nl,
                           const double *l);
 
@@ -104,11 +87,10 @@ static inline void p2__sim2_matrix(p2_mat3 *m, const p2__sim2 *t)
 }
 
 /*
- * out ~ Td^-1 hc Ts, up to a positive factor: the map hc between
- * conditioned frames taken back to the frames of the data (and, with the
- * inverses p2__sim2_inverse, from the data to the conditioned frames).  As
- * h is homogeneous, Ts is used as Ts / s = [1 0 -cx; 0 1 -cy; 0 0 1/s]
- * and Td^-1 as ds Td^-1 = [1 0 ds dcx; 0 1 ds dcy; 0 0 ds].  out may be hc.
+ * out ~ Td^-1 hc Ts (9 doubles, up to a positive factor; out may be hc):
+ * a map of the conditioned frames back in the data's (with the inverses,
+ * the other way).  As h is homogeneous, Ts is used as Ts / s =
+ * [1 0 -cx; 0 1 -cy; 0 0 1/s] and Td^-1 as ds Td^-1 = [1 0 ds dcx; ...].
  */
 void p2__sim2_unmap(double *out, const double *hc, const p2__sim2 *ts,
                     const p2__sim2 *td);

@@ -91,9 +91,18 @@ P2_API int p2_conic_tangents_from_point(int *count, p2_vec3 l[2], const p2_mat3 
 
 /* ---- two conics --------------------------------------------------- */
 
-/* roots closer than these (relative) are taken as one multiple root */
-#define DOUBLE_ROOT 1e-6
-#define TRIPLE_ROOT 1e-4
+/*
+ * The merge bounds of the pencil's cubic.  They are not tolerances of the
+ * caller's (tol decides rank, tangency and vertex tests) but rounding
+ * bounds: the cubic's coefficients are known to a few eps, and a root of
+ * multiplicity k then to about eps^(1/k) only, sqrt(eps) = 1.5e-8 for a
+ * double root and cbrt(eps) = 6.1e-6 for a triple one.  Roots closer than
+ * these bounds, each a safe margin above that perturbation and far below
+ * the separation of distinct roots at tol = 1e-9, are one multiple root
+ * (relative to 1 + |t|); the man page states them.
+ */
+#define DOUBLE_ROOT 1e-6   /* about 67 sqrt(eps) */
+#define TRIPLE_ROOT 1e-4   /* about 16 cbrt(eps) */
 
 /* Real roots of t^3 + b t^2 + c t + d, each polished by Newton steps;
  * returns how many (1 or 3). */
@@ -298,8 +307,9 @@ static int member_points(hits *h, const double w[3], double v[3][3],
 }
 
 /* roots of the pencil's cubic closer than this (sine of the angle between
- * the (mu, lambda) directions) count as a multiple root: a double root is
- * perturbed by about sqrt(eps) ~ 1e-8, far below it */
+ * the (mu, lambda) directions) count as a multiple root when the member to
+ * split is chosen: a double root is perturbed by about sqrt(eps) ~ 1.5e-8,
+ * far below it (about 670 sqrt(eps)); a rounding bound, as DOUBLE_ROOT */
 #define SIMPLE_ROOT 1e-5
 
 /* Newton steps on x^T a x = x^T b x = 0 for a simple intersection point,

@@ -47,7 +47,7 @@ static int affine_rows(p2__qr *q, const p2__dlt *d, size_t lo, size_t hi)
     return P2_OK;
 }
 
-static const p2__dlt_model affine_model = {2, 0, 5, 5, NULL, affine_rows, NULL};
+static const p2__dlt_model affine_model = {2, 0, 5, NULL, affine_rows, NULL};
 
 P2_API int p2_affine_fit(p2_mat3 *h, size_t n, const double *src, const double *dst,
                          const double *w, double tol)

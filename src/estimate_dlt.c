@@ -191,7 +191,7 @@ static void point_reduce(p2__qr *q)
     p2__qr_flush(q);
 }
 
-const p2__dlt_model p2__dlt_points = {2, 0, 9, 9, NULL, point_rows, point_reduce};
+const p2__dlt_model p2__dlt_points = {2, 0, 9, NULL, point_rows, point_reduce};
 
 P2_API int p2_homography_dlt(p2_mat3 *h, p2_dlt_info *info, size_t n,
                              const double *src, const double *dst, const double *w, double tol)

@@ -11,7 +11,6 @@
  */
 #include "internal.h"
 #include "estimate_dlt.h"
-#include "scale.h"
 
 /* l^ = T^-T l for T = [s 0 -s cx; 0 s -s cy; 0 0 1], scaled to unit norm:
  * T^-T = [1/s 0 0; 0 1/s 0; cx cy 1], and s T^-T l = (a, b, s (a cx + b cy + c)). */
@@ -89,7 +88,7 @@ static int mixed_condition(p2__sim2 *t, const p2__dlt *d, int side)
                                  side ? d->dst2 : d->src2);
 }
 
-const p2__dlt_model p2__dlt_mixed = {2, 3, 9, 9, mixed_condition, mixed_rows, NULL};
+const p2__dlt_model p2__dlt_mixed = {2, 3, 9, mixed_condition, mixed_rows, NULL};
 
 P2_API int p2_homography_mixed(p2_mat3 *h, p2_dlt_info *info,
                                size_t np, const double *src_xy, const double *dst_xy,

@@ -31,7 +31,7 @@ static int p1_condition(p2__sim2 *t, const p2__dlt *d, int side)
     return p2__sim2_line(t, d->n, side ? d->dst : d->src, d->sel.w);
 }
 
-static const p2__dlt_model p1_model = {1, 0, 4, 4, p1_condition, p1_rows, NULL};
+static const p2__dlt_model p1_model = {1, 0, 4, p1_condition, p1_rows, NULL};
 
 P2_API int p2_p1_homography_dlt(p2_mat2 *h, p2_dlt_info *info, size_t n,
                                 const double *src, const double *dst, const double *w,

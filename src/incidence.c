@@ -20,7 +20,6 @@
 #include <string.h>
 
 #include "internal.h"
-#include "scale.h"
 
 static int is_zero(const double a[3])
 {

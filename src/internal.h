@@ -6,9 +6,8 @@
  * headers of its own layer or of the layers below it; no circles.
  *
  *   1. kernel        compiler.h (attribute and clone macros), kernel3.h
- *                    (3-vectors and 3x3 arrays, the finite and ideal
- *                    tests, rounding bounds, pre-scale), scale.h (exact
- *                    powers of two), this header (argument checks)
+ *                    (3x3 helpers, finite and ideal tests, rounding bounds,
+ *                    exact powers of two), this header (argument checks)
  *   2. linear algebra svd.h / svd.c (the one door to LAPACKE), qr.h / qr.c
  *                    (streaming Householder QR)
  *   3. conditioning  condition.h / normalize.c: the one similarity object

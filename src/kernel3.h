@@ -1,16 +1,10 @@
 /*
- * kernel3.h — the bottom layer of the library (private): the ONE copy of
- * each small idea the other files share.  3-vectors and 3x3 matrices are
- * plain arrays of doubles here (3 and 9, row-major): a p2_mat3 m is
- * passed as &m.m[0][0].  Nothing here calls anything above it.
- *
- *   - the finite test (p2__all_finite) and the ideal test (p2__ideal),
- *     each with one documented rule;
- *   - the named rounding bounds (P2_ROUND_*) and pi (P2_PI);
- *   - the largest |entry| (p2__maxabs, p2__argmax_abs, p2__max_abs9), the
- *     subnormal pre-scale (p2__prescale), the rescalings (p2__rescale,
- *     p2__unit3, p2__normalize_n; exact powers of two are in scale.h);
- *   - dot, cross, norm, product, transpose, adjugate, determinant.
+ * kernel3.h — the bottom layer (private): the ONE copy of each small idea
+ * the other files share.  3x3 matrices are 9 row-major doubles here (pass
+ * &m.m[0][0]).  The finite test and the ideal test, each with one rule;
+ * named rounding bounds; largest entry, subnormal pre-scale, rescalings
+ * (exact powers of two at the end); dot, cross, norm, product, transpose,
+ * adjugate, determinant.  Nothing here calls anything above it.
  */
 #ifndef P2_KERNEL3_H
 #define P2_KERNEL3_H
@@ -18,6 +12,7 @@
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 #include <string.h>
 
 #include "p2geom.h"
@@ -26,27 +21,22 @@
 #define P2_PI 3.14159265358979323846
 
 /*
- * Named rounding bounds, as multiples of eps = DBL_EPSILON.
- *
- * P2_ROUND_SUM: the relative error of a short sum of products (a dot
- *   product of 3 terms, an entry of H x) or of a mean: a quantity no larger
- *   than 8 eps times the sum of the magnitudes of its terms is zero to
- *   rounding (its sign and size mean nothing).  The conditioning's
- *   coincidence test and the ideal test of a mapped point use it.
- * P2_ROUND_DET3: the same for the determinant of a 3x3 matrix of unit
- *   Frobenius norm (six triple products): 16 eps.
- * P2_ROUND_PIVOT: a Cholesky pivot of a small dense system (m <= 9) that
- *   is at most 64 eps times the largest diagonal entry is zero.
+ * Rounding bounds.  P2_ROUND_SUM: a short sum of products (an entry of
+ * H x, a mean) no larger than 8 eps times the sum of the magnitudes of its
+ * terms is zero to rounding.  P2_ROUND_DET3: the same for the determinant
+ * of a 3x3 matrix of unit Frobenius norm.  P2_ROUND_PIVOT: a Cholesky pivot
+ * of a small system (m <= 9) at most 64 eps times the largest diagonal
+ * entry is zero.
  */
 #define P2_ROUND_SUM   (8.0 * DBL_EPSILON)
 #define P2_ROUND_DET3  (16.0 * DBL_EPSILON)
 #define P2_ROUND_PIVOT (64.0 * DBL_EPSILON)
 
 /*
- * The finite test: 1 when the n doubles are all finite (no NaN, no
- * infinity).  x - x is 0 for a finite x and NaN otherwise, and a sum with
- * a NaN is NaN: eight independent partial sums, no branch per element, so
- * that the check of a long array vectorises.
+ * The finite test: 1 when the n doubles are all finite.  x 0 is 0 for a
+ * finite x and NaN for NaN and infinities, and a sum with a NaN is NaN:
+ * eight partial sums, no branch per element, so that it vectorises (the
+ * vector kernels of map_batch.c are this rule too).
  */
 static inline int p2__all_finite(const double *a, size_t n)
 {
@@ -54,23 +44,19 @@ static inline int p2__all_finite(const double *a, size_t n)
     size_t i = 0;
     for (; i + 8 <= n; i += 8)
         for (int l = 0; l < 8; l++)
-            s[l] += a[i + l] - a[i + l];
+            s[l] += a[i + l] * 0.0;
     for (; i < n; i++)
-        s[0] += a[i] - a[i];
+        s[0] += a[i] * 0.0;
     return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7])) == 0.0;
 }
 
 /*
- * The ideal test: a homogeneous point whose last coordinate w is at most
- * tol times the magnitude `scale` of the rest is a point at infinity,
- *     ideal  <=>  |w| <= tol scale     (and when w is NaN).
- * Two uses, one rule:
- *   - a given point (x, y, w) with the caller's tol: scale = max(|x|, |y|)
- *     (p2_point_is_ideal, the maps, the invariants);
- *   - a computed c = h31 x + h32 y + h33 of a mapped finite point, zero to
- *     rounding: scale = |h31 x| + |h32 y| + |h33|, tol = P2_ROUND_SUM
- *     (p2__ideal_mapped: the residuals and the refinement's costs).
- * Invariant under (x, y, w) -> k (x, y, w) and H -> k H.
+ * The ideal test: a point whose last coordinate w is at most tol times the
+ * magnitude `scale` of the rest is at infinity: ideal <=> !(|w| > tol scale).
+ * A given point (x, y, w): scale = max(|x|, |y|) and the caller's tol
+ * (p2__ideal_point); a computed c = h31 x + h32 y + h33: scale = |h31 x| +
+ * |h32 y| + |h33| and tol = P2_ROUND_SUM (p2__ideal_mapped).  Invariant
+ * under x -> k x and H -> k H.
  */
 static inline int p2__ideal(double w, double scale, double tol)
 {
@@ -118,11 +104,8 @@ static inline double p2__max_abs9(const p2_mat3 *a)
     return p2__maxabs(&a->m[0][0], 9);
 }
 
-/*
- * The subnormal pre-scale: a vector whose largest |entry| big is subnormal
- * is first multiplied by this factor 2^600 (exact), or 1 / big overflows
- * and its norm keeps only the few bits of a subnormal.  1 otherwise.
- */
+/* The subnormal pre-scale: 2^600 (exact) for a subnormal largest |entry|
+ * big, whose 1 / big overflows and whose norm keeps few bits; else 1. */
 static inline double p2__prescale(double big)
 {
     return big < DBL_MIN ? 0x1p600 : 1.0;
@@ -136,12 +119,9 @@ static inline double p2__dot3(const double a[3], const double b[3])
 /* a x b (out may be a or b) */
 static inline void p2__cross3(double out[3], const double a[3], const double b[3])
 {
-    double c0 = a[1] * b[2] - a[2] * b[1];
-    double c1 = a[2] * b[0] - a[0] * b[2];
-    double c2 = a[0] * b[1] - a[1] * b[0];
-    out[0] = c0;
-    out[1] = c1;
-    out[2] = c2;
+    double c[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                   a[0] * b[1] - a[1] * b[0]};
+    memcpy(out, c, sizeof c);
 }
 
 /* Euclidean norm of n doubles, safe from overflow and underflow. */
@@ -178,12 +158,9 @@ static inline double p2__unit3(double out[3], const double in[3])
     return big * n;
 }
 
-/*
- * The canonical representative of a homogeneous vector of n <= 9 doubles:
- * unit norm, and its entry of largest magnitude (the first on ties)
- * positive (the rule of p2_mat3_normalize).  out may be a.  Returns 0 for
- * the zero vector (out untouched), 1 otherwise.
- */
+/* The canonical representative of n <= 9 homogeneous doubles: unit norm,
+ * the entry of largest magnitude (the first on ties) positive.  out may be
+ * a.  0 for the zero vector (out untouched), else 1. */
 static inline int p2__normalize_n(double *out, const double *a, int n)
 {
     int big = p2__argmax_abs(a, n);
@@ -199,11 +176,8 @@ static inline int p2__normalize_n(double *out, const double *a, int n)
     return 1;
 }
 
-/*
- * b = a / (its largest |entry|): every test below is scale-invariant, and
- * working on b keeps squares and determinants clear of overflow.  Returns
- * that largest |entry|, 0 for the zero matrix (b is then not written).
- */
+/* b = a / (its largest |entry|), clear of overflow in squares and
+ * determinants; returns that entry, 0 for a zero a (b not written). */
 static inline double p2__rescale(p2_mat3 *b, const p2_mat3 *a)
 {
     double m = p2__max_abs9(a);
@@ -273,8 +247,7 @@ static inline double p2__det3(const p2_mat3 *a)
          + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
 }
 
-/* |a|_F of a rescaled matrix (entries in [-1, 1], one of them +-1): no
- * overflow, and no underflow that matters */
+/* |a|_F of a rescaled matrix (entries in [-1, 1]) */
 static inline double p2__frob3(const p2_mat3 *a)
 {
     const double *p = &a->m[0][0];
@@ -284,11 +257,8 @@ static inline double p2__frob3(const p2_mat3 *a)
     return sqrt(s);
 }
 
-/*
- * The scale-invariant singularity test of p2_mat3_inverse(3):
- * r = 3^(3/2) |det a| / |a|_F^3 lies in [0, 1] and behaves like 1/cond(a).
- * a must already be rescaled.
- */
+/* The singularity test of p2_mat3_inverse(3) on a rescaled a:
+ * r = 3^(3/2) |det a| / |a|_F^3 in [0, 1] behaves like 1/cond(a). */
 static inline int p2__singular3_det(const p2_mat3 *a, double tol, double det)
 {
     double n = p2__frob3(a);
@@ -317,6 +287,83 @@ static inline void p2__mirror_upper(double *a, int n)
     for (int k = 0; k < n; k++)
         for (int l = 0; l < k; l++)
             a[n * k + l] = a[n * l + k];
+}
+
+/*
+ * Exact rescaling by powers of two.  Homogeneous quantities may come at
+ * any scale; the geometry routines compute on copies scaled by a power of
+ * two (only the exponent changes), so that products neither overflow nor
+ * underflow, and scale the result back: bit for bit the product of the
+ * unscaled inputs when representable, a positive power-of-two multiple of
+ * it otherwise.
+ */
+/* 2^k for -1022 <= k <= 1023, built from its bits */
+static inline double p2__pow2(int k)
+{
+    uint64_t bits = (uint64_t)(k + 1023) << 52;
+    double r;
+    memcpy(&r, &bits, sizeof r);
+    return r;
+}
+
+/* 2^k a, exact unless the result overflows or is subnormal (ldexp's rule) */
+static inline double p2__ldexp(double a, int k)
+{
+    if (k >= -1022 && k <= 1023)
+        return a * p2__pow2(k);
+    return ldexp(a, k);
+}
+
+/* The e with max |a_i| 2^-e in [0.5, 1) (frexp's); 0 for a zero vector. */
+static inline int p2__exponent(const double *a, size_t n)
+{
+    double m = p2__maxabs(a, n);
+    if (m >= DBL_MIN) { /* normal: read the exponent field */
+        uint64_t bits;
+        memcpy(&bits, &m, sizeof bits);
+        return (int)((bits >> 52) & 0x7ff) - 1022;
+    }
+    int e = 0;
+    if (m > 0.0)
+        (void)frexp(m, &e);
+    return e;
+}
+
+/* out = 2^-e a (out may be a) */
+static inline void p2__scale_down(double *out, const double *a, size_t n, int e)
+{
+    for (size_t i = 0; i < n; i++)
+        out[i] = p2__ldexp(a[i], -e);
+}
+
+/*
+ * out = 2^e y, with e clamped so that the largest entry of the result
+ * stays a normal finite number (out may be y).
+ */
+static inline void p2__scale_up(double *out, const double *y, size_t n, int e)
+{
+    int ey = p2__exponent(y, n);
+    if (ey + e > DBL_MAX_EXP)
+        e = DBL_MAX_EXP - ey;
+    if (ey + e < DBL_MIN_EXP)
+        e = DBL_MIN_EXP - ey;
+    for (size_t i = 0; i < n; i++)
+        out[i] = p2__ldexp(y[i], e);
+}
+
+/*
+ * The Euclidean norm of a vector already scaled by p2__exponent (entries at
+ * most 1 in magnitude, so the sum of squares cannot overflow): a plain
+ * square root, unless the sum is so small that squares may have underflowed.
+ */
+static inline double p2__norm_scaled(const double *a, size_t n)
+{
+    double s = 0.0;
+    for (size_t i = 0; i < n; i++)
+        s += a[i] * a[i];
+    if (s < 0x1p-900)
+        return p2__norm(a, n);
+    return sqrt(s);
 }
 
 #endif /* P2_KERNEL3_H */

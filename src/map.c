@@ -12,7 +12,6 @@
 #include <string.h>
 
 #include "internal.h"
-#include "scale.h"
 
 #define E(a, i, j) ((a)->m[i][j])
 

@@ -22,7 +22,6 @@
 #include <string.h>
 
 #include "internal.h"
-#include "scale.h"
 
 /* Bit-for-bit results need a x + b y + c rounded after each operation:
  * GCC does not contract in ISO C mode, clang must be told. */

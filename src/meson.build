@@ -4,6 +4,7 @@ p2geom_sources = files(
   'conic_degenerate.c',
   'conic_eigen.c',
   'conic_fit.c',
+  'conic_form.c',
   'conic_intersect.c',
   'decompose.c',
   'estimate_4pt.c',

@@ -6,7 +6,6 @@
  */
 #include "internal.h"
 #include "condition.h"
-#include "scale.h"
 
 int p2__check_weights(size_t n, const double *w)
 {

@@ -7,7 +7,16 @@
 
 #include "refine_lm.h"
 
-void p2__tangent_at(struct p2__tangent *t, const double h[9])
+/* Householder reflection Q = I - 2 w w^T / |w|^2 with Q h = -+e_k, h unit:
+ * the columns j != k of Q are an orthonormal basis of the tangent space
+ * h^T dh = 0 of the unit sphere |h| = 1 at h. */
+struct tangent {
+    double w[9];
+    double beta; /* 2 / |w|^2 */
+    int k;
+};
+
+static void tangent_at(struct tangent *t, const double h[9])
 {
     int k = p2__argmax_abs(h, 9);
     /* w = h + sign(h_k) e_k avoids cancellation; |w|^2 = 2 (1 + |h_k|) */
@@ -21,7 +30,7 @@ void p2__tangent_at(struct p2__tangent *t, const double h[9])
 }
 
 /* y = Q x */
-static void reflect(double y[9], const struct p2__tangent *t, const double x[9])
+static void reflect(double y[9], const struct tangent *t, const double x[9])
 {
     double d = 0;
     for (int i = 0; i < 9; i++)
@@ -31,8 +40,9 @@ static void reflect(double y[9], const struct p2__tangent *t, const double x[9])
         y[i] = x[i] - d * t->w[i];
 }
 
-void p2__tangent_project(double a8[64], double g8[8], const struct p2__tangent *t,
-                         const double a9[81], const double g9[9])
+/* a8 = U^T a9 U and g8 = U^T g9 (U: the columns j != k of Q) */
+static void tangent_project(double a8[64], double g8[8], const struct tangent *t,
+                            const double a9[81], const double g9[9])
 {
     double qa[81], qaq[81], col[9], out[9];
     /* Q a (columns), then (Q a) Q = (Q (Q a)^T)^T, a symmetric */
@@ -59,19 +69,15 @@ void p2__tangent_project(double a8[64], double g8[8], const struct p2__tangent *
         }
         p++;
     }
-    p2__tangent_vec(g8, t, g9);
-}
-
-void p2__tangent_vec(double g8[8], const struct p2__tangent *t, const double g9[9])
-{
-    double out[9];
+    /* g8 = U^T g9 */
     reflect(out, t, g9);
     for (int i = 0, p = 0; i < 9; i++)
         if (i != t->k)
             g8[p++] = out[i];
 }
 
-void p2__tangent_lift(double dh[9], const struct p2__tangent *t, const double d8[8])
+/* dh = U d8 */
+static void tangent_lift(double dh[9], const struct tangent *t, const double d8[8])
 {
     double z[9];
     for (int i = 0, p = 0; i < 9; i++)
@@ -91,7 +97,9 @@ static double largest_diag(const double *a, int m)
     return big;
 }
 
-int p2__spd_solve(double *x, const double *a, const double *b, int m)
+/* Solve a x = b for a symmetric positive definite m x m (m <= 9) by
+ * Cholesky; 0 when a is not positive definite to rounding. */
+static int spd_solve(double *x, const double *a, const double *b, int m)
 {
     double l[81], y[9];
     double big = largest_diag(a, m);
@@ -135,7 +143,7 @@ struct lm {
     double *h, *xhat, *trial;
     double cost, lambda, nu;
     double a9[81], g9[9];
-    struct p2__tangent t;
+    struct tangent t;
     int built; /* t is that of h */
 };
 
@@ -158,16 +166,16 @@ static int solve_damped(struct lm_step *st, struct lm *s)
     const struct p2__refine_problem *p = s->p;
     double a8[64], a8u[64], rhs[8], dsc[8], d8[8];
     if (!s->built) {
-        p2__tangent_at(&s->t, s->h);
+        tangent_at(&s->t, s->h);
         s->built = 1;
     }
     if (s->gold) {
         double s9[81], rhs9[9];
         p2__build_gold(s9, rhs9, s->g9, s->a9, s->h, p, s->xhat, s->lambda);
-        p2__tangent_project(a8, rhs, &s->t, s9, rhs9);
-        p2__tangent_project(a8u, st->g8, &s->t, s->a9, s->g9);
+        tangent_project(a8, rhs, &s->t, s9, rhs9);
+        tangent_project(a8u, st->g8, &s->t, s->a9, s->g9);
     } else {
-        p2__tangent_project(a8, st->g8, &s->t, s->a9, s->g9);
+        tangent_project(a8, st->g8, &s->t, s->a9, s->g9);
         memcpy(a8u, a8, sizeof a8);
         for (int i = 0; i < 8; i++)
             rhs[i] = -st->g8[i];
@@ -177,9 +185,9 @@ static int solve_damped(struct lm_step *st, struct lm *s)
         dsc[i] = fmax(a8u[9 * i], 1e-9 * big);
         a8[9 * i] += s->lambda * dsc[i];
     }
-    if (!p2__spd_solve(d8, a8, rhs, 8))
+    if (!spd_solve(d8, a8, rhs, 8))
         return 0;
-    p2__tangent_lift(st->dh, &s->t, d8);
+    tangent_lift(st->dh, &s->t, d8);
     st->step2 = st->wstep2 = st->dot_g = 0.0;
     st->size2 = 1.0;
     for (int i = 0; i < 8; i++) {

@@ -18,11 +18,12 @@ static double dist2(const double hx[3], double u, double v)
 static double residual2(int metric, const double hn[9], const double adj[9],
                         const double *s, const double *d, const double *shat)
 {
-    double x = s[0], y = s[1], u = d[0], v = d[1], hx[3], back[3], e[2], r2;
+    double x = s[0], y = s[1], u = d[0], v = d[1], hx[3], back[3], r2;
+    struct p2__sampson t;
     switch (metric) {
     case P2_METRIC_ALGEBRAIC:
-        p2__algebraic(e, NULL, hn, x, y, u, v);
-        return e[0] * e[0] + e[1] * e[1];
+        p2__sampson_terms(&t, hn, x, y, u, v);
+        return t.e1 * t.e1 + t.e2 * t.e2;
     case P2_METRIC_TRANSFER:
         p2__map_xy(hx, hn, x, y);
         return p2__ideal_mapped(hx[2], hn + 6, x, y) ? -1.0 : dist2(hx, u, v);

@@ -52,21 +52,6 @@ static inline void p2__sampson_terms(struct p2__sampson *s, const double h[9],
     s->m22 = s->j21 * s->j21 + s->j22 * s->j22 + c2;
 }
 
-/* e = (e1, e2) and, when m is not NULL, M as (m11, m12, m22) */
-static inline void p2__algebraic(double e[2], double m[3], const double h[9],
-                                 double x, double y, double u, double v)
-{
-    struct p2__sampson s;
-    p2__sampson_terms(&s, h, x, y, u, v);
-    e[0] = s.e1;
-    e[1] = s.e2;
-    if (m) {
-        m[0] = s.m11;
-        m[1] = s.m12;
-        m[2] = s.m22;
-    }
-}
-
 /*
  * The squared Sampson error e^T (J J^T)^-1 e, the squared distance from
  * (x, y, u, v) to the first-order approximation of the variety of
@@ -75,13 +60,13 @@ static inline void p2__algebraic(double e[2], double m[3], const double h[9],
  */
 static inline double p2__sampson2(const double h[9], double x, double y, double u, double v)
 {
-    double e[2], m[3];
-    p2__algebraic(e, m, h, x, y, u, v);
-    double det = m[0] * m[2] - m[1] * m[1];
+    struct p2__sampson t;
+    p2__sampson_terms(&t, h, x, y, u, v);
+    double det = t.m11 * t.m22 - t.m12 * t.m12;
     if (!(det > 0.0))
         return -1.0;
     /* e^T M^-1 e with M^-1 = [m22 -m12; -m12 m11] / det */
-    return (m[2] * e[0] * e[0] - 2.0 * m[1] * e[0] * e[1] + m[0] * e[1] * e[1]) / det;
+    return (t.m22 * t.e1 * t.e1 - 2.0 * t.m12 * t.e1 * t.e2 + t.m11 * t.e2 * t.e2) / det;
 }
 
 #endif /* P2_RESIDUAL_H */
