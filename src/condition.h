@@ -79,13 +79,6 @@ static inline p2__sim2 p2__sim2_inverse(const p2__sim2 *t)
     return r;
 }
 
-/* The 3x3 matrix T */
-static inline void p2__sim2_matrix(p2_mat3 *m, const p2__sim2 *t)
-{
-    p2_mat3 r = {{{t->s, 0.0, -t->s * t->cx}, {0.0, t->s, -t->s * t->cy}, {0.0, 0.0, 1.0}}};
-    *m = r;
-}
-
 /*
  * out ~ Td^-1 hc Ts (9 doubles, up to a positive factor; out may be hc):
  * a map of the conditioned frames back in the data's (with the inverses,

@@ -8,17 +8,6 @@
 #include "internal.h"
 #include "estimate_dlt.h"
 
-static int check_fit_args(const p2_mat3 *h, size_t n, size_t nmin, const double *src,
-                          const double *dst, const double *w, double tol)
-{
-    P2_REQUIRE(h && src && dst);
-    P2_REQUIRE(n >= nmin);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE_ARRAY(src, 2 * n);
-    P2_REQUIRE_FINITE_ARRAY(dst, 2 * n);
-    return p2__check_weights(n, w);
-}
-
 /*
  * Affine: (u, v) = A (x, y) + t for the conditioned pairs, in the least
  * squares sense.  The streaming QR of the rows [x y 1 | u v] gives
@@ -172,6 +161,24 @@ static void block_form(p2_mat3 *h, const orthofit *f, double k)
     *h = r;
 }
 
+/* the checks, the fit and the block form, with the scale k of the
+ * similarity (similar) or 1 */
+static int ortho_solve(p2_mat3 *h, size_t n, const double *src, const double *dst,
+                       const double *w, int orientation, double tol, int similar)
+{
+    P2_REQUIRE(h && src && dst);
+    P2_REQUIRE(n >= 2);
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE_ARRAY(src, 2 * n);
+    P2_REQUIRE_FINITE_ARRAY(dst, 2 * n);
+    int rc = p2__check_weights(n, w);
+    orthofit f;
+    if (rc != P2_OK || (rc = ortho_fit(&f, n, src, dst, w, orientation, tol)) != P2_OK)
+        return rc;
+    block_form(h, &f, similar ? f.value / f.varx * f.ts.s / f.td.s : 1.0);
+    return P2_OK;
+}
+
 /*
  * Similarity (2.9): x' = k R x + t.  In conditioned coordinates the scale
  * is tr(R^T S) / sum w |x|^2 (Umeyama), and undoing the conditioning
@@ -180,14 +187,7 @@ static void block_form(p2_mat3 *h, const orthofit *f, double k)
 P2_API int p2_similarity_fit(p2_mat3 *h, size_t n, const double *src, const double *dst,
                              const double *w, int orientation, double tol)
 {
-    int rc = check_fit_args(h, n, 2, src, dst, w, tol);
-    if (rc != P2_OK)
-        return rc;
-    orthofit f;
-    if ((rc = ortho_fit(&f, n, src, dst, w, orientation, tol)) != P2_OK)
-        return rc;
-    block_form(h, &f, f.value / f.varx * f.ts.s / f.td.s);
-    return P2_OK;
+    return ortho_solve(h, n, src, dst, w, orientation, tol, 1);
 }
 
 /*
@@ -198,12 +198,5 @@ P2_API int p2_similarity_fit(p2_mat3 *h, size_t n, const double *src, const doub
 P2_API int p2_euclidean_fit(p2_mat3 *h, size_t n, const double *src, const double *dst,
                             const double *w, int orientation, double tol)
 {
-    int rc = check_fit_args(h, n, 2, src, dst, w, tol);
-    if (rc != P2_OK)
-        return rc;
-    orthofit f;
-    if ((rc = ortho_fit(&f, n, src, dst, w, orientation, tol)) != P2_OK)
-        return rc;
-    block_form(h, &f, 1.0);
-    return P2_OK;
+    return ortho_solve(h, n, src, dst, w, orientation, tol, 0);
 }

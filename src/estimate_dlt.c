@@ -12,14 +12,11 @@
 /* Step 1: everything finite, the weights >= 0 */
 static int check(const p2__dlt *d, const p2__dlt_model *m)
 {
-    if (d->n) {
-        P2_REQUIRE_FINITE_ARRAY(d->src, (size_t)m->dim * d->n);
-        P2_REQUIRE_FINITE_ARRAY(d->dst, (size_t)m->dim * d->n);
-    }
-    if (d->n2) {
-        P2_REQUIRE_FINITE_ARRAY(d->src2, (size_t)m->dim2 * d->n2);
-        P2_REQUIRE_FINITE_ARRAY(d->dst2, (size_t)m->dim2 * d->n2);
-    }
+    /* n = 0 reads nothing: the arrays may then be NULL */
+    P2_REQUIRE_FINITE_ARRAY(d->src, (size_t)m->dim * d->n);
+    P2_REQUIRE_FINITE_ARRAY(d->dst, (size_t)m->dim * d->n);
+    P2_REQUIRE_FINITE_ARRAY(d->src2, (size_t)m->dim2 * d->n2);
+    P2_REQUIRE_FINITE_ARRAY(d->dst2, (size_t)m->dim2 * d->n2);
     return p2__check_weights(d->n + d->n2, d->sel.w);
 }
 

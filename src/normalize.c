@@ -303,6 +303,7 @@ P2_API int p2_normalize_points(p2_mat3 *t, size_t n, const double *xy, const dou
     p2__sim2 r;
     if ((rc = p2__sim2_points(&r, n, xy, w)) != P2_OK)
         return rc;
-    p2__sim2_matrix(t, &r);
+    p2_mat3 m = {{{r.s, 0.0, -r.s * r.cx}, {0.0, r.s, -r.s * r.cy}, {0.0, 0.0, 1.0}}};
+    *t = m;
     return P2_OK;
 }

@@ -138,6 +138,21 @@ static inline void accumulate(double a[81], double g[9], const double jh[18], co
     }
 }
 
+/* the symmetric 9 x 9 matrix of six 3 x 3 blocks (h1h1, h2h2, h1h2, h1h3,
+ * h2h3, h3h3), each a symmetric 3 x 3 given by its 6 distinct entries */
+static void assemble(double a9[81], double sums[6][6])
+{
+    static const int idx[3][3] = {{0, 1, 2}, {1, 3, 4}, {2, 4, 5}};
+    static const int row[6] = {0, 1, 0, 0, 1, 2}, col[6] = {0, 1, 1, 2, 2, 2};
+    for (int b = 0; b < 6; b++)
+        for (int k = 0; k < 3; k++)
+            for (int l = 0; l < 3; l++) {
+                double v = sums[b][idx[k][l]];
+                a9[9 * (3 * row[b] + k) + 3 * col[b] + l] = v;
+                a9[9 * (3 * col[b] + l) + 3 * row[b] + k] = v;
+            }
+}
+
 /*
  * Normal equations of the transfer cost, by blocks: with p = (x, y, 1) / c,
  * the rows of J are [p, 0, -(a/c) p] and [0, p, -(b/c) p], so J^T J is made
@@ -179,20 +194,15 @@ static double build_transfer(double a9[81], double g9[9], const double h[9],
         g[7] -= t * v1;
         g[8] -= t * v2;
     }
-    const double *s[4] = {s0, s1, s2, s3};
-    static const int idx[3][3] = {{0, 1, 2}, {1, 3, 4}, {2, 4, 5}};
-    memset(a9, 0, 81 * sizeof *a9);
-    for (int k = 0; k < 3; k++)
-        for (int l = 0; l < 3; l++) {
-            double p0 = s[0][idx[k][l]];
-            a9[9 * k + l] = p0;                          /* (h1, h1) */
-            a9[9 * (3 + k) + 3 + l] = p0;                /* (h2, h2) */
-            a9[9 * k + 6 + l] = -s[1][idx[k][l]];        /* (h1, h3) */
-            a9[9 * (6 + l) + k] = -s[1][idx[k][l]];
-            a9[9 * (3 + k) + 6 + l] = -s[2][idx[k][l]];  /* (h2, h3) */
-            a9[9 * (6 + l) + 3 + k] = -s[2][idx[k][l]];
-            a9[9 * (6 + k) + 6 + l] = s[3][idx[k][l]];   /* (h3, h3) */
-        }
+    double sums[6][6];
+    for (int l = 0; l < 6; l++) {
+        sums[0][l] = sums[1][l] = s0[l];
+        sums[2][l] = 0.0;
+        sums[3][l] = -s1[l];
+        sums[4][l] = -s2[l];
+        sums[5][l] = s3[l];
+    }
+    assemble(a9, sums);
     memcpy(g9, g, sizeof g);
     return cost;
 }
@@ -299,20 +309,6 @@ static inline void jtkj(double sums[6][6], const struct gold_piece *gp, double k
     for (int b = 0; b < 6; b++)
         for (int l = 0; l < 6; l++)
             sums[b][l] += w[b] * pp[l];
-}
-
-/* the 9 x 9 matrix of the six block sums */
-static void assemble(double a9[81], double sums[6][6])
-{
-    static const int idx[3][3] = {{0, 1, 2}, {1, 3, 4}, {2, 4, 5}};
-    static const int row[6] = {0, 1, 0, 0, 1, 2}, col[6] = {0, 1, 1, 2, 2, 2};
-    for (int b = 0; b < 6; b++)
-        for (int k = 0; k < 3; k++)
-            for (int l = 0; l < 3; l++) {
-                double v = sums[b][idx[k][l]];
-                a9[9 * (3 * row[b] + k) + 3 * col[b] + l] = v;
-                a9[9 * (3 * col[b] + l) + 3 * row[b] + k] = v;
-            }
 }
 
 /*

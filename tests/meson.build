@@ -24,13 +24,14 @@ endforeach
 
 # The hidden helpers, through the same runner linked against the static
 # archive: the vector kernels of p2_map_points against its portable loop,
-# and the private SVD door and streaming QR (src/svd.h).
+# and the private SVD door and streaming QR (src/svd.h); the DLT driver's
+# selections and the conditioning object (src/estimate_dlt.h).
 internal_runner = executable('internal_runner',
-  ['runner.c', 'map_kernels.c', 'internal_svd.c'],
+  ['runner.c', 'map_kernels.c', 'internal_svd.c', 'internal_dlt.c'],
   c_args : ['-DP2_SUITES_DEF="internal_suites.def"'],
   include_directories : inc,
   dependencies : [p2geom_static_dep, cunit_dep, m_dep])
-foreach s : ['map_kernels', 'svd_internal']
+foreach s : ['map_kernels', 'svd_internal', 'dlt_internal']
   test('internal-' + s, internal_runner, args : [s], suite : 'cunit')
 endforeach
 
