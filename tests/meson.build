@@ -16,7 +16,8 @@ endforeach
 runner = executable('runner',
   ['runner.c'] + suite_sources,
   include_directories : inc,
-  dependencies : [p2geom_dep, cunit_dep, m_dep])
+  # threads: the robust suite runs one estimate from two threads at once
+  dependencies : [p2geom_dep, cunit_dep, m_dep, dependency('threads')])
 
 foreach s : suite_names
   test('cunit-' + s, runner, args : [s], suite : 'cunit', timeout : 300)
@@ -58,6 +59,12 @@ test('man-lint', sh,
   args : [files('check_man.sh'), meson.project_source_root() / 'man'],
   suite : 'docs')
 
+# every EXAMPLES display compiles without a warning as C99 and C++11
+test('man-examples', sh,
+  args : [files('check_man_examples.sh'), meson.project_source_root()],
+  timeout : 120,
+  suite : 'docs')
+
 test('errors-documented', python3,
   args : [files('check_errors_documented.py'),
           '--source-root', meson.project_source_root()],
@@ -89,6 +96,25 @@ test('cli-estimate', sh,
   args : [files('check_cli_estimate.sh'), p2geom_cli.full_path()],
   depends : p2geom_cli,
   suite : 'cli')
+
+# --help, --version, --json, the number grammar and checked writes of every
+# subcommand in tools/commands.def
+test('cli-common', sh,
+  args : [files('check_cli_common.sh'), p2geom_cli.full_path(),
+          meson.project_source_root()],
+  depends : p2geom_cli,
+  suite : 'cli')
+# p2geom rectify, warp and demo --image; the README's pictures in docs/ are
+# what the demo draws
+test('cli-image', sh,
+  args : [files('check_cli_image.sh'), p2geom_cli.full_path()],
+  depends : p2geom_cli,
+  suite : 'cli')
+test('docs-images', python3,
+  args : [files('check_docs_images.py'), '--cli', p2geom_cli.full_path(),
+          '--docs', meson.project_source_root() / 'docs'],
+  depends : p2geom_cli,
+  suite : 'docs')
 
 abidiff = find_program('abidiff', required : false)
 test('abi-baseline', sh,
