@@ -73,7 +73,7 @@ int p2__sim2_points_lines(p2__sim2 *t, size_t np, const double *xy, size_t nl,
                           const double *l);
 
 /* A line in the conditioned frame: out = T^-T l / |T^-T l| at any scale of
- * l (estimate_lines.c); P2_EDEGENERATE for l = 0. */
+ * l; P2_EDEGENERATE for l = 0. */
 int p2__sim2_apply_line(double out[3], const double *line, const p2__sim2 *t);
 
 /* The inverse similarity, x -> x / s + c, as a p2__sim2: {-s cx, -s cy, 1/s}. */
@@ -81,6 +81,13 @@ static inline p2__sim2 p2__sim2_inverse(const p2__sim2 *t)
 {
     p2__sim2 r = {-t->s * t->cx, -t->s * t->cy, 1.0 / t->s};
     return r;
+}
+
+/* The 3x3 matrix T */
+static inline void p2__sim2_matrix(p2_mat3 *m, const p2__sim2 *t)
+{
+    p2_mat3 r = {{{t->s, 0.0, -t->s * t->cx}, {0.0, t->s, -t->s * t->cy}, {0.0, 0.0, 1.0}}};
+    *m = r;
 }
 
 /*

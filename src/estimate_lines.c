@@ -12,21 +12,6 @@
 #include "internal.h"
 #include "estimate_dlt.h"
 
-/* l^ = T^-T l for T = [s 0 -s cx; 0 s -s cy; 0 0 1], scaled to unit norm:
- * T^-T = [1/s 0 0; 0 1/s 0; cx cy 1], and s T^-T l = (a, b, s (a cx + b cy + c)). */
-int p2__sim2_apply_line(double out[3], const double *line, const p2__sim2 *t)
-{
-    double l[3];
-    p2__scale_down(l, line, 3, p2__exponent(line, 3));
-    double m[3] = {l[0], l[1], t->s * (l[0] * t->cx + l[1] * t->cy + l[2])};
-    double norm = p2__norm3(m);
-    if (norm == 0.0)
-        return P2_EDEGENERATE;
-    for (int k = 0; k < 3; k++)
-        out[k] = m[k] / norm;
-    return P2_OK;
-}
-
 /*
  * The two independent rows of a x (H^T b) = 0 in the entries h_ij of H
  * (row-major): (H^T b)_j = sum_i h_ij b_i, and component k of the cross

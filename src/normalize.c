@@ -269,6 +269,21 @@ int p2__sim2_points_lines(p2__sim2 *t, size_t np, const double *xy, size_t nl,
     return condition_general(t, at_mixed, &p, np + nl, sqrt(2.0));
 }
 
+/* l^ = T^-T l for T = [s 0 -s cx; 0 s -s cy; 0 0 1], scaled to unit norm:
+ * T^-T = [1/s 0 0; 0 1/s 0; cx cy 1], and s T^-T l = (a, b, s (a cx + b cy + c)). */
+int p2__sim2_apply_line(double out[3], const double *line, const p2__sim2 *t)
+{
+    double l[3];
+    p2__scale_down(l, line, 3, p2__exponent(line, 3));
+    double m[3] = {l[0], l[1], t->s * (l[0] * t->cx + l[1] * t->cy + l[2])};
+    double norm = p2__norm3(m);
+    if (norm == 0.0)
+        return P2_EDEGENERATE;
+    for (int k = 0; k < 3; k++)
+        out[k] = m[k] / norm;
+    return P2_OK;
+}
+
 void p2__sim2_unmap(double *out, const double *hc, const p2__sim2 *ts,
                     const p2__sim2 *td)
 {
@@ -303,7 +318,6 @@ P2_API int p2_normalize_points(p2_mat3 *t, size_t n, const double *xy, const dou
     p2__sim2 r;
     if ((rc = p2__sim2_points(&r, n, xy, w)) != P2_OK)
         return rc;
-    p2_mat3 m = {{{r.s, 0.0, -r.s * r.cx}, {0.0, r.s, -r.s * r.cy}, {0.0, 0.0, 1.0}}};
-    *t = m;
+    p2__sim2_matrix(t, &r);
     return P2_OK;
 }
