@@ -18,19 +18,18 @@
  */
 static int affine_rows(p2__qr *q, const p2__dlt *d, size_t lo, size_t hi)
 {
-    const p2__sim2 *ts = &d->ts, *td = &d->td;
+    const p2__sim2 ts = d->ts, td = d->td;
+    const double *w = d->sel.w, *src = d->src, *dst = d->dst;
     for (size_t k = lo; k < hi; k++) {
-        size_t i = p2__sel_at(&d->sel, k);
+        size_t i = d->sel.idx ? d->sel.idx[k] : k;
         double sw = 1.0;
-        if (d->sel.w) {
-            if (d->sel.w[i] == 0.0)
+        if (w) {
+            if (w[i] == 0.0)
                 continue;
-            sw = sqrt(d->sel.w[i]);
+            sw = sqrt(w[i]);
         }
-        double row[5] = {sw * ts->s * (d->src[2 * i] - ts->cx),
-                         sw * ts->s * (d->src[2 * i + 1] - ts->cy), sw,
-                         sw * td->s * (d->dst[2 * i] - td->cx),
-                         sw * td->s * (d->dst[2 * i + 1] - td->cy)};
+        double row[5] = {sw * ts.s * (src[2 * i] - ts.cx), sw * ts.s * (src[2 * i + 1] - ts.cy),
+                         sw, sw * td.s * (dst[2 * i] - td.cx), sw * td.s * (dst[2 * i + 1] - td.cy)};
         p2__qr_add(q, row);
     }
     return P2_OK;

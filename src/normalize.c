@@ -67,11 +67,13 @@ static inline double scale_of(double d, double spread, double mx, double my, dou
 /*
  * Two passes: the first sums the weighted coordinates, the second measures
  * the spread around that centroid and corrects the centroid by the weighted
- * mean residual (which removes most of the first pass's rounding).
+ * mean residual (which removes most of the first pass's rounding).  line:
+ * points of P^1 (y = 0), whose distances are |x - c|, brought to 1.
  */
 P2_INLINE int condition_general(p2__sim2 *t, point_at *at, const void *ctx, size_t m,
-                                double target)
+                                int line)
 {
+    const double target = line ? 1.0 : sqrt(2.0);
     double sw = 0.0, sx = 0.0, sy = 0.0, x, y, fx = 0.0, fy = 0.0;
     int any = 0;
     for (size_t k = 0; k < m; k++) {
@@ -86,17 +88,17 @@ P2_INLINE int condition_general(p2__sim2 *t, point_at *at, const void *ctx, size
     }
     if (!any || !(sw > 0.0) || !isfinite(sx) || !isfinite(sy))
         return P2_EDEGENERATE;
-    double mx = sx / sw, my = sy / sw;
+    double mx = sx / sw, my = line ? 0.0 : sy / sw;
     double dx = 0.0, dy = 0.0, dist = 0.0, off = 0.0;
     for (size_t k = 0; k < m; k++) {
         double wk = at(ctx, k, &x, &y);
         if (wk == 0.0)
             continue;
-        double ex = x - mx, ey = y - my;
+        double ex = x - mx, ey = line ? 0.0 : y - my;
         dx += wk * ex;
         dy += wk * ey;
-        dist += wk * sqrt(ex * ex + ey * ey);
-        off += fabs(x - fx) + fabs(y - fy);
+        dist += wk * (line ? fabs(ex) : sqrt(ex * ex + ey * ey));
+        off += line ? fabs(x - fx) : fabs(x - fx) + fabs(y - fy);
     }
     dist /= sw;
     if (off != 0.0 && !(dist >= DBL_MIN && dist <= DBL_MAX))
@@ -121,12 +123,27 @@ static inline double at_point(const void *ctx, size_t k, double *x, double *y)
     return p->w ? p->w[i] : 1.0;
 }
 
+static inline double at_weighted(const void *ctx, size_t k, double *x, double *y)
+{
+    const struct points *p = ctx;
+    *x = p->xy[2 * k];
+    *y = p->xy[2 * k + 1];
+    return p->w[k];
+}
+
 static inline double at_p1(const void *ctx, size_t k, double *x, double *y)
 {
     const struct points *p = ctx;
     *x = p->xy[k];
     *y = 0.0;
-    return p->w ? p->w[k] : 1.0;
+    return p->w[k];
+}
+
+static inline double at_p1_plain(const void *ctx, size_t k, double *x, double *y)
+{
+    *x = ((const double *)ctx)[k];
+    *y = 0.0;
+    return 1.0;
 }
 
 /*
@@ -197,7 +214,7 @@ int p2__sim2_points(p2__sim2 *t, size_t n, const double *xy, const double *w)
     if (!w)
         return condition_plain(t, n, xy);
     struct points p = {xy, w, NULL};
-    return condition_general(t, at_point, &p, n, sqrt(2.0));
+    return condition_general(t, at_weighted, &p, n, 0);
 }
 
 int p2__sim2_select(p2__sim2 *t, const p2__sel *sel, const double *xy)
@@ -205,14 +222,15 @@ int p2__sim2_select(p2__sim2 *t, const p2__sel *sel, const double *xy)
     if (!sel->idx)
         return p2__sim2_points(t, sel->m, xy, sel->w);
     struct points p = {xy, sel->w, sel->idx};
-    return condition_general(t, at_point, &p, sel->m, sqrt(2.0));
+    return condition_general(t, at_point, &p, sel->m, 0);
 }
 
 int p2__sim2_line(p2__sim2 *t, size_t n, const double *x, const double *w)
 {
     struct points p = {x, w, NULL};
     p2__sim2 r;
-    int rc = condition_general(&r, at_p1, &p, n, 1.0);
+    int rc = w ? condition_general(&r, at_p1, &p, n, 1)
+               : condition_general(&r, at_p1_plain, x, n, 1);
     if (rc == P2_OK)
         r.cy = 0.0, *t = r;
     return rc;
@@ -234,7 +252,7 @@ static inline double at_homogeneous(const void *ctx, size_t k, double *x, double
 int p2__sim2_homogeneous(p2__sim2 *t, size_t n, const double *x, double tol)
 {
     struct homogeneous p = {x, tol};
-    return condition_general(t, at_homogeneous, &p, n, sqrt(2.0));
+    return condition_general(t, at_homogeneous, &p, n, 0);
 }
 
 struct mixed { const double *xy, *l; size_t np; };
@@ -266,7 +284,7 @@ int p2__sim2_points_lines(p2__sim2 *t, size_t np, const double *xy, size_t nl,
                           const double *l)
 {
     struct mixed p = {xy, l, np};
-    return condition_general(t, at_mixed, &p, np + nl, sqrt(2.0));
+    return condition_general(t, at_mixed, &p, np + nl, 0);
 }
 
 /* l^ = T^-T l for T = [s 0 -s cx; 0 s -s cy; 0 0 1], scaled to unit norm:
