@@ -34,20 +34,17 @@
 
 /*
  * The finite test: 1 when the n doubles are all finite.  x 0 is 0 for a
- * finite x and NaN for NaN and infinities, and a sum with a NaN is NaN:
- * eight partial sums, no branch per element, so that it vectorises (the
- * vector kernels of map_batch.c are this rule too).
+ * finite x and NaN for NaN and infinities, and a sum with a NaN is NaN: no
+ * branch per element.  p2__finite_array is this rule with eight partial
+ * sums, compiled for the vector units (kernel3.c), for long arrays; the
+ * vector kernels of map_batch.c are this rule too.
  */
 static inline int p2__all_finite(const double *a, size_t n)
 {
-    double s[8] = {0};
-    size_t i = 0;
-    for (; i + 8 <= n; i += 8)
-        for (int l = 0; l < 8; l++)
-            s[l] += a[i + l] * 0.0;
-    for (; i < n; i++)
-        s[0] += a[i] * 0.0;
-    return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7])) == 0.0;
+    double s = 0.0;
+    for (size_t i = 0; i < n; i++)
+        s += a[i] * 0.0;
+    return s == 0.0;
 }
 
 /*
@@ -227,15 +224,9 @@ static inline void p2__symmetrize(double *a, int n)
 /* adj(a) = cof(a)^T, so that a adj(a) = det(a) I (out may be a) */
 static inline void p2__adj3(double *out, const double *a)
 {
-    double t[9];
-    for (int i = 0; i < 3; i++) {
-        int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
-        for (int j = 0; j < 3; j++) {
-            int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
-            /* cofactor (i, j), placed at (j, i) */
-            t[3 * j + i] = a[3 * i1 + j1] * a[3 * i2 + j2] - a[3 * i1 + j2] * a[3 * i2 + j1];
-        }
-    }
+    double t[9] = {a[4] * a[8] - a[5] * a[7], a[2] * a[7] - a[1] * a[8], a[1] * a[5] - a[2] * a[4],
+                   a[5] * a[6] - a[3] * a[8], a[0] * a[8] - a[2] * a[6], a[2] * a[3] - a[0] * a[5],
+                   a[3] * a[7] - a[4] * a[6], a[1] * a[6] - a[0] * a[7], a[0] * a[4] - a[1] * a[3]};
     memcpy(out, t, sizeof t);
 }
 
