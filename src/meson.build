@@ -9,6 +9,7 @@ p2geom_sources = files(
   'decompose.c',
   'estimate_4pt.c',
   'estimate_affine.c',
+  'estimate_batch.c',
   'estimate_dlt.c',
   'estimate_lines.c',
   'estimate_ml.c',
