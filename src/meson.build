@@ -10,6 +10,7 @@ p2geom_sources = files(
   'conic_circle.c',
   'conic_distance.c',
   'lm_small.c',
+  'conic_form.c',
   'conic_intersect.c',
   'decompose.c',
   'estimate_4pt.c',
