@@ -237,7 +237,10 @@ static void search(struct search *r, struct state *st)
                                 start);
         if (!(cost < r->cost))
             continue;
-        if (count > (size_t)m && set->lo_iter > 0)
+        /* local optimisation for a model with more support than any
+         * before it (a slightly better score of the same support would
+         * refit the same inliers again) */
+        if (count > (size_t)m && count > r->count && set->lo_iter > 0)
             local_opt(st, &g, &cost, &count);
         r->g = g, r->cost = cost, r->count = count;
         p2__sprt_good(&test, (double)count / (double)st->n);
@@ -293,7 +296,7 @@ static size_t finish(struct state *st, p2_mat3 *g, int *rc)
                               st->xd, 0);
         p2__rng r;
         p2__rng_seed(&r, st->set->seed);
-        if (p2__off_line(&r, k, st->cs, st->t_src) < (size_t)st->mdl->off_line) {
+        if (p2__on_one_line(&r, k, st->cs, st->t_src, (size_t)st->mdl->off_line)) {
             *rc = P2_EDEGENERATE;
             return 0;
         }

@@ -40,11 +40,11 @@ void p2__rng_seed(p2__rng *r, uint64_t seed);
 size_t p2__rng_below(p2__rng *r, size_t k);
 
 /*
- * The matches of the k points xy off the most populated line through two
- * of them (distance >= tol), over 64 lines drawn at random: a result whose
+ * 1 when, of 64 lines drawn at random through two of the k points xy, one
+ * has fewer than `few` of them off it (distance >= tol): a result whose
  * inliers are all but a few on one line is not determined by them.
  */
-size_t p2__off_line(p2__rng *r, size_t k, const double *xy, double tol);
+int p2__on_one_line(p2__rng *r, size_t k, const double *xy, double tol, size_t few);
 
 /* ---- the sampler: uniform, or PROSAC over matches sorted by quality -- */
 

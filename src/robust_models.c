@@ -101,10 +101,9 @@ static int similarity_refit(p2_mat3 *h, size_t n, const double *src, const doubl
  */
 #define LINE_DRAWS 64
 
-size_t p2__off_line(p2__rng *r, size_t k, const double *xy, double tol)
+int p2__on_one_line(p2__rng *r, size_t k, const double *xy, double tol, size_t few)
 {
-    size_t best = k;
-    for (int t = 0; t < LINE_DRAWS && best > 0; t++) {
+    for (int t = 0; t < LINE_DRAWS; t++) {
         size_t i = p2__rng_below(r, k), j = p2__rng_below(r, k);
         const double *a = xy + 2 * i, *b = xy + 2 * j;
         /* l = a x b in the plane (a, 1), (b, 1); distance |l . (x, 1)| / |(l0, l1)| */
@@ -112,12 +111,14 @@ size_t p2__off_line(p2__rng *r, size_t k, const double *xy, double tol)
         double len = sqrt(l0 * l0 + l1 * l1);
         if (!(len > 0.0))
             continue;
+        /* counted until `few` are off: then this line is no witness */
         size_t off = 0;
-        for (size_t q = 0; q < k; q++)
+        for (size_t q = 0; q < k && off < few; q++)
             off += !(fabs(l0 * xy[2 * q] + l1 * xy[2 * q + 1] + l2) < tol * len);
-        best = off < best ? off : best;
+        if (off < few)
+            return 1;
     }
-    return best;
+    return 0;
 }
 
 const p2__robust_model p2__robust_homography = {4, homography_minimal, homography_refit, 1, 4};
