@@ -187,7 +187,12 @@ static void local_opt(struct state *st, p2_mat3 *g, double *cost, size_t *count)
         double s = p2__score(&c, &st->sc, &f, st->n, st->xs, st->xd, *cost, NULL, 0);
         if (!(s < *cost))
             return;
+        /* the same support again: the next refit would fit the same
+         * matches (unweighted), or barely move (weighted) */
+        int settled = c == *count;
         *g = f, *cost = s, *count = c;
+        if (settled)
+            return;
     }
 }
 
