@@ -8,6 +8,7 @@ p2geom_sources = files(
   'decompose.c',
   'estimate_4pt.c',
   'estimate_affine.c',
+  'estimate_batch.c',
   'estimate_dlt.c',
   'estimate_lines.c',
   'estimate_ml.c',
@@ -34,6 +35,13 @@ p2geom_sources = files(
   'robust_sprt.c',
   'status.c',
   'svd.c',
+  # images: warping and rectification
+  'rectify.c',
+  'rectify_lines.c',
+  'warp.c',
+  'warp_bounds.c',
+  'warp_coords.c',
+  'warp_sample.c',
 )
 
 map_file = files('libp2geom.map')
