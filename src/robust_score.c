@@ -205,18 +205,44 @@ double p2__score(size_t *count, const p2__scorer *sc, const p2_mat3 *h, size_t n
     return a.cost;
 }
 
-size_t p2__mark(unsigned char *mask, const p2__scorer *sc, const p2_mat3 *h, size_t n,
-                const double *src, const double *dst)
+/* the inlier flags of matches [0, n): the decisions of block_linear */
+P2_CLONES static size_t mark_range(unsigned char *mask, const double *hm, double t2, size_t n,
+                                   const double *src, const double *dst)
 {
-    double hm[9];
-    size_t in = 0;
-    unit_copy(hm, h);
-    for (size_t i = 0; i < n; i++) {
-        int is_in = ratio(hm, sc->t2, src + 2 * i, dst + 2 * i) < 1.0;
+    size_t in = 0, i = 0;
+#if defined(__GNUC__) && !defined(P2_NO_VECTOR_EXT)
+    const v4 one = {1.0, 1.0, 1.0, 1.0}, zero = {0.0, 0.0, 0.0, 0.0};
+    v4 t2v = {t2, t2, t2, t2};
+    for (; i + 4 <= n; i += 4) {
+        const double *s = src + 2 * i, *d = dst + 2 * i;
+        v4 x = {s[0], s[2], s[4], s[6]}, y = {s[1], s[3], s[5], s[7]};
+        v4 u0 = {d[0], d[2], d[4], d[6]}, v0 = {d[1], d[3], d[5], d[7]};
+        v4 u = hm[0] * x + hm[1] * y + hm[2];
+        v4 v = hm[3] * x + hm[4] * y + hm[5];
+        v4 w = hm[6] * x + hm[7] * y + hm[8];
+        v4 du = u - u0 * w, dv = v - v0 * w;
+        v4 q = (du * du + dv * dv) / (t2v * w * w);
+        v4l is_in = (q < one) & (w > zero);
+        for (int l = 0; l < 4; l++) {
+            mask[i + l] = (unsigned char)(is_in[l] != 0);
+            in += is_in[l] != 0;
+        }
+    }
+#endif
+    for (; i < n; i++) {
+        int is_in = ratio(hm, t2, src + 2 * i, dst + 2 * i) < 1.0;
         mask[i] = (unsigned char)is_in;
         in += (size_t)is_in;
     }
     return in;
+}
+
+size_t p2__mark(unsigned char *mask, const p2__scorer *sc, const p2_mat3 *h, size_t n,
+                const double *src, const double *dst)
+{
+    double hm[9];
+    unit_copy(hm, h);
+    return mark_range(mask, hm, sc->t2, n, src, dst);
 }
 
 size_t p2__gather(double *cs, double *cd, double *cw, const unsigned char *mask,
