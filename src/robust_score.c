@@ -102,6 +102,22 @@ static inline size_t one_linear(double *c, const double *hm, double t2, double k
  */
 typedef double v4 __attribute__((vector_size(32)));
 typedef long long v4l __attribute__((vector_size(32)));
+
+/* ratio() for the four matches s, d (8 doubles each): q and the inlier
+ * masks (true lanes -1); through pointers, inlined into its callers */
+static inline __attribute__((always_inline)) void
+four_ratios(v4 *q, v4l *in, const double *hm, const v4 *t2, const double *s, const double *d)
+{
+    const v4 one = {1.0, 1.0, 1.0, 1.0}, zero = {0.0, 0.0, 0.0, 0.0};
+    v4 x = {s[0], s[2], s[4], s[6]}, y = {s[1], s[3], s[5], s[7]};
+    v4 u0 = {d[0], d[2], d[4], d[6]}, v0 = {d[1], d[3], d[5], d[7]};
+    v4 u = hm[0] * x + hm[1] * y + hm[2];
+    v4 v = hm[3] * x + hm[4] * y + hm[5];
+    v4 w = hm[6] * x + hm[7] * y + hm[8];
+    v4 du = u - u0 * w, dv = v - v0 * w;
+    *q = (du * du + dv * dv) / (*t2 * w * w);
+    *in = (*q < one) & (w > zero);
+}
 #endif
 
 /*
@@ -119,15 +135,9 @@ P2_CLONES static double block_linear(size_t *count, const double *hm, double t2,
     v4 cv = zero, t2v = {t2, t2, t2, t2}, kv = {keep, keep, keep, keep};
     v4l kl = {0, 0, 0, 0};
     for (; i + 4 <= hi; i += 4) {
-        const double *s = src + 2 * i, *d = dst + 2 * i;
-        v4 x = {s[0], s[2], s[4], s[6]}, y = {s[1], s[3], s[5], s[7]};
-        v4 u0 = {d[0], d[2], d[4], d[6]}, v0 = {d[1], d[3], d[5], d[7]};
-        v4 u = hm[0] * x + hm[1] * y + hm[2];
-        v4 v = hm[3] * x + hm[4] * y + hm[5];
-        v4 w = hm[6] * x + hm[7] * y + hm[8];
-        v4 du = u - u0 * w, dv = v - v0 * w;
-        v4 q = (du * du + dv * dv) / (t2v * w * w);
-        v4l in = (q < one) & (w > zero);
+        v4 q;
+        v4l in;
+        four_ratios(&q, &in, hm, &t2v, src + 2 * i, dst + 2 * i);
         /* cost += in ? keep q : 1, on the lanes' bits */
         cv += (v4)((in & (v4l)(kv * q)) | (~in & (v4l)one));
         kl -= in; /* a true lane is -1 */
@@ -211,18 +221,11 @@ P2_CLONES static size_t mark_range(unsigned char *mask, const double *hm, double
 {
     size_t in = 0, i = 0;
 #if defined(__GNUC__) && !defined(P2_NO_VECTOR_EXT)
-    const v4 one = {1.0, 1.0, 1.0, 1.0}, zero = {0.0, 0.0, 0.0, 0.0};
     v4 t2v = {t2, t2, t2, t2};
     for (; i + 4 <= n; i += 4) {
-        const double *s = src + 2 * i, *d = dst + 2 * i;
-        v4 x = {s[0], s[2], s[4], s[6]}, y = {s[1], s[3], s[5], s[7]};
-        v4 u0 = {d[0], d[2], d[4], d[6]}, v0 = {d[1], d[3], d[5], d[7]};
-        v4 u = hm[0] * x + hm[1] * y + hm[2];
-        v4 v = hm[3] * x + hm[4] * y + hm[5];
-        v4 w = hm[6] * x + hm[7] * y + hm[8];
-        v4 du = u - u0 * w, dv = v - v0 * w;
-        v4 q = (du * du + dv * dv) / (t2v * w * w);
-        v4l is_in = (q < one) & (w > zero);
+        v4 q;
+        v4l is_in;
+        four_ratios(&q, &is_in, hm, &t2v, src + 2 * i, dst + 2 * i);
         for (int l = 0; l < 4; l++) {
             mask[i + l] = (unsigned char)(is_in[l] != 0);
             in += is_in[l] != 0;
