@@ -29,7 +29,7 @@ OUT_BYTES = 4096
 NPTS = 8
 KBATCH = 2  # the problems of a batch function (its size_t k)
 # pointers that may be NULL by the documentation
-OPTIONAL = {"info", "w", "ideal", "per_point", "src_hat", "opt", "work", "inliers"}
+OPTIONAL = {"info", "w", "ideal", "per_point", "src_hat", "opt", "work", "inliers", "rms", "foot"}
 # scalars whose NaN, infinity or negative value is P2_EINVAL (a bad option), not P2_ENONFINITE
 BAD_OPTION = {"tol", "threshold"}
 # the first value of each enum argument is the one used
@@ -43,6 +43,8 @@ OVERRIDES = {
     ("p2_affine_decompose", "h"): [2.0, 0.5, 3.0, -0.4, 1.5, -1.0, 0.0, 0.0, 1.0],
     ("p2_elation_params", "h"): [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.3, -0.2, 1.5],
     ("p2_conic_from_axes", "params"): [0.5, -1.0, 2.0, 1.0, 0.3],
+    ("p2_ellipse_distances", "params"): [0.5, -1.0, 2.0, 1.0, 0.3],
+    ("p2_conic_distance", "c"): [1.0, 0.0, 0.0, 0.0, 4.0, 0.0, 0.0, 0.0, -1.0],
 }
 
 
