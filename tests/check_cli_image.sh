@@ -46,7 +46,7 @@ check rectify-size 0 ": 240x180" "$cli" rectify "$photo" "$tmp/r2.$ext" \
   --corners 118,52,566,118,548,402,92,446 --size 240x180 --interp nearest
 
 # errors: usage 2, a failed computation 1
-check rectify-no-corners 2 "usage: p2geom rectify" "$cli" rectify "$photo" "$tmp/x.$ext"
+check rectify-no-corners 2 "--corners x1,y1,...,x4,y4 is required" "$cli" rectify "$photo" "$tmp/x.$ext"
 check rectify-7-numbers 2 "--corners needs 8 numbers" "$cli" rectify "$photo" "$tmp/x.$ext" --corners 1,2,3,4,5,6,7
 check rectify-nan 2 "--corners needs 8 numbers" "$cli" rectify "$photo" "$tmp/x.$ext" --corners 1,2,3,4,5,6,7,nan
 check rectify-crossing 1 "degenerate" "$cli" rectify "$photo" "$tmp/x.$ext" \
@@ -56,8 +56,10 @@ check rectify-bad-size 2 "--size needs WxH" "$cli" rectify "$photo" "$tmp/x.$ext
 check warp-missing 2 "cannot open" "$cli" warp "$tmp/none.ppm" "$tmp/x.ppm" --h 1,0,0,0,1,0,0,0,1
 check warp-singular 1 "degenerate" "$cli" warp "$tmp/a.ppm" "$tmp/x.ppm" --h 1,2,3,2,4,6,0,0,1
 check warp-bad-name 2 "must end in" "$cli" warp "$tmp/a.ppm" "$tmp/x.jpg" --h 1,0,0,0,1,0,0,0,1
-check warp-bad-interp 2 "usage: p2geom warp" "$cli" warp "$tmp/a.ppm" "$tmp/x.ppm" --h 1,0,0,0,1,0,0,0,1 --interp lanczos
+check warp-bad-interp 2 "unknown value 'lanczos' for --interp" "$cli" warp "$tmp/a.ppm" "$tmp/x.ppm" --h 1,0,0,0,1,0,0,0,1 --interp lanczos
 printf 'P6\n6 4\n255\nabc' > "$tmp/short.ppm"
 check warp-truncated 2 "truncated" "$cli" warp "$tmp/short.ppm" "$tmp/x.ppm" --h 1,0,0,0,1,0,0,0,1
-check demo-bad 2 "usage: p2geom demo" "$cli" demo --image
+check rectify-json 0 '"width": 455' "$cli" rectify --json "$photo" "$tmp/r3.$ext" --corners 118,52,566,118,548,402,92,446
+check rectify-help 0 "usage: p2geom rectify" "$cli" rectify --help
+check demo-bad 2 "--image" "$cli" demo --image
 exit $fail

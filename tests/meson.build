@@ -57,6 +57,12 @@ test('man-lint', sh,
   args : [files('check_man.sh'), meson.project_source_root() / 'man'],
   suite : 'docs')
 
+# every EXAMPLES display compiles without a warning as C99 and C++11
+test('man-examples', sh,
+  args : [files('check_man_examples.sh'), meson.project_source_root()],
+  timeout : 120,
+  suite : 'docs')
+
 test('errors-documented', python3,
   args : [files('check_errors_documented.py'),
           '--source-root', meson.project_source_root()],
@@ -100,6 +106,13 @@ test('docs-images', python3,
           '--docs', meson.project_source_root() / 'docs'],
   depends : p2geom_cli,
   suite : 'docs')
+# --help, --version, --json, the number grammar and checked writes of every
+# subcommand in tools/commands.def
+test('cli-common', sh,
+  args : [files('check_cli_common.sh'), p2geom_cli.full_path(),
+          meson.project_source_root()],
+  depends : p2geom_cli,
+  suite : 'cli')
 
 abidiff = find_program('abidiff', required : false)
 test('abi-baseline', sh,

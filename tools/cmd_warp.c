@@ -2,49 +2,44 @@
 #include <string.h>
 
 #include "cli.h"
+#include "cli_args.h"
 #include "image_cli.h"
-
-static int usage(void)
-{
-    fprintf(stderr, "usage: p2geom warp IN OUT --h h11,h12,h13,h21,h22,h23,h31,h32,h33 "
-                    "[--size WxH] [--interp nearest|bilinear|bicubic]\n"
-                    "  h maps IN's pixel coordinates to OUT's; size: of OUT, default IN's\n");
-    return CLI_USAGE;
-}
 
 int cmd_warp(int argc, char **argv)
 {
-    const char *in = NULL, *out = NULL;
+    int json = 0, interp = 1, n;
+    const char *h_arg = NULL, *size_arg = NULL;
+    char **operands;
+    const struct cli_option opts[] = {
+        CLI_STRING("--h", &h_arg, "h11,...,h33", "H, row by row: IN's pixels to OUT's"),
+        CLI_STRING("--size", &size_arg, "WxH", "the output's size (default: IN's)"),
+        CLI_CHOICE("--interp", &interp, image_interp_names, "the interpolation (bilinear)"),
+        CLI_JSON(&json),
+    };
+    const struct cli_spec spec = CLI_SPEC("warp", "IN OUT",
+        "Resample the picture IN under H into OUT (PNG, PGM or PPM by the name);\n"
+        "pixels whose preimage is behind the camera are black, never mirrored.",
+        opts, 2, 2);
+    int rc = cli_parse(&spec, argc, argv, &operands, &n);
+    if (rc != CLI_CONTINUE)
+        return rc;
     p2_mat3 h;
-    int have_h = 0, interp = P2_INTERP_BILINEAR;
     size_t size[2] = {0, 0};
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        if (strcmp(a, "--h") == 0 && i + 1 < argc) {
-            if (parse_list(&h.m[0][0], 9, argv[++i]) != 0) {
-                fprintf(stderr, "p2geom warp: --h needs 9 numbers h11,...,h33\n");
-                return CLI_USAGE;
-            }
-            have_h = 1;
-        } else if (strcmp(a, "--size") == 0 && i + 1 < argc) {
-            if (parse_size(size, argv[++i]) != 0) {
-                fprintf(stderr, "p2geom warp: --size needs WxH, 1 <= W, H <= 2^30\n");
-                return CLI_USAGE;
-            }
-        } else if (strcmp(a, "--interp") == 0 && i + 1 < argc) {
-            if ((interp = parse_interp(argv[++i])) < 0)
-                return usage();
-        } else if (a[0] == '-' && a[1] != '\0') {
-            return usage();
-        } else if (!in) {
-            in = a;
-        } else if (!out) {
-            out = a;
-        } else {
-            return usage();
-        }
+    if (!h_arg)
+        return cli_usage_error("warp", "--h h11,...,h33 is required");
+    if (parse_list(&h.m[0][0], 9, h_arg) != 0)
+        return cli_usage_error("warp", "--h needs 9 numbers h11,...,h33, got '%s'", h_arg);
+    if (size_arg && parse_size(size, size_arg) != 0)
+        return cli_usage_error("warp", "--size needs WxH, 1 <= W, H <= 2^30, got '%s'", size_arg);
+    rc = warp_file("warp", operands[0], operands[1], &h, size, image_interp(interp));
+    if (rc != CLI_OK)
+        return rc;
+    if (json) {
+        printf("{\"output\": ");
+        cli_json_string(operands[1]);
+        printf(", \"H\": ");
+        cli_json_mat3(&h);
+        printf("}\n");
     }
-    if (!in || !out || !have_h)
-        return usage();
-    return warp_file("warp", in, out, &h, size, interp);
+    return CLI_OK;
 }

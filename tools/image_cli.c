@@ -22,7 +22,7 @@ int parse_list(double *out, size_t n, const char *s)
         char *comma = strchr(p, ',');
         if (comma)
             *comma = '\0';
-        if (k == n || parse_number(&out[k], p) != 0) {
+        if (k == n || cli_number(&out[k], p) != 0) {
             bad = 1;
             break;
         }
@@ -51,15 +51,12 @@ int parse_size(size_t size[2], const char *s)
     return 0;
 }
 
-int parse_interp(const char *s)
+const char *const image_interp_names[] = {"nearest", "bilinear", "bicubic", NULL};
+
+int image_interp(int i)
 {
-    if (strcmp(s, "nearest") == 0)
-        return P2_INTERP_NEAREST;
-    if (strcmp(s, "bilinear") == 0)
-        return P2_INTERP_BILINEAR;
-    if (strcmp(s, "bicubic") == 0)
-        return P2_INTERP_BICUBIC;
-    return -1;
+    static const int interp[3] = {P2_INTERP_NEAREST, P2_INTERP_BILINEAR, P2_INTERP_BICUBIC};
+    return interp[i];
 }
 
 int warp_image(p2_image *dst, const char *cmd, const p2_image *src, const p2_mat3 *h,

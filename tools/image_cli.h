@@ -13,8 +13,9 @@ int parse_list(double *out, size_t n, const char *s);
 /* "WxH" with 1 <= W, H <= 2^30; 0 on success */
 int parse_size(size_t size[2], const char *s);
 
-/* "nearest", "bilinear" or "bicubic" as an enum p2_interp, or -1 */
-int parse_interp(const char *s);
+/* the --interp choices, NULL-ended, and the enum p2_interp of choice i */
+extern const char *const image_interp_names[];
+int image_interp(int i);
 
 /* Read in, warp it under h (source -> destination) into a w x h picture of
  * its type, write out.  A CLI_* status; messages name cmd. */
