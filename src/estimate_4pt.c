@@ -2,7 +2,10 @@
  * estimate_4pt.c — the exact homography of four point correspondences,
  * by projective bases: the minimal solver of the point DLT.
  */
+#include <string.h>
+
 #include "internal.h"
+#include "orient.h"
 
 /*
  * The canonical frame e1, e2, e3, (1, 1, 1) is mapped to four points
@@ -270,11 +273,20 @@ P2_NO_SLP P2_CLONES_V4 P2_API int p2_homography_4pt(p2_mat3 *h, const double *sr
     P2_REQUIRE(h && src && dst);
     /* P2_REQUIRE_TOL in two comparisons: NaN fails both */
     P2_REQUIRE(tol >= 0.0 && tol <= DBL_MAX);
+    /* the points, for the sign rule after the solve (h may alias them) */
+    double x[8];
+    memcpy(x, src, sizeof x);
     quad a, b;
-    if (!P2_LIKELY(quad_pair(&a, &b, src, dst, tol)))
-        return quad_retry(h, src, dst, tol);
+    if (!P2_LIKELY(quad_pair(&a, &b, src, dst, tol))) {
+        int rc = quad_retry(h, src, dst, tol);
+        if (rc == P2_OK)
+            (void)p2__orient(h, 4, x);
+        return rc;
+    }
     /* nothing can fail from here: the solve writes h directly (after its
      * last read of src and dst) */
     quad_solve(h, &a, &b, src, dst, 1.0, 1.0);
+    /* the sign that puts most of the four images in front (orient.h) */
+    (void)p2__orient(h, 4, x);
     return P2_OK;
 }

@@ -7,6 +7,7 @@
 
 #include "internal.h"
 #include "estimate_dlt.h"
+#include "orient.h"
 #include "svd.h"
 
 /* Step 1: everything finite, the weights >= 0 */
@@ -77,9 +78,40 @@ void p2__dlt_info_fill(p2_dlt_info *info, const double *sv, int unknowns, double
  * pencil of solutions; a singular conditioned H means they admit only a
  * degenerate map (e.g. three collinear points sent to non-collinear ones).
  */
-int p2__dlt_finish(p2_mat3 *h, p2_dlt_info *info, const double *sv, const double *v,
-                   int unknowns, double tol, const p2__sim2 *ts, const p2__sim2 *td)
+/*
+ * The sign rule (orient.h): H -> -H when most of the correspondences the
+ * run used (weight > 0) would be behind: points whose image has w < 0,
+ * lines mapped to a negative multiple of theirs.  A tie keeps H.
+ */
+static void dlt_orient(p2_mat3 *h, const p2__dlt *d)
 {
+    p2_mat3 adj, adjt;
+    int det_sign = 0;
+    if (d->n2 > 0) {
+        p2__adj3(&adj.m[0][0], &h->m[0][0]);
+        p2__transpose3(&adjt.m[0][0], &adj.m[0][0]);
+        double det = p2__det3(h);
+        det_sign = (det > 0.0) - (det < 0.0);
+    }
+    long b = 0;
+    for (size_t k = 0; k < d->sel.m; k++) {
+        size_t i = p2__sel_at(&d->sel, k);
+        if (!(p2__sel_w(&d->sel, i) > 0.0))
+            continue;
+        if (i < d->n)
+            b += p2__front_point(h, d->src[2 * i], d->src[2 * i + 1]);
+        else
+            b += p2__front_line(&adjt, det_sign, d->src2 + 3 * (i - d->n),
+                                d->dst2 + 3 * (i - d->n));
+    }
+    if (b < 0)
+        p2__negate3(h);
+}
+
+int p2__dlt_finish(p2_mat3 *h, p2_dlt_info *info, const double *sv, const double *v,
+                   int unknowns, double tol, const p2__dlt *d)
+{
+    const p2__sim2 *ts = &d->ts, *td = &d->td;
     if (!(sv[0] > 0.0) || !(sv[unknowns - 2] > tol * sv[0]))
         return P2_EDEGENERATE;
     p2_mat3 hc;
@@ -91,6 +123,7 @@ int p2__dlt_finish(p2_mat3 *h, p2_dlt_info *info, const double *sv, const double
     int rc = p2__denormalize(&out, &hc, ts, td);
     if (rc != P2_OK)
         return rc;
+    dlt_orient(&out, d);
     if (info)
         p2__dlt_info_fill(info, sv, unknowns, tol);
     *h = out;
@@ -205,5 +238,5 @@ P2_API int p2_homography_dlt(p2_mat3 *h, p2_dlt_info *info, size_t n,
     int rc = p2__dlt_solve(v, sv, &d, &p2__dlt_points);
     if (rc != P2_OK)
         return rc;
-    return p2__dlt_finish(h, info, sv, v, 9, tol, &d.ts, &d.td);
+    return p2__dlt_finish(h, info, sv, v, 9, tol, &d);
 }

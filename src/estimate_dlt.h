@@ -105,10 +105,13 @@ extern const p2__dlt_model p2__dlt_mixed;   /* H from points and lines (a, b, c)
  * conditioned system, v the vector of the smallest.  P2_EDEGENERATE for a
  * pencil of solutions (sv[unknowns - 2] <= tol sv[0]) or a singular
  * conditioned H (p2__det_ratio <= tol); else h = Td^-1 Hc Ts normalised
- * (p2__denormalize), and info filled.
+ * (p2__denormalize), with the sign under which most of the run's
+ * correspondences are in front (orient.h: the images of the points at
+ * w > 0, the lines mapped to positive multiples of theirs), and info
+ * filled.  d is the run's (its conditioning d->ts, d->td and its data).
  */
 int p2__dlt_finish(p2_mat3 *h, p2_dlt_info *info, const double *sv, const double *v,
-                   int unknowns, double tol, const p2__sim2 *ts, const p2__sim2 *td);
+                   int unknowns, double tol, const p2__dlt *d);
 
 /* The number of singular values above tol sv[0], and info's fields */
 void p2__dlt_info_fill(p2_dlt_info *info, const double *sv, int unknowns, double tol);

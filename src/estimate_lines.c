@@ -108,7 +108,7 @@ P2_API int p2_homography_mixed(p2_mat3 *h, p2_dlt_info *info,
     int rc = p2__dlt_solve(v, sv, &d, &p2__dlt_mixed);
     if (rc != P2_OK)
         return rc;
-    return p2__dlt_finish(h, info, sv, v, 9, tol, &d.ts, &d.td);
+    return p2__dlt_finish(h, info, sv, v, 9, tol, &d);
 }
 
 P2_API int p2_homography_lines(p2_mat3 *h, p2_dlt_info *info, size_t n,

@@ -13,14 +13,36 @@
 
 #include "internal.h"
 
-/* (number of points with w > 0) - (number with w < 0), w = h3 . (x, y, 1) */
+/* +1 when the image of the point (x, y) is in front, w = h3 . (x, y, 1) > 0,
+ * -1 when it is behind, 0 when it is ideal */
+static inline int p2__front_point(const p2_mat3 *h, double x, double y)
+{
+    double w = h->m[2][0] * x + h->m[2][1] * y + h->m[2][2];
+    return (w > 0.0) - (w < 0.0);
+}
+
+/*
+ * The same for a line correspondence l -> l': +1 when H maps l to a
+ * positive multiple of l', H^-T l = k l' with k > 0, i.e. the sign of
+ * (H^-T l) . l' = (adj(H)^T l) . l' / det H.  adjt = adj(H)^T and
+ * det_sign = the sign of det H, computed once by the caller.
+ */
+static inline int p2__front_line(const p2_mat3 *adjt, int det_sign, const double *l,
+                                 const double *lp)
+{
+    double d = 0.0;
+    for (int i = 0; i < 3; i++)
+        d += p2__dot3(adjt->m[i], l) * lp[i];
+    d *= det_sign;
+    return (d > 0.0) - (d < 0.0);
+}
+
+/* (number of points with w > 0) - (number with w < 0) */
 static inline long p2__orient_balance(const p2_mat3 *h, size_t n, const double *xy)
 {
     long b = 0;
-    for (size_t i = 0; i < n; i++) {
-        double w = h->m[2][0] * xy[2 * i] + h->m[2][1] * xy[2 * i + 1] + h->m[2][2];
-        b += (w > 0.0) - (w < 0.0);
-    }
+    for (size_t i = 0; i < n; i++)
+        b += p2__front_point(h, xy[2 * i], xy[2 * i + 1]);
     return b;
 }
 

@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "orient.h"
 #include "refine.h"
 #include "refine_lm.h"
 
@@ -152,5 +153,8 @@ P2_API int p2_homography_refine(p2_mat3 *h, double *src_hat, p2_refine_info *inf
     rc = refine(h, src_hat, info, h0, n, src, dst, cost, max_iter, ftol, xtol, buf);
     if (!work)
         free(buf);
+    /* the sign that puts most of the images in front (orient.h) */
+    if (rc == P2_OK)
+        (void)p2__orient(h, n, src);
     return rc;
 }

@@ -74,7 +74,8 @@ static void test_lines_exact(void)
 }
 
 /* A line is homogeneous: each line given as k l, any k != 0 from 1e-200 to
- * 1e200 and of either sign, is the same line and gives the same H.  The
+ * 1e200 and of either sign, is the same line and gives the same H, up to
+ * the sign the orientation of the lines chooses.  The
  * powers of two change nothing but exponents, so that answer is the same
  * bit for bit; the others to rounding (TOL_EXACT, as for the exact data). */
 static void test_lines_homogeneous_scale(void)
@@ -93,8 +94,13 @@ static void test_lines_homogeneous_scale(void)
                 ds[i] = dst[i] * ((i / 3) % 2 ? 1.0 : ks[k]);
             }
             CU_ASSERT_EQUAL_FATAL(p2_homography_lines(&e, NULL, 8, ss, ds, TOL_RANK), P2_OK);
+            /* the lines are oriented (p2_homography_dlt(3)): negated
+             * all together, they may give -H */
+            p2_mat3 m0;
+            for (int i = 0; i < 9; i++)
+                (&m0.m[0][0])[i] = ks[k] < 0 ? -(&e0.m[0][0])[i] : (&e0.m[0][0])[i];
             if (k < 3)
-                CU_ASSERT(memcmp(&e, &e0, sizeof e) == 0);
+                CU_ASSERT(memcmp(&e, &e0, sizeof e) == 0 || memcmp(&e, &m0, sizeof e) == 0);
             CU_ASSERT(T_PROJ_DIST_MAT3(&e, &h) < TOL_EXACT);
         }
     }
