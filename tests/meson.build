@@ -16,7 +16,8 @@ endforeach
 runner = executable('runner',
   ['runner.c'] + suite_sources,
   include_directories : inc,
-  dependencies : [p2geom_dep, cunit_dep, m_dep])
+  # threads: the robust suite runs one estimate from two threads at once
+  dependencies : [p2geom_dep, cunit_dep, m_dep, dependency('threads')])
 
 foreach s : suite_names
   test('cunit-' + s, runner, args : [s], suite : 'cunit', timeout : 300)
@@ -95,6 +96,13 @@ test('cli-estimate', sh,
   depends : p2geom_cli,
   suite : 'cli')
 
+# --help, --version, --json, the number grammar and checked writes of every
+# subcommand in tools/commands.def
+test('cli-common', sh,
+  args : [files('check_cli_common.sh'), p2geom_cli.full_path(),
+          meson.project_source_root()],
+  depends : p2geom_cli,
+  suite : 'cli')
 # p2geom rectify, warp and demo --image; the README's pictures in docs/ are
 # what the demo draws
 test('cli-image', sh,
@@ -106,13 +114,6 @@ test('docs-images', python3,
           '--docs', meson.project_source_root() / 'docs'],
   depends : p2geom_cli,
   suite : 'docs')
-# --help, --version, --json, the number grammar and checked writes of every
-# subcommand in tools/commands.def
-test('cli-common', sh,
-  args : [files('check_cli_common.sh'), p2geom_cli.full_path(),
-          meson.project_source_root()],
-  depends : p2geom_cli,
-  suite : 'cli')
 
 abidiff = find_program('abidiff', required : false)
 test('abi-baseline', sh,

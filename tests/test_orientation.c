@@ -78,6 +78,24 @@ static void test_points_in_front(void)
     }
 }
 
+/* the robust estimator, with a quarter of outliers: in front too */
+static void test_robust_in_front(void)
+{
+    t_rng r = {305};
+    for (int trial = 0; trial < 10; trial++) {
+        p2_mat3 h = view(&r, trial % 2 ? -1.0 : 1.0), e;
+        double src[2 * N], dst[2 * N];
+        pairs(&r, &h, N, src, dst);
+        for (size_t i = 0; i < N / 4; i++) {
+            dst[2 * i] += t_uniform(&r, 50, 100);
+            dst[2 * i + 1] -= t_uniform(&r, 50, 100);
+        }
+        CU_ASSERT_EQUAL_FATAL(p2_homography_robust(&e, NULL, NULL, N, src, dst, 2.0, NULL, NULL, 0),
+                              P2_OK);
+        CU_ASSERT_EQUAL(in_front(&e, N, src), N);
+    }
+}
+
 /* points on both sides of the vanishing line: the sign of the majority */
 static void test_points_majority(void)
 {
@@ -185,6 +203,7 @@ static void test_estimate_then_warp(void)
 
 static CU_TestInfo tests[] = {
     {"4-point, DLT, mixed, refinement: the points in front", test_points_in_front},
+    {"robust: the points in front", test_robust_in_front},
     {"points on both sides of the vanishing line: the majority", test_points_majority},
     {"lines: mapped to positive multiples, the H they came from", test_lines_oriented},
     {"an estimated H warps the picture into view", test_estimate_then_warp},

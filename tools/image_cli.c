@@ -22,7 +22,7 @@ int parse_list(double *out, size_t n, const char *s)
         char *comma = strchr(p, ',');
         if (comma)
             *comma = '\0';
-        if (k == n || cli_number(&out[k], p) != 0) {
+        if (k == n || parse_number(&out[k], p) != 0) {
             bad = 1;
             break;
         }
@@ -51,13 +51,8 @@ int parse_size(size_t size[2], const char *s)
     return 0;
 }
 
-const char *const image_interp_names[] = {"nearest", "bilinear", "bicubic", NULL};
-
-int image_interp(int i)
-{
-    static const int interp[3] = {P2_INTERP_NEAREST, P2_INTERP_BILINEAR, P2_INTERP_BICUBIC};
-    return interp[i];
-}
+const char *const image_cli_interp_names[] = {"nearest", "bilinear", "bicubic", NULL};
+const int image_cli_interp[] = {P2_INTERP_NEAREST, P2_INTERP_BILINEAR, P2_INTERP_BICUBIC};
 
 int warp_image(p2_image *dst, const char *cmd, const p2_image *src, const p2_mat3 *h,
                const size_t size[2], int interp)
@@ -81,18 +76,37 @@ int warp_image(p2_image *dst, const char *cmd, const p2_image *src, const p2_mat
 }
 
 int warp_file(const char *cmd, const char *in, const char *out, const p2_mat3 *h,
-              const size_t size[2], int interp)
+              size_t size[2], int interp)
 {
     p2_image src, dst;
     int rc = image_read(&src, in);
     if (rc != 0)
         return rc;
-    size_t s[2] = {size[0] ? size[0] : src.width, size[1] ? size[1] : src.height};
-    rc = warp_image(&dst, cmd, &src, h, s, interp);
+    if (!size[0] || !size[1]) {
+        size[0] = src.width;
+        size[1] = src.height;
+    }
+    rc = warp_image(&dst, cmd, &src, h, size, interp);
     free(src.data);
     if (rc != CLI_OK)
         return rc;
     rc = image_write(out, &dst);
     free(dst.data);
     return rc;
+}
+
+void image_cli_report(const char *out, const size_t size[2], const p2_mat3 *h, int json)
+{
+    if (!json) {
+        printf("%s: %zux%zu\n", out, size[0], size[1]);
+        return;
+    }
+    printf("{\"output\": ");
+    cli_json_string(out);
+    printf(", \"width\": %zu, \"height\": %zu", size[0], size[1]);
+    if (h) {
+        printf(", \"h\": ");
+        cli_json_mat3(h);
+    }
+    printf("}\n");
 }

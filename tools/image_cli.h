@@ -13,14 +13,20 @@ int parse_list(double *out, size_t n, const char *s);
 /* "WxH" with 1 <= W, H <= 2^30; 0 on success */
 int parse_size(size_t size[2], const char *s);
 
-/* the --interp choices, NULL-ended, and the enum p2_interp of choice i */
-extern const char *const image_interp_names[];
-int image_interp(int i);
+/* --interp's choices (NULL-ended) and the enum p2_interp of each */
+enum { IMAGE_CLI_NEAREST, IMAGE_CLI_BILINEAR, IMAGE_CLI_BICUBIC };
+extern const char *const image_cli_interp_names[];
+extern const int image_cli_interp[];
 
-/* Read in, warp it under h (source -> destination) into a w x h picture of
- * its type, write out.  A CLI_* status; messages name cmd. */
+/* Read in, warp it under h (source -> destination) into a picture of its
+ * type and of the given size (0 x 0: in's, written back), write out.  A
+ * CLI_* status; messages name cmd. */
 int warp_file(const char *cmd, const char *in, const char *out, const p2_mat3 *h,
-              const size_t size[2], int interp);
+              size_t size[2], int interp);
+
+/* "OUT: WxH", or with json one object with the output, its size and h
+ * (when not NULL) */
+void image_cli_report(const char *out, const size_t size[2], const p2_mat3 *h, int json);
 
 /* Warp src into a new picture dst of the given size: a CLI_* status. */
 int warp_image(p2_image *dst, const char *cmd, const p2_image *src, const p2_mat3 *h,
