@@ -114,7 +114,6 @@ P2_API int p2_warp(const p2_image *dst, const p2_image *src, const p2_mat3 *h,
         return rc;
 
     int interp = o.interpolation ? o.interpolation : P2_INTERP_BILINEAR;
-    p2__warp_sampler sample = p2__warp_sampler_for(src->type, src->channels, interp);
     p2__warp_job job;
     job.src = src->data;
     job.src_stride = src->stride;
@@ -123,6 +122,7 @@ P2_API int p2_warp(const p2_image *dst, const p2_image *src, const p2_mat3 *h,
     job.border = o.border;
     for (int c = 0; c < 4; c++)
         job.fill[c] = (float)o.fill[c];
+    p2__warp_sampler sample = p2__warp_sampler_for(src->type, src->channels, interp, &job);
     const size_t px = sample_bytes(dst->type) * (size_t)dst->channels;
     /* bands of P2_WARP_BAND rows, a chunk wide at a time: the taps of a
      * band's chunk lie in a small patch of the source, which stays in the

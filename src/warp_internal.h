@@ -49,8 +49,9 @@ typedef void (*p2__warp_sampler)(void *out, const p2__warp_job *job,
                                  const p2__warp_taps *t, int n);
 
 /* The sampler for a sample type, channel count (1..4) and interpolation
- * (P2_INTERP_NEAREST, _BILINEAR or _BICUBIC). */
-p2__warp_sampler p2__warp_sampler_for(int type, int channels, int interp);
+ * (P2_INTERP_NEAREST, _BILINEAR or _BICUBIC), and the job it will do. */
+p2__warp_sampler p2__warp_sampler_for(int type, int channels, int interp,
+                                      const p2__warp_job *job);
 
 /*
  * The taps of the P2_WARP_CHUNK pixels x0, x0 + 1, ... of row y, under the

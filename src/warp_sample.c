@@ -24,6 +24,11 @@
 #include "compiler.h"
 #include "warp_internal.h"
 
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#  define P2_WARP_X86 1
+#  include <immintrin.h>
+#endif
+
 P2_INLINE size_t sample_size(int type)
 {
     return type == P2_SAMPLE_U8 ? 1 : type == P2_SAMPLE_U16 ? 2 : 4;
@@ -198,40 +203,114 @@ P2_INLINE void bicubic_pixel(unsigned char *o, const unsigned char *p, size_t st
     }
 }
 
-P2_INLINE void run(void *out, const p2__warp_job *j, const p2__warp_taps *t, int n,
-                          int type, int C, int interp)
+/* What every pixel of a sampler's chunk shares. */
+typedef struct frame {
+    uint32_t xspan, yspan;   /* interior: 0 <= ix - lo <= xspan, same for y */
+    int fits;                /* the source has room for K x K taps at all */
+    int constant;            /* the border is P2_BORDER_CONSTANT */
+    unsigned char fill[16];  /* its pixel, in the sample type */
+} frame;
+
+P2_INLINE void frame_of(frame *f, const p2__warp_job *j, int type, int C, int K)
+{
+    f->xspan = j->sw >= K ? (uint32_t)(j->sw - K) : 0;
+    f->yspan = j->sh >= K ? (uint32_t)(j->sh - K) : 0;
+    f->fits = j->sw >= K && j->sh >= K;
+    f->constant = j->border == P2_BORDER_CONSTANT;
+    for (int c = 0; c < C; c++)
+        store(f->fill, type, c, j->fill[c]);
+}
+
+/* pixel i of the chunk into o */
+P2_INLINE void one(unsigned char *o, const p2__warp_job *j, const p2__warp_taps *t, int i,
+                   const frame *f, int type, int C, int interp)
 {
     const int K = taps_of(interp), lo = K == 4 ? 1 : 0;
     const size_t px = (size_t)C * sample_size(type), stride = j->src_stride;
-    /* interior: 0 <= ix - lo <= w - K (as unsigned, one compare) */
-    const uint32_t xspan = j->sw >= K ? (uint32_t)(j->sw - K) : 0;
-    const uint32_t yspan = j->sh >= K ? (uint32_t)(j->sh - K) : 0;
-    const int fits = j->sw >= K && j->sh >= K;
-    /* the constant border's pixel, for the pixels with no tap inside */
-    unsigned char fill[16];
-    for (int c = 0; c < C; c++)
-        store(fill, type, c, j->fill[c]);
-    const int constant = j->border == P2_BORDER_CONSTANT;
+    int32_t x0 = t->ix[i] - lo, y0 = t->iy[i] - lo;
+    if (!(f->fits && (uint32_t)x0 <= f->xspan && (uint32_t)y0 <= f->yspan)) {
+        /* outside (or behind, x0 far below 0): no tap inside */
+        if (f->constant && (x0 >= j->sw || y0 >= j->sh || x0 + K <= 0 || y0 + K <= 0))
+            memcpy(o, f->fill, px);
+        else
+            border_pixel(o, j, t, i, type, C, interp);
+        return;
+    }
+    const unsigned char *p = j->src + (size_t)y0 * stride + (size_t)x0 * px;
+    if (K == 1) /* a copy: bit for bit, whatever the bits */
+        memcpy(o, p, px);
+    else if (K == 2)
+        bilinear_pixel(o, p, p + stride, t->fx[i], t->fy[i], type, C);
+    else
+        bicubic_pixel(o, p, stride, t, i, type, C);
+}
+
+P2_INLINE void run(void *out, const p2__warp_job *j, const p2__warp_taps *t, int n,
+                   int type, int C, int interp)
+{
+    frame f;
+    frame_of(&f, j, type, C, taps_of(interp));
+    const size_t px = (size_t)C * sample_size(type);
     unsigned char *o = out;
-    for (int i = 0; i < n; i++, o += px) {
-        int32_t x0 = t->ix[i] - lo, y0 = t->iy[i] - lo;
-        if (!(fits && (uint32_t)x0 <= xspan && (uint32_t)y0 <= yspan)) {
-            /* outside (or behind, x0 far below 0): no tap inside */
-            if (constant && (x0 >= j->sw || y0 >= j->sh || x0 + K <= 0 || y0 + K <= 0))
-                memcpy(o, fill, px);
-            else
-                border_pixel(o, j, t, i, type, C, interp);
+    for (int i = 0; i < n; i++, o += px)
+        one(o, j, t, i, &f, type, C, interp);
+}
+
+#ifdef P2_WARP_X86
+/*
+ * u8, one channel, bilinear, eight pixels a step when all eight are
+ * interior with a byte to spare (ix + 3 inside the row: each tap pair is
+ * one 32-bit gather): the arithmetic of bilinear_pixel and store, lane by
+ * lane, with the same operations in the same order (no fused
+ * multiply-add), so the pixels are the scalar path's bit for bit.  The
+ * offsets iy stride + ix are 32-bit: the caller checks that they fit.
+ */
+__attribute__((target("avx2")))
+static void bilinear_u8_1_avx2(void *out, const p2__warp_job *j, const p2__warp_taps *t, int n)
+{
+    frame f;
+    frame_of(&f, j, P2_SAMPLE_U8, 1, 2);
+    unsigned char *o = out;
+    const int *base = (const int *)(const void *)j->src;
+    const __m256i xmax = _mm256_set1_epi32(j->sw - 4), ymax = _mm256_set1_epi32(j->sh - 2);
+    const __m256i zero = _mm256_setzero_si256(), low = _mm256_set1_epi32(0xff);
+    const __m256i stride = _mm256_set1_epi32((int)j->src_stride);
+    const __m256 half = _mm256_set1_ps(0.5f), top = _mm256_set1_ps(255.0f), fzero = _mm256_setzero_ps();
+    int i = 0;
+    for (; i + 8 <= n; i += 8) {
+        __m256i ix = _mm256_loadu_si256((const __m256i *)(const void *)(t->ix + i));
+        __m256i iy = _mm256_loadu_si256((const __m256i *)(const void *)(t->iy + i));
+        /* lanes outside [0, xmax] x [0, ymax]: the scalar path */
+        __m256i bad = _mm256_or_si256(_mm256_or_si256(_mm256_cmpgt_epi32(zero, ix),
+                                                      _mm256_cmpgt_epi32(ix, xmax)),
+                                      _mm256_or_si256(_mm256_cmpgt_epi32(zero, iy),
+                                                      _mm256_cmpgt_epi32(iy, ymax)));
+        if (!_mm256_testz_si256(bad, bad)) {
+            for (int k = i; k < i + 8; k++)
+                one(o + k, j, t, k, &f, P2_SAMPLE_U8, 1, P2_INTERP_BILINEAR);
             continue;
         }
-        const unsigned char *p = j->src + (size_t)y0 * stride + (size_t)x0 * px;
-        if (K == 1) /* a copy: bit for bit, whatever the bits */
-            memcpy(o, p, px);
-        else if (K == 2)
-            bilinear_pixel(o, p, p + stride, t->fx[i], t->fy[i], type, C);
-        else
-            bicubic_pixel(o, p, stride, t, i, type, C);
+        __m256i off = _mm256_add_epi32(_mm256_mullo_epi32(iy, stride), ix);
+        __m256i g0 = _mm256_i32gather_epi32((const int *)base, off, 1);
+        __m256i g1 = _mm256_i32gather_epi32((const int *)base, _mm256_add_epi32(off, stride), 1);
+        __m256 a = _mm256_cvtepi32_ps(_mm256_and_si256(g0, low));
+        __m256 b = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g0, 8), low));
+        __m256 d = _mm256_cvtepi32_ps(_mm256_and_si256(g1, low));
+        __m256 e = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g1, 8), low));
+        __m256 fx = _mm256_loadu_ps(t->fx + i), fy = _mm256_loadu_ps(t->fy + i);
+        __m256 tt = _mm256_add_ps(a, _mm256_mul_ps(_mm256_sub_ps(b, a), fx));
+        __m256 uu = _mm256_add_ps(d, _mm256_mul_ps(_mm256_sub_ps(e, d), fx));
+        __m256 v = _mm256_add_ps(tt, _mm256_mul_ps(_mm256_sub_ps(uu, tt), fy));
+        v = _mm256_min_ps(_mm256_max_ps(v, fzero), top);
+        __m256i r = _mm256_cvttps_epi32(_mm256_add_ps(v, half));
+        __m128i r16 = _mm_packus_epi32(_mm256_castsi256_si128(r), _mm256_extracti128_si256(r, 1));
+        __m128i r8 = _mm_packus_epi16(r16, r16);
+        _mm_storel_epi64((__m128i *)(void *)(o + i), r8);
     }
+    for (; i < n; i++)
+        one(o + i, j, t, i, &f, P2_SAMPLE_U8, 1, P2_INTERP_BILINEAR);
 }
+#endif
 
 #define SAMPLER(tn, type, C, in, interp)                                            \
     static void s_##tn##_##C##_##in(void *out, const p2__warp_job *j,               \
@@ -254,8 +333,18 @@ INTERPS(f32, P2_SAMPLE_F32)
 #define ROW(tn, in) {s_##tn##_1_##in, s_##tn##_2_##in, s_##tn##_3_##in, s_##tn##_4_##in}
 #define TYPE(tn) {ROW(tn, nearest), ROW(tn, bilinear), ROW(tn, bicubic)}
 
-p2__warp_sampler p2__warp_sampler_for(int type, int channels, int interp)
+p2__warp_sampler p2__warp_sampler_for(int type, int channels, int interp,
+                                      const p2__warp_job *job)
 {
+#ifdef P2_WARP_X86
+    /* the vector sampler, when its 32-bit offsets reach every tap */
+    if (type == P2_SAMPLE_U8 && channels == 1 && interp == P2_INTERP_BILINEAR
+        && job->src_stride * (size_t)job->sh < ((size_t)1 << 31) - 8
+        && __builtin_cpu_supports("avx2"))
+        return bilinear_u8_1_avx2;
+#else
+    (void)job;
+#endif
     static const p2__warp_sampler table[3][3][4] = {TYPE(u8), TYPE(u16), TYPE(f32)};
     return table[type - P2_SAMPLE_U8][interp - P2_INTERP_NEAREST][channels - 1];
 }

@@ -167,14 +167,20 @@ def rectify_corners(corners: Any, size: Optional[Tuple[int, int]] = None,
     return out, (int(got[0]), int(got[1]))
 
 
+def _point(x: Any, name: str) -> np.ndarray:
+    """One point (x, y) as a C-contiguous float64 (1, 2) array."""
+    a = points(x, 2, name)
+    if a.shape[0] != 1:
+        raise InvalidArgument(f"{name} must have shape (2,), not {np.shape(x)}")
+    return a
+
+
 def rectify_affine(l: Any, inside: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
     """H sending the imaged line at infinity l back to (0, 0, 1), fixing the
     point ``inside`` (x, y) of the picture and keeping it in front
     (p2_rectify_affine)."""
     lk, lp = vec3_in(l, "l")
-    x = points(inside, 2, "inside")
-    if x.shape[0] != 1:
-        raise InvalidArgument(f"inside must have shape (2,), not {np.shape(inside)}")
+    x = _point(inside, "inside")
     out, po = mat3_out()
     check(lib.p2_rectify_affine(po, lp, ffi.from_buffer("double[]", x), tol))
     return out
@@ -185,9 +191,7 @@ def rectify_metric(dual: Any, inside: Any, tol: float = 1e-9) -> np.ndarray:
     diag(1, 1, 0), with ``inside`` in front and no mirror
     (p2_rectify_metric)."""
     ck, cp = mat3_in(dual, "dual")
-    x = points(inside, 2, "inside")
-    if x.shape[0] != 1:
-        raise InvalidArgument(f"inside must have shape (2,), not {np.shape(inside)}")
+    x = _point(inside, "inside")
     out, po = mat3_out()
     check(lib.p2_rectify_metric(po, cp, ffi.from_buffer("double[]", x), tol))
     return out
