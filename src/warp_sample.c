@@ -258,24 +258,30 @@ P2_INLINE void run(void *out, const p2__warp_job *j, const p2__warp_taps *t, int
 
 #ifdef P2_WARP_X86
 /*
- * u8, one channel, bilinear, eight pixels a step when all eight are
- * interior with a byte to spare (ix + 3 inside the row: each tap pair is
- * one 32-bit gather): the arithmetic of bilinear_pixel and store, lane by
- * lane, with the same operations in the same order (no fused
- * multiply-add), so the pixels are the scalar path's bit for bit.  The
- * offsets iy stride + ix are 32-bit: the caller checks that they fit.
+ * u8, C = 1, 3 or 4 channels, bilinear, eight pixels a step when all eight
+ * are interior with room for the 32-bit gathers (the two taps of a row are
+ * the words at ix C and ix C + C; for one channel, one word holds both):
+ * the arithmetic of bilinear_pixel and store, lane by lane, with the same
+ * operations in the same order (no fused multiply-add), so the pixels are
+ * the scalar path's bit for bit.  The offsets iy stride + ix C are 32-bit:
+ * the caller checks that they fit.
  */
-__attribute__((target("avx2")))
-static void bilinear_u8_1_avx2(void *out, const p2__warp_job *j, const p2__warp_taps *t, int n)
+__attribute__((target("avx2"), always_inline))
+static inline void bilinear_u8_avx2(void *out, const p2__warp_job *j, const p2__warp_taps *t,
+                                    int n, const int C)
 {
     frame f;
-    frame_of(&f, j, P2_SAMPLE_U8, 1, 2);
+    frame_of(&f, j, P2_SAMPLE_U8, C, 2);
     unsigned char *o = out;
     const int *base = (const int *)(const void *)j->src;
-    const __m256i xmax = _mm256_set1_epi32(j->sw - 4), ymax = _mm256_set1_epi32(j->sh - 2);
+    /* the last byte read, ix C + C + 3 (ix + 3 for one channel), in the row */
+    const int32_t last = C == 1 ? j->sw - 4 : (j->sw * C - C - 4) / C;
+    const __m256i xmax = _mm256_set1_epi32(last), ymax = _mm256_set1_epi32(j->sh - 2);
     const __m256i zero = _mm256_setzero_si256(), low = _mm256_set1_epi32(0xff);
-    const __m256i stride = _mm256_set1_epi32((int)j->src_stride);
-    const __m256 half = _mm256_set1_ps(0.5f), top = _mm256_set1_ps(255.0f), fzero = _mm256_setzero_ps();
+    const __m256i stride = _mm256_set1_epi32((int)j->src_stride), cc = _mm256_set1_epi32(C);
+    const __m256i next = _mm256_set1_epi32(C);
+    const __m256 half = _mm256_set1_ps(0.5f), top = _mm256_set1_ps(255.0f);
+    const __m256 fzero = _mm256_setzero_ps();
     int i = 0;
     for (; i + 8 <= n; i += 8) {
         __m256i ix = _mm256_loadu_si256((const __m256i *)(const void *)(t->ix + i));
@@ -285,30 +291,64 @@ static void bilinear_u8_1_avx2(void *out, const p2__warp_job *j, const p2__warp_
                                                       _mm256_cmpgt_epi32(ix, xmax)),
                                       _mm256_or_si256(_mm256_cmpgt_epi32(zero, iy),
                                                       _mm256_cmpgt_epi32(iy, ymax)));
-        if (!_mm256_testz_si256(bad, bad)) {
+        if (last < 0 || !_mm256_testz_si256(bad, bad)) {
             for (int k = i; k < i + 8; k++)
-                one(o + k, j, t, k, &f, P2_SAMPLE_U8, 1, P2_INTERP_BILINEAR);
+                one(o + (size_t)k * C, j, t, k, &f, P2_SAMPLE_U8, C, P2_INTERP_BILINEAR);
             continue;
         }
-        __m256i off = _mm256_add_epi32(_mm256_mullo_epi32(iy, stride), ix);
-        __m256i g0 = _mm256_i32gather_epi32((const int *)base, off, 1);
-        __m256i g1 = _mm256_i32gather_epi32((const int *)base, _mm256_add_epi32(off, stride), 1);
-        __m256 a = _mm256_cvtepi32_ps(_mm256_and_si256(g0, low));
-        __m256 b = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g0, 8), low));
-        __m256 d = _mm256_cvtepi32_ps(_mm256_and_si256(g1, low));
-        __m256 e = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g1, 8), low));
+        __m256i off = _mm256_add_epi32(_mm256_mullo_epi32(iy, stride), _mm256_mullo_epi32(ix, cc));
+        __m256i offb = _mm256_add_epi32(off, stride);
+        __m256i g0 = _mm256_i32gather_epi32(base, off, 1);
+        __m256i g1 = _mm256_i32gather_epi32(base, offb, 1);
+        __m256i h0 = C == 1 ? _mm256_srli_epi32(g0, 8)
+                            : _mm256_i32gather_epi32(base, _mm256_add_epi32(off, next), 1);
+        __m256i h1 = C == 1 ? _mm256_srli_epi32(g1, 8)
+                            : _mm256_i32gather_epi32(base, _mm256_add_epi32(offb, next), 1);
         __m256 fx = _mm256_loadu_ps(t->fx + i), fy = _mm256_loadu_ps(t->fy + i);
-        __m256 tt = _mm256_add_ps(a, _mm256_mul_ps(_mm256_sub_ps(b, a), fx));
-        __m256 uu = _mm256_add_ps(d, _mm256_mul_ps(_mm256_sub_ps(e, d), fx));
-        __m256 v = _mm256_add_ps(tt, _mm256_mul_ps(_mm256_sub_ps(uu, tt), fy));
-        v = _mm256_min_ps(_mm256_max_ps(v, fzero), top);
-        __m256i r = _mm256_cvttps_epi32(_mm256_add_ps(v, half));
-        __m128i r16 = _mm_packus_epi32(_mm256_castsi256_si128(r), _mm256_extracti128_si256(r, 1));
-        __m128i r8 = _mm_packus_epi16(r16, r16);
-        _mm_storel_epi64((__m128i *)(void *)(o + i), r8);
+        int32_t r[4][8];
+        for (int c = 0; c < C; c++) {
+            __m256 a = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g0, 8 * c), low));
+            __m256 b = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(h0, 8 * c), low));
+            __m256 d = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g1, 8 * c), low));
+            __m256 e = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(h1, 8 * c), low));
+            __m256 tt = _mm256_add_ps(a, _mm256_mul_ps(_mm256_sub_ps(b, a), fx));
+            __m256 uu = _mm256_add_ps(d, _mm256_mul_ps(_mm256_sub_ps(e, d), fx));
+            __m256 v = _mm256_add_ps(tt, _mm256_mul_ps(_mm256_sub_ps(uu, tt), fy));
+            v = _mm256_min_ps(_mm256_max_ps(v, fzero), top);
+            __m256i q = _mm256_cvttps_epi32(_mm256_add_ps(v, half));
+            if (C == 1) {
+                __m128i q16 = _mm_packus_epi32(_mm256_castsi256_si128(q),
+                                               _mm256_extracti128_si256(q, 1));
+                _mm_storel_epi64((__m128i *)(void *)(o + i), _mm_packus_epi16(q16, q16));
+            } else {
+                _mm256_storeu_si256((__m256i *)(void *)r[c], q);
+            }
+        }
+        if (C > 1)
+            for (int k = 0; k < 8; k++)
+                for (int c = 0; c < C; c++)
+                    o[(size_t)(i + k) * C + c] = (unsigned char)r[c][k];
     }
     for (; i < n; i++)
-        one(o + i, j, t, i, &f, P2_SAMPLE_U8, 1, P2_INTERP_BILINEAR);
+        one(o + (size_t)i * C, j, t, i, &f, P2_SAMPLE_U8, C, P2_INTERP_BILINEAR);
+}
+
+__attribute__((target("avx2")))
+static void bilinear_u8_1_avx2(void *o, const p2__warp_job *j, const p2__warp_taps *t, int n)
+{
+    bilinear_u8_avx2(o, j, t, n, 1);
+}
+
+__attribute__((target("avx2")))
+static void bilinear_u8_3_avx2(void *o, const p2__warp_job *j, const p2__warp_taps *t, int n)
+{
+    bilinear_u8_avx2(o, j, t, n, 3);
+}
+
+__attribute__((target("avx2")))
+static void bilinear_u8_4_avx2(void *o, const p2__warp_job *j, const p2__warp_taps *t, int n)
+{
+    bilinear_u8_avx2(o, j, t, n, 4);
 }
 #endif
 
@@ -338,10 +378,11 @@ p2__warp_sampler p2__warp_sampler_for(int type, int channels, int interp,
 {
 #ifdef P2_WARP_X86
     /* the vector sampler, when its 32-bit offsets reach every tap */
-    if (type == P2_SAMPLE_U8 && channels == 1 && interp == P2_INTERP_BILINEAR
-        && job->src_stride * (size_t)job->sh < ((size_t)1 << 31) - 8
+    if (type == P2_SAMPLE_U8 && channels != 2 && interp == P2_INTERP_BILINEAR
+        && job->src_stride * (size_t)job->sh < ((size_t)1 << 31) - 16
         && __builtin_cpu_supports("avx2"))
-        return bilinear_u8_1_avx2;
+        return channels == 1 ? bilinear_u8_1_avx2
+             : channels == 3 ? bilinear_u8_3_avx2 : bilinear_u8_4_avx2;
 #else
     (void)job;
 #endif
