@@ -333,6 +333,98 @@ static inline void bilinear_u8_avx2(void *out, const p2__warp_job *j, const p2__
         one(o + (size_t)i * C, j, t, i, &f, P2_SAMPLE_U8, C, P2_INTERP_BILINEAR);
 }
 
+/*
+ * u8, C = 1, 3 or 4 channels, bicubic, eight pixels a step when all eight
+ * are interior: the 4 C bytes of a tap row are C 32-bit gathers, and
+ * byte i C + c (tap i, channel c) is word (i C + c) / 4.  The weights are
+ * the chunk's (warp_coords.c), the sums bicubic_pixel's, in its order.
+ */
+__attribute__((target("avx2"), always_inline))
+static inline void bicubic_u8_avx2(void *out, const p2__warp_job *j, const p2__warp_taps *t,
+                                   int n, const int C)
+{
+    frame f;
+    frame_of(&f, j, P2_SAMPLE_U8, C, 4);
+    unsigned char *o = out;
+    const int *base = (const int *)(const void *)j->src;
+    const __m256i xmax = _mm256_set1_epi32(j->sw - 4), ymax = _mm256_set1_epi32(j->sh - 4);
+    const __m256i zero = _mm256_setzero_si256(), one1 = _mm256_set1_epi32(1);
+    const __m256i low = _mm256_set1_epi32(0xff);
+    const __m256i stride = _mm256_set1_epi32((int)j->src_stride), cc = _mm256_set1_epi32(C);
+    const __m256 half = _mm256_set1_ps(0.5f), top = _mm256_set1_ps(255.0f);
+    const __m256 fzero = _mm256_setzero_ps();
+    int i = 0;
+    for (; i + 8 <= n; i += 8) {
+        __m256i ix = _mm256_sub_epi32(_mm256_loadu_si256((const __m256i *)(const void *)(t->ix + i)), one1);
+        __m256i iy = _mm256_sub_epi32(_mm256_loadu_si256((const __m256i *)(const void *)(t->iy + i)), one1);
+        __m256i bad = _mm256_or_si256(_mm256_or_si256(_mm256_cmpgt_epi32(zero, ix),
+                                                      _mm256_cmpgt_epi32(ix, xmax)),
+                                      _mm256_or_si256(_mm256_cmpgt_epi32(zero, iy),
+                                                      _mm256_cmpgt_epi32(iy, ymax)));
+        if (j->sw < 4 || j->sh < 4 || !_mm256_testz_si256(bad, bad)) {
+            for (int k = i; k < i + 8; k++)
+                one(o + (size_t)k * C, j, t, k, &f, P2_SAMPLE_U8, C, P2_INTERP_BICUBIC);
+            continue;
+        }
+        __m256i off = _mm256_add_epi32(_mm256_mullo_epi32(iy, stride), _mm256_mullo_epi32(ix, cc));
+        __m256i g[4][4];
+        for (int r = 0; r < 4; r++) {
+            __m256i ro = _mm256_add_epi32(off, _mm256_mullo_epi32(_mm256_set1_epi32(r), stride));
+            for (int k = 0; k < C; k++)
+                g[r][k] = _mm256_i32gather_epi32(base, _mm256_add_epi32(ro, _mm256_set1_epi32(4 * k)), 1);
+        }
+        __m256 wx[4], wy[4];
+        for (int k = 0; k < 4; k++) {
+            wx[k] = _mm256_loadu_ps(t->wx[k] + i);
+            wy[k] = _mm256_loadu_ps(t->wy[k] + i);
+        }
+        int32_t res[4][8];
+        for (int c = 0; c < C; c++) {
+            __m256 col[4];
+            for (int a = 0; a < 4; a++) {
+                int b = a * C + c;
+                __m256 p[4];
+                for (int r = 0; r < 4; r++)
+                    p[r] = _mm256_cvtepi32_ps(_mm256_and_si256(
+                        _mm256_srli_epi32(g[r][b >> 2], 8 * (b & 3)), low));
+                col[a] = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(wy[0], p[0]),
+                                                                   _mm256_mul_ps(wy[1], p[1])),
+                                                     _mm256_mul_ps(wy[2], p[2])),
+                                       _mm256_mul_ps(wy[3], p[3]));
+            }
+            __m256 v = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(wx[0], col[0]),
+                                                                 _mm256_mul_ps(wx[1], col[1])),
+                                                   _mm256_mul_ps(wx[2], col[2])),
+                                     _mm256_mul_ps(wx[3], col[3]));
+            v = _mm256_min_ps(_mm256_max_ps(v, fzero), top);
+            _mm256_storeu_si256((__m256i *)(void *)res[c], _mm256_cvttps_epi32(_mm256_add_ps(v, half)));
+        }
+        for (int k = 0; k < 8; k++)
+            for (int c = 0; c < C; c++)
+                o[(size_t)(i + k) * C + c] = (unsigned char)res[c][k];
+    }
+    for (; i < n; i++)
+        one(o + (size_t)i * C, j, t, i, &f, P2_SAMPLE_U8, C, P2_INTERP_BICUBIC);
+}
+
+__attribute__((target("avx2")))
+static void bicubic_u8_1_avx2(void *o, const p2__warp_job *j, const p2__warp_taps *t, int n)
+{
+    bicubic_u8_avx2(o, j, t, n, 1);
+}
+
+__attribute__((target("avx2")))
+static void bicubic_u8_3_avx2(void *o, const p2__warp_job *j, const p2__warp_taps *t, int n)
+{
+    bicubic_u8_avx2(o, j, t, n, 3);
+}
+
+__attribute__((target("avx2")))
+static void bicubic_u8_4_avx2(void *o, const p2__warp_job *j, const p2__warp_taps *t, int n)
+{
+    bicubic_u8_avx2(o, j, t, n, 4);
+}
+
 __attribute__((target("avx2")))
 static void bilinear_u8_1_avx2(void *o, const p2__warp_job *j, const p2__warp_taps *t, int n)
 {
@@ -383,6 +475,11 @@ p2__warp_sampler p2__warp_sampler_for(int type, int channels, int interp,
         && __builtin_cpu_supports("avx2"))
         return channels == 1 ? bilinear_u8_1_avx2
              : channels == 3 ? bilinear_u8_3_avx2 : bilinear_u8_4_avx2;
+    if (type == P2_SAMPLE_U8 && channels != 2 && interp == P2_INTERP_BICUBIC
+        && job->src_stride * (size_t)job->sh < ((size_t)1 << 31) - 16
+        && __builtin_cpu_supports("avx2"))
+        return channels == 1 ? bicubic_u8_1_avx2
+             : channels == 3 ? bicubic_u8_3_avx2 : bicubic_u8_4_avx2;
 #else
     (void)job;
 #endif
