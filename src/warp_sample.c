@@ -275,7 +275,8 @@ static inline void bilinear_u8_avx2(void *out, const p2__warp_job *j, const p2__
     unsigned char *o = out;
     const int *base = (const int *)(const void *)j->src;
     /* the last byte read, ix C + C + 3 (ix + 3 for one channel), in the row */
-    const int32_t last = C == 1 ? j->sw - 4 : (j->sw * C - C - 4) / C;
+    const int32_t room = C == 1 ? j->sw - 4 : j->sw * C - C - 4;
+    const int32_t last = room < 0 ? -1 : C == 1 ? room : room / C;
     const __m256i xmax = _mm256_set1_epi32(last), ymax = _mm256_set1_epi32(j->sh - 2);
     const __m256i zero = _mm256_setzero_si256(), low = _mm256_set1_epi32(0xff);
     const __m256i stride = _mm256_set1_epi32((int)j->src_stride), cc = _mm256_set1_epi32(C);
@@ -332,6 +333,65 @@ static inline void bilinear_u8_avx2(void *out, const p2__warp_job *j, const p2__
     for (; i < n; i++)
         one(o + (size_t)i * C, j, t, i, &f, P2_SAMPLE_U8, C, P2_INTERP_BILINEAR);
 }
+
+/*
+ * Nearest, eight pixels a step when all eight are inside with room for a
+ * 32-bit gather at the pixel (u8 with 1, 3 or 4 channels, f32 with 1): a
+ * copy of the pixel's bytes, as the scalar path's memcpy.
+ */
+__attribute__((target("avx2"), always_inline))
+static inline void nearest_avx2(void *out, const p2__warp_job *j, const p2__warp_taps *t, int n,
+                                const int type, const int C)
+{
+    frame f;
+    frame_of(&f, j, type, C, 1);
+    unsigned char *o = out;
+    const size_t px = (size_t)C * sample_size(type);
+    const int *base = (const int *)(const void *)j->src;
+    /* the last byte of the word, ix px + 3, in the row */
+    const size_t row = (size_t)j->sw * px;
+    const int32_t last = row < 4 ? -1 : (int32_t)((row - 4) / px);
+    const __m256i xmax = _mm256_set1_epi32(last), ymax = _mm256_set1_epi32(j->sh - 1);
+    const __m256i zero = _mm256_setzero_si256();
+    const __m256i stride = _mm256_set1_epi32((int)j->src_stride), pp = _mm256_set1_epi32((int)px);
+    int i = 0;
+    for (; i + 8 <= n; i += 8) {
+        __m256i ix = _mm256_loadu_si256((const __m256i *)(const void *)(t->ix + i));
+        __m256i iy = _mm256_loadu_si256((const __m256i *)(const void *)(t->iy + i));
+        __m256i bad = _mm256_or_si256(_mm256_or_si256(_mm256_cmpgt_epi32(zero, ix),
+                                                      _mm256_cmpgt_epi32(ix, xmax)),
+                                      _mm256_or_si256(_mm256_cmpgt_epi32(zero, iy),
+                                                      _mm256_cmpgt_epi32(iy, ymax)));
+        if (!_mm256_testz_si256(bad, bad)) {
+            for (int k = i; k < i + 8; k++)
+                one(o + (size_t)k * px, j, t, k, &f, type, C, P2_INTERP_NEAREST);
+            continue;
+        }
+        __m256i off = _mm256_add_epi32(_mm256_mullo_epi32(iy, stride), _mm256_mullo_epi32(ix, pp));
+        __m256i g = _mm256_i32gather_epi32(base, off, 1);
+        if (px == 4) {
+            _mm256_storeu_si256((__m256i *)(void *)(o + (size_t)i * 4), g);
+        } else {
+            int32_t w[8];
+            _mm256_storeu_si256((__m256i *)(void *)w, g);
+            for (int k = 0; k < 8; k++)
+                memcpy(o + (size_t)(i + k) * px, &w[k], px);
+        }
+    }
+    for (; i < n; i++)
+        one(o + (size_t)i * px, j, t, i, &f, type, C, P2_INTERP_NEAREST);
+}
+
+#define NEAREST_AVX2(tn, type, C)                                                          \
+    __attribute__((target("avx2"))) static void nearest_##tn##_##C##_avx2(                 \
+        void *o, const p2__warp_job *j, const p2__warp_taps *t, int n)                     \
+    {                                                                                      \
+        nearest_avx2(o, j, t, n, type, C);                                                 \
+    }
+NEAREST_AVX2(u8, P2_SAMPLE_U8, 1)
+NEAREST_AVX2(u8, P2_SAMPLE_U8, 3)
+NEAREST_AVX2(u8, P2_SAMPLE_U8, 4)
+NEAREST_AVX2(f32, P2_SAMPLE_F32, 1)
 
 /*
  * u8, C = 1, 3 or 4 channels, bicubic, eight pixels a step when all eight
@@ -475,6 +535,14 @@ p2__warp_sampler p2__warp_sampler_for(int type, int channels, int interp,
         && __builtin_cpu_supports("avx2"))
         return channels == 1 ? bilinear_u8_1_avx2
              : channels == 3 ? bilinear_u8_3_avx2 : bilinear_u8_4_avx2;
+    if (interp == P2_INTERP_NEAREST && job->src_stride * (size_t)job->sh < ((size_t)1 << 31) - 16
+        && __builtin_cpu_supports("avx2")) {
+        if (type == P2_SAMPLE_U8 && channels != 2)
+            return channels == 1 ? nearest_u8_1_avx2
+                 : channels == 3 ? nearest_u8_3_avx2 : nearest_u8_4_avx2;
+        if (type == P2_SAMPLE_F32 && channels == 1)
+            return nearest_f32_1_avx2;
+    }
     if (type == P2_SAMPLE_U8 && channels != 2 && interp == P2_INTERP_BICUBIC
         && job->src_stride * (size_t)job->sh < ((size_t)1 << 31) - 16
         && __builtin_cpu_supports("avx2"))

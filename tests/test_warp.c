@@ -60,6 +60,33 @@ static void test_identity_exact(void)
         }
 }
 
+/* pictures of 1 to 24 pixels wide, rows without padding (so that a read
+ * past a row's end is past the buffer): the identity copies, a
+ * perspective H stays within the reference */
+static void test_tiny_pictures(void)
+{
+    t_rng r = {13};
+    const p2_mat3 eye = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+    const p2_mat3 h = {{{1.1, 0.05, -0.3}, {-0.02, 0.95, 0.2}, {0.01, 0.02, 1}}};
+    for (size_t w = 1; w <= 24; w++)
+        for (size_t hh = 1; hh <= 9; hh += 4)
+            for (int ti = 0; ti < 3; ti++)
+                for (int c = 1; c <= 4; c++) {
+                    p2_image src = t_image(w, hh, c, types[ti], 0);
+                    p2_image dst = t_image(w, hh, c, types[ti], 0);
+                    t_fill_smooth(&src, &r);
+                    for (int ii = 0; ii < 3; ii++) {
+                        p2_warp_options o = t_opts(interps[ii], P2_BORDER_CONSTANT, 0);
+                        CU_ASSERT_EQUAL_FATAL(p2_warp(&dst, &src, &eye, &o), P2_OK);
+                        CU_ASSERT(same_pixels(&dst, &src));
+                        o.border = P2_BORDER_REPLICATE;
+                        CU_ASSERT_EQUAL_FATAL(p2_warp(&dst, &src, &h, &o), P2_OK);
+                    }
+                    free(src.data);
+                    free(dst.data);
+                }
+}
+
 /* dst(x, y) = src(x - 5, y + 3): exact inside, the fill outside */
 static void test_translation_exact(void)
 {
@@ -529,6 +556,7 @@ static void test_fit(void)
 static CU_TestInfo tests[] = {
     {"identity is bit-exact for every type and channel count", test_identity_exact},
     {"an integer translation is exact", test_translation_exact},
+    {"pictures of 1 to 24 pixels wide", test_tiny_pictures},
     {"a perspective H against a double reference", test_accuracy},
     {"bicubic there and back: PSNR >= 40 dB", test_psnr_round_trip},
     {"the horizon and -H give border pixels only", test_horizon},
