@@ -64,7 +64,7 @@ static int homography_refit(p2_mat3 *h, size_t n, const double *src, const doubl
     int rc = p2__dlt_solve(v, sv, &d, &p2__dlt_points);
     if (rc != P2_OK)
         return rc;
-    return p2__dlt_finish(h, NULL, sv, v, 9, TOL_FIT, &d.ts, &d.td);
+    return p2__dlt_finish(h, NULL, sv, v, 9, TOL_FIT, &d);
 }
 
 /* three points collinear in the source (R11 singular) or the destination
