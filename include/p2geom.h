@@ -251,7 +251,8 @@ enum p2_conic_affine_class {
     P2_CONIC_COMPLEX_LINES_CROSSING = 9,  /* complex pair, finite real point */
     P2_CONIC_COMPLEX_LINES_PARALLEL = 10, /* complex pair, ideal real point */
     P2_CONIC_REPEATED_LINE = 11,          /* a finite line counted twice */
-    P2_CONIC_REPEATED_INFINITY = 12       /* the line at infinity counted twice */
+    P2_CONIC_REPEATED_INFINITY = 12,      /* the line at infinity counted twice */
+    P2_CONIC_IMAGINARY_CIRCLE = 13        /* no real point, through I and J */
 };
 
 /* representation, evaluation, tangents and polarity (conic.c) */
@@ -296,6 +297,10 @@ P2_API P2_NODISCARD int p2_circle_fit(double circle[3], size_t n, const double *
 P2_API P2_NODISCARD int p2_circle_fit_geometric(double circle[3], double *rms, size_t n, const double *xy, double tol);
 P2_API P2_NODISCARD int p2_ellipse_distances(double *d, double *foot, size_t n, const double *xy, const double params[5]);
 P2_API P2_NODISCARD int p2_conic_distance(double *d, double foot[2], const p2_mat3 *c, const double xy[2], double tol);
+P2_API P2_NODISCARD int p2_ellipse_bbox(double box[4], const double params[5]);
+P2_API P2_NODISCARD int p2_conic_curvature(double *kappa, const p2_mat3 *c, const double xy[2], double tol);
+P2_API P2_NODISCARD int p2_harmonic_conjugate(p2_vec3 *d, const p2_vec3 *a, const p2_vec3 *b, const p2_vec3 *c, double tol);
+P2_API P2_NODISCARD int p2_p1_harmonic_conjugate(double d[2], const double a[2], const double b[2], const double c[2], double tol);
 
 /* ---- conditioning and estimation (normalize.c, estimate*.c) -------- */
 

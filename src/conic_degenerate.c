@@ -249,3 +249,37 @@ P2_API int p2_conic_vertex(p2_vec3 *x, const p2_mat3 *c, double tol)
     p2__point_out(x, y);
     return P2_OK;
 }
+
+int p2__tangents_degenerate(int *count, p2_vec3 l[2], const p2__conic_frame *f,
+                            const p2_vec3 *x, double tol)
+{
+    p2_vec3 a, b;
+    double u[3];
+    int kind = split_frame(&a, &b, f);
+    p2__unit3(u, x->v);
+    int on_a = !(fabs(p2__dot3(a.v, u)) > tol), on_b = !(fabs(p2__dot3(b.v, u)) > tol);
+    if (kind == P2_CONIC_PROJ_REPEATED_LINE) {
+        /* off the line every line through x meets it twice: all tangent */
+        if (!on_a)
+            return P2_EDEGENERATE;
+        l[0] = a;
+        *count = 1;
+        return P2_OK;
+    }
+    if (kind == P2_CONIC_PROJ_LINE_PAIR && (on_a || on_b)) {
+        l[0] = on_a ? a : b;
+        if (on_a && on_b)
+            l[1] = b;
+        *count = on_a && on_b ? 2 : 1;
+        return P2_OK;
+    }
+    /* the line x v to the vertex v = a x b (real or complex pair) */
+    double v[3], xv[3];
+    p2__cross3(v, a.v, b.v);
+    p2__cross3(xv, u, v);
+    if (!(p2__unit3(xv, xv) > tol * p2__norm3(v)))
+        return P2_EDEGENERATE; /* x is the real point of a complex pair */
+    memcpy(l[0].v, xv, sizeof xv);
+    *count = 1;
+    return P2_OK;
+}

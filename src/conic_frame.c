@@ -25,8 +25,9 @@ void p2__conic_classes(int *proj, int *aff, double q[3][3], double tol)
     int l_inf_in = !(fabs(mu1) > tol), l_inf_tangent = !(fabs(mu2) > tol);
     if (rank == 3) {
         if ((w[0] > 0) == (w[1] > 0) && (w[1] > 0) == (w[2] > 0)) {
+            /* an imaginary circle passes through I, J as a real one does */
             *proj = P2_CONIC_PROJ_IMAGINARY;
-            *aff = P2_CONIC_IMAGINARY;
+            *aff = 0.5 * fabs(mu1 - mu2) <= tol ? P2_CONIC_IMAGINARY_CIRCLE : P2_CONIC_IMAGINARY;
             return;
         }
         *proj = P2_CONIC_PROJ_REAL;

@@ -89,4 +89,11 @@ void p2__conic_classes(int *proj, int *aff, double q[3][3], double tol);
 double p2__ellipse_foot(double foot[2], double y[2], double ft[2], const double p[5],
                         const double x[2]);
 
+/* The tangents from x to a degenerate conic of the frame f: its component
+ * line through x (both lines at the vertex), else the line from x to the
+ * vertex, the line of the degenerate dual adj C = v v^T through x
+ * (conic_degenerate.c). */
+int p2__tangents_degenerate(int *count, p2_vec3 l[2], const p2__conic_frame *f,
+                            const p2_vec3 *x, double tol);
+
 #endif

@@ -14,7 +14,7 @@
 #include <float.h>
 #include <string.h>
 
-#include "conic_internal.h"
+#include "conic_frame.h"
 
 static int line_frame(double p[3], double r[3], const p2_vec3 *l)
 {
@@ -69,12 +69,15 @@ P2_API int p2_conic_tangents_from_point(int *count, p2_vec3 l[2], const p2_mat3 
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(c->m, 9);
     P2_REQUIRE_FINITE(x->v, 3);
-    double q[3][3], w[3], v[3][3], p[3], r[3], lines[2][3];
+    double q[3][3], p[3], r[3], lines[2][3];
     if (!p2__conic_unit(q, c) || !line_frame(p, r, x))
         return P2_EDEGENERATE;
-    p2__sym3_eigen(w, v, q);
-    if (!(fabs(w[2]) > tol))
-        return P2_EDEGENERATE;
+    p2__conic_frame f;
+    int rc = p2__conic_frame_make(&f, c, tol);
+    if (rc != P2_OK)
+        return rc;
+    if (f.rank < 3) /* answered by the lines of the conic (conic_degenerate.c) */
+        return p2__tangents_degenerate(count, l, &f, x, tol);
     p2__adj3(&q[0][0], &q[0][0]);
     p2_mat3 dual;
     memcpy(dual.m, q, sizeof q);

@@ -1,6 +1,7 @@
 /*
  * conic_tools.c — small constructions and measures around conics: the
- * parabola from its vertex, axis and focal length.
+ * parabola from its vertex, axis and focal length, the bounding box of an
+ * ellipse, the curvature of a conic at a point, harmonic conjugates.
  */
 #include <string.h>
 
@@ -33,5 +34,139 @@ P2_API int p2_conic_parabola(p2_mat3 *c, const double vertex[2], const double ax
     if (!p2__all_finite(&m.m[0][0], 9))
         return P2_ERANGE;
     *c = m;
+    return P2_OK;
+}
+
+/* The axis-aligned box of the ellipse (x0, y0, a, b, theta): the half
+ * widths are the support of the ellipse along x and y,
+ *     hx = sqrt(a^2 cos^2 + b^2 sin^2),  hy = sqrt(a^2 sin^2 + b^2 cos^2). */
+P2_API int p2_ellipse_bbox(double box[4], const double params[5])
+{
+    P2_REQUIRE(box && params);
+    P2_REQUIRE_FINITE(params, 5);
+    P2_REQUIRE(params[2] > 0 && params[3] > 0);
+    const double c = cos(params[4]), s = sin(params[4]);
+    const double hx = hypot(params[2] * c, params[3] * s), hy = hypot(params[2] * s, params[3] * c);
+    const double out[4] = {params[0] - hx, params[1] - hy, params[0] + hx, params[1] + hy};
+    if (!p2__all_finite(out, 4))
+        return P2_ERANGE;
+    memcpy(box, out, sizeof out);
+    return P2_OK;
+}
+
+/*
+ * The curvature of the conic F(x) = x~^T C x~ = 0 through x (of its level
+ * set through x when x is off it):
+ *     kappa = |F_xx F_y^2 - 2 F_xy F_x F_y + F_yy F_x^2| / |grad F|^3,
+ * with grad F = 2 (A u + b') and the Hessian 2A, u the point relative to
+ * the centre of a central conic (b' = 0 there: no cancellation far from
+ * the origin), or to the origin otherwise (b' = b).  Homogeneous in C, and
+ * scaled by 1/s when the plane is by s.
+ */
+P2_API int p2_conic_curvature(double *kappa, const p2_mat3 *c, const double xy[2], double tol)
+{
+    P2_REQUIRE(kappa && c && xy);
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(c->m, 9);
+    P2_REQUIRE_FINITE(xy, 2);
+    p2__conic_frame f;
+    int rc = p2__conic_frame_make(&f, c, tol);
+    if (rc != P2_OK)
+        return rc;
+    double (*q)[3] = f.q;
+    double u0 = xy[0], u1 = xy[1], b0 = q[0][2], b1 = q[1][2];
+    /* the rounding of the gradient: of u = x - x0 and of A u + b */
+    double am = p2__max(p2__max(fabs(q[0][0]), fabs(q[1][1])), fabs(q[0][1]));
+    double noise = am * (fabs(xy[0]) + fabs(xy[1])) + fabs(b0) + fabs(b1);
+    if (f.family == P2__FAMILY_CENTRAL) {
+        u0 -= f.x0[0];
+        u1 -= f.x0[1];
+        b0 = b1 = 0.0;
+        noise = am * (fabs(xy[0]) + fabs(xy[1]) + fabs(f.x0[0]) + fabs(f.x0[1]));
+    }
+    double gx = q[0][0] * u0 + q[0][1] * u1 + b0, gy = q[0][1] * u0 + q[1][1] * u1 + b1;
+    double g = hypot(gx, gy);
+    if (!(g > P2__CONIC_ROUND * noise) || !isfinite(g))
+        return P2_EDEGENERATE; /* the centre, or the vertex of a line pair */
+    double nx = gx / g, ny = gy / g;
+    /* kappa = |t^T A t| / |g| for the unit tangent t = (-ny, nx) */
+    double tat = q[0][0] * ny * ny - 2.0 * q[0][1] * nx * ny + q[1][1] * nx * nx;
+    double out = fabs(tat) / g;
+    if (!isfinite(out))
+        return P2_ERANGE;
+    *kappa = out;
+    return P2_OK;
+}
+
+/*
+ * The harmonic conjugate d of c with respect to a and b, (a, b; c, d) = -1:
+ * with c = alpha a + beta b (least squares over the unit vectors, exact
+ * for collinear points), d = alpha a - beta b.
+ */
+static int harmonic(double *d, const double *a, const double *b, const double *c, int n)
+{
+    double aa = 0, ab = 0, bb = 0, ac = 0, bc = 0;
+    for (int i = 0; i < n; i++) {
+        aa += a[i] * a[i];
+        ab += a[i] * b[i];
+        bb += b[i] * b[i];
+        ac += a[i] * c[i];
+        bc += b[i] * c[i];
+    }
+    double det = aa * bb - ab * ab;
+    if (!(det > 0))
+        return P2_EDEGENERATE;
+    double alpha = (ac * bb - bc * ab) / det, beta = (bc * aa - ac * ab) / det;
+    for (int i = 0; i < n; i++)
+        d[i] = alpha * a[i] - beta * b[i];
+    return P2_OK;
+}
+
+/* On a line of P^2: a, b, c unit; collinear when |det[a b c]| <= tol, a
+ * and b distinct when |a x b| > tol. */
+P2_API int p2_harmonic_conjugate(p2_vec3 *d, const p2_vec3 *a, const p2_vec3 *b,
+                                 const p2_vec3 *c, double tol)
+{
+    P2_REQUIRE(d && a && b && c);
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(a->v, 3);
+    P2_REQUIRE_FINITE(b->v, 3);
+    P2_REQUIRE_FINITE(c->v, 3);
+    double ua[3], ub[3], uc[3], ab[3], out[3];
+    if (p2__unit3(ua, a->v) == 0.0 || p2__unit3(ub, b->v) == 0.0 || p2__unit3(uc, c->v) == 0.0)
+        return P2_EDEGENERATE;
+    p2__cross3(ab, ua, ub);
+    if (!(p2__norm3(ab) > tol) || !(fabs(p2__dot3(ab, uc)) <= tol))
+        return P2_EDEGENERATE;
+    int rc = harmonic(out, ua, ub, uc, 3);
+    if (rc != P2_OK)
+        return rc;
+    p2__point_out(d, out);
+    return P2_OK;
+}
+
+/* On P^1: points (x, w), unit; a and b distinct when |det[a b]| > tol. */
+P2_API int p2_p1_harmonic_conjugate(double d[2], const double a[2], const double b[2],
+                                    const double c[2], double tol)
+{
+    P2_REQUIRE(d && a && b && c);
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(a, 2);
+    P2_REQUIRE_FINITE(b, 2);
+    P2_REQUIRE_FINITE(c, 2);
+    double na = hypot(a[0], a[1]), nb = hypot(b[0], b[1]), nc = hypot(c[0], c[1]);
+    if (na == 0.0 || nb == 0.0 || nc == 0.0)
+        return P2_EDEGENERATE;
+    const double ua[2] = {a[0] / na, a[1] / na}, ub[2] = {b[0] / nb, b[1] / nb};
+    const double uc[2] = {c[0] / nc, c[1] / nc};
+    if (!(fabs(ua[0] * ub[1] - ua[1] * ub[0]) > tol))
+        return P2_EDEGENERATE;
+    double out[2];
+    int rc = harmonic(out, ua, ub, uc, 2);
+    if (rc != P2_OK)
+        return rc;
+    double n = hypot(out[0], out[1]), s = out[1] < 0 || (out[1] == 0 && out[0] < 0) ? -1 : 1;
+    d[0] = s * out[0] / n;
+    d[1] = s * out[1] / n;
     return P2_OK;
 }

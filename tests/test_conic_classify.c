@@ -58,8 +58,10 @@ static int make_cases(conic_case *k)
                           P2_CONIC_PARABOLA, outer(0, 1, 0), 0};
     k[n++] = (conic_case){"hyperbola", coeffs(1, 0, -1, 0, 0, -1), P2_CONIC_PROJ_REAL,
                           P2_CONIC_HYPERBOLA, none, 0};
-    k[n++] = (conic_case){"imaginary", coeffs(1, 0, 1, 0, 0, 1), P2_CONIC_PROJ_IMAGINARY,
+    k[n++] = (conic_case){"imaginary", coeffs(0.25, 0, 1, 0, 0, 1), P2_CONIC_PROJ_IMAGINARY,
                           P2_CONIC_IMAGINARY, none, 0};
+    k[n++] = (conic_case){"imaginary circle", coeffs(1, 0, 1, 0, 0, 1), P2_CONIC_PROJ_IMAGINARY,
+                          P2_CONIC_IMAGINARY_CIRCLE, outer(1, 0, 0), 1};
     k[n++] = (conic_case){"crossing lines", lines(1, 0, -1, 0, 1, -2), P2_CONIC_PROJ_LINE_PAIR,
                           P2_CONIC_LINES_CROSSING, outer(1, 2, 1), 0};
     k[n++] = (conic_case){"parallel lines", lines(1, 0, -1, 1, 0, 1), P2_CONIC_PROJ_LINE_PAIR,

@@ -289,9 +289,161 @@ static void test_parabola_and_range(void)
     T_STATUS(p2_conic_axes(&kind, q, &far, 1e-9), P2_ERANGE);
     T_STATUS(p2_conic_split(&kind, &a, &b, &far, 1e-9), P2_ERANGE);
     T_STATUS(p2_conic_vertex(&a, &far, 1e-9), P2_ERANGE);
+    p2_vec3 two[2], pt = {{0, 0, 1}};
+    T_STATUS(p2_conic_tangents_from_point(&kind, two, &far, &pt, 1e-9), P2_ERANGE);
+}
+
+/* degenerate conics answered: the tangents from a point to a line pair
+ * are its component through the point (both at the vertex), else the line
+ * to the vertex; the polar of a point w.r.t. a line pair is the line
+ * through the vertex harmonic to it */
+static void test_degenerate_answers(void)
+{
+    const p2_vec3 lx = {{1, 0, -1}}, ly = {{0, 1, -2}}; /* x = 1, y = 2 */
+    p2_mat3 pair;
+    CU_ASSERT_EQUAL_FATAL(p2_conic_from_lines(&pair, &lx, &ly), P2_OK);
+    p2_vec3 l[2], on = {{1, 5, 1}}, vtx = {{1, 2, 1}}, off = {{3, 3, 1}};
+    int count = 0;
+    CU_ASSERT_EQUAL(p2_conic_tangents_from_point(&count, l, &pair, &on, 1e-12), P2_OK);
+    CU_ASSERT_EQUAL(count, 1);
+    CU_ASSERT(T_PROJ_DIST_VEC3(&l[0], &lx) < 1e-15);
+    CU_ASSERT_EQUAL(p2_conic_tangents_from_point(&count, l, &pair, &vtx, 1e-12), P2_OK);
+    CU_ASSERT_EQUAL(count, 2);
+    CU_ASSERT(fmin(T_PROJ_DIST_VEC3(&l[0], &lx), T_PROJ_DIST_VEC3(&l[0], &ly)) < 1e-15);
+    CU_ASSERT_EQUAL(p2_conic_tangents_from_point(&count, l, &pair, &off, 1e-12), P2_OK);
+    CU_ASSERT_EQUAL(count, 1);
+    /* from (3, 3) to the vertex (1, 2): x - 2y + 3 = 0 */
+    const p2_vec3 tv = {{1, -2, 3}}, to_vertex = {{1, 2, -5}};
+    CU_ASSERT(T_PROJ_DIST_VEC3(&l[0], &tv) < 1e-15);
+    /* polar of (3, 3): C x with C = lx ly^T + ly lx^T: (ly.x) lx + (lx.x) ly
+     * = 1 lx + 2 ly = (1, 2, -5): through the vertex (1, 2) */
+    p2_vec3 pl;
+    CU_ASSERT_EQUAL(p2_conic_polar(&pl, &pair, &off, 1e-12), P2_OK);
+    CU_ASSERT(T_PROJ_DIST_VEC3(&pl, &to_vertex) < 1e-15);
+    /* the vertex has no polar */
+    T_STATUS(p2_conic_polar(&pl, &pair, &vtx, 1e-12), P2_EDEGENERATE);
+    /* in another frame, the same answers moved */
+    const double s = 1e-40;
+    p2_vec3 lx2 = {{1, 0, -1e6}}, ly2 = {{0, 1, -2e6}}, on2 = {{1e6, 5e6, 1}};
+    for (int i = 0; i < 3; i++) {
+        lx2.v[i] *= s;
+        ly2.v[i] *= s;
+    }
+    CU_ASSERT_EQUAL_FATAL(p2_conic_from_lines(&pair, &lx2, &ly2), P2_OK);
+    CU_ASSERT_EQUAL(p2_conic_tangents_from_point(&count, l, &pair, &on2, 1e-12), P2_OK);
+    CU_ASSERT_EQUAL(count, 1);
+    CU_ASSERT(T_PROJ_DIST_VEC3(&l[0], &lx2) < 1e-15);
+}
+
+/* box, curvature and harmonic conjugates */
+static void test_tools(void)
+{
+    t_rng r = {1104};
+    for (int t = 0; t < 50; t++) {
+        double s = pow(10.0, t_uniform(&r, -50, 50));
+        double p[5] = {s * t_uniform(&r, -1e4, 1e4), s * t_uniform(&r, -1e4, 1e4),
+                       s * t_uniform(&r, 1, 2), s * t_uniform(&r, 0.2, 1), t_uniform(&r, -3, 3)};
+        double box[4], lo[2] = {HUGE_VAL, HUGE_VAL}, hi[2] = {-HUGE_VAL, -HUGE_VAL};
+        CU_ASSERT_EQUAL_FATAL(p2_ellipse_bbox(box, p), P2_OK);
+        for (int i = 0; i < 20000; i++) {
+            double a = 2 * PI * i / 20000, u = p[2] * cos(a), v = p[3] * sin(a);
+            double x = p[0] + cos(p[4]) * u - sin(p[4]) * v, y = p[1] + sin(p[4]) * u + cos(p[4]) * v;
+            lo[0] = fmin(lo[0], x);
+            lo[1] = fmin(lo[1], y);
+            hi[0] = fmax(hi[0], x);
+            hi[1] = fmax(hi[1], y);
+        }
+        /* sampling misses the extreme by <= a (pi / 20000)^2 / 2 */
+        double e = p[2] * 2e-8 + 1e-12 * (fabs(p[0]) + fabs(p[1]));
+        CU_ASSERT(box[0] <= lo[0] + 1e-15 * fabs(p[0]) && box[0] >= lo[0] - e);
+        CU_ASSERT(box[3] >= hi[1] - 1e-15 * fabs(p[1]) && box[3] <= hi[1] + e);
+        /* curvature at the end of the major axis: a / b^2, of the minor b / a^2 */
+        p2_mat3 c;
+        CU_ASSERT_EQUAL_FATAL(p2_conic_from_axes(&c, P2_CONIC_ELLIPSE, p), P2_OK);
+        double k, va[2] = {p[0] + p[2] * cos(p[4]), p[1] + p[2] * sin(p[4])};
+        double vb[2] = {p[0] - p[3] * sin(p[4]), p[1] + p[3] * cos(p[4])};
+        CU_ASSERT_EQUAL(p2_conic_curvature(&k, &c, va, 1e-12), P2_OK);
+        CU_ASSERT(fabs(k * p[3] * p[3] / p[2] - 1) < 1e-9);
+        CU_ASSERT_EQUAL(p2_conic_curvature(&k, &c, vb, 1e-12), P2_OK);
+        CU_ASSERT(fabs(k * p[2] * p[2] / p[3] - 1) < 1e-9);
+    }
+    /* a parabola at its vertex: 1 / (2 f) */
+    const double v[2] = {3, 4}, d[2] = {1, 1};
+    p2_mat3 par;
+    double k;
+    CU_ASSERT_EQUAL_FATAL(p2_conic_parabola(&par, v, d, 0.25), P2_OK);
+    CU_ASSERT_EQUAL(p2_conic_curvature(&k, &par, v, 1e-12), P2_OK);
+    CU_ASSERT_DOUBLE_EQUAL(k, 2.0, 1e-13);
+    /* at the centre there is no tangent */
+    const double circ[5] = {1, 1, 2, 2, 0}, ctr[2] = {1, 1};
+    p2_mat3 cc;
+    CU_ASSERT_EQUAL_FATAL(p2_conic_from_axes(&cc, P2_CONIC_CIRCLE, circ), P2_OK);
+    T_STATUS(p2_conic_curvature(&k, &cc, ctr, 1e-12), P2_EDEGENERATE);
+    T_STATUS(p2_conic_curvature(NULL, &cc, ctr, 1e-12), P2_EINVAL);
+    T_STATUS(p2_conic_curvature(&k, NULL, ctr, 1e-12), P2_EINVAL);
+    T_STATUS(p2_conic_curvature(&k, &cc, NULL, 1e-12), P2_EINVAL);
+    T_STATUS(p2_conic_curvature(&k, &cc, ctr, -1), P2_EINVAL);
+    const double nan2[2] = {NAN, 0};
+    T_STATUS(p2_conic_curvature(&k, &cc, nan2, 1e-12), P2_ENONFINITE);
+    p2_mat3 zero = {{{0}}};
+    T_STATUS(p2_conic_curvature(&k, &zero, ctr, 1e-12), P2_EDEGENERATE);
+    const p2_mat3 far = {{{1e-300, 0, 0}, {0, 1e-309, 0.5}, {0, 0.5, 1}}};
+    T_STATUS(p2_conic_curvature(&k, &far, ctr, 1e-12), P2_ERANGE);
+    double box[4];
+    const double pbad[5] = {0, 0, -1, 1, 0}, pnan[5] = {0, 0, 1, NAN, 0};
+    const double phuge[5] = {1.7e308, 0, 1e308, 1, 0};
+    T_STATUS(p2_ellipse_bbox(NULL, circ), P2_EINVAL);
+    T_STATUS(p2_ellipse_bbox(box, NULL), P2_EINVAL);
+    T_STATUS(p2_ellipse_bbox(box, pbad), P2_EINVAL);
+    T_STATUS(p2_ellipse_bbox(box, pnan), P2_ENONFINITE);
+    T_STATUS(p2_ellipse_bbox(box, phuge), P2_ERANGE);
+
+    /* (0, 2; 1, d) = -1: d is the ideal point of the line */
+    const p2_vec3 a = {{0, 0, 1}}, b = {{4, 0, 2}}, m = {{1, 0, 1}}, q = {{1, 0, 3}}, off = {{1, 1, 1}};
+    p2_vec3 h, keep;
+    CU_ASSERT_EQUAL(p2_harmonic_conjugate(&h, &a, &b, &m, 1e-12), P2_OK);
+    const p2_vec3 ideal = {{1, 0, 0}}, half = {{-1, 0, 2}};
+    CU_ASSERT(T_PROJ_DIST_VEC3(&h, &ideal) < 1e-15);
+    /* (0, 2; 1/3, d) = -1: (c - a)(d - b) / ((d - a)(c - b)) = -1 gives
+     * d = -1/2 */
+    CU_ASSERT_EQUAL(p2_harmonic_conjugate(&h, &a, &b, &q, 1e-12), P2_OK);
+    CU_ASSERT(T_PROJ_DIST_VEC3(&h, &half) < 1e-15);
+    double cr;
+    memset(&h, 0x5a, sizeof h);
+    keep = h;
+    T_STATUS(p2_harmonic_conjugate(&h, &a, &b, &off, 1e-12), P2_EDEGENERATE);
+    T_STATUS(p2_harmonic_conjugate(&h, &a, &a, &m, 1e-12), P2_EDEGENERATE);
+    T_STATUS(p2_harmonic_conjugate(NULL, &a, &b, &m, 1e-12), P2_EINVAL);
+    T_STATUS(p2_harmonic_conjugate(&h, NULL, &b, &m, 1e-12), P2_EINVAL);
+    T_STATUS(p2_harmonic_conjugate(&h, &a, NULL, &m, 1e-12), P2_EINVAL);
+    T_STATUS(p2_harmonic_conjugate(&h, &a, &b, NULL, 1e-12), P2_EINVAL);
+    T_STATUS(p2_harmonic_conjugate(&h, &a, &b, &m, -1), P2_EINVAL);
+    const p2_vec3 nanv = {{NAN, 0, 1}};
+    T_STATUS(p2_harmonic_conjugate(&h, &a, &b, &nanv, 1e-12), P2_ENONFINITE);
+    T_UNTOUCHED(&h, &keep);
+    /* P^1: (0, 2; 1, d) = -1 gives d = infinity (1, 0) */
+    const double pa[2] = {0, 1}, pb[2] = {2, 1}, pm[2] = {1, 1}, pn[2] = {NAN, 1};
+    double pd[2];
+    CU_ASSERT_EQUAL(p2_p1_harmonic_conjugate(pd, pa, pb, pm, 1e-12), P2_OK);
+    CU_ASSERT(fabs(pd[1]) < 1e-15 && fabs(fabs(pd[0]) - 1) < 1e-15);
+    T_STATUS(p2_p1_harmonic_conjugate(pd, pa, pa, pm, 1e-12), P2_EDEGENERATE);
+    T_STATUS(p2_p1_harmonic_conjugate(NULL, pa, pb, pm, 1e-12), P2_EINVAL);
+    T_STATUS(p2_p1_harmonic_conjugate(pd, NULL, pb, pm, 1e-12), P2_EINVAL);
+    T_STATUS(p2_p1_harmonic_conjugate(pd, pa, NULL, pm, 1e-12), P2_EINVAL);
+    T_STATUS(p2_p1_harmonic_conjugate(pd, pa, pb, NULL, 1e-12), P2_EINVAL);
+    T_STATUS(p2_p1_harmonic_conjugate(pd, pa, pb, pm, NAN), P2_EINVAL);
+    T_STATUS(p2_p1_harmonic_conjugate(pd, pa, pb, pn, 1e-12), P2_ENONFINITE);
+    /* harmonic: Hartley's |ab| |cd| / (|ac| |bd|) of p2_p1_cross_ratio is 2 */
+    const double pq[2] = {1, 3};
+    CU_ASSERT_EQUAL(p2_p1_harmonic_conjugate(pd, pa, pb, pq, 1e-12), P2_OK);
+    double x8[8] = {pa[0], pa[1], pb[0], pb[1], pq[0], pq[1], pd[0], pd[1]};
+    CU_ASSERT_EQUAL(p2_p1_cross_ratio(&cr, x8, 1e-12), P2_OK);
+    CU_ASSERT_DOUBLE_EQUAL(cr, 2.0, 1e-14);
 }
 
 static CU_TestInfo tests[] = {
+    {"box, curvature, harmonic conjugates", test_tools},
+    {"degenerate conics answered: tangents, polar", test_degenerate_answers},
     {"the parabola constructor; centres beyond the doubles", test_parabola_and_range},
     {"ellipses and hyperbolas: the same class, centre, axes in every frame",
      test_central_every_frame},

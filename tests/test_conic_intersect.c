@@ -408,7 +408,10 @@ static void test_errors(void)
     T_STATUS(p2_conic_tangents_from_point(&count, x, &c, &l, -1), P2_EINVAL);
     T_STATUS(p2_conic_tangents_from_point(&count, x, &zero, &l, TOL), P2_EDEGENERATE);
     T_STATUS(p2_conic_tangents_from_point(&count, x, &c, &o, TOL), P2_EDEGENERATE);
-    T_STATUS(p2_conic_tangents_from_point(&count, x, &pair, &l, TOL), P2_EDEGENERATE);
+    /* a line twice: every line through a point off it is tangent */
+    const p2_mat3 twice = {{{1, 0, 0}, {0, 0, 0}, {0, 0, 0}}};
+    const p2_vec3 off = {{1, 0, 1}};
+    T_STATUS(p2_conic_tangents_from_point(&count, x, &twice, &off, TOL), P2_EDEGENERATE);
     T_STATUS(p2_conic_intersect(NULL, x, mult, &c, &c, TOL), P2_EINVAL);
     T_STATUS(p2_conic_intersect(&count, NULL, mult, &c, &c, TOL), P2_EINVAL);
     T_STATUS(p2_conic_intersect(&count, x, NULL, &c, &c, TOL), P2_EINVAL);

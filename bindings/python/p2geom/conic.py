@@ -25,7 +25,8 @@ __all__ = ["ProjectiveClass", "AffineClass", "Conic",
            "conic_from_axes", "conic_intersect_line", "conic_is_tangent_line",
            "conic_tangents_from_point", "conic_intersect", "INTERSECT_TOL",
            "conic_parabola", "ellipse_fit", "ellipse_fit_geometric", "circle_fit",
-           "circle_fit_geometric", "ellipse_distances", "conic_distance"]
+           "circle_fit_geometric", "ellipse_distances", "conic_distance",
+           "conic_curvature", "ellipse_bbox", "harmonic_conjugate", "p1_harmonic_conjugate"]
 
 #: The default tolerance of :func:`conic_intersect`: the degenerate members
 #: of the pencil come from the roots of a cubic, and a double root (a
@@ -56,6 +57,7 @@ class AffineClass(enum.IntEnum):
     COMPLEX_LINES_PARALLEL = lib.P2_CONIC_COMPLEX_LINES_PARALLEL
     REPEATED_LINE = lib.P2_CONIC_REPEATED_LINE
     REPEATED_INFINITY = lib.P2_CONIC_REPEATED_INFINITY
+    IMAGINARY_CIRCLE = lib.P2_CONIC_IMAGINARY_CIRCLE
 
 
 def _int() -> Any:
@@ -419,6 +421,46 @@ def conic_distance(c: Any, xy: Any, tol: float = DEFAULT_TOL) -> Tuple[float, np
     return d[0], foot
 
 
+def conic_curvature(c: Any, xy: Any, tol: float = DEFAULT_TOL) -> float:
+    """The curvature of the conic at a point (of the level set through it),
+    measured from the conic's centre (p2_conic_curvature)."""
+    c_, pc = mat3_in(c, "C")
+    x = _vec2(xy, "xy")
+    k = ffi.new("double *")
+    check(lib.p2_conic_curvature(k, pc, ptr("double *", x), tol))
+    return k[0]
+
+
+def ellipse_bbox(params: Any) -> np.ndarray:
+    """(xmin, ymin, xmax, ymax) of the ellipse (x0, y0, a, b, theta)
+    (p2_ellipse_bbox)."""
+    p = array(params, (5,), "params")
+    out = np.empty(4)
+    check(lib.p2_ellipse_bbox(ptr("double *", out), ptr("double *", p)))
+    return out
+
+
+def harmonic_conjugate(a: Any, b: Any, c: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
+    """The point d of the line of a, b with (a, b; c, d) = -1, homogeneous
+    (p2_harmonic_conjugate)."""
+    a_, pa = vec3_in(a, "a")
+    b_, pb = vec3_in(b, "b")
+    c_, pc = vec3_in(c, "c")
+    out, po = vec3_out()
+    check(lib.p2_harmonic_conjugate(po, pa, pb, pc, tol))
+    return out
+
+
+def p1_harmonic_conjugate(a: Any, b: Any, c: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
+    """The point d of P¹, (x, w), with (a, b; c, d) = -1
+    (p2_p1_harmonic_conjugate)."""
+    a_, b_, c_ = (_vec2(v, n) for v, n in ((a, "a"), (b, "b"), (c, "c")))
+    out = np.empty(2)
+    check(lib.p2_p1_harmonic_conjugate(ptr("double *", out), ptr("double *", a_),
+                                       ptr("double *", b_), ptr("double *", c_), tol))
+    return out
+
+
 # ---- the class -------------------------------------------------------------
 
 class Conic:
@@ -494,6 +536,9 @@ class Conic:
 
     def distance(self, xy: Any, tol: float = DEFAULT_TOL) -> Tuple[float, np.ndarray]:
         return conic_distance(self._m, xy, tol)
+
+    def curvature(self, xy: Any, tol: float = DEFAULT_TOL) -> float:
+        return conic_curvature(self._m, xy, tol)
 
     # views
     @property

@@ -108,7 +108,8 @@ CLASSES = [
     ([1, 0, 1, 0, 0, -1], P.REAL, A.CIRCLE),
     ([1, 0, 0, 0, -1, 0], P.REAL, A.PARABOLA),
     ([1, 0, -1, 0, 0, -1], P.REAL, A.HYPERBOLA),
-    ([1, 0, 1, 0, 0, 1], P.IMAGINARY, A.IMAGINARY),
+    ([0.25, 0, 1, 0, 0, 1], P.IMAGINARY, A.IMAGINARY),
+    ([1, 0, 1, 0, 0, 1], P.IMAGINARY, A.IMAGINARY_CIRCLE),
     ([0, 1, 0, -2, -1, 2], P.LINE_PAIR, A.LINES_CROSSING),  # (x - 1)(y - 2)
     ([1, 0, 0, 0, 0, -1], P.LINE_PAIR, A.LINES_PARALLEL),
     ([0, 0, 0, 1, 0, 0], P.LINE_PAIR, A.LINE_AND_INFINITY),  # x * w
@@ -130,7 +131,8 @@ def test_classes_exact_and_perturbed(coef, proj, aff, rng):
     # vanishing centred constant, l_inf a component) under rounding of
     # each entry
     tol = 1e-8
-    by_tol = aff in (A.ELLIPSE, A.CIRCLE, A.HYPERBOLA, A.IMAGINARY, A.LINES_PARALLEL,
+    by_tol = aff in (A.ELLIPSE, A.CIRCLE, A.HYPERBOLA, A.IMAGINARY, A.IMAGINARY_CIRCLE,
+                     A.LINES_PARALLEL,
                      A.COMPLEX_LINES_PARALLEL)
     for _ in range(50):
         e = rng.normal(size=(3, 3))

@@ -124,3 +124,22 @@ def test_plain_functions():
     d, foot = p2.conic_distance(p2.conic_from_axes(A.ELLIPSE, p), xy[0] + [0.0, 0.0])
     assert abs(d) < 1e-12
     np.testing.assert_allclose(foot, xy[0], atol=1e-12)
+
+
+def test_small_tools():
+    e = np.array([1.0, 2.0, 2.0, 1.0, 0.0])
+    np.testing.assert_allclose(p2.ellipse_bbox(e), [-1, 1, 3, 3], atol=1e-15)
+    c = Conic.ellipse(e)
+    assert abs(c.curvature([3, 2]) - 2.0) < 1e-12           # a / b^2
+    assert abs(p2.conic_curvature(c.matrix, [1, 3]) - 0.25) < 1e-12  # b / a^2
+    with pytest.raises(p2.Degenerate):
+        c.curvature([1, 2])
+    d = p2.harmonic_conjugate([0, 0, 1], [2, 0, 1], [1, 0, 1])
+    np.testing.assert_allclose(np.abs(d), [1, 0, 0], atol=1e-15)
+    with pytest.raises(p2.Degenerate):
+        p2.harmonic_conjugate([0, 0, 1], [2, 0, 1], [1, 1, 1])
+    np.testing.assert_allclose(p2.p1_harmonic_conjugate([0, 1], [2, 1], [1, 3]),
+                               np.array([-1, 2]) / np.sqrt(5), atol=1e-15)
+    # imaginary circle and imaginary ellipse are told apart
+    assert Conic(np.diag([1.0, 1.0, 1.0])).classify()[1] == A.IMAGINARY_CIRCLE
+    assert Conic(np.diag([1.0, 4.0, 1.0])).classify()[1] == A.IMAGINARY
