@@ -112,6 +112,8 @@ P2_API P2_NODISCARD int p2_map_conic(p2_mat3 *out, const p2_mat3 *h, const p2_ma
 P2_API P2_NODISCARD int p2_map_dual_conic(p2_mat3 *out, const p2_mat3 *h, const p2_mat3 *cs);
 P2_API P2_NODISCARD int p2_map_points(double *out, size_t *n_ideal, unsigned char *ideal, const p2_mat3 *h, size_t n, const double *xy, double tol);
 P2_API P2_NODISCARD int p2_map_points_h(double *out, const p2_mat3 *h, size_t n, const double *xyw);
+/* k sets of n points, set j mapped by h[j] (1.1) */
+P2_API P2_NODISCARD int p2_map_points_stack(double *out, size_t *n_ideal, unsigned char *ideal, size_t k, const p2_mat3 *h, size_t n, const double *xy, double tol);
 
 /* ---- the hierarchy of transformations (hierarchy.c) ---------------- */
 
@@ -325,6 +327,8 @@ typedef struct p2_dlt_info {
  * (whichever fits the data better). */
 P2_API P2_NODISCARD int p2_normalize_points(p2_mat3 *t, size_t n, const double *xy, const double *w);
 P2_API P2_NODISCARD int p2_homography_4pt(p2_mat3 *h, const double *src, const double *dst, double tol);
+/* k quadruples, status[j] the outcome of quadruple j (1.1) */
+P2_API P2_NODISCARD int p2_homography_4pt_batch(p2_mat3 *h, int *status, size_t k, const double *src, const double *dst, double tol);
 P2_API P2_NODISCARD int p2_homography_dlt(p2_mat3 *h, p2_dlt_info *info, size_t n, const double *src, const double *dst, const double *w, double tol);
 P2_API P2_NODISCARD int p2_homography_lines(p2_mat3 *h, p2_dlt_info *info, size_t n, const double *src, const double *dst, double tol);
 P2_API P2_NODISCARD int p2_homography_mixed(p2_mat3 *h, p2_dlt_info *info, size_t np, const double *src_xy, const double *dst_xy, size_t nl, const double *src_lines, const double *dst_lines, double tol);
@@ -382,6 +386,119 @@ P2_API P2_NODISCARD int p2_residuals(double *rms, double *per_point, const p2_ma
 P2_API P2_NODISCARD int p2_homography_refine_work_size(size_t *bytes, size_t n, int cost);
 P2_API P2_NODISCARD int p2_homography_refine(p2_mat3 *h, double *src_hat, p2_refine_info *info, const p2_mat3 *h0, size_t n, const double *src, const double *dst, int cost, const p2_refine_options *opt, void *work, size_t work_size);
 P2_API P2_NODISCARD int p2_homography_estimate(p2_mat3 *h, double *src_hat, p2_refine_info *info, size_t n, const double *src, const double *dst, int cost, const p2_refine_options *opt, double tol, void *work, size_t work_size);
+
+/* ---- robust estimation (robust*.c) --------------------------------- */
+
+/* The score a robust estimator minimises over the hypotheses
+ * (p2_homography_robust(3)); r is a match's transfer error d(x', H x) and
+ * t the threshold, and an outlier (r >= t, or x mapped behind the camera)
+ * costs 1 under every score. */
+enum p2_score {
+    P2_SCORE_MSAC = 1,   /* truncated quadratic: min(r^2 / t^2, 1) (default) */
+    P2_SCORE_COUNT = 2,  /* 0 for an inlier: the number of outliers (RANSAC) */
+    P2_SCORE_MAGSAC = 3  /* marginalised over sigma in (0, t / 3.03]: MAGSAC++-style */
+};
+
+/* Why a robust estimator stopped drawing samples (p2_robust_info.stop). */
+enum p2_robust_stop {
+    P2_ROBUST_STOP_CONFIDENCE = 1, /* enough samples for the confidence */
+    P2_ROBUST_STOP_MAXITER = 2     /* max_iter samples drawn before that */
+};
+
+/* P2_ROBUST_OFF in p2_robust_options.lo_iter or .refine turns that step off. */
+enum p2_robust_flag { P2_ROBUST_OFF = -1 };
+
+/* 0 in any field means its default. */
+typedef struct p2_robust_options {
+    size_t size;            /* sizeof(p2_robust_options) */
+    double confidence;      /* in (0, 1) (0: 0.999) */
+    int max_iter;           /* cap on the samples drawn, >= 0 (0: 10000) */
+    int min_iter;           /* samples drawn at least, 0 <= min_iter <= max_iter (0: none) */
+    int scoring;            /* an enum p2_score (0: P2_SCORE_MSAC) */
+    int lo_iter;            /* local-optimisation refits per new best model, */
+                            /* 0..100 (0: 8; P2_ROBUST_OFF: none)            */
+    int refine;             /* the final refinement of a homography, an enum  */
+                            /* p2_cost (0: P2_COST_TRANSFER; P2_ROBUST_OFF:  */
+                            /* the DLT on the inliers alone)                  */
+    const double *quality;  /* NULL, or n finite match qualities, higher     */
+                            /* better: PROSAC's ordered sampling              */
+    unsigned long long seed; /* the generator's seed: same seed, same result */
+} p2_robust_options;
+
+typedef struct p2_robust_info {
+    size_t size;        /* sizeof(p2_robust_info), set by the caller */
+    int iterations;     /* samples drawn */
+    int degenerate;     /* samples rejected as degenerate */
+    int lo_runs;        /* local optimisations run */
+    int stop;           /* an enum p2_robust_stop */
+    size_t inliers;     /* matches with r < threshold under the result */
+    double score;       /* the result's score over all n matches, an outlier counting 1 */
+    double rms;         /* RMS transfer error of the inliers, in pixels of the second image */
+    double threshold;   /* the inlier threshold applied, in pixels of the second image */
+} p2_robust_info;
+
+P2_API P2_NODISCARD int p2_robust_work_size(size_t *bytes, size_t n, const p2_robust_options *opt);
+P2_API P2_NODISCARD int p2_homography_robust(p2_mat3 *h, p2_robust_info *info, unsigned char *inliers, size_t n, const double *src, const double *dst, double threshold, const p2_robust_options *opt, void *work, size_t work_size);
+P2_API P2_NODISCARD int p2_affine_robust(p2_mat3 *h, p2_robust_info *info, unsigned char *inliers, size_t n, const double *src, const double *dst, double threshold, const p2_robust_options *opt, void *work, size_t work_size);
+P2_API P2_NODISCARD int p2_similarity_robust(p2_mat3 *h, p2_robust_info *info, unsigned char *inliers, size_t n, const double *src, const double *dst, double threshold, const p2_robust_options *opt, void *work, size_t work_size);
+/* ---- images: warping and rectification (warp*.c, rectify*.c) ------- */
+
+/* The sample type of a p2_image. */
+enum p2_sample {
+    P2_SAMPLE_U8 = 1,   /* unsigned char, 0..255 */
+    P2_SAMPLE_U16 = 2,  /* unsigned short, 0..65535 */
+    P2_SAMPLE_F32 = 3   /* float */
+};
+
+/* A row-major image of width x height pixels of `channels` interleaved
+ * samples; row y starts at (char *)data + y * stride.  Pixel (x, y) has
+ * its centre at the point (x, y) (OpenCV's convention); it covers
+ * [x - 1/2, x + 1/2) x [y - 1/2, y + 1/2).  Frozen in 1.1. */
+typedef struct p2_image {
+    size_t width;
+    size_t height;
+    size_t stride;   /* bytes from one row to the next, >= width * channels * sample size */
+    int channels;    /* 1 to 4 */
+    int type;        /* an enum p2_sample */
+    void *data;
+} p2_image;
+
+enum p2_interp {
+    P2_INTERP_DEFAULT = 0,  /* bilinear */
+    P2_INTERP_NEAREST = 1,
+    P2_INTERP_BILINEAR = 2,
+    P2_INTERP_BICUBIC = 3   /* cubic convolution, a = -0.75 (OpenCV's) */
+};
+
+enum p2_border {
+    P2_BORDER_CONSTANT = 0,    /* taps outside the source read fill[] */
+    P2_BORDER_REPLICATE = 1,   /* taps outside the source read its nearest edge pixel */
+    P2_BORDER_TRANSPARENT = 2  /* pixels whose preimage is outside are left */
+};
+
+/* p2_warp_options.flags */
+#define P2_WARP_INVERSE 1u /* h maps destination to source coordinates */
+
+/* Frozen in 1.1; the caller sets size = sizeof(p2_warp_options), and 0 in
+ * a field is its default. */
+typedef struct p2_warp_options {
+    size_t size;
+    int interpolation;  /* an enum p2_interp */
+    int border;         /* an enum p2_border */
+    unsigned flags;     /* P2_WARP_INVERSE */
+    double fill[4];     /* the constant border, per channel, in sample units */
+    size_t row_begin;   /* the destination rows [row_begin, row_end) */
+    size_t row_end;     /* 0: the destination's height */
+    double tol;         /* singularity tolerance of the inverse (0: 1e-13) */
+} p2_warp_options;
+
+P2_API P2_NODISCARD int p2_warp(const p2_image *dst, const p2_image *src, const p2_mat3 *h, const p2_warp_options *opt);
+P2_API P2_NODISCARD int p2_warp_bounds(double box[4], const p2_mat3 *h, double width, double height);
+P2_API P2_NODISCARD int p2_warp_fit(p2_mat3 *out, const p2_mat3 *h, double width, double height, double out_width, double out_height);
+P2_API P2_NODISCARD int p2_rectify_corners(p2_mat3 *h, size_t size[2], const double corners[8], size_t width, size_t height, double tol);
+P2_API P2_NODISCARD int p2_rectify_affine(p2_mat3 *h, const p2_vec3 *l, const double inside[2], double tol);
+P2_API P2_NODISCARD int p2_rectify_metric(p2_mat3 *h, const p2_mat3 *dual, const double inside[2], double tol);
+P2_API P2_NODISCARD int p2_dual_conic_from_orthogonal_lines(p2_mat3 *dual, size_t n, const double *lines, double tol);
 
 /* P2_CDEF_END */
 

@@ -89,6 +89,10 @@ int p2__sim2_homogeneous(p2__sim2 *t, size_t n, const double *x, double tol);
 int p2__sim2_points_lines(p2__sim2 *t, size_t np, const double *xy, size_t nl,
                           const double *l);
 
+/* A line in the conditioned frame: out = T^-T l / |T^-T l| at any scale of
+ * l (estimate_lines.c); P2_EDEGENERATE for l = 0. */
+int p2__sim2_apply_line(double out[3], const double *line, const p2__sim2 *t);
+
 /* The inverse similarity, x -> x / s + c, as a p2__sim2: {-s cx, -s cy, 1/s}. */
 static inline p2__sim2 p2__sim2_inverse(const p2__sim2 *t)
 {

@@ -1,36 +1,22 @@
-/* p2geom estimate [--model M] [--refine R] [--residuals] [--json] [FILE] */
+/* p2geom estimate [--model M] [--refine R] [--robust T [--seed S]] [--residuals] [--json] [FILE] */
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
+#include "cli_args.h"
 #include "readpts.h"
 
 #define TOL 1e-12
 
-static const char *const models[] = {"homography", "affine", "similarity", "euclidean"};
-static const char *const refines[] = {"none", "transfer", "sampson", "gold"};
+static const char *const models[] = {"homography", "affine", "similarity", "euclidean", NULL};
+static const char *const refines[] = {"none", "transfer", "sampson", "gold", NULL};
 /* the metric each refinement minimises, and its name */
 static const int metric_of[] = {P2_METRIC_TRANSFER, P2_METRIC_TRANSFER, P2_METRIC_SAMPSON,
                                 P2_METRIC_REPROJECTION};
 static const char *const metric_names[] = {"algebraic", "transfer", "symmetric", "sampson",
                                            "reprojection"};
-
-static int usage(void)
-{
-    fprintf(stderr, "usage: p2geom estimate [--model homography|affine|similarity|euclidean]\n"
-                    "         [--refine none|transfer|sampson|gold] [--residuals] [--json]"
-                    " [FILE]\n");
-    return CLI_USAGE;
-}
-
-static int lookup(const char *const *names, int count, const char *s)
-{
-    for (int i = 0; i < count; i++)
-        if (strcmp(names[i], s) == 0)
-            return i;
-    return -1;
-}
 
 /* The h33 = 1 view when h33 is not zero to rounding, else |H|_F = 1. */
 static p2_mat3 view(const p2_mat3 *h)
@@ -45,7 +31,40 @@ struct fit {
     p2_mat3 h;
     double rms, *res;
     int metric, iterations, converged;
+    /* --robust: the threshold (0: not robust), the seed, the inlier mask */
+    double threshold;
+    unsigned long long seed;
+    unsigned char *in;
+    size_t inliers;
 };
+
+/*
+ * The robust fit of the model: the result's inliers in f->in, and the
+ * transfer error of each match (infinite for one mapped to infinity).
+ */
+static int fit_robust(struct fit *f, int model, int refine, size_t n, const double *src,
+                      const double *dst)
+{
+    p2_robust_options opt = {sizeof opt, 0, 0, 0, 0, 0, 0, NULL, 0};
+    p2_robust_info info = {sizeof info, 0, 0, 0, 0, 0, 0, 0, 0};
+    opt.seed = f->seed;
+    opt.refine = refine == P2_COST_NONE ? P2_ROBUST_OFF : refine;
+    int (*const fns[])(p2_mat3 *, p2_robust_info *, unsigned char *, size_t, const double *,
+                       const double *, double, const p2_robust_options *, void *, size_t) = {
+        p2_homography_robust, p2_affine_robust, p2_similarity_robust};
+    int rc = fns[model](&f->h, &info, f->in, n, src, dst, f->threshold, &opt, NULL, 0);
+    if (rc != P2_OK)
+        return rc;
+    f->metric = P2_METRIC_TRANSFER;
+    f->rms = info.rms;
+    f->iterations = info.iterations;
+    f->inliers = info.inliers;
+    for (size_t i = 0; i < n; i++)
+        if (p2_residuals(&f->res[i], NULL, &f->h, 1, src + 2 * i, dst + 2 * i, NULL,
+                         P2_METRIC_TRANSFER) != P2_OK)
+            f->res[i] = INFINITY;
+    return P2_OK;
+}
 
 static int fit(struct fit *out, int model, int refine, size_t n, const double *src,
                const double *dst)
@@ -55,6 +74,8 @@ static int fit(struct fit *out, int model, int refine, size_t n, const double *s
     out->iterations = 0;
     out->converged = 1;
     out->metric = metric_of[refine];
+    if (out->threshold > 0)
+        return fit_robust(out, model, refine, n, src, dst);
     if (model == 0) {
         p2_refine_info info = {sizeof info, 0, 0, 0, 0, 0};
         if (refine == P2_COST_GOLD && !(shat = malloc(2 * n * sizeof *shat)))
@@ -82,12 +103,17 @@ static void print_plain(const struct fit *f, int model, int refine, size_t n, in
     printf("model %s\nrefine %s\npoints %zu\nH\n", models[model], refines[refine], n);
     for (int i = 0; i < 3; i++)
         printf("  %.10g %.10g %.10g\n", v.m[i][0], v.m[i][1], v.m[i][2]);
-    printf("rms %.6g (%s)\n", f->rms, metric_names[f->metric]);
-    if (model == 0 && refine != 0)
+    printf("rms %.6g (%s%s)\n", f->rms, metric_names[f->metric],
+           f->threshold > 0 ? ", inliers" : "");
+    if (f->threshold > 0)
+        printf("inliers %zu of %zu (threshold %.6g, %d samples)\n", f->inliers, n, f->threshold,
+               f->iterations);
+    else if (model == 0 && refine != 0)
         printf("iterations %d%s\n", f->iterations, f->converged ? "" : " (not converged)");
     if (residuals)
         for (size_t i = 0; i < n; i++)
-            printf("residual %zu %.6g\n", i + 1, f->res[i]);
+            printf("residual %zu %.6g%s\n", i + 1, f->res[i],
+                   f->threshold > 0 ? (f->in[i] ? " inlier" : " outlier") : "");
 }
 
 static void print_json(const struct fit *f, int model, int refine, size_t n, int residuals)
@@ -99,41 +125,72 @@ static void print_json(const struct fit *f, int model, int refine, size_t n, int
         printf("%s[%.17g, %.17g, %.17g]", i ? ", " : "", v.m[i][0], v.m[i][1], v.m[i][2]);
     printf("], \"metric\": \"%s\", \"rms\": %.17g, \"iterations\": %d, \"converged\": %s",
            metric_names[f->metric], f->rms, f->iterations, f->converged ? "true" : "false");
+    if (f->threshold > 0)
+        printf(", \"threshold\": %.17g, \"inliers\": %zu", f->threshold, f->inliers);
     if (residuals) {
+        /* JSON has no infinity: a match mapped to infinity has null */
         printf(", \"residuals\": [");
         for (size_t i = 0; i < n; i++)
-            printf("%s%.17g", i ? ", " : "", f->res[i]);
+            printf(isfinite(f->res[i]) ? "%s%.17g" : "%snull", i ? ", " : "", f->res[i]);
         printf("]");
+        if (f->threshold > 0) {
+            printf(", \"inlier\": [");
+            for (size_t i = 0; i < n; i++)
+                printf("%s%s", i ? ", " : "", f->in[i] ? "true" : "false");
+            printf("]");
+        }
     }
     printf("}\n");
 }
 
 int cmd_estimate(int argc, char **argv)
 {
-    int model = 0, refine = -1, residuals = 0, json = 0;
-    const char *path = NULL;
-    for (int i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--model") == 0 && i + 1 < argc) {
-            if ((model = lookup(models, 4, argv[++i])) < 0)
-                return usage();
-        } else if (strcmp(argv[i], "--refine") == 0 && i + 1 < argc) {
-            if ((refine = lookup(refines, 4, argv[++i])) < 0)
-                return usage();
-        } else if (strcmp(argv[i], "--residuals") == 0) {
-            residuals = 1;
-        } else if (strcmp(argv[i], "--json") == 0) {
-            json = 1;
-        } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
-            return usage();
-        } else if (!path) {
-            path = argv[i];
-        } else {
-            return usage();
-        }
+    int model = 0, refine = -1, residuals = 0, json = 0, n_operands;
+    double threshold = NAN;
+    const char *seed_arg = NULL;
+    unsigned long long seed = 0;
+    char **operands;
+    const struct cli_option opts[] = {
+        CLI_CHOICE("--model", &model, models, "the group to fit (default homography)"),
+        CLI_CHOICE("--refine", &refine, refines,
+                   "the cost a homography is refined in (default sampson; transfer with --robust)"),
+        CLI_NUMBER("--robust", &threshold, "T",
+                   "fit robustly: T > 0 is the inlier threshold in pixels of the second image"),
+        CLI_STRING("--seed", &seed_arg, "S", "the robust sampler's 64-bit seed (default 0)"),
+        CLI_FLAG("--residuals", &residuals, "print each correspondence's residual"),
+        CLI_JSON(&json),
+    };
+    const struct cli_spec spec = CLI_SPEC("estimate", "[FILE]",
+        "Estimate x' = H x from correspondences, one 'x y x' y'' a line, read from\n"
+        "FILE or stdin; print H (h33 = 1), the RMS residual in the metric of the\n"
+        "refinement, and with --residuals each point's.  With --robust T, matches\n"
+        "with outliers: the inlier count, and each line marked inlier or outlier.",
+        opts, 0, 1);
+    int status = cli_parse(&spec, argc, argv, &operands, &n_operands);
+    if (status != CLI_CONTINUE)
+        return status;
+    const char *path = n_operands ? operands[0] : NULL;
+    if (isnan(threshold))
+        threshold = 0; /* not robust */
+    else if (!(threshold > 0))
+        return cli_usage_error("estimate", "--robust %g: the threshold must be > 0", threshold);
+    if (seed_arg) {
+        char *end;
+        errno = 0;
+        seed = strtoull(seed_arg, &end, 0);
+        if (errno || *end || *seed_arg == '-' || !*seed_arg)
+            return cli_usage_error("estimate", "--seed '%s': not an unsigned 64-bit integer",
+                                   seed_arg);
+        if (!(threshold > 0))
+            return cli_usage_error("estimate", "--seed needs --robust");
     }
-    /* the subgroups' least-squares fits are not refined */
+    if (threshold > 0 && model == 3)
+        return cli_usage_error("estimate",
+                               "--robust takes --model homography, affine or similarity");
+    /* the subgroups' least-squares fits are not refined; the robust
+     * homography is refined by the transfer error its threshold measures */
     if (refine < 0)
-        refine = model == 0 ? P2_COST_SAMPSON : P2_COST_NONE;
+        refine = model != 0 ? P2_COST_NONE : threshold > 0 ? P2_COST_TRANSFER : P2_COST_SAMPSON;
     if (model != 0 && refine != P2_COST_NONE) {
         fprintf(stderr, "p2geom estimate: --refine applies to --model homography only\n");
         return CLI_USAGE;
@@ -143,31 +200,33 @@ int cmd_estimate(int argc, char **argv)
     const char *name = "<stdin>";
     if (path && strcmp(path, "-") != 0) {
         if (!(f = fopen(path, "r"))) {
-            fprintf(stderr, "p2geom estimate: cannot open %s\n", path);
+            fprintf(stderr, "p2geom estimate: cannot open %s: %s\n", path, strerror(errno));
             return CLI_USAGE;
         }
         name = path;
     }
     double *rows = NULL;
     size_t n = 0;
-    int status = read_rows(&rows, &n, f, 4, "estimate", name);
+    status = read_rows(&rows, &n, f, 4, "estimate", name);
     if (f != stdin)
         fclose(f);
     if (status != CLI_OK)
         return status;
 
     static const size_t min_points[] = {4, 3, 2, 2};
-    if (n < min_points[model]) {
+    /* a robust model needs more matches than its sample */
+    if (n < min_points[model] + (threshold > 0)) {
         fprintf(stderr, "p2geom estimate: %s: %zu correspondences, %s needs %zu\n", name, n,
-                models[model], min_points[model]);
+                models[model], min_points[model] + (threshold > 0));
         free(rows);
         return CLI_USAGE;
     }
 
     /* the rows are x y x' y': split them into the two images */
     double *src = malloc((2 * n + 1) * sizeof *src), *dst = malloc((2 * n + 1) * sizeof *dst);
-    struct fit r = {{{{0}}}, 0, malloc((n + 1) * sizeof(double)), 0, 0, 0};
-    if (!src || !dst || !r.res) {
+    struct fit r = {{{{0}}}, 0, malloc((n + 1) * sizeof(double)), 0, 0, 0, threshold, seed,
+                    malloc(n + 1), 0};
+    if (!src || !dst || !r.res || !r.in) {
         status = cli_fail("estimate", P2_ENOMEM);
         goto done;
     }
@@ -192,5 +251,6 @@ done:
     free(src);
     free(dst);
     free(r.res);
+    free(r.in);
     return status;
 }

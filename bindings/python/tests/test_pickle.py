@@ -9,9 +9,9 @@ import pytest
 
 import p2geom as p2
 from p2geom import Conic
-from p2geom.estimate import EstimateInfo
-from p2geom.hierarchy import AffineParts, Classification, Decomposition
-from p2geom.refine import RefineInfo
+from p2geom._estimate import EstimateInfo
+from p2geom._hierarchy import AffineParts, Classification, Decomposition
+from p2geom._refine import RefineInfo
 
 
 def _equal(a, b):
