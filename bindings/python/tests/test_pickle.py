@@ -8,10 +8,8 @@ import numpy as np
 import pytest
 
 import p2geom as p2
-from p2geom import Conic
-from p2geom._estimate import EstimateInfo
-from p2geom._hierarchy import AffineParts, Classification, Decomposition
-from p2geom._refine import RefineInfo
+from p2geom import (AffineParts, Classification, Conic, Decomposition, EstimateInfo,
+                    RefineInfo)
 
 
 def _equal(a, b):
