@@ -346,6 +346,44 @@ static void polish(double x[3], double a[3][3], double b[3][3])
  * point), the best separated (largest |w2| of D^); its lines are met with
  * the conic that weighs less in D.
  */
+/* The frame x = G u, G = [s I, x0; 0 1], of the first of c1, c2 that is a
+ * central conic held by its matrix (conic_frame.h): its centre, its size
+ * s = sqrt|f' / mu1|; the identity when neither is. */
+static void pair_frame(double g[3], const p2_mat3 *c1, const p2_mat3 *c2, double tol)
+{
+    const p2_mat3 *c[2] = {c1, c2};
+    g[0] = g[1] = 0.0;
+    g[2] = 1.0;
+    for (int k = 0; k < 2; k++) {
+        p2__conic_frame f;
+        if (p2__conic_frame_make(&f, c[k], tol) == P2_OK && f.family == P2__FAMILY_CENTRAL
+            && !f.fc_zero && p2__conic_frame_held(&f)) {
+            g[0] = f.x0[0];
+            g[1] = f.x0[1];
+            g[2] = sqrt(fabs(f.fc / f.mu1));
+            return;
+        }
+    }
+}
+
+/* q <- unit(G^T q G): A' = s^2 A, b' = s (A x0 + b), f' = x~^T q x~;
+ * 0 when it does not fit a double (q then untouched) */
+static int to_frame(double q[3][3], const double g[3])
+{
+    const double s = g[2], x[3] = {g[0], g[1], 1.0};
+    double y[3];
+    for (int i = 0; i < 3; i++)
+        y[i] = p2__dot3(q[i], x);
+    p2_mat3 t = {{{s * s * q[0][0], s * s * q[0][1], s * y[0]},
+                  {s * s * q[1][0], s * s * q[1][1], s * y[1]},
+                  {s * y[0], s * y[1], p2__dot3(x, y)}}};
+    double r[3][3];
+    if (!p2__all_finite(&t.m[0][0], 9) || !p2__conic_unit(r, &t))
+        return 0;
+    memcpy(q, r, sizeof r);
+    return 1;
+}
+
 P2_API int p2_conic_intersect(int *count, p2_vec3 x[4], int mult[4], const p2_mat3 *c1,
                               const p2_mat3 *c2, double tol)
 {
@@ -356,6 +394,18 @@ P2_API int p2_conic_intersect(int *count, p2_vec3 x[4], int mult[4], const p2_ma
     double a[3][3], b[3][3];
     if (!p2__conic_unit(a, c1) || !p2__conic_unit(b, c2))
         return P2_EDEGENERATE;
+    /* both conics in the frame of one of them, where tol has the meaning
+     * of p2_conic_classify; the points come back through G */
+    double g[3], a0[3][3], b0[3][3];
+    pair_frame(g, c1, c2, tol);
+    memcpy(a0, a, sizeof a);
+    memcpy(b0, b, sizeof b);
+    if (!to_frame(a, g) || !to_frame(b, g)) {
+        memcpy(a, a0, sizeof a);
+        memcpy(b, b0, sizeof b);
+        g[0] = g[1] = 0.0;
+        g[2] = 1.0;
+    }
     /* coincident conics: C1^ = +-C2^ to tol (Frobenius) */
     double dp = 0, dm = 0;
     for (int i = 0; i < 3; i++)
@@ -404,7 +454,9 @@ P2_API int p2_conic_intersect(int *count, p2_vec3 x[4], int mult[4], const p2_ma
     for (int i = 0; i < h.n; i++) {
         if (h.mult[i] == 1)
             polish(h.x[i], a, b);
-        p2__point_out(&x[i], h.x[i]);
+        double u[3] = {g[2] * h.x[i][0] + g[0] * h.x[i][2], g[2] * h.x[i][1] + g[1] * h.x[i][2],
+                       h.x[i][2]};
+        p2__point_out(&x[i], u);
         mult[i] = h.mult[i];
     }
     *count = h.n;

@@ -441,7 +441,42 @@ static void test_tools(void)
     CU_ASSERT_DOUBLE_EQUAL(cr, 2.0, 1e-14);
 }
 
+/* two ellipses meeting in (+-2/sqrt5, +-2/sqrt5), moved: the same four
+ * simple points, moved (translation up to 1e3 sizes, any scale) */
+static void test_intersect_every_frame(void)
+{
+    t_rng r = {1105};
+    const double e1[5] = {0, 0, 2, 1, 0}, e2[5] = {0, 0, 1, 2, 0}, k = 2.0 / sqrt(5.0);
+    for (int t = 0; t < 200; t++) {
+        sim g = random_sim(&r, 3);
+        double p1[5], p2[5];
+        sim_params(p1, &g, e1);
+        sim_params(p2, &g, e2);
+        p2_mat3 c1, c2;
+        CU_ASSERT_EQUAL_FATAL(p2_conic_from_axes(&c1, P2_CONIC_ELLIPSE, p1), P2_OK);
+        CU_ASSERT_EQUAL_FATAL(p2_conic_from_axes(&c2, P2_CONIC_ELLIPSE, p2), P2_OK);
+        int count = 0, mult[4];
+        p2_vec3 x[4];
+        CU_ASSERT_EQUAL_FATAL(p2_conic_intersect(&count, x, mult, &c1, &c2, 1e-9), P2_OK);
+        CU_ASSERT_EQUAL(count, 4);
+        for (int q = 0; q < 4 && q < count; q++) {
+            CU_ASSERT_EQUAL(mult[q], 1);
+            double u[2] = {q & 1 ? k : -k, q & 2 ? k : -k}, w[2], best = HUGE_VAL;
+            sim_point(w, &g, u);
+            for (int i = 0; i < count; i++) {
+                if (!(fabs(x[i].v[2]) > 0))
+                    continue;
+                double dx = x[i].v[0] / x[i].v[2] - w[0], dy = x[i].v[1] / x[i].v[2] - w[1];
+                best = fmin(best, hypot(dx, dy));
+            }
+            /* in sizes of the ellipses: rounding of the matrices, (1 + rho)^2 eps */
+            CU_ASSERT(best <= g.s * 1e-9 * (1 + g.rho) * (1 + g.rho));
+        }
+    }
+}
+
 static CU_TestInfo tests[] = {
+    {"two ellipses meet in the same 4 points in every frame", test_intersect_every_frame},
     {"box, curvature, harmonic conjugates", test_tools},
     {"degenerate conics answered: tangents, polar", test_degenerate_answers},
     {"the parabola constructor; centres beyond the doubles", test_parabola_and_range},
