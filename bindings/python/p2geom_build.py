@@ -125,6 +125,30 @@ def bundled_ffi():
         py_limited_api=True)
 
 
+def _installed():
+    """Include and library directories of the installed p2geom: under
+    $P2GEOM_PREFIX, else as pkg-config says, else /usr/local."""
+    prefix = os.environ.get("P2GEOM_PREFIX")
+    if prefix:
+        libs = [os.path.join(prefix, d) for d in ("lib", "lib64", "lib/x86_64-linux-gnu")
+                if os.path.isdir(os.path.join(prefix, d))]
+        return [os.path.join(prefix, "include")], libs
+    inc = _pkg_config("--variable=includedir", "p2geom")
+    libs = _pkg_config("--variable=libdir", "p2geom")
+    if inc and libs:
+        return inc, libs
+    return ["/usr/local/include"], ["/usr/local/lib", "/usr/local/lib/x86_64-linux-gnu"]
+
+
+def _header_in(dirs):
+    for d in dirs:
+        h = pathlib.Path(d) / "p2geom.h"
+        if h.is_file():
+            return h
+    raise RuntimeError("p2geom.h not found in %s: install libp2geom first "
+                       "(meson install), or set P2GEOM_PREFIX or PKG_CONFIG_PATH" % dirs)
+
+
 def link_installed():
     """Whether to link the installed libp2geom rather than build it in."""
     return os.environ.get("P2GEOM_LINK") == "installed" or bool(os.environ.get("P2GEOM_PREFIX"))
