@@ -79,17 +79,16 @@ static void print_plain(const struct fit *f, int model, int refine, size_t n, in
 static void print_json(const struct fit *f, int model, int refine, size_t n, int residuals)
 {
     p2_mat3 v = view(&f->h);
-    printf("{\"model\": \"%s\", \"refine\": \"%s\", \"points\": %zu, \"H\": [", models[model],
+    printf("{\"model\": \"%s\", \"refine\": \"%s\", \"points\": %zu, \"H\": ", models[model],
            refines[refine], n);
-    for (int i = 0; i < 3; i++)
-        printf("%s[%.17g, %.17g, %.17g]", i ? ", " : "", v.m[i][0], v.m[i][1], v.m[i][2]);
-    printf("], \"metric\": \"%s\", \"rms\": %.17g, \"iterations\": %d, \"converged\": %s",
-           metric_names[f->metric], f->rms, f->iterations, f->converged ? "true" : "false");
+    cli_json_mat3(&v);
+    printf(", \"metric\": \"%s\", \"rms\": ", metric_names[f->metric]);
+    cli_json_number(f->rms);
+    printf(", \"iterations\": %d, \"converged\": %s", f->iterations,
+           f->converged ? "true" : "false");
     if (residuals) {
-        printf(", \"residuals\": [");
-        for (size_t i = 0; i < n; i++)
-            printf("%s%.17g", i ? ", " : "", f->res[i]);
-        printf("]");
+        printf(", \"residuals\": ");
+        cli_json_vec(f->res, n);
     }
     printf("}\n");
 }
