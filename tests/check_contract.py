@@ -27,6 +27,7 @@ EINVAL, ENONFINITE = -1, -2
 SENTINEL = 0xA5
 OUT_BYTES = 4096
 NPTS = 8
+KBATCH = 2  # the problems of a batch function (its size_t k)
 # pointers that may be NULL by the documentation
 OPTIONAL = {"info", "w", "ideal", "per_point", "src_hat", "opt", "work", "inliers"}
 # scalars whose NaN, infinity or negative value is P2_EINVAL (a bad option), not P2_ENONFINITE
@@ -63,11 +64,24 @@ def parse(args):
     return out
 
 
-def input_length(p):
+# arrays of n items that are not 3 doubles each
+PER_ITEM = {"lines": 6}  # p2_dual_conic_from_orthogonal_lines: n line pairs
+
+
+class Image(C.Structure):
+    _fields_ = [("width", C.c_size_t), ("height", C.c_size_t), ("stride", C.c_size_t),
+                ("channels", C.c_int), ("type", C.c_int), ("data", C.c_void_p)]
+
+
+def input_length(p, batch=1):
+    """The doubles of an input; a batch function (one with a size_t k, the
+    number of problems) reads `batch` of each of its inputs."""
     per = {"p2_mat3": 9, "p2_vec3": 3, "p2_mat2": 4, "double": 1}[p["typ"]]
     if p["k"]:
         return per * p["k"]
-    return per if p["typ"] != "double" else 3 * NPTS  # an array of n points
+    if p["typ"] != "double":
+        return batch * per
+    return batch * PER_ITEM.get(p["name"], 3) * NPTS  # an array of n points
 
 
 class Call:
@@ -78,6 +92,8 @@ class Call:
         self.f = getattr(lib, fname)
         self.f.restype = C.c_int
         self.args, self.inputs, self.scalars, self.outputs = [], {}, {}, {}
+        batch = KBATCH if any(p["name"] == "k" and p["typ"] == "size_t" and not p["ptr"]
+                              for p in params) else 1
         for i, p in enumerate(params):
             n, t = p["name"], p["typ"]
             if not p["ptr"]:
@@ -85,12 +101,13 @@ class Call:
                     self.scalars[n] = i
                     self.args.append(C.c_double(tol if n == "tol" else 0.7))
                 elif t == "size_t":
-                    v = 0 if n == "work_size" else 4 if n in ("np", "nl") else NPTS
+                    v = 0 if n == "work_size" else 4 if n in ("np", "nl") else \
+                        KBATCH if n == "k" else NPTS
                     self.args.append(C.c_size_t(v))
                 else:
                     self.args.append(C.c_int(ints.get(n, 0)))
             elif p["const"] and t in ("p2_mat3", "p2_vec3", "p2_mat2", "double"):
-                m = input_length(p)
+                m = input_length(p, batch)
                 vals = OVERRIDES.get((fname, n))
                 if vals is None:
                     lo = 0.2 if n == "w" else -1.0
@@ -105,6 +122,15 @@ class Call:
                     arr[j] = rnd.uniform(0.5, 1.5)
                 self.inputs[n] = (arr, True)
                 self.args.append(C.cast(arr, C.c_void_p))
+            elif t == "p2_image":
+                # an 8 x 8 u8 picture; the pixels of dst are an output
+                pix = (C.c_ubyte * 64)(*[rnd.randrange(256) for _ in range(64)])
+                im = Image(8, 8, 8, 1, 1, C.cast(pix, C.c_void_p))
+                self.keep = getattr(self, "keep", []) + [pix, im]
+                if n == "dst":
+                    C.memset(pix, SENTINEL, 64)
+                    self.outputs[n] = pix
+                self.args.append(C.cast(C.pointer(im), C.c_void_p))
             elif p["const"] or t == "void":
                 self.args.append(None)  # options, workspace: the defaults
             else:
