@@ -24,3 +24,4 @@ from ._hierarchy import *  # noqa: E402,F401,F403
 from ._geometry import *  # noqa: E402,F401,F403
 from ._estimate import *  # noqa: E402,F401,F403
 from ._refine import *  # noqa: E402,F401,F403
+from ._robust import *  # noqa: E402,F401,F403

@@ -14,6 +14,7 @@ from . import _fast
 from ._core import (DEFAULT_TOL, Degenerate, InvalidArgument, check, ffi, lib, mat2_out,
                     mat3_out, points, ptr, real)
 from ._refine import _homography_ml
+from ._robust import _homography_robust
 
 __all__ = ["EstimateInfo", "normalize_points", "homography", "homography_from_lines",
            "homography_mixed", "affine_fit", "similarity_fit", "euclidean_fit", "p1_homography_dlt"]
@@ -158,6 +159,7 @@ _METHODS: Dict[str, Callable[..., Tuple[np.ndarray, Any]]] = {
     "4pt": _homography_4pt,
     "dlt": _homography_dlt,
     "ml": _homography_ml,
+    "robust": _homography_robust,
 }
 
 
@@ -186,6 +188,10 @@ def homography(src: ArrayLike, dst: ArrayLike, method: str = "dlt", weights: Opt
     both, the gold standard, which also estimates the corrected src points)
     or "none" (the DLT alone); options max_iter, ftol, xtol as for
     homography_refine().  info is then a RefineInfo.
+
+    method="robust": from matches with outliers (p2_homography_robust),
+    with the required option ``threshold`` (pixels of dst) and those of
+    homography_robust(); info is then a RobustInfo with the inlier mask.
 
     Raises Degenerate when the configuration does not determine H; every
     error names the argument and the rule.
