@@ -3,24 +3,35 @@
     PYTHONPATH=build/bindings/python:bindings/python python3 bench/bench_python.py
 
 Needs opencv-python-headless (pip install opencv-python-headless); it is
-for this bench only, not for the tests or CI.  Prints the time per call of
+for this bench only, not for the tests or CI.  Prints the time per call,
+with the goal of issue 14 beside it, of
 
-  - p2geom.homography(src, dst, method="4pt") against
-    cv2.getPerspectiveTransform (4 points; float64 for p2geom, float32 for
-    OpenCV, which takes nothing else);
-  - p2geom.homography(..., method="dlt") and method="ml" at n = 1000
-    against cv2.findHomography(..., 0), with the RMS error to the truth
-    |H x - H_true x| over the true points (noise of 1 pixel in the second
-    image);
-  - p2geom.homography_robust at n = 1000 with 50 % outliers against
+  - join (no cv2 peer: numpy.cross beside it) and map_point (one point;
+    cv2.perspectiveTransform of a (1, 1, 2) array): goal under 2 us;
+  - map_points at n = 4, 10^3 and 10^6 against cv2.perspectiveTransform;
+  - homography at 4 points (method "4pt") against cv2.getPerspectiveTransform
+    (float32, which is all it takes), and the DLT and method "ml" at n = 10
+    against cv2.findHomography(..., 0) (its DLT with its refinement): goal
+    at most 1.2 times cv2's time for every small batch;
+  - a stack of 10^4 4-point solves, one call of homography(..., "4pt") on a
+    (10^4, 4, 2) stack, against a loop of cv2.getPerspectiveTransform and,
+    where kornia is installed (optional), kornia's batched
+    get_perspective_transform on the CPU;
+  - homography at n = 1000 (DLT, ml) against cv2.findHomography(..., 0),
+    with the RMS error to the truth;
+  - homography_robust at n = 1000 with 50 % outliers against
     cv2.findHomography with RANSAC, USAC_MAGSAC and USAC_ACCURATE, the same
     threshold (3 px), confidence (0.999) and cap (10000): median time over
     seeds, RMS to the truth over the true inliers, inlier precision and
     recall.
 
-Each figure is the best of several rounds; the ratios are p2geom / OpenCV.
+The per-call figures are the best of several rounds of the calling
+thread's CPU time (time.thread_time), so that a shared machine does not
+charge one peer for the other's waits; the ratios are p2geom / peer, both
+measured in this run.
 """
 import sys
+import time
 import timeit
 
 import numpy as np
@@ -36,7 +47,7 @@ cv2.setNumThreads(1)
 
 
 def best(f, number, repeat=7):
-    return min(timeit.repeat(f, number=number, repeat=repeat)) / number
+    return min(timeit.repeat(f, number=number, repeat=repeat, timer=time.thread_time)) / number
 
 
 def apply(h, x):
@@ -44,25 +55,78 @@ def apply(h, x):
     return y[:, :2] / y[:, 2:]
 
 
-def main():
-    rng = np.random.default_rng(20261212)
+def row(label, t_p2, peer, t_peer, goal):
+    """One line: p2geom's time, the peer's, the ratio, the goal and whether
+    it is met."""
+    ratio = t_p2 / t_peer
+    if goal.startswith("<="):
+        met = ratio <= float(goal[2:].rstrip("x"))
+    else:
+        met = 1e6 * t_p2 < float(goal[1:].split()[0])
+    print(f"{label:34s} {1e6 * t_p2:10.3f} us   {peer:34s} {1e6 * t_peer:10.3f} us   "
+          f"ratio {ratio:5.2f}   goal {goal:9s} {'met' if met else 'NOT met'}")
+
+
+def per_call(rng):
+    h = np.array([[1.05, 0.04, 12.0], [-0.03, 0.97, -8.0], [1.5e-4, -1e-4, 1.0]])
+    x, y = np.array([1.0, 2.0, 1.0]), np.array([3.0, 1.0, 1.0])
+    row("p2geom.join", best(lambda: p2geom.join(x, y), 100000), "numpy.cross",
+        best(lambda: np.cross(x, y), 100000), "< 2 us")
+    p1 = np.array([100.0, 200.0])
+    p1cv = p1.reshape(1, 1, 2)
+    row("p2geom.map_point (x, y)", best(lambda: p2geom.map_point(h, p1), 100000),
+        "cv2.perspectiveTransform 1 point", best(lambda: cv2.perspectiveTransform(p1cv, h), 100000),
+        "< 2 us")
+    xh = np.array([100.0, 200.0, 1.0])
+    row("p2geom.map_point (x, y, w)", best(lambda: p2geom.map_point(h, xh), 100000),
+        "cv2.perspectiveTransform 1 point", best(lambda: cv2.perspectiveTransform(p1cv, h), 100000),
+        "< 2 us")
+    for n, number in ((4, 100000), (1000, 3000), (1000000, 5)):
+        xy = rng.uniform(0, 640, (n, 2))
+        xcv = xy.reshape(1, n, 2)
+        assert np.allclose(p2geom.map_points(h, xy), cv2.perspectiveTransform(xcv, h)[0])
+        row(f"p2geom.map_points n = {n}", best(lambda: p2geom.map_points(h, xy), number),
+            "cv2.perspectiveTransform", best(lambda: cv2.perspectiveTransform(xcv, h), number),
+            "<= 1.2x")
     src = np.array([[0.0, 0], [640, 0], [640, 480], [0, 480]])
     dst = src + rng.uniform(-40, 40, (4, 2))
     s32, d32 = src.astype(np.float32), dst.astype(np.float32)
     h4, _ = p2geom.homography(src, dst, method="4pt")
-    hc = cv2.getPerspectiveTransform(s32, d32)
-    assert np.allclose(h4 / h4[2, 2], hc, rtol=1e-4, atol=1e-4)
-    n = 100000
-    t_p2 = best(lambda: p2geom.homography(src, dst, method="4pt"), n)
-    t_cv = best(lambda: cv2.getPerspectiveTransform(s32, d32), n)
-    print(f"4 points  p2geom.homography(method='4pt') {1e6 * t_p2:7.3f} us/call   "
-          f"cv2.getPerspectiveTransform {1e6 * t_cv:7.3f} us/call   ratio {t_p2 / t_cv:.2f}")
-    # the same float64 arrays given to both: OpenCV needs them as float32
-    t_cv64 = best(lambda: cv2.getPerspectiveTransform(src.astype(np.float32),
-                                                      dst.astype(np.float32)), n)
-    print(f"4 points  cv2.getPerspectiveTransform from float64 arrays {1e6 * t_cv64:7.3f} us/call"
-          f"   ratio {t_p2 / t_cv64:.2f}")
+    assert np.allclose(h4 / h4[2, 2], cv2.getPerspectiveTransform(s32, d32), rtol=1e-4, atol=1e-4)
+    row("p2geom.homography 4pt", best(lambda: p2geom.homography(src, dst, method="4pt"), 100000),
+        "cv2.getPerspectiveTransform", best(lambda: cv2.getPerspectiveTransform(s32, d32), 100000),
+        "<= 1.2x")
+    m = 10
+    x10 = rng.uniform(0, [640, 480], (m, 2))
+    xp10 = apply(h, x10) + rng.standard_normal((m, 2))
+    t_cv = best(lambda: cv2.findHomography(x10, xp10, 0), 20000)
+    for method, kw in (("dlt", {}), ("ml", {"noise": "second"})):
+        row(f"p2geom.homography {method} n = {m}",
+            best(lambda: p2geom.homography(x10, xp10, method=method, **kw), 20000),
+            "cv2.findHomography(..., 0)", t_cv, "<= 1.2x")
+    k = 10000
+    S = rng.uniform(0, 640, (k, 4, 2))
+    D = S + rng.uniform(-40, 40, (k, 4, 2))
+    S32, D32 = S.astype(np.float32), D.astype(np.float32)
+    t_stack = best(lambda: p2geom.homography(S, D, method="4pt"), 5)
+    t_loop = best(lambda: [cv2.getPerspectiveTransform(a, b) for a, b in zip(S32, D32)], 3)
+    row(f"p2geom.homography 4pt, stack {k}", t_stack, f"cv2.getPerspectiveTransform x {k}",
+        t_loop, "<= 1.2x")
+    try:
+        import torch
+        from kornia.geometry.transform import get_perspective_transform
+    except ImportError:
+        print(f"{'kornia':34s} not installed (optional): no batched peer for the stack")
+    else:
+        torch.set_num_threads(1)
+        St, Dt = torch.from_numpy(S), torch.from_numpy(D)
+        row(f"p2geom.homography 4pt, stack {k}", t_stack, "kornia get_perspective_transform",
+            best(lambda: get_perspective_transform(St, Dt), 5), "<= 1.2x")
 
+
+def main():
+    rng = np.random.default_rng(20261212)
+    per_call(rng)
     m = 1000
     h = np.array([[1.05, 0.04, 12.0], [-0.03, 0.97, -8.0], [1.5e-4, -1e-4, 1.0]])
     x = rng.uniform(0, [640, 480], (m, 2))
@@ -77,7 +141,6 @@ def main():
         e = np.sqrt(np.mean(np.sum((apply(he, x) - apply(h, x)) ** 2, 1)))
         print(f"n = {m}   p2geom.homography(method='{method}') {1e6 * t:8.1f} us/call   "
               f"error to truth {e:.5f} px   ratio {t / t_cv:.2f}")
-
     robust(rng)
 
 

@@ -140,6 +140,10 @@ def _map_point_h(H: ArrayLike, x: ArrayLike, tol: float = DEFAULT_TOL) -> NDArra
 
 
 _MAP_POINT = _map_point_h
+_F64, _S33, _S3, _S2 = np.dtype(np.float64), (3, 3), (3,), (2,)
+_empty, _from_buffer = np.empty, ffi.from_buffer
+_MAT3_P, _DOUBLES, _BYTES = ffi.typeof("p2_mat3 *"), ffi.typeof("double[]"), ffi.typeof("unsigned char[]")
+_map_points = lib.p2py_map_points
 
 
 def map_point(H: ArrayLike, x: ArrayLike, tol: float = DEFAULT_TOL,
@@ -154,8 +158,19 @@ def map_point(H: ArrayLike, x: ArrayLike, tol: float = DEFAULT_TOL,
     :func:`map_points` does: NaN where the image is at infinity, and
     ``(images, ideal)`` with ``return_ideal=True``.
     """
-    if type(x) is np.ndarray and x.shape == (3,) and not return_ideal:
-        return _MAP_POINT(H, x, tol)
+    # the fast paths: one H and one point, float64 arrays, one C call
+    if (type(x) is np.ndarray and type(H) is np.ndarray and x.dtype is _F64 and H.dtype is _F64
+            and H.shape == _S33 and not return_ideal):
+        if x.shape == _S3:
+            return _MAP_POINT(H, x, tol)
+        if x.shape == _S2:
+            out = _empty(_S2)
+            try:
+                if _map_points(_from_buffer(_DOUBLES, out), ffi.NULL, 1, _from_buffer(_MAT3_P, H),
+                               0, 1, _from_buffer(_DOUBLES, x), tol) >= 0:
+                    return out
+            except (TypeError, ValueError, OverflowError):  # not contiguous, a bad tol
+                pass
     X = _fast.real_array(x, "map_point", "x")
     if X.ndim >= 1 and X.shape[-1] == 2:
         return _map_points_as_one(H, X, tol, return_ideal)
@@ -198,10 +213,6 @@ def map_dual_conic(H: ArrayLike, Cs: ArrayLike) -> np.ndarray:
     return out
 
 
-_F64, _S33 = np.dtype(np.float64), (3, 3)
-_empty, _from_buffer = np.empty, ffi.from_buffer
-_MAT3_P, _DOUBLES, _BYTES = ffi.typeof("p2_mat3 *"), ffi.typeof("double[]"), ffi.typeof("unsigned char[]")
-_map_points = lib.p2py_map_points
 
 
 def map_points(H: ArrayLike, xy: ArrayLike, tol: float = DEFAULT_TOL,
