@@ -120,9 +120,16 @@ def points(x: Any, cols: int, name: str) -> np.ndarray:
     return a
 
 
+_CTYPES: dict = {}
+
+
 def ptr(ctype: str, a: np.ndarray):
-    """A C pointer of the given type into the numpy array's own buffer."""
-    return ffi.cast(ctype, ffi.from_buffer(a))
+    """A C pointer of the given type into the numpy array's own buffer (one
+    from_buffer of the cached type, which keeps the array alive with it)."""
+    t = _CTYPES.get(ctype)
+    if t is None:
+        t = _CTYPES[ctype] = ffi.typeof(ctype)
+    return ffi.from_buffer(t, a)
 
 
 def vec3_in(x: Any, name: str = "x"):
@@ -148,6 +155,18 @@ def vec3_out():
 def mat3_out():
     a = np.empty((3, 3))
     return a, ptr("p2_mat3 *", a)
+
+
+def new_sized(ctype: str):
+    """A new struct of a size-first type (p2_dlt_info, p2_refine_info …),
+    its size member set."""
+    t = _CTYPES.get(ctype)
+    if t is None:
+        t = _CTYPES[ctype] = ffi.typeof(ctype)
+        _CTYPES[ctype + "#size"] = ffi.sizeof(t.item)
+    s = ffi.new(t)
+    s.size = _CTYPES[ctype + "#size"]
+    return s
 
 
 def mat2_out():

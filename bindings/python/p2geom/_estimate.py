@@ -12,7 +12,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _fast
 from ._core import (DEFAULT_TOL, Degenerate, InvalidArgument, check, ffi, lib, mat2_out,
-                    mat3_out, points, ptr, real)
+                    mat3_out, new_sized, points, ptr, real)
 from ._refine import _homography_ml
 from ._robust import _homography_robust
 
@@ -60,9 +60,7 @@ def _pair(src: ArrayLike, dst: ArrayLike, cols: int = 2):
 
 
 def _dlt_info():
-    info = ffi.new("p2_dlt_info *")
-    info.size = ffi.sizeof("p2_dlt_info")
-    return info
+    return new_sized("p2_dlt_info *")
 
 
 def _info(method: str, n: int, info) -> EstimateInfo:

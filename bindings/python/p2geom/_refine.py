@@ -11,7 +11,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _fast
 from ._core import (DEFAULT_TOL, Degenerate, IdealPoint, InvalidArgument, ffi, lib, mat3_in,
-                    mat3_out, points)
+                    mat3_out, new_sized, points, ptr)
 
 _SIZE_MAX = 2 ** (8 * ffi.sizeof("size_t")) - 1
 _INT_MAX = 2 ** (8 * ffi.sizeof("int") - 1) - 1
@@ -153,15 +153,15 @@ def residuals(h: ArrayLike, src: ArrayLike, dst: ArrayLike, metric: str = "trans
         sh = points(src_hat, 2, "src_hat")
         if sh.shape != s.shape:
             raise InvalidArgument("src_hat must have the shape of src")
-        psh = ffi.cast("double *", ffi.from_buffer(sh))
+        psh = ptr("double *", sh)
     else:
         psh = ffi.NULL
     n = s.shape[0]
     per = np.empty(n)
     rms = ffi.new("double *")
-    rc = lib.p2_residuals(rms, ffi.cast("double *", ffi.from_buffer(per)), ph, n,
-                          ffi.cast("double *", ffi.from_buffer(s)),
-                          ffi.cast("double *", ffi.from_buffer(d)), psh, m)
+    rc = lib.p2_residuals(rms, ptr("double *", per), ph, n,
+                          ptr("double *", s),
+                          ptr("double *", d), psh, m)
     if rc:
         raise _fast.error("residuals", rc, {Degenerate: "H is zero, or singular for the "
                                             "symmetric metric",
@@ -186,9 +186,7 @@ def _options(max_iter: int, ftol: float, xtol: float, fn: str):
 
 
 def _info_out():
-    info = ffi.new("p2_refine_info *")
-    info.size = ffi.sizeof("p2_refine_info")
-    return info
+    return new_sized("p2_refine_info *")
 
 
 _NOISE_OF_COST = {lib.P2_COST_NONE: "none", lib.P2_COST_TRANSFER: "second",
@@ -221,9 +219,9 @@ def homography_refine(h0: ArrayLike, src: ArrayLike, dst: ArrayLike, noise: str 
     out, po = mat3_out()
     shat = np.empty((n, 2))
     info = _info_out()
-    rc = lib.p2_homography_refine(po, ffi.cast("double *", ffi.from_buffer(shat)), info, ph, n,
-                                  ffi.cast("double *", ffi.from_buffer(s)),
-                                  ffi.cast("double *", ffi.from_buffer(d)), cost, opt,
+    rc = lib.p2_homography_refine(po, ptr("double *", shat), info, ph, n,
+                                  ptr("double *", s),
+                                  ptr("double *", d), cost, opt,
                                   ffi.NULL, 0)
     if rc:
         raise _fast.error(fn, rc, _RULES, None, {"h0": h_, "src": s, "dst": d})
@@ -262,9 +260,9 @@ def homography_estimate(src: ArrayLike, dst: ArrayLike, noise: str = "second", t
     out, po = mat3_out()
     shat = np.empty((n, 2))
     info = _info_out()
-    rc = lib.p2_homography_estimate(po, ffi.cast("double *", ffi.from_buffer(shat)), info, n,
-                                    ffi.cast("double *", ffi.from_buffer(s)),
-                                    ffi.cast("double *", ffi.from_buffer(d)), cost, opt, tol,
+    rc = lib.p2_homography_estimate(po, ptr("double *", shat), info, n,
+                                    ptr("double *", s),
+                                    ptr("double *", d), cost, opt, tol,
                                     ffi.NULL, 0)
     if rc:
         raise _fast.error(fn, rc, _RULES, None, {"src": s, "dst": d})
