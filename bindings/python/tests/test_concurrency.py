@@ -113,8 +113,20 @@ def test_long_calls_release_the_gil():
     assert spins > 10_000
 
 
+def _busy():
+    """Whether other work holds the processors: a wall-clock race then shows
+    the machine's load, not the GIL (test_long_calls_release_the_gil shows
+    the release whatever the load)."""
+    try:
+        return os.getloadavg()[0] > _cpus() - 0.5
+    except OSError:
+        return False
+
+
 @pytest.mark.skipif(_cpus() < 2, reason="one processor: two threads cannot overlap")
 def test_two_threads_run_faster_than_one():
+    if _busy():
+        pytest.skip(f"load average {os.getloadavg()[0]:.1f} on {_cpus()} processors")
     def wall(threads):
         ts = [threading.Thread(target=_solve) for _ in range(threads)]
         t0 = time.perf_counter()
