@@ -79,7 +79,10 @@ def check_tol(tol: Any, fn: str, name: str = "tol") -> float:
     """A tolerance: a real number, finite and >= 0."""
     if isinstance(tol, (bool, np.bool_)) or not isinstance(tol, numbers.Real):
         raise TypeError(f"{fn}: {name} must be a real number, not {type(tol).__name__}")
-    t = float(tol)
+    try:
+        t = float(tol)
+    except OverflowError:  # an int beyond the doubles
+        t = math.inf
     if not (math.isfinite(t) and t >= 0.0):
         raise InvalidArgument(f"{fn}: {name} must be finite and >= 0, not {tol!r}")
     return t

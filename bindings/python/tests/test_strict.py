@@ -149,6 +149,8 @@ def test_tolerances(rng):
             p2.homography(SQ, SQ * 2, method="4pt", tol=bad)
         with pytest.raises(p2.InvalidArgument, match=r"homography_estimate: ftol"):
             p2.homography_estimate(SRC, DST, ftol=bad)
+    with pytest.raises(p2.InvalidArgument, match="join: tol must be finite"):
+        p2.join([1.0, 0, 1], [0, 1.0, 1], tol=2 ** 2000)  # not cffi's OverflowError
     with pytest.raises(TypeError, match="join: tol must be a real number"):
         p2.join([1.0, 0, 1], [0, 1.0, 1], tol="1e-9")
 
