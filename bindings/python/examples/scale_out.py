@@ -60,9 +60,18 @@ def dask_cluster(workers):
     return cluster, Client(cluster)
 
 
-def run_dask(client, sets):
-    futures = client.map(ESTIMATE, [s for s, _ in sets], [d for _, d in sets], pure=False)
-    return client.gather(futures)
+def estimate_chunk(chunk):
+    """The estimations of a list of match sets: one task of a cluster."""
+    return [ESTIMATE(s, d) for s, d in chunk]
+
+
+def run_dask(client, sets, per_worker=4):
+    # a task costs far more than one estimation: a few chunks per worker
+    workers = max(1, len(client.scheduler_info()["workers"]))
+    size = max(1, -(-len(sets) // (per_worker * workers)))
+    chunks = [sets[i:i + size] for i in range(0, len(sets), size)]
+    futures = client.map(estimate_chunk, chunks, pure=False)
+    return [r for part in client.gather(futures) for r in part]
 
 
 def timed(f, *args):
