@@ -99,10 +99,10 @@ def per_call(rng):
     m = 10
     x10 = rng.uniform(0, [640, 480], (m, 2))
     xp10 = apply(h, x10) + rng.standard_normal((m, 2))
-    t_cv = best(lambda: cv2.findHomography(x10, xp10, 0), 20000)
+    t_cv = best(lambda: cv2.findHomography(x10, xp10, 0), 2000)
     for method, kw in (("dlt", {}), ("ml", {"noise": "second"})):
         row(f"p2geom.homography {method} n = {m}",
-            best(lambda: p2geom.homography(x10, xp10, method=method, **kw), 20000),
+            best(lambda: p2geom.homography(x10, xp10, method=method, **kw), 2000),
             "cv2.findHomography(..., 0)", t_cv, "<= 1.2x")
     k = 10000
     S = rng.uniform(0, 640, (k, 4, 2))
