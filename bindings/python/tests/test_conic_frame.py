@@ -1,0 +1,126 @@
+"""Conics that hold in every frame (conic_frame.c) and the 1.1 conic tools."""
+import numpy as np
+import pytest
+
+import p2geom as p2
+from p2geom import AffineClass as A, Conic, ProjectiveClass as P
+
+
+def test_4k_blob():
+    c = Conic.from_axes(A.ELLIPSE, [3000, 2000, 10, 5, 0])
+    for tol in (0.0, 1e-12, 1e-8):
+        assert c.classify(tol) == (P.REAL, A.ELLIPSE)
+        assert c.rank(tol) == 3
+        kind, q = c.axes(tol)
+        assert kind == A.ELLIPSE
+        np.testing.assert_allclose(q[:4], [3000, 2000, 10, 5], rtol=1e-8)
+        x = c.center(tol)
+        np.testing.assert_allclose(x[:2] / x[2], [3000, 2000], rtol=1e-14)
+
+
+def test_far_shifted_ellipse_out_of_range():
+    c = Conic.from_axes(A.ELLIPSE, [1e6, 2e6, 0.5, 0.1, 0.3])
+    with pytest.raises(p2.OutOfRange):
+        c.axes()
+    assert issubclass(p2.OutOfRange, p2.Error)
+
+
+def test_every_frame(rng):
+    """The class, centre and axes of C and of H^T C H, H a random
+    similarity of scale 10^U(-100, 100) and translation up to 1e3 sizes."""
+    for _ in range(200):
+        hyp = rng.integers(2)
+        kind = A.HYPERBOLA if hyp else A.ELLIPSE
+        a, b = rng.uniform(0.5, 2, 2)
+        if not hyp and a < b:
+            a, b = b, a
+        p = np.array([rng.uniform(-2, 2), rng.uniform(-2, 2), a, b, rng.uniform(-1.5, 1.5)])
+        c = p2.conic_from_axes(kind, p)
+        s, th = 10.0 ** rng.uniform(-100, 100), rng.uniform(-np.pi, np.pi)
+        t = rng.uniform(-1e3, 1e3, 2)
+        h = p2.similarity(s, th, t)        # x = s R x' + t
+        m = h.T @ c @ h                     # the conic in the primed frame
+        assert p2.conic_classify(m, 1e-9) == (P.REAL, kind)
+        k2, q = p2.conic_axes(m, 1e-9)
+        assert k2 == kind
+        # the centre moves by H^-1, the axes scale by 1/s
+        c0 = np.linalg.solve(h, [p[0], p[1], 1.0])
+        np.testing.assert_allclose(q[:2], c0[:2] / c0[2], rtol=1e-9, atol=1e-9 * (a / s))
+        np.testing.assert_allclose(q[2:4], p[2:4] / s, rtol=1e-7)
+
+
+def test_parabola():
+    c = Conic.parabola([1, 2], [0, 3], 0.5)
+    assert c.classify() == (P.REAL, A.PARABOLA)
+    # the focus is at distance f from the vertex; (1 +- 2f, 2 + f) are on it
+    for x in ([1 + 1.0, 2.5, 1.0], [1 - 1.0, 2.5, 1.0], [1, 2, 1.0]):
+        assert abs(c.eval(x)) < 1e-14
+    with pytest.raises(p2.InvalidArgument):
+        p2.conic_parabola([0, 0], [0, 1], 0.0)
+    with pytest.raises(p2.Degenerate):
+        p2.conic_parabola([0, 0], [0, 0], 1.0)
+    with pytest.raises(p2.NonFinite):
+        p2.conic_parabola([np.nan, 0], [0, 1], 1.0)
+    with pytest.raises(p2.OutOfRange):
+        p2.conic_parabola([1e300, 1e300], [0, 1], 1.0)
+
+
+def _ellipse_points(p, n, t0=0.0, span=2 * np.pi):
+    t = t0 + span * np.arange(n) / n
+    u, v = p[2] * np.cos(t), p[3] * np.sin(t)
+    c, s = np.cos(p[4]), np.sin(p[4])
+    return np.stack([p[0] + c * u - s * v, p[1] + s * u + c * v], axis=1)
+
+
+def test_fits_far_shifted():
+    p = np.array([1e6, 2e6, 0.5, 0.1, 0.3])
+    xy = _ellipse_points(p, 24, 0.1)
+    for q in (p2.ellipse_fit(xy), p2.ellipse_fit(xy, method="geometric")[0],
+              p2.ellipse_fit(xy[::5])):
+        np.testing.assert_allclose(q[:2], p[:2], rtol=0, atol=1e-7 * p[3])
+        np.testing.assert_allclose(q[2:4], p[2:4], rtol=1e-7)
+    c = Conic.ellipse(p2.ellipse_fit(xy[:8] - p[:2]))
+    assert c.classify() == (P.REAL, A.ELLIPSE)
+    with pytest.raises(p2.InvalidArgument):
+        p2.ellipse_fit(xy, method="ams?")
+
+
+def test_circle_fits(rng):
+    c0 = np.array([3e5, -1e5, 2.0])
+    t = rng.uniform(0, 1.5, 40)
+    xy = c0[:2] + c0[2] * np.stack([np.cos(t), np.sin(t)], 1) + 1e-3 * rng.normal(size=(40, 2))
+    k = p2.circle_fit(xy)
+    g, rms = p2.circle_fit_geometric(xy)
+    d = np.hypot(*(xy - k[:2]).T) - k[2]
+    assert rms <= np.sqrt(np.mean(d ** 2)) * (1 + 1e-12)
+    np.testing.assert_allclose(g, c0, atol=0.05)
+    exact = p2.circle_fit([[1, 0], [0, 1], [-1, 0]])
+    np.testing.assert_allclose(exact, [0, 0, 1], atol=1e-15)
+    with pytest.raises(p2.Degenerate):
+        p2.circle_fit([[0, 0], [1, 1], [2, 2]])
+    with pytest.raises(p2.InvalidArgument):
+        p2.circle_fit(xy, method="x")
+    assert Conic.circle(g).classify()[1] == A.CIRCLE
+
+
+def test_distances_and_class_method():
+    p = np.array([0, 0, 2, 1, 0])
+    d, foot = p2.ellipse_distances(p, [[0, 3], [0, 0], [5, 0]])
+    np.testing.assert_allclose(d, [2, -1, 3], atol=1e-15)
+    np.testing.assert_allclose(foot, [[0, 1], [0, 1], [2, 0]], atol=1e-15)
+    e = Conic.ellipse(p)
+    dd, ff = e.distance([0, 3])
+    assert abs(dd - 2) < 1e-14
+    with pytest.raises(p2.Degenerate):
+        Conic(np.diag([1.0, -1.0, -1.0])).distance([0, 3])
+
+
+def test_plain_functions():
+    p = np.array([3.0, -1.0, 2.0, 1.0, 0.2])
+    xy = _ellipse_points(p, 12)
+    q, rms = p2.ellipse_fit_geometric(xy)
+    np.testing.assert_allclose(q, p, atol=1e-9)
+    assert rms < 1e-9
+    d, foot = p2.conic_distance(p2.conic_from_axes(A.ELLIPSE, p), xy[0] + [0.0, 0.0])
+    assert abs(d) < 1e-12
+    np.testing.assert_allclose(foot, xy[0], atol=1e-12)
