@@ -8,7 +8,11 @@ from typing import Any, Optional, Tuple
 
 import numpy as np
 
-from ._core import InvalidArgument, check, ffi, lib, mat3_out, points, ptr
+from . import _fast
+from ._core import DEFAULT_TOL, InvalidArgument, check, ffi, lib, mat3_out, points, ptr, real
+
+_INT_MAX = 2 ** (8 * ffi.sizeof("int") - 1) - 1
+_SIZE_MAX = 2 ** (8 * ffi.sizeof("size_t")) - 1
 
 __all__ = ["RobustInfo", "homography_robust", "affine_robust", "similarity_robust",
            "robust_work_size", "SCORINGS"]
@@ -56,7 +60,7 @@ def _choice(table: dict, value: Any, name: str) -> int:
         if value not in table:
             raise InvalidArgument(f"{name} must be one of {sorted(table)}, not {value!r}")
         return table[value]
-    return int(value)
+    return _fast.integer(value, "robust", name, -_INT_MAX - 1, _INT_MAX)  # never truncated
 
 
 def _options(n: int, confidence: float, max_iter: int, min_iter: int, scoring: Any,
@@ -64,17 +68,15 @@ def _options(n: int, confidence: float, max_iter: int, min_iter: int, scoring: A
     opt = ffi.new("p2_robust_options *")
     opt.size = ffi.sizeof("p2_robust_options")
     opt.confidence = confidence
-    opt.max_iter = max_iter
-    opt.min_iter = min_iter
+    opt.max_iter = _fast.integer(max_iter, "robust", "max_iter", -_INT_MAX - 1, _INT_MAX)
+    opt.min_iter = _fast.integer(min_iter, "robust", "min_iter", -_INT_MAX - 1, _INT_MAX)
     opt.scoring = _choice(SCORINGS, scoring, "scoring")
-    opt.lo_iter = lo_iter
+    opt.lo_iter = _fast.integer(lo_iter, "robust", "lo_iter", -_INT_MAX - 1, _INT_MAX)
     opt.refine = _choice(_REFINES, refine, "refine")
-    if not 0 <= int(seed) < 2 ** 64:
-        raise InvalidArgument(f"seed must be in [0, 2**64), not {seed}")
-    opt.seed = int(seed)
+    opt.seed = _fast.integer(seed, "robust", "seed", 0, 2 ** 64 - 1)
     q = None
     if quality is not None:
-        q = np.ascontiguousarray(quality, dtype=np.float64)
+        q = real(quality, "quality")
         if q.shape != (n,):
             raise InvalidArgument(f"quality must have shape ({n},), not {q.shape}")
         opt.quality = ptr("double *", q)
@@ -97,6 +99,10 @@ def _robust(fn, method: str, src: Any, dst: Any, threshold: float, confidence: f
     check(fn(po, info, ffi.cast("unsigned char *", ffi.from_buffer(mask)), n,
              ptr("double *", s), ptr("double *", d), float(threshold), opt, ffi.NULL, 0))
     del q  # kept alive through the call
+    # the natural form of every estimator (README): oriented on the inliers,
+    # |h33| = 1 unless h33 is negligible
+    inl = np.ascontiguousarray(s[mask.view(bool)])
+    lib.p2py_natural(po, inl.shape[0], ffi.from_buffer("double[]", inl), DEFAULT_TOL)
     return out, RobustInfo(method=method, n=n, inliers=mask.astype(bool),
                            n_inliers=int(info.inliers), iterations=info.iterations,
                            degenerate=info.degenerate, lo_runs=info.lo_runs,
@@ -109,8 +115,9 @@ def homography_robust(src: Any, dst: Any, threshold: float, *, confidence: float
                       lo_iter: int = 8, refine: Any = "second", seed: int = 0,
                       quality: Optional[Any] = None) -> Tuple[np.ndarray, RobustInfo]:
     """The homography of the (n, 2) matches src -> dst, n >= 5, any share of
-    them outliers (p2_homography_robust): H with unit Frobenius norm and the
-    sign under which the inliers' images have w > 0, and a RobustInfo.
+    them outliers (p2_homography_robust): H in its natural form (the sign
+    under which the inliers' images have w > 0, |h33| = 1 unless h33 is
+    negligible; README, "Semantics"), and a RobustInfo.
 
     ``threshold`` is the inlier distance in pixels of dst; ``scoring`` is
     "msac" (default), "count" or "magsac"; ``lo_iter`` local refits per new
@@ -151,11 +158,12 @@ def robust_work_size(n: int, refine: Any = "second", quality: bool = False) -> i
     opt = ffi.new("p2_robust_options *")
     opt.size = ffi.sizeof("p2_robust_options")
     opt.refine = _choice(_REFINES, refine, "refine")
-    keep = np.zeros(max(int(n), 1))
+    n = _fast.integer(n, "robust_work_size", "n", 0, _SIZE_MAX)
+    keep = np.zeros(max(n, 1))
     if quality:
         opt.quality = ptr("double *", keep)
     out = ffi.new("size_t *")
-    check(lib.p2_robust_work_size(out, int(n), opt))
+    check(lib.p2_robust_work_size(out, n, opt))
     return int(out[0])
 
 
