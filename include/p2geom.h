@@ -67,7 +67,8 @@ enum p2_status {
     P2_EDEGENERATE = -3, /* the configuration does not determine the answer */
     P2_EIDEAL = -4,      /* a point at infinity where a finite one is needed */
     P2_ENOCONV = -5,     /* an iteration or LAPACK did not converge */
-    P2_ENOMEM = -6       /* memory could not be allocated */
+    P2_ENOMEM = -6,      /* memory could not be allocated */
+    P2_ERANGE = -7       /* a finite result lies outside the range of a double */
 };
 
 P2_API const char *p2_strerror(int code);
@@ -309,7 +310,7 @@ typedef struct p2_dlt_info {
  * P2_ORIENTATION_REVERSING (a reflection), or P2_ORIENTATION_UNDEFINED
  * (whichever fits the data better). */
 P2_API P2_NODISCARD int p2_normalize_points(p2_mat3 *t, size_t n, const double *xy, const double *w);
-P2_API P2_NODISCARD int p2_homography_4pt(p2_mat3 *h, const double *src, const double *dst, double tol);
+P2_API P2_NODISCARD int p2_homography_4pt(p2_mat3 *h, const double src[8], const double dst[8], double tol);
 P2_API P2_NODISCARD int p2_homography_dlt(p2_mat3 *h, p2_dlt_info *info, size_t n, const double *src, const double *dst, const double *w, double tol);
 P2_API P2_NODISCARD int p2_homography_lines(p2_mat3 *h, p2_dlt_info *info, size_t n, const double *src, const double *dst, double tol);
 P2_API P2_NODISCARD int p2_homography_mixed(p2_mat3 *h, p2_dlt_info *info, size_t np, const double *src_xy, const double *dst_xy, size_t nl, const double *src_lines, const double *dst_lines, double tol);

@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "conic_internal.h"
+#include "scale.h"
 
 /* C of ax^2 + bxy + cy^2 + dx + ey + f = 0 (2.1):
  *     [ a   b/2 d/2 ]
@@ -35,6 +36,8 @@ P2_API int p2_conic_to_coeffs(double coef[6], const p2_mat3 *c)
     const double (*m)[3] = c->m;
     double k[6] = {m[0][0], m[0][1] + m[1][0], m[1][1], m[0][2] + m[2][0], m[1][2] + m[2][1],
                    m[2][2]};
+    if (!p2__all_finite(k, 6)) /* b = c12 + c21 beyond DBL_MAX */
+        return P2_ERANGE;
     memcpy(coef, k, sizeof k);
     return P2_OK;
 }
@@ -61,6 +64,18 @@ P2_API int p2_conic_eval(double *value, const p2_mat3 *c, const p2_vec3 *x)
     double s = 0.0;
     for (int i = 0; i < 3; i++)
         s += x->v[i] * p2__dot3(c->m[i], x->v);
+    if (!isfinite(s)) { /* x^T C x = 2^(ec + 2 ex) xs^T Cs xs */
+        int ec = p2__exponent(&c->m[0][0], 9), ex = p2__exponent(x->v, 3);
+        double cs[9], xs[3];
+        p2__scale_down(cs, &c->m[0][0], 9, ec);
+        p2__scale_down(xs, x->v, 3, ex);
+        s = 0.0;
+        for (int i = 0; i < 3; i++)
+            s += xs[i] * p2__dot3(cs + 3 * i, xs);
+        s = p2__ldexp(s, ec + 2 * ex);
+        if (!isfinite(s))
+            return P2_ERANGE;
+    }
     *value = s;
     return P2_OK;
 }

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "hierarchy_internal.h"
+#include "scale.h"
 
 /* ---- 2.12 ------------------------------------------------------------ */
 
@@ -94,6 +95,18 @@ static int decomposition_size_ok(const p2_decomposition *d)
 
 /* Fill d from theta, eps, U = s K / mx, t, v, v33 (every member but size
  * and scale). */
+/* every number of a decomposition is finite */
+static int decomposition_finite(const p2_decomposition *d)
+{
+    const p2_mat3 *m[3] = {&d->hs, &d->ha, &d->hp};
+    for (int i = 0; i < 3; i++)
+        if (!p2__all_finite(&m[i]->m[0][0], 9))
+            return 0;
+    double rest[10] = {d->scale, d->s, d->theta, d->t[0], d->t[1], d->k.m[0][0], d->k.m[0][1],
+                       d->k.m[1][1], d->v[0], d->v[1]};
+    return p2__all_finite(rest, 10) && isfinite(d->v33);
+}
+
 static void fill(p2_decomposition *d, double theta, int eps, const p2_mat2 *um, double mx,
                  const double t[2], const double v[2], double v33)
 {
@@ -190,9 +203,18 @@ P2_API int p2_decompose_pas(p2_decomposition *d, const p2_mat3 *h, double tol)
     /* on the rescaled b, then back: lambda(H) = lambda(b) * max|h| */
     double lambda_b = p2__det3(&b) / det_b;
     double scale = lambda_b * p2__max_abs9(h);
-    /* v^T A = w: v = A^-T w by Cramer, on b (v does not depend on the scale) */
-    double v[2] = {(b.m[2][0] * b.m[1][1] - b.m[2][1] * b.m[1][0]) / det_b,
-                   (b.m[2][1] * b.m[0][0] - b.m[2][0] * b.m[0][1]) / det_b};
+    /* v^T A = w: v = A^-T w by Cramer, on b (v does not depend on the
+     * scale), with A and w scaled by 2^-ea, ea the exponent of A's largest
+     * entry: v is unchanged, and det A keeps its bits when A is tiny */
+    int ea = p2__exponent(&b.m[0][0], 2);
+    ea = ea > p2__exponent(&b.m[1][0], 2) ? ea : p2__exponent(&b.m[1][0], 2);
+    double a[2][2], w[2];
+    p2__scale_down(a[0], b.m[0], 2, ea);
+    p2__scale_down(a[1], b.m[1], 2, ea);
+    p2__scale_down(w, b.m[2], 2, ea);
+    double det_a = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+    double v[2] = {(w[0] * a[1][1] - w[1] * a[1][0]) / det_a,
+                   (w[1] * a[0][0] - w[0] * a[0][1]) / det_a};
     double nm[2][2] = {{b.m[0][0] / lambda_b, b.m[0][1] / lambda_b},
                        {b.m[1][0] / lambda_b, b.m[1][1] / lambda_b}};
     int eps = det_b < 0.0 ? -1 : 1;
@@ -213,6 +235,10 @@ P2_API int p2_decompose_pas(p2_decomposition *d, const p2_mat3 *h, double tol)
     p2_decomposition out = *d;
     out.scale = scale;
     fill(&out, theta, eps, &u, 1.0, t, v, 1.0);
+    /* v = A^-T w or the scale beyond DBL_MAX: A nearly singular, with tol
+     * below the rounding of its determinant */
+    if (!decomposition_finite(&out))
+        return P2_ERANGE;
     *d = out;
     return P2_OK;
 }

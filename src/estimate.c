@@ -302,7 +302,7 @@ P2_COLD static int quad_retry(p2_mat3 *h, const double *src, const double *dst, 
     return rc;
 }
 
-P2_NO_SLP P2_CLONES_4PT P2_API int p2_homography_4pt(p2_mat3 *h, const double *src, const double *dst, double tol)
+P2_NO_SLP P2_CLONES_4PT P2_API int p2_homography_4pt(p2_mat3 *h, const double src[8], const double dst[8], double tol)
 {
     P2_REQUIRE(h && src && dst);
     /* P2_REQUIRE_TOL in two comparisons: NaN fails both */

@@ -4,6 +4,7 @@
  * angle between lines.
  */
 #include "hierarchy_internal.h"
+#include "scale.h"
 
 /*
  * Cross(x1, x2; x3, x4) = |x1 x2| |x3 x4| / (|x1 x3| |x2 x4|) (2.5), with
@@ -94,13 +95,18 @@ P2_API int p2_length_ratio(double *ratio, const p2_vec3 x[4], double tol)
         p[k][0] = x[k].v[0] / x[k].v[2];
         p[k][1] = x[k].v[1] / x[k].v[2];
         if (!p2__all_finite(p[k], 2)) /* tol so small that x/x3 overflows */
-            return P2_EIDEAL;
+            return P2_ERANGE;
     }
+    /* the plane scaled by 2^-e (the ratio is invariant): no difference overflows */
+    int e = p2__exponent(&p[0][0], 8);
+    p2__scale_down(&p[0][0], &p[0][0], 8, e);
     double d12 = hypot(p[0][0] - p[1][0], p[0][1] - p[1][1]);
     double d34 = hypot(p[2][0] - p[3][0], p[2][1] - p[3][1]);
     double ref = hypot(p[2][0], p[2][1]) + hypot(p[3][0], p[3][1]);
     if (!(d34 > tol * ref) || d34 == 0.0)
         return P2_EDEGENERATE;
+    if (!isfinite(d12) || !isfinite(d12 / d34))
+        return P2_ERANGE;
     *ratio = d12 / d34;
     return P2_OK;
 }
@@ -126,8 +132,16 @@ P2_API int p2_area_ratio(double *ratio, const p2_vec3 x[6], double tol)
         for (int i = 0; i < 3; i++)
             t[k / 3].m[k % 3][i] = x[k].v[i] / x[k].v[2];
         if (!p2__all_finite(t[k / 3].m[k % 3], 2)) /* x/x3 overflows */
-            return P2_EIDEAL;
+            return P2_ERANGE;
     }
+    /* the plane scaled by 2^-e (the ratio is invariant), e the exponent of
+     * the largest coordinate: no area or side below overflows */
+    double big = 0.0;
+    for (int k = 0; k < 6; k++)
+        big = fmax(big, fmax(fabs(t[k / 3].m[k % 3][0]), fabs(t[k / 3].m[k % 3][1])));
+    int e = p2__exponent(&big, 1);
+    for (int k = 0; k < 6; k++)
+        p2__scale_down(t[k / 3].m[k % 3], t[k / 3].m[k % 3], 2, e);
     double a1 = p2__det3(&t[0]), a2 = p2__det3(&t[1]);
     /* the second triangle is flat when its area is negligible next to the
      * square of its longest side */
@@ -138,6 +152,8 @@ P2_API int p2_area_ratio(double *ratio, const p2_vec3 x[6], double tol)
     }
     if (!(fabs(a2) > tol * side * side) || a2 == 0.0)
         return P2_EDEGENERATE;
+    if (!isfinite(a1 / a2)) /* a flat second triangle for a tolerance below 1e-308 */
+        return P2_ERANGE;
     *ratio = a1 / a2;
     return P2_OK;
 }

@@ -59,30 +59,41 @@ static void symmetrize(p2_mat3 *a)
             E(a, i, j) = E(a, j, i) = 0.5 * (E(a, i, j) + E(a, j, i));
 }
 
+/* hs = D H with row i scaled by 2^-e_i: a tiny entry beside a huge one in
+ * another row keeps its bits (one scale for all of H would flush it) */
+static void scale_rows(p2_mat3 *hs, int e[3], const p2_mat3 *h)
+{
+    for (int i = 0; i < 3; i++) {
+        e[i] = p2__exponent(h->m[i], 3);
+        p2__scale_down(hs->m[i], h->m[i], 3, e[i]);
+    }
+}
+
 /*
- * hs = 2^-eh H, its adjugate, and det hs = dm 2^de with dm in [0.5, 1).
- * Singular, as in p2_mat3_inverse, when 3^(3/2) |det hs| / |hs|_F^3 <= tol.
+ * With H = D^-1 hs (hs = D H, rows scaled by 2^-e_i), adj(H) = det(D^-1)
+ * adj(hs) D, so that H^-1 = adj(hs) D / det(hs): the adjugate of hs, and
+ * det hs = dm 2^de with dm in [0.5, 1).  Singular, as in p2_mat3_inverse,
+ * when 3^(3/2) |det H| / |H|_F^3 <= tol (on 2^-eh H, one scale for all).
  */
-static int scaled_adjugate(p2_mat3 *adj, int *eh, double *dm, int *de,
+static int scaled_adjugate(p2_mat3 *adj, int e[3], double *dm, int *de,
                            const p2_mat3 *h, double tol)
 {
     if (mat_is_zero(h))
         return P2_EDEGENERATE;
-    p2_mat3 hs;
-    *eh = p2__exponent(&h->m[0][0], 9);
-    p2__scale_down(&hs.m[0][0], &h->m[0][0], 9, *eh);
-    double det;
-    int rc = p2_mat3_det(&det, &hs);
-    if (rc != P2_OK)
-        return rc;
-    double norm = p2__norm_scaled(&hs.m[0][0], 9);
-    if (!(fabs(det) > tol * (norm * norm * norm / (3.0 * sqrt(3.0)))) || det == 0.0)
+    p2_mat3 hw, hs;
+    p2__scale_down(&hw.m[0][0], &h->m[0][0], 9, p2__exponent(&h->m[0][0], 9));
+    double detw = p2__det3(&hw), norm = p2__norm_scaled(&hw.m[0][0], 9);
+    if (tol > 0.0 && !(fabs(detw) > tol * (norm * norm * norm / (3.0 * sqrt(3.0)))))
+        return P2_EDEGENERATE;
+    scale_rows(&hs, e, h);
+    double det = p2__det3(&hs);
+    if (det == 0.0)
         return P2_EDEGENERATE;
     *dm = frexp(det, de);
     return p2_mat3_adjugate(adj, &hs);
 }
 
-/* x' = H x (2.5) */
+/* x' = H x (2.5), row by row: x'_i = 2^(e_i + ex) (2^-e_i h_i) . (2^-ex x) */
 P2_API int p2_map_point(p2_vec3 *out, const p2_mat3 *h, const p2_vec3 *x, double tol)
 {
     P2_REQUIRE(out && h && x);
@@ -91,18 +102,28 @@ P2_API int p2_map_point(p2_vec3 *out, const p2_mat3 *h, const p2_vec3 *x, double
     P2_REQUIRE_FINITE(x->v, 3);
     if (mat_is_zero(h) || vec_is_zero(x))
         return P2_EDEGENERATE;
-    int eh = p2__exponent(&h->m[0][0], 9), ex = p2__exponent(x->v, 3);
+    int e[3], k[3], eh = p2__exponent(&h->m[0][0], 9), ex = p2__exponent(x->v, 3);
     p2_mat3 hs;
-    double xs[3], y[3];
-    p2__scale_down(&hs.m[0][0], &h->m[0][0], 9, eh);
+    double xs[3], y[3], z[3];
+    scale_rows(&hs, e, h);
     p2__scale_down(xs, x->v, 3, ex);
-    for (int i = 0; i < 3; i++)
+    for (int i = 0; i < 3; i++) {
         y[i] = p2__dot3(hs.m[i], xs);
-    /* Hx = 0: x is the null vector of a singular H, to the tolerance */
-    double ny = p2__norm_scaled(y, 3);
-    if (!(ny > tol * p2__norm_scaled(&hs.m[0][0], 9) * p2__norm_scaled(xs, 3)) || ny == 0.0)
+        k[i] = e[i] + ex;
+    }
+    /* Hx = 0: x is the null vector of a singular H, to the tolerance,
+     * |Hx| <= tol |H|_F |x|, both sides at the scale 2^top of Hx */
+    int top = p2__scale_up_each(z, y, k, 3);
+    if (top == INT_MIN)
         return P2_EDEGENERATE;
-    p2__scale_up(out->v, y, 3, eh + ex);
+    for (int i = 0; i < 3; i++)
+        z[i] = p2__ldexp(y[i], k[i] - top);
+    p2_mat3 hw;
+    p2__scale_down(&hw.m[0][0], &h->m[0][0], 9, eh);
+    double bound = tol * p2__norm_scaled(&hw.m[0][0], 9) * p2__norm_scaled(xs, 3);
+    if (!(p2__norm_scaled(z, 3) > p2__ldexp(bound, eh + ex - top)))
+        return P2_EDEGENERATE;
+    (void)p2__scale_up_each(out->v, y, k, 3);
     return P2_OK;
 }
 
@@ -114,20 +135,22 @@ P2_API int p2_map_line(p2_vec3 *out, const p2_mat3 *h, const p2_vec3 *l, double 
     P2_REQUIRE_FINITE(h->m, 9);
     P2_REQUIRE_FINITE(l->v, 3);
     p2_mat3 adj;
-    int eh, de;
+    int e[3], de;
     double dm;
-    int rc = scaled_adjugate(&adj, &eh, &dm, &de, h, tol);
+    int rc = scaled_adjugate(&adj, e, &dm, &de, h, tol);
     if (rc != P2_OK)
         return rc;
     if (vec_is_zero(l))
         return P2_EDEGENERATE;
-    int el = p2__exponent(l->v, 3);
+    int el = p2__exponent(l->v, 3), k[3];
     double ls[3], y[3];
     p2__scale_down(ls, l->v, 3, el);
-    for (int i = 0; i < 3; i++)
+    /* H^-T l = D adj(hs)^T l / det hs: entry i at 2^(el - e_i - de) */
+    for (int i = 0; i < 3; i++) {
         y[i] = (E(&adj, 0, i) * ls[0] + E(&adj, 1, i) * ls[1] + E(&adj, 2, i) * ls[2]) / dm;
-    /* H^-T l = hs^-T ls 2^(el - eh), hs^-T = adj(hs)^T / (dm 2^de) */
-    p2__scale_up(out->v, y, 3, el - eh - de);
+        k[i] = el - e[i] - de;
+    }
+    (void)p2__scale_up_each(out->v, y, k, 3);
     return P2_OK;
 }
 
@@ -139,23 +162,27 @@ P2_API int p2_map_conic(p2_mat3 *out, const p2_mat3 *h, const p2_mat3 *c, double
     P2_REQUIRE_FINITE(h->m, 9);
     P2_REQUIRE_FINITE(c->m, 9);
     p2_mat3 adj, adjt, cs, r;
-    int eh, de;
+    int e[3], de;
     double dm;
-    int rc = scaled_adjugate(&adj, &eh, &dm, &de, h, tol);
+    int rc = scaled_adjugate(&adj, e, &dm, &de, h, tol);
     if (rc != P2_OK)
         return rc;
     if (mat_is_zero(c))
         return P2_EDEGENERATE;
-    int ec = p2__exponent(&c->m[0][0], 9);
+    int ec = p2__exponent(&c->m[0][0], 9), k[9];
     p2__scale_down(&cs.m[0][0], &c->m[0][0], 9, ec);
     transpose(&adjt, &adj);
     mul(&r, &adjt, &cs);
     mul(&r, &r, &adj);
-    for (int k = 0; k < 9; k++)
-        r.m[k / 3][k % 3] = r.m[k / 3][k % 3] / dm / dm;
+    /* C' = D adj(hs)^T C adj(hs) D / det(hs)^2: entry ij at
+     * 2^(ec - 2 de - e_i - e_j) */
+    for (int q = 0; q < 9; q++) {
+        r.m[q / 3][q % 3] = r.m[q / 3][q % 3] / dm / dm;
+        k[q] = ec - 2 * de - e[q / 3] - e[q % 3];
+    }
     if (is_symmetric(c))
         symmetrize(&r);
-    p2__scale_up(&out->m[0][0], &r.m[0][0], 9, ec - 2 * eh - 2 * de);
+    (void)p2__scale_up_each(&out->m[0][0], &r.m[0][0], k, 9);
     return P2_OK;
 }
 

@@ -19,6 +19,7 @@
  * loop).
  */
 #include <stdint.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "internal.h"
@@ -34,6 +35,16 @@
 #  define P2_X86_DISPATCH 1
 #  include <immintrin.h>
 #endif
+
+/* (k a_i) 0 is NaN exactly when k a_i is not finite: the test of the vector
+ * kernels below, written the same way */
+static int all_finite_times(const double *a, size_t m, double k)
+{
+    for (size_t i = 0; i < m; i++)
+        if (!isfinite(a[i] * k))
+            return 0;
+    return 1;
+}
 
 /*
  * One point: the ideal test |w| <= tol max(|u|, |v|) (or an overflowing
@@ -54,6 +65,49 @@ static size_t map_xy_portable(double *out, unsigned char *flag, const double *h,
          * below 1, the inputs are finite), so fmax agrees with the vector
          * max instructions */
         int ideal = !(fabs(w) > tol * fmax(fabs(u), fabs(v)))
+                  || !(fabs(ox) <= DBL_MAX) || !(fabs(oy) <= DBL_MAX);
+        if (ideal)
+            ox = oy = NAN;
+        out[2 * i] = ox;
+        out[2 * i + 1] = oy;
+        if (flag)
+            flag[i] = (unsigned char)ideal;
+        count += (size_t)ideal;
+    }
+    return count;
+}
+
+/* every H x of the array is finite, computed as map_xyw_portable does */
+static int images_finite(const double *h, size_t n, const double *p)
+{
+    for (size_t i = 0; i < n; i++) {
+        double x = p[3 * i], y = p[3 * i + 1], w = p[3 * i + 2];
+        for (int r = 0; r < 3; r++)
+            if (!isfinite(h[3 * r] * x + h[3 * r + 1] * y + h[3 * r + 2] * w))
+                return 0;
+    }
+    return 1;
+}
+
+/*
+ * The map when one scale cannot hold H (its rows 0-1 and its row 2 more
+ * than 2^64 apart, where a single scale would flush the small entries and
+ * their products): rows 0 and 1 scaled by 2^-e01, row 2 by 2^-e2, and
+ * (x', y') = 2^d (u'/w', v'/w') with d = e01 - e2; the ideal test
+ * |w| <= tol max(|u|, |v|) at the same true scale.
+ */
+static size_t map_xy_rows(double *out, unsigned char *flag, const double *h, int d,
+                          size_t n, const double *xy, double tol)
+{
+    size_t count = 0;
+    for (size_t i = 0; i < n; i++) {
+        double x = xy[2 * i], y = xy[2 * i + 1];
+        double u = h[0] * x + h[1] * y + h[2];
+        double v = h[3] * x + h[4] * y + h[5];
+        double w = h[6] * x + h[7] * y + h[8];
+        double r = 1.0 / w;
+        double ox = p2__ldexp(u * r, d), oy = p2__ldexp(v * r, d);
+        int ideal = !(fabs(w) > p2__ldexp(tol * fmax(fabs(u), fabs(v)), d))
                   || !(fabs(ox) <= DBL_MAX) || !(fabs(oy) <= DBL_MAX);
         if (ideal)
             ox = oy = NAN;
@@ -87,24 +141,24 @@ static void map_xyw_portable(double *out, const double *h, size_t n, const doubl
  * operations a vector and no branch but one every block of 1024 values.
  */
 __attribute__((target("avx2")))
-static int all_finite_avx2(const double *a, size_t m)
+static int all_finite_avx2(const double *a, size_t m, double k)
 {
-    const __m256d zero = _mm256_setzero_pd();
+    const __m256d zero = _mm256_setzero_pd(), kv = _mm256_set1_pd(k);
     size_t i = 0;
     while (i + 16 <= m) {
         __m256d s0 = zero, s1 = zero, s2 = zero, s3 = zero;
         size_t end = m - i > 1024 ? i + 1024 : m;
         for (; i + 16 <= end; i += 16) {
-            s0 = _mm256_add_pd(s0, _mm256_mul_pd(_mm256_loadu_pd(a + i), zero));
-            s1 = _mm256_add_pd(s1, _mm256_mul_pd(_mm256_loadu_pd(a + i + 4), zero));
-            s2 = _mm256_add_pd(s2, _mm256_mul_pd(_mm256_loadu_pd(a + i + 8), zero));
-            s3 = _mm256_add_pd(s3, _mm256_mul_pd(_mm256_loadu_pd(a + i + 12), zero));
+            s0 = _mm256_add_pd(s0, _mm256_mul_pd(_mm256_mul_pd(_mm256_loadu_pd(a + i), kv), zero));
+            s1 = _mm256_add_pd(s1, _mm256_mul_pd(_mm256_mul_pd(_mm256_loadu_pd(a + i + 4), kv), zero));
+            s2 = _mm256_add_pd(s2, _mm256_mul_pd(_mm256_mul_pd(_mm256_loadu_pd(a + i + 8), kv), zero));
+            s3 = _mm256_add_pd(s3, _mm256_mul_pd(_mm256_mul_pd(_mm256_loadu_pd(a + i + 12), kv), zero));
         }
         __m256d s = _mm256_add_pd(_mm256_add_pd(s0, s1), _mm256_add_pd(s2, s3));
         if (_mm256_movemask_pd(_mm256_cmp_pd(s, s, _CMP_UNORD_Q)))
             return 0;
     }
-    return p2__all_finite(a + i, m - i);
+    return all_finite_times(a + i, m - i, k);
 }
 
 /*
@@ -154,24 +208,24 @@ static size_t map_xy_avx2(double *out, unsigned char *flag, const double *h,
 /* The same with eight points a step: unpacking (x0 y0 .. x3 y3) and
  * (x4 y4 .. x7 y7) within 128-bit lanes gives x = (x0 x4 x1 x5 x2 x6 x3 x7). */
 __attribute__((target("avx512f,bmi2")))
-static int all_finite_avx512(const double *a, size_t m)
+static int all_finite_avx512(const double *a, size_t m, double k)
 {
-    const __m512d zero = _mm512_setzero_pd();
+    const __m512d zero = _mm512_setzero_pd(), kv = _mm512_set1_pd(k);
     size_t i = 0;
     while (i + 32 <= m) {
         __m512d s0 = zero, s1 = zero, s2 = zero, s3 = zero;
         size_t end = m - i > 1024 ? i + 1024 : m;
         for (; i + 32 <= end; i += 32) {
-            s0 = _mm512_fmadd_pd(_mm512_loadu_pd(a + i), zero, s0);
-            s1 = _mm512_fmadd_pd(_mm512_loadu_pd(a + i + 8), zero, s1);
-            s2 = _mm512_fmadd_pd(_mm512_loadu_pd(a + i + 16), zero, s2);
-            s3 = _mm512_fmadd_pd(_mm512_loadu_pd(a + i + 24), zero, s3);
+            s0 = _mm512_fmadd_pd(_mm512_mul_pd(_mm512_loadu_pd(a + i), kv), zero, s0);
+            s1 = _mm512_fmadd_pd(_mm512_mul_pd(_mm512_loadu_pd(a + i + 8), kv), zero, s1);
+            s2 = _mm512_fmadd_pd(_mm512_mul_pd(_mm512_loadu_pd(a + i + 16), kv), zero, s2);
+            s3 = _mm512_fmadd_pd(_mm512_mul_pd(_mm512_loadu_pd(a + i + 24), kv), zero, s3);
         }
         __m512d s = _mm512_add_pd(_mm512_add_pd(s0, s1), _mm512_add_pd(s2, s3));
         if (_mm512_cmp_pd_mask(s, s, _CMP_UNORD_Q))
             return 0;
     }
-    return p2__all_finite(a + i, m - i);
+    return all_finite_times(a + i, m - i, k);
 }
 
 __attribute__((target("avx512f,bmi2")))
@@ -283,15 +337,17 @@ static int have_avx2(void)
 
 #endif /* P2_X86_DISPATCH */
 
-static int inputs_finite(const double *a, size_t m)
+/* every k a_i is finite (k > 0): for k = 1 the inputs are finite; for
+ * k = 4 max |h_ij| no entry of H x can overflow either */
+static int inputs_finite(const double *a, size_t m, double k)
 {
 #ifdef P2_X86_DISPATCH
     if (have_avx512())
-        return all_finite_avx512(a, m);
+        return all_finite_avx512(a, m, k);
     if (have_avx2())
-        return all_finite_avx2(a, m);
+        return all_finite_avx2(a, m, k);
 #endif
-    return p2__all_finite(a, m);
+    return all_finite_times(a, m, k);
 }
 
 /* H scaled by a power of two into row-major h[9]: exact, and the quotients
@@ -357,12 +413,12 @@ int p2__all_finite_kernel(int kernel, const double *a, size_t m)
 {
     switch (kernel) {
     case 0:
-        return p2__all_finite(a, m);
+        return all_finite_times(a, m, 1.0);
 #ifdef P2_X86_DISPATCH
     case 1:
-        return have_avx2() ? all_finite_avx2(a, m) : -1;
+        return have_avx2() ? all_finite_avx2(a, m, 1.0) : -1;
     case 2:
-        return have_avx512() ? all_finite_avx512(a, m) : -1;
+        return have_avx512() ? all_finite_avx512(a, m, 1.0) : -1;
 #endif
     default:
         return -1;
@@ -377,12 +433,24 @@ P2_API int p2_map_points(double *out, size_t *n_ideal, unsigned char *ideal,
     P2_REQUIRE(n <= SIZE_MAX / (2 * sizeof(double)));
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(h->m, 9);
-    if (!inputs_finite(xy, 2 * n))
+    if (!inputs_finite(xy, 2 * n, 1.0))
         return P2_ENONFINITE;
     double hs[9];
     int rc = scaled_h(hs, h);
     if (rc != P2_OK)
         return rc;
+    if (n == 0) { /* the arrays may be NULL: no pointer arithmetic on them */
+        *n_ideal = 0;
+        return P2_OK;
+    }
+    const double *hm = &h->m[0][0];
+    int e01 = p2__exponent(hm, 6), e2 = p2__exponent(hm + 6, 3);
+    if (p2__maxabs(hm, 6) != 0.0 && p2__maxabs(hm + 6, 3) != 0.0 && abs(e01 - e2) > 64) {
+        p2__scale_down(hs, hm, 6, e01);
+        p2__scale_down(hs + 6, hm + 6, 3, e2);
+        *n_ideal = map_xy_rows(out, ideal, hs, e01 - e2, n, xy, tol);
+        return P2_OK;
+    }
     size_t count;
 #ifdef P2_X86_DISPATCH
     if (have_avx512())
@@ -402,10 +470,19 @@ P2_API int p2_map_points_h(double *out, const p2_mat3 *h, size_t n, const double
     P2_REQUIRE(n == 0 || (out && xyw));
     P2_REQUIRE(n <= SIZE_MAX / (3 * sizeof(double)));
     P2_REQUIRE_FINITE(h->m, 9);
-    if (!inputs_finite(xyw, 3 * n))
-        return P2_ENONFINITE;
-    if (p2__maxabs(&h->m[0][0], 9) == 0.0)
+    double hmax = p2__maxabs(&h->m[0][0], 9);
+    /* |(H x)_i| <= 3 max|h| max|x| (4 with the roundings): when that bound
+     * passes no image overflows; otherwise each image is tried first */
+    if (!inputs_finite(xyw, 3 * n, 4.0 * hmax > 0.0 ? 4.0 * hmax : 1.0)) {
+        if (!all_finite_times(xyw, 3 * n, 1.0))
+            return P2_ENONFINITE;
+        if (hmax != 0.0 && !images_finite(&h->m[0][0], n, xyw))
+            return P2_ERANGE;
+    }
+    if (hmax == 0.0)
         return P2_EDEGENERATE;
+    if (n == 0) /* the arrays may be NULL: no pointer arithmetic on them */
+        return P2_OK;
 #ifdef P2_X86_DISPATCH
     if (have_avx512())
         map_xyw_avx512(out, &h->m[0][0], n, xyw);

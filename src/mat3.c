@@ -1,8 +1,16 @@
-/* mat3.c — the algebra of 3x3 matrices: products, adjugate, inverse, scale. */
+/*
+ * mat3.c — the algebra of 3x3 matrices: products, adjugate, inverse, scale.
+ *
+ * Range (p2geom(3)): each product is computed as written; only when that
+ * overflows is it computed again on rows (and columns) scaled by powers of
+ * two, exactly, and scaled back; a result that is still beyond DBL_MAX is
+ * P2_ERANGE, never Inf.
+ */
 #include <float.h>
 #include <string.h>
 
 #include "internal.h"
+#include "scale.h"
 
 #define M(a, i, j) ((a)->m[i][j])
 
@@ -14,7 +22,17 @@ P2_API int p2_mat3_identity(p2_mat3 *out)
     return P2_OK;
 }
 
-/* out = a b; out may alias a or b. */
+/* s = 2^-e[i] row i of a, e[i] the exponent of the row's largest entry */
+static void scale_rows(p2_mat3 *s, int e[3], const p2_mat3 *a)
+{
+    for (int i = 0; i < 3; i++) {
+        e[i] = p2__exponent(a->m[i], 3);
+        p2__scale_down(s->m[i], a->m[i], 3, e[i]);
+    }
+}
+
+/* out = a b; out may alias a or b.
+ * c_ij = 2^(e_i + f_j) sum_k (2^-e_i a_ik)(2^-f_j b_kj) when a b overflows. */
 P2_API int p2_mat3_mul(p2_mat3 *out, const p2_mat3 *a, const p2_mat3 *b)
 {
     P2_REQUIRE(out && a && b);
@@ -25,6 +43,20 @@ P2_API int p2_mat3_mul(p2_mat3 *out, const p2_mat3 *a, const p2_mat3 *b)
         for (int j = 0; j < 3; j++)
             M(&c, i, j) = M(a, i, 0) * M(b, 0, j) + M(a, i, 1) * M(b, 1, j)
                         + M(a, i, 2) * M(b, 2, j);
+    if (!p2__all_finite(&c.m[0][0], 9)) {
+        p2_mat3 as, bt, bs;
+        int e[3], f[3];
+        scale_rows(&as, e, a);
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                M(&bt, i, j) = M(b, j, i);
+        scale_rows(&bs, f, &bt); /* the columns of b */
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                M(&c, i, j) = p2__ldexp(p2__dot3(as.m[i], bs.m[j]), e[i] + f[j]);
+        if (!p2__all_finite(&c.m[0][0], 9))
+            return P2_ERANGE;
+    }
     *out = c;
     return P2_OK;
 }
@@ -54,20 +86,42 @@ static void adjugate(p2_mat3 *adj, const p2_mat3 *a)
     }
 }
 
+/* det a = 2^(e0 + e1 + e2) det(rows scaled) when det a overflows */
 P2_API int p2_mat3_det(double *det, const p2_mat3 *a)
 {
     P2_REQUIRE(det && a);
     P2_REQUIRE_FINITE(a->m, 9);
-    *det = p2__det3(a);
+    double d = p2__det3(a);
+    if (!isfinite(d)) {
+        p2_mat3 s;
+        int e[3];
+        scale_rows(&s, e, a);
+        d = p2__ldexp(p2__det3(&s), e[0] + e[1] + e[2]);
+        if (!isfinite(d))
+            return P2_ERANGE;
+    }
+    *det = d;
     return P2_OK;
 }
 
+/* the cofactors of rows i1, i2 carry 2^(e_i1 + e_i2) when adj a overflows */
 P2_API int p2_mat3_adjugate(p2_mat3 *out, const p2_mat3 *a)
 {
     P2_REQUIRE(out && a);
     P2_REQUIRE_FINITE(a->m, 9);
     p2_mat3 adj;
     adjugate(&adj, a);
+    if (!p2__all_finite(&adj.m[0][0], 9)) {
+        p2_mat3 s;
+        int e[3];
+        scale_rows(&s, e, a);
+        adjugate(&adj, &s);
+        for (int i = 0; i < 3; i++) /* column i of adj: the cofactors of row i */
+            for (int j = 0; j < 3; j++)
+                M(&adj, j, i) = p2__ldexp(M(&adj, j, i), e[(i + 1) % 3] + e[(i + 2) % 3]);
+        if (!p2__all_finite(&adj.m[0][0], 9))
+            return P2_ERANGE;
+    }
     *out = adj;
     return P2_OK;
 }
@@ -172,6 +226,9 @@ P2_API int p2_mat3_normalize_h33(p2_mat3 *out, const p2_mat3 *a, double tol)
         for (int j = 0; j < 3; j++)
             M(&r, i, j) = M(a, i, j) / h33;
     M(&r, 2, 2) = 1.0;
+    /* a/h33 beyond DBL_MAX: only for a tolerance below 1/DBL_MAX */
+    if (!p2__all_finite(&r.m[0][0], 9))
+        return P2_ERANGE;
     *out = r;
     return P2_OK;
 }
@@ -210,6 +267,17 @@ P2_API int p2_mat3_mul_vec(p2_vec3 *out, const p2_mat3 *a, const p2_vec3 *x)
     double y[3];
     for (int i = 0; i < 3; i++)
         y[i] = p2__dot3(a->m[i], x->v);
+    if (!p2__all_finite(y, 3)) { /* y_i = 2^(e_i + ex) (2^-e_i a_i) . (2^-ex x) */
+        p2_mat3 s;
+        int e[3], ex = p2__exponent(x->v, 3);
+        double xs[3];
+        scale_rows(&s, e, a);
+        p2__scale_down(xs, x->v, 3, ex);
+        for (int i = 0; i < 3; i++)
+            y[i] = p2__ldexp(p2__dot3(s.m[i], xs), e[i] + ex);
+        if (!p2__all_finite(y, 3))
+            return P2_ERANGE;
+    }
     memcpy(out->v, y, sizeof y);
     return P2_OK;
 }

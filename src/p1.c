@@ -55,9 +55,14 @@ P2_API int p2_p1_map(double *y, const p2_mat2 *h, size_t n, const double *x)
     P2_REQUIRE_FINITE(x, 2 * n);
     if (singular2(h, 0.0))
         return P2_EDEGENERATE;
-    for (size_t k = 0; k < n; k++)
-        if (x[2 * k] == 0.0 && x[2 * k + 1] == 0.0)
+    for (size_t k = 0; k < n; k++) {
+        double a = x[2 * k], b = x[2 * k + 1];
+        if (a == 0.0 && b == 0.0)
             return P2_EDEGENERATE;
+        /* H x beyond DBL_MAX, found before y (which may be x) is written */
+        if (!isfinite(h->m[0][0] * a + h->m[0][1] * b) || !isfinite(h->m[1][0] * a + h->m[1][1] * b))
+            return P2_ERANGE;
+    }
     for (size_t k = 0; k < n; k++) {
         double a = x[2 * k], b = x[2 * k + 1];
         y[2 * k] = h->m[0][0] * a + h->m[0][1] * b;

@@ -1,49 +1,87 @@
-/* residual.c — the error of correspondences under a homography. */
+/*
+ * residual.c — the error of correspondences under a homography.
+ *
+ * Range (p2geom(3)): each residual is a distance computed without squares
+ * (hypot, and the Sampson error on its terms scaled by a power of two), and
+ * the RMS is scaled by the largest residual, so that a finite distance is
+ * returned as such whatever its size; one beyond DBL_MAX is P2_ERANGE, never
+ * Inf, and an overflow or underflow is never taken for an ideal point.
+ */
 #include <string.h>
 
 #include "residual.h"
+#include "scale.h"
 
-/* Squared distance from (u, v) to the image (a/c, b/c) of a mapped point. */
-static double dist2(const double hx[3], double u, double v)
+/* Distance from (u, v) to the image (a/c, b/c) of a mapped point. */
+static double dist(const double hx[3], double u, double v)
 {
-    double du = hx[0] / hx[2] - u, dv = hx[1] / hx[2] - v;
-    return du * du + dv * dv;
+    return hypot(hx[0] / hx[2] - u, hx[1] / hx[2] - v);
 }
 
 /*
- * The squared residual of correspondence i, or -1 when a point it needs
- * is mapped to infinity.  hn is H / |H|_F, adj = adj(H) maps the second
- * image back (adj(H) = det(H) H^-1 is H^-1 as a map of P^2).
+ * The Sampson error sqrt(e^T (J J^T)^-1 e) (residual.h).  Each row i of
+ * (e, J) is scaled by its own power of two 2^-k_i: with K = diag(2^-k_i),
+ * (K e)^T (K J J^T K)^-1 (K e) = e^T (J J^T)^-1 e, so the error is
+ * unchanged, and the entries of J J^T neither overflow for points near
+ * 1e154 nor underflow for an H whose rows differ by 1e274; -1 only when
+ * J J^T is singular, i.e. H x ideal.
  */
-static double residual2(int metric, const double hn[9], const double adj[9],
-                        const double *s, const double *d, const double *shat)
+static double sampson(const double h[9], double x, double y, double u, double v)
 {
-    double x = s[0], y = s[1], u = d[0], v = d[1], hx[3], back[3], e[2], r2;
+    double hx[3];
+    p2__map_xy(hx, h, x, y);
+    /* e = (v c - b, a - u c), J = [v h31 - h21, v h32 - h22, 0, c;
+     *                              h11 - u h31, h12 - u h32, -c, 0] */
+    /* the rows (e_i, J_i), J_i without its zero */
+    double r[2][4] = {{v * hx[2] - hx[1], v * h[6] - h[3], v * h[7] - h[4], hx[2]},
+                      {hx[0] - u * hx[2], h[0] - u * h[6], h[1] - u * h[7], -hx[2]}};
+    if (!p2__all_finite(r[0], 8))
+        return INFINITY;
+    for (int i = 0; i < 2; i++)
+        p2__scale_down(r[i], r[i], 4, p2__exponent(r[i], 4));
+    /* J_1 = (r01, r02, 0, r03), J_2 = (r11, r12, r13, 0) */
+    double m0 = r[0][1] * r[0][1] + r[0][2] * r[0][2] + r[0][3] * r[0][3];
+    double m1 = r[0][1] * r[1][1] + r[0][2] * r[1][2];
+    double m2 = r[1][1] * r[1][1] + r[1][2] * r[1][2] + r[1][3] * r[1][3];
+    double det = m0 * m2 - m1 * m1, e0 = r[0][0], e1 = r[1][0];
+    if (!(det > 0.0))
+        return -1.0;
+    double num = m2 * e0 * e0 - 2.0 * m1 * e0 * e1 + m0 * e1 * e1;
+    return sqrt(fmax(num, 0.0)) / sqrt(det);
+}
+
+/*
+ * The residual of correspondence i (a distance), or -1 when a point it
+ * needs is mapped to infinity.  hn is H / |H|_F, adj = adj(H) maps the
+ * second image back (adj(H) = det(H) H^-1 is H^-1 as a map of P^2).
+ */
+static double residual(int metric, const double hn[9], const double adj[9],
+                       const double *s, const double *d, const double *shat)
+{
+    double x = s[0], y = s[1], u = d[0], v = d[1], hx[3], back[3], e[2];
     switch (metric) {
     case P2_METRIC_ALGEBRAIC:
         p2__algebraic(e, NULL, hn, x, y, u, v);
-        return e[0] * e[0] + e[1] * e[1];
+        return hypot(e[0], e[1]);
     case P2_METRIC_TRANSFER:
         p2__map_xy(hx, hn, x, y);
-        return p2__is_ideal(hx[2], hn + 6, x, y) ? -1.0 : dist2(hx, u, v);
+        return p2__is_ideal(hx[2], hn + 6, x, y) ? -1.0 : dist(hx, u, v);
     case P2_METRIC_SYMMETRIC:
         p2__map_xy(hx, hn, x, y);
         p2__map_xy(back, adj, u, v);
         if (p2__is_ideal(hx[2], hn + 6, x, y) || p2__is_ideal(back[2], adj + 6, u, v))
             return -1.0;
-        return dist2(hx, u, v) + dist2(back, x, y);
+        return hypot(dist(hx, u, v), dist(back, x, y));
     case P2_METRIC_SAMPSON:
         p2__map_xy(hx, hn, x, y);
         if (p2__is_ideal(hx[2], hn + 6, x, y))
             return -1.0;
-        r2 = p2__sampson2(hn, x, y, u, v);
-        return r2;
+        return sampson(hn, x, y, u, v);
     default: /* P2_METRIC_REPROJECTION */
         p2__map_xy(hx, hn, shat[0], shat[1]);
         if (p2__is_ideal(hx[2], hn + 6, shat[0], shat[1]))
             return -1.0;
-        return (shat[0] - x) * (shat[0] - x) + (shat[1] - y) * (shat[1] - y)
-             + dist2(hx, u, v);
+        return hypot(hypot(shat[0] - x, shat[1] - y), dist(hx, u, v));
     }
 }
 
@@ -88,19 +126,27 @@ P2_API int p2_residuals(double *rms, double *per_point, const p2_mat3 *h, size_t
             return P2_EDEGENERATE;
     }
 
-    /* two passes, so that per_point is written only on success */
+    /* two passes, so that per_point is written only on success; the RMS
+     * is r_max sqrt(sum (r_i / r_max)^2 / n), clear of overflow */
+    double big = 0.0;
+    for (size_t i = 0; i < n; i++) {
+        double r = residual(metric, hn, adj, src + 2 * i, dst + 2 * i,
+                            src_hat ? src_hat + 2 * i : NULL);
+        if (r < 0.0)
+            return P2_EIDEAL;
+        if (!isfinite(r))
+            return P2_ERANGE;
+        big = fmax(big, r);
+    }
     double sum = 0.0;
     for (size_t i = 0; i < n; i++) {
-        double r2 = residual2(metric, hn, adj, src + 2 * i, dst + 2 * i,
-                              src_hat ? src_hat + 2 * i : NULL);
-        if (r2 < 0.0)
-            return P2_EIDEAL;
-        sum += r2;
+        double r = residual(metric, hn, adj, src + 2 * i, dst + 2 * i,
+                            src_hat ? src_hat + 2 * i : NULL);
+        if (per_point)
+            per_point[i] = r;
+        if (big > 0.0)
+            sum += (r / big) * (r / big);
     }
-    if (per_point)
-        for (size_t i = 0; i < n; i++)
-            per_point[i] = sqrt(residual2(metric, hn, adj, src + 2 * i, dst + 2 * i,
-                                          src_hat ? src_hat + 2 * i : NULL));
-    *rms = sqrt(sum / (double)n);
+    *rms = big * sqrt(sum / (double)n);
     return P2_OK;
 }

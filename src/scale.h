@@ -12,6 +12,7 @@
 #define P2_SCALE_H
 
 #include <float.h>
+#include <limits.h>
 #include <math.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -78,6 +79,33 @@ static inline void p2__scale_up(double *out, const double *y, size_t n, int e)
         e = DBL_MIN_EXP - ey;
     for (size_t i = 0; i < n; i++)
         out[i] = p2__ldexp(y[i], e);
+}
+
+/*
+ * out_i = 2^(k_i + s) y_i: entries computed at exponents of their own (rows
+ * of H scaled separately, so that a tiny entry beside a huge one is not
+ * flushed), brought to one scale.  s = 0 when the largest entry is
+ * representable, which gives every entry exactly (rounded once if it is
+ * subnormal); otherwise s brings the largest to the edge of the range, as
+ * p2__scale_up does.  Returns the exponent of the largest entry before s
+ * (INT_MIN when every y_i is zero).
+ */
+static inline int p2__scale_up_each(double *out, const double *y, const int *k, size_t n)
+{
+    int top = INT_MIN;
+    for (size_t i = 0; i < n; i++)
+        if (y[i] != 0.0) {
+            int e = p2__exponent(&y[i], 1) + k[i];
+            top = e > top ? e : top;
+        }
+    int s = 0;
+    if (top != INT_MIN && top > DBL_MAX_EXP)
+        s = DBL_MAX_EXP - top;
+    if (top != INT_MIN && top < DBL_MIN_EXP)
+        s = DBL_MIN_EXP - top;
+    for (size_t i = 0; i < n; i++)
+        out[i] = p2__ldexp(y[i], k[i] + s);
+    return top;
 }
 
 /*

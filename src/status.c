@@ -11,6 +11,7 @@ P2_API const char *p2_strerror(int code)
     case P2_EIDEAL:      return "point at infinity where a finite point is needed";
     case P2_ENOCONV:     return "iteration did not converge";
     case P2_ENOMEM:      return "out of memory";
+    case P2_ERANGE:      return "result outside the range of a double";
     default:             return "unknown status code";
     }
 }

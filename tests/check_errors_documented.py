@@ -41,7 +41,7 @@ import re
 import sys
 
 CODES = ("P2_EINVAL", "P2_ENONFINITE", "P2_EDEGENERATE", "P2_EIDEAL",
-         "P2_ENOCONV", "P2_ENOMEM")
+         "P2_ENOCONV", "P2_ENOMEM", "P2_ERANGE")
 
 # (function, code): why no CUnit test can assert it
 _LAPACK = ("LAPACK's dgesvd reports info > 0 (its QR iteration did not "

@@ -114,3 +114,6 @@ test('install-pkgconfig-ctypes', sh,
   is_parallel : false,
   timeout : 300)
 
+
+# ---- hardening: fuzz table, corpus replay, libFuzzer target (tests/fuzz) ----
+subdir('fuzz')

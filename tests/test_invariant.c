@@ -379,16 +379,17 @@ static void test_bad_input(void)
     T_STATUS(p2_length_ratio(&r, ideal, TOL), P2_EIDEAL);
     T_STATUS(p2_length_ratio(&r, nearideal, TOL), P2_EIDEAL);
     T_STATUS(p2_area_ratio(&r, ideal, TOL), P2_EIDEAL);
-    /* with tol = 0 only x3 = 0 is ideal, but x1/x3 = 1e10/1e-310 overflows:
-     * that point is at infinity in double precision, not a huge ratio */
+    /* with tol = 0 only x3 = 0 is ideal, and x1/x3 = 1e10/1e-310 is a
+     * finite point whose coordinate exceeds DBL_MAX: out of range, not
+     * ideal (p2geom(3), Range) */
     p2_vec3 far[6] = {pt(1e10, 0, 1e-310), pt(0, 0, 1), pt(1, 0, 1), pt(0, 0, 1), pt(0, 1, 1),
                       pt(1, 1, 1)};
-    T_STATUS(p2_length_ratio(&r, far, 0.0), P2_EIDEAL);
-    T_STATUS(p2_area_ratio(&r, far, 0.0), P2_EIDEAL);
+    T_STATUS(p2_length_ratio(&r, far, 0.0), P2_ERANGE);
+    T_STATUS(p2_area_ratio(&r, far, 0.0), P2_ERANGE);
     p2_vec3 far2[6] = {pt(0, 0, 1), pt(1, 0, 1), pt(0, 1, 1), pt(1e10, 0, 1e-310), pt(0, 0, 1),
                        pt(0, 1, 1)};
-    T_STATUS(p2_length_ratio(&r, far2 + 2, 0.0), P2_EIDEAL);
-    T_STATUS(p2_area_ratio(&r, far2, 0.0), P2_EIDEAL);
+    T_STATUS(p2_length_ratio(&r, far2 + 2, 0.0), P2_ERANGE);
+    T_STATUS(p2_area_ratio(&r, far2, 0.0), P2_ERANGE);
     p2_vec3 flat[6] = {pt(0, 0, 1), pt(1, 0, 1), pt(0, 1, 1), pt(0, 0, 1), pt(1, 1, 1), pt(2, 2, 1)};
     T_STATUS(p2_area_ratio(&r, flat, TOL), P2_EDEGENERATE);
     p2_vec3 zl[4] = {pt(0, 0, 1), pt(1, 0, 1), pt(2, 1, 1), pt(4, 2, 2)};

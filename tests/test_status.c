@@ -7,7 +7,7 @@
 static void test_strerror_every_code(void)
 {
     const int codes[] = {P2_OK, P2_EINVAL, P2_ENONFINITE, P2_EDEGENERATE,
-                         P2_EIDEAL, P2_ENOCONV, P2_ENOMEM};
+                         P2_EIDEAL, P2_ENOCONV, P2_ENOMEM, P2_ERANGE};
     const char *unknown = p2_strerror(12345);
     CU_ASSERT_PTR_NOT_NULL_FATAL(unknown);
     for (size_t i = 0; i < sizeof codes / sizeof codes[0]; i++) {

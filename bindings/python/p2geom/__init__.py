@@ -12,7 +12,7 @@ __path__ = __import__("pkgutil").extend_path(__path__, __name__)
 
 from ._core import (  # noqa: E402,F401
     Error, InvalidArgument, NonFinite, Degenerate, IdealPoint, NoConvergence,
-    OutOfMemory, DEFAULT_TOL, strerror, version, __version__,
+    OutOfMemory, OutOfRange, DEFAULT_TOL, strerror, version, __version__,
 )
 from .linalg import *  # noqa: E402,F401,F403
 from .conic import *  # noqa: E402,F401,F403

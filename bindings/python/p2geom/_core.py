@@ -53,8 +53,14 @@ class OutOfMemory(Error, MemoryError):
     code = lib.P2_ENOMEM
 
 
+class OutOfRange(Error, OverflowError):
+    """P2_ERANGE: a finite result lies outside the range of a double."""
+    code = lib.P2_ERANGE
+
+
 _BY_CODE = {cls.code: cls for cls in
-            (InvalidArgument, NonFinite, Degenerate, IdealPoint, NoConvergence, OutOfMemory)}
+            (InvalidArgument, NonFinite, Degenerate, IdealPoint, NoConvergence, OutOfMemory,
+             OutOfRange)}
 
 
 def check(rc: int) -> None:
