@@ -22,15 +22,6 @@ P2_API int p2_mat3_identity(p2_mat3 *out)
     return P2_OK;
 }
 
-/* s = 2^-e[i] row i of a, e[i] the exponent of the row's largest entry */
-static void scale_rows(p2_mat3 *s, int e[3], const p2_mat3 *a)
-{
-    for (int i = 0; i < 3; i++) {
-        e[i] = p2__exponent(a->m[i], 3);
-        p2__scale_down(s->m[i], a->m[i], 3, e[i]);
-    }
-}
-
 /* out = a b; out may alias a or b.
  * c_ij = 2^(e_i + f_j) sum_k (2^-e_i a_ik)(2^-f_j b_kj) when a b overflows. */
 P2_API int p2_mat3_mul(p2_mat3 *out, const p2_mat3 *a, const p2_mat3 *b)
@@ -39,18 +30,13 @@ P2_API int p2_mat3_mul(p2_mat3 *out, const p2_mat3 *a, const p2_mat3 *b)
     P2_REQUIRE_FINITE(a->m, 9);
     P2_REQUIRE_FINITE(b->m, 9);
     p2_mat3 c;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            M(&c, i, j) = M(a, i, 0) * M(b, 0, j) + M(a, i, 1) * M(b, 1, j)
-                        + M(a, i, 2) * M(b, 2, j);
+    p2__mul3(&c.m[0][0], &a->m[0][0], &b->m[0][0]);
     if (!p2__all_finite(&c.m[0][0], 9)) {
         p2_mat3 as, bt, bs;
         int e[3], f[3];
-        scale_rows(&as, e, a);
-        for (int i = 0; i < 3; i++)
-            for (int j = 0; j < 3; j++)
-                M(&bt, i, j) = M(b, j, i);
-        scale_rows(&bs, f, &bt); /* the columns of b */
+        p2__scale_rows3(&as, e, a);
+        p2__transpose3(&bt.m[0][0], &b->m[0][0]);
+        p2__scale_rows3(&bs, f, &bt); /* the columns of b */
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++)
                 M(&c, i, j) = p2__ldexp(p2__dot3(as.m[i], bs.m[j]), e[i] + f[j]);
@@ -65,25 +51,8 @@ P2_API int p2_mat3_transpose(p2_mat3 *out, const p2_mat3 *a)
 {
     P2_REQUIRE(out && a);
     P2_REQUIRE_FINITE(a->m, 9);
-    p2_mat3 t;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            M(&t, i, j) = M(a, j, i);
-    *out = t;
+    p2__transpose3(&out->m[0][0], &a->m[0][0]);
     return P2_OK;
-}
-
-/* adj(a) = cof(a)^T, so that a adj(a) = det(a) I. */
-static void adjugate(p2_mat3 *adj, const p2_mat3 *a)
-{
-    for (int i = 0; i < 3; i++) {
-        int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
-        for (int j = 0; j < 3; j++) {
-            int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
-            /* cofactor (i, j), placed at (j, i) */
-            M(adj, j, i) = M(a, i1, j1) * M(a, i2, j2) - M(a, i1, j2) * M(a, i2, j1);
-        }
-    }
 }
 
 /* det a = 2^(e0 + e1 + e2) det(rows scaled) when det a overflows */
@@ -95,7 +64,7 @@ P2_API int p2_mat3_det(double *det, const p2_mat3 *a)
     if (!isfinite(d)) {
         p2_mat3 s;
         int e[3];
-        scale_rows(&s, e, a);
+        p2__scale_rows3(&s, e, a);
         d = p2__ldexp(p2__det3(&s), e[0] + e[1] + e[2]);
         if (!isfinite(d))
             return P2_ERANGE;
@@ -110,12 +79,12 @@ P2_API int p2_mat3_adjugate(p2_mat3 *out, const p2_mat3 *a)
     P2_REQUIRE(out && a);
     P2_REQUIRE_FINITE(a->m, 9);
     p2_mat3 adj;
-    adjugate(&adj, a);
+    p2__adj3(&adj.m[0][0], &a->m[0][0]);
     if (!p2__all_finite(&adj.m[0][0], 9)) {
         p2_mat3 s;
         int e[3];
-        scale_rows(&s, e, a);
-        adjugate(&adj, &s);
+        p2__scale_rows3(&s, e, a);
+        p2__adj3(&adj.m[0][0], &s.m[0][0]);
         for (int i = 0; i < 3; i++) /* column i of adj: the cofactors of row i */
             for (int j = 0; j < 3; j++)
                 M(&adj, j, i) = p2__ldexp(M(&adj, j, i), e[(i + 1) % 3] + e[(i + 2) % 3]);
@@ -149,7 +118,7 @@ P2_API int p2_mat3_inverse(p2_mat3 *out, const p2_mat3 *a, double tol)
     if (p2__singular3_det(&b, tol, det))
         return P2_EDEGENERATE;
     p2_mat3 adj;
-    adjugate(&adj, &b);
+    p2__adj3(&adj.m[0][0], &b.m[0][0]);
     /* a^-1 = (b scale)^-1 = adj(b) / (det(b) scale), by one reciprocal; for
      * a subnormal scale 1/scale overflows, and the inverse itself may
      * exceed the range of a double */
@@ -171,15 +140,6 @@ P2_API int p2_mat3_inverse(p2_mat3 *out, const p2_mat3 *a, double tol)
 }
 
 /* Index of the entry of largest magnitude (the first one on ties). */
-static int largest_entry(const p2_mat3 *a)
-{
-    int best = 0;
-    for (int k = 1; k < 9; k++)
-        if (fabs(a->m[k / 3][k % 3]) > fabs(a->m[best / 3][best % 3]))
-            best = k;
-    return best;
-}
-
 /*
  * The canonical representative of a homogeneous matrix: unit Frobenius
  * norm, and the entry of largest magnitude (the first in row-major order on
@@ -189,20 +149,10 @@ P2_API int p2_mat3_normalize(p2_mat3 *out, const p2_mat3 *a)
 {
     P2_REQUIRE(out && a);
     P2_REQUIRE_FINITE(a->m, 9);
-    int big = largest_entry(a);
-    /* a subnormal matrix is first brought up by 2^600 (exact), or its
-     * norm would keep only the few bits of a subnormal, and 1 / norm
-     * overflow */
-    double pre = fabs(a->m[big / 3][big % 3]) < DBL_MIN ? 0x1p600 : 1.0, b[9];
-    for (int k = 0; k < 9; k++)
-        b[k] = a->m[k / 3][k % 3] * pre;
-    double norm = p2__norm(b, 9);
-    if (norm == 0.0)
+    p2_mat3 r;
+    if (!p2__normalize_n(&r.m[0][0], &a->m[0][0], 9))
         return P2_EDEGENERATE;
-    double k = (b[big] < 0.0 ? -1.0 : 1.0) / norm;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            M(out, i, j) = b[3 * i + j] * k;
+    *out = r;
     return P2_OK;
 }
 
@@ -271,7 +221,7 @@ P2_API int p2_mat3_mul_vec(p2_vec3 *out, const p2_mat3 *a, const p2_vec3 *x)
         p2_mat3 s;
         int e[3], ex = p2__exponent(x->v, 3);
         double xs[3];
-        scale_rows(&s, e, a);
+        p2__scale_rows3(&s, e, a);
         p2__scale_down(xs, x->v, 3, ex);
         for (int i = 0; i < 3; i++)
             y[i] = p2__ldexp(p2__dot3(s.m[i], xs), e[i] + ex);

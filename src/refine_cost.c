@@ -6,47 +6,20 @@
 #include <string.h>
 
 #include "refine_cost.h"
-#include "refine_lm.h"
 
-/* centroid and mean distance to it; 0 when the points coincide to rounding */
-static double spread(double c[2], size_t n, const double *xy)
-{
-    double cx = 0, cy = 0, d = 0, big = 0;
-    for (size_t i = 0; i < n; i++) {
-        cx += xy[2 * i];
-        cy += xy[2 * i + 1];
-        big = fmax(big, fmax(fabs(xy[2 * i]), fabs(xy[2 * i + 1])));
-    }
-    if (!(big > 0.0))
-        return 0.0;
-    cx /= (double)n;
-    cy /= (double)n;
-    /* the distances in units of the largest coordinate: no overflow or
-     * underflow of the squares whatever the scale */
-    double k = 1.0 / big;
-    for (size_t i = 0; i < n; i++) {
-        double dx = (xy[2 * i] - cx) * k, dy = (xy[2 * i + 1] - cy) * k;
-        d += sqrt(dx * dx + dy * dy);
-    }
-    d /= (double)n;
-    c[0] = cx;
-    c[1] = cy;
-    return d > 4.0 * DBL_EPSILON ? d * big : 0.0;
-}
-
+/* Hartley's frame of each image; when common, both at the harmonic mean
+ * of the two scales, s = 2 / (1/s1 + 1/s2) (the mean distance sqrt(2) of
+ * the two images together) */
 int p2__make_frame(struct p2__frame *f, size_t n, const double *src, const double *dst,
-                      int common)
+                   int common)
 {
-    double d1 = spread(f->c1, n, src), d2 = spread(f->c2, n, dst);
-    if (d1 == 0.0 || d2 == 0.0)
+    if (p2__sim2_points(&f->t1, n, src, NULL) != P2_OK
+        || p2__sim2_points(&f->t2, n, dst, NULL) != P2_OK)
         return P2_EDEGENERATE;
-    f->s1 = sqrt(2.0) / d1;
-    f->s2 = sqrt(2.0) / d2;
     if (common)
-        f->s1 = f->s2 = 2.0 * sqrt(2.0) / (d1 + d2);
-    if (!isfinite(f->s1) || !isfinite(f->s2))
+        f->t1.s = f->t2.s = 2.0 / (1.0 / f->t1.s + 1.0 / f->t2.s);
+    if (!isfinite(f->t1.s) || !isfinite(f->t2.s))
         return P2_EDEGENERATE;
-    f->cost_scale = f->s2;
     return P2_OK;
 }
 
@@ -63,26 +36,24 @@ int p2__unit(double h[9])
 /* The first-order (Sampson) correction of (x, y) towards the variety of H. */
 void p2__sampson_correct(double out[2], const double h[9], const double q[4])
 {
-    double e[2], m[3];
-    p2__algebraic(e, m, h, q[0], q[1], q[2], q[3]);
-    double det = m[0] * m[2] - m[1] * m[1];
+    struct p2__sampson t;
+    p2__sampson_terms(&t, h, q[0], q[1], q[2], q[3]);
+    double det = t.m11 * t.m22 - t.m12 * t.m12;
     out[0] = q[0];
     out[1] = q[1];
     if (!(det > 0.0))
         return;
-    double w0 = (m[2] * e[0] - m[1] * e[1]) / det, w1 = (m[0] * e[1] - m[1] * e[0]) / det;
-    double j11 = q[3] * h[6] - h[3], j12 = q[3] * h[7] - h[4];
-    double j21 = h[0] - q[2] * h[6], j22 = h[1] - q[2] * h[7];
+    double w0 = (t.m22 * t.e1 - t.m12 * t.e2) / det, w1 = (t.m11 * t.e2 - t.m12 * t.e1) / det;
     /* delta = -J^T (J J^T)^-1 e, its (x, y) part */
-    out[0] -= j11 * w0 + j21 * w1;
-    out[1] -= j12 * w0 + j22 * w1;
+    out[0] -= t.j11 * w0 + t.j21 * w1;
+    out[1] -= t.j12 * w0 + t.j22 * w1;
 }
 
 static double sq(double a) { return a * a; }
 
 /* The cost: the sum of squared residuals in conditioned coordinates, or
  * infinity when a point it needs maps to infinity. */
-double p2__eval_cost(const double h[9], const struct problem *p, const double *xhat)
+double p2__eval_cost(const double h[9], const struct p2__refine_problem *p, const double *xhat)
 {
     double sum = 0.0, q[4], hx[3];
     for (size_t i = 0; i < p->n; i++) {
@@ -90,13 +61,13 @@ double p2__eval_cost(const double h[9], const struct problem *p, const double *x
         if (p->cost == P2_COST_GOLD) {
             double xh = xhat[2 * i], yh = xhat[2 * i + 1];
             p2__map_xy(hx, h, xh, yh);
-            if (p2__is_ideal(hx[2], h + 6, xh, yh))
+            if (p2__ideal_mapped(hx[2], h + 6, xh, yh))
                 return INFINITY;
             sum += sq(xh - q[0]) + sq(yh - q[1]) + sq(hx[0] / hx[2] - q[2])
                  + sq(hx[1] / hx[2] - q[3]);
         } else {
             p2__map_xy(hx, h, q[0], q[1]);
-            if (p2__is_ideal(hx[2], h + 6, q[0], q[1]))
+            if (p2__ideal_mapped(hx[2], h + 6, q[0], q[1]))
                 return INFINITY;
             if (p->cost == P2_COST_TRANSFER) {
                 sum += sq(hx[0] / hx[2] - q[2]) + sq(hx[1] / hx[2] - q[3]);
@@ -109,6 +80,49 @@ double p2__eval_cost(const double h[9], const struct problem *p, const double *x
         }
     }
     return sum;
+}
+
+/*
+ * Sampson residual r = L^-1 e, where e is the algebraic error and
+ * L L^T = M = J J^T its Gram matrix over the point coordinates (Cholesky;
+ * p2__sampson_terms), so that |r|^2 = e^T M^-1 e is the squared Sampson
+ * error; and its exact 2 x 9 Jacobian in h.  In closed form, with
+ * D = m11 m22 - m12^2,
+ *     r1 = e1 / sqrt(m11),   r2 = (m11 e2 - m12 e1) / sqrt(m11 D),
+ * and dr1 = (de1 - r1 dm11 / (2 m11)) / sqrt(m11),
+ *     dr2 = (dN - N (dm11 / m11 + dD / D) / 2) / sqrt(m11 D),
+ * N = m11 e2 - m12 e1, from the gradients of e1, e2 (linear in h) and of
+ * m11, m12, m22 (quadratic in h).  Returns 0 when H x is ideal (M singular).
+ */
+static int sampson_jac(double r[2], double jh[18], const double h[9],
+                       double x, double y, double u, double v)
+{
+    struct p2__sampson t;
+    p2__sampson_terms(&t, h, x, y, u, v);
+    if (p2__ideal_mapped(t.c, h + 6, x, y))
+        return 0;
+    const double c = t.c, e1 = t.e1, e2 = t.e2, j11 = t.j11, j12 = t.j12;
+    const double j21 = t.j21, j22 = t.j22, m11 = t.m11, m12 = t.m12, m22 = t.m22;
+    double d = m11 * m22 - m12 * m12;
+    if (!(m11 > 0.0) || !(d > 0.0))
+        return 0;
+    double de1[9] = {0, 0, 0, -x, -y, -1, v * x, v * y, v};
+    double de2[9] = {x, y, 1, 0, 0, 0, -u * x, -u * y, -u};
+    double dm11[9] = {0, 0, 0, -2 * j11, -2 * j12, 0, 2 * (j11 * v + c * x),
+                      2 * (j12 * v + c * y), 2 * c};
+    double dm22[9] = {2 * j21, 2 * j22, 0, 0, 0, 0, 2 * (c * x - u * j21),
+                      2 * (c * y - u * j22), 2 * c};
+    double dm12[9] = {j11, j12, 0, -j21, -j22, 0, v * j21 - u * j11, v * j22 - u * j12, 0};
+    double s11 = sqrt(m11), k2 = 1.0 / sqrt(m11 * d), nn = m11 * e2 - m12 * e1;
+    r[0] = e1 / s11;
+    r[1] = nn * k2;
+    for (int k = 0; k < 9; k++) {
+        double dd = m22 * dm11[k] + m11 * dm22[k] - 2.0 * m12 * dm12[k];
+        double dn = e2 * dm11[k] + m11 * de2[k] - e1 * dm12[k] - m12 * de1[k];
+        jh[k] = (de1[k] - 0.5 * e1 * dm11[k] / m11) / s11;
+        jh[9 + k] = (dn - 0.5 * nn * (dm11[k] / m11 + dd / d)) * k2;
+    }
+    return 1;
 }
 
 /* a += J^T J, g += J^T r for a 2 x 9 Jacobian (upper triangle of a only) */
@@ -124,31 +138,24 @@ static inline void accumulate(double a[81], double g[9], const double jh[18], co
     }
 }
 
-static void symmetrize(double a[81])
-{
-    for (int k = 0; k < 9; k++)
-        for (int l = 0; l < k; l++)
-            a[9 * k + l] = a[9 * l + k];
-}
-
 /*
  * Normal equations of the transfer cost, by blocks: with p = (x, y, 1) / c,
  * the rows of J are [p, 0, -(a/c) p] and [0, p, -(b/c) p], so J^T J is made
  * of four weighted sums of p p^T (a quarter of the work of the 9 x 9 sum).
  */
 static double build_transfer(double a9[81], double g9[9], const double h[9],
-                             const struct problem *p)
+                             const struct p2__refine_problem *p)
 {
     /* the sums in named scalars, so that they live in registers */
     double s0[6] = {0}, s1[6] = {0}, s2[6] = {0}, s3[6] = {0}, g[9] = {0}, cost = 0.0;
-    const double c1x = p->f.c1[0], c1y = p->f.c1[1], c2x = p->f.c2[0], c2y = p->f.c2[1];
-    const double k1 = p->f.s1, k2 = p->f.s2;
+    const double c1x = p->f.t1.cx, c1y = p->f.t1.cy, c2x = p->f.t2.cx, c2y = p->f.t2.cy;
+    const double k1 = p->f.t1.s, k2 = p->f.t2.s;
     for (size_t i = 0; i < p->n; i++) {
         double x = k1 * (p->src[2 * i] - c1x), y = k1 * (p->src[2 * i + 1] - c1y);
         double u = k2 * (p->dst[2 * i] - c2x), v = k2 * (p->dst[2 * i + 1] - c2y);
         double c = h[6] * x + h[7] * y + h[8];
-        if (!(fabs(c) > 8.0 * DBL_EPSILON * (fabs(h[6] * x) + fabs(h[7] * y) + fabs(h[8]))))
-            return INFINITY; /* p2__is_ideal */
+        if (p2__ideal_mapped(c, h + 6, x, y))
+            return INFINITY;
         double ic = 1.0 / c;
         double pa = (h[0] * x + h[1] * y + h[2]) * ic, pb = (h[3] * x + h[4] * y + h[5]) * ic;
         double r0 = pa - u, r1 = pb - v;
@@ -193,7 +200,7 @@ static double build_transfer(double a9[81], double g9[9], const double h[9],
 /* Normal equations J^T J, J^T r of the transfer or Sampson cost at h, and
  * the cost |r|^2 (infinity when a point maps to infinity). */
 double p2__build_h_only(double a9[81], double g9[9], const double h[9],
-                           const struct problem *p)
+                           const struct p2__refine_problem *p)
 {
     double q[4], r[2], jh[18], cost = 0.0;
     if (p->cost == P2_COST_TRANSFER)
@@ -202,12 +209,12 @@ double p2__build_h_only(double a9[81], double g9[9], const double h[9],
     memset(g9, 0, 9 * sizeof *g9);
     for (size_t i = 0; i < p->n; i++) {
         p2__cond_point(q, p, i);
-        if (!p2__sampson_jac(r, jh, h, q[0], q[1], q[2], q[3]))
+        if (!sampson_jac(r, jh, h, q[0], q[1], q[2], q[3]))
             return INFINITY;
         accumulate(a9, g9, jh, r);
         cost += r[0] * r[0] + r[1] * r[1];
     }
-    symmetrize(a9);
+    p2__mirror_upper(a9, 9);
     return cost;
 }
 
@@ -233,7 +240,7 @@ static int gold_piece(struct gold_piece *g, const double h[9], const double q[4]
 {
     double hx[3];
     p2__map_xy(hx, h, xh[0], xh[1]);
-    if (p2__is_ideal(hx[2], h + 6, xh[0], xh[1]))
+    if (p2__ideal_mapped(hx[2], h + 6, xh[0], xh[1]))
         return 0;
     double ic = 1.0 / hx[2], pa = hx[0] * ic, pb = hx[1] * ic;
     double *jp = g->jp;
@@ -316,7 +323,7 @@ static void assemble(double a9[81], double sums[6][6])
  * g9 = sum g_a,i = sum J_h^T r34, and a9 = sum A_i when asked.
  */
 void p2__build_gold(double s9[81], double rhs9[9], double g9[9], double a9[81],
-                       const double h[9], const struct problem *p, const double *xhat,
+                       const double h[9], const struct p2__refine_problem *p, const double *xhat,
                        double lambda)
 {
     struct gold_piece g;
@@ -354,7 +361,7 @@ void p2__build_gold(double s9[81], double rhs9[9], double g9[9], double a9[81],
  * delta^T g of the points.
  */
 void p2__gold_points_step(double *trial, double *step2, double *wstep2, double *dot_g,
-                          const double h[9], const double dh[9], const struct problem *p,
+                          const double h[9], const double dh[9], const struct p2__refine_problem *p,
                           const double *xhat, double lambda)
 {
     struct gold_piece g;

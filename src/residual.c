@@ -28,24 +28,22 @@ static double dist(const double hx[3], double u, double v)
  */
 static double sampson(const double h[9], double x, double y, double u, double v)
 {
-    double hx[3];
-    p2__map_xy(hx, h, x, y);
-    /* e = (v c - b, a - u c), J = [v h31 - h21, v h32 - h22, 0, c;
-     *                              h11 - u h31, h12 - u h32, -c, 0] */
-    /* the rows (e_i, J_i), J_i without its zero */
-    double r[2][4] = {{v * hx[2] - hx[1], v * h[6] - h[3], v * h[7] - h[4], hx[2]},
-                      {hx[0] - u * hx[2], h[0] - u * h[6], h[1] - u * h[7], -hx[2]}};
+    struct p2__sampson t;
+    p2__sampson_terms(&t, h, x, y, u, v);
+    /* the rows (e_i, J_i), J_i without its zero: J_1 = (j11, j12, 0, c),
+     * J_2 = (j21, j22, -c, 0); M is formed again from the scaled rows */
+    double r[2][4] = {{t.e1, t.j11, t.j12, t.c}, {t.e2, t.j21, t.j22, -t.c}};
     if (!p2__all_finite(r[0], 8))
         return INFINITY;
     for (int i = 0; i < 2; i++)
         p2__scale_down(r[i], r[i], 4, p2__exponent(r[i], 4));
-    /* J_1 = (r01, r02, 0, r03), J_2 = (r11, r12, r13, 0) */
     double m0 = r[0][1] * r[0][1] + r[0][2] * r[0][2] + r[0][3] * r[0][3];
     double m1 = r[0][1] * r[1][1] + r[0][2] * r[1][2];
     double m2 = r[1][1] * r[1][1] + r[1][2] * r[1][2] + r[1][3] * r[1][3];
     double det = m0 * m2 - m1 * m1, e0 = r[0][0], e1 = r[1][0];
     if (!(det > 0.0))
         return -1.0;
+    /* e^T M^-1 e with M^-1 = [m22 -m12; -m12 m11] / det, as a distance */
     double num = m2 * e0 * e0 - 2.0 * m1 * e0 * e1 + m0 * e1 * e1;
     return sqrt(fmax(num, 0.0)) / sqrt(det);
 }
@@ -65,35 +63,23 @@ static double residual(int metric, const double hn[9], const double adj[9],
         return hypot(e[0], e[1]);
     case P2_METRIC_TRANSFER:
         p2__map_xy(hx, hn, x, y);
-        return p2__is_ideal(hx[2], hn + 6, x, y) ? -1.0 : dist(hx, u, v);
+        return p2__ideal_mapped(hx[2], hn + 6, x, y) ? -1.0 : dist(hx, u, v);
     case P2_METRIC_SYMMETRIC:
         p2__map_xy(hx, hn, x, y);
         p2__map_xy(back, adj, u, v);
-        if (p2__is_ideal(hx[2], hn + 6, x, y) || p2__is_ideal(back[2], adj + 6, u, v))
+        if (p2__ideal_mapped(hx[2], hn + 6, x, y) || p2__ideal_mapped(back[2], adj + 6, u, v))
             return -1.0;
         return hypot(dist(hx, u, v), dist(back, x, y));
     case P2_METRIC_SAMPSON:
         p2__map_xy(hx, hn, x, y);
-        if (p2__is_ideal(hx[2], hn + 6, x, y))
+        if (p2__ideal_mapped(hx[2], hn + 6, x, y))
             return -1.0;
         return sampson(hn, x, y, u, v);
     default: /* P2_METRIC_REPROJECTION */
         p2__map_xy(hx, hn, shat[0], shat[1]);
-        if (p2__is_ideal(hx[2], hn + 6, shat[0], shat[1]))
+        if (p2__ideal_mapped(hx[2], hn + 6, shat[0], shat[1]))
             return -1.0;
         return hypot(hypot(shat[0] - x, shat[1] - y), dist(hx, u, v));
-    }
-}
-
-/* adj(H), row-major: the cofactors transposed, so that H adj(H) = det(H) I. */
-static void adjugate9(double adj[9], const double h[9])
-{
-    for (int i = 0; i < 3; i++) {
-        int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
-        for (int j = 0; j < 3; j++) {
-            int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
-            adj[3 * j + i] = h[3 * i1 + j1] * h[3 * i2 + j2] - h[3 * i1 + j2] * h[3 * i2 + j1];
-        }
     }
 }
 
@@ -117,12 +103,12 @@ P2_API int p2_residuals(double *rms, double *per_point, const p2_mat3 *h, size_t
         return P2_EDEGENERATE;
     for (int k = 0; k < 9; k++)
         hn[k] = h->m[k / 3][k % 3] / norm;
-    adjugate9(adj, hn);
+    p2__adj3(adj, hn);
     if (metric == P2_METRIC_SYMMETRIC) {
         /* H^-1 must exist: 3^(3/2) |det| / |H|_F^3 (= |det hn| scaled) is
          * 1/cond-like and zero to rounding means singular (p2_mat3_inverse) */
         double det = hn[0] * adj[0] + hn[1] * adj[3] + hn[2] * adj[6];
-        if (!(fabs(det) * 3.0 * sqrt(3.0) > 16.0 * DBL_EPSILON))
+        if (!(fabs(det) * 3.0 * sqrt(3.0) > P2_ROUND_DET3))
             return P2_EDEGENERATE;
     }
 

@@ -1,5 +1,5 @@
 /*
- * scale.h — exact rescaling by powers of two (private).
+ * scale.h — exact rescaling by powers of two (private; layer 1, the kernel).
  *
  * Homogeneous quantities may be given at any scale, 1e-200 as well as
  * 1e200.  The geometry routines compute on copies scaled by a power of two
@@ -18,14 +18,7 @@
 #include <stdint.h>
 #include <string.h>
 
-static inline double p2__maxabs(const double *a, size_t n)
-{
-    double m = 0.0;
-    for (size_t i = 0; i < n; i++)
-        if (fabs(a[i]) > m)
-            m = fabs(a[i]);
-    return m;
-}
+#include "kernel3.h"
 
 /* 2^k for -1022 <= k <= 1023, built from its bits */
 static inline double p2__pow2(int k)
@@ -79,6 +72,17 @@ static inline void p2__scale_up(double *out, const double *y, size_t n, int e)
         e = DBL_MIN_EXP - ey;
     for (size_t i = 0; i < n; i++)
         out[i] = p2__ldexp(y[i], e);
+}
+
+/* s = D a, row i of a scaled by 2^-e_i, e_i
+ * the exponent of the row's largest entry: a tiny entry beside a huge one
+ * in another row keeps its bits (one scale for all of a would flush it) */
+static inline void p2__scale_rows3(p2_mat3 *s, int e[3], const p2_mat3 *a)
+{
+    for (int i = 0; i < 3; i++) {
+        e[i] = p2__exponent(a->m[i], 3);
+        p2__scale_down(s->m[i], a->m[i], 3, e[i]);
+    }
 }
 
 /*
