@@ -9,7 +9,11 @@ library through ctypes with arguments built from the header's prototypes:
   * NULL for a pointer the function needs gives P2_EINVAL;
   * whenever a call fails, every output is left untouched (each output is a
     buffer of sentinel bytes, compared after the call), also for inputs
-    that are zero, constant, tiny or huge.
+    that are zero, constant, tiny or huge;
+  * the range policy of p2geom(3): inputs near DBL_MAX, subnormal, or huge
+    and tiny mixed, give P2_OK with every number written finite (NaN only
+    where the page says an output is "set to NaN"), or a code; never an
+    infinity with P2_OK (a result beyond DBL_MAX is P2_ERANGE).
 
 The arguments are random numbers of [-1, 1] (n = 8 points), the enum
 arguments the first valid value; a few functions get inputs of their class
@@ -41,6 +45,13 @@ OVERRIDES = {
     ("p2_elation_params", "h"): [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.3, -0.2, 1.5],
     ("p2_conic_from_axes", "params"): [0.5, -1.0, 2.0, 1.0, 0.3],
 }
+
+
+# inputs of the range policy, cycled over every element of every array input
+RANGE_FILLS = [(1e308, -1e308, 3e307), (1e200, 1e-200, -1e200, 7e199), (5e-324, 1e-310, -3e-320),
+               (1e300, 1e-300, 1.0, -1e300, 2.0), (1.7e308, 1.0, 0.5, -1.6e308)]
+# pages that promise NaN in an output (an ideal image of p2_map_points)
+NAN_OUTPUTS = {"p2_map_points"}
 
 
 def prototypes(header):
@@ -118,6 +129,18 @@ class Call:
         touched = [n for n, b in self.outputs.items() if bytes(b) != self.before[n]]
         return rc, touched
 
+    def nonfinite(self, params, nan_ok):
+        """Outputs of doubles (p2_mat3, p2_vec3, p2_mat2, double) holding a
+        non-finite number that the call wrote."""
+        bad = []
+        for p in params:
+            if p["name"] in self.outputs and p["typ"] in ("p2_mat3", "p2_vec3", "p2_mat2", "double"):
+                b = self.outputs[p["name"]]
+                vals = (C.c_double * (OUT_BYTES // 8)).from_buffer(b)
+                if any(math.isinf(v) or (math.isnan(v) and not nan_ok) for v in vals):
+                    bad.append(p["name"])
+        return bad
+
 
 def check(lib, fname, params):
     problems = []
@@ -165,6 +188,21 @@ def check(lib, fname, params):
                         for i in range(len(a)):
                             a[i] = fill
                     expect(f"{n} filled with {fill}", m, None)
+    # the range policy: extreme finite inputs never give Inf with P2_OK
+    nan_ok = fname in NAN_OUTPUTS
+    for fill in RANGE_FILLS:
+        def m(c, fill=fill):
+            for arr, is_struct in c.inputs.values():
+                if not is_struct:
+                    for i in range(len(arr)):
+                        arr[i] = fill[i % len(fill)]
+        c = Call(lib, fname, params, ints, seed)
+        m(c)
+        rc, _ = c.run()
+        bad = c.nonfinite(params, nan_ok)
+        if rc == 0 and bad:
+            problems.append(f"{fname}: inputs {fill}: P2_OK with Inf or NaN in {bad} "
+                            "(a result beyond DBL_MAX is P2_ERANGE)")
     for i, p in enumerate(params):
         if p["ptr"] and p["name"] not in OPTIONAL and not (p["const"] and p["typ"] == "p2_refine_options"):
             def m(c, i=i):
