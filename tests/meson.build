@@ -117,3 +117,9 @@ test('install-pkgconfig-ctypes', sh,
 
 # ---- hardening: fuzz table, corpus replay, libFuzzer target (tests/fuzz) ----
 subdir('fuzz')
+# many threads on shared inputs, bit for bit against one (TSan in .ci/run)
+thread_check = executable('thread_check', 'thread_check.c',
+  include_directories : inc,
+  dependencies : [p2geom_dep, m_dep, dependency('threads')])
+test('threads', thread_check, args : ['8', '5'], suite : 'threads', timeout : 300)
+# ---- end hardening ----

@@ -1,0 +1,58 @@
+#!/bin/sh
+# sanitizers.sh [FUZZ_SECONDS]  (run from the source root; .ci/run calls it)
+#
+# The hardening checks, each in a build directory of its own, each timed:
+#   1. ASan + UBSan (gcc): the CUnit suites, the fuzz-corpus replay and the
+#      pytest suite (the interpreter gets the sanitizer runtimes preloaded);
+#   2. libFuzzer + ASan + UBSan (clang): every function of the fuzz table
+#      for FUZZ_SECONDS (default 1) from the committed corpus;
+#   3. TSan (clang): tests/thread_check, 16 threads on shared inputs, bit for
+#      bit against one thread, with the reference LAPACK (no OpenBLAS
+#      threads of its own);
+#   4. valgrind on the CUnit runner of the ordinary build (build/, made by
+#      the README's commands before this runs).
+# Any finding fails the script.  Needs gcc, clang, libclang-rt-14-dev,
+# valgrind.
+set -eu
+fuzz_seconds=${1:-1}
+jobs=${JOBS:-2}
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+stage() { printf '== %s\n' "$1"; t0=$(date +%s); }
+took() { printf '== %s: %ss\n' "$1" $(( $(date +%s) - t0 )); }
+
+stage "asan+ubsan (gcc): CUnit, corpus replay, pytest"
+rm -rf build-asan
+CC=gcc meson setup build-asan -Db_sanitize=address,undefined -Db_lundef=false \
+    -Dpython=enabled -Dopencv_bench=disabled >/dev/null
+ninja -C build-asan -j "$jobs" >/dev/null
+ASAN_OPTIONS=detect_leaks=1 meson test -C build-asan --suite cunit --suite fuzz \
+    --suite threads --print-errorlogs -q
+asan_rt="$(gcc -print-file-name=libasan.so) $(gcc -print-file-name=libubsan.so)"
+LD_PRELOAD=$asan_rt ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0 \
+    meson test -C build-asan --suite python --print-errorlogs -q
+took "asan+ubsan"
+
+stage "libFuzzer (clang, asan+ubsan): every function, ${fuzz_seconds}s each"
+rm -rf build-fuzz
+CC=clang meson setup build-fuzz -Dfuzz=enabled -Db_sanitize=address,undefined \
+    -Db_lundef=false -Dpython=disabled -Dopencv_bench=disabled >/dev/null
+ninja -C build-fuzz -j "$jobs" tests/fuzz/fuzz_p2geom >/dev/null
+fuzz_out=$(mktemp -d)
+ASAN_OPTIONS=detect_leaks=1 sh tests/fuzz/run_budget.sh build-fuzz/tests/fuzz/fuzz_p2geom \
+    tests/fuzz/corpus "$fuzz_seconds" "$fuzz_out" | tail -n 40
+took "libFuzzer"
+
+stage "tsan (clang): 16 threads against one"
+rm -rf build-tsan
+CC=clang meson setup build-tsan -Db_sanitize=thread -Db_lundef=false -Dpython=disabled \
+    -Dopencv_bench=disabled >/dev/null
+ninja -C build-tsan -j "$jobs" tests/thread_check >/dev/null
+multiarch=$(gcc -print-multiarch)
+LD_LIBRARY_PATH=/usr/lib/$multiarch/lapack:/usr/lib/$multiarch/blas \
+    TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 build-tsan/tests/thread_check 16 10
+took "tsan"
+
+stage "valgrind: the CUnit runner"
+valgrind -q --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite \
+    build/tests/runner >/dev/null
+took "valgrind"
