@@ -26,6 +26,7 @@
 #include <stddef.h>
 
 #include "internal.h"
+#include "scale.h"
 
 typedef struct p2__sim2 {
     double cx, cy; /* the centroid c */
@@ -44,6 +45,7 @@ typedef struct p2__sel {
     size_t m;           /* positions */
     const size_t *idx;  /* NULL: all, in order */
     const double *w;    /* NULL: all 1; checked finite and >= 0 */
+    int wexp;           /* the weights used are w[i] 2^-wexp (0: as given) */
 } p2__sel;
 
 static inline size_t p2__sel_at(const p2__sel *sel, size_t k)
@@ -53,7 +55,18 @@ static inline size_t p2__sel_at(const p2__sel *sel, size_t k)
 
 static inline double p2__sel_w(const p2__sel *sel, size_t i)
 {
-    return sel->w ? sel->w[i] : 1.0;
+    return sel->w ? p2__ldexp(sel->w[i], -sel->wexp) : 1.0;
+}
+
+/*
+ * Weights are relative (k w gives the answer of w for every k > 0): they
+ * are used as w 2^-e, e the exponent of the largest (exact), so that
+ * neither 1e-310 nor 1e308 (nor their sums and square roots) leaves the
+ * range of a double.  0 for NULL.
+ */
+static inline int p2__weights_exponent(size_t n, const double *w)
+{
+    return w ? p2__exponent(w, n) : 0;
 }
 
 /* P2_EINVAL if a weight is negative, P2_ENONFINITE if one is NaN or Inf

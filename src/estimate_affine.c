@@ -34,9 +34,10 @@ static int affine_rows(p2__qr *q, const p2__dlt *d, size_t lo, size_t hi)
         size_t i = p2__sel_at(&d->sel, k);
         double sw = 1.0;
         if (d->sel.w) {
-            if (d->sel.w[i] == 0.0)
+            double wi = p2__sel_w(&d->sel, i);
+            if (wi == 0.0)
                 continue;
-            sw = sqrt(d->sel.w[i]);
+            sw = sqrt(wi);
         }
         double row[5] = {sw * ts->s * (d->src[2 * i] - ts->cx),
                          sw * ts->s * (d->src[2 * i + 1] - ts->cy), sw,
@@ -122,8 +123,9 @@ static int ortho_fit(orthofit *f, size_t n, const double *src, const double *dst
         return rc;
     const p2__sim2 ts = f->ts, td = f->td;
     double a = 0, b = 0, c = 0, d = 0, vx = 0, vy = 0, sw = 0;
+    p2__sel sel = {n, NULL, w, p2__weights_exponent(n, w)};
     for (size_t i = 0; i < n; i++) {
-        double wi = w ? w[i] : 1.0;
+        double wi = p2__sel_w(&sel, i);
         if (wi == 0.0)
             continue;
         double x = ts.s * (src[2 * i] - ts.cx), y = ts.s * (src[2 * i + 1] - ts.cy);

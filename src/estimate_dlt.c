@@ -28,6 +28,8 @@ int p2__dlt_run(p2__qr *q, p2__dlt *d, const p2__dlt_model *m)
     int rc;
     if (!d->checked && (rc = check(d, m)) != P2_OK)
         return rc;
+    if (!d->sel.wexp) /* relative weights (condition.h) */
+        d->sel.wexp = p2__weights_exponent(d->n + d->n2, d->sel.w);
     for (int side = 0; side < 2; side++) {
         p2__sim2 *t = side ? &d->td : &d->ts;
         rc = m->condition ? m->condition(t, d, side)
@@ -139,9 +141,10 @@ P2_CLONES static int point_rows(p2__qr *q, const p2__dlt *d, size_t lo, size_t h
             size_t i = p2__sel_at(&d->sel, k);
             double sw = 1.0;
             if (w) {
-                if (w[i] == 0.0)
+                double wi = p2__sel_w(&d->sel, i);
+                if (wi == 0.0)
                     continue;
-                sw = sqrt(w[i]);
+                sw = sqrt(wi);
             }
             double x = ts.s * (d->src[2 * i] - ts.cx), y = ts.s * (d->src[2 * i + 1] - ts.cy);
             double u = td.s * (d->dst[2 * i] - td.cx), v = td.s * (d->dst[2 * i + 1] - td.cy);

@@ -60,7 +60,7 @@ typedef struct p2__dlt {
 static inline p2__dlt p2__dlt_all(size_t n, const double *src, const double *dst,
                                   const double *w)
 {
-    p2__dlt d = {src, dst, NULL, NULL, n, 0, {n, NULL, w}, 0, {0, 0, 1}, {0, 0, 1}};
+    p2__dlt d = {src, dst, NULL, NULL, n, 0, {n, NULL, w, 0}, 0, {0, 0, 1}, {0, 0, 1}};
     return d;
 }
 

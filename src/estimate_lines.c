@@ -102,7 +102,7 @@ P2_API int p2_homography_mixed(p2_mat3 *h, p2_dlt_info *info,
     P2_REQUIRE(np + nl >= 4);
     P2_REQUIRE(!info || info->size >= P2_DLT_INFO_V1_SIZE);
     P2_REQUIRE_TOL(tol);
-    p2__dlt d = {src_xy, dst_xy, src_lines, dst_lines, np, nl, {np + nl, NULL, NULL}, 0,
+    p2__dlt d = {src_xy, dst_xy, src_lines, dst_lines, np, nl, {np + nl, NULL, NULL, 0}, 0,
                  {0, 0, 1}, {0, 0, 1}};
     double sv[9], v[9];
     int rc = p2__dlt_solve(v, sv, &d, &p2__dlt_mixed);

@@ -111,7 +111,8 @@ P2_INLINE int condition_general(p2__sim2 *t, point_at *at, const void *ctx, size
     return P2_OK;
 }
 
-struct points { const double *xy, *w; const size_t *idx; };
+/* the weights are used as w 2^-wexp (p2__weights_exponent) */
+struct points { const double *xy, *w; const size_t *idx; int wexp; };
 
 static inline double at_point(const void *ctx, size_t k, double *x, double *y)
 {
@@ -119,7 +120,7 @@ static inline double at_point(const void *ctx, size_t k, double *x, double *y)
     size_t i = p->idx ? p->idx[k] : k;
     *x = p->xy[2 * i];
     *y = p->xy[2 * i + 1];
-    return p->w ? p->w[i] : 1.0;
+    return p->w ? p2__ldexp(p->w[i], -p->wexp) : 1.0;
 }
 
 static inline double at_p1(const void *ctx, size_t k, double *x, double *y)
@@ -127,7 +128,7 @@ static inline double at_p1(const void *ctx, size_t k, double *x, double *y)
     const struct points *p = ctx;
     *x = p->xy[k];
     *y = 0.0;
-    return p->w ? p->w[k] : 1.0;
+    return p->w ? p2__ldexp(p->w[k], -p->wexp) : 1.0;
 }
 
 /*
@@ -181,7 +182,7 @@ P2_CLONES static int condition_plain(p2__sim2 *t, size_t n, const double *xy)
     double d = ((dist[0] + dist[1]) + (dist[2] + dist[3])) / (double)n;
     double spread = (off[0] + off[1]) + (off[2] + off[3]);
     if (spread != 0.0 && !(d >= DBL_MIN && d <= DBL_MAX)) {
-        struct points p = {xy, NULL, NULL};
+        struct points p = {xy, NULL, NULL, 0};
         d = mean_distance_scaled(at_point, &p, n, mx, my);
     }
     double s = scale_of(d, spread, mx, my, sqrt(2.0));
@@ -197,7 +198,7 @@ int p2__sim2_points(p2__sim2 *t, size_t n, const double *xy, const double *w)
 {
     if (!w)
         return condition_plain(t, n, xy);
-    struct points p = {xy, w, NULL};
+    struct points p = {xy, w, NULL, p2__weights_exponent(n, w)};
     return condition_general(t, at_point, &p, n, sqrt(2.0));
 }
 
@@ -205,13 +206,19 @@ int p2__sim2_select(p2__sim2 *t, const p2__sel *sel, const double *xy)
 {
     if (!sel->idx)
         return p2__sim2_points(t, sel->m, xy, sel->w);
-    struct points p = {xy, sel->w, sel->idx};
+    int e = sel->wexp;
+    if (sel->w && !e) /* the largest selected weight */
+        for (size_t k = 0; k < sel->m; k++) {
+            int ek = p2__exponent(&sel->w[sel->idx[k]], 1);
+            e = k == 0 || ek > e ? ek : e;
+        }
+    struct points p = {xy, sel->w, sel->idx, e};
     return condition_general(t, at_point, &p, sel->m, sqrt(2.0));
 }
 
 int p2__sim2_line(p2__sim2 *t, size_t n, const double *x, const double *w)
 {
-    struct points p = {x, w, NULL};
+    struct points p = {x, w, NULL, p2__weights_exponent(n, w)};
     p2__sim2 r;
     int rc = condition_general(&r, at_p1, &p, n, 1.0);
     if (rc == P2_OK)

@@ -5,6 +5,7 @@
  * result inside it is returned, exactly where the page says so.
  */
 #include <float.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "testutil.h"
@@ -126,6 +127,80 @@ static void test_range_2_residuals_finite_distances(void)
     T_STATUS(p2_residuals(&r1, per, &eye, 1, far_src, far_dst, NULL, P2_METRIC_TRANSFER),
              P2_ERANGE);
     CU_ASSERT(untouched(per, sizeof per));
+}
+
+/* the answers of every weighted fit with weights wk and with w */
+static void check_weights_relative(int n, const double *src, const double *dst, const double *x1,
+                                   const double *y1, const double *w, const double *wk)
+{
+    const double tol = 1e-12;
+    p2_mat3 a, b;
+    p2_mat2 a1, b1;
+    int eq = 0;
+    T_STATUS(p2_homography_dlt(&a, NULL, n, src, dst, w, 1e-12), P2_OK);
+    T_STATUS(p2_homography_dlt(&b, NULL, n, src, dst, wk, 1e-12), P2_OK);
+    T_STATUS(p2_mat3_proportional(&eq, &a, &b, tol), P2_OK);
+    CU_ASSERT(eq);
+    T_STATUS(p2_affine_fit(&a, n, src, dst, w, 1e-12), P2_OK);
+    T_STATUS(p2_affine_fit(&b, n, src, dst, wk, 1e-12), P2_OK);
+    T_STATUS(p2_mat3_proportional(&eq, &a, &b, tol), P2_OK);
+    CU_ASSERT(eq);
+    T_STATUS(p2_similarity_fit(&a, n, src, dst, w, P2_ORIENTATION_UNDEFINED, 1e-12), P2_OK);
+    T_STATUS(p2_similarity_fit(&b, n, src, dst, wk, P2_ORIENTATION_UNDEFINED, 1e-12), P2_OK);
+    T_STATUS(p2_mat3_proportional(&eq, &a, &b, tol), P2_OK);
+    CU_ASSERT(eq);
+    T_STATUS(p2_euclidean_fit(&a, n, src, dst, w, P2_ORIENTATION_UNDEFINED, 1e-12), P2_OK);
+    T_STATUS(p2_euclidean_fit(&b, n, src, dst, wk, P2_ORIENTATION_UNDEFINED, 1e-12), P2_OK);
+    T_STATUS(p2_mat3_proportional(&eq, &a, &b, tol), P2_OK);
+    CU_ASSERT(eq);
+    T_STATUS(p2_normalize_points(&a, n, src, w), P2_OK);
+    T_STATUS(p2_normalize_points(&b, n, src, wk), P2_OK);
+    T_STATUS(p2_mat3_proportional(&eq, &a, &b, tol), P2_OK);
+    CU_ASSERT(eq);
+    T_STATUS(p2_p1_homography_dlt(&a1, NULL, n, x1, y1, w, 1e-12), P2_OK);
+    T_STATUS(p2_p1_homography_dlt(&b1, NULL, n, x1, y1, wk, 1e-12), P2_OK);
+    double d2 = 0, n2 = 0;
+    for (int i = 0; i < 2; i++)
+        for (int j = 0; j < 2; j++) {
+            d2 += (a1.m[i][j] - b1.m[i][j]) * (a1.m[i][j] - b1.m[i][j]);
+            n2 += a1.m[i][j] * a1.m[i][j];
+        }
+    CU_ASSERT(sqrt(d2) <= tol * sqrt(n2));
+}
+
+/* 3. weights are relative: k w gives the answer of w for every k > 0 a
+ *    double holds (1e-310 and 4.9e-324 gave P2_ENONFINITE, P2_EDEGENERATE;
+ *    1e200 to 1e308 overflowed to P2_EDEGENERATE) */
+static void test_range_3_weights_relative(void)
+{
+    t_rng rng = {3};
+    p2_mat3 h = t_homography(&rng);
+    enum { N = 12 };
+    double src[2 * N], dst[2 * N], w[N], kw[N], x1[N], y1[N];
+    for (int i = 0; i < N; i++) {
+        src[2 * i] = t_uniform(&rng, -1, 1);
+        src[2 * i + 1] = t_uniform(&rng, -1, 1);
+        w[i] = t_uniform(&rng, 0.5, 2.0);
+        x1[i] = t_uniform(&rng, -1, 1);
+        y1[i] = (2 * x1[i] + 1) / (0.3 * x1[i] + 2) + 1e-4 * t_normal(&rng);
+    }
+    size_t n_ideal;
+    T_STATUS(p2_map_points(dst, &n_ideal, NULL, &h, N, src, 1e-12), P2_OK);
+    for (int i = 0; i < 2 * N; i++)
+        dst[i] += 1e-4 * t_normal(&rng); /* noise: the weights matter */
+    /* k w against w (k w rounds like w: 1e-12), and equal weights c
+     * against none (c = 4.9e-324 is the smallest double) */
+    const double ks[] = {1e-300, 1e-200, 1e200, 1e300, 1e308 / 2.0};
+    const double cs[] = {4.9e-324, 1e-310, 1e200, 1e308};
+    for (int pass = 0; pass < 2; pass++) {
+        const double *base = pass == 0 ? w : NULL;
+        size_t m = pass == 0 ? sizeof ks / sizeof ks[0] : sizeof cs / sizeof cs[0];
+        for (size_t j = 0; j < m; j++) {
+            for (int i = 0; i < N; i++)
+                kw[i] = pass == 0 ? w[i] * ks[j] : cs[j];
+            check_weights_relative(N, src, dst, x1, y1, base, kw);
+        }
+    }
 }
 
 /* 5. PAS with tol = 0 and a subnormal entry: v = A^-T w = -1e310 was -inf */
@@ -251,6 +326,7 @@ static CU_TestInfo tests[] = {
     {"1: map point/points/line/conic keep tiny entries", test_range_1_map_keeps_tiny_entries},
     {"2: residuals are finite distances, overflow is not ideal",
      test_range_2_residuals_finite_distances},
+    {"3: weights are relative from 4.9e-324 to 1e308", test_range_3_weights_relative},
     {"5: PAS with tol 0 and a subnormal: P2_ERANGE, not -inf", test_range_5_decompose_pas_subnormal},
     {"6: normalize_h33 a/h33 beyond DBL_MAX: P2_ERANGE", test_range_6_normalize_h33_overflow},
     {"8: products: P2_ERANGE, or the scaled result", test_range_8_products},
