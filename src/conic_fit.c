@@ -215,8 +215,9 @@ P2_API int p2_conic_fit(p2_mat3 *c, size_t n, const double *xy, double tol)
     P2_REQUIRE_FINITE(xy, 2 * n);
     double S[6][6], w[6], v[36], k[6];
     p2__sim2 t;
-    if (p2__sim2_points(&t, n, xy, NULL) != P2_OK)
-        return P2_EDEGENERATE;
+    int rc = p2__sim2_points(&t, n, xy, NULL); /* P2_EDEGENERATE, or P2_ERANGE */
+    if (rc != P2_OK)
+        return rc;
     scatter(S, n, xy, &t);
     p2__jacobi(6, &S[0][0], w, v);
     if (!(w[4] > tol * w[0]))
@@ -261,8 +262,9 @@ P2_API int p2_conic_fit_ellipse(p2_mat3 *c, size_t n, const double *xy, double t
     P2_REQUIRE_FINITE(xy, 2 * n);
     double S[6][6];
     p2__sim2 t;
-    if (p2__sim2_points(&t, n, xy, NULL) != P2_OK)
-        return P2_EDEGENERATE;
+    int rc = p2__sim2_points(&t, n, xy, NULL); /* P2_EDEGENERATE, or P2_ERANGE */
+    if (rc != P2_OK)
+        return rc;
     scatter(S, n, xy, &t);
     double S1[3][3], S2[3][3], S3[3][3], S3i[3][3], T[3][3], R[3][3];
     for (int i = 0; i < 3; i++)

@@ -55,14 +55,43 @@ P2_INLINE double mean_distance_scaled(point_at *at, const void *ctx, size_t m,
 /*
  * The rule of condition.h, for the mean distance d of the points to the
  * centroid (mx, my), spread the sum of their offsets from the first point:
- * s = target / d, or 0 when the points coincide.
+ * *s = target / d, P2_EDEGENERATE when the points coincide, P2_ERANGE when
+ * they are distinct but s is beyond the range of a double (a spread of
+ * subnormal size) or d is (a spread beyond DBL_MAX).
  */
-static inline double scale_of(double d, double spread, double mx, double my, double target)
+static inline int scale_of(double *s, double d, double spread, double mx, double my,
+                           double target)
 {
     double pos = p2__max(fabs(mx), fabs(my));
-    if (spread == 0.0 || !(d > P2_ROUND_SUM * pos) || !isfinite(d) || !isfinite(target / d))
-        return 0.0;
-    return target / d;
+    if (spread == 0.0 || !(d > P2_ROUND_SUM * pos))
+        return P2_EDEGENERATE;
+    if (!isfinite(d) || !isfinite(target / d))
+        return P2_ERANGE;
+    *s = target / d;
+    return P2_OK;
+}
+
+/*
+ * The weighted centroid when the plain sums overflow (coordinates near
+ * DBL_MAX): the sums of 2^-e x, e the exponent of the largest coordinate,
+ * scaled back.  P2_ERANGE if the centroid itself is not finite.
+ */
+static int centroid_scaled(double *mx, double *my, point_at *at, const void *ctx, size_t m)
+{
+    double big = 0.0, x, y, sw = 0.0, sx = 0.0, sy = 0.0;
+    for (size_t k = 0; k < m; k++)
+        if (at(ctx, k, &x, &y) != 0.0)
+            big = p2__max(big, p2__max(fabs(x), fabs(y)));
+    int e = p2__exponent(&big, 1);
+    for (size_t k = 0; k < m; k++) {
+        double wk = at(ctx, k, &x, &y);
+        sw += wk;
+        sx += wk * p2__ldexp(x, -e);
+        sy += wk * p2__ldexp(y, -e);
+    }
+    *mx = p2__ldexp(sx / sw, e);
+    *my = p2__ldexp(sy / sw, e);
+    return isfinite(*mx) && isfinite(*my) ? P2_OK : P2_ERANGE;
 }
 
 /*
@@ -85,9 +114,13 @@ P2_INLINE int condition_general(p2__sim2 *t, point_at *at, const void *ctx, size
         sx += wk * x;
         sy += wk * y;
     }
-    if (!any || !(sw > 0.0) || !isfinite(sx) || !isfinite(sy))
+    if (!any || !(sw > 0.0))
         return P2_EDEGENERATE;
     double mx = sx / sw, my = sy / sw;
+    int rc;
+    if ((!isfinite(mx) || !isfinite(my))
+        && (rc = centroid_scaled(&mx, &my, at, ctx, m)) != P2_OK)
+        return rc;
     double dx = 0.0, dy = 0.0, dist = 0.0, off = 0.0;
     for (size_t k = 0; k < m; k++) {
         double wk = at(ctx, k, &x, &y);
@@ -102,9 +135,9 @@ P2_INLINE int condition_general(p2__sim2 *t, point_at *at, const void *ctx, size
     dist /= sw;
     if (off != 0.0 && !(dist >= DBL_MIN && dist <= DBL_MAX))
         dist = mean_distance_scaled(at, ctx, m, mx, my);
-    double s = scale_of(dist, off, mx, my, target);
-    if (s == 0.0)
-        return P2_EDEGENERATE;
+    double s;
+    if ((rc = scale_of(&s, dist, off, mx, my, target)) != P2_OK)
+        return rc;
     t->cx = mx + dx / sw;
     t->cy = my + dy / sw;
     t->s = s;
@@ -150,8 +183,11 @@ P2_CLONES static int condition_plain(p2__sim2 *t, size_t n, const double *xy)
         acc[k % 2] += xy[k];
     double mx = ((acc[0] + acc[2]) + (acc[4] + acc[6])) / (double)n;
     double my = ((acc[1] + acc[3]) + (acc[5] + acc[7])) / (double)n;
-    if (!isfinite(mx) || !isfinite(my))
-        return P2_EDEGENERATE;
+    struct points all = {xy, NULL, NULL, 0};
+    int rc;
+    if ((!isfinite(mx) || !isfinite(my))
+        && (rc = centroid_scaled(&mx, &my, at_point, &all, n)) != P2_OK)
+        return rc;
     const double fx = xy[0], fy = xy[1];
     double dx[4] = {0}, dy[4] = {0}, dist[4] = {0}, off[4] = {0};
     size_t i = 0;
@@ -181,13 +217,11 @@ P2_CLONES static int condition_plain(p2__sim2 *t, size_t n, const double *xy)
     }
     double d = ((dist[0] + dist[1]) + (dist[2] + dist[3])) / (double)n;
     double spread = (off[0] + off[1]) + (off[2] + off[3]);
-    if (spread != 0.0 && !(d >= DBL_MIN && d <= DBL_MAX)) {
-        struct points p = {xy, NULL, NULL, 0};
-        d = mean_distance_scaled(at_point, &p, n, mx, my);
-    }
-    double s = scale_of(d, spread, mx, my, sqrt(2.0));
-    if (s == 0.0)
-        return P2_EDEGENERATE;
+    if (spread != 0.0 && !(d >= DBL_MIN && d <= DBL_MAX))
+        d = mean_distance_scaled(at_point, &all, n, mx, my);
+    double s;
+    if ((rc = scale_of(&s, d, spread, mx, my, sqrt(2.0))) != P2_OK)
+        return rc;
     t->cx = mx + ((dx[0] + dx[1]) + (dx[2] + dx[3])) / (double)n;
     t->cy = my + ((dy[0] + dy[1]) + (dy[2] + dy[3])) / (double)n;
     t->s = s;

@@ -13,9 +13,10 @@
 int p2__make_frame(struct p2__frame *f, size_t n, const double *src, const double *dst,
                    int common)
 {
-    if (p2__sim2_points(&f->t1, n, src, NULL) != P2_OK
-        || p2__sim2_points(&f->t2, n, dst, NULL) != P2_OK)
-        return P2_EDEGENERATE;
+    int rc; /* P2_EDEGENERATE, or P2_ERANGE for a spread beyond the range */
+    if ((rc = p2__sim2_points(&f->t1, n, src, NULL)) != P2_OK
+        || (rc = p2__sim2_points(&f->t2, n, dst, NULL)) != P2_OK)
+        return rc;
     if (common)
         f->t1.s = f->t2.s = 2.0 / (1.0 / f->t1.s + 1.0 / f->t2.s);
     if (!isfinite(f->t1.s) || !isfinite(f->t2.s))

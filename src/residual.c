@@ -35,8 +35,8 @@ static double sampson(const double h[9], double x, double y, double u, double v)
     double r[2][4] = {{t.e1, t.j11, t.j12, t.c}, {t.e2, t.j21, t.j22, -t.c}};
     if (!p2__all_finite(r[0], 8))
         return INFINITY;
-    for (int i = 0; i < 2; i++)
-        p2__scale_down(r[i], r[i], 4, p2__exponent(r[i], 4));
+    for (int i = 0; i < 2; i++) /* by the exponent of J_i: e_i may be far larger */
+        p2__scale_down(r[i], r[i], 4, p2__exponent(r[i] + 1, 3));
     double m0 = r[0][1] * r[0][1] + r[0][2] * r[0][2] + r[0][3] * r[0][3];
     double m1 = r[0][1] * r[1][1] + r[0][2] * r[1][2];
     double m2 = r[1][1] * r[1][1] + r[1][2] * r[1][2] + r[1][3] * r[1][3];

@@ -203,6 +203,64 @@ static void test_range_3_weights_relative(void)
     }
 }
 
+/* 4. conditioning near 1e307 or subnormal: "degenerate" was wrong.  Near
+ *    DBL_MAX the centroid is summed on scaled coordinates; a subnormal
+ *    spread, whose scale sqrt(2)/spread exceeds DBL_MAX, is P2_ERANGE */
+static void test_range_4_conditioning_range(void)
+{
+    enum { N = 8 };
+    const double base[2 * N] = {0, 0, 1, 0, 1, 1, 0, 1.2, 0.5, 0.4, 0.3, 0.9, 0.7, 0.1, 0.2, 0.6};
+    p2_mat3 h = {{{1.1, 0.2, 0.3}, {-0.1, 0.9, 0.2}, {0.1, 0.2, 1}}};
+    double img[2 * N], src[2 * N], dst[2 * N], x1[N], y1[N], circle[2 * N];
+    size_t n_ideal;
+    T_STATUS(p2_map_points(img, &n_ideal, NULL, &h, N, base, 1e-12), P2_OK);
+    const double scales[2] = {1e307, 1e-310};
+    for (int k = 0; k < 2; k++) {
+        double c = scales[k];
+        for (int i = 0; i < 2 * N; i++) {
+            src[i] = base[i] * c;
+            dst[i] = img[i] * c;
+        }
+        for (int i = 0; i < N; i++) {
+            x1[i] = (i + 1) * c;
+            y1[i] = (2.0 * (i + 1) + 1) / ((i + 1) + 3.0) * c;
+            circle[2 * i] = cos(0.7 * i) * c;
+            circle[2 * i + 1] = sin(0.7 * i) * c;
+        }
+        p2_mat3 out;
+        p2_mat2 out1;
+        if (k == 0) {
+            T_STATUS(p2_normalize_points(&out, N, src, NULL), P2_OK);
+            T_STATUS(p2_homography_dlt(&out, NULL, N, src, dst, NULL, 1e-12), P2_OK);
+            T_STATUS(p2_affine_fit(&out, N, src, dst, NULL, 1e-12), P2_OK);
+            T_STATUS(p2_similarity_fit(&out, N, src, dst, NULL, P2_ORIENTATION_UNDEFINED, 1e-12),
+                     P2_OK);
+            T_STATUS(p2_euclidean_fit(&out, N, src, dst, NULL, P2_ORIENTATION_UNDEFINED, 1e-12),
+                     P2_OK);
+            T_STATUS(p2_p1_homography_dlt(&out1, NULL, N, x1, y1, NULL, 1e-12), P2_OK);
+        } else {
+            T_STATUS(p2_normalize_points(&out, N, src, NULL), P2_ERANGE);
+            T_STATUS(p2_homography_dlt(&out, NULL, N, src, dst, NULL, 1e-12), P2_ERANGE);
+            T_STATUS(p2_affine_fit(&out, N, src, dst, NULL, 1e-12), P2_ERANGE);
+            T_STATUS(p2_similarity_fit(&out, N, src, dst, NULL, P2_ORIENTATION_UNDEFINED, 1e-12),
+                     P2_ERANGE);
+            T_STATUS(p2_euclidean_fit(&out, N, src, dst, NULL, P2_ORIENTATION_UNDEFINED, 1e-12),
+                     P2_ERANGE);
+            T_STATUS(p2_p1_homography_dlt(&out1, NULL, N, x1, y1, NULL, 1e-12), P2_ERANGE);
+            /* the conic fits' conditioning and the refinement's frames: the
+             * same rule (a conic near 1e307 is not representable at all:
+             * p2_conic_fit(3)) */
+            T_STATUS(p2_conic_fit(&out, N, circle, 1e-9), P2_ERANGE);
+            T_STATUS(p2_conic_fit_ellipse(&out, N, circle, 1e-9), P2_ERANGE);
+            p2_mat3 eye = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+            T_STATUS(p2_homography_refine(&out, NULL, NULL, &eye, N, src, dst, P2_COST_TRANSFER,
+                                          NULL, NULL, 0), P2_ERANGE);
+            T_STATUS(p2_homography_estimate(&out, NULL, NULL, N, src, dst, P2_COST_NONE, NULL,
+                                            1e-12, NULL, 0), P2_ERANGE);
+        }
+    }
+}
+
 /* 5. PAS with tol = 0 and a subnormal entry: v = A^-T w = -1e310 was -inf */
 static void test_range_5_decompose_pas_subnormal(void)
 {
@@ -327,6 +385,8 @@ static CU_TestInfo tests[] = {
     {"2: residuals are finite distances, overflow is not ideal",
      test_range_2_residuals_finite_distances},
     {"3: weights are relative from 4.9e-324 to 1e308", test_range_3_weights_relative},
+    {"4: conditioning near DBL_MAX works, a subnormal spread is P2_ERANGE",
+     test_range_4_conditioning_range},
     {"5: PAS with tol 0 and a subnormal: P2_ERANGE, not -inf", test_range_5_decompose_pas_subnormal},
     {"6: normalize_h33 a/h33 beyond DBL_MAX: P2_ERANGE", test_range_6_normalize_h33_overflow},
     {"8: products: P2_ERANGE, or the scaled result", test_range_8_products},

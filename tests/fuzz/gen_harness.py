@@ -275,6 +275,7 @@ def main():
     ap.add_argument("--source-root", required=True, type=pathlib.Path)
     ap.add_argument("--output", type=pathlib.Path)
     ap.add_argument("--check", action="store_true", help="only report functions without a rule")
+    ap.add_argument("--depfile", type=pathlib.Path, help="write the files read, for the build")
     a = ap.parse_args()
     try:
         code, problems, count = generate(a.source_root)
@@ -284,6 +285,12 @@ def main():
         print(f"fuzz rules: {p}", file=sys.stderr)
     if a.output and not problems:
         a.output.write_text(code)
+    if a.output and a.depfile:
+        root = a.source_root.resolve()
+        read = [root / "include" / "p2geom.h", root / "src" / "libp2geom.map",
+                HERE.parent / "check_errors_documented.py"]
+        read += sorted((root / "man" / "man3").glob("*.3"))
+        a.depfile.write_text(f"{a.output}: " + " ".join(str(p) for p in read) + "\n")
     print(f"{count} functions in the fuzz table, {len(problems)} without a rule")
     return 1 if problems else 0
 

@@ -6,9 +6,8 @@ fuzz_table = custom_target('fuzz_table',
   output : 'fuzz_table.c',
   input : fuzz_gen,
   command : [python3, '@INPUT@', '--source-root', meson.project_source_root(),
-             '--output', '@OUTPUT@'],
-  depend_files : files('../../include/p2geom.h', '../../src/libp2geom.map',
-                       '../check_errors_documented.py'))
+             '--output', '@OUTPUT@', '--depfile', '@DEPFILE@'],
+  depfile : 'fuzz_table.c.d')
 
 test('fuzz-rules', python3,
   args : [fuzz_gen, '--check', '--source-root', meson.project_source_root()],
