@@ -2,8 +2,10 @@
 # sanitizers.sh [FUZZ_SECONDS]  (run from the source root; .ci/run calls it)
 #
 # The hardening checks, each in a build directory of its own, each timed:
-#   1. ASan + UBSan (gcc): the CUnit suites, the fuzz-corpus replay and the
-#      pytest suite (the interpreter gets the sanitizer runtimes preloaded);
+#   1. ASan + UBSan (gcc): the CUnit suites, the fuzz-corpus replay, the
+#      thread check and the pytest suite (the interpreter gets the
+#      sanitizer runtimes preloaded; a failed allocation returns NULL, as
+#      the ENOMEM tests need);
 #   2. libFuzzer + ASan + UBSan (clang): every function of the fuzz table
 #      for FUZZ_SECONDS (default 1) from the committed corpus;
 #   3. TSan (clang): tests/thread_check, 16 threads on shared inputs, bit for
@@ -25,10 +27,10 @@ rm -rf build-asan
 CC=gcc meson setup build-asan -Db_sanitize=address,undefined -Db_lundef=false \
     -Dpython=enabled -Dopencv_bench=disabled >/dev/null
 ninja -C build-asan -j "$jobs" >/dev/null
-ASAN_OPTIONS=detect_leaks=1 meson test -C build-asan --suite cunit --suite fuzz \
+ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 meson test -C build-asan --suite cunit --suite fuzz \
     --suite threads --print-errorlogs -q
 asan_rt="$(gcc -print-file-name=libasan.so) $(gcc -print-file-name=libubsan.so)"
-LD_PRELOAD=$asan_rt ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0 \
+LD_PRELOAD=$asan_rt ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0:allocator_may_return_null=1 \
     meson test -C build-asan --suite python --print-errorlogs -q
 took "asan+ubsan"
 
@@ -38,7 +40,7 @@ CC=clang meson setup build-fuzz -Dfuzz=enabled -Db_sanitize=address,undefined \
     -Db_lundef=false -Dpython=disabled -Dopencv_bench=disabled >/dev/null
 ninja -C build-fuzz -j "$jobs" tests/fuzz/fuzz_p2geom >/dev/null
 fuzz_out=$(mktemp -d)
-ASAN_OPTIONS=detect_leaks=1 sh tests/fuzz/run_budget.sh build-fuzz/tests/fuzz/fuzz_p2geom \
+ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 sh tests/fuzz/run_budget.sh build-fuzz/tests/fuzz/fuzz_p2geom \
     tests/fuzz/corpus "$fuzz_seconds" "$fuzz_out" | tail -n 40
 took "libFuzzer"
 

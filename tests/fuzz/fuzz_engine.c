@@ -28,12 +28,26 @@
 #define MAX_PARAMS 24
 #define CANARY 0xA5
 
+#define MAX_ALLOCS 16
+
 struct fz_in {
     const uint8_t *p;
     size_t n;
     double hist[32];
     unsigned nh;
+    int nonfinite;           /* non-finite doubles drawn */
+    void *allocs[MAX_ALLOCS];/* fz_alloc's, freed after the call */
+    int nallocs;
 };
+
+void *fz_alloc(fz_in *in, size_t bytes)
+{
+    if (in->nallocs == MAX_ALLOCS)
+        return NULL;
+    void *p = malloc(bytes ? bytes : 1);
+    in->allocs[in->nallocs++] = p;
+    return p;
+}
 
 unsigned fz_byte(fz_in *in)
 {
@@ -54,6 +68,7 @@ static uint64_t bytes_le(fz_in *in, int k)
 static double remember(fz_in *in, double x)
 {
     in->hist[in->nh++ % 32] = x;
+    in->nonfinite += !isfinite(x);
     return x;
 }
 
@@ -81,7 +96,7 @@ double fz_double(fz_in *in)
         return remember(in, ldexp(a / 16.0, 8 * e));
     }
     case 10:
-        return in->nh ? in->hist[(uint8_t)a % (in->nh < 32 ? in->nh : 32)] : 0.0;
+        return remember(in, in->nh ? in->hist[(uint8_t)a % (in->nh < 32 ? in->nh : 32)] : 0.0);
     case 11: { /* a neighbour of an earlier value */
         double x = in->nh ? in->hist[(in->nh - 1) % 32] : 1.0;
         return remember(in, x * (1.0 + ldexp(a, -44)));
@@ -136,10 +151,10 @@ static size_t elements(const call *c, const fz_param *p)
     return p->count >= 0 ? c->base[p->count].z * (size_t)p->per : (size_t)p->per;
 }
 
-static void fill_value(void *v, const fz_type *t, fz_in *in, int output, int *finite)
+static void fill_value(void *v, const fz_type *t, fz_in *in, int output, size_t n)
 {
     if (t->fill && !output) {
-        t->fill(v, in);
+        t->fill(v, in, n);
         return;
     }
     for (int k = 0; k < t->nfields; k++) {
@@ -157,7 +172,6 @@ static void fill_value(void *v, const fz_type *t, fz_in *in, int output, int *fi
                 if (output)
                     break;
                 double x = fz_double(in);
-                *finite &= isfinite(x) != 0;
                 memcpy(at + j * sizeof x, &x, sizeof x);
                 break;
             }
@@ -182,6 +196,13 @@ static void fill_value(void *v, const fz_type *t, fz_in *in, int output, int *fi
     }
 }
 
+void fz_fill_values(void *v, const fz_type *t, fz_in *in)
+{
+    fz_type plain = *t;
+    plain.fill = NULL;
+    fill_value(v, &plain, in, 0, 0);
+}
+
 static void draw(call *c, const fz_func *f, fz_in *in)
 {
     memset(c, 0, sizeof *c);
@@ -190,7 +211,7 @@ static void draw(call *c, const fz_func *f, fz_in *in)
     for (int i = 0; i < f->nparams; i++) {
         const fz_param *p = &f->params[i];
         switch (p->kind) {
-        case FZ_DOUBLE: c->base[i].d = fz_double(in); c->finite &= isfinite(c->base[i].d) != 0; break;
+        case FZ_DOUBLE: c->base[i].d = fz_double(in); break;
         case FZ_TOL: c->base[i].d = fz_tol(in); c->finite &= isfinite(c->base[i].d) != 0; break;
         case FZ_INT: c->base[i].i = fz_int(in); break;
         case FZ_COUNT: c->base[i].z = fz_count(in); break;
@@ -216,12 +237,19 @@ static void draw(call *c, const fz_func *f, fz_in *in)
         if (c->is_null[i] || p->kind != FZ_IN)
             continue;
         char *v = malloc(bytes ? bytes : 1);
+        size_t points = 0;
+        for (int k = 0; k < f->nparams; k++)
+            if (f->params[k].kind == FZ_COUNT) {
+                points = c->base[k].z;
+                break;
+            }
         for (size_t e = 0; e < n; e++)
-            fill_value(v + e * p->type->size, p->type, in, 0, &c->finite);
+            fill_value(v + e * p->type->size, p->type, in, 0, points);
         c->base[i].p = v;
         c->in_copy[i] = malloc(bytes ? bytes : 1);
         memcpy(c->in_copy[i], v, bytes);
     }
+    c->finite &= in->nonfinite == 0;
 }
 
 /* outputs of canary bytes, with their version members set as drawn */
@@ -242,7 +270,7 @@ static void make_outputs(outs *o, const call *c, fz_in *sizes)
         memset(v, CANARY, bytes);
         if (p->kind == FZ_OUT)
             for (size_t e = 0; e < elements(c, p); e++)
-                fill_value(v + e * p->type->size, p->type, sizes, 1, NULL);
+                fill_value(v + e * p->type->size, p->type, sizes, 1, 0);
         o->p[i] = v;
         o->before[i] = malloc(bytes ? bytes : 1);
         memcpy(o->before[i], v, bytes);
@@ -399,7 +427,7 @@ void fz_run(const fz_func *f, const uint8_t *data, size_t size);
 
 void fz_run(const fz_func *f, const uint8_t *data, size_t size)
 {
-    fz_in in = {data, size, {0}, 0};
+    fz_in in = {data, size, {0}, 0, 0, {NULL}, 0};
     call c;
     draw(&c, f, &in);
     fz_in sizes = in; /* the version members of the outputs, drawn once */
@@ -431,6 +459,8 @@ void fz_run(const fz_func *f, const uint8_t *data, size_t size)
             check_aliases(&c, &first, rc, &sizes);
     }
     free_outputs(&first);
+    for (int k = 0; k < in.nallocs; k++)
+        free(in.allocs[k]);
     for (int i = 0; i < f->nparams; i++) {
         if (f->params[i].kind == FZ_IN) {
             free(c.base[i].p);

@@ -39,7 +39,8 @@ typedef struct fz_type {
     size_t size;
     const fz_field *fields;
     int nfields;
-    void (*fill)(void *v, fz_in *in); /* a struct with pointers: its own rule */
+    /* a struct with pointers: its own rule (n: the call's count of points) */
+    void (*fill)(void *v, fz_in *in, size_t n);
 } fz_type;
 
 enum fz_param_kind {
@@ -86,9 +87,13 @@ typedef struct fz_func {
 extern const fz_func fz_funcs[];
 extern const size_t fz_nfuncs;
 
-/* the engine's stream decoders, for the fill rules of STRUCT_RULES */
+/* the engine's stream decoders, for the fill rules of STRUCT_RULES: every
+ * double drawn is an input (a non-finite one must be refused); fz_alloc's
+ * memory lives until the call's checks are done */
 double fz_double(fz_in *in);
 int fz_int(fz_in *in);
 unsigned fz_byte(fz_in *in);
+void *fz_alloc(fz_in *in, size_t bytes);
+void fz_fill_values(void *v, const fz_type *t, fz_in *in);
 
 #endif /* P2_FUZZ_ENGINE_H */

@@ -42,7 +42,7 @@ import check_errors_documented as docs  # noqa: E402
 
 VALUES = {  # type: (C kind, doubles or ints per element)
     "double": ("D", 1), "int": ("I", 1), "unsigned": ("U", 1),
-    "unsigned char": ("B", 1), "size_t": ("Z", 1),
+    "unsigned char": ("B", 1), "size_t": ("Z", 1), "unsigned long long": ("Z", 1),
     "p2_vec3": ("D", 3), "p2_mat2": ("D", 4), "p2_mat3": ("D", 9),
 }
 # numbers per point of a counted array, by name (None: as the function's
@@ -59,12 +59,43 @@ COUNTS = ("n", "np", "nl")
 # the page then promises P2_EINVAL)
 OPTIONAL = {"info", "w", "ideal", "per_point", "src_hat", "opt", "work", "inliers",
             "quality", "mult"}
-# struct type -> C statements filling `T *v` from the stream `in`
-STRUCT_RULES = {}
+# struct type -> C statements filling `T *v` from the stream `in`; `n` is
+# the call's count of points (0 if it has none); fz_alloc(in, bytes) gives
+# memory freed after the call.  A rule per TYPE, used by every function
+# that takes it.
+STRUCT_RULES = {
+    # quality: NULL, or n doubles (PROSAC's ordering)
+    "p2_robust_options": """    fz_fill_values(v, &T_p2_robust_options, in);
+    v->quality = NULL;
+    if (n && (fz_byte(in) & 1)) {
+        double *q = fz_alloc(in, n * sizeof *q);
+        for (size_t i = 0; i < n; i++)
+            q[i] = fz_double(in);
+        v->quality = q;
+    }""",
+    # a small image: sizes of a few pixels, a stride that may be too small,
+    # channels and sample type as drawn (bad ones are P2_EINVAL), data of
+    # stride * height bytes (sometimes NULL)
+    "p2_image": """    v->width = fz_byte(in) % 9;
+    v->height = fz_byte(in) % 9;
+    v->channels = (int)(fz_byte(in) % 6);
+    v->type = fz_int(in);
+    size_t sample = v->type == 2 ? 2 : v->type == 3 ? 4 : 1, row = v->width * sample *
+        (size_t)(v->channels > 0 ? v->channels : 1);
+    unsigned b = fz_byte(in);
+    v->stride = b < 200 ? row + (b % 3) * 8 : b % 64;
+    size_t bytes = v->stride * v->height;
+    v->data = (b & 7) == 7 ? NULL : fz_alloc(in, bytes);
+    for (size_t i = 0; v->data && i < bytes; i++)
+        ((unsigned char *)v->data)[i] = (unsigned char)fz_byte(in);""",
+}
 
 
 class RuleError(Exception):
     pass
+
+
+BAD_STRUCTS = {}  # struct without a rule -> why (its functions are not fuzzed)
 
 
 def strip(text):
@@ -124,26 +155,31 @@ def type_table(struct_defs):
         lines.append(f"static const fz_field F_{ident}[] = {{{{0, FZ_F_{kind}, {per}}}}};")
         lines.append(f"static const fz_type T_{ident} = {{\"{t}\", sizeof({t}), F_{ident}, 1, NULL}};")
     for s, members in struct_defs.items():
-        fields = []
+        fields, why = [], None
         for typ, name, count, ptr in members:
-            if ptr:
-                if s in STRUCT_RULES:
-                    break
-                raise RuleError(f"struct {s}: member '{name}' is a pointer: add a rule for "
-                                f"{s} to STRUCT_RULES in tests/fuzz/gen_harness.py")
+            if ptr:  # a pointer member is the rule's to fill (checks see the values)
+                if s not in STRUCT_RULES:
+                    why = (f"struct {s}: member '{name}' is a pointer: add a rule for "
+                           f"{s} to STRUCT_RULES in tests/fuzz/gen_harness.py")
+                continue
             if typ == "size_t" and name == "size":
                 fields.append(f"{{offsetof({s}, size), FZ_F_SIZE, 1}}")
                 continue
             if typ not in VALUES:
-                raise RuleError(f"struct {s}: member '{name}' has type {typ}: no rule")
+                why = f"struct {s}: member '{name}' has type {typ}: no rule"
+                continue
             kind, per = VALUES[typ]
             fields.append(f"{{offsetof({s}, {name}), FZ_F_{kind}, {per * count}}}")
+        if why:
+            BAD_STRUCTS[s] = why
+            continue
         fill = "NULL"
-        if s in STRUCT_RULES:
-            lines.append(f"static void fill_{s}(void *p, fz_in *in)\n{{\n    {s} *v = p;\n"
-                         f"{STRUCT_RULES[s]}\n}}")
-            fill = f"fill_{s}"
         lines.append(f"static const fz_field F_{s}[] = {{{', '.join(fields) or '{0, FZ_F_B, 0}'}}};")
+        if s in STRUCT_RULES:
+            lines.append(f"static const fz_type T_{s};")
+            lines.append(f"static void fill_{s}(void *p, fz_in *in, size_t n)\n{{\n"
+                         f"    {s} *v = p;\n    (void)n;\n{STRUCT_RULES[s]}\n}}")
+            fill = f"fill_{s}"
         lines.append(f"static const fz_type T_{s} = {{\"{s}\", sizeof({s}), F_{s}, "
                      f"{len(fields)}, {fill}}};")
     return lines
@@ -160,7 +196,7 @@ def describe(fname, ps, struct_defs):
                 kind, cast = ("FZ_TOL" if n == "tol" else "FZ_DOUBLE"), "d"
             elif t == "size_t" and n == "work_size":
                 kind, cast = "FZ_WORKSIZE", "z"
-            elif t == "size_t" and n in COUNTS:
+            elif t == "size_t":  # n, np, nl count arrays; any other is a size
                 kind, cast = "FZ_COUNT", "z"
             elif t in ("int", "unsigned"):
                 kind, cast = "FZ_INT", "i"
@@ -175,6 +211,8 @@ def describe(fname, ps, struct_defs):
             rows.append(f"{{\"{n}\", FZ_WORK, NULL, 0, {names.index('work_size')}, 0, 1}}")
             args.append(f"s[{i}].p")
             continue
+        if t in BAD_STRUCTS:
+            raise RuleError(f"{fname}: {BAD_STRUCTS[t]}")
         if t not in VALUES and t not in struct_defs:
             raise RuleError(f"{fname}: parameter '{t} *{n}' has no rule")
         tid = "T_" + t.replace(" ", "_")
@@ -209,7 +247,11 @@ def generate(root):
     exported = set(re.findall(r"^\s+(p2_\w+);", (root / "src" / "libp2geom.map").read_text(), re.M))
     promised = docs.documented(root / "man" / "man3")
     out = ["/* Generated by tests/fuzz/gen_harness.py from include/p2geom.h and the",
-           " * man pages: do not edit. */", "#include <stddef.h>", "#include \"fuzz_engine.h\"", ""]
+           " * man pages: do not edit. */", "#include <stddef.h>", "#include \"fuzz_engine.h\"", "",
+           "#if defined(__GNUC__)",
+           "#pragma GCC diagnostic ignored \"-Wunused-const-variable\"",
+           "#pragma GCC diagnostic ignored \"-Wunused-variable\"",
+           "#endif"]
     out += type_table(struct_defs)
     entries, problems = [], []
     for nodiscard, ret, fname, args in prototypes(text):
