@@ -48,10 +48,13 @@ static int all_finite_times(const double *a, size_t m, double k)
 
 /*
  * One point: the ideal test |w| <= tol max(|u|, |v|) (or an overflowing
- * quotient) is the one of p2_point_is_ideal on (u, v, w).
+ * quotient) is the one of p2_point_is_ideal on (u, v, w).  With d != 0
+ * (map_xy_rows) rows 0-1 of h carry 2^-d times the scale of row 2, and
+ * (x', y') = 2^d (u/w, v/w); d = 0 is the portable loop, which the vector
+ * kernels follow operation for operation.
  */
-static size_t map_xy_portable(double *out, unsigned char *flag, const double *h,
-                              size_t n, const double *xy, double tol)
+P2_INLINE size_t map_xy_scaled(double *out, unsigned char *flag, const double *h, int d,
+                               size_t n, const double *xy, double tol)
 {
     size_t count = 0;
     for (size_t i = 0; i < n; i++) {
@@ -61,10 +64,15 @@ static size_t map_xy_portable(double *out, unsigned char *flag, const double *h,
         double w = h[6] * x + h[7] * y + h[8];
         double r = 1.0 / w;
         double ox = u * r, oy = v * r;
+        if (d != 0) {
+            ox = p2__ldexp(ox, d);
+            oy = p2__ldexp(oy, d);
+        }
         /* u and v are finite or infinite, never NaN (H is scaled to entries
          * below 1, the inputs are finite), so p2__max agrees with the
          * vector max instructions */
-        int ideal = p2__ideal(w, p2__max(fabs(u), fabs(v)), tol)
+        double big = p2__max(fabs(u), fabs(v));
+        int ideal = p2__ideal(w, d != 0 ? p2__ldexp(big, d) : big, tol)
                   || !(fabs(ox) <= DBL_MAX) || !(fabs(oy) <= DBL_MAX);
         if (ideal)
             ox = oy = NAN;
@@ -75,6 +83,12 @@ static size_t map_xy_portable(double *out, unsigned char *flag, const double *h,
         count += (size_t)ideal;
     }
     return count;
+}
+
+static size_t map_xy_portable(double *out, unsigned char *flag, const double *h,
+                              size_t n, const double *xy, double tol)
+{
+    return map_xy_scaled(out, flag, h, 0, n, xy, tol);
 }
 
 /* every H x of the array is finite, computed as map_xyw_portable does */
@@ -87,37 +101,6 @@ static int images_finite(const double *h, size_t n, const double *p)
                 return 0;
     }
     return 1;
-}
-
-/*
- * The map when one scale cannot hold H (its rows 0-1 and its row 2 more
- * than 2^64 apart, where a single scale would flush the small entries and
- * their products): rows 0 and 1 scaled by 2^-e01, row 2 by 2^-e2, and
- * (x', y') = 2^d (u'/w', v'/w') with d = e01 - e2; the ideal test
- * |w| <= tol max(|u|, |v|) at the same true scale.
- */
-static size_t map_xy_rows(double *out, unsigned char *flag, const double *h, int d,
-                          size_t n, const double *xy, double tol)
-{
-    size_t count = 0;
-    for (size_t i = 0; i < n; i++) {
-        double x = xy[2 * i], y = xy[2 * i + 1];
-        double u = h[0] * x + h[1] * y + h[2];
-        double v = h[3] * x + h[4] * y + h[5];
-        double w = h[6] * x + h[7] * y + h[8];
-        double r = 1.0 / w;
-        double ox = p2__ldexp(u * r, d), oy = p2__ldexp(v * r, d);
-        int ideal = !(fabs(w) > p2__ldexp(tol * fmax(fabs(u), fabs(v)), d))
-                  || !(fabs(ox) <= DBL_MAX) || !(fabs(oy) <= DBL_MAX);
-        if (ideal)
-            ox = oy = NAN;
-        out[2 * i] = ox;
-        out[2 * i + 1] = oy;
-        if (flag)
-            flag[i] = (unsigned char)ideal;
-        count += (size_t)ideal;
-    }
-    return count;
 }
 
 static void map_xyw_portable(double *out, const double *h, size_t n, const double *p)
@@ -448,7 +431,10 @@ P2_API int p2_map_points(double *out, size_t *n_ideal, unsigned char *ideal,
     if (p2__maxabs(hm, 6) != 0.0 && p2__maxabs(hm + 6, 3) != 0.0 && abs(e01 - e2) > 64) {
         p2__scale_down(hs, hm, 6, e01);
         p2__scale_down(hs + 6, hm + 6, 3, e2);
-        *n_ideal = map_xy_rows(out, ideal, hs, e01 - e2, n, xy, tol);
+        /* one scale cannot hold H (rows 0-1 and row 2 more than 2^64
+         * apart: a single scale would flush the small entries and their
+         * products): rows 0-1 by 2^-e01, row 2 by 2^-e2 */
+        *n_ideal = map_xy_scaled(out, ideal, hs, e01 - e2, n, xy, tol);
         return P2_OK;
     }
     size_t count;
