@@ -68,7 +68,8 @@ enum p2_status {
     P2_EIDEAL = -4,      /* a point at infinity where a finite one is needed */
     P2_ENOCONV = -5,     /* an iteration or LAPACK did not converge */
     P2_ENOMEM = -6,      /* memory could not be allocated */
-    P2_ERANGE = -7       /* a finite result lies outside the range of a double */
+    P2_ERANGE = -7       /* a result beyond the range of a double, or beyond */
+                         /* what the input's doubles hold */
 };
 
 P2_API const char *p2_strerror(int code);
@@ -112,6 +113,8 @@ P2_API P2_NODISCARD int p2_map_conic(p2_mat3 *out, const p2_mat3 *h, const p2_ma
 P2_API P2_NODISCARD int p2_map_dual_conic(p2_mat3 *out, const p2_mat3 *h, const p2_mat3 *cs);
 P2_API P2_NODISCARD int p2_map_points(double *out, size_t *n_ideal, unsigned char *ideal, const p2_mat3 *h, size_t n, const double *xy, double tol);
 P2_API P2_NODISCARD int p2_map_points_h(double *out, const p2_mat3 *h, size_t n, const double *xyw);
+/* k sets of n points, set j mapped by h[j] (1.1) */
+P2_API P2_NODISCARD int p2_map_points_stack(double *out, size_t *n_ideal, unsigned char *ideal, size_t k, const p2_mat3 *h, size_t n, const double *xy, double tol);
 
 /* ---- the hierarchy of transformations (hierarchy.c) ---------------- */
 
@@ -287,6 +290,15 @@ P2_API P2_NODISCARD int p2_conic_intersect_line(int *count, p2_vec3 x[2], const 
 P2_API P2_NODISCARD int p2_conic_is_tangent_line(int *tangent, const p2_mat3 *c, const p2_vec3 *l, double tol);
 P2_API P2_NODISCARD int p2_conic_tangents_from_point(int *count, p2_vec3 l[2], const p2_mat3 *c, const p2_vec3 *x, double tol);
 P2_API P2_NODISCARD int p2_conic_intersect(int *count, p2_vec3 x[4], int mult[4], const p2_mat3 *c1, const p2_mat3 *c2, double tol);
+/* conics from geometry, fits in the data's frame, distances, small tools
+ * (conic_tools.c, conic_ellipse.c, conic_circle.c, conic_distance.c) */
+P2_API P2_NODISCARD int p2_conic_parabola(p2_mat3 *c, const double vertex[2], const double axis[2], double focal);
+P2_API P2_NODISCARD int p2_ellipse_fit(double params[5], size_t n, const double *xy, double tol);
+P2_API P2_NODISCARD int p2_ellipse_fit_geometric(double params[5], double *rms, size_t n, const double *xy, double tol);
+P2_API P2_NODISCARD int p2_circle_fit(double circle[3], size_t n, const double *xy, double tol);
+P2_API P2_NODISCARD int p2_circle_fit_geometric(double circle[3], double *rms, size_t n, const double *xy, double tol);
+P2_API P2_NODISCARD int p2_ellipse_distances(double *d, double *foot, size_t n, const double *xy, const double params[5]);
+P2_API P2_NODISCARD int p2_conic_distance(double *d, double foot[2], const p2_mat3 *c, const double xy[2], double tol);
 
 /* ---- conditioning and estimation (normalize.c, estimate*.c) -------- */
 
@@ -311,6 +323,8 @@ typedef struct p2_dlt_info {
  * (whichever fits the data better). */
 P2_API P2_NODISCARD int p2_normalize_points(p2_mat3 *t, size_t n, const double *xy, const double *w);
 P2_API P2_NODISCARD int p2_homography_4pt(p2_mat3 *h, const double src[8], const double dst[8], double tol);
+/* k quadruples, status[j] the outcome of quadruple j (1.1) */
+P2_API P2_NODISCARD int p2_homography_4pt_batch(p2_mat3 *h, int *status, size_t k, const double *src, const double *dst, double tol);
 P2_API P2_NODISCARD int p2_homography_dlt(p2_mat3 *h, p2_dlt_info *info, size_t n, const double *src, const double *dst, const double *w, double tol);
 P2_API P2_NODISCARD int p2_homography_lines(p2_mat3 *h, p2_dlt_info *info, size_t n, const double *src, const double *dst, double tol);
 P2_API P2_NODISCARD int p2_homography_mixed(p2_mat3 *h, p2_dlt_info *info, size_t np, const double *src_xy, const double *dst_xy, size_t nl, const double *src_lines, const double *dst_lines, double tol);

@@ -31,8 +31,9 @@ EINVAL, ENONFINITE = -1, -2
 SENTINEL = 0xA5
 OUT_BYTES = 4096
 NPTS = 8
+KBATCH = 2  # the problems of a batch function (its size_t k)
 # pointers that may be NULL by the documentation
-OPTIONAL = {"info", "w", "ideal", "per_point", "src_hat", "opt", "work", "inliers"}
+OPTIONAL = {"info", "w", "ideal", "per_point", "src_hat", "opt", "work", "inliers", "rms", "foot"}
 # scalars whose NaN, infinity or negative value is P2_EINVAL (a bad option), not P2_ENONFINITE
 BAD_OPTION = {"tol", "threshold"}
 # the first value of each enum argument is the one used
@@ -46,6 +47,8 @@ OVERRIDES = {
     ("p2_affine_decompose", "h"): [2.0, 0.5, 3.0, -0.4, 1.5, -1.0, 0.0, 0.0, 1.0],
     ("p2_elation_params", "h"): [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.3, -0.2, 1.5],
     ("p2_conic_from_axes", "params"): [0.5, -1.0, 2.0, 1.0, 0.3],
+    ("p2_ellipse_distances", "params"): [0.5, -1.0, 2.0, 1.0, 0.3],
+    ("p2_conic_distance", "c"): [1.0, 0.0, 0.0, 0.0, 4.0, 0.0, 0.0, 0.0, -1.0],
 }
 
 
@@ -53,7 +56,7 @@ OVERRIDES = {
 RANGE_FILLS = [(1e308, -1e308, 3e307), (1e200, 1e-200, -1e200, 7e199), (5e-324, 1e-310, -3e-320),
                (1e300, 1e-300, 1.0, -1e300, 2.0), (1.7e308, 1.0, 0.5, -1.6e308)]
 # pages that promise NaN in an output (an ideal image of p2_map_points)
-NAN_OUTPUTS = {"p2_map_points"}
+NAN_OUTPUTS = {"p2_map_points", "p2_map_points_stack"}
 
 
 def prototypes(header):
@@ -83,13 +86,15 @@ class Image(C.Structure):
                 ("channels", C.c_int), ("type", C.c_int), ("data", C.c_void_p)]
 
 
-def input_length(p):
+def input_length(p, batch=1):
+    """The doubles of an input; a batch function (one with a size_t k, the
+    number of problems) reads `batch` of each of its inputs."""
     per = {"p2_mat3": 9, "p2_vec3": 3, "p2_mat2": 4, "double": 1}[p["typ"]]
     if p["k"]:
         return per * p["k"]
     if p["typ"] != "double":
-        return per
-    return PER_ITEM.get(p["name"], 3) * NPTS  # an array of n points
+        return batch * per
+    return batch * PER_ITEM.get(p["name"], 3) * NPTS  # an array of n points
 
 
 class Call:
@@ -100,6 +105,8 @@ class Call:
         self.f = getattr(lib, fname)
         self.f.restype = C.c_int
         self.args, self.inputs, self.scalars, self.outputs = [], {}, {}, {}
+        batch = KBATCH if any(p["name"] == "k" and p["typ"] == "size_t" and not p["ptr"]
+                              for p in params) else 1
         for i, p in enumerate(params):
             n, t = p["name"], p["typ"]
             if not p["ptr"]:
@@ -107,12 +114,13 @@ class Call:
                     self.scalars[n] = i
                     self.args.append(C.c_double(tol if n == "tol" else 0.7))
                 elif t == "size_t":
-                    v = 0 if n == "work_size" else 4 if n in ("np", "nl") else NPTS
+                    v = 0 if n == "work_size" else 4 if n in ("np", "nl") else \
+                        KBATCH if n == "k" else NPTS
                     self.args.append(C.c_size_t(v))
                 else:
                     self.args.append(C.c_int(ints.get(n, 0)))
             elif p["const"] and t in ("p2_mat3", "p2_vec3", "p2_mat2", "double"):
-                m = input_length(p)
+                m = input_length(p, batch)
                 vals = OVERRIDES.get((fname, n))
                 if vals is None:
                     lo = 0.2 if n == "w" else -1.0

@@ -369,6 +369,17 @@ static void test_range_8_batches(void)
     CU_ASSERT(untouched(y1, sizeof y1));
 }
 
+/* the range policy in a function added beside this work: a distance to an
+ * ellipse beyond DBL_MAX */
+static void test_range_ellipse_distances(void)
+{
+    const double params[5] = {0, 0, 2, 1, 0};
+    double xy[4] = {1e308, -1e308, 1.7e308, 1e308}, d[2], foot[4];
+    memset(d, CANARY, sizeof d);
+    T_STATUS(p2_ellipse_distances(d, foot, 2, xy, params), P2_ERANGE);
+    CU_ASSERT(untouched(d, sizeof d));
+}
+
 /* 9. an empty batch with NULL arrays, as the page allows: no arithmetic on
  *    NULL (UBSan's "zero offset applied to null pointer" in the kernels) */
 static void test_range_9_empty_batch_null(void)
@@ -393,6 +404,7 @@ static CU_TestInfo tests[] = {
     {"8: conic values, coefficients, ratios", test_range_8_conics_and_ratios},
     {"8: batches: P2_ERANGE before anything is written", test_range_8_batches},
     {"9: empty batches with NULL arrays", test_range_9_empty_batch_null},
+    {"ellipse distances beyond DBL_MAX: P2_ERANGE", test_range_ellipse_distances},
     CU_TEST_INFO_NULL,
 };
 

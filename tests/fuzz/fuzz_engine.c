@@ -148,7 +148,8 @@ typedef struct call {
 
 static size_t elements(const call *c, const fz_param *p)
 {
-    return p->count >= 0 ? c->base[p->count].z * (size_t)p->per : (size_t)p->per;
+    size_t items = p->count2 >= 0 ? c->base[p->count2].z : 1;
+    return p->count >= 0 ? c->base[p->count].z * (size_t)p->per * items : (size_t)p->per;
 }
 
 static void fill_value(void *v, const fz_type *t, fz_in *in, int output, size_t n)

@@ -61,7 +61,7 @@ typedef struct fz_param {
     int per;             /* elements per count (fixed arrays: the length) */
     int count;           /* index of the FZ_COUNT parameter, -1: fixed */
     int optional;        /* documented as possibly NULL */
-    int unused;
+    int count2;          /* index of a second count multiplying it (k items), -1 */
 } fz_param;
 
 typedef union fz_slot {

@@ -55,6 +55,9 @@ PER_POINT_P1 = {"src": 1, "dst": 1, "x": 2, "y": 2, "w": 1}
 PER_POINT_LINES = dict(PER_POINT, src=3, dst=3)
 COUNT_OF = {"_xy": "np", "_lines": "nl"}
 COUNTS = ("n", "np", "nl")
+# batches: `size_t k` items, every pointer per item except these (one per call)
+WHOLE_CALL = {"n_ideal", "info", "opt", "work", "bytes"}
+# the 4-point family: src and dst hold 4 points, 8 numbers, per item
 # pointers that may be NULL by their pages (others are NULL now and then too:
 # the page then promises P2_EINVAL)
 OPTIONAL = {"info", "w", "ideal", "per_point", "src_hat", "opt", "work", "inliers",
@@ -202,13 +205,13 @@ def describe(fname, ps, struct_defs):
                 kind, cast = "FZ_INT", "i"
             else:
                 raise RuleError(f"{fname}: scalar '{t} {n}' has no rule")
-            rows.append(f"{{\"{n}\", {kind}, NULL, 0, -1, 0, 0}}")
+            rows.append(f"{{\"{n}\", {kind}, NULL, 0, -1, 0, -1}}")
             args.append(f"s[{i}].{cast}" if cast != "i" or t == "int" else f"(unsigned)s[{i}].i")
             continue
         if t == "void" and n == "work":
             if "work_size" not in names:
                 raise RuleError(f"{fname}: 'void *work' without 'size_t work_size'")
-            rows.append(f"{{\"{n}\", FZ_WORK, NULL, 0, {names.index('work_size')}, 0, 1}}")
+            rows.append(f"{{\"{n}\", FZ_WORK, NULL, 0, {names.index('work_size')}, 0, -1}}")
             args.append(f"s[{i}].p")
             continue
         if t in BAD_STRUCTS:
@@ -220,6 +223,12 @@ def describe(fname, ps, struct_defs):
             PER_POINT_LINES if fname.endswith("_lines") else PER_POINT
         count, per = -1, p["k"]
         counted = t in ("double", "unsigned char") and p["k"] == 1 and n in per_table
+        kidx = next((j for j, q in enumerate(ps) if q["name"] == "k" and not q["ptr"]
+                     and q["typ"] == "size_t"), None)
+        if counted and "4pt" in fname and n in ("src", "dst"):
+            counted, per4 = False, 8
+        else:
+            per4 = None
         if counted and not any(c in names for c in COUNTS):
             raise RuleError(f"{fname}: '{t} *{n}' is an array of points with no size_t n: "
                             "give its length in the header ({n}[k])")
@@ -233,9 +242,17 @@ def describe(fname, ps, struct_defs):
                             and q["name"] in per_table and per_table[q["name"]]), None)
                 if per is None:
                     raise RuleError(f"{fname}: '{n}' is shaped as an input, but it has none")
+        if per4:
+            per = per4
+        count2 = -1
+        if kidx is not None and n not in WHOLE_CALL:  # one per item of the batch
+            if count < 0:
+                count = kidx
+            else:
+                count2 = kidx
         kind = "FZ_IN" if p["const"] else "FZ_OUT"
         opt = 1 if n in OPTIONAL else 0
-        rows.append(f"{{\"{n}\", {kind}, &{tid}, {per}, {count}, {opt}, 0}}")
+        rows.append(f"{{\"{n}\", {kind}, &{tid}, {per}, {count}, {opt}, {count2}}}")
         args.append(f"s[{i}].p")
     return rows, args
 
@@ -285,7 +302,7 @@ def generate(root):
             problems.append(f"{fname}: return type '{ret}' has no rule")
             continue
         out.append(f"static const fz_param P_{fname}[] = {{\n    " +
-                   (",\n    ".join(rows) or "{NULL, FZ_INT, NULL, 0, -1, 0, 0}") + "\n};")
+                   (",\n    ".join(rows) or "{NULL, FZ_INT, NULL, 0, -1, 0, -1}") + "\n};")
         out.append(f"static int C_{fname}(const fz_slot *s)\n{{\n    (void)s;\n    {body}\n}}")
         page = page_text(root, fname)
         alias_ok = 0 if re.search(r"must not be the same object", page) else 1

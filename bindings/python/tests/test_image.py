@@ -113,7 +113,7 @@ def test_bounds_and_fit():
 def test_rectify_corners_round_trip():
     world = smooth(100, 160, None, np.float32)
     photo = p2.warp(world, H, (260, 300), interpolation="bicubic")
-    c = p2.map_points(H, np.array([[-0.5, -0.5], [159.5, -0.5], [159.5, 99.5], [-0.5, 99.5]]))[0]
+    c = p2.map_points(H, np.array([[-0.5, -0.5], [159.5, -0.5], [159.5, 99.5], [-0.5, 99.5]]))
     h, size = p2.rectify_corners(c, (160, 100))
     assert size == (160, 100)
     back = p2.warp(photo, h, (100, 160), interpolation="bicubic")
@@ -131,7 +131,7 @@ def test_affine_and_metric():
     world_lines = np.array([[1.0, 0, 0], [1, 0, -160], [0, 1, 0], [0, 1, -100]])
     img = np.array([p2.map_line(H, l) for l in world_lines])
     v1, v2 = p2.meet(img[0], img[1]), p2.meet(img[2], img[3])
-    inside = p2.map_points(H, np.array([[80.0, 50.0]]))[0][0]
+    inside = p2.map_points(H, np.array([[80.0, 50.0]]))[0]
     ha = p2.rectify_affine(p2.join(v1, v2), inside)
     m = [p2.map_line(ha, l) for l in img]
     for a, b in [(m[0], m[1]), (m[2], m[3])]:
@@ -139,7 +139,7 @@ def test_affine_and_metric():
     cs = p2.map_dual_conic(H, np.diag([1.0, 1.0, 0.0]))
     hm = p2.rectify_metric(cs, inside)
     g = hm @ H
-    p = p2.map_points(g, np.array([[0.0, 0], [160, 0], [0, 100]]))[0]
+    p = p2.map_points(g, np.array([[0.0, 0], [160, 0], [0, 100]]))
     u, v = p[1] - p[0], p[2] - p[0]
     assert abs(u @ v) / (np.linalg.norm(u) * np.linalg.norm(v)) < 1e-9
     assert abs(np.linalg.norm(u) / np.linalg.norm(v) - 1.6) < 1e-9
