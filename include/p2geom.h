@@ -68,7 +68,8 @@ enum p2_status {
     P2_EIDEAL = -4,      /* a point at infinity where a finite one is needed */
     P2_ENOCONV = -5,     /* an iteration or LAPACK did not converge */
     P2_ENOMEM = -6,      /* memory could not be allocated */
-    P2_ERANGE = -7       /* the answer is beyond what the input's doubles hold */
+    P2_ERANGE = -7       /* a result beyond the range of a double, or beyond */
+                         /* what the input's doubles hold */
 };
 
 P2_API const char *p2_strerror(int code);
@@ -326,7 +327,7 @@ typedef struct p2_dlt_info {
  * P2_ORIENTATION_REVERSING (a reflection), or P2_ORIENTATION_UNDEFINED
  * (whichever fits the data better). */
 P2_API P2_NODISCARD int p2_normalize_points(p2_mat3 *t, size_t n, const double *xy, const double *w);
-P2_API P2_NODISCARD int p2_homography_4pt(p2_mat3 *h, const double *src, const double *dst, double tol);
+P2_API P2_NODISCARD int p2_homography_4pt(p2_mat3 *h, const double src[8], const double dst[8], double tol);
 /* k quadruples, status[j] the outcome of quadruple j (1.1) */
 P2_API P2_NODISCARD int p2_homography_4pt_batch(p2_mat3 *h, int *status, size_t k, const double *src, const double *dst, double tol);
 P2_API P2_NODISCARD int p2_homography_dlt(p2_mat3 *h, p2_dlt_info *info, size_t n, const double *src, const double *dst, const double *w, double tol);

@@ -125,6 +125,12 @@ P2_API int p2_ellipse_distances(double *d, double *foot, size_t n, const double 
     if (rc != P2_OK)
         return rc;
     P2_REQUIRE_FINITE_ARRAY(xy, 2 * n);
+    for (size_t i = 0; i < n; i++) { /* a distance beyond DBL_MAX, before any write */
+        double f[2], y[2], ft[2];
+        double di = p2__ellipse_foot(f, y, ft, params, xy + 2 * i);
+        if (!isfinite(di) || !isfinite(f[0]) || !isfinite(f[1]))
+            return P2_ERANGE;
+    }
     for (size_t i = 0; i < n; i++) {
         double f[2], y[2], ft[2];
         d[i] = p2__ellipse_foot(f, y, ft, params, xy + 2 * i);

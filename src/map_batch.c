@@ -19,6 +19,7 @@
  * loop).
  */
 #include <stdint.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "internal.h"
@@ -34,12 +35,25 @@
 #  include <immintrin.h>
 #endif
 
+/* (k a_i) 0 is NaN exactly when k a_i is not finite: the test of the vector
+ * kernels below, written the same way */
+static int all_finite_times(const double *a, size_t m, double k)
+{
+    for (size_t i = 0; i < m; i++)
+        if (!isfinite(a[i] * k))
+            return 0;
+    return 1;
+}
+
 /*
  * One point: the ideal test |w| <= tol max(|u|, |v|) (or an overflowing
- * quotient) is the one of p2_point_is_ideal on (u, v, w).
+ * quotient) is the one of p2_point_is_ideal on (u, v, w).  With d != 0
+ * (map_xy_rows) rows 0-1 of h carry 2^-d times the scale of row 2, and
+ * (x', y') = 2^d (u/w, v/w); d = 0 is the portable loop, which the vector
+ * kernels follow operation for operation.
  */
-static size_t map_xy_portable(double *out, unsigned char *flag, const double *h,
-                              size_t n, const double *xy, double tol)
+P2_INLINE size_t map_xy_scaled(double *out, unsigned char *flag, const double *h, int d,
+                               size_t n, const double *xy, double tol)
 {
     size_t count = 0;
     for (size_t i = 0; i < n; i++) {
@@ -49,10 +63,15 @@ static size_t map_xy_portable(double *out, unsigned char *flag, const double *h,
         double w = h[6] * x + h[7] * y + h[8];
         double r = 1.0 / w;
         double ox = u * r, oy = v * r;
+        if (d != 0) {
+            ox = p2__ldexp(ox, d);
+            oy = p2__ldexp(oy, d);
+        }
         /* u and v are finite or infinite, never NaN (H is scaled to entries
          * below 1, the inputs are finite), so p2__max agrees with the
          * vector max instructions */
-        int ideal = p2__ideal(w, p2__max(fabs(u), fabs(v)), tol)
+        double big = p2__max(fabs(u), fabs(v));
+        int ideal = p2__ideal(w, d != 0 ? p2__ldexp(big, d) : big, tol)
                   || !(fabs(ox) <= DBL_MAX) || !(fabs(oy) <= DBL_MAX);
         if (ideal)
             ox = oy = NAN;
@@ -63,6 +82,24 @@ static size_t map_xy_portable(double *out, unsigned char *flag, const double *h,
         count += (size_t)ideal;
     }
     return count;
+}
+
+static size_t map_xy_portable(double *out, unsigned char *flag, const double *h,
+                              size_t n, const double *xy, double tol)
+{
+    return map_xy_scaled(out, flag, h, 0, n, xy, tol);
+}
+
+/* every H x of the array is finite, computed as map_xyw_portable does */
+static int images_finite(const double *h, size_t n, const double *p)
+{
+    for (size_t i = 0; i < n; i++) {
+        double x = p[3 * i], y = p[3 * i + 1], w = p[3 * i + 2];
+        for (int r = 0; r < 3; r++)
+            if (!isfinite(h[3 * r] * x + h[3 * r + 1] * y + h[3 * r + 2] * w))
+                return 0;
+    }
+    return 1;
 }
 
 static void map_xyw_portable(double *out, const double *h, size_t n, const double *p)
@@ -86,24 +123,24 @@ static void map_xyw_portable(double *out, const double *h, size_t n, const doubl
  * operations a vector and no branch but one every block of 1024 values.
  */
 __attribute__((target("avx2")))
-static int all_finite_avx2(const double *a, size_t m)
+static int all_finite_avx2(const double *a, size_t m, double k)
 {
-    const __m256d zero = _mm256_setzero_pd();
+    const __m256d zero = _mm256_setzero_pd(), kv = _mm256_set1_pd(k);
     size_t i = 0;
     while (i + 16 <= m) {
         __m256d s0 = zero, s1 = zero, s2 = zero, s3 = zero;
         size_t end = m - i > 1024 ? i + 1024 : m;
         for (; i + 16 <= end; i += 16) {
-            s0 = _mm256_add_pd(s0, _mm256_mul_pd(_mm256_loadu_pd(a + i), zero));
-            s1 = _mm256_add_pd(s1, _mm256_mul_pd(_mm256_loadu_pd(a + i + 4), zero));
-            s2 = _mm256_add_pd(s2, _mm256_mul_pd(_mm256_loadu_pd(a + i + 8), zero));
-            s3 = _mm256_add_pd(s3, _mm256_mul_pd(_mm256_loadu_pd(a + i + 12), zero));
+            s0 = _mm256_add_pd(s0, _mm256_mul_pd(_mm256_mul_pd(_mm256_loadu_pd(a + i), kv), zero));
+            s1 = _mm256_add_pd(s1, _mm256_mul_pd(_mm256_mul_pd(_mm256_loadu_pd(a + i + 4), kv), zero));
+            s2 = _mm256_add_pd(s2, _mm256_mul_pd(_mm256_mul_pd(_mm256_loadu_pd(a + i + 8), kv), zero));
+            s3 = _mm256_add_pd(s3, _mm256_mul_pd(_mm256_mul_pd(_mm256_loadu_pd(a + i + 12), kv), zero));
         }
         __m256d s = _mm256_add_pd(_mm256_add_pd(s0, s1), _mm256_add_pd(s2, s3));
         if (_mm256_movemask_pd(_mm256_cmp_pd(s, s, _CMP_UNORD_Q)))
             return 0;
     }
-    return p2__all_finite(a + i, m - i);
+    return all_finite_times(a + i, m - i, k);
 }
 
 /*
@@ -153,24 +190,24 @@ static size_t map_xy_avx2(double *out, unsigned char *flag, const double *h,
 /* The same with eight points a step: unpacking (x0 y0 .. x3 y3) and
  * (x4 y4 .. x7 y7) within 128-bit lanes gives x = (x0 x4 x1 x5 x2 x6 x3 x7). */
 __attribute__((target("avx512f,bmi2")))
-static int all_finite_avx512(const double *a, size_t m)
+static int all_finite_avx512(const double *a, size_t m, double k)
 {
-    const __m512d zero = _mm512_setzero_pd();
+    const __m512d zero = _mm512_setzero_pd(), kv = _mm512_set1_pd(k);
     size_t i = 0;
     while (i + 32 <= m) {
         __m512d s0 = zero, s1 = zero, s2 = zero, s3 = zero;
         size_t end = m - i > 1024 ? i + 1024 : m;
         for (; i + 32 <= end; i += 32) {
-            s0 = _mm512_fmadd_pd(_mm512_loadu_pd(a + i), zero, s0);
-            s1 = _mm512_fmadd_pd(_mm512_loadu_pd(a + i + 8), zero, s1);
-            s2 = _mm512_fmadd_pd(_mm512_loadu_pd(a + i + 16), zero, s2);
-            s3 = _mm512_fmadd_pd(_mm512_loadu_pd(a + i + 24), zero, s3);
+            s0 = _mm512_fmadd_pd(_mm512_mul_pd(_mm512_loadu_pd(a + i), kv), zero, s0);
+            s1 = _mm512_fmadd_pd(_mm512_mul_pd(_mm512_loadu_pd(a + i + 8), kv), zero, s1);
+            s2 = _mm512_fmadd_pd(_mm512_mul_pd(_mm512_loadu_pd(a + i + 16), kv), zero, s2);
+            s3 = _mm512_fmadd_pd(_mm512_mul_pd(_mm512_loadu_pd(a + i + 24), kv), zero, s3);
         }
         __m512d s = _mm512_add_pd(_mm512_add_pd(s0, s1), _mm512_add_pd(s2, s3));
         if (_mm512_cmp_pd_mask(s, s, _CMP_UNORD_Q))
             return 0;
     }
-    return p2__all_finite(a + i, m - i);
+    return all_finite_times(a + i, m - i, k);
 }
 
 __attribute__((target("avx512f,bmi2")))
@@ -282,15 +319,17 @@ static int have_avx2(void)
 
 #endif /* P2_X86_DISPATCH */
 
-static int inputs_finite(const double *a, size_t m)
+/* every k a_i is finite (k > 0): for k = 1 the inputs are finite; for
+ * k = 4 max |h_ij| no entry of H x can overflow either */
+static int inputs_finite(const double *a, size_t m, double k)
 {
 #ifdef P2_X86_DISPATCH
     if (have_avx512())
-        return all_finite_avx512(a, m);
+        return all_finite_avx512(a, m, k);
     if (have_avx2())
-        return all_finite_avx2(a, m);
+        return all_finite_avx2(a, m, k);
 #endif
-    return p2__all_finite(a, m);
+    return all_finite_times(a, m, k);
 }
 
 /*
@@ -346,12 +385,12 @@ int p2__all_finite_kernel(int kernel, const double *a, size_t m)
 {
     switch (kernel) {
     case 0:
-        return p2__all_finite(a, m);
+        return all_finite_times(a, m, 1.0);
 #ifdef P2_X86_DISPATCH
     case 1:
-        return have_avx2() ? all_finite_avx2(a, m) : -1;
+        return have_avx2() ? all_finite_avx2(a, m, 1.0) : -1;
     case 2:
-        return have_avx512() ? all_finite_avx512(a, m) : -1;
+        return have_avx512() ? all_finite_avx512(a, m, 1.0) : -1;
 #endif
     default:
         return -1;
@@ -369,6 +408,16 @@ static size_t map_xy_checked(double *out, unsigned char *ideal, const p2_mat3 *h
     p2__scale_down(hs, &h->m[0][0], 9, p2__exponent(&h->m[0][0], 9));
     if (n == 0)
         return 0; /* out and xy may be NULL: no pointer arithmetic on them */
+    const double *hm = &h->m[0][0];
+    int e01 = p2__exponent(hm, 6), e2 = p2__exponent(hm + 6, 3);
+    if (p2__maxabs(hm, 6) != 0.0 && p2__maxabs(hm + 6, 3) != 0.0 && abs(e01 - e2) > 64) {
+        /* one scale cannot hold H (rows 0-1 and row 2 more than 2^64
+         * apart: a single scale would flush the small entries and their
+         * products): rows 0-1 by 2^-e01, row 2 by 2^-e2 */
+        p2__scale_down(hs, hm, 6, e01);
+        p2__scale_down(hs + 6, hm + 6, 3, e2);
+        return map_xy_scaled(out, ideal, hs, e01 - e2, n, xy, tol);
+    }
 #ifdef P2_X86_DISPATCH
     if (have_avx512())
         return map_xy_avx512(out, ideal, hs, n, xy, tol);
@@ -395,7 +444,7 @@ P2_API int p2_map_points_stack(double *out, size_t *n_ideal, unsigned char *idea
     P2_REQUIRE_TOL(tol);
     /* every input is checked before anything is written: out may be xy */
     P2_REQUIRE_FINITE(h, 9 * k);
-    if (n != 0 && !inputs_finite(xy, 2 * n * k))
+    if (n != 0 && !inputs_finite(xy, 2 * n * k, 1.0))
         return P2_ENONFINITE;
     for (size_t j = 0; j < k; j++)
         if (p2__maxabs(&h[j].m[0][0], 9) == 0.0)
@@ -414,10 +463,19 @@ P2_API int p2_map_points_h(double *out, const p2_mat3 *h, size_t n, const double
     P2_REQUIRE(n == 0 || (out && xyw));
     P2_REQUIRE(n <= SIZE_MAX / (3 * sizeof(double)));
     P2_REQUIRE_FINITE(h->m, 9);
-    if (!inputs_finite(xyw, 3 * n))
-        return P2_ENONFINITE;
-    if (p2__maxabs(&h->m[0][0], 9) == 0.0)
+    double hmax = p2__maxabs(&h->m[0][0], 9);
+    /* |(H x)_i| <= 3 max|h| max|x| (4 with the roundings): when that bound
+     * passes no image overflows; otherwise each image is tried first */
+    if (n != 0 && !inputs_finite(xyw, 3 * n, 4.0 * hmax > 0.0 ? 4.0 * hmax : 1.0)) {
+        if (!all_finite_times(xyw, 3 * n, 1.0))
+            return P2_ENONFINITE;
+        if (hmax != 0.0 && !images_finite(&h->m[0][0], n, xyw))
+            return P2_ERANGE;
+    }
+    if (hmax == 0.0)
         return P2_EDEGENERATE;
+    if (n == 0) /* the arrays may be NULL: no pointer arithmetic on them */
+        return P2_OK;
 #ifdef P2_X86_DISPATCH
     if (have_avx512())
         map_xyw_avx512(out, &h->m[0][0], n, xyw);

@@ -54,14 +54,43 @@ P2_INLINE double mean_distance_scaled(point_at *at, const void *ctx, size_t m,
 /*
  * The rule of condition.h, for the mean distance d of the points to the
  * centroid (mx, my), spread the sum of their offsets from the first point:
- * s = target / d, or 0 when the points coincide.
+ * *s = target / d, P2_EDEGENERATE when the points coincide, P2_ERANGE when
+ * they are distinct but s is beyond the range of a double (a spread of
+ * subnormal size) or d is (a spread beyond DBL_MAX).
  */
-static inline double scale_of(double d, double spread, double mx, double my, double target)
+static inline int scale_of(double *s, double d, double spread, double mx, double my,
+                           double target)
 {
     double pos = p2__max(fabs(mx), fabs(my));
-    if (spread == 0.0 || !(d > P2_ROUND_SUM * pos) || !isfinite(d) || !isfinite(target / d))
-        return 0.0;
-    return target / d;
+    if (spread == 0.0 || !(d > P2_ROUND_SUM * pos))
+        return P2_EDEGENERATE;
+    if (!isfinite(d) || !isfinite(target / d))
+        return P2_ERANGE;
+    *s = target / d;
+    return P2_OK;
+}
+
+/*
+ * The weighted centroid when the plain sums overflow (coordinates near
+ * DBL_MAX): the sums of 2^-e x, e the exponent of the largest coordinate,
+ * scaled back.  P2_ERANGE if the centroid itself is not finite.
+ */
+static int centroid_scaled(double *mx, double *my, point_at *at, const void *ctx, size_t m)
+{
+    double big = 0.0, x, y, sw = 0.0, sx = 0.0, sy = 0.0;
+    for (size_t k = 0; k < m; k++)
+        if (at(ctx, k, &x, &y) != 0.0)
+            big = p2__max(big, p2__max(fabs(x), fabs(y)));
+    int e = p2__exponent(&big, 1);
+    for (size_t k = 0; k < m; k++) {
+        double wk = at(ctx, k, &x, &y);
+        sw += wk;
+        sx += wk * p2__ldexp(x, -e);
+        sy += wk * p2__ldexp(y, -e);
+    }
+    *mx = p2__ldexp(sx / sw, e);
+    *my = p2__ldexp(sy / sw, e);
+    return isfinite(*mx) && isfinite(*my) ? P2_OK : P2_ERANGE;
 }
 
 /*
@@ -86,9 +115,13 @@ P2_INLINE int condition_general(p2__sim2 *t, point_at *at, const void *ctx, size
         sx += wk * x;
         sy += wk * y;
     }
-    if (!any || !(sw > 0.0) || !isfinite(sx) || !isfinite(sy))
+    if (!any || !(sw > 0.0))
         return P2_EDEGENERATE;
     double mx = sx / sw, my = line ? 0.0 : sy / sw;
+    int rc;
+    if ((!isfinite(mx) || !isfinite(my))
+        && (rc = centroid_scaled(&mx, &my, at, ctx, m)) != P2_OK)
+        return rc;
     double dx = 0.0, dy = 0.0, dist = 0.0, off = 0.0;
     for (size_t k = 0; k < m; k++) {
         double wk = at(ctx, k, &x, &y);
@@ -103,16 +136,17 @@ P2_INLINE int condition_general(p2__sim2 *t, point_at *at, const void *ctx, size
     dist /= sw;
     if (off != 0.0 && !(dist >= DBL_MIN && dist <= DBL_MAX))
         dist = mean_distance_scaled(at, ctx, m, mx, my);
-    double s = scale_of(dist, off, mx, my, target);
-    if (s == 0.0)
-        return P2_EDEGENERATE;
+    double s;
+    if ((rc = scale_of(&s, dist, off, mx, my, target)) != P2_OK)
+        return rc;
     t->cx = mx + dx / sw;
     t->cy = my + dy / sw;
     t->s = s;
     return P2_OK;
 }
 
-struct points { const double *xy, *w; const size_t *idx; };
+/* the weights are used as w 2^-wexp (p2__weights_exponent) */
+struct points { const double *xy, *w; const size_t *idx; int wexp; };
 
 static inline double at_point(const void *ctx, size_t k, double *x, double *y)
 {
@@ -120,15 +154,7 @@ static inline double at_point(const void *ctx, size_t k, double *x, double *y)
     size_t i = p->idx ? p->idx[k] : k;
     *x = p->xy[2 * i];
     *y = p->xy[2 * i + 1];
-    return p->w ? p->w[i] : 1.0;
-}
-
-static inline double at_weighted(const void *ctx, size_t k, double *x, double *y)
-{
-    const struct points *p = ctx;
-    *x = p->xy[2 * k];
-    *y = p->xy[2 * k + 1];
-    return p->w[k];
+    return p->w ? p2__ldexp(p->w[i], -p->wexp) : 1.0;
 }
 
 static inline double at_p1(const void *ctx, size_t k, double *x, double *y)
@@ -136,7 +162,7 @@ static inline double at_p1(const void *ctx, size_t k, double *x, double *y)
     const struct points *p = ctx;
     *x = p->xy[k];
     *y = 0.0;
-    return p->w[k];
+    return p->w ? p2__ldexp(p->w[k], -p->wexp) : 1.0;
 }
 
 static inline double at_p1_plain(const void *ctx, size_t k, double *x, double *y)
@@ -165,8 +191,11 @@ P2_CLONES static int condition_plain(p2__sim2 *t, size_t n, const double *xy)
         acc[k % 2] += xy[k];
     double mx = ((acc[0] + acc[2]) + (acc[4] + acc[6])) / (double)n;
     double my = ((acc[1] + acc[3]) + (acc[5] + acc[7])) / (double)n;
-    if (!isfinite(mx) || !isfinite(my))
-        return P2_EDEGENERATE;
+    struct points all = {xy, NULL, NULL, 0};
+    int rc;
+    if ((!isfinite(mx) || !isfinite(my))
+        && (rc = centroid_scaled(&mx, &my, at_point, &all, n)) != P2_OK)
+        return rc;
     const double fx = xy[0], fy = xy[1];
     double dx[4] = {0}, dy[4] = {0}, dist[4] = {0}, off[4] = {0};
     size_t i = 0;
@@ -196,13 +225,11 @@ P2_CLONES static int condition_plain(p2__sim2 *t, size_t n, const double *xy)
     }
     double d = ((dist[0] + dist[1]) + (dist[2] + dist[3])) / (double)n;
     double spread = (off[0] + off[1]) + (off[2] + off[3]);
-    if (spread != 0.0 && !(d >= DBL_MIN && d <= DBL_MAX)) {
-        struct points p = {xy, NULL, NULL};
-        d = mean_distance_scaled(at_point, &p, n, mx, my);
-    }
-    double s = scale_of(d, spread, mx, my, sqrt(2.0));
-    if (s == 0.0)
-        return P2_EDEGENERATE;
+    if (spread != 0.0 && !(d >= DBL_MIN && d <= DBL_MAX))
+        d = mean_distance_scaled(at_point, &all, n, mx, my);
+    double s;
+    if ((rc = scale_of(&s, d, spread, mx, my, sqrt(2.0))) != P2_OK)
+        return rc;
     t->cx = mx + ((dx[0] + dx[1]) + (dx[2] + dx[3])) / (double)n;
     t->cy = my + ((dy[0] + dy[1]) + (dy[2] + dy[3])) / (double)n;
     t->s = s;
@@ -213,21 +240,27 @@ int p2__sim2_points(p2__sim2 *t, size_t n, const double *xy, const double *w)
 {
     if (!w)
         return condition_plain(t, n, xy);
-    struct points p = {xy, w, NULL};
-    return condition_general(t, at_weighted, &p, n, 0);
+    struct points p = {xy, w, NULL, p2__weights_exponent(n, w)};
+    return condition_general(t, at_point, &p, n, 0);
 }
 
 int p2__sim2_select(p2__sim2 *t, const p2__sel *sel, const double *xy)
 {
     if (!sel->idx)
         return p2__sim2_points(t, sel->m, xy, sel->w);
-    struct points p = {xy, sel->w, sel->idx};
+    int e = sel->wexp;
+    if (sel->w && !e) /* the largest selected weight */
+        for (size_t k = 0; k < sel->m; k++) {
+            int ek = p2__exponent(&sel->w[sel->idx[k]], 1);
+            e = k == 0 || ek > e ? ek : e;
+        }
+    struct points p = {xy, sel->w, sel->idx, e};
     return condition_general(t, at_point, &p, sel->m, 0);
 }
 
 int p2__sim2_line(p2__sim2 *t, size_t n, const double *x, const double *w)
 {
-    struct points p = {x, w, NULL};
+    struct points p = {x, w, NULL, p2__weights_exponent(n, w)};
     p2__sim2 r;
     int rc = w ? condition_general(&r, at_p1, &p, n, 1)
                : condition_general(&r, at_p1_plain, x, n, 1);

@@ -53,9 +53,10 @@ class OutOfMemory(Error, MemoryError):
     code = lib.P2_ENOMEM
 
 
-class OutOfRange(Error):
-    """P2_ERANGE: the answer is beyond what the input's doubles hold (e.g. a
-    conic far from the origin whose centred constant cancelled)."""
+class OutOfRange(Error, OverflowError):
+    """P2_ERANGE: a finite result lies outside the range of a double, or
+    the answer is beyond what the input's doubles hold (e.g. a conic far
+    from the origin whose centred constant cancelled)."""
     code = lib.P2_ERANGE
 
 

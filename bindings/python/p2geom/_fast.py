@@ -47,7 +47,7 @@ from typing import Any, Dict, Optional, Sequence, Tuple, Type
 import numpy as np
 
 from ._core import (Degenerate, Error, IdealPoint, InvalidArgument, NoConvergence, NonFinite,
-                    OutOfMemory, ffi, lib, real)
+                    OutOfMemory, OutOfRange, ffi, lib, real)
 
 F64 = np.dtype(np.float64)
 VEC3 = ((3,), ffi.typeof("p2_vec3 *"))
@@ -59,7 +59,7 @@ _from_buffer = ffi.from_buffer
 
 _BY_CODE: Dict[int, Type[Error]] = {
     cls.code: cls for cls in (InvalidArgument, NonFinite, Degenerate, IdealPoint, NoConvergence,
-                              OutOfMemory)}
+                              OutOfMemory, OutOfRange)}
 _GENERIC = {
     NonFinite: "NaN or infinity in an input",
     InvalidArgument: "invalid argument",
@@ -67,6 +67,7 @@ _GENERIC = {
     IdealPoint: "a point at infinity where a finite one is needed",
     NoConvergence: "the iteration did not converge",
     OutOfMemory: "out of memory",
+    OutOfRange: "a result outside the range of a double",
 }
 
 def real_array(x: Any, fn: str, name: str) -> np.ndarray:
