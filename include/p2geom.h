@@ -67,7 +67,8 @@ enum p2_status {
     P2_EDEGENERATE = -3, /* the configuration does not determine the answer */
     P2_EIDEAL = -4,      /* a point at infinity where a finite one is needed */
     P2_ENOCONV = -5,     /* an iteration or LAPACK did not converge */
-    P2_ENOMEM = -6       /* memory could not be allocated */
+    P2_ENOMEM = -6,      /* memory could not be allocated */
+    P2_ERANGE = -7       /* the answer is beyond what the input's doubles hold */
 };
 
 P2_API const char *p2_strerror(int code);
@@ -288,6 +289,15 @@ P2_API P2_NODISCARD int p2_conic_intersect_line(int *count, p2_vec3 x[2], const 
 P2_API P2_NODISCARD int p2_conic_is_tangent_line(int *tangent, const p2_mat3 *c, const p2_vec3 *l, double tol);
 P2_API P2_NODISCARD int p2_conic_tangents_from_point(int *count, p2_vec3 l[2], const p2_mat3 *c, const p2_vec3 *x, double tol);
 P2_API P2_NODISCARD int p2_conic_intersect(int *count, p2_vec3 x[4], int mult[4], const p2_mat3 *c1, const p2_mat3 *c2, double tol);
+/* conics from geometry, fits in the data's frame, distances, small tools
+ * (conic_tools.c, conic_ellipse.c, conic_circle.c, conic_distance.c) */
+P2_API P2_NODISCARD int p2_conic_parabola(p2_mat3 *c, const double vertex[2], const double axis[2], double focal);
+P2_API P2_NODISCARD int p2_ellipse_fit(double params[5], size_t n, const double *xy, double tol);
+P2_API P2_NODISCARD int p2_ellipse_fit_geometric(double params[5], double *rms, size_t n, const double *xy, double tol);
+P2_API P2_NODISCARD int p2_circle_fit(double circle[3], size_t n, const double *xy, double tol);
+P2_API P2_NODISCARD int p2_circle_fit_geometric(double circle[3], double *rms, size_t n, const double *xy, double tol);
+P2_API P2_NODISCARD int p2_ellipse_distances(double *d, double *foot, size_t n, const double *xy, const double params[5]);
+P2_API P2_NODISCARD int p2_conic_distance(double *d, double foot[2], const p2_mat3 *c, const double xy[2], double tol);
 
 /* ---- conditioning and estimation (normalize.c, estimate*.c) -------- */
 

@@ -45,6 +45,11 @@ int p2__finite_array(const double *a, size_t n);
 #define P2_REQUIRE_FINITE_ARRAY(p, n) \
     do { if (!p2__finite_array((p), (n))) return P2_ENONFINITE; } while (0)
 
+/* Solve a x = b for a symmetric positive definite m x m a (m <= 9,
+ * row-major) by Cholesky; 0 when a is not positive definite to rounding
+ * (a pivot <= P2_ROUND_PIVOT times the largest diagonal entry). */
+int p2__spd_solve(double *x, const double *a, const double *b, int m);
+
 /* A tolerance is a finite number >= 0. */
 #define P2_REQUIRE_TOL(tol) \
     do { if (!(isfinite(tol) && (tol) >= 0.0)) return P2_EINVAL; } while (0)

@@ -95,6 +95,15 @@ static inline int p2__argmax_abs(const double *a, int n)
     return best;
 }
 
+/* the largest diagonal entry of the m x m row-major a (NaN-free) */
+static inline double p2__max_diag(const double *a, int m)
+{
+    double big = 0.0;
+    for (int i = 0; i < m; i++)
+        big = fmax(big, a[m * i + i]);
+    return big;
+}
+
 /* |x| of the largest entry of a 3x3 matrix (0 for the zero matrix). */
 static inline double p2__max_abs9(const p2_mat3 *a)
 {

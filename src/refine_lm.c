@@ -88,53 +88,6 @@ static void tangent_lift(double dh[9], const struct tangent *t, const double d8[
 #define LAMBDA_TAU 1e-3   /* first damping, relative to the curvatures */
 #define LAMBDA_MAX 1e16   /* damping beyond which no step can decrease the cost */
 
-/* the largest diagonal entry of the m x m a */
-static double largest_diag(const double *a, int m)
-{
-    double big = 0.0;
-    for (int i = 0; i < m; i++)
-        big = fmax(big, a[m * i + i]);
-    return big;
-}
-
-/* Solve a x = b for a symmetric positive definite m x m (m <= 9) by
- * Cholesky; 0 when a is not positive definite to rounding. */
-static int spd_solve(double *x, const double *a, const double *b, int m)
-{
-    double l[81], y[9];
-    double big = largest_diag(a, m);
-    if (!(big > 0) || !isfinite(big))
-        return 0;
-    for (int j = 0; j < m; j++) {
-        double d = a[m * j + j];
-        for (int p = 0; p < j; p++)
-            d -= l[m * j + p] * l[m * j + p];
-        if (!(d > P2_ROUND_PIVOT * big))
-            return 0;
-        d = sqrt(d);
-        l[m * j + j] = d;
-        for (int i = j + 1; i < m; i++) {
-            double s = a[m * i + j];
-            for (int p = 0; p < j; p++)
-                s -= l[m * i + p] * l[m * j + p];
-            l[m * i + j] = s / d;
-        }
-    }
-    for (int i = 0; i < m; i++) {
-        double s = b[i];
-        for (int p = 0; p < i; p++)
-            s -= l[m * i + p] * y[p];
-        y[i] = s / l[m * i + i];
-    }
-    for (int i = m - 1; i >= 0; i--) {
-        double s = y[i];
-        for (int p = i + 1; p < m; p++)
-            s -= l[m * p + i] * x[p];
-        x[i] = s / l[m * i + i];
-    }
-    return 1;
-}
-
 /* The state of the iteration: h and its cost, the damping, and (transfer
  * and Sampson costs) the normal equations at h. */
 struct lm {
@@ -180,12 +133,12 @@ static int solve_damped(struct lm_step *st, struct lm *s)
         for (int i = 0; i < 8; i++)
             rhs[i] = -st->g8[i];
     }
-    double big = largest_diag(a8u, 8);
+    double big = p2__max_diag(a8u, 8);
     for (int i = 0; i < 8; i++) {
         dsc[i] = fmax(a8u[9 * i], 1e-9 * big);
         a8[9 * i] += s->lambda * dsc[i];
     }
-    if (!spd_solve(d8, a8, rhs, 8))
+    if (!p2__spd_solve(d8, a8, rhs, 8))
         return 0;
     tangent_lift(st->dh, &s->t, d8);
     st->step2 = st->wstep2 = st->dot_g = 0.0;

@@ -38,12 +38,13 @@ static void test_five_points(void)
     const p2_mat3 xy1 = {{{0, 0.5, 0}, {0.5, 0, 0}, {0, 0, -1}}};
     CU_ASSERT_EQUAL(p2_conic_through_points(&c, h, TOL), P2_OK);
     CU_ASSERT(T_PROJ_DIST_MAT3(&c, &xy1) < 1e-15);
-    /* three collinear points: the unique conic is a line pair */
+    /* three collinear points: the unique conic is a line pair, y (y - x - 1),
+     * to rounding (its noise is of eps |C|; p2_conic_rank decides exact
+     * zeros relative to the entries, so it is checked here directly) */
     p2_vec3 y[5] = {{{0, 0, 1}}, {{1, 0, 1}}, {{2, 0, 1}}, {{0, 1, 1}}, {{1, 2, 1}}};
-    int rank;
+    const p2_mat3 pair = {{{0, -0.5, 0}, {-0.5, 1, -0.5}, {0, -0.5, 0}}};
     CU_ASSERT_EQUAL(p2_conic_through_points(&c, y, TOL), P2_OK);
-    CU_ASSERT_EQUAL(p2_conic_rank(&rank, &c, 1e-10), P2_OK);
-    CU_ASSERT_EQUAL(rank, 2);
+    CU_ASSERT(T_PROJ_DIST_MAT3(&c, &pair) < 1e-14);
 }
 
 static void test_five_points_degenerate(void)
@@ -206,7 +207,7 @@ static void test_fit_errors(void)
     T_STATUS(p2_conic_fit(&c, 10, same, TOL), P2_EDEGENERATE);
     T_STATUS(p2_conic_fit_ellipse(NULL, 6, ok, TOL), P2_EINVAL);
     T_STATUS(p2_conic_fit_ellipse(&c, 6, NULL, TOL), P2_EINVAL);
-    T_STATUS(p2_conic_fit_ellipse(&c, 5, ok, TOL), P2_EINVAL);
+    T_STATUS(p2_conic_fit_ellipse(&c, 4, ok, TOL), P2_EINVAL); /* 5 is the ellipse through them */
     T_STATUS(p2_conic_fit_ellipse(&c, 6, ok, NAN), P2_EINVAL);
     T_STATUS(p2_conic_fit_ellipse(&c, 10, line, TOL), P2_EDEGENERATE);
     T_STATUS(p2_conic_fit_ellipse(&c, 10, same, TOL), P2_EDEGENERATE);
