@@ -81,13 +81,17 @@ extern const p2__dlt_model p2__dlt_points; /* H from (x, y) -> (x', y'); any sel
 extern const p2__dlt_model p2__dlt_mixed;  /* H from points and lines (a, b, c)  */
 
 /*
- * Step 5 for H of P^2 from its 9 singular values sv and the vector v of the
- * smallest: P2_EDEGENERATE for a pencil of solutions (sv[unknowns - 2] <=
- * tol sv[0]) or a singular conditioned H (p2__det_ratio <= tol); else
- * h = Td^-1 Hc Ts normalised (p2__denormalize), and info filled.
+ * Step 5 of the homographies of P^2: sv the 9 singular values of the
+ * conditioned system, v the vector of the smallest.  P2_EDEGENERATE for a
+ * pencil of solutions (sv[unknowns - 2] <= tol sv[0]) or a singular
+ * conditioned H (p2__det_ratio <= tol); else h = Td^-1 Hc Ts normalised
+ * (p2__denormalize), with the sign under which most of the run's
+ * correspondences are in front (orient.h: the images of the points at
+ * w > 0, the lines mapped to positive multiples of theirs), and info
+ * filled.  d is the run's (its conditioning d->ts, d->td and its data).
  */
 int p2__dlt_finish(p2_mat3 *h, p2_dlt_info *info, const double *sv, const double *v,
-                   int unknowns, double tol, const p2__sim2 *ts, const p2__sim2 *td);
+                   int unknowns, double tol, const p2__dlt *d);
 
 /* info's singular values, and its rank: how many exceed tol sv[0] */
 void p2__dlt_info_fill(p2_dlt_info *info, const double *sv, int unknowns, double tol);

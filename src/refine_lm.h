@@ -25,4 +25,5 @@ void p2__levenberg_marquardt(struct p2__lm_result *res, double h[9], double **xh
                              double **trial_p, const struct p2__refine_problem *p,
                              int max_iter, double ftol, double xtol);
 
+
 #endif /* P2_REFINE_LM_H */

@@ -52,12 +52,12 @@ static void test_dlt_selection(void)
         d.sel.m = m;
         d.sel.idx = idx;
         CU_ASSERT_EQUAL_FATAL(p2__dlt_solve(v, sv, &d, models[k]), P2_OK);
-        CU_ASSERT_EQUAL_FATAL(p2__dlt_finish(&a, NULL, sv, v, 9, 1e-12, &d.ts, &d.td), P2_OK);
+        CU_ASSERT_EQUAL_FATAL(p2__dlt_finish(&a, NULL, sv, v, 9, 1e-12, &d), P2_OK);
         CU_ASSERT(same_h(&a, &ref, 1e-10));
         /* the mask over all N */
         d = p2__dlt_all(N, src, dst, mask);
         CU_ASSERT_EQUAL_FATAL(p2__dlt_solve(v, sv, &d, models[k]), P2_OK);
-        CU_ASSERT_EQUAL_FATAL(p2__dlt_finish(&b, NULL, sv, v, 9, 1e-12, &d.ts, &d.td), P2_OK);
+        CU_ASSERT_EQUAL_FATAL(p2__dlt_finish(&b, NULL, sv, v, 9, 1e-12, &d), P2_OK);
         CU_ASSERT(same_h(&b, &ref, 1e-10));
         /* a sample of 4, known good arrays: the driver as a minimal solver */
         d = p2__dlt_all(N, src, dst, NULL);
