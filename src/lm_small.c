@@ -10,7 +10,6 @@
 
 #include "internal.h"
 #include "lm_small.h"
-#include "refine_lm.h"
 
 int p2__lsq_lm(double *p, double *cost, const p2__lsq *f, int max_iter, double ftol,
                double xtol)

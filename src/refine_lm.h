@@ -25,9 +25,5 @@ void p2__levenberg_marquardt(struct p2__lm_result *res, double h[9], double **xh
                              double **trial_p, const struct p2__refine_problem *p,
                              int max_iter, double ftol, double xtol);
 
-/* Solve a x = b for a symmetric positive definite m x m (m <= 9) by
- * Cholesky: 1, or 0 when a is not positive definite to rounding (x is then
- * not written).  Also the step of the small LM of lm_small.c. */
-int p2__spd_solve(double *x, const double *a, const double *b, int m);
 
 #endif /* P2_REFINE_LM_H */
