@@ -467,41 +467,19 @@ static inline void bicubic_u8_avx2(void *out, const p2__warp_job *j, const p2__w
         one(o + (size_t)i * C, j, t, i, &f, P2_SAMPLE_U8, C, P2_INTERP_BICUBIC);
 }
 
-__attribute__((target("avx2")))
-static void bicubic_u8_1_avx2(void *o, const p2__warp_job *j, const p2__warp_taps *t, int n)
-{
-    bicubic_u8_avx2(o, j, t, n, 1);
-}
-
-__attribute__((target("avx2")))
-static void bicubic_u8_3_avx2(void *o, const p2__warp_job *j, const p2__warp_taps *t, int n)
-{
-    bicubic_u8_avx2(o, j, t, n, 3);
-}
-
-__attribute__((target("avx2")))
-static void bicubic_u8_4_avx2(void *o, const p2__warp_job *j, const p2__warp_taps *t, int n)
-{
-    bicubic_u8_avx2(o, j, t, n, 4);
-}
-
-__attribute__((target("avx2")))
-static void bilinear_u8_1_avx2(void *o, const p2__warp_job *j, const p2__warp_taps *t, int n)
-{
-    bilinear_u8_avx2(o, j, t, n, 1);
-}
-
-__attribute__((target("avx2")))
-static void bilinear_u8_3_avx2(void *o, const p2__warp_job *j, const p2__warp_taps *t, int n)
-{
-    bilinear_u8_avx2(o, j, t, n, 3);
-}
-
-__attribute__((target("avx2")))
-static void bilinear_u8_4_avx2(void *o, const p2__warp_job *j, const p2__warp_taps *t, int n)
-{
-    bilinear_u8_avx2(o, j, t, n, 4);
-}
+/* the instances: one function a channel count, as the dispatch takes them */
+#define VECTOR_SAMPLER(kernel, C)                                                         \
+    __attribute__((target("avx2"))) static void kernel##_##C(                             \
+        void *o, const p2__warp_job *j, const p2__warp_taps *t, int n)                    \
+    {                                                                                     \
+        kernel(o, j, t, n, C);                                                            \
+    }
+VECTOR_SAMPLER(bicubic_u8_avx2, 1)
+VECTOR_SAMPLER(bicubic_u8_avx2, 3)
+VECTOR_SAMPLER(bicubic_u8_avx2, 4)
+VECTOR_SAMPLER(bilinear_u8_avx2, 1)
+VECTOR_SAMPLER(bilinear_u8_avx2, 3)
+VECTOR_SAMPLER(bilinear_u8_avx2, 4)
 #endif
 
 #define SAMPLER(tn, type, C, in, interp)                                            \
@@ -529,25 +507,22 @@ p2__warp_sampler p2__warp_sampler_for(int type, int channels, int interp,
                                       const p2__warp_job *job)
 {
 #ifdef P2_WARP_X86
-    /* the vector sampler, when its 32-bit offsets reach every tap */
-    if (type == P2_SAMPLE_U8 && channels != 2 && interp == P2_INTERP_BILINEAR
-        && job->src_stride * (size_t)job->sh < ((size_t)1 << 31) - 16
-        && __builtin_cpu_supports("avx2"))
-        return channels == 1 ? bilinear_u8_1_avx2
-             : channels == 3 ? bilinear_u8_3_avx2 : bilinear_u8_4_avx2;
-    if (interp == P2_INTERP_NEAREST && job->src_stride * (size_t)job->sh < ((size_t)1 << 31) - 16
+    /* the vector samplers, when their 32-bit offsets reach every tap */
+    if (job->src_stride * (size_t)job->sh < ((size_t)1 << 31) - 16
         && __builtin_cpu_supports("avx2")) {
-        if (type == P2_SAMPLE_U8 && channels != 2)
-            return channels == 1 ? nearest_u8_1_avx2
-                 : channels == 3 ? nearest_u8_3_avx2 : nearest_u8_4_avx2;
-        if (type == P2_SAMPLE_F32 && channels == 1)
+        if (type == P2_SAMPLE_U8 && channels != 2) {
+            if (interp == P2_INTERP_NEAREST)
+                return channels == 1 ? nearest_u8_1_avx2
+                     : channels == 3 ? nearest_u8_3_avx2 : nearest_u8_4_avx2;
+            if (interp == P2_INTERP_BILINEAR)
+                return channels == 1 ? bilinear_u8_avx2_1
+                     : channels == 3 ? bilinear_u8_avx2_3 : bilinear_u8_avx2_4;
+            return channels == 1 ? bicubic_u8_avx2_1
+                 : channels == 3 ? bicubic_u8_avx2_3 : bicubic_u8_avx2_4;
+        }
+        if (type == P2_SAMPLE_F32 && channels == 1 && interp == P2_INTERP_NEAREST)
             return nearest_f32_1_avx2;
     }
-    if (type == P2_SAMPLE_U8 && channels != 2 && interp == P2_INTERP_BICUBIC
-        && job->src_stride * (size_t)job->sh < ((size_t)1 << 31) - 16
-        && __builtin_cpu_supports("avx2"))
-        return channels == 1 ? bicubic_u8_1_avx2
-             : channels == 3 ? bicubic_u8_3_avx2 : bicubic_u8_4_avx2;
 #else
     (void)job;
 #endif
