@@ -187,7 +187,12 @@ static void local_opt(struct state *st, p2_mat3 *g, double *cost, size_t *count)
         double s = p2__score(&c, &st->sc, &f, st->n, st->xs, st->xd, *cost, NULL, 0);
         if (!(s < *cost))
             return;
+        /* the same support again: the next refit would fit the same
+         * matches (unweighted), or barely move (weighted) */
+        int settled = c == *count;
         *g = f, *cost = s, *count = c;
+        if (settled)
+            return;
     }
 }
 
@@ -237,7 +242,10 @@ static void search(struct search *r, struct state *st)
                                 start);
         if (!(cost < r->cost))
             continue;
-        if (count > (size_t)m && set->lo_iter > 0)
+        /* local optimisation for a model with more support than any
+         * before it (a slightly better score of the same support would
+         * refit the same inliers again) */
+        if (count > (size_t)m && count > r->count && set->lo_iter > 0)
             local_opt(st, &g, &cost, &count);
         r->g = g, r->cost = cost, r->count = count;
         p2__sprt_good(&test, (double)count / (double)st->n);
@@ -293,7 +301,7 @@ static size_t finish(struct state *st, p2_mat3 *g, int *rc)
                               st->xd, 0);
         p2__rng r;
         p2__rng_seed(&r, st->set->seed);
-        if (p2__off_line(&r, k, st->cs, st->t_src) < (size_t)st->mdl->off_line) {
+        if (p2__on_one_line(&r, k, st->cs, st->t_src, (size_t)st->mdl->off_line)) {
             *rc = P2_EDEGENERATE;
             return 0;
         }
