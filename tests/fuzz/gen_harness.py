@@ -53,6 +53,9 @@ PER_POINT = {"xy": 2, "src": 2, "dst": 2, "src_xy": 2, "dst_xy": 2, "src_hat": 2
 PER_POINT_P1 = {"src": 1, "dst": 1, "x": 2, "y": 2, "w": 1}
 # in the line family (p2_*_lines) src and dst are lines
 PER_POINT_LINES = dict(PER_POINT, src=3, dst=3)
+# the arrays of one function whose items are not those of the tables above
+PER_FUNCTION = {"p2_ellipse_distances": {"d": 1, "foot": 2},
+                "p2_dual_conic_from_orthogonal_lines": {"lines": 6}}  # n line pairs
 COUNT_OF = {"_xy": "np", "_lines": "nl"}
 COUNTS = ("n", "np", "nl")
 # batches: `size_t k` items, every pointer per item except these (one per call)
@@ -221,6 +224,7 @@ def describe(fname, ps, struct_defs):
         tid = "T_" + t.replace(" ", "_")
         per_table = PER_POINT_P1 if fname.startswith("p2_p1_") else \
             PER_POINT_LINES if fname.endswith("_lines") else PER_POINT
+        per_table = dict(per_table, **PER_FUNCTION.get(fname, {}))
         count, per = -1, p["k"]
         counted = t in ("double", "unsigned char") and p["k"] == 1 and n in per_table
         kidx = next((j for j, q in enumerate(ps) if q["name"] == "k" and not q["ptr"]
