@@ -266,6 +266,18 @@ P2_INLINE void run(void *out, const p2__warp_job *j, const p2__warp_taps *t, int
  * the scalar path's bit for bit.  The offsets iy stride + ix C are 32-bit:
  * the caller checks that they fit.
  */
+/* the lanes whose tap origin (ix, iy) lies outside [0, xmax] x [0, ymax]:
+ * those go to the scalar path */
+__attribute__((target("avx2"), always_inline))
+static inline __m256i outside_avx2(__m256i ix, __m256i iy, __m256i xmax, __m256i ymax)
+{
+    const __m256i zero = _mm256_setzero_si256();
+    return _mm256_or_si256(_mm256_or_si256(_mm256_cmpgt_epi32(zero, ix),
+                                           _mm256_cmpgt_epi32(ix, xmax)),
+                           _mm256_or_si256(_mm256_cmpgt_epi32(zero, iy),
+                                           _mm256_cmpgt_epi32(iy, ymax)));
+}
+
 __attribute__((target("avx2"), always_inline))
 static inline void bilinear_u8_avx2(void *out, const p2__warp_job *j, const p2__warp_taps *t,
                                     int n, const int C)
@@ -278,7 +290,7 @@ static inline void bilinear_u8_avx2(void *out, const p2__warp_job *j, const p2__
     const int32_t room = C == 1 ? j->sw - 4 : j->sw * C - C - 4;
     const int32_t last = room < 0 ? -1 : C == 1 ? room : room / C;
     const __m256i xmax = _mm256_set1_epi32(last), ymax = _mm256_set1_epi32(j->sh - 2);
-    const __m256i zero = _mm256_setzero_si256(), low = _mm256_set1_epi32(0xff);
+    const __m256i low = _mm256_set1_epi32(0xff);
     const __m256i stride = _mm256_set1_epi32((int)j->src_stride), cc = _mm256_set1_epi32(C);
     const __m256i next = _mm256_set1_epi32(C);
     const __m256 half = _mm256_set1_ps(0.5f), top = _mm256_set1_ps(255.0f);
@@ -287,11 +299,7 @@ static inline void bilinear_u8_avx2(void *out, const p2__warp_job *j, const p2__
     for (; i + 8 <= n; i += 8) {
         __m256i ix = _mm256_loadu_si256((const __m256i *)(const void *)(t->ix + i));
         __m256i iy = _mm256_loadu_si256((const __m256i *)(const void *)(t->iy + i));
-        /* lanes outside [0, xmax] x [0, ymax]: the scalar path */
-        __m256i bad = _mm256_or_si256(_mm256_or_si256(_mm256_cmpgt_epi32(zero, ix),
-                                                      _mm256_cmpgt_epi32(ix, xmax)),
-                                      _mm256_or_si256(_mm256_cmpgt_epi32(zero, iy),
-                                                      _mm256_cmpgt_epi32(iy, ymax)));
+        __m256i bad = outside_avx2(ix, iy, xmax, ymax);
         if (last < 0 || !_mm256_testz_si256(bad, bad)) {
             for (int k = i; k < i + 8; k++)
                 one(o + (size_t)k * C, j, t, k, &f, P2_SAMPLE_U8, C, P2_INTERP_BILINEAR);
@@ -352,16 +360,12 @@ static inline void nearest_avx2(void *out, const p2__warp_job *j, const p2__warp
     const size_t row = (size_t)j->sw * px;
     const int32_t last = row < 4 ? -1 : (int32_t)((row - 4) / px);
     const __m256i xmax = _mm256_set1_epi32(last), ymax = _mm256_set1_epi32(j->sh - 1);
-    const __m256i zero = _mm256_setzero_si256();
     const __m256i stride = _mm256_set1_epi32((int)j->src_stride), pp = _mm256_set1_epi32((int)px);
     int i = 0;
     for (; i + 8 <= n; i += 8) {
         __m256i ix = _mm256_loadu_si256((const __m256i *)(const void *)(t->ix + i));
         __m256i iy = _mm256_loadu_si256((const __m256i *)(const void *)(t->iy + i));
-        __m256i bad = _mm256_or_si256(_mm256_or_si256(_mm256_cmpgt_epi32(zero, ix),
-                                                      _mm256_cmpgt_epi32(ix, xmax)),
-                                      _mm256_or_si256(_mm256_cmpgt_epi32(zero, iy),
-                                                      _mm256_cmpgt_epi32(iy, ymax)));
+        __m256i bad = outside_avx2(ix, iy, xmax, ymax);
         if (!_mm256_testz_si256(bad, bad)) {
             for (int k = i; k < i + 8; k++)
                 one(o + (size_t)k * px, j, t, k, &f, type, C, P2_INTERP_NEAREST);
@@ -408,7 +412,7 @@ static inline void bicubic_u8_avx2(void *out, const p2__warp_job *j, const p2__w
     unsigned char *o = out;
     const int *base = (const int *)(const void *)j->src;
     const __m256i xmax = _mm256_set1_epi32(j->sw - 4), ymax = _mm256_set1_epi32(j->sh - 4);
-    const __m256i zero = _mm256_setzero_si256(), one1 = _mm256_set1_epi32(1);
+    const __m256i one1 = _mm256_set1_epi32(1);
     const __m256i low = _mm256_set1_epi32(0xff);
     const __m256i stride = _mm256_set1_epi32((int)j->src_stride), cc = _mm256_set1_epi32(C);
     const __m256 half = _mm256_set1_ps(0.5f), top = _mm256_set1_ps(255.0f);
@@ -417,10 +421,7 @@ static inline void bicubic_u8_avx2(void *out, const p2__warp_job *j, const p2__w
     for (; i + 8 <= n; i += 8) {
         __m256i ix = _mm256_sub_epi32(_mm256_loadu_si256((const __m256i *)(const void *)(t->ix + i)), one1);
         __m256i iy = _mm256_sub_epi32(_mm256_loadu_si256((const __m256i *)(const void *)(t->iy + i)), one1);
-        __m256i bad = _mm256_or_si256(_mm256_or_si256(_mm256_cmpgt_epi32(zero, ix),
-                                                      _mm256_cmpgt_epi32(ix, xmax)),
-                                      _mm256_or_si256(_mm256_cmpgt_epi32(zero, iy),
-                                                      _mm256_cmpgt_epi32(iy, ymax)));
+        __m256i bad = outside_avx2(ix, iy, xmax, ymax);
         if (j->sw < 4 || j->sh < 4 || !_mm256_testz_si256(bad, bad)) {
             for (int k = i; k < i + 8; k++)
                 one(o + (size_t)k * C, j, t, k, &f, P2_SAMPLE_U8, C, P2_INTERP_BICUBIC);
