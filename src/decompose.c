@@ -76,9 +76,13 @@ P2_API int p2_affine_decompose(p2_affine_parts *parts, const p2_mat3 *h, double 
         if (phi >= P2_PI)
             phi = 0.0;
     }
+    /* lambda1 = rho_p + rho_q, the larger singular value, may exceed DBL_MAX */
+    double lambda1 = c.rho_p + c.rho_q;
+    if (!isfinite(lambda1))
+        return P2_ERANGE;
     parts->theta = theta;
     parts->phi = phi;
-    parts->lambda1 = c.rho_p + c.rho_q;
+    parts->lambda1 = lambda1;
     parts->lambda2 = c.rho_p - c.rho_q;
     parts->t[0] = t[0];
     parts->t[1] = t[1];
@@ -174,6 +178,10 @@ P2_API int p2_decompose_sap(p2_decomposition *d, const p2_mat3 *h, double tol)
     p2_decomposition out = *d;
     out.scale = 1.0;
     fill(&out, theta, eps, &u, mx, t, v, h->m[2][2]);
+    /* t = (h13, h23) / v33 or s beyond DBL_MAX: v33 tiny beside H, with
+     * tol below it */
+    if (!decomposition_finite(&out))
+        return P2_ERANGE;
     *d = out;
     return P2_OK;
 }

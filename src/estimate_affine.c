@@ -176,7 +176,14 @@ static int ortho_solve(p2_mat3 *h, size_t n, const double *src, const double *ds
     orthofit f;
     if (rc != P2_OK || (rc = ortho_fit(&f, n, src, dst, w, orientation, tol)) != P2_OK)
         return rc;
-    block_form(h, &f, similar ? f.value / f.varx * f.ts.s / f.td.s : 1.0);
+    /* k = (value / varx) (s / s'), the conditioning ratio s / s' formed
+     * first: it, k or t = c' - k R c exceeds DBL_MAX when the point sets'
+     * spreads are more than DBL_MAX apart */
+    p2_mat3 r;
+    block_form(&r, &f, similar ? f.value / f.varx * (f.ts.s / f.td.s) : 1.0);
+    if (!p2__all_finite(&r.m[0][0], 9))
+        return P2_ERANGE;
+    *h = r;
     return P2_OK;
 }
 

@@ -192,7 +192,8 @@ P2_API int p2_elation_make(p2_mat3 *h, const double v[2], double v33)
 /*
  * The scale of an affine H is fixed by h33 = 1: an affine H is non-singular
  * only if h33 != 0, so dividing by it is safe here (it is not for a general
- * homography).  a = A / h33, t = (h13, h23) / h33.
+ * homography).  a = A / h33, t = (h13, h23) / h33: P2_ERANGE when a
+ * quotient exceeds DBL_MAX (h33 tiny beside A or t, at a lenient tol).
  */
 int p2__affine_view(p2_mat2 *a, double t[2], const p2_mat3 *h, double tol, int most)
 {
@@ -210,6 +211,8 @@ int p2__affine_view(p2_mat2 *a, double t[2], const p2_mat3 *h, double tol, int m
         a->m[i][1] = h->m[i][1] / w;
         t[i] = h->m[i][2] / w;
     }
+    if (!p2__all_finite(&a->m[0][0], 4) || !p2__all_finite(t, 2))
+        return P2_ERANGE;
     return P2_OK;
 }
 

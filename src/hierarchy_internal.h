@@ -23,12 +23,18 @@ typedef struct {
 
 static inline p2__conformal p2__split2(double a, double b, double c, double d)
 {
+    /* on the entries scaled by 2^-e (e the exponent of the largest), so
+     * that a + d cannot overflow nor the halves of subnormals round; the
+     * angles do not depend on the scale, the rho are 2^e times the scaled */
+    double m[4] = {a, b, c, d};
+    int e = p2__exponent(m, 4);
+    p2__scale_down(m, m, 4, e);
     p2__conformal s;
-    double p = 0.5 * (a + d), q = 0.5 * (c - b);
-    double r = 0.5 * (a - d), w = 0.5 * (c + b);
-    s.rho_p = hypot(p, q);
+    double p = 0.5 * (m[0] + m[3]), q = 0.5 * (m[2] - m[1]);
+    double r = 0.5 * (m[0] - m[3]), w = 0.5 * (m[2] + m[1]);
+    s.rho_p = p2__ldexp(hypot(p, q), e);
     s.alpha = atan2(q, p);
-    s.rho_q = hypot(r, w);
+    s.rho_q = p2__ldexp(hypot(r, w), e);
     s.beta = atan2(w, r);
     return s;
 }
@@ -46,6 +52,25 @@ static inline double p2__wrap_pi(double a)
 static inline double p2__bracket2(const double *x, const double *y)
 {
     return x[0] * y[1] - x[1] * y[0];
+}
+
+/*
+ * The cross ratio (a b) / (c d) of four brackets (2.5), on their mantissas
+ * with the exponents summed apart, so that a product of two brackets does
+ * not underflow where the quotient does not; P2_ERANGE when the quotient
+ * exceeds DBL_MAX (c or d nonzero but below DBL_MAX / DBL_MIN of a b).
+ */
+static inline int p2__cross_quotient(double *cr, double a, double b, double c, double d)
+{
+    double m[4] = {a, b, c, d};
+    int e[4];
+    for (int k = 0; k < 4; k++)
+        m[k] = frexp(m[k], &e[k]);
+    double r = ldexp(m[0] * m[1] / (m[2] * m[3]), e[0] + e[1] - e[2] - e[3]);
+    if (!isfinite(r))
+        return P2_ERANGE;
+    *cr = r;
+    return P2_OK;
 }
 
 /* Internal classification shared by p2_classify and the parameter

@@ -51,8 +51,7 @@ static int cross_ratio4(double *cr, const p2_vec3 x[4], double tol)
     /* an infinite cross ratio (x1 = x3 or x2 = x4) is not a number */
     if (!(fabs(br[0][2]) > tol) || !(fabs(br[1][3]) > tol))
         return P2_EDEGENERATE;
-    *cr = br[0][1] * br[2][3] / (br[0][2] * br[1][3]);
-    return P2_OK;
+    return p2__cross_quotient(cr, br[0][1], br[2][3], br[0][2], br[1][3]);
 }
 
 P2_API int p2_cross_ratio(double *cr, const p2_vec3 x[4], double tol)

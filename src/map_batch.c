@@ -444,7 +444,8 @@ P2_API int p2_map_points_stack(double *out, size_t *n_ideal, unsigned char *idea
     P2_REQUIRE_TOL(tol);
     /* every input is checked before anything is written: out may be xy */
     P2_REQUIRE_FINITE(h, 9 * k);
-    if (n != 0 && !inputs_finite(xy, 2 * n * k, 1.0))
+    /* k = 0 or n = 0: xy may be NULL, no pointer arithmetic on it */
+    if (n != 0 && k != 0 && !inputs_finite(xy, 2 * n * k, 1.0))
         return P2_ENONFINITE;
     for (size_t j = 0; j < k; j++)
         if (p2__maxabs(&h[j].m[0][0], 9) == 0.0)

@@ -27,8 +27,8 @@ P2_API int p2_p1_cross_ratio(double *cr, const double x[8], double tol)
      * makes the cross ratio infinite */
     if (!(fabs(d13) > tol) || !(fabs(d24) > tol))
         return P2_EDEGENERATE;
-    *cr = p2__bracket2(u[0], u[1]) * p2__bracket2(u[2], u[3]) / (d13 * d24);
-    return P2_OK;
+    /* cr = |x1 x2| |x3 x4| / (|x1 x3| |x2 x4|) */
+    return p2__cross_quotient(cr, p2__bracket2(u[0], u[1]), p2__bracket2(u[2], u[3]), d13, d24);
 }
 
 static int singular2(const p2_mat2 *h, double tol)

@@ -35,6 +35,25 @@ P2_API int p2_homography_refine_work_size(size_t *bytes, size_t n, int cost)
     return P2_OK;
 }
 
+/*
+ * Does H_0 map a source point to infinity, c = h3 . (x, y, 1) zero to
+ * rounding (p2__ideal_mapped), in the data's own coordinates?  When it
+ * maps none but the conditioned cost is not finite, H_n = T2 H_0 T1^-1 lost
+ * its entries to underflow: H_0 at unit norm cannot hold the map at this
+ * scale (p2_homography_dlt(3), Range), which is P2_ERANGE, not an ideal
+ * point.
+ */
+static int maps_to_infinity(const p2_mat3 *h0, size_t n, const double *src)
+{
+    const double *r3 = h0->m[2];
+    for (size_t i = 0; i < n; i++) {
+        double x = src[2 * i], y = src[2 * i + 1];
+        if (p2__ideal_mapped(r3[0] * x + r3[1] * y + r3[2], r3, x, y))
+            return 1;
+    }
+    return 0;
+}
+
 /* The refinement proper, once the arguments are checked and the
  * workspace (4 n doubles for the gold standard, else none) is in buf. */
 static int refine(p2_mat3 *h, double *src_hat, p2_refine_info *info, const p2_mat3 *h0,
@@ -67,7 +86,7 @@ static int refine(p2_mat3 *h, double *src_hat, p2_refine_info *info, const p2_ma
     struct p2__lm_result res;
     p2__levenberg_marquardt(&res, hn, &xhat, &trial, &p, max_iter, ftol, xtol);
     if (!isfinite(res.cost0))
-        return P2_EIDEAL;
+        return maps_to_infinity(h0, n, src) ? P2_EIDEAL : P2_ERANGE;
 
     double hb[9];
     p2_mat3 out;

@@ -89,6 +89,10 @@ P2_API int p2_robust_work_size(size_t *bytes, size_t n, const p2_robust_options 
     int rc = settings_of(&a, n, opt);
     if (rc != P2_OK)
         return rc;
+    /* the qualities are read here too: the options that size the workspace
+     * are the estimator's, refused by the same rule */
+    if (a.quality && !p2__finite_array(a.quality, n))
+        return P2_ENONFINITE;
     *bytes = a.need;
     return P2_OK;
 }

@@ -1,0 +1,311 @@
+/*
+ * test_range_fuzz.c — the inputs the libFuzzer harness (tests/fuzz/) found:
+ * finite inputs that gave P2_OK with a non-finite output, or a code the
+ * page did not document.  Each is a named test asserting the exact code
+ * (P2_ERANGE with the outputs untouched, p2geom(3) Range) or the value now
+ * returned; the same inputs are seeds of the committed corpus.
+ */
+#include <float.h>
+#include <string.h>
+
+#include "testutil.h"
+
+static const unsigned char CANARY = 0xA5;
+
+static int untouched(const void *p, size_t n)
+{
+    const unsigned char *b = p;
+    for (size_t i = 0; i < n; i++)
+        if (b[i] != CANARY)
+            return 0;
+    return 1;
+}
+
+/* h33 = 8.1e-320 beside entries of 1: A / h33 = 1.2e319 exceeds DBL_MAX */
+static void test_fuzz_affine_decompose_tiny_h33(void)
+{
+    p2_mat3 h = {{{1, 25.75, -1}, {1, -1, -1.0000000000058549}, {0, 0, 8.1456603029846318e-320}}};
+    p2_affine_parts p;
+    memset(&p, CANARY, sizeof p);
+    p.size = sizeof p;
+    T_STATUS(p2_affine_decompose(&p, &h, 0.0), P2_ERANGE);
+    CU_ASSERT(untouched((char *)&p + sizeof p.size, sizeof p - sizeof p.size));
+    /* the same H with h33 = 2^-1000: A / h33 = 2^1000 A is representable,
+     * and lambda1 of 2^1000 A is 2^1000 that of A, exactly (tol = 0: h33
+     * is tiny beside A, which any tol > 0 calls singular) */
+    p2_affine_parts q, r;
+    q.size = r.size = sizeof q;
+    h.m[2][2] = 0x1p-1000;
+    T_STATUS(p2_affine_decompose(&q, &h, 0.0), P2_OK);
+    h.m[2][2] = 1.0;
+    T_STATUS(p2_affine_decompose(&r, &h, 0.0), P2_OK);
+    CU_ASSERT_EQUAL(q.lambda1, 0x1p1000 * r.lambda1);
+    CU_ASSERT_EQUAL(q.lambda2, 0x1p1000 * r.lambda2);
+    CU_ASSERT_EQUAL(q.theta, r.theta);
+    CU_ASSERT_EQUAL(q.phi, r.phi);
+}
+
+/* a + d of A near DBL_MAX overflowed inside the conformal split: lambda1
+ * of diag(1.5e308, 1.5e308) is 1.5e308 */
+static void test_fuzz_affine_decompose_near_max(void)
+{
+    p2_mat3 h = {{{1.5e308, 0, 0}, {0, 1.5e308, 0}, {0, 0, 1}}};
+    p2_affine_parts p;
+    p.size = sizeof p;
+    T_STATUS(p2_affine_decompose(&p, &h, 0.0), P2_OK);
+    CU_ASSERT_EQUAL(p.lambda1, 1.5e308);
+    CU_ASSERT_EQUAL(p.lambda2, 1.5e308);
+    CU_ASSERT_EQUAL(p.theta, 0.0);
+    /* the singular values beyond DBL_MAX: 1.5e308 + 1.5e308 */
+    p2_mat3 g = {{{1.5e308, 1.5e308, 0}, {1.5e308, -1.5e308, 0}, {0, 0, 1}}};
+    memset(&p, CANARY, sizeof p);
+    p.size = sizeof p;
+    T_STATUS(p2_affine_decompose(&p, &g, 0.0), P2_ERANGE);
+    CU_ASSERT(untouched((char *)&p + sizeof p.size, sizeof p - sizeof p.size));
+}
+
+/* the parameters at h33 = 1 of an H with h33 subnormal, accepted by the
+ * lenient tol = 0.5: t / h33 (or A / h33) beyond DBL_MAX */
+static void test_fuzz_params_tiny_h33(void)
+{
+    p2_mat3 ha = {{{-5.7544101711828257e-248, 1, -1}, {1, 1, 1},
+                   {-1, 5.7138691941540163e-320, 5.7138691941540163e-320}}};
+    p2_mat2 a;
+    double t[2];
+    memset(&a, CANARY, sizeof a);
+    memset(t, CANARY, sizeof t);
+    T_STATUS(p2_affine_params(&a, t, &ha, 0.5), P2_ERANGE);
+    CU_ASSERT(untouched(&a, sizeof a) && untouched(t, sizeof t));
+
+    p2_mat3 hi = {{{-28.75, -5.6817549271743353e-322, -22.5}, {28.5, 0, -28.75},
+                   {-5.6817549271743353e-322, -22.5, -5.6817549271743353e-322}}};
+    double theta, s;
+    int eps;
+    memset(&theta, CANARY, sizeof theta);
+    memset(&eps, CANARY, sizeof eps);
+    T_STATUS(p2_isometry_params(&theta, t, &eps, &hi, 0.5), P2_ERANGE);
+    CU_ASSERT(untouched(&theta, sizeof theta) && untouched(t, sizeof t));
+    CU_ASSERT(untouched(&eps, sizeof eps));
+
+    p2_mat3 hs = {{{10.5, 10.500000000075204, -15.25}, {-15.25, -15.25, -15.25},
+                   {-15.249999999947121, -0.25, -3.0138004396316039e-322}}};
+    memset(&s, CANARY, sizeof s);
+    T_STATUS(p2_similarity_params(&s, &theta, t, &eps, &hs, 0.5), P2_ERANGE);
+    CU_ASSERT(untouched(&s, sizeof s) && untouched(&theta, sizeof theta));
+    CU_ASSERT(untouched(t, sizeof t) && untouched(&eps, sizeof eps));
+
+    /* the same parameters where they are representable (h33 subnormal):
+     * s = 2^550, t = 2^550 (1, 2) */
+    p2_mat3 he = {{{0x1p-500, 0, 0x1p-500}, {0, 0x1p-500, 0x1p-499}, {0, 0, 0x1p-1050}}};
+    T_STATUS(p2_similarity_params(&s, &theta, t, &eps, &he, 0.0), P2_OK);
+    CU_ASSERT_EQUAL(s, 0x1p550);
+    CU_ASSERT_EQUAL(t[0], 0x1p550);
+    CU_ASSERT_EQUAL(t[1], 0x1p551);
+    CU_ASSERT_EQUAL(theta, 0.0);
+    CU_ASSERT_EQUAL(eps, 1);
+}
+
+/* SAP with tol = 0: t = (h13, h23) / v33 = 16.25 / 5.7e-321 */
+static void test_fuzz_decompose_sap_tiny_v33(void)
+{
+    p2_mat3 h = {{{1, 1, 16.25}, {1, 31.25, 1.5871858872650045e-319},
+                  {1.5871858872650045e-319, 1.5871858872650045e-319, 5.6768142707159228e-321}}};
+    p2_decomposition d;
+    memset(&d, CANARY, sizeof d);
+    d.size = sizeof d;
+    T_STATUS(p2_decompose_sap(&d, &h, 0.0), P2_ERANGE);
+    CU_ASSERT(untouched((char *)&d + sizeof d.size, sizeof d - sizeof d.size));
+}
+
+/* x2 and x4 1.2e-319 apart: the cross ratio is about 3e315 */
+static void test_fuzz_p1_cross_ratio(void)
+{
+    const double x[8] = {1.0000000000051728, 1.0000000000103455, 1, 1.2440572962282588e-319,
+                         24.5, 0.0099996948242187505, 24.5, 0};
+    double cr;
+    memset(&cr, CANARY, sizeof cr);
+    T_STATUS(p2_p1_cross_ratio(&cr, x, 0.0), P2_ERANGE);
+    CU_ASSERT(untouched(&cr, sizeof cr));
+    /* brackets of 1e-200 whose products (1e-400) underflow, while the
+     * quotient (1 1) / (2 2) = 1/4 is an ordinary number: (1, k 1e-200),
+     * k = 0..3, on P^1 and as the points (1, 0, k 1e-200) of the plane */
+    const double y[8] = {1, 0, 1, 1e-200, 1, 2e-200, 1, 3e-200};
+    T_STATUS(p2_p1_cross_ratio(&cr, y, 0.0), P2_OK);
+    CU_ASSERT(fabs(cr - 0.25) <= 8 * DBL_EPSILON);
+    p2_vec3 p[4] = {{{1, 0, 0}}, {{1, 0, 1e-200}}, {{1, 0, 2e-200}}, {{1, 0, 3e-200}}};
+    T_STATUS(p2_cross_ratio(&cr, p, 0.0), P2_OK);
+    CU_ASSERT(fabs(cr - 0.25) <= 8 * DBL_EPSILON);
+    T_STATUS(p2_cross_ratio_lines(&cr, p, 0.0), P2_OK);
+    CU_ASSERT(fabs(cr - 0.25) <= 8 * DBL_EPSILON);
+    /* x1 and x3 1e-320 apart, the other brackets 1: about 1e320 */
+    p2_vec3 f[4] = {{{1, 0, 0}}, {{0, 0, 1}}, {{1, 0, 1e-320}}, {{1, 0, 1}}};
+    memset(&cr, CANARY, sizeof cr);
+    T_STATUS(p2_cross_ratio(&cr, f, 0.0), P2_ERANGE);
+    T_STATUS(p2_cross_ratio_lines(&cr, f, 0.0), P2_ERANGE);
+    CU_ASSERT(untouched(&cr, sizeof cr));
+}
+
+/* the source spread 1e-132, the destination's 1e181: k = 1e313 */
+static void test_fuzz_similarity_fit_scale(void)
+{
+    const double src[8] = {-1.210722503610171e-132, -1.210722503610171e-132,
+                           2.3500952431972133e-173, 2.3500952431961446e-173,
+                           2.3500952432061636e-173, 2.3500952432161827e-173,
+                           2.3500952432262018e-173, 2.3500952432306102e-173};
+    const double dst[8] = {1.9450854229129654e+181, 99.9969482421875, 99.9969482421875,
+                           -4062.80517578125, 2.3500952431961446e-173, 0, 0, 18.25};
+    p2_mat3 h;
+    memset(&h, CANARY, sizeof h);
+    T_STATUS(p2_similarity_fit(&h, 4, src, dst, NULL, P2_ORIENTATION_REVERSING, 0.0), P2_ERANGE);
+    CU_ASSERT(untouched(&h, sizeof h));
+}
+
+/* the zero image of a singular H is ideal: NaN coordinates, as the page
+ * says, counted and flagged */
+static void test_fuzz_map_points_stack_zero_image(void)
+{
+    p2_mat3 h = {{{-9.9999999999999995e-07, 0, 0}, {0, 0, 0}, {0, 0, 0}}};
+    double xy[2] = {0, 0}, out[2];
+    unsigned char ideal = 0;
+    size_t n_ideal = 0;
+    T_STATUS(p2_map_points_stack(out, &n_ideal, &ideal, 1, &h, 1, xy, 0.001), P2_OK);
+    CU_ASSERT_EQUAL(n_ideal, 1);
+    CU_ASSERT_EQUAL(ideal, 1);
+    CU_ASSERT(isnan(out[0]) && isnan(out[1]));
+    /* k = 0 sets with n > 0 and NULL arrays: an empty batch (UBSan's zero
+     * offset applied to a null pointer in the finiteness check) */
+    n_ideal = 7;
+    T_STATUS(p2_map_points_stack(NULL, &n_ideal, NULL, 0, NULL, 5, NULL, 0.001), P2_OK);
+    CU_ASSERT_EQUAL(n_ideal, 0);
+}
+
+/* lines whose feet lie within subnormal distances: the conditioning's
+ * P2_ERANGE, now on the page, and not P2_EDEGENERATE */
+static void test_fuzz_homography_lines_subnormal_feet(void)
+{
+    double src[18] = {5.7138691941540163e-320, 4, 5.7138691941540163e-320,
+                      5.4594253865457743e-320, 0, 0};
+    double dst[18] = {0};
+    p2_mat3 h;
+    memset(&h, CANARY, sizeof h);
+    T_STATUS(p2_homography_lines(&h, NULL, 6, src, dst, 1e-6), P2_ERANGE);
+    CU_ASSERT(untouched(&h, sizeof h));
+    double pxy[4] = {1.432790372939615e-322, 0, 0, 0}, qxy[4] = {0}, zl[12] = {0};
+    T_STATUS(p2_homography_mixed(&h, NULL, 2, pxy, qxy, 4, zl, zl, 0.5), P2_ERANGE);
+    CU_ASSERT(untouched(&h, sizeof h));
+}
+
+/* five orthogonal pairs x = a_i, y = b_i with feet 1e-310 apart */
+static void test_fuzz_dual_conic_subnormal_feet(void)
+{
+    double lines[30];
+    for (int i = 0; i < 5; i++) {
+        double l[6] = {1, 0, -(i + 1) * 1e-310, 0, 1, -(2 * i + 1) * 1e-310};
+        memcpy(lines + 6 * i, l, sizeof l);
+    }
+    p2_mat3 c;
+    memset(&c, CANARY, sizeof c);
+    T_STATUS(p2_dual_conic_from_orthogonal_lines(&c, 5, lines, 1e-9), P2_ERANGE);
+    CU_ASSERT(untouched(&c, sizeof c));
+}
+
+/* a similarity of points 1e-310 apart: the conditioning's P2_ERANGE */
+static void test_fuzz_similarity_robust_subnormal(void)
+{
+    enum { N = 6 };
+    double src[2 * N], dst[2 * N];
+    for (int i = 0; i < N; i++) {
+        src[2 * i] = (i % 3) * 1e-310;
+        src[2 * i + 1] = (i / 3 + i % 2) * 1e-310;
+        dst[2 * i] = 2.0 * i;
+        dst[2 * i + 1] = 1.0 + i * i;
+    }
+    p2_mat3 h;
+    memset(&h, CANARY, sizeof h);
+    T_STATUS(p2_similarity_robust(&h, NULL, NULL, N, src, dst, 1.0, NULL, NULL, 0), P2_ERANGE);
+    T_STATUS(p2_affine_robust(&h, NULL, NULL, N, src, dst, 1.0, NULL, NULL, 0), P2_ERANGE);
+    T_STATUS(p2_homography_robust(&h, NULL, NULL, N, src, dst, 1.0, NULL, NULL, 0), P2_ERANGE);
+    CU_ASSERT(untouched(&h, sizeof h));
+}
+
+/* the work size reads the options the estimators read: a NaN quality is
+ * refused there too */
+static void test_fuzz_robust_work_size_nan_quality(void)
+{
+    double q[4] = {1, NAN, 2, 3};
+    p2_robust_options o;
+    memset(&o, 0, sizeof o);
+    o.size = sizeof o;
+    o.quality = q;
+    size_t bytes = 12345;
+    T_STATUS(p2_robust_work_size(&bytes, 4, &o), P2_ENONFINITE);
+    q[1] = INFINITY;
+    T_STATUS(p2_robust_work_size(&bytes, 4, &o), P2_ENONFINITE);
+    CU_ASSERT_EQUAL(bytes, 12345);
+    q[1] = 0.5;
+    T_STATUS(p2_robust_work_size(&bytes, 4, &o), P2_OK);
+}
+
+/* issue item 2: refinement at coordinates of 1e200 to 1e307 from the DLT
+ * at unit norm.  Its vanishing line (of order 1/c^2) underflowed, so the
+ * conditioned start maps the points to no finite image although H_0 maps
+ * every one to a finite point: P2_ERANGE, as an overflow or underflow is
+ * not an ideal point.  A start that does map a point to infinity is still
+ * P2_EIDEAL. */
+static void test_fuzz_refine_far_points(void)
+{
+    enum { N = 8 };
+    const double base[2 * N] = {0, 0, 1, 0, 1, 1, 0, 1.2, 0.5, 0.4, 0.3, 0.9, 0.7, 0.1, 0.2, 0.6};
+    p2_mat3 h = {{{1.1, 0.2, 0.3}, {-0.1, 0.9, 0.2}, {0.1, 0.2, 1}}};
+    double img[2 * N], src[2 * N], dst[2 * N];
+    size_t n_ideal;
+    T_STATUS(p2_map_points(img, &n_ideal, NULL, &h, N, base, 1e-12), P2_OK);
+    const double scales[] = {1e200, 1e300, 1e307};
+    for (int k = 0; k < 3; k++) {
+        for (int i = 0; i < 2 * N; i++) {
+            src[i] = base[i] * scales[k];
+            dst[i] = img[i] * scales[k];
+        }
+        p2_mat3 g, out;
+        T_STATUS(p2_homography_dlt(&g, NULL, N, src, dst, NULL, 1e-12), P2_OK);
+        for (int cost = P2_COST_TRANSFER; cost <= P2_COST_GOLD; cost++) {
+            memset(&out, CANARY, sizeof out);
+            T_STATUS(p2_homography_refine(&out, NULL, NULL, &g, N, src, dst, cost, NULL, NULL, 0),
+                     P2_ERANGE);
+            T_STATUS(p2_homography_estimate(&out, NULL, NULL, N, src, dst, cost, NULL, 1e-12,
+                                            NULL, 0), P2_ERANGE);
+            CU_ASSERT(untouched(&out, sizeof out));
+        }
+    }
+    /* at unit scale, a start whose vanishing line passes through (1, 0) */
+    p2_mat3 v = {{{1, 0, 0}, {0, 1, 0}, {1, 0, -1}}}, out;
+    T_STATUS(p2_homography_refine(&out, NULL, NULL, &v, N, base, img, P2_COST_TRANSFER, NULL,
+                                  NULL, 0), P2_EIDEAL);
+}
+
+static CU_TestInfo tests[] = {
+    {"affine_decompose: A / h33 beyond DBL_MAX is P2_ERANGE",
+     test_fuzz_affine_decompose_tiny_h33},
+    {"affine_decompose: A near DBL_MAX is split without overflow",
+     test_fuzz_affine_decompose_near_max},
+    {"affine/isometry/similarity params: t / h33 beyond DBL_MAX is P2_ERANGE",
+     test_fuzz_params_tiny_h33},
+    {"decompose_sap: t / v33 beyond DBL_MAX is P2_ERANGE", test_fuzz_decompose_sap_tiny_v33},
+    {"cross ratios: P2_ERANGE beyond DBL_MAX, no underflow of the brackets' products",
+     test_fuzz_p1_cross_ratio},
+    {"similarity_fit: k beyond DBL_MAX is P2_ERANGE", test_fuzz_similarity_fit_scale},
+    {"map_points_stack: the zero image is ideal, set to NaN; k = 0 with NULL arrays",
+     test_fuzz_map_points_stack_zero_image},
+    {"homography_lines/mixed: subnormal feet are P2_ERANGE",
+     test_fuzz_homography_lines_subnormal_feet},
+    {"dual_conic_from_orthogonal_lines: subnormal feet are P2_ERANGE",
+     test_fuzz_dual_conic_subnormal_feet},
+    {"robust estimators: a subnormal spread is P2_ERANGE", test_fuzz_similarity_robust_subnormal},
+    {"robust_work_size: a NaN or infinite quality is P2_ENONFINITE",
+     test_fuzz_robust_work_size_nan_quality},
+    {"2: refine/estimate far from the origin: P2_ERANGE, not P2_EIDEAL",
+     test_fuzz_refine_far_points},
+    CU_TEST_INFO_NULL,
+};
+
+CU_SuiteInfo suite_range_fuzz = {"range_fuzz", NULL, NULL, NULL, NULL, tests};
