@@ -4,19 +4,8 @@ set -u
 cli=$1
 fail=0
 
-check() { # name, expected status, expected line (grep -F), command...
-    name=$1 want=$2 line=$3
-    shift 3
-    out=$("$@" 2>&1)
-    got=$?
-    if [ "$got" -ne "$want" ]; then
-        echo "FAIL $name: exit $got, expected $want"; echo "$out"; fail=1; return
-    fi
-    if [ -n "$line" ] && ! printf '%s\n' "$out" | grep -qxF -- "$line"; then
-        echo "FAIL $name: no line '$line' in:"; echo "$out"; fail=1; return
-    fi
-    echo "ok $name"
-}
+check_whole_line=1
+. "$(dirname "$0")/cli_check.sh"
 
 ex="1.707 0.586 1.0 2.707 8.242 2.0 1.0 2.0 1.0"
 

@@ -6,19 +6,7 @@ fail=0
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-check() { # name, expected status, expected line (grep -F) or "", command...
-    name=$1 want=$2 line=$3
-    shift 3
-    out=$("$@" 2>&1)
-    got=$?
-    if [ "$got" -ne "$want" ]; then
-        echo "FAIL $name: exit $got, expected $want"; echo "$out"; fail=1; return
-    fi
-    if [ -n "$line" ] && ! printf '%s\n' "$out" | grep -qF -- "$line"; then
-        echo "FAIL $name: no '$line' in:"; echo "$out"; fail=1; return
-    fi
-    echo "ok $name"
-}
+. "$(dirname "$0")/cli_check.sh"
 
 # a 6 x 4 PPM and a 5 x 3 PGM written by hand
 printf 'P6\n6 4\n255\n' > "$tmp/a.ppm"
