@@ -39,12 +39,17 @@ static double sampson(const double h[9], double x, double y, double u, double v)
     double m0 = r[0][1] * r[0][1] + r[0][2] * r[0][2] + r[0][3] * r[0][3];
     double m1 = r[0][1] * r[1][1] + r[0][2] * r[1][2];
     double m2 = r[1][1] * r[1][1] + r[1][2] * r[1][2] + r[1][3] * r[1][3];
-    double det = m0 * m2 - m1 * m1, e0 = r[0][0], e1 = r[1][0];
+    double det = m0 * m2 - m1 * m1;
     if (!(det > 0.0))
         return -1.0;
-    /* e^T M^-1 e with M^-1 = [m22 -m12; -m12 m11] / det, as a distance */
-    double num = m2 * e0 * e0 - 2.0 * m1 * e0 * e1 + m0 * e1 * e1;
-    return sqrt(fmax(num, 0.0)) / sqrt(det);
+    /* e^T M^-1 e with M^-1 = [m22 -m12; -m12 m11] / det, as a distance,
+     * on e scaled by 2^-g (g the exponent of its larger entry): the squares
+     * of e, far larger than J's, neither overflow nor underflow */
+    double e[2] = {r[0][0], r[1][0]};
+    int g = p2__exponent(e, 2);
+    p2__scale_down(e, e, 2, g);
+    double num = m2 * e[0] * e[0] - 2.0 * m1 * e[0] * e[1] + m0 * e[1] * e[1];
+    return p2__ldexp(sqrt(fmax(num, 0.0)) / sqrt(det), g);
 }
 
 /*
@@ -83,6 +88,50 @@ static double residual(int metric, const double hn[9], const double adj[9],
     }
 }
 
+/*
+ * H^-1 must exist.  The determinant ratio 3^(3/2) |det| / |.|_F^3 is
+ * 1/cond-like and zero to rounding means singular (p2_mat3_inverse), but
+ * taken on H itself it also measures the units: the H of data at scale c,
+ * S H' S^-1 with S = diag(c, c, 1), has a ratio near 1/c^2 for a regular
+ * H'.  So it is taken on D1 H D2, the rows and then the columns of H scaled
+ * by powers of two to a largest entry in [0.5, 1) (exact; det changes by
+ * a power of two only), which undoes any such S.
+ */
+static int balance(p2_mat3 *b, int er[3], int ec[3], const double h[9])
+{
+    p2_mat3 r, t, a;
+    memcpy(a.m, h, sizeof a.m);
+    p2__scale_rows3(&r, er, &a);
+    p2__transpose3(&t.m[0][0], &r.m[0][0]);
+    p2__scale_rows3(&r, ec, &t);
+    p2__transpose3(&b->m[0][0], &r.m[0][0]);
+    return p2__det_ratio(b) > P2_ROUND_DET3;
+}
+
+/*
+ * adj(H), up to a positive factor, from the balanced B = D1 H D2
+ * (D1 = diag(2^-er_i), D2 = diag(2^-ec_j)): adj(B) = adj(D2) adj(H)
+ * adj(D1), so adj(H) ~ D2 adj(B) D1, entry (i, j) = 2^-(ec_i + er_j)
+ * adj(B)_ij, brought to a largest entry in [0.5, 1).  The products of H's
+ * own entries would underflow for the H of data far from the origin.
+ */
+static void adj_balanced(double adj[9], const p2_mat3 *b, const int er[3], const int ec[3])
+{
+    double a[9];
+    int k[9], top = INT_MIN;
+    p2__adj3(a, &b->m[0][0]);
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) {
+            k[3 * i + j] = -(ec[i] + er[j]);
+            if (a[3 * i + j] != 0.0) {
+                int e = p2__exponent(&a[3 * i + j], 1) + k[3 * i + j];
+                top = e > top ? e : top;
+            }
+        }
+    for (int q = 0; q < 9; q++)
+        adj[q] = top == INT_MIN ? 0.0 : p2__ldexp(a[q], k[q] - top);
+}
+
 P2_API int p2_residuals(double *rms, double *per_point, const p2_mat3 *h, size_t n,
                         const double *src, const double *dst, const double *src_hat,
                         int metric)
@@ -98,18 +147,17 @@ P2_API int p2_residuals(double *rms, double *per_point, const p2_mat3 *h, size_t
         P2_REQUIRE_FINITE(src_hat, 2 * n);
 
     /* every metric is a property of H as a point of P^8: work with H/|H|_F */
-    double norm = p2__norm(&h->m[0][0], 9), hn[9], adj[9];
+    double norm = p2__norm(&h->m[0][0], 9), hn[9], adj[9] = {0};
     if (norm == 0.0)
         return P2_EDEGENERATE;
     for (int k = 0; k < 9; k++)
         hn[k] = h->m[k / 3][k % 3] / norm;
-    p2__adj3(adj, hn);
     if (metric == P2_METRIC_SYMMETRIC) {
-        /* H^-1 must exist: 3^(3/2) |det| / |H|_F^3 (= |det hn| scaled) is
-         * 1/cond-like and zero to rounding means singular (p2_mat3_inverse) */
-        double det = hn[0] * adj[0] + hn[1] * adj[3] + hn[2] * adj[6];
-        if (!(fabs(det) * 3.0 * sqrt(3.0) > P2_ROUND_DET3))
+        p2_mat3 b;
+        int er[3], ec[3];
+        if (!balance(&b, er, ec, hn))
             return P2_EDEGENERATE;
+        adj_balanced(adj, &b, er, ec);
     }
 
     /* two passes, so that per_point is written only on success; the RMS

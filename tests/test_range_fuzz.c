@@ -277,10 +277,78 @@ static void test_fuzz_refine_far_points(void)
             CU_ASSERT(untouched(&out, sizeof out));
         }
     }
+    /* an exact start at h33 = 1, [A, c t; v / c, 1], representable at every
+     * c: the refined H is returned at unit norm only while that norm holds
+     * it (c = 1e100, 1e150: the images to rounding); beyond, its vanishing
+     * line (c > 1) or translation (c < 1) would round to zero, which gave
+     * P2_OK with images 20% to 100% off, and is P2_ERANGE */
+    const double cs[] = {1e100, 1e150, 1e160, 1e300, 1e-200, 1e-300};
+    for (int k = 0; k < 6; k++) {
+        double c = cs[k];
+        p2_mat3 h0 = h, out;
+        for (int i = 0; i < 2; i++) {
+            h0.m[i][2] *= c;
+            h0.m[2][i] /= c;
+        }
+        for (int i = 0; i < 2 * N; i++) {
+            src[i] = base[i] * c;
+            dst[i] = img[i] * c;
+        }
+        for (int cost = P2_COST_TRANSFER; cost <= P2_COST_GOLD; cost++) {
+            memset(&out, CANARY, sizeof out);
+            int rc = p2_homography_refine(&out, NULL, NULL, &h0, N, src, dst, cost, NULL, NULL, 0);
+            if (k < 2) {
+                double rms;
+                T_STATUS(rc, P2_OK);
+                T_STATUS(p2_residuals(&rms, NULL, &out, N, src, dst, NULL, P2_METRIC_TRANSFER),
+                         P2_OK);
+                CU_ASSERT(rms <= 1e-14 * c);
+            } else {
+                T_STATUS(rc, P2_ERANGE);
+                CU_ASSERT(untouched(&out, sizeof out));
+            }
+        }
+    }
     /* at unit scale, a start whose vanishing line passes through (1, 0) */
     p2_mat3 v = {{{1, 0, 0}, {0, 1, 0}, {1, 0, -1}}}, out;
     T_STATUS(p2_homography_refine(&out, NULL, NULL, &v, N, base, img, P2_COST_TRANSFER, NULL,
                                   NULL, 0), P2_EIDEAL);
+}
+
+/* issue item 2: every metric finite far from the origin.  At c = 1e100
+ * the symmetric error said P2_EDEGENERATE (H's determinant ratio measured
+ * the units, ~1/c^2); at 1e200 to 1e307 its H^-1 = adj(H) underflowed to
+ * an "ideal" back image and Sampson's e^2 overflowed to P2_ERANGE, where
+ * the transfer error was finite. */
+static void test_fuzz_residuals_far_points(void)
+{
+    enum { N = 8 };
+    const double base[2 * N] = {0, 0, 1, 0, 1, 1, 0, 1.2, 0.5, 0.4, 0.3, 0.9, 0.7, 0.1, 0.2, 0.6};
+    p2_mat3 h = {{{1.1, 0.2, 0.3}, {-0.1, 0.9, 0.2}, {0.1, 0.2, 1}}};
+    double img[2 * N], src[2 * N], dst[2 * N];
+    size_t n_ideal;
+    T_STATUS(p2_map_points(img, &n_ideal, NULL, &h, N, base, 1e-12), P2_OK);
+    const double cs[] = {1e100, 1e-100, 1e200, 1e300, 1e307, 1e-300};
+    const int metrics[3] = {P2_METRIC_TRANSFER, P2_METRIC_SYMMETRIC, P2_METRIC_SAMPSON};
+    for (int k = 0; k < 6; k++) {
+        double c = cs[k], r[3];
+        for (int i = 0; i < 2 * N; i++) {
+            src[i] = base[i] * c;
+            dst[i] = img[i] * c;
+        }
+        p2_mat3 g;
+        T_STATUS(p2_homography_dlt(&g, NULL, N, src, dst, NULL, 1e-12), P2_OK);
+        for (int m = 0; m < 3; m++) {
+            T_STATUS(p2_residuals(&r[m], NULL, &g, N, src, dst, NULL, metrics[m]), P2_OK);
+            CU_ASSERT(isfinite(r[m]));
+        }
+        /* at 1e+-100 H is held at unit norm: the images to rounding */
+        if (k < 2)
+            for (int m = 0; m < 3; m++)
+                CU_ASSERT(r[m] <= 1e-12 * c);
+        /* sqrt(d(x, H^-1 x')^2 + d(x', H x)^2) >= d(x', H x) */
+        CU_ASSERT(r[1] >= r[0] * (1 - 4 * DBL_EPSILON));
+    }
 }
 
 static CU_TestInfo tests[] = {
@@ -305,6 +373,7 @@ static CU_TestInfo tests[] = {
      test_fuzz_robust_work_size_nan_quality},
     {"2: refine/estimate far from the origin: P2_ERANGE, not P2_EIDEAL",
      test_fuzz_refine_far_points},
+    {"2: residuals far from the origin: every metric finite", test_fuzz_residuals_far_points},
     CU_TEST_INFO_NULL,
 };
 
