@@ -18,17 +18,6 @@ static int close_rel(double got, double want)
     return fabs(got - want) <= RANGE_ULPS * fabs(want);
 }
 
-static const unsigned char CANARY = 0xA5;
-
-static int untouched(const void *p, size_t n)
-{
-    const unsigned char *b = p;
-    for (size_t i = 0; i < n; i++)
-        if (b[i] != CANARY)
-            return 0;
-    return 1;
-}
-
 /* 1. the exact 4-point answer for data scaled by 1e-300: one scale for all
  *    of H flushed its entries 3e-300 and the products with x = 1e-300 */
 static void test_range_1_map_keeps_tiny_entries(void)
@@ -123,10 +112,10 @@ static void test_range_2_residuals_finite_distances(void)
     /* a distance beyond DBL_MAX is out of range, per_point untouched */
     double far_src[2] = {1e308, 0}, far_dst[2] = {-1e308, 0}, r1;
     p2_mat3 eye = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
-    memset(per, CANARY, sizeof per);
+    memset(per, T_CANARY, sizeof per);
     T_STATUS(p2_residuals(&r1, per, &eye, 1, far_src, far_dst, NULL, P2_METRIC_TRANSFER),
              P2_ERANGE);
-    CU_ASSERT(untouched(per, sizeof per));
+    CU_ASSERT(t_untouched(per, sizeof per));
 }
 
 /* the answers of every weighted fit with weights wk and with w */
@@ -266,10 +255,10 @@ static void test_range_5_decompose_pas_subnormal(void)
 {
     p2_mat3 h = {{{1, 0, 0}, {0, 1e-310, 0}, {0, -1, 1}}};
     p2_decomposition d;
-    memset(&d, CANARY, sizeof d);
+    memset(&d, T_CANARY, sizeof d);
     d.size = sizeof d;
     T_STATUS(p2_decompose_pas(&d, &h, 0.0), P2_ERANGE);
-    CU_ASSERT(untouched((char *)&d + sizeof d.size, sizeof d - sizeof d.size));
+    CU_ASSERT(t_untouched((char *)&d + sizeof d.size, sizeof d - sizeof d.size));
     T_STATUS(p2_decompose_sap(&d, &h, 0.0), P2_OK);
     CU_ASSERT(isfinite(d.v[0]) && isfinite(d.v[1]) && isfinite(d.scale));
 }
@@ -278,9 +267,9 @@ static void test_range_5_decompose_pas_subnormal(void)
 static void test_range_6_normalize_h33_overflow(void)
 {
     p2_mat3 a = {{{1e300, 0, 0}, {0, 1, 0}, {0, 0, 1e-10}}}, out;
-    memset(&out, CANARY, sizeof out);
+    memset(&out, T_CANARY, sizeof out);
     T_STATUS(p2_mat3_normalize_h33(&out, &a, 0.0), P2_ERANGE);
-    CU_ASSERT(untouched(&out, sizeof out));
+    CU_ASSERT(t_untouched(&out, sizeof out));
 }
 
 /* 8. the IEEE overflows: one policy, P2_ERANGE, and a result whose terms
@@ -290,16 +279,16 @@ static void test_range_8_products(void)
     p2_mat3 big = {{{1e200, 0, 0}, {0, 1e200, 0}, {0, 0, 1e200}}}, out;
     p2_vec3 xv = {{1e200, 0, 0}}, yv;
     double det;
-    memset(&out, CANARY, sizeof out);
+    memset(&out, T_CANARY, sizeof out);
     T_STATUS(p2_mat3_mul(&out, &big, &big), P2_ERANGE);
     T_STATUS(p2_mat3_adjugate(&out, &big), P2_ERANGE);
-    CU_ASSERT(untouched(&out, sizeof out));
-    memset(&det, CANARY, sizeof det);
+    CU_ASSERT(t_untouched(&out, sizeof out));
+    memset(&det, T_CANARY, sizeof det);
     T_STATUS(p2_mat3_det(&det, &big), P2_ERANGE);
-    CU_ASSERT(untouched(&det, sizeof det));
-    memset(&yv, CANARY, sizeof yv);
+    CU_ASSERT(t_untouched(&det, sizeof det));
+    memset(&yv, T_CANARY, sizeof yv);
     T_STATUS(p2_mat3_mul_vec(&yv, &big, &xv), P2_ERANGE);
-    CU_ASSERT(untouched(&yv, sizeof yv));
+    CU_ASSERT(t_untouched(&yv, sizeof yv));
 
     /* 4e308 - 3.5e308 = 5e307: the terms overflow, the sum does not */
     p2_mat3 a = {{{1e308, 1e308, 0}, {0, 1, 0}, {0, 0, 1}}};
@@ -320,18 +309,18 @@ static void test_range_8_conics_and_ratios(void)
     p2_mat3 c = {{{1e200, 0, 0}, {0, 1e200, 0}, {0, 0, 1e200}}};
     p2_vec3 x = {{1e100, 0, 0}};
     double value, coef[6];
-    memset(&value, CANARY, sizeof value);
+    memset(&value, T_CANARY, sizeof value);
     T_STATUS(p2_conic_eval(&value, &c, &x), P2_ERANGE);
-    CU_ASSERT(untouched(&value, sizeof value));
+    CU_ASSERT(t_untouched(&value, sizeof value));
     /* x^T C x = 4e308 - 3.61e308: terms overflow, the value does not */
     p2_mat3 q = {{{1e308, 0, 0}, {0, -1e308, 0}, {0, 0, 0}}};
     p2_vec3 x2 = {{2, 1.9, 0}};
     T_STATUS(p2_conic_eval(&value, &q, &x2), P2_OK);
     CU_ASSERT(fabs(value - 0.39e308) <= 1e-14 * 0.39e308);
     p2_mat3 sym = {{{1, 1e308, 0}, {1e308, 1, 0}, {0, 0, 1}}};
-    memset(coef, CANARY, sizeof coef);
+    memset(coef, T_CANARY, sizeof coef);
     T_STATUS(p2_conic_to_coeffs(coef, &sym), P2_ERANGE);
-    CU_ASSERT(untouched(coef, sizeof coef));
+    CU_ASSERT(t_untouched(coef, sizeof coef));
 
     /* two triangles of size 1e200: areas of 1e400, a ratio of 1/2 */
     p2_vec3 t[6] = {{{0, 0, 1}}, {{1e200, 0, 1}}, {{0, 1e200, 1}},
@@ -349,9 +338,9 @@ static void test_range_8_batches(void)
 {
     p2_mat3 big = {{{1e200, 0, 0}, {0, 1e200, 0}, {0, 0, 1e200}}};
     double xyw[6] = {1e200, 0, 1, 1, 2, 3}, out[6];
-    memset(out, CANARY, sizeof out);
+    memset(out, T_CANARY, sizeof out);
     T_STATUS(p2_map_points_h(out, &big, 2, xyw), P2_ERANGE);
-    CU_ASSERT(untouched(out, sizeof out));
+    CU_ASSERT(t_untouched(out, sizeof out));
     /* in place, the input is left as it was */
     double copy[6];
     memcpy(copy, xyw, sizeof copy);
@@ -364,9 +353,9 @@ static void test_range_8_batches(void)
 
     p2_mat2 h1 = {{{1e200, 0}, {0, 1}}};
     double x1[4] = {1, 1, 1e200, 1}, y1[4];
-    memset(y1, CANARY, sizeof y1);
+    memset(y1, T_CANARY, sizeof y1);
     T_STATUS(p2_p1_map(y1, &h1, 2, x1), P2_ERANGE);
-    CU_ASSERT(untouched(y1, sizeof y1));
+    CU_ASSERT(t_untouched(y1, sizeof y1));
 }
 
 /* the range policy in a function added beside this work: a distance to an
@@ -375,9 +364,9 @@ static void test_range_ellipse_distances(void)
 {
     const double params[5] = {0, 0, 2, 1, 0};
     double xy[4] = {1e308, -1e308, 1.7e308, 1e308}, d[2], foot[4];
-    memset(d, CANARY, sizeof d);
+    memset(d, T_CANARY, sizeof d);
     T_STATUS(p2_ellipse_distances(d, foot, 2, xy, params), P2_ERANGE);
-    CU_ASSERT(untouched(d, sizeof d));
+    CU_ASSERT(t_untouched(d, sizeof d));
 }
 
 /* 9. an empty batch with NULL arrays, as the page allows: no arithmetic on

@@ -10,26 +10,15 @@
 
 #include "testutil.h"
 
-static const unsigned char CANARY = 0xA5;
-
-static int untouched(const void *p, size_t n)
-{
-    const unsigned char *b = p;
-    for (size_t i = 0; i < n; i++)
-        if (b[i] != CANARY)
-            return 0;
-    return 1;
-}
-
 /* h33 = 8.1e-320 beside entries of 1: A / h33 = 1.2e319 exceeds DBL_MAX */
 static void test_fuzz_affine_decompose_tiny_h33(void)
 {
     p2_mat3 h = {{{1, 25.75, -1}, {1, -1, -1.0000000000058549}, {0, 0, 8.1456603029846318e-320}}};
     p2_affine_parts p;
-    memset(&p, CANARY, sizeof p);
+    memset(&p, T_CANARY, sizeof p);
     p.size = sizeof p;
     T_STATUS(p2_affine_decompose(&p, &h, 0.0), P2_ERANGE);
-    CU_ASSERT(untouched((char *)&p + sizeof p.size, sizeof p - sizeof p.size));
+    CU_ASSERT(t_untouched((char *)&p + sizeof p.size, sizeof p - sizeof p.size));
     /* the same H with h33 = 2^-1000: A / h33 = 2^1000 A is representable,
      * and lambda1 of 2^1000 A is 2^1000 that of A, exactly (tol = 0: h33
      * is tiny beside A, which any tol > 0 calls singular) */
@@ -58,10 +47,10 @@ static void test_fuzz_affine_decompose_near_max(void)
     CU_ASSERT_EQUAL(p.theta, 0.0);
     /* the singular values beyond DBL_MAX: 1.5e308 + 1.5e308 */
     p2_mat3 g = {{{1.5e308, 1.5e308, 0}, {1.5e308, -1.5e308, 0}, {0, 0, 1}}};
-    memset(&p, CANARY, sizeof p);
+    memset(&p, T_CANARY, sizeof p);
     p.size = sizeof p;
     T_STATUS(p2_affine_decompose(&p, &g, 0.0), P2_ERANGE);
-    CU_ASSERT(untouched((char *)&p + sizeof p.size, sizeof p - sizeof p.size));
+    CU_ASSERT(t_untouched((char *)&p + sizeof p.size, sizeof p - sizeof p.size));
 }
 
 /* the parameters at h33 = 1 of an H with h33 subnormal, accepted by the
@@ -72,27 +61,27 @@ static void test_fuzz_params_tiny_h33(void)
                    {-1, 5.7138691941540163e-320, 5.7138691941540163e-320}}};
     p2_mat2 a;
     double t[2];
-    memset(&a, CANARY, sizeof a);
-    memset(t, CANARY, sizeof t);
+    memset(&a, T_CANARY, sizeof a);
+    memset(t, T_CANARY, sizeof t);
     T_STATUS(p2_affine_params(&a, t, &ha, 0.5), P2_ERANGE);
-    CU_ASSERT(untouched(&a, sizeof a) && untouched(t, sizeof t));
+    CU_ASSERT(t_untouched(&a, sizeof a) && t_untouched(t, sizeof t));
 
     p2_mat3 hi = {{{-28.75, -5.6817549271743353e-322, -22.5}, {28.5, 0, -28.75},
                    {-5.6817549271743353e-322, -22.5, -5.6817549271743353e-322}}};
     double theta, s;
     int eps;
-    memset(&theta, CANARY, sizeof theta);
-    memset(&eps, CANARY, sizeof eps);
+    memset(&theta, T_CANARY, sizeof theta);
+    memset(&eps, T_CANARY, sizeof eps);
     T_STATUS(p2_isometry_params(&theta, t, &eps, &hi, 0.5), P2_ERANGE);
-    CU_ASSERT(untouched(&theta, sizeof theta) && untouched(t, sizeof t));
-    CU_ASSERT(untouched(&eps, sizeof eps));
+    CU_ASSERT(t_untouched(&theta, sizeof theta) && t_untouched(t, sizeof t));
+    CU_ASSERT(t_untouched(&eps, sizeof eps));
 
     p2_mat3 hs = {{{10.5, 10.500000000075204, -15.25}, {-15.25, -15.25, -15.25},
                    {-15.249999999947121, -0.25, -3.0138004396316039e-322}}};
-    memset(&s, CANARY, sizeof s);
+    memset(&s, T_CANARY, sizeof s);
     T_STATUS(p2_similarity_params(&s, &theta, t, &eps, &hs, 0.5), P2_ERANGE);
-    CU_ASSERT(untouched(&s, sizeof s) && untouched(&theta, sizeof theta));
-    CU_ASSERT(untouched(t, sizeof t) && untouched(&eps, sizeof eps));
+    CU_ASSERT(t_untouched(&s, sizeof s) && t_untouched(&theta, sizeof theta));
+    CU_ASSERT(t_untouched(t, sizeof t) && t_untouched(&eps, sizeof eps));
 
     /* the same parameters where they are representable (h33 subnormal):
      * s = 2^550, t = 2^550 (1, 2) */
@@ -111,10 +100,10 @@ static void test_fuzz_decompose_sap_tiny_v33(void)
     p2_mat3 h = {{{1, 1, 16.25}, {1, 31.25, 1.5871858872650045e-319},
                   {1.5871858872650045e-319, 1.5871858872650045e-319, 5.6768142707159228e-321}}};
     p2_decomposition d;
-    memset(&d, CANARY, sizeof d);
+    memset(&d, T_CANARY, sizeof d);
     d.size = sizeof d;
     T_STATUS(p2_decompose_sap(&d, &h, 0.0), P2_ERANGE);
-    CU_ASSERT(untouched((char *)&d + sizeof d.size, sizeof d - sizeof d.size));
+    CU_ASSERT(t_untouched((char *)&d + sizeof d.size, sizeof d - sizeof d.size));
 }
 
 /* x2 and x4 1.2e-319 apart: the cross ratio is about 3e315 */
@@ -123,9 +112,9 @@ static void test_fuzz_p1_cross_ratio(void)
     const double x[8] = {1.0000000000051728, 1.0000000000103455, 1, 1.2440572962282588e-319,
                          24.5, 0.0099996948242187505, 24.5, 0};
     double cr;
-    memset(&cr, CANARY, sizeof cr);
+    memset(&cr, T_CANARY, sizeof cr);
     T_STATUS(p2_p1_cross_ratio(&cr, x, 0.0), P2_ERANGE);
-    CU_ASSERT(untouched(&cr, sizeof cr));
+    CU_ASSERT(t_untouched(&cr, sizeof cr));
     /* brackets of 1e-200 whose products (1e-400) underflow, while the
      * quotient (1 1) / (2 2) = 1/4 is an ordinary number: (1, k 1e-200),
      * k = 0..3, on P^1 and as the points (1, 0, k 1e-200) of the plane */
@@ -139,10 +128,10 @@ static void test_fuzz_p1_cross_ratio(void)
     CU_ASSERT(fabs(cr - 0.25) <= 8 * DBL_EPSILON);
     /* x1 and x3 1e-320 apart, the other brackets 1: about 1e320 */
     p2_vec3 f[4] = {{{1, 0, 0}}, {{0, 0, 1}}, {{1, 0, 1e-320}}, {{1, 0, 1}}};
-    memset(&cr, CANARY, sizeof cr);
+    memset(&cr, T_CANARY, sizeof cr);
     T_STATUS(p2_cross_ratio(&cr, f, 0.0), P2_ERANGE);
     T_STATUS(p2_cross_ratio_lines(&cr, f, 0.0), P2_ERANGE);
-    CU_ASSERT(untouched(&cr, sizeof cr));
+    CU_ASSERT(t_untouched(&cr, sizeof cr));
 }
 
 /* the source spread 1e-132, the destination's 1e181: k = 1e313 */
@@ -155,9 +144,9 @@ static void test_fuzz_similarity_fit_scale(void)
     const double dst[8] = {1.9450854229129654e+181, 99.9969482421875, 99.9969482421875,
                            -4062.80517578125, 2.3500952431961446e-173, 0, 0, 18.25};
     p2_mat3 h;
-    memset(&h, CANARY, sizeof h);
+    memset(&h, T_CANARY, sizeof h);
     T_STATUS(p2_similarity_fit(&h, 4, src, dst, NULL, P2_ORIENTATION_REVERSING, 0.0), P2_ERANGE);
-    CU_ASSERT(untouched(&h, sizeof h));
+    CU_ASSERT(t_untouched(&h, sizeof h));
 }
 
 /* the zero image of a singular H is ideal: NaN coordinates, as the page
@@ -187,12 +176,12 @@ static void test_fuzz_homography_lines_subnormal_feet(void)
                       5.4594253865457743e-320, 0, 0};
     double dst[18] = {0};
     p2_mat3 h;
-    memset(&h, CANARY, sizeof h);
+    memset(&h, T_CANARY, sizeof h);
     T_STATUS(p2_homography_lines(&h, NULL, 6, src, dst, 1e-6), P2_ERANGE);
-    CU_ASSERT(untouched(&h, sizeof h));
+    CU_ASSERT(t_untouched(&h, sizeof h));
     double pxy[4] = {1.432790372939615e-322, 0, 0, 0}, qxy[4] = {0}, zl[12] = {0};
     T_STATUS(p2_homography_mixed(&h, NULL, 2, pxy, qxy, 4, zl, zl, 0.5), P2_ERANGE);
-    CU_ASSERT(untouched(&h, sizeof h));
+    CU_ASSERT(t_untouched(&h, sizeof h));
 }
 
 /* five orthogonal pairs x = a_i, y = b_i with feet 1e-310 apart */
@@ -204,9 +193,9 @@ static void test_fuzz_dual_conic_subnormal_feet(void)
         memcpy(lines + 6 * i, l, sizeof l);
     }
     p2_mat3 c;
-    memset(&c, CANARY, sizeof c);
+    memset(&c, T_CANARY, sizeof c);
     T_STATUS(p2_dual_conic_from_orthogonal_lines(&c, 5, lines, 1e-9), P2_ERANGE);
-    CU_ASSERT(untouched(&c, sizeof c));
+    CU_ASSERT(t_untouched(&c, sizeof c));
 }
 
 /* a similarity of points 1e-310 apart: the conditioning's P2_ERANGE */
@@ -221,11 +210,11 @@ static void test_fuzz_similarity_robust_subnormal(void)
         dst[2 * i + 1] = 1.0 + i * i;
     }
     p2_mat3 h;
-    memset(&h, CANARY, sizeof h);
+    memset(&h, T_CANARY, sizeof h);
     T_STATUS(p2_similarity_robust(&h, NULL, NULL, N, src, dst, 1.0, NULL, NULL, 0), P2_ERANGE);
     T_STATUS(p2_affine_robust(&h, NULL, NULL, N, src, dst, 1.0, NULL, NULL, 0), P2_ERANGE);
     T_STATUS(p2_homography_robust(&h, NULL, NULL, N, src, dst, 1.0, NULL, NULL, 0), P2_ERANGE);
-    CU_ASSERT(untouched(&h, sizeof h));
+    CU_ASSERT(t_untouched(&h, sizeof h));
 }
 
 /* the work size reads the options the estimators read: a NaN quality is
@@ -246,6 +235,26 @@ static void test_fuzz_robust_work_size_nan_quality(void)
     T_STATUS(p2_robust_work_size(&bytes, 4, &o), P2_OK);
 }
 
+/* the correspondences of the far-data tests: 8 points and their images
+ * under FAR_H at unit scale, scaled by c below */
+enum { N = 8 };
+static const double BASE[2 * N] = {0, 0, 1, 0, 1, 1, 0, 1.2, 0.5, 0.4, 0.3, 0.9, 0.7, 0.1, 0.2, 0.6};
+static const p2_mat3 FAR_H = {{{1.1, 0.2, 0.3}, {-0.1, 0.9, 0.2}, {0.1, 0.2, 1}}};
+
+static void far_images(double img[2 * N])
+{
+    size_t n_ideal;
+    T_STATUS(p2_map_points(img, &n_ideal, NULL, &FAR_H, N, BASE, 1e-12), P2_OK);
+}
+
+static void far_scaled(double src[2 * N], double dst[2 * N], const double img[2 * N], double c)
+{
+    for (int i = 0; i < 2 * N; i++) {
+        src[i] = BASE[i] * c;
+        dst[i] = img[i] * c;
+    }
+}
+
 /* issue item 2: refinement at coordinates of 1e200 to 1e307 from the DLT
  * at unit norm.  Its vanishing line (of order 1/c^2) underflowed, so the
  * conditioned start maps the points to no finite image although H_0 maps
@@ -254,27 +263,20 @@ static void test_fuzz_robust_work_size_nan_quality(void)
  * P2_EIDEAL. */
 static void test_fuzz_refine_far_points(void)
 {
-    enum { N = 8 };
-    const double base[2 * N] = {0, 0, 1, 0, 1, 1, 0, 1.2, 0.5, 0.4, 0.3, 0.9, 0.7, 0.1, 0.2, 0.6};
-    p2_mat3 h = {{{1.1, 0.2, 0.3}, {-0.1, 0.9, 0.2}, {0.1, 0.2, 1}}};
     double img[2 * N], src[2 * N], dst[2 * N];
-    size_t n_ideal;
-    T_STATUS(p2_map_points(img, &n_ideal, NULL, &h, N, base, 1e-12), P2_OK);
+    far_images(img);
     const double scales[] = {1e200, 1e300, 1e307};
     for (int k = 0; k < 3; k++) {
-        for (int i = 0; i < 2 * N; i++) {
-            src[i] = base[i] * scales[k];
-            dst[i] = img[i] * scales[k];
-        }
+        far_scaled(src, dst, img, scales[k]);
         p2_mat3 g, out;
         T_STATUS(p2_homography_dlt(&g, NULL, N, src, dst, NULL, 1e-12), P2_OK);
         for (int cost = P2_COST_TRANSFER; cost <= P2_COST_GOLD; cost++) {
-            memset(&out, CANARY, sizeof out);
+            memset(&out, T_CANARY, sizeof out);
             T_STATUS(p2_homography_refine(&out, NULL, NULL, &g, N, src, dst, cost, NULL, NULL, 0),
                      P2_ERANGE);
             T_STATUS(p2_homography_estimate(&out, NULL, NULL, N, src, dst, cost, NULL, 1e-12,
                                             NULL, 0), P2_ERANGE);
-            CU_ASSERT(untouched(&out, sizeof out));
+            CU_ASSERT(t_untouched(&out, sizeof out));
         }
     }
     /* an exact start at h33 = 1, [A, c t; v / c, 1], representable at every
@@ -285,17 +287,14 @@ static void test_fuzz_refine_far_points(void)
     const double cs[] = {1e100, 1e150, 1e160, 1e300, 1e-200, 1e-300};
     for (int k = 0; k < 6; k++) {
         double c = cs[k];
-        p2_mat3 h0 = h, out;
+        p2_mat3 h0 = FAR_H, out;
         for (int i = 0; i < 2; i++) {
             h0.m[i][2] *= c;
             h0.m[2][i] /= c;
         }
-        for (int i = 0; i < 2 * N; i++) {
-            src[i] = base[i] * c;
-            dst[i] = img[i] * c;
-        }
+        far_scaled(src, dst, img, c);
         for (int cost = P2_COST_TRANSFER; cost <= P2_COST_GOLD; cost++) {
-            memset(&out, CANARY, sizeof out);
+            memset(&out, T_CANARY, sizeof out);
             int rc = p2_homography_refine(&out, NULL, NULL, &h0, N, src, dst, cost, NULL, NULL, 0);
             if (k < 2) {
                 double rms;
@@ -305,13 +304,13 @@ static void test_fuzz_refine_far_points(void)
                 CU_ASSERT(rms <= 1e-14 * c);
             } else {
                 T_STATUS(rc, P2_ERANGE);
-                CU_ASSERT(untouched(&out, sizeof out));
+                CU_ASSERT(t_untouched(&out, sizeof out));
             }
         }
     }
     /* at unit scale, a start whose vanishing line passes through (1, 0) */
     p2_mat3 v = {{{1, 0, 0}, {0, 1, 0}, {1, 0, -1}}}, out;
-    T_STATUS(p2_homography_refine(&out, NULL, NULL, &v, N, base, img, P2_COST_TRANSFER, NULL,
+    T_STATUS(p2_homography_refine(&out, NULL, NULL, &v, N, BASE, img, P2_COST_TRANSFER, NULL,
                                   NULL, 0), P2_EIDEAL);
 }
 
@@ -322,20 +321,13 @@ static void test_fuzz_refine_far_points(void)
  * the transfer error was finite. */
 static void test_fuzz_residuals_far_points(void)
 {
-    enum { N = 8 };
-    const double base[2 * N] = {0, 0, 1, 0, 1, 1, 0, 1.2, 0.5, 0.4, 0.3, 0.9, 0.7, 0.1, 0.2, 0.6};
-    p2_mat3 h = {{{1.1, 0.2, 0.3}, {-0.1, 0.9, 0.2}, {0.1, 0.2, 1}}};
     double img[2 * N], src[2 * N], dst[2 * N];
-    size_t n_ideal;
-    T_STATUS(p2_map_points(img, &n_ideal, NULL, &h, N, base, 1e-12), P2_OK);
+    far_images(img);
     const double cs[] = {1e100, 1e-100, 1e200, 1e300, 1e307, 1e-300};
     const int metrics[3] = {P2_METRIC_TRANSFER, P2_METRIC_SYMMETRIC, P2_METRIC_SAMPSON};
     for (int k = 0; k < 6; k++) {
         double c = cs[k], r[3];
-        for (int i = 0; i < 2 * N; i++) {
-            src[i] = base[i] * c;
-            dst[i] = img[i] * c;
-        }
+        far_scaled(src, dst, img, c);
         p2_mat3 g;
         T_STATUS(p2_homography_dlt(&g, NULL, N, src, dst, NULL, 1e-12), P2_OK);
         for (int m = 0; m < 3; m++) {

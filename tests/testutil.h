@@ -112,4 +112,15 @@ static inline p2_mat3 t_inverse(const p2_mat3 *h)
 /* assert that the n bytes at p are unchanged from a copy */
 #define T_UNTOUCHED(p, copy) CU_ASSERT(memcmp((p), (copy), sizeof *(p)) == 0)
 
+/* outputs filled with T_CANARY before a call that must fail: still so? */
+#define T_CANARY 0xA5
+static inline int t_untouched(const void *p, size_t n)
+{
+    const unsigned char *b = p;
+    for (size_t i = 0; i < n; i++)
+        if (b[i] != T_CANARY)
+            return 0;
+    return 1;
+}
+
 #endif
