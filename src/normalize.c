@@ -351,11 +351,57 @@ void p2__sim2_unmap(double *out, const double *hc, const p2__sim2 *ts,
     }
 }
 
+/*
+ * Does h = b / |b| (b = Td^-1 hc Ts as computed) still hold hc at unit
+ * norm?  Where the data lie far from the origin, or very near it at a tiny
+ * scale, the entries of b span more than the doubles hold at unit norm and
+ * the smallest become subnormal or zero (p2_homography_dlt(3), Range).
+ * The part lost, L_k = |b_k - |b| h_k| over those entries, is weighed
+ * against b itself in the conditioned frame, both carried there by the
+ * frames' absolute values (no cancellation, so the frames' own condition
+ * does not count): P2_ERANGE when |Td| L |Ts^-1| exceeds HOLD_TOL times
+ * |Td| |b| |Ts^-1|.  An entry that is rounding noise of the solve weighs
+ * about DBL_EPSILON; a vanishing line or a translation lost weighs O(1).
+ */
+#define HOLD_TOL 0x1p-26 /* sqrt(DBL_EPSILON) */
+static int holds(const p2_mat3 *h, const double b[9], double norm, const p2__sim2 *ts,
+                 const p2__sim2 *td)
+{
+    double lost[9], mag[9];
+    int any = 0;
+    for (int k = 0; k < 9; k++) {
+        double hk = (&h->m[0][0])[k];
+        lost[k] = fabs(hk) < DBL_MIN ? fabs(b[k] - hk * norm) : 0.0;
+        any |= lost[k] > 0.0;
+        mag[k] = fabs(b[k]);
+    }
+    if (!any)
+        return 1;
+    /* |Td| M |Ts^-1| for M >= 0: the inverse frames with centres of the
+     * signs that make every term of p2__sim2_unmap add */
+    p2__sim2 its = p2__sim2_inverse(ts), itd = p2__sim2_inverse(td);
+    its.cx = -fabs(its.cx), its.cy = -fabs(its.cy);
+    itd.cx = fabs(itd.cx), itd.cy = fabs(itd.cy);
+    p2__sim2_unmap(lost, lost, &its, &itd);
+    p2__sim2_unmap(mag, mag, &its, &itd);
+    return p2__maxabs(lost, 9) <= HOLD_TOL * p2__maxabs(mag, 9);
+}
+
 int p2__denormalize(p2_mat3 *h, const p2_mat3 *hc, const p2__sim2 *ts, const p2__sim2 *td)
 {
-    p2_mat3 b;
+    p2_mat3 b, out;
     p2__sim2_unmap(&b.m[0][0], &hc->m[0][0], ts, td);
-    return p2_mat3_normalize(h, &b);
+    int rc = p2_mat3_normalize(&out, &b);
+    if (rc != P2_OK)
+        return rc;
+    /* out = +-b / |b|: the sign is p2_mat3_normalize's */
+    double norm = p2__norm(&b.m[0][0], 9);
+    if ((&b.m[0][0])[p2__argmax_abs(&b.m[0][0], 9)] < 0.0)
+        norm = -norm;
+    if (!holds(&out, (const double *)b.m, norm, ts, td))
+        return P2_ERANGE;
+    *h = out;
+    return P2_OK;
 }
 
 /* T = [s 0 -s cx; 0 s -s cy; 0 0 1]: x^ = T x */

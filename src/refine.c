@@ -54,30 +54,6 @@ static int maps_to_infinity(const p2_mat3 *h0, size_t n, const double *src)
     return 0;
 }
 
-/*
- * Does H at unit norm still hold the refined H_n?  Far from the origin
- * (p2_homography_dlt(3), Range) its smallest entries fall below the
- * subnormal range and round to zero.  T2 H T1^-1 at unit norm, with the
- * sign of H_n, must give H_n back to the refinement's rounding:
- * |T2 H T1^-1 / |.| - H_n|_max <= HOLD_TOL.  The round trip through both
- * frames costs a few roundings times the frames' condition, far below
- * HOLD_TOL; an entry lost to underflow costs its whole size in H_n.
- */
-#define HOLD_TOL 0x1p-26 /* sqrt(DBL_EPSILON) */
-static int holds(const p2_mat3 *h, const double hn[9], const p2__sim2 *i1, const p2__sim2 *i2)
-{
-    double b[9];
-    p2__sim2_unmap(b, &h->m[0][0], i1, i2);
-    if (!p2__unit(b))
-        return 0;
-    double dp = 0.0, dm = 0.0;
-    for (int k = 0; k < 9; k++) {
-        dp = p2__max(dp, fabs(b[k] - hn[k]));
-        dm = p2__max(dm, fabs(b[k] + hn[k]));
-    }
-    return fmin(dp, dm) <= HOLD_TOL;
-}
-
 /* The refinement proper, once the arguments are checked and the
  * workspace (4 n doubles for the gold standard, else none) is in buf. */
 static int refine(p2_mat3 *h, double *src_hat, p2_refine_info *info, const p2_mat3 *h0,
@@ -112,15 +88,12 @@ static int refine(p2_mat3 *h, double *src_hat, p2_refine_info *info, const p2_ma
     if (!isfinite(res.cost0))
         return maps_to_infinity(h0, n, src) ? P2_EIDEAL : P2_ERANGE;
 
-    double hb[9];
-    p2_mat3 out;
-    p2__sim2_unmap(hb, hn, &p.f.t1, &p.f.t2); /* H ~ T2^-1 H_n T1 */
-    memcpy(out.m, hb, sizeof hb);
-    rc = p2_mat3_normalize(&out, &out);
-    if (rc != P2_OK)
+    /* H ~ T2^-1 H_n T1 at unit norm; P2_ERANGE where that norm cannot
+     * hold it (p2_homography_dlt(3), Range) */
+    p2_mat3 out, hm;
+    memcpy(hm.m, hn, sizeof hm.m);
+    if ((rc = p2__denormalize(&out, &hm, &p.f.t1, &p.f.t2)) != P2_OK)
         return rc;
-    if (!holds(&out, hn, &i1, &i2))
-        return P2_ERANGE;
     if (src_hat)
         for (size_t i = 0; i < n; i++) {
             double c[2];

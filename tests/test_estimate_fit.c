@@ -298,7 +298,8 @@ static double t_cost(const p2_mat3 *h, size_t n, const double *src, const double
  * next to k t).  The DLT, which does not know that, estimates it too; for
  * k < 1 its h31 and h32 carry the rounding of the conditioned solution
  * times 1/k, which is below rounding on the data (h31 x ~ eps h33) but
- * not in the entries, so there only its status is checked. */
+ * not in the entries, so there only its status is checked (P2_ERANGE
+ * where they push k t below the subnormals at unit norm). */
 static void test_extreme_scales(void)
 {
     t_rng r = {207};
@@ -318,9 +319,14 @@ static void test_extreme_scales(void)
                 }
                 int rc = which ? p2_homography_dlt(&e, NULL, N, ss, ds, NULL, TOL_RANK)
                                : p2_affine_fit(&e, N, ss, ds, NULL, TOL_RANK);
-                CU_ASSERT_EQUAL_FATAL(rc, P2_OK);
-                if (which && s < 1)
+                /* for k < 1 the DLT's h31, h32 (rounding times 1/k) can
+                 * outweigh k t so far that t falls below the subnormals at
+                 * unit norm: then H cannot be held, P2_ERANGE (Range) */
+                if (which && s < 1) {
+                    CU_ASSERT(rc == P2_OK || rc == P2_ERANGE);
                     continue;
+                }
+                CU_ASSERT_EQUAL_FATAL(rc, P2_OK);
                 /* S^-1 E S, brought back to unit scale (|E|_F = 1 puts A
                  * near 1/k: its squares would underflow in the distance) */
                 for (int i = 0; i < 2; i++) {

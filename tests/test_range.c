@@ -220,7 +220,17 @@ static void test_range_4_conditioning_range(void)
         p2_mat2 out1;
         if (k == 0) {
             T_STATUS(p2_normalize_points(&out, N, src, NULL), P2_OK);
-            T_STATUS(p2_homography_dlt(&out, NULL, N, src, dst, NULL, 1e-12), P2_OK);
+            /* the conditioning works at 1e307; H's vanishing line, of order
+             * 1e-307 beside its translation of 1, cannot be held at unit
+             * norm (p2_homography_dlt(3), Range): P2_ERANGE, and an affine
+             * H, which has none, is held */
+            T_STATUS(p2_homography_dlt(&out, NULL, N, src, dst, NULL, 1e-12), P2_ERANGE);
+            double adst[2 * N];
+            for (int i = 0; i < N; i++) {
+                adst[2 * i] = (1.1 * base[2 * i] + 0.2 * base[2 * i + 1] + 0.3) * c;
+                adst[2 * i + 1] = (-0.1 * base[2 * i] + 0.9 * base[2 * i + 1] + 0.2) * c;
+            }
+            T_STATUS(p2_homography_dlt(&out, NULL, N, src, adst, NULL, 1e-12), P2_OK);
             T_STATUS(p2_affine_fit(&out, N, src, dst, NULL, 1e-12), P2_OK);
             T_STATUS(p2_similarity_fit(&out, N, src, dst, NULL, P2_ORIENTATION_UNDEFINED, 1e-12),
                      P2_OK);

@@ -255,9 +255,23 @@ static void far_scaled(double src[2 * N], double dst[2 * N], const double img[2 
     }
 }
 
-/* issue item 2: refinement at coordinates of 1e200 to 1e307 from the DLT
- * at unit norm.  Its vanishing line (of order 1/c^2) underflowed, so the
- * conditioned start maps the points to no finite image although H_0 maps
+/* H = [A, c t; v / c, 1] of the far-data tests at scale c, representable
+ * at every c (not at unit norm) */
+static p2_mat3 far_h(double c)
+{
+    p2_mat3 h0 = FAR_H;
+    for (int i = 0; i < 2; i++) {
+        h0.m[i][2] *= c;
+        h0.m[2][i] /= c;
+    }
+    return h0;
+}
+
+/* issue item 2: refinement and estimation at coordinates of 1e200 to
+ * 1e307.  At unit norm H's vanishing line (of order 1/c^2) underflows: the
+ * DLT, and so the estimate, is P2_ERANGE (it gave P2_OK with images 20% off,
+ * then P2_EIDEAL with a cost).  A start given at unit norm has lost it, so
+ * its conditioned form maps the points to no finite image although it maps
  * every one to a finite point: P2_ERANGE, as an overflow or underflow is
  * not an ideal point.  A start that does map a point to infinity is still
  * P2_EIDEAL. */
@@ -268,16 +282,19 @@ static void test_fuzz_refine_far_points(void)
     const double scales[] = {1e200, 1e300, 1e307};
     for (int k = 0; k < 3; k++) {
         far_scaled(src, dst, img, scales[k]);
-        p2_mat3 g, out;
-        T_STATUS(p2_homography_dlt(&g, NULL, N, src, dst, NULL, 1e-12), P2_OK);
-        for (int cost = P2_COST_TRANSFER; cost <= P2_COST_GOLD; cost++) {
-            memset(&out, T_CANARY, sizeof out);
-            T_STATUS(p2_homography_refine(&out, NULL, NULL, &g, N, src, dst, cost, NULL, NULL, 0),
-                     P2_ERANGE);
+        p2_mat3 g = far_h(scales[k]), out;
+        T_STATUS(p2_mat3_normalize(&g, &g), P2_OK);
+        CU_ASSERT_EQUAL(g.m[2][0], 0.0); /* lost */
+        memset(&out, T_CANARY, sizeof out);
+        T_STATUS(p2_homography_dlt(&out, NULL, N, src, dst, NULL, 1e-12), P2_ERANGE);
+        for (int cost = P2_COST_NONE; cost <= P2_COST_GOLD; cost++) {
+            if (cost != P2_COST_NONE)
+                T_STATUS(p2_homography_refine(&out, NULL, NULL, &g, N, src, dst, cost, NULL,
+                                              NULL, 0), P2_ERANGE);
             T_STATUS(p2_homography_estimate(&out, NULL, NULL, N, src, dst, cost, NULL, 1e-12,
                                             NULL, 0), P2_ERANGE);
-            CU_ASSERT(t_untouched(&out, sizeof out));
         }
+        CU_ASSERT(t_untouched(&out, sizeof out));
     }
     /* an exact start at h33 = 1, [A, c t; v / c, 1], representable at every
      * c: the refined H is returned at unit norm only while that norm holds
@@ -287,11 +304,7 @@ static void test_fuzz_refine_far_points(void)
     const double cs[] = {1e100, 1e150, 1e160, 1e300, 1e-200, 1e-300};
     for (int k = 0; k < 6; k++) {
         double c = cs[k];
-        p2_mat3 h0 = FAR_H, out;
-        for (int i = 0; i < 2; i++) {
-            h0.m[i][2] *= c;
-            h0.m[2][i] /= c;
-        }
+        p2_mat3 h0 = far_h(c), out;
         far_scaled(src, dst, img, c);
         for (int cost = P2_COST_TRANSFER; cost <= P2_COST_GOLD; cost++) {
             memset(&out, T_CANARY, sizeof out);
@@ -328,8 +341,10 @@ static void test_fuzz_residuals_far_points(void)
     for (int k = 0; k < 6; k++) {
         double c = cs[k], r[3];
         far_scaled(src, dst, img, c);
-        p2_mat3 g;
-        T_STATUS(p2_homography_dlt(&g, NULL, N, src, dst, NULL, 1e-12), P2_OK);
+        /* the H at unit norm, as a caller may hold it: beyond 1e+-150 its
+         * smallest entries are lost, but it is a finite homography */
+        p2_mat3 g = far_h(c);
+        T_STATUS(p2_mat3_normalize(&g, &g), P2_OK);
         for (int m = 0; m < 3; m++) {
             T_STATUS(p2_residuals(&r[m], NULL, &g, N, src, dst, NULL, metrics[m]), P2_OK);
             CU_ASSERT(isfinite(r[m]));
