@@ -28,11 +28,12 @@ P2_API int p2_homography_estimate(p2_mat3 *h, double *src_hat, p2_refine_info *i
     if (cost != P2_COST_NONE)
         return p2_homography_refine(h, src_hat, info, &h0, n, src, dst, cost, opt, work,
                                     work_size);
-    /* the DLT alone: its transfer error, infinite when a point maps to
-     * infinity (the DLT's algebraic fit does not exclude that) */
+    /* the DLT alone: its transfer error, NaN when it has no finite value (a
+     * point mapped to infinity, which the DLT's algebraic fit does not
+     * exclude, or a distance beyond DBL_MAX): never an infinity with P2_OK */
     double rms;
     if (p2_residuals(&rms, NULL, &h0, n, src, dst, NULL, P2_METRIC_TRANSFER) != P2_OK)
-        rms = INFINITY;
+        rms = NAN;
     if (src_hat)
         memcpy(src_hat, src, 2 * n * sizeof *src);
     if (info) {

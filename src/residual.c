@@ -143,7 +143,7 @@ P2_API int p2_residuals(double *rms, double *per_point, const p2_mat3 *h, size_t
     P2_REQUIRE_FINITE(h->m, 9);
     P2_REQUIRE_FINITE(src, 2 * n);
     P2_REQUIRE_FINITE(dst, 2 * n);
-    if (metric == P2_METRIC_REPROJECTION)
+    if (src_hat) /* given, it is an input of every metric: checked alike */
         P2_REQUIRE_FINITE(src_hat, 2 * n);
 
     /* every metric is a property of H as a point of P^8: work with H/|H|_F */

@@ -358,6 +358,42 @@ static void test_fuzz_residuals_far_points(void)
     }
 }
 
+/* the fuzzer: a NaN src_hat passed with the algebraic metric was accepted
+ * (it is read by the reprojection error only, but is an input given) */
+static void test_fuzz_residuals_nan_src_hat(void)
+{
+    p2_mat3 h = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+    const double src[6] = {8, 8, 8, 8, 8, 8}, dst[6] = {1, 2, 0, 0, 0, 0};
+    const double hat[6] = {NAN, NAN, NAN, NAN, 0, 0};
+    double rms = 7.0;
+    for (int m = P2_METRIC_ALGEBRAIC; m <= P2_METRIC_REPROJECTION; m++)
+        T_STATUS(p2_residuals(&rms, NULL, &h, 3, src, dst, hat, m), P2_ENONFINITE);
+    CU_ASSERT_EQUAL(rms, 7.0);
+    T_STATUS(p2_residuals(&rms, NULL, &h, 3, src, dst, NULL, P2_METRIC_ALGEBRAIC), P2_OK);
+}
+
+/* the fuzzer: with P2_COST_NONE the DLT of three coincident images maps a
+ * point to infinity; its RMS in info was +inf with P2_OK, and is NaN */
+static void test_fuzz_estimate_none_ideal_rms(void)
+{
+    const double src[8] = {-16, -16, -28.25, -0.25, 0, 13.25, 12, 11};
+    const double dst[8] = {12, 0, 0, 0, 0, 0, 0, 0};
+    p2_mat3 h;
+    p2_refine_info info;
+    memset(&info, 0, sizeof info);
+    info.size = sizeof info;
+    int rc = p2_homography_estimate(&h, NULL, &info, 4, src, dst, P2_COST_NONE, NULL, 0.0, NULL, 0);
+    T_STATUS(rc, P2_OK);
+    if (rc == P2_OK) {
+        double rms;
+        CU_ASSERT_EQUAL(p2_residuals(&rms, NULL, &h, 4, src, dst, NULL, P2_METRIC_TRANSFER),
+                        P2_EIDEAL);
+        CU_ASSERT(isnan(info.initial_rms) && isnan(info.final_rms));
+        for (int i = 0; i < 9; i++)
+            CU_ASSERT(isfinite(h.m[i / 3][i % 3]));
+    }
+}
+
 static CU_TestInfo tests[] = {
     {"affine_decompose: A / h33 beyond DBL_MAX is P2_ERANGE",
      test_fuzz_affine_decompose_tiny_h33},
@@ -381,6 +417,9 @@ static CU_TestInfo tests[] = {
     {"2: refine/estimate far from the origin: P2_ERANGE, not P2_EIDEAL",
      test_fuzz_refine_far_points},
     {"2: residuals far from the origin: every metric finite", test_fuzz_residuals_far_points},
+    {"residuals: a NaN src_hat is refused for every metric", test_fuzz_residuals_nan_src_hat},
+    {"estimate, P2_COST_NONE: no finite RMS is NaN, never +inf",
+     test_fuzz_estimate_none_ideal_rms},
     CU_TEST_INFO_NULL,
 };
 

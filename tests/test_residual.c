@@ -162,8 +162,10 @@ static void test_errors(void)
     T_STATUS(p2_residuals(&rms, pp, &h_aff, 4, src4, bad, NULL, M), P2_ENONFINITE);
     T_STATUS(p2_residuals(&rms, pp, &h_aff, 4, src4, dst4, bad, P2_METRIC_REPROJECTION),
              P2_ENONFINITE);
-    /* src_hat is ignored by the other metrics */
-    CU_ASSERT_EQUAL(p2_residuals(&rms, NULL, &h_aff, 4, src4, dst4, bad, M), P2_OK);
+    /* src_hat is used by the reprojection error only, but when given it is
+     * an input like any other: refused with a NaN or an infinity */
+    CU_ASSERT_EQUAL(p2_residuals(&rms, NULL, &h_aff, 4, src4, dst4, bad, M), P2_ENONFINITE);
+    CU_ASSERT_EQUAL(p2_residuals(&rms, NULL, &h_aff, 4, src4, dst4, NULL, M), P2_OK);
     rms = keep;
 
     const p2_mat3 zero = {{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}};
