@@ -112,7 +112,9 @@ void p2__sim2_unmap(double *out, const double *hc, const p2__sim2 *ts,
                     const p2__sim2 *td);
 
 /* h = Td^-1 hc Ts normalised to unit Frobenius norm with the sign rule of
- * p2_mat3_normalize */
+ * p2_mat3_normalize; P2_ERANGE (h untouched) where that norm cannot hold
+ * it: the entries it loses to underflow weigh more than sqrt(DBL_EPSILON)
+ * of it in the conditioned frames (normalize.c) */
 int p2__denormalize(p2_mat3 *h, const p2_mat3 *hc, const p2__sim2 *ts, const p2__sim2 *td);
 
 #endif /* P2_CONDITION_H */
