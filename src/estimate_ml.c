@@ -14,15 +14,17 @@ P2_API int p2_homography_estimate(p2_mat3 *h, double *src_hat, p2_refine_info *i
     P2_REQUIRE(h && src && dst);
     P2_REQUIRE(cost >= P2_COST_NONE && cost <= P2_COST_GOLD);
     P2_REQUIRE(!info || info->size >= offsetof(p2_refine_info, final_rms) + sizeof(double));
-    if (cost != P2_COST_NONE) {
-        /* every argument checked before the DLT does any work */
-        struct p2__refine_args a;
-        int rc = p2__refine_args(&a, n, cost, info, opt, work, work_size);
-        if (rc != P2_OK)
-            return rc;
-    }
+    /* every argument checked before the DLT does any work; with
+     * P2_COST_NONE opt is not used but checked alike (an input given with a
+     * NaN tolerance is refused), against the transfer cost's empty
+     * workspace */
+    struct p2__refine_args a;
+    int rc = p2__refine_args(&a, n, cost == P2_COST_NONE ? P2_COST_TRANSFER : cost, info, opt,
+                             work, work_size);
+    if (rc != P2_OK)
+        return rc;
     p2_mat3 h0;
-    int rc = p2_homography_dlt(&h0, NULL, n, src, dst, NULL, tol);
+    rc = p2_homography_dlt(&h0, NULL, n, src, dst, NULL, tol);
     if (rc != P2_OK)
         return rc;
     if (cost != P2_COST_NONE)
@@ -34,7 +36,7 @@ P2_API int p2_homography_estimate(p2_mat3 *h, double *src_hat, p2_refine_info *i
     double rms;
     if (p2_residuals(&rms, NULL, &h0, n, src, dst, NULL, P2_METRIC_TRANSFER) != P2_OK)
         rms = NAN;
-    if (src_hat)
+    if (src_hat && src_hat != src) /* src_hat may be src itself */
         memcpy(src_hat, src, 2 * n * sizeof *src);
     if (info) {
         info->iterations = 0;

@@ -94,6 +94,9 @@ static int refine(p2_mat3 *h, double *src_hat, p2_refine_info *info, const p2_ma
     memcpy(hm.m, hn, sizeof hm.m);
     if ((rc = p2__denormalize(&out, &hm, &p.f.t1, &p.f.t2)) != P2_OK)
         return rc;
+    /* the sign that puts most of the images in front (orient.h), from src
+     * before src_hat, which may be src itself, is written */
+    (void)p2__orient(&out, n, src);
     if (src_hat)
         for (size_t i = 0; i < n; i++) {
             double c[2];
@@ -171,8 +174,5 @@ P2_API int p2_homography_refine(p2_mat3 *h, double *src_hat, p2_refine_info *inf
     rc = refine(h, src_hat, info, h0, n, src, dst, cost, max_iter, ftol, xtol, buf);
     if (!work)
         free(buf);
-    /* the sign that puts most of the images in front (orient.h) */
-    if (rc == P2_OK)
-        (void)p2__orient(h, n, src);
     return rc;
 }

@@ -394,6 +394,58 @@ static void test_fuzz_estimate_none_ideal_rms(void)
     }
 }
 
+/* the fuzzer: src_hat given as src itself (allowed) changed the sign of
+ * H, which was chosen after src_hat was written, from src */
+static void test_fuzz_refine_src_hat_alias(void)
+{
+    const p2_mat3 h0 = {{{-7.5, -9.25, -9.2499999999805453},
+                         {-9.2499999999610907, -9.249999999941636, -9.2499999999221814},
+                         {-9.2499999999027267, -9.249999999883272, -9.2499999998638174}}};
+    const double src[8] = {-9.2499999998443627, -9.2499999998443627, 1, -50588.9892578125,
+                           -50588.9892578125, -50588.989257706104, -50588.989257599707,
+                           -50588.989257493311};
+    const double dst[8] = {-50588.989257136731, -50588.989257030335, -50588.989256923938,
+                           -50588.989256817542, -50588.989256817542, -9.25, -9.2499999999805453,
+                           -9.2499999999610907};
+    p2_mat3 h1, h2;
+    double hat[8], same[8];
+    memcpy(same, src, sizeof same);
+    int rc1 = p2_homography_refine(&h1, hat, NULL, &h0, 4, src, dst, P2_COST_SAMPSON, NULL,
+                                   NULL, 0);
+    int rc2 = p2_homography_refine(&h2, same, NULL, &h0, 4, same, dst, P2_COST_SAMPSON, NULL,
+                                   NULL, 0);
+    T_STATUS(rc1, P2_OK);
+    T_STATUS(rc2, P2_OK);
+    if (rc1 == P2_OK && rc2 == P2_OK) {
+        CU_ASSERT(memcmp(&h1, &h2, sizeof h1) == 0);
+        CU_ASSERT(memcmp(hat, same, sizeof hat) == 0);
+    }
+}
+
+/* the fuzzer: with P2_COST_NONE a given opt with a NaN tolerance was
+ * accepted (opt is not used there, but is checked as for the costs) */
+static void test_fuzz_estimate_none_checks_opt(void)
+{
+    const double src[8] = {0, 0, 1, 0, 1, 1, 0, 1}, dst[8] = {0, 0, 2, 0, 2, 2, 0, 2};
+    p2_refine_options o;
+    memset(&o, 0, sizeof o);
+    o.size = sizeof o;
+    o.ftol = NAN;
+    p2_mat3 h;
+    memset(&h, T_CANARY, sizeof h);
+    T_STATUS(p2_homography_estimate(&h, NULL, NULL, 4, src, dst, P2_COST_NONE, &o, 1e-9, NULL, 0),
+             P2_EINVAL);
+    CU_ASSERT(t_untouched(&h, sizeof h));
+    o.ftol = 0.0;
+    T_STATUS(p2_homography_estimate(&h, NULL, NULL, 4, src, dst, P2_COST_NONE, &o, 1e-9, NULL, 0),
+             P2_OK);
+    double same[8];
+    memcpy(same, src, sizeof same); /* src_hat as src: a copy onto itself */
+    T_STATUS(p2_homography_estimate(&h, same, NULL, 4, same, dst, P2_COST_NONE, NULL, 1e-9,
+                                    NULL, 0), P2_OK);
+    CU_ASSERT(memcmp(same, src, sizeof same) == 0);
+}
+
 static CU_TestInfo tests[] = {
     {"affine_decompose: A / h33 beyond DBL_MAX is P2_ERANGE",
      test_fuzz_affine_decompose_tiny_h33},
@@ -420,6 +472,8 @@ static CU_TestInfo tests[] = {
     {"residuals: a NaN src_hat is refused for every metric", test_fuzz_residuals_nan_src_hat},
     {"estimate, P2_COST_NONE: no finite RMS is NaN, never +inf",
      test_fuzz_estimate_none_ideal_rms},
+    {"refine: src_hat as src gives the same H", test_fuzz_refine_src_hat_alias},
+    {"estimate, P2_COST_NONE: a given opt is checked", test_fuzz_estimate_none_checks_opt},
     CU_TEST_INFO_NULL,
 };
 
