@@ -70,6 +70,13 @@ OPTIONAL = {"info", "w", "ideal", "per_point", "src_hat", "opt", "work", "inlier
 # memory freed after the call.  A rule per TYPE, used by every function
 # that takes it.
 STRUCT_RULES = {
+    # max_iter is a request for time: as drawn, up to 2^31 steps of the
+    # gold standard run for seconds on a data set that does not converge
+    # (ftol and xtol may be drawn tiny too), so it is kept below 1000, ten
+    # times the default; every other member as drawn
+    "p2_refine_options": """    fz_fill_values(v, &T_p2_refine_options, in);
+    if (v->max_iter > 1000)
+        v->max_iter %= 1000;""",
     # quality: NULL, or n doubles (PROSAC's ordering)
     "p2_robust_options": """    fz_fill_values(v, &T_p2_robust_options, in);
     v->quality = NULL;
