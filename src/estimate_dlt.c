@@ -47,7 +47,7 @@ int p2__dlt_run(p2__qr *q, p2__dlt *d, const p2__dlt_model *m)
     return P2_OK;
 }
 
-int p2__dlt_solve(double *v, double *sv, p2__dlt *d, const p2__dlt_model *m)
+int p2__dlt_solve(double *v, double *sv, p2__dlt *d, const p2__dlt_model *m, double tol)
 {
     p2__qr q;
     int rc = p2__dlt_run(&q, d, m);
@@ -58,7 +58,7 @@ int p2__dlt_solve(double *v, double *sv, p2__dlt *d, const p2__dlt_model *m)
     double r[P2_QR_MAXCOL * P2_QR_MAXCOL];
     for (int i = 0; i < n; i++)
         memcpy(r + n * i, q.r[i], (size_t)n * sizeof r[0]);
-    return p2__svd_smallest_tri(v, sv, n, r);
+    return p2__svd_smallest_tri(v, sv, n, r, tol);
 }
 
 void p2__dlt_info_fill(p2_dlt_info *info, const double *sv, int unknowns, double tol)
@@ -235,7 +235,7 @@ P2_API int p2_homography_dlt(p2_mat3 *h, p2_dlt_info *info, size_t n,
     P2_REQUIRE_TOL(tol);
     p2__dlt d = p2__dlt_all(n, src, dst, w);
     double sv[9], v[9];
-    int rc = p2__dlt_solve(v, sv, &d, &p2__dlt_points);
+    int rc = p2__dlt_solve(v, sv, &d, &p2__dlt_points, info ? 0.0 : tol);
     if (rc != P2_OK)
         return rc;
     return p2__dlt_finish(h, info, sv, v, 9, tol, &d);

@@ -74,8 +74,14 @@ typedef struct p2__dlt_model {
 /* steps 1-3: q->r is then the R of the model's system, q->n columns */
 int p2__dlt_run(p2__qr *q, p2__dlt *d, const p2__dlt_model *m);
 
-/* steps 1-4: the unit v and the singular values sv (decreasing), q->n each */
-int p2__dlt_solve(double *v, double *sv, p2__dlt *d, const p2__dlt_model *m);
+/*
+ * steps 1-4: the unit v and the singular values sv (decreasing), q->n each.
+ * tol 0: sv exact (to LAPACK's rounding), for an info struct.  tol > 0: the
+ * caller reads sv only through the pencil test sv[n-2] > tol sv[0], and sv
+ * may be the bounds of p2__svd_smallest_tri, which pass it exactly when the
+ * values would (the SVD is then skipped when the vector certifies).
+ */
+int p2__dlt_solve(double *v, double *sv, p2__dlt *d, const p2__dlt_model *m, double tol);
 
 extern const p2__dlt_model p2__dlt_points; /* H from (x, y) -> (x', y'); any sel */
 extern const p2__dlt_model p2__dlt_mixed;  /* H from points and lines (a, b, c)  */

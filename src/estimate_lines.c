@@ -89,7 +89,7 @@ P2_API int p2_homography_mixed(p2_mat3 *h, p2_dlt_info *info,
     p2__dlt d = {src_xy, dst_xy, src_lines, dst_lines, np, nl, {np + nl, NULL, NULL, 0}, 0,
                  {0, 0, 1}, {0, 0, 1}};
     double sv[9], v[9];
-    int rc = p2__dlt_solve(v, sv, &d, &p2__dlt_mixed);
+    int rc = p2__dlt_solve(v, sv, &d, &p2__dlt_mixed, info ? 0.0 : tol);
     if (rc != P2_OK)
         return rc;
     return p2__dlt_finish(h, info, sv, v, 9, tol, &d);

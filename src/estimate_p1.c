@@ -43,7 +43,7 @@ P2_API int p2_p1_homography_dlt(p2_mat2 *h, p2_dlt_info *info, size_t n,
     P2_REQUIRE_TOL(tol);
     p2__dlt d = p2__dlt_all(n, src, dst, w);
     double sv[4], v[4];
-    int rc = p2__dlt_solve(v, sv, &d, &p1_model);
+    int rc = p2__dlt_solve(v, sv, &d, &p1_model, info ? 0.0 : tol);
     if (rc != P2_OK)
         return rc;
     /* a pencil of solutions (rank < 3), or only a singular map */

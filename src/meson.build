@@ -42,6 +42,7 @@ p2geom_sources = files(
   'robust_sprt.c',
   'status.c',
   'svd.c',
+  'svd_tri.c',
   # images: warping and rectification
   'rectify.c',
   'rectify_lines.c',

@@ -9,9 +9,11 @@
  * orthogonal and, unlike the normal equations A^T A, does not square the
  * condition number.
  *
- * The block always holds P2_QR_BLOCK rows (a partial block is completed
- * with zero rows, which change nothing), stored by column, so that the
- * inner loops run over fixed, contiguous, aligned stretches.  With GCC or
+ * The block holds up to P2_QR_BLOCK rows, stored by column; a partial block
+ * is completed with zero rows (which change nothing) to the next multiple
+ * of 16 only, so that the inner loops run over contiguous, aligned
+ * stretches of whole unrolled steps and a few rows (the small DLTs of local
+ * optimisation) cost a few rows.  With GCC or
  * Clang they are written with the compilers' portable vector extension
  * (4 doubles, lowered to whatever the target has), and compiled for AVX2
  * too where P2_CLONES says so.
@@ -30,6 +32,12 @@ void p2__qr_init(p2__qr *q, int n)
 
 /* v^T v; v = (v0 at R's row j, cj in the block); H = I - scale v v^T */
 typedef struct { double v0, scale; } reflector;
+
+/* rows buffered, rounded up to a multiple of 16 (<= P2_QR_BLOCK) */
+static int padded_rows(int rows)
+{
+    return (rows + 15) / 16 * 16;
+}
 
 /* The Householder reflector that zeroes the block's column j into R[j][j]. */
 static int make_reflector(reflector *h, double *rjj, double sigma)
@@ -50,11 +58,12 @@ static int make_reflector(reflector *h, double *rjj, double sigma)
 typedef double v4 __attribute__((vector_size(32), aligned(32), may_alias));
 
 
-/* sum a[i] b[i] over a block, in four independent vector partial sums */
-static inline double v4_dot(const v4 *a, const v4 *b)
+/* sum a[i] b[i] over nb vectors (a multiple of 4), in four independent
+ * vector partial sums */
+static inline double v4_dot(const v4 *a, const v4 *b, int nb)
 {
     v4 s0 = a[0] * b[0], s1 = a[1] * b[1], s2 = a[2] * b[2], s3 = a[3] * b[3];
-    for (int i = 4; i < P2_QR_BLOCK / 4; i += 4) {
+    for (int i = 4; i < nb; i += 4) {
         s0 += a[i] * b[i];
         s1 += a[i + 1] * b[i + 1];
         s2 += a[i + 2] * b[i + 2];
@@ -69,10 +78,10 @@ static inline double v4_dot(const v4 *a, const v4 *b)
  * column k by reflector j and the product column j+1 needs of it at step
  * j+1, in one pass (c is column j+1, already updated).
  */
-static inline double v4_axpy_dot(v4 *b, double f, const v4 *a, const v4 *c)
+static inline double v4_axpy_dot(v4 *b, double f, const v4 *a, const v4 *c, int nb)
 {
     v4 s0 = {0, 0, 0, 0}, s1 = s0, s2 = s0, s3 = s0;
-    for (int i = 0; i < P2_QR_BLOCK / 4; i += 4) {
+    for (int i = 0; i < nb; i += 4) {
         b[i] -= f * a[i];
         b[i + 1] -= f * a[i + 1];
         b[i + 2] -= f * a[i + 2];
@@ -91,13 +100,14 @@ P2_CLONES void p2__qr_flush(p2__qr *q)
     const int n = q->n;
     if (q->rows == 0)
         return;
+    const int nr = padded_rows(q->rows), nb = nr / 4;
     for (int k = 0; k < n; k++)
-        for (int i = q->rows; i < P2_QR_BLOCK; i++)
+        for (int i = q->rows; i < nr; i++)
             q->blk[k][i] = 0.0;
     /* d[k] = c_j . c_k for the current j and k >= j */
     double d[P2_QR_MAXCOL];
     for (int k = 0; k < n; k++)
-        d[k] = v4_dot((const v4 *)q->blk[0], (const v4 *)q->blk[k]);
+        d[k] = v4_dot((const v4 *)q->blk[0], (const v4 *)q->blk[k], nb);
     for (int j = 0; j < n; j++) {
         const v4 *cj = (const v4 *)q->blk[j];
         reflector h;
@@ -105,7 +115,7 @@ P2_CLONES void p2__qr_flush(p2__qr *q)
             /* column j of the block is zero: nothing to fold */
             if (j + 1 < n)
                 for (int k = j + 1; k < n; k++)
-                    d[k] = v4_dot((const v4 *)q->blk[j + 1], (const v4 *)q->blk[k]);
+                    d[k] = v4_dot((const v4 *)q->blk[j + 1], (const v4 *)q->blk[k], nb);
             continue;
         }
         double f[P2_QR_MAXCOL];
@@ -118,9 +128,9 @@ P2_CLONES void p2__qr_flush(p2__qr *q)
         /* column j+1 first, then each later column with its product with
          * the updated column j+1: the next step's d, without another pass */
         v4 *c1 = (v4 *)q->blk[j + 1];
-        d[j + 1] = v4_axpy_dot(c1, f[j + 1], cj, c1);
+        d[j + 1] = v4_axpy_dot(c1, f[j + 1], cj, c1, nb);
         for (int k = j + 2; k < n; k++)
-            d[k] = v4_axpy_dot((v4 *)q->blk[k], f[k], cj, c1);
+            d[k] = v4_axpy_dot((v4 *)q->blk[k], f[k], cj, c1, nb);
     }
     q->rows = 0;
 }
@@ -132,13 +142,14 @@ void p2__qr_flush(p2__qr *q)
     const int n = q->n;
     if (q->rows == 0)
         return;
+    const int nr = padded_rows(q->rows);
     for (int k = 0; k < n; k++)
-        for (int i = q->rows; i < P2_QR_BLOCK; i++)
+        for (int i = q->rows; i < nr; i++)
             q->blk[k][i] = 0.0;
     for (int j = 0; j < n; j++) {
         const double *cj = q->blk[j];
         double d[P2_QR_MAXCOL] = {0};
-        for (int i = 0; i < P2_QR_BLOCK; i++)
+        for (int i = 0; i < nr; i++)
             for (int k = j; k < n; k++)
                 d[k] += cj[i] * q->blk[k][i];
         reflector h;
@@ -149,7 +160,7 @@ void p2__qr_flush(p2__qr *q)
             f[k] = (h.v0 * q->r[j][k] + d[k]) * h.scale;
             q->r[j][k] -= f[k] * h.v0;
         }
-        for (int i = 0; i < P2_QR_BLOCK; i++)
+        for (int i = 0; i < nr; i++)
             for (int k = j + 1; k < n; k++)
                 q->blk[k][i] -= f[k] * cj[i];
     }

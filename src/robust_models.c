@@ -61,7 +61,7 @@ static int homography_refit(p2_mat3 *h, size_t n, const double *src, const doubl
     p2__dlt d = p2__dlt_all(n, src, dst, w);
     d.checked = 1;
     double v[9], sv[9];
-    int rc = p2__dlt_solve(v, sv, &d, &p2__dlt_points);
+    int rc = p2__dlt_solve(v, sv, &d, &p2__dlt_points, TOL_FIT);
     if (rc != P2_OK)
         return rc;
     return p2__dlt_finish(h, NULL, sv, v, 9, TOL_FIT, &d);

@@ -33,11 +33,18 @@ int p2__svd_smallest(double *v, double *s, int m, int n, const double *a);
 
 /*
  * p2__svd_smallest for a square upper-triangular r (n x n, row-major), as
- * the streaming QR gives it: the n singular values from LAPACK, the vector
- * by inverse iteration with triangular solves when the smallest singular
- * value is well separated, else from the full SVD.
+ * the streaming QR gives it (svd_tri.c): the vector by inverse iteration
+ * with triangular solves.  tol = 0: the n singular values from LAPACK, and
+ * the vector from the full SVD when the smallest singular value is not well
+ * separated.  tol > 0 (the caller wants only the pencil test
+ * s[n-2] > tol s[0]): without the full SVD when the iteration's vector is
+ * certified to be the exact smallest singular vector of a matrix within
+ * 32 n eps |R|_F of r; s then holds bounds: s[n-1] the smallest singular
+ * value to that backward error, s[n-2] <= sigma_(n-1), s[0..n-3] = |R|_F
+ * >= sigma_1, and the test holds for the exact values too.  Otherwise as
+ * for tol = 0.
  */
-int p2__svd_smallest_tri(double *v, double *s, int n, const double *r);
+int p2__svd_smallest_tri(double *v, double *s, int n, const double *r, double tol);
 
 /*
  * An orthonormal basis of the k-dimensional space spanned by the right

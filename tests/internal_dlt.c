@@ -51,12 +51,12 @@ static void test_dlt_selection(void)
         p2__dlt d = p2__dlt_all(N, src, dst, NULL);
         d.sel.m = m;
         d.sel.idx = idx;
-        CU_ASSERT_EQUAL_FATAL(p2__dlt_solve(v, sv, &d, models[k]), P2_OK);
+        CU_ASSERT_EQUAL_FATAL(p2__dlt_solve(v, sv, &d, models[k], 0.0), P2_OK);
         CU_ASSERT_EQUAL_FATAL(p2__dlt_finish(&a, NULL, sv, v, 9, 1e-12, &d), P2_OK);
         CU_ASSERT(same_h(&a, &ref, 1e-10));
         /* the mask over all N */
         d = p2__dlt_all(N, src, dst, mask);
-        CU_ASSERT_EQUAL_FATAL(p2__dlt_solve(v, sv, &d, models[k]), P2_OK);
+        CU_ASSERT_EQUAL_FATAL(p2__dlt_solve(v, sv, &d, models[k], 0.0), P2_OK);
         CU_ASSERT_EQUAL_FATAL(p2__dlt_finish(&b, NULL, sv, v, 9, 1e-12, &d), P2_OK);
         CU_ASSERT(same_h(&b, &ref, 1e-10));
         /* a sample of 4, known good arrays: the driver as a minimal solver */
@@ -64,7 +64,7 @@ static void test_dlt_selection(void)
         d.sel.m = 4;
         d.sel.idx = idx + 10;
         d.checked = 1;
-        CU_ASSERT_EQUAL(p2__dlt_solve(v, sv, &d, models[k]), P2_OK);
+        CU_ASSERT_EQUAL(p2__dlt_solve(v, sv, &d, models[k], 0.0), P2_OK);
     }
 }
 

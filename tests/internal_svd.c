@@ -52,7 +52,7 @@ static void test_svd_codes(void)
     T_STATUS(p2__svd(s, vt, 3, 3, a), P2_ENONFINITE);
     a[4] = -INFINITY;
     T_STATUS(p2__svd_smallest(v, NULL, 3, 3, a), P2_ENONFINITE);
-    T_STATUS(p2__svd_smallest_tri(v, s, 3, a), P2_ENONFINITE);
+    T_STATUS(p2__svd_smallest_tri(v, s, 3, a, 0.0), P2_ENONFINITE);
     CU_ASSERT(memcmp(s, keep, sizeof s) == 0);
 }
 
@@ -70,7 +70,7 @@ static void test_smallest_tri(void)
             a[80] = 1e-9 * a[80];
         if (k % 5 == 0)
             a[40] = 0.0;
-        CU_ASSERT_EQUAL_FATAL(p2__svd_smallest_tri(v1, s1, 9, a), P2_OK);
+        CU_ASSERT_EQUAL_FATAL(p2__svd_smallest_tri(v1, s1, 9, a, 0.0), P2_OK);
         CU_ASSERT_EQUAL_FATAL(p2__svd_smallest(v2, s2, 9, 9, a), P2_OK);
         /* values with and without vectors take different LAPACK paths:
          * equal to a few eps s_1 */

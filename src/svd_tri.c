@@ -1,0 +1,242 @@
+/*
+ * svd_tri.c — the smallest singular pair of a square upper-triangular R,
+ * as the streaming QR gives it (svd.h), layer 2.
+ *
+ * The vector comes from inverse iteration, v <- R^-1 R^-T v: two
+ * triangular solves a step, each backward stable in R, no normal matrix
+ * formed.  The singular values come from LAPACK (svd.c), unless the caller
+ * only needs the pencil test sigma_(n-1) > tol sigma_1 (p2__dlt_finish
+ * without an info struct): then the iteration's result is certified
+ * without the full SVD, by a backward error and a gap.
+ *
+ * The certificate.  Let x (unit) be the iterate, y = R^-T x / |R^-T x|,
+ * s = y^T R x, and the residuals
+ *     r1 = R x - s y,   r2 = R^T y - s x.
+ * Since r2^T x = y^T r1, the matrix
+ *     E = -r1 x^T - y r2^T + (y^T r1) y x^T,   |E| <= 2 |r1| + |r2| = beta,
+ * makes (x, y, s) an exact singular triple of R + E.  By Weyl
+ * sigma_(n-1)(R + E) >= sigma_(n-1)(R) - beta, so when s + beta is below a
+ * lower bound of sigma_(n-1)(R), s is the smallest singular value of R + E
+ * and x its vector: x is the exact smallest singular vector of a matrix
+ * within beta of R, beta <= 32 n eps |R|_F, which is the backward error
+ * the SVD's own vector has.  The lower bound deflates x: with P the
+ * Householder reflection taking e1 to x, RP = [R x, B], and B (n x n-1)
+ * interlaces, sigma_(n-1)(R) >= sigma_min(B) = sigma_min(T) for B's
+ * triangular factor T; and for T's computed inverse X, T X = I - F with
+ * |F| <= g |T| |X| (g = m eps / (1 - m eps), m = n - 1: each column solve
+ * is backward stable), so sigma_min(T) >= (1 - g |T|_F |X|_F) / |X|_F.
+ * Rounding in these products is covered by explicit slacks of a few
+ * n eps |R|_F.  Anything short of the certificate goes to LAPACK.
+ */
+#include <string.h>
+
+#include "internal.h"
+#include "svd.h"
+
+#define EPS DBL_EPSILON
+
+/* y = A^-T b, A upper triangular n x n row-major (forward substitution) */
+static void solve_upper_t(double *y, const double *a, const double *b, int n)
+{
+    for (int i = 0; i < n; i++) {
+        double acc = b[i];
+        for (int k = 0; k < i; k++)
+            acc -= a[k * n + i] * y[k];
+        y[i] = acc / a[i * n + i];
+    }
+}
+
+/* y = A^-1 y in place (back substitution) */
+static void solve_upper(double *y, const double *a, int n)
+{
+    for (int i = n - 1; i >= 0; i--) {
+        double acc = y[i];
+        for (int k = i + 1; k < n; k++)
+            acc -= a[i * n + k] * y[k];
+        y[i] = acc / a[i * n + i];
+    }
+}
+
+/*
+ * Inverse iteration from the uniform unit vector: 1 when it settles (no
+ * entry moves by more than 4 eps) within 40 steps, x the unit iterate and
+ * y = R^-T x_prev normalised, with the sign of R x.  The error contracts
+ * by (s_n / s_(n-1))^2 a step.
+ */
+static int inverse_iteration(double *x, double *y, const double *a, int n)
+{
+    double u[P2_SVD_MAX], z[P2_SVD_MAX];
+    for (int i = 0; i < n; i++)
+        x[i] = 1.0 / sqrt((double)n);
+    for (int it = 0; it < 40; it++) {
+        solve_upper_t(u, a, x, n);                 /* R^T u = x */
+        memcpy(z, u, (size_t)n * sizeof *z);
+        solve_upper(z, a, n);                      /* R z = u   */
+        double norm = p2__norm(z, (size_t)n), change = 0.0, dot = 0.0;
+        if (!(norm > 0.0) || !isfinite(norm))
+            return 0;
+        for (int i = 0; i < n; i++)
+            dot += z[i] * x[i];
+        double sg = dot < 0.0 ? -1.0 : 1.0;
+        for (int i = 0; i < n; i++) {
+            double zi = sg * z[i] / norm;
+            change = fmax(change, fabs(zi - x[i]));
+            x[i] = zi;
+        }
+        if (change <= 4.0 * EPS) {
+            double nu = p2__norm(u, (size_t)n); /* R x = sg u / norm */
+            if (!(nu > 0.0) || !isfinite(nu))
+                return 0;
+            for (int i = 0; i < n; i++)
+                y[i] = sg * u[i] / nu;
+            return 1;
+        }
+    }
+    return 0;
+}
+
+/*
+ * A lower bound of sigma_min(T), T the m x m upper-triangular factor in
+ * rows of stride ld: (1 - g |T|_F |X|_F) / |X|_F, X = T^-1 column by column;
+ * 0 when that is not positive or the inverse overflows.
+ */
+static double tri_sigma_min_lower(const double *t, int ld, int m)
+{
+    double xf2 = 0.0, tf2 = 0.0, col[P2_SVD_MAX];
+    for (int j = 0; j < m; j++) {
+        for (int i = 0; i <= j; i++)
+            tf2 += t[i * ld + j] * t[i * ld + j];
+        col[j] = 1.0 / t[j * ld + j];              /* T col = e_j */
+        for (int i = j - 1; i >= 0; i--) {
+            double acc = 0.0;
+            for (int k = i + 1; k <= j; k++)
+                acc -= t[i * ld + k] * col[k];
+            col[i] = acc / t[i * ld + i];
+        }
+        for (int i = 0; i <= j; i++)
+            xf2 += col[i] * col[i];
+    }
+    double g = m * EPS / (1.0 - m * EPS), xf = sqrt(xf2), gk = g * sqrt(tf2) * xf;
+    if (!isfinite(xf) || !(xf > 0.0) || !(gk < 0.5))
+        return 0.0;
+    return (1.0 - gk) / xf * (1.0 - 4.0 * EPS);
+}
+
+/*
+ * The certificate of the header comment for the iterate (x, y) of a (R
+ * scaled to unit largest entry, n x n): 1 and s[n-1] = s (R + E's smallest
+ * singular value), s[n-2] <= sigma_(n-1), s[0..n-3] = |R|_F >= sigma_1, all
+ * times big; 0 when the certificate fails.
+ */
+static int certify(double *s, const double *x, const double *yin, const double *a, int n,
+                   double big)
+{
+    double y[P2_SVD_MAX], rx[P2_SVD_MAX], r1[P2_SVD_MAX], r2[P2_SVD_MAX];
+    double sig = 0.0;
+    for (int i = 0; i < n; i++) {                  /* R x */
+        double acc = 0.0;
+        for (int k = i; k < n; k++)
+            acc += a[i * n + k] * x[k];
+        rx[i] = acc;
+        sig += yin[i] * acc;
+    }
+    double sg = sig < 0.0 ? -1.0 : 1.0;
+    sig = fabs(sig);
+    for (int i = 0; i < n; i++) {
+        y[i] = sg * yin[i];
+        r1[i] = rx[i] - sig * y[i];
+    }
+    for (int j = 0; j < n; j++) {                  /* R^T y - s x */
+        double acc = 0.0;
+        for (int i = 0; i <= j; i++)
+            acc += a[i * n + j] * y[i];
+        r2[j] = acc - sig * x[j];
+    }
+    double fro = p2__norm(a, (size_t)n * (size_t)n);
+    double slack = 4.0 * (n + 2) * EPS * fro;      /* the products, the unit norms */
+    double beta = 2.0 * p2__norm(r1, (size_t)n) + p2__norm(r2, (size_t)n) + slack;
+    if (!(beta <= 32.0 * n * EPS * fro))
+        return 0;
+    /* P = I - c h h^T, h = x - alpha e1, P e1 = x / alpha; B = (RP)[:, 1:] */
+    double h[P2_SVD_MAX], rh[P2_SVD_MAX];
+    memcpy(h, x, (size_t)n * sizeof *h);
+    double alpha = x[0] < 0.0 ? p2__norm(x, (size_t)n) : -p2__norm(x, (size_t)n);
+    h[0] -= alpha;
+    double hh = 0.0;
+    for (int i = 0; i < n; i++)
+        hh += h[i] * h[i];
+    double c = 2.0 / hh;
+    for (int i = 0; i < n; i++) {
+        double acc = 0.0;
+        for (int k = i; k < n; k++)
+            acc += a[i * n + k] * h[k];
+        rh[i] = c * acc;
+    }
+    p2__qr q;
+    p2__qr_init(&q, n - 1);
+    for (int i = 0; i < n; i++) {
+        double row[P2_QR_MAXCOL];
+        for (int j = 1; j < n; j++)
+            row[j - 1] = a[i * n + j] - rh[i] * h[j];
+        p2__qr_add(&q, row);
+    }
+    p2__qr_flush(&q);
+    /* RP and its QR are backward stable: a few n^2 eps |R|_F */
+    double lower = tri_sigma_min_lower(&q.r[0][0], P2_QR_MAXCOL, n - 1)
+                   - 16.0 * n * n * EPS * fro;
+    if (!(sig + beta < lower))
+        return 0;
+    double out[P2_SVD_MAX];
+    for (int i = 0; i < n - 2; i++)
+        out[i] = fro * big;
+    out[n - 2] = lower * big;
+    out[n - 1] = sig * big;
+    for (int i = 0; i < n; i++)
+        if (!isfinite(out[i]))
+            return 0;
+    memcpy(s, out, (size_t)n * sizeof *s);
+    return 1;
+}
+
+int p2__svd_smallest_tri(double *v, double *s, int n, const double *r, double tol)
+{
+    P2_REQUIRE(v && s && r && n >= 2 && n <= P2_SVD_MAX);
+    P2_REQUIRE_FINITE(r, (size_t)n * (size_t)n);
+    /* R scaled to unit largest entry; vanishing pivots lifted to rounding
+     * for the solves (al), the certificate on R itself (a) */
+    double big = p2__maxabs(r, (size_t)n * (size_t)n);
+    double a[P2_SVD_MAX * P2_SVD_MAX], al[P2_SVD_MAX * P2_SVD_MAX];
+    double x[P2_SVD_MAX], y[P2_SVD_MAX];
+    int settled = -1; /* -1: not run */
+    if (big > 0.0) {
+        for (int i = 0; i < n * n; i++)
+            a[i] = al[i] = r[i] / big;
+        const double tiny = (double)n * EPS;
+        for (int i = 0; i < n; i++)
+            if (fabs(al[i * n + i]) < tiny)
+                al[i * n + i] = al[i * n + i] < 0.0 ? -tiny : tiny;
+        if (tol > 0.0 && n - 1 <= P2_QR_MAXCOL) {
+            double sb[P2_SVD_MAX];
+            settled = inverse_iteration(x, y, al, n);
+            if (settled && certify(sb, x, y, a, n, big) && sb[n - 2] > tol * sb[0]) {
+                memcpy(s, sb, (size_t)n * sizeof *s);
+                memcpy(v, x, (size_t)n * sizeof *v);
+                return P2_OK;
+            }
+        }
+    }
+    /* the singular values from LAPACK; the iterate when the iteration
+     * contracts by 1/4 a step or faster and settles, else the SVD's vector */
+    int rc = p2__svd(s, NULL, n, n, r);
+    if (rc != P2_OK)
+        return rc;
+    double rate = s[n - 2] > 0.0 ? s[n - 1] / s[n - 2] : 1.0;
+    if (!(rate * rate < 0.25) || !(big > 0.0))
+        return p2__svd_smallest(v, s, n, n, r);
+    if (settled < 0)
+        settled = inverse_iteration(x, y, al, n);
+    if (!settled)
+        return p2__svd_smallest(v, s, n, n, r);
+    memcpy(v, x, (size_t)n * sizeof *v);
+    return P2_OK;
+}
