@@ -1,11 +1,17 @@
 /*
  * bench_estimate.c — the estimators alone: time per call of the 4-point
  * solve and of the DLT for n = 1e3 .. 1e6, the growth t(1e5) / t(1e3), and
- * the peak memory of a DLT at n = 1e6 against the bytes of its input.
+ * the peak memory of a DLT at n = 1e6 against the bytes of its input; and
+ * the DLT at n = 4 .. 20, where local optimisation calls it, before and
+ * after the certified smallest pair (below).
  * Single thread; each figure is the best of several timed rounds.
+ *
+ *     bench_estimate [--base OLD/libp2geom.so]
  */
+#include <dlfcn.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <sys/resource.h>
 
 #include "bench_estimate.h"
@@ -36,7 +42,47 @@ static double time_dlt(size_t n, const double *src, const double *dst)
     return best;
 }
 
-int main(void)
+typedef int dlt_fn(p2_mat3 *, p2_dlt_info *, size_t, const double *, const double *,
+                    const double *, double);
+
+/*
+ * The DLT at small n, three ways in one run, the rounds interleaved: without
+ * an info struct (the smallest singular pair certified, no SVD), with one
+ * (the singular values from LAPACK's dgesvd: the path every call took
+ * before), and, given --base, the p2_homography_dlt of an older build
+ * loaded beside this one (its internals are hidden, so they stay its own).
+ */
+static void small_dlt(b_rng *r, dlt_fn *base)
+{
+    printf("DLT at small n, us/call: certified | full SVD (ratio)%s\n",
+           base ? " | --base build (ratio)" : "");
+    for (size_t n = 4; n <= 20; n++) {
+        double src[40], dst[40], best[3] = {INFINITY, INFINITY, INFINITY};
+        p2_mat3 h = b_homography(r);
+        b_problem(r, &h, n, src, dst, 0.5);
+        /* 300 short rounds of 32 calls, interleaved: on a loaded machine
+         * the best of many short rounds is the least disturbed */
+        for (int round = 0; round < 300; round++)
+            for (int way = 0; way < (base ? 3 : 2); way++) {
+                p2_dlt_info info = {sizeof info, 0, 0, 0, 0};
+                dlt_fn *f = way == 2 ? base : p2_homography_dlt;
+                double t0 = b_now();
+                for (int k = 0; k < 32; k++) {
+                    p2_mat3 e;
+                    if (f(&e, way == 1 ? &info : NULL, n, src, dst, NULL, 1e-12) != P2_OK)
+                        exit(1);
+                }
+                best[way] = fmin(best[way], (b_now() - t0) / 32.0);
+            }
+        printf("  n = %-2zu %8.2f | %8.2f (%.2f)", n, 1e6 * best[0], 1e6 * best[1],
+               best[0] / best[1]);
+        if (base)
+            printf(" | %8.2f (%.2f)", 1e6 * best[2], best[0] / best[2]);
+        printf("\n");
+    }
+}
+
+int main(int argc, char **argv)
 {
     b_rng r = {7};
     long rss0 = maxrss_kb();
@@ -82,6 +128,18 @@ int main(void)
                1e9 * t / (double)n);
     }
     printf("growth t(1e5) / t(1e3)       %10.1f   (linear: 100)\n", t5 / t3);
+
+    dlt_fn *base = NULL;
+    if (argc == 3 && strcmp(argv[1], "--base") == 0) {
+        void *lib = dlopen(argv[2], RTLD_NOW | RTLD_LOCAL);
+        void *sym = lib ? dlsym(lib, "p2_homography_dlt") : NULL;
+        if (!sym) {
+            fprintf(stderr, "bench_estimate: %s\n", dlerror());
+            return 1;
+        }
+        memcpy(&base, &sym, sizeof base); /* a function pointer from dlsym */
+    }
+    small_dlt(&r, base);
 
     /* peak memory: the process's maximum resident size, from before the
      * input was allocated to after a DLT at n = 1e6 */

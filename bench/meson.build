@@ -23,10 +23,10 @@ bench_targets += executable('bench_conic', 'bench_conic.c',
   build_by_default : false)
 
 # the estimators: the 4-point solve, the DLT from 1e3 to 1e6 points, growth
-# and peak memory
+# and peak memory; the small DLT against an older build (dlopen)
 bench_targets += executable('bench_estimate', 'bench_estimate.c',
   include_directories : inc,
-  dependencies : [p2geom_dep, m_dep],
+  dependencies : [p2geom_dep, m_dep, cc.find_library('dl', required : false)],
   build_by_default : false)
 
 # refinement: every cost at n = 10^3..10^5

@@ -201,27 +201,34 @@ P2_CLONES static int point_rows(p2__qr *q, const p2__dlt *d, size_t lo, size_t h
  * P, -XP, -YP are Q [R11; 0; 0], Q [R12; R22; 0], Q [R13; R23; R33],
  *     A^T A = M^T M,   M = [R11 0 R12; 0 0 R22; 0 R11 R13; 0 0 R23; 0 0 R33]
  * (15 x 9): the singular values and vectors of A are those of M, and of
- * M's 9 x 9 R, a smaller SVD.  Time O(n), memory O(1), and no normal
- * equations.
+ * M's 9 x 9 R, a smaller SVD.  M's rows [R11 0 R12] and [0 R11 R13] are
+ * already triangular in columns 0-5, where the other rows vanish, so
+ *     R_M = [R11 0 R12; 0 R11 R13; 0 0 R'],   R' the R of [R22; R23; R33]
+ * (9 x 3): one small QR.  Time O(n), memory O(1), and no normal equations.
  */
 static void point_reduce(p2__qr *q)
 {
-    double m[15][9];
-    memset(m, 0, sizeof m);
+    double r[9][9];
+    memcpy(r, q->r, sizeof r);
+    p2__qr_init(q, 3);
+    for (int i = 0; i < 3; i++) {
+        p2__qr_add(q, &r[3 + i][3]); /* R22 */
+        p2__qr_add(q, &r[3 + i][6]); /* R23 */
+        p2__qr_add(q, &r[6 + i][6]); /* R33 */
+    }
+    p2__qr_flush(q);
+    double rp[3][3];
+    for (int i = 0; i < 3; i++)
+        memcpy(rp[i], q->r[i], sizeof rp[i]);
+    p2__qr_init(q, 9);
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++) {
-            m[i][j] = q->r[i][j];                  /* R11 */
-            m[i][6 + j] = q->r[i][3 + j];          /* R12 */
-            m[3 + i][6 + j] = q->r[3 + i][3 + j];  /* R22 */
-            m[6 + i][3 + j] = q->r[i][j];          /* R11 */
-            m[6 + i][6 + j] = q->r[i][6 + j];      /* R13 */
-            m[9 + i][6 + j] = q->r[3 + i][6 + j];  /* R23 */
-            m[12 + i][6 + j] = q->r[6 + i][6 + j]; /* R33 */
+            q->r[i][j] = r[i][j];             /* R11 */
+            q->r[i][6 + j] = r[i][3 + j];     /* R12 */
+            q->r[3 + i][3 + j] = r[i][j];     /* R11 */
+            q->r[3 + i][6 + j] = r[i][6 + j]; /* R13 */
+            q->r[6 + i][6 + j] = rp[i][j];    /* R' */
         }
-    p2__qr_init(q, 9);
-    for (int i = 0; i < 15; i++)
-        p2__qr_add(q, m[i]);
-    p2__qr_flush(q);
 }
 
 const p2__dlt_model p2__dlt_points = {2, 0, 9, NULL, point_rows, point_reduce};

@@ -35,25 +35,39 @@
 
 #define EPS DBL_EPSILON
 
-/* y = A^-T b, A upper triangular n x n row-major (forward substitution) */
-static void solve_upper_t(double *y, const double *a, const double *b, int n)
+/*
+ * |a|, n doubles of moderate size: the matrices here are scaled to unit
+ * largest entry, and a square that underflows changes a bound by less
+ * than sqrt(n DBL_MIN), far inside its slack
+ */
+static double norm2(const double *a, int n)
+{
+    double s = 0.0;
+    for (int i = 0; i < n; i++)
+        s += a[i] * a[i];
+    return sqrt(s);
+}
+
+/* y = A^-T b, A upper triangular n x n row-major, inv its reciprocal
+ * pivots (forward substitution) */
+static void solve_upper_t(double *y, const double *a, const double *inv, const double *b, int n)
 {
     for (int i = 0; i < n; i++) {
         double acc = b[i];
         for (int k = 0; k < i; k++)
             acc -= a[k * n + i] * y[k];
-        y[i] = acc / a[i * n + i];
+        y[i] = acc * inv[i];
     }
 }
 
 /* y = A^-1 y in place (back substitution) */
-static void solve_upper(double *y, const double *a, int n)
+static void solve_upper(double *y, const double *a, const double *inv, int n)
 {
     for (int i = n - 1; i >= 0; i--) {
         double acc = y[i];
         for (int k = i + 1; k < n; k++)
             acc -= a[i * n + k] * y[k];
-        y[i] = acc / a[i * n + i];
+        y[i] = acc * inv[i];
     }
 }
 
@@ -65,26 +79,29 @@ static void solve_upper(double *y, const double *a, int n)
  */
 static int inverse_iteration(double *x, double *y, const double *a, int n)
 {
-    double u[P2_SVD_MAX], z[P2_SVD_MAX];
-    for (int i = 0; i < n; i++)
+    double u[P2_SVD_MAX], z[P2_SVD_MAX], inv[P2_SVD_MAX];
+    for (int i = 0; i < n; i++) {
         x[i] = 1.0 / sqrt((double)n);
+        inv[i] = 1.0 / a[i * n + i];
+    }
     for (int it = 0; it < 40; it++) {
-        solve_upper_t(u, a, x, n);                 /* R^T u = x */
+        solve_upper_t(u, a, inv, x, n);            /* R^T u = x */
         memcpy(z, u, (size_t)n * sizeof *z);
-        solve_upper(z, a, n);                      /* R z = u   */
-        double norm = p2__norm(z, (size_t)n), change = 0.0, dot = 0.0;
+        solve_upper(z, a, inv, n);                 /* R z = u   */
+        /* an overflow (a pivot lifted to rounding) ends it, unsettled */
+        double norm = norm2(z, n), change = 0.0, dot = 0.0;
         if (!(norm > 0.0) || !isfinite(norm))
             return 0;
         for (int i = 0; i < n; i++)
             dot += z[i] * x[i];
-        double sg = dot < 0.0 ? -1.0 : 1.0;
+        double f = (dot < 0.0 ? -1.0 : 1.0) / norm, sg = dot < 0.0 ? -1.0 : 1.0;
         for (int i = 0; i < n; i++) {
-            double zi = sg * z[i] / norm;
+            double zi = f * z[i];
             change = fmax(change, fabs(zi - x[i]));
             x[i] = zi;
         }
         if (change <= 4.0 * EPS) {
-            double nu = p2__norm(u, (size_t)n); /* R x = sg u / norm */
+            double nu = norm2(u, n); /* R x = sg u / norm */
             if (!(nu > 0.0) || !isfinite(nu))
                 return 0;
             for (int i = 0; i < n; i++)
@@ -96,37 +113,90 @@ static int inverse_iteration(double *x, double *y, const double *a, int n)
 }
 
 /*
- * A lower bound of sigma_min(T), T the m x m upper-triangular factor in
- * rows of stride ld: (1 - g |T|_F |X|_F) / |X|_F, X = T^-1 column by column;
- * 0 when that is not positive or the inverse overflows.
+ * |X|_F for X the computed inverse of the m x m upper-triangular t (rows
+ * of stride ld), column by column, and *phi >= |T X - I|: each column's
+ * solve is backward stable, |dT| <= g |T| with g = (m + 1) eps / (1 -
+ * (m + 1) eps) (the reciprocal pivots count once), so T X = I - F with
+ * |F| <= g |T|_F |X|_F.  0 when the inverse overflows.
  */
-static double tri_sigma_min_lower(const double *t, int ld, int m)
+static double tri_inverse_fro(double *phi, const double *t, int ld, int m)
 {
-    double xf2 = 0.0, tf2 = 0.0, col[P2_SVD_MAX];
+    double xf2 = 0.0, tf2 = 0.0, col[P2_SVD_MAX], inv[P2_SVD_MAX];
+    for (int j = 0; j < m; j++)
+        inv[j] = 1.0 / t[j * ld + j];
     for (int j = 0; j < m; j++) {
         for (int i = 0; i <= j; i++)
             tf2 += t[i * ld + j] * t[i * ld + j];
-        col[j] = 1.0 / t[j * ld + j];              /* T col = e_j */
+        col[j] = inv[j];                           /* T col = e_j */
         for (int i = j - 1; i >= 0; i--) {
             double acc = 0.0;
             for (int k = i + 1; k <= j; k++)
                 acc -= t[i * ld + k] * col[k];
-            col[i] = acc / t[i * ld + i];
+            col[i] = acc * inv[i];
         }
         for (int i = 0; i <= j; i++)
             xf2 += col[i] * col[i];
     }
-    double g = m * EPS / (1.0 - m * EPS), xf = sqrt(xf2), gk = g * sqrt(tf2) * xf;
-    if (!isfinite(xf) || !(xf > 0.0) || !(gk < 0.5))
+    /* the sums of squares carry a relative error below m^2 eps */
+    double g = (m + 1) * EPS / (1.0 - (m + 1) * EPS), xf = sqrt(xf2 * (1.0 + m * m * EPS));
+    *phi = g * sqrt(tf2 * (1.0 + m * m * EPS)) * xf;
+    return isfinite(xf) && isfinite(*phi) ? xf : 0.0;
+}
+
+/*
+ * sigma_(n-1)(R) >= 1 / sqrt(|R^-1|_F^2 - sigma_n^-2), the sum of the other
+ * sigma_i^-2, with |R^-1|_F <= |X|_F / (1 - phi) (R^-1 = X (I - F)^-1) and
+ * sigma_n <= s + beta (Weyl).  Cheap, but it cancels when sigma_n << the
+ * rounding of |X|_F: then 0, and the deflated bound below decides.
+ */
+static double inverse_bound(const double *a, int n, double smax)
+{
+    double phi, xf = tri_inverse_fro(&phi, a, n, n);
+    if (!(xf > 0.0) || !(phi < 0.5))
         return 0.0;
-    return (1.0 - gk) / xf * (1.0 - 4.0 * EPS);
+    double up = xf / (1.0 - phi), rest = up * up - 1.0 / (smax * smax);
+    return rest > 0.0 ? (1.0 - 4.0 * EPS) / sqrt(rest) : 0.0;
+}
+
+/*
+ * sigma_(n-1)(R) >= sigma_min(B) >= (1 - phi) / |X|_F, B = (R P)[:, 1:]
+ * with P e1 = x / alpha (P = I - c h h^T, h = x - alpha e1), X the
+ * computed inverse of B's triangular factor T; less a slack of 16 n^2 eps
+ * |R|_F for the rounding in R P and its QR, both backward stable.
+ */
+static double deflated_bound(const double *a, const double *x, int n, double fro)
+{
+    double h[P2_SVD_MAX], rh[P2_SVD_MAX];
+    memcpy(h, x, (size_t)n * sizeof *h);
+    double alpha = x[0] < 0.0 ? norm2(x, n) : -norm2(x, n);
+    h[0] -= alpha;
+    double c = 2.0 / (norm2(h, n) * norm2(h, n));
+    for (int i = 0; i < n; i++) {
+        double acc = 0.0;
+        for (int k = i; k < n; k++)
+            acc += a[i * n + k] * h[k];
+        rh[i] = c * acc;
+    }
+    p2__qr q;
+    p2__qr_init(&q, n - 1);
+    for (int i = 0; i < n; i++) {
+        double row[P2_QR_MAXCOL];
+        for (int j = 1; j < n; j++)
+            row[j - 1] = a[i * n + j] - rh[i] * h[j];
+        p2__qr_add(&q, row);
+    }
+    p2__qr_flush(&q);
+    double phi, xf = tri_inverse_fro(&phi, &q.r[0][0], P2_QR_MAXCOL, n - 1);
+    if (!(xf > 0.0) || !(phi < 0.5))
+        return 0.0;
+    return (1.0 - phi) / xf * (1.0 - 4.0 * EPS) - 16.0 * n * n * EPS * fro;
 }
 
 /*
  * The certificate of the header comment for the iterate (x, y) of a (R
- * scaled to unit largest entry, n x n): 1 and s[n-1] = s (R + E's smallest
- * singular value), s[n-2] <= sigma_(n-1), s[0..n-3] = |R|_F >= sigma_1, all
- * times big; 0 when the certificate fails.
+ * scaled by big, n x n, upper triangular): 1 and s[n-1] = s (R + E's
+ * smallest singular value), s[n-2] <= sigma_(n-1), s[0..n-3] = |R|_F >=
+ * sigma_1, all times big; 0 when the certificate fails.
  */
 static int certify(double *s, const double *x, const double *yin, const double *a, int n,
                    double big)
@@ -152,38 +222,14 @@ static int certify(double *s, const double *x, const double *yin, const double *
             acc += a[i * n + j] * y[i];
         r2[j] = acc - sig * x[j];
     }
-    double fro = p2__norm(a, (size_t)n * (size_t)n);
+    double fro = norm2(a, n * n);
     double slack = 4.0 * (n + 2) * EPS * fro;      /* the products, the unit norms */
-    double beta = 2.0 * p2__norm(r1, (size_t)n) + p2__norm(r2, (size_t)n) + slack;
+    double beta = 2.0 * norm2(r1, n) + norm2(r2, n) + slack;
     if (!(beta <= 32.0 * n * EPS * fro))
         return 0;
-    /* P = I - c h h^T, h = x - alpha e1, P e1 = x / alpha; B = (RP)[:, 1:] */
-    double h[P2_SVD_MAX], rh[P2_SVD_MAX];
-    memcpy(h, x, (size_t)n * sizeof *h);
-    double alpha = x[0] < 0.0 ? p2__norm(x, (size_t)n) : -p2__norm(x, (size_t)n);
-    h[0] -= alpha;
-    double hh = 0.0;
-    for (int i = 0; i < n; i++)
-        hh += h[i] * h[i];
-    double c = 2.0 / hh;
-    for (int i = 0; i < n; i++) {
-        double acc = 0.0;
-        for (int k = i; k < n; k++)
-            acc += a[i * n + k] * h[k];
-        rh[i] = c * acc;
-    }
-    p2__qr q;
-    p2__qr_init(&q, n - 1);
-    for (int i = 0; i < n; i++) {
-        double row[P2_QR_MAXCOL];
-        for (int j = 1; j < n; j++)
-            row[j - 1] = a[i * n + j] - rh[i] * h[j];
-        p2__qr_add(&q, row);
-    }
-    p2__qr_flush(&q);
-    /* RP and its QR are backward stable: a few n^2 eps |R|_F */
-    double lower = tri_sigma_min_lower(&q.r[0][0], P2_QR_MAXCOL, n - 1)
-                   - 16.0 * n * n * EPS * fro;
+    double lower = inverse_bound(a, n, sig + beta);
+    if (!(sig + beta < lower))
+        lower = deflated_bound(a, x, n, fro);
     if (!(sig + beta < lower))
         return 0;
     double out[P2_SVD_MAX];
@@ -202,15 +248,17 @@ int p2__svd_smallest_tri(double *v, double *s, int n, const double *r, double to
 {
     P2_REQUIRE(v && s && r && n >= 2 && n <= P2_SVD_MAX);
     P2_REQUIRE_FINITE(r, (size_t)n * (size_t)n);
-    /* R scaled to unit largest entry; vanishing pivots lifted to rounding
-     * for the solves (al), the certificate on R itself (a) */
-    double big = p2__maxabs(r, (size_t)n * (size_t)n);
+    /* R scaled by a power of two to a largest entry in [0.5, 1) (a, the
+     * certificate's), and with vanishing pivots lifted to rounding (al,
+     * the solves') */
+    int e = p2__exponent(r, (size_t)n * (size_t)n);
+    double big = p2__maxabs(r, (size_t)n * (size_t)n) > 0.0 ? ldexp(1.0, e) : 0.0;
     double a[P2_SVD_MAX * P2_SVD_MAX], al[P2_SVD_MAX * P2_SVD_MAX];
     double x[P2_SVD_MAX], y[P2_SVD_MAX];
     int settled = -1; /* -1: not run */
     if (big > 0.0) {
         for (int i = 0; i < n * n; i++)
-            a[i] = al[i] = r[i] / big;
+            a[i] = al[i] = p2__ldexp(r[i], -e); /* exact, but for subnormals */
         const double tiny = (double)n * EPS;
         for (int i = 0; i < n; i++)
             if (fabs(al[i * n + i]) < tiny)

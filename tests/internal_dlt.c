@@ -68,6 +68,74 @@ static void test_dlt_selection(void)
     }
 }
 
+/*
+ * The DLT's certified path (tol > 0: no info wanted) against the full SVD
+ * (tol 0), n = 4 .. 20, exact and noisy data, in the frames x -> k x + t
+ * with k = 10^(+-100) and t = 1e8 image sizes (the conditioned problem is
+ * the same in each).  p2__svd_smallest_tri's guarantee: the vectors agree
+ * to 2 (32 n eps |R|_F + 1e-13 s_1) / (s_8 - s_9), |R|_F <= 3 s_1; and the
+ * public DLT with and without an info struct then maps the points to
+ * within that times 100 of the destination's spread (the conditioned
+ * image's sensitivity |p| (1 + |x|) / |w| to H is below 100 here).
+ */
+static void test_dlt_certified_path(void)
+{
+    t_rng r = {812};
+    const double eps = 2.220446049250313e-16, frames[3][2] = {{1, 0}, {1e100, 1e8}, {1e-100, -1e8}};
+    int fast = 0, runs = 0;
+    for (int trial = 0; trial < 60; trial++) {
+        size_t n = 4 + (size_t)trial % 17;
+        double noise = trial % 2 ? 1.0 : 0.0, src[40], dst[40];
+        p2_mat3 h = {{{1 + t_uniform(&r, -0.2, 0.2), t_uniform(&r, -0.2, 0.2), t_uniform(&r, -50, 50)},
+                      {t_uniform(&r, -0.2, 0.2), 1 + t_uniform(&r, -0.2, 0.2), t_uniform(&r, -50, 50)},
+                      {t_uniform(&r, -5e-4, 5e-4), t_uniform(&r, -5e-4, 5e-4), 1}}};
+        double base_s[40], base_d[40];
+        for (size_t i = 0; i < n; i++) {
+            double x = t_uniform(&r, 0, 640), y = t_uniform(&r, 0, 480);
+            double w = h.m[2][0] * x + h.m[2][1] * y + h.m[2][2];
+            base_s[2 * i] = x;
+            base_s[2 * i + 1] = y;
+            base_d[2 * i] = (h.m[0][0] * x + h.m[0][1] * y + h.m[0][2]) / w + noise * t_normal(&r);
+            base_d[2 * i + 1] = (h.m[1][0] * x + h.m[1][1] * y + h.m[1][2]) / w + noise * t_normal(&r);
+        }
+        for (int f = 0; f < 3; f++) {
+            double k = frames[f][0], t = frames[f][1] * 640;
+            for (size_t i = 0; i < 2 * n; i++) {
+                src[i] = k * (base_s[i] + t);
+                dst[i] = k * (base_d[i] + t);
+            }
+            double v1[9], v2[9], s1[9], s2[9];
+            p2__dlt d = p2__dlt_all(n, src, dst, NULL);
+            CU_ASSERT_EQUAL_FATAL(p2__dlt_solve(v1, s1, &d, &p2__dlt_points, 1e-12), P2_OK);
+            d = p2__dlt_all(n, src, dst, NULL);
+            CU_ASSERT_EQUAL_FATAL(p2__dlt_solve(v2, s2, &d, &p2__dlt_points, 0.0), P2_OK);
+            double gap = s2[7] - s2[8];
+            double bound = 2.0 * (32.0 * 9 * eps * 3 * s2[0] + 1e-13 * s2[0]) / gap;
+            CU_ASSERT(t_proj_dist(v1, v2, 9) <= bound);
+            fast += s1[0] == s1[1];
+            runs++;
+            /* the public call, with (full SVD) and without (certified) info */
+            p2_mat3 a, b;
+            p2_dlt_info info = {sizeof info, 0, 0, 0, 0};
+            CU_ASSERT_EQUAL_FATAL(p2_homography_dlt(&a, NULL, n, src, dst, NULL, 1e-12), P2_OK);
+            CU_ASSERT_EQUAL_FATAL(p2_homography_dlt(&b, &info, n, src, dst, NULL, 1e-12), P2_OK);
+            double worst = 0, spread = k * 300.0;
+            for (size_t i = 0; i < n; i++) {
+                double x[3] = {src[2 * i], src[2 * i + 1], 1}, ya[3], yb[3];
+                for (int c = 0; c < 3; c++) {
+                    ya[c] = a.m[c][0] * x[0] + a.m[c][1] * x[1] + a.m[c][2];
+                    yb[c] = b.m[c][0] * x[0] + b.m[c][1] * x[1] + b.m[c][2];
+                }
+                for (int c = 0; c < 2; c++)
+                    worst = fmax(worst, fabs(ya[c] / ya[2] - yb[c] / yb[2]));
+            }
+            CU_ASSERT(worst <= 100.0 * bound * spread + 4 * eps * fabs(k * t));
+        }
+    }
+    /* the data are generic: the certificate holds in nearly every run */
+    CU_ASSERT(fast >= runs * 9 / 10);
+}
+
 static void test_sim2_rule(void)
 {
     p2__sim2 t = {7, 7, 7};
@@ -106,6 +174,7 @@ static void test_sim2_rule(void)
 
 static CU_TestInfo tests[] = {
     {"DLT driver: index subset and 0/1 mask = the copied subset", test_dlt_selection},
+    {"DLT driver: certified smallest pair = full SVD's, every frame", test_dlt_certified_path},
     {"p2__sim2: the one degeneracy rule, constructors, unmap", test_sim2_rule},
     CU_TEST_INFO_NULL,
 };

@@ -82,6 +82,88 @@ static void test_smallest_tri(void)
     }
 }
 
+/*
+ * The certified path (tol > 0) against the full SVD (tol = 0): where it
+ * skips the SVD (s[0] = s[1] = |R|_F, which LAPACK's distinct values never
+ * give), its vector is the smallest singular vector of a matrix within
+ * beta = 32 n eps |R|_F of R, so both vectors lie within (beta + the SVD's
+ * own 1e-13 s_1) / (s_8 - s_9) of the true one (Wedin), and its values
+ * bound the true ones: s[0] >= s_1, s[7] <= s_8, |s[8] - s_9| <= beta.
+ * Three families: random R; exactly singular R (s_9 = 0); and a nearly
+ * repeated smallest pair, s_8 = s_9 (1 + 1e-9), where the iteration does
+ * not settle and the path must fall back to LAPACK's values.
+ */
+static void reflect_rows(double *a, int n, t_rng *r)
+{
+    /* a <- a (I - 2 u u^T / u^T u): an orthogonal mixing of the columns */
+    double u[9], uu = 0;
+    for (int j = 0; j < n; j++) {
+        u[j] = t_uniform(r, -1, 1);
+        uu += u[j] * u[j];
+    }
+    for (int i = 0; i < n; i++) {
+        double d = 0;
+        for (int j = 0; j < n; j++)
+            d += a[n * i + j] * u[j];
+        for (int j = 0; j < n; j++)
+            a[n * i + j] -= 2.0 * d / uu * u[j];
+    }
+}
+
+static void test_smallest_tri_certified(void)
+{
+    t_rng r = {303};
+    const double eps = 2.220446049250313e-16;
+    int fast[3] = {0, 0, 0};
+    for (int k = 0; k < 600; k++) {
+        int family = k % 3;
+        double a[81] = {0}, v1[9], v2[9], s1[9], s2[9];
+        if (family < 2) {
+            for (int i = 0; i < 9; i++)
+                for (int j = i; j < 9; j++)
+                    a[9 * i + j] = t_uniform(&r, -1, 1);
+            if (family == 1)
+                a[9 * (k % 9) + k % 9] = 0.0; /* a zero pivot: exactly singular */
+        } else {
+            /* R of D G, D = diag(1, .., 1e-3, 1e-3 (1 - 1e-9)), G orthogonal */
+            double m[81] = {0};
+            for (int i = 0; i < 9; i++)
+                m[10 * i] = i < 7 ? t_uniform(&r, 0.5, 2) : (i == 7 ? 1e-3 : 1e-3 * (1 - 1e-9));
+            for (int t = 0; t < 3; t++)
+                reflect_rows(m, 9, &r);
+            p2__qr q;
+            p2__qr_init(&q, 9);
+            for (int i = 0; i < 9; i++)
+                p2__qr_add(&q, m + 9 * i);
+            p2__qr_flush(&q);
+            for (int i = 0; i < 9; i++)
+                memcpy(a + 9 * i, q.r[i], sizeof q.r[i]);
+        }
+        CU_ASSERT_EQUAL_FATAL(p2__svd_smallest_tri(v1, s1, 9, a, 1e-12), P2_OK);
+        CU_ASSERT_EQUAL_FATAL(p2__svd_smallest_tri(v2, s2, 9, a, 0.0), P2_OK);
+        double gap = s2[7] - s2[8];
+        if (s1[0] != s1[1]) {
+            /* fell back: LAPACK's values, the vector as before */
+            for (int i = 0; i < 9; i++)
+                CU_ASSERT_EQUAL(s1[i], s2[i]);
+            CU_ASSERT(t_proj_dist(v1, v2, 9) <= 2e-13 * s2[0] / gap);
+            continue;
+        }
+        fast[family]++;
+        double fro = s1[0], beta = 32.0 * 9 * eps * fro;
+        CU_ASSERT(fro >= s2[0] * (1 - 1e-15));
+        CU_ASSERT(s1[7] <= s2[7] * (1 + 1e-14));
+        CU_ASSERT(s1[7] > s1[8]);
+        CU_ASSERT(fabs(s1[8] - s2[8]) <= beta + 1e-14 * s2[0]);
+        CU_ASSERT(t_proj_dist(v1, v2, 9) <= 2.0 * (beta + 1e-13 * s2[0]) / gap);
+    }
+    /* the random and the singular R certify almost always, the repeated
+     * pair never */
+    CU_ASSERT(fast[0] >= 180);
+    CU_ASSERT(fast[1] >= 180);
+    CU_ASSERT_EQUAL(fast[2], 0);
+}
+
 /* R^T R = A^T A after streaming any number of rows */
 static void test_streaming_qr(void)
 {
@@ -121,6 +203,7 @@ static CU_TestInfo tests[] = {
     {"SVD: values, vectors, null spaces; input untouched", test_svd_values_vectors},
     {"SVD: EINVAL and ENONFINITE before LAPACK", test_svd_codes},
     {"inverse iteration = SVD vector", test_smallest_tri},
+    {"certified smallest pair = SVD's, or the SVD", test_smallest_tri_certified},
     {"streaming QR: R^T R = A^T A", test_streaming_qr},
     CU_TEST_INFO_NULL,
 };
