@@ -6,7 +6,9 @@
 // Data: n matches in a 1000-pixel image, H with a moderate perspective, a
 // share of the matches replaced by uniform points (outliers), sigma = 1 px
 // Gaussian noise on the inliers' second image.  Per configuration and
-// method over S seeds (argv[1], default 100): the median time, the median
+// method over S seeds (argv[1], default 100; argv[2] and argv[3], if given,
+// restrict the run to one n and one outlier share): the median time (of a
+// seed: the best of 3 identical calls, for every method), the median
 // RMS of |H^ x - H x| over the true inliers and its ratio to the
 // maximum-likelihood bound sigma sqrt(8 / n_in), the mean precision and
 // recall of the inlier mask, and the failure rate (no H, or RMS > 5 px).
@@ -25,6 +27,7 @@ extern "C" {
 }
 
 static const double SIZE = 1000.0, SIGMA = 1.0, THRESHOLD = 3.0, FAIL_RMS = 5.0;
+static const int REPEAT = 3; /* timed calls per method and seed; the best counts */
 
 struct problem {
     p2_mat3 h;
@@ -175,8 +178,12 @@ int main(int argc, char **argv)
     std::printf("%-5s %-4s %-17s %10s %8s %9s %8s %8s %6s %9s\n", "n", "out", "method",
                 "median_ms", "x_RANSAC", "RMS_px", "RMS/bnd", "prec", "recall", "fail_%");
     std::vector<char> work;
+    size_t only_n = argc > 2 ? (size_t)std::atol(argv[2]) : 0;
+    double only_out = argc > 3 ? std::atof(argv[3]) : -1;
     for (size_t n : sizes)
         for (double out : ratios) {
+            if ((only_n && n != only_n) || (only_out >= 0 && std::fabs(out - only_out) > 1e-9))
+                continue;
             std::vector<unsigned char> mask(n);
             std::vector<std::vector<double>> times(nm), rms(nm), ratio(nm);
             std::vector<double> prec(nm), rec(nm);
@@ -185,8 +192,16 @@ int main(int argc, char **argv)
                 problem p = make((uint64_t)sd, n, out);
                 double bound = SIGMA * std::sqrt(8.0 / (double)p.in);
                 for (int k = 0; k < nm; k++) {
-                    result r = methods[k].p2 ? run_p2(p, methods[k].code, mask, work)
-                                             : run_cv(p, methods[k].code, mask);
+                    /* the best of REPEAT identical calls (each method is
+                     * deterministic): less of other load in the figure */
+                    result r;
+                    double best = INFINITY;
+                    for (int rep = 0; rep < REPEAT; rep++) {
+                        r = methods[k].p2 ? run_p2(p, methods[k].code, mask, work)
+                                          : run_cv(p, methods[k].code, mask);
+                        best = std::min(best, r.time);
+                    }
+                    r.time = best;
                     times[k].push_back(r.time);
                     fails[k] += r.failed;
                     if (!r.failed) {

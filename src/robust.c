@@ -167,9 +167,32 @@ static int samples_needed(size_t inliers, size_t n, int m, double p, double keep
 }
 
 /*
+ * k gathered matches (and weights) thinned in place to LO_FIT of them,
+ * evenly spaced in the input's order: a least-squares fit to LO_FIT inliers
+ * is within sigma sqrt(8 / LO_FIT) (0.13 sigma) of the fit to all, far
+ * below any threshold, so the inlier sets it marks are those of the fit to
+ * all, at a fraction of its cost when k is large.  The final refit uses
+ * every inlier.
+ */
+#define LO_FIT 512
+
+static size_t thin(double *cs, double *cd, double *cw, size_t k)
+{
+    if (k <= LO_FIT)
+        return k;
+    for (size_t j = 0; j < LO_FIT; j++) {
+        size_t i = j * k / LO_FIT; /* i >= j: the copy runs forward safely */
+        cs[2 * j] = cs[2 * i], cs[2 * j + 1] = cs[2 * i + 1];
+        cd[2 * j] = cd[2 * i], cd[2 * j + 1] = cd[2 * i + 1];
+        cw[j] = cw[i];
+    }
+    return LO_FIT;
+}
+
+/*
  * LO-RANSAC's local optimisation of a new best model: refit to its inliers
- * (weighted by W(r) under MAGSAC scoring), keep the refit while it scores
- * better, at most lo_iter times.
+ * (weighted by W(r) under MAGSAC scoring; thinned to LO_FIT), keep the
+ * refit while it scores better, at most lo_iter times.
  */
 static void local_opt(struct state *st, p2_mat3 *g, double *cost, size_t *count)
 {
@@ -180,7 +203,10 @@ static void local_opt(struct state *st, p2_mat3 *g, double *cost, size_t *count)
         size_t k = p2__gather(st->cs, st->cd, st->cw, st->mask, &st->sc, g, st->n, st->xs,
                               st->xd, weighted);
         p2_mat3 f;
-        if (k <= (size_t)m || st->mdl->refit(&f, k, st->cs, st->cd, weighted ? st->cw : NULL))
+        if (k <= (size_t)m)
+            return;
+        k = thin(st->cs, st->cd, st->cw, k);
+        if (st->mdl->refit(&f, k, st->cs, st->cd, weighted ? st->cw : NULL))
             return;
         p2__orient(&f, k, st->cs);
         size_t c;
@@ -257,15 +283,35 @@ static void search(struct search *r, struct state *st)
 
 /*
  * The final model: the refit to all the inliers (the DLT, or the fit),
- * then for a homography the P2_COST_* refinement, then the inliers of the
- * result, until they no longer change.  mask holds the inliers of *g on
+ * and the inliers of the result, until they no longer change; then for a
+ * homography the same with the P2_COST_* refinement after each refit, until
+ * they no longer change again.  The cheap refits settle the inlier set
+ * that local optimisation (on a thinned set) left, so that the refinement,
+ * the expensive step, usually runs once.  mask holds the inliers of *g on
  * return, and their count is returned (0 on failure, with *rc set).
  */
+/*
+ * An inlier set has settled when at most 1 in 256 of its k matches changed
+ * side under the refit (none, for fewer than 256): the matches that still flip lie
+ * at the threshold, and a few of them move a least-squares fit over
+ * hundreds by a small fraction of the noise.  (The mask returned is always
+ * exactly the inliers of the H returned.)
+ */
+static int settled(const unsigned char *a, const unsigned char *b, size_t n, size_t k)
+{
+    size_t changed = 0, allow = k / 256;
+    for (size_t i = 0; i < n && changed <= allow; i++)
+        changed += a[i] != b[i];
+    return changed <= allow;
+}
+
 static size_t finish(struct state *st, p2_mat3 *g, int *rc)
 {
     const int m = st->mdl->m;
+    const int refines = st->mdl->refines && st->set->cost != P2_COST_NONE;
     size_t count = p2__mark(st->mask, &st->sc, g, st->n, st->xs, st->xd);
-    for (int round = 0; round < FINAL_ROUNDS; round++) {
+    /* polish 0: refits alone; 1: refit and refinement */
+    for (int polish = !refines, round = 0; round < FINAL_ROUNDS; round++) {
         size_t k = p2__gather(st->cs, st->cd, st->cw, st->mask, &st->sc, g, st->n, st->xs,
                               st->xd, 0);
         p2_mat3 f, e;
@@ -276,19 +322,22 @@ static size_t finish(struct state *st, p2_mat3 *g, int *rc)
         if ((*rc = st->mdl->refit(&f, k, st->cs, st->cd, NULL)) != P2_OK)
             return 0;
         p2__orient(&f, k, st->cs);
-        if (st->mdl->refines && st->set->cost != P2_COST_NONE &&
+        if (polish && refines &&
             p2_homography_refine(&e, NULL, NULL, &f, k, st->cs, st->cd, st->set->cost, NULL,
                                  st->refine_work, st->set->refine_bytes) == P2_OK) {
             p2__orient(&e, k, st->cs);
             f = e;
         }
         size_t c = p2__mark(st->mask2, &st->sc, &f, st->n, st->xs, st->xd);
-        int same = c == count && memcmp(st->mask, st->mask2, st->n) == 0;
+        int same = settled(st->mask, st->mask2, st->n, k);
         unsigned char *t = st->mask;
         st->mask = st->mask2, st->mask2 = t;
         *g = f, count = c;
-        if (same)
-            break;
+        if (same || (!polish && round == FINAL_ROUNDS - 1)) {
+            if (polish)
+                break;
+            polish = 1, round = -1; /* the refits settled: now refine */
+        }
     }
     if (count <= (size_t)m) {
         *rc = P2_EDEGENERATE;
@@ -364,16 +413,13 @@ static int run(struct state *st, p2_mat3 *h, p2_robust_info *info, unsigned char
         return rc;
     if ((rc = bring_back(&out, &g, &ts, &td)) != P2_OK)
         return rc;
-    double rms = 0.0;
-    size_t k = p2__gather(st->cs, st->cd, st->cw, st->mask, &st->sc, &g, n, st->xs, st->xd, 0);
-    if (p2_residuals(&rms, NULL, &g, k, st->cs, st->cd, NULL, P2_METRIC_TRANSFER) != P2_OK)
-        return P2_EDEGENERATE;
-    size_t c;
-    double score = p2__score(&c, &st->sc, &g, n, st->xs, st->xd, INFINITY, NULL, 0);
     *h = out;
     if (inliers)
         memcpy(inliers, st->mask, n);
-    if (info) {
+    if (info) { /* two passes over the matches, only when asked for */
+        double rms = p2__inlier_rms(&st->sc, &g, st->mask, n, st->xs, st->xd);
+        size_t c;
+        double score = p2__score(&c, &st->sc, &g, n, st->xs, st->xd, INFINITY, NULL, 0);
         info->iterations = r.iterations;
         info->degenerate = r.degenerate;
         info->lo_runs = st->lo_runs;

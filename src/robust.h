@@ -122,6 +122,10 @@ size_t p2__gather(double *cs, double *cd, double *cw, const unsigned char *mask,
                   const p2__scorer *sc, const p2_mat3 *h, size_t n, const double *src,
                   const double *dst, int weighted);
 
+/* the RMS transfer error d(x', H x) of the matches of mask (inliers) */
+double p2__inlier_rms(const p2__scorer *sc, const p2_mat3 *h, const unsigned char *mask,
+                      size_t n, const double *src, const double *dst);
+
 /* Flip H when most of the k matches map to w < 0 (the orientation rule:
  * the images of the inputs in front, w > 0). */
 void p2__orient(p2_mat3 *h, size_t k, const double *src);

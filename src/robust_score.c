@@ -270,6 +270,21 @@ size_t p2__gather(double *cs, double *cd, double *cw, const unsigned char *mask,
     return k;
 }
 
+/* sqrt(mean r^2) over the matches of mask, r = d(x', H x) (mask: inliers, w > 0) */
+double p2__inlier_rms(const p2__scorer *sc, const p2_mat3 *h, const unsigned char *mask,
+                      size_t n, const double *src, const double *dst)
+{
+    double hm[9], sum = 0.0;
+    size_t k = 0;
+    unit_copy(hm, h);
+    for (size_t i = 0; i < n; i++)
+        if (mask[i]) {
+            sum += ratio(hm, sc->t2, src + 2 * i, dst + 2 * i);
+            k++;
+        }
+    return k ? sqrt(sum / (double)k * sc->t2) : 0.0;
+}
+
 void p2__orient(p2_mat3 *h, size_t k, const double *src)
 {
     size_t ahead = 0;
