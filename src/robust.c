@@ -284,11 +284,18 @@ static void search(struct search *r, struct state *st)
 /*
  * The final model: the refit to all the inliers (the DLT, or the fit),
  * and the inliers of the result, until they no longer change; then for a
- * homography the same with the P2_COST_* refinement after each refit, until
- * they no longer change again.  The cheap refits settle the inlier set
- * that local optimisation (on a thinned set) left, so that the refinement,
- * the expensive step, usually runs once.  mask holds the inliers of *g on
- * return, and their count is returned (0 on failure, with *rc set).
+ * homography the same with the P2_COST_* refinement after each refit, over
+ * the matches within WIDE t, until they no longer change again.  The cheap
+ * refits settle the inlier set that local optimisation (on a thinned set)
+ * left, so that the refinement, the expensive step, usually runs once.
+ * The wider set of the refinement: a cut at t ~ 3 sigma drops the 1.1 % of
+ * the inliers in the noise's tail, and they are the ones the current model
+ * fits worst, so the cut pulls the fit toward itself; at 1.5 t (4.5 sigma)
+ * the refinement is the maximum-likelihood fit to nearly all the inliers,
+ * as if they were known (measured: bench/README.md), for a few more
+ * outliers admitted, those nearly consistent with the model anyway.
+ * mask holds the inliers (within t) of *g on return, and their count is
+ * returned (0 on failure, with *rc set).
  */
 /*
  * An inlier set has settled when at most 1 in 256 of its k matches changed
@@ -297,6 +304,8 @@ static void search(struct search *r, struct state *st)
  * hundreds by a small fraction of the noise.  (The mask returned is always
  * exactly the inliers of the H returned.)
  */
+#define WIDE 1.5
+
 static int settled(const unsigned char *a, const unsigned char *b, size_t n, size_t k)
 {
     size_t changed = 0, allow = k / 256;
@@ -309,10 +318,14 @@ static size_t finish(struct state *st, p2_mat3 *g, int *rc)
 {
     const int m = st->mdl->m;
     const int refines = st->mdl->refines && st->set->cost != P2_COST_NONE;
+    /* the refined fits take the matches within WIDE t (see above) */
+    p2__scorer wide = st->sc;
+    wide.t2 *= WIDE * WIDE;
     size_t count = p2__mark(st->mask, &st->sc, g, st->n, st->xs, st->xd);
     /* polish 0: refits alone; 1: refit and refinement */
     for (int polish = !refines, round = 0; round < FINAL_ROUNDS; round++) {
-        size_t k = p2__gather(st->cs, st->cd, st->cw, st->mask, &st->sc, g, st->n, st->xs,
+        const p2__scorer *sc = polish && refines ? &wide : &st->sc;
+        size_t k = p2__gather(st->cs, st->cd, st->cw, st->mask, sc, g, st->n, st->xs,
                               st->xd, 0);
         p2_mat3 f, e;
         if (k <= (size_t)m) {
@@ -328,7 +341,7 @@ static size_t finish(struct state *st, p2_mat3 *g, int *rc)
             p2__orient(&e, k, st->cs);
             f = e;
         }
-        size_t c = p2__mark(st->mask2, &st->sc, &f, st->n, st->xs, st->xd);
+        size_t c = p2__mark(st->mask2, sc, &f, st->n, st->xs, st->xd);
         int same = settled(st->mask, st->mask2, st->n, k);
         unsigned char *t = st->mask;
         st->mask = st->mask2, st->mask2 = t;
@@ -336,9 +349,14 @@ static size_t finish(struct state *st, p2_mat3 *g, int *rc)
         if (same || (!polish && round == FINAL_ROUNDS - 1)) {
             if (polish)
                 break;
-            polish = 1, round = -1; /* the refits settled: now refine */
+            /* the refits settled: now refine, on the wider set */
+            polish = 1, round = -1;
+            if (refines)
+                count = p2__mark(st->mask, &wide, g, st->n, st->xs, st->xd);
         }
     }
+    if (refines) /* the inliers: within t of the result */
+        count = p2__mark(st->mask, &st->sc, g, st->n, st->xs, st->xd);
     if (count <= (size_t)m) {
         *rc = P2_EDEGENERATE;
         return 0;
