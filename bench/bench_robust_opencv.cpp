@@ -8,7 +8,7 @@
 // Gaussian noise on the inliers' second image.  Per configuration and
 // method over S seeds (argv[1], default 100; argv[2] and argv[3], if given,
 // restrict the run to one n and one outlier share): the median time (of a
-// seed: the best of 3 identical calls, for every method), the median
+// seed: the best of 3 calls on the same data, for every method), the median
 // RMS of |H^ x - H x| over the true inliers and its ratio to the
 // maximum-likelihood bound sigma sqrt(8 / n_in), the mean precision and
 // recall of the inlier mask, and the failure rate (no H, or RMS > 5 px).
@@ -192,8 +192,9 @@ int main(int argc, char **argv)
                 problem p = make((uint64_t)sd, n, out);
                 double bound = SIGMA * std::sqrt(8.0 / (double)p.in);
                 for (int k = 0; k < nm; k++) {
-                    /* the best of REPEAT identical calls (each method is
-                     * deterministic): less of other load in the figure */
+                    /* the best of REPEAT calls on the same data (the
+                     * result judged is the last's): less of other load in
+                     * the figure */
                     result r;
                     double best = INFINITY;
                     for (int rep = 0; rep < REPEAT; rep++) {
