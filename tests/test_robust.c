@@ -338,9 +338,54 @@ static void test_subgroups(void)
         }
 }
 
+/*
+ * Above 512 inliers local optimisation refits a thinned set, and the final
+ * refinement takes the matches within 1.5 t: exact inliers (1400 and 1000
+ * of 2000) still give H to rounding and the exact mask, and sigma = 1 px
+ * (600 inliers of 1200) the ML bound as in test_noise_bound (T = 60: the
+ * RMS of the RMS within 3.2 % of the bound, tested to 10 %).
+ */
+static void test_large_sets(void)
+{
+    static const double ratios[] = {0.3, 0.5};
+    t_rng r = {906};
+    for (int k = 0; k < 2; k++)
+        for (int trial = 0; trial < 3; trial++) {
+            size_t n = 2000;
+            p2_mat3 h = r_homography(&r), e;
+            size_t in = r_matches(&r, &h, n, ratios[k], 0.0, 20.0, src, dst, truth);
+            p2_robust_options o = opts();
+            p2_robust_info info = info0();
+            o.seed = (unsigned long long)trial;
+            CU_ASSERT_EQUAL_FATAL(p2_homography_robust(&e, &info, mask, n, src, dst, 2.0, &o,
+                                                       NULL, 0), P2_OK);
+            CU_ASSERT(in > 512);
+            CU_ASSERT(T_PROJ_DIST_MAT3(&e, &h) < TOL_EXACT);
+            CU_ASSERT(memcmp(mask, truth, n) == 0);
+            CU_ASSERT_EQUAL(info.inliers, in);
+            CU_ASSERT(info.rms < 1e-9);
+        }
+    enum { T = 60 };
+    double sum = 0;
+    for (int trial = 0; trial < T; trial++) {
+        size_t n = 1200;
+        p2_mat3 h = r_homography(&r), e;
+        size_t in = r_matches(&r, &h, n, 0.5, 1.0, 20.0, src, dst, truth);
+        p2_robust_options o = opts();
+        o.seed = (unsigned long long)trial;
+        CU_ASSERT_EQUAL_FATAL(p2_homography_robust(&e, NULL, NULL, n, src, dst, 3.5, &o, NULL, 0),
+                              P2_OK);
+        double rms = r_rms_to_truth(&e, &h, n, src, truth);
+        sum += rms * rms / (8.0 / (double)in);
+    }
+    double ratio = sqrt(sum / T);
+    CU_ASSERT(ratio > 0.9 && ratio < 1.1);
+}
+
 static CU_TestInfo tests[] = {
     {"exact inliers, 30/50/80 % outliers", test_exact_outliers},
     {"sigma = 1 px: RMS at the ML bound", test_noise_bound},
+    {"large sets: thinned local refits, wider final fit", test_large_sets},
     {"collinear inliers are degenerate", test_collinear},
     {"all outliers are degenerate", test_all_outliers},
     {"same seed, same bits in 2 threads", test_threads},
