@@ -290,10 +290,13 @@ static void search(struct search *r, struct state *st)
  * left, so that the refinement, the expensive step, usually runs once.
  * The wider set of the refinement: a cut at t ~ 3 sigma drops the 1.1 % of
  * the inliers in the noise's tail, and they are the ones the current model
- * fits worst, so the cut pulls the fit toward itself; at 1.5 t (4.5 sigma)
- * the refinement is the maximum-likelihood fit to nearly all the inliers,
- * as if they were known (measured: bench/README.md), for a few more
- * outliers admitted, those nearly consistent with the model anyway.
+ * fits worst, so the cut pulls the fit toward itself.  So the refinement
+ * takes the matches within w t, w t = 4.5 sigma (sigma from the inliers'
+ * median residual), w in [1, WIDE]: at t ~ 3 sigma it is the
+ * maximum-likelihood fit to nearly all the inliers, as if they were known;
+ * a threshold well above the noise (t >= 4.5 sigma, as on real matches,
+ * where the near misses are mismatches) keeps w = 1 (measured: both in
+ * bench/README.md).
  * mask holds the inliers (within t) of *g on return, and their count is
  * returned (0 on failure, with *rc set).
  */
@@ -314,13 +317,21 @@ static int settled(const unsigned char *a, const unsigned char *b, size_t n, siz
     return changed <= allow;
 }
 
+/* w^2, w = 4.5 sigma / t from the inliers of g (st->mask), within [1, WIDE] */
+static double wide_factor(struct state *st, const p2_mat3 *g)
+{
+    double sigma = p2__inlier_sigma(st->cw, &st->sc, g, st->mask, st->n, st->xs, st->xd);
+    double w = 4.5 * sigma / sqrt(st->sc.t2);
+    w = w < 1.0 ? 1.0 : w > WIDE ? WIDE : w;
+    return w * w;
+}
+
 static size_t finish(struct state *st, p2_mat3 *g, int *rc)
 {
     const int m = st->mdl->m;
     const int refines = st->mdl->refines && st->set->cost != P2_COST_NONE;
-    /* the refined fits take the matches within WIDE t (see above) */
+    /* the refined fits take the matches within w t (see above) */
     p2__scorer wide = st->sc;
-    wide.t2 *= WIDE * WIDE;
     size_t count = p2__mark(st->mask, &st->sc, g, st->n, st->xs, st->xd);
     /* polish 0: refits alone; 1: refit and refinement */
     for (int polish = !refines, round = 0; round < FINAL_ROUNDS; round++) {
@@ -351,8 +362,10 @@ static size_t finish(struct state *st, p2_mat3 *g, int *rc)
                 break;
             /* the refits settled: now refine, on the wider set */
             polish = 1, round = -1;
-            if (refines)
+            if (refines) {
+                wide.t2 = st->sc.t2 * wide_factor(st, g);
                 count = p2__mark(st->mask, &wide, g, st->n, st->xs, st->xd);
+            }
         }
     }
     if (refines) /* the inliers: within t of the result */

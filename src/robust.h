@@ -122,6 +122,12 @@ size_t p2__gather(double *cs, double *cd, double *cw, const unsigned char *mask,
                   const p2__scorer *sc, const p2_mat3 *h, size_t n, const double *src,
                   const double *dst, int weighted);
 
+/* sigma of the inliers' noise: their median d(x', H x) / sqrt(2 ln 2);
+ * tmp holds n doubles */
+double p2__inlier_sigma(double *tmp, const p2__scorer *sc, const p2_mat3 *h,
+                        const unsigned char *mask, size_t n, const double *src,
+                        const double *dst);
+
 /* the RMS transfer error d(x', H x) of the matches of mask (inliers) */
 double p2__inlier_rms(const p2__scorer *sc, const p2_mat3 *h, const unsigned char *mask,
                       size_t n, const double *src, const double *dst);

@@ -270,6 +270,58 @@ size_t p2__gather(double *cs, double *cd, double *cw, const unsigned char *mask,
     return k;
 }
 
+/* the k-th smallest of a[0 .. n) (k < n), a reordered: Hoare's selection */
+static double select_kth(double *a, size_t n, size_t k)
+{
+    size_t lo = 0, hi = n - 1;
+    while (lo < hi) {
+        double pivot = a[lo + (hi - lo) / 2];
+        size_t i = lo, j = hi;
+        while (i <= j) {
+            while (a[i] < pivot)
+                i++;
+            while (a[j] > pivot)
+                j--;
+            if (i <= j) {
+                double t = a[i];
+                a[i] = a[j], a[j] = t;
+                i++;
+                if (j == 0)
+                    break;
+                j--;
+            }
+        }
+        if (k <= j)
+            hi = j;
+        else if (k >= i)
+            lo = i;
+        else
+            break;
+    }
+    return a[k];
+}
+
+/*
+ * sigma of the inliers' noise from the median of their r = d(x', H x): for
+ * a 2-D Gaussian r is Rayleigh, median sigma sqrt(2 ln 2).  tmp holds n
+ * doubles.  (The cut at t lowers the median a little: sigma is then
+ * underestimated, never over.)
+ */
+double p2__inlier_sigma(double *tmp, const p2__scorer *sc, const p2_mat3 *h,
+                        const unsigned char *mask, size_t n, const double *src,
+                        const double *dst)
+{
+    double hm[9];
+    size_t k = 0;
+    unit_copy(hm, h);
+    for (size_t i = 0; i < n; i++)
+        if (mask[i])
+            tmp[k++] = ratio(hm, sc->t2, src + 2 * i, dst + 2 * i);
+    if (k == 0)
+        return 0.0;
+    return sqrt(select_kth(tmp, k, k / 2) * sc->t2) / 1.1774100225154747;
+}
+
 /* sqrt(mean r^2) over the matches of mask, r = d(x', H x) (mask: inliers, w > 0) */
 double p2__inlier_rms(const p2__scorer *sc, const p2_mat3 *h, const unsigned char *mask,
                       size_t n, const double *src, const double *dst)
