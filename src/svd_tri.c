@@ -19,12 +19,16 @@
  * lower bound of sigma_(n-1)(R), s is the smallest singular value of R + E
  * and x its vector: x is the exact smallest singular vector of a matrix
  * within beta of R, beta <= 32 n eps |R|_F, which is the backward error
- * the SVD's own vector has.  The lower bound deflates x: with P the
- * Householder reflection taking e1 to x, RP = [R x, B], and B (n x n-1)
- * interlaces, sigma_(n-1)(R) >= sigma_min(B) = sigma_min(T) for B's
- * triangular factor T; and for T's computed inverse X, T X = I - F with
- * |F| <= g |T| |X| (g = m eps / (1 - m eps), m = n - 1: each column solve
- * is backward stable), so sigma_min(T) >= (1 - g |T|_F |X|_F) / |X|_F.
+ * the SVD's own vector has.  Two lower bounds of sigma_(n-1), both from
+ * computed triangular inverses X, T X = I - F with |F| <= g |T|_F |X|_F
+ * (each column solve is backward stable; g about m eps for m x m):
+ *   - cheap: sum_(i<n) sigma_i^-2 = |R^-1|_F^2 - sigma_n^-2, with
+ *     |R^-1|_F <= |X|_F / (1 - |F|) and sigma_n <= s + beta; it cancels
+ *     when sigma_n is near the rounding (exact data), and then
+ *   - deflated: with P the Householder reflection taking e1 to x,
+ *     RP = [R x, B], and B (n x n-1) interlaces, sigma_(n-1)(R) >=
+ *     sigma_min(B) = sigma_min(T) >= (1 - |F|) / |X|_F for B's triangular
+ *     factor T.
  * Rounding in these products is covered by explicit slacks of a few
  * n eps |R|_F.  Anything short of the certificate goes to LAPACK.
  */

@@ -42,7 +42,28 @@ static int oriented(const p2_mat3 *h, size_t n, const double *xy, const unsigned
     return 1;
 }
 
-/* exact inliers with 30 %, 50 %, 80 % gross outliers: H to rounding and the exact mask */
+/* exact inliers and a share of gross outliers: H to rounding and the exact mask */
+static void exact_case(t_rng *r, size_t n, double ratio, int scoring, unsigned long long seed)
+{
+    p2_mat3 h = r_homography(r), e;
+    size_t in = r_matches(r, &h, n, ratio, 0.0, 20.0, src, dst, truth);
+    p2_robust_options o = opts();
+    p2_robust_info info = info0();
+    o.scoring = scoring;
+    o.max_iter = 100000; /* 80 % of 300: as few as 16 % inliers, 10^4 samples */
+    o.seed = seed;
+    CU_ASSERT_EQUAL_FATAL(p2_homography_robust(&e, &info, mask, n, src, dst, 2.0, &o, NULL, 0),
+                          P2_OK);
+    CU_ASSERT(T_PROJ_DIST_MAT3(&e, &h) < TOL_EXACT);
+    CU_ASSERT(memcmp(mask, truth, n) == 0);
+    CU_ASSERT_EQUAL(info.inliers, in);
+    CU_ASSERT(info.rms < 1e-9);
+    CU_ASSERT_EQUAL(info.stop, P2_ROBUST_STOP_CONFIDENCE);
+    CU_ASSERT(info.threshold == 2.0);
+    CU_ASSERT(oriented(&e, n, src, mask));
+}
+
+/* exact inliers with 30 %, 50 %, 80 % gross outliers */
 static void test_exact_outliers(void)
 {
     static const double ratios[] = {0.3, 0.5, 0.8};
@@ -50,25 +71,8 @@ static void test_exact_outliers(void)
     t_rng r = {901};
     for (int k = 0; k < 3; k++)
         for (int sc = 0; sc < 3; sc++)
-            for (int trial = 0; trial < 5; trial++) {
-                size_t n = 300;
-                p2_mat3 h = r_homography(&r), e;
-                size_t in = r_matches(&r, &h, n, ratios[k], 0.0, 20.0, src, dst, truth);
-                p2_robust_options o = opts();
-                p2_robust_info info = info0();
-                o.scoring = scorings[sc];
-                o.max_iter = 100000; /* 80 % of 300: as few as 16 % inliers, 10^4 samples */
-                o.seed = (unsigned long long)trial;
-                CU_ASSERT_EQUAL_FATAL(p2_homography_robust(&e, &info, mask, n, src, dst, 2.0, &o,
-                                                           NULL, 0), P2_OK);
-                CU_ASSERT(T_PROJ_DIST_MAT3(&e, &h) < TOL_EXACT);
-                CU_ASSERT(memcmp(mask, truth, n) == 0);
-                CU_ASSERT_EQUAL(info.inliers, in);
-                CU_ASSERT(info.rms < 1e-9);
-                CU_ASSERT_EQUAL(info.stop, P2_ROBUST_STOP_CONFIDENCE);
-                CU_ASSERT(info.threshold == 2.0);
-                CU_ASSERT(oriented(&e, n, src, mask));
-            }
+            for (int trial = 0; trial < 5; trial++)
+                exact_case(&r, 300, ratios[k], scorings[sc], (unsigned long long)trial);
 }
 
 /*
@@ -79,15 +83,12 @@ static void test_exact_outliers(void)
  * T = 60): within 10 %.  The threshold 3.5 sigma loses e^-6.1 = 0.2 % of
  * the inliers.
  */
-static void test_noise_bound(void)
+static double noise_ratio(t_rng *r, size_t n, int trials)
 {
-    t_rng r = {902};
-    enum { T = 60 };
     double sum = 0;
-    for (int trial = 0; trial < T; trial++) {
-        size_t n = 400;
-        p2_mat3 h = r_homography(&r), e;
-        size_t in = r_matches(&r, &h, n, 0.5, 1.0, 20.0, src, dst, truth);
+    for (int trial = 0; trial < trials; trial++) {
+        p2_mat3 h = r_homography(r), e;
+        size_t in = r_matches(r, &h, n, 0.5, 1.0, 20.0, src, dst, truth);
         p2_robust_options o = opts();
         o.seed = (unsigned long long)trial;
         CU_ASSERT_EQUAL_FATAL(p2_homography_robust(&e, NULL, NULL, n, src, dst, 3.5, &o, NULL, 0),
@@ -95,7 +96,13 @@ static void test_noise_bound(void)
         double rms = r_rms_to_truth(&e, &h, n, src, truth);
         sum += rms * rms / (8.0 / (double)in);
     }
-    double ratio = sqrt(sum / T);
+    return sqrt(sum / trials);
+}
+
+static void test_noise_bound(void)
+{
+    t_rng r = {902};
+    double ratio = noise_ratio(&r, 400, 60);
     CU_ASSERT(ratio > 0.9 && ratio < 1.1);
 }
 
@@ -340,8 +347,9 @@ static void test_subgroups(void)
 
 /*
  * Above 512 inliers local optimisation refits a thinned set, and the final
- * refinement takes the matches within 1.5 t: exact inliers (1400 and 1000
- * of 2000) still give H to rounding and the exact mask, and sigma = 1 px
+ * refinement takes the matches within w t, 1 <= w <= 1.5: exact inliers
+ * (about 1400 and 1000 of 2000) still give H to rounding and the exact
+ * mask, and sigma = 1 px
  * (600 inliers of 1200) the ML bound as in test_noise_bound (T = 60: the
  * RMS of the RMS within 3.2 % of the bound, tested to 10 %).
  */
@@ -350,35 +358,9 @@ static void test_large_sets(void)
     static const double ratios[] = {0.3, 0.5};
     t_rng r = {906};
     for (int k = 0; k < 2; k++)
-        for (int trial = 0; trial < 3; trial++) {
-            size_t n = 2000;
-            p2_mat3 h = r_homography(&r), e;
-            size_t in = r_matches(&r, &h, n, ratios[k], 0.0, 20.0, src, dst, truth);
-            p2_robust_options o = opts();
-            p2_robust_info info = info0();
-            o.seed = (unsigned long long)trial;
-            CU_ASSERT_EQUAL_FATAL(p2_homography_robust(&e, &info, mask, n, src, dst, 2.0, &o,
-                                                       NULL, 0), P2_OK);
-            CU_ASSERT(in > 512);
-            CU_ASSERT(T_PROJ_DIST_MAT3(&e, &h) < TOL_EXACT);
-            CU_ASSERT(memcmp(mask, truth, n) == 0);
-            CU_ASSERT_EQUAL(info.inliers, in);
-            CU_ASSERT(info.rms < 1e-9);
-        }
-    enum { T = 60 };
-    double sum = 0;
-    for (int trial = 0; trial < T; trial++) {
-        size_t n = 1200;
-        p2_mat3 h = r_homography(&r), e;
-        size_t in = r_matches(&r, &h, n, 0.5, 1.0, 20.0, src, dst, truth);
-        p2_robust_options o = opts();
-        o.seed = (unsigned long long)trial;
-        CU_ASSERT_EQUAL_FATAL(p2_homography_robust(&e, NULL, NULL, n, src, dst, 3.5, &o, NULL, 0),
-                              P2_OK);
-        double rms = r_rms_to_truth(&e, &h, n, src, truth);
-        sum += rms * rms / (8.0 / (double)in);
-    }
-    double ratio = sqrt(sum / T);
+        for (int trial = 0; trial < 3; trial++)
+            exact_case(&r, 2000, ratios[k], P2_SCORE_MSAC, (unsigned long long)trial);
+    double ratio = noise_ratio(&r, 1200, 60);
     CU_ASSERT(ratio > 0.9 && ratio < 1.1);
 }
 
