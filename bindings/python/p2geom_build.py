@@ -38,10 +38,12 @@ def cdef_from_header(text):
 
 
 # Helpers compiled into the extension only (not the library, not its ABI),
-# in p2geom/_binding.c with their declarations (the cdef) in _binding.h.
+# in p2geom/_binding.c and _direct.c (the module p2geom._direct) with their
+# declarations (the cdef) in _binding.h.
 _HERE = pathlib.Path(__file__).resolve().parent
 BINDING_HELPERS_CDEF = (_HERE / "p2geom" / "_binding.h").read_text()
-BINDING_HELPERS_SOURCE = (_HERE / "p2geom" / "_binding.c").read_text()
+BINDING_HELPERS_SOURCE = "\n".join((_HERE / "p2geom" / f).read_text()
+                                   for f in ("_binding.c", "_direct.c"))
 
 
 def make_ffi(header, include_dirs=(), library_dirs=(), rpath=(), **source_args):

@@ -185,19 +185,44 @@ def error(fn: str, rc: int, rules: Optional[Dict[type, str]] = None,
     return e
 
 
+def _install_direct() -> Any:
+    """The module p2geom._direct (_direct.c), enabled when its mirror of
+    numpy's array struct reads what numpy says of a few probe arrays; None
+    when it cannot be used (then every wrapper takes its general path)."""
+    import sys
+    if lib.p2py_direct_install() != 0:
+        return None
+    d = sys.modules.pop("p2geom._direct")
+    base = np.arange(12.0).reshape(3, 4)
+    for a in (np.arange(3.0), base, base[:, 1], base.T, np.empty(0)):
+        if d.probe(a) != (a.ctypes.data, a.ndim, a.shape[0] if a.ndim else 0,
+                          a.flags.num):
+            return None
+    d.setup(np.ndarray, F64, np.empty)
+    return d
+
+
+_DIRECT = _install_direct()
+
+
+def direct(cname: str) -> Any:
+    """The _direct.c function of the C function cname: f(*arrays[, tol])
+    returns the result, or None when the arguments are not of the direct
+    kind (exact float64 C-contiguous ndarrays of the core shapes, a float
+    tol) or the C call failed; the caller then takes its general path."""
+    f = getattr(_DIRECT, cname, None)
+    return f if f is not None else (lambda *args: None)
+
+
 def _index(batch: Tuple[int, ...], flat: int) -> Optional[Tuple[int, ...]]:
     return tuple(int(i) for i in np.unravel_index(flat, batch)) if batch else None
 
 
 _TEMPLATE = """
 def {name}({params}):
-    if ({checks}):
-        out = _empty(_oshape)
-        try:
-            if _single(_fb(_otype, out), {pointers}{tol}) == 0:
-                return out
-        except (TypeError, ValueError, OverflowError):  # not contiguous, a bad tol
-            pass
+    r = _direct({args})
+    if r is not None:
+        return r
     return _general({args})
 """
 
@@ -210,20 +235,11 @@ def _compile(stub: Any, single: Any, general: Any, specs: Sequence[Tuple[Tuple, 
     sig = inspect.signature(stub)
     names = list(sig.parameters)
     arrays = names[:len(specs)]
-    ns: Dict[str, Any] = {"_empty": _empty, "_fb": _from_buffer, "_nd": _ndarray, "_F64": F64,
-                          "_single": single, "_general": general, "_oshape": out[0],
-                          "_otype": out[1]}
-    checks, pointers = [], []
-    for i, (a, (shape, ctype)) in enumerate(zip(arrays, specs)):
-        ns[f"_s{i}"], ns[f"_t{i}"] = shape, ctype
-        checks.append(f"type({a}) is _nd and {a}.dtype is _F64 and {a}.shape == _s{i}")
-        pointers.append(f"_fb(_t{i}, {a})")
+    ns: Dict[str, Any] = {"_direct": direct(single.__name__), "_general": general}
     params = ", ".join(arrays + ([f"{names[len(specs)]}=_tol_default"] if has_tol else []))
     if has_tol:
         ns["_tol_default"] = sig.parameters[names[len(specs)]].default
-    tol = f", {names[len(specs)]}" if has_tol else ""
-    src = _TEMPLATE.format(name=stub.__name__, params=params, checks=" and ".join(checks),
-                           pointers=", ".join(pointers), tol=tol,
+    src = _TEMPLATE.format(name=stub.__name__, params=params,
                            args=", ".join(arrays + ([names[len(specs)]] if has_tol else [])))
     exec(compile(src, f"<p2geom fast path of {stub.__name__}>", "exec"), ns)
     f = ns[stub.__name__]
@@ -257,6 +273,16 @@ def unary(single: Any, stack: Any, a: Tuple, out: Tuple,
         names = list(inspect.signature(stub).parameters)
         op = Unary(stub.__name__, single, stack, (names[0], a), out, rules)
         return _compile(stub, single, op.general, (a,), out, True)
+    return make
+
+
+def direct_first(single: Any, arrays: int, tol: bool = True) -> Any:
+    """The decorator of a function f(a[, b][, tol]) of fixed-size
+    arguments that the C library computes one at a time: the _direct.c call
+    of single first, the stub's own body (its checks and errors) when that
+    returns None."""
+    def make(stub: Any) -> Any:
+        return _compile(stub, single, stub, (None,) * arrays, None, tol)
     return make
 
 

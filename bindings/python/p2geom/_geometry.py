@@ -64,12 +64,14 @@ def meet(l: ArrayLike, m: ArrayLike, tol: float = DEFAULT_TOL) -> NDArray[np.flo
     (p2_meet)."""
 
 
+@_fast.direct_first(lib.p2_point_normalize, 1)
 def point_normalize(x: ArrayLike, tol: float = DEFAULT_TOL) -> np.ndarray:
     """(x1/x3, x2/x3, 1); raises IdealPoint for an ideal x
     (p2_point_normalize)."""
     return _vec_op(lib.p2_point_normalize, x, names=("x",), tol=tol)
 
 
+@_fast.direct_first(lib.p2_line_normalize, 1)
 def line_normalize(l: ArrayLike, tol: float = DEFAULT_TOL) -> np.ndarray:
     """l/√(a² + b²), the orientation kept; raises IdealPoint for the line at
     infinity (p2_line_normalize)."""
@@ -88,6 +90,7 @@ def line_at_infinity() -> np.ndarray:
     return out
 
 
+@_fast.direct_first(lib.p2_incident, 2)
 def incident(x: ArrayLike, l: ArrayLike, tol: float = DEFAULT_TOL) -> bool:
     """Whether the point x lies on the line l: |x·l| <= tol·|x|·|l|
     (p2_incident)."""
@@ -105,28 +108,33 @@ def concurrent(l: ArrayLike, m: ArrayLike, n: ArrayLike, tol: float = DEFAULT_TO
     return _flag_op(lib.p2_concurrent, l, m, n, names=("l", "m", "n"), tol=tol)
 
 
+@_fast.direct_first(lib.p2_point_line_distance, 2)
 def point_line_distance(x: ArrayLike, l: ArrayLike, tol: float = DEFAULT_TOL) -> float:
     """The signed distance from a finite point to a finite line, positive on
     the side (a, b) points to (p2_point_line_distance)."""
     return _scalar_op(lib.p2_point_line_distance, x, l, names=("x", "l"), tol=tol)
 
 
+@_fast.direct_first(lib.p2_line_angle, 2)
 def line_angle(l: ArrayLike, m: ArrayLike, tol: float = DEFAULT_TOL) -> float:
     """The angle in [0, π/2] between two finite lines (p2_line_angle)."""
     return _scalar_op(lib.p2_line_angle, l, m, names=("l", "m"), tol=tol)
 
 
+@_fast.direct_first(lib.p2_line_direction, 1)
 def line_direction(l: ArrayLike, tol: float = DEFAULT_TOL) -> np.ndarray:
     """The point at infinity (b, -a, 0) of a finite line (p2_line_direction)."""
     return _vec_op(lib.p2_line_direction, l, names=("l",), tol=tol)
 
 
+@_fast.direct_first(lib.p2_line_parallel_through, 2)
 def line_parallel_through(l: ArrayLike, x: ArrayLike, tol: float = DEFAULT_TOL) -> np.ndarray:
     """The line through the finite point x parallel to l, with the normal of l
     (p2_line_parallel_through)."""
     return _vec_op(lib.p2_line_parallel_through, l, x, names=("l", "x"), tol=tol)
 
 
+@_fast.direct_first(lib.p2_line_perpendicular_through, 2)
 def line_perpendicular_through(l: ArrayLike, x: ArrayLike, tol: float = DEFAULT_TOL) -> np.ndarray:
     """The line through the finite point x perpendicular to l
     (p2_line_perpendicular_through)."""
@@ -140,10 +148,10 @@ def _map_point_h(H: ArrayLike, x: ArrayLike, tol: float = DEFAULT_TOL) -> NDArra
 
 
 _MAP_POINT = _map_point_h
-_F64, _S33, _S3, _S2 = np.dtype(np.float64), (3, 3), (3,), (2,)
-_empty, _from_buffer = np.empty, ffi.from_buffer
+_from_buffer = ffi.from_buffer
 _MAT3_P, _DOUBLES, _BYTES = ffi.typeof("p2_mat3 *"), ffi.typeof("double[]"), ffi.typeof("unsigned char[]")
 _map_points = lib.p2py_map_points
+_direct_map_point, _direct_map_points = _fast.direct("p2_map_point"), _fast.direct("p2_map_points")
 
 
 def map_point(H: ArrayLike, x: ArrayLike, tol: float = DEFAULT_TOL,
@@ -158,19 +166,10 @@ def map_point(H: ArrayLike, x: ArrayLike, tol: float = DEFAULT_TOL,
     :func:`map_points` does: NaN where the image is at infinity, and
     ``(images, ideal)`` with ``return_ideal=True``.
     """
-    # the fast paths: one H and one point, float64 arrays, one C call
-    if (type(x) is np.ndarray and type(H) is np.ndarray and x.dtype is _F64 and H.dtype is _F64
-            and H.shape == _S33 and not return_ideal):
-        if x.shape == _S3:
-            return _MAP_POINT(H, x, tol)
-        if x.shape == _S2:
-            out = _empty(_S2)
-            try:
-                if _map_points(_from_buffer(_DOUBLES, out), ffi.NULL, 1, _from_buffer(_MAT3_P, H),
-                               0, 1, _from_buffer(_DOUBLES, x), tol) >= 0:
-                    return out
-            except (TypeError, ValueError, OverflowError):  # not contiguous, a bad tol
-                pass
+    if not return_ideal:  # one H and one point, float64 arrays: one C call
+        r = _direct_map_point(H, x, tol)
+        if r is not None:
+            return r
     X = _fast.real_array(x, "map_point", "x")
     if X.ndim >= 1 and X.shape[-1] == 2:
         return _map_points_as_one(H, X, tol, return_ideal)
@@ -204,6 +203,7 @@ def map_conic(H: ArrayLike, C: ArrayLike, tol: float = DEFAULT_TOL) -> NDArray[n
     Degenerate for a singular H (p2_map_conic)."""
 
 
+@_fast.direct_first(lib.p2_map_dual_conic, 2, tol=False)
 def map_dual_conic(H: ArrayLike, Cs: ArrayLike) -> np.ndarray:
     """C*' = H·C*·Hᵀ (result 2.14) (p2_map_dual_conic)."""
     h_, ph = mat3_in(H)
@@ -232,18 +232,10 @@ def map_points(H: ArrayLike, xy: ArrayLike, tol: float = DEFAULT_TOL,
     array that overlaps ``xy`` or ``H``.  Raises NonFinite for NaN or
     infinity anywhere in ``H`` or ``xy``, before anything is written.
     """
-    # the fast path: one H, an (n, 2) float64 array, no out, no flags
-    if (out is None and not return_ideal and type(xy) is np.ndarray and type(H) is np.ndarray
-            and xy.dtype is _F64 and H.dtype is _F64 and xy.ndim == 2 and xy.shape[1] == 2
-            and H.shape == _S33):
-        n = xy.shape[0]
-        res = _empty((n, 2))
-        try:
-            if _map_points(_from_buffer(_DOUBLES, res), ffi.NULL, 1, _from_buffer(_MAT3_P, H), 0,
-                           n, _from_buffer(_DOUBLES, xy), tol) >= 0:
-                return res
-        except (TypeError, ValueError, OverflowError):
-            pass
+    if out is None and not return_ideal:  # one H, an (n, 2) float64 array: one C call
+        r = _direct_map_points(H, xy, tol)
+        if r is not None:
+            return r
     fn = _fn
     h = _fast.real_array(H, fn, "H")
     a = _fast.real_array(xy, fn, "xy")

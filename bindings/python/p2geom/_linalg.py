@@ -27,6 +27,7 @@ def mat3_mul(a: ArrayLike, b: ArrayLike) -> NDArray[np.float64]:
     does (p2_mat3_mul)."""
 
 
+@_fast.direct_first(lib.p2_mat3_transpose, 1, tol=False)
 def mat3_transpose(a: ArrayLike) -> NDArray[np.float64]:
     """aᵀ (p2_mat3_transpose)."""
     a_, pa = mat3_in(a, "a")
@@ -35,6 +36,7 @@ def mat3_transpose(a: ArrayLike) -> NDArray[np.float64]:
     return out
 
 
+@_fast.direct_first(lib.p2_mat3_det, 1, tol=False)
 def mat3_det(a: ArrayLike) -> float:
     """det a (p2_mat3_det)."""
     a_, pa = mat3_in(a, "a")
@@ -43,6 +45,7 @@ def mat3_det(a: ArrayLike) -> float:
     return det[0]
 
 
+@_fast.direct_first(lib.p2_mat3_adjugate, 1, tol=False)
 def mat3_adjugate(a: ArrayLike) -> NDArray[np.float64]:
     """adj a, with a·adj(a) = det(a)·I; defined for singular a too (p2_mat3_adjugate)."""
     a_, pa = mat3_in(a, "a")
@@ -59,6 +62,7 @@ def mat3_inverse(a: ArrayLike, tol: float = DEFAULT_TOL) -> NDArray[np.float64]:
     1/cond(a) and does not depend on the scale of a (p2_mat3_inverse)."""
 
 
+@_fast.direct_first(lib.p2_mat3_normalize, 1, tol=False)
 def mat3_normalize(a: ArrayLike) -> NDArray[np.float64]:
     """a/‖a‖_F with its largest-magnitude entry positive: the same array for a
     and every k·a, k ≠ 0; never divides by h33 (p2_mat3_normalize)."""
@@ -68,6 +72,7 @@ def mat3_normalize(a: ArrayLike) -> NDArray[np.float64]:
     return out
 
 
+@_fast.direct_first(lib.p2_mat3_normalize_h33, 1)
 def mat3_normalize_h33(a: ArrayLike, tol: float = DEFAULT_TOL) -> NDArray[np.float64]:
     """The h33 = 1 view of a; raises IdealPoint when |h33| ≤ tol·‖a‖_F
     (the origin maps to infinity) (p2_mat3_normalize_h33)."""
@@ -87,6 +92,7 @@ def mat3_proportional(a: ArrayLike, b: ArrayLike, tol: float = DEFAULT_TOL) -> b
     return bool(eq[0])
 
 
+@_fast.direct_first(lib.p2_mat3_mul_vec, 2, tol=False)
 def mat3_mul_vec(a: ArrayLike, x: ArrayLike) -> NDArray[np.float64]:
     """The product a·x of a 3×3 matrix and a 3-vector (p2_mat3_mul_vec)."""
     a_, pa = mat3_in(a, "a")
