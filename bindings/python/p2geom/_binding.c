@@ -8,15 +8,18 @@
 #include "p2geom.h"
 
 /*
- * The natural form of an estimated H (README, "Semantics"): with the
- * images' third coordinates w_i = h31 x_i + h32 y_i + h33 of the n source
- * points,
- *     sigma = +1 when at least as many w_i are > 0 as < 0 (a tie: the sign
- *             of h33, +1 for h33 = 0), else -1,
+ * The natural form of an estimated H (README, "Semantics"), the one
+ * normalisation of every estimator's H: with the images' third
+ * coordinates w_i = h31 x_i + h32 y_i + h33 of the n source points,
+ *     sigma = -1 when more w_i are < 0 than > 0, else +1 (a tie, and
+ *             n = 0, keep the sign of H as the library oriented it:
+ *             orient.h, whose rule for points is this one),
  *     H <- sigma H / |h33|       when |h33| > tol max|h_ij| and H/|h33|
  *                                is finite,
  *     H <- sigma H / |H|_F       otherwise (h33 negligible or 0).
- * The orientation is the one under which the inputs' images have w > 0.
+ * The orientation is the one under which the inputs' images have w > 0;
+ * for line correspondences (n = 0 here) the library's, under which
+ * H^-T l is a positive multiple of l'.
  */
 int p2py_natural(p2_mat3 *h, size_t n, const double *src, double tol)
 {
@@ -35,7 +38,7 @@ int p2py_natural(p2_mat3 *h, size_t n, const double *src, double tol)
         double w = u[6] * src[2 * i] + u[7] * src[2 * i + 1] + u[8];
         votes += (w > 0.0) - (w < 0.0);
     }
-    double sigma = votes > 0 || (votes == 0 && !(u[8] < 0.0)) ? 1.0 : -1.0;
+    double sigma = votes < 0 ? -1.0 : 1.0;
     double h33 = fabs(a[8]), k = 0.0;
     if (h33 > tol * m) {
         k = sigma / h33;

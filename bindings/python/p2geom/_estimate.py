@@ -92,13 +92,6 @@ _RULES_DLT = {Degenerate: "the correspondences do not determine H (coincident or
               InvalidArgument: "a weight is negative"}
 
 
-def _natural(h: np.ndarray, src: np.ndarray, tol: float) -> np.ndarray:
-    """H in the natural form of the README: oriented (the images of src at
-    w > 0), |h33| = 1 unless h33 is negligible (then |H|_F = 1)."""
-    lib.p2py_natural(_from_buffer(_MAT3_P, h), src.shape[0], _from_buffer(_DOUBLES, src), tol)
-    return h
-
-
 def _homography_4pt(src: np.ndarray, dst: np.ndarray, weights: ArrayLike, tol: float,
                     **options: Any) -> Tuple[np.ndarray, EstimateInfo]:
     """The 4-point solves of a (..., 4, 2) stack, one call into C for all
@@ -146,7 +139,7 @@ def _homography_dlt(src: np.ndarray, dst: np.ndarray, weights: ArrayLike, tol: f
     if rc:
         raise _fast.error("homography", rc, _RULES_DLT, None,
                           {"src": src, "dst": dst, "weights": w})
-    return _natural(out, src, tol), _info("dlt", n, info)
+    return _fast.natural(out, src, tol), _info("dlt", n, info)
 
 
 #: The estimators behind homography(), by method name.  Each takes the
@@ -226,20 +219,25 @@ def homography_from_lines(src: ArrayLike, dst: ArrayLike,
                           tol: float = DEFAULT_TOL) -> Tuple[np.ndarray, EstimateInfo]:
     """The homography H of the point map x' = H·x under which the (n, 3)
     homogeneous lines src map to dst (l' = H⁻ᵀ·l), n ≥ 4, by the normalised
-    DLT (p2_homography_lines)."""
+    DLT (p2_homography_lines).  H is in its natural form (README,
+    "Semantics"), as homography()'s: oriented, so that H⁻ᵀ·l is a positive
+    multiple of l' for most lines (the library's sign, kept), and scaled
+    to |h33| = 1 unless h33 is negligible (then |H|_F = 1)."""
     s, d = _pair(src, dst, 3)
     n = s.shape[0]
     out, po = mat3_out()
     info = _dlt_info()
     check(lib.p2_homography_lines(po, info, n, ptr("double *", s), ptr("double *", d), tol))
-    return out, _info("lines", n, info)
+    return _fast.natural(out, None, tol), _info("lines", n, info)
 
 
 def homography_mixed(src_points: ArrayLike, dst_points: ArrayLike, src_lines: ArrayLike, dst_lines: ArrayLike,
                      tol: float = DEFAULT_TOL) -> Tuple[np.ndarray, EstimateInfo]:
     """The homography from (np, 2) point and (nl, 3) line correspondences
     together, np + nl ≥ 4 (two points and two lines never suffice), by the
-    normalised DLT (p2_homography_mixed)."""
+    normalised DLT (p2_homography_mixed).  H is in its natural form, as
+    homography_from_lines()'s: the library's orientation (points in front,
+    lines to positive multiples) kept, |h33| = 1 unless h33 is negligible."""
     sp, dp = _pair(np.reshape(src_points, (-1, 2)), np.reshape(dst_points, (-1, 2)))
     sl, dl = _pair(np.reshape(src_lines, (-1, 3)), np.reshape(dst_lines, (-1, 3)), 3)
     out, po = mat3_out()
@@ -247,7 +245,7 @@ def homography_mixed(src_points: ArrayLike, dst_points: ArrayLike, src_lines: Ar
     check(lib.p2_homography_mixed(po, info, sp.shape[0], ptr("double *", sp),
                                   ptr("double *", dp), sl.shape[0], ptr("double *", sl),
                                   ptr("double *", dl), tol))
-    return out, _info("mixed", sp.shape[0] + sl.shape[0], info)
+    return _fast.natural(out, None, tol), _info("mixed", sp.shape[0] + sl.shape[0], info)
 
 
 def affine_fit(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLike] = None, tol: float = DEFAULT_TOL) -> np.ndarray:

@@ -17,21 +17,25 @@ it k times::
 The decorator returns a function of that same signature and docstring
 (the stub's body is never run) which
 
-* takes the *fast path* when both are float64 ndarrays of exactly the core
-  shapes: one output allocation, one C call, nothing else;
-* otherwise converts each argument with :func:`real_array` (refusing
-  complex, bool, object and string data with a TypeError naming it),
-  broadcasts the leading dimensions as ``numpy.linalg`` does, and makes one
-  call of the stack loop for the whole stack;
+* first makes the *direct call* of ``p2geom._direct`` (_direct.c): when
+  the arrays are float64 C-contiguous ndarrays of exactly the core shapes
+  and tol a float, one CPython call allocates the output and calls the C
+  function, with no cffi crossing and no ``ffi.from_buffer``;
+* otherwise, or when that C call fails, takes the general path: converts
+  each argument with :func:`real_array` (refusing complex, bool, object
+  and string data with a TypeError naming it), broadcasts the leading
+  dimensions as ``numpy.linalg`` does, and makes one call of the stack
+  loop for the whole stack;
 * on a status other than P2_OK raises :func:`error`'s exception: the
   function's name, the rule of the code (``rules``, or the generic ones
   below), the index of the failing element of a stack, and for NaN/Inf the
   argument that holds it.
 
-The fast path is generated from one template (:func:`_compile`), with the
-parameter names of the stub, so that a call costs what its C call and its
-arrays cost and keywords still work.  :func:`unary` is the same for
-f(out, a, tol).
+The function is generated from one template (:func:`_compile`), with the
+parameter names of the stub, so that keywords still work.  :func:`unary`
+is the same for f(out, a, tol); :func:`direct_first` puts the direct call
+in front of a hand-written function of one element (its body is the
+general path).
 
 Functions of their own shape (point sets, estimators) call
 :func:`real_array`, :func:`check_tol`, :func:`integer`, :func:`out_array`
@@ -53,7 +57,6 @@ F64 = np.dtype(np.float64)
 VEC3 = ((3,), ffi.typeof("p2_vec3 *"))
 MAT3 = ((3, 3), ffi.typeof("p2_mat3 *"))
 DOUBLES = ffi.typeof("double[]")
-_ndarray = np.ndarray
 _empty = np.empty
 _from_buffer = ffi.from_buffer
 
@@ -338,6 +341,20 @@ class Unary:
         if rc:
             raise error(fn, rc, self.rules, _index(la, failed[0]), {self.an: A})
         return out
+
+
+def natural(h: np.ndarray, src: Optional[np.ndarray], tol: float) -> np.ndarray:
+    """H, a C-contiguous float64 (3, 3) array, in place in its natural form
+    (README, "Semantics"; p2py_natural of _binding.c): turned to the sign
+    under which most images of the (n, 2) points src have w > 0 (src None,
+    or a tie: the sign the library oriented it with), then scaled to
+    |h33| = 1, or to |H|_F = 1 when |h33| <= tol·max|h_ij|.  The one
+    normalisation of every estimator's H."""
+    if src is None:
+        lib.p2py_natural(_from_buffer(MAT3[1], h), 0, ffi.NULL, tol)
+    else:
+        lib.p2py_natural(_from_buffer(MAT3[1], h), src.shape[0], _from_buffer(DOUBLES, src), tol)
+    return h
 
 
 def mat3_stack(h: Any, fn: str, name: str, tol: float) -> Tuple[np.ndarray, Tuple[int, ...], float]:

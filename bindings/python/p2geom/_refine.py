@@ -128,14 +128,6 @@ _RULES = {Degenerate: "the configuration does not determine H (coincident or col
           InvalidArgument: "an argument is out of its range (see the man page)"}
 
 
-def _natural(h: np.ndarray, src: np.ndarray, tol: float = DEFAULT_TOL) -> np.ndarray:
-    """H oriented (the images of src at w > 0) and at |h33| = 1 unless h33
-    is negligible (then |H|_F = 1): the natural form of the README."""
-    lib.p2py_natural(ffi.from_buffer("p2_mat3 *", h), src.shape[0],
-                     ffi.from_buffer("double[]", src), tol)
-    return h
-
-
 def residuals(h: ArrayLike, src: ArrayLike, dst: ArrayLike, metric: str = "transfer",
               src_hat: Optional[ArrayLike] = None) -> Tuple[float, np.ndarray]:
     """The RMS and the per-point residuals of the correspondences
@@ -225,7 +217,7 @@ def homography_refine(h0: ArrayLike, src: ArrayLike, dst: ArrayLike, noise: str 
                                   ffi.NULL, 0)
     if rc:
         raise _fast.error(fn, rc, _RULES, None, {"h0": h_, "src": s, "dst": d})
-    return _natural(out, s), _info(info, cost, shat)
+    return _fast.natural(out, s, DEFAULT_TOL), _info(info, cost, shat)
 
 
 def homography_refine_work_size(n: int, noise: str = "gold") -> int:
@@ -266,7 +258,7 @@ def homography_estimate(src: ArrayLike, dst: ArrayLike, noise: str = "second", t
                                     ffi.NULL, 0)
     if rc:
         raise _fast.error(fn, rc, _RULES, None, {"src": s, "dst": d})
-    return _natural(out, s, tol), _info(info, cost, shat)
+    return _fast.natural(out, s, tol), _info(info, cost, shat)
 
 
 def _homography_ml(src: np.ndarray, dst: np.ndarray, weights: Any, tol: float,

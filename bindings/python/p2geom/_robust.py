@@ -102,7 +102,7 @@ def _robust(fn, method: str, src: Any, dst: Any, threshold: float, confidence: f
     # the natural form of every estimator (README): oriented on the inliers,
     # |h33| = 1 unless h33 is negligible
     inl = np.ascontiguousarray(s[mask.view(bool)])
-    lib.p2py_natural(po, inl.shape[0], ffi.from_buffer("double[]", inl), DEFAULT_TOL)
+    _fast.natural(out, inl, DEFAULT_TOL)
     return out, RobustInfo(method=method, n=n, inliers=mask.astype(bool),
                            n_inliers=int(info.inliers), iterations=info.iterations,
                            degenerate=info.degenerate, lo_runs=info.lo_runs,

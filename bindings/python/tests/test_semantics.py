@@ -108,3 +108,46 @@ def test_hints_are_numpy_typing():
         hints = typing.get_type_hints(f)
         assert all(v is not typing.Any for k, v in hints.items()
                    if k not in ("return", "options")), f
+
+
+def document_lines(rng):
+    """The document case of points seen as lines: the page's edges, its
+    diagonals and random lines through its points, and their images."""
+    h, src, dst, more, mdst = document_case(rng)
+    pts = np.c_[np.r_[src, more], np.ones(len(src) + len(more))]
+    pairs = [(0, 1), (1, 2), (2, 3), (3, 0), (0, 2), (1, 3)] + [
+        (4 + i, 5 + i) for i in range(0, 20, 2)]
+    lines = np.array([np.cross(pts[i], pts[j]) for i, j in pairs])
+    return h, lines, p2.map_line(h, lines), src, dst
+
+
+def test_lines_and_mixed_are_natural(rng):
+    # the same rule as the point estimators: |h33| = 1 at the truth's sign
+    # (h33 > 0 and det H > 0: l' = adj(H)ᵀ·l is a positive multiple of H⁻ᵀ·l)
+    h, lines, mlines, src, dst = document_lines(rng)
+    for e, _ in (p2.homography_from_lines(lines, mlines),
+                 p2.homography_mixed(src[:2], dst[:2], lines[:6], mlines[:6]),
+                 p2.homography_mixed(src, dst, lines, mlines)):
+        assert e[2, 2] == pytest.approx(1.0, abs=2 * EPS)
+        np.testing.assert_allclose(e, h, rtol=1e-6, atol=1e-9 * np.abs(h).max())
+        assert abs(np.linalg.norm(e)) > 100  # not the unit-norm representative
+    # the orientation is the library's: every l' reversed reverses H, and
+    # h33 = -1 then (H and -H are one map, only one maps l to +l')
+    r, _ = p2.homography_from_lines(lines, -mlines)
+    assert r[2, 2] == pytest.approx(-1.0, abs=2 * EPS)
+    np.testing.assert_allclose(r, -p2.homography_from_lines(lines, mlines)[0], rtol=1e-12,
+                               atol=1e-12 * np.abs(h).max())
+    # the scale of the inputs changes nothing (natural form: one H per map)
+    e, _ = p2.homography_from_lines(lines * 1e-7, mlines * 3e5)
+    np.testing.assert_allclose(e, p2.homography_from_lines(lines, mlines)[0], rtol=1e-9,
+                               atol=1e-9 * np.abs(h).max())
+
+
+def test_lines_with_h33_zero_keep_unit_norm(rng):
+    h = np.array([[0.0, 0, 1], [0, 1, 0], [1, 0, 0]])
+    pts = np.c_[rng.uniform(1.0, 2.0, (12, 2)), np.ones(12)]
+    lines = np.cross(pts[0::2], pts[1::2])
+    e, _ = p2.homography_from_lines(lines, p2.map_line(h, lines))
+    assert abs(e[2, 2]) <= 1e-12 * np.abs(e).max()
+    assert np.linalg.norm(e) == pytest.approx(1.0, abs=8 * EPS)
+    assert p2.mat3_proportional(e, h)
