@@ -13,6 +13,9 @@ with the goal of issue 14 beside it, of
     (float32, which is all it takes), and the DLT and method "ml" at n = 10
     against cv2.findHomography(..., 0) (its DLT with its refinement): goal
     at most 1.2 times cv2's time for every small batch;
+  - the other scalar calls (meet, map_line, map_conic, mat3_mul,
+    mat3_inverse, mat3_det, mat3_transpose, point_normalize, incident):
+    goal under 2 us each, numpy's own call beside them where it has one;
   - a stack of 10^4 4-point solves, one call of homography(..., "4pt") on a
     (10^4, 4, 2) stack, against a loop of cv2.getPerspectiveTransform and,
     where kornia is installed (optional), kornia's batched
@@ -23,7 +26,11 @@ with the goal of issue 14 beside it, of
     cv2.findHomography with RANSAC, USAC_MAGSAC and USAC_ACCURATE, the same
     threshold (3 px), confidence (0.999) and cap (10000): median time over
     seeds, RMS to the truth over the true inliers, inlier precision and
-    recall.
+    recall;
+  - threads: the wall time of 2 threads each making one long call (2e5
+    4-point solves; map_points of 10^6 points) against the same two calls
+    one after the other in one thread, and the ratio (below 1: the C calls
+    release the GIL and the threads overlap; about 0.5 on 2 idle cores).
 
 The per-call figures are the best of several rounds of the calling
 thread's CPU time (time.thread_time), so that a shared machine does not
@@ -81,6 +88,7 @@ def per_call(rng):
     row("p2geom.map_point (x, y, w)", best(lambda: p2geom.map_point(h, xh), 100000),
         "cv2.perspectiveTransform 1 point", best(lambda: cv2.perspectiveTransform(p1cv, h), 100000),
         "< 2 us")
+    scalar_calls(h, x, y)
     for n, number in ((4, 100000), (1000, 3000), (1000000, 5)):
         xy = rng.uniform(0, 640, (n, 2))
         xcv = xy.reshape(1, n, 2)
@@ -124,9 +132,59 @@ def per_call(rng):
             best(lambda: get_perspective_transform(St, Dt), 5), "<= 1.2x")
 
 
+def scalar_calls(h, x, y):
+    """The other calls of fixed-size arguments, next to numpy's."""
+    c = h @ np.diag([1.0, 2.0, -3.0]) @ h.T
+    calls = [
+        ("meet", lambda: p2geom.meet(x, y), "numpy.cross", lambda: np.cross(x, y)),
+        ("map_line", lambda: p2geom.map_line(h, x), "numpy.linalg.solve(H.T, l)",
+         lambda: np.linalg.solve(h.T, x)),
+        ("map_conic", lambda: p2geom.map_conic(h, c), "numpy.linalg.inv + 2 matmul",
+         lambda: (lambda g: g.T @ c @ g)(np.linalg.inv(h))),
+        ("mat3_mul", lambda: p2geom.mat3_mul(h, h), "numpy.matmul", lambda: np.matmul(h, h)),
+        ("mat3_inverse", lambda: p2geom.mat3_inverse(h), "numpy.linalg.inv",
+         lambda: np.linalg.inv(h)),
+        ("mat3_det", lambda: p2geom.mat3_det(h), "numpy.linalg.det", lambda: np.linalg.det(h)),
+        ("mat3_transpose", lambda: p2geom.mat3_transpose(h), "numpy.ascontiguousarray(H.T)",
+         lambda: np.ascontiguousarray(h.T)),
+        ("point_normalize", lambda: p2geom.point_normalize(x), "x / x[2]", lambda: x / x[2]),
+        ("incident", lambda: p2geom.incident(x, y), "abs(x @ l) <= ...",
+         lambda: abs(x @ y) <= 1e-12 * np.linalg.norm(x) * np.linalg.norm(y)),
+    ]
+    for name, f, peer, g in calls:
+        row(f"p2geom.{name}", best(f, 100000), peer, best(g, 100000), "< 2 us")
+
+
+def threads():
+    """2 threads each making one long call against the same two calls in one
+    thread: the wall times and their ratio (the machine's other load is in
+    the figure; it is printed, never asserted)."""
+    import threading
+    rng = np.random.default_rng(11)
+    qs, qd = rng.uniform(0, 640, (200000, 4, 2)), rng.uniform(0, 640, (200000, 4, 2))
+    qd = qs + rng.uniform(-40, 40, qs.shape)
+    xy = rng.uniform(0, 640, (1000000, 2))
+    h = np.array([[1.05, 0.04, 12.0], [-0.03, 0.97, -8.0], [1.5e-4, -1e-4, 1.0]])
+    for label, work in (("homography 4pt, stack 2e5", lambda: p2geom.homography(qs, qd, method="4pt")),
+                        ("map_points 10^6", lambda: p2geom.map_points(h, xy))):
+        def wall(nthreads):
+            ts = [threading.Thread(target=work) for _ in range(nthreads)]
+            t0 = time.perf_counter()
+            for t in ts:
+                t.start()
+            for t in ts:
+                t.join()
+            return time.perf_counter() - t0
+        serial = min(2 * wall(1) for _ in range(5))
+        parallel = min(wall(2) for _ in range(5))
+        print(f"threads: {label:28s} 2 calls in 1 thread {1e3 * serial:8.1f} ms   "
+              f"in 2 threads {1e3 * parallel:8.1f} ms   ratio {parallel / serial:5.2f}")
+
+
 def main():
     rng = np.random.default_rng(20261212)
     per_call(rng)
+    threads()
     m = 1000
     h = np.array([[1.05, 0.04, 12.0], [-0.03, 0.97, -8.0], [1.5e-4, -1e-4, 1.0]])
     x = rng.uniform(0, [640, 480], (m, 2))

@@ -5,6 +5,7 @@
  * work of the small functions.  Declarations in _binding.h (the cdef).
  */
 #include <math.h>
+#include <time.h>
 #include "p2geom.h"
 
 /*
@@ -169,4 +170,22 @@ int p2py_homography_4pt_one(p2_mat3 *h, const double *src, const double *dst, do
     if (rc == P2_OK && (rc = p2py_natural(&r, 4, src, tol)) == P2_OK)
         *h = r;
     return rc;
+}
+
+/*
+ * The gate of the GIL test (tests/test_concurrency.py): called through
+ * cffi like every long call of the binding, it sets *entered, then waits
+ * in C until another thread sets *open, or until timeout_s seconds pass (a
+ * guard against a hang, not a measurement).  1 when it was opened: the
+ * other thread ran Python while this one was inside C, which it could not
+ * do if the call held the GIL; 0 on the timeout.
+ */
+int p2py_gate(volatile int *entered, volatile int *open, double timeout_s)
+{
+    time_t start = time(NULL);
+    *entered = 1;
+    for (unsigned long spin = 0; !*open; spin++)
+        if (spin % 4096 == 0 && difftime(time(NULL), start) > timeout_s)
+            return 0;
+    return 1;
 }

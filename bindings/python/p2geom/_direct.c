@@ -12,8 +12,9 @@
  * Otherwise, and whenever the C call does not return P2_OK, they return
  * None and the Python wrapper takes its general path, which converts,
  * broadcasts, checks and raises the error that names the argument: the
- * rules live there only.  They keep the GIL (the work is a few dozen
- * flops), except map_points above DIRECT_GIL_POINTS points.
+ * rules live there only.  They keep the GIL: the work is a few dozen
+ * flops, and map_points of DIRECT_MAX_POINTS points or more returns None
+ * so that long calls go through cffi, which releases the GIL.
  *
  * The module uses the limited C API, as cffi compiles it: the buffer
  * protocol is not part of it before 3.11, so the data, shape and flags of
@@ -38,7 +39,7 @@ typedef struct {
 } np_fields;
 
 enum { NP_C_CONTIGUOUS = 0x0001, NP_ALIGNED = 0x0100, NP_WRITEABLE = 0x0400 };
-enum { DIRECT_GIL_POINTS = 4096 }; /* map_points releases the GIL from here */
+enum { DIRECT_MAX_POINTS = 4096 }; /* map_points' direct calls: fewer points */
 
 /* set by setup(): numpy.ndarray, numpy.dtype(float64), numpy.empty and the
  * argument tuples ((3,),), ((3, 3),), ((2,),) of numpy.empty */
@@ -141,18 +142,11 @@ static PyObject *out_args(enum sig s)
     return s == MMM_T || s == MMM || s == MM_T || s == MM ? args_m3 : args_v3;
 }
 
-/* y = H x for n inhomogeneous points (p2_map_points), the GIL released
- * for large n; P2_OK or the status */
+/* y = H x for n inhomogeneous points (p2_map_points): P2_OK or the status */
 static int map_n(double *out, const double *h, Py_ssize_t n, const double *xy, double tol)
 {
     size_t ideal = 0;
-    int rc;
-    if (n < DIRECT_GIL_POINTS)
-        return p2_map_points(out, &ideal, NULL, (const p2_mat3 *)h, (size_t)n, xy, tol);
-    Py_BEGIN_ALLOW_THREADS
-    rc = p2_map_points(out, &ideal, NULL, (const p2_mat3 *)h, (size_t)n, xy, tol);
-    Py_END_ALLOW_THREADS
-    return rc;
+    return p2_map_points(out, &ideal, NULL, (const p2_mat3 *)h, (size_t)n, xy, tol);
 }
 
 static PyObject *call_map(PyObject *h_o, PyObject *x_o, double tol, int many)
@@ -162,7 +156,8 @@ static PyObject *call_map(PyObject *h_o, PyObject *x_o, double tol, int many)
     if (h == NULL)
         Py_RETURN_NONE;
     if (many) {
-        if ((x = data_of(x_o, -1, 2)) == NULL || ((np_fields *)x_o)->dimensions[0] < 1)
+        if ((x = data_of(x_o, -1, 2)) == NULL || ((np_fields *)x_o)->dimensions[0] < 1
+            || ((np_fields *)x_o)->dimensions[0] >= DIRECT_MAX_POINTS)
             Py_RETURN_NONE;
         Py_ssize_t n = ((np_fields *)x_o)->dimensions[0];
         if ((args = Py_BuildValue("((ni))", n, 2)) == NULL)

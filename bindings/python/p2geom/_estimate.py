@@ -84,6 +84,7 @@ _S42, _S33 = (4, 2), (3, 3)
 _empty, _from_buffer = np.empty, ffi.from_buffer
 _DOUBLES, _MAT3_P = ffi.typeof("double[]"), ffi.typeof("p2_mat3 *")
 _4pt_one = lib.p2py_homography_4pt_one  # the solve and the natural form, one call
+_4pt_stack = lib.p2py_homography_4pt_natural  # the k solves of a stack, one call
 
 _RULES_4PT = {Degenerate: "three of the four points of src or dst are collinear, or two "
                           "coincide, to tol"}
@@ -111,7 +112,7 @@ def _homography_4pt(src: np.ndarray, dst: np.ndarray, weights: ArrayLike, tol: f
     d = dst if ld == batch else np.ascontiguousarray(np.broadcast_to(dst, batch + _S42))
     out = _empty(batch + _S33)
     status = np.empty(batch, dtype=np.intc)
-    rc = lib.p2py_homography_4pt_natural(_from_buffer(_MAT3_P, out),
+    rc = _4pt_stack(_from_buffer(_MAT3_P, out),
                                          _from_buffer("int[]", status), status.size,
                                          _from_buffer(_DOUBLES, s), _from_buffer(_DOUBLES, d), tol)
     if rc:

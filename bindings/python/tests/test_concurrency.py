@@ -1,15 +1,15 @@
 """Every result type pickles, copies and deep-copies; the long C calls
-release the GIL, so that two threads run faster than one."""
+release the GIL (shown without timing: bench/bench_python.py prints the
+speed of 2 threads against 1)."""
 import copy
-import os
 import pickle
 import threading
-import time
 
 import numpy as np
 import pytest
 
 import p2geom as p2
+from p2geom._p2geom import ffi, lib
 
 H = np.array([[2.0, 0.1, 1.0], [0.2, 3.0, -1.0], [0.01, 0.02, 1.0]])
 SRC = np.random.default_rng(5).uniform(-1, 1, (20, 2))
@@ -81,13 +81,6 @@ def test_refine_info_repr_is_abbreviated():
     assert text.startswith("RefineInfo(method='ml', n=5000, noise='gold'")
 
 
-def _cpus():
-    try:
-        return len(os.sched_getaffinity(0))
-    except AttributeError:
-        return os.cpu_count() or 1
-
-
 # a long C call: 2e5 4-point solves (p2_homography_4pt_batch)
 K = 200_000
 _rng = np.random.default_rng(11)
@@ -101,46 +94,36 @@ def _solve():
         pass
 
 
-def test_long_calls_release_the_gil():
-    # while one thread is inside C the other keeps running Python: with the
-    # GIL held it could not execute a bytecode until the call returned
-    spins = 0
-    t = threading.Thread(target=_solve)
-    t.start()
-    while t.is_alive():
-        spins += 1
-    t.join()
-    assert spins > 10_000
+def test_a_call_through_cffi_releases_the_gil():
+    # thread A enters C (p2py_gate, called through cffi like every long
+    # call of the binding) and waits there for thread B; B sees A inside C,
+    # runs Python (counted) and opens the gate.  With the GIL held by A, B
+    # could not run a bytecode until A returned: A would give 0 at its
+    # 60 s guard instead of 1.  Nothing here depends on the speed of the
+    # machine.
+    entered, gate = ffi.new("int *"), ffi.new("int *")
+    result = []
+    a = threading.Thread(target=lambda: result.append(lib.p2py_gate(entered, gate, 60.0)))
+    a.start()
+    while not entered[0] and a.is_alive():
+        pass
+    steps = 0
+    for _ in range(1000):  # Python progress while A is inside C
+        steps += 1
+    gate[0] = 1
+    a.join()
+    assert steps == 1000 and result == [1]
 
 
-def _busy():
-    """Whether other work holds the processors: a wall-clock race then shows
-    the machine's load, not the GIL (test_long_calls_release_the_gil shows
-    the release whatever the load)."""
-    try:
-        return os.getloadavg()[0] > _cpus() - 0.5
-    except OSError:
-        return False
-
-
-@pytest.mark.skipif(_cpus() < 2, reason="one processor: two threads cannot overlap")
-def test_two_threads_run_faster_than_one():
-    if _busy():
-        pytest.skip(f"load average {os.getloadavg()[0]:.1f} on {_cpus()} processors")
-    def wall(threads):
-        ts = [threading.Thread(target=_solve) for _ in range(threads)]
-        t0 = time.perf_counter()
-        for t in ts:
-            t.start()
-        for t in ts:
-            t.join()
-        return time.perf_counter() - t0
-
-    best = np.inf
-    for _ in range(5):  # the best of a few tries: the machine may be shared
-        serial = wall(1) + wall(1)  # the work of two threads, one after the other
-        parallel = wall(2)
-        best = min(best, parallel / serial)
-        if best < 0.85:
-            break
-    assert best < 0.85, f"2 threads took {best:.2f} of the time of 1 thread doing the same work"
+def test_long_calls_cross_into_c_through_cffi(monkeypatch):
+    # the work of a long call is one call of a cffi function, which
+    # releases the GIL as the gate above shows (the direct calls of
+    # _direct.c, which keep it, take only short work)
+    from p2geom import _estimate, _geometry
+    seen = []
+    for mod, name in ((_geometry, "_map_points"), (_estimate, "_4pt_stack")):
+        f = getattr(mod, name)
+        monkeypatch.setattr(mod, name, lambda *a, f=f, name=name: (seen.append(name), f(*a))[1])
+    p2.map_points(H, _rng.uniform(-1, 1, (100_000, 2)))
+    _solve()
+    assert seen == ["_map_points", "_4pt_stack"]

@@ -24,7 +24,7 @@ CALLS = [
     (p2.point_line_distance, (V[0], V[1])), (p2.line_angle, (V[0], V[1])),
     (p2.map_point, (H, V[0])), (p2.map_point, (H, V[0][:2].copy())),
     (p2.map_points, (H, RNG.uniform(0, 640, (4, 2)))),
-    (p2.map_points, (H, RNG.uniform(0, 640, (5000, 2)))),  # the GIL released
+    (p2.map_points, (H, RNG.uniform(0, 640, (5000, 2)))),  # long: through cffi
 ]
 
 
