@@ -24,6 +24,7 @@
  * when they agree; until then every function returns None.
  */
 #include <Python.h>
+#include <string.h>
 #include "p2geom.h"
 
 /* numpy's PyArrayObject_fields (numpy/ndarraytypes.h), the leading part */
@@ -69,14 +70,29 @@ static PyObject *new_array(PyObject *args, double **data)
     return r;
 }
 
-/* the C signatures, by what they take and give: V a 3-vector, M a 3x3
- * matrix, T a tolerance, D a double, I an int flag (out first) */
-enum sig { VVV_T, VMV_T, VMV, MMM_T, MMM, MM_T, MM, VV_T, DM, IVV_T, DVV_T, MAP_POINT, MAP_POINTS };
+/* the C signatures, named by what they give and take, out first: V a
+ * 3-vector, M a 3x3 matrix, D a double, I an int flag, T a tolerance */
+enum sig { V, M, VVV_T, VMV_T, VMV, MMM_T, MMM, MM_T, MM, VV_T, DM, IV_T, IVV_T, IVVV_T, IMM_T,
+           DVV_T, MAP_POINT, MAP_POINTS };
+
+/* per signature: the output ('v', 'm', 'd', 'i'), the array arguments
+ * ('v', 'm'; 0 ends) and whether a tol follows them */
+static const struct { char out, in[4], tol; } SIG[] = {
+    [V] = {'v', "", 0}, [M] = {'m', "", 0},
+    [VVV_T] = {'v', "vv", 1}, [VMV_T] = {'v', "mv", 1}, [VMV] = {'v', "mv", 0},
+    [MMM_T] = {'m', "mm", 1}, [MMM] = {'m', "mm", 0}, [MM_T] = {'m', "m", 1},
+    [MM] = {'m', "m", 0}, [VV_T] = {'v', "v", 1}, [DM] = {'d', "m", 0},
+    [IV_T] = {'i', "v", 1}, [IVV_T] = {'i', "vv", 1}, [IVVV_T] = {'i', "vvv", 1},
+    [IMM_T] = {'i', "mm", 1}, [DVV_T] = {'d', "vv", 1},
+    [MAP_POINT] = {0, "m", 1}, [MAP_POINTS] = {0, "m", 1}, /* and x: call_map() */
+};
 
 struct direct {
     const char *name; /* the C function's */
     enum sig sig;
     union {
+        int (*v)(p2_vec3 *);
+        int (*m)(p2_mat3 *);
         int (*vvv_t)(p2_vec3 *, const p2_vec3 *, const p2_vec3 *, double);
         int (*vmv_t)(p2_vec3 *, const p2_mat3 *, const p2_vec3 *, double);
         int (*vmv)(p2_vec3 *, const p2_mat3 *, const p2_vec3 *);
@@ -86,12 +102,17 @@ struct direct {
         int (*mm)(p2_mat3 *, const p2_mat3 *);
         int (*vv_t)(p2_vec3 *, const p2_vec3 *, double);
         int (*dm)(double *, const p2_mat3 *);
+        int (*iv_t)(int *, const p2_vec3 *, double);
         int (*ivv_t)(int *, const p2_vec3 *, const p2_vec3 *, double);
+        int (*ivvv_t)(int *, const p2_vec3 *, const p2_vec3 *, const p2_vec3 *, double);
+        int (*imm_t)(int *, const p2_mat3 *, const p2_mat3 *, double);
         int (*dvv_t)(double *, const p2_vec3 *, const p2_vec3 *, double);
     } f;
 };
 
 static const struct direct DIRECT[] = {
+    {"p2_line_at_infinity", V, {.v = p2_line_at_infinity}},
+    {"p2_mat3_identity", M, {.m = p2_mat3_identity}},
     {"p2_join", VVV_T, {.vvv_t = p2_join}},
     {"p2_meet", VVV_T, {.vvv_t = p2_meet}},
     {"p2_line_parallel_through", VVV_T, {.vvv_t = p2_line_parallel_through}},
@@ -110,37 +131,19 @@ static const struct direct DIRECT[] = {
     {"p2_line_normalize", VV_T, {.vv_t = p2_line_normalize}},
     {"p2_line_direction", VV_T, {.vv_t = p2_line_direction}},
     {"p2_mat3_det", DM, {.dm = p2_mat3_det}},
+    {"p2_point_is_ideal", IV_T, {.iv_t = p2_point_is_ideal}},
     {"p2_incident", IVV_T, {.ivv_t = p2_incident}},
+    {"p2_collinear", IVVV_T, {.ivvv_t = p2_collinear}},
+    {"p2_concurrent", IVVV_T, {.ivvv_t = p2_concurrent}},
+    {"p2_mat3_proportional", IMM_T, {.imm_t = p2_mat3_proportional}},
     {"p2_point_line_distance", DVV_T, {.dvv_t = p2_point_line_distance}},
     {"p2_line_angle", DVV_T, {.dvv_t = p2_line_angle}},
     /* H (3, 3) and x (3,) -> H x (p2_map_point), or x (2,) -> (x'/w', y'/w') */
-    {"p2_map_point", MAP_POINT, {.vv_t = NULL}},
+    {"p2_map_point", MAP_POINT, {.v = NULL}},
     /* H (3, 3) and xy (n, 2) -> the (n, 2) images (p2_map_points) */
-    {"p2_map_points", MAP_POINTS, {.vv_t = NULL}},
+    {"p2_map_points", MAP_POINTS, {.v = NULL}},
 };
 enum { N_DIRECT = sizeof DIRECT / sizeof DIRECT[0] };
-
-/* the shape (d0, d1) of the first array argument of a signature */
-static int takes_matrix(enum sig s)
-{
-    return s == VMV_T || s == VMV || s == MMM_T || s == MMM || s == MM_T || s == MM || s == DM
-        || s == MAP_POINT || s == MAP_POINTS;
-}
-
-static int arity(enum sig s)
-{
-    switch (s) {
-    case MM: case DM: return 1;
-    case VMV: case MMM: case MM_T: case VV_T: return 2;
-    default: return 3;
-    }
-}
-
-/* numpy.empty's arguments for the output of a signature */
-static PyObject *out_args(enum sig s)
-{
-    return s == MMM_T || s == MMM || s == MM_T || s == MM ? args_m3 : args_v3;
-}
 
 /* y = H x for n inhomogeneous points (p2_map_points): P2_OK or the status */
 static int map_n(double *out, const double *h, Py_ssize_t n, const double *xy, double tol)
@@ -185,18 +188,44 @@ static PyObject *call_map(PyObject *h_o, PyObject *x_o, double tol, int many)
     Py_RETURN_NONE;
 }
 
+/* the C call of d on its arrays x[] into o (or r, flag): the status */
+static int call_c(const struct direct *d, double *o, double *r, int *flag, double *const *x,
+                  double tol)
+{
+    p2_vec3 *const *v = (p2_vec3 *const *)x;
+    p2_mat3 *const *m = (p2_mat3 *const *)x;
+    switch (d->sig) {
+    case V: return d->f.v((p2_vec3 *)o);
+    case M: return d->f.m((p2_mat3 *)o);
+    case VVV_T: return d->f.vvv_t((p2_vec3 *)o, v[0], v[1], tol);
+    case VMV_T: return d->f.vmv_t((p2_vec3 *)o, m[0], v[1], tol);
+    case VMV: return d->f.vmv((p2_vec3 *)o, m[0], v[1]);
+    case MMM_T: return d->f.mmm_t((p2_mat3 *)o, m[0], m[1], tol);
+    case MMM: return d->f.mmm((p2_mat3 *)o, m[0], m[1]);
+    case MM_T: return d->f.mm_t((p2_mat3 *)o, m[0], tol);
+    case MM: return d->f.mm((p2_mat3 *)o, m[0]);
+    case VV_T: return d->f.vv_t((p2_vec3 *)o, v[0], tol);
+    case DM: return d->f.dm(r, m[0]);
+    case IV_T: return d->f.iv_t(flag, v[0], tol);
+    case IVV_T: return d->f.ivv_t(flag, v[0], v[1], tol);
+    case IVVV_T: return d->f.ivvv_t(flag, v[0], v[1], v[2], tol);
+    case IMM_T: return d->f.imm_t(flag, m[0], m[1], tol);
+    case DVV_T: return d->f.dvv_t(r, v[0], v[1], tol);
+    default: return P2_EINVAL;
+    }
+}
+
 /* the C function of DIRECT[index] on the arguments, or None (see above) */
 static PyObject *call(PyObject *index, PyObject *args)
 {
     const struct direct *d = &DIRECT[PyLong_AsLong(index)];
-    const int n = arity(d->sig), has_tol = d->sig == VVV_T || d->sig == VMV_T
-                || d->sig == MMM_T || d->sig == MM_T || d->sig == VV_T || d->sig == IVV_T
-                || d->sig == DVV_T || d->sig == MAP_POINT || d->sig == MAP_POINTS;
-    if (PyTuple_Size(args) != n)
+    const char *in = SIG[d->sig].in;
+    const Py_ssize_t arrays = (Py_ssize_t)strlen(in) + (d->sig == MAP_POINT || d->sig == MAP_POINTS);
+    double tol = 0.0, *x[3] = {NULL, NULL, NULL};
+    if (nd_type == NULL || PyTuple_Size(args) != arrays + SIG[d->sig].tol)
         Py_RETURN_NONE;
-    double tol = 0.0;
-    if (has_tol) {
-        PyObject *t = PyTuple_GetItem(args, n - 1);
+    if (SIG[d->sig].tol) {
+        PyObject *t = PyTuple_GetItem(args, arrays);
         if (!PyFloat_Check(t))
             Py_RETURN_NONE;
         tol = PyFloat_AsDouble(t);
@@ -204,42 +233,23 @@ static PyObject *call(PyObject *index, PyObject *args)
     if (d->sig == MAP_POINT || d->sig == MAP_POINTS)
         return call_map(PyTuple_GetItem(args, 0), PyTuple_GetItem(args, 1), tol,
                         d->sig == MAP_POINTS);
-    const int m = takes_matrix(d->sig), arrays = n - has_tol;
-    double *a = data_of(PyTuple_GetItem(args, 0), 3, m ? 3 : -1), *b = NULL;
-    if (a == NULL)
-        Py_RETURN_NONE;
-    if (arrays == 2) {
-        const int bm = d->sig == MMM_T || d->sig == MMM;
-        if ((b = data_of(PyTuple_GetItem(args, 1), 3, bm ? 3 : -1)) == NULL)
+    for (int i = 0; in[i]; i++)
+        if ((x[i] = data_of(PyTuple_GetItem(args, i), 3, in[i] == 'm' ? 3 : -1)) == NULL)
             Py_RETURN_NONE;
-    }
-    double *o, r = 0.0;
-    int flag = 0, rc;
+    const char out_kind = SIG[d->sig].out;
+    double *o = NULL, r = 0.0;
+    int flag = 0;
     PyObject *out = NULL;
-    if (d->sig != DM && d->sig != IVV_T && d->sig != DVV_T
-        && (out = new_array(out_args(d->sig), &o)) == NULL)
+    if ((out_kind == 'v' || out_kind == 'm')
+        && (out = new_array(out_kind == 'm' ? args_m3 : args_v3, &o)) == NULL)
         return NULL;
-    switch (d->sig) {
-    case VVV_T: rc = d->f.vvv_t((p2_vec3 *)o, (p2_vec3 *)a, (p2_vec3 *)b, tol); break;
-    case VMV_T: rc = d->f.vmv_t((p2_vec3 *)o, (p2_mat3 *)a, (p2_vec3 *)b, tol); break;
-    case VMV: rc = d->f.vmv((p2_vec3 *)o, (p2_mat3 *)a, (p2_vec3 *)b); break;
-    case MMM_T: rc = d->f.mmm_t((p2_mat3 *)o, (p2_mat3 *)a, (p2_mat3 *)b, tol); break;
-    case MMM: rc = d->f.mmm((p2_mat3 *)o, (p2_mat3 *)a, (p2_mat3 *)b); break;
-    case MM_T: rc = d->f.mm_t((p2_mat3 *)o, (p2_mat3 *)a, tol); break;
-    case MM: rc = d->f.mm((p2_mat3 *)o, (p2_mat3 *)a); break;
-    case VV_T: rc = d->f.vv_t((p2_vec3 *)o, (p2_vec3 *)a, tol); break;
-    case DM: rc = d->f.dm(&r, (p2_mat3 *)a); break;
-    case IVV_T: rc = d->f.ivv_t(&flag, (p2_vec3 *)a, (p2_vec3 *)b, tol); break;
-    case DVV_T: rc = d->f.dvv_t(&r, (p2_vec3 *)a, (p2_vec3 *)b, tol); break;
-    default: rc = P2_EINVAL; break;
-    }
-    if (rc != P2_OK) {
+    if (call_c(d, o, &r, &flag, x, tol) != P2_OK) {
         Py_XDECREF(out);
         Py_RETURN_NONE;
     }
-    if (d->sig == DM || d->sig == DVV_T)
+    if (out_kind == 'd')
         return PyFloat_FromDouble(r);
-    if (d->sig == IVV_T)
+    if (out_kind == 'i')
         return PyBool_FromLong(flag);
     return out;
 }

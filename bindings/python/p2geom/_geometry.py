@@ -78,11 +78,13 @@ def line_normalize(l: ArrayLike, tol: float = DEFAULT_TOL) -> np.ndarray:
     return _vec_op(lib.p2_line_normalize, l, names=("l",), tol=tol)
 
 
+@_fast.direct_first(lib.p2_point_is_ideal, 1)
 def point_is_ideal(x: ArrayLike, tol: float = DEFAULT_TOL) -> bool:
     """Whether |x3| <= tol·max(|x1|, |x2|) (p2_point_is_ideal)."""
     return _flag_op(lib.p2_point_is_ideal, x, names=("x",), tol=tol)
 
 
+@_fast.direct_first(lib.p2_line_at_infinity, 0, tol=False)
 def line_at_infinity() -> np.ndarray:
     """The line at infinity (0, 0, 1) (p2_line_at_infinity)."""
     out, po = vec3_out()
@@ -97,12 +99,14 @@ def incident(x: ArrayLike, l: ArrayLike, tol: float = DEFAULT_TOL) -> bool:
     return _flag_op(lib.p2_incident, x, l, names=("x", "l"), tol=tol)
 
 
+@_fast.direct_first(lib.p2_collinear, 3)
 def collinear(x: ArrayLike, y: ArrayLike, z: ArrayLike, tol: float = DEFAULT_TOL) -> bool:
     """Whether three points lie on one line: |det[x y z]| <= tol·|x|·|y|·|z|
     (p2_collinear)."""
     return _flag_op(lib.p2_collinear, x, y, z, names=("x", "y", "z"), tol=tol)
 
 
+@_fast.direct_first(lib.p2_concurrent, 3)
 def concurrent(l: ArrayLike, m: ArrayLike, n: ArrayLike, tol: float = DEFAULT_TOL) -> bool:
     """Whether three lines pass through one point (p2_concurrent)."""
     return _flag_op(lib.p2_concurrent, l, m, n, names=("l", "m", "n"), tol=tol)

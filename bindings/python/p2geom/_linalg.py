@@ -14,6 +14,7 @@ __all__ = ["mat3_identity", "mat3_mul", "mat3_transpose", "mat3_det", "mat3_adju
            "mat3_mul_vec"]
 
 
+@_fast.direct_first(lib.p2_mat3_identity, 0, tol=False)
 def mat3_identity() -> NDArray[np.float64]:
     """The 3×3 identity (p2_mat3_identity)."""
     out, po = mat3_out()
@@ -82,6 +83,7 @@ def mat3_normalize_h33(a: ArrayLike, tol: float = DEFAULT_TOL) -> NDArray[np.flo
     return out
 
 
+@_fast.direct_first(lib.p2_mat3_proportional, 2)
 def mat3_proportional(a: ArrayLike, b: ArrayLike, tol: float = DEFAULT_TOL) -> bool:
     """Whether a and b are equal up to a non-zero scale, to a relative
     tolerance on the Frobenius distance of a/‖a‖ and ±b/‖b‖ (p2_mat3_proportional)."""

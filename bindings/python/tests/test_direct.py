@@ -22,6 +22,9 @@ CALLS = [
     (p2.mat3_normalize, (H,)), (p2.point_normalize, (V[0],)), (p2.line_normalize, (V[0],)),
     (p2.line_direction, (V[0],)), (p2.mat3_det, (H,)), (p2.incident, (V[0], V[1])),
     (p2.point_line_distance, (V[0], V[1])), (p2.line_angle, (V[0], V[1])),
+    (p2.point_is_ideal, (V[0],)), (p2.collinear, (V[0], V[1], V[2])),
+    (p2.concurrent, (V[0], V[1], V[2])), (p2.mat3_proportional, (H, -2.0 * H)),
+    (p2.line_at_infinity, ()), (p2.mat3_identity, ()),
     (p2.map_point, (H, V[0])), (p2.map_point, (H, V[0][:2].copy())),
     (p2.map_points, (H, RNG.uniform(0, 640, (4, 2)))),
     (p2.map_points, (H, RNG.uniform(0, 640, (5000, 2)))),  # long: through cffi
