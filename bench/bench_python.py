@@ -53,7 +53,12 @@ import p2geom
 cv2.setNumThreads(1)
 
 
-def best(f, number, repeat=7):
+def best(f, number=None, repeat=7):
+    """The best of repeat rounds of number calls, in CPU seconds per call;
+    number=None: as many calls as take about 0.05 s."""
+    if number is None:
+        once = timeit.timeit(f, number=10, timer=time.thread_time) / 10
+        number = max(10, int(0.05 / max(once, 1e-9)))
     return min(timeit.repeat(f, number=number, repeat=repeat, timer=time.thread_time)) / number
 
 
@@ -78,7 +83,7 @@ def per_call(rng):
     h = np.array([[1.05, 0.04, 12.0], [-0.03, 0.97, -8.0], [1.5e-4, -1e-4, 1.0]])
     x, y = np.array([1.0, 2.0, 1.0]), np.array([3.0, 1.0, 1.0])
     row("p2geom.join", best(lambda: p2geom.join(x, y), 100000), "numpy.cross",
-        best(lambda: np.cross(x, y), 100000), "< 2 us")
+        best(lambda: np.cross(x, y)), "< 2 us")
     p1 = np.array([100.0, 200.0])
     p1cv = p1.reshape(1, 1, 2)
     row("p2geom.map_point (x, y)", best(lambda: p2geom.map_point(h, p1), 100000),
@@ -152,7 +157,7 @@ def scalar_calls(h, x, y):
          lambda: abs(x @ y) <= 1e-12 * np.linalg.norm(x) * np.linalg.norm(y)),
     ]
     for name, f, peer, g in calls:
-        row(f"p2geom.{name}", best(f, 100000), peer, best(g, 100000), "< 2 us")
+        row(f"p2geom.{name}", best(f, 100000), peer, best(g), "< 2 us")
 
 
 def threads():

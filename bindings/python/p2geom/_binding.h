@@ -10,6 +10,5 @@ int p2py_mat3_mul_stack(size_t k, p2_mat3 *out, const p2_mat3 *a, size_t sa, con
 int p2py_mat3_inverse_stack(size_t k, p2_mat3 *out, const p2_mat3 *a, size_t sa, double tol, size_t *failed);
 int p2py_classify_stack(size_t k, int *cls, int *orientation, const p2_mat3 *h, size_t sh, double tol, size_t *failed);
 int p2py_decompose_stack(size_t k, p2_decomposition *d, int pas, const p2_mat3 *h, size_t sh, double tol, size_t *failed);
-int p2py_homography_4pt_one(p2_mat3 *h, const double *src, const double *dst, double tol);
 int p2py_direct_install(void);
 int p2py_gate(volatile int *entered, volatile int *open, double timeout_s);

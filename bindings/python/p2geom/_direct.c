@@ -70,15 +70,19 @@ static PyObject *new_array(PyObject *args, double **data)
     return r;
 }
 
+/* _binding.c's 4-point solve in the natural form */
+int p2py_homography_4pt_one(p2_mat3 *h, const double *src, const double *dst, double tol);
+
 /* the C signatures, named by what they give and take, out first: V a
- * 3-vector, M a 3x3 matrix, D a double, I an int flag, T a tolerance */
-enum sig { V, M, VVV_T, VMV_T, VMV, MMM_T, MMM, MM_T, MM, VV_T, DM, IV_T, IVV_T, IVVV_T, IMM_T,
+ * 3-vector, M a 3x3 matrix, Q four points (4, 2), D a double, I an int
+ * flag, T a tolerance */
+enum sig { V, M, MQQ_T, VVV_T, VMV_T, VMV, MMM_T, MMM, MM_T, MM, VV_T, DM, IV_T, IVV_T, IVVV_T, IMM_T,
            DVV_T, MAP_POINT, MAP_POINTS };
 
 /* per signature: the output ('v', 'm', 'd', 'i'), the array arguments
- * ('v', 'm'; 0 ends) and whether a tol follows them */
+ * ('v', 'm', 'q'; 0 ends) and whether a tol follows them */
 static const struct { char out, in[4], tol; } SIG[] = {
-    [V] = {'v', "", 0}, [M] = {'m', "", 0},
+    [V] = {'v', "", 0}, [M] = {'m', "", 0}, [MQQ_T] = {'m', "qq", 1},
     [VVV_T] = {'v', "vv", 1}, [VMV_T] = {'v', "mv", 1}, [VMV] = {'v', "mv", 0},
     [MMM_T] = {'m', "mm", 1}, [MMM] = {'m', "mm", 0}, [MM_T] = {'m', "m", 1},
     [MM] = {'m', "m", 0}, [VV_T] = {'v', "v", 1}, [DM] = {'d', "m", 0},
@@ -93,6 +97,7 @@ struct direct {
     union {
         int (*v)(p2_vec3 *);
         int (*m)(p2_mat3 *);
+        int (*mqq_t)(p2_mat3 *, const double *, const double *, double);
         int (*vvv_t)(p2_vec3 *, const p2_vec3 *, const p2_vec3 *, double);
         int (*vmv_t)(p2_vec3 *, const p2_mat3 *, const p2_vec3 *, double);
         int (*vmv)(p2_vec3 *, const p2_mat3 *, const p2_vec3 *);
@@ -113,6 +118,7 @@ struct direct {
 static const struct direct DIRECT[] = {
     {"p2_line_at_infinity", V, {.v = p2_line_at_infinity}},
     {"p2_mat3_identity", M, {.m = p2_mat3_identity}},
+    {"p2py_homography_4pt_one", MQQ_T, {.mqq_t = p2py_homography_4pt_one}},
     {"p2_join", VVV_T, {.vvv_t = p2_join}},
     {"p2_meet", VVV_T, {.vvv_t = p2_meet}},
     {"p2_line_parallel_through", VVV_T, {.vvv_t = p2_line_parallel_through}},
@@ -197,6 +203,7 @@ static int call_c(const struct direct *d, double *o, double *r, int *flag, doubl
     switch (d->sig) {
     case V: return d->f.v((p2_vec3 *)o);
     case M: return d->f.m((p2_mat3 *)o);
+    case MQQ_T: return d->f.mqq_t((p2_mat3 *)o, x[0], x[1], tol);
     case VVV_T: return d->f.vvv_t((p2_vec3 *)o, v[0], v[1], tol);
     case VMV_T: return d->f.vmv_t((p2_vec3 *)o, m[0], v[1], tol);
     case VMV: return d->f.vmv((p2_vec3 *)o, m[0], v[1]);
@@ -234,7 +241,8 @@ static PyObject *call(PyObject *index, PyObject *args)
         return call_map(PyTuple_GetItem(args, 0), PyTuple_GetItem(args, 1), tol,
                         d->sig == MAP_POINTS);
     for (int i = 0; in[i]; i++)
-        if ((x[i] = data_of(PyTuple_GetItem(args, i), 3, in[i] == 'm' ? 3 : -1)) == NULL)
+        if ((x[i] = data_of(PyTuple_GetItem(args, i), in[i] == 'q' ? 4 : 3,
+                            in[i] == 'q' ? 2 : in[i] == 'm' ? 3 : -1)) == NULL)
             Py_RETURN_NONE;
     const char out_kind = SIG[d->sig].out;
     double *o = NULL, r = 0.0;

@@ -79,11 +79,10 @@ def normalize_points(xy: ArrayLike, weights: Optional[ArrayLike] = None) -> np.n
 
 
 _INFO_4PT = EstimateInfo("4pt", 4)
-_F64 = np.dtype(np.float64)
 _S42, _S33 = (4, 2), (3, 3)
 _empty, _from_buffer = np.empty, ffi.from_buffer
 _DOUBLES, _MAT3_P = ffi.typeof("double[]"), ffi.typeof("p2_mat3 *")
-_4pt_one = lib.p2py_homography_4pt_one  # the solve and the natural form, one call
+_direct_4pt = _fast.direct("p2py_homography_4pt_one")  # the solve and the natural form
 _4pt_stack = lib.p2py_homography_4pt_natural  # the k solves of a stack, one call
 
 _RULES_4PT = {Degenerate: "three of the four points of src or dst are collinear, or two "
@@ -188,17 +187,10 @@ def homography(src: ArrayLike, dst: ArrayLike, method: str = "dlt", weights: Opt
     Raises Degenerate when the configuration does not determine H; every
     error names the argument and the rule.
     """
-    # the fast path: one 4-point solve given as it is, one call into C
-    if (method == "4pt" and type(src) is np.ndarray and type(dst) is np.ndarray
-            and src.dtype is _F64 and dst.dtype is _F64 and src.shape == _S42
-            and dst.shape == _S42 and weights is None and not options):
-        out = _empty(_S33)
-        try:
-            if _4pt_one(_from_buffer(_MAT3_P, out), _from_buffer(_DOUBLES, src),
-                        _from_buffer(_DOUBLES, dst), tol) == 0:
-                return out, _INFO_4PT
-        except (TypeError, ValueError, OverflowError):  # not contiguous, a bad tol
-            pass
+    if method == "4pt" and weights is None and not options:  # one solve: one C call
+        r = _direct_4pt(src, dst, tol)
+        if r is not None:
+            return r, _INFO_4PT
     fn = "homography"
     if not isinstance(method, str) or method not in _METHODS:
         raise InvalidArgument(f"{fn}: method must be one of {sorted(_METHODS)}, "

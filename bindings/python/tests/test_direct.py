@@ -12,6 +12,12 @@ RNG = np.random.default_rng(14)
 H = np.array([[1.05, 0.04, 12.0], [-0.03, 0.97, -8.0], [1.5e-4, -1e-4, 1.0]])
 V = [RNG.normal(size=3) for _ in range(3)]
 
+def homography_4pt(src, dst):
+    return p2.homography(src, dst, method="4pt")[0]
+
+
+Q = np.array([[0.0, 0], [640, 0], [640, 480], [0, 480]])
+
 # (function, its arguments): every function of the direct table
 CALLS = [
     (p2.join, (V[0], V[1])), (p2.meet, (V[0], V[1])),
@@ -25,6 +31,7 @@ CALLS = [
     (p2.point_is_ideal, (V[0],)), (p2.collinear, (V[0], V[1], V[2])),
     (p2.concurrent, (V[0], V[1], V[2])), (p2.mat3_proportional, (H, -2.0 * H)),
     (p2.line_at_infinity, ()), (p2.mat3_identity, ()),
+    (homography_4pt, (Q, Q + RNG.uniform(-40, 40, (4, 2)))),
     (p2.map_point, (H, V[0])), (p2.map_point, (H, V[0][:2].copy())),
     (p2.map_points, (H, RNG.uniform(0, 640, (4, 2)))),
     (p2.map_points, (H, RNG.uniform(0, 640, (5000, 2)))),  # long: through cffi
