@@ -198,28 +198,30 @@ static PyObject *call_map(PyObject *h_o, PyObject *x_o, double tol, int many)
 static int call_c(const struct direct *d, double *o, double *r, int *flag, double *const *x,
                   double tol)
 {
-    p2_vec3 *const *v = (p2_vec3 *const *)x;
-    p2_mat3 *const *m = (p2_mat3 *const *)x;
+#define VEC(i) ((const p2_vec3 *)x[i])
+#define MAT(i) ((const p2_mat3 *)x[i])
     switch (d->sig) {
     case V: return d->f.v((p2_vec3 *)o);
     case M: return d->f.m((p2_mat3 *)o);
     case MQQ_T: return d->f.mqq_t((p2_mat3 *)o, x[0], x[1], tol);
-    case VVV_T: return d->f.vvv_t((p2_vec3 *)o, v[0], v[1], tol);
-    case VMV_T: return d->f.vmv_t((p2_vec3 *)o, m[0], v[1], tol);
-    case VMV: return d->f.vmv((p2_vec3 *)o, m[0], v[1]);
-    case MMM_T: return d->f.mmm_t((p2_mat3 *)o, m[0], m[1], tol);
-    case MMM: return d->f.mmm((p2_mat3 *)o, m[0], m[1]);
-    case MM_T: return d->f.mm_t((p2_mat3 *)o, m[0], tol);
-    case MM: return d->f.mm((p2_mat3 *)o, m[0]);
-    case VV_T: return d->f.vv_t((p2_vec3 *)o, v[0], tol);
-    case DM: return d->f.dm(r, m[0]);
-    case IV_T: return d->f.iv_t(flag, v[0], tol);
-    case IVV_T: return d->f.ivv_t(flag, v[0], v[1], tol);
-    case IVVV_T: return d->f.ivvv_t(flag, v[0], v[1], v[2], tol);
-    case IMM_T: return d->f.imm_t(flag, m[0], m[1], tol);
-    case DVV_T: return d->f.dvv_t(r, v[0], v[1], tol);
+    case VVV_T: return d->f.vvv_t((p2_vec3 *)o, VEC(0), VEC(1), tol);
+    case VMV_T: return d->f.vmv_t((p2_vec3 *)o, MAT(0), VEC(1), tol);
+    case VMV: return d->f.vmv((p2_vec3 *)o, MAT(0), VEC(1));
+    case MMM_T: return d->f.mmm_t((p2_mat3 *)o, MAT(0), MAT(1), tol);
+    case MMM: return d->f.mmm((p2_mat3 *)o, MAT(0), MAT(1));
+    case MM_T: return d->f.mm_t((p2_mat3 *)o, MAT(0), tol);
+    case MM: return d->f.mm((p2_mat3 *)o, MAT(0));
+    case VV_T: return d->f.vv_t((p2_vec3 *)o, VEC(0), tol);
+    case DM: return d->f.dm(r, MAT(0));
+    case IV_T: return d->f.iv_t(flag, VEC(0), tol);
+    case IVV_T: return d->f.ivv_t(flag, VEC(0), VEC(1), tol);
+    case IVVV_T: return d->f.ivvv_t(flag, VEC(0), VEC(1), VEC(2), tol);
+    case IMM_T: return d->f.imm_t(flag, MAT(0), MAT(1), tol);
+    case DVV_T: return d->f.dvv_t(r, VEC(0), VEC(1), tol);
     default: return P2_EINVAL;
     }
+#undef VEC
+#undef MAT
 }
 
 /* the C function of DIRECT[index] on the arguments, or None (see above) */
