@@ -79,24 +79,17 @@ def normalize_points(xy: ArrayLike, weights: Optional[ArrayLike] = None) -> np.n
 
 
 _INFO_4PT = EstimateInfo("4pt", 4)
-_F64 = np.dtype(np.float64)
 _S42, _S33 = (4, 2), (3, 3)
 _empty, _from_buffer = np.empty, ffi.from_buffer
 _DOUBLES, _MAT3_P = ffi.typeof("double[]"), ffi.typeof("p2_mat3 *")
-_4pt_one = lib.p2py_homography_4pt_one  # the solve and the natural form, one call
+_direct_4pt = _fast.direct("p2py_homography_4pt_one")  # the solve and the natural form
+_4pt_stack = lib.p2py_homography_4pt_natural  # the k solves of a stack, one call
 
 _RULES_4PT = {Degenerate: "three of the four points of src or dst are collinear, or two "
                           "coincide, to tol"}
 _RULES_DLT = {Degenerate: "the correspondences do not determine H (coincident or collinear "
                           "points, rank below 8 to tol)",
               InvalidArgument: "a weight is negative"}
-
-
-def _natural(h: np.ndarray, src: np.ndarray, tol: float) -> np.ndarray:
-    """H in the natural form of the README: oriented (the images of src at
-    w > 0), |h33| = 1 unless h33 is negligible (then |H|_F = 1)."""
-    lib.p2py_natural(_from_buffer(_MAT3_P, h), src.shape[0], _from_buffer(_DOUBLES, src), tol)
-    return h
 
 
 def _homography_4pt(src: np.ndarray, dst: np.ndarray, weights: ArrayLike, tol: float,
@@ -118,7 +111,7 @@ def _homography_4pt(src: np.ndarray, dst: np.ndarray, weights: ArrayLike, tol: f
     d = dst if ld == batch else np.ascontiguousarray(np.broadcast_to(dst, batch + _S42))
     out = _empty(batch + _S33)
     status = np.empty(batch, dtype=np.intc)
-    rc = lib.p2py_homography_4pt_natural(_from_buffer(_MAT3_P, out),
+    rc = _4pt_stack(_from_buffer(_MAT3_P, out),
                                          _from_buffer("int[]", status), status.size,
                                          _from_buffer(_DOUBLES, s), _from_buffer(_DOUBLES, d), tol)
     if rc:
@@ -146,7 +139,7 @@ def _homography_dlt(src: np.ndarray, dst: np.ndarray, weights: ArrayLike, tol: f
     if rc:
         raise _fast.error("homography", rc, _RULES_DLT, None,
                           {"src": src, "dst": dst, "weights": w})
-    return _natural(out, src, tol), _info("dlt", n, info)
+    return _fast.natural(out, src, tol), _info("dlt", n, info)
 
 
 #: The estimators behind homography(), by method name.  Each takes the
@@ -194,17 +187,10 @@ def homography(src: ArrayLike, dst: ArrayLike, method: str = "dlt", weights: Opt
     Raises Degenerate when the configuration does not determine H; every
     error names the argument and the rule.
     """
-    # the fast path: one 4-point solve given as it is, one call into C
-    if (method == "4pt" and type(src) is np.ndarray and type(dst) is np.ndarray
-            and src.dtype is _F64 and dst.dtype is _F64 and src.shape == _S42
-            and dst.shape == _S42 and weights is None and not options):
-        out = _empty(_S33)
-        try:
-            if _4pt_one(_from_buffer(_MAT3_P, out), _from_buffer(_DOUBLES, src),
-                        _from_buffer(_DOUBLES, dst), tol) == 0:
-                return out, _INFO_4PT
-        except (TypeError, ValueError, OverflowError):  # not contiguous, a bad tol
-            pass
+    if method == "4pt" and weights is None and not options:  # one solve: one C call
+        r = _direct_4pt(src, dst, tol)
+        if r is not None:
+            return r, _INFO_4PT
     fn = "homography"
     if not isinstance(method, str) or method not in _METHODS:
         raise InvalidArgument(f"{fn}: method must be one of {sorted(_METHODS)}, "
@@ -226,20 +212,25 @@ def homography_from_lines(src: ArrayLike, dst: ArrayLike,
                           tol: float = DEFAULT_TOL) -> Tuple[np.ndarray, EstimateInfo]:
     """The homography H of the point map x' = H·x under which the (n, 3)
     homogeneous lines src map to dst (l' = H⁻ᵀ·l), n ≥ 4, by the normalised
-    DLT (p2_homography_lines)."""
+    DLT (p2_homography_lines).  H is in its natural form (README,
+    "Semantics"), as homography()'s: oriented, so that H⁻ᵀ·l is a positive
+    multiple of l' for most lines (the library's sign, kept), and scaled
+    to |h33| = 1 unless h33 is negligible (then |H|_F = 1)."""
     s, d = _pair(src, dst, 3)
     n = s.shape[0]
     out, po = mat3_out()
     info = _dlt_info()
     check(lib.p2_homography_lines(po, info, n, ptr("double *", s), ptr("double *", d), tol))
-    return out, _info("lines", n, info)
+    return _fast.natural(out, None, tol), _info("lines", n, info)
 
 
 def homography_mixed(src_points: ArrayLike, dst_points: ArrayLike, src_lines: ArrayLike, dst_lines: ArrayLike,
                      tol: float = DEFAULT_TOL) -> Tuple[np.ndarray, EstimateInfo]:
     """The homography from (np, 2) point and (nl, 3) line correspondences
     together, np + nl ≥ 4 (two points and two lines never suffice), by the
-    normalised DLT (p2_homography_mixed)."""
+    normalised DLT (p2_homography_mixed).  H is in its natural form, as
+    homography_from_lines()'s: the library's orientation (points in front,
+    lines to positive multiples) kept, |h33| = 1 unless h33 is negligible."""
     sp, dp = _pair(np.reshape(src_points, (-1, 2)), np.reshape(dst_points, (-1, 2)))
     sl, dl = _pair(np.reshape(src_lines, (-1, 3)), np.reshape(dst_lines, (-1, 3)), 3)
     out, po = mat3_out()
@@ -247,7 +238,7 @@ def homography_mixed(src_points: ArrayLike, dst_points: ArrayLike, src_lines: Ar
     check(lib.p2_homography_mixed(po, info, sp.shape[0], ptr("double *", sp),
                                   ptr("double *", dp), sl.shape[0], ptr("double *", sl),
                                   ptr("double *", dl), tol))
-    return out, _info("mixed", sp.shape[0] + sl.shape[0], info)
+    return _fast.natural(out, None, tol), _info("mixed", sp.shape[0] + sl.shape[0], info)
 
 
 def affine_fit(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLike] = None, tol: float = DEFAULT_TOL) -> np.ndarray:
