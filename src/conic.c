@@ -179,8 +179,10 @@ P2_API int p2_conic_pole(p2_vec3 *x, const p2_mat3 *c, const p2_vec3 *l, double 
     p2__adj3(&adj[0][0], &q[0][0]);
     for (int i = 0; i < 3; i++)
         y[i] = p2__dot3(adj[i], u);
-    if (p2__unit3(x->v, y) == 0.0) /* cannot happen for a regular C^ */
+    double out[3];
+    if (p2__unit3(out, y) == 0.0) /* cannot happen for a regular C^ */
         return P2_EDEGENERATE;
+    memcpy(x->v, out, sizeof out);
     return P2_OK;
 }
 

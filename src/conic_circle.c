@@ -8,33 +8,51 @@
 #include <string.h>
 
 #include "condition.h"
+#include "svd.h"
 #include "conic_internal.h"
 #include "lm_small.h"
 
-/* Kasa in the conditioned frame: normal equations M z = -g of
- * min sum (u^2 + v^2 + D u + E v + F)^2, M = sum w w^T, w = (u, v, 1) */
+/*
+ * Kasa in the conditioned frame: min |W z + r|, rows w = (u, v, 1),
+ * r = u^2 + v^2, z = (D, E, F), by the streaming QR of [W r] (no normal
+ * equations: the conditioning of W, not its square):
+ *     R11 z = -r1,  [W r] = Q [R11 r1; 0 rho].
+ * Collinear points: W singular to tol, (s3 / s1)^2 <= tol for the singular
+ * values of R11 (the eigenvalues of W^T W), or to its rounding,
+ * s3 <= ROUND_PIVOT s1, where z is not determined by the data's digits.
+ */
 static int kasa(double circ[3], const p2__sim2 *t, size_t n, const double *xy, double tol)
 {
-    double m[3][3] = {{0}}, g[3] = {0};
+    p2__qr q;
+    p2__qr_init(&q, 4);
     for (size_t i = 0; i < n; i++) {
         double u = t->s * (xy[2 * i] - t->cx), v = t->s * (xy[2 * i + 1] - t->cy);
-        double w[3] = {u, v, 1.0}, r = u * u + v * v;
-        for (int a = 0; a < 3; a++) {
-            g[a] += w[a] * r;
-            for (int b = 0; b < 3; b++)
-                m[a][b] += w[a] * w[b];
-        }
+        const double row[4] = {u, v, 1.0, u * u + v * v};
+        p2__qr_add(&q, row);
     }
-    /* collinear points: M singular to tol (its smallest eigenvalue) */
-    double ev[3], vec[3][3];
-    p2__sym3_eigen(ev, vec, m);
-    if (!(fabs(ev[2]) > tol * fabs(ev[0])))
+    p2__qr_flush(&q);
+    /* a reflector meets a column whose remaining squared norm underflows
+     * (then R may hold NaN) only when W is singular far below its rounding:
+     * s3 <= that norm < 2^-500 <= s1 2^-500 */
+    for (int a = 0; a < 4; a++)
+        if (!p2__all_finite(q.r[a], 4))
+            return P2_EDEGENERATE;
+    double r11[9], sv[3];
+    for (int a = 0; a < 3; a++)
+        for (int b = 0; b < 3; b++)
+            r11[3 * a + b] = q.r[a][b];
+    int rc = p2__svd(sv, NULL, 3, 3, r11);
+    if (rc != P2_OK)
+        return rc;
+    const double ratio = sv[2] / sv[0];
+    if (!(ratio > P2_ROUND_PIVOT) || !(ratio * ratio > tol))
         return P2_EDEGENERATE;
-    double z[3] = {0, 0, 0};
-    for (int k = 0; k < 3; k++) {
-        double proj = -(vec[0][k] * g[0] + vec[1][k] * g[1] + vec[2][k] * g[2]) / ev[k];
-        for (int a = 0; a < 3; a++)
-            z[a] += proj * vec[a][k];
+    double z[3];
+    for (int a = 2; a >= 0; a--) {
+        double acc = -q.r[a][3];
+        for (int b = a + 1; b < 3; b++)
+            acc -= q.r[a][b] * z[b];
+        z[a] = acc / q.r[a][a];
     }
     double a0 = -0.5 * z[0], b0 = -0.5 * z[1], r2 = a0 * a0 + b0 * b0 - z[2];
     if (!(r2 > 0))
@@ -45,17 +63,24 @@ static int kasa(double circ[3], const p2__sim2 *t, size_t n, const double *xy, d
     return P2_OK;
 }
 
-static void circle_out(double out[3], const double c[3], const p2__sim2 *t)
+/* the circle of the frame x^ = s (x - c) in the caller's frame; P2_ERANGE
+ * when a coordinate or the radius is beyond DBL_MAX */
+static int circle_out(double out[3], const double c[3], const p2__sim2 *t)
 {
-    out[0] = t->cx + c[0] / t->s;
-    out[1] = t->cy + c[1] / t->s;
-    out[2] = c[2] / t->s;
+    const double o[3] = {t->cx + c[0] / t->s, t->cy + c[1] / t->s, c[2] / t->s};
+    if (!p2__all_finite(o, 3))
+        return P2_ERANGE;
+    memcpy(out, o, sizeof o);
+    return P2_OK;
 }
 
+/* the conditioning's P2_EDEGENERATE (coincident points) and P2_ERANGE (a
+ * spread beyond the range), then Kasa */
 static int circle_prepare(double c[3], p2__sim2 *t, size_t n, const double *xy, double tol)
 {
-    if (p2__sim2_points(t, n, xy, NULL) != P2_OK)
-        return P2_EDEGENERATE;
+    int rc = p2__sim2_points(t, n, xy, NULL);
+    if (rc != P2_OK)
+        return rc;
     return kasa(c, t, n, xy, tol);
 }
 
@@ -70,8 +95,7 @@ P2_API int p2_circle_fit(double circle[3], size_t n, const double *xy, double to
     int rc = circle_prepare(c, &t, n, xy, tol);
     if (rc != P2_OK)
         return rc;
-    circle_out(circle, c, &t);
-    return P2_OK;
+    return circle_out(circle, c, &t);
 }
 
 /* d_i = |x_i - c| - r; dd_i/dc = -(x_i - c) / |x_i - c|, dd_i/dr = -1 */
@@ -117,12 +141,14 @@ P2_API int p2_circle_fit_geometric(double circle[3], double *rms, size_t n, cons
         return rc;
     struct circle_data e = {xy, n, &t};
     p2__lsq f = {3, circle_eval, &e};
+    /* the LM accepts only steps of a smaller finite cost: c stays finite */
     p2__lsq_lm(c, &cost, &f, 200, 1e-15, 1e-13);
-    if (!p2__all_finite(c, 3))
-        return P2_ENOCONV;
     c[2] = fabs(c[2]);
-    circle_out(circle, c, &t);
-    if (rms)
-        *rms = sqrt(cost / (double)n) / t.s;
-    return P2_OK;
+    double dev = sqrt(cost / (double)n) / t.s;
+    if (rms && !isfinite(dev))
+        return P2_ERANGE;
+    rc = circle_out(circle, c, &t);
+    if (rc == P2_OK && rms)
+        *rms = dev;
+    return rc;
 }

@@ -52,30 +52,39 @@ static void line_out(p2_vec3 *out, double k0, double k1, double k2)
 }
 
 /*
- * Parallel lines from mu1 (p.X)^2 + g w^2, p = (e, c) a line of unit normal
- * e: with d = sqrt|g / mu1|, real: (p.X - d w)(p.X + d w); complex:
- * (p.X)^2 + (d w)^2, returned as the real and imaginary parts a = p,
- * b = (0, 0, d) scaled by 1/|a|; g = 0: p twice.
+ * Parallel lines e.X + c w = +-d w, given at any common positive scale of
+ * (e, c, d) (brought to a largest of [0.5, 1) by a power of two, so that
+ * c +- d cannot overflow): real, (e, c - d) and (e, c + d); complex,
+ * (e.X + c w)^2 + (d w)^2, returned as the real and imaginary parts
+ * a = (e, c), b = (0, 0, d) scaled by 1/|a|; repeated, (e, c) twice.
  */
-static int parallel_lines(p2_vec3 *l, p2_vec3 *m, double mu1, const double e[2], double c,
-                          double g, int zero)
+static int parallel_lines(p2_vec3 *l, p2_vec3 *m, const double e[2], double c, double d,
+                          int kind)
 {
-    if (zero) {
-        line_out(l, e[0], e[1], c);
+    double v[4] = {e[0], e[1], c, d};
+    p2__scale_down(v, v, 4, p2__exponent(v, 4));
+    if (kind == P2_CONIC_PROJ_REPEATED_LINE) {
+        line_out(l, v[0], v[1], v[2]);
         *m = *l;
+    } else if (kind == P2_CONIC_PROJ_LINE_PAIR) {
+        line_out(l, v[0], v[1], v[2] - v[3]);
+        line_out(m, v[0], v[1], v[2] + v[3]);
+    } else {
+        double na = p2__norm3(v);
+        line_out(l, v[0], v[1], v[2]);
+        m->v[0] = m->v[1] = 0.0;
+        m->v[2] = v[3] / na;
+    }
+    return kind;
+}
+
+/* the kind of the parallel pair of a centred constant g beside mu1: real
+ * when -g / mu1 > 0 */
+static int parallel_kind(double g, double mu1, int zero)
+{
+    if (zero)
         return P2_CONIC_PROJ_REPEATED_LINE;
-    }
-    double d = sqrt(fabs(g / mu1));
-    if (g != 0.0 && (g < 0) != (mu1 < 0)) {
-        line_out(l, e[0], e[1], c - d);
-        line_out(m, e[0], e[1], c + d);
-        return P2_CONIC_PROJ_LINE_PAIR;
-    }
-    double na = p2__norm3((const double[3]){e[0], e[1], c});
-    line_out(l, e[0], e[1], c);
-    m->v[0] = m->v[1] = 0.0;
-    m->v[2] = d / na;
-    return P2_CONIC_PROJ_COMPLEX_PAIR;
+    return g != 0.0 && (g < 0) != (mu1 < 0) ? P2_CONIC_PROJ_LINE_PAIR : P2_CONIC_PROJ_COMPLEX_PAIR;
 }
 
 /*
@@ -183,17 +192,22 @@ static int split_frame(p2_vec3 *l, p2_vec3 *m, const p2__conic_frame *f)
             line_out(m, q[0][2], q[1][2], 0.5 * q[2][2]);
         return f->proj;
     }
-    if (f->family == P2__FAMILY_PARALLEL)
-        return parallel_lines(l, m, f->mu1, f->e1, f->gamma / f->mu1, f->fc, f->fc_zero);
+    if (f->family == P2__FAMILY_PARALLEL) {
+        /* at the scale |mu1|: e |mu1|, c = sign(mu1) gamma, d = sqrt|mu1 f''| */
+        const double am = fabs(f->mu1), e[2] = {am * f->e1[0], am * f->e1[1]};
+        return parallel_lines(l, m, e, f->mu1 < 0 ? -f->gamma : f->gamma, sqrt(fabs(f->fc)),
+                              parallel_kind(f->fc, 1.0, f->fc_zero));
+    }
     /* CENTRAL: through the centre, or (a thin central conic) parallel to
      * its long axis e2, p1 = (e1, -e1.x0) its mid-line; at an angle below
      * tol, the lines are p1 twice */
     double c1 = -(f->e1[0] * f->x0[0] + f->e1[1] * f->x0[1]);
     if (f->rank == 1)
-        return parallel_lines(l, m, f->mu1, f->e1, c1, 0.0, 1);
+        return parallel_lines(l, m, f->e1, c1, 0.0, P2_CONIC_PROJ_REPEATED_LINE);
     if (f->fc_zero)
         return centre_lines(l, m, f);
-    return parallel_lines(l, m, f->mu1, f->e1, c1, f->fc, 0);
+    return parallel_lines(l, m, f->e1, c1, sqrt(fabs(f->fc)) / sqrt(fabs(f->mu1)),
+                          parallel_kind(f->fc, f->mu1, 0));
 }
 
 /*

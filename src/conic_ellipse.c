@@ -11,14 +11,16 @@
 #include "conic_frame.h"
 #include "lm_small.h"
 
-/* params of the frame x^ = s (x - c) in the caller's frame */
-static void params_out(double out[5], const double q[5], const p2__sim2 *t)
+/* params of the frame x^ = s (x - c) in the caller's frame; P2_ERANGE
+ * when one is beyond DBL_MAX */
+static int params_out(double out[5], const double q[5], const p2__sim2 *t)
 {
-    out[0] = t->cx + q[0] / t->s;
-    out[1] = t->cy + q[1] / t->s;
-    out[2] = q[2] / t->s;
-    out[3] = q[3] / t->s;
-    out[4] = q[4];
+    const double o[5] = {t->cx + q[0] / t->s, t->cy + q[1] / t->s, q[2] / t->s, q[3] / t->s,
+                         q[4]};
+    if (!p2__all_finite(o, 5))
+        return P2_ERANGE;
+    memcpy(out, o, sizeof o);
+    return P2_OK;
 }
 
 /* the algebraic ellipse fit in the conditioned frame, as parameters there */
@@ -48,8 +50,7 @@ P2_API int p2_ellipse_fit(double params[5], size_t n, const double *xy, double t
     int rc = fit_conditioned(q, &t, n, xy, tol);
     if (rc != P2_OK)
         return rc;
-    params_out(params, q, &t);
-    return P2_OK;
+    return params_out(params, q, &t);
 }
 
 /* the geometric fit's residuals, the signed distances d_i, and their
@@ -126,8 +127,11 @@ P2_API int p2_ellipse_fit_geometric(double params[5], double *rms, size_t n, con
     q[4] = remainder(q[4], P2_PI);
     if (q[4] <= -0.5 * P2_PI)
         q[4] += P2_PI;
-    params_out(params, q, &t);
-    if (rms)
-        *rms = sqrt(cost / (double)n) / t.s;
-    return P2_OK;
+    double dev = sqrt(cost / (double)n) / t.s;
+    if (rms && !isfinite(dev))
+        return P2_ERANGE;
+    rc = params_out(params, q, &t);
+    if (rc == P2_OK && rms)
+        *rms = dev;
+    return rc;
 }

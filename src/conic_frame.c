@@ -97,11 +97,12 @@ static void block_eigen(p2__conic_frame *f)
 /* the family PARALLEL: a parabola (beta != 0) or a pair of parallel lines */
 static void parallel(p2__conic_frame *f)
 {
-    const double f0 = f->q[2][2], g2 = f->gamma * f->gamma / f->mu1;
+    /* mu1 f'' = f mu1 - gamma^2: f'' itself overflows for a small mu1 */
+    const double fm = f->q[2][2] * f->mu1, g2 = f->gamma * f->gamma;
     double bn = hypot(f->q[0][2], f->q[1][2]);
     f->beta_zero = !(fabs(f->beta) > P2__CONIC_ROUND * bn);
-    f->fc = f0 - g2;
-    f->fc_err = P2__CONIC_ROUND * (fabs(f0) + fabs(g2));
+    f->fc = fm - g2;
+    f->fc_err = P2__CONIC_ROUND * (fabs(fm) + g2);
     f->fc_zero = !(fabs(f->fc) > f->fc_err);
     if (!f->beta_zero) {
         f->proj = P2_CONIC_PROJ_REAL;
@@ -109,7 +110,7 @@ static void parallel(p2__conic_frame *f)
     } else if (f->fc_zero) {
         f->proj = P2_CONIC_PROJ_REPEATED_LINE;
         f->aff = P2_CONIC_REPEATED_LINE;
-    } else if ((f->fc < 0) != (f->mu1 < 0)) { /* signs: no underflow */
+    } else if (f->fc < 0) { /* -f'' / mu1 = -(mu1 f'') / mu1^2 > 0 */
         f->proj = P2_CONIC_PROJ_LINE_PAIR;
         f->aff = P2_CONIC_LINES_PARALLEL;
     } else {

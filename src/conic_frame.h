@@ -17,7 +17,8 @@
  *         f'' = f - gamma^2 / mu1;
  *     beta != 0 (beyond ROUND |b|) is a parabola, otherwise two parallel
  *     lines e1.x + gamma/mu1 = +-sqrt(-f''/mu1), real, complex, or one
- *     line twice when f'' is zero to its rounding;
+ *     line twice when f'' is zero to its rounding; f'' is kept as
+ *     mu1 f'' = f mu1 - gamma^2, which cannot overflow;
  *   - CENTRAL (otherwise): the centre x0 = -A^-1 b, and the centred form
  *         (x - x0)^T A (x - x0) + f' = 0,   f' = x~^T C^ x~,  x~ = (x0, 1).
  *     f' is zero when it is within its rounding bound
@@ -57,7 +58,7 @@ typedef struct p2__conic_frame {
     double e1[2], e2[2]; /* their unit eigenvectors, (e1, e2) right-handed */
     double beta, gamma; /* e2.b, e1.b */
     double x0[2];       /* CENTRAL: the centre */
-    double fc, fc_err;  /* CENTRAL: f' and delta; PARALLEL: f'' and its bound */
+    double fc, fc_err;  /* CENTRAL: f' and delta; PARALLEL: mu1 f'' and its bound */
     int fc_zero;        /* |fc| <= fc_err */
     int beta_zero;      /* PARALLEL: beta zero to rounding */
     double cf[3][3];    /* CENTRAL: C_f / |C_f|_F, the conic of the frame */

@@ -222,8 +222,12 @@ static void test_errors(void)
     T_STATUS(p2_conic_distance(&dd, f, NULL, xy, 0), P2_EINVAL);
     T_STATUS(p2_conic_distance(&dd, f, &ell, NULL, 0), P2_EINVAL);
     T_STATUS(p2_conic_distance(&dd, f, &ell, xy, -1), P2_EINVAL);
-    T_STATUS(p2_conic_distance(&dd, f, &hyp, xy, 0), P2_EDEGENERATE);
-    T_STATUS(p2_conic_distance(&dd, f, &par, xy, 0), P2_EDEGENERATE);
+    /* a line pair x^2 - y^2 = 0 has no distance of its own (a hyperbola
+     * and a parabola do: test_conic_distance.c) */
+    p2_mat3 pair = {{{1, 0, 0}, {0, -1, 0}, {0, 0, 0}}};
+    T_STATUS(p2_conic_distance(&dd, f, &pair, xy, 0), P2_EDEGENERATE);
+    CU_ASSERT_EQUAL(p2_conic_distance(&dd, f, &hyp, xy, 0), P2_OK);
+    CU_ASSERT_EQUAL(p2_conic_distance(&dd, f, &par, xy, 0), P2_OK);
     const double pfar[5] = {1e6, 2e6, 0.5, 0.1, 0.3};
     p2_mat3 far;
     CU_ASSERT_EQUAL_FATAL(p2_conic_from_axes(&far, P2_CONIC_ELLIPSE, pfar), P2_OK);

@@ -413,8 +413,9 @@ def ellipse_distances(params: Any, xy: Any) -> Tuple[np.ndarray, np.ndarray]:
 
 
 def conic_distance(c: Any, xy: Any, tol: float = DEFAULT_TOL) -> Tuple[float, np.ndarray]:
-    """The signed orthogonal distance of a point to an ellipse or circle
-    given by its matrix, and the closest point (p2_conic_distance)."""
+    """The signed orthogonal distance of a point to an ellipse, circle,
+    hyperbola or parabola given by its matrix (negative on the side of the
+    foci), and the closest point (p2_conic_distance)."""
     c_, pc = mat3_in(c, "C")
     x = _vec2(xy, "xy")
     d = ffi.new("double *")

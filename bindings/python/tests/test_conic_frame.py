@@ -111,8 +111,12 @@ def test_distances_and_class_method():
     e = Conic.ellipse(p)
     dd, ff = e.distance([0, 3])
     assert abs(dd - 2) < 1e-14
+    # x^2 - y^2 = 1 from (0, 3): the foot (cosh u, sinh u), sinh u = 3/2
+    dh, fh = Conic(np.diag([1.0, -1.0, -1.0])).distance([0, 3])
+    assert abs(dh - np.sqrt(5.5)) < 1e-14
+    np.testing.assert_allclose(np.abs(fh), [np.sqrt(3.25), 1.5], rtol=1e-15)
     with pytest.raises(p2.Degenerate):
-        Conic(np.diag([1.0, -1.0, -1.0])).distance([0, 3])
+        Conic(np.diag([1.0, -1.0, 0.0])).distance([0, 3])
 
 
 def test_plain_functions():
