@@ -10,7 +10,7 @@
  */
 #include <string.h>
 
-#include "conic_internal.h"
+#include "conic_frame.h"
 
 /* C of ax^2 + bxy + cy^2 + dx + ey + f = 0 (2.1):
  *     [ a   b/2 d/2 ]
@@ -79,40 +79,55 @@ P2_API int p2_conic_eval(double *value, const p2_mat3 *c, const p2_vec3 *x)
     return P2_OK;
 }
 
-/* Unit representatives of a conic and a point or line, or P2_EDEGENERATE
- * for the zero matrix or the zero vector. */
-static int unit_inputs(double q[3][3], double u[3], const p2_mat3 *c, const p2_vec3 *x)
+/*
+ * The conic in its own frame (conic_frame.h) and the point or line there:
+ * every tol below is relative to the unit conic of that frame and the unit
+ * vector of the point or line in it, so that C, x and H^T C H, H^-1 x (H a
+ * similarity) give one answer.  P2_EDEGENERATE for the zero matrix or the
+ * zero vector.
+ */
+static int in_frame(p2__conic_sim *s, int *rank, double u[3], const p2_mat3 *c,
+                    const p2_vec3 *x, int is_line, double tol)
 {
-    if (!p2__conic_unit(q, c) || p2__unit3(u, x->v) == 0.0)
+    if (p2__maxabs(x->v, 3) == 0.0)
         return P2_EDEGENERATE;
+    int rc = p2__conic_sim_of(s, rank, c, x->v, is_line, tol);
+    if (rc != P2_OK)
+        return rc;
+    if (is_line)
+        p2__sim_line_in(u, s, x->v);
+    else
+        p2__sim_point_in(u, s, x->v);
     return P2_OK;
 }
 
-/* x on C: |x^T C^ x| <= tol with |x| = |C^|_F = 1. */
+/* x on C: |u^T C_f u| <= tol in the frame, |u| = |C_f|_F = 1. */
 P2_API int p2_conic_contains(int *on, const p2_mat3 *c, const p2_vec3 *x, double tol)
 {
     P2_REQUIRE(on && c && x);
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(c->m, 9);
     P2_REQUIRE_FINITE(x->v, 3);
-    double q[3][3], u[3];
-    int rc = unit_inputs(q, u, c, x);
+    p2__conic_sim s;
+    double u[3];
+    int rank, rc = in_frame(&s, &rank, u, c, x, 0, tol);
     if (rc != P2_OK)
         return rc;
-    *on = fabs(p2__form(q, u, u)) <= tol;
+    *on = fabs(p2__form(s.q, u, u)) <= tol;
     return P2_OK;
 }
 
-/* l = C x, the polar line of x; |C^ x^| <= tol: x is a singular point (the
- * vertex of a degenerate conic) and has no polar. */
-static int polar(double l[3], double q[3][3], const double u[3], double tol)
+/* l = C x, the polar line of x, in the frame: l_f = C_f u, |l_f| <= tol: x
+ * is a singular point (the vertex of a degenerate conic) and has no
+ * polar; l = G^-T l_f. */
+static int polar(p2_vec3 *l, const p2__conic_sim *s, const double u[3], double tol)
 {
     double y[3];
     for (int i = 0; i < 3; i++)
-        y[i] = p2__dot3(q[i], u);
+        y[i] = p2__dot3(s->q[i], u);
     if (!(p2__norm3(y) > tol))
         return P2_EDEGENERATE;
-    p2__unit3(l, y);
+    p2__sim_line_out(l->v, s, y);
     return P2_OK;
 }
 
@@ -122,66 +137,54 @@ P2_API int p2_conic_polar(p2_vec3 *l, const p2_mat3 *c, const p2_vec3 *x, double
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(c->m, 9);
     P2_REQUIRE_FINITE(x->v, 3);
-    double q[3][3], u[3], y[3];
-    int rc = unit_inputs(q, u, c, x);
-    if (rc == P2_OK)
-        rc = polar(y, q, u, tol);
+    p2__conic_sim s;
+    double u[3];
+    int rank, rc = in_frame(&s, &rank, u, c, x, 0, tol);
     if (rc != P2_OK)
         return rc;
-    memcpy(l->v, y, sizeof y);
-    return P2_OK;
+    return polar(l, &s, u, tol);
 }
 
 /* The tangent l = C x at a point x of C (result 2.7): the polar of x,
- * refused (P2_EDEGENERATE) when x is not on C to tol. */
+ * refused (P2_EDEGENERATE) when x is not on C to tol (in the frame). */
 P2_API int p2_conic_tangent(p2_vec3 *l, const p2_mat3 *c, const p2_vec3 *x, double tol)
 {
     P2_REQUIRE(l && c && x);
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(c->m, 9);
     P2_REQUIRE_FINITE(x->v, 3);
-    double q[3][3], u[3], y[3];
-    int rc = unit_inputs(q, u, c, x);
+    p2__conic_sim s;
+    double u[3];
+    int rank, rc = in_frame(&s, &rank, u, c, x, 0, tol);
     if (rc != P2_OK)
         return rc;
-    if (!(fabs(p2__form(q, u, u)) <= tol))
+    if (!(fabs(p2__form(s.q, u, u)) <= tol))
         return P2_EDEGENERATE;
-    rc = polar(y, q, u, tol);
-    if (rc != P2_OK)
-        return rc;
-    memcpy(l->v, y, sizeof y);
-    return P2_OK;
+    return polar(l, &s, u, tol);
 }
 
-/* The smallest |eigenvalue| of C^: C is degenerate to tol when it is <= tol
- * (the rank tolerance of p2_conic_rank). */
-static double smallest_eigenvalue(double q[3][3])
-{
-    double w[3], v[3][3];
-    p2__sym3_eigen(w, v, q);
-    return fabs(w[2]);
-}
-
-/* The pole x = C^-1 l of a line, computed as adj(C^) l, which is C^-1 l up
- * to the factor det C^; C must be non-degenerate to tol. */
+/* The pole x = C^-1 l of a line: u = adj(C_f) l_f in the frame (C_f^-1 l_f
+ * up to the factor det C_f), x = G u; C must be non-degenerate to tol
+ * (rank 3, as p2_conic_rank says). */
 P2_API int p2_conic_pole(p2_vec3 *x, const p2_mat3 *c, const p2_vec3 *l, double tol)
 {
     P2_REQUIRE(x && c && l);
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(c->m, 9);
     P2_REQUIRE_FINITE(l->v, 3);
-    double q[3][3], u[3], adj[3][3], y[3];
-    int rc = unit_inputs(q, u, c, l);
+    p2__conic_sim s;
+    double lf[3], adj[3][3], y[3], out[3];
+    int rank, rc = in_frame(&s, &rank, lf, c, l, 1, tol);
     if (rc != P2_OK)
         return rc;
-    if (!(smallest_eigenvalue(q) > tol))
+    if (rank != 3)
         return P2_EDEGENERATE;
-    p2__adj3(&adj[0][0], &q[0][0]);
+    p2__adj3(&adj[0][0], &s.q[0][0]);
     for (int i = 0; i < 3; i++)
-        y[i] = p2__dot3(adj[i], u);
-    double out[3];
-    if (p2__unit3(out, y) == 0.0) /* cannot happen for a regular C^ */
+        y[i] = p2__dot3(adj[i], lf);
+    if (p2__maxabs(y, 3) == 0.0) /* cannot happen for a regular C_f */
         return P2_EDEGENERATE;
+    p2__sim_point_out(out, &s, y);
     memcpy(x->v, out, sizeof out);
     return P2_OK;
 }

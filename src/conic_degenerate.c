@@ -265,13 +265,18 @@ P2_API int p2_conic_vertex(p2_vec3 *x, const p2_mat3 *c, double tol)
 }
 
 int p2__tangents_degenerate(int *count, p2_vec3 l[2], const p2__conic_frame *f,
-                            const p2_vec3 *x, double tol)
+                            const p2__conic_sim *s, const double u[3], double tol)
 {
     p2_vec3 a, b;
-    double u[3];
+    double af[3], bf[3];
     int kind = split_frame(&a, &b, f);
-    p2__unit3(u, x->v);
-    int on_a = !(fabs(p2__dot3(a.v, u)) > tol), on_b = !(fabs(p2__dot3(b.v, u)) > tol);
+    /* the lines in the conic's frame, where u is: the incidence to tol */
+    p2__sim_line_in(af, s, a.v);
+    if (kind == P2_CONIC_PROJ_COMPLEX_PAIR) /* b is an imaginary part, not a line */
+        memcpy(bf, b.v, sizeof bf);
+    else
+        p2__sim_line_in(bf, s, b.v);
+    int on_a = !(fabs(p2__dot3(af, u)) > tol), on_b = !(fabs(p2__dot3(bf, u)) > tol);
     if (kind == P2_CONIC_PROJ_REPEATED_LINE) {
         /* off the line every line through x meets it twice: all tangent */
         if (!on_a)
@@ -287,13 +292,17 @@ int p2__tangents_degenerate(int *count, p2_vec3 l[2], const p2__conic_frame *f,
         *count = on_a && on_b ? 2 : 1;
         return P2_OK;
     }
-    /* the line x v to the vertex v = a x b (real or complex pair) */
-    double v[3], xv[3];
+    /* the line x v to the vertex v = a x b (real or complex pair), in the
+     * frame: v_f = G^-1 v */
+    double v[3], vf[3], xv[3];
     p2__cross3(v, a.v, b.v);
-    p2__cross3(xv, u, v);
-    if (!(p2__unit3(xv, xv) > tol * p2__norm3(v)))
+    if (p2__maxabs(v, 3) == 0.0)
+        return P2_EDEGENERATE;
+    p2__sim_point_in(vf, s, v);
+    p2__cross3(xv, u, vf);
+    if (!(p2__unit3(xv, xv) > tol))
         return P2_EDEGENERATE; /* x is the real point of a complex pair */
-    memcpy(l[0].v, xv, sizeof xv);
+    p2__sim_line_out(l[0].v, s, xv);
     *count = 1;
     return P2_OK;
 }

@@ -252,27 +252,17 @@ static double hyperbola_foot(double foot[2], const double p[5], const double x[2
     return d;
 }
 
-/*
- * A parabola of the frame f (PARALLEL, beta != 0): with s = e1.x, r = e2.x,
- *     mu1 (s - s_v)^2 = -2 beta (r - r_v),
- *     s_v = -gamma / mu1,  r_v = -(mu1 f'') / (2 beta mu1),
- * the vertex v = s_v e1 + r_v e2, the axis d = -sign(beta mu1) e2 towards
- * the focus and the focal length |beta / mu1| / 2.  The vertex is known to
- * the rounding of mu1 f'' over 2 beta mu1: relative to the focal length,
- * fc_err / beta^2, which must be below HOLD as f' for a central conic.
- */
+/* A parabola of the frame f (PARALLEL, beta != 0) in its frame: vertex,
+ * axis d = -sign(beta mu1) e2 towards the focus, normal e1, focal length
+ * (p2__parabola_vertex) */
 static int parabola_foot(double *d, double foot[2], const p2__conic_frame *f, const double x[2])
 {
-    const double bm = f->beta * f->mu1;
-    const double sv = -f->gamma / f->mu1, rv = -f->fc / (2.0 * bm);
-    const double focal = 0.5 * fabs(f->beta / f->mu1);
-    if (!isfinite(sv) || !isfinite(rv) || !isfinite(focal))
-        return P2_ERANGE;
-    if (!(f->fc_err <= P2__CONIC_HOLD * f->beta * f->beta))
-        return P2_ERANGE;
-    const double sg = bm > 0 ? -1.0 : 1.0;
+    double v[2], focal;
+    int rc = p2__parabola_vertex(v, &focal, f);
+    if (rc != P2_OK)
+        return rc;
+    const double sg = f->beta * f->mu1 > 0 ? -1.0 : 1.0;
     const double ax[2] = {sg * f->e2[0], sg * f->e2[1]}, n[2] = {f->e1[0], f->e1[1]};
-    const double v[2] = {sv * f->e1[0] + rv * f->e2[0], sv * f->e1[1] + rv * f->e2[1]};
     const double dx = x[0] - v[0], dy = x[1] - v[1];
     const double y0 = ax[0] * dx + ax[1] * dy, y1 = n[0] * dx + n[1] * dy;
     double g[2];

@@ -190,3 +190,187 @@ int p2__conic_frame_lost(const p2__conic_frame *f)
 {
     return f->family == P2__FAMILY_CENTRAL && f->fc != 0.0 && !p2__conic_frame_held(f);
 }
+
+/* ---- the similarity of the frame, and points and lines through it ---- */
+
+int p2__parabola_vertex(double v[2], double *focal, const p2__conic_frame *f)
+{
+    /* mu1 (s - s_v)^2 = -2 beta (r - r_v), s = e1.x, r = e2.x */
+    const double sv = -f->gamma / f->mu1, rv = -f->fc / (2.0 * f->beta * f->mu1);
+    const double out[3] = {sv * f->e1[0] + rv * f->e2[0], sv * f->e1[1] + rv * f->e2[1],
+                           0.5 * fabs(f->beta / f->mu1)};
+    if (!p2__all_finite(out, 3) || !(f->fc_err <= P2__CONIC_HOLD * f->beta * f->beta))
+        return P2_ERANGE;
+    v[0] = out[0];
+    v[1] = out[1];
+    *focal = out[2];
+    return P2_OK;
+}
+
+int p2__conic_to_frame(double q[3][3], const double g[3])
+{
+    const double s = g[2], x[3] = {g[0], g[1], 1.0};
+    double y[3];
+    for (int i = 0; i < 3; i++)
+        y[i] = p2__dot3(q[i], x);
+    p2_mat3 t = {{{s * s * q[0][0], s * s * q[0][1], s * y[0]},
+                  {s * s * q[1][0], s * s * q[1][1], s * y[1]},
+                  {s * y[0], s * y[1], p2__dot3(x, y)}}};
+    double r[3][3];
+    if (!p2__all_finite(&t.m[0][0], 9) || !p2__conic_unit(r, &t))
+        return 0;
+    memcpy(q, r, sizeof r);
+    return 1;
+}
+
+/* the anchor and the size of the conic's own frame: 1 when it has a size
+ * of its own, 0 when only the anchor (lines through a point, parallel
+ * lines at one line) or nothing (the identity: l_inf a component) */
+static int anchor_size(double g[3], const p2__conic_frame *f)
+{
+    g[0] = g[1] = 0.0;
+    g[2] = 1.0;
+    if (f->family == P2__FAMILY_CENTRAL) {
+        g[0] = f->x0[0];
+        g[1] = f->x0[1];
+        g[2] = f->fc_zero ? 1.0 : sqrt(fabs(f->fc)) / sqrt(fabs(f->mu1));
+        return !f->fc_zero;
+    }
+    if (f->family != P2__FAMILY_PARALLEL)
+        return 0;
+    if (!f->beta_zero)
+        return p2__parabola_vertex(g, &g[2], f) == P2_OK;
+    /* parallel lines: the foot of their mid-line, their half gap */
+    const double sv = -f->gamma / f->mu1;
+    g[0] = sv * f->e1[0];
+    g[1] = sv * f->e1[1];
+    g[2] = f->fc_zero ? 1.0 : sqrt(fabs(f->fc)) / fabs(f->mu1);
+    return !f->fc_zero;
+}
+
+/* the size of the argument: the distance of the point (line) arg from the
+ * anchor; 1 when it is zero, ideal (l_inf) or beyond the range, where every
+ * size gives one unit vector in the frame */
+static double size_of_arg(const double g[3], const double arg[3], int is_line)
+{
+    double u[3], d, err;
+    p2__unit3(u, arg);
+    if (is_line) { /* |l.(x0, 1)| / |(l0, l1)| */
+        d = fabs(u[0] * g[0] + u[1] * g[1] + u[2]);
+        err = fabs(u[0] * g[0]) + fabs(u[1] * g[1]) + fabs(u[2]);
+        d /= hypot(u[0], u[1]);
+    } else {
+        d = hypot(u[0] - g[0] * u[2], u[1] - g[1] * u[2]);
+        err = fabs(u[0]) + fabs(u[1]) + (fabs(g[0]) + fabs(g[1])) * fabs(u[2]);
+        d /= fabs(u[2]);
+    }
+    /* at the anchor to rounding: the anchor itself (see sim_point_in) */
+    if (!(d > 0.0) || !isfinite(d) || !(d * fabs(is_line ? 1.0 : u[2]) > P2__CONIC_ROUND * err))
+        return 1.0;
+    return d;
+}
+
+void p2__conic_sim_make(p2__conic_sim *s, const p2__conic_frame *f, const double arg[3],
+                        int is_line)
+{
+    int own = anchor_size(s->g, f);
+    if (!p2__all_finite(s->g, 3) || !(s->g[2] > 0.0)) {
+        s->g[0] = s->g[1] = 0.0;
+        s->g[2] = 1.0;
+        own = 0;
+    }
+    if (!own && (s->g[0] != 0.0 || s->g[1] != 0.0))
+        s->g[2] = size_of_arg(s->g, arg, is_line);
+    memcpy(s->q, f->q, sizeof s->q);
+    if (f->family == P2__FAMILY_CENTRAL) /* exactly centred: C_f */
+        memcpy(s->q, f->cf, sizeof s->q);
+    else if (!p2__conic_to_frame(s->q, s->g)) {
+        s->g[0] = s->g[1] = 0.0;
+        s->g[2] = 1.0;
+        memcpy(s->q, f->q, sizeof s->q);
+    }
+}
+
+/* the exponent that brings the largest of |x0|, |y0|, s to [0.5, 1), at
+ * least 0: the products below then cannot overflow */
+static int sim_exponent(const double g[3])
+{
+    int e = p2__exponent(g, 3);
+    return e > 0 ? e : 0;
+}
+
+/* u = G^-1 x ~ (X - x0 W, Y - y0 W, s W), unit */
+void p2__sim_point_in(double u[3], const p2__conic_sim *s, const double x[3])
+{
+    double y[3], k[3];
+    int e = sim_exponent(s->g);
+    p2__unit3(y, x);
+    p2__scale_down(k, s->g, 3, e);
+    const double y0 = p2__ldexp(y[0], -e), y1 = p2__ldexp(y[1], -e);
+    double v[3] = {y0 - k[0] * y[2], y1 - k[1] * y[2], k[2] * y[2]};
+    /* the anchor to the rounding of the difference: exactly the anchor */
+    double err = fabs(y0) + fabs(y1) + (fabs(k[0]) + fabs(k[1])) * fabs(y[2]);
+    if (!(hypot(v[0], v[1]) > P2__CONIC_ROUND * err))
+        v[0] = v[1] = 0.0;
+    p2__unit3(u, v);
+}
+
+/* l_f = G^T l ~ (s l0, s l1, l0 x0 + l1 y0 + l2), unit */
+void p2__sim_line_in(double lf[3], const p2__conic_sim *s, const double l[3])
+{
+    double y[3], k[3];
+    int e = sim_exponent(s->g);
+    p2__unit3(y, l);
+    p2__scale_down(k, s->g, 3, e);
+    const double y2 = p2__ldexp(y[2], -e);
+    double v[3] = {k[2] * y[0], k[2] * y[1], y[0] * k[0] + y[1] * k[1] + y2};
+    /* through the anchor to the rounding of l.(x0, 1): exactly through it */
+    if (!(fabs(v[2]) > P2__CONIC_ROUND * (fabs(y[0] * k[0]) + fabs(y[1] * k[1]) + fabs(y2))))
+        v[2] = 0.0;
+    p2__unit3(lf, v);
+}
+
+/* x = G u ~ (s u0 + x0 u2, s u1 + y0 u2, u2), unit */
+void p2__sim_point_out(double x[3], const p2__conic_sim *s, const double u[3])
+{
+    double y[3], k[3];
+    int e = sim_exponent(s->g);
+    p2__unit3(y, u);
+    p2__scale_down(k, s->g, 3, e);
+    const double v[3] = {k[2] * y[0] + k[0] * y[2], k[2] * y[1] + k[1] * y[2],
+                         p2__ldexp(y[2], -e)};
+    p2__unit3(x, v);
+}
+
+/* l = G^-T l_f ~ (lf0, lf1, s lf2 - x0 lf0 - y0 lf1), unit */
+void p2__sim_line_out(double l[3], const p2__conic_sim *s, const double lf[3])
+{
+    double y[3], k[3];
+    int e = sim_exponent(s->g);
+    p2__unit3(y, lf);
+    p2__scale_down(k, s->g, 3, e);
+    const double v[3] = {p2__ldexp(y[0], -e), p2__ldexp(y[1], -e),
+                         k[2] * y[2] - k[0] * y[0] - k[1] * y[1]};
+    p2__unit3(l, v);
+}
+
+int p2__conic_sim_of(p2__conic_sim *s, int *rank, const p2_mat3 *c, const double arg[3],
+                     int is_line, double tol)
+{
+    p2__conic_frame f;
+    int rc = p2__conic_frame_make(&f, c, tol);
+    if (rc == P2_EDEGENERATE)
+        return rc;
+    if (rc != P2_OK) { /* a centre beyond the range: the caller's frame */
+        s->g[0] = s->g[1] = 0.0;
+        s->g[2] = 1.0;
+        memcpy(s->q, f.q, sizeof s->q);
+        double w[3], v[3][3];
+        p2__sym3_eigen(w, v, s->q);
+        *rank = (fabs(w[0]) > tol) + (fabs(w[1]) > tol) + (fabs(w[2]) > tol);
+        return P2_OK;
+    }
+    p2__conic_sim_make(s, &f, arg, is_line);
+    *rank = f.rank;
+    return P2_OK;
+}

@@ -80,6 +80,61 @@ int p2__conic_frame_held(const p2__conic_frame *f);
  * the origin, or a matrix within rounding of the line pair at its centre) */
 int p2__conic_frame_lost(const p2__conic_frame *f);
 
+/*
+ * The conic's own frame as a similarity x = G u, G = [s I, x0; 0 1],
+ * g = (x0, y0, s), and the unit conic there, q ~ G^T C G: for a central
+ * conic its centre and size sqrt|f' / mu1| (q = C_f); for a parabola its
+ * vertex and focal length; for parallel lines the foot of their mid-line
+ * and their half gap.  A conic with no size of its own (two lines through
+ * a point, a line twice) takes the distance of the argument arg (a point,
+ * or a line when is_line) from the anchor, so that every similarity moves
+ * the argument's unit vector in the frame by a rotation only; l_inf as a
+ * component, or an anchor beyond the range, gives the identity.
+ */
+typedef struct p2__conic_sim {
+    double g[3];
+    double q[3][3];
+} p2__conic_sim;
+
+void p2__conic_sim_make(p2__conic_sim *s, const p2__conic_frame *f, const double arg[3],
+                        int is_line);
+
+/* The same from the matrix: P2_EDEGENERATE for the zero matrix; a centre
+ * beyond the range gives the caller's frame; *rank the rank to tol there
+ * (that of p2_conic_rank). */
+int p2__conic_sim_of(p2__conic_sim *s, int *rank, const p2_mat3 *c, const double arg[3],
+                     int is_line, double tol);
+
+/* The tangents from x (u = G^-1 x, unit, in the frame s of f) to a
+ * degenerate conic of the frame f: its component line through x (both
+ * lines at the vertex), else the line from x to the vertex, the line of
+ * the degenerate dual adj C = v v^T through x (conic_degenerate.c); the
+ * incidences to tol in the frame. */
+int p2__tangents_degenerate(int *count, p2_vec3 l[2], const p2__conic_frame *f,
+                            const p2__conic_sim *s, const double u[3], double tol);
+
+/* points and lines, unit, into the frame (u = G^-1 x, l_f = G^T l) and out
+ * of it (x = G u, l = G^-T l_f), at a power-of-two scale that cannot
+ * overflow */
+void p2__sim_point_in(double u[3], const p2__conic_sim *s, const double x[3]);
+void p2__sim_line_in(double lf[3], const p2__conic_sim *s, const double l[3]);
+void p2__sim_point_out(double x[3], const p2__conic_sim *s, const double u[3]);
+void p2__sim_line_out(double l[3], const p2__conic_sim *s, const double lf[3]);
+
+/* q <- unit(G^T q G), g = (x0, y0, s): A' = s^2 A, b' = s (A x0 + b),
+ * f' = x~^T q x~; 0 when it does not fit a double (q then untouched) */
+int p2__conic_to_frame(double q[3][3], const double g[3]);
+
+/* The vertex v and focal length of a parabola of the frame f (PARALLEL,
+ * beta != 0): with s = e1.x, r = e2.x,
+ *     mu1 (s - s_v)^2 = -2 beta (r - r_v),
+ *     s_v = -gamma / mu1,  r_v = -(mu1 f'') / (2 beta mu1),
+ * focal |beta / mu1| / 2.  The vertex is known to the rounding of mu1 f''
+ * over 2 beta mu1: relative to the focal length fc_err / beta^2, which must
+ * be within HOLD, as f' for a central conic; P2_ERANGE otherwise, or when
+ * the vertex is beyond the range. */
+int p2__parabola_vertex(double v[2], double *focal, const p2__conic_frame *f);
+
 /* the projective and affine classes of a unit-norm symmetric q to tol, by
  * its eigenvalues and those of its upper-left block */
 void p2__conic_classes(int *proj, int *aff, double q[3][3], double tol);
@@ -89,12 +144,5 @@ void p2__conic_classes(int *proj, int *aff, double q[3][3], double tol);
  * (centred, rotated by -theta) and ft the foot there (conic_distance.c). */
 double p2__ellipse_foot(double foot[2], double y[2], double ft[2], const double p[5],
                         const double x[2]);
-
-/* The tangents from x to a degenerate conic of the frame f: its component
- * line through x (both lines at the vertex), else the line from x to the
- * vertex, the line of the degenerate dual adj C = v v^T through x
- * (conic_degenerate.c). */
-int p2__tangents_degenerate(int *count, p2_vec3 l[2], const p2__conic_frame *f,
-                            const p2_vec3 *x, double tol);
 
 #endif

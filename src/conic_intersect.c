@@ -16,13 +16,28 @@
 
 #include "conic_frame.h"
 
-static int line_frame(double p[3], double r[3], const p2_vec3 *l)
+/* The points of C on l, in the conic's own frame (conic_frame.h): the
+ * line l_f = G^T l there, the pencil's tests to tol on the unit conic
+ * C_f, the points back through G.  k < 0: l is a component of C. */
+static int line_points(int *k, p2_vec3 x[2], const p2_mat3 *c, const p2_vec3 *l, double tol)
 {
-    double n[3];
-    if (p2__unit3(n, l->v) == 0.0)
-        return 0;
-    p2__plane_basis(p, r, n);
-    return 1;
+    p2__conic_sim s;
+    double lf[3], p[3], r[3], pts[2][3];
+    int rank;
+    if (p2__maxabs(l->v, 3) == 0.0)
+        return P2_EDEGENERATE;
+    int rc = p2__conic_sim_of(&s, &rank, c, l->v, 1, tol);
+    if (rc != P2_OK)
+        return rc;
+    p2__sim_line_in(lf, &s, l->v);
+    p2__plane_basis(p, r, lf);
+    *k = p2__pencil_points(pts, s.q, p, r, tol);
+    for (int i = 0; i < *k; i++) {
+        double y[3];
+        p2__sim_point_out(y, &s, pts[i]);
+        p2__point_sign(&x[i], y);
+    }
+    return P2_OK;
 }
 
 P2_API int p2_conic_intersect_line(int *count, p2_vec3 x[2], const p2_mat3 *c,
@@ -32,14 +47,14 @@ P2_API int p2_conic_intersect_line(int *count, p2_vec3 x[2], const p2_mat3 *c,
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(c->m, 9);
     P2_REQUIRE_FINITE(l->v, 3);
-    double q[3][3], p[3], r[3], pts[2][3];
-    if (!p2__conic_unit(q, c) || !line_frame(p, r, l))
-        return P2_EDEGENERATE;
-    int k = p2__pencil_points(pts, q, p, r, tol);
+    p2_vec3 pts[2];
+    int k = 0, rc = line_points(&k, pts, c, l, tol);
+    if (rc != P2_OK)
+        return rc;
     if (k < 0)
         return P2_EDEGENERATE; /* the line is a component of C */
     for (int i = 0; i < k; i++)
-        p2__point_sign(&x[i], pts[i]);
+        x[i] = pts[i];
     *count = k;
     return P2_OK;
 }
@@ -52,16 +67,17 @@ P2_API int p2_conic_is_tangent_line(int *tangent, const p2_mat3 *c, const p2_vec
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(c->m, 9);
     P2_REQUIRE_FINITE(l->v, 3);
-    double q[3][3], p[3], r[3], pts[2][3];
-    if (!p2__conic_unit(q, c) || !line_frame(p, r, l))
-        return P2_EDEGENERATE;
-    int k = p2__pencil_points(pts, q, p, r, tol);
+    p2_vec3 pts[2];
+    int k = 0, rc = line_points(&k, pts, c, l, tol);
+    if (rc != P2_OK)
+        return rc;
     *tangent = k == 1 || k < 0;
     return P2_OK;
 }
 
 /* The tangents through x are the lines of the pencil through x on the dual
- * conic C* = adj C^: the same computation, with lines for points. */
+ * conic C* = adj C: the same computation, with lines for points, in the
+ * conic's frame (u = G^-1 x, C*_f = adj C_f, the lines back by G^-T). */
 P2_API int p2_conic_tangents_from_point(int *count, p2_vec3 l[2], const p2_mat3 *c,
                                         const p2_vec3 *x, double tol)
 {
@@ -69,25 +85,29 @@ P2_API int p2_conic_tangents_from_point(int *count, p2_vec3 l[2], const p2_mat3 
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(c->m, 9);
     P2_REQUIRE_FINITE(x->v, 3);
-    double q[3][3], p[3], r[3], lines[2][3];
-    if (!p2__conic_unit(q, c) || !line_frame(p, r, x))
+    if (p2__maxabs(x->v, 3) == 0.0)
         return P2_EDEGENERATE;
     p2__conic_frame f;
     int rc = p2__conic_frame_make(&f, c, tol);
     if (rc != P2_OK)
         return rc;
+    p2__conic_sim s;
+    p2__conic_sim_make(&s, &f, x->v, 0);
+    double u[3], p[3], r[3], q[3][3], lines[2][3];
+    p2__sim_point_in(u, &s, x->v);
     if (f.rank < 3) /* answered by the lines of the conic (conic_degenerate.c) */
-        return p2__tangents_degenerate(count, l, &f, x, tol);
-    p2__adj3(&q[0][0], &q[0][0]);
+        return p2__tangents_degenerate(count, l, &f, &s, u, tol);
+    p2__adj3(&q[0][0], &s.q[0][0]);
     p2_mat3 dual;
     memcpy(dual.m, q, sizeof q);
     if (!p2__conic_unit(q, &dual))
         return P2_EDEGENERATE;
+    p2__plane_basis(p, r, u);
     int k = p2__pencil_points(lines, q, p, r, tol);
     if (k < 0)
         return P2_EDEGENERATE;
     for (int i = 0; i < k; i++)
-        p2__unit3(l[i].v, lines[i]);
+        p2__sim_line_out(l[i].v, &s, lines[i]);
     *count = k;
     return P2_OK;
 }
@@ -376,24 +396,6 @@ static void pair_frame(double g[3], const p2_mat3 *c1, const p2_mat3 *c2, double
     }
 }
 
-/* q <- unit(G^T q G): A' = s^2 A, b' = s (A x0 + b), f' = x~^T q x~;
- * 0 when it does not fit a double (q then untouched) */
-static int to_frame(double q[3][3], const double g[3])
-{
-    const double s = g[2], x[3] = {g[0], g[1], 1.0};
-    double y[3];
-    for (int i = 0; i < 3; i++)
-        y[i] = p2__dot3(q[i], x);
-    p2_mat3 t = {{{s * s * q[0][0], s * s * q[0][1], s * y[0]},
-                  {s * s * q[1][0], s * s * q[1][1], s * y[1]},
-                  {s * y[0], s * y[1], p2__dot3(x, y)}}};
-    double r[3][3];
-    if (!p2__all_finite(&t.m[0][0], 9) || !p2__conic_unit(r, &t))
-        return 0;
-    memcpy(q, r, sizeof r);
-    return 1;
-}
-
 P2_API int p2_conic_intersect(int *count, p2_vec3 x[4], int mult[4], const p2_mat3 *c1,
                               const p2_mat3 *c2, double tol)
 {
@@ -410,7 +412,7 @@ P2_API int p2_conic_intersect(int *count, p2_vec3 x[4], int mult[4], const p2_ma
     pair_frame(g, c1, c2, tol);
     memcpy(a0, a, sizeof a);
     memcpy(b0, b, sizeof b);
-    if (!to_frame(a, g) || !to_frame(b, g)) {
+    if (!p2__conic_to_frame(a, g) || !p2__conic_to_frame(b, g)) {
         memcpy(a, a0, sizeof a);
         memcpy(b, b0, sizeof b);
         g[0] = g[1] = 0.0;
