@@ -267,15 +267,28 @@ P2_API int p2_conic_vertex(p2_vec3 *x, const p2_mat3 *c, double tol)
 int p2__tangents_degenerate(int *count, p2_vec3 l[2], const p2__conic_frame *f,
                             const p2__conic_sim *s, const double u[3], double tol)
 {
-    p2_vec3 a, b;
-    double af[3], bf[3];
-    int kind = split_frame(&a, &b, f);
-    /* the lines in the conic's frame, where u is: the incidence to tol */
-    p2__sim_line_in(af, s, a.v);
-    if (kind == P2_CONIC_PROJ_COMPLEX_PAIR) /* b is an imaginary part, not a line */
-        memcpy(bf, b.v, sizeof bf);
-    else
-        p2__sim_line_in(bf, s, b.v);
+    /* the lines of the conic of the frame, where u is (through its origin
+     * exactly for lines through the centre): the incidences to tol there;
+     * the caller's lines moved in if that conic does not split */
+    p2_vec3 a, b, fa, fb;
+    p2_mat3 cf;
+    p2__conic_frame ff;
+    memcpy(cf.m, s->q, sizeof cf.m);
+    int kind;
+    if (p2__conic_frame_make(&ff, &cf, tol) == P2_OK && ff.rank < 3) {
+        kind = split_frame(&fa, &fb, &ff);
+    } else {
+        kind = split_frame(&a, &b, f);
+        p2__sim_line_in(fa.v, s, a.v);
+        fb = b;
+        if (kind != P2_CONIC_PROJ_COMPLEX_PAIR) /* b: an imaginary part, not a line */
+            p2__sim_line_in(fb.v, s, b.v);
+    }
+    /* the lines in the caller's frame (b of a complex pair: a vertex's) */
+    p2__sim_line_out(a.v, s, fa.v);
+    if (kind != P2_CONIC_PROJ_COMPLEX_PAIR)
+        p2__sim_line_out(b.v, s, fb.v);
+    const double *af = fa.v, *bf = fb.v;
     int on_a = !(fabs(p2__dot3(af, u)) > tol), on_b = !(fabs(p2__dot3(bf, u)) > tol);
     if (kind == P2_CONIC_PROJ_REPEATED_LINE) {
         /* off the line every line through x meets it twice: all tangent */
@@ -293,12 +306,12 @@ int p2__tangents_degenerate(int *count, p2_vec3 l[2], const p2__conic_frame *f,
         return P2_OK;
     }
     /* the line x v to the vertex v = a x b (real or complex pair), in the
-     * frame: v_f = G^-1 v */
-    double v[3], vf[3], xv[3];
-    p2__cross3(v, a.v, b.v);
-    if (p2__maxabs(v, 3) == 0.0)
+     * frame */
+    double vf[3], xv[3];
+    p2__cross3(vf, af, bf);
+    if (p2__maxabs(vf, 3) == 0.0)
         return P2_EDEGENERATE;
-    p2__sim_point_in(vf, s, v);
+    p2__unit3(vf, vf);
     p2__cross3(xv, u, vf);
     if (!(p2__unit3(xv, xv) > tol))
         return P2_EDEGENERATE; /* x is the real point of a complex pair */

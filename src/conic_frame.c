@@ -249,8 +249,10 @@ static int anchor_size(double g[3], const p2__conic_frame *f)
 }
 
 /* the size of the argument: the distance of the point (line) arg from the
- * anchor; 1 when it is zero, ideal (l_inf) or beyond the range, where every
- * size gives one unit vector in the frame */
+ * anchor.  At the anchor to rounding (or ideal, or l_inf, or beyond the
+ * range) the argument's unit vector is one in every frame, and the size
+ * is the anchor's distance from the origin (1 at the origin): the lines
+ * through the anchor, which it meets, are then known to eps there. */
 static double size_of_arg(const double g[3], const double arg[3], int is_line)
 {
     double u[3], d, err;
@@ -265,8 +267,10 @@ static double size_of_arg(const double g[3], const double arg[3], int is_line)
         d /= fabs(u[2]);
     }
     /* at the anchor to rounding: the anchor itself (see sim_point_in) */
-    if (!(d > 0.0) || !isfinite(d) || !(d * fabs(is_line ? 1.0 : u[2]) > P2__CONIC_ROUND * err))
-        return 1.0;
+    if (!(d > 0.0) || !isfinite(d) || !(d * fabs(is_line ? 1.0 : u[2]) > P2__CONIC_ROUND * err)) {
+        double a = hypot(g[0], g[1]);
+        return isfinite(a) && a > 0.0 ? a : 1.0;
+    }
     return d;
 }
 

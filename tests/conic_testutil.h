@@ -81,4 +81,49 @@ static inline double tc_dot(const p2_vec3 *a, const p2_vec3 *b)
 
 static inline double tc_norm(const p2_vec3 *a) { return sqrt(tc_dot(a, a)); }
 
+/* random similarities (the frame-invariance tests) */
+/* x = s R(th) u + t */
+typedef struct {
+    double s, th, t[2];
+    double rho; /* |t| / (s * size): the translation in sizes of the conic */
+} sim;
+
+static inline sim random_sim(t_rng *r, double max_log_rho)
+{
+    sim g;
+    g.s = pow(10.0, t_uniform(r, -100, 100));
+    g.th = t_uniform(r, -3.14159265358979323846, 3.14159265358979323846);
+    g.rho = pow(10.0, t_uniform(r, 0, max_log_rho));
+    double a = t_uniform(r, -3.14159265358979323846, 3.14159265358979323846);
+    g.t[0] = g.s * g.rho * cos(a);
+    g.t[1] = g.s * g.rho * sin(a);
+    return g;
+}
+
+static inline void sim_point(double out[2], const sim *g, const double u[2])
+{
+    double c = cos(g->th), s = sin(g->th);
+    out[0] = g->s * (c * u[0] - s * u[1]) + g->t[0];
+    out[1] = g->s * (s * u[0] + c * u[1]) + g->t[1];
+}
+
+/* ellipse or hyperbola parameters moved by g */
+static inline void sim_params(double out[5], const sim *g, const double p[5])
+{
+    sim_point(out, g, p);
+    out[2] = g->s * p[2];
+    out[3] = g->s * p[3];
+    out[4] = remainder(p[4] + g->th, 3.14159265358979323846);
+}
+
+/* the line through u with direction angle phi, moved by g: (n, -n.x) */
+static inline p2_vec3 sim_line(const sim *g, const double u[2], double phi)
+{
+    double x[2];
+    sim_point(x, g, u);
+    double a = phi + g->th, n[2] = {-sin(a), cos(a)};
+    p2_vec3 l = {{n[0], n[1], -(n[0] * x[0] + n[1] * x[1])}};
+    return l;
+}
+
 #endif
