@@ -147,3 +147,78 @@ def test_small_tools():
     # imaginary circle and imaginary ellipse are told apart
     assert Conic(np.diag([1.0, 1.0, 1.0])).classify()[1] == A.IMAGINARY_CIRCLE
     assert Conic(np.diag([1.0, 4.0, 1.0])).classify()[1] == A.IMAGINARY
+
+
+def _similarity(rng):
+    """x = s R u + t: scale 10^U(-100, 100), any rotation, translation up
+    to 1e3 sizes (where the matrix holds the conic far below tol)."""
+    s = 10.0 ** rng.uniform(-100, 100)
+    th = rng.uniform(-np.pi, np.pi)
+    t = s * 10.0 ** rng.uniform(0, 3) * np.array([np.cos(th * 3), np.sin(th * 3)])
+    c, n = np.cos(th), np.sin(th)
+    return np.array([[s * c, -s * n, t[0]], [s * n, s * c, t[1]], [0, 0, 1.0]])
+
+
+def _line_back(h, l):
+    v = h.T @ l
+    return v / np.linalg.norm(v)
+
+
+def _proj_close(a, b, tol):
+    a = a / np.linalg.norm(a)
+    b = b / np.linalg.norm(b)
+    return min(np.linalg.norm(a - b), np.linalg.norm(a + b)) < tol
+
+
+def test_point_and_line_calls_every_frame():
+    """contains, tangent, polar, pole, intersect_line, is_tangent_line and
+    tangents_from_point of the moved conic are the moved answers."""
+    rng = np.random.default_rng(1304)
+    a, b = 2.0, 1.0
+    for _ in range(100):
+        h = _similarity(rng)
+        s = abs(np.linalg.det(h[:2, :2])) ** 0.5
+        th = np.arctan2(h[1, 0], h[0, 0])
+        c = Conic.ellipse([h[0, 2], h[1, 2], s * a, s * b, th])
+        t = rng.uniform(-3, 3)
+        u = np.array([a * np.cos(t), b * np.sin(t), 1.0])
+        x = h @ u
+        assert c.contains(x, 1e-9)
+        tan = np.array([u[0] / a**2, u[1] / b**2, -1.0])
+        assert _proj_close(_line_back(h, c.tangent(x, 1e-9)), tan, 1e-9)
+        off = h @ (u + [1e-3 * tan[0], 1e-3 * tan[1], 0])
+        assert not c.contains(off, 1e-9)
+        with pytest.raises(p2.Degenerate):
+            c.tangent(off, 1e-9)
+        v = np.array([rng.uniform(-3, 3), rng.uniform(-3, 3), 1.0])
+        pol = np.array([v[0] / a**2, v[1] / b**2, -1.0])
+        assert _proj_close(_line_back(h, c.polar(h @ v, 1e-9)), pol, 1e-9)
+        lt = np.linalg.inv(h).T @ tan           # the tangent moved
+        assert p2.conic_is_tangent_line(c.matrix, lt, 1e-9)
+        assert len(p2.conic_intersect_line(c.matrix, lt, 1e-9)) == 1
+        p = c.pole(lt, 1e-9)
+        pb = np.linalg.solve(h, p)
+        np.testing.assert_allclose(pb[:2] / pb[2], u[:2], atol=1e-9)
+        out = h @ np.array([3 * a, 0, 1.0])
+        assert len(p2.conic_tangents_from_point(c.matrix, out, 1e-9)) == 2
+
+
+def test_distance_hyperbola_parabola_every_frame():
+    """the distance to a hyperbola and a parabola scales with the frame"""
+    rng = np.random.default_rng(1305)
+    for _ in range(50):
+        h = _similarity(rng)
+        s = abs(np.linalg.det(h[:2, :2])) ** 0.5
+        th = np.arctan2(h[1, 0], h[0, 0])
+        hyp = Conic.from_axes(A.HYPERBOLA, [h[0, 2], h[1, 2], s * 1.0, s * 1.0, th])
+        x = h @ [0.0, 3.0, 1.0]
+        d, foot = hyp.distance(x[:2] / x[2])
+        assert abs(d / s - np.sqrt(5.5)) < 1e-9
+        v = h @ [0.0, 0.0, 1.0]
+        ax = h[:2, :2] @ [1.0, 0.0]
+        par = Conic.parabola(v[:2], ax, s * 0.25)           # y^2 = x
+        y = h @ [0.0, 1.0, 1.0]                            # from (0, 1)
+        d, foot = par.distance(y[:2])
+        fb = np.linalg.solve(h, [foot[0], foot[1], 1.0])
+        assert abs(fb[1] ** 2 - fb[0]) < 1e-9               # on y^2 = x
+        assert d > 0                                        # outside: no focus side
