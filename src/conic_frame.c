@@ -295,21 +295,23 @@ void p2__conic_sim_make(p2__conic_sim *s, const p2__conic_frame *f, const double
     }
 }
 
-/* the exponent that brings the largest of |x0|, |y0|, s to [0.5, 1), at
- * least 0: the products below then cannot overflow */
-static int sim_exponent(const double g[3])
+/* y = in unit, k = g scaled by 2^-e, e the exponent that brings the
+ * largest of |x0|, |y0|, s to [0.5, 1), at least 0: the products of the
+ * maps below then cannot overflow */
+static int sim_prepare(double y[3], double k[3], const p2__conic_sim *s, const double in[3])
 {
-    int e = p2__exponent(g, 3);
-    return e > 0 ? e : 0;
+    int e = p2__exponent(s->g, 3);
+    e = e > 0 ? e : 0;
+    p2__unit3(y, in);
+    p2__scale_down(k, s->g, 3, e);
+    return e;
 }
 
 /* u = G^-1 x ~ (X - x0 W, Y - y0 W, s W), unit */
 void p2__sim_point_in(double u[3], const p2__conic_sim *s, const double x[3])
 {
     double y[3], k[3];
-    int e = sim_exponent(s->g);
-    p2__unit3(y, x);
-    p2__scale_down(k, s->g, 3, e);
+    int e = sim_prepare(y, k, s, x);
     const double y0 = p2__ldexp(y[0], -e), y1 = p2__ldexp(y[1], -e);
     double v[3] = {y0 - k[0] * y[2], y1 - k[1] * y[2], k[2] * y[2]};
     /* the anchor to the rounding of the difference: exactly the anchor */
@@ -323,13 +325,11 @@ void p2__sim_point_in(double u[3], const p2__conic_sim *s, const double x[3])
 void p2__sim_line_in(double lf[3], const p2__conic_sim *s, const double l[3])
 {
     double y[3], k[3];
-    int e = sim_exponent(s->g);
-    p2__unit3(y, l);
-    p2__scale_down(k, s->g, 3, e);
-    const double y2 = p2__ldexp(y[2], -e);
-    double v[3] = {k[2] * y[0], k[2] * y[1], y[0] * k[0] + y[1] * k[1] + y2};
+    int e = sim_prepare(y, k, s, l);
+    const double c = p2__ldexp(y[2], -e);
+    double v[3] = {k[2] * y[0], k[2] * y[1], y[0] * k[0] + y[1] * k[1] + c};
     /* through the anchor to the rounding of l.(x0, 1): exactly through it */
-    if (!(fabs(v[2]) > P2__CONIC_ROUND * (fabs(y[0] * k[0]) + fabs(y[1] * k[1]) + fabs(y2))))
+    if (!(fabs(v[2]) > P2__CONIC_ROUND * (fabs(y[0] * k[0]) + fabs(y[1] * k[1]) + fabs(c))))
         v[2] = 0.0;
     p2__unit3(lf, v);
 }
@@ -338,9 +338,7 @@ void p2__sim_line_in(double lf[3], const p2__conic_sim *s, const double l[3])
 void p2__sim_point_out(double x[3], const p2__conic_sim *s, const double u[3])
 {
     double y[3], k[3];
-    int e = sim_exponent(s->g);
-    p2__unit3(y, u);
-    p2__scale_down(k, s->g, 3, e);
+    int e = sim_prepare(y, k, s, u);
     const double v[3] = {k[2] * y[0] + k[0] * y[2], k[2] * y[1] + k[1] * y[2],
                          p2__ldexp(y[2], -e)};
     p2__unit3(x, v);
@@ -350,9 +348,7 @@ void p2__sim_point_out(double x[3], const p2__conic_sim *s, const double u[3])
 void p2__sim_line_out(double l[3], const p2__conic_sim *s, const double lf[3])
 {
     double y[3], k[3];
-    int e = sim_exponent(s->g);
-    p2__unit3(y, lf);
-    p2__scale_down(k, s->g, 3, e);
+    int e = sim_prepare(y, k, s, lf);
     const double v[3] = {p2__ldexp(y[0], -e), p2__ldexp(y[1], -e),
                          k[2] * y[2] - k[0] * y[0] - k[1] * y[1]};
     p2__unit3(l, v);
