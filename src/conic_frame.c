@@ -145,10 +145,12 @@ static int central(p2__conic_frame *f, double tol)
     /* C_f = [A / |mu1|, 0; 0, sign f'] (or 0): translated to x0, scaled by
      * sqrt|f' / mu1| */
     p2_mat3 cf = {{{0}}};
-    double k = 1.0 / fabs(f->mu1);
-    cf.m[0][0] = f->q[0][0] * k;
-    cf.m[0][1] = cf.m[1][0] = f->q[0][1] * k;
-    cf.m[1][1] = f->q[1][1] * k;
+    /* divided, not multiplied by 1 / |mu1|, which overflows for a
+     * subnormal mu1; each ratio is at most 1 */
+    const double k = fabs(f->mu1);
+    cf.m[0][0] = f->q[0][0] / k;
+    cf.m[0][1] = cf.m[1][0] = f->q[0][1] / k;
+    cf.m[1][1] = f->q[1][1] / k;
     cf.m[2][2] = f->fc_zero ? 0.0 : (s > 0 ? 1.0 : -1.0);
     p2__conic_unit(f->cf, &cf);
     p2__conic_classes(&f->proj, &f->aff, f->cf, tol);

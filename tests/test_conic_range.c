@@ -117,6 +117,26 @@ static void test_split_parallel_far(void)
         CU_ASSERT(finite_n(tl[i].v, 3) && fabs(sqrt(tc_dot(&tl[i], &tl[i])) - 1) < 1e-15);
 }
 
+/* 26 + 2 k x y with a subnormal k (1.7e-316 in the unit matrix): a
+ * hyperbola whose block A / |mu1| must be formed by division (1 / |mu1|
+ * overflows); its tangents from a far point are finite. */
+static void test_subnormal_block(void)
+{
+    const p2_mat3 c = {{{0, 8.6543238742526961e-315, 0},
+                        {0, -1.4821969375237396e-323, 1.288523204353971e-320},
+                        {-1.4821969375237396e-323, 0, 26}}};
+    const p2_vec3 x = {{-1.0403586141764412e-253, 5.9800821597338637e+197,
+                        -1.2769366091297192e+296}};
+    const double tol = 1.288523204353971e-320;
+    int proj, aff, count = -1;
+    CU_ASSERT_EQUAL_FATAL(p2_conic_classify(&proj, &aff, &c, tol), P2_OK);
+    CU_ASSERT_EQUAL(aff, P2_CONIC_HYPERBOLA);
+    p2_vec3 l[2];
+    CU_ASSERT_EQUAL_FATAL(p2_conic_tangents_from_point(&count, l, &c, &x, tol), P2_OK);
+    for (int i = 0; i < count; i++)
+        CU_ASSERT(finite_n(l[i].v, 3) && fabs(sqrt(tc_dot(&l[i], &l[i])) - 1) < 1e-15);
+}
+
 /* A failed pole leaves its output untouched (the conic is singular to
  * tol = 0 only by its rounding: adj C^ l is zero). */
 static void test_pole_untouched(void)
@@ -151,6 +171,7 @@ static CU_TestInfo tests[] = {
     {"fits: a subnormal spread is P2_ERANGE", test_fits_subnormal_spread},
     {"distance: deep inside a thin ellipse, finite", test_distance_deep_inside},
     {"split and tangents: far parallel lines, finite", test_split_parallel_far},
+    {"a subnormal quadratic block: a hyperbola, finite tangents", test_subnormal_block},
     {"pole: untouched on failure", test_pole_untouched},
     {"ellipse distances: outputs aliasing inputs", test_distances_aliasing},
     CU_TEST_INFO_NULL,
