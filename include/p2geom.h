@@ -301,6 +301,7 @@ P2_API P2_NODISCARD int p2_circle_fit_geometric(double circle[3], double *rms, s
 P2_API P2_NODISCARD int p2_ellipse_distances(double *d, double *foot, size_t n, const double *xy, const double params[5]);
 P2_API P2_NODISCARD int p2_conic_distance(double *d, double foot[2], const p2_mat3 *c, const double xy[2], double tol);
 P2_API P2_NODISCARD int p2_ellipse_bbox(double box[4], const double params[5]);
+P2_API P2_NODISCARD int p2_ellipse_arc_bbox(double box[4], const double params[5], double t0, double t1);
 P2_API P2_NODISCARD int p2_conic_curvature(double *kappa, const p2_mat3 *c, const double xy[2], double tol);
 P2_API P2_NODISCARD int p2_harmonic_conjugate(p2_vec3 *d, const p2_vec3 *a, const p2_vec3 *b, const p2_vec3 *c, double tol);
 P2_API P2_NODISCARD int p2_p1_harmonic_conjugate(double d[2], const double a[2], const double b[2], const double c[2], double tol);

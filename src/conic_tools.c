@@ -1,7 +1,7 @@
 /*
  * conic_tools.c — small constructions and measures around conics: the
  * parabola from its vertex, axis and focal length, the bounding box of an
- * ellipse, the curvature of a conic at a point, harmonic conjugates.
+ * ellipse and of an arc of it, the curvature of a conic at a point, harmonic conjugates.
  */
 #include <string.h>
 
@@ -48,6 +48,57 @@ P2_API int p2_ellipse_bbox(double box[4], const double params[5])
     const double c = cos(params[4]), s = sin(params[4]);
     const double hx = hypot(params[2] * c, params[3] * s), hy = hypot(params[2] * s, params[3] * c);
     const double out[4] = {params[0] - hx, params[1] - hy, params[0] + hx, params[1] + hy};
+    if (!p2__all_finite(out, 4))
+        return P2_ERANGE;
+    memcpy(box, out, sizeof out);
+    return P2_OK;
+}
+
+/*
+ * The box of the arc X(t) = c + R (a cos t, b sin t), t from t0 to t1
+ * counterclockwise (t1 >= t0; a span of 2 pi or more is the ellipse): its
+ * two ends and the extremes of x and y whose parameters lie on the arc,
+ *     x' = 0 at t = atan2(-b sin th, a cos th) + k pi,
+ *     y' = 0 at t = atan2(b cos th, a sin th) + k pi.
+ */
+static void arc_point(double x[2], const double p[5], double t)
+{
+    const double c = cos(p[4]), s = sin(p[4]), u = p[2] * cos(t), v = p[3] * sin(t);
+    x[0] = p[0] + (c * u - s * v);
+    x[1] = p[1] + (s * u + c * v);
+}
+
+static void box_add(double box[4], const double x[2])
+{
+    box[0] = fmin(box[0], x[0]);
+    box[2] = fmax(box[2], x[0]);
+    box[1] = fmin(box[1], x[1]);
+    box[3] = fmax(box[3], x[1]);
+}
+
+P2_API int p2_ellipse_arc_bbox(double box[4], const double params[5], double t0, double t1)
+{
+    P2_REQUIRE(box && params);
+    P2_REQUIRE_FINITE(params, 5);
+    P2_REQUIRE_FINITE(&t0, 1);
+    P2_REQUIRE_FINITE(&t1, 1);
+    P2_REQUIRE(params[2] > 0 && params[3] > 0 && t1 >= t0);
+    if (t1 - t0 >= 2.0 * P2_PI)
+        return p2_ellipse_bbox(box, params);
+    const double c = cos(params[4]), s = sin(params[4]);
+    const double ext[2] = {atan2(-params[3] * s, params[2] * c),
+                           atan2(params[3] * c, params[2] * s)};
+    double out[4], x[2];
+    arc_point(x, params, t0);
+    out[0] = out[2] = x[0];
+    out[1] = out[3] = x[1];
+    arc_point(x, params, t1);
+    box_add(out, x);
+    for (int i = 0; i < 2; i++) /* ext + k pi on [t0, t1]: at most two */
+        for (double tk = ext[i] + ceil((t0 - ext[i]) / P2_PI) * P2_PI; tk <= t1; tk += P2_PI) {
+            arc_point(x, params, tk);
+            box_add(out, x);
+        }
     if (!p2__all_finite(out, 4))
         return P2_ERANGE;
     memcpy(box, out, sizeof out);

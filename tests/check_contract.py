@@ -49,6 +49,7 @@ OVERRIDES = {
     ("p2_conic_from_axes", "params"): [0.5, -1.0, 2.0, 1.0, 0.3],
     ("p2_ellipse_distances", "params"): [0.5, -1.0, 2.0, 1.0, 0.3],
     ("p2_ellipse_bbox", "params"): [0.5, -1.0, 2.0, 1.0, 0.3],
+    ("p2_ellipse_arc_bbox", "params"): [0.5, -1.0, 2.0, 1.0, 0.3],
     ("p2_conic_distance", "c"): [1.0, 0.0, 0.0, 0.0, 4.0, 0.0, 0.0, 0.0, -1.0],
 }
 

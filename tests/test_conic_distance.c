@@ -1,7 +1,7 @@
 /* test_conic_distance.c — the orthogonal distance to hyperbolas and
  * parabolas given by their matrices: against a dense sampling of the
  * curve to 1e-9, and the same distance (scaled) for the conic and point
- * moved by random similarities. */
+ * moved by random similarities; the bounding box of an elliptic arc. */
 #include <float.h>
 #include <stdio.h>
 
@@ -172,7 +172,50 @@ static void test_exact(void)
     T_STATUS(p2_conic_distance(&d, foot, &far, x, 1e-12), P2_ERANGE);
 }
 
+/* The box of an arc against a dense sampling of it, for arcs of random
+ * moved ellipses (scale 10^U(-100, 100), translation up to 1e8 sizes, any
+ * angle); the errors of its page. */
+static void test_arc_bbox(void)
+{
+    t_rng r = {1403};
+    for (int t = 0; t < 200; t++) {
+        sim g = random_sim(&r, 8);
+        double p0[5] = {0, 0, t_uniform(&r, 1, 2), t_uniform(&r, 0.3, 1), 0}, p[5], box[4];
+        sim_params(p, &g, p0);
+        double t0 = t_uniform(&r, -7, 7), t1 = t0 + t_uniform(&r, 0, 7);
+        CU_ASSERT_EQUAL_FATAL(p2_ellipse_arc_bbox(box, p, t0, t1), P2_OK);
+        double want[4] = {HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+        const double c = cos(p[4]), sn = sin(p[4]);
+        for (int i = 0; i <= 20000; i++) {
+            double u = t0 + (t1 - t0) * i / 20000.0, a = p[2] * cos(u), b = p[3] * sin(u);
+            double x = c * a - sn * b, y = sn * a + c * b; /* relative to the centre */
+            want[0] = fmin(want[0], x), want[2] = fmax(want[2], x);
+            want[1] = fmin(want[1], y), want[3] = fmax(want[3], y);
+        }
+        /* the sampling is within (a dt)^2 / 8 ~ 1e-8 a of the extremes */
+        for (int k = 0; k < 4; k++)
+            CU_ASSERT(fabs((box[k] - p[k % 2]) - want[k]) <= 1e-7 * p[2] + 1e-15 * fabs(p[k % 2]));
+    }
+    const double e[5] = {1, 2, 2, 1, 0}, bad[5] = {1, 2, 0, 1, 0};
+    double box[4], full[4];
+    CU_ASSERT_EQUAL(p2_ellipse_arc_bbox(box, e, 0, 7), P2_OK);
+    CU_ASSERT_EQUAL(p2_ellipse_bbox(full, e), P2_OK);
+    CU_ASSERT(memcmp(box, full, sizeof box) == 0);
+    CU_ASSERT_EQUAL(p2_ellipse_arc_bbox(box, e, 0, PI), P2_OK);
+    CU_ASSERT_DOUBLE_EQUAL(box[1], 2.0, 1e-15); /* the upper half: y from 2 to 3 */
+    CU_ASSERT_DOUBLE_EQUAL(box[3], 3.0, 1e-15);
+    T_STATUS(p2_ellipse_arc_bbox(NULL, e, 0, 1), P2_EINVAL);
+    T_STATUS(p2_ellipse_arc_bbox(box, NULL, 0, 1), P2_EINVAL);
+    T_STATUS(p2_ellipse_arc_bbox(box, bad, 0, 1), P2_EINVAL);
+    T_STATUS(p2_ellipse_arc_bbox(box, e, 1, 0), P2_EINVAL);
+    T_STATUS(p2_ellipse_arc_bbox(box, e, NAN, 0), P2_ENONFINITE);
+    T_STATUS(p2_ellipse_arc_bbox(box, e, 0, INFINITY), P2_ENONFINITE);
+    const double huge[5] = {1.7e308, 0, 1e308, 1, 0};
+    T_STATUS(p2_ellipse_arc_bbox(box, huge, 0, 1), P2_ERANGE);
+}
+
 static CU_TestInfo tests[] = {
+    {"the box of an elliptic arc against a dense sampling", test_arc_bbox},
     {"hyperbola and parabola distances against a dense sampling", test_against_sampling},
     {"hyperbola and parabola distances in every frame", test_every_frame},
     {"exact distances; a parabola the matrix cannot hold", test_exact},

@@ -27,7 +27,7 @@ __all__ = ["ProjectiveClass", "AffineClass", "Conic",
            "conic_tangents_from_point", "conic_intersect", "INTERSECT_TOL",
            "conic_parabola", "ellipse_fit", "ellipse_fit_geometric", "circle_fit",
            "circle_fit_geometric", "ellipse_distances", "conic_distance",
-           "conic_curvature", "ellipse_bbox", "harmonic_conjugate", "p1_harmonic_conjugate"]
+           "conic_curvature", "ellipse_bbox", "ellipse_arc_bbox", "harmonic_conjugate", "p1_harmonic_conjugate"]
 
 #: The default tolerance of :func:`conic_intersect`: the degenerate members
 #: of the pencil come from the roots of a cubic, and a double root (a
@@ -440,6 +440,16 @@ def ellipse_bbox(params: Any) -> np.ndarray:
     p = array(params, (5,), "params")
     out = np.empty(4)
     check(lib.p2_ellipse_bbox(ptr("double *", out), ptr("double *", p)))
+    return out
+
+
+def ellipse_arc_bbox(params: Any, t0: float, t1: float) -> np.ndarray:
+    """(xmin, ymin, xmax, ymax) of the arc of the ellipse (x0, y0, a, b,
+    theta) for the parameter t from t0 to t1 >= t0 counterclockwise, the
+    point (x0, y0) + R(theta) (a cos t, b sin t) (p2_ellipse_arc_bbox)."""
+    p = array(params, (5,), "params")
+    out = np.empty(4)
+    check(lib.p2_ellipse_arc_bbox(ptr("double *", out), ptr("double *", p), float(t0), float(t1)))
     return out
 
 

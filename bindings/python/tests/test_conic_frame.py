@@ -222,3 +222,21 @@ def test_distance_hyperbola_parabola_every_frame():
         fb = np.linalg.solve(h, [foot[0], foot[1], 1.0])
         assert abs(fb[1] ** 2 - fb[0]) < 1e-9               # on y^2 = x
         assert d > 0                                        # outside: no focus side
+
+
+def test_ellipse_arc_bbox():
+    e = np.array([1.0, 2.0, 2.0, 1.0, 0.0])
+    np.testing.assert_allclose(p2.ellipse_arc_bbox(e, 0.0, np.pi), [-1, 2, 3, 3], atol=1e-15)
+    np.testing.assert_allclose(p2.ellipse_arc_bbox(e, 0.0, 7.0), p2.ellipse_bbox(e))
+    # against a dense sampling of a rotated arc
+    r = np.array([0.5, -1.0, 3.0, 1.0, 0.7])
+    t = np.linspace(-0.4, 2.2, 200001)
+    c, s = np.cos(r[4]), np.sin(r[4])
+    x = r[0] + c * r[2] * np.cos(t) - s * r[3] * np.sin(t)
+    y = r[1] + s * r[2] * np.cos(t) + c * r[3] * np.sin(t)
+    np.testing.assert_allclose(p2.ellipse_arc_bbox(r, -0.4, 2.2),
+                               [x.min(), y.min(), x.max(), y.max()], atol=1e-9)
+    with pytest.raises(p2.InvalidArgument):
+        p2.ellipse_arc_bbox(e, 1.0, 0.0)
+    with pytest.raises(p2.NonFinite):
+        p2.ellipse_arc_bbox(e, 0.0, np.inf)
