@@ -94,11 +94,20 @@ P2_API int p2_ellipse_arc_bbox(double box[4], const double params[5], double t0,
     out[1] = out[3] = x[1];
     arc_point(x, params, t1);
     box_add(out, x);
-    for (int i = 0; i < 2; i++) /* ext + k pi on [t0, t1]: at most two */
-        for (double tk = ext[i] + ceil((t0 - ext[i]) / P2_PI) * P2_PI; tk <= t1; tk += P2_PI) {
-            arc_point(x, params, tk);
+    /* ext + k pi on the arc: its angle from t0 counterclockwise, read from
+     * cos t0 and sin t0 (as the ends are: no reduction of a large t0 by an
+     * approximate pi), at most the span */
+    const double c0 = cos(t0), s0 = sin(t0), span = t1 - t0;
+    for (int i = 0; i < 4; i++) {
+        const double tau = ext[i / 2] + (i % 2 ? P2_PI : 0.0), ct = cos(tau), st = sin(tau);
+        double d = atan2(st * c0 - ct * s0, ct * c0 + st * s0);
+        if (d < 0)
+            d += 2.0 * P2_PI;
+        if (d <= span) {
+            arc_point(x, params, tau);
             box_add(out, x);
         }
+    }
     if (!p2__all_finite(out, 4))
         return P2_ERANGE;
     memcpy(box, out, sizeof out);

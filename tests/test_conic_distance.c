@@ -210,6 +210,11 @@ static void test_arc_bbox(void)
     T_STATUS(p2_ellipse_arc_bbox(box, e, 1, 0), P2_EINVAL);
     T_STATUS(p2_ellipse_arc_bbox(box, e, NAN, 0), P2_ENONFINITE);
     T_STATUS(p2_ellipse_arc_bbox(box, e, 0, INFINITY), P2_ENONFINITE);
+    /* a parameter of 1e300, where t + pi is t: the arc's ends and extremes
+     * are read from cos and sin of t0, in a bounded time */
+    CU_ASSERT_EQUAL_FATAL(p2_ellipse_arc_bbox(box, e, 1e300, 1e300 + 1e284), P2_OK);
+    CU_ASSERT(box[0] >= -1 && box[2] <= 3 && box[1] >= 1 && box[3] <= 3);
+    CU_ASSERT_EQUAL(p2_ellipse_arc_bbox(box, e, 1e300, 1e300), P2_OK);
     const double huge[5] = {1.7e308, 0, 1e308, 1, 0};
     T_STATUS(p2_ellipse_arc_bbox(box, huge, 0, 1), P2_ERANGE);
 }
