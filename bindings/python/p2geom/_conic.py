@@ -27,7 +27,7 @@ __all__ = ["ProjectiveClass", "AffineClass", "Conic",
            "conic_tangents_from_point", "conic_intersect", "INTERSECT_TOL",
            "conic_parabola", "ellipse_fit", "ellipse_fit_geometric", "circle_fit",
            "circle_fit_geometric", "ellipse_distances", "conic_distance",
-           "conic_curvature", "ellipse_bbox", "harmonic_conjugate", "p1_harmonic_conjugate"]
+           "conic_curvature", "ellipse_bbox", "ellipse_arc_bbox", "harmonic_conjugate", "p1_harmonic_conjugate"]
 
 #: The default tolerance of :func:`conic_intersect`: the degenerate members
 #: of the pencil come from the roots of a cubic, and a double root (a
@@ -413,8 +413,9 @@ def ellipse_distances(params: Any, xy: Any) -> Tuple[np.ndarray, np.ndarray]:
 
 
 def conic_distance(c: Any, xy: Any, tol: float = DEFAULT_TOL) -> Tuple[float, np.ndarray]:
-    """The signed orthogonal distance of a point to an ellipse or circle
-    given by its matrix, and the closest point (p2_conic_distance)."""
+    """The signed orthogonal distance of a point to an ellipse, circle,
+    hyperbola or parabola given by its matrix (negative on the side of the
+    foci), and the closest point (p2_conic_distance)."""
     c_, pc = mat3_in(c, "C")
     x = _vec2(xy, "xy")
     d = ffi.new("double *")
@@ -439,6 +440,16 @@ def ellipse_bbox(params: Any) -> np.ndarray:
     p = array(params, (5,), "params")
     out = np.empty(4)
     check(lib.p2_ellipse_bbox(ptr("double *", out), ptr("double *", p)))
+    return out
+
+
+def ellipse_arc_bbox(params: Any, t0: float, t1: float) -> np.ndarray:
+    """(xmin, ymin, xmax, ymax) of the arc of the ellipse (x0, y0, a, b,
+    theta) for the parameter t from t0 to t1 >= t0 counterclockwise, the
+    point (x0, y0) + R(theta) (a cos t, b sin t) (p2_ellipse_arc_bbox)."""
+    p = array(params, (5,), "params")
+    out = np.empty(4)
+    check(lib.p2_ellipse_arc_bbox(ptr("double *", out), ptr("double *", p), float(t0), float(t1)))
     return out
 
 
