@@ -5,18 +5,22 @@
  * work of the small functions.  Declarations in _binding.h (the cdef).
  */
 #include <math.h>
+#include <time.h>
 #include "p2geom.h"
 
 /*
- * The natural form of an estimated H (README, "Semantics"): with the
- * images' third coordinates w_i = h31 x_i + h32 y_i + h33 of the n source
- * points,
- *     sigma = +1 when at least as many w_i are > 0 as < 0 (a tie: the sign
- *             of h33, +1 for h33 = 0), else -1,
+ * The natural form of an estimated H (README, "Semantics"), the one
+ * normalisation of every estimator's H: with the images' third
+ * coordinates w_i = h31 x_i + h32 y_i + h33 of the n source points,
+ *     sigma = -1 when more w_i are < 0 than > 0, else +1 (a tie, and
+ *             n = 0, keep the sign of H as the library oriented it:
+ *             orient.h, whose rule for points is this one),
  *     H <- sigma H / |h33|       when |h33| > tol max|h_ij| and H/|h33|
  *                                is finite,
  *     H <- sigma H / |H|_F       otherwise (h33 negligible or 0).
- * The orientation is the one under which the inputs' images have w > 0.
+ * The orientation is the one under which the inputs' images have w > 0;
+ * for line correspondences (n = 0 here) the library's, under which
+ * H^-T l is a positive multiple of l'.
  */
 int p2py_natural(p2_mat3 *h, size_t n, const double *src, double tol)
 {
@@ -35,7 +39,7 @@ int p2py_natural(p2_mat3 *h, size_t n, const double *src, double tol)
         double w = u[6] * src[2 * i] + u[7] * src[2 * i + 1] + u[8];
         votes += (w > 0.0) - (w < 0.0);
     }
-    double sigma = votes > 0 || (votes == 0 && !(u[8] < 0.0)) ? 1.0 : -1.0;
+    double sigma = votes < 0 ? -1.0 : 1.0;
     double h33 = fabs(a[8]), k = 0.0;
     if (h33 > tol * m) {
         k = sigma / h33;
@@ -166,4 +170,22 @@ int p2py_homography_4pt_one(p2_mat3 *h, const double *src, const double *dst, do
     if (rc == P2_OK && (rc = p2py_natural(&r, 4, src, tol)) == P2_OK)
         *h = r;
     return rc;
+}
+
+/*
+ * The gate of the GIL test (tests/test_concurrency.py): called through
+ * cffi like every long call of the binding, it sets *entered, then waits
+ * in C until another thread sets *open, or until timeout_s seconds pass (a
+ * guard against a hang, not a measurement).  1 when it was opened: the
+ * other thread ran Python while this one was inside C, which it could not
+ * do if the call held the GIL; 0 on the timeout.
+ */
+int p2py_gate(volatile int *entered, volatile int *open, double timeout_s)
+{
+    time_t start = time(NULL);
+    *entered = 1;
+    for (unsigned long spin = 0; !*open; spin++)
+        if (spin % 4096 == 0 && difftime(time(NULL), start) > timeout_s)
+            return 0;
+    return 1;
 }
