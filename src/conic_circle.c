@@ -9,7 +9,7 @@
 
 #include "condition.h"
 #include "conic_internal.h"
-#include "lm_small.h"
+#include "lm.h"
 
 /* Kasa in the conditioned frame: normal equations M z = -g of
  * min sum (u^2 + v^2 + D u + E v + F)^2, M = sum w w^T, w = (u, v, 1) */

@@ -9,7 +9,7 @@
 
 #include "condition.h"
 #include "conic_frame.h"
-#include "lm_small.h"
+#include "lm.h"
 
 /* params of the frame x^ = s (x - c) in the caller's frame */
 static void params_out(double out[5], const double q[5], const p2__sim2 *t)

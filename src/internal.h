@@ -9,7 +9,8 @@
  *                    (3x3 helpers, finite and ideal tests, rounding bounds,
  *                    exact powers of two), this header (argument checks)
  *   2. linear algebra svd.h / svd.c (the one door to LAPACKE), qr.h / qr.c
- *                    (streaming Householder QR)
+ *                    (streaming Householder QR), lm.h / lm.c (the one
+ *                    Levenberg-Marquardt iteration, models by callbacks)
  *   3. conditioning  condition.h / normalize.c: the one similarity object
  *                    p2__sim2 and its constructors
  *   4. geometry      mat3.c, incidence.c, map.c, map_batch.c, hierarchy*.c,

@@ -10,7 +10,7 @@ p2geom_sources = files(
   'conic_ellipse.c',
   'conic_circle.c',
   'conic_distance.c',
-  'lm_small.c',
+  'lm.c',
   'conic_intersect.c',
   'decompose.c',
   'estimate_4pt.c',

@@ -1,7 +1,7 @@
 /*
- * refine_lm.c — the Levenberg-Marquardt step of the refinement: the small
- * dense algebra (the tangent space of |H|_F = 1, Cholesky) and the
- * iteration, one damped solve and one trial per step.
+ * refine_lm.c — the refinement as a model of the one Levenberg-Marquardt
+ * iteration (lm.h): the tangent space of |H|_F = 1, its damped system and
+ * its trial steps.
  */
 #include <string.h>
 
@@ -85,175 +85,93 @@ static void tangent_lift(double dh[9], const struct tangent *t, const double d8[
     reflect(dh, t, z);
 }
 
-#define LAMBDA_TAU 1e-3   /* first damping, relative to the curvatures */
-#define LAMBDA_MAX 1e16   /* damping beyond which no step can decrease the cost */
-
-/* The state of the iteration: h and its cost, the damping, and (transfer
- * and Sampson costs) the normal equations at h. */
-struct lm {
+/* The refinement as a model of the iteration (lm.h): h and ht = h + dh;
+ * the gold standard's corrected points, x[k] at h and x[!k] at ht; for the
+ * transfer and Sampson costs the normal equations a9, g9, [k] at h and [!k]
+ * at ht (from the pass that gives its cost).  The damped system is in the
+ * tangent space t at h. */
+struct model {
     const struct p2__refine_problem *p;
-    int gold;
-    double *h, *xhat, *trial;
-    double cost, lambda, nu;
-    double a9[81], g9[9];
+    int gold, k;
+    double *h, *x[2], ht[9], a9[2][81], g9[2][9];
     struct tangent t;
-    int built; /* t is that of h */
-};
-
-/* A damped step dh (and the gold standard's trial points) with the sums the
- * trial needs: |d|^2, d^T D d, d^T g and the size of the parameters. */
-struct lm_step {
-    double dh[9], g8[8];
-    double step2, wstep2, dot_g, size2;
 };
 
 /*
- * Solve (A + lambda D) d = -g in the tangent space at h, D = diag(A)
- * (Marquardt's damping, so that H (curvature ~ n) and each corrected point
- * (~ 1) are damped alike; the reduced system of the gold standard has the
- * points' damping folded in by p2__build_gold).  0 when the damped system
- * is not positive definite.
+ * The system in the tangent space at h, with Marquardt's D = diag(A) there
+ * (so that H, curvature ~ n, and each corrected point, ~ 1, are damped
+ * alike); the reduced system of the gold standard has the points' damping
+ * folded in by p2__build_gold.
  */
-static int solve_damped(struct lm_step *st, struct lm *s)
+static int system_at(void *ctx, double lambda, double *a8, double *g8, double *a8u, double *rhs)
 {
-    const struct p2__refine_problem *p = s->p;
-    double a8[64], a8u[64], rhs[8], dsc[8], d8[8];
-    if (!s->built) {
-        tangent_at(&s->t, s->h);
-        s->built = 1;
-    }
+    struct model *s = ctx;
+    double *a9 = s->a9[s->k], *g9 = s->g9[s->k], s9[81], rhs9[9];
+    tangent_at(&s->t, s->h);
     if (s->gold) {
-        double s9[81], rhs9[9];
-        p2__build_gold(s9, rhs9, s->g9, s->a9, s->h, p, s->xhat, s->lambda);
+        p2__build_gold(s9, rhs9, g9, a9, s->h, s->p, s->x[s->k], lambda);
         tangent_project(a8, rhs, &s->t, s9, rhs9);
-        tangent_project(a8u, st->g8, &s->t, s->a9, s->g9);
-    } else {
-        tangent_project(a8, st->g8, &s->t, s->a9, s->g9);
-        memcpy(a8u, a8, sizeof a8);
-        for (int i = 0; i < 8; i++)
-            rhs[i] = -st->g8[i];
     }
-    double big = p2__max_diag(a8u, 8);
-    for (int i = 0; i < 8; i++) {
-        dsc[i] = fmax(a8u[9 * i], 1e-9 * big);
-        a8[9 * i] += s->lambda * dsc[i];
-    }
-    if (!p2__spd_solve(d8, a8, rhs, 8))
-        return 0;
-    tangent_lift(st->dh, &s->t, d8);
-    st->step2 = st->wstep2 = st->dot_g = 0.0;
+    tangent_project(s->gold ? a8u : a8, g8, &s->t, a9, g9);
+    return s->gold;
+}
+
+/* ht = h + U d8 and, for the gold standard, the points' step with its sums */
+static void lift(void *ctx, p2__lm_step *st, const double *d8, double lambda)
+{
+    struct model *s = ctx;
+    double dh[9], s2b, ws2b, dgb;
+    tangent_lift(dh, &s->t, d8);
+    for (int k = 0; k < 9; k++)
+        s->ht[k] = s->h[k] + dh[k];
     st->size2 = 1.0;
-    for (int i = 0; i < 8; i++) {
-        st->step2 += d8[i] * d8[i];
-        st->wstep2 += dsc[i] * d8[i] * d8[i];
-        st->dot_g += d8[i] * st->g8[i];
-    }
     if (s->gold) {
-        double s2b, ws2b, dgb;
-        p2__gold_points_step(s->trial, &s2b, &ws2b, &dgb, s->h, st->dh, p, s->xhat,
-                             s->lambda);
+        const double *x = s->x[s->k];
+        p2__gold_points_step(s->x[!s->k], &s2b, &ws2b, &dgb, s->h, dh, s->p, x, lambda);
         st->step2 += s2b;
         st->wstep2 += ws2b;
         st->dot_g += dgb;
-        for (size_t i = 0; i < 2 * p->n; i++)
-            st->size2 += s->xhat[i] * s->xhat[i];
+        for (size_t i = 0; i < 2 * s->p->n; i++)
+            st->size2 += x[i] * x[i];
     }
+}
+
+static int trial(void *ctx, double *cost)
+{
+    struct model *s = ctx;
+    const int t = !s->k;
+    if (!p2__unit(s->ht))
+        return 0;
+    *cost = s->gold ? p2__eval_cost(s->ht, s->p, s->x[t])
+                    : p2__build_h_only(s->a9[t], s->g9[t], s->ht, s->p);
     return 1;
 }
 
-enum { LM_CONTINUE = -1, LM_REJECT = -2 };
-
-/*
- * Try h + dh: a stop code (P2_STOP_*), LM_REJECT, or LM_CONTINUE after
- * moving to it.  The gain ratio rho = (cost - cost_t) / pred, pred =
- * L(0) - L(d) the decrease the linear model predicts, sets the damping
- * (Nielsen): lambda *= max(1/3, 1 - (2 rho - 1)^3).
- */
-static int try_step(struct lm *s, const struct lm_step *st, double ftol, double xtol)
+static void accept(void *ctx)
 {
-    const struct p2__refine_problem *p = s->p;
-    if (st->step2 <= xtol * xtol * st->size2)
-        return P2_STOP_XTOL;
-    double ht[9], a9t[81], g9t[9];
-    for (int k = 0; k < 9; k++)
-        ht[k] = s->h[k] + st->dh[k];
-    if (!p2__unit(ht))
-        return LM_REJECT;
-    double pred = s->lambda * st->wstep2 - st->dot_g; /* L(0) - L(delta) */
-    /* at the minimum to ftol by the linear model, right after a successful
-     * step (so that heavy damping cannot fake it): the trial would cost a
-     * pass over the points for nothing */
-    if (s->nu == 2.0 && pred >= 0.0 && pred <= ftol * s->cost)
-        return P2_STOP_FTOL;
-    double cost_t = s->gold ? p2__eval_cost(ht, p, s->trial)
-                            : p2__build_h_only(a9t, g9t, ht, p);
-    if (!(cost_t < s->cost && pred > 0.0))
-        return LM_REJECT;
-    double rho = (s->cost - cost_t) / pred, rel = (s->cost - cost_t) / s->cost;
-    memcpy(s->h, ht, sizeof ht);
-    s->cost = cost_t;
-    if (s->gold) {
-        double *tmp = s->xhat;
-        s->xhat = s->trial;
-        s->trial = tmp;
-    } else {
-        memcpy(s->a9, a9t, sizeof a9t);
-        memcpy(s->g9, g9t, sizeof g9t);
-    }
-    s->built = 0;
-    s->lambda *= fmax(1.0 / 3.0, 1.0 - pow(2.0 * rho - 1.0, 3));
-    s->nu = 2.0;
-    return rel <= ftol ? P2_STOP_FTOL : LM_CONTINUE;
-}
-
-/* after a rejected step: lambda *= nu, nu *= 2; stalled beyond LAMBDA_MAX */
-static int damp_more(struct lm *s)
-{
-    s->lambda *= s->nu;
-    s->nu *= 2.0;
-    return s->lambda > LAMBDA_MAX ? P2_STOP_STALLED : LM_CONTINUE;
+    struct model *s = ctx;
+    memcpy(s->h, s->ht, sizeof s->ht);
+    s->k = !s->k;
 }
 
 void p2__levenberg_marquardt(struct p2__lm_result *res, double h[9], double **xhat_p,
                              double **trial_p, const struct p2__refine_problem *p,
                              int max_iter, double ftol, double xtol)
 {
-    struct lm s;
+    struct model s;
     s.p = p;
     s.gold = p->cost == P2_COST_GOLD;
+    s.k = 0;
     s.h = h;
-    s.xhat = s.gold ? *xhat_p : NULL;
-    s.trial = s.gold ? *trial_p : NULL;
+    s.x[0] = *xhat_p;
+    s.x[1] = *trial_p;
     /* without the gold standard's points, one pass gives the cost and the
      * normal equations together, at the start and at every trial */
-    s.cost = s.gold ? p2__eval_cost(h, p, s.xhat) : p2__build_h_only(s.a9, s.g9, h, p);
-    s.lambda = LAMBDA_TAU;
-    s.nu = 2.0;
-    s.built = 0;
-    res->cost0 = s.cost;
-    int it = 0, stop = P2_STOP_MAXITER;
-    while (isfinite(s.cost)) {
-        if (s.cost == 0.0) {
-            stop = P2_STOP_ZERO;
-            break;
-        }
-        if (it >= max_iter)
-            break;
-        it++;
-        struct lm_step st;
-        int r = solve_damped(&st, &s) ? try_step(&s, &st, ftol, xtol) : LM_REJECT;
-        if (r == LM_REJECT)
-            r = damp_more(&s);
-        if (r != LM_CONTINUE) {
-            stop = r;
-            break;
-        }
-    }
-    if (s.gold) {
-        *xhat_p = s.xhat;
-        *trial_p = s.trial;
-    }
-    res->iterations = it;
-    res->stop = stop;
-    res->cost = s.cost;
+    double cost0 = s.gold ? p2__eval_cost(h, p, s.x[0]) : p2__build_h_only(s.a9[0], s.g9[0], h, p);
+    /* lambda0 relative to the curvatures; D floored at 1e-9 of the largest */
+    const p2__lm_model model = {8, system_at, lift, trial, accept, &s};
+    const p2__lm_control ctl = {max_iter, ftol, xtol, 1e-3, 1e-9};
+    p2__lm_run(res, &model, &ctl, cost0);
+    *xhat_p = s.x[s.k];
+    *trial_p = s.x[!s.k];
 }

@@ -6,24 +6,17 @@
 #ifndef P2_REFINE_LM_H
 #define P2_REFINE_LM_H
 
+#include "lm.h"
 #include "refine_cost.h"
 
 /*
- * Levenberg-Marquardt with Nielsen's damping update, from h (unit, in the
- * problem's conditioned frame) and, for the gold standard, *xhat_p (the n
- * corrected points) with *trial_p (n more; the two buffers may be swapped
- * on return).  h is moved to the minimiser found.  Each iteration solves
- * one damped step (solve_damped) and tries it, updating the damping
- * (try_step, damp_more).
+ * Levenberg-Marquardt (lm.h) from h (unit, in the problem's conditioned
+ * frame) and, for the gold standard, *xhat_p (the n corrected points) with
+ * *trial_p (n more; the two buffers may be swapped on return).  h is moved
+ * to the minimiser found.
  */
-struct p2__lm_result {
-    int iterations, stop;
-    double cost0, cost;
-};
-
 void p2__levenberg_marquardt(struct p2__lm_result *res, double h[9], double **xhat_p,
                              double **trial_p, const struct p2__refine_problem *p,
                              int max_iter, double ftol, double xtol);
-
 
 #endif /* P2_REFINE_LM_H */
