@@ -206,13 +206,7 @@ P2_API int p2_dual_conic_from_points(p2_mat3 *dual, const p2_vec3 *x, const p2_v
     P2_REQUIRE(dual && x && y);
     P2_REQUIRE_FINITE(x->v, 3);
     P2_REQUIRE_FINITE(y->v, 3);
-    double u[3], v[3];
-    if (p2__unit3(u, x->v) == 0.0 || p2__unit3(v, y->v) == 0.0)
-        return P2_EDEGENERATE;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            dual->m[i][j] = u[i] * v[j] + v[i] * u[j];
-    return P2_OK;
+    return p2__conic_pair(dual, x->v, y->v);
 }
 
 /* C*_inf = I J^T + J I^T = diag(1, 1, 0), I, J = (1, +-i, 0) up to 1/2. */

@@ -29,12 +29,8 @@
 P2_API int p2_conic_classify(int *projective, int *affine, const p2_mat3 *c, double tol)
 {
     P2_REQUIRE(projective && affine && c);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(c->m, 9);
     p2__conic_frame f;
-    int rc = p2__conic_frame_make(&f, c, tol);
-    if (rc != P2_OK)
-        return rc;
+    P2_REQUIRE_CONIC_FRAME(f, c, tol);
     *projective = f.proj;
     *affine = f.aff;
     return P2_OK;
@@ -45,12 +41,8 @@ P2_API int p2_conic_classify(int *projective, int *affine, const p2_mat3 *c, dou
 P2_API int p2_conic_center(p2_vec3 *x, const p2_mat3 *c, double tol)
 {
     P2_REQUIRE(x && c);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(c->m, 9);
     p2__conic_frame f;
-    int rc = p2__conic_frame_make(&f, c, tol);
-    if (rc != P2_OK)
-        return rc;
+    P2_REQUIRE_CONIC_FRAME(f, c, tol);
     if (f.rank != 3 && p2__conic_frame_lost(&f))
         return P2_ERANGE;
     if (f.rank != 3)
@@ -74,12 +66,8 @@ P2_API int p2_conic_center(p2_vec3 *x, const p2_mat3 *c, double tol)
 P2_API int p2_conic_axes(int *kind, double params[5], const p2_mat3 *c, double tol)
 {
     P2_REQUIRE(kind && params && c);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(c->m, 9);
     p2__conic_frame f;
-    int rc = p2__conic_frame_make(&f, c, tol);
-    if (rc != P2_OK)
-        return rc;
+    P2_REQUIRE_CONIC_FRAME(f, c, tol);
     const int aff = f.aff;
     if (p2__conic_frame_lost(&f))
         return P2_ERANGE;

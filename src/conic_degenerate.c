@@ -22,24 +22,14 @@ P2_API int p2_conic_from_lines(p2_mat3 *c, const p2_vec3 *l, const p2_vec3 *m)
     P2_REQUIRE(c && l && m);
     P2_REQUIRE_FINITE(l->v, 3);
     P2_REQUIRE_FINITE(m->v, 3);
-    double u[3], v[3];
-    if (p2__unit3(u, l->v) == 0.0 || p2__unit3(v, m->v) == 0.0)
-        return P2_EDEGENERATE;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            c->m[i][j] = u[i] * v[j] + v[i] * u[j];
-    return P2_OK;
+    return p2__conic_pair(c, l->v, m->v);
 }
 
 P2_API int p2_conic_rank(int *rank, const p2_mat3 *c, double tol)
 {
     P2_REQUIRE(rank && c);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(c->m, 9);
     p2__conic_frame f;
-    int rc = p2__conic_frame_make(&f, c, tol);
-    if (rc != P2_OK)
-        return rc;
+    P2_REQUIRE_CONIC_FRAME(f, c, tol);
     *rank = f.rank;
     return P2_OK;
 }
@@ -204,12 +194,8 @@ static int split_frame(p2_vec3 *l, p2_vec3 *m, const p2__conic_frame *f)
 P2_API int p2_conic_split(int *kind, p2_vec3 *l, p2_vec3 *m, const p2_mat3 *c, double tol)
 {
     P2_REQUIRE(kind && l && m && c);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(c->m, 9);
     p2__conic_frame f;
-    int rc = p2__conic_frame_make(&f, c, tol);
-    if (rc != P2_OK)
-        return rc;
+    P2_REQUIRE_CONIC_FRAME(f, c, tol);
     if (f.rank == 3)
         return P2_EDEGENERATE;
     p2_vec3 a, b;
@@ -226,12 +212,8 @@ P2_API int p2_conic_split(int *kind, p2_vec3 *l, p2_vec3 *m, const p2_mat3 *c, d
 P2_API int p2_conic_vertex(p2_vec3 *x, const p2_mat3 *c, double tol)
 {
     P2_REQUIRE(x && c);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(c->m, 9);
     p2__conic_frame f;
-    int rc = p2__conic_frame_make(&f, c, tol);
-    if (rc != P2_OK)
-        return rc;
+    P2_REQUIRE_CONIC_FRAME(f, c, tol);
     if (f.rank != 2)
         return P2_EDEGENERATE;
     double y[3] = {f.e2[0], f.e2[1], 0.0};

@@ -32,6 +32,17 @@ int p2__conic_unit(double q[3][3], const p2_mat3 *c)
     return 1;
 }
 
+int p2__conic_pair(p2_mat3 *c, const double a[3], const double b[3])
+{
+    double u[3], v[3];
+    if (p2__unit3(u, a) == 0.0 || p2__unit3(v, b) == 0.0)
+        return P2_EDEGENERATE;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            c->m[i][j] = u[i] * v[j] + v[i] * u[j];
+    return P2_OK;
+}
+
 void p2__plane_basis(double p[3], double q[3], const double n[3])
 {
     int k = 0;

@@ -71,6 +71,16 @@ typedef struct p2__conic_frame {
  */
 int p2__conic_frame_make(p2__conic_frame *f, const p2_mat3 *c, double tol);
 
+/* In a public function: the argument checks of tol and c, then the frame f
+ * of c; returns the status of the first that fails. */
+#define P2_REQUIRE_CONIC_FRAME(f, c, tol) do { \
+        P2_REQUIRE_TOL(tol); \
+        P2_REQUIRE_FINITE((c)->m, 9); \
+        int rc_ = p2__conic_frame_make(&(f), (c), (tol)); \
+        if (rc_ != P2_OK) \
+            return rc_; \
+    } while (0)
+
 /* the metric outputs are determined: f' known to HOLD relative */
 int p2__conic_frame_held(const p2__conic_frame *f);
 

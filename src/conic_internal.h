@@ -14,6 +14,10 @@
  */
 int p2__conic_unit(double q[3][3], const p2_mat3 *c);
 
+/* c = u v^T + v u^T for the unit vectors u, v of a and b (example 2.8);
+ * P2_EDEGENERATE when a or b is zero. */
+int p2__conic_pair(p2_mat3 *c, const double a[3], const double b[3]);
+
 /*
  * Eigen-decomposition of a symmetric n x n matrix (n <= 6) by cyclic
  * Jacobi rotations: a (row-major, n*n) is destroyed, w receives the

@@ -232,35 +232,16 @@ static void similarity_angle(double *s, double *theta, int *eps, const p2_mat2 *
     }
 }
 
-P2_API int p2_isometry_params(double *theta, double t[2], int *eps, const p2_mat3 *h, double tol)
+/* the parameters of a similarity (cls SIMILARITY) or isometry (ISOMETRY) */
+static int similarity_params(double *s, double *theta, double t[2], int *eps, const p2_mat3 *h,
+                             double tol, int cls)
 {
-    P2_REQUIRE(theta && t && eps && h);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(h->m, 9);
-    p2_mat2 a;
-    double tt[2], s, th;
-    int e;
-    int rc = p2__affine_view(&a, tt, h, tol, P2_CLASS_ISOMETRY);
-    if (rc != P2_OK)
-        return rc;
-    similarity_angle(&s, &th, &e, &a);
-    *theta = th;
-    t[0] = tt[0];
-    t[1] = tt[1];
-    *eps = e;
-    return P2_OK;
-}
-
-P2_API int p2_similarity_params(double *s, double *theta, double t[2], int *eps,
-                                const p2_mat3 *h, double tol)
-{
-    P2_REQUIRE(s && theta && t && eps && h);
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(h->m, 9);
     p2_mat2 a;
     double tt[2], ss, th;
     int e;
-    int rc = p2__affine_view(&a, tt, h, tol, P2_CLASS_SIMILARITY);
+    int rc = p2__affine_view(&a, tt, h, tol, cls);
     if (rc != P2_OK)
         return rc;
     similarity_angle(&ss, &th, &e, &a);
@@ -270,6 +251,20 @@ P2_API int p2_similarity_params(double *s, double *theta, double t[2], int *eps,
     t[1] = tt[1];
     *eps = e;
     return P2_OK;
+}
+
+P2_API int p2_isometry_params(double *theta, double t[2], int *eps, const p2_mat3 *h, double tol)
+{
+    P2_REQUIRE(theta && t && eps && h);
+    double s;
+    return similarity_params(&s, theta, t, eps, h, tol, P2_CLASS_ISOMETRY);
+}
+
+P2_API int p2_similarity_params(double *s, double *theta, double t[2], int *eps,
+                                const p2_mat3 *h, double tol)
+{
+    P2_REQUIRE(s && theta && t && eps && h);
+    return similarity_params(s, theta, t, eps, h, tol, P2_CLASS_SIMILARITY);
 }
 
 P2_API int p2_affine_params(p2_mat2 *a, double t[2], const p2_mat3 *h, double tol)
