@@ -68,6 +68,23 @@ static int parallel_lines(p2_vec3 *l, p2_vec3 *m, double mu1, const double e[2],
     return P2_CONIC_PROJ_COMPLEX_PAIR;
 }
 
+/* The lines a + b, a - b (real) or a +- i b, as a / |a|, b / |a|
+ * (complex) into l, m; their kind. */
+static int pair_out(p2_vec3 *l, p2_vec3 *m, const double a[3], const double b[3], int real)
+{
+    if (real) {
+        line_out(l, a[0] + b[0], a[1] + b[1], a[2] + b[2]);
+        line_out(m, a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+        return P2_CONIC_PROJ_LINE_PAIR;
+    }
+    double na = p2__norm3(a);
+    for (int i = 0; i < 3; i++) {
+        l->v[i] = a[i] / na;
+        m->v[i] = b[i] / na;
+    }
+    return P2_CONIC_PROJ_COMPLEX_PAIR;
+}
+
 /*
  * Two lines through the centre x0: with x0 = -(gamma / mu1) e1 -
  * (beta / mu2) e2, the lines p1 = (e1, gamma / mu1), p2 = (e2, beta / mu2)
@@ -81,17 +98,8 @@ static int crossing_lines(p2_vec3 *l, p2_vec3 *m, const p2__conic_frame *f)
     double sa = sqrt(fabs(f->mu1)), sb = sqrt(fabs(f->mu2));
     double a[3] = {sa * f->e1[0], sa * f->e1[1], f->gamma / f->mu1 * sa};
     double b[3] = {sb * f->e2[0], sb * f->e2[1], f->beta / (f->mu2 > 0 ? sb : -sb)};
-    if ((f->mu1 < 0) != (f->mu2 < 0)) { /* signs: the product may underflow */
-        line_out(l, a[0] + b[0], a[1] + b[1], a[2] + b[2]);
-        line_out(m, a[0] - b[0], a[1] - b[1], a[2] - b[2]);
-        return P2_CONIC_PROJ_LINE_PAIR;
-    }
-    double na = p2__norm3(a);
-    for (int i = 0; i < 3; i++) {
-        l->v[i] = a[i] / na;
-        m->v[i] = b[i] / na;
-    }
-    return P2_CONIC_PROJ_COMPLEX_PAIR;
+    /* the signs, not the product, which may underflow */
+    return pair_out(l, m, a, b, (f->mu1 < 0) != (f->mu2 < 0));
 }
 
 /* |q - k M|_F for the best k, M = l m^T + m l^T (real) or l l^T + m m^T
@@ -131,17 +139,7 @@ static int eigen_lines(p2_vec3 *l, p2_vec3 *m, const p2__conic_frame *f, int wan
         a[i] = sa * v[i][0];
         b[i] = sb * v[i][1];
     }
-    if (real) {
-        line_out(l, a[0] + b[0], a[1] + b[1], a[2] + b[2]);
-        line_out(m, a[0] - b[0], a[1] - b[1], a[2] - b[2]);
-    } else {
-        double na = p2__norm3(a);
-        for (int i = 0; i < 3; i++) {
-            l->v[i] = a[i] / na;
-            m->v[i] = b[i] / na;
-        }
-    }
-    return want;
+    return pair_out(l, m, a, b, real);
 }
 
 /* Two lines through the centre: from the frame, or from the eigen-

@@ -21,11 +21,6 @@
 
 #include "internal.h"
 
-static int is_zero(const double a[3])
-{
-    return a[0] == 0.0 && a[1] == 0.0 && a[2] == 0.0;
-}
-
 static int line_is_at_infinity(const double l[3], double tol)
 {
     return p2__max(fabs(l[0]), fabs(l[1])) <= tol * fabs(l[2]);
@@ -44,7 +39,7 @@ static void store3(p2_vec3 *out, const double y[3])
  */
 static int cross_distinct(p2_vec3 *out, const p2_vec3 *a, const p2_vec3 *b, double tol)
 {
-    if (is_zero(a->v) || is_zero(b->v))
+    if (p2__is_zero(a->v, 3) || p2__is_zero(b->v, 3))
         return P2_EDEGENERATE;
     int ea = p2__exponent(a->v, 3), eb = p2__exponent(b->v, 3);
     double as[3], bs[3], c[3];
@@ -85,7 +80,7 @@ P2_API int p2_point_normalize(p2_vec3 *out, const p2_vec3 *x, double tol)
     P2_REQUIRE(out && x);
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(x->v, 3);
-    if (is_zero(x->v))
+    if (p2__is_zero(x->v, 3))
         return P2_EDEGENERATE;
     if (p2__ideal_point(x->v, tol))
         return P2_EIDEAL;
@@ -102,7 +97,7 @@ P2_API int p2_line_normalize(p2_vec3 *out, const p2_vec3 *l, double tol)
     P2_REQUIRE(out && l);
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(l->v, 3);
-    if (is_zero(l->v))
+    if (p2__is_zero(l->v, 3))
         return P2_EDEGENERATE;
     if (line_is_at_infinity(l->v, tol))
         return P2_EIDEAL;
@@ -119,7 +114,7 @@ P2_API int p2_point_is_ideal(int *ideal, const p2_vec3 *x, double tol)
     P2_REQUIRE(ideal && x);
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(x->v, 3);
-    if (is_zero(x->v))
+    if (p2__is_zero(x->v, 3))
         return P2_EDEGENERATE;
     *ideal = p2__ideal_point(x->v, tol);
     return P2_OK;
@@ -142,7 +137,7 @@ P2_API int p2_incident(int *on, const p2_vec3 *x, const p2_vec3 *l, double tol)
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(x->v, 3);
     P2_REQUIRE_FINITE(l->v, 3);
-    if (is_zero(x->v) || is_zero(l->v))
+    if (p2__is_zero(x->v, 3) || p2__is_zero(l->v, 3))
         return P2_EDEGENERATE;
     double ux[3], ul[3];
     p2__unit3(ux, x->v);
@@ -156,7 +151,7 @@ P2_API int p2_incident(int *on, const p2_vec3 *x, const p2_vec3 *l, double tol)
 static int dependent3(int *yes, const p2_vec3 *a, const p2_vec3 *b, const p2_vec3 *c,
                       double tol)
 {
-    if (is_zero(a->v) || is_zero(b->v) || is_zero(c->v))
+    if (p2__is_zero(a->v, 3) || p2__is_zero(b->v, 3) || p2__is_zero(c->v, 3))
         return P2_EDEGENERATE;
     double ua[3], ub[3], uc[3], ab[3];
     p2__unit3(ua, a->v);
@@ -193,7 +188,7 @@ P2_API int p2_concurrent(int *yes, const p2_vec3 *l, const p2_vec3 *m, const p2_
  * line. */
 static int finite_point_and_line(const p2_vec3 *x, const p2_vec3 *l, double tol)
 {
-    if (is_zero(x->v) || is_zero(l->v))
+    if (p2__is_zero(x->v, 3) || p2__is_zero(l->v, 3))
         return P2_EDEGENERATE;
     if (p2__ideal_point(x->v, tol) || line_is_at_infinity(l->v, tol))
         return P2_EIDEAL;
@@ -228,7 +223,7 @@ P2_API int p2_line_angle(double *theta, const p2_vec3 *l, const p2_vec3 *m, doub
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(l->v, 3);
     P2_REQUIRE_FINITE(m->v, 3);
-    if (is_zero(l->v) || is_zero(m->v))
+    if (p2__is_zero(l->v, 3) || p2__is_zero(m->v, 3))
         return P2_EDEGENERATE;
     if (line_is_at_infinity(l->v, tol) || line_is_at_infinity(m->v, tol))
         return P2_EIDEAL;
@@ -247,7 +242,7 @@ P2_API int p2_line_direction(p2_vec3 *d, const p2_vec3 *l, double tol)
     P2_REQUIRE(d && l);
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(l->v, 3);
-    if (is_zero(l->v))
+    if (p2__is_zero(l->v, 3))
         return P2_EDEGENERATE;
     if (line_is_at_infinity(l->v, tol))
         return P2_EIDEAL;

@@ -86,6 +86,9 @@ static inline double p2__maxabs(const double *a, size_t n)
     return m;
 }
 
+/* a is the zero vector: every entry 0 (-0 too) */
+static inline int p2__is_zero(const double *a, size_t n) { return p2__maxabs(a, n) == 0.0; }
+
 /* the index of the entry of largest magnitude, the first on ties */
 static inline int p2__argmax_abs(const double *a, int n)
 {

@@ -15,16 +15,6 @@
 
 #define E(a, i, j) ((a)->m[i][j])
 
-static int mat_is_zero(const p2_mat3 *a)
-{
-    return p2__maxabs(&a->m[0][0], 9) == 0.0;
-}
-
-static int vec_is_zero(const p2_vec3 *x)
-{
-    return p2__maxabs(x->v, 3) == 0.0;
-}
-
 static int is_symmetric(const p2_mat3 *a)
 {
     return E(a, 0, 1) == E(a, 1, 0) && E(a, 0, 2) == E(a, 2, 0) && E(a, 1, 2) == E(a, 2, 1);
@@ -39,7 +29,7 @@ static int is_symmetric(const p2_mat3 *a)
 static int scaled_adjugate(p2_mat3 *adj, int e[3], double *dm, int *de,
                            const p2_mat3 *h, double tol)
 {
-    if (mat_is_zero(h))
+    if (p2__is_zero(&h->m[0][0], 9))
         return P2_EDEGENERATE;
     p2_mat3 hw, hs;
     p2__scale_down(&hw.m[0][0], &h->m[0][0], 9, p2__exponent(&h->m[0][0], 9));
@@ -61,7 +51,7 @@ P2_API int p2_map_point(p2_vec3 *out, const p2_mat3 *h, const p2_vec3 *x, double
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(h->m, 9);
     P2_REQUIRE_FINITE(x->v, 3);
-    if (mat_is_zero(h) || vec_is_zero(x))
+    if (p2__is_zero(&h->m[0][0], 9) || p2__is_zero(x->v, 3))
         return P2_EDEGENERATE;
     int e[3], k[3], eh = p2__exponent(&h->m[0][0], 9), ex = p2__exponent(x->v, 3);
     p2_mat3 hs;
@@ -101,7 +91,7 @@ P2_API int p2_map_line(p2_vec3 *out, const p2_mat3 *h, const p2_vec3 *l, double 
     int rc = scaled_adjugate(&adj, e, &dm, &de, h, tol);
     if (rc != P2_OK)
         return rc;
-    if (vec_is_zero(l))
+    if (p2__is_zero(l->v, 3))
         return P2_EDEGENERATE;
     int el = p2__exponent(l->v, 3), k[3];
     double ls[3], y[3];
@@ -128,7 +118,7 @@ P2_API int p2_map_conic(p2_mat3 *out, const p2_mat3 *h, const p2_mat3 *c, double
     int rc = scaled_adjugate(&adj, e, &dm, &de, h, tol);
     if (rc != P2_OK)
         return rc;
-    if (mat_is_zero(c))
+    if (p2__is_zero(&c->m[0][0], 9))
         return P2_EDEGENERATE;
     int ec = p2__exponent(&c->m[0][0], 9), k[9];
     p2__scale_down(&cs.m[0][0], &c->m[0][0], 9, ec);
@@ -153,7 +143,7 @@ P2_API int p2_map_dual_conic(p2_mat3 *out, const p2_mat3 *h, const p2_mat3 *cs)
     P2_REQUIRE(out && h && cs);
     P2_REQUIRE_FINITE(h->m, 9);
     P2_REQUIRE_FINITE(cs->m, 9);
-    if (mat_is_zero(h) || mat_is_zero(cs))
+    if (p2__is_zero(&h->m[0][0], 9) || p2__is_zero(&cs->m[0][0], 9))
         return P2_EDEGENERATE;
     int eh = p2__exponent(&h->m[0][0], 9), ec = p2__exponent(&cs->m[0][0], 9);
     p2_mat3 hs, hst, css, r;

@@ -447,7 +447,7 @@ P2_API int p2_map_points_stack(double *out, size_t *n_ideal, unsigned char *idea
     if (n != 0 && !inputs_finite(xy, 2 * n * k, 1.0))
         return P2_ENONFINITE;
     for (size_t j = 0; j < k; j++)
-        if (p2__maxabs(&h[j].m[0][0], 9) == 0.0)
+        if (p2__is_zero(&h[j].m[0][0], 9))
             return P2_EDEGENERATE;
     size_t count = 0;
     for (size_t j = 0; j < k; j++)
