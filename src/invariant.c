@@ -72,11 +72,19 @@ P2_API int p2_cross_ratio_lines(double *cr, const p2_vec3 l[4], double tol)
     return cross_ratio4(cr, l, tol);
 }
 
-/* A finite point: not ideal at tol relative to |x| (p2__ideal). */
-static int finite_point(const p2_vec3 *x, double tol)
+/* p = (x1, x2) / x3 of a finite point, one not ideal at tol relative to
+ * |x| (p2__ideal): P2_EDEGENERATE for the zero vector, P2_EIDEAL for an
+ * ideal point, P2_ERANGE when x / x3 overflows (tol that small). */
+static int inhomogeneous(double p[2], const p2_vec3 *x, double tol)
 {
     double n = p2__norm3(x->v);
-    return n > 0.0 && !p2__ideal(x->v[2], n, tol) && x->v[2] != 0.0;
+    if (n == 0.0)
+        return P2_EDEGENERATE;
+    if (p2__ideal(x->v[2], n, tol) || x->v[2] == 0.0)
+        return P2_EIDEAL;
+    p[0] = x->v[0] / x->v[2];
+    p[1] = x->v[1] / x->v[2];
+    return p2__all_finite(p, 2) ? P2_OK : P2_ERANGE;
 }
 
 /* |x1 x2| / |x3 x4|, the Euclidean lengths of two segments. */
@@ -87,14 +95,9 @@ P2_API int p2_length_ratio(double *ratio, const p2_vec3 x[4], double tol)
     P2_REQUIRE_FINITE(x, 12);
     double p[4][2];
     for (int k = 0; k < 4; k++) {
-        if (p2__norm3(x[k].v) == 0.0)
-            return P2_EDEGENERATE;
-        if (!finite_point(&x[k], tol))
-            return P2_EIDEAL;
-        p[k][0] = x[k].v[0] / x[k].v[2];
-        p[k][1] = x[k].v[1] / x[k].v[2];
-        if (!p2__all_finite(p[k], 2)) /* tol so small that x/x3 overflows */
-            return P2_ERANGE;
+        int rc = inhomogeneous(p[k], &x[k], tol);
+        if (rc != P2_OK)
+            return rc;
     }
     /* the plane scaled by 2^-e (the ratio is invariant): no difference overflows */
     int e = p2__exponent(&p[0][0], 8);
@@ -121,17 +124,11 @@ P2_API int p2_area_ratio(double *ratio, const p2_vec3 x[6], double tol)
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(x, 18);
     p2_mat3 t[2];
-    for (int k = 0; k < 6; k++) {
-        double n = p2__norm3(x[k].v);
-        if (n == 0.0)
-            return P2_EDEGENERATE;
-        if (!finite_point(&x[k], tol))
-            return P2_EIDEAL;
-        /* rows x / x3 */
-        for (int i = 0; i < 3; i++)
-            t[k / 3].m[k % 3][i] = x[k].v[i] / x[k].v[2];
-        if (!p2__all_finite(t[k / 3].m[k % 3], 2)) /* x/x3 overflows */
-            return P2_ERANGE;
+    for (int k = 0; k < 6; k++) { /* rows x / x3 */
+        int rc = inhomogeneous(t[k / 3].m[k % 3], &x[k], tol);
+        if (rc != P2_OK)
+            return rc;
+        t[k / 3].m[k % 3][2] = 1.0;
     }
     /* the plane scaled by 2^-e (the ratio is invariant), e the exponent of
      * the largest coordinate: no area or side below overflows */
