@@ -21,7 +21,9 @@
  *                    residual*.c, refine*.c, estimate_ml.c, and the robust
  *                    driver robust.c over its model table (robust.h:
  *                    robust_models.c, robust_sample.c, robust_score.c,
- *                    robust_sprt.c)
+ *                    robust_sprt.c), orient.h (the sign rule)
+ *   6. images        warp*.c, rectify*.c
+ * tests/check_layers.py (the layers test) holds this table.
  */
 #ifndef P2_INTERNAL_H
 #define P2_INTERNAL_H

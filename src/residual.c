@@ -112,9 +112,11 @@ P2_API int p2_residuals(double *rms, double *per_point, const p2_mat3 *h, size_t
             return P2_EDEGENERATE;
     }
 
-    /* two passes, so that per_point is written only on success; the RMS
-     * is r_max sqrt(sum (r_i / r_max)^2 / n), clear of overflow */
-    double big = 0.0;
+    /* RMS = sqrt(sum r_i^2 / n), checked in one pass; per_point is
+     * written by a second, only on success, which also gives the RMS as
+     * r_max sqrt(sum (r_i / r_max)^2 / n), clear of overflow, when the
+     * squares leave the range (r_max beyond 2^+-500, or the sum overflows) */
+    double big = 0.0, sum = 0.0;
     for (size_t i = 0; i < n; i++) {
         double r = residual(metric, hn, adj, src + 2 * i, dst + 2 * i,
                             src_hat ? src_hat + 2 * i : NULL);
@@ -123,16 +125,21 @@ P2_API int p2_residuals(double *rms, double *per_point, const p2_mat3 *h, size_t
         if (!isfinite(r))
             return P2_ERANGE;
         big = fmax(big, r);
+        sum += r * r;
     }
-    double sum = 0.0;
-    for (size_t i = 0; i < n; i++) {
-        double r = residual(metric, hn, adj, src + 2 * i, dst + 2 * i,
-                            src_hat ? src_hat + 2 * i : NULL);
-        if (per_point)
-            per_point[i] = r;
-        if (big > 0.0)
-            sum += (r / big) * (r / big);
+    int rescale = !(isfinite(sum) && big <= 0x1p500 && (big >= 0x1p-500 || big == 0.0));
+    double out = sqrt(sum / (double)n), ssq = 0.0;
+    if (rescale || per_point) {
+        for (size_t i = 0; i < n; i++) {
+            double r = residual(metric, hn, adj, src + 2 * i, dst + 2 * i,
+                                src_hat ? src_hat + 2 * i : NULL);
+            if (per_point)
+                per_point[i] = r;
+            ssq += (r / big) * (r / big);
+        }
+        if (rescale)
+            out = big * sqrt(ssq / (double)n);
     }
-    *rms = big * sqrt(sum / (double)n);
+    *rms = out;
     return P2_OK;
 }

@@ -70,6 +70,12 @@ test('errors-documented', python3,
           '--source-root', meson.project_source_root()],
   suite : 'docs')
 
+# the walk test of src/: each file in one layer, no include circle, no
+# include of a layer above (src/README.md)
+test('layers', python3,
+  args : [files('check_layers.py'), '--source-root', meson.project_source_root()],
+  suite : 'docs')
+
 test('symbols', python3,
   args : [files('check_symbols.py'),
           '--lib', p2geom_lib.get_shared_lib().full_path(),
