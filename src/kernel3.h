@@ -134,6 +134,15 @@ static inline void p2__cross3(double out[3], const double a[3], const double b[3
     memcpy(out, c, sizeof c);
 }
 
+/* sqrt(a^2 + b^2): the formula itself where the squares are in range
+ * (neither overflows, and what underflows is below 2^-74 of the sum), hypot,
+ * several times slower, elsewhere. */
+static inline double p2__hypot(double a, double b)
+{
+    double s = a * a + b * b;
+    return s >= 0x1p-1000 && s <= 0x1p1000 ? sqrt(s) : hypot(a, b);
+}
+
 /* Euclidean norm of n doubles, safe from overflow and underflow. */
 static inline double p2__norm(const double *a, size_t n)
 {

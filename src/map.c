@@ -53,6 +53,18 @@ P2_API int p2_map_point(p2_vec3 *out, const p2_mat3 *h, const p2_vec3 *x, double
     P2_REQUIRE_FINITE(x->v, 3);
     if (p2__is_zero(&h->m[0][0], 9) || p2__is_zero(x->v, 3))
         return P2_EDEGENERATE;
+    /* entries of H and x within 2^+-250: no term of Hx or of the norms
+     * overflows or underflows to matter, and the power-of-two scalings
+     * below are exact, so the plain product gives the same result */
+    double bh = p2__maxabs(&h->m[0][0], 9), bx = p2__maxabs(x->v, 3);
+    if (bh >= 0x1p-250 && bh <= 0x1p250 && bx >= 0x1p-250 && bx <= 0x1p250) {
+        double y[3] = {p2__dot3(h->m[0], x->v), p2__dot3(h->m[1], x->v), p2__dot3(h->m[2], x->v)};
+        double bound = tol * p2__norm_scaled(&h->m[0][0], 9) * p2__norm_scaled(x->v, 3);
+        if (!(p2__norm_scaled(y, 3) > bound))
+            return P2_EDEGENERATE;
+        memcpy(out->v, y, sizeof y);
+        return P2_OK;
+    }
     int e[3], k[3], eh = p2__exponent(&h->m[0][0], 9), ex = p2__exponent(x->v, 3);
     p2_mat3 hs;
     double xs[3], y[3], z[3];

@@ -2,7 +2,7 @@
  * residual.c — the error of correspondences under a homography.
  *
  * Range (p2geom(3)): each residual is a distance computed without squares
- * (hypot, and the Sampson error on its terms scaled by a power of two), and
+ * (p2__hypot, and the Sampson error on its terms scaled by a power of two), and
  * the RMS is scaled by the largest residual, so that a finite distance is
  * returned as such whatever its size; one beyond DBL_MAX is P2_ERANGE, never
  * Inf, and an overflow or underflow is never taken for an ideal point.
@@ -14,7 +14,7 @@
 /* Distance from (u, v) to the image (a/c, b/c) of a mapped point. */
 static double dist(const double hx[3], double u, double v)
 {
-    return hypot(hx[0] / hx[2] - u, hx[1] / hx[2] - v);
+    return p2__hypot(hx[0] / hx[2] - u, hx[1] / hx[2] - v);
 }
 
 /*
@@ -60,7 +60,7 @@ static double residual(int metric, const double hn[9], const double adj[9],
     switch (metric) {
     case P2_METRIC_ALGEBRAIC:
         p2__sampson_terms(&t, hn, x, y, u, v);
-        return hypot(t.e1, t.e2);
+        return p2__hypot(t.e1, t.e2);
     case P2_METRIC_TRANSFER:
         p2__map_xy(hx, hn, x, y);
         return p2__ideal_mapped(hx[2], hn + 6, x, y) ? -1.0 : dist(hx, u, v);
@@ -69,7 +69,7 @@ static double residual(int metric, const double hn[9], const double adj[9],
         p2__map_xy(back, adj, u, v);
         if (p2__ideal_mapped(hx[2], hn + 6, x, y) || p2__ideal_mapped(back[2], adj + 6, u, v))
             return -1.0;
-        return hypot(dist(hx, u, v), dist(back, x, y));
+        return p2__hypot(dist(hx, u, v), dist(back, x, y));
     case P2_METRIC_SAMPSON:
         p2__map_xy(hx, hn, x, y);
         if (p2__ideal_mapped(hx[2], hn + 6, x, y))
@@ -79,7 +79,7 @@ static double residual(int metric, const double hn[9], const double adj[9],
         p2__map_xy(hx, hn, shat[0], shat[1]);
         if (p2__ideal_mapped(hx[2], hn + 6, shat[0], shat[1]))
             return -1.0;
-        return hypot(hypot(shat[0] - x, shat[1] - y), dist(hx, u, v));
+        return p2__hypot(p2__hypot(shat[0] - x, shat[1] - y), dist(hx, u, v));
     }
 }
 
