@@ -124,7 +124,7 @@ P2_API int p2_residuals(double *rms, double *per_point, const p2_mat3 *h, size_t
             return P2_EIDEAL;
         if (!isfinite(r))
             return P2_ERANGE;
-        big = fmax(big, r);
+        big = p2__max(big, r);
         sum += r * r;
     }
     int rescale = !(isfinite(sum) && big <= 0x1p500 && (big >= 0x1p-500 || big == 0.0));
