@@ -8,8 +8,8 @@
  *   1. kernel        compiler.h (attribute and clone macros), kernel3.h
  *                    (3x3 helpers, finite and ideal tests, rounding bounds,
  *                    exact powers of two), this header (argument checks)
- *   2. linear algebra svd.h / svd.c (the one door to LAPACKE), qr.h / qr.c
- *                    (streaming Householder QR), lm.h / lm.c (the one
+ *   2. linear algebra svd.h / svd.c (the one door to LAPACKE), svd_tri.c,
+ *                    qr.h / qr.c (streaming Householder QR), lm.h / lm.c (the one
  *                    Levenberg-Marquardt iteration, models by callbacks)
  *   3. conditioning  condition.h / normalize.c: the one similarity object
  *                    p2__sim2 and its constructors
