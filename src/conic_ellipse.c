@@ -9,7 +9,7 @@
 
 #include "condition.h"
 #include "conic_frame.h"
-#include "lm_small.h"
+#include "lm.h"
 
 /* params of the frame x^ = s (x - c) in the caller's frame; P2_ERANGE
  * when one is beyond DBL_MAX */

@@ -86,6 +86,9 @@ static inline double p2__maxabs(const double *a, size_t n)
     return m;
 }
 
+/* a is the zero vector: every entry 0 (-0 too) */
+static inline int p2__is_zero(const double *a, size_t n) { return p2__maxabs(a, n) == 0.0; }
+
 /* the index of the entry of largest magnitude, the first on ties */
 static inline int p2__argmax_abs(const double *a, int n)
 {
@@ -129,6 +132,15 @@ static inline void p2__cross3(double out[3], const double a[3], const double b[3
     double c[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
                    a[0] * b[1] - a[1] * b[0]};
     memcpy(out, c, sizeof c);
+}
+
+/* sqrt(a^2 + b^2): the formula itself where the squares are in range
+ * (neither overflows, and what underflows is below 2^-74 of the sum), hypot,
+ * several times slower, elsewhere. */
+static inline double p2__hypot(double a, double b)
+{
+    double s = a * a + b * b;
+    return s >= 0x1p-1000 && s <= 0x1p1000 ? sqrt(s) : hypot(a, b);
 }
 
 /* Euclidean norm of n doubles, safe from overflow and underflow. */
