@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <thread>
 #include <vector>
 
@@ -27,20 +28,29 @@ namespace {
 
 const int W = 1920, H = 1080;
 
+// the calling thread's CPU time: on a shared machine the wall clock also
+// counts the time other jobs held the core (single-thread points only)
+double cpu_now()
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
 // the fastest of runs calls of f and of g, taken in turns so that both see
 // the same load of the machine
 template <class F, class G>
-void pair_times(double &tf, double &tg, F f, G g, int runs)
+void pair_times(double &tf, double &tg, F f, G g, int runs, double (*clock)() = cpu_now)
 {
     f();
     g();
     tf = tg = 1e30;
     for (int r = 0; r < runs; r++) {
-        double t0 = bench_now();
+        double t0 = clock();
         f();
-        double t1 = bench_now();
+        double t1 = clock();
         g();
-        double t2 = bench_now();
+        double t2 = clock();
         tf = std::min(tf, t1 - t0);
         tg = std::min(tg, t2 - t1);
     }
@@ -181,7 +191,7 @@ int main(int argc, char **argv)
                     });
                 for (auto &x : th)
                     x.join();
-            }, runs);
+            }, runs, bench_now);
             std::printf("row split, u8 1ch bilinear: 1 thread %.2f ms, 2 threads %.2f ms, speed-up %.2f\n",
                         1e3 * t1, 1e3 * t2, t1 / t2);
         }

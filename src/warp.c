@@ -88,8 +88,8 @@ static int inverse_map(double g[9], const p2_mat3 *h, int given_inverse, double 
     return P2_OK;
 }
 
-P2_API int p2_warp(const p2_image *dst, const p2_image *src, const p2_mat3 *h,
-                   const p2_warp_options *opt)
+int p2__warp_run(const p2_image *dst, const p2_image *src, const p2_mat3 *h,
+                 const p2_warp_options *opt, int simd)
 {
     P2_REQUIRE(dst && src && h);
     p2_warp_options o = {sizeof o, 0, 0, 0, {0, 0, 0, 0}, 0, 0, 0};
@@ -122,7 +122,7 @@ P2_API int p2_warp(const p2_image *dst, const p2_image *src, const p2_mat3 *h,
     job.border = o.border;
     for (int c = 0; c < 4; c++)
         job.fill[c] = (float)o.fill[c];
-    p2__warp_sampler sample = p2__warp_sampler_for(src->type, src->channels, interp, &job);
+    p2__warp_sampler sample = p2__warp_sampler_for(src->type, src->channels, interp, &job, simd);
     const size_t px = sample_bytes(dst->type) * (size_t)dst->channels;
     /* bands of P2_WARP_BAND rows, a chunk wide at a time: the taps of a
      * band's chunk lie in a small patch of the source, which stays in the
@@ -134,10 +134,16 @@ P2_API int p2_warp(const p2_image *dst, const p2_image *src, const p2_mat3 *h,
             size_t n = dst->width - x0 < P2_WARP_CHUNK ? dst->width - x0 : P2_WARP_CHUNK;
             for (size_t y = y0; y < y1; y++) {
                 unsigned char *row = (unsigned char *)dst->data + y * dst->stride;
-                p2__warp_coords(&taps, g, (double)x0, (double)y, job.sw, job.sh, interp);
+                p2__warp_coords(&taps, g, (double)x0, (double)y, job.sw, job.sh, interp, simd);
                 sample(row + x0 * px, &job, &taps, (int)n);
             }
         }
     }
     return P2_OK;
+}
+
+P2_API int p2_warp(const p2_image *dst, const p2_image *src, const p2_mat3 *h,
+                   const p2_warp_options *opt)
+{
+    return p2__warp_run(dst, src, h, opt, 1);
 }

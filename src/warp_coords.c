@@ -52,17 +52,16 @@ static void coords_portable(p2__warp_taps *t, const double g[9], double X0, doub
 
 #ifdef P2_WARP_X86
 /* The same operations, four lanes at a time (no fused multiply-add: the
- * bits are the portable loop's). */
-__attribute__((target("avx2")))
-static void coords_avx2(p2__warp_taps *t, const double g[9], double X0, double Y0,
-                        double W0, double uhi, double vhi, int round)
+ * bits are the portable loop's); nearest (round) stores no fractions. */
+__attribute__((target("avx2"), always_inline))
+static inline void coords_avx2(p2__warp_taps *t, const double g[9], double X0, double Y0,
+                               double W0, double uhi, double vhi, const int round)
 {
     const __m256d gx = _mm256_set1_pd(g[0]), gy = _mm256_set1_pd(g[3]), gw = _mm256_set1_pd(g[6]);
     const __m256d x0 = _mm256_set1_pd(X0), y0 = _mm256_set1_pd(Y0), w0 = _mm256_set1_pd(W0);
-    const __m256d half = _mm256_set1_pd(round ? 0.5 : 0.0), one = _mm256_set1_pd(1.0);
+    const __m256d half = _mm256_set1_pd(0.5), one = _mm256_set1_pd(1.0);
     const __m256d lo = _mm256_set1_pd(-4.0), uh = _mm256_set1_pd(uhi), vh = _mm256_set1_pd(vhi);
     const __m256d behind = _mm256_set1_pd((double)P2_WARP_BEHIND), zero = _mm256_setzero_pd();
-    const __m128 keep = _mm_castsi128_ps(_mm_set1_epi32(round ? 0 : -1));
     const __m256d four = _mm256_set1_pd(4.0);
     __m256d k = _mm256_set_pd(3.0, 2.0, 1.0, 0.0);
     for (int i = 0; i < P2_WARP_CHUNK; i += 4, k = _mm256_add_pd(k, four)) {
@@ -70,16 +69,37 @@ static void coords_avx2(p2__warp_taps *t, const double g[9], double X0, double Y
         __m256d Y = _mm256_add_pd(y0, _mm256_mul_pd(k, gy));
         __m256d W = _mm256_add_pd(w0, _mm256_mul_pd(k, gw));
         __m256d r = _mm256_div_pd(one, W);
+        __m256d u = _mm256_mul_pd(X, r), v = _mm256_mul_pd(Y, r);
+        if (round) {
+            u = _mm256_add_pd(u, half);
+            v = _mm256_add_pd(v, half);
+        }
         /* max(a, lo) gives lo for a NaN a, as clamp() does */
-        __m256d u = _mm256_min_pd(_mm256_max_pd(_mm256_add_pd(_mm256_mul_pd(X, r), half), lo), uh);
-        __m256d v = _mm256_min_pd(_mm256_max_pd(_mm256_add_pd(_mm256_mul_pd(Y, r), half), lo), vh);
+        u = _mm256_min_pd(_mm256_max_pd(u, lo), uh);
+        v = _mm256_min_pd(_mm256_max_pd(v, lo), vh);
         __m256d fu = _mm256_floor_pd(u), fv = _mm256_floor_pd(v);
         __m256d front = _mm256_cmp_pd(W, zero, _CMP_GT_OQ);
         _mm_storeu_si128((__m128i *)(t->ix + i), _mm256_cvttpd_epi32(_mm256_blendv_pd(behind, fu, front)));
         _mm_storeu_si128((__m128i *)(t->iy + i), _mm256_cvttpd_epi32(fv));
-        _mm_storeu_ps(t->fx + i, _mm_and_ps(_mm256_cvtpd_ps(_mm256_sub_pd(u, fu)), keep));
-        _mm_storeu_ps(t->fy + i, _mm_and_ps(_mm256_cvtpd_ps(_mm256_sub_pd(v, fv)), keep));
+        if (!round) {
+            _mm_storeu_ps(t->fx + i, _mm256_cvtpd_ps(_mm256_sub_pd(u, fu)));
+            _mm_storeu_ps(t->fy + i, _mm256_cvtpd_ps(_mm256_sub_pd(v, fv)));
+        }
     }
+}
+
+__attribute__((target("avx2")))
+static void coords_avx2_nearest(p2__warp_taps *t, const double g[9], double X0, double Y0,
+                                double W0, double uhi, double vhi)
+{
+    coords_avx2(t, g, X0, Y0, W0, uhi, vhi, 1);
+}
+
+__attribute__((target("avx2")))
+static void coords_avx2_linear(p2__warp_taps *t, const double g[9], double X0, double Y0,
+                               double W0, double uhi, double vhi)
+{
+    coords_avx2(t, g, X0, Y0, W0, uhi, vhi, 0);
 }
 #endif
 
@@ -103,7 +123,7 @@ static void cubic_weights(float (*restrict w)[P2_WARP_CHUNK], const float *restr
 }
 
 void p2__warp_coords(p2__warp_taps *t, const double g[9], double x0, double y,
-                     int32_t sw, int32_t sh, int interp)
+                     int32_t sw, int32_t sh, int interp, int simd)
 {
     const int round = interp == P2_INTERP_NEAREST;
     const double X0 = g[0] * x0 + g[1] * y + g[2];
@@ -111,10 +131,15 @@ void p2__warp_coords(p2__warp_taps *t, const double g[9], double x0, double y,
     const double W0 = g[6] * x0 + g[7] * y + g[8];
     const double uhi = (double)sw + 4.0, vhi = (double)sh + 4.0;
 #ifdef P2_WARP_X86
-    if (__builtin_cpu_supports("avx2")) {
-        coords_avx2(t, g, X0, Y0, W0, uhi, vhi, round);
+    if (simd && __builtin_cpu_supports("avx2")) {
+        if (round)
+            coords_avx2_nearest(t, g, X0, Y0, W0, uhi, vhi);
+        else
+            coords_avx2_linear(t, g, X0, Y0, W0, uhi, vhi);
     }
     else
+#else
+    (void)simd;
 #endif
         coords_portable(t, g, X0, Y0, W0, uhi, vhi, round);
     if (interp == P2_INTERP_BICUBIC) {

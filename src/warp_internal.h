@@ -49,9 +49,10 @@ typedef void (*p2__warp_sampler)(void *out, const p2__warp_job *job,
                                  const p2__warp_taps *t, int n);
 
 /* The sampler for a sample type, channel count (1..4) and interpolation
- * (P2_INTERP_NEAREST, _BILINEAR or _BICUBIC), and the job it will do. */
+ * (P2_INTERP_NEAREST, _BILINEAR or _BICUBIC), and the job it will do; the
+ * vector one where the CPU has it unless simd is 0 (the portable one). */
 p2__warp_sampler p2__warp_sampler_for(int type, int channels, int interp,
-                                      const p2__warp_job *job);
+                                      const p2__warp_job *job, int simd);
 
 /*
  * The taps of the P2_WARP_CHUNK pixels x0, x0 + 1, ... of row y, under the
@@ -61,6 +62,11 @@ p2__warp_sampler p2__warp_sampler_for(int type, int channels, int interp,
  * sw, sh: the source size, which bounds the clamped taps.
  */
 void p2__warp_coords(p2__warp_taps *t, const double g[9], double x0, double y,
-                     int32_t sw, int32_t sh, int interp);
+                     int32_t sw, int32_t sh, int interp, int simd);
+
+/* p2_warp with the vector paths allowed (simd 1, what p2_warp does) or
+ * not (simd 0): the two must give the same pixels (tests/test_warp_simd.c). */
+int p2__warp_run(const p2_image *dst, const p2_image *src, const p2_mat3 *h,
+                 const p2_warp_options *opt, int simd);
 
 #endif /* P2_WARP_INTERNAL_H */

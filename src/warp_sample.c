@@ -27,6 +27,9 @@
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
 #  define P2_WARP_X86 1
 #  include <immintrin.h>
+/* the loops over channels, taps and tap rows unrolled, so that the vectors
+ * stay in registers (GCC does not peel them at -O2) */
+#  define P2_UNROLL _Pragma("GCC unroll 4")
 #endif
 
 P2_INLINE size_t sample_size(int type)
@@ -66,13 +69,19 @@ P2_INLINE void store(unsigned char *p, int type, int k, float v)
     }
 }
 
-/* sum_i wx_i (sum_j wy_j p_ji): the column sums first, four lanes */
+/* sum_j wy_j (sum_i wx_i p_ji): the row sums first (the separable order:
+ * across each tap row, then down), each sum left to right */
+P2_INLINE float cubic_row(const float p[4], const float wx[4])
+{
+    return ((wx[0] * p[0] + wx[1] * p[1]) + wx[2] * p[2]) + wx[3] * p[3];
+}
+
 P2_INLINE float cubic_combine(float p[4][4], const float wx[4], const float wy[4])
 {
-    float col[4];
-    for (int i = 0; i < 4; i++)
-        col[i] = wy[0] * p[0][i] + wy[1] * p[1][i] + wy[2] * p[2][i] + wy[3] * p[3][i];
-    return wx[0] * col[0] + wx[1] * col[1] + wx[2] * col[2] + wx[3] * col[3];
+    float v = wy[0] * cubic_row(p[0], wx);
+    v = v + wy[1] * cubic_row(p[1], wx);
+    v = v + wy[2] * cubic_row(p[2], wx);
+    return v + wy[3] * cubic_row(p[3], wx);
 }
 
 /* The value of channel c from the K x K taps v[j][i][c]. */
@@ -181,25 +190,19 @@ P2_INLINE void bilinear_pixel(unsigned char *o, const unsigned char *p,
     }
 }
 
-/* bicubic, p the first tap of the first of 4 rows */
+/* bicubic, p the first tap of the first of 4 rows: cubic_combine on the
+ * taps as they are read */
 P2_INLINE void bicubic_pixel(unsigned char *o, const unsigned char *p, size_t stride,
-                                    const p2__warp_taps *t, int i, int type, int C)
+                             const p2__warp_taps *t, int i, int type, int C)
 {
     float wx[4], wy[4];
     weights_of(wx, wy, t, i);
-    const unsigned char *r0 = p, *r1 = p + stride, *r2 = r1 + stride, *r3 = r2 + stride;
     for (int c = 0; c < C; c++) {
-        /* cubic_combine, unrolled: the column sums, then across */
-        float col[4];
-        col[0] = wy[0] * load(r0, type, c) + wy[1] * load(r1, type, c)
-               + wy[2] * load(r2, type, c) + wy[3] * load(r3, type, c);
-        col[1] = wy[0] * load(r0, type, C + c) + wy[1] * load(r1, type, C + c)
-               + wy[2] * load(r2, type, C + c) + wy[3] * load(r3, type, C + c);
-        col[2] = wy[0] * load(r0, type, 2 * C + c) + wy[1] * load(r1, type, 2 * C + c)
-               + wy[2] * load(r2, type, 2 * C + c) + wy[3] * load(r3, type, 2 * C + c);
-        col[3] = wy[0] * load(r0, type, 3 * C + c) + wy[1] * load(r1, type, 3 * C + c)
-               + wy[2] * load(r2, type, 3 * C + c) + wy[3] * load(r3, type, 3 * C + c);
-        store(o, type, c, wx[0] * col[0] + wx[1] * col[1] + wx[2] * col[2] + wx[3] * col[3]);
+        float tap[4][4];
+        for (int r = 0; r < 4; r++)
+            for (int a = 0; a < 4; a++)
+                tap[r][a] = load(p + (size_t)r * stride, type, a * C + c);
+        store(o, type, c, cubic_combine(tap, wx, wy));
     }
 }
 
@@ -278,6 +281,74 @@ static inline __m256i outside_avx2(__m256i ix, __m256i iy, __m256i xmax, __m256i
                                            _mm256_cmpgt_epi32(iy, ymax)));
 }
 
+/* The lanes of bad as a bit mask; those lanes' tap origins set to (0, 0),
+ * inside whenever some lane is, so that the gathers of all eight read the
+ * source (the scalar path then overwrites the lanes outside); 0xff for
+ * the scalar path on all eight. */
+__attribute__((target("avx2"), always_inline))
+static inline int lanes_avx2(__m256i *ix, __m256i *iy, __m256i bad, const p2__warp_job *j)
+{
+    int m = _mm256_movemask_ps(_mm256_castsi256_ps(bad));
+    /* a transparent pixel may keep its bytes, which the vector store would
+     * have lost: such a group goes to the scalar path whole */
+    if (m != 0 && j->border == P2_BORDER_TRANSPARENT)
+        return 0xff;
+    if (m != 0 && m != 0xff) {
+        *ix = _mm256_andnot_si256(bad, *ix);
+        *iy = _mm256_andnot_si256(bad, *iy);
+    }
+    return m;
+}
+
+/* The eight pixels of w (pixel k in dword k, its C bytes the low ones) to
+ * o[0 .. 8 C): for one channel the low bytes packed, for three the 3-byte
+ * groups packed a 128-bit half at a time (12 + 12 bytes, never past o + 24),
+ * for four the dwords as they are. */
+__attribute__((target("avx2"), always_inline))
+static inline void store8_u8_avx2(unsigned char *o, __m256i w, const int C)
+{
+    if (C == 4) {
+        _mm256_storeu_si256((__m256i *)(void *)o, w);
+        return;
+    }
+    const __m256i pick = C == 1
+        ? _mm256_setr_epi8(0, 4, 8, 12, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1,
+                           0, 4, 8, 12, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1)
+        : _mm256_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1,
+                           0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1);
+    __m256i b = _mm256_shuffle_epi8(w, pick);
+    __m128i lo = _mm256_castsi256_si128(b), hi = _mm256_extracti128_si256(b, 1);
+    if (C == 1) {
+        _mm_storel_epi64((__m128i *)(void *)o, _mm_unpacklo_epi32(lo, hi));
+        return;
+    }
+    /* the low half's 16-byte store spills 4 bytes that the high half's
+     * bytes then overwrite */
+    _mm_storeu_si128((__m128i *)(void *)o, lo);
+    _mm_storel_epi64((__m128i *)(void *)(o + 12), hi);
+    int32_t last = _mm_extract_epi32(hi, 2);
+    memcpy(o + 20, &last, 4);
+}
+
+/* the pshufb masks that move byte 4 k + b of each 128-bit half into byte
+ * 4 k, zeros above it (b = 0..3) */
+__attribute__((target("avx2"), always_inline))
+static inline void byte_picks_avx2(__m256i pick[4])
+{
+    const __m256i base = _mm256_setr_epi32(
+        (int)0x80808000, (int)0x80808004, (int)0x80808008, (int)0x8080800C,
+        (int)0x80808000, (int)0x80808004, (int)0x80808008, (int)0x8080800C);
+    for (int b = 0; b < 4; b++)
+        pick[b] = _mm256_add_epi32(base, _mm256_set1_epi32(b));
+}
+
+/* byte b of every dword of g, zero-extended, as floats (pick: byte_picks_avx2) */
+__attribute__((target("avx2"), always_inline))
+static inline __m256 byte_ps_avx2(__m256i g, const __m256i pick[4], int b)
+{
+    return _mm256_cvtepi32_ps(_mm256_shuffle_epi8(g, pick[b]));
+}
+
 __attribute__((target("avx2"), always_inline))
 static inline void bilinear_u8_avx2(void *out, const p2__warp_job *j, const p2__warp_taps *t,
                                     int n, const int C)
@@ -290,9 +361,10 @@ static inline void bilinear_u8_avx2(void *out, const p2__warp_job *j, const p2__
     const int32_t room = C == 1 ? j->sw - 4 : j->sw * C - C - 4;
     const int32_t last = room < 0 ? -1 : C == 1 ? room : room / C;
     const __m256i xmax = _mm256_set1_epi32(last), ymax = _mm256_set1_epi32(j->sh - 2);
-    const __m256i low = _mm256_set1_epi32(0xff);
     const __m256i stride = _mm256_set1_epi32((int)j->src_stride), cc = _mm256_set1_epi32(C);
     const __m256i next = _mm256_set1_epi32(C);
+    __m256i pick[4];
+    byte_picks_avx2(pick);
     const __m256 half = _mm256_set1_ps(0.5f), top = _mm256_set1_ps(255.0f);
     const __m256 fzero = _mm256_setzero_ps();
     int i = 0;
@@ -300,7 +372,8 @@ static inline void bilinear_u8_avx2(void *out, const p2__warp_job *j, const p2__
         __m256i ix = _mm256_loadu_si256((const __m256i *)(const void *)(t->ix + i));
         __m256i iy = _mm256_loadu_si256((const __m256i *)(const void *)(t->iy + i));
         __m256i bad = outside_avx2(ix, iy, xmax, ymax);
-        if (last < 0 || !_mm256_testz_si256(bad, bad)) {
+        int m = last < 0 ? 0xff : lanes_avx2(&ix, &iy, bad, j);
+        if (m == 0xff) {
             for (int k = i; k < i + 8; k++)
                 one(o + (size_t)k * C, j, t, k, &f, P2_SAMPLE_U8, C, P2_INTERP_BILINEAR);
             continue;
@@ -314,29 +387,22 @@ static inline void bilinear_u8_avx2(void *out, const p2__warp_job *j, const p2__
         __m256i h1 = C == 1 ? _mm256_srli_epi32(g1, 8)
                             : _mm256_i32gather_epi32(base, _mm256_add_epi32(offb, next), 1);
         __m256 fx = _mm256_loadu_ps(t->fx + i), fy = _mm256_loadu_ps(t->fy + i);
-        int32_t r[4][8];
+        __m256i w = _mm256_setzero_si256();
+        P2_UNROLL
         for (int c = 0; c < C; c++) {
-            __m256 a = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g0, 8 * c), low));
-            __m256 b = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(h0, 8 * c), low));
-            __m256 d = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g1, 8 * c), low));
-            __m256 e = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(h1, 8 * c), low));
+            __m256 a = byte_ps_avx2(g0, pick, c), b = byte_ps_avx2(h0, pick, c);
+            __m256 d = byte_ps_avx2(g1, pick, c), e = byte_ps_avx2(h1, pick, c);
             __m256 tt = _mm256_add_ps(a, _mm256_mul_ps(_mm256_sub_ps(b, a), fx));
             __m256 uu = _mm256_add_ps(d, _mm256_mul_ps(_mm256_sub_ps(e, d), fx));
             __m256 v = _mm256_add_ps(tt, _mm256_mul_ps(_mm256_sub_ps(uu, tt), fy));
             v = _mm256_min_ps(_mm256_max_ps(v, fzero), top);
             __m256i q = _mm256_cvttps_epi32(_mm256_add_ps(v, half));
-            if (C == 1) {
-                __m128i q16 = _mm_packus_epi32(_mm256_castsi256_si128(q),
-                                               _mm256_extracti128_si256(q, 1));
-                _mm_storel_epi64((__m128i *)(void *)(o + i), _mm_packus_epi16(q16, q16));
-            } else {
-                _mm256_storeu_si256((__m256i *)(void *)r[c], q);
-            }
+            w = _mm256_or_si256(w, _mm256_slli_epi32(q, 8 * c));
         }
-        if (C > 1)
-            for (int k = 0; k < 8; k++)
-                for (int c = 0; c < C; c++)
-                    o[(size_t)(i + k) * C + c] = (unsigned char)r[c][k];
+        store8_u8_avx2(o + (size_t)i * C, w, C);
+        for (; m; m &= m - 1) /* the lanes outside, over their vector value */
+            one(o + (size_t)(i + __builtin_ctz(m)) * C, j, t, i + __builtin_ctz(m), &f,
+                P2_SAMPLE_U8, C, P2_INTERP_BILINEAR);
     }
     for (; i < n; i++)
         one(o + (size_t)i * C, j, t, i, &f, P2_SAMPLE_U8, C, P2_INTERP_BILINEAR);
@@ -366,7 +432,8 @@ static inline void nearest_avx2(void *out, const p2__warp_job *j, const p2__warp
         __m256i ix = _mm256_loadu_si256((const __m256i *)(const void *)(t->ix + i));
         __m256i iy = _mm256_loadu_si256((const __m256i *)(const void *)(t->iy + i));
         __m256i bad = outside_avx2(ix, iy, xmax, ymax);
-        if (!_mm256_testz_si256(bad, bad)) {
+        int m = lanes_avx2(&ix, &iy, bad, j);
+        if (m == 0xff) {
             for (int k = i; k < i + 8; k++)
                 one(o + (size_t)k * px, j, t, k, &f, type, C, P2_INTERP_NEAREST);
             continue;
@@ -375,12 +442,12 @@ static inline void nearest_avx2(void *out, const p2__warp_job *j, const p2__warp
         __m256i g = _mm256_i32gather_epi32(base, off, 1);
         if (px == 4) {
             _mm256_storeu_si256((__m256i *)(void *)(o + (size_t)i * 4), g);
-        } else {
-            int32_t w[8];
-            _mm256_storeu_si256((__m256i *)(void *)w, g);
-            for (int k = 0; k < 8; k++)
-                memcpy(o + (size_t)(i + k) * px, &w[k], px);
+        } else { /* u8, 1 or 3 channels */
+            store8_u8_avx2(o + (size_t)i * px, g, (int)px);
         }
+        for (; m; m &= m - 1) /* the lanes outside, over their vector value */
+            one(o + (size_t)(i + __builtin_ctz(m)) * px, j, t, i + __builtin_ctz(m), &f,
+                type, C, P2_INTERP_NEAREST);
     }
     for (; i < n; i++)
         one(o + (size_t)i * px, j, t, i, &f, type, C, P2_INTERP_NEAREST);
@@ -401,7 +468,8 @@ NEAREST_AVX2(f32, P2_SAMPLE_F32, 1)
  * u8, C = 1, 3 or 4 channels, bicubic, eight pixels a step when all eight
  * are interior: the 4 C bytes of a tap row are C 32-bit gathers, and
  * byte i C + c (tap i, channel c) is word (i C + c) / 4.  The weights are
- * the chunk's (warp_coords.c), the sums bicubic_pixel's, in its order.
+ * the chunk's (warp_coords.c), the sums cubic_combine's, in its order: a
+ * tap row at a time, across, then added down.
  */
 __attribute__((target("avx2"), always_inline))
 static inline void bicubic_u8_avx2(void *out, const p2__warp_job *j, const p2__warp_taps *t,
@@ -413,7 +481,8 @@ static inline void bicubic_u8_avx2(void *out, const p2__warp_job *j, const p2__w
     const int *base = (const int *)(const void *)j->src;
     const __m256i xmax = _mm256_set1_epi32(j->sw - 4), ymax = _mm256_set1_epi32(j->sh - 4);
     const __m256i one1 = _mm256_set1_epi32(1);
-    const __m256i low = _mm256_set1_epi32(0xff);
+    __m256i pick[4];
+    byte_picks_avx2(pick);
     const __m256i stride = _mm256_set1_epi32((int)j->src_stride), cc = _mm256_set1_epi32(C);
     const __m256 half = _mm256_set1_ps(0.5f), top = _mm256_set1_ps(255.0f);
     const __m256 fzero = _mm256_setzero_ps();
@@ -422,47 +491,53 @@ static inline void bicubic_u8_avx2(void *out, const p2__warp_job *j, const p2__w
         __m256i ix = _mm256_sub_epi32(_mm256_loadu_si256((const __m256i *)(const void *)(t->ix + i)), one1);
         __m256i iy = _mm256_sub_epi32(_mm256_loadu_si256((const __m256i *)(const void *)(t->iy + i)), one1);
         __m256i bad = outside_avx2(ix, iy, xmax, ymax);
-        if (j->sw < 4 || j->sh < 4 || !_mm256_testz_si256(bad, bad)) {
+        int m = j->sw < 4 || j->sh < 4 ? 0xff : lanes_avx2(&ix, &iy, bad, j);
+        if (m == 0xff) {
             for (int k = i; k < i + 8; k++)
                 one(o + (size_t)k * C, j, t, k, &f, P2_SAMPLE_U8, C, P2_INTERP_BICUBIC);
             continue;
         }
         __m256i off = _mm256_add_epi32(_mm256_mullo_epi32(iy, stride), _mm256_mullo_epi32(ix, cc));
-        __m256i g[4][4];
-        for (int r = 0; r < 4; r++) {
-            __m256i ro = _mm256_add_epi32(off, _mm256_mullo_epi32(_mm256_set1_epi32(r), stride));
-            for (int k = 0; k < C; k++)
-                g[r][k] = _mm256_i32gather_epi32(base, _mm256_add_epi32(ro, _mm256_set1_epi32(4 * k)), 1);
-        }
-        __m256 wx[4], wy[4];
-        for (int k = 0; k < 4; k++) {
+        __m256 wx[4];
+        P2_UNROLL
+        for (int k = 0; k < 4; k++)
             wx[k] = _mm256_loadu_ps(t->wx[k] + i);
-            wy[k] = _mm256_loadu_ps(t->wy[k] + i);
-        }
-        int32_t res[4][8];
-        for (int c = 0; c < C; c++) {
-            __m256 col[4];
-            for (int a = 0; a < 4; a++) {
-                int b = a * C + c;
+        /* cubic_combine's order: acc_c = (((wy0 h0 + wy1 h1) + wy2 h2) + wy3 h3),
+         * h_r = (((wx0 p_r0 + wx1 p_r1) + wx2 p_r2) + wx3 p_r3) */
+        __m256 acc[4] = {fzero, fzero, fzero, fzero};
+        P2_UNROLL
+        for (int r = 0; r < 4; r++, off = _mm256_add_epi32(off, stride)) {
+            __m256i g[4];
+            P2_UNROLL
+            for (int k = 0; k < C; k++)
+                g[k] = _mm256_i32gather_epi32(base, _mm256_add_epi32(off, _mm256_set1_epi32(4 * k)), 1);
+            __m256 wy = _mm256_loadu_ps(t->wy[r] + i);
+            P2_UNROLL
+            for (int c = 0; c < C; c++) {
                 __m256 p[4];
-                for (int r = 0; r < 4; r++)
-                    p[r] = _mm256_cvtepi32_ps(_mm256_and_si256(
-                        _mm256_srli_epi32(g[r][b >> 2], 8 * (b & 3)), low));
-                col[a] = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(wy[0], p[0]),
-                                                                   _mm256_mul_ps(wy[1], p[1])),
-                                                     _mm256_mul_ps(wy[2], p[2])),
-                                       _mm256_mul_ps(wy[3], p[3]));
+                P2_UNROLL
+                for (int a = 0; a < 4; a++) {
+                    int q = a * C + c; /* byte q of the tap row: byte q & 3 of word q >> 2 */
+                    p[a] = byte_ps_avx2(g[q >> 2], pick, q & 3);
+                }
+                __m256 h = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(wx[0], p[0]),
+                                                                     _mm256_mul_ps(wx[1], p[1])),
+                                                       _mm256_mul_ps(wx[2], p[2])),
+                                         _mm256_mul_ps(wx[3], p[3]));
+                acc[c] = r == 0 ? _mm256_mul_ps(wy, h) : _mm256_add_ps(acc[c], _mm256_mul_ps(wy, h));
             }
-            __m256 v = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(wx[0], col[0]),
-                                                                 _mm256_mul_ps(wx[1], col[1])),
-                                                   _mm256_mul_ps(wx[2], col[2])),
-                                     _mm256_mul_ps(wx[3], col[3]));
-            v = _mm256_min_ps(_mm256_max_ps(v, fzero), top);
-            _mm256_storeu_si256((__m256i *)(void *)res[c], _mm256_cvttps_epi32(_mm256_add_ps(v, half)));
         }
-        for (int k = 0; k < 8; k++)
-            for (int c = 0; c < C; c++)
-                o[(size_t)(i + k) * C + c] = (unsigned char)res[c][k];
+        __m256i w = _mm256_setzero_si256();
+        P2_UNROLL
+        for (int c = 0; c < C; c++) {
+            __m256 v = _mm256_min_ps(_mm256_max_ps(acc[c], fzero), top);
+            __m256i q = _mm256_cvttps_epi32(_mm256_add_ps(v, half));
+            w = _mm256_or_si256(w, _mm256_slli_epi32(q, 8 * c));
+        }
+        store8_u8_avx2(o + (size_t)i * C, w, C);
+        for (; m; m &= m - 1) /* the lanes outside, over their vector value */
+            one(o + (size_t)(i + __builtin_ctz(m)) * C, j, t, i + __builtin_ctz(m), &f,
+                P2_SAMPLE_U8, C, P2_INTERP_BICUBIC);
     }
     for (; i < n; i++)
         one(o + (size_t)i * C, j, t, i, &f, P2_SAMPLE_U8, C, P2_INTERP_BICUBIC);
@@ -505,11 +580,11 @@ INTERPS(f32, P2_SAMPLE_F32)
 #define TYPE(tn) {ROW(tn, nearest), ROW(tn, bilinear), ROW(tn, bicubic)}
 
 p2__warp_sampler p2__warp_sampler_for(int type, int channels, int interp,
-                                      const p2__warp_job *job)
+                                      const p2__warp_job *job, int simd)
 {
 #ifdef P2_WARP_X86
     /* the vector samplers, when their 32-bit offsets reach every tap */
-    if (job->src_stride * (size_t)job->sh < ((size_t)1 << 31) - 16
+    if (simd && job->src_stride * (size_t)job->sh < ((size_t)1 << 31) - 16
         && __builtin_cpu_supports("avx2")) {
         if (type == P2_SAMPLE_U8 && channels != 2) {
             if (interp == P2_INTERP_NEAREST)
@@ -526,6 +601,7 @@ p2__warp_sampler p2__warp_sampler_for(int type, int channels, int interp,
     }
 #else
     (void)job;
+    (void)simd;
 #endif
     static const p2__warp_sampler table[3][3][4] = {TYPE(u8), TYPE(u16), TYPE(f32)};
     return table[type - P2_SAMPLE_U8][interp - P2_INTERP_NEAREST][channels - 1];

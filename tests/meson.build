@@ -28,11 +28,12 @@ endforeach
 # and the private SVD door and streaming QR (src/svd.h); the DLT driver's
 # selections and the conditioning object (src/estimate_dlt.h).
 internal_runner = executable('internal_runner',
-  ['runner.c', 'map_kernels.c', 'internal_svd.c', 'internal_dlt.c'],
+  ['runner.c', 'map_kernels.c', 'internal_svd.c', 'internal_dlt.c',
+   'test_warp_simd.c'],
   c_args : ['-DP2_SUITES_DEF="internal_suites.def"'],
   include_directories : inc,
   dependencies : [p2geom_static_dep, cunit_dep, m_dep])
-foreach s : ['map_kernels', 'svd_internal', 'dlt_internal']
+foreach s : ['map_kernels', 'svd_internal', 'dlt_internal', 'warp_simd']
   test('internal-' + s, internal_runner, args : [s], suite : 'cunit')
 endforeach
 

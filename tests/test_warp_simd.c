@@ -1,0 +1,106 @@
+/*
+ * test_warp_simd.c — the vector paths of p2_warp against the portable
+ * ones (src/warp_internal.h: p2__warp_run with simd 1 and 0), linked
+ * against the static archive.  The vector coordinates do the portable
+ * loop's operations in lanes and the vector samplers bilinear_pixel's and
+ * cubic_combine's in the same order, with no fused multiply-add, so the
+ * two must agree bit for bit: for every sample type, channel count,
+ * interpolation and border, on noise (every tap matters), under a map that
+ * puts the source's edges, a corner and the horizon inside the output (so
+ * that the vector groups mix inside and outside lanes), at an odd stride.
+ * On a CPU without AVX2 both runs take the portable path and agree
+ * trivially.
+ */
+#include <stdlib.h>
+#include <string.h>
+#include <CUnit/Basic.h>
+
+#include "testutil.h"
+#include "../src/warp_internal.h"
+
+enum { SW = 83, SH = 61, DW = 97, DH = 71, PAD = 5 };
+
+static size_t sample_size(int type)
+{
+    return type == P2_SAMPLE_U8 ? 1 : type == P2_SAMPLE_U16 ? 2 : 4;
+}
+
+/* noise over the sample type's whole range (f32: [-1, 2]) */
+static void fill_noise(unsigned char *p, size_t n, int type, t_rng *r)
+{
+    for (size_t k = 0; k < n; k++) {
+        double u = t_uniform(r, 0, 1);
+        if (type == P2_SAMPLE_U8) {
+            p[k] = (unsigned char)(u * 255.999);
+        } else if (type == P2_SAMPLE_U16) {
+            uint16_t s = (uint16_t)(u * 65535.999);
+            memcpy(p + 2 * k, &s, 2);
+        } else {
+            float f = (float)(3 * u - 1);
+            memcpy(p + 4 * k, &f, 4);
+        }
+    }
+}
+
+/* a rotation with perspective whose horizon crosses the output, and a
+ * near-identity that keeps most groups inside */
+static const p2_mat3 maps[2] = {
+    {{{0.8, -0.35, 30.5}, {0.3, 0.9, -8.25}, {2.5e-3, -1.5e-3, 1.0}}},
+    {{{1.03, 0.02, -3.3}, {-0.01, 0.98, 2.7}, {1e-4, 5e-5, 1.0}}},
+};
+
+static void test_vector_equals_portable(void)
+{
+    t_rng r = {1017};
+    const int types[3] = {P2_SAMPLE_U8, P2_SAMPLE_U16, P2_SAMPLE_F32};
+    int cases = 0, differ = 0;
+    for (int ti = 0; ti < 3; ti++)
+        for (int C = 1; C <= 4; C++) {
+            const int type = types[ti];
+            const size_t px = sample_size(type) * (size_t)C;
+            const size_t sstride = (SW + PAD) * px, dstride = (DW + PAD) * px;
+            unsigned char *src = malloc(sstride * SH);
+            unsigned char *a = malloc(dstride * DH), *b = malloc(dstride * DH);
+            CU_ASSERT_PTR_NOT_NULL_FATAL(src);
+            CU_ASSERT_PTR_NOT_NULL_FATAL(a);
+            CU_ASSERT_PTR_NOT_NULL_FATAL(b);
+            fill_noise(src, sstride * SH / sample_size(type), type, &r);
+            p2_image si = {SW, SH, sstride, C, type, src};
+            p2_image ai = {DW, DH, dstride, C, type, a}, bi = {DW, DH, dstride, C, type, b};
+            for (int m = 0; m < 2; m++)
+                for (int interp = P2_INTERP_NEAREST; interp <= P2_INTERP_BICUBIC; interp++)
+                    for (int border = P2_BORDER_CONSTANT; border <= P2_BORDER_TRANSPARENT; border++) {
+                        p2_warp_options o;
+                        memset(&o, 0, sizeof o);
+                        o.size = sizeof o;
+                        o.interpolation = interp;
+                        o.border = border;
+                        for (int c = 0; c < 4; c++)
+                            o.fill[c] = type == P2_SAMPLE_F32 ? 0.25 * c : 17.0 * (c + 1);
+                        /* the same bytes under both, padding included:
+                         * transparent leaves them */
+                        fill_noise(a, dstride * DH / sample_size(type), type, &r);
+                        memcpy(b, a, dstride * DH);
+                        CU_ASSERT_EQUAL_FATAL(p2__warp_run(&ai, &si, &maps[m], &o, 1), P2_OK);
+                        CU_ASSERT_EQUAL_FATAL(p2__warp_run(&bi, &si, &maps[m], &o, 0), P2_OK);
+                        cases++;
+                        if (memcmp(a, b, dstride * DH) != 0) {
+                            differ++;
+                            fprintf(stderr, "vector != portable: type %d, %d channels, interp %d, border %d, map %d\n",
+                                    type, C, interp, border, m);
+                        }
+                    }
+            free(src);
+            free(a);
+            free(b);
+        }
+    CU_ASSERT_EQUAL(cases, 3 * 4 * 2 * 3 * 3);
+    CU_ASSERT_EQUAL(differ, 0);
+}
+
+static CU_TestInfo tests[] = {
+    {"vector samplers and coordinates = the portable ones, bit for bit", test_vector_equals_portable},
+    CU_TEST_INFO_NULL,
+};
+
+CU_SuiteInfo suite_warp_simd = {"warp_simd", NULL, NULL, NULL, NULL, tests};
