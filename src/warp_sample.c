@@ -342,6 +342,22 @@ static inline void byte_picks_avx2(__m256i pick[4])
         pick[b] = _mm256_add_epi32(base, _mm256_set1_epi32(b));
 }
 
+/* The channel values v[0 .. C) of eight pixels rounded to nearest and
+ * saturated as store() does, packed and stored (store8_u8_avx2). */
+__attribute__((target("avx2"), always_inline))
+static inline void store8_u8_ps_avx2(unsigned char *o, const __m256 v[4], const int C)
+{
+    const __m256 half = _mm256_set1_ps(0.5f), top = _mm256_set1_ps(255.0f);
+    __m256i w = _mm256_setzero_si256();
+    P2_UNROLL
+    for (int c = 0; c < C; c++) {
+        __m256 s = _mm256_min_ps(_mm256_max_ps(v[c], _mm256_setzero_ps()), top);
+        __m256i q = _mm256_cvttps_epi32(_mm256_add_ps(s, half));
+        w = _mm256_or_si256(w, _mm256_slli_epi32(q, 8 * c));
+    }
+    store8_u8_avx2(o, w, C);
+}
+
 /* byte b of every dword of g, zero-extended, as floats (pick: byte_picks_avx2) */
 __attribute__((target("avx2"), always_inline))
 static inline __m256 byte_ps_avx2(__m256i g, const __m256i pick[4], int b)
@@ -365,8 +381,6 @@ static inline void bilinear_u8_avx2(void *out, const p2__warp_job *j, const p2__
     const __m256i next = _mm256_set1_epi32(C);
     __m256i pick[4];
     byte_picks_avx2(pick);
-    const __m256 half = _mm256_set1_ps(0.5f), top = _mm256_set1_ps(255.0f);
-    const __m256 fzero = _mm256_setzero_ps();
     int i = 0;
     for (; i + 8 <= n; i += 8) {
         __m256i ix = _mm256_loadu_si256((const __m256i *)(const void *)(t->ix + i));
@@ -387,19 +401,16 @@ static inline void bilinear_u8_avx2(void *out, const p2__warp_job *j, const p2__
         __m256i h1 = C == 1 ? _mm256_srli_epi32(g1, 8)
                             : _mm256_i32gather_epi32(base, _mm256_add_epi32(offb, next), 1);
         __m256 fx = _mm256_loadu_ps(t->fx + i), fy = _mm256_loadu_ps(t->fy + i);
-        __m256i w = _mm256_setzero_si256();
+        __m256 v[4];
         P2_UNROLL
         for (int c = 0; c < C; c++) {
             __m256 a = byte_ps_avx2(g0, pick, c), b = byte_ps_avx2(h0, pick, c);
             __m256 d = byte_ps_avx2(g1, pick, c), e = byte_ps_avx2(h1, pick, c);
             __m256 tt = _mm256_add_ps(a, _mm256_mul_ps(_mm256_sub_ps(b, a), fx));
             __m256 uu = _mm256_add_ps(d, _mm256_mul_ps(_mm256_sub_ps(e, d), fx));
-            __m256 v = _mm256_add_ps(tt, _mm256_mul_ps(_mm256_sub_ps(uu, tt), fy));
-            v = _mm256_min_ps(_mm256_max_ps(v, fzero), top);
-            __m256i q = _mm256_cvttps_epi32(_mm256_add_ps(v, half));
-            w = _mm256_or_si256(w, _mm256_slli_epi32(q, 8 * c));
+            v[c] = _mm256_add_ps(tt, _mm256_mul_ps(_mm256_sub_ps(uu, tt), fy));
         }
-        store8_u8_avx2(o + (size_t)i * C, w, C);
+        store8_u8_ps_avx2(o + (size_t)i * C, v, C);
         for (; m; m &= m - 1) /* the lanes outside, over their vector value */
             one(o + (size_t)(i + __builtin_ctz(m)) * C, j, t, i + __builtin_ctz(m), &f,
                 P2_SAMPLE_U8, C, P2_INTERP_BILINEAR);
@@ -484,7 +495,6 @@ static inline void bicubic_u8_avx2(void *out, const p2__warp_job *j, const p2__w
     __m256i pick[4];
     byte_picks_avx2(pick);
     const __m256i stride = _mm256_set1_epi32((int)j->src_stride), cc = _mm256_set1_epi32(C);
-    const __m256 half = _mm256_set1_ps(0.5f), top = _mm256_set1_ps(255.0f);
     const __m256 fzero = _mm256_setzero_ps();
     int i = 0;
     for (; i + 8 <= n; i += 8) {
@@ -527,14 +537,7 @@ static inline void bicubic_u8_avx2(void *out, const p2__warp_job *j, const p2__w
                 acc[c] = r == 0 ? _mm256_mul_ps(wy, h) : _mm256_add_ps(acc[c], _mm256_mul_ps(wy, h));
             }
         }
-        __m256i w = _mm256_setzero_si256();
-        P2_UNROLL
-        for (int c = 0; c < C; c++) {
-            __m256 v = _mm256_min_ps(_mm256_max_ps(acc[c], fzero), top);
-            __m256i q = _mm256_cvttps_epi32(_mm256_add_ps(v, half));
-            w = _mm256_or_si256(w, _mm256_slli_epi32(q, 8 * c));
-        }
-        store8_u8_avx2(o + (size_t)i * C, w, C);
+        store8_u8_ps_avx2(o + (size_t)i * C, acc, C);
         for (; m; m &= m - 1) /* the lanes outside, over their vector value */
             one(o + (size_t)(i + __builtin_ctz(m)) * C, j, t, i + __builtin_ctz(m), &f,
                 P2_SAMPLE_U8, C, P2_INTERP_BICUBIC);

@@ -70,13 +70,10 @@ static void test_vector_equals_portable(void)
             for (int m = 0; m < 2; m++)
                 for (int interp = P2_INTERP_NEAREST; interp <= P2_INTERP_BICUBIC; interp++)
                     for (int border = P2_BORDER_CONSTANT; border <= P2_BORDER_TRANSPARENT; border++) {
-                        p2_warp_options o;
-                        memset(&o, 0, sizeof o);
-                        o.size = sizeof o;
-                        o.interpolation = interp;
-                        o.border = border;
-                        for (int c = 0; c < 4; c++)
-                            o.fill[c] = type == P2_SAMPLE_F32 ? 0.25 * c : 17.0 * (c + 1);
+                        const int f32 = type == P2_SAMPLE_F32;
+                        const p2_warp_options o = {
+                            .size = sizeof o, .interpolation = interp, .border = border,
+                            .fill = {f32 ? 0 : 17, f32 ? 0.25 : 34, f32 ? 0.5 : 51, f32 ? 0.75 : 68}};
                         /* the same bytes under both, padding included:
                          * transparent leaves them */
                         fill_noise(a, dstride * DH / sample_size(type), type, &r);
