@@ -83,7 +83,15 @@ def warp(image: Any, H: Any, shape: Optional[Tuple[int, int]] = None, *,
     "replicate" or "transparent" (pixels outside are left as in ``out``);
     ``rows``: (begin, end), only those destination rows.  A C-contiguous
     array, or a view whose rows are apart (a crop), is read in place
-    (p2_warp)."""
+    (p2_warp).
+
+    A stack: with H of shape (n, 3, 3) the image is a stack of n images,
+    shape (n, h, w[, c]), image k warped by H[k] into out[k] of the
+    (n, h', w'[, c]) result (one image under n maps:
+    ``np.broadcast_to(image, (n,) + image.shape)``, no copy)."""
+    if np.ndim(H) == 3:
+        return _warp_stack(image, H, shape, interpolation=interpolation, border=border,
+                           fill=fill, out=out, inverse=inverse, rows=rows, tol=tol)
     src = _source(image)
     _check_image(src, "image")
     if interpolation not in _INTERP:
@@ -125,6 +133,39 @@ def warp(image: Any, H: Any, shape: Optional[Tuple[int, int]] = None, *,
     opt.tol = tol
     di, si = _image(out, "out", True), _image(src, "image", False)
     check(lib.p2_warp(di, si, hp, opt))
+    return out
+
+
+def _warp_stack(image: Any, H: Any, shape: Optional[Tuple[int, int]], *,
+                out: Optional[np.ndarray], **options: Any) -> np.ndarray:
+    """warp() of image[k] under H[k], k = 0..n-1, into out[k]."""
+    hs = np.asarray(H, dtype=np.float64)
+    images = np.asarray(image)
+    n = hs.shape[0]
+    if hs.shape[1:] != (3, 3):
+        raise InvalidArgument(f"H must have shape (3, 3) or (n, 3, 3), not {hs.shape}")
+    if images.ndim not in (3, 4) or images.shape[0] != n:
+        raise InvalidArgument(f"with H of shape {hs.shape} the image must be a stack of "
+                              f"shape ({n}, h, w[, c]), not {images.shape}")
+    if n == 0:
+        raise InvalidArgument("the stack is empty")
+    _check_image(images[0], "image[0]")
+    if out is None:
+        if shape is None:
+            shape = images.shape[1:3]
+        if len(shape) != 2 or min(shape) < 1:
+            raise InvalidArgument(f"shape must be (h, w) with h, w >= 1, not {shape}")
+        out = np.zeros((n,) + tuple(shape) + images.shape[3:], dtype=images.dtype)
+    elif out.ndim != images.ndim or out.shape[0] != n:
+        raise InvalidArgument(f"out must be a stack of {n} images like the image, "
+                              f"not of shape {out.shape}")
+    # every map checked on a 1 x 1 picture first, so that a bad H[k]
+    # raises before out[0 .. k) is written
+    probe = dict(options, rows=None)
+    for k in range(n):
+        warp(images[k, :1, :1], hs[k], (1, 1), **probe)
+    for k in range(n):
+        warp(images[k], hs[k], out=out[k], **options)
     return out
 
 

@@ -100,6 +100,44 @@ def test_warp_errors():
         p2.warp(a, np.eye(3), fill=math.nan)
 
 
+def test_warp_stack():
+    a = smooth(40, 50, 3)
+    t = np.array([[1.0, 0, 3], [0, 1, -2], [0, 0, 1]])
+    hs = np.stack([H, t, np.eye(3)])
+    images = np.stack([a, a[::-1].copy(), a[:, ::-1].copy()])
+    out = p2.warp(images, hs, (45, 55), interpolation="bicubic", fill=(1, 2, 3))
+    assert out.shape == (3, 45, 55, 3)
+    for k in range(3):  # each image under its own map, as one warp does it
+        np.testing.assert_array_equal(
+            out[k], p2.warp(images[k], hs[k], (45, 55), interpolation="bicubic", fill=(1, 2, 3)))
+    # one image under n maps, through a broadcast view (no copy); into out
+    one = np.broadcast_to(a, (3,) + a.shape)
+    dst = np.full((3, 40, 50, 3), 4, np.uint8)
+    assert p2.warp(one, hs, out=dst, border="transparent") is dst
+    np.testing.assert_array_equal(dst[2], a)
+    np.testing.assert_array_equal(dst[1][:38, 3:], a[2:, :47])
+    assert (dst[1][38:] == 4).all()
+    # grey stacks (n, h, w)
+    g = np.stack([smooth(20, 30), smooth(20, 30)[::-1].copy()])
+    np.testing.assert_array_equal(p2.warp(g, np.stack([np.eye(3)] * 2)), g)
+    with pytest.raises(p2.InvalidArgument):
+        p2.warp(images, hs[:2])
+    with pytest.raises(p2.InvalidArgument):
+        p2.warp(a, hs)  # (h, w, 3) is not a stack of 3 (h = 40)
+    with pytest.raises(p2.InvalidArgument):
+        p2.warp(images, hs, out=np.zeros((2, 40, 50, 3), np.uint8))
+    with pytest.raises(p2.InvalidArgument):
+        p2.warp(images[:0], hs[:0])
+    with pytest.raises(p2.InvalidArgument):
+        p2.warp(images, np.zeros((3, 3, 4)))
+    with pytest.raises(p2.Degenerate):
+        p2.warp(images, np.stack([H, np.zeros((3, 3)), H]), out=dst)
+    assert (dst[1][38:] == 4).all() and (dst[0] == p2.warp(a, H, border="transparent",
+                                                           out=np.full_like(a, 4))).all()
+    with pytest.raises(p2.NonFinite):
+        p2.warp(images, np.stack([H, H, np.full((3, 3), np.nan)]), out=dst)
+
+
 def test_bounds_and_fit():
     box = p2.warp_bounds(np.array([[2.0, 0, 5], [0, 2, -3], [0, 0, 1]]), 10, 20)
     np.testing.assert_allclose(box, [4, -4, 24, 36], atol=1e-12)
