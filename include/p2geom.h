@@ -500,6 +500,7 @@ P2_API P2_NODISCARD int p2_rectify_corners(p2_mat3 *h, size_t size[2], const dou
 P2_API P2_NODISCARD int p2_rectify_affine(p2_mat3 *h, const p2_vec3 *l, const double inside[2], double tol);
 P2_API P2_NODISCARD int p2_rectify_metric(p2_mat3 *h, const p2_mat3 *dual, const double inside[2], double tol);
 P2_API P2_NODISCARD int p2_dual_conic_from_orthogonal_lines(p2_mat3 *dual, size_t n, const double *lines, double tol);
+P2_API P2_NODISCARD int p2_dual_conic_from_orthogonal_lines_affine(p2_mat3 *dual, size_t n, const double *lines, double tol);
 
 /* P2_CDEF_END */
 

@@ -80,3 +80,63 @@ P2_API int p2_dual_conic_from_orthogonal_lines(p2_mat3 *dual, size_t n, const do
     *dual = a;
     return P2_OK;
 }
+
+/*
+ * After an affine rectification (the imaged line at infinity back at
+ * (0, 0, 1), p2_rectify_affine) the dual conic is C*' = [S 0; 0^T 0], S = K K^T
+ * the symmetric 2 x 2 of the remaining affinity K, and a pair l, m
+ * orthogonal in the world gives
+ *     (l1, l2) S (m1, m2)^T = 0:  (l1 m1, l1 m2 + l2 m1, l2 m2) . (s11, s12, s22) = 0,
+ * which only the directions (l1, l2) and (m1, m2) enter: two pairs give S
+ * as the null vector of the 2 x 3 system, more the least-squares one.
+ * Each direction is scaled to unit length (the equation is homogeneous in
+ * each line), so the rows are O(1) whatever the image's scale or position.
+ */
+static int unit_direction(double d[2], const double *l)
+{
+    double s = fmax(fabs(l[0]), fabs(l[1]));
+    if (s == 0.0)
+        return P2_EIDEAL;
+    double a = l[0] / s, b = l[1] / s, r = sqrt(a * a + b * b);
+    d[0] = a / r;
+    d[1] = b / r;
+    return P2_OK;
+}
+
+P2_API int p2_dual_conic_from_orthogonal_lines_affine(p2_mat3 *dual, size_t n,
+                                                      const double *lines, double tol)
+{
+    P2_REQUIRE(dual && lines && n >= 2);
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(lines, 6 * n);
+    p2__qr q;
+    p2__qr_init(&q, 3);
+    for (size_t i = 0; i < n; i++) {
+        double l[2], m[2];
+        if (unit_direction(l, lines + 6 * i) != P2_OK || unit_direction(m, lines + 6 * i + 3) != P2_OK)
+            return P2_EIDEAL; /* a line at infinity has no direction */
+        const double row[3] = {l[0] * m[0], l[0] * m[1] + l[1] * m[0], l[1] * m[1]};
+        p2__qr_add(&q, row);
+    }
+    p2__qr_flush(&q);
+    double rr[9], v[3], s[3];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            rr[3 * i + j] = q.r[i][j];
+    int rc = p2__svd_smallest(v, s, 3, 3, rr);
+    if (rc != P2_OK)
+        return rc;
+    /* a second null direction: the pairs do not determine S */
+    if (!(s[1] > tol * s[0]))
+        return P2_EDEGENERATE;
+    /* S positive definite, its smaller eigenvalue above tol times the
+     * larger: det S > tol (trace S)^2 bounds it (det = l1 l2,
+     * trace = l1 + l2), else no affinity K K^T = S exists */
+    double tr = v[0] + v[2], det = v[0] * v[2] - v[1] * v[1];
+    if (!(det > tol * tr * tr))
+        return P2_EDEGENERATE;
+    double k = (tr > 0.0 ? 1.0 : -1.0) / sqrt(v[0] * v[0] + 2.0 * v[1] * v[1] + v[2] * v[2]);
+    p2_mat3 c = {{{k * v[0], k * v[1], 0.0}, {k * v[1], k * v[2], 0.0}, {0.0, 0.0, 0.0}}};
+    *dual = c;
+    return P2_OK;
+}

@@ -54,6 +54,7 @@ EXCEPTIONS = {
     ("p2_homography_estimate", "P2_ENOCONV"): _LAPACK,
     ("p2_p1_homography_dlt", "P2_ENOCONV"): _LAPACK,
     ("p2_dual_conic_from_orthogonal_lines", "P2_ENOCONV"): _LAPACK,
+    ("p2_dual_conic_from_orthogonal_lines_affine", "P2_ENOCONV"): _LAPACK,
     ("p2_homography_estimate", "P2_ENOMEM"):
         "the DLT reads all n points before the workspace is allocated, so a "
         "failing allocation needs arrays as large as the workspace itself; "

@@ -393,6 +393,95 @@ static void test_orthogonal_lines_bad(void)
     T_UNTOUCHED(&c, &copy);
 }
 
+/* The stratified way: the photograph affinely rectified (p2_rectify_affine
+ * from its vanishing line), then C*' from n >= 2 pairs of the affinely
+ * rectified image, then metric: the world comes back similar to 1e-9; and
+ * C*' moves with a similarity of the rectified image (scale 10^U(-100, 100),
+ * translation up to 1e8 image sizes, any rotation, lines scaled by
+ * 10^U(-100, 100) of either sign) as S C*' S^T. */
+static void test_orthogonal_lines_affine(void)
+{
+    t_rng r = {25};
+    const p2_vec3 linf = {{0, 0, 1}};
+    p2_vec3 l;
+    CU_ASSERT_EQUAL_FATAL(p2_map_line(&l, &h_photo, &linf, 1e-12), P2_OK);
+    double inside[2], inside_a[2];
+    map_xy(inside, &h_photo, 80, 50);
+    p2_mat3 ha, a;
+    CU_ASSERT_EQUAL_FATAL(p2_rectify_affine(&ha, &l, inside, 1e-12), P2_OK);
+    CU_ASSERT_EQUAL_FATAL(p2_mat3_mul(&a, &ha, &h_photo), P2_OK);
+    map_xy(inside_a, &a, 80, 50);
+    p2_mat3 c = imaged_dual(&a);
+    for (int k = 0; k < 40; k++) {
+        size_t n = 2 + (size_t)(k % 5);
+        double lines[6 * 6];
+        orthogonal_pairs(lines, n, &a, &r);
+        p2_mat3 ce, h, m;
+        CU_ASSERT_EQUAL_FATAL(p2_dual_conic_from_orthogonal_lines_affine(&ce, n, lines, 1e-12), P2_OK);
+        CU_ASSERT(T_PROJ_DIST_MAT3(&ce, &c) < 1e-9);
+        CU_ASSERT(ce.m[2][0] == 0 && ce.m[2][1] == 0 && ce.m[2][2] == 0);
+        CU_ASSERT(ce.m[0][0] + ce.m[1][1] > 0);
+        CU_ASSERT(fabs(t_norm_mat3(&ce) - 1) < 1e-15);
+        CU_ASSERT_EQUAL_FATAL(p2_rectify_metric(&h, &ce, inside_a, 1e-9), P2_OK);
+        CU_ASSERT_EQUAL(p2_mat3_mul(&m, &h, &a), P2_OK);
+        check_similar(&m, 1e-9);
+        /* a similarity S = [sc R t; 0 1] of the rectified image: lines go
+         * to S^-T l = (R d, sc l3 - t . R d) / sc, d = (l1, l2), and C*' to
+         * S C*' S^T = [sc^2 R S2 R^T 0; 0 0] */
+        double sc = pow(10.0, t_uniform(&r, -100, 100)), th = t_uniform(&r, -3.14, 3.14);
+        double co = cos(th), si = sin(th);
+        double tx = t_uniform(&r, -1e8, 1e8) * 640, ty = t_uniform(&r, -1e8, 1e8) * 480;
+        double moved[6 * 6];
+        for (size_t i = 0; i < 2 * n; i++) {
+            const double *li = lines + 3 * i;
+            double d0 = co * li[0] - si * li[1], d1 = si * li[0] + co * li[1];
+            double w = (i % 2 ? -1 : 1) * pow(10.0, t_uniform(&r, -100, 100));
+            moved[3 * i] = w * d0;
+            moved[3 * i + 1] = w * d1;
+            moved[3 * i + 2] = w * (sc * li[2] - (tx * d0 + ty * d1));
+        }
+        p2_mat3 cs, expect = {{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}};
+        CU_ASSERT_EQUAL_FATAL(p2_dual_conic_from_orthogonal_lines_affine(&cs, n, moved, 1e-12), P2_OK);
+        const double rot[2][2] = {{co, -si}, {si, co}};
+        for (int i = 0; i < 2; i++)
+            for (int j = 0; j < 2; j++)
+                for (int p = 0; p < 2; p++)
+                    for (int q = 0; q < 2; q++)
+                        expect.m[i][j] += rot[i][p] * ce.m[p][q] * rot[j][q];
+        CU_ASSERT(T_PROJ_DIST_MAT3(&cs, &expect) < 1e-9);
+    }
+}
+
+static void test_orthogonal_lines_affine_bad(void)
+{
+    const double lines[12] = {1, 0, -3, 0, 1, 1, 1, 1, 2, 1, -1, -5};
+    p2_mat3 c = {{{7, 7, 7}, {7, 7, 7}, {7, 7, 7}}}, copy = c;
+    T_STATUS(p2_dual_conic_from_orthogonal_lines_affine(NULL, 2, lines, 1e-12), P2_EINVAL);
+    T_STATUS(p2_dual_conic_from_orthogonal_lines_affine(&c, 2, NULL, 1e-12), P2_EINVAL);
+    T_STATUS(p2_dual_conic_from_orthogonal_lines_affine(&c, 1, lines, 1e-12), P2_EINVAL);
+    T_STATUS(p2_dual_conic_from_orthogonal_lines_affine(&c, 2, lines, -1), P2_EINVAL);
+    T_STATUS(p2_dual_conic_from_orthogonal_lines_affine(&c, 2, lines, NAN), P2_EINVAL);
+    double bad[12];
+    memcpy(bad, lines, sizeof bad);
+    bad[10] = NAN;
+    T_STATUS(p2_dual_conic_from_orthogonal_lines_affine(&c, 2, bad, 1e-12), P2_ENONFINITE);
+    /* the line at infinity (l3 alone) */
+    memcpy(bad, lines, sizeof bad);
+    bad[3] = bad[4] = 0;
+    T_STATUS(p2_dual_conic_from_orthogonal_lines_affine(&c, 2, bad, 1e-12), P2_EIDEAL);
+    /* one pair twice, and the second pair of the first's directions */
+    memcpy(bad, lines, sizeof bad);
+    memcpy(bad + 6, lines, 6 * sizeof *lines);
+    T_STATUS(p2_dual_conic_from_orthogonal_lines_affine(&c, 2, bad, 1e-12), P2_EDEGENERATE);
+    bad[8] = 40;
+    bad[11] = -0.5;
+    T_STATUS(p2_dual_conic_from_orthogonal_lines_affine(&c, 2, bad, 1e-12), P2_EDEGENERATE);
+    /* a line "orthogonal" to itself, twice: S = [0 s; s 0], indefinite */
+    const double self[12] = {1, 0, 0, 1, 0, 5, 0, 1, 0, 0, 1, -2};
+    T_STATUS(p2_dual_conic_from_orthogonal_lines_affine(&c, 2, self, 1e-12), P2_EDEGENERATE);
+    T_UNTOUCHED(&c, &copy);
+}
+
 static CU_TestInfo tests[] = {
     {"four corners: right angles to 1e-9, invariance", test_corners},
     {"four corners: the photograph of a pattern rectified", test_corners_image},
@@ -403,6 +492,10 @@ static CU_TestInfo tests[] = {
     {"metric: bad input", test_metric_bad},
     {"C*' from orthogonal line pairs", test_orthogonal_lines},
     {"C*' from orthogonal line pairs: bad input", test_orthogonal_lines_bad},
+    {"C*' from two orthogonal pairs after affine rectification: metric to 1e-9, invariance",
+     test_orthogonal_lines_affine},
+    {"C*' from two orthogonal pairs after affine rectification: bad input",
+     test_orthogonal_lines_affine_bad},
     CU_TEST_INFO_NULL,
 };
 

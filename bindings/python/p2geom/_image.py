@@ -17,7 +17,8 @@ from ._core import (DEFAULT_TOL, InvalidArgument, check, ffi, lib, mat3_in, mat3
                     points, vec3_in)
 
 __all__ = ["warp", "warp_bounds", "warp_fit", "rectify_corners", "rectify_affine",
-           "rectify_metric", "dual_conic_from_orthogonal_lines"]
+           "rectify_metric", "dual_conic_from_orthogonal_lines",
+           "dual_conic_from_orthogonal_lines_affine"]
 
 _TYPES = {np.dtype(np.uint8): lib.P2_SAMPLE_U8, np.dtype(np.uint16): lib.P2_SAMPLE_U16,
           np.dtype(np.float32): lib.P2_SAMPLE_F32}
@@ -238,15 +239,33 @@ def rectify_metric(dual: Any, inside: Any, tol: float = 1e-9) -> np.ndarray:
     return out
 
 
-def dual_conic_from_orthogonal_lines(pairs: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
-    """The imaged C*inf from n >= 5 imaged pairs of world-orthogonal lines,
-    an (n, 2, 3) or (n, 6) array (p2_dual_conic_from_orthogonal_lines)."""
+def _line_pairs(pairs: Any) -> np.ndarray:
+    """n pairs of lines, (n, 2, 3) or (n, 6), as a contiguous (n, 6) array."""
     a = np.ascontiguousarray(pairs, dtype=np.float64)
     if a.ndim == 3 and a.shape[1:] == (2, 3):
         a = a.reshape(-1, 6)
     if a.ndim != 2 or a.shape[1] != 6:
         raise InvalidArgument(f"pairs must have shape (n, 2, 3) or (n, 6), not {np.shape(pairs)}")
+    return a
+
+
+def dual_conic_from_orthogonal_lines(pairs: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
+    """The imaged C*inf from n >= 5 imaged pairs of world-orthogonal lines,
+    an (n, 2, 3) or (n, 6) array (p2_dual_conic_from_orthogonal_lines)."""
+    a = _line_pairs(pairs)
     out, po = mat3_out()
     check(lib.p2_dual_conic_from_orthogonal_lines(po, a.shape[0], ffi.from_buffer("double[]", a),
                                                   tol))
+    return out
+
+
+def dual_conic_from_orthogonal_lines_affine(pairs: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
+    """C*inf' = [S 0; 0 0] of an affinely rectified image from n >= 2 of its
+    pairs of world-orthogonal lines, an (n, 2, 3) or (n, 6) array
+    (p2_dual_conic_from_orthogonal_lines_affine); pass it to
+    rectify_metric."""
+    a = _line_pairs(pairs)
+    out, po = mat3_out()
+    check(lib.p2_dual_conic_from_orthogonal_lines_affine(po, a.shape[0],
+                                                         ffi.from_buffer("double[]", a), tol))
     return out

@@ -155,6 +155,10 @@ CASES = [
                 [[1.0, 1.0, -1.0], [1.0, -1.1, 4.0]], [[0.5, -1.0, 7.0], [1.0, 0.45, -2.0]],
                 [[1.0, 3.0, 0.5], [3.1, -1.0, 1.5]], [[2.0, 0.1, -8.0], [-0.1, 2.05, 3.0]]])],
      True),
+    ("dual_conic_from_orthogonal_lines_affine",
+     lambda p, tol=1e-12: p2.dual_conic_from_orthogonal_lines_affine(p, tol),
+     [np.array([[[1.0, 0.0, -3.0], [0.0, 1.0, 1.0]], [[1.0, 1.0, 2.0], [1.0, -1.0, -5.0]]])],
+     True),
 ]
 IDS = [c[0] for c in CASES]
 

@@ -100,6 +100,34 @@ def test_warp_errors():
         p2.warp(a, np.eye(3), fill=math.nan)
 
 
+def test_metric_from_two_pairs_after_affine():
+    # the stratified way: affine from the vanishing line, then C* from two
+    # orthogonal pairs of the affinely rectified image, then metric
+    l_inf = p2.map_line(H, np.array([0.0, 0.0, 1.0]))
+    inside = p2.map_points(H, np.array([[80.0, 50.0]]))[0]
+    ha = p2.rectify_affine(l_inf, inside)
+    a = ha @ H
+    world = [([1.0, 0, -10], [0, 1.0, -20]), ([1.0, 1.0, -90], [1.0, -1.0, 15])]
+    pairs = np.array([[p2.map_line(a, np.array(l)), p2.map_line(a, np.array(m))]
+                      for l, m in world])
+    cs = p2.dual_conic_from_orthogonal_lines_affine(pairs)
+    assert (cs[2] == 0).all() and (cs[:, 2] == 0).all()
+    expect = p2.map_dual_conic(a, np.diag([1.0, 1.0, 0.0]))
+    assert np.linalg.norm(cs - expect / np.linalg.norm(expect)) < 1e-9
+    hm = p2.rectify_metric(cs, p2.map_points(a, np.array([[80.0, 50.0]]))[0])
+    p = p2.map_points(hm @ a, np.array([[0.0, 0], [160, 0], [0, 100]]))
+    u, v = p[1] - p[0], p[2] - p[0]
+    assert abs(u @ v) / (np.linalg.norm(u) * np.linalg.norm(v)) < 1e-9
+    assert abs(np.linalg.norm(u) / np.linalg.norm(v) - 1.6) < 1e-9
+    with pytest.raises(p2.InvalidArgument):
+        p2.dual_conic_from_orthogonal_lines_affine(pairs[:1])
+    with pytest.raises(p2.Degenerate):
+        p2.dual_conic_from_orthogonal_lines_affine(np.stack([pairs[0], pairs[0]]))
+    with pytest.raises(p2.IdealPoint):
+        p2.dual_conic_from_orthogonal_lines_affine(
+            np.array([[[0.0, 0, 1], [0, 1.0, 0]], [[1.0, 1, 0], [1, -1.0, 0]]]))
+
+
 def test_warp_stack():
     a = smooth(40, 50, 3)
     t = np.array([[1.0, 0, 3], [0, 1, -2], [0, 0, 1]])
