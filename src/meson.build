@@ -49,6 +49,7 @@ p2geom_sources = files(
   'warp_bounds.c',
   'warp_coords.c',
   'warp_sample.c',
+  'warp_sample_avx2.c',
 )
 
 map_file = files('libp2geom.map')

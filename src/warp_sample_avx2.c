@@ -1,0 +1,351 @@
+/*
+ * warp_sample_avx2.c — the AVX2 samplers of p2_warp, chosen at run time
+ * (p2__warp_sampler_avx2): eight pixels a step, gathers of 32-bit words,
+ * the arithmetic of warp_pixel.h's scalar template lane by lane with the
+ * same operations in the same order (no fused multiply-add), so that the
+ * pixels are the scalar path's bit for bit (tests/test_warp_simd.c).
+ * Lanes outside the interior go to the scalar template.
+ */
+#include "warp_pixel.h"
+
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#include <immintrin.h>
+
+/* the loops over channels, taps and tap rows unrolled, so that the vectors
+ * stay in registers (GCC does not peel them at -O2) */
+#define P2_UNROLL _Pragma("GCC unroll 4")
+
+/*
+ * u8, C = 1, 3 or 4 channels, bilinear, eight pixels a step when all eight
+ * are interior with room for the 32-bit gathers (the two taps of a row are
+ * the words at ix C and ix C + C; for one channel, one word holds both):
+ * the arithmetic of bilinear_pixel and store, lane by lane, with the same
+ * operations in the same order (no fused multiply-add), so the pixels are
+ * the scalar path's bit for bit.  The offsets iy stride + ix C are 32-bit:
+ * the caller checks that they fit.
+ */
+/* the lanes whose tap origin (ix, iy) lies outside [0, xmax] x [0, ymax]:
+ * those go to the scalar path */
+__attribute__((target("avx2"), always_inline))
+static inline __m256i outside_avx2(__m256i ix, __m256i iy, __m256i xmax, __m256i ymax)
+{
+    const __m256i zero = _mm256_setzero_si256();
+    return _mm256_or_si256(_mm256_or_si256(_mm256_cmpgt_epi32(zero, ix),
+                                           _mm256_cmpgt_epi32(ix, xmax)),
+                           _mm256_or_si256(_mm256_cmpgt_epi32(zero, iy),
+                                           _mm256_cmpgt_epi32(iy, ymax)));
+}
+
+/* The lanes of bad as a bit mask; those lanes' tap origins set to (0, 0),
+ * inside whenever some lane is, so that the gathers of all eight read the
+ * source (the scalar path then overwrites the lanes outside); 0xff for
+ * the scalar path on all eight. */
+__attribute__((target("avx2"), always_inline))
+static inline int lanes_avx2(__m256i *ix, __m256i *iy, __m256i bad, const p2__warp_job *j)
+{
+    int m = _mm256_movemask_ps(_mm256_castsi256_ps(bad));
+    /* a transparent pixel may keep its bytes, which the vector store would
+     * have lost: such a group goes to the scalar path whole */
+    if (m != 0 && j->border == P2_BORDER_TRANSPARENT)
+        return 0xff;
+    if (m != 0 && m != 0xff) {
+        *ix = _mm256_andnot_si256(bad, *ix);
+        *iy = _mm256_andnot_si256(bad, *iy);
+    }
+    return m;
+}
+
+/* the source as the base of 32-bit gathers (byte offsets, scale 1) */
+P2_INLINE const int *src_words(const p2__warp_job *j)
+{
+    return (const int *)(const void *)j->src;
+}
+
+/* The lanes of group i set in m through the scalar template (m = 0xff:
+ * the whole group), over whatever the vector store wrote there. */
+P2_INLINE void scalar_lanes(unsigned char *o, const p2__warp_job *j, const p2__warp_taps *t,
+                            int i, int m, const frame *f, int type, int C, int interp)
+{
+    const size_t px = (size_t)C * sample_size(type);
+    for (; m; m &= m - 1) {
+        int k = i + __builtin_ctz((unsigned)m);
+        one(o + (size_t)k * px, j, t, k, f, type, C, interp);
+    }
+}
+
+/* The eight pixels of w (pixel k in dword k, its C bytes the low ones) to
+ * o[0 .. 8 C): for one channel the low bytes packed, for three the 3-byte
+ * groups packed a 128-bit half at a time (12 + 12 bytes, never past o + 24),
+ * for four the dwords as they are. */
+__attribute__((target("avx2"), always_inline))
+static inline void store8_u8_avx2(unsigned char *o, __m256i w, const int C)
+{
+    if (C == 4) {
+        _mm256_storeu_si256((__m256i *)(void *)o, w);
+        return;
+    }
+    const __m256i pick = C == 1
+        ? _mm256_setr_epi8(0, 4, 8, 12, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1,
+                           0, 4, 8, 12, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1)
+        : _mm256_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1,
+                           0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1);
+    __m256i b = _mm256_shuffle_epi8(w, pick);
+    __m128i lo = _mm256_castsi256_si128(b), hi = _mm256_extracti128_si256(b, 1);
+    if (C == 1) {
+        _mm_storel_epi64((__m128i *)(void *)o, _mm_unpacklo_epi32(lo, hi));
+        return;
+    }
+    /* the low half's 16-byte store spills 4 bytes that the high half's
+     * bytes then overwrite */
+    _mm_storeu_si128((__m128i *)(void *)o, lo);
+    _mm_storel_epi64((__m128i *)(void *)(o + 12), hi);
+    int32_t last = _mm_extract_epi32(hi, 2);
+    memcpy(o + 20, &last, 4);
+}
+
+/* the pshufb masks that move byte 4 k + b of each 128-bit half into byte
+ * 4 k, zeros above it (b = 0..3) */
+__attribute__((target("avx2"), always_inline))
+static inline void byte_picks_avx2(__m256i pick[4])
+{
+    const __m256i base = _mm256_setr_epi32(
+        (int)0x80808000, (int)0x80808004, (int)0x80808008, (int)0x8080800C,
+        (int)0x80808000, (int)0x80808004, (int)0x80808008, (int)0x8080800C);
+    for (int b = 0; b < 4; b++)
+        pick[b] = _mm256_add_epi32(base, _mm256_set1_epi32(b));
+}
+
+/* The channel values v[0 .. C) of eight pixels rounded to nearest and
+ * saturated as store() does, packed and stored (store8_u8_avx2). */
+__attribute__((target("avx2"), always_inline))
+static inline void store8_u8_ps_avx2(unsigned char *o, const __m256 v[4], const int C)
+{
+    const __m256 half = _mm256_set1_ps(0.5f), top = _mm256_set1_ps(255.0f);
+    __m256i w = _mm256_setzero_si256();
+    P2_UNROLL
+    for (int c = 0; c < C; c++) {
+        __m256 s = _mm256_min_ps(_mm256_max_ps(v[c], _mm256_setzero_ps()), top);
+        __m256i q = _mm256_cvttps_epi32(_mm256_add_ps(s, half));
+        w = _mm256_or_si256(w, _mm256_slli_epi32(q, 8 * c));
+    }
+    store8_u8_avx2(o, w, C);
+}
+
+/* byte b of every dword of g, zero-extended, as floats (pick: byte_picks_avx2) */
+__attribute__((target("avx2"), always_inline))
+static inline __m256 byte_ps_avx2(__m256i g, const __m256i pick[4], int b)
+{
+    return _mm256_cvtepi32_ps(_mm256_shuffle_epi8(g, pick[b]));
+}
+
+__attribute__((target("avx2"), always_inline))
+static inline void bilinear_u8_avx2(unsigned char *o, const p2__warp_job *j, const p2__warp_taps *t,
+                                    int n, const int C)
+{
+    frame f;
+    frame_of(&f, j, P2_SAMPLE_U8, C, 2);
+    const int *base = src_words(j);
+    /* the last byte read, ix C + C + 3 (ix + 3 for one channel), in the row */
+    const int32_t room = C == 1 ? j->sw - 4 : j->sw * C - C - 4;
+    const int32_t last = room < 0 ? -1 : C == 1 ? room : room / C;
+    const __m256i xmax = _mm256_set1_epi32(last), ymax = _mm256_set1_epi32(j->sh - 2);
+    const __m256i stride = _mm256_set1_epi32((int)j->src_stride), cc = _mm256_set1_epi32(C);
+    const __m256i next = _mm256_set1_epi32(C);
+    __m256i pick[4];
+    byte_picks_avx2(pick);
+    int i = 0;
+    for (; i + 8 <= n; i += 8) {
+        __m256i ix = _mm256_loadu_si256((const __m256i *)(const void *)(t->ix + i));
+        __m256i iy = _mm256_loadu_si256((const __m256i *)(const void *)(t->iy + i));
+        __m256i bad = outside_avx2(ix, iy, xmax, ymax);
+        int m = last < 0 ? 0xff : lanes_avx2(&ix, &iy, bad, j);
+        if (m == 0xff) {
+            scalar_lanes(o, j, t, i, m, &f, P2_SAMPLE_U8, C, P2_INTERP_BILINEAR);
+            continue;
+        }
+        __m256i off = _mm256_add_epi32(_mm256_mullo_epi32(iy, stride), _mm256_mullo_epi32(ix, cc));
+        __m256i offb = _mm256_add_epi32(off, stride);
+        __m256i g0 = _mm256_i32gather_epi32(base, off, 1);
+        __m256i g1 = _mm256_i32gather_epi32(base, offb, 1);
+        __m256i h0 = C == 1 ? _mm256_srli_epi32(g0, 8)
+                            : _mm256_i32gather_epi32(base, _mm256_add_epi32(off, next), 1);
+        __m256i h1 = C == 1 ? _mm256_srli_epi32(g1, 8)
+                            : _mm256_i32gather_epi32(base, _mm256_add_epi32(offb, next), 1);
+        __m256 fx = _mm256_loadu_ps(t->fx + i), fy = _mm256_loadu_ps(t->fy + i);
+        __m256 v[4];
+        P2_UNROLL
+        for (int c = 0; c < C; c++) {
+            __m256 a = byte_ps_avx2(g0, pick, c), b = byte_ps_avx2(h0, pick, c);
+            __m256 d = byte_ps_avx2(g1, pick, c), e = byte_ps_avx2(h1, pick, c);
+            __m256 tt = _mm256_add_ps(a, _mm256_mul_ps(_mm256_sub_ps(b, a), fx));
+            __m256 uu = _mm256_add_ps(d, _mm256_mul_ps(_mm256_sub_ps(e, d), fx));
+            v[c] = _mm256_add_ps(tt, _mm256_mul_ps(_mm256_sub_ps(uu, tt), fy));
+        }
+        store8_u8_ps_avx2(o + (size_t)i * C, v, C);
+        scalar_lanes(o, j, t, i, m, &f, P2_SAMPLE_U8, C, P2_INTERP_BILINEAR); /* the lanes outside */
+    }
+    for (; i < n; i++)
+        one(o + (size_t)i * C, j, t, i, &f, P2_SAMPLE_U8, C, P2_INTERP_BILINEAR);
+}
+
+/*
+ * Nearest, eight pixels a step when all eight are inside with room for a
+ * 32-bit gather at the pixel (u8 with 1, 3 or 4 channels, f32 with 1): a
+ * copy of the pixel's bytes, as the scalar path's memcpy.
+ */
+__attribute__((target("avx2"), always_inline))
+static inline void nearest_avx2(unsigned char *o, const p2__warp_job *j, const p2__warp_taps *t, int n,
+                                const int type, const int C)
+{
+    frame f;
+    frame_of(&f, j, type, C, 1);
+    const size_t px = (size_t)C * sample_size(type);
+    const int *base = src_words(j);
+    /* the last byte of the word, ix px + 3, in the row */
+    const size_t row = (size_t)j->sw * px;
+    const int32_t last = row < 4 ? -1 : (int32_t)((row - 4) / px);
+    const __m256i xmax = _mm256_set1_epi32(last), ymax = _mm256_set1_epi32(j->sh - 1);
+    const __m256i stride = _mm256_set1_epi32((int)j->src_stride), pp = _mm256_set1_epi32((int)px);
+    int i = 0;
+    for (; i + 8 <= n; i += 8) {
+        __m256i ix = _mm256_loadu_si256((const __m256i *)(const void *)(t->ix + i));
+        __m256i iy = _mm256_loadu_si256((const __m256i *)(const void *)(t->iy + i));
+        __m256i bad = outside_avx2(ix, iy, xmax, ymax);
+        int m = lanes_avx2(&ix, &iy, bad, j);
+        if (m == 0xff) {
+            scalar_lanes(o, j, t, i, m, &f, type, C, P2_INTERP_NEAREST);
+            continue;
+        }
+        __m256i off = _mm256_add_epi32(_mm256_mullo_epi32(iy, stride), _mm256_mullo_epi32(ix, pp));
+        __m256i g = _mm256_i32gather_epi32(base, off, 1);
+        if (px == 4) {
+            _mm256_storeu_si256((__m256i *)(void *)(o + (size_t)i * 4), g);
+        } else { /* u8, 1 or 3 channels */
+            store8_u8_avx2(o + (size_t)i * px, g, (int)px);
+        }
+        scalar_lanes(o, j, t, i, m, &f, type, C, P2_INTERP_NEAREST); /* the lanes outside */
+    }
+    for (; i < n; i++)
+        one(o + (size_t)i * px, j, t, i, &f, type, C, P2_INTERP_NEAREST);
+}
+
+#define NEAREST_AVX2(tn, type, C)                                                          \
+    __attribute__((target("avx2"))) static void nearest_##tn##_##C##_avx2(                 \
+        void *o, const p2__warp_job *j, const p2__warp_taps *t, int n)                     \
+    {                                                                                      \
+        nearest_avx2(o, j, t, n, type, C);                                                 \
+    }
+NEAREST_AVX2(u8, P2_SAMPLE_U8, 1)
+NEAREST_AVX2(u8, P2_SAMPLE_U8, 3)
+NEAREST_AVX2(u8, P2_SAMPLE_U8, 4)
+NEAREST_AVX2(f32, P2_SAMPLE_F32, 1)
+
+/*
+ * u8, C = 1, 3 or 4 channels, bicubic, eight pixels a step when all eight
+ * are interior: the 4 C bytes of a tap row are C 32-bit gathers, and
+ * byte i C + c (tap i, channel c) is word (i C + c) / 4.  The weights are
+ * the chunk's (warp_coords.c), the sums cubic_combine's, in its order: a
+ * tap row at a time, across, then added down.
+ */
+__attribute__((target("avx2"), always_inline))
+static inline void bicubic_u8_avx2(unsigned char *o, const p2__warp_job *j, const p2__warp_taps *t,
+                                   int n, const int C)
+{
+    /* the interior: tap origins (ix - 1, iy - 1) in [0, w - 4] x [0, h - 4] */
+    const __m256i xmax = _mm256_set1_epi32(j->sw - 4), ymax = _mm256_set1_epi32(j->sh - 4);
+    const __m256i one1 = _mm256_set1_epi32(1);
+    frame f;
+    frame_of(&f, j, P2_SAMPLE_U8, C, 4);
+    const int *base = src_words(j);
+    __m256i pick[4];
+    byte_picks_avx2(pick);
+    const __m256i stride = _mm256_set1_epi32((int)j->src_stride), cc = _mm256_set1_epi32(C);
+    const __m256 fzero = _mm256_setzero_ps();
+    int i = 0;
+    for (; i + 8 <= n; i += 8) {
+        __m256i ix = _mm256_sub_epi32(_mm256_loadu_si256((const __m256i *)(const void *)(t->ix + i)), one1);
+        __m256i iy = _mm256_sub_epi32(_mm256_loadu_si256((const __m256i *)(const void *)(t->iy + i)), one1);
+        __m256i bad = outside_avx2(ix, iy, xmax, ymax);
+        int m = j->sw < 4 || j->sh < 4 ? 0xff : lanes_avx2(&ix, &iy, bad, j);
+        if (m == 0xff) {
+            scalar_lanes(o, j, t, i, m, &f, P2_SAMPLE_U8, C, P2_INTERP_BICUBIC);
+            continue;
+        }
+        __m256i off = _mm256_add_epi32(_mm256_mullo_epi32(iy, stride), _mm256_mullo_epi32(ix, cc));
+        __m256 wx[4];
+        P2_UNROLL
+        for (int k = 0; k < 4; k++)
+            wx[k] = _mm256_loadu_ps(t->wx[k] + i);
+        /* cubic_combine's order: acc_c = (((wy0 h0 + wy1 h1) + wy2 h2) + wy3 h3),
+         * h_r = (((wx0 p_r0 + wx1 p_r1) + wx2 p_r2) + wx3 p_r3) */
+        __m256 acc[4] = {fzero, fzero, fzero, fzero};
+        P2_UNROLL
+        for (int r = 0; r < 4; r++, off = _mm256_add_epi32(off, stride)) {
+            __m256i g[4];
+            P2_UNROLL
+            for (int k = 0; k < C; k++)
+                g[k] = _mm256_i32gather_epi32(base, _mm256_add_epi32(off, _mm256_set1_epi32(4 * k)), 1);
+            __m256 wy = _mm256_loadu_ps(t->wy[r] + i);
+            P2_UNROLL
+            for (int c = 0; c < C; c++) {
+                __m256 p[4];
+                P2_UNROLL
+                for (int a = 0; a < 4; a++) {
+                    int q = a * C + c; /* byte q of the tap row: byte q & 3 of word q >> 2 */
+                    p[a] = byte_ps_avx2(g[q >> 2], pick, q & 3);
+                }
+                __m256 h = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(wx[0], p[0]),
+                                                                     _mm256_mul_ps(wx[1], p[1])),
+                                                       _mm256_mul_ps(wx[2], p[2])),
+                                         _mm256_mul_ps(wx[3], p[3]));
+                acc[c] = r == 0 ? _mm256_mul_ps(wy, h) : _mm256_add_ps(acc[c], _mm256_mul_ps(wy, h));
+            }
+        }
+        store8_u8_ps_avx2(o + (size_t)i * C, acc, C);
+        scalar_lanes(o, j, t, i, m, &f, P2_SAMPLE_U8, C, P2_INTERP_BICUBIC); /* the lanes outside */
+    }
+    for (; i < n; i++)
+        one(o + (size_t)i * C, j, t, i, &f, P2_SAMPLE_U8, C, P2_INTERP_BICUBIC);
+}
+
+/* the instances: one function a channel count, as the dispatch takes them */
+#define VECTOR_SAMPLER(kernel, C)                                                         \
+    __attribute__((target("avx2"))) static void kernel##_##C(                             \
+        void *o, const p2__warp_job *j, const p2__warp_taps *t, int n)                    \
+    {                                                                                     \
+        kernel(o, j, t, n, C);                                                            \
+    }
+VECTOR_SAMPLER(bicubic_u8_avx2, 1)
+VECTOR_SAMPLER(bicubic_u8_avx2, 3)
+VECTOR_SAMPLER(bicubic_u8_avx2, 4)
+VECTOR_SAMPLER(bilinear_u8_avx2, 1)
+VECTOR_SAMPLER(bilinear_u8_avx2, 3)
+VECTOR_SAMPLER(bilinear_u8_avx2, 4)
+
+p2__warp_sampler p2__warp_sampler_avx2(int type, int channels, int interp)
+{
+    if (!__builtin_cpu_supports("avx2"))
+        return NULL;
+    if (type == P2_SAMPLE_U8 && channels != 2) {
+        if (interp == P2_INTERP_NEAREST)
+            return channels == 1 ? nearest_u8_1_avx2
+                 : channels == 3 ? nearest_u8_3_avx2 : nearest_u8_4_avx2;
+        if (interp == P2_INTERP_BILINEAR)
+            return channels == 1 ? bilinear_u8_avx2_1
+                 : channels == 3 ? bilinear_u8_avx2_3 : bilinear_u8_avx2_4;
+        return channels == 1 ? bicubic_u8_avx2_1
+             : channels == 3 ? bicubic_u8_avx2_3 : bicubic_u8_avx2_4;
+    }
+    if (type == P2_SAMPLE_F32 && channels == 1 && interp == P2_INTERP_NEAREST)
+        return nearest_f32_1_avx2;
+    return NULL;
+}
+#else
+p2__warp_sampler p2__warp_sampler_avx2(int type, int channels, int interp)
+{
+    (void)type;
+    (void)channels;
+    (void)interp;
+    return NULL;
+}
+#endif
