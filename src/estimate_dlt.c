@@ -47,7 +47,7 @@ int p2__dlt_run(p2__qr *q, p2__dlt *d, const p2__dlt_model *m)
     return P2_OK;
 }
 
-int p2__dlt_solve(double *v, double *sv, p2__dlt *d, const p2__dlt_model *m)
+int p2__dlt_solve(double *v, double *sv, p2__dlt *d, const p2__dlt_model *m, double tol)
 {
     p2__qr q;
     int rc = p2__dlt_run(&q, d, m);
@@ -58,7 +58,7 @@ int p2__dlt_solve(double *v, double *sv, p2__dlt *d, const p2__dlt_model *m)
     double r[P2_QR_MAXCOL * P2_QR_MAXCOL];
     for (int i = 0; i < n; i++)
         memcpy(r + n * i, q.r[i], (size_t)n * sizeof r[0]);
-    return p2__svd_smallest_tri(v, sv, n, r);
+    return p2__svd_smallest_tri(v, sv, n, r, tol);
 }
 
 void p2__dlt_info_fill(p2_dlt_info *info, const double *sv, int unknowns, double tol)
@@ -201,27 +201,34 @@ P2_CLONES static int point_rows(p2__qr *q, const p2__dlt *d, size_t lo, size_t h
  * P, -XP, -YP are Q [R11; 0; 0], Q [R12; R22; 0], Q [R13; R23; R33],
  *     A^T A = M^T M,   M = [R11 0 R12; 0 0 R22; 0 R11 R13; 0 0 R23; 0 0 R33]
  * (15 x 9): the singular values and vectors of A are those of M, and of
- * M's 9 x 9 R, a smaller SVD.  Time O(n), memory O(1), and no normal
- * equations.
+ * M's 9 x 9 R, a smaller SVD.  M's rows [R11 0 R12] and [0 R11 R13] are
+ * already triangular in columns 0-5, where the other rows vanish, so
+ *     R_M = [R11 0 R12; 0 R11 R13; 0 0 R'],   R' the R of [R22; R23; R33]
+ * (9 x 3): one small QR.  Time O(n), memory O(1), and no normal equations.
  */
 static void point_reduce(p2__qr *q)
 {
-    double m[15][9];
-    memset(m, 0, sizeof m);
+    double r[9][9];
+    memcpy(r, q->r, sizeof r);
+    p2__qr_init(q, 3);
+    for (int i = 0; i < 3; i++) {
+        p2__qr_add(q, &r[3 + i][3]); /* R22 */
+        p2__qr_add(q, &r[3 + i][6]); /* R23 */
+        p2__qr_add(q, &r[6 + i][6]); /* R33 */
+    }
+    p2__qr_flush(q);
+    double rp[3][3];
+    for (int i = 0; i < 3; i++)
+        memcpy(rp[i], q->r[i], sizeof rp[i]);
+    p2__qr_init(q, 9);
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++) {
-            m[i][j] = q->r[i][j];                  /* R11 */
-            m[i][6 + j] = q->r[i][3 + j];          /* R12 */
-            m[3 + i][6 + j] = q->r[3 + i][3 + j];  /* R22 */
-            m[6 + i][3 + j] = q->r[i][j];          /* R11 */
-            m[6 + i][6 + j] = q->r[i][6 + j];      /* R13 */
-            m[9 + i][6 + j] = q->r[3 + i][6 + j];  /* R23 */
-            m[12 + i][6 + j] = q->r[6 + i][6 + j]; /* R33 */
+            q->r[i][j] = r[i][j];             /* R11 */
+            q->r[i][6 + j] = r[i][3 + j];     /* R12 */
+            q->r[3 + i][3 + j] = r[i][j];     /* R11 */
+            q->r[3 + i][6 + j] = r[i][6 + j]; /* R13 */
+            q->r[6 + i][6 + j] = rp[i][j];    /* R' */
         }
-    p2__qr_init(q, 9);
-    for (int i = 0; i < 15; i++)
-        p2__qr_add(q, m[i]);
-    p2__qr_flush(q);
 }
 
 const p2__dlt_model p2__dlt_points = {2, 0, 9, NULL, point_rows, point_reduce};
@@ -235,7 +242,7 @@ P2_API int p2_homography_dlt(p2_mat3 *h, p2_dlt_info *info, size_t n,
     P2_REQUIRE_TOL(tol);
     p2__dlt d = p2__dlt_all(n, src, dst, w);
     double sv[9], v[9];
-    int rc = p2__dlt_solve(v, sv, &d, &p2__dlt_points);
+    int rc = p2__dlt_solve(v, sv, &d, &p2__dlt_points, info ? 0.0 : tol);
     if (rc != P2_OK)
         return rc;
     return p2__dlt_finish(h, info, sv, v, 9, tol, &d);
