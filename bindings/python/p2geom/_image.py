@@ -17,7 +17,8 @@ from ._core import (DEFAULT_TOL, InvalidArgument, check, ffi, lib, mat3_in, mat3
                     points, vec3_in)
 
 __all__ = ["warp", "warp_bounds", "warp_fit", "rectify_corners", "rectify_affine",
-           "rectify_metric", "dual_conic_from_orthogonal_lines"]
+           "rectify_metric", "dual_conic_from_orthogonal_lines",
+           "dual_conic_from_orthogonal_lines_affine"]
 
 _TYPES = {np.dtype(np.uint8): lib.P2_SAMPLE_U8, np.dtype(np.uint16): lib.P2_SAMPLE_U16,
           np.dtype(np.float32): lib.P2_SAMPLE_F32}
@@ -83,7 +84,15 @@ def warp(image: Any, H: Any, shape: Optional[Tuple[int, int]] = None, *,
     "replicate" or "transparent" (pixels outside are left as in ``out``);
     ``rows``: (begin, end), only those destination rows.  A C-contiguous
     array, or a view whose rows are apart (a crop), is read in place
-    (p2_warp)."""
+    (p2_warp).
+
+    A stack: with H of shape (n, 3, 3) the image is a stack of n images,
+    shape (n, h, w[, c]), image k warped by H[k] into out[k] of the
+    (n, h', w'[, c]) result (one image under n maps:
+    ``np.broadcast_to(image, (n,) + image.shape)``, no copy)."""
+    if np.ndim(H) == 3:
+        return _warp_stack(image, H, shape, interpolation=interpolation, border=border,
+                           fill=fill, out=out, inverse=inverse, rows=rows, tol=tol)
     src = _source(image)
     _check_image(src, "image")
     if interpolation not in _INTERP:
@@ -125,6 +134,39 @@ def warp(image: Any, H: Any, shape: Optional[Tuple[int, int]] = None, *,
     opt.tol = tol
     di, si = _image(out, "out", True), _image(src, "image", False)
     check(lib.p2_warp(di, si, hp, opt))
+    return out
+
+
+def _warp_stack(image: Any, H: Any, shape: Optional[Tuple[int, int]], *,
+                out: Optional[np.ndarray], **options: Any) -> np.ndarray:
+    """warp() of image[k] under H[k], k = 0..n-1, into out[k]."""
+    hs = np.asarray(H, dtype=np.float64)
+    images = np.asarray(image)
+    n = hs.shape[0]
+    if hs.shape[1:] != (3, 3):
+        raise InvalidArgument(f"H must have shape (3, 3) or (n, 3, 3), not {hs.shape}")
+    if images.ndim not in (3, 4) or images.shape[0] != n:
+        raise InvalidArgument(f"with H of shape {hs.shape} the image must be a stack of "
+                              f"shape ({n}, h, w[, c]), not {images.shape}")
+    if n == 0:
+        raise InvalidArgument("the stack is empty")
+    _check_image(images[0], "image[0]")
+    if out is None:
+        if shape is None:
+            shape = images.shape[1:3]
+        if len(shape) != 2 or min(shape) < 1:
+            raise InvalidArgument(f"shape must be (h, w) with h, w >= 1, not {shape}")
+        out = np.zeros((n,) + tuple(shape) + images.shape[3:], dtype=images.dtype)
+    elif out.ndim != images.ndim or out.shape[0] != n:
+        raise InvalidArgument(f"out must be a stack of {n} images like the image, "
+                              f"not of shape {out.shape}")
+    # every map checked on a 1 x 1 picture first, so that a bad H[k]
+    # raises before out[0 .. k) is written
+    probe = dict(options, rows=None)
+    for k in range(n):
+        warp(images[k, :1, :1], hs[k], (1, 1), **probe)
+    for k in range(n):
+        warp(images[k], hs[k], out=out[k], **options)
     return out
 
 
@@ -197,15 +239,33 @@ def rectify_metric(dual: Any, inside: Any, tol: float = 1e-9) -> np.ndarray:
     return out
 
 
-def dual_conic_from_orthogonal_lines(pairs: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
-    """The imaged C*inf from n >= 5 imaged pairs of world-orthogonal lines,
-    an (n, 2, 3) or (n, 6) array (p2_dual_conic_from_orthogonal_lines)."""
+def _line_pairs(pairs: Any) -> np.ndarray:
+    """n pairs of lines, (n, 2, 3) or (n, 6), as a contiguous (n, 6) array."""
     a = np.ascontiguousarray(pairs, dtype=np.float64)
     if a.ndim == 3 and a.shape[1:] == (2, 3):
         a = a.reshape(-1, 6)
     if a.ndim != 2 or a.shape[1] != 6:
         raise InvalidArgument(f"pairs must have shape (n, 2, 3) or (n, 6), not {np.shape(pairs)}")
+    return a
+
+
+def dual_conic_from_orthogonal_lines(pairs: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
+    """The imaged C*inf from n >= 5 imaged pairs of world-orthogonal lines,
+    an (n, 2, 3) or (n, 6) array (p2_dual_conic_from_orthogonal_lines)."""
+    a = _line_pairs(pairs)
     out, po = mat3_out()
     check(lib.p2_dual_conic_from_orthogonal_lines(po, a.shape[0], ffi.from_buffer("double[]", a),
                                                   tol))
+    return out
+
+
+def dual_conic_from_orthogonal_lines_affine(pairs: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
+    """C*inf' = [S 0; 0 0] of an affinely rectified image from n >= 2 of its
+    pairs of world-orthogonal lines, an (n, 2, 3) or (n, 6) array
+    (p2_dual_conic_from_orthogonal_lines_affine); pass it to
+    rectify_metric."""
+    a = _line_pairs(pairs)
+    out, po = mat3_out()
+    check(lib.p2_dual_conic_from_orthogonal_lines_affine(po, a.shape[0],
+                                                         ffi.from_buffer("double[]", a), tol))
     return out
