@@ -10,7 +10,7 @@
 #include "condition.h"
 #include "svd.h"
 #include "conic_internal.h"
-#include "lm_small.h"
+#include "lm.h"
 
 /*
  * Kasa in the conditioned frame: min |W z + r|, rows w = (u, v, 1),

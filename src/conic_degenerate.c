@@ -22,24 +22,14 @@ P2_API int p2_conic_from_lines(p2_mat3 *c, const p2_vec3 *l, const p2_vec3 *m)
     P2_REQUIRE(c && l && m);
     P2_REQUIRE_FINITE(l->v, 3);
     P2_REQUIRE_FINITE(m->v, 3);
-    double u[3], v[3];
-    if (p2__unit3(u, l->v) == 0.0 || p2__unit3(v, m->v) == 0.0)
-        return P2_EDEGENERATE;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            c->m[i][j] = u[i] * v[j] + v[i] * u[j];
-    return P2_OK;
+    return p2__conic_pair(c, l->v, m->v);
 }
 
 P2_API int p2_conic_rank(int *rank, const p2_mat3 *c, double tol)
 {
     P2_REQUIRE(rank && c);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(c->m, 9);
     p2__conic_frame f;
-    int rc = p2__conic_frame_make(&f, c, tol);
-    if (rc != P2_OK)
-        return rc;
+    P2_REQUIRE_CONIC_FRAME(f, c, tol);
     *rank = f.rank;
     return P2_OK;
 }
@@ -87,6 +77,23 @@ static int parallel_kind(double g, double mu1, int zero)
     return g != 0.0 && (g < 0) != (mu1 < 0) ? P2_CONIC_PROJ_LINE_PAIR : P2_CONIC_PROJ_COMPLEX_PAIR;
 }
 
+/* The lines a + b, a - b (real) or a +- i b, as a / |a|, b / |a|
+ * (complex) into l, m; their kind. */
+static int pair_out(p2_vec3 *l, p2_vec3 *m, const double a[3], const double b[3], int real)
+{
+    if (real) {
+        line_out(l, a[0] + b[0], a[1] + b[1], a[2] + b[2]);
+        line_out(m, a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+        return P2_CONIC_PROJ_LINE_PAIR;
+    }
+    double na = p2__norm3(a);
+    for (int i = 0; i < 3; i++) {
+        l->v[i] = a[i] / na;
+        m->v[i] = b[i] / na;
+    }
+    return P2_CONIC_PROJ_COMPLEX_PAIR;
+}
+
 /*
  * Two lines through the centre x0: with x0 = -(gamma / mu1) e1 -
  * (beta / mu2) e2, the lines p1 = (e1, gamma / mu1), p2 = (e2, beta / mu2)
@@ -100,17 +107,8 @@ static int crossing_lines(p2_vec3 *l, p2_vec3 *m, const p2__conic_frame *f)
     double sa = sqrt(fabs(f->mu1)), sb = sqrt(fabs(f->mu2));
     double a[3] = {sa * f->e1[0], sa * f->e1[1], f->gamma / f->mu1 * sa};
     double b[3] = {sb * f->e2[0], sb * f->e2[1], f->beta / (f->mu2 > 0 ? sb : -sb)};
-    if ((f->mu1 < 0) != (f->mu2 < 0)) { /* signs: the product may underflow */
-        line_out(l, a[0] + b[0], a[1] + b[1], a[2] + b[2]);
-        line_out(m, a[0] - b[0], a[1] - b[1], a[2] - b[2]);
-        return P2_CONIC_PROJ_LINE_PAIR;
-    }
-    double na = p2__norm3(a);
-    for (int i = 0; i < 3; i++) {
-        l->v[i] = a[i] / na;
-        m->v[i] = b[i] / na;
-    }
-    return P2_CONIC_PROJ_COMPLEX_PAIR;
+    /* the signs, not the product, which may underflow */
+    return pair_out(l, m, a, b, (f->mu1 < 0) != (f->mu2 < 0));
 }
 
 /* |q - k M|_F for the best k, M = l m^T + m l^T (real) or l l^T + m m^T
@@ -150,17 +148,7 @@ static int eigen_lines(p2_vec3 *l, p2_vec3 *m, const p2__conic_frame *f, int wan
         a[i] = sa * v[i][0];
         b[i] = sb * v[i][1];
     }
-    if (real) {
-        line_out(l, a[0] + b[0], a[1] + b[1], a[2] + b[2]);
-        line_out(m, a[0] - b[0], a[1] - b[1], a[2] - b[2]);
-    } else {
-        double na = p2__norm3(a);
-        for (int i = 0; i < 3; i++) {
-            l->v[i] = a[i] / na;
-            m->v[i] = b[i] / na;
-        }
-    }
-    return want;
+    return pair_out(l, m, a, b, real);
 }
 
 /* Two lines through the centre: from the frame, or from the eigen-
@@ -218,12 +206,8 @@ static int split_frame(p2_vec3 *l, p2_vec3 *m, const p2__conic_frame *f)
 P2_API int p2_conic_split(int *kind, p2_vec3 *l, p2_vec3 *m, const p2_mat3 *c, double tol)
 {
     P2_REQUIRE(kind && l && m && c);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(c->m, 9);
     p2__conic_frame f;
-    int rc = p2__conic_frame_make(&f, c, tol);
-    if (rc != P2_OK)
-        return rc;
+    P2_REQUIRE_CONIC_FRAME(f, c, tol);
     if (f.rank == 3)
         return P2_EDEGENERATE;
     p2_vec3 a, b;
@@ -240,12 +224,8 @@ P2_API int p2_conic_split(int *kind, p2_vec3 *l, p2_vec3 *m, const p2_mat3 *c, d
 P2_API int p2_conic_vertex(p2_vec3 *x, const p2_mat3 *c, double tol)
 {
     P2_REQUIRE(x && c);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(c->m, 9);
     p2__conic_frame f;
-    int rc = p2__conic_frame_make(&f, c, tol);
-    if (rc != P2_OK)
-        return rc;
+    P2_REQUIRE_CONIC_FRAME(f, c, tol);
     if (f.rank != 2)
         return P2_EDEGENERATE;
     double y[3] = {f.e2[0], f.e2[1], 0.0};

@@ -8,8 +8,9 @@
  *   1. kernel        compiler.h (attribute and clone macros), kernel3.h
  *                    (3x3 helpers, finite and ideal tests, rounding bounds,
  *                    exact powers of two), this header (argument checks)
- *   2. linear algebra svd.h / svd.c (the one door to LAPACKE), qr.h / qr.c
- *                    (streaming Householder QR)
+ *   2. linear algebra svd.h / svd.c (the one door to LAPACKE), svd_tri.c,
+ *                    qr.h / qr.c (streaming Householder QR), lm.h / lm.c (the one
+ *                    Levenberg-Marquardt iteration, models by callbacks)
  *   3. conditioning  condition.h / normalize.c: the one similarity object
  *                    p2__sim2 and its constructors
  *   4. geometry      mat3.c, incidence.c, map.c, map_batch.c, hierarchy*.c,
@@ -20,7 +21,9 @@
  *                    residual*.c, refine*.c, estimate_ml.c, and the robust
  *                    driver robust.c over its model table (robust.h:
  *                    robust_models.c, robust_sample.c, robust_score.c,
- *                    robust_sprt.c)
+ *                    robust_sprt.c), orient.h (the sign rule)
+ *   6. images        warp*.c, rectify*.c
+ * tests/check_layers.py (the layers test) holds this table.
  */
 #ifndef P2_INTERNAL_H
 #define P2_INTERNAL_H

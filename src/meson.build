@@ -10,7 +10,7 @@ p2geom_sources = files(
   'conic_ellipse.c',
   'conic_circle.c',
   'conic_distance.c',
-  'lm_small.c',
+  'lm.c',
   'conic_intersect.c',
   'decompose.c',
   'estimate_4pt.c',
@@ -50,6 +50,7 @@ p2geom_sources = files(
   'warp_bounds.c',
   'warp_coords.c',
   'warp_sample.c',
+  'warp_sample_avx2.c',
 )
 
 map_file = files('libp2geom.map')

@@ -28,11 +28,12 @@ endforeach
 # and the private SVD door and streaming QR (src/svd.h); the DLT driver's
 # selections and the conditioning object (src/estimate_dlt.h).
 internal_runner = executable('internal_runner',
-  ['runner.c', 'map_kernels.c', 'internal_svd.c', 'internal_dlt.c'],
+  ['runner.c', 'map_kernels.c', 'internal_svd.c', 'internal_dlt.c',
+   'test_warp_simd.c'],
   c_args : ['-DP2_SUITES_DEF="internal_suites.def"'],
   include_directories : inc,
   dependencies : [p2geom_static_dep, cunit_dep, m_dep])
-foreach s : ['map_kernels', 'svd_internal', 'dlt_internal']
+foreach s : ['map_kernels', 'svd_internal', 'dlt_internal', 'warp_simd']
   test('internal-' + s, internal_runner, args : [s], suite : 'cunit')
 endforeach
 
@@ -68,6 +69,12 @@ test('man-examples', sh,
 test('errors-documented', python3,
   args : [files('check_errors_documented.py'),
           '--source-root', meson.project_source_root()],
+  suite : 'docs')
+
+# the walk test of src/: each file in one layer, no include circle, no
+# include of a layer above (src/README.md)
+test('layers', python3,
+  args : [files('check_layers.py'), '--source-root', meson.project_source_root()],
   suite : 'docs')
 
 test('symbols', python3,
