@@ -55,7 +55,8 @@ PER_POINT_P1 = {"src": 1, "dst": 1, "x": 2, "y": 2, "w": 1}
 PER_POINT_LINES = dict(PER_POINT, src=3, dst=3)
 # the arrays of one function whose items are not those of the tables above
 PER_FUNCTION = {"p2_ellipse_distances": {"d": 1, "foot": 2},
-                "p2_dual_conic_from_orthogonal_lines": {"lines": 6}}  # n line pairs
+                "p2_dual_conic_from_orthogonal_lines": {"lines": 6},  # n line pairs
+                "p2_dual_conic_from_orthogonal_lines_affine": {"lines": 6}}
 COUNT_OF = {"_xy": "np", "_lines": "nl"}
 COUNTS = ("n", "np", "nl")
 # batches: `size_t k` items, every pointer per item except these (one per call)
