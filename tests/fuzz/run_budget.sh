@@ -6,6 +6,12 @@
 # OUTDIR/corpus/<function>/ and crashes to OUTDIR/<function>-crash-*.
 # Prints one line per function (executions, new inputs, finding) and a
 # total; exits 1 when any function has a finding.
+#
+# With P2FUZZ_RUNS=N set, each function runs exactly N inputs from the
+# seed P2FUZZ_SEED (default 1) instead of for SECONDS (which is then only a
+# cap per function, 10 times over): the same tree then makes the same
+# inputs on every machine, so that a CI result is reproducible.  A long
+# campaign leaves P2FUZZ_RUNS unset.
 set -u
 fuzzer=$1 corpus=$2 seconds=$3 out=${4:-$(mktemp -d)}
 mkdir -p "$out/corpus"
@@ -16,7 +22,13 @@ for f in $(P2FUZZ_LIST=1 "$fuzzer"); do
     mkdir -p "$out/corpus/$f"
     seeds=
     [ -d "$corpus/$f" ] && seeds=$corpus/$f
-    P2FUZZ_FUNC=$f "$fuzzer" -max_total_time="$seconds" -timeout=5 -rss_limit_mb=2048 \
+    if [ -n "${P2FUZZ_RUNS:-}" ]; then
+        budget="-runs=$P2FUZZ_RUNS -seed=${P2FUZZ_SEED:-1} -max_total_time=$((10 * seconds))"
+    else
+        budget="-max_total_time=$seconds"
+    fi
+    # shellcheck disable=SC2086
+    P2FUZZ_FUNC=$f "$fuzzer" $budget -timeout=5 -rss_limit_mb=2048 \
         -print_final_stats=1 -artifact_prefix="$out/$f-" "$out/corpus/$f" $seeds \
         >"$out/$f.log" 2>&1
     rc=$?
