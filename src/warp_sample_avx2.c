@@ -308,6 +308,77 @@ static inline void bicubic_u8_avx2(unsigned char *o, const p2__warp_job *j, cons
         one(o + (size_t)i * C, j, t, i, &f, P2_SAMPLE_U8, C, P2_INTERP_BICUBIC);
 }
 
+/*
+ * f32, one channel, bicubic, four pixels a step when all four are interior:
+ * each tap row is one unaligned 4-float load, and 4 x 4 transposes put the
+ * sums in cubic_combine's order, h_r = (((wx0 p_r0 + wx1 p_r1) + wx2 p_r2)
+ * + wx3 p_r3) and v = (((wy0 h_0 + wy1 h_1) + wy2 h_2) + wy3 h_3), so the
+ * pixels are the scalar path's bit for bit.
+ */
+__attribute__((target("avx2"), always_inline))
+static inline void transpose4_ps(__m128 r[4])
+{
+    __m128 t0 = _mm_unpacklo_ps(r[0], r[1]), t1 = _mm_unpackhi_ps(r[0], r[1]);
+    __m128 t2 = _mm_unpacklo_ps(r[2], r[3]), t3 = _mm_unpackhi_ps(r[2], r[3]);
+    r[0] = _mm_movelh_ps(t0, t2);
+    r[1] = _mm_movehl_ps(t2, t0);
+    r[2] = _mm_movelh_ps(t1, t3);
+    r[3] = _mm_movehl_ps(t3, t1);
+}
+
+/* ((a0 + a1) + a2) + a3, lane by lane */
+__attribute__((target("avx2"), always_inline))
+static inline __m128 sum4_ps(const __m128 a[4])
+{
+    return _mm_add_ps(_mm_add_ps(_mm_add_ps(a[0], a[1]), a[2]), a[3]);
+}
+
+__attribute__((target("avx2")))
+static void bicubic_f32_1_avx2(void *out, const p2__warp_job *j, const p2__warp_taps *t, int n)
+{
+    frame f;
+    frame_of(&f, j, P2_SAMPLE_F32, 1, 4);
+    float *o = out;
+    const size_t stride = j->src_stride;
+    int i = 0;
+    for (; i + 4 <= n; i += 4) {
+        int inside = f.fits;
+        for (int k = 0; k < 4 && inside; k++)
+            inside = (uint32_t)(t->ix[i + k] - 1) <= f.xspan && (uint32_t)(t->iy[i + k] - 1) <= f.yspan;
+        if (!inside) {
+            for (int k = 0; k < 4; k++)
+                one((unsigned char *)(o + i + k), j, t, i + k, &f, P2_SAMPLE_F32, 1, P2_INTERP_BICUBIC);
+            continue;
+        }
+        /* wx[k] (wy[k]): the weights of tap k of the four pixels; transposed,
+         * the four weights of pixel q */
+        __m128 wx[4], wy[4];
+        P2_UNROLL
+        for (int k = 0; k < 4; k++) {
+            wx[k] = _mm_loadu_ps(t->wx[k] + i);
+            wy[k] = _mm_loadu_ps(t->wy[k] + i);
+        }
+        transpose4_ps(wx);
+        transpose4_ps(wy);
+        __m128 w[4]; /* w[q] lane r: wy_r h_r of pixel q */
+        P2_UNROLL
+        for (int q = 0; q < 4; q++) {
+            const unsigned char *p = j->src + (size_t)(t->iy[i + q] - 1) * stride
+                                     + (size_t)(t->ix[i + q] - 1) * sizeof(float);
+            __m128 prod[4]; /* row r: wx_a p_ra in lane a */
+            P2_UNROLL
+            for (int r = 0; r < 4; r++)
+                prod[r] = _mm_mul_ps(wx[q], _mm_loadu_ps((const float *)(const void *)(p + (size_t)r * stride)));
+            transpose4_ps(prod); /* prod[a] lane r: wx_a p_ra */
+            w[q] = _mm_mul_ps(wy[q], sum4_ps(prod));
+        }
+        transpose4_ps(w); /* w[r] lane q: wy_r h_r of pixel q */
+        _mm_storeu_ps(o + i, sum4_ps(w));
+    }
+    for (; i < n; i++)
+        one((unsigned char *)(o + i), j, t, i, &f, P2_SAMPLE_F32, 1, P2_INTERP_BICUBIC);
+}
+
 /* the instances: one function a channel count, as the dispatch takes them */
 #define VECTOR_SAMPLER(kernel, C)                                                         \
     __attribute__((target("avx2"))) static void kernel##_##C(                             \
@@ -338,6 +409,8 @@ p2__warp_sampler p2__warp_sampler_avx2(int type, int channels, int interp)
     }
     if (type == P2_SAMPLE_F32 && channels == 1 && interp == P2_INTERP_NEAREST)
         return nearest_f32_1_avx2;
+    if (type == P2_SAMPLE_F32 && channels == 1 && interp == P2_INTERP_BICUBIC)
+        return bicubic_f32_1_avx2;
     return NULL;
 }
 #else
