@@ -6,8 +6,10 @@
 #      thread check and the pytest suite (the interpreter gets the
 #      sanitizer runtimes preloaded; a failed allocation returns NULL, as
 #      the ENOMEM tests need);
-#   2. libFuzzer + ASan + UBSan (clang): every function of the fuzz table
-#      for FUZZ_SECONDS (default 1) from the committed corpus;
+#   2. libFuzzer + ASan + UBSan (clang): every function of the fuzz table,
+#      from the committed corpus, P2FUZZ_RUNS inputs each (default 10000)
+#      from the seed P2FUZZ_SEED (default 1), at most FUZZ_SECONDS each
+#      (default 60): the same inputs on every machine; any finding fails;
 #   3. TSan (clang): tests/thread_check, 16 threads on shared inputs, bit for
 #      bit against one thread, with the reference LAPACK (no OpenBLAS
 #      threads of its own);
@@ -16,7 +18,8 @@
 # Any finding fails the script.  Needs gcc, clang, libclang-rt-14-dev,
 # valgrind.
 set -eu
-fuzz_seconds=${1:-1}
+fuzz_seconds=${1:-60}
+export P2FUZZ_RUNS=${P2FUZZ_RUNS:-10000} P2FUZZ_SEED=${P2FUZZ_SEED:-1}
 jobs=${JOBS:-2}
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 stage() { printf '== %s\n' "$1"; t0=$(date +%s); }
@@ -34,22 +37,20 @@ LD_PRELOAD=$asan_rt ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0:allocat
     meson test -C build-asan --suite python --print-errorlogs -q
 took "asan+ubsan"
 
-stage "libFuzzer (clang, asan+ubsan): every function, ${fuzz_seconds}s each"
+stage "libFuzzer (clang, asan+ubsan): every function, $P2FUZZ_RUNS runs each from seed $P2FUZZ_SEED"
 rm -rf build-fuzz
 CC=clang meson setup build-fuzz -Dfuzz=enabled -Db_sanitize=address,undefined \
     -Db_lundef=false -Dpython=disabled -Dopencv_bench=disabled >/dev/null
 ninja -C build-fuzz -j "$jobs" tests/fuzz/fuzz_p2geom >/dev/null
 fuzz_out=$(mktemp -d)
-# findings are listed (one line a function) but fail the stage only with
-# P2FUZZ_STRICT=1, until those of tests/fuzz/README.md "Open findings" are fixed
+# every finding fails the stage (tests/fuzz/README.md: how to reproduce one)
 if ! ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 sh tests/fuzz/run_budget.sh \
     build-fuzz/tests/fuzz/fuzz_p2geom tests/fuzz/corpus "$fuzz_seconds" "$fuzz_out" \
     >"$fuzz_out/summary.txt"; then
     grep -E 'FINDING|^fuzz:' "$fuzz_out/summary.txt"
-    [ "${P2FUZZ_STRICT:-0}" = 1 ] && exit 1
-else
-    tail -n 1 "$fuzz_out/summary.txt"
+    exit 1
 fi
+grep -E 'capped|^fuzz:' "$fuzz_out/summary.txt"
 took "libFuzzer"
 
 stage "tsan (clang): 16 threads against one"

@@ -8,9 +8,10 @@
 # total; exits 1 when any function has a finding.
 #
 # With P2FUZZ_RUNS=N set, each function runs exactly N inputs from the
-# seed P2FUZZ_SEED (default 1) instead of for SECONDS (which is then only a
-# cap per function, 10 times over): the same tree then makes the same
-# inputs on every machine, so that a CI result is reproducible.  A long
+# seed P2FUZZ_SEED (default 1), and SECONDS is only a cap per function: the
+# same tree then makes the same inputs on every machine, so that a CI
+# result is reproducible.  A function stopped by the cap before N runs is
+# marked "capped" (its inputs then depend on the machine's speed).  A long
 # campaign leaves P2FUZZ_RUNS unset.
 set -u
 fuzzer=$1 corpus=$2 seconds=$3 out=${4:-$(mktemp -d)}
@@ -23,7 +24,7 @@ for f in $(P2FUZZ_LIST=1 "$fuzzer"); do
     seeds=
     [ -d "$corpus/$f" ] && seeds=$corpus/$f
     if [ -n "${P2FUZZ_RUNS:-}" ]; then
-        budget="-runs=$P2FUZZ_RUNS -seed=${P2FUZZ_SEED:-1} -max_total_time=$((10 * seconds))"
+        budget="-runs=$P2FUZZ_RUNS -seed=${P2FUZZ_SEED:-1} -max_total_time=$seconds"
     else
         budget="-max_total_time=$seconds"
     fi
@@ -40,7 +41,9 @@ for f in $(P2FUZZ_LIST=1 "$fuzzer"); do
         why=$(grep -m 1 -E 'p2fuzz:|runtime error|ERROR: (AddressSanitizer|libFuzzer)' "$out/$f.log")
         echo "$f: $execs executions: FINDING: $why"
     else
-        echo "$f: $execs executions"
+        capped=
+        [ -n "${P2FUZZ_RUNS:-}" ] && [ "$execs" -lt "$P2FUZZ_RUNS" ] && capped=" (capped at $seconds s)"
+        echo "$f: $execs executions$capped"
     fi
 done
 echo "fuzz: $funcs functions, $total executions, $findings with a finding ($seconds s each)"
