@@ -104,7 +104,7 @@ static void dlt_orient(p2_mat3 *h, const p2__dlt *d)
                                 d->dst2 + 3 * (i - d->n));
     }
     if (b < 0)
-        p2__negate3(h);
+        p2__negate(&h->m[0][0], 9);
 }
 
 int p2__dlt_finish(p2_mat3 *h, p2_dlt_info *info, const double *sv, const double *v,

@@ -86,6 +86,13 @@ static inline double p2__maxabs(const double *a, size_t n)
     return m;
 }
 
+/* a = -a for n doubles */
+static inline void p2__negate(double *a, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        a[i] = -a[i];
+}
+
 /* a is the zero vector: every entry 0 (-0 too) */
 static inline int p2__is_zero(const double *a, size_t n) { return p2__maxabs(a, n) == 0.0; }
 

@@ -46,20 +46,13 @@ static inline long p2__orient_balance(const p2_mat3 *h, size_t n, const double *
     return b;
 }
 
-static inline void p2__negate3(p2_mat3 *h)
-{
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            h->m[i][j] = -h->m[i][j];
-}
-
 /* H -> -H when the images of most of the n points would have w < 0 (a
  * tie keeps H); returns the balance after the choice, >= 0 */
 static inline long p2__orient(p2_mat3 *h, size_t n, const double *xy)
 {
     long b = p2__orient_balance(h, n, xy);
     if (b < 0)
-        p2__negate3(h);
+        p2__negate(&h->m[0][0], 9);
     return b < 0 ? -b : b;
 }
 

@@ -120,9 +120,7 @@ P2_API int p2_rectify_metric(p2_mat3 *h, const p2_mat3 *dual, const double insid
     if (!p2__conic_unit(q, dual))
         return P2_EDEGENERATE;
     if (q[0][0] + q[1][1] + q[2][2] < 0.0)
-        for (int i = 0; i < 3; i++)
-            for (int j = 0; j < 3; j++)
-                q[i][j] = -q[i][j];
+        p2__negate(&q[0][0], 9);
     p2__sym3_eigen(w, v, q);
     /* the eigenvalues by decreasing magnitude: two positive ones, then one
      * that vanishes to the tolerance */
@@ -138,11 +136,9 @@ P2_API int p2_rectify_metric(p2_mat3 *h, const p2_mat3 *dual, const double insid
     if (on_line(r.m[2], inside, tol))
         return P2_EIDEAL; /* inside lies on the vanishing line */
     if (p2__dot3(r.m[2], x0) < 0.0)
-        for (int j = 0; j < 3; j++)
-            r.m[2][j] = -r.m[2][j];
+        p2__negate(r.m[2], 3);
     if (p2__det3(&r) < 0.0)
-        for (int j = 0; j < 3; j++)
-            r.m[0][j] = -r.m[0][j];
+        p2__negate(r.m[0], 3);
     *h = r;
     return P2_OK;
 }

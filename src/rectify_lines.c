@@ -75,8 +75,7 @@ P2_API int p2_dual_conic_from_orthogonal_lines(p2_mat3 *dual, size_t n, const do
     if (rc != P2_OK)
         return rc;
     if (a.m[0][0] + a.m[1][1] + a.m[2][2] < 0.0)
-        for (int i = 0; i < 9; i++)
-            (&a.m[0][0])[i] = -(&a.m[0][0])[i];
+        p2__negate(&a.m[0][0], 9);
     *dual = a;
     return P2_OK;
 }
