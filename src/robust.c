@@ -15,6 +15,7 @@
 
 #include "internal.h"
 #include "condition.h"
+#include "orient.h"
 #include "robust.h"
 
 #define DEFAULT_CONFIDENCE 0.999
@@ -212,7 +213,7 @@ static void local_opt(struct state *st, p2_mat3 *g, double *cost, size_t *count)
         k = thin(st->cs, st->cd, st->cw, k);
         if (st->mdl->refit(&f, k, st->cs, st->cd, weighted ? st->cw : NULL))
             return;
-        p2__orient(&f, k, st->cs);
+        (void)p2__orient(&f, k, st->cs);
         size_t c;
         double s = p2__score(&c, &st->sc, &f, st->n, st->xs, st->xd, *cost, NULL, 0);
         if (!(s < *cost))
@@ -349,11 +350,11 @@ static size_t finish(struct state *st, p2_mat3 *g, int *rc)
         }
         if ((*rc = st->mdl->refit(&f, k, st->cs, st->cd, NULL)) != P2_OK)
             return 0;
-        p2__orient(&f, k, st->cs);
+        (void)p2__orient(&f, k, st->cs);
         if (polish && refines &&
             p2_homography_refine(&e, NULL, NULL, &f, k, st->cs, st->cd, st->set->cost, NULL,
                                  st->refine_work, st->set->refine_bytes) == P2_OK) {
-            p2__orient(&e, k, st->cs);
+            (void)p2__orient(&e, k, st->cs);
             f = e;
         }
         size_t c = p2__mark(st->mask2, sc, &f, st->n, st->xs, st->xd);
@@ -410,9 +411,7 @@ static int bring_back(p2_mat3 *h, const p2_mat3 *g, const p2__sim2 *ts, const p2
     if (g->m[2][j] == 0.0)
         j = 2;
     if ((h->m[2][j] > 0.0) != (g->m[2][j] > 0.0))
-        for (int i = 0; i < 3; i++)
-            for (int k = 0; k < 3; k++)
-                h->m[i][k] = -h->m[i][k];
+        p2__negate(&h->m[0][0], 9);
     return P2_OK;
 }
 

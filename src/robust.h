@@ -132,8 +132,4 @@ double p2__inlier_sigma(double *tmp, const p2__scorer *sc, const p2_mat3 *h,
 double p2__inlier_rms(const p2__scorer *sc, const p2_mat3 *h, const unsigned char *mask,
                       size_t n, const double *src, const double *dst);
 
-/* Flip H when most of the k matches map to w < 0 (the orientation rule:
- * the images of the inputs in front, w > 0). */
-void p2__orient(p2_mat3 *h, size_t k, const double *src);
-
 #endif

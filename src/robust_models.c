@@ -10,6 +10,7 @@
 
 #include "internal.h"
 #include "estimate_dlt.h"
+#include "orient.h"
 #include "robust.h"
 
 /*
@@ -38,17 +39,8 @@ static int homography_minimal(p2_mat3 *h, const double *src, const double *dst)
     int rc = p2_homography_4pt(&g, src, dst, TOL_COLLINEAR);
     if (rc != P2_OK)
         return rc;
-    int pos = 0;
-    for (int i = 0; i < 4; i++)
-        pos += g.m[2][0] * src[2 * i] + g.m[2][1] * src[2 * i + 1] + g.m[2][2] > 0.0;
-    if (pos != 0 && pos != 4)
+    if (p2__orient(&g, 4, src) != 4 || !(p2__det_ratio(&g) > TOL_DET_RATIO))
         return P2_EDEGENERATE;
-    if (!(p2__det_ratio(&g) > TOL_DET_RATIO))
-        return P2_EDEGENERATE;
-    if (pos == 0)
-        for (int i = 0; i < 3; i++)
-            for (int j = 0; j < 3; j++)
-                g.m[i][j] = -g.m[i][j];
     *h = g;
     return P2_OK;
 }

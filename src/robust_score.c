@@ -336,16 +336,3 @@ double p2__inlier_rms(const p2__scorer *sc, const p2_mat3 *h, const unsigned cha
         }
     return k ? sqrt(sum / (double)k * sc->t2) : 0.0;
 }
-
-void p2__orient(p2_mat3 *h, size_t k, const double *src)
-{
-    size_t ahead = 0;
-    for (size_t i = 0; i < k; i++) {
-        const double *x = src + 2 * i;
-        ahead += h->m[2][0] * x[0] + h->m[2][1] * x[1] + h->m[2][2] > 0.0;
-    }
-    if (2 * ahead < k)
-        for (int i = 0; i < 3; i++)
-            for (int j = 0; j < 3; j++)
-                h->m[i][j] = -h->m[i][j];
-}
