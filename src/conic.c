@@ -35,10 +35,7 @@ P2_API int p2_conic_to_coeffs(double coef[6], const p2_mat3 *c)
     const double (*m)[3] = c->m;
     double k[6] = {m[0][0], m[0][1] + m[1][0], m[1][1], m[0][2] + m[2][0], m[1][2] + m[2][1],
                    m[2][2]};
-    if (!p2__all_finite(k, 6)) /* b = c12 + c21 beyond DBL_MAX */
-        return P2_ERANGE;
-    memcpy(coef, k, sizeof k);
-    return P2_OK;
+    return p2__put_finite(coef, k, 6, P2_ERANGE); /* b = c12 + c21 beyond DBL_MAX */
 }
 
 /* (A + A^T) / 2, halved before the sum so that it cannot overflow. */

@@ -68,10 +68,7 @@ static int kasa(double circ[3], const p2__sim2 *t, size_t n, const double *xy, d
 static int circle_out(double out[3], const double c[3], const p2__sim2 *t)
 {
     const double o[3] = {t->cx + c[0] / t->s, t->cy + c[1] / t->s, c[2] / t->s};
-    if (!p2__all_finite(o, 3))
-        return P2_ERANGE;
-    memcpy(out, o, sizeof o);
-    return P2_OK;
+    return p2__put_finite(out, o, 3, P2_ERANGE);
 }
 
 /* the conditioning's P2_EDEGENERATE (coincident points) and P2_ERANGE (a

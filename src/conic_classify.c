@@ -106,11 +106,10 @@ P2_API int p2_conic_axes(int *kind, double params[5], const p2_mat3 *c, double t
     while (theta <= -HALF_PI)
         theta += P2_PI;
     double out[5] = {f.x0[0], f.x0[1], sa, sb, theta};
-    if (!p2__all_finite(out, 5))
-        return P2_EDEGENERATE;
-    *kind = aff;
-    memcpy(params, out, sizeof out);
-    return P2_OK;
+    int rc = p2__put_finite(params, out, 5, P2_EDEGENERATE);
+    if (rc == P2_OK)
+        *kind = aff;
+    return rc;
 }
 
 /* The inverse of p2_conic_axes: A = R diag(1/a^2, +-1/b^2) R^T,
@@ -130,8 +129,5 @@ P2_API int p2_conic_from_axes(p2_mat3 *c, int kind, const double params[5])
     double g0 = -(A00 * x0 + A01 * y0), g1 = -(A01 * x0 + A11 * y0);
     double f = -(g0 * x0 + g1 * y0) - 1.0;
     p2_mat3 m = {{{A00, A01, g0}, {A01, A11, g1}, {g0, g1, f}}};
-    if (!p2__all_finite(&m.m[0][0], 9))
-        return P2_EDEGENERATE;
-    *c = m;
-    return P2_OK;
+    return p2__put_finite(&c->m[0][0], &m.m[0][0], 9, P2_EDEGENERATE);
 }

@@ -17,10 +17,7 @@ static int params_out(double out[5], const double q[5], const p2__sim2 *t)
 {
     const double o[5] = {t->cx + q[0] / t->s, t->cy + q[1] / t->s, q[2] / t->s, q[3] / t->s,
                          q[4]};
-    if (!p2__all_finite(o, 5))
-        return P2_ERANGE;
-    memcpy(out, o, sizeof o);
-    return P2_OK;
+    return p2__put_finite(out, o, 5, P2_ERANGE);
 }
 
 /* the algebraic ellipse fit in the conditioned frame, as parameters there */

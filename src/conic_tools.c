@@ -31,10 +31,7 @@ P2_API int p2_conic_parabola(p2_mat3 *c, const double vertex[2], const double ax
     p2_mat3 m = {{{n[0] * n[0], n[0] * n[1], b0},
                   {n[0] * n[1], n[1] * n[1], b1},
                   {b0, b1, k * k + 4.0 * focal * dv}}};
-    if (!p2__all_finite(&m.m[0][0], 9))
-        return P2_ERANGE;
-    *c = m;
-    return P2_OK;
+    return p2__put_finite(&c->m[0][0], &m.m[0][0], 9, P2_ERANGE);
 }
 
 /* The axis-aligned box of the ellipse (x0, y0, a, b, theta): the half
@@ -48,10 +45,7 @@ P2_API int p2_ellipse_bbox(double box[4], const double params[5])
     const double c = cos(params[4]), s = sin(params[4]);
     const double hx = hypot(params[2] * c, params[3] * s), hy = hypot(params[2] * s, params[3] * c);
     const double out[4] = {params[0] - hx, params[1] - hy, params[0] + hx, params[1] + hy};
-    if (!p2__all_finite(out, 4))
-        return P2_ERANGE;
-    memcpy(box, out, sizeof out);
-    return P2_OK;
+    return p2__put_finite(box, out, 4, P2_ERANGE);
 }
 
 /*
@@ -108,10 +102,7 @@ P2_API int p2_ellipse_arc_bbox(double box[4], const double params[5], double t0,
             box_add(out, x);
         }
     }
-    if (!p2__all_finite(out, 4))
-        return P2_ERANGE;
-    memcpy(box, out, sizeof out);
-    return P2_OK;
+    return p2__put_finite(box, out, 4, P2_ERANGE);
 }
 
 /*
@@ -151,11 +142,8 @@ P2_API int p2_conic_curvature(double *kappa, const p2_mat3 *c, const double xy[2
     double nx = gx / g, ny = gy / g;
     /* kappa = |t^T A t| / |g| for the unit tangent t = (-ny, nx) */
     double tat = q[0][0] * ny * ny - 2.0 * q[0][1] * nx * ny + q[1][1] * nx * nx;
-    double out = fabs(tat) / g;
-    if (!isfinite(out))
-        return P2_ERANGE;
-    *kappa = out;
-    return P2_OK;
+    const double out = fabs(tat) / g;
+    return p2__put_finite(kappa, &out, 1, P2_ERANGE);
 }
 
 /*

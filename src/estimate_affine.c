@@ -181,10 +181,7 @@ static int ortho_solve(p2_mat3 *h, size_t n, const double *src, const double *ds
      * spreads are more than DBL_MAX apart */
     p2_mat3 r;
     block_form(&r, &f, similar ? f.value / f.varx * (f.ts.s / f.td.s) : 1.0);
-    if (!p2__all_finite(&r.m[0][0], 9))
-        return P2_ERANGE;
-    *h = r;
-    return P2_OK;
+    return p2__put_finite(&h->m[0][0], &r.m[0][0], 9, P2_ERANGE);
 }
 
 /*

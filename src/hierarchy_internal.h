@@ -67,10 +67,7 @@ static inline int p2__cross_quotient(double *cr, double a, double b, double c, d
     for (int k = 0; k < 4; k++)
         m[k] = frexp(m[k], &e[k]);
     double r = ldexp(m[0] * m[1] / (m[2] * m[3]), e[0] + e[1] - e[2] - e[3]);
-    if (!isfinite(r))
-        return P2_ERANGE;
-    *cr = r;
-    return P2_OK;
+    return p2__put_finite(cr, &r, 1, P2_ERANGE);
 }
 
 /* Internal classification shared by p2_classify and the parameter

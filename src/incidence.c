@@ -26,11 +26,6 @@ static int line_is_at_infinity(const double l[3], double tol)
     return p2__max(fabs(l[0]), fabs(l[1])) <= tol * fabs(l[2]);
 }
 
-static void store3(p2_vec3 *out, const double y[3])
-{
-    memcpy(out->v, y, sizeof out->v);
-}
-
 /*
  * out = a x b, refused when |a x b| <= tol |a| |b|: the sine of the angle
  * between the two vectors of R^3 is at most tol, so a and b are the same
@@ -50,7 +45,7 @@ static int cross_distinct(p2_vec3 *out, const p2_vec3 *a, const p2_vec3 *b, doub
     if (!(n > tol * p2__norm_scaled(as, 3) * p2__norm_scaled(bs, 3)) || n == 0.0)
         return P2_EDEGENERATE;
     p2__scale_up(c, c, 3, ea + eb);
-    store3(out, c);
+    memcpy(out->v, c, sizeof c);
     return P2_OK;
 }
 
@@ -85,10 +80,7 @@ P2_API int p2_point_normalize(p2_vec3 *out, const p2_vec3 *x, double tol)
     if (p2__ideal_point(x->v, tol))
         return P2_EIDEAL;
     double y[3] = {x->v[0] / x->v[2], x->v[1] / x->v[2], 1.0};
-    if (!p2__all_finite(y, 2)) /* tol so small that x/x3 overflows */
-        return P2_EIDEAL;
-    store3(out, y);
-    return P2_OK;
+    return p2__put_finite(out->v, y, 3, P2_EIDEAL); /* tol so small that x/x3 overflows */
 }
 
 /* l / sqrt(a^2 + b^2): then l . (x, y, 1) is the signed distance */
@@ -103,10 +95,7 @@ P2_API int p2_line_normalize(p2_vec3 *out, const p2_vec3 *l, double tol)
         return P2_EIDEAL;
     double n = p2__norm(l->v, 2);
     double y[3] = {l->v[0] / n, l->v[1] / n, l->v[2] / n};
-    if (!p2__all_finite(y, 3))
-        return P2_EIDEAL;
-    store3(out, y);
-    return P2_OK;
+    return p2__put_finite(out->v, y, 3, P2_EIDEAL);
 }
 
 P2_API int p2_point_is_ideal(int *ideal, const p2_vec3 *x, double tol)
@@ -209,10 +198,7 @@ P2_API int p2_point_line_distance(double *d, const p2_vec3 *x, const p2_vec3 *l,
     double n = p2__norm(l->v, 2);
     double px = x->v[0] / x->v[2], py = x->v[1] / x->v[2];
     double r = (l->v[0] / n) * px + (l->v[1] / n) * py + l->v[2] / n;
-    if (!isfinite(r)) /* tol so small that a coordinate overflows */
-        return P2_EIDEAL;
-    *d = r;
-    return P2_OK;
+    return p2__put_finite(d, &r, 1, P2_EIDEAL); /* tol so small that a coordinate overflows */
 }
 
 /* The angle in [0, pi/2] between two finite lines: the angle between their
@@ -247,7 +233,7 @@ P2_API int p2_line_direction(p2_vec3 *d, const p2_vec3 *l, double tol)
     if (line_is_at_infinity(l->v, tol))
         return P2_EIDEAL;
     double y[3] = {l->v[1], -l->v[0], 0.0};
-    store3(d, y);
+    memcpy(d->v, y, sizeof y);
     return P2_OK;
 }
 
@@ -279,7 +265,7 @@ static int line_through(p2_vec3 *out, const p2_vec3 *l, const p2_vec3 *x, double
         for (int i = 0; i < 3; i++)
             y[i] = -y[i];
     p2__scale_up(y, y, 3, el + ex);
-    store3(out, y);
+    memcpy(out->v, y, sizeof y);
     return P2_OK;
 }
 

@@ -61,6 +61,16 @@ static inline int p2__ideal(double w, double scale, double tol)
     return !(fabs(w) > tol * scale);
 }
 
+/* The output rule: the n doubles y copied to out when all are finite,
+ * P2_OK; else err, out untouched (outputs are never Inf or NaN). */
+static inline int p2__put_finite(double *out, const double *y, size_t n, int err)
+{
+    if (!p2__all_finite(y, n))
+        return err;
+    memcpy(out, y, n * sizeof *y);
+    return P2_OK;
+}
+
 /* The larger of two numbers neither of which is NaN: fmax without its
  * libm call (GCC keeps fmax a call unless NaN semantics are given up). */
 static inline double p2__max(double a, double b) { return a > b ? a : b; }

@@ -132,10 +132,7 @@ P2_API int p2_mat3_inverse(p2_mat3 *out, const p2_mat3 *a, double tol)
             for (int j = 0; j < 3; j++)
                 M(&inv, i, j) = M(&adj, i, j) / det / scale;
     }
-    if (!p2__all_finite(&inv.m[0][0], 9))
-        return P2_EDEGENERATE;
-    *out = inv;
-    return P2_OK;
+    return p2__put_finite(&out->m[0][0], &inv.m[0][0], 9, P2_EDEGENERATE);
 }
 
 /* Index of the entry of largest magnitude (the first one on ties). */
@@ -176,10 +173,7 @@ P2_API int p2_mat3_normalize_h33(p2_mat3 *out, const p2_mat3 *a, double tol)
             M(&r, i, j) = M(a, i, j) / h33;
     M(&r, 2, 2) = 1.0;
     /* a/h33 beyond DBL_MAX: only for a tolerance below 1/DBL_MAX */
-    if (!p2__all_finite(&r.m[0][0], 9))
-        return P2_ERANGE;
-    *out = r;
-    return P2_OK;
+    return p2__put_finite(&out->m[0][0], &r.m[0][0], 9, P2_ERANGE);
 }
 
 /*

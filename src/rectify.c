@@ -95,10 +95,7 @@ P2_API int p2_rectify_affine(p2_mat3 *h, const p2_vec3 *l, const double inside[2
     p2_mat3 r = {{{1.0 + x0[0] * a, x0[0] * b, x0[0] * k - x0[0]},
                   {x0[1] * a, 1.0 + x0[1] * b, x0[1] * k - x0[1]},
                   {a, b, k}}};
-    if (!p2__all_finite(&r.m[0][0], 9))
-        return P2_EIDEAL;
-    *h = r;
-    return P2_OK;
+    return p2__put_finite(&h->m[0][0], &r.m[0][0], 9, P2_EIDEAL);
 }
 
 /*
