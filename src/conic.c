@@ -77,37 +77,19 @@ P2_API int p2_conic_eval(double *value, const p2_mat3 *c, const p2_vec3 *x)
 }
 
 /*
- * The conic in its own frame (conic_frame.h) and the point or line there:
- * every tol below is relative to the unit conic of that frame and the unit
- * vector of the point or line in it, so that C, x and H^T C H, H^-1 x (H a
- * similarity) give one answer.  P2_EDEGENERATE for the zero matrix or the
- * zero vector.
+ * Below, the conic in its own frame (p2__conic_sim_of) and the point or
+ * line there: every tol is relative to the unit conic of that frame and the
+ * unit vector of the point or line in it, so that C, x and H^T C H, H^-1 x
+ * (H a similarity) give one answer.
  */
-static int in_frame(p2__conic_sim *s, int *rank, double u[3], const p2_mat3 *c,
-                    const p2_vec3 *x, int is_line, double tol)
-{
-    if (p2__maxabs(x->v, 3) == 0.0)
-        return P2_EDEGENERATE;
-    int rc = p2__conic_sim_of(s, rank, c, x->v, is_line, tol);
-    if (rc != P2_OK)
-        return rc;
-    if (is_line)
-        p2__sim_line_in(u, s, x->v);
-    else
-        p2__sim_point_in(u, s, x->v);
-    return P2_OK;
-}
 
 /* x on C: |u^T C_f u| <= tol in the frame, |u| = |C_f|_F = 1. */
 P2_API int p2_conic_contains(int *on, const p2_mat3 *c, const p2_vec3 *x, double tol)
 {
     P2_REQUIRE(on && c && x);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(c->m, 9);
-    P2_REQUIRE_FINITE(x->v, 3);
     p2__conic_sim s;
     double u[3];
-    int rank, rc = in_frame(&s, &rank, u, c, x, 0, tol);
+    int rank, rc = p2__conic_sim_of(&s, &rank, u, c, x->v, 0, tol);
     if (rc != P2_OK)
         return rc;
     *on = fabs(p2__form(s.q, u, u)) <= tol;
@@ -131,12 +113,9 @@ static int polar(p2_vec3 *l, const p2__conic_sim *s, const double u[3], double t
 P2_API int p2_conic_polar(p2_vec3 *l, const p2_mat3 *c, const p2_vec3 *x, double tol)
 {
     P2_REQUIRE(l && c && x);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(c->m, 9);
-    P2_REQUIRE_FINITE(x->v, 3);
     p2__conic_sim s;
     double u[3];
-    int rank, rc = in_frame(&s, &rank, u, c, x, 0, tol);
+    int rank, rc = p2__conic_sim_of(&s, &rank, u, c, x->v, 0, tol);
     if (rc != P2_OK)
         return rc;
     return polar(l, &s, u, tol);
@@ -147,12 +126,9 @@ P2_API int p2_conic_polar(p2_vec3 *l, const p2_mat3 *c, const p2_vec3 *x, double
 P2_API int p2_conic_tangent(p2_vec3 *l, const p2_mat3 *c, const p2_vec3 *x, double tol)
 {
     P2_REQUIRE(l && c && x);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(c->m, 9);
-    P2_REQUIRE_FINITE(x->v, 3);
     p2__conic_sim s;
     double u[3];
-    int rank, rc = in_frame(&s, &rank, u, c, x, 0, tol);
+    int rank, rc = p2__conic_sim_of(&s, &rank, u, c, x->v, 0, tol);
     if (rc != P2_OK)
         return rc;
     if (!(fabs(p2__form(s.q, u, u)) <= tol))
@@ -166,12 +142,9 @@ P2_API int p2_conic_tangent(p2_vec3 *l, const p2_mat3 *c, const p2_vec3 *x, doub
 P2_API int p2_conic_pole(p2_vec3 *x, const p2_mat3 *c, const p2_vec3 *l, double tol)
 {
     P2_REQUIRE(x && c && l);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(c->m, 9);
-    P2_REQUIRE_FINITE(l->v, 3);
     p2__conic_sim s;
     double lf[3], adj[3][3], y[3], out[3];
-    int rank, rc = in_frame(&s, &rank, lf, c, l, 1, tol);
+    int rank, rc = p2__conic_sim_of(&s, &rank, lf, c, l->v, 1, tol);
     if (rc != P2_OK)
         return rc;
     if (rank != 3)

@@ -356,9 +356,14 @@ void p2__sim_line_out(double l[3], const p2__conic_sim *s, const double lf[3])
     p2__unit3(l, v);
 }
 
-int p2__conic_sim_of(p2__conic_sim *s, int *rank, const p2_mat3 *c, const double arg[3],
-                     int is_line, double tol)
+int p2__conic_sim_of(p2__conic_sim *s, int *rank, double u[3], const p2_mat3 *c,
+                     const double arg[3], int is_line, double tol)
 {
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(c->m, 9);
+    P2_REQUIRE_FINITE(arg, 3);
+    if (p2__is_zero(arg, 3))
+        return P2_EDEGENERATE;
     p2__conic_frame f;
     int rc = p2__conic_frame_make(&f, c, tol);
     if (rc == P2_EDEGENERATE)
@@ -370,9 +375,13 @@ int p2__conic_sim_of(p2__conic_sim *s, int *rank, const p2_mat3 *c, const double
         double w[3], v[3][3];
         p2__sym3_eigen(w, v, s->q);
         *rank = (fabs(w[0]) > tol) + (fabs(w[1]) > tol) + (fabs(w[2]) > tol);
-        return P2_OK;
+    } else {
+        p2__conic_sim_make(s, &f, arg, is_line);
+        *rank = f.rank;
     }
-    p2__conic_sim_make(s, &f, arg, is_line);
-    *rank = f.rank;
+    if (is_line)
+        p2__sim_line_in(u, s, arg);
+    else
+        p2__sim_point_in(u, s, arg);
     return P2_OK;
 }

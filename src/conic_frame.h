@@ -109,11 +109,13 @@ typedef struct p2__conic_sim {
 void p2__conic_sim_make(p2__conic_sim *s, const p2__conic_frame *f, const double arg[3],
                         int is_line);
 
-/* The same from the matrix: P2_EDEGENERATE for the zero matrix; a centre
- * beyond the range gives the caller's frame; *rank the rank to tol there
- * (that of p2_conic_rank). */
-int p2__conic_sim_of(p2__conic_sim *s, int *rank, const p2_mat3 *c, const double arg[3],
-                     int is_line, double tol);
+/* The same from the matrix, after the argument checks of tol, c and arg,
+ * and arg moved into it (p2__sim_point_in, p2__sim_line_in) as u:
+ * P2_EDEGENERATE for the zero matrix or a zero arg; a centre beyond the
+ * range gives the caller's frame; *rank the rank to tol there (that of
+ * p2_conic_rank). */
+int p2__conic_sim_of(p2__conic_sim *s, int *rank, double u[3], const p2_mat3 *c,
+                     const double arg[3], int is_line, double tol);
 
 /* The tangents from x (u = G^-1 x, unit, in the frame s of f) to a
  * degenerate conic of the frame f: its component line through x (both

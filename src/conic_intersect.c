@@ -16,20 +16,17 @@
 
 #include "conic_frame.h"
 
-/* The points of C on l, in the conic's own frame (conic_frame.h): the
- * line l_f = G^T l there, the pencil's tests to tol on the unit conic
- * C_f, the points back through G.  k < 0: l is a component of C. */
+/* The points of C on l, in the conic's own frame (p2__conic_sim_of, with
+ * the argument checks): the line l_f = G^T l there, the pencil's tests to
+ * tol on the unit conic C_f, the points back through G.  k < 0: l is a
+ * component of C. */
 static int line_points(int *k, p2_vec3 x[2], const p2_mat3 *c, const p2_vec3 *l, double tol)
 {
     p2__conic_sim s;
     double lf[3], p[3], r[3], pts[2][3];
-    int rank;
-    if (p2__maxabs(l->v, 3) == 0.0)
-        return P2_EDEGENERATE;
-    int rc = p2__conic_sim_of(&s, &rank, c, l->v, 1, tol);
+    int rank, rc = p2__conic_sim_of(&s, &rank, lf, c, l->v, 1, tol);
     if (rc != P2_OK)
         return rc;
-    p2__sim_line_in(lf, &s, l->v);
     p2__plane_basis(p, r, lf);
     *k = p2__pencil_points(pts, s.q, p, r, tol);
     for (int i = 0; i < *k; i++) {
@@ -44,9 +41,6 @@ P2_API int p2_conic_intersect_line(int *count, p2_vec3 x[2], const p2_mat3 *c,
                                    const p2_vec3 *l, double tol)
 {
     P2_REQUIRE(count && x && c && l);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(c->m, 9);
-    P2_REQUIRE_FINITE(l->v, 3);
     p2_vec3 pts[2];
     int k = 0, rc = line_points(&k, pts, c, l, tol);
     if (rc != P2_OK)
@@ -64,9 +58,6 @@ P2_API int p2_conic_intersect_line(int *count, p2_vec3 x[2], const p2_mat3 *c,
 P2_API int p2_conic_is_tangent_line(int *tangent, const p2_mat3 *c, const p2_vec3 *l, double tol)
 {
     P2_REQUIRE(tangent && c && l);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(c->m, 9);
-    P2_REQUIRE_FINITE(l->v, 3);
     p2_vec3 pts[2];
     int k = 0, rc = line_points(&k, pts, c, l, tol);
     if (rc != P2_OK)
