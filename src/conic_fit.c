@@ -144,6 +144,8 @@ static int uncondition(p2_mat3 *c, const double k[6], const p2__sim2 *tc)
 
 static int five(p2_mat3 *out, const p2_vec3 x[5], double tol, int conditioned)
 {
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(x, 15);
     double u[5][3], rows[5][6], k[6];
     for (int i = 0; i < 5; i++)
         if (p2__unit3(u[i], x[i].v) == 0.0)
@@ -170,9 +172,6 @@ static int five(p2_mat3 *out, const p2_vec3 x[5], double tol, int conditioned)
 P2_API int p2_conic_through_points(p2_mat3 *c, const p2_vec3 x[5], double tol)
 {
     P2_REQUIRE(c && x);
-    P2_REQUIRE_TOL(tol);
-    for (int i = 0; i < 5; i++)
-        P2_REQUIRE_FINITE(x[i].v, 3);
     return five(c, x, tol, 1);
 }
 
@@ -181,9 +180,6 @@ P2_API int p2_conic_through_points(p2_mat3 *c, const p2_vec3 x[5], double tol)
 P2_API int p2_dual_conic_through_lines(p2_mat3 *dual, const p2_vec3 l[5], double tol)
 {
     P2_REQUIRE(dual && l);
-    P2_REQUIRE_TOL(tol);
-    for (int i = 0; i < 5; i++)
-        P2_REQUIRE_FINITE(l[i].v, 3);
     return five(dual, l, tol, 0);
 }
 

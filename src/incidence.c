@@ -30,10 +30,14 @@ static int line_is_at_infinity(const double l[3], double tol)
  * out = a x b, refused when |a x b| <= tol |a| |b|: the sine of the angle
  * between the two vectors of R^3 is at most tol, so a and b are the same
  * element of P^2 to the tolerance.  Computed on copies scaled by powers of
- * two; the result is a x b exactly when representable.
+ * two; the result is a x b exactly when representable.  The argument
+ * checks first, as in the workers below.
  */
 static int cross_distinct(p2_vec3 *out, const p2_vec3 *a, const p2_vec3 *b, double tol)
 {
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(a->v, 3);
+    P2_REQUIRE_FINITE(b->v, 3);
     if (p2__is_zero(a->v, 3) || p2__is_zero(b->v, 3))
         return P2_EDEGENERATE;
     int ea = p2__exponent(a->v, 3), eb = p2__exponent(b->v, 3);
@@ -53,9 +57,6 @@ static int cross_distinct(p2_vec3 *out, const p2_vec3 *a, const p2_vec3 *b, doub
 P2_API int p2_join(p2_vec3 *l, const p2_vec3 *x, const p2_vec3 *y, double tol)
 {
     P2_REQUIRE(l && x && y);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(x->v, 3);
-    P2_REQUIRE_FINITE(y->v, 3);
     return cross_distinct(l, x, y, tol);
 }
 
@@ -63,9 +64,6 @@ P2_API int p2_join(p2_vec3 *l, const p2_vec3 *x, const p2_vec3 *y, double tol)
 P2_API int p2_meet(p2_vec3 *x, const p2_vec3 *l, const p2_vec3 *m, double tol)
 {
     P2_REQUIRE(x && l && m);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(l->v, 3);
-    P2_REQUIRE_FINITE(m->v, 3);
     return cross_distinct(x, l, m, tol);
 }
 
@@ -140,6 +138,10 @@ P2_API int p2_incident(int *on, const p2_vec3 *x, const p2_vec3 *l, double tol)
 static int dependent3(int *yes, const p2_vec3 *a, const p2_vec3 *b, const p2_vec3 *c,
                       double tol)
 {
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(a->v, 3);
+    P2_REQUIRE_FINITE(b->v, 3);
+    P2_REQUIRE_FINITE(c->v, 3);
     if (p2__is_zero(a->v, 3) || p2__is_zero(b->v, 3) || p2__is_zero(c->v, 3))
         return P2_EDEGENERATE;
     double ua[3], ub[3], uc[3], ab[3];
@@ -155,10 +157,6 @@ P2_API int p2_collinear(int *yes, const p2_vec3 *x, const p2_vec3 *y, const p2_v
                         double tol)
 {
     P2_REQUIRE(yes && x && y && z);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(x->v, 3);
-    P2_REQUIRE_FINITE(y->v, 3);
-    P2_REQUIRE_FINITE(z->v, 3);
     return dependent3(yes, x, y, z, tol);
 }
 
@@ -166,10 +164,6 @@ P2_API int p2_concurrent(int *yes, const p2_vec3 *l, const p2_vec3 *m, const p2_
                          double tol)
 {
     P2_REQUIRE(yes && l && m && n);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(l->v, 3);
-    P2_REQUIRE_FINITE(m->v, 3);
-    P2_REQUIRE_FINITE(n->v, 3);
     return dependent3(yes, l, m, n, tol);
 }
 
@@ -177,6 +171,9 @@ P2_API int p2_concurrent(int *yes, const p2_vec3 *l, const p2_vec3 *m, const p2_
  * line. */
 static int finite_point_and_line(const p2_vec3 *x, const p2_vec3 *l, double tol)
 {
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(x->v, 3);
+    P2_REQUIRE_FINITE(l->v, 3);
     if (p2__is_zero(x->v, 3) || p2__is_zero(l->v, 3))
         return P2_EDEGENERATE;
     if (p2__ideal_point(x->v, tol) || line_is_at_infinity(l->v, tol))
@@ -189,9 +186,6 @@ static int finite_point_and_line(const p2_vec3 *x, const p2_vec3 *l, double tol)
 P2_API int p2_point_line_distance(double *d, const p2_vec3 *x, const p2_vec3 *l, double tol)
 {
     P2_REQUIRE(d && x && l);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(x->v, 3);
-    P2_REQUIRE_FINITE(l->v, 3);
     int rc = finite_point_and_line(x, l, tol);
     if (rc != P2_OK)
         return rc;
@@ -274,9 +268,6 @@ P2_API int p2_line_parallel_through(p2_vec3 *out, const p2_vec3 *l, const p2_vec
                                     double tol)
 {
     P2_REQUIRE(out && l && x);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(l->v, 3);
-    P2_REQUIRE_FINITE(x->v, 3);
     return line_through(out, l, x, tol, 0);
 }
 
@@ -285,8 +276,5 @@ P2_API int p2_line_perpendicular_through(p2_vec3 *out, const p2_vec3 *l, const p
                                          double tol)
 {
     P2_REQUIRE(out && l && x);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(l->v, 3);
-    P2_REQUIRE_FINITE(x->v, 3);
     return line_through(out, l, x, tol, 1);
 }

@@ -16,6 +16,8 @@
  */
 static int cross_ratio4(double *cr, const p2_vec3 x[4], double tol)
 {
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(x, 12);
     double u[4][3];
     for (int k = 0; k < 4; k++) {
         double nk = p2__norm3(x[k].v);
@@ -57,8 +59,6 @@ static int cross_ratio4(double *cr, const p2_vec3 x[4], double tol)
 P2_API int p2_cross_ratio(double *cr, const p2_vec3 x[4], double tol)
 {
     P2_REQUIRE(cr && x);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(x, 12);
     return cross_ratio4(cr, x, tol);
 }
 
@@ -66,8 +66,6 @@ P2_API int p2_cross_ratio(double *cr, const p2_vec3 x[4], double tol)
 P2_API int p2_cross_ratio_lines(double *cr, const p2_vec3 l[4], double tol)
 {
     P2_REQUIRE(cr && l);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(l, 12);
     return cross_ratio4(cr, l, tol);
 }
 
