@@ -100,17 +100,6 @@ static int null_vector5(double out[6], double rows[5][6], double tol)
     return 1;
 }
 
-/* the symmetric matrix (2.2) of the coefficients a..f */
-static void coeff_matrix(double m[3][3], const double k[6])
-{
-    m[0][0] = k[0];
-    m[0][1] = m[1][0] = 0.5 * k[1];
-    m[1][1] = k[2];
-    m[0][2] = m[2][0] = 0.5 * k[3];
-    m[1][2] = m[2][1] = 0.5 * k[4];
-    m[2][2] = k[5];
-}
-
 /*
  * C = T^T C~ T, T = [s 0 -s cx; 0 s -s cy; 0 0 1], normalised.  The
  * quadratic part of C is s^2 times that of C~ and its constant term of the
@@ -123,20 +112,14 @@ static void coeff_matrix(double m[3][3], const double k[6])
  */
 static int uncondition(p2_mat3 *c, const double k[6], const p2__sim2 *tc)
 {
-    double s = tc->s, cx = tc->cx, cy = tc->cy;
-    if (!(s >= 0x1p-500 && s <= 0x1p500))
+    if (!(tc->s >= 0x1p-500 && tc->s <= 0x1p500))
         return P2_EDEGENERATE;
-    double ct[3][3], t[3][3] = {{s, 0, -s * cx}, {0, s, -s * cy}, {0, 0, 1}};
-    coeff_matrix(ct, k);
-    p2_mat3 r;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++) {
-            double acc = 0.0;
-            for (int a = 0; a < 3; a++)
-                for (int b = 0; b < 3; b++)
-                    acc += t[a][i] * ct[a][b] * t[b][j];
-            r.m[i][j] = acc;
-        }
+    p2_mat3 ct, t, r;
+    if (p2_conic_from_coeffs(&ct, k) != P2_OK) /* (2.2) */
+        return P2_EDEGENERATE;
+    p2__sim2_matrix(&t, tc);
+    p2__congruence3(&r.m[0][0], &t.m[0][0], &ct.m[0][0]);
+    p2__symmetrize(&r.m[0][0], 3);
     if (!p2__all_finite(&r.m[0][0], 9))
         return P2_EDEGENERATE;
     return p2_mat3_normalize(c, &r);
@@ -195,9 +178,7 @@ static void scatter(double S[6][6], size_t n, const double *xy, const p2__sim2 *
             for (int b = a; b < 6; b++)
                 S[a][b] += d[a] * d[b];
     }
-    for (int a = 0; a < 6; a++)
-        for (int b = 0; b < a; b++)
-            S[a][b] = S[b][a];
+    p2__mirror_upper(&S[0][0], 6);
 }
 
 /* min |D c|^2 over |c| = 1: the eigenvector of the smallest eigenvalue of
@@ -254,7 +235,7 @@ static int direct_fit(double k[6], const p2__sim2 *t, size_t n, const double *xy
 {
     double S[6][6];
     scatter(S, n, xy, t);
-    double S1[3][3], S2[3][3], S3[3][3], S3i[3][3], T[3][3], R[3][3];
+    double S1[3][3], S2[3][3], S3[3][3], S3i[3][3], S2t[3][3], T[3][3], R[3][3];
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++) {
             S1[i][j] = S[i][j];
@@ -263,23 +244,13 @@ static int direct_fit(double k[6], const p2__sim2 *t, size_t n, const double *xy
         }
     if (!spd_inverse(S3i, S3, tol)) /* collinear points */
         return P2_EDEGENERATE;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++) {
-            double acc = 0.0;
-            for (int k = 0; k < 3; k++)
-                acc -= S3i[i][k] * S2[j][k];
-            T[i][j] = acc;
-        }
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++) {
-            double acc = S1[i][j];
-            for (int k = 0; k < 3; k++)
-                acc += S2[i][k] * T[k][j];
-            R[i][j] = acc;
-        }
-    for (int i = 0; i < 3; i++) /* symmetric up to rounding */
-        for (int j = 0; j < i; j++)
-            R[i][j] = R[j][i] = 0.5 * (R[i][j] + R[j][i]);
+    p2__transpose3(&S2t[0][0], &S2[0][0]);
+    p2__mul3(&T[0][0], &S3i[0][0], &S2t[0][0]);
+    p2__negate(&T[0][0], 9);
+    p2__mul3(&R[0][0], &S2[0][0], &T[0][0]);
+    for (int i = 0; i < 9; i++)
+        (&R[0][0])[i] += (&S1[0][0])[i];
+    p2__symmetrize(&R[0][0], 3); /* symmetric up to rounding */
     double d[3], V[3][3];
     p2__sym3_eigen(d, V, R);
     double dmax = fmax(fabs(d[0]), DBL_MIN), isq[3];
@@ -287,14 +258,10 @@ static int direct_fit(double k[6], const p2__sim2 *t, size_t n, const double *xy
         isq[i] = 1.0 / sqrt(fmax(d[i], DBL_EPSILON * dmax));
     static const double F[3][3] = {{0, 0, 2}, {0, -1, 0}, {2, 0, 0}};
     double K[3][3], kw[3], kv[3][3];
+    p2__congruence3(&K[0][0], &V[0][0], &F[0][0]);
     for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++) {
-            double acc = 0.0;
-            for (int a = 0; a < 3; a++)
-                for (int b = 0; b < 3; b++)
-                    acc += V[a][i] * F[a][b] * V[b][j];
-            K[i][j] = isq[i] * acc * isq[j];
-        }
+        for (int j = 0; j < 3; j++)
+            K[i][j] = isq[i] * K[i][j] * isq[j];
     p2__sym3_eigen(kw, kv, K);
     int pos = -1;
     for (int i = 0; i < 3; i++)

@@ -251,6 +251,15 @@ static inline void p2__transpose3(double *out, const double *a)
     memcpy(out, t, sizeof t);
 }
 
+/* out = a^T c a, the congruence by which a conic transforms (out may be c) */
+static inline void p2__congruence3(double *out, const double *a, const double *c)
+{
+    double at[9], t[9];
+    p2__transpose3(at, a);
+    p2__mul3(t, at, c);
+    p2__mul3(out, t, a);
+}
+
 /* a = (a + a^T) / 2 in place, for an n x n row-major a: a symmetric input
  * stays exactly as it is */
 static inline void p2__symmetrize(double *a, int n)

@@ -124,7 +124,7 @@ P2_API int p2_map_conic(p2_mat3 *out, const p2_mat3 *h, const p2_mat3 *c, double
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(h->m, 9);
     P2_REQUIRE_FINITE(c->m, 9);
-    p2_mat3 adj, adjt, cs, r;
+    p2_mat3 adj, cs, r;
     int e[3], de;
     double dm;
     int rc = scaled_adjugate(&adj, e, &dm, &de, h, tol);
@@ -134,9 +134,7 @@ P2_API int p2_map_conic(p2_mat3 *out, const p2_mat3 *h, const p2_mat3 *c, double
         return P2_EDEGENERATE;
     int ec = p2__exponent(&c->m[0][0], 9), k[9];
     p2__scale_down(&cs.m[0][0], &c->m[0][0], 9, ec);
-    p2__transpose3(&adjt.m[0][0], &adj.m[0][0]);
-    p2__mul3(&r.m[0][0], &adjt.m[0][0], &cs.m[0][0]);
-    p2__mul3(&r.m[0][0], &r.m[0][0], &adj.m[0][0]);
+    p2__congruence3(&r.m[0][0], &adj.m[0][0], &cs.m[0][0]);
     /* C' = D adj(hs)^T C adj(hs) D / det(hs)^2: entry ij at
      * 2^(ec - 2 de - e_i - e_j) */
     for (int q = 0; q < 9; q++) {
@@ -162,8 +160,7 @@ P2_API int p2_map_dual_conic(p2_mat3 *out, const p2_mat3 *h, const p2_mat3 *cs)
     p2__scale_down(&hs.m[0][0], &h->m[0][0], 9, eh);
     p2__scale_down(&css.m[0][0], &cs->m[0][0], 9, ec);
     p2__transpose3(&hst.m[0][0], &hs.m[0][0]);
-    p2__mul3(&r.m[0][0], &hs.m[0][0], &css.m[0][0]);
-    p2__mul3(&r.m[0][0], &r.m[0][0], &hst.m[0][0]);
+    p2__congruence3(&r.m[0][0], &hst.m[0][0], &css.m[0][0]); /* hs css hs^T */
     if (is_symmetric(cs))
         p2__symmetrize(&r.m[0][0], 3);
     p2__scale_up(&out->m[0][0], &r.m[0][0], 9, 2 * eh + ec);

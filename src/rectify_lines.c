@@ -67,8 +67,7 @@ P2_API int p2_dual_conic_from_orthogonal_lines(p2_mat3 *dual, size_t n, const do
     p2_mat3 ti, tit, a, c;
     p2__sim2_matrix(&ti, &inv);
     p2__transpose3(&tit.m[0][0], &ti.m[0][0]);
-    p2__mul3(&a.m[0][0], &ti.m[0][0], &ct.m[0][0]);
-    p2__mul3(&c.m[0][0], &a.m[0][0], &tit.m[0][0]);
+    p2__congruence3(&c.m[0][0], &tit.m[0][0], &ct.m[0][0]);
     /* unit Frobenius norm, the sign of positive trace (positive
      * semi-definite for exact data) */
     rc = p2_mat3_normalize(&a, &c);
