@@ -202,15 +202,12 @@ P2_API int p2_p1_harmonic_conjugate(double d[2], const double a[2], const double
     P2_REQUIRE_FINITE(a, 2);
     P2_REQUIRE_FINITE(b, 2);
     P2_REQUIRE_FINITE(c, 2);
-    double na = hypot(a[0], a[1]), nb = hypot(b[0], b[1]), nc = hypot(c[0], c[1]);
-    if (na == 0.0 || nb == 0.0 || nc == 0.0)
-        return P2_EDEGENERATE;
-    const double ua[2] = {a[0] / na, a[1] / na}, ub[2] = {b[0] / nb, b[1] / nb};
-    const double uc[2] = {c[0] / nc, c[1] / nc};
-    if (!(fabs(ua[0] * ub[1] - ua[1] * ub[0]) > tol))
+    const double abc[6] = {a[0], a[1], b[0], b[1], c[0], c[1]};
+    double u[6];
+    if (!p2__unit_rows(u, abc, 3, 2) || !(fabs(u[0] * u[3] - u[1] * u[2]) > tol))
         return P2_EDEGENERATE;
     double out[2];
-    int rc = harmonic(out, ua, ub, uc, 2);
+    int rc = harmonic(out, u, u + 2, u + 4, 2);
     if (rc != P2_OK)
         return rc;
     double n = hypot(out[0], out[1]), s = out[1] < 0 || (out[1] == 0 && out[0] < 0) ? -1 : 1;

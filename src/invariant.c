@@ -19,13 +19,8 @@ static int cross_ratio4(double *cr, const p2_vec3 x[4], double tol)
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(x, 12);
     double u[4][3];
-    for (int k = 0; k < 4; k++) {
-        double nk = p2__norm3(x[k].v);
-        if (nk == 0.0)
-            return P2_EDEGENERATE;
-        for (int i = 0; i < 3; i++)
-            u[k][i] = x[k].v[i] / nk;
-    }
+    if (!p2__unit_rows(&u[0][0], x[0].v, 4, 3))
+        return P2_EDEGENERATE;
     double l[3] = {0, 0, 0}, best = 0.0;
     for (int i = 0; i < 4; i++)
         for (int j = i + 1; j < 4; j++) {

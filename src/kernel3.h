@@ -176,6 +176,20 @@ static inline double p2__norm(const double *a, size_t n)
 
 static inline double p2__norm3(const double a[3]) { return p2__norm(a, 3); }
 
+/* u_j = a_j / |a_j| for the k vectors a_j of d doubles of a (d <= 3); 0
+ * when one of them is zero */
+static inline int p2__unit_rows(double *u, const double *a, int k, int d)
+{
+    for (int j = 0; j < k; j++) {
+        double n = p2__norm(a + d * j, (size_t)d);
+        if (n == 0.0)
+            return 0;
+        for (int i = 0; i < d; i++)
+            u[d * j + i] = a[d * j + i] / n;
+    }
+    return 1;
+}
+
 /* out = in / |in| (out may be in); returns |in|, 0 for the zero vector
  * (out is then the zero vector).  Never overflows or loses a subnormal's
  * bits. */

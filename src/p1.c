@@ -15,13 +15,8 @@ P2_API int p2_p1_cross_ratio(double *cr, const double x[8], double tol)
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(x, 8);
     double u[4][2];
-    for (int k = 0; k < 4; k++) {
-        double n = p2__norm(x + 2 * k, 2);
-        if (n == 0.0)
-            return P2_EDEGENERATE;
-        u[k][0] = x[2 * k] / n;
-        u[k][1] = x[2 * k + 1] / n;
-    }
+    if (!p2__unit_rows(&u[0][0], x, 4, 2))
+        return P2_EDEGENERATE;
     double d13 = p2__bracket2(u[0], u[2]), d24 = p2__bracket2(u[1], u[3]);
     /* |xi xj| of unit vectors is the sine of their angle: x1 = x3 or x2 = x4
      * makes the cross ratio infinite */
@@ -71,13 +66,6 @@ P2_API int p2_p1_map(double *y, const p2_mat2 *h, size_t n, const double *x)
     return P2_OK;
 }
 
-/* The representative of unit norm whose entry of largest magnitude is
- * positive (as p2_mat3_normalize(3)). */
-static void normalize(double *a, int n)
-{
-    p2__normalize_n(a, a, n);
-}
-
 /*
  * The projectivity with H x_i ~ y_i, i = 1, 2, 3.  B_x = [a x1, b x2] with
  * a x1 + b x2 = x3 maps (1,0), (0,1), (1,1) to the x_i; by Cramer,
@@ -86,13 +74,8 @@ static void normalize(double *a, int n)
 static int basis(double m[2][2], const double *x, double tol)
 {
     double u[3][2];
-    for (int k = 0; k < 3; k++) {
-        double n = p2__norm(x + 2 * k, 2);
-        if (n == 0.0)
-            return 0;
-        u[k][0] = x[2 * k] / n;
-        u[k][1] = x[2 * k + 1] / n;
-    }
+    if (!p2__unit_rows(&u[0][0], x, 3, 2))
+        return 0;
     for (int i = 0; i < 3; i++)
         for (int j = i + 1; j < 3; j++) {
             double d = p2__bracket2(u[i], u[j]);
@@ -121,7 +104,7 @@ P2_API int p2_p1_from_3pt(p2_mat2 *h, const double x[6], const double y[6], doub
     for (int i = 0; i < 2; i++)
         for (int j = 0; j < 2; j++)
             r[2 * i + j] = by[i][0] * adj[0][j] + by[i][1] * adj[1][j];
-    normalize(r, 4);
+    p2__normalize_n(r, r, 4);
     memcpy(h->m, r, sizeof r);
     return P2_OK;
 }
@@ -142,7 +125,7 @@ P2_API int p2_p1_fixed_points(int *kind, double f[4], const p2_mat2 *h, double t
         return P2_EDEGENERATE;
     double hm[4];
     memcpy(hm, h->m, sizeof hm);
-    normalize(hm, 4); /* |H|_F = 1 from here on */
+    p2__normalize_n(hm, hm, 4); /* |H|_F = 1 from here on */
     double a = hm[0], b = hm[1], c = hm[2], d = hm[3];
     double e = 0.5 * (a - d);
     double disc = 4.0 * (e * e + b * c); /* D */
@@ -161,8 +144,8 @@ P2_API int p2_p1_fixed_points(int *kind, double f[4], const p2_mat2 *h, double t
             p[0] = b;     p[1] = g - e;
             q[0] = e - g; q[1] = c;
         }
-        normalize(p, 2);
-        normalize(q, 2);
+        p2__normalize_n(p, p, 2);
+        p2__normalize_n(q, q, 2);
         /* the point of the eigenvalue of larger magnitude first: the same
          * order for H and kH, k < 0 included */
         int swap = fabs(tr2 - g) > fabs(tr2 + g)
@@ -181,7 +164,7 @@ P2_API int p2_p1_fixed_points(int *kind, double f[4], const p2_mat2 *h, double t
         } else {
             p[0] = e; p[1] = c;
         }
-        normalize(p, 2);
+        p2__normalize_n(p, p, 2);
         out[0] = out[2] = p[0];
         out[1] = out[3] = p[1];
     } else {
