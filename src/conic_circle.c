@@ -5,7 +5,6 @@
  * exact for points on a circle), and the geometric one, least squares on
  * the distances |x_i - c| - r by Levenberg-Marquardt from it.
  */
-#include <string.h>
 
 #include "condition.h"
 #include "svd.h"
@@ -63,12 +62,19 @@ static int kasa(double circ[3], const p2__sim2 *t, size_t n, const double *xy, d
     return P2_OK;
 }
 
-/* the circle of the frame x^ = s (x - c) in the caller's frame; P2_ERANGE
- * when a coordinate or the radius is beyond DBL_MAX */
-static int circle_out(double out[3], const double c[3], const p2__sim2 *t)
+int p2__fit_out(double *out, double *rms, const double *q, int nq, int nlen, double cost,
+                size_t n, const p2__sim2 *t)
 {
-    const double o[3] = {t->cx + c[0] / t->s, t->cy + c[1] / t->s, c[2] / t->s};
-    return p2__put_finite(out, o, 3, P2_ERANGE);
+    double o[5] = {t->cx + q[0] / t->s, t->cy + q[1] / t->s};
+    for (int i = 2; i < nq; i++)
+        o[i] = i < 2 + nlen ? q[i] / t->s : q[i];
+    double dev = sqrt(cost / (double)n) / t->s;
+    if (rms && !isfinite(dev))
+        return P2_ERANGE;
+    int rc = p2__put_finite(out, o, (size_t)nq, P2_ERANGE);
+    if (rc == P2_OK && rms)
+        *rms = dev;
+    return rc;
 }
 
 /* the conditioning's P2_EDEGENERATE (coincident points) and P2_ERANGE (a
@@ -92,35 +98,21 @@ P2_API int p2_circle_fit(double circle[3], size_t n, const double *xy, double to
     int rc = circle_prepare(c, &t, n, xy, tol);
     if (rc != P2_OK)
         return rc;
-    return circle_out(circle, c, &t);
+    return p2__fit_out(circle, NULL, c, 3, 1, 0.0, n, &t);
 }
 
 /* d_i = |x_i - c| - r; dd_i/dc = -(x_i - c) / |x_i - c|, dd_i/dr = -1 */
-struct circle_data {
-    const double *xy;
-    size_t n;
-    const p2__sim2 *t;
-};
-
 static int circle_eval(double *cost, double *jtj, double *jtr, const double *p, void *ctx)
 {
-    const struct circle_data *e = ctx;
-    memset(jtj, 0, 9 * sizeof(double));
-    memset(jtr, 0, 3 * sizeof(double));
-    double c = 0.0;
+    const struct p2__fit_data *e = ctx;
+    p2__lsq_clear(cost, jtj, jtr, 3);
     for (size_t i = 0; i < e->n; i++) {
         double u = e->t->s * (e->xy[2 * i] - e->t->cx) - p[0];
         double v = e->t->s * (e->xy[2 * i + 1] - e->t->cy) - p[1];
         double rho = hypot(u, v), d = rho - p[2];
         double J[3] = {rho > 0 ? -u / rho : 0.0, rho > 0 ? -v / rho : 0.0, -1.0};
-        c += d * d;
-        for (int a = 0; a < 3; a++) {
-            jtr[a] += J[a] * d;
-            for (int b = 0; b < 3; b++)
-                jtj[a * 3 + b] += J[a] * J[b];
-        }
+        p2__lsq_add(cost, jtj, jtr, J, d, 3);
     }
-    *cost = c;
     return 0;
 }
 
@@ -136,16 +128,10 @@ P2_API int p2_circle_fit_geometric(double circle[3], double *rms, size_t n, cons
     int rc = circle_prepare(c, &t, n, xy, tol);
     if (rc != P2_OK)
         return rc;
-    struct circle_data e = {xy, n, &t};
+    struct p2__fit_data e = {xy, n, &t};
     p2__lsq f = {3, circle_eval, &e};
     /* the LM accepts only steps of a smaller finite cost: c stays finite */
     p2__lsq_lm(c, &cost, &f, 200, 1e-15, 1e-13);
     c[2] = fabs(c[2]);
-    double dev = sqrt(cost / (double)n) / t.s;
-    if (rms && !isfinite(dev))
-        return P2_ERANGE;
-    rc = circle_out(circle, c, &t);
-    if (rc == P2_OK && rms)
-        *rms = dev;
-    return rc;
+    return p2__fit_out(circle, rms, c, 3, 1, cost, n, &t);
 }

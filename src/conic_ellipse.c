@@ -5,20 +5,10 @@
  * caller's frame.  Data far from the origin keep their precision even
  * where a 3 x 3 matrix in the caller's frame could not hold the ellipse.
  */
-#include <string.h>
 
 #include "condition.h"
 #include "conic_frame.h"
 #include "lm.h"
-
-/* params of the frame x^ = s (x - c) in the caller's frame; P2_ERANGE
- * when one is beyond DBL_MAX */
-static int params_out(double out[5], const double q[5], const p2__sim2 *t)
-{
-    const double o[5] = {t->cx + q[0] / t->s, t->cy + q[1] / t->s, q[2] / t->s, q[3] / t->s,
-                         q[4]};
-    return p2__put_finite(out, o, 5, P2_ERANGE);
-}
 
 /* the algebraic ellipse fit in the conditioned frame, as parameters there */
 static int fit_conditioned(double q[5], p2__sim2 *t, size_t n, const double *xy, double tol)
@@ -47,7 +37,7 @@ P2_API int p2_ellipse_fit(double params[5], size_t n, const double *xy, double t
     int rc = fit_conditioned(q, &t, n, xy, tol);
     if (rc != P2_OK)
         return rc;
-    return params_out(params, q, &t);
+    return p2__fit_out(params, NULL, q, 5, 2, 0.0, n, &t);
 }
 
 /* the geometric fit's residuals, the signed distances d_i, and their
@@ -56,20 +46,13 @@ P2_API int p2_ellipse_fit(double params[5], size_t n, const double *xy, double t
  *     dd_i / dp = -n_i^T dX / dp (t_i fixed),
  * X = c + R (a cos t, b sin t): dX/dc = I, dX/da = R (cos t, 0),
  * dX/db = R (0, sin t), dX/dtheta = R' (a cos t, b sin t). */
-struct ellipse_data {
-    const double *xy;
-    size_t n;
-    const p2__sim2 *t;
-};
-
 static int ellipse_eval(double *cost, double *jtj, double *jtr, const double *p, void *ctx)
 {
-    const struct ellipse_data *e = ctx;
+    const struct p2__fit_data *e = ctx;
     if (!(p[2] > 0 && p[3] > 0))
         return 1;
-    memset(jtj, 0, 25 * sizeof(double));
-    memset(jtr, 0, 5 * sizeof(double));
-    double c = 0.0, cs = cos(p[4]), sn = sin(p[4]);
+    p2__lsq_clear(cost, jtj, jtr, 5);
+    double cs = cos(p[4]), sn = sin(p[4]);
     for (size_t i = 0; i < e->n; i++) {
         const double x[2] = {e->t->s * (e->xy[2 * i] - e->t->cx),
                              e->t->s * (e->xy[2 * i + 1] - e->t->cy)};
@@ -84,14 +67,8 @@ static int ellipse_eval(double *cost, double *jtj, double *jtr, const double *p,
         double N0 = cs * n0 - sn * n1, N1 = sn * n0 + cs * n1;
         double J[5] = {-N0, -N1, -n0 * ct, -n1 * st,
                        -(N0 * (-(foot[1] - p[1])) + N1 * (foot[0] - p[0]))};
-        c += d * d;
-        for (int a = 0; a < 5; a++) {
-            jtr[a] += J[a] * d;
-            for (int b = 0; b < 5; b++)
-                jtj[a * 5 + b] += J[a] * J[b];
-        }
+        p2__lsq_add(cost, jtj, jtr, J, d, 5);
     }
-    *cost = c;
     return 0;
 }
 
@@ -109,7 +86,7 @@ P2_API int p2_ellipse_fit_geometric(double params[5], double *rms, size_t n, con
         return rc;
     if (q[2] == q[3]) /* a circle: any angle; the fit needs a distinct pair */
         q[3] *= 1.0 - 1e-9;
-    struct ellipse_data e = {xy, n, &t};
+    struct p2__fit_data e = {xy, n, &t};
     p2__lsq f = {5, ellipse_eval, &e};
     p2__lsq_lm(q, &cost, &f, 200, 1e-15, 1e-13);
     if (!p2__all_finite(q, 5) || !(q[2] > 0 && q[3] > 0))
@@ -124,11 +101,5 @@ P2_API int p2_ellipse_fit_geometric(double params[5], double *rms, size_t n, con
     q[4] = remainder(q[4], P2_PI);
     if (q[4] <= -0.5 * P2_PI)
         q[4] += P2_PI;
-    double dev = sqrt(cost / (double)n) / t.s;
-    if (rms && !isfinite(dev))
-        return P2_ERANGE;
-    rc = params_out(params, q, &t);
-    if (rc == P2_OK && rms)
-        *rms = dev;
-    return rc;
+    return p2__fit_out(params, rms, q, 5, 2, cost, n, &t);
 }

@@ -69,4 +69,21 @@ struct p2__sim2;
 int p2__ellipse_conditioned(double k[6], struct p2__sim2 *t, size_t n, const double *xy,
                             double tol);
 
+/* The data of a geometric fit (the context of its p2__lsq_eval): n points
+ * and their conditioning t. */
+struct p2__fit_data {
+    const double *xy;
+    size_t n;
+    const struct p2__sim2 *t;
+};
+
+/*
+ * The parameters q of a fit in the frame x^ = s (x - c) (nq of them: the
+ * centre, nlen lengths, then angles) in the caller's frame, and (rms not
+ * NULL) the RMS sqrt(cost / n) / s of its n residuals; P2_ERANGE, nothing
+ * written, when one is beyond DBL_MAX (conic_circle.c).
+ */
+int p2__fit_out(double *out, double *rms, const double *q, int nq, int nlen, double cost,
+                size_t n, const struct p2__sim2 *t);
+
 #endif

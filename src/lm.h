@@ -24,6 +24,7 @@
 #define P2_LM_H
 
 #include <stddef.h>
+#include <string.h>
 
 /* The sums of one damped step: |d|^2, d^T D d and d^T g over d (by
  * p2__lm_run), plus what a model's lift adds for unknowns it eliminated;
@@ -69,6 +70,26 @@ void p2__lm_run(struct p2__lm_result *res, const p2__lm_model *f, const p2__lm_c
  * Returns 0, or non-zero when p is outside the model's domain.
  */
 typedef int p2__lsq_eval(double *cost, double *jtj, double *jtr, const double *p, void *ctx);
+
+/* the sums of a p2__lsq_eval at zero, then residual by residual: r with its
+ * gradient J (m values) added */
+static inline void p2__lsq_clear(double *cost, double *jtj, double *jtr, int m)
+{
+    *cost = 0.0;
+    memset(jtj, 0, (size_t)(m * m) * sizeof *jtj);
+    memset(jtr, 0, (size_t)m * sizeof *jtr);
+}
+
+static inline void p2__lsq_add(double *cost, double *jtj, double *jtr, const double *J, double r,
+                               int m)
+{
+    *cost += r * r;
+    for (int a = 0; a < m; a++) {
+        jtr[a] += J[a] * r;
+        for (int b = 0; b < m; b++)
+            jtj[a * m + b] += J[a] * J[b];
+    }
+}
 
 typedef struct p2__lsq {
     int m; /* parameters, <= 9 */
