@@ -77,10 +77,12 @@ int p2__fit_out(double *out, double *rms, const double *q, int nq, int nlen, dou
     return rc;
 }
 
-/* the conditioning's P2_EDEGENERATE (coincident points) and P2_ERANGE (a
- * spread beyond the range), then Kasa */
+/* the checks of tol and xy, the conditioning's P2_EDEGENERATE (coincident
+ * points) and P2_ERANGE (a spread beyond the range), then Kasa */
 static int circle_prepare(double c[3], p2__sim2 *t, size_t n, const double *xy, double tol)
 {
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE_ARRAY(xy, 2 * n);
     int rc = p2__sim2_points(t, n, xy, NULL);
     if (rc != P2_OK)
         return rc;
@@ -91,8 +93,6 @@ P2_API int p2_circle_fit(double circle[3], size_t n, const double *xy, double to
 {
     P2_REQUIRE(circle && xy);
     P2_REQUIRE(n >= 3);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE_ARRAY(xy, 2 * n);
     double c[3];
     p2__sim2 t;
     int rc = circle_prepare(c, &t, n, xy, tol);
@@ -121,8 +121,6 @@ P2_API int p2_circle_fit_geometric(double circle[3], double *rms, size_t n, cons
 {
     P2_REQUIRE(circle && xy);
     P2_REQUIRE(n >= 3);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE_ARRAY(xy, 2 * n);
     double c[3], cost;
     p2__sim2 t;
     int rc = circle_prepare(c, &t, n, xy, tol);

@@ -30,8 +30,6 @@ P2_API int p2_ellipse_fit(double params[5], size_t n, const double *xy, double t
 {
     P2_REQUIRE(params && xy);
     P2_REQUIRE(n >= 5);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE_ARRAY(xy, 2 * n);
     double q[5];
     p2__sim2 t;
     int rc = fit_conditioned(q, &t, n, xy, tol);
@@ -77,8 +75,6 @@ P2_API int p2_ellipse_fit_geometric(double params[5], double *rms, size_t n, con
 {
     P2_REQUIRE(params && xy);
     P2_REQUIRE(n >= 5);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE_ARRAY(xy, 2 * n);
     double q[5], cost;
     p2__sim2 t;
     int rc = fit_conditioned(q, &t, n, xy, tol);

@@ -305,6 +305,8 @@ static int five_ellipse(double k[6], const p2__sim2 *t, const double *xy, double
 
 int p2__ellipse_conditioned(double k[6], p2__sim2 *t, size_t n, const double *xy, double tol)
 {
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE_ARRAY(xy, 2 * n);
     int rc = p2__sim2_points(t, n, xy, NULL); /* P2_EDEGENERATE, or P2_ERANGE */
     if (rc != P2_OK)
         return rc;
@@ -317,8 +319,6 @@ P2_API int p2_conic_fit_ellipse(p2_mat3 *c, size_t n, const double *xy, double t
 {
     P2_REQUIRE(c && xy);
     P2_REQUIRE(n >= 5);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(xy, 2 * n);
     double k[6];
     p2__sim2 t;
     int rc = p2__ellipse_conditioned(k, &t, n, xy, tol);

@@ -25,10 +25,15 @@ static int is_symmetric(const p2_mat3 *a)
  * adj(hs) D, so that H^-1 = adj(hs) D / det(hs): the adjugate of hs, and
  * det hs = dm 2^de with dm in [0.5, 1).  Singular, as in p2_mat3_inverse,
  * when 3^(3/2) |det H| / |H|_F^3 <= tol (on 2^-eh H, one scale for all).
+ * After the argument checks of tol, H and the n doubles of the argument a
+ * that is mapped; P2_EDEGENERATE for a zero a too.
  */
-static int scaled_adjugate(p2_mat3 *adj, int e[3], double *dm, int *de,
-                           const p2_mat3 *h, double tol)
+static int scaled_adjugate(p2_mat3 *adj, int e[3], double *dm, int *de, const p2_mat3 *h,
+                           const double *a, size_t n, double tol)
 {
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(h->m, 9);
+    P2_REQUIRE_FINITE(a, n);
     if (p2__is_zero(&h->m[0][0], 9))
         return P2_EDEGENERATE;
     p2_mat3 hw, hs;
@@ -39,6 +44,8 @@ static int scaled_adjugate(p2_mat3 *adj, int e[3], double *dm, int *de,
     p2__scale_rows3(&hs, e, h);
     double det = p2__det3(&hs);
     if (det == 0.0)
+        return P2_EDEGENERATE;
+    if (p2__is_zero(a, n))
         return P2_EDEGENERATE;
     *dm = frexp(det, de);
     return p2_mat3_adjugate(adj, &hs);
@@ -94,17 +101,12 @@ P2_API int p2_map_point(p2_vec3 *out, const p2_mat3 *h, const p2_vec3 *x, double
 P2_API int p2_map_line(p2_vec3 *out, const p2_mat3 *h, const p2_vec3 *l, double tol)
 {
     P2_REQUIRE(out && h && l);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(h->m, 9);
-    P2_REQUIRE_FINITE(l->v, 3);
     p2_mat3 adj;
     int e[3], de;
     double dm;
-    int rc = scaled_adjugate(&adj, e, &dm, &de, h, tol);
+    int rc = scaled_adjugate(&adj, e, &dm, &de, h, l->v, 3, tol);
     if (rc != P2_OK)
         return rc;
-    if (p2__is_zero(l->v, 3))
-        return P2_EDEGENERATE;
     int el = p2__exponent(l->v, 3), k[3];
     double ls[3], y[3];
     p2__scale_down(ls, l->v, 3, el);
@@ -121,17 +123,12 @@ P2_API int p2_map_line(p2_vec3 *out, const p2_mat3 *h, const p2_vec3 *l, double 
 P2_API int p2_map_conic(p2_mat3 *out, const p2_mat3 *h, const p2_mat3 *c, double tol)
 {
     P2_REQUIRE(out && h && c);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(h->m, 9);
-    P2_REQUIRE_FINITE(c->m, 9);
     p2_mat3 adj, cs, r;
     int e[3], de;
     double dm;
-    int rc = scaled_adjugate(&adj, e, &dm, &de, h, tol);
+    int rc = scaled_adjugate(&adj, e, &dm, &de, h, &c->m[0][0], 9, tol);
     if (rc != P2_OK)
         return rc;
-    if (p2__is_zero(&c->m[0][0], 9))
-        return P2_EDEGENERATE;
     int ec = p2__exponent(&c->m[0][0], 9), k[9];
     p2__scale_down(&cs.m[0][0], &c->m[0][0], 9, ec);
     p2__congruence3(&r.m[0][0], &adj.m[0][0], &cs.m[0][0]);
