@@ -91,13 +91,6 @@ P2_API int p2_affine_decompose(p2_affine_parts *parts, const p2_mat3 *h, double 
 
 /* ---- 2.16 and 2.17 --------------------------------------------------- */
 
-static int decomposition_size_ok(const p2_decomposition *d)
-{
-    return d->size >= sizeof(p2_decomposition);
-}
-
-/* Fill d from theta, eps, U = s K / mx, t, v, v33 (every member but size
- * and scale). */
 /* every number of a decomposition is finite */
 static int decomposition_finite(const p2_decomposition *d)
 {
@@ -110,11 +103,15 @@ static int decomposition_finite(const p2_decomposition *d)
     return p2__all_finite(rest, 10) && isfinite(d->v33);
 }
 
-static void fill(p2_decomposition *d, double theta, int eps, const p2_mat2 *um, double mx,
-                 const double t[2], const double v[2], double v33)
+/* d from its scale, theta, eps, U = s K / mx, t, v, v33 (every member but
+ * size); P2_ERANGE, d untouched, when a number is not finite */
+static int fill(p2_decomposition *out, double scale, double theta, int eps, const p2_mat2 *um,
+                double mx, const double t[2], const double v[2], double v33)
 {
+    p2_decomposition dd = *out, *d = &dd;
     const double (*u)[2] = um->m;
     double s = sqrt(u[0][0]) * sqrt(u[1][1]); /* det K = 1 */
+    d->scale = scale;
     d->s = s * mx;
     d->theta = p2__wrap_pi(theta);
     d->eps = eps;
@@ -132,6 +129,10 @@ static void fill(p2_decomposition *d, double theta, int eps, const p2_mat2 *um, 
     p2_mat3 hp = {{{1, 0, 0}, {0, 1, 0}, {v[0], v[1], v33}}};
     d->ha = ha;
     d->hp = hp;
+    if (!decomposition_finite(d))
+        return P2_ERANGE;
+    *out = dd;
+    return P2_OK;
 }
 
 /*
@@ -144,7 +145,7 @@ static void fill(p2_decomposition *d, double theta, int eps, const p2_mat2 *um, 
 P2_API int p2_decompose_sap(p2_decomposition *d, const p2_mat3 *h, double tol)
 {
     P2_REQUIRE(d && h);
-    P2_REQUIRE(decomposition_size_ok(d));
+    P2_REQUIRE(d->size >= sizeof(p2_decomposition));
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(h->m, 9);
     p2_mat3 b;
@@ -175,15 +176,9 @@ P2_API int p2_decompose_sap(p2_decomposition *d, const p2_mat3 *h, double tol)
     if (!(u.m[1][1] > 0.0))
         return P2_EDEGENERATE;
     double v[2] = {h->m[2][0], h->m[2][1]};
-    p2_decomposition out = *d;
-    out.scale = 1.0;
-    fill(&out, theta, eps, &u, mx, t, v, h->m[2][2]);
-    /* t = (h13, h23) / v33 or s beyond DBL_MAX: v33 tiny beside H, with
-     * tol below it */
-    if (!decomposition_finite(&out))
-        return P2_ERANGE;
-    *d = out;
-    return P2_OK;
+    /* P2_ERANGE: t = (h13, h23) / v33 or s beyond DBL_MAX, v33 tiny beside
+     * H, with tol below it */
+    return fill(d, 1.0, theta, eps, &u, mx, t, v, h->m[2][2]);
 }
 
 /*
@@ -197,7 +192,7 @@ P2_API int p2_decompose_sap(p2_decomposition *d, const p2_mat3 *h, double tol)
 P2_API int p2_decompose_pas(p2_decomposition *d, const p2_mat3 *h, double tol)
 {
     P2_REQUIRE(d && h);
-    P2_REQUIRE(decomposition_size_ok(d));
+    P2_REQUIRE(d->size >= sizeof(p2_decomposition));
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(h->m, 9);
     p2_mat3 b;
@@ -239,13 +234,7 @@ P2_API int p2_decompose_pas(p2_decomposition *d, const p2_mat3 *h, double tol)
     double y1 = b.m[1][2] / lambda_b / u22;
     double y0 = (b.m[0][2] / lambda_b - u.m[0][1] * y1) / u.m[0][0];
     double t[2] = {sk * y0, sk * y1};
-    p2_decomposition out = *d;
-    out.scale = scale;
-    fill(&out, theta, eps, &u, 1.0, t, v, 1.0);
-    /* v = A^-T w or the scale beyond DBL_MAX: A nearly singular, with tol
-     * below the rounding of its determinant */
-    if (!decomposition_finite(&out))
-        return P2_ERANGE;
-    *d = out;
-    return P2_OK;
+    /* P2_ERANGE: v = A^-T w or the scale beyond DBL_MAX, A nearly singular,
+     * with tol below the rounding of its determinant */
+    return fill(d, scale, theta, eps, &u, 1.0, t, v, 1.0);
 }

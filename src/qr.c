@@ -33,10 +33,15 @@ void p2__qr_init(p2__qr *q, int n)
 /* v^T v; v = (v0 at R's row j, cj in the block); H = I - scale v v^T */
 typedef struct { double v0, scale; } reflector;
 
-/* rows buffered, rounded up to a multiple of 16 (<= P2_QR_BLOCK) */
-static int padded_rows(int rows)
+/* the block completed with zero rows to a multiple of 16 (<= P2_QR_BLOCK)
+ * rows; their number */
+static int pad(p2__qr *q)
 {
-    return (rows + 15) / 16 * 16;
+    const int nr = (q->rows + 15) / 16 * 16;
+    for (int k = 0; k < q->n; k++)
+        for (int i = q->rows; i < nr; i++)
+            q->blk[k][i] = 0.0;
+    return nr;
 }
 
 /* The Householder reflector that zeroes the block's column j into R[j][j]. */
@@ -100,10 +105,7 @@ P2_CLONES void p2__qr_flush(p2__qr *q)
     const int n = q->n;
     if (q->rows == 0)
         return;
-    const int nr = padded_rows(q->rows), nb = nr / 4;
-    for (int k = 0; k < n; k++)
-        for (int i = q->rows; i < nr; i++)
-            q->blk[k][i] = 0.0;
+    const int nb = pad(q) / 4;
     /* d[k] = c_j . c_k for the current j and k >= j */
     double d[P2_QR_MAXCOL];
     for (int k = 0; k < n; k++)
@@ -142,10 +144,7 @@ void p2__qr_flush(p2__qr *q)
     const int n = q->n;
     if (q->rows == 0)
         return;
-    const int nr = padded_rows(q->rows);
-    for (int k = 0; k < n; k++)
-        for (int i = q->rows; i < nr; i++)
-            q->blk[k][i] = 0.0;
+    const int nr = pad(q);
     for (int j = 0; j < n; j++) {
         const double *cj = q->blk[j];
         double d[P2_QR_MAXCOL] = {0};
