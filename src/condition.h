@@ -49,6 +49,13 @@ static inline double p2__sel_w(const p2__sel *sel, size_t i)
     return sel->w ? p2__ldexp(sel->w[i], -sel->wexp) : 1.0;
 }
 
+/* sqrt(w) of item i, the factor of its rows in a least-squares system (0:
+ * the item is left out) */
+static inline double p2__sel_sqrtw(const p2__sel *sel, size_t i)
+{
+    return sel->w ? sqrt(p2__sel_w(sel, i)) : 1.0;
+}
+
 /*
  * Weights are relative (k w gives the answer of w for every k > 0): they
  * are used as w 2^-e, e the exponent of the largest (exact), so that

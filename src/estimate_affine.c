@@ -21,14 +21,10 @@ static int affine_rows(p2__qr *q, const p2__dlt *d, size_t lo, size_t hi)
     const p2__sim2 ts = d->ts, td = d->td;
     const double *src = d->src, *dst = d->dst;
     for (size_t k = lo; k < hi; k++) {
-        size_t i = d->sel.idx ? d->sel.idx[k] : k;
-        double sw = 1.0;
-        if (d->sel.w) {
-            double wi = p2__sel_w(&d->sel, i);
-            if (wi == 0.0)
-                continue;
-            sw = sqrt(wi);
-        }
+        size_t i = p2__sel_at(&d->sel, k);
+        double sw = p2__sel_sqrtw(&d->sel, i);
+        if (sw == 0.0)
+            continue;
         double row[5] = {sw * ts.s * (src[2 * i] - ts.cx), sw * ts.s * (src[2 * i + 1] - ts.cy),
                          sw, sw * td.s * (dst[2 * i] - td.cx), sw * td.s * (dst[2 * i + 1] - td.cy)};
         p2__qr_add(q, row);

@@ -169,13 +169,9 @@ P2_CLONES static int point_rows(p2__qr *q, const p2__dlt *d, size_t lo, size_t h
     } else {
         for (size_t k = lo; k < hi; k++) {
             size_t i = p2__sel_at(&d->sel, k);
-            double sw = 1.0;
-            if (w) {
-                double wi = p2__sel_w(&d->sel, i);
-                if (wi == 0.0)
-                    continue;
-                sw = sqrt(wi);
-            }
+            double sw = p2__sel_sqrtw(&d->sel, i);
+            if (sw == 0.0)
+                continue;
             double x = ts.s * (d->src[2 * i] - ts.cx), y = ts.s * (d->src[2 * i + 1] - ts.cy);
             double u = td.s * (d->dst[2 * i] - td.cx), v = td.s * (d->dst[2 * i + 1] - td.cy);
             double px = sw * x, py = sw * y;

@@ -14,10 +14,9 @@ static int p1_rows(p2__qr *q, const p2__dlt *d, size_t lo, size_t hi)
 {
     for (size_t k = lo; k < hi; k++) {
         size_t i = p2__sel_at(&d->sel, k);
-        double wi = p2__sel_w(&d->sel, i);
-        if (wi == 0.0)
+        double sw = p2__sel_sqrtw(&d->sel, i);
+        if (sw == 0.0)
             continue;
-        double sw = d->sel.w ? sqrt(wi) : 1.0;
         double x = d->ts.s * (d->src[i] - d->ts.cx), u = d->td.s * (d->dst[i] - d->td.cx);
         double row[4] = {sw * x, sw, -sw * u * x, -sw * u};
         p2__qr_add(q, row);
