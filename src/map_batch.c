@@ -319,17 +319,35 @@ static int have_avx2(void)
 
 #endif /* P2_X86_DISPATCH */
 
-/* every k a_i is finite (k > 0): for k = 1 the inputs are finite; for
- * k = 4 max |h_ij| no entry of H x can overflow either */
-static int inputs_finite(const double *a, size_t m, double k)
+/* the kernel of this processor: 2 AVX-512, 1 AVX2, 0 the portable loop */
+static int best_kernel(void)
 {
 #ifdef P2_X86_DISPATCH
     if (have_avx512())
-        return all_finite_avx512(a, m, k);
+        return 2;
     if (have_avx2())
-        return all_finite_avx2(a, m, k);
+        return 1;
 #endif
-    return all_finite_times(a, m, k);
+    return 0;
+}
+
+/* every k a_i is finite (k > 0) by one kernel (as p2__map_xy_kernel): for
+ * k = 1 the inputs are finite; for k = 4 max |h_ij| no entry of H x can
+ * overflow either */
+static int finite_kernel(int kernel, const double *a, size_t m, double k)
+{
+    switch (kernel) {
+    case 0:
+        return all_finite_times(a, m, k);
+#ifdef P2_X86_DISPATCH
+    case 1:
+        return have_avx2() ? all_finite_avx2(a, m, k) : -1;
+    case 2:
+        return have_avx512() ? all_finite_avx512(a, m, k) : -1;
+#endif
+    default:
+        return -1;
+    }
 }
 
 /*
@@ -383,18 +401,7 @@ int p2__map_xyw_kernel(int kernel, double *out, const double *h, size_t n, const
 int p2__all_finite_kernel(int kernel, const double *a, size_t m);
 int p2__all_finite_kernel(int kernel, const double *a, size_t m)
 {
-    switch (kernel) {
-    case 0:
-        return all_finite_times(a, m, 1.0);
-#ifdef P2_X86_DISPATCH
-    case 1:
-        return have_avx2() ? all_finite_avx2(a, m, 1.0) : -1;
-    case 2:
-        return have_avx512() ? all_finite_avx512(a, m, 1.0) : -1;
-#endif
-    default:
-        return -1;
-    }
+    return finite_kernel(kernel, a, m, 1.0);
 }
 
 /* The map of n points by a checked H (finite, not zero): the number of ideal
@@ -418,13 +425,7 @@ static size_t map_xy_checked(double *out, unsigned char *ideal, const p2_mat3 *h
         p2__scale_down(hs + 6, hm + 6, 3, e2);
         return map_xy_scaled(out, ideal, hs, e01 - e2, n, xy, tol);
     }
-#ifdef P2_X86_DISPATCH
-    if (have_avx512())
-        return map_xy_avx512(out, ideal, hs, n, xy, tol);
-    if (have_avx2())
-        return map_xy_avx2(out, ideal, hs, n, xy, tol);
-#endif
-    return map_xy_portable(out, ideal, hs, n, xy, tol);
+    return (size_t)p2__map_xy_kernel(best_kernel(), out, ideal, hs, n, xy, tol);
 }
 
 P2_API int p2_map_points(double *out, size_t *n_ideal, unsigned char *ideal,
@@ -445,7 +446,7 @@ P2_API int p2_map_points_stack(double *out, size_t *n_ideal, unsigned char *idea
     /* every input is checked before anything is written: out may be xy */
     P2_REQUIRE_FINITE(h, 9 * k);
     /* k = 0 or n = 0: xy may be NULL, no pointer arithmetic on it */
-    if (n != 0 && k != 0 && !inputs_finite(xy, 2 * n * k, 1.0))
+    if (n != 0 && k != 0 && !finite_kernel(best_kernel(), xy, 2 * n * k, 1.0))
         return P2_ENONFINITE;
     for (size_t j = 0; j < k; j++)
         if (p2__is_zero(&h[j].m[0][0], 9))
@@ -467,7 +468,8 @@ P2_API int p2_map_points_h(double *out, const p2_mat3 *h, size_t n, const double
     double hmax = p2__maxabs(&h->m[0][0], 9);
     /* |(H x)_i| <= 3 max|h| max|x| (4 with the roundings): when that bound
      * passes no image overflows; otherwise each image is tried first */
-    if (n != 0 && !inputs_finite(xyw, 3 * n, 4.0 * hmax > 0.0 ? 4.0 * hmax : 1.0)) {
+    double k = 4.0 * hmax > 0.0 ? 4.0 * hmax : 1.0;
+    if (n != 0 && !finite_kernel(best_kernel(), xyw, 3 * n, k)) {
         if (!all_finite_times(xyw, 3 * n, 1.0))
             return P2_ENONFINITE;
         if (hmax != 0.0 && !images_finite(&h->m[0][0], n, xyw))
@@ -475,13 +477,7 @@ P2_API int p2_map_points_h(double *out, const p2_mat3 *h, size_t n, const double
     }
     if (hmax == 0.0)
         return P2_EDEGENERATE;
-    if (n == 0) /* the arrays may be NULL: no pointer arithmetic on them */
-        return P2_OK;
-#ifdef P2_X86_DISPATCH
-    if (have_avx512())
-        map_xyw_avx512(out, &h->m[0][0], n, xyw);
-    else
-#endif
-        map_xyw_portable(out, &h->m[0][0], n, xyw);
+    if (n != 0) /* the arrays may be NULL: no pointer arithmetic on them */
+        (void)p2__map_xyw_kernel(best_kernel() == 2 ? 2 : 0, out, &h->m[0][0], n, xyw);
     return P2_OK;
 }
