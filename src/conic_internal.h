@@ -62,8 +62,9 @@ void p2__point_sign(p2_vec3 *out, const double u[3]);
 /*
  * The ellipse fit of p2_conic_fit_ellipse in the data's conditioned frame
  * x^ = s (x - c) (conic_fit.c), after the checks of tol and xy: the
- * coefficients k = (a..f) of (2.1) there and the frame t.  n = 5: the conic through the points when it is an
- * ellipse to tol; n >= 6: the direct fit.
+ * coefficients k = (a..f) of (2.1) there and the frame t.  n = 5: the
+ * conic through the points when it is an ellipse to tol; n >= 6: the
+ * direct fit.
  */
 struct p2__sim2;
 int p2__ellipse_conditioned(double k[6], struct p2__sim2 *t, size_t n, const double *xy,

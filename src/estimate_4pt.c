@@ -142,11 +142,9 @@ P2_COLD static int quad_rescaled(p2_mat3 *h, const double *src, const double *ds
     for (int i = 0; i < 2; i++)
         for (int j = 0; j < 3; j++)
             r.m[i][j] = r.m[i][j] / kd[i] + dst[i] * r.m[2][j];
-    double big = p2__max_abs9(&r);
-    if (!(big > 0.0) || !p2__all_finite(&r.m[0][0], 9))
+    if (!(p2__max_abs9(&r) > 0.0))
         return P2_EDEGENERATE;
-    *h = r;
-    return P2_OK;
+    return p2__put_finite(&h->m[0][0], &r.m[0][0], 9, P2_EDEGENERATE); /* after every read */
 }
 
 
@@ -258,16 +256,6 @@ P2_INLINE int quad_pair(quad *a, quad *b, const double *src, const double *dst, 
  * x86-64-v3 and the baseline, with the same bits.
  */
 
-/* the rescaled slow path, into h directly when it succeeds */
-P2_COLD static int quad_retry(p2_mat3 *h, const double *src, const double *dst, double tol)
-{
-    p2_mat3 r;
-    int rc = quad_rescaled(&r, src, dst, tol);
-    if (rc == P2_OK)
-        *h = r;
-    return rc;
-}
-
 P2_NO_SLP P2_CLONES_V4 P2_API int p2_homography_4pt(p2_mat3 *h, const double src[8], const double dst[8], double tol)
 {
     P2_REQUIRE(h && src && dst);
@@ -278,7 +266,7 @@ P2_NO_SLP P2_CLONES_V4 P2_API int p2_homography_4pt(p2_mat3 *h, const double src
     memcpy(x, src, sizeof x);
     quad a, b;
     if (!P2_LIKELY(quad_pair(&a, &b, src, dst, tol))) {
-        int rc = quad_retry(h, src, dst, tol);
+        int rc = quad_rescaled(h, src, dst, tol);
         if (rc == P2_OK)
             (void)p2__orient(h, 4, x);
         return rc;

@@ -39,19 +39,6 @@
 
 #define EPS DBL_EPSILON
 
-/*
- * |a|, n doubles of moderate size: the matrices here are scaled to unit
- * largest entry, and a square that underflows changes a bound by less
- * than sqrt(n DBL_MIN), far inside its slack
- */
-static double norm2(const double *a, int n)
-{
-    double s = 0.0;
-    for (int i = 0; i < n; i++)
-        s += a[i] * a[i];
-    return sqrt(s);
-}
-
 /* y = A^-T b, A upper triangular n x n row-major, inv its reciprocal
  * pivots (forward substitution) */
 static void solve_upper_t(double *y, const double *a, const double *inv, const double *b, int n)
@@ -93,7 +80,7 @@ static int inverse_iteration(double *x, double *y, const double *a, int n)
         memcpy(z, u, (size_t)n * sizeof *z);
         solve_upper(z, a, inv, n);                 /* R z = u   */
         /* an overflow (a pivot lifted to rounding) ends it, unsettled */
-        double norm = norm2(z, n), change = 0.0, dot = 0.0;
+        double norm = p2__norm_scaled(z, (size_t)n), change = 0.0, dot = 0.0;
         if (!(norm > 0.0) || !isfinite(norm))
             return 0;
         for (int i = 0; i < n; i++)
@@ -105,7 +92,7 @@ static int inverse_iteration(double *x, double *y, const double *a, int n)
             x[i] = zi;
         }
         if (change <= 4.0 * EPS) {
-            double nu = norm2(u, n); /* R x = sg u / norm */
+            double nu = p2__norm_scaled(u, (size_t)n); /* R x = sg u / norm */
             if (!(nu > 0.0) || !isfinite(nu))
                 return 0;
             for (int i = 0; i < n; i++)
@@ -172,9 +159,9 @@ static double deflated_bound(const double *a, const double *x, int n, double fro
 {
     double h[P2_SVD_MAX], rh[P2_SVD_MAX];
     memcpy(h, x, (size_t)n * sizeof *h);
-    double alpha = x[0] < 0.0 ? norm2(x, n) : -norm2(x, n);
+    double nx = p2__norm_scaled(x, (size_t)n), alpha = x[0] < 0.0 ? nx : -nx;
     h[0] -= alpha;
-    double c = 2.0 / (norm2(h, n) * norm2(h, n));
+    double nh = p2__norm_scaled(h, (size_t)n), c = 2.0 / (nh * nh);
     for (int i = 0; i < n; i++) {
         double acc = 0.0;
         for (int k = i; k < n; k++)
@@ -226,9 +213,9 @@ static int certify(double *s, const double *x, const double *yin, const double *
             acc += a[i * n + j] * y[i];
         r2[j] = acc - sig * x[j];
     }
-    double fro = norm2(a, n * n);
+    double fro = p2__norm_scaled(a, (size_t)(n * n));
     double slack = 4.0 * (n + 2) * EPS * fro;      /* the products, the unit norms */
-    double beta = 2.0 * norm2(r1, n) + norm2(r2, n) + slack;
+    double beta = 2.0 * p2__norm_scaled(r1, (size_t)n) + p2__norm_scaled(r2, (size_t)n) + slack;
     if (!(beta <= 32.0 * n * EPS * fro))
         return 0;
     double lower = inverse_bound(a, n, sig + beta);
@@ -241,11 +228,7 @@ static int certify(double *s, const double *x, const double *yin, const double *
         out[i] = fro * big;
     out[n - 2] = lower * big;
     out[n - 1] = sig * big;
-    for (int i = 0; i < n; i++)
-        if (!isfinite(out[i]))
-            return 0;
-    memcpy(s, out, (size_t)n * sizeof *s);
-    return 1;
+    return p2__put_finite(s, out, (size_t)n, P2_ERANGE) == P2_OK;
 }
 
 int p2__svd_smallest_tri(double *v, double *s, int n, const double *r, double tol)
