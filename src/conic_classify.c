@@ -77,27 +77,12 @@ P2_API int p2_conic_axes(int *kind, double params[5], const p2_mat3 *c, double t
         return P2_EDEGENERATE;
     /* la along theta0 = angle of e1, lb along theta0 + pi/2 = angle of e2 */
     double theta0 = atan2(f.e1[1], f.e1[0]);
-    double ra = -f.fc / f.mu1, rb = -f.fc / f.mu2, sa, sb, theta;
-    if (aff == P2_CONIC_HYPERBOLA) {
-        /* transverse axis: the one the curve crosses, -f'/l > 0 */
-        if (ra > 0) {
-            sa = sqrt(ra);
-            sb = sqrt(-rb);
-            theta = theta0;
-        } else {
-            sa = sqrt(rb);
-            sb = sqrt(-ra);
-            theta = theta0 + HALF_PI;
-        }
-    } else if (ra >= rb) {
-        sa = sqrt(ra);
-        sb = sqrt(rb);
-        theta = theta0;
-    } else {
-        sa = sqrt(rb);
-        sb = sqrt(ra);
-        theta = theta0 + HALF_PI;
-    }
+    double ra = -f.fc / f.mu1, rb = -f.fc / f.mu2;
+    /* the first axis: of a hyperbola the transverse one, the one the curve
+     * crosses (-f'/l > 0), else the major one; swap: it is along e2 */
+    const int swap = aff == P2_CONIC_HYPERBOLA ? !(ra > 0) : !(ra >= rb);
+    double sa = sqrt(swap ? rb : ra), sb = sqrt(fabs(swap ? ra : rb));
+    double theta = swap ? theta0 + HALF_PI : theta0;
     if (aff == P2_CONIC_CIRCLE)
         theta = 0.0;
     /* the axis is a direction: theta in (-pi/2, pi/2] */
