@@ -165,13 +165,6 @@ static inline double at_p1(const void *ctx, size_t k, double *x, double *y)
     return p->w ? p2__ldexp(p->w[k], -p->wexp) : 1.0;
 }
 
-static inline double at_p1_plain(const void *ctx, size_t k, double *x, double *y)
-{
-    *x = ((const double *)ctx)[k];
-    *y = 0.0;
-    return 1.0;
-}
-
 /*
  * The unweighted (n, 2) points, the hot path of every estimator: the rule
  * and the passes of condition_general, with the sums split in four
@@ -262,8 +255,7 @@ int p2__sim2_line(p2__sim2 *t, size_t n, const double *x, const double *w)
 {
     struct points p = {x, w, NULL, p2__weights_exponent(n, w)};
     p2__sim2 r;
-    int rc = w ? condition_general(&r, at_p1, &p, n, 1)
-               : condition_general(&r, at_p1_plain, x, n, 1);
+    int rc = condition_general(&r, at_p1, &p, n, 1);
     if (rc == P2_OK)
         r.cy = 0.0, *t = r;
     return rc;
