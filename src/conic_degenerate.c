@@ -41,42 +41,6 @@ static void line_out(p2_vec3 *out, double k0, double k1, double k2)
     p2__unit3(out->v, k);
 }
 
-/*
- * Parallel lines e.X + c w = +-d w, given at any common positive scale of
- * (e, c, d) (brought to a largest of [0.5, 1) by a power of two, so that
- * c +- d cannot overflow): real, (e, c - d) and (e, c + d); complex,
- * (e.X + c w)^2 + (d w)^2, returned as the real and imaginary parts
- * a = (e, c), b = (0, 0, d) scaled by 1/|a|; repeated, (e, c) twice.
- */
-static int parallel_lines(p2_vec3 *l, p2_vec3 *m, const double e[2], double c, double d,
-                          int kind)
-{
-    double v[4] = {e[0], e[1], c, d};
-    p2__scale_down(v, v, 4, p2__exponent(v, 4));
-    if (kind == P2_CONIC_PROJ_REPEATED_LINE) {
-        line_out(l, v[0], v[1], v[2]);
-        *m = *l;
-    } else if (kind == P2_CONIC_PROJ_LINE_PAIR) {
-        line_out(l, v[0], v[1], v[2] - v[3]);
-        line_out(m, v[0], v[1], v[2] + v[3]);
-    } else {
-        double na = p2__norm3(v);
-        line_out(l, v[0], v[1], v[2]);
-        m->v[0] = m->v[1] = 0.0;
-        m->v[2] = v[3] / na;
-    }
-    return kind;
-}
-
-/* the kind of the parallel pair of a centred constant g beside mu1: real
- * when -g / mu1 > 0 */
-static int parallel_kind(double g, double mu1, int zero)
-{
-    if (zero)
-        return P2_CONIC_PROJ_REPEATED_LINE;
-    return g != 0.0 && (g < 0) != (mu1 < 0) ? P2_CONIC_PROJ_LINE_PAIR : P2_CONIC_PROJ_COMPLEX_PAIR;
-}
-
 /* The lines a + b, a - b (real) or a +- i b, as a / |a|, b / |a|
  * (complex) into l, m; their kind. */
 static int pair_out(p2_vec3 *l, p2_vec3 *m, const double a[3], const double b[3], int real)
@@ -92,6 +56,37 @@ static int pair_out(p2_vec3 *l, p2_vec3 *m, const double a[3], const double b[3]
         m->v[i] = b[i] / na;
     }
     return P2_CONIC_PROJ_COMPLEX_PAIR;
+}
+
+/*
+ * Parallel lines e.X + c w = +-d w, given at any common positive scale of
+ * (e, c, d) (brought to a largest of [0.5, 1) by a power of two, so that
+ * c +- d cannot overflow): real, (e, c - d) and (e, c + d); complex,
+ * (e.X + c w)^2 + (d w)^2, returned as the real and imaginary parts
+ * a = (e, c), b = (0, 0, d) scaled by 1/|a| (pair_out, real with b =
+ * (0, 0, -d)); repeated, (e, c) twice.
+ */
+static int parallel_lines(p2_vec3 *l, p2_vec3 *m, const double e[2], double c, double d,
+                          int kind)
+{
+    double v[4] = {e[0], e[1], c, d};
+    p2__scale_down(v, v, 4, p2__exponent(v, 4));
+    if (kind == P2_CONIC_PROJ_REPEATED_LINE) {
+        line_out(l, v[0], v[1], v[2]);
+        *m = *l;
+        return kind;
+    }
+    const double b[3] = {0.0, 0.0, kind == P2_CONIC_PROJ_LINE_PAIR ? -v[3] : v[3]};
+    return pair_out(l, m, v, b, kind == P2_CONIC_PROJ_LINE_PAIR);
+}
+
+/* the kind of the parallel pair of a centred constant g beside mu1: real
+ * when -g / mu1 > 0 */
+static int parallel_kind(double g, double mu1, int zero)
+{
+    if (zero)
+        return P2_CONIC_PROJ_REPEATED_LINE;
+    return g != 0.0 && (g < 0) != (mu1 < 0) ? P2_CONIC_PROJ_LINE_PAIR : P2_CONIC_PROJ_COMPLEX_PAIR;
 }
 
 /*
