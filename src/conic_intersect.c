@@ -188,19 +188,15 @@ static int pencil_roots(double ml[3][2], double a[3][3], double b[3][3])
     }
     double t[3];
     int n;
-    if (fabs(k0) >= fabs(k3) && k0 != 0.0) {
-        n = monic_cubic(t, k1 / k0, k2 / k0, k3 / k0); /* t = lambda / mu */
+    if (k0 != 0.0 || k3 != 0.0) {
+        /* j = 0: t = lambda / mu, the cubic over k0; j = 1: t = mu / lambda */
+        const int j = !(fabs(k0) >= fabs(k3) && k0 != 0.0);
+        const double lead = j ? k3 : k0, c2 = j ? k2 : k1, c1 = j ? k1 : k2, c0 = j ? k0 : k3;
+        n = monic_cubic(t, c2 / lead, c1 / lead, c0 / lead);
         for (int i = 0; i < n; i++) {
             double h = hypot(1.0, t[i]);
-            ml[i][0] = 1.0 / h;
-            ml[i][1] = t[i] / h;
-        }
-    } else if (k3 != 0.0) {
-        n = monic_cubic(t, k2 / k3, k1 / k3, k0 / k3); /* t = mu / lambda */
-        for (int i = 0; i < n; i++) {
-            double h = hypot(1.0, t[i]);
-            ml[i][0] = t[i] / h;
-            ml[i][1] = 1.0 / h;
+            ml[i][j] = 1.0 / h;
+            ml[i][!j] = t[i] / h;
         }
     } else {
         /* both degenerate: mu lambda (k2 mu + k1 lambda) */

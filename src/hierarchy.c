@@ -141,8 +141,7 @@ P2_API int p2_affine_make(p2_mat3 *h, const p2_mat2 *a, const double t[2])
     P2_REQUIRE_FINITE(t, 2);
     /* det A on A / max|a_ij|: the products of tiny (or huge) entries would
      * underflow to 0 (or overflow) for a regular A */
-    double mx = p2__max(p2__max(fabs(a->m[0][0]), fabs(a->m[0][1])),
-                     p2__max(fabs(a->m[1][0]), fabs(a->m[1][1])));
+    double mx = p2__maxabs(&a->m[0][0], 4);
     if (mx == 0.0)
         return P2_EDEGENERATE;
     double b00 = a->m[0][0] / mx, b01 = a->m[0][1] / mx, b10 = a->m[1][0] / mx,

@@ -28,9 +28,7 @@ P2_API int p2_p1_cross_ratio(double *cr, const double x[8], double tol)
 
 static int singular2(const p2_mat2 *h, double tol)
 {
-    double mx = 0.0, b[4];
-    for (int k = 0; k < 4; k++)
-        mx = p2__max(mx, fabs(h->m[k / 2][k % 2]));
+    double mx = p2__maxabs(&h->m[0][0], 4), b[4];
     if (mx == 0.0)
         return 1;
     for (int k = 0; k < 4; k++)
