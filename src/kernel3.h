@@ -1,10 +1,11 @@
 /*
  * kernel3.h — the bottom layer (private): the ONE copy of each small idea
  * the other files share.  3x3 matrices are 9 row-major doubles here (pass
- * &m.m[0][0]).  The finite test and the ideal test, each with one rule;
- * named rounding bounds; largest entry, subnormal pre-scale, rescalings
- * (exact powers of two at the end); dot, cross, norm, product, transpose,
- * adjugate, determinant.  Nothing here calls anything above it.
+ * &m.m[0][0]).  The finite test, the output rule and the ideal test, each
+ * with one rule; named rounding bounds; largest entry, negation, subnormal
+ * pre-scale, unit vectors, rescalings (exact powers of two at the end); dot,
+ * cross, norm, product, transpose, congruence, adjugate, determinant.
+ * Nothing here calls anything above it.
  */
 #ifndef P2_KERNEL3_H
 #define P2_KERNEL3_H
