@@ -91,46 +91,6 @@ static double foot_quadrant(double x[2], double e0, double e1, double y0, double
     return in < 0 ? -dist : dist;
 }
 
-/*
- * The signed distance of x to the ellipse p = (x0, y0, a, b, theta) and its
- * foot; y, the point in the ellipse's frame, is written for the caller
- * (the Jacobian of the geometric fit) with the foot there, ft.
- */
-double p2__ellipse_foot(double foot[2], double y[2], double ft[2], const double p[5],
-                        const double x[2])
-{
-    const double cs = cos(p[4]), sn = sin(p[4]), dx = x[0] - p[0], dy = x[1] - p[1];
-    y[0] = cs * dx + sn * dy;
-    y[1] = -sn * dx + cs * dy;
-    double d, f[2];
-    if (p[2] == p[3]) { /* a circle: radial, exact */
-        double r = hypot(y[0], y[1]);
-        if (r == 0.0) {
-            f[0] = p[2];
-            f[1] = 0.0;
-        } else {
-            f[0] = p[2] * (y[0] / r);
-            f[1] = p[2] * (y[1] / r);
-        }
-        d = r - p[2];
-    } else {
-        /* the larger axis first, the point reflected to the first quadrant */
-        int swap = p[3] > p[2];
-        double e0 = swap ? p[3] : p[2], e1 = swap ? p[2] : p[3];
-        double u0 = swap ? y[1] : y[0], u1 = swap ? y[0] : y[1], g[2];
-        d = foot_quadrant(g, e0, e1, fabs(u0), fabs(u1));
-        g[0] = u0 < 0 ? -g[0] : g[0];
-        g[1] = u1 < 0 ? -g[1] : g[1];
-        f[0] = swap ? g[1] : g[0];
-        f[1] = swap ? g[0] : g[1];
-    }
-    ft[0] = f[0];
-    ft[1] = f[1];
-    foot[0] = p[0] + cs * f[0] - sn * f[1];
-    foot[1] = p[1] + sn * f[0] + cs * f[1];
-    return d;
-}
-
 /* (a^2 + b^2) sinh u - a y0 tanh u - b y1, k = (a^2 + b^2, a y0, b y1):
  * the normal condition of the hyperbola divided by cosh u, increasing */
 static double hyp_g(double u, const double *k)
@@ -169,6 +129,55 @@ static double foot_hyperbola(double x[2], double a, double b, double y0, double 
     const double in = (y0 * b) * (y0 * b) - (y1 * a) * (y1 * a) - (a * b) * (a * b);
     const double dist = p2__ldexp(hypot(a * ch - y0, b * sh - y1), ex);
     return in > 0 ? -dist : dist;
+}
+
+/*
+ * The signed distance of x to the ellipse (hyperbola: the hyperbola of
+ * p2_conic_axes) p = (x0, y0, a, b, theta) and its foot; y, the point in
+ * the conic's frame, is written for the caller (the Jacobian of the
+ * geometric fit) with the foot there, ft.
+ */
+static double conic_foot(double foot[2], double y[2], double ft[2], const double p[5],
+                         const double x[2], int hyperbola)
+{
+    const double cs = cos(p[4]), sn = sin(p[4]), dx = x[0] - p[0], dy = x[1] - p[1];
+    y[0] = cs * dx + sn * dy;
+    y[1] = -sn * dx + cs * dy;
+    double d, f[2];
+    if (!hyperbola && p[2] == p[3]) { /* a circle: radial, exact */
+        double r = hypot(y[0], y[1]);
+        if (r == 0.0) {
+            f[0] = p[2];
+            f[1] = 0.0;
+        } else {
+            f[0] = p[2] * (y[0] / r);
+            f[1] = p[2] * (y[1] / r);
+        }
+        d = r - p[2];
+    } else {
+        /* the larger axis of an ellipse first, the point reflected to the
+         * first quadrant */
+        int swap = !hyperbola && p[3] > p[2];
+        double e0 = swap ? p[3] : p[2], e1 = swap ? p[2] : p[3];
+        double u0 = swap ? y[1] : y[0], u1 = swap ? y[0] : y[1], g[2];
+        d = hyperbola ? foot_hyperbola(g, e0, e1, fabs(u0), fabs(u1))
+                      : foot_quadrant(g, e0, e1, fabs(u0), fabs(u1));
+        g[0] = u0 < 0 ? -g[0] : g[0];
+        g[1] = u1 < 0 ? -g[1] : g[1];
+        f[0] = swap ? g[1] : g[0];
+        f[1] = swap ? g[0] : g[1];
+    }
+    ft[0] = f[0];
+    ft[1] = f[1];
+    foot[0] = p[0] + cs * f[0] - sn * f[1];
+    foot[1] = p[1] + sn * f[0] + cs * f[1];
+    return d;
+}
+
+double p2__ellipse_foot(double foot[2], double y[2], double ft[2], const double p[5],
+                        const double x[2])
+{
+    return conic_foot(foot, y, ft, p, x, 0);
 }
 
 /* t^3 + p t + q, k = (p, q) */
@@ -237,21 +246,6 @@ P2_API int p2_ellipse_distances(double *d, double *foot, size_t n, const double 
     return P2_OK;
 }
 
-/* the hyperbola p = (x0, y0, a, b, theta) of p2_conic_axes, as the ellipse:
- * in its frame, the point reflected into the first quadrant */
-static double hyperbola_foot(double foot[2], const double p[5], const double x[2])
-{
-    const double cs = cos(p[4]), sn = sin(p[4]), dx = x[0] - p[0], dy = x[1] - p[1];
-    const double y0 = cs * dx + sn * dy, y1 = -sn * dx + cs * dy;
-    double g[2];
-    double d = foot_hyperbola(g, p[2], p[3], fabs(y0), fabs(y1));
-    g[0] = y0 < 0 ? -g[0] : g[0];
-    g[1] = y1 < 0 ? -g[1] : g[1];
-    foot[0] = p[0] + cs * g[0] - sn * g[1];
-    foot[1] = p[1] + sn * g[0] + cs * g[1];
-    return d;
-}
-
 /* A parabola of the frame f (PARALLEL, beta != 0) in its frame: vertex,
  * axis d = -sign(beta mu1) e2 towards the focus, normal e1, focal length
  * (p2__parabola_vertex) */
@@ -301,13 +295,9 @@ P2_API int p2_conic_distance(double *d, double foot[2], const p2_mat3 *c, const 
         rc = P2_EDEGENERATE;
     if (rc != P2_OK)
         return rc;
-    if (kind == P2_CONIC_HYPERBOLA) {
-        dist = hyperbola_foot(f, p, xy);
-    } else {
-        if (kind == P2_CONIC_CIRCLE)
-            p[3] = p[2];
-        dist = p2__ellipse_foot(f, y, ft, p, xy);
-    }
+    if (kind == P2_CONIC_CIRCLE)
+        p[3] = p[2];
+    dist = conic_foot(f, y, ft, p, xy, kind == P2_CONIC_HYPERBOLA);
     if (!isfinite(dist) || !p2__all_finite(f, 2))
         return P2_ERANGE;
     *d = dist;
