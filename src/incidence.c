@@ -26,6 +26,23 @@ static int line_is_at_infinity(const double l[3], double tol)
     return p2__max(fabs(l[0]), fabs(l[1])) <= tol * fabs(l[2]);
 }
 
+/* The checks of the functions that need finite elements: tol; a, then b
+ * (NULL: none, else a line) finite; both non-zero; neither at infinity (a
+ * is a line when a_line). */
+static int finite_elements(const p2_vec3 *a, int a_line, const p2_vec3 *b, double tol)
+{
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(a->v, 3);
+    if (b)
+        P2_REQUIRE_FINITE(b->v, 3);
+    if (p2__is_zero(a->v, 3) || (b && p2__is_zero(b->v, 3)))
+        return P2_EDEGENERATE;
+    if ((a_line ? line_is_at_infinity(a->v, tol) : p2__ideal_point(a->v, tol))
+        || (b && line_is_at_infinity(b->v, tol)))
+        return P2_EIDEAL;
+    return P2_OK;
+}
+
 /*
  * out = a x b, refused when |a x b| <= tol |a| |b|: the sine of the angle
  * between the two vectors of R^3 is at most tol, so a and b are the same
@@ -71,12 +88,9 @@ P2_API int p2_meet(p2_vec3 *x, const p2_vec3 *l, const p2_vec3 *m, double tol)
 P2_API int p2_point_normalize(p2_vec3 *out, const p2_vec3 *x, double tol)
 {
     P2_REQUIRE(out && x);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(x->v, 3);
-    if (p2__is_zero(x->v, 3))
-        return P2_EDEGENERATE;
-    if (p2__ideal_point(x->v, tol))
-        return P2_EIDEAL;
+    int rc = finite_elements(x, 0, NULL, tol);
+    if (rc != P2_OK)
+        return rc;
     double y[3] = {x->v[0] / x->v[2], x->v[1] / x->v[2], 1.0};
     return p2__put_finite(out->v, y, 3, P2_EIDEAL); /* tol so small that x/x3 overflows */
 }
@@ -85,12 +99,9 @@ P2_API int p2_point_normalize(p2_vec3 *out, const p2_vec3 *x, double tol)
 P2_API int p2_line_normalize(p2_vec3 *out, const p2_vec3 *l, double tol)
 {
     P2_REQUIRE(out && l);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(l->v, 3);
-    if (p2__is_zero(l->v, 3))
-        return P2_EDEGENERATE;
-    if (line_is_at_infinity(l->v, tol))
-        return P2_EIDEAL;
+    int rc = finite_elements(l, 1, NULL, tol);
+    if (rc != P2_OK)
+        return rc;
     double n = p2__norm(l->v, 2);
     double y[3] = {l->v[0] / n, l->v[1] / n, l->v[2] / n};
     return p2__put_finite(out->v, y, 3, P2_EIDEAL);
@@ -167,26 +178,12 @@ P2_API int p2_concurrent(int *yes, const p2_vec3 *l, const p2_vec3 *m, const p2_
     return dependent3(yes, l, m, n, tol);
 }
 
-/* The checks shared by the functions that need a finite point and a finite
- * line. */
-static int finite_point_and_line(const p2_vec3 *x, const p2_vec3 *l, double tol)
-{
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(x->v, 3);
-    P2_REQUIRE_FINITE(l->v, 3);
-    if (p2__is_zero(x->v, 3) || p2__is_zero(l->v, 3))
-        return P2_EDEGENERATE;
-    if (p2__ideal_point(x->v, tol) || line_is_at_infinity(l->v, tol))
-        return P2_EIDEAL;
-    return P2_OK;
-}
-
 /* d = (a x1/x3 + b x2/x3 + c) / sqrt(a^2 + b^2), positive on the side the
  * normal (a, b) points to */
 P2_API int p2_point_line_distance(double *d, const p2_vec3 *x, const p2_vec3 *l, double tol)
 {
     P2_REQUIRE(d && x && l);
-    int rc = finite_point_and_line(x, l, tol);
+    int rc = finite_elements(x, 0, l, tol);
     if (rc != P2_OK)
         return rc;
     double n = p2__norm(l->v, 2);
@@ -200,13 +197,9 @@ P2_API int p2_point_line_distance(double *d, const p2_vec3 *x, const p2_vec3 *l,
 P2_API int p2_line_angle(double *theta, const p2_vec3 *l, const p2_vec3 *m, double tol)
 {
     P2_REQUIRE(theta && l && m);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(l->v, 3);
-    P2_REQUIRE_FINITE(m->v, 3);
-    if (p2__is_zero(l->v, 3) || p2__is_zero(m->v, 3))
-        return P2_EDEGENERATE;
-    if (line_is_at_infinity(l->v, tol) || line_is_at_infinity(m->v, tol))
-        return P2_EIDEAL;
+    int rc = finite_elements(l, 1, m, tol);
+    if (rc != P2_OK)
+        return rc;
     double nl[2], nm[2];
     p2__scale_down(nl, l->v, 2, p2__exponent(l->v, 2));
     p2__scale_down(nm, m->v, 2, p2__exponent(m->v, 2));
@@ -220,12 +213,9 @@ P2_API int p2_line_angle(double *theta, const p2_vec3 *l, const p2_vec3 *m, doub
 P2_API int p2_line_direction(p2_vec3 *d, const p2_vec3 *l, double tol)
 {
     P2_REQUIRE(d && l);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(l->v, 3);
-    if (p2__is_zero(l->v, 3))
-        return P2_EDEGENERATE;
-    if (line_is_at_infinity(l->v, tol))
-        return P2_EIDEAL;
+    int rc = finite_elements(l, 1, NULL, tol);
+    if (rc != P2_OK)
+        return rc;
     double y[3] = {l->v[1], -l->v[0], 0.0};
     memcpy(d->v, y, sizeof y);
     return P2_OK;
@@ -239,7 +229,7 @@ P2_API int p2_line_direction(p2_vec3 *d, const p2_vec3 *l, double tol)
 static int line_through(p2_vec3 *out, const p2_vec3 *l, const p2_vec3 *x, double tol,
                         int perpendicular)
 {
-    int rc = finite_point_and_line(x, l, tol);
+    int rc = finite_elements(x, 0, l, tol);
     if (rc != P2_OK)
         return rc;
     int el = p2__exponent(l->v, 3), ex = p2__exponent(x->v, 3);
@@ -256,8 +246,7 @@ static int line_through(p2_vec3 *out, const p2_vec3 *l, const p2_vec3 *x, double
     v[2] = 0.0;
     p2__cross3(y, xs, v);
     if (xs[2] < 0.0)
-        for (int i = 0; i < 3; i++)
-            y[i] = -y[i];
+        p2__negate(y, 3);
     p2__scale_up(y, y, 3, el + ex);
     memcpy(out->v, y, sizeof y);
     return P2_OK;
