@@ -59,8 +59,6 @@ P2_API int p2_affine_decompose(p2_affine_parts *parts, const p2_mat3 *h, double 
 {
     P2_REQUIRE(parts && h);
     P2_REQUIRE(parts->size >= sizeof(p2_affine_parts));
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(h->m, 9);
     p2_mat2 a;
     double t[2];
     int rc = p2__affine_view(&a, t, h, tol, P2_CLASS_AFFINE);

@@ -196,6 +196,8 @@ P2_API int p2_elation_make(p2_mat3 *h, const double v[2], double v33)
  */
 int p2__affine_view(p2_mat2 *a, double t[2], const p2_mat3 *h, double tol, int most)
 {
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(h->m, 9);
     int cls, orient;
     int rc = p2__classify(&cls, &orient, h, tol);
     if (rc != P2_OK)
@@ -238,8 +240,6 @@ static void similarity_angle(double *s, double *theta, int *eps, const p2_mat2 *
 static int similarity_params(double *s, double *theta, double t[2], int *eps, const p2_mat3 *h,
                              double tol, int cls)
 {
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(h->m, 9);
     p2_mat2 a;
     double tt[2], ss, th;
     int e;
@@ -272,8 +272,6 @@ P2_API int p2_similarity_params(double *s, double *theta, double t[2], int *eps,
 P2_API int p2_affine_params(p2_mat2 *a, double t[2], const p2_mat3 *h, double tol)
 {
     P2_REQUIRE(a && t && h);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(h->m, 9);
     p2_mat2 aa;
     double tt[2];
     int rc = p2__affine_view(&aa, tt, h, tol, P2_CLASS_AFFINE);

@@ -77,8 +77,9 @@ int p2__classify(int *cls, int *orientation, const p2_mat3 *h, double tol);
 /* [s R(theta) diag(eps, 1), t; 0 0 1] (2.4.1, 2.8) */
 void p2__similarity(p2_mat3 *h, double s, double theta, const double t[2], int eps);
 
-/* A and t of an H in class `most` or below, at the scale h33 = 1
- * (hierarchy.c); P2_EINVAL for an H above that class. */
+/* A and t of an H in class `most` or below, at the scale h33 = 1, after
+ * the checks of tol and h (hierarchy.c); P2_EINVAL for an H above that
+ * class. */
 int p2__affine_view(p2_mat2 *a, double t[2], const p2_mat3 *h, double tol, int most);
 
 #endif
