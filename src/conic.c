@@ -98,27 +98,28 @@ P2_API int p2_conic_contains(int *on, const p2_mat3 *c, const p2_vec3 *x, double
 
 /* l = C x, the polar line of x, in the frame: l_f = C_f u, |l_f| <= tol: x
  * is a singular point (the vertex of a degenerate conic) and has no
- * polar; l = G^-T l_f. */
-static int polar(p2_vec3 *l, const p2__conic_sim *s, const double u[3], double tol)
+ * polar; l = G^-T l_f.  tangent: x must be on C to tol (in the frame). */
+static int polar(p2_vec3 *l, const p2_mat3 *c, const p2_vec3 *x, double tol, int tangent)
 {
-    double y[3];
+    p2__conic_sim s;
+    double u[3], y[3];
+    int rank, rc = p2__conic_sim_of(&s, &rank, u, c, x->v, 0, tol);
+    if (rc != P2_OK)
+        return rc;
+    if (tangent && !(fabs(p2__form(s.q, u, u)) <= tol))
+        return P2_EDEGENERATE;
     for (int i = 0; i < 3; i++)
-        y[i] = p2__dot3(s->q[i], u);
+        y[i] = p2__dot3(s.q[i], u);
     if (!(p2__norm3(y) > tol))
         return P2_EDEGENERATE;
-    p2__sim_line_out(l->v, s, y);
+    p2__sim_line_out(l->v, &s, y);
     return P2_OK;
 }
 
 P2_API int p2_conic_polar(p2_vec3 *l, const p2_mat3 *c, const p2_vec3 *x, double tol)
 {
     P2_REQUIRE(l && c && x);
-    p2__conic_sim s;
-    double u[3];
-    int rank, rc = p2__conic_sim_of(&s, &rank, u, c, x->v, 0, tol);
-    if (rc != P2_OK)
-        return rc;
-    return polar(l, &s, u, tol);
+    return polar(l, c, x, tol, 0);
 }
 
 /* The tangent l = C x at a point x of C (result 2.7): the polar of x,
@@ -126,14 +127,7 @@ P2_API int p2_conic_polar(p2_vec3 *l, const p2_mat3 *c, const p2_vec3 *x, double
 P2_API int p2_conic_tangent(p2_vec3 *l, const p2_mat3 *c, const p2_vec3 *x, double tol)
 {
     P2_REQUIRE(l && c && x);
-    p2__conic_sim s;
-    double u[3];
-    int rank, rc = p2__conic_sim_of(&s, &rank, u, c, x->v, 0, tol);
-    if (rc != P2_OK)
-        return rc;
-    if (!(fabs(p2__form(s.q, u, u)) <= tol))
-        return P2_EDEGENERATE;
-    return polar(l, &s, u, tol);
+    return polar(l, c, x, tol, 1);
 }
 
 /* The pole x = C^-1 l of a line: u = adj(C_f) l_f in the frame (C_f^-1 l_f
