@@ -173,8 +173,6 @@ P2_API int p2_conic_dual(p2_mat3 *dual, const p2_mat3 *c)
 P2_API int p2_dual_conic_from_points(p2_mat3 *dual, const p2_vec3 *x, const p2_vec3 *y)
 {
     P2_REQUIRE(dual && x && y);
-    P2_REQUIRE_FINITE(x->v, 3);
-    P2_REQUIRE_FINITE(y->v, 3);
     return p2__conic_pair(dual, x->v, y->v);
 }
 

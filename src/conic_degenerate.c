@@ -20,8 +20,6 @@
 P2_API int p2_conic_from_lines(p2_mat3 *c, const p2_vec3 *l, const p2_vec3 *m)
 {
     P2_REQUIRE(c && l && m);
-    P2_REQUIRE_FINITE(l->v, 3);
-    P2_REQUIRE_FINITE(m->v, 3);
     return p2__conic_pair(c, l->v, m->v);
 }
 

@@ -34,6 +34,8 @@ int p2__conic_unit(double q[3][3], const p2_mat3 *c)
 
 int p2__conic_pair(p2_mat3 *c, const double a[3], const double b[3])
 {
+    P2_REQUIRE_FINITE(a, 3);
+    P2_REQUIRE_FINITE(b, 3);
     double u[3], v[3];
     if (p2__unit3(u, a) == 0.0 || p2__unit3(v, b) == 0.0)
         return P2_EDEGENERATE;

@@ -15,7 +15,7 @@
 int p2__conic_unit(double q[3][3], const p2_mat3 *c);
 
 /* c = u v^T + v u^T for the unit vectors u, v of a and b (example 2.8);
- * P2_EDEGENERATE when a or b is zero. */
+ * P2_ENONFINITE, P2_EDEGENERATE when a or b is not finite, or zero. */
 int p2__conic_pair(p2_mat3 *c, const double a[3], const double b[3]);
 
 /*
