@@ -29,7 +29,7 @@ static int line_is_at_infinity(const double l[3], double tol)
 /* The checks of the functions that need finite elements: tol; a, then b
  * (NULL: none, else a line) finite; both non-zero; neither at infinity (a
  * is a line when a_line). */
-static int finite_elements(const p2_vec3 *a, int a_line, const p2_vec3 *b, double tol)
+P2_INLINE int finite_elements(const p2_vec3 *a, int a_line, const p2_vec3 *b, double tol)
 {
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(a->v, 3);

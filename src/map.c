@@ -28,7 +28,7 @@ static int is_symmetric(const p2_mat3 *a)
  * After the argument checks of tol, H and the n doubles of the argument a
  * that is mapped; P2_EDEGENERATE for a zero a too.
  */
-static int scaled_adjugate(p2_mat3 *adj, int e[3], double *dm, int *de, const p2_mat3 *h,
+P2_INLINE int scaled_adjugate(p2_mat3 *adj, int e[3], double *dm, int *de, const p2_mat3 *h,
                            const double *a, size_t n, double tol)
 {
     P2_REQUIRE_TOL(tol);
@@ -157,7 +157,8 @@ P2_API int p2_map_dual_conic(p2_mat3 *out, const p2_mat3 *h, const p2_mat3 *cs)
     p2__scale_down(&hs.m[0][0], &h->m[0][0], 9, eh);
     p2__scale_down(&css.m[0][0], &cs->m[0][0], 9, ec);
     p2__transpose3(&hst.m[0][0], &hs.m[0][0]);
-    p2__congruence3(&r.m[0][0], &hst.m[0][0], &css.m[0][0]); /* hs css hs^T */
+    p2__mul3(&r.m[0][0], &hs.m[0][0], &css.m[0][0]);
+    p2__mul3(&r.m[0][0], &r.m[0][0], &hst.m[0][0]);
     if (is_symmetric(cs))
         p2__symmetrize(&r.m[0][0], 3);
     p2__scale_up(&out->m[0][0], &r.m[0][0], 9, 2 * eh + ec);
