@@ -29,7 +29,7 @@ static int is_symmetric(const p2_mat3 *a)
  * that is mapped; P2_EDEGENERATE for a zero a too.
  */
 P2_INLINE int scaled_adjugate(p2_mat3 *adj, int e[3], double *dm, int *de, const p2_mat3 *h,
-                           const double *a, size_t n, double tol)
+                              const double *a, size_t n, double tol)
 {
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(h->m, 9);
