@@ -38,13 +38,20 @@
 /* Return P2_EINVAL from the calling function when a pointer is NULL. */
 #define P2_REQUIRE(cond) do { if (!(cond)) return P2_EINVAL; } while (0)
 
-/* Return P2_ENONFINITE when any of n doubles is NaN or infinite. */
-#define P2_REQUIRE_FINITE(p, n) \
-    do { if (!p2__all_finite((const double *)(p), (n))) return P2_ENONFINITE; } while (0)
-
 /* p2__all_finite compiled for the vector units of the machine
  * (P2_CLONES), for the long arrays of the batches and the estimators */
 int p2__finite_array(const double *a, size_t n);
+
+/* Return P2_ENONFINITE when any of n doubles is NaN or infinite: the inline
+ * test for a few, the vector one beyond 16 (the inline sum is one chain of
+ * dependent adds, four cycles an element) */
+#define P2_REQUIRE_FINITE(p, n) \
+    do { \
+        size_t n_ = (n); \
+        const double *p_ = (const double *)(p); \
+        if (!(n_ <= 16 ? p2__all_finite(p_, n_) : p2__finite_array(p_, n_))) \
+            return P2_ENONFINITE; \
+    } while (0)
 #define P2_REQUIRE_FINITE_ARRAY(p, n) \
     do { if (!p2__finite_array((p), (n))) return P2_ENONFINITE; } while (0)
 

@@ -6,10 +6,19 @@
  * the RMS is scaled by the largest residual, so that a finite distance is
  * returned as such whatever its size; one beyond DBL_MAX is P2_ERANGE, never
  * Inf, and an overflow or underflow is never taken for an ideal point.
+ *
+ * Speed: each correspondence is first tried the quick way, its squared
+ * residual by plain squares (residual2); only one whose square leaves the
+ * safe range [2^-900, 2^900], where no square overflowed and an underflowed
+ * one is negligible, is computed again the careful way (residual).  Both
+ * apply the same ideal test, so they agree on every decision.
  */
+#include <float.h>
 #include <string.h>
 
 #include "residual.h"
+
+/* ---- the careful way: distances without squares -------------------------- */
 
 /* Distance from (u, v) to the image (a/c, b/c) of a mapped point. */
 static double dist(const double hx[3], double u, double v)
@@ -88,6 +97,71 @@ static double residual(int metric, const double hn[9], const double adj[9],
     }
 }
 
+/* ---- the quick way: squares, no scaling ---------------------------------- */
+
+/* is r2 a square the quick way can be trusted with? (see the top) */
+static inline int safe2(double r2) { return r2 >= 0x1p-900 && r2 <= 0x1p900; }
+
+static inline double dist2(const double hx[3], double u, double v)
+{
+    double du = hx[0] / hx[2] - u, dv = hx[1] / hx[2] - v;
+    return du * du + dv * dv;
+}
+
+/* is t (>= 0) within [2^-200, 2^200]? */
+static inline int moderate(double t) { return t >= 0x1p-200 && t <= 0x1p200; }
+
+/*
+ * The squared Sampson error e^T M^-1 e (residual.h), where it can be taken
+ * by plain products: M's diagonal and e moderate, det M >= 2^-400, and the
+ * numerator >= 2^-600, so that a product that underflowed (at most
+ * 2^200 2^-1022) is negligible in it; NaN otherwise (the careful way decides).
+ */
+static inline double sampson2(const double h[9], double x, double y, double u, double v)
+{
+    struct p2__sampson t;
+    p2__sampson_terms(&t, h, x, y, u, v);
+    double det = t.m11 * t.m22 - t.m12 * t.m12;
+    double num = t.m22 * t.e1 * t.e1 - 2.0 * t.m12 * t.e1 * t.e2 + t.m11 * t.e2 * t.e2;
+    if (!(moderate(t.m11) && moderate(t.m22) && p2__max(fabs(t.e1), fabs(t.e2)) <= 0x1p200
+          && det >= 0x1p-400 && num >= 0x1p-600))
+        return NAN;
+    return num / det;
+}
+
+/*
+ * The squared residual of correspondence i the quick way: -1 when a point it
+ * needs is ideal (the careful way's test), else a square that is exact to
+ * rounding where safe2() holds, and anything else where it does not.
+ */
+static inline double residual2(int metric, const double hn[9], const double adj[9],
+                               const double *s, const double *d, const double *shat)
+{
+    double x = s[0], y = s[1], u = d[0], v = d[1], hx[3], back[3];
+    switch (metric) {
+    case P2_METRIC_ALGEBRAIC:
+        p2__map_xy(hx, hn, x, y);
+        return (v * hx[2] - hx[1]) * (v * hx[2] - hx[1]) + (hx[0] - u * hx[2]) * (hx[0] - u * hx[2]);
+    case P2_METRIC_TRANSFER:
+        p2__map_xy(hx, hn, x, y);
+        return p2__ideal_mapped(hx[2], hn + 6, x, y) ? -1.0 : dist2(hx, u, v);
+    case P2_METRIC_SYMMETRIC:
+        p2__map_xy(hx, hn, x, y);
+        p2__map_xy(back, adj, u, v);
+        if (p2__ideal_mapped(hx[2], hn + 6, x, y) || p2__ideal_mapped(back[2], adj + 6, u, v))
+            return -1.0;
+        return dist2(hx, u, v) + dist2(back, x, y);
+    case P2_METRIC_SAMPSON:
+        p2__map_xy(hx, hn, x, y);
+        return p2__ideal_mapped(hx[2], hn + 6, x, y) ? -1.0 : sampson2(hn, x, y, u, v);
+    default: /* P2_METRIC_REPROJECTION */
+        p2__map_xy(hx, hn, shat[0], shat[1]);
+        if (p2__ideal_mapped(hx[2], hn + 6, shat[0], shat[1]))
+            return -1.0;
+        return (shat[0] - x) * (shat[0] - x) + (shat[1] - y) * (shat[1] - y) + dist2(hx, u, v);
+    }
+}
+
 /*
  * H^-1 must exist.  The determinant ratio 3^(3/2) |det| / |.|_F^3 is
  * 1/cond-like and zero to rounding means singular (p2_mat3_inverse), but
@@ -150,8 +224,11 @@ P2_API int p2_residuals(double *rms, double *per_point, const p2_mat3 *h, size_t
     double norm = p2__norm(&h->m[0][0], 9), hn[9], adj[9] = {0};
     if (norm == 0.0)
         return P2_EDEGENERATE;
-    for (int k = 0; k < 9; k++)
+    for (int k = 0; k < 9; k++) { /* an entry lost below DBL_MIN is a range error */
         hn[k] = h->m[k / 3][k % 3] / norm;
+        if (h->m[k / 3][k % 3] != 0.0 && !(fabs(hn[k]) >= DBL_MIN))
+            return P2_ERANGE;
+    }
     if (metric == P2_METRIC_SYMMETRIC) {
         p2_mat3 b;
         int er[3], ec[3];
@@ -163,27 +240,40 @@ P2_API int p2_residuals(double *rms, double *per_point, const p2_mat3 *h, size_t
     /* RMS = sqrt(sum r_i^2 / n), checked in one pass; per_point is
      * written by a second, only on success, which also gives the RMS as
      * r_max sqrt(sum (r_i / r_max)^2 / n), clear of overflow, when the
-     * squares leave the range (r_max beyond 2^+-500, or the sum overflows) */
-    double big = 0.0, sum = 0.0;
+     * squares leave the range (r_max beyond 2^+-500, or the sum overflows).
+     * A quick square is within [2^-900, 2^900]: r_max is the larger of the
+     * careful residuals' maximum and the root of the quick squares'. */
+    double big = 0.0, big2 = 0.0, sum = 0.0;
     for (size_t i = 0; i < n; i++) {
-        double r = residual(metric, hn, adj, src + 2 * i, dst + 2 * i,
-                            src_hat ? src_hat + 2 * i : NULL);
-        if (r < 0.0)
+        const double *sh = src_hat ? src_hat + 2 * i : NULL;
+        double r2 = residual2(metric, hn, adj, src + 2 * i, dst + 2 * i, sh);
+        if (r2 < 0.0)
             return P2_EIDEAL;
-        if (!isfinite(r))
-            return P2_ERANGE;
-        big = p2__max(big, r);
-        sum += r * r;
+        if (safe2(r2)) {
+            big2 = p2__max(big2, r2);
+        } else {
+            double r = residual(metric, hn, adj, src + 2 * i, dst + 2 * i, sh);
+            if (r < 0.0)
+                return P2_EIDEAL;
+            if (!isfinite(r))
+                return P2_ERANGE;
+            big = p2__max(big, r);
+            r2 = r * r;
+        }
+        sum += r2;
     }
+    big = p2__max(big, sqrt(big2));
     int rescale = !(isfinite(sum) && big <= 0x1p500 && (big >= 0x1p-500 || big == 0.0));
     double out = sqrt(sum / (double)n), ssq = 0.0;
     if (rescale || per_point) {
         for (size_t i = 0; i < n; i++) {
-            double r = residual(metric, hn, adj, src + 2 * i, dst + 2 * i,
-                                src_hat ? src_hat + 2 * i : NULL);
+            const double *sh = src_hat ? src_hat + 2 * i : NULL;
+            double r2 = residual2(metric, hn, adj, src + 2 * i, dst + 2 * i, sh);
+            double r = safe2(r2) ? sqrt(r2) : residual(metric, hn, adj, src + 2 * i, dst + 2 * i, sh);
             if (per_point)
                 per_point[i] = r;
-            ssq += (r / big) * (r / big);
+            if (rescale)
+                ssq += (r / big) * (r / big);
         }
         if (rescale)
             out = big * sqrt(ssq / (double)n);

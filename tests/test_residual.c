@@ -1,5 +1,6 @@
 /* test_residual.c — the error metrics of correspondences. */
 #include <float.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "testutil.h"
@@ -102,6 +103,66 @@ static void test_exact_data_and_scale(void)
     }
 }
 
+/*
+ * The quick way (plain squares) and the careful way (distances without
+ * squares) meet where a residual's square leaves [2^-900, 2^900], i.e. at
+ * residuals of 2^+-450.  Data in a frame scaled by k = 2^e puts the
+ * residuals of one call on both sides of that line; each metric is a
+ * distance, so it scales by k (the algebraic error by k^2 up to the
+ * normalisation of H, compared through the rms only): per_point(k) / k
+ * must be per_point(1) to the conditioning of the data (coordinates O(1),
+ * noise 1e-3..10: 1e-9), and the rms sqrt(mean per_point^2).
+ */
+static void test_quick_and_careful_agree(void)
+{
+    t_rng r = {77};
+    const int es[] = {-450, -440, -460, -500, 450, 445, 455, 500, -520, 520};
+    for (int t = 0; t < 20; t++) {
+        p2_mat3 h = t_homography(&r);
+        double src[64], dst[64], shat[64];
+        for (int i = 0; i < 32; i++) {
+            src[2 * i] = t_uniform(&r, -1, 1);
+            src[2 * i + 1] = t_uniform(&r, -1, 1);
+            map_point(dst + 2 * i, &h, src + 2 * i);
+            double noise = pow(10.0, t_uniform(&r, -3, 1));
+            dst[2 * i] += noise * t_normal(&r);
+            dst[2 * i + 1] += noise * t_normal(&r);
+            shat[2 * i] = src[2 * i] + 1e-3 * t_normal(&r);
+            shat[2 * i + 1] = src[2 * i + 1] + 1e-3 * t_normal(&r);
+        }
+        for (int m = P2_METRIC_TRANSFER; m <= P2_METRIC_REPROJECTION; m++) {
+            double rms1, pp1[32];
+            CU_ASSERT_EQUAL_FATAL(p2_residuals(&rms1, pp1, &h, 32, src, dst, shat, m), P2_OK);
+            for (size_t q = 0; q < sizeof es / sizeof es[0]; q++) {
+                double k = ldexp(1.0, es[q]), ks[64], kd[64], kh[64], rms, pp[32];
+                p2_mat3 hk = h; /* S H S^-1, S = diag(k, k, 1): exact */
+                hk.m[0][2] *= k;
+                hk.m[1][2] *= k;
+                hk.m[2][0] /= k;
+                hk.m[2][1] /= k;
+                for (int i = 0; i < 64; i++) {
+                    ks[i] = k * src[i];
+                    kd[i] = k * dst[i];
+                    kh[i] = k * shat[i];
+                }
+                int st = p2_residuals(&rms, pp, &hk, 32, ks, kd, kh, m);
+                if (abs(es[q]) > 500) { /* S H S^-1 / |.|_F has entries below DBL_MIN */
+                    CU_ASSERT_EQUAL(st, P2_ERANGE);
+                    continue;
+                }
+                CU_ASSERT_EQUAL_FATAL(st, P2_OK);
+                long double s2 = 0;
+                for (int i = 0; i < 32; i++) {
+                    CU_ASSERT(fabs(pp[i] / k - pp1[i]) <= 1e-9 * pp1[i]);
+                    s2 += (long double)(pp[i] / k) * (pp[i] / k);
+                }
+                CU_ASSERT(fabs(rms / k - (double)sqrtl(s2 / 32)) <= 1e-14 * rms1 + 1e-9 * rms1);
+                CU_ASSERT(fabs(rms / k - rms1) <= 1e-9 * rms1);
+            }
+        }
+    }
+}
+
 static void test_ideal_images(void)
 {
     /* h33 = 0: the origin maps to the ideal point (1, 0, 0) */
@@ -183,6 +244,7 @@ static void test_errors(void)
 static CU_TestInfo tests[] = {
     {"exact vectors", test_exact_vectors},
     {"exact data, scale invariance, symmetry", test_exact_data_and_scale},
+    {"the quick and the careful way agree across the range", test_quick_and_careful_agree},
     {"ideal images are reported", test_ideal_images},
     {"error codes", test_errors},
     CU_TEST_INFO_NULL,
