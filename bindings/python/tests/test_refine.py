@@ -69,6 +69,21 @@ def test_residuals_errors():
     h0 = np.array([[1.0, 0, 1], [0, 1, 0], [1, 0, 0]])   # the origin -> infinity
     with pytest.raises(p2.IdealPoint):
         p2.residuals(h0, [[0.0, 0]], [[1.0, 1]])
+    # S H S^-1, S = diag(k, k, 1): the residuals scale by k while H / |H|_F
+    # holds h31 / k; at k = 2^520 it would lose them below DBL_MIN
+    hm = np.array([[1.0, 0.1, 0.3], [0.2, 1.0, 0.1], [0.1, 0.2, 1.0]])
+    dst = apply(hm, src) + 0.01
+    rms1, _ = p2.residuals(hm, src, dst)
+    for k, ok in ((2.0 ** 480, True), (2.0 ** -480, True), (2.0 ** 520, False)):
+        s = np.diag([k, k, 1.0])
+        hs = s @ hm @ np.diag([1 / k, 1 / k, 1.0])
+        for scale in (1.0, 2.0 ** -40):            # H and c H: the same answer
+            if ok:
+                rms, _ = p2.residuals(scale * hs, src * k, dst * k)
+                assert rms / k == pytest.approx(rms1, rel=1e-12)
+            else:
+                with pytest.raises(p2.OutOfRange):
+                    p2.residuals(scale * hs, src * k, dst * k)
 
 
 def test_estimate_exact_and_h33_zero(rng):
