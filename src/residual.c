@@ -8,9 +8,9 @@
  * Inf, and an overflow or underflow is never taken for an ideal point.
  *
  * Speed: each correspondence is first tried the quick way, its squared
- * residual by plain squares (residual2); only one whose square leaves the
+ * residual by plain squares; only one whose square leaves the
  * safe range [2^-900, 2^900], where no square overflowed and an underflowed
- * one is negligible, is computed again the careful way (residual).  Both
+ * one is negligible, is computed again the careful way (measure()).  Both
  * apply the same ideal test, so they agree on every decision.
  */
 #include <float.h>
@@ -61,42 +61,6 @@ static double sampson(const double h[9], double x, double y, double u, double v)
     return p2__ldexp(sqrt(fmax(num, 0.0)) / sqrt(det), g);
 }
 
-/*
- * The residual of correspondence i (a distance), or -1 when a point it
- * needs is mapped to infinity.  hn is H / |H|_F, adj = adj(H) maps the
- * second image back (adj(H) = det(H) H^-1 is H^-1 as a map of P^2).
- */
-static double residual(int metric, const double hn[9], const double adj[9],
-                       const double *s, const double *d, const double *shat)
-{
-    double x = s[0], y = s[1], u = d[0], v = d[1], hx[3], back[3];
-    struct p2__sampson t;
-    switch (metric) {
-    case P2_METRIC_ALGEBRAIC:
-        p2__sampson_terms(&t, hn, x, y, u, v);
-        return p2__hypot(t.e1, t.e2);
-    case P2_METRIC_TRANSFER:
-        p2__map_xy(hx, hn, x, y);
-        return p2__ideal_mapped(hx[2], hn + 6, x, y) ? -1.0 : dist(hx, u, v);
-    case P2_METRIC_SYMMETRIC:
-        p2__map_xy(hx, hn, x, y);
-        p2__map_xy(back, adj, u, v);
-        if (p2__ideal_mapped(hx[2], hn + 6, x, y) || p2__ideal_mapped(back[2], adj + 6, u, v))
-            return -1.0;
-        return p2__hypot(dist(hx, u, v), dist(back, x, y));
-    case P2_METRIC_SAMPSON:
-        p2__map_xy(hx, hn, x, y);
-        if (p2__ideal_mapped(hx[2], hn + 6, x, y))
-            return -1.0;
-        return sampson(hn, x, y, u, v);
-    default: /* P2_METRIC_REPROJECTION */
-        p2__map_xy(hx, hn, shat[0], shat[1]);
-        if (p2__ideal_mapped(hx[2], hn + 6, shat[0], shat[1]))
-            return -1.0;
-        return p2__hypot(p2__hypot(shat[0] - x, shat[1] - y), dist(hx, u, v));
-    }
-}
-
 /* ---- the quick way: squares, no scaling ---------------------------------- */
 
 /* is r2 a square the quick way can be trusted with? (see the top) */
@@ -129,36 +93,51 @@ static inline double sampson2(const double h[9], double x, double y, double u, d
     return num / det;
 }
 
+/* ---- both ways ----------------------------------------------------------- */
+
 /*
- * The squared residual of correspondence i the quick way: -1 when a point it
- * needs is ideal (the careful way's test), else a square that is exact to
- * rounding where safe2() holds, and anything else where it does not.
+ * The residual of correspondence i, or -1 when a point it needs is mapped
+ * to infinity (one ideal test for both ways).  quick: its square by plain
+ * squares, exact to rounding where safe2() holds and anything else where
+ * it does not; else the careful way, the distance without squares.  hn is
+ * H / |H|_F, adj = adj(H) maps the second image back (adj(H) = det(H) H^-1
+ * is H^-1 as a map of P^2).
  */
-static inline double residual2(int metric, const double hn[9], const double adj[9],
-                               const double *s, const double *d, const double *shat)
+static inline double measure(int metric, int quick, const double hn[9], const double adj[9],
+                             const double *s, const double *d, const double *shat)
 {
     double x = s[0], y = s[1], u = d[0], v = d[1], hx[3], back[3];
     switch (metric) {
-    case P2_METRIC_ALGEBRAIC:
+    case P2_METRIC_ALGEBRAIC: { /* (e1, e2) of residual.h */
         p2__map_xy(hx, hn, x, y);
-        return (v * hx[2] - hx[1]) * (v * hx[2] - hx[1]) + (hx[0] - u * hx[2]) * (hx[0] - u * hx[2]);
+        double e1 = v * hx[2] - hx[1], e2 = hx[0] - u * hx[2];
+        return quick ? e1 * e1 + e2 * e2 : p2__hypot(e1, e2);
+    }
     case P2_METRIC_TRANSFER:
         p2__map_xy(hx, hn, x, y);
-        return p2__ideal_mapped(hx[2], hn + 6, x, y) ? -1.0 : dist2(hx, u, v);
+        if (p2__ideal_mapped(hx[2], hn + 6, x, y))
+            return -1.0;
+        return quick ? dist2(hx, u, v) : dist(hx, u, v);
     case P2_METRIC_SYMMETRIC:
         p2__map_xy(hx, hn, x, y);
         p2__map_xy(back, adj, u, v);
         if (p2__ideal_mapped(hx[2], hn + 6, x, y) || p2__ideal_mapped(back[2], adj + 6, u, v))
             return -1.0;
-        return dist2(hx, u, v) + dist2(back, x, y);
+        return quick ? dist2(hx, u, v) + dist2(back, x, y)
+                     : p2__hypot(dist(hx, u, v), dist(back, x, y));
     case P2_METRIC_SAMPSON:
         p2__map_xy(hx, hn, x, y);
-        return p2__ideal_mapped(hx[2], hn + 6, x, y) ? -1.0 : sampson2(hn, x, y, u, v);
-    default: /* P2_METRIC_REPROJECTION */
+        if (p2__ideal_mapped(hx[2], hn + 6, x, y))
+            return -1.0;
+        return quick ? sampson2(hn, x, y, u, v) : sampson(hn, x, y, u, v);
+    default: { /* P2_METRIC_REPROJECTION */
         p2__map_xy(hx, hn, shat[0], shat[1]);
         if (p2__ideal_mapped(hx[2], hn + 6, shat[0], shat[1]))
             return -1.0;
-        return (shat[0] - x) * (shat[0] - x) + (shat[1] - y) * (shat[1] - y) + dist2(hx, u, v);
+        double dx = shat[0] - x, dy = shat[1] - y;
+        return quick ? dx * dx + dy * dy + dist2(hx, u, v)
+                     : p2__hypot(p2__hypot(dx, dy), dist(hx, u, v));
+    }
     }
 }
 
@@ -246,13 +225,13 @@ P2_API int p2_residuals(double *rms, double *per_point, const p2_mat3 *h, size_t
     double big = 0.0, big2 = 0.0, sum = 0.0;
     for (size_t i = 0; i < n; i++) {
         const double *sh = src_hat ? src_hat + 2 * i : NULL;
-        double r2 = residual2(metric, hn, adj, src + 2 * i, dst + 2 * i, sh);
+        double r2 = measure(metric, 1, hn, adj, src + 2 * i, dst + 2 * i, sh);
         if (r2 < 0.0)
             return P2_EIDEAL;
         if (safe2(r2)) {
             big2 = p2__max(big2, r2);
         } else {
-            double r = residual(metric, hn, adj, src + 2 * i, dst + 2 * i, sh);
+            double r = measure(metric, 0, hn, adj, src + 2 * i, dst + 2 * i, sh);
             if (r < 0.0)
                 return P2_EIDEAL;
             if (!isfinite(r))
@@ -268,8 +247,8 @@ P2_API int p2_residuals(double *rms, double *per_point, const p2_mat3 *h, size_t
     if (rescale || per_point) {
         for (size_t i = 0; i < n; i++) {
             const double *sh = src_hat ? src_hat + 2 * i : NULL;
-            double r2 = residual2(metric, hn, adj, src + 2 * i, dst + 2 * i, sh);
-            double r = safe2(r2) ? sqrt(r2) : residual(metric, hn, adj, src + 2 * i, dst + 2 * i, sh);
+            double r2 = measure(metric, 1, hn, adj, src + 2 * i, dst + 2 * i, sh);
+            double r = safe2(r2) ? sqrt(r2) : measure(metric, 0, hn, adj, src + 2 * i, dst + 2 * i, sh);
             if (per_point)
                 per_point[i] = r;
             if (rescale)
