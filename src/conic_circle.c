@@ -82,7 +82,7 @@ int p2__fit_out(double *out, double *rms, const double *q, int nq, int nlen, dou
 static int circle_prepare(double c[3], p2__sim2 *t, size_t n, const double *xy, double tol)
 {
     P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE_ARRAY(xy, 2 * n);
+    P2_REQUIRE_FINITE(xy, 2 * n);
     int rc = p2__sim2_points(t, n, xy, NULL);
     if (rc != P2_OK)
         return rc;

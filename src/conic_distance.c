@@ -225,7 +225,7 @@ P2_API int p2_ellipse_distances(double *d, double *foot, size_t n, const double 
     int rc = check_ellipse(params);
     if (rc != P2_OK)
         return rc;
-    P2_REQUIRE_FINITE_ARRAY(xy, 2 * n);
+    P2_REQUIRE_FINITE(xy, 2 * n);
     double p[5];
     memcpy(p, params, sizeof p);
     for (size_t i = 0; i < n; i++) { /* a distance beyond DBL_MAX, before any write */

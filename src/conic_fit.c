@@ -306,7 +306,7 @@ static int five_ellipse(double k[6], const p2__sim2 *t, const double *xy, double
 int p2__ellipse_conditioned(double k[6], p2__sim2 *t, size_t n, const double *xy, double tol)
 {
     P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE_ARRAY(xy, 2 * n);
+    P2_REQUIRE_FINITE(xy, 2 * n);
     int rc = p2__sim2_points(t, n, xy, NULL); /* P2_EDEGENERATE, or P2_ERANGE */
     if (rc != P2_OK)
         return rc;

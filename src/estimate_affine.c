@@ -166,8 +166,8 @@ static int ortho_solve(p2_mat3 *h, size_t n, const double *src, const double *ds
     P2_REQUIRE(h && src && dst);
     P2_REQUIRE(n >= 2);
     P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE_ARRAY(src, 2 * n);
-    P2_REQUIRE_FINITE_ARRAY(dst, 2 * n);
+    P2_REQUIRE_FINITE(src, 2 * n);
+    P2_REQUIRE_FINITE(dst, 2 * n);
     int rc = p2__check_weights(n, w);
     orthofit f;
     if (rc != P2_OK || (rc = ortho_fit(&f, n, src, dst, w, orientation, tol)) != P2_OK)

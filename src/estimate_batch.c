@@ -18,8 +18,8 @@ P2_API int p2_homography_4pt_batch(p2_mat3 *h, int *status, size_t k, const doub
     P2_REQUIRE(k <= SIZE_MAX / (8 * sizeof(double)));
     P2_REQUIRE_TOL(tol);
     /* every input is checked before anything is written */
-    P2_REQUIRE_FINITE_ARRAY(src, 8 * k);
-    P2_REQUIRE_FINITE_ARRAY(dst, 8 * k);
+    P2_REQUIRE_FINITE(src, 8 * k);
+    P2_REQUIRE_FINITE(dst, 8 * k);
     for (size_t j = 0; j < k; j++)
         status[j] = p2_homography_4pt(h + j, src + 8 * j, dst + 8 * j, tol);
     return P2_OK;

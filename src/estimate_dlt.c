@@ -14,10 +14,10 @@
 static int check(const p2__dlt *d, const p2__dlt_model *m)
 {
     /* n = 0 reads nothing: the arrays may then be NULL */
-    P2_REQUIRE_FINITE_ARRAY(d->src, (size_t)m->dim * d->n);
-    P2_REQUIRE_FINITE_ARRAY(d->dst, (size_t)m->dim * d->n);
-    P2_REQUIRE_FINITE_ARRAY(d->src2, (size_t)m->dim2 * d->n2);
-    P2_REQUIRE_FINITE_ARRAY(d->dst2, (size_t)m->dim2 * d->n2);
+    P2_REQUIRE_FINITE(d->src, (size_t)m->dim * d->n);
+    P2_REQUIRE_FINITE(d->dst, (size_t)m->dim * d->n);
+    P2_REQUIRE_FINITE(d->src2, (size_t)m->dim2 * d->n2);
+    P2_REQUIRE_FINITE(d->dst2, (size_t)m->dim2 * d->n2);
     return p2__check_weights(d->n + d->n2, d->sel.w);
 }
 

@@ -52,8 +52,6 @@ int p2__finite_array(const double *a, size_t n);
         if (!(n_ <= 16 ? p2__all_finite(p_, n_) : p2__finite_array(p_, n_))) \
             return P2_ENONFINITE; \
     } while (0)
-#define P2_REQUIRE_FINITE_ARRAY(p, n) \
-    do { if (!p2__finite_array((p), (n))) return P2_ENONFINITE; } while (0)
 
 /* Solve a x = b for a symmetric positive definite m x m a (m <= 9,
  * row-major) by Cholesky; 0 when a is not positive definite to rounding

@@ -11,7 +11,7 @@ int p2__check_weights(size_t n, const double *w)
 {
     if (!w)
         return P2_OK;
-    P2_REQUIRE_FINITE_ARRAY(w, n);
+    P2_REQUIRE_FINITE(w, n);
     for (size_t i = 0; i < n; i++)
         if (w[i] < 0.0)
             return P2_EINVAL;
@@ -400,7 +400,7 @@ int p2__denormalize(p2_mat3 *h, const p2_mat3 *hc, const p2__sim2 *ts, const p2_
 P2_API int p2_normalize_points(p2_mat3 *t, size_t n, const double *xy, const double *w)
 {
     P2_REQUIRE(t && xy && n >= 1);
-    P2_REQUIRE_FINITE_ARRAY(xy, 2 * n);
+    P2_REQUIRE_FINITE(xy, 2 * n);
     int rc = p2__check_weights(n, w);
     if (rc != P2_OK)
         return rc;
