@@ -10,7 +10,7 @@
  * Speed: each correspondence is first tried the quick way, its squared
  * residual by plain squares; only one whose square leaves the
  * safe range [2^-900, 2^900], where no square overflowed and an underflowed
- * one is negligible, is computed again the careful way (measure()).  Both
+ * one is negligible, is computed again the careful way (careful()).  Both
  * apply the same ideal test, so they agree on every decision.
  */
 #include <float.h>
@@ -103,8 +103,8 @@ static inline double sampson2(const double h[9], double x, double y, double u, d
  * H / |H|_F, adj = adj(H) maps the second image back (adj(H) = det(H) H^-1
  * is H^-1 as a map of P^2).
  */
-static inline double measure(int metric, int quick, const double hn[9], const double adj[9],
-                             const double *s, const double *d, const double *shat)
+P2_INLINE double measure(int metric, int quick, const double hn[9], const double adj[9],
+                         const double *s, const double *d, const double *shat)
 {
     double x = s[0], y = s[1], u = d[0], v = d[1], hx[3], back[3];
     switch (metric) {
@@ -139,6 +139,13 @@ static inline double measure(int metric, int quick, const double hn[9], const do
                      : p2__hypot(p2__hypot(dx, dy), dist(hx, u, v));
     }
     }
+}
+
+/* the careful way, out of the quick loop */
+static P2_COLD double careful(int metric, const double hn[9], const double adj[9],
+                              const double *s, const double *d, const double *shat)
+{
+    return measure(metric, 0, hn, adj, s, d, shat);
 }
 
 /*
@@ -231,7 +238,7 @@ P2_API int p2_residuals(double *rms, double *per_point, const p2_mat3 *h, size_t
         if (safe2(r2)) {
             big2 = p2__max(big2, r2);
         } else {
-            double r = measure(metric, 0, hn, adj, src + 2 * i, dst + 2 * i, sh);
+            double r = careful(metric, hn, adj, src + 2 * i, dst + 2 * i, sh);
             if (r < 0.0)
                 return P2_EIDEAL;
             if (!isfinite(r))
@@ -248,7 +255,7 @@ P2_API int p2_residuals(double *rms, double *per_point, const p2_mat3 *h, size_t
         for (size_t i = 0; i < n; i++) {
             const double *sh = src_hat ? src_hat + 2 * i : NULL;
             double r2 = measure(metric, 1, hn, adj, src + 2 * i, dst + 2 * i, sh);
-            double r = safe2(r2) ? sqrt(r2) : measure(metric, 0, hn, adj, src + 2 * i, dst + 2 * i, sh);
+            double r = safe2(r2) ? sqrt(r2) : careful(metric, hn, adj, src + 2 * i, dst + 2 * i, sh);
             if (per_point)
                 per_point[i] = r;
             if (rescale)
