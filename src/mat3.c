@@ -123,19 +123,13 @@ P2_API int p2_mat3_inverse(p2_mat3 *out, const p2_mat3 *a, double tol)
      * exceed the range of a double */
     p2_mat3 inv;
     double k = 1.0 / (det * scale);
-    if (isfinite(k)) {
-        for (int i = 0; i < 3; i++)
-            for (int j = 0; j < 3; j++)
-                M(&inv, i, j) = M(&adj, i, j) * k;
-    } else {
-        for (int i = 0; i < 3; i++)
-            for (int j = 0; j < 3; j++)
-                M(&inv, i, j) = M(&adj, i, j) / det / scale;
-    }
+    int by_k = isfinite(k);
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            M(&inv, i, j) = by_k ? M(&adj, i, j) * k : M(&adj, i, j) / det / scale;
     return p2__put_finite(&out->m[0][0], &inv.m[0][0], 9, P2_EDEGENERATE);
 }
 
-/* Index of the entry of largest magnitude (the first one on ties). */
 /*
  * The canonical representative of a homogeneous matrix: unit Frobenius
  * norm, and the entry of largest magnitude (the first in row-major order on
