@@ -1,7 +1,10 @@
 # The cffi module, built in-tree so that `meson test` runs the pytest suite
 # against the library just built.
 py_mod = import('python')
-py = py_mod.find_installation('python3', required : get_option('python'),
+# the Python meson itself runs under (Debian's python3 for Debian's meson,
+# whose numpy, cffi and pytest the README installs), not whichever python3
+# comes first on PATH (a pyenv or conda one may have none of them)
+py = py_mod.find_installation(required : get_option('python'),
   modules : ['cffi', 'numpy', 'pytest'])
 
 # the headers too (python3-dev), for the extension module
