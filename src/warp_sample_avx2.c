@@ -189,6 +189,89 @@ static inline void bilinear_u8_avx2(unsigned char *o, const p2__warp_job *j, con
 }
 
 /*
+ * u8, C = 3 or 4 channels, bilinear, eight pixels a step, with plain loads
+ * in place of the gathers (slow where they are microcoded): the two taps
+ * of a tap row, 2 C <= 8 bytes, are one 64-bit load at ix C, which must lie
+ * in the row (ix C + 8 <= w C; for four channels that is the interior).
+ * Two pixels' rows in a 128-bit half, one pshufb puts the taps in dwords
+ * and an unpack of two such vectors gives the taps p00 (p10) of the eight
+ * pixels, pixel k in dword k, as the gathers do; the arithmetic is
+ * bilinear_u8_avx2's.
+ */
+/* the 64-bit words at b + off[k0], b + off[k1] (low half) and b + off[k2],
+ * b + off[k3] (high half) */
+__attribute__((target("avx2"), always_inline))
+static inline __m256i load_q4_avx2(const unsigned char *b, const int32_t *off, int k0, int k1,
+                                   int k2, int k3)
+{
+    __m128i lo = _mm_loadl_epi64((const __m128i *)(const void *)(b + off[k0]));
+    __m128i hi = _mm_loadl_epi64((const __m128i *)(const void *)(b + off[k2]));
+    lo = _mm_castpd_si128(_mm_loadh_pd(_mm_castsi128_pd(lo), (const double *)(const void *)(b + off[k1])));
+    hi = _mm_castpd_si128(_mm_loadh_pd(_mm_castsi128_pd(hi), (const double *)(const void *)(b + off[k3])));
+    return _mm256_inserti128_si256(_mm256_castsi128_si256(lo), hi, 1);
+}
+
+__attribute__((target("avx2"), always_inline))
+static inline void bilinear_u8_q_avx2(unsigned char *o, const p2__warp_job *j, const p2__warp_taps *t,
+                                      int n, const int C)
+{
+    frame f;
+    frame_of(&f, j, P2_SAMPLE_U8, C, 2);
+    const unsigned char *b0 = j->src, *b1 = j->src + j->src_stride;
+    /* the last byte read, ix C + 7, in the row */
+    const int32_t room = j->sw * C - 8;
+    const int32_t last = room < 0 ? -1 : room / C;
+    const __m256i xmax = _mm256_set1_epi32(last), ymax = _mm256_set1_epi32(j->sh - 2);
+    const __m256i stride = _mm256_set1_epi32((int)j->src_stride), cc = _mm256_set1_epi32(C);
+    /* a 64-bit word's taps p0 (bytes 0 .. C) and p1 (bytes C .. 2 C), each
+     * into a dword, zeros above: dwords (p0 of word 0, of word 1, p1 of
+     * word 0, of word 1) in each half */
+    const __m256i split = C == 3
+        ? _mm256_setr_epi8(0, 1, 2, -1, 8, 9, 10, -1, 3, 4, 5, -1, 11, 12, 13, -1,
+                           0, 1, 2, -1, 8, 9, 10, -1, 3, 4, 5, -1, 11, 12, 13, -1)
+        : _mm256_setr_epi8(0, 1, 2, 3, 8, 9, 10, 11, 4, 5, 6, 7, 12, 13, 14, 15,
+                           0, 1, 2, 3, 8, 9, 10, 11, 4, 5, 6, 7, 12, 13, 14, 15);
+    __m256i pick[4];
+    byte_picks_avx2(pick);
+    int32_t off[8] __attribute__((aligned(32)));
+    int i = 0;
+    for (; i + 8 <= n; i += 8) {
+        __m256i ix = _mm256_loadu_si256((const __m256i *)(const void *)(t->ix + i));
+        __m256i iy = _mm256_loadu_si256((const __m256i *)(const void *)(t->iy + i));
+        __m256i bad = outside_avx2(ix, iy, xmax, ymax);
+        int m = last < 0 ? 0xff : lanes_avx2(&ix, &iy, bad, j);
+        if (m == 0xff) {
+            scalar_lanes(o, j, t, i, m, &f, P2_SAMPLE_U8, C, P2_INTERP_BILINEAR);
+            continue;
+        }
+        _mm256_store_si256((__m256i *)(void *)off,
+                           _mm256_add_epi32(_mm256_mullo_epi32(iy, stride), _mm256_mullo_epi32(ix, cc)));
+        /* pixels (0, 1 | 4, 5) and (2, 3 | 6, 7), split: the taps of
+         * pixels 0 .. 3 | 4 .. 7 come out of the unpacks in order */
+        __m256i r0 = _mm256_shuffle_epi8(load_q4_avx2(b0, off, 0, 1, 4, 5), split);
+        __m256i r0b = _mm256_shuffle_epi8(load_q4_avx2(b0, off, 2, 3, 6, 7), split);
+        __m256i r1 = _mm256_shuffle_epi8(load_q4_avx2(b1, off, 0, 1, 4, 5), split);
+        __m256i r1b = _mm256_shuffle_epi8(load_q4_avx2(b1, off, 2, 3, 6, 7), split);
+        __m256i g0 = _mm256_unpacklo_epi64(r0, r0b), h0 = _mm256_unpackhi_epi64(r0, r0b);
+        __m256i g1 = _mm256_unpacklo_epi64(r1, r1b), h1 = _mm256_unpackhi_epi64(r1, r1b);
+        __m256 fx = _mm256_loadu_ps(t->fx + i), fy = _mm256_loadu_ps(t->fy + i);
+        __m256 v[4];
+        P2_UNROLL
+        for (int c = 0; c < C; c++) {
+            __m256 a = byte_ps_avx2(g0, pick, c), bb = byte_ps_avx2(h0, pick, c);
+            __m256 d = byte_ps_avx2(g1, pick, c), e = byte_ps_avx2(h1, pick, c);
+            __m256 tt = _mm256_add_ps(a, _mm256_mul_ps(_mm256_sub_ps(bb, a), fx));
+            __m256 uu = _mm256_add_ps(d, _mm256_mul_ps(_mm256_sub_ps(e, d), fx));
+            v[c] = _mm256_add_ps(tt, _mm256_mul_ps(_mm256_sub_ps(uu, tt), fy));
+        }
+        store8_u8_ps_avx2(o + (size_t)i * C, v, C);
+        scalar_lanes(o, j, t, i, m, &f, P2_SAMPLE_U8, C, P2_INTERP_BILINEAR); /* the lanes outside */
+    }
+    for (; i < n; i++)
+        one(o + (size_t)i * C, j, t, i, &f, P2_SAMPLE_U8, C, P2_INTERP_BILINEAR);
+}
+
+/*
  * Nearest, eight pixels a step when all eight are inside with room for a
  * 32-bit gather at the pixel (u8 with 1, 3 or 4 channels, f32 with 1): a
  * copy of the pixel's bytes, as the scalar path's memcpy.
@@ -390,8 +473,8 @@ VECTOR_SAMPLER(bicubic_u8_avx2, 1)
 VECTOR_SAMPLER(bicubic_u8_avx2, 3)
 VECTOR_SAMPLER(bicubic_u8_avx2, 4)
 VECTOR_SAMPLER(bilinear_u8_avx2, 1)
-VECTOR_SAMPLER(bilinear_u8_avx2, 3)
-VECTOR_SAMPLER(bilinear_u8_avx2, 4)
+VECTOR_SAMPLER(bilinear_u8_q_avx2, 3)
+VECTOR_SAMPLER(bilinear_u8_q_avx2, 4)
 
 p2__warp_sampler p2__warp_sampler_avx2(int type, int channels, int interp)
 {
@@ -403,7 +486,7 @@ p2__warp_sampler p2__warp_sampler_avx2(int type, int channels, int interp)
                  : channels == 3 ? nearest_u8_3_avx2 : nearest_u8_4_avx2;
         if (interp == P2_INTERP_BILINEAR)
             return channels == 1 ? bilinear_u8_avx2_1
-                 : channels == 3 ? bilinear_u8_avx2_3 : bilinear_u8_avx2_4;
+                 : channels == 3 ? bilinear_u8_q_avx2_3 : bilinear_u8_q_avx2_4;
         return channels == 1 ? bicubic_u8_avx2_1
              : channels == 3 ? bicubic_u8_avx2_3 : bicubic_u8_avx2_4;
     }
