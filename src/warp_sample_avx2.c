@@ -392,6 +392,93 @@ static inline void bicubic_u8_avx2(unsigned char *o, const p2__warp_job *j, cons
 }
 
 /*
+ * u8, C = 3 or 4 channels, bicubic, eight pixels a step, with plain loads:
+ * the 4 C <= 16 bytes of a tap row are one 128-bit load at (ix - 1) C,
+ * which must lie in the row ((ix - 1) C + 16 <= w C; for four channels
+ * that is the interior).  Pixels k and k + 4 in the halves of a vector, a
+ * 4 x 4 transpose of dwords gives word w of the tap row of the eight
+ * pixels, pixel k in dword k, as the gathers do; the arithmetic is
+ * bicubic_u8_avx2's.
+ */
+__attribute__((target("avx2"), always_inline))
+static inline void bicubic_u8_rows_avx2(unsigned char *o, const p2__warp_job *j,
+                                        const p2__warp_taps *t, int n, const int C)
+{
+    /* the interior and the room: tap origins (ix - 1, iy - 1) in
+     * [0, last] x [0, h - 4] */
+    const int32_t room = j->sw * C - 16;
+    const int32_t last = room < 0 || j->sh < 4 ? -1 : room / C;
+    const __m256i xmax = _mm256_set1_epi32(last), ymax = _mm256_set1_epi32(j->sh - 4);
+    const __m256i one1 = _mm256_set1_epi32(1);
+    frame f;
+    frame_of(&f, j, P2_SAMPLE_U8, C, 4);
+    const unsigned char *base = j->src;
+    const size_t sstride = j->src_stride;
+    __m256i pick[4];
+    byte_picks_avx2(pick);
+    const __m256i stride = _mm256_set1_epi32((int)j->src_stride), cc = _mm256_set1_epi32(C);
+    const __m256 fzero = _mm256_setzero_ps();
+    int32_t off[8] __attribute__((aligned(32)));
+    int i = 0;
+    for (; i + 8 <= n; i += 8) {
+        __m256i ix = _mm256_sub_epi32(_mm256_loadu_si256((const __m256i *)(const void *)(t->ix + i)), one1);
+        __m256i iy = _mm256_sub_epi32(_mm256_loadu_si256((const __m256i *)(const void *)(t->iy + i)), one1);
+        __m256i bad = outside_avx2(ix, iy, xmax, ymax);
+        int m = last < 0 ? 0xff : lanes_avx2(&ix, &iy, bad, j);
+        if (m == 0xff) {
+            scalar_lanes(o, j, t, i, m, &f, P2_SAMPLE_U8, C, P2_INTERP_BICUBIC);
+            continue;
+        }
+        _mm256_store_si256((__m256i *)(void *)off,
+                           _mm256_add_epi32(_mm256_mullo_epi32(iy, stride), _mm256_mullo_epi32(ix, cc)));
+        __m256 wx[4];
+        P2_UNROLL
+        for (int k = 0; k < 4; k++)
+            wx[k] = _mm256_loadu_ps(t->wx[k] + i);
+        /* cubic_combine's order: acc_c = (((wy0 h0 + wy1 h1) + wy2 h2) + wy3 h3),
+         * h_r = (((wx0 p_r0 + wx1 p_r1) + wx2 p_r2) + wx3 p_r3) */
+        __m256 acc[4] = {fzero, fzero, fzero, fzero};
+        P2_UNROLL
+        for (int r = 0; r < 4; r++) {
+            const unsigned char *row = base + (size_t)r * sstride;
+            __m256i y[4];
+            P2_UNROLL
+            for (int k = 0; k < 4; k++)
+                y[k] = _mm256_inserti128_si256(
+                    _mm256_castsi128_si256(_mm_loadu_si128((const __m128i *)(const void *)(row + off[k]))),
+                    _mm_loadu_si128((const __m128i *)(const void *)(row + off[k + 4])), 1);
+            /* g[w] dword k: word w of pixel k's tap row */
+            __m256i lo01 = _mm256_unpacklo_epi32(y[0], y[1]), lo23 = _mm256_unpacklo_epi32(y[2], y[3]);
+            __m256i hi01 = _mm256_unpackhi_epi32(y[0], y[1]), hi23 = _mm256_unpackhi_epi32(y[2], y[3]);
+            __m256i g[4];
+            g[0] = _mm256_unpacklo_epi64(lo01, lo23);
+            g[1] = _mm256_unpackhi_epi64(lo01, lo23);
+            g[2] = _mm256_unpacklo_epi64(hi01, hi23);
+            g[3] = C == 4 ? _mm256_unpackhi_epi64(hi01, hi23) : g[2];
+            __m256 wy = _mm256_loadu_ps(t->wy[r] + i);
+            P2_UNROLL
+            for (int c = 0; c < C; c++) {
+                __m256 p[4];
+                P2_UNROLL
+                for (int a = 0; a < 4; a++) {
+                    int q = a * C + c; /* byte q of the tap row: byte q & 3 of word q >> 2 */
+                    p[a] = byte_ps_avx2(g[q >> 2], pick, q & 3);
+                }
+                __m256 h = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(wx[0], p[0]),
+                                                                     _mm256_mul_ps(wx[1], p[1])),
+                                                       _mm256_mul_ps(wx[2], p[2])),
+                                         _mm256_mul_ps(wx[3], p[3]));
+                acc[c] = r == 0 ? _mm256_mul_ps(wy, h) : _mm256_add_ps(acc[c], _mm256_mul_ps(wy, h));
+            }
+        }
+        store8_u8_ps_avx2(o + (size_t)i * C, acc, C);
+        scalar_lanes(o, j, t, i, m, &f, P2_SAMPLE_U8, C, P2_INTERP_BICUBIC); /* the lanes outside */
+    }
+    for (; i < n; i++)
+        one(o + (size_t)i * C, j, t, i, &f, P2_SAMPLE_U8, C, P2_INTERP_BICUBIC);
+}
+
+/*
  * f32, one channel, bicubic, four pixels a step when all four are interior:
  * each tap row is one unaligned 4-float load, and 4 x 4 transposes put the
  * sums in cubic_combine's order, h_r = (((wx0 p_r0 + wx1 p_r1) + wx2 p_r2)
@@ -470,8 +557,8 @@ static void bicubic_f32_1_avx2(void *out, const p2__warp_job *j, const p2__warp_
         kernel(o, j, t, n, C);                                                            \
     }
 VECTOR_SAMPLER(bicubic_u8_avx2, 1)
-VECTOR_SAMPLER(bicubic_u8_avx2, 3)
-VECTOR_SAMPLER(bicubic_u8_avx2, 4)
+VECTOR_SAMPLER(bicubic_u8_rows_avx2, 3)
+VECTOR_SAMPLER(bicubic_u8_rows_avx2, 4)
 VECTOR_SAMPLER(bilinear_u8_avx2, 1)
 VECTOR_SAMPLER(bilinear_u8_q_avx2, 3)
 VECTOR_SAMPLER(bilinear_u8_q_avx2, 4)
@@ -488,7 +575,7 @@ p2__warp_sampler p2__warp_sampler_avx2(int type, int channels, int interp)
             return channels == 1 ? bilinear_u8_avx2_1
                  : channels == 3 ? bilinear_u8_q_avx2_3 : bilinear_u8_q_avx2_4;
         return channels == 1 ? bicubic_u8_avx2_1
-             : channels == 3 ? bicubic_u8_avx2_3 : bicubic_u8_avx2_4;
+             : channels == 3 ? bicubic_u8_rows_avx2_3 : bicubic_u8_rows_avx2_4;
     }
     if (type == P2_SAMPLE_F32 && channels == 1 && interp == P2_INTERP_NEAREST)
         return nearest_f32_1_avx2;
