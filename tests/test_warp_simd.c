@@ -95,8 +95,71 @@ static void test_vector_equals_portable(void)
     CU_ASSERT_EQUAL(differ, 0);
 }
 
+/* Small and narrow sources with no padding, each in a buffer of exactly
+ * (h - 1) stride + w px bytes (under the address sanitizer a read past
+ * the last pixel of the last row is a failure), under a stretch that puts
+ * every column and row of the source, its right and bottom edges and
+ * their last interior taps under vector groups that are otherwise
+ * inside, and a shift by less than a pixel that keeps whole groups inside
+ * up to the last column: the vector samplers' loads, as wide as 16 bytes,
+ * must stay in the row, and their pixels must be the portable ones. */
+static void test_vector_edges(void)
+{
+    t_rng r = {2029};
+    const int types[3] = {P2_SAMPLE_U8, P2_SAMPLE_U16, P2_SAMPLE_F32};
+    const int widths[] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 11, 13, 17, 40};
+    const int heights[] = {1, 2, 3, 4, 5, 9};
+    enum { EW = 45, EH = 13 };
+    int cases = 0, differ = 0;
+    for (int ti = 0; ti < 3; ti++)
+        for (int C = 1; C <= 4; C++)
+            for (size_t wi = 0; wi < sizeof widths / sizeof widths[0]; wi++)
+                for (size_t hi = 0; hi < sizeof heights / sizeof heights[0]; hi++) {
+                    const int type = types[ti], sw = widths[wi], sh = heights[hi];
+                    const size_t px = sample_size(type) * (size_t)C, row = (size_t)sw * px;
+                    const size_t dstride = EW * px;
+                    unsigned char *src = malloc(row * (size_t)sh);
+                    unsigned char *a = malloc(dstride * EH), *b = malloc(dstride * EH);
+                    CU_ASSERT_PTR_NOT_NULL_FATAL(src);
+                    CU_ASSERT_PTR_NOT_NULL_FATAL(a);
+                    CU_ASSERT_PTR_NOT_NULL_FATAL(b);
+                    fill_noise(src, row * (size_t)sh / sample_size(type), type, &r);
+                    p2_image si = {(size_t)sw, (size_t)sh, row, C, type, src};
+                    p2_image ai = {EW, EH, dstride, C, type, a}, bi = {EW, EH, dstride, C, type, b};
+                    /* src -> dst: the source stretched over the output
+                     * with a margin, and a shift by (0.3, 0.45) */
+                    const p2_mat3 hs[2] = {
+                        {{{(EW - 3.0) / sw, 0.01, 1.3}, {-0.01, (EH - 2.0) / sh, 0.9}, {0, 0, 1}}},
+                        {{{1, 0, -0.3}, {0, 1, -0.45}, {0, 0, 1}}},
+                    };
+                    for (int m = 0; m < 2; m++)
+                        for (int interp = P2_INTERP_NEAREST; interp <= P2_INTERP_BICUBIC; interp++)
+                            for (int border = P2_BORDER_CONSTANT; border <= P2_BORDER_TRANSPARENT; border++) {
+                                const p2_warp_options o = {
+                                    .size = sizeof o, .interpolation = interp, .border = border,
+                                    .fill = {7, 8, 9, 10}};
+                                fill_noise(a, dstride * EH / sample_size(type), type, &r);
+                                memcpy(b, a, dstride * EH);
+                                CU_ASSERT_EQUAL_FATAL(p2__warp_run(&ai, &si, &hs[m], &o, 1), P2_OK);
+                                CU_ASSERT_EQUAL_FATAL(p2__warp_run(&bi, &si, &hs[m], &o, 0), P2_OK);
+                                cases++;
+                                if (memcmp(a, b, dstride * EH) != 0) {
+                                    differ++;
+                                    fprintf(stderr, "vector != portable: type %d, %d channels, %dx%d source, "
+                                            "interp %d, border %d, map %d\n", type, C, sw, sh, interp, border, m);
+                                }
+                            }
+                    free(src);
+                    free(a);
+                    free(b);
+                }
+    CU_ASSERT_EQUAL(cases, 3 * 4 * 13 * 6 * 2 * 3 * 3);
+    CU_ASSERT_EQUAL(differ, 0);
+}
+
 static CU_TestInfo tests[] = {
     {"vector samplers and coordinates = the portable ones, bit for bit", test_vector_equals_portable},
+    {"vector samplers at the edges of small unpadded sources, bit for bit", test_vector_edges},
     CU_TEST_INFO_NULL,
 };
 
