@@ -1,7 +1,7 @@
 // bench_warp_opencv.cpp — p2_warp against cv::warpPerspective on the same
 // H, in the same run, single thread (cv::setNumThreads(1)): 1920 x 1080,
-// u8 with 1 and 3 channels and f32 with 1 channel; nearest, bilinear and
-// bicubic.  For each point: the median time of both, their ratio, and the
+// u8 with 1 and 3 channels and f32 with 1 channel (and, after them, u8
+// with 4 channels); nearest, bilinear and bicubic.  For each point: the median time of both, their ratio, and the
 // largest error of both against a double-precision evaluation of the same
 // interpolation at the exact preimage (pixels whose taps are all inside).
 // Then the scaling of p2_warp's row range over 2 threads.
@@ -144,12 +144,12 @@ int main(int argc, char **argv)
                 p2_version(), CV_VERSION, W, H, runs);
     std::printf("%-8s %-9s %9s %9s %7s %11s %11s\n", "image", "interp", "p2geom", "OpenCV",
                 "ratio", "err p2geom", "err OpenCV");
-    const int types[3][2] = {{CV_8U, 1}, {CV_8U, 3}, {CV_32F, 1}};
-    const char *tnames[3] = {"u8 1ch", "u8 3ch", "f32 1ch"};
+    const int types[4][2] = {{CV_8U, 1}, {CV_8U, 3}, {CV_32F, 1}, {CV_8U, 4}};
+    const char *tnames[4] = {"u8 1ch", "u8 3ch", "f32 1ch", "u8 4ch"};
     const int cvi[3] = {cv::INTER_NEAREST, cv::INTER_LINEAR, cv::INTER_CUBIC};
     const int p2i[3] = {P2_INTERP_NEAREST, P2_INTERP_BILINEAR, P2_INTERP_BICUBIC};
     const char *inames[3] = {"nearest", "bilinear", "bicubic"};
-    for (int t = 0; t < 3; t++) {
+    for (int t = 0; t < 4; t++) {
         int depth = types[t][0], cn = types[t][1];
         cv::Mat src(H, W, CV_MAKETYPE(depth, cn)), a(H, W, src.type()), b(H, W, src.type());
         double top = depth == CV_8U ? 255 : 1;
