@@ -1,6 +1,9 @@
 /*
  * warp_sample_avx2.c — the AVX2 samplers of p2_warp, chosen at run time
- * (p2__warp_sampler_avx2): eight pixels a step, gathers of 32-bit words,
+ * (p2__warp_sampler_avx2): eight pixels a step, the taps fetched with
+ * plain loads (nearest; u8 with 3 or 4 channels) or gathers of 32-bit
+ * words (u8 with one channel, bilinear and bicubic; gathers are
+ * microcoded on some CPUs, and slow where a mitigation serialises them),
  * the arithmetic of warp_pixel.h's scalar template lane by lane with the
  * same operations in the same order (no fused multiply-add), so that the
  * pixels are the scalar path's bit for bit (tests/test_warp_simd.c).
@@ -272,56 +275,67 @@ static inline void bilinear_u8_q_avx2(unsigned char *o, const p2__warp_job *j, c
 }
 
 /*
- * Nearest, eight pixels a step when all eight are inside with room for a
- * 32-bit gather at the pixel (u8 with 1, 3 or 4 channels, f32 with 1): a
- * copy of the pixel's bytes, as the scalar path's memcpy.
+ * Nearest, eight pixels a step when all eight are inside (u8 with 1, 3 or
+ * 4 channels, f32 with 1), with plain loads in place of a gather: a copy
+ * of the pixel's bytes, as the scalar path's memcpy.  One byte: eight
+ * byte loads and a 64-bit store.  Three or four: the pixel's bytes the low
+ * ones of a 64-bit load at ix px, which must lie in the row
+ * (ix px + 8 <= w px), two pixels to a 128-bit half and a shufps to put
+ * pixel k in dword k.
  */
 __attribute__((target("avx2"), always_inline))
-static inline void nearest_avx2(unsigned char *o, const p2__warp_job *j, const p2__warp_taps *t, int n,
-                                const int type, const int C)
+static inline void nearest_q_avx2(unsigned char *o, const p2__warp_job *j, const p2__warp_taps *t,
+                                  int n, const int type, const int C)
 {
     frame f;
     frame_of(&f, j, type, C, 1);
-    const size_t px = (size_t)C * sample_size(type);
-    const int *base = src_words(j);
-    /* the last byte of the word, ix px + 3, in the row */
-    const size_t row = (size_t)j->sw * px;
-    const int32_t last = row < 4 ? -1 : (int32_t)((row - 4) / px);
+    const int px = C * (int)sample_size(type);
+    const int32_t room = px == 1 ? j->sw - 1 : j->sw * px - 8;
+    const int32_t last = room < 0 ? -1 : room / px;
     const __m256i xmax = _mm256_set1_epi32(last), ymax = _mm256_set1_epi32(j->sh - 1);
-    const __m256i stride = _mm256_set1_epi32((int)j->src_stride), pp = _mm256_set1_epi32((int)px);
+    const __m256i stride = _mm256_set1_epi32((int)j->src_stride), pp = _mm256_set1_epi32(px);
+    int32_t off[8] __attribute__((aligned(32)));
     int i = 0;
     for (; i + 8 <= n; i += 8) {
         __m256i ix = _mm256_loadu_si256((const __m256i *)(const void *)(t->ix + i));
         __m256i iy = _mm256_loadu_si256((const __m256i *)(const void *)(t->iy + i));
         __m256i bad = outside_avx2(ix, iy, xmax, ymax);
-        int m = lanes_avx2(&ix, &iy, bad, j);
+        int m = last < 0 ? 0xff : lanes_avx2(&ix, &iy, bad, j);
         if (m == 0xff) {
             scalar_lanes(o, j, t, i, m, &f, type, C, P2_INTERP_NEAREST);
             continue;
         }
-        __m256i off = _mm256_add_epi32(_mm256_mullo_epi32(iy, stride), _mm256_mullo_epi32(ix, pp));
-        __m256i g = _mm256_i32gather_epi32(base, off, 1);
-        if (px == 4) {
-            _mm256_storeu_si256((__m256i *)(void *)(o + (size_t)i * 4), g);
-        } else { /* u8, 1 or 3 channels */
-            store8_u8_avx2(o + (size_t)i * px, g, (int)px);
+        _mm256_store_si256((__m256i *)(void *)off,
+                           _mm256_add_epi32(_mm256_mullo_epi32(iy, stride), _mm256_mullo_epi32(ix, pp)));
+        if (px == 1) {
+            uint64_t w = 0;
+            for (int k = 0; k < 8; k++)
+                w |= (uint64_t)j->src[off[k]] << (8 * k);
+            memcpy(o + i, &w, 8);
+            scalar_lanes(o, j, t, i, m, &f, type, C, P2_INTERP_NEAREST);
+            continue;
         }
+        /* (0, 1 | 4, 5) and (2, 3 | 6, 7): their low dwords, 0 .. 3 | 4 .. 7 */
+        __m256 x = _mm256_castsi256_ps(load_q4_avx2(j->src, off, 0, 1, 4, 5));
+        __m256 y = _mm256_castsi256_ps(load_q4_avx2(j->src, off, 2, 3, 6, 7));
+        __m256i g = _mm256_castps_si256(_mm256_shuffle_ps(x, y, _MM_SHUFFLE(2, 0, 2, 0)));
+        store8_u8_avx2(o + (size_t)i * px, g, px);
         scalar_lanes(o, j, t, i, m, &f, type, C, P2_INTERP_NEAREST); /* the lanes outside */
     }
     for (; i < n; i++)
         one(o + (size_t)i * px, j, t, i, &f, type, C, P2_INTERP_NEAREST);
 }
 
-#define NEAREST_AVX2(tn, type, C)                                                          \
-    __attribute__((target("avx2"))) static void nearest_##tn##_##C##_avx2(                 \
+#define NEAREST_Q_AVX2(tn, type, C)                                                        \
+    __attribute__((target("avx2"))) static void nearest_q_##tn##_##C##_avx2(               \
         void *o, const p2__warp_job *j, const p2__warp_taps *t, int n)                     \
     {                                                                                      \
-        nearest_avx2(o, j, t, n, type, C);                                                 \
+        nearest_q_avx2(o, j, t, n, type, C);                                               \
     }
-NEAREST_AVX2(u8, P2_SAMPLE_U8, 1)
-NEAREST_AVX2(u8, P2_SAMPLE_U8, 3)
-NEAREST_AVX2(u8, P2_SAMPLE_U8, 4)
-NEAREST_AVX2(f32, P2_SAMPLE_F32, 1)
+NEAREST_Q_AVX2(u8, P2_SAMPLE_U8, 1)
+NEAREST_Q_AVX2(u8, P2_SAMPLE_U8, 3)
+NEAREST_Q_AVX2(u8, P2_SAMPLE_U8, 4)
+NEAREST_Q_AVX2(f32, P2_SAMPLE_F32, 1)
 
 /*
  * u8, C = 1, 3 or 4 channels, bicubic, eight pixels a step when all eight
@@ -569,8 +583,8 @@ p2__warp_sampler p2__warp_sampler_avx2(int type, int channels, int interp)
         return NULL;
     if (type == P2_SAMPLE_U8 && channels != 2) {
         if (interp == P2_INTERP_NEAREST)
-            return channels == 1 ? nearest_u8_1_avx2
-                 : channels == 3 ? nearest_u8_3_avx2 : nearest_u8_4_avx2;
+            return channels == 1 ? nearest_q_u8_1_avx2
+                 : channels == 3 ? nearest_q_u8_3_avx2 : nearest_q_u8_4_avx2;
         if (interp == P2_INTERP_BILINEAR)
             return channels == 1 ? bilinear_u8_avx2_1
                  : channels == 3 ? bilinear_u8_q_avx2_3 : bilinear_u8_q_avx2_4;
@@ -578,7 +592,7 @@ p2__warp_sampler p2__warp_sampler_avx2(int type, int channels, int interp)
              : channels == 3 ? bicubic_u8_rows_avx2_3 : bicubic_u8_rows_avx2_4;
     }
     if (type == P2_SAMPLE_F32 && channels == 1 && interp == P2_INTERP_NEAREST)
-        return nearest_f32_1_avx2;
+        return nearest_q_f32_1_avx2;
     if (type == P2_SAMPLE_F32 && channels == 1 && interp == P2_INTERP_BICUBIC)
         return bicubic_f32_1_avx2;
     return NULL;
