@@ -1,12 +1,11 @@
 /*
  * warp_sample_avx2.c — the AVX2 samplers of p2_warp, chosen at run time
  * (p2__warp_sampler_avx2): eight pixels a step, the taps fetched with
- * plain loads (nearest; u8 with 3 or 4 channels) or gathers of 32-bit
- * words (u8 with one channel, bilinear and bicubic; gathers are
- * microcoded on some CPUs, and slow where a mitigation serialises them),
- * the arithmetic of warp_pixel.h's scalar template lane by lane with the
- * same operations in the same order (no fused multiply-add), so that the
- * pixels are the scalar path's bit for bit (tests/test_warp_simd.c).
+ * plain loads of 64 or 128 bits (not gathers: microcoded on some CPUs,
+ * and slow where a mitigation serialises them) and put in lanes by
+ * shuffles, the arithmetic of warp_pixel.h's scalar template lane by lane
+ * with the same operations in the same order (no fused multiply-add), so
+ * that the pixels are the scalar path's bit for bit (tests/test_warp_simd.c).
  * Lanes outside the interior go to the scalar template.
  */
 #include "warp_pixel.h"
@@ -18,15 +17,6 @@
  * stay in registers (GCC does not peel them at -O2) */
 #define P2_UNROLL _Pragma("GCC unroll 4")
 
-/*
- * u8, C = 1, 3 or 4 channels, bilinear, eight pixels a step when all eight
- * are interior with room for the 32-bit gathers (the two taps of a row are
- * the words at ix C and ix C + C; for one channel, one word holds both):
- * the arithmetic of bilinear_pixel and store, lane by lane, with the same
- * operations in the same order (no fused multiply-add), so the pixels are
- * the scalar path's bit for bit.  The offsets iy stride + ix C are 32-bit:
- * the caller checks that they fit.
- */
 /* the lanes whose tap origin (ix, iy) lies outside [0, xmax] x [0, ymax]:
  * those go to the scalar path */
 __attribute__((target("avx2"), always_inline))
@@ -40,7 +30,7 @@ static inline __m256i outside_avx2(__m256i ix, __m256i iy, __m256i xmax, __m256i
 }
 
 /* The lanes of bad as a bit mask; those lanes' tap origins set to (0, 0),
- * inside whenever some lane is, so that the gathers of all eight read the
+ * inside whenever some lane is, so that the loads of all eight read the
  * source (the scalar path then overwrites the lanes outside); 0xff for
  * the scalar path on all eight. */
 __attribute__((target("avx2"), always_inline))
@@ -56,12 +46,6 @@ static inline int lanes_avx2(__m256i *ix, __m256i *iy, __m256i bad, const p2__wa
         *iy = _mm256_andnot_si256(bad, *iy);
     }
     return m;
-}
-
-/* the source as the base of 32-bit gathers (byte offsets, scale 1) */
-P2_INLINE const int *src_words(const p2__warp_job *j)
-{
-    return (const int *)(const void *)j->src;
 }
 
 /* The lanes of group i set in m through the scalar template (m = 0xff:
@@ -141,65 +125,18 @@ static inline __m256 byte_ps_avx2(__m256i g, const __m256i pick[4], int b)
     return _mm256_cvtepi32_ps(_mm256_shuffle_epi8(g, pick[b]));
 }
 
-__attribute__((target("avx2"), always_inline))
-static inline void bilinear_u8_avx2(unsigned char *o, const p2__warp_job *j, const p2__warp_taps *t,
-                                    int n, const int C)
-{
-    frame f;
-    frame_of(&f, j, P2_SAMPLE_U8, C, 2);
-    const int *base = src_words(j);
-    /* the last byte read, ix C + C + 3 (ix + 3 for one channel), in the row */
-    const int32_t room = C == 1 ? j->sw - 4 : j->sw * C - C - 4;
-    const int32_t last = room < 0 ? -1 : C == 1 ? room : room / C;
-    const __m256i xmax = _mm256_set1_epi32(last), ymax = _mm256_set1_epi32(j->sh - 2);
-    const __m256i stride = _mm256_set1_epi32((int)j->src_stride), cc = _mm256_set1_epi32(C);
-    const __m256i next = _mm256_set1_epi32(C);
-    __m256i pick[4];
-    byte_picks_avx2(pick);
-    int i = 0;
-    for (; i + 8 <= n; i += 8) {
-        __m256i ix = _mm256_loadu_si256((const __m256i *)(const void *)(t->ix + i));
-        __m256i iy = _mm256_loadu_si256((const __m256i *)(const void *)(t->iy + i));
-        __m256i bad = outside_avx2(ix, iy, xmax, ymax);
-        int m = last < 0 ? 0xff : lanes_avx2(&ix, &iy, bad, j);
-        if (m == 0xff) {
-            scalar_lanes(o, j, t, i, m, &f, P2_SAMPLE_U8, C, P2_INTERP_BILINEAR);
-            continue;
-        }
-        __m256i off = _mm256_add_epi32(_mm256_mullo_epi32(iy, stride), _mm256_mullo_epi32(ix, cc));
-        __m256i offb = _mm256_add_epi32(off, stride);
-        __m256i g0 = _mm256_i32gather_epi32(base, off, 1);
-        __m256i g1 = _mm256_i32gather_epi32(base, offb, 1);
-        __m256i h0 = C == 1 ? _mm256_srli_epi32(g0, 8)
-                            : _mm256_i32gather_epi32(base, _mm256_add_epi32(off, next), 1);
-        __m256i h1 = C == 1 ? _mm256_srli_epi32(g1, 8)
-                            : _mm256_i32gather_epi32(base, _mm256_add_epi32(offb, next), 1);
-        __m256 fx = _mm256_loadu_ps(t->fx + i), fy = _mm256_loadu_ps(t->fy + i);
-        __m256 v[4];
-        P2_UNROLL
-        for (int c = 0; c < C; c++) {
-            __m256 a = byte_ps_avx2(g0, pick, c), b = byte_ps_avx2(h0, pick, c);
-            __m256 d = byte_ps_avx2(g1, pick, c), e = byte_ps_avx2(h1, pick, c);
-            __m256 tt = _mm256_add_ps(a, _mm256_mul_ps(_mm256_sub_ps(b, a), fx));
-            __m256 uu = _mm256_add_ps(d, _mm256_mul_ps(_mm256_sub_ps(e, d), fx));
-            v[c] = _mm256_add_ps(tt, _mm256_mul_ps(_mm256_sub_ps(uu, tt), fy));
-        }
-        store8_u8_ps_avx2(o + (size_t)i * C, v, C);
-        scalar_lanes(o, j, t, i, m, &f, P2_SAMPLE_U8, C, P2_INTERP_BILINEAR); /* the lanes outside */
-    }
-    for (; i < n; i++)
-        one(o + (size_t)i * C, j, t, i, &f, P2_SAMPLE_U8, C, P2_INTERP_BILINEAR);
-}
-
 /*
- * u8, C = 3 or 4 channels, bilinear, eight pixels a step, with plain loads
- * in place of the gathers (slow where they are microcoded): the two taps
- * of a tap row, 2 C <= 8 bytes, are one 64-bit load at ix C, which must lie
- * in the row (ix C + 8 <= w C; for four channels that is the interior).
- * Two pixels' rows in a 128-bit half, one pshufb puts the taps in dwords
- * and an unpack of two such vectors gives the taps p00 (p10) of the eight
- * pixels, pixel k in dword k, as the gathers do; the arithmetic is
- * bilinear_u8_avx2's.
+ * u8, C = 1, 3 or 4 channels, bilinear, eight pixels a step when all eight
+ * are interior with room for the loads: the two taps of a tap row,
+ * 2 C <= 8 bytes, are one 64-bit load at ix C, which must lie in the row
+ * (ix C + 8 <= w C; for four channels that is the interior).  Two pixels'
+ * rows in a 128-bit half, one pshufb puts the taps in dwords (for one
+ * channel, the byte zero-extended) and an unpack of two such vectors gives
+ * the taps p00 (p10) of the eight pixels, pixel k in dword k.  Then the
+ * arithmetic of bilinear_pixel and store, lane by lane, with the same
+ * operations in the same order (no fused multiply-add), so the pixels are
+ * the scalar path's bit for bit.  The offsets iy stride + ix C are 32-bit:
+ * the caller checks that they fit.
  */
 /* the 64-bit words at b + off[k0], b + off[k1] (low half) and b + off[k2],
  * b + off[k3] (high half) */
@@ -215,7 +152,7 @@ static inline __m256i load_q4_avx2(const unsigned char *b, const int32_t *off, i
 }
 
 __attribute__((target("avx2"), always_inline))
-static inline void bilinear_u8_q_avx2(unsigned char *o, const p2__warp_job *j, const p2__warp_taps *t,
+static inline void bilinear_u8_avx2(unsigned char *o, const p2__warp_job *j, const p2__warp_taps *t,
                                       int n, const int C)
 {
     frame f;
@@ -229,7 +166,10 @@ static inline void bilinear_u8_q_avx2(unsigned char *o, const p2__warp_job *j, c
     /* a 64-bit word's taps p0 (bytes 0 .. C) and p1 (bytes C .. 2 C), each
      * into a dword, zeros above: dwords (p0 of word 0, of word 1, p1 of
      * word 0, of word 1) in each half */
-    const __m256i split = C == 3
+    const __m256i split = C == 1
+        ? _mm256_setr_epi8(0, -1, -1, -1, 8, -1, -1, -1, 1, -1, -1, -1, 9, -1, -1, -1,
+                           0, -1, -1, -1, 8, -1, -1, -1, 1, -1, -1, -1, 9, -1, -1, -1)
+        : C == 3
         ? _mm256_setr_epi8(0, 1, 2, -1, 8, 9, 10, -1, 3, 4, 5, -1, 11, 12, 13, -1,
                            0, 1, 2, -1, 8, 9, 10, -1, 3, 4, 5, -1, 11, 12, 13, -1)
         : _mm256_setr_epi8(0, 1, 2, 3, 8, 9, 10, 11, 4, 5, 6, 7, 12, 13, 14, 15,
@@ -261,8 +201,18 @@ static inline void bilinear_u8_q_avx2(unsigned char *o, const p2__warp_job *j, c
         __m256 v[4];
         P2_UNROLL
         for (int c = 0; c < C; c++) {
-            __m256 a = byte_ps_avx2(g0, pick, c), bb = byte_ps_avx2(h0, pick, c);
-            __m256 d = byte_ps_avx2(g1, pick, c), e = byte_ps_avx2(h1, pick, c);
+            __m256 a, bb, d, e;
+            if (C == 1) { /* the split taps are the bytes, zero-extended */
+                a = _mm256_cvtepi32_ps(g0);
+                bb = _mm256_cvtepi32_ps(h0);
+                d = _mm256_cvtepi32_ps(g1);
+                e = _mm256_cvtepi32_ps(h1);
+            } else {
+                a = byte_ps_avx2(g0, pick, c);
+                bb = byte_ps_avx2(h0, pick, c);
+                d = byte_ps_avx2(g1, pick, c);
+                e = byte_ps_avx2(h1, pick, c);
+            }
             __m256 tt = _mm256_add_ps(a, _mm256_mul_ps(_mm256_sub_ps(bb, a), fx));
             __m256 uu = _mm256_add_ps(d, _mm256_mul_ps(_mm256_sub_ps(e, d), fx));
             v[c] = _mm256_add_ps(tt, _mm256_mul_ps(_mm256_sub_ps(uu, tt), fy));
@@ -284,8 +234,8 @@ static inline void bilinear_u8_q_avx2(unsigned char *o, const p2__warp_job *j, c
  * pixel k in dword k.
  */
 __attribute__((target("avx2"), always_inline))
-static inline void nearest_q_avx2(unsigned char *o, const p2__warp_job *j, const p2__warp_taps *t,
-                                  int n, const int type, const int C)
+static inline void nearest_avx2(unsigned char *o, const p2__warp_job *j, const p2__warp_taps *t,
+                                int n, const int type, const int C)
 {
     frame f;
     frame_of(&f, j, type, C, 1);
@@ -326,101 +276,65 @@ static inline void nearest_q_avx2(unsigned char *o, const p2__warp_job *j, const
         one(o + (size_t)i * px, j, t, i, &f, type, C, P2_INTERP_NEAREST);
 }
 
-#define NEAREST_Q_AVX2(tn, type, C)                                                        \
-    __attribute__((target("avx2"))) static void nearest_q_##tn##_##C##_avx2(               \
+#define NEAREST_AVX2(tn, type, C)                                                        \
+    __attribute__((target("avx2"))) static void nearest_##tn##_##C##_avx2(               \
         void *o, const p2__warp_job *j, const p2__warp_taps *t, int n)                     \
     {                                                                                      \
-        nearest_q_avx2(o, j, t, n, type, C);                                               \
+        nearest_avx2(o, j, t, n, type, C);                                               \
     }
-NEAREST_Q_AVX2(u8, P2_SAMPLE_U8, 1)
-NEAREST_Q_AVX2(u8, P2_SAMPLE_U8, 3)
-NEAREST_Q_AVX2(u8, P2_SAMPLE_U8, 4)
-NEAREST_Q_AVX2(f32, P2_SAMPLE_F32, 1)
+NEAREST_AVX2(u8, P2_SAMPLE_U8, 1)
+NEAREST_AVX2(u8, P2_SAMPLE_U8, 3)
+NEAREST_AVX2(u8, P2_SAMPLE_U8, 4)
+NEAREST_AVX2(f32, P2_SAMPLE_F32, 1)
 
 /*
  * u8, C = 1, 3 or 4 channels, bicubic, eight pixels a step when all eight
- * are interior: the 4 C bytes of a tap row are C 32-bit gathers, and
- * byte i C + c (tap i, channel c) is word (i C + c) / 4.  The weights are
- * the chunk's (warp_coords.c), the sums cubic_combine's, in its order: a
- * tap row at a time, across, then added down.
+ * are interior with room for the loads: the 4 C <= 16 bytes of a tap row
+ * are one 128-bit load at (ix - 1) C (for one channel a 64-bit load),
+ * which must lie in the row ((ix - 1) C + 16 <= w C, or + 8; for four
+ * channels that is the interior).  Pixels k and k + 4 in the halves of a
+ * vector, a 4 x 4 transpose of dwords (for one channel a shufps) gives
+ * word w of the tap row of the eight pixels, pixel k in dword k, and byte
+ * i C + c (tap i, channel c) is byte (i C + c) & 3 of word (i C + c) / 4.
+ * The weights are the chunk's (warp_coords.c), the sums cubic_combine's,
+ * in its order: a tap row at a time, across, then added down.
  */
+/* g[w], dword k: word w of the tap row of pixel k, the 4 C bytes at
+ * row + off[k] (words 0 .. (4 C - 1) / 4) */
+__attribute__((target("avx2"), always_inline))
+static inline void tap_row_words_avx2(__m256i g[4], const unsigned char *row, const int32_t *off,
+                                      const int C)
+{
+    if (C == 1) {
+        /* (0, 1 | 4, 5) and (2, 3 | 6, 7): their low dwords, 0 .. 3 | 4 .. 7 */
+        __m256 x = _mm256_castsi256_ps(load_q4_avx2(row, off, 0, 1, 4, 5));
+        __m256 z = _mm256_castsi256_ps(load_q4_avx2(row, off, 2, 3, 6, 7));
+        g[0] = _mm256_castps_si256(_mm256_shuffle_ps(x, z, _MM_SHUFFLE(2, 0, 2, 0)));
+        return;
+    }
+    /* pixels k and k + 4 in the halves of y[k], then a 4 x 4 transpose */
+    __m256i y[4];
+    P2_UNROLL
+    for (int k = 0; k < 4; k++)
+        y[k] = _mm256_inserti128_si256(
+            _mm256_castsi128_si256(_mm_loadu_si128((const __m128i *)(const void *)(row + off[k]))),
+            _mm_loadu_si128((const __m128i *)(const void *)(row + off[k + 4])), 1);
+    __m256i lo01 = _mm256_unpacklo_epi32(y[0], y[1]), lo23 = _mm256_unpacklo_epi32(y[2], y[3]);
+    __m256i hi01 = _mm256_unpackhi_epi32(y[0], y[1]), hi23 = _mm256_unpackhi_epi32(y[2], y[3]);
+    g[0] = _mm256_unpacklo_epi64(lo01, lo23);
+    g[1] = _mm256_unpackhi_epi64(lo01, lo23);
+    g[2] = _mm256_unpacklo_epi64(hi01, hi23);
+    if (C == 4)
+        g[3] = _mm256_unpackhi_epi64(hi01, hi23);
+}
+
 __attribute__((target("avx2"), always_inline))
 static inline void bicubic_u8_avx2(unsigned char *o, const p2__warp_job *j, const p2__warp_taps *t,
                                    int n, const int C)
 {
-    /* the interior: tap origins (ix - 1, iy - 1) in [0, w - 4] x [0, h - 4] */
-    const __m256i xmax = _mm256_set1_epi32(j->sw - 4), ymax = _mm256_set1_epi32(j->sh - 4);
-    const __m256i one1 = _mm256_set1_epi32(1);
-    frame f;
-    frame_of(&f, j, P2_SAMPLE_U8, C, 4);
-    const int *base = src_words(j);
-    __m256i pick[4];
-    byte_picks_avx2(pick);
-    const __m256i stride = _mm256_set1_epi32((int)j->src_stride), cc = _mm256_set1_epi32(C);
-    const __m256 fzero = _mm256_setzero_ps();
-    int i = 0;
-    for (; i + 8 <= n; i += 8) {
-        __m256i ix = _mm256_sub_epi32(_mm256_loadu_si256((const __m256i *)(const void *)(t->ix + i)), one1);
-        __m256i iy = _mm256_sub_epi32(_mm256_loadu_si256((const __m256i *)(const void *)(t->iy + i)), one1);
-        __m256i bad = outside_avx2(ix, iy, xmax, ymax);
-        int m = j->sw < 4 || j->sh < 4 ? 0xff : lanes_avx2(&ix, &iy, bad, j);
-        if (m == 0xff) {
-            scalar_lanes(o, j, t, i, m, &f, P2_SAMPLE_U8, C, P2_INTERP_BICUBIC);
-            continue;
-        }
-        __m256i off = _mm256_add_epi32(_mm256_mullo_epi32(iy, stride), _mm256_mullo_epi32(ix, cc));
-        __m256 wx[4];
-        P2_UNROLL
-        for (int k = 0; k < 4; k++)
-            wx[k] = _mm256_loadu_ps(t->wx[k] + i);
-        /* cubic_combine's order: acc_c = (((wy0 h0 + wy1 h1) + wy2 h2) + wy3 h3),
-         * h_r = (((wx0 p_r0 + wx1 p_r1) + wx2 p_r2) + wx3 p_r3) */
-        __m256 acc[4] = {fzero, fzero, fzero, fzero};
-        P2_UNROLL
-        for (int r = 0; r < 4; r++, off = _mm256_add_epi32(off, stride)) {
-            __m256i g[4];
-            P2_UNROLL
-            for (int k = 0; k < C; k++)
-                g[k] = _mm256_i32gather_epi32(base, _mm256_add_epi32(off, _mm256_set1_epi32(4 * k)), 1);
-            __m256 wy = _mm256_loadu_ps(t->wy[r] + i);
-            P2_UNROLL
-            for (int c = 0; c < C; c++) {
-                __m256 p[4];
-                P2_UNROLL
-                for (int a = 0; a < 4; a++) {
-                    int q = a * C + c; /* byte q of the tap row: byte q & 3 of word q >> 2 */
-                    p[a] = byte_ps_avx2(g[q >> 2], pick, q & 3);
-                }
-                __m256 h = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(wx[0], p[0]),
-                                                                     _mm256_mul_ps(wx[1], p[1])),
-                                                       _mm256_mul_ps(wx[2], p[2])),
-                                         _mm256_mul_ps(wx[3], p[3]));
-                acc[c] = r == 0 ? _mm256_mul_ps(wy, h) : _mm256_add_ps(acc[c], _mm256_mul_ps(wy, h));
-            }
-        }
-        store8_u8_ps_avx2(o + (size_t)i * C, acc, C);
-        scalar_lanes(o, j, t, i, m, &f, P2_SAMPLE_U8, C, P2_INTERP_BICUBIC); /* the lanes outside */
-    }
-    for (; i < n; i++)
-        one(o + (size_t)i * C, j, t, i, &f, P2_SAMPLE_U8, C, P2_INTERP_BICUBIC);
-}
-
-/*
- * u8, C = 3 or 4 channels, bicubic, eight pixels a step, with plain loads:
- * the 4 C <= 16 bytes of a tap row are one 128-bit load at (ix - 1) C,
- * which must lie in the row ((ix - 1) C + 16 <= w C; for four channels
- * that is the interior).  Pixels k and k + 4 in the halves of a vector, a
- * 4 x 4 transpose of dwords gives word w of the tap row of the eight
- * pixels, pixel k in dword k, as the gathers do; the arithmetic is
- * bicubic_u8_avx2's.
- */
-__attribute__((target("avx2"), always_inline))
-static inline void bicubic_u8_rows_avx2(unsigned char *o, const p2__warp_job *j,
-                                        const p2__warp_taps *t, int n, const int C)
-{
     /* the interior and the room: tap origins (ix - 1, iy - 1) in
      * [0, last] x [0, h - 4] */
-    const int32_t room = j->sw * C - 16;
+    const int32_t room = j->sw * C - (C == 1 ? 8 : 16);
     const int32_t last = room < 0 || j->sh < 4 ? -1 : room / C;
     const __m256i xmax = _mm256_set1_epi32(last), ymax = _mm256_set1_epi32(j->sh - 4);
     const __m256i one1 = _mm256_set1_epi32(1);
@@ -454,21 +368,8 @@ static inline void bicubic_u8_rows_avx2(unsigned char *o, const p2__warp_job *j,
         __m256 acc[4] = {fzero, fzero, fzero, fzero};
         P2_UNROLL
         for (int r = 0; r < 4; r++) {
-            const unsigned char *row = base + (size_t)r * sstride;
-            __m256i y[4];
-            P2_UNROLL
-            for (int k = 0; k < 4; k++)
-                y[k] = _mm256_inserti128_si256(
-                    _mm256_castsi128_si256(_mm_loadu_si128((const __m128i *)(const void *)(row + off[k]))),
-                    _mm_loadu_si128((const __m128i *)(const void *)(row + off[k + 4])), 1);
-            /* g[w] dword k: word w of pixel k's tap row */
-            __m256i lo01 = _mm256_unpacklo_epi32(y[0], y[1]), lo23 = _mm256_unpacklo_epi32(y[2], y[3]);
-            __m256i hi01 = _mm256_unpackhi_epi32(y[0], y[1]), hi23 = _mm256_unpackhi_epi32(y[2], y[3]);
             __m256i g[4];
-            g[0] = _mm256_unpacklo_epi64(lo01, lo23);
-            g[1] = _mm256_unpackhi_epi64(lo01, lo23);
-            g[2] = _mm256_unpacklo_epi64(hi01, hi23);
-            g[3] = C == 4 ? _mm256_unpackhi_epi64(hi01, hi23) : g[2];
+            tap_row_words_avx2(g, base + (size_t)r * sstride, off, C);
             __m256 wy = _mm256_loadu_ps(t->wy[r] + i);
             P2_UNROLL
             for (int c = 0; c < C; c++) {
@@ -571,11 +472,11 @@ static void bicubic_f32_1_avx2(void *out, const p2__warp_job *j, const p2__warp_
         kernel(o, j, t, n, C);                                                            \
     }
 VECTOR_SAMPLER(bicubic_u8_avx2, 1)
-VECTOR_SAMPLER(bicubic_u8_rows_avx2, 3)
-VECTOR_SAMPLER(bicubic_u8_rows_avx2, 4)
+VECTOR_SAMPLER(bicubic_u8_avx2, 3)
+VECTOR_SAMPLER(bicubic_u8_avx2, 4)
 VECTOR_SAMPLER(bilinear_u8_avx2, 1)
-VECTOR_SAMPLER(bilinear_u8_q_avx2, 3)
-VECTOR_SAMPLER(bilinear_u8_q_avx2, 4)
+VECTOR_SAMPLER(bilinear_u8_avx2, 3)
+VECTOR_SAMPLER(bilinear_u8_avx2, 4)
 
 p2__warp_sampler p2__warp_sampler_avx2(int type, int channels, int interp)
 {
@@ -583,16 +484,16 @@ p2__warp_sampler p2__warp_sampler_avx2(int type, int channels, int interp)
         return NULL;
     if (type == P2_SAMPLE_U8 && channels != 2) {
         if (interp == P2_INTERP_NEAREST)
-            return channels == 1 ? nearest_q_u8_1_avx2
-                 : channels == 3 ? nearest_q_u8_3_avx2 : nearest_q_u8_4_avx2;
+            return channels == 1 ? nearest_u8_1_avx2
+                 : channels == 3 ? nearest_u8_3_avx2 : nearest_u8_4_avx2;
         if (interp == P2_INTERP_BILINEAR)
             return channels == 1 ? bilinear_u8_avx2_1
-                 : channels == 3 ? bilinear_u8_q_avx2_3 : bilinear_u8_q_avx2_4;
+                 : channels == 3 ? bilinear_u8_avx2_3 : bilinear_u8_avx2_4;
         return channels == 1 ? bicubic_u8_avx2_1
-             : channels == 3 ? bicubic_u8_rows_avx2_3 : bicubic_u8_rows_avx2_4;
+             : channels == 3 ? bicubic_u8_avx2_3 : bicubic_u8_avx2_4;
     }
     if (type == P2_SAMPLE_F32 && channels == 1 && interp == P2_INTERP_NEAREST)
-        return nearest_q_f32_1_avx2;
+        return nearest_f32_1_avx2;
     if (type == P2_SAMPLE_F32 && channels == 1 && interp == P2_INTERP_BICUBIC)
         return bicubic_f32_1_avx2;
     return NULL;
