@@ -60,6 +60,37 @@ P2_INLINE void scalar_lanes(unsigned char *o, const p2__warp_job *j, const p2__w
     }
 }
 
+/* eight copies of the constant border's pixel, px <= 4 bytes */
+P2_INLINE void fill8_of(unsigned char fill8[32], const frame *f, size_t px)
+{
+    for (int k = 0; k < 8; k++)
+        memcpy(fill8 + (size_t)k * px, f->fill, px);
+}
+
+/* A group none of whose pixels has a tap in the source (x0, y0: their
+ * first taps, of K x K): under a constant border the fill, one()'s memcpy,
+ * eight pixels at once (fill8: fill8_of); under a transparent one nothing,
+ * as p2__warp_border_pixel leaves such a pixel.  0 (and nothing written)
+ * when some pixel has a tap inside, or the border replicates. */
+__attribute__((target("avx2"), always_inline))
+static inline int far_avx2(unsigned char *o, __m256i x0, __m256i y0, const p2__warp_job *j,
+                           const unsigned char fill8[32], const int K, const size_t px)
+{
+    if (j->border == P2_BORDER_REPLICATE)
+        return 0;
+    /* x0 >= w, y0 >= h, x0 + K <= 0 or y0 + K <= 0 (behind: x0 far below 0) */
+    const __m256i lo = _mm256_set1_epi32(1 - K);
+    __m256i far = _mm256_or_si256(
+        _mm256_or_si256(_mm256_cmpgt_epi32(x0, _mm256_set1_epi32(j->sw - 1)),
+                        _mm256_cmpgt_epi32(y0, _mm256_set1_epi32(j->sh - 1))),
+        _mm256_or_si256(_mm256_cmpgt_epi32(lo, x0), _mm256_cmpgt_epi32(lo, y0)));
+    if (_mm256_movemask_ps(_mm256_castsi256_ps(far)) != 0xff)
+        return 0;
+    if (j->border == P2_BORDER_CONSTANT)
+        memcpy(o, fill8, 8 * px);
+    return 1;
+}
+
 /* The eight pixels of w (pixel k in dword k, its C bytes the low ones) to
  * o[0 .. 8 C): for one channel the low bytes packed, for three the 3-byte
  * groups packed a 128-bit half at a time (12 + 12 bytes, never past o + 24),
@@ -157,6 +188,8 @@ static inline void bilinear_u8_avx2(unsigned char *o, const p2__warp_job *j, con
 {
     frame f;
     frame_of(&f, j, P2_SAMPLE_U8, C, 2);
+    unsigned char fill8[32];
+    fill8_of(fill8, &f, (size_t)C);
     const unsigned char *b0 = j->src, *b1 = j->src + j->src_stride;
     /* the last byte read, ix C + 7, in the row */
     const int32_t room = j->sw * C - 8;
@@ -184,7 +217,8 @@ static inline void bilinear_u8_avx2(unsigned char *o, const p2__warp_job *j, con
         __m256i bad = outside_avx2(ix, iy, xmax, ymax);
         int m = last < 0 ? 0xff : lanes_avx2(&ix, &iy, bad, j);
         if (m == 0xff) {
-            scalar_lanes(o, j, t, i, m, &f, P2_SAMPLE_U8, C, P2_INTERP_BILINEAR);
+            if (!far_avx2(o + (size_t)i * (size_t)C, ix, iy, j, fill8, 2, (size_t)C))
+                scalar_lanes(o, j, t, i, m, &f, P2_SAMPLE_U8, C, P2_INTERP_BILINEAR);
             continue;
         }
         _mm256_store_si256((__m256i *)(void *)off,
@@ -240,6 +274,8 @@ static inline void nearest_avx2(unsigned char *o, const p2__warp_job *j, const p
     frame f;
     frame_of(&f, j, type, C, 1);
     const int px = C * (int)sample_size(type);
+    unsigned char fill8[32];
+    fill8_of(fill8, &f, (size_t)px);
     const int32_t room = px == 1 ? j->sw - 1 : j->sw * px - 8;
     const int32_t last = room < 0 ? -1 : room / px;
     const __m256i xmax = _mm256_set1_epi32(last), ymax = _mm256_set1_epi32(j->sh - 1);
@@ -252,7 +288,8 @@ static inline void nearest_avx2(unsigned char *o, const p2__warp_job *j, const p
         __m256i bad = outside_avx2(ix, iy, xmax, ymax);
         int m = last < 0 ? 0xff : lanes_avx2(&ix, &iy, bad, j);
         if (m == 0xff) {
-            scalar_lanes(o, j, t, i, m, &f, type, C, P2_INTERP_NEAREST);
+            if (!far_avx2(o + (size_t)i * (size_t)px, ix, iy, j, fill8, 1, (size_t)px))
+                scalar_lanes(o, j, t, i, m, &f, type, C, P2_INTERP_NEAREST);
             continue;
         }
         _mm256_store_si256((__m256i *)(void *)off,
@@ -340,6 +377,8 @@ static inline void bicubic_u8_avx2(unsigned char *o, const p2__warp_job *j, cons
     const __m256i one1 = _mm256_set1_epi32(1);
     frame f;
     frame_of(&f, j, P2_SAMPLE_U8, C, 4);
+    unsigned char fill8[32];
+    fill8_of(fill8, &f, (size_t)C);
     const unsigned char *base = j->src;
     const size_t sstride = j->src_stride;
     __m256i pick[4];
@@ -354,7 +393,8 @@ static inline void bicubic_u8_avx2(unsigned char *o, const p2__warp_job *j, cons
         __m256i bad = outside_avx2(ix, iy, xmax, ymax);
         int m = last < 0 ? 0xff : lanes_avx2(&ix, &iy, bad, j);
         if (m == 0xff) {
-            scalar_lanes(o, j, t, i, m, &f, P2_SAMPLE_U8, C, P2_INTERP_BICUBIC);
+            if (!far_avx2(o + (size_t)i * (size_t)C, ix, iy, j, fill8, 4, (size_t)C))
+                scalar_lanes(o, j, t, i, m, &f, P2_SAMPLE_U8, C, P2_INTERP_BICUBIC);
             continue;
         }
         _mm256_store_si256((__m256i *)(void *)off,
