@@ -434,6 +434,58 @@ static inline void bicubic_u8_avx2(unsigned char *o, const p2__warp_job *j, cons
 }
 
 /*
+ * f32, one channel, bilinear, eight pixels a step when all eight are
+ * interior: the two taps of a tap row are one 64-bit load at 4 ix (in the
+ * row: the interior), two pixels to a 128-bit half, and two shufps give
+ * the taps p00 and p10 of the eight pixels, pixel k in lane k; then
+ * bilinear_pixel's arithmetic, lane by lane, in its order.
+ */
+__attribute__((target("avx2")))
+static void bilinear_f32_1_avx2(void *out, const p2__warp_job *j, const p2__warp_taps *t, int n)
+{
+    frame f;
+    frame_of(&f, j, P2_SAMPLE_F32, 1, 2);
+    unsigned char fill8[32];
+    fill8_of(fill8, &f, sizeof(float));
+    float *o = out;
+    const unsigned char *b0 = j->src, *b1 = j->src + j->src_stride;
+    const int32_t last = j->sw < 2 || j->sh < 2 ? -1 : j->sw - 2;
+    const __m256i xmax = _mm256_set1_epi32(last), ymax = _mm256_set1_epi32(j->sh - 2);
+    const __m256i stride = _mm256_set1_epi32((int)j->src_stride), four = _mm256_set1_epi32(4);
+    int32_t off[8] __attribute__((aligned(32)));
+    int i = 0;
+    for (; i + 8 <= n; i += 8) {
+        __m256i ix = _mm256_loadu_si256((const __m256i *)(const void *)(t->ix + i));
+        __m256i iy = _mm256_loadu_si256((const __m256i *)(const void *)(t->iy + i));
+        __m256i bad = outside_avx2(ix, iy, xmax, ymax);
+        int m = last < 0 ? 0xff : lanes_avx2(&ix, &iy, bad, j);
+        if (m == 0xff) {
+            if (!far_avx2((unsigned char *)(o + i), ix, iy, j, fill8, 2, sizeof(float)))
+                scalar_lanes((unsigned char *)o, j, t, i, m, &f, P2_SAMPLE_F32, 1, P2_INTERP_BILINEAR);
+            continue;
+        }
+        _mm256_store_si256((__m256i *)(void *)off,
+                           _mm256_add_epi32(_mm256_mullo_epi32(iy, stride), _mm256_mullo_epi32(ix, four)));
+        /* (0, 1 | 4, 5) and (2, 3 | 6, 7): the even floats p00, the odd p10 */
+        __m256 x0 = _mm256_castsi256_ps(load_q4_avx2(b0, off, 0, 1, 4, 5));
+        __m256 z0 = _mm256_castsi256_ps(load_q4_avx2(b0, off, 2, 3, 6, 7));
+        __m256 x1 = _mm256_castsi256_ps(load_q4_avx2(b1, off, 0, 1, 4, 5));
+        __m256 z1 = _mm256_castsi256_ps(load_q4_avx2(b1, off, 2, 3, 6, 7));
+        __m256 a = _mm256_shuffle_ps(x0, z0, _MM_SHUFFLE(2, 0, 2, 0));
+        __m256 b = _mm256_shuffle_ps(x0, z0, _MM_SHUFFLE(3, 1, 3, 1));
+        __m256 d = _mm256_shuffle_ps(x1, z1, _MM_SHUFFLE(2, 0, 2, 0));
+        __m256 e = _mm256_shuffle_ps(x1, z1, _MM_SHUFFLE(3, 1, 3, 1));
+        __m256 fx = _mm256_loadu_ps(t->fx + i), fy = _mm256_loadu_ps(t->fy + i);
+        __m256 tt = _mm256_add_ps(a, _mm256_mul_ps(_mm256_sub_ps(b, a), fx));
+        __m256 uu = _mm256_add_ps(d, _mm256_mul_ps(_mm256_sub_ps(e, d), fx));
+        _mm256_storeu_ps(o + i, _mm256_add_ps(tt, _mm256_mul_ps(_mm256_sub_ps(uu, tt), fy)));
+        scalar_lanes((unsigned char *)o, j, t, i, m, &f, P2_SAMPLE_F32, 1, P2_INTERP_BILINEAR); /* the lanes outside */
+    }
+    for (; i < n; i++)
+        one((unsigned char *)(o + i), j, t, i, &f, P2_SAMPLE_F32, 1, P2_INTERP_BILINEAR);
+}
+
+/*
  * f32, one channel, bicubic, four pixels a step when all four are interior:
  * each tap row is one unaligned 4-float load, and 4 x 4 transposes put the
  * sums in cubic_combine's order, h_r = (((wx0 p_r0 + wx1 p_r1) + wx2 p_r2)
@@ -471,8 +523,18 @@ static void bicubic_f32_1_avx2(void *out, const p2__warp_job *j, const p2__warp_
         for (int k = 0; k < 4 && inside; k++)
             inside = (uint32_t)(t->ix[i + k] - 1) <= f.xspan && (uint32_t)(t->iy[i + k] - 1) <= f.yspan;
         if (!inside) {
-            for (int k = 0; k < 4; k++)
-                one((unsigned char *)(o + i + k), j, t, i + k, &f, P2_SAMPLE_F32, 1, P2_INTERP_BICUBIC);
+            /* none of the four with a tap in the source: far_avx2's rule */
+            int far = j->border != P2_BORDER_REPLICATE;
+            for (int k = 0; k < 4 && far; k++) {
+                int32_t x0 = t->ix[i + k] - 1, y0 = t->iy[i + k] - 1;
+                far = x0 >= j->sw || y0 >= j->sh || x0 + 4 <= 0 || y0 + 4 <= 0;
+            }
+            if (far && j->border == P2_BORDER_CONSTANT)
+                for (int k = 0; k < 4; k++)
+                    memcpy(o + i + k, f.fill, sizeof(float));
+            else if (!far)
+                for (int k = 0; k < 4; k++)
+                    one((unsigned char *)(o + i + k), j, t, i + k, &f, P2_SAMPLE_F32, 1, P2_INTERP_BICUBIC);
             continue;
         }
         /* wx[k] (wy[k]): the weights of tap k of the four pixels; transposed,
@@ -534,6 +596,8 @@ p2__warp_sampler p2__warp_sampler_avx2(int type, int channels, int interp)
     }
     if (type == P2_SAMPLE_F32 && channels == 1 && interp == P2_INTERP_NEAREST)
         return nearest_f32_1_avx2;
+    if (type == P2_SAMPLE_F32 && channels == 1 && interp == P2_INTERP_BILINEAR)
+        return bilinear_f32_1_avx2;
     if (type == P2_SAMPLE_F32 && channels == 1 && interp == P2_INTERP_BICUBIC)
         return bicubic_f32_1_avx2;
     return NULL;
