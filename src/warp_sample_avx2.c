@@ -325,24 +325,27 @@ NEAREST_AVX2(u8, P2_SAMPLE_U8, 4)
 NEAREST_AVX2(f32, P2_SAMPLE_F32, 1)
 
 /*
- * u8, C = 1, 3 or 4 channels, bicubic, eight pixels a step when all eight
- * are interior with room for the loads: the 4 C <= 16 bytes of a tap row
- * are one 128-bit load at (ix - 1) C (for one channel a 64-bit load),
- * which must lie in the row ((ix - 1) C + 16 <= w C, or + 8; for four
- * channels that is the interior).  Pixels k and k + 4 in the halves of a
- * vector, a 4 x 4 transpose of dwords (for one channel a shufps) gives
- * word w of the tap row of the eight pixels, pixel k in dword k, and byte
- * i C + c (tap i, channel c) is byte (i C + c) & 3 of word (i C + c) / 4.
- * The weights are the chunk's (warp_coords.c), the sums cubic_combine's,
- * in its order: a tap row at a time, across, then added down.
+ * Bicubic, u8 with C = 1, 3 or 4 channels and f32 with one, eight pixels
+ * a step when all eight are interior with room for the loads: the 4 px <=
+ * 16 bytes of a tap row (px the pixel's bytes) are one 128-bit load at
+ * (ix - 1) px (for one byte a 64-bit load), which must lie in the row
+ * ((ix - 1) px + 16 <= w px, or + 8; for four bytes that is the
+ * interior).  Pixels k and k + 4 in the halves of a vector, a 4 x 4
+ * transpose of dwords (for one byte a shufps) gives word w of the tap row
+ * of the eight pixels, pixel k in dword k: for f32 the tap w itself, for
+ * u8 byte i C + c (tap i, channel c) is byte (i C + c) & 3 of word
+ * (i C + c) / 4.  The weights are the chunk's (warp_coords.c), the sums
+ * cubic_combine's, in its order: a tap row at a time, across, then added
+ * down; so the pixels are the scalar path's bit for bit.
  */
-/* g[w], dword k: word w of the tap row of pixel k, the 4 C bytes at
- * row + off[k] (words 0 .. (4 C - 1) / 4) */
+/* g[w], dword k: word w of the tap row of pixel k, the 4 px bytes at
+ * row + off[k] (words 0 .. (4 px - 1) / 4; px, the bytes of a pixel, is
+ * 1, 3 or 4) */
 __attribute__((target("avx2"), always_inline))
 static inline void tap_row_words_avx2(__m256i g[4], const unsigned char *row, const int32_t *off,
-                                      const int C)
+                                      const int px)
 {
-    if (C == 1) {
+    if (px == 1) {
         /* (0, 1 | 4, 5) and (2, 3 | 6, 7): their low dwords, 0 .. 3 | 4 .. 7 */
         __m256 x = _mm256_castsi256_ps(load_q4_avx2(row, off, 0, 1, 4, 5));
         __m256 z = _mm256_castsi256_ps(load_q4_avx2(row, off, 2, 3, 6, 7));
@@ -361,29 +364,30 @@ static inline void tap_row_words_avx2(__m256i g[4], const unsigned char *row, co
     g[0] = _mm256_unpacklo_epi64(lo01, lo23);
     g[1] = _mm256_unpackhi_epi64(lo01, lo23);
     g[2] = _mm256_unpacklo_epi64(hi01, hi23);
-    if (C == 4)
+    if (px == 4)
         g[3] = _mm256_unpackhi_epi64(hi01, hi23);
 }
 
 __attribute__((target("avx2"), always_inline))
-static inline void bicubic_u8_avx2(unsigned char *o, const p2__warp_job *j, const p2__warp_taps *t,
-                                   int n, const int C)
+static inline void bicubic_avx2(unsigned char *o, const p2__warp_job *j, const p2__warp_taps *t,
+                                int n, const int type, const int C)
 {
+    const int px = C * (int)sample_size(type), f32 = type == P2_SAMPLE_F32;
     /* the interior and the room: tap origins (ix - 1, iy - 1) in
      * [0, last] x [0, h - 4] */
-    const int32_t room = j->sw * C - (C == 1 ? 8 : 16);
-    const int32_t last = room < 0 || j->sh < 4 ? -1 : room / C;
+    const int32_t room = j->sw * px - (px == 1 ? 8 : 16);
+    const int32_t last = room < 0 || j->sh < 4 ? -1 : room / px;
     const __m256i xmax = _mm256_set1_epi32(last), ymax = _mm256_set1_epi32(j->sh - 4);
     const __m256i one1 = _mm256_set1_epi32(1);
     frame f;
-    frame_of(&f, j, P2_SAMPLE_U8, C, 4);
+    frame_of(&f, j, type, C, 4);
     unsigned char fill8[32];
-    fill8_of(fill8, &f, (size_t)C);
+    fill8_of(fill8, &f, (size_t)px);
     const unsigned char *base = j->src;
     const size_t sstride = j->src_stride;
     __m256i pick[4];
     byte_picks_avx2(pick);
-    const __m256i stride = _mm256_set1_epi32((int)j->src_stride), cc = _mm256_set1_epi32(C);
+    const __m256i stride = _mm256_set1_epi32((int)j->src_stride), pp = _mm256_set1_epi32(px);
     const __m256 fzero = _mm256_setzero_ps();
     int32_t off[8] __attribute__((aligned(32)));
     int i = 0;
@@ -393,12 +397,12 @@ static inline void bicubic_u8_avx2(unsigned char *o, const p2__warp_job *j, cons
         __m256i bad = outside_avx2(ix, iy, xmax, ymax);
         int m = last < 0 ? 0xff : lanes_avx2(&ix, &iy, bad, j);
         if (m == 0xff) {
-            if (!far_avx2(o + (size_t)i * (size_t)C, ix, iy, j, fill8, 4, (size_t)C))
-                scalar_lanes(o, j, t, i, m, &f, P2_SAMPLE_U8, C, P2_INTERP_BICUBIC);
+            if (!far_avx2(o + (size_t)i * (size_t)px, ix, iy, j, fill8, 4, (size_t)px))
+                scalar_lanes(o, j, t, i, m, &f, type, C, P2_INTERP_BICUBIC);
             continue;
         }
         _mm256_store_si256((__m256i *)(void *)off,
-                           _mm256_add_epi32(_mm256_mullo_epi32(iy, stride), _mm256_mullo_epi32(ix, cc)));
+                           _mm256_add_epi32(_mm256_mullo_epi32(iy, stride), _mm256_mullo_epi32(ix, pp)));
         __m256 wx[4];
         P2_UNROLL
         for (int k = 0; k < 4; k++)
@@ -409,7 +413,7 @@ static inline void bicubic_u8_avx2(unsigned char *o, const p2__warp_job *j, cons
         P2_UNROLL
         for (int r = 0; r < 4; r++) {
             __m256i g[4];
-            tap_row_words_avx2(g, base + (size_t)r * sstride, off, C);
+            tap_row_words_avx2(g, base + (size_t)r * sstride, off, px);
             __m256 wy = _mm256_loadu_ps(t->wy[r] + i);
             P2_UNROLL
             for (int c = 0; c < C; c++) {
@@ -417,7 +421,7 @@ static inline void bicubic_u8_avx2(unsigned char *o, const p2__warp_job *j, cons
                 P2_UNROLL
                 for (int a = 0; a < 4; a++) {
                     int q = a * C + c; /* byte q of the tap row: byte q & 3 of word q >> 2 */
-                    p[a] = byte_ps_avx2(g[q >> 2], pick, q & 3);
+                    p[a] = f32 ? _mm256_castsi256_ps(g[a]) : byte_ps_avx2(g[q >> 2], pick, q & 3);
                 }
                 __m256 h = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(wx[0], p[0]),
                                                                      _mm256_mul_ps(wx[1], p[1])),
@@ -426,11 +430,28 @@ static inline void bicubic_u8_avx2(unsigned char *o, const p2__warp_job *j, cons
                 acc[c] = r == 0 ? _mm256_mul_ps(wy, h) : _mm256_add_ps(acc[c], _mm256_mul_ps(wy, h));
             }
         }
-        store8_u8_ps_avx2(o + (size_t)i * C, acc, C);
-        scalar_lanes(o, j, t, i, m, &f, P2_SAMPLE_U8, C, P2_INTERP_BICUBIC); /* the lanes outside */
+        if (f32)
+            _mm256_storeu_ps((float *)(void *)(o + (size_t)i * 4), acc[0]);
+        else
+            store8_u8_ps_avx2(o + (size_t)i * C, acc, C);
+        scalar_lanes(o, j, t, i, m, &f, type, C, P2_INTERP_BICUBIC); /* the lanes outside */
     }
     for (; i < n; i++)
-        one(o + (size_t)i * C, j, t, i, &f, P2_SAMPLE_U8, C, P2_INTERP_BICUBIC);
+        one(o + (size_t)i * px, j, t, i, &f, type, C, P2_INTERP_BICUBIC);
+}
+
+/* the u8 and f32 instances */
+__attribute__((target("avx2"), always_inline))
+static inline void bicubic_u8_avx2(unsigned char *o, const p2__warp_job *j, const p2__warp_taps *t,
+                                   int n, const int C)
+{
+    bicubic_avx2(o, j, t, n, P2_SAMPLE_U8, C);
+}
+
+__attribute__((target("avx2")))
+static void bicubic_f32_1_avx2(void *o, const p2__warp_job *j, const p2__warp_taps *t, int n)
+{
+    bicubic_avx2(o, j, t, n, P2_SAMPLE_F32, 1);
 }
 
 /*
@@ -483,87 +504,6 @@ static void bilinear_f32_1_avx2(void *out, const p2__warp_job *j, const p2__warp
     }
     for (; i < n; i++)
         one((unsigned char *)(o + i), j, t, i, &f, P2_SAMPLE_F32, 1, P2_INTERP_BILINEAR);
-}
-
-/*
- * f32, one channel, bicubic, four pixels a step when all four are interior:
- * each tap row is one unaligned 4-float load, and 4 x 4 transposes put the
- * sums in cubic_combine's order, h_r = (((wx0 p_r0 + wx1 p_r1) + wx2 p_r2)
- * + wx3 p_r3) and v = (((wy0 h_0 + wy1 h_1) + wy2 h_2) + wy3 h_3), so the
- * pixels are the scalar path's bit for bit.
- */
-__attribute__((target("avx2"), always_inline))
-static inline void transpose4_ps(__m128 r[4])
-{
-    __m128 t0 = _mm_unpacklo_ps(r[0], r[1]), t1 = _mm_unpackhi_ps(r[0], r[1]);
-    __m128 t2 = _mm_unpacklo_ps(r[2], r[3]), t3 = _mm_unpackhi_ps(r[2], r[3]);
-    r[0] = _mm_movelh_ps(t0, t2);
-    r[1] = _mm_movehl_ps(t2, t0);
-    r[2] = _mm_movelh_ps(t1, t3);
-    r[3] = _mm_movehl_ps(t3, t1);
-}
-
-/* ((a0 + a1) + a2) + a3, lane by lane */
-__attribute__((target("avx2"), always_inline))
-static inline __m128 sum4_ps(const __m128 a[4])
-{
-    return _mm_add_ps(_mm_add_ps(_mm_add_ps(a[0], a[1]), a[2]), a[3]);
-}
-
-__attribute__((target("avx2")))
-static void bicubic_f32_1_avx2(void *out, const p2__warp_job *j, const p2__warp_taps *t, int n)
-{
-    frame f;
-    frame_of(&f, j, P2_SAMPLE_F32, 1, 4);
-    float *o = out;
-    const size_t stride = j->src_stride;
-    int i = 0;
-    for (; i + 4 <= n; i += 4) {
-        int inside = f.fits;
-        for (int k = 0; k < 4 && inside; k++)
-            inside = (uint32_t)(t->ix[i + k] - 1) <= f.xspan && (uint32_t)(t->iy[i + k] - 1) <= f.yspan;
-        if (!inside) {
-            /* none of the four with a tap in the source: far_avx2's rule */
-            int far = j->border != P2_BORDER_REPLICATE;
-            for (int k = 0; k < 4 && far; k++) {
-                int32_t x0 = t->ix[i + k] - 1, y0 = t->iy[i + k] - 1;
-                far = x0 >= j->sw || y0 >= j->sh || x0 + 4 <= 0 || y0 + 4 <= 0;
-            }
-            if (far && j->border == P2_BORDER_CONSTANT)
-                for (int k = 0; k < 4; k++)
-                    memcpy(o + i + k, f.fill, sizeof(float));
-            else if (!far)
-                for (int k = 0; k < 4; k++)
-                    one((unsigned char *)(o + i + k), j, t, i + k, &f, P2_SAMPLE_F32, 1, P2_INTERP_BICUBIC);
-            continue;
-        }
-        /* wx[k] (wy[k]): the weights of tap k of the four pixels; transposed,
-         * the four weights of pixel q */
-        __m128 wx[4], wy[4];
-        P2_UNROLL
-        for (int k = 0; k < 4; k++) {
-            wx[k] = _mm_loadu_ps(t->wx[k] + i);
-            wy[k] = _mm_loadu_ps(t->wy[k] + i);
-        }
-        transpose4_ps(wx);
-        transpose4_ps(wy);
-        __m128 w[4]; /* w[q] lane r: wy_r h_r of pixel q */
-        P2_UNROLL
-        for (int q = 0; q < 4; q++) {
-            const unsigned char *p = j->src + (size_t)(t->iy[i + q] - 1) * stride
-                                     + (size_t)(t->ix[i + q] - 1) * sizeof(float);
-            __m128 prod[4]; /* row r: wx_a p_ra in lane a */
-            P2_UNROLL
-            for (int r = 0; r < 4; r++)
-                prod[r] = _mm_mul_ps(wx[q], _mm_loadu_ps((const float *)(const void *)(p + (size_t)r * stride)));
-            transpose4_ps(prod); /* prod[a] lane r: wx_a p_ra */
-            w[q] = _mm_mul_ps(wy[q], sum4_ps(prod));
-        }
-        transpose4_ps(w); /* w[r] lane q: wy_r h_r of pixel q */
-        _mm_storeu_ps(o + i, sum4_ps(w));
-    }
-    for (; i < n; i++)
-        one((unsigned char *)(o + i), j, t, i, &f, P2_SAMPLE_F32, 1, P2_INTERP_BICUBIC);
 }
 
 /* the instances: one function a channel count, as the dispatch takes them */
