@@ -92,9 +92,9 @@ static inline int far_avx2(unsigned char *o, __m256i x0, __m256i y0, const p2__w
 }
 
 /* The eight pixels of w (pixel k in dword k, its C bytes the low ones) to
- * o[0 .. 8 C): for one channel the low bytes packed, for three the 3-byte
- * groups packed a 128-bit half at a time (12 + 12 bytes, never past o + 24),
- * for four the dwords as they are. */
+ * o[0 .. 8 C): for one or two channels the low bytes packed, for three the
+ * 3-byte groups packed a 128-bit half at a time (12 + 12 bytes, never past
+ * o + 24), for four the dwords as they are. */
 __attribute__((target("avx2"), always_inline))
 static inline void store8_u8_avx2(unsigned char *o, __m256i w, const int C)
 {
@@ -105,12 +105,19 @@ static inline void store8_u8_avx2(unsigned char *o, __m256i w, const int C)
     const __m256i pick = C == 1
         ? _mm256_setr_epi8(0, 4, 8, 12, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1,
                            0, 4, 8, 12, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1)
+        : C == 2
+        ? _mm256_setr_epi8(0, 1, 4, 5, 8, 9, 12, 13, -1, -1, -1, -1, -1, -1, -1, -1,
+                           0, 1, 4, 5, 8, 9, 12, 13, -1, -1, -1, -1, -1, -1, -1, -1)
         : _mm256_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1,
                            0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1);
     __m256i b = _mm256_shuffle_epi8(w, pick);
     __m128i lo = _mm256_castsi256_si128(b), hi = _mm256_extracti128_si256(b, 1);
     if (C == 1) {
         _mm_storel_epi64((__m128i *)(void *)o, _mm_unpacklo_epi32(lo, hi));
+        return;
+    }
+    if (C == 2) {
+        _mm_storeu_si128((__m128i *)(void *)o, _mm_unpacklo_epi64(lo, hi));
         return;
     }
     /* the low half's 16-byte store spills 4 bytes that the high half's
@@ -157,7 +164,7 @@ static inline __m256 byte_ps_avx2(__m256i g, const __m256i pick[4], int b)
 }
 
 /*
- * u8, C = 1, 3 or 4 channels, bilinear, eight pixels a step when all eight
+ * u8, C = 1 to 4 channels, bilinear, eight pixels a step when all eight
  * are interior with room for the loads: the two taps of a tap row,
  * 2 C <= 8 bytes, are one 64-bit load at ix C, which must lie in the row
  * (ix C + 8 <= w C; for four channels that is the interior).  Two pixels'
@@ -202,6 +209,9 @@ static inline void bilinear_u8_avx2(unsigned char *o, const p2__warp_job *j, con
     const __m256i split = C == 1
         ? _mm256_setr_epi8(0, -1, -1, -1, 8, -1, -1, -1, 1, -1, -1, -1, 9, -1, -1, -1,
                            0, -1, -1, -1, 8, -1, -1, -1, 1, -1, -1, -1, 9, -1, -1, -1)
+        : C == 2
+        ? _mm256_setr_epi8(0, 1, -1, -1, 8, 9, -1, -1, 2, 3, -1, -1, 10, 11, -1, -1,
+                           0, 1, -1, -1, 8, 9, -1, -1, 2, 3, -1, -1, 10, 11, -1, -1)
         : C == 3
         ? _mm256_setr_epi8(0, 1, 2, -1, 8, 9, 10, -1, 3, 4, 5, -1, 11, 12, 13, -1,
                            0, 1, 2, -1, 8, 9, 10, -1, 3, 4, 5, -1, 11, 12, 13, -1)
@@ -259,11 +269,11 @@ static inline void bilinear_u8_avx2(unsigned char *o, const p2__warp_job *j, con
 }
 
 /*
- * Nearest, eight pixels a step when all eight are inside (u8 with 1, 3 or
- * 4 channels, f32 with 1), with plain loads in place of a gather: a copy
- * of the pixel's bytes, as the scalar path's memcpy.  One byte: eight
- * byte loads and a 64-bit store.  Three or four: the pixel's bytes the low
- * ones of a 64-bit load at ix px, which must lie in the row
+ * Nearest, eight pixels a step when all eight are inside (u8 with 1 to 4
+ * channels, f32 with 1), with plain loads in place of a gather: a copy of
+ * the pixel's bytes, as the scalar path's memcpy.  One byte: eight byte
+ * loads and a 64-bit store.  Two to four: the pixel's bytes the low ones
+ * of a 64-bit load at ix px, which must lie in the row
  * (ix px + 8 <= w px), two pixels to a 128-bit half and a shufps to put
  * pixel k in dword k.
  */
@@ -320,36 +330,40 @@ static inline void nearest_avx2(unsigned char *o, const p2__warp_job *j, const p
         nearest_avx2(o, j, t, n, type, C);                                               \
     }
 NEAREST_AVX2(u8, P2_SAMPLE_U8, 1)
+NEAREST_AVX2(u8, P2_SAMPLE_U8, 2)
 NEAREST_AVX2(u8, P2_SAMPLE_U8, 3)
 NEAREST_AVX2(u8, P2_SAMPLE_U8, 4)
 NEAREST_AVX2(f32, P2_SAMPLE_F32, 1)
 
 /*
- * Bicubic, u8 with C = 1, 3 or 4 channels and f32 with one, eight pixels
- * a step when all eight are interior with room for the loads: the 4 px <=
+ * Bicubic, u8 with C = 1 to 4 channels and f32 with one, eight pixels a
+ * step when all eight are interior with room for the loads: the 4 px <=
  * 16 bytes of a tap row (px the pixel's bytes) are one 128-bit load at
- * (ix - 1) px (for one byte a 64-bit load), which must lie in the row
- * ((ix - 1) px + 16 <= w px, or + 8; for four bytes that is the
- * interior).  Pixels k and k + 4 in the halves of a vector, a 4 x 4
- * transpose of dwords (for one byte a shufps) gives word w of the tap row
- * of the eight pixels, pixel k in dword k: for f32 the tap w itself, for
- * u8 byte i C + c (tap i, channel c) is byte (i C + c) & 3 of word
- * (i C + c) / 4.  The weights are the chunk's (warp_coords.c), the sums
- * cubic_combine's, in its order: a tap row at a time, across, then added
- * down; so the pixels are the scalar path's bit for bit.
+ * (ix - 1) px (for one or two bytes a 64-bit load), which must lie in the
+ * row ((ix - 1) px + 16 <= w px, or + 8; for two and four bytes that is
+ * the interior).  Pixels k and k + 4 in the halves of a vector, a 4 x 4
+ * transpose of dwords (for one or two bytes shufps) gives word w of the
+ * tap row of the eight pixels, pixel k in dword k: for f32 the tap w
+ * itself, for u8 byte i C + c (tap i, channel c) is byte (i C + c) & 3 of
+ * word (i C + c) / 4.  The weights are the chunk's (warp_coords.c), the
+ * sums cubic_combine's, in its order: a tap row at a time, across, then
+ * added down; so the pixels are the scalar path's bit for bit.
  */
 /* g[w], dword k: word w of the tap row of pixel k, the 4 px bytes at
  * row + off[k] (words 0 .. (4 px - 1) / 4; px, the bytes of a pixel, is
- * 1, 3 or 4) */
+ * 1 to 4) */
 __attribute__((target("avx2"), always_inline))
 static inline void tap_row_words_avx2(__m256i g[4], const unsigned char *row, const int32_t *off,
                                       const int px)
 {
-    if (px == 1) {
-        /* (0, 1 | 4, 5) and (2, 3 | 6, 7): their low dwords, 0 .. 3 | 4 .. 7 */
+    if (px <= 2) {
+        /* (0, 1 | 4, 5) and (2, 3 | 6, 7): their low dwords (and high
+         * ones), 0 .. 3 | 4 .. 7 */
         __m256 x = _mm256_castsi256_ps(load_q4_avx2(row, off, 0, 1, 4, 5));
         __m256 z = _mm256_castsi256_ps(load_q4_avx2(row, off, 2, 3, 6, 7));
         g[0] = _mm256_castps_si256(_mm256_shuffle_ps(x, z, _MM_SHUFFLE(2, 0, 2, 0)));
+        if (px == 2)
+            g[1] = _mm256_castps_si256(_mm256_shuffle_ps(x, z, _MM_SHUFFLE(3, 1, 3, 1)));
         return;
     }
     /* pixels k and k + 4 in the halves of y[k], then a 4 x 4 transpose */
@@ -375,7 +389,7 @@ static inline void bicubic_avx2(unsigned char *o, const p2__warp_job *j, const p
     const int px = C * (int)sample_size(type), f32 = type == P2_SAMPLE_F32;
     /* the interior and the room: tap origins (ix - 1, iy - 1) in
      * [0, last] x [0, h - 4] */
-    const int32_t room = j->sw * px - (px == 1 ? 8 : 16);
+    const int32_t room = j->sw * px - (px <= 2 ? 8 : 16);
     const int32_t last = room < 0 || j->sh < 4 ? -1 : room / px;
     const __m256i xmax = _mm256_set1_epi32(last), ymax = _mm256_set1_epi32(j->sh - 4);
     const __m256i one1 = _mm256_set1_epi32(1);
@@ -514,9 +528,11 @@ static void bilinear_f32_1_avx2(void *out, const p2__warp_job *j, const p2__warp
         kernel(o, j, t, n, C);                                                            \
     }
 VECTOR_SAMPLER(bicubic_u8_avx2, 1)
+VECTOR_SAMPLER(bicubic_u8_avx2, 2)
 VECTOR_SAMPLER(bicubic_u8_avx2, 3)
 VECTOR_SAMPLER(bicubic_u8_avx2, 4)
 VECTOR_SAMPLER(bilinear_u8_avx2, 1)
+VECTOR_SAMPLER(bilinear_u8_avx2, 2)
 VECTOR_SAMPLER(bilinear_u8_avx2, 3)
 VECTOR_SAMPLER(bilinear_u8_avx2, 4)
 
@@ -524,15 +540,12 @@ p2__warp_sampler p2__warp_sampler_avx2(int type, int channels, int interp)
 {
     if (!__builtin_cpu_supports("avx2"))
         return NULL;
-    if (type == P2_SAMPLE_U8 && channels != 2) {
-        if (interp == P2_INTERP_NEAREST)
-            return channels == 1 ? nearest_u8_1_avx2
-                 : channels == 3 ? nearest_u8_3_avx2 : nearest_u8_4_avx2;
-        if (interp == P2_INTERP_BILINEAR)
-            return channels == 1 ? bilinear_u8_avx2_1
-                 : channels == 3 ? bilinear_u8_avx2_3 : bilinear_u8_avx2_4;
-        return channels == 1 ? bicubic_u8_avx2_1
-             : channels == 3 ? bicubic_u8_avx2_3 : bicubic_u8_avx2_4;
+    if (type == P2_SAMPLE_U8) {
+        static const p2__warp_sampler u8[3][4] = {
+            {nearest_u8_1_avx2, nearest_u8_2_avx2, nearest_u8_3_avx2, nearest_u8_4_avx2},
+            {bilinear_u8_avx2_1, bilinear_u8_avx2_2, bilinear_u8_avx2_3, bilinear_u8_avx2_4},
+            {bicubic_u8_avx2_1, bicubic_u8_avx2_2, bicubic_u8_avx2_3, bicubic_u8_avx2_4}};
+        return u8[interp - P2_INTERP_NEAREST][channels - 1];
     }
     if (type == P2_SAMPLE_F32 && channels == 1 && interp == P2_INTERP_NEAREST)
         return nearest_f32_1_avx2;
