@@ -191,7 +191,7 @@ static inline __m256i load_q4_avx2(const unsigned char *b, const int32_t *off, i
 
 __attribute__((target("avx2"), always_inline))
 static inline void bilinear_u8_avx2(unsigned char *o, const p2__warp_job *j, const p2__warp_taps *t,
-                                      int n, const int C)
+                                    int n, const int C)
 {
     frame f;
     frame_of(&f, j, P2_SAMPLE_U8, C, 2);
@@ -323,11 +323,11 @@ static inline void nearest_avx2(unsigned char *o, const p2__warp_job *j, const p
         one(o + (size_t)i * px, j, t, i, &f, type, C, P2_INTERP_NEAREST);
 }
 
-#define NEAREST_AVX2(tn, type, C)                                                        \
-    __attribute__((target("avx2"))) static void nearest_##tn##_##C##_avx2(               \
+#define NEAREST_AVX2(tn, type, C)                                                          \
+    __attribute__((target("avx2"))) static void nearest_##tn##_##C##_avx2(                 \
         void *o, const p2__warp_job *j, const p2__warp_taps *t, int n)                     \
     {                                                                                      \
-        nearest_avx2(o, j, t, n, type, C);                                               \
+        nearest_avx2(o, j, t, n, type, C);                                                 \
     }
 NEAREST_AVX2(u8, P2_SAMPLE_U8, 1)
 NEAREST_AVX2(u8, P2_SAMPLE_U8, 2)
