@@ -106,7 +106,10 @@ def warp(image: Any, H: Any, shape: Optional[Tuple[int, int]] = None, *,
             shape = src.shape[:2]
         if len(shape) != 2 or min(shape) < 1:
             raise InvalidArgument(f"shape must be (h, w) with h, w >= 1, not {shape}")
-        out = np.zeros(tuple(shape) + src.shape[2:], dtype=src.dtype)
+        # every pixel is written but under a transparent border, whose
+        # pixels outside are left as they are: zeros then
+        alloc = np.zeros if border == "transparent" else np.empty
+        out = alloc(tuple(shape) + src.shape[2:], dtype=src.dtype)
     elif out.dtype != src.dtype or out.shape[2:] != src.shape[2:]:
         raise InvalidArgument(f"out must be {src.dtype} with {c} channels like the image, "
                               f"not {out.dtype} of shape {out.shape}")
@@ -156,7 +159,8 @@ def _warp_stack(image: Any, H: Any, shape: Optional[Tuple[int, int]], *,
             shape = images.shape[1:3]
         if len(shape) != 2 or min(shape) < 1:
             raise InvalidArgument(f"shape must be (h, w) with h, w >= 1, not {shape}")
-        out = np.zeros((n,) + tuple(shape) + images.shape[3:], dtype=images.dtype)
+        alloc = np.zeros if options.get("border") == "transparent" else np.empty
+        out = alloc((n,) + tuple(shape) + images.shape[3:], dtype=images.dtype)
     elif out.ndim != images.ndim or out.shape[0] != n:
         raise InvalidArgument(f"out must be a stack of {n} images like the image, "
                               f"not of shape {out.shape}")

@@ -76,6 +76,16 @@ def test_transparent_and_fill_per_channel():
     assert (out[:, :10] == -1).all()
     b = p2.warp(a, t, fill=(0.25, 0.75))
     assert (b[:, :9, 0] == 0.25).all() and (b[:, :9, 1] == 0.75).all()
+    # a new output under a transparent border is zeros where nothing is drawn
+    # (the other borders write every pixel into an uninitialised array)
+    for _ in range(3):
+        junk = np.full((20, 20, 2), 9, np.float32)  # freed memory the next array may get
+        del junk
+        z = p2.warp(a, t, border="transparent")
+        assert (z[:, :10] == 0).all()
+        np.testing.assert_array_equal(z[:, 10:], a[:, :10])
+        zs = p2.warp(np.stack([a, a]), np.stack([t, t]), border="transparent")
+        assert (zs[:, :, :10] == 0).all()
 
 
 def test_warp_errors():
