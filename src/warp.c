@@ -134,7 +134,8 @@ int p2__warp_run(const p2_image *dst, const p2_image *src, const p2_mat3 *h,
             size_t n = dst->width - x0 < P2_WARP_CHUNK ? dst->width - x0 : P2_WARP_CHUNK;
             for (size_t y = y0; y < y1; y++) {
                 unsigned char *row = (unsigned char *)dst->data + y * dst->stride;
-                p2__warp_coords(&taps, g, (double)x0, (double)y, job.sw, job.sh, interp, simd);
+                p2__warp_coords(&taps, g, (double)x0, (double)y, job.sw, job.sh, interp,
+                                job.border, simd, (int)n);
                 sample(row + x0 * px, &job, &taps, (int)n);
             }
         }

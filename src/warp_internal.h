@@ -55,14 +55,19 @@ p2__warp_sampler p2__warp_sampler_for(int type, int channels, int interp,
                                       const p2__warp_job *job, int simd);
 
 /*
- * The taps of the P2_WARP_CHUNK pixels x0, x0 + 1, ... of row y, under the
+ * The taps of the n <= P2_WARP_CHUNK pixels x0, x0 + 1, ... of row y (and of
+ * those after them up to a multiple of 8, within the chunk), under the
  * rescaled inverse g (row-major 3x3, dst -> src).  For nearest
  * interpolation ix = floor(u + 1/2) and fx = 0; for bicubic the weights
  * of the taps too.
- * sw, sh: the source size, which bounds the clamped taps.
+ * sw, sh: the source size, which bounds the clamped taps.  border (an enum
+ * p2_border): the vector path may mark behind (ix = P2_WARP_BEHIND) a
+ * pixel that has no tap in the source where the border does not replicate
+ * (a constant border fills it, a transparent one leaves it, as either does
+ * a pixel behind); the samplers' pixels are the same.
  */
 void p2__warp_coords(p2__warp_taps *t, const double g[9], double x0, double y,
-                     int32_t sw, int32_t sh, int interp, int simd);
+                     int32_t sw, int32_t sh, int interp, int border, int simd, int n);
 
 /* p2_warp with the vector paths allowed (simd 1, what p2_warp does) or
  * not (simd 0): the two must give the same pixels (tests/test_warp_simd.c). */

@@ -157,9 +157,141 @@ static void test_vector_edges(void)
     CU_ASSERT_EQUAL(differ, 0);
 }
 
+/* Destinations several chunks wide and many blocks of the coordinate
+ * stage long, under maps whose rows run into, across and out of the source
+ * (a mild perspective like the benchmark's, one whose horizon crosses the
+ * output, a zoom, and a mirror whose taps run right to left): the vector
+ * coordinates' blocks with no clamp, the blocks marked behind and the
+ * samplers' windows of one-byte pixels, each next to the general path,
+ * must give the portable pixels bit for bit. */
+static void test_vector_wide(void)
+{
+    t_rng r = {3049};
+    const int types[3] = {P2_SAMPLE_U8, P2_SAMPLE_U16, P2_SAMPLE_F32};
+    enum { WSW = 301, WSH = 203, WDW = 700, WDH = 23 };
+    const p2_mat3 hs[4] = {
+        {{{0.93, 0.08, 40.0}, {-0.05, 0.97, -60.0}, {4e-5, 6e-5, 1.0}}},
+        {{{0.8, -0.35, 30.5}, {0.3, 0.9, -8.25}, {1.5e-3, -1.5e-3, 1.0}}},
+        {{{3.7, 0.1, -250.0}, {-0.2, 3.1, -300.0}, {0, 0, 1.0}}},
+        {{{-1.02, 0.01, 500.0}, {0.03, 0.99, -80.0}, {-2e-5, 1e-5, 1.0}}},
+    };
+    int cases = 0, differ = 0;
+    for (int ti = 0; ti < 3; ti++)
+        for (int C = 1; C <= 4; C++) {
+            const int type = types[ti];
+            const size_t px = sample_size(type) * (size_t)C, row = WSW * px;
+            const size_t dstride = WDW * px;
+            unsigned char *src = malloc(row * WSH);
+            unsigned char *a = malloc(dstride * WDH), *b = malloc(dstride * WDH);
+            CU_ASSERT_PTR_NOT_NULL_FATAL(src);
+            CU_ASSERT_PTR_NOT_NULL_FATAL(a);
+            CU_ASSERT_PTR_NOT_NULL_FATAL(b);
+            fill_noise(src, row * WSH / sample_size(type), type, &r);
+            p2_image si = {WSW, WSH, row, C, type, src};
+            p2_image ai = {WDW, WDH, dstride, C, type, a}, bi = {WDW, WDH, dstride, C, type, b};
+            for (int m = 0; m < 4; m++)
+                for (int interp = P2_INTERP_NEAREST; interp <= P2_INTERP_BICUBIC; interp++)
+                    for (int border = P2_BORDER_CONSTANT; border <= P2_BORDER_TRANSPARENT; border++) {
+                        const p2_warp_options o = {
+                            .size = sizeof o, .interpolation = interp, .border = border,
+                            .fill = {3, 4, 5, 6}};
+                        fill_noise(a, dstride * WDH / sample_size(type), type, &r);
+                        memcpy(b, a, dstride * WDH);
+                        CU_ASSERT_EQUAL_FATAL(p2__warp_run(&ai, &si, &hs[m], &o, 1), P2_OK);
+                        CU_ASSERT_EQUAL_FATAL(p2__warp_run(&bi, &si, &hs[m], &o, 0), P2_OK);
+                        cases++;
+                        if (memcmp(a, b, dstride * WDH) != 0) {
+                            differ++;
+                            fprintf(stderr, "vector != portable: type %d, %d channels, interp %d, "
+                                    "border %d, wide map %d\n", type, C, interp, border, m);
+                        }
+                    }
+            free(src);
+            free(a);
+            free(b);
+        }
+    CU_ASSERT_EQUAL(cases, 3 * 4 * 4 * 3 * 3);
+    CU_ASSERT_EQUAL(differ, 0);
+}
+
+/* whether a pixel with these portable taps has no tap in a sw x sh source
+ * (or is behind): what lets the vector coordinates mark it behind */
+static int no_tap_inside(const p2__warp_taps *t, int i, int interp, int32_t sw, int32_t sh)
+{
+    const int K = interp == P2_INTERP_BICUBIC ? 4 : interp == P2_INTERP_BILINEAR ? 2 : 1;
+    const int32_t x0 = t->ix[i] - (K == 4), y0 = t->iy[i] - (K == 4);
+    return t->ix[i] == P2_WARP_BEHIND || x0 >= sw || y0 >= sh || x0 + K <= 0 || y0 + K <= 0;
+}
+
+/* The coordinate stage alone, vector against portable, on random maps and
+ * chunks whose preimages cross the source's edges, the clamp's bounds and
+ * the horizon at random places, for every n: the same taps (and weights),
+ * but where a border that does not replicate lets the vector path mark a
+ * pixel with no tap in the source behind, and behind a pixel's other taps
+ * (which no sampler reads). */
+static void test_vector_coords(void)
+{
+    t_rng r = {4051};
+    static p2__warp_taps ta, tb;
+    const int32_t sw = 211, sh = 157;
+    int cases = 0, differ = 0, marked = 0;
+    for (int trial = 0; trial < 3000; trial++) {
+        double g[9];
+        double s = t_uniform(&r, 0.2, 3.0) * (t_uniform(&r, 0, 1) < 0.2 ? -1 : 1);
+        g[0] = s;
+        g[1] = t_uniform(&r, -0.4, 0.4);
+        g[2] = t_uniform(&r, -400, 300);
+        g[3] = t_uniform(&r, -0.4, 0.4);
+        g[4] = t_uniform(&r, 0.2, 3.0);
+        g[5] = t_uniform(&r, -300, 200);
+        double p = trial % 3 == 0 ? 0.0 : trial % 3 == 1 ? 2e-4 : 4e-3;
+        g[6] = t_uniform(&r, -p, p);
+        g[7] = t_uniform(&r, -p, p);
+        g[8] = 1.0;
+        const double x0 = 256.0 * (double)(int)t_uniform(&r, 0, 4), y = (double)(int)t_uniform(&r, 0, 300);
+        const int n = 1 + (int)t_uniform(&r, 0, P2_WARP_CHUNK - 0.001);
+        const int interp = P2_INTERP_NEAREST + trial % 3;
+        const int border = P2_BORDER_CONSTANT + (trial / 3) % 3;
+        memset(&ta, 0, sizeof ta);
+        memset(&tb, 0, sizeof tb);
+        p2__warp_coords(&ta, g, x0, y, sw, sh, interp, border, 1, n);
+        p2__warp_coords(&tb, g, x0, y, sw, sh, interp, border, 0, n);
+        cases++;
+        int bad = 0;
+        for (int i = 0; i < n; i++) {
+            int same = ta.ix[i] == tb.ix[i] && ta.iy[i] == tb.iy[i]
+                    && memcmp(&ta.fx[i], &tb.fx[i], sizeof(float)) == 0
+                    && memcmp(&ta.fy[i], &tb.fy[i], sizeof(float)) == 0;
+            for (int k = 0; k < 4 && interp == P2_INTERP_BICUBIC; k++)
+                same = same && memcmp(&ta.wx[k][i], &tb.wx[k][i], sizeof(float)) == 0
+                            && memcmp(&ta.wy[k][i], &tb.wy[k][i], sizeof(float)) == 0;
+            if (!same && ta.ix[i] == P2_WARP_BEHIND && tb.ix[i] == P2_WARP_BEHIND)
+                continue; /* behind: the samplers read no other tap */
+            if (!same && ta.ix[i] == P2_WARP_BEHIND && border != P2_BORDER_REPLICATE
+                && no_tap_inside(&tb, i, interp, sw, sh)) {
+                marked++;
+                continue;
+            }
+            bad += !same;
+        }
+        if (bad) {
+            differ++;
+            if (differ < 5)
+                fprintf(stderr, "vector coords != portable: trial %d, interp %d, border %d, n %d: %d pixels\n",
+                        trial, interp, border, n, bad);
+        }
+    }
+    CU_ASSERT_EQUAL(cases, 3000);
+    CU_ASSERT_EQUAL(differ, 0);
+    if (__builtin_cpu_supports("avx2"))
+        CU_ASSERT(marked > 0); /* the case was met */
+}
+
 static CU_TestInfo tests[] = {
     {"vector samplers and coordinates = the portable ones, bit for bit", test_vector_equals_portable},
     {"vector samplers at the edges of small unpadded sources, bit for bit", test_vector_edges},
+    {"vector samplers and coordinates on wide outputs, bit for bit", test_vector_wide},
+    {"vector coordinates = the portable ones, tap for tap", test_vector_coords},
     CU_TEST_INFO_NULL,
 };
 
