@@ -306,6 +306,7 @@ static inline void nearest_avx2(unsigned char *o, const p2__warp_job *j, const p
                            _mm256_add_epi32(_mm256_mullo_epi32(iy, stride), _mm256_mullo_epi32(ix, pp)));
         if (px == 1) {
             uint64_t w = 0;
+            _Pragma("GCC unroll 8") /* constant shifts, not a shift by cl */
             for (int k = 0; k < 8; k++)
                 w |= (uint64_t)j->src[off[k]] << (8 * k);
             memcpy(o + i, &w, 8);
