@@ -82,42 +82,46 @@ static void coords_portable(p2__warp_taps *t, const double g[9], double X0, doub
  */
 enum { BLOCK_SLOW, BLOCK_FREE, BLOCK_OUT };
 
-/* both ends of a coordinate on one side of the source, far enough for
- * BLOCK_OUT, and below 2^31 in size (the bound above) */
-static int beyond(const double c[2], double side)
-{
-    const double big = 0x1p31;
-    return (c[0] <= -3.0 && c[1] <= -3.0 && c[0] >= -big && c[1] >= -big)
-        || (c[0] >= side + 2.0 && c[1] >= side + 2.0 && c[0] <= big && c[1] <= big);
-}
-
+/* The kind of block a .. b, both ends in the lanes of 128-bit vectors
+ * (the same operations as the loop's, lane by lane). */
+__attribute__((target("avx2")))
 static int block_kind(const double g[9], double X0, double Y0, double W0, double sw,
                       double sh, int round, int far_out, int a, int b)
 {
-    const double half = round ? 0.5 : 0.0, lo = round ? 1.0 : -3.0;
+    const __m128d k = _mm_set_pd((double)b, (double)a);
+    const __m128d X = _mm_add_pd(_mm_set1_pd(X0), _mm_mul_pd(k, _mm_set1_pd(g[0])));
+    const __m128d Y = _mm_add_pd(_mm_set1_pd(Y0), _mm_mul_pd(k, _mm_set1_pd(g[3])));
+    const __m128d W = _mm_add_pd(_mm_set1_pd(W0), _mm_mul_pd(k, _mm_set1_pd(g[6])));
+    const __m128d r = _mm_div_pd(_mm_set1_pd(1.0), W);
+    const __m128d u = _mm_mul_pd(X, r), v = _mm_mul_pd(Y, r);
     const double S = fabs(W0) + (double)b * fabs(g[6]);
-    double u[2], v[2];
-    int behind = 0, weak = 0;
-    for (int e = 0; e < 2; e++) {
-        double k = (double)(e ? b : a);
-        double X = X0 + k * g[0], Y = Y0 + k * g[3], W = W0 + k * g[6];
-        double r = 1.0 / W;
-        behind += !(W > 0.0);
-        weak |= !(W >= 0x1p-12 * S && W > 0.0 && r < 0x1p1000);
-        u[e] = X * r;
-        v[e] = Y * r;
-    }
-    if (behind == 2)
-        return BLOCK_OUT;
-    if (weak)
+    const __m128d front = _mm_cmp_pd(W, _mm_setzero_pd(), _CMP_GT_OQ);
+    if (_mm_movemask_pd(front) == 0)
+        return BLOCK_OUT; /* both ends behind */
+    const __m128d strong = _mm_and_pd(_mm_and_pd(front, _mm_cmp_pd(W, _mm_set1_pd(0x1p-12 * S), _CMP_GE_OQ)),
+                                      _mm_cmp_pd(r, _mm_set1_pd(0x1p1000), _CMP_LT_OQ));
+    if (_mm_movemask_pd(strong) != 3)
         return BLOCK_SLOW;
-    int free = 1;
-    for (int e = 0; e < 2; e++)
-        free &= u[e] + half >= lo && u[e] + half <= sw + 3.0 && v[e] + half >= lo
-              && v[e] + half <= sh + 3.0;
-    if (free)
+    const __m128d half = _mm_set1_pd(round ? 0.5 : 0.0), lo = _mm_set1_pd(round ? 1.0 : -3.0);
+    const __m128d uh = _mm_add_pd(u, half), vh = _mm_add_pd(v, half);
+    const __m128d in = _mm_and_pd(
+        _mm_and_pd(_mm_cmp_pd(uh, lo, _CMP_GE_OQ), _mm_cmp_pd(uh, _mm_set1_pd(sw + 3.0), _CMP_LE_OQ)),
+        _mm_and_pd(_mm_cmp_pd(vh, lo, _CMP_GE_OQ), _mm_cmp_pd(vh, _mm_set1_pd(sh + 3.0), _CMP_LE_OQ)));
+    if (_mm_movemask_pd(in) == 3)
         return BLOCK_FREE;
-    if (far_out && (beyond(u, sw) || beyond(v, sh)))
+    if (!far_out)
+        return BLOCK_SLOW;
+    /* both ends of u or of v on one side, far enough, and below 2^31 in
+     * size (the bound above) */
+    const __m128d m3 = _mm_set1_pd(-3.0), big = _mm_set1_pd(0x1p31), nbig = _mm_set1_pd(-0x1p31);
+    const __m128d ul = _mm_and_pd(_mm_cmp_pd(u, m3, _CMP_LE_OQ), _mm_cmp_pd(u, nbig, _CMP_GE_OQ));
+    const __m128d ur = _mm_and_pd(_mm_cmp_pd(u, _mm_set1_pd(sw + 2.0), _CMP_GE_OQ),
+                                  _mm_cmp_pd(u, big, _CMP_LE_OQ));
+    const __m128d vl = _mm_and_pd(_mm_cmp_pd(v, m3, _CMP_LE_OQ), _mm_cmp_pd(v, nbig, _CMP_GE_OQ));
+    const __m128d vr = _mm_and_pd(_mm_cmp_pd(v, _mm_set1_pd(sh + 2.0), _CMP_GE_OQ),
+                                  _mm_cmp_pd(v, big, _CMP_LE_OQ));
+    if (_mm_movemask_pd(ul) == 3 || _mm_movemask_pd(ur) == 3 || _mm_movemask_pd(vl) == 3
+        || _mm_movemask_pd(vr) == 3)
         return BLOCK_OUT;
     return BLOCK_SLOW;
 }
