@@ -14,6 +14,7 @@
  * warp_coords.c evaluates the preimages in vector lanes, a sampler of
  * warp_sample.c reads the taps.  Nothing is allocated.
  */
+#include <math.h>
 #include <stdint.h>
 #include <string.h>
 
@@ -128,6 +129,8 @@ int p2__warp_run(const p2_image *dst, const p2_image *src, const p2_mat3 *h,
      * band's chunk lie in a small patch of the source, which stays in the
      * cache whatever the rotation of H */
     p2__warp_taps taps;
+    for (int c = 0; c < 3; c++)
+        taps.kg_of[c] = NAN; /* no table yet (warp_coords.c) */
     for (size_t y0 = o.row_begin; y0 < end; y0 += P2_WARP_BAND) {
         size_t y1 = end - y0 < P2_WARP_BAND ? end : y0 + P2_WARP_BAND;
         for (size_t x0 = 0; x0 < dst->width; x0 += P2_WARP_CHUNK) {

@@ -7,11 +7,14 @@
  * an affine function of i: each coordinate is one multiply-add from the
  * row's start (the cost in lanes of the incremental three adds, without
  * their drift along a 1920-pixel row), then one reciprocal r = 1 / W and
- * (u, v) = (X r, Y r).  The loop runs over the first n pixels rounded up
+ * (u, v) = (X r, Y r); the AVX2 loop takes the products k g from a table
+ * made once per map (p2__warp_taps.kg), the same products.  The loop runs
+ * over the first n pixels rounded up
  * to 8 (the caller uses the first n), with no epilogue; on x86-64 an AVX2
  * version is chosen at run time, operation for operation the portable one.
  */
 #include <math.h>
+#include <string.h>
 
 #include "warp_internal.h"
 
@@ -135,17 +138,16 @@ static inline void coords_avx2(p2__warp_taps *t, const double g[9], double X0, d
                                double W0, double uhi, double vhi, const int round,
                                const int inside, int a, int b)
 {
-    const __m256d gx = _mm256_set1_pd(g[0]), gy = _mm256_set1_pd(g[3]), gw = _mm256_set1_pd(g[6]);
+    (void)g;
     const __m256d x0 = _mm256_set1_pd(X0), y0 = _mm256_set1_pd(Y0), w0 = _mm256_set1_pd(W0);
     const __m256d half = _mm256_set1_pd(0.5), one = _mm256_set1_pd(1.0);
     const __m256d lo = _mm256_set1_pd(-4.0), uh = _mm256_set1_pd(uhi), vh = _mm256_set1_pd(vhi);
     const __m256d behind = _mm256_set1_pd((double)P2_WARP_BEHIND), zero = _mm256_setzero_pd();
-    const __m256d four = _mm256_set1_pd(4.0);
-    __m256d k = _mm256_add_pd(_mm256_set1_pd((double)a), _mm256_set_pd(3.0, 2.0, 1.0, 0.0));
-    for (int i = a; i < b; i += 4, k = _mm256_add_pd(k, four)) {
-        __m256d X = _mm256_add_pd(x0, _mm256_mul_pd(k, gx));
-        __m256d Y = _mm256_add_pd(y0, _mm256_mul_pd(k, gy));
-        __m256d W = _mm256_add_pd(w0, _mm256_mul_pd(k, gw));
+    for (int i = a; i < b; i += 4) {
+        /* k g from the table: the products the portable loop forms */
+        __m256d X = _mm256_add_pd(x0, _mm256_loadu_pd(t->kg[0] + i));
+        __m256d Y = _mm256_add_pd(y0, _mm256_loadu_pd(t->kg[1] + i));
+        __m256d W = _mm256_add_pd(w0, _mm256_loadu_pd(t->kg[2] + i));
         __m256d r = _mm256_div_pd(one, W);
         __m256d u = _mm256_mul_pd(X, r), v = _mm256_mul_pd(Y, r);
         if (round) {
@@ -210,6 +212,13 @@ static void coords_avx2_chunk(p2__warp_taps *t, const double g[9], double X0, do
                               int count)
 {
     const double uhi = (double)sw + 4.0, vhi = (double)sh + 4.0;
+    const double gk[3] = {g[0], g[3], g[6]};
+    if (memcmp(gk, t->kg_of, sizeof gk) != 0) {
+        for (int c = 0; c < 3; c++)
+            for (int i = 0; i < P2_WARP_CHUNK; i++)
+                t->kg[c][i] = (double)i * gk[c];
+        memcpy(t->kg_of, gk, sizeof gk);
+    }
     const coords_loop slow = round ? coords_avx2_nearest : coords_avx2_linear;
     const coords_loop fast = round ? coords_avx2_nearest_free : coords_avx2_linear_free;
     int step = count;

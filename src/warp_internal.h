@@ -33,6 +33,11 @@ typedef struct p2__warp_taps {
     float fy[P2_WARP_CHUNK];
     float wx[4][P2_WARP_CHUNK]; /* bicubic only: the weights of the taps */
     float wy[4][P2_WARP_CHUNK]; /* ix - 1 .. ix + 2 and iy - 1 .. iy + 2 */
+    /* the vector coordinates' table of k g11, k g21, k g31 (k = 0 .. the
+     * chunk), for the g whose (g11, g21, g31) kg_of holds: filled when a
+     * chunk comes with another g (memset the struct to 0 to start) */
+    double kg[3][P2_WARP_CHUNK];
+    double kg_of[3];
 } p2__warp_taps;
 
 /* What every sampler needs besides the taps of its chunk. */
