@@ -9,9 +9,9 @@
  * their drift along a 1920-pixel row), then one reciprocal r = 1 / W and
  * (u, v) = (X r, Y r); the AVX2 loop takes the products k g from a table
  * made once per map (p2__warp_taps.kg), the same products.  The loop runs
- * over the first n pixels rounded up
- * to 8 (the caller uses the first n), with no epilogue; on x86-64 an AVX2
- * version is chosen at run time, operation for operation the portable one.
+ * over the first n pixels rounded up to 8 (the caller uses the first n),
+ * with no epilogue; on x86-64 an AVX2 version is chosen at run time,
+ * operation for operation the portable one.
  */
 #include <math.h>
 #include <string.h>
