@@ -71,13 +71,14 @@ static void coords_portable(p2__warp_taps *t, const double g[9], double X0, doub
  * monotone in k while W > 0, so the ends bound u.  The computed values are
  * within rounding errors of these: |W_c(k) - W(k)| <= 2.01 eps S for
  * k <= b, S = |W0| + b |g31| >= |W(k)|, eps = 2^-53 (the same for X, with
- * |X0| + b |g11| <= (1 + 2 b / (b - a)) U S <= 74 U S, U the larger |u| at
- * the ends); ends computed at W >= 2^-12 S keep W(k) and W_c(k) > 0 over
- * the block, and then |u_c(k) - u(k)| <= 2^-33 (U + 1) <= 1/4 for
- * U <= 2^31.  So ends that keep a margin of 1 inside the clamp's bounds
- * put every u_c(k) strictly inside them (the same for v), and ends at
- * -2^31 <= u <= -3 or w + 2 <= u <= 2^31 put every u_c(k) below -2 or at
- * or above w + 1, where no tap of any interpolation is in the source.
+ * |X0| + b |g11| <= (1 + 2 (a + b) / (b - a)) U S <= 147 U S, U the
+ * larger |u| at the ends, as b - a >= 7 and b < 256); ends computed at
+ * W >= 2^-12 S keep W(k) and W_c(k) > 0 over the block, and then
+ * |u_c(k) - u(k)| <= 2^-32 (U + 1) < 0.3 for U <= 2^30 + 6.  So ends that
+ * keep a margin of 1 inside the clamp's bounds put every u_c(k) strictly
+ * inside them (the same for v), and ends at -2^30 <= u <= -3 or
+ * w + 2 <= u <= 2^30 put every u_c(k) below -2.4 or above w + 1.4, where
+ * no tap of any interpolation is in the source.
  * 1 / W < 2^1000 at the ends keeps every r finite.  For nearest (round)
  * the ends of u + 1/2 must keep >= 1 for FREE, so that every u + 1/2 is
  * > 0 and its truncation is its floor.  A block behind needs no other tap
@@ -114,9 +115,9 @@ static int block_kind(const double g[9], double X0, double Y0, double W0, double
         return BLOCK_FREE;
     if (!far_out)
         return BLOCK_SLOW;
-    /* both ends of u or of v on one side, far enough, and below 2^31 in
+    /* both ends of u or of v on one side, far enough, and at most 2^30 in
      * size (the bound above) */
-    const __m128d m3 = _mm_set1_pd(-3.0), big = _mm_set1_pd(0x1p31), nbig = _mm_set1_pd(-0x1p31);
+    const __m128d m3 = _mm_set1_pd(-3.0), big = _mm_set1_pd(0x1p30), nbig = _mm_set1_pd(-0x1p30);
     const __m128d ul = _mm_and_pd(_mm_cmp_pd(u, m3, _CMP_LE_OQ), _mm_cmp_pd(u, nbig, _CMP_GE_OQ));
     const __m128d ur = _mm_and_pd(_mm_cmp_pd(u, _mm_set1_pd(sw + 2.0), _CMP_GE_OQ),
                                   _mm_cmp_pd(u, big, _CMP_LE_OQ));
