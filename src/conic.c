@@ -89,7 +89,7 @@ P2_API int p2_conic_contains(int *on, const p2_mat3 *c, const p2_vec3 *x, double
     P2_REQUIRE(on && c && x);
     p2__conic_sim s;
     double u[3];
-    int rank, rc = p2__conic_sim_of(&s, &rank, u, c, x->v, 0, tol);
+    int rc = p2__conic_sim_of(&s, NULL, u, c, x->v, 0, tol);
     if (rc != P2_OK)
         return rc;
     *on = fabs(p2__form(s.q, u, u)) <= tol;
@@ -103,7 +103,7 @@ static int polar(p2_vec3 *l, const p2_mat3 *c, const p2_vec3 *x, double tol, int
 {
     p2__conic_sim s;
     double u[3], y[3];
-    int rank, rc = p2__conic_sim_of(&s, &rank, u, c, x->v, 0, tol);
+    int rc = p2__conic_sim_of(&s, NULL, u, c, x->v, 0, tol);
     if (rc != P2_OK)
         return rc;
     if (tangent && !(fabs(p2__form(s.q, u, u)) <= tol))

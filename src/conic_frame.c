@@ -119,8 +119,37 @@ static void parallel(p2__conic_frame *f)
     }
 }
 
+/* q = p2__conic_unit of [a b 0; b c 0; 0 0 d], |a|, |b|, |c| <= 1 up to
+ * rounding and d in {-1, 0, 1}: the same operations on the non-zero
+ * entries (the zeros add nothing to the sums), so the same bits */
+static void cf_unit(double q[3][3], double a, double b, double c, double d)
+{
+    double big = p2__max(p2__max(fabs(a), fabs(b)), p2__max(fabs(c), fabs(d)));
+    if (big != 1.0) { /* the general path (a rounded ratio above 1, or d = 0) */
+        p2_mat3 t = {{{a, b, 0.0}, {b, c, 0.0}, {0.0, 0.0, d}}};
+        memset(q, 0, 9 * sizeof q[0][0]);
+        p2__conic_unit(q, &t);
+        return;
+    }
+    /* big = 1: pre = 1, inv = 0.5, s = x inv + x inv (x itself unless
+     * x is subnormal) */
+    a = a * 0.5 + a * 0.5;
+    b = b * 0.5 + b * 0.5;
+    c = c * 0.5 + c * 0.5;
+    double ss = a * a + b * b;
+    ss += b * b;
+    ss += c * c;
+    ss += d * d;
+    const double k = 1.0 / sqrt(ss);
+    q[0][0] = a * k;
+    q[0][1] = q[1][0] = b * k;
+    q[1][1] = c * k;
+    q[0][2] = q[2][0] = q[1][2] = q[2][1] = 0.0 * k;
+    q[2][2] = d * k;
+}
+
 /* the family CENTRAL: centre, centred constant, the conic of the frame */
-static int central(p2__conic_frame *f, double tol)
+static int central(p2__conic_frame *f, double tol, int classes)
 {
     /* x0 = -A^-1 b = -(gamma / mu1) e1 - (beta / mu2) e2 */
     const double k1 = f->gamma / f->mu1, k2 = f->beta / f->mu2;
@@ -144,20 +173,19 @@ static int central(p2__conic_frame *f, double tol)
     f->fc_zero = !(fabs(s) > f->fc_err);
     /* C_f = [A / |mu1|, 0; 0, sign f'] (or 0): translated to x0, scaled by
      * sqrt|f' / mu1| */
-    p2_mat3 cf = {{{0}}};
     /* divided, not multiplied by 1 / |mu1|, which overflows for a
      * subnormal mu1; each ratio is at most 1 */
     const double k = fabs(f->mu1);
-    cf.m[0][0] = f->q[0][0] / k;
-    cf.m[0][1] = cf.m[1][0] = f->q[0][1] / k;
-    cf.m[1][1] = f->q[1][1] / k;
-    cf.m[2][2] = f->fc_zero ? 0.0 : (s > 0 ? 1.0 : -1.0);
-    p2__conic_unit(f->cf, &cf);
-    p2__conic_classes(&f->proj, &f->aff, f->cf, tol);
+    cf_unit(f->cf, f->q[0][0] / k, f->q[0][1] / k, f->q[1][1] / k,
+            f->fc_zero ? 0.0 : (s > 0 ? 1.0 : -1.0));
+    if (classes)
+        p2__conic_classes(&f->proj, &f->aff, f->cf, tol);
     return P2_OK;
 }
 
-int p2__conic_frame_make(p2__conic_frame *f, const p2_mat3 *c, double tol)
+/* The frame; the classes (proj, aff, rank) only when classes is set: the
+ * frame itself (family, centre, C_f) does not depend on them. */
+static int frame_build(p2__conic_frame *f, const p2_mat3 *c, double tol, int classes)
 {
     memset(f, 0, sizeof *f);
     if (!p2__conic_unit(f->q, c))
@@ -177,10 +205,15 @@ int p2__conic_frame_make(p2__conic_frame *f, const p2_mat3 *c, double tol)
         parallel(f);
     } else {
         f->family = P2__FAMILY_CENTRAL;
-        rc = central(f, tol);
+        rc = central(f, tol, classes);
     }
     f->rank = rank_of(f->proj);
     return rc;
+}
+
+int p2__conic_frame_make(p2__conic_frame *f, const p2_mat3 *c, double tol)
+{
+    return frame_build(f, c, tol, 1);
 }
 
 int p2__conic_frame_held(const p2__conic_frame *f)
@@ -365,19 +398,22 @@ int p2__conic_sim_of(p2__conic_sim *s, int *rank, double u[3], const p2_mat3 *c,
     if (p2__is_zero(arg, 3))
         return P2_EDEGENERATE;
     p2__conic_frame f;
-    int rc = p2__conic_frame_make(&f, c, tol);
+    int rc = frame_build(&f, c, tol, rank != NULL);
     if (rc == P2_EDEGENERATE)
         return rc;
     if (rc != P2_OK) { /* a centre beyond the range: the caller's frame */
         s->g[0] = s->g[1] = 0.0;
         s->g[2] = 1.0;
         memcpy(s->q, f.q, sizeof s->q);
-        double w[3], v[3][3];
-        p2__sym3_eigen(w, v, s->q);
-        *rank = (fabs(w[0]) > tol) + (fabs(w[1]) > tol) + (fabs(w[2]) > tol);
+        if (rank) {
+            double w[3], v[3][3];
+            p2__sym3_eigen(w, v, s->q);
+            *rank = (fabs(w[0]) > tol) + (fabs(w[1]) > tol) + (fabs(w[2]) > tol);
+        }
     } else {
         p2__conic_sim_make(s, &f, arg, is_line);
-        *rank = f.rank;
+        if (rank)
+            *rank = f.rank;
     }
     if (is_line)
         p2__sim_line_in(u, s, arg);

@@ -113,7 +113,7 @@ void p2__conic_sim_make(p2__conic_sim *s, const p2__conic_frame *f, const double
  * and arg moved into it (p2__sim_point_in, p2__sim_line_in) as u:
  * P2_EDEGENERATE for the zero matrix or a zero arg; a centre beyond the
  * range gives the caller's frame; *rank the rank to tol there (that of
- * p2_conic_rank). */
+ * p2_conic_rank), when rank is not NULL (else the classes are not made). */
 int p2__conic_sim_of(p2__conic_sim *s, int *rank, double u[3], const p2_mat3 *c,
                      const double arg[3], int is_line, double tol);
 

@@ -24,7 +24,7 @@ static int line_points(int *k, p2_vec3 x[2], const p2_mat3 *c, const p2_vec3 *l,
 {
     p2__conic_sim s;
     double lf[3], p[3], r[3], pts[2][3];
-    int rank, rc = p2__conic_sim_of(&s, &rank, lf, c, l->v, 1, tol);
+    int rc = p2__conic_sim_of(&s, NULL, lf, c, l->v, 1, tol);
     if (rc != P2_OK)
         return rc;
     p2__plane_basis(p, r, lf);
