@@ -216,6 +216,11 @@ int p2__conic_frame_make(p2__conic_frame *f, const p2_mat3 *c, double tol)
     return frame_build(f, c, tol, 1);
 }
 
+int p2__conic_frame_bare(p2__conic_frame *f, const p2_mat3 *c)
+{
+    return frame_build(f, c, 0.0, 0);
+}
+
 int p2__conic_frame_held(const p2__conic_frame *f)
 {
     return f->fc_err <= P2__CONIC_HOLD * fabs(f->fc);
@@ -338,7 +343,10 @@ static int sim_prepare(double y[3], double k[3], const p2__conic_sim *s, const d
     int e = p2__exponent(s->g, 3);
     e = e > 0 ? e : 0;
     p2__unit3(y, in);
-    p2__scale_down(k, s->g, 3, e);
+    if (e == 0) /* 2^-0 g = g: the frame of a conic of size about 1 */
+        memcpy(k, s->g, 3 * sizeof k[0]);
+    else
+        p2__scale_down(k, s->g, 3, e);
     return e;
 }
 

@@ -366,14 +366,14 @@ static void polish(double x[3], double a[3][3], double b[3][3])
 /* The frame x = G u, G = [s I, x0; 0 1], of the first of c1, c2 that is a
  * central conic held by its matrix (conic_frame.h): its centre, its size
  * s = sqrt|f' / mu1|; the identity when neither is. */
-static void pair_frame(double g[3], const p2_mat3 *c1, const p2_mat3 *c2, double tol)
+static void pair_frame(double g[3], const p2_mat3 *c1, const p2_mat3 *c2)
 {
     const p2_mat3 *c[2] = {c1, c2};
     g[0] = g[1] = 0.0;
     g[2] = 1.0;
     for (int k = 0; k < 2; k++) {
         p2__conic_frame f;
-        if (p2__conic_frame_make(&f, c[k], tol) == P2_OK && f.family == P2__FAMILY_CENTRAL
+        if (p2__conic_frame_bare(&f, c[k]) == P2_OK && f.family == P2__FAMILY_CENTRAL
             && !f.fc_zero && p2__conic_frame_held(&f)) {
             g[0] = f.x0[0];
             g[1] = f.x0[1];
@@ -396,7 +396,7 @@ P2_API int p2_conic_intersect(int *count, p2_vec3 x[4], int mult[4], const p2_ma
     /* both conics in the frame of one of them, where tol has the meaning
      * of p2_conic_classify; the points come back through G */
     double g[3], a0[3][3], b0[3][3];
-    pair_frame(g, c1, c2, tol);
+    pair_frame(g, c1, c2);
     memcpy(a0, a, sizeof a);
     memcpy(b0, b, sizeof b);
     if (!p2__conic_to_frame(a, g) || !p2__conic_to_frame(b, g)) {
