@@ -183,6 +183,8 @@ static int central(p2__conic_frame *f, double tol, int classes)
     return P2_OK;
 }
 
+static int frame_of_unit(p2__conic_frame *f, double tol, int classes);
+
 /* The frame; the classes (proj, aff, rank) only when classes is set: the
  * frame itself (family, centre, C_f) does not depend on them. */
 static int frame_build(p2__conic_frame *f, const p2_mat3 *c, double tol, int classes)
@@ -190,6 +192,12 @@ static int frame_build(p2__conic_frame *f, const p2_mat3 *c, double tol, int cla
     memset(f, 0, sizeof *f);
     if (!p2__conic_unit(f->q, c))
         return P2_EDEGENERATE;
+    return frame_of_unit(f, tol, classes);
+}
+
+/* the same from f->q = C^, already made (the rest of f zero) */
+static int frame_of_unit(p2__conic_frame *f, double tol, int classes)
+{
     block_eigen(f);
     f->gamma = f->e1[0] * f->q[0][2] + f->e1[1] * f->q[1][2];
     f->beta = f->e2[0] * f->q[0][2] + f->e2[1] * f->q[1][2];
@@ -216,9 +224,11 @@ int p2__conic_frame_make(p2__conic_frame *f, const p2_mat3 *c, double tol)
     return frame_build(f, c, tol, 1);
 }
 
-int p2__conic_frame_bare(p2__conic_frame *f, const p2_mat3 *c)
+int p2__conic_frame_bare(p2__conic_frame *f, double q[3][3])
 {
-    return frame_build(f, c, 0.0, 0);
+    memset(f, 0, sizeof *f);
+    memcpy(f->q, q, sizeof f->q);
+    return frame_of_unit(f, 0.0, 0);
 }
 
 int p2__conic_frame_held(const p2__conic_frame *f)

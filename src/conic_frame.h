@@ -72,10 +72,10 @@ typedef struct p2__conic_frame {
  */
 int p2__conic_frame_make(p2__conic_frame *f, const p2_mat3 *c, double tol);
 
-/* The same without the classes (proj, aff and rank are not set, cf is):
- * the family, centre, f' and the conic of the frame only, which do not
- * depend on tol. */
-int p2__conic_frame_bare(p2__conic_frame *f, const p2_mat3 *c);
+/* The same from q = C^ (p2__conic_unit of c, non-zero), without the
+ * classes (proj, aff and rank are not set, cf is): the family, centre, f'
+ * and the conic of the frame only, which do not depend on tol. */
+int p2__conic_frame_bare(p2__conic_frame *f, double q[3][3]);
 
 /* In a public function: the argument checks of tol and c, then the frame f
  * of c; returns the status of the first that fails. */

@@ -364,11 +364,12 @@ static void polish(double x[3], double a[3][3], double b[3][3])
  * the conic that weighs less in D.
  */
 /* The frame x = G u, G = [s I, x0; 0 1], of the first of c1, c2 that is a
- * central conic held by its matrix (conic_frame.h): its centre, its size
- * s = sqrt|f' / mu1|; the identity when neither is. */
-static void pair_frame(double g[3], const p2_mat3 *c1, const p2_mat3 *c2)
+ * central conic held by its matrix (conic_frame.h), given as their unit
+ * representatives a, b: its centre, its size s = sqrt|f' / mu1|; the
+ * identity when neither is. */
+static void pair_frame(double g[3], double a[3][3], double b[3][3])
 {
-    const p2_mat3 *c[2] = {c1, c2};
+    double (*c[2])[3] = {a, b};
     g[0] = g[1] = 0.0;
     g[2] = 1.0;
     for (int k = 0; k < 2; k++) {
@@ -396,7 +397,7 @@ P2_API int p2_conic_intersect(int *count, p2_vec3 x[4], int mult[4], const p2_ma
     /* both conics in the frame of one of them, where tol has the meaning
      * of p2_conic_classify; the points come back through G */
     double g[3], a0[3][3], b0[3][3];
-    pair_frame(g, c1, c2);
+    pair_frame(g, a, b);
     memcpy(a0, a, sizeof a);
     memcpy(b0, b, sizeof b);
     if (!p2__conic_to_frame(a, g) || !p2__conic_to_frame(b, g)) {
