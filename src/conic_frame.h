@@ -72,6 +72,11 @@ typedef struct p2__conic_frame {
  */
 int p2__conic_frame_make(p2__conic_frame *f, const p2_mat3 *c, double tol);
 
+/* The same from q = C^ (p2__conic_unit of c, non-zero), without the
+ * classes (proj, aff and rank are not set, cf is): the family, centre, f'
+ * and the conic of the frame only, which do not depend on tol. */
+int p2__conic_frame_bare(p2__conic_frame *f, double q[3][3]);
+
 /* In a public function: the argument checks of tol and c, then the frame f
  * of c; returns the status of the first that fails. */
 #define P2_REQUIRE_CONIC_FRAME(f, c, tol) do { \
@@ -113,7 +118,7 @@ void p2__conic_sim_make(p2__conic_sim *s, const p2__conic_frame *f, const double
  * and arg moved into it (p2__sim_point_in, p2__sim_line_in) as u:
  * P2_EDEGENERATE for the zero matrix or a zero arg; a centre beyond the
  * range gives the caller's frame; *rank the rank to tol there (that of
- * p2_conic_rank). */
+ * p2_conic_rank), when rank is not NULL (else the classes are not made). */
 int p2__conic_sim_of(p2__conic_sim *s, int *rank, double u[3], const p2_mat3 *c,
                      const double arg[3], int is_line, double tol);
 
