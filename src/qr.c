@@ -100,12 +100,11 @@ static inline double v4_axpy_dot(v4 *b, double f, const v4 *a, const v4 *c, int 
     return (s[0] + s[2]) + (s[1] + s[3]);
 }
 
-P2_CLONES void p2__qr_flush(p2__qr *q)
+/* the fold of nb vectors of rows (inlined twice: a full block's nb is a
+ * constant, and its loops unroll) */
+P2_INLINE void fold(p2__qr *q, const int nb)
 {
     const int n = q->n;
-    if (q->rows == 0)
-        return;
-    const int nb = pad(q) / 4;
     /* d[k] = c_j . c_k for the current j and k >= j */
     double d[P2_QR_MAXCOL];
     for (int k = 0; k < n; k++)
@@ -134,6 +133,16 @@ P2_CLONES void p2__qr_flush(p2__qr *q)
         for (int k = j + 2; k < n; k++)
             d[k] = v4_axpy_dot((v4 *)q->blk[k], f[k], cj, c1, nb);
     }
+}
+
+P2_CLONES void p2__qr_flush(p2__qr *q)
+{
+    if (q->rows == 0)
+        return;
+    if (q->rows == P2_QR_BLOCK)
+        fold(q, P2_QR_BLOCK / 4);
+    else
+        fold(q, pad(q) / 4);
     q->rows = 0;
 }
 
