@@ -256,25 +256,31 @@ P2_INLINE int quad_pair(quad *a, quad *b, const double *src, const double *dst, 
  * x86-64-v3 and the baseline, with the same bits.
  */
 
+/* the rescaled slow path, then the sign rule on the points as they were
+ * (h may alias src) */
+P2_COLD static int quad_retry(p2_mat3 *h, const double *src, const double *dst, double tol)
+{
+    double x[8];
+    memcpy(x, src, sizeof x);
+    int rc = quad_rescaled(h, src, dst, tol);
+    if (rc == P2_OK)
+        (void)p2__orient(h, 4, x);
+    return rc;
+}
+
 P2_NO_SLP P2_CLONES_V4 P2_API int p2_homography_4pt(p2_mat3 *h, const double src[8], const double dst[8], double tol)
 {
     P2_REQUIRE(h && src && dst);
     /* P2_REQUIRE_TOL in two comparisons: NaN fails both */
     P2_REQUIRE(tol >= 0.0 && tol <= DBL_MAX);
-    /* the points, for the sign rule after the solve (h may alias them) */
-    double x[8];
-    memcpy(x, src, sizeof x);
     quad a, b;
-    if (!P2_LIKELY(quad_pair(&a, &b, src, dst, tol))) {
-        int rc = quad_rescaled(h, src, dst, tol);
-        if (rc == P2_OK)
-            (void)p2__orient(h, 4, x);
-        return rc;
-    }
-    /* nothing can fail from here: the solve writes h directly (after its
-     * last read of src and dst) */
-    quad_solve(h, &a, &b, src, dst, 1.0, 1.0);
-    /* the sign that puts most of the four images in front (orient.h) */
-    (void)p2__orient(h, 4, x);
+    if (!P2_LIKELY(quad_pair(&a, &b, src, dst, tol)))
+        return quad_retry(h, src, dst, tol);
+    /* nothing can fail from here.  The solve in registers, the sign rule
+     * (orient.h) on its entries and the source points, read before h is
+     * written (h may alias them), then h */
+    p2_mat3 r;
+    quad_solve(&r, &a, &b, src, dst, 1.0, 1.0);
+    p2__orient_put4(h, &r, src);
     return P2_OK;
 }
