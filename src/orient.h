@@ -63,39 +63,46 @@ static inline long p2__orient(p2_mat3 *h, size_t n, const double *xy)
 /*
  * h = the 4-point solve's r with p2__orient's choice for its 4 points xy
  * (8 doubles, read before h is written: h may alias them), bit for bit:
- * the same w and balance, from r in registers, the sign a factor taken
- * from a table rather than a branch (it varies from call to call).  r
- * finite: times -1.0 is then the negation, -0.0 included.
+ * the same w and balance, from r in registers, without a copy of xy, and
+ * h written before the choice is known (the negation, when it comes,
+ * writes it again).
  */
 P2_INLINE void p2__orient_put4(p2_mat3 *h, const p2_mat3 *r, const double *xy)
 {
 #if defined(__GNUC__) && !defined(P2_NO_VECTOR_EXT)
-    /* the 4 w side by side, each lane the operations of p2__front_point
-     * (the lanes in the order 0, 2, 1, 3: the sum does not mind) */
-    typedef double v4 __attribute__((vector_size(32)));
-    typedef long long v4l __attribute__((vector_size(32)));
-    v4 a, c;
-    memcpy(&a, xy, sizeof a);
-    memcpy(&c, xy + 4, sizeof c);
-#if defined(__clang__)
-    v4 x = __builtin_shufflevector(a, c, 0, 4, 2, 6), y = __builtin_shufflevector(a, c, 1, 5, 3, 7);
-#else
-    const v4l ix = {0, 4, 2, 6}, iy = {1, 5, 3, 7};
-    v4 x = __builtin_shuffle(a, c, ix), y = __builtin_shuffle(a, c, iy);
-#endif
-    v4 w = r->m[2][0] * x + r->m[2][1] * y + r->m[2][2];
-    v4l f = (w < 0.0) - (w > 0.0); /* a true comparison is -1 */
-    long long b = (f[0] + f[1]) + (f[2] + f[3]);
+    /* the 4 w two by two, each lane the operations of p2__front_point;
+     * 16-byte vectors (32 would realign the stack of the whole solve) */
+    typedef double v2 __attribute__((vector_size(16)));
+    typedef long long v2l __attribute__((vector_size(16)));
+    v2 p0, p1, p2, p3;
+    memcpy(&p0, xy, sizeof p0);
+    memcpy(&p1, xy + 2, sizeof p1);
+    memcpy(&p2, xy + 4, sizeof p2);
+    memcpy(&p3, xy + 6, sizeof p3);
+#  if defined(__clang__)
+    v2 xa = __builtin_shufflevector(p0, p1, 0, 2), ya = __builtin_shufflevector(p0, p1, 1, 3);
+    v2 xb = __builtin_shufflevector(p2, p3, 0, 2), yb = __builtin_shufflevector(p2, p3, 1, 3);
+#  else
+    const v2l i0 = {0, 2}, i1 = {1, 3};
+    v2 xa = __builtin_shuffle(p0, p1, i0), ya = __builtin_shuffle(p0, p1, i1);
+    v2 xb = __builtin_shuffle(p2, p3, i0), yb = __builtin_shuffle(p2, p3, i1);
+#  endif
+    v2 wa = r->m[2][0] * xa + r->m[2][1] * ya + r->m[2][2];
+    v2 wb = r->m[2][0] * xb + r->m[2][1] * yb + r->m[2][2];
+    /* a true comparison is -1: f sums -(w > 0) + (w < 0) */
+    v2l f = ((wa < 0.0) - (wa > 0.0)) + ((wb < 0.0) - (wb > 0.0));
+    long long b = f[0] + f[1];
 #else
     long b = 0;
     for (int i = 0; i < 4; i++)
         b += p2__front_point(r, xy[2 * i], xy[2 * i + 1]);
 #endif
-    static const double sign[2] = {1.0, -1.0};
-    double s = sign[b < 0];
-    h->m[0][0] = s * r->m[0][0], h->m[0][1] = s * r->m[0][1], h->m[0][2] = s * r->m[0][2];
-    h->m[1][0] = s * r->m[1][0], h->m[1][1] = s * r->m[1][1], h->m[1][2] = s * r->m[1][2];
-    h->m[2][0] = s * r->m[2][0], h->m[2][1] = s * r->m[2][1], h->m[2][2] = s * r->m[2][2];
+    *h = *r;
+    if (b < 0) {
+        h->m[0][0] = -r->m[0][0], h->m[0][1] = -r->m[0][1], h->m[0][2] = -r->m[0][2];
+        h->m[1][0] = -r->m[1][0], h->m[1][1] = -r->m[1][1], h->m[1][2] = -r->m[1][2];
+        h->m[2][0] = -r->m[2][0], h->m[2][1] = -r->m[2][1], h->m[2][2] = -r->m[2][2];
+    }
 }
 
 #endif /* P2_ORIENT_H */
