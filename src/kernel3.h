@@ -37,16 +37,25 @@
 /*
  * The finite test: 1 when the n doubles are all finite.  x 0 is 0 for a
  * finite x and NaN for NaN and infinities, and a sum with a NaN is NaN: no
- * branch per element.  p2__finite_array is this rule with eight partial
- * sums, compiled for the vector units (kernel3.c), for long arrays; the
- * vector kernels of map_batch.c are this rule too.
+ * branch per element.  Four partial sums, so that the adds are not one
+ * chain of dependent operations (any grouping of the sum gives the same
+ * answer).  p2__finite_array is this rule with eight partial sums, compiled
+ * for the vector units (kernel3.c), for long arrays; the vector kernels of
+ * map_batch.c are this rule too.
  */
 static inline int p2__all_finite(const double *a, size_t n)
 {
-    double s = 0.0;
-    for (size_t i = 0; i < n; i++)
-        s += a[i] * 0.0;
-    return s == 0.0;
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    size_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+        s0 += a[i] * 0.0;
+        s1 += a[i + 1] * 0.0;
+        s2 += a[i + 2] * 0.0;
+        s3 += a[i + 3] * 0.0;
+    }
+    for (; i < n; i++)
+        s0 += a[i] * 0.0;
+    return (s0 + s1) + (s2 + s3) == 0.0;
 }
 
 /*
