@@ -48,7 +48,10 @@ P2_INLINE int scaled_adjugate(p2_mat3 *adj, int e[3], double *dm, int *de, const
     if (p2__is_zero(a, n))
         return P2_EDEGENERATE;
     *dm = frexp(det, de);
-    return p2_mat3_adjugate(adj, &hs);
+    /* the rows of hs have entries below 1: no cofactor reaches 2, so this
+     * is p2_mat3_adjugate(adj, &hs) without its checks */
+    p2__adj3(&adj->m[0][0], &hs.m[0][0]);
+    return P2_OK;
 }
 
 /* x' = H x (2.5), row by row: x'_i = 2^(e_i + ex) (2^-e_i h_i) . (2^-ex x) */

@@ -26,11 +26,14 @@ P2_API int p2_mat3_identity(p2_mat3 *out)
 P2_API int p2_mat3_mul(p2_mat3 *out, const p2_mat3 *a, const p2_mat3 *b)
 {
     P2_REQUIRE(out && a && b);
-    P2_REQUIRE_FINITE(a->m, 9);
-    P2_REQUIRE_FINITE(b->m, 9);
     p2_mat3 c;
     p2__mul3(&c.m[0][0], &a->m[0][0], &b->m[0][0]);
+    /* a NaN or an infinity in a_ik (b_kj) makes every c_ij (c_ik) NaN or
+     * infinite: a finite c has finite factors, which are checked only
+     * when it is not */
     if (!p2__all_finite(&c.m[0][0], 9)) {
+        P2_REQUIRE_FINITE(a->m, 9);
+        P2_REQUIRE_FINITE(b->m, 9);
         p2_mat3 as, bt, bs;
         int e[3], f[3];
         p2__scale_rows3(&as, e, a);
@@ -58,9 +61,12 @@ P2_API int p2_mat3_transpose(p2_mat3 *out, const p2_mat3 *a)
 P2_API int p2_mat3_det(double *det, const p2_mat3 *a)
 {
     P2_REQUIRE(det && a);
-    P2_REQUIRE_FINITE(a->m, 9);
     double d = p2__det3(a);
+    /* every entry is a factor of a term of the expansion: a NaN or an
+     * infinity among them makes d NaN or infinite, so a finite d has
+     * finite entries */
     if (!isfinite(d)) {
+        P2_REQUIRE_FINITE(a->m, 9);
         p2_mat3 s;
         int e[3];
         p2__scale_rows3(&s, e, a);
@@ -76,10 +82,12 @@ P2_API int p2_mat3_det(double *det, const p2_mat3 *a)
 P2_API int p2_mat3_adjugate(p2_mat3 *out, const p2_mat3 *a)
 {
     P2_REQUIRE(out && a);
-    P2_REQUIRE_FINITE(a->m, 9);
     p2_mat3 adj;
     p2__adj3(&adj.m[0][0], &a->m[0][0]);
+    /* each entry is a factor of four cofactors: a finite adjugate has
+     * finite entries (as in p2_mat3_mul) */
     if (!p2__all_finite(&adj.m[0][0], 9)) {
+        P2_REQUIRE_FINITE(a->m, 9);
         p2_mat3 s;
         int e[3];
         p2__scale_rows3(&s, e, a);
@@ -199,12 +207,13 @@ P2_API int p2_mat3_proportional(int *equal, const p2_mat3 *a, const p2_mat3 *b, 
 P2_API int p2_mat3_mul_vec(p2_vec3 *out, const p2_mat3 *a, const p2_vec3 *x)
 {
     P2_REQUIRE(out && a && x);
-    P2_REQUIRE_FINITE(a->m, 9);
-    P2_REQUIRE_FINITE(x->v, 3);
     double y[3];
     for (int i = 0; i < 3; i++)
         y[i] = p2__dot3(a->m[i], x->v);
+    /* a finite y has finite factors (as in p2_mat3_mul) */
     if (!p2__all_finite(y, 3)) { /* y_i = 2^(e_i + ex) (2^-e_i a_i) . (2^-ex x) */
+        P2_REQUIRE_FINITE(a->m, 9);
+        P2_REQUIRE_FINITE(x->v, 3);
         p2_mat3 s;
         int e[3], ex = p2__exponent(x->v, 3);
         double xs[3];
