@@ -46,14 +46,14 @@
 static inline int p2__all_finite(const double *a, size_t n)
 {
     double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-    size_t i = 0;
-    for (; i + 4 <= n; i += 4) {
+    size_t m = n - n % 4;
+    for (size_t i = 0; i < m; i += 4) {
         s0 += a[i] * 0.0;
         s1 += a[i + 1] * 0.0;
         s2 += a[i + 2] * 0.0;
         s3 += a[i + 3] * 0.0;
     }
-    for (; i < n; i++)
+    for (size_t i = m; i < n; i++)
         s0 += a[i] * 0.0;
     return (s0 + s1) + (s2 + s3) == 0.0;
 }
@@ -377,10 +377,9 @@ static inline double p2__ldexp(double a, int k)
     return ldexp(a, k);
 }
 
-/* The e with max |a_i| 2^-e in [0.5, 1) (frexp's); 0 for a zero vector. */
-static inline int p2__exponent(const double *a, size_t n)
+/* The e with m 2^-e in [0.5, 1) (frexp's) for an m >= 0; 0 for m = 0. */
+static inline int p2__exponent_of(double m)
 {
-    double m = p2__maxabs(a, n);
     if (m >= DBL_MIN) { /* normal: read the exponent field */
         uint64_t bits;
         memcpy(&bits, &m, sizeof bits);
@@ -392,9 +391,35 @@ static inline int p2__exponent(const double *a, size_t n)
     return e;
 }
 
+/* The e with max |a_i| 2^-e in [0.5, 1) (frexp's); 0 for a zero vector. */
+static inline int p2__exponent(const double *a, size_t n)
+{
+    return p2__exponent_of(p2__maxabs(a, n));
+}
+
+/* frexp(d, e) for a finite d, the exponent field read for a normal d */
+static inline double p2__frexp(double d, int *e)
+{
+    if (fabs(d) >= DBL_MIN) {
+        uint64_t bits;
+        memcpy(&bits, &d, sizeof bits);
+        *e = (int)((bits >> 52) & 0x7ff) - 1022;
+        bits = (bits & ~(0x7ffull << 52)) | (1022ull << 52);
+        memcpy(&d, &bits, sizeof d);
+        return d;
+    }
+    return frexp(d, e);
+}
+
 /* out = 2^-e a (out may be a) */
 static inline void p2__scale_down(double *out, const double *a, size_t n, int e)
 {
+    if (-e >= -1022 && -e <= 1023) { /* p2__ldexp's first case, once */
+        double k = p2__pow2(-e);
+        for (size_t i = 0; i < n; i++)
+            out[i] = a[i] * k;
+        return;
+    }
     for (size_t i = 0; i < n; i++)
         out[i] = p2__ldexp(a[i], -e);
 }

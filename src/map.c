@@ -25,29 +25,40 @@ static int is_symmetric(const p2_mat3 *a)
  * adj(hs) D, so that H^-1 = adj(hs) D / det(hs): the adjugate of hs, and
  * det hs = dm 2^de with dm in [0.5, 1).  Singular, as in p2_mat3_inverse,
  * when 3^(3/2) |det H| / |H|_F^3 <= tol (on 2^-eh H, one scale for all).
- * After the argument checks of tol, H and the n doubles of the argument a
- * that is mapped; P2_EDEGENERATE for a zero a too.
+ * After the argument checks of tol, H and the n doubles (3 or 9) of the
+ * argument a that is mapped; P2_EDEGENERATE for a zero a too, else *ea is
+ * the exponent of a (p2__exponent).
  */
-P2_INLINE int scaled_adjugate(p2_mat3 *adj, int e[3], double *dm, int *de, const p2_mat3 *h,
-                              const double *a, size_t n, double tol)
+P2_INLINE int scaled_adjugate(p2_mat3 *adj, int e[3], double *dm, int *de, int *ea,
+                              const p2_mat3 *h, const double *a, size_t n, double tol)
 {
     P2_REQUIRE_TOL(tol);
     P2_REQUIRE_FINITE(h->m, 9);
     P2_REQUIRE_FINITE(a, n);
-    if (p2__is_zero(&h->m[0][0], 9))
+    /* all finite: the largest |entry| of a matrix is the largest of its
+     * rows', which are independent of one another */
+    double r[3] = {p2__maxabs(h->m[0], 3), p2__maxabs(h->m[1], 3), p2__maxabs(h->m[2], 3)};
+    double bh = p2__max(p2__max(r[0], r[1]), r[2]), ba = p2__maxabs(a, 3);
+    if (n == 9)
+        ba = p2__max(p2__max(ba, p2__maxabs(a + 3, 3)), p2__maxabs(a + 6, 3));
+    if (bh == 0.0)
         return P2_EDEGENERATE;
     p2_mat3 hw, hs;
-    p2__scale_down(&hw.m[0][0], &h->m[0][0], 9, p2__exponent(&h->m[0][0], 9));
+    p2__scale_down(&hw.m[0][0], &h->m[0][0], 9, p2__exponent_of(bh));
     double detw = p2__det3(&hw), norm = p2__norm_scaled(&hw.m[0][0], 9);
     if (tol > 0.0 && !(fabs(detw) > tol * (norm * norm * norm / (3.0 * sqrt(3.0)))))
         return P2_EDEGENERATE;
-    p2__scale_rows3(&hs, e, h);
+    for (int i = 0; i < 3; i++) { /* p2__scale_rows3 */
+        e[i] = p2__exponent_of(r[i]);
+        p2__scale_down(hs.m[i], h->m[i], 3, e[i]);
+    }
     double det = p2__det3(&hs);
     if (det == 0.0)
         return P2_EDEGENERATE;
-    if (p2__is_zero(a, n))
+    if (ba == 0.0)
         return P2_EDEGENERATE;
-    *dm = frexp(det, de);
+    *ea = p2__exponent_of(ba);
+    *dm = p2__frexp(det, de);
     /* the rows of hs have entries below 1: no cofactor reaches 2, so this
      * is p2_mat3_adjugate(adj, &hs) without its checks */
     p2__adj3(&adj->m[0][0], &hs.m[0][0]);
@@ -105,12 +116,11 @@ P2_API int p2_map_line(p2_vec3 *out, const p2_mat3 *h, const p2_vec3 *l, double 
 {
     P2_REQUIRE(out && h && l);
     p2_mat3 adj;
-    int e[3], de;
+    int e[3], de, el, k[3];
     double dm;
-    int rc = scaled_adjugate(&adj, e, &dm, &de, h, l->v, 3, tol);
+    int rc = scaled_adjugate(&adj, e, &dm, &de, &el, h, l->v, 3, tol);
     if (rc != P2_OK)
         return rc;
-    int el = p2__exponent(l->v, 3), k[3];
     double ls[3], y[3];
     p2__scale_down(ls, l->v, 3, el);
     /* H^-T l = D adj(hs)^T l / det hs: entry i at 2^(el - e_i - de) */
@@ -127,12 +137,11 @@ P2_API int p2_map_conic(p2_mat3 *out, const p2_mat3 *h, const p2_mat3 *c, double
 {
     P2_REQUIRE(out && h && c);
     p2_mat3 adj, cs, r;
-    int e[3], de;
+    int e[3], de, ec, k[9];
     double dm;
-    int rc = scaled_adjugate(&adj, e, &dm, &de, h, &c->m[0][0], 9, tol);
+    int rc = scaled_adjugate(&adj, e, &dm, &de, &ec, h, &c->m[0][0], 9, tol);
     if (rc != P2_OK)
         return rc;
-    int ec = p2__exponent(&c->m[0][0], 9), k[9];
     p2__scale_down(&cs.m[0][0], &c->m[0][0], 9, ec);
     p2__congruence3(&r.m[0][0], &adj.m[0][0], &cs.m[0][0]);
     /* C' = D adj(hs)^T C adj(hs) D / det(hs)^2: entry ij at
