@@ -143,6 +143,38 @@ static int all_finite_avx2(const double *a, size_t m, double k)
     return all_finite_times(a + i, m - i, k);
 }
 
+/* The same with fused multiply-adds, s + (k a) 0 in one operation (exact:
+ * (k a) 0 is 0 or NaN), and no product at all for k = 1 */
+__attribute__((target("avx2,fma")))
+static int all_finite_fma(const double *a, size_t m, double k)
+{
+    const __m256d zero = _mm256_setzero_pd(), kv = _mm256_set1_pd(k);
+    const int scaled = k != 1.0;
+    size_t i = 0;
+    while (i + 16 <= m) {
+        __m256d s0 = zero, s1 = zero, s2 = zero, s3 = zero;
+        size_t end = m - i > 1024 ? i + 1024 : m;
+        if (scaled)
+            for (; i + 16 <= end; i += 16) {
+                s0 = _mm256_fmadd_pd(_mm256_mul_pd(_mm256_loadu_pd(a + i), kv), zero, s0);
+                s1 = _mm256_fmadd_pd(_mm256_mul_pd(_mm256_loadu_pd(a + i + 4), kv), zero, s1);
+                s2 = _mm256_fmadd_pd(_mm256_mul_pd(_mm256_loadu_pd(a + i + 8), kv), zero, s2);
+                s3 = _mm256_fmadd_pd(_mm256_mul_pd(_mm256_loadu_pd(a + i + 12), kv), zero, s3);
+            }
+        else
+            for (; i + 16 <= end; i += 16) {
+                s0 = _mm256_fmadd_pd(_mm256_loadu_pd(a + i), zero, s0);
+                s1 = _mm256_fmadd_pd(_mm256_loadu_pd(a + i + 4), zero, s1);
+                s2 = _mm256_fmadd_pd(_mm256_loadu_pd(a + i + 8), zero, s2);
+                s3 = _mm256_fmadd_pd(_mm256_loadu_pd(a + i + 12), zero, s3);
+            }
+        __m256d s = _mm256_add_pd(_mm256_add_pd(s0, s1), _mm256_add_pd(s2, s3));
+        if (_mm256_movemask_pd(_mm256_cmp_pd(s, s, _CMP_UNORD_Q)))
+            return 0;
+    }
+    return all_finite_times(a + i, m - i, k);
+}
+
 /*
  * Four points a step: (x0 y0 x1 y1) (x2 y2 x3 y3) become the lanes
  * x = (x0 x2 x1 x3), y = (y0 y2 y1 y3); unpacking (x' y') back undoes it.
@@ -183,6 +215,7 @@ static size_t map_xy_avx2(double *out, unsigned char *flag, const double *h,
         }
         count += (size_t)((bits & 1) + ((bits >> 1) & 1) + ((bits >> 2) & 1) + ((bits >> 3) & 1));
     }
+    _mm256_zeroupper(); /* the portable loop and the caller: SSE code */
     return count + map_xy_portable(out + 2 * i, flag ? flag + i : NULL, h, n - i,
                                    xy + 2 * i, tol);
 }
@@ -317,6 +350,11 @@ static int have_avx2(void)
     return __builtin_cpu_supports("avx2");
 }
 
+static int have_fma(void)
+{
+    return __builtin_cpu_supports("fma");
+}
+
 #endif /* P2_X86_DISPATCH */
 
 /* the kernel of this processor: 2 AVX-512, 1 AVX2, 0 the portable loop */
@@ -341,7 +379,9 @@ static int finite_kernel(int kernel, const double *a, size_t m, double k)
         return all_finite_times(a, m, k);
 #ifdef P2_X86_DISPATCH
     case 1:
-        return have_avx2() ? all_finite_avx2(a, m, k) : -1;
+        if (!have_avx2())
+            return -1;
+        return have_fma() ? all_finite_fma(a, m, k) : all_finite_avx2(a, m, k);
     case 2:
         return have_avx512() ? all_finite_avx512(a, m, k) : -1;
 #endif
