@@ -258,11 +258,16 @@ static inline double p2__rescale(p2_mat3 *b, const p2_mat3 *a)
 /* out = a b for 3x3 row-major arrays (out may be a or b) */
 static inline void p2__mul3(double *out, const double *a, const double *b)
 {
-    double c[9];
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            c[3 * i + j] = a[3 * i] * b[j] + a[3 * i + 1] * b[3 + j] + a[3 * i + 2] * b[6 + j];
-    memcpy(out, c, sizeof c);
+    /* written out: as a loop into a temporary array, GCC keeps the loop
+     * and copies the array by wider loads than its stores, which stalls */
+#define P2_MUL3_IJ(i, j) (a[3 * i] * b[j] + a[3 * i + 1] * b[3 + j] + a[3 * i + 2] * b[6 + j])
+    double c0 = P2_MUL3_IJ(0, 0), c1 = P2_MUL3_IJ(0, 1), c2 = P2_MUL3_IJ(0, 2);
+    double c3 = P2_MUL3_IJ(1, 0), c4 = P2_MUL3_IJ(1, 1), c5 = P2_MUL3_IJ(1, 2);
+    double c6 = P2_MUL3_IJ(2, 0), c7 = P2_MUL3_IJ(2, 1), c8 = P2_MUL3_IJ(2, 2);
+#undef P2_MUL3_IJ
+    out[0] = c0, out[1] = c1, out[2] = c2;
+    out[3] = c3, out[4] = c4, out[5] = c5;
+    out[6] = c6, out[7] = c7, out[8] = c8;
 }
 
 /* out = a^T (out may be a) */
