@@ -273,11 +273,10 @@ static inline void p2__mul3(double *out, const double *a, const double *b)
 /* out = a^T (out may be a) */
 static inline void p2__transpose3(double *out, const double *a)
 {
-    double t[9];
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            t[3 * i + j] = a[3 * j + i];
-    memcpy(out, t, sizeof t);
+    double t1 = a[1], t2 = a[2], t5 = a[5]; /* written out, as p2__mul3 */
+    out[0] = a[0], out[4] = a[4], out[8] = a[8];
+    out[1] = a[3], out[2] = a[6], out[5] = a[7];
+    out[3] = t1, out[6] = t2, out[7] = t5;
 }
 
 /* out = a^T c a, the congruence by which a conic transforms (out may be c) */
@@ -301,10 +300,12 @@ static inline void p2__symmetrize(double *a, int n)
 /* adj(a) = cof(a)^T, so that a adj(a) = det(a) I (out may be a) */
 static inline void p2__adj3(double *out, const double *a)
 {
-    double t[9] = {a[4] * a[8] - a[5] * a[7], a[2] * a[7] - a[1] * a[8], a[1] * a[5] - a[2] * a[4],
-                   a[5] * a[6] - a[3] * a[8], a[0] * a[8] - a[2] * a[6], a[2] * a[3] - a[0] * a[5],
-                   a[3] * a[7] - a[4] * a[6], a[1] * a[6] - a[0] * a[7], a[0] * a[4] - a[1] * a[3]};
-    memcpy(out, t, sizeof t);
+    double t0 = a[4] * a[8] - a[5] * a[7], t1 = a[2] * a[7] - a[1] * a[8], t2 = a[1] * a[5] - a[2] * a[4];
+    double t3 = a[5] * a[6] - a[3] * a[8], t4 = a[0] * a[8] - a[2] * a[6], t5 = a[2] * a[3] - a[0] * a[5];
+    double t6 = a[3] * a[7] - a[4] * a[6], t7 = a[1] * a[6] - a[0] * a[7], t8 = a[0] * a[4] - a[1] * a[3];
+    out[0] = t0, out[1] = t1, out[2] = t2; /* written out, as p2__mul3 */
+    out[3] = t3, out[4] = t4, out[5] = t5;
+    out[6] = t6, out[7] = t7, out[8] = t8;
 }
 
 static inline double p2__det3(const p2_mat3 *a)
