@@ -452,12 +452,16 @@ static size_t map_xy_checked(double *out, unsigned char *ideal, const p2_mat3 *h
     /* H scaled by a power of two: exact, and the quotients u/w, v/w are
      * unchanged bit for bit, but no product overflows */
     double hs[9];
-    p2__scale_down(hs, &h->m[0][0], 9, p2__exponent(&h->m[0][0], 9));
+    const double *hm = &h->m[0][0];
+    /* H is finite: the largest |entry| of rows 0-1 and of all of H are
+     * those of the rows' largest, found independently of one another */
+    double r0 = p2__maxabs(hm, 3), r1 = p2__maxabs(hm + 3, 3), m2 = p2__maxabs(hm + 6, 3);
+    double m01 = p2__max(r0, r1);
+    p2__scale_down(hs, hm, 9, p2__exponent_of(p2__max(m01, m2)));
     if (n == 0)
         return 0; /* out and xy may be NULL: no pointer arithmetic on them */
-    const double *hm = &h->m[0][0];
-    int e01 = p2__exponent(hm, 6), e2 = p2__exponent(hm + 6, 3);
-    if (p2__maxabs(hm, 6) != 0.0 && p2__maxabs(hm + 6, 3) != 0.0 && abs(e01 - e2) > 64) {
+    int e01 = p2__exponent_of(m01), e2 = p2__exponent_of(m2);
+    if (m01 != 0.0 && m2 != 0.0 && abs(e01 - e2) > 64) {
         /* one scale cannot hold H (rows 0-1 and row 2 more than 2^64
          * apart: a single scale would flush the small entries and their
          * products): rows 0-1 by 2^-e01, row 2 by 2^-e2 */
