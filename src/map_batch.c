@@ -148,18 +148,35 @@ static int all_finite_avx2(const double *a, size_t m, double k)
 __attribute__((target("avx2,fma")))
 static int all_finite_fma(const double *a, size_t m, double k)
 {
-    const __m256d zero = _mm256_setzero_pd(), kv = _mm256_set1_pd(k);
+    const __m256d zero = _mm256_setzero_pd();
+    const __m256d abs_mask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffffLL));
     const int scaled = k != 1.0;
+    /* k != 1: rounding is monotone, so k a is finite exactly for the a
+     * with |a| <= t, t the largest double with k t finite: one compare a
+     * value, no product */
+    double t = 0.0;
+    if (scaled) {
+        if (!isfinite(k) || !(k > 0.0))
+            return all_finite_times(a, m, k);
+        t = DBL_MAX / k;
+        if (!(t <= DBL_MAX))
+            t = DBL_MAX;
+        while (!isfinite(t * k))
+            t = nextafter(t, 0.0);
+        while (t < DBL_MAX && isfinite(nextafter(t, INFINITY) * k))
+            t = nextafter(t, INFINITY);
+    }
+    const __m256d tv = _mm256_set1_pd(t);
     size_t i = 0;
     while (i + 16 <= m) {
         __m256d s0 = zero, s1 = zero, s2 = zero, s3 = zero;
         size_t end = m - i > 1024 ? i + 1024 : m;
-        if (scaled)
+        if (scaled) /* s0 collects the lanes with |a| beyond t (or NaN) */
             for (; i + 16 <= end; i += 16) {
-                s0 = _mm256_fmadd_pd(_mm256_mul_pd(_mm256_loadu_pd(a + i), kv), zero, s0);
-                s1 = _mm256_fmadd_pd(_mm256_mul_pd(_mm256_loadu_pd(a + i + 4), kv), zero, s1);
-                s2 = _mm256_fmadd_pd(_mm256_mul_pd(_mm256_loadu_pd(a + i + 8), kv), zero, s2);
-                s3 = _mm256_fmadd_pd(_mm256_mul_pd(_mm256_loadu_pd(a + i + 12), kv), zero, s3);
+                s0 = _mm256_or_pd(s0, _mm256_cmp_pd(_mm256_and_pd(_mm256_loadu_pd(a + i), abs_mask), tv, _CMP_NLE_UQ));
+                s1 = _mm256_or_pd(s1, _mm256_cmp_pd(_mm256_and_pd(_mm256_loadu_pd(a + i + 4), abs_mask), tv, _CMP_NLE_UQ));
+                s2 = _mm256_or_pd(s2, _mm256_cmp_pd(_mm256_and_pd(_mm256_loadu_pd(a + i + 8), abs_mask), tv, _CMP_NLE_UQ));
+                s3 = _mm256_or_pd(s3, _mm256_cmp_pd(_mm256_and_pd(_mm256_loadu_pd(a + i + 12), abs_mask), tv, _CMP_NLE_UQ));
             }
         else
             for (; i + 16 <= end; i += 16) {
@@ -168,6 +185,11 @@ static int all_finite_fma(const double *a, size_t m, double k)
                 s2 = _mm256_fmadd_pd(_mm256_loadu_pd(a + i + 8), zero, s2);
                 s3 = _mm256_fmadd_pd(_mm256_loadu_pd(a + i + 12), zero, s3);
             }
+        if (scaled) {
+            if (_mm256_movemask_pd(_mm256_or_pd(_mm256_or_pd(s0, s1), _mm256_or_pd(s2, s3))))
+                return 0;
+            continue;
+        }
         __m256d s = _mm256_add_pd(_mm256_add_pd(s0, s1), _mm256_add_pd(s2, s3));
         if (_mm256_movemask_pd(_mm256_cmp_pd(s, s, _CMP_UNORD_Q)))
             return 0;
