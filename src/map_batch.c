@@ -143,8 +143,9 @@ static int all_finite_avx2(const double *a, size_t m, double k)
     return all_finite_times(a + i, m - i, k);
 }
 
-/* The same with fused multiply-adds, s + (k a) 0 in one operation (exact:
- * (k a) 0 is 0 or NaN), and no product at all for k = 1 */
+/* The same for a processor with fused multiply-adds: for k = 1, s + a 0 in
+ * one operation (exact: a 0 is 0 or NaN); for k != 1, a compare a value
+ * (below) */
 __attribute__((target("avx2,fma")))
 static int all_finite_fma(const double *a, size_t m, double k)
 {
