@@ -37,16 +37,25 @@
 /*
  * The finite test: 1 when the n doubles are all finite.  x 0 is 0 for a
  * finite x and NaN for NaN and infinities, and a sum with a NaN is NaN: no
- * branch per element.  p2__finite_array is this rule with eight partial
- * sums, compiled for the vector units (kernel3.c), for long arrays; the
- * vector kernels of map_batch.c are this rule too.
+ * branch per element.  Four partial sums, so that the adds are not one
+ * chain of dependent operations (any grouping of the sum gives the same
+ * answer).  p2__finite_array is this rule with eight partial sums, compiled
+ * for the vector units (kernel3.c), for long arrays; the vector kernels of
+ * map_batch.c are this rule too.
  */
 static inline int p2__all_finite(const double *a, size_t n)
 {
-    double s = 0.0;
-    for (size_t i = 0; i < n; i++)
-        s += a[i] * 0.0;
-    return s == 0.0;
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    size_t m = n - n % 4;
+    for (size_t i = 0; i < m; i += 4) {
+        s0 += a[i] * 0.0;
+        s1 += a[i + 1] * 0.0;
+        s2 += a[i + 2] * 0.0;
+        s3 += a[i + 3] * 0.0;
+    }
+    for (size_t i = m; i < n; i++)
+        s0 += a[i] * 0.0;
+    return (s0 + s1) + (s2 + s3) == 0.0;
 }
 
 /*
@@ -249,21 +258,25 @@ static inline double p2__rescale(p2_mat3 *b, const p2_mat3 *a)
 /* out = a b for 3x3 row-major arrays (out may be a or b) */
 static inline void p2__mul3(double *out, const double *a, const double *b)
 {
-    double c[9];
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            c[3 * i + j] = a[3 * i] * b[j] + a[3 * i + 1] * b[3 + j] + a[3 * i + 2] * b[6 + j];
-    memcpy(out, c, sizeof c);
+    /* written out: as a loop into a temporary array, GCC keeps the loop
+     * and copies the array by wider loads than its stores, which stalls */
+#define P2_MUL3_IJ(i, j) (a[3 * i] * b[j] + a[3 * i + 1] * b[3 + j] + a[3 * i + 2] * b[6 + j])
+    double c0 = P2_MUL3_IJ(0, 0), c1 = P2_MUL3_IJ(0, 1), c2 = P2_MUL3_IJ(0, 2);
+    double c3 = P2_MUL3_IJ(1, 0), c4 = P2_MUL3_IJ(1, 1), c5 = P2_MUL3_IJ(1, 2);
+    double c6 = P2_MUL3_IJ(2, 0), c7 = P2_MUL3_IJ(2, 1), c8 = P2_MUL3_IJ(2, 2);
+#undef P2_MUL3_IJ
+    out[0] = c0, out[1] = c1, out[2] = c2;
+    out[3] = c3, out[4] = c4, out[5] = c5;
+    out[6] = c6, out[7] = c7, out[8] = c8;
 }
 
 /* out = a^T (out may be a) */
 static inline void p2__transpose3(double *out, const double *a)
 {
-    double t[9];
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            t[3 * i + j] = a[3 * j + i];
-    memcpy(out, t, sizeof t);
+    double t1 = a[1], t2 = a[2], t5 = a[5]; /* written out, as p2__mul3 */
+    out[0] = a[0], out[4] = a[4], out[8] = a[8];
+    out[1] = a[3], out[2] = a[6], out[5] = a[7];
+    out[3] = t1, out[6] = t2, out[7] = t5;
 }
 
 /* out = a^T c a, the congruence by which a conic transforms (out may be c) */
@@ -287,10 +300,12 @@ static inline void p2__symmetrize(double *a, int n)
 /* adj(a) = cof(a)^T, so that a adj(a) = det(a) I (out may be a) */
 static inline void p2__adj3(double *out, const double *a)
 {
-    double t[9] = {a[4] * a[8] - a[5] * a[7], a[2] * a[7] - a[1] * a[8], a[1] * a[5] - a[2] * a[4],
-                   a[5] * a[6] - a[3] * a[8], a[0] * a[8] - a[2] * a[6], a[2] * a[3] - a[0] * a[5],
-                   a[3] * a[7] - a[4] * a[6], a[1] * a[6] - a[0] * a[7], a[0] * a[4] - a[1] * a[3]};
-    memcpy(out, t, sizeof t);
+    double t0 = a[4] * a[8] - a[5] * a[7], t1 = a[2] * a[7] - a[1] * a[8], t2 = a[1] * a[5] - a[2] * a[4];
+    double t3 = a[5] * a[6] - a[3] * a[8], t4 = a[0] * a[8] - a[2] * a[6], t5 = a[2] * a[3] - a[0] * a[5];
+    double t6 = a[3] * a[7] - a[4] * a[6], t7 = a[1] * a[6] - a[0] * a[7], t8 = a[0] * a[4] - a[1] * a[3];
+    out[0] = t0, out[1] = t1, out[2] = t2; /* written out, as p2__mul3 */
+    out[3] = t3, out[4] = t4, out[5] = t5;
+    out[6] = t6, out[7] = t7, out[8] = t8;
 }
 
 static inline double p2__det3(const p2_mat3 *a)
@@ -368,10 +383,9 @@ static inline double p2__ldexp(double a, int k)
     return ldexp(a, k);
 }
 
-/* The e with max |a_i| 2^-e in [0.5, 1) (frexp's); 0 for a zero vector. */
-static inline int p2__exponent(const double *a, size_t n)
+/* The e with m 2^-e in [0.5, 1) (frexp's) for an m >= 0; 0 for m = 0. */
+static inline int p2__exponent_of(double m)
 {
-    double m = p2__maxabs(a, n);
     if (m >= DBL_MIN) { /* normal: read the exponent field */
         uint64_t bits;
         memcpy(&bits, &m, sizeof bits);
@@ -383,9 +397,35 @@ static inline int p2__exponent(const double *a, size_t n)
     return e;
 }
 
+/* The e with max |a_i| 2^-e in [0.5, 1) (frexp's); 0 for a zero vector. */
+static inline int p2__exponent(const double *a, size_t n)
+{
+    return p2__exponent_of(p2__maxabs(a, n));
+}
+
+/* frexp(d, e) for a finite d, the exponent field read for a normal d */
+static inline double p2__frexp(double d, int *e)
+{
+    if (fabs(d) >= DBL_MIN) {
+        uint64_t bits;
+        memcpy(&bits, &d, sizeof bits);
+        *e = (int)((bits >> 52) & 0x7ff) - 1022;
+        bits = (bits & ~(0x7ffull << 52)) | (1022ull << 52);
+        memcpy(&d, &bits, sizeof d);
+        return d;
+    }
+    return frexp(d, e);
+}
+
 /* out = 2^-e a (out may be a) */
 static inline void p2__scale_down(double *out, const double *a, size_t n, int e)
 {
+    if (-e >= -1022 && -e <= 1023) { /* p2__ldexp's first case, once */
+        double k = p2__pow2(-e);
+        for (size_t i = 0; i < n; i++)
+            out[i] = a[i] * k;
+        return;
+    }
     for (size_t i = 0; i < n; i++)
         out[i] = p2__ldexp(a[i], -e);
 }

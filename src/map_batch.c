@@ -143,6 +143,61 @@ static int all_finite_avx2(const double *a, size_t m, double k)
     return all_finite_times(a + i, m - i, k);
 }
 
+/* The same for a processor with fused multiply-adds: for k = 1, s + a 0 in
+ * one operation (exact: a 0 is 0 or NaN); for k != 1, a compare a value
+ * (below) */
+__attribute__((target("avx2,fma")))
+static int all_finite_fma(const double *a, size_t m, double k)
+{
+    const __m256d zero = _mm256_setzero_pd();
+    const __m256d abs_mask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffffLL));
+    const int scaled = k != 1.0;
+    /* k != 1: rounding is monotone, so k a is finite exactly for the a
+     * with |a| <= t, t the largest double with k t finite: one compare a
+     * value, no product */
+    double t = 0.0;
+    if (scaled) {
+        if (!isfinite(k) || !(k > 0.0))
+            return all_finite_times(a, m, k);
+        t = DBL_MAX / k;
+        if (!(t <= DBL_MAX))
+            t = DBL_MAX;
+        while (!isfinite(t * k))
+            t = nextafter(t, 0.0);
+        while (t < DBL_MAX && isfinite(nextafter(t, INFINITY) * k))
+            t = nextafter(t, INFINITY);
+    }
+    const __m256d tv = _mm256_set1_pd(t);
+    size_t i = 0;
+    while (i + 16 <= m) {
+        __m256d s0 = zero, s1 = zero, s2 = zero, s3 = zero;
+        size_t end = m - i > 1024 ? i + 1024 : m;
+        if (scaled) /* s0 collects the lanes with |a| beyond t (or NaN) */
+            for (; i + 16 <= end; i += 16) {
+                s0 = _mm256_or_pd(s0, _mm256_cmp_pd(_mm256_and_pd(_mm256_loadu_pd(a + i), abs_mask), tv, _CMP_NLE_UQ));
+                s1 = _mm256_or_pd(s1, _mm256_cmp_pd(_mm256_and_pd(_mm256_loadu_pd(a + i + 4), abs_mask), tv, _CMP_NLE_UQ));
+                s2 = _mm256_or_pd(s2, _mm256_cmp_pd(_mm256_and_pd(_mm256_loadu_pd(a + i + 8), abs_mask), tv, _CMP_NLE_UQ));
+                s3 = _mm256_or_pd(s3, _mm256_cmp_pd(_mm256_and_pd(_mm256_loadu_pd(a + i + 12), abs_mask), tv, _CMP_NLE_UQ));
+            }
+        else
+            for (; i + 16 <= end; i += 16) {
+                s0 = _mm256_fmadd_pd(_mm256_loadu_pd(a + i), zero, s0);
+                s1 = _mm256_fmadd_pd(_mm256_loadu_pd(a + i + 4), zero, s1);
+                s2 = _mm256_fmadd_pd(_mm256_loadu_pd(a + i + 8), zero, s2);
+                s3 = _mm256_fmadd_pd(_mm256_loadu_pd(a + i + 12), zero, s3);
+            }
+        if (scaled) {
+            if (_mm256_movemask_pd(_mm256_or_pd(_mm256_or_pd(s0, s1), _mm256_or_pd(s2, s3))))
+                return 0;
+            continue;
+        }
+        __m256d s = _mm256_add_pd(_mm256_add_pd(s0, s1), _mm256_add_pd(s2, s3));
+        if (_mm256_movemask_pd(_mm256_cmp_pd(s, s, _CMP_UNORD_Q)))
+            return 0;
+    }
+    return all_finite_times(a + i, m - i, k);
+}
+
 /*
  * Four points a step: (x0 y0 x1 y1) (x2 y2 x3 y3) become the lanes
  * x = (x0 x2 x1 x3), y = (y0 y2 y1 y3); unpacking (x' y') back undoes it.
@@ -183,6 +238,7 @@ static size_t map_xy_avx2(double *out, unsigned char *flag, const double *h,
         }
         count += (size_t)((bits & 1) + ((bits >> 1) & 1) + ((bits >> 2) & 1) + ((bits >> 3) & 1));
     }
+    _mm256_zeroupper(); /* the portable loop and the caller: SSE code */
     return count + map_xy_portable(out + 2 * i, flag ? flag + i : NULL, h, n - i,
                                    xy + 2 * i, tol);
 }
@@ -317,6 +373,11 @@ static int have_avx2(void)
     return __builtin_cpu_supports("avx2");
 }
 
+static int have_fma(void)
+{
+    return __builtin_cpu_supports("fma");
+}
+
 #endif /* P2_X86_DISPATCH */
 
 /* the kernel of this processor: 2 AVX-512, 1 AVX2, 0 the portable loop */
@@ -341,7 +402,9 @@ static int finite_kernel(int kernel, const double *a, size_t m, double k)
         return all_finite_times(a, m, k);
 #ifdef P2_X86_DISPATCH
     case 1:
-        return have_avx2() ? all_finite_avx2(a, m, k) : -1;
+        if (!have_avx2())
+            return -1;
+        return have_fma() ? all_finite_fma(a, m, k) : all_finite_avx2(a, m, k);
     case 2:
         return have_avx512() ? all_finite_avx512(a, m, k) : -1;
 #endif
@@ -412,12 +475,16 @@ static size_t map_xy_checked(double *out, unsigned char *ideal, const p2_mat3 *h
     /* H scaled by a power of two: exact, and the quotients u/w, v/w are
      * unchanged bit for bit, but no product overflows */
     double hs[9];
-    p2__scale_down(hs, &h->m[0][0], 9, p2__exponent(&h->m[0][0], 9));
+    const double *hm = &h->m[0][0];
+    /* H is finite: the largest |entry| of rows 0-1 and of all of H are
+     * those of the rows' largest, found independently of one another */
+    double r0 = p2__maxabs(hm, 3), r1 = p2__maxabs(hm + 3, 3), m2 = p2__maxabs(hm + 6, 3);
+    double m01 = p2__max(r0, r1);
+    p2__scale_down(hs, hm, 9, p2__exponent_of(p2__max(m01, m2)));
     if (n == 0)
         return 0; /* out and xy may be NULL: no pointer arithmetic on them */
-    const double *hm = &h->m[0][0];
-    int e01 = p2__exponent(hm, 6), e2 = p2__exponent(hm + 6, 3);
-    if (p2__maxabs(hm, 6) != 0.0 && p2__maxabs(hm + 6, 3) != 0.0 && abs(e01 - e2) > 64) {
+    int e01 = p2__exponent_of(m01), e2 = p2__exponent_of(m2);
+    if (m01 != 0.0 && m2 != 0.0 && abs(e01 - e2) > 64) {
         /* one scale cannot hold H (rows 0-1 and row 2 more than 2^64
          * apart: a single scale would flush the small entries and their
          * products): rows 0-1 by 2^-e01, row 2 by 2^-e2 */
