@@ -21,7 +21,7 @@
  *                    residual*.c, refine*.c, estimate_ml.c, and the robust
  *                    driver robust.c over its model table (robust.h:
  *                    robust_models.c, robust_sample.c, robust_score.c,
- *                    robust_sprt.c), orient.h (the sign rule)
+ *                    robust_sprt.c), orient.h/.c (the sign rule)
  *   6. images        warp*.c, rectify*.c
  * tests/check_layers.py (the layers test) holds this table.
  */
@@ -43,8 +43,7 @@
 int p2__finite_array(const double *a, size_t n);
 
 /* Return P2_ENONFINITE when any of n doubles is NaN or infinite: the inline
- * test for a few, the vector one beyond 16 (the inline sum is one chain of
- * dependent adds, four cycles an element) */
+ * test for a few, the one compiled for the vector units beyond 16 */
 #define P2_REQUIRE_FINITE(p, n) \
     do { \
         size_t n_ = (n); \

@@ -17,6 +17,7 @@ p2geom_sources = files(
   'estimate_affine.c',
   'estimate_batch.c',
   'estimate_dlt.c',
+  'orient.c',
   'estimate_lines.c',
   'estimate_ml.c',
   'estimate_p1.c',

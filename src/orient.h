@@ -38,25 +38,17 @@ static inline int p2__front_line(const p2_mat3 *adjt, int det_sign, const double
     return (d > 0.0) - (d < 0.0);
 }
 
-/* (number of points with w > 0) - (number with w < 0) */
-static inline long p2__orient_balance(const p2_mat3 *h, size_t n, const double *xy)
-{
-    long b = 0;
-    for (size_t i = 0; i < n; i++)
-        b += p2__front_point(h, xy[2 * i], xy[2 * i + 1]);
-    return b;
-}
+/* (number of points with w > 0) - (number with w < 0), in vector lanes
+ * (orient.c) */
+long p2__orient_balance(const p2_mat3 *h, size_t n, const double *xy);
 
 /* H -> -H when the images of most of the n points would have w < 0 (a
  * tie keeps H); returns the balance after the choice, >= 0 */
 static inline long p2__orient(p2_mat3 *h, size_t n, const double *xy)
 {
     long b = p2__orient_balance(h, n, xy);
-    if (b < 0) /* row by row, not p2__negate: the register-tuned 4-point
-                * solve (estimate_4pt.c) compiles 20 % slower with a loop of 9 */
-        for (int i = 0; i < 3; i++)
-            for (int j = 0; j < 3; j++)
-                h->m[i][j] = -h->m[i][j];
+    if (b < 0)
+        p2__negate(&h->m[0][0], 9);
     return b < 0 ? -b : b;
 }
 

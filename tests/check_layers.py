@@ -21,7 +21,7 @@ LAYERS = [
     (3, "conditioning", ["condition.h", "normalize.c"]),
     (4, "geometry", ["mat3.c", "incidence.c", "map.c", "map_batch.c", "hierarchy*.[ch]",
                      "invariant.c", "decompose.c", "p1.c", "conic*.[ch]"]),
-    (5, "estimation", ["estimate*.[ch]", "residual*.[ch]", "refine*.[ch]", "orient.h",
+    (5, "estimation", ["estimate*.[ch]", "residual*.[ch]", "refine*.[ch]", "orient.[ch]",
                        "robust*.[ch]"]),
     (6, "images", ["warp*.[ch]", "rectify*.[ch]"]),
 ]
