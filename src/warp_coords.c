@@ -135,11 +135,10 @@ static int block_kind(const double g[9], double X0, double Y0, double W0, double
  * stores no fractions; in a BLOCK_FREE block (inside) no clamp and no
  * blend, and for nearest a truncation in place of the floor. */
 __attribute__((target("avx2"), always_inline))
-static inline void coords_avx2(p2__warp_taps *t, const double g[9], double X0, double Y0,
-                               double W0, double uhi, double vhi, const int round,
-                               const int inside, int a, int b)
+static inline void coords_avx2(p2__warp_taps *t, double X0, double Y0, double W0,
+                               double uhi, double vhi, const int round, const int inside,
+                               int a, int b)
 {
-    (void)g;
     const __m256d x0 = _mm256_set1_pd(X0), y0 = _mm256_set1_pd(Y0), w0 = _mm256_set1_pd(W0);
     const __m256d half = _mm256_set1_pd(0.5), one = _mm256_set1_pd(1.0);
     const __m256d lo = _mm256_set1_pd(-4.0), uh = _mm256_set1_pd(uhi), vh = _mm256_set1_pd(vhi);
@@ -176,14 +175,14 @@ static inline void coords_avx2(p2__warp_taps *t, const double g[9], double X0, d
     }
 }
 
-typedef void (*coords_loop)(p2__warp_taps *t, const double g[9], double X0, double Y0,
-                            double W0, double uhi, double vhi, int a, int b);
+typedef void (*coords_loop)(p2__warp_taps *t, double X0, double Y0, double W0, double uhi,
+                            double vhi, int a, int b);
 #define COORDS_AVX2(name, round, inside)                                                    \
-    __attribute__((target("avx2"))) static void name(p2__warp_taps *t, const double g[9],    \
-                                                     double X0, double Y0, double W0,        \
-                                                     double uhi, double vhi, int a, int b)   \
+    __attribute__((target("avx2"))) static void name(p2__warp_taps *t, double X0, double Y0, \
+                                                     double W0, double uhi, double vhi,      \
+                                                     int a, int b)                           \
     {                                                                                       \
-        coords_avx2(t, g, X0, Y0, W0, uhi, vhi, round, inside, a, b);                       \
+        coords_avx2(t, X0, Y0, W0, uhi, vhi, round, inside, a, b);                          \
     }
 COORDS_AVX2(coords_avx2_nearest, 1, 0)
 COORDS_AVX2(coords_avx2_nearest_free, 1, 1)
@@ -233,7 +232,7 @@ static void coords_avx2_chunk(p2__warp_taps *t, const double g[9], double X0, do
         if (kind == BLOCK_OUT)
             mark_behind(t, a, b);
         else
-            (kind == BLOCK_FREE ? fast : slow)(t, g, X0, Y0, W0, uhi, vhi, a, b);
+            (kind == BLOCK_FREE ? fast : slow)(t, X0, Y0, W0, uhi, vhi, a, b);
         a = b;
     }
 }
