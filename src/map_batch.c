@@ -118,36 +118,14 @@ static void map_xyw_portable(double *out, const double *h, size_t n, const doubl
 #ifdef P2_X86_DISPATCH
 
 /*
- * The finiteness check: s += a 0 is 0 while every a is finite and NaN for
- * good once an infinity or a NaN is seen (inf 0 = NaN), two cheap
- * operations a vector and no branch but one every block of 1024 values.
+ * The finiteness check of every k a (k > 0), for a processor with AVX2 and
+ * fused multiply-adds.  k = 1: s = s + a 0 in one operation (exact: a 0 is
+ * 0 or NaN), 0 while every a is finite and NaN for good once an infinity
+ * or a NaN is seen; k != 1: a compare a value (below).  No branch but one
+ * every block of 1024 values.
  */
-__attribute__((target("avx2")))
-static int all_finite_avx2(const double *a, size_t m, double k)
-{
-    const __m256d zero = _mm256_setzero_pd(), kv = _mm256_set1_pd(k);
-    size_t i = 0;
-    while (i + 16 <= m) {
-        __m256d s0 = zero, s1 = zero, s2 = zero, s3 = zero;
-        size_t end = m - i > 1024 ? i + 1024 : m;
-        for (; i + 16 <= end; i += 16) {
-            s0 = _mm256_add_pd(s0, _mm256_mul_pd(_mm256_mul_pd(_mm256_loadu_pd(a + i), kv), zero));
-            s1 = _mm256_add_pd(s1, _mm256_mul_pd(_mm256_mul_pd(_mm256_loadu_pd(a + i + 4), kv), zero));
-            s2 = _mm256_add_pd(s2, _mm256_mul_pd(_mm256_mul_pd(_mm256_loadu_pd(a + i + 8), kv), zero));
-            s3 = _mm256_add_pd(s3, _mm256_mul_pd(_mm256_mul_pd(_mm256_loadu_pd(a + i + 12), kv), zero));
-        }
-        __m256d s = _mm256_add_pd(_mm256_add_pd(s0, s1), _mm256_add_pd(s2, s3));
-        if (_mm256_movemask_pd(_mm256_cmp_pd(s, s, _CMP_UNORD_Q)))
-            return 0;
-    }
-    return all_finite_times(a + i, m - i, k);
-}
-
-/* The same for a processor with fused multiply-adds: for k = 1, s + a 0 in
- * one operation (exact: a 0 is 0 or NaN); for k != 1, a compare a value
- * (below) */
 __attribute__((target("avx2,fma")))
-static int all_finite_fma(const double *a, size_t m, double k)
+static int all_finite_avx2(const double *a, size_t m, double k)
 {
     const __m256d zero = _mm256_setzero_pd();
     const __m256d abs_mask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffffLL));
@@ -404,7 +382,7 @@ static int finite_kernel(int kernel, const double *a, size_t m, double k)
     case 1:
         if (!have_avx2())
             return -1;
-        return have_fma() ? all_finite_fma(a, m, k) : all_finite_avx2(a, m, k);
+        return have_fma() ? all_finite_avx2(a, m, k) : all_finite_times(a, m, k);
     case 2:
         return have_avx512() ? all_finite_avx512(a, m, k) : -1;
 #endif
