@@ -24,9 +24,9 @@
 #include <stddef.h>
 
 #define P2_VERSION_MAJOR 1
-#define P2_VERSION_MINOR 1
+#define P2_VERSION_MINOR 2
 #define P2_VERSION_MICRO 0
-#define P2_VERSION_STRING "1.1.0"
+#define P2_VERSION_STRING "1.2.0"
 
 #ifndef P2_API
 #  if defined(_WIN32) && defined(P2GEOM_BUILDING)
