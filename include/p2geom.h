@@ -449,7 +449,9 @@ P2_API P2_NODISCARD int p2_similarity_robust(p2_mat3 *h, p2_robust_info *info, u
 enum p2_sample {
     P2_SAMPLE_U8 = 1,   /* unsigned char, 0..255 */
     P2_SAMPLE_U16 = 2,  /* unsigned short, 0..65535 */
-    P2_SAMPLE_F32 = 3   /* float */
+    P2_SAMPLE_F32 = 3,  /* float */
+    P2_SAMPLE_F64 = 4,  /* double (1.2) */
+    P2_SAMPLE_S16 = 5   /* short, -32768..32767 (1.2) */
 };
 
 /* A row-major image of width x height pixels of `channels` interleaved
@@ -475,7 +477,10 @@ enum p2_interp {
 enum p2_border {
     P2_BORDER_CONSTANT = 0,    /* taps outside the source read fill[] */
     P2_BORDER_REPLICATE = 1,   /* taps outside the source read its nearest edge pixel */
-    P2_BORDER_TRANSPARENT = 2  /* pixels whose preimage is outside are left */
+    P2_BORDER_TRANSPARENT = 2, /* pixels whose preimage is outside are left */
+    P2_BORDER_REFLECT = 3,     /* fedcba|abcdef|fedcba: mirrored, edge pixel twice (1.2) */
+    P2_BORDER_REFLECT101 = 4,  /* fedcb|abcdef|edcba: mirrored about the edge pixel (1.2) */
+    P2_BORDER_WRAP = 5         /* cdef|abcdef|abcd: the source repeated (1.2) */
 };
 
 /* p2_warp_options.flags */

@@ -14,6 +14,7 @@
  * warp_coords.c evaluates the preimages in vector lanes, a sampler of
  * warp_sample.c reads the taps.  Nothing is allocated.
  */
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
@@ -25,7 +26,8 @@
 
 static size_t sample_bytes(int type)
 {
-    return type == P2_SAMPLE_U8 ? 1 : type == P2_SAMPLE_U16 ? 2 : 4;
+    static const unsigned char bytes[6] = {0, 1, 2, 4, 8, 2};
+    return bytes[type];
 }
 
 /* The bytes an image spans, (height - 1) stride + width channels size, or
@@ -35,7 +37,7 @@ static size_t sample_bytes(int type)
  * aligned to its sample. */
 static size_t image_span(const p2_image *im)
 {
-    if (!im->data || im->type < P2_SAMPLE_U8 || im->type > P2_SAMPLE_F32
+    if (!im->data || im->type < P2_SAMPLE_U8 || im->type > P2_SAMPLE_S16
         || im->channels < 1 || im->channels > 4)
         return 0;
     size_t s = sample_bytes(im->type), px = s * (size_t)im->channels;
@@ -62,7 +64,7 @@ static int check_options(const p2_warp_options *o)
     if (o->size < sizeof(p2_warp_options))
         return P2_EINVAL;
     if (o->interpolation < P2_INTERP_DEFAULT || o->interpolation > P2_INTERP_BICUBIC
-        || o->border < P2_BORDER_CONSTANT || o->border > P2_BORDER_TRANSPARENT
+        || o->border < P2_BORDER_CONSTANT || o->border > P2_BORDER_WRAP
         || (o->flags & ~P2_WARP_INVERSE) != 0)
         return P2_EINVAL;
     P2_REQUIRE_TOL(o->tol);
@@ -70,22 +72,64 @@ static int check_options(const p2_warp_options *o)
     return P2_OK;
 }
 
-/* g = the dst -> src map, rescaled by a positive factor to entries in
- * [-1, 1] (the same oriented map, clear of overflow in X, Y, W). */
-static int inverse_map(double g[9], const p2_mat3 *h, int given_inverse, double tol)
+/* m' = T(-q) m T(c), q = m c (made finite), T(p) the translation by p:
+ * m read in frames centred on the centre c of its domain's picture and on
+ * the image of c, where a translation of any length is the identity.  0
+ * when m c is ideal, behind or beyond the range (m' not written). */
+static int centred(p2_mat3 *out, double q[2], const p2_mat3 *m, const double c[2])
 {
-    p2_mat3 inv, b;
+    const double x[3] = {c[0], c[1], 1.0};
+    double w = p2__dot3(m->m[2], x);
+    q[0] = p2__dot3(m->m[0], x) / w;
+    q[1] = p2__dot3(m->m[1], x) / w;
+    if (!(w > 0.0) || !isfinite(q[0]) || !isfinite(q[1]))
+        return 0;
+    const p2_mat3 tc = {{{1, 0, c[0]}, {0, 1, c[1]}, {0, 0, 1}}};
+    const p2_mat3 tq = {{{1, 0, -q[0]}, {0, 1, -q[1]}, {0, 0, 1}}};
+    p2_mat3 a;
+    return p2_mat3_mul(&a, m, &tc) == P2_OK && p2_mat3_mul(out, &tq, &a) == P2_OK;
+}
+
+/*
+ * g = the dst -> src map scaled by a power of two to entries in [-1, 1)
+ * (the same oriented map, clear of overflow in X, Y, W, and exact: an
+ * integer translation stays one, bit for bit).  The singularity test
+ * (p2_mat3_inverse's, to tol) is made on the map centred (centred()), so
+ * that it judges the map and not where it moves the picture: a pure
+ * translation is never singular, however long.  cs, cd: the centres of
+ * the source and destination pictures.
+ */
+static int inverse_map(double g[9], const p2_mat3 *h, int given_inverse, double tol,
+                       const double cs[2], const double cd[2])
+{
+    p2_mat3 m, inv;
+    double q[2];
     if (given_inverse) {
-        if (p2__rescale(&b, h) == 0.0 || p2__singular3(&b, tol))
+        inv = *h;
+        if (!centred(&m, q, h, cd))
+            m = *h;
+        p2_mat3 b;
+        if (p2__rescale(&b, &m) == 0.0 || p2__singular3(&b, tol))
+            return P2_EDEGENERATE;
+    } else if (centred(&m, q, h, cs)) {
+        /* h^-1 = T(cs) m^-1 T(-q) */
+        p2_mat3 mi, a;
+        const p2_mat3 tc = {{{1, 0, cs[0]}, {0, 1, cs[1]}, {0, 0, 1}}};
+        const p2_mat3 tq = {{{1, 0, -q[0]}, {0, 1, -q[1]}, {0, 0, 1}}};
+        int rc = p2_mat3_inverse(&mi, &m, tol);
+        if (rc != P2_OK)
+            return rc;
+        if (p2_mat3_mul(&a, &mi, &tq) != P2_OK || p2_mat3_mul(&inv, &tc, &a) != P2_OK)
             return P2_EDEGENERATE;
     } else {
         int rc = p2_mat3_inverse(&inv, h, tol);
         if (rc != P2_OK)
             return rc;
-        if (p2__rescale(&b, &inv) == 0.0)
-            return P2_EDEGENERATE;
     }
-    memcpy(g, &b.m[0][0], sizeof b.m);
+    int e = p2__exponent(&inv.m[0][0], 9);
+    if (p2__is_zero(&inv.m[0][0], 9))
+        return P2_EDEGENERATE;
+    p2__scale_down(g, &inv.m[0][0], 9, e);
     return P2_OK;
 }
 
@@ -109,8 +153,15 @@ int p2__warp_run(const p2_image *dst, const p2_image *src, const p2_mat3 *h,
     if (overlap(dst->data, dspan, src->data, sspan))
         return P2_EINVAL;
     P2_REQUIRE_FINITE(h->m, 9);
+    /* a fill the sample type holds (integers saturate, as pixels do) */
+    for (int c = 0; c < 4; c++)
+        if (src->type == P2_SAMPLE_F32 && fabs(o.fill[c]) > FLT_MAX)
+            return P2_ERANGE;
     double g[9];
-    int rc = inverse_map(g, h, (o.flags & P2_WARP_INVERSE) != 0, o.tol ? o.tol : DEFAULT_TOL);
+    const double cs[2] = {0.5 * ((double)src->width - 1.0), 0.5 * ((double)src->height - 1.0)};
+    const double cd[2] = {0.5 * ((double)dst->width - 1.0), 0.5 * ((double)dst->height - 1.0)};
+    int rc = inverse_map(g, h, (o.flags & P2_WARP_INVERSE) != 0, o.tol ? o.tol : DEFAULT_TOL,
+                         cs, cd);
     if (rc != P2_OK)
         return rc;
 
@@ -122,7 +173,7 @@ int p2__warp_run(const p2_image *dst, const p2_image *src, const p2_mat3 *h,
     job.sh = (int32_t)src->height;
     job.border = o.border;
     for (int c = 0; c < 4; c++)
-        job.fill[c] = (float)o.fill[c];
+        job.fill[c] = o.fill[c];
     p2__warp_sampler sample = p2__warp_sampler_for(src->type, src->channels, interp, &job, simd);
     const size_t px = sample_bytes(dst->type) * (size_t)dst->channels;
     /* bands of P2_WARP_BAND rows, a chunk wide at a time: the taps of a

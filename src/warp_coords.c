@@ -24,7 +24,8 @@
 #endif
 #include "compiler.h"
 
-/* Clamped to [-4, side + 4] before the conversion to int: every tap of a
+/* Clamped to [-4, side + 4] (the periodic borders: [-2^29, side + 2^29])
+ * before the conversion to int: every tap of a
  * clamped point is still outside when the point was, and the conversion
  * cannot overflow.  A NaN (X = 0 at W = 0) fails both comparisons and
  * becomes lo; such a pixel is marked behind anyway. */
@@ -35,15 +36,15 @@ static inline double clamp(double u, double lo, double hi)
 }
 
 static void coords_portable(p2__warp_taps *t, const double g[9], double X0, double Y0,
-                            double W0, double uhi, double vhi, int round, int count)
+                            double W0, double ulo, double uhi, double vhi, int round, int count)
 {
     const double half = round ? 0.5 : 0.0;
     for (int i = 0; i < count; i++) {
         double k = (double)i;
         double X = X0 + k * g[0], Y = Y0 + k * g[3], W = W0 + k * g[6];
         double r = 1.0 / W;
-        double u = clamp(X * r + half, -4.0, uhi);
-        double v = clamp(Y * r + half, -4.0, vhi);
+        double u = clamp(X * r + half, ulo, uhi);
+        double v = clamp(Y * r + half, ulo, vhi);
         double fu = floor(u), fv = floor(v);
         /* the orientation: only a preimage in front of the camera */
         t->ix[i] = W > 0.0 ? (int32_t)fu : P2_WARP_BEHIND;
@@ -136,12 +137,12 @@ static int block_kind(const double g[9], double X0, double Y0, double W0, double
  * blend, and for nearest a truncation in place of the floor. */
 __attribute__((target("avx2"), always_inline))
 static inline void coords_avx2(p2__warp_taps *t, double X0, double Y0, double W0,
-                               double uhi, double vhi, const int round, const int inside,
+                               double ulo, double uhi, double vhi, const int round, const int inside,
                                int a, int b)
 {
     const __m256d x0 = _mm256_set1_pd(X0), y0 = _mm256_set1_pd(Y0), w0 = _mm256_set1_pd(W0);
     const __m256d half = _mm256_set1_pd(0.5), one = _mm256_set1_pd(1.0);
-    const __m256d lo = _mm256_set1_pd(-4.0), uh = _mm256_set1_pd(uhi), vh = _mm256_set1_pd(vhi);
+    const __m256d lo = _mm256_set1_pd(ulo), uh = _mm256_set1_pd(uhi), vh = _mm256_set1_pd(vhi);
     const __m256d behind = _mm256_set1_pd((double)P2_WARP_BEHIND), zero = _mm256_setzero_pd();
     for (int i = a; i < b; i += 4) {
         /* k g from the table: the products the portable loop forms */
@@ -175,14 +176,14 @@ static inline void coords_avx2(p2__warp_taps *t, double X0, double Y0, double W0
     }
 }
 
-typedef void (*coords_loop)(p2__warp_taps *t, double X0, double Y0, double W0, double uhi,
-                            double vhi, int a, int b);
+typedef void (*coords_loop)(p2__warp_taps *t, double X0, double Y0, double W0, double ulo,
+                            double uhi, double vhi, int a, int b);
 #define COORDS_AVX2(name, round, inside)                                                    \
     __attribute__((target("avx2"))) static void name(p2__warp_taps *t, double X0, double Y0, \
-                                                     double W0, double uhi, double vhi,      \
-                                                     int a, int b)                           \
+                                                     double W0, double ulo, double uhi,      \
+                                                     double vhi, int a, int b)               \
     {                                                                                       \
-        coords_avx2(t, X0, Y0, W0, uhi, vhi, round, inside, a, b);                          \
+        coords_avx2(t, X0, Y0, W0, ulo, uhi, vhi, round, inside, a, b);                     \
     }
 COORDS_AVX2(coords_avx2_nearest, 1, 0)
 COORDS_AVX2(coords_avx2_nearest_free, 1, 1)
@@ -208,10 +209,10 @@ static void mark_behind(p2__warp_taps *t, int a, int b)
  * block_kind() lets all of it go one way, else in blocks of
  * P2_WARP_BLOCK pixels, each its own way. */
 static void coords_avx2_chunk(p2__warp_taps *t, const double g[9], double X0, double Y0,
-                              double W0, int32_t sw, int32_t sh, int round, int far_out,
-                              int count)
+                              double W0, int32_t sw, int32_t sh, double reach, int round,
+                              int far_out, int count)
 {
-    const double uhi = (double)sw + 4.0, vhi = (double)sh + 4.0;
+    const double ulo = -reach, uhi = (double)sw + reach, vhi = (double)sh + reach;
     const double gk[3] = {g[0], g[3], g[6]};
     if (memcmp(gk, t->kg_of, sizeof gk) != 0) {
         for (int c = 0; c < 3; c++)
@@ -232,7 +233,7 @@ static void coords_avx2_chunk(p2__warp_taps *t, const double g[9], double X0, do
         if (kind == BLOCK_OUT)
             mark_behind(t, a, b);
         else
-            (kind == BLOCK_FREE ? fast : slow)(t, X0, Y0, W0, uhi, vhi, a, b);
+            (kind == BLOCK_FREE ? fast : slow)(t, X0, Y0, W0, ulo, uhi, vhi, a, b);
         a = b;
     }
 }
@@ -268,15 +269,21 @@ void p2__warp_coords(p2__warp_taps *t, const double g[9], double x0, double y,
     const double X0 = g[0] * x0 + g[1] * y + g[2];
     const double Y0 = g[3] * x0 + g[4] * y + g[5];
     const double W0 = g[6] * x0 + g[7] * y + g[8];
+    /* the periodic borders read taps at any distance: their clamp is far
+     * (2^29, still above P2_WARP_BEHIND and clear of int32 overflow) */
+    const int periodic = border == P2_BORDER_REFLECT || border == P2_BORDER_REFLECT101
+                      || border == P2_BORDER_WRAP;
+    const double reach = periodic ? 0x1p29 : 4.0;
 #ifdef P2_WARP_X86
     if (simd && __builtin_cpu_supports("avx2"))
-        coords_avx2_chunk(t, g, X0, Y0, W0, sw, sh, round, border != P2_BORDER_REPLICATE, count);
+        coords_avx2_chunk(t, g, X0, Y0, W0, sw, sh, reach, round,
+                          border == P2_BORDER_CONSTANT || border == P2_BORDER_TRANSPARENT, count);
     else
 #else
     (void)simd;
-    (void)border;
 #endif
-        coords_portable(t, g, X0, Y0, W0, (double)sw + 4.0, (double)sh + 4.0, round, count);
+        coords_portable(t, g, X0, Y0, W0, -reach, (double)sw + reach, (double)sh + reach,
+                        round, count);
     if (interp == P2_INTERP_BICUBIC) {
         cubic_weights(t->wx, t->fx, count);
         cubic_weights(t->wy, t->fy, count);

@@ -46,7 +46,7 @@ typedef struct p2__warp_job {
     size_t src_stride;
     int32_t sw, sh;           /* source width and height */
     int border;               /* an enum p2_border */
-    float fill[4];            /* the constant border, per channel */
+    double fill[4];           /* the constant border, per channel */
 } p2__warp_job;
 
 /* Write the n <= P2_WARP_CHUNK pixels out[0..n) of a destination row. */

@@ -38,33 +38,64 @@ P2_COLD void p2__warp_border_pixel(unsigned char *o, const p2__warp_job *j, cons
 
 P2_INLINE size_t sample_size(int type)
 {
-    return type == P2_SAMPLE_U8 ? 1 : type == P2_SAMPLE_U16 ? 2 : 4;
+    static const unsigned char bytes[6] = {0, 1, 2, 4, 8, 2};
+    return bytes[type];
 }
 
-P2_INLINE float load(const unsigned char *p, int type, int k)
+/* Sample k of p, exact in a double (and, but for f64, in a float). */
+P2_INLINE double load(const unsigned char *p, int type, int k)
 {
-    if (type == P2_SAMPLE_U8)
-        return (float)p[k];
-    if (type == P2_SAMPLE_U16) {
+    switch (type) {
+    case P2_SAMPLE_U8:
+        return (double)p[k];
+    case P2_SAMPLE_U16: {
         uint16_t s;
         memcpy(&s, p + 2 * k, 2);
-        return (float)s;
+        return (double)s;
     }
-    float f;
-    memcpy(&f, p + 4 * k, 4);
-    return f;
+    case P2_SAMPLE_S16: {
+        int16_t s;
+        memcpy(&s, p + 2 * k, 2);
+        return (double)s;
+    }
+    case P2_SAMPLE_F32: {
+        float f;
+        memcpy(&f, p + 4 * k, 4);
+        return (double)f;
+    }
+    default: {
+        double d;
+        memcpy(&d, p + 8 * k, 8);
+        return d;
+    }
+    }
 }
 
-P2_INLINE void store(unsigned char *p, int type, int k, float v)
+/* v into sample k of p: f64 as it is; the others through a float (which
+ * holds v exactly when the arithmetic was in floats), integers rounded to
+ * nearest (halves up) and saturated, NaN to the lowest value */
+P2_INLINE void store(unsigned char *p, int type, int k, double v)
 {
+    if (type == P2_SAMPLE_F64) {
+        memcpy(p + 8 * k, &v, 8);
+        return;
+    }
+    float f = (float)v;
     if (type == P2_SAMPLE_F32) {
-        memcpy(p + 4 * k, &v, 4);
+        memcpy(p + 4 * k, &f, 4);
+        return;
+    }
+    if (type == P2_SAMPLE_S16) {
+        f = f > -32768.0f ? f : -32768.0f; /* NaN too */
+        f = f < 32767.0f ? f : 32767.0f;
+        int16_t s = (int16_t)((int32_t)(f + 32768.5f) - 32768); /* the truncation of a positive */
+        memcpy(p + 2 * k, &s, 2);
         return;
     }
     float top = type == P2_SAMPLE_U8 ? 255.0f : 65535.0f;
-    v = v > 0.0f ? v : 0.0f; /* NaN too */
-    v = v < top ? v : top;
-    unsigned r = (unsigned)(v + 0.5f);
+    f = f > 0.0f ? f : 0.0f; /* NaN too */
+    f = f < top ? f : top;
+    unsigned r = (unsigned)(f + 0.5f);
     if (type == P2_SAMPLE_U8) {
         p[k] = (unsigned char)r;
     } else {
@@ -73,37 +104,57 @@ P2_INLINE void store(unsigned char *p, int type, int k, float v)
     }
 }
 
-/* sum_j wy_j (sum_i wx_i p_ji): the row sums first (the separable order:
- * across each tap row, then down), each sum left to right */
-P2_INLINE float cubic_row(const float p[4], const float wx[4])
+/* The arithmetic, in doubles for f64 (wide) and in floats for the other
+ * types (whose taps a float holds exactly), with single-precision
+ * fractions and weights:
+ *   bilinear: t = p00 + (p10 - p00) fx, b = p01 + (p11 - p01) fx,
+ *             value = t + (b - t) fy;
+ *   bicubic:  sum_j wy_j (sum_i wx_i p_ji), the row sums first (across each
+ *             tap row, then down), each sum left to right. */
+P2_INLINE double lerp2(double p00, double p10, double p01, double p11, float fx, float fy,
+                       int wide)
 {
-    return ((wx[0] * p[0] + wx[1] * p[1]) + wx[2] * p[2]) + wx[3] * p[3];
+    if (wide) {
+        double t = p00 + (p10 - p00) * fx, b = p01 + (p11 - p01) * fx;
+        return t + (b - t) * fy;
+    }
+    float a = (float)p00, c = (float)p10, d = (float)p01, e = (float)p11;
+    float t = a + (c - a) * fx, b = d + (e - d) * fx;
+    return t + (b - t) * fy;
 }
 
-P2_INLINE float cubic_combine(float p[4][4], const float wx[4], const float wy[4])
+P2_INLINE double cubic_combine(double p[4][4], const float wx[4], const float wy[4], int wide)
 {
-    float v = wy[0] * cubic_row(p[0], wx);
-    v = v + wy[1] * cubic_row(p[1], wx);
-    v = v + wy[2] * cubic_row(p[2], wx);
-    return v + wy[3] * cubic_row(p[3], wx);
+    if (wide) {
+        double v = 0.0;
+        for (int j = 0; j < 4; j++) {
+            double h = ((wx[0] * p[j][0] + wx[1] * p[j][1]) + wx[2] * p[j][2]) + wx[3] * p[j][3];
+            v = j == 0 ? wy[0] * h : v + wy[j] * h;
+        }
+        return v;
+    }
+    float v = 0.0f;
+    for (int j = 0; j < 4; j++) {
+        const float q[4] = {(float)p[j][0], (float)p[j][1], (float)p[j][2], (float)p[j][3]};
+        float h = ((wx[0] * q[0] + wx[1] * q[1]) + wx[2] * q[2]) + wx[3] * q[3];
+        v = j == 0 ? wy[0] * h : v + wy[j] * h;
+    }
+    return v;
 }
 
 /* The value of channel c from the K x K taps v[j][i][c]. */
-P2_INLINE float combine(float v[4][4][4], int K, int c, float fx, float fy,
-                               const float wx[4], const float wy[4])
+P2_INLINE double combine(double v[4][4][4], int K, int c, float fx, float fy,
+                         const float wx[4], const float wy[4], int wide)
 {
     if (K == 1)
         return v[0][0][c];
-    if (K == 2) {
-        float t = v[0][0][c] + (v[0][1][c] - v[0][0][c]) * fx;
-        float b = v[1][0][c] + (v[1][1][c] - v[1][0][c]) * fx;
-        return t + (b - t) * fy;
-    }
-    float tap[4][4];
+    if (K == 2)
+        return lerp2(v[0][0][c], v[0][1][c], v[1][0][c], v[1][1][c], fx, fy, wide);
+    double tap[4][4];
     for (int b = 0; b < 4; b++)
         for (int a = 0; a < 4; a++)
             tap[b][a] = v[b][a][c];
-    return cubic_combine(tap, wx, wy);
+    return cubic_combine(tap, wx, wy, wide);
 }
 
 P2_INLINE int taps_of(int interp)
@@ -120,18 +171,13 @@ P2_INLINE void weights_of(float wx[4], float wy[4], const p2__warp_taps *t, int 
     }
 }
 
-
 /* bilinear, the taps p00 = p[c], p10 = p[C + c], p01 = q[c], p11 = q[C + c] */
 P2_INLINE void bilinear_pixel(unsigned char *o, const unsigned char *p,
-                                     const unsigned char *q, float fx, float fy,
-                                     int type, int C)
+                              const unsigned char *q, float fx, float fy, int type, int C)
 {
-    for (int c = 0; c < C; c++) {
-        float a = load(p, type, c), b = load(p, type, C + c);
-        float d = load(q, type, c), e = load(q, type, C + c);
-        float t = a + (b - a) * fx, u = d + (e - d) * fx;
-        store(o, type, c, t + (u - t) * fy);
-    }
+    for (int c = 0; c < C; c++)
+        store(o, type, c, lerp2(load(p, type, c), load(p, type, C + c), load(q, type, c),
+                                load(q, type, C + c), fx, fy, type == P2_SAMPLE_F64));
 }
 
 /* bicubic, p the first tap of the first of 4 rows: cubic_combine on the
@@ -142,11 +188,11 @@ P2_INLINE void bicubic_pixel(unsigned char *o, const unsigned char *p, size_t st
     float wx[4], wy[4];
     weights_of(wx, wy, t, i);
     for (int c = 0; c < C; c++) {
-        float tap[4][4];
+        double tap[4][4];
         for (int r = 0; r < 4; r++)
             for (int a = 0; a < 4; a++)
                 tap[r][a] = load(p + (size_t)r * stride, type, a * C + c);
-        store(o, type, c, cubic_combine(tap, wx, wy));
+        store(o, type, c, cubic_combine(tap, wx, wy, type == P2_SAMPLE_F64));
     }
 }
 
@@ -155,7 +201,7 @@ typedef struct frame {
     uint32_t xspan, yspan;   /* interior: 0 <= ix - lo <= xspan, same for y */
     int fits;                /* the source has room for K x K taps at all */
     int constant;            /* the border is P2_BORDER_CONSTANT */
-    unsigned char fill[16];  /* its pixel, in the sample type */
+    unsigned char fill[32];  /* its pixel, in the sample type */
 } frame;
 
 P2_INLINE void frame_of(frame *f, const p2__warp_job *j, int type, int C, int K)

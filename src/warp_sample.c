@@ -6,6 +6,35 @@
  */
 #include "warp_pixel.h"
 
+/* The source index of tap x on a side of n pixels under the border, or
+ * -1 where the tap reads fill (constant).  OpenCV's borderInterpolate
+ * rules: replicate aaa|abc|ccc, reflect cba|abc|cba, reflect101
+ * cb|abc|ba, wrap bc|abc|ab; the transparent border's taps replicate. */
+static int32_t border_index(int32_t x, int32_t n, int border)
+{
+    if (x >= 0 && x < n)
+        return x;
+    int64_t p, m;
+    switch (border) {
+    case P2_BORDER_CONSTANT:
+        return -1;
+    case P2_BORDER_REFLECT:
+        p = 2 * (int64_t)n;
+        m = ((x % p) + p) % p;
+        return (int32_t)(m < n ? m : p - 1 - m);
+    case P2_BORDER_REFLECT101:
+        if (n == 1)
+            return 0;
+        p = 2 * (int64_t)n - 2;
+        m = ((x % p) + p) % p;
+        return (int32_t)(m < n ? m : p - m);
+    case P2_BORDER_WRAP:
+        return (int32_t)(((x % n) + n) % n);
+    default:
+        return x < 0 ? 0 : n - 1;
+    }
+}
+
 P2_COLD void p2__warp_border_pixel(unsigned char *o, const p2__warp_job *j, const p2__warp_taps *t,
                                    int i, int type, int C, int interp)
 {
@@ -34,32 +63,22 @@ P2_COLD void p2__warp_border_pixel(unsigned char *o, const p2__warp_job *j, cons
         return;
     }
     const size_t px = (size_t)C * sample_size(type);
-    float v[4][4][4];
+    double v[4][4][4];
     for (int b = 0; b < K; b++) {
-        int32_t y = y0 + b;
-        int yin = y >= 0 && y < sh;
-        if (!yin && j->border != P2_BORDER_CONSTANT)
-            y = y < 0 ? 0 : sh - 1;
+        int32_t y = border_index(y0 + b, sh, j->border);
         for (int a = 0; a < K; a++) {
-            int32_t x = x0 + a;
-            int xin = x >= 0 && x < sw;
-            if (!xin && j->border != P2_BORDER_CONSTANT)
-                x = x < 0 ? 0 : sw - 1;
-            if ((xin && yin) || j->border != P2_BORDER_CONSTANT) {
-                const unsigned char *p = j->src + (size_t)y * j->src_stride + (size_t)x * px;
-                for (int c = 0; c < C; c++)
-                    v[b][a][c] = load(p, type, c);
-            } else {
-                for (int c = 0; c < C; c++)
-                    v[b][a][c] = j->fill[c];
-            }
+            int32_t x = border_index(x0 + a, sw, j->border);
+            const unsigned char *p = x >= 0 && y >= 0
+                ? j->src + (size_t)y * j->src_stride + (size_t)x * px : NULL;
+            for (int c = 0; c < C; c++)
+                v[b][a][c] = p ? load(p, type, c) : j->fill[c];
         }
     }
     float wx[4] = {0, 0, 0, 0}, wy[4] = {0, 0, 0, 0};
     if (K == 4)
         weights_of(wx, wy, t, i);
     for (int c = 0; c < C; c++)
-        store(o, type, c, combine(v, K, c, fx, fy, wx, wy));
+        store(o, type, c, combine(v, K, c, fx, fy, wx, wy, type == P2_SAMPLE_F64));
 }
 
 #define SAMPLER(tn, type, C, in, interp)                                            \
@@ -79,6 +98,8 @@ P2_COLD void p2__warp_border_pixel(unsigned char *o, const p2__warp_job *j, cons
 INTERPS(u8, P2_SAMPLE_U8)
 INTERPS(u16, P2_SAMPLE_U16)
 INTERPS(f32, P2_SAMPLE_F32)
+INTERPS(f64, P2_SAMPLE_F64)
+INTERPS(s16, P2_SAMPLE_S16)
 
 #define ROW(tn, in) {s_##tn##_1_##in, s_##tn##_2_##in, s_##tn##_3_##in, s_##tn##_4_##in}
 #define TYPE(tn) {ROW(tn, nearest), ROW(tn, bilinear), ROW(tn, bicubic)}
@@ -92,6 +113,7 @@ p2__warp_sampler p2__warp_sampler_for(int type, int channels, int interp,
         if (v)
             return v;
     }
-    static const p2__warp_sampler table[3][3][4] = {TYPE(u8), TYPE(u16), TYPE(f32)};
+    static const p2__warp_sampler table[5][3][4] = {TYPE(u8), TYPE(u16), TYPE(f32),
+                                                     TYPE(f64), TYPE(s16)};
     return table[type - P2_SAMPLE_U8][interp - P2_INTERP_NEAREST][channels - 1];
 }

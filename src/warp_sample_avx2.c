@@ -76,7 +76,7 @@ __attribute__((target("avx2"), always_inline))
 static inline int far_avx2(unsigned char *o, __m256i x0, __m256i y0, const p2__warp_job *j,
                            const unsigned char fill8[32], const int K, const size_t px)
 {
-    if (j->border == P2_BORDER_REPLICATE)
+    if (j->border != P2_BORDER_CONSTANT && j->border != P2_BORDER_TRANSPARENT)
         return 0;
     /* x0 >= w, y0 >= h, x0 + K <= 0 or y0 + K <= 0 (behind: x0 far below 0) */
     const __m256i lo = _mm256_set1_epi32(1 - K);

@@ -6,7 +6,13 @@
 
 #include "warp_testutil.h"
 
-static const int types[3] = {P2_SAMPLE_U8, P2_SAMPLE_U16, P2_SAMPLE_F32};
+#define NTYPES 5
+static const int types[NTYPES] = {P2_SAMPLE_U8, P2_SAMPLE_U16, P2_SAMPLE_F32, P2_SAMPLE_F64,
+                                  P2_SAMPLE_S16};
+#define NBORDERS 6
+static const int borders[NBORDERS] = {P2_BORDER_CONSTANT, P2_BORDER_REPLICATE,
+                                      P2_BORDER_TRANSPARENT, P2_BORDER_REFLECT,
+                                      P2_BORDER_REFLECT101, P2_BORDER_WRAP};
 static const int interps[3] = {P2_INTERP_NEAREST, P2_INTERP_BILINEAR, P2_INTERP_BICUBIC};
 
 static p2_warp_options t_opts(int interp, int border, double fill)
@@ -39,16 +45,16 @@ static void test_identity_exact(void)
     t_rng r = {10};
     const p2_mat3 eye = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
     const p2_mat3 small = {{{0x1p-40, 0, 0}, {0, 0x1p-40, 0}, {0, 0, 0x1p-40}}};
-    for (int ti = 0; ti < 3; ti++)
+    for (int ti = 0; ti < NTYPES; ti++)
         for (int c = 1; c <= 4; c++) {
             size_t s = t_sample_bytes(types[ti]);
             p2_image src = t_image(37, 23, c, types[ti], 3 * s);
             p2_image dst = t_image(37, 23, c, types[ti], 5 * s);
             t_fill_smooth(&src, &r);
             for (int ii = 0; ii < 3; ii++)
-                for (int b = 0; b <= 2; b++)
+                for (int b = 0; b < NBORDERS; b++)
                     for (int k = 0; k < 3; k++) {
-                        p2_warp_options o = t_opts(interps[ii], b, 3.0);
+                        p2_warp_options o = t_opts(interps[ii], borders[b], 3.0);
                         if (k == 2)
                             o.flags = P2_WARP_INVERSE;
                         memset(dst.data, 0, dst.height * dst.stride);
@@ -70,7 +76,7 @@ static void test_tiny_pictures(void)
     const p2_mat3 h = {{{1.1, 0.05, -0.3}, {-0.02, 0.95, 0.2}, {0.01, 0.02, 1}}};
     for (size_t w = 1; w <= 24; w++)
         for (size_t hh = 1; hh <= 9; hh += 4)
-            for (int ti = 0; ti < 3; ti++)
+            for (int ti = 0; ti < NTYPES; ti++)
                 for (int c = 1; c <= 4; c++) {
                     p2_image src = t_image(w, hh, c, types[ti], 0);
                     p2_image dst = t_image(w, hh, c, types[ti], 0);
@@ -92,7 +98,7 @@ static void test_translation_exact(void)
 {
     t_rng r = {11};
     const p2_mat3 h = {{{1, 0, 5}, {0, 1, -3}, {0, 0, 1}}};
-    for (int ti = 0; ti < 3; ti++)
+    for (int ti = 0; ti < NTYPES; ti++)
         for (int c = 1; c <= 4; c += 2) {
             p2_image src = t_image(41, 29, c, types[ti], 0);
             p2_image dst = t_image(45, 27, c, types[ti], 0);
@@ -152,10 +158,153 @@ static double max_error(const p2_image *dst, const p2_image *src, const p2_mat3 
     return worst;
 }
 
+/* the expected sample of destination pixel (x, y) under the translation
+ * by (tx, ty), for a border; sentinel where a transparent border leaves it */
+static double shifted(const p2_image *src, long x, long y, long tx, long ty, int c, int border,
+                      double fill, double sentinel)
+{
+    long sx = x - tx, sy = y - ty, w = (long)src->width, h = (long)src->height;
+    int in = sx >= 0 && sx < w && sy >= 0 && sy < h;
+    if (in)
+        return t_get(src, (size_t)sx, (size_t)sy, c);
+    if (border == P2_BORDER_CONSTANT)
+        return fill;
+    if (border == P2_BORDER_TRANSPARENT)
+        return sentinel;
+    return t_get(src, (size_t)t_border_index(sx, w, border), (size_t)t_border_index(sy, h, border), c);
+}
+
+/* integer translations of 19, 23, 27 px and others, either way: every
+ * type, interpolation and border copies bit for bit (the transparent
+ * border keeps the first source column), given as H or as its inverse */
+static void test_translation_shifts(void)
+{
+    t_rng r = {19};
+    const long shifts[][2] = {{19, 0}, {23, 3}, {27, -2}, {-19, 1}, {-23, 0}, {31, 17}, {-27, -5}};
+    int bad = 0;
+    for (int ti = 0; ti < NTYPES; ti++)
+        for (int c = 1; c <= 3; c += 2) {
+            p2_image src = t_image(61, 23, c, types[ti], 0);
+            p2_image dst = t_image(70, 26, c, types[ti], 0);
+            t_fill_smooth(&src, &r);
+            const double fill = 7.0, sentinel = 3.0;
+            for (size_t si = 0; si < sizeof shifts / sizeof shifts[0]; si++)
+                for (int ii = 0; ii < 3; ii++)
+                    for (int b = 0; b < NBORDERS; b++)
+                        for (int inv = 0; inv < 2; inv++) {
+                            const long tx = shifts[si][0], ty = shifts[si][1];
+                            const p2_mat3 h = {{{1, 0, (double)(inv ? -tx : tx)},
+                                                {0, 1, (double)(inv ? -ty : ty)}, {0, 0, 1}}};
+                            p2_warp_options o = t_opts(interps[ii], borders[b], fill);
+                            o.flags = inv ? P2_WARP_INVERSE : 0;
+                            for (size_t y = 0; y < dst.height; y++)
+                                for (size_t x = 0; x < dst.width; x++)
+                                    for (int k = 0; k < c; k++)
+                                        t_set(&dst, x, y, k, sentinel);
+                            CU_ASSERT_EQUAL_FATAL(p2_warp(&dst, &src, &h, &o), P2_OK);
+                            for (size_t y = 0; y < dst.height; y++)
+                                for (size_t x = 0; x < dst.width; x++)
+                                    for (int k = 0; k < c; k++)
+                                        bad += t_get(&dst, x, y, k)
+                                               != shifted(&src, (long)x, (long)y, tx, ty, k,
+                                                          borders[b], fill, sentinel);
+                        }
+            free(src.data);
+            free(dst.data);
+        }
+    CU_ASSERT_EQUAL(bad, 0);
+}
+
+/* a pure translation is never singular, however long: 5e4 and 1e8 px
+ * (and their inverses) warp, exactly, the periodic borders reading the
+ * source that many pixels away */
+static void test_long_translation(void)
+{
+    t_rng r = {50};
+    const long shifts[][2] = {{50000, 0}, {-50000, 3}, {100000000, -7}, {7, 50000}};
+    p2_image src = t_image(37, 19, 2, P2_SAMPLE_U8, 0);
+    p2_image dst = t_image(41, 23, 2, P2_SAMPLE_U8, 0);
+    t_fill_smooth(&src, &r);
+    int bad = 0;
+    for (size_t si = 0; si < sizeof shifts / sizeof shifts[0]; si++)
+        for (int ii = 0; ii < 3; ii++)
+            for (int b = 0; b < NBORDERS; b++)
+                for (int inv = 0; inv < 2; inv++) {
+                    const long tx = shifts[si][0], ty = shifts[si][1];
+                    const p2_mat3 h = {{{1, 0, (double)(inv ? -tx : tx)},
+                                        {0, 1, (double)(inv ? -ty : ty)}, {0, 0, 1}}};
+                    p2_warp_options o = t_opts(interps[ii], borders[b], 9.0);
+                    o.flags = inv ? P2_WARP_INVERSE : 0;
+                    memset(dst.data, 3, dst.height * dst.stride);
+                    CU_ASSERT_EQUAL_FATAL(p2_warp(&dst, &src, &h, &o), P2_OK);
+                    for (size_t y = 0; y < dst.height; y++)
+                        for (size_t x = 0; x < dst.width; x++)
+                            for (int k = 0; k < 2; k++)
+                                bad += t_get(&dst, x, y, k)
+                                       != shifted(&src, (long)x, (long)y, tx, ty, k, borders[b],
+                                                  9.0, 3.0);
+                }
+    CU_ASSERT_EQUAL(bad, 0);
+    free(src.data);
+    free(dst.data);
+}
+
+/* replicate, reflect, reflect101 and wrap under a perspective H that
+ * reads near the source and one that reads several periods away, against
+ * the double reference through the border's index (every pixel in front) */
+static void test_border_reference(void)
+{
+    const p2_mat3 far = {{{0.23, 0.01, 3}, {0.02, 0.26, -2}, {1e-4, 2e-4, 1}}};
+    const p2_mat3 *maps[2] = {&h_persp, &far};
+    const int tps[3] = {P2_SAMPLE_U8, P2_SAMPLE_F32, P2_SAMPLE_S16};
+    for (int ti = 0; ti < 3; ti++)
+        for (int c = 1; c <= 3; c += 2) {
+            p2_image src = t_image(200, 150, c, tps[ti], 0);
+            p2_image dst = t_image(230, 180, c, tps[ti], 0);
+            t_fill_smooth(&src, NULL);
+            for (int m = 0; m < 2; m++)
+                for (int ii = 0; ii < 3; ii++)
+                    for (int b = 0; b < NBORDERS; b++) {
+                        const int border = borders[b];
+                        if (border == P2_BORDER_CONSTANT || border == P2_BORDER_TRANSPARENT)
+                            continue;
+                        p2_warp_options o = t_opts(interps[ii], border, 0);
+                        CU_ASSERT_EQUAL_FATAL(p2_warp(&dst, &src, maps[m], &o), P2_OK);
+                        p2_mat3 g;
+                        CU_ASSERT_EQUAL_FATAL(p2_mat3_inverse(&g, maps[m], 1e-13), P2_OK);
+                        double worst = 0;
+                        for (size_t y = 0; y < dst.height; y++)
+                            for (size_t x = 0; x < dst.width; x++) {
+                                double u, v;
+                                CU_ASSERT_FATAL(t_preimage(&u, &v, &g, (double)x, (double)y) > 0);
+                                if (interps[ii] == P2_INTERP_NEAREST
+                                    && (fabs(u - floor(u) - 0.5) < 1e-6 || fabs(v - floor(v) - 0.5) < 1e-6))
+                                    continue;
+                                for (int k = 0; k < c; k++) {
+                                    /* integers saturate (bicubic overshoots at a seam) */
+                                    double ref = t_interp_border(&src, u, v, k, interps[ii], border);
+                                    if (tps[ti] != P2_SAMPLE_F32)
+                                        ref = fmin(fmax(ref, t_low(tps[ti])), t_low(tps[ti]) + t_top(tps[ti]));
+                                    double e = fabs(t_get(&dst, x, y, k) - ref);
+                                    worst = e > worst ? e : worst;
+                                }
+                            }
+                        double bound = interps[ii] == P2_INTERP_NEAREST ? 0
+                                     : tps[ti] == P2_SAMPLE_F32 ? 1e-5 : 1.0;
+                        if (!(worst <= bound))
+                            fprintf(stderr, "border %d interp %d type %d map %d: %g\n", border,
+                                    interps[ii], tps[ti], m, worst);
+                        CU_ASSERT(worst <= bound);
+                    }
+            free(src.data);
+            free(dst.data);
+        }
+}
+
 /* u8 within 1 level of the double reference, f32 within 1e-5 relative */
 static void test_accuracy(void)
 {
-    for (int ti = 0; ti < 3; ti++)
+    for (int ti = 0; ti < NTYPES; ti++)
         for (int c = 1; c <= 3; c += 2)
             for (int ii = 0; ii < 3; ii++) {
                 p2_image src = t_image(200, 150, c, types[ti], 0);
@@ -163,9 +312,12 @@ static void test_accuracy(void)
                 t_fill_smooth(&src, NULL);
                 p2_warp_options o = t_opts(interps[ii], P2_BORDER_CONSTANT, 0);
                 CU_ASSERT_EQUAL_FATAL(p2_warp(&dst, &src, &h_persp, &o), P2_OK);
-                double e = max_error(&dst, &src, &h_persp, interps[ii], types[ti] == P2_SAMPLE_F32);
-                /* u8, u16: rounding to the nearest level is 1/2 of it */
-                double bound = types[ti] == P2_SAMPLE_F32 ? 1e-5 : 1.0;
+                const int fl = types[ti] == P2_SAMPLE_F32 || types[ti] == P2_SAMPLE_F64;
+                double e = max_error(&dst, &src, &h_persp, interps[ii], fl);
+                /* integers: rounding to the nearest level is 1/2 of it;
+                 * f64: single-precision fractions and weights, taps summed
+                 * in doubles */
+                double bound = types[ti] == P2_SAMPLE_F32 ? 1e-5 : types[ti] == P2_SAMPLE_F64 ? 2e-6 : 1.0;
                 CU_ASSERT(e <= (interps[ii] == P2_INTERP_NEAREST ? 0.0 : bound));
                 free(src.data);
                 free(dst.data);
@@ -408,7 +560,7 @@ static void test_bad_input(void)
     s = src0;
     s.type = 0;
     T_STATUS(p2_warp(&d, &s, &h, &o), P2_EINVAL);
-    s.type = 4;
+    s.type = 6;
     T_STATUS(p2_warp(&d, &s, &h, &o), P2_EINVAL);
     s = src0;
     s.channels = 0;
@@ -444,7 +596,9 @@ static void test_bad_input(void)
     T_STATUS(p2_warp(&d, &s, &h, &o), P2_EINVAL);
     o = t_opts(-1, 0, 0);
     T_STATUS(p2_warp(&d, &s, &h, &o), P2_EINVAL);
-    o = t_opts(0, 3, 0);
+    o = t_opts(0, 6, 0);
+    T_STATUS(p2_warp(&d, &s, &h, &o), P2_EINVAL);
+    o = t_opts(0, -1, 0);
     T_STATUS(p2_warp(&d, &s, &h, &o), P2_EINVAL);
     o = t_opts(0, 0, 0);
     o.flags = 2;
@@ -467,6 +621,24 @@ static void test_bad_input(void)
     o.fill[2] = INFINITY;
     T_STATUS(p2_warp(&d, &s, &h, &o), P2_ENONFINITE);
     o.fill[2] = 0;
+    /* a fill beyond the range of f32 (u8 saturates it, as its pixels) */
+    {
+        float fs[8 * 10] = {0}, fd[7 * 9];
+        memset(fd, 0, sizeof fd);
+        const p2_image sf = {10, 8, 40, 1, P2_SAMPLE_F32, fs}, df = {9, 7, 36, 1, P2_SAMPLE_F32, fd};
+        o.fill[0] = 1e39;
+        T_STATUS(p2_warp(&df, &sf, &h, &o), P2_ERANGE);
+        o.fill[0] = -1e39;
+        T_STATUS(p2_warp(&df, &sf, &h, &o), P2_ERANGE);
+        for (int k = 0; k < 7 * 9; k++)
+            CU_ASSERT_FATAL(fd[k] == 0.0f);
+        o.fill[0] = FLT_MAX;
+        T_STATUS(p2_warp(&df, &sf, &h, &o), P2_OK);
+        o.fill[0] = 1e300; /* u8 */
+        T_STATUS(p2_warp(&d, &s, &h, &o), P2_OK);
+        memcpy(dbuf, copy, sizeof dbuf);
+        o.fill[0] = 0;
+    }
     /* H */
     for (int k = 0; k < 9; k++) {
         p2_mat3 bad = h;
@@ -556,6 +728,9 @@ static void test_fit(void)
 static CU_TestInfo tests[] = {
     {"identity is bit-exact for every type and channel count", test_identity_exact},
     {"an integer translation is exact", test_translation_exact},
+    {"translations by 19, 23, 27 px are exact under every border", test_translation_shifts},
+    {"a translation of 5e4 or 1e8 px is not singular", test_long_translation},
+    {"replicate, reflect, reflect101, wrap against the reference", test_border_reference},
     {"pictures of 1 to 24 pixels wide", test_tiny_pictures},
     {"a perspective H against a double reference", test_accuracy},
     {"bicubic there and back: PSNR >= 40 dB", test_psnr_round_trip},

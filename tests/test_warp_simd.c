@@ -69,7 +69,7 @@ static void test_vector_equals_portable(void)
             p2_image ai = {DW, DH, dstride, C, type, a}, bi = {DW, DH, dstride, C, type, b};
             for (int m = 0; m < 2; m++)
                 for (int interp = P2_INTERP_NEAREST; interp <= P2_INTERP_BICUBIC; interp++)
-                    for (int border = P2_BORDER_CONSTANT; border <= P2_BORDER_TRANSPARENT; border++) {
+                    for (int border = P2_BORDER_CONSTANT; border <= P2_BORDER_WRAP; border++) {
                         const int f32 = type == P2_SAMPLE_F32;
                         const p2_warp_options o = {
                             .size = sizeof o, .interpolation = interp, .border = border,
@@ -91,7 +91,7 @@ static void test_vector_equals_portable(void)
             free(a);
             free(b);
         }
-    CU_ASSERT_EQUAL(cases, 3 * 4 * 2 * 3 * 3);
+    CU_ASSERT_EQUAL(cases, 3 * 4 * 2 * 3 * 6);
     CU_ASSERT_EQUAL(differ, 0);
 }
 

@@ -14,7 +14,23 @@
 
 static inline size_t t_sample_bytes(int type)
 {
-    return type == P2_SAMPLE_U8 ? 1 : type == P2_SAMPLE_U16 ? 2 : 4;
+    switch (type) {
+    case P2_SAMPLE_U8: return 1;
+    case P2_SAMPLE_U16: case P2_SAMPLE_S16: return 2;
+    case P2_SAMPLE_F32: return 4;
+    default: return 8;
+    }
+}
+
+/* the range of a type's samples: [t_low, t_low + t_top] (1 for the floats) */
+static inline double t_top(int type)
+{
+    return type == P2_SAMPLE_U8 ? 255 : type == P2_SAMPLE_U16 || type == P2_SAMPLE_S16 ? 65535 : 1;
+}
+
+static inline double t_low(int type)
+{
+    return type == P2_SAMPLE_S16 ? -32768 : 0;
 }
 
 /* a zeroed image with pad extra bytes at the end of each row */
@@ -41,6 +57,16 @@ static inline double t_get(const p2_image *im, size_t x, size_t y, int c)
         memcpy(&s, p, 2);
         return s;
     }
+    if (im->type == P2_SAMPLE_S16) {
+        short s;
+        memcpy(&s, p, 2);
+        return s;
+    }
+    if (im->type == P2_SAMPLE_F64) {
+        double d;
+        memcpy(&d, p, 8);
+        return d;
+    }
     float f;
     memcpy(&f, p, 4);
     return f;
@@ -55,6 +81,11 @@ static inline void t_set(p2_image *im, size_t x, size_t y, int c, double v)
     } else if (im->type == P2_SAMPLE_U16) {
         unsigned short s = (unsigned short)lround(v);
         memcpy(p, &s, 2);
+    } else if (im->type == P2_SAMPLE_S16) {
+        short s = (short)lround(v);
+        memcpy(p, &s, 2);
+    } else if (im->type == P2_SAMPLE_F64) {
+        memcpy(p, &v, 8);
     } else {
         float f = (float)v;
         memcpy(p, &f, 4);
@@ -68,18 +99,18 @@ static inline double t_smooth(double x, double y, int c)
                + 0.2 * sin(2 * T_PI * (x + 0.7 * y) / 71.0 + 0.5 * c);
 }
 
-/* the pattern in sample units (255, 65535 or 1 for f32); noise > 0 adds
+/* the pattern in sample units (t_low + [0, t_top]); noise > 0 adds
  * seeded values so that every sample differs (for the exactness tests) */
 static inline void t_fill_smooth(p2_image *im, t_rng *noise)
 {
-    double top = im->type == P2_SAMPLE_U8 ? 255 : im->type == P2_SAMPLE_U16 ? 65535 : 1;
+    double top = t_top(im->type), low = t_low(im->type);
     for (size_t y = 0; y < im->height; y++)
         for (size_t x = 0; x < im->width; x++)
             for (int c = 0; c < im->channels; c++) {
                 double v = t_smooth((double)x, (double)y, c);
                 if (noise)
                     v = 0.8 * v + 0.2 * t_uniform(noise, 0, 1);
-                t_set(im, x, y, c, v * top);
+                t_set(im, x, y, c, low + v * top);
             }
 }
 
@@ -93,6 +124,48 @@ static inline double t_cubic(double d)
     if (d < 2)
         return ((a * d - 5 * a) * d + 8 * a) * d - 4 * a;
     return 0;
+}
+
+/* the source index of tap i on a side of n under a border that reads the
+ * source everywhere (replicate, reflect, reflect101, wrap), unfolded a
+ * period at a time as the borders' pictures in p2_warp(3) draw them */
+static inline long t_border_index(long i, long n, int border)
+{
+    long period = border == P2_BORDER_WRAP ? n : border == P2_BORDER_REFLECT ? 2 * n
+                : border == P2_BORDER_REFLECT101 && n > 1 ? 2 * n - 2 : 0;
+    if (period > 0 && (i < -period || i >= 2 * period)) /* whole periods first */
+        i = i % period + (i < 0 ? period : 0);
+    while (i < 0 || i >= n) {
+        if (border == P2_BORDER_WRAP)
+            i = i < 0 ? i + n : i - n;
+        else if (border == P2_BORDER_REFLECT)
+            i = i < 0 ? -1 - i : 2 * n - 1 - i;
+        else if (border == P2_BORDER_REFLECT101)
+            i = n == 1 ? 0 : i < 0 ? -i : 2 * n - 2 - i;
+        else
+            i = i < 0 ? 0 : n - 1;
+    }
+    return i;
+}
+
+/* t_interp's taps read through a border (t_border_index) */
+static inline double t_interp_border(const p2_image *im, double u, double v, int c, int interp,
+                                     int border)
+{
+    long w = (long)im->width, h = (long)im->height;
+    if (interp == P2_INTERP_NEAREST)
+        return t_get(im, (size_t)t_border_index((long)floor(u + 0.5), w, border),
+                     (size_t)t_border_index((long)floor(v + 0.5), h, border), c);
+    double fu = floor(u), fv = floor(v), s = 0;
+    int k = interp == P2_INTERP_BICUBIC ? 2 : 1;
+    for (int j = 1 - k; j <= k; j++)
+        for (int i = 1 - k; i <= k; i++) {
+            double wx = k == 1 ? 1 - fabs(u - fu - i) : t_cubic(u - fu - i);
+            double wy = k == 1 ? 1 - fabs(v - fv - j) : t_cubic(v - fv - j);
+            s += wx * wy * t_get(im, (size_t)t_border_index((long)fu + i, w, border),
+                                 (size_t)t_border_index((long)fv + j, h, border), c);
+        }
+    return s;
 }
 
 /* the interpolation of channel c at (u, v) in double precision, for a
