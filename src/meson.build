@@ -9,6 +9,7 @@ p2geom_sources = files(
   'conic_tools.c',
   'conic_ellipse.c',
   'conic_circle.c',
+  'cpu.c',
   'conic_distance.c',
   'lm.c',
   'conic_intersect.c',
@@ -54,17 +55,52 @@ p2geom_sources = files(
   'warp_sample_avx2.c',
 )
 
+# The arguments of every object of the library.  No errno from libm: the
+# library never reads it (no global state), and without it the compiler
+# vectorises the square roots of the hot loops.  No contraction of a * b + c
+# into a fused multiply-add (GCC's default in C99 mode, not clang's), so
+# that every level of the dispatch gives the same bits.
+p2geom_c_args = ['-DP2GEOM_BUILDING'] + cc.get_supported_arguments(
+  '-fno-math-errno', '-ffp-contract=off')
+
+# The levels of the dispatch (src/cpu.h): one static library per
+# instruction set, its files compiled with that set's flags and reached only
+# through a kernel table; src/README.md says how a file is added.  A level
+# whose flags the compiler lacks is not built (its tables are NULL).
+p2geom_avx2_sources = files('map_avx2.c')
+p2geom_avx512_sources = files('map_avx512.c')
+p2geom_levels = {
+  'avx2' : [p2geom_avx2_sources, ['-mavx2', '-mfma']],
+  'avx512' : [p2geom_avx512_sources,
+              ['-mavx2', '-mfma', '-mbmi', '-mbmi2', '-mavx512f', '-mavx512vl',
+               '-mavx512bw', '-mavx512dq']],
+}
+p2geom_level_libs = []
+p2geom_level_args = []
+if host_machine.cpu_family() in ['x86', 'x86_64']
+  foreach name, level : p2geom_levels
+    if cc.has_multi_arguments(level[1])
+      p2geom_level_libs += static_library('p2geom_' + name, level[0],
+        include_directories : inc,
+        c_args : p2geom_c_args + level[1],
+        gnu_symbol_visibility : 'hidden',
+        pic : true,
+        install : false)
+      p2geom_level_args += '-DP2_BUILD_' + name.to_upper()
+    endif
+  endforeach
+endif
+
 map_file = files('libp2geom.map')
 map_path = meson.current_source_dir() / 'libp2geom.map'
 
 p2geom_lib = both_libraries('p2geom',
   p2geom_sources,
   include_directories : inc,
-  # no errno from libm: the library never reads it (no global state), and
-  # without it the compiler vectorises the square roots of the hot loops
-  c_args : ['-DP2GEOM_BUILDING'] + cc.get_supported_arguments('-fno-math-errno'),
+  c_args : p2geom_c_args + p2geom_level_args,
+  link_whole : p2geom_level_libs,
   gnu_symbol_visibility : 'hidden',
-  dependencies : [lapacke_dep, m_dep],
+  dependencies : [lapacke_dep, m_dep, dependency('threads')],
   link_args : ['-Wl,--version-script=' + map_path],
   link_depends : map_file,
   version : meson.project_version(),

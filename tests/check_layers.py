@@ -16,10 +16,10 @@ import sys
 
 # (layer, name, file patterns), lowest first; the first match wins
 LAYERS = [
-    (1, "kernel", ["compiler.h", "kernel3.h", "kernel3.c", "internal.h", "status.c"]),
+    (1, "kernel", ["compiler.h", "cpu.[ch]", "kernel3.h", "kernel3.c", "internal.h", "status.c"]),
     (2, "linear algebra", ["svd*.[ch]", "qr.[ch]", "lm.[ch]"]),
     (3, "conditioning", ["condition.h", "normalize.c"]),
-    (4, "geometry", ["mat3.c", "incidence.c", "map.c", "map_batch.c", "hierarchy*.[ch]",
+    (4, "geometry", ["mat3.c", "incidence.c", "map.c", "map_batch.c", "map_*.[ch]", "hierarchy*.[ch]",
                      "invariant.c", "decompose.c", "p1.c", "conic*.[ch]"]),
     (5, "estimation", ["estimate*.[ch]", "residual*.[ch]", "refine*.[ch]", "orient.[ch]",
                        "robust*.[ch]"]),

@@ -1,8 +1,10 @@
 /*
- * map_kernels.c — every vector kernel of p2_map_points that this processor
- * can run gives the portable loop's results bit for bit, flags and counts
- * included, whatever the dispatcher would choose.  Linked against the static
- * archive to reach the hidden p2__map_xy_kernel.
+ * map_kernels.c — every level of the batch maps' kernels (src/cpu.h) that
+ * this processor runs gives the lane rules' results (src/map_kernels.h)
+ * bit for bit, flags and counts included.  A level that the build, the
+ * processor or P2GEOM_DISABLE lacks is named on the output as skipped, and
+ * its tests are not counted.  Linked against the static archive to reach
+ * the hidden kernels.
  */
 #include <float.h>
 #include <math.h>
@@ -12,31 +14,57 @@
 #include <CUnit/Basic.h>
 
 #include "testutil.h"
+#include "../src/map_kernels.h"
 
-long p2__map_xy_kernel(int kernel, double *out, unsigned char *flag, const double *h,
-                       size_t n, const double *xy, double tol);
+const p2__map_kernels *p2__map_kernels_at(int level);
 
-int p2__all_finite_kernel(int kernel, const double *a, size_t m);
-int p2__map_xyw_kernel(int kernel, double *out, const double *h, size_t n, const double *p);
+/* the levels to test: the usable ones; the others are reported once */
+static int levels_run(const p2__map_kernels *k[P2_LEVELS])
+{
+    static int reported;
+    int ran = 0;
+    for (int l = 0; l < P2_LEVELS; l++) {
+        k[l] = p2__map_kernels_at(l);
+        if (k[l])
+            ran++;
+        else if (!reported)
+            printf("\n  SKIPPED: level %s (not built, not on this processor, or in "
+                   "P2GEOM_DISABLE)\n", p2__cpu_name(l));
+    }
+    reported = 1;
+    return ran;
+}
 
 static void test_homogeneous_kernels(void)
 {
+    const p2__map_kernels *k[P2_LEVELS];
+    levels_run(k);
     t_rng r = {302};
     for (int trial = 0; trial < 200; trial++) {
         size_t n = (size_t)(t_next(&r) % 70);
         double h[9], *p = malloc(24 * n + 8), *ref = malloc(24 * n + 8), *out = malloc(24 * n + 8);
         CU_ASSERT_FATAL(p && ref && out);
-        for (int k = 0; k < 9; k++)
-            h[k] = t_uniform(&r, -2, 2);
+        for (int j = 0; j < 9; j++)
+            h[j] = t_uniform(&r, -2, 2);
         for (size_t i = 0; i < 3 * n; i++)
             p[i] = t_uniform(&r, -3, 3);
-        CU_ASSERT_EQUAL(p2__map_xyw_kernel(0, ref, h, n, p), 0);
-        if (p2__map_xyw_kernel(2, out, h, n, p) == 0) {
+        for (size_t i = 0; i < n; i++) /* the rule, lane by lane */
+            for (int c = 0; c < 3; c++)
+                ref[3 * i + c] = p2__map_xyw_lane(h, c, p[3 * i], p[3 * i + 1], p[3 * i + 2]);
+        for (int l = 0; l < P2_LEVELS; l++) {
+            if (!k[l])
+                continue;
+            k[l]->map_xyw(out, h, n, p);
             CU_ASSERT(memcmp(out, ref, 24 * n) == 0);
-            /* in place */
-            CU_ASSERT_EQUAL(p2__map_xyw_kernel(2, p, h, n, p), 0);
-            CU_ASSERT(memcmp(p, ref, 24 * n) == 0);
         }
+        /* in place, at the highest level */
+        for (int l = P2_LEVELS - 1; l >= 0; l--)
+            if (k[l]) {
+                memcpy(out, p, 24 * n);
+                k[l]->map_xyw(out, h, n, out);
+                CU_ASSERT(memcmp(out, ref, 24 * n) == 0);
+                break;
+            }
         free(p);
         free(ref);
         free(out);
@@ -45,28 +73,42 @@ static void test_homogeneous_kernels(void)
 
 static void test_finite_check(void)
 {
+    const p2__map_kernels *k[P2_LEVELS];
+    levels_run(k);
     enum { M = 150 };
     double a[M];
     const double bad[] = {NAN, INFINITY, -INFINITY};
-    for (int k = 0; k <= 2; k++) {
+    const double scale[] = {1.0, 4.0, 0x1p-600, 0x1p600, 3.7};
+    for (int l = 0; l < P2_LEVELS; l++) {
+        if (!k[l])
+            continue;
         for (size_t len = 0; len <= M; len += 7) {
             for (size_t i = 0; i < M; i++)
                 a[i] = (double)i - 70.0;
-            int all = p2__all_finite_kernel(k, a, len);
-            if (all < 0)
-                break;
-            CU_ASSERT_EQUAL(all, 1);
+            CU_ASSERT_EQUAL(k[l]->all_finite(a, len, 1.0), 1);
             for (size_t pos = 0; pos < len; pos++)
                 for (int b = 0; b < 3; b++) {
                     a[pos] = bad[b];
-                    CU_ASSERT_EQUAL(p2__all_finite_kernel(k, a, len), 0);
+                    CU_ASSERT_EQUAL(k[l]->all_finite(a, len, 1.0), 0);
                     a[pos] = 1.0;
                 }
-            /* DBL_MAX and subnormals are finite */
+            /* DBL_MAX and subnormals are finite; k a is tested as the lane
+             * rule says, at the edge of overflow too */
             if (len > 0) {
                 a[len - 1] = DBL_MAX;
                 a[0] = 0x1p-1070;
-                CU_ASSERT_EQUAL(p2__all_finite_kernel(k, a, len), 1);
+                CU_ASSERT_EQUAL(k[l]->all_finite(a, len, 1.0), 1);
+                for (int j = 0; j < 5; j++) {
+                    double t = DBL_MAX / scale[j];
+                    for (int e = -2; e <= 2; e++) {
+                        double v = t;
+                        for (int s = 0; s < abs(e); s++)
+                            v = nextafter(v, e < 0 ? 0.0 : INFINITY);
+                        a[len / 2] = v;
+                        CU_ASSERT_EQUAL(k[l]->all_finite(a, len, scale[j]),
+                                        p2__finite_loop(a, len, scale[j]));
+                    }
+                }
             }
         }
     }
@@ -79,8 +121,10 @@ static int same(double a, double b)
 
 static void test_kernels_agree(void)
 {
+    const p2__map_kernels *k[P2_LEVELS];
+    levels_run(k);
     t_rng r = {301};
-    int ran[3] = {0, 0, 0};
+    int ran[P2_LEVELS] = {0};
     for (int trial = 0; trial < 200; trial++) {
         size_t n = 1 + (size_t)(t_next(&r) % 70);
         double h[9], *xy = malloc(16 * n), *ref = malloc(16 * n), *out = malloc(16 * n);
@@ -101,21 +145,24 @@ static void test_kernels_agree(void)
                 xy[2 * i] = 1.0;
         }
         double tol = trial % 3 == 0 ? 0.0 : 1e-12;
-        long cref = p2__map_xy_kernel(0, ref, fref, h, n, xy, tol);
-        CU_ASSERT(cref >= 0);
-        for (int k = 1; k <= 2; k++) {
+        long cref = 0; /* the rule, lane by lane */
+        for (size_t i = 0; i < n; i++) {
+            fref[i] = (unsigned char)p2__map_xy_lane(ref + 2 * i, h, 0, xy[2 * i], xy[2 * i + 1], tol);
+            cref += fref[i];
+        }
+        for (int l = 0; l < P2_LEVELS; l++) {
+            if (!k[l])
+                continue;
             memset(out, 0, 16 * n);
             memset(f, 9, n);
-            long c = p2__map_xy_kernel(k, out, f, h, n, xy, tol);
-            if (c < 0)
-                continue; /* not on this processor */
-            ran[k]++;
+            long c = (long)k[l]->map_xy(out, f, h, n, xy, tol);
+            ran[l]++;
             CU_ASSERT_EQUAL(c, cref);
             CU_ASSERT(memcmp(f, fref, n) == 0);
             for (size_t i = 0; i < 2 * n; i++)
                 CU_ASSERT(same(out[i], ref[i]));
             /* no flags */
-            CU_ASSERT_EQUAL(p2__map_xy_kernel(k, out, NULL, h, n, xy, tol), cref);
+            CU_ASSERT_EQUAL((long)k[l]->map_xy(out, NULL, h, n, xy, tol), cref);
         }
         free(xy);
         free(ref);
@@ -123,13 +170,13 @@ static void test_kernels_agree(void)
         free(fref);
         free(f);
     }
-    printf("(kernels run: avx2 %d, avx512 %d) ", ran[1], ran[2]);
+    printf("(trials run: base %d, avx2 %d, avx512 %d) ", ran[0], ran[1], ran[2]);
 }
 
 static CU_TestInfo tests[] = {
-    {"vector kernels = portable loop, bit for bit", test_kernels_agree},
-    {"finiteness check of every kernel, every position", test_finite_check},
-    {"(n, 3) kernels = portable loop, bit for bit, in place", test_homogeneous_kernels},
+    {"every level's map = the lane rule, bit for bit", test_kernels_agree},
+    {"every level's finiteness check, every position", test_finite_check},
+    {"every level's (n, 3) map = the lane rule, bit for bit, in place", test_homogeneous_kernels},
     CU_TEST_INFO_NULL,
 };
 
