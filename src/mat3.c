@@ -128,14 +128,15 @@ P2_API int p2_mat3_inverse(p2_mat3 *out, const p2_mat3 *a, double tol)
     p2__adj3(&adj.m[0][0], &b.m[0][0]);
     /* a^-1 = (b scale)^-1 = adj(b) / (det(b) scale), by one reciprocal; for
      * a subnormal scale 1/scale overflows, and the inverse itself may
-     * exceed the range of a double */
+     * exceed the range of a double: that is an overflow, not a singular
+     * matrix (a subnormal multiple of the identity is P2_ERANGE) */
     p2_mat3 inv;
     double k = 1.0 / (det * scale);
     int by_k = isfinite(k);
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++)
             M(&inv, i, j) = by_k ? M(&adj, i, j) * k : M(&adj, i, j) / det / scale;
-    return p2__put_finite(&out->m[0][0], &inv.m[0][0], 9, P2_EDEGENERATE);
+    return p2__put_finite(&out->m[0][0], &inv.m[0][0], 9, P2_ERANGE);
 }
 
 /*

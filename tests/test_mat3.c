@@ -125,9 +125,20 @@ static void test_inverse_singular(void)
     }
     p2_mat3 zero = {{{0}}};
     T_STATUS(p2_mat3_inverse(&out, &zero, 0.0), P2_EDEGENERATE);
-    /* entries near 1e-320: the inverse, near 1e320, is not a double */
+    /* entries near 1e-320: the inverse, near 1e320, is not a double, and
+     * that is an overflow, not a singular matrix (whatever tol), the
+     * output untouched */
     p2_mat3 sub = {{{1e-320, 0, 0}, {0, 1e-320, 0}, {0, 0, 1e-320}}};
-    T_STATUS(p2_mat3_inverse(&out, &sub, 1e-12), P2_EDEGENERATE);
+    keep = out;
+    T_STATUS(p2_mat3_inverse(&out, &sub, 1e-12), P2_ERANGE);
+    T_STATUS(p2_mat3_inverse(&out, &sub, 0.0), P2_ERANGE);
+    T_UNTOUCHED(&out, &keep);
+    /* a subnormal multiple of the identity at every subnormal exponent:
+     * ERANGE exactly where 1/k is not a double */
+    for (int e = -1074; e <= -1022; e += 4) {
+        p2_mat3 ki = {{{ldexp(1.0, e), 0, 0}, {0, ldexp(1.0, e), 0}, {0, 0, ldexp(1.0, e)}}};
+        T_STATUS(p2_mat3_inverse(&out, &ki, 1e-12), e <= -1024 ? P2_ERANGE : P2_OK);
+    }
     /* entries near 1e-300: the inverse, near 1e300, is */
     p2_mat3 tiny = {{{1e-300, 0, 0}, {0, 2e-300, 0}, {0, 0, 4e-300}}}, tinv;
     CU_ASSERT_EQUAL(p2_mat3_inverse(&tinv, &tiny, 1e-12), P2_OK);
