@@ -52,7 +52,6 @@ p2geom_sources = files(
   'warp_bounds.c',
   'warp_coords.c',
   'warp_sample.c',
-  'warp_sample_avx2.c',
 )
 
 # The arguments of every object of the library.  No errno from libm: the
@@ -67,7 +66,7 @@ p2geom_c_args = ['-DP2GEOM_BUILDING'] + cc.get_supported_arguments(
 # instruction set, its files compiled with that set's flags and reached only
 # through a kernel table; src/README.md says how a file is added.  A level
 # whose flags the compiler lacks is not built (its tables are NULL).
-p2geom_avx2_sources = files('map_avx2.c')
+p2geom_avx2_sources = files('map_avx2.c', 'warp_avx2.c')
 p2geom_avx512_sources = files('map_avx512.c')
 p2geom_levels = {
   'avx2' : [p2geom_avx2_sources, ['-mavx2', '-mfma']],

@@ -19,6 +19,7 @@
 #include <stdint.h>
 #include <string.h>
 
+#include "cpu.h"
 #include "internal.h"
 #include "warp_internal.h"
 
@@ -133,8 +134,18 @@ static int inverse_map(double g[9], const p2_mat3 *h, int given_inverse, double 
     return P2_OK;
 }
 
+/* the kernels of the levels of the dispatch (cpu.h) */
+static const p2__warp_kernels warp_base = {NULL, p2__warp_coords_portable};
+static const p2__warp_kernels *const levels[P2_LEVELS] = {
+    &warp_base, P2_AVX2(&p2__warp_kernels_avx2), NULL};
+
+const p2__warp_kernels *p2__warp_kernels_at(int level)
+{
+    return P2_KERNELS_AT(levels, level);
+}
+
 int p2__warp_run(const p2_image *dst, const p2_image *src, const p2_mat3 *h,
-                 const p2_warp_options *opt, int simd)
+                 const p2_warp_options *opt, const p2__warp_kernels *k)
 {
     P2_REQUIRE(dst && src && h);
     p2_warp_options o = {sizeof o, 0, 0, 0, {0, 0, 0, 0}, 0, 0, 0};
@@ -174,7 +185,7 @@ int p2__warp_run(const p2_image *dst, const p2_image *src, const p2_mat3 *h,
     job.border = o.border;
     for (int c = 0; c < 4; c++)
         job.fill[c] = o.fill[c];
-    p2__warp_sampler sample = p2__warp_sampler_for(src->type, src->channels, interp, &job, simd);
+    p2__warp_sampler sample = p2__warp_sampler_for(src->type, src->channels, interp, &job, k);
     const size_t px = sample_bytes(dst->type) * (size_t)dst->channels;
     /* bands of P2_WARP_BAND rows, a chunk wide at a time: the taps of a
      * band's chunk lie in a small patch of the source, which stays in the
@@ -188,8 +199,8 @@ int p2__warp_run(const p2_image *dst, const p2_image *src, const p2_mat3 *h,
             size_t n = dst->width - x0 < P2_WARP_CHUNK ? dst->width - x0 : P2_WARP_CHUNK;
             for (size_t y = y0; y < y1; y++) {
                 unsigned char *row = (unsigned char *)dst->data + y * dst->stride;
-                p2__warp_coords(&taps, g, (double)x0, (double)y, job.sw, job.sh, interp,
-                                job.border, simd, (int)n);
+                p2__warp_coords(&taps, k, g, (double)x0, (double)y, job.sw, job.sh, interp,
+                                job.border, (int)n);
                 sample(row + x0 * px, &job, &taps, (int)n);
             }
         }
@@ -200,5 +211,5 @@ int p2__warp_run(const p2_image *dst, const p2_image *src, const p2_mat3 *h,
 P2_API int p2_warp(const p2_image *dst, const p2_image *src, const p2_mat3 *h,
                    const p2_warp_options *opt)
 {
-    return p2__warp_run(dst, src, h, opt, 1);
+    return p2__warp_run(dst, src, h, opt, P2_KERNELS(levels));
 }

@@ -3,12 +3,12 @@
  * samplers (warp_sample.c).  Private: nothing here is part of the ABI.
  *
  * A destination row is done a chunk of P2_WARP_CHUNK pixels at a time:
- *   1. warp_coords.c: the preimages (u, v) = (X / W, Y / W),
+ *   1. warp_coords.c (and warp_avx2.c): the preimages (u, v) = (X / W, Y / W),
  *      (X, Y, W) = H^-1 (x, y, 1), evaluated incrementally along the row
  *      and in vector lanes, split into the integer tap ix = floor(u) and
  *      its fraction fx = u - ix (and the same for v); a pixel whose
  *      preimage has W <= 0 (behind the camera) gets ix = P2_WARP_BEHIND;
- *   2. warp_sample.c: one sampler per (sample type, channels,
+ *   2. warp_sample.c (and warp_avx2.c): one sampler per (sample type, channels,
  *      interpolation) reads the taps and writes the pixels of the chunk.
  */
 #ifndef P2_WARP_INTERNAL_H
@@ -53,11 +53,40 @@ typedef struct p2__warp_job {
 typedef void (*p2__warp_sampler)(void *out, const p2__warp_job *job,
                                  const p2__warp_taps *t, int n);
 
+/*
+ * The kernels of a level of the dispatch (cpu.h):
+ *   sampler: the level's sampler for a sample type, channel count and
+ *     interpolation, or NULL where it has none (the portable one then);
+ *   coords: the taps of pixels 0 .. count - 1 of a chunk whose first
+ *     pixel's preimage is (X0, Y0, W0), clamped to [-reach, sw + reach] x
+ *     [-reach, sh + reach]; far_out: the border leaves or fills a pixel
+ *     with no tap inside, which may then be marked behind.
+ * The base level's are the portable loops; warp_avx2.c's do their
+ * operations in lanes, with the same bits (tests/test_warp_simd.c).
+ */
+typedef struct p2__warp_kernels {
+    p2__warp_sampler (*sampler)(int type, int channels, int interp);
+    void (*coords)(p2__warp_taps *t, const double g[9], double X0, double Y0, double W0,
+                   int32_t sw, int32_t sh, double reach, int round, int far_out, int count);
+} p2__warp_kernels;
+
+extern const p2__warp_kernels p2__warp_kernels_avx2; /* warp_avx2.c */
+
+/* the base level's coordinates (warp_coords.c) */
+void p2__warp_coords_portable(p2__warp_taps *t, const double g[9], double X0, double Y0,
+                              double W0, int32_t sw, int32_t sh, double reach, int round,
+                              int far_out, int count);
+
+/* The kernels of level l when it is usable (built, on this processor, not
+ * taken away by P2GEOM_DISABLE), else NULL: for the tests (warp.c). */
+const p2__warp_kernels *p2__warp_kernels_at(int level);
+
 /* The sampler for a sample type, channel count (1..4) and interpolation
- * (P2_INTERP_NEAREST, _BILINEAR or _BICUBIC), and the job it will do; the
- * vector one where the CPU has it unless simd is 0 (the portable one). */
+ * (P2_INTERP_NEAREST, _BILINEAR or _BICUBIC), and the job it will do: the
+ * level's (k) where it has one and its 32-bit offsets reach every tap,
+ * else the portable one. */
 p2__warp_sampler p2__warp_sampler_for(int type, int channels, int interp,
-                                      const p2__warp_job *job, int simd);
+                                      const p2__warp_job *job, const p2__warp_kernels *k);
 
 /*
  * The taps of the n <= P2_WARP_CHUNK pixels x0, x0 + 1, ... of row y (and of
@@ -71,12 +100,12 @@ p2__warp_sampler p2__warp_sampler_for(int type, int channels, int interp,
  * (a constant border fills it, a transparent one leaves it, as either does
  * a pixel behind); the samplers' pixels are the same.
  */
-void p2__warp_coords(p2__warp_taps *t, const double g[9], double x0, double y,
-                     int32_t sw, int32_t sh, int interp, int border, int simd, int n);
+void p2__warp_coords(p2__warp_taps *t, const p2__warp_kernels *k, const double g[9], double x0,
+                     double y, int32_t sw, int32_t sh, int interp, int border, int n);
 
-/* p2_warp with the vector paths allowed (simd 1, what p2_warp does) or
- * not (simd 0): the two must give the same pixels (tests/test_warp_simd.c). */
+/* p2_warp with the kernels of one level (p2_warp: the best usable one):
+ * every level must give the same pixels (tests/test_warp_simd.c). */
 int p2__warp_run(const p2_image *dst, const p2_image *src, const p2_mat3 *h,
-                 const p2_warp_options *opt, int simd);
+                 const p2_warp_options *opt, const p2__warp_kernels *k);
 
 #endif /* P2_WARP_INTERNAL_H */

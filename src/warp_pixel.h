@@ -1,7 +1,8 @@
 /*
  * warp_pixel.h — the per-pixel template of p2_warp's samplers (warp_sample.c,
- * the scalar instances; warp_sample_avx2.c, the vector ones, whose lanes
- * outside the interior come back here).  Private.
+ * the scalar instances; warp_avx2.c, the vector ones, whose lanes outside
+ * the interior come back here): the lane rule the vector kernels cite and
+ * the tests compare them with.  Private.
  *
  * A pixel whose taps all lie inside the source (the interior) is read
  * directly; any other pixel goes through the border path, which applies the
@@ -249,10 +250,5 @@ P2_INLINE void run(void *out, const p2__warp_job *j, const p2__warp_taps *t, int
         one(o, j, t, i, &f, type, C, interp);
 }
 
-
-
-/* The vector sampler (warp_sample_avx2.c) for a sample type, channel count
- * and interpolation, or NULL where there is none or the CPU lacks AVX2. */
-p2__warp_sampler p2__warp_sampler_avx2(int type, int channels, int interp);
 
 #endif /* P2_WARP_PIXEL_H */

@@ -1,8 +1,8 @@
 /*
  * warp_sample.c — stage 2 of p2_warp: the samplers, one per (sample type,
  * channel count, interpolation), all instances of the inlined template of
- * warp_pixel.h, and the border path they share; the vector ones
- * (warp_sample_avx2.c) where the CPU has them.
+ * warp_pixel.h, and the border path they share; a level's own
+ * (warp_avx2.c) where the dispatch has them.
  */
 #include "warp_pixel.h"
 
@@ -105,11 +105,11 @@ INTERPS(s16, P2_SAMPLE_S16)
 #define TYPE(tn) {ROW(tn, nearest), ROW(tn, bilinear), ROW(tn, bicubic)}
 
 p2__warp_sampler p2__warp_sampler_for(int type, int channels, int interp,
-                                      const p2__warp_job *job, int simd)
+                                      const p2__warp_job *job, const p2__warp_kernels *k)
 {
-    /* the vector samplers, when their 32-bit offsets reach every tap */
-    if (simd && job->src_stride * (size_t)job->sh < ((size_t)1 << 31) - 16) {
-        p2__warp_sampler v = p2__warp_sampler_avx2(type, channels, interp);
+    /* the level's samplers, when their 32-bit offsets reach every tap */
+    if (k->sampler && job->src_stride * (size_t)job->sh < ((size_t)1 << 31) - 16) {
+        p2__warp_sampler v = k->sampler(type, channels, interp);
         if (v)
             return v;
     }

@@ -1,6 +1,7 @@
 /*
  * test_warp_simd.c — the vector paths of p2_warp against the portable
- * ones (src/warp_internal.h: p2__warp_run with simd 1 and 0), linked
+ * ones (src/warp_internal.h: p2__warp_run with the AVX2 level's kernels
+ * and with the base level's, the lane rule), linked
  * against the static archive.  The vector coordinates do the portable
  * loop's operations in lanes and the vector samplers bilinear_pixel's and
  * cubic_combine's in the same order, with no fused multiply-add, so the
@@ -8,15 +9,28 @@
  * interpolation and border, on noise (every tap matters), under a map that
  * puts the source's edges, a corner and the horizon inside the output (so
  * that the vector groups mix inside and outside lanes), at an odd stride.
- * On a CPU without AVX2 both runs take the portable path and agree
- * trivially.
+ * Where the AVX2 level is not usable (not built, not on this processor, or
+ * taken away by P2GEOM_DISABLE) the tests say SKIPPED and assert nothing.
  */
 #include <stdlib.h>
 #include <string.h>
 #include <CUnit/Basic.h>
 
 #include "testutil.h"
+#include "../src/cpu.h"
 #include "../src/warp_internal.h"
+
+/* The AVX2 level's kernels, or NULL, reported (once) as a skip. */
+static const p2__warp_kernels *vector_level(void)
+{
+    static int reported;
+    const p2__warp_kernels *k = p2__warp_kernels_at(P2_LEVEL_AVX2);
+    if (!k && !reported)
+        printf("\n  SKIPPED: level %s (not built, not on this processor, or in "
+               "P2GEOM_DISABLE): the vector warp is not compared\n", p2__cpu_name(P2_LEVEL_AVX2));
+    reported = 1;
+    return k;
+}
 
 enum { SW = 83, SH = 61, DW = 97, DH = 71, PAD = 5 };
 
@@ -24,6 +38,12 @@ static size_t sample_size(int type)
 {
     return type == P2_SAMPLE_U8 ? 1 : type == P2_SAMPLE_U16 ? 2 : 4;
 }
+
+#define LEVELS                                                                  \
+    const p2__warp_kernels *vec = vector_level(), *base = p2__warp_kernels_at(P2_LEVEL_BASE); \
+    CU_ASSERT_PTR_NOT_NULL_FATAL(base);                                         \
+    if (!vec)                                                                   \
+        return
 
 /* noise over the sample type's whole range (f32: [-1, 2]) */
 static void fill_noise(unsigned char *p, size_t n, int type, t_rng *r)
@@ -51,6 +71,7 @@ static const p2_mat3 maps[2] = {
 
 static void test_vector_equals_portable(void)
 {
+    LEVELS;
     t_rng r = {1017};
     const int types[3] = {P2_SAMPLE_U8, P2_SAMPLE_U16, P2_SAMPLE_F32};
     int cases = 0, differ = 0;
@@ -78,8 +99,8 @@ static void test_vector_equals_portable(void)
                          * transparent leaves them */
                         fill_noise(a, dstride * DH / sample_size(type), type, &r);
                         memcpy(b, a, dstride * DH);
-                        CU_ASSERT_EQUAL_FATAL(p2__warp_run(&ai, &si, &maps[m], &o, 1), P2_OK);
-                        CU_ASSERT_EQUAL_FATAL(p2__warp_run(&bi, &si, &maps[m], &o, 0), P2_OK);
+                        CU_ASSERT_EQUAL_FATAL(p2__warp_run(&ai, &si, &maps[m], &o, vec), P2_OK);
+                        CU_ASSERT_EQUAL_FATAL(p2__warp_run(&bi, &si, &maps[m], &o, base), P2_OK);
                         cases++;
                         if (memcmp(a, b, dstride * DH) != 0) {
                             differ++;
@@ -105,6 +126,7 @@ static void test_vector_equals_portable(void)
  * must stay in the row, and their pixels must be the portable ones. */
 static void test_vector_edges(void)
 {
+    LEVELS;
     t_rng r = {2029};
     const int types[3] = {P2_SAMPLE_U8, P2_SAMPLE_U16, P2_SAMPLE_F32};
     const int widths[] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 11, 13, 17, 40};
@@ -134,14 +156,14 @@ static void test_vector_edges(void)
                     };
                     for (int m = 0; m < 2; m++)
                         for (int interp = P2_INTERP_NEAREST; interp <= P2_INTERP_BICUBIC; interp++)
-                            for (int border = P2_BORDER_CONSTANT; border <= P2_BORDER_TRANSPARENT; border++) {
+                            for (int border = P2_BORDER_CONSTANT; border <= P2_BORDER_WRAP; border++) {
                                 const p2_warp_options o = {
                                     .size = sizeof o, .interpolation = interp, .border = border,
                                     .fill = {7, 8, 9, 10}};
                                 fill_noise(a, dstride * EH / sample_size(type), type, &r);
                                 memcpy(b, a, dstride * EH);
-                                CU_ASSERT_EQUAL_FATAL(p2__warp_run(&ai, &si, &hs[m], &o, 1), P2_OK);
-                                CU_ASSERT_EQUAL_FATAL(p2__warp_run(&bi, &si, &hs[m], &o, 0), P2_OK);
+                                CU_ASSERT_EQUAL_FATAL(p2__warp_run(&ai, &si, &hs[m], &o, vec), P2_OK);
+                                CU_ASSERT_EQUAL_FATAL(p2__warp_run(&bi, &si, &hs[m], &o, base), P2_OK);
                                 cases++;
                                 if (memcmp(a, b, dstride * EH) != 0) {
                                     differ++;
@@ -153,7 +175,7 @@ static void test_vector_edges(void)
                     free(a);
                     free(b);
                 }
-    CU_ASSERT_EQUAL(cases, 3 * 4 * 13 * 6 * 2 * 3 * 3);
+    CU_ASSERT_EQUAL(cases, 3 * 4 * 13 * 6 * 2 * 3 * 6);
     CU_ASSERT_EQUAL(differ, 0);
 }
 
@@ -166,6 +188,7 @@ static void test_vector_edges(void)
  * must give the portable pixels bit for bit. */
 static void test_vector_wide(void)
 {
+    LEVELS;
     t_rng r = {3049};
     const int types[3] = {P2_SAMPLE_U8, P2_SAMPLE_U16, P2_SAMPLE_F32};
     enum { WSW = 301, WSH = 203, WDW = 700, WDH = 23 };
@@ -197,8 +220,8 @@ static void test_vector_wide(void)
                             .fill = {3, 4, 5, 6}};
                         fill_noise(a, dstride * WDH / sample_size(type), type, &r);
                         memcpy(b, a, dstride * WDH);
-                        CU_ASSERT_EQUAL_FATAL(p2__warp_run(&ai, &si, &hs[m], &o, 1), P2_OK);
-                        CU_ASSERT_EQUAL_FATAL(p2__warp_run(&bi, &si, &hs[m], &o, 0), P2_OK);
+                        CU_ASSERT_EQUAL_FATAL(p2__warp_run(&ai, &si, &hs[m], &o, vec), P2_OK);
+                        CU_ASSERT_EQUAL_FATAL(p2__warp_run(&bi, &si, &hs[m], &o, base), P2_OK);
                         cases++;
                         if (memcmp(a, b, dstride * WDH) != 0) {
                             differ++;
@@ -231,6 +254,7 @@ static int no_tap_inside(const p2__warp_taps *t, int i, int interp, int32_t sw, 
  * (which no sampler reads). */
 static void test_vector_coords(void)
 {
+    LEVELS;
     t_rng r = {4051};
     static p2__warp_taps ta, tb;
     const int32_t sw = 211, sh = 157;
@@ -251,11 +275,11 @@ static void test_vector_coords(void)
         const double x0 = 256.0 * (double)(int)t_uniform(&r, 0, 4), y = (double)(int)t_uniform(&r, 0, 300);
         const int n = 1 + (int)t_uniform(&r, 0, P2_WARP_CHUNK - 0.001);
         const int interp = P2_INTERP_NEAREST + trial % 3;
-        const int border = P2_BORDER_CONSTANT + (trial / 3) % 3;
+        const int border = P2_BORDER_CONSTANT + (trial / 3) % 6;
         memset(&ta, 0, sizeof ta);
         memset(&tb, 0, sizeof tb);
-        p2__warp_coords(&ta, g, x0, y, sw, sh, interp, border, 1, n);
-        p2__warp_coords(&tb, g, x0, y, sw, sh, interp, border, 0, n);
+        p2__warp_coords(&ta, vec, g, x0, y, sw, sh, interp, border, n);
+        p2__warp_coords(&tb, base, g, x0, y, sw, sh, interp, border, n);
         cases++;
         int bad = 0;
         for (int i = 0; i < n; i++) {
@@ -267,7 +291,8 @@ static void test_vector_coords(void)
                             && memcmp(&ta.wy[k][i], &tb.wy[k][i], sizeof(float)) == 0;
             if (!same && ta.ix[i] == P2_WARP_BEHIND && tb.ix[i] == P2_WARP_BEHIND)
                 continue; /* behind: the samplers read no other tap */
-            if (!same && ta.ix[i] == P2_WARP_BEHIND && border != P2_BORDER_REPLICATE
+            if (!same && ta.ix[i] == P2_WARP_BEHIND
+                && (border == P2_BORDER_CONSTANT || border == P2_BORDER_TRANSPARENT)
                 && no_tap_inside(&tb, i, interp, sw, sh)) {
                 marked++;
                 continue;
@@ -283,8 +308,7 @@ static void test_vector_coords(void)
     }
     CU_ASSERT_EQUAL(cases, 3000);
     CU_ASSERT_EQUAL(differ, 0);
-    if (__builtin_cpu_supports("avx2"))
-        CU_ASSERT(marked > 0); /* the case was met */
+    CU_ASSERT(marked > 0); /* the case was met */
 }
 
 static CU_TestInfo tests[] = {

@@ -85,15 +85,54 @@ def _pkg_config(*args):
 
 # The library's own compile flags (those of src/meson.build that matter):
 # its symbols hidden inside the extension, whose one export is PyInit.
+# -fno-wrapv: CPython's CFLAGS carry -fwrapv, which setuptools passes to
+# every object; signed overflow defined to wrap keeps GCC from reasoning
+# about the warp's int loop counters and offsets and doubles the cost of a
+# bicubic row.  The library never relies on wrapping (its integer
+# arithmetic is checked not to overflow), so the flag is taken back, after
+# CPython's (extra_postargs come last, and the last of two such flags wins).
+# -ffp-contract=off: no fused multiply-add, so that every level of the
+# dispatch gives the bits of the others (src/meson.build's rule).
 LIBRARY_MACROS = [("P2GEOM_BUILDING", None), ("P2_API", ""), ("_POSIX_C_SOURCE", "200809L")]
-LIBRARY_CFLAGS = ["-std=c99", "-fvisibility=hidden", "-fno-math-errno"]
+LIBRARY_CFLAGS = ["-std=c99", "-fvisibility=hidden", "-fno-math-errno", "-fno-wrapv",
+                  "-ffp-contract=off", "-pthread"]
+
+# The levels of the dispatch (src/cpu.h, src/meson.build's p2geom_levels):
+# the files src/*_LEVEL.c compiled with the level's flags, and the macro
+# P2_BUILD_LEVEL for the others, on x86-64 (elsewhere they are not built).
+LIBRARY_LEVELS = {
+    "avx2": ["-mavx2", "-mfma"],
+    "avx512": ["-mavx2", "-mfma", "-mbmi", "-mbmi2", "-mavx512f", "-mavx512vl",
+               "-mavx512bw", "-mavx512dq"],
+}
+
+
+def _levels_built():
+    import platform
+    return platform.machine().lower() in ("x86_64", "amd64")
 
 
 def library_sources():
-    """Absolute paths of the library's C sources: setup.py compiles them
-    into a static archive that the extension links (setuptools refuses
-    absolute paths as an extension's own sources)."""
-    return [str(c) for c in sorted((library_source_root() / "src").glob("*.c"))]
+    """Absolute paths of the library's C sources but the level files: setup.py
+    compiles them into a static archive that the extension links
+    (setuptools refuses absolute paths as an extension's own sources)."""
+    return [str(c) for c in sorted((library_source_root() / "src").glob("*.c"))
+            if not any(c.name.endswith(f"_{l}.c") for l in LIBRARY_LEVELS)]
+
+
+def library_level_sources():
+    """{level: (its sources, its flags)} of the levels built here."""
+    if not _levels_built():
+        return {}
+    src = library_source_root() / "src"
+    return {l: ([str(c) for c in sorted(src.glob(f"*_{l}.c"))], flags)
+            for l, flags in LIBRARY_LEVELS.items()}
+
+
+def library_macros():
+    """LIBRARY_MACROS and the P2_BUILD_LEVEL of each level built."""
+    return LIBRARY_MACROS + [(f"P2_BUILD_{l.upper()}", None)
+                             for l, (files, _) in library_level_sources().items() if files]
 
 
 def bundled_ffi():

@@ -20,17 +20,24 @@ class BuildExtWithLibrary(build_ext):
 
     def build_extension(self, ext):
         if ext.name == p2geom_build.MODULE and not p2geom_build.link_installed():
+            include = [str(p2geom_build.library_source_root() / "include")]
+            macros = p2geom_build.library_macros()
             objects = self.compiler.compile(
                 p2geom_build.library_sources(), output_dir=self.build_temp,
-                macros=p2geom_build.LIBRARY_MACROS,
-                include_dirs=[str(p2geom_build.library_source_root() / "include")],
+                macros=macros, include_dirs=include,
                 extra_postargs=p2geom_build.LIBRARY_CFLAGS, debug=self.debug)
+            # the files of each level of the dispatch with its own flags
+            for files, flags in p2geom_build.library_level_sources().values():
+                objects += self.compiler.compile(
+                    files, output_dir=self.build_temp, macros=macros, include_dirs=include,
+                    extra_postargs=p2geom_build.LIBRARY_CFLAGS + flags, debug=self.debug)
             self.compiler.create_static_lib(objects, "p2geom_bundled",
                                             output_dir=self.build_temp, debug=self.debug)
             archive = os.path.join(self.build_temp,
                                    self.compiler.library_filename("p2geom_bundled"))
             # the archive before the libraries it needs (LAPACKE, libm)
             ext.extra_objects = [archive] + list(ext.extra_objects or [])
+            ext.extra_link_args = list(ext.extra_link_args or []) + ["-pthread"]
             if sys.platform.startswith("linux"):  # its symbols stay inside
                 ext.extra_link_args = list(ext.extra_link_args or []) + [
                     "-Wl,--exclude-libs,ALL"]

@@ -2,13 +2,16 @@
 the plane (warp.c, warp_bounds.c, rectify.c, rectify_lines.c).
 
 Images are numpy arrays of shape (h, w) or (h, w, c), c = 1..4, of uint8,
-uint16 or float32; pixel (x, y) is ``image[y, x]`` and is centred on the
+uint16, int16, float32 or float64; pixel (x, y) is ``image[y, x]`` and is centred on the
 point (x, y), OpenCV's convention.  A homography maps source to destination
 coordinates and is oriented: only the pixels whose preimage has w > 0 are
 drawn (see ``man p2_warp``).
 """
 from __future__ import annotations
 
+import os
+import threading
+from concurrent.futures import ThreadPoolExecutor
 from typing import Any, Optional, Sequence, Tuple, Union
 
 import numpy as np
@@ -21,11 +24,13 @@ __all__ = ["warp", "warp_bounds", "warp_fit", "rectify_corners", "rectify_affine
            "dual_conic_from_orthogonal_lines_affine"]
 
 _TYPES = {np.dtype(np.uint8): lib.P2_SAMPLE_U8, np.dtype(np.uint16): lib.P2_SAMPLE_U16,
-          np.dtype(np.float32): lib.P2_SAMPLE_F32}
+          np.dtype(np.int16): lib.P2_SAMPLE_S16, np.dtype(np.float32): lib.P2_SAMPLE_F32,
+          np.dtype(np.float64): lib.P2_SAMPLE_F64}
 _INTERP = {"nearest": lib.P2_INTERP_NEAREST, "bilinear": lib.P2_INTERP_BILINEAR,
            "bicubic": lib.P2_INTERP_BICUBIC}
 _BORDER = {"constant": lib.P2_BORDER_CONSTANT, "replicate": lib.P2_BORDER_REPLICATE,
-           "transparent": lib.P2_BORDER_TRANSPARENT}
+           "transparent": lib.P2_BORDER_TRANSPARENT, "reflect": lib.P2_BORDER_REFLECT,
+           "reflect101": lib.P2_BORDER_REFLECT101, "wrap": lib.P2_BORDER_WRAP}
 P2_WARP_INVERSE = 1  # p2geom.h's #define, which cffi does not see
 
 
@@ -43,7 +48,8 @@ def _check_image(a: np.ndarray, name: str) -> None:
         raise InvalidArgument(f"{name} must have shape (h, w) or (h, w, c) with c in 1..4, "
                               f"not {a.shape}")
     if a.dtype.newbyteorder("=") not in _TYPES:
-        raise InvalidArgument(f"{name} must be uint8, uint16 or float32, not {a.dtype}")
+        raise InvalidArgument(f"{name} must be uint8, uint16, int16, float32 or float64, "
+                              f"not {a.dtype}")
 
 
 def _image(a: np.ndarray, name: str, writable: bool):
@@ -70,29 +76,105 @@ def _source(image: Any) -> np.ndarray:
     return a
 
 
+def _cores() -> int:
+    """The number of processors this process may run on (its affinity
+    mask where the system has one), at least 1."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except (AttributeError, OSError):
+        return max(1, os.cpu_count() or 1)
+
+
+# The threads of the row bands, shared by every warp (a pool of the
+# binding, not of the C library, which keeps none): made on first use,
+# grown when a call asks for more.
+_pool: Optional[ThreadPoolExecutor] = None
+_pool_size = 0
+_pool_lock = threading.Lock()
+
+# A band is at least this many destination pixels (and a multiple of 16
+# rows, the C warp's band): below it a thread costs more than it saves.
+_BAND_PIXELS = 1 << 16
+
+
+def _executor(n: int) -> ThreadPoolExecutor:
+    global _pool, _pool_size
+    with _pool_lock:
+        if _pool is None or _pool_size < n:
+            old = _pool
+            _pool, _pool_size = ThreadPoolExecutor(max_workers=n,
+                                                   thread_name_prefix="p2geom-warp"), n
+            if old is not None:
+                old.shutdown(wait=False)
+        return _pool
+
+
+def _bands(begin: int, end: int, width: int, threads: int):
+    """[begin, end) split into at most ``threads`` bands of whole multiples
+    of 16 rows (the last one the rest), none under _BAND_PIXELS pixels."""
+    rows = end - begin
+    n = min(threads, max(1, rows * width // _BAND_PIXELS), max(1, rows // 16))
+    if n <= 1:
+        return [(begin, end)]
+    step = -(-rows // n)
+    step = -(-step // 16) * 16
+    return [(b, min(b + step, end)) for b in range(begin, end, step)]
+
+
+def _run_bands(di, si, hp, opt, begin: int, end: int, width: int, threads: int) -> None:
+    """p2_warp over the rows [begin, end) in bands on the shared threads;
+    the GIL is released during each call (cffi), so the bands run at once.
+    Every band validates the same arguments: they all fail, writing
+    nothing, or all succeed."""
+    bands = _bands(begin, end, width, threads)
+    if len(bands) == 1:
+        opt.row_begin, opt.row_end = begin, end
+        check(lib.p2_warp(di, si, hp, opt))
+        return
+    def one(band):
+        o = ffi.new("p2_warp_options *")
+        ffi.memmove(o, opt, ffi.sizeof("p2_warp_options"))
+        o.row_begin, o.row_end = band
+        return lib.p2_warp(di, si, hp, o)
+    codes = list(_executor(len(bands)).map(one, bands))
+    for rc in codes:
+        check(rc)
+
+
 def warp(image: Any, H: Any, shape: Optional[Tuple[int, int]] = None, *,
          interpolation: str = "bilinear", border: str = "constant",
          fill: Union[float, Sequence[float]] = 0, out: Optional[np.ndarray] = None,
          inverse: bool = False, rows: Optional[Tuple[int, int]] = None,
-         tol: float = 0.0) -> np.ndarray:
+         tol: float = 0.0, threads: Optional[int] = None) -> np.ndarray:
     """The image resampled under H (source to destination; ``inverse=True``
     for destination to source), into a new (h, w[, c]) array of ``shape``
     (h, w) (default the source's) or into ``out``.
 
     ``interpolation``: "nearest", "bilinear" or "bicubic" (a = -0.75);
     ``border``: "constant" (``fill``, a number or one per channel),
-    "replicate" or "transparent" (pixels outside are left as in ``out``);
-    ``rows``: (begin, end), only those destination rows.  A C-contiguous
-    array, or a view whose rows are apart (a crop), is read in place
-    (p2_warp).
+    "replicate", "transparent" (pixels outside are left as in ``out``),
+    "reflect", "reflect101" or "wrap" (OpenCV's BORDER_REFLECT, _101 and
+    _WRAP); ``rows``: (begin, end), only those destination rows.  A
+    C-contiguous array, or a view whose rows are apart (a crop), is read in
+    place (p2_warp).
+
+    ``threads``: the rows are done in bands on that many threads at most
+    (None: the processors this process may use; 1: on the
+    calling thread only), with the GIL released; the pixels are the same
+    for any number.
 
     A stack: with H of shape (n, 3, 3) the image is a stack of n images,
     shape (n, h, w[, c]), image k warped by H[k] into out[k] of the
     (n, h', w'[, c]) result (one image under n maps:
     ``np.broadcast_to(image, (n,) + image.shape)``, no copy)."""
+    if threads is None:
+        threads = _cores()
+    elif isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 1:
+        raise InvalidArgument(f"threads must be None or an integer >= 1, not {threads!r}")
     if np.ndim(H) == 3:
         return _warp_stack(image, H, shape, interpolation=interpolation, border=border,
-                           fill=fill, out=out, inverse=inverse, rows=rows, tol=tol)
+                           fill=fill, out=out, inverse=inverse, rows=rows, tol=tol,
+                           threads=threads)
     src = _source(image)
     _check_image(src, "image")
     if interpolation not in _INTERP:
@@ -127,16 +209,16 @@ def warp(image: Any, H: Any, shape: Optional[Tuple[int, int]] = None, *,
     opt.flags = P2_WARP_INVERSE if inverse else 0
     for k in range(c):
         opt.fill[k] = float(fills[k])
+    b, e = 0, out.shape[0]
     if rows is not None:
         b, e = int(rows[0]), int(rows[1])
         if not 0 <= b <= e <= out.shape[0]:
             raise InvalidArgument(f"rows must be (begin, end) within 0..{out.shape[0]}, not {rows}")
         if b == e:  # nothing to do (and row_end 0 would mean every row in C)
             return out
-        opt.row_begin, opt.row_end = b, e
     opt.tol = tol
     di, si = _image(out, "out", True), _image(src, "image", False)
-    check(lib.p2_warp(di, si, hp, opt))
+    _run_bands(di, si, hp, opt, b, e, out.shape[1], int(threads))
     return out
 
 

@@ -15,13 +15,13 @@ def smooth(h, w, c=None, dtype=np.uint8):
     chans = [0.5 + 0.25 * np.sin(x / 6.0 + k) * np.cos(y / 8.5) + 0.2 * np.sin((x + 0.7 * y) / 11.0)
              for k in range(c or 1)]
     a = np.stack(chans, axis=-1) if c else chans[0]
-    if dtype == np.float32:
-        return a.astype(np.float32)
+    if dtype in (np.float32, np.float64):
+        return a.astype(dtype)
     top = np.iinfo(dtype).max
     return np.round(a * top).astype(dtype)
 
 
-@pytest.mark.parametrize("dtype", [np.uint8, np.uint16, np.float32])
+@pytest.mark.parametrize("dtype", [np.uint8, np.uint16, np.int16, np.float32, np.float64])
 @pytest.mark.parametrize("c", [None, 1, 2, 3, 4])
 @pytest.mark.parametrize("interp", ["nearest", "bilinear", "bicubic"])
 def test_identity_and_translation_exact(dtype, c, interp):
@@ -97,7 +97,7 @@ def test_warp_errors():
     with pytest.raises(p2.InvalidArgument):
         p2.warp(a, np.eye(3), interpolation="lanczos")
     with pytest.raises(p2.InvalidArgument):
-        p2.warp(a, np.eye(3), border="wrap")
+        p2.warp(a, np.eye(3), border="mirror")
     with pytest.raises(p2.InvalidArgument):
         p2.warp(a, np.eye(3), out=np.zeros((10, 10), np.uint16))
     with pytest.raises(p2.InvalidArgument):
@@ -237,3 +237,97 @@ def test_affine_and_metric():
     with pytest.raises(p2.Degenerate):
         p2.rectify_metric(np.eye(3), inside)
 
+
+
+# numpy's pad modes of the borders: OpenCV's REFLECT is numpy's "symmetric",
+# REFLECT_101 numpy's "reflect"
+PAD_MODES = {"replicate": "edge", "reflect": "symmetric", "reflect101": "reflect", "wrap": "wrap"}
+
+
+@pytest.mark.parametrize("border", sorted(PAD_MODES))
+@pytest.mark.parametrize("dtype", [np.uint8, np.int16, np.float64])
+@pytest.mark.parametrize("interp", ["nearest", "bilinear", "bicubic"])
+def test_borders_are_numpy_pads(border, dtype, interp):
+    """A border is the source padded by numpy in its mode: the warp under
+    the border equals the warp of the padded source under a constant one,
+    wherever the preimage lies within the pad; integer shifts bit for bit."""
+    a = smooth(37, 45, 3, dtype)
+    if dtype == np.int16:
+        a = (a.astype(np.int32) * 2 - 32767).astype(np.int16)
+    P = 60
+    padded = np.pad(a, ((P, P), (P, P), (0, 0)), mode=PAD_MODES[border])
+    for tx, ty in [(19, 0), (-23, 5), (27, -31)]:
+        t = np.array([[1.0, 0, tx], [0, 1, ty], [0, 0, 1]])
+        got = p2.warp(a, t, (50, 60), interpolation=interp, border=border)
+        want = padded[P - ty:P - ty + 50, P - tx:P - tx + 60]
+        np.testing.assert_array_equal(got, want)
+    h = np.array([[0.9, 0.2, 10.0], [-0.15, 0.95, 4.0], [3e-3, -2e-3, 1.0]])
+    shift = np.array([[1.0, 0, -P], [0, 1, -P], [0, 0, 1]])
+    got = p2.warp(a, h, (60, 70), interpolation=interp, border=border)
+    want = p2.warp(padded, h @ shift, (60, 70), interpolation=interp, border="constant", fill=-1)
+    g = np.linalg.inv(h)
+    y, x = np.mgrid[0:60, 0:70].astype(float)
+    X, Y, W = (g[i, 0] * x + g[i, 1] * y + g[i, 2] for i in range(3))
+    u, v = X / W, Y / W
+    inside = (W > 0) & (u > 3 - P) & (v > 3 - P) & (u < 37 + P - 4) & (v < 45 + P - 4)
+    assert inside.mean() > 0.9
+    tol = 1e-4 if dtype == np.float64 else 0  # f64 arithmetic is in doubles
+    diff = np.abs(got.astype(float) - want.astype(float))[inside]
+    assert diff.max() <= tol * max(1.0, np.abs(a).max())
+
+
+def test_borders_against_opencv():
+    cv2 = pytest.importorskip("cv2")
+    a = smooth(120, 160, 3)
+    h = np.array([[0.5, 0.1, 40.0], [-0.05, 0.55, 30.0], [1e-3, 5e-4, 1.0]])
+    for border, flag in [("reflect", cv2.BORDER_REFLECT), ("reflect101", cv2.BORDER_REFLECT_101),
+                         ("wrap", cv2.BORDER_WRAP), ("replicate", cv2.BORDER_REPLICATE)]:
+        ours = p2.warp(a, h, (200, 260), border=border).astype(int)
+        theirs = cv2.warpPerspective(a, h, (260, 200), flags=cv2.INTER_LINEAR,
+                                     borderMode=flag).astype(int)
+        assert np.percentile(np.abs(ours - theirs), 99) <= 2
+
+
+@pytest.mark.parametrize("interp", ["nearest", "bilinear", "bicubic"])
+def test_threads_give_the_same_pixels(interp):
+    a = smooth(300, 420, 3)
+    one = p2.warp(a, H, (330, 450), interpolation=interp, threads=1)
+    for n in (None, 2, 3, 7, 64):
+        np.testing.assert_array_equal(p2.warp(a, H, (330, 450), interpolation=interp,
+                                              threads=n), one)
+    part = p2.warp(a, H, (330, 450), interpolation=interp, rows=(17, 301), threads=4,
+                   border="transparent")
+    whole = p2.warp(a, H, (330, 450), interpolation=interp, threads=1, border="transparent")
+    np.testing.assert_array_equal(part[17:301], whole[17:301])
+    assert (part[:17] == 0).all() and (part[301:] == 0).all()
+    stack = np.stack([a, a[::-1].copy()])
+    hs = np.stack([H, np.eye(3)])
+    np.testing.assert_array_equal(p2.warp(stack, hs, threads=3), p2.warp(stack, hs, threads=1))
+
+
+def test_threads_errors_and_bands():
+    a = smooth(20, 30)
+    for bad in (0, -1, 1.5, "2", True):
+        with pytest.raises(p2.InvalidArgument):
+            p2.warp(a, np.eye(3), threads=bad)
+    # a singular H fails on every band, and nothing is written
+    out = np.full((400, 600), 5, np.uint8)
+    with pytest.raises(p2.Degenerate):
+        p2.warp(smooth(400, 600), np.zeros((3, 3)), out=out, threads=4)
+    assert (out == 5).all()
+    from p2geom._image import _bands
+    for begin, end, width, threads in [(0, 1080, 1920, 8), (5, 1000, 1920, 3), (0, 7, 1920, 4),
+                                       (0, 100, 10, 4), (3, 3000, 2000, 64)]:
+        bands = _bands(begin, end, width, threads)
+        assert bands[0][0] == begin and bands[-1][1] == end and len(bands) <= threads
+        assert all(b[1] == c[0] for b, c in zip(bands, bands[1:]))
+        assert all((b[1] - b[0]) % 16 == 0 for b in bands[:-1])
+
+
+def test_f32_fill_beyond_range_and_long_translation():
+    a = smooth(20, 30, None, np.float32)
+    with pytest.raises(p2.OutOfRange):
+        p2.warp(a, np.eye(3), fill=1e39)
+    t = np.array([[1.0, 0, 50000], [0, 1, 0], [0, 0, 1]])
+    out = p2.warp(a, t, border="wrap")
+    np.testing.assert_array_equal(out, np.roll(a, 50000 % 30, axis=1))
