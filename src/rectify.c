@@ -20,11 +20,13 @@ static double dist2(const double *a, const double *b)
     return hypot(a[0] - b[0], a[1] - b[1]);
 }
 
-/* the mean of two opposite sides, rounded, at least 1 */
+/* the mean of two opposite sides, rounded, at least 1; 0 when it is
+ * above the largest side p2_warp takes (2^30), an error, not a clamp that
+ * would change the picture's aspect */
 static size_t mean_side(double s1, double s2)
 {
     double m = floor(0.5 * (s1 + s2) + 0.5);
-    return m < 1.0 ? 1 : m > (double)P2_WARP_MAX_SIDE ? P2_WARP_MAX_SIDE : (size_t)m;
+    return m < 1.0 ? 1 : m > (double)P2_WARP_MAX_SIDE ? 0 : (size_t)m;
 }
 
 /*
@@ -44,6 +46,8 @@ P2_API int p2_rectify_corners(p2_mat3 *h, size_t size[2], const double corners[8
     const double *c = corners;
     size_t w = width ? width : mean_side(dist2(c, c + 2), dist2(c + 6, c + 4));
     size_t hh = height ? height : mean_side(dist2(c, c + 6), dist2(c + 2, c + 4));
+    if (w == 0 || hh == 0)
+        return P2_ERANGE;
     const double W = (double)w - 0.5, H = (double)hh - 0.5;
     const double rect[8] = {-0.5, -0.5, W, -0.5, W, H, -0.5, H};
     p2_mat3 r;

@@ -145,6 +145,23 @@ static void test_corners_bad(void)
     T_STATUS(p2_rectify_corners(&h, size, c, 0, 0, -1), P2_EINVAL);
     T_STATUS(p2_rectify_corners(&h, size, c, 0, 0, NAN), P2_EINVAL);
     T_STATUS(p2_rectify_corners(&h, size, c, ((size_t)1 << 30) + 1, 0, 1e-12), P2_EINVAL);
+    /* a mean side above 2^30 is an error (1.1 clamped it): the width, the
+     * height, and a square of 2^30 + 1 either way; 2^30 itself is taken */
+    const double wide[8] = {0, 0, 3e9, 0, 3e9, 100, 0, 100};
+    const double tall[8] = {0, 0, 100, 0, 100, 3e9, 0, 3e9};
+    const double s1 = 1073741825.0, s0 = 1073741824.0; /* 2^30 + 1, 2^30 */
+    const double just[8] = {0, 0, s1, 0, s1, s1, 0, s1};
+    const double fits[8] = {0, 0, s0, 0, s0, s0, 0, s0};
+    T_STATUS(p2_rectify_corners(&h, size, wide, 0, 0, 1e-12), P2_ERANGE);
+    T_STATUS(p2_rectify_corners(&h, size, tall, 0, 0, 1e-12), P2_ERANGE);
+    T_STATUS(p2_rectify_corners(&h, size, just, 0, 0, 1e-12), P2_ERANGE);
+    T_UNTOUCHED(&h, &copy);
+    CU_ASSERT(size[0] == 3 && size[1] == 3);
+    p2_mat3 hf;
+    size_t sf[2];
+    T_STATUS(p2_rectify_corners(&hf, sf, tall, 0, 7, 1e-12), P2_OK); /* height given */
+    T_STATUS(p2_rectify_corners(&hf, sf, fits, 0, 0, 1e-12), P2_OK);
+    CU_ASSERT(sf[0] == ((size_t)1 << 30) && sf[1] == ((size_t)1 << 30));
     double bad[8];
     memcpy(bad, c, sizeof bad);
     bad[5] = NAN;

@@ -331,3 +331,10 @@ def test_f32_fill_beyond_range_and_long_translation():
     t = np.array([[1.0, 0, 50000], [0, 1, 0], [0, 0, 1]])
     out = p2.warp(a, t, border="wrap")
     np.testing.assert_array_equal(out, np.roll(a, 50000 % 30, axis=1))
+
+
+def test_rectify_size_beyond_the_warp_is_an_error():
+    with pytest.raises(p2.OutOfRange):
+        p2.rectify_corners([[0, 0], [3e9, 0], [3e9, 100], [0, 100]])
+    h, size = p2.rectify_corners([[0, 0], [3e9, 0], [3e9, 100], [0, 100]], size=(640, 0))
+    assert size == (640, 100)
