@@ -1,10 +1,11 @@
 // bench_warp_opencv.cpp — p2_warp against cv::warpPerspective on the same
-// H, in the same run, single thread (cv::setNumThreads(1)): 1920 x 1080,
-// u8 with 1 and 3 channels and f32 with 1 channel (and, after them, u8
-// with 4 channels); nearest, bilinear and bicubic.  For each point: the median time of both, their ratio, and the
+// H, in the same run: 1920 x 1080, u8 with 1, 3 and 4 channels, bilinear
+// and bicubic, at one thread (cv::setNumThreads(1); the thread's CPU time)
+// and at the default threads of both (p2_warp on hardware_concurrency()
+// threads of the caller's, a band of rows each; OpenCV's own pool; wall
+// time).  For each point: the fastest time of both, their ratio, and the
 // largest error of both against a double-precision evaluation of the same
 // interpolation at the exact preimage (pixels whose taps are all inside).
-// Then the scaling of p2_warp's row range over 2 threads.
 //
 //   bench_warp_opencv [runs]     (default 9; the fastest of each, the two taken in turns)
 //
@@ -125,6 +126,29 @@ p2_image image_of(const cv::Mat &m)
     return im;
 }
 
+// p2_warp on n threads of the caller's, a band of rows each (the way
+// p2_warp(3) says a warp is threaded: the library starts none)
+void warp_threads(const p2_image &dst, const p2_image &src, const p2_mat3 &h,
+                  const p2_warp_options &o, int n)
+{
+    if (n <= 1) {
+        if (p2_warp(&dst, &src, &h, &o) != P2_OK)
+            std::abort();
+        return;
+    }
+    std::vector<std::thread> th;
+    for (int k = 0; k < n; k++)
+        th.emplace_back([&, k] {
+            p2_warp_options ok = o;
+            ok.row_begin = dst.height * (size_t)k / (size_t)n;
+            ok.row_end = dst.height * (size_t)(k + 1) / (size_t)n;
+            if (ok.row_begin < ok.row_end && p2_warp(&dst, &src, &h, &ok) != P2_OK)
+                std::abort();
+        });
+    for (auto &x : th)
+        x.join();
+}
+
 } // namespace
 
 int main(int argc, char **argv)
@@ -132,7 +156,8 @@ int main(int argc, char **argv)
     int runs = argc > 1 ? std::atoi(argv[1]) : 9;
     if (runs < 1 || runs > 101)
         runs = 9;
-    cv::setNumThreads(1);
+    const int cv_default = cv::getNumThreads();
+    const int ours = (int)std::max(1u, std::thread::hardware_concurrency());
     // a mild perspective view of the source: most of the output covered
     const p2_mat3 h = {{{0.93, 0.08, 40.0}, {-0.05, 0.97, 30.0}, {4e-5, 6e-5, 1.0}}};
     p2_mat3 g;
@@ -140,61 +165,46 @@ int main(int argc, char **argv)
         return 1;
     cv::Matx33d hm(h.m[0][0], h.m[0][1], h.m[0][2], h.m[1][0], h.m[1][1], h.m[1][2],
                    h.m[2][0], h.m[2][1], h.m[2][2]);
-    std::printf("p2geom %s, OpenCV %s, %dx%d, %d runs, single thread, fastest of runs taken in turns, ms\n",
-                p2_version(), CV_VERSION, W, H, runs);
-    std::printf("%-8s %-9s %9s %9s %7s %11s %11s\n", "image", "interp", "p2geom", "OpenCV",
-                "ratio", "err p2geom", "err OpenCV");
-    const int types[4][2] = {{CV_8U, 1}, {CV_8U, 3}, {CV_32F, 1}, {CV_8U, 4}};
-    const char *tnames[4] = {"u8 1ch", "u8 3ch", "f32 1ch", "u8 4ch"};
-    const int cvi[3] = {cv::INTER_NEAREST, cv::INTER_LINEAR, cv::INTER_CUBIC};
-    const int p2i[3] = {P2_INTERP_NEAREST, P2_INTERP_BILINEAR, P2_INTERP_BICUBIC};
-    const char *inames[3] = {"nearest", "bilinear", "bicubic"};
-    for (int t = 0; t < 4; t++) {
-        int depth = types[t][0], cn = types[t][1];
-        cv::Mat src(H, W, CV_MAKETYPE(depth, cn)), a(H, W, src.type()), b(H, W, src.type());
-        double top = depth == CV_8U ? 255 : 1;
+    std::printf("p2geom %s, OpenCV %s, %dx%d u8, %d runs, fastest of runs taken in turns; "
+                "1 thread: thread CPU ms; default threads (p2geom %d row bands, OpenCV %d): wall ms\n",
+                p2_version(), CV_VERSION, W, H, runs, ours, cv_default);
+    std::printf("%-3s %-9s %8s %8s %6s | %8s %8s %6s | %10s %10s\n", "ch", "interp", "p2geom",
+                "OpenCV", "ratio", "p2geom", "OpenCV", "ratio", "err p2geom", "err OpenCV");
+    const int cvi[2] = {cv::INTER_LINEAR, cv::INTER_CUBIC};
+    const int p2i[2] = {P2_INTERP_BILINEAR, P2_INTERP_BICUBIC};
+    const char *inames[2] = {"bilinear", "bicubic"};
+    const int chans[3] = {1, 3, 4};
+    double worst = 0;
+    for (int t = 0; t < 3; t++) {
+        const int cn = chans[t];
+        cv::Mat src(H, W, CV_MAKETYPE(CV_8U, cn)), a(H, W, src.type()), b(H, W, src.type());
         for (int y = 0; y < H; y++)
             for (int x = 0; x < W; x++)
                 for (int c = 0; c < cn; c++) {
                     double v = 0.5 + 0.25 * std::sin(x / 9.0 + c) * std::cos(y / 13.0)
                              + 0.2 * std::sin((x + 0.7 * y) / 31.0 + 0.5 * c);
-                    if (depth == CV_8U)
-                        src.ptr<unsigned char>(y)[x * cn + c] = (unsigned char)std::lround(v * top);
-                    else
-                        src.ptr<float>(y)[x * cn + c] = (float)v;
+                    src.ptr<unsigned char>(y)[x * cn + c] = (unsigned char)std::lround(v * 255);
                 }
         p2_image si = image_of(src), ai = image_of(a);
-        for (int i = 0; i < 3; i++) {
+        for (int i = 0; i < 2; i++) {
             p2_warp_options o;
             std::memset(&o, 0, sizeof o);
             o.size = sizeof o;
             o.interpolation = p2i[i];
-            double tp, tc;
-            pair_times(tp, tc, [&] { if (p2_warp(&ai, &si, &h, &o) != P2_OK) std::abort(); },
+            double t1p, t1c, tdp, tdc;
+            cv::setNumThreads(1);
+            pair_times(t1p, t1c, [&] { warp_threads(ai, si, h, o, 1); },
                        [&] { cv::warpPerspective(src, b, hm, b.size(), cvi[i], cv::BORDER_CONSTANT); }, runs);
-            std::printf("%-8s %-9s %9.2f %9.2f %7.2f %11.3g %11.3g\n", tnames[t], inames[i],
-                        1e3 * tp, 1e3 * tc, tp / tc, max_error(a, src, g, i), max_error(b, src, g, i));
-        }
-        if (t == 0) { // the row split over 2 threads, bilinear
-            p2_warp_options o;
-            std::memset(&o, 0, sizeof o);
-            o.size = sizeof o;
-            double t1, t2;
-            pair_times(t1, t2, [&] { if (p2_warp(&ai, &si, &h, &o) != P2_OK) std::abort(); }, [&] {
-                std::thread th[2];
-                for (int k = 0; k < 2; k++)
-                    th[k] = std::thread([&, k] {
-                        p2_warp_options ok = o;
-                        ok.row_begin = (size_t)(k * H / 2);
-                        ok.row_end = (size_t)((k + 1) * H / 2);
-                        if (p2_warp(&ai, &si, &h, &ok) != P2_OK) std::abort();
-                    });
-                for (auto &x : th)
-                    x.join();
-            }, runs, bench_now);
-            std::printf("row split, u8 1ch bilinear: 1 thread %.2f ms, 2 threads %.2f ms, speed-up %.2f\n",
-                        1e3 * t1, 1e3 * t2, t1 / t2);
+            cv::setNumThreads(cv_default);
+            pair_times(tdp, tdc, [&] { warp_threads(ai, si, h, o, ours); },
+                       [&] { cv::warpPerspective(src, b, hm, b.size(), cvi[i], cv::BORDER_CONSTANT); },
+                       runs, bench_now);
+            worst = std::max(worst, std::max(t1p / t1c, tdp / tdc));
+            std::printf("%-3d %-9s %8.2f %8.2f %6.2f | %8.2f %8.2f %6.2f | %10.3g %10.3g\n", cn,
+                        inames[i], 1e3 * t1p, 1e3 * t1c, t1p / t1c, 1e3 * tdp, 1e3 * tdc, tdp / tdc,
+                        max_error(a, src, g, i + 1), max_error(b, src, g, i + 1));
         }
     }
+    std::printf("largest ratio %.2f (goal <= 0.70)\n", worst);
     return 0;
 }

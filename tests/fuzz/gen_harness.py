@@ -94,7 +94,9 @@ STRUCT_RULES = {
     v->height = fz_byte(in) % 9;
     v->channels = (int)(fz_byte(in) % 6);
     v->type = fz_int(in);
-    size_t sample = v->type == 2 ? 2 : v->type == 3 ? 4 : 1, row = v->width * sample *
+    /* the sample sizes of enum p2_sample (u8, u16, f32, f64, s16) */
+    size_t sample = v->type == 2 || v->type == 5 ? 2 : v->type == 3 ? 4 : v->type == 4 ? 8 : 1,
+           row = v->width * sample *
         (size_t)(v->channels > 0 ? v->channels : 1);
     unsigned b = fz_byte(in);
     v->stride = b < 200 ? row + (b % 3) * 8 : b % 64;
