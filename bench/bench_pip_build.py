@@ -33,7 +33,8 @@ base = 0.5 + 0.25 * np.sin(x / 9) * np.cos(y / 13) + 0.2 * np.sin((x + 0.7 * y) 
 one = np.round(base * 255).astype(np.uint8)
 three = np.ascontiguousarray(np.stack([one, one[::-1], one[:, ::-1]], -1))
 H = np.array([[0.93, 0.08, 40.0], [-0.05, 0.97, 30.0], [4e-5, 6e-5, 1.0]])
-out = {"module": p2.__file__}
+import p2geom._p2geom as ext
+out = {"module": ext.__file__}
 for name, img in (("1ch", one), ("3ch", three)):
     dst = np.empty_like(img)
     for interp in ("bicubic", "bilinear"):
