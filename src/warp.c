@@ -135,7 +135,8 @@ static int inverse_map(double g[9], const p2_mat3 *h, int given_inverse, double 
 }
 
 /* the kernels of the levels of the dispatch (cpu.h) */
-static const p2__warp_kernels warp_base = {NULL, p2__warp_coords_portable};
+static const p2__warp_kernels warp_base = {NULL, p2__warp_coords_portable,
+                                           p2__warp_weights_portable};
 static const p2__warp_kernels *const levels[P2_LEVELS] = {
     &warp_base, P2_AVX2(&p2__warp_kernels_avx2), NULL};
 

@@ -13,7 +13,8 @@
  *     (no fused multiply-add), so that the pixels are the portable ones bit
  *     for bit (tests/test_warp_simd.c);
  *   - the coordinates: warp_coords.c's loop in lanes, with the blocks it
- *     may leave out found from their two ends.
+ *     may leave out found from their two ends; the cubic weights, the lane
+ *     rule p2__cubic_weights compiled for AVX2.
  */
 #include <immintrin.h>
 #include <math.h>
@@ -602,4 +603,10 @@ static void coords_avx2_chunk(p2__warp_taps *t, const double g[9], double X0, do
     }
 }
 
-const p2__warp_kernels p2__warp_kernels_avx2 = {sampler_avx2, coords_avx2_chunk};
+/* the cubic weights: the lane rule, compiled for AVX2 */
+static void weights_avx2(float (*w)[P2_WARP_CHUNK], const float *f, int count)
+{
+    p2__cubic_weights(w, f, count);
+}
+
+const p2__warp_kernels p2__warp_kernels_avx2 = {sampler_avx2, coords_avx2_chunk, weights_avx2};

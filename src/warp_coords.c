@@ -53,26 +53,10 @@ void p2__warp_coords_portable(p2__warp_taps *t, const double g[9], double X0, do
 }
 
 
-/* The cubic convolution weights (a = -0.75, OpenCV's) of the taps -1, 0,
- * 1, 2 at offset t, for the first count (a multiple of 8) pixels of a
- * chunk: w0 + w1 + w2 + w3 = 1, and at t = 0 exactly (0, 1, 0, 0).  Eight
- * pixels a step, so that the loop stays vectorised. */
-P2_CLONES
-static void cubic_weights(float (*restrict w)[P2_WARP_CHUNK], const float *restrict f, int count)
+/* the base level's cubic weights: the lane rule in a loop */
+void p2__warp_weights_portable(float (*w)[P2_WARP_CHUNK], const float *f, int count)
 {
-    const float a = -0.75f;
-    for (int i8 = 0; i8 < count; i8 += 8) {
-        for (int i = i8; i < i8 + 8; i++) {
-            float t = f[i], s = t + 1.0f, r = 1.0f - t;
-            float w0 = ((a * s - 5.0f * a) * s + 8.0f * a) * s - 4.0f * a;
-            float w1 = ((a + 2.0f) * t - (a + 3.0f)) * t * t + 1.0f;
-            float w2 = ((a + 2.0f) * r - (a + 3.0f)) * r * r + 1.0f;
-            w[0][i] = w0;
-            w[1][i] = w1;
-            w[2][i] = w2;
-            w[3][i] = 1.0f - w0 - w1 - w2;
-        }
-    }
+    p2__cubic_weights(w, f, count);
 }
 
 void p2__warp_coords(p2__warp_taps *t, const p2__warp_kernels *k, const double g[9], double x0,
@@ -90,7 +74,7 @@ void p2__warp_coords(p2__warp_taps *t, const p2__warp_kernels *k, const double g
     k->coords(t, g, X0, Y0, W0, sw, sh, periodic ? 0x1p29 : 4.0, round,
               border == P2_BORDER_CONSTANT || border == P2_BORDER_TRANSPARENT, count);
     if (interp == P2_INTERP_BICUBIC) {
-        cubic_weights(t->wx, t->fx, count);
-        cubic_weights(t->wy, t->fy, count);
+        k->weights(t->wx, t->fx, count);
+        k->weights(t->wy, t->fy, count);
     }
 }

@@ -17,6 +17,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "compiler.h"
 #include "p2geom.h"
 
 #define P2_WARP_CHUNK 256
@@ -53,6 +54,30 @@ typedef struct p2__warp_job {
 typedef void (*p2__warp_sampler)(void *out, const p2__warp_job *job,
                                  const p2__warp_taps *t, int n);
 
+/* The cubic convolution weights (a = -0.75, OpenCV's) of the taps -1, 0,
+ * 1, 2 at offset t, for the first count (a multiple of 8) pixels of a
+ * chunk: w0 + w1 + w2 + w3 = 1, and at t = 0 exactly (0, 1, 0, 0).  The
+ * lane rule of p2__warp_kernels.weights: each level compiles this loop with
+ * its own instructions (eight pixels a step, so that it vectorises; no
+ * contraction into fused multiply-adds, so every level has the same bits). */
+P2_INLINE void p2__cubic_weights(float (*restrict w)[P2_WARP_CHUNK], const float *restrict f,
+                                 int count)
+{
+    const float a = -0.75f;
+    for (int i8 = 0; i8 < count; i8 += 8) {
+        for (int i = i8; i < i8 + 8; i++) {
+            float t = f[i], s = t + 1.0f, r = 1.0f - t;
+            float w0 = ((a * s - 5.0f * a) * s + 8.0f * a) * s - 4.0f * a;
+            float w1 = ((a + 2.0f) * t - (a + 3.0f)) * t * t + 1.0f;
+            float w2 = ((a + 2.0f) * r - (a + 3.0f)) * r * r + 1.0f;
+            w[0][i] = w0;
+            w[1][i] = w1;
+            w[2][i] = w2;
+            w[3][i] = 1.0f - w0 - w1 - w2;
+        }
+    }
+}
+
 /*
  * The kernels of a level of the dispatch (cpu.h):
  *   sampler: the level's sampler for a sample type, channel count and
@@ -68,11 +93,13 @@ typedef struct p2__warp_kernels {
     p2__warp_sampler (*sampler)(int type, int channels, int interp);
     void (*coords)(p2__warp_taps *t, const double g[9], double X0, double Y0, double W0,
                    int32_t sw, int32_t sh, double reach, int round, int far_out, int count);
+    void (*weights)(float (*w)[P2_WARP_CHUNK], const float *f, int count); /* p2__cubic_weights */
 } p2__warp_kernels;
 
 extern const p2__warp_kernels p2__warp_kernels_avx2; /* warp_avx2.c */
 
-/* the base level's coordinates (warp_coords.c) */
+/* the base level's coordinates and weights (warp_coords.c) */
+void p2__warp_weights_portable(float (*w)[P2_WARP_CHUNK], const float *f, int count);
 void p2__warp_coords_portable(p2__warp_taps *t, const double g[9], double X0, double Y0,
                               double W0, int32_t sw, int32_t sh, double reach, int round,
                               int far_out, int count);
