@@ -92,6 +92,17 @@ _pool: Optional[ThreadPoolExecutor] = None
 _pool_size = 0
 _pool_lock = threading.Lock()
 
+
+def _forget_pool() -> None:
+    """In a child after fork the pool's threads are not there: the child
+    makes a pool of its own on first use, not relying on the parent's."""
+    global _pool, _pool_size, _pool_lock
+    _pool, _pool_size, _pool_lock = None, 0, threading.Lock()
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_forget_pool)
+
 # A band is at least this many destination pixels (and a multiple of 16
 # rows, the C warp's band): below it a thread costs more than it saves.
 _BAND_PIXELS = 1 << 16

@@ -290,16 +290,16 @@ def test_borders_against_opencv():
 
 @pytest.mark.parametrize("interp", ["nearest", "bilinear", "bicubic"])
 def test_threads_give_the_same_pixels(interp):
-    a = smooth(300, 420, 3)
-    one = p2.warp(a, H, (330, 450), interpolation=interp, threads=1)
+    a = smooth(600, 800, 3)
+    one = p2.warp(a, H, (630, 830), interpolation=interp, threads=1)
     for n in (None, 2, 3, 7, 64):
-        np.testing.assert_array_equal(p2.warp(a, H, (330, 450), interpolation=interp,
+        np.testing.assert_array_equal(p2.warp(a, H, (630, 830), interpolation=interp,
                                               threads=n), one)
-    part = p2.warp(a, H, (330, 450), interpolation=interp, rows=(17, 301), threads=4,
+    part = p2.warp(a, H, (630, 830), interpolation=interp, rows=(17, 601), threads=4,
                    border="transparent")
-    whole = p2.warp(a, H, (330, 450), interpolation=interp, threads=1, border="transparent")
-    np.testing.assert_array_equal(part[17:301], whole[17:301])
-    assert (part[:17] == 0).all() and (part[301:] == 0).all()
+    whole = p2.warp(a, H, (630, 830), interpolation=interp, threads=1, border="transparent")
+    np.testing.assert_array_equal(part[17:601], whole[17:601])
+    assert (part[:17] == 0).all() and (part[601:] == 0).all()
     stack = np.stack([a, a[::-1].copy()])
     hs = np.stack([H, np.eye(3)])
     np.testing.assert_array_equal(p2.warp(stack, hs, threads=3), p2.warp(stack, hs, threads=1))
@@ -338,3 +338,19 @@ def test_rectify_size_beyond_the_warp_is_an_error():
         p2.rectify_corners([[0, 0], [3e9, 0], [3e9, 100], [0, 100]])
     h, size = p2.rectify_corners([[0, 0], [3e9, 0], [3e9, 100], [0, 100]], size=(640, 0))
     assert size == (640, 100)
+
+
+@pytest.mark.skipif(not hasattr(__import__("os"), "fork"), reason="no fork")
+def test_threads_after_fork():
+    """A child forked after the threads were made warps on threads of its own."""
+    import os
+    from p2geom._image import _bands
+    a = smooth(600, 800)
+    assert len(_bands(0, 600, 800, 4)) == 4  # the pool is used
+    want = p2.warp(a, H, threads=4)
+    pid = os.fork()
+    if pid == 0:  # the child: exit 0 when its threaded warp is the parent's
+        ok = np.array_equal(p2.warp(a, H, threads=4), want)
+        os._exit(0 if ok else 1)
+    _, status = os.waitpid(pid, 0)
+    assert os.WIFEXITED(status) and os.WEXITSTATUS(status) == 0
