@@ -14,25 +14,20 @@ static int32_t border_index(int32_t x, int32_t n, int border)
 {
     if (x >= 0 && x < n)
         return x;
-    int64_t p, m;
-    switch (border) {
-    case P2_BORDER_CONSTANT:
+    if (border == P2_BORDER_CONSTANT)
         return -1;
-    case P2_BORDER_REFLECT:
-        p = 2 * (int64_t)n;
-        m = ((x % p) + p) % p;
-        return (int32_t)(m < n ? m : p - 1 - m);
-    case P2_BORDER_REFLECT101:
-        if (n == 1)
-            return 0;
-        p = 2 * (int64_t)n - 2;
-        m = ((x % p) + p) % p;
-        return (int32_t)(m < n ? m : p - m);
-    case P2_BORDER_WRAP:
-        return (int32_t)(((x % n) + n) % n);
-    default:
+    if (border != P2_BORDER_REFLECT && border != P2_BORDER_REFLECT101 && border != P2_BORDER_WRAP)
         return x < 0 ? 0 : n - 1;
-    }
+    /* x in one period: p = n (wrap), 2 n (reflect), 2 n - 2 (reflect101) */
+    const int64_t p = border == P2_BORDER_WRAP ? n : border == P2_BORDER_REFLECT ? 2 * (int64_t)n
+                    : n > 1 ? 2 * (int64_t)n - 2 : 1;
+    int64_t m = x;
+    if (m < 0 || m >= p) /* beyond the first period: whole periods off */
+        m = m < 0 && m >= -p ? m + p : ((m % p) + p) % p;
+    if (m < n)
+        return (int32_t)m;
+    /* the mirrored half: reflect p - 1 - m, reflect101 p - m */
+    return (int32_t)(border == P2_BORDER_REFLECT ? p - 1 - m : p - m);
 }
 
 P2_COLD void p2__warp_border_pixel(unsigned char *o, const p2__warp_job *j, const p2__warp_taps *t,
