@@ -186,15 +186,14 @@ P2_COLD static int quad_rescaled(p2_mat3 *h, const double *src, const double *ds
 #define P2_4PT_SUM_MAX 0x1p66
 #define P2_4PT_AREA_MIN 0x1p-64
 
-#if defined(__GNUC__) && !defined(P2_NO_VECTOR_EXT)
 /*
  * The fast test with the two quadruples side by side in the two lanes of
  * a vector of doubles (the compilers' portable vector extension; SSE2 on
- * x86-64, NEON on arm64): the same operations as quad_frame and
- * quad_fast below, done for the source and the destination at once.
+ * x86-64, NEON on arm64): the operations of quad_frame, and the bounds
+ * above, done for the source and the destination at once.
  */
-typedef double v2 __attribute__((vector_size(16)));
-typedef long long v2l __attribute__((vector_size(16)));
+typedef p2_v2d v2;
+typedef p2_v2l v2l;
 
 P2_INLINE v2 v2_abs(v2 x)
 {
@@ -226,25 +225,6 @@ P2_INLINE int quad_pair(quad *a, quad *b, const double *src, const double *dst, 
     b->det = det[1], b->l[0] = l0[1], b->l[1] = l1[1], b->l[2] = l2[1];
     return (ok[0] & ok[1]) != 0;
 }
-#else
-/* the same test, one quadruple at a time */
-P2_INLINE int quad_fast(const quad *f, const double *p, double tol)
-{
-    double s = 0.0;
-    for (int i = 0; i < 8; i++)
-        s += fabs(p[i]);
-    double a = fabs(f->det), b = fabs(f->l[0]), c = fabs(f->l[1]), d = fabs(f->l[2]);
-    double t = tol * ((a + b) + (c + d)) + P2_4PT_AREA_MIN;
-    return s <= P2_4PT_SUM_MAX && a > t && b > t && c > t && d > t;
-}
-
-P2_INLINE int quad_pair(quad *a, quad *b, const double *src, const double *dst, double tol)
-{
-    quad_frame(a, src, 1.0);
-    quad_frame(b, dst, 1.0);
-    return quad_fast(a, src, tol) && quad_fast(b, dst, tol);
-}
-#endif
 
 /*
  * GCC's superword vectoriser pairs the scalars of the solve into vectors

@@ -13,10 +13,9 @@
  * is completed with zero rows (which change nothing) to the next multiple
  * of 16 only, so that the inner loops run over contiguous, aligned
  * stretches of whole unrolled steps and a few rows (the small DLTs of local
- * optimisation) cost a few rows.  With GCC or
- * Clang they are written with the compilers' portable vector extension
- * (4 doubles, lowered to whatever the target has), and compiled for AVX2
- * too where P2_CLONES says so.
+ * optimisation) cost a few rows.  They are written with the compilers'
+ * portable vector extension (compiler.h: 4 doubles, lowered to whatever
+ * the target has), and compiled for AVX2 too where P2_CLONES says so.
  */
 #include <string.h>
 
@@ -58,10 +57,7 @@ static int make_reflector(reflector *h, double *rjj, double sigma)
     return 1;
 }
 
-#if defined(__GNUC__) && !defined(P2_QR_SCALAR)
-
-typedef double v4 __attribute__((vector_size(32), aligned(32), may_alias));
-
+typedef p2_v4d_blk v4;
 
 /* sum a[i] b[i] over nb vectors (a multiple of 4), in four independent
  * vector partial sums */
@@ -145,34 +141,3 @@ P2_CLONES void p2__qr_flush(p2__qr *q)
         fold(q, pad(q) / 4);
     q->rows = 0;
 }
-
-#else /* plain C99 */
-
-void p2__qr_flush(p2__qr *q)
-{
-    const int n = q->n;
-    if (q->rows == 0)
-        return;
-    const int nr = pad(q);
-    for (int j = 0; j < n; j++) {
-        const double *cj = q->blk[j];
-        double d[P2_QR_MAXCOL] = {0};
-        for (int i = 0; i < nr; i++)
-            for (int k = j; k < n; k++)
-                d[k] += cj[i] * q->blk[k][i];
-        reflector h;
-        if (!make_reflector(&h, &q->r[j][j], d[j]))
-            continue;
-        double f[P2_QR_MAXCOL];
-        for (int k = j + 1; k < n; k++) {
-            f[k] = (h.v0 * q->r[j][k] + d[k]) * h.scale;
-            q->r[j][k] -= f[k] * h.v0;
-        }
-        for (int i = 0; i < nr; i++)
-            for (int k = j + 1; k < n; k++)
-                q->blk[k][i] -= f[k] * cj[i];
-    }
-    q->rows = 0;
-}
-
-#endif

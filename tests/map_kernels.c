@@ -15,6 +15,7 @@
 
 #include "testutil.h"
 #include "../src/map_kernels.h"
+#include "../src/orient.h"
 
 const p2__map_kernels *p2__map_kernels_at(int level);
 
@@ -173,7 +174,40 @@ static void test_kernels_agree(void)
     printf("(trials run: base %d, avx2 %d, avx512 %d) ", ran[0], ran[1], ran[2]);
 }
 
+/* the vector sign counts of orient.h / orient.c = the lane rule
+ * p2__front_point summed, with points on the line w = 0 and behind */
+static void test_orient_counts(void)
+{
+    t_rng r = {303};
+    for (int trial = 0; trial < 300; trial++) {
+        size_t n = (size_t)(t_next(&r) % 40);
+        double xy[80];
+        p2_mat3 h = t_homography(&r), out;
+        for (size_t i = 0; i < 2 * n; i++)
+            xy[i] = t_uniform(&r, -3, 3);
+        if (trial % 2 == 0) { /* w = x/2 + y/4 - 1: every third point on w = 0 */
+            h.m[2][0] = 0.5, h.m[2][1] = 0.25, h.m[2][2] = -1.0;
+            for (size_t i = 0; i < n; i += 3)
+                xy[2 * i] = 1.0, xy[2 * i + 1] = 2.0;
+        }
+        long ref = 0;
+        for (size_t i = 0; i < n; i++)
+            ref += p2__front_point(&h, xy[2 * i], xy[2 * i + 1]);
+        CU_ASSERT_EQUAL(p2__orient_balance(&h, n, xy), ref);
+        if (n >= 4) {
+            long ref4 = 0;
+            for (size_t i = 0; i < 4; i++)
+                ref4 += p2__front_point(&h, xy[2 * i], xy[2 * i + 1]);
+            p2__orient_put4(&out, &h, xy);
+            for (int a = 0; a < 3; a++)
+                for (int b = 0; b < 3; b++)
+                    CU_ASSERT_EQUAL(out.m[a][b], ref4 < 0 ? -h.m[a][b] : h.m[a][b]);
+        }
+    }
+}
+
 static CU_TestInfo tests[] = {
+    {"the sign counts of orient = the lane rule", test_orient_counts},
     {"every level's map = the lane rule, bit for bit", test_kernels_agree},
     {"every level's finiteness check, every position", test_finite_check},
     {"every level's (n, 3) map = the lane rule, bit for bit, in place", test_homogeneous_kernels},
