@@ -37,6 +37,11 @@ foreach s : ['map_kernels', 'svd_internal', 'dlt_internal', 'warp_simd']
   test('internal-' + s, internal_runner, args : [s], suite : 'cunit')
 endforeach
 
+# The C suite on the portable path (src/cpu.h): every vector level taken
+# away, whatever the machine has.  `meson test --setup portable --suite
+# cunit` (.ci/run runs it after the ordinary run).
+add_test_setup('portable', env : {'P2GEOM_DISABLE' : 'avx512,avx2'})
+
 # The whole runner again with each LAPACK provider Debian ships loaded in
 # front of whatever the alternatives system points at.
 multiarch = run_command(cc, '-print-multiarch', check : false).stdout().strip()
