@@ -6,6 +6,7 @@
 #define P2_CONIC_INTERNAL_H
 
 #include "internal.h"
+#include "dense.h" /* Jacobi */
 
 /*
  * q = sym(c) / |sym(c)|_F, sym(c) = (c + c^T) / 2, the representative of a
@@ -17,17 +18,6 @@ int p2__conic_unit(double q[3][3], const p2_mat3 *c);
 /* c = u v^T + v u^T for the unit vectors u, v of a and b (example 2.8);
  * P2_ENONFINITE, P2_EDEGENERATE when a or b is not finite, or zero. */
 int p2__conic_pair(p2_mat3 *c, const double a[3], const double b[3]);
-
-/*
- * Eigen-decomposition of a symmetric n x n matrix (n <= 6) by cyclic
- * Jacobi rotations: a (row-major, n*n) is destroyed, w receives the
- * eigenvalues sorted by decreasing magnitude, v (row-major, n*n) the unit
- * eigenvectors as columns: v[i*n + k] is component i of vector k.
- */
-void p2__jacobi(int n, double *a, double *w, double *v);
-
-/* The 3 x 3 case of p2__jacobi, a left intact. */
-void p2__sym3_eigen(double w[3], double v[3][3], double a[3][3]);
 
 /* p, q: an orthonormal basis of the plane n^T x = 0 (n a unit vector), so
  * that (p, q, n) is a right-handed orthonormal frame. */

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "internal.h"
+#include "dense.h"
 #include "lm.h"
 
 #define LAMBDA_STALL 1e19 /* lambda / lambda0 beyond which no step can help */

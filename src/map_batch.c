@@ -46,7 +46,7 @@ static size_t map_xy_base(double *out, unsigned char *flag, const double *h, siz
     return p2__map_xy_loop(out, flag, h, n, xy, tol);
 }
 
-void p2__map_xyw_base(double *out, const double *h, size_t n, const double *p)
+static void map_xyw_base(double *out, const double *h, size_t n, const double *p)
 {
     p2__map_xyw_loop(out, h, n, p);
 }
@@ -56,7 +56,7 @@ static int all_finite_base(const double *a, size_t m, double k)
     return p2__finite_loop(a, m, k);
 }
 
-static const p2__map_kernels map_base = {map_xy_base, p2__map_xyw_base, all_finite_base};
+static const p2__map_kernels map_base = {map_xy_base, map_xyw_base, all_finite_base};
 
 static const p2__map_kernels *const levels[P2_LEVELS] = {
     &map_base, P2_AVX2(&p2__map_kernels_avx2), P2_AVX512(&p2__map_kernels_avx512)};

@@ -112,8 +112,4 @@ typedef struct p2__map_kernels {
 extern const p2__map_kernels p2__map_kernels_avx2;   /* map_avx2.c */
 extern const p2__map_kernels p2__map_kernels_avx512; /* map_avx512.c */
 
-/* the base level's kernels (map_batch.c), for the tables of the levels
- * that keep one of them */
-void p2__map_xyw_base(double *out, const double *h, size_t n, const double *p);
-
 #endif /* P2_MAP_KERNELS_H */

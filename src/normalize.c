@@ -383,10 +383,13 @@ int p2__denormalize(p2_mat3 *h, const p2_mat3 *hc, const p2__sim2 *ts, const p2_
 {
     p2_mat3 b, out;
     p2__sim2_unmap(&b.m[0][0], &hc->m[0][0], ts, td);
-    int rc = p2_mat3_normalize(&out, &b);
-    if (rc != P2_OK)
-        return rc;
-    /* out = +-b / |b|: the sign is p2_mat3_normalize's */
+    /* the canonical representative (kernel3.h; p2_mat3_normalize's rule,
+     * without a call up to the geometry layer) */
+    if (!p2__all_finite(&b.m[0][0], 9))
+        return P2_ENONFINITE;
+    if (!p2__normalize_n(&out.m[0][0], &b.m[0][0], 9))
+        return P2_EDEGENERATE;
+    /* out = +-b / |b|: the sign is p2__normalize_n's */
     double norm = p2__norm(&b.m[0][0], 9);
     if ((&b.m[0][0])[p2__argmax_abs(&b.m[0][0], 9)] < 0.0)
         norm = -norm;

@@ -76,10 +76,13 @@ test('errors-documented', python3,
           '--source-root', meson.project_source_root()],
   suite : 'docs')
 
-# the walk test of src/: each file in one layer, no include circle, no
-# include of a layer above (src/README.md)
+# the walk test of src/ (src/README.md, whose table it reads): each file
+# in one layer, internal.h in every source, no circle and nothing upward,
+# of includes and (nm of the static archive's objects) of calls
 test('layers', python3,
-  args : [files('check_layers.py'), '--source-root', meson.project_source_root()],
+  args : [files('check_layers.py'), '--source-root', meson.project_source_root(),
+          '--archive', p2geom_lib.get_static_lib().full_path()],
+  depends : p2geom_lib.get_static_lib(),
   suite : 'docs')
 
 test('symbols', python3,

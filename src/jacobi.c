@@ -1,11 +1,11 @@
 /*
- * conic_eigen.c — Jacobi eigen-decompositions of the symmetric 3 x 3 and
- * 6 x 6 matrices of the conic files.  No allocation, no LAPACK: every size
- * here is fixed and at most 6.
+ * jacobi.c — Jacobi eigen-decompositions of symmetric matrices of at most
+ * 6 x 6 (dense.h; the 3 x 3 and 6 x 6 of the conic files).  No
+ * allocation, no LAPACK: every size here is fixed and at most 6.
  */
 #include <string.h>
 
-#include "conic_internal.h"
+#include "dense.h"
 
 void p2__jacobi(int n, double *a, double *w, double *v)
 {
