@@ -3,6 +3,7 @@
  * compiled with -mavx2 -mfma, reached only through the dispatch of
  * cpu.h).  Each lane does the operations of the scalar rule it cites.
  */
+#include <stdint.h>
 #include <immintrin.h>
 
 #include "map_kernels.h"
@@ -66,10 +67,10 @@ static int all_finite(const double *a, size_t m, double k)
 /*
  * p2__map_xy_lane, four points a step: (x0 y0 x1 y1) (x2 y2 x3 y3) become
  * the lanes x = (x0 x2 x1 x3), y = (y0 y2 y1 y3); unpacking (x' y') back
- * undoes it.
+ * undoes it.  stream: streaming stores (out 32-byte aligned).
  */
-static size_t map_xy(double *out, unsigned char *flag, const double *h, size_t n,
-                     const double *xy, double tol)
+P2_INLINE size_t map_xy_run(double *out, unsigned char *flag, const double *h, size_t n,
+                            const double *xy, double tol, const int stream)
 {
     const __m256d h0 = _mm256_set1_pd(h[0]), h1 = _mm256_set1_pd(h[1]), h2 = _mm256_set1_pd(h[2]);
     const __m256d h3 = _mm256_set1_pd(h[3]), h4 = _mm256_set1_pd(h[4]), h5 = _mm256_set1_pd(h[5]);
@@ -92,8 +93,13 @@ static size_t map_xy(double *out, unsigned char *flag, const double *h, size_t n
         ideal = _mm256_or_pd(ideal, _mm256_cmp_pd(_mm256_and_pd(oy, abs_mask), big, _CMP_NLE_UQ));
         ox = _mm256_blendv_pd(ox, nan, ideal);
         oy = _mm256_blendv_pd(oy, nan, ideal);
-        _mm256_storeu_pd(out + 2 * i, _mm256_unpacklo_pd(ox, oy));
-        _mm256_storeu_pd(out + 2 * i + 4, _mm256_unpackhi_pd(ox, oy));
+        if (stream) {
+            _mm256_stream_pd(out + 2 * i, _mm256_unpacklo_pd(ox, oy));
+            _mm256_stream_pd(out + 2 * i + 4, _mm256_unpackhi_pd(ox, oy));
+        } else {
+            _mm256_storeu_pd(out + 2 * i, _mm256_unpacklo_pd(ox, oy));
+            _mm256_storeu_pd(out + 2 * i + 4, _mm256_unpackhi_pd(ox, oy));
+        }
         int bits = _mm256_movemask_pd(ideal); /* lanes hold points 0 2 1 3 */
         if (flag) {
             flag[i] = (unsigned char)(bits & 1);
@@ -104,6 +110,21 @@ static size_t map_xy(double *out, unsigned char *flag, const double *h, size_t n
         count += (size_t)((bits & 1) + ((bits >> 1) & 1) + ((bits >> 2) & 1) + ((bits >> 3) & 1));
     }
     return count + p2__map_xy_loop(out + 2 * i, flag ? flag + i : NULL, h, n - i, xy + 2 * i, tol);
+}
+
+/* the point before out + 2 i is 32-byte aligned, by the lane rule, then
+ * the rest with streaming stores (P2_MAP_STREAM_BYTES) */
+static size_t map_xy(double *out, unsigned char *flag, const double *h, size_t n,
+                     const double *xy, double tol)
+{
+    if (n < P2_MAP_STREAM_BYTES / 16 || ((uintptr_t)out & 15) != 0)
+        return map_xy_run(out, flag, h, n, xy, tol, 0);
+    size_t head = ((uintptr_t)out & 31) != 0;
+    size_t count = p2__map_xy_loop(out, flag, h, head, xy, tol);
+    count += map_xy_run(out + 2 * head, flag ? flag + head : NULL, h, n - head, xy + 2 * head,
+                        tol, 1);
+    _mm_sfence(); /* the streamed lines in order before the caller's stores */
+    return count;
 }
 
 /* p2__map_xyw_lane in a loop, as the compiler writes it for AVX2 (no

@@ -33,9 +33,10 @@ static int all_finite(const double *a, size_t m, double k)
 }
 
 /* p2__map_xy_lane, eight points a step: unpacking (x0 y0 .. x3 y3) and
- * (x4 y4 .. x7 y7) within 128-bit lanes gives x = (x0 x4 x1 x5 x2 x6 x3 x7) */
-static size_t map_xy(double *out, unsigned char *flag, const double *h, size_t n,
-                     const double *xy, double tol)
+ * (x4 y4 .. x7 y7) within 128-bit lanes gives x = (x0 x4 x1 x5 x2 x6 x3 x7);
+ * stream: streaming stores (out 64-byte aligned) */
+P2_INLINE size_t map_xy_run(double *out, unsigned char *flag, const double *h, size_t n,
+                            const double *xy, double tol, const int stream)
 {
     const __m512d h0 = _mm512_set1_pd(h[0]), h1 = _mm512_set1_pd(h[1]), h2 = _mm512_set1_pd(h[2]);
     const __m512d h3 = _mm512_set1_pd(h[3]), h4 = _mm512_set1_pd(h[4]), h5 = _mm512_set1_pd(h[5]);
@@ -57,8 +58,13 @@ static size_t map_xy(double *out, unsigned char *flag, const double *h, size_t n
                        | _mm512_cmp_pd_mask(_mm512_abs_pd(oy), big, _CMP_NLE_UQ);
         ox = _mm512_mask_mov_pd(ox, ideal, nan);
         oy = _mm512_mask_mov_pd(oy, ideal, nan);
-        _mm512_storeu_pd(out + 2 * i, _mm512_unpacklo_pd(ox, oy));
-        _mm512_storeu_pd(out + 2 * i + 8, _mm512_unpackhi_pd(ox, oy));
+        if (stream) {
+            _mm512_stream_pd(out + 2 * i, _mm512_unpacklo_pd(ox, oy));
+            _mm512_stream_pd(out + 2 * i + 8, _mm512_unpackhi_pd(ox, oy));
+        } else {
+            _mm512_storeu_pd(out + 2 * i, _mm512_unpacklo_pd(ox, oy));
+            _mm512_storeu_pd(out + 2 * i + 8, _mm512_unpackhi_pd(ox, oy));
+        }
         unsigned bits = ideal; /* lane 2k holds point k, lane 2k + 1 point k + 4 */
         if (flag) {
             unsigned in_order = _pext_u32(bits, 0x55) | (_pext_u32(bits, 0xAA) << 4);
@@ -70,13 +76,29 @@ static size_t map_xy(double *out, unsigned char *flag, const double *h, size_t n
     return count + p2__map_xy_loop(out + 2 * i, flag ? flag + i : NULL, h, n - i, xy + 2 * i, tol);
 }
 
+/* the points before out + 2 i is 64-byte aligned, by the lane rule, then
+ * the rest with streaming stores (P2_MAP_STREAM_BYTES) */
+static size_t map_xy(double *out, unsigned char *flag, const double *h, size_t n,
+                     const double *xy, double tol)
+{
+    if (n < P2_MAP_STREAM_BYTES / 16 || ((uintptr_t)out & 15) != 0)
+        return map_xy_run(out, flag, h, n, xy, tol, 0);
+    size_t head = ((64 - ((uintptr_t)out & 63)) & 63) / 16;
+    size_t count = p2__map_xy_loop(out, flag, h, head, xy, tol);
+    count += map_xy_run(out + 2 * head, flag ? flag + head : NULL, h, n - head, xy + 2 * head,
+                        tol, 1);
+    _mm_sfence(); /* the streamed lines in order before the caller's stores */
+    return count;
+}
+
 /*
  * p2__map_xyw_lane on (n, 3) rows, eight points (24 doubles, three vectors
  * a, b, c) a step: lane l of output vector j is coordinate k = (8j + l)
  * mod 3 of point (8j + l) / 3, so it needs that point's x, y, w (gathered
  * by permutes) and row k of H (constant vectors).
  */
-static void map_xyw(double *out, const double *h, size_t n, const double *p)
+P2_INLINE void map_xyw_run(double *out, const double *h, size_t n, const double *p,
+                           const int stream)
 {
     static const int64_t ix[3][8] = {{0, 0, 0, 3, 3, 3, 6, 6},    /* a */
                                      {6, 9, 9, 9, 12, 12, 12, 15}, /* a:b */
@@ -120,12 +142,34 @@ static void map_xyw(double *out, const double *h, size_t n, const double *p)
                              _mm512_permutex2var_pd(b, w1, c));
         __m512d r2 = P2_ROW3(c20, c21, c22, _mm512_permutex2var_pd(b, x2, c),
                              _mm512_permutexvar_pd(y2, c), _mm512_permutexvar_pd(w2, c));
-        _mm512_storeu_pd(out + 3 * i, r0);
-        _mm512_storeu_pd(out + 3 * i + 8, r1);
-        _mm512_storeu_pd(out + 3 * i + 16, r2);
+        if (stream) {
+            _mm512_stream_pd(out + 3 * i, r0);
+            _mm512_stream_pd(out + 3 * i + 8, r1);
+            _mm512_stream_pd(out + 3 * i + 16, r2);
+        } else {
+            _mm512_storeu_pd(out + 3 * i, r0);
+            _mm512_storeu_pd(out + 3 * i + 8, r1);
+            _mm512_storeu_pd(out + 3 * i + 16, r2);
+        }
     }
 #undef P2_ROW3
     p2__map_xyw_loop(out + 3 * i, h, n - i, p + 3 * i);
+}
+
+/* the rows before out + 3 i is 64-byte aligned (at most 7: 24 bytes a row),
+ * then the rest with streaming stores (P2_MAP_STREAM_BYTES) */
+static void map_xyw(double *out, const double *h, size_t n, const double *p)
+{
+    if (n < P2_MAP_STREAM_BYTES / 24 || ((uintptr_t)out & 7) != 0) {
+        map_xyw_run(out, h, n, p, 0);
+        return;
+    }
+    size_t head = 0;
+    while (((uintptr_t)(out + 3 * head) & 63) != 0)
+        head++;
+    p2__map_xyw_loop(out, h, head, p);
+    map_xyw_run(out + 3 * head, h, n - head, p + 3 * head, 1);
+    _mm_sfence();
 }
 
 const p2__map_kernels p2__map_kernels_avx512 = {map_xy, map_xyw, all_finite};

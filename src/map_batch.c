@@ -8,15 +8,18 @@
  *
  * Every input is validated before anything is written (outputs untouched on
  * failure, and out may be the input array), so the finiteness check is a
- * pass of its own over the input.  That pass costs a read of the input:
- * for arrays larger than the caches the batch moves 48 bytes a point where
- * a memcpy moves 32, which bounds it at about 1.5 times a memcpy.  The map
- * itself is branch-free, one reciprocal per point.  On x86-64 an AVX-512 or
- * AVX2 version of both passes is chosen at run time; its arithmetic is the
- * portable loop's, operation for operation (no fused multiply-add in the
- * map, a true division), so the results are the same bit for bit on every
- * machine (tests/map_kernels.c checks each kernel against the portable
- * loop).
+ * pass of its own over the input: the contract of 1.1, which a single pass
+ * cannot keep (it would have written part of the output when it meets a
+ * NaN).  What the batch saves instead is the read of each output line that
+ * an ordinary store makes first: past P2_MAP_STREAM_BYTES the vector
+ * levels write with streaming stores, so that the batch moves 48 bytes a
+ * point (16 read twice, 16 written), as many as a memcpy that writes
+ * through the caches.  The map itself is branch-free, one reciprocal per
+ * point.  The kernels of each level (cpu.h: map_avx2.c, map_avx512.c)
+ * do the operations of the lane rules of map_kernels.h in every lane (no
+ * fused multiply-add in the map, a true division), so the results are the
+ * same bit for bit at every level and on every machine
+ * (tests/map_kernels.c compares each level with the rules).
  */
 #include <stdint.h>
 #include <stdlib.h>

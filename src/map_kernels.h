@@ -97,6 +97,16 @@ P2_INLINE int p2__finite_loop(const double *a, size_t m, double k)
 }
 
 /*
+ * Outputs of at least this many bytes are written by the vector levels
+ * with streaming (non-temporal) stores: an array that large would leave the
+ * caches before it is read again, and a streaming store spares the read of
+ * each output line that an ordinary store makes first, a third of the
+ * memory traffic of the batch.  Below it, ordinary stores keep the output
+ * in the caches for the caller.  The bits written are the same.
+ */
+#define P2_MAP_STREAM_BYTES ((size_t)8 << 20)
+
+/*
  * One level's kernels.  map_xy: the map of n points by a scaled h (d = 0),
  * flags (may be NULL) and the number of ideal images, as p2__map_xy_loop;
  * map_xyw: H x of n rows (out may be p), as p2__map_xyw_loop; all_finite:

@@ -8,6 +8,7 @@
  */
 #include <float.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -206,7 +207,69 @@ static void test_orient_counts(void)
     }
 }
 
+/* arrays past P2_MAP_STREAM_BYTES (streaming stores), the output at each
+ * alignment of a double, and in place: the lane rule's bits at every level */
+static void test_streamed(void)
+{
+    const p2__map_kernels *k[P2_LEVELS];
+    levels_run(k);
+    const size_t n = P2_MAP_STREAM_BYTES / 16 + 37;
+    double *xy = malloc(24 * n + 64), *ref = malloc(24 * n), *buf = malloc(24 * n + 64);
+    unsigned char *fref = malloc(n), *f = malloc(n);
+    CU_ASSERT_FATAL(xy && ref && buf && fref && f);
+    t_rng r = {304};
+    p2_mat3 hm = t_homography(&r);
+    double h[9];
+    memcpy(h, hm.m, sizeof h);
+    for (size_t i = 0; i < 3 * n; i++)
+        xy[i] = t_uniform(&r, -3, 3);
+    for (size_t i = 0; i < n; i += 1001) /* on the vanishing line */
+        xy[2 * i + 1] = -(h[6] * xy[2 * i] + h[8]) / h[7];
+    size_t cref = 0;
+    for (size_t i = 0; i < n; i++) {
+        fref[i] = (unsigned char)p2__map_xy_lane(ref + 2 * i, h, 0, xy[2 * i], xy[2 * i + 1], 1e-12);
+        cref += fref[i];
+    }
+    for (int l = 0; l < P2_LEVELS; l++) {
+        if (!k[l])
+            continue;
+        for (int off = 0; off < 8; off++) { /* out at 8 off bytes past 64 */
+            double *out = (double *)(((uintptr_t)buf + 63) & ~(uintptr_t)63) + off;
+            if (off == 7) { /* in place */
+                memcpy(out, xy, 16 * n);
+                CU_ASSERT_EQUAL(k[l]->map_xy(out, f, h, n, out, 1e-12), cref);
+            } else
+                CU_ASSERT_EQUAL(k[l]->map_xy(out, f, h, n, xy, 1e-12), cref);
+            CU_ASSERT(memcmp(f, fref, n) == 0);
+            size_t bad = 0;
+            for (size_t i = 0; i < 2 * n; i++)
+                bad += !same(out[i], ref[i]);
+            CU_ASSERT_EQUAL(bad, 0);
+        }
+    }
+    /* the (n, 3) map */
+    const size_t m = P2_MAP_STREAM_BYTES / 24 + 13;
+    for (size_t i = 0; i < m; i++)
+        for (int c = 0; c < 3; c++)
+            ref[3 * i + c] = p2__map_xyw_lane(h, c, xy[3 * i], xy[3 * i + 1], xy[3 * i + 2]);
+    for (int l = 0; l < P2_LEVELS; l++) {
+        if (!k[l])
+            continue;
+        for (int off = 0; off < 8; off++) {
+            double *out = (double *)(((uintptr_t)buf + 63) & ~(uintptr_t)63) + off;
+            k[l]->map_xyw(out, h, m, xy);
+            CU_ASSERT(memcmp(out, ref, 24 * m) == 0);
+        }
+    }
+    free(xy);
+    free(ref);
+    free(buf);
+    free(fref);
+    free(f);
+}
+
 static CU_TestInfo tests[] = {
+    {"every level past the streaming size, every alignment, in place", test_streamed},
     {"the sign counts of orient = the lane rule", test_orient_counts},
     {"every level's map = the lane rule, bit for bit", test_kernels_agree},
     {"every level's finiteness check, every position", test_finite_check},
