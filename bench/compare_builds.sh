@@ -1,7 +1,7 @@
 #!/bin/sh
-# Before/after in one run: builds REV (a temporary git worktree with its own
-# build directory) and this checkout (in BUILD, default build-compare; or the
-# commit NEW, in a second temporary worktree), with
+# Before/after in one run: builds REV (a temporary export of that commit,
+# git archive, with its own build directory) and this checkout (in BUILD,
+# default build-compare; or the commit NEW, in a second temporary export), with
 # the project's default flags, then runs bench_estimate, bench_refine,
 # bench_map and bench_conic from both, interleaved (base, new, base, new, ...),
 # ROUNDS times each, and prints for every figure the minimum over the runs of
@@ -22,16 +22,17 @@ benches="bench_estimate bench_refine bench_map bench_conic"
 targets=$(for b in $benches; do printf 'bench/%s ' "$b"; done)
 
 cleanup() {
-    git -C "$top" worktree remove --force "$base" 2>/dev/null || true
-    [ -z "$newrev" ] || git -C "$top" worktree remove --force "$tmp/new" 2>/dev/null || true
     rm -rf "$tmp"
 }
 trap cleanup EXIT INT TERM
 
-git -C "$top" worktree add --detach "$base" "$rev" >/dev/null
+export_rev() { # REV DIR: the tree of REV in DIR, nothing else touched
+    mkdir -p "$2" && git -C "$top" archive "$1" | tar -x -C "$2"
+}
+export_rev "$rev" "$base"
 if [ -n "$newrev" ]; then
     new_src=$tmp/new new_build=$tmp/new/build
-    git -C "$top" worktree add --detach "$new_src" "$newrev" >/dev/null
+    export_rev "$newrev" "$new_src"
 fi
 for d in "$base:$base/build" "$new_src:$new_build"; do
     src=${d%%:*} bld=${d#*:}
