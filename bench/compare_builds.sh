@@ -8,6 +8,7 @@
 # each build and the ratio new / base (< 1: the new build is faster).
 #
 #     bench/compare_builds.sh REV [ROUNDS [NEW]]      # ROUNDS defaults to 3
+#     BENCHES="bench_map" bench/compare_builds.sh REV  # only some of the benches
 #
 # bench/README.md says how to read the figures.
 set -eu
@@ -18,7 +19,7 @@ top=$(git rev-parse --show-toplevel)
 tmp=$(mktemp -d /tmp/p2geom-compare.XXXXXX)
 base=$tmp/base
 new_src=$top new_build=${BUILD:-$top/build-compare}
-benches="bench_estimate bench_refine bench_map bench_conic"
+benches=${BENCHES:-"bench_estimate bench_refine bench_map bench_conic"}
 targets=$(for b in $benches; do printf 'bench/%s ' "$b"; done)
 
 cleanup() {

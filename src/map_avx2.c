@@ -127,11 +127,6 @@ static size_t map_xy(double *out, unsigned char *flag, const double *h, size_t n
     return count;
 }
 
-/* p2__map_xyw_lane in a loop, as the compiler writes it for AVX2 (no
- * hand-written kernel does better at this level) */
-static void map_xyw(double *out, const double *h, size_t n, const double *p)
-{
-    p2__map_xyw_loop(out, h, n, p);
-}
-
-const p2__map_kernels p2__map_kernels_avx2 = {map_xy, map_xyw, all_finite};
+/* the homogeneous map: the lane rule's loop, as the compiler writes it for
+ * AVX2 (no hand-written kernel does better at this level) */
+const p2__map_kernels p2__map_kernels_avx2 = {map_xy, p2__map_xyw_loop, all_finite};

@@ -26,10 +26,8 @@
 
 #include "map_kernels.h"
 
-/*
- * The base level: the lane rules of map_kernels.h in loops.  map_xy_scaled
- * is the path of an H of two scales (d != 0), which no level vectorises.
- */
+/* p2__map_xy_loop for an H of two scales (d != 0), which no level
+ * vectorises */
 static size_t map_xy_scaled(double *out, unsigned char *flag, const double *h, int d,
                             size_t n, const double *xy, double tol)
 {
@@ -43,23 +41,8 @@ static size_t map_xy_scaled(double *out, unsigned char *flag, const double *h, i
     return count;
 }
 
-static size_t map_xy_base(double *out, unsigned char *flag, const double *h, size_t n,
-                          const double *xy, double tol)
-{
-    return p2__map_xy_loop(out, flag, h, n, xy, tol);
-}
-
-static void map_xyw_base(double *out, const double *h, size_t n, const double *p)
-{
-    p2__map_xyw_loop(out, h, n, p);
-}
-
-static int all_finite_base(const double *a, size_t m, double k)
-{
-    return p2__finite_loop(a, m, k);
-}
-
-static const p2__map_kernels map_base = {map_xy_base, map_xyw_base, all_finite_base};
+/* the base level: the lane rules' loops themselves */
+static const p2__map_kernels map_base = {p2__map_xy_loop, p2__map_xyw_loop, p2__finite_loop};
 
 static const p2__map_kernels *const levels[P2_LEVELS] = {
     &map_base, P2_AVX2(&p2__map_kernels_avx2), P2_AVX512(&p2__map_kernels_avx512)};

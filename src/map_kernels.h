@@ -65,8 +65,9 @@ P2_INLINE int p2__finite_lane(double a, double k)
     return isfinite(a * k);
 }
 
-/* The rules in loops: the base level, and the tails of the vector kernels. */
-P2_INLINE size_t p2__map_xy_loop(double *out, unsigned char *flag, const double *h, size_t n,
+/* The rules in loops: the base level's kernels (static inline: a table may
+ * point at them), and the tails of the vector kernels. */
+static inline size_t p2__map_xy_loop(double *out, unsigned char *flag, const double *h, size_t n,
                                  const double *xy, double tol)
 {
     size_t count = 0;
@@ -79,7 +80,7 @@ P2_INLINE size_t p2__map_xy_loop(double *out, unsigned char *flag, const double 
     return count;
 }
 
-P2_INLINE void p2__map_xyw_loop(double *out, const double *h, size_t n, const double *p)
+static inline void p2__map_xyw_loop(double *out, const double *h, size_t n, const double *p)
 {
     for (size_t i = 0; i < n; i++) {
         double x = p[3 * i], y = p[3 * i + 1], w = p[3 * i + 2];
@@ -88,7 +89,7 @@ P2_INLINE void p2__map_xyw_loop(double *out, const double *h, size_t n, const do
     }
 }
 
-P2_INLINE int p2__finite_loop(const double *a, size_t m, double k)
+static inline int p2__finite_loop(const double *a, size_t m, double k)
 {
     for (size_t i = 0; i < m; i++)
         if (!p2__finite_lane(a[i], k))

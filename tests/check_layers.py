@@ -7,6 +7,8 @@ The layer table is read from src/README.md (the rows between the
 `<!-- layers -->` markers): the one place it is written.  Every file of
 src/ must be in exactly one layer and every file the table names must
 exist; every source includes internal.h (directly or through a header);
+no file but cpu.c asks the processor (__builtin_cpu_supports) or compiles
+a function for an instruction set by a target attribute;
 the quoted includes form no circle and none goes to a layer above.
 
 With --archive (the static libraries of a build), the objects' defined and
@@ -33,7 +35,13 @@ PENDING = {
     "warp_sample.c: does not include internal.h, directly or through a header",
     "warp_sample_avx2.c: does not include internal.h, directly or through a header",
     "link circle: warp_sample.c -> warp_sample_avx2.c -> warp_sample.c",
-}  # include/: below every layer
+    "warp_coords.c: a dispatch of its own (target attribute or __builtin_cpu_supports)",
+    "warp_sample_avx2.c: a dispatch of its own (target attribute or __builtin_cpu_supports)",
+}
+# the one dispatch (src/cpu.h): nothing else asks the processor or compiles
+# a function for an instruction set by attribute
+OWN_DISPATCH = re.compile(r'__builtin_cpu_supports|__attribute__\s*\(\(\s*target\s*\(')  # include/: below every layer
+COMMENT = re.compile(r"/\*.*?\*/", re.S)
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 ROW = re.compile(r"^\|\s*(\d+)\s*\|\s*([^|]+?)\s*\|\s*([^|]+?)\s*\|\s*$")
 
@@ -146,6 +154,12 @@ def main():
         if "internal.h" not in seen:
             problems.append("%s: does not include internal.h, directly or through a header" % f)
     walk_circles(graph, problems, "include")
+    for f in files:
+        if f != "cpu.c":
+            with open(os.path.join(src, f), encoding="utf-8") as fh:
+                if OWN_DISPATCH.search(COMMENT.sub("", fh.read())):
+                    problems.append("%s: a dispatch of its own (target attribute or "
+                                    "__builtin_cpu_supports)" % f)
 
     calls = 0
     if args.archive:
