@@ -8,25 +8,26 @@
  *
  * Every input is validated before anything is written (outputs untouched on
  * failure, and out may be the input array), so the finiteness check is a
- * pass of its own over the input.  That pass costs a read of the input:
- * for arrays larger than the caches the batch moves 48 bytes a point where
- * a memcpy moves 32, which bounds it at about 1.5 times a memcpy.  The map
- * itself is branch-free, one reciprocal per point.  On x86-64 an AVX-512 or
- * AVX2 version of both passes is chosen at run time; its arithmetic is the
- * portable loop's, operation for operation (no fused multiply-add in the
- * map, a true division), so the results are the same bit for bit on every
- * machine (tests/map_kernels.c checks each kernel against the portable
- * loop).
+ * pass of its own over the input: the contract of 1.1, which a single pass
+ * cannot keep (it would have written part of the output when it meets a
+ * NaN).  What the batch saves instead is the read of each output line that
+ * an ordinary store makes first: past P2_MAP_STREAM_BYTES the vector
+ * levels write with streaming stores, so that the batch moves 48 bytes a
+ * point (16 read twice, 16 written), as many as a memcpy that writes
+ * through the caches.  The map itself is branch-free, one reciprocal per
+ * point.  The kernels of each level (cpu.h: map_avx2.c, map_avx512.c)
+ * do the operations of the lane rules of map_kernels.h in every lane (no
+ * fused multiply-add in the map, a true division), so the results are the
+ * same bit for bit at every level and on every machine
+ * (tests/map_kernels.c compares each level with the rules).
  */
 #include <stdint.h>
 #include <stdlib.h>
 
 #include "map_kernels.h"
 
-/*
- * The base level: the lane rules of map_kernels.h in loops.  map_xy_scaled
- * is the path of an H of two scales (d != 0), which no level vectorises.
- */
+/* p2__map_xy_loop for an H of two scales (d != 0), which no level
+ * vectorises */
 static size_t map_xy_scaled(double *out, unsigned char *flag, const double *h, int d,
                             size_t n, const double *xy, double tol)
 {
@@ -40,23 +41,8 @@ static size_t map_xy_scaled(double *out, unsigned char *flag, const double *h, i
     return count;
 }
 
-static size_t map_xy_base(double *out, unsigned char *flag, const double *h, size_t n,
-                          const double *xy, double tol)
-{
-    return p2__map_xy_loop(out, flag, h, n, xy, tol);
-}
-
-void p2__map_xyw_base(double *out, const double *h, size_t n, const double *p)
-{
-    p2__map_xyw_loop(out, h, n, p);
-}
-
-static int all_finite_base(const double *a, size_t m, double k)
-{
-    return p2__finite_loop(a, m, k);
-}
-
-static const p2__map_kernels map_base = {map_xy_base, p2__map_xyw_base, all_finite_base};
+/* the base level: the lane rules' loops themselves */
+static const p2__map_kernels map_base = {p2__map_xy_loop, p2__map_xyw_loop, p2__finite_loop};
 
 static const p2__map_kernels *const levels[P2_LEVELS] = {
     &map_base, P2_AVX2(&p2__map_kernels_avx2), P2_AVX512(&p2__map_kernels_avx512)};

@@ -65,8 +65,9 @@ P2_INLINE int p2__finite_lane(double a, double k)
     return isfinite(a * k);
 }
 
-/* The rules in loops: the base level, and the tails of the vector kernels. */
-P2_INLINE size_t p2__map_xy_loop(double *out, unsigned char *flag, const double *h, size_t n,
+/* The rules in loops: the base level's kernels (static inline: a table may
+ * point at them), and the tails of the vector kernels. */
+static inline size_t p2__map_xy_loop(double *out, unsigned char *flag, const double *h, size_t n,
                                  const double *xy, double tol)
 {
     size_t count = 0;
@@ -79,7 +80,7 @@ P2_INLINE size_t p2__map_xy_loop(double *out, unsigned char *flag, const double 
     return count;
 }
 
-P2_INLINE void p2__map_xyw_loop(double *out, const double *h, size_t n, const double *p)
+static inline void p2__map_xyw_loop(double *out, const double *h, size_t n, const double *p)
 {
     for (size_t i = 0; i < n; i++) {
         double x = p[3 * i], y = p[3 * i + 1], w = p[3 * i + 2];
@@ -88,13 +89,23 @@ P2_INLINE void p2__map_xyw_loop(double *out, const double *h, size_t n, const do
     }
 }
 
-P2_INLINE int p2__finite_loop(const double *a, size_t m, double k)
+static inline int p2__finite_loop(const double *a, size_t m, double k)
 {
     for (size_t i = 0; i < m; i++)
         if (!p2__finite_lane(a[i], k))
             return 0;
     return 1;
 }
+
+/*
+ * Outputs of at least this many bytes are written by the vector levels
+ * with streaming (non-temporal) stores: an array that large would leave the
+ * caches before it is read again, and a streaming store spares the read of
+ * each output line that an ordinary store makes first, a third of the
+ * memory traffic of the batch.  Below it, ordinary stores keep the output
+ * in the caches for the caller.  The bits written are the same.
+ */
+#define P2_MAP_STREAM_BYTES ((size_t)8 << 20)
 
 /*
  * One level's kernels.  map_xy: the map of n points by a scaled h (d = 0),
@@ -111,9 +122,5 @@ typedef struct p2__map_kernels {
 
 extern const p2__map_kernels p2__map_kernels_avx2;   /* map_avx2.c */
 extern const p2__map_kernels p2__map_kernels_avx512; /* map_avx512.c */
-
-/* the base level's kernels (map_batch.c), for the tables of the levels
- * that keep one of them */
-void p2__map_xyw_base(double *out, const double *h, size_t n, const double *p);
 
 #endif /* P2_MAP_KERNELS_H */

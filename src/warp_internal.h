@@ -17,8 +17,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "compiler.h"
-#include "p2geom.h"
+#include "internal.h"
 
 #define P2_WARP_CHUNK 256
 #define P2_WARP_BAND 16
