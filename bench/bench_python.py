@@ -230,7 +230,7 @@ def robust(rng, n=1000, outliers=0.5, seeds=20):
                                                confidence=0.999)
             t = best(f, 1, repeat=3)
             he, info = f()
-            mask = info.inliers if code is None else info.ravel().astype(bool)
+            mask = info.mask if code is None else info.ravel().astype(bool)
             err = np.sqrt(np.mean(np.sum((apply(he, x[truth]) - apply(h, x[truth])) ** 2, 1)))
             tp = (mask & truth).sum()
             for lst, v in zip(rows[name], (t, err, tp / max(mask.sum(), 1), tp / truth.sum())):

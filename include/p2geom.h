@@ -394,55 +394,83 @@ P2_API P2_NODISCARD int p2_homography_estimate(p2_mat3 *h, double *src_hat, p2_r
 /* The score a robust estimator minimises over the hypotheses
  * (p2_homography_robust(3)); r is a match's transfer error d(x', H x) and
  * t the threshold, and an outlier (r >= t, or x mapped behind the camera)
- * costs 1 under every score. */
+ * costs 1 under every score but LMEDS. */
 enum p2_score {
     P2_SCORE_MSAC = 1,   /* truncated quadratic: min(r^2 / t^2, 1) (default) */
     P2_SCORE_COUNT = 2,  /* 0 for an inlier: the number of outliers (RANSAC) */
-    P2_SCORE_MAGSAC = 3  /* marginalised over sigma in (0, t / 3.03]: MAGSAC++-style */
+    P2_SCORE_MAGSAC = 3, /* marginalised over sigma in (0, t / 3.03]: MAGSAC++-style */
+    P2_SCORE_LMEDS = 4   /* the median of r^2: no threshold needed (since 1.2) */
 };
 
 /* Why a robust estimator stopped drawing samples (p2_robust_info.stop). */
 enum p2_robust_stop {
     P2_ROBUST_STOP_CONFIDENCE = 1, /* enough samples for the confidence */
-    P2_ROBUST_STOP_MAXITER = 2     /* max_iter samples drawn before that */
+    P2_ROBUST_STOP_MAXITER = 2,    /* max_iter samples drawn before that */
+    P2_ROBUST_STOP_MINIMAL = 3     /* n is the minimal sample: nothing to search (1.2) */
 };
 
-/* P2_ROBUST_OFF in p2_robust_options.lo_iter or .refine turns that step off. */
-enum p2_robust_flag { P2_ROBUST_OFF = -1 };
+/* P2_ROBUST_OFF in p2_robust_options.lo_iter or .refine turns that step off;
+ * P2_ROBUST_IRLS in .refine is the robust final fit (since 1.2). */
+enum p2_robust_flag { P2_ROBUST_OFF = -1, P2_ROBUST_IRLS = -2 };
+
+/* Bits of p2_robust_info.flags (since 1.2). */
+enum p2_robust_info_flag {
+    P2_ROBUST_MINIMAL = 1  /* n is the minimal sample: the exact model through */
+                           /* it, no redundancy, no evidence against outliers */
+};
+
+/* Which rule refused the matches (p2_robust_info.failure, since 1.2). */
+enum p2_robust_failure {
+    P2_ROBUST_FAIL_NONE = 0,
+    P2_ROBUST_FAIL_COLLINEAR_SRC = 1, /* samples with 3 points collinear (2 coincident, */
+                                      /* for 2-point models) in the first image */
+    P2_ROBUST_FAIL_COLLINEAR_DST = 2, /* the same in the second image */
+    P2_ROBUST_FAIL_FOLDED = 3,        /* models mapping a sample point behind the camera */
+    P2_ROBUST_FAIL_SINGULAR = 4,      /* models all but singular */
+    P2_ROBUST_FAIL_SUPPORT = 5,       /* no model supported beyond its sample */
+    P2_ROBUST_FAIL_LINE = 6           /* the inliers on one line but for fewer than 2 */
+};
 
 /* 0 in any field means its default. */
 typedef struct p2_robust_options {
     size_t size;            /* sizeof(p2_robust_options) */
     double confidence;      /* in (0, 1) (0: 0.999) */
-    int max_iter;           /* cap on the samples drawn, >= 0 (0: 10000) */
+    int max_iter;           /* cap on the samples drawn, >= 0 (0: 100000) */
     int min_iter;           /* samples drawn at least, 0 <= min_iter <= max_iter (0: none) */
     int scoring;            /* an enum p2_score (0: P2_SCORE_MSAC) */
     int lo_iter;            /* local-optimisation refits per new best model, */
                             /* 0..100 (0: 8; P2_ROBUST_OFF: none)            */
-    int refine;             /* the final refinement of a homography, an enum  */
-                            /* p2_cost (0: P2_COST_TRANSFER; P2_ROBUST_OFF:  */
-                            /* the DLT on the inliers alone)                  */
+    int refine;             /* the final fit: P2_ROBUST_IRLS (0: the default),  */
+                            /* an enum p2_cost (the ML fit to the inliers, of a */
+                            /* homography), P2_ROBUST_OFF (the refit alone)    */
     const double *quality;  /* NULL, or n finite match qualities, higher     */
                             /* better: PROSAC's ordered sampling              */
     unsigned long long seed; /* the generator's seed: same seed, same result */
 } p2_robust_options;
 
+/* Filled on P2_OK, and on P2_EDEGENERATE too (then inliers is the largest
+ * support found, failure says which rule refused, score and rms are NaN);
+ * the 1.2 members are written when size covers them. */
 typedef struct p2_robust_info {
     size_t size;        /* sizeof(p2_robust_info), set by the caller */
     int iterations;     /* samples drawn */
     int degenerate;     /* samples rejected as degenerate */
     int lo_runs;        /* local optimisations run */
     int stop;           /* an enum p2_robust_stop */
-    size_t inliers;     /* matches with r < threshold under the result */
+    size_t inliers;     /* the inlier count: matches with r < threshold under the result */
     double score;       /* the result's score over all n matches, an outlier counting 1 */
+                        /* (LMEDS: the median r, pixels of the second image) */
     double rms;         /* RMS transfer error of the inliers, in pixels of the second image */
     double threshold;   /* the inlier threshold applied, in pixels of the second image */
+    /* since 1.2 */
+    int flags;          /* enum p2_robust_info_flag bits */
+    int failure;        /* an enum p2_robust_failure (0 on P2_OK) */
 } p2_robust_info;
 
 P2_API P2_NODISCARD int p2_robust_work_size(size_t *bytes, size_t n, const p2_robust_options *opt);
-P2_API P2_NODISCARD int p2_homography_robust(p2_mat3 *h, p2_robust_info *info, unsigned char *inliers, size_t n, const double *src, const double *dst, double threshold, const p2_robust_options *opt, void *work, size_t work_size);
-P2_API P2_NODISCARD int p2_affine_robust(p2_mat3 *h, p2_robust_info *info, unsigned char *inliers, size_t n, const double *src, const double *dst, double threshold, const p2_robust_options *opt, void *work, size_t work_size);
-P2_API P2_NODISCARD int p2_similarity_robust(p2_mat3 *h, p2_robust_info *info, unsigned char *inliers, size_t n, const double *src, const double *dst, double threshold, const p2_robust_options *opt, void *work, size_t work_size);
+P2_API P2_NODISCARD int p2_homography_robust(p2_mat3 *h, p2_robust_info *info, unsigned char *mask, size_t n, const double *src, const double *dst, double threshold, const p2_robust_options *opt, void *work, size_t work_size);
+P2_API P2_NODISCARD int p2_affine_robust(p2_mat3 *h, p2_robust_info *info, unsigned char *mask, size_t n, const double *src, const double *dst, double threshold, const p2_robust_options *opt, void *work, size_t work_size);
+P2_API P2_NODISCARD int p2_similarity_robust(p2_mat3 *h, p2_robust_info *info, unsigned char *mask, size_t n, const double *src, const double *dst, double threshold, const p2_robust_options *opt, void *work, size_t work_size);
 /* ---- images: warping and rectification (warp*.c, rectify*.c) ------- */
 
 /* The sample type of a p2_image. */
@@ -502,6 +530,10 @@ P2_API P2_NODISCARD int p2_rectify_affine(p2_mat3 *h, const p2_vec3 *l, const do
 P2_API P2_NODISCARD int p2_rectify_metric(p2_mat3 *h, const p2_mat3 *dual, const double inside[2], double tol);
 P2_API P2_NODISCARD int p2_dual_conic_from_orthogonal_lines(p2_mat3 *dual, size_t n, const double *lines, double tol);
 P2_API P2_NODISCARD int p2_dual_conic_from_orthogonal_lines_affine(p2_mat3 *dual, size_t n, const double *lines, double tol);
+
+/* ---- robust estimation, 1.2 (robust*.c) ---------------------------- */
+
+P2_API P2_NODISCARD int p2_euclidean_robust(p2_mat3 *h, p2_robust_info *info, unsigned char *mask, size_t n, const double *src, const double *dst, double threshold, const p2_robust_options *opt, void *work, size_t work_size);
 
 /* P2_CDEF_END */
 

@@ -379,10 +379,48 @@ static int holds(const p2_mat3 *h, const double b[9], double norm, const p2__sim
     return p2__maxabs(lost, 9) <= HOLD_TOL * p2__maxabs(mag, 9);
 }
 
+/*
+ * Can H = b / |b| carry the map to the precision asked?  Each entry of H is
+ * rounded (relative DBL_EPSILON / 2), and so, when the data lie far from
+ * the origin, are the large terms h_i1 x + h_i2 y + h_i3 and w whose
+ * difference is the image: at a point x of the data (the source centre, 2
+ * RMS radii out) the image x' = u / w moves by about
+ *     eps (|h_1| |x| + |x'| |h_3| |x|) / |w|,
+ * |h_k| |x| = |h_k1| |x| + |h_k2| |y| + |h_k3|, whatever the arithmetic
+ * that evaluates it (the rounding is in H itself).  w and x' at the centre
+ * are exact from the conditioned hc: b (cs) = (s' / s) (hc_13 / s' +
+ * cx' hc_33, ..., hc_33).  P2_ERANGE when that motion exceeds RANGE_TOL of the
+ * second image's spread (a millipixel on a 1000-pixel image): the data
+ * 900 pixels wide at an offset of 1e9 with a perspective of 1e-4 per
+ * pixel, where H at unit norm is wrong by 0.05 pixel (p2_homography_dlt(3),
+ * Range).  A centre mapped near the line at infinity (hc_33 ~ 0) is not
+ * judged here.
+ */
+#define RANGE_TOL 1e-6
+static int carries(const double b[9], const p2_mat3 *hc, const p2__sim2 *ts, const p2__sim2 *td)
+{
+    double g33 = hc->m[2][2];
+    if (!(fabs(g33) > 1e-3 * p2__maxabs(&hc->m[0][0], 9)))
+        return 1;
+    double r = 2.0 / ts->s;
+    double x = fabs(ts->cx) + r, y = fabs(ts->cy) + r;
+    double row[3];
+    for (int i = 0; i < 3; i++)
+        row[i] = fabs(b[3 * i]) * x + fabs(b[3 * i + 1]) * y + fabs(b[3 * i + 2]);
+    double w = td->s * g33 / ts->s; /* b's w at the centre */
+    double xc = fabs(td->cx) + fabs(hc->m[0][2] / (td->s * g33));
+    double yc = fabs(td->cy) + fabs(hc->m[1][2] / (td->s * g33));
+    double ex = (row[0] + xc * row[2]) / fabs(w), ey = (row[1] + yc * row[2]) / fabs(w);
+    double e = DBL_EPSILON * (ex > ey ? ex : ey);
+    return e <= RANGE_TOL / td->s;
+}
+
 int p2__denormalize(p2_mat3 *h, const p2_mat3 *hc, const p2__sim2 *ts, const p2__sim2 *td)
 {
     p2_mat3 b, out;
     p2__sim2_unmap(&b.m[0][0], &hc->m[0][0], ts, td);
+    if (!carries(&b.m[0][0], hc, ts, td))
+        return P2_ERANGE;
     int rc = p2_mat3_normalize(&out, &b);
     if (rc != P2_OK)
         return rc;

@@ -1,8 +1,8 @@
 /*
  * robust.c — models from matches with outliers: one driver over the model
- * table of robust.h (RANSAC with MSAC or MAGSAC++-style scoring, PROSAC
- * ordering, the SPRT, local optimisation, final refit), and the public
- * entry points.
+ * table of robust.h (RANSAC with MSAC, MAGSAC++-style or LMedS scoring,
+ * PROSAC ordering, the SPRT, LO+ local optimisation, a robust final fit),
+ * and the public entry points.
  *
  * Everything happens in the conditioned frames of the two point sets
  * (x^ = s (x - c), Hartley's similarity, which maps distances by s): the
@@ -19,18 +19,29 @@
 #include "robust.h"
 
 #define DEFAULT_CONFIDENCE 0.999
-#define DEFAULT_MAX_ITER 10000
+/* high enough not to bind before the confidence at 95 % outliers with
+ * 4-point samples (log(1e-3) / log(1 - 0.05^4) = 110 000 samples for the
+ * 0.999 of one all-inlier sample, but the first good model's support
+ * usually ends the search far earlier) */
+#define DEFAULT_MAX_ITER 100000
 #define DEFAULT_LO_ITER 8
 #define MAX_LO_ITER 100
 /* refit, re-mark, refit until the inlier set stops changing, at most */
 #define FINAL_ROUNDS 4
+/* the band about a line, as a share of the inliers' RMS radius, within
+ * which they count as on it (p2__on_one_line) */
+#define TOL_LINE 1e-2
 
 #define OPTIONS_SIZE_1_1 (offsetof(p2_robust_options, seed) + sizeof(unsigned long long))
 #define INFO_SIZE_1_1 (offsetof(p2_robust_info, threshold) + sizeof(double))
+#define INFO_SIZE_1_2 (offsetof(p2_robust_info, failure) + sizeof(int))
+
+/* the final fit (settings.fit) */
+enum { FIT_NONE, FIT_ML, FIT_IRLS };
 
 struct settings {
     double confidence;
-    int max_iter, min_iter, scoring, lo_iter, cost;
+    int max_iter, min_iter, scoring, lo_iter, cost, fit;
     const double *quality;
     uint64_t seed;
     size_t refine_bytes, need;
@@ -46,16 +57,17 @@ static int settings_of(struct settings *a, size_t n, const p2_robust_options *op
     a->min_iter = 0;
     a->scoring = P2_SCORE_MSAC;
     a->lo_iter = DEFAULT_LO_ITER;
-    a->cost = P2_COST_TRANSFER;
+    a->cost = P2_COST_NONE;
+    a->fit = FIT_IRLS;
     a->quality = NULL;
     a->seed = 0;
     if (opt) {
         P2_REQUIRE(opt->size >= OPTIONS_SIZE_1_1);
         P2_REQUIRE(opt->confidence == 0.0 || (opt->confidence > 0.0 && opt->confidence < 1.0));
         P2_REQUIRE(opt->max_iter >= 0 && opt->min_iter >= 0);
-        P2_REQUIRE(opt->scoring >= 0 && opt->scoring <= P2_SCORE_MAGSAC);
+        P2_REQUIRE(opt->scoring >= 0 && opt->scoring <= P2_SCORE_LMEDS);
         P2_REQUIRE(opt->lo_iter >= P2_ROBUST_OFF && opt->lo_iter <= MAX_LO_ITER);
-        P2_REQUIRE(opt->refine >= P2_ROBUST_OFF && opt->refine <= P2_COST_GOLD);
+        P2_REQUIRE(opt->refine >= P2_ROBUST_IRLS && opt->refine <= P2_COST_GOLD);
         if (opt->confidence > 0.0)
             a->confidence = opt->confidence;
         if (opt->max_iter > 0)
@@ -66,13 +78,15 @@ static int settings_of(struct settings *a, size_t n, const p2_robust_options *op
             a->scoring = opt->scoring;
         if (opt->lo_iter != 0)
             a->lo_iter = opt->lo_iter == P2_ROBUST_OFF ? 0 : opt->lo_iter;
-        if (opt->refine != 0)
-            a->cost = opt->refine == P2_ROBUST_OFF ? P2_COST_NONE : opt->refine;
+        if (opt->refine == P2_ROBUST_OFF)
+            a->fit = FIT_NONE;
+        else if (opt->refine > 0)
+            a->fit = FIT_ML, a->cost = opt->refine;
         a->quality = opt->quality;
         a->seed = (uint64_t)opt->seed;
     }
     a->refine_bytes = 0;
-    if (a->cost != P2_COST_NONE && n >= 4) {
+    if (a->fit == FIT_ML && n >= 4) {
         int rc = p2_homography_refine_work_size(&a->refine_bytes, n, a->cost);
         if (rc != P2_OK)
             return rc;
@@ -123,7 +137,7 @@ struct state {
     size_t *order;
     void *refine_work;
     int lo_runs;
-    double t_src;             /* the threshold as a share of the spread, for the first image */
+    p2__rng lo_rng;           /* the inner RANSAC's subsets */
 };
 
 static void carve(struct state *st, void *buf)
@@ -157,14 +171,23 @@ static void prosac_order(struct state *st)
 }
 
 /*
- * The samples needed to draw one all-inlier sample with the given
- * confidence p when a fraction e of the matches are inliers and the test
- * keeps a share `keep` of the good models:
- *     k = log(1 - p) / log(1 - keep e^m).
+ * The samples needed to draw, with the given confidence p, one sample that
+ * reveals the maximum consensus, when a fraction e of the matches are
+ * inliers, the test keeps a share `keep` of the good models, and a share
+ * REVEAL of the all-inlier samples leads (through local optimisation) to
+ * the whole consensus:
+ *     k = log(1 - p) / log(1 - REVEAL keep e^m).
+ * The classical rule takes REVEAL = 1, as if every all-inlier sample found
+ * every inlier; with noise, a sample drawn from a cluster of the inliers
+ * extrapolates badly to the far ones and ends the search too early (the
+ * EKcase-like test in tests/test_robust_geometry.c).  REVEAL = 1/3 is
+ * PoseLib's factor 3 on the dynamic number of trials.
  */
+#define REVEAL (1.0 / 5.0)
+
 static int samples_needed(size_t inliers, size_t n, int m, double p, double keep, int cap)
 {
-    double good = keep * pow((double)inliers / (double)n, m);
+    double good = REVEAL * keep * pow((double)inliers / (double)n, m);
     if (good >= 1.0)
         return 1;
     double k = log1p(-p) / log1p(-good);
@@ -195,35 +218,121 @@ static size_t thin(double *cs, double *cd, double *cw, size_t k)
 }
 
 /*
- * LO-RANSAC's local optimisation of a new best model: refit to its inliers
- * (weighted by W(r) under MAGSAC scoring; thinned to LO_FIT), keep the
- * refit while it scores better, at most lo_iter times.
+ * LO-RANSAC's local optimisation of a new best model.  First the refit to
+ * its inliers (weighted by W(r) under MAGSAC scoring; thinned to LO_FIT),
+ * kept while it scores better, at most lo_iter times, until its support
+ * settles.  Then LO+ (after Lebeda, Matas and Chum 2012, "Fixing the
+ * locally optimized RANSAC"): least squares over the matches within k t,
+ * k shrinking geometrically from LO_WIDE to 1 in LO_STEPS steps, the best
+ * scoring model kept, and the whole again from it while its support grows.  The wide band takes in the inliers that the model from a
+ * clustered sample extrapolates badly to (the far ones), the narrow ones
+ * drop the outliers it took in; a plain refit at t never reaches them.
  */
+#define LO_WIDE 32.0
+#define LO_STEPS 6
+#define LO_PASSES 4
+
+static int lo_refit(struct state *st, p2_mat3 *f, const p2__scorer *sc, const p2_mat3 *g,
+                    int weighted)
+{
+    p2__mark(st->mask, sc, g, st->n, st->xs, st->xd);
+    size_t k = p2__gather(st->cs, st->cd, st->cw, st->mask, sc, g, st->n, st->xs, st->xd,
+                          weighted);
+    if (k <= (size_t)st->mdl->m)
+        return 0;
+    k = thin(st->cs, st->cd, st->cw, k);
+    if (st->mdl->refit(f, k, st->cs, st->cd, weighted ? st->cw : NULL))
+        return 0;
+    (void)p2__orient(f, k, st->cs);
+    return 1;
+}
+
+/*
+ * LO-RANSAC's inner RANSAC (Chum, Matas and Kittler 2003): least-squares
+ * fits to LO_INNER random subsets of LO_SUBSET of the matches within
+ * LO_WIDE t of the model, the best scoring kept.  A wide band holds the far
+ * inliers a clustered model missed, and outliers nearer than they are; a
+ * subset without those outliers fits the far inliers, which neither the
+ * fit to the whole band nor the narrower ones reach.
+ */
+#define LO_INNER 10
+#define LO_SUBSET 12
+
+static void inner_ransac(struct state *st, p2_mat3 *g, double *cost, size_t *count)
+{
+    const int m = st->mdl->m;
+    p2__scorer wide = st->sc;
+    wide.t2 = st->sc.t2 * LO_WIDE * LO_WIDE;
+    p2__mark(st->mask, &wide, g, st->n, st->xs, st->xd);
+    size_t k = p2__gather(st->cs, st->cd, st->cw, st->mask, &wide, g, st->n, st->xs, st->xd, 0);
+    size_t size = k / 2 < LO_SUBSET ? k / 2 : LO_SUBSET;
+    if (size <= (size_t)m)
+        return;
+    for (int it = 0; it < LO_INNER; it++) {
+        size_t idx[LO_SUBSET];
+        double ss[2 * LO_SUBSET], sd[2 * LO_SUBSET];
+        for (size_t i = 0; i < size; i++) {
+            int again;
+            do {
+                idx[i] = p2__rng_below(&st->lo_rng, k);
+                again = 0;
+                for (size_t j = 0; j < i; j++)
+                    again |= idx[j] == idx[i];
+            } while (again);
+            memcpy(ss + 2 * i, st->cs + 2 * idx[i], 2 * sizeof *ss);
+            memcpy(sd + 2 * i, st->cd + 2 * idx[i], 2 * sizeof *sd);
+        }
+        p2_mat3 f;
+        if (st->mdl->refit(&f, size, ss, sd, NULL) != P2_OK)
+            continue;
+        (void)p2__orient(&f, size, ss);
+        size_t c;
+        double s = p2__score(&c, &st->sc, &f, st->n, st->xs, st->xd, *cost, NULL, 0);
+        if (s < *cost)
+            *g = f, *cost = s, *count = c;
+    }
+}
+
 static void local_opt(struct state *st, p2_mat3 *g, double *cost, size_t *count)
 {
-    const int m = st->mdl->m, weighted = st->sc.scoring == P2_SCORE_MAGSAC;
+    const int weighted = st->sc.scoring == P2_SCORE_MAGSAC;
     st->lo_runs++;
     for (int it = 0; it < st->set->lo_iter; it++) {
-        p2__mark(st->mask, &st->sc, g, st->n, st->xs, st->xd);
-        size_t k = p2__gather(st->cs, st->cd, st->cw, st->mask, &st->sc, g, st->n, st->xs,
-                              st->xd, weighted);
         p2_mat3 f;
-        if (k <= (size_t)m)
-            return;
-        k = thin(st->cs, st->cd, st->cw, k);
-        if (st->mdl->refit(&f, k, st->cs, st->cd, weighted ? st->cw : NULL))
-            return;
-        (void)p2__orient(&f, k, st->cs);
+        if (!lo_refit(st, &f, &st->sc, g, weighted))
+            break;
         size_t c;
         double s = p2__score(&c, &st->sc, &f, st->n, st->xs, st->xd, *cost, NULL, 0);
         if (!(s < *cost))
-            return;
+            break;
         /* the same support again: the next refit would fit the same
          * matches (unweighted), or barely move (weighted) */
-        int settled = c == *count;
+        int same = c == *count;
         *g = f, *cost = s, *count = c;
-        if (settled)
-            return;
+        if (same)
+            break;
+    }
+    inner_ransac(st, g, cost, count);
+    /* again from the result while it gains support: the model that took
+     * in one far inlier reaches the next */
+    for (int pass = 0; pass < LO_PASSES; pass++) {
+        size_t before = *count;
+        p2_mat3 cur = *g;
+        for (int j = 0; j < LO_STEPS; j++) {
+            double k = pow(LO_WIDE, 1.0 - (double)j / (LO_STEPS - 1));
+            p2__scorer wide = st->sc;
+            wide.t2 = st->sc.t2 * k * k;
+            p2_mat3 f;
+            if (!lo_refit(st, &f, &wide, &cur, 0))
+                break;
+            size_t c;
+            double s = p2__score(&c, &st->sc, &f, st->n, st->xs, st->xd, INFINITY, NULL, 0);
+            if (s < *cost)
+                *g = f, *cost = s, *count = c;
+            cur = f;
+        }
+        if (*count <= before)
+            break;
     }
 }
 
@@ -231,19 +340,49 @@ struct search {
     p2_mat3 g;
     double cost;
     size_t count;
-    int iterations, degenerate, stop;
+    int iterations, degenerate, stop, failure;
+    double med; /* LMEDS: the best model's median r^2 */
 };
+
+/* the rule most samples broke, when no sample gave a model */
+static int main_failure(const int *why)
+{
+    int best = P2_ROBUST_FAIL_SUPPORT, most = 0;
+    for (int k = P2_ROBUST_FAIL_COLLINEAR_SRC; k <= P2_ROBUST_FAIL_SINGULAR; k++)
+        if (why[k] > most)
+            most = why[k], best = k;
+    return best;
+}
+
+/*
+ * LMedS (Rousseeuw 1984): the inlier threshold from the median r of the
+ * best model, sigma = (1 + 5 / (n - m)) med r / sqrt(2 ln 2) (r Rayleigh,
+ * the factor the small-sample correction of Rousseeuw and Leroy), t =
+ * 3.03 sigma (the 99 % quantile, as MAGSAC's), at least LMEDS_FLOOR of
+ * the conditioned spread (exact data).
+ */
+#define LMEDS_FLOOR 1e-10
+
+static double lmeds_threshold(double med_r2, size_t n, int m)
+{
+    double sigma = (1.0 + 5.0 / (double)(n - (size_t)m)) * sqrt(med_r2) / 1.1774100225154747;
+    double t = 3.0348542587702925 * sigma;
+    return t > LMEDS_FLOOR ? t : LMEDS_FLOOR;
+}
 
 /* the hypothesise-and-verify loop */
 static void search(struct search *r, struct state *st)
 {
     const struct settings *set = st->set;
-    const int m = st->mdl->m;
+    const int m = st->mdl->m, lmeds = set->scoring == P2_SCORE_LMEDS;
+    const size_t half = st->n / 2 + 1; /* LMEDS: matches below the median, itself included */
     p2__sampler smp;
     p2__sampler_init(&smp, set->seed, st->n, m, st->order, set->max_iter);
     p2__sprt test;
     p2__sprt_init(&test);
+    int why[P2_ROBUST_FAIL_SINGULAR + 1] = {0};
     r->cost = INFINITY;
+    r->med = INFINITY;
     r->count = 0;
     r->degenerate = 0;
     r->stop = P2_ROBUST_STOP_MAXITER;
@@ -261,59 +400,69 @@ static void search(struct search *r, struct state *st)
             memcpy(sd + 2 * j, st->xd + 2 * idx[j], 2 * sizeof *sd);
         }
         p2_mat3 g;
-        if (st->mdl->minimal(&g, ss, sd) != P2_OK) {
+        int bad = st->mdl->minimal(&g, ss, sd);
+        if (bad) {
             r->degenerate++;
+            why[bad]++;
             continue;
         }
         size_t count;
+        if (lmeds) {
+            /* better than the best median only with `half` matches below it */
+            if (r->med < INFINITY) {
+                p2__scorer below;
+                p2__scorer_init(&below, P2_SCORE_COUNT, sqrt(r->med));
+                double out = p2__score(&count, &below, &g, st->n, st->xs, st->xd,
+                                       (double)(st->n - half), NULL, 0);
+                if (out > (double)(st->n - half))
+                    continue;
+            }
+            double med = p2__median_r2(st->cw, &g, st->n, st->xs, st->xd);
+            if (!(med < r->med))
+                continue;
+            p2__scorer at;
+            p2__scorer_init(&at, P2_SCORE_COUNT, lmeds_threshold(med, st->n, m));
+            count = p2__mark(st->mask, &at, &g, st->n, st->xs, st->xd);
+            r->g = g, r->med = med, r->count = count, r->cost = med;
+            /* LMedS's own assumption, at least half the matches inliers,
+             * sets the samples: the share within a threshold derived from
+             * a median would flatter a bad model */
+            needed = samples_needed(half, st->n, m, set->confidence, 1.0, set->max_iter);
+            continue;
+        }
         /* the test visits the matches from a random start: a bad model is
          * judged on a random subset, whatever the order of the input */
         size_t start = p2__rng_below(&smp.rng, st->n);
-        double cost = p2__score(&count, &st->sc, &g, st->n, st->xs, st->xd, r->cost, &test,
-                                start);
+        p2__scorer sc = st->sc;
+        sc.keep_out = r->count > 0 ? st->n - r->count - 1 : 0;
+        double cost = p2__score(&count, &sc, &g, st->n, st->xs, st->xd, r->cost, &test, start);
+        /* a model with more support than any before it is optimised even
+         * when it scores worse: MSAC prefers 8 tight inliers to 9 loose
+         * ones, and the refit of the 9 may be the best of all (a far
+         * inlier that a clustered sample's model missed) */
+        int more = count >= r->count && cost < INFINITY;
+        if (!(cost < r->cost) && !more)
+            continue;
+        if (more && count > (size_t)m && set->lo_iter > 0)
+            local_opt(st, &g, &cost, &count);
         if (!(cost < r->cost))
             continue;
-        /* local optimisation for a model with more support than any
-         * before it (a slightly better score of the same support would
-         * refit the same inliers again) */
-        if (count > (size_t)m && count > r->count && set->lo_iter > 0)
-            local_opt(st, &g, &cost, &count);
         r->g = g, r->cost = cost, r->count = count;
         p2__sprt_good(&test, (double)count / (double)st->n);
         needed = samples_needed(count, st->n, m, set->confidence, p2__sprt_keep(&test),
                                 set->max_iter);
     }
     r->iterations = t - 1;
+    r->failure = r->degenerate == r->iterations ? main_failure(why) : P2_ROBUST_FAIL_SUPPORT;
 }
 
 /*
- * The final model: the refit to all the inliers (the DLT, or the fit),
- * and the inliers of the result, until they no longer change; then for a
- * homography the same with the P2_COST_* refinement after each refit, over
- * the matches within WIDE t, until they no longer change again.  The cheap
- * refits settle the inlier set that local optimisation (on a thinned set)
- * left, so that the refinement, the expensive step, usually runs once.
- * The wider set of the refinement: a cut at t ~ 3 sigma drops the 1.1 % of
- * the inliers in the noise's tail, and they are the ones the current model
- * fits worst, so the cut pulls the fit toward itself.  So the refinement
- * takes the matches within w t, w t = 4.5 sigma (sigma from the inliers'
- * median residual), w in [1, WIDE]: at t ~ 3 sigma it is the
- * maximum-likelihood fit to nearly all the inliers, as if they were known;
- * a threshold well above the noise (t >= 4.5 sigma, as on real matches,
- * where the near misses are mismatches) keeps w = 1 (measured: both in
- * bench/README.md).
- * mask holds the inliers (within t) of *g on return, and their count is
- * returned (0 on failure, with *rc set).
- */
-/*
  * An inlier set has settled when at most 1 in 256 of its k matches changed
- * side under the refit (none, for fewer than 256): the matches that still flip lie
- * at the threshold, and a few of them move a least-squares fit over
- * hundreds by a small fraction of the noise.  (The mask returned is always
- * exactly the inliers of the H returned.)
+ * side under the refit (none, for fewer than 256): the matches that still
+ * flip lie at the threshold, and a few of them move a least-squares fit
+ * over hundreds by a small fraction of the noise.  (The mask returned is
+ * always exactly the inliers of the H returned.)
  */
-#define WIDE 1.5
-
 static int settled(const unsigned char *a, const unsigned char *b, size_t n, size_t k)
 {
     size_t changed = 0, allow = k / 256;
@@ -321,6 +470,15 @@ static int settled(const unsigned char *a, const unsigned char *b, size_t n, siz
         changed += a[i] != b[i];
     return changed <= allow;
 }
+
+/*
+ * The wider set of the ML refinement: a cut at t ~ 3 sigma drops the 1.1 %
+ * of the inliers in the noise's tail, and they are the ones the current
+ * model fits worst, so the cut pulls the fit toward itself.  So the
+ * refinement takes the matches within w t, w t = 4.5 sigma (sigma from the
+ * inliers' median residual), w in [1, WIDE] (measured: bench/README.md).
+ */
+#define WIDE 1.5
 
 /* w^2, w = 4.5 sigma / t from the inliers of g (st->mask), within [1, WIDE] */
 static double wide_factor(struct state *st, const p2_mat3 *g)
@@ -331,13 +489,95 @@ static double wide_factor(struct state *st, const p2_mat3 *g)
     return w * w;
 }
 
-static size_t finish(struct state *st, p2_mat3 *g, int *rc)
+/*
+ * The robust final fit: iteratively reweighted least squares over every
+ * match within IRLS_BAND t of the current model, with the weights of the
+ * Cauchy loss rho(r) = c^2/2 log(1 + r^2/c^2), W(r) = rho'(r)/r =
+ * 1 / (1 + r^2/c^2), c = IRLS_SCALE t.  The hard inliers (within t) keep
+ * the threshold's meaning; the fit weighs every match by how well it
+ * agrees, so the heavy-tailed localisation errors that any hard set still
+ * holds pull it less, and the near misses that are inliers still count a
+ * little (measured against the Gaussian fit: bench/bench_robust_features.py).
+ * For a homography the fit is the weighted DLT, each row scaled by 1 / w
+ * (its algebraic residual is w times the transfer error, w = (H x)_3), so
+ * that at its fixed point it weighs the transfer errors themselves.
+ */
+#define IRLS_BAND 3.0
+#define IRLS_SCALE 0.5
+#define IRLS_ROUNDS 8
+#define IRLS_TOL 1e-10
+
+static int irls(struct state *st, p2_mat3 *g)
 {
     const int m = st->mdl->m;
-    const int refines = st->mdl->refines && st->set->cost != P2_COST_NONE;
-    /* the refined fits take the matches within w t (see above) */
+    const double band2 = IRLS_BAND * IRLS_BAND * st->sc.t2;
+    const double c2 = IRLS_SCALE * IRLS_SCALE * st->sc.t2;
+    for (int round = 0; round < IRLS_ROUNDS; round++) {
+        double hm[9], k9 = 1.0 / p2__max_abs9(g);
+        for (int i = 0; i < 9; i++)
+            hm[i] = (&g->m[0][0])[i] * k9;
+        size_t k = 0;
+        for (size_t i = 0; i < st->n; i++) {
+            const double *x = st->xs + 2 * i, *y = st->xd + 2 * i;
+            double u = hm[0] * x[0] + hm[1] * x[1] + hm[2];
+            double v = hm[3] * x[0] + hm[4] * x[1] + hm[5];
+            double w = hm[6] * x[0] + hm[7] * x[1] + hm[8];
+            if (!(w > 0.0))
+                continue;
+            double du = u / w - y[0], dv = v / w - y[1], r2 = du * du + dv * dv;
+            if (!(r2 < band2))
+                continue;
+            double wt = 1.0 / (1.0 + r2 / c2);
+            if (st->mdl->projective)
+                wt /= w * w;
+            memcpy(st->cs + 2 * k, x, 2 * sizeof *x);
+            memcpy(st->cd + 2 * k, y, 2 * sizeof *y);
+            st->cw[k++] = wt;
+        }
+        if (k <= (size_t)m)
+            return P2_EDEGENERATE;
+        if (st->mdl->projective) { /* weights of order 1 for the DLT's rank test */
+            double top = 0.0;
+            for (size_t i = 0; i < k; i++)
+                top = st->cw[i] > top ? st->cw[i] : top;
+            for (size_t i = 0; i < k; i++)
+                st->cw[i] /= top;
+        }
+        p2_mat3 f;
+        int rc = st->mdl->refit(&f, k, st->cs, st->cd, st->cw);
+        if (rc != P2_OK)
+            return rc;
+        (void)p2__orient(&f, k, st->cs);
+        /* the step, H and f at unit norm with their signs */
+        double nf = p2__norm(&f.m[0][0], 9), ng = p2__norm(&g->m[0][0], 9), step = 0.0;
+        for (int i = 0; i < 9; i++) {
+            double d = (&f.m[0][0])[i] / nf - (&g->m[0][0])[i] / ng;
+            step += d * d;
+        }
+        *g = f;
+        if (step < IRLS_TOL * IRLS_TOL)
+            break;
+    }
+    return P2_OK;
+}
+
+/*
+ * The final model: the refit to all the inliers (the DLT, or the fit),
+ * and the inliers of the result, until they no longer change; then the
+ * final fit: the robust one (irls above), or for a homography the
+ * P2_COST_* refinement after each refit, over the matches within the
+ * wider band, until they no longer change again.  The cheap refits settle
+ * the inlier set that local optimisation (on a thinned set) left.
+ * mask holds the inliers (within t) of *g on return, and their count is
+ * returned (0 on failure, with *rc set and *failure the rule).
+ */
+static size_t finish(struct state *st, p2_mat3 *g, int *rc, int *failure)
+{
+    const int m = st->mdl->m;
+    const int refines = st->mdl->refines && st->set->fit == FIT_ML;
     p2__scorer wide = st->sc;
     size_t count = p2__mark(st->mask, &st->sc, g, st->n, st->xs, st->xd);
+    *failure = P2_ROBUST_FAIL_SUPPORT;
     /* polish 0: refits alone; 1: refit and refinement */
     for (int polish = !refines, round = 0; round < FINAL_ROUNDS; round++) {
         const p2__scorer *sc = polish && refines ? &wide : &st->sc;
@@ -373,20 +613,24 @@ static size_t finish(struct state *st, p2_mat3 *g, int *rc)
             }
         }
     }
-    if (refines) /* the inliers: within t of the result */
-        count = p2__mark(st->mask, &st->sc, g, st->n, st->xs, st->xd);
+    if (st->set->fit == FIT_IRLS) {
+        p2_mat3 f = *g;
+        if (irls(st, &f) == P2_OK)
+            *g = f;
+    }
+    /* the inliers: within t of the result */
+    count = p2__mark(st->mask, &st->sc, g, st->n, st->xs, st->xd);
     if (count <= (size_t)m) {
         *rc = P2_EDEGENERATE;
         return 0;
     }
-    if (st->mdl->off_line > 0) {
-        /* the inliers in the first image's conditioned frame, where the
-         * threshold counts as much of the spread as in the second's */
+    if (st->mdl->line_rule) {
         size_t k = p2__gather(st->cs, st->cd, st->cw, st->mask, &st->sc, g, st->n, st->xs,
                               st->xd, 0);
         p2__rng r;
         p2__rng_seed(&r, st->set->seed);
-        if (p2__on_one_line(&r, k, st->cs, st->t_src, (size_t)st->mdl->off_line)) {
+        if (p2__on_one_line(&r, k, st->cs, TOL_LINE, 2)) {
+            *failure = P2_ROBUST_FAIL_LINE;
             *rc = P2_EDEGENERATE;
             return 0;
         }
@@ -415,15 +659,58 @@ static int bring_back(p2_mat3 *h, const p2_mat3 *g, const p2__sim2 *ts, const p2
     return P2_OK;
 }
 
+/* what the search and the final fit found, for the info struct */
+struct outcome {
+    int iterations, degenerate, stop, flags, failure;
+    size_t count;
+    double score, rms, threshold;
+};
+
+static void put_info(p2_robust_info *info, const struct outcome *o, int lo_runs)
+{
+    if (!info)
+        return;
+    info->iterations = o->iterations;
+    info->degenerate = o->degenerate;
+    info->lo_runs = lo_runs;
+    info->stop = o->stop;
+    info->inliers = o->count;
+    info->score = o->score;
+    info->rms = o->rms;
+    info->threshold = o->threshold;
+    if (info->size >= INFO_SIZE_1_2) {
+        info->flags = o->flags;
+        info->failure = o->failure;
+    }
+}
+
+/* a threshold so large that every match in front is an inlier; capped so
+ * that t^2 and the scores stay finite (the conditioned points are O(1)) */
+#define MAX_THRESHOLD 1e100
+
 static int run(struct state *st, p2_mat3 *h, p2_robust_info *info, unsigned char *inliers,
                const double *src, const double *dst, double threshold)
 {
     size_t n = st->n;
+    const int m = st->mdl->m, lmeds = st->set->scoring == P2_SCORE_LMEDS;
     p2__sim2 ts, td;
+    struct outcome o = {0, 0, 0, 0, 0, 0, NAN, NAN, threshold};
     int rc;
-    if ((rc = p2__sim2_points(&ts, n, src, NULL)) != P2_OK ||
-        (rc = p2__sim2_points(&td, n, dst, NULL)) != P2_OK)
+    /* the points of one image all coincide: that image named, no sample drawn */
+    if ((rc = p2__sim2_points(&ts, n, src, NULL)) != P2_OK) {
+        o.failure = P2_ROBUST_FAIL_COLLINEAR_SRC;
+        if (rc == P2_EDEGENERATE)
+            put_info(info, &o, 0);
         return rc;
+    }
+    if ((rc = p2__sim2_points(&td, n, dst, NULL)) != P2_OK) {
+        o.failure = P2_ROBUST_FAIL_COLLINEAR_DST;
+        if (rc == P2_EDEGENERATE)
+            put_info(info, &o, 0);
+        return rc;
+    }
+    if (st->mdl->rigid) /* one scale for both, the smaller: no overflow */
+        ts.s = td.s = ts.s < td.s ? ts.s : td.s;
     /* x^ = s (x - c) */
     for (size_t i = 0; i < n; i++) {
         st->xs[2 * i] = ts.s * (src[2 * i] - ts.cx);
@@ -432,36 +719,81 @@ static int run(struct state *st, p2_mat3 *h, p2_robust_info *info, unsigned char
         st->xd[2 * i + 1] = td.s * (dst[2 * i + 1] - td.cy);
     }
     const double ds = td.s;
-    p2__scorer_init(&st->sc, st->set->scoring, threshold * ds);
-    st->t_src = threshold * ds;
+    double tc = threshold * ds;
+    tc = tc < MAX_THRESHOLD ? tc : MAX_THRESHOLD;
+    p2__scorer_init(&st->sc, lmeds ? P2_SCORE_MSAC : st->set->scoring, tc);
     if (st->order)
         prosac_order(st);
+    p2__rng_seed(&st->lo_rng, st->set->seed ^ 0x6c6f72616e736163ull);
 
-    struct search r;
-    search(&r, st);
-    if (r.count <= (size_t)st->mdl->m)
-        return P2_EDEGENERATE;
-    p2_mat3 g = r.g, out;
-    size_t count = finish(st, &g, &rc);
-    if (rc != P2_OK)
-        return rc;
+    o.stop = P2_ROBUST_STOP_MINIMAL;
+    p2_mat3 g, out;
+    size_t count;
+    if (n == (size_t)m) {
+        /* no redundancy: the exact model through the sample, all inliers */
+        o.failure = st->mdl->minimal(&g, st->xs, st->xd);
+        if (o.failure) {
+            put_info(info, &o, 0);
+            return P2_EDEGENERATE;
+        }
+        memset(st->mask, 1, n);
+        count = n;
+        o.flags = P2_ROBUST_MINIMAL;
+    } else {
+        struct search r;
+        search(&r, st);
+        o.iterations = r.iterations, o.degenerate = r.degenerate, o.stop = r.stop;
+        o.count = r.count;
+        if (lmeds && r.count > 0) {
+            /* the threshold the median gives, unless one was given */
+            if (!(threshold > 0.0)) {
+                tc = lmeds_threshold(r.med, n, m);
+                o.threshold = tc / ds;
+            }
+            p2__scorer_init(&st->sc, P2_SCORE_MSAC, tc);
+            double cost = p2__score(&r.count, &st->sc, &r.g, n, st->xs, st->xd, INFINITY,
+                                    NULL, 0);
+            if (r.count > (size_t)m && st->set->lo_iter > 0)
+                local_opt(st, &r.g, &cost, &r.count);
+            /* the optimised model's median, when lower, sets the threshold
+             * (a sample's model is noisier than the fit to its inliers) */
+            double med = p2__median_r2(st->cw, &r.g, n, st->xs, st->xd);
+            if (!(threshold > 0.0) && med < r.med) {
+                tc = lmeds_threshold(med, n, m);
+                o.threshold = tc / ds;
+                p2__scorer_init(&st->sc, P2_SCORE_MSAC, tc);
+                (void)p2__score(&r.count, &st->sc, &r.g, n, st->xs, st->xd, INFINITY, NULL, 0);
+            }
+        }
+        if (r.count <= (size_t)m) {
+            o.failure = r.failure;
+            put_info(info, &o, st->lo_runs);
+            return P2_EDEGENERATE;
+        }
+        g = r.g;
+        count = finish(st, &g, &rc, &o.failure);
+        if (rc != P2_OK) {
+            o.count = count;
+            put_info(info, &o, st->lo_runs);
+            return rc;
+        }
+        o.failure = 0;
+    }
     if ((rc = bring_back(&out, &g, &ts, &td)) != P2_OK)
         return rc;
     *h = out;
     if (inliers)
         memcpy(inliers, st->mask, n);
     if (info) { /* two passes over the matches, only when asked for */
-        double rms = p2__inlier_rms(&st->sc, &g, st->mask, n, st->xs, st->xd);
-        size_t c;
-        double score = p2__score(&c, &st->sc, &g, n, st->xs, st->xd, INFINITY, NULL, 0);
-        info->iterations = r.iterations;
-        info->degenerate = r.degenerate;
-        info->lo_runs = st->lo_runs;
-        info->stop = r.stop;
-        info->inliers = count;
-        info->score = score;
-        info->rms = rms / ds;
-        info->threshold = threshold;
+        o.count = count;
+        o.rms = p2__inlier_rms(&st->sc, &g, st->mask, n, st->xs, st->xd) / ds;
+        if (lmeds) {
+            o.score = sqrt(p2__median_r2(st->cw, &g, n, st->xs, st->xd)) / ds;
+        } else {
+            size_t c;
+            o.score = p2__score(&c, &st->sc, &g, n, st->xs, st->xd, INFINITY, NULL, 0);
+        }
+        put_info(info, &o, st->lo_runs);
     }
     return P2_OK;
 }
@@ -473,11 +805,13 @@ static int robust(const p2__robust_model *mdl, p2_mat3 *h, p2_robust_info *info,
     P2_REQUIRE(h && src && dst);
     P2_REQUIRE(!info || info->size >= INFO_SIZE_1_1);
     P2_REQUIRE(n >= (size_t)mdl->m);
-    P2_REQUIRE(isfinite(threshold) && threshold > 0.0);
     struct settings set;
     int rc = settings_of(&set, n, opt);
     if (rc != P2_OK)
         return rc;
+    /* LMedS needs no threshold: 0 takes the one its median gives */
+    P2_REQUIRE(isfinite(threshold) &&
+               (threshold > 0.0 || (threshold == 0.0 && set.scoring == P2_SCORE_LMEDS)));
     P2_REQUIRE(!work || work_size >= set.need);
     /* allocated before the points are read, so that a size the library
      * cannot allocate is P2_ENOMEM whatever the arrays hold */
@@ -488,7 +822,9 @@ static int robust(const p2__robust_model *mdl, p2_mat3 *h, p2_robust_info *info,
         (set.quality && !p2__finite_array(set.quality, n))) {
         rc = P2_ENONFINITE;
     } else {
-        struct state st = {mdl, &set, {0, 0, 0, 0}, n, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+        struct state st;
+        memset(&st, 0, sizeof st);
+        st.mdl = mdl, st.set = &set, st.n = n;
         carve(&st, buf);
         rc = run(&st, h, info, inliers, src, dst, threshold);
     }
@@ -497,28 +833,15 @@ static int robust(const p2__robust_model *mdl, p2_mat3 *h, p2_robust_info *info,
     return rc;
 }
 
-P2_API int p2_homography_robust(p2_mat3 *h, p2_robust_info *info, unsigned char *inliers,
-                                size_t n, const double *src, const double *dst,
-                                double threshold, const p2_robust_options *opt, void *work,
-                                size_t work_size)
-{
-    return robust(&p2__robust_homography, h, info, inliers, n, src, dst, threshold, opt, work,
-                  work_size);
-}
+#define ENTRY(name, model)                                                                    \
+    P2_API int name(p2_mat3 *h, p2_robust_info *info, unsigned char *mask, size_t n,          \
+                    const double *src, const double *dst, double threshold,                   \
+                    const p2_robust_options *opt, void *work, size_t work_size)               \
+    {                                                                                         \
+        return robust(&model, h, info, mask, n, src, dst, threshold, opt, work, work_size);   \
+    }
 
-P2_API int p2_affine_robust(p2_mat3 *h, p2_robust_info *info, unsigned char *inliers, size_t n,
-                            const double *src, const double *dst, double threshold,
-                            const p2_robust_options *opt, void *work, size_t work_size)
-{
-    return robust(&p2__robust_affine, h, info, inliers, n, src, dst, threshold, opt, work,
-                  work_size);
-}
-
-P2_API int p2_similarity_robust(p2_mat3 *h, p2_robust_info *info, unsigned char *inliers,
-                                size_t n, const double *src, const double *dst,
-                                double threshold, const p2_robust_options *opt, void *work,
-                                size_t work_size)
-{
-    return robust(&p2__robust_similarity, h, info, inliers, n, src, dst, threshold, opt, work,
-                  work_size);
-}
+ENTRY(p2_homography_robust, p2__robust_homography)
+ENTRY(p2_affine_robust, p2__robust_affine)
+ENTRY(p2_similarity_robust, p2__robust_similarity)
+ENTRY(p2_euclidean_robust, p2__robust_euclidean)

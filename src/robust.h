@@ -18,18 +18,25 @@
 typedef struct p2__robust_model {
     int m;  /* the minimal sample size */
     /* the model through the m matches (2m doubles each side, conditioned
-     * coordinates), or P2_EDEGENERATE for a degenerate sample */
+     * coordinates): 0, or for a degenerate sample the rule that refused it
+     * (an enum p2_robust_failure) */
     int (*minimal)(p2_mat3 *h, const double *src, const double *dst);
     /* the least-squares model of n weighted matches (the DLT or the fit) */
     int (*refit)(p2_mat3 *h, size_t n, const double *src, const double *dst, const double *w);
-    int refines;  /* 1 when the P2_COST_* refinement applies (homographies) */
-    /* the inliers a result needs off any one line (0: a line determines it) */
-    int off_line;
+    int refines;   /* 1 when the P2_COST_* refinement applies (homographies) */
+    int projective; /* 1 when the transfer error divides by w (the IRLS reweights by 1/w^2) */
+    /* 1 when the inliers on one line and one point off it do not determine
+     * the model (homographies, affinities; see p2__on_one_line) */
+    int line_rule;
+    /* 1 when the model fixes lengths (a rigid motion): the two frames then
+     * share one scale, so that the motion stays rigid in them */
+    int rigid;
 } p2__robust_model;
 
 extern const p2__robust_model p2__robust_homography;
 extern const p2__robust_model p2__robust_affine;
 extern const p2__robust_model p2__robust_similarity;
+extern const p2__robust_model p2__robust_euclidean;
 
 /* ---- the generator: xoshiro256**, seeded by splitmix64 -------------- */
 
@@ -41,7 +48,8 @@ size_t p2__rng_below(p2__rng *r, size_t k);
 
 /*
  * 1 when, of 64 lines drawn at random through two of the k points xy, one
- * has fewer than `few` of them off it (distance >= tol): a result whose
+ * has fewer than `few` of them off it, "off" meaning farther than tol
+ * times the points' RMS distance from their centroid: a result whose
  * inliers are all but a few on one line is not determined by them.
  */
 int p2__on_one_line(p2__rng *r, size_t k, const double *xy, double tol, size_t few);
@@ -71,6 +79,10 @@ typedef struct {
     double t2;     /* threshold^2, conditioned units */
     double a;      /* MAGSAC: sqrt(2) sigma_max */
     double rho_t;  /* MAGSAC: rho(t), the cost of an outlier before scaling */
+    /* p2__score goes on past its bound while at most keep_out outliers are
+     * seen, so that a model with more inliers than the best (and at most
+     * keep_out outliers) is counted in full (0 after p2__scorer_init) */
+    size_t keep_out;
 } p2__scorer;
 
 void p2__scorer_init(p2__scorer *sc, int scoring, double threshold);
@@ -121,6 +133,15 @@ size_t p2__mark(unsigned char *mask, const p2__scorer *sc, const p2_mat3 *h, siz
 size_t p2__gather(double *cs, double *cd, double *cw, const unsigned char *mask,
                   const p2__scorer *sc, const p2_mat3 *h, size_t n, const double *src,
                   const double *dst, int weighted);
+
+/* the median of r^2 = d(x', H x)^2 over all n matches (INFINITY for a
+ * match mapped behind the camera); tmp holds n doubles */
+double p2__median_r2(double *tmp, const p2_mat3 *h, size_t n, const double *src,
+                     const double *dst);
+
+/* r^2 of each match (INFINITY behind the camera) in r2 */
+void p2__residuals2(double *r2, const p2_mat3 *h, size_t n, const double *src,
+                    const double *dst);
 
 /* sigma of the inliers' noise: their median d(x', H x) / sqrt(2 ln 2);
  * tmp holds n doubles */

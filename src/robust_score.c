@@ -30,10 +30,13 @@
 #define MAGSAC_QUANTILE 3.0348542587702925 /* sqrt(-2 ln 0.01) */
 #define INV_SQRT_PI 0.56418958354775628
 
+/* rho(r), clamped at 0: near r = 0 its three terms cancel to rounding,
+ * which could leave a score of -1e-15 for a perfect fit; rho >= 0 */
 static double magsac_rho(double r, double a)
 {
     double z = r / a, c = erfc(z);
-    return 0.5 * r * r * c + 0.25 * a * a * (1.0 - c) - 0.5 * INV_SQRT_PI * a * r * exp(-z * z);
+    double rho = 0.5 * r * r * c + 0.25 * a * a * erf(z) - 0.5 * INV_SQRT_PI * a * r * exp(-z * z);
+    return rho > 0.0 ? rho : 0.0;
 }
 
 void p2__scorer_init(p2__scorer *sc, int scoring, double threshold)
@@ -42,6 +45,7 @@ void p2__scorer_init(p2__scorer *sc, int scoring, double threshold)
     sc->t2 = threshold * threshold;
     sc->a = 1.4142135623730951 * threshold / MAGSAC_QUANTILE;
     sc->rho_t = magsac_rho(threshold, sc->a);
+    sc->keep_out = 0;
 }
 
 /* the cost of one inlier, q = r^2 / t^2 in [0, 1) */
@@ -187,7 +191,7 @@ static int score_range(struct tally *a, const p2__scorer *sc, const double *hm, 
         a->cost += cost;
         a->in += in;
         a->seen += end - base;
-        if (a->cost > bound)
+        if (a->cost > bound && a->seen - a->in > sc->keep_out)
             return 0;
         if (t && t->on) {
             a->log_lambda += (double)in * t->step_in + (double)(end - base - in) * t->step_out;
@@ -322,17 +326,48 @@ double p2__inlier_sigma(double *tmp, const p2__scorer *sc, const p2_mat3 *h,
     return sqrt(select_kth(tmp, k, k / 2) * sc->t2) / 1.1774100225154747;
 }
 
-/* sqrt(mean r^2) over the matches of mask, r = d(x', H x) (mask: inliers, w > 0) */
+/* r^2 = d(x', H x)^2 of one match, INFINITY behind the camera (w <= 0) */
+static double residual2(const double *hm, const double *s, const double *d)
+{
+    double x = s[0], y = s[1];
+    double u = hm[0] * x + hm[1] * y + hm[2];
+    double v = hm[3] * x + hm[4] * y + hm[5];
+    double w = hm[6] * x + hm[7] * y + hm[8];
+    if (!(w > 0.0))
+        return INFINITY;
+    double du = u / w - d[0], dv = v / w - d[1];
+    return du * du + dv * dv;
+}
+
+void p2__residuals2(double *r2, const p2_mat3 *h, size_t n, const double *src,
+                    const double *dst)
+{
+    double hm[9];
+    unit_copy(hm, h);
+    for (size_t i = 0; i < n; i++)
+        r2[i] = residual2(hm, src + 2 * i, dst + 2 * i);
+}
+
+double p2__median_r2(double *tmp, const p2_mat3 *h, size_t n, const double *src,
+                     const double *dst)
+{
+    p2__residuals2(tmp, h, n, src, dst);
+    return select_kth(tmp, n, n / 2);
+}
+
+/* sqrt(mean r^2) over the matches of mask, r = d(x', H x) (mask: inliers,
+ * w > 0), from r itself: finite whatever the threshold */
 double p2__inlier_rms(const p2__scorer *sc, const p2_mat3 *h, const unsigned char *mask,
                       size_t n, const double *src, const double *dst)
 {
     double hm[9], sum = 0.0;
     size_t k = 0;
+    (void)sc;
     unit_copy(hm, h);
     for (size_t i = 0; i < n; i++)
         if (mask[i]) {
-            sum += ratio(hm, sc->t2, src + 2 * i, dst + 2 * i);
+            sum += residual2(hm, src + 2 * i, dst + 2 * i);
             k++;
         }
-    return k ? sqrt(sum / (double)k * sc->t2) : 0.0;
+    return k ? sqrt(sum / (double)k) : 0.0;
 }

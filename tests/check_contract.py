@@ -33,7 +33,12 @@ OUT_BYTES = 4096
 NPTS = 8
 KBATCH = 2  # the problems of a batch function (its size_t k)
 # pointers that may be NULL by the documentation
-OPTIONAL = {"info", "w", "ideal", "per_point", "src_hat", "opt", "work", "inliers", "rms", "foot"}
+OPTIONAL = {"info", "w", "ideal", "per_point", "src_hat", "opt", "work", "inliers", "mask", "rms",
+            "foot"}
+# the robust estimators fill their info on P2_EDEGENERATE too: it says which
+# rule refused the matches (p2_homography_robust(3), Result)
+EDEGENERATE = -3
+DIAGNOSTIC = {("info", EDEGENERATE)}
 # scalars whose NaN, infinity or negative value is P2_EINVAL (a bad option), not P2_ENONFINITE
 BAD_OPTION = {"tol", "threshold"}
 # the first value of each enum argument is the one used
@@ -191,6 +196,8 @@ def check(lib, fname, params):
         c = Call(lib, fname, params, ints, seed)
         mutate(c)
         rc, touched = c.run()
+        if fname.endswith("_robust"):
+            touched = [n for n in touched if (n, rc) not in DIAGNOSTIC]
         if want is not None and rc != want:
             problems.append(f"{fname}: {label}: returned {rc}, not {want}")
         if rc != 0 and touched:

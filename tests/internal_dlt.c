@@ -117,8 +117,14 @@ static void test_dlt_certified_path(void)
             /* the public call, with (full SVD) and without (certified) info */
             p2_mat3 a, b;
             p2_dlt_info info = {sizeof info, 0, 0, 0, 0};
-            CU_ASSERT_EQUAL_FATAL(p2_homography_dlt(&a, NULL, n, src, dst, NULL, 1e-12), P2_OK);
-            CU_ASSERT_EQUAL_FATAL(p2_homography_dlt(&b, &info, n, src, dst, NULL, 1e-12), P2_OK);
+            int rca = p2_homography_dlt(&a, NULL, n, src, dst, NULL, 1e-12);
+            int rcb = p2_homography_dlt(&b, &info, n, src, dst, NULL, 1e-12);
+            CU_ASSERT_EQUAL(rca, rcb);
+            /* 6.4e10 from the origin, H at unit norm cannot carry the map
+             * to a millipixel (p2_homography_dlt(3), Range): P2_ERANGE */
+            CU_ASSERT(rca == P2_OK || (t != 0.0 && rca == P2_ERANGE));
+            if (rca != P2_OK || rcb != P2_OK)
+                continue;
             double worst = 0, spread = k * 300.0;
             for (size_t i = 0; i < n; i++) {
                 double x[3] = {src[2 * i], src[2 * i + 1], 1}, ya[3], yb[3];

@@ -481,9 +481,16 @@ static void test_dlt_offset(void)
         }
         CU_ASSERT_EQUAL(p2_mat3_mul(&ht, &h, &tinv), P2_OK);
         CU_ASSERT_EQUAL(p2_mat3_mul(&th, &t, &ht), P2_OK);
-        CU_ASSERT_EQUAL_FATAL(p2_homography_dlt(&e, NULL, 50, src, dst, NULL, TOL_RANK), P2_OK);
+        /* P2_OK only with the images right to 1e-6 of the spread (about
+         * 1 here), else P2_ERANGE: H at unit norm cannot carry a strong
+         * perspective 1e6 spreads away (p2_homography_dlt(3), Range) */
+        int rc = p2_homography_dlt(&e, NULL, 50, src, dst, NULL, TOL_RANK);
+        CU_ASSERT(rc == P2_OK || rc == P2_ERANGE);
+        if (rc != P2_OK)
+            continue;
         double floor = t_transfer(&th, 50, src, dst);
         CU_ASSERT(t_transfer(&e, 50, src, dst) <= 10 * floor + 1e-9);
+        CU_ASSERT(t_transfer(&e, 50, src, dst) <= 1e-5);
     }
 }
 

@@ -123,11 +123,16 @@ static void test_collinear(void)
             }
         memset(&e, 0x5a, sizeof e);
         keep = e;
-        p2_robust_info info = info0(), ikeep = info;
+        p2_robust_info info = info0();
         T_STATUS(p2_homography_robust(&e, &info, NULL, n, src, dst, 1.0, NULL, NULL, 0),
                  P2_EDEGENERATE);
         T_UNTOUCHED(&e, &keep);
-        CU_ASSERT(memcmp(&info, &ikeep, sizeof info) == 0);
+        /* the info says why: no model beyond its sample (a sample with
+         * three points of the line is refused, one with two supports
+         * nothing more), or the inliers on one line */
+        CU_ASSERT(info.failure == P2_ROBUST_FAIL_SUPPORT || info.failure == P2_ROBUST_FAIL_LINE);
+        CU_ASSERT(isnan(info.score) && isnan(info.rms));
+        CU_ASSERT(info.iterations > 0);
     }
 }
 
@@ -254,8 +259,14 @@ static void test_frame_change(void)
         p2_robust_info i1 = info0(), i2 = info0();
         CU_ASSERT_EQUAL_FATAL(p2_homography_robust(&e, &i1, mask, n, src, dst, 2.0, NULL, NULL, 0),
                               P2_OK);
-        CU_ASSERT_EQUAL_FATAL(p2_homography_robust(&e2, &i2, m2, n, s2, d2, 2.0 * c, NULL, NULL, 0),
-                              P2_OK);
+        int rc = p2_homography_robust(&e2, &i2, m2, n, s2, d2, 2.0 * c, NULL, NULL, 0);
+        /* 1e11 from the origin no H at unit norm carries the perspective:
+         * P2_ERANGE, never a wrong H (p2_homography_dlt(3), Range) */
+        if (shift) {
+            T_STATUS(rc, P2_ERANGE);
+            continue;
+        }
+        CU_ASSERT_EQUAL_FATAL(rc, P2_OK);
         CU_ASSERT(memcmp(mask, m2, n) == 0);
         CU_ASSERT(oriented(&e2, n, s2, m2));
         /* the shifted inputs themselves hold only 1e11 eps = 1e-5 px */
@@ -325,11 +336,12 @@ static void test_maxiter(void)
 static void test_subgroups(void)
 {
     t_rng r = {910};
-    static const robust_fn fns[] = {p2_affine_robust, p2_similarity_robust};
-    for (int f = 0; f < 2; f++)
+    static const robust_fn fns[] = {p2_affine_robust, p2_similarity_robust,
+                                    p2_euclidean_robust};
+    for (int f = 0; f < 3; f++)
         for (int trial = 0; trial < 5; trial++) {
             size_t n = 300;
-            double th = t_uniform(&r, -3, 3), s = t_uniform(&r, 0.5, 2);
+            double th = t_uniform(&r, -3, 3), s = f == 2 ? 1.0 : t_uniform(&r, 0.5, 2);
             p2_mat3 h = {{{s * cos(th), -s * sin(th), t_uniform(&r, -100, 100)},
                           {s * sin(th), s * cos(th), t_uniform(&r, -100, 100)}, {0, 0, 1}}}, e;
             if (f == 0) {

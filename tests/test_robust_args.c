@@ -12,6 +12,7 @@ static unsigned char truth[N];
 #define HR(...) p2_homography_robust(__VA_ARGS__)
 #define AR(...) p2_affine_robust(__VA_ARGS__)
 #define SR(...) p2_similarity_robust(__VA_ARGS__)
+#define ER(...) p2_euclidean_robust(__VA_ARGS__)
 #define WS(...) p2_robust_work_size(__VA_ARGS__)
 
 static p2_mat3 out, keep;
@@ -52,6 +53,7 @@ static p2_robust_options opts(void)
         T_STATUS(HR(&out, &info, mask, N, src, dst, 2.0, &(o), NULL, 0), P2_EINVAL);     \
         T_STATUS(AR(&out, &info, mask, N, src, dst, 2.0, &(o), NULL, 0), P2_EINVAL);     \
         T_STATUS(SR(&out, &info, mask, N, src, dst, 2.0, &(o), NULL, 0), P2_EINVAL);     \
+        T_STATUS(ER(&out, &info, mask, N, src, dst, 2.0, &(o), NULL, 0), P2_EINVAL);     \
         size_t b_ = 77;                                                                  \
         T_STATUS(WS(&b_, N, &(o)), P2_EINVAL);                                           \
         CU_ASSERT_EQUAL(b_, 77);                                                         \
@@ -91,7 +93,7 @@ static void test_options_min_iter(void)
     p2_robust_options o = opts();
     o.min_iter = -1;
     ALL_EINVAL(o);
-    o.min_iter = 20001; /* above the default cap */
+    o.min_iter = 100001; /* above the default cap */
     ALL_EINVAL(o);
     o.min_iter = 11, o.max_iter = 10;
     ALL_EINVAL(o);
@@ -103,7 +105,7 @@ static void test_options_scoring(void)
     p2_robust_options o = opts();
     o.scoring = -1;
     ALL_EINVAL(o);
-    o.scoring = P2_SCORE_MAGSAC + 1;
+    o.scoring = P2_SCORE_LMEDS + 1;
     ALL_EINVAL(o);
 }
 
@@ -121,7 +123,7 @@ static void test_options_refine(void)
 {
     data();
     p2_robust_options o = opts();
-    o.refine = P2_ROBUST_OFF - 1;
+    o.refine = P2_ROBUST_IRLS - 1;
     ALL_EINVAL(o);
     o.refine = P2_COST_GOLD + 1;
     ALL_EINVAL(o);
@@ -140,6 +142,7 @@ static void test_options_quality(void)
     q[N - 1] = -INFINITY;
     T_STATUS(AR(&out, &info, mask, N, src, dst, 2.0, &o, NULL, 0), P2_ENONFINITE);
     T_STATUS(SR(&out, &info, mask, N, src, dst, 2.0, &o, NULL, 0), P2_ENONFINITE);
+    T_STATUS(ER(&out, &info, mask, N, src, dst, 2.0, &o, NULL, 0), P2_ENONFINITE);
     CU_ASSERT(untouched());
 }
 
@@ -151,6 +154,7 @@ static void test_threshold(void)
         T_STATUS(HR(&out, &info, mask, N, src, dst, bad[i], NULL, NULL, 0), P2_EINVAL);
         T_STATUS(AR(&out, &info, mask, N, src, dst, bad[i], NULL, NULL, 0), P2_EINVAL);
         T_STATUS(SR(&out, &info, mask, N, src, dst, bad[i], NULL, NULL, 0), P2_EINVAL);
+        T_STATUS(ER(&out, &info, mask, N, src, dst, bad[i], NULL, NULL, 0), P2_EINVAL);
     }
     CU_ASSERT(untouched());
 }
@@ -162,10 +166,12 @@ static void test_pointers_and_sizes(void)
     T_STATUS(HR(&out, &info, mask, N, NULL, dst, 2.0, NULL, NULL, 0), P2_EINVAL);
     T_STATUS(AR(&out, &info, mask, N, src, NULL, 2.0, NULL, NULL, 0), P2_EINVAL);
     T_STATUS(SR(NULL, &info, mask, N, src, dst, 2.0, NULL, NULL, 0), P2_EINVAL);
+    T_STATUS(ER(NULL, &info, mask, N, src, dst, 2.0, NULL, NULL, 0), P2_EINVAL);
     /* n below the sample size */
     T_STATUS(HR(&out, &info, mask, 3, src, dst, 2.0, NULL, NULL, 0), P2_EINVAL);
     T_STATUS(AR(&out, &info, mask, 2, src, dst, 2.0, NULL, NULL, 0), P2_EINVAL);
     T_STATUS(SR(&out, &info, mask, 1, src, dst, 2.0, NULL, NULL, 0), P2_EINVAL);
+    T_STATUS(ER(&out, &info, mask, 1, src, dst, 2.0, NULL, NULL, 0), P2_EINVAL);
     /* an info struct older than 1.1 */
     p2_robust_info small = info;
     small.size = offsetof(p2_robust_info, threshold);
@@ -177,6 +183,7 @@ static void test_pointers_and_sizes(void)
     CU_ASSERT_FATAL(bytes <= sizeof work);
     T_STATUS(HR(&out, &info, mask, N, src, dst, 2.0, NULL, work, bytes - 1), P2_EINVAL);
     T_STATUS(SR(&out, &info, mask, N, src, dst, 2.0, NULL, work, bytes - 1), P2_EINVAL);
+    T_STATUS(ER(&out, &info, mask, N, src, dst, 2.0, NULL, work, bytes - 1), P2_EINVAL);
     p2_mat3 fine;
     CU_ASSERT_EQUAL(AR(&fine, NULL, NULL, N, src, dst, 2.0, NULL, work, bytes), P2_OK);
     CU_ASSERT(untouched());
@@ -189,6 +196,7 @@ static void test_pointers_and_sizes(void)
     T_STATUS(HR(&out, &info, mask, (size_t)-1 / 128, src, dst, 2.0, NULL, NULL, 0), P2_ENOMEM);
     T_STATUS(AR(&out, &info, mask, (size_t)-1 / 128, src, dst, 2.0, NULL, NULL, 0), P2_ENOMEM);
     T_STATUS(SR(&out, &info, mask, (size_t)-1 / 128, src, dst, 2.0, NULL, NULL, 0), P2_ENOMEM);
+    T_STATUS(ER(&out, &info, mask, (size_t)-1 / 128, src, dst, 2.0, NULL, NULL, 0), P2_ENOMEM);
     CU_ASSERT(untouched());
 }
 
@@ -201,6 +209,7 @@ static void test_nonfinite(void)
     src[7] = 1;
     dst[2 * N - 1] = -INFINITY;
     T_STATUS(SR(&out, &info, mask, N, src, dst, 2.0, NULL, NULL, 0), P2_ENONFINITE);
+    T_STATUS(ER(&out, &info, mask, N, src, dst, 2.0, NULL, NULL, 0), P2_ENONFINITE);
     T_STATUS(HR(&out, &info, mask, N, src, dst, 2.0, NULL, NULL, 0), P2_ENONFINITE);
     CU_ASSERT(untouched());
 }
@@ -214,7 +223,12 @@ static void test_coincident(void)
     T_STATUS(HR(&out, &info, mask, N, src, dst, 2.0, NULL, NULL, 0), P2_EDEGENERATE);
     T_STATUS(AR(&out, &info, mask, N, src, dst, 2.0, NULL, NULL, 0), P2_EDEGENERATE);
     T_STATUS(SR(&out, &info, mask, N, src, dst, 2.0, NULL, NULL, 0), P2_EDEGENERATE);
-    CU_ASSERT(untouched());
+    T_STATUS(ER(&out, &info, mask, N, src, dst, 2.0, NULL, NULL, 0), P2_EDEGENERATE);
+    /* h and the mask untouched; the info names the image */
+    CU_ASSERT(memcmp(&out, &keep, sizeof out) == 0 && memcmp(mask, mask_keep, N) == 0);
+    CU_ASSERT_EQUAL(info.failure, P2_ROBUST_FAIL_COLLINEAR_SRC);
+    CU_ASSERT_EQUAL(info.iterations, 0);
+    CU_ASSERT(isnan(info.score));
 }
 
 static CU_TestInfo tests[] = {

@@ -38,9 +38,9 @@ def test_exact(outliers, scoring):
     src, dst, truth = _matches(rng, h, 300, outliers)
     est, info = p2geom.homography_robust(src, dst, 2.0, scoring=scoring, seed=3)
     assert _same(est, h) < 1e-10
-    assert info.inliers.dtype == bool and info.inliers.shape == (300,)
-    assert (info.inliers == truth).all()
-    assert info.n_inliers == truth.sum()
+    assert info.mask.dtype == bool and info.mask.shape == (300,)
+    assert (info.mask == truth).all()
+    assert info.inliers == truth.sum()
     assert info.stop == "confidence"
     # the orientation rule: the inliers' images in front
     w = np.c_[src, np.ones(300)][truth] @ est[2]
@@ -53,7 +53,7 @@ def test_registry_and_determinism():
     src, dst, truth = _matches(rng, h, 500, 0.5, sigma=1.0)
     a, ia = p2geom.homography(src, dst, method="robust", threshold=3.0, seed=11)
     b, ib = p2geom.homography_robust(src, dst, 3.0, seed=11)
-    assert np.array_equal(a, b) and np.array_equal(ia.inliers, ib.inliers)
+    assert np.array_equal(a, b) and np.array_equal(ia.mask, ib.mask)
     assert ia.rms < 1.6
     with pytest.raises(p2geom.InvalidArgument):
         p2geom.homography(src, dst, method="robust")
@@ -68,7 +68,7 @@ def test_prosac_and_refine_choices():
     q = truth + rng.uniform(0, 1.5, 400)
     for refine in ("none", "second", "both", "gold"):
         est, info = p2geom.homography_robust(src, dst, 1.0, quality=q, refine=refine)
-        assert _same(est, h) < 1e-9 and (info.inliers == truth).all()
+        assert _same(est, h) < 1e-9 and (info.mask == truth).all()
     assert p2geom.robust_work_size(400, refine="gold", quality=True) > \
         p2geom.robust_work_size(400, refine="none")
 
@@ -81,7 +81,7 @@ def test_subgroups():
     src, dst, truth = _matches(rng, h, 300, 0.6)
     for fn in (p2geom.similarity_robust, p2geom.affine_robust):
         est, info = fn(src, dst, 1.0)
-        assert _same(est, h) < 1e-10 and (info.inliers == truth).all()
+        assert _same(est, h) < 1e-10 and (info.mask == truth).all()
         assert est[2, 2] > 0
 
 
@@ -120,4 +120,70 @@ def test_info_and_tables():
     # the cap reached with a model found is not an error
     _, info = p2geom.homography_robust(src, dst, 2.0, max_iter=2, min_iter=2, seed=5)
     assert info.stop == "maxiter" and info.iterations == 2
-    assert p2geom.RobustInfo(**{**info.__dict__}).n_inliers == info.n_inliers
+    assert p2geom.RobustInfo(**{**info.__dict__}).inliers == info.inliers
+
+
+def test_six_matches_and_square():
+    # six exact matches, three of them nearly collinear: the geometry determines H
+    src = np.array([[0, 0], [100, 0], [50, 2], [0, 100], [100, 100], [30, 75]], float)
+    h = np.array([[1.1, 0.05, 10], [-0.04, 0.95, 20], [1e-4, 2e-4, 1]])
+    dst = p2geom.map_points(h, src)
+    for t in (1.0, 3.0):
+        est, info = p2geom.homography_robust(src, dst, t)
+        assert _same(est, h) < 1e-10 and info.inliers == 6 and info.mask.all()
+        assert not info.minimal
+    # the 4 exact corners of a square under an affinity
+    sq = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], float)
+    a = np.array([[2, 0.5, 3], [-0.25, 1.5, 4], [0, 0, 1]])
+    est, info = p2geom.affine_robust(sq, p2geom.map_points(a, sq), 0.1)
+    assert _same(est, a) < 1e-10 and info.inliers == 4
+
+
+@pytest.mark.parametrize("fn,m", [(p2geom.homography_robust, 4), (p2geom.affine_robust, 3),
+                                  (p2geom.similarity_robust, 2),
+                                  (p2geom.euclidean_robust, 2)])
+def test_minimal(fn, m):
+    rng = np.random.default_rng(13)
+    th = 0.7
+    h = np.array([[np.cos(th), -np.sin(th), 20], [np.sin(th), np.cos(th), -7], [0, 0, 1]])
+    src = rng.uniform(0, 1000, (m, 2))
+    est, info = fn(src, p2geom.map_points(h, src), 1.0)
+    assert _same(est, h) < 1e-10
+    assert info.minimal and info.stop == "minimal" and info.inliers == m and info.mask.all()
+    with pytest.raises(ValueError):
+        info.mask[0] = False  # read-only
+
+
+def test_refusals_say_why():
+    rng = np.random.default_rng(14)
+    line = np.array([[0, 0], [1, 1], [3, 3], [0, 5]], float)
+    square = np.array([[0, 0], [10, 0], [10, 10], [0, 10]], float)
+    with pytest.raises(p2geom.Degenerate, match="collinear in the first image"):
+        p2geom.homography_robust(line, square, 1.0)
+    with pytest.raises(p2geom.Degenerate, match="collinear in the second image"):
+        p2geom.homography_robust(square, line, 1.0)
+    src = rng.uniform(0, 1000, (50, 2))
+    dst = rng.uniform(0, 1000, (50, 2))
+    with pytest.raises(p2geom.Degenerate, match=r"no model supported beyond its sample in \d+"):
+        p2geom.homography_robust(src, dst, 0.5)
+    same = np.tile([[3.0, -4.0]], (20, 1))
+    with pytest.raises(p2geom.Degenerate, match="points of the first image all coincide"):
+        p2geom.similarity_robust(same, dst[:20], 1.0)
+
+
+def test_lmeds_and_refines():
+    rng = np.random.default_rng(15)
+    h = _h(rng)
+    src, dst, truth = _matches(rng, h, 400, 0.3, sigma=1.0)
+    est, info = p2geom.homography_robust(src, dst, 0.0, scoring="lmeds", seed=2)
+    assert 2.0 < info.threshold < 5.0 and 1.0 < info.score < 2.0
+    assert (info.mask[truth]).mean() > 0.95
+    with pytest.raises(p2geom.InvalidArgument):
+        p2geom.homography_robust(src, dst, 0.0)  # a threshold of 0 is LMedS's alone
+    for refine in p2geom.REFINES:
+        est, info = p2geom.homography_robust(src, dst, 3.0, refine=refine, seed=2)
+        x = np.c_[src, np.ones(400)][truth] @ est.T
+        err = np.linalg.norm(x[:, :2] / x[:, 2:] - p2geom.map_points(h, src[truth]), axis=1)
+        assert np.sqrt(np.mean(err ** 2)) < 0.3
+    est, info = p2geom.euclidean_robust(src, p2geom.map_points(np.eye(3), src) + 5, 1.0)
+    assert abs(est[0, 2] / est[2, 2] - 5) < 1e-9
