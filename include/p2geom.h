@@ -503,6 +503,53 @@ P2_API P2_NODISCARD int p2_rectify_metric(p2_mat3 *h, const p2_mat3 *dual, const
 P2_API P2_NODISCARD int p2_dual_conic_from_orthogonal_lines(p2_mat3 *dual, size_t n, const double *lines, double tol);
 P2_API P2_NODISCARD int p2_dual_conic_from_orthogonal_lines_affine(p2_mat3 *dual, size_t n, const double *lines, double tol);
 
+/* ---- the camera from a plane homography (camera*.c) ---------------- */
+
+/* One motion of two views of a plane n^T X = d (d > 0, X in the first
+ * camera's frame): X2 = R X1 + t, H ~ K2 (R + t n^T / d) K^-1. */
+typedef struct p2_motion {
+    p2_mat3 r;    /* the rotation of the second camera's frame */
+    double t[3];  /* the translation over the plane's distance, t / d */
+    double n[3];  /* the plane's unit normal in the first camera (0 for t = 0) */
+} p2_motion;
+
+/* p2_calib_options.flags */
+enum p2_calib_flag {
+    P2_CALIB_ZERO_SKEW = 1,           /* the skew s of K is 0 */
+    P2_CALIB_FIX_PRINCIPAL_POINT = 2  /* (cx, cy) = principal_point */
+};
+
+/* 0 in a field is its default; the caller sets size = sizeof(p2_calib_options). */
+typedef struct p2_calib_options {
+    size_t size;
+    unsigned flags;             /* enum p2_calib_flag, or-ed */
+    double principal_point[2];  /* with P2_CALIB_FIX_PRINCIPAL_POINT */
+    int max_iter;               /* the refinement's cap on trial steps (0: 100) */
+    double ftol;                /* its relative decrease to stop at (0: 1e-10) */
+    double xtol;                /* its relative step to stop at (0: 1e-12) */
+    double distortion_z;        /* reject a radial term of z-score above it */
+                                /* (0: 10; < 0: no test) */
+} p2_calib_options;
+
+typedef struct p2_calib_info {
+    size_t size;          /* sizeof(p2_calib_info), set by the caller */
+    int rank;             /* of the closed form's system (as p2_dlt_info) */
+    double sigma_min;     /* its singular values: smallest, */
+    double sigma_next;    /* second smallest, */
+    double sigma_max;     /* largest */
+    int iterations;       /* the refinement's trial steps (0 without points) */
+    int stop;             /* an enum p2_stop */
+    int converged;        /* 1 unless stop is P2_STOP_MAXITER */
+    double initial_rms;   /* RMS reprojection error of the closed form, pixels */
+    double final_rms;     /* RMS reprojection error of the result, pixels */
+    double distortion_z;  /* the radial term's z-score (NaN without points) */
+} p2_calib_info;
+
+P2_API P2_NODISCARD int p2_homography_motion(p2_motion motions[4], int *count, const p2_mat3 *h, const p2_mat3 *k, const p2_mat3 *k2, double tol);
+P2_API P2_NODISCARD int p2_homography_motion_select(p2_motion kept[4], int *kept_count, size_t behind[8], const p2_motion motions[4], int count, const p2_mat3 *k, const p2_mat3 *k2, size_t n, const double *src, const double *dst);
+P2_API P2_NODISCARD int p2_plane_pose(p2_mat3 *r, double t[3], p2_refine_info *info, const p2_mat3 *h, const p2_mat3 *k, size_t n, const double *src, const double *dst, const p2_refine_options *opt, double tol);
+P2_API P2_NODISCARD int p2_calibrate_from_homographies(p2_mat3 *kmat, p2_mat3 *rotations, p2_vec3 *translations, p2_calib_info *info, size_t k, const p2_mat3 *hs, size_t n, const double *src, const double *dst, const p2_calib_options *opt, double tol);
+
 /* P2_CDEF_END */
 
 #ifdef __cplusplus

@@ -44,6 +44,10 @@ p2geom_sources = files(
   'status.c',
   'svd.c',
   'svd_tri.c',
+  # the camera from a plane homography
+  'camera_calibrate.c',
+  'camera_motion.c',
+  'camera_pose.c',
   # images: warping and rectification
   'rectify.c',
   'rectify_lines.c',

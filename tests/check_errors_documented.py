@@ -55,6 +55,13 @@ EXCEPTIONS = {
     ("p2_p1_homography_dlt", "P2_ENOCONV"): _LAPACK,
     ("p2_dual_conic_from_orthogonal_lines", "P2_ENOCONV"): _LAPACK,
     ("p2_dual_conic_from_orthogonal_lines_affine", "P2_ENOCONV"): _LAPACK,
+    ("p2_homography_motion", "P2_ENOCONV"): _LAPACK,
+    ("p2_plane_pose", "P2_ENOCONV"): _LAPACK,
+    ("p2_calibrate_from_homographies", "P2_ENOCONV"): _LAPACK,
+    ("p2_calibrate_from_homographies", "P2_ENOMEM"):
+        "the k homographies (and the points) are read and checked before "
+        "the poses' workspace, a few kilobytes a view, is allocated: a "
+        "failing allocation needs inputs of that size first",
     ("p2_homography_estimate", "P2_ENOMEM"):
         "the DLT reads all n points before the workspace is allocated, so a "
         "failing allocation needs arrays as large as the workspace itself; "

@@ -22,7 +22,7 @@ LAYERS = [
     (4, "geometry", ["mat3.c", "incidence.c", "map.c", "map_batch.c", "hierarchy*.[ch]",
                      "invariant.c", "decompose.c", "p1.c", "conic*.[ch]"]),
     (5, "estimation", ["estimate*.[ch]", "residual*.[ch]", "refine*.[ch]", "orient.[ch]",
-                       "robust*.[ch]"]),
+                       "robust*.[ch]", "camera*.[ch]"]),
     (6, "images", ["warp*.[ch]", "rectify*.[ch]"]),
 ]
 PUBLIC = {"p2geom.h"}  # include/: below every layer
