@@ -515,7 +515,7 @@ typedef struct p2_motion {
 
 /* p2_calib_options.flags */
 enum p2_calib_flag {
-    P2_CALIB_ZERO_SKEW = 1,           /* the skew s of K is 0 */
+    P2_CALIB_SKEW = 1,                /* estimate the skew s of K (default: s = 0) */
     P2_CALIB_FIX_PRINCIPAL_POINT = 2  /* (cx, cy) = principal_point */
 };
 

@@ -5,7 +5,7 @@
  * constraints on the image of the absolute conic w = K^-T K^-1, as r1, r2
  * are orthonormal:  h1^T w h2 = 0  and  h1^T w h1 - h2^T w h2 = 0  (HZ
  * (8.13)-style, with w's entries (w11, w12, w22, w13, w23, w33) as the
- * unknowns; zero skew drops w12, a known principal point (moved to the
+ * unknowns; zero skew, the default, drops w12, a known principal point (moved to the
  * origin) w13 and w23).  The 2m rows go through the DLT driver
  * (estimate_dlt.h) in a conditioned image frame; K is then w's inverse
  * Cholesky factor, the poses those of camera_pose.c.  Given the points,
@@ -312,7 +312,7 @@ static double distortion_z(struct calib_lm *c, double cost)
 
 /* ---- the entry point ------------------------------------------------ */
 
-#define CALIB_FLAGS (P2_CALIB_ZERO_SKEW | P2_CALIB_FIX_PRINCIPAL_POINT)
+#define CALIB_FLAGS (P2_CALIB_SKEW | P2_CALIB_FIX_PRINCIPAL_POINT)
 
 struct calib_args {
     unsigned flags;
@@ -394,7 +394,7 @@ P2_API int p2_calibrate_from_homographies(p2_mat3 *kmat, p2_mat3 *rotations,
         return rc;
     /* the unknowns of w and the intrinsics refined */
     struct calib_dlt c;
-    int use[6] = {1, !(a.flags & P2_CALIB_ZERO_SKEW), 1, !(a.flags & P2_CALIB_FIX_PRINCIPAL_POINT),
+    int use[6] = {1, (a.flags & P2_CALIB_SKEW) != 0, 1, !(a.flags & P2_CALIB_FIX_PRINCIPAL_POINT),
                   !(a.flags & P2_CALIB_FIX_PRINCIPAL_POINT), 1};
     memcpy(c.use, use, sizeof use);
     c.cols = use[0] + use[1] + use[2] + use[3] + use[4] + use[5];
@@ -464,7 +464,7 @@ P2_API int p2_calibrate_from_homographies(p2_mat3 *kmat, p2_mat3 *rotations,
             kidx[nk++] = P2__K_CX;
             kidx[nk++] = P2__K_CY;
         }
-        if (!(a.flags & P2_CALIB_ZERO_SKEW))
+        if (a.flags & P2_CALIB_SKEW)
             kidx[nk++] = P2__K_S;
         s.m = m;
         s.n = n;
@@ -502,7 +502,7 @@ P2_API int p2_calibrate_from_homographies(p2_mat3 *kmat, p2_mat3 *rotations,
         kout.m[0][2] = a.pp[0];
         kout.m[1][2] = a.pp[1];
     }
-    if (a.flags & P2_CALIB_ZERO_SKEW)
+    if (!(a.flags & P2_CALIB_SKEW))
         kout.m[0][1] = 0.0;
     if (rc == P2_OK && !(p2__all_finite(&kout.m[0][0], 9) && kout.m[0][0] > 0.0 &&
                          kout.m[1][1] > 0.0))

@@ -33,13 +33,15 @@ OUT_BYTES = 4096
 NPTS = 8
 KBATCH = 2  # the problems of a batch function (its size_t k)
 # pointers that may be NULL by the documentation
-OPTIONAL = {"info", "w", "ideal", "per_point", "src_hat", "opt", "work", "inliers", "rms", "foot"}
+OPTIONAL = {"info", "w", "ideal", "per_point", "src_hat", "opt", "work", "inliers", "rms", "foot",
+            "k2", "behind", "rotations", "translations"}
 # scalars whose NaN, infinity or negative value is P2_EINVAL (a bad option), not P2_ENONFINITE
 BAD_OPTION = {"tol", "threshold"}
 # the first value of each enum argument is the one used
 INTS = {"eps": [1, -1], "cls": [4, 0], "kind": [1, 2, 3], "orientation": [0, 1, -1],
-        "metric": [4, 1, 0, 2, 3], "cost": [3, 1, 2, 0]}
+        "metric": [4, 1, 0, 2, 3], "cost": [3, 1, 2, 0], "count": [4]}
 ISOMETRY = [0.0, -1.0, 1.0, 1.0, 0.0, 3.0, 0.0, 0.0, 1.0]
+CAMERA_K = [600.0, 0.0, 320.0, 0.0, 600.0, 240.0, 0.0, 0.0, 1.0]
 OVERRIDES = {
     ("p2_isometry_params", "h"): ISOMETRY,
     ("p2_similarity_params", "h"): [0.0, -2.0, 1.0, 2.0, 0.0, 3.0, 0.0, 0.0, 1.0],
@@ -51,6 +53,13 @@ OVERRIDES = {
     ("p2_ellipse_bbox", "params"): [0.5, -1.0, 2.0, 1.0, 0.3],
     ("p2_ellipse_arc_bbox", "params"): [0.5, -1.0, 2.0, 1.0, 0.3],
     ("p2_conic_distance", "c"): [1.0, 0.0, 0.0, 0.0, 4.0, 0.0, 0.0, 0.0, -1.0],
+    # the camera functions: a camera matrix K, and H of a plane before it
+    ("p2_homography_motion", "k"): CAMERA_K,
+    ("p2_homography_motion", "k2"): CAMERA_K,
+    ("p2_homography_motion_select", "k"): CAMERA_K,
+    ("p2_homography_motion_select", "k2"): CAMERA_K,
+    ("p2_plane_pose", "k"): CAMERA_K,
+    ("p2_plane_pose", "h"): [600.0, 20.0, 300.0, -10.0, 590.0, 250.0, 0.1, 0.05, 1.0],
 }
 
 
@@ -136,6 +145,12 @@ class Call:
                 for j in range(1, 8):
                     arr[j] = rnd.uniform(0.5, 1.5)
                 self.inputs[n] = (arr, True)
+                self.args.append(C.cast(arr, C.c_void_p))
+            elif p["const"] and t == "p2_motion":
+                # p2_homography_motion_select's 4 motions: R = I, t/d, n
+                one = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.1, -0.05, 0.02, 0.0, 0.0, 1.0]
+                arr = (C.c_double * 60)(*(one * 4))
+                self.inputs[n] = (arr, False)
                 self.args.append(C.cast(arr, C.c_void_p))
             elif t == "p2_image":
                 # an 8 x 8 u8 picture; the pixels of dst are an output

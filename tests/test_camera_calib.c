@@ -219,8 +219,7 @@ static void test_calib_exact(void)
         p2_mat3 kk = c_k(t_uniform(&g, 500, 1500), t_uniform(&g, 500, 1500),
                          t_uniform(&g, 250, 400), t_uniform(&g, 200, 300), skew), ko, rots[MAXV];
         p2_vec3 ts[MAXV];
-        unsigned flags[4] = {0, P2_CALIB_ZERO_SKEW, P2_CALIB_FIX_PRINCIPAL_POINT | P2_CALIB_ZERO_SKEW,
-                             P2_CALIB_ZERO_SKEW};
+        unsigned flags[4] = {P2_CALIB_SKEW, 0, P2_CALIB_FIX_PRINCIPAL_POINT, 0};
         int need[4] = {3, 2, 1, 5};
         views v = random_views(&kk, need[mode], &g);
         p2_calib_options opt = {sizeof opt, flags[mode], {kk.m[0][2], kk.m[1][2]}, 0, 0, 0, 0};
@@ -258,7 +257,7 @@ static void test_calib_noise(void)
         for (int i = 0; i < v.m; i++)
             CU_ASSERT_EQUAL_FATAL(p2_homography_dlt(&v.h[i], NULL, NPTS, xy, img + 2 * NPTS * i, NULL,
                                                     1e-12), P2_OK);
-        p2_calib_options opt = {sizeof opt, P2_CALIB_ZERO_SKEW, {0, 0}, 0, 0, 0, -1};
+        p2_calib_options opt = {sizeof opt, 0, {0, 0}, 0, 0, 0, -1};
         p2_calib_info info = {sizeof info, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
         CU_ASSERT_EQUAL_FATAL(p2_calibrate_from_homographies(&kc, NULL, NULL, NULL, 10, v.h, 0, NULL,
                                                              NULL, &opt, 1e-10), P2_OK);
@@ -285,7 +284,7 @@ static void test_calib_distortion(void)
         for (int i = 0; i < v.m; i++)
             CU_ASSERT_EQUAL_FATAL(p2_homography_dlt(&v.h[i], NULL, NPTS, xy, img + 2 * NPTS * i, NULL,
                                                     1e-12), P2_OK);
-        p2_calib_options opt = {sizeof opt, P2_CALIB_ZERO_SKEW, {0, 0}, 0, 0, 0, 0};
+        p2_calib_options opt = {sizeof opt, 0, {0, 0}, 0, 0, 0, 0};
         ko = keep;
         T_STATUS(p2_calibrate_from_homographies(&ko, NULL, NULL, NULL, 8, v.h, NPTS, xy, img, &opt,
                                                 1e-10), P2_ERANGE);
@@ -310,8 +309,9 @@ static void test_calib_degenerate(void)
         v.r[i] = v.r[0];
         v.h[i] = c_plane_h(&kk, &v.r[i], v.t[i]);
     }
-    p2_calib_options opt = {sizeof opt, P2_CALIB_ZERO_SKEW, {0, 0}, 0, 0, 0, 0};
-    T_STATUS(p2_calibrate_from_homographies(&ko, NULL, NULL, NULL, 5, v.h, 0, NULL, NULL, NULL, 1e-9),
+    p2_calib_options opt = {sizeof opt, 0, {0, 0}, 0, 0, 0, 0};
+    p2_calib_options skew = {sizeof skew, P2_CALIB_SKEW, {0, 0}, 0, 0, 0, 0};
+    T_STATUS(p2_calibrate_from_homographies(&ko, NULL, NULL, NULL, 5, v.h, 0, NULL, NULL, &skew, 1e-9),
              P2_EDEGENERATE);
     T_STATUS(p2_calibrate_from_homographies(&ko, NULL, NULL, NULL, 5, v.h, 0, NULL, NULL, &opt, 1e-9),
              P2_EDEGENERATE);
@@ -351,7 +351,7 @@ static void test_calib_frame(void)
                                                     1e-12), P2_OK);
             h2[i] = c_mul(&tm, &v.h[i]);
         }
-        p2_calib_options opt = {sizeof opt, P2_CALIB_ZERO_SKEW, {0, 0}, 0, 0, 0, -1};
+        p2_calib_options opt = {sizeof opt, 0, {0, 0}, 0, 0, 0, -1};
         CU_ASSERT_EQUAL_FATAL(p2_calibrate_from_homographies(&k0, NULL, NULL, NULL, 6, v.h, NPTS, xy,
                                                              img, &opt, 1e-10), P2_OK);
         CU_ASSERT_EQUAL_FATAL(p2_calibrate_from_homographies(&k1, NULL, NULL, NULL, 6, h2, NPTS, xy,
@@ -373,11 +373,12 @@ static void test_calib_bad_input(void)
     double xy[2 * NPTS], img[2 * NPTS * MAXV];
     grid(xy);
     images(img, &kk, v.r, (const double (*)[3])v.t, v.m, xy, 0, 0, &g);
-    p2_calib_options opt = {sizeof opt, P2_CALIB_ZERO_SKEW, {0, 0}, 0, 0, 0, 0};
+    p2_calib_options opt = {sizeof opt, 0, {0, 0}, 0, 0, 0, 0};
     p2_calib_info small = {4, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
     T_STATUS(p2_calibrate_from_homographies(NULL, NULL, NULL, NULL, 4, v.h, 0, NULL, NULL, NULL, 0), P2_EINVAL);
     T_STATUS(p2_calibrate_from_homographies(&ko, NULL, NULL, NULL, 4, NULL, 0, NULL, NULL, NULL, 0), P2_EINVAL);
-    T_STATUS(p2_calibrate_from_homographies(&ko, NULL, NULL, NULL, 2, v.h, 0, NULL, NULL, NULL, 0), P2_EINVAL);
+    p2_calib_options skew = {sizeof skew, P2_CALIB_SKEW, {0, 0}, 0, 0, 0, 0};
+    T_STATUS(p2_calibrate_from_homographies(&ko, NULL, NULL, NULL, 2, v.h, 0, NULL, NULL, &skew, 0), P2_EINVAL);
     T_STATUS(p2_calibrate_from_homographies(&ko, NULL, NULL, NULL, 1, v.h, 0, NULL, NULL, &opt, 0), P2_EINVAL);
     T_STATUS(p2_calibrate_from_homographies(&ko, NULL, NULL, NULL, 0, v.h, 0, NULL, NULL, &opt, 0), P2_EINVAL);
     T_STATUS(p2_calibrate_from_homographies(&ko, NULL, NULL, NULL, 4, v.h, 3, xy, img, &opt, 0), P2_EINVAL);

@@ -65,7 +65,7 @@ WHOLE_CALL = {"n_ideal", "info", "opt", "work", "bytes"}
 # pointers that may be NULL by their pages (others are NULL now and then too:
 # the page then promises P2_EINVAL)
 OPTIONAL = {"info", "w", "ideal", "per_point", "src_hat", "opt", "work", "inliers",
-            "quality", "mult"}
+            "quality", "mult", "k2", "behind", "rotations", "translations"}
 # struct type -> C statements filling `T *v` from the stream `in`; `n` is
 # the call's count of points (0 if it has none); fz_alloc(in, bytes) gives
 # memory freed after the call.  A rule per TYPE, used by every function
