@@ -104,6 +104,11 @@ test('cli-estimate', sh,
   depends : p2geom_cli,
   suite : 'cli')
 
+test('cli-camera', sh,
+  args : [files('check_cli_camera.sh'), p2geom_cli.full_path()],
+  depends : p2geom_cli,
+  suite : 'cli')
+
 # --help, --version, --json, the number grammar and checked writes of every
 # subcommand in tools/commands.def
 test('cli-common', sh,
