@@ -41,7 +41,9 @@ if opencv_dep.found() and add_languages('cpp', required : get_option('opencv_ben
   foreach b : ['bench_map_opencv', 'bench_conic_opencv', 'bench_estimate_opencv',
                'bench_refine_opencv',
                # robust homographies against findHomography's RANSAC and USAC
-               'bench_robust_opencv', 'bench_warp_opencv']
+               'bench_robust_opencv', 'bench_warp_opencv',
+               # the camera from a plane homography against calib3d
+               'bench_camera_opencv']
     bench_targets += executable(b, b + '.cpp',
       include_directories : inc,
       dependencies : [p2geom_dep, opencv_dep, m_dep],
