@@ -21,7 +21,8 @@
  *                    residual*.c, refine*.c, estimate_ml.c, and the robust
  *                    driver robust.c over its model table (robust.h:
  *                    robust_models.c, robust_sample.c, robust_score.c,
- *                    robust_sprt.c), orient.h/.c (the sign rule)
+ *                    robust_sprt.c), orient.h/.c (the sign rule), and the
+ *                    camera from a plane homography (camera.h, camera_*.c)
  *   6. images        warp*.c, rectify*.c
  * tests/check_layers.py (the layers test) holds this table.
  */
