@@ -146,6 +146,37 @@ static void test_motion_special(void)
     }
 }
 
+/* near the special case, tol = 0: t = a R n + e u with u perpendicular to
+ * R n and e = 1e-6, 4 solutions in close pairs (the gap is of order e^2),
+ * the truth among them to the conditioning of the plane's directions,
+ * ~eps / e: at most 9e-9 seen, 1e-7 asserted */
+static void test_motion_near_special(void)
+{
+    t_rng g = {2309};
+    for (int k = 0; k < 100; k++) {
+        scene s = random_scene(&g);
+        double rn[3], u[3], t[3], a = (k & 1 ? 1 : -1) * t_uniform(&g, 0.1, 0.5);
+        c_apply(rn, &s.r, s.n);
+        double z[3] = {0, 0, 1};
+        u[0] = rn[1] * z[2] - rn[2] * z[1];
+        u[1] = rn[2] * z[0] - rn[0] * z[2];
+        u[2] = rn[0] * z[1] - rn[1] * z[0];
+        c_unit(u);
+        for (int i = 0; i < 3; i++)
+            t[i] = a * rn[i] + 1e-6 * u[i];
+        p2_mat3 h = c_motion_h(&s.k, &s.k2, &s.r, t, s.n);
+        p2_motion m[4];
+        int count = 0;
+        CU_ASSERT_EQUAL_FATAL(p2_homography_motion(m, &count, &h, &s.k, &s.k2, 0), P2_OK);
+        CU_ASSERT_EQUAL(count, 4);
+        CU_ASSERT(best_error(m, count, &s.r, t, s.n, NULL) < 1e-7);
+        for (int i = 0; i < count; i++) {
+            p2_mat3 back = c_motion_h(&s.k, &s.k2, &m[i].r, m[i].t, m[i].n);
+            CU_ASSERT(T_PROJ_DIST_MAT3(&back, &h) < 1e-11);
+        }
+    }
+}
+
 /* tiny parallax: |t/d| = 1e-6; the rotation stays accurate */
 static void test_motion_tiny_parallax(void)
 {
@@ -412,6 +443,7 @@ static CU_TestInfo tests[] = {
     {"motion: the truth among 4 to 1e-9, H at any scale and sign", test_motion_random},
     {"motion: K2 = NULL", test_motion_default_k2},
     {"motion: 1 solution for t = 0, 2 for t along n", test_motion_special},
+    {"motion: near translation along n", test_motion_near_special},
     {"motion: tiny parallax", test_motion_tiny_parallax},
     {"motion: OpenCV's test_homography_decomp case", test_motion_opencv},
     {"motion: pixel frame changes (10^+-100, 10^8 shifts)", test_motion_frame},
