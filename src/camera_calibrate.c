@@ -490,7 +490,7 @@ P2_API int p2_calibrate_from_homographies(p2_mat3 *kmat, p2_mat3 *rotations,
             out.distortion_z = distortion_z(&s, res.cost);
             /* residuals that a radial term would explain far beyond the
              * noise: the model without distortion does not hold */
-            if (a.z > 0.0 && out.distortion_z > a.z)
+            if (a.z > 0.0 && out.distortion_z > a.z) /* NaN: no test possible */
                 rc = P2_ERANGE;
         }
     }

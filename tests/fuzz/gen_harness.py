@@ -78,6 +78,10 @@ STRUCT_RULES = {
     "p2_refine_options": """    fz_fill_values(v, &T_p2_refine_options, in);
     if (v->max_iter > 1000)
         v->max_iter %= 1000;""",
+    # the calibration's refinement: max_iter kept below 1000 as above
+    "p2_calib_options": """    fz_fill_values(v, &T_p2_calib_options, in);
+    if (v->max_iter > 1000)
+        v->max_iter %= 1000;""",
     # quality: NULL, or n doubles (PROSAC's ordering)
     "p2_robust_options": """    fz_fill_values(v, &T_p2_robust_options, in);
     v->quality = NULL;

@@ -151,3 +151,25 @@ def test_calibrate_errors(rng):
         p2geom.calibrate_from_homographies(bad)
     with pytest.raises(p2geom.InvalidArgument, match="image_xy"):
         p2geom.calibrate_from_homographies(Hs, points=(xy, img[:2]))
+
+
+@pytest.mark.parametrize("scale", [1e-100, 1e100, 3.0])
+def test_frame_change_pixels_and_k(rng, scale):
+    """x -> a x + b in the image with K -> T K: the same poses, K -> T K."""
+    xy, Hs, img, Rs, ts = views(rng, 6, sigma=0.5)
+    T = np.array([[scale, 0, scale * 640e3], [0, scale, 0], [0, 0, 1.0]])
+    img2 = scale * (img + [640e3, 0])
+    Hs2 = np.einsum("ij,mjk->mik", T, Hs)
+    k0, i0 = p2geom.calibrate_from_homographies(Hs, points=(xy, img), distortion_z=-1)
+    k1, i1 = p2geom.calibrate_from_homographies(Hs2, points=(xy, img2), distortion_z=-1)
+    kt = T @ k0
+    assert np.abs(k1 - kt).max() <= 1e-6 * kt[0, 0] + 1e-15 * np.abs(kt).max()
+    assert np.abs(i1.R - i0.R).max() < 1e-6
+    R0, t0 = p2geom.plane_pose(Hs[0], K, src=xy, dst=img[0])
+    R1, t1 = p2geom.plane_pose(Hs2[0], T @ K, src=xy, dst=img2[0])
+    assert np.abs(R1 - R0).max() < 1e-6 and np.abs(t1 - t0).max() < 1e-6 * np.abs(t0).max()
+    mo0 = p2geom.homography_motion(Hs[1] @ np.linalg.inv(Hs[0]), K)
+    mo1 = p2geom.homography_motion(Hs2[1] @ np.linalg.inv(Hs2[0]), T @ K)
+    assert len(mo0) == len(mo1)
+    for i in range(len(mo0)):
+        assert min(np.abs(mo1.R[j] - mo0.R[i]).max() for j in range(len(mo1))) < 1e-6
