@@ -503,6 +503,21 @@ P2_API P2_NODISCARD int p2_rectify_metric(p2_mat3 *h, const p2_mat3 *dual, const
 P2_API P2_NODISCARD int p2_dual_conic_from_orthogonal_lines(p2_mat3 *dual, size_t n, const double *lines, double tol);
 P2_API P2_NODISCARD int p2_dual_conic_from_orthogonal_lines_affine(p2_mat3 *dual, size_t n, const double *lines, double tol);
 
+/* ---- images: line segments (segments*.c) ---------------------------- */
+
+/* 0 in a field means its default; NULL options are all defaults. */
+typedef struct p2_segments_options {
+    size_t size;     /* sizeof(p2_segments_options) */
+    double scale;    /* the image is resampled by scale in (0, 1] first, */
+                     /* after a Gaussian of deviation 0.6 / scale (0: 0.8) */
+    double log_eps;  /* a segment has -log10 NFA > log_eps: 10^-log_eps */
+                     /* false detections expected in noise (0: 0, one)   */
+} p2_segments_options;
+
+/* segments: capacity rows of x1, y1, x2, y2, width, -log10 NFA */
+P2_API P2_NODISCARD int p2_line_segments_work_size(size_t *bytes, size_t width, size_t height, const p2_segments_options *opt);
+P2_API P2_NODISCARD int p2_line_segments(double *segments, size_t *count, size_t capacity, const p2_image *image, const p2_segments_options *opt, void *work, size_t work_size);
+
 /* P2_CDEF_END */
 
 #ifdef __cplusplus

@@ -47,6 +47,9 @@ p2geom_sources = files(
   # images: warping and rectification
   'rectify.c',
   'rectify_lines.c',
+  'segments.c',
+  'segments_nfa.c',
+  'segments_region.c',
   'warp.c',
   'warp_bounds.c',
   'warp_coords.c',

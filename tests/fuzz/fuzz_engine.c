@@ -5,7 +5,8 @@
  *   - the status is P2_OK or a code of the function's ERRORS section;
  *   - the inputs are not written;
  *   - on failure every output is left untouched (outputs start as canary
- *     bytes and are compared);
+ *     bytes and are compared), but an output named count under
+ *     P2_ERANGE: the number of items a capacity must hold;
  *   - NaN or an infinity in any input is never accepted (P2_OK);
  *   - finite inputs and P2_OK give finite outputs (NaN only where the
  *     page says an output is "set to NaN"), never an infinity;
@@ -443,8 +444,11 @@ void fz_run(const fz_func *f, const uint8_t *data, size_t size)
         if (rc > 0 || rc < -31 || (rc < 0 && !(f->codes & FZ_CODE(rc))))
             fail(&c, "a code its page does not document", rc);
         check_inputs(&c, rc);
+        /* the one exception, p2geom(3)'s capacity rule: under P2_ERANGE
+         * an output named count holds the number of items needed */
         for (int i = 0; i < f->nparams; i++)
             if (first.p[i] && f->params[i].kind == FZ_OUT && rc != P2_OK
+                && !(rc == P2_ERANGE && strcmp(f->params[i].name, "count") == 0)
                 && memcmp(first.p[i], first.before[i], c.bytes[i]) != 0)
                 fail(&c, "failed but wrote an output", rc);
         if (rc == P2_OK && !c.finite)

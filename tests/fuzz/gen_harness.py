@@ -56,16 +56,17 @@ PER_POINT_LINES = dict(PER_POINT, src=3, dst=3)
 # the arrays of one function whose items are not those of the tables above
 PER_FUNCTION = {"p2_ellipse_distances": {"d": 1, "foot": 2},
                 "p2_dual_conic_from_orthogonal_lines": {"lines": 6},  # n line pairs
-                "p2_dual_conic_from_orthogonal_lines_affine": {"lines": 6}}
-COUNT_OF = {"_xy": "np", "_lines": "nl"}
-COUNTS = ("n", "np", "nl")
+                "p2_dual_conic_from_orthogonal_lines_affine": {"lines": 6},
+                "p2_line_segments": {"segments": 6}}  # capacity rows of 6
+COUNT_OF = {"_xy": "np", "_lines": "nl", "segments": "capacity"}
+COUNTS = ("n", "np", "nl", "capacity")
 # batches: `size_t k` items, every pointer per item except these (one per call)
 WHOLE_CALL = {"n_ideal", "info", "opt", "work", "bytes"}
 # the 4-point family: src and dst hold 4 points, 8 numbers, per item
 # pointers that may be NULL by their pages (others are NULL now and then too:
 # the page then promises P2_EINVAL)
 OPTIONAL = {"info", "w", "ideal", "per_point", "src_hat", "opt", "work", "inliers",
-            "quality", "mult"}
+            "quality", "mult", "segments"}
 # struct type -> C statements filling `T *v` from the stream `in`; `n` is
 # the call's count of points (0 if it has none); fz_alloc(in, bytes) gives
 # memory freed after the call.  A rule per TYPE, used by every function

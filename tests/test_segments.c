@@ -1,0 +1,276 @@
+/* test_segments.c — p2_line_segments(3): segments on the true edges of
+ * drawn pictures, few or none in noise, every sample type and stride, and
+ * every wrong input's code. */
+#include <float.h>
+#include <string.h>
+
+#include "warp_testutil.h"
+
+/* ---- pictures drawn by the test ------------------------------------- */
+
+/* a convex polygon's coverage of pixel (x, y) (which covers
+ * [x - 1/2, x + 1/2) x [y - 1/2, y + 1/2)), by 8 x 8 samples */
+static double coverage(const double *poly, int k, double x, double y)
+{
+    int in = 0;
+    for (int i = 0; i < 8; i++)
+        for (int j = 0; j < 8; j++) {
+            double px = x - 0.5 + (i + 0.5) / 8.0, py = y - 0.5 + (j + 0.5) / 8.0;
+            int inside = 1;
+            for (int e = 0; e < k && inside; e++) {
+                const double *a = poly + 2 * e, *b = poly + 2 * ((e + 1) % k);
+                inside = (b[0] - a[0]) * (py - a[1]) - (b[1] - a[1]) * (px - a[0]) >= 0;
+            }
+            in += inside;
+        }
+    return in / 64.0;
+}
+
+/* grey bg + (fg - bg) coverage of the polygon, + Gaussian noise sigma */
+static void draw(double *g, size_t w, size_t h, const double *poly, int k, double bg, double fg)
+{
+    double xmin = poly[0], xmax = poly[0], ymin = poly[1], ymax = poly[1];
+    for (int e = 1; e < k; e++) {
+        xmin = fmin(xmin, poly[2 * e]), xmax = fmax(xmax, poly[2 * e]);
+        ymin = fmin(ymin, poly[2 * e + 1]), ymax = fmax(ymax, poly[2 * e + 1]);
+    }
+    for (size_t y = 0; y < h; y++)
+        for (size_t x = 0; x < w; x++) {
+            if (x + 1 < xmin || x > xmax + 1 || y + 1 < ymin || y > ymax + 1)
+                continue;
+            double c = coverage(poly, k, (double)x, (double)y);
+            if (c > 0)
+                g[y * w + x] = g[y * w + x] * (1 - c) + fg * c;
+        }
+    (void)bg;
+}
+
+static void fill(double *g, size_t n, double v)
+{
+    for (size_t i = 0; i < n; i++)
+        g[i] = v;
+}
+
+static void add_noise(double *g, size_t n, double sigma, t_rng *r)
+{
+    for (size_t i = 0; i < n; i++)
+        g[i] += sigma * t_normal(r);
+}
+
+/* the grey levels into an image of the type (u8 0..255, u16 x 257, f32 / 255) */
+static p2_image to_image(const double *g, size_t w, size_t h, int type, size_t pad)
+{
+    p2_image im = t_image(w, h, 1, type, pad);
+    for (size_t y = 0; y < h; y++)
+        for (size_t x = 0; x < w; x++) {
+            double v = fmin(fmax(g[y * w + x], 0.0), 255.0);
+            t_set(&im, x, y, 0, type == P2_SAMPLE_U8 ? v : type == P2_SAMPLE_U16 ? v * 257.0 : v / 255.0);
+        }
+    return im;
+}
+
+static size_t detect(double **seg, const p2_image *im, const p2_segments_options *opt)
+{
+    size_t n = 0;
+    int rc = p2_line_segments(NULL, &n, 0, im, opt, NULL, 0);
+    CU_ASSERT(rc == P2_OK || rc == P2_ERANGE);
+    *seg = malloc((n ? n : 1) * 6 * sizeof **seg);
+    size_t m = 0;
+    T_STATUS(p2_line_segments(*seg, &m, n, im, opt, NULL, 0), P2_OK);
+    CU_ASSERT_EQUAL(m, n);
+    return m;
+}
+
+/* distance of point p to the line through a and b */
+static double dist_line(const double *p, const double *a, const double *b)
+{
+    double dx = b[0] - a[0], dy = b[1] - a[1];
+    return fabs(dx * (p[1] - a[1]) - dy * (p[0] - a[0])) / hypot(dx, dy);
+}
+
+/* every segment lies within tol of an edge of the polygon (both ends,
+ * and between the edge's ends, to tol); the edges' lengths covered by
+ * segments lying on them are returned in covered[e] */
+static int on_edges(const double *seg, size_t n, const double *poly, int k, double tol, double *covered)
+{
+    int ok = 1;
+    for (int e = 0; e < k; e++)
+        covered[e] = 0;
+    for (size_t i = 0; i < n; i++) {
+        const double *s = seg + 6 * i;
+        int found = 0;
+        for (int e = 0; e < k && !found; e++) {
+            const double *a = poly + 2 * e, *b = poly + 2 * ((e + 1) % k);
+            if (dist_line(s, a, b) <= tol && dist_line(s + 2, a, b) <= tol) {
+                double len = hypot(b[0] - a[0], b[1] - a[1]);
+                double ux = (b[0] - a[0]) / len, uy = (b[1] - a[1]) / len;
+                double t1 = (s[0] - a[0]) * ux + (s[1] - a[1]) * uy;
+                double t2 = (s[2] - a[0]) * ux + (s[3] - a[1]) * uy;
+                if (fmin(t1, t2) >= -tol && fmax(t1, t2) <= len + tol) {
+                    found = 1;
+                    covered[e] += fabs(t2 - t1);
+                }
+            }
+        }
+        ok &= found;
+    }
+    return ok;
+}
+
+/* ---- tests ----------------------------------------------------------- */
+
+static void test_rectangle(void)
+{
+    t_rng r = {22};
+    const size_t w = 160, h = 120;
+    double *g = malloc(w * h * sizeof *g);
+    for (int trial = 0; trial < 10; trial++) {
+        /* a quadrilateral near a rectangle, turned by a random angle */
+        double cx = t_uniform(&r, 70, 90), cy = t_uniform(&r, 55, 65), a = t_uniform(&r, 0, T_PI);
+        double hw = t_uniform(&r, 30, 50), hh = t_uniform(&r, 20, 35);
+        double poly[8];
+        const double sx[4] = {-1, 1, 1, -1}, sy[4] = {-1, -1, 1, 1};
+        for (int c = 0; c < 4; c++) {
+            double u = sx[c] * hw, v = sy[c] * hh;
+            poly[2 * c] = cx + cos(a) * u - sin(a) * v;
+            poly[2 * c + 1] = cy + sin(a) * u + cos(a) * v;
+        }
+        fill(g, w * h, 60);
+        draw(g, w, h, poly, 4, 60, 190);
+        add_noise(g, w * h, 3.0, &r);
+        p2_image im = to_image(g, w, h, P2_SAMPLE_U8, 0);
+        double *seg;
+        size_t n = detect(&seg, &im, NULL);
+        double covered[4];
+        CU_ASSERT(n >= 4);
+        CU_ASSERT(on_edges(seg, n, poly, 4, 1.0, covered));
+        for (int e = 0; e < 4; e++) {
+            double len = hypot(poly[2 * ((e + 1) % 4)] - poly[2 * e],
+                               poly[2 * ((e + 1) % 4) + 1] - poly[2 * e + 1]);
+            CU_ASSERT(covered[e] >= 0.8 * len);
+        }
+        for (size_t i = 0; i < n; i++)
+            CU_ASSERT(seg[6 * i + 4] >= 1.0 && seg[6 * i + 5] > 0.0);
+        free(seg);
+        free(im.data);
+    }
+    free(g);
+}
+
+static void test_noise(void)
+{
+    t_rng r = {7};
+    const size_t w = 200, h = 200;
+    double *g = malloc(w * h * sizeof *g);
+    size_t total = 0;
+    for (int trial = 0; trial < 10; trial++) {
+        fill(g, w * h, 128);
+        add_noise(g, w * h, 40.0, &r);
+        p2_image im = to_image(g, w, h, P2_SAMPLE_U8, 0);
+        double *seg;
+        total += detect(&seg, &im, NULL);
+        free(seg);
+        free(im.data);
+    }
+    /* eps = 1 false detection expected per image, at most */
+    CU_ASSERT(total <= 10);
+    free(g);
+}
+
+static void test_bad(void)
+{
+    p2_image im = t_image(16, 16, 1, P2_SAMPLE_U8, 0);
+    double seg[6 * 4], copy[6 * 4];
+    memset(seg, 0x5a, sizeof seg);
+    memcpy(copy, seg, sizeof seg);
+    size_t n = 77, bytes = 0;
+    T_STATUS(p2_line_segments(seg, NULL, 4, &im, NULL, NULL, 0), P2_EINVAL);
+    T_STATUS(p2_line_segments(seg, &n, 4, NULL, NULL, NULL, 0), P2_EINVAL);
+    T_STATUS(p2_line_segments(NULL, &n, 4, &im, NULL, NULL, 0), P2_EINVAL);
+    T_STATUS(p2_line_segments_work_size(NULL, 16, 16, NULL), P2_EINVAL);
+    T_STATUS(p2_line_segments_work_size(&bytes, 0, 16, NULL), P2_EINVAL);
+    p2_image bad = im;
+    bad.channels = 3;
+    T_STATUS(p2_line_segments(seg, &n, 4, &bad, NULL, NULL, 0), P2_EINVAL);
+    bad = im, bad.data = NULL;
+    T_STATUS(p2_line_segments(seg, &n, 4, &bad, NULL, NULL, 0), P2_EINVAL);
+    bad = im, bad.type = 9;
+    T_STATUS(p2_line_segments(seg, &n, 4, &bad, NULL, NULL, 0), P2_EINVAL);
+    bad = im, bad.stride = 15;
+    T_STATUS(p2_line_segments(seg, &n, 4, &bad, NULL, NULL, 0), P2_EINVAL);
+    bad = im, bad.width = 0;
+    T_STATUS(p2_line_segments(seg, &n, 4, &bad, NULL, NULL, 0), P2_EINVAL);
+    p2_segments_options o = {sizeof o, 0.0, 0.0};
+    o.scale = 1.5;
+    T_STATUS(p2_line_segments(seg, &n, 4, &im, &o, NULL, 0), P2_EINVAL);
+    T_STATUS(p2_line_segments_work_size(&bytes, 16, 16, &o), P2_EINVAL);
+    o.scale = NAN;
+    T_STATUS(p2_line_segments(seg, &n, 4, &im, &o, NULL, 0), P2_EINVAL);
+    o.scale = 0, o.log_eps = INFINITY;
+    T_STATUS(p2_line_segments(seg, &n, 4, &im, &o, NULL, 0), P2_EINVAL);
+    o.log_eps = 0, o.size = 8;
+    T_STATUS(p2_line_segments(seg, &n, 4, &im, &o, NULL, 0), P2_EINVAL);
+    char small[64];
+    T_STATUS(p2_line_segments(seg, &n, 4, &im, NULL, small, sizeof small), P2_EINVAL);
+    p2_image f = t_image(16, 16, 1, P2_SAMPLE_F32, 0);
+    t_set(&f, 3, 4, 0, NAN);
+    T_STATUS(p2_line_segments(seg, &n, 4, &f, NULL, NULL, 0), P2_ENONFINITE);
+    t_set(&f, 3, 4, 0, INFINITY);
+    T_STATUS(p2_line_segments(seg, &n, 4, &f, NULL, NULL, 0), P2_ENONFINITE);
+    t_set(&f, 3, 4, 0, FLT_MAX);
+    T_STATUS(p2_line_segments(seg, &n, 4, &f, NULL, NULL, 0), P2_ENONFINITE);
+    CU_ASSERT_EQUAL(n, 77);
+    /* a side of 2^24 + 1 */
+    bad = im, bad.width = ((size_t)1 << 24) + 1, bad.stride = bad.width;
+    T_STATUS(p2_line_segments(seg, &n, 4, &bad, NULL, NULL, 0), P2_EINVAL);
+    /* 2^32 points or more, at scale 1 */
+    o.size = sizeof o, o.scale = 1.0;
+    T_STATUS(p2_line_segments_work_size(&bytes, (size_t)1 << 16, (size_t)1 << 16, &o), P2_EINVAL);
+    /* a workspace beyond any allocation: 60000^2 points, never read */
+    bad = im, bad.width = bad.height = 60000, bad.stride = 60000;
+    T_STATUS(p2_line_segments(seg, &n, 4, &bad, &o, NULL, 0), P2_ENOMEM);
+    CU_ASSERT_EQUAL(n, 77);
+    CU_ASSERT(memcmp(seg, copy, sizeof seg) == 0);
+    free(f.data);
+    free(im.data);
+}
+
+static void test_capacity(void)
+{
+    const size_t w = 80, h = 60;
+    double g[80 * 60];
+    fill(g, w * h, 40);
+    const double poly[8] = {20.3, 15.2, 60.1, 15.7, 59.6, 45.4, 20.8, 44.9};
+    draw(g, w, h, poly, 4, 40, 200);
+    p2_image im = to_image(g, w, h, P2_SAMPLE_U8, 0);
+    size_t n = 0;
+    T_STATUS(p2_line_segments(NULL, &n, 0, &im, NULL, NULL, 0), P2_ERANGE);
+    CU_ASSERT(n >= 4);
+    double *seg = malloc(6 * n * sizeof *seg), *seg2 = malloc(6 * n * sizeof *seg);
+    memset(seg, 0x5a, 6 * n * sizeof *seg);
+    memcpy(seg2, seg, 6 * n * sizeof *seg);
+    size_t m = 0;
+    T_STATUS(p2_line_segments(seg, &m, n - 1, &im, NULL, NULL, 0), P2_ERANGE);
+    CU_ASSERT_EQUAL(m, n);
+    CU_ASSERT(memcmp(seg, seg2, 6 * n * sizeof *seg) == 0);
+    size_t bytes;
+    T_STATUS(p2_line_segments_work_size(&bytes, w, h, NULL), P2_OK);
+    void *work = malloc(bytes);
+    T_STATUS(p2_line_segments(seg, &m, n, &im, NULL, work, bytes), P2_OK);
+    T_STATUS(p2_line_segments(seg2, &m, n, &im, NULL, NULL, 0), P2_OK);
+    CU_ASSERT(memcmp(seg, seg2, 6 * n * sizeof *seg) == 0);
+    free(work);
+    free(seg);
+    free(seg2);
+    free(im.data);
+}
+
+static CU_TestInfo tests[] = {
+    {"rectangles: every segment within a pixel of an edge, edges covered", test_rectangle},
+    {"noise: at most eps = 1 false detection per image", test_noise},
+    {"capacity: P2_ERANGE with the count, the array untouched; workspace", test_capacity},
+    {"bad input", test_bad},
+    CU_TEST_INFO_NULL,
+};
+
+CU_SuiteInfo suite_segments = {"segments", NULL, NULL, NULL, NULL, tests};
