@@ -117,6 +117,11 @@ test('cli-image', sh,
   args : [files('check_cli_image.sh'), p2geom_cli.full_path()],
   depends : p2geom_cli,
   suite : 'cli')
+# p2geom segments
+test('cli-segments', sh,
+  args : [files('check_cli_segments.sh'), p2geom_cli.full_path()],
+  depends : p2geom_cli,
+  suite : 'cli')
 test('docs-images', python3,
   args : [files('check_docs_images.py'), '--cli', p2geom_cli.full_path(),
           '--docs', meson.project_source_root() / 'docs'],

@@ -1,0 +1,197 @@
+/* p2geom segments — the line segments of a picture (p2_line_segments), as
+ * text, JSON, or drawn over the picture. */
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "cli_args.h"
+#include "image_io.h"
+
+/* the picture's grey: a one-channel picture as it is; colour by the
+ * Rec. 601 luma weights (alpha left out), as f32 grey of 0..1 */
+static int grey_of(p2_image *g, const p2_image *im)
+{
+    if (im->channels == 1) {
+        *g = *im;
+        return 0;
+    }
+    p2_image f = {im->width, im->height, im->width * sizeof(float), 1, P2_SAMPLE_F32, NULL};
+    f.data = calloc(im->height, f.stride);
+    if (!f.data)
+        return -1;
+    *g = f;
+    const double full = im->type == P2_SAMPLE_U16 ? 65535.0 : 255.0;
+    for (size_t y = 0; y < im->height; y++) {
+        const char *row = (const char *)im->data + y * im->stride;
+        float *out = (float *)(void *)((char *)g->data + y * g->stride);
+        for (size_t x = 0; x < im->width; x++) {
+            double v[4];
+            for (int c = 0; c < im->channels; c++) {
+                size_t k = x * (size_t)im->channels + (size_t)c;
+                v[c] = im->type == P2_SAMPLE_U16 ? ((const uint16_t *)(const void *)row)[k]
+                                                 : ((const unsigned char *)row)[k];
+            }
+            double lum = im->channels <= 2 ? v[0] : 0.299 * v[0] + 0.587 * v[1] + 0.114 * v[2];
+            out[x] = (float)(lum / full);
+        }
+    }
+    return 1;
+}
+
+/* ---- the drawing ------------------------------------------------------ */
+
+/* a saturated colour of hue h in [0, 1) */
+static void hue(unsigned char rgb[3], double h)
+{
+    double r = fabs(h * 6.0 - 3.0) - 1.0, g = 2.0 - fabs(h * 6.0 - 2.0),
+           b = 2.0 - fabs(h * 6.0 - 4.0);
+    double c[3] = {r, g, b};
+    for (int i = 0; i < 3; i++)
+        rgb[i] = (unsigned char)lround(255.0 * fmin(fmax(c[i], 0.0), 1.0));
+}
+
+/* the segment (x1, y1) -> (x2, y2) in colour, one sample per pixel step
+ * along its longer axis, two pixels thick */
+static void draw_line(p2_image *im, const double *s, const unsigned char rgb[3])
+{
+    double dx = s[2] - s[0], dy = s[3] - s[1];
+    double steps = ceil(fmax(fabs(dx), fabs(dy)));
+    if (!(steps >= 1.0))
+        steps = 1.0;
+    for (double i = 0; i <= steps; i++) {
+        double x = s[0] + dx * i / steps, y = s[1] + dy * i / steps;
+        for (int t = 0; t < 2; t++) {
+            double px = x + (fabs(dx) >= fabs(dy) ? 0 : t), py = y + (fabs(dx) >= fabs(dy) ? t : 0);
+            long ix = lround(px), iy = lround(py);
+            if (ix < 0 || iy < 0 || (size_t)ix >= im->width || (size_t)iy >= im->height)
+                continue;
+            unsigned char *p = (unsigned char *)im->data + (size_t)iy * im->stride + 3 * (size_t)ix;
+            memcpy(p, rgb, 3);
+        }
+    }
+}
+
+/* the grey picture at half its contrast, and each segment in the colour
+ * of its orientation (a hue per direction modulo 180 degrees) */
+static int draw(const char *path, const p2_image *g, const double *seg, size_t n)
+{
+    p2_image out = image_alloc(g->width, g->height, 3, P2_SAMPLE_U8);
+    if (!out.data) {
+        fprintf(stderr, "p2geom segments: out of memory\n");
+        return CLI_FAIL;
+    }
+    for (size_t y = 0; y < g->height; y++) {
+        const char *row = (const char *)g->data + y * g->stride;
+        unsigned char *o = (unsigned char *)out.data + y * out.stride;
+        for (size_t x = 0; x < g->width; x++) {
+            double v = g->type == P2_SAMPLE_U8 ? ((const unsigned char *)row)[x] / 255.0
+                     : g->type == P2_SAMPLE_U16 ? ((const uint16_t *)(const void *)row)[x] / 65535.0
+                     : ((const float *)(const void *)row)[x];
+            unsigned char c = (unsigned char)lround(64.0 + 127.0 * fmin(fmax(v, 0.0), 1.0));
+            o[3 * x] = o[3 * x + 1] = o[3 * x + 2] = c;
+        }
+    }
+    for (size_t i = 0; i < n; i++) {
+        const double *s = seg + 6 * i;
+        double a = atan2(s[3] - s[1], s[2] - s[0]);
+        a = fmod(a + 2.0 * 3.14159265358979323846, 3.14159265358979323846);
+        unsigned char rgb[3];
+        hue(rgb, a / 3.14159265358979323846);
+        draw_line(&out, s, rgb);
+    }
+    int status = image_write(path, &out);
+    free(out.data);
+    return status;
+}
+
+/* ---- the command ------------------------------------------------------ */
+
+static void print_text(const double *seg, size_t n)
+{
+    for (size_t i = 0; i < n && cli_stdout_ok(); i++) {
+        const double *s = seg + 6 * i;
+        printf("%.10g %.10g %.10g %.10g %.10g %.10g\n", s[0], s[1], s[2], s[3], s[4], s[5]);
+    }
+}
+
+static void print_json(const char *in, const p2_image *im, const double *seg, size_t n)
+{
+    printf("{\"image\": ");
+    cli_json_string(in);
+    printf(", \"width\": %zu, \"height\": %zu, \"count\": %zu,\n"
+           " \"columns\": [\"x1\", \"y1\", \"x2\", \"y2\", \"width\", \"log_nfa\"],\n"
+           " \"segments\": [", im->width, im->height, n);
+    for (size_t i = 0; i < n && cli_stdout_ok(); i++) {
+        printf(i ? ",\n  " : "\n  ");
+        cli_json_vec(seg + 6 * i, 6);
+    }
+    printf("]}\n");
+}
+
+int cmd_segments(int argc, char **argv)
+{
+    const char *draw_arg = NULL;
+    double scale = 0.8, log_eps = 0.0;
+    int json = 0, n;
+    char **operands;
+    const struct cli_option opts[] = {
+        CLI_STRING("--draw", &draw_arg, "OUT",
+                   "draw the segments over the picture into OUT (PNG, PPM), coloured by direction"),
+        CLI_NUMBER("--scale", &scale, "S", "resample the picture by S in (0, 1] first (default 0.8)"),
+        CLI_NUMBER("--log-eps", &log_eps, "E",
+                   "keep segments with -log10 NFA > E: 10^-E false detections in noise (default 0)"),
+        CLI_JSON(&json),
+    };
+    const struct cli_spec spec = CLI_SPEC("segments", "IN",
+        "The line segments of the picture IN (PNG, PGM or PPM; colour read as its\n"
+        "grey) by the LSD method: one line per segment, x1 y1 x2 y2 width and\n"
+        "-log10 NFA, pixel centres on integer coordinates; no false detection\n"
+        "expected in noise.",
+        opts, 1, 1);
+    int status = cli_parse(&spec, argc, argv, &operands, &n);
+    if (status != CLI_CONTINUE)
+        return status;
+    if (!(scale > 0.0 && scale <= 1.0))
+        return cli_usage_error("segments", "--scale %g: needs 0 < S <= 1", scale);
+    if (!isfinite(log_eps))
+        return cli_usage_error("segments", "--log-eps: needs a finite number");
+    p2_image im, g;
+    if ((status = image_read(&im, operands[0])) != 0)
+        return status;
+    int own = grey_of(&g, &im);
+    if (own < 0) {
+        free(im.data);
+        fprintf(stderr, "p2geom segments: out of memory\n");
+        return CLI_FAIL;
+    }
+    p2_segments_options opt = {sizeof opt, scale, log_eps};
+    size_t count = 0, cap = g.width * g.height / 256 + 256;
+    double *seg = NULL;
+    int rc = P2_ERANGE;
+    for (int pass = 0; pass < 2 && rc == P2_ERANGE; pass++) {
+        free(seg);
+        seg = malloc(cap * 6 * sizeof *seg);
+        rc = seg ? p2_line_segments(seg, &count, cap, &g, &opt, NULL, 0) : P2_ENOMEM;
+        cap = count;
+    }
+    if (rc != P2_OK) {
+        status = cli_fail("segments", rc);
+    } else {
+        if (json)
+            print_json(operands[0], &g, seg, count);
+        else if (!draw_arg)
+            print_text(seg, count);
+        if (draw_arg) {
+            status = draw(draw_arg, &g, seg, count);
+            if (status == CLI_OK && !json)
+                printf("%s: %zu segments\n", draw_arg, count);
+        }
+    }
+    free(seg);
+    if (own)
+        free(g.data);
+    free(im.data);
+    return status;
+}
