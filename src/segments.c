@@ -130,8 +130,9 @@ static int image_ok(const p2_image *im)
     return im->stride >= im->width * s && im->stride % s == 0 && (uintptr_t)im->data % s == 0;
 }
 
-/* row y as grey levels of 0..255: u8 as is, u16 by 255 / 65535, f32 by
- * 255 (f32 grey is 0..1); 0 when a float sample is NaN or infinite */
+/* row y as grey levels of 0..255: u8 as is, u16 divided by 257 (exact
+ * for u8 * 257), f32 by 255 (f32 grey is 0..1); 0 when a float sample is
+ * NaN or infinite */
 static int read_row(float *out, const p2_image *im, size_t y)
 {
     const char *row = (const char *)im->data + y * im->stride;
@@ -143,7 +144,7 @@ static int read_row(float *out, const p2_image *im, size_t y)
     } else if (im->type == P2_SAMPLE_U16) {
         const unsigned short *p = (const unsigned short *)(const void *)row;
         for (size_t x = 0; x < w; x++)
-            out[x] = (float)p[x] * (float)(255.0 / 65535.0);
+            out[x] = (float)p[x] / 257.0f;
     } else {
         const float *p = (const float *)(const void *)row;
         float bad = 0.0f;

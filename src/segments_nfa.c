@@ -52,7 +52,11 @@ double p2__seg_nfa(size_t n, size_t k, double p, double log_nt)
  * the ends of the centre line moved by +-width / 2 along the normal, and a
  * column x meets the convex quadrilateral in [lo, hi], the extremes of
  * the edges' heights there.  Points outside the grid are not counted.
+ * The ends of a region's rectangle pass through its extreme points, so a
+ * point on the boundary is in (to EDGE_SLACK, far above the rounding of
+ * coordinates below 2^24): where rounding puts it must not matter.
  */
+#define EDGE_SLACK 1e-7
 double p2__seg_rect_nfa(const p2__field *f, const p2__rect *r)
 {
     double nx = -r->dy * 0.5 * r->width, ny = r->dx * 0.5 * r->width;
@@ -63,9 +67,8 @@ double p2__seg_rect_nfa(const p2__field *f, const p2__rect *r)
         xmin = fmin(xmin, c[i][0]);
         xmax = fmax(xmax, c[i][0]);
     }
-    double cosp = cos(r->prec);
-    float ux = (float)r->dx, uy = (float)r->dy, cp = (float)cosp;
-    long x0 = (long)ceil(xmin), x1 = (long)floor(xmax);
+    const double ux = r->dx, uy = r->dy, cp = cos(r->prec);
+    long x0 = (long)ceil(xmin - EDGE_SLACK), x1 = (long)floor(xmax + EDGE_SLACK);
     if (x0 < 0)
         x0 = 0;
     if (x1 > (long)f->w - 1)
@@ -76,20 +79,21 @@ double p2__seg_rect_nfa(const p2__field *f, const p2__rect *r)
         for (int i = 0; i < 4; i++) {
             const double *a = c[i], *b = c[(i + 1) & 3];
             double amin = fmin(a[0], b[0]), amax = fmax(a[0], b[0]);
-            if (dxx < amin || dxx > amax)
+            if (dxx < amin - EDGE_SLACK || dxx > amax + EDGE_SLACK)
                 continue;
-            if (a[0] == b[0]) {
+            if (amax - amin <= EDGE_SLACK) {
                 lo = fmin(lo, fmin(a[1], b[1]));
                 hi = fmax(hi, fmax(a[1], b[1]));
             } else {
-                double y = a[1] + (dxx - a[0]) * (b[1] - a[1]) / (b[0] - a[0]);
+                double t = fmin(fmax((dxx - a[0]) / (b[0] - a[0]), 0.0), 1.0);
+                double y = a[1] + t * (b[1] - a[1]);
                 lo = fmin(lo, y);
                 hi = fmax(hi, y);
             }
         }
         if (!(lo <= hi))
             continue;
-        long y0 = (long)ceil(lo), y1 = (long)floor(hi);
+        long y0 = (long)ceil(lo - EDGE_SLACK), y1 = (long)floor(hi + EDGE_SLACK);
         if (y0 < 0)
             y0 = 0;
         if (y1 > (long)f->h - 1)
@@ -99,7 +103,7 @@ double p2__seg_rect_nfa(const p2__field *f, const p2__rect *r)
             const float *d = f->dir + 2 * i;
             n++;
             /* an undefined point has the zero vector: never aligned */
-            k += d[0] * ux + d[1] * uy >= cp && (d[0] != 0.0f || d[1] != 0.0f);
+            k += (double)d[0] * ux + (double)d[1] * uy >= cp && (d[0] != 0.0f || d[1] != 0.0f);
         }
     }
     return p2__seg_nfa(n, k, r->p, f->log_nt);

@@ -57,13 +57,14 @@ static void add_noise(double *g, size_t n, double sigma, t_rng *r)
         g[i] += sigma * t_normal(r);
 }
 
-/* the grey levels into an image of the type (u8 0..255, u16 x 257, f32 / 255) */
+/* the grey levels, rounded to 0..255, into an image of the type (u8 as
+ * they are, u16 x 257, f32 / 255) */
 static p2_image to_image(const double *g, size_t w, size_t h, int type, size_t pad)
 {
     p2_image im = t_image(w, h, 1, type, pad);
     for (size_t y = 0; y < h; y++)
         for (size_t x = 0; x < w; x++) {
-            double v = fmin(fmax(g[y * w + x], 0.0), 255.0);
+            double v = floor(fmin(fmax(g[y * w + x], 0.0), 255.0) + 0.5);
             t_set(&im, x, y, 0, type == P2_SAMPLE_U8 ? v : type == P2_SAMPLE_U16 ? v * 257.0 : v / 255.0);
         }
     return im;
@@ -155,6 +156,194 @@ static void test_rectangle(void)
         free(im.data);
     }
     free(g);
+}
+
+/* the photograph of a checkerboard of n x n squares of side q texture
+ * pixels under the map h (texture -> image): 4 x 4 samples per pixel
+ * mapped back by g = h^-1; squares 40 and 215 on a ground of 128 */
+static void draw_board(double *img, size_t w, size_t h, const p2_mat3 *g, int n, double q)
+{
+    for (size_t y = 0; y < h; y++)
+        for (size_t x = 0; x < w; x++) {
+            double sum = 0;
+            for (int i = 0; i < 4; i++)
+                for (int j = 0; j < 4; j++) {
+                    double px = x - 0.5 + (i + 0.5) / 4, py = y - 0.5 + (j + 0.5) / 4;
+                    double u = g->m[0][0] * px + g->m[0][1] * py + g->m[0][2];
+                    double v = g->m[1][0] * px + g->m[1][1] * py + g->m[1][2];
+                    double t = g->m[2][0] * px + g->m[2][1] * py + g->m[2][2];
+                    u = u / t + 0.5, v = v / t + 0.5;   /* texture pixel edges at integers */
+                    if (u < 0 || v < 0 || u >= n * q || v >= n * q)
+                        sum += 128;
+                    else
+                        sum += ((int)floor(u / q) + (int)floor(v / q)) % 2 ? 215 : 40;
+                }
+            img[y * w + x] = sum / 16;
+        }
+}
+
+/* the largest distance of the ends of segment s to the image of a grid
+ * line u = k q - 1/2 or v = k q - 1/2 (k = 0..n) under h, for the line
+ * where it is smallest; its index in *which (k for u, n + 1 + k for v);
+ * g = h^-1 */
+static double grid_distance(const double *s, const p2_mat3 *g, int n, double q, int *which)
+{
+    double best = INFINITY;
+    for (int k = 0; k < 2 * (n + 1); k++) {
+        /* the texture line a u + b v + c = 0, mapped by h: l' = g^T l */
+        double l[3] = {k <= n ? 1 : 0, k <= n ? 0 : 1, -((k <= n ? k : k - n - 1) * q - 0.5)};
+        double m[3];
+        for (int i = 0; i < 3; i++)
+            m[i] = g->m[0][i] * l[0] + g->m[1][i] * l[1] + g->m[2][i] * l[2];
+        double r = hypot(m[0], m[1]);
+        double d = fmax(fabs(m[0] * s[0] + m[1] * s[1] + m[2]), fabs(m[0] * s[2] + m[1] * s[3] + m[2])) / r;
+        if (d < best)
+            best = d, *which = k;
+    }
+    return best;
+}
+
+static void test_checkerboard(void)
+{
+    t_rng r = {1212};
+    const size_t w = 320, h = 240;
+    const int n = 6;
+    const double q = 24;
+    double *img = malloc(w * h * sizeof *img);
+    size_t total = 0, off = 0;
+    for (int trial = 0; trial < 6; trial++) {
+        /* the board's corners to a random convex quadrilateral in the view */
+        double src[8] = {-0.5, -0.5, n * q - 0.5, -0.5, n * q - 0.5, n * q - 0.5, -0.5, n * q - 0.5};
+        double dst[8] = {t_uniform(&r, 30, 90), t_uniform(&r, 20, 60), t_uniform(&r, 230, 290),
+                         t_uniform(&r, 20, 60), t_uniform(&r, 230, 290), t_uniform(&r, 170, 220),
+                         t_uniform(&r, 30, 90), t_uniform(&r, 170, 220)};
+        p2_mat3 hm, g;
+        T_STATUS(p2_homography_4pt(&hm, src, dst, 0), P2_OK);
+        T_STATUS(p2_mat3_inverse(&g, &hm, 0), P2_OK);
+        draw_board(img, w, h, &g, n, q);
+        add_noise(img, w * h, 3.0, &r);
+        for (int scale = 0; scale < 2; scale++) {
+            p2_segments_options o = {sizeof o, scale ? 1.0 : 0.0, 0.0};
+            p2_image im = to_image(img, w, h, P2_SAMPLE_U8, 0);
+            double *seg;
+            size_t m = detect(&seg, &im, &o);
+            /* the grid lines: 2 (n + 1) of them; at least one segment each */
+            int seen[2 * 7] = {0};
+            for (size_t i = 0; i < m; i++) {
+                int k = 0;
+                total++;
+                if (grid_distance(seg + 6 * i, &g, n, q, &k) > 1.0)
+                    off++;
+                else
+                    seen[k] = 1;
+            }
+            for (int k = 0; k < 2 * (n + 1); k++)
+                CU_ASSERT(seen[k]);
+            free(seg);
+            free(im.data);
+        }
+    }
+    /* every segment within a pixel of a grid line */
+    CU_ASSERT(total > 100);
+    CU_ASSERT_EQUAL(off, 0);
+    free(img);
+}
+
+/* u8, u16 (x 257) and f32 (/ 255) of one picture, rows apart by a pad:
+ * the same segments (u16 bit for bit, f32 to its rounding) */
+static void test_types_strides(void)
+{
+    t_rng r = {99};
+    const size_t w = 97, h = 71;
+    double g[97 * 71];
+    fill(g, w * h, 70);
+    const double poly[8] = {15.3, 12.2, 80.1, 18.7, 74.6, 60.4, 20.8, 55.9};
+    draw(g, w, h, poly, 4, 70, 180);
+    add_noise(g, w * h, 2.0, &r);
+    p2_image ref = to_image(g, w, h, P2_SAMPLE_U8, 0);
+    double *s0;
+    size_t n0 = detect(&s0, &ref, NULL);
+    CU_ASSERT(n0 >= 4);
+    const int types[3] = {P2_SAMPLE_U8, P2_SAMPLE_U16, P2_SAMPLE_F32};
+    for (int t = 0; t < 3; t++)
+        for (size_t pad = 0; pad < 9; pad += t == 0 ? 1 : t_sample_bytes(types[t])) {
+            p2_image im = to_image(g, w, h, types[t], pad);
+            double *s;
+            size_t n = detect(&s, &im, NULL);
+            CU_ASSERT_EQUAL(n, n0);
+            if (n == n0 && types[t] != P2_SAMPLE_F32)
+                CU_ASSERT(memcmp(s, s0, 6 * n * sizeof *s) == 0);
+            for (size_t i = 0; n == n0 && i < 6 * n; i++)
+                CU_ASSERT(fabs(s[i] - s0[i]) <= 1e-3 * fmax(1.0, fabs(s0[i])));
+            free(s);
+            free(im.data);
+        }
+    free(s0);
+    free(ref.data);
+}
+
+/* pictures of 1 x 1 to 8 x 8 pixels, each size at scales 1 and 0.8: no
+ * crash, and a segment only with two points and an NFA at most 1 */
+static void test_tiny(void)
+{
+    t_rng r = {5};
+    for (size_t h = 1; h <= 8; h++)
+        for (size_t w = 1; w <= 8; w++)
+            for (int k = 0; k < 2; k++) {
+                double g[64];
+                for (size_t i = 0; i < w * h; i++)
+                    g[i] = t_uniform(&r, 0, 255);
+                p2_image im = to_image(g, w, h, P2_SAMPLE_U8, 0);
+                p2_segments_options o = {sizeof o, k ? 1.0 : 0.8, 0.0};
+                double *s;
+                size_t n = detect(&s, &im, &o);
+                for (size_t i = 0; i < n; i++)
+                    CU_ASSERT(s[6 * i + 5] > 0.0);
+                free(s);
+                free(im.data);
+            }
+}
+
+/* a change of frame: the picture moved by whole steps of the detection
+ * grid inside a picture of the same size (at scale 1 by (35, 25), at
+ * 0.8 by (40, 30), 32 and 24 grid points): the same segments, moved, of
+ * the same NFA (the number of tests is the picture's) */
+static void test_translation(void)
+{
+    t_rng r = {31};
+    const size_t W = 200, H = 150;
+    double *a = malloc(W * H * sizeof *a), *b = malloc(W * H * sizeof *b);
+    fill(a, W * H, 50);
+    const double poly[8] = {20.3, 15.2, 95.1, 22.7, 88.6, 70.4, 25.8, 66.9};
+    draw(a, W, H, poly, 4, 50, 200);
+    for (size_t y = 5; y < 90; y++)
+        for (size_t x = 5; x < 120; x++)
+            a[y * W + x] += 2.0 * t_normal(&r);
+    for (int k = 0; k < 2; k++) {
+        size_t dx = k ? 40 : 35, dy = k ? 30 : 25;
+        fill(b, W * H, 50);
+        for (size_t y = 0; y < 100; y++)
+            for (size_t x = 0; x < 130; x++)
+                b[(y + dy) * W + x + dx] = a[y * W + x];
+        p2_image ia = to_image(a, W, H, P2_SAMPLE_U8, 0), ib = to_image(b, W, H, P2_SAMPLE_U8, 0);
+        p2_segments_options o = {sizeof o, k ? 0.8 : 1.0, 0.0};
+        double *sa, *sb;
+        size_t na = detect(&sa, &ia, &o), nb = detect(&sb, &ib, &o);
+        CU_ASSERT(na >= 4);
+        CU_ASSERT_EQUAL(na, nb);
+        for (size_t i = 0; na == nb && i < na; i++) {
+            const double *p = sa + 6 * i, *q = sb + 6 * i;
+            CU_ASSERT(fabs(q[0] - dx - p[0]) < 1e-9 && fabs(q[1] - dy - p[1]) < 1e-9);
+            CU_ASSERT(fabs(q[2] - dx - p[2]) < 1e-9 && fabs(q[3] - dy - p[3]) < 1e-9);
+            CU_ASSERT(fabs(q[4] - p[4]) < 1e-9 && fabs(p[5] - q[5]) < 1e-9 * p[5]);
+        }
+        free(sa);
+        free(sb);
+        free(ia.data);
+        free(ib.data);
+    }
+    free(a);
+    free(b);
 }
 
 static void test_noise(void)
@@ -267,6 +456,11 @@ static void test_capacity(void)
 
 static CU_TestInfo tests[] = {
     {"rectangles: every segment within a pixel of an edge, edges covered", test_rectangle},
+    {"a checkerboard under a homography: every segment within a pixel of a grid line",
+     test_checkerboard},
+    {"u8, u16, f32, every stride: the same segments", test_types_strides},
+    {"pictures of 1 x 1 to 8 x 8", test_tiny},
+    {"frame: moved by whole grid steps, the same segments moved", test_translation},
     {"noise: at most eps = 1 false detection per image", test_noise},
     {"capacity: P2_ERANGE with the count, the array untouched; workspace", test_capacity},
     {"bad input", test_bad},
