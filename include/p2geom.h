@@ -503,6 +503,81 @@ P2_API P2_NODISCARD int p2_rectify_metric(p2_mat3 *h, const p2_mat3 *dual, const
 P2_API P2_NODISCARD int p2_dual_conic_from_orthogonal_lines(p2_mat3 *dual, size_t n, const double *lines, double tol);
 P2_API P2_NODISCARD int p2_dual_conic_from_orthogonal_lines_affine(p2_mat3 *dual, size_t n, const double *lines, double tol);
 
+/* ---- vanishing points and automatic rectification (vanishing.c, --- */
+/* ---- rectify_auto.c, rectify_camera.c) ----------------------------- */
+
+/* A segment is 4 doubles x1, y1, x2, y2 (an (n, 4) float64 array); the rows
+ * of p2_line_segments hold 6, whose first 4 are the segment. */
+
+/* The vanishing points p2_vanishing_points looks for, at most. */
+#define P2_VP_MAX 8
+
+/* 0 in any field means its default. */
+typedef struct p2_vp_options {
+    size_t size;             /* sizeof(p2_vp_options) */
+    int max_iter;            /* pair samples drawn per vanishing point, */
+                             /* 0..1000000 (0: 2000)                    */
+    int min_support;         /* segments a vanishing point needs, >= 2 */
+                             /* (0: 5)                                 */
+    double confidence;       /* in (0, 1) (0: 0.999) */
+    unsigned long long seed; /* the generator's seed: same seed, same result */
+} p2_vp_options;
+
+/* What p2_rectify_auto recovered (p2_rectify_auto_info.level). */
+enum p2_rectify_level {
+    P2_RECTIFY_NONE = 0,    /* nothing: no two families of the plane */
+    P2_RECTIFY_AFFINE = 1,  /* parallels and the families' right angle; */
+                            /* the aspect ratio is not known             */
+    P2_RECTIFY_METRIC = 2   /* angles and length ratios of the plane */
+};
+
+/* How the metric was found (p2_rectify_auto_info.source). */
+enum p2_rectify_source {
+    P2_SOURCE_NONE = 0,
+    P2_SOURCE_CAMERA = 1,   /* square pixels, principal point at the centre: */
+                            /* the focal length from the two families        */
+    P2_SOURCE_PAIRS = 2,    /* two orthogonal pairs of families, no camera */
+    P2_SOURCE_FRONTAL = 3   /* both families parallel in the photo: the plane */
+                            /* faces the camera, the photo is a similarity    */
+};
+
+/* 0 in any field means its default. */
+typedef struct p2_rectify_auto_options {
+    size_t size;             /* sizeof(p2_rectify_auto_options) */
+    double threshold;        /* segment-to-vanishing-point consistency, the */
+                             /* endpoints' distance in pixels, > 0 (0: 1.5) */
+    int max_vps;             /* families looked for, 2..P2_VP_MAX (0: 4) */
+    int level;               /* the most wanted, an enum p2_rectify_level */
+                             /* >= P2_RECTIFY_AFFINE (0: metric)          */
+    double max_scale;        /* the output's longer side at most max_scale */
+                             /* times the photo's, > 0 (0: 2)              */
+    unsigned long long seed; /* the generator's seed */
+} p2_rectify_auto_options;
+
+typedef struct p2_rectify_auto_info {
+    size_t size;        /* sizeof(p2_rectify_auto_info), set by the caller */
+    int level;          /* an enum p2_rectify_level */
+    int source;         /* an enum p2_rectify_source */
+    p2_vec3 vp[2];      /* the two families' vanishing points, the one made */
+                        /* vertical first                                  */
+    size_t support[2];  /* their segments */
+    p2_vec3 horizon;    /* the vanishing line of the plane, vp[0] x vp[1] */
+    double focal;       /* the focal length found, pixels (0: none) */
+    int families;       /* the vanishing points found in the segments */
+} p2_rectify_auto_info;
+
+/* How p2_rectify_corners_camera sized the output (its *aspect). */
+enum p2_aspect {
+    P2_ASPECT_GIVEN = 1,   /* width and height given */
+    P2_ASPECT_MEAN = 2,    /* the mean side lengths (p2_rectify_corners) */
+    P2_ASPECT_CAMERA = 3   /* the true aspect ratio, from the focal length */
+};
+
+P2_API P2_NODISCARD int p2_vanishing_point_fit(p2_vec3 *vp, p2_mat3 *cov, double *rms, size_t n, const double *segments, const double *w, double tol);
+P2_API P2_NODISCARD int p2_vanishing_points(size_t *count, p2_vec3 vps[8], int *labels, size_t n, const double *segments, size_t max_vps, double threshold, const p2_vp_options *opt);
+P2_API P2_NODISCARD int p2_rectify_auto(p2_mat3 *h, size_t size[2], p2_rectify_auto_info *info, int *labels, size_t n, const double *segments, const size_t image_size[2], const p2_rectify_auto_options *opt);
+P2_API P2_NODISCARD int p2_rectify_corners_camera(p2_mat3 *h, size_t size[2], int *aspect, double *focal, const double corners[8], size_t width, size_t height, const size_t image_size[2], double tol);
+
 /* P2_CDEF_END */
 
 #ifdef __cplusplus

@@ -47,6 +47,11 @@ p2geom_sources = files(
   # images: warping and rectification
   'rectify.c',
   'rectify_lines.c',
+  # vanishing points and automatic rectification
+  'vanishing.c',
+  'vanishing_search.c',
+  'rectify_auto.c',
+  'rectify_camera.c',
   'warp.c',
   'warp_bounds.c',
   'warp_coords.c',

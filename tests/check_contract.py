@@ -33,7 +33,8 @@ OUT_BYTES = 4096
 NPTS = 8
 KBATCH = 2  # the problems of a batch function (its size_t k)
 # pointers that may be NULL by the documentation
-OPTIONAL = {"info", "w", "ideal", "per_point", "src_hat", "opt", "work", "inliers", "rms", "foot"}
+OPTIONAL = {"info", "w", "ideal", "per_point", "src_hat", "opt", "work", "inliers", "rms", "foot",
+            "cov", "labels"}
 # scalars whose NaN, infinity or negative value is P2_EINVAL (a bad option), not P2_ENONFINITE
 BAD_OPTION = {"tol", "threshold"}
 # the first value of each enum argument is the one used
@@ -80,7 +81,8 @@ def parse(args):
 
 
 # arrays of n items that are not 3 doubles each
-PER_ITEM = {"lines": 6}  # p2_dual_conic_from_orthogonal_lines: n line pairs
+PER_ITEM = {"lines": 6,  # p2_dual_conic_from_orthogonal_lines: n line pairs
+            "segments": 4}  # x1 y1 x2 y2
 
 
 class Image(C.Structure):
@@ -130,6 +132,11 @@ class Call:
                 arr = (C.c_double * m)(*vals)
                 self.inputs[n] = (arr, False)
                 self.args.append(C.cast(arr, C.c_void_p))
+            elif p["const"] and t == "size_t":
+                # sizes (a photo's width and height): 64 each
+                arr = (C.c_size_t * (p["k"] or 1))(*([64] * (p["k"] or 1)))
+                self.keep = getattr(self, "keep", []) + [arr]
+                self.args.append(C.cast(arr, C.c_void_p))
             elif p["const"] and t == "p2_affine_parts":
                 arr = (C.c_double * 8)()
                 C.memmove(arr, C.byref(C.c_size_t(OUT_BYTES)), 8)
@@ -150,7 +157,8 @@ class Call:
                 self.args.append(None)  # options, workspace: the defaults
             else:
                 b = (C.c_ubyte * OUT_BYTES)(*([SENTINEL] * OUT_BYTES))
-                if t in ("p2_decomposition", "p2_affine_parts", "p2_dlt_info", "p2_refine_info"):
+                if t in ("p2_decomposition", "p2_affine_parts", "p2_dlt_info", "p2_refine_info",
+                         "p2_rectify_auto_info"):
                     C.memmove(b, C.byref(C.c_size_t(OUT_BYTES)), 8)  # size >= version 1.0
                 self.outputs[n] = b
                 self.args.append(C.cast(b, C.c_void_p))

@@ -23,7 +23,7 @@ LAYERS = [
                      "invariant.c", "decompose.c", "p1.c", "conic*.[ch]"]),
     (5, "estimation", ["estimate*.[ch]", "residual*.[ch]", "refine*.[ch]", "orient.[ch]",
                        "robust*.[ch]"]),
-    (6, "images", ["warp*.[ch]", "rectify*.[ch]"]),
+    (6, "images", ["warp*.[ch]", "rectify*.[ch]", "vanishing*.[ch]"]),
 ]
 PUBLIC = {"p2geom.h"}  # include/: below every layer
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)

@@ -18,6 +18,7 @@ The rules (a parameter matches the first that applies):
     whose members are such values): k elements (1 for `*p`), const =
     input, else output; a counted array (below) has n * per elements.
   * counted arrays: a `double *` or `unsigned char *` named in PER_POINT
+    (an `int *` named in INT_COUNTED)
     holds `per` numbers per point; its count is the size_t of COUNT_OF
     (by the name's suffix, `n` by default).  In the P^1 family (p2_p1_*)
     points have one affine or two homogeneous coordinates; in the line
@@ -49,7 +50,8 @@ VALUES = {  # type: (C kind, doubles or ints per element)
 # first counted input: `out` of a map is the shape of what it maps)
 PER_POINT = {"xy": 2, "src": 2, "dst": 2, "src_xy": 2, "dst_xy": 2, "src_hat": 2,
              "out": None, "xyw": 3, "src_lines": 3, "dst_lines": 3, "lines": 3,
-             "w": 1, "per_point": 1, "ideal": 1, "inliers": 1, "quality": 1}
+             "w": 1, "per_point": 1, "ideal": 1, "inliers": 1, "quality": 1,
+             "segments": 4, "labels": 1}
 PER_POINT_P1 = {"src": 1, "dst": 1, "x": 2, "y": 2, "w": 1}
 # in the line family (p2_*_lines) src and dst are lines
 PER_POINT_LINES = dict(PER_POINT, src=3, dst=3)
@@ -57,6 +59,8 @@ PER_POINT_LINES = dict(PER_POINT, src=3, dst=3)
 PER_FUNCTION = {"p2_ellipse_distances": {"d": 1, "foot": 2},
                 "p2_dual_conic_from_orthogonal_lines": {"lines": 6},  # n line pairs
                 "p2_dual_conic_from_orthogonal_lines_affine": {"lines": 6}}
+# the int arrays that are counted (one int per point); other int * are scalars
+INT_COUNTED = {"labels"}
 COUNT_OF = {"_xy": "np", "_lines": "nl"}
 COUNTS = ("n", "np", "nl")
 # batches: `size_t k` items, every pointer per item except these (one per call)
@@ -65,7 +69,7 @@ WHOLE_CALL = {"n_ideal", "info", "opt", "work", "bytes"}
 # pointers that may be NULL by their pages (others are NULL now and then too:
 # the page then promises P2_EINVAL)
 OPTIONAL = {"info", "w", "ideal", "per_point", "src_hat", "opt", "work", "inliers",
-            "quality", "mult"}
+            "quality", "mult", "cov", "rms", "labels"}
 # struct type -> C statements filling `T *v` from the stream `in`; `n` is
 # the call's count of points (0 if it has none); fz_alloc(in, bytes) gives
 # memory freed after the call.  A rule per TYPE, used by every function
@@ -234,7 +238,8 @@ def describe(fname, ps, struct_defs):
             PER_POINT_LINES if fname.endswith("_lines") else PER_POINT
         per_table = dict(per_table, **PER_FUNCTION.get(fname, {}))
         count, per = -1, p["k"]
-        counted = t in ("double", "unsigned char") and p["k"] == 1 and n in per_table
+        counted = (t in ("double", "unsigned char") or (t == "int" and n in INT_COUNTED)) \
+            and p["k"] == 1 and n in per_table
         kidx = next((j for j, q in enumerate(ps) if q["name"] == "k" and not q["ptr"]
                      and q["typ"] == "size_t"), None)
         if counted and "4pt" in fname and n in ("src", "dst"):

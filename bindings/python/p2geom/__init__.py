@@ -26,3 +26,4 @@ from ._estimate import *  # noqa: E402,F401,F403
 from ._refine import *  # noqa: E402,F401,F403
 from ._robust import *  # noqa: E402,F401,F403
 from ._image import *  # noqa: E402,F401,F403
+from ._rectify_auto import *  # noqa: E402,F401,F403

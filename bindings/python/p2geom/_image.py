@@ -196,11 +196,17 @@ def warp_fit(H: Any, width: float, height: float, out_width: float,
 
 
 def rectify_corners(corners: Any, size: Optional[Tuple[int, int]] = None,
-                    tol: float = DEFAULT_TOL) -> Tuple[np.ndarray, Tuple[int, int]]:
+                    tol: float = DEFAULT_TOL, *, image_size: Optional[Tuple[int, int]] = None,
+                    full: bool = False):
     """H and (width, height) that rectify a photographed rectangle from its
     four corners (4, 2): top-left, top-right, bottom-right, bottom-left.
     ``size`` (width, height), 0 or None for the mean side lengths
-    (p2_rectify_corners)."""
+    (p2_rectify_corners).  With the photo's ``image_size`` (width, height),
+    a size not given has the rectangle's true aspect ratio, from the focal
+    length of a camera of square pixels centred on the photo, or the mean
+    sides when it is not recoverable (p2_rectify_corners_camera); then
+    ``full=True`` returns (H, size, aspect, focal), aspect "camera", "mean"
+    or "given" saying which was used, focal in pixels (0 if none)."""
     c = points(corners, 2, "corners")
     if c.shape[0] != 4:
         raise InvalidArgument(f"corners must have shape (4, 2), not {c.shape}")
@@ -209,8 +215,25 @@ def rectify_corners(corners: Any, size: Optional[Tuple[int, int]] = None,
         raise InvalidArgument(f"size must be >= 0, not {size}")
     out, po = mat3_out()
     got = ffi.new("size_t[2]")
-    check(lib.p2_rectify_corners(po, got, ffi.from_buffer("double[]", c), w, h, tol))
-    return out, (int(got[0]), int(got[1]))
+    if image_size is None:
+        check(lib.p2_rectify_corners(po, got, ffi.from_buffer("double[]", c), w, h, tol))
+        return out, (int(got[0]), int(got[1]))
+    return _rectify_corners_camera(out, po, got, c, w, h, image_size, tol, full)
+
+
+def _rectify_corners_camera(out, po, got, c, w, h, image_size, tol, full):
+    iw, ih = int(image_size[0]), int(image_size[1])
+    if iw < 0 or ih < 0:
+        raise InvalidArgument(f"image_size must be >= 0, not {image_size}")
+    isz = ffi.new("size_t[2]", [iw, ih])
+    aspect, focal = ffi.new("int *"), ffi.new("double *")
+    check(lib.p2_rectify_corners_camera(po, got, aspect, focal, ffi.from_buffer("double[]", c),
+                                        w, h, isz, tol))
+    if not full:
+        return out, (int(got[0]), int(got[1]))
+    how = {lib.P2_ASPECT_GIVEN: "given", lib.P2_ASPECT_MEAN: "mean",
+           lib.P2_ASPECT_CAMERA: "camera"}[aspect[0]]
+    return out, (int(got[0]), int(got[1])), how, float(focal[0])
 
 
 def _point(x: Any, name: str) -> np.ndarray:
