@@ -21,8 +21,11 @@ fields=$(awk 'NF != 6 { bad++ } END { print bad + 0 }' "$tmp/seg.txt")
   || { echo "FAIL segments-text: $lines lines, $fields not of 6 numbers"; fail=1; }
 # JSON: the same count
 check segments-json 0 "\"count\": $lines," "$cli" segments "$photo" --json
-# the drawing: a picture of the photograph's size, and the count
-check segments-draw 0 "$tmp/d.$ext: $lines segments" "$cli" segments "$photo" --draw "$tmp/d.$ext"
+# the drawing: a picture of the photograph's size, the count, and the
+# facade's two families and the ground's at least
+check segments-draw 0 "$tmp/d.$ext: $lines segments, " "$cli" segments "$photo" --draw "$tmp/d.$ext"
+nvp=$("$cli" segments "$photo" --draw "$tmp/d.$ext" | sed 's/.*segments, \([0-9]*\) vanishing.*/\1/')
+[ "$nvp" -ge 2 ] && echo "ok segments-draw-families ($nvp)" || { echo "FAIL segments-draw-families: $nvp"; fail=1; }
 [ -s "$tmp/d.$ext" ] && echo "ok segments-draw-file" || { echo "FAIL segments-draw-file"; fail=1; }
 # a flat grey picture: no segment, an empty list
 printf 'P5\n32 24\n255\n' > "$tmp/flat.pgm"

@@ -1,5 +1,6 @@
 /* p2geom segments — the line segments of a picture (p2_line_segments), as
- * text, JSON, or drawn over the picture. */
+ * text, JSON, or drawn over the picture in the colours of their vanishing
+ * points (p2_vanishing_points). */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -73,15 +74,46 @@ static void draw_line(p2_image *im, const double *s, const unsigned char rgb[3])
     }
 }
 
-/* the grey picture at half its contrast, and each segment in the colour
- * of its orientation (a hue per direction modulo 180 degrees) */
-static int draw(const char *path, const p2_image *g, const double *seg, size_t n)
+/* the labels of the segments by vanishing point (p2_vanishing_points,
+ * four at most, 1.5 pixels, seed 1): the number found, or -1 when the
+ * search fails (too few segments included) */
+static int families(int *labels, const double *seg, size_t n)
 {
+    if (n < 2)
+        return -1;
+    double *s4 = malloc(n * 4 * sizeof *s4);
+    if (!s4)
+        return -1;
+    for (size_t i = 0; i < n; i++)
+        memcpy(s4 + 4 * i, seg + 6 * i, 4 * sizeof *s4);
+    p2_vp_options opt;
+    memset(&opt, 0, sizeof opt);
+    opt.size = sizeof opt;
+    opt.seed = 1;
+    size_t count = 0;
+    p2_vec3 vps[P2_VP_MAX];
+    int rc = p2_vanishing_points(&count, vps, labels, n, s4, 4, 1.5, &opt);
+    free(s4);
+    return rc == P2_OK ? (int)count : -1;
+}
+
+/* the grey picture at half its contrast, and each segment in the colour
+ * of its vanishing point (red, green, blue, yellow; white for none), or,
+ * when none is found, of its direction (a hue per direction modulo 180
+ * degrees); the number of vanishing points in *nvp (-1: none found) */
+static int draw(const char *path, const p2_image *g, const double *seg, size_t n, int *nvp)
+{
+    static const unsigned char palette[5][3] = {
+        {230, 40, 40}, {40, 200, 60}, {50, 110, 255}, {240, 210, 30}, {255, 255, 255}};
     p2_image out = image_alloc(g->width, g->height, 3, P2_SAMPLE_U8);
-    if (!out.data) {
+    int *labels = malloc((n ? n : 1) * sizeof *labels);
+    if (!out.data || !labels) {
+        free(out.data);
+        free(labels);
         fprintf(stderr, "p2geom segments: out of memory\n");
         return CLI_FAIL;
     }
+    *nvp = families(labels, seg, n);
     for (size_t y = 0; y < g->height; y++) {
         const char *row = (const char *)g->data + y * g->stride;
         unsigned char *o = (unsigned char *)out.data + y * out.stride;
@@ -95,14 +127,20 @@ static int draw(const char *path, const p2_image *g, const double *seg, size_t n
     }
     for (size_t i = 0; i < n; i++) {
         const double *s = seg + 6 * i;
-        double a = atan2(s[3] - s[1], s[2] - s[0]);
-        a = fmod(a + 2.0 * 3.14159265358979323846, 3.14159265358979323846);
         unsigned char rgb[3];
-        hue(rgb, a / 3.14159265358979323846);
+        if (*nvp > 0) {
+            int l = labels[i] >= 0 && labels[i] < 4 ? labels[i] : 4;
+            memcpy(rgb, palette[l], 3);
+        } else {
+            double a = atan2(s[3] - s[1], s[2] - s[0]);
+            a = fmod(a + 2.0 * 3.14159265358979323846, 3.14159265358979323846);
+            hue(rgb, a / 3.14159265358979323846);
+        }
         draw_line(&out, s, rgb);
     }
     int status = image_write(path, &out);
     free(out.data);
+    free(labels);
     return status;
 }
 
@@ -138,7 +176,7 @@ int cmd_segments(int argc, char **argv)
     char **operands;
     const struct cli_option opts[] = {
         CLI_STRING("--draw", &draw_arg, "OUT",
-                   "draw the segments over the picture into OUT (PNG, PPM), coloured by direction"),
+                   "draw the segments over the picture into OUT (PNG, PPM), coloured by vanishing point"),
         CLI_NUMBER("--scale", &scale, "S", "resample the picture by S in (0, 1] first (default 0.8)"),
         CLI_NUMBER("--log-eps", &log_eps, "E",
                    "keep segments with -log10 NFA > E: 10^-E false detections in noise (default 0)"),
@@ -184,9 +222,11 @@ int cmd_segments(int argc, char **argv)
         else if (!draw_arg)
             print_text(seg, count);
         if (draw_arg) {
-            status = draw(draw_arg, &g, seg, count);
+            int nvp = -1;
+            status = draw(draw_arg, &g, seg, count, &nvp);
             if (status == CLI_OK && !json)
-                printf("%s: %zu segments\n", draw_arg, count);
+                printf("%s: %zu segments, %d vanishing points\n", draw_arg, count,
+                       nvp > 0 ? nvp : 0);
         }
     }
     free(seg);
