@@ -79,7 +79,7 @@ static int plan_of(plan *pl, size_t width, size_t height, const p2_segments_opti
         pl->taps = 2 * half + 2;
     }
     P2_REQUIRE(pl->sw <= MAX_POINTS / pl->sh);
-    size_t np = pl->sw * pl->sh, t = (size_t)pl->taps, at = 0, ok = 1;
+    size_t np = pl->sw * pl->sh, t = (size_t)pl->taps, at = 0, ok = np <= SIZE_MAX / 64;
     pl->max_seg = np / 2;
     pl->o_seg = up(&at, pl->max_seg * 6 * sizeof(double), &ok);
     pl->o_wx = up(&at, pl->sw * t * sizeof(float), &ok);
@@ -87,11 +87,17 @@ static int plan_of(plan *pl, size_t width, size_t height, const p2_segments_opti
     pl->o_ix = up(&at, pl->sw * t * sizeof(uint32_t), &ok);
     pl->o_iy = up(&at, pl->sh * t * sizeof(uint32_t), &ok);
     pl->o_row = up(&at, width * sizeof(float), &ok);
-    pl->o_tmp = up(&at, t ? pl->sw * height * sizeof(float) : 0, &ok);
+    /* the arrays of one step share the room of the dead ones of another:
+     * the horizontal pass (tmp, read only to make img) in that of norm
+     * and dir (made from img), the order (made from norm) in img's */
+    size_t tmp = t ? pl->sw * height * sizeof(float) : 0, field = 3 * np * sizeof(float);
+    if (t && tmp / sizeof(float) / height != pl->sw)
+        ok = 0;
     pl->o_img = up(&at, np * sizeof(float), &ok);
-    pl->o_norm = up(&at, np * sizeof(float), &ok);
-    pl->o_dir = up(&at, 2 * np * sizeof(float), &ok);
-    pl->o_order = up(&at, np * sizeof(uint32_t), &ok);
+    pl->o_order = pl->o_img;
+    pl->o_norm = up(&at, tmp > field ? tmp : field, &ok);
+    pl->o_dir = pl->o_norm + np * sizeof(float);
+    pl->o_tmp = pl->o_norm;
     pl->o_rx = up(&at, np * sizeof(int32_t), &ok);
     pl->o_ry = up(&at, np * sizeof(int32_t), &ok);
     pl->o_used = up(&at, np, &ok);

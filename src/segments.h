@@ -51,6 +51,14 @@ typedef struct p2__rect {
     double prec, p;
 } p2__rect;
 
+/* the small helpers of the detector's loops, inline: its numbers are
+ * grid coordinates below 2^24 and sums of unit vectors, never NaN, so the
+ * plain compare and the plain square root do (no fmin, fmax or hypot
+ * calls in the loops) */
+static inline double p2__seg_min(double a, double b) { return a < b ? a : b; }
+static inline double p2__seg_max(double a, double b) { return a > b ? a : b; }
+static inline double p2__seg_len(double x, double y) { return sqrt(x * x + y * y); }
+
 /* -log10 NFA of n points of which k aligned, at probability p: the tail
  * of the binomial law times the number of tests */
 double p2__seg_nfa(size_t n, size_t k, double p, double log_nt);

@@ -64,8 +64,8 @@ double p2__seg_rect_nfa(const p2__field *f, const p2__rect *r)
                       {r->x2 + nx, r->y2 + ny}, {r->x1 + nx, r->y1 + ny}};
     double xmin = c[0][0], xmax = c[0][0];
     for (int i = 1; i < 4; i++) {
-        xmin = fmin(xmin, c[i][0]);
-        xmax = fmax(xmax, c[i][0]);
+        xmin = p2__seg_min(xmin, c[i][0]);
+        xmax = p2__seg_max(xmax, c[i][0]);
     }
     const double ux = r->dx, uy = r->dy, cp = cos(r->prec);
     long x0 = (long)ceil(xmin - EDGE_SLACK), x1 = (long)floor(xmax + EDGE_SLACK);
@@ -78,17 +78,17 @@ double p2__seg_rect_nfa(const p2__field *f, const p2__rect *r)
         double lo = INFINITY, hi = -INFINITY, dxx = (double)x;
         for (int i = 0; i < 4; i++) {
             const double *a = c[i], *b = c[(i + 1) & 3];
-            double amin = fmin(a[0], b[0]), amax = fmax(a[0], b[0]);
+            double amin = p2__seg_min(a[0], b[0]), amax = p2__seg_max(a[0], b[0]);
             if (dxx < amin - EDGE_SLACK || dxx > amax + EDGE_SLACK)
                 continue;
             if (amax - amin <= EDGE_SLACK) {
-                lo = fmin(lo, fmin(a[1], b[1]));
-                hi = fmax(hi, fmax(a[1], b[1]));
+                lo = p2__seg_min(lo, p2__seg_min(a[1], b[1]));
+                hi = p2__seg_max(hi, p2__seg_max(a[1], b[1]));
             } else {
-                double t = fmin(fmax((dxx - a[0]) / (b[0] - a[0]), 0.0), 1.0);
+                double t = p2__seg_min(p2__seg_max((dxx - a[0]) / (b[0] - a[0]), 0.0), 1.0);
                 double y = a[1] + t * (b[1] - a[1]);
-                lo = fmin(lo, y);
-                hi = fmax(hi, y);
+                lo = p2__seg_min(lo, y);
+                hi = p2__seg_max(hi, y);
             }
         }
         if (!(lo <= hi))

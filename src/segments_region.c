@@ -27,7 +27,7 @@ static void grow(const p2__field *f, region *g, int32_t x, int32_t y, double pre
     f->used[s] = 1;
     g->n = 1;
     g->sx = f->dir[2 * s], g->sy = f->dir[2 * s + 1];
-    double r = hypot(g->sx, g->sy);
+    double r = p2__seg_len(g->sx, g->sy);
     g->ux = g->sx / r, g->uy = g->sy / r;
     float ux = (float)g->ux, uy = (float)g->uy;
     for (size_t i = 0; i < g->n; i++) {
@@ -46,7 +46,7 @@ static void grow(const p2__field *f, region *g, int32_t x, int32_t y, double pre
                 f->rx[g->n] = xx, f->ry[g->n] = yy;
                 g->n++;
                 g->sx += d[0], g->sy += d[1];
-                r = hypot(g->sx, g->sy);
+                r = p2__seg_len(g->sx, g->sy);
                 if (r > 0.0) {
                     g->ux = g->sx / r, g->uy = g->sy / r;
                     ux = (float)g->ux, uy = (float)g->uy;
@@ -89,20 +89,20 @@ static void rect_of(const p2__field *f, const region *g, p2__rect *r)
     for (size_t i = 0; i < g->n; i++) {
         double ex = f->rx[i] - cx, ey = f->ry[i] - cy;
         double l = ex * dx + ey * dy, t = -ex * dy + ey * dx;
-        lmin = fmin(lmin, l), lmax = fmax(lmax, l);
-        wmin = fmin(wmin, t), wmax = fmax(wmax, t);
+        lmin = p2__seg_min(lmin, l), lmax = p2__seg_max(lmax, l);
+        wmin = p2__seg_min(wmin, t), wmax = p2__seg_max(wmax, t);
     }
     r->x1 = cx + lmin * dx, r->y1 = cy + lmin * dy;
     r->x2 = cx + lmax * dx, r->y2 = cy + lmax * dy;
-    r->width = fmax(wmax - wmin, 1.0);
+    r->width = p2__seg_max(wmax - wmin, 1.0);
     r->cx = cx, r->cy = cy, r->dx = dx, r->dy = dy;
     r->prec = P2_SEG_TAU, r->p = P2_SEG_TAU / P2_PI;
 }
 
 static double density(const region *g, const p2__rect *r)
 {
-    double len = hypot(r->x2 - r->x1, r->y2 - r->y1);
-    return (double)g->n / (fmax(len, 1.0) * r->width);
+    double len = p2__seg_len(r->x2 - r->x1, r->y2 - r->y1);
+    return (double)g->n / (p2__seg_max(len, 1.0) * r->width);
 }
 
 /* ---- refinement (§2.6) ---------------------------------------------- */
@@ -113,7 +113,7 @@ static double density(const region *g, const p2__rect *r)
 static int shrink(const p2__field *f, region *g, p2__rect *r)
 {
     int32_t sx = f->rx[0], sy = f->ry[0];
-    double rad = fmax(hypot(r->x1 - sx, r->y1 - sy), hypot(r->x2 - sx, r->y2 - sy));
+    double rad = p2__seg_max(p2__seg_len(r->x1 - sx, r->y1 - sy), p2__seg_len(r->x2 - sx, r->y2 - sy));
     while (density(g, r) < P2_SEG_DENSITY) {
         rad *= 0.75;
         size_t keep = 0;
@@ -121,7 +121,7 @@ static int shrink(const p2__field *f, region *g, p2__rect *r)
         for (size_t i = 0; i < g->n; i++) {
             int32_t x = f->rx[i], y = f->ry[i];
             size_t q = (size_t)y * f->w + (size_t)x;
-            if (hypot(x - sx, y - sy) <= rad) {
+            if (p2__seg_len(x - sx, y - sy) <= rad) {
                 f->rx[keep] = x, f->ry[keep] = y;
                 g->sx += f->dir[2 * q], g->sy += f->dir[2 * q + 1];
                 keep++;
@@ -132,7 +132,7 @@ static int shrink(const p2__field *f, region *g, p2__rect *r)
         g->n = keep;
         if (keep < 2)
             return 0;
-        double m = hypot(g->sx, g->sy);
+        double m = p2__seg_len(g->sx, g->sy);
         if (m > 0.0)
             g->ux = g->sx / m, g->uy = g->sy / m;
         rect_of(f, g, r);
@@ -154,7 +154,7 @@ static int refine(const p2__field *f, region *g, p2__rect *r)
     size_t m = 0;
     for (size_t i = 0; i < g->n; i++) {
         int32_t x = f->rx[i], y = f->ry[i];
-        if (hypot(x - sx, y - sy) < r->width) {
+        if (p2__seg_len(x - sx, y - sy) < r->width) {
             size_t q = (size_t)y * f->w + (size_t)x;
             double bx = f->dir[2 * q], by = f->dir[2 * q + 1];
             double a = atan2(ax * by - ay * bx, ax * bx + ay * by);
@@ -163,7 +163,7 @@ static int refine(const p2__field *f, region *g, p2__rect *r)
         }
     }
     double mean = sum / (double)m;
-    double tau = 2.0 * sqrt(fmax(sum2 / (double)m - mean * mean, 0.0));
+    double tau = 2.0 * sqrt(p2__seg_max(sum2 / (double)m - mean * mean, 0.0));
     release(f, 0, g->n);
     grow(f, g, sx, sy, tau);
     if (g->n < 2)
