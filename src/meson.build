@@ -53,6 +53,14 @@ p2geom_sources = files(
   # images: warping and rectification
   'rectify.c',
   'rectify_lines.c',
+  'segments.c',
+  'segments_nfa.c',
+  'segments_region.c',
+  # vanishing points and automatic rectification
+  'vanishing.c',
+  'vanishing_search.c',
+  'rectify_auto.c',
+  'rectify_camera.c',
   'warp.c',
   'warp_bounds.c',
   'warp_coords.c',

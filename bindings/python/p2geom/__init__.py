@@ -27,3 +27,5 @@ from ._refine import *  # noqa: E402,F401,F403
 from ._robust import *  # noqa: E402,F401,F403
 from ._image import *  # noqa: E402,F401,F403
 from ._camera import *  # noqa: E402,F401,F403
+from ._segments import *  # noqa: E402,F401,F403
+from ._rectify_auto import *  # noqa: E402,F401,F403
