@@ -58,18 +58,20 @@ PER_POINT_LINES = dict(PER_POINT, src=3, dst=3)
 # the arrays of one function whose items are not those of the tables above
 PER_FUNCTION = {"p2_ellipse_distances": {"d": 1, "foot": 2},
                 "p2_dual_conic_from_orthogonal_lines": {"lines": 6},  # n line pairs
-                "p2_dual_conic_from_orthogonal_lines_affine": {"lines": 6}}
+                "p2_dual_conic_from_orthogonal_lines_affine": {"lines": 6},
+                "p2_line_segments": {"segments": 6}}  # capacity rows of 6
 # the int arrays that are counted (one int per point); other int * are scalars
 INT_COUNTED = {"labels"}
-COUNT_OF = {"_xy": "np", "_lines": "nl"}
-COUNTS = ("n", "np", "nl")
+# a counted array's count by its name's suffix, where the function has it
+COUNT_OF = {"_xy": "np", "_lines": "nl", "segments": "capacity"}
+COUNTS = ("n", "np", "nl", "capacity")
 # batches: `size_t k` items, every pointer per item except these (one per call)
 WHOLE_CALL = {"n_ideal", "info", "opt", "work", "bytes"}
 # the 4-point family: src and dst hold 4 points, 8 numbers, per item
 # pointers that may be NULL by their pages (others are NULL now and then too:
 # the page then promises P2_EINVAL)
 OPTIONAL = {"info", "w", "ideal", "per_point", "src_hat", "opt", "work", "inliers",
-            "quality", "mult", "cov", "rms", "labels"}
+            "quality", "mult", "segments", "cov", "rms", "labels"}
 # struct type -> C statements filling `T *v` from the stream `in`; `n` is
 # the call's count of points (0 if it has none); fz_alloc(in, bytes) gives
 # memory freed after the call.  A rule per TYPE, used by every function
@@ -250,7 +252,7 @@ def describe(fname, ps, struct_defs):
             raise RuleError(f"{fname}: '{t} *{n}' is an array of points with no size_t n: "
                             "give its length in the header ({n}[k])")
         if counted:
-            cname = next((v for s, v in COUNT_OF.items() if n.endswith(s)), "n")
+            cname = next((v for s, v in COUNT_OF.items() if n.endswith(s) and v in names), "n")
             if cname not in names:
                 raise RuleError(f"{fname}: counted array '{n}' but no size_t {cname}")
             count, per = names.index(cname), per_table[n]
