@@ -118,8 +118,7 @@ void p2__vp_from_frame(double out[3], const double v[3], const p2__sim2 *t)
 
 /* ---- the fit -------------------------------------------------------- */
 
-/* an orthonormal basis b1, b2 of the plane orthogonal to the unit v */
-static void tangent_basis(double b[2][3], const double v[3])
+void p2__tangent_basis(double b[2][3], const double v[3])
 {
     int j = fabs(v[0]) <= fabs(v[1]) && fabs(v[0]) <= fabs(v[2]) ? 0
             : fabs(v[1]) <= fabs(v[2]) ? 1 : 2;
@@ -222,7 +221,7 @@ P2_API int p2_vanishing_point_fit(p2_vec3 *vp, p2_mat3 *cov, double *rms, size_t
     fit_start(f.v0, s, wn, n);
     double cost = 0.0;
     for (int round = 0; round < FIT_ROUNDS; round++) {
-        tangent_basis(f.b, f.v0);
+        p2__tangent_basis(f.b, f.v0);
         double p[2] = {0.0, 0.0};
         const p2__lsq lsq = {2, fit_eval, &f};
         p2__lsq_lm(p, &cost, &lsq, FIT_ITER, 1e-15, 1e-15);
@@ -235,7 +234,7 @@ P2_API int p2_vanishing_point_fit(p2_vec3 *vp, p2_mat3 *cov, double *rms, size_t
             break;
     }
     /* J^T J at the minimum, in the final chart */
-    tangent_basis(f.b, f.v0);
+    p2__tangent_basis(f.b, f.v0);
     double jtj[4], jtr[2], p0[2] = {0.0, 0.0};
     if (fit_eval(&cost, jtj, jtr, p0, &f))
         goto out;

@@ -49,6 +49,10 @@ double p2__seg_residual(const p2__seg *s, const double v[3], double grad[3]);
  * vanishing point of its line can be (the line would reach infinity) */
 int p2__seg_contains(const p2__seg *s, const double v[3]);
 
+/* an orthonormal basis b[0], b[1] of the plane orthogonal to the unit v:
+ * for a point, the pencil of lines through it */
+void p2__tangent_basis(double b[2][3], const double v[3]);
+
 /* v in the frame of t: T v (conditioned), and back: T^-1 v; unit norm */
 void p2__vp_to_frame(double out[3], const double v[3], const p2__sim2 *t);
 void p2__vp_from_frame(double out[3], const double v[3], const p2__sim2 *t);

@@ -10,8 +10,10 @@
  * outlier (its line cannot reach its vanishing point); the samples stop by
  * the confidence rule of RANSAC (HZ §4.7.1, (4.18)) on the length-weighted
  * inlier share.  The best is refitted by p2_vanishing_point_fit on its
- * inliers, which are marked again, three times at most; it is kept when it
- * has min_support inliers, and its segments take its label.
+ * inliers (weighted by length: a detector's line is the finer the longer),
+ * which are marked again, three times at most; then once more on the
+ * inliers grouped by line (group_lines); it is kept when it has
+ * min_support inliers, and its segments take its label.
  *
  * The models are points, not maps between matches, so the search does not
  * run on the robust driver's table (robust.h); it uses the driver's seeded
@@ -37,12 +39,17 @@
 
 #define VP_OPTIONS_SIZE (offsetof(p2_vp_options, seed) + sizeof(unsigned long long))
 
+struct keyed { double key; size_t i; };
+
 struct search {
     size_t n;
     const double *segments;  /* the data */
     p2__seg *s;              /* conditioned */
-    double *len, *cum, *res; /* lengths, cumulative lengths of the pool, |r| */
+    double *len, *cum, *gw;  /* lengths, cumulative lengths of the pool, */
+                             /* the gathered inliers' lengths            */
     size_t *pool;            /* the unlabelled segments */
+    size_t *idx;             /* the gathered inliers' indices */
+    struct keyed *keys;      /* the inliers by their line through the point */
     double *gather;          /* inliers' segments for the refit, 4 per segment */
     int *lab;
     size_t np;
@@ -93,6 +100,8 @@ static size_t inliers(struct search *q, const double v[3], int mark)
         double r = p2__seg_residual(q->s + i, v, NULL);
         if (r * r < q->t2 && !p2__seg_contains(q->s + i, v)) {
             memcpy(q->gather + 4 * m, q->segments + 4 * i, 4 * sizeof(double));
+            q->gw[m] = q->len[i];
+            q->idx[m] = i;
             m++;
             if (mark >= 0)
                 q->lab[i] = mark;
@@ -142,6 +151,96 @@ static int hypothesis(struct search *q, double v[3], int max_iter, double confid
     return found;
 }
 
+static int by_key(const void *pa, const void *pb)
+{
+    const struct keyed *a = pa, *b = pb;
+    if (a->key != b->key)
+        return a->key < b->key ? -1 : 1;
+    return (a->i > b->i) - (a->i < b->i);
+}
+
+/* the line through v and the midpoint of segment s, |l12| = 1 */
+static void line_through(double l[3], const p2__seg *s, const double v[3])
+{
+    const double m[3] = {0.5 * (s->x1[0] + s->x2[0]), 0.5 * (s->x1[1] + s->x2[1]), 1.0};
+    p2__cross3(l, m, v);
+    double k = hypot(l[0], l[1]);
+    for (int j = 0; j < 3; j++)
+        l[j] /= k;
+}
+
+/*
+ * The m gathered inliers of v grouped by line: the pieces of one edge
+ * (segments whose endpoints lie within the threshold of the line through v
+ * and another's midpoint, next to it in the pencil of lines through v) are
+ * one line, the total-least-squares line of all their endpoints, whose
+ * extreme projections make one segment, of the group's total length as
+ * its weight.  A detector's pieces of an edge cut at junctions are tilted
+ * about their midpoints by the junctions, alternately; their union is not.
+ * The groups go to the gather area; returns their count.
+ */
+static size_t group_lines(struct search *q, const double v[3], size_t m, const p2__sim2 *t)
+{
+    double b[2][3];
+    p2__tangent_basis(b, v);
+    for (size_t k = 0; k < m; k++) {
+        double l[3];
+        line_through(l, q->s + q->idx[k], v);
+        double a = atan2(p2__dot3(l, b[1]), p2__dot3(l, b[0]));
+        q->keys[k].key = a < 0.0 ? a + P2_PI : a >= P2_PI ? a - P2_PI : a;
+        q->keys[k].i = q->idx[k];
+    }
+    qsort(q->keys, m, sizeof *q->keys, by_key);
+    const double tc = sqrt(q->t2);
+    size_t ng = 0;
+    for (size_t k = 0; k < m;) {
+        double l[3];
+        line_through(l, q->s + q->keys[k].i, v);
+        size_t e = k + 1;
+        for (; e < m; e++) {
+            const p2__seg *s = q->s + q->keys[e].i;
+            if (!(fabs(l[0] * s->x1[0] + l[1] * s->x1[1] + l[2]) < tc
+                  && fabs(l[0] * s->x2[0] + l[1] * s->x2[1] + l[2]) < tc))
+                break;
+        }
+        /* the endpoints of keys k .. e: centroid, scatter, major axis */
+        double cx = 0.0, cy = 0.0, w = 0.0;
+        for (size_t j = k; j < e; j++) {
+            const p2__seg *s = q->s + q->keys[j].i;
+            cx += s->x1[0] + s->x2[0];
+            cy += s->x1[1] + s->x2[1];
+            w += q->len[q->keys[j].i];
+        }
+        cx /= (double)(2 * (e - k)), cy /= (double)(2 * (e - k));
+        double sxx = 0.0, sxy = 0.0, syy = 0.0;
+        for (size_t j = k; j < e; j++) {
+            const p2__seg *s = q->s + q->keys[j].i;
+            const double *x[2] = {s->x1, s->x2};
+            for (int c = 0; c < 2; c++) {
+                double dx = x[c][0] - cx, dy = x[c][1] - cy;
+                sxx += dx * dx, sxy += dx * dy, syy += dy * dy;
+            }
+        }
+        double th = 0.5 * atan2(2.0 * sxy, sxx - syy), ux = cos(th), uy = sin(th);
+        double lo = INFINITY, hi = -INFINITY;
+        for (size_t j = k; j < e; j++) {
+            const p2__seg *s = q->s + q->keys[j].i;
+            const double *x[2] = {s->x1, s->x2};
+            for (int c = 0; c < 2; c++) {
+                double u = (x[c][0] - cx) * ux + (x[c][1] - cy) * uy;
+                lo = fmin(lo, u), hi = fmax(hi, u);
+            }
+        }
+        /* back to the data's frame: x / s + c */
+        double *g = q->gather + 4 * ng;
+        g[0] = (cx + lo * ux) / t->s + t->cx, g[1] = (cy + lo * uy) / t->s + t->cy;
+        g[2] = (cx + hi * ux) / t->s + t->cx, g[3] = (cy + hi * uy) / t->s + t->cy;
+        q->gw[ng++] = w;
+        k = e;
+    }
+    return ng;
+}
+
 P2_API int p2_vanishing_points(size_t *count, p2_vec3 vps[8], int *labels, size_t n,
                                const double *segments, size_t max_vps, double threshold,
                                const p2_vp_options *opt)
@@ -165,7 +264,8 @@ P2_API int p2_vanishing_points(size_t *count, p2_vec3 vps[8], int *labels, size_
             confidence = opt->confidence;
         seed = (uint64_t)opt->seed;
     }
-    const size_t per = sizeof(p2__seg) + 7 * sizeof(double) + sizeof(size_t) + sizeof(int);
+    const size_t per = sizeof(p2__seg) + 7 * sizeof(double) + 2 * sizeof(size_t)
+                       + sizeof(struct keyed) + sizeof(int);
     P2_REQUIRE(n <= SIZE_MAX / per);
     struct search q;
     memset(&q, 0, sizeof q);
@@ -177,10 +277,12 @@ P2_API int p2_vanishing_points(size_t *count, p2_vec3 vps[8], int *labels, size_
     q.s = (p2__seg *)(void *)buf;
     q.len = (double *)(void *)(q.s + n);
     q.cum = q.len + n;
-    q.res = q.cum + n;
-    q.gather = q.res + n;
+    q.gw = q.cum + n;
+    q.gather = q.gw + n;
     q.pool = (size_t *)(void *)(q.gather + 4 * n);
-    q.lab = (int *)(void *)(q.pool + n);
+    q.idx = q.pool + n;
+    q.keys = (struct keyed *)(void *)(q.idx + n);
+    q.lab = (int *)(void *)(q.keys + n);
     p2__sim2 t;
     int rc = P2_ENONFINITE;
     if (!p2__finite_array(segments, 4 * n))
@@ -215,20 +317,33 @@ P2_API int p2_vanishing_points(size_t *count, p2_vec3 vps[8], int *labels, size_
         double v[3];
         if (!hypothesis(&q, v, max_iter, confidence))
             break;
+        /* the ML refit on the inliers, which are marked again, until they
+         * stop changing; a refit that loses half of them is refused (the
+         * inliers of a bad hypothesis) */
         size_t m = inliers(&q, v, -1);
         for (int round = 0; round < REFIT_ROUNDS && m >= 2; round++) {
             p2_vec3 fit;
-            if (p2_vanishing_point_fit(&fit, NULL, NULL, m, q.gather, NULL, 1e-12) != P2_OK)
+            if (p2_vanishing_point_fit(&fit, NULL, NULL, m, q.gather, q.gw, 1e-12) != P2_OK)
                 break;
             double vc[3];
             p2__vp_to_frame(vc, fit.v, &t);
             size_t m2 = inliers(&q, vc, -1);
-            if (m2 < m)
-                break; /* the refit lost support: keep the better one */
+            if (2 * m2 < m)
+                break;
             memcpy(v, vc, sizeof vc);
             if (m2 == m)
                 break;
             m = m2;
+        }
+        /* the pieces of one edge as one line, fitted once more */
+        m = inliers(&q, v, -1);
+        size_t ng = m >= 2 ? group_lines(&q, v, m, &t) : 0;
+        p2_vec3 fit;
+        if (ng >= 2 && p2_vanishing_point_fit(&fit, NULL, NULL, ng, q.gather, q.gw, 1e-12) == P2_OK) {
+            double vc[3];
+            p2__vp_to_frame(vc, fit.v, &t);
+            if (2 * inliers(&q, vc, -1) >= m)
+                memcpy(v, vc, sizeof vc);
         }
         m = inliers(&q, v, -1);
         if (m < (size_t)min_support)
