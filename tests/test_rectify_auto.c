@@ -430,7 +430,125 @@ static void test_corners_camera_errors(void)
     T_UNTOUCHED(&hh, &keep);
 }
 
+/* ---- synthetic photos: the textures drawn through the camera -------- */
+
+/* the texture's grey (0..1) at (x, y), 0.45 outside it */
+static double texture_grey(int kind, double x, double y)
+{
+    double tw = tex_w[kind], th = tex_h[kind];
+    if (!(x >= 0 && x < tw && y >= 0 && y < th))
+        return 0.45;
+    if (kind == TEX_FACADE) {
+        for (int f = 0; f < 6; f++) {
+            double y0 = 40 + f * 125;
+            if (y >= y0 + 114 && y < y0 + 122)
+                return 0.85; /* the cornice */
+            for (int k = 0; k < 4; k++) {
+                double x0 = 45 + k * 140;
+                if (x >= x0 && x < x0 + 80 && y >= y0 && y < y0 + 100)
+                    return 0.2; /* a window */
+            }
+        }
+        return 0.6;
+    }
+    if (kind == TEX_BRICK) {
+        double row = floor(y / 40), xo = fmod(row, 2) == 1 ? x + 45 : x;
+        return fmod(y, 40) < 4 || fmod(xo, 90) < 4 ? 0.35 : 0.7;
+    }
+    return fmod(floor(x / 60) + floor(y / 60), 2) == 0 ? 0.15 : 0.85;
+}
+
+/* the w x h u8 photo of the texture under hp: 3 x 3 samples a pixel,
+ * noise of 1% of the range */
+static void render(unsigned char *img, int kind, const p2_mat3 *hp, size_t w, size_t h, t_rng *r)
+{
+    p2_mat3 hi = t_inverse(hp);
+    for (size_t y = 0; y < h; y++)
+        for (size_t x = 0; x < w; x++) {
+            double acc = 0;
+            for (int a = 0; a < 3; a++)
+                for (int b = 0; b < 3; b++) {
+                    double u[2];
+                    t_map(u, &hi, (double)x - 0.5 + (a + 0.5) / 3, (double)y - 0.5 + (b + 0.5) / 3);
+                    acc += texture_grey(kind, u[0], u[1]);
+                }
+            double v = 255 * (acc / 9 + 0.01 * t_normal(r));
+            img[y * w + x] = (unsigned char)(v < 0 ? 0 : v > 255 ? 255 : lround(v));
+        }
+}
+
+/* the whole pipeline on photos: p2_line_segments, p2_rectify_auto */
+static void test_auto_photos(void)
+{
+    t_rng r = {36};
+    enum { W = 640, H = 480 };
+    static unsigned char img[W * H];
+    static double seg[6 * 4000], seg4[4 * 4000];
+    const size_t isz[2] = {W, H};
+    const double tilts[4] = {20, 32, 44, 55};
+    int verbose = getenv("T_VERBOSE") != NULL;
+    for (int t = 0; t < 4; t++) {
+        int good = 0, total = 0;
+        for (int kind = 0; kind < N_TEX; kind++)
+            for (int v = 0; v < 4; v++) {
+                p2_mat3 hp;
+                random_view(&hp, tilts[t], kind, W, H, &r);
+                render(img, kind, &hp, W, H, &r);
+                p2_image im = {W, H, W, 1, P2_SAMPLE_U8, img};
+                size_t n = 0;
+                total++;
+                CU_ASSERT_EQUAL_FATAL(p2_line_segments(seg, &n, 4000, &im, NULL, NULL, 0), P2_OK);
+                for (size_t i = 0; i < n; i++)
+                    memcpy(seg4 + 4 * i, seg + 6 * i, 4 * sizeof(double));
+                p2_mat3 hh, m;
+                size_t size[2];
+                p2_rectify_auto_info info;
+                memset(&info, 0, sizeof info);
+                info.size = sizeof info;
+                if (p2_rectify_auto(&hh, size, &info, NULL, n, seg4, isz, NULL) != P2_OK)
+                    continue;
+                CU_ASSERT_EQUAL(p2_mat3_mul(&m, &hh, &hp), P2_OK);
+                double angle, aspect;
+                int oriented = t_similarity_error(&angle, &aspect, &m, tex_w[kind], tex_h[kind]);
+                int ok = info.level == P2_RECTIFY_METRIC && angle < 0.5 && aspect < 0.01 && oriented;
+                good += ok;
+                if (verbose && !ok)
+                    printf("photo tilt %g kind %d: level %d angle %.3f aspect %.4f oriented %d\n",
+                           tilts[t], kind, info.level, angle, aspect, oriented);
+            }
+        if (verbose)
+            printf("photos at tilt %g: %d of %d\n", tilts[t], good, total);
+        CU_ASSERT(good * 10 >= total * 9);
+    }
+}
+
+/* pure noise: no segments, or a few that make no two families */
+static void test_auto_noise(void)
+{
+    t_rng r = {37};
+    enum { W = 320, H = 240 };
+    static unsigned char img[W * H];
+    static double seg[6 * 1000], seg4[4 * 1000];
+    for (size_t i = 0; i < W * H; i++)
+        img[i] = (unsigned char)(t_next(&r) & 255);
+    p2_image im = {W, H, W, 1, P2_SAMPLE_U8, img};
+    size_t n = 0;
+    CU_ASSERT_EQUAL_FATAL(p2_line_segments(seg, &n, 1000, &im, NULL, NULL, 0), P2_OK);
+    CU_ASSERT(n <= 3);
+    for (size_t i = 0; i < n; i++)
+        memcpy(seg4 + 4 * i, seg + 6 * i, 4 * sizeof(double));
+    const size_t isz[2] = {W, H};
+    p2_mat3 hh;
+    size_t size[2];
+    p2_rectify_auto_info info;
+    memset(&info, 0, sizeof info);
+    info.size = sizeof info;
+    T_STATUS(p2_rectify_auto(&hh, size, &info, NULL, n, seg4, isz, NULL), P2_EDEGENERATE);
+}
+
 static CU_TestInfo tests[] = {
+    {"auto: rendered photos through the detector", test_auto_photos},
+    {"auto: pure noise", test_auto_noise},
     {"auto: metric on >= 90% of views at every tilt", test_auto_views},
     {"auto: the region in front and in the output; affine", test_auto_region},
     {"auto: frames", test_auto_frames},
