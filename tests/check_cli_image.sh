@@ -32,6 +32,26 @@ check rectify 0 ": 455x340" "$cli" rectify "$photo" "$tmp/r.$ext" \
   --corners 118,52,566,118,548,402,92,446
 check rectify-size 0 ": 240x180" "$cli" rectify "$photo" "$tmp/r2.$ext" \
   --corners 118,52,566,118,548,402,92,446 --size 240x180 --interp nearest
+# the true aspect from the photo's size: the demo's camera photo of the 4:3
+# facade (its corners), against the mean sides; and with no corners at all
+auto=$(ls "$tmp"/auto_photo.* | head -n 1)
+check rectify-camera 0 "aspect: camera (focal 703" "$cli" rectify "$auto" "$tmp/c.$ext" \
+  --corners 149.3,54.4,450.7,165.1,470.8,403.9,113.8,354.4
+check rectify-camera-size 0 ": 351x263" "$cli" rectify "$auto" "$tmp/c.$ext" \
+  --corners 149.3,54.4,450.7,165.1,470.8,403.9,113.8,354.4
+check rectify-mean 0 ": 341x271" "$cli" rectify "$auto" "$tmp/c.$ext" \
+  --corners 149.3,54.4,450.7,165.1,470.8,403.9,113.8,354.4 --aspect mean
+check rectify-mean-fallback 0 "aspect: mean (the focal length is not recoverable" "$cli" rectify \
+  "$photo" "$tmp/r.$ext" --corners 118,52,566,118,548,402,92,446
+check rectify-auto 0 "level: metric (camera, focal 704" "$cli" rectify --auto "$auto" "$tmp/f.$ext"
+check rectify-auto-json 0 '"level": "metric", "source": "camera"' "$cli" rectify --auto "$auto" \
+  "$tmp/f.$ext" --json
+check rectify-auto-size 0 ": 200x150" "$cli" rectify --auto "$auto" "$tmp/f2.$ext" --size 200x150
+check rectify-auto-flat 1 "no two families" "$cli" rectify --auto "$tmp/a.ppm" "$tmp/x.ppm"
+check rectify-auto-corners 2 "exclude each other" "$cli" rectify --auto "$auto" "$tmp/x.$ext" \
+  --corners 118,52,566,118,548,402,92,446
+check rectify-bad-aspect 2 "golden" "$cli" rectify "$auto" "$tmp/x.$ext" \
+  --corners 118,52,566,118,548,402,92,446 --aspect golden
 
 # errors: usage 2, a failed computation 1
 check rectify-no-corners 2 "--corners is required" "$cli" rectify "$photo" "$tmp/x.$ext"

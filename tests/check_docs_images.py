@@ -1,4 +1,6 @@
-"""The pictures of the README (docs/photo.png, docs/rectified.png) are what
+"""The pictures of the README (docs/photo.png, docs/rectified.png, and the
+automatic pipeline docs/auto_photo.png, docs/auto_segments.png,
+docs/auto_frontal.png) are what
 `p2geom demo --image` produces: the demo is run into a temporary directory
 and its pixels compared with the committed files, decoded here with zlib
 alone (the tool writes unfiltered rows; PGM/PPM when built without libpng).
@@ -69,7 +71,7 @@ def main():
     bad = 0
     with tempfile.TemporaryDirectory() as tmp:
         subprocess.run([a.cli, "demo", "--image", tmp], check=True, stdout=subprocess.DEVNULL)
-        for name in ("photo", "rectified"):
+        for name in ("photo", "rectified", "auto_photo", "auto_segments", "auto_frontal"):
             made = next(pathlib.Path(tmp).glob(name + ".*"))
             want, got = pixels(pathlib.Path(a.docs) / (name + ".png")), pixels(made)
             if want[:3] != got[:3]:

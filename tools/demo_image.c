@@ -147,6 +147,8 @@ int demo_image(const char *dir)
         rc = write_named(dir, "photo", &photo);
     if (rc == CLI_OK)
         rc = write_named(dir, "rectified", &rect);
+    if (rc == CLI_OK)
+        rc = demo_auto(dir, &facade);
 done:
     free(facade.data);
     free(photo.data);

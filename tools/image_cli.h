@@ -35,4 +35,7 @@ int warp_image(p2_image *dst, const char *cmd, const p2_image *src, const p2_mat
 /* p2geom demo --image DIR (demo_image.c): a CLI_* status */
 int demo_image(const char *dir);
 
+/* its pictures of the automatic rectification of the facade (demo_auto.c) */
+int demo_auto(const char *dir, const p2_image *facade);
+
 #endif

@@ -2,6 +2,8 @@
 cli_sources = ['p2geom.c', 'cli_args.c', 'cli_out.c', 'readpts.c']
 # the image subcommands: PGM/PPM always, PNG when libpng is found
 cli_sources += ['image_cli.c', 'image_io.c', 'demo_image.c']
+# the automatic rectification: a picture's segments, the README's pipeline
+cli_sources += ['photo_segments.c', 'demo_auto.c']
 png_dep = dependency('libpng', required : false)
 cli_c_args = png_dep.found() ? ['-DP2_HAVE_PNG'] : []
 foreach line : import('fs').read('commands.def').split('\n')
