@@ -62,9 +62,8 @@ PER_FUNCTION = {"p2_ellipse_distances": {"d": 1, "foot": 2},
                 "p2_line_segments": {"segments": 6}}  # capacity rows of 6
 # the int arrays that are counted (one int per point); other int * are scalars
 INT_COUNTED = {"labels"}
-COUNT_OF = {"_xy": "np", "_lines": "nl"}
-# the count of an array of one function, where it is not n (by name)
-COUNT_OF_FUNCTION = {"p2_line_segments": {"segments": "capacity"}}
+# a counted array's count by its name's suffix, where the function has it
+COUNT_OF = {"_xy": "np", "_lines": "nl", "segments": "capacity"}
 COUNTS = ("n", "np", "nl", "capacity")
 # batches: `size_t k` items, every pointer per item except these (one per call)
 WHOLE_CALL = {"n_ideal", "info", "opt", "work", "bytes"}
@@ -260,8 +259,7 @@ def describe(fname, ps, struct_defs):
             raise RuleError(f"{fname}: '{t} *{n}' is an array of points with no size_t n: "
                             "give its length in the header ({n}[k])")
         if counted:
-            cname = COUNT_OF_FUNCTION.get(fname, {}).get(n) or \
-                next((v for s, v in COUNT_OF.items() if n.endswith(s)), "n")
+            cname = next((v for s, v in COUNT_OF.items() if n.endswith(s) and v in names), "n")
             if cname not in names:
                 raise RuleError(f"{fname}: counted array '{n}' but no size_t {cname}")
             count, per = names.index(cname), per_table[n]
