@@ -43,7 +43,7 @@ check rectify-collinear 1 "degenerate" "$cli" rectify "$photo" "$tmp/x.$ext" --c
 check rectify-bad-size 2 "needs WxH" "$cli" rectify "$photo" "$tmp/x.$ext" --corners 118,52,566,118,548,402,92,446 --size 0x5
 check warp-missing 2 "cannot open" "$cli" warp "$tmp/none.ppm" "$tmp/x.ppm" --h 1,0,0,0,1,0,0,0,1
 check warp-singular 1 "degenerate" "$cli" warp "$tmp/a.ppm" "$tmp/x.ppm" --h 1,2,3,2,4,6,0,0,1
-check warp-bad-name 2 "must end in" "$cli" warp "$tmp/a.ppm" "$tmp/x.jpg" --h 1,0,0,0,1,0,0,0,1
+check warp-bad-name 2 "must end in" "$cli" warp "$tmp/a.ppm" "$tmp/x.tif" --h 1,0,0,0,1,0,0,0,1
 check warp-bad-interp 2 "lanczos" "$cli" warp "$tmp/a.ppm" "$tmp/x.ppm" --h 1,0,0,0,1,0,0,0,1 --interp lanczos
 printf 'P6\n6 4\n255\nabc' > "$tmp/short.ppm"
 check warp-truncated 2 "truncated" "$cli" warp "$tmp/short.ppm" "$tmp/x.ppm" --h 1,0,0,0,1,0,0,0,1

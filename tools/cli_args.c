@@ -1,7 +1,9 @@
 /* cli_args.c — options, errors and --help of the subcommands, from their
  * tables (cli_args.h). */
+#include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 
@@ -18,6 +20,31 @@ int cli_usage_error(const char *command, const char *fmt, ...)
     fprintf(stderr, "\n(see 'p2geom %s --help')\n", command);
     va_end(ap);
     return CLI_USAGE;
+}
+
+const char *cli_noun(unsigned long long n, const char *one, const char *many)
+{
+    return n == 1 ? one : many;
+}
+
+int cli_unsigned(unsigned long long *v, const char *s, unsigned long long max)
+{
+    /* strtoull would skip white space and accept a sign: "-1" and " -1"
+     * would wrap to 2^64 - 1; only digits are let through */
+    int hex = s[0] == '0' && (s[1] == 'x' || s[1] == 'X');
+    const char *digits = s + 2 * hex;
+    if (*digits == '\0' || strspn(digits, hex ? "0123456789abcdefABCDEF" : "0123456789")
+                               != strlen(digits))
+        return -1;
+    errno = 0;
+    char *end;
+    unsigned long long x = strtoull(s, &end, hex ? 16 : 10);
+    if (errno == ERANGE || *end != '\0')
+        return -2;
+    if (x > max)
+        return -2;
+    *v = x;
+    return 0;
 }
 
 /* the value part of an option in the help: "T", "a|b|c", or nothing */

@@ -70,6 +70,15 @@ struct cli_spec {
  * message on stderr that names the bad option or value. */
 int cli_parse(const struct cli_spec *spec, int argc, char **argv, char ***operands, int *n);
 
+/* A counted noun: one for n == 1, else many ("1 correspondence",
+ * "2 correspondences", "0 iterations"). */
+const char *cli_noun(unsigned long long n, const char *one, const char *many);
+
+/* An unsigned 64-bit integer, decimal or 0x hexadecimal, the whole of s:
+ * no sign, no white space (" -1" is not 2^64 - 1).  0 on success, -1 when
+ * s is not one, -2 when it exceeds max. */
+int cli_unsigned(unsigned long long *v, const char *s, unsigned long long max);
+
 /* "p2geom CMD: " and the formatted message on stderr; returns CLI_USAGE. */
 int cli_usage_error(const char *command, const char *fmt, ...)
 #if defined(__GNUC__)

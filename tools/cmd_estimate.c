@@ -106,8 +106,8 @@ static void print_plain(const struct fit *f, int model, int refine, size_t n, in
     printf("rms %.6g (%s%s)\n", f->rms, metric_names[f->metric],
            f->threshold > 0 ? ", inliers" : "");
     if (f->threshold > 0)
-        printf("inliers %zu of %zu (threshold %.6g, %d samples)\n", f->inliers, n, f->threshold,
-               f->iterations);
+        printf("inliers %zu of %zu (threshold %.6g, %d %s)\n", f->inliers, n, f->threshold,
+               f->iterations, cli_noun((unsigned)f->iterations, "iteration", "iterations"));
     else if (model == 0 && refine != 0)
         printf("iterations %d%s\n", f->iterations, f->converged ? "" : " (not converged)");
     if (residuals)
@@ -174,10 +174,7 @@ int cmd_estimate(int argc, char **argv)
     else if (!(threshold > 0))
         return cli_usage_error("estimate", "--robust %g: the threshold must be > 0", threshold);
     if (seed_arg) {
-        char *end;
-        errno = 0;
-        seed = strtoull(seed_arg, &end, 0);
-        if (errno || *end || *seed_arg == '-' || !*seed_arg)
+        if (cli_unsigned(&seed, seed_arg, ~0ull) != 0)
             return cli_usage_error("estimate", "--seed '%s': not an unsigned 64-bit integer",
                                    seed_arg);
         if (!(threshold > 0))
@@ -215,8 +212,9 @@ int cmd_estimate(int argc, char **argv)
     static const size_t min_points[] = {4, 3, 2, 2};
     /* a robust model needs more matches than its sample */
     if (n < min_points[model] + (threshold > 0)) {
-        fprintf(stderr, "p2geom estimate: %s: %zu correspondences, %s needs %zu\n", name, n,
-                models[model], min_points[model] + (threshold > 0));
+        fprintf(stderr, "p2geom estimate: %s: %zu %s, %s needs %zu\n", name, n,
+                cli_noun(n, "correspondence", "correspondences"), models[model],
+                min_points[model] + (threshold > 0));
         free(rows);
         return CLI_USAGE;
     }

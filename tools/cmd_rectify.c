@@ -8,6 +8,7 @@ int cmd_rectify(int argc, char **argv)
 {
     const char *corners_arg = NULL, *size_arg = NULL;
     int interp = IMAGE_CLI_BICUBIC, json = 0, n;
+    struct image_cli_options io = IMAGE_CLI_DEFAULTS;
     char **operands;
     const struct cli_option opts[] = {
         CLI_STRING("--corners", &corners_arg, "x1,y1,...,x4,y4",
@@ -16,15 +17,16 @@ int cmd_rectify(int argc, char **argv)
                    "the size of OUT (default the mean side lengths of the corners)"),
         CLI_CHOICE("--interp", &interp, image_cli_interp_names,
                    "the interpolation (default bicubic)"),
+        IMAGE_CLI_OPTIONS(&io),
         CLI_JSON(&json),
     };
     const struct cli_spec spec = CLI_SPEC("rectify", "IN OUT",
         "The frontal view of a rectangle photographed in IN, from its four imaged\n"
-        "corners, written to OUT (PNG, PGM or PPM, by OUT's name); prints OUT's\n"
+        "corners, written to OUT (PNG, JPEG, PGM or PPM, by OUT's name); prints OUT's\n"
         "size, and with --json the rectifying H too.",
         opts, 2, 2);
     int status = cli_parse(&spec, argc, argv, &operands, &n);
-    if (status != CLI_CONTINUE)
+    if (status != CLI_CONTINUE || (status = image_cli_check(&io, "rectify")) != CLI_CONTINUE)
         return status;
     double corners[8];
     size_t want[2] = {0, 0}, size[2];
@@ -39,9 +41,10 @@ int cmd_rectify(int argc, char **argv)
     p2_mat3 h;
     int rc = p2_rectify_corners(&h, size, corners, want[0], want[1], 1e-12);
     if (rc != P2_OK)
-        return cli_fail("rectify", rc);
+        return image_cli_fail("rectify",
+                              "--corners: not the corners of a convex quadrilateral, in order", rc);
     status = warp_file("rectify", operands[0], operands[1], &h, size,
-                       image_cli_interp[interp]);
+                       image_cli_interp[interp], &io);
     if (status == CLI_OK)
         image_cli_report(operands[1], size, &h, json);
     return status;

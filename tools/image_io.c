@@ -1,25 +1,72 @@
-/* image_io.c — PNG (libpng) and binary PGM/PPM files for the image
- * subcommands. */
+/* image_io.c — the picture files of the image subcommands: the format by
+ * the file's signature (reading) or name (writing), the limits every
+ * reader checks, binary PGM/PPM, and the atomic writer. */
+/* realpath is XSI */
+#define _XOPEN_SOURCE 700
+#include <errno.h>
+#include <signal.h>
+#include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "cli.h"
+#include "image_formats.h"
 #include "image_io.h"
-
-#ifdef P2_HAVE_PNG
-#  include <png.h>
-#endif
 
 static size_t sample_bytes(int type) { return type == P2_SAMPLE_U16 ? 2 : 1; }
 
 p2_image image_alloc(size_t w, size_t h, int channels, int type)
 {
     p2_image im = {w, h, w * (size_t)channels * sample_bytes(type), channels, type, NULL};
-    if (w && h && w <= ((size_t)1 << 30) && h <= ((size_t)1 << 30))
+    if (w && h && w <= ((size_t)1 << 30) && h <= ((size_t)1 << 30)
+        && h <= SIZE_MAX / im.stride)
         im.data = calloc(h, im.stride);
     return im;
+}
+
+int image_error(const char *path, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    fprintf(stderr, "p2geom: %s: ", path);
+    vfprintf(stderr, fmt, ap);
+    fputc('\n', stderr);
+    va_end(ap);
+    return CLI_USAGE;
+}
+
+int image_size_ok(size_t w, size_t h, size_t max_pixels)
+{
+    return w >= 1 && h >= 1 && w <= max_pixels / h ? 0 : -1;
+}
+
+int image_check_pixels(const struct image_source *src, size_t w, size_t h)
+{
+    if (w == 0 || h == 0)
+        return image_error(src->path, "the header declares an empty picture (%zux%zu)", w, h);
+    if (image_size_ok(w, h, src->max_pixels) != 0)
+        return image_error(src->path,
+                           "the header declares %zux%zu pixels, more than the limit of %zu "
+                           "(--max-pixels raises it)", w, h, src->max_pixels);
+    return 0;
+}
+
+int image_check_bytes(const struct image_source *src, size_t w, size_t h, double need,
+                      double ratio, const char *what)
+{
+    if (src->size < 0 || need <= ratio * (double)src->size)
+        return 0;
+    if (ratio == 1)
+        return image_error(src->path,
+                           "truncated: the header declares %zux%zu pixels, %.0f bytes of %s, "
+                           "but the file holds %lld bytes", w, h, need, what, src->size);
+    return image_error(src->path,
+                       "the header declares %zux%zu pixels, which %s cannot encode in the "
+                       "%lld bytes of the file (truncated or corrupt)", w, h, what, src->size);
 }
 
 static int ends_with(const char *s, const char *tail)
@@ -35,75 +82,138 @@ static int ends_with(const char *s, const char *tail)
     return 1;
 }
 
-static int io_error(const char *path, const char *why)
-{
-    fprintf(stderr, "p2geom: %s: %s\n", path, why);
-    return CLI_USAGE;
-}
-
 /* ---- PGM / PPM ----------------------------------------------------- */
 
-/* the next header number, skipping white space and # comments */
-static int pnm_number(FILE *f, unsigned long *v)
+/*
+ * The one header grammar of P5 and P6 (netpbm's): the magic number, then
+ * width, height and maxval as decimal numbers, separated by white space
+ * (blank, tab, CR, LF, VT, FF) and comments ('#' to the end of the line);
+ * after maxval exactly one white-space character, then the samples.  Any
+ * other byte between the fields is an error.
+ */
+static int pnm_space(int c)
 {
-    int c;
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
+}
+
+/* the next header field, at most max: 0, or -1 when there is none */
+static int pnm_field(FILE *f, unsigned long *v, unsigned long max, int last)
+{
+    int c = fgetc(f);
     for (;;) {
-        c = fgetc(f);
         if (c == '#')
-            while (c != '\n' && c != EOF)
+            while (c != '\n' && c != '\r' && c != EOF)
                 c = fgetc(f);
-        else if (c != ' ' && c != '\t' && c != '\n' && c != '\r')
+        else if (pnm_space(c))
+            c = fgetc(f);
+        else
             break;
     }
     if (c < '0' || c > '9')
         return -1;
-    *v = 0;
+    unsigned long x = 0;
     while (c >= '0' && c <= '9') {
-        if (*v > 100000000ul)
+        unsigned long d = (unsigned long)(c - '0');
+        if (x > (max - d) / 10)
             return -1;
-        *v = *v * 10 + (unsigned long)(c - '0');
+        x = 10 * x + d;
         c = fgetc(f);
     }
-    return 0; /* c, one white space, ends the number */
+    /* the field ends in white space; before the samples, in exactly one */
+    if (!pnm_space(c)) {
+        if (last || c != '#')
+            return -1;
+        ungetc(c, f);
+    }
+    *v = x;
+    return 0;
 }
 
-static int pnm_read(p2_image *im, FILE *f, const char *path)
+/* The samples, big-endian when 16-bit, checked against maxval and scaled
+ * from 0..maxval to the full range of the sample type. */
+static int pnm_samples(p2_image *r, unsigned long maxval, const char *path)
 {
-    char magic[2];
+    size_t n = r->height * r->stride;
+    unsigned char *p = r->data;
+    if (r->type == P2_SAMPLE_U8) {
+        if (maxval == 255)
+            return 0;
+        for (size_t i = 0; i < n; i++) {
+            if (p[i] > maxval)
+                return image_error(path, "a sample (%u) exceeds the maxval %lu", p[i], maxval);
+            p[i] = (unsigned char)((p[i] * 255u + maxval / 2) / maxval);
+        }
+        return 0;
+    }
+    for (size_t i = 0; i < n; i += 2) {
+        uint32_t v = (uint32_t)p[i] << 8 | p[i + 1];
+        if (v > maxval)
+            return image_error(path, "a sample (%u) exceeds the maxval %lu", (unsigned)v,
+                               maxval);
+        uint16_t s = (uint16_t)(maxval == 65535 ? v : (v * 65535u + maxval / 2) / maxval);
+        memcpy(p + i, &s, 2);
+    }
+    return 0;
+}
+
+int image_pnm_read(p2_image *im, const struct image_source *src)
+{
+    FILE *f = src->f;
+    char magic[2] = {0, 0};
     unsigned long w, h, maxval;
-    if (fread(magic, 1, 2, f) != 2 || magic[0] != 'P' || (magic[1] != '5' && magic[1] != '6'))
-        return io_error(path, "not a binary PGM or PPM file (P5, P6)");
-    if (pnm_number(f, &w) || pnm_number(f, &h) || pnm_number(f, &maxval)
-        || w == 0 || h == 0 || maxval == 0 || maxval > 65535)
-        return io_error(path, "bad PGM/PPM header");
+    if (fread(magic, 1, 2, f) != 2 || magic[0] != 'P' || (magic[1] != '5' && magic[1] != '6')) {
+        if (magic[0] == 'P' && (magic[1] == '2' || magic[1] == '3'))
+            return image_error(src->path, "a plain (text) PGM/PPM file (P2, P3) is not read; "
+                                          "use binary PGM/PPM (P5, P6)");
+        return image_error(src->path, "not a PNG, JPEG, or binary PGM or PPM (P5, P6) file");
+    }
+    if (pnm_field(f, &w, 1ul << 30, 0) || pnm_field(f, &h, 1ul << 30, 0))
+        return image_error(src->path, "bad PGM/PPM header: the width and height must be "
+                                      "numbers up to 2^30 separated by white space");
+    if (pnm_field(f, &maxval, 65535, 1) || maxval == 0)
+        return image_error(src->path, "bad PGM/PPM header: maxval must be a number from 1 "
+                                      "to 65535 followed by one white-space character");
+    int rc = image_check_pixels(src, w, h);
+    if (rc)
+        return rc;
     int c = magic[1] == '5' ? 1 : 3, type = maxval > 255 ? P2_SAMPLE_U16 : P2_SAMPLE_U8;
+    double need = (double)w * (double)h * c * (double)sample_bytes(type);
+    long here = ftell(f);
+    struct image_source rest = *src;
+    if (rest.size >= 0 && here >= 0)
+        rest.size -= here;
+    if ((rc = image_check_bytes(&rest, w, h, need, 1, "samples")) != 0)
+        return rc;
     p2_image r = image_alloc(w, h, c, type);
     if (!r.data)
-        return fprintf(stderr, "p2geom: %s: out of memory\n", path), CLI_FAIL;
+        return fprintf(stderr, "p2geom: %s: out of memory\n", src->path), CLI_FAIL;
     size_t n = r.stride * r.height;
     if (fread(r.data, 1, n, f) != n) {
         free(r.data);
-        return io_error(path, "truncated PGM/PPM data");
+        return image_error(src->path, "truncated PGM/PPM data");
     }
-    if (type == P2_SAMPLE_U16) /* big-endian in the file */
-        for (size_t i = 0; i < n; i += 2) {
-            unsigned char *p = (unsigned char *)r.data + i;
-            uint16_t v = (uint16_t)(p[0] << 8 | p[1]);
-            memcpy(p, &v, 2);
-        }
+    if ((rc = pnm_samples(&r, maxval, src->path)) != 0) {
+        free(r.data);
+        return rc;
+    }
     *im = r;
     return 0;
 }
 
-static int pnm_write(FILE *f, const p2_image *im)
+int image_pnm_write(FILE *f, const p2_image *im, int *err, char why[200])
 {
     unsigned maxval = im->type == P2_SAMPLE_U16 ? 65535 : 255;
-    fprintf(f, "P%c\n%zu %zu\n%u\n", im->channels == 1 ? '5' : '6', im->width, im->height, maxval);
     size_t row = im->width * (size_t)im->channels * sample_bytes(im->type);
     unsigned char *buf = malloc(row);
-    if (!buf)
-        return CLI_FAIL;
-    for (size_t y = 0; y < im->height; y++) {
+    why[0] = '\0';
+    *err = 0;
+    if (!buf) {
+        *err = ENOMEM;
+        return -1;
+    }
+    int ok = fprintf(f, "P%c\n%zu %zu\n%u\n", im->channels == 1 ? '5' : '6', im->width,
+                     im->height, maxval) > 0;
+    for (size_t y = 0; ok && y < im->height; y++) {
         const unsigned char *p = (const unsigned char *)im->data + y * im->stride;
         if (im->type == P2_SAMPLE_U16)
             for (size_t i = 0; i < row; i += 2) {
@@ -114,147 +224,193 @@ static int pnm_write(FILE *f, const p2_image *im)
             }
         else
             memcpy(buf, p, row);
-        if (fwrite(buf, 1, row, f) != row) {
-            free(buf);
-            return CLI_FAIL;
-        }
+        ok = fwrite(buf, 1, row, f) == row;
     }
+    if (!ok)
+        *err = errno;
     free(buf);
-    return 0;
+    return ok ? 0 : -1;
 }
 
-/* ---- PNG ----------------------------------------------------------- */
+/* ---- by signature, by name ------------------------------------------- */
 
-#ifdef P2_HAVE_PNG
-static int png_read_file(p2_image *im, FILE *f, const char *path)
-{
-    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
-    png_infop info = png ? png_create_info_struct(png) : NULL;
-    if (!info) {
-        png_destroy_read_struct(&png, NULL, NULL);
-        return fprintf(stderr, "p2geom: %s: out of memory\n", path), CLI_FAIL;
-    }
-    p2_image r = {0, 0, 0, 0, 0, NULL};
-    png_bytep *rows = NULL;
-    if (setjmp(png_jmpbuf(png))) {
-        png_destroy_read_struct(&png, &info, NULL);
-        free(r.data);
-        free(rows);
-        return io_error(path, "not a readable PNG file");
-    }
-    png_init_io(png, f);
-    png_read_info(png, info);
-    int ct = png_get_color_type(png, info), depth = png_get_bit_depth(png, info);
-    if (ct == PNG_COLOR_TYPE_PALETTE)
-        png_set_palette_to_rgb(png);
-    if (ct == PNG_COLOR_TYPE_GRAY && depth < 8)
-        png_set_expand_gray_1_2_4_to_8(png);
-    if (png_get_valid(png, info, PNG_INFO_tRNS))
-        png_set_tRNS_to_alpha(png);
-    if (depth == 16)
-        png_set_swap(png); /* host order on little-endian machines */
-    png_read_update_info(png, info);
-    int c = png_get_channels(png, info);
-    r = image_alloc(png_get_image_width(png, info), png_get_image_height(png, info), c,
-                    png_get_bit_depth(png, info) == 16 ? P2_SAMPLE_U16 : P2_SAMPLE_U8);
-    rows = malloc(r.height * sizeof *rows);
-    if (!r.data || !rows)
-        png_error(png, "out of memory");
-    for (size_t y = 0; y < r.height; y++)
-        rows[y] = (png_bytep)r.data + y * r.stride;
-    png_read_image(png, rows);
-    png_read_end(png, NULL);
-    png_destroy_read_struct(&png, &info, NULL);
-    free(rows);
-    *im = r;
-    return 0;
-}
-
-/* Unfiltered rows, a fixed compression level: the same pixels give the
- * same file, and a file is simple to decode (tests/check_docs_images.py). */
-static int png_write_file(FILE *f, const p2_image *im)
-{
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
-    png_infop info = png ? png_create_info_struct(png) : NULL;
-    if (!info) {
-        png_destroy_write_struct(&png, NULL);
-        return CLI_FAIL;
-    }
-    if (setjmp(png_jmpbuf(png))) {
-        png_destroy_write_struct(&png, &info);
-        return CLI_FAIL;
-    }
-    static const int types[5] = {0, PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA,
-                                 PNG_COLOR_TYPE_RGB, PNG_COLOR_TYPE_RGB_ALPHA};
-    png_init_io(png, f);
-    png_set_IHDR(png, info, (png_uint_32)im->width, (png_uint_32)im->height,
-                 im->type == P2_SAMPLE_U16 ? 16 : 8, types[im->channels], PNG_INTERLACE_NONE,
-                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_set_filter(png, 0, PNG_FILTER_NONE);
-    png_set_compression_level(png, 6);
-    png_write_info(png, info);
-    if (im->type == P2_SAMPLE_U16)
-        png_set_swap(png);
-    for (size_t y = 0; y < im->height; y++)
-        png_write_row(png, (png_const_bytep)im->data + y * im->stride);
-    png_write_end(png, NULL);
-    png_destroy_write_struct(&png, &info);
-    return 0;
-}
-#endif
-
-/* ---- by name --------------------------------------------------------- */
-
-static int is_png(const char *path) { return ends_with(path, ".png"); }
-
-int image_read(p2_image *im, const char *path)
+int image_read(p2_image *im, const char *path, size_t max_pixels)
 {
     FILE *f = fopen(path, "rb");
     if (!f)
-        return io_error(path, "cannot open");
+        return image_error(path, "cannot open: %s", strerror(errno));
+    struct stat st;
+    struct image_source src = {f, path, -1, max_pixels};
+    if (fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode))
+        src.size = (long long)st.st_size;
+    else if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
+        fclose(f);
+        return image_error(path, "is a directory");
+    }
     unsigned char sig[8] = {0};
     size_t got = fread(sig, 1, 8, f);
-    rewind(f);
     int rc;
-    if (got == 8 && memcmp(sig, "\x89PNG\r\n\x1a\n", 8) == 0) {
+    if (got == 0 && ferror(f)) {
+        rc = image_error(path, "cannot read: %s", strerror(errno));
+    } else if (got == 0) {
+        rc = image_error(path, "an empty file");
+    } else if (got == 8 && memcmp(sig, "\x89PNG\r\n\x1a\n", 8) == 0) {
 #ifdef P2_HAVE_PNG
-        rc = png_read_file(im, f, path);
+        rewind(f);
+        rc = image_png_read(im, &src);
 #else
-        rc = io_error(path, "PNG support was not built in (libpng); use PGM/PPM");
+        rc = image_error(path, "PNG support was not built in (libpng); use PGM/PPM");
+#endif
+    } else if (got >= 3 && sig[0] == 0xff && sig[1] == 0xd8 && sig[2] == 0xff) {
+#ifdef P2_HAVE_JPEG
+        rewind(f);
+        rc = image_jpeg_read(im, &src);
+#else
+        rc = image_error(path, "JPEG support was not built in (libjpeg); use PNG or PGM/PPM");
 #endif
     } else {
-        rc = pnm_read(im, f, path);
+        rewind(f);
+        rc = image_pnm_read(im, &src);
     }
     fclose(f);
     return rc;
 }
 
-int image_write(const char *path, const p2_image *im)
+enum { FMT_PNM, FMT_PNG, FMT_JPEG };
+
+/* the format of an output name, or -1 after the message */
+static int output_format(const char *path, const p2_image *im)
 {
+    int fmt = ends_with(path, ".png")                               ? FMT_PNG
+              : ends_with(path, ".jpg") || ends_with(path, ".jpeg") ? FMT_JPEG
+              : ends_with(path, ".pgm") || ends_with(path, ".ppm") || ends_with(path, ".pnm")
+                  ? FMT_PNM
+                  : -1;
+    if (fmt < 0)
+        return image_error(path, "the name must end in .png, .jpg, .jpeg, .pgm, .ppm or .pnm"), -1;
     if (im->type == P2_SAMPLE_F32)
-        return io_error(path, "only 8- and 16-bit pictures are written");
-    int png = is_png(path);
-    if (!png && !(ends_with(path, ".pgm") || ends_with(path, ".ppm") || ends_with(path, ".pnm")))
-        return io_error(path, "the name must end in .png, .pgm, .ppm or .pnm");
-    if (!png && im->channels != 1 && im->channels != 3)
-        return io_error(path, "PGM/PPM holds 1 or 3 channels; use PNG");
+        return image_error(path, "only 8- and 16-bit pictures are written"), -1;
+    if (fmt == FMT_PNM && im->channels != 1 && im->channels != 3)
+        return image_error(path, "PGM/PPM holds 1 or 3 channels; use PNG"), -1;
+    if (fmt == FMT_JPEG && im->channels != 1 && im->channels != 3)
+        return image_error(path, "JPEG holds 1 or 3 channels (no alpha); use PNG"), -1;
+    if (fmt == FMT_JPEG && im->type != P2_SAMPLE_U8)
+        return image_error(path, "JPEG holds 8-bit samples; use PNG or PGM/PPM for 16 bits"), -1;
 #ifndef P2_HAVE_PNG
-    if (png)
-        return io_error(path, "PNG support was not built in (libpng); use PGM/PPM");
+    if (fmt == FMT_PNG)
+        return image_error(path, "PNG support was not built in (libpng); use PGM/PPM"), -1;
 #endif
-    FILE *f = fopen(path, "wb");
-    if (!f)
-        return io_error(path, "cannot create");
-    int rc = 0;
+#ifndef P2_HAVE_JPEG
+    if (fmt == FMT_JPEG)
+        return image_error(path, "JPEG support was not built in (libjpeg); use PNG or PGM/PPM"), -1;
+#endif
+    return fmt;
+}
+
+static int encode(FILE *f, const p2_image *im, int fmt, int quality, int *err, char why[200])
+{
 #ifdef P2_HAVE_PNG
-    if (png)
-        rc = png_write_file(f, im);
-    else
+    if (fmt == FMT_PNG)
+        return image_png_write(f, im, err, why);
 #endif
-        rc = pnm_write(f, im);
-    if (fclose(f) != 0 || rc != 0) {
-        fprintf(stderr, "p2geom: %s: write failed\n", path);
+#ifdef P2_HAVE_JPEG
+    if (fmt == FMT_JPEG)
+        return image_jpeg_write(f, im, quality, err, why);
+#endif
+    (void)quality;
+    (void)fmt;
+    return image_pnm_write(f, im, err, why);
+}
+
+static int write_failed(const char *path, int err, const char *why)
+{
+    fprintf(stderr, "p2geom: %s: write failed: %s%s%s%s\n", path,
+            err ? strerror(err) : why[0] ? why : "unknown error", err && why[0] ? " (" : "",
+            err && why[0] ? why : "", err && why[0] ? ")" : "");
+    return CLI_FAIL;
+}
+
+int image_write(const char *path, const p2_image *im, int quality)
+{
+    int fmt = output_format(path, im);
+    if (fmt < 0)
+        return CLI_USAGE;
+    if (quality == 0)
+        quality = IMAGE_JPEG_QUALITY;
+    /* a write beyond the file-size limit fails with EFBIG instead of
+     * killing the program, so that the temporary file is removed */
+    signal(SIGXFSZ, SIG_IGN);
+    int err = 0;
+    char why[200] = "";
+    struct stat st;
+    int exists = stat(path, &st) == 0;
+    if (exists && !S_ISREG(st.st_mode)) {
+        /* a device or a pipe (/dev/stdout, /dev/full): no rename over it */
+        FILE *f = fopen(path, "wb");
+        if (!f)
+            return image_error(path, "cannot open: %s", strerror(errno)), CLI_FAIL;
+        int rc = encode(f, im, fmt, quality, &err, why);
+        if (fflush(f) != 0 && rc == 0) {
+            rc = -1;
+            err = errno;
+        }
+        if (fclose(f) != 0 && rc == 0) {
+            rc = -1;
+            err = errno;
+        }
+        return rc ? write_failed(path, err, why) : 0;
+    }
+    /* a symbolic link to a file: the file is replaced, the link kept */
+    struct stat lst;
+    char *target = NULL;
+    if (exists && lstat(path, &lst) == 0 && S_ISLNK(lst.st_mode))
+        target = realpath(path, NULL);
+    const char *dest = target ? target : path;
+    /* the temporary file: in the output's directory, so that rename is
+     * atomic; the mode a new file would have (or the replaced file's) */
+    size_t n = strlen(dest);
+    static const char suffix[] = ".p2geom-XXXXXX";
+    char *tmp = malloc(n + sizeof suffix);
+    if (!tmp) {
+        free(target);
+        return write_failed(path, ENOMEM, "");
+    }
+    memcpy(tmp, dest, n);
+    memcpy(tmp + n, suffix, sizeof suffix);
+    int fd = mkstemp(tmp);
+    if (fd < 0) {
+        fprintf(stderr, "p2geom: %s: cannot create a file in its directory: %s\n", path,
+                strerror(errno));
+        free(tmp);
+        free(target);
         return CLI_FAIL;
     }
-    return 0;
+    mode_t mask = umask(0);
+    umask(mask);
+    (void)fchmod(fd, exists ? (st.st_mode & 07777) : (0666 & ~mask));
+    FILE *f = fdopen(fd, "wb");
+    int rc = -1;
+    if (!f) {
+        err = errno;
+        close(fd);
+    } else {
+        rc = encode(f, im, fmt, quality, &err, why);
+        if (rc == 0 && (fflush(f) != 0 || fsync(fileno(f)) != 0)) {
+            rc = -1;
+            err = errno;
+        }
+        if (fclose(f) != 0 && rc == 0) {
+            rc = -1;
+            err = errno;
+        }
+    }
+    if (rc == 0 && rename(tmp, dest) != 0) {
+        rc = -1;
+        err = errno;
+    }
+    if (rc != 0)
+        unlink(tmp);
+    free(tmp);
+    free(target);
+    return rc ? write_failed(path, err, why) : 0;
 }

@@ -1,9 +1,19 @@
 # every tools/cmd_<name>.c listed in commands.def
 cli_sources = ['p2geom.c', 'cli_args.c', 'cli_out.c', 'readpts.c']
-# the image subcommands: PGM/PPM always, PNG when libpng is found
+# the image subcommands: PGM/PPM always, PNG when libpng is found, JPEG
+# when libjpeg is (Debian's libjpeg62-turbo-dev)
 cli_sources += ['image_cli.c', 'image_io.c', 'demo_image.c']
 png_dep = dependency('libpng', required : false)
-cli_c_args = png_dep.found() ? ['-DP2_HAVE_PNG'] : []
+jpeg_dep = dependency('libjpeg', required : false)
+cli_c_args = []
+if png_dep.found()
+  cli_sources += 'image_png.c'
+  cli_c_args += '-DP2_HAVE_PNG'
+endif
+if jpeg_dep.found()
+  cli_sources += 'image_jpeg.c'
+  cli_c_args += '-DP2_HAVE_JPEG'
+endif
 foreach line : import('fs').read('commands.def').split('\n')
   if line.startswith('P2_COMMAND(')
     cli_sources += 'cmd_' + line.substring(11).split(',')[0] + '.c'
@@ -31,7 +41,7 @@ cli_rpath = cli_libdir.startswith('/') ? cli_libdir : '$ORIGIN/' + cli_up + cli_
 
 p2geom_cli = executable('p2geom', cli_sources,
   include_directories : inc,
-  dependencies : [p2geom_dep, m_dep, png_dep],
+  dependencies : [p2geom_dep, m_dep, png_dep, jpeg_dep],
   c_args : cli_c_args,
   install_rpath : cli_rpath,
   install : true)

@@ -6,23 +6,26 @@
 #include <strings.h>
 
 #include "cli.h"
+#include "cli_args.h"
 #include "readpts.h"
 
 #define SEPARATORS " \t,\r\n\v\f"
-#define FIELD_MAX 512 /* longer than any double needs */
 
-int cli_number(double *x, const char *s)
+/* The field s[0..len), followed by a separator, '#' or the end of the
+ * string (none of which strtod reads as part of a number): parsed where it
+ * is, so that a field of any length is read. */
+static int number_span(double *x, const char *s, size_t len)
 {
     const char *p = s + (*s == '+' || *s == '-');
     /* strtod's nan and inf are refused here, not by the library: the same
      * answer on every subcommand; so is its leading white space */
-    if (*s == '\0' || strchr(SEPARATORS, *s) || strncasecmp(p, "nan", 3) == 0 ||
+    if (len == 0 || strchr(SEPARATORS, *s) || strncasecmp(p, "nan", 3) == 0 ||
         strncasecmp(p, "inf", 3) == 0)
         return -1;
     char *end;
     errno = 0;
     double v = strtod(s, &end);
-    if (end == s || *end != '\0')
+    if (end != s + len)
         return -1;
     /* ERANGE is an overflow (HUGE_VAL) or an underflow, whose rounded
      * result, subnormal or zero, is the double nearest the text */
@@ -30,6 +33,11 @@ int cli_number(double *x, const char *s)
         return -2;
     *x = v;
     return 0;
+}
+
+int cli_number(double *x, const char *s)
+{
+    return number_span(x, s, strlen(s));
 }
 
 int parse_number(double *x, const char *s)
@@ -54,13 +62,7 @@ static int parse_fields(double *out, size_t max, size_t *k, const char *text, in
         if (*p == '\0' || (comments && *p == '#'))
             return 0;
         size_t len = strcspn(p, comments ? SEPARATORS "#" : SEPARATORS);
-        char buf[FIELD_MAX];
-        int why = -1;
-        if (len < sizeof buf) {
-            memcpy(buf, p, len);
-            buf[len] = '\0';
-            why = *k == max ? -3 : cli_number(&out[*k], buf);
-        }
+        int why = *k == max ? -3 : number_span(&out[*k], p, len);
         if (why != 0) {
             snprintf(err->field, sizeof err->field, "%.*s%s", len < 48 ? (int)len : 48, p,
                      len < 48 ? "" : "...");
@@ -72,12 +74,35 @@ static int parse_fields(double *out, size_t max, size_t *k, const char *text, in
     }
 }
 
+/* 1 when no field of the line (up to '#') reads as a number */
+static int is_header(const char *line)
+{
+    double x;
+    for (const char *p = line;;) {
+        p += strspn(p, SEPARATORS);
+        if (*p == '\0' || *p == '#')
+            return 1;
+        size_t len = strcspn(p, SEPARATORS "#");
+        if (number_span(&x, p, len) != -1)
+            return 0;
+        p += len;
+    }
+}
+
+int cli_numbers(double *out, size_t max, size_t *n, const char *s)
+{
+    struct field_error err;
+    *n = 0;
+    return parse_fields(out, max, n, s, 0, &err);
+}
+
 static void report(const char *cmd, const char *name, size_t lineno, size_t cols,
                    const struct field_error *err)
 {
     fprintf(stderr, "p2geom %s: %s:%zu: ", cmd, name, lineno);
     if (err->why == -3)
-        fprintf(stderr, "more than %zu numbers (at '%s')\n", cols, err->field);
+        fprintf(stderr, "more than %zu %s (at '%s')\n", cols, cli_noun(cols, "number", "numbers"),
+                err->field);
     else
         fprintf(stderr, "'%s' is %s\n", err->field,
                 err->why == -2 ? "out of the range of a double" : "not a finite number");
@@ -113,8 +138,9 @@ int read_rows(double **rows, size_t *n, FILE *f, size_t cols, const char *cmd,
         size_t k = 0;
         struct field_error err;
         if (parse_fields(buf + count * cols, cols, &k, line, 1, &err) != 0) {
-            /* a header: before the first row, a first field that is no number */
-            if (count == 0 && k == 0 && err.why == -1) {
+            /* a header: before the first row, a line of which no field is
+             * a number ("x y x' y'"); a row with one bad field is an error */
+            if (count == 0 && is_header(line)) {
                 if (headers++ == 0)
                     fprintf(stderr, "p2geom %s: %s:%zu: skipping a header line\n", cmd, name,
                             lineno);
@@ -127,8 +153,8 @@ int read_rows(double **rows, size_t *n, FILE *f, size_t cols, const char *cmd,
         if (k == 0)
             continue;
         if (k != cols) {
-            fprintf(stderr, "p2geom %s: %s:%zu: expected %zu numbers, got %zu\n", cmd, name,
-                    lineno, cols, k);
+            fprintf(stderr, "p2geom %s: %s:%zu: expected %zu %s, got %zu\n", cmd, name,
+                    lineno, cols, cli_noun(cols, "number", "numbers"), k);
             status = CLI_USAGE;
             break;
         }
@@ -159,8 +185,8 @@ int cli_read_numbers(double *out, size_t count, int argc, char **argv, const cha
         for (int i = 0; i < argc; i++)
             if (parse_fields(v, count, &k, argv[i], 0, &err) != 0) {
                 if (err.why == -3)
-                    fprintf(stderr, "p2geom %s: expected %zu numbers, got more (at '%s')\n",
-                            cmd, count, err.field);
+                    fprintf(stderr, "p2geom %s: expected %zu %s, got more (at '%s')\n",
+                            cmd, count, cli_noun(count, "number", "numbers"), err.field);
                 else
                     fprintf(stderr, "p2geom %s: argument '%s' is %s\n", cmd, err.field,
                             err.why == -2 ? "out of the range of a double"
@@ -188,7 +214,8 @@ int cli_read_numbers(double *out, size_t count, int argc, char **argv, const cha
             return status;
     }
     if (k != count) {
-        fprintf(stderr, "p2geom %s: expected %zu numbers, got %zu\n", cmd, count, k);
+        fprintf(stderr, "p2geom %s: expected %zu %s, got %zu\n", cmd, count,
+                cli_noun(count, "number", "numbers"), k);
         return CLI_USAGE;
     }
     memcpy(out, v, count * sizeof *v);
