@@ -90,6 +90,30 @@ printf '0 0 1 0\nx y u v\n' >"$tmp/late.csv"
 run "$p2geom" estimate "$tmp/late.csv"
 [ "$rc" -eq 2 ] && has "late.csv:2: 'x' is not a finite number" "$tmp/err" || fail "late header: $(cat "$tmp/err")"
 
+# a line before the data with one number and one bad field is a row in
+# error, not a header that would drop it
+printf '0 0 1 x\n1 0 3 0\n0 1 1 2\n1 1 3 2\n2 3 5 6\n' >"$tmp/first.csv"
+run "$p2geom" estimate "$tmp/first.csv"
+[ "$rc" -eq 2 ] && has "first.csv:1: 'x' is not a finite number" "$tmp/err" || fail "bad first row: $rc $(cat "$tmp/err")"
+printf 'l.5 0 1 0\n1 0 3 0\n0 1 1 2\n1 1 3 2\n2 3 5 6\n' >"$tmp/typo.csv"
+run "$p2geom" estimate "$tmp/typo.csv"
+[ "$rc" -eq 2 ] && has "typo.csv:1: 'l.5' is not a finite number" "$tmp/err" || fail "typo in the first row: $rc $(cat "$tmp/err")"
+
+# a number field of any length: 600 digits, on the first line and after,
+# in a file, on stdin and in argv
+long1=$(printf '1.%0600d' 0)
+long0=$(printf '0.%0600d' 0)
+printf '%s 0 1 0\n1 0 3 %s\n0 1 1 2\n1 1 3 2\n2 3 5 6\n' "$long0" "$long0" >"$tmp/long.csv"
+run "$p2geom" estimate --refine none "$tmp/long.csv"
+[ "$rc" -eq 0 ] && ! has header "$tmp/err" || fail "600-digit fields in a file: $rc $(cat "$tmp/err")"
+printf '%s %s\n' "$long1" "$long0" | "$p2geom" map 1 0 0 0 1 0 0 0 1 >"$tmp/out" 2>"$tmp/err"
+[ "$(cat "$tmp/out")" = "1 0" ] || fail "600-digit fields on stdin: $(cat "$tmp/out" "$tmp/err")"
+run "$p2geom" classify "$long1" 0 0 0 1 0 0 0 "$long1"
+[ "$rc" -eq 0 ] && has "class: euclidean" "$tmp/out" || fail "600-digit fields in argv: $rc $(cat "$tmp/out" "$tmp/err")"
+printf '%s0x 0\n' "$long1" | "$p2geom" map 1 0 0 0 1 0 0 0 1 >/dev/null 2>"$tmp/err"
+[ "$?" -eq 2 ] && has "<stdin>:1: '1.0000000000000000000000000000000000000000000000...' is not a finite number" "$tmp/err" \
+    || fail "a long bad field: $(cat "$tmp/err")"
+
 # --json for every subcommand: one JSON object
 printf '0 0 1 0\n1 0 3 0\n0 1 1 2\n1 1 3 2\n2 3 5 6\n' >"$tmp/m.txt"
 ex="1.707 0.586 1.0 2.707 8.242 2.0 1.0 2.0 1.0"

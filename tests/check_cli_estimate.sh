@@ -10,6 +10,7 @@ fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 
 # run CMD...: stdout in $tmp/out, stderr in $tmp/err, status in $rc
 run() { "$@" >"$tmp/out" 2>"$tmp/err"; rc=$?; }
+has() { grep -qF -- "$1" "$2"; }
 
 # exact correspondences of H = [2 0 1; 0 2 0; 0 0 1], with commas, comments
 # and blank lines
@@ -133,6 +134,31 @@ for bad in "--robust 0" "--robust -1" "--robust x" "--seed 3" "--robust 1 --seed
     run "$p2geom" estimate $bad "$tmp/outliers.txt"
     [ "$rc" -eq 2 ] || fail "estimate $bad: exit $rc, not 2"
 done
+# --seed: digits only (decimal, or 0x hexadecimal), no sign, no blank
+for bad in " -1" "-1" "+1" "1 " "" "0x" "1.5" "18446744073709551616" "0x10000000000000000"; do
+    run "$p2geom" estimate --robust 1 --seed "$bad" "$tmp/outliers.txt"
+    [ "$rc" -eq 2 ] && has "--seed '$bad': not an unsigned 64-bit integer" "$tmp/err" \
+        || fail "estimate --seed '$bad': exit $rc, $(cat "$tmp/err")"
+done
+for good in 18446744073709551615 0xffffffffffffffff 0 007; do
+    run "$p2geom" estimate --robust 1 --seed "$good" "$tmp/outliers.txt"
+    [ "$rc" -eq 0 ] || fail "estimate --seed $good: exit $rc, $(cat "$tmp/err")"
+done
+run "$p2geom" estimate --robust 1 --seed 0x10 "$tmp/outliers.txt"
+cp "$tmp/out" "$tmp/seed16"
+run "$p2geom" estimate --robust 1 --seed 16 "$tmp/outliers.txt"
+cmp -s "$tmp/out" "$tmp/seed16" || fail "--seed 0x10 and 16 differ"
+# counted nouns: iterations, not samples; one correspondence, two of them
+run "$p2geom" estimate --robust 0.5 "$tmp/outliers.txt"
+grep -qE '^inliers 20 of 30 \(threshold 0.5, [0-9]+ iterations?\)$' "$tmp/out" \
+    || fail "estimate --robust: not 'N iterations': $(cat "$tmp/out")"
+printf '0 0 1 1\n' >"$tmp/one.txt"
+run "$p2geom" estimate "$tmp/one.txt"
+[ "$rc" -eq 2 ] && has "1 correspondence, homography needs 4" "$tmp/err" || fail "1 correspondence: $(cat "$tmp/err")"
+printf '0 0 1 1\n1 0 2 1\n' >"$tmp/two.txt"
+run "$p2geom" estimate "$tmp/two.txt"
+[ "$rc" -eq 2 ] && has "2 correspondences, homography needs 4" "$tmp/err" || fail "2 correspondences: $(cat "$tmp/err")"
+
 # all matches random: no model, the library's code
 awk 'BEGIN { srand(5); for (i = 0; i < 30; i++) print 1000 * rand(), 1000 * rand(), 1000 * rand(), 1000 * rand() }' \
     >"$tmp/random.txt"

@@ -117,6 +117,14 @@ test('cli-image', sh,
   args : [files('check_cli_image.sh'), p2geom_cli.full_path()],
   depends : p2geom_cli,
   suite : 'cli')
+# the picture files: readers of corrupt, truncated and huge-declared PNG,
+# JPEG and PGM/PPM, the atomic writer, --border/--fill/--max-pixels
+if png_dep.found() and jpeg_dep.found()
+  test('cli-files', sh,
+    args : [files('check_cli_files.sh'), p2geom_cli.full_path()],
+    depends : p2geom_cli,
+    suite : 'cli')
+endif
 test('docs-images', python3,
   args : [files('check_docs_images.py'), '--cli', p2geom_cli.full_path(),
           '--docs', meson.project_source_root() / 'docs'],
