@@ -3,7 +3,9 @@
 #
 # The hardening checks, each in a build directory of its own, each timed:
 #   1. ASan + UBSan (gcc): the CUnit suites, the fuzz-corpus replay, the
-#      thread check and the pytest suite (the interpreter gets the
+#      thread check, the CLI checks (corrupt, truncated and huge-declared
+#      pictures, a full disk, ulimit -f, long fields, a negative seed: the
+#      leak checker on) and the pytest suite (the interpreter gets the
 #      sanitizer runtimes preloaded; a failed allocation returns NULL, as
 #      the ENOMEM tests need);
 #   2. libFuzzer + ASan + UBSan (clang): every function of the fuzz table,
@@ -14,7 +16,9 @@
 #      bit against one thread, with the reference LAPACK (no OpenBLAS
 #      threads of its own);
 #   4. valgrind on the CUnit runner of the ordinary build (build/, made by
-#      the README's commands before this runs).
+#      the README's commands before this runs), and on every run of the CLI
+#      on a corrupt or refused picture (tests/check_cli_files.sh): no error,
+#      no leak.
 # Any finding fails the script.  Needs gcc, clang, libclang-rt-14-dev,
 # valgrind.
 set -eu
@@ -25,13 +29,13 @@ export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 stage() { printf '== %s\n' "$1"; t0=$(date +%s); }
 took() { printf '== %s: %ss\n' "$1" $(( $(date +%s) - t0 )); }
 
-stage "asan+ubsan (gcc): CUnit, corpus replay, pytest"
+stage "asan+ubsan (gcc): CUnit, corpus replay, CLI, pytest"
 rm -rf build-asan
 CC=gcc meson setup build-asan -Db_sanitize=address,undefined -Db_lundef=false \
     -Dpython=enabled -Dopencv_bench=disabled >/dev/null
 ninja -C build-asan -j "$jobs" >/dev/null
 ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 meson test -C build-asan --suite cunit --suite fuzz \
-    --suite threads --print-errorlogs -q
+    --suite threads --suite cli --print-errorlogs -q
 asan_rt="$(gcc -print-file-name=libasan.so) $(gcc -print-file-name=libubsan.so)"
 LD_PRELOAD=$asan_rt ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0:allocator_may_return_null=1 \
     meson test -C build-asan --suite python --print-errorlogs -q
@@ -72,4 +76,14 @@ valgrind -q --leak-check=full --errors-for-leak-kinds=definite --log-file="$vg_l
 if grep -E 'Invalid (read|write|free)|uninitialised|definitely lost|Mismatched' "$vg_log"; then
     exit 1
 fi
+# the CLI: every case of a corrupt, truncated or refused picture under
+# valgrind (a leak or an error exits 99, which fails the case)
+vg_cli=$(mktemp)
+if ! sh tests/check_cli_files.sh build/tools/p2geom \
+    "valgrind -q --leak-check=full --errors-for-leak-kinds=definite --error-exitcode=99" \
+    >"$vg_cli" 2>&1; then
+    grep -v '^ok ' "$vg_cli"
+    exit 1
+fi
+echo "valgrind: $(grep -c '^ok ' "$vg_cli") CLI checks passed"
 took "valgrind"
