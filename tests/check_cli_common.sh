@@ -33,6 +33,12 @@ for c in $commands; do
     [ "$rc" -eq 2 ] || fail "$c --no-such-option: exit $rc"
     has "unknown option '--no-such-option'" "$tmp/err" || fail "$c: bad option not named: $(cat "$tmp/err")"
 done
+# every option of every --help is in p2geom(1)
+for c in $commands; do
+    for o in $("$p2geom" "$c" --help | sed -n 's/^  \(--[a-z0-9-]*\).*/\1/p'); do
+        grep -qE "Fl ${o#-}([^a-z0-9-]|\$)" "$src/man/man1/p2geom.1" || fail "$c $o: not in man/man1/p2geom.1"
+    done
+done
 run "$p2geom" --version
 [ "$rc" -eq 0 ] && grep -qx "p2geom [0-9.]*" "$tmp/out" || fail "--version: exit $rc, $(cat "$tmp/out")"
 run "$p2geom" --bogus
