@@ -41,9 +41,9 @@ check stdin 0 "K: 0.5 1; 0 2" sh -c "printf '1.707, 0.586, 1.0\n2.707, 8.242, 2.
 check stdin-classify 0 "class: similarity" sh -c "echo '0 -2 1 2 0 1 0 0 1' | '$cli' classify"
 
 # failures: 1 for the library's refusals, 2 for usage
-check singular 1 "p2geom classify: degenerate configuration" "$cli" classify 1 2 3 2 4 6 1 0 1
+check singular 1 "p2geom classify: H is singular to the tolerance: no homography (degenerate configuration)" "$cli" classify 1 2 3 2 4 6 1 0 1
 check nan 2 "p2geom classify: argument 'nan' is not a finite number" "$cli" classify 1 0 0 0 1 0 0 0 nan
-check h33-zero 1 "p2geom decompose: degenerate configuration" "$cli" decompose 1 0 0 0 1 1 0 1 0
+check h33-zero 1 "p2geom decompose: H is singular, or h33 is 0, to the tolerance: no SAP decomposition (--order PAS may have one) (degenerate configuration)" "$cli" decompose 1 0 0 0 1 1 0 1 0
 check h33-zero-pas 0 "scale: -1" "$cli" decompose --order PAS 1 0 0 0 1 1 0 1 0
 check eight 2 "" "$cli" classify 1 2 3 4 5 6 7 8
 check ten 2 "" "$cli" classify 1 0 0 0 1 0 0 0 1 0

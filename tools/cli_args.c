@@ -22,6 +22,12 @@ int cli_usage_error(const char *command, const char *fmt, ...)
     return CLI_USAGE;
 }
 
+int cli_explain(const char *command, const char *why, int status)
+{
+    fprintf(stderr, "p2geom %s: %s (%s)\n", command, why, p2_strerror(status));
+    return CLI_FAIL;
+}
+
 const char *cli_noun(unsigned long long n, const char *one, const char *many)
 {
     return n == 1 ? one : many;

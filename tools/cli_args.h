@@ -79,6 +79,11 @@ const char *cli_noun(unsigned long long n, const char *one, const char *many);
  * s is not one, -2 when it exceeds max. */
 int cli_unsigned(unsigned long long *v, const char *s, unsigned long long max);
 
+/* A failed p2geom call, in the words of what the command was given, then
+ * the library's: "p2geom CMD: WHY (p2_strerror(status))" on stderr;
+ * CLI_FAIL. */
+int cli_explain(const char *command, const char *why, int status);
+
 /* "p2geom CMD: " and the formatted message on stderr; returns CLI_USAGE. */
 int cli_usage_error(const char *command, const char *fmt, ...)
 #if defined(__GNUC__)

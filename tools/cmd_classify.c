@@ -23,7 +23,9 @@ int cmd_classify(int argc, char **argv)
         return CLI_USAGE;
     rc = cli_print_class(&h, tol, json);
     if (rc != P2_OK)
-        return cli_fail("classify", rc);
+        return rc == P2_EDEGENERATE
+                   ? cli_explain("classify", "H is singular to the tolerance: no homography", rc)
+                   : cli_fail("classify", rc);
     if (json)
         printf("}\n");
     return CLI_OK;

@@ -90,6 +90,12 @@ int cmd_decompose(int argc, char **argv)
         return CLI_USAGE;
     p2_decomposition d = {sizeof d, 0, {{{0}}}, {{{0}}}, {{{0}}}, 0, 0, 0, {0}, {{{0}}}, {0}, 0};
     rc = pas ? p2_decompose_pas(&d, &h, tol) : p2_decompose_sap(&d, &h, tol);
+    if (rc == P2_EDEGENERATE)
+        return cli_explain("decompose",
+                           pas ? "H is singular, or its upper-left 2x2 block A is, to the "
+                                 "tolerance: no PAS decomposition"
+                               : "H is singular, or h33 is 0, to the tolerance: no SAP "
+                                 "decomposition (--order PAS may have one)", rc);
     if (rc != P2_OK)
         return cli_fail("decompose", rc);
     rc = cli_print_class(&h, tol, json);

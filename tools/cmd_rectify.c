@@ -41,8 +41,8 @@ int cmd_rectify(int argc, char **argv)
     p2_mat3 h;
     int rc = p2_rectify_corners(&h, size, corners, want[0], want[1], 1e-12);
     if (rc != P2_OK)
-        return image_cli_fail("rectify",
-                              "--corners: not the corners of a convex quadrilateral, in order", rc);
+        return cli_explain("rectify",
+                          "--corners: not the corners of a convex quadrilateral, in order", rc);
     status = warp_file("rectify", operands[0], operands[1], &h, size,
                        image_cli_interp[interp], &io);
     if (status == CLI_OK)

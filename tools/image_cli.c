@@ -77,12 +77,6 @@ int image_cli_check_size(const char *cmd, const char *what, const size_t size[2]
                                 "(--max-pixels raises it)", what, size[0], size[1], max_pixels);
 }
 
-int image_cli_fail(const char *cmd, const char *what, int status)
-{
-    fprintf(stderr, "p2geom %s: %s (%s)\n", cmd, what, p2_strerror(status));
-    return CLI_FAIL;
-}
-
 /* the fill against src: a count of 1 or its channels, each value a sample
  * of its type; CLI_CONTINUE or CLI_USAGE */
 static int check_fill(double fill[4], const char *cmd, const p2_image *src,
@@ -127,7 +121,7 @@ int warp_image(p2_image *dst, const char *cmd, const p2_image *src, const p2_mat
     int rc = p2_warp(&d, src, h, &o);
     if (rc != P2_OK) {
         free(d.data);
-        return image_cli_fail(cmd, rc == P2_EDEGENERATE ? "H is singular: it has no inverse "
+        return cli_explain(cmd, rc == P2_EDEGENERATE ? "H is singular: it has no inverse "
                                                           "to map the output back into the input"
                                    : rc == P2_ENONFINITE ? "H has an entry that is not finite"
                                    : rc == P2_ENOMEM     ? "out of memory in the warp"

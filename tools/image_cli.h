@@ -76,10 +76,6 @@ void image_cli_report(const char *out, const size_t size[2], const p2_mat3 *h, i
 int warp_image(p2_image *dst, const char *cmd, const p2_image *src, const p2_mat3 *h,
                const size_t size[2], int interp, const struct image_cli_options *io);
 
-/* A failed p2geom call of cmd, in the words of what it was given:
- * "p2geom CMD: WHAT: the reason (the library's words)"; CLI_FAIL. */
-int image_cli_fail(const char *cmd, const char *what, int status);
-
 /* p2geom demo --image DIR (demo_image.c): a CLI_* status */
 int demo_image(const char *dir);
 
