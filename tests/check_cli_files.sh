@@ -239,6 +239,36 @@ chmod 604 mode.png
 "$cli" warp plain.png mode.png --h $id >/dev/null
 [ "$(stat -c %a mode.png)" = 604 ] && echo "ok write-mode-kept" || { echo "FAIL write-mode-kept: $(stat -c %a mode.png)"; fail=1; }
 
+# a signal mid-write removes the temporary file (a big PNG, so that the
+# write can be caught; when it cannot, the case says so and is not counted)
+"$cli" warp plain.png sig.png --h 300,0,0,0,300,0,0,0,1 --size 3900x3300 --interp nearest >/dev/null 2>&1 &
+pid=$!
+k=0
+while [ $k -lt 400 ] && ! ls -a | grep -q '^sig.png.p2geom-'; do sleep 0.01; k=$((k + 1)); done
+if ls -a | grep -q '^sig.png.p2geom-'; then
+    kill -TERM $pid
+    wait $pid
+    rc=$?
+    [ "$rc" -eq 143 ] && ! ls -a | grep -q '^sig.png' && echo "ok write-sigterm-cleanup" \
+      || { echo "FAIL write-sigterm-cleanup: exit $rc, $(ls -a | grep '^sig.png')"; fail=1; }
+else
+    wait $pid
+    echo "skip write-sigterm-cleanup: the write was not seen in progress"
+fi
+# an input from a pipe: read whole first, its size known
+cat q100.jpg | "$cli" warp /dev/stdin pipe.png --h $id >out.txt 2>&1 && grep -q "pipe.png: 52x44" out.txt \
+  && echo "ok read-pipe-jpeg" || { echo "FAIL read-pipe-jpeg: $(cat out.txt)"; fail=1; }
+cat trunc.ppm | "$cli" warp /dev/stdin pipe.ppm --h $id >out.txt 2>&1
+[ $? -eq 2 ] && grep -q "truncated: the header declares 2x2 pixels, 12 bytes of samples, but the file holds 11 bytes" out.txt \
+  && echo "ok read-pipe-truncated" || { echo "FAIL read-pipe-truncated: $(cat out.txt)"; fail=1; }
+: | "$cli" warp /dev/stdin pipe.ppm --h $id >out.txt 2>&1
+[ $? -eq 2 ] && grep -q "an empty file" out.txt && echo "ok read-pipe-empty" || { echo "FAIL read-pipe-empty: $(cat out.txt)"; fail=1; }
+head -c 68000000 /dev/zero | "$cli" warp /dev/stdin pipe.ppm --h $id --max-pixels 1 >out.txt 2>&1
+[ $? -eq 2 ] && grep -q "more than 67108872 bytes" out.txt && echo "ok read-pipe-limit" \
+  || { echo "FAIL read-pipe-limit: $(cat out.txt)"; fail=1; }
+# the output's name is checked before the input is read
+check write-name-first 2 "o.tif: the name must end in .png, .jpg, .jpeg, .pgm, .ppm or .pnm" "$cli" warp none.png o.tif --h $id
+
 # ---- options: --size and --max-pixels, --border and --fill ----------------
 check size-over-limit 2 "--size: 100000x100000 is more pixels than the limit of 268435456 (--max-pixels raises it)" \
   "$cli" warp plain.png o.png --h $id --size 100000x100000

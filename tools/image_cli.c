@@ -139,6 +139,8 @@ int warp_file(const char *cmd, const char *in, const char *out, const p2_mat3 *h
     if (size[0] && size[1] && image_cli_check_size(cmd, "the output", size, max_pixels) != 0)
         return CLI_USAGE;
     p2_image src, dst;
+    if (image_write_name_ok(out) != 0)
+        return CLI_USAGE;
     int rc = image_read(&src, in, max_pixels);
     if (rc != 0)
         return rc;

@@ -234,6 +234,53 @@ int image_pnm_write(FILE *f, const p2_image *im, int *err, char why[200])
 
 /* ---- by signature, by name ------------------------------------------- */
 
+/*
+ * A pipe or a device (/dev/stdin): read whole into memory, at most the
+ * bytes of the largest picture allowed and 64 MiB more, so that the
+ * signature can be read twice and the readers know the size.  0 with *out
+ * the stream of the bytes, or CLI_USAGE / CLI_FAIL after the message.
+ */
+static int slurp(FILE **out, FILE *f, const char *path, size_t max_pixels, char **mem,
+                 long long *size)
+{
+    size_t limit = max_pixels > (SIZE_MAX - ((size_t)64 << 20)) / 8
+                       ? SIZE_MAX
+                       : 8 * max_pixels + ((size_t)64 << 20);
+    size_t n = 0, cap = 0, got;
+    char *buf = NULL;
+    do {
+        if (n == cap) {
+            size_t bigger = cap ? 2 * cap : (size_t)1 << 16;
+            char *p = bigger > cap ? realloc(buf, bigger) : NULL;
+            if (!p) {
+                free(buf);
+                return fprintf(stderr, "p2geom: %s: out of memory\n", path), CLI_FAIL;
+            }
+            buf = p;
+            cap = bigger;
+        }
+        got = fread(buf + n, 1, cap - n, f);
+        n += got;
+        if (n > limit) {
+            free(buf);
+            return image_error(path, "more than %zu bytes: larger than any picture of "
+                                     "--max-pixels", limit);
+        }
+    } while (got > 0);
+    if (ferror(f) || n == 0) {
+        free(buf);
+        return ferror(f) ? image_error(path, "cannot read: %s", strerror(errno))
+                         : image_error(path, "an empty file");
+    }
+    if (!(*out = fmemopen(buf, n, "rb"))) {
+        free(buf);
+        return fprintf(stderr, "p2geom: %s: out of memory\n", path), CLI_FAIL;
+    }
+    *mem = buf;
+    *size = (long long)n;
+    return 0;
+}
+
 int image_read(p2_image *im, const char *path, size_t max_pixels)
 {
     FILE *f = fopen(path, "rb");
@@ -241,11 +288,24 @@ int image_read(p2_image *im, const char *path, size_t max_pixels)
         return image_error(path, "cannot open: %s", strerror(errno));
     struct stat st;
     struct image_source src = {f, path, -1, max_pixels};
-    if (fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode))
-        src.size = (long long)st.st_size;
-    else if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
+    char *mem = NULL;
+    if (fstat(fileno(f), &st) != 0) {
+        fclose(f);
+        return image_error(path, "cannot read: %s", strerror(errno));
+    }
+    if (S_ISDIR(st.st_mode)) {
         fclose(f);
         return image_error(path, "is a directory");
+    }
+    if (S_ISREG(st.st_mode)) {
+        src.size = (long long)st.st_size;
+    } else {
+        FILE *m = NULL;
+        int rc = slurp(&m, f, path, max_pixels, &mem, &src.size);
+        fclose(f);
+        if (rc)
+            return rc;
+        src.f = f = m;
     }
     unsigned char sig[8] = {0};
     size_t got = fread(sig, 1, 8, f);
@@ -273,13 +333,14 @@ int image_read(p2_image *im, const char *path, size_t max_pixels)
         rc = image_pnm_read(im, &src);
     }
     fclose(f);
+    free(mem);
     return rc;
 }
 
 enum { FMT_PNM, FMT_PNG, FMT_JPEG };
 
 /* the format of an output name, or -1 after the message */
-static int output_format(const char *path, const p2_image *im)
+static int name_format(const char *path)
 {
     int fmt = ends_with(path, ".png")                               ? FMT_PNG
               : ends_with(path, ".jpg") || ends_with(path, ".jpeg") ? FMT_JPEG
@@ -288,14 +349,6 @@ static int output_format(const char *path, const p2_image *im)
                   : -1;
     if (fmt < 0)
         return image_error(path, "the name must end in .png, .jpg, .jpeg, .pgm, .ppm or .pnm"), -1;
-    if (im->type == P2_SAMPLE_F32)
-        return image_error(path, "only 8- and 16-bit pictures are written"), -1;
-    if (fmt == FMT_PNM && im->channels != 1 && im->channels != 3)
-        return image_error(path, "PGM/PPM holds 1 or 3 channels; use PNG"), -1;
-    if (fmt == FMT_JPEG && im->channels != 1 && im->channels != 3)
-        return image_error(path, "JPEG holds 1 or 3 channels (no alpha); use PNG"), -1;
-    if (fmt == FMT_JPEG && im->type != P2_SAMPLE_U8)
-        return image_error(path, "JPEG holds 8-bit samples; use PNG or PGM/PPM for 16 bits"), -1;
 #ifndef P2_HAVE_PNG
     if (fmt == FMT_PNG)
         return image_error(path, "PNG support was not built in (libpng); use PGM/PPM"), -1;
@@ -304,6 +357,28 @@ static int output_format(const char *path, const p2_image *im)
     if (fmt == FMT_JPEG)
         return image_error(path, "JPEG support was not built in (libjpeg); use PNG or PGM/PPM"), -1;
 #endif
+    return fmt;
+}
+
+int image_write_name_ok(const char *path)
+{
+    return name_format(path) < 0 ? CLI_USAGE : 0;
+}
+
+/* the format of an output name for im, or -1 after the message */
+static int output_format(const char *path, const p2_image *im)
+{
+    int fmt = name_format(path);
+    if (fmt < 0)
+        return -1;
+    if (im->type == P2_SAMPLE_F32)
+        return image_error(path, "only 8- and 16-bit pictures are written"), -1;
+    if (fmt == FMT_PNM && im->channels != 1 && im->channels != 3)
+        return image_error(path, "PGM/PPM holds 1 or 3 channels; use PNG"), -1;
+    if (fmt == FMT_JPEG && im->channels != 1 && im->channels != 3)
+        return image_error(path, "JPEG holds 1 or 3 channels (no alpha); use PNG"), -1;
+    if (fmt == FMT_JPEG && im->type != P2_SAMPLE_U8)
+        return image_error(path, "JPEG holds 8-bit samples; use PNG or PGM/PPM for 16 bits"), -1;
     return fmt;
 }
 
@@ -328,6 +403,38 @@ static int write_failed(const char *path, int err, const char *why)
             err ? strerror(err) : why[0] ? why : "unknown error", err && why[0] ? " (" : "",
             err && why[0] ? why : "", err && why[0] ? ")" : "");
     return CLI_FAIL;
+}
+
+/* The temporary file being written: removed when a signal ends the
+ * program (SIGINT, SIGTERM, SIGHUP), which then ends as the signal says. */
+static char *volatile pending;
+static const int cleanup_signals[] = {SIGINT, SIGTERM, SIGHUP};
+
+static void on_signal(int sig)
+{
+    char *p = pending;
+    if (p)
+        unlink(p);
+    signal(sig, SIG_DFL);
+    raise(sig);
+}
+
+static void guard(char *tmp, struct sigaction old[3])
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    pending = tmp;
+    for (int i = 0; i < 3; i++)
+        sigaction(cleanup_signals[i], &sa, &old[i]);
+}
+
+static void unguard(const struct sigaction old[3])
+{
+    for (int i = 0; i < 3; i++)
+        sigaction(cleanup_signals[i], &old[i], NULL);
+    pending = NULL;
 }
 
 int image_write(const char *path, const p2_image *im, int quality)
@@ -377,10 +484,13 @@ int image_write(const char *path, const p2_image *im, int quality)
     }
     memcpy(tmp, dest, n);
     memcpy(tmp + n, suffix, sizeof suffix);
+    struct sigaction old[3];
+    guard(tmp, old);
     int fd = mkstemp(tmp);
     if (fd < 0) {
         fprintf(stderr, "p2geom: %s: cannot create a file in its directory: %s\n", path,
                 strerror(errno));
+        unguard(old);
         free(tmp);
         free(target);
         return CLI_FAIL;
@@ -410,6 +520,7 @@ int image_write(const char *path, const p2_image *im, int quality)
     }
     if (rc != 0)
         unlink(tmp);
+    unguard(old);
     free(tmp);
     free(target);
     return rc ? write_failed(path, err, why) : 0;

@@ -37,6 +37,10 @@ int image_read(p2_image *im, const char *path, size_t max_pixels);
  * cannot be written) or CLI_FAIL (the write failed: no file is left). */
 int image_write(const char *path, const p2_image *im, int quality);
 
+/* 0 when path's name is one image_write writes (checked before any work),
+ * else CLI_USAGE after the message. */
+int image_write_name_ok(const char *path);
+
 /* 0 when a w x h picture (w, h >= 1) has at most max_pixels pixels. */
 int image_size_ok(size_t w, size_t h, size_t max_pixels);
 

@@ -145,11 +145,18 @@ static int upright(p2_image *out, const p2_image *in, int o)
 
 /*
  * A Huffman-coded JPEG spends at least one bit on the DC coefficient of
- * every 8 x 8 block of its first component (sequential or progressive):
- * at most 512 pixels a byte.  An arithmetic-coded one can spend less, and
- * has only the pixel limit.
+ * every 8 x 8 block of every component, sequential or progressive (the DC
+ * scans come first and cover every block): the blocks the header declares
+ * need that many bits of the file.  An arithmetic-coded one can spend
+ * less, and has only the pixel limit.
  */
-#define JPEG_MAX_PIXELS_PER_BYTE 512.0
+static double dc_bits(const struct jpeg_decompress_struct *d)
+{
+    double blocks = 0;
+    for (int i = 0; i < d->num_components; i++)
+        blocks += (double)d->comp_info[i].width_in_blocks * d->comp_info[i].height_in_blocks;
+    return blocks;
+}
 
 static int decode(struct jpeg_job *j)
 {
@@ -163,9 +170,8 @@ static int decode(struct jpeg_job *j)
     if ((j->status = image_check_pixels(j->src, d->image_width, d->image_height)) != 0)
         return -1;
     if (!d->arith_code
-        && (j->status = image_check_bytes(j->src, d->image_width, d->image_height,
-                                          (double)d->image_width * d->image_height,
-                                          JPEG_MAX_PIXELS_PER_BYTE, "JPEG")) != 0)
+        && (j->status = image_check_bytes(j->src, d->image_width, d->image_height, dc_bits(d),
+                                          8.0, "JPEG")) != 0)
         return -1;
     if (d->jpeg_color_space == JCS_CMYK || d->jpeg_color_space == JCS_YCCK) {
         j->status = image_error(j->src->path, "a CMYK JPEG is not read; convert it to RGB");
