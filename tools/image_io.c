@@ -437,51 +437,51 @@ static void unguard(const struct sigaction old[3])
     pending = NULL;
 }
 
-int image_write(const char *path, const p2_image *im, int quality)
+/* the encoded picture on f, flushed (and synced when sync) and closed:
+ * 0, or -1 with *err and why */
+static int encode_close(FILE *f, const p2_image *im, int fmt, int quality, int sync, int *err,
+                        char why[200])
 {
-    int fmt = output_format(path, im);
-    if (fmt < 0)
-        return CLI_USAGE;
-    if (quality == 0)
-        quality = IMAGE_JPEG_QUALITY;
-    /* a write beyond the file-size limit fails with EFBIG instead of
-     * killing the program, so that the temporary file is removed */
-    signal(SIGXFSZ, SIG_IGN);
+    int rc = encode(f, im, fmt, quality, err, why);
+    if (rc == 0 && (fflush(f) != 0 || (sync && fsync(fileno(f)) != 0))) {
+        rc = -1;
+        *err = errno;
+    }
+    if (fclose(f) != 0 && rc == 0) {
+        rc = -1;
+        *err = errno;
+    }
+    return rc;
+}
+
+/* a device or a pipe (/dev/stdout, /dev/full): written in place, no
+ * rename over it */
+static int write_in_place(const char *path, const p2_image *im, int fmt, int quality)
+{
     int err = 0;
     char why[200] = "";
-    struct stat st;
-    int exists = stat(path, &st) == 0;
-    if (exists && !S_ISREG(st.st_mode)) {
-        /* a device or a pipe (/dev/stdout, /dev/full): no rename over it */
-        FILE *f = fopen(path, "wb");
-        if (!f)
-            return image_error(path, "cannot open: %s", strerror(errno)), CLI_FAIL;
-        int rc = encode(f, im, fmt, quality, &err, why);
-        if (fflush(f) != 0 && rc == 0) {
-            rc = -1;
-            err = errno;
-        }
-        if (fclose(f) != 0 && rc == 0) {
-            rc = -1;
-            err = errno;
-        }
-        return rc ? write_failed(path, err, why) : 0;
-    }
-    /* a symbolic link to a file: the file is replaced, the link kept */
-    struct stat lst;
-    char *target = NULL;
-    if (exists && lstat(path, &lst) == 0 && S_ISLNK(lst.st_mode))
-        target = realpath(path, NULL);
-    const char *dest = target ? target : path;
-    /* the temporary file: in the output's directory, so that rename is
-     * atomic; the mode a new file would have (or the replaced file's) */
+    FILE *f = fopen(path, "wb");
+    if (!f)
+        return image_error(path, "cannot open: %s", strerror(errno)), CLI_FAIL;
+    return encode_close(f, im, fmt, quality, 0, &err, why) ? write_failed(path, err, why) : 0;
+}
+
+/*
+ * A regular file, new or replaced: the picture goes to a temporary file in
+ * the same directory (rename is atomic there) with the mode a new file
+ * would have, or the replaced file's, then is renamed over dest.  On
+ * failure the temporary file is removed and dest is untouched.
+ */
+static int write_atomic(const char *path, const char *dest, const struct stat *old_st,
+                        const p2_image *im, int fmt, int quality)
+{
+    int err = 0;
+    char why[200] = "";
     size_t n = strlen(dest);
     static const char suffix[] = ".p2geom-XXXXXX";
     char *tmp = malloc(n + sizeof suffix);
-    if (!tmp) {
-        free(target);
+    if (!tmp)
         return write_failed(path, ENOMEM, "");
-    }
     memcpy(tmp, dest, n);
     memcpy(tmp + n, suffix, sizeof suffix);
     struct sigaction old[3];
@@ -492,27 +492,18 @@ int image_write(const char *path, const p2_image *im, int quality)
                 strerror(errno));
         unguard(old);
         free(tmp);
-        free(target);
         return CLI_FAIL;
     }
     mode_t mask = umask(0);
     umask(mask);
-    (void)fchmod(fd, exists ? (st.st_mode & 07777) : (0666 & ~mask));
+    (void)fchmod(fd, old_st ? (old_st->st_mode & 07777) : (0666 & ~mask));
     FILE *f = fdopen(fd, "wb");
     int rc = -1;
     if (!f) {
         err = errno;
         close(fd);
     } else {
-        rc = encode(f, im, fmt, quality, &err, why);
-        if (rc == 0 && (fflush(f) != 0 || fsync(fileno(f)) != 0)) {
-            rc = -1;
-            err = errno;
-        }
-        if (fclose(f) != 0 && rc == 0) {
-            rc = -1;
-            err = errno;
-        }
+        rc = encode_close(f, im, fmt, quality, 1, &err, why);
     }
     if (rc == 0 && rename(tmp, dest) != 0) {
         rc = -1;
@@ -522,6 +513,28 @@ int image_write(const char *path, const p2_image *im, int quality)
         unlink(tmp);
     unguard(old);
     free(tmp);
-    free(target);
     return rc ? write_failed(path, err, why) : 0;
+}
+
+int image_write(const char *path, const p2_image *im, int quality)
+{
+    int fmt = output_format(path, im);
+    if (fmt < 0)
+        return CLI_USAGE;
+    if (quality == 0)
+        quality = IMAGE_JPEG_QUALITY;
+    /* a write beyond the file-size limit fails with EFBIG instead of
+     * killing the program, so that the temporary file is removed */
+    signal(SIGXFSZ, SIG_IGN);
+    struct stat st, lst;
+    int exists = stat(path, &st) == 0;
+    if (exists && !S_ISREG(st.st_mode))
+        return write_in_place(path, im, fmt, quality);
+    /* a symbolic link to a file: the file is replaced, the link kept */
+    char *target = NULL;
+    if (exists && lstat(path, &lst) == 0 && S_ISLNK(lst.st_mode))
+        target = realpath(path, NULL);
+    int rc = write_atomic(path, target ? target : path, exists ? &st : NULL, im, fmt, quality);
+    free(target);
+    return rc;
 }
