@@ -177,33 +177,71 @@ PY
 bad jpeg-corrupt 2 "not a readable JPEG file" "$cli" warp corrupt.jpg o.png --h $id
 bad jpeg-huge 2 "which JPEG cannot encode in the" "$cli" warp huge.jpg o.png --h $id
 bad jpeg-no-scan 2 "not a readable JPEG file" "$cli" warp noscan.jpg o.png --h $id
-# EXIF orientation: a 16 x 8 picture, black left half, white right half,
-# tagged 6 (turn 90 degrees clockwise to display) and 8 (counter-clockwise):
-# read as 8 x 16, black on top for 6, white on top for 8
+# EXIF orientation, each of the eight against the words of the EXIF
+# standard ("the 0th row is the visual top, the 0th column the visual
+# left", ...): a 32 x 16 picture whose 8 x 8 corner blocks are 0 (the start
+# of row 0), 80 (its end), 160 (the start of the last row) and 240, read
+# with each tag; the three corners must land where the words say
+python3 - <<'PY'
+rows = []
+for y in range(16):
+    r = bytearray([128] * 32)
+    for x in range(32):
+        if x < 8 and y < 8: r[x] = 0
+        elif x >= 24 and y < 8: r[x] = 80
+        elif x < 8 and y >= 8: r[x] = 160
+        elif x >= 24 and y >= 8: r[x] = 240
+    rows.append(bytes(r))
+open("corners.pgm", "wb").write(b"P5\n32 16\n255\n" + b"".join(rows))
+PY
+"$cli" warp corners.pgm corners.jpg --h $id --quality 100 >/dev/null
 python3 - <<'PY'
 import struct
-open("lr.pgm", "wb").write(b"P5\n16 8\n255\n" + (b"\0" * 8 + b"\xff" * 8) * 8)
+b = open("corners.jpg", "rb").read()
+for o in range(1, 9):
+    for order in (b"MM", b"II"):
+        f = ">" if order == b"MM" else "<"
+        # IFD0: two entries (an ImageDescription before the Orientation)
+        ifd = struct.pack(f + "H", 2) + struct.pack(f + "HHII", 0x010e, 2, 4, 0x41424300) \
+            + struct.pack(f + "HHIHH", 0x0112, 3, 1, o, 0) + b"\0\0\0\0"
+        tiff = order + struct.pack(f + "HI", 42, 8) + ifd
+        app1 = b"Exif\0\0" + tiff
+        seg = b"\xff\xe1" + struct.pack(">H", len(app1) + 2) + app1
+        open("exif%d%s.jpg" % (o, order.decode()), "wb").write(b[:2] + seg + b[2:])
 PY
-"$cli" warp lr.pgm lr.jpg --h $id --quality 100 >/dev/null
-python3 - <<'PY'
-import struct
-b = open("lr.jpg", "rb").read()
-for o in (6, 8):
-    ifd = struct.pack(">H", 1) + struct.pack(">HHIHH", 0x0112, 3, 1, o, 0) + b"\0\0\0\0"
-    tiff = b"MM\0\x2a" + struct.pack(">I", 8) + ifd
-    app1 = b"Exif\0\0" + tiff
-    seg = b"\xff\xe1" + struct.pack(">H", len(app1) + 2) + app1
-    open(f"exif{o}.jpg", "wb").write(b[:2] + seg + b[2:])
-PY
-check jpeg-exif-6 0 "e6.pgm: 8x16" "$cli" warp exif6.jpg e6.pgm --h $id
-check jpeg-exif-8 0 "e8.pgm: 8x16" "$cli" warp exif8.jpg e8.pgm --h $id
-python3 - <<'PY' && echo "ok jpeg-exif-pixels" || { echo "FAIL jpeg-exif-pixels"; fail=1; }
+for o in 1 2 3 4 5 6 7 8; do
+    for order in MM II; do
+        "$cli" warp exif$o$order.jpg e$o$order.pgm --h $id >/dev/null 2>&1 || { echo "FAIL jpeg-exif-$o$order: exit $?"; fail=1; }
+    done
+done
+python3 - <<'PY' && echo "ok jpeg-exif-orientations" || { echo "FAIL jpeg-exif-orientations"; fail=1; }
 import sys
-for name, top in (("e6.pgm", 0), ("e8.pgm", 255)):
-    d = open(name, "rb").read()[-128:]
-    up, down = sum(d[:64]) / 64, sum(d[64:]) / 64
-    if abs(up - top) > 24 or abs(down - (255 - top)) > 24:
-        sys.exit(f"{name}: top {up}, bottom {down}")
+# (side of row 0, side of column 0), EXIF 2.3, tag 0x0112
+words = {1: ("top", "left"), 2: ("top", "right"), 3: ("bottom", "right"), 4: ("bottom", "left"),
+         5: ("left", "top"), 6: ("right", "top"), 7: ("right", "bottom"), 8: ("left", "bottom")}
+opposite = {"top": "bottom", "bottom": "top", "left": "right", "right": "left"}
+def corner(a, b, W, H):  # the displayed corner on sides a and b
+    s = {a, b}
+    return (W - 3 if "right" in s else 2, H - 3 if "bottom" in s else 2)
+bad = []
+for o, (r0, c0) in words.items():
+    for order in ("MM", "II"):
+        d = open("e%d%s.pgm" % (o, order), "rb").read()
+        head = d.split(b"\n", 3)
+        W, H = map(int, head[1].split())
+        px = head[3]
+        want_wh = (32, 16) if o <= 4 else (16, 32)
+        if (W, H) != want_wh:
+            bad.append("%d%s: %dx%d" % (o, order, W, H)); continue
+        # stored (0,0) at rows0 x col0; the end of row 0 on row 0's side,
+        # away from column 0's; the start of the last row on column 0's
+        # side, away from row 0's
+        for value, (a, b2) in ((0, (r0, c0)), (80, (r0, opposite[c0])), (160, (c0, opposite[r0]))):
+            x, y = corner(a, b2, W, H)
+            if abs(px[y * W + x] - value) > 12:
+                bad.append("%d%s: %d at %s/%s is %d" % (o, order, value, a, b2, px[y * W + x]))
+if bad:
+    sys.exit("; ".join(bad))
 PY
 
 # ---- the writer: atomic, nothing left on failure --------------------------
