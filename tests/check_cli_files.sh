@@ -14,6 +14,8 @@ vg=${2:-}
 fail=0
 here=$(cd "$(dirname "$0")" && pwd)
 case $cli in /*) ;; *) cli=$PWD/$cli ;; esac
+jw=${P2_JPEG_WRITER:-}
+case $jw in /* | "") ;; *) jw=$PWD/$jw ;; esac
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cd "$tmp" || exit 1
@@ -177,6 +179,29 @@ PY
 bad jpeg-corrupt 2 "not a readable JPEG file" "$cli" warp corrupt.jpg o.png --h $id
 bad jpeg-huge 2 "which JPEG cannot encode in the" "$cli" warp huge.jpg o.png --h $id
 bad jpeg-no-scan 2 "not a readable JPEG file" "$cli" warp noscan.jpg o.png --h $id
+# progressive and arithmetic-coded JPEG (tests/jpeg_writer.c, named by
+# P2_JPEG_WRITER): read whole; truncated, an error; a progressive header of
+# a huge size in a small file refused by the DC bound
+if [ -n "$jw" ]; then
+    for mode in baseline progressive arithmetic; do
+        "$jw" $mode.jpg 40 24 3 $mode || { echo "FAIL jpeg_writer $mode"; fail=1; }
+        check jpeg-$mode 0 "$mode.png: 40x24" "$cli" warp $mode.jpg $mode.png --h $id
+        size=$(wc -c < $mode.jpg)
+        head -c $((size * 2 / 3)) $mode.jpg > t-$mode.jpg
+        bad jpeg-$mode-truncated 2 "not a readable JPEG file" "$cli" warp t-$mode.jpg o.png --h $id
+    done
+    "$jw" gray-p.jpg 16 16 1 progressive && check jpeg-progressive-gray 0 "gp.pgm: 16x16" "$cli" warp gray-p.jpg gp.pgm --h $id
+    python3 - <<'PY'
+b = bytearray(open("progressive.jpg", "rb").read())
+sof = b.index(b"\xff\xc2")
+b[sof + 5:sof + 9] = b"\x3e\x80\x3e\x80"  # 16000 x 16000
+open("huge-p.jpg", "wb").write(bytes(b))
+PY
+    bad jpeg-progressive-huge 2 "which JPEG cannot encode in the" "$cli" warp huge-p.jpg o.png --h $id
+else
+    echo "skip jpeg-progressive, jpeg-arithmetic: no P2_JPEG_WRITER"
+fi
+
 # EXIF orientation, each of the eight against the words of the EXIF
 # standard ("the 0th row is the visual top, the 0th column the visual
 # left", ...): a 32 x 16 picture whose 8 x 8 corner blocks are 0 (the start

@@ -119,10 +119,13 @@ test('cli-image', sh,
   suite : 'cli')
 # the picture files: readers of corrupt, truncated and huge-declared PNG,
 # JPEG and PGM/PPM, the atomic writer, --border/--fill/--max-pixels
+# (jpeg_writer: the progressive and arithmetic-coded JPEGs of the cases)
 if png_dep.found() and jpeg_dep.found()
+  jpeg_writer = executable('jpeg_writer', 'jpeg_writer.c', dependencies : jpeg_dep)
   test('cli-files', sh,
     args : [files('check_cli_files.sh'), p2geom_cli.full_path()],
-    depends : p2geom_cli,
+    env : ['P2_JPEG_WRITER=' + jpeg_writer.full_path()],
+    depends : [p2geom_cli, jpeg_writer],
     suite : 'cli')
 endif
 test('docs-images', python3,

@@ -79,7 +79,7 @@ fi
 # the CLI: every case of a corrupt, truncated or refused picture under
 # valgrind (a leak or an error exits 99, which fails the case)
 vg_cli=$(mktemp)
-if ! sh tests/check_cli_files.sh build/tools/p2geom \
+if ! P2_JPEG_WRITER=build/tests/jpeg_writer sh tests/check_cli_files.sh build/tools/p2geom \
     "valgrind -q --leak-check=full --errors-for-leak-kinds=definite --error-exitcode=99" \
     >"$vg_cli" 2>&1; then
     grep -v '^ok ' "$vg_cli"
