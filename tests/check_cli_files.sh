@@ -73,6 +73,8 @@ png("rgba.png", 3, 2, 6, [bytes(range(12)), bytes(range(12, 24))])
 png("gray16.png", 2, 2, 0, [b"\x01\x00\xff\xff", b"\x00\x00\x80\x00"], depth=16)
 # 74 bytes that declare 100000 x 100000 pixels
 png("huge.png", 100000, 100000, 2, None, raw=b"\0" * 64)
+# a panorama wider than libpng's default limit of 10^6 a side
+png("wide.png", 1100000, 1, 0, [bytes(1100000)])
 # too little image data for its header
 png("short.png", 64, 48, 2, None, raw=b"\0" * 100)
 # a CRC error in IDAT
@@ -142,6 +144,7 @@ nothing_left o.png png-truncated
 "$cli" warp interlaced.png i.ppm --h $id >/dev/null 2>err.txt && "$cli" warp plain.png p.ppm --h $id >/dev/null \
   && cmp -s i.ppm p.ppm && [ ! -s err.txt ] && echo "ok png-interlaced" \
   || { echo "FAIL png-interlaced: $(cat err.txt)"; fail=1; }
+check png-wide 0 "wide.pgm: 1100000x1" "$cli" warp wide.png wide.pgm --h $id
 check png-16-bit 0 "" "$cli" warp gray16.png g16.pgm --h $id
 [ "$(tail -c 8 g16.pgm | od -An -tx1 | tr -d ' \n')" = "0100ffff00008000" ] && echo "ok png-16-bit-samples" \
   || { echo "FAIL png-16-bit-samples: $(od -An -tx1 g16.pgm)"; fail=1; }

@@ -73,6 +73,8 @@ static int decode(struct png_job *j)
     if (setjmp(png_jmpbuf(j->png)))
         return -1;
     png_set_read_fn(j->png, j, read_data);
+    /* the pixel limit is --max-pixels, not libpng's 10^6 a side */
+    png_set_user_limits(j->png, 0x7fffffff, 0x7fffffff);
     png_read_info(j->png, j->info);
     png_uint_32 w = png_get_image_width(j->png, j->info), h = png_get_image_height(j->png, j->info);
     if ((j->status = image_check_pixels(j->src, w, h)) != 0)
