@@ -43,7 +43,7 @@ struct image_cli_options {
 
 #define IMAGE_CLI_OPTIONS(io)                                                                   \
     CLI_CHOICE("--border", &(io)->border, image_cli_border_names,                               \
-               "what OUT shows where H sends it outside IN (default constant)"),               \
+               "what OUT shows where its preimage is outside IN (default constant)"),               \
     CLI_STRING("--fill", &(io)->fill_arg, "V[,V...]",                                           \
                "the constant border: one value, or one per channel of IN (default 0)"),        \
     CLI_STRING("--max-pixels", &(io)->max_pixels_arg, "N",                                      \
