@@ -135,6 +135,17 @@ test('cli-segments', sh,
   args : [files('check_cli_segments.sh'), p2geom_cli.full_path()],
   depends : p2geom_cli,
   suite : 'cli')
+# the picture files: readers of corrupt, truncated and huge-declared PNG,
+# JPEG and PGM/PPM, the atomic writer, --border/--fill/--max-pixels
+# (jpeg_writer: the progressive and arithmetic-coded JPEGs of the cases)
+if png_dep.found() and jpeg_dep.found()
+  jpeg_writer = executable('jpeg_writer', 'jpeg_writer.c', dependencies : jpeg_dep)
+  test('cli-files', sh,
+    args : [files('check_cli_files.sh'), p2geom_cli.full_path()],
+    env : ['P2_JPEG_WRITER=' + jpeg_writer.full_path()],
+    depends : [p2geom_cli, jpeg_writer],
+    suite : 'cli')
+endif
 test('docs-images', python3,
   args : [files('check_docs_images.py'), '--cli', p2geom_cli.full_path(),
           '--docs', meson.project_source_root() / 'docs'],

@@ -83,6 +83,7 @@ int cmd_rectify(int argc, char **argv)
 {
     const char *corners_arg = NULL, *size_arg = NULL;
     int interp = IMAGE_CLI_BICUBIC, json = 0, automatic = 0, aspect = ASPECT_CAMERA, n;
+    struct image_cli_options io = IMAGE_CLI_DEFAULTS;
     char **operands;
     const struct cli_option opts[] = {
         CLI_STRING("--corners", &corners_arg, "x1,y1,...,x4,y4",
@@ -96,17 +97,18 @@ int cmd_rectify(int argc, char **argv)
                    "the size of OUT (default from the corners, or the plane's region)"),
         CLI_CHOICE("--interp", &interp, image_cli_interp_names,
                    "the interpolation (default bicubic)"),
+        IMAGE_CLI_OPTIONS(&io),
         CLI_JSON(&json),
     };
     const struct cli_spec spec = CLI_SPEC("rectify", "IN OUT",
         "The frontal view of a rectangle photographed in IN, from its four imaged\n"
         "corners, or with --auto of the plane IN shows, from its line segments,\n"
-        "written to OUT (PNG, PGM or PPM, by OUT's name); prints OUT's size (and\n"
-        "with --auto what was recovered: metric or affine), with --json the\n"
+        "written to OUT (PNG, JPEG, PGM or PPM, by OUT's name); prints OUT's size\n"
+        "(and with --auto what was recovered: metric or affine), with --json the\n"
         "rectifying H too.",
         opts, 2, 2);
     int status = cli_parse(&spec, argc, argv, &operands, &n);
-    if (status != CLI_CONTINUE)
+    if (status != CLI_CONTINUE || (status = image_cli_check(&io, "rectify")) != CLI_CONTINUE)
         return status;
     double corners[8];
     size_t want[2] = {0, 0}, size[2];
@@ -123,7 +125,7 @@ int cmd_rectify(int argc, char **argv)
                                size_arg);
     /* the photo's size (and with --auto its pixels) first */
     p2_image photo;
-    status = image_read(&photo, operands[0]);
+    status = image_read(&photo, operands[0], io.max_pixels);
     if (status != 0)
         return status;
     p2_mat3 h;
@@ -143,11 +145,12 @@ int cmd_rectify(int argc, char **argv)
     }
     free(photo.data);
     if (rc != P2_OK)
-        return cli_fail("rectify", rc);
+        return cli_explain("rectify",
+                          "--corners: not the corners of a convex quadrilateral, in order", rc);
     if (status != CLI_OK)
         return status;
     status = warp_file("rectify", operands[0], operands[1], &h, size,
-                       image_cli_interp[interp]);
+                       image_cli_interp[interp], &io);
     if (status != CLI_OK)
         return status;
     if (automatic)
