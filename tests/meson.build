@@ -117,6 +117,15 @@ test('cli-image', sh,
   args : [files('check_cli_image.sh'), p2geom_cli.full_path()],
   depends : p2geom_cli,
   suite : 'cli')
+# every reference to the book in man/ and docs/ is cited as "HZ ...", and
+# every page's .Os is the current version
+test('citations', python3,
+  args : [files('check_citations.py'), '--source-root', meson.project_source_root(),
+          '--version', meson.project_version()],
+  suite : 'docs')
+test('citations-self-test', python3,
+  args : [files('check_citations.py'), '--self-test'],
+  suite : 'docs')
 test('docs-images', python3,
   args : [files('check_docs_images.py'), '--cli', p2geom_cli.full_path(),
           '--docs', meson.project_source_root() / 'docs'],
@@ -157,3 +166,12 @@ thread_check = executable('thread_check', 'thread_check.c',
   dependencies : [p2geom_dep, m_dep, dependency('threads')])
 test('threads', thread_check, args : ['8', '5'], suite : 'threads', timeout : 300)
 # ---- end hardening ----
+
+# find_package(p2geom) of the installed CMake files (tests/check_cmake.sh)
+test('install-cmake', sh,
+  args : [files('check_cmake.sh'), meson.project_build_root(),
+          meson.project_source_root()],
+  depends : [p2geom_lib.get_shared_lib(), p2geom_lib.get_static_lib(), p2geom_cli],
+  suite : 'install',
+  is_parallel : false,
+  timeout : 300)
