@@ -47,3 +47,25 @@ pkg.generate(p2geom_lib,
   url : 'https://p2geom.invalid/',
   requires_private : ['lapacke'],
   libraries_private : m_dep)
+
+# CMake: find_package(p2geom) gives the imported target p2geom::p2geom
+# (lib/<multiarch>/cmake/p2geom/p2geomConfig{,Version}.cmake)
+cmake = import('cmake')
+cmake_dir = get_option('libdir') / 'cmake' / 'p2geom'
+cmake_conf = configuration_data()
+foreach key, dir : {'LIBDIR' : get_option('libdir'), 'INCLUDEDIR' : get_option('includedir')}
+  if dir.startswith(get_option('prefix') + '/')
+    dir = dir.substring(get_option('prefix').length() + 1)
+  endif
+  cmake_conf.set('P2GEOM_' + key, dir)
+endforeach
+cmake_conf.set('P2GEOM_VERSION', meson.project_version())
+cmake_conf.set('P2GEOM_SOVERSION', soversion)
+cmake.configure_package_config_file(name : 'p2geom',
+  input : 'cmake/p2geomConfig.cmake.in',
+  configuration : cmake_conf,
+  install_dir : cmake_dir)
+cmake.write_basic_package_version_file(name : 'p2geom',
+  version : meson.project_version(),
+  compatibility : 'SameMajorVersion',
+  install_dir : cmake_dir)

@@ -3,7 +3,7 @@
 # pkg-config finds (set PKG_CONFIG_PATH for a prefix of your own), without
 # LD_LIBRARY_PATH, and check that all print the same.  A language whose
 # toolchain is missing is an error unless P2GEOM_EXAMPLES_OPTIONAL=1.
-#   sh examples/run.sh [c cxx go rust node]
+#   sh examples/run.sh [c cxx cmake go rust node]
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 unset LD_LIBRARY_PATH
@@ -12,7 +12,7 @@ trap 'rm -rf "$work"' EXIT
 pkg-config --exists p2geom || { echo "examples: pkg-config finds no p2geom"; exit 1; }
 libdir=$(pkg-config --variable=libdir p2geom)
 rpath="-Wl,-rpath,$libdir"
-langs=${*:-c cxx go rust node}
+langs=${*:-c cxx cmake go rust node}
 fails=0 ran=0
 
 have() {
@@ -33,6 +33,14 @@ build_and_run() { # lang
     cxx) have "${CXX:-c++}" C++ || return 0
        ${CXX:-c++} -std=c++11 -Wall -Wextra -Wpedantic -Werror "$here/cxx/example.cpp" \
            $(pkg-config --cflags --libs p2geom) "$rpath" -o "$work/cxx" && "$work/cxx" ;;
+    cmake) have cmake CMake || return 0
+       have "${CXX:-c++}" CMake || return 0
+       # find_package(p2geom) in the prefix pkg-config names
+       cmake -S "$here/cmake" -B "$work/cmake" -DCMAKE_BUILD_TYPE=Release \
+           -DCMAKE_PREFIX_PATH="$(pkg-config --variable=prefix p2geom)" >"$work/cmake.log" 2>&1 \
+           || { cat "$work/cmake.log"; return 1; }
+       cmake --build "$work/cmake" >>"$work/cmake.log" 2>&1 || { cat "$work/cmake.log"; return 1; }
+       "$work/cmake/p2geom-example" ;;
     go) have go Go || return 0
        cp -r "$here/go" "$work/go-src"
        (cd "$work/go-src" && GOTOOLCHAIN=local GOFLAGS=-mod=mod CGO_LDFLAGS="$rpath" \
