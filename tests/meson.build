@@ -175,3 +175,8 @@ test('install-cmake', sh,
   suite : 'install',
   is_parallel : false,
   timeout : 300)
+
+# debian/libp2geom1.symbols is what debian/gen-symbols makes of the map
+test('debian-symbols', python3,
+  args : [files('check_debian_symbols.py'), '--source-root', meson.project_source_root()],
+  suite : 'abi')
