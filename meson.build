@@ -32,6 +32,7 @@ subdir('src')
 subdir('tools')
 subdir('bindings/python')
 subdir('tests')
+subdir('docs')   # the documentation site: ninja -C build docs
 subdir('bench')
 if bench_targets.length() > 0
   alias_target('bench', bench_targets) # ninja -C build bench
