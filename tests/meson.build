@@ -146,6 +146,15 @@ if png_dep.found() and jpeg_dep.found()
     depends : [p2geom_cli, jpeg_writer],
     suite : 'cli')
 endif
+# every reference to the book in man/ and docs/ is cited as "HZ ...", and
+# every page's .Os is the current version
+test('citations', python3,
+  args : [files('check_citations.py'), '--source-root', meson.project_source_root(),
+          '--version', meson.project_version()],
+  suite : 'docs')
+test('citations-self-test', python3,
+  args : [files('check_citations.py'), '--self-test'],
+  suite : 'docs')
 test('docs-images', python3,
   args : [files('check_docs_images.py'), '--cli', p2geom_cli.full_path(),
           '--docs', meson.project_source_root() / 'docs'],
@@ -186,3 +195,17 @@ thread_check = executable('thread_check', 'thread_check.c',
   dependencies : [p2geom_dep, m_dep, dependency('threads')])
 test('threads', thread_check, args : ['8', '5'], suite : 'threads', timeout : 300)
 # ---- end hardening ----
+
+# find_package(p2geom) of the installed CMake files (tests/check_cmake.sh)
+test('install-cmake', sh,
+  args : [files('check_cmake.sh'), meson.project_build_root(),
+          meson.project_source_root()],
+  depends : [p2geom_lib.get_shared_lib(), p2geom_lib.get_static_lib(), p2geom_cli],
+  suite : 'install',
+  is_parallel : false,
+  timeout : 300)
+
+# debian/libp2geom1.symbols is what debian/gen-symbols makes of the map
+test('debian-symbols', python3,
+  args : [files('check_debian_symbols.py'), '--source-root', meson.project_source_root()],
+  suite : 'abi')
