@@ -21,6 +21,7 @@
 #include "internal.h"
 #include "camera.h"
 #include "estimate_dlt.h"
+#include "dense.h"
 #include "svd.h"
 
 #define DEFAULT_DISTORTION_Z 10.0

@@ -124,7 +124,7 @@ int cmd_motion(int argc, char **argv)
         }
         if (threshold > 0) {
             p2_robust_options opt = {sizeof opt, 0, 0, 0, 0, 0, 0, NULL, seed};
-            p2_robust_info info = {sizeof info, 0, 0, 0, 0, 0, 0, 0, 0};
+            p2_robust_info info = {sizeof info, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
             rc = p2_homography_robust(&h, &info, in, n, src, dst, threshold, &opt, NULL, 0);
             if (rc == P2_OK) { /* the inliers only for the depth test */
                 used = 0;
