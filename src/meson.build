@@ -68,22 +68,35 @@ p2geom_c_args = ['-DP2GEOM_BUILDING'] + cc.get_supported_arguments(
 # instruction set, its files compiled with that set's flags and reached only
 # through a kernel table; src/README.md says how a file is added.  A level
 # whose flags the compiler lacks is not built (its tables are NULL).
-p2geom_avx2_sources = files('map_avx2.c')
-p2geom_avx512_sources = files('map_avx512.c')
-p2geom_levels = {
-  'avx2' : [p2geom_avx2_sources, ['-mavx2', '-mfma']],
-  'avx512' : [p2geom_avx512_sources,
-              ['-mavx2', '-mfma', '-mbmi', '-mbmi2', '-mavx512f', '-mavx512vl',
-               '-mavx512bw', '-mavx512dq']],
-}
+# each level's flags and files: levels.def, which the Python build reads too
+p2geom_levels = {}
+foreach line : import('fs').read('levels.def').split('\n')
+  words = []
+  foreach w : line.strip().split(' ')
+    if w != ''
+      words += w
+    endif
+  endforeach
+  if words.length() > 2 and not line.startswith('#')
+    level = p2geom_levels.get(words[0], {'flags' : [], 'files' : []})
+    rest = []
+    foreach w : words
+      if rest.length() > 0 or (w != words[0] and w != words[1])
+        rest += w
+      endif
+    endforeach
+    level += {words[1] : level[words[1]] + rest}
+    p2geom_levels += {words[0] : level}
+  endif
+endforeach
 p2geom_level_libs = []
 p2geom_level_args = []
 if host_machine.cpu_family() in ['x86', 'x86_64']
   foreach name, level : p2geom_levels
-    if cc.has_multi_arguments(level[1])
-      p2geom_level_libs += static_library('p2geom_' + name, level[0],
+    if cc.has_multi_arguments(level['flags'])
+      p2geom_level_libs += static_library('p2geom_' + name, files(level['files']),
         include_directories : inc,
-        c_args : p2geom_c_args + level[1],
+        c_args : p2geom_c_args + level['flags'],
         gnu_symbol_visibility : 'hidden',
         pic : true,
         install : false)

@@ -268,7 +268,37 @@ static void test_streamed(void)
     free(f);
 }
 
+/* the levels of cpu.h: the base level always, each level only with the one
+ * below it, none that P2GEOM_DISABLE names (or above one it names); the
+ * run says which it found */
+static void test_levels(void)
+{
+    const char *env = getenv("P2GEOM_DISABLE");
+    int named_avx2 = env && strstr(env, "avx2"), named_avx512 = env && strstr(env, "avx512");
+    printf("(P2GEOM_DISABLE=%s; usable:", env ? env : "");
+    for (int l = 0; l < P2_LEVELS; l++)
+        if (p2__cpu_usable(l))
+            printf(" %s", p2__cpu_name(l));
+    printf(") ");
+    CU_ASSERT(p2__cpu_usable(P2_LEVEL_BASE));
+    for (int l = 1; l < P2_LEVELS; l++)
+        CU_ASSERT(!p2__cpu_usable(l) || p2__cpu_usable(l - 1));
+    if (named_avx2)
+        CU_ASSERT(!p2__cpu_usable(P2_LEVEL_AVX2) && !p2__cpu_usable(P2_LEVEL_AVX512));
+    if (named_avx512)
+        CU_ASSERT(!p2__cpu_usable(P2_LEVEL_AVX512));
+    CU_ASSERT(!p2__cpu_usable(-1) && !p2__cpu_usable(P2_LEVELS));
+    CU_ASSERT_PTR_NULL(p2__cpu_name(P2_LEVELS));
+    /* P2_KERNELS picks the highest usable level that has a table */
+    static const int t0 = 0, t1 = 1, t2 = 2;
+    const int *const all[P2_LEVELS] = {&t0, &t1, &t2}, *const low[P2_LEVELS] = {&t0, &t1, NULL};
+    int best = p2__cpu_usable(2) ? 2 : p2__cpu_usable(1) ? 1 : 0;
+    CU_ASSERT_EQUAL(*P2_KERNELS(all), best);
+    CU_ASSERT_EQUAL(*P2_KERNELS(low), best > 1 ? 1 : best);
+}
+
 static CU_TestInfo tests[] = {
+    {"the levels: base always, a chain, P2GEOM_DISABLE obeyed", test_levels},
     {"every level past the streaming size, every alignment, in place", test_streamed},
     {"the sign counts of orient = the lane rule", test_orient_counts},
     {"every level's map = the lane rule, bit for bit", test_kernels_agree},

@@ -89,6 +89,29 @@ LIBRARY_MACROS = [("P2GEOM_BUILDING", None), ("P2_API", ""), ("_POSIX_C_SOURCE",
 LIBRARY_CFLAGS = ["-std=c99", "-fvisibility=hidden", "-fno-math-errno"]
 
 
+# no a * b + c contracted into an FMA: every level of the dispatch gives the
+# same bits (src/meson.build)
+LIBRARY_CFLAGS += ["-ffp-contract=off"]
+
+
+def library_levels():
+    """{level: (compiler flags, files)} of the dispatch's instruction sets
+    (src/levels.def), on an x86 machine; {} elsewhere.  A level's files are
+    compiled with its flags, and every file with -DP2_BUILD_LEVEL, as
+    src/meson.build does."""
+    import platform
+    if platform.machine().lower() not in ("x86_64", "amd64", "i386", "i686", "x86"):
+        return {}
+    levels = {}
+    with open(library_source_root() / "src" / "levels.def", encoding="utf-8") as fh:
+        for line in fh:
+            words = line.split()
+            if len(words) > 2 and not line.startswith("#"):
+                flags, files = levels.setdefault(words[0], ([], []))
+                (flags if words[1] == "flags" else files).extend(words[2:])
+    return levels
+
+
 def library_sources():
     """Absolute paths of the library's C sources: setup.py compiles them
     into a static archive that the extension links (setuptools refuses

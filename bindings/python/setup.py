@@ -20,11 +20,22 @@ class BuildExtWithLibrary(build_ext):
 
     def build_extension(self, ext):
         if ext.name == p2geom_build.MODULE and not p2geom_build.link_installed():
-            objects = self.compiler.compile(
-                p2geom_build.library_sources(), output_dir=self.build_temp,
-                macros=p2geom_build.LIBRARY_MACROS,
-                include_dirs=[str(p2geom_build.library_source_root() / "include")],
-                extra_postargs=p2geom_build.LIBRARY_CFLAGS, debug=self.debug)
+            # the dispatch's levels (src/levels.def): a level's files with
+            # its flags, every file told which levels are built
+            levels = p2geom_build.library_levels()
+            macros = p2geom_build.LIBRARY_MACROS + [("P2_BUILD_" + l.upper(), None)
+                                                    for l in levels]
+            groups = {None: ([], [])}
+            for c in p2geom_build.library_sources():
+                level = next((l for l, (_, fs) in levels.items()
+                              if pathlib.Path(c).name in fs), None)
+                groups.setdefault(level, (levels[level][0] if level else [], []))[1].append(c)
+            objects = []
+            for flags, sources in groups.values():
+                objects += self.compiler.compile(
+                    sources, output_dir=self.build_temp, macros=macros,
+                    include_dirs=[str(p2geom_build.library_source_root() / "include")],
+                    extra_postargs=p2geom_build.LIBRARY_CFLAGS + flags, debug=self.debug)
             self.compiler.create_static_lib(objects, "p2geom_bundled",
                                             output_dir=self.build_temp, debug=self.debug)
             archive = os.path.join(self.build_temp,
@@ -48,7 +59,7 @@ class SdistWithLibrary(sdist):
         (dest / "include").mkdir(parents=True, exist_ok=True)
         shutil.copy2(root / "include" / "p2geom.h", dest / "include")
         shutil.copytree(root / "src", dest / "src", dirs_exist_ok=True,
-                        ignore=shutil.ignore_patterns("meson.build", "*.map"))
+                        ignore=shutil.ignore_patterns("meson.build", "*.map"))  # levels.def stays
 
 
 setup(
