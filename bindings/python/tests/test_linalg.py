@@ -48,6 +48,16 @@ def test_inverse_singular_raises_degenerate():
     assert np.isfinite(p2.mat3_inverse(1e100 * near, tol=1e-10)).all()
 
 
+def test_inverse_beyond_double_range_raises_out_of_range():
+    # a subnormal multiple of the identity is not singular: its inverse
+    # overflows (P2_ERANGE), whatever tol; at 2^-1023 it is a double
+    for tol in (0.0, 1e-12):
+        with pytest.raises(p2.OutOfRange):
+            p2.mat3_inverse(np.ldexp(1.0, -1030) * np.eye(3), tol=tol)
+    np.testing.assert_array_equal(p2.mat3_inverse(np.ldexp(1.0, -1023) * np.eye(3)),
+                                  np.ldexp(1.0, 1023) * np.eye(3))
+
+
 def test_normalize_and_h33_view(rng):
     h = rng.uniform(-1, 1, (3, 3))
     n = p2.mat3_normalize(h)
