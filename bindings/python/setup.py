@@ -20,16 +20,21 @@ class BuildExtWithLibrary(build_ext):
 
     def build_extension(self, ext):
         if ext.name == p2geom_build.MODULE and not p2geom_build.link_installed():
-            include = [str(p2geom_build.library_source_root() / "include")]
-            macros = p2geom_build.library_macros()
-            objects = self.compiler.compile(
-                p2geom_build.library_sources(), output_dir=self.build_temp,
-                macros=macros, include_dirs=include,
-                extra_postargs=p2geom_build.LIBRARY_CFLAGS, debug=self.debug)
-            # the files of each level of the dispatch with its own flags
-            for files, flags in p2geom_build.library_level_sources().values():
+            # the dispatch's levels (src/levels.def): a level's files with
+            # its flags, every file told which levels are built
+            levels = p2geom_build.library_levels()
+            macros = p2geom_build.LIBRARY_MACROS + [("P2_BUILD_" + l.upper(), None)
+                                                    for l in levels]
+            groups = {None: ([], [])}
+            for c in p2geom_build.library_sources():
+                level = next((l for l, (_, fs) in levels.items()
+                              if pathlib.Path(c).name in fs), None)
+                groups.setdefault(level, (levels[level][0] if level else [], []))[1].append(c)
+            objects = []
+            for flags, sources in groups.values():
                 objects += self.compiler.compile(
-                    files, output_dir=self.build_temp, macros=macros, include_dirs=include,
+                    sources, output_dir=self.build_temp, macros=macros,
+                    include_dirs=[str(p2geom_build.library_source_root() / "include")],
                     extra_postargs=p2geom_build.LIBRARY_CFLAGS + flags, debug=self.debug)
             self.compiler.create_static_lib(objects, "p2geom_bundled",
                                             output_dir=self.build_temp, debug=self.debug)
@@ -37,6 +42,7 @@ class BuildExtWithLibrary(build_ext):
                                    self.compiler.library_filename("p2geom_bundled"))
             # the archive before the libraries it needs (LAPACKE, libm)
             ext.extra_objects = [archive] + list(ext.extra_objects or [])
+            # cpu.c's pthread_once
             ext.extra_link_args = list(ext.extra_link_args or []) + ["-pthread"]
             if sys.platform.startswith("linux"):  # its symbols stay inside
                 ext.extra_link_args = list(ext.extra_link_args or []) + [
@@ -55,7 +61,7 @@ class SdistWithLibrary(sdist):
         (dest / "include").mkdir(parents=True, exist_ok=True)
         shutil.copy2(root / "include" / "p2geom.h", dest / "include")
         shutil.copytree(root / "src", dest / "src", dirs_exist_ok=True,
-                        ignore=shutil.ignore_patterns("meson.build", "*.map"))
+                        ignore=shutil.ignore_patterns("meson.build", "*.map"))  # levels.def stays
 
 
 setup(
