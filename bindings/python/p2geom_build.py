@@ -97,25 +97,6 @@ LIBRARY_MACROS = [("P2GEOM_BUILDING", None), ("P2_API", ""), ("_POSIX_C_SOURCE",
 LIBRARY_CFLAGS = ["-std=c99", "-fvisibility=hidden", "-fno-math-errno", "-fno-wrapv",
                   "-ffp-contract=off", "-pthread"]
 
-# The levels of the dispatch (src/cpu.h, src/meson.build's p2geom_levels):
-# the files src/*_LEVEL.c compiled with the level's flags, and the macro
-# P2_BUILD_LEVEL for the others, on x86-64 (elsewhere they are not built).
-LIBRARY_LEVELS = {
-    "avx2": ["-mavx2", "-mfma"],
-    "avx512": ["-mavx2", "-mfma", "-mbmi", "-mbmi2", "-mavx512f", "-mavx512vl",
-               "-mavx512bw", "-mavx512dq"],
-}
-
-
-def _levels_built():
-    import platform
-    return platform.machine().lower() in ("x86_64", "amd64")
-
-
-# no a * b + c contracted into an FMA: every level of the dispatch gives the
-# same bits (src/meson.build)
-LIBRARY_CFLAGS += ["-ffp-contract=off"]
-
 
 def library_levels():
     """{level: (compiler flags, files)} of the dispatch's instruction sets
@@ -136,26 +117,11 @@ def library_levels():
 
 
 def library_sources():
-    """Absolute paths of the library's C sources but the level files: setup.py
-    compiles them into a static archive that the extension links
-    (setuptools refuses absolute paths as an extension's own sources)."""
-    return [str(c) for c in sorted((library_source_root() / "src").glob("*.c"))
-            if not any(c.name.endswith(f"_{l}.c") for l in LIBRARY_LEVELS)]
-
-
-def library_level_sources():
-    """{level: (its sources, its flags)} of the levels built here."""
-    if not _levels_built():
-        return {}
-    src = library_source_root() / "src"
-    return {l: ([str(c) for c in sorted(src.glob(f"*_{l}.c"))], flags)
-            for l, flags in LIBRARY_LEVELS.items()}
-
-
-def library_macros():
-    """LIBRARY_MACROS and the P2_BUILD_LEVEL of each level built."""
-    return LIBRARY_MACROS + [(f"P2_BUILD_{l.upper()}", None)
-                             for l, (files, _) in library_level_sources().items() if files]
+    """Absolute paths of the library's C sources: setup.py compiles them
+    into a static archive that the extension links (setuptools refuses
+    absolute paths as an extension's own sources), each level's files with
+    its flags (library_levels)."""
+    return [str(c) for c in sorted((library_source_root() / "src").glob("*.c"))]
 
 
 def bundled_ffi():
