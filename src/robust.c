@@ -171,23 +171,16 @@ static void prosac_order(struct state *st)
 }
 
 /*
- * The samples needed to draw, with the given confidence p, one sample that
- * reveals the maximum consensus, when a fraction e of the matches are
- * inliers, the test keeps a share `keep` of the good models, and a share
- * REVEAL of the all-inlier samples leads (through local optimisation) to
- * the whole consensus:
- *     k = log(1 - p) / log(1 - REVEAL keep e^m).
- * The classical rule takes REVEAL = 1, as if every all-inlier sample found
- * every inlier; with noise, a sample drawn from a cluster of the inliers
- * extrapolates badly to the far ones and ends the search too early (the
- * EKcase-like test in tests/test_robust_geometry.c).  REVEAL = 1/3 is
- * PoseLib's factor 3 on the dynamic number of trials.
+ * The samples needed to draw one all-inlier sample with the given
+ * confidence p when a fraction e of the matches are inliers and the test
+ * keeps a share `keep` of the good models:
+ *     k = log(1 - p) / log(1 - keep e^m).
+ * (It counts on local optimisation to take an all-inlier sample's model
+ * to the whole consensus, which the wide bands of LO+ do for far inliers.)
  */
-#define REVEAL (1.0 / 5.0)
-
 static int samples_needed(size_t inliers, size_t n, int m, double p, double keep, int cap)
 {
-    double good = REVEAL * keep * pow((double)inliers / (double)n, m);
+    double good = keep * pow((double)inliers / (double)n, m);
     if (good >= 1.0)
         return 1;
     double k = log1p(-p) / log1p(-good);
@@ -229,7 +222,8 @@ static size_t thin(double *cs, double *cd, double *cw, size_t k)
  * drop the outliers it took in; a plain refit at t never reaches them.
  */
 #define LO_WIDE 32.0
-#define LO_STEPS 6
+#define LO_FAR 128.0
+#define LO_STEPS 4
 #define LO_PASSES 4
 
 static int lo_refit(struct state *st, p2_mat3 *f, const p2__scorer *sc, const p2_mat3 *g,
@@ -317,19 +311,25 @@ static void local_opt(struct state *st, p2_mat3 *g, double *cost, size_t *count)
      * in one far inlier reaches the next */
     for (int pass = 0; pass < LO_PASSES; pass++) {
         size_t before = *count;
-        p2_mat3 cur = *g;
-        for (int j = 0; j < LO_STEPS; j++) {
-            double k = pow(LO_WIDE, 1.0 - (double)j / (LO_STEPS - 1));
-            p2__scorer wide = st->sc;
-            wide.t2 = st->sc.t2 * k * k;
-            p2_mat3 f;
-            if (!lo_refit(st, &f, &wide, &cur, 0))
-                break;
-            size_t c;
-            double s = p2__score(&c, &st->sc, &f, st->n, st->xs, st->xd, INFINITY, NULL, 0);
-            if (s < *cost)
-                *g = f, *cost = s, *count = c;
-            cur = f;
+        const p2_mat3 start = *g;
+        /* two schedules from the same start: from LO_WIDE, and from
+         * LO_FAR for far inliers where the band there holds no outlier */
+        for (int sched = 0; sched < 2; sched++) {
+            double top = sched ? LO_FAR : LO_WIDE;
+            p2_mat3 cur = start;
+            for (int j = 0; j < LO_STEPS; j++) {
+                double k = pow(top, 1.0 - (double)j / (LO_STEPS - 1));
+                p2__scorer wide = st->sc;
+                wide.t2 = st->sc.t2 * k * k;
+                p2_mat3 f;
+                if (!lo_refit(st, &f, &wide, &cur, 0))
+                    break;
+                size_t c;
+                double s = p2__score(&c, &st->sc, &f, st->n, st->xs, st->xd, INFINITY, NULL, 0);
+                if (s < *cost)
+                    *g = f, *cost = s, *count = c;
+                cur = f;
+            }
         }
         if (*count <= before)
             break;
@@ -440,7 +440,7 @@ static void search(struct search *r, struct state *st)
          * when it scores worse: MSAC prefers 8 tight inliers to 9 loose
          * ones, and the refit of the 9 may be the best of all (a far
          * inlier that a clustered sample's model missed) */
-        int more = count >= r->count && cost < INFINITY;
+        int more = count > r->count && cost < INFINITY;
         if (!(cost < r->cost) && !more)
             continue;
         if (more && count > (size_t)m && set->lo_iter > 0)
@@ -503,15 +503,20 @@ static double wide_factor(struct state *st, const p2_mat3 *g)
  * that at its fixed point it weighs the transfer errors themselves.
  */
 #define IRLS_BAND 3.0
-#define IRLS_SCALE 0.5
-#define IRLS_ROUNDS 8
-#define IRLS_TOL 1e-10
+#define IRLS_TUNE 2.385
+#define IRLS_MIN 1e-3
+#define IRLS_ROUNDS 5
+#define IRLS_TOL 1e-7
 
 static int irls(struct state *st, p2_mat3 *g)
 {
     const int m = st->mdl->m;
     const double band2 = IRLS_BAND * IRLS_BAND * st->sc.t2;
-    const double c2 = IRLS_SCALE * IRLS_SCALE * st->sc.t2;
+    p2__mark(st->mask, &st->sc, g, st->n, st->xs, st->xd);
+    double sigma = p2__inlier_sigma(st->cw, &st->sc, g, st->mask, st->n, st->xs, st->xd);
+    double c = IRLS_TUNE * sigma, t = sqrt(st->sc.t2);
+    c = c < IRLS_MIN * t ? IRLS_MIN * t : c > t ? t : c;
+    const double c2 = c * c;
     for (int round = 0; round < IRLS_ROUNDS; round++) {
         double hm[9], k9 = 1.0 / p2__max_abs9(g);
         for (int i = 0; i < 9; i++)

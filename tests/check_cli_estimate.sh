@@ -121,15 +121,35 @@ for model in affine similarity; do
     run "$p2geom" estimate --robust 0.5 --model "$model" "$tmp/outliers.txt"
     grep -q '^inliers 20 of 30 ' "$tmp/out" || fail "--robust --model $model: not 20 inliers"
 done
+# the library's words: --scoring, --max-iter, --refine
+for opt in "--scoring lmeds" "--scoring magsac" "--scoring count" "--max-iter 500" \
+        "--refine none" "--refine transfer" "--refine gold" "--refine robust"; do
+    run "$p2geom" estimate --robust 0.5 $opt "$tmp/outliers.txt"
+    grep -q '^inliers 20 of 30 ' "$tmp/out" || fail "--robust $opt: not 20 inliers"
+done
+run "$p2geom" estimate --robust 0 --scoring lmeds "$tmp/outliers.txt"
+grep -q '^inliers 20 of 30 ' "$tmp/out" || fail "--robust 0 --scoring lmeds: not 20 inliers"
+run "$p2geom" estimate --robust 0.5 --max-iter 2 --seed 1 "$tmp/outliers.txt"
+grep -q 'stop maxiter' "$tmp/out" || [ "$rc" -ne 0 ] || fail "--max-iter 2: not stopped by the cap"
+# a rigid motion: x' = x + (3, -2)
+awk 'BEGIN { for (i = 0; i < 12; i++) { x = (i * 37) % 101; y = (i * 59) % 97;
+    u = x + 3; v = y - 2; if (i % 4 == 0) { u += 50 } print x, y, u, v } }' >"$tmp/rigid.txt"
+run "$p2geom" estimate --robust 0.5 --model euclidean "$tmp/rigid.txt"
+grep -q '^inliers 9 of 12 ' "$tmp/out" || fail "--robust --model euclidean: not 9 inliers"
+# the minimal sample: the exact model, said so
+head -4 "$tmp/outliers.txt" | tail -3 >"$tmp/three.txt"
+run "$p2geom" estimate --robust 0.5 --model affine "$tmp/three.txt"
+grep -q 'minimal: no redundancy' "$tmp/out" || fail "--robust on 3 matches: not minimal"
 run "$p2geom" estimate --robust 0.5 --json --residuals "$tmp/outliers.txt"
 python3 - "$tmp/out" <<'END' || fail "--robust --json: not the JSON expected"
 import json, sys
 d = json.load(open(sys.argv[1]))
-assert d["inliers"] == 20 and d["threshold"] == 0.5
-assert d["inlier"] == [i % 3 != 0 for i in range(30)]
+assert d["inliers"] == 20 and d["threshold"] == 0.5 and d["stop"] == "confidence"
+assert d["mask"] == [i % 3 != 0 for i in range(30)] and d["minimal"] is False
 END
 for bad in "--robust 0" "--robust -1" "--robust x" "--seed 3" "--robust 1 --seed -2" \
-        "--robust 1 --model euclidean"; do
+        "--scoring lmeds" "--max-iter 5" "--robust 1 --max-iter 0" "--robust 1 --max-iter x" \
+        "--refine robust" "--robust 1 --scoring best" "--robust 1 --model affine --refine gold"; do
     run "$p2geom" estimate $bad "$tmp/outliers.txt"
     [ "$rc" -eq 2 ] || fail "estimate $bad: exit $rc, not 2"
 done
@@ -138,6 +158,9 @@ awk 'BEGIN { srand(5); for (i = 0; i < 30; i++) print 1000 * rand(), 1000 * rand
     >"$tmp/random.txt"
 run "$p2geom" estimate --robust 0.1 "$tmp/random.txt"
 [ "$rc" -ne 0 ] && [ "$rc" -ne 2 ] || fail "estimate --robust on random matches: exit $rc"
+# the refusal says which rule failed, with its numbers
+grep -Eq 'no model supported beyond its sample in [0-9]+ samples \(the best: [0-9]+ of 30' \
+    "$tmp/err" || fail "estimate --robust on random matches: $(cat "$tmp/err")"
 
 # demo: the true and estimated H, the errors of the four refinements
 run "$p2geom" demo

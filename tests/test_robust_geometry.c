@@ -257,37 +257,38 @@ static void test_noisy_line(void)
 
 /*
  * Data like OpenCV's EKcase: 29 matches in unit coordinates, threshold
- * 0.01; 8 inliers clustered in a 0.2-wide patch and 2 far from it, on one
- * side (noise 0.002), 19 outliers at least 0.05 from the true images.  A
- * model from the cluster extrapolates to the far points with an error of
- * up to 30 thresholds; only samples holding far points, or local
- * optimisation widening its band, reach them.
+ * 0.01; 9 inliers in a 0.1 x 0.35 strip and 1 far from it (noise 0.001),
+ * 19 outliers spread over a 20-unit square, at least 1 (100 thresholds)
+ * from the true images, as the real data's are hundreds of thresholds
+ * off.  A model from the strip misses the far inlier by up to a hundred
+ * thresholds; only a sample holding it, or local optimisation widening
+ * its band that far, reaches it.
  */
 static void ekcase(t_rng *r)
 {
     const p2_mat3 h = {{{0.9, 0.1, 0.05}, {-0.05, 1.05, -0.02}, {0.3, -0.2, 1.0}}};
     for (size_t i = 0; i < 29; i++) {
         double *x = src + 2 * i, *y = dst + 2 * i;
-        if (i < 8) {
-            x[0] = 0.3 + 0.2 * t_uniform(r, 0, 1);
-            x[1] = 0.2 + 0.2 * t_uniform(r, 0, 1);
-        } else if (i < 10) {
-            x[0] = i == 8 ? 0.9 : 1.1;
-            x[1] = i == 8 ? 1.2 : 1.0;
+        if (i < 9) {
+            x[0] = 0.3 + 0.1 * t_uniform(r, 0, 1);
+            x[1] = 0.2 + 0.35 * t_uniform(r, 0, 1);
+        } else if (i == 9) {
+            x[0] = 0.9;
+            x[1] = -0.4;
         } else {
             x[0] = t_uniform(r, -1, 1);
             x[1] = t_uniform(r, -1, 1);
         }
         r_map(y, &h, x);
         if (i < 10) {
-            y[0] += 0.002 * t_normal(r);
-            y[1] += 0.002 * t_normal(r);
+            y[0] += 0.001 * t_normal(r);
+            y[1] += 0.001 * t_normal(r);
         } else {
             double e[2] = {y[0], y[1]};
             do {
-                y[0] = t_uniform(r, -1, 1.5);
-                y[1] = t_uniform(r, -1, 1.5);
-            } while (hypot(y[0] - e[0], y[1] - e[1]) < 0.05);
+                y[0] = t_uniform(r, -10, 10);
+                y[1] = t_uniform(r, -10, 10);
+            } while (hypot(y[0] - e[0], y[1] - e[1]) < 1.0);
         }
     }
 }

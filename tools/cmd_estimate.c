@@ -1,4 +1,5 @@
-/* p2geom estimate [--model M] [--refine R] [--robust T [--seed S]] [--residuals] [--json] [FILE] */
+/* p2geom estimate [--model M] [--refine R] [--robust T [--scoring S] [--max-iter N] [--seed S]]
+ *                 [--residuals] [--json] [FILE] */
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
@@ -11,10 +12,17 @@
 #define TOL 1e-12
 
 static const char *const models[] = {"homography", "affine", "similarity", "euclidean", NULL};
-static const char *const refines[] = {"none", "transfer", "sampson", "gold", NULL};
+/* the library's words: enum p2_cost, and "robust" (P2_ROBUST_IRLS) with --robust */
+static const char *const refines[] = {"none", "transfer", "sampson", "gold", "robust", NULL};
+#define REFINE_ROBUST 4
 /* the metric each refinement minimises, and its name */
 static const int metric_of[] = {P2_METRIC_TRANSFER, P2_METRIC_TRANSFER, P2_METRIC_SAMPSON,
-                                P2_METRIC_REPROJECTION};
+                                P2_METRIC_REPROJECTION, P2_METRIC_TRANSFER};
+/* enum p2_score, in its order from 1 */
+static const char *const scorings[] = {"msac", "count", "magsac", "lmeds", NULL};
+static const char *const stops[] = {"", "confidence", "maxiter", "minimal"};
+static const size_t sample_size[] = {4, 3, 2, 2};
+static const char *const model_nouns[] = {"homography", "affinity", "similarity", "rigid motion"};
 static const char *const metric_names[] = {"algebraic", "transfer", "symmetric", "sampson",
                                            "reprojection"};
 
@@ -31,12 +39,54 @@ struct fit {
     p2_mat3 h;
     double rms, *res;
     int metric, iterations, converged;
-    /* --robust: the threshold (0: not robust), the seed, the inlier mask */
+    /* --robust: the threshold (0: not robust, NAN: not given), the seed,
+     * the scoring and the cap, the inlier mask and what the info said */
     double threshold;
     unsigned long long seed;
+    int scoring, max_iter;
     unsigned char *in;
-    size_t inliers;
+    p2_robust_info info;
 };
+
+/* which rule refused the matches, with its numbers (info.failure) */
+static void robust_refusal(const struct fit *f, int model, size_t n)
+{
+    const p2_robust_info *i = &f->info;
+    size_t m = sample_size[model];
+    const char *flat = m == 2 ? "coincide" : "are collinear";
+    const char *image = i->failure == P2_ROBUST_FAIL_COLLINEAR_SRC ? "first" : "second";
+    fprintf(stderr, "p2geom estimate: ");
+    switch (i->failure) {
+    case P2_ROBUST_FAIL_COLLINEAR_SRC:
+    case P2_ROBUST_FAIL_COLLINEAR_DST:
+        if (i->stop == 0)
+            fprintf(stderr, "the %zu points of the %s image all coincide\n", n, image);
+        else if (i->stop == P2_ROBUST_STOP_MINIMAL)
+            fprintf(stderr, "the %zu matches are a degenerate sample: the points %s in the %s "
+                            "image\n", n, flat, image);
+        else
+            fprintf(stderr, "all %d samples degenerate: the points %s in the %s image\n",
+                    i->iterations, flat, image);
+        break;
+    case P2_ROBUST_FAIL_FOLDED:
+        fprintf(stderr, "all %d samples degenerate: each model maps a point of its sample "
+                        "behind the camera (it folds the plane)\n", i->iterations);
+        break;
+    case P2_ROBUST_FAIL_SINGULAR:
+        fprintf(stderr, "all %d samples degenerate: each model is all but singular\n",
+                i->iterations);
+        break;
+    case P2_ROBUST_FAIL_LINE:
+        fprintf(stderr, "the %zu inliers lie on one line but for fewer than 2 (within 1 %% of "
+                        "their extent): they do not determine the %s\n", i->inliers,
+                model_nouns[model]);
+        break;
+    default:
+        fprintf(stderr, "no model supported beyond its sample in %d samples (the best: %zu of "
+                        "%zu matches within %g px, a sample is %zu; %d samples degenerate)\n",
+                i->iterations, i->inliers, n, i->threshold, m, i->degenerate);
+    }
+}
 
 /*
  * The robust fit of the model: the result's inliers in f->in, and the
@@ -45,26 +95,35 @@ struct fit {
 static int fit_robust(struct fit *f, int model, int refine, size_t n, const double *src,
                       const double *dst)
 {
-    p2_robust_options opt = {sizeof opt, 0, 0, 0, 0, 0, 0, NULL, 0};
-    p2_robust_info info = {sizeof info, 0, 0, 0, 0, 0, 0, 0, 0};
+    p2_robust_options opt;
+    memset(&opt, 0, sizeof opt);
+    opt.size = sizeof opt;
     opt.seed = f->seed;
-    opt.refine = refine == P2_COST_NONE ? P2_ROBUST_OFF : refine;
+    opt.scoring = f->scoring;
+    opt.max_iter = f->max_iter;
+    opt.refine = refine == REFINE_ROBUST ? P2_ROBUST_IRLS
+                 : refine == P2_COST_NONE ? P2_ROBUST_OFF : refine;
+    memset(&f->info, 0, sizeof f->info);
+    f->info.size = sizeof f->info;
     int (*const fns[])(p2_mat3 *, p2_robust_info *, unsigned char *, size_t, const double *,
                        const double *, double, const p2_robust_options *, void *, size_t) = {
-        p2_homography_robust, p2_affine_robust, p2_similarity_robust};
-    int rc = fns[model](&f->h, &info, f->in, n, src, dst, f->threshold, &opt, NULL, 0);
+        p2_homography_robust, p2_affine_robust, p2_similarity_robust, p2_euclidean_robust};
+    double t = isnan(f->threshold) ? 0.0 : f->threshold;
+    int rc = fns[model](&f->h, &f->info, f->in, n, src, dst, t, &opt, NULL, 0);
     if (rc != P2_OK)
         return rc;
     f->metric = P2_METRIC_TRANSFER;
-    f->rms = info.rms;
-    f->iterations = info.iterations;
-    f->inliers = info.inliers;
+    f->rms = f->info.rms;
+    f->iterations = f->info.iterations;
     for (size_t i = 0; i < n; i++)
         if (p2_residuals(&f->res[i], NULL, &f->h, 1, src + 2 * i, dst + 2 * i, NULL,
                          P2_METRIC_TRANSFER) != P2_OK)
             f->res[i] = INFINITY;
     return P2_OK;
 }
+
+/* --robust given (a threshold, or LMedS's 0) */
+static int robust_fit(const struct fit *f) { return f->threshold != 0.0; }
 
 static int fit(struct fit *out, int model, int refine, size_t n, const double *src,
                const double *dst)
@@ -74,7 +133,7 @@ static int fit(struct fit *out, int model, int refine, size_t n, const double *s
     out->iterations = 0;
     out->converged = 1;
     out->metric = metric_of[refine];
-    if (out->threshold > 0)
+    if (robust_fit(out))
         return fit_robust(out, model, refine, n, src, dst);
     if (model == 0) {
         p2_refine_info info = {sizeof info, 0, 0, 0, 0, 0};
@@ -104,16 +163,17 @@ static void print_plain(const struct fit *f, int model, int refine, size_t n, in
     for (int i = 0; i < 3; i++)
         printf("  %.10g %.10g %.10g\n", v.m[i][0], v.m[i][1], v.m[i][2]);
     printf("rms %.6g (%s%s)\n", f->rms, metric_names[f->metric],
-           f->threshold > 0 ? ", inliers" : "");
-    if (f->threshold > 0)
-        printf("inliers %zu of %zu (threshold %.6g, %d samples)\n", f->inliers, n, f->threshold,
-               f->iterations);
+           robust_fit(f) ? ", inliers" : "");
+    if (robust_fit(f))
+        printf("inliers %zu of %zu (threshold %.6g, %d samples, stop %s%s)\n", f->info.inliers,
+               n, f->info.threshold, f->iterations, stops[f->info.stop],
+               f->info.flags & P2_ROBUST_MINIMAL ? ", minimal: no redundancy" : "");
     else if (model == 0 && refine != 0)
         printf("iterations %d%s\n", f->iterations, f->converged ? "" : " (not converged)");
     if (residuals)
         for (size_t i = 0; i < n; i++)
             printf("residual %zu %.6g%s\n", i + 1, f->res[i],
-                   f->threshold > 0 ? (f->in[i] ? " inlier" : " outlier") : "");
+                   robust_fit(f) ? (f->in[i] ? " inlier" : " outlier") : "");
 }
 
 static void print_json(const struct fit *f, int model, int refine, size_t n, int residuals)
@@ -126,35 +186,45 @@ static void print_json(const struct fit *f, int model, int refine, size_t n, int
     cli_json_number(f->rms);
     printf(", \"iterations\": %d, \"converged\": %s", f->iterations,
            f->converged ? "true" : "false");
-    if (f->threshold > 0)
-        printf(", \"threshold\": %.17g, \"inliers\": %zu", f->threshold, f->inliers);
+    if (robust_fit(f)) {
+        /* the library's and Python's names: inliers the count, mask the flags */
+        printf(", \"threshold\": %.17g, \"inliers\": %zu, \"stop\": \"%s\", \"minimal\": %s, "
+               "\"score\": ", f->info.threshold, f->info.inliers, stops[f->info.stop],
+               f->info.flags & P2_ROBUST_MINIMAL ? "true" : "false");
+        cli_json_number(f->info.score);
+        printf(", \"mask\": [");
+        for (size_t i = 0; i < n; i++)
+            printf("%s%s", i ? ", " : "", f->in[i] ? "true" : "false");
+        printf("]");
+    }
     if (residuals) {
         /* JSON has no infinity: a match mapped to infinity has null */
         printf(", \"residuals\": ");
         cli_json_vec(f->res, n);
-        if (f->threshold > 0) {
-            printf(", \"inlier\": [");
-            for (size_t i = 0; i < n; i++)
-                printf("%s%s", i ? ", " : "", f->in[i] ? "true" : "false");
-            printf("]");
-        }
     }
     printf("}\n");
 }
 
 int cmd_estimate(int argc, char **argv)
 {
-    int model = 0, refine = -1, residuals = 0, json = 0, n_operands;
+    int model = 0, refine = -1, residuals = 0, json = 0, n_operands, scoring = -1;
     double threshold = NAN;
-    const char *seed_arg = NULL;
+    const char *seed_arg = NULL, *max_iter_arg = NULL;
     unsigned long long seed = 0;
     char **operands;
     const struct cli_option opts[] = {
         CLI_CHOICE("--model", &model, models, "the group to fit (default homography)"),
         CLI_CHOICE("--refine", &refine, refines,
-                   "the cost a homography is refined in (default sampson; transfer with --robust)"),
+                   "the final fit: a homography's cost (default sampson), or with --robust\n"
+                   "the robust reweighted fit (robust, the default), a cost, or none"),
         CLI_NUMBER("--robust", &threshold, "T",
-                   "fit robustly: T > 0 is the inlier threshold in pixels of the second image"),
+                   "fit robustly: T > 0 is the inlier threshold in pixels of the second image\n"
+                   "(0 with --scoring lmeds: the threshold its median gives)"),
+        CLI_CHOICE("--scoring", &scoring, scorings,
+                   "the robust score (default msac; lmeds needs no threshold)"),
+        CLI_STRING("--max-iter", &max_iter_arg, "N",
+                   "cap on the robust samples (default 100000; the search ends earlier\n"
+                   "when its confidence is met)"),
         CLI_STRING("--seed", &seed_arg, "S", "the robust sampler's 64-bit seed (default 0)"),
         CLI_FLAG("--residuals", &residuals, "print each correspondence's residual"),
         CLI_JSON(&json),
@@ -169,10 +239,15 @@ int cmd_estimate(int argc, char **argv)
     if (status != CLI_CONTINUE)
         return status;
     const char *path = n_operands ? operands[0] : NULL;
-    if (isnan(threshold))
+    int robust = !isnan(threshold);
+    int lmeds = scoring == P2_SCORE_LMEDS - 1;
+    if (!robust)
         threshold = 0; /* not robust */
-    else if (!(threshold > 0))
-        return cli_usage_error("estimate", "--robust %g: the threshold must be > 0", threshold);
+    else if (!(threshold > 0) && !(threshold == 0 && lmeds))
+        return cli_usage_error("estimate", "--robust %g: the threshold must be > 0%s", threshold,
+                               lmeds ? "" : " (0 with --scoring lmeds)");
+    else if (threshold == 0)
+        threshold = NAN; /* robust, LMedS's own threshold */
     if (seed_arg) {
         char *end;
         errno = 0;
@@ -180,18 +255,31 @@ int cmd_estimate(int argc, char **argv)
         if (errno || *end || *seed_arg == '-' || !*seed_arg)
             return cli_usage_error("estimate", "--seed '%s': not an unsigned 64-bit integer",
                                    seed_arg);
-        if (!(threshold > 0))
+        if (!robust)
             return cli_usage_error("estimate", "--seed needs --robust");
     }
-    if (threshold > 0 && model == 3)
-        return cli_usage_error("estimate",
-                               "--robust takes --model homography, affine or similarity");
-    /* the subgroups' least-squares fits are not refined; the robust
-     * homography is refined by the transfer error its threshold measures */
+    long max_iter = 0;
+    if (max_iter_arg) {
+        char *end;
+        errno = 0;
+        max_iter = strtol(max_iter_arg, &end, 10);
+        if (errno || *end || !*max_iter_arg || max_iter < 1 || max_iter > 2147483647L)
+            return cli_usage_error("estimate", "--max-iter '%s': not an integer in [1, 2^31 - 1]",
+                                   max_iter_arg);
+        if (!robust)
+            return cli_usage_error("estimate", "--max-iter needs --robust");
+    }
+    if (scoring >= 0 && !robust)
+        return cli_usage_error("estimate", "--scoring needs --robust");
+    if (refine == REFINE_ROBUST && !robust)
+        return cli_usage_error("estimate", "--refine robust needs --robust");
+    /* the subgroups' least-squares fits are not refined; the robust fit
+     * is reweighted by default */
     if (refine < 0)
-        refine = model != 0 ? P2_COST_NONE : threshold > 0 ? P2_COST_TRANSFER : P2_COST_SAMPSON;
-    if (model != 0 && refine != P2_COST_NONE) {
-        fprintf(stderr, "p2geom estimate: --refine applies to --model homography only\n");
+        refine = robust ? REFINE_ROBUST : model != 0 ? P2_COST_NONE : P2_COST_SAMPSON;
+    if (model != 0 && refine != P2_COST_NONE && refine != REFINE_ROBUST) {
+        fprintf(stderr, "p2geom estimate: --refine %s applies to --model homography only\n",
+                refines[refine]);
         return CLI_USAGE;
     }
 
@@ -212,19 +300,24 @@ int cmd_estimate(int argc, char **argv)
     if (status != CLI_OK)
         return status;
 
-    static const size_t min_points[] = {4, 3, 2, 2};
-    /* a robust model needs more matches than its sample */
-    if (n < min_points[model] + (threshold > 0)) {
+    /* the minimal sample; robust with exactly that many, the exact model */
+    if (n < sample_size[model]) {
         fprintf(stderr, "p2geom estimate: %s: %zu correspondences, %s needs %zu\n", name, n,
-                models[model], min_points[model] + (threshold > 0));
+                models[model], sample_size[model]);
         free(rows);
         return CLI_USAGE;
     }
 
     /* the rows are x y x' y': split them into the two images */
     double *src = malloc((2 * n + 1) * sizeof *src), *dst = malloc((2 * n + 1) * sizeof *dst);
-    struct fit r = {{{{0}}}, 0, malloc((n + 1) * sizeof(double)), 0, 0, 0, threshold, seed,
-                    malloc(n + 1), 0};
+    struct fit r;
+    memset(&r, 0, sizeof r);
+    r.res = malloc((n + 1) * sizeof(double));
+    r.in = malloc(n + 1);
+    r.threshold = threshold;
+    r.seed = seed;
+    r.scoring = scoring + 1; /* 0: the default */
+    r.max_iter = (int)max_iter;
     if (!src || !dst || !r.res || !r.in) {
         status = cli_fail("estimate", P2_ENOMEM);
         goto done;
@@ -236,6 +329,11 @@ int cmd_estimate(int argc, char **argv)
         dst[2 * i + 1] = rows[4 * i + 3];
     }
     int rc = fit(&r, model, refine, n, src, dst);
+    if (rc == P2_EDEGENERATE && robust_fit(&r)) {
+        robust_refusal(&r, model, n);
+        status = CLI_FAIL;
+        goto done;
+    }
     if (rc != P2_OK) {
         status = cli_fail("estimate", rc);
         goto done;
