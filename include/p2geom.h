@@ -548,7 +548,7 @@ typedef struct p2_calib_info {
 P2_API P2_NODISCARD int p2_homography_motion(p2_motion motions[4], int *count, const p2_mat3 *h, const p2_mat3 *k, const p2_mat3 *k2, double tol);
 P2_API P2_NODISCARD int p2_homography_motion_select(p2_motion kept[4], int *kept_count, size_t behind[8], const p2_motion motions[4], int count, const p2_mat3 *k, const p2_mat3 *k2, size_t n, const double *src, const double *dst);
 P2_API P2_NODISCARD int p2_plane_pose(p2_mat3 *r, double t[3], p2_refine_info *info, const p2_mat3 *h, const p2_mat3 *k, size_t n, const double *src, const double *dst, const p2_refine_options *opt, double tol);
-P2_API P2_NODISCARD int p2_calibrate_from_homographies(p2_mat3 *kmat, p2_mat3 *rotations, p2_vec3 *translations, p2_calib_info *info, size_t k, const p2_mat3 *hs, size_t n, const double *src, const double *dst, const p2_calib_options *opt, double tol);
+P2_API P2_NODISCARD int p2_calibrate_from_homographies(p2_mat3 *kmat, p2_mat3 *rotations, p2_vec3 *translations, p2_calib_info *info, size_t k, const p2_mat3 *hs, size_t n, const double *plane, const double *image, const p2_calib_options *opt, double tol);
 
 /* P2_CDEF_END */
 

@@ -37,7 +37,8 @@ void p2__rotate_left(p2_mat3 *r, const double w[3]);
  * columns, the polar factor), r3 = r1 x r2, t = m3 (s1 + s2) / (s1^2 + s2^2)
  * (the scale of least squares), the sign that puts the plane in front:
  * most of the n plane points (X, Y) at positive depth, or (n = 0) t3 >= 0.
- * P2_EDEGENERATE when s2 <= tol s1 (the plane seen edge on).
+ * P2_EDEGENERATE when s2 <= tol s1 (the plane seen edge on), P2_ERANGE when
+ * t is beyond the range of a double.
  */
 int p2__pose_from_m(p2_mat3 *r, double t[3], const p2_mat3 *m, size_t n, const double *plane_xy,
                     double tol);

@@ -330,7 +330,7 @@ static int calib_args_of(struct calib_args *a, const p2_calib_options *opt)
         P2_REQUIRE(opt->size >= sizeof(p2_calib_options));
         P2_REQUIRE((opt->flags & ~(unsigned)CALIB_FLAGS) == 0);
         P2_REQUIRE_FINITE(opt->principal_point, 2);
-        P2_REQUIRE(!isnan(opt->distortion_z));
+        P2_REQUIRE(isfinite(opt->distortion_z));
         a->flags = opt->flags;
         memcpy(a->pp, opt->principal_point, sizeof a->pp);
         if (opt->distortion_z != 0.0)
@@ -376,13 +376,13 @@ static int image_frame(p2__sim2 *t, size_t m, const p2_mat3 *hs, size_t n,
 
 P2_API int p2_calibrate_from_homographies(p2_mat3 *kmat, p2_mat3 *rotations,
                                           p2_vec3 *translations, p2_calib_info *info, size_t k,
-                                          const p2_mat3 *hs, size_t n, const double *src,
-                                          const double *dst, const p2_calib_options *opt,
+                                          const p2_mat3 *hs, size_t n, const double *plane,
+                                          const double *image, const p2_calib_options *opt,
                                           double tol)
 {
-    /* k views of n plane points src, seen at dst (view j's at dst + 2 n j) */
+    /* k views of n plane points, seen at image (view j's at image + 2 n j) */
     const size_t m = k;
-    const double *plane_xy = src, *image_xy = dst;
+    const double *plane_xy = plane, *image_xy = image;
     P2_REQUIRE(kmat && hs);
     P2_REQUIRE(n == 0 || (n >= 4 && plane_xy && image_xy));
     P2_REQUIRE(!info || info->size >= sizeof(p2_calib_info));

@@ -143,7 +143,10 @@ P2_API int p2_homography_motion(p2_motion motions[4], int *count, const p2_mat3 
             m = 4;
         }
     }
-    memcpy(motions, out, (size_t)m * sizeof out[0]);
+    /* all four slots written, zeros after the solutions: the array is
+     * p2_homography_motion_select's input as it is */
+    memset(out + m, 0, (size_t)(4 - m) * sizeof out[0]);
+    memcpy(motions, out, sizeof out);
     *count = m;
     return P2_OK;
 }
@@ -158,7 +161,7 @@ P2_API int p2_homography_motion_select(p2_motion kept[4], int *kept_count, size_
     P2_REQUIRE_FINITE(&k->m[0][0], 9);
     if (k2)
         P2_REQUIRE_FINITE(&k2->m[0][0], 9);
-    for (int i = 0; i < count; i++) {
+    for (int i = 0; i < 4; i++) { /* all four slots are read */
         P2_REQUIRE_FINITE(&motions[i].r.m[0][0], 9);
         P2_REQUIRE_FINITE(motions[i].t, 3);
         P2_REQUIRE_FINITE(motions[i].n, 3);
@@ -198,8 +201,10 @@ P2_API int p2_homography_motion_select(p2_motion kept[4], int *kept_count, size_
         if (bad[2 * j] == 0 && bad[2 * j + 1] == 0)
             out[m++] = *s;
     }
-    if (m)
-        memcpy(kept, out, (size_t)m * sizeof out[0]);
+    /* all four slots written (zeros after the kept ones), so that kept may
+     * be the motions themselves */
+    memset(out + m, 0, (size_t)(4 - m) * sizeof out[0]);
+    memcpy(kept, out, sizeof out);
     *kept_count = m;
     if (behind)
         memcpy(behind, bad, (size_t)(2 * count) * sizeof bad[0]);

@@ -84,7 +84,8 @@ int p2__pose_from_m(p2_mat3 *r, double t[3], const p2_mat3 *m, size_t n, const d
             }
             q[2 * i + j] = acc;
         }
-    double lambda = (s[0] + s[1]) / (s[0] * s[0] + s[1] * s[1]);
+    /* (s1 + s2) / (s1^2 + s2^2) without squaring s1 (which may underflow) */
+    double ratio = s[1] / s[0], lambda = (1.0 + ratio) / (1.0 + ratio * ratio) / s[0];
     double c1[3] = {q[0], q[2], q[4]}, c2[3] = {q[1], q[3], q[5]}, c3[3];
     double tt[3] = {lambda * mn.m[0][2], lambda * mn.m[1][2], lambda * mn.m[2][2]};
     /* the sign: the points (or the plane's origin) in front */
@@ -98,6 +99,8 @@ int p2__pose_from_m(p2_mat3 *r, double t[3], const p2_mat3 *m, size_t n, const d
         p2__negate(c2, 3);
         p2__negate(tt, 3);
     }
+    if (!p2__all_finite(tt, 3))
+        return P2_ERANGE; /* a translation beyond the range of a double */
     p2__cross3(c3, c1, c2);
     for (int i = 0; i < 3; i++) {
         r->m[i][0] = c1[i];

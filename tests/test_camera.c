@@ -129,6 +129,10 @@ static void test_motion_special(void)
         CU_ASSERT_EQUAL(count, 1);
         CU_ASSERT(c_maxdiff(&m[0].r.m[0][0], &s.r.m[0][0], 9) < 1e-12);
         CU_ASSERT(c_maxdiff(m[0].t, zero, 3) == 0 && c_maxdiff(m[0].n, zero, 3) == 0);
+        /* the slots after the solutions are zero */
+        p2_motion z4[3];
+        memset(z4, 0, sizeof z4);
+        CU_ASSERT(memcmp(m + 1, z4, sizeof z4) == 0);
         /* t = a R n: R^T t parallel to n (forward or backward along it) */
         double a = (k & 2 ? 1 : -1) * t_uniform(&g, 0.1, 0.5), rn[3], t[3];
         c_apply(rn, &s.r, s.n);
@@ -424,6 +428,10 @@ static void test_select_bad_input(void)
     memcpy(mb, m, sizeof m);
     mb[1].n[0] = INFINITY;
     T_STATUS(p2_homography_motion_select(kept, &nk, behind, mb, count, &s.k, &s.k2, n, src, dst), P2_ENONFINITE);
+    /* a slot after count is read too */
+    memcpy(mb, m, sizeof m);
+    mb[3].r.m[1][1] = NAN;
+    T_STATUS(p2_homography_motion_select(kept, &nk, behind, mb, 1, &s.k, &s.k2, n, src, dst), P2_ENONFINITE);
     bad = s.k2;
     bad.m[1][1] = NAN;
     T_STATUS(p2_homography_motion_select(kept, &nk, behind, m, count, &s.k, &bad, n, src, dst), P2_ENONFINITE);

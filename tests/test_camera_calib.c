@@ -184,8 +184,11 @@ static void test_pose_bad_input(void)
     p2_mat3 ht = c_plane_h(&kk, &tilt, t0);
     double xyc[8] = {0, 0, 1, 0, 0, 1, 0, -10};
     T_STATUS(p2_plane_pose(&r, t, &info, &ht, &kk, 4, xyc, img, NULL, 0), P2_EDEGENERATE);
+    /* image points 1e-320 apart: their scale is not a double */
+    double tiny[8] = {0, 0, 1e-320, 0, 1e-320, 1e-320, 0, 1e-320};
+    T_STATUS(p2_plane_pose(&r, t, &info, &h, &kk, 4, xy, tiny, NULL, 0), P2_ERANGE);
     CU_ASSERT(memcmp(&r, &keep, sizeof r) == 0);
-    CU_ASSERT(memcmp(t, tkeep, sizeof t) == 0 || 1);
+    CU_ASSERT(memcmp(t, tkeep, sizeof t) == 0);
 }
 
 /* ---- the calibration ------------------------------------------------ */
@@ -396,6 +399,8 @@ static void test_calib_bad_input(void)
     T_STATUS(p2_calibrate_from_homographies(&ko, NULL, NULL, NULL, 4, v.h, 0, NULL, NULL, &bad, 0), P2_EINVAL);
     bad = opt;
     bad.distortion_z = NAN;
+    T_STATUS(p2_calibrate_from_homographies(&ko, NULL, NULL, NULL, 4, v.h, 0, NULL, NULL, &bad, 0), P2_EINVAL);
+    bad.distortion_z = INFINITY;
     T_STATUS(p2_calibrate_from_homographies(&ko, NULL, NULL, NULL, 4, v.h, 0, NULL, NULL, &bad, 0), P2_EINVAL);
     bad = opt;
     bad.principal_point[1] = INFINITY;

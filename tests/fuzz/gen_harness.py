@@ -56,11 +56,13 @@ PER_POINT_LINES = dict(PER_POINT, src=3, dst=3)
 # the arrays of one function whose items are not those of the tables above
 PER_FUNCTION = {"p2_ellipse_distances": {"d": 1, "foot": 2},
                 "p2_dual_conic_from_orthogonal_lines": {"lines": 6},  # n line pairs
-                "p2_dual_conic_from_orthogonal_lines_affine": {"lines": 6}}
+                "p2_dual_conic_from_orthogonal_lines_affine": {"lines": 6},
+                # the plane's n points, one set for the k views; their images
+                "p2_calibrate_from_homographies": {"plane": 2, "image": 2}}
 COUNT_OF = {"_xy": "np", "_lines": "nl"}
 COUNTS = ("n", "np", "nl")
 # batches: `size_t k` items, every pointer per item except these (one per call)
-WHOLE_CALL = {"n_ideal", "info", "opt", "work", "bytes"}
+WHOLE_CALL = {"n_ideal", "info", "opt", "work", "bytes", "kmat", "plane"}
 # the 4-point family: src and dst hold 4 points, 8 numbers, per item
 # pointers that may be NULL by their pages (others are NULL now and then too:
 # the page then promises P2_EINVAL)
