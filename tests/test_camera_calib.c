@@ -244,9 +244,10 @@ static void test_calib_exact(void)
     }
 }
 
-/* sigma 0.5 px, 10 views of 48 points: the ML K within 0.5% (the
- * Cramer-Rao spread of fx here is ~1 px at f = 800), its RMS that of the
- * noise (0.5 sqrt(1 - 64/960)), the distortion test quiet */
+/* sigma 0.5 px, 10 views of 48 points: the ML K within 1% (over these
+ * scenes the RMS error of fx is ~2.4 px at f = 800, OpenCV's alike:
+ * bench_camera_opencv; 8 px is over three of it), its RMS that of the
+ * noise (0.5 sqrt(1 - 64/960) = 0.48), the distortion test quiet */
 static void test_calib_noise(void)
 {
     t_rng g = {2502};

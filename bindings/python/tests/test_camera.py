@@ -173,3 +173,23 @@ def test_frame_change_pixels_and_k(rng, scale):
     assert len(mo0) == len(mo1)
     for i in range(len(mo0)):
         assert min(np.abs(mo1.R[j] - mo0.R[i]).max() for j in range(len(mo1))) < 1e-6
+
+
+def test_calibrate_rejects_distortion(rng):
+    """Radial distortion k1 = -0.2 in the views: OutOfRange, named; with
+    the test off, a K and the z-score that says why."""
+    xy, Hs, img, Rs, ts = views(rng, 8)
+    Kinv = np.linalg.inv(K)
+    dist = []
+    for v in range(8):
+        m = np.column_stack([img[v], np.ones(len(xy))]) @ Kinv.T
+        r2 = (m[:, :2] ** 2).sum(axis=1, keepdims=True)
+        md = m[:, :2] * (1 - 0.2 * r2)
+        x = np.column_stack([md, np.ones(len(xy))]) @ K.T
+        dist.append(x[:, :2] + 0.2 * rng.normal(size=(len(xy), 2)))
+    dist = np.array(dist)
+    Hd = np.array([p2geom.homography(xy, d)[0] for d in dist])
+    with pytest.raises(p2geom.OutOfRange, match="distortion"):
+        p2geom.calibrate_from_homographies(Hd, points=(xy, dist))
+    k, info = p2geom.calibrate_from_homographies(Hd, points=(xy, dist), distortion_z=-1)
+    assert info.distortion_z > 10
