@@ -184,8 +184,11 @@ static void test_pose_bad_input(void)
     p2_mat3 ht = c_plane_h(&kk, &tilt, t0);
     double xyc[8] = {0, 0, 1, 0, 0, 1, 0, -10};
     T_STATUS(p2_plane_pose(&r, t, &info, &ht, &kk, 4, xyc, img, NULL, 0), P2_EDEGENERATE);
+    /* image points 1e-320 apart: their scale is not a double */
+    double tiny[8] = {0, 0, 1e-320, 0, 1e-320, 1e-320, 0, 1e-320};
+    T_STATUS(p2_plane_pose(&r, t, &info, &h, &kk, 4, xy, tiny, NULL, 0), P2_ERANGE);
     CU_ASSERT(memcmp(&r, &keep, sizeof r) == 0);
-    CU_ASSERT(memcmp(t, tkeep, sizeof t) == 0 || 1);
+    CU_ASSERT(memcmp(t, tkeep, sizeof t) == 0);
 }
 
 /* ---- the calibration ------------------------------------------------ */
@@ -241,9 +244,10 @@ static void test_calib_exact(void)
     }
 }
 
-/* sigma 0.5 px, 10 views of 48 points: the ML K within 0.5% (the
- * Cramer-Rao spread of fx here is ~1 px at f = 800), its RMS that of the
- * noise (0.5 sqrt(1 - 64/960)), the distortion test quiet */
+/* sigma 0.5 px, 10 views of 48 points: the ML K within 1% (over these
+ * scenes the RMS error of fx is ~2.4 px at f = 800, OpenCV's alike:
+ * bench_camera_opencv; 8 px is over three of it), its RMS that of the
+ * noise (0.5 sqrt(1 - 64/960) = 0.48), the distortion test quiet */
 static void test_calib_noise(void)
 {
     t_rng g = {2502};
@@ -396,6 +400,8 @@ static void test_calib_bad_input(void)
     T_STATUS(p2_calibrate_from_homographies(&ko, NULL, NULL, NULL, 4, v.h, 0, NULL, NULL, &bad, 0), P2_EINVAL);
     bad = opt;
     bad.distortion_z = NAN;
+    T_STATUS(p2_calibrate_from_homographies(&ko, NULL, NULL, NULL, 4, v.h, 0, NULL, NULL, &bad, 0), P2_EINVAL);
+    bad.distortion_z = INFINITY;
     T_STATUS(p2_calibrate_from_homographies(&ko, NULL, NULL, NULL, 4, v.h, 0, NULL, NULL, &bad, 0), P2_EINVAL);
     bad = opt;
     bad.principal_point[1] = INFINITY;
