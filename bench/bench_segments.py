@@ -19,7 +19,11 @@ segment of the other has both ends within 1 pixel of its ends (either
 order; "ends"), or when both its ends lie within 1 pixel of the other's
 segment and they overlap by half of the shorter ("on"); precision is the
 share of p2geom's segments matched in OpenCV's (LSD_REFINE_ADV) set,
-recall the share of OpenCV's matched in p2geom's.  Segments shorter than 10 pixels are left
+recall the share of OpenCV's matched in p2geom's.  "P on1", "R on1": the same at scale 1 for both (no resampling: the
+detectors' own steps alone; at 0.8 OpenCV smooths by its GaussianBlur and
+then a bilinear resize, p2geom by the paper's Gaussian sampled at the new
+pixels, and the pictures they see differ).  Segments shorter than 10
+pixels are left
 out of the agreement (both detectors' smallest detections, where a
 one-pixel difference of a region changes everything).
 
@@ -172,7 +176,8 @@ def main():
     print("improvement, what p2geom does); P/R: precision / recall of p2geom against OpenCV adv")
     print(f"{'picture (1280 x 960 u8 grey)':30s} {'p2geom':>8s} {'cv std':>8s} {'cv adv':>8s} "
           f"{'r std':>6s} {'r adv':>6s} {'n p2':>5s} {'n adv':>5s} {'n std':>5s} "
-          f"{'P ends':>6s} {'R ends':>6s} {'P on':>6s} {'R on':>6s}")
+          f"{'P ends':>6s} {'R ends':>6s} {'P on':>6s} {'R on':>6s} {'P on1':>6s} {'R on1':>6s}")
+    adv1 = cv2.createLineSegmentDetector(cv2.LSD_REFINE_ADV, 1.0)
     rs, ra, acc = [], [], []
     for name, g in pics:
         g = np.ascontiguousarray(g)
@@ -183,19 +188,22 @@ def main():
         o, t = long_enough(ours), long_enough(ta_seg)
         e1, n1 = matched(o, t)
         e2, n2 = matched(t, o)
-        row = [e1.mean(), e2.mean(), n1.mean(), n2.mean()]
+        # at scale 1: no resampling, the detectors' own steps alone
+        o1, t1 = long_enough(p2.line_segments(g, scale=1.0)[:, :4]), long_enough(cv_segments(adv1, g))
+        row = [e1.mean(), e2.mean(), n1.mean(), n2.mean(), matched(o1, t1)[1].mean(),
+               matched(t1, o1)[1].mean()]
         rs.append(tp / ts)
         ra.append(tp / ta)
         acc.append(row)
         print(f"{name:30s} {tp * 1e3:6.1f}ms {ts * 1e3:6.1f}ms {ta * 1e3:6.1f}ms {tp / ts:6.2f} "
               f"{tp / ta:6.2f} {len(ours):5d} {len(ta_seg):5d} {len(ts_seg):5d} "
-              f"{row[0]:6.3f} {row[1]:6.3f} {row[2]:6.3f} {row[3]:6.3f}")
+              f"{row[0]:6.3f} {row[1]:6.3f} {row[2]:6.3f} {row[3]:6.3f} {row[4]:6.3f} {row[5]:6.3f}")
     gm = lambda r: float(np.exp(np.mean(np.log(r))))
     a = np.mean(acc, axis=0)
     print(f"time ratio p2geom / OpenCV std: geometric mean {gm(rs):.2f}, worst {max(rs):.2f}; "
           f"p2geom / OpenCV adv: geometric mean {gm(ra):.2f}, worst {max(ra):.2f} (< 1: p2geom faster)")
     print(f"agreement with OpenCV adv, mean over the pictures: ends P {a[0]:.3f} R {a[1]:.3f}; "
-          f"on P {a[2]:.3f} R {a[3]:.3f}")
+          f"on P {a[2]:.3f} R {a[3]:.3f}; on at scale 1 P {a[4]:.3f} R {a[5]:.3f}")
     # the a-contrario promise: pure noise, 5 pictures of N(128, 40^2) grey
     rng = np.random.default_rng(5)
     noise = [np.clip(rng.normal(128, 40, (H, W)), 0, 255).astype(np.uint8) for _ in range(5)]

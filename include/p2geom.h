@@ -508,7 +508,7 @@ P2_API P2_NODISCARD int p2_dual_conic_from_orthogonal_lines_affine(p2_mat3 *dual
 /* 0 in a field means its default; NULL options are all defaults. */
 typedef struct p2_segments_options {
     size_t size;     /* sizeof(p2_segments_options) */
-    double scale;    /* the image is resampled by scale in (0, 1] first, */
+    double scale;    /* the image is resampled by scale in [1/256, 1] first, */
                      /* after a Gaussian of deviation 0.6 / scale (0: 0.8) */
     double log_eps;  /* a segment has -log10 NFA > log_eps: 10^-log_eps */
                      /* false detections expected in noise (0: 0, one)   */

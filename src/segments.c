@@ -32,6 +32,11 @@
 /* the largest side, in pixels, and grid points per image (uint32 indices) */
 #define MAX_SIDE ((size_t)1 << 24)
 #define MAX_POINTS ((size_t)UINT32_MAX)
+/* the smallest scale: a Gaussian of 154 pixels, 1144 taps */
+#define MIN_SCALE (1.0 / 256.0)
+/* the largest grey level of an f32 sample (times 255): 2^48, so that the
+ * gradient's square stays far inside a float */
+#define MAX_GREY 0x1p48f
 
 /* ---- the options and the workspace --------------------------------- */
 
@@ -61,7 +66,7 @@ static int plan_of(plan *pl, size_t width, size_t height, const p2_segments_opti
     pl->log_eps = 0.0;
     if (opt) {
         P2_REQUIRE(opt->size >= sizeof(p2_segments_options));
-        P2_REQUIRE(isfinite(opt->scale) && opt->scale >= 0.0 && opt->scale <= 1.0);
+        P2_REQUIRE(opt->scale == 0.0 || (opt->scale >= MIN_SCALE && opt->scale <= 1.0));
         P2_REQUIRE(isfinite(opt->log_eps));
         if (opt->scale > 0.0)
             pl->s = opt->scale;
@@ -138,7 +143,7 @@ static int image_ok(const p2_image *im)
 
 /* row y as grey levels of 0..255: u8 as is, u16 divided by 257 (exact
  * for u8 * 257), f32 by 255 (f32 grey is 0..1); 0 when a float sample is
- * NaN or infinite */
+ * NaN, infinite or beyond MAX_GREY / 255 */
 static int read_row(float *out, const p2_image *im, size_t y)
 {
     const char *row = (const char *)im->data + y * im->stride;
@@ -153,12 +158,12 @@ static int read_row(float *out, const p2_image *im, size_t y)
             out[x] = (float)p[x] / 257.0f;
     } else {
         const float *p = (const float *)(const void *)row;
-        float bad = 0.0f;
+        int bad = 0;
         for (size_t x = 0; x < w; x++) {
             out[x] = p[x] * 255.0f;
-            bad += out[x] - out[x];   /* NaN for NaN, an infinity, or beyond FLT_MAX / 255 */
+            bad |= !(fabsf(out[x]) <= MAX_GREY);   /* NaN too */
         }
-        if (bad != 0.0f)
+        if (bad)
             return 0;
     }
     return 1;

@@ -395,6 +395,11 @@ static void test_bad(void)
     T_STATUS(p2_line_segments_work_size(&bytes, 16, 16, &o), P2_EINVAL);
     o.scale = NAN;
     T_STATUS(p2_line_segments(seg, &n, 4, &im, &o, NULL, 0), P2_EINVAL);
+    o.scale = 1.0 / 512;
+    T_STATUS(p2_line_segments(seg, &n, 4, &im, &o, NULL, 0), P2_EINVAL);
+    T_STATUS(p2_line_segments_work_size(&bytes, 16, 16, &o), P2_EINVAL);
+    o.scale = -0.5;
+    T_STATUS(p2_line_segments(seg, &n, 4, &im, &o, NULL, 0), P2_EINVAL);
     o.scale = 0, o.log_eps = INFINITY;
     T_STATUS(p2_line_segments(seg, &n, 4, &im, &o, NULL, 0), P2_EINVAL);
     o.log_eps = 0, o.size = 8;
@@ -408,6 +413,14 @@ static void test_bad(void)
     T_STATUS(p2_line_segments(seg, &n, 4, &f, NULL, NULL, 0), P2_ENONFINITE);
     t_set(&f, 3, 4, 0, FLT_MAX);
     T_STATUS(p2_line_segments(seg, &n, 4, &f, NULL, NULL, 0), P2_ENONFINITE);
+    t_set(&f, 3, 4, 0, -0x1p41);   /* 255 times it beyond 2^48 */
+    T_STATUS(p2_line_segments(seg, &n, 4, &f, NULL, NULL, 0), P2_ENONFINITE);
+    /* huge but allowed: 2^40 next to 0, the gradient finite */
+    t_set(&f, 3, 4, 0, 0x1p40);
+    size_t m = 5;
+    T_STATUS(p2_line_segments(seg, &m, 4, &f, NULL, NULL, 0), P2_OK);
+    CU_ASSERT(m <= 4);
+    memcpy(seg, copy, sizeof seg);
     CU_ASSERT_EQUAL(n, 77);
     /* a side of 2^24 + 1 */
     bad = im, bad.width = ((size_t)1 << 24) + 1, bad.stride = bad.width;

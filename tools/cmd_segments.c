@@ -177,7 +177,7 @@ int cmd_segments(int argc, char **argv)
     const struct cli_option opts[] = {
         CLI_STRING("--draw", &draw_arg, "OUT",
                    "draw the segments over the picture into OUT (PNG, PPM), coloured by vanishing point"),
-        CLI_NUMBER("--scale", &scale, "S", "resample the picture by S in (0, 1] first (default 0.8)"),
+        CLI_NUMBER("--scale", &scale, "S", "resample the picture by S in [1/256, 1] first (default 0.8)"),
         CLI_NUMBER("--log-eps", &log_eps, "E",
                    "keep segments with -log10 NFA > E: 10^-E false detections in noise (default 0)"),
         CLI_JSON(&json),
@@ -191,8 +191,8 @@ int cmd_segments(int argc, char **argv)
     int status = cli_parse(&spec, argc, argv, &operands, &n);
     if (status != CLI_CONTINUE)
         return status;
-    if (!(scale > 0.0 && scale <= 1.0))
-        return cli_usage_error("segments", "--scale %g: needs 0 < S <= 1", scale);
+    if (!(scale >= 1.0 / 256.0 && scale <= 1.0))
+        return cli_usage_error("segments", "--scale %g: needs 1/256 <= S <= 1", scale);
     if (!isfinite(log_eps))
         return cli_usage_error("segments", "--log-eps: needs a finite number");
     p2_image im, g;

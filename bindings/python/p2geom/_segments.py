@@ -45,8 +45,8 @@ def _grey(image: Any) -> np.ndarray:
 
 
 def _options(scale: Any, log_eps: Any):
-    if not (isinstance(scale, (int, float, np.floating, np.integer)) and 0 < scale <= 1):
-        raise InvalidArgument(f"scale must be in (0, 1], not {scale!r}")
+    if not (isinstance(scale, (int, float, np.floating, np.integer)) and 1 / 256 <= scale <= 1):
+        raise InvalidArgument(f"scale must be in [1/256, 1], not {scale!r}")
     opt = ffi.new("p2_segments_options *")
     opt.size = ffi.sizeof("p2_segments_options")
     opt.scale = float(scale)
@@ -70,7 +70,7 @@ def line_segments(image: Any, *, scale: float = 0.8, log_eps: float = 0.0) -> np
 
     Pixel (x, y) is ``image[y, x]``, centred on the point (x, y); the
     brighter side is on the left of (x1, y1) -> (x2, y2) with y down.
-    ``scale`` in (0, 1]: the picture is resampled by it first (after a
+    ``scale`` in [1/256, 1]: the picture is resampled by it first (after a
     Gaussian of deviation 0.6 / scale; 1: at full resolution, unsmoothed);
     ``log_eps``: a segment's NFA is at most 10^-log_eps, as many false
     detections expected in noise (0: one, the paper's)."""
