@@ -211,6 +211,24 @@ def main():
               (p2.line_segments, lambda z: cv_segments(std, z), lambda z: cv_segments(adv, z))]
     print(f"segments in 5 noise pictures: p2geom {counts[0]}, OpenCV std {counts[1]}, "
           f"OpenCV adv {counts[2]}")
+    # where each puts the edges of a box at (100.3, 80.7) - (300.6, 220.2),
+    # anti-aliased, at scale 0.8: the signed offsets from the true edges
+    xs, ys = np.arange(400.0), np.arange(300.0)
+    x0, y0, x1, y1 = 100.3, 80.7, 300.6, 220.2
+    cx = np.clip(np.minimum(xs + 0.5, x1) - np.maximum(xs - 0.5, x0), 0, 1)
+    cy = np.clip(np.minimum(ys + 0.5, y1) - np.maximum(ys - 0.5, y0), 0, 1)
+    box = np.round(40 + 160 * np.outer(cy, cx)).astype(np.uint8)
+    for name, seg in (("p2geom", p2.line_segments(box)[:, :4]), ("OpenCV adv", cv_segments(adv, box))):
+        off = []
+        for r in seg:
+            if abs(r[0] - r[2]) < 0.5 * abs(r[1] - r[3]):
+                m = (r[0] + r[2]) / 2
+                off.append(m - (x0 if abs(m - x0) < 3 else x1))
+            elif abs(r[1] - r[3]) < 0.5 * abs(r[0] - r[2]):
+                m = (r[1] + r[3]) / 2
+                off.append(m - (y0 if abs(m - y0) < 3 else y1))
+        print(f"edges of a box at scale 0.8, {name}: offsets from the true edges "
+              + " ".join(f"{v:+.3f}" for v in off))
     # cv2's thread count check: CPU time over wall time of one call, 1 for one thread
     w0, c0 = time.perf_counter(), time.process_time()
     adv.detect(pics[0][1])

@@ -249,6 +249,54 @@ static void test_checkerboard(void)
     free(img);
 }
 
+/* sub-pixel: the rectangle of an anti-aliased box (coverage, rounded to
+ * u8, no noise) of random position and angle, at scales 1 and 0.8: the
+ * midpoint of every segment within 0.05 pixel of its edge's line (the
+ * rounding to grey levels moves an edge by 1/2 / 150 of a pixel; the
+ * rest is the 8 x 8 sampling of the coverage, 1/16 of a pixel at worst
+ * on one pixel, averaged along the edge) */
+static void test_subpixel(void)
+{
+    t_rng r = {4242};
+    const size_t w = 160, h = 120;
+    double *g = malloc(w * h * sizeof *g);
+    double worst = 0;
+    size_t count = 0;
+    for (int trial = 0; trial < 8; trial++) {
+        double cx = t_uniform(&r, 75, 85), cy = t_uniform(&r, 55, 65), a = t_uniform(&r, 0, T_PI);
+        double poly[8];
+        const double sx[4] = {-1, 1, 1, -1}, sy[4] = {-1, -1, 1, 1};
+        for (int c = 0; c < 4; c++) {
+            double u = sx[c] * 45, v = sy[c] * 30;
+            poly[2 * c] = cx + cos(a) * u - sin(a) * v;
+            poly[2 * c + 1] = cy + sin(a) * u + cos(a) * v;
+        }
+        fill(g, w * h, 50);
+        draw(g, w, h, poly, 4, 50, 200);
+        p2_image im = to_image(g, w, h, P2_SAMPLE_U8, 0);
+        for (int k = 0; k < 2; k++) {
+            p2_segments_options o = {sizeof o, k ? 0.8 : 1.0, 0.0};
+            double *seg;
+            size_t n = detect(&seg, &im, &o);
+            for (size_t i = 0; i < n; i++) {
+                const double *s = seg + 6 * i;
+                if (hypot(s[2] - s[0], s[3] - s[1]) < 20)
+                    continue;   /* the corners' short pieces */
+                double m[2] = {0.5 * (s[0] + s[2]), 0.5 * (s[1] + s[3])}, best = INFINITY;
+                for (int e = 0; e < 4; e++)
+                    best = fmin(best, dist_line(m, poly + 2 * e, poly + 2 * ((e + 1) % 4)));
+                worst = fmax(worst, best);
+                count++;
+            }
+            free(seg);
+        }
+        free(im.data);
+    }
+    CU_ASSERT(count >= 8 * 2 * 4);
+    CU_ASSERT(worst <= 0.05);
+    free(g);
+}
+
 /* u8, u16 (x 257) and f32 (/ 255) of one picture, rows apart by a pad:
  * the same segments (u16 bit for bit, f32 to its rounding) */
 static void test_types_strides(void)
@@ -471,6 +519,8 @@ static CU_TestInfo tests[] = {
     {"rectangles: every segment within a pixel of an edge, edges covered", test_rectangle},
     {"a checkerboard under a homography: every segment within a pixel of a grid line",
      test_checkerboard},
+    {"sub-pixel: the edges of an anti-aliased box within 0.05 pixel at scales 1 and 0.8",
+     test_subpixel},
     {"u8, u16, f32, every stride: the same segments", test_types_strides},
     {"pictures of 1 x 1 to 8 x 8", test_tiny},
     {"frame: moved by whole grid steps, the same segments moved", test_translation},

@@ -87,3 +87,16 @@ def test_bad():
     f[3, 3] = np.nan
     with pytest.raises(p2geom.NonFinite):
         p2geom.line_segments(f)
+
+
+def test_many_segments():
+    """More segments than the first guess of room (w h / 256, 625 here):
+    the count the library asks for, then all of them."""
+    sq = 20
+    board = ((np.arange(400)[:, None] // sq + np.arange(400)[None, :] // sq) % 2 * 150 + 50)
+    seg = p2geom.line_segments(board.astype(np.uint8), scale=1.0)
+    assert len(seg) > 625
+    # every segment on a square's side, the lines x, y = k sq - 1/2
+    mid = (seg[:, :2] + seg[:, 2:4]) / 2
+    d = np.abs((mid + 0.5) / sq - np.round((mid + 0.5) / sq)) * sq
+    assert np.all(np.minimum(d[:, 0], d[:, 1]) <= 1.0)
