@@ -105,7 +105,7 @@ static int plan_of(plan *pl, size_t width, size_t height, const p2_segments_opti
     pl->o_tmp = pl->o_norm;
     pl->o_rx = up(&at, np * sizeof(int32_t), &ok);
     pl->o_ry = up(&at, np * sizeof(int32_t), &ok);
-    pl->o_used = up(&at, np, &ok);
+    pl->o_used = up(&at, np + pl->sw + 1, &ok);   /* a row and a point before */
     pl->need = at + 32;   /* the base realigned to 32 bytes */
     return ok ? P2_OK : P2_EINVAL;
 }
@@ -254,7 +254,8 @@ static float field(const plan *pl, char *base)
     const size_t w = pl->sw, h = pl->sh;
     const float *img = (const float *)(const void *)(base + pl->o_img);
     float *norm = (float *)(void *)(base + pl->o_norm), *dir = (float *)(void *)(base + pl->o_dir);
-    unsigned char *used = (unsigned char *)base + pl->o_used;
+    unsigned char *used = (unsigned char *)base + pl->o_used + w + 1;
+    memset(used - w - 1, 1, w + 1);
     const float rho = (float)(P2_SEG_Q / sin(P2_SEG_TAU));
     float gmax = 0.0f;
     for (size_t y = 0; y < h; y++) {
@@ -292,7 +293,7 @@ static size_t order(const plan *pl, char *base, float gmax)
 {
     const size_t np = pl->sw * pl->sh;
     const float *norm = (const float *)(const void *)(base + pl->o_norm);
-    const unsigned char *used = (const unsigned char *)base + pl->o_used;
+    const unsigned char *used = (const unsigned char *)base + pl->o_used + pl->sw + 1;
     uint32_t *ord = (uint32_t *)(void *)(base + pl->o_order);
     size_t count[P2_SEG_BINS + 1] = {0};
     const float k = gmax > 0.0f ? (float)P2_SEG_BINS / gmax : 0.0f;
@@ -333,7 +334,7 @@ static size_t detect(const plan *pl, char *base)
     f.w = pl->sw, f.h = pl->sh;
     f.dir = (const float *)(const void *)(base + pl->o_dir);
     f.norm = (const float *)(const void *)(base + pl->o_norm);
-    f.used = (unsigned char *)base + pl->o_used;
+    f.used = (unsigned char *)base + pl->o_used + pl->sw + 1;
     f.rx = (int32_t *)(void *)(base + pl->o_rx);
     f.ry = (int32_t *)(void *)(base + pl->o_ry);
     f.log_nt = 2.5 * (log10((double)f.w) + log10((double)f.h)) + log10(11.0);

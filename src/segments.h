@@ -32,7 +32,8 @@
 /* the level-line field: for each grid point the unit vector of the
  * level line, (-gy, gx) / |g| (pointing along the edge with the brighter
  * side on its left), and |g|; used[i] != 0 for a point already in a
- * region or whose gradient is below the threshold (or undefined) */
+ * region or whose gradient is below the threshold (or undefined), and
+ * used[-w - 1 .. -1] are used too (a row before the first) */
 typedef struct p2__field {
     size_t w, h;          /* grid points per row and rows */
     const float *dir;     /* 2 w h: (lx, ly) */

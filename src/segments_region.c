@@ -17,43 +17,49 @@ typedef struct region {
 } region;
 
 /* the 8-connected region of points aligned with the region's angle to
- * within prec, grown from (x, y); the angle is updated as points join */
+ * within prec, grown from (x, y); the angle is updated as points join.
+ * A region's points are defined, so never in the last row or column,
+ * which are used, as is the row before the first (p2__field.used): the
+ * neighbours by their offsets in the grid need no bounds (a step left of
+ * column 0 lands on the last column of the row above, used). */
 static void grow(const p2__field *f, region *g, int32_t x, int32_t y, double prec)
 {
     const float cp = (float)cos(prec);
-    const int32_t w = (int32_t)f->w, h = (int32_t)f->h;
+    const ptrdiff_t w = (ptrdiff_t)f->w;
+    const ptrdiff_t off[8] = {-w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1};
+    static const int8_t ox[8] = {-1, 0, 1, -1, 1, -1, 0, 1}, oy[8] = {-1, -1, -1, 0, 0, 1, 1, 1};
+    unsigned char *used = f->used;
+    const float *dir = f->dir;
     size_t s = (size_t)y * f->w + (size_t)x;
     f->rx[0] = x, f->ry[0] = y;
-    f->used[s] = 1;
-    g->n = 1;
-    g->sx = f->dir[2 * s], g->sy = f->dir[2 * s + 1];
-    double r = p2__seg_len(g->sx, g->sy);
-    g->ux = g->sx / r, g->uy = g->sy / r;
+    used[s] = 1;
+    size_t n = 1;
+    double sx = dir[2 * s], sy = dir[2 * s + 1];
+    double r = p2__seg_len(sx, sy);
+    g->ux = sx / r, g->uy = sy / r;
     float ux = (float)g->ux, uy = (float)g->uy;
-    for (size_t i = 0; i < g->n; i++) {
+    for (size_t i = 0; i < n; i++) {
         int32_t px = f->rx[i], py = f->ry[i];
-        int32_t xa = px > 0 ? px - 1 : 0, xb = px < w - 1 ? px + 1 : w - 1;
-        int32_t ya = py > 0 ? py - 1 : 0, yb = py < h - 1 ? py + 1 : h - 1;
-        for (int32_t yy = ya; yy <= yb; yy++) {
-            for (int32_t xx = xa; xx <= xb; xx++) {
-                size_t q = (size_t)yy * f->w + (size_t)xx;
-                if (f->used[q])
-                    continue;
-                const float *d = f->dir + 2 * q;
-                if (d[0] * ux + d[1] * uy < cp)
-                    continue;
-                f->used[q] = 1;
-                f->rx[g->n] = xx, f->ry[g->n] = yy;
-                g->n++;
-                g->sx += d[0], g->sy += d[1];
-                r = p2__seg_len(g->sx, g->sy);
-                if (r > 0.0) {
-                    g->ux = g->sx / r, g->uy = g->sy / r;
-                    ux = (float)g->ux, uy = (float)g->uy;
-                }
+        ptrdiff_t p = (ptrdiff_t)py * w + px;
+        for (int k = 0; k < 8; k++) {
+            ptrdiff_t q = p + off[k];
+            if (used[q])
+                continue;
+            const float *d = dir + 2 * q;
+            if (d[0] * ux + d[1] * uy < cp)
+                continue;
+            used[q] = 1;
+            f->rx[n] = px + ox[k], f->ry[n] = py + oy[k];
+            n++;
+            sx += d[0], sy += d[1];
+            r = p2__seg_len(sx, sy);
+            if (r > 0.0) {
+                g->ux = sx / r, g->uy = sy / r;
+                ux = (float)g->ux, uy = (float)g->uy;
             }
         }
     }
+    g->n = n, g->sx = sx, g->sy = sy;
 }
 
 static void release(const p2__field *f, size_t from, size_t to)
