@@ -7,7 +7,11 @@
  * centre, the two families assumed orthogonal on the plane give the focal
  * length (HZ example 8.27), and with it the rotation that turns the camera
  * to face the plane.  The assumption is checked: a focal length must exist
- * (f^2 > 0) and be in range, else the rectification is affine only.
+ * (f^2 > 0) and be in range, and a second pair of families on the same
+ * vanishing line, when there is one, must be orthogonal in that view.
+ * Otherwise that second pair gives the metric without the camera (two
+ * orthogonal pairs, HZ §2.7.3), and without it the rectification is
+ * affine only.
  *
  * The frontal view keeps the photo's orientation: the family nearer the
  * vertical in the photo is made vertical, the photo's down stays down and
@@ -37,6 +41,12 @@
 /* region points nearer the vanishing line than this share of the median
  * depth ratio are left out of the output's box */
 #define DEPTH_SHARE 0.125
+/* a third family's vanishing point on the plane's vanishing line: their
+ * unit vectors (photo centred, in units of its side) orthogonal to this */
+#define TOL_ON_LINE 1e-2
+/* a second pair orthogonal in the camera's view: |cos| of their angle
+ * below this (half a degree) */
+#define TOL_RIGHT 8.7e-3
 
 #define OPTIONS_SIZE (offsetof(p2_rectify_auto_options, seed) + sizeof(unsigned long long))
 #define INFO_SIZE (offsetof(p2_rectify_auto_info, families) + sizeof(int))
@@ -80,6 +90,55 @@ static void sides(size_t *far, size_t *all, const double l[3], size_t n, const d
     }
     *far = pos < t - pos ? pos : t - pos;
     *all = t;
+}
+
+/* |cos| of the angle between the directions of the vanishing points a and
+ * b after the rectification h (their images are ideal points) */
+static double right_angle(const p2_mat3 *h, const double a[3], const double b[3])
+{
+    double x[3], y[3];
+    for (int r = 0; r < 3; r++) {
+        x[r] = p2__dot3(h->m[r], a);
+        y[r] = p2__dot3(h->m[r], b);
+    }
+    double nx = hypot(x[0], x[1]), ny = hypot(y[0], y[1]);
+    if (!(nx > 0.0 && ny > 0.0))
+        return 1.0;
+    return fabs(x[0] * y[0] + x[1] * y[1]) / (nx * ny);
+}
+
+/*
+ * The metric from two orthogonal pairs (a, b) and (c, d) of families, no
+ * camera (HZ §2.7.3, example 2.27 after the affine step): h the affine
+ * rectification, the four directions there, S = K K^T of the remaining
+ * affinity from the two pairs (p2_dual_conic_from_orthogonal_lines_affine),
+ * and h replaced by p2_rectify_metric's H of C* = [S 0; 0 0] times h.  0
+ * when the pairs give no positive-definite S.
+ */
+static int pairs_metric(p2_mat3 *h, const double a[3], const double b[3], const double c[3],
+                        const double d[3], const double inside[2])
+{
+    const double *v[4] = {a, b, c, d};
+    double lines[12];
+    for (int k = 0; k < 4; k++) {
+        double y[3];
+        for (int r = 0; r < 3; r++)
+            y[r] = p2__dot3(h->m[r], v[k]);
+        /* the line through the origin in the direction (y1, y2) */
+        lines[3 * k] = -y[1], lines[3 * k + 1] = y[0], lines[3 * k + 2] = 0.0;
+    }
+    p2_mat3 dual, m, r;
+    if (p2_dual_conic_from_orthogonal_lines_affine(&dual, 2, lines, 1e-9) != P2_OK)
+        return 0;
+    double x0[3];
+    for (int j = 0; j < 3; j++)
+        x0[j] = h->m[j][0] * inside[0] + h->m[j][1] * inside[1] + h->m[j][2];
+    const double in2[2] = {x0[0] / x0[2], x0[1] / x0[2]};
+    if (p2_rectify_metric(&m, &dual, in2, 1e-9) != P2_OK)
+        return 0;
+    p2__mul3(&r.m[0][0], &m.m[0][0], &h->m[0][0]);
+    *h = r;
+    return 1;
 }
 
 P2_API int p2_rectify_auto(p2_mat3 *h, size_t size[2], p2_rectify_auto_info *info,
@@ -139,7 +198,7 @@ P2_API int p2_rectify_auto(p2_mat3 *h, size_t size[2], p2_rectify_auto_info *inf
         if (lab[i] >= 0)
             support[lab[i]]++;
     int fa = -1, fb = -1;
-    double l[3] = {0.0, 0.0, 0.0}, vc[2][3];
+    double l[3] = {0.0, 0.0, 0.0}, vc[2][3], lcu[3] = {0.0, 0.0, 0.0};
     for (size_t a = 0; a < k && fa < 0; a++)
         for (size_t b = a + 1; b < k && fa < 0; b++) {
             /* the vanishing points centred on p, in units of d */
@@ -166,6 +225,7 @@ P2_API int p2_rectify_auto(p2_mat3 *h, size_t size[2], p2_rectify_auto_info *inf
             memcpy(l, lp, sizeof l);
             memcpy(vc[0], va, sizeof va);
             memcpy(vc[1], vb, sizeof vb);
+            p2__unit3(lcu, lc);
         }
     if (fa < 0)
         goto out;
@@ -192,18 +252,38 @@ P2_API int p2_rectify_auto(p2_mat3 *h, size_t size[2], p2_rectify_auto_info *inf
         got = P2_RECTIFY_METRIC;
         source = P2_SOURCE_FRONTAL;
     } else {
+        /* a second pair: the next two families whose vanishing points lie
+         * on the plane's vanishing line */
+        int fc = -1, fd = -1;
+        for (size_t j = 0; j < k && fd < 0; j++) {
+            if ((int)j == fa || (int)j == fb)
+                continue;
+            double vj[3] = {(vps[j].v[0] - p[0] * vps[j].v[2]) / d,
+                            (vps[j].v[1] - p[1] * vps[j].v[2]) / d, vps[j].v[2]};
+            p2__unit3(vj, vj);
+            if (fabs(p2__dot3(lcu, vj)) <= TOL_ON_LINE)
+                *(fc < 0 ? &fc : &fd) = (int)j;
+        }
         const double o[2] = {0.0, 0.0};
         double fu = p2__focal_from_vps(vc[0], vc[1], o, 1.0, TOL_IDEAL);
-        if (level == P2_RECTIFY_METRIC && fu >= F_MIN && fu <= F_MAX) {
+        int camera_ok = level == P2_RECTIFY_METRIC && fu >= F_MIN && fu <= F_MAX
+                        && p2__camera_rectify(&hr, l, fu * d, p, inside) == P2_OK;
+        /* the camera checked by the second pair: orthogonal in its view */
+        if (camera_ok && fd >= 0 && !(right_angle(&hr, vps[fc].v, vps[fd].v) <= TOL_RIGHT))
+            camera_ok = 0;
+        if (camera_ok) {
             f = fu * d;
-            if (p2__camera_rectify(&hr, l, f, p, inside) != P2_OK)
-                goto out; /* the region's centre on the vanishing line */
             got = P2_RECTIFY_METRIC;
             source = P2_SOURCE_CAMERA;
         } else {
             const p2_vec3 lv = {{l[0], l[1], l[2]}};
             if (p2_rectify_affine(&hr, &lv, inside, 1e-12) != P2_OK)
                 goto out;
+            if (level == P2_RECTIFY_METRIC && fd >= 0
+                && pairs_metric(&hr, vps[fa].v, vps[fb].v, vps[fc].v, vps[fd].v, inside)) {
+                got = P2_RECTIFY_METRIC;
+                source = P2_SOURCE_PAIRS;
+            }
         }
     }
     rc = P2_EDEGENERATE;

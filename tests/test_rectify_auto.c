@@ -546,7 +546,80 @@ static void test_auto_noise(void)
     T_STATUS(p2_rectify_auto(&hh, size, &info, NULL, n, seg4, isz, NULL), P2_EDEGENERATE);
 }
 
+/* a tiled floor 600 x 600: tiles of 60, each edge a segment, and the
+ * diagonals x - y = c, x + y = c every 120 in pieces of 80 */
+static size_t floor_segments(double *seg)
+{
+    size_t n = add(seg, 0, 0, 0, 600, 0);
+    n = add(seg, n, 600, 0, 600, 600);
+    n = add(seg, n, 600, 600, 0, 600);
+    n = add(seg, n, 0, 600, 0, 0);
+    for (int i = 1; i < 10; i++)
+        for (int j = 0; j < 10; j++) {
+            n = add(seg, n, j * 60 + 3, i * 60, j * 60 + 57, i * 60);
+            n = add(seg, n, i * 60, j * 60 + 3, i * 60, j * 60 + 57);
+        }
+    for (int c = -480; c <= 480; c += 120)
+        for (double t = 10; t < 600; t += 100) {
+            /* x - y = c and x + y = 600 + c, from x = t */
+            double x0 = t, x1 = t + 56;
+            if (x0 - c >= 0 && x1 - c <= 600 && x1 <= 600)
+                n = add(seg, n, x0, x0 - c, x1, x1 - c);
+            if (600 + c - x0 <= 600 && 600 + c - x1 >= 0 && x1 <= 600)
+                n = add(seg, n, x0, 600 + c - x0, x1, 600 + c - x1);
+        }
+    return n;
+}
+
+/* two orthogonal pairs, no camera: a photo cropped off its centre (the
+ * principal point 200, 120 pixels away from the photo's centre) makes the
+ * focal length from the first pair wrong, the second pair says so, and
+ * gives the metric itself; with the camera centred the camera passes */
+static void test_auto_pairs(void)
+{
+    t_rng r = {38};
+    static double tex[4 * 600], seg[4 * 700];
+    size_t nt = floor_segments(tex);
+    const size_t img[2] = {1280, 960};
+    int good = 0, camera = 0;
+    for (int v = 0; v < 10; v++) {
+        for (int crop = 0; crop < 2; crop++) {
+            p2_mat3 hp, hc;
+            t_camera_view(&hp, t_uniform(&r, 0.8, 1.5) * 1280, 35 * PI / 180,
+                          t_uniform(&r, -PI, PI), 0.0, 1280, 960, 600, 600, 0.5);
+            const p2_mat3 sh = {{{1, 0, crop ? 200 : 0}, {0, 1, crop ? 120 : 0}, {0, 0, 1}}};
+            CU_ASSERT_EQUAL(p2_mat3_mul(&hc, &sh, &hp), P2_OK);
+            size_t n = photo_segments(seg, tex, nt, &hc, 1280, 960, 0.2, 0, &r);
+            p2_mat3 hh, m;
+            size_t size[2];
+            p2_rectify_auto_info info;
+            memset(&info, 0, sizeof info);
+            info.size = sizeof info;
+            p2_rectify_auto_options opt;
+            memset(&opt, 0, sizeof opt);
+            opt.size = sizeof opt;
+            opt.max_vps = 6;
+            if (p2_rectify_auto(&hh, size, &info, NULL, n, seg, img, &opt) != P2_OK)
+                continue;
+            CU_ASSERT_EQUAL(p2_mat3_mul(&m, &hh, &hc), P2_OK);
+            double angle, aspect;
+            int oriented = t_similarity_error(&angle, &aspect, &m, 600, 600);
+            if (crop)
+                good += info.level == P2_RECTIFY_METRIC && info.source == P2_SOURCE_PAIRS
+                        && angle < 0.5 && aspect < 0.01 && oriented;
+            else
+                camera += info.source == P2_SOURCE_CAMERA && angle < 0.5 && aspect < 0.01;
+            if (getenv("T_VERBOSE"))
+                printf("pairs crop %d: level %d source %d angle %.3f aspect %.4f families %d\n",
+                       crop, info.level, info.source, angle, aspect, info.families);
+        }
+    }
+    CU_ASSERT(good >= 9);
+    CU_ASSERT(camera >= 9);
+}
+
 static CU_TestInfo tests[] = {
+    {"auto: two orthogonal pairs without the camera", test_auto_pairs},
     {"auto: rendered photos through the detector", test_auto_photos},
     {"auto: pure noise", test_auto_noise},
     {"auto: metric on >= 90% of views at every tilt", test_auto_views},

@@ -84,6 +84,11 @@ STRUCT_RULES = {
     "p2_refine_options": """    fz_fill_values(v, &T_p2_refine_options, in);
     if (v->max_iter > 1000)
         v->max_iter %= 1000;""",
+    # max_iter is a request for time: as drawn, up to 10^6 pair samples for
+    # each of 8 vanishing points; kept below 20000, ten times the default
+    "p2_vp_options": """    fz_fill_values(v, &T_p2_vp_options, in);
+    if (v->max_iter > 20000)
+        v->max_iter %= 20000;""",
     # quality: NULL, or n doubles (PROSAC's ordering)
     "p2_robust_options": """    fz_fill_values(v, &T_p2_robust_options, in);
     v->quality = NULL;
