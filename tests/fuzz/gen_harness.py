@@ -62,8 +62,9 @@ PER_FUNCTION = {"p2_ellipse_distances": {"d": 1, "foot": 2},
                 "p2_line_segments": {"segments": 6}}  # capacity rows of 6
 # the int arrays that are counted (one int per point); other int * are scalars
 INT_COUNTED = {"labels"}
-# a counted array's count by its name's suffix, where the function has it
-COUNT_OF = {"_xy": "np", "_lines": "nl", "segments": "capacity"}
+COUNT_OF = {"_xy": "np", "_lines": "nl"}
+# the count of an array of one function, where it is not n (by name)
+COUNT_OF_FUNCTION = {"p2_line_segments": {"segments": "capacity"}}
 COUNTS = ("n", "np", "nl", "capacity")
 # batches: `size_t k` items, every pointer per item except these (one per call)
 WHOLE_CALL = {"n_ideal", "info", "opt", "work", "bytes"}
@@ -71,7 +72,7 @@ WHOLE_CALL = {"n_ideal", "info", "opt", "work", "bytes"}
 # pointers that may be NULL by their pages (others are NULL now and then too:
 # the page then promises P2_EINVAL)
 OPTIONAL = {"info", "w", "ideal", "per_point", "src_hat", "opt", "work", "inliers",
-            "quality", "mult", "segments", "cov", "rms", "labels"}
+            "quality", "mult", "cov", "rms", "labels", "segments"}
 # struct type -> C statements filling `T *v` from the stream `in`; `n` is
 # the call's count of points (0 if it has none); fz_alloc(in, bytes) gives
 # memory freed after the call.  A rule per TYPE, used by every function
@@ -257,7 +258,8 @@ def describe(fname, ps, struct_defs):
             raise RuleError(f"{fname}: '{t} *{n}' is an array of points with no size_t n: "
                             "give its length in the header ({n}[k])")
         if counted:
-            cname = next((v for s, v in COUNT_OF.items() if n.endswith(s) and v in names), "n")
+            cname = COUNT_OF_FUNCTION.get(fname, {}).get(n) or \
+                next((v for s, v in COUNT_OF.items() if n.endswith(s)), "n")
             if cname not in names:
                 raise RuleError(f"{fname}: counted array '{n}' but no size_t {cname}")
             count, per = names.index(cname), per_table[n]
