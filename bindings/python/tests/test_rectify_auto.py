@@ -158,3 +158,55 @@ def test_rectify_corners_image_size():
     assert how == "mean" and f == 0
     with pytest.raises(p2.InvalidArgument):
         p2.rectify_corners(c, image_size=(0, 480))
+
+
+def render_facade(hp, w=640, h=480, ss=2):
+    """The facade's photo under hp, grey u8 (windows dark, cornices light)."""
+    hi = np.linalg.inv(hp)
+    ys, xs = np.mgrid[0:h, 0:w].astype(float)
+    acc = np.zeros((h, w))
+    for a in range(ss):
+        for b in range(ss):
+            x, y = xs - 0.5 + (a + 0.5) / ss, ys - 0.5 + (b + 0.5) / ss
+            q = hi[:, 0, None, None] * x + hi[:, 1, None, None] * y + hi[:, 2, None, None]
+            u, v = q[0] / q[2], q[1] / q[2]
+            g = np.full(u.shape, 0.6)
+            for fl in range(6):
+                y0 = 40 + fl * 125
+                for k in range(4):
+                    x0 = 45 + k * 140
+                    g[(u >= x0) & (u < x0 + 80) & (v >= y0) & (v < y0 + 100)] = 0.2
+                g[(v >= y0 + 114) & (v < y0 + 122)] = 0.85
+            g[(u < 0) | (u >= 600) | (v < 0) | (v >= 800)] = 0.45
+            acc += g
+    return np.clip(np.rint(255 * acc / (ss * ss)), 0, 255).astype(np.uint8)
+
+
+def test_rectify_auto_image_grey_and_colour():
+    hp = camera_view(700, math.radians(40), 2.2, w=640, h=480)
+    img = render_facade(hp)
+    h, shape, info = p2.rectify_auto(img)
+    assert info.level == "metric" and info.source == "camera"
+    angle, aspect, c = similarity_error(h @ hp, 600, 800)
+    assert angle < 0.5 and aspect < 0.01 and c[3][1] > c[0][1]
+    assert abs(info.focal / 700 - 1) < 0.01
+    out = p2.warp(img, h, shape)
+    assert out.shape == shape
+    # colour: the same grey, the same answer
+    rgb = np.repeat(img[:, :, None], 3, axis=2)
+    h2, shape2, info2 = p2.rectify_auto(rgb)
+    assert info2.level == "metric" and abs(info2.focal / info.focal - 1) < 1e-3
+
+
+def test_vanishing_points_frames():
+    rng = np.random.default_rng(9)
+    seg = project(camera_view(1100, math.radians(30), 0.4), facade(), 0.3, rng)
+    vps, labels = p2.vanishing_points(seg, k=2, seed=1)
+    for k in (1e-100, 1e100):
+        moved = k * seg + 1e8 * k * 640
+        vps2, labels2 = p2.vanishing_points(moved, k=2, threshold=1.5 * k, seed=1)
+        assert np.array_equal(labels, labels2)
+        for v, w in zip(vps, vps2):
+            want = np.array([v[0] + 1e8 * 640 * v[2], v[1] + 1e8 * 640 * v[2], v[2] / k])
+            want /= np.linalg.norm(want)
+            assert min(np.linalg.norm(w - want), np.linalg.norm(w + want)) < 1e-5
