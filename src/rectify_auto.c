@@ -198,9 +198,12 @@ P2_API int p2_rectify_auto(p2_mat3 *h, size_t size[2], p2_rectify_auto_info *inf
         if (lab[i] >= 0)
             support[lab[i]]++;
     int fa = -1, fb = -1;
+    size_t best = 0;
     double l[3] = {0.0, 0.0, 0.0}, vc[2][3], lcu[3] = {0.0, 0.0, 0.0};
-    for (size_t a = 0; a < k && fa < 0; a++)
-        for (size_t b = a + 1; b < k && fa < 0; b++) {
+    for (size_t a = 0; a < k; a++)
+        for (size_t b = a + 1; b < k; b++) {
+            if (support[a] + support[b] <= best)
+                continue;
             /* the vanishing points centred on p, in units of d */
             double va[3], vb[3], lc[3];
             for (int j = 0; j < 2; j++) {
@@ -222,6 +225,7 @@ P2_API int p2_rectify_auto(p2_mat3 *h, size_t size[2], p2_rectify_auto_info *inf
             if ((double)far > FAR_SHARE * (double)all)
                 continue;
             fa = (int)a, fb = (int)b;
+            best = support[a] + support[b];
             memcpy(l, lp, sizeof l);
             memcpy(vc[0], va, sizeof va);
             memcpy(vc[1], vb, sizeof vb);
