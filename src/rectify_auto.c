@@ -174,10 +174,11 @@ P2_API int p2_rectify_auto(p2_mat3 *h, size_t size[2], p2_rectify_auto_info *inf
     const double iw = (double)image_size[0], ih = (double)image_size[1];
     const double p[2] = {0.5 * (iw - 1.0), 0.5 * (ih - 1.0)};
     const double d = iw > ih ? iw : ih;
-    int *lab = malloc(n * (sizeof(int) + 2 * sizeof(double)));
-    if (!lab)
+    /* the doubles first, the ints after them: each aligned */
+    double *depth = malloc(n * (2 * sizeof(double) + sizeof(int)));
+    if (!depth)
         return P2_ENOMEM;
-    double *depth = (double *)(void *)(lab + n);
+    int *lab = (int *)(void *)(depth + 2 * n);
     int rc = P2_ENONFINITE;
     if (!p2__finite_array(segments, 4 * n))
         goto out;
@@ -426,6 +427,6 @@ P2_API int p2_rectify_auto(p2_mat3 *h, size_t size[2], p2_rectify_auto_info *inf
             labels[i] = lab[i] == iv ? 0 : lab[i] == ih2 ? 1 : -1;
     rc = P2_OK;
 out:
-    free(lab);
+    free(depth);
     return rc;
 }
