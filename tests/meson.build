@@ -127,6 +127,14 @@ if png_dep.found() and jpeg_dep.found()
     env : ['P2_JPEG_WRITER=' + jpeg_writer.full_path()],
     depends : [p2geom_cli, jpeg_writer],
     suite : 'cli')
+  # seeded mutants of a PNG, a JPEG and a PGM/PPM: refused or read, never
+  # a crash, a hang, a sanitizer report or a file left
+  test('cli-mutants', python3,
+    args : [files('check_cli_mutants.py'), p2geom_cli.full_path()],
+    env : ['P2_JPEG_WRITER=' + jpeg_writer.full_path()],
+    depends : [p2geom_cli, jpeg_writer],
+    suite : 'cli',
+    timeout : 300)
 endif
 test('docs-images', python3,
   args : [files('check_docs_images.py'), '--cli', p2geom_cli.full_path(),

@@ -4,8 +4,8 @@
 # The hardening checks, each in a build directory of its own, each timed:
 #   1. ASan + UBSan (gcc): the CUnit suites, the fuzz-corpus replay, the
 #      thread check, the CLI checks (corrupt, truncated and huge-declared
-#      pictures, a full disk, ulimit -f, long fields, a negative seed: the
-#      leak checker on) and the pytest suite (the interpreter gets the
+#      pictures, seeded mutants of them, a full disk, ulimit -f, long
+#      fields, a negative seed: the leak checker on) and the pytest suite (the interpreter gets the
 #      sanitizer runtimes preloaded; a failed allocation returns NULL, as
 #      the ENOMEM tests need);
 #   2. libFuzzer + ASan + UBSan (clang): every function of the fuzz table,
