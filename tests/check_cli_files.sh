@@ -7,7 +7,9 @@
 # the options --border, --fill, --max-pixels, --quality, --size.  With
 # VALGRIND (a command, e.g. "valgrind -q --leak-check=full
 # --errors-for-leak-kinds=definite --error-exitcode=99"), every run of a
-# corrupt file goes under it: an error or a leak fails the case.
+# corrupt file goes under it: an error or a leak fails the case.  With
+# P2_JPEG_WRITER (tests/jpeg_writer), progressive and arithmetic-coded
+# JPEGs too.
 set -u
 cli=$1
 vg=${2:-}
