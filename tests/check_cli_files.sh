@@ -146,7 +146,7 @@ nothing_left o.png png-truncated
 "$cli" warp interlaced.png i.ppm --h $id >/dev/null 2>err.txt && "$cli" warp plain.png p.ppm --h $id >/dev/null \
   && cmp -s i.ppm p.ppm && [ ! -s err.txt ] && echo "ok png-interlaced" \
   || { echo "FAIL png-interlaced: $(cat err.txt)"; fail=1; }
-check png-wide 0 "wide.pgm: 1100000x1" "$cli" warp wide.png wide.pgm --h $id
+bad png-wide 0 "wide.pgm: 1100000x1" "$cli" warp wide.png wide.pgm --h $id
 check png-16-bit 0 "" "$cli" warp gray16.png g16.pgm --h $id
 [ "$(tail -c 8 g16.pgm | od -An -tx1 | tr -d ' \n')" = "0100ffff00008000" ] && echo "ok png-16-bit-samples" \
   || { echo "FAIL png-16-bit-samples: $(od -An -tx1 g16.pgm)"; fail=1; }
@@ -162,8 +162,8 @@ check jpeg-quality-high 0 "" "$cli" warp plain.png q100.jpg --h 4,0,0,0,4,0,0,0,
 [ "$(wc -c < q10.jpg)" -lt "$(wc -c < q100.jpg)" ] && echo "ok jpeg-quality-size" || { echo "FAIL jpeg-quality-size"; fail=1; }
 check jpeg-quality-0 2 "--quality '0': needs a whole number from 1 to 100" "$cli" warp plain.png o.jpg --h $id --quality 0
 check jpeg-quality-101 2 "--quality '101'" "$cli" warp plain.png o.jpg --h $id --quality 101
-check jpeg-16-bit 2 "JPEG holds 8-bit samples" "$cli" warp max1000.pgm o.jpg --h $id
-check jpeg-alpha 2 "JPEG holds 1 or 3 channels (no alpha)" "$cli" warp rgba.png o.jpg --h $id
+bad jpeg-16-bit 2 "JPEG holds 8-bit samples" "$cli" warp max1000.pgm o.jpg --h $id
+bad jpeg-alpha 2 "JPEG holds 1 or 3 channels (no alpha)" "$cli" warp rgba.png o.jpg --h $id
 nothing_left o.jpg jpeg-alpha
 head -c 300 q100.jpg > trunc.jpg
 bad jpeg-truncated 2 "not a readable JPEG file (Premature end of JPEG file)" "$cli" warp trunc.jpg o.png --h $id
@@ -276,11 +276,11 @@ PY
 
 # ---- the writer: atomic, nothing left on failure --------------------------
 ln -s /dev/full full.ppm
-check write-disk-full 1 "full.ppm: write failed: No space left on device" "$cli" warp plain.png full.ppm --h $id
+bad write-disk-full 1 "full.ppm: write failed: No space left on device" "$cli" warp plain.png full.ppm --h $id
 ln -s /dev/full full.jpg
-check write-disk-full-jpeg 1 "write failed: No space left on device" "$cli" warp plain.png full.jpg --h $id
+bad write-disk-full-jpeg 1 "write failed: No space left on device" "$cli" warp plain.png full.jpg --h $id
 ln -s /dev/full full.png
-check write-disk-full-png 1 "write failed: No space left on device" "$cli" warp plain.png full.png --h $id
+bad write-disk-full-png 1 "write failed: No space left on device" "$cli" warp plain.png full.png --h $id
 # a file-size limit (in blocks of 512 bytes) mid-write: exit 1, not a
 # signal; no file, or the old one untouched
 for ext in ppm png jpg; do
@@ -294,7 +294,7 @@ cp plain.png old.png
 (ulimit -f 4; exec "$cli" warp plain.png old.png --h 8,0,0,0,8,0,0,0,1 --size 104x88) >/dev/null 2>&1
 cmp -s old.png plain.png && [ "$(ls -a | grep -c '^old.png')" -eq 1 ] && echo "ok write-ulimit-old-file-kept" \
   || { echo "FAIL write-ulimit-old-file-kept"; fail=1; }
-check write-no-directory 1 "cannot create a file in its directory" "$cli" warp plain.png no/such/dir.png --h $id
+bad write-no-directory 1 "cannot create a file in its directory" "$cli" warp plain.png no/such/dir.png --h $id
 # a symbolic link to a file: the file replaced, the link kept
 cp plain.png target.png
 ln -s target.png link.png
@@ -343,7 +343,7 @@ check size-over-limit 2 "--size: 100000x100000 is more pixels than the limit of 
 nothing_left o.png size-over-limit
 check rectify-size-over-limit 2 "100000x100000 is more pixels than the limit" \
   "$cli" rectify plain.png o.png --corners 0,0,12,0,12,10,0,10 --size 100000x100000
-check max-pixels-low 2 "13x11 pixels, more than the limit of 100" "$cli" warp plain.png o.png --h $id --max-pixels 100
+bad max-pixels-low 2 "13x11 pixels, more than the limit of 100" "$cli" warp plain.png o.png --h $id --max-pixels 100
 check max-pixels-output 2 "--size: 20x20 is more pixels than the limit of 143" "$cli" warp plain.png o.png --h $id --max-pixels 143 --size 20x20
 check max-pixels-exact 0 "" "$cli" warp plain.png mpe.png --h $id --max-pixels 143
 for v in 0 -1 " 5" 1.5 abc; do
@@ -364,9 +364,9 @@ check border-transparent 0 "" "$cli" warp max15.pgm t.pgm --h 1,0,2,0,1,0,0,0,1 
   || { echo "FAIL border-transparent-pixels: $(od -An -tu1 t.pgm)"; fail=1; }
 check border-bad 2 "unknown value 'wrap' for --border; one of: constant replicate transparent" "$cli" warp plain.png o.png --h $id --border wrap
 check fill-with-replicate 2 "--fill applies to --border constant only" "$cli" warp plain.png o.png --h $id --border replicate --fill 3
-check fill-count 2 "--fill '1,2': 2 values, but the picture has 3 channels" "$cli" warp plain.png o.png --h $id --fill 1,2
-check fill-count-gray 2 "--fill '1,2,3': 3 values, but the picture has 1 channel" "$cli" warp max15.pgm o.pgm --h $id --fill 1,2,3
-check fill-range 2 "--fill '256': 256 is not a sample of the picture (0 to 255)" "$cli" warp plain.png o.png --h $id --fill 256
+bad fill-count 2 "--fill '1,2': 2 values, but the picture has 3 channels" "$cli" warp plain.png o.png --h $id --fill 1,2
+bad fill-count-gray 2 "--fill '1,2,3': 3 values, but the picture has 1 channel" "$cli" warp max15.pgm o.pgm --h $id --fill 1,2,3
+bad fill-range 2 "--fill '256': 256 is not a sample of the picture (0 to 255)" "$cli" warp plain.png o.png --h $id --fill 256
 check fill-range-16 0 "" "$cli" warp max1000.pgm o16.pgm --h $id --fill 65535
 check fill-negative 2 "is not a sample of the picture" "$cli" warp plain.png o.png --h $id --fill -1
 check fill-nan 2 "--fill 'nan': needs 1 to 4 finite numbers" "$cli" warp plain.png o.png --h $id --fill nan
@@ -378,8 +378,8 @@ check corners-spaces 0 "c2.ppm: 455x340" "$cli" rectify plain.png c2.ppm --corne
 check corners-pairs 0 "c3.ppm: 455x340" "$cli" rectify plain.png c3.ppm --corners "118,52 566,118 548,402 92,446" --interp nearest
 cmp -s c1.ppm c2.ppm && cmp -s c1.ppm c3.ppm && echo "ok corners-same" || { echo "FAIL corners-same"; fail=1; }
 # a library error in the user's words, with the library's
-check rectify-crossing-words 1 "--corners: not the corners of a convex quadrilateral, in order (degenerate" \
+bad rectify-crossing-words 1 "--corners: not the corners of a convex quadrilateral, in order (degenerate" \
   "$cli" rectify plain.png o.png --corners 118,52,566,118,92,446,548,402
-check warp-singular-words 1 "H is singular: it has no inverse" "$cli" warp plain.png o.png --h 1,2,3,2,4,6,0,0,1
+bad warp-singular-words 1 "H is singular: it has no inverse" "$cli" warp plain.png o.png --h 1,2,3,2,4,6,0,0,1
 nothing_left o.png warp-singular
 exit $fail
