@@ -43,8 +43,8 @@ int cmd_rectify(int argc, char **argv)
     if (rc != P2_OK)
         return cli_explain("rectify",
                           "--corners: not the corners of a convex quadrilateral, in order", rc);
-    status = warp_file("rectify", operands[0], operands[1], &h, size,
-                       image_cli_interp[interp], &io);
+    status = warp_file_io("rectify", operands[0], operands[1], &h, size,
+                          image_cli_interp[interp], &io);
     if (status == CLI_OK)
         image_cli_report(operands[1], size, &h, json);
     return status;

@@ -38,7 +38,7 @@ int cmd_warp(int argc, char **argv)
         return cli_usage_error("warp", "--size '%s': needs WxH, 1 <= W, H <= 2^30", size_arg);
     if (size_arg && image_cli_check_size("warp", "--size", size, io.max_pixels) != 0)
         return CLI_USAGE;
-    status = warp_file("warp", operands[0], operands[1], &h, size, image_cli_interp[interp], &io);
+    status = warp_file_io("warp", operands[0], operands[1], &h, size, image_cli_interp[interp], &io);
     if (status == CLI_OK)
         image_cli_report(operands[1], size, NULL, json);
     return status;

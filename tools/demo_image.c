@@ -98,7 +98,7 @@ static int write_named(const char *dir, const char *name, const p2_image *im)
         fprintf(stderr, "p2geom demo: %s: name too long\n", dir);
         return CLI_USAGE;
     }
-    int rc = image_write(path, im, 0);
+    int rc = image_write(path, im);
     if (rc == 0)
         printf("wrote %s (%zux%zu)\n", path, im->width, im->height);
     return rc;
@@ -142,7 +142,7 @@ int demo_image(const char *dir)
     printf("corners: %g,%g %g,%g %g,%g %g,%g -> %zux%zu\n", photo_corners[0], photo_corners[1],
            photo_corners[2], photo_corners[3], photo_corners[4], photo_corners[5],
            photo_corners[6], photo_corners[7], size[0], size[1]);
-    rc = warp_image(&rect, "demo", &photo, &hr, size, P2_INTERP_BICUBIC, NULL);
+    rc = warp_image(&rect, "demo", &photo, &hr, size, P2_INTERP_BICUBIC);
     if (rc == CLI_OK)
         rc = write_named(dir, "photo", &photo);
     if (rc == CLI_OK)

@@ -102,8 +102,8 @@ static int check_fill(double fill[4], const char *cmd, const p2_image *src,
     return CLI_CONTINUE;
 }
 
-int warp_image(p2_image *dst, const char *cmd, const p2_image *src, const p2_mat3 *h,
-               const size_t size[2], int interp, const struct image_cli_options *io)
+int warp_image_io(p2_image *dst, const char *cmd, const p2_image *src, const p2_mat3 *h,
+                  const size_t size[2], int interp, const struct image_cli_options *io)
 {
     p2_warp_options o;
     memset(&o, 0, sizeof o);
@@ -132,8 +132,14 @@ int warp_image(p2_image *dst, const char *cmd, const p2_image *src, const p2_mat
     return CLI_OK;
 }
 
-int warp_file(const char *cmd, const char *in, const char *out, const p2_mat3 *h,
-              size_t size[2], int interp, const struct image_cli_options *io)
+int warp_image(p2_image *dst, const char *cmd, const p2_image *src, const p2_mat3 *h,
+               const size_t size[2], int interp)
+{
+    return warp_image_io(dst, cmd, src, h, size, interp, NULL);
+}
+
+int warp_file_io(const char *cmd, const char *in, const char *out, const p2_mat3 *h,
+                 size_t size[2], int interp, const struct image_cli_options *io)
 {
     size_t max_pixels = io ? io->max_pixels : IMAGE_MAX_PIXELS;
     if (size[0] && size[1] && image_cli_check_size(cmd, "the output", size, max_pixels) != 0)
@@ -141,20 +147,26 @@ int warp_file(const char *cmd, const char *in, const char *out, const p2_mat3 *h
     p2_image src, dst;
     if (image_write_name_ok(out) != 0)
         return CLI_USAGE;
-    int rc = image_read(&src, in, max_pixels);
+    int rc = image_read_max(&src, in, max_pixels);
     if (rc != 0)
         return rc;
     if (!size[0] || !size[1]) {
         size[0] = src.width;
         size[1] = src.height;
     }
-    rc = warp_image(&dst, cmd, &src, h, size, interp, io);
+    rc = warp_image_io(&dst, cmd, &src, h, size, interp, io);
     free(src.data);
     if (rc != CLI_OK)
         return rc;
-    rc = image_write(out, &dst, io ? io->quality : 0);
+    rc = image_write_q(out, &dst, io ? io->quality : 0);
     free(dst.data);
     return rc;
+}
+
+int warp_file(const char *cmd, const char *in, const char *out, const p2_mat3 *h,
+              size_t size[2], int interp)
+{
+    return warp_file_io(cmd, in, out, h, size, interp, NULL);
 }
 
 void image_cli_report(const char *out, const size_t size[2], const p2_mat3 *h, int json)

@@ -62,19 +62,28 @@ int image_cli_check_size(const char *cmd, const char *what, const size_t size[2]
                          size_t max_pixels);
 
 /* Read in, warp it under h (source -> destination) into a picture of its
- * type and of the given size (0 x 0: in's, written back), write out.  A
- * CLI_* status; messages name cmd.  io NULL: the defaults. */
+ * type and of the given size (0 x 0: in's, written back), write out, with
+ * the border, fill, pixel limit and quality of io (NULL: the defaults).  A
+ * CLI_* status; messages name cmd. */
+int warp_file_io(const char *cmd, const char *in, const char *out, const p2_mat3 *h,
+                 size_t size[2], int interp, const struct image_cli_options *io);
+
+/* The same with the defaults. */
 int warp_file(const char *cmd, const char *in, const char *out, const p2_mat3 *h,
-              size_t size[2], int interp, const struct image_cli_options *io);
+              size_t size[2], int interp);
 
 /* "OUT: WxH", or with json one object with the output, its size and h
  * (when not NULL) */
 void image_cli_report(const char *out, const size_t size[2], const p2_mat3 *h, int json);
 
-/* Warp src into a new picture dst of the given size: a CLI_* status.  io
- * NULL: the defaults (constant border, fill 0). */
+/* Warp src into a new picture dst of the given size under the border and
+ * fill of io (NULL: constant, 0): a CLI_* status. */
+int warp_image_io(p2_image *dst, const char *cmd, const p2_image *src, const p2_mat3 *h,
+                  const size_t size[2], int interp, const struct image_cli_options *io);
+
+/* The same with the defaults. */
 int warp_image(p2_image *dst, const char *cmd, const p2_image *src, const p2_mat3 *h,
-               const size_t size[2], int interp, const struct image_cli_options *io);
+               const size_t size[2], int interp);
 
 /* p2geom demo --image DIR (demo_image.c): a CLI_* status */
 int demo_image(const char *dir);

@@ -281,7 +281,12 @@ static int slurp(FILE **out, FILE *f, const char *path, size_t max_pixels, char 
     return 0;
 }
 
-int image_read(p2_image *im, const char *path, size_t max_pixels)
+int image_read(p2_image *im, const char *path)
+{
+    return image_read_max(im, path, IMAGE_MAX_PIXELS);
+}
+
+int image_read_max(p2_image *im, const char *path, size_t max_pixels)
 {
     FILE *f = fopen(path, "rb");
     if (!f)
@@ -516,7 +521,12 @@ static int write_atomic(const char *path, const char *dest, const struct stat *o
     return rc ? write_failed(path, err, why) : 0;
 }
 
-int image_write(const char *path, const p2_image *im, int quality)
+int image_write(const char *path, const p2_image *im)
+{
+    return image_write_q(path, im, 0);
+}
+
+int image_write_q(const char *path, const p2_image *im, int quality)
 {
     int fmt = output_format(path, im);
     if (fmt < 0)

@@ -27,7 +27,10 @@
  * naming the file goes to stderr and CLI_USAGE (unreadable, corrupt,
  * truncated, too large or unsupported file) or CLI_FAIL (out of memory)
  * is returned. */
-int image_read(p2_image *im, const char *path, size_t max_pixels);
+int image_read_max(p2_image *im, const char *path, size_t max_pixels);
+
+/* The same within IMAGE_MAX_PIXELS. */
+int image_read(p2_image *im, const char *path);
 
 /* Write a u8 or u16 image to path: PNG when the name ends in .png, JPEG
  * for .jpg/.jpeg (8-bit, 1 or 3 channels, at quality 1..100; 0 is
@@ -35,7 +38,10 @@ int image_read(p2_image *im, const char *path, size_t max_pixels);
  * existing regular file is replaced atomically; a path that names a device
  * or a pipe is written in place.  0, CLI_USAGE (a name or picture that
  * cannot be written) or CLI_FAIL (the write failed: no file is left). */
-int image_write(const char *path, const p2_image *im, int quality);
+int image_write_q(const char *path, const p2_image *im, int quality);
+
+/* The same at IMAGE_JPEG_QUALITY. */
+int image_write(const char *path, const p2_image *im);
 
 /* 0 when path's name is one image_write writes (checked before any work),
  * else CLI_USAGE after the message. */
