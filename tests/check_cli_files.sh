@@ -203,6 +203,8 @@ b[sof + 5:sof + 9] = b"\x3e\x80\x3e\x80"  # 16000 x 16000
 open("huge-p.jpg", "wb").write(bytes(b))
 PY
     bad jpeg-progressive-huge 2 "which JPEG cannot encode in the" "$cli" warp huge-p.jpg o.png --h $id
+    "$jw" cmyk.jpg 16 8 4 cmyk || { echo "FAIL jpeg_writer cmyk"; fail=1; }
+    bad jpeg-cmyk 2 "cmyk.jpg: a CMYK JPEG is not read; convert it to RGB" "$cli" warp cmyk.jpg o.png --h $id
 else
     echo "skip jpeg-progressive, jpeg-arithmetic: no P2_JPEG_WRITER"
 fi

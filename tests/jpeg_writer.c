@@ -1,5 +1,6 @@
 /* jpeg_writer OUT W H CHANNELS MODE: a test picture (a smooth gradient)
- * written by libjpeg as MODE "baseline", "progressive" or "arithmetic", for
+ * written by libjpeg as MODE "baseline", "progressive" or "arithmetic"
+ * (CHANNELS 1 or 3), or "cmyk" (CHANNELS 4), for
  * the JPEG cases of tests/check_cli_files.sh that p2geom's own writer
  * (baseline only) cannot make. */
 #include <stdio.h>
@@ -14,7 +15,8 @@ int main(int argc, char **argv)
         return fprintf(stderr, "usage: jpeg_writer OUT W H CHANNELS MODE\n"), 2;
     int w = atoi(argv[2]), h = atoi(argv[3]), c = atoi(argv[4]);
     const char *mode = argv[5];
-    if (w < 1 || h < 1 || (c != 1 && c != 3))
+    int cmyk = strcmp(mode, "cmyk") == 0;
+    if (w < 1 || h < 1 || (cmyk ? c != 4 : c != 1 && c != 3))
         return fprintf(stderr, "jpeg_writer: bad size or channels\n"), 2;
     FILE *f = fopen(argv[1], "wb");
     unsigned char *row = malloc((size_t)w * (size_t)c);
@@ -28,14 +30,14 @@ int main(int argc, char **argv)
     cinfo.image_width = (JDIMENSION)w;
     cinfo.image_height = (JDIMENSION)h;
     cinfo.input_components = c;
-    cinfo.in_color_space = c == 1 ? JCS_GRAYSCALE : JCS_RGB;
+    cinfo.in_color_space = cmyk ? JCS_CMYK : c == 1 ? JCS_GRAYSCALE : JCS_RGB;
     jpeg_set_defaults(&cinfo);
     jpeg_set_quality(&cinfo, 95, TRUE);
     if (strcmp(mode, "progressive") == 0)
         jpeg_simple_progression(&cinfo);
     else if (strcmp(mode, "arithmetic") == 0)
         cinfo.arith_code = TRUE;
-    else if (strcmp(mode, "baseline") != 0)
+    else if (strcmp(mode, "baseline") != 0 && !cmyk)
         return fprintf(stderr, "jpeg_writer: unknown mode %s\n", mode), 2;
     jpeg_start_compress(&cinfo, TRUE);
     while (cinfo.next_scanline < cinfo.image_height) {
