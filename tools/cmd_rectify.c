@@ -149,8 +149,8 @@ int cmd_rectify(int argc, char **argv)
                           "--corners: not the corners of a convex quadrilateral, in order", rc);
     if (status != CLI_OK)
         return status;
-    status = warp_file("rectify", operands[0], operands[1], &h, size,
-                       image_cli_interp[interp], &io);
+    status = warp_file_io("rectify", operands[0], operands[1], &h, size,
+                          image_cli_interp[interp], &io);
     if (status != CLI_OK)
         return status;
     if (automatic)
