@@ -3,8 +3,9 @@
 Forty points on 140 degrees of an ellipse, with Gaussian noise of 2
 pixels (black): a short arc, where the fits part.  The direct ellipse fit (`ellipse_fit`, blue) is one
 eigenproblem and always an ellipse; the geometric fit
-(`ellipse_fit_geometric`, green) minimises the orthogonal distances from
-it, the maximum-likelihood fit for this noise.  The true ellipse is grey.
+(`ellipse_fit_geometric`, green) minimises the orthogonal distances of
+the points to it, the maximum-likelihood fit for this noise; on a short
+arc the direct fit shrinks the ellipse.  The true ellipse is grey.
 """
 import json
 import sys

@@ -6,7 +6,8 @@ H^-T (0, 0, 1).  A pixel above it has a preimage with w < 0, a point
 behind the camera.  Dividing by w whatever its sign (left) draws the
 ground behind the camera there, upside down, in the sky.  `warp` (right)
 is oriented: it draws a pixel only if its preimage has w > 0, and leaves
-the sky at the fill colour.
+the sky at the fill colour (as it does just below the horizon, where the
+ground in front is beyond the board's far edge).
 """
 import json
 import sys
