@@ -131,14 +131,29 @@ def man_pages(out, version):
 
 # ---- Python API ---------------------------------------------------------------
 
+API_NAMES = set()
+
+
+def _role(m):
+    """:class:`p2geom.Error` and the like: code, linked where the page has it."""
+    target = m.group(1).lstrip("~")
+    name = target[len("p2geom."):] if target.startswith("p2geom.") else target
+    anchor = name if name in API_NAMES else name.split(".")[0] if name.split(".")[0] in API_NAMES \
+        else None
+    code = f"<code>{target}</code>"
+    return f'<a href="python.html#{anchor}">{code}</a>' if anchor else code
+
+
 def doc_html(doc, man):
-    """A docstring as paragraphs: ``code`` as code, p2_name as a link to its
-    man page where the site has one."""
+    """A docstring as paragraphs: ``code`` and :role:`name` as code (a name
+    of the API linked), p2_name as a link to its man page where the site
+    has one."""
     doc = inspect.cleandoc(doc or "")
     out = []
     for para in re.split(r"\n\s*\n", doc):
         text = html.escape(para)
         text = re.sub(r"``(.+?)``", r"<code>\1</code>", text, flags=re.S)
+        text = re.sub(r":(?:class|func|meth|attr|data|exc|obj|mod):`([~\w.]+)`", _role, text)
         text = re.sub(r"\b(p2_\w+)\b", lambda m: (f'<a href="man/man3/{m.group(1)}.3.html">'
                                                   f"{m.group(1)}</a>"
                                                   if f"man3/{m.group(1)}.3" in man else m.group(1)),
@@ -179,6 +194,7 @@ def python_api(out, version, man):
     errors = [n for n in classes if issubclass(getattr(p2geom, n), BaseException)]
     classes = [n for n in classes if n not in errors]
     consts = [n for n in names if n not in funcs and n not in classes and n not in errors]
+    API_NAMES.update(names)
     body = ["<h1>Python API</h1>", doc_html(p2geom.__doc__, man),
             "<p>Generated from the docstrings of the installed package "
             f"(<code>p2geom.__version__</code> = {html.escape(p2geom.__version__)}); "
