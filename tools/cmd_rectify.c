@@ -125,7 +125,7 @@ int cmd_rectify(int argc, char **argv)
                                size_arg);
     /* the photo's size (and with --auto its pixels) first */
     p2_image photo;
-    status = image_read(&photo, operands[0], io.max_pixels);
+    status = image_read_max(&photo, operands[0], io.max_pixels);
     if (status != 0)
         return status;
     p2_mat3 h;

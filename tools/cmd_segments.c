@@ -138,7 +138,7 @@ static int draw(const char *path, const p2_image *g, const double *seg, size_t n
         }
         draw_line(&out, s, rgb);
     }
-    int status = image_write(path, &out, 0);
+    int status = image_write(path, &out);
     free(out.data);
     free(labels);
     return status;
@@ -196,7 +196,7 @@ int cmd_segments(int argc, char **argv)
     if (!isfinite(log_eps))
         return cli_usage_error("segments", "--log-eps: needs a finite number");
     p2_image im, g;
-    if ((status = image_read(&im, operands[0], IMAGE_MAX_PIXELS)) != 0)
+    if ((status = image_read(&im, operands[0])) != 0)
         return status;
     int own = grey_of(&g, &im);
     if (own < 0) {

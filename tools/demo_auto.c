@@ -87,7 +87,7 @@ static int write_named(const char *dir, const char *name, const p2_image *im)
         fprintf(stderr, "p2geom demo: %s: name too long\n", dir);
         return CLI_USAGE;
     }
-    int rc = image_write(path, im, 0);
+    int rc = image_write(path, im);
     if (rc == 0)
         printf("wrote %s (%zux%zu)\n", path, im->width, im->height);
     return rc;
@@ -158,7 +158,7 @@ int demo_auto(const char *dir, const p2_image *facade)
         for (size_t i = 0; i < n; i++)
             if ((lab[i] < 0) == (pass == 0))
                 line(&drawn, seg + 4 * i, colour[lab[i] < 0 ? 2 : lab[i]]);
-    rc = warp_image(&front, "demo", &photo, &h, size, P2_INTERP_BICUBIC, NULL);
+    rc = warp_image(&front, "demo", &photo, &h, size, P2_INTERP_BICUBIC);
     if (rc == CLI_OK)
         rc = write_named(dir, "auto_photo", &photo);
     if (rc == CLI_OK)
