@@ -41,5 +41,5 @@ check segments-missing 2 "cannot open" "$cli" segments "$tmp/none.pgm"
 check segments-no-input 2 "" "$cli" segments
 check segments-bad-scale 2 "--scale" "$cli" segments "$photo" --scale 1.5
 check segments-zero-scale 2 "--scale" "$cli" segments "$photo" --scale 0
-check segments-bad-draw 2 "must end in" "$cli" segments "$photo" --draw "$tmp/x.jpg"
+check segments-bad-draw 2 "must end in" "$cli" segments "$photo" --draw "$tmp/x.tif"
 exit $fail

@@ -176,7 +176,7 @@ int cmd_segments(int argc, char **argv)
     char **operands;
     const struct cli_option opts[] = {
         CLI_STRING("--draw", &draw_arg, "OUT",
-                   "draw the segments over the picture into OUT (PNG, PPM), coloured by vanishing point"),
+                   "draw the segments over the picture into OUT (PNG, JPEG, PPM), coloured by vanishing point"),
         CLI_NUMBER("--scale", &scale, "S", "resample the picture by S in [1/256, 1] first (default 0.8)"),
         CLI_NUMBER("--log-eps", &log_eps, "E",
                    "keep segments with -log10 NFA > E: 10^-E false detections in noise (default 0)"),
