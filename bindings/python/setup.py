@@ -18,18 +18,37 @@ class BuildExtWithLibrary(build_ext):
     directory and link it into the module, unless linking the installed
     library (P2GEOM_LINK=installed)."""
 
+    def _accepts(self, flags):
+        """Whether the compiler takes these flags (a level it cannot build
+        is left out, as src/meson.build does)."""
+        try:
+            from setuptools.errors import CompileError
+        except ImportError:  # older setuptools
+            from distutils.errors import CompileError
+        os.makedirs(self.build_temp, exist_ok=True)
+        probe = os.path.join(self.build_temp, "p2geom_flags_probe.c")
+        with open(probe, "w", encoding="utf-8") as fh:
+            fh.write("int p2geom_flags_probe;\n")
+        try:
+            self.compiler.compile([probe], output_dir=self.build_temp, extra_postargs=flags)
+            return True
+        except CompileError:
+            return False
+
     def build_extension(self, ext):
         if ext.name == p2geom_build.MODULE and not p2geom_build.link_installed():
             # the dispatch's levels (src/levels.def): a level's files with
             # its flags, every file told which levels are built
             levels = p2geom_build.library_levels()
+            built = {l for l, (flags, _) in levels.items() if self._accepts(flags)}
             macros = p2geom_build.LIBRARY_MACROS + [("P2_BUILD_" + l.upper(), None)
-                                                    for l in levels]
+                                                    for l in sorted(built)]
             groups = {None: ([], [])}
             for c in p2geom_build.library_sources():
                 level = next((l for l, (_, fs) in levels.items()
                               if pathlib.Path(c).name in fs), None)
-                groups.setdefault(level, (levels[level][0] if level else [], []))[1].append(c)
+                if level is None or level in built:  # a level not built: none of its files
+                    groups.setdefault(level, (levels[level][0] if level else [], []))[1].append(c)
             objects = []
             for flags, sources in groups.values():
                 objects += self.compiler.compile(
