@@ -6,6 +6,8 @@
 // time).  For each point: the fastest time of both, their ratio, and the
 // largest error of both against a double-precision evaluation of the same
 // interpolation at the exact preimage (pixels whose taps are all inside).
+// Then the borders and sample types of 1.2 against OpenCV's (largest
+// difference).
 //
 //   bench_warp_opencv [runs]     (default 9; the fastest of each, the two taken in turns)
 //
@@ -121,7 +123,8 @@ p2_image image_of(const cv::Mat &m)
     im.height = (size_t)m.rows;
     im.stride = m.step;
     im.channels = m.channels();
-    im.type = m.depth() == CV_8U ? P2_SAMPLE_U8 : P2_SAMPLE_F32;
+    im.type = m.depth() == CV_8U ? P2_SAMPLE_U8 : m.depth() == CV_16S ? P2_SAMPLE_S16
+            : m.depth() == CV_64F ? P2_SAMPLE_F64 : P2_SAMPLE_F32;
     im.data = m.data;
     return im;
 }
@@ -150,6 +153,86 @@ void warp_threads(const p2_image &dst, const p2_image &src, const p2_mat3 &h,
 }
 
 } // namespace
+
+// The borders and sample types of 1.2 against OpenCV's on a perspective H
+// that reads well beyond the source (640 x 480, 3 channels): the largest
+// |p2geom - OpenCV| over all pixels and over those whose preimage lies 2 or
+// more inside the source (f64: relative to the image's range).
+void new_options()
+{
+    const int w = 640, h = 480;
+    const p2_mat3 hn = {{{0.6, 0.1, 120.0}, {-0.08, 0.65, 90.0}, {6e-4, 3e-4, 1.0}}};
+    p2_mat3 g;
+    if (p2_mat3_inverse(&g, &hn, 1e-13) != P2_OK)
+        std::abort();
+    cv::Matx33d hm(hn.m[0][0], hn.m[0][1], hn.m[0][2], hn.m[1][0], hn.m[1][1], hn.m[1][2],
+                   hn.m[2][0], hn.m[2][1], hn.m[2][2]);
+    struct Case { const char *name; int border, cvborder, depth; };
+    const Case cases[] = {{"reflect u8", P2_BORDER_REFLECT, cv::BORDER_REFLECT, CV_8U},
+                          {"reflect101 u8", P2_BORDER_REFLECT101, cv::BORDER_REFLECT_101, CV_8U},
+                          {"wrap u8", P2_BORDER_WRAP, cv::BORDER_WRAP, CV_8U},
+                          {"constant s16", P2_BORDER_CONSTANT, cv::BORDER_CONSTANT, CV_16S},
+                          {"constant f64", P2_BORDER_CONSTANT, cv::BORDER_CONSTANT, CV_64F},
+                          {"reflect101 f64", P2_BORDER_REFLECT101, cv::BORDER_REFLECT_101, CV_64F}};
+    std::printf("\nnew borders and types, %dx%d 3 channels, max |p2geom - OpenCV| (f64: / range)\n", w, h);
+    std::printf("%-15s %-9s %10s %10s\n", "case", "interp", "all", "inner");
+    for (const Case &k : cases) {
+        cv::Mat src(h, w, CV_MAKETYPE(k.depth, 3));
+        for (int y = 0; y < h; y++)
+            for (int x = 0; x < w; x++)
+                for (int c = 0; c < 3; c++) {
+                    double v = 0.5 + 0.25 * std::sin(x / 9.0 + c) * std::cos(y / 13.0)
+                             + 0.2 * std::sin((x + 0.7 * y) / 31.0 + 0.5 * c);
+                    if (k.depth == CV_8U)
+                        src.ptr<unsigned char>(y)[x * 3 + c] = (unsigned char)std::lround(v * 255);
+                    else if (k.depth == CV_16S)
+                        src.ptr<short>(y)[x * 3 + c] = (short)std::lround(v * 65535 - 32768);
+                    else
+                        src.ptr<double>(y)[x * 3 + c] = v;
+                }
+        const double span = k.depth == CV_64F ? 0.9 : 1.0;
+        for (int i = 0; i < 2; i++) {
+            cv::Mat a(h, w, src.type()), b(h, w, src.type());
+            p2_image si = image_of(src), ai = image_of(a);
+            p2_warp_options o;
+            std::memset(&o, 0, sizeof o);
+            o.size = sizeof o;
+            o.interpolation = i ? P2_INTERP_BICUBIC : P2_INTERP_BILINEAR;
+            o.border = k.border;
+            if (p2_warp(&ai, &si, &hn, &o) != P2_OK)
+                std::abort();
+            cv::warpPerspective(src, b, hm, b.size(), i ? cv::INTER_CUBIC : cv::INTER_LINEAR,
+                                k.cvborder);
+            double all = 0, inner = 0;
+            for (int y = 0; y < h; y++)
+                for (int x = 0; x < w; x++) {
+                    double X = g.m[0][0] * x + g.m[0][1] * y + g.m[0][2];
+                    double Y = g.m[1][0] * x + g.m[1][1] * y + g.m[1][2];
+                    double Wd = g.m[2][0] * x + g.m[2][1] * y + g.m[2][2];
+                    double u = X / Wd, v = Y / Wd;
+                    bool in = Wd > 0 && u >= 2 && v >= 2 && u <= w - 3 && v <= h - 3;
+                    for (int c = 0; c < 3; c++) {
+                        double pa, pb;
+                        if (k.depth == CV_8U) {
+                            pa = a.ptr<unsigned char>(y)[x * 3 + c];
+                            pb = b.ptr<unsigned char>(y)[x * 3 + c];
+                        } else if (k.depth == CV_16S) {
+                            pa = a.ptr<short>(y)[x * 3 + c];
+                            pb = b.ptr<short>(y)[x * 3 + c];
+                        } else {
+                            pa = a.ptr<double>(y)[x * 3 + c];
+                            pb = b.ptr<double>(y)[x * 3 + c];
+                        }
+                        double d = std::fabs(pa - pb) / span;
+                        all = std::max(all, d);
+                        if (in)
+                            inner = std::max(inner, d);
+                    }
+                }
+            std::printf("%-15s %-9s %10.3g %10.3g\n", k.name, i ? "bicubic" : "bilinear", all, inner);
+        }
+    }
+}
 
 int main(int argc, char **argv)
 {
@@ -206,5 +289,6 @@ int main(int argc, char **argv)
         }
     }
     std::printf("largest ratio %.2f (goal <= 0.70)\n", worst);
+    new_options();
     return 0;
 }
