@@ -1,7 +1,9 @@
 // bench_robust_opencv.cpp — robust homographies against OpenCV in the same
 // run, single thread: p2_homography_robust (each score) against
 // cv::findHomography with RANSAC, USAC_DEFAULT, USAC_MAGSAC, USAC_ACCURATE,
-// all with the same threshold (3 px), confidence (0.999) and cap (10000).
+// all with the same threshold (3 px) and confidence (0.999); OpenCV with a
+// cap of 10000 samples, p2 with its defaults (a cap of 100000, which the
+// confidence ends before on this grid, and the robust final fit).
 //
 // Data: n matches in a 1000-pixel image, H with a moderate perspective, a
 // share of the matches replaced by uniform points (outliers), sigma = 1 px
@@ -173,7 +175,7 @@ int main(int argc, char **argv)
         {"cv USAC_DEFAULT", 0, cv::USAC_DEFAULT}, {"cv USAC_MAGSAC", 0, cv::USAC_MAGSAC},
         {"cv USAC_ACCURATE", 0, cv::USAC_ACCURATE}};
     const int nm = sizeof methods / sizeof methods[0];
-    std::printf("# %d seeds, threshold %g px, sigma %g px, confidence 0.999, cap 10000, 1 thread\n",
+    std::printf("# %d seeds, threshold %g px, sigma %g px, confidence 0.999, cv cap 10000, 1 thread\n",
                 seeds, THRESHOLD, SIGMA);
     std::printf("%-5s %-4s %-17s %10s %8s %9s %8s %8s %6s %9s\n", "n", "out", "method",
                 "median_ms", "x_RANSAC", "RMS_px", "RMS/bnd", "prec", "recall", "fail_%");
