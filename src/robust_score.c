@@ -102,7 +102,12 @@ static inline size_t one_linear(double *c, const double *hm, double t2, double k
 /*
  * Four matches at once in the compilers' portable vector extension (two
  * SSE2 registers, or one AVX2 register in the x86-64-v3 clone): the same
- * operations as ratio() lane by lane, the select done on masks.
+ * operations as ratio() lane by lane, the select done on masks.  Measured
+ * against the scalar loop below compiled alone (the same clones): p2 MSAC
+ * in bench_robust_opencv 20 5000 0.8 takes 2.2-2.8 ms with it and 12-20 ms
+ * without, 1000 0.8 1.1-1.3 ms and 1.6-2.3 ms; the compiler does not
+ * vectorise the scalar form, which stays for compilers without the
+ * extension.
  */
 typedef double v4 __attribute__((vector_size(32)));
 typedef long long v4l __attribute__((vector_size(32)));
