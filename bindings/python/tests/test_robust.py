@@ -187,3 +187,57 @@ def test_lmeds_and_refines():
         assert np.sqrt(np.mean(err ** 2)) < 0.3
     est, info = p2geom.euclidean_robust(src, p2geom.map_points(np.eye(3), src) + 5, 1.0)
     assert abs(est[0, 2] / est[2, 2] - 5) < 1e-9
+
+
+@pytest.mark.parametrize("n", [4, 5, 6])
+def test_small_n_opencv_accuracy(n):
+    # OpenCV's accuracy setting: random points, a random H, exact images
+    rng = np.random.default_rng(100 + n)
+    for trial in range(20):
+        h = _h(rng)
+        src = rng.uniform(0, 100, (n, 2))
+        est, info = p2geom.homography_robust(src, p2geom.map_points(h, src), 3.0, seed=trial)
+        assert _same(est, h) < 1e-10 and info.inliers == n
+        assert info.minimal == (n == 4)
+
+
+def test_range_offsets():
+    # 900-pixel data far from the origin: the right H or OutOfRange, never a wrong H
+    rng = np.random.default_rng(16)
+    g = np.array([[1.05, 0.03, 20], [-0.02, 0.97, -10], [2e-4, -1e-4, 1.0]])
+    loc = rng.uniform(0, 900, (40, 2))
+    img = p2geom.map_points(g, loc)
+    for e in range(6, 16):
+        src, dst = loc + 10.0 ** e, img + 10.0 ** e
+        for fit in (lambda: p2geom.homography(src, dst)[0],
+                    lambda: p2geom.homography_robust(src, dst, 1.0)[0]):
+            try:
+                h = fit()
+            except p2geom.OutOfRange:
+                assert e >= 7
+                continue
+            x = np.c_[src, np.ones(40)].astype(np.longdouble) @ h.astype(np.longdouble).T
+            err = np.abs(x[:, :2] / x[:, 2:] - dst).max()
+            assert err < 2e-6 * 900
+
+
+def test_high_outliers_defaults():
+    # 94 % outliers, half of them near misses as in real matches: solved with the defaults
+    rng = np.random.default_rng(17)
+    h = _h(rng)
+    n = 1500
+    src = rng.uniform(0, 1000, (n, 2))
+    dst = p2geom.map_points(h, src)
+    truth = rng.uniform(0, 1, n) >= 0.94
+    dst[truth] += rng.normal(0, 0.7, (truth.sum(), 2))
+    bad = ~truth
+    near = bad & (rng.uniform(0, 1, n) < 0.5)
+    a = rng.uniform(0, 2 * np.pi, near.sum())
+    d = rng.uniform(5, 40, near.sum())
+    dst[near] += np.c_[d * np.cos(a), d * np.sin(a)]
+    far = bad & ~near
+    dst[far] = rng.uniform(0, 1000, (far.sum(), 2))
+    est, info = p2geom.homography_robust(src, dst, 3.0)
+    err = np.linalg.norm(p2geom.map_points(est, src[truth]) - p2geom.map_points(h, src[truth]),
+                         axis=1)
+    assert np.sqrt(np.mean(err ** 2)) < 2.0
