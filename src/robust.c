@@ -307,8 +307,8 @@ static void local_opt(struct state *st, p2_mat3 *g, double *cost, size_t *count)
             break;
     }
     inner_ransac(st, g, cost, count);
-    /* again from the result while it gains support: the model that took
-     * in one far inlier reaches the next */
+    /* again from the result while it gains support (more than 1 %): the
+     * model that took in one far inlier reaches the next */
     for (int pass = 0; pass < LO_PASSES; pass++) {
         size_t before = *count;
         const p2_mat3 start = *g;
@@ -331,7 +331,9 @@ static void local_opt(struct state *st, p2_mat3 *g, double *cost, size_t *count)
                 cur = f;
             }
         }
-        if (*count <= before)
+        /* a gain of 1 % or less is the noise at the band's edge: no far
+         * inliers left to reach */
+        if (*count <= before + before / 100)
             break;
     }
 }
