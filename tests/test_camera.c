@@ -442,7 +442,10 @@ static void test_select_bad_input(void)
      * every point is behind the first camera */
     int w = 0;
     best_error(m, count, &s.r, s.t, s.n, &w);
-    CU_ASSERT_EQUAL(p2_homography_motion_select(kept, &nk, behind, &m[w ^ 1], 1, &s.k, &s.k2, n, src, dst), P2_OK);
+    p2_motion twin[4];
+    memset(twin, 0, sizeof twin);
+    twin[0] = m[w ^ 1];
+    CU_ASSERT_EQUAL(p2_homography_motion_select(kept, &nk, behind, twin, 1, &s.k, &s.k2, n, src, dst), P2_OK);
     CU_ASSERT_EQUAL(nk, 0);
     CU_ASSERT_EQUAL(behind[0], n);
 }
