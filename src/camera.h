@@ -7,7 +7,8 @@
  * camera's frame is seen at x ~ K X, K = [fx s cx; 0 fy cy; 0 0 1].  The
  * plane Z = 0 of a target's frame is seen through H ~ K [r1 r2 t]
  * (HZ §8.8.1); two views of a plane n^T X = d through
- * H ~ K2 (R + t n^T / d) K^-1 (HZ (13.2)).
+ * H ~ K2 (R + t n^T / d) K^-1 (HZ (13.2), whose plane is written
+ * n^T X + d = 0: hence its minus sign).
  */
 #ifndef P2_CAMERA_H
 #define P2_CAMERA_H
@@ -28,7 +29,7 @@ void p2__k_inverse(p2_mat3 *ki, const p2_mat3 *kn);
 /* out = a b and a x for 3x3 row-major arrays */
 void p2__mul33(p2_mat3 *out, const p2_mat3 *a, const p2_mat3 *b);
 
-/* R <- exp([w]x) R (Rodrigues' formula, HZ (A4.9)) */
+/* R <- exp([w]x) R (Rodrigues' formula) */
 void p2__rotate_left(p2_mat3 *r, const double w[3]);
 
 /*

@@ -4,9 +4,9 @@
  * Each plane-to-image homography H = K [r1 r2 t] gives two linear
  * constraints on the image of the absolute conic w = K^-T K^-1, as r1, r2
  * are orthonormal:  h1^T w h2 = 0  and  h1^T w h1 - h2^T w h2 = 0  (HZ
- * (8.13)-style, with w's entries (w11, w12, w22, w13, w23, w33) as the
- * unknowns; zero skew, the default, drops w12, a known principal point (moved to the
- * origin) w13 and w23).  The 2m rows go through the DLT driver
+ * §8.8.1), linear in w's entries (w11, w12, w22, w13, w23, w33); zero
+ * skew, the default, drops w12, a known principal point (moved to the
+ * origin) w13 and w23.  The 2m rows go through the DLT driver
  * (estimate_dlt.h) in a conditioned image frame; K is then w's inverse
  * Cholesky factor, the poses those of camera_pose.c.  Given the points,
  * K and the poses are refined together on the reprojection error (the ML
@@ -66,7 +66,7 @@ static int conditioned_h(double hc[3][3], const double *h, const p2__sim2 *t)
     return 1;
 }
 
-/* v_ij of HZ/Zhang: h_i^T w h_j = v_ij . (w11, w12, w22, w13, w23, w33) */
+/* Zhang's v_ij: h_i^T w h_j = v_ij . (w11, w12, w22, w13, w23, w33) */
 static void vij(double v[6], double hc[3][3], int i, int j)
 {
     const double a1 = hc[0][i], a2 = hc[1][i], a3 = hc[2][i];

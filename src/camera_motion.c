@@ -1,6 +1,6 @@
 /*
  * camera_motion.c — the motions (R, t/d, n) of two calibrated views of a
- * plane from their homography, H ~ K2 (R + t n^T / d) K^-1 (HZ (13.2)),
+ * plane from their homography, H ~ K2 (R + t n^T / d) K^-1 (HZ (13.2) for the plane n^T X = d),
  * and the choice among them by the points' depths.
  *
  * The decomposition is the SVD-based one of Faugeras & Lustman (1988) in
