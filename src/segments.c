@@ -25,6 +25,15 @@
 #include "internal.h"
 #include "segments.h"
 
+/* the loops over a row written to be vectorised (the resampling's
+ * vertical pass, the field): GCC's -O2 cost model vectorises only loops
+ * of known trip count, these are vectorised whatever their length */
+#if defined(__GNUC__) && !defined(__clang__)
+#  define ROW_LOOP __attribute__((optimize("vect-cost-model=dynamic")))
+#else
+#  define ROW_LOOP
+#endif
+
 #define DEFAULT_SCALE 0.8
 #define SIGMA_SCALE 0.6
 /* the Gaussian is cut where it is below 10^-3 of its peak */
@@ -173,8 +182,10 @@ static int read_row(float *out, const p2_image *im, size_t y)
 
 /* the taps of output sample i of n, scale s: the source samples j near
  * c = (i + 1/2) / s - 1/2, weights exp(-(j - c)^2 / (2 sigma^2)) summing
- * to 1, indices reflected at the ends (j -> -1 - j, j -> 2 m - 1 - j) */
-static void kernel(float *wt, uint32_t *ix, size_t n, size_t m, const plan *pl)
+ * to 1, indices reflected at the ends (j -> -1 - j, j -> 2 m - 1 - j);
+ * stored by output sample (tap k of sample i at i t + k), or by_tap (at
+ * k n + i) */
+static void kernel(float *wt, uint32_t *ix, size_t n, size_t m, const plan *pl, int by_tap)
 {
     int t = pl->taps, half = t / 2 - 1;
     for (size_t i = 0; i < n; i++) {
@@ -189,9 +200,43 @@ static void kernel(float *wt, uint32_t *ix, size_t n, size_t m, const plan *pl)
             double d = (double)j - c;
             while (j < 0 || j >= (long)m)   /* reflections: an image of a few pixels */
                 j = j < 0 ? -1 - j : 2 * (long)m - 1 - j;
-            wt[i * (size_t)t + (size_t)k] = (float)(exp(-a * d * d) / sum);
-            ix[i * (size_t)t + (size_t)k] = (uint32_t)j;
+            size_t at = by_tap ? (size_t)k * n + i : i * (size_t)t + (size_t)k;
+            wt[at] = (float)(exp(-a * d * d) / sum);
+            ix[at] = (uint32_t)j;
         }
+    }
+}
+
+/* one row of the horizontal pass: out[x] = sum_k w_k(x) row[j_k(x)], the
+ * taps by_tap so that each step over x is a gather (the terms of every
+ * out[x] still added in the order of k) */
+P2_CLONES ROW_LOOP static void horizontal(float *restrict out, const float *restrict row,
+                                          const float *restrict w, const uint32_t *restrict j,
+                                          size_t t, size_t sw)
+{
+    for (size_t x = 0; x < sw; x++)
+        out[x] = w[x] * row[j[x]];
+    for (size_t k = 1; k < t; k++) {
+        const float *restrict wk = w + k * sw;
+        const uint32_t *restrict jk = j + k * sw;
+        for (size_t x = 0; x < sw; x++)
+            out[x] += wk[x] * row[jk[x]];
+    }
+}
+
+/* one output row of the vertical pass: out = sum_k w[k] tmp row j[k],
+ * the terms added in the order of k (every clone gives the same bits) */
+P2_CLONES ROW_LOOP static void vertical(float *restrict out, const float *restrict tmp, const float *w,
+                               const uint32_t *j, size_t t, size_t sw)
+{
+    const float *r0 = tmp + (size_t)j[0] * sw;
+    for (size_t x = 0; x < sw; x++)
+        out[x] = w[0] * r0[x];
+    for (size_t k = 1; k < t; k++) {
+        const float *restrict rk = tmp + (size_t)j[k] * sw;
+        const float wk = w[k];
+        for (size_t x = 0; x < sw; x++)
+            out[x] += wk * rk[x];
     }
 }
 
@@ -210,39 +255,38 @@ static int resample(const plan *pl, const p2_image *im, char *base)
     float *wx = (float *)(void *)(base + pl->o_wx), *wy = (float *)(void *)(base + pl->o_wy);
     uint32_t *ix = (uint32_t *)(void *)(base + pl->o_ix), *iy = (uint32_t *)(void *)(base + pl->o_iy);
     float *tmp = (float *)(void *)(base + pl->o_tmp);
-    kernel(wx, ix, sw, pl->w, pl);
-    kernel(wy, iy, pl->sh, pl->h, pl);
+    kernel(wx, ix, sw, pl->w, pl, 1);
+    kernel(wy, iy, pl->sh, pl->h, pl, 0);
     for (size_t y = 0; y < pl->h; y++) {
         if (!read_row(row, im, y))
             return 0;
-        float *out = tmp + y * sw;
-        for (size_t x = 0; x < sw; x++) {
-            const float *w = wx + x * t;
-            const uint32_t *j = ix + x * t;
-            float acc = 0.0f;
-            for (size_t k = 0; k < t; k++)
-                acc += w[k] * row[j[k]];
-            out[x] = acc;
-        }
+        horizontal(tmp + y * sw, row, wx, ix, t, sw);
     }
-    for (size_t y = 0; y < pl->sh; y++) {
-        float *out = img + y * sw;
-        const float *w = wy + y * t;
-        const uint32_t *j = iy + y * t;
-        const float *r0 = tmp + (size_t)j[0] * sw;
-        for (size_t x = 0; x < sw; x++)
-            out[x] = w[0] * r0[x];
-        for (size_t k = 1; k < t; k++) {
-            const float *rk = tmp + (size_t)j[k] * sw;
-            const float wk = w[k];
-            for (size_t x = 0; x < sw; x++)
-                out[x] += wk * rk[x];
-        }
-    }
+    for (size_t y = 0; y < pl->sh; y++)
+        vertical(img + y * sw, tmp, wy + y * t, iy + y * t, t, sw);
     return 1;
 }
 
 /* ---- the level-line field (§2.2) ------------------------------------ */
+
+/* n points of one row of the field from the image rows r0 and r1 (the
+ * formulas below), written to be vectorised: no branch */
+P2_CLONES ROW_LOOP static void field_row(float *restrict nr, float *restrict dr, unsigned char *restrict ur,
+                                const float *restrict r0, const float *restrict r1, size_t n,
+                                float rho)
+{
+    for (size_t x = 0; x < n; x++) {
+        float p = r1[x + 1] - r0[x], q = r0[x + 1] - r1[x];
+        float gx = 0.5f * (p + q), gy = 0.5f * (p - q);
+        float g = sqrtf(gx * gx + gy * gy);
+        int ok = g > rho;
+        float d = ok ? g : 1.0f;
+        nr[x] = g;
+        dr[2 * x] = ok ? -gy / d : 0.0f;
+        dr[2 * x + 1] = ok ? gx / d : 0.0f;
+        ur[x] = (unsigned char)!ok;
+    }
+}
 
 /* at grid point (x, y), from the pixels a = (x, y), b = (x + 1, y),
  * c = (x, y + 1), d = (x + 1, y + 1):
@@ -268,20 +312,9 @@ static float field(const plan *pl, char *base)
             break;
         }
         const float *r0 = img + y * w, *r1 = r0 + w;
-        for (size_t x = 0; x + 1 < w; x++) {
-            float p = r1[x + 1] - r0[x], q = r0[x + 1] - r1[x];
-            float gx = 0.5f * (p + q), gy = 0.5f * (p - q);
-            float g = sqrtf(gx * gx + gy * gy);
-            nr[x] = g;
-            if (g > rho) {
-                dr[2 * x] = -gy / g, dr[2 * x + 1] = gx / g;
-                ur[x] = 0;
-                gmax = g > gmax ? g : gmax;
-            } else {
-                dr[2 * x] = dr[2 * x + 1] = 0.0f;
-                ur[x] = 1;
-            }
-        }
+        field_row(nr, dr, ur, r0, r1, w - 1, rho);
+        for (size_t x = 0; x + 1 < w; x++)
+            gmax = ur[x] == 0 && nr[x] > gmax ? nr[x] : gmax;
         nr[w - 1] = 0.0f, dr[2 * w - 2] = dr[2 * w - 1] = 0.0f, ur[w - 1] = 1;
     }
     return gmax;
