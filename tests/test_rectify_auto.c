@@ -430,7 +430,198 @@ static void test_corners_camera_errors(void)
     T_UNTOUCHED(&hh, &keep);
 }
 
+/* ---- synthetic photos: the textures drawn through the camera -------- */
+
+/* the texture's grey (0..1) at (x, y), 0.45 outside it */
+static double texture_grey(int kind, double x, double y)
+{
+    double tw = tex_w[kind], th = tex_h[kind];
+    if (!(x >= 0 && x < tw && y >= 0 && y < th))
+        return 0.45;
+    if (kind == TEX_FACADE) {
+        for (int f = 0; f < 6; f++) {
+            double y0 = 40 + f * 125;
+            if (y >= y0 + 114 && y < y0 + 122)
+                return 0.85; /* the cornice */
+            for (int k = 0; k < 4; k++) {
+                double x0 = 45 + k * 140;
+                if (x >= x0 && x < x0 + 80 && y >= y0 && y < y0 + 100)
+                    return 0.2; /* a window */
+            }
+        }
+        return 0.6;
+    }
+    if (kind == TEX_BRICK) {
+        double row = floor(y / 40), xo = fmod(row, 2) == 1 ? x + 45 : x;
+        return fmod(y, 40) < 4 || fmod(xo, 90) < 4 ? 0.35 : 0.7;
+    }
+    return fmod(floor(x / 60) + floor(y / 60), 2) == 0 ? 0.15 : 0.85;
+}
+
+/* the w x h u8 photo of the texture under hp: 3 x 3 samples a pixel,
+ * noise of 1% of the range */
+static void render(unsigned char *img, int kind, const p2_mat3 *hp, size_t w, size_t h, t_rng *r)
+{
+    p2_mat3 hi = t_inverse(hp);
+    for (size_t y = 0; y < h; y++)
+        for (size_t x = 0; x < w; x++) {
+            double acc = 0;
+            for (int a = 0; a < 3; a++)
+                for (int b = 0; b < 3; b++) {
+                    double u[2];
+                    t_map(u, &hi, (double)x - 0.5 + (a + 0.5) / 3, (double)y - 0.5 + (b + 0.5) / 3);
+                    acc += texture_grey(kind, u[0], u[1]);
+                }
+            double v = 255 * (acc / 9 + 0.01 * t_normal(r));
+            img[y * w + x] = (unsigned char)(v < 0 ? 0 : v > 255 ? 255 : lround(v));
+        }
+}
+
+/* the whole pipeline on photos: p2_line_segments, p2_rectify_auto */
+static void test_auto_photos(void)
+{
+    t_rng r = {36};
+    enum { W = 640, H = 480 };
+    static unsigned char img[W * H];
+    static double seg[6 * 4000], seg4[4 * 4000];
+    const size_t isz[2] = {W, H};
+    const double tilts[4] = {20, 32, 44, 55};
+    int verbose = getenv("T_VERBOSE") != NULL;
+    for (int t = 0; t < 4; t++) {
+        int good = 0, total = 0;
+        for (int kind = 0; kind < N_TEX; kind++)
+            for (int v = 0; v < 4; v++) {
+                p2_mat3 hp;
+                random_view(&hp, tilts[t], kind, W, H, &r);
+                render(img, kind, &hp, W, H, &r);
+                p2_image im = {W, H, W, 1, P2_SAMPLE_U8, img};
+                size_t n = 0;
+                total++;
+                CU_ASSERT_EQUAL_FATAL(p2_line_segments(seg, &n, 4000, &im, NULL, NULL, 0), P2_OK);
+                for (size_t i = 0; i < n; i++)
+                    memcpy(seg4 + 4 * i, seg + 6 * i, 4 * sizeof(double));
+                p2_mat3 hh, m;
+                size_t size[2];
+                p2_rectify_auto_info info;
+                memset(&info, 0, sizeof info);
+                info.size = sizeof info;
+                if (p2_rectify_auto(&hh, size, &info, NULL, n, seg4, isz, NULL) != P2_OK)
+                    continue;
+                CU_ASSERT_EQUAL(p2_mat3_mul(&m, &hh, &hp), P2_OK);
+                double angle, aspect;
+                int oriented = t_similarity_error(&angle, &aspect, &m, tex_w[kind], tex_h[kind]);
+                int ok = info.level == P2_RECTIFY_METRIC && angle < 0.5 && aspect < 0.01 && oriented;
+                good += ok;
+                if (verbose && !ok)
+                    printf("photo tilt %g kind %d: level %d angle %.3f aspect %.4f oriented %d\n",
+                           tilts[t], kind, info.level, angle, aspect, oriented);
+            }
+        if (verbose)
+            printf("photos at tilt %g: %d of %d\n", tilts[t], good, total);
+        CU_ASSERT(good * 10 >= total * 9);
+    }
+}
+
+/* pure noise: no segments, or a few that make no two families */
+static void test_auto_noise(void)
+{
+    t_rng r = {37};
+    enum { W = 320, H = 240 };
+    static unsigned char img[W * H];
+    static double seg[6 * 1000], seg4[4 * 1000];
+    for (size_t i = 0; i < W * H; i++)
+        img[i] = (unsigned char)(t_next(&r) & 255);
+    p2_image im = {W, H, W, 1, P2_SAMPLE_U8, img};
+    size_t n = 0;
+    CU_ASSERT_EQUAL_FATAL(p2_line_segments(seg, &n, 1000, &im, NULL, NULL, 0), P2_OK);
+    CU_ASSERT(n <= 3);
+    for (size_t i = 0; i < n; i++)
+        memcpy(seg4 + 4 * i, seg + 6 * i, 4 * sizeof(double));
+    const size_t isz[2] = {W, H};
+    p2_mat3 hh;
+    size_t size[2];
+    p2_rectify_auto_info info;
+    memset(&info, 0, sizeof info);
+    info.size = sizeof info;
+    T_STATUS(p2_rectify_auto(&hh, size, &info, NULL, n, seg4, isz, NULL), P2_EDEGENERATE);
+}
+
+/* a tiled floor 600 x 600: tiles of 60, each edge a segment, and the
+ * diagonals x - y = c, x + y = c every 120 in pieces of 80 */
+static size_t floor_segments(double *seg)
+{
+    size_t n = add(seg, 0, 0, 0, 600, 0);
+    n = add(seg, n, 600, 0, 600, 600);
+    n = add(seg, n, 600, 600, 0, 600);
+    n = add(seg, n, 0, 600, 0, 0);
+    for (int i = 1; i < 10; i++)
+        for (int j = 0; j < 10; j++) {
+            n = add(seg, n, j * 60 + 3, i * 60, j * 60 + 57, i * 60);
+            n = add(seg, n, i * 60, j * 60 + 3, i * 60, j * 60 + 57);
+        }
+    for (int c = -480; c <= 480; c += 120)
+        for (double t = 10; t < 600; t += 100) {
+            /* x - y = c and x + y = 600 + c, from x = t */
+            double x0 = t, x1 = t + 56;
+            if (x0 - c >= 0 && x1 - c <= 600 && x1 <= 600)
+                n = add(seg, n, x0, x0 - c, x1, x1 - c);
+            if (600 + c - x0 <= 600 && 600 + c - x1 >= 0 && x1 <= 600)
+                n = add(seg, n, x0, 600 + c - x0, x1, 600 + c - x1);
+        }
+    return n;
+}
+
+/* two orthogonal pairs, no camera: a photo cropped off its centre (the
+ * principal point 200, 120 pixels away from the photo's centre) makes the
+ * focal length from the first pair wrong, the second pair says so, and
+ * gives the metric itself; with the camera centred the camera passes */
+static void test_auto_pairs(void)
+{
+    t_rng r = {38};
+    static double tex[4 * 600], seg[4 * 700];
+    size_t nt = floor_segments(tex);
+    const size_t img[2] = {1280, 960};
+    int good = 0, camera = 0;
+    for (int v = 0; v < 10; v++) {
+        for (int crop = 0; crop < 2; crop++) {
+            p2_mat3 hp, hc;
+            t_camera_view(&hp, t_uniform(&r, 0.8, 1.5) * 1280, 35 * PI / 180,
+                          t_uniform(&r, -PI, PI), 0.0, 1280, 960, 600, 600, 0.5);
+            const p2_mat3 sh = {{{1, 0, crop ? 200 : 0}, {0, 1, crop ? 120 : 0}, {0, 0, 1}}};
+            CU_ASSERT_EQUAL(p2_mat3_mul(&hc, &sh, &hp), P2_OK);
+            size_t n = photo_segments(seg, tex, nt, &hc, 1280, 960, 0.2, 0, &r);
+            p2_mat3 hh, m;
+            size_t size[2];
+            p2_rectify_auto_info info;
+            memset(&info, 0, sizeof info);
+            info.size = sizeof info;
+            p2_rectify_auto_options opt;
+            memset(&opt, 0, sizeof opt);
+            opt.size = sizeof opt;
+            opt.max_vps = 6;
+            if (p2_rectify_auto(&hh, size, &info, NULL, n, seg, img, &opt) != P2_OK)
+                continue;
+            CU_ASSERT_EQUAL(p2_mat3_mul(&m, &hh, &hc), P2_OK);
+            double angle, aspect;
+            int oriented = t_similarity_error(&angle, &aspect, &m, 600, 600);
+            if (crop)
+                good += info.level == P2_RECTIFY_METRIC && info.source == P2_SOURCE_PAIRS
+                        && angle < 0.5 && aspect < 0.01 && oriented;
+            else
+                camera += info.source == P2_SOURCE_CAMERA && angle < 0.5 && aspect < 0.01;
+            if (getenv("T_VERBOSE"))
+                printf("pairs crop %d: level %d source %d angle %.3f aspect %.4f families %d\n",
+                       crop, info.level, info.source, angle, aspect, info.families);
+        }
+    }
+    CU_ASSERT(good >= 9);
+    CU_ASSERT(camera >= 9);
+}
+
 static CU_TestInfo tests[] = {
+    {"auto: two orthogonal pairs without the camera", test_auto_pairs},
+    {"auto: rendered photos through the detector", test_auto_photos},
+    {"auto: pure noise", test_auto_noise},
     {"auto: metric on >= 90% of views at every tilt", test_auto_views},
     {"auto: the region in front and in the output; affine", test_auto_region},
     {"auto: frames", test_auto_frames},
