@@ -68,8 +68,9 @@ def line_segments(image: Any, *, scale: float = 0.8, log_eps: float = 0.0) -> np
     (x1, y1, x2, y2, width, -log10 NFA), strongest gradients first
     (p2_line_segments).
 
-    Pixel (x, y) is ``image[y, x]``, centred on the point (x, y); the
-    brighter side is on the left of (x1, y1) -> (x2, y2) with y down.
+    Pixel (x, y) is ``image[y, x]``, centred on the point (x, y); a
+    segment is oriented, the gradient across it (dark to bright) along
+    (y2 - y1, x1 - x2).
     ``scale`` in [1/256, 1]: the picture is resampled by it first (after a
     Gaussian of deviation 0.6 / scale; 1: at full resolution, unsmoothed);
     ``log_eps``: a segment's NFA is at most 10^-log_eps, as many false

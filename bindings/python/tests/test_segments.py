@@ -35,6 +35,11 @@ def test_square_edges():
     assert len(seg) >= 4
     assert near_box(seg, (30.0, 20.0, 90.0, 70.0))
     assert np.all(seg[:, 4] >= 1.0) and np.all(seg[:, 5] > 0)
+    # oriented: the gradient (dark to bright) along (y2 - y1, x1 - x2)
+    # points into the box, from the segment's midpoint
+    g = np.stack([seg[:, 3] - seg[:, 1], seg[:, 0] - seg[:, 2]], axis=1)
+    mid = (seg[:, :2] + seg[:, 2:4]) / 2
+    assert np.all(np.sum(g * (np.array([60.0, 45.0]) - mid), axis=1) > 0)
 
 
 def test_types_and_colour_agree():
