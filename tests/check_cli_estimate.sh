@@ -170,7 +170,7 @@ run "$p2geom" estimate --robust 1 --seed 16 "$tmp/outliers.txt"
 cmp -s "$tmp/out" "$tmp/seed16" || fail "--seed 0x10 and 16 differ"
 # counted nouns: iterations, not samples; one correspondence, two of them
 run "$p2geom" estimate --robust 0.5 "$tmp/outliers.txt"
-grep -qE '^inliers 20 of 30 \(threshold 0.5, [0-9]+ iterations?\)$' "$tmp/out" \
+grep -qE '^inliers 20 of 30 \(threshold 0.5, [0-9]+ iterations?, stop [a-z]+\)$' "$tmp/out" \
     || fail "estimate --robust: not 'N iterations': $(cat "$tmp/out")"
 printf '0 0 1 1\n' >"$tmp/one.txt"
 run "$p2geom" estimate "$tmp/one.txt"

@@ -34,7 +34,7 @@ def matches(seed=3):
 def make():
     src, dst, wrong = matches()
     H, info = p2geom.homography_robust(src, dst, THRESHOLD, seed=7)
-    inlier = np.asarray(info.inliers, bool)
+    inlier = np.asarray(info.mask, bool)
 
     views = [draw.canvas(W, H_IMG, (245, 245, 245)) for _ in range(2)]
     for v in views:
@@ -48,7 +48,7 @@ def make():
         draw.polyline(img, [src[i], dst[i] + shift], color)
         draw.dot(img, *src[i], 3, color)
         draw.dot(img, *(dst[i] + shift), 3, color)
-    facts = {"H": H.tolist(), "n": len(src), "n_inliers": int(info.n_inliers),
+    facts = {"H": H.tolist(), "n": len(src), "n_inliers": int(info.inliers),
              "inliers": inlier.tolist(), "wrong": wrong.tolist(), "rms": float(info.rms),
              "src": src.tolist(), "dst": dst.tolist(), "shift": shift.tolist(),
              "threshold": THRESHOLD}
