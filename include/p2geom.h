@@ -113,12 +113,12 @@ P2_API P2_NODISCARD int p2_map_conic(p2_mat3 *out, const p2_mat3 *h, const p2_ma
 P2_API P2_NODISCARD int p2_map_dual_conic(p2_mat3 *out, const p2_mat3 *h, const p2_mat3 *cs);
 P2_API P2_NODISCARD int p2_map_points(double *out, size_t *n_ideal, unsigned char *ideal, const p2_mat3 *h, size_t n, const double *xy, double tol);
 P2_API P2_NODISCARD int p2_map_points_h(double *out, const p2_mat3 *h, size_t n, const double *xyw);
-/* k sets of n points, set j mapped by h[j] (1.1) */
+/* k sets of n points, set j mapped by h[j] (since 1.1) */
 P2_API P2_NODISCARD int p2_map_points_stack(double *out, size_t *n_ideal, unsigned char *ideal, size_t k, const p2_mat3 *h, size_t n, const double *xy, double tol);
 
 /* ---- the hierarchy of transformations (hierarchy.c) ---------------- */
 
-/* The groups of table 2.1, smallest first: class c is contained in every
+/* The groups of HZ table 2.1, smallest first: class c is contained in every
  * class c' >= c. */
 enum p2_class {
     P2_CLASS_EUCLIDEAN = 1,  /* orientation-preserving isometry, 3 dof */
@@ -135,7 +135,7 @@ enum p2_orientation {
     P2_ORIENTATION_PRESERVING = 1
 };
 
-/* The invariant properties of table 2.1, as bits. */
+/* The invariant properties of HZ table 2.1, as bits. */
 enum p2_invariant {
     P2_INV_CONCURRENCY = 0x0001,
     P2_INV_COLLINEARITY = 0x0002,
@@ -154,7 +154,7 @@ enum p2_invariant {
 };
 
 /* The parameters of A = R(theta) R(-phi) D R(phi), D = diag(lambda1,
- * lambda2) (2.12), and the translation t of H_A (2.11).  Frozen in 1.0;
+ * lambda2) HZ (2.12), and the translation t of H_A HZ (2.11).  Frozen in 1.0;
  * the caller sets size = sizeof(p2_affine_parts). */
 typedef struct p2_affine_parts {
     size_t size;
@@ -206,7 +206,7 @@ P2_API P2_NODISCARD int p2_p1_fixed_points(int *kind, double f[4], const p2_mat2
 
 /* ---- decompositions (decompose.c) ---------------------------------- */
 
-/* H = scale * hs * ha * hp (2.16) or H = scale * hp * ha * hs (2.17), with
+/* H = scale * hs * ha * hp HZ (2.16) or H = scale * hp * ha * hs HZ (2.17), with
  * hs = [s R t; 0 1], R = R(theta) diag(eps, 1), s > 0; ha = [K 0; 0 1], K
  * upper-triangular, det K = 1, k11 > 0; hp = [I 0; v^T v33].  Frozen in
  * 1.0; the caller sets size = sizeof(p2_decomposition). */
@@ -218,7 +218,7 @@ typedef struct p2_decomposition {
     p2_mat3 hp;
     double s;       /* > 0 */
     double theta;   /* (-pi, pi] */
-    int eps;        /* +1, or -1 when det H / h33 < 0 (2.16), det A < 0 (2.17) */
+    int eps;        /* +1, or -1 when det H / h33 < 0 HZ (2.16), det A < 0 HZ (2.17) */
     double t[2];
     p2_mat2 k;
     double v[2];
@@ -329,7 +329,7 @@ typedef struct p2_dlt_info {
  * (whichever fits the data better). */
 P2_API P2_NODISCARD int p2_normalize_points(p2_mat3 *t, size_t n, const double *xy, const double *w);
 P2_API P2_NODISCARD int p2_homography_4pt(p2_mat3 *h, const double src[8], const double dst[8], double tol);
-/* k quadruples, status[j] the outcome of quadruple j (1.1) */
+/* k quadruples, status[j] the outcome of quadruple j (since 1.1) */
 P2_API P2_NODISCARD int p2_homography_4pt_batch(p2_mat3 *h, int *status, size_t k, const double *src, const double *dst, double tol);
 P2_API P2_NODISCARD int p2_homography_dlt(p2_mat3 *h, p2_dlt_info *info, size_t n, const double *src, const double *dst, const double *w, double tol);
 P2_API P2_NODISCARD int p2_homography_lines(p2_mat3 *h, p2_dlt_info *info, size_t n, const double *src, const double *dst, double tol);
@@ -406,7 +406,7 @@ enum p2_score {
 enum p2_robust_stop {
     P2_ROBUST_STOP_CONFIDENCE = 1, /* enough samples for the confidence */
     P2_ROBUST_STOP_MAXITER = 2,    /* max_iter samples drawn before that */
-    P2_ROBUST_STOP_MINIMAL = 3     /* n is the minimal sample: nothing to search (1.2) */
+    P2_ROBUST_STOP_MINIMAL = 3     /* n is the minimal sample: nothing to search (since 1.2) */
 };
 
 /* P2_ROBUST_OFF in p2_robust_options.lo_iter or .refine turns that step off;
@@ -478,8 +478,8 @@ enum p2_sample {
     P2_SAMPLE_U8 = 1,   /* unsigned char, 0..255 */
     P2_SAMPLE_U16 = 2,  /* unsigned short, 0..65535 */
     P2_SAMPLE_F32 = 3,  /* float */
-    P2_SAMPLE_F64 = 4,  /* double (1.2) */
-    P2_SAMPLE_S16 = 5   /* short, -32768..32767 (1.2) */
+    P2_SAMPLE_F64 = 4,  /* double (since 1.2) */
+    P2_SAMPLE_S16 = 5   /* short, -32768..32767 (since 1.2) */
 };
 
 /* A row-major image of width x height pixels of `channels` interleaved
@@ -506,9 +506,9 @@ enum p2_border {
     P2_BORDER_CONSTANT = 0,    /* taps outside the source read fill[] */
     P2_BORDER_REPLICATE = 1,   /* taps outside the source read its nearest edge pixel */
     P2_BORDER_TRANSPARENT = 2, /* pixels whose preimage is outside are left */
-    P2_BORDER_REFLECT = 3,     /* fedcba|abcdef|fedcba: mirrored, edge pixel twice (1.2) */
-    P2_BORDER_REFLECT101 = 4,  /* fedcb|abcdef|edcba: mirrored about the edge pixel (1.2) */
-    P2_BORDER_WRAP = 5         /* cdef|abcdef|abcd: the source repeated (1.2) */
+    P2_BORDER_REFLECT = 3,     /* fedcba|abcdef|fedcba: mirrored, edge pixel twice (since 1.2) */
+    P2_BORDER_REFLECT101 = 4,  /* fedcb|abcdef|edcba: mirrored about the edge pixel (since 1.2) */
+    P2_BORDER_WRAP = 5         /* cdef|abcdef|abcd: the source repeated (since 1.2) */
 };
 
 /* p2_warp_options.flags */

@@ -5,8 +5,8 @@
  *
  * The decomposition is the SVD-based one of Faugeras & Lustman (1988) in
  * the form of Ma, Soatto, Kosecka & Sastry (An Invitation to 3-D Vision,
- * §5.3.3): E = K2^-1 H K = U S V^T scaled to s2 = 1, the rotation mapping
- * the two directions that E keeps at unit length, u1 = v2 and
+ * 2004; MaSKS §5.3.3): E = K2^-1 H K = U S V^T scaled to s2 = 1, the
+ * rotation mapping the two directions that E keeps at unit length, u1 = v2 and
  *     u = (sqrt(1 - s3^2) v1 +- sqrt(s1^2 - 1) v3) / sqrt(s1^2 - s3^2),
  * as E maps them (R u = E u for u on the plane's directions).  It is
  * chosen over the analytic formulas of Malis & Vargas (2007) because it

@@ -1,8 +1,8 @@
 /*
  * conic.c — conics and dual conics: representation, evaluation, tangents,
- * polarity and duality (section 2.2.3).
+ * polarity and duality (HZ §2.2.3).
  *
- * A conic is the symmetric p2_mat3 C of x^T C x = 0 (2.2); only the
+ * A conic is the symmetric p2_mat3 C of x^T C x = 0 HZ (2.2); only the
  * symmetric part of an input matrix matters.  Every scale-invariant test
  * works on the unit representative C^ = sym(C) / |sym(C)|_F and on unit
  * homogeneous vectors, so C and kC (k != 0, negative too), x and kx give
@@ -12,10 +12,10 @@
 
 #include "conic_frame.h"
 
-/* C of ax^2 + bxy + cy^2 + dx + ey + f = 0 (2.1):
+/* C of ax^2 + bxy + cy^2 + dx + ey + f = 0 HZ (2.1):
  *     [ a   b/2 d/2 ]
  *     [ b/2 c   e/2 ]
- *     [ d/2 e/2 f   ]                                         (2.2) */
+ *     [ d/2 e/2 f   ]                                         HZ (2.2) */
 P2_API int p2_conic_from_coeffs(p2_mat3 *c, const double coef[6])
 {
     P2_REQUIRE(c && coef);
@@ -26,7 +26,7 @@ P2_API int p2_conic_from_coeffs(p2_mat3 *c, const double coef[6])
     return P2_OK;
 }
 
-/* The coefficients a..f of (2.1) from any C: b = c12 + c21, and so on, so
+/* The coefficients a..f of HZ (2.1) from any C: b = c12 + c21, and so on, so
  * that the symmetric part is what is read. */
 P2_API int p2_conic_to_coeffs(double coef[6], const p2_mat3 *c)
 {
@@ -51,7 +51,7 @@ P2_API int p2_conic_symmetrize(p2_mat3 *out, const p2_mat3 *a)
     return P2_OK;
 }
 
-/* x^T C x (2.2), as given: not normalised. */
+/* x^T C x HZ (2.2), as given: not normalised. */
 P2_API int p2_conic_eval(double *value, const p2_mat3 *c, const p2_vec3 *x)
 {
     P2_REQUIRE(value && c && x);
@@ -122,7 +122,7 @@ P2_API int p2_conic_polar(p2_vec3 *l, const p2_mat3 *c, const p2_vec3 *x, double
     return polar(l, c, x, tol, 0);
 }
 
-/* The tangent l = C x at a point x of C (result 2.7): the polar of x,
+/* The tangent l = C x at a point x of C (HZ result 2.7): the polar of x,
  * refused (P2_EDEGENERATE) when x is not on C to tol (in the frame). */
 P2_API int p2_conic_tangent(p2_vec3 *l, const p2_mat3 *c, const p2_vec3 *x, double tol)
 {

@@ -1,6 +1,6 @@
 /*
  * conic_degenerate.c — degenerate conics: the line pair l m^T + m l^T
- * (example 2.8), the rank, splitting a rank-2 or rank-1 conic into its lines,
+ * (HZ example 2.8), the rank, splitting a rank-2 or rank-1 conic into its lines,
  * and the vertex (null vector) of a line pair.
  *
  * The rank is read on the conic in its own frame (conic_frame.h): C and
@@ -16,7 +16,7 @@
 
 #include "conic_frame.h"
 
-/* C = l m^T + m l^T (example 2.8), from the unit vectors of l and m. */
+/* C = l m^T + m l^T (HZ example 2.8), from the unit vectors of l and m. */
 P2_API int p2_conic_from_lines(p2_mat3 *c, const p2_vec3 *l, const p2_vec3 *m)
 {
     P2_REQUIRE(c && l && m);
@@ -211,7 +211,7 @@ P2_API int p2_conic_split(int *kind, p2_vec3 *l, p2_vec3 *m, const p2_mat3 *c, d
 }
 
 /* The vertex of a rank-2 conic: the meet of its two lines, real or complex
- * (example 2.8: l x m for C = l m^T + m l^T): the centre x0 of two crossing
+ * (HZ example 2.8: l x m for C = l m^T + m l^T): the centre x0 of two crossing
  * lines, the ideal point (e2, 0) of parallel ones, l_inf x m for a line and
  * l_inf. */
 P2_API int p2_conic_vertex(p2_vec3 *x, const p2_mat3 *c, double tol)

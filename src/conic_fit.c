@@ -1,7 +1,7 @@
 /*
  * conic_fit.c — conics through points: the conic through five points and
  * the dual conic tangent to five lines (the null vector of the 5 x 6 system
- * (2.3)), the algebraic least-squares fit through n >= 5 points, and the
+ * HZ (2.3)), the algebraic least-squares fit through n >= 5 points, and the
  * ellipse-specific direct fit through n >= 6 points.
  *
  * Points are conditioned first (Hartley): translated to their centroid and
@@ -17,7 +17,7 @@
 #include "conic_internal.h"
 #include "condition.h"
 
-/* the row of (2.3) for a homogeneous point: (x^2, xy, y^2, xw, yw, w^2) */
+/* the row of HZ (2.3) for a homogeneous point: (x^2, xy, y^2, xw, yw, w^2) */
 static void design_row(double row[6], const double u[3])
 {
     row[0] = u[0] * u[0];
@@ -115,7 +115,7 @@ static int uncondition(p2_mat3 *c, const double k[6], const p2__sim2 *tc)
     if (!(tc->s >= 0x1p-500 && tc->s <= 0x1p500))
         return P2_EDEGENERATE;
     p2_mat3 ct, t, r;
-    if (p2_conic_from_coeffs(&ct, k) != P2_OK) /* (2.2) */
+    if (p2_conic_from_coeffs(&ct, k) != P2_OK) /* HZ (2.2) */
         return P2_EDEGENERATE;
     p2__sim2_matrix(&t, tc);
     p2__congruence3(&r.m[0][0], &t.m[0][0], &ct.m[0][0]);
@@ -151,7 +151,7 @@ static int five(p2_mat3 *out, const p2_vec3 x[5], double tol, int conditioned)
     return uncondition(out, k, &tc);
 }
 
-/* The conic through five points: c = (a..f) with rows (2.3) c = 0. */
+/* The conic through five points: c = (a..f) with rows HZ (2.3) c = 0. */
 P2_API int p2_conic_through_points(p2_mat3 *c, const p2_vec3 x[5], double tol)
 {
     P2_REQUIRE(c && x);
@@ -159,7 +159,7 @@ P2_API int p2_conic_through_points(p2_mat3 *c, const p2_vec3 x[5], double tol)
 }
 
 /* The dual conic tangent to five lines: the same system with lines,
- * l^T C* l = 0 (2.4); lines are only scaled to unit norm. */
+ * l^T C* l = 0 HZ (2.4); lines are only scaled to unit norm. */
 P2_API int p2_dual_conic_through_lines(p2_mat3 *dual, const p2_vec3 l[5], double tol)
 {
     P2_REQUIRE(dual && l);

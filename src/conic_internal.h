@@ -15,7 +15,7 @@
  */
 int p2__conic_unit(double q[3][3], const p2_mat3 *c);
 
-/* c = u v^T + v u^T for the unit vectors u, v of a and b (example 2.8);
+/* c = u v^T + v u^T for the unit vectors u, v of a and b (HZ example 2.8);
  * P2_ENONFINITE, P2_EDEGENERATE when a or b is not finite, or zero. */
 int p2__conic_pair(p2_mat3 *c, const double a[3], const double b[3]);
 
@@ -34,7 +34,7 @@ void p2__plane_basis(double p[3], double q[3], const double n[3]);
  *   det M < 0          ->  2, two points, pts[0], pts[1];
  *   det M > 0          ->  0, no real point.
  * The points are unit vectors.  -det M = -(m1 m2) is the discriminant,
- * and for a line l with unit normal n, det M = n^T adj(q) n (2.4).
+ * and for a line l with unit normal n, det M = n^T adj(q) n HZ (2.4).
  */
 int p2__pencil_points(double pts[2][3], double q[3][3], const double p[3],
                       const double r[3], double tol);
@@ -52,7 +52,7 @@ void p2__point_sign(p2_vec3 *out, const double u[3]);
 /*
  * The ellipse fit of p2_conic_fit_ellipse in the data's conditioned frame
  * x^ = s (x - c) (conic_fit.c), after the checks of tol and xy: the
- * coefficients k = (a..f) of (2.1) there and the frame t.  n = 5: the
+ * coefficients k = (a..f) of HZ (2.1) there and the frame t.  n = 5: the
  * conic through the points when it is an ellipse to tol; n >= 6: the
  * direct fit.
  */

@@ -7,7 +7,7 @@
  * on the line l with unit normal n and orthonormal basis p, r, the form
  * restricted to the line is M = [p r]^T C^ [p r] (C^ of unit Frobenius
  * norm), with eigenvalues |m1| >= |m2|; |m2| <= tol is a tangency (one
- * double point), and det M = n^T adj(C^) n is the dual-conic test (2.4).
+ * double point), and det M = n^T adj(C^) n is the dual-conic test HZ (2.4).
  * By Weyl's inequality a perturbation of C of relative size rho moves m1
  * and m2 by at most rho.
  */
@@ -53,7 +53,7 @@ P2_API int p2_conic_intersect_line(int *count, p2_vec3 x[2], const p2_mat3 *c,
     return P2_OK;
 }
 
-/* l^T C* l = 0 (2.4) with C* = adj C: a double point on l, or l a
+/* l^T C* l = 0 HZ (2.4) with C* = adj C: a double point on l, or l a
  * component of C (then every point of l is a double point). */
 P2_API int p2_conic_is_tangent_line(int *tangent, const p2_mat3 *c, const p2_vec3 *l, double tol)
 {

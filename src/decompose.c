@@ -1,7 +1,7 @@
 /*
  * decompose.c — the affine decomposition A = R(theta) R(-phi) D R(phi)
- * (2.12) through a closed-form 2x2 SVD, and the decompositions of a
- * projectivity H = H_S H_A H_P (2.16) and H = H_P H_A H_S (2.17).
+ * HZ (2.12) through a closed-form 2x2 SVD, and the decompositions of a
+ * projectivity H = H_S H_A H_P HZ (2.16) and H = H_P H_A H_S HZ (2.17).
  */
 #include <string.h>
 
@@ -26,7 +26,7 @@ static p2_mat2 mul2(p2_mat2 a, p2_mat2 b)
     return c;
 }
 
-/* A = R(theta) R(-phi) diag(lambda1, lambda2) R(phi) (2.12) */
+/* A = R(theta) R(-phi) diag(lambda1, lambda2) R(phi) HZ (2.12) */
 P2_API int p2_affine_compose(p2_mat3 *h, const p2_affine_parts *p)
 {
     P2_REQUIRE(h && p);
@@ -134,7 +134,7 @@ static int fill(p2_decomposition *out, double scale, double theta, int eps, cons
 }
 
 /*
- * H = H_S H_A H_P (2.16): the product's last row is (v^T, v33), so H_P
+ * H = H_S H_A H_P HZ (2.16): the product's last row is (v^T, v33), so H_P
  * takes H's own last row and the equality is exact, whatever the scale of
  * H; t = (h13, h23) / v33, and s R K = A - t v^T = M.  M = R U by a QR
  * factorisation with u11 > 0 and R = R(theta) diag(eps, 1), eps = sign det M
@@ -180,7 +180,7 @@ P2_API int p2_decompose_sap(p2_decomposition *d, const p2_mat3 *h, double tol)
 }
 
 /*
- * H = lambda H_P H_A H_S (2.17), H_P = [I 0; v^T 1]:
+ * H = lambda H_P H_A H_S HZ (2.17), H_P = [I 0; v^T 1]:
  *   lambda s K R = A,  lambda K t = (h13, h23),  v^T A = (h31, h32),
  *   lambda = h33 - v^T (h13, h23) = det H / det A (Schur complement).
  * A / lambda = U R is an RQ factorisation with R = R(theta) diag(eps, 1),

@@ -1,8 +1,8 @@
 /*
- * estimate_affine.c — the subgroups of the hierarchy (section 2.4) from
+ * estimate_affine.c — the subgroups of the hierarchy (HZ §2.4) from
  * point correspondences, by least squares in conditioned coordinates:
- * affinities (2.10) from n >= 3, similarities (2.9) from n >= 2 (Umeyama's
- * method, with the orientation an explicit choice), isometries (2.7) from
+ * affinities HZ (2.10) from n >= 3, similarities HZ (2.9) from n >= 2 (Umeyama's
+ * method, with the orientation an explicit choice), isometries HZ (2.7) from
  * n >= 2.  Each returns H in its block form, last row (0, 0, 1).
  */
 #include "internal.h"
@@ -181,7 +181,7 @@ static int ortho_solve(p2_mat3 *h, size_t n, const double *src, const double *ds
 }
 
 /*
- * Similarity (2.9): x' = k R x + t.  In conditioned coordinates the scale
+ * Similarity HZ (2.9): x' = k R x + t.  In conditioned coordinates the scale
  * is tr(R^T S) / sum w |x|^2 (Umeyama), and undoing the conditioning
  * multiplies it by s / s'.
  */
@@ -192,7 +192,7 @@ P2_API int p2_similarity_fit(p2_mat3 *h, size_t n, const double *src, const doub
 }
 
 /*
- * Isometry (2.7): x' = R x + t, R a rotation (a Euclidean transformation)
+ * Isometry HZ (2.7): x' = R x + t, R a rotation (a Euclidean transformation)
  * or, by choice, a reflection.  The best R is the similarity's; with the
  * scale fixed to 1 the best t still matches the centroids.
  */

@@ -139,7 +139,7 @@ int p2__dlt_finish(p2_mat3 *h, p2_dlt_info *info, const double *sv, const double
 
 /*
  * x'_i = H x_i gives, for the conditioned pair (x, y, 1) -> (x', y', 1),
- * the two rows of section 2.3's equations
+ * the two rows of HZ §2.3's equations
  *     [p^T  0^T  -x' p^T]  h = 0,     [0^T  p^T  -y' p^T]  h = 0,
  * with p = (x, y, 1) and h the rows of H.  Both rows share p, so the
  * 2n x 9 matrix A = [P 0 -XP; 0 P -YP] (X, Y the diagonals of x', y') is

@@ -2,7 +2,7 @@
  * estimate_lines.c — homographies from line correspondences, and from a mix
  * of point and line correspondences, by the normalised DLT.
  *
- * A line maps as l' = H^-T l (2.6), that is l ~ H^T l': each line pair
+ * A line maps as l' = H^-T l HZ (2.6), that is l ~ H^T l': each line pair
  * gives l x (H^T l') = 0, two independent equations linear in the entries
  * of H, as each point pair gives x' x (H x) = 0.  Both kinds of rows are
  * written in one conditioned frame (points x^ = T x, lines l^ = T^-T l) and

@@ -1,5 +1,5 @@
 /*
- * estimate_p1.c — the homography of the projective line P^1 (section 2.5)
+ * estimate_p1.c — the homography of the projective line P^1 (HZ §2.5)
  * from n >= 3 correspondences of finite points x -> x', by the normalised
  * DLT; exact for n = 3.
  */

@@ -1,5 +1,5 @@
 /*
- * hierarchy.c — the groups of table 2.1: classification, constructors and
+ * hierarchy.c — the groups of HZ table 2.1: classification, constructors and
  * the extraction of their parameters (2.4.1 to 2.4.4, 2.7 to 2.13).
  */
 #include <string.h>
@@ -29,7 +29,7 @@ int p2__classify(int *cls, int *orientation, const p2_mat3 *h, double tol)
         return P2_OK;
     }
     p2__conformal c = p2__split2(b.m[0][0], b.m[0][1], b.m[1][0], b.m[1][1]);
-    /* det A = rho_p^2 - rho_q^2: the sign of det(A / h33) (2.4.3) */
+    /* det A = rho_p^2 - rho_q^2: the sign of det(A / h33) (HZ §2.4.3) */
     *orientation = c.rho_p > c.rho_q ? P2_ORIENTATION_PRESERVING : P2_ORIENTATION_REVERSING;
     if (sqrt(2.0) * fmin(c.rho_p, c.rho_q) > tol * n) {
         *cls = P2_CLASS_AFFINE;
@@ -79,7 +79,7 @@ P2_API const char *p2_class_name(int cls)
     }
 }
 
-/* Table 2.1: a group inherits the invariants of every group above it. */
+/* HZ table 2.1: a group inherits the invariants of every group above it. */
 P2_API int p2_invariants_preserved(unsigned *flags, int cls)
 {
     P2_REQUIRE(flags);
@@ -106,7 +106,7 @@ void p2__similarity(p2_mat3 *h, double s, double theta, const double t[2], int e
     *h = r;
 }
 
-/* [eps cos, -sin, tx; eps sin, cos, ty; 0 0 1] (2.4.1) */
+/* [eps cos, -sin, tx; eps sin, cos, ty; 0 0 1] (HZ §2.4.1) */
 P2_API int p2_isometry_make(p2_mat3 *h, double theta, const double t[2], int eps)
 {
     P2_REQUIRE(h && t);
@@ -153,7 +153,7 @@ P2_API int p2_affine_make(p2_mat3 *h, const p2_mat2 *a, const double t[2])
     return P2_OK;
 }
 
-/* [A t; v^T v33] (2.13) */
+/* [A t; v^T v33] HZ (2.13) */
 P2_API int p2_projective_make(p2_mat3 *h, const p2_mat2 *a, const double t[2],
                               const double v[2], double v33)
 {
@@ -172,7 +172,7 @@ P2_API int p2_projective_make(p2_mat3 *h, const p2_mat2 *a, const double t[2],
     return P2_OK;
 }
 
-/* The elation H_P = [I 0; v^T v33] of (2.16). */
+/* The elation H_P = [I 0; v^T v33] of HZ (2.16). */
 P2_API int p2_elation_make(p2_mat3 *h, const double v[2], double v33)
 {
     P2_REQUIRE(h && v);
@@ -283,7 +283,7 @@ P2_API int p2_affine_params(p2_mat2 *a, double t[2], const p2_mat3 *h, double to
     return P2_OK;
 }
 
-/* The blocks of (2.13), as they are: no scale is chosen. */
+/* The blocks of HZ (2.13), as they are: no scale is chosen. */
 P2_API int p2_projective_blocks(p2_mat2 *a, double t[2], double v[2], double *v33,
                                 const p2_mat3 *h)
 {

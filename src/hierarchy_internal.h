@@ -48,14 +48,14 @@ static inline double p2__wrap_pi(double a)
     return a;
 }
 
-/* |x y| = x1 y2 - x2 y1, the bracket of two points of P^1 (2.5) */
+/* |x y| = x1 y2 - x2 y1, the bracket of two points of P^1 (HZ §2.5) */
 static inline double p2__bracket2(const double *x, const double *y)
 {
     return x[0] * y[1] - x[1] * y[0];
 }
 
 /*
- * The cross ratio (a b) / (c d) of four brackets (2.5), on their mantissas
+ * The cross ratio (a b) / (c d) of four brackets (HZ §2.5), on their mantissas
  * with the exponents summed apart, so that a product of two brackets does
  * not underflow where the quotient does not; P2_ERANGE when the quotient
  * exceeds DBL_MAX (c or d nonzero but below DBL_MAX / DBL_MIN of a b).

@@ -3,7 +3,7 @@
  * at infinity, incidence, collinearity, distances, angles, parallels.
  *
  * A point x = (x1, x2, x3) and a line l = (a, b, c) are homogeneous
- * 3-vectors; x lies on l when x . l = 0 (result 2.1 of the standard treatment).
+ * 3-vectors; x lies on l when x . l = 0 (HZ result 2.1).
  * Every test is relative: it compares quantities of the same degree in each
  * input, so x and k x (k != 0, negative too) give the same answer.  The zero
  * vector is neither a point nor a line: it gives P2_EDEGENERATE.
@@ -70,14 +70,14 @@ static int cross_distinct(p2_vec3 *out, const p2_vec3 *a, const p2_vec3 *b, doub
     return P2_OK;
 }
 
-/* l = x × y, the line through two points (result 2.4: the join) */
+/* l = x × y, the line through two points (HZ result 2.4: the join) */
 P2_API int p2_join(p2_vec3 *l, const p2_vec3 *x, const p2_vec3 *y, double tol)
 {
     P2_REQUIRE(l && x && y);
     return cross_distinct(l, x, y, tol);
 }
 
-/* x = l × m, the intersection of two lines (result 2.2: the meet) */
+/* x = l × m, the intersection of two lines (HZ result 2.2: the meet) */
 P2_API int p2_meet(p2_vec3 *x, const p2_vec3 *l, const p2_vec3 *m, double tol)
 {
     P2_REQUIRE(x && l && m);
@@ -127,7 +127,7 @@ P2_API int p2_line_at_infinity(p2_vec3 *l)
     return P2_OK;
 }
 
-/* x . l = 0 (result 2.1), as |x . l| <= tol |x| |l|: the cosine of the angle of
+/* x . l = 0 (HZ result 2.1), as |x . l| <= tol |x| |l|: the cosine of the angle of
  * the two vectors of R^3 */
 P2_API int p2_incident(int *on, const p2_vec3 *x, const p2_vec3 *l, double tol)
 {

@@ -1,12 +1,12 @@
 /*
- * invariant.c — the invariants of table 2.1: cross ratio of four collinear
- * points or four concurrent lines (2.5), ratio of lengths, ratio of areas,
+ * invariant.c — the invariants of HZ table 2.1: cross ratio of four collinear
+ * points or four concurrent lines (HZ §2.5), ratio of lengths, ratio of areas,
  * angle between lines.
  */
 #include "hierarchy_internal.h"
 
 /*
- * Cross(x1, x2; x3, x4) = |x1 x2| |x3 x4| / (|x1 x3| |x2 x4|) (2.5), with
+ * Cross(x1, x2; x3, x4) = |x1 x2| |x3 x4| / (|x1 x3| |x2 x4|) (HZ §2.5), with
  * |xi xj| the bracket of the points' coordinates on their common line l.
  * Taking l itself as the third column, det[xi xj l] = (xi x xj) . l is such
  * a bracket (l is not on l), so no basis of the line is chosen and ideal

@@ -1,6 +1,6 @@
 /*
  * map.c — applying a homography H to a point, a line, a conic and a dual
- * conic (2.5, 2.6, results 2.13 and 2.14).
+ * conic (HZ (2.5), (2.6), results 2.13 and 2.14).
  *
  * H, and every input, is first scaled by a power of two (exact), so that
  * nothing overflows or underflows whatever the scale of H; the results are
@@ -65,7 +65,7 @@ P2_INLINE int scaled_adjugate(p2_mat3 *adj, int e[3], double *dm, int *de, int *
     return P2_OK;
 }
 
-/* x' = H x (2.5), row by row: x'_i = 2^(e_i + ex) (2^-e_i h_i) . (2^-ex x) */
+/* x' = H x HZ (2.5), row by row: x'_i = 2^(e_i + ex) (2^-e_i h_i) . (2^-ex x) */
 P2_API int p2_map_point(p2_vec3 *out, const p2_mat3 *h, const p2_vec3 *x, double tol)
 {
     P2_REQUIRE(out && h && x);
@@ -111,7 +111,7 @@ P2_API int p2_map_point(p2_vec3 *out, const p2_mat3 *h, const p2_vec3 *x, double
     return P2_OK;
 }
 
-/* l' = H^-T l (2.6), as adj(H)^T l / det H */
+/* l' = H^-T l HZ (2.6), as adj(H)^T l / det H */
 P2_API int p2_map_line(p2_vec3 *out, const p2_mat3 *h, const p2_vec3 *l, double tol)
 {
     P2_REQUIRE(out && h && l);
@@ -132,7 +132,7 @@ P2_API int p2_map_line(p2_vec3 *out, const p2_mat3 *h, const p2_vec3 *l, double 
     return P2_OK;
 }
 
-/* C' = H^-T C H^-1 (result 2.13), as adj(H)^T C adj(H) / det(H)^2 */
+/* C' = H^-T C H^-1 (HZ result 2.13), as adj(H)^T C adj(H) / det(H)^2 */
 P2_API int p2_map_conic(p2_mat3 *out, const p2_mat3 *h, const p2_mat3 *c, double tol)
 {
     P2_REQUIRE(out && h && c);
@@ -156,7 +156,7 @@ P2_API int p2_map_conic(p2_mat3 *out, const p2_mat3 *h, const p2_mat3 *c, double
     return P2_OK;
 }
 
-/* C*' = H C* H^T (result 2.14); no inverse, so a singular H is accepted */
+/* C*' = H C* H^T (HZ result 2.14); no inverse, so a singular H is accepted */
 P2_API int p2_map_dual_conic(p2_mat3 *out, const p2_mat3 *h, const p2_mat3 *cs)
 {
     P2_REQUIRE(out && h && cs);

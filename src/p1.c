@@ -1,5 +1,5 @@
 /*
- * p1.c — the projective geometry of the line P^1 (2.5): points are
+ * p1.c — the projective geometry of the line P^1 (HZ §2.5): points are
  * homogeneous 2-vectors x = (x1, x2), x2 = 0 the ideal point, and a
  * projectivity is a non-singular 2x2 matrix, x' = H x.
  */
@@ -8,7 +8,7 @@
 
 #include "hierarchy_internal.h"
 
-/* Cross(x1, x2; x3, x4) = |x1 x2| |x3 x4| / (|x1 x3| |x2 x4|) (2.5) */
+/* Cross(x1, x2; x3, x4) = |x1 x2| |x3 x4| / (|x1 x3| |x2 x4|) (HZ §2.5) */
 P2_API int p2_p1_cross_ratio(double *cr, const double x[8], double tol)
 {
     P2_REQUIRE(cr && x);

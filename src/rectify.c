@@ -1,6 +1,6 @@
 /*
- * rectify.c — the rectifications of the plane after example 2.12 of the
- * reference: from the four imaged corners of a rectangle, from the imaged
+ * rectify.c — the rectifications of the plane after HZ example
+ * 2.12: from the four imaged corners of a rectangle, from the imaged
  * line at infinity (affine), and from the imaged dual conic of the
  * circular points (metric).
  *

@@ -11,7 +11,7 @@
 
 #include "internal.h"
 
-/* (a, b, c) = H (x, y, 1)  (2.5) */
+/* (a, b, c) = H (x, y, 1)  HZ (2.5) */
 static inline void p2__map_xy(double out[3], const double h[9], double x, double y)
 {
     out[0] = h[0] * x + h[1] * y + h[2];

@@ -5,10 +5,10 @@
  * from the paper:
  *
  *   1. the image, read as grey levels of 0..255, is resampled by the scale
- *      s (0.8) after a Gaussian of standard deviation 0.6 / s (§2.1);
+ *      s (0.8) after a Gaussian of standard deviation 0.6 / s (LSD §2.1);
  *   2. the gradient by the 2 x 2 differences, the level-line field, and
- *      the points whose |g| is below q / sin(tau) left out (§2.2, §2.3);
- *   3. the points in decreasing |g|, by 1024 bins (pseudo-ordering, §2.3),
+ *      the points whose |g| is below q / sin(tau) left out (LSD §2.2, §2.3);
+ *   3. the points in decreasing |g|, by 1024 bins (pseudo-ordering, LSD §2.3),
  *      each unused one the seed of a region (segments_region.c);
  *   4. a region's rectangle kept when its NFA is at most 10^-log_eps
  *      (segments_nfa.c), its points then used.
@@ -169,7 +169,7 @@ static int read_row(float *out, const p2_image *im, size_t y)
     return 1;
 }
 
-/* ---- Gaussian resampling (§2.1) ------------------------------------- */
+/* ---- Gaussian resampling (LSD §2.1) --------------------------------- */
 
 /* the taps of output sample i of n, scale s: the source samples j near
  * c = (i + 1/2) / s - 1/2, weights exp(-(j - c)^2 / (2 sigma^2)) summing
@@ -242,7 +242,7 @@ static int resample(const plan *pl, const p2_image *im, char *base)
     return 1;
 }
 
-/* ---- the level-line field (§2.2) ------------------------------------ */
+/* ---- the level-line field (LSD §2.2) -------------------------------- */
 
 /* at grid point (x, y), from the pixels a = (x, y), b = (x + 1, y),
  * c = (x, y + 1), d = (x + 1, y + 1):

@@ -20,7 +20,7 @@
 
 #include <stdint.h>
 
-/* the paper's constants (§2): the angle tolerance tau = pi / 8, the
+/* the paper's constants (LSD §2): the angle tolerance tau = pi / 8, the
  * quantisation error q = 2 grey levels of the gradient, the density of a
  * rectangle's region D = 0.7, 1024 bins of the pseudo-ordering; the
  * number of precisions tried per rectangle, 11, is in the tests' count */

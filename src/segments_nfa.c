@@ -1,6 +1,6 @@
 /*
- * segments_nfa.c — the number of false alarms of a rectangle (LSD, §2.7
- * of the paper): under the a-contrario model every point's level-line
+ * segments_nfa.c — the number of false alarms of a rectangle (LSD §2.7):
+ * under the a-contrario model every point's level-line
  * angle is uniform and independent, so a point is aligned with the
  * rectangle to within prec with probability p = prec / pi, and k aligned
  * points among n are at least as unlikely as the binomial tail

@@ -1,6 +1,6 @@
 /*
- * segments_region.c — from a seed point to a validated rectangle (LSD,
- * §2.4–2.9 of the paper): the line-support region grown over the
+ * segments_region.c — from a seed point to a validated rectangle (LSD
+ * §2.4–2.9): the line-support region grown over the
  * level-line field, the rectangle that approximates it, the refinement
  * of a region too sparse for its rectangle, and the improvement of the
  * rectangle's NFA by finer precisions and thinner widths.
@@ -8,7 +8,7 @@
 #include "internal.h"
 #include "segments.h"
 
-/* ---- region growing (§2.4) ------------------------------------------ */
+/* ---- region growing (LSD §2.4) -------------------------------------- */
 
 typedef struct region {
     size_t n;             /* points */
@@ -68,7 +68,7 @@ static void release(const p2__field *f, size_t from, size_t to)
         f->used[(size_t)f->ry[i] * f->w + (size_t)f->rx[i]] = 0;
 }
 
-/* ---- the rectangle of a region (§2.5) ------------------------------- */
+/* ---- the rectangle of a region (LSD §2.5) --------------------------- */
 
 /* the centre of mass of the points weighted by |g|, the direction of the
  * largest eigenvector of their weighted second moment (oriented as the
@@ -111,7 +111,7 @@ static double density(const region *g, const p2__rect *r)
     return (double)g->n / (p2__seg_max(len, 1.0) * r->width);
 }
 
-/* ---- refinement (§2.6) ---------------------------------------------- */
+/* ---- refinement (LSD §2.6) ------------------------------------------ */
 
 /* shrink the region to the points within a radius of the seed, by 3/4
  * at a time, until the rectangle's density is reached; 0 when fewer than
@@ -178,7 +178,7 @@ static int refine(const p2__field *f, region *g, p2__rect *r)
     return density(g, r) >= P2_SEG_DENSITY || shrink(f, g, r);
 }
 
-/* ---- rectangle improvement (§2.9) ----------------------------------- */
+/* ---- rectangle improvement (LSD §2.9) ------------------------------- */
 
 static void keep_if_better(p2__rect *best, double *score, const p2__field *f, const p2__rect *t)
 {

@@ -1,6 +1,6 @@
 /*
  * warp.c — p2_warp: resampling a source image into a destination image
- * under a homography (example 2.12 of the reference: the frontal view of a
+ * under a homography (HZ example 2.12: the frontal view of a
  * plane from its photograph).
  *
  * Destination pixel x_d = (x, y, 1) takes the value of the source at its

@@ -9,7 +9,7 @@ check_whole_line=1
 
 ex="1.707 0.586 1.0 2.707 8.242 2.0 1.0 2.0 1.0"
 
-# table 2.1, one of each class, negative scale included
+# HZ table 2.1, one of each class, negative scale included
 check euclidean 0 "class: euclidean" "$cli" classify 0 -1 3 1 0 4 0 0 1
 check euclidean-negative 0 "orientation: preserving" "$cli" classify 0 1 -3 -1 0 -4 0 0 -1
 check isometry 0 "class: isometry" "$cli" classify -1 0 0 0 1 0 0 0 1
@@ -26,7 +26,7 @@ check tol-tight 0 "class: affine" "$cli" classify --tol 1e-9 1.000001 0 0 0 1 0 
 check tol-loose 0 "class: similarity" "$cli" classify --tol 1e-3 2.000002 0 0 0 2 0 0 0 1
 check tol-looser 0 "class: euclidean" "$cli" classify --tol 1e-3 1.000001 0 0 0 1 0 0 0 1
 
-# example 2.15
+# HZ example 2.15
 check sap-hs 0 "HS: 1.414 -1.414 1; 1.414 1.414 2; 0 0 1" "$cli" decompose $ex
 check sap-ha 0 "HA: 0.5 1 0; 0 2 0; 0 0 1" "$cli" decompose $ex
 check sap-hp 0 "HP: 1 0 0; 0 1 0; 1 2 1" "$cli" decompose --order SAP $ex

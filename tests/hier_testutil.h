@@ -1,4 +1,4 @@
-/* hier_testutil.h — random members of the groups of table 2.1, for the
+/* hier_testutil.h — random members of the groups of HZ table 2.1, for the
  * hierarchy, decompose and invariant suites. */
 #ifndef P2_HIER_TESTUTIL_H
 #define P2_HIER_TESTUTIL_H

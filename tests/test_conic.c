@@ -89,7 +89,7 @@ static void test_tangent(void)
         CU_ASSERT_EQUAL(p2_conic_intersect_line(&count, pts, &c, &l, 1e-10), P2_OK);
         CU_ASSERT_EQUAL_FATAL(count, 1);
         CU_ASSERT(T_PROJ_DIST_VEC3(&pts[0], &x) < 1e-10);
-        /* l = C x (result 2.7) up to scale */
+        /* l = C x (HZ result 2.7) up to scale */
         p2_vec3 cx;
         CU_ASSERT_EQUAL(p2_mat3_mul_vec(&cx, &c, &x), P2_OK);
         CU_ASSERT(T_PROJ_DIST_VEC3(&cx, &l) < 1e-14);
@@ -144,8 +144,8 @@ static void test_dual(void)
         CU_ASSERT_EQUAL(p2_mat3_mul(&prod, &c, &d), P2_OK);
         const p2_mat3 eye = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
         CU_ASSERT(T_PROJ_DIST_MAT3(&prod, &eye) < 1e-13);
-        /* under x' = Hx: C' = H^-T C H^-1 (result 2.13), C*' = H C* H^T
-         * (result 2.14), and C*' ~ adj(C'); H has condition <= ~3 and
+        /* under x' = Hx: C' = H^-T C H^-1 (HZ result 2.13), C*' = H C* H^T
+         * (HZ result 2.14), and C*' ~ adj(C'); H has condition <= ~3 and
          * enters twice on each side: a few hundred eps */
         p2_mat3 h = t_homography(&r), hi, hit, ht;
         CU_ASSERT_EQUAL(p2_mat3_inverse(&hi, &h, TOL), P2_OK);

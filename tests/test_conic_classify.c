@@ -205,7 +205,7 @@ static void test_split(void)
         CU_ASSERT(fmin(d1, d2) < 1e-10);
         CU_ASSERT_EQUAL(p2_conic_from_lines(&back, &a, &b), P2_OK);
         CU_ASSERT(T_PROJ_DIST_MAT3(&back, &c) < 1e-12);
-        /* the null vector is the meet l x m (example 2.8) */
+        /* the null vector is the meet l x m (HZ example 2.8) */
         p2_vec3 lm = {{l.v[1] * m.v[2] - l.v[2] * m.v[1], l.v[2] * m.v[0] - l.v[0] * m.v[2],
                        l.v[0] * m.v[1] - l.v[1] * m.v[0]}};
         CU_ASSERT_EQUAL(p2_conic_vertex(&x, &c, TOL), P2_OK);

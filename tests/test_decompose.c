@@ -1,4 +1,4 @@
-/* test_decompose.c — the affine decomposition (2.12) and the projective
+/* test_decompose.c — the affine decomposition HZ (2.12) and the projective
  * ones (2.16, 2.17). */
 #include <float.h>
 #include <string.h>
@@ -244,7 +244,7 @@ static void test_projective_random(void)
     }
 }
 
-/* Example 2.15.  H is printed to 3 decimals, so its factors agree with the
+/* HZ example 2.15.  H is printed to 3 decimals, so its factors agree with the
  * printed ones to half a unit of the third decimal (each factor entry is
  * an O(1)-conditioned function of H's entries). */
 static void test_example_2_15(void)

@@ -294,7 +294,7 @@ static void test_4pt_scale_sweep(void)
     }
 }
 
-/* Example 2.12's configuration: a unit square onto a quadrilateral */
+/* HZ example 2.12's configuration: a unit square onto a quadrilateral */
 static void test_4pt_vector(void)
 {
     const double sq[8] = {0, 0, 1, 0, 1, 1, 0, 1};
@@ -664,7 +664,7 @@ static void test_dlt_bad_input(void)
 }
 
 /* a large n streams through a fixed memory; the answer stays exact */
-/* |A h| / |h| for the conditioned 2n x 9 system (section 2.3's rows) */
+/* |A h| / |h| for the conditioned 2n x 9 system (HZ §2.3's rows) */
 static double t_algebraic(const double h[9], size_t n, const double *src, const double *dst,
                           const p2_mat3 *ts, const p2_mat3 *td)
 {

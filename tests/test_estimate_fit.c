@@ -27,7 +27,7 @@ static void t_map(const p2_mat3 *h, size_t n, const double *src, double *dst)
     }
 }
 
-/* n random lines through pairs of points of [-1, 1]^2, and l' = H^-T l (2.6) */
+/* n random lines through pairs of points of [-1, 1]^2, and l' = H^-T l HZ (2.6) */
 static void t_lines(t_rng *r, const p2_mat3 *h, size_t n, double *src, double *dst)
 {
     p2_mat3 inv, invt;
@@ -240,7 +240,7 @@ static p2_mat3 t_similarity(t_rng *r, double scale, int reflect)
 {
     double th = t_uniform(r, -3.14159, 3.14159), c = scale * cos(th), s = scale * sin(th);
     double e = reflect ? -1.0 : 1.0;
-    /* (2.8) with the reflection diag(-1, 1, 1) of section 2.4.1 composed first */
+    /* HZ (2.8) with the reflection diag(-1, 1, 1) of HZ §2.4.1 composed first */
     p2_mat3 h = {{{e * c, -s, t_uniform(r, -2, 2)}, {e * s, c, t_uniform(r, -2, 2)}, {0, 0, 1}}};
     return h;
 }

@@ -83,7 +83,7 @@ static void test_classify_perturbed(void)
 
 static void test_classify_exact(void)
 {
-    /* the reflection diag(-1, 1, 1) of 2.4.1, and table 2.1's shapes */
+    /* the reflection diag(-1, 1, 1) of HZ §2.4.1, and HZ table 2.1's shapes */
     p2_mat3 refl = {{{-1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
     p2_mat3 sim = {{{0, -2, 3}, {2, 0, 1}, {0, 0, 1}}};
     p2_mat3 aff = {{{1, 1, 0}, {0, 1, 0}, {0, 0, 1}}};
@@ -127,7 +127,7 @@ static void test_class_table(void)
     }
     CU_ASSERT_PTR_NULL(p2_class_name(0));
     CU_ASSERT_PTR_NULL(p2_class_name(6));
-    /* table 2.1: each group inherits the invariants of the groups above */
+    /* HZ table 2.1: each group inherits the invariants of the groups above */
     unsigned f[5];
     for (int c = 0; c < 5; c++)
         CU_ASSERT_EQUAL(p2_invariants_preserved(&f[c], classes[c]), P2_OK);
@@ -220,7 +220,7 @@ static void test_round_trips(void)
 
 static void test_constructors_exact(void)
 {
-    /* (2.4.1) with theta = pi/2, eps = -1: [0 -1 tx; -1 0 ty; 0 0 1] */
+    /* (HZ §2.4.1) with theta = pi/2, eps = -1: [0 -1 tx; -1 0 ty; 0 0 1] */
     double t[2] = {3, 4};
     p2_mat3 h;
     CU_ASSERT_EQUAL(p2_isometry_make(&h, T_PI / 2, t, -1), P2_OK);
@@ -229,7 +229,7 @@ static void test_constructors_exact(void)
     CU_ASSERT_EQUAL(h.m[1][0], -1.0);
     CU_ASSERT_EQUAL(h.m[0][2], 3.0);
     CU_ASSERT_EQUAL(h.m[2][2], 1.0);
-    /* (2.8) with s = 2, theta = 0 */
+    /* HZ (2.8) with s = 2, theta = 0 */
     CU_ASSERT_EQUAL(p2_similarity_make(&h, 2.0, 0.0, t, 1), P2_OK);
     CU_ASSERT_EQUAL(h.m[0][0], 2.0);
     CU_ASSERT_EQUAL(h.m[1][1], 2.0);
@@ -237,7 +237,7 @@ static void test_constructors_exact(void)
     p2_mat3 e;
     double v[2] = {1, 2};
     CU_ASSERT_EQUAL(p2_elation_make(&e, v, 1.0), P2_OK);
-    const p2_mat3 e_ex = {{{1, 0, 0}, {0, 1, 0}, {1, 2, 1}}}; /* example 2.15's H_P */
+    const p2_mat3 e_ex = {{{1, 0, 0}, {0, 1, 0}, {1, 2, 1}}}; /* HZ example 2.15's H_P */
     CU_ASSERT(memcmp(&e, &e_ex, sizeof e) == 0);
 }
 

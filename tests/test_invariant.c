@@ -1,5 +1,5 @@
-/* test_invariant.c — cross ratios (2.5), ratios of lengths and areas,
- * angles, and table 2.1: what each class preserves and what the next one
+/* test_invariant.c — cross ratios (HZ §2.5), ratios of lengths and areas,
+ * angles, and HZ table 2.1: what each class preserves and what the next one
  * up breaks. */
 #include <float.h>
 #include <string.h>
@@ -96,7 +96,7 @@ static void test_ratios_exact(void)
     CU_ASSERT_DOUBLE_EQUAL(r, T_PI / 2, 1e-15);
 }
 
-/* ---- table 2.1 --------------------------------------------------------- */
+/* ---- HZ table 2.1 --------------------------------------------------------- */
 
 static p2_vec3 map(const p2_mat3 *h, const p2_vec3 *x)
 {
@@ -105,7 +105,7 @@ static p2_vec3 map(const p2_mat3 *h, const p2_vec3 *x)
     return y;
 }
 
-/* l' = H^-T l (2.6) */
+/* l' = H^-T l HZ (2.6) */
 static p2_vec3 map_line(const p2_mat3 *h, const p2_vec3 *l)
 {
     p2_mat3 inv, invt;

@@ -10,7 +10,7 @@
 #define N_RANDOM 1000
 #define TOL 1e-12
 
-/* example 2.15 of the reference */
+/* HZ example 2.15 */
 static const p2_mat3 H215 = {{{1.707, 0.586, 1.0}, {2.707, 8.242, 2.0}, {1.0, 2.0, 1.0}}};
 /* h33 = 0: (x, y, 1) -> (1, y, x), the vanishing line is x = 0 */
 static const p2_mat3 HSWAP = {{{0, 0, 1}, {0, 1, 0}, {1, 0, 0}}};
@@ -93,12 +93,12 @@ static void test_map_point(void)
         CU_ASSERT_EQUAL(p2_map_point(&yk, &hk, &x, TOL), P2_OK);
         CU_ASSERT(proj_dist_any_scale(&yk, &y) < 1e-15);
     }
-    /* an affine H keeps ideal points ideal, exactly (2.14) */
+    /* an affine H keeps ideal points ideal, exactly HZ (2.14) */
     p2_mat3 ha = {{{2, 1, 5}, {-1, 3, 7}, {0, 0, 4}}};
     p2_vec3 d = {{0.3, -0.7, 0}}, dd;
     CU_ASSERT_EQUAL(p2_map_point(&dd, &ha, &d, TOL), P2_OK);
     CU_ASSERT_EQUAL(dd.v[2], 0.0);
-    /* a projective H maps an ideal point to a finite one (2.15) */
+    /* a projective H maps an ideal point to a finite one HZ (2.15) */
     CU_ASSERT_EQUAL(p2_map_point(&dd, &H215, &d, TOL), P2_OK);
     CU_ASSERT_DOUBLE_EQUAL(dd.v[2], 0.3 - 1.4, 4 * DBL_EPSILON);
     /* h33 = 0 */
@@ -129,7 +129,7 @@ static void test_map_line(void)
         CU_ASSERT_EQUAL_FATAL(p2_map_line(&lm, &h, &l, TOL), P2_OK);
         CU_ASSERT_EQUAL_FATAL(p2_map_point(&xm, &h, &x, TOL), P2_OK);
         CU_ASSERT_EQUAL_FATAL(p2_map_point(&ym, &h, &y, TOL), P2_OK);
-        /* incidence is preserved: l'^T x' = l^T H^-1 H x = 0 (2.6); the
+        /* incidence is preserved: l'^T x' = l^T H^-1 H x = 0 HZ (2.6); the
          * bound is the one of test_incidence.c times cond(H) <= ~3 */
         int on = -1;
         CU_ASSERT_EQUAL(p2_incident(&on, &xm, &lm, 256 * DBL_EPSILON), P2_OK);
@@ -189,7 +189,7 @@ static void test_map_conics(void)
     for (int k = 0; k < N_RANDOM; k++) {
         p2_mat3 h = t_homography(&r), c = random_symmetric(&r), cm, cs, csm, adj_cm;
         CU_ASSERT_EQUAL_FATAL(p2_map_conic(&cm, &h, &c, TOL), P2_OK);
-        /* x'^T C' x' = x^T H^T H^-T C H^-1 H x = x^T C x (result 2.13) */
+        /* x'^T C' x' = x^T H^T H^-T C H^-1 H x = x^T C x (HZ result 2.13) */
         p2_vec3 x = t_vec3(&r), xm;
         CU_ASSERT_EQUAL_FATAL(p2_map_point(&xm, &h, &x, TOL), P2_OK);
         CU_ASSERT_DOUBLE_EQUAL(quad(&cm, &xm), quad(&c, &x), 1e-13);
@@ -197,7 +197,7 @@ static void test_map_conics(void)
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++)
                 CU_ASSERT_EQUAL(cm.m[i][j], cm.m[j][i]);
-        /* the dual conic C* = adj C maps to adj C' up to scale (2.14) */
+        /* the dual conic C* = adj C maps to adj C' up to scale (HZ result 2.14) */
         CU_ASSERT_EQUAL(p2_mat3_adjugate(&cs, &c), P2_OK);
         CU_ASSERT_EQUAL_FATAL(p2_map_dual_conic(&csm, &h, &cs), P2_OK);
         CU_ASSERT_EQUAL(p2_mat3_adjugate(&adj_cm, &cm), P2_OK);
@@ -220,7 +220,7 @@ static void test_map_conics(void)
                 CU_ASSERT_EQUAL(csmk.m[i][j], csm.m[i][j] * 0x1p-800);
             }
     }
-    /* a degenerate conic of two lines (example 2.8) maps to the two mapped
+    /* a degenerate conic of two lines (HZ example 2.8) maps to the two mapped
      * lines: C = l m^T + m l^T -> l' m'^T + m' l'^T */
     p2_vec3 l = {{1, 0, -1}}, m = {{0, 1, -2}}, lm, mm;
     p2_mat3 c, cm, want;

@@ -1,4 +1,4 @@
-/* test_p1.c — the projective line (2.5): maps, 3-point solver, fixed
+/* test_p1.c — the projective line (HZ §2.5): maps, 3-point solver, fixed
  * points, cross ratio under a projectivity. */
 #include <float.h>
 #include <string.h>
@@ -39,7 +39,7 @@ static void test_map_and_cross_ratio(void)
         CU_ASSERT_EQUAL_FATAL(p2_p1_map(y, &h, 4, x), P2_OK);
         CU_ASSERT_EQUAL(p2_p1_cross_ratio(&a, x, TOL), P2_OK);
         CU_ASSERT_EQUAL(p2_p1_cross_ratio(&b, y, TOL), P2_OK);
-        /* a projective invariant (2.5): O(1)-conditioned, rounding 1e-15 */
+        /* a projective invariant (HZ §2.5): O(1)-conditioned, rounding 1e-15 */
         CU_ASSERT_DOUBLE_EQUAL(a, b, 1e-12 * fabs(a));
         /* y = H x, and in place */
         CU_ASSERT_DOUBLE_EQUAL(y[0], h.m[0][0] * x[0] + h.m[0][1] * x[1], 1e-15 * 4);

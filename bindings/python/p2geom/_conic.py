@@ -336,7 +336,7 @@ def conic_intersect(c1: Any, c2: Any, tol: float = INTERSECT_TOL) -> Tuple[np.nd
     return out[:k].copy(), np.array([mult[i] for i in range(k)], dtype=np.int64)
 
 
-# ---- conics from geometry, fits in the data's frame, tools (1.1) --------
+# ---- conics from geometry, fits in the data's frame, tools (since 1.1) --------
 
 def _vec2(x: Any, name: str) -> np.ndarray:
     return array(x, (2,), name)
@@ -627,7 +627,7 @@ class Conic:
         return conic_intersect(self._m, o, tol)
 
     def map(self, h: Any, tol: float = DEFAULT_TOL) -> "Conic":
-        """The image under x' = Hx: C' = H⁻ᵀ C H⁻¹ (result 2.13); raises
+        """The image under x' = Hx: C' = H⁻ᵀ C H⁻¹ (HZ result 2.13); raises
         Degenerate for a singular H (p2_map_conic)."""
         h_, ph = mat3_in(h, "H")
         out, po = mat3_out()
@@ -635,7 +635,7 @@ class Conic:
         return Conic(out)
 
     def map_dual(self, h: Any) -> np.ndarray:
-        """The dual conic of the image, C*' = H C* Hᵀ (result 2.14)
+        """The dual conic of the image, C*' = H C* Hᵀ (HZ result 2.14)
         (p2_map_dual_conic)."""
         h_, ph = mat3_in(h, "H")
         d = conic_dual(self._m)

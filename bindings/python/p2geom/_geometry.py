@@ -163,7 +163,7 @@ def map_point(H: ArrayLike, x: ArrayLike, tol: float = DEFAULT_TOL,
     """The image of a point, or of a stack of points, by H or a stack of H's
     (broadcast as numpy.linalg does).
 
-    A homogeneous point, shape (..., 3), gives x' = H·x (2.5), homogeneous,
+    A homogeneous point, shape (..., 3), gives x' = H·x HZ (2.5), homogeneous,
     as it is computed (no scale chosen); raises Degenerate when H·x
     vanishes, to tol (p2_map_point).  An inhomogeneous point, shape
     (..., 2), gives the inhomogeneous image (x'/w', y'/w') as
@@ -196,20 +196,20 @@ def _ideal3(y: np.ndarray, tol: float) -> np.ndarray:
 @_fast.binary(lib.p2_map_line, lib.p2py_map_line_stack, MAT3, VEC3, VEC3,
               {Degenerate: "H is singular to tol"})
 def map_line(H: ArrayLike, l: ArrayLike, tol: float = DEFAULT_TOL) -> NDArray[np.float64]:
-    """l' = H⁻ᵀ·l (2.6), through the adjugate, (..., 3, 3) and (..., 3)
+    """l' = H⁻ᵀ·l HZ (2.6), through the adjugate, (..., 3, 3) and (..., 3)
     stacks broadcast; raises Degenerate for a singular H (p2_map_line)."""
 
 
 @_fast.binary(lib.p2_map_conic, lib.p2py_map_conic_stack, MAT3, MAT3, MAT3,
               {Degenerate: "H is singular to tol"})
 def map_conic(H: ArrayLike, C: ArrayLike, tol: float = DEFAULT_TOL) -> NDArray[np.float64]:
-    """C' = H⁻ᵀ·C·H⁻¹ (result 2.13), (..., 3, 3) stacks broadcast; raises
+    """C' = H⁻ᵀ·C·H⁻¹ (HZ result 2.13), (..., 3, 3) stacks broadcast; raises
     Degenerate for a singular H (p2_map_conic)."""
 
 
 @_fast.direct_first(lib.p2_map_dual_conic, 2, tol=False)
 def map_dual_conic(H: ArrayLike, Cs: ArrayLike) -> np.ndarray:
-    """C*' = H·C*·Hᵀ (result 2.14) (p2_map_dual_conic)."""
+    """C*' = H·C*·Hᵀ (HZ result 2.14) (p2_map_dual_conic)."""
     h_, ph = mat3_in(H)
     c_, pc = mat3_in(Cs, "Cs")
     out, po = mat3_out()

@@ -1,9 +1,9 @@
 """The hierarchy of transformations (hierarchy.c, invariant.c, p1.c, decompose.c).
 
-Classification into the groups of table 2.1, their constructors and the
+Classification into the groups of HZ table 2.1, their constructors and the
 extraction of their parameters, the invariants of the table, the affine
-decomposition (2.12), the projective decompositions (2.16) and (2.17), and
-the projective line P¹ (2.5).
+decomposition HZ (2.12), the projective decompositions HZ (2.16) and (2.17), and
+the projective line P¹ (HZ §2.5).
 """
 from __future__ import annotations
 
@@ -27,7 +27,7 @@ __all__ = ["Class", "Orientation", "Invariant", "P1Fixed", "Classification", "Af
 
 
 class Class(enum.IntEnum):
-    """The groups of table 2.1, smallest first (enum p2_class)."""
+    """The groups of HZ table 2.1, smallest first (enum p2_class)."""
     EUCLIDEAN = lib.P2_CLASS_EUCLIDEAN
     ISOMETRY = lib.P2_CLASS_ISOMETRY
     SIMILARITY = lib.P2_CLASS_SIMILARITY
@@ -36,14 +36,14 @@ class Class(enum.IntEnum):
 
 
 class Orientation(enum.IntEnum):
-    """Sign of det A for an affine map; UNDEFINED for a projectivity (2.4.4)."""
+    """Sign of det A for an affine map; UNDEFINED for a projectivity (HZ §2.4.4)."""
     REVERSING = lib.P2_ORIENTATION_REVERSING
     UNDEFINED = lib.P2_ORIENTATION_UNDEFINED
     PRESERVING = lib.P2_ORIENTATION_PRESERVING
 
 
 class Invariant(enum.IntFlag):
-    """The invariant properties of table 2.1 (enum p2_invariant)."""
+    """The invariant properties of HZ table 2.1 (enum p2_invariant)."""
     CONCURRENCY = lib.P2_INV_CONCURRENCY
     COLLINEARITY = lib.P2_INV_COLLINEARITY
     ORDER_OF_CONTACT = lib.P2_INV_ORDER_OF_CONTACT
@@ -77,7 +77,7 @@ class Classification(NamedTuple):
 
 
 class AffineParts(NamedTuple):
-    """A = R(θ) R(−φ) diag(λ₁, λ₂) R(φ) and t (2.12): θ in (−π, π], φ in
+    """A = R(θ) R(−φ) diag(λ₁, λ₂) R(φ) and t HZ (2.12): θ in (−π, π], φ in
     [0, π), λ₁ ≥ |λ₂| > 0, λ₂ < 0 exactly when det A < 0."""
     theta: float
     phi: float
@@ -122,7 +122,7 @@ _INT_MIN = -_INT_MAX - 1
 
 
 def classify(h: ArrayLike, tol: float = DEFAULT_TOL) -> Classification:
-    """The smallest group of table 2.1 containing H, with its orientation,
+    """The smallest group of HZ table 2.1 containing H, with its orientation,
     dof and preserved invariants; the same for H and k·H, k ≠ 0; raises
     Degenerate for a singular H (p2_classify).
 
@@ -180,7 +180,7 @@ def class_name(cls: int) -> str:
 
 
 def invariants_preserved(cls: int) -> Invariant:
-    """The invariant properties table 2.1 gives a class (p2_invariants_preserved)."""
+    """The invariant properties HZ table 2.1 gives a class (p2_invariants_preserved)."""
     f = ffi.new("unsigned *")
     check(lib.p2_invariants_preserved(f, _fast.integer(cls, "invariants_preserved", "cls",
                                                        _INT_MIN, _INT_MAX)))
@@ -190,7 +190,7 @@ def invariants_preserved(cls: int) -> Invariant:
 # ---- constructors and parameters -----------------------------------------------
 
 def isometry(theta: float, t: Any = (0.0, 0.0), eps: int = 1) -> np.ndarray:
-    """[ε cos θ, −sin θ, tx; ε sin θ, cos θ, ty; 0 0 1] (2.4.1) (p2_isometry_make)."""
+    """[ε cos θ, −sin θ, tx; ε sin θ, cos θ, ty; 0 0 1] (HZ §2.4.1) (p2_isometry_make)."""
     _, pt = _vec2(t, "t")
     out, po = mat3_out()
     check(lib.p2_isometry_make(po, theta, pt, _fast.integer(eps, "isometry", "eps", -1, 1)))
@@ -208,7 +208,7 @@ def isometry_params(h: ArrayLike, tol: float = DEFAULT_TOL) -> Tuple[float, np.n
 
 
 def similarity(s: float, theta: float, t: Any = (0.0, 0.0), eps: int = 1) -> np.ndarray:
-    """[s R(θ) diag(ε, 1), t; 0 1] (2.8), s > 0 (p2_similarity_make)."""
+    """[s R(θ) diag(ε, 1), t; 0 1] HZ (2.8), s > 0 (p2_similarity_make)."""
     _, pt = _vec2(t, "t")
     out, po = mat3_out()
     check(lib.p2_similarity_make(po, s, theta, pt, _fast.integer(eps, "similarity", "eps", -1, 1)))
@@ -225,7 +225,7 @@ def similarity_params(h: ArrayLike, tol: float = DEFAULT_TOL) -> Tuple[float, fl
 
 
 def affine(a: ArrayLike, t: Any = (0.0, 0.0)) -> np.ndarray:
-    """[A t; 0 1] (2.10) (p2_affine_make)."""
+    """[A t; 0 1] HZ (2.10) (p2_affine_make)."""
     _, pa = mat2_in(a, "A")
     _, pt = _vec2(t, "t")
     out, po = mat3_out()
@@ -244,7 +244,7 @@ def affine_params(h: ArrayLike, tol: float = DEFAULT_TOL) -> Tuple[np.ndarray, n
 
 def affine_compose(theta: float, phi: float, lambda1: float, lambda2: float,
                    t: Any = (0.0, 0.0)) -> np.ndarray:
-    """[R(θ) R(−φ) diag(λ₁, λ₂) R(φ), t; 0 1] (2.12) (p2_affine_compose)."""
+    """[R(θ) R(−φ) diag(λ₁, λ₂) R(φ), t; 0 1] HZ (2.12) (p2_affine_compose)."""
     p = ffi.new("p2_affine_parts *")
     p.size = ffi.sizeof("p2_affine_parts")
     p.theta, p.phi, p.lambda1, p.lambda2 = theta, phi, lambda1, lambda2
@@ -266,7 +266,7 @@ def affine_decompose(h: ArrayLike, tol: float = DEFAULT_TOL) -> AffineParts:
 
 
 def projective(a: ArrayLike, t: ArrayLike, v: ArrayLike, v33: float) -> np.ndarray:
-    """[A t; vᵀ v33] (2.13); raises Degenerate when singular (p2_projective_make)."""
+    """[A t; vᵀ v33] HZ (2.13); raises Degenerate when singular (p2_projective_make)."""
     _, pa = mat2_in(a, "A")
     _, pt = _vec2(t, "t")
     _, pv = _vec2(v, "v")

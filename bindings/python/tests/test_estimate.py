@@ -136,7 +136,7 @@ def test_homography_bad_input(rng):
 def lines_of(h, rng, n):
     p, q = rng.uniform(-1, 1, (2, n, 2))
     l = np.cross(np.c_[p, np.ones(n)], np.c_[q, np.ones(n)])
-    return l, l @ np.linalg.inv(h)      # l'^T = l^T H^-1  (2.6)
+    return l, l @ np.linalg.inv(h)      # l'^T = l^T H^-1  HZ (2.6)
 
 
 def test_lines_and_mixed(rng):
