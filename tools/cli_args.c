@@ -81,7 +81,8 @@ static void print_help(const struct cli_spec *s)
            "--version", "print the library's version and exit");
     printf("\nNumbers are decimal or hexadecimal floating point (strtod without nan and\n"
            "inf), separated by white space or commas, on the command line as in files.\n"
-           "See p2geom(1).\n");
+           "See p2geom(1).  HZ, the book cited, is R. Hartley and A. Zisserman, Multiple\n"
+           "View Geometry in Computer Vision, 2nd ed., Cambridge University Press, 2004.\n");
 }
 
 static const struct cli_option *find(const struct cli_spec *s, const char *arg, size_t len)

@@ -27,7 +27,7 @@ static inline const char *cli_orientation(int o)
     return o > 0 ? "preserving" : o < 0 ? "reversing" : "undefined";
 }
 
-/* class, dof, orientation and invariants of table 2.1: one line each, or
+/* class, dof, orientation and invariants of HZ table 2.1: one line each, or
  * with json an object's opening brace and its members "class", "dof",
  * "orientation" and "invariants", whose closing brace the caller writes;
  * nothing is written on failure */

@@ -11,7 +11,7 @@ int cmd_classify(int argc, char **argv)
         CLI_JSON(&json),
     };
     const struct cli_spec spec = CLI_SPEC("classify", "[h11 h12 h13 h21 h22 h23 h31 h32 h33]",
-        "Print the smallest group of table 2.1 that contains H (p2_classify(3)): its\n"
+        "Print the smallest group of HZ table 2.1 that contains H (p2_classify(3)): its\n"
         "class, degrees of freedom, orientation and the invariants it preserves.\n"
         "H is nine numbers, row by row, given as arguments or on stdin.",
         opts, 0, -1);

@@ -74,13 +74,13 @@ int cmd_decompose(int argc, char **argv)
     char **operands;
     const struct cli_option opts[] = {
         CLI_NUMBER("--tol", &tol, "T", "relative tolerance (default 1e-9)"),
-        CLI_CHOICE("--order", &pas, orders, "H = HS HA HP (2.16) or scale HP HA HS (2.17)"),
+        CLI_CHOICE("--order", &pas, orders, "H = HS HA HP, HZ (2.16), or scale HP HA HS, HZ (2.17)"),
         CLI_JSON(&json),
     };
     const struct cli_spec spec = CLI_SPEC("decompose", "[h11 h12 h13 h21 h22 h23 h31 h32 h33]",
         "Print what classify prints, then the factors of H in the order asked\n"
         "(p2_decompose_sap(3), p2_decompose_pas(3)) and, for an affine H, the\n"
-        "parameters of A = R(theta) R(-phi) D R(phi) (2.12).",
+        "parameters of A = R(theta) R(-phi) D R(phi), HZ (2.12).",
         opts, 0, -1);
     int rc = cli_parse(&spec, argc, argv, &operands, &n);
     if (rc != CLI_CONTINUE)

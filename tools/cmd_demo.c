@@ -56,7 +56,7 @@ int cmd_demo(int argc, char **argv)
     char **operands;
     const struct cli_option opts[] = {
         CLI_STRING("--image", &image_dir, "DIR",
-                   "write example 2.12's photo.png and rectified.png into DIR"),
+                   "write HZ example 2.12's photo.png and rectified.png into DIR"),
         CLI_JSON(&json),
     };
     const struct cli_spec spec = CLI_SPEC("demo", "",
@@ -64,7 +64,7 @@ int cmd_demo(int argc, char **argv)
         "over 640 x 480 pixels with Gaussian noise of 0.5 pixel in both images; print\n"
         "the true H, then for each refinement its RMS residual and its error to the\n"
         "truth, then the estimated H of the gold standard.  With --image DIR, the\n"
-        "pictures of example 2.12 instead.",
+        "pictures of HZ example 2.12 instead.",
         opts, 0, 0);
     int status = cli_parse(&spec, argc, argv, &operands, &n);
     if (status != CLI_CONTINUE)
@@ -72,7 +72,7 @@ int cmd_demo(int argc, char **argv)
     if (image_dir) {
         if (json)
             return cli_usage_error("demo", "--image writes pictures: --json does not apply");
-        return demo_image(image_dir); /* the pictures of example 2.12 */
+        return demo_image(image_dir); /* the pictures of HZ example 2.12 */
     }
     /* a plane seen obliquely: a projective map of the 640 x 480 image */
     const p2_mat3 truth = {{{0.9, 0.05, 30.0}, {-0.04, 1.1, 20.0}, {2e-4, -1e-4, 1.0}}};

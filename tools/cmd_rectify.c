@@ -1,5 +1,5 @@
 /* p2geom rectify — the frontal view of a photographed rectangle from its
- * four corners (example 2.12), with the true aspect ratio from the photo's
+ * four corners (HZ example 2.12), with the true aspect ratio from the photo's
  * size (p2_rectify_corners_camera) or the mean sides (p2_rectify_corners);
  * or of a photographed plane from its line segments, with no corners
  * (--auto: p2_line_segments, p2_rectify_auto); then p2_warp. */

@@ -1,6 +1,6 @@
 /* demo_image.c — p2geom demo --image DIR: a synthetic photograph of a
  * facade drawn by the program, and its rectification from the four imaged
- * corners of the facade (example 2.12), written as DIR/photo.png and
+ * corners of the facade (HZ example 2.12), written as DIR/photo.png and
  * DIR/rectified.png (.ppm when the tool is built without libpng).  Every
  * pixel is computed, nothing is random: the pictures are the same on every
  * run (tests/check_docs_images.py compares them with docs/). */

@@ -30,7 +30,8 @@ static void usage(FILE *f)
     for (size_t i = 0; i < N_COMMANDS; i++)
         fprintf(f, "  %-10s %s\n", commands[i].name, commands[i].summary);
     fprintf(f, "\nEvery command takes --help and --json; p2geom --version prints the version.\n"
-               "See p2geom(1).\n");
+               "See p2geom(1).  HZ, the book cited, is R. Hartley and A. Zisserman, Multiple\n"
+               "View Geometry in Computer Vision, 2nd ed., Cambridge University Press, 2004.\n");
 }
 
 static int run(int argc, char **argv)
