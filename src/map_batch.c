@@ -2,8 +2,8 @@
  * map_batch.c — applying a homography to arrays of points.
  *
  * p2_map_points maps n inhomogeneous points (x, y) to (x', y') =
- * (u/w, v/w), (u, v, w) = H (x, y, 1) (2.5 in inhomogeneous form, example
- * 2.12), and reports the images at infinity; p2_map_points_h maps n
+ * (u/w, v/w), (u, v, w) = H (x, y, 1) (HZ (2.5) in inhomogeneous form,
+ * HZ example 2.12), and reports the images at infinity; p2_map_points_h maps n
  * homogeneous points (an AVX-512 version of it too).
  *
  * Every input is validated before anything is written (outputs untouched on

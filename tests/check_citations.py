@@ -178,7 +178,7 @@ BREAK = "\u00b6"
 # files whose bare references wait for changes made elsewhere to land: they
 # are listed, not failed, and a listed file that has become clean is a
 # problem (take it off the list)
-PENDING = {"src/map_batch.c"}
+PENDING = set()
 
 
 def code_text(path, source):
