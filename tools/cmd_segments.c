@@ -9,37 +9,7 @@
 #include "cli.h"
 #include "cli_args.h"
 #include "image_io.h"
-
-/* the picture's grey: a one-channel picture as it is; colour by the
- * Rec. 601 luma weights (alpha left out), as f32 grey of 0..1 */
-static int grey_of(p2_image *g, const p2_image *im)
-{
-    if (im->channels == 1) {
-        *g = *im;
-        return 0;
-    }
-    p2_image f = {im->width, im->height, im->width * sizeof(float), 1, P2_SAMPLE_F32, NULL};
-    f.data = calloc(im->height, f.stride);
-    if (!f.data)
-        return -1;
-    *g = f;
-    const double full = im->type == P2_SAMPLE_U16 ? 65535.0 : 255.0;
-    for (size_t y = 0; y < im->height; y++) {
-        const char *row = (const char *)im->data + y * im->stride;
-        float *out = (float *)(void *)((char *)g->data + y * g->stride);
-        for (size_t x = 0; x < im->width; x++) {
-            double v[4];
-            for (int c = 0; c < im->channels; c++) {
-                size_t k = x * (size_t)im->channels + (size_t)c;
-                v[c] = im->type == P2_SAMPLE_U16 ? ((const uint16_t *)(const void *)row)[k]
-                                                 : ((const unsigned char *)row)[k];
-            }
-            double lum = im->channels <= 2 ? v[0] : 0.299 * v[0] + 0.587 * v[1] + 0.114 * v[2];
-            out[x] = (float)(lum / full);
-        }
-    }
-    return 1;
-}
+#include "photo_segments.h"
 
 /* ---- the drawing ------------------------------------------------------ */
 
@@ -198,7 +168,7 @@ int cmd_segments(int argc, char **argv)
     p2_image im, g;
     if ((status = image_read(&im, operands[0])) != 0)
         return status;
-    int own = grey_of(&g, &im);
+    int own = photo_grey(&g, &im);
     if (own < 0) {
         free(im.data);
         fprintf(stderr, "p2geom segments: out of memory\n");

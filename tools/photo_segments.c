@@ -7,8 +7,7 @@
 #include "cli.h"
 #include "photo_segments.h"
 
-/* one channel as it is; colour as f32 grey of 0..1 (alpha left out) */
-static int grey_of(p2_image *g, const p2_image *im)
+int photo_grey(p2_image *g, const p2_image *im)
 {
     if (im->channels == 1) {
         *g = *im;
@@ -40,7 +39,7 @@ static int grey_of(p2_image *g, const p2_image *im)
 int photo_segments(double **seg, size_t *n, const char *cmd, const p2_image *im)
 {
     p2_image g;
-    int own = grey_of(&g, im);
+    int own = photo_grey(&g, im);
     if (own < 0) {
         fprintf(stderr, "p2geom %s: out of memory\n", cmd);
         return CLI_FAIL;
