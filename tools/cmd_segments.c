@@ -8,6 +8,7 @@
 
 #include "cli.h"
 #include "cli_args.h"
+#include "image_cli.h"
 #include "image_io.h"
 #include "photo_segments.h"
 
@@ -21,27 +22,6 @@ static void hue(unsigned char rgb[3], double h)
     double c[3] = {r, g, b};
     for (int i = 0; i < 3; i++)
         rgb[i] = (unsigned char)lround(255.0 * fmin(fmax(c[i], 0.0), 1.0));
-}
-
-/* the segment (x1, y1) -> (x2, y2) in colour, one sample per pixel step
- * along its longer axis, two pixels thick */
-static void draw_line(p2_image *im, const double *s, const unsigned char rgb[3])
-{
-    double dx = s[2] - s[0], dy = s[3] - s[1];
-    double steps = ceil(fmax(fabs(dx), fabs(dy)));
-    if (!(steps >= 1.0))
-        steps = 1.0;
-    for (double i = 0; i <= steps; i++) {
-        double x = s[0] + dx * i / steps, y = s[1] + dy * i / steps;
-        for (int t = 0; t < 2; t++) {
-            double px = x + (fabs(dx) >= fabs(dy) ? 0 : t), py = y + (fabs(dx) >= fabs(dy) ? t : 0);
-            long ix = lround(px), iy = lround(py);
-            if (ix < 0 || iy < 0 || (size_t)ix >= im->width || (size_t)iy >= im->height)
-                continue;
-            unsigned char *p = (unsigned char *)im->data + (size_t)iy * im->stride + 3 * (size_t)ix;
-            memcpy(p, rgb, 3);
-        }
-    }
 }
 
 /* the labels of the segments by vanishing point (p2_vanishing_points,
@@ -106,7 +86,7 @@ static int draw(const char *path, const p2_image *g, const double *seg, size_t n
             a = fmod(a + 2.0 * 3.14159265358979323846, 3.14159265358979323846);
             hue(rgb, a / 3.14159265358979323846);
         }
-        draw_line(&out, s, rgb);
+        image_draw_segment(&out, s, rgb);
     }
     int status = image_write(path, &out);
     free(out.data);

@@ -60,21 +60,6 @@ static void background(p2_image *im)
         }
 }
 
-/* the segment in colour, one dot per pixel step, two pixels thick */
-static void line(p2_image *im, const double *s, const unsigned char rgb[3])
-{
-    double dx = s[2] - s[0], dy = s[3] - s[1];
-    double steps = fmax(1.0, ceil(fmax(fabs(dx), fabs(dy))));
-    for (double i = 0; i <= steps; i++)
-        for (int t = 0; t < 2; t++) {
-            double x = s[0] + dx * i / steps + (fabs(dx) >= fabs(dy) ? 0 : t);
-            double y = s[1] + dy * i / steps + (fabs(dx) >= fabs(dy) ? t : 0);
-            long ix = lround(x), iy = lround(y);
-            if (ix >= 0 && iy >= 0 && (size_t)ix < im->width && (size_t)iy < im->height)
-                memcpy((unsigned char *)im->data + (size_t)iy * im->stride + 3 * (size_t)ix, rgb, 3);
-        }
-}
-
 static int write_named(const char *dir, const char *name, const p2_image *im)
 {
     char path[4096];
@@ -157,7 +142,7 @@ int demo_auto(const char *dir, const p2_image *facade)
     for (int pass = 0; pass < 2; pass++)
         for (size_t i = 0; i < n; i++)
             if ((lab[i] < 0) == (pass == 0))
-                line(&drawn, seg + 4 * i, colour[lab[i] < 0 ? 2 : lab[i]]);
+                image_draw_segment(&drawn, seg + 4 * i, colour[lab[i] < 0 ? 2 : lab[i]]);
     rc = warp_image(&front, "demo", &photo, &h, size, P2_INTERP_BICUBIC);
     if (rc == CLI_OK)
         rc = write_named(dir, "auto_photo", &photo);

@@ -1,5 +1,6 @@
 /* image_cli.c — option values and the file-to-file warp of the image
  * subcommands. */
+#include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -183,4 +184,18 @@ void image_cli_report(const char *out, const size_t size[2], const p2_mat3 *h, i
         cli_json_mat3(h);
     }
     printf("}\n");
+}
+
+void image_draw_segment(p2_image *im, const double *s, const unsigned char rgb[3])
+{
+    double dx = s[2] - s[0], dy = s[3] - s[1];
+    double steps = fmax(1.0, ceil(fmax(fabs(dx), fabs(dy))));
+    for (double i = 0; i <= steps; i++)
+        for (int t = 0; t < 2; t++) {
+            double x = s[0] + dx * i / steps + (fabs(dx) >= fabs(dy) ? 0 : t);
+            double y = s[1] + dy * i / steps + (fabs(dx) >= fabs(dy) ? t : 0);
+            long ix = lround(x), iy = lround(y);
+            if (ix >= 0 && iy >= 0 && (size_t)ix < im->width && (size_t)iy < im->height)
+                memcpy((unsigned char *)im->data + (size_t)iy * im->stride + 3 * (size_t)ix, rgb, 3);
+        }
 }

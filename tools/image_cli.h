@@ -88,6 +88,11 @@ int warp_image(p2_image *dst, const char *cmd, const p2_image *src, const p2_mat
 /* p2geom demo --image DIR (demo_image.c): a CLI_* status */
 int demo_image(const char *dir);
 
+/* Draw the segment s = (x1, y1, x2, y2) into the u8 RGB picture im in the
+ * colour rgb: one dot per pixel step along its longer axis, two pixels
+ * thick, clipped to the picture. */
+void image_draw_segment(p2_image *im, const double *s, const unsigned char rgb[3]);
+
 /* its pictures of the automatic rectification of the facade (demo_auto.c) */
 int demo_auto(const char *dir, const p2_image *facade);
 
