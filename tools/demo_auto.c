@@ -60,24 +60,6 @@ static void background(p2_image *im)
         }
 }
 
-static int write_named(const char *dir, const char *name, const p2_image *im)
-{
-    char path[4096];
-#ifdef P2_HAVE_PNG
-    const char *ext = "png";
-#else
-    const char *ext = "ppm";
-#endif
-    if ((size_t)snprintf(path, sizeof path, "%s/%s.%s", dir, name, ext) >= sizeof path) {
-        fprintf(stderr, "p2geom demo: %s: name too long\n", dir);
-        return CLI_USAGE;
-    }
-    int rc = image_write(path, im);
-    if (rc == 0)
-        printf("wrote %s (%zux%zu)\n", path, im->width, im->height);
-    return rc;
-}
-
 int demo_auto(const char *dir, const p2_image *facade)
 {
     p2_image photo = image_alloc(PW, PH, 3, P2_SAMPLE_U8);
@@ -145,11 +127,11 @@ int demo_auto(const char *dir, const p2_image *facade)
                 image_draw_segment(&drawn, seg + 4 * i, colour[lab[i] < 0 ? 2 : lab[i]]);
     rc = warp_image(&front, "demo", &photo, &h, size, P2_INTERP_BICUBIC);
     if (rc == CLI_OK)
-        rc = write_named(dir, "auto_photo", &photo);
+        rc = demo_write_named(dir, "auto_photo", &photo);
     if (rc == CLI_OK)
-        rc = write_named(dir, "auto_segments", &drawn);
+        rc = demo_write_named(dir, "auto_segments", &drawn);
     if (rc == CLI_OK)
-        rc = write_named(dir, "auto_frontal", &front);
+        rc = demo_write_named(dir, "auto_frontal", &front);
 done:
     free(photo.data);
     free(drawn.data);

@@ -86,7 +86,7 @@ static void draw_background(p2_image *im)
         }
 }
 
-static int write_named(const char *dir, const char *name, const p2_image *im)
+int demo_write_named(const char *dir, const char *name, const p2_image *im)
 {
     char path[4096];
 #ifdef P2_HAVE_PNG
@@ -144,9 +144,9 @@ int demo_image(const char *dir)
            photo_corners[6], photo_corners[7], size[0], size[1]);
     rc = warp_image(&rect, "demo", &photo, &hr, size, P2_INTERP_BICUBIC);
     if (rc == CLI_OK)
-        rc = write_named(dir, "photo", &photo);
+        rc = demo_write_named(dir, "photo", &photo);
     if (rc == CLI_OK)
-        rc = write_named(dir, "rectified", &rect);
+        rc = demo_write_named(dir, "rectified", &rect);
     if (rc == CLI_OK)
         rc = demo_auto(dir, &facade);
 done:

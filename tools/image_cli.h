@@ -88,6 +88,10 @@ int warp_image(p2_image *dst, const char *cmd, const p2_image *src, const p2_mat
 /* p2geom demo --image DIR (demo_image.c): a CLI_* status */
 int demo_image(const char *dir);
 
+/* Write im as DIR/NAME.png (DIR/NAME.ppm without libpng) and say so on
+ * stdout: a CLI_* status (the demos' pictures, demo_image.c). */
+int demo_write_named(const char *dir, const char *name, const p2_image *im);
+
 /* Draw the segment s = (x1, y1, x2, y2) into the u8 RGB picture im in the
  * colour rgb: one dot per pixel step along its longer axis, two pixels
  * thick, clipped to the picture. */
