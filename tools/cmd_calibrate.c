@@ -1,5 +1,4 @@
 /* p2geom calibrate [--skew] [--principal-point cx,cy] [--closed-form] [--json] FILE... */
-#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -10,24 +9,6 @@
 
 #define TOL 1e-12
 #define CALIB_TOL 1e-10
-
-/* one view: rows "X Y x y" of FILE */
-static int read_view(double **rows, size_t *n, const char *path)
-{
-    FILE *f = stdin;
-    const char *name = "<stdin>";
-    if (strcmp(path, "-") != 0) {
-        if (!(f = fopen(path, "r"))) {
-            fprintf(stderr, "p2geom calibrate: cannot open %s: %s\n", path, strerror(errno));
-            return CLI_USAGE;
-        }
-        name = path;
-    }
-    int status = read_rows(rows, n, f, 4, "calibrate", name);
-    if (f != stdin)
-        fclose(f);
-    return status;
-}
 
 int cmd_calibrate(int argc, char **argv)
 {
@@ -68,7 +49,7 @@ int cmd_calibrate(int argc, char **argv)
     for (size_t j = 0; j < k; j++) {
         double *rows = NULL;
         size_t nj = 0;
-        if ((status = read_view(&rows, &nj, files[j])) != CLI_OK)
+        if ((status = read_rows_file(&rows, &nj, files[j], 4, "calibrate", NULL)) != CLI_OK)
             goto done;
         if (j == 0) {
             n = nj;

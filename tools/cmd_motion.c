@@ -88,20 +88,10 @@ int cmd_motion(int argc, char **argv)
         if (!(threshold > 0))
             return cli_usage_error("motion", "--seed needs --robust");
     }
-    const char *path = n_operands ? operands[0] : NULL, *name = "<stdin>";
-    FILE *f = stdin;
-    if (path && strcmp(path, "-") != 0) {
-        if (!(f = fopen(path, "r"))) {
-            fprintf(stderr, "p2geom motion: cannot open %s: %s\n", path, strerror(errno));
-            return CLI_USAGE;
-        }
-        name = path;
-    }
+    const char *name;
     double *rows = NULL;
     size_t n = 0;
-    status = read_rows(&rows, &n, f, 4, "motion", name);
-    if (f != stdin)
-        fclose(f);
+    status = read_rows_file(&rows, &n, n_operands ? operands[0] : NULL, 4, "motion", &name);
     if (status != CLI_OK)
         return status;
     size_t need = threshold > 0 ? 5 : 4;

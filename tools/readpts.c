@@ -174,6 +174,26 @@ int read_rows(double **rows, size_t *n, FILE *f, size_t cols, const char *cmd,
     return CLI_OK;
 }
 
+int read_rows_file(double **rows, size_t *n, const char *path, size_t cols, const char *cmd,
+                   const char **name)
+{
+    FILE *f = stdin;
+    const char *fname = "<stdin>";
+    if (path && strcmp(path, "-") != 0) {
+        if (!(f = fopen(path, "r"))) {
+            fprintf(stderr, "p2geom %s: cannot open %s: %s\n", cmd, path, strerror(errno));
+            return CLI_USAGE;
+        }
+        fname = path;
+    }
+    if (name)
+        *name = fname;
+    int status = read_rows(rows, n, f, cols, cmd, fname);
+    if (f != stdin)
+        fclose(f);
+    return status;
+}
+
 int cli_read_numbers(double *out, size_t count, int argc, char **argv, const char *cmd)
 {
     double v[64];

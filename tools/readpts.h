@@ -34,6 +34,12 @@ int parse_number(double *x, const char *s);
 int read_rows(double **rows, size_t *n, FILE *f, size_t cols, const char *cmd,
               const char *name);
 
+/* The same from the file path, or from stdin when path is NULL or "-"; the
+ * name the messages give it ("<stdin>" or path) in *name unless name is
+ * NULL.  CLI_USAGE after a message when the file cannot be opened. */
+int read_rows_file(double **rows, size_t *n, const char *path, size_t cols, const char *cmd,
+                   const char **name);
+
 /* Up to max numbers from s, separated by white space or commas, into out;
  * *n of them.  0; -1 a field is not a finite number, -2 one is out of the
  * range of a double, -3 there are more than max. */
