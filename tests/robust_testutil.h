@@ -8,6 +8,27 @@
 
 #define R_SIZE 1000.0 /* the images are [0, R_SIZE]^2 pixels */
 
+/* the signature of p2_homography_robust and its kin */
+typedef int (*robust_fn)(p2_mat3 *, p2_robust_info *, unsigned char *, size_t, const double *,
+                         const double *, double, const p2_robust_options *, void *, size_t);
+
+/* the default options and an empty info, their size fields set */
+static inline p2_robust_options opts(void)
+{
+    p2_robust_options o;
+    memset(&o, 0, sizeof o);
+    o.size = sizeof o;
+    return o;
+}
+
+static inline p2_robust_info info0(void)
+{
+    p2_robust_info i;
+    memset(&i, 0, sizeof i);
+    i.size = sizeof i;
+    return i;
+}
+
 /* a homography of a 1000-pixel image with a moderate perspective */
 static inline p2_mat3 r_homography(t_rng *r)
 {

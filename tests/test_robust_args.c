@@ -39,14 +39,6 @@ static int untouched(void)
            memcmp(mask, mask_keep, N) == 0;
 }
 
-static p2_robust_options opts(void)
-{
-    p2_robust_options o;
-    memset(&o, 0, sizeof o);
-    o.size = sizeof o;
-    return o;
-}
-
 /* one call of each estimator with these options: all P2_EINVAL */
 #define ALL_EINVAL(o)                                                                    \
     do {                                                                                 \

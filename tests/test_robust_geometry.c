@@ -16,25 +16,6 @@
 static double src[2 * NMAX], dst[2 * NMAX];
 static unsigned char truth[NMAX], mask[NMAX];
 
-typedef int (*robust_fn)(p2_mat3 *, p2_robust_info *, unsigned char *, size_t, const double *,
-                         const double *, double, const p2_robust_options *, void *, size_t);
-
-static p2_robust_options opts(void)
-{
-    p2_robust_options o;
-    memset(&o, 0, sizeof o);
-    o.size = sizeof o;
-    return o;
-}
-
-static p2_robust_info info0(void)
-{
-    p2_robust_info i;
-    memset(&i, 0, sizeof i);
-    i.size = sizeof i;
-    return i;
-}
-
 static void map_all(const p2_mat3 *h, size_t n)
 {
     for (size_t i = 0; i < n; i++)
