@@ -37,6 +37,9 @@ import numpy as np
 
 import p2geom as p2
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from bench_timing import pair_times  # noqa: E402
+
 try:
     import cv2
 except ImportError:  # pragma: no cover
@@ -44,21 +47,6 @@ except ImportError:  # pragma: no cover
 
 W, H = 1280, 960
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
-
-
-def pair_times(f, g, runs, clock=time.process_time):
-    """The fastest of runs calls of f and of g, taken in turns."""
-    f()
-    g()
-    tf = tg = float("inf")
-    for _ in range(runs):
-        t0 = clock()
-        f()
-        t1 = clock()
-        g()
-        t2 = clock()
-        tf, tg = min(tf, t1 - t0), min(tg, t2 - t1)
-    return tf, tg
 
 
 def grey(rgb):

@@ -24,25 +24,13 @@ import numpy as np
 
 import p2geom as p2
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from bench_timing import pair_times  # noqa: E402
+
 try:
     import cv2
 except ImportError:  # pragma: no cover
     sys.exit("bench_warp.py needs cv2 (pip install opencv-python-headless)")
-
-
-def pair_times(f, g, runs, clock):
-    """The fastest of runs calls of f and of g, taken in turns."""
-    f()
-    g()
-    tf = tg = float("inf")
-    for _ in range(runs):
-        t0 = clock()
-        f()
-        t1 = clock()
-        g()
-        t2 = clock()
-        tf, tg = min(tf, t1 - t0), min(tg, t2 - t1)
-    return tf, tg
 
 
 H = np.array([[0.93, 0.08, 40.0], [-0.05, 0.97, 30.0], [4e-5, 6e-5, 1.0]])
