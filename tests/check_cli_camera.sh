@@ -3,13 +3,7 @@
 # scenes (made here with awk).
 set -u
 p2geom=$1
-tmp=${TMPDIR:-/tmp}/p2geom-cli-camera-$$
-mkdir -p "$tmp"
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
-run() { "$@" >"$tmp/out" 2>"$tmp/err"; rc=$?; }
-has() { grep -qF -- "$1" "$2"; }
+. "$(dirname "$0")/cli_run.sh"
 
 # two views of the plane Z = 1 (n = (0, 0, 1), d = 1) by K = 800, 800, 320,
 # 240; the second camera turned by 0.1 rad about y, t = (0.2, 0.05, 0.1)

@@ -6,13 +6,7 @@
 set -u
 p2geom=$1
 src=$2
-tmp=${TMPDIR:-/tmp}/p2geom-cli-common-$$
-mkdir -p "$tmp"
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
-run() { "$@" >"$tmp/out" 2>"$tmp/err"; rc=$?; }
-has() { grep -qF -- "$1" "$2"; }
+. "$(dirname "$0")/cli_run.sh"
 json() { python3 -c 'import json, sys; json.load(open(sys.argv[1]))' "$1" 2>/dev/null; }
 
 commands=$(sed -n 's/^P2_COMMAND(\([a-z_0-9]*\),.*/\1/p' "$src/tools/commands.def")

@@ -2,15 +2,7 @@
 # p2geom estimate, map and demo: outputs and exit statuses.
 set -u
 p2geom=$1
-tmp=${TMPDIR:-/tmp}/p2geom-cli-$$
-mkdir -p "$tmp"
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
-
-# run CMD...: stdout in $tmp/out, stderr in $tmp/err, status in $rc
-run() { "$@" >"$tmp/out" 2>"$tmp/err"; rc=$?; }
-has() { grep -qF -- "$1" "$2"; }
+. "$(dirname "$0")/cli_run.sh"
 
 # exact correspondences of H = [2 0 1; 0 2 0; 0 0 1], with commas, comments
 # and blank lines
