@@ -7,7 +7,6 @@ eigenproblem and always an ellipse; the geometric fit
 the points to it, the maximum-likelihood fit for this noise; on a short
 arc the direct fit shrinks the ellipse.  The true ellipse is grey.
 """
-import json
 import sys
 
 import numpy as np
@@ -46,10 +45,7 @@ def make():
 
 
 def main(outdir):
-    img, facts = make()
-    draw.write_png(f"{outdir}/conic_fit.png", img)
-    with open(f"{outdir}/conic_fit.json", "w") as f:
-        json.dump(facts, f, indent=1)
+    draw.save(outdir, "conic_fit", make)
 
 
 if __name__ == "__main__":

@@ -1,6 +1,8 @@
 """What the gallery draws with: an RGB canvas of numpy, anti-aliasing
 nothing (every picture is exact and reproducible), and a PNG writer of
-zlib alone (8-bit RGB, unfiltered rows, as `p2geom` writes them)."""
+zlib alone (8-bit RGB, unfiltered rows, as `p2geom` writes them); save
+writes a script's picture and its facts."""
+import json
 import struct
 import zlib
 
@@ -87,3 +89,11 @@ def write_png(path, img):
     with open(path, "wb") as f:
         f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0))
                 + chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b""))
+
+
+def save(outdir, name, make):
+    """make()'s picture as OUTDIR/NAME.png and its facts as OUTDIR/NAME.json."""
+    img, facts = make()
+    write_png(f"{outdir}/{name}.png", img)
+    with open(f"{outdir}/{name}.json", "w") as f:
+        json.dump(facts, f, indent=1)

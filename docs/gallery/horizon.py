@@ -9,7 +9,6 @@ is oriented: it draws a pixel only if its preimage has w > 0, and leaves
 the sky at the fill colour (as it does just below the horizon, where the
 ground in front is beyond the board's far edge).
 """
-import json
 import sys
 
 import numpy as np
@@ -53,10 +52,7 @@ def make():
 
 
 def main(outdir):
-    img, facts = make()
-    draw.write_png(f"{outdir}/horizon.png", img)
-    with open(f"{outdir}/horizon.json", "w") as f:
-        json.dump(facts, f, indent=1)
+    draw.save(outdir, "horizon", make)
 
 
 if __name__ == "__main__":

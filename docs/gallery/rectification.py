@@ -7,7 +7,6 @@ photograph under it (right).  The board's squares come back square up to
 one scale per axis (four points fix H, not the board's aspect ratio), the
 red disc in the top-left square where it was: nothing is mirrored.
 """
-import json
 import sys
 
 import numpy as np
@@ -39,10 +38,7 @@ def make():
 
 
 def main(outdir):
-    img, facts = make()
-    draw.write_png(f"{outdir}/rectification.png", img)
-    with open(f"{outdir}/rectification.json", "w") as f:
-        json.dump(facts, f, indent=1)
+    draw.save(outdir, "rectification", make)
 
 
 if __name__ == "__main__":

@@ -6,7 +6,6 @@ the inliers) finds H and the inlier mask: each match is drawn from its
 point in the first view (left) to its point in the second (right), green
 if it is an inlier of H (within 3 pixels), red if not.
 """
-import json
 import sys
 
 import numpy as np
@@ -56,10 +55,7 @@ def make():
 
 
 def main(outdir):
-    img, facts = make()
-    draw.write_png(f"{outdir}/robust_matches.png", img)
-    with open(f"{outdir}/robust_matches.json", "w") as f:
-        json.dump(facts, f, indent=1)
+    draw.save(outdir, "robust_matches", make)
 
 
 if __name__ == "__main__":
