@@ -172,17 +172,8 @@ static inline double t_interp_border(const p2_image *im, double u, double v, int
  * point whose taps are all inside; interp an enum p2_interp */
 static inline double t_interp(const p2_image *im, double u, double v, int c, int interp)
 {
-    if (interp == P2_INTERP_NEAREST)
-        return t_get(im, (size_t)floor(u + 0.5), (size_t)floor(v + 0.5), c);
-    double fu = floor(u), fv = floor(v), s = 0;
-    int k = interp == P2_INTERP_BICUBIC ? 2 : 1;
-    for (int j = 1 - k; j <= k; j++)
-        for (int i = 1 - k; i <= k; i++) {
-            double wx = k == 1 ? 1 - fabs(u - fu - i) : t_cubic(u - fu - i);
-            double wy = k == 1 ? 1 - fabs(v - fv - j) : t_cubic(v - fv - j);
-            s += wx * wy * t_get(im, (size_t)(fu + i), (size_t)(fv + j), c);
-        }
-    return s;
+    /* taps inside: any border reads them as they are */
+    return t_interp_border(im, u, v, c, interp, P2_BORDER_REPLICATE);
 }
 
 /* the preimage (u, v) of destination pixel (x, y) under g = H^-1, and its w */
