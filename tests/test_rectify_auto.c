@@ -96,6 +96,23 @@ static void random_view(p2_mat3 *hp, double tilt_deg, int kind, double w, double
     t_camera_view(hp, f, tilt_deg * PI / 180, phi, roll, w, h, tex_w[kind], tex_h[kind], 0.55);
 }
 
+/* an empty info and the default options, their size fields set */
+static p2_rectify_auto_info auto_info(void)
+{
+    p2_rectify_auto_info i;
+    memset(&i, 0, sizeof i);
+    i.size = sizeof i;
+    return i;
+}
+
+static p2_rectify_auto_options auto_options(void)
+{
+    p2_rectify_auto_options o;
+    memset(&o, 0, sizeof o);
+    o.size = sizeof o;
+    return o;
+}
+
 static void test_auto_views(void)
 {
     t_rng r = {31};
@@ -114,9 +131,7 @@ static void test_auto_views(void)
                 size_t n = photo_segments(seg, tex, nt, &hp, w, h, 0.3, 40, &r);
                 p2_mat3 hh, m;
                 size_t size[2];
-                p2_rectify_auto_info info;
-                memset(&info, 0, sizeof info);
-                info.size = sizeof info;
+                p2_rectify_auto_info info = auto_info();
                 int rc = p2_rectify_auto(&hh, size, &info, NULL, n, seg, img, NULL);
                 total++;
                 if (rc != P2_OK) {
@@ -152,9 +167,7 @@ static void test_auto_region(void)
     size_t n = photo_segments(seg, tex, nt, &hp, 1280, 960, 0.3, 0, &r);
     p2_mat3 hh;
     size_t size[2];
-    p2_rectify_auto_info info;
-    memset(&info, 0, sizeof info);
-    info.size = sizeof info;
+    p2_rectify_auto_info info = auto_info();
     CU_ASSERT_EQUAL_FATAL(p2_rectify_auto(&hh, size, &info, NULL, n, seg, img, NULL), P2_OK);
     CU_ASSERT(info.level == P2_RECTIFY_METRIC && info.source == P2_SOURCE_CAMERA);
     CU_ASSERT(info.focal > 0.7 * 1280 && info.focal < 1.6 * 1280);
@@ -169,9 +182,7 @@ static void test_auto_region(void)
     }
     CU_ASSERT(inside == 2 * n);
     /* affine only, when asked: parallels and the right angle, no aspect */
-    p2_rectify_auto_options opt;
-    memset(&opt, 0, sizeof opt);
-    opt.size = sizeof opt;
+    p2_rectify_auto_options opt = auto_options();
     opt.level = P2_RECTIFY_AFFINE;
     CU_ASSERT_EQUAL_FATAL(p2_rectify_auto(&hh, size, &info, NULL, n, seg, img, &opt), P2_OK);
     CU_ASSERT(info.level == P2_RECTIFY_AFFINE && info.source == P2_SOURCE_NONE && info.focal == 0);
@@ -195,17 +206,13 @@ static void test_auto_frames(void)
     const size_t img[2] = {1280, 960};
     p2_mat3 h0;
     size_t s0[2];
-    p2_rectify_auto_info i0;
-    memset(&i0, 0, sizeof i0);
-    i0.size = sizeof i0;
+    p2_rectify_auto_info i0 = auto_info();
     CU_ASSERT_EQUAL_FATAL(p2_rectify_auto(&h0, s0, &i0, NULL, n, seg, img, NULL), P2_OK);
     /* a scale of the whole photo: segments and size by 2, threshold by 2 */
     for (size_t i = 0; i < 4 * n; i++)
         moved[i] = 2 * seg[i] + 0.5; /* pixel centres: x -> 2 x + 1/2 */
     const size_t img2[2] = {2560, 1920};
-    p2_rectify_auto_options opt;
-    memset(&opt, 0, sizeof opt);
-    opt.size = sizeof opt;
+    p2_rectify_auto_options opt = auto_options();
     opt.threshold = 3.0;
     p2_mat3 h1;
     size_t s1[2];
@@ -240,9 +247,7 @@ static void test_auto_frontal_and_none(void)
     const size_t img[2] = {1280, 960};
     p2_mat3 hh;
     size_t size[2];
-    p2_rectify_auto_info info;
-    memset(&info, 0, sizeof info);
-    info.size = sizeof info;
+    p2_rectify_auto_info info = auto_info();
     CU_ASSERT_EQUAL_FATAL(p2_rectify_auto(&hh, size, &info, NULL, n, seg, img, NULL), P2_OK);
     CU_ASSERT(info.level == P2_RECTIFY_METRIC && info.source == P2_SOURCE_FRONTAL);
     p2_mat3 m;
@@ -271,12 +276,8 @@ static void test_auto_errors(void)
     const size_t img[2] = {640, 480}, zero[2] = {0, 480}, big[2] = {640, (size_t)1 << 31};
     p2_mat3 hh;
     size_t size[2];
-    p2_rectify_auto_info info;
-    memset(&info, 0, sizeof info);
-    info.size = sizeof info;
-    p2_rectify_auto_options opt;
-    memset(&opt, 0, sizeof opt);
-    opt.size = sizeof opt;
+    p2_rectify_auto_info info = auto_info();
+    p2_rectify_auto_options opt = auto_options();
     T_STATUS(p2_rectify_auto(NULL, size, &info, NULL, n, seg, img, NULL), P2_EINVAL);
     T_STATUS(p2_rectify_auto(&hh, NULL, &info, NULL, n, seg, img, NULL), P2_EINVAL);
     T_STATUS(p2_rectify_auto(&hh, size, NULL, NULL, n, seg, img, NULL), P2_EINVAL);
@@ -502,9 +503,7 @@ static void test_auto_photos(void)
                     memcpy(seg4 + 4 * i, seg + 6 * i, 4 * sizeof(double));
                 p2_mat3 hh, m;
                 size_t size[2];
-                p2_rectify_auto_info info;
-                memset(&info, 0, sizeof info);
-                info.size = sizeof info;
+                p2_rectify_auto_info info = auto_info();
                 if (p2_rectify_auto(&hh, size, &info, NULL, n, seg4, isz, NULL) != P2_OK)
                     continue;
                 CU_ASSERT_EQUAL(p2_mat3_mul(&m, &hh, &hp), P2_OK);
@@ -540,9 +539,7 @@ static void test_auto_noise(void)
     const size_t isz[2] = {W, H};
     p2_mat3 hh;
     size_t size[2];
-    p2_rectify_auto_info info;
-    memset(&info, 0, sizeof info);
-    info.size = sizeof info;
+    p2_rectify_auto_info info = auto_info();
     T_STATUS(p2_rectify_auto(&hh, size, &info, NULL, n, seg4, isz, NULL), P2_EDEGENERATE);
 }
 
@@ -592,12 +589,8 @@ static void test_auto_pairs(void)
             size_t n = photo_segments(seg, tex, nt, &hc, 1280, 960, 0.2, 0, &r);
             p2_mat3 hh, m;
             size_t size[2];
-            p2_rectify_auto_info info;
-            memset(&info, 0, sizeof info);
-            info.size = sizeof info;
-            p2_rectify_auto_options opt;
-            memset(&opt, 0, sizeof opt);
-            opt.size = sizeof opt;
+            p2_rectify_auto_info info = auto_info();
+            p2_rectify_auto_options opt = auto_options();
             opt.max_vps = 6;
             if (p2_rectify_auto(&hh, size, &info, NULL, n, seg, img, &opt) != P2_OK)
                 continue;
