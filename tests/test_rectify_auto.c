@@ -113,6 +113,18 @@ static p2_rectify_auto_options auto_options(void)
     return o;
 }
 
+/* whether hh, the frontal view of a photo hp of texture kind, is metric:
+ * hh hp a similarity within 0.5 degree and 1 % in aspect, oriented (the
+ * errors and the orientation in *angle, *aspect, *oriented) */
+static int metric_view(double *angle, double *aspect, int *oriented, const p2_mat3 *hh,
+                       const p2_mat3 *hp, int kind, const p2_rectify_auto_info *info)
+{
+    p2_mat3 m;
+    CU_ASSERT_EQUAL(p2_mat3_mul(&m, hh, hp), P2_OK);
+    *oriented = t_similarity_error(angle, aspect, &m, tex_w[kind], tex_h[kind]);
+    return info->level == P2_RECTIFY_METRIC && *angle < 0.5 && *aspect < 0.01 && *oriented;
+}
+
 static void test_auto_views(void)
 {
     t_rng r = {31};
@@ -129,7 +141,7 @@ static void test_auto_views(void)
                 p2_mat3 hp;
                 random_view(&hp, tilts[t], kind, w, h, &r);
                 size_t n = photo_segments(seg, tex, nt, &hp, w, h, 0.3, 40, &r);
-                p2_mat3 hh, m;
+                p2_mat3 hh;
                 size_t size[2];
                 p2_rectify_auto_info info = auto_info();
                 int rc = p2_rectify_auto(&hh, size, &info, NULL, n, seg, img, NULL);
@@ -140,10 +152,8 @@ static void test_auto_views(void)
                     continue;
                 }
                 CU_ASSERT(size[0] >= 1 && size[1] >= 1 && size[0] <= 2 * 1280 && size[1] <= 2 * 1280);
-                CU_ASSERT_EQUAL(p2_mat3_mul(&m, &hh, &hp), P2_OK);
                 double angle, aspect;
-                int oriented = t_similarity_error(&angle, &aspect, &m, tex_w[kind], tex_h[kind]);
-                int ok = info.level == P2_RECTIFY_METRIC && angle < 0.5 && aspect < 0.01 && oriented;
+                int oriented, ok = metric_view(&angle, &aspect, &oriented, &hh, &hp, kind, &info);
                 good += ok;
                 if (verbose && !ok)
                     printf("tilt %g kind %d: level %d angle %.3f aspect %.4f oriented %d f %.0f\n",
@@ -501,15 +511,13 @@ static void test_auto_photos(void)
                 CU_ASSERT_EQUAL_FATAL(p2_line_segments(seg, &n, 4000, &im, NULL, NULL, 0), P2_OK);
                 for (size_t i = 0; i < n; i++)
                     memcpy(seg4 + 4 * i, seg + 6 * i, 4 * sizeof(double));
-                p2_mat3 hh, m;
+                p2_mat3 hh;
                 size_t size[2];
                 p2_rectify_auto_info info = auto_info();
                 if (p2_rectify_auto(&hh, size, &info, NULL, n, seg4, isz, NULL) != P2_OK)
                     continue;
-                CU_ASSERT_EQUAL(p2_mat3_mul(&m, &hh, &hp), P2_OK);
                 double angle, aspect;
-                int oriented = t_similarity_error(&angle, &aspect, &m, tex_w[kind], tex_h[kind]);
-                int ok = info.level == P2_RECTIFY_METRIC && angle < 0.5 && aspect < 0.01 && oriented;
+                int oriented, ok = metric_view(&angle, &aspect, &oriented, &hh, &hp, kind, &info);
                 good += ok;
                 if (verbose && !ok)
                     printf("photo tilt %g kind %d: level %d angle %.3f aspect %.4f oriented %d\n",
