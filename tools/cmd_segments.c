@@ -8,38 +8,9 @@
 
 #include "cli.h"
 #include "cli_args.h"
+#include "image_cli.h"
 #include "image_io.h"
-
-/* the picture's grey: a one-channel picture as it is; colour by the
- * Rec. 601 luma weights (alpha left out), as f32 grey of 0..1 */
-static int grey_of(p2_image *g, const p2_image *im)
-{
-    if (im->channels == 1) {
-        *g = *im;
-        return 0;
-    }
-    p2_image f = {im->width, im->height, im->width * sizeof(float), 1, P2_SAMPLE_F32, NULL};
-    f.data = calloc(im->height, f.stride);
-    if (!f.data)
-        return -1;
-    *g = f;
-    const double full = im->type == P2_SAMPLE_U16 ? 65535.0 : 255.0;
-    for (size_t y = 0; y < im->height; y++) {
-        const char *row = (const char *)im->data + y * im->stride;
-        float *out = (float *)(void *)((char *)g->data + y * g->stride);
-        for (size_t x = 0; x < im->width; x++) {
-            double v[4];
-            for (int c = 0; c < im->channels; c++) {
-                size_t k = x * (size_t)im->channels + (size_t)c;
-                v[c] = im->type == P2_SAMPLE_U16 ? ((const uint16_t *)(const void *)row)[k]
-                                                 : ((const unsigned char *)row)[k];
-            }
-            double lum = im->channels <= 2 ? v[0] : 0.299 * v[0] + 0.587 * v[1] + 0.114 * v[2];
-            out[x] = (float)(lum / full);
-        }
-    }
-    return 1;
-}
+#include "photo_segments.h"
 
 /* ---- the drawing ------------------------------------------------------ */
 
@@ -51,27 +22,6 @@ static void hue(unsigned char rgb[3], double h)
     double c[3] = {r, g, b};
     for (int i = 0; i < 3; i++)
         rgb[i] = (unsigned char)lround(255.0 * fmin(fmax(c[i], 0.0), 1.0));
-}
-
-/* the segment (x1, y1) -> (x2, y2) in colour, one sample per pixel step
- * along its longer axis, two pixels thick */
-static void draw_line(p2_image *im, const double *s, const unsigned char rgb[3])
-{
-    double dx = s[2] - s[0], dy = s[3] - s[1];
-    double steps = ceil(fmax(fabs(dx), fabs(dy)));
-    if (!(steps >= 1.0))
-        steps = 1.0;
-    for (double i = 0; i <= steps; i++) {
-        double x = s[0] + dx * i / steps, y = s[1] + dy * i / steps;
-        for (int t = 0; t < 2; t++) {
-            double px = x + (fabs(dx) >= fabs(dy) ? 0 : t), py = y + (fabs(dx) >= fabs(dy) ? t : 0);
-            long ix = lround(px), iy = lround(py);
-            if (ix < 0 || iy < 0 || (size_t)ix >= im->width || (size_t)iy >= im->height)
-                continue;
-            unsigned char *p = (unsigned char *)im->data + (size_t)iy * im->stride + 3 * (size_t)ix;
-            memcpy(p, rgb, 3);
-        }
-    }
 }
 
 /* the labels of the segments by vanishing point (p2_vanishing_points,
@@ -136,7 +86,7 @@ static int draw(const char *path, const p2_image *g, const double *seg, size_t n
             a = fmod(a + 2.0 * 3.14159265358979323846, 3.14159265358979323846);
             hue(rgb, a / 3.14159265358979323846);
         }
-        draw_line(&out, s, rgb);
+        image_draw_segment(&out, s, rgb);
     }
     int status = image_write(path, &out);
     free(out.data);
@@ -198,7 +148,7 @@ int cmd_segments(int argc, char **argv)
     p2_image im, g;
     if ((status = image_read(&im, operands[0])) != 0)
         return status;
-    int own = grey_of(&g, &im);
+    int own = photo_grey(&g, &im);
     if (own < 0) {
         free(im.data);
         fprintf(stderr, "p2geom segments: out of memory\n");
