@@ -188,27 +188,14 @@ static int samples_needed(size_t inliers, size_t n, int m, double p, double keep
 }
 
 /*
- * k gathered matches (and weights) thinned in place to LO_FIT of them,
- * evenly spaced in the input's order: a least-squares fit to LO_FIT inliers
- * is within sigma sqrt(8 / LO_FIT) (0.13 sigma) of the fit to all, far
- * below any threshold, so the inlier sets it marks are those of the fit to
- * all, at a fraction of its cost when k is large.  The final refit uses
- * every inlier.
+ * The refits of local optimisation take at most LO_FIT of the inliers,
+ * evenly spaced in the input's order (p2__gather_thin): a least-squares fit
+ * to LO_FIT inliers is within sigma sqrt(8 / LO_FIT) (0.13 sigma) of the
+ * fit to all, far below any threshold, so the inlier sets it marks are
+ * those of the fit to all, at a fraction of its cost when k is large.  The
+ * final refit uses every inlier.
  */
 #define LO_FIT 512
-
-static size_t thin(double *cs, double *cd, double *cw, size_t k)
-{
-    if (k <= LO_FIT)
-        return k;
-    for (size_t j = 0; j < LO_FIT; j++) {
-        size_t i = j * k / LO_FIT; /* i >= j: the copy runs forward safely */
-        cs[2 * j] = cs[2 * i], cs[2 * j + 1] = cs[2 * i + 1];
-        cd[2 * j] = cd[2 * i], cd[2 * j + 1] = cd[2 * i + 1];
-        cw[j] = cw[i];
-    }
-    return LO_FIT;
-}
 
 /*
  * LO-RANSAC's local optimisation of a new best model.  First the refit to
@@ -229,12 +216,12 @@ static size_t thin(double *cs, double *cd, double *cw, size_t k)
 static int lo_refit(struct state *st, p2_mat3 *f, const p2__scorer *sc, const p2_mat3 *g,
                     int weighted)
 {
-    p2__mark(st->mask, sc, g, st->n, st->xs, st->xd);
-    size_t k = p2__gather(st->cs, st->cd, st->cw, st->mask, sc, g, st->n, st->xs, st->xd,
-                          weighted);
+    size_t k = p2__mark(st->mask, sc, g, st->n, st->xs, st->xd);
     if (k <= (size_t)st->mdl->m)
         return 0;
-    k = thin(st->cs, st->cd, st->cw, k);
+    /* thinned as it is gathered: no copy of the matches left out */
+    k = p2__gather_thin(st->cs, st->cd, st->cw, st->mask, k, LO_FIT, sc, g, st->n, st->xs,
+                        st->xd, weighted);
     if (st->mdl->refit(f, k, st->cs, st->cd, weighted ? st->cw : NULL))
         return 0;
     (void)p2__orient(f, k, st->cs);

@@ -134,6 +134,12 @@ size_t p2__gather(double *cs, double *cd, double *cw, const unsigned char *mask,
                   const p2__scorer *sc, const p2_mat3 *h, size_t n, const double *src,
                   const double *dst, int weighted);
 
+/* p2__gather of the inliers numbered j k / keep (j < keep) of the k in
+ * mask, evenly spaced in input order, when k > keep; returns their count */
+size_t p2__gather_thin(double *cs, double *cd, double *cw, const unsigned char *mask,
+                       size_t k, size_t keep, const p2__scorer *sc, const p2_mat3 *h,
+                       size_t n, const double *src, const double *dst, int weighted);
+
 /* the median of r^2 = d(x', H x)^2 over all n matches (INFINITY for a
  * match mapped behind the camera); tmp holds n doubles */
 double p2__median_r2(double *tmp, const p2_mat3 *h, size_t n, const double *src,

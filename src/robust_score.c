@@ -279,6 +279,33 @@ size_t p2__gather(double *cs, double *cd, double *cw, const unsigned char *mask,
     return k;
 }
 
+size_t p2__gather_thin(double *cs, double *cd, double *cw, const unsigned char *mask,
+                       size_t k, size_t keep, const p2__scorer *sc, const p2_mat3 *h,
+                       size_t n, const double *src, const double *dst, int weighted)
+{
+    if (k <= keep)
+        return p2__gather(cs, cd, cw, mask, sc, h, n, src, dst, weighted);
+    double hm[9];
+    unit_copy(hm, h);
+    /* the inliers numbered j k / keep, j = 0 .. keep - 1, in input order */
+    size_t j = 0, seen = 0, next = 0;
+    for (size_t i = 0; i < n && j < keep; i++) {
+        if (!mask[i])
+            continue;
+        if (seen++ != next)
+            continue;
+        cs[2 * j] = src[2 * i];
+        cs[2 * j + 1] = src[2 * i + 1];
+        cd[2 * j] = dst[2 * i];
+        cd[2 * j + 1] = dst[2 * i + 1];
+        cw[j] = weighted ? erfc(sqrt(ratio(hm, sc->t2, src + 2 * i, dst + 2 * i) * sc->t2) / sc->a)
+                         : 1.0;
+        j++;
+        next = j * k / keep;
+    }
+    return j;
+}
+
 /* the k-th smallest of a[0 .. n) (k < n), a reordered: Hoare's selection */
 static double select_kth(double *a, size_t n, size_t k)
 {
