@@ -572,12 +572,8 @@ static size_t finish(struct state *st, p2_mat3 *g, int *rc, int *failure)
     p2__scorer wide = st->sc;
     size_t count = p2__mark(st->mask, &st->sc, g, st->n, st->xs, st->xd);
     *failure = P2_ROBUST_FAIL_SUPPORT;
-    /* polish 0: refits alone; 1: refit and refinement.  Before the robust
-     * final fit one refit does: it tells a degenerate inlier set (the
-     * refit's rank test), and the reweighted fits to the band about it
-     * settle the rest */
-    const int rounds = st->set->fit == FIT_IRLS ? 1 : FINAL_ROUNDS;
-    for (int polish = !refines, round = 0; round < rounds; round++) {
+    /* polish 0: refits alone; 1: refit and refinement */
+    for (int polish = !refines, round = 0; round < FINAL_ROUNDS; round++) {
         const p2__scorer *sc = polish && refines ? &wide : &st->sc;
         size_t k = p2__gather(st->cs, st->cd, st->cw, st->mask, sc, g, st->n, st->xs,
                               st->xd, 0);
