@@ -490,12 +490,18 @@ static double wide_factor(struct state *st, const p2_mat3 *g)
  * For a homography the fit is the weighted DLT, each row scaled by 1 / w
  * (its algebraic residual is w times the transfer error, w = (H x)_3), so
  * that at its fixed point it weighs the transfer errors themselves.
+ * The reweighting stops when a round moves H (at unit norm, in the
+ * conditioned frames, where the points are O(1)) by less than IRLS_STOP c:
+ * the images then move by a small fraction of the noise, far below what
+ * the fit can resolve, so further rounds change nothing that matters
+ * (measured: RMS on bench_robust_opencv's grid unchanged at 3 decimals
+ * against a stop at 1e-7, with 1 to 3 fewer weighted fits).
  */
 #define IRLS_BAND 3.0
 #define IRLS_TUNE 2.385
 #define IRLS_MIN 1e-3
 #define IRLS_ROUNDS 5
-#define IRLS_TOL 1e-7
+#define IRLS_STOP 2e-3
 
 static int irls(struct state *st, p2_mat3 *g)
 {
@@ -505,7 +511,7 @@ static int irls(struct state *st, p2_mat3 *g)
     double sigma = p2__inlier_sigma(st->cw, &st->sc, g, st->mask, st->n, st->xs, st->xd);
     double c = IRLS_TUNE * sigma, t = sqrt(st->sc.t2);
     c = c < IRLS_MIN * t ? IRLS_MIN * t : c > t ? t : c;
-    const double c2 = c * c;
+    const double c2 = c * c, stop2 = IRLS_STOP * IRLS_STOP * c2;
     for (int round = 0; round < IRLS_ROUNDS; round++) {
         double hm[9], k9 = 1.0 / p2__max_abs9(g);
         for (int i = 0; i < 9; i++)
@@ -549,7 +555,7 @@ static int irls(struct state *st, p2_mat3 *g)
             step += d * d;
         }
         *g = f;
-        if (step < IRLS_TOL * IRLS_TOL)
+        if (step < stop2)
             break;
     }
     return P2_OK;
