@@ -236,7 +236,7 @@ static int lo_refit(struct state *st, p2_mat3 *f, const p2__scorer *sc, const p2
  * subset without those outliers fits the far inliers, which neither the
  * fit to the whole band nor the narrower ones reach.
  */
-#define LO_INNER 10
+#define LO_INNER 4
 #define LO_SUBSET 12
 
 static void inner_ransac(struct state *st, p2_mat3 *g, double *cost, size_t *count)
