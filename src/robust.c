@@ -211,7 +211,7 @@ static int samples_needed(size_t inliers, size_t n, int m, double p, double keep
 #define LO_WIDE 32.0
 #define LO_FAR 128.0
 #define LO_STEPS 4
-#define LO_PASSES 4
+#define LO_PASSES 2
 
 static int lo_refit(struct state *st, p2_mat3 *f, const p2__scorer *sc, const p2_mat3 *g,
                     int weighted)
