@@ -311,8 +311,10 @@ static void local_opt(struct state *st, p2_mat3 *g, double *cost, size_t *count)
                 p2_mat3 f;
                 if (!lo_refit(st, &f, &wide, &cur, 0))
                     break;
+                /* scored against the best: the schedule goes on from f
+                 * whatever its score, which counts only when lower */
                 size_t c;
-                double s = p2__score(&c, &st->sc, &f, st->n, st->xs, st->xd, INFINITY, NULL, 0);
+                double s = p2__score(&c, &st->sc, &f, st->n, st->xs, st->xd, *cost, NULL, 0);
                 if (s < *cost)
                     *g = f, *cost = s, *count = c;
                 cur = f;
