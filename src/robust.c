@@ -300,8 +300,10 @@ static void local_opt(struct state *st, p2_mat3 *g, double *cost, size_t *count)
         size_t before = *count;
         const p2_mat3 start = *g;
         /* two schedules from the same start: from LO_WIDE, and from
-         * LO_FAR for far inliers where the band there holds no outlier */
-        for (int sched = 0; sched < 2; sched++) {
+         * LO_FAR for far inliers where the band there holds no outlier;
+         * a pass after the first, from a model that already reached
+         * them, only from LO_WIDE */
+        for (int sched = 0; sched < (pass ? 1 : 2); sched++) {
             double top = sched ? LO_FAR : LO_WIDE;
             p2_mat3 cur = start;
             for (int j = 0; j < LO_STEPS; j++) {
