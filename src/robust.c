@@ -190,12 +190,12 @@ static int samples_needed(size_t inliers, size_t n, int m, double p, double keep
 /*
  * The refits of local optimisation take at most LO_FIT of the inliers,
  * evenly spaced in the input's order (p2__gather_thin): a least-squares fit
- * to LO_FIT inliers is within sigma sqrt(8 / LO_FIT) (0.13 sigma) of the
+ * to LO_FIT inliers is within sigma sqrt(8 / LO_FIT) (0.18 sigma) of the
  * fit to all, far below any threshold, so the inlier sets it marks are
  * those of the fit to all, at a fraction of its cost when k is large.  The
  * final refit uses every inlier.
  */
-#define LO_FIT 512
+#define LO_FIT 256
 
 /*
  * LO-RANSAC's local optimisation of a new best model.  First the refit to
