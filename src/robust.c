@@ -188,27 +188,14 @@ static int samples_needed(size_t inliers, size_t n, int m, double p, double keep
 }
 
 /*
- * k gathered matches (and weights) thinned in place to LO_FIT of them,
- * evenly spaced in the input's order: a least-squares fit to LO_FIT inliers
- * is within sigma sqrt(8 / LO_FIT) (0.13 sigma) of the fit to all, far
- * below any threshold, so the inlier sets it marks are those of the fit to
- * all, at a fraction of its cost when k is large.  The final refit uses
- * every inlier.
+ * The refits of local optimisation take at most LO_FIT of the inliers,
+ * evenly spaced in the input's order (p2__gather_thin): a least-squares fit
+ * to LO_FIT inliers is within sigma sqrt(8 / LO_FIT) (0.18 sigma) of the
+ * fit to all, far below any threshold, so the inlier sets it marks are
+ * those of the fit to all, at a fraction of its cost when k is large.  The
+ * final refit uses every inlier.
  */
-#define LO_FIT 512
-
-static size_t thin(double *cs, double *cd, double *cw, size_t k)
-{
-    if (k <= LO_FIT)
-        return k;
-    for (size_t j = 0; j < LO_FIT; j++) {
-        size_t i = j * k / LO_FIT; /* i >= j: the copy runs forward safely */
-        cs[2 * j] = cs[2 * i], cs[2 * j + 1] = cs[2 * i + 1];
-        cd[2 * j] = cd[2 * i], cd[2 * j + 1] = cd[2 * i + 1];
-        cw[j] = cw[i];
-    }
-    return LO_FIT;
-}
+#define LO_FIT 256
 
 /*
  * LO-RANSAC's local optimisation of a new best model.  First the refit to
@@ -224,17 +211,17 @@ static size_t thin(double *cs, double *cd, double *cw, size_t k)
 #define LO_WIDE 32.0
 #define LO_FAR 128.0
 #define LO_STEPS 4
-#define LO_PASSES 4
+#define LO_PASSES 2
 
 static int lo_refit(struct state *st, p2_mat3 *f, const p2__scorer *sc, const p2_mat3 *g,
                     int weighted)
 {
-    p2__mark(st->mask, sc, g, st->n, st->xs, st->xd);
-    size_t k = p2__gather(st->cs, st->cd, st->cw, st->mask, sc, g, st->n, st->xs, st->xd,
-                          weighted);
+    size_t k = p2__mark(st->mask, sc, g, st->n, st->xs, st->xd);
     if (k <= (size_t)st->mdl->m)
         return 0;
-    k = thin(st->cs, st->cd, st->cw, k);
+    /* thinned as it is gathered: no copy of the matches left out */
+    k = p2__gather_thin(st->cs, st->cd, st->cw, st->mask, k, LO_FIT, sc, g, st->n, st->xs,
+                        st->xd, weighted);
     if (st->mdl->refit(f, k, st->cs, st->cd, weighted ? st->cw : NULL))
         return 0;
     (void)p2__orient(f, k, st->cs);
@@ -249,7 +236,7 @@ static int lo_refit(struct state *st, p2_mat3 *f, const p2__scorer *sc, const p2
  * subset without those outliers fits the far inliers, which neither the
  * fit to the whole band nor the narrower ones reach.
  */
-#define LO_INNER 10
+#define LO_INNER 4
 #define LO_SUBSET 12
 
 static void inner_ransac(struct state *st, p2_mat3 *g, double *cost, size_t *count)
@@ -313,8 +300,10 @@ static void local_opt(struct state *st, p2_mat3 *g, double *cost, size_t *count)
         size_t before = *count;
         const p2_mat3 start = *g;
         /* two schedules from the same start: from LO_WIDE, and from
-         * LO_FAR for far inliers where the band there holds no outlier */
-        for (int sched = 0; sched < 2; sched++) {
+         * LO_FAR for far inliers where the band there holds no outlier;
+         * a pass after the first, from a model that already reached
+         * them, only from LO_WIDE */
+        for (int sched = 0; sched < (pass ? 1 : 2); sched++) {
             double top = sched ? LO_FAR : LO_WIDE;
             p2_mat3 cur = start;
             for (int j = 0; j < LO_STEPS; j++) {
@@ -324,8 +313,10 @@ static void local_opt(struct state *st, p2_mat3 *g, double *cost, size_t *count)
                 p2_mat3 f;
                 if (!lo_refit(st, &f, &wide, &cur, 0))
                     break;
+                /* scored against the best: the schedule goes on from f
+                 * whatever its score, which counts only when lower */
                 size_t c;
-                double s = p2__score(&c, &st->sc, &f, st->n, st->xs, st->xd, INFINITY, NULL, 0);
+                double s = p2__score(&c, &st->sc, &f, st->n, st->xs, st->xd, *cost, NULL, 0);
                 if (s < *cost)
                     *g = f, *cost = s, *count = c;
                 cur = f;
@@ -503,12 +494,18 @@ static double wide_factor(struct state *st, const p2_mat3 *g)
  * For a homography the fit is the weighted DLT, each row scaled by 1 / w
  * (its algebraic residual is w times the transfer error, w = (H x)_3), so
  * that at its fixed point it weighs the transfer errors themselves.
+ * The reweighting stops when a round moves H (at unit norm, in the
+ * conditioned frames, where the points are O(1)) by less than IRLS_STOP c:
+ * the images then move by a small fraction of the noise, far below what
+ * the fit can resolve, so further rounds change nothing that matters
+ * (measured: RMS on bench_robust_opencv's grid unchanged at 3 decimals
+ * against a stop at 1e-7, with 1 to 3 fewer weighted fits).
  */
 #define IRLS_BAND 3.0
 #define IRLS_TUNE 2.385
 #define IRLS_MIN 1e-3
 #define IRLS_ROUNDS 5
-#define IRLS_TOL 1e-7
+#define IRLS_STOP 2e-3
 
 static int irls(struct state *st, p2_mat3 *g)
 {
@@ -518,7 +515,7 @@ static int irls(struct state *st, p2_mat3 *g)
     double sigma = p2__inlier_sigma(st->cw, &st->sc, g, st->mask, st->n, st->xs, st->xd);
     double c = IRLS_TUNE * sigma, t = sqrt(st->sc.t2);
     c = c < IRLS_MIN * t ? IRLS_MIN * t : c > t ? t : c;
-    const double c2 = c * c;
+    const double c2 = c * c, stop2 = IRLS_STOP * IRLS_STOP * c2;
     for (int round = 0; round < IRLS_ROUNDS; round++) {
         double hm[9], k9 = 1.0 / p2__max_abs9(g);
         for (int i = 0; i < 9; i++)
@@ -562,7 +559,7 @@ static int irls(struct state *st, p2_mat3 *g)
             step += d * d;
         }
         *g = f;
-        if (step < IRLS_TOL * IRLS_TOL)
+        if (step < stop2)
             break;
     }
     return P2_OK;
