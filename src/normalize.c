@@ -397,8 +397,9 @@ static int holds(const p2_mat3 *h, const double b[9], double norm, const p2__sim
  * judged here.
  */
 #define RANGE_TOL 1e-6
-static int carries(const double b[9], const p2_mat3 *hc, const p2__sim2 *ts, const p2__sim2 *td)
+static int carries(const p2_mat3 *bm, const p2_mat3 *hc, const p2__sim2 *ts, const p2__sim2 *td)
 {
+    const double *b = &bm->m[0][0];
     double g33 = hc->m[2][2];
     if (!(fabs(g33) > 1e-3 * p2__maxabs(&hc->m[0][0], 9)))
         return 1;
@@ -423,7 +424,7 @@ int p2__denormalize(p2_mat3 *h, const p2_mat3 *hc, const p2__sim2 *ts, const p2_
      * without a call up to the geometry layer) */
     if (!p2__all_finite(&b.m[0][0], 9))
         return P2_ENONFINITE;
-    if (!carries(&b.m[0][0], hc, ts, td))
+    if (!carries(&b, hc, ts, td))
         return P2_ERANGE;
     if (!p2__normalize_n(&out.m[0][0], &b.m[0][0], 9))
         return P2_EDEGENERATE;

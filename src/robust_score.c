@@ -257,6 +257,19 @@ size_t p2__mark(unsigned char *mask, const p2__scorer *sc, const p2_mat3 *h, siz
     return mark_range(mask, hm, sc->t2, n, src, dst);
 }
 
+/* match i as item j of the gathered arrays, with its weight W(r) =
+ * erfc(r / a) (1 unweighted) */
+static void take(double *cs, double *cd, double *cw, size_t j, size_t i, const double hm[9],
+                 const p2__scorer *sc, const double *src, const double *dst, int weighted)
+{
+    cs[2 * j] = src[2 * i];
+    cs[2 * j + 1] = src[2 * i + 1];
+    cd[2 * j] = dst[2 * i];
+    cd[2 * j + 1] = dst[2 * i + 1];
+    cw[j] = weighted ? erfc(sqrt(ratio(hm, sc->t2, src + 2 * i, dst + 2 * i) * sc->t2) / sc->a)
+                     : 1.0;
+}
+
 size_t p2__gather(double *cs, double *cd, double *cw, const unsigned char *mask,
                   const p2__scorer *sc, const p2_mat3 *h, size_t n, const double *src,
                   const double *dst, int weighted)
@@ -264,18 +277,9 @@ size_t p2__gather(double *cs, double *cd, double *cw, const unsigned char *mask,
     double hm[9];
     size_t k = 0;
     unit_copy(hm, h);
-    for (size_t i = 0; i < n; i++) {
-        if (!mask[i])
-            continue;
-        cs[2 * k] = src[2 * i];
-        cs[2 * k + 1] = src[2 * i + 1];
-        cd[2 * k] = dst[2 * i];
-        cd[2 * k + 1] = dst[2 * i + 1];
-        /* W(r) = erfc(r / a) */
-        cw[k] = weighted ? erfc(sqrt(ratio(hm, sc->t2, src + 2 * i, dst + 2 * i) * sc->t2) / sc->a)
-                         : 1.0;
-        k++;
-    }
+    for (size_t i = 0; i < n; i++)
+        if (mask[i])
+            take(cs, cd, cw, k++, i, hm, sc, src, dst, weighted);
     return k;
 }
 
@@ -294,13 +298,7 @@ size_t p2__gather_thin(double *cs, double *cd, double *cw, const unsigned char *
             continue;
         if (seen++ != next)
             continue;
-        cs[2 * j] = src[2 * i];
-        cs[2 * j + 1] = src[2 * i + 1];
-        cd[2 * j] = dst[2 * i];
-        cd[2 * j + 1] = dst[2 * i + 1];
-        cw[j] = weighted ? erfc(sqrt(ratio(hm, sc->t2, src + 2 * i, dst + 2 * i) * sc->t2) / sc->a)
-                         : 1.0;
-        j++;
+        take(cs, cd, cw, j++, i, hm, sc, src, dst, weighted);
         next = j * k / keep;
     }
     return j;
