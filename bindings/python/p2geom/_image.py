@@ -16,10 +16,13 @@ from typing import Any, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
-from ._core import (DEFAULT_TOL, InvalidArgument, check, ffi, lib, mat3_in, mat3_out,
+from . import _args, _fast
+from ._args import Size, shape2, sizes
+from ._core import (DEFAULT_TOL, Degenerate, IdealPoint, InvalidArgument, NonFinite,
+                    OutOfRange, check, ffi, lib, mat3_in, mat3_out,
                     points, vec3_in)
 
-__all__ = ["warp", "warp_bounds", "warp_fit", "rectify_corners", "rectify_affine",
+__all__ = ["Size", "warp", "warp_bounds", "warp_fit", "rectify_corners", "rectify_affine",
            "rectify_metric", "dual_conic_from_orthogonal_lines",
            "dual_conic_from_orthogonal_lines_affine"]
 
@@ -152,14 +155,16 @@ def _run_bands(di, si, hp, opt, begin: int, end: int, width: int, threads: int) 
         check(rc)
 
 
-def warp(image: Any, H: Any, shape: Optional[Tuple[int, int]] = None, *,
+def warp(image: Any, H: Any, shape: Union[Size, Tuple[int, int], None] = None, *,
          interpolation: str = "bilinear", border: str = "constant",
          fill: Union[float, Sequence[float]] = 0, out: Optional[np.ndarray] = None,
          inverse: bool = False, rows: Optional[Tuple[int, int]] = None,
          tol: float = 0.0, threads: Optional[int] = None) -> np.ndarray:
     """The image resampled under H (source to destination; ``inverse=True``
     for destination to source), into a new (h, w[, c]) array of ``shape``
-    (h, w) (default the source's) or into ``out``.
+    or into ``out``.  ``shape`` is a :class:`p2geom.Size` (width, height),
+    as the rectifications return it, or a plain numpy shape (h, w) as in
+    1.1; default the source's.
 
     ``interpolation``: "nearest", "bilinear" or "bicubic" (a = -0.75);
     ``border``: "constant" (``fill``, a number or one per channel),
@@ -195,10 +200,7 @@ def warp(image: Any, H: Any, shape: Optional[Tuple[int, int]] = None, *,
     hk, hp = mat3_in(H, "H")
     c = src.shape[2] if src.ndim == 3 else 1
     if out is None:
-        if shape is None:
-            shape = src.shape[:2]
-        if len(shape) != 2 or min(shape) < 1:
-            raise InvalidArgument(f"shape must be (h, w) with h, w >= 1, not {shape}")
+        shape = src.shape[:2] if shape is None else shape2(shape, "warp")
         # every pixel is written but under a transparent border, whose
         # pixels outside are left as they are: zeros then
         alloc = np.zeros if border == "transparent" else np.empty
@@ -248,10 +250,7 @@ def _warp_stack(image: Any, H: Any, shape: Optional[Tuple[int, int]], *,
         raise InvalidArgument("the stack is empty")
     _check_image(images[0], "image[0]")
     if out is None:
-        if shape is None:
-            shape = images.shape[1:3]
-        if len(shape) != 2 or min(shape) < 1:
-            raise InvalidArgument(f"shape must be (h, w) with h, w >= 1, not {shape}")
+        shape = images.shape[1:3] if shape is None else shape2(shape, "warp")
         alloc = np.zeros if options.get("border") == "transparent" else np.empty
         out = alloc((n,) + tuple(shape) + images.shape[3:], dtype=images.dtype)
     elif out.ndim != images.ndim or out.shape[0] != n:
@@ -288,45 +287,57 @@ def warp_fit(H: Any, width: float, height: float, out_width: float,
     return out
 
 
+_RULES_CORNERS = {
+    Degenerate: "the corners are not a convex quadrilateral in the order top-left, "
+                "top-right, bottom-right, bottom-left (they cross, three are collinear to "
+                "tol, or two coincide)",
+    OutOfRange: "a side taken from the corners (size 0) is above 2^30 pixels",
+    InvalidArgument: "a size is above 2^30 pixels"}
+_ASPECTS = {lib.P2_ASPECT_GIVEN: "given", lib.P2_ASPECT_MEAN: "mean",
+            lib.P2_ASPECT_CAMERA: "camera"}
+
+
 def rectify_corners(corners: Any, size: Optional[Tuple[int, int]] = None,
                     tol: float = DEFAULT_TOL, *, image_size: Optional[Tuple[int, int]] = None,
                     full: bool = False):
-    """H and (width, height) that rectify a photographed rectangle from its
-    four corners (4, 2): top-left, top-right, bottom-right, bottom-left.
-    ``size`` (width, height), 0 or None for the mean side lengths
-    (p2_rectify_corners).  With the photo's ``image_size`` (width, height),
-    a size not given has the rectangle's true aspect ratio, from the focal
-    length of a camera of square pixels centred on the photo, or the mean
-    sides when it is not recoverable (p2_rectify_corners_camera); then
-    ``full=True`` returns (H, size, aspect, focal), aspect "camera", "mean"
-    or "given" saying which was used, focal in pixels (0 if none)."""
-    c = points(corners, 2, "corners")
+    """(H, size) that rectify a photographed rectangle from its four corners
+    (4, 2) (or OpenCV's (4, 1, 2)): top-left, top-right, bottom-right,
+    bottom-left.  ``size`` (width, height), 0 or None for the mean side
+    lengths (p2_rectify_corners).  The size returned is a
+    :class:`p2geom.Size` (width, height), which ``warp(photo, H, size)``
+    takes as it is; H is in its natural form (README, "Semantics": the
+    corners in front, |h33| = 1).  With the photo's ``image_size`` (width,
+    height), a size not given has the rectangle's true aspect ratio, from
+    the focal length of a camera of square pixels centred on the photo, or
+    the mean sides when it is not recoverable (p2_rectify_corners_camera);
+    then ``full=True`` returns (H, size, aspect, focal), aspect "camera",
+    "mean" or "given" saying which was used, focal in pixels (0 if none)."""
+    fn = "rectify_corners"
+    c = _args.points(corners, fn, "corners")
     if c.shape[0] != 4:
-        raise InvalidArgument(f"corners must have shape (4, 2), not {c.shape}")
-    w, h = (0, 0) if size is None else (int(size[0]), int(size[1]))
-    if w < 0 or h < 0:
-        raise InvalidArgument(f"size must be >= 0, not {size}")
+        raise InvalidArgument(f"{fn}: corners must have shape (4, 2), not {c.shape}")
+    w, h = (0, 0) if size is None else sizes(size, fn, "size")
+    t = _fast.check_tol(tol, fn)
+    full = _args.flag(full, fn, "full")
     out, po = mat3_out()
     got = ffi.new("size_t[2]")
+    arrays = {"corners": c}
     if image_size is None:
-        check(lib.p2_rectify_corners(po, got, ffi.from_buffer("double[]", c), w, h, tol))
-        return out, (int(got[0]), int(got[1]))
-    return _rectify_corners_camera(out, po, got, c, w, h, image_size, tol, full)
-
-
-def _rectify_corners_camera(out, po, got, c, w, h, image_size, tol, full):
-    iw, ih = int(image_size[0]), int(image_size[1])
-    if iw < 0 or ih < 0:
-        raise InvalidArgument(f"image_size must be >= 0, not {image_size}")
+        rc = lib.p2_rectify_corners(po, got, ffi.from_buffer("double[]", c), w, h, t)
+        if rc:
+            raise _args.fail(fn, rc, _RULES_CORNERS, arrays)
+        return _fast.natural(out, c, DEFAULT_TOL), Size(int(got[0]), int(got[1]))
+    iw, ih = sizes(image_size, fn, "image_size", 1)
     isz = ffi.new("size_t[2]", [iw, ih])
     aspect, focal = ffi.new("int *"), ffi.new("double *")
-    check(lib.p2_rectify_corners_camera(po, got, aspect, focal, ffi.from_buffer("double[]", c),
-                                        w, h, isz, tol))
+    rc = lib.p2_rectify_corners_camera(po, got, aspect, focal, ffi.from_buffer("double[]", c),
+                                       w, h, isz, t)
+    if rc:
+        raise _args.fail(fn, rc, _RULES_CORNERS, arrays)
+    h_, got_ = _fast.natural(out, c, DEFAULT_TOL), Size(int(got[0]), int(got[1]))
     if not full:
-        return out, (int(got[0]), int(got[1]))
-    how = {lib.P2_ASPECT_GIVEN: "given", lib.P2_ASPECT_MEAN: "mean",
-           lib.P2_ASPECT_CAMERA: "camera"}[aspect[0]]
-    return out, (int(got[0]), int(got[1])), how, float(focal[0])
+        return h_, got_
+    return h_, got_, _ASPECTS[aspect[0]], float(focal[0])
 
 
 def _point(x: Any, name: str) -> np.ndarray:

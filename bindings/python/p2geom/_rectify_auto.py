@@ -13,7 +13,8 @@ from typing import Any, Optional, Tuple
 import numpy as np
 
 from . import _fast
-from ._core import InvalidArgument, Degenerate, check, ffi, lib, mat3_out, ptr, real
+from ._args import Size
+from ._core import DEFAULT_TOL, InvalidArgument, Degenerate, check, ffi, lib, mat3_out, ptr, real
 
 __all__ = ["vanishing_point", "vanishing_points", "rectify_auto"]
 
@@ -105,12 +106,14 @@ def _grey(image: Any) -> np.ndarray:
 
 def rectify_auto(source: Any, *, image_size: Optional[Tuple[int, int]] = None,
                  threshold: float = 1.5, max_vps: int = 4, level: str = "metric",
-                 max_scale: float = 2.0, seed: int = 0) -> Tuple[np.ndarray, Tuple[int, int], Any]:
-    """(H, shape, info): the frontal view of a photographed plane
-    (p2_rectify_auto), shape its (height, width) in numpy's order.  ``source`` is the photo (an image array; colour is
-    made grey and its segments found by ``p2geom.line_segments``) or its
-    segments with ``image_size=(width, height)``.  H and the shape go
-    straight into ``p2geom.warp(photo, H, shape)``.
+                 max_scale: float = 2.0, seed: int = 0) -> Tuple[np.ndarray, Size, Any]:
+    """(H, size, info): the frontal view of a photographed plane
+    (p2_rectify_auto), size a :class:`p2geom.Size` (width, height), its
+    ``.shape`` (height, width).  ``source`` is the photo (an image array;
+    colour is made grey and its segments found by ``p2geom.line_segments``)
+    or its segments with ``image_size=(width, height)``.  H and the size go
+    straight into ``p2geom.warp(photo, H, size)``; H is in its natural form
+    (|h33| = 1, README "Semantics").
 
     info.level is "metric" (angles and length ratios of the plane),
     "affine" (parallels and the families' right angle; the aspect ratio is
@@ -155,12 +158,12 @@ def rectify_auto(source: Any, *, image_size: Optional[Tuple[int, int]] = None,
         # no two families: the photo as it is, and why
         if width < 1 or height < 1:
             raise
-        return np.eye(3), (height, width), SimpleNamespace(
+        return np.eye(3), Size(width, height), SimpleNamespace(
             level="none", source="none", vps=np.zeros((0, 3)), support=(), horizon=None,
             focal=0.0, families=0, reason=str(e), segments=segs,
             labels=np.full(n, -1, dtype=np.intc))
     vps = np.array([list(info.vp[0].v), list(info.vp[1].v)])
-    return h, (int(size[1]), int(size[0])), SimpleNamespace(
+    return _fast.natural(h, None, DEFAULT_TOL), Size(int(size[0]), int(size[1])), SimpleNamespace(
         level=_LEVEL_NAMES[info.level], source=_SOURCES[info.source], vps=vps,
         support=(int(info.support[0]), int(info.support[1])),
         horizon=np.array(list(info.horizon.v)), focal=float(info.focal),

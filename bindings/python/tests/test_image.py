@@ -197,6 +197,9 @@ def test_rectify_corners_round_trip():
     assert 10 * math.log10(1 / np.mean(err ** 2)) >= 40
     h0, size0 = p2.rectify_corners(c)
     assert size0[0] > 100 and size0[1] > 50
+    # the size goes straight into warp: the same picture as the shape (h, w)
+    assert isinstance(size, p2.Size) and size.shape == (100, 160)
+    assert np.array_equal(p2.warp(photo, h, size, interpolation="bicubic"), back)
     with pytest.raises(p2.Degenerate):
         p2.rectify_corners(c[[0, 1, 3, 2]])
     with pytest.raises(p2.InvalidArgument):
@@ -354,3 +357,28 @@ def test_threads_after_fork():
         os._exit(0 if ok else 1)
     _, status = os.waitpid(pid, 0)
     assert os.WIFEXITED(status) and os.WEXITSTATUS(status) == 0
+
+
+def test_size_and_plain_shape():
+    """A Size (width, height) is the output's size; a plain pair keeps
+    meaning numpy's shape (height, width), as in 1.1."""
+    photo = smooth(120, 200, None, np.float32)
+    corners = [[10, 20], [180, 10], [190, 110], [5, 100]]
+    h, size = p2.rectify_corners(corners)
+    w, hh = size                                  # 1.1's unpacking: (width, height)
+    assert (w, hh) == (size.width, size.height) and size.shape == (hh, w) and w != hh
+    by_size = p2.warp(photo, h, size)
+    assert by_size.shape == (hh, w)
+    assert np.array_equal(by_size, p2.warp(photo, h, (hh, w)))      # plain: (h, w)
+    assert p2.warp(photo, h, (w, hh)).shape == (w, hh)               # never reinterpreted
+    # the right picture: the corners land on the output's corners
+    quad = p2.map_points(h, np.asarray(corners, float))
+    assert np.allclose(quad, [[-0.5, -0.5], [w - 0.5, -0.5], [w - 0.5, hh - 0.5],
+                              [-0.5, hh - 0.5]], atol=1e-6)
+    # a Size in a stack warp too
+    stack = p2.warp(np.stack([photo, photo]), np.stack([h, h]), size)
+    assert stack.shape == (2, hh, w) and np.array_equal(stack[1], by_size)
+    # the pickled Size is a Size
+    import pickle
+    assert pickle.loads(pickle.dumps(size)) == size and isinstance(
+        pickle.loads(pickle.dumps(size)), p2.Size)

@@ -130,11 +130,11 @@ def test_rectify_auto_affine_none_and_warp():
     # H and size go straight into warp
     photo = np.zeros((960, 1280), np.uint8)
     out = p2.warp(photo, h, size)
-    assert out.shape == size
+    assert isinstance(size, p2.Size) and out.shape == size.shape == (size.height, size.width)
     # one family: nothing to rectify, the photo as it is
     lines = np.array([[100, 100 + 20 * i, 900, 103 + 20 * i] for i in range(30)], float)
     h, size, info = p2.rectify_auto(lines, image_size=(640, 480))
-    assert info.level == "none" and np.array_equal(h, np.eye(3)) and size == (480, 640)
+    assert info.level == "none" and np.array_equal(h, np.eye(3)) and size == p2.Size(640, 480)
     assert info.reason
     with pytest.raises(p2.InvalidArgument):
         p2.rectify_auto(seg, image_size=(1280, 960), level="projective")
@@ -191,7 +191,7 @@ def test_rectify_auto_image_grey_and_colour():
     assert angle < 0.5 and aspect < 0.01 and c[3][1] > c[0][1]
     assert abs(info.focal / 700 - 1) < 0.01
     out = p2.warp(img, h, shape)
-    assert out.shape == shape
+    assert out.shape == shape.shape
     # colour: the same grey, the same answer
     rgb = np.repeat(img[:, :, None], 3, axis=2)
     h2, shape2, info2 = p2.rectify_auto(rgb)
