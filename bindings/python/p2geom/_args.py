@@ -106,25 +106,28 @@ def homography(h: Any, fn: str, name: str = "H", stack: bool = False) -> np.ndar
 
 def number(v: Any, fn: str, name: str, lo: float = -math.inf, hi: float = math.inf,
            open_lo: bool = False, finite: bool = True) -> float:
-    """A real number in [lo, hi] ((lo, hi] with open_lo), finite unless
-    finite=False."""
+    """A real number in [lo, hi] ((lo, hi] with open_lo); NaN and the
+    infinities refused unless finite=False (then the C function says
+    P2_ENONFINITE of them); an int beyond the doubles is refused."""
+    if isinstance(v, np.ndarray) and v.ndim == 0 and v.dtype.kind in "fiu":
+        v = v[()]
     if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real):
-        if isinstance(v, np.ndarray) and v.ndim == 0 and v.dtype.kind in "fiu":
-            v = v[()]
-        else:
-            raise TypeError(f"{fn}: {name} must be a real number, not {type(v).__name__}")
+        raise TypeError(f"{fn}: {name} must be a real number, not {type(v).__name__}")
     try:
         t = float(v)
     except OverflowError:  # an int beyond the doubles
-        t = math.inf if v > 0 else -math.inf
-    ok = (lo < t if open_lo else lo <= t) and t <= hi and (math.isfinite(t) or not finite)
-    if not ok and not (math.isnan(t) and not finite):
-        low = "(" if open_lo else "["
-        what = "a finite number" if finite else "a number"
-        rng = "" if lo == -math.inf and hi == math.inf else \
-            (f" > {lo:g}" if hi == math.inf and open_lo else
-             f" >= {lo:g}" if hi == math.inf else f" in {low}{lo:g}, {hi:g}]")
-        raise InvalidArgument(f"{fn}: {name} must be {what}{rng}, not {v!r}")
+        raise InvalidArgument(f"{fn}: {name} = an integer of {int(v).bit_length()} bits, "
+                              "beyond the range of a double") from None
+    if not math.isfinite(t):
+        if finite:
+            raise InvalidArgument(f"{fn}: {name} must be a finite number, not {v!r}")
+        return t
+    if not ((lo < t if open_lo else lo <= t) and t <= hi):
+        if hi == math.inf:
+            rng = f"> {lo:g}" if open_lo else f">= {lo:g}"
+        else:
+            rng = f"in {'(' if open_lo else '['}{lo:g}, {hi:g}]"
+        raise InvalidArgument(f"{fn}: {name} must be a finite number {rng}, not {v!r}")
     return t
 
 
@@ -137,7 +140,11 @@ def integer(v: Any, fn: str, name: str, lo: int, hi: int) -> int:
 
 
 def flag(v: Any, fn: str, name: str) -> bool:
+    """A bool (or the integer 0 or 1): never the truth of a string or an
+    array."""
     if isinstance(v, (bool, np.bool_)):
+        return bool(v)
+    if isinstance(v, numbers.Integral) and v in (0, 1):
         return bool(v)
     raise TypeError(f"{fn}: {name} must be True or False, not {v!r}")
 

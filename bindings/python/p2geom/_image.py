@@ -17,10 +17,9 @@ from typing import Any, Optional, Sequence, Tuple, Union
 import numpy as np
 
 from . import _args, _fast
-from ._args import Size, shape2, sizes
-from ._core import (DEFAULT_TOL, Degenerate, IdealPoint, InvalidArgument, NonFinite,
-                    OutOfRange, check, ffi, lib, mat3_in, mat3_out,
-                    points, vec3_in)
+from ._args import SIDE_MAX, Size, shape2, sizes
+from ._core import (DEFAULT_TOL, Degenerate, Error, IdealPoint, InvalidArgument, NonFinite,
+                    OutOfMemory, OutOfRange, ffi, lib, mat3_out)
 
 __all__ = ["Size", "warp", "warp_bounds", "warp_fit", "rectify_corners", "rectify_affine",
            "rectify_metric", "dual_conic_from_orthogonal_lines",
@@ -46,13 +45,15 @@ def _pixels_contiguous(a: np.ndarray) -> bool:
     return a.strides[1] == c * item and a.strides[0] >= a.shape[1] * c * item
 
 
-def _check_image(a: np.ndarray, name: str) -> None:
+def _check_image(a: np.ndarray, name: str, fn: str = "warp") -> None:
     if a.ndim not in (2, 3) or (a.ndim == 3 and not 1 <= a.shape[2] <= 4):
-        raise InvalidArgument(f"{name} must have shape (h, w) or (h, w, c) with c in 1..4, "
-                              f"not {a.shape}")
+        raise InvalidArgument(f"{fn}: {name} must have shape (h, w) or (h, w, c) with c in "
+                              f"1..4, not {a.shape}")
     if a.dtype.newbyteorder("=") not in _TYPES:
-        raise InvalidArgument(f"{name} must be uint8, uint16, int16, float32 or float64, "
-                              f"not {a.dtype}")
+        raise InvalidArgument(f"{fn}: {name} must be uint8, uint16, int16, float32 or "
+                              f"float64, not {a.dtype}")
+    if a.shape[0] < 1 or a.shape[1] < 1:
+        raise InvalidArgument(f"{fn}: {name} must have h, w >= 1, not {a.shape}")
 
 
 def _image(a: np.ndarray, name: str, writable: bool):
@@ -60,7 +61,7 @@ def _image(a: np.ndarray, name: str, writable: bool):
     points into the array's own buffer."""
     _check_image(a, name)
     if writable and not a.flags.writeable:
-        raise InvalidArgument(f"{name} must be writable")
+        raise InvalidArgument(f"warp: {name} must be writable")
     im = ffi.new("p2_image *")
     im.height, im.width = a.shape[0], a.shape[1]
     im.channels = a.shape[2] if a.ndim == 3 else 1
@@ -70,12 +71,27 @@ def _image(a: np.ndarray, name: str, writable: bool):
     return im
 
 
-def _source(image: Any) -> np.ndarray:
-    a = np.asarray(image)
+def _samples(image: Any, fn: str = "warp") -> np.ndarray:
+    """image as a numpy array of real samples in the native byte order
+    (not yet checked for a shape or a type the library takes)."""
+    _args.refuse_masked(image, fn, "image")
+    try:
+        a = np.asarray(image)
+    except (TypeError, ValueError) as e:  # ragged lists
+        raise TypeError(f"{fn}: image must be an array of samples ({e})") from None
+    if a.dtype.kind not in "fiu":
+        raise TypeError(f"{fn}: image must be real samples (uint8, uint16, int16, float32 or "
+                        f"float64), not {a.dtype} data")
     if a.dtype.newbyteorder("=") in _TYPES:
         a = a.astype(a.dtype.newbyteorder("="), copy=False)
+    return a
+
+
+def _rows(a: np.ndarray) -> np.ndarray:
+    """One (h, w[, c]) picture with each row one run of samples: a itself
+    when it is (a crop is), a copy otherwise."""
     if a.ndim in (2, 3) and a.size and not _pixels_contiguous(a):
-        a = np.ascontiguousarray(a)
+        return np.ascontiguousarray(a)
     return a
 
 
@@ -135,7 +151,15 @@ def _bands(begin: int, end: int, width: int, threads: int):
     return [(b, min(b + step, end)) for b in range(begin, end, step)]
 
 
-def _run_bands(di, si, hp, opt, begin: int, end: int, width: int, threads: int) -> None:
+_RULES_WARP = {
+    Degenerate: "H is singular to tol (it maps the plane onto a line or a point)",
+    OutOfRange: "a fill value is beyond the range of float32",
+    InvalidArgument: "out and image overlap, or an image is not one the library takes (a "
+                     "side above 2^30, a row beyond SIZE_MAX, unaligned samples)"}
+
+
+def _run_bands(di, si, hp, opt, begin: int, end: int, width: int, threads: int,
+               arrays: dict) -> None:
     """p2_warp over the rows [begin, end) in bands on the shared threads;
     the GIL is released during each call (cffi), so the bands run at once.
     Every band validates the same arguments: they all fail, writing
@@ -143,16 +167,96 @@ def _run_bands(di, si, hp, opt, begin: int, end: int, width: int, threads: int) 
     bands = _bands(begin, end, width, threads)
     if len(bands) == 1:
         opt.row_begin, opt.row_end = begin, end
-        check(lib.p2_warp(di, si, hp, opt))
-        return
-    def one(band):
-        o = ffi.new("p2_warp_options *")
-        ffi.memmove(o, opt, ffi.sizeof("p2_warp_options"))
-        o.row_begin, o.row_end = band
-        return lib.p2_warp(di, si, hp, o)
-    codes = list(_executor(len(bands)).map(one, bands))
+        codes = [lib.p2_warp(di, si, hp, opt)]
+    else:
+        def one(band):
+            o = ffi.new("p2_warp_options *")
+            ffi.memmove(o, opt, ffi.sizeof("p2_warp_options"))
+            o.row_begin, o.row_end = band
+            return lib.p2_warp(di, si, hp, o)
+        codes = list(_executor(len(bands)).map(one, bands))
     for rc in codes:
-        check(rc)
+        if rc:
+            raise _args.fail("warp", rc, _RULES_WARP, arrays)
+
+
+def _fills(fill: Any, c: int) -> np.ndarray:
+    """The fill: one number for every channel, or one per channel."""
+    fn = "warp"
+    _args.refuse_masked(fill, fn, "fill")
+    if isinstance(fill, np.ndarray) and fill.ndim == 0:
+        fill = fill[()]
+    if isinstance(fill, (list, tuple, np.ndarray)):
+        if isinstance(fill, np.ndarray) and fill.ndim != 1 or len(fill) != c:
+            raise InvalidArgument(f"{fn}: fill must be a number or {c} numbers, not of shape "
+                                  f"{np.shape(fill)}")
+        return np.array([_args.number(v, fn, f"fill[{k}]", finite=False)
+                         for k, v in enumerate(fill)])
+    return np.full(c, _args.number(fill, fn, "fill", finite=False))
+
+
+class _WarpOptions:
+    """The options of a warp, checked once (for a stack, once for all)."""
+
+    def __init__(self, interpolation: Any, border: Any, inverse: Any, tol: Any,
+                 threads: Any):
+        fn = "warp"
+        self.interpolation = _args.choice(interpolation, _INTERP, fn, "interpolation")
+        self.border = _args.choice(border, _BORDER, fn, "border")
+        self.transparent = border == "transparent"
+        self.flags = P2_WARP_INVERSE if _args.flag(inverse, fn, "inverse") else 0
+        self.tol = _fast.check_tol(tol, fn)
+        self.threads = _cores() if threads is None else \
+            _args.integer(threads, fn, "threads", 1, 1 << 16)
+
+    def struct(self, fills: np.ndarray):
+        opt = ffi.new("p2_warp_options *")
+        opt.size = ffi.sizeof("p2_warp_options")
+        opt.interpolation, opt.border, opt.flags = self.interpolation, self.border, self.flags
+        for k in range(fills.shape[0]):
+            opt.fill[k] = float(fills[k])
+        opt.tol = self.tol
+        return opt
+
+
+def _new_out(shape: Tuple[int, ...], dtype: np.dtype, zeros: bool) -> np.ndarray:
+    try:
+        return (np.zeros if zeros else np.empty)(shape, dtype=dtype)
+    except ValueError:  # numpy's "array is too big"
+        raise InvalidArgument(f"warp: an output of shape {shape} is beyond the addressable "
+                              "memory") from None
+    except MemoryError:
+        raise OutOfMemory(f"warp: an output of shape {shape} could not be allocated") from None
+
+
+def _check_out(out: Any, src: np.ndarray, lead: Tuple[int, ...] = ()) -> None:
+    if not isinstance(out, np.ndarray):
+        raise TypeError(f"warp: out must be a numpy array, not {type(out).__name__}")
+    c = src.shape[-1] if src.ndim == 3 + len(lead) else 1
+    if (out.dtype != src.dtype or out.ndim != src.ndim or out.shape[:len(lead)] != lead
+            or out.shape[len(lead) + 2:] != src.shape[len(lead) + 2:]):
+        want = f"a stack of {lead[0]} images" if lead else "an image"
+        raise InvalidArgument(f"warp: out must be {want} of {src.dtype} with {c} channels "
+                              f"like the image, not {out.dtype} of shape {out.shape}")
+    if not out.flags.writeable:
+        raise InvalidArgument("warp: out must be writable")
+
+
+def _warp_one(src: np.ndarray, h: np.ndarray, out: np.ndarray, opts: _WarpOptions,
+              fills: np.ndarray, rows: Optional[Tuple[int, int]]) -> np.ndarray:
+    if not _pixels_contiguous(out):
+        raise InvalidArgument("warp: out must have contiguous rows")
+    b, e = (0, out.shape[0]) if rows is None else rows
+    if e > out.shape[0]:
+        raise InvalidArgument(f"warp: rows must be (begin, end) with 0 <= begin <= end <= "
+                              f"{out.shape[0]}, not {rows}")
+    if b == e:  # nothing to do (and row_end 0 would mean every row in C)
+        return out
+    opt = opts.struct(fills)
+    di, si = _image(out, "out", True), _image(src, "image", False)
+    _run_bands(di, si, ffi.from_buffer("p2_mat3 *", h), opt, b, e, out.shape[1],
+               opts.threads, {"H": h, "fill": fills})
+    return out
 
 
 def warp(image: Any, H: Any, shape: Union[Size, Tuple[int, int], None] = None, *,
@@ -164,127 +268,119 @@ def warp(image: Any, H: Any, shape: Union[Size, Tuple[int, int], None] = None, *
     for destination to source), into a new (h, w[, c]) array of ``shape``
     or into ``out``.  ``shape`` is a :class:`p2geom.Size` (width, height),
     as the rectifications return it, or a plain numpy shape (h, w) as in
-    1.1; default the source's.
+    1.1; default the source's.  H is 3 × 3, or a 2 × 3 affinity as
+    ``cv2.warpAffine`` takes it ([[A], [0, 0, 1]]: the same pixels).
 
-    ``interpolation``: "nearest", "bilinear" or "bicubic" (a = -0.75);
+    ``interpolation``: "nearest", "bilinear" (the default, as OpenCV's) or
+    "bicubic" (a = -0.75);
     ``border``: "constant" (``fill``, a number or one per channel),
     "replicate", "transparent" (pixels outside are left as in ``out``),
     "reflect", "reflect101" or "wrap" (OpenCV's BORDER_REFLECT, _101 and
-    _WRAP); ``rows``: (begin, end), only those destination rows.  A
-    C-contiguous array, or a view whose rows are apart (a crop), is read in
-    place (p2_warp).
+    _WRAP); ``rows``: (begin, end), only those destination rows (a new
+    output is zero outside them).  A C-contiguous array, or a view whose
+    rows are apart (a crop), is read in place (p2_warp).
 
     ``threads``: the rows are done in bands on that many threads at most
     (None: the processors this process may use; 1: on the
     calling thread only), with the GIL released; the pixels are the same
     for any number.
 
-    A stack: with H of shape (n, 3, 3) the image is a stack of n images,
-    shape (n, h, w[, c]), image k warped by H[k] into out[k] of the
-    (n, h', w'[, c]) result (one image under n maps:
+    A stack: with H of shape (n, 3, 3) (or (n, 2, 3)) the image is a stack
+    of n images, shape (n, h, w[, c]), image k warped by H[k] into out[k]
+    of the (n, h', w'[, c]) result (one image under n maps:
     ``np.broadcast_to(image, (n,) + image.shape)``, no copy)."""
-    if threads is None:
-        threads = _cores()
-    elif isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 1:
-        raise InvalidArgument(f"threads must be None or an integer >= 1, not {threads!r}")
-    if np.ndim(H) == 3:
-        return _warp_stack(image, H, shape, interpolation=interpolation, border=border,
-                           fill=fill, out=out, inverse=inverse, rows=rows, tol=tol,
-                           threads=threads)
-    src = _source(image)
-    _check_image(src, "image")
-    if interpolation not in _INTERP:
-        raise InvalidArgument(f"interpolation must be one of {sorted(_INTERP)}, not {interpolation!r}")
-    if border not in _BORDER:
-        raise InvalidArgument(f"border must be one of {sorted(_BORDER)}, not {border!r}")
-    hk, hp = mat3_in(H, "H")
-    c = src.shape[2] if src.ndim == 3 else 1
+    fn = "warp"
+    hs = _args.array(H, fn, "H")
+    stack = hs.ndim == 3
+    hs = _args.homography(hs, fn, "H", stack=stack)
+    opts = _WarpOptions(interpolation, border, inverse, tol, threads)
+    src = _samples(image)
+    lead = hs.shape[:1] if stack else ()
+    if stack:
+        if src.ndim not in (3, 4) or src.shape[0] != lead[0]:
+            raise InvalidArgument(f"{fn}: with H of shape {hs.shape} the image must be a "
+                                  f"stack of shape ({lead[0]}, h, w[, c]), not {src.shape}")
+        if lead[0] == 0:
+            raise InvalidArgument(f"{fn}: the stack is empty")
+        _check_image(src[0], "image[0]")
+    else:
+        _check_image(src, "image")
+    c = src.shape[-1] if src.ndim == 3 + len(lead) else 1
+    fills = _fills(fill, c)
+    r = None if rows is None else _args.sizes(rows, fn, "rows", 0, SIDE_MAX,
+                                              "(begin, end)")
+    if r is not None and r[0] > r[1]:
+        raise InvalidArgument(f"{fn}: rows must be (begin, end) with begin <= end, not {rows}")
     if out is None:
-        shape = src.shape[:2] if shape is None else shape2(shape, "warp")
-        # every pixel is written but under a transparent border, whose
-        # pixels outside are left as they are: zeros then
-        alloc = np.zeros if border == "transparent" else np.empty
-        out = alloc(tuple(shape) + src.shape[2:], dtype=src.dtype)
-    elif out.dtype != src.dtype or out.shape[2:] != src.shape[2:]:
-        raise InvalidArgument(f"out must be {src.dtype} with {c} channels like the image, "
-                              f"not {out.dtype} of shape {out.shape}")
-    if not _pixels_contiguous(out):
-        raise InvalidArgument("out must have contiguous rows")
-    fills = np.asarray(fill, dtype=np.float64)
-    if fills.ndim == 0:
-        fills = np.full(c, float(fills))
-    if fills.shape != (c,):
-        raise InvalidArgument(f"fill must be a number or {c} numbers, not {np.shape(fill)}")
-    opt = ffi.new("p2_warp_options *")
-    opt.size = ffi.sizeof("p2_warp_options")
-    opt.interpolation = _INTERP[interpolation]
-    opt.border = _BORDER[border]
-    opt.flags = P2_WARP_INVERSE if inverse else 0
-    for k in range(c):
-        opt.fill[k] = float(fills[k])
-    b, e = 0, out.shape[0]
-    if rows is not None:
-        b, e = int(rows[0]), int(rows[1])
-        if not 0 <= b <= e <= out.shape[0]:
-            raise InvalidArgument(f"rows must be (begin, end) within 0..{out.shape[0]}, not {rows}")
-        if b == e:  # nothing to do (and row_end 0 would mean every row in C)
-            return out
-    opt.tol = tol
-    di, si = _image(out, "out", True), _image(src, "image", False)
-    _run_bands(di, si, hp, opt, b, e, out.shape[1], int(threads))
-    return out
-
-
-def _warp_stack(image: Any, H: Any, shape: Optional[Tuple[int, int]], *,
-                out: Optional[np.ndarray], **options: Any) -> np.ndarray:
-    """warp() of image[k] under H[k], k = 0..n-1, into out[k]."""
-    hs = np.asarray(H, dtype=np.float64)
-    images = np.asarray(image)
-    n = hs.shape[0]
-    if hs.shape[1:] != (3, 3):
-        raise InvalidArgument(f"H must have shape (3, 3) or (n, 3, 3), not {hs.shape}")
-    if images.ndim not in (3, 4) or images.shape[0] != n:
-        raise InvalidArgument(f"with H of shape {hs.shape} the image must be a stack of "
-                              f"shape ({n}, h, w[, c]), not {images.shape}")
-    if n == 0:
-        raise InvalidArgument("the stack is empty")
-    _check_image(images[0], "image[0]")
-    if out is None:
-        shape = images.shape[1:3] if shape is None else shape2(shape, "warp")
-        alloc = np.zeros if options.get("border") == "transparent" else np.empty
-        out = alloc((n,) + tuple(shape) + images.shape[3:], dtype=images.dtype)
-    elif out.ndim != images.ndim or out.shape[0] != n:
-        raise InvalidArgument(f"out must be a stack of {n} images like the image, "
-                              f"not of shape {out.shape}")
+        size = src.shape[len(lead):len(lead) + 2] if shape is None else shape2(shape, fn)
+        # every pixel is written but under a transparent border (whose
+        # pixels outside are left as they are) or outside the rows: zeros
+        partial = opts.transparent or (r is not None and r != (0, size[0]))
+        out = _new_out(lead + tuple(size) + src.shape[len(lead) + 2:], src.dtype, partial)
+    else:
+        _check_out(out, src, lead)
+    if not stack:
+        return _warp_one(_rows(src), hs, out, opts, fills, r)
     # every map checked on a 1 x 1 picture first, so that a bad H[k]
     # raises before out[0 .. k) is written
-    probe = dict(options, rows=None)
-    for k in range(n):
-        warp(images[k, :1, :1], hs[k], (1, 1), **probe)
-    for k in range(n):
-        warp(images[k], hs[k], out=out[k], **options)
+    probe = np.empty((1, 1) + src.shape[3:], dtype=src.dtype)
+    for k in range(lead[0]):
+        try:
+            _warp_one(_rows(src[k, :1, :1]), hs[k], probe, opts, fills, None)
+        except Error as e:
+            e.args = (f"{e.args[0]} (at index [{k}])",)
+            e.index = (k,)
+            raise
+    for k in range(lead[0]):
+        _warp_one(_rows(src[k]), hs[k], out[k], opts, fills, r)
     return out
 
 
-def warp_bounds(H: Any, width: float, height: float) -> np.ndarray:
+_RULES_BOUNDS = {IdealPoint: "the picture crosses the vanishing line of H or lies behind it "
+                             "(a corner has w <= 0, or its image is beyond the doubles)",
+                 Degenerate: "H squashes the picture onto a line or a point (singular), or "
+                             "the fitted H exceeds the range of a double"}
+
+
+def _extent(v: Any, fn: str, name: str) -> float:
+    return _args.number(v, fn, name, 0.0, open_lo=True)
+
+
+def warp_bounds(H: Any, width: Union[float, Size], height: Optional[float] = None) -> np.ndarray:
     """(xmin, ymin, xmax, ymax) of the image of a width x height picture
-    under H; raises IdealPoint when the picture crosses the vanishing line
-    or lies behind it (p2_warp_bounds)."""
-    hk, hp = mat3_in(H, "H")
+    under H (3 × 3, or a 2 × 3 affinity); raises IdealPoint when the
+    picture crosses the vanishing line or lies behind it (p2_warp_bounds).
+    ``width`` may be a :class:`p2geom.Size`, ``height`` then omitted."""
+    fn = "warp_bounds"
+    h = _args.homography(H, fn)
+    if isinstance(width, Size) and height is None:
+        width, height = width
+    w, hh = _extent(width, fn, "width"), _extent(height, fn, "height")
     box = np.empty(4)
-    check(lib.p2_warp_bounds(ffi.from_buffer("double[]", box), hp, float(width), float(height)))
+    rc = lib.p2_warp_bounds(ffi.from_buffer("double[]", box), ffi.from_buffer("p2_mat3 *", h),
+                            w, hh)
+    if rc:
+        raise _args.fail(fn, rc, _RULES_BOUNDS, {"H": h})
     return box
 
 
 def warp_fit(H: Any, width: float, height: float, out_width: float,
              out_height: float) -> np.ndarray:
-    """S H, S the scale and translation that fit the image of the picture
-    into an out_width x out_height one, centred (p2_warp_fit)."""
-    hk, hp = mat3_in(H, "H")
+    """S H, S the scale and translation that fit the image of the
+    width x height picture into an out_width x out_height one, centred
+    (p2_warp_fit); H is 3 × 3 or a 2 × 3 affinity, the result 3 × 3 in its
+    natural form (the library's orientation, |h33| = 1; README,
+    "Semantics"): ``warp(photo, warp_fit(H, w, h, W, Hh), (Hh, W))``, or
+    with a :class:`p2geom.Size` ``warp(photo, G, Size(W, Hh))``."""
+    fn = "warp_fit"
+    h = _args.homography(H, fn)
+    ext = [_extent(v, fn, n) for v, n in ((width, "width"), (height, "height"),
+                                         (out_width, "out_width"), (out_height, "out_height"))]
     out, po = mat3_out()
-    check(lib.p2_warp_fit(po, hp, float(width), float(height), float(out_width),
-                          float(out_height)))
-    return out
+    rc = lib.p2_warp_fit(po, ffi.from_buffer("p2_mat3 *", h), *ext)
+    if rc:
+        raise _args.fail(fn, rc, _RULES_BOUNDS, {"H": h})
+    return _fast.natural(out, None, DEFAULT_TOL)
 
 
 _RULES_CORNERS = {
@@ -340,54 +436,99 @@ def rectify_corners(corners: Any, size: Optional[Tuple[int, int]] = None,
     return h_, got_, _ASPECTS[aspect[0]], float(focal[0])
 
 
-def _point(x: Any, name: str) -> np.ndarray:
+def _point(x: Any, fn: str, name: str) -> np.ndarray:
     """One point (x, y) as a C-contiguous float64 (1, 2) array."""
-    a = points(x, 2, name)
+    a = _args.points(x, fn, name)
     if a.shape[0] != 1:
-        raise InvalidArgument(f"{name} must have shape (2,), not {np.shape(x)}")
+        raise InvalidArgument(f"{fn}: {name} must have shape (2,), not {np.shape(x)}")
     return a
 
 
 def rectify_affine(l: Any, inside: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
     """H sending the imaged line at infinity l back to (0, 0, 1), fixing the
     point ``inside`` (x, y) of the picture and keeping it in front
-    (p2_rectify_affine)."""
-    lk, lp = vec3_in(l, "l")
-    x = _point(inside, "inside")
+    (p2_rectify_affine); H in its natural form (|h33| = 1)."""
+    fn = "rectify_affine"
+    lk = _args.array(l, fn, "l")
+    if lk.shape != (3,):
+        raise InvalidArgument(f"{fn}: l must have shape (3,), not {lk.shape}")
+    x = _point(inside, fn, "inside")
+    t = _fast.check_tol(tol, fn)
     out, po = mat3_out()
-    check(lib.p2_rectify_affine(po, lp, ffi.from_buffer("double[]", x), tol))
-    return out
+    rc = lib.p2_rectify_affine(po, ffi.from_buffer("p2_vec3 *", lk),
+                               ffi.from_buffer("double[]", x), t)
+    if rc:
+        raise _args.fail(fn, rc, {Degenerate: "l is (0, 0, 0), no line",
+                                  IdealPoint: "inside lies on l to tol: it would go to "
+                                              "infinity"}, {"l": lk, "inside": x})
+    return _fast.natural(out, x, DEFAULT_TOL)
 
 
 def rectify_metric(dual: Any, inside: Any, tol: float = 1e-9) -> np.ndarray:
     """H sending the imaged dual conic of the circular points back to
     diag(1, 1, 0), with ``inside`` in front and no mirror
-    (p2_rectify_metric)."""
-    ck, cp = mat3_in(dual, "dual")
-    x = _point(inside, "inside")
+    (p2_rectify_metric); H in its natural form (|h33| = 1)."""
+    fn = "rectify_metric"
+    ck = _args.array(dual, fn, "dual")
+    if ck.shape != (3, 3):
+        raise InvalidArgument(f"{fn}: dual must have shape (3, 3), not {ck.shape}")
+    x = _point(inside, fn, "inside")
+    t = _fast.check_tol(tol, fn)
     out, po = mat3_out()
-    check(lib.p2_rectify_metric(po, cp, ffi.from_buffer("double[]", x), tol))
-    return out
+    rc = lib.p2_rectify_metric(po, ffi.from_buffer("p2_mat3 *", ck),
+                               ffi.from_buffer("double[]", x), t)
+    if rc:
+        raise _args.fail(fn, rc, {Degenerate: "dual is not the image of C*inf to tol (zero, "
+                                              "of rank 3 or 1, or a real line pair)",
+                                  IdealPoint: "inside lies on the vanishing line to tol"},
+                         {"dual": ck, "inside": x})
+    return _fast.natural(out, x, DEFAULT_TOL)
 
 
-def _line_pairs(pairs: Any) -> np.ndarray:
+def _line_pairs(pairs: Any, fn: str) -> np.ndarray:
     """n pairs of lines, (n, 2, 3) or (n, 6), as a contiguous (n, 6) array."""
-    a = np.ascontiguousarray(pairs, dtype=np.float64)
+    a = _args.array(pairs, fn, "pairs")
     if a.ndim == 3 and a.shape[1:] == (2, 3):
         a = a.reshape(-1, 6)
     if a.ndim != 2 or a.shape[1] != 6:
-        raise InvalidArgument(f"pairs must have shape (n, 2, 3) or (n, 6), not {np.shape(pairs)}")
+        raise InvalidArgument(f"{fn}: pairs must have shape (n, 2, 3) or (n, 6), not "
+                              f"{np.shape(pairs)}")
     return a
+
+
+_RULES_PAIRS = {IdealPoint: "a line is the line at infinity (l1 = l2 = 0): it has no finite "
+                            "foot",
+                Degenerate: "the pairs do not determine C*inf to tol (repeated or dependent "
+                            "pairs, or their feet coincide)",
+                OutOfRange: "the feet of the lines spread beyond what the conditioning "
+                            "holds (below 1e-308 or above the doubles)"}
+
+
+_RULES_PAIRS_AFFINE = {
+    IdealPoint: "a line is the line at infinity (l1 = l2 = 0): it has no direction",
+    Degenerate: "the pairs do not determine S to tol (repeated pairs, or pairs of the same two "
+                "directions), or S is not positive definite (no affinity makes the pairs "
+                "orthogonal)"}
+
+
+def _orthogonal(c_fn: Any, fn: str, pairs: Any, tol: Any, least: int,
+                rules: dict = _RULES_PAIRS) -> np.ndarray:
+    a = _line_pairs(pairs, fn)
+    if a.shape[0] < least:
+        raise InvalidArgument(f"{fn}: {a.shape[0]} pairs, at least {least} needed")
+    t = _fast.check_tol(tol, fn)
+    out, po = mat3_out()
+    rc = c_fn(po, a.shape[0], ffi.from_buffer("double[]", a), t)
+    if rc:
+        raise _args.fail(fn, rc, rules, {"pairs": a})
+    return out
 
 
 def dual_conic_from_orthogonal_lines(pairs: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
     """The imaged C*inf from n >= 5 imaged pairs of world-orthogonal lines,
     an (n, 2, 3) or (n, 6) array (p2_dual_conic_from_orthogonal_lines)."""
-    a = _line_pairs(pairs)
-    out, po = mat3_out()
-    check(lib.p2_dual_conic_from_orthogonal_lines(po, a.shape[0], ffi.from_buffer("double[]", a),
-                                                  tol))
-    return out
+    return _orthogonal(lib.p2_dual_conic_from_orthogonal_lines,
+                       "dual_conic_from_orthogonal_lines", pairs, tol, 5)
 
 
 def dual_conic_from_orthogonal_lines_affine(pairs: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
@@ -395,8 +536,6 @@ def dual_conic_from_orthogonal_lines_affine(pairs: Any, tol: float = DEFAULT_TOL
     pairs of world-orthogonal lines, an (n, 2, 3) or (n, 6) array
     (p2_dual_conic_from_orthogonal_lines_affine); pass it to
     rectify_metric."""
-    a = _line_pairs(pairs)
-    out, po = mat3_out()
-    check(lib.p2_dual_conic_from_orthogonal_lines_affine(po, a.shape[0],
-                                                         ffi.from_buffer("double[]", a), tol))
-    return out
+    return _orthogonal(lib.p2_dual_conic_from_orthogonal_lines_affine,
+                       "dual_conic_from_orthogonal_lines_affine", pairs, tol, 2,
+                       _RULES_PAIRS_AFFINE)

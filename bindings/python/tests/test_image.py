@@ -310,9 +310,13 @@ def test_threads_give_the_same_pixels(interp):
 
 def test_threads_errors_and_bands():
     a = smooth(20, 30)
-    for bad in (0, -1, 1.5, "2", True):
-        with pytest.raises(p2.InvalidArgument):
+    for bad in (0, -1, 1.5, 2 ** 70):
+        with pytest.raises(p2.InvalidArgument, match="warp: threads"):
             p2.warp(a, np.eye(3), threads=bad)
+    for bad in ("2", True, 2j):
+        with pytest.raises(TypeError, match="warp: threads"):
+            p2.warp(a, np.eye(3), threads=bad)
+    assert p2.warp(a, np.eye(3), threads=2.0).shape == a.shape
     # a singular H fails on every band, and nothing is written
     out = np.full((400, 600), 5, np.uint8)
     with pytest.raises(p2.Degenerate):
@@ -382,3 +386,99 @@ def test_size_and_plain_shape():
     import pickle
     assert pickle.loads(pickle.dumps(size)) == size and isinstance(
         pickle.loads(pickle.dumps(size)), p2.Size)
+
+
+@pytest.mark.parametrize("interp", ["nearest", "bilinear", "bicubic"])
+def test_affine_2x3_is_the_3x3(interp):
+    """A 2 x 3 affinity (cv2.warpAffine's) warps as [[A], [0, 0, 1]]."""
+    a = smooth(60, 80, 3)
+    m = np.array([[0.9, 0.2, 5.5], [-0.1, 1.1, -3.25]])
+    h = np.vstack([m, [0, 0, 1]])
+    for inverse in (False, True):
+        np.testing.assert_array_equal(
+            p2.warp(a, m, (70, 90), interpolation=interp, inverse=inverse),
+            p2.warp(a, h, (70, 90), interpolation=interp, inverse=inverse))
+    stack = np.stack([a, a[::-1].copy()])
+    np.testing.assert_array_equal(p2.warp(stack, np.stack([m, 0.5 * m])),
+                                  p2.warp(stack, np.stack([h, np.vstack([0.5 * m, [0, 0, 1]])])))
+    np.testing.assert_array_equal(p2.warp_bounds(m, 80, 60), p2.warp_bounds(h, 80, 60))
+    np.testing.assert_array_equal(p2.warp_fit(m, 80, 60, 100, 50), p2.warp_fit(h, 80, 60, 100, 50))
+    with pytest.raises(p2.InvalidArgument, match=r"warp: H must have shape \(3, 3\) or \(2, 3\)"):
+        p2.warp(a, m[:, :2])
+
+
+def test_warp_rows_without_out_is_deterministic():
+    a = smooth(50, 60)
+    for border in ("constant", "replicate", "transparent"):
+        one = p2.warp(a, H, (40, 70), rows=(5, 17), border=border, fill=9)
+        assert (one[:5] == 0).all() and (one[17:] == 0).all()
+        np.testing.assert_array_equal(one[5:17], p2.warp(a, H, (40, 70), border=border,
+                                                         fill=9)[5:17])
+        np.testing.assert_array_equal(one, p2.warp(a, H, (40, 70), rows=(5, 17), border=border,
+                                                   fill=9))
+    stack = p2.warp(np.stack([a, a]), np.stack([H, H]), (40, 70), rows=(5, 17))
+    assert (stack[:, :5] == 0).all() and (stack[:, 17:] == 0).all()
+    # rows and sizes are never truncated: 2.0 is 2, 2.5 refused
+    np.testing.assert_array_equal(p2.warp(a, H, (40, 70), rows=(5.0, 17.0)), one[...] * 0 +
+                                  p2.warp(a, H, (40, 70), rows=(5, 17)))
+    for bad in [(2.5, 9), (0, 9.5), (9, 5), (0, 41), (-1, 3), (0, 2 ** 70), (0,), (1, 2, 3)]:
+        with pytest.raises(p2.InvalidArgument, match="warp: rows"):
+            p2.warp(a, H, (40, 70), rows=bad)
+    for bad in [("0", 9), (True, 9), "09", (0, 9j)]:
+        with pytest.raises((TypeError, p2.InvalidArgument), match="warp: rows"):
+            p2.warp(a, H, (40, 70), rows=bad)
+
+
+def test_warp_stack_refuses_complex_and_strings():
+    a = smooth(20, 30)
+    hs = np.stack([H, H])
+    for bad in (hs.astype(complex), [[["1", "0", "0"], ["0", "1", "0"], ["0", "0", "1"]]] * 2,
+                np.ma.masked_array(hs)):
+        with pytest.raises(TypeError, match="warp: H"):
+            p2.warp(np.stack([a, a]), bad)
+    for bad in (np.stack([a, a]).astype(complex), np.array([[["x"]]] * 2), np.stack([a, a]) > 3,
+                np.ma.masked_array(np.stack([a, a]))):
+        with pytest.raises(TypeError, match="warp: image"):
+            p2.warp(bad, hs)
+    import warnings
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # refused, not cast with a ComplexWarning
+        with pytest.raises(TypeError, match="warp: H"):
+            p2.warp(a, H.astype(complex))
+
+
+def test_warp_fill_size_and_option_strictness():
+    a = smooth(20, 30, 3)
+    for bad in ("1", True, [1, 2, "3"], [1, 2, True], 1j, None):
+        with pytest.raises(TypeError, match="warp: fill"):
+            p2.warp(a, H, fill=bad)
+    for bad in ([1, 2], [[1, 2, 3]], np.ones((1, 3))):
+        with pytest.raises(p2.InvalidArgument, match="warp: fill must be a number or 3 numbers"):
+            p2.warp(a, H, fill=bad)
+    with pytest.raises(p2.InvalidArgument, match="warp: fill = an integer of 2001 bits, beyond the range of a double"):
+        p2.warp(a, H, fill=2 ** 2000)
+    with pytest.raises(p2.NonFinite, match="warp: NaN or infinity in fill"):
+        p2.warp(a, H, fill=math.nan)
+    assert p2.warp(a, H, fill=np.array([1.0, 2, 3])).shape == a.shape
+    assert p2.warp(a, H, fill=np.float32(4)).shape == a.shape
+    for bad in [(2 ** 70, 1), (0, 5), (2.5, 4), (1, 2, 3), (1,)]:
+        with pytest.raises(p2.InvalidArgument, match="warp: shape"):
+            p2.warp(a, H, bad)
+    with pytest.raises(p2.InvalidArgument, match="warp: shape"):
+        p2.warp(a, H, p2.Size(2 ** 31, 1))
+    for bad in [("4", 4), (True, 4)]:
+        with pytest.raises(TypeError, match="warp: shape"):
+            p2.warp(a, H, bad)
+    assert p2.warp(a, H, (4.0, 5.0)).shape == (4, 5, 3)
+    for kw, bad, cls in [("interpolation", "cubic", p2.InvalidArgument),
+                         ("interpolation", ["bilinear"], p2.InvalidArgument),
+                         ("border", 0, p2.InvalidArgument), ("inverse", "no", TypeError),
+                         ("inverse", 2, TypeError), ("tol", "0", TypeError),
+                         ("tol", 2 ** 2000, p2.InvalidArgument), ("tol", -1, p2.InvalidArgument),
+                         ("out", [[0]], TypeError)]:
+        with pytest.raises(cls, match=f"warp: {kw}"):
+            p2.warp(a, H, **{kw: bad})
+    with pytest.raises(p2.Degenerate, match="warp: H is singular"):
+        p2.warp(a, np.zeros((3, 3)))
+    with pytest.raises(p2.NonFinite, match="warp: NaN or infinity in H"):
+        p2.warp(a, np.full((3, 3), np.nan))
