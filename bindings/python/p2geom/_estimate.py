@@ -10,9 +10,9 @@ import numpy as np
 
 from numpy.typing import ArrayLike, NDArray
 
-from . import _fast
-from ._core import (DEFAULT_TOL, Degenerate, InvalidArgument, check, ffi, lib, mat2_out,
-                    mat3_out, new_sized, points, ptr, real)
+from . import _args, _fast
+from ._core import (DEFAULT_TOL, Degenerate, InvalidArgument, OutOfRange, ffi, lib, mat2_out,
+                    mat3_out, new_sized, ptr)
 from ._refine import _homography_ml
 from ._robust import _homography_robust
 
@@ -40,23 +40,14 @@ class EstimateInfo:
     rank: Optional[int] = None
 
 
-def _weights(weights: ArrayLike, n: int, fn: str = ""):
+def _weights(weights: ArrayLike, n: int, fn: str):
     """The optional weights as a C-contiguous float64 (n,) array and its pointer."""
     if weights is None:
         return None, ffi.NULL
-    w = real(weights, "weights", fn)
+    w = _args.array(weights, fn, "weights")
     if w.shape != (n,):
-        raise InvalidArgument(f"{fn + ': ' if fn else ''}weights must have shape ({n},), "
-                              f"not {w.shape}")
+        raise InvalidArgument(f"{fn}: weights must have shape ({n},), not {w.shape}")
     return w, ptr("double *", w)
-
-
-def _pair(src: ArrayLike, dst: ArrayLike, cols: int = 2):
-    s = points(src, cols, "src")
-    d = points(dst, cols, "dst")
-    if s.shape != d.shape:
-        raise InvalidArgument(f"src and dst differ in shape: {s.shape} and {d.shape}")
-    return s, d
 
 
 def _dlt_info():
@@ -67,14 +58,29 @@ def _info(method: str, n: int, info) -> EstimateInfo:
     return EstimateInfo(method, n, info.sigma_min, info.sigma_next, info.sigma_max, info.rank)
 
 
+_RANGE = "the points spread beyond what the conditioning holds (below 1e-308 or above the " \
+         "doubles), or H at unit norm cannot hold the estimate (data far from the origin)"
+_NEGATIVE = "a weight is negative"
+
+
 def normalize_points(xy: ArrayLike, weights: Optional[ArrayLike] = None) -> np.ndarray:
     """The Hartley conditioning T = [s 0 -s·cx; 0 s -s·cy; 0 0 1] of an (n, 2)
     point set: its (weighted) centroid to the origin, its mean distance from
     it to √2 (p2_normalize_points)."""
-    a = points(xy, 2, "xy")
-    w, pw = _weights(weights, a.shape[0])
+    fn = "normalize_points"
+    a = _args.points(xy, fn, "xy")
+    if a.shape[0] == 0:
+        raise InvalidArgument(f"{fn}: xy is empty")
+    w, pw = _weights(weights, a.shape[0], fn)
     out, po = mat3_out()
-    check(lib.p2_normalize_points(po, a.shape[0], ptr("double *", a), pw))
+    rc = lib.p2_normalize_points(po, a.shape[0], ptr("double *", a), pw)
+    if rc:
+        raise _args.fail(fn, rc, {InvalidArgument: _NEGATIVE,
+                                  Degenerate: "the points of positive weight coincide, or no "
+                                              "point has a positive weight",
+                                  OutOfRange: "the points spread beyond what the conditioning "
+                                              "holds (below 1e-308 or above the doubles)"},
+                         {"xy": a, "weights": w})
     return out
 
 
@@ -82,14 +88,13 @@ _INFO_4PT = EstimateInfo("4pt", 4)
 _S42, _S33 = (4, 2), (3, 3)
 _empty, _from_buffer = np.empty, ffi.from_buffer
 _DOUBLES, _MAT3_P = ffi.typeof("double[]"), ffi.typeof("p2_mat3 *")
-_direct_4pt = _fast.direct("p2py_homography_4pt_one")  # the solve and the natural form
 _4pt_stack = lib.p2py_homography_4pt_natural  # the k solves of a stack, one call
 
 _RULES_4PT = {Degenerate: "three of the four points of src or dst are collinear, or two "
                           "coincide, to tol"}
 _RULES_DLT = {Degenerate: "the correspondences do not determine H (coincident or collinear "
                           "points, rank below 8 to tol)",
-              InvalidArgument: "a weight is negative"}
+              InvalidArgument: _NEGATIVE, OutOfRange: _RANGE}
 
 
 def _homography_4pt(src: np.ndarray, dst: np.ndarray, weights: ArrayLike, tol: float,
@@ -187,25 +192,25 @@ def homography(src: ArrayLike, dst: ArrayLike, method: str = "dlt", weights: Opt
     Raises Degenerate when the configuration does not determine H; every
     error names the argument and the rule.
     """
-    if method == "4pt" and weights is None and not options:  # one solve: one C call
-        r = _direct_4pt(src, dst, tol)
-        if r is not None:
-            return r, _INFO_4PT
     fn = "homography"
     if not isinstance(method, str) or method not in _METHODS:
         raise InvalidArgument(f"{fn}: method must be one of {sorted(_METHODS)}, "
                               f"not {method!r}")
-    s, d = _fast.real_array(src, fn, "src"), _fast.real_array(dst, fn, "dst")
     t = _fast.check_tol(tol, fn)
-    if method != "4pt":
-        for name, a in (("src", s), ("dst", d)):
-            if a.ndim != 2 or a.shape[1] != 2:
-                raise InvalidArgument(f"{fn}: {name} must have shape (n, 2), not {a.shape}")
-        if s.shape != d.shape:
-            raise InvalidArgument(f"{fn}: src and dst differ in shape: {s.shape} and {d.shape}")
-        if s.shape[0] < 4:
-            raise InvalidArgument(f"{fn}: {s.shape[0]} correspondences, at least 4 needed")
+    if method == "4pt":  # (..., 4, 2) stacks, or one (4, 2) or (4, 1, 2) quadruple
+        s, d = _args.array(src, fn, "src"), _args.array(dst, fn, "dst")
+        if s.shape == (4, 1, 2) and d.shape == (4, 1, 2):
+            s, d = s.reshape(4, 2), d.reshape(4, 2)
+        elif s.shape == (4, 1, 2) or d.shape == (4, 1, 2):
+            s, d = _args.pair(s, d, fn)
+    else:
+        s, d = _args.pair(src, dst, fn, 4)
     return _METHODS[method](s, d, weights, t, **options)
+
+
+_RULES_LINES = {Degenerate: "a line is the zero vector, the points and feet of a side "
+                           "coincide, or the correspondences do not determine H to tol",
+                OutOfRange: _RANGE}
 
 
 def homography_from_lines(src: ArrayLike, dst: ArrayLike,
@@ -216,12 +221,23 @@ def homography_from_lines(src: ArrayLike, dst: ArrayLike,
     "Semantics"), as homography()'s: oriented, so that H⁻ᵀ·l is a positive
     multiple of l' for most lines (the library's sign, kept), and scaled
     to |h33| = 1 unless h33 is negligible (then |H|_F = 1)."""
-    s, d = _pair(src, dst, 3)
+    fn = "homography_from_lines"
+    s, d = _args.pair(src, dst, fn, 4, 3)
+    t = _fast.check_tol(tol, fn)
     n = s.shape[0]
     out, po = mat3_out()
     info = _dlt_info()
-    check(lib.p2_homography_lines(po, info, n, ptr("double *", s), ptr("double *", d), tol))
-    return _fast.natural(out, None, tol), _info("lines", n, info)
+    rc = lib.p2_homography_lines(po, info, n, ptr("double *", s), ptr("double *", d), t)
+    if rc:
+        raise _args.fail(fn, rc, _RULES_LINES, {"src": s, "dst": d})
+    return _fast.natural(out, None, t), _info("lines", n, info)
+
+
+def _maybe_empty(x: ArrayLike, fn: str, name: str, cols: int) -> np.ndarray:
+    a = _args.array(x, fn, name)
+    if a.size == 0:
+        return np.empty((0, cols))
+    return _args.points(a, fn, name, cols)
 
 
 def homography_mixed(src_points: ArrayLike, dst_points: ArrayLike, src_lines: ArrayLike, dst_lines: ArrayLike,
@@ -231,37 +247,64 @@ def homography_mixed(src_points: ArrayLike, dst_points: ArrayLike, src_lines: Ar
     normalised DLT (p2_homography_mixed).  H is in its natural form, as
     homography_from_lines()'s: the library's orientation (points in front,
     lines to positive multiples) kept, |h33| = 1 unless h33 is negligible."""
-    sp, dp = _pair(np.reshape(src_points, (-1, 2)), np.reshape(dst_points, (-1, 2)))
-    sl, dl = _pair(np.reshape(src_lines, (-1, 3)), np.reshape(dst_lines, (-1, 3)), 3)
+    fn = "homography_mixed"
+    sp, dp = (_maybe_empty(src_points, fn, "src_points", 2),
+              _maybe_empty(dst_points, fn, "dst_points", 2))
+    sl, dl = (_maybe_empty(src_lines, fn, "src_lines", 3),
+              _maybe_empty(dst_lines, fn, "dst_lines", 3))
+    for (a, b), names in (((sp, dp), "src_points and dst_points"),
+                          ((sl, dl), "src_lines and dst_lines")):
+        if a.shape != b.shape:
+            raise InvalidArgument(f"{fn}: {names} differ in shape: {a.shape} and {b.shape}")
+    if sp.shape[0] + sl.shape[0] < 4:
+        raise InvalidArgument(f"{fn}: {sp.shape[0]} points and {sl.shape[0]} lines, at least 4 "
+                              "correspondences needed")
+    t = _fast.check_tol(tol, fn)
     out, po = mat3_out()
     info = _dlt_info()
-    check(lib.p2_homography_mixed(po, info, sp.shape[0], ptr("double *", sp),
-                                  ptr("double *", dp), sl.shape[0], ptr("double *", sl),
-                                  ptr("double *", dl), tol))
-    return _fast.natural(out, None, tol), _info("mixed", sp.shape[0] + sl.shape[0], info)
+    rc = lib.p2_homography_mixed(po, info, sp.shape[0], ptr("double *", sp),
+                                 ptr("double *", dp), sl.shape[0], ptr("double *", sl),
+                                 ptr("double *", dl), t)
+    if rc:
+        raise _args.fail(fn, rc, {Degenerate: "the correspondences do not determine H to tol "
+                                              "(two points and two lines never do; zero lines, "
+                                              "coincident or collinear points)",
+                                  OutOfRange: _RANGE},
+                         {"src_points": sp, "dst_points": dp, "src_lines": sl,
+                          "dst_lines": dl})
+    return _fast.natural(out, None, t), _info("mixed", sp.shape[0] + sl.shape[0], info)
+
+
+def _fit(c_fn: Any, fn: str, least: int, src: ArrayLike, dst: ArrayLike, weights: Any,
+         tol: Any, rules: dict, *extra: int) -> np.ndarray:
+    s, d = _args.pair(src, dst, fn, least)
+    w, pw = _weights(weights, s.shape[0], fn)
+    t = _fast.check_tol(tol, fn)
+    out, po = mat3_out()
+    rc = c_fn(po, s.shape[0], ptr("double *", s), ptr("double *", d), pw, *extra, t)
+    if rc:
+        raise _args.fail(fn, rc, {**rules, InvalidArgument: _NEGATIVE},
+                         {"src": s, "dst": d, "weights": w})
+    return out
+
+
+_SPREAD = "the points spread beyond what the conditioning holds (below 1e-308 or above the " \
+          "doubles)"
 
 
 def affine_fit(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLike] = None, tol: float = DEFAULT_TOL) -> np.ndarray:
-    """The least-squares affinity [A t; 0 0 1] from n ≥ 3 correspondences,
-    exact for 3 (p2_affine_fit)."""
-    s, d = _pair(src, dst)
-    w, pw = _weights(weights, s.shape[0])
-    out, po = mat3_out()
-    check(lib.p2_affine_fit(po, s.shape[0], ptr("double *", s), ptr("double *", d), pw, tol))
-    return out
+    """The least-squares affinity [A t; 0 0 1] from n ≥ 3 correspondences
+    ((n, 2) or OpenCV's (n, 1, 2)), exact for 3 (p2_affine_fit)."""
+    return _fit(lib.p2_affine_fit, "affine_fit", 3, src, dst, weights, tol,
+                {Degenerate: "the points of a side coincide or are collinear to tol",
+                 OutOfRange: _SPREAD})
 
 
 _ORIENTATIONS = {"preserve": lib.P2_ORIENTATION_PRESERVING,
                  "reverse": lib.P2_ORIENTATION_REVERSING,
                  "best": lib.P2_ORIENTATION_UNDEFINED}
-
-
-def _orientation(orientation: str) -> int:
-    try:
-        return _ORIENTATIONS[orientation]
-    except (KeyError, TypeError):
-        raise InvalidArgument(f"orientation must be one of {sorted(_ORIENTATIONS)}, "
-                              f"not {orientation!r}") from None
+_RULES_SIM = {Degenerate: "the points of a side coincide, or R is undetermined to tol",
+              OutOfRange: _SPREAD + ", or the scale or the translation exceeds the doubles"}
 
 
 def similarity_fit(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLike] = None, orientation: str = "preserve",
@@ -269,24 +312,20 @@ def similarity_fit(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLike] 
     """The least-squares similarity [k·R t; 0 0 1] from n ≥ 2 correspondences
     (Umeyama); orientation "preserve" (a rotation), "reverse" (a reflection)
     or "best" (p2_similarity_fit)."""
-    s, d = _pair(src, dst)
-    w, pw = _weights(weights, s.shape[0])
-    out, po = mat3_out()
-    check(lib.p2_similarity_fit(po, s.shape[0], ptr("double *", s), ptr("double *", d), pw,
-                                _orientation(orientation), tol))
-    return out
+    fn = "similarity_fit"
+    o = _args.choice(orientation, _ORIENTATIONS, fn, "orientation")
+    return _fit(lib.p2_similarity_fit, fn, 2, src, dst, weights, tol, _RULES_SIM, o)
 
 
 def euclidean_fit(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLike] = None, orientation: str = "preserve",
               tol: float = DEFAULT_TOL) -> np.ndarray:
     """The least-squares isometry [R t; 0 0 1] from n ≥ 2 correspondences;
     orientation as for similarity_fit() (p2_euclidean_fit)."""
-    s, d = _pair(src, dst)
-    w, pw = _weights(weights, s.shape[0])
-    out, po = mat3_out()
-    check(lib.p2_euclidean_fit(po, s.shape[0], ptr("double *", s), ptr("double *", d), pw,
-                               _orientation(orientation), tol))
-    return out
+    fn = "euclidean_fit"
+    o = _args.choice(orientation, _ORIENTATIONS, fn, "orientation")
+    return _fit(lib.p2_euclidean_fit, fn, 2, src, dst, weights, tol,
+                {Degenerate: "the points of a side coincide, or R is undetermined to tol",
+                 OutOfRange: _SPREAD}, o)
 
 
 def p1_homography_dlt(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLike] = None,
@@ -294,14 +333,22 @@ def p1_homography_dlt(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLik
     """The 2×2 homography of the projective line, x' = (h11·x + h12)/(h21·x + h22),
     from n ≥ 3 finite points (1-D arrays), by the normalised DLT; exact for 3
     (p2_p1_homography_dlt)."""
-    s = np.ascontiguousarray(src, dtype=np.float64)
-    d = np.ascontiguousarray(dst, dtype=np.float64)
+    fn = "p1_homography_dlt"
+    s, d = _args.array(src, fn, "src"), _args.array(dst, fn, "dst")
     if s.ndim != 1 or s.shape != d.shape:
-        raise InvalidArgument(f"src and dst must be 1-D of one length, not {s.shape}, {d.shape}")
+        raise InvalidArgument(f"{fn}: src and dst must be 1-D of one length, not {s.shape}, "
+                              f"{d.shape}")
     n = s.shape[0]
-    w, pw = _weights(weights, n)
+    if n < 3:
+        raise InvalidArgument(f"{fn}: {n} correspondences, at least 3 needed")
+    w, pw = _weights(weights, n, fn)
+    t = _fast.check_tol(tol, fn)
     out, po = mat2_out()
     info = _dlt_info()
-    check(lib.p2_p1_homography_dlt(po, info, n, ptr("double *", s), ptr("double *", d), pw,
-                                   tol))
+    rc = lib.p2_p1_homography_dlt(po, info, n, ptr("double *", s), ptr("double *", d), pw, t)
+    if rc:
+        raise _args.fail(fn, rc, {Degenerate: "the points of a side coincide, fewer than three "
+                                              "are distinct, or the best H is singular, to tol",
+                                  InvalidArgument: _NEGATIVE, OutOfRange: _SPREAD},
+                         {"src": s, "dst": d, "weights": w})
     return out, _info("p1-dlt", n, info)

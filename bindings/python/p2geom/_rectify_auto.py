@@ -12,13 +12,15 @@ from typing import Any, Optional, Tuple
 
 import numpy as np
 
-from . import _fast
+from . import _args, _fast
 from ._args import Size
-from ._core import DEFAULT_TOL, InvalidArgument, Degenerate, check, ffi, lib, mat3_out, ptr, real
+from ._core import (DEFAULT_TOL, Degenerate, InvalidArgument, OutOfMemory, OutOfRange, ffi, lib,
+                    mat3_out, ptr)
 
 __all__ = ["vanishing_point", "vanishing_points", "rectify_auto"]
 
 _INT_MAX = 2 ** 31 - 1
+_VP_MAX = 8  # P2_VP_MAX, a #define cffi does not see
 _SIZE_MAX = 2 ** 63 - 1
 _LEVELS = {"affine": lib.P2_RECTIFY_AFFINE, "metric": lib.P2_RECTIFY_METRIC}
 _LEVEL_NAMES = {lib.P2_RECTIFY_NONE: "none", lib.P2_RECTIFY_AFFINE: "affine",
@@ -27,14 +29,18 @@ _SOURCES = {lib.P2_SOURCE_NONE: "none", lib.P2_SOURCE_CAMERA: "camera",
             lib.P2_SOURCE_PAIRS: "pairs", lib.P2_SOURCE_FRONTAL: "frontal"}
 
 
-def _segments(s: Any, name: str = "segments") -> np.ndarray:
-    """s as a C-contiguous float64 (n, 4) array: (n, 4) as it is, (n, 6)
-    detector rows cut to their first four columns."""
-    a = real(s, name)
+def _segments(s: Any, fn: str, name: str = "segments") -> np.ndarray:
+    """s as a C-contiguous float64 (n, 4) array: (n, 4) as it is (or
+    cv2.HoughLinesP's (n, 1, 4)), (n, 6) detector rows cut to their first
+    four columns."""
+    a = _args.array(s, fn, name)
     if a.ndim == 1 and a.shape[0] in (4, 6):
         a = a.reshape(1, -1)
+    if a.ndim == 3 and a.shape[1] == 1:
+        a = a.reshape(a.shape[0], a.shape[2])
     if a.ndim != 2 or a.shape[1] not in (4, 6):
-        raise InvalidArgument(f"{name} must have shape (n, 4) or (n, 6), not {a.shape}")
+        raise InvalidArgument(f"{fn}: {name} must have shape (n, 4), (n, 1, 4) or (n, 6), not "
+                              f"{a.shape}")
     if a.shape[1] == 6:
         a = np.ascontiguousarray(a[:, :4])
     return a
@@ -47,29 +53,45 @@ def vanishing_point(segments: Any, weights: Any = None, tol: float = 1e-10, *,
     (p2_vanishing_point_fit).  ``weights`` (n,) are relative, >= 0.  With
     ``full=True``: (vp, cov, rms), cov the (3, 3) covariance of vp for one
     pixel of endpoint noise, rms the endpoints' RMS distance to their lines."""
-    s = _segments(segments)
+    fn = "vanishing_point"
+    s = _segments(segments, fn)
     n = s.shape[0]
-    wp = ffi.NULL
+    if n < 2:
+        raise InvalidArgument(f"{fn}: {n} segments, at least 2 needed")
+    wp, w = ffi.NULL, None
     if weights is not None:
-        w = real(weights, "weights")
+        w = _args.array(weights, fn, "weights")
         if w.shape != (n,):
-            raise InvalidArgument(f"weights must have shape ({n},), not {w.shape}")
+            raise InvalidArgument(f"{fn}: weights must have shape ({n},), not {w.shape}")
         wp = ptr("double *", w)
+    t = _fast.check_tol(tol, fn)
+    full = _args.flag(full, fn, "full")
     vp = np.empty(3)
     cov = np.empty((3, 3))
     rms = ffi.new("double *")
-    check(lib.p2_vanishing_point_fit(ptr("p2_vec3 *", vp), ptr("p2_mat3 *", cov) if full else ffi.NULL,
-                                     rms, n, ptr("double *", s), wp, tol))
+    rc = lib.p2_vanishing_point_fit(ptr("p2_vec3 *", vp),
+                                    ptr("p2_mat3 *", cov) if full else ffi.NULL, rms, n,
+                                    ptr("double *", s), wp, t)
+    if rc:
+        raise _args.fail(fn, rc, {
+            InvalidArgument: "a weight is negative, or n is too large",
+            Degenerate: "fewer than two segments of positive weight, a segment of zero length "
+                        "to tol, the endpoints all one point, or the segments on one line",
+            OutOfRange: "the covariance or the RMS is beyond the doubles in the units of the "
+                        "segments",
+            OutOfMemory: "the workspace of n segments could not be allocated"},
+            {"segments": s, "weights": w})
     return (vp, cov, float(rms[0])) if full else vp
 
 
 def _vp_options(min_support: int, max_iter: int, confidence: float, seed: int):
+    fn = "vanishing_points"
     opt = ffi.new("p2_vp_options *")
     opt.size = ffi.sizeof("p2_vp_options")
-    opt.min_support = _fast.integer(min_support, "vanishing_points", "min_support", 0, _INT_MAX)
-    opt.max_iter = _fast.integer(max_iter, "vanishing_points", "max_iter", 0, _INT_MAX)
-    opt.confidence = confidence
-    opt.seed = _fast.integer(seed, "vanishing_points", "seed", 0, 2 ** 64 - 1)
+    opt.min_support = _args.integer(min_support, fn, "min_support", 0, _INT_MAX)
+    opt.max_iter = _args.integer(max_iter, fn, "max_iter", 0, _INT_MAX)
+    opt.confidence = _args.number(confidence, fn, "confidence", 0.0, 1.0)
+    opt.seed = _args.integer(seed, fn, "seed", 0, 2 ** 64 - 1)
     return opt
 
 
@@ -81,20 +103,42 @@ def vanishing_points(segments: Any, k: int = 3, threshold: float = 1.5, *, min_s
     best supported first, and labels (n,) the index of each segment's
     vanishing point or -1.  ``threshold`` is the endpoints' distance in
     pixels; 0 in an option is its default; the same seed, the same result."""
-    s = _segments(segments)
+    fn = "vanishing_points"
+    s = _segments(segments, fn)
     n = s.shape[0]
-    k = _fast.integer(k, "vanishing_points", "k", 0, _SIZE_MAX)
+    if n < 2:
+        raise InvalidArgument(f"{fn}: {n} segments, at least 2 needed")
+    k = _args.integer(k, fn, "k", 1, 8)
+    t = _args.number(threshold, fn, "threshold", 0.0, open_lo=True)
     opt = _vp_options(min_support, max_iter, confidence, seed)
     count = ffi.new("size_t *")
     vps = np.empty((8, 3))
     labels = np.empty(n, dtype=np.intc)
-    check(lib.p2_vanishing_points(count, ptr("p2_vec3 *", vps), ptr("int *", labels), n,
-                                  ptr("double *", s), k, threshold, opt))
+    rc = lib.p2_vanishing_points(count, ptr("p2_vec3 *", vps), ptr("int *", labels), n,
+                                 ptr("double *", s), k, t, opt)
+    if rc:
+        raise _args.fail(fn, rc, {
+            InvalidArgument: "an option is out of its range (confidence not 0 and not in "
+                             "(0, 1)), or n is too large",
+            Degenerate: "the endpoints are all one point",
+            OutOfRange: "threshold is beyond the doubles in the conditioned frame of the "
+                        "segments",
+            OutOfMemory: "the workspace of n segments could not be allocated"},
+            {"segments": s})
     return vps[:int(count[0])].copy(), labels
 
 
-def _grey(image: Any) -> np.ndarray:
-    a = np.asarray(image)
+def _grey(image: Any, fn: str) -> np.ndarray:
+    _args.refuse_masked(image, fn, "source")
+    try:
+        a = np.asarray(image)
+    except (TypeError, ValueError) as e:  # ragged lists
+        raise TypeError(f"{fn}: source must be an image or segments ({e})") from None
+    if a.dtype.kind not in "fiu":
+        raise TypeError(f"{fn}: source must be real samples, not {a.dtype} data")
+    if a.ndim not in (2, 3):
+        raise InvalidArgument(f"{fn}: an image must have 2 or 3 dimensions, not {a.ndim} "
+                              "(segments need image_size)")
     if a.ndim == 3:
         c = a.shape[2]
         rgb = a[..., :3].astype(np.float32) if c >= 3 else a[..., 0].astype(np.float32)
@@ -102,6 +146,14 @@ def _grey(image: Any) -> np.ndarray:
             return (0.299 * rgb[..., 0] + 0.587 * rgb[..., 1] + 0.114 * rgb[..., 2]).astype(np.float32)
         return rgb
     return a
+
+
+_NO_PLANE = ("fewer than two families of parallel lines of one plane in the segments (fewer "
+             "than four segments, the endpoints all one point, or the region on the vanishing "
+             "line)")
+_RULES = {InvalidArgument: "n is too large, or a side of image_size is above 2^30",
+          OutOfRange: "threshold is beyond the range of a double in the frame of the segments",
+          OutOfMemory: "a workspace of n segments could not be allocated"}
 
 
 def rectify_auto(source: Any, *, image_size: Optional[Tuple[int, int]] = None,
@@ -123,27 +175,25 @@ def rectify_auto(source: Any, *, image_size: Optional[Tuple[int, int]] = None,
     first), info.support, info.horizon, info.focal (pixels, 0 if none),
     info.families, info.reason (why "none"), and info.segments, info.labels:
     the segments used and each one's family (0, 1 as info.vps, or -1)."""
+    fn = "rectify_auto"
     if image_size is None:
-        img = np.asarray(source)
-        if img.ndim not in (2, 3):
-            raise InvalidArgument(f"an image must have 2 or 3 dimensions, not {img.ndim} "
-                                  "(segments need image_size)")
         from . import line_segments  # the detector
-        segs = _segments(line_segments(_grey(img)))
+        from ._segments import _grey as _detector_grey
+        img = _detector_grey(_grey(source, fn), fn)  # the checks of line_segments, named
+        segs = _segments(line_segments(img), fn)
         width, height = int(img.shape[1]), int(img.shape[0])
     else:
-        segs = _segments(source)
-        width = _fast.integer(image_size[0], "rectify_auto", "image_size[0]", 0, _SIZE_MAX)
-        height = _fast.integer(image_size[1], "rectify_auto", "image_size[1]", 0, _SIZE_MAX)
-    if level not in _LEVELS:
-        raise InvalidArgument(f"level must be 'metric' or 'affine', not {level!r}")
+        segs = _segments(source, fn, "source")
+        width, height = _args.sizes(image_size, fn, "image_size", 1)
     opt = ffi.new("p2_rectify_auto_options *")
     opt.size = ffi.sizeof("p2_rectify_auto_options")
-    opt.threshold = threshold
-    opt.max_vps = _fast.integer(max_vps, "rectify_auto", "max_vps", 0, _INT_MAX)
-    opt.level = _LEVELS[level]
-    opt.max_scale = max_scale
-    opt.seed = _fast.integer(seed, "rectify_auto", "seed", 0, 2 ** 64 - 1)
+    opt.threshold = _args.number(threshold, fn, "threshold", 0.0, open_lo=True)
+    opt.max_vps = _args.integer(max_vps, fn, "max_vps", 0, _VP_MAX)
+    if opt.max_vps == 1:
+        raise InvalidArgument(f"{fn}: max_vps must be 0 (4) or in [2, {_VP_MAX}], not 1")
+    opt.level = _args.choice(level, _LEVELS, fn, "level")
+    opt.max_scale = _args.number(max_scale, fn, "max_scale", 0.0, open_lo=True)
+    opt.seed = _args.integer(seed, fn, "seed", 0, 2 ** 64 - 1)
     info = ffi.new("p2_rectify_auto_info *")
     info.size = ffi.sizeof("p2_rectify_auto_info")
     size = ffi.new("size_t[2]")
@@ -152,16 +202,13 @@ def rectify_auto(source: Any, *, image_size: Optional[Tuple[int, int]] = None,
     n = segs.shape[0]
     labels = np.empty(n, dtype=np.intc)
     rc = lib.p2_rectify_auto(hp, size, info, ptr("int *", labels), n, ptr("double *", segs), isz, opt)
-    try:
-        check(rc)
-    except Degenerate as e:
-        # no two families: the photo as it is, and why
-        if width < 1 or height < 1:
-            raise
+    if rc == lib.P2_EDEGENERATE:  # no two families: the photo as it is, and why
         return np.eye(3), Size(width, height), SimpleNamespace(
             level="none", source="none", vps=np.zeros((0, 3)), support=(), horizon=None,
-            focal=0.0, families=0, reason=str(e), segments=segs,
+            focal=0.0, families=0, reason=_NO_PLANE, segments=segs,
             labels=np.full(n, -1, dtype=np.intc))
+    if rc:
+        raise _args.fail(fn, rc, _RULES, {"segments": segs})
     vps = np.array([list(info.vp[0].v), list(info.vp[1].v)])
     return _fast.natural(h, None, DEFAULT_TOL), Size(int(size[0]), int(size[1])), SimpleNamespace(
         level=_LEVEL_NAMES[info.level], source=_SOURCES[info.source], vps=vps,

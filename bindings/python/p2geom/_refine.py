@@ -9,9 +9,9 @@ from typing import Any, Optional, Tuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import _fast
-from ._core import (DEFAULT_TOL, Degenerate, IdealPoint, InvalidArgument, ffi, lib, mat3_in,
-                    mat3_out, new_sized, points, ptr)
+from . import _args, _fast
+from ._core import (DEFAULT_TOL, Degenerate, IdealPoint, InvalidArgument, OutOfRange, ffi, lib,
+                    mat3_out, new_sized, ptr)
 
 _SIZE_MAX = 2 ** (8 * ffi.sizeof("size_t")) - 1
 _INT_MAX = 2 ** (8 * ffi.sizeof("int") - 1) - 1
@@ -112,20 +112,16 @@ def _cost(noise: Any, fn: str = "homography_refine") -> int:
     return _enum(noise, NOISE_MODELS, fn, "noise", max(NOISE_MODELS.values()))
 
 
-def _pairs(src: Any, dst: Any, fn: str = "") -> Tuple[np.ndarray, np.ndarray]:
-    s = points(src, 2, "src")
-    d = points(dst, 2, "dst")
-    where = f"{fn}: " if fn else ""
-    if s.shape != d.shape:
-        raise InvalidArgument(f"{where}src and dst must have the same shape, not {s.shape} "
-                              f"and {d.shape}")
-    return s, d
+def _pairs(src: Any, dst: Any, fn: str) -> Tuple[np.ndarray, np.ndarray]:
+    return _args.pair(src, dst, fn)
 
 
 _RULES = {Degenerate: "the configuration does not determine H (coincident or collinear "
                       "points, or a zero H)",
           IdealPoint: "H maps a point the cost needs to infinity",
-          InvalidArgument: "an argument is out of its range (see the man page)"}
+          InvalidArgument: "n is so large that the workspace size overflows",
+          OutOfRange: "the points spread beyond what the conditioning holds, or H at unit "
+                      "norm cannot hold the estimate (data far from the origin)"}
 
 
 def residuals(h: ArrayLike, src: ArrayLike, dst: ArrayLike, metric: str = "transfer",
@@ -138,17 +134,25 @@ def residuals(h: ArrayLike, src: ArrayLike, dst: ArrayLike, metric: str = "trans
     corrected points ``src_hat``).  Raises :class:`p2geom.IdealPoint` when a
     point the metric maps has its image at infinity.
     """
-    h_, ph = mat3_in(h)
-    s, d = _pairs(src, dst, "residuals")
+    fn = "residuals"
+    h_ = _args.homography(h, fn, "h")
+    ph = ptr("p2_mat3 *", h_)
+    s, d = _pairs(src, dst, fn)
     m = _metric(metric)
+    sh = None
     if src_hat is not None:
-        sh = points(src_hat, 2, "src_hat")
+        sh = _args.points(src_hat, fn, "src_hat")
         if sh.shape != s.shape:
-            raise InvalidArgument("src_hat must have the shape of src")
+            raise InvalidArgument(f"{fn}: src_hat must have the shape of src, {s.shape}, not "
+                                  f"{sh.shape}")
         psh = ptr("double *", sh)
+    elif m == lib.P2_METRIC_REPROJECTION:
+        raise InvalidArgument(f"{fn}: metric 'reprojection' needs src_hat")
     else:
         psh = ffi.NULL
     n = s.shape[0]
+    if n == 0:
+        raise InvalidArgument(f"{fn}: src and dst are empty")
     per = np.empty(n)
     rms = ffi.new("double *")
     rc = lib.p2_residuals(rms, ptr("double *", per), ph, n,
@@ -160,7 +164,7 @@ def residuals(h: ArrayLike, src: ArrayLike, dst: ArrayLike, metric: str = "trans
                                             IdealPoint: "a point the metric maps has its "
                                             "image at infinity",
                                             InvalidArgument: "n must be > 0"},
-                          None, {"H": h_, "src": s, "dst": d})
+                          None, {"h": h_, "src": s, "dst": d, "src_hat": sh})
     return rms[0], per
 
 
@@ -201,9 +205,13 @@ def homography_refine(h0: ArrayLike, src: ArrayLike, dst: ArrayLike, noise: str 
     Returns H in its natural form (oriented, |h33| = 1) and a :class:`RefineInfo`; not
     converging is not an error (``info.converged`` is False)."""
     fn = "homography_refine"
-    h_, ph = mat3_in(h0, "h0")
+    h_ = _args.homography(h0, fn, "h0")
+    ph = ptr("p2_mat3 *", h_)
     s, d = _pairs(src, dst, fn)
     cost = _cost(noise, fn)
+    if cost == lib.P2_COST_NONE:
+        raise InvalidArgument(f"{fn}: noise must be 'second', 'both' or 'gold' (or 'transfer', "
+                              f"'sampson'), not {noise!r}: there is nothing to refine")
     n = s.shape[0]
     if n < 4:
         raise InvalidArgument(f"{fn}: {n} correspondences, at least 4 needed")

@@ -9,9 +9,11 @@ from typing import Any, Optional, Tuple
 
 import numpy as np
 
-from . import _fast
-from ._core import DEFAULT_TOL, Degenerate, InvalidArgument, ffi, lib, check, mat3_out, \
-    points, ptr, real
+import numbers
+
+from . import _args, _fast
+from ._core import (DEFAULT_TOL, Degenerate, InvalidArgument, OutOfMemory, OutOfRange, ffi,
+                    lib, mat3_out, ptr)
 
 _INT_MAX = 2 ** (8 * ffi.sizeof("int") - 1) - 1
 _SIZE_MAX = 2 ** (8 * ffi.sizeof("size_t")) - 1
@@ -71,30 +73,38 @@ class RobustInfo:
     threshold: float
 
 
-def _choice(table: dict, value: Any, name: str) -> int:
-    if isinstance(value, str):
-        if value not in table:
-            raise InvalidArgument(f"{name} must be one of {sorted(table)}, not {value!r}")
-        return table[value]
-    return _fast.integer(value, "robust", name, -_INT_MAX - 1, _INT_MAX)  # never truncated
+def _choice(table: dict, value: Any, fn: str, name: str) -> int:
+    """A name of table, or its C enum value as an integer (never truncated)."""
+    if isinstance(value, str) or not isinstance(value, numbers.Integral) or \
+            isinstance(value, (bool, np.bool_)):
+        return _args.choice(value, table, fn, name)
+    v = _args.integer(value, fn, name, -_INT_MAX - 1, _INT_MAX)
+    if v not in table.values() and not (name == "scoring" and v == 0):
+        raise InvalidArgument(f"{fn}: {name} must be one of {sorted(table)} (or its enum "
+                              f"value), not {value!r}")
+    return v
 
 
-def _options(n: int, confidence: float, max_iter: int, min_iter: int, scoring: Any,
+def _options(fn: str, n: int, confidence: float, max_iter: int, min_iter: int, scoring: Any,
              lo_iter: int, refine: Any, seed: int, quality: Any):
     opt = ffi.new("p2_robust_options *")
     opt.size = ffi.sizeof("p2_robust_options")
-    opt.confidence = confidence
-    opt.max_iter = _fast.integer(max_iter, "robust", "max_iter", -_INT_MAX - 1, _INT_MAX)
-    opt.min_iter = _fast.integer(min_iter, "robust", "min_iter", -_INT_MAX - 1, _INT_MAX)
-    opt.scoring = _choice(SCORINGS, scoring, "scoring")
-    opt.lo_iter = _fast.integer(lo_iter, "robust", "lo_iter", -_INT_MAX - 1, _INT_MAX)
-    opt.refine = _choice(REFINES, refine, "refine")
-    opt.seed = _fast.integer(seed, "robust", "seed", 0, 2 ** 64 - 1)
+    c = _args.number(confidence, fn, "confidence", 0.0, 1.0)
+    if c == 1.0:
+        raise InvalidArgument(f"{fn}: confidence must be 0 (the default) or in (0, 1), not "
+                              f"{confidence!r}")
+    opt.confidence = c
+    opt.max_iter = _args.integer(max_iter, fn, "max_iter", 0, _INT_MAX)
+    opt.min_iter = _args.integer(min_iter, fn, "min_iter", 0, _INT_MAX)
+    opt.scoring = _choice(SCORINGS, scoring, fn, "scoring")
+    opt.lo_iter = _args.integer(lo_iter, fn, "lo_iter", lib.P2_ROBUST_OFF, 100)
+    opt.refine = _choice(REFINES, refine, fn, "refine")
+    opt.seed = _args.integer(seed, fn, "seed", 0, 2 ** 64 - 1)
     q = None
     if quality is not None:
-        q = real(quality, "quality")
+        q = _args.array(quality, fn, "quality")
         if q.shape != (n,):
-            raise InvalidArgument(f"quality must have shape ({n},), not {q.shape}")
+            raise InvalidArgument(f"{fn}: quality must have shape ({n},), not {q.shape}")
         opt.quality = ptr("double *", q)
     return opt, q
 
@@ -131,32 +141,46 @@ def _refusal(method: str, n: int, info: Any, threshold: float) -> str:
     return f"the points of an image all coincide ({n} matches)"
 
 
-def _robust(fn, method: str, src: Any, dst: Any, threshold: float, confidence: float,
-            max_iter: int, min_iter: int, scoring: Any, lo_iter: int, refine: Any, seed: int,
-            quality: Any) -> Tuple[np.ndarray, RobustInfo]:
-    s = points(src, 2, "src")
-    d = points(dst, 2, "dst")
-    if s.shape != d.shape:
-        raise InvalidArgument(f"src and dst differ in shape: {s.shape} and {d.shape}")
+_RULES = {InvalidArgument: "min_iter exceeds the effective max_iter (0: 100 000), or n is "
+                          "too large for the workspace",
+          OutOfRange: "the points of an image spread beyond what the conditioning holds "
+                      "(below 1e-308 or above the doubles), or the model at unit norm cannot "
+                      "hold the estimate (data far from the origin)",
+          OutOfMemory: "the workspace of n matches could not be allocated"}
+
+
+def _robust(c_fn, fn: str, method: str, src: Any, dst: Any, threshold: float,
+            confidence: float, max_iter: int, min_iter: int, scoring: Any, lo_iter: int,
+            refine: Any, seed: int, quality: Any) -> Tuple[np.ndarray, RobustInfo]:
+    m, _ = _MODELS[method]
+    s, d = _args.pair(src, dst, fn)
     n = s.shape[0]
-    opt, q = _options(n, confidence, max_iter, min_iter, scoring, lo_iter, refine, seed, quality)
+    if n < m:
+        raise InvalidArgument(f"{fn}: {n} matches, at least {m} needed (the sample)")
+    opt, q = _options(fn, n, confidence, max_iter, min_iter, scoring, lo_iter, refine, seed,
+                      quality)
+    lmeds = opt.scoring == lib.P2_SCORE_LMEDS
+    t = _args.number(threshold, fn, "threshold", 0.0, open_lo=not lmeds)
     out, po = mat3_out()
     mask = np.zeros(n, dtype=np.uint8)
     info = ffi.new("p2_robust_info *")
     info.size = ffi.sizeof("p2_robust_info")
-    rc = fn(po, info, ffi.cast("unsigned char *", ffi.from_buffer(mask)), n,
-            ptr("double *", s), ptr("double *", d), float(threshold), opt, ffi.NULL, 0)
+    rc = c_fn(po, info, ffi.cast("unsigned char *", ffi.from_buffer(mask)), n,
+              ptr("double *", s), ptr("double *", d), t, opt, ffi.NULL, 0)
     del q  # kept alive through the call
     if rc == lib.P2_EDEGENERATE:
-        raise Degenerate(_refusal(method, n, info, threshold))
-    check(rc)
+        e = Degenerate(f"{fn}: {_refusal(method, n, info, t)}")
+        e.function = fn
+        raise e
+    if rc:
+        raise _args.fail(fn, rc, _RULES, {"src": s, "dst": d, "quality": quality})
     # the natural form of every estimator (README): oriented on the inliers,
     # |h33| = 1 unless h33 is negligible
     inl = np.ascontiguousarray(s[mask.view(bool)])
     _fast.natural(out, inl, DEFAULT_TOL)
-    m = mask.astype(bool)
-    m.flags.writeable = False
-    return out, RobustInfo(method=method, n=n, inliers=int(info.inliers), mask=m,
+    mk = mask.astype(bool)
+    mk.flags.writeable = False
+    return out, RobustInfo(method=method, n=n, inliers=int(info.inliers), mask=mk,
                            iterations=info.iterations, degenerate=info.degenerate,
                            lo_runs=info.lo_runs, stop=_STOPS.get(info.stop, str(info.stop)),
                            minimal=bool(info.flags & lib.P2_ROBUST_MINIMAL), score=info.score,
@@ -185,7 +209,7 @@ def homography_robust(src: Any, dst: Any, threshold: float, *, confidence: float
     Raises Degenerate, saying which rule failed with its numbers, when the
     matches do not determine a model.
     """
-    return _robust(lib.p2_homography_robust, "robust", src, dst, threshold, confidence,
+    return _robust(lib.p2_homography_robust, "homography_robust", "robust", src, dst, threshold, confidence,
                    max_iter, min_iter, scoring, lo_iter, refine, seed, quality)
 
 
@@ -196,7 +220,7 @@ def affine_robust(src: Any, dst: Any, threshold: float, *, confidence: float = 0
     """The affinity (last row 0 0 1) of matches with outliers, n >= 3, from
     3-point samples (p2_affine_robust); the options as for
     homography_robust() ("robust" or "none" for refine)."""
-    return _robust(lib.p2_affine_robust, "affine_robust", src, dst, threshold, confidence,
+    return _robust(lib.p2_affine_robust, "affine_robust", "affine_robust", src, dst, threshold, confidence,
                    max_iter, min_iter, scoring, lo_iter, refine, seed, quality)
 
 
@@ -207,7 +231,7 @@ def similarity_robust(src: Any, dst: Any, threshold: float, *, confidence: float
     """The orientation-preserving similarity of matches with outliers, n >= 2,
     from 2-point samples (p2_similarity_robust); the options as for
     homography_robust()."""
-    return _robust(lib.p2_similarity_robust, "similarity_robust", src, dst, threshold,
+    return _robust(lib.p2_similarity_robust, "similarity_robust", "similarity_robust", src, dst, threshold,
                    confidence, max_iter, min_iter, scoring, lo_iter, refine, seed, quality)
 
 
@@ -218,22 +242,29 @@ def euclidean_robust(src: Any, dst: Any, threshold: float, *, confidence: float 
     """The rigid motion (rotation and translation) of matches with outliers,
     n >= 2, from 2-point samples (p2_euclidean_robust); the options as for
     homography_robust()."""
-    return _robust(lib.p2_euclidean_robust, "euclidean_robust", src, dst, threshold,
+    return _robust(lib.p2_euclidean_robust, "euclidean_robust", "euclidean_robust", src, dst, threshold,
                    confidence, max_iter, min_iter, scoring, lo_iter, refine, seed, quality)
 
 
 def robust_work_size(n: int, refine: Any = "robust", quality: bool = False) -> int:
     """The bytes of workspace the robust estimators need for n matches
     (p2_robust_work_size); the Python functions let the library allocate it."""
+    fn = "robust_work_size"
     opt = ffi.new("p2_robust_options *")
     opt.size = ffi.sizeof("p2_robust_options")
-    opt.refine = _choice(REFINES, refine, "refine")
-    n = _fast.integer(n, "robust_work_size", "n", 0, _SIZE_MAX)
-    keep = np.zeros(max(n, 1))
-    if quality:
+    opt.refine = _choice(REFINES, refine, fn, "refine")
+    n = _args.integer(n, fn, "n", 2, _SIZE_MAX)
+    if _args.flag(quality, fn, "quality"):  # n finite entries: the size is the same
+        try:
+            keep = np.zeros(n)
+        except (MemoryError, ValueError):
+            raise InvalidArgument(f"{fn}: n = {n} qualities cannot be allocated") from None
         opt.quality = ptr("double *", keep)
     out = ffi.new("size_t *")
-    check(lib.p2_robust_work_size(out, n, opt))
+    rc = lib.p2_robust_work_size(out, n, opt)
+    if rc:
+        raise _args.fail(fn, rc, {InvalidArgument: f"n = {n} needs a workspace larger than a "
+                                                   "size_t"})
     return int(out[0])
 
 
@@ -242,7 +273,8 @@ def _homography_robust(src: np.ndarray, dst: np.ndarray, weights: Any, tol: floa
                        **options: Any) -> Tuple[np.ndarray, RobustInfo]:
     """homography(..., method="robust", threshold=...): homography_robust()."""
     if weights is not None:
-        raise InvalidArgument("method 'robust' takes no weights (quality= orders the samples)")
+        raise InvalidArgument("homography: method 'robust' takes no weights (quality= orders "
+                              "the samples)")
     if threshold is None:
-        raise InvalidArgument("method 'robust' needs threshold=")
+        raise InvalidArgument("homography: method 'robust' needs threshold=")
     return homography_robust(src, dst, threshold, **options)

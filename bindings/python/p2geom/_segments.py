@@ -12,7 +12,8 @@ from typing import Any
 
 import numpy as np
 
-from ._core import InvalidArgument, check, ffi, lib
+from . import _args
+from ._core import InvalidArgument, NonFinite, OutOfMemory, ffi, lib
 
 __all__ = ["line_segments", "line_segments_work_size"]
 
@@ -22,11 +23,18 @@ _FULL = {np.dtype(np.uint8): 255.0, np.dtype(np.uint16): 65535.0, np.dtype(np.fl
 _LUMA = np.array([0.299, 0.587, 0.114], dtype=np.float32)
 
 
-def _grey(image: Any) -> np.ndarray:
+def _grey(image: Any, fn: str = "line_segments") -> np.ndarray:
     """A 2-D array of one of the three sample types, the picture's grey."""
-    a = np.asarray(image)
+    _args.refuse_masked(image, fn, "image")
+    try:
+        a = np.asarray(image)
+    except (TypeError, ValueError) as e:  # ragged lists
+        raise TypeError(f"{fn}: image must be an array of samples ({e})") from None
+    if a.dtype.kind not in "fiu":
+        raise TypeError(f"{fn}: image must be real samples (uint8, uint16 or float32), not "
+                        f"{a.dtype} data")
     if a.dtype.newbyteorder("=") not in _TYPES:
-        raise InvalidArgument(f"image must be uint8, uint16 or float32, not {a.dtype}")
+        raise InvalidArgument(f"{fn}: image must be uint8, uint16 or float32, not {a.dtype}")
     a = a.astype(a.dtype.newbyteorder("="), copy=False)
     if a.ndim == 3 and 1 <= a.shape[2] <= 4:
         if a.shape[2] <= 2:           # grey, grey + alpha
@@ -35,31 +43,40 @@ def _grey(image: Any) -> np.ndarray:
             full = _FULL[a.dtype]
             a = (a[:, :, :3].astype(np.float32) @ _LUMA) / np.float32(full)
     if a.ndim != 2:
-        raise InvalidArgument(f"image must have shape (h, w) or (h, w, c) with c in 1..4, "
-                              f"not {a.shape}")
+        raise InvalidArgument(f"{fn}: image must have shape (h, w) or (h, w, c) with c in "
+                              f"1..4, not {a.shape}")
     if a.shape[0] < 1 or a.shape[1] < 1:
-        raise InvalidArgument(f"image must have h, w >= 1, not {a.shape}")
+        raise InvalidArgument(f"{fn}: image must have h, w >= 1, not {a.shape}")
     if a.strides[1] != a.dtype.itemsize or a.strides[0] < a.shape[1] * a.dtype.itemsize:
         a = np.ascontiguousarray(a)
     return a
 
 
-def _options(scale: Any, log_eps: Any):
-    if not (isinstance(scale, (int, float, np.floating, np.integer)) and 1 / 256 <= scale <= 1):
-        raise InvalidArgument(f"scale must be in [1/256, 1], not {scale!r}")
+def _options(scale: Any, log_eps: Any, fn: str):
     opt = ffi.new("p2_segments_options *")
     opt.size = ffi.sizeof("p2_segments_options")
-    opt.scale = float(scale)
-    opt.log_eps = float(log_eps)
+    opt.scale = _args.number(scale, fn, "scale", 1 / 256, 1.0)
+    opt.log_eps = _args.number(log_eps, fn, "log_eps")
     return opt
+
+
+_RULES = {InvalidArgument: "the picture is too large: a side above 2^24, or 2^32 points or "
+                           "more after resampling by scale",
+          NonFinite: "a float32 sample is NaN, infinite or above 2^48 / 255 in magnitude",
+          OutOfMemory: "the workspace could not be allocated"}
 
 
 def line_segments_work_size(width: int, height: int, *, scale: float = 0.8) -> int:
     """The bytes of workspace p2_line_segments uses on a width x height
     picture (p2_line_segments_work_size); the Python function lets the
     library allocate it."""
+    fn = "line_segments_work_size"
+    w = _args.integer(width, fn, "width", 1, 1 << 24)
+    h = _args.integer(height, fn, "height", 1, 1 << 24)
     out = ffi.new("size_t *")
-    check(lib.p2_line_segments_work_size(out, int(width), int(height), _options(scale, 0.0)))
+    rc = lib.p2_line_segments_work_size(out, w, h, _options(scale, 0.0, fn))
+    if rc:
+        raise _args.fail(fn, rc, _RULES)
     return int(out[0])
 
 
@@ -75,8 +92,9 @@ def line_segments(image: Any, *, scale: float = 0.8, log_eps: float = 0.0) -> np
     Gaussian of deviation 0.6 / scale; 1: at full resolution, unsmoothed);
     ``log_eps``: a segment's NFA is at most 10^-log_eps, as many false
     detections expected in noise (0: one, the paper's)."""
+    fn = "line_segments"
     a = _grey(image)
-    opt = _options(scale, log_eps)
+    opt = _options(scale, log_eps, fn)
     im = ffi.new("p2_image *")
     im.height, im.width = a.shape
     im.channels = 1
@@ -93,5 +111,6 @@ def line_segments(image: Any, *, scale: float = 0.8, log_eps: float = 0.0) -> np
         if rc != lib.P2_ERANGE:
             break
         cap = int(count[0])
-    check(rc)
+    if rc:
+        raise _args.fail(fn, rc, _RULES)
     return out[:int(count[0])].copy()
