@@ -151,3 +151,59 @@ def test_lines_with_h33_zero_keep_unit_norm(rng):
     assert abs(e[2, 2]) <= 1e-12 * np.abs(e).max()
     assert np.linalg.norm(e) == pytest.approx(1.0, abs=8 * EPS)
     assert p2.mat3_proportional(e, h)
+
+
+def _hom_w(h, xy):
+    return np.asarray(xy) @ h[2, :2] + h[2, 2]
+
+
+def test_rectification_h_is_natural(rng):
+    """rectify_corners (with and without the photo's size): |h33| = 1, the
+    corners in front, the same map; h33 = 0 (the origin on the vanishing
+    line) keeps |H|_F = 1."""
+    corners = np.array([[149.3, 54.4], [450.7, 165.1], [470.8, 403.9], [113.8, 354.4]])
+    for h, size in (p2.rectify_corners(corners), p2.rectify_corners(corners, (300, 200)),
+                    p2.rectify_corners(corners, image_size=(640, 480))):
+        assert_natural(h, corners)
+        assert h[2, 2] == 1.0 and (_hom_w(h, corners) > 0).all()
+        assert np.abs(h).max() < 1e4          # not the 1e16-1e18 of the raw solve
+        w, hh = size
+        np.testing.assert_allclose(p2.map_points(h, corners),
+                                   [[-0.5, -0.5], [w - 0.5, -0.5], [w - 0.5, hh - 0.5],
+                                    [-0.5, hh - 0.5]], atol=1e-9 * max(w, hh))
+    # the origin on the vanishing line: h33 = 0 is kept, at unit norm
+    hr = np.array([[1.0, 0, 5], [0, 1, 7], [0.01, 0.01, 0]])
+    c = p2.map_points(np.linalg.inv(hr), [[1, 1], [3, 1], [3, 2], [1, 2.0]])
+    h, size = p2.rectify_corners(c, (200, 100))
+    assert abs(h[2, 2]) <= 1e-12 * np.abs(h).max()
+    assert_natural(h, c)
+    assert (_hom_w(h, c) > 0).all()
+
+
+def test_rectify_affine_metric_and_warp_fit_are_natural():
+    h = np.array([[0.92, 0.11, 12.0], [-0.06, 1.05, 6.0], [2e-4, 4e-4, 1.0]])
+    inside = [50.0, 40.0]
+    for k in (1e-9, -3.0, 1e9):  # any representative of the vanishing line
+        ha = p2.rectify_affine(k * h[2], inside)
+        assert_natural(ha, [inside]) and abs(ha[2, 2]) == 1.0 and _hom_w(ha, [inside])[0] > 0
+    g = p2.warp_fit(h * 1e-12, 200, 100, 400, 300)   # a scaled H: the same natural G
+    corners = [[0, 0], [200, 0], [200, 100], [0, 100]]
+    assert g[2, 2] == 1.0 and (_hom_w(g, corners) > 0).all()
+    np.testing.assert_allclose(p2.warp_fit(h, 200, 100, 400, 300), g, rtol=1e-12)
+    hi = np.linalg.inv(h)
+    dual = hi @ np.diag([1.0, 1, 0]) @ hi.T             # the image of C*inf under h⁻¹
+    hm = p2.rectify_metric(dual, inside)
+    assert abs(hm[2, 2]) == 1.0 and _hom_w(hm, [inside])[0] > 0
+
+
+def test_rectify_auto_h_is_natural(rng):
+    hr = np.array([[0.92, 0.11, 12.0], [-0.06, 1.05, 6.0], [6e-4, 9e-4, 1.0]])
+    g = np.array([[[x, 0, x, 400] for x in range(0, 401, 20)] +
+                  [[0, y, 400, y] for y in range(0, 401, 20)]], float)[0]
+    seg = np.c_[p2.map_points(hr, g[:, :2]), p2.map_points(hr, g[:, 2:])]
+    seg += rng.normal(0, 0.05, seg.shape)
+    h, size, info = p2.rectify_auto(seg, image_size=(640, 480), seed=1)
+    assert info.level in ("affine", "metric")
+    ends = np.r_[seg[info.labels >= 0, :2], seg[info.labels >= 0, 2:4]]
+    assert_natural(h, ends)
+    assert abs(h[2, 2]) == 1.0 and (_hom_w(h, ends) > 0).all()
