@@ -30,6 +30,13 @@ photo=$(ls "$tmp"/photo.* | head -n 1)
 ext=${photo##*.}
 check rectify 0 ": 455x340" "$cli" rectify "$photo" "$tmp/r.$ext" \
   --corners 118,52,566,118,548,402,92,446
+# the default interpolation is bilinear, as warp's (1.1: bicubic)
+check rectify-bilinear 0 ": 455x340" "$cli" rectify "$photo" "$tmp/r1.$ext" \
+  --corners 118,52,566,118,548,402,92,446 --interp bilinear
+check rectify-bicubic 0 ": 455x340" "$cli" rectify "$photo" "$tmp/r3.$ext" \
+  --corners 118,52,566,118,548,402,92,446 --interp bicubic
+cmp -s "$tmp/r.$ext" "$tmp/r1.$ext" && ! cmp -s "$tmp/r.$ext" "$tmp/r3.$ext" \
+  && echo "ok rectify-default-bilinear" || { echo "FAIL rectify-default-bilinear"; fail=1; }
 check rectify-size 0 ": 240x180" "$cli" rectify "$photo" "$tmp/r2.$ext" \
   --corners 118,52,566,118,548,402,92,446 --size 240x180 --interp nearest
 # the true aspect from the photo's size: the demo's camera photo of the 4:3
