@@ -48,8 +48,12 @@ class Size(NamedTuple):
         return (self.height, self.width)
 
 
+_MASKED = np.ma.MaskedArray
+_NDARRAY = np.ndarray
+
+
 def refuse_masked(x: Any, fn: str, name: str) -> None:
-    if isinstance(x, np.ma.MaskedArray):
+    if type(x) is not _NDARRAY and isinstance(x, _MASKED):
         raise TypeError(f"{fn}: {name} must not be a masked array (its mask would be "
                         "dropped); pass x[~x.mask] or x.filled(...)")
 
@@ -57,7 +61,8 @@ def refuse_masked(x: Any, fn: str, name: str) -> None:
 def array(x: Any, fn: str, name: str) -> np.ndarray:
     """x as a C-contiguous float64 array of real numbers (_fast.real_array),
     masked arrays refused."""
-    refuse_masked(x, fn, name)
+    if type(x) is not _NDARRAY and isinstance(x, _MASKED):
+        refuse_masked(x, fn, name)
     return _fast.real_array(x, fn, name)
 
 

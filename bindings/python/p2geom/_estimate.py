@@ -85,6 +85,7 @@ def normalize_points(xy: ArrayLike, weights: Optional[ArrayLike] = None) -> np.n
 
 
 _INFO_4PT = EstimateInfo("4pt", 4)
+_NDARRAY, _F64, _INF = np.ndarray, np.dtype(np.float64), float("inf")
 _S42, _S33 = (4, 2), (3, 3)
 _empty, _from_buffer = np.empty, ffi.from_buffer
 _DOUBLES, _MAT3_P = ffi.typeof("double[]"), ffi.typeof("p2_mat3 *")
@@ -192,6 +193,15 @@ def homography(src: ArrayLike, dst: ArrayLike, method: str = "dlt", weights: Opt
     Raises Degenerate when the configuration does not determine H; every
     error names the argument and the rule.
     """
+    if (method == "4pt" and type(src) is _NDARRAY and type(dst) is _NDARRAY
+            and src.shape == _S42 and dst.shape == _S42 and src.dtype == _F64
+            and dst.dtype == _F64 and src.flags.c_contiguous and dst.flags.c_contiguous
+            and weights is None and not options and type(tol) is float and 0.0 <= tol < _INF):
+        out = _empty(_S33)  # one quadruple: one C call and the natural form
+        rc = lib.p2_homography_4pt(_from_buffer(_MAT3_P, out), _from_buffer(_DOUBLES, src),
+                                   _from_buffer(_DOUBLES, dst), tol)
+        if rc == 0:
+            return _fast.natural(out, src, tol), _INFO_4PT
     fn = "homography"
     if not isinstance(method, str) or method not in _METHODS:
         raise InvalidArgument(f"{fn}: method must be one of {sorted(_METHODS)}, "

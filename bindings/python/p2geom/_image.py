@@ -180,9 +180,11 @@ def _run_bands(di, si, hp, opt, begin: int, end: int, width: int, threads: int,
             raise _args.fail("warp", rc, _RULES_WARP, arrays)
 
 
-def _fills(fill: Any, c: int) -> np.ndarray:
+def _fills(fill: Any, c: int) -> Tuple[float, ...]:
     """The fill: one number for every channel, or one per channel."""
     fn = "warp"
+    if type(fill) is int or type(fill) is float:
+        return (_args.number(fill, fn, "fill", finite=False),) * c
     _args.refuse_masked(fill, fn, "fill")
     if isinstance(fill, np.ndarray) and fill.ndim == 0:
         fill = fill[()]
@@ -190,9 +192,13 @@ def _fills(fill: Any, c: int) -> np.ndarray:
         if isinstance(fill, np.ndarray) and fill.ndim != 1 or len(fill) != c:
             raise InvalidArgument(f"{fn}: fill must be a number or {c} numbers, not of shape "
                                   f"{np.shape(fill)}")
-        return np.array([_args.number(v, fn, f"fill[{k}]", finite=False)
-                         for k, v in enumerate(fill)])
-    return np.full(c, _args.number(fill, fn, "fill", finite=False))
+        return tuple(_args.number(v, fn, f"fill[{k}]", finite=False)
+                     for k, v in enumerate(fill))
+    return (_args.number(fill, fn, "fill", finite=False),) * c
+
+
+_WARP_OPTIONS = ffi.typeof("p2_warp_options *")
+_WARP_OPTIONS_SIZE = ffi.sizeof("p2_warp_options")
 
 
 class _WarpOptions:
@@ -209,12 +215,11 @@ class _WarpOptions:
         self.threads = _cores() if threads is None else \
             _args.integer(threads, fn, "threads", 1, 1 << 16)
 
-    def struct(self, fills: np.ndarray):
-        opt = ffi.new("p2_warp_options *")
-        opt.size = ffi.sizeof("p2_warp_options")
+    def struct(self, fills: Tuple[float, ...]):
+        opt = ffi.new(_WARP_OPTIONS)
+        opt.size = _WARP_OPTIONS_SIZE
         opt.interpolation, opt.border, opt.flags = self.interpolation, self.border, self.flags
-        for k in range(fills.shape[0]):
-            opt.fill[k] = float(fills[k])
+        opt.fill[0:len(fills)] = fills
         opt.tol = self.tol
         return opt
 
@@ -255,7 +260,7 @@ def _warp_one(src: np.ndarray, h: np.ndarray, out: np.ndarray, opts: _WarpOption
     opt = opts.struct(fills)
     di, si = _image(out, "out", True), _image(src, "image", False)
     _run_bands(di, si, ffi.from_buffer("p2_mat3 *", h), opt, b, e, out.shape[1],
-               opts.threads, {"H": h, "fill": fills})
+               opts.threads, {"H": h, "fill": np.array(fills)})
     return out
 
 

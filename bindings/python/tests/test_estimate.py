@@ -210,3 +210,18 @@ def test_p1(rng):
         p2.p1_homography_dlt(x[:2], y[:2])
     with pytest.raises(p2.NonFinite):
         p2.p1_homography_dlt([0, np.inf, 2], y)
+
+
+def test_4pt_one_quadruple_is_the_stack_element(rng):
+    """One float64 quadruple takes one C call; lists, (4, 1, 2), float32 and
+    the stack all give the same bits."""
+    s = rng.uniform(0, 100, (50, 4, 2))
+    d = s + rng.normal(0, 5, s.shape)
+    hs, _ = p2.homography(s, d, method="4pt")
+    for i in range(50):
+        for a, b in ((s[i].copy(), d[i].copy()), (s[i].tolist(), d[i].tolist()),
+                     (s[i].reshape(4, 1, 2), d[i].reshape(4, 1, 2)), (s[i], d[i].reshape(4, 1, 2))):
+            h, info = p2.homography(a, b, method="4pt")
+            assert np.array_equal(h, hs[i]) and info.method == "4pt"
+    with pytest.raises(p2.Degenerate, match="^homography: three of the four points"):
+        p2.homography(np.array([[0.0, 0], [1, 1], [2, 2], [0, 1]]), d[0], method="4pt")
