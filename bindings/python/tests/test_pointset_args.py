@@ -82,6 +82,21 @@ CALLS = {
         lambda **k: p2.dual_conic_from_orthogonal_lines_affine(**k), dict(pairs=PAIRS[:, :, :]),
         ()),
     "line_segments": (lambda **k: p2.line_segments(**k), dict(image=IMG), ()),
+    "rectify_metric": (lambda **k: p2.rectify_metric(**k),
+                       dict(dual=np.linalg.inv(H) @ np.diag([1.0, 1, 0]) @ np.linalg.inv(H).T,
+                            inside=[50.0, 40.0]), ("inside",)),
+    "p1_homography_dlt": (lambda **k: p2.p1_homography_dlt(**k),
+                          dict(src=[1.0, 2, 3, 4], dst=[2.0, 4, 7, 9]), ()),
+    "homography_motion": (lambda **k: p2.homography_motion(**k),
+                          dict(H=K @ (np.eye(3) + np.outer([0.1, 0, 0], [0, 0, 1])) @
+                               np.linalg.inv(K), K=K), ()),
+    "robust_work_size": (lambda **k: p2.robust_work_size(**k), dict(n=100), ()),
+    "homography_refine_work_size": (lambda **k: p2.homography_refine_work_size(**k),
+                                    dict(n=100), ()),
+    "line_segments_work_size": (lambda **k: p2.line_segments_work_size(**k),
+                                dict(width=64, height=48), ()),
+    "warp(stack)": (lambda **k: p2.warp(**k), dict(image=np.stack([IMG, IMG]),
+                                                    H=np.stack([H, H])), ()),
 }
 
 #: name -> its array arguments
@@ -98,6 +113,8 @@ ARRAYS = {
     "vanishing_points": ("segments",), "rectify_auto": ("source",), "warp": ("image", "H"),
     "warp_bounds": ("H",), "warp_fit": ("H",), "dual_conic_from_orthogonal_lines": ("pairs",),
     "dual_conic_from_orthogonal_lines_affine": ("pairs",), "line_segments": ("image",),
+    "rectify_metric": ("dual", "inside"), "p1_homography_dlt": ("src", "dst"),
+    "homography_motion": ("H", "K"), "warp(stack)": ("image", "H"),
 }
 
 #: name -> its number and integer arguments
@@ -122,11 +139,20 @@ SCALARS = {
     "dual_conic_from_orthogonal_lines": ("tol",),
     "dual_conic_from_orthogonal_lines_affine": ("tol",),
     "line_segments": ("scale", "log_eps"),
+    "rectify_metric": ("tol",), "p1_homography_dlt": ("tol",), "homography_motion": ("tol",),
+    "robust_work_size": ("n",), "homography_refine_work_size": ("n",),
+    "line_segments_work_size": ("width", "height", "scale"),
+    "warp(stack)": ("fill", "tol", "threads"),
 }
 
 #: name -> its pair-of-integers arguments
 PAIRS_OF_INTEGERS = {"rectify_corners": ("size", "image_size"), "rectify_auto": ("image_size",),
-                     "warp": ("shape", "rows")}
+                     "warp": ("shape", "rows"), "warp(stack)": ("shape", "rows")}
+
+
+def _fn(name):
+    """The function a message names: the stack warp is warp."""
+    return name.split("(")[0]
 
 
 def _call(name, **override):
@@ -195,7 +221,7 @@ def test_arrays_of_other_kinds_are_refused(name, arg, kind):
         value = np.asarray(CALLS[name][1][arg]).astype(object)
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # no ComplexWarning: refused, not cast
-        with pytest.raises(TypeError, match=f"^{name}: {arg}"):
+        with pytest.raises(TypeError, match=f"^{_fn(name)}: {arg}"):
             _call(name, **{arg: value})
 
 
@@ -222,7 +248,7 @@ def test_numbers_refuse_strings_bools_and_overflow(name, arg, kind, value, cls):
         raise
     except (TypeError, p2.InvalidArgument) as e:
         assert isinstance(e, cls), f"{name}({arg}={value!r}): {type(e).__name__}: {e}"
-        assert str(e).startswith(f"{name}: {arg}"), str(e)
+        assert str(e).startswith(f"{_fn(name)}: {arg}"), str(e)
     else:
         pytest.fail(f"{name}({arg}={value!r}) was accepted")
 
@@ -245,10 +271,10 @@ PAIR_CASES = [(n, a) for n in sorted(PAIRS_OF_INTEGERS) for a in PAIRS_OF_INTEGE
 @pytest.mark.parametrize("name,arg", PAIR_CASES)
 def test_sizes_are_strict(name, arg):
     for bad in [(2 ** 70, 1), (2.5, 4), (1, 2, 3), (4,), 5]:
-        with pytest.raises(p2.InvalidArgument, match=f"^{name}: {arg}"):
+        with pytest.raises(p2.InvalidArgument, match=f"^{_fn(name)}: {arg}"):
             _call(name, **{arg: bad})
     for bad in [("4", 4), (True, 4), (4j, 4), "45"]:
-        with pytest.raises((TypeError, p2.InvalidArgument), match=f"^{name}: {arg}"):
+        with pytest.raises((TypeError, p2.InvalidArgument), match=f"^{_fn(name)}: {arg}"):
             _call(name, **{arg: bad})
     good = {"size": (40, 30), "image_size": (640, 480), "shape": (30, 40), "rows": (3, 9)}[arg]
     _same(_call(name, **{arg: tuple(float(v) for v in good)}), _call(name, **{arg: good}))
