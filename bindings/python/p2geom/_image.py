@@ -18,7 +18,7 @@ import numpy as np
 
 from . import _args, _fast
 from ._args import SIDE_MAX, Size, shape2, sizes
-from ._core import (DEFAULT_TOL, Degenerate, Error, IdealPoint, InvalidArgument, NonFinite,
+from ._core import (DEFAULT_TOL, Degenerate, Error, IdealPoint, InvalidArgument,
                     OutOfMemory, OutOfRange, ffi, lib, mat3_out)
 
 __all__ = ["Size", "warp", "warp_bounds", "warp_fit", "rectify_corners", "rectify_affine",
@@ -248,7 +248,7 @@ def _check_out(out: Any, src: np.ndarray, lead: Tuple[int, ...] = ()) -> None:
 
 
 def _warp_one(src: np.ndarray, h: np.ndarray, out: np.ndarray, opts: _WarpOptions,
-              fills: np.ndarray, rows: Optional[Tuple[int, int]]) -> np.ndarray:
+              fills: Tuple[float, ...], rows: Optional[Tuple[int, int]]) -> np.ndarray:
     if not _pixels_contiguous(out):
         raise InvalidArgument("warp: out must have contiguous rows")
     b, e = (0, out.shape[0]) if rows is None else rows
