@@ -165,7 +165,11 @@ def sizes(v: Any, fn: str, name: str, lo: int = 0, hi: int = SIDE_MAX,
           what: str = "(width, height)") -> Tuple[int, int]:
     """Two integers (a size, a row range) in [lo, hi]; a Size is its
     (width, height)."""
-    if isinstance(v, (str, bytes)) or not hasattr(v, "__len__") or len(v) != 2:
+    try:
+        two = not isinstance(v, (str, bytes)) and len(v) == 2
+    except TypeError:  # no length: a number, a 0-d array
+        two = False
+    if not two:
         raise InvalidArgument(f"{fn}: {name} must be {what}, two integers, not {v!r}")
     return (integer(v[0], fn, f"{name}[0]", lo, hi), integer(v[1], fn, f"{name}[1]", lo, hi))
 

@@ -193,7 +193,7 @@ def homography(src: ArrayLike, dst: ArrayLike, method: str = "dlt", weights: Opt
     Raises Degenerate when the configuration does not determine H; every
     error names the argument and the rule.
     """
-    if (method == "4pt" and type(src) is _NDARRAY and type(dst) is _NDARRAY
+    if (type(method) is str and method == "4pt" and type(src) is _NDARRAY and type(dst) is _NDARRAY
             and src.shape == _S42 and dst.shape == _S42 and src.dtype == _F64
             and dst.dtype == _F64 and src.flags.c_contiguous and dst.flags.c_contiguous
             and weights is None and not options and type(tol) is float and 0.0 <= tol < _INF):

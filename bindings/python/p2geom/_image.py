@@ -190,8 +190,8 @@ def _fills(fill: Any, c: int) -> Tuple[float, ...]:
         fill = fill[()]
     if isinstance(fill, (list, tuple, np.ndarray)):
         if isinstance(fill, np.ndarray) and fill.ndim != 1 or len(fill) != c:
-            raise InvalidArgument(f"{fn}: fill must be a number or {c} numbers, not of shape "
-                                  f"{np.shape(fill)}")
+            what = f"shape {fill.shape}" if isinstance(fill, np.ndarray) else f"{len(fill)}"
+            raise InvalidArgument(f"{fn}: fill must be a number or {c} numbers, not {what}")
         return tuple(_args.number(v, fn, f"fill[{k}]", finite=False)
                      for k, v in enumerate(fill))
     return (_args.number(fill, fn, "fill", finite=False),) * c

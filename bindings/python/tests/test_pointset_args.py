@@ -361,3 +361,28 @@ def test_failures_name_the_function_and_the_rule():
     # the reason rectify_auto gives for no plane is the rule, not the C words
     _, size, info = p2.rectify_auto(SEGS[:3], image_size=(640, 480))
     assert info.level == "none" and "families" in info.reason and size == p2.Size(640, 480)
+
+
+WEIRD = [2 ** 70, -2 ** 70, 2 ** 2000, math.inf, -math.inf, math.nan, object(), "x", b"x", {}, [],
+         (), None, np.array(2 ** 70), 1e308, -0.0, [2 ** 70, 1], (1, 2 ** 70), np.float32(3),
+         np.int64(-5), -1, 0, 1, 2.5, True, np.zeros((0, 2)), np.zeros((2, 0)),
+         np.zeros((3, 3, 3, 3)), [[1, 2], [3]], np.array([1, 2], dtype="M8[s]")]
+
+
+@pytest.mark.parametrize("name", sorted(CALLS))
+def test_any_value_of_any_argument_is_a_named_error_or_an_answer(name):
+    """Every argument of every function, given each of WEIRD: an answer, a
+    p2geom.Error or a TypeError naming the function — never an
+    OverflowError, AttributeError or ValueError of numpy or cffi."""
+    import inspect
+    fn = p2.warp if name == "warp(stack)" else getattr(p2, name)
+    for arg in inspect.signature(fn).parameters:
+        for value in WEIRD:
+            try:
+                _call(name, **{arg: value})
+            except p2.Error:
+                pass
+            except TypeError as e:
+                assert str(e).startswith(f"{_fn(name)}: "), f"{arg}={value!r}: {e}"
+            except Exception as e:  # noqa: BLE001 - the point of the test
+                pytest.fail(f"{name}({arg}={value!r}) raised {type(e).__name__}: {e}")
