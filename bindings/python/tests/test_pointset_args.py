@@ -31,6 +31,25 @@ PAIRS = np.array([[[1.0, 0, -1], [0, 1, -2]], [[1, 1, -3], [1, -1, 1]], [[2, 1, 
                   [[1, 3, 1], [3, -1, 2]], [[1, -2, 4], [2, 1, -1]], [[3, 1, 2], [-1, 3, 1]]])
 PAIRS = PAIRS @ np.linalg.inv(H)                      # images of orthogonal pairs
 
+def _views(m=4):
+    """m exact views of a planar grid through K: the homographies and the
+    images of the grid."""
+    rng = np.random.default_rng(5)
+    g = np.mgrid[0:8, 0:6].reshape(2, -1).T.astype(float) - [3.5, 2.5]
+    hs, img = [], []
+    for _ in range(m):
+        a = rng.uniform(-0.5, 0.5, 3)
+        rx = np.array([[1, 0, 0], [0, np.cos(a[0]), -np.sin(a[0])], [0, np.sin(a[0]), np.cos(a[0])]])
+        ry = np.array([[np.cos(a[1]), 0, np.sin(a[1])], [0, 1, 0], [-np.sin(a[1]), 0, np.cos(a[1])]])
+        r = rx @ ry
+        p = K @ np.c_[r[:, 0], r[:, 1], [rng.uniform(-1, 1), rng.uniform(-1, 1), 10 + a[2]]]
+        hs.append(p)
+        img.append(p2.map_points(p, g))
+    return g, np.array(hs), np.array(img)
+
+
+PLANE_XY, VIEWS_H, VIEWS_XY = _views()
+
 #: name -> (the call of the public function with keyword arguments, its
 #: valid arguments, the point-set arguments (OpenCV's layout applies)).
 CALLS = {
@@ -95,6 +114,8 @@ CALLS = {
                                     dict(n=100), ()),
     "line_segments_work_size": (lambda **k: p2.line_segments_work_size(**k),
                                 dict(width=64, height=48), ()),
+    "calibrate_from_homographies": (lambda **k: p2.calibrate_from_homographies(**k),
+                                    dict(Hs=VIEWS_H, points=(PLANE_XY, VIEWS_XY)), ()),
     "warp(stack)": (lambda **k: p2.warp(**k), dict(image=np.stack([IMG, IMG]),
                                                     H=np.stack([H, H])), ()),
 }
@@ -115,6 +136,7 @@ ARRAYS = {
     "dual_conic_from_orthogonal_lines_affine": ("pairs",), "line_segments": ("image",),
     "rectify_metric": ("dual", "inside"), "p1_homography_dlt": ("src", "dst"),
     "homography_motion": ("H", "K"), "warp(stack)": ("image", "H"),
+    "calibrate_from_homographies": ("Hs",),
 }
 
 #: name -> its number and integer arguments
@@ -141,6 +163,7 @@ SCALARS = {
     "line_segments": ("scale", "log_eps"),
     "rectify_metric": ("tol",), "p1_homography_dlt": ("tol",), "homography_motion": ("tol",),
     "robust_work_size": ("n",), "homography_refine_work_size": ("n",),
+    "calibrate_from_homographies": ("tol", "max_iter", "ftol", "xtol", "distortion_z"),
     "line_segments_work_size": ("width", "height", "scale"),
     "warp(stack)": ("fill", "tol", "threads"),
 }
@@ -200,6 +223,16 @@ def test_opencv_segments_layout():
           p2.rectify_auto(SEGS, image_size=(640, 480))[:2])
     h, size = p2.rectify_corners(CORNERS.reshape(4, 1, 2).astype(np.int32))
     _same((h, size), p2.rectify_corners(CORNERS))
+    # the camera's plane points and images, (n, 1, 2) and (m, n, 1, 2)
+    _same(p2.calibrate_from_homographies(VIEWS_H, points=(PLANE_XY[:, None],
+                                                          VIEWS_XY[:, :, None])),
+          p2.calibrate_from_homographies(VIEWS_H, points=(PLANE_XY, VIEWS_XY)))
+    m = K @ (np.eye(3) + np.outer([0.1, 0, 0], [0, 0, 1])) @ np.linalg.inv(K)
+    src = _rng.uniform(0, 400, (20, 2))
+    dst = p2.map_points(m, src)
+    _same(p2.homography_motion(m, K, src=src[:, None], dst=dst[:, None]),
+          p2.homography_motion(m, K, src=src, dst=dst))
+
 
 
 def _bad_arrays(value):
