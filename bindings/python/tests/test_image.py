@@ -379,6 +379,8 @@ def test_size_and_plain_shape():
     quad = p2.map_points(h, np.asarray(corners, float))
     assert np.allclose(quad, [[-0.5, -0.5], [w - 0.5, -0.5], [w - 0.5, hh - 0.5],
                               [-0.5, hh - 0.5]], atol=1e-6)
+    assert np.array_equal(p2.warp(photo, *p2.rectify_corners(corners)), by_size)
+    np.testing.assert_array_equal(p2.warp_bounds(h, size), p2.warp_bounds(h, w, hh))
     # a Size in a stack warp too
     stack = p2.warp(np.stack([photo, photo]), np.stack([h, h]), size)
     assert stack.shape == (2, hh, w) and np.array_equal(stack[1], by_size)
