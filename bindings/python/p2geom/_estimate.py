@@ -163,7 +163,7 @@ _METHODS: Dict[str, Callable[..., Tuple[np.ndarray, Any]]] = {
 def homography(src: ArrayLike, dst: ArrayLike, method: str = "dlt", weights: Optional[ArrayLike] = None,
                tol: float = DEFAULT_TOL, **options: Any) -> Tuple[NDArray[np.float64], Any]:
     """The homography H with H·src ~ dst, from (n, 2) arrays of corresponding
-    points; returns (H, info).
+    points (or OpenCV's (n, 1, 2)); returns (H, info).
 
     H is in its natural form (README, "Semantics"): oriented, so that the
     images of src have w > 0 (the sign most of them agree on), and scaled

@@ -191,8 +191,9 @@ def homography_robust(src: Any, dst: Any, threshold: float, *, confidence: float
                       max_iter: int = 0, min_iter: int = 0, scoring: Any = "msac",
                       lo_iter: int = 8, refine: Any = "robust", seed: int = 0,
                       quality: Optional[Any] = None) -> Tuple[np.ndarray, RobustInfo]:
-    """The homography of the (n, 2) matches src -> dst, n >= 4, any share of
-    them outliers (p2_homography_robust): H in its natural form (the sign
+    """The homography of the (n, 2) matches src -> dst (or OpenCV's
+    (n, 1, 2)), n >= 4, any share of them outliers (p2_homography_robust):
+    H in its natural form (the sign
     under which the inliers' images have w > 0, |h33| = 1 unless h33 is
     negligible; README, "Semantics"), and a RobustInfo.  With n = 4 it is
     the exact H through them (info.minimal).

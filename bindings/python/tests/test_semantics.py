@@ -207,3 +207,23 @@ def test_rectify_auto_h_is_natural(rng):
     ends = np.r_[seg[info.labels >= 0, :2], seg[info.labels >= 0, 2:4]]
     assert_natural(h, ends)
     assert abs(h[2, 2]) == 1.0 and (_hom_w(h, ends) > 0).all()
+
+
+@pytest.mark.parametrize("k,shift", [(1.0, 1e8), (1e-100, 0.0), (1e100, 0.0), (1e-100, 1e8),
+                                     (1e100, 1e8)])
+def test_rectify_corners_survives_a_change_of_frame(rng, k, shift):
+    """The photo's frame moved by 10^8 of its size and scaled by 10^±100:
+    the same rectangle, H still natural (oriented, the |h33| rule)."""
+    c = np.array([[149.3, 54.4], [450.7, 165.1], [470.8, 403.9], [113.8, 354.4]])
+    a = rng.uniform(0, 2 * np.pi)
+    rot = np.array([[np.cos(a), -np.sin(a)], [np.sin(a), np.cos(a)]])
+    t = shift * 500.0 * np.array([np.cos(a + 1), np.sin(a + 1)])
+    ck = k * (c @ rot.T + t)
+    h, size = p2.rectify_corners(c, (300, 200))
+    hk, sk = p2.rectify_corners(ck, (300, 200))
+    assert sk == size
+    assert_natural(hk, ck)
+    assert (_hom_w(hk, ck) > 0).all()
+    # the corners are known to eps of the frame's offset: that, in pixels
+    bound = 64 * EPS * (np.abs(t).max() + 500.0)
+    assert np.abs(p2.map_points(hk, ck) - p2.map_points(h, c)).max() <= bound + 1e-9
