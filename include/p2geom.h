@@ -28,6 +28,16 @@
 #define P2_VERSION_MICRO 0
 #define P2_VERSION_STRING "1.2.0"
 
+/* The default tolerances (since 1.2; p2geom(3), TOLERANCES), the values the
+ * command-line tool and the Python binding pass when none is given: */
+/* relative rounding tolerance of most calls (incidence, fits, estimators) */
+#define P2_TOL_DEFAULT 1e-12
+/* decisions that need a margin above rounding: the class of H, the
+ * intersections of conics, the motions of a camera, the rectifications */
+#define P2_TOL_CLASSIFY 1e-9
+/* the singularity test of an inverse (p2_mat3_inverse, p2_warp) */
+#define P2_TOL_SINGULAR 1e-13
+
 #ifndef P2_API
 #  if defined(_WIN32) && defined(P2GEOM_BUILDING)
 #    define P2_API __declspec(dllexport)
@@ -524,7 +534,7 @@ typedef struct p2_warp_options {
     double fill[4];     /* the constant border, per channel, in sample units */
     size_t row_begin;   /* the destination rows [row_begin, row_end) */
     size_t row_end;     /* 0: the destination's height */
-    double tol;         /* singularity tolerance of the inverse (0: 1e-13) */
+    double tol;         /* singularity tolerance of the inverse (0: P2_TOL_SINGULAR) */
 } p2_warp_options;
 
 P2_API P2_NODISCARD int p2_warp(const p2_image *dst, const p2_image *src, const p2_mat3 *h, const p2_warp_options *opt);
@@ -674,6 +684,16 @@ P2_API P2_NODISCARD int p2_vanishing_point_fit(p2_vec3 *vp, p2_mat3 *cov, double
 P2_API P2_NODISCARD int p2_vanishing_points(size_t *count, p2_vec3 vps[8], int *labels, size_t n, const double *segments, size_t max_vps, double threshold, const p2_vp_options *opt);
 P2_API P2_NODISCARD int p2_rectify_auto(p2_mat3 *h, size_t size[2], p2_rectify_auto_info *info, int *labels, size_t n, const double *segments, const size_t image_size[2], const p2_rectify_auto_options *opt);
 P2_API P2_NODISCARD int p2_rectify_corners_camera(p2_mat3 *h, size_t size[2], int *aspect, double *focal, const double corners[8], size_t width, size_t height, const size_t image_size[2], double tol);
+
+/* ---- one policy for every face of the library, 1.2 (orient.c, ----- */
+/* ---- status_rules.c) ------------------------------------------------ */
+
+/* The natural form of an estimated homography (p2geom(3), NATURAL FORM):
+ * the sign under which most of the n source points xy map in front (w > 0;
+ * a tie keeps H's sign), then |h33| = 1, or |H|_F = 1 where |h33| <= tol
+ * max|h_ij| or H / |h33| overflows.  Every estimator and rectification of
+ * the library returns its H in that form. */
+P2_API P2_NODISCARD int p2_homography_natural(p2_mat3 *h, size_t n, const double *src, double tol);
 
 /* P2_CDEF_END */
 

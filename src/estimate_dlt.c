@@ -244,8 +244,11 @@ P2_API int p2_homography_dlt(p2_mat3 *h, p2_dlt_info *info, size_t n,
     P2_REQUIRE_TOL(tol);
     p2__dlt d = p2__dlt_all(n, src, dst, w);
     double sv[9], v[9];
+    p2_mat3 r;
     int rc = p2__dlt_solve(v, sv, &d, &p2__dlt_points, info ? 0.0 : tol);
-    if (rc != P2_OK)
-        return rc;
-    return p2__dlt_finish(h, info, sv, v, 9, tol, &d);
+    /* oriented by the finish, then the natural form's scale (orient.h) */
+    if (rc == P2_OK && (rc = p2__dlt_finish(&r, info, sv, v, 9, tol, &d)) == P2_OK &&
+        (rc = p2__natural_scale(&r, n, src, tol)) == P2_OK)
+        *h = r;
+    return rc;
 }

@@ -11,6 +11,7 @@
  */
 #include "internal.h"
 #include "estimate_dlt.h"
+#include "orient.h"
 
 /*
  * The two independent rows of a x (H^T b) = 0 in the entries h_ij of H
@@ -89,10 +90,14 @@ P2_API int p2_homography_mixed(p2_mat3 *h, p2_dlt_info *info,
     p2__dlt d = {src_xy, dst_xy, src_lines, dst_lines, np, nl, {np + nl, NULL, NULL, 0}, 0,
                  {0, 0, 1}, {0, 0, 1}};
     double sv[9], v[9];
+    p2_mat3 r;
     int rc = p2__dlt_solve(v, sv, &d, &p2__dlt_mixed, info ? 0.0 : tol);
-    if (rc != P2_OK)
-        return rc;
-    return p2__dlt_finish(h, info, sv, v, 9, tol, &d);
+    /* oriented by the finish (points and lines), then the natural form's
+     * scale (orient.h), for the points */
+    if (rc == P2_OK && (rc = p2__dlt_finish(&r, info, sv, v, 9, tol, &d)) == P2_OK &&
+        (rc = p2__natural_scale(&r, np, src_xy, tol)) == P2_OK)
+        *h = r;
+    return rc;
 }
 
 P2_API int p2_homography_lines(p2_mat3 *h, p2_dlt_info *info, size_t n,

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "internal.h"
+#include "orient.h"
 #include "refine.h"
 
 P2_API int p2_homography_estimate(p2_mat3 *h, double *src_hat, p2_refine_info *info,
@@ -27,9 +28,16 @@ P2_API int p2_homography_estimate(p2_mat3 *h, double *src_hat, p2_refine_info *i
     rc = p2_homography_dlt(&h0, NULL, n, src, dst, NULL, tol);
     if (rc != P2_OK)
         return rc;
-    if (cost != P2_COST_NONE)
-        return p2_homography_refine(h, src_hat, info, &h0, n, src, dst, cost, opt, work,
-                                    work_size);
+    if (cost != P2_COST_NONE) {
+        /* the refinement's natural form (orient.h) at P2_TOL_DEFAULT, which
+         * this call's tol changes only where the origin nears the horizon */
+        p2_mat3 r;
+        rc = p2_homography_refine(&r, src_hat, info, &h0, n, src, dst, cost, opt, work,
+                                  work_size);
+        if (rc == P2_OK && (rc = p2__natural_scale(&r, n, src, tol)) == P2_OK)
+            *h = r;
+        return rc;
+    }
     /* the DLT alone: its transfer error, NaN when it has no finite value (a
      * point mapped to infinity, which the DLT's algebraic fit does not
      * exclude, or a distance beyond DBL_MAX): never an infinity with P2_OK */

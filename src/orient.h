@@ -87,4 +87,28 @@ P2_INLINE void p2__orient_put4(p2_mat3 *h, const p2_mat3 *r, const double *xy)
     }
 }
 
+/*
+ * The natural form of an estimated H (p2_homography_natural(3)), the one
+ * rule of the library, applied to every H it estimates: its sign chosen by
+ * the points (above), then its scale: |h33| = 1, or |H|_F = 1 where the
+ * origin maps to the line at infinity to the tolerance, as the points see
+ * it, |h33| <= tol max_i (|h31 x_i| + |h32 y_i| + |h33|), or where some
+ * h_ij / |h33| overflows.  That test reads only the third row and the
+ * points: a similarity of the destination leaves it alone, so does a
+ * scaling of the source.  Both scales are ratios of H's own entries: H and
+ * kH (k > 0) have one natural form, bit for bit when k is a power of 2.
+ * The decision is made on H scaled by a power of 2 into [1/2, 1) (exact:
+ * the same signs and ratios, without the overflow of H's own terms).
+ */
+
+/* The scale rule on a finite nonzero h, its sign kept; xy (n points) may
+ * not alias h.  P2_ERANGE (h untouched) when neither form holds h: h /
+ * |h33| overflows and the unit norm flushes a nonzero entry to 0. */
+P2_NODISCARD int p2__natural_scale(p2_mat3 *h, size_t n, const double *xy, double tol);
+
+/* The whole rule: the sign by the vote of the n points xy (a tie keeps
+ * h's), then the scale.  P2_EDEGENERATE for a zero h, P2_ERANGE as
+ * above (h untouched); h finite. */
+int p2__natural(p2_mat3 *h, size_t n, const double *xy, double tol);
+
 #endif /* P2_ORIENT_H */

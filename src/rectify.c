@@ -58,6 +58,8 @@ P2_API int p2_rectify_corners(p2_mat3 *h, size_t size[2], const double corners[8
      * self-crossing or non-convex order puts some of them behind */
     if (p2__orient(&r, 4, corners) != 4)
         return P2_EDEGENERATE;
+    if ((rc = p2__natural_scale(&r, 4, corners, tol)) != P2_OK)
+        return rc;
     *h = r;
     size[0] = w;
     size[1] = hh;
@@ -99,7 +101,12 @@ P2_API int p2_rectify_affine(p2_mat3 *h, const p2_vec3 *l, const double inside[2
     p2_mat3 r = {{{1.0 + x0[0] * a, x0[0] * b, x0[0] * k - x0[0]},
                   {x0[1] * a, 1.0 + x0[1] * b, x0[1] * k - x0[1]},
                   {a, b, k}}};
-    return p2__put_finite(&h->m[0][0], &r.m[0][0], 9, P2_EIDEAL);
+    if (!p2__all_finite(&r.m[0][0], 9))
+        return P2_EIDEAL;
+    int rc = p2__natural_scale(&r, 1, inside, tol); /* inside at w = 1: the natural form */
+    if (rc == P2_OK)
+        *h = r;
+    return rc;
 }
 
 /*
@@ -140,6 +147,8 @@ P2_API int p2_rectify_metric(p2_mat3 *h, const p2_mat3 *dual, const double insid
         p2__negate(r.m[2], 3);
     if (p2__det3(&r) < 0.0)
         p2__negate(r.m[0], 3);
-    *h = r;
-    return P2_OK;
+    int rc = p2__natural_scale(&r, 1, inside, tol); /* inside in front: the natural form */
+    if (rc == P2_OK)
+        *h = r;
+    return rc;
 }

@@ -23,6 +23,7 @@
 #include <string.h>
 
 #include "internal.h"
+#include "orient.h"
 #include "vanishing.h"
 #include "warp_internal.h" /* P2_WARP_MAX_SIDE */
 
@@ -405,6 +406,9 @@ P2_API int p2_rectify_auto(p2_mat3 *h, size_t size[2], p2_rectify_auto_info *inf
     p2_mat3 r, out_h;
     p2__mul3(&r.m[0][0], &sm.m[0][0], &g.m[0][0]);
     if (p2__rescale(&out_h, &r) == 0.0 || !p2__all_finite(&out_h.m[0][0], 9))
+        goto out;
+    /* the natural form, seen by the output's corners back in the photo */
+    if (p2__natural_scale(&out_h, 4, &q[0][0], P2_TOL_DEFAULT) != P2_OK)
         goto out;
     *h = out_h;
     size[0] = (size_t)ow;

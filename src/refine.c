@@ -97,6 +97,8 @@ static int refine(p2_mat3 *h, double *src_hat, p2_refine_info *info, const p2_ma
     /* the sign that puts most of the images in front (orient.h), from src
      * before src_hat, which may be src itself, is written */
     (void)p2__orient(&out, n, src);
+    if ((rc = p2__natural_scale(&out, n, src, P2_TOL_DEFAULT)) != P2_OK)
+        return rc;
     if (src_hat)
         for (size_t i = 0; i < n; i++) {
             double c[2];

@@ -785,6 +785,9 @@ static int run(struct state *st, p2_mat3 *h, p2_robust_info *info, unsigned char
     }
     if ((rc = bring_back(&out, &g, &ts, &td)) != P2_OK)
         return rc;
+    /* oriented on the inliers, then the natural form's scale (orient.h) */
+    if ((rc = p2__natural_scale(&out, n, src, P2_TOL_DEFAULT)) != P2_OK)
+        return rc;
     *h = out;
     if (inliers)
         memcpy(inliers, st->mask, n);

@@ -9,6 +9,7 @@
 
 #include "testutil.h"
 #include "../src/estimate_dlt.h"
+#include "../src/orient.h"
 
 /* |a - b| <= tol max|a| for the representatives of unit norm, largest entry > 0 */
 static int same_h(const p2_mat3 *a, const p2_mat3 *b, double tol)
@@ -53,11 +54,13 @@ static void test_dlt_selection(void)
         d.sel.idx = idx;
         CU_ASSERT_EQUAL_FATAL(p2__dlt_solve(v, sv, &d, models[k], 0.0), P2_OK);
         CU_ASSERT_EQUAL_FATAL(p2__dlt_finish(&a, NULL, sv, v, 9, 1e-12, &d), P2_OK);
+        CU_ASSERT_EQUAL(p2__natural_scale(&a, m, sub_s, 1e-12), P2_OK); /* p2_homography_dlt's natural form */
         CU_ASSERT(same_h(&a, &ref, 1e-10));
         /* the mask over all N */
         d = p2__dlt_all(N, src, dst, mask);
         CU_ASSERT_EQUAL_FATAL(p2__dlt_solve(v, sv, &d, models[k], 0.0), P2_OK);
         CU_ASSERT_EQUAL_FATAL(p2__dlt_finish(&b, NULL, sv, v, 9, 1e-12, &d), P2_OK);
+        CU_ASSERT_EQUAL(p2__natural_scale(&b, m, sub_s, 1e-12), P2_OK);
         CU_ASSERT(same_h(&b, &ref, 1e-10));
         /* a sample of 4, known good arrays: the driver as a minimal solver */
         d = p2__dlt_all(N, src, dst, NULL);

@@ -243,7 +243,8 @@ static void test_affine(void)
         double x[2], ni = hypot(inside[0], inside[1]);
         map_xy(x, &ha, inside[0], inside[1]);
         CU_ASSERT(hypot(x[0] - inside[0], x[1] - inside[1]) <= 1e-12 * ni);
-        CU_ASSERT(fabs(w_of(&ha, inside) - 1) < 1e-12);
+        CU_ASSERT(w_of(&ha, inside) > 0);
+        CU_ASSERT_EQUAL(fabs(ha.m[2][2]), 1.0); /* natural: the inside point is no horizon */
     }
     /* the line at infinity itself: the identity */
     const p2_vec3 linf = {{0, 0, 3}};
