@@ -365,7 +365,7 @@ static int image_frame(p2__sim2 *t, size_t m, const p2_mat3 *hs, size_t n,
                         (h[3 * i + 2] + (c & 1 ? h[3 * i] : 0.0) + (c & 2 ? h[3 * i + 1] : 0.0)) /
                         (big > 0.0 ? big : 1.0);
         }
-        rc = p2__sim2_homogeneous(t, 4 * m, x, 1e-12);
+        rc = p2__sim2_homogeneous(t, 4 * m, x, P2_TOL_DEFAULT);
         free(x);
     }
     if (rc == P2_OK && (a->flags & P2_CALIB_FIX_PRINCIPAL_POINT)) {

@@ -35,7 +35,7 @@
 #define F_MAX 20.0
 /* a vanishing point ideal to this, relative to the photo's size: the
  * family is parallel in the photo */
-#define TOL_IDEAL 1e-9
+#define TOL_IDEAL P2_TOL_CLASSIFY
 /* the share of a family's endpoints allowed on the far side of the
  * vanishing line (segments of another plane, mislabelled) */
 #define FAR_SHARE 0.02
@@ -129,13 +129,13 @@ static int pairs_metric(p2_mat3 *h, const double a[3], const double b[3], const 
         lines[3 * k] = -y[1], lines[3 * k + 1] = y[0], lines[3 * k + 2] = 0.0;
     }
     p2_mat3 dual, m, r;
-    if (p2_dual_conic_from_orthogonal_lines_affine(&dual, 2, lines, 1e-9) != P2_OK)
+    if (p2_dual_conic_from_orthogonal_lines_affine(&dual, 2, lines, P2_TOL_CLASSIFY) != P2_OK)
         return 0;
     double x0[3];
     for (int j = 0; j < 3; j++)
         x0[j] = h->m[j][0] * inside[0] + h->m[j][1] * inside[1] + h->m[j][2];
     const double in2[2] = {x0[0] / x0[2], x0[1] / x0[2]};
-    if (p2_rectify_metric(&m, &dual, in2, 1e-9) != P2_OK)
+    if (p2_rectify_metric(&m, &dual, in2, P2_TOL_CLASSIFY) != P2_OK)
         return 0;
     p2__mul3(&r.m[0][0], &m.m[0][0], &h->m[0][0]);
     *h = r;
@@ -283,7 +283,7 @@ P2_API int p2_rectify_auto(p2_mat3 *h, size_t size[2], p2_rectify_auto_info *inf
             source = P2_SOURCE_CAMERA;
         } else {
             const p2_vec3 lv = {{l[0], l[1], l[2]}};
-            if (p2_rectify_affine(&hr, &lv, inside, 1e-12) != P2_OK)
+            if (p2_rectify_affine(&hr, &lv, inside, P2_TOL_DEFAULT) != P2_OK)
                 goto out;
             if (level == P2_RECTIFY_METRIC && fd >= 0
                 && pairs_metric(&hr, vps[fa].v, vps[fb].v, vps[fc].v, vps[fd].v, inside)) {

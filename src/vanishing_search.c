@@ -35,7 +35,7 @@
 #define DEFAULT_CONFIDENCE 0.999
 #define REFIT_ROUNDS 3
 /* two lines whose unit meet is below this are one line: no hypothesis */
-#define TOL_MEET 1e-9
+#define TOL_MEET P2_TOL_CLASSIFY
 
 #define VP_OPTIONS_SIZE (offsetof(p2_vp_options, seed) + sizeof(unsigned long long))
 
@@ -323,7 +323,7 @@ P2_API int p2_vanishing_points(size_t *count, p2_vec3 vps[8], int *labels, size_
         size_t m = inliers(&q, v, -1);
         for (int round = 0; round < REFIT_ROUNDS && m >= 2; round++) {
             p2_vec3 fit;
-            if (p2_vanishing_point_fit(&fit, NULL, NULL, m, q.gather, q.gw, 1e-12) != P2_OK)
+            if (p2_vanishing_point_fit(&fit, NULL, NULL, m, q.gather, q.gw, P2_TOL_DEFAULT) != P2_OK)
                 break;
             double vc[3];
             p2__vp_to_frame(vc, fit.v, &t);
@@ -339,7 +339,7 @@ P2_API int p2_vanishing_points(size_t *count, p2_vec3 vps[8], int *labels, size_
         m = inliers(&q, v, -1);
         size_t ng = m >= 2 ? group_lines(&q, v, m, &t) : 0;
         p2_vec3 fit;
-        if (ng >= 2 && p2_vanishing_point_fit(&fit, NULL, NULL, ng, q.gather, q.gw, 1e-12) == P2_OK) {
+        if (ng >= 2 && p2_vanishing_point_fit(&fit, NULL, NULL, ng, q.gather, q.gw, P2_TOL_DEFAULT) == P2_OK) {
             double vc[3];
             p2__vp_to_frame(vc, fit.v, &t);
             if (2 * inliers(&q, vc, -1) >= m)

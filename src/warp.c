@@ -23,7 +23,7 @@
 #include "internal.h"
 #include "warp_internal.h"
 
-#define DEFAULT_TOL 1e-13
+#define DEFAULT_TOL P2_TOL_SINGULAR
 
 static size_t sample_bytes(int type)
 {

@@ -28,6 +28,39 @@ for refine in none transfer sampson gold; do
     cmp -s "$tmp/h" "$tmp/want" || fail "estimate --refine $refine: H is $(cat "$tmp/h")"
 done
 
+# the Python binding's noise names: second = transfer, both = sampson
+for pair in "second transfer" "both sampson"; do
+    set -- $pair
+    run "$p2geom" estimate --refine "$1" "$tmp/exact.txt"
+    [ "$rc" -eq 0 ] || fail "estimate --refine $1: exit $rc"
+    cp "$tmp/out" "$tmp/alias"
+    run "$p2geom" estimate --refine "$2" "$tmp/exact.txt"
+    cmp -s "$tmp/out" "$tmp/alias" || fail "estimate --refine $1 is not --refine $2"
+    run "$p2geom" estimate --robust 1 --refine "$1" "$tmp/exact.txt"
+    [ "$rc" -eq 0 ] || fail "estimate --robust 1 --refine $1: exit $rc"
+done
+
+# the natural form: H = [1 0 0; 0 1 0; 1 0 -1] puts these points (x > 1)
+# in front, w = x - 1 > 0, with h33 = -1; -H, with h33 = 1, would put
+# them all behind
+awk 'BEGIN { split("2 0 3 1 4 3 5 0 2 4 3 5 6 2 2.5 1.5", p, " ");
+             for (i = 1; i < 16; i += 2) { x = p[i]; y = p[i + 1];
+                 printf "%s %s %.17g %.17g\n", x, y, x / (x - 1), y / (x - 1) } }' \
+    >"$tmp/behind.txt"
+for refine in none sampson; do
+    run "$p2geom" estimate --refine "$refine" "$tmp/behind.txt"
+    [ "$rc" -eq 0 ] || fail "estimate (natural form) --refine $refine: exit $rc"
+    sed -n '7p' "$tmp/out" | awk '{ printf "%.6f %.6f %.6f\n", $1, $2, $3 }' \
+        | sed 's/-0.000000/0.000000/g' >"$tmp/row3"
+    [ "$(cat "$tmp/row3")" = "1.000000 0.000000 -1.000000" ] \
+        || fail "estimate --refine $refine: the third row is $(cat "$tmp/row3"), not 1 0 -1"
+done
+run "$p2geom" estimate --robust 0.5 "$tmp/behind.txt"
+sed -n '7p' "$tmp/out" | awk '{ printf "%.6f %.6f %.6f\n", $1, $2, $3 }' \
+    | sed 's/-0.000000/0.000000/g' >"$tmp/row3"
+[ "$(cat "$tmp/row3")" = "1.000000 0.000000 -1.000000" ] \
+    || fail "estimate --robust: the third row is $(cat "$tmp/row3"), not 1 0 -1"
+
 # the subgroups fit the same data (an affine H, a similarity even)
 for model in affine similarity euclidean; do
     run "$p2geom" estimate --model "$model" <"$tmp/exact.txt"

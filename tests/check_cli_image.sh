@@ -32,6 +32,13 @@ check rectify 0 ": 455x340" "$cli" rectify "$photo" "$tmp/r.$ext" \
   --corners 118,52,566,118,548,402,92,446
 check rectify-size 0 ": 240x180" "$cli" rectify "$photo" "$tmp/r2.$ext" \
   --corners 118,52,566,118,548,402,92,446 --size 240x180 --interp nearest
+# one default interpolation in rectify and warp: bilinear
+check rectify-bilinear 0 ": 455x340" "$cli" rectify "$photo" "$tmp/rb.$ext" \
+  --corners 118,52,566,118,548,402,92,446 --interp bilinear
+check rectify-bicubic 0 ": 455x340" "$cli" rectify "$photo" "$tmp/rc.$ext" \
+  --corners 118,52,566,118,548,402,92,446 --interp bicubic
+cmp -s "$tmp/r.$ext" "$tmp/rb.$ext" && ! cmp -s "$tmp/r.$ext" "$tmp/rc.$ext" \
+  && echo "ok rectify-default-bilinear" || { echo "FAIL rectify-default-bilinear"; fail=1; }
 # the true aspect from the photo's size: the demo's camera photo of the 4:3
 # facade (its corners), against the mean sides; and with no corners at all
 auto=$(ls "$tmp"/auto_photo.* | head -n 1)

@@ -7,7 +7,7 @@
 #include "cli_args.h"
 #include "readpts.h"
 
-#define TOL 1e-12
+#define TOL P2_TOL_DEFAULT
 #define CALIB_TOL 1e-10
 
 int cmd_calibrate(int argc, char **argv)

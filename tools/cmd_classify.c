@@ -3,7 +3,7 @@
 
 int cmd_classify(int argc, char **argv)
 {
-    double tol = 1e-9;
+    double tol = P2_TOL_CLASSIFY;
     int json = 0, n;
     char **operands;
     const struct cli_option opts[] = {

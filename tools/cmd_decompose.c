@@ -69,7 +69,7 @@ static void print_json(const p2_decomposition *d, int pas, const p2_affine_parts
 int cmd_decompose(int argc, char **argv)
 {
     static const char *const orders[] = {"SAP", "PAS", NULL};
-    double tol = 1e-9;
+    double tol = P2_TOL_CLASSIFY;
     int pas = 0, json = 0, n;
     char **operands;
     const struct cli_option opts[] = {

@@ -34,17 +34,16 @@ static void apply(double out[2], const p2_mat3 *h, const double x[2])
     out[1] = (h->m[1][0] * x[0] + h->m[1][1] * x[1] + h->m[1][2]) / w;
 }
 
+/* H as the library returns it: the natural form (p2_homography_natural(3)) */
 static void print_h(const char *title, const p2_mat3 *h, int json)
 {
-    p2_mat3 v;
-    if (p2_mat3_normalize_h33(&v, h, 1e-12) != P2_OK)
-        v = *h;
+    const p2_mat3 v = *h;
     if (json) {
         printf("\"%s\": ", title);
         cli_json_mat3(&v);
         return;
     }
-    printf("%s (h33 = 1)\n", title);
+    printf("%s (natural form)\n", title);
     for (int i = 0; i < 3; i++)
         printf("  %14.8g %14.8g %14.8g\n", v.m[i][0], v.m[i][1], v.m[i][2]);
 }
@@ -107,7 +106,7 @@ int cmd_demo(int argc, char **argv)
     for (int c = P2_COST_NONE; c <= P2_COST_GOLD; c++) {
         p2_mat3 h;
         double rms, err = 0.0;
-        int rc = p2_homography_estimate(&h, shat, NULL, N_DEMO, src, dst, c, NULL, 1e-12, NULL,
+        int rc = p2_homography_estimate(&h, shat, NULL, N_DEMO, src, dst, c, NULL, P2_TOL_DEFAULT, NULL,
                                         0);
         if (rc == P2_OK)
             rc = p2_residuals(&rms, NULL, &h, N_DEMO, src, dst, shat, metrics[c]);

@@ -9,12 +9,18 @@
 #include "cli_args.h"
 #include "readpts.h"
 
-#define TOL 1e-12
+#define TOL P2_TOL_DEFAULT
 
 static const char *const models[] = {"homography", "affine", "similarity", "euclidean", NULL};
-/* the library's words: enum p2_cost, and "robust" (P2_ROBUST_IRLS) with --robust */
-static const char *const refines[] = {"none", "transfer", "sampson", "gold", "robust", NULL};
+/* the library's words: enum p2_cost, and "robust" (P2_ROBUST_IRLS) with --robust;
+ * then the noise models' names of the Python binding, "second" (noise in the
+ * second image: the transfer cost) and "both" (in both: the Sampson cost),
+ * which the parse takes to the cost they name */
+static const char *const refines[] = {"none", "transfer", "sampson", "gold", "robust",
+                                      "second", "both", NULL};
 #define REFINE_ROBUST 4
+#define REFINE_SECOND 5
+#define REFINE_BOTH 6
 /* the metric each refinement minimises, and its name */
 static const int metric_of[] = {P2_METRIC_TRANSFER, P2_METRIC_TRANSFER, P2_METRIC_SAMPSON,
                                 P2_METRIC_REPROJECTION, P2_METRIC_TRANSFER};
@@ -25,15 +31,6 @@ static const size_t sample_size[] = {4, 3, 2, 2};
 static const char *const model_nouns[] = {"homography", "affinity", "similarity", "rigid motion"};
 static const char *const metric_names[] = {"algebraic", "transfer", "symmetric", "sampson",
                                            "reprojection"};
-
-/* The h33 = 1 view when h33 is not zero to rounding, else |H|_F = 1. */
-static p2_mat3 view(const p2_mat3 *h)
-{
-    p2_mat3 v;
-    if (p2_mat3_normalize_h33(&v, h, TOL) != P2_OK && p2_mat3_normalize(&v, h) != P2_OK)
-        v = *h;
-    return v;
-}
 
 struct fit {
     p2_mat3 h;
@@ -158,7 +155,8 @@ static int fit(struct fit *out, int model, int refine, size_t n, const double *s
 
 static void print_plain(const struct fit *f, int model, int refine, size_t n, int residuals)
 {
-    p2_mat3 v = view(&f->h);
+    /* the estimators' H as it is: the natural form (p2_homography_natural(3)) */
+    const p2_mat3 v = f->h;
     printf("model %s\nrefine %s\npoints %zu\nH\n", models[model], refines[refine], n);
     for (int i = 0; i < 3; i++)
         printf("  %.10g %.10g %.10g\n", v.m[i][0], v.m[i][1], v.m[i][2]);
@@ -179,7 +177,7 @@ static void print_plain(const struct fit *f, int model, int refine, size_t n, in
 
 static void print_json(const struct fit *f, int model, int refine, size_t n, int residuals)
 {
-    p2_mat3 v = view(&f->h);
+    const p2_mat3 v = f->h;
     printf("{\"model\": \"%s\", \"refine\": \"%s\", \"points\": %zu, \"H\": ", models[model],
            refines[refine], n);
     cli_json_mat3(&v);
@@ -216,8 +214,9 @@ int cmd_estimate(int argc, char **argv)
     const struct cli_option opts[] = {
         CLI_CHOICE("--model", &model, models, "the group to fit (default homography)"),
         CLI_CHOICE("--refine", &refine, refines,
-                   "the final fit: a homography's cost (default sampson), or with --robust\n"
-                   "the robust reweighted fit (robust, the default), a cost, or none"),
+                   "the final fit: a homography's cost (default sampson; second = transfer,\n"
+                   "noise in the second image, both = sampson, noise in both), or with\n"
+                   "--robust the robust reweighted fit (robust, the default), a cost, or none"),
         CLI_NUMBER("--robust", &threshold, "T",
                    "fit robustly: T > 0 is the inlier threshold in pixels of the second image\n"
                    "(0 with --scoring lmeds: the threshold its median gives)"),
@@ -232,13 +231,18 @@ int cmd_estimate(int argc, char **argv)
     };
     const struct cli_spec spec = CLI_SPEC("estimate", "[FILE]",
         "Estimate x' = H x from correspondences, one 'x y x' y'' a line, read from\n"
-        "FILE or stdin; print H (h33 = 1), the RMS residual in the metric of the\n"
+        "FILE or stdin; print H in its natural form (the points in front, h33 = +-1),\n"
+        "the RMS residual in the metric of the\n"
         "refinement, and with --residuals each point's.  With --robust T, matches\n"
         "with outliers: the inlier count, and each line marked inlier or outlier.",
         opts, 0, 1);
     int status = cli_parse(&spec, argc, argv, &operands, &n_operands);
     if (status != CLI_CONTINUE)
         return status;
+    if (refine == REFINE_SECOND)
+        refine = P2_COST_TRANSFER;
+    else if (refine == REFINE_BOTH)
+        refine = P2_COST_SAMPSON;
     const char *path = n_operands ? operands[0] : NULL;
     int robust = !isnan(threshold);
     int lmeds = scoring == P2_SCORE_LMEDS - 1;

@@ -8,8 +8,8 @@
 #include "cli_args.h"
 #include "readpts.h"
 
-#define TOL 1e-12
-#define MOTION_TOL 1e-9
+#define TOL P2_TOL_DEFAULT
+#define MOTION_TOL P2_TOL_CLASSIFY
 
 /* K from "fx,fy,cx,cy" (zero skew) */
 static int read_k(p2_mat3 *k, const char *arg, const char *opt)

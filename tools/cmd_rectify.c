@@ -82,7 +82,7 @@ static void report_auto(const char *out, const size_t size[2], const p2_mat3 *h,
 int cmd_rectify(int argc, char **argv)
 {
     const char *corners_arg = NULL, *size_arg = NULL;
-    int interp = IMAGE_CLI_BICUBIC, json = 0, automatic = 0, aspect = ASPECT_CAMERA, n;
+    int interp = IMAGE_CLI_BILINEAR, json = 0, automatic = 0, aspect = ASPECT_CAMERA, n;
     struct image_cli_options io = IMAGE_CLI_DEFAULTS;
     char **operands;
     const struct cli_option opts[] = {
@@ -96,7 +96,7 @@ int cmd_rectify(int argc, char **argv)
         CLI_STRING("--size", &size_arg, "WxH",
                    "the size of OUT (default from the corners, or the plane's region)"),
         CLI_CHOICE("--interp", &interp, image_cli_interp_names,
-                   "the interpolation (default bicubic)"),
+                   "the interpolation (default bilinear, as in warp)"),
         IMAGE_CLI_OPTIONS(&io),
         CLI_JSON(&json),
     };
@@ -139,9 +139,9 @@ int cmd_rectify(int argc, char **argv)
     } else if (aspect == ASPECT_CAMERA) {
         const size_t isz[2] = {photo.width, photo.height};
         rc = p2_rectify_corners_camera(&h, size, &how, &focal, corners, want[0], want[1], isz,
-                                       1e-12);
+                                       P2_TOL_DEFAULT);
     } else {
-        rc = p2_rectify_corners(&h, size, corners, want[0], want[1], 1e-12);
+        rc = p2_rectify_corners(&h, size, corners, want[0], want[1], P2_TOL_DEFAULT);
     }
     free(photo.data);
     if (rc != P2_OK)

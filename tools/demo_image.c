@@ -119,7 +119,7 @@ int demo_image(const char *dir)
      * is the destination -> source map of the rendering */
     p2_mat3 hr;
     size_t size[2];
-    int st = p2_rectify_corners(&hr, size, photo_corners, FW, FH, 1e-12);
+    int st = p2_rectify_corners(&hr, size, photo_corners, FW, FH, P2_TOL_DEFAULT);
     p2_warp_options o;
     memset(&o, 0, sizeof o);
     o.size = sizeof o;
@@ -134,7 +134,7 @@ int demo_image(const char *dir)
     }
     /* the rectification, as a user would do it: the four corners clicked
      * in the photograph, the size from the quadrilateral */
-    st = p2_rectify_corners(&hr, size, photo_corners, 0, 0, 1e-12);
+    st = p2_rectify_corners(&hr, size, photo_corners, 0, 0, P2_TOL_DEFAULT);
     if (st != P2_OK) {
         rc = cli_fail("demo", st);
         goto done;
