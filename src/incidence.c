@@ -21,10 +21,6 @@
 
 #include "internal.h"
 
-static int line_is_at_infinity(const double l[3], double tol)
-{
-    return p2__max(fabs(l[0]), fabs(l[1])) <= tol * fabs(l[2]);
-}
 
 /* The checks of the functions that need finite elements: tol; a, then b
  * (NULL: none, else a line) finite; both non-zero; neither at infinity (a
@@ -37,8 +33,8 @@ P2_INLINE int finite_elements(const p2_vec3 *a, int a_line, const p2_vec3 *b, do
         P2_REQUIRE_FINITE(b->v, 3);
     if (p2__is_zero(a->v, 3) || (b && p2__is_zero(b->v, 3)))
         return P2_EDEGENERATE;
-    if ((a_line ? line_is_at_infinity(a->v, tol) : p2__ideal_point(a->v, tol))
-        || (b && line_is_at_infinity(b->v, tol)))
+    if ((a_line ? p2__ideal_line(a->v, tol) : p2__ideal_point(a->v, tol))
+        || (b && p2__ideal_line(b->v, tol)))
         return P2_EIDEAL;
     return P2_OK;
 }

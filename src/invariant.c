@@ -146,20 +146,11 @@ P2_API int p2_area_ratio(double *ratio, const p2_vec3 x[6], double tol)
     return P2_OK;
 }
 
-/* The angle between two lines, in [0, pi/2]: lines are not oriented. */
+/* The angle between two lines, in [0, pi/2]: lines are not oriented.  The
+ * similarity invariant of HZ table 2.1 is p2_line_angle itself, one worker
+ * with one test of the line at infinity (kernel3.h, p2__ideal_line): the
+ * two answer alike for every input. */
 P2_API int p2_angle(double *angle, const p2_vec3 *l, const p2_vec3 *m, double tol)
 {
-    P2_REQUIRE(angle && l && m);
-    P2_REQUIRE_TOL(tol);
-    P2_REQUIRE_FINITE(l->v, 3);
-    P2_REQUIRE_FINITE(m->v, 3);
-    double nl = p2__norm3(l->v), nm = p2__norm3(m->v);
-    if (nl == 0.0 || nm == 0.0)
-        return P2_EDEGENERATE;
-    double dl = hypot(l->v[0], l->v[1]) , dm = hypot(m->v[0], m->v[1]);
-    if (!(dl > tol * nl) || !(dm > tol * nm) || dl == 0.0 || dm == 0.0)
-        return P2_EIDEAL; /* the line at infinity has no direction */
-    double a[2] = {l->v[0] / dl, l->v[1] / dl}, b[2] = {m->v[0] / dm, m->v[1] / dm};
-    *angle = atan2(fabs(a[0] * b[1] - a[1] * b[0]), fabs(a[0] * b[0] + a[1] * b[1]));
-    return P2_OK;
+    return p2_line_angle(angle, l, m, tol);
 }

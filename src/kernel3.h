@@ -97,6 +97,18 @@ static inline int p2__ideal_point(const double x[3], double tol)
     return p2__ideal(x[2], p2__max(fabs(x[0]), fabs(x[1])), tol);
 }
 
+/* The one test of the line at infinity, the dual of p2__ideal_point: a
+ * given line l = (a, b, c) is at infinity at tol when max(|a|, |b|) <=
+ * tol |c|, its direction negligible beside c: the foot of the
+ * perpendicular from the origin is beyond 1/tol.  tol = 0: a = b = 0, the
+ * one test that no change of frame moves.  Every function that asks
+ * whether a line has a direction (p2_line_angle, p2_angle, the distance,
+ * the parallels, p2_line_normalize, p2_line_direction) asks this. */
+static inline int p2__ideal_line(const double l[3], double tol)
+{
+    return p2__ideal(p2__max(fabs(l[0]), fabs(l[1])), fabs(l[2]), tol);
+}
+
 /* max |a_i| (0 for n = 0 or a zero vector) */
 static inline double p2__maxabs(const double *a, size_t n)
 {

@@ -27,7 +27,7 @@ P2_API int p2_dual_conic_from_orthogonal_lines(p2_mat3 *dual, size_t n, const do
     P2_REQUIRE_FINITE(lines, 6 * n);
     /* a line at infinity has no foot to condition it by */
     for (size_t i = 0; i < 2 * n; i++)
-        if (lines[3 * i] == 0.0 && lines[3 * i + 1] == 0.0)
+        if (p2__ideal_line(lines + 3 * i, 0.0))
             return P2_EIDEAL;
     p2__sim2 t;
     int rc = p2__sim2_points_lines(&t, 0, NULL, 2 * n, lines);

@@ -405,7 +405,59 @@ static void test_bad_input(void)
     CU_ASSERT_EQUAL(r, 42);
 }
 
+/* The one test of the line at infinity: p2_angle and p2_line_angle give
+ * one answer (code and bits) for every input, l and k l alike */
+static void test_one_ideal_line_test(void)
+{
+    /* l = (0.9e-12, 0.9e-12, 1): at infinity at tol = 1e-12 (its direction
+     * is 0.9e-12 of c), a line at pi/4 at tol = 0 and at tol = 1e-13 */
+    p2_vec3 l = pt(0.9e-12, 0.9e-12, 1), m = pt(1, 0, 0);
+    double a = 42, b = 43;
+    T_STATUS(p2_angle(&a, &l, &m, 1e-12), P2_EIDEAL);
+    T_STATUS(p2_line_angle(&b, &l, &m, 1e-12), P2_EIDEAL);
+    CU_ASSERT(a == 42 && b == 43);
+    T_STATUS(p2_angle(&a, &m, &l, 1e-12), P2_EIDEAL);
+    T_STATUS(p2_line_angle(&b, &m, &l, 1e-12), P2_EIDEAL);
+    const double tols[] = {0.0, 1e-13};
+    for (int t = 0; t < 2; t++) {
+        T_STATUS(p2_angle(&a, &l, &m, tols[t]), P2_OK);
+        T_STATUS(p2_line_angle(&b, &l, &m, tols[t]), P2_OK);
+        CU_ASSERT(a == b && fabs(a - atan(1.0)) <= 2e-16);
+    }
+    /* a seeded sweep across the boundary: directions 10^-16..10^-8 of c,
+     * either sign, scaled by k = +-2^+-300 and +-1e+-100, three tolerances */
+    t_rng r = {2101};
+    const double ks[] = {1.0, -1.0, 0x1p300, -0x1p-300, 1e100, -1e-100};
+    const double ts[] = {0.0, 1e-12, 1e-9};
+    int ideal = 0, finite = 0;
+    for (int i = 0; i < 3000; i++) {
+        double e = pow(10.0, t_uniform(&r, -16, -8)), th = t_uniform(&r, -3.2, 3.2);
+        double c = t_uniform(&r, -1, 1);
+        p2_vec3 u = pt(e * cos(th) * c, e * sin(th) * c, c);
+        p2_vec3 v = pt(t_uniform(&r, -1, 1), t_uniform(&r, -1, 1), t_uniform(&r, -1e3, 1e3));
+        double tol = ts[i % 3];
+        int ra = p2_angle(&a, &u, &v, tol), rb = p2_line_angle(&b, &u, &v, tol);
+        CU_ASSERT_EQUAL(ra, rb);
+        CU_ASSERT(ra != P2_OK || memcmp(&a, &b, sizeof a) == 0);
+        ideal += ra == P2_EIDEAL;
+        finite += ra == P2_OK;
+        for (size_t k = 0; k < sizeof ks / sizeof ks[0]; k++) {
+            p2_vec3 ku = pt(ks[k] * u.v[0], ks[k] * u.v[1], ks[k] * u.v[2]);
+            double x = 44;
+            int rk = p2_angle(&x, &ku, &v, tol);
+            CU_ASSERT_EQUAL(rk, ra);
+            /* bits for a power of 2 (the direction is scaled exactly), the
+             * rounding of k u otherwise */
+            if (rk == P2_OK && ra == P2_OK)
+                CU_ASSERT(k < 4 ? x == a : fabs(x - a) <= 4e-16 * (1 + a));
+        }
+    }
+    /* both sides of the boundary were met */
+    CU_ASSERT(ideal > 100 && finite > 100);
+}
+
 static CU_TestInfo tests[] = {
+    {"one ideal-line test: p2_angle and p2_line_angle agree", test_one_ideal_line_test},
     {"cross ratio: points, ideal points, P^1, lines", test_cross_ratio_exact},
     {"length ratio, area ratio, angle", test_ratios_exact},
     {"table 2.1: preserved by the class, broken by the next", test_table_2_1},
