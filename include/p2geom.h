@@ -694,6 +694,10 @@ P2_API P2_NODISCARD int p2_rectify_corners_camera(p2_mat3 *h, size_t size[2], in
  * max|h_ij| or H / |h33| overflows.  Every estimator and rectification of
  * the library returns its H in that form. */
 P2_API P2_NODISCARD int p2_homography_natural(p2_mat3 *h, size_t n, const double *src, double tol);
+/* What a status code of a function means: the one-sentence rule of the
+ * ERRORS entry of its man page, as plain text in static storage, or NULL
+ * when function is unknown or does not return code. */
+P2_API const char *p2_status_rule(const char *function, int code);
 
 /* P2_CDEF_END */
 

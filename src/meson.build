@@ -44,6 +44,7 @@ p2geom_sources = files(
   'robust_score.c',
   'robust_sprt.c',
   'status.c',
+  'status_rules.c',
   'svd.c',
   'svd_tri.c',
   # the camera from a plane homography

@@ -49,7 +49,7 @@ check eight 2 "" "$cli" classify 1 2 3 4 5 6 7 8
 check ten 2 "" "$cli" classify 1 0 0 0 1 0 0 0 1 0
 check word 2 "" "$cli" classify 1 0 0 0 one 0 0 0 1
 check bad-tol 2 "" "$cli" classify --tol
-check negative-tol 1 "p2geom classify: invalid argument (NULL pointer, size or option)" \
+check negative-tol 1 "p2geom classify: p2_classify: A pointer is NULL, tol is negative, NaN or infinite, or cls is not a class. (invalid argument (NULL pointer, size or option))" \
   "$cli" classify --tol -1 1 0 0 0 1 0 0 0 1
 check bad-order 2 "" "$cli" decompose --order ASP $ex
 check empty-stdin 2 "" sh -c "'$cli' classify < /dev/null"

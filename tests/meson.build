@@ -213,6 +213,11 @@ test('install-cmake', sh,
   is_parallel : false,
   timeout : 300)
 
+# src/status_rules.c is what tests/gen_rules.py makes of the ERRORS sections
+test('status-rules', python3,
+  args : [files('gen_rules.py'), '--check'],
+  suite : 'docs')
+
 # debian/libp2geom1.symbols is what debian/gen-symbols makes of the map
 test('debian-symbols', python3,
   args : [files('check_debian_symbols.py'), '--source-root', meson.project_source_root()],

@@ -17,6 +17,10 @@ enum { CLI_OK = 0, CLI_FAIL = 1, CLI_USAGE = 2 };
 
 /* Report a failed p2geom call as "p2geom WHAT: words" on stderr. */
 int cli_fail(const char *what, int status);
+/* The same for a failure of the library function FUNCTION: "p2geom WHAT:
+ * FUNCTION: the rule" (p2_status_rule(3), its page's ERRORS entry), or the
+ * code's words where the page has no rule for it. */
+int cli_fail_in(const char *what, const char *function, int status);
 
 /* JSON values on stdout (cli_out.c): a number (null when not finite), a
  * string with its escapes, n numbers as an array, a matrix as its rows. */

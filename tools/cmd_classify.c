@@ -25,7 +25,7 @@ int cmd_classify(int argc, char **argv)
     if (rc != P2_OK)
         return rc == P2_EDEGENERATE
                    ? cli_explain("classify", "H is singular to the tolerance: no homography", rc)
-                   : cli_fail("classify", rc);
+                   : cli_fail_in("classify", "p2_classify", rc);
     if (json)
         printf("}\n");
     return CLI_OK;

@@ -43,6 +43,7 @@ struct fit {
     int scoring, max_iter;
     unsigned char *in;
     p2_robust_info info;
+    const char *fn; /* the library function called last, for a failure */
 };
 
 /* which rule refused the matches, with its numbers (info.failure) */
@@ -105,7 +106,10 @@ static int fit_robust(struct fit *f, int model, int refine, size_t n, const doub
     int (*const fns[])(p2_mat3 *, p2_robust_info *, unsigned char *, size_t, const double *,
                        const double *, double, const p2_robust_options *, void *, size_t) = {
         p2_homography_robust, p2_affine_robust, p2_similarity_robust, p2_euclidean_robust};
+    static const char *const names[] = {"p2_homography_robust", "p2_affine_robust",
+                                        "p2_similarity_robust", "p2_euclidean_robust"};
     double t = isnan(f->threshold) ? 0.0 : f->threshold;
+    f->fn = names[model];
     int rc = fns[model](&f->h, &f->info, f->in, n, src, dst, t, &opt, NULL, 0);
     if (rc != P2_OK)
         return rc;
@@ -136,19 +140,25 @@ static int fit(struct fit *out, int model, int refine, size_t n, const double *s
         p2_refine_info info = {sizeof info, 0, 0, 0, 0, 0};
         if (refine == P2_COST_GOLD && !(shat = malloc(2 * n * sizeof *shat)))
             return P2_ENOMEM;
+        out->fn = "p2_homography_estimate";
         rc = p2_homography_estimate(&out->h, shat, &info, n, src, dst, refine, NULL, TOL, NULL,
                                     0);
         out->iterations = info.iterations;
         out->converged = info.converged;
     } else if (model == 1) {
+        out->fn = "p2_affine_fit";
         rc = p2_affine_fit(&out->h, n, src, dst, NULL, TOL);
     } else if (model == 2) {
+        out->fn = "p2_similarity_fit";
         rc = p2_similarity_fit(&out->h, n, src, dst, NULL, P2_ORIENTATION_UNDEFINED, TOL);
     } else {
+        out->fn = "p2_euclidean_fit";
         rc = p2_euclidean_fit(&out->h, n, src, dst, NULL, P2_ORIENTATION_UNDEFINED, TOL);
     }
-    if (rc == P2_OK)
+    if (rc == P2_OK) {
+        out->fn = "p2_residuals";
         rc = p2_residuals(&out->rms, out->res, &out->h, n, src, dst, shat, out->metric);
+    }
     free(shat);
     return rc;
 }
@@ -338,7 +348,7 @@ int cmd_estimate(int argc, char **argv)
         goto done;
     }
     if (rc != P2_OK) {
-        status = cli_fail("estimate", rc);
+        status = cli_fail_in("estimate", r.fn, rc);
         goto done;
     }
     if (json)

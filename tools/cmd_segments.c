@@ -165,7 +165,7 @@ int cmd_segments(int argc, char **argv)
         cap = count;
     }
     if (rc != P2_OK) {
-        status = cli_fail("segments", rc);
+        status = cli_fail_in("segments", "p2_line_segments", rc);
     } else {
         if (json)
             print_json(operands[0], &g, seg, count);

@@ -83,7 +83,7 @@ int demo_auto(const char *dir, const p2_image *facade)
     o.border = P2_BORDER_TRANSPARENT;
     int st = p2_warp(&photo, facade, &hp, &o);
     if (st != P2_OK) {
-        rc = cli_fail("demo", st);
+        rc = cli_fail_in("demo", "p2_warp", st);
         goto done;
     }
     size_t n = 0;
@@ -104,7 +104,7 @@ int demo_auto(const char *dir, const p2_image *facade)
     info.size = sizeof info;
     st = p2_rectify_auto(&h, size, &info, lab, n, seg, isz, NULL);
     if (st != P2_OK) {
-        rc = cli_fail("demo", st);
+        rc = cli_fail_in("demo", "p2_rectify_auto", st);
         goto done;
     }
     printf("auto: %zu segments, families of %zu and %zu, %s, focal %.1f (drawn with %.1f) "

@@ -24,6 +24,14 @@ int cli_fail(const char *what, int status)
     return CLI_FAIL;
 }
 
+int cli_fail_in(const char *what, const char *function, int status)
+{
+    const char *rule = p2_status_rule(function, status);
+    fprintf(stderr, "p2geom %s: %s: %s (%s)\n", what, function,
+            rule ? rule : p2_strerror(status), p2_strerror(status));
+    return CLI_FAIL;
+}
+
 static void usage(FILE *f)
 {
     fprintf(f, "usage: p2geom COMMAND [ARGS]\n\ncommands:\n");

@@ -217,6 +217,22 @@ static void draw(call *c, const fz_func *f, fz_in *in)
         case FZ_TOL: c->base[i].d = fz_tol(in); c->finite &= isfinite(c->base[i].d) != 0; break;
         case FZ_INT: c->base[i].i = fz_int(in); break;
         case FZ_COUNT: c->base[i].z = fz_count(in); break;
+        case FZ_NAME: {
+            unsigned b = fz_byte(in);
+            if (b % 4 == 0)
+                break; /* NULL */
+            const char *name = fz_funcs[(b >> 2) % fz_nfuncs].name;
+            size_t len = b % 4 == 1 ? fz_byte(in) % 24 : strlen(name);
+            char *s = malloc(len + 1);
+            for (size_t k = 0; k < len; k++) /* other bytes, never a NUL */
+                s[k] = b % 4 == 1 ? (char)(fz_byte(in) | 1) : name[k];
+            s[len] = '\0';
+            c->base[i].p = s;
+            c->bytes[i] = len + 1;
+            c->in_copy[i] = malloc(len + 1);
+            memcpy(c->in_copy[i], s, len + 1);
+            break;
+        }
         case FZ_WORKSIZE: {
             unsigned b = fz_byte(in) % 4;
             c->base[i].z = b == 0 ? 0 : b == 1 ? 8 * fz_byte(in) : b == 2 ? (size_t)1 << 16
@@ -467,7 +483,7 @@ void fz_run(const fz_func *f, const uint8_t *data, size_t size)
     for (int k = 0; k < in.nallocs; k++)
         free(in.allocs[k]);
     for (int i = 0; i < f->nparams; i++) {
-        if (f->params[i].kind == FZ_IN) {
+        if (f->params[i].kind == FZ_IN || f->params[i].kind == FZ_NAME) {
             free(c.base[i].p);
             free(c.in_copy[i]);
         }

@@ -51,7 +51,9 @@ enum fz_param_kind {
     FZ_WORKSIZE,  /* size_t work_size */
     FZ_WORK,      /* void *work, of work_size bytes (count: its index) */
     FZ_IN,        /* const T *: an input */
-    FZ_OUT        /* T *: an output */
+    FZ_OUT,       /* T *: an output */
+    FZ_NAME       /* const char *: a function's name: NULL, a name of the
+                   * table, or other bytes */
 };
 
 typedef struct fz_param {

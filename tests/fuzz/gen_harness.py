@@ -13,6 +13,8 @@ The rules (a parameter matches the first that applies):
   * `double x`, `int x`                  a scalar double, an int (enum, flag)
   * `size_t n`, `np`, `nl`               a count of points or lines (FZ_COUNT)
   * `void *work` + `size_t work_size`    a caller's workspace of work_size bytes
+  * `const char *name`                   a function's name (FZ_NAME: NULL, a name
+                                         of the table, or other bytes)
   * `T *p`, `T p[k]` with T a value type (double, int, unsigned, size_t,
     unsigned char, p2_vec3, p2_mat2, p2_mat3, any struct of the header
     whose members are such values): k elements (1 for `*p`), const =
@@ -243,6 +245,10 @@ def describe(fname, ps, struct_defs):
             if "work_size" not in names:
                 raise RuleError(f"{fname}: 'void *work' without 'size_t work_size'")
             rows.append(f"{{\"{n}\", FZ_WORK, NULL, 0, {names.index('work_size')}, 0, -1}}")
+            args.append(f"s[{i}].p")
+            continue
+        if t == "char" and p["const"] and p["k"] == 1:  # a name, a C string
+            rows.append(f"{{\"{n}\", FZ_NAME, NULL, 0, -1, 0, -1}}")
             args.append(f"s[{i}].p")
             continue
         if t in BAD_STRUCTS:
