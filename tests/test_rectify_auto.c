@@ -152,6 +152,10 @@ static void test_auto_views(void)
                     continue;
                 }
                 CU_ASSERT(size[0] >= 1 && size[1] >= 1 && size[0] <= 2 * 1280 && size[1] <= 2 * 1280);
+                /* the natural form (p2_homography_natural(3)): h33 = +-1, not
+                 * entries of 1e16, and the photo's centre in front */
+                CU_ASSERT(fabs(hh.m[2][2]) == 1.0);
+                CU_ASSERT(hh.m[2][0] * 640 + hh.m[2][1] * 480 + hh.m[2][2] > 0);
                 double angle, aspect;
                 int oriented, ok = metric_view(&angle, &aspect, &oriented, &hh, &hp, kind, &info);
                 good += ok;
