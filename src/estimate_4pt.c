@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "internal.h"
+#include "estimate_dlt.h"
 #include "orient.h"
 
 /*
@@ -236,36 +237,50 @@ P2_INLINE int quad_pair(quad *a, quad *b, const double *src, const double *dst, 
  * x86-64-v3 and the baseline, with the same bits.
  */
 
-/* the rescaled slow path, then the natural form (orient.h) for the points,
- * h written last (it may alias src) */
+/* the rescaled slow path, then the sign rule on the points as they were
+ * (h may alias src) */
 P2_COLD static int quad_retry(p2_mat3 *h, const double *src, const double *dst, double tol)
 {
-    p2_mat3 r;
-    int rc = quad_rescaled(&r, src, dst, tol);
-    if (rc == P2_OK) {
-        (void)p2__orient(&r, 4, src);
-        if ((rc = p2__natural_scale(&r, 4, src, tol)) == P2_OK)
-            *h = r;
-    }
+    double x[8];
+    memcpy(x, src, sizeof x);
+    int rc = quad_rescaled(h, src, dst, tol);
+    if (rc == P2_OK)
+        (void)p2__orient(h, 4, x);
     return rc;
 }
 
-P2_NO_SLP P2_CLONES_V4 P2_API int p2_homography_4pt(p2_mat3 *h, const double src[8], const double dst[8], double tol)
+/* the oriented solve, inline in its two entry points */
+P2_INLINE int quad_oriented(p2_mat3 *h, const double *src, const double *dst, double tol)
 {
-    P2_REQUIRE(h && src && dst);
     /* P2_REQUIRE_TOL in two comparisons: NaN fails both */
     P2_REQUIRE(tol >= 0.0 && tol <= DBL_MAX);
     quad a, b;
     if (!P2_LIKELY(quad_pair(&a, &b, src, dst, tol)))
         return quad_retry(h, src, dst, tol);
-    /* the solve in registers, the sign rule (orient.h) on its entries and
-     * the source points, then the natural form's scale, all before h is
-     * written (h may alias src) */
-    p2_mat3 r, o;
+    /* nothing can fail from here.  The solve in registers, the sign rule
+     * (orient.h) on its entries and the source points, read before h is
+     * written (h may alias them), then h */
+    p2_mat3 r;
     quad_solve(&r, &a, &b, src, dst, 1.0, 1.0);
-    p2__orient_put4(&o, &r, src);
-    int rc = p2__natural_scale(&o, 4, src, tol);
-    if (P2_LIKELY(rc == P2_OK))
+    p2__orient_put4(h, &r, src);
+    return P2_OK;
+}
+
+P2_NO_SLP P2_CLONES_V4 int p2__homography_4pt_oriented(p2_mat3 *h, const double src[8],
+                                                        const double dst[8], double tol)
+{
+    return quad_oriented(h, src, dst, tol);
+}
+
+/* the oriented solve, then the natural form's scale (orient.h) for the
+ * four points, h written last (it may alias src) */
+P2_NO_SLP P2_CLONES_V4 P2_API int p2_homography_4pt(p2_mat3 *h, const double src[8],
+                                                    const double dst[8], double tol)
+{
+    P2_REQUIRE(h && src && dst);
+    p2_mat3 o;
+    int rc = quad_oriented(&o, src, dst, tol);
+    if (P2_LIKELY(rc == P2_OK) && P2_LIKELY((rc = p2__natural_scale_fast(&o, 4, src, tol)) == P2_OK))
         *h = o;
     return rc;
 }

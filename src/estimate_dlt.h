@@ -16,7 +16,7 @@
  * p2__dlt_run does steps 1-3, p2__dlt_solve 1-4.  Subsets run without a
  * copy through d.sel (condition.h): idx for a sample or the inliers, or
  * weights of 0 and 1 for a mask.  So a robust model table needs per model
- * the sample size and minimal solver (p2_homography_4pt, or p2__dlt_solve
+ * the sample size and minimal solver (p2__homography_4pt_oriented, or p2__dlt_solve
  * on a sel of the sample), the residual (residual.h) and the refit:
  * p2__dlt_solve on the inliers' sel (d.checked = 1), then the finish.
  */
@@ -85,6 +85,13 @@ int p2__dlt_solve(double *v, double *sv, p2__dlt *d, const p2__dlt_model *m, dou
 
 extern const p2__dlt_model p2__dlt_points; /* H from (x, y) -> (x', y'); any sel */
 extern const p2__dlt_model p2__dlt_mixed;  /* H from points and lines (a, b, c)  */
+
+/* The exact 4-point solve (estimate_4pt.c), oriented but at the solve's own
+ * scale: p2_homography_4pt before its natural form, the minimal solver of
+ * the robust homography, whose samples' scale nothing reads.  h may alias
+ * src; the checks of p2_homography_4pt but for the pointers. */
+int p2__homography_4pt_oriented(p2_mat3 *h, const double src[8], const double dst[8],
+                                double tol);
 
 /*
  * Step 5 of the homographies of P^2: sv the 9 singular values of the

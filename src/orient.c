@@ -54,11 +54,14 @@ int p2__natural_scale(p2_mat3 *h, size_t n, const double *xy, double tol)
     double *a = &h->m[0][0];
     const double *b = &u.m[0][0];
     if (!origin_ideal(&u, n, xy, tol)) {
-        /* h_ij / |h33|, one rounding each: h33 becomes +-1 exactly */
-        double q[9], d = fabs(b[8]);
-        for (int i = 0; i < 9; i++)
-            q[i] = b[i] / d;
-        if (p2__all_finite(q, 9)) {
+        /* h_ij times 1 / |h33| (one division; 1.5 ulps each), h33 = +-1
+         * exactly: the same bits on h and on h 2^-e, whose reciprocal is
+         * 2^e times h's */
+        double q[9], r = 1.0 / fabs(b[8]);
+        for (int i = 0; i < 8; i++)
+            q[i] = b[i] * r;
+        q[8] = b[8] > 0.0 ? 1.0 : -1.0;
+        if (isfinite(r) && p2__all_finite(q, 9)) {
             memcpy(a, q, sizeof q);
             return P2_OK;
         }

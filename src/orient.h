@@ -106,6 +106,37 @@ P2_INLINE void p2__orient_put4(p2_mat3 *h, const p2_mat3 *r, const double *xy)
  * |h33| overflows and the unit norm flushes a nonzero entry to 0. */
 P2_NODISCARD int p2__natural_scale(p2_mat3 *h, size_t n, const double *xy, double tol);
 
+/* p2__natural_scale, its common case inline (the 4-point solve pays one
+ * division and 8 products for it): where the terms of the test stay far
+ * inside the range of a double and no product overflows, the same
+ * decision and the same bits, computed on h itself, which scaling by a
+ * power of 2 would not change; elsewhere the general function. */
+P2_INLINE int p2__natural_scale_fast(p2_mat3 *h, size_t n, const double *xy, double tol)
+{
+    double *a = &h->m[0][0];
+    double d = fabs(a[8]), big = d;
+    for (size_t i = 0; i < n; i++) {
+        double t = fabs(a[6] * xy[2 * i]) + fabs(a[7] * xy[2 * i + 1]) + d;
+        big = t > big ? t : big;
+    }
+    if (P2_LIKELY(d > tol * big && big < 0x1p900 && d > 0x1p-900)) {
+        double r = 1.0 / d;
+        p2_v2d v[4];
+        memcpy(v, a, sizeof v);
+        for (int i = 0; i < 4; i++)
+            v[i] *= r;
+        /* all finite: an infinity or a NaN makes the sum's t - t a NaN */
+        p2_v2d t = (v[0] + v[1]) + (v[2] + v[3]);
+        t -= t;
+        if (P2_LIKELY(t[0] == 0.0 && t[1] == 0.0)) {
+            memcpy(a, v, sizeof v);
+            a[8] = a[8] > 0.0 ? 1.0 : -1.0;
+            return P2_OK;
+        }
+    }
+    return p2__natural_scale(h, n, xy, tol);
+}
+
 /* The whole rule: the sign by the vote of the n points xy (a tie keeps
  * h's), then the scale.  P2_EDEGENERATE for a zero h, P2_ERANGE as
  * above (h untouched); h finite. */

@@ -73,7 +73,7 @@ static int homography_minimal(p2_mat3 *h, const double *src, const double *dst)
 {
     p2_mat3 g;
     int why = 0;
-    if (p2_homography_4pt(&g, src, dst, TOL_COLLINEAR) != P2_OK)
+    if (p2__homography_4pt_oriented(&g, src, dst, TOL_COLLINEAR) != P2_OK)
         why = P2_ROBUST_FAIL_SINGULAR;
     else if (p2__orient(&g, 4, src) != 4)
         why = P2_ROBUST_FAIL_FOLDED;
