@@ -61,6 +61,13 @@ sed -n '7p' "$tmp/out" | awk '{ printf "%.6f %.6f %.6f\n", $1, $2, $3 }' \
 [ "$(cat "$tmp/row3")" = "1.000000 0.000000 -1.000000" ] \
     || fail "estimate --robust: the third row is $(cat "$tmp/row3"), not 1 0 -1"
 
+# a failed library call: the function and the rule of its man page
+printf '0 0 1 1\n1 1 2 2\n2 2 3 3\n3 3 4 4\n' >"$tmp/line.txt"
+run "$p2geom" estimate --model affine "$tmp/line.txt"
+[ "$rc" -eq 1 ] || fail "estimate on collinear points: exit $rc"
+has "p2geom estimate: p2_affine_fit: The points of either side coincide or are collinear" \
+    "$tmp/err" || fail "estimate on collinear points: $(cat "$tmp/err")"
+
 # the subgroups fit the same data (an affine H, a similarity even)
 for model in affine similarity euclidean; do
     run "$p2geom" estimate --model "$model" <"$tmp/exact.txt"
