@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "internal.h"
+#include "estimate_dlt.h"
 #include "orient.h"
 
 /*
@@ -248,9 +249,9 @@ P2_COLD static int quad_retry(p2_mat3 *h, const double *src, const double *dst, 
     return rc;
 }
 
-P2_NO_SLP P2_CLONES_V4 P2_API int p2_homography_4pt(p2_mat3 *h, const double src[8], const double dst[8], double tol)
+/* the oriented solve, inline in its two entry points */
+P2_INLINE int quad_oriented(p2_mat3 *h, const double *src, const double *dst, double tol)
 {
-    P2_REQUIRE(h && src && dst);
     /* P2_REQUIRE_TOL in two comparisons: NaN fails both */
     P2_REQUIRE(tol >= 0.0 && tol <= DBL_MAX);
     quad a, b;
@@ -263,4 +264,23 @@ P2_NO_SLP P2_CLONES_V4 P2_API int p2_homography_4pt(p2_mat3 *h, const double src
     quad_solve(&r, &a, &b, src, dst, 1.0, 1.0);
     p2__orient_put4(h, &r, src);
     return P2_OK;
+}
+
+P2_NO_SLP P2_CLONES_V4 int p2__homography_4pt_oriented(p2_mat3 *h, const double src[8],
+                                                        const double dst[8], double tol)
+{
+    return quad_oriented(h, src, dst, tol);
+}
+
+/* the oriented solve, then the natural form's scale (orient.h) for the
+ * four points, h written last (it may alias src) */
+P2_NO_SLP P2_CLONES_V4 P2_API int p2_homography_4pt(p2_mat3 *h, const double src[8],
+                                                    const double dst[8], double tol)
+{
+    P2_REQUIRE(h && src && dst);
+    p2_mat3 o;
+    int rc = quad_oriented(&o, src, dst, tol);
+    if (P2_LIKELY(rc == P2_OK) && P2_LIKELY((rc = p2__natural_scale_fast(&o, 4, src, tol)) == P2_OK))
+        *h = o;
+    return rc;
 }

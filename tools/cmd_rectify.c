@@ -139,9 +139,9 @@ int cmd_rectify(int argc, char **argv)
     } else if (aspect == ASPECT_CAMERA) {
         const size_t isz[2] = {photo.width, photo.height};
         rc = p2_rectify_corners_camera(&h, size, &how, &focal, corners, want[0], want[1], isz,
-                                       1e-12);
+                                       P2_TOL_DEFAULT);
     } else {
-        rc = p2_rectify_corners(&h, size, corners, want[0], want[1], 1e-12);
+        rc = p2_rectify_corners(&h, size, corners, want[0], want[1], P2_TOL_DEFAULT);
     }
     free(photo.data);
     if (rc != P2_OK)
