@@ -55,11 +55,13 @@ def man_names(mandir):
 
 
 def python_wrapped(pydir):
-    """lib.<name> in the modules, or a call from the binding's own C helpers
-    (*.c beside them, compiled into the extension)."""
+    """lib.<name> in the modules, an entry("<name>" ...) of the binding's
+    table (_table.py), or a call from the binding's own C helpers (*.c
+    beside them, compiled into the extension)."""
     text = "".join(p.read_text() for p in pydir.glob("*.py"))
     helpers = "".join(p.read_text() for p in pydir.glob("*.c"))
-    return set(re.findall(r"\blib\.(p2_\w+)", text)) | set(re.findall(r"\b(p2_\w+)\(", helpers))
+    return (set(re.findall(r"\blib\.(p2_\w+)", text)) | set(re.findall(r"\bentry\(\"(p2_\w+)\"", text))
+            | set(re.findall(r"\b(p2_\w+)\(", helpers)))
 
 
 def python_untested(pydir, testdir):

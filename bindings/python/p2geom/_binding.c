@@ -3,6 +3,8 @@
  * library, not its ABI): one crossing into C where the wrappers would
  * otherwise make several, since a call through cffi costs more than the
  * work of the small functions.  Declarations in _binding.h (the cdef).
+ * The stack loops of the functions of fixed-size arguments are not here:
+ * p2geom_build.py generates them from the header's prototypes.
  */
 #include <math.h>
 #include <time.h>
@@ -73,6 +75,16 @@ int p2py_homography_4pt_natural(p2_mat3 *h, int *status, size_t k, const double 
     return P2_OK;
 }
 
+/* one 4-point solve in its natural form, h written only on success */
+int p2py_homography_4pt_one(p2_mat3 *h, const double *src, const double *dst, double tol)
+{
+    p2_mat3 r;
+    int rc = p2_homography_4pt(&r, src, dst, tol);
+    if (rc == P2_OK && (rc = p2py_natural(&r, 4, src, tol)) == P2_OK)
+        *h = r;
+    return rc;
+}
+
 /* k sets of n points by one H (sh = 0) or by k of them (sh = 1): the number
  * of ideal images, or a negative status; no size_t to allocate in Python */
 long p2py_map_points(double *out, unsigned char *ideal, size_t k, const p2_mat3 *h, size_t sh,
@@ -83,93 +95,6 @@ long p2py_map_points(double *out, unsigned char *ideal, size_t k, const p2_mat3 
            ? p2_map_points(out, &count, ideal, h, n * k, xy, tol)
            : p2_map_points_stack(out, &count, ideal, k, h, n, xy, tol);
     return rc == P2_OK ? (long)count : rc;
-}
-
-/*
- * The stack loops: out[j] = f(a[j sa], b[j sb]) for j < k, where a stride
- * is 1, or 0 for an operand broadcast over the stack; the first failure
- * stops the loop and its index goes to *failed.
- */
-#define P2PY_LOOP(call)                                 \
-    for (size_t j = 0; j < k; j++) {                    \
-        int rc = (call);                                \
-        if (rc != P2_OK) {                              \
-            *failed = j;                                \
-            return rc;                                  \
-        }                                               \
-    }                                                   \
-    return P2_OK
-
-int p2py_join_stack(size_t k, p2_vec3 *out, const p2_vec3 *x, size_t sx, const p2_vec3 *y,
-                    size_t sy, double tol, size_t *failed)
-{
-    P2PY_LOOP(p2_join(out + j, x + j * sx, y + j * sy, tol));
-}
-
-int p2py_meet_stack(size_t k, p2_vec3 *out, const p2_vec3 *x, size_t sx, const p2_vec3 *y,
-                    size_t sy, double tol, size_t *failed)
-{
-    P2PY_LOOP(p2_meet(out + j, x + j * sx, y + j * sy, tol));
-}
-
-int p2py_map_point_stack(size_t k, p2_vec3 *out, const p2_mat3 *h, size_t sh, const p2_vec3 *x,
-                         size_t sx, double tol, size_t *failed)
-{
-    P2PY_LOOP(p2_map_point(out + j, h + j * sh, x + j * sx, tol));
-}
-
-int p2py_map_line_stack(size_t k, p2_vec3 *out, const p2_mat3 *h, size_t sh, const p2_vec3 *x,
-                        size_t sx, double tol, size_t *failed)
-{
-    P2PY_LOOP(p2_map_line(out + j, h + j * sh, x + j * sx, tol));
-}
-
-int p2py_map_conic_stack(size_t k, p2_mat3 *out, const p2_mat3 *h, size_t sh, const p2_mat3 *c,
-                         size_t sc, double tol, size_t *failed)
-{
-    P2PY_LOOP(p2_map_conic(out + j, h + j * sh, c + j * sc, tol));
-}
-
-/* tol is unused: the product takes none (one signature for the binary loops) */
-int p2py_mat3_mul_stack(size_t k, p2_mat3 *out, const p2_mat3 *a, size_t sa, const p2_mat3 *b,
-                        size_t sb, double tol, size_t *failed)
-{
-    (void)tol;
-    P2PY_LOOP(p2_mat3_mul(out + j, a + j * sa, b + j * sb));
-}
-
-int p2py_mat3_inverse_stack(size_t k, p2_mat3 *out, const p2_mat3 *a, size_t sa, double tol,
-                            size_t *failed)
-{
-    P2PY_LOOP(p2_mat3_inverse(out + j, a + j * sa, tol));
-}
-
-int p2py_classify_stack(size_t k, int *cls, int *orientation, const p2_mat3 *h, size_t sh,
-                        double tol, size_t *failed)
-{
-    P2PY_LOOP(p2_classify(cls + j, orientation + j, h + j * sh, tol));
-}
-
-static int decompose_one(p2_decomposition *d, int pas, const p2_mat3 *h, double tol)
-{
-    d->size = sizeof *d;
-    return pas ? p2_decompose_pas(d, h, tol) : p2_decompose_sap(d, h, tol);
-}
-
-int p2py_decompose_stack(size_t k, p2_decomposition *d, int pas, const p2_mat3 *h, size_t sh,
-                         double tol, size_t *failed)
-{
-    P2PY_LOOP(decompose_one(d + j, pas, h + j * sh, tol));
-}
-
-/* one 4-point solve in its natural form, h written only on success */
-int p2py_homography_4pt_one(p2_mat3 *h, const double *src, const double *dst, double tol)
-{
-    p2_mat3 r;
-    int rc = p2_homography_4pt(&r, src, dst, tol);
-    if (rc == P2_OK && (rc = p2py_natural(&r, 4, src, tol)) == P2_OK)
-        *h = r;
-    return rc;
 }
 
 /*

@@ -1,14 +1,5 @@
 int p2py_homography_4pt_natural(p2_mat3 *h, int *status, size_t k, const double *src, const double *dst, double tol);
+int p2py_homography_4pt_one(p2_mat3 *h, const double *src, const double *dst, double tol);
 int p2py_natural(p2_mat3 *h, size_t n, const double *src, double tol);
 long p2py_map_points(double *out, unsigned char *ideal, size_t k, const p2_mat3 *h, size_t sh, size_t n, const double *xy, double tol);
-int p2py_join_stack(size_t k, p2_vec3 *out, const p2_vec3 *x, size_t sx, const p2_vec3 *y, size_t sy, double tol, size_t *failed);
-int p2py_meet_stack(size_t k, p2_vec3 *out, const p2_vec3 *x, size_t sx, const p2_vec3 *y, size_t sy, double tol, size_t *failed);
-int p2py_map_point_stack(size_t k, p2_vec3 *out, const p2_mat3 *h, size_t sh, const p2_vec3 *x, size_t sx, double tol, size_t *failed);
-int p2py_map_line_stack(size_t k, p2_vec3 *out, const p2_mat3 *h, size_t sh, const p2_vec3 *x, size_t sx, double tol, size_t *failed);
-int p2py_map_conic_stack(size_t k, p2_mat3 *out, const p2_mat3 *h, size_t sh, const p2_mat3 *c, size_t sc, double tol, size_t *failed);
-int p2py_mat3_mul_stack(size_t k, p2_mat3 *out, const p2_mat3 *a, size_t sa, const p2_mat3 *b, size_t sb, double tol, size_t *failed);
-int p2py_mat3_inverse_stack(size_t k, p2_mat3 *out, const p2_mat3 *a, size_t sa, double tol, size_t *failed);
-int p2py_classify_stack(size_t k, int *cls, int *orientation, const p2_mat3 *h, size_t sh, double tol, size_t *failed);
-int p2py_decompose_stack(size_t k, p2_decomposition *d, int pas, const p2_mat3 *h, size_t sh, double tol, size_t *failed);
-int p2py_direct_install(void);
 int p2py_gate(volatile int *entered, volatile int *open, double timeout_s);

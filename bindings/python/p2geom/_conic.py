@@ -12,9 +12,9 @@ from typing import Any, Optional, Tuple
 
 import numpy as np
 
-from . import _fast
-from ._core import (DEFAULT_TOL, InvalidArgument, array, check, ffi, lib, mat3_in,
-                    mat3_out, points, ptr, vec3_in, vec3_out)
+from ._core import DEFAULT_TOL, InvalidArgument, array, check, ffi, lib, points, ptr
+from ._geometry import map_conic, map_dual_conic
+from ._table import entry, homogeneous
 
 __all__ = ["ProjectiveClass", "AffineClass", "Conic",
            "conic_from_coeffs", "conic_to_coeffs", "conic_symmetrize", "conic_eval",
@@ -61,295 +61,210 @@ class AffineClass(enum.IntEnum):
     IMAGINARY_CIRCLE = lib.P2_CONIC_IMAGINARY_CIRCLE
 
 
-def _int() -> Any:
-    return ffi.new("int *")
+_C = {"c": "C"}  # the name errors give a conic matrix argument
 
 
-def _homogeneous5(x: Any, name: str) -> np.ndarray:
-    a = np.asarray(x, dtype=np.float64)
-    if a.shape == (5, 2):
-        a = np.hstack([a, np.ones((5, 1))])
-    return array(a, (5, 3), name)
+def _found(n: Any, pts: np.ndarray, *more: np.ndarray) -> Any:
+    """The n points found (of the 2 or 4 C has room for), for one call; for
+    a stack, the padded arrays and the counts."""
+    if isinstance(n, np.ndarray):
+        return (pts,) + more + (n.astype(int),) if more else (pts, n.astype(int))
+    if more:
+        return (pts[:n].copy(),) + tuple(m[:n].astype(np.int64) for m in more)
+    return pts[:n].copy()
 
 
 # ---- representation, evaluation, polarity (conic.c) ----------------------
 
+@entry("p2_conic_from_coeffs", shapes={"coef": (6,)})
 def conic_from_coeffs(coef: Any) -> np.ndarray:
     """C of ax² + bxy + cy² + dx + ey + f = 0 from (a, b, c, d, e, f)
     (p2_conic_from_coeffs)."""
-    k = array(coef, (6,), "coef")
-    out, po = mat3_out()
-    check(lib.p2_conic_from_coeffs(po, ptr("double *", k)))
-    return out
 
 
+@entry("p2_conic_to_coeffs", outs=((6,),), labels=_C)
 def conic_to_coeffs(c: Any) -> np.ndarray:
     """(a, b, c, d, e, f) of a conic matrix, read from its symmetric part
     (p2_conic_to_coeffs)."""
-    c_, pc = mat3_in(c, "C")
-    out = np.empty(6)
-    check(lib.p2_conic_to_coeffs(ptr("double *", out), pc))
-    return out
 
 
+@entry("p2_conic_symmetrize", labels={"a": "A"})
 def conic_symmetrize(a: Any) -> np.ndarray:
     """(A + Aᵀ)/2 (p2_conic_symmetrize)."""
-    a_, pa = mat3_in(a, "A")
-    out, po = mat3_out()
-    check(lib.p2_conic_symmetrize(po, pa))
-    return out
 
 
+@entry("p2_conic_eval", labels=_C)
 def conic_eval(c: Any, x: Any) -> float:
     """xᵀCx, unnormalised (p2_conic_eval)."""
-    c_, pc = mat3_in(c, "C")
-    x_, px = vec3_in(x, "x")
-    v = ffi.new("double *")
-    check(lib.p2_conic_eval(v, pc, px))
-    return v[0]
 
 
+@entry("p2_conic_contains", forms=(bool,), labels=_C)
 def conic_contains(c: Any, x: Any, tol: float = DEFAULT_TOL) -> bool:
     """Whether |x̂ᵀĈx̂| ≤ tol for the unit representatives of C and x
     (p2_conic_contains)."""
-    c_, pc = mat3_in(c, "C")
-    x_, px = vec3_in(x, "x")
-    on = _int()
-    check(lib.p2_conic_contains(on, pc, px, tol))
-    return bool(on[0])
 
 
+@entry("p2_conic_polar", labels=_C)
 def conic_polar(c: Any, x: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
     """The polar line Cx of a point; Degenerate at a singular point
     (p2_conic_polar)."""
-    c_, pc = mat3_in(c, "C")
-    x_, px = vec3_in(x, "x")
-    out, po = vec3_out()
-    check(lib.p2_conic_polar(po, pc, px, tol))
-    return out
 
 
+@entry("p2_conic_tangent", labels=_C)
 def conic_tangent(c: Any, x: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
     """The tangent l = Cx at a point x of C; Degenerate when x is not on C
     (p2_conic_tangent)."""
-    c_, pc = mat3_in(c, "C")
-    x_, px = vec3_in(x, "x")
-    out, po = vec3_out()
-    check(lib.p2_conic_tangent(po, pc, px, tol))
-    return out
 
 
+@entry("p2_conic_pole", labels=_C)
 def conic_pole(c: Any, l: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
     """The pole C⁻¹l of a line; Degenerate for a degenerate C (p2_conic_pole)."""
-    c_, pc = mat3_in(c, "C")
-    l_, pl = vec3_in(l, "l")
-    out, po = vec3_out()
-    check(lib.p2_conic_pole(po, pc, pl, tol))
-    return out
 
 
+@entry("p2_conic_dual", labels=_C)
 def conic_dual(c: Any) -> np.ndarray:
     """The dual conic C* = adj(C), a positive multiple of it (p2_conic_dual)."""
-    c_, pc = mat3_in(c, "C")
-    out, po = mat3_out()
-    check(lib.p2_conic_dual(po, pc))
-    return out
 
 
+@entry("p2_dual_conic_from_points", defaults_to={"y": "x"})
 def dual_conic_from_points(x: Any, y: Optional[Any] = None) -> np.ndarray:
     """The degenerate dual conic xyᵀ + yxᵀ (2xxᵀ when y is omitted)
     (p2_dual_conic_from_points)."""
-    x_, px = vec3_in(x, "x")
-    y_, py = vec3_in(x if y is None else y, "y")
-    out, po = mat3_out()
-    check(lib.p2_dual_conic_from_points(po, px, py))
-    return out
 
 
+@entry("p2_dual_conic_circular_points")
 def dual_conic_circular_points() -> np.ndarray:
     """C*∞ = diag(1, 1, 0) (p2_dual_conic_circular_points)."""
-    out, po = mat3_out()
-    check(lib.p2_dual_conic_circular_points(po))
-    return out
 
 
 # ---- through points (conic_fit.c) -----------------------------------------
 
+@entry("p2_conic_through_points", shapes={"x": (5, 3)}, convert={"x": homogeneous(5)})
 def conic_through_points(x: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
     """The conic through 5 points, (5, 2) or homogeneous (5, 3)
     (p2_conic_through_points)."""
-    a = _homogeneous5(x, "x")
-    out, po = mat3_out()
-    check(lib.p2_conic_through_points(po, ptr("p2_vec3 *", a), tol))
-    return out
 
 
+@entry("p2_dual_conic_through_lines", shapes={"lines": (5, 3)})
 def dual_conic_through_lines(lines: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
     """The dual conic tangent to 5 lines, (5, 3) (p2_dual_conic_through_lines)."""
-    a = array(lines, (5, 3), "lines")
-    out, po = mat3_out()
-    check(lib.p2_dual_conic_through_lines(po, ptr("p2_vec3 *", a), tol))
-    return out
 
 
 def conic_fit(xy: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
-    """The algebraic least-squares conic through n ≥ 5 points (n, 2), with
-    Hartley conditioning (p2_conic_fit)."""
-    a = points(xy, 2, "xy")
-    out, po = mat3_out()
-    check(lib.p2_conic_fit(po, a.shape[0], ptr("double *", a), tol))
-    return out
+    """The algebraic least-squares conic through n ≥ 5 points (n, 2) or
+    cv2's (n, 1, 2), with Hartley conditioning (p2_conic_fit)."""
+    return _fit_points("conic_fit", lib.p2_conic_fit, (3, 3), xy, tol)
 
 
 def conic_fit_ellipse(xy: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
-    """The direct ellipse-specific fit through n ≥ 6 points (n, 2); for n = 5
-    the ellipse through them
-    (p2_conic_fit_ellipse)."""
-    a = points(xy, 2, "xy")
-    out, po = mat3_out()
-    check(lib.p2_conic_fit_ellipse(po, a.shape[0], ptr("double *", a), tol))
-    return out
+    """The direct ellipse-specific fit through n ≥ 6 points (n, 2) or
+    (n, 1, 2); for n = 5 the ellipse through them (p2_conic_fit_ellipse)."""
+    return _fit_points("conic_fit_ellipse", lib.p2_conic_fit_ellipse, (3, 3), xy, tol)
+
+
+def _fit_points(fn: str, f: Any, shape: Tuple[int, ...], xy: Any, tol: float, *more: Any) -> Any:
+    """f(out, *more outputs, n, xy, tol) of a point set: the output array(s),
+    or the exception that names fn, its rule and the argument holding a NaN."""
+    from ._core import check_tol, error
+    a = points(xy, 2, "xy", fn)
+    t = check_tol(tol, fn)
+    out = np.empty(shape)
+    extra = [ffi.new("double *") for _ in more]
+    rc = f(ffi.from_buffer(ffi.typeof(f).args[0], out, require_writable=True), *extra,
+           a.shape[0], ptr("double *", a), t)
+    if rc:
+        raise error(fn, rc, None, None, {"xy": a})
+    return (out, extra[0][0]) if more else out
 
 
 # ---- degenerate conics (conic_degenerate.c) -------------------------------
 
+@entry("p2_conic_from_lines", defaults_to={"m": "l"})
 def conic_from_lines(l: Any, m: Optional[Any] = None) -> np.ndarray:
     """The line pair lmᵀ + mlᵀ (2llᵀ when m is omitted) (p2_conic_from_lines)."""
-    l_, pl = vec3_in(l, "l")
-    m_, pm = vec3_in(l if m is None else m, "m")
-    out, po = mat3_out()
-    check(lib.p2_conic_from_lines(po, pl, pm))
-    return out
 
 
+@entry("p2_conic_rank", labels=_C)
 def conic_rank(c: Any, tol: float = DEFAULT_TOL) -> int:
     """The rank: eigenvalues |λ| ≤ tol·‖C‖_F count as zero (p2_conic_rank)."""
-    c_, pc = mat3_in(c, "C")
-    r = _int()
-    check(lib.p2_conic_rank(r, pc, tol))
-    return r[0]
 
 
+@entry("p2_conic_split", forms=(ProjectiveClass,), labels=_C)
 def conic_split(c: Any, tol: float = DEFAULT_TOL) -> Tuple[ProjectiveClass, np.ndarray, np.ndarray]:
     """Split a degenerate conic: (LINE_PAIR, l, m), (COMPLEX_PAIR, a, b) for the
     lines a ± ib, or (REPEATED_LINE, l, l); Degenerate for rank 3
     (p2_conic_split)."""
-    c_, pc = mat3_in(c, "C")
-    kind = _int()
-    l, pl = vec3_out()
-    m, pm = vec3_out()
-    check(lib.p2_conic_split(kind, pl, pm, pc, tol))
-    return ProjectiveClass(kind[0]), l, m
 
 
+@entry("p2_conic_vertex", labels=_C)
 def conic_vertex(c: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
     """The null vector of a rank-2 conic, the meet of its lines (p2_conic_vertex)."""
-    c_, pc = mat3_in(c, "C")
-    out, po = vec3_out()
-    check(lib.p2_conic_vertex(po, pc, tol))
-    return out
 
 
 # ---- classification and metric properties (conic_classify.c) --------------
 
+@entry("p2_conic_classify", forms=(ProjectiveClass, AffineClass), labels=_C)
 def conic_classify(c: Any, tol: float = DEFAULT_TOL) -> Tuple[ProjectiveClass, AffineClass]:
     """The projective and affine classes (p2_conic_classify)."""
-    c_, pc = mat3_in(c, "C")
-    p, a = _int(), _int()
-    check(lib.p2_conic_classify(p, a, pc, tol))
-    return ProjectiveClass(p[0]), AffineClass(a[0])
 
 
+@entry("p2_conic_center", labels=_C)
 def conic_center(c: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
     """The centre, pole of the line at infinity; ideal for a parabola
     (p2_conic_center)."""
-    c_, pc = mat3_in(c, "C")
-    out, po = vec3_out()
-    check(lib.p2_conic_center(po, pc, tol))
-    return out
 
 
+@entry("p2_conic_axes", outs=(None, (5,)), forms=(AffineClass,), labels=_C)
 def conic_axes(c: Any, tol: float = DEFAULT_TOL) -> Tuple[AffineClass, np.ndarray]:
     """(kind, [x0, y0, a, b, theta]) of an ellipse, circle or hyperbola;
     IdealPoint for a parabola (p2_conic_axes)."""
-    c_, pc = mat3_in(c, "C")
-    kind = _int()
-    out = np.empty(5)
-    check(lib.p2_conic_axes(kind, ptr("double *", out), pc, tol))
-    return AffineClass(kind[0]), out
 
 
+@entry("p2_conic_from_axes", shapes={"params": (5,)})
 def conic_from_axes(kind: int, params: Any) -> np.ndarray:
     """The conic of [x0, y0, a, b, theta] for kind ELLIPSE, CIRCLE or
     HYPERBOLA (p2_conic_from_axes)."""
-    p = array(params, (5,), "params")
-    out, po = mat3_out()
-    k = _fast.integer(kind, "conic_from_axes", "kind", -2 ** 31, 2 ** 31 - 1)  # not truncated
-    check(lib.p2_conic_from_axes(po, k, ptr("double *", p)))
-    return out
 
 
 # ---- intersections (conic_intersect.c) -------------------------------------
 
+@entry("p2_conic_intersect_line", outs=(None, (2, 3)), labels=_C,
+       result=lambda n, pts: _found(n, pts))
 def conic_intersect_line(c: Any, l: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
     """The 0, 1 (tangency) or 2 real points of C on l, shape (k, 3);
-    Degenerate when l is a component of C (p2_conic_intersect_line)."""
-    c_, pc = mat3_in(c, "C")
-    l_, pl = vec3_in(l, "l")
-    out = np.empty((2, 3))
-    n = _int()
-    check(lib.p2_conic_intersect_line(n, ptr("p2_vec3 *", out), pc, pl, tol))
-    return out[:n[0]].copy()
+    Degenerate when l is a component of C (p2_conic_intersect_line).  A
+    stack gives the (..., 2, 3) points, the unused rows unspecified, and the
+    counts (...)."""
 
 
+@entry("p2_conic_is_tangent_line", forms=(bool,), labels=_C)
 def conic_is_tangent_line(c: Any, l: Any, tol: float = DEFAULT_TOL) -> bool:
     """Whether lᵀC*l = 0 to tol (p2_conic_is_tangent_line)."""
-    c_, pc = mat3_in(c, "C")
-    l_, pl = vec3_in(l, "l")
-    t = _int()
-    check(lib.p2_conic_is_tangent_line(t, pc, pl, tol))
-    return bool(t[0])
 
 
+@entry("p2_conic_tangents_from_point", outs=(None, (2, 3)), labels=_C,
+       result=lambda n, lines: _found(n, lines))
 def conic_tangents_from_point(c: Any, x: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
     """The 2 (outside), 1 (on C) or 0 (inside) tangent lines through x,
-    shape (k, 3) (p2_conic_tangents_from_point)."""
-    c_, pc = mat3_in(c, "C")
-    x_, px = vec3_in(x, "x")
-    out = np.empty((2, 3))
-    n = _int()
-    check(lib.p2_conic_tangents_from_point(n, ptr("p2_vec3 *", out), pc, px, tol))
-    return out[:n[0]].copy()
+    shape (k, 3) (p2_conic_tangents_from_point).  A stack gives the
+    (..., 2, 3) lines and the counts (...)."""
 
 
+@entry("p2_conic_intersect", outs=(None, (4, 3), (4,)), labels={"c1": "C1", "c2": "C2"},
+       result=lambda n, pts, mult: _found(n, pts, mult))
 def conic_intersect(c1: Any, c2: Any, tol: float = INTERSECT_TOL) -> Tuple[np.ndarray, np.ndarray]:
     """The real intersection points of two conics, (k, 3), and their
     multiplicities, (k,); Degenerate for coincident conics or a common
-    component (p2_conic_intersect)."""
-    a_, pa = mat3_in(c1, "C1")
-    b_, pb = mat3_in(c2, "C2")
-    out = np.empty((4, 3))
-    mult = ffi.new("int[4]")
-    n = _int()
-    check(lib.p2_conic_intersect(n, ptr("p2_vec3 *", out), mult, pa, pb, tol))
-    k = n[0]
-    return out[:k].copy(), np.array([mult[i] for i in range(k)], dtype=np.int64)
+    component (p2_conic_intersect).  A stack gives the (..., 4, 3) points,
+    the (..., 4) multiplicities and the counts (...)."""
 
 
 # ---- conics from geometry, fits in the data's frame, tools (since 1.1) --------
 
-def _vec2(x: Any, name: str) -> np.ndarray:
-    return array(x, (2,), name)
-
-
+@entry("p2_conic_parabola", shapes={"vertex": (2,), "axis": (2,)})
 def conic_parabola(vertex: Any, axis: Any, focal: float) -> np.ndarray:
     """The parabola (n.(x - v))² = 4f d.(x - v) of vertex v, axis direction
     d (towards the focus) and focal length f > 0 (p2_conic_parabola)."""
-    v = _vec2(vertex, "vertex")
-    d = _vec2(axis, "axis")
-    out, po = mat3_out()
-    check(lib.p2_conic_parabola(po, ptr("double *", v), ptr("double *", d), float(focal)))
-    return out
 
 
 def ellipse_fit(xy: Any, tol: float = DEFAULT_TOL, method: str = "direct"):
@@ -358,17 +273,12 @@ def ellipse_fit(xy: Any, tol: float = DEFAULT_TOL, method: str = "direct"):
     "direct" (the direct fit; for n = 5 the ellipse through them) or
     "geometric" (refined on the orthogonal distances,
     p2_ellipse_fit_geometric; then (params, rms) is returned)."""
-    a = points(xy, 2, "xy")
-    out = np.empty(5)
     if method == "direct":
-        check(lib.p2_ellipse_fit(ptr("double *", out), a.shape[0], ptr("double *", a), tol))
-        return out
+        return _fit_points("ellipse_fit", lib.p2_ellipse_fit, (5,), xy, tol)
     if method != "geometric":
-        raise InvalidArgument(f"method must be 'direct' or 'geometric', not {method!r}")
-    rms = ffi.new("double *")
-    check(lib.p2_ellipse_fit_geometric(ptr("double *", out), rms, a.shape[0],
-                                       ptr("double *", a), tol))
-    return out, rms[0]
+        raise InvalidArgument(f"ellipse_fit: method must be 'direct' or 'geometric', "
+                              f"not {method!r}")
+    return _fit_points("ellipse_fit", lib.p2_ellipse_fit_geometric, (5,), xy, tol, "rms")
 
 
 def ellipse_fit_geometric(xy: Any, tol: float = DEFAULT_TOL) -> Tuple[np.ndarray, float]:
@@ -381,17 +291,12 @@ def circle_fit(xy: Any, tol: float = DEFAULT_TOL, method: str = "kasa"):
     """(x0, y0, r) of the circle fitted to (n, 2) points, n >= 3: ``method``
     "kasa" (algebraic, p2_circle_fit) or "geometric" (least squares on the
     distances, p2_circle_fit_geometric; then (circle, rms) is returned)."""
-    a = points(xy, 2, "xy")
-    out = np.empty(3)
     if method == "kasa":
-        check(lib.p2_circle_fit(ptr("double *", out), a.shape[0], ptr("double *", a), tol))
-        return out
+        return _fit_points("circle_fit", lib.p2_circle_fit, (3,), xy, tol)
     if method != "geometric":
-        raise InvalidArgument(f"method must be 'kasa' or 'geometric', not {method!r}")
-    rms = ffi.new("double *")
-    check(lib.p2_circle_fit_geometric(ptr("double *", out), rms, a.shape[0],
-                                      ptr("double *", a), tol))
-    return out, rms[0]
+        raise InvalidArgument(f"circle_fit: method must be 'kasa' or 'geometric', "
+                              f"not {method!r}")
+    return _fit_points("circle_fit", lib.p2_circle_fit_geometric, (3,), xy, tol, "rms")
 
 
 def circle_fit_geometric(xy: Any, tol: float = DEFAULT_TOL) -> Tuple[np.ndarray, float]:
@@ -403,8 +308,8 @@ def ellipse_distances(params: Any, xy: Any) -> Tuple[np.ndarray, np.ndarray]:
     """Signed orthogonal distances (n,) of (n, 2) points to the ellipse
     (x0, y0, a, b, theta), negative inside, and the closest points (n, 2)
     (p2_ellipse_distances)."""
-    p = array(params, (5,), "params")
-    a = points(xy, 2, "xy")
+    p = array(params, (5,), "params", "ellipse_distances")
+    a = points(xy, 2, "xy", "ellipse_distances")
     n = a.shape[0]
     d, foot = np.empty(n), np.empty((n, 2))
     check(lib.p2_ellipse_distances(ptr("double *", d), ptr("double *", foot), n,
@@ -412,66 +317,42 @@ def ellipse_distances(params: Any, xy: Any) -> Tuple[np.ndarray, np.ndarray]:
     return d, foot
 
 
+@entry("p2_conic_distance", shapes={"xy": (2,)}, outs=(None, (2,)), labels=_C)
 def conic_distance(c: Any, xy: Any, tol: float = DEFAULT_TOL) -> Tuple[float, np.ndarray]:
     """The signed orthogonal distance of a point to an ellipse, circle,
     hyperbola or parabola given by its matrix (negative on the side of the
     foci), and the closest point (p2_conic_distance)."""
-    c_, pc = mat3_in(c, "C")
-    x = _vec2(xy, "xy")
-    d = ffi.new("double *")
-    foot = np.empty(2)
-    check(lib.p2_conic_distance(d, ptr("double *", foot), pc, ptr("double *", x), tol))
-    return d[0], foot
 
 
+@entry("p2_conic_curvature", shapes={"xy": (2,)}, labels=_C)
 def conic_curvature(c: Any, xy: Any, tol: float = DEFAULT_TOL) -> float:
     """The curvature of the conic at a point (of the level set through it),
     measured from the conic's centre (p2_conic_curvature)."""
-    c_, pc = mat3_in(c, "C")
-    x = _vec2(xy, "xy")
-    k = ffi.new("double *")
-    check(lib.p2_conic_curvature(k, pc, ptr("double *", x), tol))
-    return k[0]
 
 
+@entry("p2_ellipse_bbox", shapes={"params": (5,)}, outs=((4,),))
 def ellipse_bbox(params: Any) -> np.ndarray:
     """(xmin, ymin, xmax, ymax) of the ellipse (x0, y0, a, b, theta)
     (p2_ellipse_bbox)."""
-    p = array(params, (5,), "params")
-    out = np.empty(4)
-    check(lib.p2_ellipse_bbox(ptr("double *", out), ptr("double *", p)))
-    return out
 
 
+@entry("p2_ellipse_arc_bbox", shapes={"params": (5,)}, outs=((4,),))
 def ellipse_arc_bbox(params: Any, t0: float, t1: float) -> np.ndarray:
     """(xmin, ymin, xmax, ymax) of the arc of the ellipse (x0, y0, a, b,
     theta) for the parameter t from t0 to t1 >= t0 counterclockwise, the
     point (x0, y0) + R(theta) (a cos t, b sin t) (p2_ellipse_arc_bbox)."""
-    p = array(params, (5,), "params")
-    out = np.empty(4)
-    check(lib.p2_ellipse_arc_bbox(ptr("double *", out), ptr("double *", p), float(t0), float(t1)))
-    return out
 
 
+@entry("p2_harmonic_conjugate")
 def harmonic_conjugate(a: Any, b: Any, c: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
     """The point d of the line of a, b with (a, b; c, d) = -1, homogeneous
     (p2_harmonic_conjugate)."""
-    a_, pa = vec3_in(a, "a")
-    b_, pb = vec3_in(b, "b")
-    c_, pc = vec3_in(c, "c")
-    out, po = vec3_out()
-    check(lib.p2_harmonic_conjugate(po, pa, pb, pc, tol))
-    return out
 
 
+@entry("p2_p1_harmonic_conjugate", shapes={"a": (2,), "b": (2,), "c": (2,)}, outs=((2,),))
 def p1_harmonic_conjugate(a: Any, b: Any, c: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
     """The point d of P¹, (x, w), with (a, b; c, d) = -1
     (p2_p1_harmonic_conjugate)."""
-    a_, b_, c_ = (_vec2(v, n) for v, n in ((a, "a"), (b, "b"), (c, "c")))
-    out = np.empty(2)
-    check(lib.p2_p1_harmonic_conjugate(ptr("double *", out), ptr("double *", a_),
-                                       ptr("double *", b_), ptr("double *", c_), tol))
-    return out
 
 
 # ---- the class -------------------------------------------------------------
@@ -629,16 +510,9 @@ class Conic:
     def map(self, h: Any, tol: float = DEFAULT_TOL) -> "Conic":
         """The image under x' = Hx: C' = H⁻ᵀ C H⁻¹ (HZ result 2.13); raises
         Degenerate for a singular H (p2_map_conic)."""
-        h_, ph = mat3_in(h, "H")
-        out, po = mat3_out()
-        check(lib.p2_map_conic(po, ph, ptr("p2_mat3 *", self._m), tol))
-        return Conic(out)
+        return Conic(map_conic(h, self._m, tol))
 
     def map_dual(self, h: Any) -> np.ndarray:
         """The dual conic of the image, C*' = H C* Hᵀ (HZ result 2.14)
         (p2_map_dual_conic)."""
-        h_, ph = mat3_in(h, "H")
-        d = conic_dual(self._m)
-        out, po = mat3_out()
-        check(lib.p2_map_dual_conic(po, ph, ptr("p2_mat3 *", d)))
-        return out
+        return map_dual_conic(h, conic_dual(self._m))

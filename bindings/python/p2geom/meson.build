@@ -5,7 +5,7 @@ p2geom_cffi_c = custom_target('p2geom-cffi-source',
   input : [files('../gen_cffi.py'), meson.project_source_root() / 'include' / 'p2geom.h'],
   output : '_p2geom.c',
   command : [py, '@INPUT0@', '@INPUT1@', '@OUTPUT@'],
-  depend_files : files('../p2geom_build.py', '_binding.c', '_direct.c', '_binding.h'))
+  depend_files : files('../p2geom_build.py', '_binding.c', '_binding.h'))
 
 p2geom_ext = py.extension_module('_p2geom', p2geom_cffi_c,
   dependencies : [p2geom_dep, py.dependency()],
