@@ -16,7 +16,8 @@ __path__ = __import__("pkgutil").extend_path(__path__, __name__)
 
 from ._core import (  # noqa: E402,F401
     Error, InvalidArgument, NonFinite, Degenerate, IdealPoint, NoConvergence,
-    OutOfMemory, OutOfRange, DEFAULT_TOL, strerror, version, __version__,
+    OutOfMemory, OutOfRange, DEFAULT_TOL, CLASSIFY_TOL, SINGULAR_TOL, strerror, status_rule,
+    homography_natural, version, __version__,
 )
 from ._linalg import *  # noqa: E402,F401,F403
 from ._conic import *  # noqa: E402,F401,F403

@@ -95,6 +95,7 @@ _GENERIC = {
     OutOfRange: "a result outside the range of a double",
 }
 _INT_MIN, _INT_MAX = -2 ** (8 * ffi.sizeof("int") - 1), 2 ** (8 * ffi.sizeof("int") - 1) - 1
+_ANY = 2 ** 4096  # the bound of an integer argument with no range of its own
 
 
 def check(rc: int) -> None:
@@ -110,7 +111,7 @@ def strerror(code: int) -> str:
     """The words for a status code (p2_strerror); any integer, also one
     beyond the C int, is answered (an unknown code has the library's words
     for one)."""
-    c = integer(code, "strerror", "code", -2 ** 63, 2 ** 63 - 1)
+    c = integer(code, "strerror", "code", -_ANY, _ANY)
     if not _INT_MIN <= c <= _INT_MAX:
         c = _INT_MIN  # no status code: the words of an unknown one
     return ffi.string(lib.p2_strerror(c)).decode()
@@ -130,7 +131,7 @@ def status_rule(function: str, code: int) -> Optional[str]:
     for that function and code (p2_status_rule)."""
     if not isinstance(function, str):
         raise TypeError(f"status_rule: function must be a str, not {type(function).__name__}")
-    c = integer(code, "status_rule", "code", -2 ** 63, 2 ** 63 - 1)
+    c = integer(code, "status_rule", "code", -_ANY, _ANY)
     if not _INT_MIN <= c <= _INT_MAX or not hasattr(lib, "p2_status_rule"):
         return None
     s = lib.p2_status_rule(function.encode(), c)
@@ -451,6 +452,23 @@ def natural(h: np.ndarray, src: Optional[np.ndarray], tol: float) -> np.ndarray:
         _NATURAL(ffi.from_buffer(_MAT3_P, h), 0, ffi.NULL, tol)
     else:
         _NATURAL(ffi.from_buffer(_MAT3_P, h), src.shape[0], ffi.from_buffer(_DOUBLES, src), tol)
+    return h
+
+
+def homography_natural(H: Any, src: Any = None, tol: float = DEFAULT_TOL) -> np.ndarray:
+    """H, a 3×3 homography (any scale and sign), in the natural form every
+    estimator returns (README, "Semantics"): the sign under which most
+    images of the (n, 2) points src (or cv2's (n, 1, 2)) have w > 0 (src
+    None or a tie: the sign as given), scaled to |h33| = 1, or to
+    |H|_F = 1 when |h33| <= tol·max|h_ij| (p2_homography_natural)."""
+    fn = "homography_natural"
+    h = array(H, (3, 3), "H", fn).copy()
+    a = None if src is None else points(src, 2, "src", fn)
+    t = check_tol(tol, fn)
+    rc = _NATURAL(ffi.from_buffer(_MAT3_P, h), 0 if a is None else a.shape[0],
+                  ffi.NULL if a is None else ffi.from_buffer(_DOUBLES, a), t)
+    if rc:
+        raise error(fn, rc, None, None, {"H": h, "src": a}, "p2_homography_natural")
     return h
 
 

@@ -261,7 +261,12 @@ class Entry:
                     pass
         return named
 
-    def _stack(self, args: Tuple[Any, ...]) -> Any:
+    def outputs(self, *args: Any) -> List[np.ndarray]:
+        """The C outputs of a call (stacked arrays), before their natural
+        form: what the tests compare with a direct call of the C function."""
+        return self._stack(args, raw=True)
+
+    def _stack(self, args: Tuple[Any, ...], raw: bool = False) -> Any:
         """The call on stacks: the arguments checked and converted, the
         arrays' leading dimensions broadcast (an operand of one element at
         stride 0, no copy), one call of the loop."""
@@ -295,7 +300,7 @@ class Entry:
         cargs: List[Any] = [k, failed]
         outs = []
         for o in self.outs:
-            a = _empty(batch + o.shape, o.dtype)
+            a = np.zeros(batch + o.shape, o.dtype)  # rows C leaves (a count below 2) are 0
             if o.size:
                 a["size"] = o.size
             outs.append(a)
@@ -318,7 +323,7 @@ class Entry:
             rc = self.loop(*cargs)
             if rc:
                 raise self._error(rc, index_of(batch, failed[0] if k > 1 else 0), vals)
-        return self._form(outs, True)
+        return outs if raw else self._form(outs, True)
 
     def _error(self, rc: int, index: Any, vals: Any) -> Exception:
         arrays = vals if isinstance(vals, dict) else {
@@ -475,7 +480,7 @@ def entry(cname: str, rules: Optional[dict] = None, shapes: Optional[dict] = Non
         for attr in ("__doc__", "__module__", "__qualname__", "__annotations__"):
             setattr(f, attr, getattr(stub, attr))
         f.__wrapped__ = stub  # inspect.signature and typing.get_type_hints read the stub
-        f.entry = e
+        f.entry, e.function = e, f
         TABLE[stub.__name__] = e
         return f
     return make

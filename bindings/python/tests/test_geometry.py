@@ -174,28 +174,7 @@ def test_map_points_reads_and_writes_in_place(rng):
 
 @pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
 def test_nonfinite_raises(bad):
-    v = np.array([1.0, bad, 1.0])
-    for f in (p2.point_normalize, p2.line_normalize, p2.point_is_ideal, p2.line_direction):
-        with pytest.raises(p2.NonFinite):
-            f(v)
-    for f in (p2.join, p2.meet, p2.incident, p2.point_line_distance, p2.line_angle,
-              p2.line_parallel_through, p2.line_perpendicular_through):
-        with pytest.raises(p2.NonFinite):
-            f(v, [1, 2, 3])
-    with pytest.raises(p2.NonFinite):
-        p2.collinear([1, 2, 3], v, [3, 2, 1])
-    with pytest.raises(p2.NonFinite):
-        p2.concurrent([1, 2, 3], [3, 2, 1], v)
-    Hb = np.eye(3)
-    Hb[2, 1] = bad
-    with pytest.raises(p2.NonFinite):
-        p2.map_point(Hb, [1, 2, 3])
-    with pytest.raises(p2.NonFinite):
-        p2.map_line(np.eye(3), v)
-    with pytest.raises(p2.NonFinite):
-        p2.map_conic(Hb, np.eye(3))
-    with pytest.raises(p2.NonFinite):
-        p2.map_dual_conic(np.eye(3), Hb)
+    # the functions of the table: test_table.py; the point sets here
     xy = np.ones((100, 2))
     xy[99, 1] = bad
     out = np.full((100, 2), 7.0)
@@ -208,10 +187,6 @@ def test_nonfinite_raises(bad):
 
 def test_bad_arguments():
     with pytest.raises(p2.InvalidArgument):
-        p2.join([1, 2, 3], [3, 2, 1], tol=-1.0)
-    with pytest.raises(p2.InvalidArgument):
-        p2.incident([1, 2], [1, 2, 3])
-    with pytest.raises(p2.InvalidArgument):
         p2.map_points(np.eye(3), np.ones((4, 3)))
     with pytest.raises(p2.InvalidArgument):
         p2.map_points(np.eye(3), np.ones((4, 2)), tol=np.nan)
@@ -221,3 +196,13 @@ def test_bad_arguments():
         p2.map_points_h(np.eye(3), np.ones((4, 3)), out=np.empty((3, 3)))
     with pytest.raises(p2.Degenerate):
         p2.map_points(np.zeros((3, 3)), np.ones((4, 2)))
+
+
+def test_concurrent_lines_and_stacks():
+    x = np.array([2.0, -1.0, 1.0])
+    l, m = p2.join(x, [0.0, 1.0, 1.0]), p2.join(x, [3.0, 5.0, 1.0])
+    n = p2.join(x, [-4.0, 2.0, 1.0])
+    assert p2.concurrent(l, m, n) is True
+    assert p2.concurrent(l, m, [1.0, 1.0, 1.0]) is False
+    got = p2.concurrent(np.stack([l, l]), m, np.stack([n, [1.0, 1.0, 1.0]]))
+    assert got.dtype == bool and got.tolist() == [True, False]

@@ -90,28 +90,4 @@ def test_mul_vec():
     assert np.array_equal(p2.mat3_mul_vec(a, [1, -1, 2]), [5, 11, 19])
 
 
-@pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
-def test_nonfinite_raises(bad):
-    a = np.eye(3)
-    a[1, 0] = bad
-    for f in (p2.mat3_transpose, p2.mat3_det, p2.mat3_adjugate, p2.mat3_inverse,
-              p2.mat3_normalize, p2.mat3_normalize_h33):
-        with pytest.raises(p2.NonFinite):
-            f(a)
-    with pytest.raises(p2.NonFinite):
-        p2.mat3_mul(a, np.eye(3))
-    with pytest.raises(p2.NonFinite):
-        p2.mat3_proportional(np.eye(3), a)
-    with pytest.raises(p2.NonFinite):
-        p2.mat3_mul_vec(np.eye(3), [1, bad, 1])
-
-
-def test_bad_shape_and_tolerance():
-    with pytest.raises(p2.InvalidArgument):
-        p2.mat3_det(np.eye(2))
-    with pytest.raises(p2.InvalidArgument):
-        p2.mat3_inverse(np.eye(3), tol=-1.0)
-    with pytest.raises(p2.InvalidArgument):
-        p2.mat3_proportional(np.eye(3), np.eye(3), tol=np.nan)
-    with pytest.raises(ValueError):  # InvalidArgument is a ValueError
-        p2.mat3_mul_vec(np.eye(3), [1, 2])
+# NaN and infinity, shapes and tolerances of every function: test_table.py

@@ -20,20 +20,15 @@ BAD_DATA = {
     "bytes": lambda a: np.asarray(a).astype("S8"),
 }
 
-# (function name, argument name, call with that argument replaced)
+# (function name, argument name, call with that argument replaced); the
+# functions of the table (p2geom._table) are tested from it, in test_table.py
 CALLS = [
     ("join", "x", lambda v: p2.join(v, [0.0, 1.0, 1.0]) if np.ndim(v) else None, [1.0, 2.0, 1.0]),
     ("join", "y", lambda v: p2.join([0.0, 1.0, 1.0], v), [1.0, 2.0, 1.0]),
-    ("meet", "m", lambda v: p2.meet([0.0, 1.0, 1.0], v), [1.0, 2.0, 1.0]),
     ("map_point", "x", lambda v: p2.map_point(H, v), [1.0, 2.0, 1.0]),
     ("map_point", "H", lambda v: p2.map_point(v, [1.0, 2.0, 1.0]), H),
     ("map_points", "xy", lambda v: p2.map_points(H, v), SRC),
     ("map_points", "H", lambda v: p2.map_points(v, SRC), H),
-    ("map_line", "l", lambda v: p2.map_line(H, v), [1.0, 2.0, 1.0]),
-    ("map_conic", "C", lambda v: p2.map_conic(H, v), np.eye(3)),
-    ("mat3_mul", "b", lambda v: p2.mat3_mul(H, v), H),
-    ("mat3_inverse", "a", lambda v: p2.mat3_inverse(v), H),
-    ("classify", "H", lambda v: p2.classify(v), H),
     ("decompose", "H", lambda v: p2.decompose(v), H),
     ("homography", "src", lambda v: p2.homography(v, DST), SRC),
     ("homography", "dst", lambda v: p2.homography(SQ, v, method="4pt"), SQ * 2),
@@ -41,8 +36,6 @@ CALLS = [
     ("", "src", lambda v: p2.homography_estimate(v, DST), SRC),
     ("", "dst", lambda v: p2.residuals(H, SRC, v), DST),
     ("", "weights", lambda v: p2.affine_fit(SRC, DST, weights=v), np.ones(10)),
-    ("", "x", lambda v: p2.point_normalize(v), [1.0, 2.0, 1.0]),
-    ("", "C", lambda v: p2.conic_eval(v, [1.0, 0.0, 1.0]), np.eye(3)),
 ]
 
 
@@ -182,3 +175,70 @@ def test_errors_name_function_argument_and_rule():
         p2.map_points(np.zeros((3, 3)), SRC)
     e = pytest.raises(p2.Degenerate, p2.join, [1.0, 0, 1], [2.0, 0, 2])
     assert e.value.function == "join" and e.value.code == p2.Degenerate.code
+
+
+def test_integers_beyond_the_c_types_are_invalid_not_overflow():
+    assert p2.strerror(2 ** 80) == p2.strerror(-2 ** 31)  # an unknown code's words
+    assert p2.strerror(np.int64(-3)) == p2.strerror(-3)
+    with pytest.raises(TypeError, match="strerror: code"):
+        p2.strerror("3")
+    with pytest.raises(p2.InvalidArgument, match="class_dof: cls"):
+        p2.class_dof(2 ** 80)
+    with pytest.raises(p2.InvalidArgument, match="isometry: theta"):
+        p2.isometry(2 ** 2000)
+    with pytest.raises(p2.InvalidArgument, match="conic_from_axes: kind"):
+        p2.conic_from_axes(float("inf"), [0.0, 0.0, 2.0, 1.0, 0.0])
+
+
+def test_masked_arrays_are_refused_not_unmasked():
+    x = np.ma.masked_array([1.0, 2.0, 1.0], mask=[False, True, False])
+    for call in (lambda: p2.join(x, [0.0, 1.0, 1.0]), lambda: p2.map_points(H, np.ma.asarray(SRC)),
+                 lambda: p2.conic_fit(np.ma.asarray(SRC))):
+        with pytest.raises(TypeError, match="masked array"):
+            call()
+
+
+def test_affine_2x3_wherever_h_maps():
+    A = np.array([[2.0, 0.5, 3.0], [-0.4, 1.5, -1.0]])
+    Hh = np.vstack([A, [0.0, 0.0, 1.0]])
+    x = np.array([1.0, 2.0, 1.0])
+    assert np.array_equal(p2.map_point(A, x), p2.map_point(Hh, x))
+    assert np.array_equal(p2.map_point(A, x[:2]), p2.map_point(Hh, x[:2]))
+    assert np.array_equal(p2.map_points(A, SRC), p2.map_points(Hh, SRC))
+    assert np.array_equal(p2.map_points(np.stack([A, A]), SRC), p2.map_points(np.stack([Hh, Hh]), SRC))
+    assert np.array_equal(p2.map_points_h(A, np.c_[SRC, np.ones(10)]),
+                          p2.map_points_h(Hh, np.c_[SRC, np.ones(10)]))
+    assert np.array_equal(p2.map_line(A, x), p2.map_line(Hh, x))
+    assert np.array_equal(p2.map_conic(A, np.eye(3)), p2.map_conic(Hh, np.eye(3)))
+    assert np.array_equal(p2.map_dual_conic(A, np.eye(3)), p2.map_dual_conic(Hh, np.eye(3)))
+    with pytest.raises(p2.InvalidArgument, match="map_points_h: H must have shape"):
+        p2.map_points_h(np.eye(4), np.c_[SRC, np.ones(10)])
+
+
+def test_cv2_point_layout_in_the_point_set_functions(rng):
+    t = np.linspace(0.0, 2.0 * np.pi, 12, endpoint=False)
+    xy = np.stack([3.0 + 2.0 * np.cos(t), -1.0 + np.sin(t)], axis=1)
+    for f in (p2.conic_fit, p2.conic_fit_ellipse, p2.ellipse_fit, p2.circle_fit):
+        assert np.array_equal(f(xy[:, None, :]), f(xy))
+    d, foot = p2.ellipse_distances([3.0, -1.0, 2.0, 1.0, 0.0], xy[:, None, :])
+    assert d.shape == (12,) and foot.shape == (12, 2)
+    assert np.array_equal(p2.map_points_h(H, np.c_[xy, np.ones(12)][:, None, :]),
+                          p2.map_points_h(H, np.c_[xy, np.ones(12)]))
+
+
+def test_point_set_errors_name_the_function_and_rule():
+    with pytest.raises(p2.InvalidArgument, match=r"^conic_fit_ellipse: "):
+        p2.conic_fit_ellipse(SRC[:4])
+    with pytest.raises(p2.NonFinite, match=r"^conic_fit: NaN or infinity in xy$"):
+        p2.conic_fit(np.where(SRC > 0.9, np.nan, SRC))
+
+
+def test_status_rule_and_the_natural_form():
+    assert p2.status_rule("p2_no_such_function", -3) is None
+    assert p2.status_rule("p2_join", 2 ** 80) is None
+    with pytest.raises(TypeError, match="status_rule: function"):
+        p2.status_rule(3, -3)
+    h = 5.0 * H
+    n = p2.homography_natural(-h, SRC)
+    assert abs(n[2, 2]) == 1.0 and np.allclose(n, H / H[2, 2], rtol=1e-15, atol=0)
+    assert np.array_equal(p2.homography_natural(h), p2.homography_natural(h, None))
