@@ -1,8 +1,9 @@
 """p2geom from Python against OpenCV's Python binding, in the same process.
 
-    PYTHONPATH=build/bindings/python:bindings/python python3 bench/bench_python.py
+    PYTHONPATH=build/bindings/python:bindings/python python3 bench/bench_python.py [--forms]
 
-Needs opencv-python-headless (pip install opencv-python-headless); it is
+(--forms: only the table of input forms and the import time, which need
+no cv2.)  Needs opencv-python-headless (pip install opencv-python-headless); it is
 for this bench only, not for the tests or CI.  Prints the time per call,
 with the goal of issue 14 beside it, of
 
@@ -27,6 +28,12 @@ with the goal of issue 14 beside it, of
     threshold (3 px), confidence (0.999) and cap (10000): median time over
     seeds, RMS to the truth over the true inliers, inlier precision and
     recall;
+  - the per-call cost of every input form — float64, float32, int, lists,
+    a stack of one (1, 3), a 0-d array and a numpy scalar as tol,
+    non-contiguous views — for join, map_point, incident, mat3_inverse and
+    the conic_* calls of fixed-size arguments: goal under 2 us each;
+  - the time to import p2geom (in a fresh interpreter, numpy already
+    imported there: the binding's own cost);
   - threads: the wall time of 2 threads each making one long call (2e5
     4-point solves; map_points of 10^6 points) against the same two calls
     one after the other in one thread, and the ratio (below 1: the C calls
@@ -37,20 +44,23 @@ thread's CPU time (time.thread_time), so that a shared machine does not
 charge one peer for the other's waits; the ratios are p2geom / peer, both
 measured in this run.
 """
+import subprocess
 import sys
 import time
 import timeit
 
 import numpy as np
 
+import p2geom
+
+FORMS_ONLY = "--forms" in sys.argv[1:]
 try:
     import cv2
 except ImportError:
-    sys.exit("bench_python.py needs cv2: pip install opencv-python-headless")
-
-import p2geom
-
-cv2.setNumThreads(1)
+    if not FORMS_ONLY:
+        sys.exit("bench_python.py needs cv2: pip install opencv-python-headless")
+else:
+    cv2.setNumThreads(1)
 
 
 def best(f, number=None, repeat=7):
@@ -160,6 +170,57 @@ def scalar_calls(h, x, y):
         row(f"p2geom.{name}", best(f, 100000), peer, best(g), "< 2 us")
 
 
+def forms():
+    """The cost of one call for every input form of the arguments, in us
+    (best of 7 rounds of the thread's CPU time), against the goal of 2 us."""
+    h = np.array([[1.05, 0.04, 12.0], [-0.03, 0.97, -8.0], [1.5e-4, -1e-4, 1.0]])
+    c = np.diag([1.0, 2.0, -3.0])
+    x, y = np.array([1.0, 2.0, 1.0]), np.array([3.0, 1.0, 1.0])
+    as_forms = {  # the form of an array argument
+        "float64": lambda a: a,
+        "float32": lambda a: a.astype(np.float32),
+        "int": lambda a: np.round(a).astype(np.int64),
+        "list": lambda a: a.tolist(),
+        "(1, ...)": lambda a: a[None],
+        "non-contig": lambda a: np.repeat(a.ravel(), 2)[::2].reshape(a.shape)
+        if a.ndim == 1 else np.asfortranarray(a),
+    }
+    calls = {
+        "join": (p2geom.join, (x, y)),
+        "map_point": (p2geom.map_point, (h, x)),
+        "incident": (p2geom.incident, (x, y)),
+        "mat3_inverse": (p2geom.mat3_inverse, (h,)),
+        "conic_eval": (p2geom.conic_eval, (c, x)),
+        "conic_polar": (p2geom.conic_polar, (c, x)),
+        "conic_contains": (p2geom.conic_contains, (c, x)),
+        "conic_classify": (p2geom.conic_classify, (c,)),
+    }
+    names = list(as_forms) + ["tol 0-d", "tol np.f64"]
+    print(f"{'per call, us':16s}" + "".join(f"{n:>11s}" for n in names) + "   goal < 2 us")
+    worst = 0.0
+    for label, (f, args) in calls.items():
+        ts = []
+        for g in as_forms.values():
+            given = [g(a) for a in args]
+            ts.append(best(lambda: f(*given), 20000))
+        tol_kw = "tol" in f.__code__.co_varnames[:f.__code__.co_argcount]
+        for t in (np.array(1e-12), np.float64(1e-12)):
+            ts.append(best(lambda: f(*args, tol=t), 20000) if tol_kw else float("nan"))
+        worst = max([worst] + [t for t in ts if t == t])
+        print(f"{label:16s}" + "".join(f"{1e6 * t:11.2f}" for t in ts))
+    print(f"{'worst':16s}{1e6 * worst:11.2f}   goal {'met' if worst < 2e-6 else 'NOT met'}")
+
+
+def import_time(rounds=5):
+    """The wall time of `import p2geom` in a fresh interpreter whose numpy
+    is already imported: the best of rounds runs."""
+    code = ("import time, numpy; t = time.perf_counter(); import p2geom; "
+            "print(time.perf_counter() - t)")
+    t = min(float(subprocess.run([sys.executable, "-c", code], check=True, capture_output=True,
+                                 text=True).stdout) for _ in range(rounds))
+    print(f"import p2geom (numpy already imported) {1e3 * t:8.1f} ms")
+
+
 def threads():
     """2 threads each making one long call against the same two calls in one
     thread: the wall times and their ratio (the machine's other load is in
@@ -187,6 +248,10 @@ def threads():
 
 
 def main():
+    forms()
+    import_time()
+    if FORMS_ONLY:
+        return
     rng = np.random.default_rng(20261212)
     per_call(rng)
     threads()

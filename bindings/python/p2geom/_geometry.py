@@ -106,8 +106,12 @@ def line_perpendicular_through(l: ArrayLike, x: ArrayLike, tol: float = DEFAULT_
     (p2_line_perpendicular_through)."""
 
 
+def _inhomogeneous(H: ArrayLike, x: ArrayLike, tol: float) -> np.ndarray:
+    return _map_points_as_one(H, _core.real_array(x, "map_point", "x"), tol, False)
+
+
 @entry("p2_map_point", {Degenerate: "H·x vanishes: x is in the null space of H"},
-       convert=_AFFINE_OK, name="map_point")
+       convert=_AFFINE_OK, name="map_point", reroute=("x", (2,), _inhomogeneous))
 def _map_point_h(H: ArrayLike, x: ArrayLike, tol: float = DEFAULT_TOL) -> NDArray[np.float64]:
     """x' = H·x of homogeneous points."""
 
@@ -116,7 +120,6 @@ _from_buffer = ffi.from_buffer
 _MAT3_P, _DOUBLES, _BYTES = ffi.typeof("p2_mat3 *"), ffi.typeof("double[]"), ffi.typeof("unsigned char[]")
 _map_points = lib.p2py_map_points
 _NULL = ffi.NULL
-_ndarray, _V3 = np.ndarray, (3,)
 
 
 def map_point(H: ArrayLike, x: ArrayLike, tol: float = DEFAULT_TOL,
@@ -132,14 +135,12 @@ def map_point(H: ArrayLike, x: ArrayLike, tol: float = DEFAULT_TOL,
     :func:`map_points` does: NaN where the image is at infinity, and
     ``(images, ideal)`` with ``return_ideal=True``.
     """
-    if return_ideal is False and type(x) is _ndarray and x.shape == _V3:
+    if return_ideal is False:  # x (..., 2) goes on to _inhomogeneous
         return _map_point_h(H, x, tol)
-    X = x if type(x) is _ndarray else _core.real_array(x, "map_point", "x")
+    X = _core.real_array(x, "map_point", "x")
     if X.ndim and X.shape[-1] == 2:
-        return _map_points_as_one(H, _core.real_array(X, "map_point", "x"), tol, return_ideal)
+        return _map_points_as_one(H, X, tol, True)
     y = _map_point_h(H, X, tol)
-    if not return_ideal:
-        return y
     return y, _ideal3(y, tol)
 
 

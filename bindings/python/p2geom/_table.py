@@ -143,7 +143,8 @@ class Entry:
 
     def __init__(self, stub: Callable, cname: str, rules: Optional[dict], shapes: dict,
                  outs: Tuple, forms: Tuple, ranges: dict, result: Optional[Callable],
-                 convert: dict, defaults_to: dict, name: Optional[str], labels: dict):
+                 convert: dict, defaults_to: dict, name: Optional[str], labels: dict,
+                 reroute: Optional[Tuple] = None):
         import inspect
         self.name = name or stub.__name__
         self.cname, self.rules, self.result = cname, rules, result
@@ -176,7 +177,7 @@ class Entry:
                 lo, hi = ranges.get(p.name, (_INT_MIN, _INT_MAX))
                 self.args.append(Arg(p.name, "int", lo=lo, hi=hi))
         self.arrays = [i for i, a in enumerate(self.args) if a.kind == "array"]
-        self.stub = stub
+        self.stub, self.reroute = stub, reroute
         self._plan()
 
     @staticmethod
@@ -279,6 +280,8 @@ class Entry:
                 v = real(v, name, fn)
                 if convert is not None:
                     v = convert(v)
+                if self.reroute and name == self.reroute[0] and v.shape[-1:] == self.reroute[1]:
+                    return self.reroute[2](*args)  # the argument's other form
                 lead = core(v, shape, fn, name)
                 if batch is None:
                     batch = lead
@@ -375,42 +378,96 @@ def _templates(run: Callable) -> Tuple[Callable, ...]:
 
 def _unrolled(e: Entry) -> Optional[Callable]:
     """The call of an entry of the common kind — up to three array
-    arguments, then a tolerance or nothing, one output — with the steps of
+    arguments, then a tolerance or nothing — with the steps of
     Entry.__call__ written out for that number of arguments (a loop over
     the steps costs as much as the C call); None for the other entries.
-    The same checks, conversions and errors: a stack, a wrong shape or a
-    failure goes on to the entry's own path."""
+    An argument of its core shape is never converted (a converter takes
+    its other forms: a (2, 3) affine H, (5, 2) points).  The same checks,
+    conversions and errors: another stack, a wrong shape or a bad
+    tolerance goes on to the entry's own path."""
     arrays = [a for a in e.args if a.kind == "array"]
-    tol = len(e.args) == len(arrays) + 1 and e.args[-1].kind == "tol"
-    if (len(e.args) != len(arrays) + tol or len(arrays) > 3 or len(e.outs) != 1
-            or e.result is not None or e.outs[0].size
-            or any(a.convert or a.default_to is not None for a in arrays)):
+    T = len(e.args) == len(arrays) + 1 and e.args[-1].kind == "tol"
+    if (len(e.args) != len(arrays) + T or len(arrays) > 3
+            or any(a.default_to is not None for a in arrays)):
         return None
     fn, loop, (oshape, odt, po, _) = e.name, e.loop, e._outplan[0]
     form = e._forms[0]
+    single = len(e.outs) == 1 and e.result is None and not e.outs[0].size
     (n0, s0, p0), (n1, s1, p1), (n2, s2, p2) = (
         [(a.name, a.shape, a.ptype) for a in arrays] + [(None, None, None)] * 3)[:3]
+    units, shapes = [a.unit for a in arrays], [a.shape for a in arrays]
+    converts = [a.convert for a in arrays]
+
+    def outputs(batch, k):
+        """The output arrays of a stack of shape batch (k elements) and the
+        head of the loop's arguments: k, failed, each output and its stride."""
+        outs, head = [], [k, ffi.new(_SIZE_T) if k > 1 else _NULL]
+        for o in e.outs:
+            a = np.zeros(batch + o.shape, o.dtype)
+            if o.size:
+                a["size"] = o.size
+            outs.append(a)
+            head += (_from_buffer(o.ptype, a), o.unit if k > 1 else 0)
+        return outs, head
+
+    def stack(given, tol):
+        """A stack whose operands are all one element or of one shape; the
+        other stacks, wrong shapes and tolerances go to the entry's path."""
+        batch, leads = (), []
+        given = tuple(a if f is None else f(a) for a, f in zip(given, converts))
+        for a, s in zip(given, shapes):
+            n = a.ndim - len(s)
+            if n < 0 or a.shape[n:] != s:
+                return e._stack(given + ((tol,) if T else ()))
+            lead = a.shape[:n]
+            if lead and lead != batch:
+                if batch:
+                    return e._stack(given + ((tol,) if T else ()))
+                batch = lead
+            leads.append(lead)
+        if T and (type(tol) is not float or not 0.0 <= tol < _INF):
+            tol = check_tol(tol, fn)
+        k = math.prod(batch)
+        outs, c = outputs(batch, k)
+        for a, lead, p, u in zip(given, leads, (p0, p1, p2), units):
+            c += (_from_buffer(p, a), u if lead and k > 1 else 0)
+        if k:
+            rc = loop(*c, tol) if T else loop(*c)
+            if rc:
+                raise e._error(rc, index_of(batch, c[1][0] if k > 1 else 0),
+                               dict(zip((n0, n1, n2), given)))
+        return e._form(outs, True)
+
+    def call(c, tol, o, named):
+        """The loop on one element, the error, the result's form."""
+        rc = loop(*c, tol) if T else loop(*c)
+        if rc:
+            raise e._error(rc, None, named)
+        if single:
+            return o if form is None else form(o)
+        return e._form(o, False)
 
     def t0():
-        o = _empty(oshape) if odt is None else _empty(oshape, odt)
-        rc = loop(1, _NULL, _from_buffer(po, o), 0)
-        if rc:
-            raise e._error(rc, None, {})
-        return o if form is None else form(o)
+        if single:
+            o = _empty(oshape) if odt is None else _empty(oshape, odt)
+            return call((1, _NULL, _from_buffer(po, o), 0), 0.0, o, {})
+        o, c = outputs((), 1)
+        return call(c, 0.0, o, {})
 
     def t1(a, tol=0.0):
         if type(a) is not _ndarray or a.dtype is not F64 or not a.flags.c_contiguous:
             a = real(a, n0, fn)
         if a.shape != s0:
-            return e._stack((a,) + ((tol,) if T else ()))
+            return stack((a,), tol if T else 0.0)
         if T and (type(tol) is not float or not 0.0 <= tol < _INF):
             tol = check_tol(tol, fn)
-        o = _empty(oshape) if odt is None else _empty(oshape, odt)
-        c = (1, _NULL, _from_buffer(po, o), 0, _from_buffer(p0, a), 0)
-        rc = loop(*c, tol) if T else loop(*c)
-        if rc:
-            raise e._error(rc, None, {n0: a})
-        return o if form is None else form(o)
+        if single:
+            o = _empty(oshape) if odt is None else _empty(oshape, odt)
+            c = (1, _NULL, _from_buffer(po, o), 0, _from_buffer(p0, a), 0)
+        else:
+            o, c = outputs((), 1)
+            c += (_from_buffer(p0, a), 0)
+        return call(c, tol if T else 0.0, o, {n0: a})
 
     def t2(a, b, tol=0.0):
         if type(a) is not _ndarray or a.dtype is not F64 or not a.flags.c_contiguous:
@@ -418,15 +475,16 @@ def _unrolled(e: Entry) -> Optional[Callable]:
         if type(b) is not _ndarray or b.dtype is not F64 or not b.flags.c_contiguous:
             b = real(b, n1, fn)
         if a.shape != s0 or b.shape != s1:
-            return e._stack((a, b,) + ((tol,) if T else ()))
+            return stack((a, b), tol if T else 0.0)
         if T and (type(tol) is not float or not 0.0 <= tol < _INF):
             tol = check_tol(tol, fn)
-        o = _empty(oshape) if odt is None else _empty(oshape, odt)
-        c = (1, _NULL, _from_buffer(po, o), 0, _from_buffer(p0, a), 0, _from_buffer(p1, b), 0)
-        rc = loop(*c, tol) if T else loop(*c)
-        if rc:
-            raise e._error(rc, None, {n0: a, n1: b})
-        return o if form is None else form(o)
+        if single:
+            o = _empty(oshape) if odt is None else _empty(oshape, odt)
+            c = (1, _NULL, _from_buffer(po, o), 0, _from_buffer(p0, a), 0, _from_buffer(p1, b), 0)
+        else:
+            o, c = outputs((), 1)
+            c += (_from_buffer(p0, a), 0, _from_buffer(p1, b), 0)
+        return call(c, tol if T else 0.0, o, {n0: a, n1: b})
 
     def t3(a, b, c, tol=0.0):
         if type(a) is not _ndarray or a.dtype is not F64 or not a.flags.c_contiguous:
@@ -436,18 +494,17 @@ def _unrolled(e: Entry) -> Optional[Callable]:
         if type(c) is not _ndarray or c.dtype is not F64 or not c.flags.c_contiguous:
             c = real(c, n2, fn)
         if a.shape != s0 or b.shape != s1 or c.shape != s2:
-            return e._stack((a, b, c,) + ((tol,) if T else ()))
+            return stack((a, b, c), tol if T else 0.0)
         if T and (type(tol) is not float or not 0.0 <= tol < _INF):
             tol = check_tol(tol, fn)
-        o = _empty(oshape) if odt is None else _empty(oshape, odt)
-        x = (1, _NULL, _from_buffer(po, o), 0, _from_buffer(p0, a), 0, _from_buffer(p1, b), 0,
-             _from_buffer(p2, c), 0)
-        rc = loop(*x, tol) if T else loop(*x)
-        if rc:
-            raise e._error(rc, None, {n0: a, n1: b, n2: c})
-        return o if form is None else form(o)
+        if single:
+            o = _empty(oshape) if odt is None else _empty(oshape, odt)
+            x = (1, _NULL, _from_buffer(po, o), 0)
+        else:
+            o, x = outputs((), 1)
+        x += (_from_buffer(p0, a), 0, _from_buffer(p1, b), 0, _from_buffer(p2, c), 0)
+        return call(x, tol if T else 0.0, o, {n0: a, n1: b, n2: c})
 
-    T = tol
     return (t0, t1, t2, t3)[len(arrays)]
 
 
@@ -455,7 +512,7 @@ def entry(cname: str, rules: Optional[dict] = None, shapes: Optional[dict] = Non
           outs: Tuple = (), forms: Tuple = (), ranges: Optional[dict] = None,
           result: Optional[Callable] = None, convert: Optional[dict] = None,
           defaults_to: Optional[dict] = None, name: Optional[str] = None,
-          labels: Optional[dict] = None) -> Callable:
+          labels: Optional[dict] = None, reroute: Optional[Tuple] = None) -> Callable:
     """The decorator of a table function (see the module docstring):
     ``shapes`` the core shapes of array arguments by name, ``outs`` those
     of the outputs in order (None: the default), ``forms`` the scalar form
@@ -464,10 +521,13 @@ def entry(cname: str, rules: Optional[dict] = None, shapes: Optional[dict] = Non
     ``convert`` a function of an argument's float64 array (after the
     checks of real()), ``defaults_to`` the argument whose array an
     argument given as None takes, ``name`` the name errors use, ``labels``
-    the names errors give arguments (default: the parameter's, "H" for h)."""
+    the names errors give arguments (default: the parameter's, "H" for h),
+    ``reroute`` (name, last dimension, function): the function that takes
+    the call when that argument's last dimension is that one instead of its
+    core shape's (map_point's inhomogeneous points)."""
     def make(stub: Callable) -> Callable:
         e = Entry(stub, cname, rules, shapes or {}, outs, forms, ranges or {}, result,
-                  convert or {}, defaults_to or {}, name, labels or {})
+                  convert or {}, defaults_to or {}, name, labels or {}, reroute)
         code = stub.__code__
         t = _unrolled(e) or _templates(e.__call__)[code.co_argcount]
         n = code.co_argcount
