@@ -117,8 +117,8 @@ def test_a_call_through_cffi_releases_the_gil():
 
 def test_long_calls_cross_into_c_through_cffi(monkeypatch):
     # the work of a long call is one call of a cffi function, which
-    # releases the GIL as the gate above shows (the direct calls of
-    # _direct.c, which keep it, take only short work)
+    # releases the GIL as the gate above shows (every call of the binding
+    # crosses into C through cffi)
     from p2geom import _estimate, _geometry
     seen = []
     for mod, name in ((_geometry, "_map_points"), (_estimate, "_4pt_stack")):
