@@ -203,8 +203,12 @@ class Entry:
                 forms.append(bool)
             elif o.shape == () and o.dtype.names is None:
                 num = float if o.dtype == F64 else int
-                forms.append(num if o.form is None else
-                             (lambda a, f=o.form, num=num: f(num(a))))
+                if o.form is None:
+                    forms.append(num)
+                else:  # an enum: its members by value (Enum's call is slow), else the call
+                    members = {int(m): m for m in o.form}
+                    forms.append(lambda a, f=o.form, m=members:
+                                 m[int(a)] if int(a) in m else f(int(a)))
             else:
                 forms.append(None)
         self._forms = tuple(forms)
@@ -349,7 +353,7 @@ class Entry:
 
 
 def _templates(run: Callable) -> Tuple[Callable, ...]:
-    """Functions of 0 to 6 parameters that pass them on to run (the
+    """Functions of 0 to 4 parameters that pass them on to run (the
     general interpreter): their code is given the stub's parameter names
     (so keywords work) by entry()."""
     def f0():
@@ -367,13 +371,7 @@ def _templates(run: Callable) -> Tuple[Callable, ...]:
     def f4(a, b, c, d):
         return run(a, b, c, d)
 
-    def f5(a, b, c, d, e):
-        return run(a, b, c, d, e)
-
-    def f6(a, b, c, d, e, f):
-        return run(a, b, c, d, e, f)
-
-    return f0, f1, f2, f3, f4, f5, f6
+    return f0, f1, f2, f3, f4
 
 
 def _unrolled(e: Entry) -> Optional[Callable]:
@@ -391,7 +389,7 @@ def _unrolled(e: Entry) -> Optional[Callable]:
             or any(a.default_to is not None for a in arrays)):
         return None
     fn, loop, (oshape, odt, po, _) = e.name, e.loop, e._outplan[0]
-    form = e._forms[0]
+    form, forms, result = e._forms[0], e._forms, e.result
     single = len(e.outs) == 1 and e.result is None and not e.outs[0].size
     (n0, s0, p0), (n1, s1, p1), (n2, s2, p2) = (
         [(a.name, a.shape, a.ptype) for a in arrays] + [(None, None, None)] * 3)[:3]
@@ -402,8 +400,8 @@ def _unrolled(e: Entry) -> Optional[Callable]:
         """The output arrays of a stack of shape batch (k elements) and the
         head of the loop's arguments: k, failed, each output and its stride."""
         outs, head = [], [k, ffi.new(_SIZE_T) if k > 1 else _NULL]
-        for o in e.outs:
-            a = np.zeros(batch + o.shape, o.dtype)
+        for o in e.outs:  # a stack's unused rows (a count below 2) are 0; one call's are cut
+            a = np.zeros(batch + o.shape, o.dtype) if batch else _empty(o.shape, o.dtype)
             if o.size:
                 a["size"] = o.size
             outs.append(a)
@@ -428,7 +426,12 @@ def _unrolled(e: Entry) -> Optional[Callable]:
         if T and (type(tol) is not float or not 0.0 <= tol < _INF):
             tol = check_tol(tol, fn)
         k = math.prod(batch)
-        outs, c = outputs(batch, k)
+        if single:  # every element written by C: no need to clear
+            o = _empty(batch + oshape) if odt is None else _empty(batch + oshape, odt)
+            outs, c = [o], [k, ffi.new(_SIZE_T) if k > 1 else _NULL, _from_buffer(po, o),
+                            e.outs[0].unit if k > 1 else 0]
+        else:
+            outs, c = outputs(batch, k)
         for a, lead, p, u in zip(given, leads, (p0, p1, p2), units):
             c += (_from_buffer(p, a), u if lead and k > 1 else 0)
         if k:
@@ -436,6 +439,8 @@ def _unrolled(e: Entry) -> Optional[Callable]:
             if rc:
                 raise e._error(rc, index_of(batch, c[1][0] if k > 1 else 0),
                                dict(zip((n0, n1, n2), given)))
+        if single:
+            return outs[0].astype(bool) if form is bool else outs[0]
         return e._form(outs, True)
 
     def call(c, tol, o, named):
@@ -445,7 +450,8 @@ def _unrolled(e: Entry) -> Optional[Callable]:
             raise e._error(rc, None, named)
         if single:
             return o if form is None else form(o)
-        return e._form(o, False)
+        res = [x if f is None else f(x) for x, f in zip(o, forms)]
+        return tuple(res) if result is None else result(*res)
 
     def t0():
         if single:
@@ -464,6 +470,10 @@ def _unrolled(e: Entry) -> Optional[Callable]:
         if single:
             o = _empty(oshape) if odt is None else _empty(oshape, odt)
             c = (1, _NULL, _from_buffer(po, o), 0, _from_buffer(p0, a), 0)
+            rc = loop(*c, tol) if T else loop(*c)
+            if rc:
+                raise e._error(rc, None, {n0: a})
+            return o if form is None else form(o)
         else:
             o, c = outputs((), 1)
             c += (_from_buffer(p0, a), 0)
@@ -481,6 +491,10 @@ def _unrolled(e: Entry) -> Optional[Callable]:
         if single:
             o = _empty(oshape) if odt is None else _empty(oshape, odt)
             c = (1, _NULL, _from_buffer(po, o), 0, _from_buffer(p0, a), 0, _from_buffer(p1, b), 0)
+            rc = loop(*c, tol) if T else loop(*c)
+            if rc:
+                raise e._error(rc, None, {n0: a, n1: b})
+            return o if form is None else form(o)
         else:
             o, c = outputs((), 1)
             c += (_from_buffer(p0, a), 0, _from_buffer(p1, b), 0)
