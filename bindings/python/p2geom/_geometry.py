@@ -14,7 +14,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _core
-from ._core import DEFAULT_TOL, Degenerate, affine_as_h, ffi, lib, points, ptr
+from ._core import DEFAULT_TOL, F64, Degenerate, affine_as_h, ffi, lib, points, ptr
 from ._table import entry
 
 __all__ = ["join", "meet", "point_normalize", "line_normalize", "point_is_ideal",
@@ -107,7 +107,9 @@ def line_perpendicular_through(l: ArrayLike, x: ArrayLike, tol: float = DEFAULT_
 
 
 def _inhomogeneous(H: ArrayLike, x: ArrayLike, tol: float) -> np.ndarray:
-    return _map_points_as_one(H, _core.real_array(x, "map_point", "x"), tol, False)
+    """map_point of (..., 2) points: map_points of one point each."""
+    X = _core.real_array(x, "map_point", "x")
+    return map_points(H, X.reshape(X.shape[:-1] + (1, 2)), tol, _fn="map_point")[..., 0, :]
 
 
 @entry("p2_map_point", {Degenerate: "H·x vanishes: x is in the null space of H"},
@@ -119,7 +121,8 @@ def _map_point_h(H: ArrayLike, x: ArrayLike, tol: float = DEFAULT_TOL) -> NDArra
 _from_buffer = ffi.from_buffer
 _MAT3_P, _DOUBLES, _BYTES = ffi.typeof("p2_mat3 *"), ffi.typeof("double[]"), ffi.typeof("unsigned char[]")
 _map_points = lib.p2py_map_points
-_NULL = ffi.NULL
+_NULL, _INF, _empty, _ndarray, _M3 = ffi.NULL, math.inf, np.empty, np.ndarray, (3, 3)
+_V2, _ONE = (2,), (1, 2)
 
 
 def map_point(H: ArrayLike, x: ArrayLike, tol: float = DEFAULT_TOL,
@@ -136,6 +139,8 @@ def map_point(H: ArrayLike, x: ArrayLike, tol: float = DEFAULT_TOL,
     ``(images, ideal)`` with ``return_ideal=True``.
     """
     if return_ideal is False:  # x (..., 2) goes on to _inhomogeneous
+        if type(x) is _ndarray and x.shape == _V2:  # one (x, y): one call of map_points
+            return map_points(H, x.reshape(_ONE), tol, _fn="map_point")[..., 0, :]
         return _map_point_h(H, x, tol)
     X = _core.real_array(x, "map_point", "x")
     if X.ndim and X.shape[-1] == 2:
@@ -194,12 +199,13 @@ def map_points(H: ArrayLike, xy: ArrayLike, tol: float = DEFAULT_TOL,
     infinity anywhere in ``H`` or ``xy``, before anything is written.
     """
     fn = _fn
-    h = affine_as_h(_core.real_array(H, fn, "H"))
+    h = H if type(H) is _ndarray and H.shape == _M3 else affine_as_h(_core.real_array(H, fn, "H"))
+    h = h if h.dtype is F64 and h.flags.c_contiguous else _core.real_array(h, fn, "H")
     a = _core.real_array(xy, fn, "xy")
-    if h.shape == (3, 3) and a.ndim == 2 and a.shape[1] == 2 and out is None \
-            and not return_ideal and type(tol) is float and 0.0 <= tol < math.inf:
+    if h.shape == _M3 and a.ndim == 2 and a.shape[1] == 2 and out is None \
+            and return_ideal is False and type(tol) is float and 0.0 <= tol < _INF:
         # one H and one set of points, the common call: no stack to build
-        res = np.empty(a.shape)
+        res = _empty(a.shape)
         rc = _map_points(_from_buffer(_DOUBLES, res), _NULL, 1, _from_buffer(_MAT3_P, h), 0,
                          a.shape[0], _from_buffer(_DOUBLES, a), tol)
         if rc < 0:

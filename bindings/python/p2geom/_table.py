@@ -395,6 +395,8 @@ def _unrolled(e: Entry) -> Optional[Callable]:
         [(a.name, a.shape, a.ptype) for a in arrays] + [(None, None, None)] * 3)[:3]
     units, shapes = [a.unit for a in arrays], [a.shape for a in arrays]
     converts = [a.convert for a in arrays]
+    reroute = None if e.reroute is None else (
+        [a.name for a in arrays].index(e.reroute[0]),) + tuple(e.reroute[1:])
 
     def outputs(batch, k):
         """The output arrays of a stack of shape batch (k elements) and the
@@ -411,6 +413,8 @@ def _unrolled(e: Entry) -> Optional[Callable]:
     def stack(given, tol):
         """A stack whose operands are all one element or of one shape; the
         other stacks, wrong shapes and tolerances go to the entry's path."""
+        if reroute is not None and given[reroute[0]].shape[-1:] == reroute[1]:
+            return reroute[2](*(given + ((tol,) if T else ())))  # the argument's other form
         batch, leads = (), []
         given = tuple(a if f is None else f(a) for a, f in zip(given, converts))
         for a, s in zip(given, shapes):
