@@ -3,7 +3,7 @@
 
 int cmd_classify(int argc, char **argv)
 {
-    double tol = 1e-9;
+    double tol = P2_TOL_CLASSIFY;
     int json = 0, n;
     char **operands;
     const struct cli_option opts[] = {
@@ -25,7 +25,7 @@ int cmd_classify(int argc, char **argv)
     if (rc != P2_OK)
         return rc == P2_EDEGENERATE
                    ? cli_explain("classify", "H is singular to the tolerance: no homography", rc)
-                   : cli_fail("classify", rc);
+                   : cli_fail_in("classify", "p2_classify", rc);
     if (json)
         printf("}\n");
     return CLI_OK;

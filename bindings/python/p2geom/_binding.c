@@ -11,8 +11,10 @@
 #include "p2geom.h"
 
 /*
- * The natural form of an estimated H (README, "Semantics"), the one
- * normalisation of every estimator's H: with the images' third
+ * The natural form of an estimated H as README "Semantics" states it, the
+ * normalisation the estimators' Python wrappers apply (natural() of
+ * _core.py); p2_homography_natural is the library's, whose rule for n = 0
+ * (h33 negligible only when 0) is not yet this one: with the images' third
  * coordinates w_i = h31 x_i + h32 y_i + h33 of the n source points,
  *     sigma = -1 when more w_i are < 0 than > 0, else +1 (a tie, and
  *             n = 0, keep the sign of H as the library oriented it:
@@ -71,7 +73,7 @@ int p2py_homography_4pt_natural(p2_mat3 *h, int *status, size_t k, const double 
         return rc;
     for (size_t j = 0; j < k; j++)
         if (status[j] == P2_OK)
-            status[j] = p2py_natural(h + j, 4, src + 8 * j, tol);
+            status[j] = p2_homography_natural(h + j, 4, src + 8 * j, tol);
     return P2_OK;
 }
 
@@ -80,7 +82,7 @@ int p2py_homography_4pt_one(p2_mat3 *h, const double *src, const double *dst, do
 {
     p2_mat3 r;
     int rc = p2_homography_4pt(&r, src, dst, tol);
-    if (rc == P2_OK && (rc = p2py_natural(&r, 4, src, tol)) == P2_OK)
+    if (rc == P2_OK && (rc = p2_homography_natural(&r, 4, src, tol)) == P2_OK)
         *h = r;
     return rc;
 }

@@ -12,7 +12,7 @@ from typing import Any, Optional, Tuple
 
 import numpy as np
 
-from ._core import DEFAULT_TOL, InvalidArgument, array, check, ffi, lib, points, ptr
+from ._core import CLASSIFY_TOL, DEFAULT_TOL, InvalidArgument, array, check, ffi, lib, points, ptr
 from ._geometry import map_conic, map_dual_conic
 from ._table import entry, homogeneous
 
@@ -29,10 +29,11 @@ __all__ = ["ProjectiveClass", "AffineClass", "Conic",
            "circle_fit_geometric", "ellipse_distances", "conic_distance",
            "conic_curvature", "ellipse_bbox", "ellipse_arc_bbox", "harmonic_conjugate", "p1_harmonic_conjugate"]
 
-#: The default tolerance of :func:`conic_intersect`: the degenerate members
-#: of the pencil come from the roots of a cubic, and a double root (a
-#: tangency) is known to about sqrt(eps) only.
-INTERSECT_TOL = 1e-9
+#: The default tolerance of :func:`conic_intersect`, the header's
+#: P2_TOL_CLASSIFY: the degenerate members of the pencil come from the roots
+#: of a cubic, and a double root (a tangency) is known to about sqrt(eps)
+#: only.
+INTERSECT_TOL = CLASSIFY_TOL
 
 
 class ProjectiveClass(enum.IntEnum):

@@ -19,19 +19,15 @@ import numpy as np
 from ._p2geom import ffi, lib
 
 
-def _header_double(name: str, fallback: float) -> float:
-    """A tolerance the header exports (P2_TOL_*), or the 1.1 value when the
-    library predates it."""
-    return float(getattr(lib, name, fallback))
-
-
 #: The tolerance the Python functions use when none is given: a relative,
 #: scale-invariant threshold (see each C function's man page); the header's
-#: P2_TOL_DEFAULT.
-DEFAULT_TOL = _header_double("P2_TOL_DEFAULT", 1e-12)
-#: The header's P2_TOL_CLASSIFY and P2_TOL_SINGULAR.
-CLASSIFY_TOL = _header_double("P2_TOL_CLASSIFY", 1e-9)
-SINGULAR_TOL = _header_double("P2_TOL_SINGULAR", 1e-13)
+#: P2_TOL_DEFAULT, as the CLI's.
+DEFAULT_TOL = float(lib.P2_TOL_DEFAULT)
+#: The header's P2_TOL_CLASSIFY (decisions that need a margin above
+#: rounding: conic intersections, camera motions, rectifications) and
+#: P2_TOL_SINGULAR (the singularity test of an inverse).
+CLASSIFY_TOL = float(lib.P2_TOL_CLASSIFY)
+SINGULAR_TOL = float(lib.P2_TOL_SINGULAR)
 
 
 class Error(Exception):
@@ -132,7 +128,7 @@ def status_rule(function: str, code: int) -> Optional[str]:
     if not isinstance(function, str):
         raise TypeError(f"status_rule: function must be a str, not {type(function).__name__}")
     c = integer(code, "status_rule", "code", -_ANY, _ANY)
-    if not _INT_MIN <= c <= _INT_MAX or not hasattr(lib, "p2_status_rule"):
+    if not _INT_MIN <= c <= _INT_MAX:
         return None
     s = lib.p2_status_rule(function.encode(), c)
     return None if s == ffi.NULL else ffi.string(s).decode()
@@ -438,7 +434,7 @@ def new_sized(ctype: str):
 # ---- the natural form of an estimated H ------------------------------------------
 
 _MAT3_P, _DOUBLES = ffi.typeof("p2_mat3 *"), ffi.typeof("double[]")
-_NATURAL = getattr(lib, "p2_homography_natural", None) or lib.p2py_natural
+_NATURAL = lib.p2py_natural  # see _binding.c: p2_homography_natural once it agrees for n = 0
 
 
 def natural(h: np.ndarray, src: Optional[np.ndarray], tol: float) -> np.ndarray:
@@ -465,7 +461,7 @@ def homography_natural(H: Any, src: Any = None, tol: float = DEFAULT_TOL) -> np.
     h = array(H, (3, 3), "H", fn).copy()
     a = None if src is None else points(src, 2, "src", fn)
     t = check_tol(tol, fn)
-    rc = _NATURAL(ffi.from_buffer(_MAT3_P, h), 0 if a is None else a.shape[0],
+    rc = lib.p2_homography_natural(ffi.from_buffer(_MAT3_P, h), 0 if a is None else a.shape[0],
                   ffi.NULL if a is None else ffi.from_buffer(_DOUBLES, a), t)
     if rc:
         raise error(fn, rc, None, None, {"H": h, "src": a}, "p2_homography_natural")
