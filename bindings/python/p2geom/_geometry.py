@@ -198,19 +198,18 @@ def map_points(H: ArrayLike, xy: ArrayLike, tol: float = DEFAULT_TOL,
     array that overlaps ``xy`` or ``H``.  Raises NonFinite for NaN or
     infinity anywhere in ``H`` or ``xy``, before anything is written.
     """
-    fn = _fn
-    h = H if type(H) is _ndarray and H.shape == _M3 else affine_as_h(_core.real_array(H, fn, "H"))
-    h = h if h.dtype is F64 and h.flags.c_contiguous else _core.real_array(h, fn, "H")
+    if (type(H) is _ndarray and type(xy) is _ndarray and out is None and return_ideal is False
+            and H.dtype is F64 and xy.dtype is F64 and H.shape == _M3 and xy.ndim == 2
+            and xy.shape[1] == 2 and H.flags.c_contiguous and xy.flags.c_contiguous
+            and type(tol) is float and 0.0 <= tol < _INF):
+        # one H and one set of points of float64, the common call: no checks left
+        res = _empty(xy.shape)
+        if _map_points(_from_buffer(_DOUBLES, res), _NULL, 1, _from_buffer(_MAT3_P, H), 0,
+                       xy.shape[0], _from_buffer(_DOUBLES, xy), tol) >= 0:
+            return res
+    fn = _fn  # the general path, and the error of a failed call
+    h = affine_as_h(_core.real_array(H, fn, "H"))
     a = _core.real_array(xy, fn, "xy")
-    if h.shape == _M3 and a.ndim == 2 and a.shape[1] == 2 and out is None \
-            and return_ideal is False and type(tol) is float and 0.0 <= tol < _INF:
-        # one H and one set of points, the common call: no stack to build
-        res = _empty(a.shape)
-        rc = _map_points(_from_buffer(_DOUBLES, res), _NULL, 1, _from_buffer(_MAT3_P, h), 0,
-                         a.shape[0], _from_buffer(_DOUBLES, a), tol)
-        if rc < 0:
-            raise _core.error(fn, int(rc), {Degenerate: "H is zero"}, None, {"H": h, "xy": a})
-        return res
     lh = _core.core(h, (3, 3), fn, "H")
     la = _core.core(a, (2,), fn, "xy")
     if not la:  # one point, shape (2,): n = 1
