@@ -55,7 +55,12 @@ def _loopable(ffi, fn):
     of fixed-size arguments, outputs first (the library's convention), or
     None when it has no stack loop."""
     from cffi import model
-    tp = ffi._parser._declarations["function " + fn][0]
+    # the parsed declaration (cffi's parser keeps the const qualifiers,
+    # which ffi.typeof drops: they tell the inputs from the outputs)
+    decl = ffi._parser._declarations.get("function " + fn)
+    if decl is None:
+        return None
+    tp = decl[0]
     if tp.result.get_c_name() != "int" or tp.ellipsis:
         return None
     params, seen_input = [], False

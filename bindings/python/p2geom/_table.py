@@ -409,6 +409,7 @@ def _unrolled(e: Entry) -> Optional[Callable]:
         [(a.name, a.shape, a.ptype) for a in arrays] + [(None, None, None)] * 3)[:3]
     units, shapes = [a.unit for a in arrays], [a.shape for a in arrays]
     converts = [a.convert for a in arrays]
+    any_convert, ncores = any(converts), [len(a.shape) for a in arrays]
     reroute = None if e.reroute is None else (
         [a.name for a in arrays].index(e.reroute[0]),) + tuple(e.reroute[1:])
 
@@ -430,9 +431,10 @@ def _unrolled(e: Entry) -> Optional[Callable]:
         if reroute is not None and given[reroute[0]].shape[-1:] == reroute[1]:
             return reroute[2](*(given + ((tol,) if T else ())))  # the argument's other form
         batch, leads = (), []
-        given = tuple(a if f is None else f(a) for a, f in zip(given, converts))
-        for a, s in zip(given, shapes):
-            n = a.ndim - len(s)
+        if any_convert:
+            given = tuple(a if f is None else f(a) for a, f in zip(given, converts))
+        for a, s, m in zip(given, shapes, ncores):
+            n = a.ndim - m
             if n < 0 or a.shape[n:] != s:
                 return e._stack(given + ((tol,) if T else ()))
             lead = a.shape[:n]
