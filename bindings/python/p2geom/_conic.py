@@ -12,7 +12,7 @@ from typing import Any, Optional, Tuple
 
 import numpy as np
 
-from ._core import CLASSIFY_TOL, DEFAULT_TOL, InvalidArgument, array, check, ffi, lib, points, ptr
+from ._core import CLASSIFY_TOL, DEFAULT_TOL, InvalidArgument, array, error, ffi, lib, points, ptr
 from ._geometry import map_conic, map_dual_conic
 from ._table import entry, homogeneous
 
@@ -166,7 +166,7 @@ def conic_fit_ellipse(xy: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
 def _fit_points(fn: str, f: Any, shape: Tuple[int, ...], xy: Any, tol: float, *more: Any) -> Any:
     """f(out, *more outputs, n, xy, tol) of a point set: the output array(s),
     or the exception that names fn, its rule and the argument holding a NaN."""
-    from ._core import check_tol, error
+    from ._core import check_tol
     a = points(xy, 2, "xy", fn)
     t = check_tol(tol, fn)
     out = np.empty(shape)
@@ -313,8 +313,10 @@ def ellipse_distances(params: Any, xy: Any) -> Tuple[np.ndarray, np.ndarray]:
     a = points(xy, 2, "xy", "ellipse_distances")
     n = a.shape[0]
     d, foot = np.empty(n), np.empty((n, 2))
-    check(lib.p2_ellipse_distances(ptr("double *", d), ptr("double *", foot), n,
-                                   ptr("double *", a), ptr("double *", p)))
+    rc = lib.p2_ellipse_distances(ptr("double *", d), ptr("double *", foot), n,
+                                  ptr("double *", a), ptr("double *", p))
+    if rc:
+        raise error("ellipse_distances", rc, None, None, {"params": p, "xy": a})
     return d, foot
 
 

@@ -13,8 +13,8 @@ from typing import Any, NamedTuple, Tuple
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._core import (DEFAULT_TOL, Degenerate, InvalidArgument, array, c_int, check, ffi, lib,
-                    mat2_in, mat3_out, points, ptr)
+from ._core import (DEFAULT_TOL, Degenerate, InvalidArgument, array, c_int, error, ffi, lib,
+                    mat3_out, points, ptr, real_scalar)
 from ._table import entry, struct_dtype
 
 __all__ = ["Class", "Orientation", "Invariant", "P1Fixed", "Classification", "AffineParts",
@@ -195,13 +195,19 @@ def affine_params(h: ArrayLike, tol: float = DEFAULT_TOL) -> Tuple[np.ndarray, n
 def affine_compose(theta: float, phi: float, lambda1: float, lambda2: float,
                    t: Any = (0.0, 0.0)) -> np.ndarray:
     """[R(θ) R(−φ) diag(λ₁, λ₂) R(φ), t; 0 1] HZ (2.12) (p2_affine_compose)."""
+    fn = "affine_compose"
     p = ffi.new("p2_affine_parts *")
     p.size = ffi.sizeof("p2_affine_parts")
-    p.theta, p.phi, p.lambda1, p.lambda2 = theta, phi, lambda1, lambda2
-    tt = array(t, (2,), "t", "affine_compose")
+    p.theta, p.phi, p.lambda1, p.lambda2 = (
+        real_scalar(v, fn, n) for v, n in ((theta, "theta"), (phi, "phi"),
+                                           (lambda1, "lambda1"), (lambda2, "lambda2")))
+    tt = array(t, (2,), "t", fn)
     p.t[0], p.t[1] = tt
     out, po = mat3_out()
-    check(lib.p2_affine_compose(po, p))
+    rc = lib.p2_affine_compose(po, p)
+    if rc:
+        raise error(fn, rc, None, None, {"t": tt, "theta, phi, lambda1, lambda2": np.array(
+            [p.theta, p.phi, p.lambda1, p.lambda2])})
     return out
 
 
@@ -319,10 +325,13 @@ def p1_cross_ratio(x: ArrayLike, tol: float = DEFAULT_TOL) -> float:
 
 def p1_map(h: ArrayLike, x: ArrayLike) -> np.ndarray:
     """H x for homogeneous points of P¹, shape (n, 2) (p2_p1_map)."""
-    _, ph = mat2_in(h)
-    a = points(x, 2, "x", "p1_map")
+    fn = "p1_map"
+    m = array(h, (2, 2), "H", fn)
+    a = points(x, 2, "x", fn)
     out = np.empty_like(a)
-    check(lib.p2_p1_map(ptr("double *", out), ph, a.shape[0], ptr("double *", a)))
+    rc = lib.p2_p1_map(ptr("double *", out), ptr("p2_mat2 *", m), a.shape[0], ptr("double *", a))
+    if rc:
+        raise error(fn, rc, None, None, {"H": m, "x": a})
     return out
 
 

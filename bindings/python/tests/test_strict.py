@@ -242,3 +242,18 @@ def test_status_rule_and_the_natural_form():
     n = p2.homography_natural(-h, SRC)
     assert abs(n[2, 2]) == 1.0 and np.allclose(n, H / H[2, 2], rtol=1e-15, atol=0)
     assert np.array_equal(p2.homography_natural(h), p2.homography_natural(h, None))
+
+
+def test_the_hand_written_calls_name_function_and_rule():
+    with pytest.raises(p2.NonFinite, match=r"^p1_map: NaN or infinity in x$"):
+        p2.p1_map(np.eye(2), [[1.0, np.nan]])
+    with pytest.raises(p2.NonFinite, match=r"^ellipse_distances: NaN or infinity in params$"):
+        p2.ellipse_distances([0.0, 0.0, np.nan, 1.0, 0.0], SRC)
+    with pytest.raises(p2.InvalidArgument, match=r"^ellipse_distances: \S"):
+        p2.ellipse_distances([0.0, 0.0, -2.0, 1.0, 0.0], SRC)
+    with pytest.raises(p2.Degenerate, match=r"^affine_compose: .*lambda1 or lambda2 is 0"):
+        p2.affine_compose(0.1, 0.2, 0.0, 0.0)
+    with pytest.raises(p2.InvalidArgument, match=r"^affine_compose: theta is beyond"):
+        p2.affine_compose(2 ** 2000, 0.2, 2.0, 1.0)
+    with pytest.raises(TypeError, match=r"^affine_compose: phi must be a real number"):
+        p2.affine_compose(0.1, "0.2", 2.0, 1.0)
