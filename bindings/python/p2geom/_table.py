@@ -87,7 +87,7 @@ from typing import Any, Callable, Dict, List, NamedTuple, Optional, Tuple
 
 import numpy as np
 
-from ._core import (F64, InvalidArgument, _INT_MAX, _INT_MIN, broadcast, check_tol, core, error,
+from ._core import (F64, _INT_MAX, _INT_MIN, broadcast, check_tol, core, error,
                     ffi, index_of, integer, lib, real, real_scalar)
 
 #: The table: every entry by its Python name.
@@ -162,10 +162,13 @@ class Entry:
         import inspect
         self.name = name or stub.__name__
         self.cname, self.rules, self.result = cname, rules, result
-        self.loop = getattr(lib, "p2py_loop_" + cname[3:])
+        self.loop = getattr(lib, "p2py_loop_" + cname[3:], None)
         cargs = ffi.typeof(getattr(lib, cname)).args
         params = list(inspect.signature(stub).parameters.values())
         n_out = len(cargs) - len(params)
+        if self.loop is None or n_out < 1 or any(c.kind != "pointer" for c in cargs[:n_out]):
+            raise TypeError(f"{stub.__name__}: {cname} has no stack loop, or its prototype "
+                            f"is not outputs first then the stub's {len(params)} parameters")
         self.outs: List[Out] = []
         for i, ct in enumerate(cargs[:n_out]):
             item = ct.item.cname.replace("struct ", "")
@@ -475,10 +478,10 @@ def _unrolled(e: Entry) -> Optional[Callable]:
 
     def t0():
         if single:
-            o = _empty(oshape) if odt is None else _empty(oshape, odt)
-            return call((1, _NULL, _from_buffer(po, o), 0), 0.0, o, {})
-        o, c = outputs((), 1)
-        return call(c, 0.0, o, {})
+            _o = _empty(oshape) if odt is None else _empty(oshape, odt)
+            return call((1, _NULL, _from_buffer(po, _o), 0), 0.0, _o, {})
+        _o, _c = outputs((), 1)
+        return call(_c, 0.0, _o, {})
 
     def t1(a, tol=0.0):
         if type(a) is not _ndarray or a.dtype is not F64 or not a.flags.c_contiguous:
@@ -488,16 +491,16 @@ def _unrolled(e: Entry) -> Optional[Callable]:
         if T and (type(tol) is not float or not 0.0 <= tol < _INF):
             tol = check_tol(tol, fn)
         if single:
-            o = _empty(oshape) if odt is None else _empty(oshape, odt)
-            c = (1, _NULL, _from_buffer(po, o), 0, _from_buffer(p0, a), 0)
-            rc = loop(*c, tol) if T else loop(*c)
-            if rc:
-                raise e._error(rc, None, {n0: a})
-            return o if form is None else form(o)
+            _o = _empty(oshape) if odt is None else _empty(oshape, odt)
+            _c = (1, _NULL, _from_buffer(po, _o), 0, _from_buffer(p0, a), 0)
+            _rc = loop(*_c, tol) if T else loop(*_c)
+            if _rc:
+                raise e._error(_rc, None, {n0: a})
+            return _o if form is None else form(_o)
         else:
-            o, c = outputs((), 1)
-            c += (_from_buffer(p0, a), 0)
-        return call(c, tol if T else 0.0, o, {n0: a})
+            _o, _c = outputs((), 1)
+            _c += (_from_buffer(p0, a), 0)
+        return call(_c, tol if T else 0.0, _o, {n0: a})
 
     def t2(a, b, tol=0.0):
         if type(a) is not _ndarray or a.dtype is not F64 or not a.flags.c_contiguous:
@@ -509,16 +512,16 @@ def _unrolled(e: Entry) -> Optional[Callable]:
         if T and (type(tol) is not float or not 0.0 <= tol < _INF):
             tol = check_tol(tol, fn)
         if single:
-            o = _empty(oshape) if odt is None else _empty(oshape, odt)
-            c = (1, _NULL, _from_buffer(po, o), 0, _from_buffer(p0, a), 0, _from_buffer(p1, b), 0)
-            rc = loop(*c, tol) if T else loop(*c)
-            if rc:
-                raise e._error(rc, None, {n0: a, n1: b})
-            return o if form is None else form(o)
+            _o = _empty(oshape) if odt is None else _empty(oshape, odt)
+            _c = (1, _NULL, _from_buffer(po, _o), 0, _from_buffer(p0, a), 0, _from_buffer(p1, b), 0)
+            _rc = loop(*_c, tol) if T else loop(*_c)
+            if _rc:
+                raise e._error(_rc, None, {n0: a, n1: b})
+            return _o if form is None else form(_o)
         else:
-            o, c = outputs((), 1)
-            c += (_from_buffer(p0, a), 0, _from_buffer(p1, b), 0)
-        return call(c, tol if T else 0.0, o, {n0: a, n1: b})
+            _o, _c = outputs((), 1)
+            _c += (_from_buffer(p0, a), 0, _from_buffer(p1, b), 0)
+        return call(_c, tol if T else 0.0, _o, {n0: a, n1: b})
 
     def t3(a, b, c, tol=0.0):
         if type(a) is not _ndarray or a.dtype is not F64 or not a.flags.c_contiguous:
@@ -532,12 +535,12 @@ def _unrolled(e: Entry) -> Optional[Callable]:
         if T and (type(tol) is not float or not 0.0 <= tol < _INF):
             tol = check_tol(tol, fn)
         if single:
-            o = _empty(oshape) if odt is None else _empty(oshape, odt)
-            x = (1, _NULL, _from_buffer(po, o), 0)
+            _o = _empty(oshape) if odt is None else _empty(oshape, odt)
+            _c = (1, _NULL, _from_buffer(po, _o), 0)
         else:
-            o, x = outputs((), 1)
-        x += (_from_buffer(p0, a), 0, _from_buffer(p1, b), 0, _from_buffer(p2, c), 0)
-        return call(x, tol if T else 0.0, o, {n0: a, n1: b, n2: c})
+            _o, _c = outputs((), 1)
+        _c += (_from_buffer(p0, a), 0, _from_buffer(p1, b), 0, _from_buffer(p2, c), 0)
+        return call(_c, tol if T else 0.0, _o, {n0: a, n1: b, n2: c})
 
     return (t0, t1, t2, t3)[len(arrays)]
 
@@ -574,6 +577,7 @@ def entry(cname: str, rules: Optional[dict] = None, shapes: Optional[dict] = Non
         for attr in ("__doc__", "__module__", "__qualname__", "__annotations__"):
             setattr(f, attr, getattr(stub, attr))
         f.__wrapped__ = stub  # inspect.signature and typing.get_type_hints read the stub
+        assert len(set(f.__code__.co_varnames)) == len(f.__code__.co_varnames), stub.__name__
         f.entry, e.function = e, f
         TABLE[stub.__name__] = e
         return f
@@ -588,6 +592,3 @@ def homogeneous(n: int) -> Callable[[np.ndarray], np.ndarray]:
         return a
     return h
 
-
-def unused(*_: Any) -> None:  # pragma: no cover - a stub's body is never run
-    raise InvalidArgument("a table stub was called")
