@@ -54,12 +54,6 @@ def man_names(mandir):
     return names
 
 
-# 1.2's policy functions, whose wrappers come with the binding's one call
-# path (its table reads them: the natural form of every H, the rule of every
-# status code); a name leaves this set when lib.<name> is called
-WRAPPED_BY_BINDING = {"p2_homography_natural", "p2_status_rule"}
-
-
 def python_wrapped(pydir):
     """lib.<name> in the modules, an entry("<name>" ...) of the binding's
     table (_table.py), or a call from the binding's own C helpers (*.c
@@ -122,7 +116,7 @@ def main():
     for s in sorted(mapped):
         if not (root / "man" / "man3" / f"{s}.3").is_file():
             problems.append(f"{s}: no man/man3/{s}.3")
-        if s not in wrapped and s not in WRAPPED_BY_BINDING:
+        if s not in wrapped:
             problems.append(f"{s}: no Python wrapper calls lib.{s}")
         if s not in tested:
             problems.append(f"{s}: no tests/test_*.c calls it")
