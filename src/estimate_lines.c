@@ -93,9 +93,16 @@ P2_API int p2_homography_mixed(p2_mat3 *h, p2_dlt_info *info,
     p2_mat3 r;
     int rc = p2__dlt_solve(v, sv, &d, &p2__dlt_mixed, info ? 0.0 : tol);
     /* oriented by the finish (points and lines), then the natural form's
-     * scale (orient.h), for the points */
+     * scale (orient.h), for the points; lines alone judge h33 at the
+     * corners c + (+-1, +-1) / s of their conditioning (the feet of the
+     * lines: the data's own place and size, so the rule moves with the
+     * frame as it does for points) */
+    const double k = 1.0 / d.ts.s;
+    const double feet[8] = {d.ts.cx - k, d.ts.cy - k, d.ts.cx + k, d.ts.cy - k,
+                            d.ts.cx - k, d.ts.cy + k, d.ts.cx + k, d.ts.cy + k};
     if (rc == P2_OK && (rc = p2__dlt_finish(&r, info, sv, v, 9, tol, &d)) == P2_OK &&
-        (rc = p2__natural_scale(&r, np, src_xy, tol)) == P2_OK)
+        (rc = np > 0 ? p2__natural_scale(&r, np, src_xy, tol)
+                     : p2__natural_scale(&r, 4, feet, tol)) == P2_OK)
         *h = r;
     return rc;
 }

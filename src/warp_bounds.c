@@ -13,6 +13,7 @@
  * is P2_EIDEAL.
  */
 #include "internal.h"
+#include "orient.h"
 
 static int corner_box(double box[4], const p2_mat3 *h, double width, double height)
 {
@@ -100,6 +101,12 @@ P2_API int p2_warp_fit(p2_mat3 *out, const p2_mat3 *h, double width, double heig
         return rc;
     if (!p2__all_finite(&r.m[0][0], 9))
         return P2_EDEGENERATE;
-    *out = r;
-    return P2_OK;
+    /* the natural form of the result (p2_homography_natural), R's corners
+     * voting: all of them have w > 0, so only the scale changes */
+    const double corners[8] = {-0.5, -0.5, width - 0.5, -0.5,
+                               -0.5, height - 0.5, width - 0.5, height - 0.5};
+    rc = p2__natural(&r, 4, corners, P2_TOL_DEFAULT);
+    if (rc == P2_OK)
+        *out = r;
+    return rc;
 }

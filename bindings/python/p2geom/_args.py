@@ -24,7 +24,7 @@ from typing import Any, Dict, NamedTuple, Optional, Tuple
 
 import numpy as np
 
-from . import _fast
+from . import _core
 from ._core import InvalidArgument
 
 #: the largest side of an image the C library takes (p2_warp, p2_rectify_*)
@@ -59,11 +59,11 @@ def refuse_masked(x: Any, fn: str, name: str) -> None:
 
 
 def array(x: Any, fn: str, name: str) -> np.ndarray:
-    """x as a C-contiguous float64 array of real numbers (_fast.real_array),
+    """x as a C-contiguous float64 array of real numbers (_core.real_array),
     masked arrays refused."""
     if type(x) is not _NDARRAY and isinstance(x, _MASKED):
         refuse_masked(x, fn, name)
-    return _fast.real_array(x, fn, name)
+    return _core.real_array(x, fn, name)
 
 
 def points(x: Any, fn: str, name: str, cols: int = 2) -> np.ndarray:
@@ -137,11 +137,11 @@ def number(v: Any, fn: str, name: str, lo: float = -math.inf, hi: float = math.i
 
 
 def integer(v: Any, fn: str, name: str, lo: int, hi: int) -> int:
-    """An integer in [lo, hi], never truncated (_fast.integer); a 0-d
+    """An integer in [lo, hi], never truncated (_core.integer); a 0-d
     integer array is its value."""
     if isinstance(v, np.ndarray) and v.ndim == 0 and v.dtype.kind in "fiu":
         v = v[()]
-    return _fast.integer(v, fn, name, lo, hi)
+    return _core.integer(v, fn, name, lo, hi)
 
 
 def flag(v: Any, fn: str, name: str) -> bool:
@@ -186,5 +186,5 @@ def shape2(v: Any, fn: str, name: str = "shape") -> Tuple[int, int]:
 
 def fail(fn: str, rc: int, rules: Optional[Dict[type, str]] = None,
          arrays: Optional[Dict[str, Any]] = None):
-    """The exception of a C status, naming fn and the rule (_fast.error)."""
-    return _fast.error(fn, rc, rules, None, arrays)
+    """The exception of a C status, naming fn and the rule (_core.error)."""
+    return _core.error(fn, rc, rules, None, arrays)

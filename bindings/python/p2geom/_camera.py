@@ -9,8 +9,8 @@ from typing import Any, List, Optional, Tuple, Union
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import _args, _fast
-from ._core import (DEFAULT_TOL, Degenerate, InvalidArgument, OutOfRange, ffi, lib, new_sized,
+from . import _args, _core
+from ._core import (CLASSIFY_TOL, DEFAULT_TOL, Degenerate, InvalidArgument, OutOfRange, ffi, lib, new_sized,
                     ptr)
 
 __all__ = ["Motions", "CalibInfo", "homography_motion", "plane_pose",
@@ -88,7 +88,7 @@ def _motion_one(h, pk, pk2, s, d, tol, fn, idx, arrays):
     count = ffi.new("int *")
     rc = lib.p2_homography_motion(mo, count, ptr("p2_mat3 *", h), pk, pk2, tol)
     if rc:
-        raise _fast.error(fn, rc, {Degenerate: "H is zero or singular: the plane passes through "
+        raise _core.error(fn, rc, {Degenerate: "H is zero or singular: the plane passes through "
                                                "a camera's centre",
                                    InvalidArgument: _K_RULE}, idx, arrays)
     m, behind = count[0], None
@@ -99,7 +99,7 @@ def _motion_one(h, pk, pk2, s, d, tol, fn, idx, arrays):
         rc = lib.p2_homography_motion_select(kept, nk, bh, mo, m, pk, pk2, s.shape[0],
                                              ptr("double *", s), ptr("double *", d))
         if rc:
-            raise _fast.error(fn, rc, {InvalidArgument: _K_RULE}, idx, arrays)
+            raise _core.error(fn, rc, {InvalidArgument: _K_RULE}, idx, arrays)
         behind = np.array([[bh[2 * i], bh[2 * i + 1]] for i in range(m)], dtype=np.int64)
         if nk[0] == 0:
             raise Degenerate(f"{fn}: no decomposition puts every match in front of both "
@@ -114,7 +114,7 @@ def _motion_one(h, pk, pk2, s, d, tol, fn, idx, arrays):
 
 def homography_motion(H: ArrayLike, K: ArrayLike, K2: Optional[ArrayLike] = None, *,
                       src: Optional[ArrayLike] = None, dst: Optional[ArrayLike] = None,
-                      tol: float = 1e-9) -> Union[Motions, List[Motions]]:
+                      tol: float = CLASSIFY_TOL) -> Union[Motions, List[Motions]]:
     """The motions (R, t/d, n) of two views of a plane from their homography
     H ~ K2 (R + t nᵀ/d) K⁻¹ (p2_homography_motion): 4 in general, 2 when
     the translation is along the normal, 1 for a pure rotation (gaps of
@@ -128,7 +128,7 @@ def homography_motion(H: ArrayLike, K: ArrayLike, K2: Optional[ArrayLike] = None
     hs, stacked = _stack(H, "H", fn)
     k_, pk = _k_in(K, "K", fn)
     k2_, pk2 = _k_in(K2, "K2", fn) if K2 is not None else (None, ffi.NULL)
-    tol = _fast.check_tol(tol, fn)
+    tol = _core.check_tol(tol, fn)
     s = d = None
     if (src is None) != (dst is None):
         raise InvalidArgument(f"{fn}: give both src and dst, or neither")
@@ -141,8 +141,8 @@ def homography_motion(H: ArrayLike, K: ArrayLike, K2: Optional[ArrayLike] = None
 
 
 def _refine_opt(max_iter: int, ftol: float, xtol: float, fn: str):
-    max_iter = _fast.integer(max_iter, fn, "max_iter", 0, _INT_MAX)
-    ftol, xtol = _fast.check_tol(ftol, fn, "ftol"), _fast.check_tol(xtol, fn, "xtol")
+    max_iter = _core.integer(max_iter, fn, "max_iter", 0, _INT_MAX)
+    ftol, xtol = _core.check_tol(ftol, fn, "ftol"), _core.check_tol(xtol, fn, "xtol")
     opt = ffi.new("p2_refine_options *")
     opt.size = ffi.sizeof("p2_refine_options")
     opt.max_iter, opt.ftol, opt.xtol = max_iter, ftol, xtol
@@ -161,7 +161,7 @@ def plane_pose(H: ArrayLike, K: ArrayLike, *, src: Optional[ArrayLike] = None,
     fn = "plane_pose"
     hs, stacked = _stack(H, "H", fn)
     k_, pk = _k_in(K, "K", fn)
-    tol = _fast.check_tol(tol, fn)
+    tol = _core.check_tol(tol, fn)
     opt = _refine_opt(max_iter, ftol, xtol, fn)
     if (src is None) != (dst is None):
         raise InvalidArgument(f"{fn}: give both src and dst, or neither")
@@ -177,7 +177,7 @@ def plane_pose(H: ArrayLike, K: ArrayLike, *, src: Optional[ArrayLike] = None,
         rc = lib.p2_plane_pose(ptr("p2_mat3 *", R[i]), ptr("double *", t[i]), ffi.NULL,
                                ptr("p2_mat3 *", hs[i]), pk, n, ps, pd, opt, tol)
         if rc:
-            raise _fast.error(fn, rc, {Degenerate: "H is zero, sees the plane edge on, or puts "
+            raise _core.error(fn, rc, {Degenerate: "H is zero, sees the plane edge on, or puts "
                                                    "a point behind the camera",
                                        InvalidArgument: _K_RULE},
                               (i,) if stacked else None,
@@ -204,7 +204,7 @@ def calibrate_from_homographies(Hs: ArrayLike, *, zero_skew: bool = True,
     fn = "calibrate_from_homographies"
     hs, _ = _stack(Hs, "Hs", fn)
     m = hs.shape[0]
-    tol = _fast.check_tol(tol, fn)
+    tol = _core.check_tol(tol, fn)
     opt = new_sized("p2_calib_options *")
     opt.flags = 0 if _args.flag(zero_skew, fn, "zero_skew") else lib.P2_CALIB_SKEW
     if principal_point is not None:
@@ -214,9 +214,9 @@ def calibrate_from_homographies(Hs: ArrayLike, *, zero_skew: bool = True,
         opt.flags |= lib.P2_CALIB_FIX_PRINCIPAL_POINT
         opt.principal_point = [float(pp[0]), float(pp[1])]
     opt.distortion_z = _args.number(distortion_z, fn, "distortion_z")
-    opt.max_iter = _fast.integer(max_iter, fn, "max_iter", 0, _INT_MAX)
-    opt.ftol = _fast.check_tol(ftol, fn, "ftol")
-    opt.xtol = _fast.check_tol(xtol, fn, "xtol")
+    opt.max_iter = _core.integer(max_iter, fn, "max_iter", 0, _INT_MAX)
+    opt.ftol = _core.check_tol(ftol, fn, "ftol")
+    opt.xtol = _core.check_tol(xtol, fn, "xtol")
     n, ps, pd, s, d = 0, ffi.NULL, ffi.NULL, None, None
     if points is not None:
         try:
@@ -242,7 +242,7 @@ def calibrate_from_homographies(Hs: ArrayLike, *, zero_skew: bool = True,
         need = 2 if zero_skew else 3
         if principal_point is not None:
             need -= 1
-        raise _fast.error(fn, rc, {
+        raise _core.error(fn, rc, {
             Degenerate: "the views do not determine K: parallel planes (or a camera turned "
                         "about its optical axis before the plane), too few distinct views, "
                         "an edge-on view, or a point behind its camera",

@@ -434,38 +434,27 @@ def new_sized(ctype: str):
 # ---- the natural form of an estimated H ------------------------------------------
 
 _MAT3_P, _DOUBLES = ffi.typeof("p2_mat3 *"), ffi.typeof("double[]")
-_NATURAL = lib.p2py_natural  # see _binding.c: p2_homography_natural once it agrees for n = 0
-
-
-def natural(h: np.ndarray, src: Optional[np.ndarray], tol: float) -> np.ndarray:
-    """H, a C-contiguous float64 (3, 3) array, in place in its natural form
-    (README, "Semantics"; p2_homography_natural): turned to the sign under
-    which most images of the (n, 2) points src have w > 0 (src None, or a
-    tie: the sign the library oriented it with), then scaled to |h33| = 1,
-    or to |H|_F = 1 when |h33| <= tol·max|h_ij|.  The one normalisation of
-    every estimator's H."""
-    if src is None:
-        _NATURAL(ffi.from_buffer(_MAT3_P, h), 0, ffi.NULL, tol)
-    else:
-        _NATURAL(ffi.from_buffer(_MAT3_P, h), src.shape[0], ffi.from_buffer(_DOUBLES, src), tol)
-    return h
-
-
 def homography_natural(H: Any, src: Any = None, tol: float = DEFAULT_TOL) -> np.ndarray:
-    """H, a 3×3 homography (any scale and sign), in the natural form every
-    estimator returns (README, "Semantics"): the sign under which most
-    images of the (n, 2) points src (or cv2's (n, 1, 2)) have w > 0 (src
-    None or a tie: the sign as given), scaled to |h33| = 1, or to
-    |H|_F = 1 when |h33| <= tol·max|h_ij| (p2_homography_natural)."""
+    """H, a 3×3 homography (any scale and sign) or a (..., 3, 3) stack of
+    them, in the natural form every estimator returns (README,
+    "Semantics"; p2_homography_natural): the sign under which most images
+    of the (n, 2) points src (or cv2's (n, 1, 2)), shared by the stack,
+    have w > 0 (src None or a tie: the sign as given), scaled to
+    |h33| = 1, or to |H|_F = 1 when h33 is negligible beside the w of the
+    points (h33 = 0 without points)."""
     fn = "homography_natural"
-    h = array(H, (3, 3), "H", fn).copy()
+    A = real_array(H, fn, "H")
+    lead = core(A, (3, 3), fn, "H")
+    h = np.array(A, dtype=F64, order="C").reshape(-1, 3, 3)
     a = None if src is None else points(src, 2, "src", fn)
     t = check_tol(tol, fn)
-    rc = lib.p2_homography_natural(ffi.from_buffer(_MAT3_P, h), 0 if a is None else a.shape[0],
-                  ffi.NULL if a is None else ffi.from_buffer(_DOUBLES, a), t)
-    if rc:
-        raise error(fn, rc, None, None, {"H": h, "src": a}, "p2_homography_natural")
-    return h
+    n, ps = (0, ffi.NULL) if a is None else (a.shape[0], ffi.from_buffer(_DOUBLES, a))
+    for j in range(h.shape[0]):
+        rc = lib.p2_homography_natural(ffi.from_buffer(_MAT3_P, h[j]), n, ps, t)
+        if rc:
+            raise error(fn, rc, None, index_of(lead, j), {"H": A, "src": a},
+                        "p2_homography_natural")
+    return h.reshape(lead + (3, 3))
 
 
 def lib_has(name: str) -> bool:

@@ -10,7 +10,7 @@ import numpy as np
 
 from numpy.typing import ArrayLike, NDArray
 
-from . import _args, _fast
+from . import _args, _core
 from ._core import (DEFAULT_TOL, Degenerate, InvalidArgument, OutOfRange, ffi, lib, mat2_out,
                     mat3_out, new_sized, ptr)
 from ._refine import _homography_ml
@@ -89,7 +89,7 @@ _NDARRAY, _F64, _INF = np.ndarray, np.dtype(np.float64), float("inf")
 _S42, _S33 = (4, 2), (3, 3)
 _empty, _from_buffer = np.empty, ffi.from_buffer
 _DOUBLES, _MAT3_P = ffi.typeof("double[]"), ffi.typeof("p2_mat3 *")
-_4pt_stack = lib.p2py_homography_4pt_natural  # the k solves of a stack, one call
+_4pt_stack = lib.p2_homography_4pt_batch  # the k solves of a stack (natural), one call
 
 _RULES_4PT = {Degenerate: "three of the four points of src or dst are collinear, or two "
                           "coincide, to tol"}
@@ -111,8 +111,8 @@ def _homography_4pt(src: np.ndarray, dst: np.ndarray, weights: ArrayLike, tol: f
         if a.ndim == 2 and a.shape[1] == 2 and a.shape[0] != 4:
             raise InvalidArgument(f"{fn}: method '4pt' needs 4 correspondences, not "
                                   f"{a.shape[0]} in {name}")
-    ls, ld = _fast.core(src, _S42, fn, "src"), _fast.core(dst, _S42, fn, "dst")
-    batch = _fast.broadcast(fn, (("src", ls), ("dst", ld)))
+    ls, ld = _core.core(src, _S42, fn, "src"), _core.core(dst, _S42, fn, "dst")
+    batch = _core.broadcast(fn, (("src", ls), ("dst", ld)))
     s = src if ls == batch else np.ascontiguousarray(np.broadcast_to(src, batch + _S42))
     d = dst if ld == batch else np.ascontiguousarray(np.broadcast_to(dst, batch + _S42))
     out = _empty(batch + _S33)
@@ -121,11 +121,11 @@ def _homography_4pt(src: np.ndarray, dst: np.ndarray, weights: ArrayLike, tol: f
                                          _from_buffer("int[]", status), status.size,
                                          _from_buffer(_DOUBLES, s), _from_buffer(_DOUBLES, d), tol)
     if rc:
-        raise _fast.error(fn, rc, _RULES_4PT, None, {"src": src, "dst": dst})
+        raise _core.error(fn, rc, _RULES_4PT, None, {"src": src, "dst": dst})
     bad = np.flatnonzero(status)
     if bad.size:
-        e = _fast.error(fn, int(status.flat[bad[0]]), _RULES_4PT,
-                        _fast.index_of(batch, int(bad[0])))
+        e = _core.error(fn, int(status.flat[bad[0]]), _RULES_4PT,
+                        _core.index_of(batch, int(bad[0])))
         if batch:
             e.args = (f"{e.args[0]}; {bad.size} of {status.size} quadruples",)
         e.failed = bad
@@ -143,9 +143,9 @@ def _homography_dlt(src: np.ndarray, dst: np.ndarray, weights: ArrayLike, tol: f
     info = _dlt_info()
     rc = lib.p2_homography_dlt(po, info, n, ptr("double *", src), ptr("double *", dst), pw, tol)
     if rc:
-        raise _fast.error("homography", rc, _RULES_DLT, None,
+        raise _core.error("homography", rc, _RULES_DLT, None,
                           {"src": src, "dst": dst, "weights": w})
-    return _fast.natural(out, src, tol), _info("dlt", n, info)
+    return out, _info("dlt", n, info)
 
 
 #: The estimators behind homography(), by method name.  Each takes the
@@ -197,16 +197,16 @@ def homography(src: ArrayLike, dst: ArrayLike, method: str = "dlt", weights: Opt
             and src.shape == _S42 and dst.shape == _S42 and src.dtype == _F64
             and dst.dtype == _F64 and src.flags.c_contiguous and dst.flags.c_contiguous
             and weights is None and not options and type(tol) is float and 0.0 <= tol < _INF):
-        out = _empty(_S33)  # one quadruple: one C call and the natural form
+        out = _empty(_S33)  # one quadruple: one C call, H in its natural form
         rc = lib.p2_homography_4pt(_from_buffer(_MAT3_P, out), _from_buffer(_DOUBLES, src),
                                    _from_buffer(_DOUBLES, dst), tol)
         if rc == 0:
-            return _fast.natural(out, src, tol), _INFO_4PT
+            return out, _INFO_4PT
     fn = "homography"
     if not isinstance(method, str) or method not in _METHODS:
         raise InvalidArgument(f"{fn}: method must be one of {sorted(_METHODS)}, "
                               f"not {method!r}")
-    t = _fast.check_tol(tol, fn)
+    t = _core.check_tol(tol, fn)
     if method == "4pt":  # (..., 4, 2) stacks, or one (4, 2) or (4, 1, 2) quadruple
         s, d = _args.array(src, fn, "src"), _args.array(dst, fn, "dst")
         if s.shape == (4, 1, 2) and d.shape == (4, 1, 2):
@@ -233,14 +233,14 @@ def homography_from_lines(src: ArrayLike, dst: ArrayLike,
     to |h33| = 1 unless h33 is negligible (then |H|_F = 1)."""
     fn = "homography_from_lines"
     s, d = _args.pair(src, dst, fn, 4, 3)
-    t = _fast.check_tol(tol, fn)
+    t = _core.check_tol(tol, fn)
     n = s.shape[0]
     out, po = mat3_out()
     info = _dlt_info()
     rc = lib.p2_homography_lines(po, info, n, ptr("double *", s), ptr("double *", d), t)
     if rc:
         raise _args.fail(fn, rc, _RULES_LINES, {"src": s, "dst": d})
-    return _fast.natural(out, None, t), _info("lines", n, info)
+    return out, _info("lines", n, info)
 
 
 def _maybe_empty(x: ArrayLike, fn: str, name: str, cols: int) -> np.ndarray:
@@ -269,7 +269,7 @@ def homography_mixed(src_points: ArrayLike, dst_points: ArrayLike, src_lines: Ar
     if sp.shape[0] + sl.shape[0] < 4:
         raise InvalidArgument(f"{fn}: {sp.shape[0]} points and {sl.shape[0]} lines, at least 4 "
                               "correspondences needed")
-    t = _fast.check_tol(tol, fn)
+    t = _core.check_tol(tol, fn)
     out, po = mat3_out()
     info = _dlt_info()
     rc = lib.p2_homography_mixed(po, info, sp.shape[0], ptr("double *", sp),
@@ -282,14 +282,14 @@ def homography_mixed(src_points: ArrayLike, dst_points: ArrayLike, src_lines: Ar
                                   OutOfRange: _RANGE},
                          {"src_points": sp, "dst_points": dp, "src_lines": sl,
                           "dst_lines": dl})
-    return _fast.natural(out, None, t), _info("mixed", sp.shape[0] + sl.shape[0], info)
+    return out, _info("mixed", sp.shape[0] + sl.shape[0], info)
 
 
 def _fit(c_fn: Any, fn: str, least: int, src: ArrayLike, dst: ArrayLike, weights: Any,
          tol: Any, rules: dict, *extra: int) -> np.ndarray:
     s, d = _args.pair(src, dst, fn, least)
     w, pw = _weights(weights, s.shape[0], fn)
-    t = _fast.check_tol(tol, fn)
+    t = _core.check_tol(tol, fn)
     out, po = mat3_out()
     rc = c_fn(po, s.shape[0], ptr("double *", s), ptr("double *", d), pw, *extra, t)
     if rc:
@@ -352,7 +352,7 @@ def p1_homography_dlt(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLik
     if n < 3:
         raise InvalidArgument(f"{fn}: {n} correspondences, at least 3 needed")
     w, pw = _weights(weights, n, fn)
-    t = _fast.check_tol(tol, fn)
+    t = _core.check_tol(tol, fn)
     out, po = mat2_out()
     info = _dlt_info()
     rc = lib.p2_p1_homography_dlt(po, info, n, ptr("double *", s), ptr("double *", d), pw, t)

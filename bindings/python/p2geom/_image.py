@@ -16,9 +16,9 @@ from typing import Any, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
-from . import _args, _fast
+from . import _args, _core
 from ._args import SIDE_MAX, Size, shape2, sizes
-from ._core import (DEFAULT_TOL, Degenerate, Error, IdealPoint, InvalidArgument,
+from ._core import (CLASSIFY_TOL, DEFAULT_TOL, Degenerate, Error, IdealPoint, InvalidArgument,
                     OutOfMemory, OutOfRange, ffi, lib, mat3_out)
 
 __all__ = ["Size", "warp", "warp_bounds", "warp_fit", "rectify_corners", "rectify_affine",
@@ -211,7 +211,7 @@ class _WarpOptions:
         self.border = _args.choice(border, _BORDER, fn, "border")
         self.transparent = border == "transparent"
         self.flags = P2_WARP_INVERSE if _args.flag(inverse, fn, "inverse") else 0
-        self.tol = _fast.check_tol(tol, fn)
+        self.tol = _core.check_tol(tol, fn)
         self.threads = _cores() if threads is None else \
             _args.integer(threads, fn, "threads", 1, 1 << 16)
 
@@ -385,7 +385,7 @@ def warp_fit(H: Any, width: float, height: float, out_width: float,
     rc = lib.p2_warp_fit(po, ffi.from_buffer("p2_mat3 *", h), *ext)
     if rc:
         raise _args.fail(fn, rc, _RULES_BOUNDS, {"H": h})
-    return _fast.natural(out, None, DEFAULT_TOL)
+    return out
 
 
 _RULES_CORNERS = {
@@ -418,7 +418,7 @@ def rectify_corners(corners: Any, size: Optional[Tuple[int, int]] = None,
     if c.shape[0] != 4:
         raise InvalidArgument(f"{fn}: corners must have shape (4, 2), not {c.shape}")
     w, h = (0, 0) if size is None else sizes(size, fn, "size")
-    t = _fast.check_tol(tol, fn)
+    t = _core.check_tol(tol, fn)
     full = _args.flag(full, fn, "full")
     out, po = mat3_out()
     got = ffi.new("size_t[2]")
@@ -427,7 +427,7 @@ def rectify_corners(corners: Any, size: Optional[Tuple[int, int]] = None,
         rc = lib.p2_rectify_corners(po, got, ffi.from_buffer("double[]", c), w, h, t)
         if rc:
             raise _args.fail(fn, rc, _RULES_CORNERS, arrays)
-        return _fast.natural(out, c, DEFAULT_TOL), Size(int(got[0]), int(got[1]))
+        return out, Size(int(got[0]), int(got[1]))
     iw, ih = sizes(image_size, fn, "image_size", 1)
     isz = ffi.new("size_t[2]", [iw, ih])
     aspect, focal = ffi.new("int *"), ffi.new("double *")
@@ -435,7 +435,7 @@ def rectify_corners(corners: Any, size: Optional[Tuple[int, int]] = None,
                                        w, h, isz, t)
     if rc:
         raise _args.fail(fn, rc, _RULES_CORNERS, arrays)
-    h_, got_ = _fast.natural(out, c, DEFAULT_TOL), Size(int(got[0]), int(got[1]))
+    h_, got_ = out, Size(int(got[0]), int(got[1]))
     if not full:
         return h_, got_
     return h_, got_, _ASPECTS[aspect[0]], float(focal[0])
@@ -458,7 +458,7 @@ def rectify_affine(l: Any, inside: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
     if lk.shape != (3,):
         raise InvalidArgument(f"{fn}: l must have shape (3,), not {lk.shape}")
     x = _point(inside, fn, "inside")
-    t = _fast.check_tol(tol, fn)
+    t = _core.check_tol(tol, fn)
     out, po = mat3_out()
     rc = lib.p2_rectify_affine(po, ffi.from_buffer("p2_vec3 *", lk),
                                ffi.from_buffer("double[]", x), t)
@@ -466,10 +466,10 @@ def rectify_affine(l: Any, inside: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
         raise _args.fail(fn, rc, {Degenerate: "l is (0, 0, 0), no line",
                                   IdealPoint: "inside lies on l to tol: it would go to "
                                               "infinity"}, {"l": lk, "inside": x})
-    return _fast.natural(out, x, DEFAULT_TOL)
+    return out
 
 
-def rectify_metric(dual: Any, inside: Any, tol: float = 1e-9) -> np.ndarray:
+def rectify_metric(dual: Any, inside: Any, tol: float = CLASSIFY_TOL) -> np.ndarray:
     """H sending the imaged dual conic of the circular points back to
     diag(1, 1, 0), with ``inside`` in front and no mirror
     (p2_rectify_metric); H in its natural form (|h33| = 1)."""
@@ -478,7 +478,7 @@ def rectify_metric(dual: Any, inside: Any, tol: float = 1e-9) -> np.ndarray:
     if ck.shape != (3, 3):
         raise InvalidArgument(f"{fn}: dual must have shape (3, 3), not {ck.shape}")
     x = _point(inside, fn, "inside")
-    t = _fast.check_tol(tol, fn)
+    t = _core.check_tol(tol, fn)
     out, po = mat3_out()
     rc = lib.p2_rectify_metric(po, ffi.from_buffer("p2_mat3 *", ck),
                                ffi.from_buffer("double[]", x), t)
@@ -487,7 +487,7 @@ def rectify_metric(dual: Any, inside: Any, tol: float = 1e-9) -> np.ndarray:
                                               "of rank 3 or 1, or a real line pair)",
                                   IdealPoint: "inside lies on the vanishing line to tol"},
                          {"dual": ck, "inside": x})
-    return _fast.natural(out, x, DEFAULT_TOL)
+    return out
 
 
 def _line_pairs(pairs: Any, fn: str) -> np.ndarray:
@@ -521,7 +521,7 @@ def _orthogonal(c_fn: Any, fn: str, pairs: Any, tol: Any, least: int,
     a = _line_pairs(pairs, fn)
     if a.shape[0] < least:
         raise InvalidArgument(f"{fn}: {a.shape[0]} pairs, at least {least} needed")
-    t = _fast.check_tol(tol, fn)
+    t = _core.check_tol(tol, fn)
     out, po = mat3_out()
     rc = c_fn(po, a.shape[0], ffi.from_buffer("double[]", a), t)
     if rc:

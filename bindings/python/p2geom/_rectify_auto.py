@@ -12,7 +12,7 @@ from typing import Any, Optional, Tuple
 
 import numpy as np
 
-from . import _args, _fast
+from . import _args, _core
 from ._args import Size
 from ._core import (DEFAULT_TOL, Degenerate, InvalidArgument, OutOfMemory, OutOfRange, ffi, lib,
                     mat3_out, ptr)
@@ -64,7 +64,7 @@ def vanishing_point(segments: Any, weights: Any = None, tol: float = 1e-10, *,
         if w.shape != (n,):
             raise InvalidArgument(f"{fn}: weights must have shape ({n},), not {w.shape}")
         wp = ptr("double *", w)
-    t = _fast.check_tol(tol, fn)
+    t = _core.check_tol(tol, fn)
     full = _args.flag(full, fn, "full")
     vp = np.empty(3)
     cov = np.empty((3, 3))
@@ -210,7 +210,7 @@ def rectify_auto(source: Any, *, image_size: Optional[Tuple[int, int]] = None,
     if rc:
         raise _args.fail(fn, rc, _RULES, {"segments": segs})
     vps = np.array([list(info.vp[0].v), list(info.vp[1].v)])
-    return _fast.natural(h, None, DEFAULT_TOL), Size(int(size[0]), int(size[1])), SimpleNamespace(
+    return h, Size(int(size[0]), int(size[1])), SimpleNamespace(
         level=_LEVEL_NAMES[info.level], source=_SOURCES[info.source], vps=vps,
         support=(int(info.support[0]), int(info.support[1])),
         horizon=np.array(list(info.horizon.v)), focal=float(info.focal),

@@ -9,7 +9,7 @@ from typing import Any, Optional, Tuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import _args, _fast
+from . import _args, _core
 from ._core import (DEFAULT_TOL, Degenerate, IdealPoint, InvalidArgument, OutOfRange, ffi, lib,
                     mat3_out, new_sized, ptr)
 
@@ -101,7 +101,7 @@ def _enum(value: Any, names: dict, fn: str, arg: str, hi: int) -> int:
         if value not in names:
             raise InvalidArgument(f"{fn}: {arg} must be one of {sorted(names)}, not {value!r}")
         return names[value]
-    return _fast.integer(value, fn, arg, 0, hi)
+    return _core.integer(value, fn, arg, 0, hi)
 
 
 def _metric(metric: Any, fn: str = "residuals") -> int:
@@ -159,7 +159,7 @@ def residuals(h: ArrayLike, src: ArrayLike, dst: ArrayLike, metric: str = "trans
                           ptr("double *", s),
                           ptr("double *", d), psh, m)
     if rc:
-        raise _fast.error("residuals", rc, {Degenerate: "H is zero, or singular for the "
+        raise _core.error("residuals", rc, {Degenerate: "H is zero, or singular for the "
                                             "symmetric metric",
                                             IdealPoint: "a point the metric maps has its "
                                             "image at infinity",
@@ -169,8 +169,8 @@ def residuals(h: ArrayLike, src: ArrayLike, dst: ArrayLike, metric: str = "trans
 
 
 def _options(max_iter: int, ftol: float, xtol: float, fn: str):
-    max_iter = _fast.integer(max_iter, fn, "max_iter", 0, _INT_MAX)
-    ftol, xtol = _fast.check_tol(ftol, fn, "ftol"), _fast.check_tol(xtol, fn, "xtol")
+    max_iter = _core.integer(max_iter, fn, "max_iter", 0, _INT_MAX)
+    ftol, xtol = _core.check_tol(ftol, fn, "ftol"), _core.check_tol(xtol, fn, "xtol")
     if max_iter == 0 and ftol == 0 and xtol == 0:
         return ffi.NULL
     opt = ffi.new("p2_refine_options *")
@@ -224,8 +224,8 @@ def homography_refine(h0: ArrayLike, src: ArrayLike, dst: ArrayLike, noise: str 
                                   ptr("double *", d), cost, opt,
                                   ffi.NULL, 0)
     if rc:
-        raise _fast.error(fn, rc, _RULES, None, {"h0": h_, "src": s, "dst": d})
-    return _fast.natural(out, s, DEFAULT_TOL), _info(info, cost, shat)
+        raise _core.error(fn, rc, _RULES, None, {"h0": h_, "src": s, "dst": d})
+    return out, _info(info, cost, shat)
 
 
 def homography_refine_work_size(n: int, noise: str = "gold") -> int:
@@ -234,11 +234,11 @@ def homography_refine_work_size(n: int, noise: str = "gold") -> int:
     (p2_homography_refine_work_size).  The Python functions let the
     library allocate it."""
     fn = "homography_refine_work_size"
-    n = _fast.integer(n, fn, "n", 0, _SIZE_MAX)
+    n = _core.integer(n, fn, "n", 0, _SIZE_MAX)
     out = ffi.new("size_t *")
     rc = lib.p2_homography_refine_work_size(out, n, _cost(noise, fn))
     if rc:
-        raise _fast.error(fn, rc, {InvalidArgument: f"n = {n} needs a workspace larger than "
+        raise _core.error(fn, rc, {InvalidArgument: f"n = {n} needs a workspace larger than "
                                                     "a size_t (or fewer than 4 points)"})
     return int(out[0])
 
@@ -255,7 +255,7 @@ def homography_estimate(src: ArrayLike, dst: ArrayLike, noise: str = "second", t
     n = s.shape[0]
     if n < 4:
         raise InvalidArgument(f"{fn}: {n} correspondences, at least 4 needed")
-    tol = _fast.check_tol(tol, fn)
+    tol = _core.check_tol(tol, fn)
     opt = _options(max_iter, ftol, xtol, fn)
     out, po = mat3_out()
     shat = np.empty((n, 2))
@@ -265,8 +265,8 @@ def homography_estimate(src: ArrayLike, dst: ArrayLike, noise: str = "second", t
                                     ptr("double *", d), cost, opt, tol,
                                     ffi.NULL, 0)
     if rc:
-        raise _fast.error(fn, rc, _RULES, None, {"src": s, "dst": d})
-    return _fast.natural(out, s, tol), _info(info, cost, shat)
+        raise _core.error(fn, rc, _RULES, None, {"src": s, "dst": d})
+    return out, _info(info, cost, shat)
 
 
 def _homography_ml(src: np.ndarray, dst: np.ndarray, weights: Any, tol: float,

@@ -11,7 +11,7 @@ import numpy as np
 
 import numbers
 
-from . import _args, _fast
+from . import _args, _core
 from ._core import (DEFAULT_TOL, Degenerate, InvalidArgument, OutOfMemory, OutOfRange, ffi,
                     lib, mat3_out, ptr)
 
@@ -174,10 +174,7 @@ def _robust(c_fn, fn: str, method: str, src: Any, dst: Any, threshold: float,
         raise e
     if rc:
         raise _args.fail(fn, rc, _RULES, {"src": s, "dst": d, "quality": quality})
-    # the natural form of every estimator (README): oriented on the inliers,
-    # |h33| = 1 unless h33 is negligible
-    inl = np.ascontiguousarray(s[mask.view(bool)])
-    _fast.natural(out, inl, DEFAULT_TOL)
+    # H is in the natural form of every estimator (README), from C
     mk = mask.astype(bool)
     mk.flags.writeable = False
     return out, RobustInfo(method=method, n=n, inliers=int(info.inliers), mask=mk,

@@ -9,14 +9,16 @@ def rng():
 
 
 def assert_natural(h, src, tol=1e-12):
-    """H in the natural form of the README: the images of src at w > 0
-    (for most of them), and |h33| = 1 unless h33 is negligible
-    (|h33| <= tol max|h_ij|), then |H|_F = 1."""
+    """H in the natural form of the README (p2_homography_natural): the
+    images of src at w > 0 (for most of them), and |h33| = 1 unless h33 is
+    negligible beside the w of the points (|h33| <= tol max_i (|h31 x_i| +
+    |h32 y_i| + |h33|)), then |H|_F = 1."""
     h = np.asarray(h)
-    src = np.asarray(src)
+    src = np.asarray(src).reshape(-1, 2)
     w = src @ h[2, :2] + h[2, 2]
     assert np.sum(w > 0) >= np.sum(w < 0)
-    if abs(h[2, 2]) > tol * np.abs(h).max():
+    big = np.max(np.abs(src) @ np.abs(h[2, :2]) + abs(h[2, 2]), initial=abs(h[2, 2]))
+    if abs(h[2, 2]) > tol * big:
         assert abs(abs(h[2, 2]) - 1.0) <= 2 * np.finfo(float).eps
     else:
         assert abs(np.linalg.norm(h) - 1.0) <= 8 * np.finfo(float).eps
