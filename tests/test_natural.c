@@ -394,6 +394,49 @@ static void test_natural_rectify(void)
         CU_ASSERT_EQUAL_FATAL(p2_map_dual_conic(&dual, &h, &cinf), P2_OK);
         CU_ASSERT_EQUAL_FATAL(p2_rectify_metric(&e, &dual, inside, 1e-9), P2_OK);
         CU_ASSERT(is_natural(&e, 1, inside, 1e-9) && e.m[2][2] == 1.0);
+        /* the fit of a warp into an output picture, the picture's corners
+         * voting, whatever the scale and sign H comes in (the corners of a
+         * 400 x 300 picture all in front of h, so of -7 h too) */
+        const double fr[8] = {-0.5, -0.5, 399.5, -0.5, -0.5, 299.5, 399.5, 299.5};
+        p2_mat3 h7 = scaled(&e, t % 2 ? 7.0 : 1e-200), f, f7;
+        CU_ASSERT_EQUAL_FATAL(p2_warp_fit(&f, &e, 400, 300, 800, 600), P2_OK);
+        CU_ASSERT_EQUAL_FATAL(p2_warp_fit(&f7, &h7, 400, 300, 800, 600), P2_OK);
+        CU_ASSERT(is_natural(&f, 4, fr, P2_TOL_DEFAULT) && f.m[2][2] == 1.0);
+        double dmax = 0.0, fmax_ = 0.0; /* the same map, to rounding */
+        for (int k = 0; k < 9; k++) {
+            dmax = fmax(dmax, fabs(f.m[k / 3][k % 3] - f7.m[k / 3][k % 3]));
+            fmax_ = fmax(fmax_, fabs(f.m[k / 3][k % 3]));
+        }
+        CU_ASSERT(dmax <= 64 * EPS * fmax_);
+    }
+}
+
+/* lines alone whose truth has h33 = 0, (x, y) -> (1/x, y/x): the h33 the
+ * solve leaves is rounding, negligible beside w at the lines' own place
+ * and size, so H takes |H|_F = 1, not 1/h33 ~ 1e16; in any frame */
+static void test_natural_lines_horizon(void)
+{
+    t_rng r = {7};
+    const p2_mat3 h = {{{0, 0, 1}, {0, 1, 0}, {1, 0, 0}}};
+    p2_mat3 hit = t_inverse(&h), hit_t;
+    CU_ASSERT_EQUAL_FATAL(p2_mat3_transpose(&hit_t, &hit), P2_OK);
+    enum { N = 12 };
+    double ls[3 * N], ld[3 * N];
+    for (int f = 0; f < 3; f++) {
+        double k = f == 0 ? 1.0 : f == 1 ? 1e100 : 1e-100; /* x -> k x: c -> c / k */
+        for (int i = 0; i < N; i++) {
+            double x0 = t_uniform(&r, 1, 2), y0 = t_uniform(&r, 1, 2);
+            double x1 = t_uniform(&r, 1, 2), y1 = t_uniform(&r, 1, 2);
+            p2_vec3 l = {{y0 - y1, x1 - x0, (x0 * y1 - x1 * y0) * k}}, m;
+            CU_ASSERT_EQUAL_FATAL(p2_mat3_mul_vec(&m, &hit_t, &(p2_vec3){{l.v[0], l.v[1],
+                                                                         l.v[2] / k}}), P2_OK);
+            memcpy(ls + 3 * i, l.v, sizeof l.v);
+            memcpy(ld + 3 * i, m.v, sizeof m.v);
+        }
+        p2_mat3 e;
+        CU_ASSERT_EQUAL_FATAL(p2_homography_lines(&e, NULL, N, ls, ld, 1e-12), P2_OK);
+        CU_ASSERT(fabs(frob(&e) - 1.0) <= 8 * EPS);
+        CU_ASSERT(fabs(e.m[2][2]) <= 1e-9 * fabs(e.m[2][0]) * k);
     }
 }
 
@@ -405,6 +448,7 @@ static CU_TestInfo tests[] = {
     {"natural: a change of frame", test_natural_frames},
     {"natural: every estimator's result", test_natural_estimators},
     {"natural: every rectification's result", test_natural_rectify},
+    {"natural: lines alone, h33 on the horizon, in any frame", test_natural_lines_horizon},
     CU_TEST_INFO_NULL,
 };
 
