@@ -107,6 +107,17 @@ static void b_map_points_flags(long reps)
     }
 }
 
+/* the one-pass batch: finiteness flagged per point in the map's loop */
+static void b_map_points_flagged(long reps)
+{
+    for (long k = 0; k < reps; k++) {
+        size_t n_flagged;
+        check(p2_map_points_flagged(batch_out, &n_flagged, batch_flags, &H, batch_n, batch_in,
+                                    1e-12));
+        sink = batch_out[batch_n] + (double)n_flagged;
+    }
+}
+
 static void b_memcpy_h(long reps)
 {
     for (long k = 0; k < reps; k++) {
@@ -177,10 +188,11 @@ int main(int argc, char **argv)
             batch_hom_in[i] = bench_uniform(&seed, 0.0, 1000.0);
         memcpy(batch_out, batch_in, 2 * batch_n * sizeof(double));
 
-        double m_cpy, n_cpy, m_map, n_map, m_flag, n_flag, m_cpyh, n_cpyh, m_h, n_h;
+        double m_cpy, n_cpy, m_map, n_map, m_flag, n_flag, m_one, n_one, m_cpyh, n_cpyh, m_h, n_h;
         time_fn(&m_cpy, &n_cpy, b_memcpy, reps, runs);
         time_fn(&m_map, &n_map, b_map_points, reps, runs);
         time_fn(&m_flag, &n_flag, b_map_points_flags, reps, runs);
+        time_fn(&m_one, &n_one, b_map_points_flagged, reps, runs);
         time_fn(&m_cpyh, &n_cpyh, b_memcpy_h, reps, runs);
         time_fn(&m_h, &n_h, b_map_points_h, reps, runs);
         double per = 1e9 / (double)batch_n;
@@ -192,6 +204,9 @@ int main(int argc, char **argv)
         printf("  %-34s %10.3f ns/point (min %8.3f)  %.2fx memcpy (min/min %.2fx)\n",
                "p2_map_points + flags", m_flag * per, n_flag * per, m_flag / m_cpy,
                n_flag / n_cpy);
+        printf("  %-34s %10.3f ns/point (min %8.3f)  %.2fx memcpy (min/min %.2fx)\n",
+               "p2_map_points_flagged (one pass)", m_one * per, n_one * per, m_one / m_cpy,
+               n_one / n_cpy);
         printf("  %-34s %10.3f ns/point (min %8.3f)\n", "memcpy (n,3)", m_cpyh * per, n_cpyh * per);
         printf("  %-34s %10.3f ns/point (min %8.3f)  %.2fx memcpy (min/min %.2fx)\n",
                "p2_map_points_h", m_h * per, n_h * per, m_h / m_cpyh, n_h / n_cpyh);

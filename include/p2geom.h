@@ -691,13 +691,28 @@ P2_API P2_NODISCARD int p2_rectify_corners_camera(p2_mat3 *h, size_t size[2], in
 /* The natural form of an estimated homography (p2geom(3), NATURAL FORM):
  * the sign under which most of the n source points xy map in front (w > 0;
  * a tie keeps H's sign), then |h33| = 1, or |H|_F = 1 where |h33| <= tol
- * max|h_ij| or H / |h33| overflows.  Every estimator and rectification of
- * the library returns its H in that form. */
+ * max_i (|h31 x_i| + |h32 y_i| + |h33|) (h33 = 0 for n = 0) or H / |h33|
+ * overflows.  Every estimator and rectification of the library returns its
+ * H in that form. */
 P2_API P2_NODISCARD int p2_homography_natural(p2_mat3 *h, size_t n, const double *src, double tol);
 /* What a status code of a function means: the one-sentence rule of the
  * ERRORS entry of its man page, as plain text in static storage, or NULL
  * when function is unknown or does not return code. */
 P2_API const char *p2_status_rule(const char *function, int code);
+
+/* ---- the batch map in one pass, 1.2 (map_batch.c) ------------------- */
+
+/* What p2_map_points_flagged says of each point. */
+enum {
+    P2_POINT_FINITE = 0,    /* a finite image */
+    P2_POINT_IDEAL = 1,     /* the image is at infinity (or beyond the doubles) */
+    P2_POINT_NONFINITE = 2  /* a coordinate of the point is NaN or infinite */
+};
+
+/* p2_map_points in one pass over the points: a point with a NaN or
+ * infinite coordinate is not an error but flagged P2_POINT_NONFINITE, its
+ * image NaN; *n_flagged counts the points not P2_POINT_FINITE. */
+P2_API P2_NODISCARD int p2_map_points_flagged(double *out, size_t *n_flagged, unsigned char *flags, const p2_mat3 *h, size_t n, const double *xy, double tol);
 
 /* P2_CDEF_END */
 

@@ -93,6 +93,8 @@ P2_INLINE size_t map_xy_run(double *out, unsigned char *flag, const double *h, s
         ideal = _mm256_or_pd(ideal, _mm256_cmp_pd(_mm256_and_pd(oy, abs_mask), big, _CMP_NLE_UQ));
         ox = _mm256_blendv_pd(ox, nan, ideal);
         oy = _mm256_blendv_pd(oy, nan, ideal);
+        __m256d e = _mm256_add_pd(_mm256_sub_pd(x, x), _mm256_sub_pd(y, y));
+        int nf = _mm256_movemask_pd(_mm256_cmp_pd(e, e, _CMP_UNORD_Q)); /* 2: not finite */
         if (stream) {
             _mm256_stream_pd(out + 2 * i, _mm256_unpacklo_pd(ox, oy));
             _mm256_stream_pd(out + 2 * i + 4, _mm256_unpackhi_pd(ox, oy));
@@ -102,10 +104,10 @@ P2_INLINE size_t map_xy_run(double *out, unsigned char *flag, const double *h, s
         }
         int bits = _mm256_movemask_pd(ideal); /* lanes hold points 0 2 1 3 */
         if (flag) {
-            flag[i] = (unsigned char)(bits & 1);
-            flag[i + 1] = (unsigned char)((bits >> 2) & 1);
-            flag[i + 2] = (unsigned char)((bits >> 1) & 1);
-            flag[i + 3] = (unsigned char)((bits >> 3) & 1);
+            flag[i] = (unsigned char)((bits & 1) + (nf & 1));
+            flag[i + 1] = (unsigned char)(((bits >> 2) & 1) + ((nf >> 2) & 1));
+            flag[i + 2] = (unsigned char)(((bits >> 1) & 1) + ((nf >> 1) & 1));
+            flag[i + 3] = (unsigned char)(((bits >> 3) & 1) + ((nf >> 3) & 1));
         }
         count += (size_t)((bits & 1) + ((bits >> 1) & 1) + ((bits >> 2) & 1) + ((bits >> 3) & 1));
     }

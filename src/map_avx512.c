@@ -58,6 +58,8 @@ P2_INLINE size_t map_xy_run(double *out, unsigned char *flag, const double *h, s
                        | _mm512_cmp_pd_mask(_mm512_abs_pd(oy), big, _CMP_NLE_UQ);
         ox = _mm512_mask_mov_pd(ox, ideal, nan);
         oy = _mm512_mask_mov_pd(oy, ideal, nan);
+        __m512d e = _mm512_add_pd(_mm512_sub_pd(x, x), _mm512_sub_pd(y, y));
+        unsigned nf = _mm512_cmp_pd_mask(e, e, _CMP_UNORD_Q); /* 2: not finite */
         if (stream) {
             _mm512_stream_pd(out + 2 * i, _mm512_unpacklo_pd(ox, oy));
             _mm512_stream_pd(out + 2 * i + 8, _mm512_unpackhi_pd(ox, oy));
@@ -68,7 +70,9 @@ P2_INLINE size_t map_xy_run(double *out, unsigned char *flag, const double *h, s
         unsigned bits = ideal; /* lane 2k holds point k, lane 2k + 1 point k + 4 */
         if (flag) {
             unsigned in_order = _pext_u32(bits, 0x55) | (_pext_u32(bits, 0xAA) << 4);
-            uint64_t bytes = _pdep_u64(in_order, 0x0101010101010101ull);
+            unsigned nf_order = _pext_u32(nf, 0x55) | (_pext_u32(nf, 0xAA) << 4);
+            uint64_t bytes = _pdep_u64(in_order, 0x0101010101010101ull)
+                           + _pdep_u64(nf_order, 0x0101010101010101ull);
             memcpy(flag + i, &bytes, 8);
         }
         count += (size_t)__builtin_popcount(bits);

@@ -10,7 +10,10 @@
  * failure, and out may be the input array), so the finiteness check is a
  * pass of its own over the input: the contract of 1.1, which a single pass
  * cannot keep (it would have written part of the output when it meets a
- * NaN).  What the batch saves instead is the read of each output line that
+ * NaN).  p2_map_points_flagged is that single pass: a point that is not
+ * finite is no failure but a flag of its own (P2_POINT_NONFINITE), which
+ * the lane rule computes in the same loop.  What the batch saves besides is
+ * the read of each output line that
  * an ordinary store makes first: past P2_MAP_STREAM_BYTES the vector
  * levels write with streaming stores, so that the batch moves 48 bytes a
  * point (16 read twice, 16 written), as many as a memcpy that writes
@@ -33,10 +36,10 @@ static size_t map_xy_scaled(double *out, unsigned char *flag, const double *h, i
 {
     size_t count = 0;
     for (size_t i = 0; i < n; i++) {
-        int ideal = p2__map_xy_lane(out + 2 * i, h, d, xy[2 * i], xy[2 * i + 1], tol);
+        int f = p2__map_xy_lane(out + 2 * i, h, d, xy[2 * i], xy[2 * i + 1], tol);
         if (flag)
-            flag[i] = (unsigned char)ideal;
-        count += (size_t)ideal;
+            flag[i] = (unsigned char)f;
+        count += (size_t)(f != 0);
     }
     return count;
 }
@@ -124,6 +127,21 @@ P2_API int p2_map_points_stack(double *out, size_t *n_ideal, unsigned char *idea
         count += map_xy_checked(n ? out + 2 * n * j : out, ideal ? ideal + n * j : ideal, h + j,
                                 n, n ? xy + 2 * n * j : xy, tol);
     *n_ideal = count;
+    return P2_OK;
+}
+
+/* one pass: the points' finiteness is flagged by the map's own loop */
+P2_API int p2_map_points_flagged(double *out, size_t *n_flagged, unsigned char *flags,
+                                 const p2_mat3 *h, size_t n, const double *xy, double tol)
+{
+    P2_REQUIRE(n_flagged && h);
+    P2_REQUIRE(n == 0 || (out && xy));
+    P2_REQUIRE(n <= SIZE_MAX / (2 * sizeof(double)));
+    P2_REQUIRE_TOL(tol);
+    P2_REQUIRE_FINITE(h->m, 9);
+    if (p2__is_zero(&h->m[0][0], 9))
+        return P2_EDEGENERATE;
+    *n_flagged = map_xy_checked(out, flags, h, n, xy, tol);
     return P2_OK;
 }
 

@@ -29,7 +29,11 @@
  * not finite (an overflowing quotient), and then ox = oy = NaN.  With
  * d != 0 rows 0-1 of h carry 2^-d times the scale of row 2 and the image
  * is 2^d (ox, oy) (map_batch.c's path for an H of two scales); the
- * kernels have d = 0.
+ * kernels have d = 0.  A point with a NaN or infinite coordinate (none
+ * reach p2_map_points, which checks them first) has an ideal image by that
+ * test (u, v or w is NaN or infinite, and so is a quotient) and the rule
+ * returns 2 for it (P2_POINT_NONFINITE): finite when (x - x) + (y - y) is
+ * 0, as the vector kernels test it.
  */
 P2_INLINE int p2__map_xy_lane(double o[2], const double *h, int d, double x, double y,
                               double tol)
@@ -50,7 +54,8 @@ P2_INLINE int p2__map_xy_lane(double o[2], const double *h, int d, double x, dou
               || !(fabs(ox) <= DBL_MAX) || !(fabs(oy) <= DBL_MAX);
     o[0] = ideal ? NAN : ox;
     o[1] = ideal ? NAN : oy;
-    return ideal;
+    double e = (x - x) + (y - y);
+    return ideal + (e != e);
 }
 
 /* The lane rule of p2_map_points_h: row k of H x, x = (x, y, w). */
@@ -72,10 +77,10 @@ static inline size_t p2__map_xy_loop(double *out, unsigned char *flag, const dou
 {
     size_t count = 0;
     for (size_t i = 0; i < n; i++) {
-        int ideal = p2__map_xy_lane(out + 2 * i, h, 0, xy[2 * i], xy[2 * i + 1], tol);
+        int f = p2__map_xy_lane(out + 2 * i, h, 0, xy[2 * i], xy[2 * i + 1], tol);
         if (flag)
-            flag[i] = (unsigned char)ideal;
-        count += (size_t)ideal;
+            flag[i] = (unsigned char)f;
+        count += (size_t)(f != 0);
     }
     return count;
 }
@@ -109,7 +114,8 @@ static inline int p2__finite_loop(const double *a, size_t m, double k)
 
 /*
  * One level's kernels.  map_xy: the map of n points by a scaled h (d = 0),
- * flags (may be NULL) and the number of ideal images, as p2__map_xy_loop;
+ * flags (may be NULL; 0, 1 ideal, 2 not finite) and the number of points
+ * flagged, as p2__map_xy_loop;
  * map_xyw: H x of n rows (out may be p), as p2__map_xyw_loop; all_finite:
  * 1 when every k a_i (k > 0) is finite, as p2__finite_loop.
  */

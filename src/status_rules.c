@@ -943,17 +943,27 @@ static const struct p2__rule rules[] = {
      "h, x, l, c or cs is zero; p2_map_point(): H x vanishes to the tolerance; "
      "p2_map_line(), p2_map_conic(): H is singular to the tolerance."},
     {"p2_map_points", -1,
-     "h or n_ideal is NULL, out or the input array is NULL with n > 0, n is so large "
-     "that the array size overflows, or tol is negative, NaN or infinite."},
+     "h, n_ideal or n_flagged is NULL, out or the input array is NULL with n > 0, n is "
+     "so large that the array size overflows, or tol is negative, NaN or infinite."},
     {"p2_map_points", -2,
-     "An entry of h or a coordinate of an input point is NaN or infinite."},
+     "An entry of h is NaN or infinite, or a coordinate of an input point is (but for "
+     "p2_map_points_flagged(), which flags such a point)."},
     {"p2_map_points", -3,
      "h is zero."},
+    {"p2_map_points_flagged", -1,
+     "h, n_ideal or n_flagged is NULL, out or the input array is NULL with n > 0, n is "
+     "so large that the array size overflows, or tol is negative, NaN or infinite."},
+    {"p2_map_points_flagged", -2,
+     "An entry of h is NaN or infinite, or a coordinate of an input point is (but for "
+     "p2_map_points_flagged(), which flags such a point)."},
+    {"p2_map_points_flagged", -3,
+     "h is zero."},
     {"p2_map_points_h", -1,
-     "h or n_ideal is NULL, out or the input array is NULL with n > 0, n is so large "
-     "that the array size overflows, or tol is negative, NaN or infinite."},
+     "h, n_ideal or n_flagged is NULL, out or the input array is NULL with n > 0, n is "
+     "so large that the array size overflows, or tol is negative, NaN or infinite."},
     {"p2_map_points_h", -2,
-     "An entry of h or a coordinate of an input point is NaN or infinite."},
+     "An entry of h is NaN or infinite, or a coordinate of an input point is (but for "
+     "p2_map_points_flagged(), which flags such a point)."},
     {"p2_map_points_h", -3,
      "h is zero."},
     {"p2_map_points_h", -7,

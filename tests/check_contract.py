@@ -34,7 +34,7 @@ NPTS = 8
 KBATCH = 2  # the problems of a batch function (its size_t k)
 # pointers that may be NULL by the documentation
 OPTIONAL = {"info", "w", "ideal", "per_point", "src_hat", "opt", "work", "inliers", "mask", "rms",
-            "foot", "k2", "behind", "rotations", "translations", "cov", "labels"}
+            "foot", "k2", "behind", "rotations", "translations", "cov", "labels", "flags"}
 # the robust estimators fill their info on P2_EDEGENERATE too: it says which
 # rule refused the matches (p2_homography_robust(3), Result)
 EDEGENERATE = -3
@@ -71,7 +71,10 @@ OVERRIDES = {
 RANGE_FILLS = [(1e308, -1e308, 3e307), (1e200, 1e-200, -1e200, 7e199), (5e-324, 1e-310, -3e-320),
                (1e300, 1e-300, 1.0, -1e300, 2.0), (1.7e308, 1.0, 0.5, -1.6e308)]
 # pages that promise NaN in an output (an ideal image of p2_map_points)
-NAN_OUTPUTS = {"p2_map_points", "p2_map_points_stack"}
+NAN_OUTPUTS = {"p2_map_points", "p2_map_points_stack", "p2_map_points_flagged"}
+# inputs whose NaN or infinity is no error but flagged per element, the
+# call P2_OK (p2_map_points_flagged(3): the one-pass batch)
+FLAGGED = {("p2_map_points_flagged", "xy")}
 
 
 def prototypes(header):
@@ -240,7 +243,8 @@ def check(lib, fname, params):
                 for v in (math.nan, math.inf):
                     def m(c, n=n, i=i, v=v):
                         c.inputs[n][0][i] = v
-                    expect(f"{n}[{i}] = {v}", m, ENONFINITE)
+                    expect(f"{n}[{i}] = {v}", m,
+                           0 if (fname, n) in FLAGGED else ENONFINITE)
             if not is_struct:
                 for fill in (0.0, 1.0, 1e-300, 1e300):
                     def m(c, n=n, fill=fill):

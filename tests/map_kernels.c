@@ -146,11 +146,17 @@ static void test_kernels_agree(void)
             for (size_t i = 0; i < n; i += 3)
                 xy[2 * i] = 1.0;
         }
+        /* and points that are not finite (p2_map_points_flagged's flag 2):
+         * NaN, +-infinity in x, in y, in both */
+        if (trial % 2)
+            for (size_t i = 1; i < n; i += 7)
+                xy[2 * i + (i / 7) % 2] = (i / 7) % 3 == 0 ? NAN : (i % 2 ? INFINITY : -INFINITY);
         double tol = trial % 3 == 0 ? 0.0 : 1e-12;
         long cref = 0; /* the rule, lane by lane */
         for (size_t i = 0; i < n; i++) {
             fref[i] = (unsigned char)p2__map_xy_lane(ref + 2 * i, h, 0, xy[2 * i], xy[2 * i + 1], tol);
-            cref += fref[i];
+            CU_ASSERT((fref[i] == 2) == !(isfinite(xy[2 * i]) && isfinite(xy[2 * i + 1])));
+            cref += fref[i] != 0;
         }
         for (int l = 0; l < P2_LEVELS; l++) {
             if (!k[l])

@@ -561,6 +561,83 @@ static void test_fixed_bad_input(void)
     T_UNTOUCHED(&mo, &mkeep);
 }
 
+/* p2_map_points_flagged: the images and flags of p2_map_points for the
+ * finite points, bit for bit, whatever the level, in place too; a point
+ * with a NaN or an infinity flagged 2 with a NaN image, the call P2_OK;
+ * only H checked first (the exact codes, nothing written) */
+static void test_map_points_flagged(void)
+{
+    t_rng r = {205};
+    for (size_t n = 1; n <= 200; n += 13) {
+        p2_mat3 h = t_homography(&r);
+        double *xy = malloc(16 * n), *a = malloc(16 * n), *b = malloc(16 * n);
+        unsigned char *fa = malloc(n), *fb = malloc(n);
+        CU_ASSERT_FATAL(xy && a && b && fa && fb);
+        for (size_t i = 0; i < 2 * n; i++)
+            xy[i] = t_uniform(&r, -2, 2);
+        for (size_t i = 0; i < n; i += 9) /* some on the vanishing line */
+            xy[2 * i + 1] = -(h.m[2][0] * xy[2 * i] + h.m[2][2]) / h.m[2][1];
+        size_t na = 0, nb = 0;
+        CU_ASSERT_EQUAL_FATAL(p2_map_points(a, &na, fa, &h, n, xy, TOL), P2_OK);
+        CU_ASSERT_EQUAL_FATAL(p2_map_points_flagged(b, &nb, fb, &h, n, xy, TOL), P2_OK);
+        CU_ASSERT_EQUAL(na, nb);
+        CU_ASSERT(memcmp(fa, fb, n) == 0);
+        CU_ASSERT(memcmp(a, b, 16 * n) == 0);
+        /* now some points not finite */
+        size_t bad = 0;
+        for (size_t i = 2; i < n; i += 5, bad++)
+            xy[2 * i + i % 2] = i % 3 == 0 ? NAN : i % 3 == 1 ? INFINITY : -INFINITY;
+        if (bad)
+            CU_ASSERT_EQUAL(p2_map_points(a, &na, fa, &h, n, xy, TOL), P2_ENONFINITE);
+        size_t flagged = 0;
+        CU_ASSERT_EQUAL_FATAL(p2_map_points_flagged(b, &nb, fb, &h, n, xy, TOL), P2_OK);
+        for (size_t i = 0; i < n; i++) {
+            int finite = isfinite(xy[2 * i]) && isfinite(xy[2 * i + 1]);
+            double want[2];
+            int ideal = finite ? ref_map(want, &h, xy[2 * i], xy[2 * i + 1], TOL) : 1;
+            CU_ASSERT_EQUAL(fb[i], finite ? (ideal ? P2_POINT_IDEAL : P2_POINT_FINITE)
+                                          : P2_POINT_NONFINITE);
+            flagged += fb[i] != P2_POINT_FINITE;
+            if (fb[i] != P2_POINT_FINITE) {
+                CU_ASSERT(isnan(b[2 * i]) && isnan(b[2 * i + 1]));
+            } else {
+                CU_ASSERT(b[2 * i] == want[0] && b[2 * i + 1] == want[1]);
+            }
+        }
+        CU_ASSERT_EQUAL(nb, flagged);
+        CU_ASSERT(nb >= bad);
+        /* in place, no flags: the same images */
+        CU_ASSERT_EQUAL(p2_map_points_flagged(xy, &na, NULL, &h, n, xy, TOL), P2_OK);
+        CU_ASSERT_EQUAL(na, nb);
+        for (size_t i = 0; i < 2 * n; i++)
+            CU_ASSERT(xy[i] == b[i] || (isnan(xy[i]) && isnan(b[i])));
+        free(xy);
+        free(a);
+        free(b);
+        free(fa);
+        free(fb);
+    }
+    /* the codes, nothing written */
+    double xy[4] = {1, 2, 3, 4}, out[4] = {7, 7, 7, 7};
+    unsigned char f[2] = {9, 9};
+    size_t c = 42;
+    p2_mat3 hn = H215, z = {{{0}}};
+    hn.m[1][2] = NAN;
+    CU_ASSERT_EQUAL(p2_map_points_flagged(out, &c, f, NULL, 2, xy, TOL), P2_EINVAL);
+    CU_ASSERT_EQUAL(p2_map_points_flagged(out, NULL, f, &H215, 2, xy, TOL), P2_EINVAL);
+    CU_ASSERT_EQUAL(p2_map_points_flagged(NULL, &c, f, &H215, 2, xy, TOL), P2_EINVAL);
+    CU_ASSERT_EQUAL(p2_map_points_flagged(out, &c, f, &H215, 2, NULL, TOL), P2_EINVAL);
+    CU_ASSERT_EQUAL(p2_map_points_flagged(out, &c, f, &H215, SIZE_MAX / 8, xy, TOL), P2_EINVAL);
+    CU_ASSERT_EQUAL(p2_map_points_flagged(out, &c, f, &H215, 2, xy, -1.0), P2_EINVAL);
+    CU_ASSERT_EQUAL(p2_map_points_flagged(out, &c, f, &H215, 2, xy, NAN), P2_EINVAL);
+    CU_ASSERT_EQUAL(p2_map_points_flagged(out, &c, f, &hn, 2, xy, TOL), P2_ENONFINITE);
+    CU_ASSERT_EQUAL(p2_map_points_flagged(out, &c, f, &z, 2, xy, TOL), P2_EDEGENERATE);
+    CU_ASSERT(c == 42 && f[0] == 9 && f[1] == 9 && out[0] == 7 && out[3] == 7);
+    /* n = 0: the arrays may be NULL */
+    CU_ASSERT_EQUAL(p2_map_points_flagged(NULL, &c, NULL, &H215, 0, NULL, TOL), P2_OK);
+    CU_ASSERT_EQUAL(c, 0);
+}
+
 static CU_TestInfo tests[] = {
     {"x' = Hx, map then unmap, ideal points, h33 = 0", test_map_point},
     {"l' = H^-T l: incidence preserved, singular H", test_map_line},
@@ -568,6 +645,7 @@ static CU_TestInfo tests[] = {
     {"batch of (n, 2) points: bit for bit, in place", test_map_points_batch},
     {"batch: images at infinity flagged and counted", test_map_points_ideal},
     {"batch of (n, 3) points", test_map_points_h},
+    {"batch in one pass: points not finite flagged, not refused", test_map_points_flagged},
     {"batch: NULL, NaN, Inf, bad tolerances, untouched", test_batch_bad_input},
     {"NULL, NaN, Inf and bad tolerances", test_fixed_bad_input},
     CU_TEST_INFO_NULL,

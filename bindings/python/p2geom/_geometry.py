@@ -21,7 +21,8 @@ __all__ = ["join", "meet", "point_normalize", "line_normalize", "point_is_ideal"
            "line_at_infinity", "incident", "collinear", "concurrent", "point_line_distance",
            "line_angle", "line_direction", "line_parallel_through",
            "line_perpendicular_through", "map_point", "map_line", "map_conic",
-           "map_dual_conic", "map_points", "map_points_h"]
+           "map_dual_conic", "map_points", "map_points_h", "map_points_flagged",
+           "POINT_FINITE", "POINT_IDEAL", "POINT_NONFINITE"]
 
 _AFFINE_OK = {"H": affine_as_h}  # a (2, 3) affine [A t] is H = [A t; 0 0 1]
 
@@ -251,3 +252,52 @@ def map_points_h(H: ArrayLike, xyw: ArrayLike,
     if rc:
         raise _core.error("map_points_h", rc, {Degenerate: "H is zero"}, None, {"H": h_, "xyw": a})
     return res
+
+
+#: What :func:`map_points_flagged` says of a point (p2_map_points_flagged).
+POINT_FINITE, POINT_IDEAL, POINT_NONFINITE = (
+    int(lib.P2_POINT_FINITE), int(lib.P2_POINT_IDEAL), int(lib.P2_POINT_NONFINITE))
+
+
+def map_points_flagged(H: ArrayLike, xy: ArrayLike, tol: float = DEFAULT_TOL,
+                       out: Optional[np.ndarray] = None) -> Tuple[np.ndarray, np.ndarray]:
+    """:func:`map_points` in one pass over the points
+    (p2_map_points_flagged): a point with a NaN or an infinite coordinate
+    is not an error but flagged.  H is (..., 3, 3) or a (..., 2, 3) affine,
+    xy (..., n, 2) or cv2's (n, 1, 2); the stacks broadcast.  Returns
+    ``(images, flags)``: the (..., n, 2) images, NaN where not finite, and
+    (..., n) uint8 flags, :data:`POINT_FINITE` (0), :data:`POINT_IDEAL` (1)
+    or :data:`POINT_NONFINITE` (2).  The finite points' images and ideal
+    flags are map_points' bit for bit.  Only H is checked first (NonFinite,
+    Degenerate when zero), before anything is written."""
+    fn = "map_points_flagged"
+    h = affine_as_h(_core.real_array(H, fn, "H"))
+    a = _core.real_array(xy, fn, "xy")
+    if a.ndim == 3 and a.shape[1] == 1 and a.shape[2] == 2 and h.ndim == 2:
+        a = a.reshape(-1, 2)  # cv2's (n, 1, 2)
+    lh = _core.core(h, (3, 3), fn, "H")
+    la = _core.core(a, (2,), fn, "xy")
+    if not la:
+        a, la = a.reshape(1, 2), (1,)
+    n, la = la[-1], la[:-1]
+    t = _core.check_tol(tol, fn)
+    batch = _core.broadcast(fn, (("H", lh), ("xy", la)))
+    h2 = np.ascontiguousarray(np.broadcast_to(h, batch + (3, 3))).reshape(-1, 3, 3)
+    bad = ~np.isfinite(h2).all(axis=(1, 2)) | ~h2.any(axis=(1, 2))
+    if bad.any():  # every H checked before anything is written
+        j = int(np.flatnonzero(bad)[0])
+        rc = lib.P2_ENONFINITE if not np.isfinite(h2[j]).all() else lib.P2_EDEGENERATE
+        raise _core.error(fn, int(rc), None, _core.index_of(batch, j), {"H": h},
+                          "p2_map_points_flagged")
+    res = _core.out_array(out, batch + (n, 2), fn, {"xy": a, "H": h}, same_ok=a)
+    a2 = a if la == batch else np.ascontiguousarray(np.broadcast_to(a, batch + (n, 2)))
+    r3, a3 = res.reshape(-1, n, 2), a2.reshape(-1, n, 2)
+    flags = np.empty(batch + (n,), dtype=np.uint8)
+    f2, count = flags.reshape(-1, n), ffi.new("size_t *")
+    for j in range(h2.shape[0]):
+        rc = lib.p2_map_points_flagged(ptr("double *", r3[j]), count, ptr("unsigned char *", f2[j]),
+                                       ptr("p2_mat3 *", h2[j]), n, ptr("double *", a3[j]), t)
+        if rc:
+            raise _core.error(fn, rc, None, _core.index_of(batch, j), {"H": h, "xy": a},
+                              "p2_map_points_flagged")
+    return res, flags
