@@ -14,650 +14,352 @@ struct p2__rule {
     const char *text;
 };
 
-/* sorted by function (strcmp), then by code, decreasing (P2_EINVAL first) */
-static const struct p2__rule rules[] = {
-    {"p2_affine_compose", -1,
-     "A pointer is NULL, parts->size is less than sizeof(p2_affine_parts), tol is "
-     "negative, NaN or infinite, or h is not affine to the tolerance tol (see "
-     "p2_classify(3))."},
-    {"p2_affine_compose", -2,
-     "An entry of h or a parameter is NaN or infinite."},
-    {"p2_affine_compose", -3,
-     "h is singular to the tolerance, or lambda1 or lambda2 is 0 "
-     "(p2_affine_compose())."},
-    {"p2_affine_decompose", -1,
-     "A pointer is NULL, parts->size is less than sizeof(p2_affine_parts), tol is "
-     "negative, NaN or infinite, or h is not affine to the tolerance tol (see "
-     "p2_classify(3))."},
-    {"p2_affine_decompose", -2,
-     "An entry of h or a parameter is NaN or infinite."},
-    {"p2_affine_decompose", -3,
-     "h is singular to the tolerance, or lambda1 or lambda2 is 0 "
-     "(p2_affine_compose())."},
-    {"p2_affine_decompose", -7,
+/* each text once (the functions of one page share its entries) */
+static const char t0[] =
      "A / h33, t / h33 or lambda1 exceeds DBL_MAX: h33 is tiny beside the other "
-     "entries, which a lenient tol accepts as affine (see Range in p2geom(3))."},
-    {"p2_affine_fit", -1,
-     "A pointer is NULL, n < 3, a weight is negative, or tol is negative, NaN or "
-     "infinite."},
-    {"p2_affine_fit", -2,
-     "A coordinate or a weight is NaN or infinite."},
-    {"p2_affine_fit", -3,
-     "The points of either side coincide or are collinear to the tolerance tol."},
-    {"p2_affine_fit", -7,
-     "The points are distinct but their spread is beyond the range the conditioning "
-     "can hold: subnormal (below about 1e-308, where the scale sqrt(2) / spread "
-     "exceeds DBL_MAX), or beyond DBL_MAX itself (see Range in p2geom(3)); never "
-     "reported as P2_EDEGENERATE."},
-    {"p2_affine_make", -1,
-     "A pointer is NULL, tol is negative, NaN or infinite, or h is not affine "
-     "(p2_affine_params()) or not an elation (p2_elation_params()) to the tolerance."},
-    {"p2_affine_make", -2,
-     "A number given is NaN or infinite."},
-    {"p2_affine_make", -3,
-     "Det A = 0."},
-    {"p2_affine_params", -1,
-     "A pointer is NULL, tol is negative, NaN or infinite, or h is not affine "
-     "(p2_affine_params()) or not an elation (p2_elation_params()) to the tolerance."},
-    {"p2_affine_params", -2,
-     "A number given is NaN or infinite."},
-    {"p2_affine_params", -3,
-     "h is singular to the tolerance."},
-    {"p2_affine_params", -7,
-     "An entry of A / h33 or t / h33 exceeds DBL_MAX: h33 is tiny beside the other "
-     "entries, which a lenient tol accepts as affine (see Range in p2geom(3))."},
-    {"p2_affine_robust", -1,
-     "h, src, dst or bytes is NULL; n is below the sample size (4, 3, 2, 2; 2 for the "
-     "work size) or so large that the workspace size overflows; threshold is not a "
-     "finite number > 0 (>= 0 with P2_SCORE_LMEDS); info->size or opt->size is smaller "
-     "than version 1.1 of its struct; opt->confidence is not 0 and not in (0, 1); "
-     "opt->max_iter or opt->min_iter is negative, or opt->min_iter exceeds the "
-     "effective max_iter; opt->scoring is not 0 or an enum p2_score; opt->lo_iter is "
-     "outside [P2_ROBUST_OFF, 100]; opt->refine is neither P2_ROBUST_IRLS, "
-     "P2_ROBUST_OFF nor an enum p2_cost; work is given with work_size below the size "
-     "needed."},
-    {"p2_affine_robust", -2,
-     "An entry of src, dst or opt->quality is NaN or infinite."},
-    {"p2_affine_robust", -3,
-     "The points of either image all coincide; the n matches are a degenerate minimal "
-     "sample; every sample was degenerate; no model is supported by more than its "
-     "sample; or the inliers of the result do not determine it (for a homography or an "
-     "affinity, fewer than 2 of them off one line). A random model is never returned."},
-    {"p2_affine_robust", -6,
-     "work is NULL and the workspace could not be allocated."},
-    {"p2_affine_robust", -7,
-     "The points of an image are distinct but their spread is beyond the range the "
-     "conditioning can hold: subnormal (below about 1e-308, where the scale sqrt(2) / "
-     "spread exceeds DBL_MAX), or beyond DBL_MAX itself (see Range in p2geom(3)); "
-     "never reported as P2_EDEGENERATE; or the model at unit norm cannot hold the "
-     "estimate: its vanishing line or translation would round to zero, or the rounding "
-     "of its entries alone moves the images of the data by more than 1e-6 of their "
-     "spread (data far from the origin; see Range in p2_homography_dlt(3))."},
-    {"p2_angle", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_angle", -2,
-     "A coordinate is NaN or infinite."},
-    {"p2_angle", -3,
-     "A point or line is (0, 0, 0); x3 = x4 (relative to the size of their "
-     "coordinates); the second triangle is flat."},
-    {"p2_angle", -4,
-     "A point is ideal, or a line is the line at infinity."},
-    {"p2_area_ratio", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_area_ratio", -2,
-     "A coordinate is NaN or infinite."},
-    {"p2_area_ratio", -3,
-     "A point or line is (0, 0, 0); x3 = x4 (relative to the size of their "
-     "coordinates); the second triangle is flat."},
-    {"p2_area_ratio", -4,
-     "A point is ideal, or a line is the line at infinity."},
-    {"p2_area_ratio", -7,
-     "A point is finite but so far out (with a tiny tol) that x1/x3 or x2/x3 exceeds "
-     "DBL_MAX, or the ratio does (see Range in p2geom(3))."},
-    {"p2_calibrate_from_homographies", -1,
-     "kmat or hs is NULL; k is below the views the flags need; n is 1 to 3, or n > 0 "
-     "with plane or image NULL; info or opt has a size below its struct's; an unknown "
-     "flag; a distortion_z that is NaN or infinite; tol is negative, NaN or infinite; "
-     "or a bad refinement option."},
-    {"p2_calibrate_from_homographies", -2,
-     "An entry of hs, plane, image or of the principal point is NaN or infinite."},
-    {"p2_calibrate_from_homographies", -3,
-     "The views do not determine K: a pencil of conics w (parallel planes, rotations "
-     "about the optical axis), a w that is not positive definite, an H that is zero or "
-     "sees the plane edge on, image points all equal, or a point behind its camera "
-     "under the closed form."},
-    {"p2_calibrate_from_homographies", -5,
-     "LAPACK's SVD did not converge."},
-    {"p2_calibrate_from_homographies", -6,
-     "The workspace of the poses could not be allocated."},
-    {"p2_calibrate_from_homographies", -7,
-     "The residuals call for a lens-distortion model (the radial term's z-score "
-     "exceeds distortion_z); the spread of the image points is subnormal or beyond the "
-     "range of a double; or K or a translation is beyond the range of a double."},
-    {"p2_circle_fit", -1,
-     "A pointer other than rms is NULL, n is below 5 (below 3 for the circles), or tol "
-     "is negative, NaN or infinite."},
-    {"p2_circle_fit", -2,
-     "A coordinate is NaN or infinite."},
-    {"p2_circle_fit", -3,
-     "The points coincide or are collinear to tol or to the rounding of their "
-     "conditioned coordinates (the circles: the smallest singular value of the design "
-     "matrix at most 64 eps of the largest), or (for the ellipses) their conic is not "
-     "an ellipse: five points on no ellipse."},
-    {"p2_circle_fit", -7,
-     "The points are distinct but their spread is beyond what the conditioning can "
-     "hold (subnormal, or beyond DBL_MAX), or a centre coordinate, a semi-axis, the "
-     "radius or *rms exceeds DBL_MAX (three points 1e300 apart, 1e290 off their line, "
-     "are on a circle of radius 5e309); see Range in p2geom(3)."},
-    {"p2_circle_fit_geometric", -1,
-     "A pointer other than rms is NULL, n is below 5 (below 3 for the circles), or tol "
-     "is negative, NaN or infinite."},
-    {"p2_circle_fit_geometric", -2,
-     "A coordinate is NaN or infinite."},
-    {"p2_circle_fit_geometric", -3,
-     "The points coincide or are collinear to tol or to the rounding of their "
-     "conditioned coordinates (the circles: the smallest singular value of the design "
-     "matrix at most 64 eps of the largest), or (for the ellipses) their conic is not "
-     "an ellipse: five points on no ellipse."},
-    {"p2_circle_fit_geometric", -7,
-     "The points are distinct but their spread is beyond what the conditioning can "
-     "hold (subnormal, or beyond DBL_MAX), or a centre coordinate, a semi-axis, the "
-     "radius or *rms exceeds DBL_MAX (three points 1e300 apart, 1e290 off their line, "
-     "are on a circle of radius 5e309); see Range in p2geom(3)."},
-    {"p2_class_dof", -1,
-     "A pointer is NULL, tol is negative, NaN or infinite, or cls is not a class."},
-    {"p2_class_name", -1,
-     "A pointer is NULL, tol is negative, NaN or infinite, or cls is not a class."},
-    {"p2_classify", -1,
-     "A pointer is NULL, tol is negative, NaN or infinite, or cls is not a class."},
-    {"p2_classify", -2,
-     "An entry of h is NaN or infinite."},
-    {"p2_classify", -3,
-     "h is singular to the tolerance tol."},
-    {"p2_collinear", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_collinear", -2,
-     "A coordinate of an input is NaN or infinite."},
-    {"p2_collinear", -3,
-     "An input is the zero vector."},
-    {"p2_concurrent", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_concurrent", -2,
-     "A coordinate of an input is NaN or infinite."},
-    {"p2_concurrent", -3,
-     "An input is the zero vector."},
-    {"p2_conic_axes", -1,
-     "A pointer is NULL, tol is negative, NaN or infinite; for p2_conic_from_axes(), "
-     "kind is not an ellipse, circle or hyperbola, a semi-axis is not positive, or a "
-     "!= b for a circle."},
-    {"p2_conic_axes", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_conic_axes", -3,
-     "The conic is degenerate or imaginary (or zero), or, for p2_conic_from_axes(), "
-     "the matrix overflows."},
-    {"p2_conic_axes", -4,
-     "The conic is a parabola, whose centre is ideal."},
-    {"p2_conic_axes", -7,
-     "The conic's centre is so far from the origin, for its size, that the matrix "
-     "holds its centred constant f' to less than 2^-20 relative (for the centre: that "
-     "the matrix is within rounding of a line pair or a point there, which it cannot "
-     "tell from a small conic), or the centre is beyond the range of a double."},
-    {"p2_conic_center", -1,
-     "A pointer is NULL, tol is negative, NaN or infinite; for p2_conic_from_axes(), "
-     "kind is not an ellipse, circle or hyperbola, a semi-axis is not positive, or a "
-     "!= b for a circle."},
-    {"p2_conic_center", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_conic_center", -3,
-     "The conic is degenerate or imaginary (or zero), or, for p2_conic_from_axes(), "
-     "the matrix overflows."},
-    {"p2_conic_center", -7,
-     "The conic's centre is so far from the origin, for its size, that the matrix "
-     "holds its centred constant f' to less than 2^-20 relative (for the centre: that "
-     "the matrix is within rounding of a line pair or a point there, which it cannot "
-     "tell from a small conic), or the centre is beyond the range of a double."},
-    {"p2_conic_classify", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_conic_classify", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_conic_classify", -3,
-     "The symmetric part of c is zero."},
-    {"p2_conic_classify", -7,
-     "The centre of the conic lies beyond the range of a double (its 2 x 2 block "
-     "nearly singular against a linear part near the largest double)."},
-    {"p2_conic_contains", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_conic_contains", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_conic_contains", -3,
-     "The symmetric part of c is zero, or x is the zero vector."},
-    {"p2_conic_curvature", -1,
-     "A pointer is NULL, tol is negative, NaN or infinite, a semi-axis is not "
-     "positive, or t1 < t0."},
-    {"p2_conic_curvature", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_conic_curvature", -3,
-     "The conic is zero, or the gradient vanishes at the point (the centre, or the "
-     "vertex of a line pair)."},
-    {"p2_conic_curvature", -7,
-     "The result overflows, or (for p2_conic_curvature()) the conic's centre lies "
-     "beyond the range of a double."},
-    {"p2_conic_distance", -1,
-     "A pointer other than foot is NULL, a semi-axis is not positive, or tol is "
-     "negative, NaN or infinite."},
-    {"p2_conic_distance", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_conic_distance", -3,
-     "The conic is degenerate to tol (a line pair, a line twice, or no real point), or "
-     "a parabola to tol only (a thin ellipse or hyperbola that has no axes at tol)."},
-    {"p2_conic_distance", -7,
-     "The matrix cannot hold the conic's centred constant (p2_conic_axes(3)) or its "
-     "vertex (a parabola whose vertex is known to less than 2^-20 of its focal length, "
-     "or lies beyond DBL_MAX), or the distance or a foot coordinate exceeds DBL_MAX. "
-     "For."},
-    {"p2_conic_dual", -1,
-     "A pointer is NULL."},
-    {"p2_conic_dual", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_conic_dual", -3,
-     "The symmetric part of c is zero, or a point is the zero vector."},
-    {"p2_conic_eval", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_conic_eval", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_conic_eval", -7,
-     "X^T C x exceeds DBL_MAX in magnitude (see Range in p2geom(3))."},
-    {"p2_conic_fit", -1,
-     "A pointer is NULL, n is below 5, or tol is negative, NaN or infinite."},
-    {"p2_conic_fit", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_conic_fit", -3,
-     "All the points coincide, five points of p2_conic_fit_ellipse() are on no "
-     "ellipse, or the fit is not determined to tol, or its conic is not representable "
-     "in double precision: points spread much beyond 1e150 or below 1e-150, or centred "
-     "so far from the origin that the square of the distance overflows."},
-    {"p2_conic_fit", -7,
-     "The points are distinct but their spread is beyond the range the conditioning "
-     "can hold: subnormal (below about 1e-308, where the scale sqrt(2) / spread "
-     "exceeds DBL_MAX), or beyond DBL_MAX itself (see Range in p2geom(3)); never "
-     "reported as P2_EDEGENERATE."},
-    {"p2_conic_fit_ellipse", -1,
-     "A pointer is NULL, n is below 5, or tol is negative, NaN or infinite."},
-    {"p2_conic_fit_ellipse", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_conic_fit_ellipse", -3,
-     "All the points coincide, five points of p2_conic_fit_ellipse() are on no "
-     "ellipse, or the fit is not determined to tol, or its conic is not representable "
-     "in double precision: points spread much beyond 1e150 or below 1e-150, or centred "
-     "so far from the origin that the square of the distance overflows."},
-    {"p2_conic_fit_ellipse", -7,
-     "The points are distinct but their spread is beyond the range the conditioning "
-     "can hold: subnormal (below about 1e-308, where the scale sqrt(2) / spread "
-     "exceeds DBL_MAX), or beyond DBL_MAX itself (see Range in p2geom(3)); never "
-     "reported as P2_EDEGENERATE."},
-    {"p2_conic_from_axes", -1,
-     "A pointer is NULL, tol is negative, NaN or infinite; for p2_conic_from_axes(), "
-     "kind is not an ellipse, circle or hyperbola, a semi-axis is not positive, or a "
-     "!= b for a circle."},
-    {"p2_conic_from_axes", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_conic_from_axes", -3,
-     "The conic is degenerate or imaginary (or zero), or, for p2_conic_from_axes(), "
-     "the matrix overflows."},
-    {"p2_conic_from_coeffs", -1,
-     "A pointer is NULL."},
-    {"p2_conic_from_coeffs", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_conic_from_lines", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_conic_from_lines", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_conic_from_lines", -3,
-     "The symmetric part of c is zero or a line is the zero vector; for "
-     "p2_conic_split() the rank is 3; for p2_conic_vertex() the rank is not 2."},
-    {"p2_conic_intersect", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_conic_intersect", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_conic_intersect", -3,
-     "A conic is zero, the two conics coincide, or they share a line."},
-    {"p2_conic_intersect_line", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_conic_intersect_line", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_conic_intersect_line", -3,
-     "The symmetric part of c is zero or the vector is zero; for "
-     "p2_conic_intersect_line() the line is a component of the conic; for "
-     "p2_conic_tangents_from_point() the conic is a line counted twice and x is off it "
-     "(every line through x is then tangent), or x is the one real point of a complex "
-     "line pair."},
-    {"p2_conic_is_tangent_line", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_conic_is_tangent_line", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_conic_is_tangent_line", -3,
-     "The symmetric part of c is zero or the vector is zero; for "
-     "p2_conic_intersect_line() the line is a component of the conic; for "
-     "p2_conic_tangents_from_point() the conic is a line counted twice and x is off it "
-     "(every line through x is then tangent), or x is the one real point of a complex "
-     "line pair."},
-    {"p2_conic_parabola", -1,
-     "A pointer is NULL, or focal is not positive."},
-    {"p2_conic_parabola", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_conic_parabola", -3,
-     "axis is the zero vector."},
-    {"p2_conic_parabola", -7,
-     "The matrix overflows (a vertex near the largest double)."},
-    {"p2_conic_polar", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_conic_polar", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_conic_polar", -3,
-     "The symmetric part of c is zero, the vector is zero; for p2_conic_polar() and "
-     "p2_conic_tangent() x is a singular point; for p2_conic_tangent() x is not on the "
-     "conic; for p2_conic_pole() the conic is degenerate."},
-    {"p2_conic_pole", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_conic_pole", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_conic_pole", -3,
-     "The symmetric part of c is zero, the vector is zero; for p2_conic_polar() and "
-     "p2_conic_tangent() x is a singular point; for p2_conic_tangent() x is not on the "
-     "conic; for p2_conic_pole() the conic is degenerate."},
-    {"p2_conic_rank", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_conic_rank", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_conic_rank", -3,
-     "The symmetric part of c is zero or a line is the zero vector; for "
-     "p2_conic_split() the rank is 3; for p2_conic_vertex() the rank is not 2."},
-    {"p2_conic_rank", -7,
-     "The centre of the conic lies beyond the range of a double (its 2 x 2 block "
-     "nearly singular against a linear part near the largest double)."},
-    {"p2_conic_split", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_conic_split", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_conic_split", -3,
-     "The symmetric part of c is zero or a line is the zero vector; for "
-     "p2_conic_split() the rank is 3; for p2_conic_vertex() the rank is not 2."},
-    {"p2_conic_split", -7,
-     "The centre of the conic lies beyond the range of a double (its 2 x 2 block "
-     "nearly singular against a linear part near the largest double)."},
-    {"p2_conic_symmetrize", -1,
-     "A pointer is NULL."},
-    {"p2_conic_symmetrize", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_conic_tangent", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_conic_tangent", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_conic_tangent", -3,
-     "The symmetric part of c is zero, the vector is zero; for p2_conic_polar() and "
-     "p2_conic_tangent() x is a singular point; for p2_conic_tangent() x is not on the "
-     "conic; for p2_conic_pole() the conic is degenerate."},
-    {"p2_conic_tangents_from_point", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_conic_tangents_from_point", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_conic_tangents_from_point", -3,
-     "The symmetric part of c is zero or the vector is zero; for "
-     "p2_conic_intersect_line() the line is a component of the conic; for "
-     "p2_conic_tangents_from_point() the conic is a line counted twice and x is off it "
-     "(every line through x is then tangent), or x is the one real point of a complex "
-     "line pair."},
-    {"p2_conic_tangents_from_point", -7,
-     "The conic's centre lies beyond the range of a double (p2_conic_rank(3))."},
-    {"p2_conic_through_points", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_conic_through_points", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_conic_through_points", -3,
-     "A vector is zero, or the system has rank < 5 to tol."},
-    {"p2_conic_to_coeffs", -1,
-     "A pointer is NULL."},
-    {"p2_conic_to_coeffs", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_conic_to_coeffs", -7,
-     "A sum c_ij + c_ji exceeds DBL_MAX in magnitude (see Range in p2geom(3))."},
-    {"p2_conic_vertex", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_conic_vertex", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_conic_vertex", -3,
-     "The symmetric part of c is zero or a line is the zero vector; for "
-     "p2_conic_split() the rank is 3; for p2_conic_vertex() the rank is not 2."},
-    {"p2_conic_vertex", -7,
-     "The centre of the conic lies beyond the range of a double (its 2 x 2 block "
-     "nearly singular against a linear part near the largest double)."},
-    {"p2_cross_ratio", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_cross_ratio", -2,
-     "A coordinate is NaN or infinite."},
-    {"p2_cross_ratio", -3,
-     "A point is (0, 0, 0) or (0, 0); the points are not collinear (the lines not "
-     "concurrent) or all coincide; or x1 = x3 or x2 = x4."},
-    {"p2_cross_ratio", -7,
-     "The cross ratio exceeds DBL_MAX: x1 and x3 (or x2 and x4) are distinct, but so "
-     "close (with a tol below their bracket) that the quotient overflows (see Range in "
-     "p2geom(3))."},
-    {"p2_cross_ratio_lines", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_cross_ratio_lines", -2,
-     "A coordinate is NaN or infinite."},
-    {"p2_cross_ratio_lines", -3,
-     "A point is (0, 0, 0) or (0, 0); the points are not collinear (the lines not "
-     "concurrent) or all coincide; or x1 = x3 or x2 = x4."},
-    {"p2_cross_ratio_lines", -7,
-     "The cross ratio exceeds DBL_MAX: x1 and x3 (or x2 and x4) are distinct, but so "
-     "close (with a tol below their bracket) that the quotient overflows (see Range in "
-     "p2geom(3))."},
-    {"p2_decompose_pas", -1,
-     "A pointer is NULL, d->size is less than sizeof(p2_decomposition), or tol is "
-     "negative, NaN or infinite."},
-    {"p2_decompose_pas", -2,
-     "An entry of h is NaN or infinite."},
-    {"p2_decompose_pas", -3,
-     "h is singular, or h33 = 0 (p2_decompose_sap()), or det A = 0 "
-     "(p2_decompose_pas()), to the tolerance."},
-    {"p2_decompose_pas", -7,
+     "entries, which a lenient tol accepts as affine (see Range in p2geom(3)).";
+static const char t1[] =
+     "A conic is zero, the two conics coincide, or they share a line.";
+static const char t2[] =
+     "A coordinate is NaN or infinite.";
+static const char t3[] =
+     "A coordinate of a quadruple is NaN or infinite.";
+static const char t4[] =
+     "A coordinate of an image H x exceeds DBL_MAX in magnitude; nothing is written "
+     "(see Range in p2geom(3)). p2_map_points() reports such an image as ideal, as "
+     "above.";
+static const char t5[] =
+     "A coordinate of an image exceeds DBL_MAX in magnitude; nothing is written (see "
+     "Range in p2geom(3)).";
+static const char t6[] =
+     "A coordinate of an input is NaN or infinite.";
+static const char t7[] =
+     "A coordinate of the input is NaN or infinite.";
+static const char t8[] =
+     "A coordinate or a weight is NaN or infinite.";
+static const char t9[] =
+     "A corner coordinate is NaN or infinite.";
+static const char t10[] =
+     "A corner of R has w <= 0: the picture crosses the vanishing line of H or lies "
+     "behind it; or a corner image is so near the vanishing line that it exceeds the "
+     "range of a double.";
+static const char t11[] =
+     "A distance or a foot coordinate exceeds DBL_MAX (points near DBL_MAX; see Range "
+     "in p2geom(3)); nothing is written.";
+static const char t12[] =
      "A is so nearly singular (with a tol below the rounding of det A) that v = A^-T w "
-     "or the scale exceeds DBL_MAX (see Range in p2geom(3))."},
-    {"p2_decompose_sap", -1,
+     "or the scale exceeds DBL_MAX (see Range in p2geom(3)).";
+static const char t13[] =
+     "A line coordinate is NaN or infinite.";
+static const char t14[] =
+     "A line is the line at infinity (l1 = l2 = 0): it has no direction.";
+static const char t15[] =
+     "A line is the line at infinity (l1 = l2 = 0): it has no finite foot.";
+static const char t16[] =
+     "A line is the zero vector, the points and feet of either side coincide, or the "
+     "configuration does not determine H to the tolerance tol.";
+static const char t17[] =
+     "A number given is NaN or infinite.";
+static const char t18[] =
+     "A point is (0, 0, 0) or (0, 0); the points are not collinear (the lines not "
+     "concurrent) or all coincide; or x1 = x3 or x2 = x4.";
+static const char t19[] =
+     "A point is finite but so far out (with a tiny tol) that x1/x3 or x2/x3 exceeds "
+     "DBL_MAX, or the ratio does (see Range in p2geom(3)).";
+static const char t20[] =
+     "A point is ideal, or a line is the line at infinity.";
+static const char t21[] =
+     "A point is the zero vector, a and b coincide to tol, or (in P^2) c is not on the "
+     "line of a and b to tol.";
+static const char t22[] =
+     "A point or line is (0, 0, 0); x3 = x4 (relative to the size of their "
+     "coordinates); the second triangle is flat.";
+static const char t23[] =
+     "A point the metric maps has an image at infinity (|c| within the rounding of its "
+     "terms, the test of p2_homography_refine(3)); an overflow or underflow is never "
+     "taken for one.";
+static const char t24[] =
      "A pointer is NULL, d->size is less than sizeof(p2_decomposition), or tol is "
-     "negative, NaN or infinite."},
-    {"p2_decompose_sap", -2,
-     "An entry of h is NaN or infinite."},
-    {"p2_decompose_sap", -3,
-     "h is singular, or h33 = 0 (p2_decompose_sap()), or det A = 0 "
-     "(p2_decompose_pas()), to the tolerance."},
-    {"p2_decompose_sap", -7,
+     "negative, NaN or infinite.";
+static const char t25[] =
+     "A pointer is NULL, eps is not 1 or -1, s < 0, or tol is negative, NaN or "
+     "infinite; or h is not an isometry (a similarity) to the tolerance.";
+static const char t26[] =
+     "A pointer is NULL, info->size or opt->size is too small, an option is out of its "
+     "range, a side of image_size is 0 or above 2^30, or n is too large.";
+static const char t27[] =
+     "A pointer is NULL, n < 2, or tol is negative, NaN or infinite.";
+static const char t28[] =
+     "A pointer is NULL, n < 2, orientation is not one of the three values of enum "
+     "p2_orientation, a weight is negative, or tol is negative, NaN or infinite.";
+static const char t29[] =
+     "A pointer is NULL, n < 3, a weight is negative, or tol is negative, NaN or "
+     "infinite.";
+static const char t30[] =
+     "A pointer is NULL, n < 3, info->size is too small, a weight is negative, or tol "
+     "is negative, NaN or infinite.";
+static const char t31[] =
+     "A pointer is NULL, n < 5, or tol is negative, NaN or infinite.";
+static const char t32[] =
+     "A pointer is NULL, n is below 5, or tol is negative, NaN or infinite.";
+static const char t33[] =
+     "A pointer is NULL, or a width or height is not > 0.";
+static const char t34[] =
+     "A pointer is NULL, or focal is not positive.";
+static const char t35[] =
+     "A pointer is NULL, or tol is negative, NaN or infinite.";
+static const char t36[] =
+     "A pointer is NULL, parts->size is less than sizeof(p2_affine_parts), tol is "
+     "negative, NaN or infinite, or h is not affine to the tolerance tol (see "
+     "p2_classify(3)).";
+static const char t37[] =
+     "A pointer is NULL, tol is negative, NaN or infinite, a semi-axis is not "
+     "positive, or t1 < t0.";
+static const char t38[] =
+     "A pointer is NULL, tol is negative, NaN or infinite, a size is above 2^30, or a "
+     "side of image_size is 0.";
+static const char t39[] =
+     "A pointer is NULL, tol is negative, NaN or infinite, or a size is above 2^30.";
+static const char t40[] =
+     "A pointer is NULL, tol is negative, NaN or infinite, or cls is not a class.";
+static const char t41[] =
+     "A pointer is NULL, tol is negative, NaN or infinite, or h is not affine "
+     "(p2_affine_params()) or not an elation (p2_elation_params()) to the tolerance.";
+static const char t42[] =
+     "A pointer is NULL, tol is negative, NaN or infinite; for p2_conic_from_axes(), "
+     "kind is not an ellipse, circle or hyperbola, a semi-axis is not positive, or a "
+     "!= b for a circle.";
+static const char t43[] =
+     "A pointer is NULL.";
+static const char t44[] =
+     "A pointer is NULL; an image has NULL data, an unknown sample type, a channel "
+     "count outside 1..4, a zero width or height, a side above 2^30, a width x "
+     "channels x sample size or a (height - 1) x stride + row beyond SIZE_MAX, a "
+     "stride shorter than a row or not a whole number of samples, or data not aligned "
+     "to its sample; the two images differ in type or channels; their buffers overlap; "
+     "an option is unknown (size too small, interpolation, border, flags), tol is "
+     "negative, NaN or infinite, or the row range is not within the destination.";
+static const char t45[] =
+     "A pointer other than foot is NULL, a semi-axis is not positive, or tol is "
+     "negative, NaN or infinite.";
+static const char t46[] =
+     "A pointer other than rms is NULL, n is below 5 (below 3 for the circles), or tol "
+     "is negative, NaN or infinite.";
+static const char t47[] =
+     "A pointer other than segments, opt or work is NULL, or segments is NULL with "
+     "capacity > 0; the image is not a valid descriptor of one channel (no data, an "
+     "unknown sample type, channels other than 1, a zero side or one above 2^24, a "
+     "stride shorter than a row or not a whole number of samples, data not aligned to "
+     "its sample); the resampled image has 2^32 points or more, or so many that the "
+     "workspace's size exceeds the range of size_t; opt->size is too small, scale is "
+     "neither 0 nor in [1/256, 1] or either option is NaN or infinite; work is given "
+     "with work_size below the size needed.";
+static const char t48[] =
+     "A required pointer is NULL, n < 4, cost is not an enum p2_cost, tol is negative, "
+     "NaN or infinite, or an argument of the refinement is invalid "
+     "(p2_homography_refine(3)).";
+static const char t49[] =
+     "A residual exceeds DBL_MAX: each is computed as a distance, without squares, and "
+     "the RMS scaled by the largest, so that any residual a double holds is returned; "
+     "or the entries of h differ in magnitude by more than a double's range: every "
+     "metric is computed on H / |H|_F, and an entry of that below DBL_MIN would lose "
+     "its digits (see Range in p2geom(3)).";
+static const char t50[] =
+     "A size taken from the quadrilateral (width or height 0) is above 2^30.";
+static const char t51[] =
+     "A sum c_ij + c_ji exceeds DBL_MAX in magnitude (see Range in p2geom(3)).";
+static const char t52[] =
+     "A vector is zero, or the system has rank < 5 to tol.";
+static const char t53[] =
+     "A workspace of n segments could not be allocated.";
+static const char t54[] =
+     "All the points coincide, five points of p2_conic_fit_ellipse() are on no "
+     "ellipse, or the fit is not determined to tol, or its conic is not representable "
+     "in double precision: points spread much beyond 1e150 or below 1e-150, or centred "
+     "so far from the origin that the square of the distance overflows.";
+static const char t55[] =
+     "An entry a_ij / h33 exceeds DBL_MAX in magnitude (possible only for tol < 1 / "
+     "DBL_MAX).";
+static const char t56[] =
+     "An entry of A / h33 or t / h33 exceeds DBL_MAX: h33 is tiny beside the other "
+     "entries, which a lenient tol accepts as affine (see Range in p2geom(3)).";
+static const char t57[] =
+     "An entry of A / h33 or t / h33 exceeds DBL_MAX: h33 is tiny beside the other "
+     "entries, which a lenient tol accepts as an isometry (a similarity) (see Range in "
+     "p2geom(3)).";
+static const char t58[] =
+     "An entry of a is NaN or infinite.";
+static const char t59[] =
+     "An entry of a or b is NaN or infinite.";
+static const char t60[] =
+     "An entry of an h[j] or a coordinate of a point is NaN or infinite.";
+static const char t61[] =
+     "An entry of dual or of inside is NaN or infinite.";
+static const char t62[] =
+     "An entry of h is NaN or infinite, or a coordinate of an input point is (but for "
+     "p2_map_points_flagged(), which flags such a point).";
+static const char t63[] =
+     "An entry of h is NaN or infinite.";
+static const char t64[] =
+     "An entry of h or a coordinate of src is NaN or infinite.";
+static const char t65[] =
+     "An entry of h or a parameter is NaN or infinite.";
+static const char t66[] =
+     "An entry of h or of an input is NaN or infinite.";
+static const char t67[] =
+     "An entry of h or of fill is NaN or infinite.";
+static const char t68[] =
+     "An entry of h, a width or a height is NaN or infinite.";
+static const char t69[] =
+     "An entry of h, k or k2 is NaN or infinite.";
+static const char t70[] =
+     "An entry of h, k, src or dst is NaN or infinite.";
+static const char t71[] =
+     "An entry of h, src, dst or src_hat (when not NULL, whatever the metric) is NaN "
+     "or infinite.";
+static const char t72[] =
+     "An entry of h0, src or dst is NaN or infinite.";
+static const char t73[] =
+     "An entry of hs, plane, image or of the principal point is NaN or infinite.";
+static const char t74[] =
+     "An entry of l or of inside is NaN or infinite.";
+static const char t75[] =
+     "An entry of opt->quality is NaN or infinite.";
+static const char t76[] =
+     "An entry of src or dst is NaN or infinite.";
+static const char t77[] =
+     "An entry of src, dst or opt->quality is NaN or infinite.";
+static const char t78[] =
+     "An entry of the four motions (also of a slot after the first count), of k, k2, "
+     "src or dst is NaN or infinite.";
+static const char t79[] =
+     "An entry of the product exceeds DBL_MAX in magnitude (see Range in p2geom(3); "
+     "products whose terms overflow but whose sum does not are computed on operands "
+     "scaled by powers of two).";
+static const char t80[] =
+     "An f32 sample is NaN or infinite, or of magnitude above 2^48 / 255 (about "
+     "1.1e12, a grey level where the gradient's square would overflow a float).";
+static const char t81[] =
+     "An h[j] is zero.";
+static const char t82[] =
+     "An input contains NaN or an infinity.";
+static const char t83[] =
+     "An input entry is NaN or infinite.";
+static const char t84[] =
+     "An input is the zero vector, or the two inputs are the same point (line) to the "
+     "tolerance tol.";
+static const char t85[] =
+     "An input is the zero vector.";
+static const char t86[] =
+     "Det A = 0.";
+static const char t87[] =
+     "Det H = 0.";
+static const char t88[] =
+     "Fewer than two families of parallel lines of one plane in the segments (fewer "
+     "than four segments, the endpoints all one point, or the region on the vanishing "
+     "line).";
+static const char t89[] =
+     "Fewer than two segments of positive weight, a segment of zero length to the "
+     "tolerance, the endpoints all one point, or the segments on one line (the point "
+     "is free along it).";
+static const char t90[] =
+     "H squashes the picture onto a line or a point (a singular H), or the fitted H "
+     "exceeds the range of a double.";
+static const char t91[] =
      "H33 is so small beside H (with a tol below it) that t = (h13, h23) / h33 or s "
-     "exceeds DBL_MAX."},
-    {"p2_dual_conic_circular_points", -1,
-     "A pointer is NULL."},
-    {"p2_dual_conic_from_orthogonal_lines", -1,
-     "A pointer is NULL, n < 5, or tol is negative, NaN or infinite."},
-    {"p2_dual_conic_from_orthogonal_lines", -2,
-     "A line coordinate is NaN or infinite."},
-    {"p2_dual_conic_from_orthogonal_lines", -3,
-     "The pairs do not determine C*': the second smallest singular value of the "
-     "conditioned system is <= tol times the largest (repeated or otherwise dependent "
-     "pairs), or the feet coincide."},
-    {"p2_dual_conic_from_orthogonal_lines", -4,
-     "A line is the line at infinity (l1 = l2 = 0): it has no finite foot."},
-    {"p2_dual_conic_from_orthogonal_lines", -5,
-     "LAPACK did not converge."},
-    {"p2_dual_conic_from_orthogonal_lines", -7,
+     "exceeds DBL_MAX.";
+static const char t92[] =
+     "LAPACK did not converge.";
+static const char t93[] =
+     "LAPACK's SVD did not converge.";
+static const char t94[] =
+     "More segments than capacity; count holds their number.";
+static const char t95[] =
+     "Neither form holds h: h_ij / |h33| overflows and |H|_F = 1 flushes a nonzero "
+     "entry to zero (entries 1e300 and 1e-200 in one matrix).";
+static const char t96[] =
+     "The DLT maps a point the cost needs to infinity.";
+static const char t97[] =
+     "The SVD did not converge.";
+static const char t98[] =
+     "The centre of the conic lies beyond the range of a double (its 2 x 2 block "
+     "nearly singular against a linear part near the largest double).";
+static const char t99[] =
+     "The configuration does not determine H: coincident points, all points on one "
+     "line, rank deficiency of the DLT (p2_homography_dlt(3)).";
+static const char t100[] =
+     "The conic is a parabola, whose centre is ideal.";
+static const char t101[] =
+     "The conic is degenerate or imaginary (or zero), or, for p2_conic_from_axes(), "
+     "the matrix overflows.";
+static const char t102[] =
+     "The conic is degenerate to tol (a line pair, a line twice, or no real point), or "
+     "a parabola to tol only (a thin ellipse or hyperbola that has no axes at tol).";
+static const char t103[] =
+     "The conic is zero, or the gradient vanishes at the point (the centre, or the "
+     "vertex of a line pair).";
+static const char t104[] =
+     "The conic's centre is so far from the origin, for its size, that the matrix "
+     "holds its centred constant f' to less than 2^-20 relative (for the centre: that "
+     "the matrix is within rounding of a line pair or a point there, which it cannot "
+     "tell from a small conic), or the centre is beyond the range of a double.";
+static const char t105[] =
+     "The conic's centre lies beyond the range of a double (p2_conic_rank(3)).";
+static const char t106[] =
+     "The covariance or the RMS distance is beyond the range of a double in the units "
+     "of the segments (segments 1e-200 long with one-pixel noise).";
+static const char t107[] =
+     "The cross ratio exceeds DBL_MAX: x1 and x3 (or x2 and x4) are distinct, but so "
+     "close (with a tol below their bracket) that the quotient overflows (see Range in "
+     "p2geom(3)).";
+static const char t108[] =
+     "The determinant, or an entry of the adjugate, exceeds DBL_MAX in magnitude (see "
+     "Range in p2geom(3); terms that overflow in a representable result are computed "
+     "on rows scaled by powers of two).";
+static const char t109[] =
+     "The endpoints are all one point.";
+static const char t110[] =
      "The feet of the lines are distinct but their spread is beyond the range the "
      "conditioning can hold: subnormal (below about 1e-308, where the scale sqrt(2) / "
      "spread exceeds DBL_MAX), or beyond DBL_MAX itself (see Range in p2geom(3)); "
-     "never reported as P2_EDEGENERATE."},
-    {"p2_dual_conic_from_orthogonal_lines_affine", -1,
-     "A pointer is NULL, n < 2, or tol is negative, NaN or infinite."},
-    {"p2_dual_conic_from_orthogonal_lines_affine", -2,
-     "A line coordinate is NaN or infinite."},
-    {"p2_dual_conic_from_orthogonal_lines_affine", -3,
+     "never reported as P2_EDEGENERATE.";
+static const char t111[] =
+     "The images are P2_SAMPLE_F32 and an entry of fill lies beyond FLT_MAX in "
+     "magnitude (integer types saturate the fill, as they do pixels).";
+static const char t112[] =
+     "The input is the zero vector, which is neither a point nor a line.";
+static const char t113[] =
+     "The matrix cannot hold the conic's centred constant (p2_conic_axes(3)) or its "
+     "vertex (a parabola whose vertex is known to less than 2^-20 of its focal length, "
+     "or lies beyond DBL_MAX), or the distance or a foot coordinate exceeds DBL_MAX. "
+     "For.";
+static const char t114[] =
+     "The matrix overflows (a vertex near the largest double).";
+static const char t115[] =
+     "The pairs do not determine C*': the second smallest singular value of the "
+     "conditioned system is <= tol times the largest (repeated or otherwise dependent "
+     "pairs), or the feet coincide.";
+static const char t116[] =
      "The pairs do not determine S: the second smallest singular value of the system "
      "is <= tol times the largest (repeated pairs, or pairs of the same two "
      "directions); or the solution is not a metric: det S <= tol (trace S)^2 (S not "
-     "positive definite, as from pairs that no affinity makes orthogonal)."},
-    {"p2_dual_conic_from_orthogonal_lines_affine", -4,
-     "A line is the line at infinity (l1 = l2 = 0): it has no direction."},
-    {"p2_dual_conic_from_orthogonal_lines_affine", -5,
-     "LAPACK did not converge."},
-    {"p2_dual_conic_from_points", -1,
-     "A pointer is NULL."},
-    {"p2_dual_conic_from_points", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_dual_conic_from_points", -3,
-     "The symmetric part of c is zero, or a point is the zero vector."},
-    {"p2_dual_conic_through_lines", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_dual_conic_through_lines", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_dual_conic_through_lines", -3,
-     "A vector is zero, or the system has rank < 5 to tol."},
-    {"p2_elation_make", -1,
-     "A pointer is NULL, tol is negative, NaN or infinite, or h is not affine "
-     "(p2_affine_params()) or not an elation (p2_elation_params()) to the tolerance."},
-    {"p2_elation_make", -2,
-     "A number given is NaN or infinite."},
-    {"p2_elation_make", -3,
-     "V33 = 0."},
-    {"p2_elation_params", -1,
-     "A pointer is NULL, tol is negative, NaN or infinite, or h is not affine "
-     "(p2_affine_params()) or not an elation (p2_elation_params()) to the tolerance."},
-    {"p2_elation_params", -2,
-     "A number given is NaN or infinite."},
-    {"p2_elation_params", -3,
-     "h is singular to the tolerance."},
-    {"p2_ellipse_arc_bbox", -1,
-     "A pointer is NULL, tol is negative, NaN or infinite, a semi-axis is not "
-     "positive, or t1 < t0."},
-    {"p2_ellipse_arc_bbox", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_ellipse_arc_bbox", -7,
-     "The result overflows, or (for p2_conic_curvature()) the conic's centre lies "
-     "beyond the range of a double."},
-    {"p2_ellipse_bbox", -1,
-     "A pointer is NULL, tol is negative, NaN or infinite, a semi-axis is not "
-     "positive, or t1 < t0."},
-    {"p2_ellipse_bbox", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_ellipse_bbox", -7,
-     "The result overflows, or (for p2_conic_curvature()) the conic's centre lies "
-     "beyond the range of a double."},
-    {"p2_ellipse_distances", -1,
-     "A pointer other than foot is NULL, a semi-axis is not positive, or tol is "
-     "negative, NaN or infinite."},
-    {"p2_ellipse_distances", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_ellipse_distances", -7,
-     "A distance or a foot coordinate exceeds DBL_MAX (points near DBL_MAX; see Range "
-     "in p2geom(3)); nothing is written."},
-    {"p2_ellipse_fit", -1,
-     "A pointer other than rms is NULL, n is below 5 (below 3 for the circles), or tol "
-     "is negative, NaN or infinite."},
-    {"p2_ellipse_fit", -2,
-     "A coordinate is NaN or infinite."},
-    {"p2_ellipse_fit", -3,
-     "The points coincide or are collinear to tol or to the rounding of their "
-     "conditioned coordinates (the circles: the smallest singular value of the design "
-     "matrix at most 64 eps of the largest), or (for the ellipses) their conic is not "
-     "an ellipse: five points on no ellipse."},
-    {"p2_ellipse_fit", -7,
-     "The points are distinct but their spread is beyond what the conditioning can "
-     "hold (subnormal, or beyond DBL_MAX), or a centre coordinate, a semi-axis, the "
-     "radius or *rms exceeds DBL_MAX (three points 1e300 apart, 1e290 off their line, "
-     "are on a circle of radius 5e309); see Range in p2geom(3)."},
-    {"p2_ellipse_fit_geometric", -1,
-     "A pointer other than rms is NULL, n is below 5 (below 3 for the circles), or tol "
-     "is negative, NaN or infinite."},
-    {"p2_ellipse_fit_geometric", -2,
-     "A coordinate is NaN or infinite."},
-    {"p2_ellipse_fit_geometric", -3,
-     "The points coincide or are collinear to tol or to the rounding of their "
-     "conditioned coordinates (the circles: the smallest singular value of the design "
-     "matrix at most 64 eps of the largest), or (for the ellipses) their conic is not "
-     "an ellipse: five points on no ellipse."},
-    {"p2_ellipse_fit_geometric", -7,
-     "The points are distinct but their spread is beyond what the conditioning can "
-     "hold (subnormal, or beyond DBL_MAX), or a centre coordinate, a semi-axis, the "
-     "radius or *rms exceeds DBL_MAX (three points 1e300 apart, 1e290 off their line, "
-     "are on a circle of radius 5e309); see Range in p2geom(3)."},
-    {"p2_euclidean_fit", -1,
-     "A pointer is NULL, n < 2, orientation is not one of the three values of enum "
-     "p2_orientation, a weight is negative, or tol is negative, NaN or infinite."},
-    {"p2_euclidean_fit", -2,
-     "A coordinate or a weight is NaN or infinite."},
-    {"p2_euclidean_fit", -3,
-     "The points of either side coincide, or R is undetermined to the tolerance tol."},
-    {"p2_euclidean_fit", -7,
+     "positive definite, as from pairs that no affinity makes orthogonal).";
+static const char t117[] =
+     "The point is ideal, or a line is the line at infinity, to the tolerance tol (or, "
+     "with a tiny tol, the distance overflows).";
+static const char t118[] =
+     "The points and feet of a side are distinct but their spread is beyond the range "
+     "the conditioning can hold: subnormal (below about 1e-308, where the scale "
+     "sqrt(2) / spread exceeds DBL_MAX), or beyond DBL_MAX itself (see Range in "
+     "p2geom(3)); never reported as P2_EDEGENERATE. This is checked before the lines "
+     "themselves, so that a zero line among such feet gives this code. Or H at unit "
+     "norm cannot hold the estimate (see Range).";
+static const char t119[] =
      "The points are distinct but their spread is beyond the range the conditioning "
      "can hold: subnormal (below about 1e-308, where the scale sqrt(2) / spread "
      "exceeds DBL_MAX), or beyond DBL_MAX itself (see Range in p2geom(3)); never "
-     "reported as P2_EDEGENERATE. Or the scale k, or t, of the similarity exceeds "
-     "DBL_MAX: the spreads of the two sides are more than DBL_MAX apart."},
-    {"p2_euclidean_robust", -1,
-     "h, src, dst or bytes is NULL; n is below the sample size (4, 3, 2, 2; 2 for the "
-     "work size) or so large that the workspace size overflows; threshold is not a "
-     "finite number > 0 (>= 0 with P2_SCORE_LMEDS); info->size or opt->size is smaller "
-     "than version 1.1 of its struct; opt->confidence is not 0 and not in (0, 1); "
-     "opt->max_iter or opt->min_iter is negative, or opt->min_iter exceeds the "
-     "effective max_iter; opt->scoring is not 0 or an enum p2_score; opt->lo_iter is "
-     "outside [P2_ROBUST_OFF, 100]; opt->refine is neither P2_ROBUST_IRLS, "
-     "P2_ROBUST_OFF nor an enum p2_cost; work is given with work_size below the size "
-     "needed."},
-    {"p2_euclidean_robust", -2,
-     "An entry of src, dst or opt->quality is NaN or infinite."},
-    {"p2_euclidean_robust", -3,
-     "The points of either image all coincide; the n matches are a degenerate minimal "
-     "sample; every sample was degenerate; no model is supported by more than its "
-     "sample; or the inliers of the result do not determine it (for a homography or an "
-     "affinity, fewer than 2 of them off one line). A random model is never returned."},
-    {"p2_euclidean_robust", -6,
-     "work is NULL and the workspace could not be allocated."},
-    {"p2_euclidean_robust", -7,
-     "The points of an image are distinct but their spread is beyond the range the "
-     "conditioning can hold: subnormal (below about 1e-308, where the scale sqrt(2) / "
-     "spread exceeds DBL_MAX), or beyond DBL_MAX itself (see Range in p2geom(3)); "
-     "never reported as P2_EDEGENERATE; or the model at unit norm cannot hold the "
-     "estimate: its vanishing line or translation would round to zero, or the rounding "
-     "of its entries alone moves the images of the data by more than 1e-6 of their "
-     "spread (data far from the origin; see Range in p2_homography_dlt(3))."},
-    {"p2_harmonic_conjugate", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_harmonic_conjugate", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_harmonic_conjugate", -3,
-     "A point is the zero vector, a and b coincide to tol, or (in P^2) c is not on the "
-     "line of a and b to tol."},
-    {"p2_homography_4pt", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_homography_4pt", -2,
-     "A coordinate is NaN or infinite."},
-    {"p2_homography_4pt", -3,
-     "Three of the four points, of either quadruple, are collinear (or two coincide) "
-     "to the tolerance tol, or H is so extreme that its entries leave the range of a "
-     "double."},
-    {"p2_homography_4pt_batch", -1,
-     "h, status, src or dst is NULL with k > 0, k is so large that the array size "
-     "overflows, or tol is negative, NaN or infinite."},
-    {"p2_homography_4pt_batch", -2,
-     "A coordinate of a quadruple is NaN or infinite."},
-    {"p2_homography_dlt", -1,
-     "h, src or dst is NULL, n < 4, info->size is smaller than version 1.0 of the "
-     "struct, a weight is negative, or tol is negative, NaN or infinite."},
-    {"p2_homography_dlt", -2,
-     "A coordinate or a weight is NaN or infinite."},
-    {"p2_homography_dlt", -3,
-     "The points of either side coincide, the system has rank below 8, or the best H "
-     "is singular, to the tolerance tol."},
-    {"p2_homography_dlt", -5,
-     "The SVD did not converge."},
-    {"p2_homography_dlt", -7,
+     "reported as P2_EDEGENERATE.";
+static const char t120[] =
      "The points are distinct but their spread is beyond the range the conditioning "
      "can hold: subnormal (below about 1e-308, where the scale sqrt(2) / spread "
      "exceeds DBL_MAX), or beyond DBL_MAX itself (see Range in p2geom(3)); never "
@@ -665,626 +367,193 @@ static const struct p2__rule rules[] = {
      "estimate: the data lie so far from the origin, or so near it at so small a "
      "scale, that its vanishing line or translation would round to zero, or so far "
      "that the rounding of its entries moves the images by more than 1e-6 of the "
-     "data's spread (see Range)."},
-    {"p2_homography_estimate", -1,
-     "A required pointer is NULL, n < 4, cost is not an enum p2_cost, tol is negative, "
-     "NaN or infinite, or an argument of the refinement is invalid "
-     "(p2_homography_refine(3))."},
-    {"p2_homography_estimate", -2,
-     "An entry of src or dst is NaN or infinite."},
-    {"p2_homography_estimate", -3,
-     "The configuration does not determine H: coincident points, all points on one "
-     "line, rank deficiency of the DLT (p2_homography_dlt(3))."},
-    {"p2_homography_estimate", -4,
-     "The DLT maps a point the cost needs to infinity."},
-    {"p2_homography_estimate", -5,
-     "The singular value decomposition of the DLT did not converge."},
-    {"p2_homography_estimate", -6,
-     "The workspace of the gold standard could not be allocated."},
-    {"p2_homography_estimate", -7,
+     "data's spread (see Range).";
+static const char t121[] =
      "The points are distinct but their spread is beyond the range the conditioning "
      "can hold: subnormal (below about 1e-308, where the scale sqrt(2) / spread "
      "exceeds DBL_MAX), or beyond DBL_MAX itself (see Range in p2geom(3)); never "
      "reported as P2_EDEGENERATE. Or H at unit norm cannot hold the estimate; or, with "
      "a cost, the DLT maps every point to a finite image but its conditioned form, at "
-     "this scale of the coordinates, does not (see Range)."},
-    {"p2_homography_lines", -1,
-     "h is NULL, an array of a non-empty kind is NULL, there are fewer than 4 "
-     "correspondences, info->size is too small, or tol is negative, NaN or infinite."},
-    {"p2_homography_lines", -2,
-     "A coordinate is NaN or infinite."},
-    {"p2_homography_lines", -3,
-     "A line is the zero vector, the points and feet of either side coincide, or the "
-     "configuration does not determine H to the tolerance tol."},
-    {"p2_homography_lines", -5,
-     "The SVD did not converge."},
-    {"p2_homography_lines", -7,
-     "The points and feet of a side are distinct but their spread is beyond the range "
-     "the conditioning can hold: subnormal (below about 1e-308, where the scale "
-     "sqrt(2) / spread exceeds DBL_MAX), or beyond DBL_MAX itself (see Range in "
-     "p2geom(3)); never reported as P2_EDEGENERATE. This is checked before the lines "
-     "themselves, so that a zero line among such feet gives this code. Or H at unit "
-     "norm cannot hold the estimate (see Range)."},
-    {"p2_homography_mixed", -1,
-     "h is NULL, an array of a non-empty kind is NULL, there are fewer than 4 "
-     "correspondences, info->size is too small, or tol is negative, NaN or infinite."},
-    {"p2_homography_mixed", -2,
-     "A coordinate is NaN or infinite."},
-    {"p2_homography_mixed", -3,
-     "A line is the zero vector, the points and feet of either side coincide, or the "
-     "configuration does not determine H to the tolerance tol."},
-    {"p2_homography_mixed", -5,
-     "The SVD did not converge."},
-    {"p2_homography_mixed", -7,
-     "The points and feet of a side are distinct but their spread is beyond the range "
-     "the conditioning can hold: subnormal (below about 1e-308, where the scale "
-     "sqrt(2) / spread exceeds DBL_MAX), or beyond DBL_MAX itself (see Range in "
-     "p2geom(3)); never reported as P2_EDEGENERATE. This is checked before the lines "
-     "themselves, so that a zero line among such feet gives this code. Or H at unit "
-     "norm cannot hold the estimate (see Range)."},
-    {"p2_homography_motion", -1,
-     "motions, count, h or k is NULL; tol is negative, NaN or infinite; or k or k2 is "
-     "not a camera matrix: upper triangular with k33 != 0 and, divided by k33, fx > 0 "
-     "and fy > 0."},
-    {"p2_homography_motion", -2,
-     "An entry of h, k or k2 is NaN or infinite."},
-    {"p2_homography_motion", -3,
-     "h is zero, or singular to rounding (s3 <= 16 eps s1): a plane through a camera's "
-     "centre."},
-    {"p2_homography_motion", -5,
-     "LAPACK's SVD did not converge."},
-    {"p2_homography_motion_select", -1,
-     "kept, kept_count, motions, k, src or dst is NULL; count is not 1 to 4; n is 0; "
-     "or k or k2 is not a camera matrix (see p2_homography_motion(3))."},
-    {"p2_homography_motion_select", -2,
-     "An entry of the four motions (also of a slot after the first count), of k, k2, "
-     "src or dst is NaN or infinite."},
-    {"p2_homography_natural", -1,
-     "h is NULL, src is NULL with n > 0, n is so large that the array size overflows, "
-     "or tol is negative, NaN or infinite."},
-    {"p2_homography_natural", -2,
-     "An entry of h or a coordinate of src is NaN or infinite."},
-    {"p2_homography_natural", -3,
-     "h is the zero matrix, which is no homography."},
-    {"p2_homography_natural", -7,
-     "Neither form holds h: h_ij / |h33| overflows and |H|_F = 1 flushes a nonzero "
-     "entry to zero (entries 1e300 and 1e-200 in one matrix)."},
-    {"p2_homography_refine", -1,
-     "h, h0, src, dst or bytes is NULL; n < 4 or so large that the workspace size "
-     "overflows; cost is not one of the three (or, for the work size, not P2_COST_NONE "
-     "either); info->size or opt->size is smaller than version 1.0 of its struct; "
-     "opt->max_iter is negative; opt->ftol or opt->xtol is negative, NaN or infinite; "
-     "work is given with work_size below the size needed."},
-    {"p2_homography_refine", -2,
-     "An entry of h0, src or dst is NaN or infinite."},
-    {"p2_homography_refine", -3,
-     "The points of either image all coincide, or h0 is zero."},
-    {"p2_homography_refine", -4,
-     "h0 maps a point the cost needs to infinity: the start has no finite cost."},
-    {"p2_homography_refine", -6,
-     "work is NULL and the workspace could not be allocated."},
-    {"p2_homography_refine", -7,
+     "this scale of the coordinates, does not (see Range).";
+static const char t122[] =
      "The points are distinct but their spread is beyond the range the conditioning "
      "can hold: subnormal (below about 1e-308, where the scale sqrt(2) / spread "
      "exceeds DBL_MAX), or beyond DBL_MAX itself (see Range in p2geom(3)); never "
      "reported as P2_EDEGENERATE. Or h0 maps every point to a finite image but its "
      "conditioned form, at this scale of the coordinates, does not; or the refined H, "
-     "at unit norm, does not hold the refined map (see Range)."},
-    {"p2_homography_refine_work_size", -1,
-     "h, h0, src, dst or bytes is NULL; n < 4 or so large that the workspace size "
-     "overflows; cost is not one of the three (or, for the work size, not P2_COST_NONE "
-     "either); info->size or opt->size is smaller than version 1.0 of its struct; "
-     "opt->max_iter is negative; opt->ftol or opt->xtol is negative, NaN or infinite; "
-     "work is given with work_size below the size needed."},
-    {"p2_homography_robust", -1,
-     "h, src, dst or bytes is NULL; n is below the sample size (4, 3, 2, 2; 2 for the "
-     "work size) or so large that the workspace size overflows; threshold is not a "
-     "finite number > 0 (>= 0 with P2_SCORE_LMEDS); info->size or opt->size is smaller "
-     "than version 1.1 of its struct; opt->confidence is not 0 and not in (0, 1); "
-     "opt->max_iter or opt->min_iter is negative, or opt->min_iter exceeds the "
-     "effective max_iter; opt->scoring is not 0 or an enum p2_score; opt->lo_iter is "
-     "outside [P2_ROBUST_OFF, 100]; opt->refine is neither P2_ROBUST_IRLS, "
-     "P2_ROBUST_OFF nor an enum p2_cost; work is given with work_size below the size "
-     "needed."},
-    {"p2_homography_robust", -2,
-     "An entry of src, dst or opt->quality is NaN or infinite."},
-    {"p2_homography_robust", -3,
-     "The points of either image all coincide; the n matches are a degenerate minimal "
-     "sample; every sample was degenerate; no model is supported by more than its "
-     "sample; or the inliers of the result do not determine it (for a homography or an "
-     "affinity, fewer than 2 of them off one line). A random model is never returned."},
-    {"p2_homography_robust", -6,
-     "work is NULL and the workspace could not be allocated."},
-    {"p2_homography_robust", -7,
-     "The points of an image are distinct but their spread is beyond the range the "
-     "conditioning can hold: subnormal (below about 1e-308, where the scale sqrt(2) / "
-     "spread exceeds DBL_MAX), or beyond DBL_MAX itself (see Range in p2geom(3)); "
-     "never reported as P2_EDEGENERATE; or the model at unit norm cannot hold the "
-     "estimate: its vanishing line or translation would round to zero, or the rounding "
-     "of its entries alone moves the images of the data by more than 1e-6 of their "
-     "spread (data far from the origin; see Range in p2_homography_dlt(3))."},
-    {"p2_incident", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_incident", -2,
-     "A coordinate of an input is NaN or infinite."},
-    {"p2_incident", -3,
-     "An input is the zero vector."},
-    {"p2_invariants_preserved", -1,
-     "A pointer is NULL, tol is negative, NaN or infinite, or cls is not a class."},
-    {"p2_isometry_make", -1,
-     "A pointer is NULL, eps is not 1 or -1, s < 0, or tol is negative, NaN or "
-     "infinite; or h is not an isometry (a similarity) to the tolerance."},
-    {"p2_isometry_make", -2,
-     "A number given is NaN or infinite."},
-    {"p2_isometry_params", -1,
-     "A pointer is NULL, eps is not 1 or -1, s < 0, or tol is negative, NaN or "
-     "infinite; or h is not an isometry (a similarity) to the tolerance."},
-    {"p2_isometry_params", -2,
-     "A number given is NaN or infinite."},
-    {"p2_isometry_params", -3,
-     "h is singular to the tolerance."},
-    {"p2_isometry_params", -7,
-     "An entry of A / h33 or t / h33 exceeds DBL_MAX: h33 is tiny beside the other "
-     "entries, which a lenient tol accepts as an isometry (a similarity) (see Range in "
-     "p2geom(3))."},
-    {"p2_join", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_join", -2,
-     "A coordinate of an input is NaN or infinite."},
-    {"p2_join", -3,
-     "An input is the zero vector, or the two inputs are the same point (line) to the "
-     "tolerance tol."},
-    {"p2_length_ratio", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_length_ratio", -2,
-     "A coordinate is NaN or infinite."},
-    {"p2_length_ratio", -3,
-     "A point or line is (0, 0, 0); x3 = x4 (relative to the size of their "
-     "coordinates); the second triangle is flat."},
-    {"p2_length_ratio", -4,
-     "A point is ideal, or a line is the line at infinity."},
-    {"p2_length_ratio", -7,
-     "A point is finite but so far out (with a tiny tol) that x1/x3 or x2/x3 exceeds "
-     "DBL_MAX, or the ratio does (see Range in p2geom(3))."},
-    {"p2_line_angle", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_line_angle", -2,
-     "A coordinate of an input is NaN or infinite."},
-    {"p2_line_angle", -3,
-     "An input is the zero vector."},
-    {"p2_line_angle", -4,
-     "The point is ideal, or a line is the line at infinity, to the tolerance tol (or, "
-     "with a tiny tol, the distance overflows)."},
-    {"p2_line_at_infinity", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_line_direction", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_line_direction", -2,
-     "A coordinate of an input is NaN or infinite."},
-    {"p2_line_direction", -3,
-     "An input is the zero vector."},
-    {"p2_line_direction", -4,
-     "l is the line at infinity, or x is an ideal point, to the tolerance tol."},
-    {"p2_line_normalize", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_line_normalize", -2,
-     "A coordinate of the input is NaN or infinite."},
-    {"p2_line_normalize", -3,
-     "The input is the zero vector, which is neither a point nor a line."},
-    {"p2_line_normalize", -4,
-     "l is the line at infinity, or its normalised c overflows."},
-    {"p2_line_parallel_through", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_line_parallel_through", -2,
-     "A coordinate of an input is NaN or infinite."},
-    {"p2_line_parallel_through", -3,
-     "An input is the zero vector."},
-    {"p2_line_parallel_through", -4,
-     "l is the line at infinity, or x is an ideal point, to the tolerance tol."},
-    {"p2_line_perpendicular_through", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_line_perpendicular_through", -2,
-     "A coordinate of an input is NaN or infinite."},
-    {"p2_line_perpendicular_through", -3,
-     "An input is the zero vector."},
-    {"p2_line_perpendicular_through", -4,
-     "l is the line at infinity, or x is an ideal point, to the tolerance tol."},
-    {"p2_line_segments", -1,
-     "A pointer other than segments, opt or work is NULL, or segments is NULL with "
-     "capacity > 0; the image is not a valid descriptor of one channel (no data, an "
-     "unknown sample type, channels other than 1, a zero side or one above 2^24, a "
-     "stride shorter than a row or not a whole number of samples, data not aligned to "
-     "its sample); the resampled image has 2^32 points or more, or so many that the "
-     "workspace's size exceeds the range of size_t; opt->size is too small, scale is "
-     "neither 0 nor in [1/256, 1] or either option is NaN or infinite; work is given "
-     "with work_size below the size needed."},
-    {"p2_line_segments", -2,
-     "An f32 sample is NaN or infinite, or of magnitude above 2^48 / 255 (about "
-     "1.1e12, a grey level where the gradient's square would overflow a float)."},
-    {"p2_line_segments", -6,
-     "work is NULL and the workspace could not be allocated."},
-    {"p2_line_segments", -7,
-     "More segments than capacity; count holds their number."},
-    {"p2_line_segments_work_size", -1,
-     "A pointer other than segments, opt or work is NULL, or segments is NULL with "
-     "capacity > 0; the image is not a valid descriptor of one channel (no data, an "
-     "unknown sample type, channels other than 1, a zero side or one above 2^24, a "
-     "stride shorter than a row or not a whole number of samples, data not aligned to "
-     "its sample); the resampled image has 2^32 points or more, or so many that the "
-     "workspace's size exceeds the range of size_t; opt->size is too small, scale is "
-     "neither 0 nor in [1/256, 1] or either option is NaN or infinite; work is given "
-     "with work_size below the size needed."},
-    {"p2_map_conic", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_map_conic", -2,
-     "An entry of h or of an input is NaN or infinite."},
-    {"p2_map_conic", -3,
-     "h, x, l, c or cs is zero; p2_map_point(): H x vanishes to the tolerance; "
-     "p2_map_line(), p2_map_conic(): H is singular to the tolerance."},
-    {"p2_map_dual_conic", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_map_dual_conic", -2,
-     "An entry of h or of an input is NaN or infinite."},
-    {"p2_map_dual_conic", -3,
-     "h, x, l, c or cs is zero; p2_map_point(): H x vanishes to the tolerance; "
-     "p2_map_line(), p2_map_conic(): H is singular to the tolerance."},
-    {"p2_map_line", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_map_line", -2,
-     "An entry of h or of an input is NaN or infinite."},
-    {"p2_map_line", -3,
-     "h, x, l, c or cs is zero; p2_map_point(): H x vanishes to the tolerance; "
-     "p2_map_line(), p2_map_conic(): H is singular to the tolerance."},
-    {"p2_map_point", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_map_point", -2,
-     "An entry of h or of an input is NaN or infinite."},
-    {"p2_map_point", -3,
-     "h, x, l, c or cs is zero; p2_map_point(): H x vanishes to the tolerance; "
-     "p2_map_line(), p2_map_conic(): H is singular to the tolerance."},
-    {"p2_map_points", -1,
-     "h, n_ideal or n_flagged is NULL, out or the input array is NULL with n > 0, n is "
-     "so large that the array size overflows, or tol is negative, NaN or infinite."},
-    {"p2_map_points", -2,
-     "An entry of h is NaN or infinite, or a coordinate of an input point is (but for "
-     "p2_map_points_flagged(), which flags such a point)."},
-    {"p2_map_points", -3,
-     "h is zero."},
-    {"p2_map_points_flagged", -1,
-     "h, n_ideal or n_flagged is NULL, out or the input array is NULL with n > 0, n is "
-     "so large that the array size overflows, or tol is negative, NaN or infinite."},
-    {"p2_map_points_flagged", -2,
-     "An entry of h is NaN or infinite, or a coordinate of an input point is (but for "
-     "p2_map_points_flagged(), which flags such a point)."},
-    {"p2_map_points_flagged", -3,
-     "h is zero."},
-    {"p2_map_points_h", -1,
-     "h, n_ideal or n_flagged is NULL, out or the input array is NULL with n > 0, n is "
-     "so large that the array size overflows, or tol is negative, NaN or infinite."},
-    {"p2_map_points_h", -2,
-     "An entry of h is NaN or infinite, or a coordinate of an input point is (but for "
-     "p2_map_points_flagged(), which flags such a point)."},
-    {"p2_map_points_h", -3,
-     "h is zero."},
-    {"p2_map_points_h", -7,
-     "A coordinate of an image H x exceeds DBL_MAX in magnitude; nothing is written "
-     "(see Range in p2geom(3)). p2_map_points() reports such an image as ideal, as "
-     "above."},
-    {"p2_map_points_stack", -1,
-     "n_ideal is NULL, h is NULL with k > 0, out or xy is NULL with k n > 0, k n is so "
-     "large that the array size overflows, or tol is negative, NaN or infinite."},
-    {"p2_map_points_stack", -2,
-     "An entry of an h[j] or a coordinate of a point is NaN or infinite."},
-    {"p2_map_points_stack", -3,
-     "An h[j] is zero."},
-    {"p2_mat3_adjugate", -1,
-     "A pointer is NULL."},
-    {"p2_mat3_adjugate", -2,
-     "An entry of a is NaN or infinite."},
-    {"p2_mat3_adjugate", -7,
-     "The determinant, or an entry of the adjugate, exceeds DBL_MAX in magnitude (see "
-     "Range in p2geom(3); terms that overflow in a representable result are computed "
-     "on rows scaled by powers of two)."},
-    {"p2_mat3_det", -1,
-     "A pointer is NULL."},
-    {"p2_mat3_det", -2,
-     "An entry of a is NaN or infinite."},
-    {"p2_mat3_det", -7,
-     "The determinant, or an entry of the adjugate, exceeds DBL_MAX in magnitude (see "
-     "Range in p2geom(3); terms that overflow in a representable result are computed "
-     "on rows scaled by powers of two)."},
-    {"p2_mat3_identity", -1,
-     "A pointer is NULL."},
-    {"p2_mat3_inverse", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_mat3_inverse", -2,
-     "An entry of a is NaN or infinite."},
-    {"p2_mat3_inverse", -3,
-     "a is singular to the tolerance tol."},
-    {"p2_mat3_inverse", -7,
-     "a is not singular, but an entry of its inverse exceeds the range of a double "
-     "(entries of a near the smallest subnormal numbers, such as a subnormal multiple "
-     "of the identity)."},
-    {"p2_mat3_mul", -1,
-     "A pointer is NULL."},
-    {"p2_mat3_mul", -2,
-     "An input entry is NaN or infinite."},
-    {"p2_mat3_mul", -7,
-     "An entry of the product exceeds DBL_MAX in magnitude (see Range in p2geom(3); "
-     "products whose terms overflow but whose sum does not are computed on operands "
-     "scaled by powers of two)."},
-    {"p2_mat3_mul_vec", -1,
-     "A pointer is NULL."},
-    {"p2_mat3_mul_vec", -2,
-     "An input entry is NaN or infinite."},
-    {"p2_mat3_mul_vec", -7,
-     "An entry of the product exceeds DBL_MAX in magnitude (see Range in p2geom(3); "
-     "products whose terms overflow but whose sum does not are computed on operands "
-     "scaled by powers of two)."},
-    {"p2_mat3_normalize", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_mat3_normalize", -2,
-     "An entry of a is NaN or infinite."},
-    {"p2_mat3_normalize", -3,
-     "a is the zero matrix."},
-    {"p2_mat3_normalize_h33", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_mat3_normalize_h33", -2,
-     "An entry of a is NaN or infinite."},
-    {"p2_mat3_normalize_h33", -3,
-     "a is the zero matrix."},
-    {"p2_mat3_normalize_h33", -4,
-     "|h33| <= tol |a|_F."},
-    {"p2_mat3_normalize_h33", -7,
-     "An entry a_ij / h33 exceeds DBL_MAX in magnitude (possible only for tol < 1 / "
-     "DBL_MAX)."},
-    {"p2_mat3_proportional", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_mat3_proportional", -2,
-     "An entry of a or b is NaN or infinite."},
-    {"p2_mat3_proportional", -3,
-     "a or b is the zero matrix."},
-    {"p2_mat3_transpose", -1,
-     "A pointer is NULL."},
-    {"p2_mat3_transpose", -2,
-     "An input entry is NaN or infinite."},
-    {"p2_meet", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_meet", -2,
-     "A coordinate of an input is NaN or infinite."},
-    {"p2_meet", -3,
-     "An input is the zero vector, or the two inputs are the same point (line) to the "
-     "tolerance tol."},
-    {"p2_normalize_points", -1,
-     "t or xy is NULL, n is 0, or a weight is negative."},
-    {"p2_normalize_points", -2,
-     "A coordinate or a weight is NaN or infinite."},
-    {"p2_normalize_points", -3,
-     "The points of positive weight coincide, or no point has a positive weight."},
-    {"p2_normalize_points", -7,
-     "The points are distinct but their spread is beyond the range the conditioning "
-     "can hold: subnormal (below about 1e-308, where the scale sqrt(2) / spread "
-     "exceeds DBL_MAX), or beyond DBL_MAX itself (see Range in p2geom(3)); never "
-     "reported as P2_EDEGENERATE."},
-    {"p2_p1_cross_ratio", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_p1_cross_ratio", -2,
-     "A coordinate is NaN or infinite."},
-    {"p2_p1_cross_ratio", -3,
-     "A point is (0, 0, 0) or (0, 0); the points are not collinear (the lines not "
-     "concurrent) or all coincide; or x1 = x3 or x2 = x4."},
-    {"p2_p1_cross_ratio", -7,
-     "The cross ratio exceeds DBL_MAX: x1 and x3 (or x2 and x4) are distinct, but so "
-     "close (with a tol below their bracket) that the quotient overflows (see Range in "
-     "p2geom(3))."},
-    {"p2_p1_fixed_points", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_p1_fixed_points", -2,
-     "A number given is NaN or infinite."},
-    {"p2_p1_fixed_points", -3,
-     "h is singular (exactly for p2_p1_map(), 2 |det H| <= tol |H|_F^2 for "
-     "p2_p1_fixed_points()); a point is (0, 0); two of the three points coincide."},
-    {"p2_p1_from_3pt", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_p1_from_3pt", -2,
-     "A number given is NaN or infinite."},
-    {"p2_p1_from_3pt", -3,
-     "h is singular (exactly for p2_p1_map(), 2 |det H| <= tol |H|_F^2 for "
-     "p2_p1_fixed_points()); a point is (0, 0); two of the three points coincide."},
-    {"p2_p1_harmonic_conjugate", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_p1_harmonic_conjugate", -2,
-     "An input contains NaN or an infinity."},
-    {"p2_p1_harmonic_conjugate", -3,
-     "A point is the zero vector, a and b coincide to tol, or (in P^2) c is not on the "
-     "line of a and b to tol."},
-    {"p2_p1_homography_dlt", -1,
-     "A pointer is NULL, n < 3, info->size is too small, a weight is negative, or tol "
-     "is negative, NaN or infinite."},
-    {"p2_p1_homography_dlt", -2,
-     "A coordinate or a weight is NaN or infinite."},
-    {"p2_p1_homography_dlt", -3,
-     "The points of either side coincide, fewer than three are distinct, or the best H "
-     "is singular, to the tolerance tol."},
-    {"p2_p1_homography_dlt", -5,
-     "The SVD did not converge."},
-    {"p2_p1_homography_dlt", -7,
-     "The points are distinct but their spread is beyond the range the conditioning "
-     "can hold: subnormal (below about 1e-308, where the scale sqrt(2) / spread "
-     "exceeds DBL_MAX), or beyond DBL_MAX itself (see Range in p2geom(3)); never "
-     "reported as P2_EDEGENERATE."},
-    {"p2_p1_map", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_p1_map", -2,
-     "A number given is NaN or infinite."},
-    {"p2_p1_map", -3,
-     "h is singular (exactly for p2_p1_map(), 2 |det H| <= tol |H|_F^2 for "
-     "p2_p1_fixed_points()); a point is (0, 0); two of the three points coincide."},
-    {"p2_p1_map", -7,
-     "A coordinate of an image exceeds DBL_MAX in magnitude; nothing is written (see "
-     "Range in p2geom(3))."},
-    {"p2_plane_pose", -1,
-     "r, t, h or k is NULL; n is 1 or 2, or n > 0 with src or dst NULL; info has a "
-     "size below sizeof(p2_refine_info); tol is negative, NaN or infinite; opt has a "
-     "bad size or field; or k is not a camera matrix (see p2_homography_motion(3))."},
-    {"p2_plane_pose", -2,
-     "An entry of h, k, src or dst is NaN or infinite."},
-    {"p2_plane_pose", -3,
-     "h is zero; the plane is seen edge on (s2 <= tol s1); the points are all one "
-     "point; or a point is behind the camera under the pose of H."},
-    {"p2_plane_pose", -5,
-     "LAPACK's SVD did not converge."},
-    {"p2_plane_pose", -7,
-     "The spread of the image points is subnormal or beyond the range of a double "
-     "(their conditioning cannot be represented), or the translation is beyond it."},
-    {"p2_point_is_ideal", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_point_is_ideal", -2,
-     "A coordinate of the input is NaN or infinite."},
-    {"p2_point_is_ideal", -3,
-     "The input is the zero vector, which is neither a point nor a line."},
-    {"p2_point_line_distance", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_point_line_distance", -2,
-     "A coordinate of an input is NaN or infinite."},
-    {"p2_point_line_distance", -3,
-     "An input is the zero vector."},
-    {"p2_point_line_distance", -4,
-     "The point is ideal, or a line is the line at infinity, to the tolerance tol (or, "
-     "with a tiny tol, the distance overflows)."},
-    {"p2_point_normalize", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_point_normalize", -2,
-     "A coordinate of the input is NaN or infinite."},
-    {"p2_point_normalize", -3,
-     "The input is the zero vector, which is neither a point nor a line."},
-    {"p2_point_normalize", -4,
-     "x is ideal, or so nearly ideal (with a tiny tol) that x1/x3 or x2/x3 overflows."},
-    {"p2_projective_blocks", -1,
-     "A pointer is NULL, tol is negative, NaN or infinite, or h is not affine "
-     "(p2_affine_params()) or not an elation (p2_elation_params()) to the tolerance."},
-    {"p2_projective_blocks", -2,
-     "A number given is NaN or infinite."},
-    {"p2_projective_make", -1,
-     "A pointer is NULL, tol is negative, NaN or infinite, or h is not affine "
-     "(p2_affine_params()) or not an elation (p2_elation_params()) to the tolerance."},
-    {"p2_projective_make", -2,
-     "A number given is NaN or infinite."},
-    {"p2_projective_make", -3,
-     "Det H = 0."},
-    {"p2_rectify_affine", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_rectify_affine", -2,
-     "An entry of l or of inside is NaN or infinite."},
-    {"p2_rectify_affine", -3,
-     "l is (0, 0, 0), no line."},
-    {"p2_rectify_affine", -4,
-     "inside lies on l to the tolerance, |l. x0| <= tol (|l1 x| + |l2 y| + |l3|): it "
-     "would go to infinity."},
-    {"p2_rectify_auto", -1,
-     "A pointer is NULL, info->size or opt->size is too small, an option is out of its "
-     "range, a side of image_size is 0 or above 2^30, or n is too large."},
-    {"p2_rectify_auto", -2,
-     "A coordinate is NaN or infinite."},
-    {"p2_rectify_auto", -3,
-     "Fewer than two families of parallel lines of one plane in the segments (fewer "
-     "than four segments, the endpoints all one point, or the region on the vanishing "
-     "line)."},
-    {"p2_rectify_auto", -6,
-     "A workspace of n segments could not be allocated."},
-    {"p2_rectify_auto", -7,
-     "The threshold is beyond the range of a double in the frame of the segments."},
-    {"p2_rectify_corners", -1,
-     "A pointer is NULL, tol is negative, NaN or infinite, or a size is above 2^30."},
-    {"p2_rectify_corners", -2,
-     "A corner coordinate is NaN or infinite."},
-    {"p2_rectify_corners", -3,
-     "Three corners are collinear to the tolerance, or the corners are not a convex "
-     "quadrilateral in the order given (a crossing order puts some of them behind any "
-     "H that sends them to the rectangle)."},
-    {"p2_rectify_corners", -7,
-     "A size taken from the quadrilateral (width or height 0) is above 2^30."},
-    {"p2_rectify_corners_camera", -1,
-     "A pointer is NULL, tol is negative, NaN or infinite, a size is above 2^30, or a "
-     "side of image_size is 0."},
-    {"p2_rectify_corners_camera", -2,
-     "A corner coordinate is NaN or infinite."},
-    {"p2_rectify_corners_camera", -3,
-     "Two corners coincide, three corners are collinear to the tolerance, or the "
-     "corners are not a convex quadrilateral in the order given."},
-    {"p2_rectify_metric", -1,
-     "A pointer is NULL, or tol is negative, NaN or infinite."},
-    {"p2_rectify_metric", -2,
-     "An entry of dual or of inside is NaN or infinite."},
-    {"p2_rectify_metric", -3,
-     "dual is not the image of C*inf to the tolerance: zero, of rank 3 or 1, or not "
-     "semi-definite (a real line pair)."},
-    {"p2_rectify_metric", -4,
-     "inside lies on the vanishing line of H to the tolerance."},
-    {"p2_residuals", -1,
-     "rms, h, src or dst is NULL, n is 0, metric is not one of the five, or src_hat is "
-     "NULL for P2_METRIC_REPROJECTION."},
-    {"p2_residuals", -2,
-     "An entry of h, src, dst or src_hat (when not NULL, whatever the metric) is NaN "
-     "or infinite."},
-    {"p2_residuals", -3,
-     "h is zero, or singular to rounding for P2_METRIC_SYMMETRIC (measured on h with "
-     "its rows and columns scaled by powers of two, so that the units of the "
-     "coordinates do not count)."},
-    {"p2_residuals", -4,
-     "A point the metric maps has an image at infinity (|c| within the rounding of its "
-     "terms, the test of p2_homography_refine(3)); an overflow or underflow is never "
-     "taken for one."},
-    {"p2_residuals", -7,
-     "A residual exceeds DBL_MAX: each is computed as a distance, without squares, and "
-     "the RMS scaled by the largest, so that any residual a double holds is returned; "
-     "or the entries of h differ in magnitude by more than a double's range: every "
-     "metric is computed on H / |H|_F, and an entry of that below DBL_MIN would lose "
-     "its digits (see Range in p2geom(3))."},
-    {"p2_robust_work_size", -1,
-     "h, src, dst or bytes is NULL; n is below the sample size (4, 3, 2, 2; 2 for the "
-     "work size) or so large that the workspace size overflows; threshold is not a "
-     "finite number > 0 (>= 0 with P2_SCORE_LMEDS); info->size or opt->size is smaller "
-     "than version 1.1 of its struct; opt->confidence is not 0 and not in (0, 1); "
-     "opt->max_iter or opt->min_iter is negative, or opt->min_iter exceeds the "
-     "effective max_iter; opt->scoring is not 0 or an enum p2_score; opt->lo_iter is "
-     "outside [P2_ROBUST_OFF, 100]; opt->refine is neither P2_ROBUST_IRLS, "
-     "P2_ROBUST_OFF nor an enum p2_cost; work is given with work_size below the size "
-     "needed."},
-    {"p2_robust_work_size", -2,
-     "An entry of opt->quality is NaN or infinite."},
-    {"p2_similarity_fit", -1,
-     "A pointer is NULL, n < 2, orientation is not one of the three values of enum "
-     "p2_orientation, a weight is negative, or tol is negative, NaN or infinite."},
-    {"p2_similarity_fit", -2,
-     "A coordinate or a weight is NaN or infinite."},
-    {"p2_similarity_fit", -3,
-     "The points of either side coincide, or R is undetermined to the tolerance tol."},
-    {"p2_similarity_fit", -7,
+     "at unit norm, does not hold the refined map (see Range).";
+static const char t123[] =
      "The points are distinct but their spread is beyond the range the conditioning "
      "can hold: subnormal (below about 1e-308, where the scale sqrt(2) / spread "
      "exceeds DBL_MAX), or beyond DBL_MAX itself (see Range in p2geom(3)); never "
      "reported as P2_EDEGENERATE. Or the scale k, or t, of the similarity exceeds "
-     "DBL_MAX: the spreads of the two sides are more than DBL_MAX apart."},
-    {"p2_similarity_make", -1,
-     "A pointer is NULL, eps is not 1 or -1, s < 0, or tol is negative, NaN or "
-     "infinite; or h is not an isometry (a similarity) to the tolerance."},
-    {"p2_similarity_make", -2,
-     "A number given is NaN or infinite."},
-    {"p2_similarity_make", -3,
-     "s = 0."},
-    {"p2_similarity_params", -1,
-     "A pointer is NULL, eps is not 1 or -1, s < 0, or tol is negative, NaN or "
-     "infinite; or h is not an isometry (a similarity) to the tolerance."},
-    {"p2_similarity_params", -2,
-     "A number given is NaN or infinite."},
-    {"p2_similarity_params", -3,
-     "h is singular to the tolerance."},
-    {"p2_similarity_params", -7,
-     "An entry of A / h33 or t / h33 exceeds DBL_MAX: h33 is tiny beside the other "
-     "entries, which a lenient tol accepts as an isometry (a similarity) (see Range in "
-     "p2geom(3))."},
-    {"p2_similarity_robust", -1,
+     "DBL_MAX: the spreads of the two sides are more than DBL_MAX apart.";
+static const char t124[] =
+     "The points are distinct but their spread is beyond what the conditioning can "
+     "hold (subnormal, or beyond DBL_MAX), or a centre coordinate, a semi-axis, the "
+     "radius or *rms exceeds DBL_MAX (three points 1e300 apart, 1e290 off their line, "
+     "are on a circle of radius 5e309); see Range in p2geom(3).";
+static const char t125[] =
+     "The points coincide or are collinear to tol or to the rounding of their "
+     "conditioned coordinates (the circles: the smallest singular value of the design "
+     "matrix at most 64 eps of the largest), or (for the ellipses) their conic is not "
+     "an ellipse: five points on no ellipse.";
+static const char t126[] =
+     "The points of an image are distinct but their spread is beyond the range the "
+     "conditioning can hold: subnormal (below about 1e-308, where the scale sqrt(2) / "
+     "spread exceeds DBL_MAX), or beyond DBL_MAX itself (see Range in p2geom(3)); "
+     "never reported as P2_EDEGENERATE; or the model at unit norm cannot hold the "
+     "estimate: its vanishing line or translation would round to zero, or the rounding "
+     "of its entries alone moves the images of the data by more than 1e-6 of their "
+     "spread (data far from the origin; see Range in p2_homography_dlt(3)).";
+static const char t127[] =
+     "The points of either image all coincide, or h0 is zero.";
+static const char t128[] =
+     "The points of either image all coincide; the n matches are a degenerate minimal "
+     "sample; every sample was degenerate; no model is supported by more than its "
+     "sample; or the inliers of the result do not determine it (for a homography or an "
+     "affinity, fewer than 2 of them off one line). A random model is never returned.";
+static const char t129[] =
+     "The points of either side coincide or are collinear to the tolerance tol.";
+static const char t130[] =
+     "The points of either side coincide, fewer than three are distinct, or the best H "
+     "is singular, to the tolerance tol.";
+static const char t131[] =
+     "The points of either side coincide, or R is undetermined to the tolerance tol.";
+static const char t132[] =
+     "The points of either side coincide, the system has rank below 8, or the best H "
+     "is singular, to the tolerance tol.";
+static const char t133[] =
+     "The points of positive weight coincide, or no point has a positive weight.";
+static const char t134[] =
+     "The residuals call for a lens-distortion model (the radial term's z-score "
+     "exceeds distortion_z); the spread of the image points is subnormal or beyond the "
+     "range of a double; or K or a translation is beyond the range of a double.";
+static const char t135[] =
+     "The result overflows, or (for p2_conic_curvature()) the conic's centre lies "
+     "beyond the range of a double.";
+static const char t136[] =
+     "The singular value decomposition of the DLT did not converge.";
+static const char t137[] =
+     "The spread of the image points is subnormal or beyond the range of a double "
+     "(their conditioning cannot be represented), or the translation is beyond it.";
+static const char t138[] =
+     "The symmetric part of c is zero or a line is the zero vector; for "
+     "p2_conic_split() the rank is 3; for p2_conic_vertex() the rank is not 2.";
+static const char t139[] =
+     "The symmetric part of c is zero or the vector is zero; for "
+     "p2_conic_intersect_line() the line is a component of the conic; for "
+     "p2_conic_tangents_from_point() the conic is a line counted twice and x is off it "
+     "(every line through x is then tangent), or x is the one real point of a complex "
+     "line pair.";
+static const char t140[] =
+     "The symmetric part of c is zero, or a point is the zero vector.";
+static const char t141[] =
+     "The symmetric part of c is zero, or x is the zero vector.";
+static const char t142[] =
+     "The symmetric part of c is zero, the vector is zero; for p2_conic_polar() and "
+     "p2_conic_tangent() x is a singular point; for p2_conic_tangent() x is not on the "
+     "conic; for p2_conic_pole() the conic is degenerate.";
+static const char t143[] =
+     "The symmetric part of c is zero.";
+static const char t144[] =
+     "The threshold is beyond the range of a double in the conditioned frame of the "
+     "segments (a threshold of 1e200 for segments 1e-200 long).";
+static const char t145[] =
+     "The threshold is beyond the range of a double in the frame of the segments.";
+static const char t146[] =
+     "The views do not determine K: a pencil of conics w (parallel planes, rotations "
+     "about the optical axis), a w that is not positive definite, an H that is zero or "
+     "sees the plane edge on, image points all equal, or a point behind its camera "
+     "under the closed form.";
+static const char t147[] =
+     "The workspace of n segments could not be allocated.";
+static const char t148[] =
+     "The workspace of the gold standard could not be allocated.";
+static const char t149[] =
+     "The workspace of the poses could not be allocated.";
+static const char t150[] =
+     "Three corners are collinear to the tolerance, or the corners are not a convex "
+     "quadrilateral in the order given (a crossing order puts some of them behind any "
+     "H that sends them to the rectangle).";
+static const char t151[] =
+     "Three of the four points, of either quadruple, are collinear (or two coincide) "
+     "to the tolerance tol, or H is so extreme that its entries leave the range of a "
+     "double.";
+static const char t152[] =
+     "Two corners coincide, three corners are collinear to the tolerance, or the "
+     "corners are not a convex quadrilateral in the order given.";
+static const char t153[] =
+     "V33 = 0.";
+static const char t154[] =
+     "X^T C x exceeds DBL_MAX in magnitude (see Range in p2geom(3)).";
+static const char t155[] =
+     "a is not singular, but an entry of its inverse exceeds the range of a double "
+     "(entries of a near the smallest subnormal numbers, such as a subnormal multiple "
+     "of the identity).";
+static const char t156[] =
+     "a is singular to the tolerance tol.";
+static const char t157[] =
+     "a is the zero matrix.";
+static const char t158[] =
+     "a or b is the zero matrix.";
+static const char t159[] =
+     "axis is the zero vector.";
+static const char t160[] =
+     "count, vps or segments is NULL, n < 2 or too large, max_vps is not in 1..8, "
+     "threshold is not a finite number > 0, or an option is out of its range "
+     "(opt->size too small included).";
+static const char t161[] =
+     "dual is not the image of C*inf to the tolerance: zero, of rank 3 or 1, or not "
+     "semi-definite (a real line pair).";
+static const char t162[] =
+     "h is NULL, an array of a non-empty kind is NULL, there are fewer than 4 "
+     "correspondences, info->size is too small, or tol is negative, NaN or infinite.";
+static const char t163[] =
+     "h is NULL, src is NULL with n > 0, n is so large that the array size overflows, "
+     "or tol is negative, NaN or infinite.";
+static const char t164[] =
+     "h is singular (exactly for p2_p1_map(), 2 |det H| <= tol |H|_F^2 for "
+     "p2_p1_fixed_points()); a point is (0, 0); two of the three points coincide.";
+static const char t165[] =
+     "h is singular to the tolerance tol (see p2_mat3_inverse(3)).";
+static const char t166[] =
+     "h is singular to the tolerance tol.";
+static const char t167[] =
+     "h is singular to the tolerance, or lambda1 or lambda2 is 0 "
+     "(p2_affine_compose()).";
+static const char t168[] =
+     "h is singular to the tolerance.";
+static const char t169[] =
+     "h is singular, or h33 = 0 (p2_decompose_sap()), or det A = 0 "
+     "(p2_decompose_pas()), to the tolerance.";
+static const char t170[] =
+     "h is the zero matrix, which is no homography.";
+static const char t171[] =
+     "h is zero, or singular to rounding (s3 <= 16 eps s1): a plane through a camera's "
+     "centre.";
+static const char t172[] =
+     "h is zero, or singular to rounding for P2_METRIC_SYMMETRIC (measured on h with "
+     "its rows and columns scaled by powers of two, so that the units of the "
+     "coordinates do not count).";
+static const char t173[] =
+     "h is zero.";
+static const char t174[] =
+     "h is zero; the plane is seen edge on (s2 <= tol s1); the points are all one "
+     "point; or a point is behind the camera under the pose of H.";
+static const char t175[] =
+     "h, h0, src, dst or bytes is NULL; n < 4 or so large that the workspace size "
+     "overflows; cost is not one of the three (or, for the work size, not P2_COST_NONE "
+     "either); info->size or opt->size is smaller than version 1.0 of its struct; "
+     "opt->max_iter is negative; opt->ftol or opt->xtol is negative, NaN or infinite; "
+     "work is given with work_size below the size needed.";
+static const char t176[] =
+     "h, n_ideal or n_flagged is NULL, out or the input array is NULL with n > 0, n is "
+     "so large that the array size overflows, or tol is negative, NaN or infinite.";
+static const char t177[] =
+     "h, src or dst is NULL, n < 4, info->size is smaller than version 1.0 of the "
+     "struct, a weight is negative, or tol is negative, NaN or infinite.";
+static const char t178[] =
      "h, src, dst or bytes is NULL; n is below the sample size (4, 3, 2, 2; 2 for the "
      "work size) or so large that the workspace size overflows; threshold is not a "
      "finite number > 0 (>= 0 with P2_SCORE_LMEDS); info->size or opt->size is smaller "
@@ -1293,85 +562,544 @@ static const struct p2__rule rules[] = {
      "effective max_iter; opt->scoring is not 0 or an enum p2_score; opt->lo_iter is "
      "outside [P2_ROBUST_OFF, 100]; opt->refine is neither P2_ROBUST_IRLS, "
      "P2_ROBUST_OFF nor an enum p2_cost; work is given with work_size below the size "
-     "needed."},
-    {"p2_similarity_robust", -2,
-     "An entry of src, dst or opt->quality is NaN or infinite."},
-    {"p2_similarity_robust", -3,
-     "The points of either image all coincide; the n matches are a degenerate minimal "
-     "sample; every sample was degenerate; no model is supported by more than its "
-     "sample; or the inliers of the result do not determine it (for a homography or an "
-     "affinity, fewer than 2 of them off one line). A random model is never returned."},
-    {"p2_similarity_robust", -6,
-     "work is NULL and the workspace could not be allocated."},
-    {"p2_similarity_robust", -7,
-     "The points of an image are distinct but their spread is beyond the range the "
-     "conditioning can hold: subnormal (below about 1e-308, where the scale sqrt(2) / "
-     "spread exceeds DBL_MAX), or beyond DBL_MAX itself (see Range in p2geom(3)); "
-     "never reported as P2_EDEGENERATE; or the model at unit norm cannot hold the "
-     "estimate: its vanishing line or translation would round to zero, or the rounding "
-     "of its entries alone moves the images of the data by more than 1e-6 of their "
-     "spread (data far from the origin; see Range in p2_homography_dlt(3))."},
-    {"p2_vanishing_point_fit", -1,
+     "needed.";
+static const char t179[] =
+     "h, status, src or dst is NULL with k > 0, k is so large that the array size "
+     "overflows, or tol is negative, NaN or infinite.";
+static const char t180[] =
+     "h, x, l, c or cs is zero; p2_map_point(): H x vanishes to the tolerance; "
+     "p2_map_line(), p2_map_conic(): H is singular to the tolerance.";
+static const char t181[] =
+     "h0 maps a point the cost needs to infinity: the start has no finite cost.";
+static const char t182[] =
+     "inside lies on l to the tolerance, |l. x0| <= tol (|l1 x| + |l2 y| + |l3|): it "
+     "would go to infinity.";
+static const char t183[] =
+     "inside lies on the vanishing line of H to the tolerance.";
+static const char t184[] =
+     "kept, kept_count, motions, k, src or dst is NULL; count is not 1 to 4; n is 0; "
+     "or k or k2 is not a camera matrix (see p2_homography_motion(3)).";
+static const char t185[] =
+     "kmat or hs is NULL; k is below the views the flags need; n is 1 to 3, or n > 0 "
+     "with plane or image NULL; info or opt has a size below its struct's; an unknown "
+     "flag; a distortion_z that is NaN or infinite; tol is negative, NaN or infinite; "
+     "or a bad refinement option.";
+static const char t186[] =
+     "l is (0, 0, 0), no line.";
+static const char t187[] =
+     "l is the line at infinity, or its normalised c overflows.";
+static const char t188[] =
+     "l is the line at infinity, or x is an ideal point, to the tolerance tol.";
+static const char t189[] =
+     "motions, count, h or k is NULL; tol is negative, NaN or infinite; or k or k2 is "
+     "not a camera matrix: upper triangular with k33 != 0 and, divided by k33, fx > 0 "
+     "and fy > 0.";
+static const char t190[] =
+     "n_ideal is NULL, h is NULL with k > 0, out or xy is NULL with k n > 0, k n is so "
+     "large that the array size overflows, or tol is negative, NaN or infinite.";
+static const char t191[] =
+     "r, t, h or k is NULL; n is 1 or 2, or n > 0 with src or dst NULL; info has a "
+     "size below sizeof(p2_refine_info); tol is negative, NaN or infinite; opt has a "
+     "bad size or field; or k is not a camera matrix (see p2_homography_motion(3)).";
+static const char t192[] =
+     "rms, h, src or dst is NULL, n is 0, metric is not one of the five, or src_hat is "
+     "NULL for P2_METRIC_REPROJECTION.";
+static const char t193[] =
+     "s = 0.";
+static const char t194[] =
+     "t or xy is NULL, n is 0, or a weight is negative.";
+static const char t195[] =
      "vp or segments is NULL, n < 2 or too large for an array of segments, tol is "
-     "negative, NaN or infinite, or a weight is negative."},
-    {"p2_vanishing_point_fit", -2,
-     "A coordinate or a weight is NaN or infinite."},
-    {"p2_vanishing_point_fit", -3,
-     "Fewer than two segments of positive weight, a segment of zero length to the "
-     "tolerance, the endpoints all one point, or the segments on one line (the point "
-     "is free along it)."},
-    {"p2_vanishing_point_fit", -6,
-     "The workspace of n segments could not be allocated."},
-    {"p2_vanishing_point_fit", -7,
-     "The covariance or the RMS distance is beyond the range of a double in the units "
-     "of the segments (segments 1e-200 long with one-pixel noise)."},
-    {"p2_vanishing_points", -1,
-     "count, vps or segments is NULL, n < 2 or too large, max_vps is not in 1..8, "
-     "threshold is not a finite number > 0, or an option is out of its range "
-     "(opt->size too small included)."},
-    {"p2_vanishing_points", -2,
-     "A coordinate is NaN or infinite."},
-    {"p2_vanishing_points", -3,
-     "The endpoints are all one point."},
-    {"p2_vanishing_points", -6,
-     "The workspace of n segments could not be allocated."},
-    {"p2_vanishing_points", -7,
-     "The threshold is beyond the range of a double in the conditioned frame of the "
-     "segments (a threshold of 1e200 for segments 1e-200 long)."},
-    {"p2_warp", -1,
-     "A pointer is NULL; an image has NULL data, an unknown sample type, a channel "
-     "count outside 1..4, a zero width or height, a side above 2^30, a width x "
-     "channels x sample size or a (height - 1) x stride + row beyond SIZE_MAX, a "
-     "stride shorter than a row or not a whole number of samples, or data not aligned "
-     "to its sample; the two images differ in type or channels; their buffers overlap; "
-     "an option is unknown (size too small, interpolation, border, flags), tol is "
-     "negative, NaN or infinite, or the row range is not within the destination."},
-    {"p2_warp", -2,
-     "An entry of h or of fill is NaN or infinite."},
-    {"p2_warp", -3,
-     "h is singular to the tolerance tol (see p2_mat3_inverse(3))."},
-    {"p2_warp", -7,
-     "The images are P2_SAMPLE_F32 and an entry of fill lies beyond FLT_MAX in "
-     "magnitude (integer types saturate the fill, as they do pixels)."},
-    {"p2_warp_bounds", -1,
-     "A pointer is NULL, or a width or height is not > 0."},
-    {"p2_warp_bounds", -2,
-     "An entry of h, a width or a height is NaN or infinite."},
-    {"p2_warp_bounds", -4,
-     "A corner of R has w <= 0: the picture crosses the vanishing line of H or lies "
-     "behind it; or a corner image is so near the vanishing line that it exceeds the "
-     "range of a double."},
-    {"p2_warp_fit", -1,
-     "A pointer is NULL, or a width or height is not > 0."},
-    {"p2_warp_fit", -2,
-     "An entry of h, a width or a height is NaN or infinite."},
-    {"p2_warp_fit", -3,
-     "H squashes the picture onto a line or a point (a singular H), or the fitted H "
-     "exceeds the range of a double."},
-    {"p2_warp_fit", -4,
-     "A corner of R has w <= 0: the picture crosses the vanishing line of H or lies "
-     "behind it; or a corner image is so near the vanishing line that it exceeds the "
-     "range of a double."},
+     "negative, NaN or infinite, or a weight is negative.";
+static const char t196[] =
+     "work is NULL and the workspace could not be allocated.";
+static const char t197[] =
+     "x is ideal, or so nearly ideal (with a tiny tol) that x1/x3 or x2/x3 overflows.";
+static const char t198[] =
+     "|h33| <= tol |a|_F.";
+
+/* sorted by function (strcmp), then by code, decreasing (P2_EINVAL first) */
+static const struct p2__rule rules[] = {
+    {"p2_affine_compose", -1, t36},
+    {"p2_affine_compose", -2, t65},
+    {"p2_affine_compose", -3, t167},
+    {"p2_affine_decompose", -1, t36},
+    {"p2_affine_decompose", -2, t65},
+    {"p2_affine_decompose", -3, t167},
+    {"p2_affine_decompose", -7, t0},
+    {"p2_affine_fit", -1, t29},
+    {"p2_affine_fit", -2, t8},
+    {"p2_affine_fit", -3, t129},
+    {"p2_affine_fit", -7, t119},
+    {"p2_affine_make", -1, t41},
+    {"p2_affine_make", -2, t17},
+    {"p2_affine_make", -3, t86},
+    {"p2_affine_params", -1, t41},
+    {"p2_affine_params", -2, t17},
+    {"p2_affine_params", -3, t168},
+    {"p2_affine_params", -7, t56},
+    {"p2_affine_robust", -1, t178},
+    {"p2_affine_robust", -2, t77},
+    {"p2_affine_robust", -3, t128},
+    {"p2_affine_robust", -6, t196},
+    {"p2_affine_robust", -7, t126},
+    {"p2_angle", -1, t35},
+    {"p2_angle", -2, t2},
+    {"p2_angle", -3, t22},
+    {"p2_angle", -4, t20},
+    {"p2_area_ratio", -1, t35},
+    {"p2_area_ratio", -2, t2},
+    {"p2_area_ratio", -3, t22},
+    {"p2_area_ratio", -4, t20},
+    {"p2_area_ratio", -7, t19},
+    {"p2_calibrate_from_homographies", -1, t185},
+    {"p2_calibrate_from_homographies", -2, t73},
+    {"p2_calibrate_from_homographies", -3, t146},
+    {"p2_calibrate_from_homographies", -5, t93},
+    {"p2_calibrate_from_homographies", -6, t149},
+    {"p2_calibrate_from_homographies", -7, t134},
+    {"p2_circle_fit", -1, t46},
+    {"p2_circle_fit", -2, t2},
+    {"p2_circle_fit", -3, t125},
+    {"p2_circle_fit", -7, t124},
+    {"p2_circle_fit_geometric", -1, t46},
+    {"p2_circle_fit_geometric", -2, t2},
+    {"p2_circle_fit_geometric", -3, t125},
+    {"p2_circle_fit_geometric", -7, t124},
+    {"p2_class_dof", -1, t40},
+    {"p2_class_name", -1, t40},
+    {"p2_classify", -1, t40},
+    {"p2_classify", -2, t63},
+    {"p2_classify", -3, t166},
+    {"p2_collinear", -1, t35},
+    {"p2_collinear", -2, t6},
+    {"p2_collinear", -3, t85},
+    {"p2_concurrent", -1, t35},
+    {"p2_concurrent", -2, t6},
+    {"p2_concurrent", -3, t85},
+    {"p2_conic_axes", -1, t42},
+    {"p2_conic_axes", -2, t82},
+    {"p2_conic_axes", -3, t101},
+    {"p2_conic_axes", -4, t100},
+    {"p2_conic_axes", -7, t104},
+    {"p2_conic_center", -1, t42},
+    {"p2_conic_center", -2, t82},
+    {"p2_conic_center", -3, t101},
+    {"p2_conic_center", -7, t104},
+    {"p2_conic_classify", -1, t35},
+    {"p2_conic_classify", -2, t82},
+    {"p2_conic_classify", -3, t143},
+    {"p2_conic_classify", -7, t98},
+    {"p2_conic_contains", -1, t35},
+    {"p2_conic_contains", -2, t82},
+    {"p2_conic_contains", -3, t141},
+    {"p2_conic_curvature", -1, t37},
+    {"p2_conic_curvature", -2, t82},
+    {"p2_conic_curvature", -3, t103},
+    {"p2_conic_curvature", -7, t135},
+    {"p2_conic_distance", -1, t45},
+    {"p2_conic_distance", -2, t82},
+    {"p2_conic_distance", -3, t102},
+    {"p2_conic_distance", -7, t113},
+    {"p2_conic_dual", -1, t43},
+    {"p2_conic_dual", -2, t82},
+    {"p2_conic_dual", -3, t140},
+    {"p2_conic_eval", -1, t35},
+    {"p2_conic_eval", -2, t82},
+    {"p2_conic_eval", -7, t154},
+    {"p2_conic_fit", -1, t32},
+    {"p2_conic_fit", -2, t82},
+    {"p2_conic_fit", -3, t54},
+    {"p2_conic_fit", -7, t119},
+    {"p2_conic_fit_ellipse", -1, t32},
+    {"p2_conic_fit_ellipse", -2, t82},
+    {"p2_conic_fit_ellipse", -3, t54},
+    {"p2_conic_fit_ellipse", -7, t119},
+    {"p2_conic_from_axes", -1, t42},
+    {"p2_conic_from_axes", -2, t82},
+    {"p2_conic_from_axes", -3, t101},
+    {"p2_conic_from_coeffs", -1, t43},
+    {"p2_conic_from_coeffs", -2, t82},
+    {"p2_conic_from_lines", -1, t35},
+    {"p2_conic_from_lines", -2, t82},
+    {"p2_conic_from_lines", -3, t138},
+    {"p2_conic_intersect", -1, t35},
+    {"p2_conic_intersect", -2, t82},
+    {"p2_conic_intersect", -3, t1},
+    {"p2_conic_intersect_line", -1, t35},
+    {"p2_conic_intersect_line", -2, t82},
+    {"p2_conic_intersect_line", -3, t139},
+    {"p2_conic_is_tangent_line", -1, t35},
+    {"p2_conic_is_tangent_line", -2, t82},
+    {"p2_conic_is_tangent_line", -3, t139},
+    {"p2_conic_parabola", -1, t34},
+    {"p2_conic_parabola", -2, t82},
+    {"p2_conic_parabola", -3, t159},
+    {"p2_conic_parabola", -7, t114},
+    {"p2_conic_polar", -1, t35},
+    {"p2_conic_polar", -2, t82},
+    {"p2_conic_polar", -3, t142},
+    {"p2_conic_pole", -1, t35},
+    {"p2_conic_pole", -2, t82},
+    {"p2_conic_pole", -3, t142},
+    {"p2_conic_rank", -1, t35},
+    {"p2_conic_rank", -2, t82},
+    {"p2_conic_rank", -3, t138},
+    {"p2_conic_rank", -7, t98},
+    {"p2_conic_split", -1, t35},
+    {"p2_conic_split", -2, t82},
+    {"p2_conic_split", -3, t138},
+    {"p2_conic_split", -7, t98},
+    {"p2_conic_symmetrize", -1, t43},
+    {"p2_conic_symmetrize", -2, t82},
+    {"p2_conic_tangent", -1, t35},
+    {"p2_conic_tangent", -2, t82},
+    {"p2_conic_tangent", -3, t142},
+    {"p2_conic_tangents_from_point", -1, t35},
+    {"p2_conic_tangents_from_point", -2, t82},
+    {"p2_conic_tangents_from_point", -3, t139},
+    {"p2_conic_tangents_from_point", -7, t105},
+    {"p2_conic_through_points", -1, t35},
+    {"p2_conic_through_points", -2, t82},
+    {"p2_conic_through_points", -3, t52},
+    {"p2_conic_to_coeffs", -1, t43},
+    {"p2_conic_to_coeffs", -2, t82},
+    {"p2_conic_to_coeffs", -7, t51},
+    {"p2_conic_vertex", -1, t35},
+    {"p2_conic_vertex", -2, t82},
+    {"p2_conic_vertex", -3, t138},
+    {"p2_conic_vertex", -7, t98},
+    {"p2_cross_ratio", -1, t35},
+    {"p2_cross_ratio", -2, t2},
+    {"p2_cross_ratio", -3, t18},
+    {"p2_cross_ratio", -7, t107},
+    {"p2_cross_ratio_lines", -1, t35},
+    {"p2_cross_ratio_lines", -2, t2},
+    {"p2_cross_ratio_lines", -3, t18},
+    {"p2_cross_ratio_lines", -7, t107},
+    {"p2_decompose_pas", -1, t24},
+    {"p2_decompose_pas", -2, t63},
+    {"p2_decompose_pas", -3, t169},
+    {"p2_decompose_pas", -7, t12},
+    {"p2_decompose_sap", -1, t24},
+    {"p2_decompose_sap", -2, t63},
+    {"p2_decompose_sap", -3, t169},
+    {"p2_decompose_sap", -7, t91},
+    {"p2_dual_conic_circular_points", -1, t43},
+    {"p2_dual_conic_from_orthogonal_lines", -1, t31},
+    {"p2_dual_conic_from_orthogonal_lines", -2, t13},
+    {"p2_dual_conic_from_orthogonal_lines", -3, t115},
+    {"p2_dual_conic_from_orthogonal_lines", -4, t15},
+    {"p2_dual_conic_from_orthogonal_lines", -5, t92},
+    {"p2_dual_conic_from_orthogonal_lines", -7, t110},
+    {"p2_dual_conic_from_orthogonal_lines_affine", -1, t27},
+    {"p2_dual_conic_from_orthogonal_lines_affine", -2, t13},
+    {"p2_dual_conic_from_orthogonal_lines_affine", -3, t116},
+    {"p2_dual_conic_from_orthogonal_lines_affine", -4, t14},
+    {"p2_dual_conic_from_orthogonal_lines_affine", -5, t92},
+    {"p2_dual_conic_from_points", -1, t43},
+    {"p2_dual_conic_from_points", -2, t82},
+    {"p2_dual_conic_from_points", -3, t140},
+    {"p2_dual_conic_through_lines", -1, t35},
+    {"p2_dual_conic_through_lines", -2, t82},
+    {"p2_dual_conic_through_lines", -3, t52},
+    {"p2_elation_make", -1, t41},
+    {"p2_elation_make", -2, t17},
+    {"p2_elation_make", -3, t153},
+    {"p2_elation_params", -1, t41},
+    {"p2_elation_params", -2, t17},
+    {"p2_elation_params", -3, t168},
+    {"p2_ellipse_arc_bbox", -1, t37},
+    {"p2_ellipse_arc_bbox", -2, t82},
+    {"p2_ellipse_arc_bbox", -7, t135},
+    {"p2_ellipse_bbox", -1, t37},
+    {"p2_ellipse_bbox", -2, t82},
+    {"p2_ellipse_bbox", -7, t135},
+    {"p2_ellipse_distances", -1, t45},
+    {"p2_ellipse_distances", -2, t82},
+    {"p2_ellipse_distances", -7, t11},
+    {"p2_ellipse_fit", -1, t46},
+    {"p2_ellipse_fit", -2, t2},
+    {"p2_ellipse_fit", -3, t125},
+    {"p2_ellipse_fit", -7, t124},
+    {"p2_ellipse_fit_geometric", -1, t46},
+    {"p2_ellipse_fit_geometric", -2, t2},
+    {"p2_ellipse_fit_geometric", -3, t125},
+    {"p2_ellipse_fit_geometric", -7, t124},
+    {"p2_euclidean_fit", -1, t28},
+    {"p2_euclidean_fit", -2, t8},
+    {"p2_euclidean_fit", -3, t131},
+    {"p2_euclidean_fit", -7, t123},
+    {"p2_euclidean_robust", -1, t178},
+    {"p2_euclidean_robust", -2, t77},
+    {"p2_euclidean_robust", -3, t128},
+    {"p2_euclidean_robust", -6, t196},
+    {"p2_euclidean_robust", -7, t126},
+    {"p2_harmonic_conjugate", -1, t35},
+    {"p2_harmonic_conjugate", -2, t82},
+    {"p2_harmonic_conjugate", -3, t21},
+    {"p2_homography_4pt", -1, t35},
+    {"p2_homography_4pt", -2, t2},
+    {"p2_homography_4pt", -3, t151},
+    {"p2_homography_4pt_batch", -1, t179},
+    {"p2_homography_4pt_batch", -2, t3},
+    {"p2_homography_dlt", -1, t177},
+    {"p2_homography_dlt", -2, t8},
+    {"p2_homography_dlt", -3, t132},
+    {"p2_homography_dlt", -5, t97},
+    {"p2_homography_dlt", -7, t120},
+    {"p2_homography_estimate", -1, t48},
+    {"p2_homography_estimate", -2, t76},
+    {"p2_homography_estimate", -3, t99},
+    {"p2_homography_estimate", -4, t96},
+    {"p2_homography_estimate", -5, t136},
+    {"p2_homography_estimate", -6, t148},
+    {"p2_homography_estimate", -7, t121},
+    {"p2_homography_lines", -1, t162},
+    {"p2_homography_lines", -2, t2},
+    {"p2_homography_lines", -3, t16},
+    {"p2_homography_lines", -5, t97},
+    {"p2_homography_lines", -7, t118},
+    {"p2_homography_mixed", -1, t162},
+    {"p2_homography_mixed", -2, t2},
+    {"p2_homography_mixed", -3, t16},
+    {"p2_homography_mixed", -5, t97},
+    {"p2_homography_mixed", -7, t118},
+    {"p2_homography_motion", -1, t189},
+    {"p2_homography_motion", -2, t69},
+    {"p2_homography_motion", -3, t171},
+    {"p2_homography_motion", -5, t93},
+    {"p2_homography_motion_select", -1, t184},
+    {"p2_homography_motion_select", -2, t78},
+    {"p2_homography_natural", -1, t163},
+    {"p2_homography_natural", -2, t64},
+    {"p2_homography_natural", -3, t170},
+    {"p2_homography_natural", -7, t95},
+    {"p2_homography_refine", -1, t175},
+    {"p2_homography_refine", -2, t72},
+    {"p2_homography_refine", -3, t127},
+    {"p2_homography_refine", -4, t181},
+    {"p2_homography_refine", -6, t196},
+    {"p2_homography_refine", -7, t122},
+    {"p2_homography_refine_work_size", -1, t175},
+    {"p2_homography_robust", -1, t178},
+    {"p2_homography_robust", -2, t77},
+    {"p2_homography_robust", -3, t128},
+    {"p2_homography_robust", -6, t196},
+    {"p2_homography_robust", -7, t126},
+    {"p2_incident", -1, t35},
+    {"p2_incident", -2, t6},
+    {"p2_incident", -3, t85},
+    {"p2_invariants_preserved", -1, t40},
+    {"p2_isometry_make", -1, t25},
+    {"p2_isometry_make", -2, t17},
+    {"p2_isometry_params", -1, t25},
+    {"p2_isometry_params", -2, t17},
+    {"p2_isometry_params", -3, t168},
+    {"p2_isometry_params", -7, t57},
+    {"p2_join", -1, t35},
+    {"p2_join", -2, t6},
+    {"p2_join", -3, t84},
+    {"p2_length_ratio", -1, t35},
+    {"p2_length_ratio", -2, t2},
+    {"p2_length_ratio", -3, t22},
+    {"p2_length_ratio", -4, t20},
+    {"p2_length_ratio", -7, t19},
+    {"p2_line_angle", -1, t35},
+    {"p2_line_angle", -2, t6},
+    {"p2_line_angle", -3, t85},
+    {"p2_line_angle", -4, t117},
+    {"p2_line_at_infinity", -1, t35},
+    {"p2_line_direction", -1, t35},
+    {"p2_line_direction", -2, t6},
+    {"p2_line_direction", -3, t85},
+    {"p2_line_direction", -4, t188},
+    {"p2_line_normalize", -1, t35},
+    {"p2_line_normalize", -2, t7},
+    {"p2_line_normalize", -3, t112},
+    {"p2_line_normalize", -4, t187},
+    {"p2_line_parallel_through", -1, t35},
+    {"p2_line_parallel_through", -2, t6},
+    {"p2_line_parallel_through", -3, t85},
+    {"p2_line_parallel_through", -4, t188},
+    {"p2_line_perpendicular_through", -1, t35},
+    {"p2_line_perpendicular_through", -2, t6},
+    {"p2_line_perpendicular_through", -3, t85},
+    {"p2_line_perpendicular_through", -4, t188},
+    {"p2_line_segments", -1, t47},
+    {"p2_line_segments", -2, t80},
+    {"p2_line_segments", -6, t196},
+    {"p2_line_segments", -7, t94},
+    {"p2_line_segments_work_size", -1, t47},
+    {"p2_map_conic", -1, t35},
+    {"p2_map_conic", -2, t66},
+    {"p2_map_conic", -3, t180},
+    {"p2_map_dual_conic", -1, t35},
+    {"p2_map_dual_conic", -2, t66},
+    {"p2_map_dual_conic", -3, t180},
+    {"p2_map_line", -1, t35},
+    {"p2_map_line", -2, t66},
+    {"p2_map_line", -3, t180},
+    {"p2_map_point", -1, t35},
+    {"p2_map_point", -2, t66},
+    {"p2_map_point", -3, t180},
+    {"p2_map_points", -1, t176},
+    {"p2_map_points", -2, t62},
+    {"p2_map_points", -3, t173},
+    {"p2_map_points_flagged", -1, t176},
+    {"p2_map_points_flagged", -2, t62},
+    {"p2_map_points_flagged", -3, t173},
+    {"p2_map_points_h", -1, t176},
+    {"p2_map_points_h", -2, t62},
+    {"p2_map_points_h", -3, t173},
+    {"p2_map_points_h", -7, t4},
+    {"p2_map_points_stack", -1, t190},
+    {"p2_map_points_stack", -2, t60},
+    {"p2_map_points_stack", -3, t81},
+    {"p2_mat3_adjugate", -1, t43},
+    {"p2_mat3_adjugate", -2, t58},
+    {"p2_mat3_adjugate", -7, t108},
+    {"p2_mat3_det", -1, t43},
+    {"p2_mat3_det", -2, t58},
+    {"p2_mat3_det", -7, t108},
+    {"p2_mat3_identity", -1, t43},
+    {"p2_mat3_inverse", -1, t35},
+    {"p2_mat3_inverse", -2, t58},
+    {"p2_mat3_inverse", -3, t156},
+    {"p2_mat3_inverse", -7, t155},
+    {"p2_mat3_mul", -1, t43},
+    {"p2_mat3_mul", -2, t83},
+    {"p2_mat3_mul", -7, t79},
+    {"p2_mat3_mul_vec", -1, t43},
+    {"p2_mat3_mul_vec", -2, t83},
+    {"p2_mat3_mul_vec", -7, t79},
+    {"p2_mat3_normalize", -1, t35},
+    {"p2_mat3_normalize", -2, t58},
+    {"p2_mat3_normalize", -3, t157},
+    {"p2_mat3_normalize_h33", -1, t35},
+    {"p2_mat3_normalize_h33", -2, t58},
+    {"p2_mat3_normalize_h33", -3, t157},
+    {"p2_mat3_normalize_h33", -4, t198},
+    {"p2_mat3_normalize_h33", -7, t55},
+    {"p2_mat3_proportional", -1, t35},
+    {"p2_mat3_proportional", -2, t59},
+    {"p2_mat3_proportional", -3, t158},
+    {"p2_mat3_transpose", -1, t43},
+    {"p2_mat3_transpose", -2, t83},
+    {"p2_meet", -1, t35},
+    {"p2_meet", -2, t6},
+    {"p2_meet", -3, t84},
+    {"p2_normalize_points", -1, t194},
+    {"p2_normalize_points", -2, t8},
+    {"p2_normalize_points", -3, t133},
+    {"p2_normalize_points", -7, t119},
+    {"p2_p1_cross_ratio", -1, t35},
+    {"p2_p1_cross_ratio", -2, t2},
+    {"p2_p1_cross_ratio", -3, t18},
+    {"p2_p1_cross_ratio", -7, t107},
+    {"p2_p1_fixed_points", -1, t35},
+    {"p2_p1_fixed_points", -2, t17},
+    {"p2_p1_fixed_points", -3, t164},
+    {"p2_p1_from_3pt", -1, t35},
+    {"p2_p1_from_3pt", -2, t17},
+    {"p2_p1_from_3pt", -3, t164},
+    {"p2_p1_harmonic_conjugate", -1, t35},
+    {"p2_p1_harmonic_conjugate", -2, t82},
+    {"p2_p1_harmonic_conjugate", -3, t21},
+    {"p2_p1_homography_dlt", -1, t30},
+    {"p2_p1_homography_dlt", -2, t8},
+    {"p2_p1_homography_dlt", -3, t130},
+    {"p2_p1_homography_dlt", -5, t97},
+    {"p2_p1_homography_dlt", -7, t119},
+    {"p2_p1_map", -1, t35},
+    {"p2_p1_map", -2, t17},
+    {"p2_p1_map", -3, t164},
+    {"p2_p1_map", -7, t5},
+    {"p2_plane_pose", -1, t191},
+    {"p2_plane_pose", -2, t70},
+    {"p2_plane_pose", -3, t174},
+    {"p2_plane_pose", -5, t93},
+    {"p2_plane_pose", -7, t137},
+    {"p2_point_is_ideal", -1, t35},
+    {"p2_point_is_ideal", -2, t7},
+    {"p2_point_is_ideal", -3, t112},
+    {"p2_point_line_distance", -1, t35},
+    {"p2_point_line_distance", -2, t6},
+    {"p2_point_line_distance", -3, t85},
+    {"p2_point_line_distance", -4, t117},
+    {"p2_point_normalize", -1, t35},
+    {"p2_point_normalize", -2, t7},
+    {"p2_point_normalize", -3, t112},
+    {"p2_point_normalize", -4, t197},
+    {"p2_projective_blocks", -1, t41},
+    {"p2_projective_blocks", -2, t17},
+    {"p2_projective_make", -1, t41},
+    {"p2_projective_make", -2, t17},
+    {"p2_projective_make", -3, t87},
+    {"p2_rectify_affine", -1, t35},
+    {"p2_rectify_affine", -2, t74},
+    {"p2_rectify_affine", -3, t186},
+    {"p2_rectify_affine", -4, t182},
+    {"p2_rectify_auto", -1, t26},
+    {"p2_rectify_auto", -2, t2},
+    {"p2_rectify_auto", -3, t88},
+    {"p2_rectify_auto", -6, t53},
+    {"p2_rectify_auto", -7, t145},
+    {"p2_rectify_corners", -1, t39},
+    {"p2_rectify_corners", -2, t9},
+    {"p2_rectify_corners", -3, t150},
+    {"p2_rectify_corners", -7, t50},
+    {"p2_rectify_corners_camera", -1, t38},
+    {"p2_rectify_corners_camera", -2, t9},
+    {"p2_rectify_corners_camera", -3, t152},
+    {"p2_rectify_metric", -1, t35},
+    {"p2_rectify_metric", -2, t61},
+    {"p2_rectify_metric", -3, t161},
+    {"p2_rectify_metric", -4, t183},
+    {"p2_residuals", -1, t192},
+    {"p2_residuals", -2, t71},
+    {"p2_residuals", -3, t172},
+    {"p2_residuals", -4, t23},
+    {"p2_residuals", -7, t49},
+    {"p2_robust_work_size", -1, t178},
+    {"p2_robust_work_size", -2, t75},
+    {"p2_similarity_fit", -1, t28},
+    {"p2_similarity_fit", -2, t8},
+    {"p2_similarity_fit", -3, t131},
+    {"p2_similarity_fit", -7, t123},
+    {"p2_similarity_make", -1, t25},
+    {"p2_similarity_make", -2, t17},
+    {"p2_similarity_make", -3, t193},
+    {"p2_similarity_params", -1, t25},
+    {"p2_similarity_params", -2, t17},
+    {"p2_similarity_params", -3, t168},
+    {"p2_similarity_params", -7, t57},
+    {"p2_similarity_robust", -1, t178},
+    {"p2_similarity_robust", -2, t77},
+    {"p2_similarity_robust", -3, t128},
+    {"p2_similarity_robust", -6, t196},
+    {"p2_similarity_robust", -7, t126},
+    {"p2_vanishing_point_fit", -1, t195},
+    {"p2_vanishing_point_fit", -2, t8},
+    {"p2_vanishing_point_fit", -3, t89},
+    {"p2_vanishing_point_fit", -6, t147},
+    {"p2_vanishing_point_fit", -7, t106},
+    {"p2_vanishing_points", -1, t160},
+    {"p2_vanishing_points", -2, t2},
+    {"p2_vanishing_points", -3, t109},
+    {"p2_vanishing_points", -6, t147},
+    {"p2_vanishing_points", -7, t144},
+    {"p2_warp", -1, t44},
+    {"p2_warp", -2, t67},
+    {"p2_warp", -3, t165},
+    {"p2_warp", -7, t111},
+    {"p2_warp_bounds", -1, t33},
+    {"p2_warp_bounds", -2, t68},
+    {"p2_warp_bounds", -4, t10},
+    {"p2_warp_fit", -1, t33},
+    {"p2_warp_fit", -2, t68},
+    {"p2_warp_fit", -3, t90},
+    {"p2_warp_fit", -4, t10},
 };
 
 /* binary search: the table is static and read-only, so the call is

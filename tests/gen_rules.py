@@ -270,10 +270,16 @@ def source(rules):
            "    const char *text;",
            "};",
            "",
-           "/* sorted by function (strcmp), then by code, decreasing (P2_EINVAL first) */",
-           "static const struct p2__rule rules[] = {"]
+           "/* each text once (the functions of one page share its entries) */"]
+    texts = sorted(set(rules.values()))
+    index = {t: i for i, t in enumerate(texts)}
+    for i, t in enumerate(texts):
+        out.append(f"static const char t{i}[] =\n{c_string(t)};")
+    out += ["",
+            "/* sorted by function (strcmp), then by code, decreasing (P2_EINVAL first) */",
+            "static const struct p2__rule rules[] = {"]
     for f, c in keys:
-        out.append(f'    {{"{f}", {c},\n{c_string(rules[(f, c)])}}},')
+        out.append(f'    {{"{f}", {c}, t{index[rules[(f, c)]]}}},')
     out += ["};",
             "",
             "/* binary search: the table is static and read-only, so the call is",
