@@ -9,7 +9,7 @@ from typing import Any, List, Optional, Tuple, Union
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import _args, _core
+from . import _core
 from ._core import (CLASSIFY_TOL, DEFAULT_TOL, Degenerate, InvalidArgument, OutOfRange, ffi, lib, new_sized,
                     ptr)
 
@@ -64,14 +64,14 @@ class CalibInfo:
 
 
 def _k_in(k: Any, name: str, fn: str):
-    a = _args.array(k, fn, name)
+    a = _core.real(k, fn, name)
     if a.shape != (3, 3):
         raise InvalidArgument(f"{fn}: {name} must have shape (3, 3), not {a.shape}")
     return a, ptr("p2_mat3 *", a)
 
 
 def _stack(h: Any, name: str, fn: str) -> Tuple[np.ndarray, bool]:
-    a = _args.array(h, fn, name)
+    a = _core.real(h, fn, name)
     if a.shape == (3, 3):
         return a.reshape(1, 3, 3), False
     if a.ndim != 3 or a.shape[1:] != (3, 3):
@@ -133,7 +133,7 @@ def homography_motion(H: ArrayLike, K: ArrayLike, K2: Optional[ArrayLike] = None
     if (src is None) != (dst is None):
         raise InvalidArgument(f"{fn}: give both src and dst, or neither")
     if src is not None:
-        s, d = _args.pair(src, dst, fn, 1)
+        s, d = _core.pair(src, dst, fn, 1)
     arrays = {"H": hs, "K": k_, "K2": k2_, "src": s, "dst": d}
     out = [_motion_one(hs[i], pk, pk2, s, d, tol, fn, (i,) if stacked else None, arrays)
            for i in range(hs.shape[0])]
@@ -169,7 +169,7 @@ def plane_pose(H: ArrayLike, K: ArrayLike, *, src: Optional[ArrayLike] = None,
     if src is not None:
         if stacked:
             raise InvalidArgument(f"{fn}: points go with one H, not a stack")
-        s, d = _args.pair(src, dst, fn, 3)
+        s, d = _core.pair(src, dst, fn, 3)
         n, ps, pd = s.shape[0], ptr("double *", s), ptr("double *", d)
     m = hs.shape[0]
     R, t = np.empty((m, 3, 3)), np.empty((m, 3))
@@ -206,14 +206,14 @@ def calibrate_from_homographies(Hs: ArrayLike, *, zero_skew: bool = True,
     m = hs.shape[0]
     tol = _core.check_tol(tol, fn)
     opt = new_sized("p2_calib_options *")
-    opt.flags = 0 if _args.flag(zero_skew, fn, "zero_skew") else lib.P2_CALIB_SKEW
+    opt.flags = 0 if _core.flag(zero_skew, fn, "zero_skew") else lib.P2_CALIB_SKEW
     if principal_point is not None:
-        pp = _args.array(principal_point, fn, "principal_point")
+        pp = _core.real(principal_point, fn, "principal_point")
         if pp.shape != (2,):
             raise InvalidArgument(f"{fn}: principal_point must have shape (2,)")
         opt.flags |= lib.P2_CALIB_FIX_PRINCIPAL_POINT
         opt.principal_point = [float(pp[0]), float(pp[1])]
-    opt.distortion_z = _args.number(distortion_z, fn, "distortion_z")
+    opt.distortion_z = _core.number(distortion_z, fn, "distortion_z")
     opt.max_iter = _core.integer(max_iter, fn, "max_iter", 0, _INT_MAX)
     opt.ftol = _core.check_tol(ftol, fn, "ftol")
     opt.xtol = _core.check_tol(xtol, fn, "xtol")
@@ -223,8 +223,8 @@ def calibrate_from_homographies(Hs: ArrayLike, *, zero_skew: bool = True,
             src, dst = points
         except (TypeError, ValueError):
             raise InvalidArgument(f"{fn}: points must be (plane_xy, image_xy)") from None
-        s = _args.points(src, fn, "plane_xy")
-        d = _args.array(dst, fn, "image_xy")
+        s = _core.points(src, fn, "plane_xy")
+        d = _core.real(dst, fn, "image_xy")
         if d.ndim == 4 and d.shape[2] == 1:  # OpenCV's (m, n, 1, 2)
             d = d.reshape(d.shape[0], d.shape[1], d.shape[3])
         if d.shape != (m, s.shape[0], 2) or s.shape[0] < 4:

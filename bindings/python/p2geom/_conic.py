@@ -167,7 +167,7 @@ def _fit_points(fn: str, f: Any, shape: Tuple[int, ...], xy: Any, tol: float, *m
     """f(out, *more outputs, n, xy, tol) of a point set: the output array(s),
     or the exception that names fn, its rule and the argument holding a NaN."""
     from ._core import check_tol
-    a = points(xy, 2, "xy", fn)
+    a = points(xy, fn, "xy", 2)
     t = check_tol(tol, fn)
     out = np.empty(shape)
     extra = [ffi.new("double *") for _ in more]
@@ -309,8 +309,8 @@ def ellipse_distances(params: Any, xy: Any) -> Tuple[np.ndarray, np.ndarray]:
     """Signed orthogonal distances (n,) of (n, 2) points to the ellipse
     (x0, y0, a, b, theta), negative inside, and the closest points (n, 2)
     (p2_ellipse_distances)."""
-    p = array(params, (5,), "params", "ellipse_distances")
-    a = points(xy, 2, "xy", "ellipse_distances")
+    p = array(params, "ellipse_distances", "params", (5,))
+    a = points(xy, "ellipse_distances", "xy", 2)
     n = a.shape[0]
     d, foot = np.empty(n), np.empty((n, 2))
     rc = lib.p2_ellipse_distances(ptr("double *", d), ptr("double *", foot), n,
@@ -421,14 +421,14 @@ class Conic:
     @classmethod
     def ellipse(cls, params: Any) -> "Conic":
         """The ellipse (x0, y0, a, b, theta), as from ellipse_fit."""
-        p = array(params, (5,), "params")
+        p = array(params, "Conic.ellipse", "params", (5,))
         kind = AffineClass.CIRCLE if p[2] == p[3] else AffineClass.ELLIPSE
         return cls(conic_from_axes(kind, p))
 
     @classmethod
     def circle(cls, circle: Any) -> "Conic":
         """The circle (x0, y0, r), as from circle_fit."""
-        c = array(circle, (3,), "circle")
+        c = array(circle, "Conic.circle", "circle", (3,))
         return cls(conic_from_axes(AffineClass.CIRCLE, [c[0], c[1], c[2], c[2], 0.0]))
 
     def distance(self, xy: Any, tol: float = DEFAULT_TOL) -> Tuple[float, np.ndarray]:

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 import numbers
-from typing import Any, Dict, Optional, Sequence, Tuple, Type
+from typing import Any, Dict, NamedTuple, Optional, Sequence, Tuple, Type
 
 import numpy as np
 
@@ -135,67 +135,104 @@ def status_rule(function: str, code: int) -> Optional[str]:
 
 
 # ---- arguments -----------------------------------------------------------
+#
+# One converter of each kind, the same for every function:
+#
+# * an array is real numbers: complex, bool, object, string, bytes, void
+#   and date data, and masked arrays, are a TypeError (a cast would drop an
+#   imaginary part, read True as 1 or unmask the masked values silently);
+# * a point set is (n, c), one point (c,), or OpenCV's (n, 1, c) layout
+#   (``cv2.findContours``, ``cv2.goodFeaturesToTrack``, ``cv2.HoughLinesP``);
+# * an H for mapping or warping is 3 × 3, or a 2 × 3 affinity
+#   (``cv2.warpAffine``'s), which is [[A], [0, 0, 1]];
+# * a number is a real number (int, float, numpy's, a 0-d array), never a
+#   bool, a string or a complex; an int beyond the doubles is refused;
+# * an integer (a size, a count, an index) is never truncated: 2.0 is 2,
+#   2.5, "2" and True are refused;
+# * a flag is a bool (or the integer 0 or 1).
 
 _REAL_KINDS = frozenset("fiu")  # float, signed and unsigned integers
 F64 = _F64 = np.dtype(np.float64)
 _ndarray, _MASKED = np.ndarray, np.ma.MaskedArray
+#: the largest side of an image the C library takes (p2_warp, p2_rectify_*)
+SIDE_MAX = 1 << 30
 
 
-def real(x: Any, name: str, fn: str = "") -> np.ndarray:
-    """x as a C-contiguous float64 array (no copy when it already is one).
-    Complex, bool, object, string, bytes, void and date data, and masked
-    arrays, raise a TypeError naming the argument: they are not
-    coordinates, and a cast would drop an imaginary part, read True as 1 or
-    unmask the masked values silently."""
+class Size(NamedTuple):
+    """The size of a picture, (width, height) in pixels: what the
+    rectifications return (``rectify_corners``, ``rectify_auto``).  It
+    unpacks as 1.1's (width, height); ``size.shape`` is numpy's
+    (height, width).  :func:`p2geom.warp` takes it as the output's size, so
+    ``warp(photo, H, size)`` draws the whole picture, where a plain tuple
+    keeps meaning a numpy shape (height, width)."""
+
+    width: int
+    height: int
+
+    @property
+    def shape(self) -> Tuple[int, int]:
+        """(height, width): numpy's order, the shape of the picture."""
+        return (self.height, self.width)
+
+
+def refuse_masked(x: Any, fn: str, name: str) -> None:
+    if type(x) is not _ndarray and isinstance(x, _MASKED):
+        raise TypeError(f"{fn}: {name} is a masked array: fill or compress it first "
+                        "(the mask would be dropped)")
+
+
+def real(x: Any, fn: str, name: str) -> np.ndarray:
+    """x as a C-contiguous float64 array of real numbers (no copy when it
+    already is one)."""
     if type(x) is _ndarray:  # the common case first: one test of the dtype
         if x.dtype is _F64 and x.flags.c_contiguous:
             return x
         if x.dtype.kind in _REAL_KINDS:
             return x.astype(_F64, order="C")
-    where = fn and f"{fn}: "
-    if isinstance(x, _MASKED):
-        raise TypeError(f"{where}{name} is a masked array: fill or compress it first "
-                        "(the mask would be dropped)")
+    refuse_masked(x, fn, name)
     try:
         a = np.asarray(x)
     except (TypeError, ValueError) as e:  # ragged lists, unconvertible objects
-        raise TypeError(f"{where}{name} must be an array of real numbers ({e})") from None
+        raise TypeError(f"{fn}: {name} must be an array of real numbers ({e})") from None
     if a.dtype.kind not in _REAL_KINDS:
-        raise TypeError(f"{where}{name} must be real numbers (float or int), not {a.dtype} data")
+        raise TypeError(f"{fn}: {name} must be real numbers (float or int), not {a.dtype} data")
     if a.dtype is _F64 and a.flags.c_contiguous:
         return a
     return a.astype(_F64, order="C")
 
 
-def real_array(x: Any, fn: str, name: str) -> np.ndarray:
-    """real() with the function first, as the wrappers call it."""
-    return real(x, name, fn)
-
-
-def array(x: Any, shape: Tuple[int, ...], name: str, fn: str = "") -> np.ndarray:
-    """x as a C-contiguous float64 array of the given shape (no copy when it
-    already is one); see real()."""
-    a = real(x, name, fn)
+def array(x: Any, fn: str, name: str, shape: Tuple[int, ...]) -> np.ndarray:
+    """x as a C-contiguous float64 array of the given shape (real())."""
+    a = real(x, fn, name)
     if a.shape != shape:
-        where = f"{fn}: " if fn else ""
-        raise InvalidArgument(f"{where}{name} must have shape {shape}, not {a.shape}")
+        raise InvalidArgument(f"{fn}: {name} must have shape {shape}, not {a.shape}")
     return a
 
 
-def points(x: Any, cols: int, name: str, fn: str = "") -> np.ndarray:
-    """x as a C-contiguous float64 (n, cols) array (no copy when it already
-    is one); a single point of shape (cols,) is taken as n = 1, and cv2's
-    layout (n, 1, cols) as (n, cols); see real()."""
-    a = real(x, name, fn)
+def points(x: Any, fn: str, name: str, cols: int = 2) -> np.ndarray:
+    """An (n, cols) point set, C-contiguous float64: (n, cols), one point
+    (cols,) or OpenCV's (n, 1, cols)."""
+    a = real(x, fn, name)
     if a.ndim == 1 and a.shape[0] == cols:
-        a = a.reshape(1, cols)
-    elif a.ndim == 3 and a.shape[1:] == (1, cols):
-        a = a.reshape(a.shape[0], cols)
+        return a.reshape(1, cols)
+    if a.ndim == 3 and a.shape[1:] == (1, cols):
+        return a.reshape(a.shape[0], cols)
     if a.ndim != 2 or a.shape[1] != cols:
-        where = f"{fn}: " if fn else ""
-        raise InvalidArgument(f"{where}{name} must have shape (n, {cols}) or (n, 1, {cols}), "
+        raise InvalidArgument(f"{fn}: {name} must have shape (n, {cols}) or (n, 1, {cols}), "
                               f"not {a.shape}")
     return a
+
+
+def pair(src: Any, dst: Any, fn: str, least: int = 0, cols: int = 2,
+         names: Tuple[str, str] = ("src", "dst")) -> Tuple[np.ndarray, np.ndarray]:
+    """Two point sets of one length n >= least."""
+    s, d = points(src, fn, names[0], cols), points(dst, fn, names[1], cols)
+    if s.shape != d.shape:
+        raise InvalidArgument(f"{fn}: {names[0]} and {names[1]} differ in shape: {s.shape} "
+                              f"and {d.shape}")
+    if s.shape[0] < least:
+        raise InvalidArgument(f"{fn}: {s.shape[0]} correspondences, at least {least} needed")
+    return s, d
 
 
 def affine_as_h(a: np.ndarray) -> np.ndarray:
@@ -210,48 +247,59 @@ def affine_as_h(a: np.ndarray) -> np.ndarray:
     return a
 
 
-def check_tol(tol: Any, fn: str, name: str = "tol") -> float:
-    """A tolerance: a real number (a Python or numpy scalar, or a 0-d real
-    array), finite and >= 0."""
-    if isinstance(tol, float):  # float and numpy.float64
-        t = float(tol)
-        if 0.0 <= t < math.inf:
-            return t
-    elif isinstance(tol, _ndarray) and tol.ndim == 0 and tol.dtype.kind in _REAL_KINDS:
-        tol = tol[()]
-    if isinstance(tol, (bool, np.bool_)) or not isinstance(tol, numbers.Real):
-        raise TypeError(f"{fn}: {name} must be a real number, not {type(tol).__name__}")
-    try:
-        t = float(tol)
-    except OverflowError:  # an int beyond the doubles
-        t = math.inf
-    if not (math.isfinite(t) and t >= 0.0):
-        raise InvalidArgument(f"{fn}: {name} must be finite and >= 0, not {tol!r}")
-    return t
+def homography(h: Any, fn: str, name: str = "H", stack: bool = False) -> np.ndarray:
+    """A 3 × 3 H (or, with stack, a (..., 3, 3) stack), C-contiguous
+    float64, a 2 × 3 affinity (..., 2, 3) completed (affine_as_h)."""
+    a = real(h, fn, name)
+    if stack or a.ndim == 2:
+        a = affine_as_h(a)
+    if a.shape[-2:] != (3, 3) or (a.ndim != 2 and not stack) or a.ndim < 2:
+        want = "(..., 3, 3) or (..., 2, 3)" if stack else "(3, 3) or (2, 3)"
+        raise InvalidArgument(f"{fn}: {name} must have shape {want}, not {a.shape}")
+    return a
 
 
-def real_scalar(v: Any, fn: str, name: str) -> float:
-    """A real number argument passed by value (an angle, a scale): a
-    Python or numpy real, or a 0-d real array; an int beyond the doubles is
-    InvalidArgument, not OverflowError.  Finiteness is the C function's
-    check."""
-    if type(v) is float:
+def number(v: Any, fn: str, name: str, lo: float = -math.inf, hi: float = math.inf,
+           open_lo: bool = False, finite: bool = True) -> float:
+    """A real number in [lo, hi] ((lo, hi] with open_lo); NaN and the
+    infinities refused unless finite=False (then the C function says
+    P2_ENONFINITE of them); an int beyond the doubles is refused."""
+    if type(v) is float and not finite:
         return v
     if isinstance(v, _ndarray) and v.ndim == 0 and v.dtype.kind in _REAL_KINDS:
         v = v[()]
     if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real):
         raise TypeError(f"{fn}: {name} must be a real number, not {type(v).__name__}")
     try:
-        return float(v)
-    except OverflowError:
-        raise InvalidArgument(f"{fn}: {name} is beyond the range of a double") from None
+        t = float(v)
+    except OverflowError:  # an int beyond the doubles
+        raise InvalidArgument(f"{fn}: {name} = an integer of {int(v).bit_length()} bits, "
+                              "beyond the range of a double") from None
+    if not math.isfinite(t) and not finite:
+        return t
+    if not (math.isfinite(t) and (lo < t if open_lo else lo <= t) and t <= hi):
+        if hi == math.inf:
+            rng = "" if lo == -math.inf else f" > {lo:g}" if open_lo else f" >= {lo:g}"
+        else:
+            rng = f" in {'(' if open_lo else '['}{lo:g}, {hi:g}]"
+        raise InvalidArgument(f"{fn}: {name} must be a finite number{rng}, not {v!r}")
+    return t
+
+
+def check_tol(tol: Any, fn: str, name: str = "tol") -> float:
+    """A tolerance: a finite real number >= 0 (number())."""
+    if type(tol) is float and 0.0 <= tol < math.inf:
+        return tol
+    return number(tol, fn, name, 0.0)
 
 
 def integer(v: Any, fn: str, name: str, lo: int, hi: int) -> int:
     """An integer argument (a size or an enum value) in [lo, hi]: never
     truncated.  2.7, "4" and True are refused (TypeError), 2.0 is 2 only
-    when it is an integral number of a real type; out of range is
-    InvalidArgument."""
+    when it is an integral number of a real type; a 0-d array is its
+    value; out of range is InvalidArgument."""
+    if isinstance(v, _ndarray) and v.ndim == 0 and v.dtype.kind in _REAL_KINDS:
+        v = v[()]
     if isinstance(v, (bool, np.bool_)):
         raise TypeError(f"{fn}: {name} must be an integer, not a bool")
     if isinstance(v, numbers.Integral):
@@ -270,6 +318,44 @@ def integer(v: Any, fn: str, name: str, lo: int, hi: int) -> int:
 def c_int(v: Any, fn: str, name: str) -> int:
     """An integer argument of C type int (an enum code, a flag)."""
     return integer(v, fn, name, _INT_MIN, _INT_MAX)
+
+
+def flag(v: Any, fn: str, name: str) -> bool:
+    """A bool (or the integer 0 or 1): never the truth of a string or an
+    array."""
+    if isinstance(v, (bool, np.bool_)) or (isinstance(v, numbers.Integral) and v in (0, 1)):
+        return bool(v)
+    raise TypeError(f"{fn}: {name} must be True or False, not {v!r}")
+
+
+def choice(v: Any, table: Dict[str, int], fn: str, name: str) -> int:
+    """The value of one of the names of table."""
+    if isinstance(v, str) and v in table:
+        return table[v]
+    raise InvalidArgument(f"{fn}: {name} must be one of {sorted(table)}, not {v!r}")
+
+
+def sizes(v: Any, fn: str, name: str, lo: int = 0, hi: int = SIDE_MAX,
+          what: str = "(width, height)") -> Tuple[int, int]:
+    """Two integers (a size, a row range) in [lo, hi]; a Size is its
+    (width, height)."""
+    try:
+        two = not isinstance(v, (str, bytes)) and len(v) == 2
+    except TypeError:  # no length: a number, a 0-d array
+        two = False
+    if not two:
+        raise InvalidArgument(f"{fn}: {name} must be {what}, two integers, not {v!r}")
+    return (integer(v[0], fn, f"{name}[0]", lo, hi), integer(v[1], fn, f"{name}[1]", lo, hi))
+
+
+def shape2(v: Any, fn: str, name: str = "shape") -> Tuple[int, int]:
+    """The (height, width) of an output picture: a :class:`Size` (width,
+    height) taken by its names, a plain pair as numpy's shape (height,
+    width), as in 1.1."""
+    if isinstance(v, Size):
+        w, h = sizes(v, fn, name, 1)
+        return (h, w)
+    return sizes(v, fn, name, 1, SIDE_MAX, "a Size or a numpy shape (height, width)")
 
 
 # ---- stacks ----------------------------------------------------------------
@@ -317,14 +403,6 @@ def stack_operand(a: np.ndarray, lead: Tuple[int, ...], batch: Tuple[int, ...],
 def index_of(batch: Tuple[int, ...], flat: int) -> Optional[Tuple[int, ...]]:
     """The index into a stack of shape batch of its flat element flat."""
     return tuple(int(i) for i in np.unravel_index(flat, batch)) if batch else None
-
-
-def mat3_stack(h: Any, fn: str, name: str, tol: float) -> Tuple[np.ndarray, Tuple[int, ...], float]:
-    """A (..., 3, 3) operand of a unary stack function: the (k, 3, 3)
-    array, its stack shape, the tolerance."""
-    A = real_array(h, fn, name)
-    lead = core(A, (3, 3), fn, name)
-    return A.reshape((-1, 3, 3)), lead, check_tol(tol, fn)
 
 
 def out_array(out: Any, shape: Tuple[int, ...], fn: str, inputs: Dict[str, np.ndarray],
@@ -389,26 +467,6 @@ def ptr(ctype: str, a: np.ndarray):
     return ffi.from_buffer(t, a)
 
 
-def vec3_in(x: Any, name: str = "x"):
-    a = array(x, (3,), name)
-    return a, ptr("p2_vec3 *", a)
-
-
-def mat3_in(h: Any, name: str = "H"):
-    a = array(h, (3, 3), name)
-    return a, ptr("p2_mat3 *", a)
-
-
-def mat2_in(h: Any, name: str = "H"):
-    a = array(h, (2, 2), name)
-    return a, ptr("p2_mat2 *", a)
-
-
-def vec3_out():
-    a = np.empty(3)
-    return a, ptr("p2_vec3 *", a)
-
-
 def mat3_out():
     a = np.empty((3, 3))
     return a, ptr("p2_mat3 *", a)
@@ -443,10 +501,10 @@ def homography_natural(H: Any, src: Any = None, tol: float = DEFAULT_TOL) -> np.
     |h33| = 1, or to |H|_F = 1 when h33 is negligible beside the w of the
     points (h33 = 0 without points)."""
     fn = "homography_natural"
-    A = real_array(H, fn, "H")
+    A = real(H, fn, "H")
     lead = core(A, (3, 3), fn, "H")
     h = np.array(A, dtype=F64, order="C").reshape(-1, 3, 3)
-    a = None if src is None else points(src, 2, "src", fn)
+    a = None if src is None else points(src, fn, "src")
     t = check_tol(tol, fn)
     n, ps = (0, ffi.NULL) if a is None else (a.shape[0], ffi.from_buffer(_DOUBLES, a))
     for j in range(h.shape[0]):
@@ -455,8 +513,3 @@ def homography_natural(H: Any, src: Any = None, tol: float = DEFAULT_TOL) -> np.
             raise error(fn, rc, None, index_of(lead, j), {"H": A, "src": a},
                         "p2_homography_natural")
     return h.reshape(lead + (3, 3))
-
-
-def lib_has(name: str) -> bool:
-    """Whether the compiled module has a helper (for optional features)."""
-    return hasattr(lib, name)

@@ -10,7 +10,7 @@ import numpy as np
 
 from numpy.typing import ArrayLike, NDArray
 
-from . import _args, _core
+from . import _core
 from ._core import (DEFAULT_TOL, Degenerate, InvalidArgument, OutOfRange, ffi, lib, mat2_out,
                     mat3_out, new_sized, ptr)
 from ._refine import _homography_ml
@@ -44,7 +44,7 @@ def _weights(weights: ArrayLike, n: int, fn: str):
     """The optional weights as a C-contiguous float64 (n,) array and its pointer."""
     if weights is None:
         return None, ffi.NULL
-    w = _args.array(weights, fn, "weights")
+    w = _core.real(weights, fn, "weights")
     if w.shape != (n,):
         raise InvalidArgument(f"{fn}: weights must have shape ({n},), not {w.shape}")
     return w, ptr("double *", w)
@@ -68,18 +68,18 @@ def normalize_points(xy: ArrayLike, weights: Optional[ArrayLike] = None) -> np.n
     point set: its (weighted) centroid to the origin, its mean distance from
     it to √2 (p2_normalize_points)."""
     fn = "normalize_points"
-    a = _args.points(xy, fn, "xy")
+    a = _core.points(xy, fn, "xy")
     if a.shape[0] == 0:
         raise InvalidArgument(f"{fn}: xy is empty")
     w, pw = _weights(weights, a.shape[0], fn)
     out, po = mat3_out()
     rc = lib.p2_normalize_points(po, a.shape[0], ptr("double *", a), pw)
     if rc:
-        raise _args.fail(fn, rc, {InvalidArgument: _NEGATIVE,
+        raise _core.error(fn, rc, {InvalidArgument: _NEGATIVE,
                                   Degenerate: "the points of positive weight coincide, or no "
                                               "point has a positive weight",
                                   OutOfRange: "the points spread beyond what the conditioning "
-                                              "holds (below 1e-308 or above the doubles)"},
+                                              "holds (below 1e-308 or above the doubles)"}, None,
                          {"xy": a, "weights": w})
     return out
 
@@ -208,13 +208,13 @@ def homography(src: ArrayLike, dst: ArrayLike, method: str = "dlt", weights: Opt
                               f"not {method!r}")
     t = _core.check_tol(tol, fn)
     if method == "4pt":  # (..., 4, 2) stacks, or one (4, 2) or (4, 1, 2) quadruple
-        s, d = _args.array(src, fn, "src"), _args.array(dst, fn, "dst")
+        s, d = _core.real(src, fn, "src"), _core.real(dst, fn, "dst")
         if s.shape == (4, 1, 2) and d.shape == (4, 1, 2):
             s, d = s.reshape(4, 2), d.reshape(4, 2)
         elif s.shape == (4, 1, 2) or d.shape == (4, 1, 2):
-            s, d = _args.pair(s, d, fn)
+            s, d = _core.pair(s, d, fn)
     else:
-        s, d = _args.pair(src, dst, fn, 4)
+        s, d = _core.pair(src, dst, fn, 4)
     return _METHODS[method](s, d, weights, t, **options)
 
 
@@ -232,22 +232,22 @@ def homography_from_lines(src: ArrayLike, dst: ArrayLike,
     multiple of l' for most lines (the library's sign, kept), and scaled
     to |h33| = 1 unless h33 is negligible (then |H|_F = 1)."""
     fn = "homography_from_lines"
-    s, d = _args.pair(src, dst, fn, 4, 3)
+    s, d = _core.pair(src, dst, fn, 4, 3)
     t = _core.check_tol(tol, fn)
     n = s.shape[0]
     out, po = mat3_out()
     info = _dlt_info()
     rc = lib.p2_homography_lines(po, info, n, ptr("double *", s), ptr("double *", d), t)
     if rc:
-        raise _args.fail(fn, rc, _RULES_LINES, {"src": s, "dst": d})
+        raise _core.error(fn, rc, _RULES_LINES, None, {"src": s, "dst": d})
     return out, _info("lines", n, info)
 
 
 def _maybe_empty(x: ArrayLike, fn: str, name: str, cols: int) -> np.ndarray:
-    a = _args.array(x, fn, name)
+    a = _core.real(x, fn, name)
     if a.size == 0:
         return np.empty((0, cols))
-    return _args.points(a, fn, name, cols)
+    return _core.points(a, fn, name, cols)
 
 
 def homography_mixed(src_points: ArrayLike, dst_points: ArrayLike, src_lines: ArrayLike, dst_lines: ArrayLike,
@@ -276,10 +276,10 @@ def homography_mixed(src_points: ArrayLike, dst_points: ArrayLike, src_lines: Ar
                                  ptr("double *", dp), sl.shape[0], ptr("double *", sl),
                                  ptr("double *", dl), t)
     if rc:
-        raise _args.fail(fn, rc, {Degenerate: "the correspondences do not determine H to tol "
+        raise _core.error(fn, rc, {Degenerate: "the correspondences do not determine H to tol "
                                               "(two points and two lines never do; zero lines, "
                                               "coincident or collinear points)",
-                                  OutOfRange: _RANGE},
+                                  OutOfRange: _RANGE}, None,
                          {"src_points": sp, "dst_points": dp, "src_lines": sl,
                           "dst_lines": dl})
     return out, _info("mixed", sp.shape[0] + sl.shape[0], info)
@@ -287,13 +287,13 @@ def homography_mixed(src_points: ArrayLike, dst_points: ArrayLike, src_lines: Ar
 
 def _fit(c_fn: Any, fn: str, least: int, src: ArrayLike, dst: ArrayLike, weights: Any,
          tol: Any, rules: dict, *extra: int) -> np.ndarray:
-    s, d = _args.pair(src, dst, fn, least)
+    s, d = _core.pair(src, dst, fn, least)
     w, pw = _weights(weights, s.shape[0], fn)
     t = _core.check_tol(tol, fn)
     out, po = mat3_out()
     rc = c_fn(po, s.shape[0], ptr("double *", s), ptr("double *", d), pw, *extra, t)
     if rc:
-        raise _args.fail(fn, rc, {**rules, InvalidArgument: _NEGATIVE},
+        raise _core.error(fn, rc, {**rules, InvalidArgument: _NEGATIVE}, None,
                          {"src": s, "dst": d, "weights": w})
     return out
 
@@ -323,7 +323,7 @@ def similarity_fit(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLike] 
     (Umeyama); orientation "preserve" (a rotation), "reverse" (a reflection)
     or "best" (p2_similarity_fit)."""
     fn = "similarity_fit"
-    o = _args.choice(orientation, _ORIENTATIONS, fn, "orientation")
+    o = _core.choice(orientation, _ORIENTATIONS, fn, "orientation")
     return _fit(lib.p2_similarity_fit, fn, 2, src, dst, weights, tol, _RULES_SIM, o)
 
 
@@ -332,7 +332,7 @@ def euclidean_fit(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLike] =
     """The least-squares isometry [R t; 0 0 1] from n ≥ 2 correspondences;
     orientation as for similarity_fit() (p2_euclidean_fit)."""
     fn = "euclidean_fit"
-    o = _args.choice(orientation, _ORIENTATIONS, fn, "orientation")
+    o = _core.choice(orientation, _ORIENTATIONS, fn, "orientation")
     return _fit(lib.p2_euclidean_fit, fn, 2, src, dst, weights, tol,
                 {Degenerate: "the points of a side coincide, or R is undetermined to tol",
                  OutOfRange: _SPREAD}, o)
@@ -344,7 +344,7 @@ def p1_homography_dlt(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLik
     from n ≥ 3 finite points (1-D arrays), by the normalised DLT; exact for 3
     (p2_p1_homography_dlt)."""
     fn = "p1_homography_dlt"
-    s, d = _args.array(src, fn, "src"), _args.array(dst, fn, "dst")
+    s, d = _core.real(src, fn, "src"), _core.real(dst, fn, "dst")
     if s.ndim != 1 or s.shape != d.shape:
         raise InvalidArgument(f"{fn}: src and dst must be 1-D of one length, not {s.shape}, "
                               f"{d.shape}")
@@ -357,8 +357,8 @@ def p1_homography_dlt(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLik
     info = _dlt_info()
     rc = lib.p2_p1_homography_dlt(po, info, n, ptr("double *", s), ptr("double *", d), pw, t)
     if rc:
-        raise _args.fail(fn, rc, {Degenerate: "the points of a side coincide, fewer than three "
+        raise _core.error(fn, rc, {Degenerate: "the points of a side coincide, fewer than three "
                                               "are distinct, or the best H is singular, to tol",
-                                  InvalidArgument: _NEGATIVE, OutOfRange: _SPREAD},
+                                  InvalidArgument: _NEGATIVE, OutOfRange: _SPREAD}, None,
                          {"src": s, "dst": d, "weights": w})
     return out, _info("p1-dlt", n, info)

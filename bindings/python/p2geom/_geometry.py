@@ -108,7 +108,7 @@ def line_perpendicular_through(l: ArrayLike, x: ArrayLike, tol: float = DEFAULT_
 
 def _inhomogeneous(H: ArrayLike, x: ArrayLike, tol: float) -> np.ndarray:
     """map_point of (..., 2) points: map_points of one point each."""
-    X = _core.real_array(x, "map_point", "x")
+    X = _core.real(x, "map_point", "x")
     return map_points(H, X.reshape(X.shape[:-1] + (1, 2)), tol, _fn="map_point")[..., 0, :]
 
 
@@ -142,7 +142,7 @@ def map_point(H: ArrayLike, x: ArrayLike, tol: float = DEFAULT_TOL,
         if type(x) is _ndarray and x.shape == _V2:  # one (x, y): one call of map_points
             return map_points(H, x.reshape(_ONE), tol, _fn="map_point")[..., 0, :]
         return _map_point_h(H, x, tol)
-    X = _core.real_array(x, "map_point", "x")
+    X = _core.real(x, "map_point", "x")
     if X.ndim and X.shape[-1] == 2:
         return _map_points_as_one(H, X, tol, True)
     y = _map_point_h(H, X, tol)
@@ -208,8 +208,8 @@ def map_points(H: ArrayLike, xy: ArrayLike, tol: float = DEFAULT_TOL,
                        xy.shape[0], _from_buffer(_DOUBLES, xy), tol) >= 0:
             return res
     fn = _fn  # the general path, and the error of a failed call
-    h = affine_as_h(_core.real_array(H, fn, "H"))
-    a = _core.real_array(xy, fn, "xy")
+    h = affine_as_h(_core.real(H, fn, "H"))
+    a = _core.real(xy, fn, "xy")
     lh = _core.core(h, (3, 3), fn, "H")
     la = _core.core(a, (2,), fn, "xy")
     if not la:  # one point, shape (2,): n = 1
@@ -239,12 +239,12 @@ def map_points_h(H: ArrayLike, xyw: ArrayLike,
     [A t; 0 0 1], and xyw cv2's (n, 1, 3).  Zero-copy for C-contiguous float64 input; ``out``
     receives the images: it may be ``xyw`` itself, but no other array that
     overlaps ``xyw`` or ``H``."""
-    h_ = affine_as_h(_core.real_array(H, "map_points_h", "H"))
+    h_ = affine_as_h(_core.real(H, "map_points_h", "H"))
     if h_.shape != (3, 3):
         raise _core.InvalidArgument(f"map_points_h: H must have shape (3, 3) or (2, 3), "
                                     f"not {h_.shape}")
     ph = ptr("p2_mat3 *", h_)
-    a = points(xyw, 3, "xyw", "map_points_h")
+    a = points(xyw, "map_points_h", "xyw", 3)
     n = a.shape[0]
     res = _core.out_array(out, (n, 3), "map_points_h", {"xyw": a, "H": h_}, same_ok=a)
     rc = lib.p2_map_points_h(ptr("double *", res), ph, n, ptr("double *", a))

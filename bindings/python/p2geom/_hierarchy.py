@@ -14,7 +14,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ._core import (DEFAULT_TOL, Degenerate, InvalidArgument, array, c_int, error, ffi, lib,
-                    mat3_out, points, ptr, real_scalar)
+                    mat3_out, points, ptr, number)
 from ._table import entry, struct_dtype
 
 __all__ = ["Class", "Orientation", "Invariant", "P1Fixed", "Classification", "AffineParts",
@@ -199,9 +199,9 @@ def affine_compose(theta: float, phi: float, lambda1: float, lambda2: float,
     p = ffi.new("p2_affine_parts *")
     p.size = ffi.sizeof("p2_affine_parts")
     p.theta, p.phi, p.lambda1, p.lambda2 = (
-        real_scalar(v, fn, n) for v, n in ((theta, "theta"), (phi, "phi"),
+        number(v, fn, n, finite=False) for v, n in ((theta, "theta"), (phi, "phi"),
                                            (lambda1, "lambda1"), (lambda2, "lambda2")))
-    tt = array(t, (2,), "t", fn)
+    tt = array(t, fn, "t", (2,))
     p.t[0], p.t[1] = tt
     out, po = mat3_out()
     rc = lib.p2_affine_compose(po, p)
@@ -326,8 +326,8 @@ def p1_cross_ratio(x: ArrayLike, tol: float = DEFAULT_TOL) -> float:
 def p1_map(h: ArrayLike, x: ArrayLike) -> np.ndarray:
     """H x for homogeneous points of P¹, shape (n, 2) (p2_p1_map)."""
     fn = "p1_map"
-    m = array(h, (2, 2), "H", fn)
-    a = points(x, 2, "x", fn)
+    m = array(h, fn, "H", (2, 2))
+    a = points(x, fn, "x", 2)
     out = np.empty_like(a)
     rc = lib.p2_p1_map(ptr("double *", out), ptr("p2_mat2 *", m), a.shape[0], ptr("double *", a))
     if rc:

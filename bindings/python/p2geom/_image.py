@@ -16,8 +16,8 @@ from typing import Any, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
-from . import _args, _core
-from ._args import SIDE_MAX, Size, shape2, sizes
+from . import _core
+from ._core import SIDE_MAX, Size, shape2, sizes
 from ._core import (CLASSIFY_TOL, DEFAULT_TOL, Degenerate, Error, IdealPoint, InvalidArgument,
                     OutOfMemory, OutOfRange, ffi, lib, mat3_out)
 
@@ -74,7 +74,7 @@ def _image(a: np.ndarray, name: str, writable: bool):
 def _samples(image: Any, fn: str = "warp") -> np.ndarray:
     """image as a numpy array of real samples in the native byte order
     (not yet checked for a shape or a type the library takes)."""
-    _args.refuse_masked(image, fn, "image")
+    _core.refuse_masked(image, fn, "image")
     try:
         a = np.asarray(image)
     except (TypeError, ValueError) as e:  # ragged lists
@@ -177,24 +177,24 @@ def _run_bands(di, si, hp, opt, begin: int, end: int, width: int, threads: int,
         codes = list(_executor(len(bands)).map(one, bands))
     for rc in codes:
         if rc:
-            raise _args.fail("warp", rc, _RULES_WARP, arrays)
+            raise _core.error("warp", rc, _RULES_WARP, None, arrays)
 
 
 def _fills(fill: Any, c: int) -> Tuple[float, ...]:
     """The fill: one number for every channel, or one per channel."""
     fn = "warp"
     if type(fill) is int or type(fill) is float:
-        return (_args.number(fill, fn, "fill", finite=False),) * c
-    _args.refuse_masked(fill, fn, "fill")
+        return (_core.number(fill, fn, "fill", finite=False),) * c
+    _core.refuse_masked(fill, fn, "fill")
     if isinstance(fill, np.ndarray) and fill.ndim == 0:
         fill = fill[()]
     if isinstance(fill, (list, tuple, np.ndarray)):
         if isinstance(fill, np.ndarray) and fill.ndim != 1 or len(fill) != c:
             what = f"shape {fill.shape}" if isinstance(fill, np.ndarray) else f"{len(fill)}"
             raise InvalidArgument(f"{fn}: fill must be a number or {c} numbers, not {what}")
-        return tuple(_args.number(v, fn, f"fill[{k}]", finite=False)
+        return tuple(_core.number(v, fn, f"fill[{k}]", finite=False)
                      for k, v in enumerate(fill))
-    return (_args.number(fill, fn, "fill", finite=False),) * c
+    return (_core.number(fill, fn, "fill", finite=False),) * c
 
 
 _WARP_OPTIONS = ffi.typeof("p2_warp_options *")
@@ -207,13 +207,13 @@ class _WarpOptions:
     def __init__(self, interpolation: Any, border: Any, inverse: Any, tol: Any,
                  threads: Any):
         fn = "warp"
-        self.interpolation = _args.choice(interpolation, _INTERP, fn, "interpolation")
-        self.border = _args.choice(border, _BORDER, fn, "border")
+        self.interpolation = _core.choice(interpolation, _INTERP, fn, "interpolation")
+        self.border = _core.choice(border, _BORDER, fn, "border")
         self.transparent = border == "transparent"
-        self.flags = P2_WARP_INVERSE if _args.flag(inverse, fn, "inverse") else 0
+        self.flags = P2_WARP_INVERSE if _core.flag(inverse, fn, "inverse") else 0
         self.tol = _core.check_tol(tol, fn)
         self.threads = _cores() if threads is None else \
-            _args.integer(threads, fn, "threads", 1, 1 << 16)
+            _core.integer(threads, fn, "threads", 1, 1 << 16)
 
     def struct(self, fills: Tuple[float, ...]):
         opt = ffi.new(_WARP_OPTIONS)
@@ -295,9 +295,9 @@ def warp(image: Any, H: Any, shape: Union[Size, Tuple[int, int], None] = None, *
     of the (n, h', w'[, c]) result (one image under n maps:
     ``np.broadcast_to(image, (n,) + image.shape)``, no copy)."""
     fn = "warp"
-    hs = _args.array(H, fn, "H")
+    hs = _core.real(H, fn, "H")
     stack = hs.ndim == 3
-    hs = _args.homography(hs, fn, "H", stack=stack)
+    hs = _core.homography(hs, fn, "H", stack=stack)
     opts = _WarpOptions(interpolation, border, inverse, tol, threads)
     src = _samples(image)
     lead = hs.shape[:1] if stack else ()
@@ -312,7 +312,7 @@ def warp(image: Any, H: Any, shape: Union[Size, Tuple[int, int], None] = None, *
         _check_image(src, "image")
     c = src.shape[-1] if src.ndim == 3 + len(lead) else 1
     fills = _fills(fill, c)
-    r = None if rows is None else _args.sizes(rows, fn, "rows", 0, SIDE_MAX,
+    r = None if rows is None else _core.sizes(rows, fn, "rows", 0, SIDE_MAX,
                                               "(begin, end)")
     if r is not None and r[0] > r[1]:
         raise InvalidArgument(f"{fn}: rows must be (begin, end) with begin <= end, not {rows}")
@@ -348,7 +348,7 @@ _RULES_BOUNDS = {IdealPoint: "the picture crosses the vanishing line of H or lie
 
 
 def _extent(v: Any, fn: str, name: str) -> float:
-    return _args.number(v, fn, name, 0.0, open_lo=True)
+    return _core.number(v, fn, name, 0.0, open_lo=True)
 
 
 def warp_bounds(H: Any, width: Union[float, Size], height: Optional[float] = None) -> np.ndarray:
@@ -357,7 +357,7 @@ def warp_bounds(H: Any, width: Union[float, Size], height: Optional[float] = Non
     picture crosses the vanishing line or lies behind it (p2_warp_bounds).
     ``width`` may be a :class:`p2geom.Size`, ``height`` then omitted."""
     fn = "warp_bounds"
-    h = _args.homography(H, fn)
+    h = _core.homography(H, fn)
     if isinstance(width, Size) and height is None:
         width, height = width
     w, hh = _extent(width, fn, "width"), _extent(height, fn, "height")
@@ -365,7 +365,7 @@ def warp_bounds(H: Any, width: Union[float, Size], height: Optional[float] = Non
     rc = lib.p2_warp_bounds(ffi.from_buffer("double[]", box), ffi.from_buffer("p2_mat3 *", h),
                             w, hh)
     if rc:
-        raise _args.fail(fn, rc, _RULES_BOUNDS, {"H": h})
+        raise _core.error(fn, rc, _RULES_BOUNDS, None, {"H": h})
     return box
 
 
@@ -378,13 +378,13 @@ def warp_fit(H: Any, width: float, height: float, out_width: float,
     "Semantics"): ``warp(photo, warp_fit(H, w, h, W, Hh), (Hh, W))``, or
     with a :class:`p2geom.Size` ``warp(photo, G, Size(W, Hh))``."""
     fn = "warp_fit"
-    h = _args.homography(H, fn)
+    h = _core.homography(H, fn)
     ext = [_extent(v, fn, n) for v, n in ((width, "width"), (height, "height"),
                                          (out_width, "out_width"), (out_height, "out_height"))]
     out, po = mat3_out()
     rc = lib.p2_warp_fit(po, ffi.from_buffer("p2_mat3 *", h), *ext)
     if rc:
-        raise _args.fail(fn, rc, _RULES_BOUNDS, {"H": h})
+        raise _core.error(fn, rc, _RULES_BOUNDS, None, {"H": h})
     return out
 
 
@@ -414,19 +414,19 @@ def rectify_corners(corners: Any, size: Optional[Tuple[int, int]] = None,
     then ``full=True`` returns (H, size, aspect, focal), aspect "camera",
     "mean" or "given" saying which was used, focal in pixels (0 if none)."""
     fn = "rectify_corners"
-    c = _args.points(corners, fn, "corners")
+    c = _core.points(corners, fn, "corners")
     if c.shape[0] != 4:
         raise InvalidArgument(f"{fn}: corners must have shape (4, 2), not {c.shape}")
     w, h = (0, 0) if size is None else sizes(size, fn, "size")
     t = _core.check_tol(tol, fn)
-    full = _args.flag(full, fn, "full")
+    full = _core.flag(full, fn, "full")
     out, po = mat3_out()
     got = ffi.new("size_t[2]")
     arrays = {"corners": c}
     if image_size is None:
         rc = lib.p2_rectify_corners(po, got, ffi.from_buffer("double[]", c), w, h, t)
         if rc:
-            raise _args.fail(fn, rc, _RULES_CORNERS, arrays)
+            raise _core.error(fn, rc, _RULES_CORNERS, None, arrays)
         return out, Size(int(got[0]), int(got[1]))
     iw, ih = sizes(image_size, fn, "image_size", 1)
     isz = ffi.new("size_t[2]", [iw, ih])
@@ -434,7 +434,7 @@ def rectify_corners(corners: Any, size: Optional[Tuple[int, int]] = None,
     rc = lib.p2_rectify_corners_camera(po, got, aspect, focal, ffi.from_buffer("double[]", c),
                                        w, h, isz, t)
     if rc:
-        raise _args.fail(fn, rc, _RULES_CORNERS, arrays)
+        raise _core.error(fn, rc, _RULES_CORNERS, None, arrays)
     h_, got_ = out, Size(int(got[0]), int(got[1]))
     if not full:
         return h_, got_
@@ -443,7 +443,7 @@ def rectify_corners(corners: Any, size: Optional[Tuple[int, int]] = None,
 
 def _point(x: Any, fn: str, name: str) -> np.ndarray:
     """One point (x, y) as a C-contiguous float64 (1, 2) array."""
-    a = _args.points(x, fn, name)
+    a = _core.points(x, fn, name)
     if a.shape[0] != 1:
         raise InvalidArgument(f"{fn}: {name} must have shape (2,), not {np.shape(x)}")
     return a
@@ -454,7 +454,7 @@ def rectify_affine(l: Any, inside: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
     point ``inside`` (x, y) of the picture and keeping it in front
     (p2_rectify_affine); H in its natural form (|h33| = 1)."""
     fn = "rectify_affine"
-    lk = _args.array(l, fn, "l")
+    lk = _core.real(l, fn, "l")
     if lk.shape != (3,):
         raise InvalidArgument(f"{fn}: l must have shape (3,), not {lk.shape}")
     x = _point(inside, fn, "inside")
@@ -463,9 +463,9 @@ def rectify_affine(l: Any, inside: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
     rc = lib.p2_rectify_affine(po, ffi.from_buffer("p2_vec3 *", lk),
                                ffi.from_buffer("double[]", x), t)
     if rc:
-        raise _args.fail(fn, rc, {Degenerate: "l is (0, 0, 0), no line",
+        raise _core.error(fn, rc, {Degenerate: "l is (0, 0, 0), no line",
                                   IdealPoint: "inside lies on l to tol: it would go to "
-                                              "infinity"}, {"l": lk, "inside": x})
+                                              "infinity"}, None, {"l": lk, "inside": x})
     return out
 
 
@@ -474,7 +474,7 @@ def rectify_metric(dual: Any, inside: Any, tol: float = CLASSIFY_TOL) -> np.ndar
     diag(1, 1, 0), with ``inside`` in front and no mirror
     (p2_rectify_metric); H in its natural form (|h33| = 1)."""
     fn = "rectify_metric"
-    ck = _args.array(dual, fn, "dual")
+    ck = _core.real(dual, fn, "dual")
     if ck.shape != (3, 3):
         raise InvalidArgument(f"{fn}: dual must have shape (3, 3), not {ck.shape}")
     x = _point(inside, fn, "inside")
@@ -483,16 +483,16 @@ def rectify_metric(dual: Any, inside: Any, tol: float = CLASSIFY_TOL) -> np.ndar
     rc = lib.p2_rectify_metric(po, ffi.from_buffer("p2_mat3 *", ck),
                                ffi.from_buffer("double[]", x), t)
     if rc:
-        raise _args.fail(fn, rc, {Degenerate: "dual is not the image of C*inf to tol (zero, "
+        raise _core.error(fn, rc, {Degenerate: "dual is not the image of C*inf to tol (zero, "
                                               "of rank 3 or 1, or a real line pair)",
-                                  IdealPoint: "inside lies on the vanishing line to tol"},
+                                  IdealPoint: "inside lies on the vanishing line to tol"}, None,
                          {"dual": ck, "inside": x})
     return out
 
 
 def _line_pairs(pairs: Any, fn: str) -> np.ndarray:
     """n pairs of lines, (n, 2, 3) or (n, 6), as a contiguous (n, 6) array."""
-    a = _args.array(pairs, fn, "pairs")
+    a = _core.real(pairs, fn, "pairs")
     if a.ndim == 3 and a.shape[1:] == (2, 3):
         a = a.reshape(-1, 6)
     if a.ndim != 2 or a.shape[1] != 6:
@@ -525,7 +525,7 @@ def _orthogonal(c_fn: Any, fn: str, pairs: Any, tol: Any, least: int,
     out, po = mat3_out()
     rc = c_fn(po, a.shape[0], ffi.from_buffer("double[]", a), t)
     if rc:
-        raise _args.fail(fn, rc, rules, {"pairs": a})
+        raise _core.error(fn, rc, rules, None, {"pairs": a})
     return out
 
 

@@ -12,8 +12,8 @@ from typing import Any, Optional, Tuple
 
 import numpy as np
 
-from . import _args, _core
-from ._args import Size
+from . import _core
+from ._core import Size
 from ._core import (DEFAULT_TOL, Degenerate, InvalidArgument, OutOfMemory, OutOfRange, ffi, lib,
                     mat3_out, ptr)
 
@@ -33,7 +33,7 @@ def _segments(s: Any, fn: str, name: str = "segments") -> np.ndarray:
     """s as a C-contiguous float64 (n, 4) array: (n, 4) as it is (or
     cv2.HoughLinesP's (n, 1, 4)), (n, 6) detector rows cut to their first
     four columns."""
-    a = _args.array(s, fn, name)
+    a = _core.real(s, fn, name)
     if a.ndim == 1 and a.shape[0] in (4, 6):
         a = a.reshape(1, -1)
     if a.ndim == 3 and a.shape[1] == 1:
@@ -60,12 +60,12 @@ def vanishing_point(segments: Any, weights: Any = None, tol: float = 1e-10, *,
         raise InvalidArgument(f"{fn}: {n} segments, at least 2 needed")
     wp, w = ffi.NULL, None
     if weights is not None:
-        w = _args.array(weights, fn, "weights")
+        w = _core.real(weights, fn, "weights")
         if w.shape != (n,):
             raise InvalidArgument(f"{fn}: weights must have shape ({n},), not {w.shape}")
         wp = ptr("double *", w)
     t = _core.check_tol(tol, fn)
-    full = _args.flag(full, fn, "full")
+    full = _core.flag(full, fn, "full")
     vp = np.empty(3)
     cov = np.empty((3, 3))
     rms = ffi.new("double *")
@@ -73,13 +73,13 @@ def vanishing_point(segments: Any, weights: Any = None, tol: float = 1e-10, *,
                                     ptr("p2_mat3 *", cov) if full else ffi.NULL, rms, n,
                                     ptr("double *", s), wp, t)
     if rc:
-        raise _args.fail(fn, rc, {
+        raise _core.error(fn, rc, {
             InvalidArgument: "a weight is negative, or n is too large",
             Degenerate: "fewer than two segments of positive weight, a segment of zero length "
                         "to tol, the endpoints all one point, or the segments on one line",
             OutOfRange: "the covariance or the RMS is beyond the doubles in the units of the "
                         "segments",
-            OutOfMemory: "the workspace of n segments could not be allocated"},
+            OutOfMemory: "the workspace of n segments could not be allocated"}, None,
             {"segments": s, "weights": w})
     return (vp, cov, float(rms[0])) if full else vp
 
@@ -88,10 +88,10 @@ def _vp_options(min_support: int, max_iter: int, confidence: float, seed: int):
     fn = "vanishing_points"
     opt = ffi.new("p2_vp_options *")
     opt.size = ffi.sizeof("p2_vp_options")
-    opt.min_support = _args.integer(min_support, fn, "min_support", 0, _INT_MAX)
-    opt.max_iter = _args.integer(max_iter, fn, "max_iter", 0, _INT_MAX)
-    opt.confidence = _args.number(confidence, fn, "confidence", 0.0, 1.0)
-    opt.seed = _args.integer(seed, fn, "seed", 0, 2 ** 64 - 1)
+    opt.min_support = _core.integer(min_support, fn, "min_support", 0, _INT_MAX)
+    opt.max_iter = _core.integer(max_iter, fn, "max_iter", 0, _INT_MAX)
+    opt.confidence = _core.number(confidence, fn, "confidence", 0.0, 1.0)
+    opt.seed = _core.integer(seed, fn, "seed", 0, 2 ** 64 - 1)
     return opt
 
 
@@ -108,8 +108,8 @@ def vanishing_points(segments: Any, k: int = 3, threshold: float = 1.5, *, min_s
     n = s.shape[0]
     if n < 2:
         raise InvalidArgument(f"{fn}: {n} segments, at least 2 needed")
-    k = _args.integer(k, fn, "k", 1, 8)
-    t = _args.number(threshold, fn, "threshold", 0.0, open_lo=True)
+    k = _core.integer(k, fn, "k", 1, 8)
+    t = _core.number(threshold, fn, "threshold", 0.0, open_lo=True)
     opt = _vp_options(min_support, max_iter, confidence, seed)
     count = ffi.new("size_t *")
     vps = np.empty((8, 3))
@@ -117,19 +117,19 @@ def vanishing_points(segments: Any, k: int = 3, threshold: float = 1.5, *, min_s
     rc = lib.p2_vanishing_points(count, ptr("p2_vec3 *", vps), ptr("int *", labels), n,
                                  ptr("double *", s), k, t, opt)
     if rc:
-        raise _args.fail(fn, rc, {
+        raise _core.error(fn, rc, {
             InvalidArgument: "an option is out of its range (confidence not 0 and not in "
                              "(0, 1)), or n is too large",
             Degenerate: "the endpoints are all one point",
             OutOfRange: "threshold is beyond the doubles in the conditioned frame of the "
                         "segments",
-            OutOfMemory: "the workspace of n segments could not be allocated"},
+            OutOfMemory: "the workspace of n segments could not be allocated"}, None,
             {"segments": s})
     return vps[:int(count[0])].copy(), labels
 
 
 def _grey(image: Any, fn: str) -> np.ndarray:
-    _args.refuse_masked(image, fn, "source")
+    _core.refuse_masked(image, fn, "source")
     try:
         a = np.asarray(image)
     except (TypeError, ValueError) as e:  # ragged lists
@@ -184,16 +184,16 @@ def rectify_auto(source: Any, *, image_size: Optional[Tuple[int, int]] = None,
         width, height = int(img.shape[1]), int(img.shape[0])
     else:
         segs = _segments(source, fn, "source")
-        width, height = _args.sizes(image_size, fn, "image_size", 1)
+        width, height = _core.sizes(image_size, fn, "image_size", 1)
     opt = ffi.new("p2_rectify_auto_options *")
     opt.size = ffi.sizeof("p2_rectify_auto_options")
-    opt.threshold = _args.number(threshold, fn, "threshold", 0.0, open_lo=True)
-    opt.max_vps = _args.integer(max_vps, fn, "max_vps", 0, _VP_MAX)
+    opt.threshold = _core.number(threshold, fn, "threshold", 0.0, open_lo=True)
+    opt.max_vps = _core.integer(max_vps, fn, "max_vps", 0, _VP_MAX)
     if opt.max_vps == 1:
         raise InvalidArgument(f"{fn}: max_vps must be 0 (4) or in [2, {_VP_MAX}], not 1")
-    opt.level = _args.choice(level, _LEVELS, fn, "level")
-    opt.max_scale = _args.number(max_scale, fn, "max_scale", 0.0, open_lo=True)
-    opt.seed = _args.integer(seed, fn, "seed", 0, 2 ** 64 - 1)
+    opt.level = _core.choice(level, _LEVELS, fn, "level")
+    opt.max_scale = _core.number(max_scale, fn, "max_scale", 0.0, open_lo=True)
+    opt.seed = _core.integer(seed, fn, "seed", 0, 2 ** 64 - 1)
     info = ffi.new("p2_rectify_auto_info *")
     info.size = ffi.sizeof("p2_rectify_auto_info")
     size = ffi.new("size_t[2]")
@@ -208,7 +208,7 @@ def rectify_auto(source: Any, *, image_size: Optional[Tuple[int, int]] = None,
             focal=0.0, families=0, reason=_NO_PLANE, segments=segs,
             labels=np.full(n, -1, dtype=np.intc))
     if rc:
-        raise _args.fail(fn, rc, _RULES, {"segments": segs})
+        raise _core.error(fn, rc, _RULES, None, {"segments": segs})
     vps = np.array([list(info.vp[0].v), list(info.vp[1].v)])
     return h, Size(int(size[0]), int(size[1])), SimpleNamespace(
         level=_LEVEL_NAMES[info.level], source=_SOURCES[info.source], vps=vps,

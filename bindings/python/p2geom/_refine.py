@@ -9,7 +9,7 @@ from typing import Any, Optional, Tuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import _args, _core
+from . import _core
 from ._core import (DEFAULT_TOL, Degenerate, IdealPoint, InvalidArgument, OutOfRange, ffi, lib,
                     mat3_out, new_sized, ptr)
 
@@ -113,7 +113,7 @@ def _cost(noise: Any, fn: str = "homography_refine") -> int:
 
 
 def _pairs(src: Any, dst: Any, fn: str) -> Tuple[np.ndarray, np.ndarray]:
-    return _args.pair(src, dst, fn)
+    return _core.pair(src, dst, fn)
 
 
 _RULES = {Degenerate: "the configuration does not determine H (coincident or collinear "
@@ -135,13 +135,13 @@ def residuals(h: ArrayLike, src: ArrayLike, dst: ArrayLike, metric: str = "trans
     point the metric maps has its image at infinity.
     """
     fn = "residuals"
-    h_ = _args.homography(h, fn, "h")
+    h_ = _core.homography(h, fn, "h")
     ph = ptr("p2_mat3 *", h_)
     s, d = _pairs(src, dst, fn)
     m = _metric(metric)
     sh = None
     if src_hat is not None:
-        sh = _args.points(src_hat, fn, "src_hat")
+        sh = _core.points(src_hat, fn, "src_hat")
         if sh.shape != s.shape:
             raise InvalidArgument(f"{fn}: src_hat must have the shape of src, {s.shape}, not "
                                   f"{sh.shape}")
@@ -205,7 +205,7 @@ def homography_refine(h0: ArrayLike, src: ArrayLike, dst: ArrayLike, noise: str 
     Returns H in its natural form (oriented, |h33| = 1) and a :class:`RefineInfo`; not
     converging is not an error (``info.converged`` is False)."""
     fn = "homography_refine"
-    h_ = _args.homography(h0, fn, "h0")
+    h_ = _core.homography(h0, fn, "h0")
     ph = ptr("p2_mat3 *", h_)
     s, d = _pairs(src, dst, fn)
     cost = _cost(noise, fn)

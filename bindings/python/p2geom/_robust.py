@@ -11,7 +11,7 @@ import numpy as np
 
 import numbers
 
-from . import _args, _core
+from . import _core
 from ._core import (DEFAULT_TOL, Degenerate, InvalidArgument, OutOfMemory, OutOfRange, ffi,
                     lib, mat3_out, ptr)
 
@@ -77,8 +77,8 @@ def _choice(table: dict, value: Any, fn: str, name: str) -> int:
     """A name of table, or its C enum value as an integer (never truncated)."""
     if isinstance(value, str) or not isinstance(value, numbers.Integral) or \
             isinstance(value, (bool, np.bool_)):
-        return _args.choice(value, table, fn, name)
-    v = _args.integer(value, fn, name, -_INT_MAX - 1, _INT_MAX)
+        return _core.choice(value, table, fn, name)
+    v = _core.integer(value, fn, name, -_INT_MAX - 1, _INT_MAX)
     if v not in table.values() and not (name == "scoring" and v == 0):
         raise InvalidArgument(f"{fn}: {name} must be one of {sorted(table)} (or its enum "
                               f"value), not {value!r}")
@@ -89,20 +89,20 @@ def _options(fn: str, n: int, confidence: float, max_iter: int, min_iter: int, s
              lo_iter: int, refine: Any, seed: int, quality: Any):
     opt = ffi.new("p2_robust_options *")
     opt.size = ffi.sizeof("p2_robust_options")
-    c = _args.number(confidence, fn, "confidence", 0.0, 1.0)
+    c = _core.number(confidence, fn, "confidence", 0.0, 1.0)
     if c == 1.0:
         raise InvalidArgument(f"{fn}: confidence must be 0 (the default) or in (0, 1), not "
                               f"{confidence!r}")
     opt.confidence = c
-    opt.max_iter = _args.integer(max_iter, fn, "max_iter", 0, _INT_MAX)
-    opt.min_iter = _args.integer(min_iter, fn, "min_iter", 0, _INT_MAX)
+    opt.max_iter = _core.integer(max_iter, fn, "max_iter", 0, _INT_MAX)
+    opt.min_iter = _core.integer(min_iter, fn, "min_iter", 0, _INT_MAX)
     opt.scoring = _choice(SCORINGS, scoring, fn, "scoring")
-    opt.lo_iter = _args.integer(lo_iter, fn, "lo_iter", lib.P2_ROBUST_OFF, 100)
+    opt.lo_iter = _core.integer(lo_iter, fn, "lo_iter", lib.P2_ROBUST_OFF, 100)
     opt.refine = _choice(REFINES, refine, fn, "refine")
-    opt.seed = _args.integer(seed, fn, "seed", 0, 2 ** 64 - 1)
+    opt.seed = _core.integer(seed, fn, "seed", 0, 2 ** 64 - 1)
     q = None
     if quality is not None:
-        q = _args.array(quality, fn, "quality")
+        q = _core.real(quality, fn, "quality")
         if q.shape != (n,):
             raise InvalidArgument(f"{fn}: quality must have shape ({n},), not {q.shape}")
         opt.quality = ptr("double *", q)
@@ -153,14 +153,14 @@ def _robust(c_fn, fn: str, method: str, src: Any, dst: Any, threshold: float,
             confidence: float, max_iter: int, min_iter: int, scoring: Any, lo_iter: int,
             refine: Any, seed: int, quality: Any) -> Tuple[np.ndarray, RobustInfo]:
     m, _ = _MODELS[method]
-    s, d = _args.pair(src, dst, fn)
+    s, d = _core.pair(src, dst, fn)
     n = s.shape[0]
     if n < m:
         raise InvalidArgument(f"{fn}: {n} matches, at least {m} needed (the sample)")
     opt, q = _options(fn, n, confidence, max_iter, min_iter, scoring, lo_iter, refine, seed,
                       quality)
     lmeds = opt.scoring == lib.P2_SCORE_LMEDS
-    t = _args.number(threshold, fn, "threshold", 0.0, open_lo=not lmeds)
+    t = _core.number(threshold, fn, "threshold", 0.0, open_lo=not lmeds)
     out, po = mat3_out()
     mask = np.zeros(n, dtype=np.uint8)
     info = ffi.new("p2_robust_info *")
@@ -173,7 +173,7 @@ def _robust(c_fn, fn: str, method: str, src: Any, dst: Any, threshold: float,
         e.function = fn
         raise e
     if rc:
-        raise _args.fail(fn, rc, _RULES, {"src": s, "dst": d, "quality": quality})
+        raise _core.error(fn, rc, _RULES, None, {"src": s, "dst": d, "quality": quality})
     # H is in the natural form of every estimator (README), from C
     mk = mask.astype(bool)
     mk.flags.writeable = False
@@ -251,8 +251,8 @@ def robust_work_size(n: int, refine: Any = "robust", quality: bool = False) -> i
     opt = ffi.new("p2_robust_options *")
     opt.size = ffi.sizeof("p2_robust_options")
     opt.refine = _choice(REFINES, refine, fn, "refine")
-    n = _args.integer(n, fn, "n", 2, _SIZE_MAX)
-    if _args.flag(quality, fn, "quality"):  # n finite entries: the size is the same
+    n = _core.integer(n, fn, "n", 2, _SIZE_MAX)
+    if _core.flag(quality, fn, "quality"):  # n finite entries: the size is the same
         try:
             keep = np.zeros(n)
         except (MemoryError, ValueError):
@@ -261,7 +261,7 @@ def robust_work_size(n: int, refine: Any = "robust", quality: bool = False) -> i
     out = ffi.new("size_t *")
     rc = lib.p2_robust_work_size(out, n, opt)
     if rc:
-        raise _args.fail(fn, rc, {InvalidArgument: f"n = {n} needs a workspace larger than a "
+        raise _core.error(fn, rc, {InvalidArgument: f"n = {n} needs a workspace larger than a "
                                                    "size_t"})
     return int(out[0])
 

@@ -12,7 +12,7 @@ from typing import Any
 
 import numpy as np
 
-from . import _args
+from . import _core
 from ._core import InvalidArgument, NonFinite, OutOfMemory, ffi, lib
 
 __all__ = ["line_segments", "line_segments_work_size"]
@@ -25,7 +25,7 @@ _LUMA = np.array([0.299, 0.587, 0.114], dtype=np.float32)
 
 def _grey(image: Any, fn: str = "line_segments") -> np.ndarray:
     """A 2-D array of one of the three sample types, the picture's grey."""
-    _args.refuse_masked(image, fn, "image")
+    _core.refuse_masked(image, fn, "image")
     try:
         a = np.asarray(image)
     except (TypeError, ValueError) as e:  # ragged lists
@@ -55,8 +55,8 @@ def _grey(image: Any, fn: str = "line_segments") -> np.ndarray:
 def _options(scale: Any, log_eps: Any, fn: str):
     opt = ffi.new("p2_segments_options *")
     opt.size = ffi.sizeof("p2_segments_options")
-    opt.scale = _args.number(scale, fn, "scale", 1 / 256, 1.0)
-    opt.log_eps = _args.number(log_eps, fn, "log_eps")
+    opt.scale = _core.number(scale, fn, "scale", 1 / 256, 1.0)
+    opt.log_eps = _core.number(log_eps, fn, "log_eps")
     return opt
 
 
@@ -71,12 +71,12 @@ def line_segments_work_size(width: int, height: int, *, scale: float = 0.8) -> i
     picture (p2_line_segments_work_size); the Python function lets the
     library allocate it."""
     fn = "line_segments_work_size"
-    w = _args.integer(width, fn, "width", 1, 1 << 24)
-    h = _args.integer(height, fn, "height", 1, 1 << 24)
+    w = _core.integer(width, fn, "width", 1, 1 << 24)
+    h = _core.integer(height, fn, "height", 1, 1 << 24)
     out = ffi.new("size_t *")
     rc = lib.p2_line_segments_work_size(out, w, h, _options(scale, 0.0, fn))
     if rc:
-        raise _args.fail(fn, rc, _RULES)
+        raise _core.error(fn, rc, _RULES)
     return int(out[0])
 
 
@@ -112,5 +112,5 @@ def line_segments(image: Any, *, scale: float = 0.8, log_eps: float = 0.0) -> np
             break
         cap = int(count[0])
     if rc:
-        raise _args.fail(fn, rc, _RULES)
+        raise _core.error(fn, rc, _RULES)
     return out[:int(count[0])].copy()

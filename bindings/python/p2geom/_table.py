@@ -25,7 +25,7 @@ One call of the function, whatever the input form:
    object, string, bytes and masked data, a TypeError naming function and
    argument), the core shape checked, its leading dimensions the stack;
 2. the scalars checked (:func:`_core.check_tol`, :func:`_core.integer`,
-   :func:`_core.real_scalar`);
+   :func:`_core.number`);
 3. the stacks broadcast as numpy.linalg broadcasts them (an operand of one
    element has stride 0, no copy);
 4. one call of the C stack loop ``p2py_loop_NAME`` that p2geom_build.py
@@ -88,7 +88,7 @@ from typing import Any, Callable, Dict, List, NamedTuple, Optional, Tuple
 import numpy as np
 
 from ._core import (F64, _INT_MAX, _INT_MIN, broadcast, check_tol, core, error,
-                    ffi, index_of, integer, lib, real, real_scalar)
+                    ffi, index_of, integer, lib, real, number)
 
 #: The table: every entry by its Python name.
 TABLE: Dict[str, "Entry"] = {}
@@ -250,7 +250,7 @@ class Entry:
                 if v is None and default_to is not None:
                     v = args[default_to]
                 if type(v) is not _ndarray or v.dtype is not F64 or not v.flags.c_contiguous:
-                    v = real(v, name, fn)
+                    v = real(v, fn, name)
                 if convert is not None:
                     v = convert(v)
                 if v.shape != shape:  # a stack, or a wrong shape
@@ -260,7 +260,7 @@ class Entry:
             elif kind == 1:
                 cargs.append(v if type(v) is float and 0.0 <= v < _INF else check_tol(v, fn, name))
             elif kind == 2:
-                cargs.append(real_scalar(v, fn, name))
+                cargs.append(number(v, fn, name, finite=False))
             else:
                 cargs.append(integer(v, fn, name, lo, hi))
         rc = self.loop(*cargs)
@@ -278,7 +278,7 @@ class Entry:
         for a, v in zip(self.args, args):
             if a.kind == "array":
                 try:
-                    named[a.name] = real(v, a.name, self.name)
+                    named[a.name] = real(v, self.name, a.name)
                 except (TypeError, ValueError):
                     pass
         return named
@@ -298,7 +298,7 @@ class Entry:
             if kind == 0:
                 if v is None and default_to is not None:
                     v = vals[default_to]
-                v = real(v, name, fn)
+                v = real(v, fn, name)
                 if convert is not None:
                     v = convert(v)
                 if self.reroute and name == self.reroute[0] and v.shape[-1:] == self.reroute[1]:
@@ -312,7 +312,7 @@ class Entry:
             elif kind == 1:
                 v = check_tol(v, fn, name)
             elif kind == 2:
-                v = real_scalar(v, fn, name)
+                v = number(v, fn, name, finite=False)
             else:
                 v = integer(v, fn, name, lo, hi)
             vals[i] = v
@@ -485,7 +485,7 @@ def _unrolled(e: Entry) -> Optional[Callable]:
 
     def t1(a, tol=0.0):
         if type(a) is not _ndarray or a.dtype is not F64 or not a.flags.c_contiguous:
-            a = real(a, n0, fn)
+            a = real(a, fn, n0)
         if a.shape != s0:
             return stack((a,), tol if T else 0.0)
         if T and (type(tol) is not float or not 0.0 <= tol < _INF):
@@ -504,9 +504,9 @@ def _unrolled(e: Entry) -> Optional[Callable]:
 
     def t2(a, b, tol=0.0):
         if type(a) is not _ndarray or a.dtype is not F64 or not a.flags.c_contiguous:
-            a = real(a, n0, fn)
+            a = real(a, fn, n0)
         if type(b) is not _ndarray or b.dtype is not F64 or not b.flags.c_contiguous:
-            b = real(b, n1, fn)
+            b = real(b, fn, n1)
         if a.shape != s0 or b.shape != s1:
             return stack((a, b), tol if T else 0.0)
         if T and (type(tol) is not float or not 0.0 <= tol < _INF):
@@ -525,11 +525,11 @@ def _unrolled(e: Entry) -> Optional[Callable]:
 
     def t3(a, b, c, tol=0.0):
         if type(a) is not _ndarray or a.dtype is not F64 or not a.flags.c_contiguous:
-            a = real(a, n0, fn)
+            a = real(a, fn, n0)
         if type(b) is not _ndarray or b.dtype is not F64 or not b.flags.c_contiguous:
-            b = real(b, n1, fn)
+            b = real(b, fn, n1)
         if type(c) is not _ndarray or c.dtype is not F64 or not c.flags.c_contiguous:
-            c = real(c, n2, fn)
+            c = real(c, fn, n2)
         if a.shape != s0 or b.shape != s1 or c.shape != s2:
             return stack((a, b, c), tol if T else 0.0)
         if T and (type(tol) is not float or not 0.0 <= tol < _INF):

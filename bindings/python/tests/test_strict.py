@@ -136,13 +136,13 @@ def test_size_arguments_are_not_truncated(n, exc):
 
 def test_tolerances(rng):
     for bad in (-1.0, np.nan, np.inf):
-        with pytest.raises(p2.InvalidArgument, match=r"join: tol must be finite and >= 0"):
+        with pytest.raises(p2.InvalidArgument, match=r"join: tol must be a finite number >= 0"):
             p2.join([1.0, 0, 1], [0, 1.0, 1], tol=bad)
         with pytest.raises(p2.InvalidArgument, match=r"homography: tol"):
             p2.homography(SQ, SQ * 2, method="4pt", tol=bad)
         with pytest.raises(p2.InvalidArgument, match=r"homography_estimate: ftol"):
             p2.homography_estimate(SRC, DST, ftol=bad)
-    with pytest.raises(p2.InvalidArgument, match="join: tol must be finite"):
+    with pytest.raises(p2.InvalidArgument, match="join: tol = an integer of 2001 bits, beyond the range of a double"):
         p2.join([1.0, 0, 1], [0, 1.0, 1], tol=2 ** 2000)  # not cffi's OverflowError
     with pytest.raises(TypeError, match="join: tol must be a real number"):
         p2.join([1.0, 0, 1], [0, 1.0, 1], tol="1e-9")
@@ -253,7 +253,7 @@ def test_the_hand_written_calls_name_function_and_rule():
         p2.ellipse_distances([0.0, 0.0, -2.0, 1.0, 0.0], SRC)
     with pytest.raises(p2.Degenerate, match=r"^affine_compose: .*lambda1 or lambda2 is 0"):
         p2.affine_compose(0.1, 0.2, 0.0, 0.0)
-    with pytest.raises(p2.InvalidArgument, match=r"^affine_compose: theta is beyond"):
+    with pytest.raises(p2.InvalidArgument, match=r"^affine_compose: theta = an integer of \d+ bits, beyond the range of a double"):
         p2.affine_compose(2 ** 2000, 0.2, 2.0, 1.0)
     with pytest.raises(TypeError, match=r"^affine_compose: phi must be a real number"):
         p2.affine_compose(0.1, "0.2", 2.0, 1.0)
