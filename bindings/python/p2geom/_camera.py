@@ -10,8 +10,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _core
-from ._core import (CLASSIFY_TOL, DEFAULT_TOL, Degenerate, InvalidArgument, OutOfRange, ffi, lib, new_sized,
-                    ptr)
+from ._core import CLASSIFY_TOL, DEFAULT_TOL, Degenerate, InvalidArgument, ffi, lib, new_sized, ptr
 
 __all__ = ["Motions", "CalibInfo", "homography_motion", "plane_pose",
            "calibrate_from_homographies"]
@@ -88,9 +87,7 @@ def _motion_one(h, pk, pk2, s, d, tol, fn, idx, arrays):
     count = ffi.new("int *")
     rc = lib.p2_homography_motion(mo, count, ptr("p2_mat3 *", h), pk, pk2, tol)
     if rc:
-        raise _core.error(fn, rc, {Degenerate: "H is zero or singular: the plane passes through "
-                                               "a camera's centre",
-                                   InvalidArgument: _K_RULE}, idx, arrays)
+        raise _core.error(fn, rc, arrays, index=idx, invalid=_K_RULE)
     m, behind = count[0], None
     if s is not None:
         kept = ffi.new("p2_motion[4]")
@@ -99,7 +96,8 @@ def _motion_one(h, pk, pk2, s, d, tol, fn, idx, arrays):
         rc = lib.p2_homography_motion_select(kept, nk, bh, mo, m, pk, pk2, s.shape[0],
                                              ptr("double *", s), ptr("double *", d))
         if rc:
-            raise _core.error(fn, rc, {InvalidArgument: _K_RULE}, idx, arrays)
+            raise _core.error(fn, rc, arrays, index=idx, cname="p2_homography_motion_select",
+                              invalid=_K_RULE)
         behind = np.array([[bh[2 * i], bh[2 * i + 1]] for i in range(m)], dtype=np.int64)
         if nk[0] == 0:
             raise Degenerate(f"{fn}: no decomposition puts every match in front of both "
@@ -177,11 +175,8 @@ def plane_pose(H: ArrayLike, K: ArrayLike, *, src: Optional[ArrayLike] = None,
         rc = lib.p2_plane_pose(ptr("p2_mat3 *", R[i]), ptr("double *", t[i]), ffi.NULL,
                                ptr("p2_mat3 *", hs[i]), pk, n, ps, pd, opt, tol)
         if rc:
-            raise _core.error(fn, rc, {Degenerate: "H is zero, sees the plane edge on, or puts "
-                                                   "a point behind the camera",
-                                       InvalidArgument: _K_RULE},
-                              (i,) if stacked else None,
-                              {"H": hs, "K": k_, "src": s, "dst": d})
+            raise _core.error(fn, rc, {"H": hs, "K": k_, "src": s, "dst": d},
+                              index=(i,) if stacked else None, invalid=_K_RULE)
     return (R, t) if stacked else (R[0], t[0])
 
 
@@ -242,14 +237,7 @@ def calibrate_from_homographies(Hs: ArrayLike, *, zero_skew: bool = True,
         need = 2 if zero_skew else 3
         if principal_point is not None:
             need -= 1
-        raise _core.error(fn, rc, {
-            Degenerate: "the views do not determine K: parallel planes (or a camera turned "
-                        "about its optical axis before the plane), too few distinct views, "
-                        "an edge-on view, or a point behind its camera",
-            OutOfRange: "the residuals call for a lens-distortion model (the radial term's "
-                        "z-score is above distortion_z; distortion_z=-1 skips the test)",
-            InvalidArgument: f"{m} views; at least {need} are needed with these options"},
-            None, {"Hs": hs, "plane_xy": s, "image_xy": d})
+        raise _core.error(fn, rc, {"Hs": hs, "plane_xy": s, "image_xy": d}, invalid=f"{m} views; at least {need} are needed with these options")
     return K, CalibInfo(R=R, t=t, rms=info.final_rms, initial_rms=info.initial_rms,
                         distortion_z=info.distortion_z, iterations=info.iterations,
                         stop=_STOPS.get(info.stop, str(info.stop)),

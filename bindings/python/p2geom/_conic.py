@@ -174,7 +174,7 @@ def _fit_points(fn: str, f: Any, shape: Tuple[int, ...], xy: Any, tol: float, *m
     rc = f(ffi.from_buffer(ffi.typeof(f).args[0], out, require_writable=True), *extra,
            a.shape[0], ptr("double *", a), t)
     if rc:
-        raise error(fn, rc, None, None, {"xy": a})
+        raise error(fn, rc, {"xy": a}, cname=f.__name__)
     return (out, extra[0][0]) if more else out
 
 
@@ -316,7 +316,7 @@ def ellipse_distances(params: Any, xy: Any) -> Tuple[np.ndarray, np.ndarray]:
     rc = lib.p2_ellipse_distances(ptr("double *", d), ptr("double *", foot), n,
                                   ptr("double *", a), ptr("double *", p))
     if rc:
-        raise error("ellipse_distances", rc, None, None, {"params": p, "xy": a})
+        raise error("ellipse_distances", rc, {"params": p, "xy": a})
     return d, foot
 
 

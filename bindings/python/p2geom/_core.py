@@ -430,16 +430,17 @@ def out_array(out: Any, shape: Tuple[int, ...], fn: str, inputs: Dict[str, np.nd
 
 # ---- errors ----------------------------------------------------------------
 
-def error(fn: str, rc: int, rules: Optional[Dict[type, str]] = None,
-          index: Optional[Tuple[int, ...]] = None,
-          arrays: Optional[Dict[str, Any]] = None, cname: Optional[str] = None) -> Error:
-    """The exception of status rc from fn: "fn: <rule>", the rule of the
-    code from ``rules`` (the wrapper's words, naming its arguments), else
-    the C library's rule of cname (default "p2_" + fn) for that code
-    (p2_status_rule), else a generic one; with the index of the failing
-    element of a stack, and for NaN/Inf the argument that holds it."""
+def error(fn: str, rc: int, arrays: Optional[Dict[str, Any]] = None,
+          index: Optional[Tuple[int, ...]] = None, cname: Optional[str] = None,
+          invalid: Optional[str] = None) -> Error:
+    """The exception of status rc from fn: "fn: <rule>", the rule the C
+    library's man page gives that code for cname (default "p2_" + fn;
+    p2_status_rule), else a generic one; with the index of the failing
+    element of a stack, and for NaN/Inf the argument that holds it.
+    ``invalid`` is the wrapper's words for P2_EINVAL, where it has checked
+    all but one of the man page's causes and so can name the argument."""
     cls = _BY_CODE.get(rc, Error)
-    rule = (rules or {}).get(cls) or status_rule(cname or "p2_" + fn, rc) \
+    rule = (invalid if cls is InvalidArgument else None) or status_rule(cname or "p2_" + fn, rc) \
         or _GENERIC.get(cls, f"status {rc}")
     if cls is NonFinite and arrays:
         bad = [n for n, a in arrays.items() if a is not None
@@ -510,6 +511,5 @@ def homography_natural(H: Any, src: Any = None, tol: float = DEFAULT_TOL) -> np.
     for j in range(h.shape[0]):
         rc = lib.p2_homography_natural(ffi.from_buffer(_MAT3_P, h[j]), n, ps, t)
         if rc:
-            raise error(fn, rc, None, index_of(lead, j), {"H": A, "src": a},
-                        "p2_homography_natural")
+            raise error(fn, rc, {"H": A, "src": a}, index=index_of(lead, j))
     return h.reshape(lead + (3, 3))

@@ -11,7 +11,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _core
-from ._core import (DEFAULT_TOL, Degenerate, InvalidArgument, OutOfRange, ffi, lib, mat2_out,
+from ._core import (DEFAULT_TOL, InvalidArgument, ffi, lib, mat2_out,
                     mat3_out, new_sized, ptr)
 from ._refine import _homography_ml
 from ._robust import _homography_robust
@@ -47,6 +47,8 @@ def _weights(weights: ArrayLike, n: int, fn: str):
     w = _core.real(weights, fn, "weights")
     if w.shape != (n,):
         raise InvalidArgument(f"{fn}: weights must have shape ({n},), not {w.shape}")
+    if (w < 0).any():
+        raise InvalidArgument(f"{fn}: a weight is negative")
     return w, ptr("double *", w)
 
 
@@ -56,11 +58,6 @@ def _dlt_info():
 
 def _info(method: str, n: int, info) -> EstimateInfo:
     return EstimateInfo(method, n, info.sigma_min, info.sigma_next, info.sigma_max, info.rank)
-
-
-_RANGE = "the points spread beyond what the conditioning holds (below 1e-308 or above the " \
-         "doubles), or H at unit norm cannot hold the estimate (data far from the origin)"
-_NEGATIVE = "a weight is negative"
 
 
 def normalize_points(xy: ArrayLike, weights: Optional[ArrayLike] = None) -> np.ndarray:
@@ -75,12 +72,7 @@ def normalize_points(xy: ArrayLike, weights: Optional[ArrayLike] = None) -> np.n
     out, po = mat3_out()
     rc = lib.p2_normalize_points(po, a.shape[0], ptr("double *", a), pw)
     if rc:
-        raise _core.error(fn, rc, {InvalidArgument: _NEGATIVE,
-                                  Degenerate: "the points of positive weight coincide, or no "
-                                              "point has a positive weight",
-                                  OutOfRange: "the points spread beyond what the conditioning "
-                                              "holds (below 1e-308 or above the doubles)"}, None,
-                         {"xy": a, "weights": w})
+        raise _core.error(fn, rc, {"xy": a, "weights": w})
     return out
 
 
@@ -90,13 +82,6 @@ _S42, _S33 = (4, 2), (3, 3)
 _empty, _from_buffer = np.empty, ffi.from_buffer
 _DOUBLES, _MAT3_P = ffi.typeof("double[]"), ffi.typeof("p2_mat3 *")
 _4pt_stack = lib.p2_homography_4pt_batch  # the k solves of a stack (natural), one call
-
-_RULES_4PT = {Degenerate: "three of the four points of src or dst are collinear, or two "
-                          "coincide, to tol"}
-_RULES_DLT = {Degenerate: "the correspondences do not determine H (coincident or collinear "
-                          "points, rank below 8 to tol)",
-              InvalidArgument: _NEGATIVE, OutOfRange: _RANGE}
-
 
 def _homography_4pt(src: np.ndarray, dst: np.ndarray, weights: ArrayLike, tol: float,
                     **options: Any) -> Tuple[np.ndarray, EstimateInfo]:
@@ -121,11 +106,11 @@ def _homography_4pt(src: np.ndarray, dst: np.ndarray, weights: ArrayLike, tol: f
                                          _from_buffer("int[]", status), status.size,
                                          _from_buffer(_DOUBLES, s), _from_buffer(_DOUBLES, d), tol)
     if rc:
-        raise _core.error(fn, rc, _RULES_4PT, None, {"src": src, "dst": dst})
+        raise _core.error(fn, rc, {"src": src, "dst": dst}, cname="p2_homography_4pt")
     bad = np.flatnonzero(status)
     if bad.size:
-        e = _core.error(fn, int(status.flat[bad[0]]), _RULES_4PT,
-                        _core.index_of(batch, int(bad[0])))
+        e = _core.error(fn, int(status.flat[bad[0]]), index=_core.index_of(batch, int(bad[0])),
+                        cname="p2_homography_4pt")
         if batch:
             e.args = (f"{e.args[0]}; {bad.size} of {status.size} quadruples",)
         e.failed = bad
@@ -143,8 +128,8 @@ def _homography_dlt(src: np.ndarray, dst: np.ndarray, weights: ArrayLike, tol: f
     info = _dlt_info()
     rc = lib.p2_homography_dlt(po, info, n, ptr("double *", src), ptr("double *", dst), pw, tol)
     if rc:
-        raise _core.error("homography", rc, _RULES_DLT, None,
-                          {"src": src, "dst": dst, "weights": w})
+        raise _core.error("homography", rc, {"src": src, "dst": dst, "weights": w},
+                          cname="p2_homography_dlt")
     return out, _info("dlt", n, info)
 
 
@@ -218,11 +203,6 @@ def homography(src: ArrayLike, dst: ArrayLike, method: str = "dlt", weights: Opt
     return _METHODS[method](s, d, weights, t, **options)
 
 
-_RULES_LINES = {Degenerate: "a line is the zero vector, the points and feet of a side "
-                           "coincide, or the correspondences do not determine H to tol",
-                OutOfRange: _RANGE}
-
-
 def homography_from_lines(src: ArrayLike, dst: ArrayLike,
                           tol: float = DEFAULT_TOL) -> Tuple[np.ndarray, EstimateInfo]:
     """The homography H of the point map x' = H·x under which the (n, 3)
@@ -239,7 +219,7 @@ def homography_from_lines(src: ArrayLike, dst: ArrayLike,
     info = _dlt_info()
     rc = lib.p2_homography_lines(po, info, n, ptr("double *", s), ptr("double *", d), t)
     if rc:
-        raise _core.error(fn, rc, _RULES_LINES, None, {"src": s, "dst": d})
+        raise _core.error(fn, rc, {"src": s, "dst": d}, cname="p2_homography_lines")
     return out, _info("lines", n, info)
 
 
@@ -276,47 +256,32 @@ def homography_mixed(src_points: ArrayLike, dst_points: ArrayLike, src_lines: Ar
                                  ptr("double *", dp), sl.shape[0], ptr("double *", sl),
                                  ptr("double *", dl), t)
     if rc:
-        raise _core.error(fn, rc, {Degenerate: "the correspondences do not determine H to tol "
-                                              "(two points and two lines never do; zero lines, "
-                                              "coincident or collinear points)",
-                                  OutOfRange: _RANGE}, None,
-                         {"src_points": sp, "dst_points": dp, "src_lines": sl,
+        raise _core.error(fn, rc, {"src_points": sp, "dst_points": dp, "src_lines": sl,
                           "dst_lines": dl})
     return out, _info("mixed", sp.shape[0] + sl.shape[0], info)
 
 
 def _fit(c_fn: Any, fn: str, least: int, src: ArrayLike, dst: ArrayLike, weights: Any,
-         tol: Any, rules: dict, *extra: int) -> np.ndarray:
+         tol: Any, *extra: int) -> np.ndarray:
     s, d = _core.pair(src, dst, fn, least)
     w, pw = _weights(weights, s.shape[0], fn)
     t = _core.check_tol(tol, fn)
     out, po = mat3_out()
     rc = c_fn(po, s.shape[0], ptr("double *", s), ptr("double *", d), pw, *extra, t)
     if rc:
-        raise _core.error(fn, rc, {**rules, InvalidArgument: _NEGATIVE}, None,
-                         {"src": s, "dst": d, "weights": w})
+        raise _core.error(fn, rc, {"src": s, "dst": d, "weights": w}, cname=c_fn.__name__)
     return out
-
-
-_SPREAD = "the points spread beyond what the conditioning holds (below 1e-308 or above the " \
-          "doubles)"
 
 
 def affine_fit(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLike] = None, tol: float = DEFAULT_TOL) -> np.ndarray:
     """The least-squares affinity [A t; 0 0 1] from n ≥ 3 correspondences
     ((n, 2) or OpenCV's (n, 1, 2)), exact for 3 (p2_affine_fit)."""
-    return _fit(lib.p2_affine_fit, "affine_fit", 3, src, dst, weights, tol,
-                {Degenerate: "the points of a side coincide or are collinear to tol",
-                 OutOfRange: _SPREAD})
+    return _fit(lib.p2_affine_fit, "affine_fit", 3, src, dst, weights, tol)
 
 
 _ORIENTATIONS = {"preserve": lib.P2_ORIENTATION_PRESERVING,
                  "reverse": lib.P2_ORIENTATION_REVERSING,
                  "best": lib.P2_ORIENTATION_UNDEFINED}
-_RULES_SIM = {Degenerate: "the points of a side coincide, or R is undetermined to tol",
-              OutOfRange: _SPREAD + ", or the scale or the translation exceeds the doubles"}
-
-
 def similarity_fit(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLike] = None, orientation: str = "preserve",
                tol: float = DEFAULT_TOL) -> np.ndarray:
     """The least-squares similarity [k·R t; 0 0 1] from n ≥ 2 correspondences
@@ -324,7 +289,7 @@ def similarity_fit(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLike] 
     or "best" (p2_similarity_fit)."""
     fn = "similarity_fit"
     o = _core.choice(orientation, _ORIENTATIONS, fn, "orientation")
-    return _fit(lib.p2_similarity_fit, fn, 2, src, dst, weights, tol, _RULES_SIM, o)
+    return _fit(lib.p2_similarity_fit, fn, 2, src, dst, weights, tol, o)
 
 
 def euclidean_fit(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLike] = None, orientation: str = "preserve",
@@ -333,9 +298,7 @@ def euclidean_fit(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLike] =
     orientation as for similarity_fit() (p2_euclidean_fit)."""
     fn = "euclidean_fit"
     o = _core.choice(orientation, _ORIENTATIONS, fn, "orientation")
-    return _fit(lib.p2_euclidean_fit, fn, 2, src, dst, weights, tol,
-                {Degenerate: "the points of a side coincide, or R is undetermined to tol",
-                 OutOfRange: _SPREAD}, o)
+    return _fit(lib.p2_euclidean_fit, fn, 2, src, dst, weights, tol, o)
 
 
 def p1_homography_dlt(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLike] = None,
@@ -357,8 +320,5 @@ def p1_homography_dlt(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLik
     info = _dlt_info()
     rc = lib.p2_p1_homography_dlt(po, info, n, ptr("double *", s), ptr("double *", d), pw, t)
     if rc:
-        raise _core.error(fn, rc, {Degenerate: "the points of a side coincide, fewer than three "
-                                              "are distinct, or the best H is singular, to tol",
-                                  InvalidArgument: _NEGATIVE, OutOfRange: _SPREAD}, None,
-                         {"src": s, "dst": d, "weights": w})
+        raise _core.error(fn, rc, {"src": s, "dst": d, "weights": w})
     return out, _info("p1-dlt", n, info)

@@ -8,13 +8,13 @@ man page).  A point is ideal, and a line is the line at infinity, when
 from __future__ import annotations
 
 import math
-from typing import Any, Optional, Tuple
+from typing import Any, Optional
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _core
-from ._core import DEFAULT_TOL, F64, Degenerate, affine_as_h, ffi, lib, points, ptr
+from ._core import DEFAULT_TOL, F64, affine_as_h, ffi, lib, points, ptr
 from ._table import entry
 
 __all__ = ["join", "meet", "point_normalize", "line_normalize", "point_is_ideal",
@@ -26,13 +26,13 @@ __all__ = ["join", "meet", "point_normalize", "line_normalize", "point_is_ideal"
 _AFFINE_OK = {"H": affine_as_h}  # a (2, 3) affine [A t] is H = [A t; 0 0 1]
 
 
-@entry("p2_join", {Degenerate: "x and y coincide (|x × y| <= tol·|x|·|y|)"})
+@entry("p2_join")
 def join(x: ArrayLike, y: ArrayLike, tol: float = DEFAULT_TOL) -> NDArray[np.float64]:
     """The line x × y through two points, (..., 3) stacks broadcast; raises
     Degenerate when |x × y| <= tol·|x|·|y| (the points coincide) (p2_join)."""
 
 
-@entry("p2_meet", {Degenerate: "l and m coincide (|l × m| <= tol·|l|·|m|)"})
+@entry("p2_meet")
 def meet(l: ArrayLike, m: ArrayLike, tol: float = DEFAULT_TOL) -> NDArray[np.float64]:
     """The point l × m where two lines meet (ideal for parallel lines),
     (..., 3) stacks broadcast; raises Degenerate when the lines coincide
@@ -112,7 +112,7 @@ def _inhomogeneous(H: ArrayLike, x: ArrayLike, tol: float) -> np.ndarray:
     return map_points(H, X.reshape(X.shape[:-1] + (1, 2)), tol, _fn="map_point")[..., 0, :]
 
 
-@entry("p2_map_point", {Degenerate: "H·x vanishes: x is in the null space of H"},
+@entry("p2_map_point",
        convert=_AFFINE_OK, name="map_point", reroute=("x", (2,), _inhomogeneous))
 def _map_point_h(H: ArrayLike, x: ArrayLike, tol: float = DEFAULT_TOL) -> NDArray[np.float64]:
     """x' = H·x of homogeneous points."""
@@ -161,14 +161,14 @@ def _ideal3(y: np.ndarray, tol: float) -> np.ndarray:
     return ~(np.abs(y[..., 2]) > tol * np.maximum(np.abs(y[..., 0]), np.abs(y[..., 1])))
 
 
-@entry("p2_map_line", {Degenerate: "H is singular to tol"}, convert=_AFFINE_OK)
+@entry("p2_map_line", convert=_AFFINE_OK)
 def map_line(H: ArrayLike, l: ArrayLike, tol: float = DEFAULT_TOL) -> NDArray[np.float64]:
     """l' = H⁻ᵀ·l HZ (2.6), through the adjugate, (..., 3, 3) and (..., 3)
     stacks broadcast, H (3, 3) or a (2, 3) affine; raises Degenerate for a
     singular H (p2_map_line)."""
 
 
-@entry("p2_map_conic", {Degenerate: "H is singular to tol"}, convert=_AFFINE_OK)
+@entry("p2_map_conic", convert=_AFFINE_OK)
 def map_conic(H: ArrayLike, C: ArrayLike, tol: float = DEFAULT_TOL) -> NDArray[np.float64]:
     """C' = H⁻ᵀ·C·H⁻¹ (HZ result 2.13), (..., 3, 3) stacks broadcast, H
     (3, 3) or a (2, 3) affine; raises Degenerate for a singular H
@@ -228,7 +228,7 @@ def map_points(H: ArrayLike, xy: ArrayLike, tol: float = DEFAULT_TOL,
                      _from_buffer(_BYTES, flags) if flags is not None else ffi.NULL, k,
                      _from_buffer(_MAT3_P, h2), sh, n, _from_buffer(_DOUBLES, a2), t)
     if rc < 0:
-        raise _core.error(fn, int(rc), {Degenerate: "H is zero"}, None, {"H": h, "xy": a})
+        raise _core.error(fn, int(rc), {"H": h, "xy": a}, cname="p2_map_points")
     return (res, flags) if return_ideal else res
 
 
@@ -249,5 +249,5 @@ def map_points_h(H: ArrayLike, xyw: ArrayLike,
     res = _core.out_array(out, (n, 3), "map_points_h", {"xyw": a, "H": h_}, same_ok=a)
     rc = lib.p2_map_points_h(ptr("double *", res), ph, n, ptr("double *", a))
     if rc:
-        raise _core.error("map_points_h", rc, {Degenerate: "H is zero"}, None, {"H": h_, "xyw": a})
+        raise _core.error("map_points_h", rc, {"H": h_, "xyw": a})
     return res

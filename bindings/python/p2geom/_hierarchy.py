@@ -13,8 +13,8 @@ from typing import Any, NamedTuple, Tuple
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._core import (DEFAULT_TOL, Degenerate, InvalidArgument, array, c_int, error, ffi, lib,
-                    mat3_out, points, ptr, number)
+from ._core import (DEFAULT_TOL, InvalidArgument, array, c_int, error, ffi, lib, mat3_out, points,
+                    ptr, number)
 from ._table import entry, struct_dtype
 
 __all__ = ["Class", "Orientation", "Invariant", "P1Fixed", "Classification", "AffineParts",
@@ -106,7 +106,6 @@ class Decomposition(NamedTuple):
 
 # ---- classification -------------------------------------------------------
 
-_RULES_SINGULAR = {Degenerate: "H is singular to tol"}
 
 
 def _classification(cls: Any, orient: Any) -> Classification:
@@ -117,7 +116,7 @@ def _classification(cls: Any, orient: Any) -> Classification:
     return Classification(c, Orientation(orient), class_dof(c), invariants_preserved(c))
 
 
-@entry("p2_classify", _RULES_SINGULAR, result=_classification)
+@entry("p2_classify", result=_classification)
 def classify(h: ArrayLike, tol: float = DEFAULT_TOL) -> Classification:
     """The smallest group of HZ table 2.1 containing H, with its orientation,
     dof and preserved invariants; the same for H and k·H, k ≠ 0; raises
@@ -206,7 +205,7 @@ def affine_compose(theta: float, phi: float, lambda1: float, lambda2: float,
     out, po = mat3_out()
     rc = lib.p2_affine_compose(po, p)
     if rc:
-        raise error(fn, rc, None, None, {"t": tt, "theta, phi, lambda1, lambda2": np.array(
+        raise error(fn, rc, {"t": tt, "theta, phi, lambda1, lambda2": np.array(
             [p.theta, p.phi, p.lambda1, p.lambda2])})
     return out
 
@@ -247,7 +246,6 @@ def elation_params(h: ArrayLike, tol: float = DEFAULT_TOL) -> Tuple[np.ndarray, 
 # ---- decompositions ---------------------------------------------------------
 
 _DECOMPOSITION = struct_dtype("p2_decomposition")
-_RULES_DECOMPOSE = {Degenerate: "H is singular, or its affine part is, to tol"}
 
 
 def _decomposition(order: str) -> Any:
@@ -260,12 +258,12 @@ def _decomposition(order: str) -> Any:
     return make
 
 
-@entry("p2_decompose_sap", _RULES_DECOMPOSE, result=_decomposition("SAP"), name="decompose")
+@entry("p2_decompose_sap", result=_decomposition("SAP"), name="decompose")
 def _decompose_sap(H: ArrayLike, tol: float = DEFAULT_TOL) -> Decomposition:
     """H = H_S H_A H_P, HZ (2.16)."""
 
 
-@entry("p2_decompose_pas", _RULES_DECOMPOSE, result=_decomposition("PAS"), name="decompose")
+@entry("p2_decompose_pas", result=_decomposition("PAS"), name="decompose")
 def _decompose_pas(H: ArrayLike, tol: float = DEFAULT_TOL) -> Decomposition:
     """H = scale · H_P H_A H_S, HZ (2.17)."""
 
@@ -331,7 +329,7 @@ def p1_map(h: ArrayLike, x: ArrayLike) -> np.ndarray:
     out = np.empty_like(a)
     rc = lib.p2_p1_map(ptr("double *", out), ptr("p2_mat2 *", m), a.shape[0], ptr("double *", a))
     if rc:
-        raise error(fn, rc, None, None, {"H": m, "x": a})
+        raise error(fn, rc, {"H": m, "x": a})
     return out
 
 

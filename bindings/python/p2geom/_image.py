@@ -18,8 +18,8 @@ import numpy as np
 
 from . import _core
 from ._core import SIDE_MAX, Size, shape2, sizes
-from ._core import (CLASSIFY_TOL, DEFAULT_TOL, Degenerate, Error, IdealPoint, InvalidArgument,
-                    OutOfMemory, OutOfRange, ffi, lib, mat3_out)
+from ._core import (CLASSIFY_TOL, DEFAULT_TOL, Error, InvalidArgument, OutOfMemory, ffi, lib,
+                    mat3_out)
 
 __all__ = ["Size", "warp", "warp_bounds", "warp_fit", "rectify_corners", "rectify_affine",
            "rectify_metric", "dual_conic_from_orthogonal_lines",
@@ -151,11 +151,9 @@ def _bands(begin: int, end: int, width: int, threads: int):
     return [(b, min(b + step, end)) for b in range(begin, end, step)]
 
 
-_RULES_WARP = {
-    Degenerate: "H is singular to tol (it maps the plane onto a line or a point)",
-    OutOfRange: "a fill value is beyond the range of float32",
-    InvalidArgument: "out and image overlap, or an image is not one the library takes (a "
-                     "side above 2^30, a row beyond SIZE_MAX, unaligned samples)"}
+#: the causes of P2_EINVAL that the checks here leave to p2_warp
+_WARP_INVALID = ("out and image overlap, or an image is not one the library takes (a side "
+                 "above 2^30, a row beyond SIZE_MAX, unaligned samples)")
 
 
 def _run_bands(di, si, hp, opt, begin: int, end: int, width: int, threads: int,
@@ -177,7 +175,7 @@ def _run_bands(di, si, hp, opt, begin: int, end: int, width: int, threads: int,
         codes = list(_executor(len(bands)).map(one, bands))
     for rc in codes:
         if rc:
-            raise _core.error("warp", rc, _RULES_WARP, None, arrays)
+            raise _core.error("warp", rc, arrays, invalid=_WARP_INVALID)
 
 
 def _fills(fill: Any, c: int) -> Tuple[float, ...]:
@@ -341,12 +339,6 @@ def warp(image: Any, H: Any, shape: Union[Size, Tuple[int, int], None] = None, *
     return out
 
 
-_RULES_BOUNDS = {IdealPoint: "the picture crosses the vanishing line of H or lies behind it "
-                             "(a corner has w <= 0, or its image is beyond the doubles)",
-                 Degenerate: "H squashes the picture onto a line or a point (singular), or "
-                             "the fitted H exceeds the range of a double"}
-
-
 def _extent(v: Any, fn: str, name: str) -> float:
     return _core.number(v, fn, name, 0.0, open_lo=True)
 
@@ -365,7 +357,7 @@ def warp_bounds(H: Any, width: Union[float, Size], height: Optional[float] = Non
     rc = lib.p2_warp_bounds(ffi.from_buffer("double[]", box), ffi.from_buffer("p2_mat3 *", h),
                             w, hh)
     if rc:
-        raise _core.error(fn, rc, _RULES_BOUNDS, None, {"H": h})
+        raise _core.error(fn, rc, {"H": h})
     return box
 
 
@@ -384,16 +376,10 @@ def warp_fit(H: Any, width: float, height: float, out_width: float,
     out, po = mat3_out()
     rc = lib.p2_warp_fit(po, ffi.from_buffer("p2_mat3 *", h), *ext)
     if rc:
-        raise _core.error(fn, rc, _RULES_BOUNDS, None, {"H": h})
+        raise _core.error(fn, rc, {"H": h})
     return out
 
 
-_RULES_CORNERS = {
-    Degenerate: "the corners are not a convex quadrilateral in the order top-left, "
-                "top-right, bottom-right, bottom-left (they cross, three are collinear to "
-                "tol, or two coincide)",
-    OutOfRange: "a side taken from the corners (size 0) is above 2^30 pixels",
-    InvalidArgument: "a size is above 2^30 pixels"}
 _ASPECTS = {lib.P2_ASPECT_GIVEN: "given", lib.P2_ASPECT_MEAN: "mean",
             lib.P2_ASPECT_CAMERA: "camera"}
 
@@ -426,7 +412,7 @@ def rectify_corners(corners: Any, size: Optional[Tuple[int, int]] = None,
     if image_size is None:
         rc = lib.p2_rectify_corners(po, got, ffi.from_buffer("double[]", c), w, h, t)
         if rc:
-            raise _core.error(fn, rc, _RULES_CORNERS, None, arrays)
+            raise _core.error(fn, rc, arrays)
         return out, Size(int(got[0]), int(got[1]))
     iw, ih = sizes(image_size, fn, "image_size", 1)
     isz = ffi.new("size_t[2]", [iw, ih])
@@ -434,7 +420,7 @@ def rectify_corners(corners: Any, size: Optional[Tuple[int, int]] = None,
     rc = lib.p2_rectify_corners_camera(po, got, aspect, focal, ffi.from_buffer("double[]", c),
                                        w, h, isz, t)
     if rc:
-        raise _core.error(fn, rc, _RULES_CORNERS, None, arrays)
+        raise _core.error(fn, rc, arrays, cname="p2_rectify_corners_camera")
     h_, got_ = out, Size(int(got[0]), int(got[1]))
     if not full:
         return h_, got_
@@ -463,9 +449,7 @@ def rectify_affine(l: Any, inside: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
     rc = lib.p2_rectify_affine(po, ffi.from_buffer("p2_vec3 *", lk),
                                ffi.from_buffer("double[]", x), t)
     if rc:
-        raise _core.error(fn, rc, {Degenerate: "l is (0, 0, 0), no line",
-                                  IdealPoint: "inside lies on l to tol: it would go to "
-                                              "infinity"}, None, {"l": lk, "inside": x})
+        raise _core.error(fn, rc, {"l": lk, "inside": x})
     return out
 
 
@@ -483,10 +467,7 @@ def rectify_metric(dual: Any, inside: Any, tol: float = CLASSIFY_TOL) -> np.ndar
     rc = lib.p2_rectify_metric(po, ffi.from_buffer("p2_mat3 *", ck),
                                ffi.from_buffer("double[]", x), t)
     if rc:
-        raise _core.error(fn, rc, {Degenerate: "dual is not the image of C*inf to tol (zero, "
-                                              "of rank 3 or 1, or a real line pair)",
-                                  IdealPoint: "inside lies on the vanishing line to tol"}, None,
-                         {"dual": ck, "inside": x})
+        raise _core.error(fn, rc, {"dual": ck, "inside": x})
     return out
 
 
@@ -501,23 +482,7 @@ def _line_pairs(pairs: Any, fn: str) -> np.ndarray:
     return a
 
 
-_RULES_PAIRS = {IdealPoint: "a line is the line at infinity (l1 = l2 = 0): it has no finite "
-                            "foot",
-                Degenerate: "the pairs do not determine C*inf to tol (repeated or dependent "
-                            "pairs, or their feet coincide)",
-                OutOfRange: "the feet of the lines spread beyond what the conditioning "
-                            "holds (below 1e-308 or above the doubles)"}
-
-
-_RULES_PAIRS_AFFINE = {
-    IdealPoint: "a line is the line at infinity (l1 = l2 = 0): it has no direction",
-    Degenerate: "the pairs do not determine S to tol (repeated pairs, or pairs of the same two "
-                "directions), or S is not positive definite (no affinity makes the pairs "
-                "orthogonal)"}
-
-
-def _orthogonal(c_fn: Any, fn: str, pairs: Any, tol: Any, least: int,
-                rules: dict = _RULES_PAIRS) -> np.ndarray:
+def _orthogonal(c_fn: Any, fn: str, pairs: Any, tol: Any, least: int) -> np.ndarray:
     a = _line_pairs(pairs, fn)
     if a.shape[0] < least:
         raise InvalidArgument(f"{fn}: {a.shape[0]} pairs, at least {least} needed")
@@ -525,7 +490,7 @@ def _orthogonal(c_fn: Any, fn: str, pairs: Any, tol: Any, least: int,
     out, po = mat3_out()
     rc = c_fn(po, a.shape[0], ffi.from_buffer("double[]", a), t)
     if rc:
-        raise _core.error(fn, rc, rules, None, {"pairs": a})
+        raise _core.error(fn, rc, {"pairs": a}, cname=c_fn.__name__)
     return out
 
 
@@ -542,5 +507,4 @@ def dual_conic_from_orthogonal_lines_affine(pairs: Any, tol: float = DEFAULT_TOL
     (p2_dual_conic_from_orthogonal_lines_affine); pass it to
     rectify_metric."""
     return _orthogonal(lib.p2_dual_conic_from_orthogonal_lines_affine,
-                       "dual_conic_from_orthogonal_lines_affine", pairs, tol, 2,
-                       _RULES_PAIRS_AFFINE)
+                       "dual_conic_from_orthogonal_lines_affine", pairs, tol, 2)

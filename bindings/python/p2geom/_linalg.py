@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._core import DEFAULT_TOL, Degenerate
+from ._core import DEFAULT_TOL
 from ._table import entry
 
 __all__ = ["mat3_identity", "mat3_mul", "mat3_transpose", "mat3_det", "mat3_adjugate",
@@ -41,7 +41,7 @@ def mat3_adjugate(a: ArrayLike) -> NDArray[np.float64]:
     """adj a, with a·adj(a) = det(a)·I; defined for singular a too (p2_mat3_adjugate)."""
 
 
-@entry("p2_mat3_inverse", {Degenerate: "a is singular: 3^(3/2)·|det a|/‖a‖_F³ <= tol"})
+@entry("p2_mat3_inverse")
 def mat3_inverse(a: ArrayLike, tol: float = DEFAULT_TOL) -> NDArray[np.float64]:
     """a⁻¹ of a (..., 3, 3) stack; raises Degenerate when
     3^(3/2)·|det a|/‖a‖_F³ ≤ tol, a ratio in [0, 1] that behaves like

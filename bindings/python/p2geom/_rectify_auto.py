@@ -14,8 +14,7 @@ import numpy as np
 
 from . import _core
 from ._core import Size
-from ._core import (DEFAULT_TOL, Degenerate, InvalidArgument, OutOfMemory, OutOfRange, ffi, lib,
-                    mat3_out, ptr)
+from ._core import InvalidArgument, ffi, lib, mat3_out, ptr
 
 __all__ = ["vanishing_point", "vanishing_points", "rectify_auto"]
 
@@ -73,14 +72,7 @@ def vanishing_point(segments: Any, weights: Any = None, tol: float = 1e-10, *,
                                     ptr("p2_mat3 *", cov) if full else ffi.NULL, rms, n,
                                     ptr("double *", s), wp, t)
     if rc:
-        raise _core.error(fn, rc, {
-            InvalidArgument: "a weight is negative, or n is too large",
-            Degenerate: "fewer than two segments of positive weight, a segment of zero length "
-                        "to tol, the endpoints all one point, or the segments on one line",
-            OutOfRange: "the covariance or the RMS is beyond the doubles in the units of the "
-                        "segments",
-            OutOfMemory: "the workspace of n segments could not be allocated"}, None,
-            {"segments": s, "weights": w})
+        raise _core.error(fn, rc, {"segments": s, "weights": w}, cname="p2_vanishing_point_fit")
     return (vp, cov, float(rms[0])) if full else vp
 
 
@@ -117,14 +109,7 @@ def vanishing_points(segments: Any, k: int = 3, threshold: float = 1.5, *, min_s
     rc = lib.p2_vanishing_points(count, ptr("p2_vec3 *", vps), ptr("int *", labels), n,
                                  ptr("double *", s), k, t, opt)
     if rc:
-        raise _core.error(fn, rc, {
-            InvalidArgument: "an option is out of its range (confidence not 0 and not in "
-                             "(0, 1)), or n is too large",
-            Degenerate: "the endpoints are all one point",
-            OutOfRange: "threshold is beyond the doubles in the conditioned frame of the "
-                        "segments",
-            OutOfMemory: "the workspace of n segments could not be allocated"}, None,
-            {"segments": s})
+        raise _core.error(fn, rc, {"segments": s})
     return vps[:int(count[0])].copy(), labels
 
 
@@ -151,9 +136,7 @@ def _grey(image: Any, fn: str) -> np.ndarray:
 _NO_PLANE = ("fewer than two families of parallel lines of one plane in the segments (fewer "
              "than four segments, the endpoints all one point, or the region on the vanishing "
              "line)")
-_RULES = {InvalidArgument: "n is too large, or a side of image_size is above 2^30",
-          OutOfRange: "threshold is beyond the range of a double in the frame of the segments",
-          OutOfMemory: "a workspace of n segments could not be allocated"}
+
 
 
 def rectify_auto(source: Any, *, image_size: Optional[Tuple[int, int]] = None,
@@ -208,7 +191,7 @@ def rectify_auto(source: Any, *, image_size: Optional[Tuple[int, int]] = None,
             focal=0.0, families=0, reason=_NO_PLANE, segments=segs,
             labels=np.full(n, -1, dtype=np.intc))
     if rc:
-        raise _core.error(fn, rc, _RULES, None, {"segments": segs})
+        raise _core.error(fn, rc, {"segments": segs})
     vps = np.array([list(info.vp[0].v), list(info.vp[1].v)])
     return h, Size(int(size[0]), int(size[1])), SimpleNamespace(
         level=_LEVEL_NAMES[info.level], source=_SOURCES[info.source], vps=vps,

@@ -7,11 +7,10 @@ from dataclasses import dataclass
 from typing import Any, Optional, Tuple
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
 from . import _core
-from ._core import (DEFAULT_TOL, Degenerate, IdealPoint, InvalidArgument, OutOfRange, ffi, lib,
-                    mat3_out, new_sized, ptr)
+from ._core import DEFAULT_TOL, InvalidArgument, ffi, lib, mat3_out, new_sized, ptr
 
 _SIZE_MAX = 2 ** (8 * ffi.sizeof("size_t")) - 1
 _INT_MAX = 2 ** (8 * ffi.sizeof("int") - 1) - 1
@@ -116,12 +115,7 @@ def _pairs(src: Any, dst: Any, fn: str) -> Tuple[np.ndarray, np.ndarray]:
     return _core.pair(src, dst, fn)
 
 
-_RULES = {Degenerate: "the configuration does not determine H (coincident or collinear "
-                      "points, or a zero H)",
-          IdealPoint: "H maps a point the cost needs to infinity",
-          InvalidArgument: "n is so large that the workspace size overflows",
-          OutOfRange: "the points spread beyond what the conditioning holds, or H at unit "
-                      "norm cannot hold the estimate (data far from the origin)"}
+_REFINE_INVALID = "n is so large that the workspace size overflows"
 
 
 def residuals(h: ArrayLike, src: ArrayLike, dst: ArrayLike, metric: str = "transfer",
@@ -159,12 +153,7 @@ def residuals(h: ArrayLike, src: ArrayLike, dst: ArrayLike, metric: str = "trans
                           ptr("double *", s),
                           ptr("double *", d), psh, m)
     if rc:
-        raise _core.error("residuals", rc, {Degenerate: "H is zero, or singular for the "
-                                            "symmetric metric",
-                                            IdealPoint: "a point the metric maps has its "
-                                            "image at infinity",
-                                            InvalidArgument: "n must be > 0"},
-                          None, {"h": h_, "src": s, "dst": d, "src_hat": sh})
+        raise _core.error("residuals", rc, {"h": h_, "src": s, "dst": d, "src_hat": sh})
     return rms[0], per
 
 
@@ -224,7 +213,7 @@ def homography_refine(h0: ArrayLike, src: ArrayLike, dst: ArrayLike, noise: str 
                                   ptr("double *", d), cost, opt,
                                   ffi.NULL, 0)
     if rc:
-        raise _core.error(fn, rc, _RULES, None, {"h0": h_, "src": s, "dst": d})
+        raise _core.error(fn, rc, {"h0": h_, "src": s, "dst": d}, invalid=_REFINE_INVALID)
     return out, _info(info, cost, shat)
 
 
@@ -238,8 +227,8 @@ def homography_refine_work_size(n: int, noise: str = "gold") -> int:
     out = ffi.new("size_t *")
     rc = lib.p2_homography_refine_work_size(out, n, _cost(noise, fn))
     if rc:
-        raise _core.error(fn, rc, {InvalidArgument: f"n = {n} needs a workspace larger than "
-                                                    "a size_t (or fewer than 4 points)"})
+        raise _core.error(fn, rc, invalid=f"n = {n} needs a workspace larger than a size_t "
+                                              "(or fewer than 4 points)")
     return int(out[0])
 
 
@@ -265,7 +254,7 @@ def homography_estimate(src: ArrayLike, dst: ArrayLike, noise: str = "second", t
                                     ptr("double *", d), cost, opt, tol,
                                     ffi.NULL, 0)
     if rc:
-        raise _core.error(fn, rc, _RULES, None, {"src": s, "dst": d})
+        raise _core.error(fn, rc, {"src": s, "dst": d}, invalid=_REFINE_INVALID)
     return out, _info(info, cost, shat)
 
 

@@ -12,8 +12,7 @@ import numpy as np
 import numbers
 
 from . import _core
-from ._core import (DEFAULT_TOL, Degenerate, InvalidArgument, OutOfMemory, OutOfRange, ffi,
-                    lib, mat3_out, ptr)
+from ._core import Degenerate, InvalidArgument, ffi, lib, mat3_out, ptr
 
 _INT_MAX = 2 ** (8 * ffi.sizeof("int") - 1) - 1
 _SIZE_MAX = 2 ** (8 * ffi.sizeof("size_t")) - 1
@@ -141,12 +140,8 @@ def _refusal(method: str, n: int, info: Any, threshold: float) -> str:
     return f"the points of an image all coincide ({n} matches)"
 
 
-_RULES = {InvalidArgument: "min_iter exceeds the effective max_iter (0: 100 000), or n is "
-                          "too large for the workspace",
-          OutOfRange: "the points of an image spread beyond what the conditioning holds "
-                      "(below 1e-308 or above the doubles), or the model at unit norm cannot "
-                      "hold the estimate (data far from the origin)",
-          OutOfMemory: "the workspace of n matches could not be allocated"}
+_ROBUST_INVALID = ("min_iter exceeds the effective max_iter (0: 100 000), or n is too large "
+                   "for the workspace")
 
 
 def _robust(c_fn, fn: str, method: str, src: Any, dst: Any, threshold: float,
@@ -173,7 +168,8 @@ def _robust(c_fn, fn: str, method: str, src: Any, dst: Any, threshold: float,
         e.function = fn
         raise e
     if rc:
-        raise _core.error(fn, rc, _RULES, None, {"src": s, "dst": d, "quality": quality})
+        raise _core.error(fn, rc, {"src": s, "dst": d, "quality": quality}, cname=c_fn.__name__,
+                          invalid=_ROBUST_INVALID)
     # H is in the natural form of every estimator (README), from C
     mk = mask.astype(bool)
     mk.flags.writeable = False
@@ -261,8 +257,7 @@ def robust_work_size(n: int, refine: Any = "robust", quality: bool = False) -> i
     out = ffi.new("size_t *")
     rc = lib.p2_robust_work_size(out, n, opt)
     if rc:
-        raise _core.error(fn, rc, {InvalidArgument: f"n = {n} needs a workspace larger than a "
-                                                   "size_t"})
+        raise _core.error(fn, rc, invalid=f"n = {n} needs a workspace larger than a size_t")
     return int(out[0])
 
 

@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from ._core import InvalidArgument, NonFinite, OutOfMemory, ffi, lib
+from ._core import InvalidArgument, ffi, lib
 
 __all__ = ["line_segments", "line_segments_work_size"]
 
@@ -60,10 +60,8 @@ def _options(scale: Any, log_eps: Any, fn: str):
     return opt
 
 
-_RULES = {InvalidArgument: "the picture is too large: a side above 2^24, or 2^32 points or "
-                           "more after resampling by scale",
-          NonFinite: "a float32 sample is NaN, infinite or above 2^48 / 255 in magnitude",
-          OutOfMemory: "the workspace could not be allocated"}
+_SEGMENTS_INVALID = ("the picture is too large: a side above 2^24, or 2^32 points or more "
+                     "after resampling by scale")
 
 
 def line_segments_work_size(width: int, height: int, *, scale: float = 0.8) -> int:
@@ -76,7 +74,7 @@ def line_segments_work_size(width: int, height: int, *, scale: float = 0.8) -> i
     out = ffi.new("size_t *")
     rc = lib.p2_line_segments_work_size(out, w, h, _options(scale, 0.0, fn))
     if rc:
-        raise _core.error(fn, rc, _RULES)
+        raise _core.error(fn, rc, invalid=_SEGMENTS_INVALID)
     return int(out[0])
 
 
@@ -112,5 +110,5 @@ def line_segments(image: Any, *, scale: float = 0.8, log_eps: float = 0.0) -> np
             break
         cap = int(count[0])
     if rc:
-        raise _core.error(fn, rc, _RULES)
+        raise _core.error(fn, rc, invalid=_SEGMENTS_INVALID)
     return out[:int(count[0])].copy()

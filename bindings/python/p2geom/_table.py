@@ -4,10 +4,10 @@ path that interprets it.  Private.
 Every such function is one entry, declared where the function is
 documented: a stub carrying the public signature and docstring, and the
 decorator :func:`entry` naming its C function and what the stub's
-signature cannot say (the shapes of ``double *`` arguments, the rules of
-its failures, the form of its result)::
+signature cannot say (the shapes of ``double *`` arguments, the form of
+its result; the words of its failures are the man page's, p2_status_rule)::
 
-    @entry("p2_join", rules={Degenerate: "x and y coincide"})
+    @entry("p2_join")
     def join(x: ArrayLike, y: ArrayLike, tol: float = DEFAULT_TOL) -> NDArray[np.float64]:
         \"\"\"The line x × y …\"\"\"
 
@@ -32,7 +32,7 @@ One call of the function, whatever the input form:
    generated from the prototype, which calls the C function on each
    element: a scalar call is a stack of one;
 5. a status other than P2_OK raises :func:`_core.error`'s exception: the
-   function, the rule (the entry's, else the C library's), the index of
+   function, the C library's rule of the code (p2_status_rule), the index of
    the failing element of a stack, the argument that holds a NaN;
 6. the outputs in their natural form: a scalar for a scalar call (float,
    int, bool, or the entry's enum), arrays for a stack, then the entry's
@@ -155,13 +155,13 @@ class Out(NamedTuple):
 class Entry:
     """One function of the table (see the module docstring)."""
 
-    def __init__(self, stub: Callable, cname: str, rules: Optional[dict], shapes: dict,
+    def __init__(self, stub: Callable, cname: str, shapes: dict,
                  outs: Tuple, forms: Tuple, ranges: dict, result: Optional[Callable],
                  convert: dict, defaults_to: dict, name: Optional[str], labels: dict,
                  reroute: Optional[Tuple] = None):
         import inspect
         self.name = name or stub.__name__
-        self.cname, self.rules, self.result = cname, rules, result
+        self.cname, self.result = cname, result
         self.loop = getattr(lib, "p2py_loop_" + cname[3:], None)
         cargs = ffi.typeof(getattr(lib, cname)).args
         params = list(inspect.signature(stub).parameters.values())
@@ -352,7 +352,7 @@ class Entry:
     def _error(self, rc: int, index: Any, vals: Any) -> Exception:
         arrays = vals if isinstance(vals, dict) else {
             self.args[i].name: vals[i] for i in self.arrays}
-        return error(self.name, int(rc), self.rules, index, arrays, self.cname)
+        return error(self.name, int(rc), arrays, index=index, cname=self.cname)
 
     def _form(self, outs: List[np.ndarray], stacked: bool) -> Any:
         res = []
@@ -545,7 +545,7 @@ def _unrolled(e: Entry) -> Optional[Callable]:
     return (t0, t1, t2, t3)[len(arrays)]
 
 
-def entry(cname: str, rules: Optional[dict] = None, shapes: Optional[dict] = None,
+def entry(cname: str, shapes: Optional[dict] = None,
           outs: Tuple = (), forms: Tuple = (), ranges: Optional[dict] = None,
           result: Optional[Callable] = None, convert: Optional[dict] = None,
           defaults_to: Optional[dict] = None, name: Optional[str] = None,
@@ -563,7 +563,7 @@ def entry(cname: str, rules: Optional[dict] = None, shapes: Optional[dict] = Non
     the call when that argument's last dimension is that one instead of its
     core shape's (map_point's inhomogeneous points)."""
     def make(stub: Callable) -> Callable:
-        e = Entry(stub, cname, rules, shapes or {}, outs, forms, ranges or {}, result,
+        e = Entry(stub, cname, shapes or {}, outs, forms, ranges or {}, result,
                   convert or {}, defaults_to or {}, name, labels or {}, reroute)
         code = stub.__code__
         t = _unrolled(e) or _templates(e.__call__)[code.co_argcount]

@@ -22,3 +22,15 @@ def assert_natural(h, src, tol=1e-12):
         assert abs(abs(h[2, 2]) - 1.0) <= 2 * np.finfo(float).eps
     else:
         assert abs(np.linalg.norm(h) - 1.0) <= 8 * np.finfo(float).eps
+
+
+def c_rule(fn, cname, cls):
+    """The regular expression of the message of a failure of fn whose words
+    are the C library's: "fn: " and the rule of cls's code in cname's man
+    page (p2_status_rule)."""
+    import re
+
+    import p2geom
+    rule = p2geom.status_rule(cname, cls.code)
+    assert rule, f"{cname} documents no rule for {cls.__name__}"
+    return "^" + re.escape(f"{fn}: {rule}")

@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 import p2geom as p2
-from conftest import assert_natural
+from conftest import assert_natural, c_rule
 
 
 def random_h(rng):
@@ -223,5 +223,5 @@ def test_4pt_one_quadruple_is_the_stack_element(rng):
                      (s[i].reshape(4, 1, 2), d[i].reshape(4, 1, 2)), (s[i], d[i].reshape(4, 1, 2))):
             h, info = p2.homography(a, b, method="4pt")
             assert np.array_equal(h, hs[i]) and info.method == "4pt"
-    with pytest.raises(p2.Degenerate, match="^homography: three of the four points"):
+    with pytest.raises(p2.Degenerate, match=c_rule("homography", "p2_homography_4pt", p2.Degenerate)):
         p2.homography(np.array([[0.0, 0], [1, 1], [2, 2], [0, 1]]), d[0], method="4pt")

@@ -4,6 +4,7 @@ import math
 
 import numpy as np
 import pytest
+from conftest import c_rule
 
 import p2geom as p2
 
@@ -480,7 +481,7 @@ def test_warp_fill_size_and_option_strictness():
                          ("out", [[0]], TypeError)]:
         with pytest.raises(cls, match=f"warp: {kw}"):
             p2.warp(a, H, **{kw: bad})
-    with pytest.raises(p2.Degenerate, match="warp: H is singular"):
+    with pytest.raises(p2.Degenerate, match=c_rule("warp", "p2_warp", p2.Degenerate)):
         p2.warp(a, np.zeros((3, 3)))
     with pytest.raises(p2.NonFinite, match="warp: NaN or infinity in H"):
         p2.warp(a, np.full((3, 3), np.nan))

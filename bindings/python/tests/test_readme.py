@@ -2,6 +2,8 @@
 import pathlib
 import re
 
+import p2geom
+
 README = pathlib.Path(__file__).resolve().parents[3] / "README.md"
 
 
@@ -11,4 +13,4 @@ def test_readme_python_example_runs(capsys):
     for code in blocks:
         exec(compile(code, str(README), "exec"), {})
     out = capsys.readouterr().out
-    assert "join: x and y coincide" in out  # the function, the rule
+    assert "join: " + p2geom.status_rule("p2_join", -3) in out  # the function, the rule

@@ -3,6 +3,7 @@ function against numpy's own arithmetic and against its own single calls
 (bit for bit: the stack runs the same C function on each element)."""
 import numpy as np
 import pytest
+from conftest import c_rule
 
 import p2geom as p2
 
@@ -46,7 +47,7 @@ def test_stack_error_names_the_index(rng):
     x = rng.normal(size=(3, 4, 3))
     y = rng.normal(size=(3, 4, 3))
     y[1, 2] = 5.0 * x[1, 2]  # the same point
-    with pytest.raises(p2.Degenerate, match=r"join: x and y coincide .*at index \[1, 2\]"):
+    with pytest.raises(p2.Degenerate, match=c_rule("join", "p2_join", p2.Degenerate) + r" \(at index \[1, 2\]\)$"):
         p2.join(x, y)
     x[2, 3, 1] = np.nan
     with pytest.raises(p2.NonFinite, match=r"join: NaN or infinity in x"):
@@ -182,7 +183,7 @@ def test_homography_4pt_stack_degenerate(rng):
     dst = rng.uniform(-1, 1, (10, 4, 2))
     src[7, 2] = 0.5 * (src[7, 0] + src[7, 1])
     src[9, 3] = src[9, 0]
-    with pytest.raises(p2.Degenerate, match=r"homography: three of the four points.*"
-                                            r"at index \[7\]\); 2 of 10 quadruples") as e:
+    with pytest.raises(p2.Degenerate, match=c_rule("homography", "p2_homography_4pt", p2.Degenerate)
+                       + r" \(at index \[7\]\); 2 of 10 quadruples$") as e:
         p2.homography(src, dst, method="4pt")
     assert e.value.failed.tolist() == [7, 9]

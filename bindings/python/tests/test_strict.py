@@ -4,6 +4,7 @@ input other than being it is refused, enum and size arguments are never
 truncated, and every error names the function, the argument and the rule."""
 import numpy as np
 import pytest
+from conftest import c_rule
 
 import p2geom as p2
 
@@ -163,7 +164,7 @@ def test_errors_name_function_argument_and_rule():
         p2.homography(SRC, DST, weights=-np.ones(10))
     with pytest.raises(p2.NonFinite, match=r"^homography: NaN or infinity in dst$"):
         p2.homography(SRC, np.where(DST > 0.5, np.inf, DST))
-    with pytest.raises(p2.Degenerate, match=r"^homography: the correspondences do not "):
+    with pytest.raises(p2.Degenerate, match=c_rule("homography", "p2_homography_dlt", p2.Degenerate)):
         p2.homography(np.c_[np.arange(10.0), np.arange(10.0)], DST)
     with pytest.raises(p2.InvalidArgument, match=r"^homography_estimate: 3 correspondences"):
         p2.homography_estimate(SRC[:3], DST[:3])
@@ -171,7 +172,7 @@ def test_errors_name_function_argument_and_rule():
         p2.map_points(H, np.ones((4, 3)))
     with pytest.raises(p2.InvalidArgument, match=r"^join: the stacks of x \(2,\), y \(3,\)"):
         p2.join(np.ones((2, 3)), np.ones((3, 3)))
-    with pytest.raises(p2.Degenerate, match=r"^map_points: H is zero"):
+    with pytest.raises(p2.Degenerate, match=c_rule("map_points", "p2_map_points", p2.Degenerate)):
         p2.map_points(np.zeros((3, 3)), SRC)
     e = pytest.raises(p2.Degenerate, p2.join, [1.0, 0, 1], [2.0, 0, 2])
     assert e.value.function == "join" and e.value.code == p2.Degenerate.code
