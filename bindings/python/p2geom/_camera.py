@@ -237,7 +237,8 @@ def calibrate_from_homographies(Hs: ArrayLike, *, zero_skew: bool = True,
         need = 2 if zero_skew else 3
         if principal_point is not None:
             need -= 1
-        raise _core.error(fn, rc, {"Hs": hs, "plane_xy": s, "image_xy": d}, invalid=f"{m} views; at least {need} are needed with these options")
+        raise _core.error(fn, rc, {"Hs": hs, "plane_xy": s, "image_xy": d},
+                          invalid=f"{m} views; at least {need} are needed with these options")
     return K, CalibInfo(R=R, t=t, rms=info.final_rms, initial_rms=info.initial_rms,
                         distortion_z=info.distortion_z, iterations=info.iterations,
                         stop=_STOPS.get(info.stop, str(info.stop)),

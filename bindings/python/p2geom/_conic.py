@@ -12,7 +12,8 @@ from typing import Any, Optional, Tuple
 
 import numpy as np
 
-from ._core import CLASSIFY_TOL, DEFAULT_TOL, InvalidArgument, array, error, ffi, lib, points, ptr
+from ._core import (CLASSIFY_TOL, DEFAULT_TOL, InvalidArgument, array, c_enum, error, ffi,
+                    lib, points, ptr)
 from ._geometry import map_conic, map_dual_conic
 from ._table import entry, homogeneous
 
@@ -36,30 +37,17 @@ __all__ = ["ProjectiveClass", "AffineClass", "Conic",
 INTERSECT_TOL = CLASSIFY_TOL
 
 
-class ProjectiveClass(enum.IntEnum):
-    """The projective class of a real conic (enum p2_conic_projective_class)."""
-    REAL = lib.P2_CONIC_PROJ_REAL
-    IMAGINARY = lib.P2_CONIC_PROJ_IMAGINARY
-    LINE_PAIR = lib.P2_CONIC_PROJ_LINE_PAIR
-    COMPLEX_PAIR = lib.P2_CONIC_PROJ_COMPLEX_PAIR
-    REPEATED_LINE = lib.P2_CONIC_PROJ_REPEATED_LINE
+ProjectiveClass = c_enum(
+    enum.IntEnum, "ProjectiveClass",
+    """The projective class of a real conic (enum p2_conic_projective_class).""",
+    "P2_CONIC_PROJ_", "REAL IMAGINARY LINE_PAIR COMPLEX_PAIR REPEATED_LINE", __name__)
 
 
-class AffineClass(enum.IntEnum):
-    """The affine class of a real conic (enum p2_conic_affine_class)."""
-    ELLIPSE = lib.P2_CONIC_ELLIPSE
-    CIRCLE = lib.P2_CONIC_CIRCLE
-    PARABOLA = lib.P2_CONIC_PARABOLA
-    HYPERBOLA = lib.P2_CONIC_HYPERBOLA
-    IMAGINARY = lib.P2_CONIC_IMAGINARY
-    LINES_CROSSING = lib.P2_CONIC_LINES_CROSSING
-    LINES_PARALLEL = lib.P2_CONIC_LINES_PARALLEL
-    LINE_AND_INFINITY = lib.P2_CONIC_LINE_AND_INFINITY
-    COMPLEX_LINES_CROSSING = lib.P2_CONIC_COMPLEX_LINES_CROSSING
-    COMPLEX_LINES_PARALLEL = lib.P2_CONIC_COMPLEX_LINES_PARALLEL
-    REPEATED_LINE = lib.P2_CONIC_REPEATED_LINE
-    REPEATED_INFINITY = lib.P2_CONIC_REPEATED_INFINITY
-    IMAGINARY_CIRCLE = lib.P2_CONIC_IMAGINARY_CIRCLE
+AffineClass = c_enum(enum.IntEnum, "AffineClass",
+                     """The affine class of a real conic (enum p2_conic_affine_class).""",
+                     "P2_CONIC_", "ELLIPSE CIRCLE PARABOLA HYPERBOLA IMAGINARY LINES_CROSSING "
+                     "LINES_PARALLEL LINE_AND_INFINITY COMPLEX_LINES_CROSSING "
+                     "COMPLEX_LINES_PARALLEL REPEATED_LINE REPEATED_INFINITY IMAGINARY_CIRCLE", __name__)
 
 
 _C = {"c": "C"}  # the name errors give a conic matrix argument

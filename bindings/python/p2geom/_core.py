@@ -358,6 +358,15 @@ def shape2(v: Any, fn: str, name: str = "shape") -> Tuple[int, int]:
     return sizes(v, fn, name, 1, SIDE_MAX, "a Size or a numpy shape (height, width)")
 
 
+def c_enum(kind: Any, name: str, doc: str, prefix: str, names: str, module: str) -> Any:
+    """The enum (kind: enum.IntEnum or IntFlag) of the C constants
+    prefix + each of names, in that order; picklable as module.name."""
+    e = kind(name, [(n, getattr(lib, prefix + n)) for n in names.split()], module=module,
+             qualname=name)
+    e.__doc__ = doc
+    return e
+
+
 # ---- stacks ----------------------------------------------------------------
 
 def core(a: np.ndarray, shape: Tuple[int, ...], fn: str, name: str) -> Tuple[int, ...]:

@@ -13,8 +13,8 @@ from typing import Any, NamedTuple, Tuple
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._core import (DEFAULT_TOL, InvalidArgument, array, c_int, error, ffi, lib, mat3_out, points,
-                    ptr, number)
+from ._core import (DEFAULT_TOL, InvalidArgument, array, c_enum, c_int, error, ffi, lib,
+                    mat3_out, number, points, ptr)
 from ._table import entry, struct_dtype
 
 __all__ = ["Class", "Orientation", "Invariant", "P1Fixed", "Classification", "AffineParts",
@@ -26,46 +26,27 @@ __all__ = ["Class", "Orientation", "Invariant", "P1Fixed", "Classification", "Af
            "p1_map", "p1_from_3pt", "p1_fixed_points"]
 
 
-class Class(enum.IntEnum):
-    """The groups of HZ table 2.1, smallest first (enum p2_class)."""
-    EUCLIDEAN = lib.P2_CLASS_EUCLIDEAN
-    ISOMETRY = lib.P2_CLASS_ISOMETRY
-    SIMILARITY = lib.P2_CLASS_SIMILARITY
-    AFFINE = lib.P2_CLASS_AFFINE
-    PROJECTIVE = lib.P2_CLASS_PROJECTIVE
+Class = c_enum(enum.IntEnum, "Class",
+               """The groups of HZ table 2.1, smallest first (enum p2_class).""",
+               "P2_CLASS_", "EUCLIDEAN ISOMETRY SIMILARITY AFFINE PROJECTIVE", __name__)
 
 
-class Orientation(enum.IntEnum):
-    """Sign of det A for an affine map; UNDEFINED for a projectivity (HZ §2.4.4)."""
-    REVERSING = lib.P2_ORIENTATION_REVERSING
-    UNDEFINED = lib.P2_ORIENTATION_UNDEFINED
-    PRESERVING = lib.P2_ORIENTATION_PRESERVING
+Orientation = c_enum(
+    enum.IntEnum, "Orientation",
+    """Sign of det A for an affine map; UNDEFINED for a projectivity (HZ §2.4.4).""",
+    "P2_ORIENTATION_", "REVERSING UNDEFINED PRESERVING", __name__)
 
 
-class Invariant(enum.IntFlag):
-    """The invariant properties of HZ table 2.1 (enum p2_invariant)."""
-    CONCURRENCY = lib.P2_INV_CONCURRENCY
-    COLLINEARITY = lib.P2_INV_COLLINEARITY
-    ORDER_OF_CONTACT = lib.P2_INV_ORDER_OF_CONTACT
-    CROSS_RATIO = lib.P2_INV_CROSS_RATIO
-    PARALLELISM = lib.P2_INV_PARALLELISM
-    AREA_RATIO = lib.P2_INV_AREA_RATIO
-    PARALLEL_LENGTH_RATIO = lib.P2_INV_PARALLEL_LENGTH_RATIO
-    CENTROID = lib.P2_INV_CENTROID
-    LINE_AT_INFINITY = lib.P2_INV_LINE_AT_INFINITY
-    LENGTH_RATIO = lib.P2_INV_LENGTH_RATIO
-    ANGLE = lib.P2_INV_ANGLE
-    CIRCULAR_POINTS = lib.P2_INV_CIRCULAR_POINTS
-    LENGTH = lib.P2_INV_LENGTH
-    AREA = lib.P2_INV_AREA
+Invariant = c_enum(enum.IntFlag, "Invariant",
+                   """The invariant properties of HZ table 2.1 (enum p2_invariant).""",
+                   "P2_INV_", "CONCURRENCY COLLINEARITY ORDER_OF_CONTACT CROSS_RATIO PARALLELISM "
+                   "AREA_RATIO PARALLEL_LENGTH_RATIO CENTROID LINE_AT_INFINITY LENGTH_RATIO "
+                   "ANGLE CIRCULAR_POINTS LENGTH AREA", __name__)
 
 
-class P1Fixed(enum.IntEnum):
-    """What the fixed points of a projectivity of P¹ are (enum p2_p1_fixed)."""
-    REAL = lib.P2_P1_FIXED_REAL
-    DOUBLE = lib.P2_P1_FIXED_DOUBLE
-    COMPLEX = lib.P2_P1_FIXED_COMPLEX
-    ALL = lib.P2_P1_FIXED_ALL
+P1Fixed = c_enum(enum.IntEnum, "P1Fixed",
+                 """What the fixed points of a projectivity of P¹ are (enum p2_p1_fixed).""",
+                 "P2_P1_FIXED_", "REAL DOUBLE COMPLEX ALL", __name__)
 
 
 class Classification(NamedTuple):
