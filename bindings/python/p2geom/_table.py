@@ -38,46 +38,22 @@ One call of the function, whatever the input form:
    int, bool, or the entry's enum), arrays for a stack, then the entry's
    ``result``.
 
-Why this path and not a numpy gufunc (the measurement)
-------------------------------------------------------
-Per-call cost in µs, best of 5 × 20000 calls of the thread's CPU time,
-numpy 2.4, CPython 3.11, cffi 1.15, on the shared 2-core build machine
-(load 2–7; the figures move by ±30 % between runs)::
-
-    input form     np.linalg det   np.matmul    a generic cffi call (prototype)
-                   (3,3) gufunc    (3,3)·(3,)   join   map_point
-    float64            0.80          0.90       0.89     0.89
-    float32            0.81          0.89       1.57     1.65
-    int                1.10          0.84       2.32     1.69
-    list               1.46          1.79       1.39     1.84
-    (1, 3)             1.23          1.61       6.55     7.41  (np.broadcast_shapes: 1.8)
-
-A gufunc costs 0.8–1.8 µs before any checking of its own, refuses
-nothing that numpy casts safely (bool is a "safe" cast to float64), can
-report a C status only through a Python error set inside its loop, and
-needs numpy's headers at build time (numpy >= 2 for the limited API of the
-one abi3 wheel).  The generic cffi call is as fast on float64 and lists;
-its slow cases were the conversions and np.broadcast_shapes, which this
-path avoids (no broadcast_shapes for equal or single-element stacks, one
-astype).  So the path is cffi: one crossing per call, the stack loop
-generated in C, the rules here.  _direct.c's hand copy of numpy's array
-struct (0.19 µs on float64, 5–10 µs on every other form), the
-hand-written loops and the exec-generated wrappers are gone.
-
-The result (``python3 bench/bench_python.py --forms``, same machine)::
-
-    per call, µs    float64 float32  int  list (1, ...) non-contig tol 0-d
-    join              1.27   1.70   1.73  1.99   2.87     1.76     1.73
-    map_point         1.32   1.98   1.94  2.59   3.10     1.97     2.64
-    incident          1.10   1.72   1.72  2.07   2.95     1.84     1.66
-    mat3_inverse      0.96   1.41   1.39  1.91   2.29     1.41     1.45
-    conic_classify    2.28   2.69   2.72  3.10   3.30     2.81     2.81
-
-The floor is the cffi crossing itself: ``p2py_loop_join`` called with
-three ``ffi.from_buffer`` and one ``numpy.empty`` costs 0.6–0.8 µs.
-Lists (whose conversion is 0.2–0.3 µs an argument), stacks of one
-(their shapes are taken apart in Python) and entries of two outputs stay
-above 2 µs; going below needs a call that does not cross through cffi.
+Why this path and not a numpy gufunc
+------------------------------------
+Measured (the figures: bench/README.md, "The one call path"): a gufunc
+(np.linalg.det, np.matmul) costs 0.8–1.8 µs a call before any checking of
+its own, refuses nothing that numpy casts safely (bool is a "safe" cast to
+float64), can report a C status only through a Python error set inside
+its loop, and needs numpy's headers at build time (numpy >= 2 for the
+limited API of the one abi3 wheel).  The generic cffi call is as fast on
+float64 and lists; its slow cases were the conversions and
+np.broadcast_shapes, which this path avoids (no broadcast_shapes for
+equal or single-element stacks, one astype).  So the path is cffi: one
+crossing per call, the stack loop generated in C, the rules here.
+_direct.c's hand copy of numpy's array struct (0.19 µs on float64, 5–10 µs
+on every other form), the hand-written loops and the exec-generated
+wrappers are gone.  The floor is the cffi crossing itself (0.6–0.8 µs);
+lists, stacks of one and entries of two outputs stay above 2 µs.
 """
 from __future__ import annotations
 
