@@ -63,9 +63,7 @@ class CalibInfo:
 
 
 def _k_in(k: Any, name: str, fn: str):
-    a = _core.real(k, fn, name)
-    if a.shape != (3, 3):
-        raise InvalidArgument(f"{fn}: {name} must have shape (3, 3), not {a.shape}")
+    a = _core.array(k, fn, name, (3, 3))
     return a, ptr("p2_mat3 *", a)
 
 
@@ -203,9 +201,7 @@ def calibrate_from_homographies(Hs: ArrayLike, *, zero_skew: bool = True,
     opt = new_sized("p2_calib_options *")
     opt.flags = 0 if _core.flag(zero_skew, fn, "zero_skew") else lib.P2_CALIB_SKEW
     if principal_point is not None:
-        pp = _core.real(principal_point, fn, "principal_point")
-        if pp.shape != (2,):
-            raise InvalidArgument(f"{fn}: principal_point must have shape (2,)")
+        pp = _core.array(principal_point, fn, "principal_point", (2,))
         opt.flags |= lib.P2_CALIB_FIX_PRINCIPAL_POINT
         opt.principal_point = [float(pp[0]), float(pp[1])]
     opt.distortion_z = _core.number(distortion_z, fn, "distortion_z")

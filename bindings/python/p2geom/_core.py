@@ -209,6 +209,18 @@ def array(x: Any, fn: str, name: str, shape: Tuple[int, ...]) -> np.ndarray:
     return a
 
 
+def weights(w: Any, fn: str, n: int) -> Tuple[Optional[np.ndarray], Any]:
+    """Optional weights of n points: None (NULL), or n real numbers, none
+    negative (NaN and Inf are the C function's P2_ENONFINITE), and the
+    pointer to them."""
+    if w is None:
+        return None, ffi.NULL
+    a = array(w, fn, "weights", (n,))
+    if (a < 0).any():
+        raise InvalidArgument(f"{fn}: a weight is negative")
+    return a, ptr("double *", a)
+
+
 def points(x: Any, fn: str, name: str, cols: int = 2) -> np.ndarray:
     """An (n, cols) point set, C-contiguous float64: (n, cols), one point
     (cols,) or OpenCV's (n, 1, cols)."""

@@ -40,18 +40,6 @@ class EstimateInfo:
     rank: Optional[int] = None
 
 
-def _weights(weights: ArrayLike, n: int, fn: str):
-    """The optional weights as a C-contiguous float64 (n,) array and its pointer."""
-    if weights is None:
-        return None, ffi.NULL
-    w = _core.real(weights, fn, "weights")
-    if w.shape != (n,):
-        raise InvalidArgument(f"{fn}: weights must have shape ({n},), not {w.shape}")
-    if (w < 0).any():
-        raise InvalidArgument(f"{fn}: a weight is negative")
-    return w, ptr("double *", w)
-
-
 def _dlt_info():
     return new_sized("p2_dlt_info *")
 
@@ -68,7 +56,7 @@ def normalize_points(xy: ArrayLike, weights: Optional[ArrayLike] = None) -> np.n
     a = _core.points(xy, fn, "xy")
     if a.shape[0] == 0:
         raise InvalidArgument(f"{fn}: xy is empty")
-    w, pw = _weights(weights, a.shape[0], fn)
+    w, pw = _core.weights(weights, fn, a.shape[0])
     out, po = mat3_out()
     rc = lib.p2_normalize_points(po, a.shape[0], ptr("double *", a), pw)
     if rc:
@@ -123,7 +111,7 @@ def _homography_dlt(src: np.ndarray, dst: np.ndarray, weights: ArrayLike, tol: f
     if options:
         raise TypeError(f"homography: method 'dlt' takes no option {sorted(options)}")
     n = src.shape[0]
-    w, pw = _weights(weights, n, "homography")
+    w, pw = _core.weights(weights, "homography", n)
     out, po = mat3_out()
     info = _dlt_info()
     rc = lib.p2_homography_dlt(po, info, n, ptr("double *", src), ptr("double *", dst), pw, tol)
@@ -264,7 +252,7 @@ def homography_mixed(src_points: ArrayLike, dst_points: ArrayLike, src_lines: Ar
 def _fit(c_fn: Any, fn: str, least: int, src: ArrayLike, dst: ArrayLike, weights: Any,
          tol: Any, *extra: int) -> np.ndarray:
     s, d = _core.pair(src, dst, fn, least)
-    w, pw = _weights(weights, s.shape[0], fn)
+    w, pw = _core.weights(weights, fn, s.shape[0])
     t = _core.check_tol(tol, fn)
     out, po = mat3_out()
     rc = c_fn(po, s.shape[0], ptr("double *", s), ptr("double *", d), pw, *extra, t)
@@ -314,7 +302,7 @@ def p1_homography_dlt(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLik
     n = s.shape[0]
     if n < 3:
         raise InvalidArgument(f"{fn}: {n} correspondences, at least 3 needed")
-    w, pw = _weights(weights, n, fn)
+    w, pw = _core.weights(weights, fn, n)
     t = _core.check_tol(tol, fn)
     out, po = mat2_out()
     info = _dlt_info()

@@ -239,10 +239,7 @@ def map_points_h(H: ArrayLike, xyw: ArrayLike,
     [A t; 0 0 1], and xyw cv2's (n, 1, 3).  Zero-copy for C-contiguous float64 input; ``out``
     receives the images: it may be ``xyw`` itself, but no other array that
     overlaps ``xyw`` or ``H``."""
-    h_ = affine_as_h(_core.real(H, "map_points_h", "H"))
-    if h_.shape != (3, 3):
-        raise _core.InvalidArgument(f"map_points_h: H must have shape (3, 3) or (2, 3), "
-                                    f"not {h_.shape}")
+    h_ = _core.homography(H, "map_points_h")
     ph = ptr("p2_mat3 *", h_)
     a = points(xyw, "map_points_h", "xyw", 3)
     n = a.shape[0]

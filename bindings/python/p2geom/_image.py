@@ -440,9 +440,7 @@ def rectify_affine(l: Any, inside: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
     point ``inside`` (x, y) of the picture and keeping it in front
     (p2_rectify_affine); H in its natural form (|h33| = 1)."""
     fn = "rectify_affine"
-    lk = _core.real(l, fn, "l")
-    if lk.shape != (3,):
-        raise InvalidArgument(f"{fn}: l must have shape (3,), not {lk.shape}")
+    lk = _core.array(l, fn, "l", (3,))
     x = _point(inside, fn, "inside")
     t = _core.check_tol(tol, fn)
     out, po = mat3_out()
@@ -458,9 +456,7 @@ def rectify_metric(dual: Any, inside: Any, tol: float = CLASSIFY_TOL) -> np.ndar
     diag(1, 1, 0), with ``inside`` in front and no mirror
     (p2_rectify_metric); H in its natural form (|h33| = 1)."""
     fn = "rectify_metric"
-    ck = _core.real(dual, fn, "dual")
-    if ck.shape != (3, 3):
-        raise InvalidArgument(f"{fn}: dual must have shape (3, 3), not {ck.shape}")
+    ck = _core.array(dual, fn, "dual", (3, 3))
     x = _point(inside, fn, "inside")
     t = _core.check_tol(tol, fn)
     out, po = mat3_out()

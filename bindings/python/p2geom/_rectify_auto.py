@@ -57,12 +57,7 @@ def vanishing_point(segments: Any, weights: Any = None, tol: float = 1e-10, *,
     n = s.shape[0]
     if n < 2:
         raise InvalidArgument(f"{fn}: {n} segments, at least 2 needed")
-    wp, w = ffi.NULL, None
-    if weights is not None:
-        w = _core.real(weights, fn, "weights")
-        if w.shape != (n,):
-            raise InvalidArgument(f"{fn}: weights must have shape ({n},), not {w.shape}")
-        wp = ptr("double *", w)
+    w, wp = _core.weights(weights, fn, n)
     t = _core.check_tol(tol, fn)
     full = _core.flag(full, fn, "full")
     vp = np.empty(3)

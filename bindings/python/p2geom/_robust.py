@@ -101,9 +101,7 @@ def _options(fn: str, n: int, confidence: float, max_iter: int, min_iter: int, s
     opt.seed = _core.integer(seed, fn, "seed", 0, 2 ** 64 - 1)
     q = None
     if quality is not None:
-        q = _core.real(quality, fn, "quality")
-        if q.shape != (n,):
-            raise InvalidArgument(f"{fn}: quality must have shape ({n},), not {q.shape}")
+        q = _core.array(quality, fn, "quality", (n,))
         opt.quality = ptr("double *", q)
     return opt, q
 
