@@ -221,6 +221,20 @@ def weights(w: Any, fn: str, n: int) -> Tuple[Optional[np.ndarray], Any]:
     return a, ptr("double *", a)
 
 
+def samples(x: Any, fn: str, name: str = "image",
+            kinds: str = "uint8, uint16, int16, float32 or float64") -> np.ndarray:
+    """A picture as a numpy array of real samples in the native byte order,
+    not yet checked for a shape or a sample type the library takes."""
+    refuse_masked(x, fn, name)
+    try:
+        a = np.asarray(x)
+    except (TypeError, ValueError) as e:  # ragged lists
+        raise TypeError(f"{fn}: {name} must be an array of samples ({e})") from None
+    if a.dtype.kind not in _REAL_KINDS:
+        raise TypeError(f"{fn}: {name} must be real samples ({kinds}), not {a.dtype} data")
+    return a.astype(a.dtype.newbyteorder("="), copy=False)
+
+
 def points(x: Any, fn: str, name: str, cols: int = 2) -> np.ndarray:
     """An (n, cols) point set, C-contiguous float64: (n, cols), one point
     (cols,) or OpenCV's (n, 1, cols)."""

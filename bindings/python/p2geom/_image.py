@@ -71,22 +71,6 @@ def _image(a: np.ndarray, name: str, writable: bool):
     return im
 
 
-def _samples(image: Any, fn: str = "warp") -> np.ndarray:
-    """image as a numpy array of real samples in the native byte order
-    (not yet checked for a shape or a type the library takes)."""
-    _core.refuse_masked(image, fn, "image")
-    try:
-        a = np.asarray(image)
-    except (TypeError, ValueError) as e:  # ragged lists
-        raise TypeError(f"{fn}: image must be an array of samples ({e})") from None
-    if a.dtype.kind not in "fiu":
-        raise TypeError(f"{fn}: image must be real samples (uint8, uint16, int16, float32 or "
-                        f"float64), not {a.dtype} data")
-    if a.dtype.newbyteorder("=") in _TYPES:
-        a = a.astype(a.dtype.newbyteorder("="), copy=False)
-    return a
-
-
 def _rows(a: np.ndarray) -> np.ndarray:
     """One (h, w[, c]) picture with each row one run of samples: a itself
     when it is (a crop is), a copy otherwise."""
@@ -297,7 +281,7 @@ def warp(image: Any, H: Any, shape: Union[Size, Tuple[int, int], None] = None, *
     stack = hs.ndim == 3
     hs = _core.homography(hs, fn, "H", stack=stack)
     opts = _WarpOptions(interpolation, border, inverse, tol, threads)
-    src = _samples(image)
+    src = _core.samples(image, fn)
     lead = hs.shape[:1] if stack else ()
     if stack:
         if src.ndim not in (3, 4) or src.shape[0] != lead[0]:

@@ -109,13 +109,7 @@ def vanishing_points(segments: Any, k: int = 3, threshold: float = 1.5, *, min_s
 
 
 def _grey(image: Any, fn: str) -> np.ndarray:
-    _core.refuse_masked(image, fn, "source")
-    try:
-        a = np.asarray(image)
-    except (TypeError, ValueError) as e:  # ragged lists
-        raise TypeError(f"{fn}: source must be an image or segments ({e})") from None
-    if a.dtype.kind not in "fiu":
-        raise TypeError(f"{fn}: source must be real samples, not {a.dtype} data")
+    a = _core.samples(image, fn, "source", "an image or segments")
     if a.ndim not in (2, 3):
         raise InvalidArgument(f"{fn}: an image must have 2 or 3 dimensions, not {a.ndim} "
                               "(segments need image_size)")

@@ -25,17 +25,9 @@ _LUMA = np.array([0.299, 0.587, 0.114], dtype=np.float32)
 
 def _grey(image: Any, fn: str = "line_segments") -> np.ndarray:
     """A 2-D array of one of the three sample types, the picture's grey."""
-    _core.refuse_masked(image, fn, "image")
-    try:
-        a = np.asarray(image)
-    except (TypeError, ValueError) as e:  # ragged lists
-        raise TypeError(f"{fn}: image must be an array of samples ({e})") from None
-    if a.dtype.kind not in "fiu":
-        raise TypeError(f"{fn}: image must be real samples (uint8, uint16 or float32), not "
-                        f"{a.dtype} data")
-    if a.dtype.newbyteorder("=") not in _TYPES:
+    a = _core.samples(image, fn, kinds="uint8, uint16 or float32")
+    if a.dtype not in _TYPES:
         raise InvalidArgument(f"{fn}: image must be uint8, uint16 or float32, not {a.dtype}")
-    a = a.astype(a.dtype.newbyteorder("="), copy=False)
     if a.ndim == 3 and 1 <= a.shape[2] <= 4:
         if a.shape[2] <= 2:           # grey, grey + alpha
             a = a[:, :, 0]
