@@ -354,11 +354,18 @@ def flag(v: Any, fn: str, name: str) -> bool:
     raise TypeError(f"{fn}: {name} must be True or False, not {v!r}")
 
 
-def choice(v: Any, table: Dict[str, int], fn: str, name: str) -> int:
-    """The value of one of the names of table."""
-    if isinstance(v, str) and v in table:
-        return table[v]
-    raise InvalidArgument(f"{fn}: {name} must be one of {sorted(table)}, not {v!r}")
+def choice(v: Any, table: Dict[str, int], fn: str, name: str, values: Any = None) -> int:
+    """The value of one of the names of table; with ``values``, also an
+    integer among them (a C enum value, never truncated: integer())."""
+    if isinstance(v, str) or values is None:
+        if isinstance(v, str) and v in table:
+            return table[v]
+        raise InvalidArgument(f"{fn}: {name} must be one of {sorted(table)}, not {v!r}")
+    i = integer(v, fn, name, _INT_MIN, _INT_MAX)
+    if i not in values:
+        raise InvalidArgument(f"{fn}: {name} must be one of {sorted(table)} or its enum value, "
+                              f"not {v!r}")
+    return i
 
 
 def sizes(v: Any, fn: str, name: str, lo: int = 0, hi: int = SIDE_MAX,

@@ -93,22 +93,12 @@ class RefineInfo:
         return f"RefineInfo({fields}, src_hat={shat})"
 
 
-def _enum(value: Any, names: dict, fn: str, arg: str, hi: int) -> int:
-    """A name of ``names`` or an integer enum value in [0, hi], never
-    truncated (2.7 and "1" are refused)."""
-    if isinstance(value, str):
-        if value not in names:
-            raise InvalidArgument(f"{fn}: {arg} must be one of {sorted(names)}, not {value!r}")
-        return names[value]
-    return _core.integer(value, fn, arg, 0, hi)
-
-
 def _metric(metric: Any, fn: str = "residuals") -> int:
-    return _enum(metric, METRICS, fn, "metric", max(METRICS.values()))
+    return _core.choice(metric, METRICS, fn, "metric", METRICS.values())
 
 
 def _cost(noise: Any, fn: str = "homography_refine") -> int:
-    return _enum(noise, NOISE_MODELS, fn, "noise", max(NOISE_MODELS.values()))
+    return _core.choice(noise, NOISE_MODELS, fn, "noise", NOISE_MODELS.values())
 
 
 def _pairs(src: Any, dst: Any, fn: str) -> Tuple[np.ndarray, np.ndarray]:

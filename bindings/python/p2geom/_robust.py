@@ -9,7 +9,6 @@ from typing import Any, Optional, Tuple
 
 import numpy as np
 
-import numbers
 
 from . import _core
 from ._core import Degenerate, InvalidArgument, ffi, lib, mat3_out, ptr
@@ -72,18 +71,6 @@ class RobustInfo:
     threshold: float
 
 
-def _choice(table: dict, value: Any, fn: str, name: str) -> int:
-    """A name of table, or its C enum value as an integer (never truncated)."""
-    if isinstance(value, str) or not isinstance(value, numbers.Integral) or \
-            isinstance(value, (bool, np.bool_)):
-        return _core.choice(value, table, fn, name)
-    v = _core.integer(value, fn, name, -_INT_MAX - 1, _INT_MAX)
-    if v not in table.values() and not (name == "scoring" and v == 0):
-        raise InvalidArgument(f"{fn}: {name} must be one of {sorted(table)} (or its enum "
-                              f"value), not {value!r}")
-    return v
-
-
 def _options(fn: str, n: int, confidence: float, max_iter: int, min_iter: int, scoring: Any,
              lo_iter: int, refine: Any, seed: int, quality: Any):
     opt = ffi.new("p2_robust_options *")
@@ -95,9 +82,9 @@ def _options(fn: str, n: int, confidence: float, max_iter: int, min_iter: int, s
     opt.confidence = c
     opt.max_iter = _core.integer(max_iter, fn, "max_iter", 0, _INT_MAX)
     opt.min_iter = _core.integer(min_iter, fn, "min_iter", 0, _INT_MAX)
-    opt.scoring = _choice(SCORINGS, scoring, fn, "scoring")
+    opt.scoring = _core.choice(scoring, SCORINGS, fn, "scoring", (0, *SCORINGS.values()))
     opt.lo_iter = _core.integer(lo_iter, fn, "lo_iter", lib.P2_ROBUST_OFF, 100)
-    opt.refine = _choice(REFINES, refine, fn, "refine")
+    opt.refine = _core.choice(refine, REFINES, fn, "refine", REFINES.values())
     opt.seed = _core.integer(seed, fn, "seed", 0, 2 ** 64 - 1)
     q = None
     if quality is not None:
@@ -244,7 +231,7 @@ def robust_work_size(n: int, refine: Any = "robust", quality: bool = False) -> i
     fn = "robust_work_size"
     opt = ffi.new("p2_robust_options *")
     opt.size = ffi.sizeof("p2_robust_options")
-    opt.refine = _choice(REFINES, refine, fn, "refine")
+    opt.refine = _core.choice(refine, REFINES, fn, "refine", REFINES.values())
     n = _core.integer(n, fn, "n", 2, _SIZE_MAX)
     if _core.flag(quality, fn, "quality"):  # n finite entries: the size is the same
         try:
