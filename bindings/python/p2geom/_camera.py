@@ -11,6 +11,7 @@ from numpy.typing import ArrayLike
 
 from . import _core
 from ._core import CLASSIFY_TOL, DEFAULT_TOL, Degenerate, InvalidArgument, ffi, lib, new_sized, ptr
+from ._refine import refine_options
 
 __all__ = ["Motions", "CalibInfo", "homography_motion", "plane_pose",
            "calibrate_from_homographies"]
@@ -136,15 +137,6 @@ def homography_motion(H: ArrayLike, K: ArrayLike, K2: Optional[ArrayLike] = None
     return out if stacked else out[0]
 
 
-def _refine_opt(max_iter: int, ftol: float, xtol: float, fn: str):
-    max_iter = _core.integer(max_iter, fn, "max_iter", 0, _INT_MAX)
-    ftol, xtol = _core.check_tol(ftol, fn, "ftol"), _core.check_tol(xtol, fn, "xtol")
-    opt = ffi.new("p2_refine_options *")
-    opt.size = ffi.sizeof("p2_refine_options")
-    opt.max_iter, opt.ftol, opt.xtol = max_iter, ftol, xtol
-    return opt
-
-
 def plane_pose(H: ArrayLike, K: ArrayLike, *, src: Optional[ArrayLike] = None,
                dst: Optional[ArrayLike] = None, tol: float = DEFAULT_TOL, max_iter: int = 0,
                ftol: float = 0.0, xtol: float = 0.0) -> Tuple[np.ndarray, np.ndarray]:
@@ -158,7 +150,7 @@ def plane_pose(H: ArrayLike, K: ArrayLike, *, src: Optional[ArrayLike] = None,
     hs, stacked = _stack(H, "H", fn)
     k_, pk = _k_in(K, "K", fn)
     tol = _core.check_tol(tol, fn)
-    opt = _refine_opt(max_iter, ftol, xtol, fn)
+    opt = refine_options(max_iter, ftol, xtol, fn)
     if (src is None) != (dst is None):
         raise InvalidArgument(f"{fn}: give both src and dst, or neither")
     n, ps, pd, s, d = 0, ffi.NULL, ffi.NULL, None, None

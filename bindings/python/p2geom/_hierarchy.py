@@ -13,6 +13,7 @@ from typing import Any, NamedTuple, Tuple
 import numpy as np
 from numpy.typing import ArrayLike
 
+from . import _core
 from ._core import (DEFAULT_TOL, InvalidArgument, array, c_enum, c_int, error, ffi, lib,
                     mat3_out, number, points, ptr)
 from ._table import entry, struct_dtype
@@ -176,8 +177,7 @@ def affine_compose(theta: float, phi: float, lambda1: float, lambda2: float,
                    t: Any = (0.0, 0.0)) -> np.ndarray:
     """[R(θ) R(−φ) diag(λ₁, λ₂) R(φ), t; 0 1] HZ (2.12) (p2_affine_compose)."""
     fn = "affine_compose"
-    p = ffi.new("p2_affine_parts *")
-    p.size = ffi.sizeof("p2_affine_parts")
+    p = _core.new_sized("p2_affine_parts *")
     p.theta, p.phi, p.lambda1, p.lambda2 = (
         number(v, fn, n, finite=False) for v, n in ((theta, "theta"), (phi, "phi"),
                                            (lambda1, "lambda1"), (lambda2, "lambda2")))

@@ -73,8 +73,7 @@ def vanishing_point(segments: Any, weights: Any = None, tol: float = 1e-10, *,
 
 def _vp_options(min_support: int, max_iter: int, confidence: float, seed: int):
     fn = "vanishing_points"
-    opt = ffi.new("p2_vp_options *")
-    opt.size = ffi.sizeof("p2_vp_options")
+    opt = _core.new_sized("p2_vp_options *")
     opt.min_support = _core.integer(min_support, fn, "min_support", 0, _INT_MAX)
     opt.max_iter = _core.integer(max_iter, fn, "max_iter", 0, _INT_MAX)
     opt.confidence = _core.number(confidence, fn, "confidence", 0.0, 1.0)
@@ -157,8 +156,7 @@ def rectify_auto(source: Any, *, image_size: Optional[Tuple[int, int]] = None,
     else:
         segs = _segments(source, fn, "source")
         width, height = _core.sizes(image_size, fn, "image_size", 1)
-    opt = ffi.new("p2_rectify_auto_options *")
-    opt.size = ffi.sizeof("p2_rectify_auto_options")
+    opt = _core.new_sized("p2_rectify_auto_options *")
     opt.threshold = _core.number(threshold, fn, "threshold", 0.0, open_lo=True)
     opt.max_vps = _core.integer(max_vps, fn, "max_vps", 0, _VP_MAX)
     if opt.max_vps == 1:
@@ -166,8 +164,7 @@ def rectify_auto(source: Any, *, image_size: Optional[Tuple[int, int]] = None,
     opt.level = _core.choice(level, _LEVELS, fn, "level")
     opt.max_scale = _core.number(max_scale, fn, "max_scale", 0.0, open_lo=True)
     opt.seed = _core.integer(seed, fn, "seed", 0, 2 ** 64 - 1)
-    info = ffi.new("p2_rectify_auto_info *")
-    info.size = ffi.sizeof("p2_rectify_auto_info")
+    info = _core.new_sized("p2_rectify_auto_info *")
     size = ffi.new("size_t[2]")
     isz = ffi.new("size_t[2]", [width, height])
     h, hp = mat3_out()

@@ -147,16 +147,12 @@ def residuals(h: ArrayLike, src: ArrayLike, dst: ArrayLike, metric: str = "trans
     return rms[0], per
 
 
-def _options(max_iter: int, ftol: float, xtol: float, fn: str):
-    max_iter = _core.integer(max_iter, fn, "max_iter", 0, _INT_MAX)
-    ftol, xtol = _core.check_tol(ftol, fn, "ftol"), _core.check_tol(xtol, fn, "xtol")
-    if max_iter == 0 and ftol == 0 and xtol == 0:
-        return ffi.NULL
-    opt = ffi.new("p2_refine_options *")
-    opt.size = ffi.sizeof("p2_refine_options")
-    opt.max_iter = max_iter
-    opt.ftol = ftol
-    opt.xtol = xtol
+def refine_options(max_iter: int, ftol: float, xtol: float, fn: str):
+    """The p2_refine_options of the Levenberg-Marquardt loops (0: the
+    default)."""
+    opt = _core.new_sized("p2_refine_options *")
+    opt.max_iter = _core.integer(max_iter, fn, "max_iter", 0, _INT_MAX)
+    opt.ftol, opt.xtol = _core.check_tol(ftol, fn, "ftol"), _core.check_tol(xtol, fn, "xtol")
     return opt
 
 
@@ -194,7 +190,7 @@ def homography_refine(h0: ArrayLike, src: ArrayLike, dst: ArrayLike, noise: str 
     n = s.shape[0]
     if n < 4:
         raise InvalidArgument(f"{fn}: {n} correspondences, at least 4 needed")
-    opt = _options(max_iter, ftol, xtol, fn)
+    opt = refine_options(max_iter, ftol, xtol, fn)
     out, po = mat3_out()
     shat = np.empty((n, 2))
     info = _info_out()
@@ -235,7 +231,7 @@ def homography_estimate(src: ArrayLike, dst: ArrayLike, noise: str = "second", t
     if n < 4:
         raise InvalidArgument(f"{fn}: {n} correspondences, at least 4 needed")
     tol = _core.check_tol(tol, fn)
-    opt = _options(max_iter, ftol, xtol, fn)
+    opt = refine_options(max_iter, ftol, xtol, fn)
     out, po = mat3_out()
     shat = np.empty((n, 2))
     info = _info_out()

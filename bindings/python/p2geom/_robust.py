@@ -73,8 +73,7 @@ class RobustInfo:
 
 def _options(fn: str, n: int, confidence: float, max_iter: int, min_iter: int, scoring: Any,
              lo_iter: int, refine: Any, seed: int, quality: Any):
-    opt = ffi.new("p2_robust_options *")
-    opt.size = ffi.sizeof("p2_robust_options")
+    opt = _core.new_sized("p2_robust_options *")
     c = _core.number(confidence, fn, "confidence", 0.0, 1.0)
     if c == 1.0:
         raise InvalidArgument(f"{fn}: confidence must be 0 (the default) or in (0, 1), not "
@@ -143,8 +142,7 @@ def _robust(c_fn, fn: str, method: str, src: Any, dst: Any, threshold: float,
     t = _core.number(threshold, fn, "threshold", 0.0, open_lo=not lmeds)
     out, po = mat3_out()
     mask = np.zeros(n, dtype=np.uint8)
-    info = ffi.new("p2_robust_info *")
-    info.size = ffi.sizeof("p2_robust_info")
+    info = _core.new_sized("p2_robust_info *")
     rc = c_fn(po, info, ffi.cast("unsigned char *", ffi.from_buffer(mask)), n,
               ptr("double *", s), ptr("double *", d), t, opt, ffi.NULL, 0)
     del q  # kept alive through the call
@@ -229,8 +227,7 @@ def robust_work_size(n: int, refine: Any = "robust", quality: bool = False) -> i
     """The bytes of workspace the robust estimators need for n matches
     (p2_robust_work_size); the Python functions let the library allocate it."""
     fn = "robust_work_size"
-    opt = ffi.new("p2_robust_options *")
-    opt.size = ffi.sizeof("p2_robust_options")
+    opt = _core.new_sized("p2_robust_options *")
     opt.refine = _core.choice(refine, REFINES, fn, "refine", REFINES.values())
     n = _core.integer(n, fn, "n", 2, _SIZE_MAX)
     if _core.flag(quality, fn, "quality"):  # n finite entries: the size is the same

@@ -45,8 +45,7 @@ def _grey(image: Any, fn: str = "line_segments") -> np.ndarray:
 
 
 def _options(scale: Any, log_eps: Any, fn: str):
-    opt = ffi.new("p2_segments_options *")
-    opt.size = ffi.sizeof("p2_segments_options")
+    opt = _core.new_sized("p2_segments_options *")
     opt.scale = _core.number(scale, fn, "scale", 1 / 256, 1.0)
     opt.log_eps = _core.number(log_eps, fn, "log_eps")
     return opt
