@@ -12,8 +12,8 @@ from typing import Any, Optional, Tuple
 
 import numpy as np
 
-from ._core import (CLASSIFY_TOL, DEFAULT_TOL, InvalidArgument, array, c_enum, error, ffi,
-                    lib, points, ptr)
+from ._core import (CLASSIFY_TOL, DEFAULT_TOL, array, c_enum, choice, error, ffi, lib, points,
+                    ptr)
 from ._geometry import map_conic, map_dual_conic
 from ._table import entry, homogeneous
 
@@ -256,18 +256,18 @@ def conic_parabola(vertex: Any, axis: Any, focal: float) -> np.ndarray:
     d (towards the focus) and focal length f > 0 (p2_conic_parabola)."""
 
 
+_ELLIPSE_FITS = {"direct": lib.p2_ellipse_fit, "geometric": lib.p2_ellipse_fit_geometric}
+_CIRCLE_FITS = {"kasa": lib.p2_circle_fit, "geometric": lib.p2_circle_fit_geometric}
+
+
 def ellipse_fit(xy: Any, tol: float = DEFAULT_TOL, method: str = "direct"):
     """(x0, y0, a, b, theta) of the ellipse fitted to (n, 2) points, n >= 5,
     computed in the data's conditioned frame (p2_ellipse_fit): ``method``
     "direct" (the direct fit; for n = 5 the ellipse through them) or
     "geometric" (refined on the orthogonal distances,
     p2_ellipse_fit_geometric; then (params, rms) is returned)."""
-    if method == "direct":
-        return _fit_points("ellipse_fit", lib.p2_ellipse_fit, (5,), xy, tol)
-    if method != "geometric":
-        raise InvalidArgument(f"ellipse_fit: method must be 'direct' or 'geometric', "
-                              f"not {method!r}")
-    return _fit_points("ellipse_fit", lib.p2_ellipse_fit_geometric, (5,), xy, tol, "rms")
+    f = choice(method, _ELLIPSE_FITS, "ellipse_fit", "method")
+    return _fit_points("ellipse_fit", f, (5,), xy, tol, *(("rms",) if method != "direct" else ()))
 
 
 def ellipse_fit_geometric(xy: Any, tol: float = DEFAULT_TOL) -> Tuple[np.ndarray, float]:
@@ -280,12 +280,8 @@ def circle_fit(xy: Any, tol: float = DEFAULT_TOL, method: str = "kasa"):
     """(x0, y0, r) of the circle fitted to (n, 2) points, n >= 3: ``method``
     "kasa" (algebraic, p2_circle_fit) or "geometric" (least squares on the
     distances, p2_circle_fit_geometric; then (circle, rms) is returned)."""
-    if method == "kasa":
-        return _fit_points("circle_fit", lib.p2_circle_fit, (3,), xy, tol)
-    if method != "geometric":
-        raise InvalidArgument(f"circle_fit: method must be 'kasa' or 'geometric', "
-                              f"not {method!r}")
-    return _fit_points("circle_fit", lib.p2_circle_fit_geometric, (3,), xy, tol, "rms")
+    f = choice(method, _CIRCLE_FITS, "circle_fit", "method")
+    return _fit_points("circle_fit", f, (3,), xy, tol, *(("rms",) if method != "kasa" else ()))
 
 
 def circle_fit_geometric(xy: Any, tol: float = DEFAULT_TOL) -> Tuple[np.ndarray, float]:
