@@ -81,15 +81,6 @@ class OutOfRange(Error, OverflowError):
 _BY_CODE: Dict[int, Type[Error]] = {
     cls.code: cls for cls in (InvalidArgument, NonFinite, Degenerate, IdealPoint, NoConvergence,
                               OutOfMemory, OutOfRange)}
-_GENERIC = {
-    NonFinite: "NaN or infinity in an input",
-    InvalidArgument: "invalid argument",
-    Degenerate: "the configuration does not determine the answer",
-    IdealPoint: "a point at infinity where a finite one is needed",
-    NoConvergence: "the iteration did not converge",
-    OutOfMemory: "out of memory",
-    OutOfRange: "a result outside the range of a double",
-}
 _INT_MIN, _INT_MAX = -2 ** (8 * ffi.sizeof("int") - 1), 2 ** (8 * ffi.sizeof("int") - 1) - 1
 _ANY = 2 ** 4096  # the bound of an integer argument with no range of its own
 
@@ -477,13 +468,14 @@ def error(fn: str, rc: int, arrays: Optional[Dict[str, Any]] = None,
           invalid: Optional[str] = None) -> Error:
     """The exception of status rc from fn: "fn: <rule>", the rule the C
     library's man page gives that code for cname (default "p2_" + fn;
-    p2_status_rule), else a generic one; with the index of the failing
-    element of a stack, and for NaN/Inf the argument that holds it.
+    p2_status_rule), else the code's words (p2_strerror); with the index
+    of the failing element of a stack, and for NaN/Inf the argument that
+    holds it.
     ``invalid`` is the wrapper's words for P2_EINVAL, where it has checked
     all but one of the man page's causes and so can name the argument."""
     cls = _BY_CODE.get(rc, Error)
     rule = (invalid if cls is InvalidArgument else None) or status_rule(cname or "p2_" + fn, rc) \
-        or _GENERIC.get(cls, f"status {rc}")
+        or strerror(rc)
     if cls is NonFinite and arrays:
         bad = [n for n, a in arrays.items() if a is not None
                and not np.all(np.isfinite(np.asarray(a, dtype=F64)))]

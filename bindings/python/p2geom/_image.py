@@ -179,10 +179,6 @@ def _fills(fill: Any, c: int) -> Tuple[float, ...]:
     return (_core.number(fill, fn, "fill", finite=False),) * c
 
 
-_WARP_OPTIONS = ffi.typeof("p2_warp_options *")
-_WARP_OPTIONS_SIZE = ffi.sizeof("p2_warp_options")
-
-
 class _WarpOptions:
     """The options of a warp, checked once (for a stack, once for all)."""
 
@@ -198,8 +194,7 @@ class _WarpOptions:
             _core.integer(threads, fn, "threads", 1, 1 << 16)
 
     def struct(self, fills: Tuple[float, ...]):
-        opt = ffi.new(_WARP_OPTIONS)
-        opt.size = _WARP_OPTIONS_SIZE
+        opt = _core.new_sized("p2_warp_options *")
         opt.interpolation, opt.border, opt.flags = self.interpolation, self.border, self.flags
         opt.fill[0:len(fills)] = fills
         opt.tol = self.tol
