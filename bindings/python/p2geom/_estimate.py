@@ -40,10 +40,6 @@ class EstimateInfo:
     rank: Optional[int] = None
 
 
-def _dlt_info():
-    return new_sized("p2_dlt_info *")
-
-
 def _info(method: str, n: int, info) -> EstimateInfo:
     return EstimateInfo(method, n, info.sigma_min, info.sigma_next, info.sigma_max, info.rank)
 
@@ -113,7 +109,7 @@ def _homography_dlt(src: np.ndarray, dst: np.ndarray, weights: ArrayLike, tol: f
     n = src.shape[0]
     w, pw = _core.weights(weights, "homography", n)
     out, po = mat3_out()
-    info = _dlt_info()
+    info = new_sized("p2_dlt_info *")
     rc = lib.p2_homography_dlt(po, info, n, ptr("double *", src), ptr("double *", dst), pw, tol)
     if rc:
         raise _core.error("homography", rc, {"src": src, "dst": dst, "weights": w},
@@ -204,7 +200,7 @@ def homography_from_lines(src: ArrayLike, dst: ArrayLike,
     t = _core.check_tol(tol, fn)
     n = s.shape[0]
     out, po = mat3_out()
-    info = _dlt_info()
+    info = new_sized("p2_dlt_info *")
     rc = lib.p2_homography_lines(po, info, n, ptr("double *", s), ptr("double *", d), t)
     if rc:
         raise _core.error(fn, rc, {"src": s, "dst": d}, cname="p2_homography_lines")
@@ -239,7 +235,7 @@ def homography_mixed(src_points: ArrayLike, dst_points: ArrayLike, src_lines: Ar
                               "correspondences needed")
     t = _core.check_tol(tol, fn)
     out, po = mat3_out()
-    info = _dlt_info()
+    info = new_sized("p2_dlt_info *")
     rc = lib.p2_homography_mixed(po, info, sp.shape[0], ptr("double *", sp),
                                  ptr("double *", dp), sl.shape[0], ptr("double *", sl),
                                  ptr("double *", dl), t)
@@ -305,7 +301,7 @@ def p1_homography_dlt(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLik
     w, pw = _core.weights(weights, fn, n)
     t = _core.check_tol(tol, fn)
     out, po = mat2_out()
-    info = _dlt_info()
+    info = new_sized("p2_dlt_info *")
     rc = lib.p2_p1_homography_dlt(po, info, n, ptr("double *", s), ptr("double *", d), pw, t)
     if rc:
         raise _core.error(fn, rc, {"src": s, "dst": d, "weights": w})

@@ -28,10 +28,10 @@ _SOURCES = {lib.P2_SOURCE_NONE: "none", lib.P2_SOURCE_CAMERA: "camera",
             lib.P2_SOURCE_PAIRS: "pairs", lib.P2_SOURCE_FRONTAL: "frontal"}
 
 
-def _segments(s: Any, fn: str, name: str = "segments") -> np.ndarray:
-    """s as a C-contiguous float64 (n, 4) array: (n, 4) as it is (or
-    cv2.HoughLinesP's (n, 1, 4)), (n, 6) detector rows cut to their first
-    four columns."""
+def _segments(s: Any, fn: str, name: str = "segments", least: int = 0) -> np.ndarray:
+    """s as a C-contiguous float64 (n, 4) array, n >= least: (n, 4) as it
+    is (or cv2.HoughLinesP's (n, 1, 4)), (n, 6) detector rows cut to their
+    first four columns."""
     a = _core.real(s, fn, name)
     if a.ndim == 1 and a.shape[0] in (4, 6):
         a = a.reshape(1, -1)
@@ -40,9 +40,9 @@ def _segments(s: Any, fn: str, name: str = "segments") -> np.ndarray:
     if a.ndim != 2 or a.shape[1] not in (4, 6):
         raise InvalidArgument(f"{fn}: {name} must have shape (n, 4), (n, 1, 4) or (n, 6), not "
                               f"{a.shape}")
-    if a.shape[1] == 6:
-        a = np.ascontiguousarray(a[:, :4])
-    return a
+    if a.shape[0] < least:
+        raise InvalidArgument(f"{fn}: {a.shape[0]} segments, at least {least} needed")
+    return np.ascontiguousarray(a[:, :4]) if a.shape[1] == 6 else a
 
 
 def vanishing_point(segments: Any, weights: Any = None, tol: float = 1e-10, *,
@@ -53,10 +53,8 @@ def vanishing_point(segments: Any, weights: Any = None, tol: float = 1e-10, *,
     ``full=True``: (vp, cov, rms), cov the (3, 3) covariance of vp for one
     pixel of endpoint noise, rms the endpoints' RMS distance to their lines."""
     fn = "vanishing_point"
-    s = _segments(segments, fn)
+    s = _segments(segments, fn, least=2)
     n = s.shape[0]
-    if n < 2:
-        raise InvalidArgument(f"{fn}: {n} segments, at least 2 needed")
     w, wp = _core.weights(weights, fn, n)
     t = _core.check_tol(tol, fn)
     full = _core.flag(full, fn, "full")
@@ -90,10 +88,8 @@ def vanishing_points(segments: Any, k: int = 3, threshold: float = 1.5, *, min_s
     vanishing point or -1.  ``threshold`` is the endpoints' distance in
     pixels; 0 in an option is its default; the same seed, the same result."""
     fn = "vanishing_points"
-    s = _segments(segments, fn)
+    s = _segments(segments, fn, least=2)
     n = s.shape[0]
-    if n < 2:
-        raise InvalidArgument(f"{fn}: {n} segments, at least 2 needed")
     k = _core.integer(k, fn, "k", 1, 8)
     t = _core.number(threshold, fn, "threshold", 0.0, open_lo=True)
     opt = _vp_options(min_support, max_iter, confidence, seed)

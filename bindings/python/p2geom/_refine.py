@@ -101,10 +101,6 @@ def _cost(noise: Any, fn: str = "homography_refine") -> int:
     return _core.choice(noise, NOISE_MODELS, fn, "noise", NOISE_MODELS.values())
 
 
-def _pairs(src: Any, dst: Any, fn: str) -> Tuple[np.ndarray, np.ndarray]:
-    return _core.pair(src, dst, fn)
-
-
 _REFINE_INVALID = "n is so large that the workspace size overflows"
 
 
@@ -121,7 +117,7 @@ def residuals(h: ArrayLike, src: ArrayLike, dst: ArrayLike, metric: str = "trans
     fn = "residuals"
     h_ = _core.homography(h, fn, "h")
     ph = ptr("p2_mat3 *", h_)
-    s, d = _pairs(src, dst, fn)
+    s, d = _core.pair(src, dst, fn)
     m = _metric(metric)
     sh = None
     if src_hat is not None:
@@ -156,10 +152,6 @@ def refine_options(max_iter: int, ftol: float, xtol: float, fn: str):
     return opt
 
 
-def _info_out():
-    return new_sized("p2_refine_info *")
-
-
 _NOISE_OF_COST = {lib.P2_COST_NONE: "none", lib.P2_COST_TRANSFER: "second",
                   lib.P2_COST_SAMPSON: "both", lib.P2_COST_GOLD: "gold"}
 
@@ -182,7 +174,7 @@ def homography_refine(h0: ArrayLike, src: ArrayLike, dst: ArrayLike, noise: str 
     fn = "homography_refine"
     h_ = _core.homography(h0, fn, "h0")
     ph = ptr("p2_mat3 *", h_)
-    s, d = _pairs(src, dst, fn)
+    s, d = _core.pair(src, dst, fn)
     cost = _cost(noise, fn)
     if cost == lib.P2_COST_NONE:
         raise InvalidArgument(f"{fn}: noise must be 'second', 'both' or 'gold' (or 'transfer', "
@@ -193,7 +185,7 @@ def homography_refine(h0: ArrayLike, src: ArrayLike, dst: ArrayLike, noise: str 
     opt = refine_options(max_iter, ftol, xtol, fn)
     out, po = mat3_out()
     shat = np.empty((n, 2))
-    info = _info_out()
+    info = new_sized("p2_refine_info *")
     rc = lib.p2_homography_refine(po, ptr("double *", shat), info, ph, n,
                                   ptr("double *", s),
                                   ptr("double *", d), cost, opt,
@@ -225,7 +217,7 @@ def homography_estimate(src: ArrayLike, dst: ArrayLike, noise: str = "second", t
     noise model (p2_homography_estimate); ``noise="none"`` is the DLT
     alone.  Returns H and a :class:`RefineInfo`."""
     fn = "homography_estimate"
-    s, d = _pairs(src, dst, fn)
+    s, d = _core.pair(src, dst, fn)
     cost = _cost(noise, fn)
     n = s.shape[0]
     if n < 4:
@@ -234,7 +226,7 @@ def homography_estimate(src: ArrayLike, dst: ArrayLike, noise: str = "second", t
     opt = refine_options(max_iter, ftol, xtol, fn)
     out, po = mat3_out()
     shat = np.empty((n, 2))
-    info = _info_out()
+    info = new_sized("p2_refine_info *")
     rc = lib.p2_homography_estimate(po, ptr("double *", shat), info, n,
                                     ptr("double *", s),
                                     ptr("double *", d), cost, opt, tol,
