@@ -414,36 +414,32 @@ def _point(x: Any, fn: str, name: str) -> np.ndarray:
     return a
 
 
+def _rectify(c_fn: Any, name: str, x: Any, shape: Tuple[int, ...], inside: Any,
+             tol: Any) -> np.ndarray:
+    """H = c_fn(x, inside, tol) of rectify_affine and rectify_metric."""
+    fn = c_fn.__name__[3:]
+    a = _core.array(x, fn, name, shape)
+    p = _point(inside, fn, "inside")
+    t = _core.check_tol(tol, fn)
+    out, po = mat3_out()
+    rc = c_fn(po, ffi.from_buffer(ffi.typeof(c_fn).args[1], a), ffi.from_buffer("double[]", p), t)
+    if rc:
+        raise _core.error(fn, rc, {name: a, "inside": p})
+    return out
+
+
 def rectify_affine(l: Any, inside: Any, tol: float = DEFAULT_TOL) -> np.ndarray:
     """H sending the imaged line at infinity l back to (0, 0, 1), fixing the
     point ``inside`` (x, y) of the picture and keeping it in front
     (p2_rectify_affine); H in its natural form (|h33| = 1)."""
-    fn = "rectify_affine"
-    lk = _core.array(l, fn, "l", (3,))
-    x = _point(inside, fn, "inside")
-    t = _core.check_tol(tol, fn)
-    out, po = mat3_out()
-    rc = lib.p2_rectify_affine(po, ffi.from_buffer("p2_vec3 *", lk),
-                               ffi.from_buffer("double[]", x), t)
-    if rc:
-        raise _core.error(fn, rc, {"l": lk, "inside": x})
-    return out
+    return _rectify(lib.p2_rectify_affine, "l", l, (3,), inside, tol)
 
 
 def rectify_metric(dual: Any, inside: Any, tol: float = CLASSIFY_TOL) -> np.ndarray:
     """H sending the imaged dual conic of the circular points back to
     diag(1, 1, 0), with ``inside`` in front and no mirror
     (p2_rectify_metric); H in its natural form (|h33| = 1)."""
-    fn = "rectify_metric"
-    ck = _core.array(dual, fn, "dual", (3, 3))
-    x = _point(inside, fn, "inside")
-    t = _core.check_tol(tol, fn)
-    out, po = mat3_out()
-    rc = lib.p2_rectify_metric(po, ffi.from_buffer("p2_mat3 *", ck),
-                               ffi.from_buffer("double[]", x), t)
-    if rc:
-        raise _core.error(fn, rc, {"dual": ck, "inside": x})
-    return out
+    return _rectify(lib.p2_rectify_metric, "dual", dual, (3, 3), inside, tol)
 
 
 def _line_pairs(pairs: Any, fn: str) -> np.ndarray:
