@@ -174,14 +174,12 @@ def homography_refine(h0: ArrayLike, src: ArrayLike, dst: ArrayLike, noise: str 
     fn = "homography_refine"
     h_ = _core.homography(h0, fn, "h0")
     ph = ptr("p2_mat3 *", h_)
-    s, d = _core.pair(src, dst, fn)
     cost = _cost(noise, fn)
     if cost == lib.P2_COST_NONE:
         raise InvalidArgument(f"{fn}: noise must be 'second', 'both' or 'gold' (or 'transfer', "
                               f"'sampson'), not {noise!r}: there is nothing to refine")
+    s, d = _core.pair(src, dst, fn, 4)
     n = s.shape[0]
-    if n < 4:
-        raise InvalidArgument(f"{fn}: {n} correspondences, at least 4 needed")
     opt = refine_options(max_iter, ftol, xtol, fn)
     out, po = mat3_out()
     shat = np.empty((n, 2))
@@ -217,11 +215,9 @@ def homography_estimate(src: ArrayLike, dst: ArrayLike, noise: str = "second", t
     noise model (p2_homography_estimate); ``noise="none"`` is the DLT
     alone.  Returns H and a :class:`RefineInfo`."""
     fn = "homography_estimate"
-    s, d = _core.pair(src, dst, fn)
+    s, d = _core.pair(src, dst, fn, 4)
     cost = _cost(noise, fn)
     n = s.shape[0]
-    if n < 4:
-        raise InvalidArgument(f"{fn}: {n} correspondences, at least 4 needed")
     tol = _core.check_tol(tol, fn)
     opt = refine_options(max_iter, ftol, xtol, fn)
     out, po = mat3_out()
