@@ -323,23 +323,17 @@ class Entry:
             rc = self.loop(*cargs)
             if rc:
                 raise self._error(rc, index_of(batch, failed[0] if k > 1 else 0), vals)
-        return outs if raw else self._form(outs, True)
+        return outs if raw else self._form(outs)
 
     def _error(self, rc: int, index: Any, vals: Any) -> Exception:
         arrays = vals if isinstance(vals, dict) else {
             self.args[i].name: vals[i] for i in self.arrays}
         return error(self.name, int(rc), arrays, index=index, cname=self.cname)
 
-    def _form(self, outs: List[np.ndarray], stacked: bool) -> Any:
-        res = []
-        for o, a in zip(self.outs, outs):
-            if o.form is bool:
-                a = a.astype(bool) if stacked else bool(a)
-            elif not stacked and o.shape == () and o.dtype.names is None:
-                a = float(a) if a.dtype == F64 else int(a)
-                if o.form is not None:
-                    a = o.form(a)
-            res.append(a)
+    def _form(self, outs: List[np.ndarray]) -> Any:
+        """The natural form of a stack's outputs: bool arrays for the
+        entry's bool outputs, then its result."""
+        res = [a.astype(bool) if o.form is bool else a for o, a in zip(self.outs, outs)]
         if self.result is not None:
             return self.result(*res)
         return res[0] if len(res) == 1 else tuple(res)
@@ -440,7 +434,7 @@ def _unrolled(e: Entry) -> Optional[Callable]:
                                dict(zip((n0, n1, n2), given)))
         if single:
             return outs[0].astype(bool) if form is bool else outs[0]
-        return e._form(outs, True)
+        return e._form(outs)
 
     def call(c, tol, o, named):
         """The loop on one element, the error, the result's form."""
