@@ -305,8 +305,10 @@ def number(v: Any, fn: str, name: str, lo: float = -math.inf, hi: float = math.i
 
 def check_tol(tol: Any, fn: str, name: str = "tol") -> float:
     """A tolerance: a finite real number >= 0 (number())."""
-    if type(tol) is float and 0.0 <= tol < math.inf:
-        return tol
+    if isinstance(tol, float):  # float and numpy.float64
+        t = float(tol)
+        if 0.0 <= t < math.inf:
+            return t
     return number(tol, fn, name, 0.0)
 
 
