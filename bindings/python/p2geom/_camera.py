@@ -9,9 +9,9 @@ from typing import Any, List, Optional, Tuple, Union
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import _args, _core
-from ._core import (CLASSIFY_TOL, DEFAULT_TOL, Degenerate, InvalidArgument, OutOfRange, ffi, lib, new_sized,
-                    ptr)
+from . import _core
+from ._core import CLASSIFY_TOL, DEFAULT_TOL, Degenerate, InvalidArgument, ffi, lib, new_sized, ptr
+from ._refine import refine_options
 
 __all__ = ["Motions", "CalibInfo", "homography_motion", "plane_pose",
            "calibrate_from_homographies"]
@@ -64,14 +64,12 @@ class CalibInfo:
 
 
 def _k_in(k: Any, name: str, fn: str):
-    a = _args.array(k, fn, name)
-    if a.shape != (3, 3):
-        raise InvalidArgument(f"{fn}: {name} must have shape (3, 3), not {a.shape}")
+    a = _core.array(k, fn, name, (3, 3))
     return a, ptr("p2_mat3 *", a)
 
 
 def _stack(h: Any, name: str, fn: str) -> Tuple[np.ndarray, bool]:
-    a = _args.array(h, fn, name)
+    a = _core.real(h, fn, name)
     if a.shape == (3, 3):
         return a.reshape(1, 3, 3), False
     if a.ndim != 3 or a.shape[1:] != (3, 3):
@@ -88,9 +86,7 @@ def _motion_one(h, pk, pk2, s, d, tol, fn, idx, arrays):
     count = ffi.new("int *")
     rc = lib.p2_homography_motion(mo, count, ptr("p2_mat3 *", h), pk, pk2, tol)
     if rc:
-        raise _core.error(fn, rc, {Degenerate: "H is zero or singular: the plane passes through "
-                                               "a camera's centre",
-                                   InvalidArgument: _K_RULE}, idx, arrays)
+        raise _core.error(fn, rc, arrays, index=idx, invalid=_K_RULE)
     m, behind = count[0], None
     if s is not None:
         kept = ffi.new("p2_motion[4]")
@@ -99,7 +95,8 @@ def _motion_one(h, pk, pk2, s, d, tol, fn, idx, arrays):
         rc = lib.p2_homography_motion_select(kept, nk, bh, mo, m, pk, pk2, s.shape[0],
                                              ptr("double *", s), ptr("double *", d))
         if rc:
-            raise _core.error(fn, rc, {InvalidArgument: _K_RULE}, idx, arrays)
+            raise _core.error(fn, rc, arrays, index=idx, cname="p2_homography_motion_select",
+                              invalid=_K_RULE)
         behind = np.array([[bh[2 * i], bh[2 * i + 1]] for i in range(m)], dtype=np.int64)
         if nk[0] == 0:
             raise Degenerate(f"{fn}: no decomposition puts every match in front of both "
@@ -133,20 +130,11 @@ def homography_motion(H: ArrayLike, K: ArrayLike, K2: Optional[ArrayLike] = None
     if (src is None) != (dst is None):
         raise InvalidArgument(f"{fn}: give both src and dst, or neither")
     if src is not None:
-        s, d = _args.pair(src, dst, fn, 1)
+        s, d = _core.pair(src, dst, fn, 1)
     arrays = {"H": hs, "K": k_, "K2": k2_, "src": s, "dst": d}
     out = [_motion_one(hs[i], pk, pk2, s, d, tol, fn, (i,) if stacked else None, arrays)
            for i in range(hs.shape[0])]
     return out if stacked else out[0]
-
-
-def _refine_opt(max_iter: int, ftol: float, xtol: float, fn: str):
-    max_iter = _core.integer(max_iter, fn, "max_iter", 0, _INT_MAX)
-    ftol, xtol = _core.check_tol(ftol, fn, "ftol"), _core.check_tol(xtol, fn, "xtol")
-    opt = ffi.new("p2_refine_options *")
-    opt.size = ffi.sizeof("p2_refine_options")
-    opt.max_iter, opt.ftol, opt.xtol = max_iter, ftol, xtol
-    return opt
 
 
 def plane_pose(H: ArrayLike, K: ArrayLike, *, src: Optional[ArrayLike] = None,
@@ -162,14 +150,14 @@ def plane_pose(H: ArrayLike, K: ArrayLike, *, src: Optional[ArrayLike] = None,
     hs, stacked = _stack(H, "H", fn)
     k_, pk = _k_in(K, "K", fn)
     tol = _core.check_tol(tol, fn)
-    opt = _refine_opt(max_iter, ftol, xtol, fn)
+    opt = refine_options(max_iter, ftol, xtol, fn)
     if (src is None) != (dst is None):
         raise InvalidArgument(f"{fn}: give both src and dst, or neither")
     n, ps, pd, s, d = 0, ffi.NULL, ffi.NULL, None, None
     if src is not None:
         if stacked:
             raise InvalidArgument(f"{fn}: points go with one H, not a stack")
-        s, d = _args.pair(src, dst, fn, 3)
+        s, d = _core.pair(src, dst, fn, 3)
         n, ps, pd = s.shape[0], ptr("double *", s), ptr("double *", d)
     m = hs.shape[0]
     R, t = np.empty((m, 3, 3)), np.empty((m, 3))
@@ -177,11 +165,8 @@ def plane_pose(H: ArrayLike, K: ArrayLike, *, src: Optional[ArrayLike] = None,
         rc = lib.p2_plane_pose(ptr("p2_mat3 *", R[i]), ptr("double *", t[i]), ffi.NULL,
                                ptr("p2_mat3 *", hs[i]), pk, n, ps, pd, opt, tol)
         if rc:
-            raise _core.error(fn, rc, {Degenerate: "H is zero, sees the plane edge on, or puts "
-                                                   "a point behind the camera",
-                                       InvalidArgument: _K_RULE},
-                              (i,) if stacked else None,
-                              {"H": hs, "K": k_, "src": s, "dst": d})
+            raise _core.error(fn, rc, {"H": hs, "K": k_, "src": s, "dst": d},
+                              index=(i,) if stacked else None, invalid=_K_RULE)
     return (R, t) if stacked else (R[0], t[0])
 
 
@@ -206,14 +191,12 @@ def calibrate_from_homographies(Hs: ArrayLike, *, zero_skew: bool = True,
     m = hs.shape[0]
     tol = _core.check_tol(tol, fn)
     opt = new_sized("p2_calib_options *")
-    opt.flags = 0 if _args.flag(zero_skew, fn, "zero_skew") else lib.P2_CALIB_SKEW
+    opt.flags = 0 if _core.flag(zero_skew, fn, "zero_skew") else lib.P2_CALIB_SKEW
     if principal_point is not None:
-        pp = _args.array(principal_point, fn, "principal_point")
-        if pp.shape != (2,):
-            raise InvalidArgument(f"{fn}: principal_point must have shape (2,)")
+        pp = _core.array(principal_point, fn, "principal_point", (2,))
         opt.flags |= lib.P2_CALIB_FIX_PRINCIPAL_POINT
         opt.principal_point = [float(pp[0]), float(pp[1])]
-    opt.distortion_z = _args.number(distortion_z, fn, "distortion_z")
+    opt.distortion_z = _core.number(distortion_z, fn, "distortion_z")
     opt.max_iter = _core.integer(max_iter, fn, "max_iter", 0, _INT_MAX)
     opt.ftol = _core.check_tol(ftol, fn, "ftol")
     opt.xtol = _core.check_tol(xtol, fn, "xtol")
@@ -223,8 +206,8 @@ def calibrate_from_homographies(Hs: ArrayLike, *, zero_skew: bool = True,
             src, dst = points
         except (TypeError, ValueError):
             raise InvalidArgument(f"{fn}: points must be (plane_xy, image_xy)") from None
-        s = _args.points(src, fn, "plane_xy")
-        d = _args.array(dst, fn, "image_xy")
+        s = _core.points(src, fn, "plane_xy")
+        d = _core.real(dst, fn, "image_xy")
         if d.ndim == 4 and d.shape[2] == 1:  # OpenCV's (m, n, 1, 2)
             d = d.reshape(d.shape[0], d.shape[1], d.shape[3])
         if d.shape != (m, s.shape[0], 2) or s.shape[0] < 4:
@@ -242,14 +225,8 @@ def calibrate_from_homographies(Hs: ArrayLike, *, zero_skew: bool = True,
         need = 2 if zero_skew else 3
         if principal_point is not None:
             need -= 1
-        raise _core.error(fn, rc, {
-            Degenerate: "the views do not determine K: parallel planes (or a camera turned "
-                        "about its optical axis before the plane), too few distinct views, "
-                        "an edge-on view, or a point behind its camera",
-            OutOfRange: "the residuals call for a lens-distortion model (the radial term's "
-                        "z-score is above distortion_z; distortion_z=-1 skips the test)",
-            InvalidArgument: f"{m} views; at least {need} are needed with these options"},
-            None, {"Hs": hs, "plane_xy": s, "image_xy": d})
+        raise _core.error(fn, rc, {"Hs": hs, "plane_xy": s, "image_xy": d},
+                          invalid=f"{m} views; at least {need} are needed with these options")
     return K, CalibInfo(R=R, t=t, rms=info.final_rms, initial_rms=info.initial_rms,
                         distortion_z=info.distortion_z, iterations=info.iterations,
                         stop=_STOPS.get(info.stop, str(info.stop)),

@@ -12,7 +12,8 @@ from typing import Any, Optional, Tuple
 
 import numpy as np
 
-from ._core import CLASSIFY_TOL, DEFAULT_TOL, InvalidArgument, array, error, ffi, lib, points, ptr
+from ._core import (CLASSIFY_TOL, DEFAULT_TOL, array, c_enum, choice, error, ffi, lib, points,
+                    ptr)
 from ._geometry import map_conic, map_dual_conic
 from ._table import entry, homogeneous
 
@@ -36,30 +37,17 @@ __all__ = ["ProjectiveClass", "AffineClass", "Conic",
 INTERSECT_TOL = CLASSIFY_TOL
 
 
-class ProjectiveClass(enum.IntEnum):
-    """The projective class of a real conic (enum p2_conic_projective_class)."""
-    REAL = lib.P2_CONIC_PROJ_REAL
-    IMAGINARY = lib.P2_CONIC_PROJ_IMAGINARY
-    LINE_PAIR = lib.P2_CONIC_PROJ_LINE_PAIR
-    COMPLEX_PAIR = lib.P2_CONIC_PROJ_COMPLEX_PAIR
-    REPEATED_LINE = lib.P2_CONIC_PROJ_REPEATED_LINE
+ProjectiveClass = c_enum(
+    enum.IntEnum, "ProjectiveClass",
+    """The projective class of a real conic (enum p2_conic_projective_class).""",
+    "P2_CONIC_PROJ_", "REAL IMAGINARY LINE_PAIR COMPLEX_PAIR REPEATED_LINE", __name__)
 
 
-class AffineClass(enum.IntEnum):
-    """The affine class of a real conic (enum p2_conic_affine_class)."""
-    ELLIPSE = lib.P2_CONIC_ELLIPSE
-    CIRCLE = lib.P2_CONIC_CIRCLE
-    PARABOLA = lib.P2_CONIC_PARABOLA
-    HYPERBOLA = lib.P2_CONIC_HYPERBOLA
-    IMAGINARY = lib.P2_CONIC_IMAGINARY
-    LINES_CROSSING = lib.P2_CONIC_LINES_CROSSING
-    LINES_PARALLEL = lib.P2_CONIC_LINES_PARALLEL
-    LINE_AND_INFINITY = lib.P2_CONIC_LINE_AND_INFINITY
-    COMPLEX_LINES_CROSSING = lib.P2_CONIC_COMPLEX_LINES_CROSSING
-    COMPLEX_LINES_PARALLEL = lib.P2_CONIC_COMPLEX_LINES_PARALLEL
-    REPEATED_LINE = lib.P2_CONIC_REPEATED_LINE
-    REPEATED_INFINITY = lib.P2_CONIC_REPEATED_INFINITY
-    IMAGINARY_CIRCLE = lib.P2_CONIC_IMAGINARY_CIRCLE
+AffineClass = c_enum(enum.IntEnum, "AffineClass",
+                     """The affine class of a real conic (enum p2_conic_affine_class).""",
+                     "P2_CONIC_", "ELLIPSE CIRCLE PARABOLA HYPERBOLA IMAGINARY LINES_CROSSING "
+                     "LINES_PARALLEL LINE_AND_INFINITY COMPLEX_LINES_CROSSING "
+                     "COMPLEX_LINES_PARALLEL REPEATED_LINE REPEATED_INFINITY IMAGINARY_CIRCLE", __name__)
 
 
 _C = {"c": "C"}  # the name errors give a conic matrix argument
@@ -167,14 +155,14 @@ def _fit_points(fn: str, f: Any, shape: Tuple[int, ...], xy: Any, tol: float, *m
     """f(out, *more outputs, n, xy, tol) of a point set: the output array(s),
     or the exception that names fn, its rule and the argument holding a NaN."""
     from ._core import check_tol
-    a = points(xy, 2, "xy", fn)
+    a = points(xy, fn, "xy", 2)
     t = check_tol(tol, fn)
     out = np.empty(shape)
     extra = [ffi.new("double *") for _ in more]
     rc = f(ffi.from_buffer(ffi.typeof(f).args[0], out, require_writable=True), *extra,
            a.shape[0], ptr("double *", a), t)
     if rc:
-        raise error(fn, rc, None, None, {"xy": a})
+        raise error(fn, rc, {"xy": a}, cname=f.__name__)
     return (out, extra[0][0]) if more else out
 
 
@@ -268,18 +256,18 @@ def conic_parabola(vertex: Any, axis: Any, focal: float) -> np.ndarray:
     d (towards the focus) and focal length f > 0 (p2_conic_parabola)."""
 
 
+_ELLIPSE_FITS = {"direct": lib.p2_ellipse_fit, "geometric": lib.p2_ellipse_fit_geometric}
+_CIRCLE_FITS = {"kasa": lib.p2_circle_fit, "geometric": lib.p2_circle_fit_geometric}
+
+
 def ellipse_fit(xy: Any, tol: float = DEFAULT_TOL, method: str = "direct"):
     """(x0, y0, a, b, theta) of the ellipse fitted to (n, 2) points, n >= 5,
     computed in the data's conditioned frame (p2_ellipse_fit): ``method``
     "direct" (the direct fit; for n = 5 the ellipse through them) or
     "geometric" (refined on the orthogonal distances,
     p2_ellipse_fit_geometric; then (params, rms) is returned)."""
-    if method == "direct":
-        return _fit_points("ellipse_fit", lib.p2_ellipse_fit, (5,), xy, tol)
-    if method != "geometric":
-        raise InvalidArgument(f"ellipse_fit: method must be 'direct' or 'geometric', "
-                              f"not {method!r}")
-    return _fit_points("ellipse_fit", lib.p2_ellipse_fit_geometric, (5,), xy, tol, "rms")
+    f = choice(method, _ELLIPSE_FITS, "ellipse_fit", "method")
+    return _fit_points("ellipse_fit", f, (5,), xy, tol, *(("rms",) if method != "direct" else ()))
 
 
 def ellipse_fit_geometric(xy: Any, tol: float = DEFAULT_TOL) -> Tuple[np.ndarray, float]:
@@ -292,12 +280,8 @@ def circle_fit(xy: Any, tol: float = DEFAULT_TOL, method: str = "kasa"):
     """(x0, y0, r) of the circle fitted to (n, 2) points, n >= 3: ``method``
     "kasa" (algebraic, p2_circle_fit) or "geometric" (least squares on the
     distances, p2_circle_fit_geometric; then (circle, rms) is returned)."""
-    if method == "kasa":
-        return _fit_points("circle_fit", lib.p2_circle_fit, (3,), xy, tol)
-    if method != "geometric":
-        raise InvalidArgument(f"circle_fit: method must be 'kasa' or 'geometric', "
-                              f"not {method!r}")
-    return _fit_points("circle_fit", lib.p2_circle_fit_geometric, (3,), xy, tol, "rms")
+    f = choice(method, _CIRCLE_FITS, "circle_fit", "method")
+    return _fit_points("circle_fit", f, (3,), xy, tol, *(("rms",) if method != "kasa" else ()))
 
 
 def circle_fit_geometric(xy: Any, tol: float = DEFAULT_TOL) -> Tuple[np.ndarray, float]:
@@ -309,14 +293,14 @@ def ellipse_distances(params: Any, xy: Any) -> Tuple[np.ndarray, np.ndarray]:
     """Signed orthogonal distances (n,) of (n, 2) points to the ellipse
     (x0, y0, a, b, theta), negative inside, and the closest points (n, 2)
     (p2_ellipse_distances)."""
-    p = array(params, (5,), "params", "ellipse_distances")
-    a = points(xy, 2, "xy", "ellipse_distances")
+    p = array(params, "ellipse_distances", "params", (5,))
+    a = points(xy, "ellipse_distances", "xy", 2)
     n = a.shape[0]
     d, foot = np.empty(n), np.empty((n, 2))
     rc = lib.p2_ellipse_distances(ptr("double *", d), ptr("double *", foot), n,
                                   ptr("double *", a), ptr("double *", p))
     if rc:
-        raise error("ellipse_distances", rc, None, None, {"params": p, "xy": a})
+        raise error("ellipse_distances", rc, {"params": p, "xy": a})
     return d, foot
 
 
@@ -421,14 +405,14 @@ class Conic:
     @classmethod
     def ellipse(cls, params: Any) -> "Conic":
         """The ellipse (x0, y0, a, b, theta), as from ellipse_fit."""
-        p = array(params, (5,), "params")
+        p = array(params, "Conic.ellipse", "params", (5,))
         kind = AffineClass.CIRCLE if p[2] == p[3] else AffineClass.ELLIPSE
         return cls(conic_from_axes(kind, p))
 
     @classmethod
     def circle(cls, circle: Any) -> "Conic":
         """The circle (x0, y0, r), as from circle_fit."""
-        c = array(circle, (3,), "circle")
+        c = array(circle, "Conic.circle", "circle", (3,))
         return cls(conic_from_axes(AffineClass.CIRCLE, [c[0], c[1], c[2], c[2], 0.0]))
 
     def distance(self, xy: Any, tol: float = DEFAULT_TOL) -> Tuple[float, np.ndarray]:

@@ -10,8 +10,8 @@ import numpy as np
 
 from numpy.typing import ArrayLike, NDArray
 
-from . import _args, _core
-from ._core import (DEFAULT_TOL, Degenerate, InvalidArgument, OutOfRange, ffi, lib, mat2_out,
+from . import _core
+from ._core import (DEFAULT_TOL, InvalidArgument, ffi, lib, mat2_out,
                     mat3_out, new_sized, ptr)
 from ._refine import _homography_ml
 from ._robust import _homography_robust
@@ -40,27 +40,8 @@ class EstimateInfo:
     rank: Optional[int] = None
 
 
-def _weights(weights: ArrayLike, n: int, fn: str):
-    """The optional weights as a C-contiguous float64 (n,) array and its pointer."""
-    if weights is None:
-        return None, ffi.NULL
-    w = _args.array(weights, fn, "weights")
-    if w.shape != (n,):
-        raise InvalidArgument(f"{fn}: weights must have shape ({n},), not {w.shape}")
-    return w, ptr("double *", w)
-
-
-def _dlt_info():
-    return new_sized("p2_dlt_info *")
-
-
 def _info(method: str, n: int, info) -> EstimateInfo:
     return EstimateInfo(method, n, info.sigma_min, info.sigma_next, info.sigma_max, info.rank)
-
-
-_RANGE = "the points spread beyond what the conditioning holds (below 1e-308 or above the " \
-         "doubles), or H at unit norm cannot hold the estimate (data far from the origin)"
-_NEGATIVE = "a weight is negative"
 
 
 def normalize_points(xy: ArrayLike, weights: Optional[ArrayLike] = None) -> np.ndarray:
@@ -68,19 +49,14 @@ def normalize_points(xy: ArrayLike, weights: Optional[ArrayLike] = None) -> np.n
     point set: its (weighted) centroid to the origin, its mean distance from
     it to √2 (p2_normalize_points)."""
     fn = "normalize_points"
-    a = _args.points(xy, fn, "xy")
+    a = _core.points(xy, fn, "xy")
     if a.shape[0] == 0:
         raise InvalidArgument(f"{fn}: xy is empty")
-    w, pw = _weights(weights, a.shape[0], fn)
+    w, pw = _core.weights(weights, fn, a.shape[0])
     out, po = mat3_out()
     rc = lib.p2_normalize_points(po, a.shape[0], ptr("double *", a), pw)
     if rc:
-        raise _args.fail(fn, rc, {InvalidArgument: _NEGATIVE,
-                                  Degenerate: "the points of positive weight coincide, or no "
-                                              "point has a positive weight",
-                                  OutOfRange: "the points spread beyond what the conditioning "
-                                              "holds (below 1e-308 or above the doubles)"},
-                         {"xy": a, "weights": w})
+        raise _core.error(fn, rc, {"xy": a, "weights": w})
     return out
 
 
@@ -90,13 +66,6 @@ _S42, _S33 = (4, 2), (3, 3)
 _empty, _from_buffer = np.empty, ffi.from_buffer
 _DOUBLES, _MAT3_P = ffi.typeof("double[]"), ffi.typeof("p2_mat3 *")
 _4pt_stack = lib.p2_homography_4pt_batch  # the k solves of a stack (natural), one call
-
-_RULES_4PT = {Degenerate: "three of the four points of src or dst are collinear, or two "
-                          "coincide, to tol"}
-_RULES_DLT = {Degenerate: "the correspondences do not determine H (coincident or collinear "
-                          "points, rank below 8 to tol)",
-              InvalidArgument: _NEGATIVE, OutOfRange: _RANGE}
-
 
 def _homography_4pt(src: np.ndarray, dst: np.ndarray, weights: ArrayLike, tol: float,
                     **options: Any) -> Tuple[np.ndarray, EstimateInfo]:
@@ -121,11 +90,11 @@ def _homography_4pt(src: np.ndarray, dst: np.ndarray, weights: ArrayLike, tol: f
                                          _from_buffer("int[]", status), status.size,
                                          _from_buffer(_DOUBLES, s), _from_buffer(_DOUBLES, d), tol)
     if rc:
-        raise _core.error(fn, rc, _RULES_4PT, None, {"src": src, "dst": dst})
+        raise _core.error(fn, rc, {"src": src, "dst": dst}, cname="p2_homography_4pt")
     bad = np.flatnonzero(status)
     if bad.size:
-        e = _core.error(fn, int(status.flat[bad[0]]), _RULES_4PT,
-                        _core.index_of(batch, int(bad[0])))
+        e = _core.error(fn, int(status.flat[bad[0]]), index=_core.index_of(batch, int(bad[0])),
+                        cname="p2_homography_4pt")
         if batch:
             e.args = (f"{e.args[0]}; {bad.size} of {status.size} quadruples",)
         e.failed = bad
@@ -138,13 +107,13 @@ def _homography_dlt(src: np.ndarray, dst: np.ndarray, weights: ArrayLike, tol: f
     if options:
         raise TypeError(f"homography: method 'dlt' takes no option {sorted(options)}")
     n = src.shape[0]
-    w, pw = _weights(weights, n, "homography")
+    w, pw = _core.weights(weights, "homography", n)
     out, po = mat3_out()
-    info = _dlt_info()
+    info = new_sized("p2_dlt_info *")
     rc = lib.p2_homography_dlt(po, info, n, ptr("double *", src), ptr("double *", dst), pw, tol)
     if rc:
-        raise _core.error("homography", rc, _RULES_DLT, None,
-                          {"src": src, "dst": dst, "weights": w})
+        raise _core.error("homography", rc, {"src": src, "dst": dst, "weights": w},
+                          cname="p2_homography_dlt")
     return out, _info("dlt", n, info)
 
 
@@ -208,19 +177,14 @@ def homography(src: ArrayLike, dst: ArrayLike, method: str = "dlt", weights: Opt
                               f"not {method!r}")
     t = _core.check_tol(tol, fn)
     if method == "4pt":  # (..., 4, 2) stacks, or one (4, 2) or (4, 1, 2) quadruple
-        s, d = _args.array(src, fn, "src"), _args.array(dst, fn, "dst")
+        s, d = _core.real(src, fn, "src"), _core.real(dst, fn, "dst")
         if s.shape == (4, 1, 2) and d.shape == (4, 1, 2):
             s, d = s.reshape(4, 2), d.reshape(4, 2)
         elif s.shape == (4, 1, 2) or d.shape == (4, 1, 2):
-            s, d = _args.pair(s, d, fn)
+            s, d = _core.pair(s, d, fn)
     else:
-        s, d = _args.pair(src, dst, fn, 4)
+        s, d = _core.pair(src, dst, fn, 4)
     return _METHODS[method](s, d, weights, t, **options)
-
-
-_RULES_LINES = {Degenerate: "a line is the zero vector, the points and feet of a side "
-                           "coincide, or the correspondences do not determine H to tol",
-                OutOfRange: _RANGE}
 
 
 def homography_from_lines(src: ArrayLike, dst: ArrayLike,
@@ -232,22 +196,22 @@ def homography_from_lines(src: ArrayLike, dst: ArrayLike,
     multiple of l' for most lines (the library's sign, kept), and scaled
     to |h33| = 1 unless h33 is negligible (then |H|_F = 1)."""
     fn = "homography_from_lines"
-    s, d = _args.pair(src, dst, fn, 4, 3)
+    s, d = _core.pair(src, dst, fn, 4, 3)
     t = _core.check_tol(tol, fn)
     n = s.shape[0]
     out, po = mat3_out()
-    info = _dlt_info()
+    info = new_sized("p2_dlt_info *")
     rc = lib.p2_homography_lines(po, info, n, ptr("double *", s), ptr("double *", d), t)
     if rc:
-        raise _args.fail(fn, rc, _RULES_LINES, {"src": s, "dst": d})
+        raise _core.error(fn, rc, {"src": s, "dst": d}, cname="p2_homography_lines")
     return out, _info("lines", n, info)
 
 
 def _maybe_empty(x: ArrayLike, fn: str, name: str, cols: int) -> np.ndarray:
-    a = _args.array(x, fn, name)
+    a = _core.real(x, fn, name)
     if a.size == 0:
         return np.empty((0, cols))
-    return _args.points(a, fn, name, cols)
+    return _core.points(a, fn, name, cols)
 
 
 def homography_mixed(src_points: ArrayLike, dst_points: ArrayLike, src_lines: ArrayLike, dst_lines: ArrayLike,
@@ -271,60 +235,45 @@ def homography_mixed(src_points: ArrayLike, dst_points: ArrayLike, src_lines: Ar
                               "correspondences needed")
     t = _core.check_tol(tol, fn)
     out, po = mat3_out()
-    info = _dlt_info()
+    info = new_sized("p2_dlt_info *")
     rc = lib.p2_homography_mixed(po, info, sp.shape[0], ptr("double *", sp),
                                  ptr("double *", dp), sl.shape[0], ptr("double *", sl),
                                  ptr("double *", dl), t)
     if rc:
-        raise _args.fail(fn, rc, {Degenerate: "the correspondences do not determine H to tol "
-                                              "(two points and two lines never do; zero lines, "
-                                              "coincident or collinear points)",
-                                  OutOfRange: _RANGE},
-                         {"src_points": sp, "dst_points": dp, "src_lines": sl,
+        raise _core.error(fn, rc, {"src_points": sp, "dst_points": dp, "src_lines": sl,
                           "dst_lines": dl})
     return out, _info("mixed", sp.shape[0] + sl.shape[0], info)
 
 
 def _fit(c_fn: Any, fn: str, least: int, src: ArrayLike, dst: ArrayLike, weights: Any,
-         tol: Any, rules: dict, *extra: int) -> np.ndarray:
-    s, d = _args.pair(src, dst, fn, least)
-    w, pw = _weights(weights, s.shape[0], fn)
+         tol: Any, *extra: int) -> np.ndarray:
+    s, d = _core.pair(src, dst, fn, least)
+    w, pw = _core.weights(weights, fn, s.shape[0])
     t = _core.check_tol(tol, fn)
     out, po = mat3_out()
     rc = c_fn(po, s.shape[0], ptr("double *", s), ptr("double *", d), pw, *extra, t)
     if rc:
-        raise _args.fail(fn, rc, {**rules, InvalidArgument: _NEGATIVE},
-                         {"src": s, "dst": d, "weights": w})
+        raise _core.error(fn, rc, {"src": s, "dst": d, "weights": w}, cname=c_fn.__name__)
     return out
-
-
-_SPREAD = "the points spread beyond what the conditioning holds (below 1e-308 or above the " \
-          "doubles)"
 
 
 def affine_fit(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLike] = None, tol: float = DEFAULT_TOL) -> np.ndarray:
     """The least-squares affinity [A t; 0 0 1] from n ≥ 3 correspondences
     ((n, 2) or OpenCV's (n, 1, 2)), exact for 3 (p2_affine_fit)."""
-    return _fit(lib.p2_affine_fit, "affine_fit", 3, src, dst, weights, tol,
-                {Degenerate: "the points of a side coincide or are collinear to tol",
-                 OutOfRange: _SPREAD})
+    return _fit(lib.p2_affine_fit, "affine_fit", 3, src, dst, weights, tol)
 
 
 _ORIENTATIONS = {"preserve": lib.P2_ORIENTATION_PRESERVING,
                  "reverse": lib.P2_ORIENTATION_REVERSING,
                  "best": lib.P2_ORIENTATION_UNDEFINED}
-_RULES_SIM = {Degenerate: "the points of a side coincide, or R is undetermined to tol",
-              OutOfRange: _SPREAD + ", or the scale or the translation exceeds the doubles"}
-
-
 def similarity_fit(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLike] = None, orientation: str = "preserve",
                tol: float = DEFAULT_TOL) -> np.ndarray:
     """The least-squares similarity [k·R t; 0 0 1] from n ≥ 2 correspondences
     (Umeyama); orientation "preserve" (a rotation), "reverse" (a reflection)
     or "best" (p2_similarity_fit)."""
     fn = "similarity_fit"
-    o = _args.choice(orientation, _ORIENTATIONS, fn, "orientation")
-    return _fit(lib.p2_similarity_fit, fn, 2, src, dst, weights, tol, _RULES_SIM, o)
+    o = _core.choice(orientation, _ORIENTATIONS, fn, "orientation")
+    return _fit(lib.p2_similarity_fit, fn, 2, src, dst, weights, tol, o)
 
 
 def euclidean_fit(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLike] = None, orientation: str = "preserve",
@@ -332,10 +281,8 @@ def euclidean_fit(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLike] =
     """The least-squares isometry [R t; 0 0 1] from n ≥ 2 correspondences;
     orientation as for similarity_fit() (p2_euclidean_fit)."""
     fn = "euclidean_fit"
-    o = _args.choice(orientation, _ORIENTATIONS, fn, "orientation")
-    return _fit(lib.p2_euclidean_fit, fn, 2, src, dst, weights, tol,
-                {Degenerate: "the points of a side coincide, or R is undetermined to tol",
-                 OutOfRange: _SPREAD}, o)
+    o = _core.choice(orientation, _ORIENTATIONS, fn, "orientation")
+    return _fit(lib.p2_euclidean_fit, fn, 2, src, dst, weights, tol, o)
 
 
 def p1_homography_dlt(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLike] = None,
@@ -344,21 +291,18 @@ def p1_homography_dlt(src: ArrayLike, dst: ArrayLike, weights: Optional[ArrayLik
     from n ≥ 3 finite points (1-D arrays), by the normalised DLT; exact for 3
     (p2_p1_homography_dlt)."""
     fn = "p1_homography_dlt"
-    s, d = _args.array(src, fn, "src"), _args.array(dst, fn, "dst")
+    s, d = _core.real(src, fn, "src"), _core.real(dst, fn, "dst")
     if s.ndim != 1 or s.shape != d.shape:
         raise InvalidArgument(f"{fn}: src and dst must be 1-D of one length, not {s.shape}, "
                               f"{d.shape}")
     n = s.shape[0]
     if n < 3:
         raise InvalidArgument(f"{fn}: {n} correspondences, at least 3 needed")
-    w, pw = _weights(weights, n, fn)
+    w, pw = _core.weights(weights, fn, n)
     t = _core.check_tol(tol, fn)
     out, po = mat2_out()
-    info = _dlt_info()
+    info = new_sized("p2_dlt_info *")
     rc = lib.p2_p1_homography_dlt(po, info, n, ptr("double *", s), ptr("double *", d), pw, t)
     if rc:
-        raise _args.fail(fn, rc, {Degenerate: "the points of a side coincide, fewer than three "
-                                              "are distinct, or the best H is singular, to tol",
-                                  InvalidArgument: _NEGATIVE, OutOfRange: _SPREAD},
-                         {"src": s, "dst": d, "weights": w})
+        raise _core.error(fn, rc, {"src": s, "dst": d, "weights": w})
     return out, _info("p1-dlt", n, info)

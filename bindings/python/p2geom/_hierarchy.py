@@ -13,8 +13,9 @@ from typing import Any, NamedTuple, Tuple
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._core import (DEFAULT_TOL, Degenerate, InvalidArgument, array, c_int, error, ffi, lib,
-                    mat3_out, points, ptr, real_scalar)
+from . import _core
+from ._core import (DEFAULT_TOL, InvalidArgument, array, c_enum, c_int, error, ffi, lib,
+                    mat3_out, number, points, ptr)
 from ._table import entry, struct_dtype
 
 __all__ = ["Class", "Orientation", "Invariant", "P1Fixed", "Classification", "AffineParts",
@@ -26,46 +27,27 @@ __all__ = ["Class", "Orientation", "Invariant", "P1Fixed", "Classification", "Af
            "p1_map", "p1_from_3pt", "p1_fixed_points"]
 
 
-class Class(enum.IntEnum):
-    """The groups of HZ table 2.1, smallest first (enum p2_class)."""
-    EUCLIDEAN = lib.P2_CLASS_EUCLIDEAN
-    ISOMETRY = lib.P2_CLASS_ISOMETRY
-    SIMILARITY = lib.P2_CLASS_SIMILARITY
-    AFFINE = lib.P2_CLASS_AFFINE
-    PROJECTIVE = lib.P2_CLASS_PROJECTIVE
+Class = c_enum(enum.IntEnum, "Class",
+               """The groups of HZ table 2.1, smallest first (enum p2_class).""",
+               "P2_CLASS_", "EUCLIDEAN ISOMETRY SIMILARITY AFFINE PROJECTIVE", __name__)
 
 
-class Orientation(enum.IntEnum):
-    """Sign of det A for an affine map; UNDEFINED for a projectivity (HZ §2.4.4)."""
-    REVERSING = lib.P2_ORIENTATION_REVERSING
-    UNDEFINED = lib.P2_ORIENTATION_UNDEFINED
-    PRESERVING = lib.P2_ORIENTATION_PRESERVING
+Orientation = c_enum(
+    enum.IntEnum, "Orientation",
+    """Sign of det A for an affine map; UNDEFINED for a projectivity (HZ §2.4.4).""",
+    "P2_ORIENTATION_", "REVERSING UNDEFINED PRESERVING", __name__)
 
 
-class Invariant(enum.IntFlag):
-    """The invariant properties of HZ table 2.1 (enum p2_invariant)."""
-    CONCURRENCY = lib.P2_INV_CONCURRENCY
-    COLLINEARITY = lib.P2_INV_COLLINEARITY
-    ORDER_OF_CONTACT = lib.P2_INV_ORDER_OF_CONTACT
-    CROSS_RATIO = lib.P2_INV_CROSS_RATIO
-    PARALLELISM = lib.P2_INV_PARALLELISM
-    AREA_RATIO = lib.P2_INV_AREA_RATIO
-    PARALLEL_LENGTH_RATIO = lib.P2_INV_PARALLEL_LENGTH_RATIO
-    CENTROID = lib.P2_INV_CENTROID
-    LINE_AT_INFINITY = lib.P2_INV_LINE_AT_INFINITY
-    LENGTH_RATIO = lib.P2_INV_LENGTH_RATIO
-    ANGLE = lib.P2_INV_ANGLE
-    CIRCULAR_POINTS = lib.P2_INV_CIRCULAR_POINTS
-    LENGTH = lib.P2_INV_LENGTH
-    AREA = lib.P2_INV_AREA
+Invariant = c_enum(enum.IntFlag, "Invariant",
+                   """The invariant properties of HZ table 2.1 (enum p2_invariant).""",
+                   "P2_INV_", "CONCURRENCY COLLINEARITY ORDER_OF_CONTACT CROSS_RATIO PARALLELISM "
+                   "AREA_RATIO PARALLEL_LENGTH_RATIO CENTROID LINE_AT_INFINITY LENGTH_RATIO "
+                   "ANGLE CIRCULAR_POINTS LENGTH AREA", __name__)
 
 
-class P1Fixed(enum.IntEnum):
-    """What the fixed points of a projectivity of P¹ are (enum p2_p1_fixed)."""
-    REAL = lib.P2_P1_FIXED_REAL
-    DOUBLE = lib.P2_P1_FIXED_DOUBLE
-    COMPLEX = lib.P2_P1_FIXED_COMPLEX
-    ALL = lib.P2_P1_FIXED_ALL
+P1Fixed = c_enum(enum.IntEnum, "P1Fixed",
+                 """What the fixed points of a projectivity of P¹ are (enum p2_p1_fixed).""",
+                 "P2_P1_FIXED_", "REAL DOUBLE COMPLEX ALL", __name__)
 
 
 class Classification(NamedTuple):
@@ -106,7 +88,6 @@ class Decomposition(NamedTuple):
 
 # ---- classification -------------------------------------------------------
 
-_RULES_SINGULAR = {Degenerate: "H is singular to tol"}
 
 
 def _classification(cls: Any, orient: Any) -> Classification:
@@ -117,7 +98,7 @@ def _classification(cls: Any, orient: Any) -> Classification:
     return Classification(c, Orientation(orient), class_dof(c), invariants_preserved(c))
 
 
-@entry("p2_classify", _RULES_SINGULAR, result=_classification)
+@entry("p2_classify", result=_classification)
 def classify(h: ArrayLike, tol: float = DEFAULT_TOL) -> Classification:
     """The smallest group of HZ table 2.1 containing H, with its orientation,
     dof and preserved invariants; the same for H and k·H, k ≠ 0; raises
@@ -196,17 +177,16 @@ def affine_compose(theta: float, phi: float, lambda1: float, lambda2: float,
                    t: Any = (0.0, 0.0)) -> np.ndarray:
     """[R(θ) R(−φ) diag(λ₁, λ₂) R(φ), t; 0 1] HZ (2.12) (p2_affine_compose)."""
     fn = "affine_compose"
-    p = ffi.new("p2_affine_parts *")
-    p.size = ffi.sizeof("p2_affine_parts")
+    p = _core.new_sized("p2_affine_parts *")
     p.theta, p.phi, p.lambda1, p.lambda2 = (
-        real_scalar(v, fn, n) for v, n in ((theta, "theta"), (phi, "phi"),
+        number(v, fn, n, finite=False) for v, n in ((theta, "theta"), (phi, "phi"),
                                            (lambda1, "lambda1"), (lambda2, "lambda2")))
-    tt = array(t, (2,), "t", fn)
+    tt = array(t, fn, "t", (2,))
     p.t[0], p.t[1] = tt
     out, po = mat3_out()
     rc = lib.p2_affine_compose(po, p)
     if rc:
-        raise error(fn, rc, None, None, {"t": tt, "theta, phi, lambda1, lambda2": np.array(
+        raise error(fn, rc, {"t": tt, "theta, phi, lambda1, lambda2": np.array(
             [p.theta, p.phi, p.lambda1, p.lambda2])})
     return out
 
@@ -247,7 +227,6 @@ def elation_params(h: ArrayLike, tol: float = DEFAULT_TOL) -> Tuple[np.ndarray, 
 # ---- decompositions ---------------------------------------------------------
 
 _DECOMPOSITION = struct_dtype("p2_decomposition")
-_RULES_DECOMPOSE = {Degenerate: "H is singular, or its affine part is, to tol"}
 
 
 def _decomposition(order: str) -> Any:
@@ -260,12 +239,12 @@ def _decomposition(order: str) -> Any:
     return make
 
 
-@entry("p2_decompose_sap", _RULES_DECOMPOSE, result=_decomposition("SAP"), name="decompose")
+@entry("p2_decompose_sap", result=_decomposition("SAP"), name="decompose")
 def _decompose_sap(H: ArrayLike, tol: float = DEFAULT_TOL) -> Decomposition:
     """H = H_S H_A H_P, HZ (2.16)."""
 
 
-@entry("p2_decompose_pas", _RULES_DECOMPOSE, result=_decomposition("PAS"), name="decompose")
+@entry("p2_decompose_pas", result=_decomposition("PAS"), name="decompose")
 def _decompose_pas(H: ArrayLike, tol: float = DEFAULT_TOL) -> Decomposition:
     """H = scale · H_P H_A H_S, HZ (2.17)."""
 
@@ -326,12 +305,12 @@ def p1_cross_ratio(x: ArrayLike, tol: float = DEFAULT_TOL) -> float:
 def p1_map(h: ArrayLike, x: ArrayLike) -> np.ndarray:
     """H x for homogeneous points of P¹, shape (n, 2) (p2_p1_map)."""
     fn = "p1_map"
-    m = array(h, (2, 2), "H", fn)
-    a = points(x, 2, "x", fn)
+    m = array(h, fn, "H", (2, 2))
+    a = points(x, fn, "x", 2)
     out = np.empty_like(a)
     rc = lib.p2_p1_map(ptr("double *", out), ptr("p2_mat2 *", m), a.shape[0], ptr("double *", a))
     if rc:
-        raise error(fn, rc, None, None, {"H": m, "x": a})
+        raise error(fn, rc, {"H": m, "x": a})
     return out
 
 

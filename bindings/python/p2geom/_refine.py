@@ -7,11 +7,10 @@ from dataclasses import dataclass
 from typing import Any, Optional, Tuple
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
-from . import _args, _core
-from ._core import (DEFAULT_TOL, Degenerate, IdealPoint, InvalidArgument, OutOfRange, ffi, lib,
-                    mat3_out, new_sized, ptr)
+from . import _core
+from ._core import DEFAULT_TOL, InvalidArgument, ffi, lib, mat3_out, new_sized, ptr
 
 _SIZE_MAX = 2 ** (8 * ffi.sizeof("size_t")) - 1
 _INT_MAX = 2 ** (8 * ffi.sizeof("int") - 1) - 1
@@ -94,34 +93,15 @@ class RefineInfo:
         return f"RefineInfo({fields}, src_hat={shat})"
 
 
-def _enum(value: Any, names: dict, fn: str, arg: str, hi: int) -> int:
-    """A name of ``names`` or an integer enum value in [0, hi], never
-    truncated (2.7 and "1" are refused)."""
-    if isinstance(value, str):
-        if value not in names:
-            raise InvalidArgument(f"{fn}: {arg} must be one of {sorted(names)}, not {value!r}")
-        return names[value]
-    return _core.integer(value, fn, arg, 0, hi)
-
-
 def _metric(metric: Any, fn: str = "residuals") -> int:
-    return _enum(metric, METRICS, fn, "metric", max(METRICS.values()))
+    return _core.choice(metric, METRICS, fn, "metric", METRICS.values())
 
 
 def _cost(noise: Any, fn: str = "homography_refine") -> int:
-    return _enum(noise, NOISE_MODELS, fn, "noise", max(NOISE_MODELS.values()))
+    return _core.choice(noise, NOISE_MODELS, fn, "noise", NOISE_MODELS.values())
 
 
-def _pairs(src: Any, dst: Any, fn: str) -> Tuple[np.ndarray, np.ndarray]:
-    return _args.pair(src, dst, fn)
-
-
-_RULES = {Degenerate: "the configuration does not determine H (coincident or collinear "
-                      "points, or a zero H)",
-          IdealPoint: "H maps a point the cost needs to infinity",
-          InvalidArgument: "n is so large that the workspace size overflows",
-          OutOfRange: "the points spread beyond what the conditioning holds, or H at unit "
-                      "norm cannot hold the estimate (data far from the origin)"}
+_REFINE_INVALID = "n is so large that the workspace size overflows"
 
 
 def residuals(h: ArrayLike, src: ArrayLike, dst: ArrayLike, metric: str = "transfer",
@@ -135,13 +115,13 @@ def residuals(h: ArrayLike, src: ArrayLike, dst: ArrayLike, metric: str = "trans
     point the metric maps has its image at infinity.
     """
     fn = "residuals"
-    h_ = _args.homography(h, fn, "h")
+    h_ = _core.homography(h, fn, "h")
     ph = ptr("p2_mat3 *", h_)
-    s, d = _pairs(src, dst, fn)
+    s, d = _core.pair(src, dst, fn)
     m = _metric(metric)
     sh = None
     if src_hat is not None:
-        sh = _args.points(src_hat, fn, "src_hat")
+        sh = _core.points(src_hat, fn, "src_hat")
         if sh.shape != s.shape:
             raise InvalidArgument(f"{fn}: src_hat must have the shape of src, {s.shape}, not "
                                   f"{sh.shape}")
@@ -159,30 +139,17 @@ def residuals(h: ArrayLike, src: ArrayLike, dst: ArrayLike, metric: str = "trans
                           ptr("double *", s),
                           ptr("double *", d), psh, m)
     if rc:
-        raise _core.error("residuals", rc, {Degenerate: "H is zero, or singular for the "
-                                            "symmetric metric",
-                                            IdealPoint: "a point the metric maps has its "
-                                            "image at infinity",
-                                            InvalidArgument: "n must be > 0"},
-                          None, {"h": h_, "src": s, "dst": d, "src_hat": sh})
+        raise _core.error("residuals", rc, {"h": h_, "src": s, "dst": d, "src_hat": sh})
     return rms[0], per
 
 
-def _options(max_iter: int, ftol: float, xtol: float, fn: str):
-    max_iter = _core.integer(max_iter, fn, "max_iter", 0, _INT_MAX)
-    ftol, xtol = _core.check_tol(ftol, fn, "ftol"), _core.check_tol(xtol, fn, "xtol")
-    if max_iter == 0 and ftol == 0 and xtol == 0:
-        return ffi.NULL
-    opt = ffi.new("p2_refine_options *")
-    opt.size = ffi.sizeof("p2_refine_options")
-    opt.max_iter = max_iter
-    opt.ftol = ftol
-    opt.xtol = xtol
+def refine_options(max_iter: int, ftol: float, xtol: float, fn: str):
+    """The p2_refine_options of the Levenberg-Marquardt loops (0: the
+    default)."""
+    opt = _core.new_sized("p2_refine_options *")
+    opt.max_iter = _core.integer(max_iter, fn, "max_iter", 0, _INT_MAX)
+    opt.ftol, opt.xtol = _core.check_tol(ftol, fn, "ftol"), _core.check_tol(xtol, fn, "xtol")
     return opt
-
-
-def _info_out():
-    return new_sized("p2_refine_info *")
 
 
 _NOISE_OF_COST = {lib.P2_COST_NONE: "none", lib.P2_COST_TRANSFER: "second",
@@ -205,26 +172,24 @@ def homography_refine(h0: ArrayLike, src: ArrayLike, dst: ArrayLike, noise: str 
     Returns H in its natural form (oriented, |h33| = 1) and a :class:`RefineInfo`; not
     converging is not an error (``info.converged`` is False)."""
     fn = "homography_refine"
-    h_ = _args.homography(h0, fn, "h0")
+    h_ = _core.homography(h0, fn, "h0")
     ph = ptr("p2_mat3 *", h_)
-    s, d = _pairs(src, dst, fn)
     cost = _cost(noise, fn)
     if cost == lib.P2_COST_NONE:
         raise InvalidArgument(f"{fn}: noise must be 'second', 'both' or 'gold' (or 'transfer', "
                               f"'sampson'), not {noise!r}: there is nothing to refine")
+    s, d = _core.pair(src, dst, fn, 4)
     n = s.shape[0]
-    if n < 4:
-        raise InvalidArgument(f"{fn}: {n} correspondences, at least 4 needed")
-    opt = _options(max_iter, ftol, xtol, fn)
+    opt = refine_options(max_iter, ftol, xtol, fn)
     out, po = mat3_out()
     shat = np.empty((n, 2))
-    info = _info_out()
+    info = new_sized("p2_refine_info *")
     rc = lib.p2_homography_refine(po, ptr("double *", shat), info, ph, n,
                                   ptr("double *", s),
                                   ptr("double *", d), cost, opt,
                                   ffi.NULL, 0)
     if rc:
-        raise _core.error(fn, rc, _RULES, None, {"h0": h_, "src": s, "dst": d})
+        raise _core.error(fn, rc, {"h0": h_, "src": s, "dst": d}, invalid=_REFINE_INVALID)
     return out, _info(info, cost, shat)
 
 
@@ -238,8 +203,8 @@ def homography_refine_work_size(n: int, noise: str = "gold") -> int:
     out = ffi.new("size_t *")
     rc = lib.p2_homography_refine_work_size(out, n, _cost(noise, fn))
     if rc:
-        raise _core.error(fn, rc, {InvalidArgument: f"n = {n} needs a workspace larger than "
-                                                    "a size_t (or fewer than 4 points)"})
+        raise _core.error(fn, rc, invalid=f"n = {n} needs a workspace larger than a size_t "
+                                              "(or fewer than 4 points)")
     return int(out[0])
 
 
@@ -250,22 +215,20 @@ def homography_estimate(src: ArrayLike, dst: ArrayLike, noise: str = "second", t
     noise model (p2_homography_estimate); ``noise="none"`` is the DLT
     alone.  Returns H and a :class:`RefineInfo`."""
     fn = "homography_estimate"
-    s, d = _pairs(src, dst, fn)
+    s, d = _core.pair(src, dst, fn, 4)
     cost = _cost(noise, fn)
     n = s.shape[0]
-    if n < 4:
-        raise InvalidArgument(f"{fn}: {n} correspondences, at least 4 needed")
     tol = _core.check_tol(tol, fn)
-    opt = _options(max_iter, ftol, xtol, fn)
+    opt = refine_options(max_iter, ftol, xtol, fn)
     out, po = mat3_out()
     shat = np.empty((n, 2))
-    info = _info_out()
+    info = new_sized("p2_refine_info *")
     rc = lib.p2_homography_estimate(po, ptr("double *", shat), info, n,
                                     ptr("double *", s),
                                     ptr("double *", d), cost, opt, tol,
                                     ffi.NULL, 0)
     if rc:
-        raise _core.error(fn, rc, _RULES, None, {"src": s, "dst": d})
+        raise _core.error(fn, rc, {"src": s, "dst": d}, invalid=_REFINE_INVALID)
     return out, _info(info, cost, shat)
 
 

@@ -9,11 +9,9 @@ from typing import Any, Optional, Tuple
 
 import numpy as np
 
-import numbers
 
-from . import _args, _core
-from ._core import (DEFAULT_TOL, Degenerate, InvalidArgument, OutOfMemory, OutOfRange, ffi,
-                    lib, mat3_out, ptr)
+from . import _core
+from ._core import Degenerate, InvalidArgument, ffi, lib, mat3_out, ptr
 
 _INT_MAX = 2 ** (8 * ffi.sizeof("int") - 1) - 1
 _SIZE_MAX = 2 ** (8 * ffi.sizeof("size_t")) - 1
@@ -73,38 +71,23 @@ class RobustInfo:
     threshold: float
 
 
-def _choice(table: dict, value: Any, fn: str, name: str) -> int:
-    """A name of table, or its C enum value as an integer (never truncated)."""
-    if isinstance(value, str) or not isinstance(value, numbers.Integral) or \
-            isinstance(value, (bool, np.bool_)):
-        return _args.choice(value, table, fn, name)
-    v = _args.integer(value, fn, name, -_INT_MAX - 1, _INT_MAX)
-    if v not in table.values() and not (name == "scoring" and v == 0):
-        raise InvalidArgument(f"{fn}: {name} must be one of {sorted(table)} (or its enum "
-                              f"value), not {value!r}")
-    return v
-
-
 def _options(fn: str, n: int, confidence: float, max_iter: int, min_iter: int, scoring: Any,
              lo_iter: int, refine: Any, seed: int, quality: Any):
-    opt = ffi.new("p2_robust_options *")
-    opt.size = ffi.sizeof("p2_robust_options")
-    c = _args.number(confidence, fn, "confidence", 0.0, 1.0)
+    opt = _core.new_sized("p2_robust_options *")
+    c = _core.number(confidence, fn, "confidence", 0.0, 1.0)
     if c == 1.0:
         raise InvalidArgument(f"{fn}: confidence must be 0 (the default) or in (0, 1), not "
                               f"{confidence!r}")
     opt.confidence = c
-    opt.max_iter = _args.integer(max_iter, fn, "max_iter", 0, _INT_MAX)
-    opt.min_iter = _args.integer(min_iter, fn, "min_iter", 0, _INT_MAX)
-    opt.scoring = _choice(SCORINGS, scoring, fn, "scoring")
-    opt.lo_iter = _args.integer(lo_iter, fn, "lo_iter", lib.P2_ROBUST_OFF, 100)
-    opt.refine = _choice(REFINES, refine, fn, "refine")
-    opt.seed = _args.integer(seed, fn, "seed", 0, 2 ** 64 - 1)
+    opt.max_iter = _core.integer(max_iter, fn, "max_iter", 0, _INT_MAX)
+    opt.min_iter = _core.integer(min_iter, fn, "min_iter", 0, _INT_MAX)
+    opt.scoring = _core.choice(scoring, SCORINGS, fn, "scoring", (0, *SCORINGS.values()))
+    opt.lo_iter = _core.integer(lo_iter, fn, "lo_iter", lib.P2_ROBUST_OFF, 100)
+    opt.refine = _core.choice(refine, REFINES, fn, "refine", REFINES.values())
+    opt.seed = _core.integer(seed, fn, "seed", 0, 2 ** 64 - 1)
     q = None
     if quality is not None:
-        q = _args.array(quality, fn, "quality")
-        if q.shape != (n,):
-            raise InvalidArgument(f"{fn}: quality must have shape ({n},), not {q.shape}")
+        q = _core.array(quality, fn, "quality", (n,))
         opt.quality = ptr("double *", q)
     return opt, q
 
@@ -141,30 +124,25 @@ def _refusal(method: str, n: int, info: Any, threshold: float) -> str:
     return f"the points of an image all coincide ({n} matches)"
 
 
-_RULES = {InvalidArgument: "min_iter exceeds the effective max_iter (0: 100 000), or n is "
-                          "too large for the workspace",
-          OutOfRange: "the points of an image spread beyond what the conditioning holds "
-                      "(below 1e-308 or above the doubles), or the model at unit norm cannot "
-                      "hold the estimate (data far from the origin)",
-          OutOfMemory: "the workspace of n matches could not be allocated"}
+_ROBUST_INVALID = ("min_iter exceeds the effective max_iter (0: 100 000), or n is too large "
+                   "for the workspace")
 
 
 def _robust(c_fn, fn: str, method: str, src: Any, dst: Any, threshold: float,
             confidence: float, max_iter: int, min_iter: int, scoring: Any, lo_iter: int,
             refine: Any, seed: int, quality: Any) -> Tuple[np.ndarray, RobustInfo]:
     m, _ = _MODELS[method]
-    s, d = _args.pair(src, dst, fn)
+    s, d = _core.pair(src, dst, fn)
     n = s.shape[0]
     if n < m:
         raise InvalidArgument(f"{fn}: {n} matches, at least {m} needed (the sample)")
     opt, q = _options(fn, n, confidence, max_iter, min_iter, scoring, lo_iter, refine, seed,
                       quality)
     lmeds = opt.scoring == lib.P2_SCORE_LMEDS
-    t = _args.number(threshold, fn, "threshold", 0.0, open_lo=not lmeds)
+    t = _core.number(threshold, fn, "threshold", 0.0, open_lo=not lmeds)
     out, po = mat3_out()
     mask = np.zeros(n, dtype=np.uint8)
-    info = ffi.new("p2_robust_info *")
-    info.size = ffi.sizeof("p2_robust_info")
+    info = _core.new_sized("p2_robust_info *")
     rc = c_fn(po, info, ffi.cast("unsigned char *", ffi.from_buffer(mask)), n,
               ptr("double *", s), ptr("double *", d), t, opt, ffi.NULL, 0)
     del q  # kept alive through the call
@@ -173,7 +151,8 @@ def _robust(c_fn, fn: str, method: str, src: Any, dst: Any, threshold: float,
         e.function = fn
         raise e
     if rc:
-        raise _args.fail(fn, rc, _RULES, {"src": s, "dst": d, "quality": quality})
+        raise _core.error(fn, rc, {"src": s, "dst": d, "quality": quality}, cname=c_fn.__name__,
+                          invalid=_ROBUST_INVALID)
     # H is in the natural form of every estimator (README), from C
     mk = mask.astype(bool)
     mk.flags.writeable = False
@@ -248,11 +227,10 @@ def robust_work_size(n: int, refine: Any = "robust", quality: bool = False) -> i
     """The bytes of workspace the robust estimators need for n matches
     (p2_robust_work_size); the Python functions let the library allocate it."""
     fn = "robust_work_size"
-    opt = ffi.new("p2_robust_options *")
-    opt.size = ffi.sizeof("p2_robust_options")
-    opt.refine = _choice(REFINES, refine, fn, "refine")
-    n = _args.integer(n, fn, "n", 2, _SIZE_MAX)
-    if _args.flag(quality, fn, "quality"):  # n finite entries: the size is the same
+    opt = _core.new_sized("p2_robust_options *")
+    opt.refine = _core.choice(refine, REFINES, fn, "refine", REFINES.values())
+    n = _core.integer(n, fn, "n", 2, _SIZE_MAX)
+    if _core.flag(quality, fn, "quality"):  # n finite entries: the size is the same
         try:
             keep = np.zeros(n)
         except (MemoryError, ValueError):
@@ -261,8 +239,7 @@ def robust_work_size(n: int, refine: Any = "robust", quality: bool = False) -> i
     out = ffi.new("size_t *")
     rc = lib.p2_robust_work_size(out, n, opt)
     if rc:
-        raise _args.fail(fn, rc, {InvalidArgument: f"n = {n} needs a workspace larger than a "
-                                                   "size_t"})
+        raise _core.error(fn, rc, invalid=f"n = {n} needs a workspace larger than a size_t")
     return int(out[0])
 
 

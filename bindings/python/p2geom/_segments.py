@@ -12,8 +12,8 @@ from typing import Any
 
 import numpy as np
 
-from . import _args
-from ._core import InvalidArgument, NonFinite, OutOfMemory, ffi, lib
+from . import _core
+from ._core import InvalidArgument, ffi, lib
 
 __all__ = ["line_segments", "line_segments_work_size"]
 
@@ -25,17 +25,9 @@ _LUMA = np.array([0.299, 0.587, 0.114], dtype=np.float32)
 
 def _grey(image: Any, fn: str = "line_segments") -> np.ndarray:
     """A 2-D array of one of the three sample types, the picture's grey."""
-    _args.refuse_masked(image, fn, "image")
-    try:
-        a = np.asarray(image)
-    except (TypeError, ValueError) as e:  # ragged lists
-        raise TypeError(f"{fn}: image must be an array of samples ({e})") from None
-    if a.dtype.kind not in "fiu":
-        raise TypeError(f"{fn}: image must be real samples (uint8, uint16 or float32), not "
-                        f"{a.dtype} data")
-    if a.dtype.newbyteorder("=") not in _TYPES:
+    a = _core.samples(image, fn, kinds="uint8, uint16 or float32")
+    if a.dtype not in _TYPES:
         raise InvalidArgument(f"{fn}: image must be uint8, uint16 or float32, not {a.dtype}")
-    a = a.astype(a.dtype.newbyteorder("="), copy=False)
     if a.ndim == 3 and 1 <= a.shape[2] <= 4:
         if a.shape[2] <= 2:           # grey, grey + alpha
             a = a[:, :, 0]
@@ -53,17 +45,14 @@ def _grey(image: Any, fn: str = "line_segments") -> np.ndarray:
 
 
 def _options(scale: Any, log_eps: Any, fn: str):
-    opt = ffi.new("p2_segments_options *")
-    opt.size = ffi.sizeof("p2_segments_options")
-    opt.scale = _args.number(scale, fn, "scale", 1 / 256, 1.0)
-    opt.log_eps = _args.number(log_eps, fn, "log_eps")
+    opt = _core.new_sized("p2_segments_options *")
+    opt.scale = _core.number(scale, fn, "scale", 1 / 256, 1.0)
+    opt.log_eps = _core.number(log_eps, fn, "log_eps")
     return opt
 
 
-_RULES = {InvalidArgument: "the picture is too large: a side above 2^24, or 2^32 points or "
-                           "more after resampling by scale",
-          NonFinite: "a float32 sample is NaN, infinite or above 2^48 / 255 in magnitude",
-          OutOfMemory: "the workspace could not be allocated"}
+_SEGMENTS_INVALID = ("the picture is too large: a side above 2^24, or 2^32 points or more "
+                     "after resampling by scale")
 
 
 def line_segments_work_size(width: int, height: int, *, scale: float = 0.8) -> int:
@@ -71,12 +60,12 @@ def line_segments_work_size(width: int, height: int, *, scale: float = 0.8) -> i
     picture (p2_line_segments_work_size); the Python function lets the
     library allocate it."""
     fn = "line_segments_work_size"
-    w = _args.integer(width, fn, "width", 1, 1 << 24)
-    h = _args.integer(height, fn, "height", 1, 1 << 24)
+    w = _core.integer(width, fn, "width", 1, 1 << 24)
+    h = _core.integer(height, fn, "height", 1, 1 << 24)
     out = ffi.new("size_t *")
     rc = lib.p2_line_segments_work_size(out, w, h, _options(scale, 0.0, fn))
     if rc:
-        raise _args.fail(fn, rc, _RULES)
+        raise _core.error(fn, rc, invalid=_SEGMENTS_INVALID)
     return int(out[0])
 
 
@@ -112,5 +101,5 @@ def line_segments(image: Any, *, scale: float = 0.8, log_eps: float = 0.0) -> np
             break
         cap = int(count[0])
     if rc:
-        raise _args.fail(fn, rc, _RULES)
+        raise _core.error(fn, rc, invalid=_SEGMENTS_INVALID)
     return out[:int(count[0])].copy()

@@ -4,10 +4,10 @@ path that interprets it.  Private.
 Every such function is one entry, declared where the function is
 documented: a stub carrying the public signature and docstring, and the
 decorator :func:`entry` naming its C function and what the stub's
-signature cannot say (the shapes of ``double *`` arguments, the rules of
-its failures, the form of its result)::
+signature cannot say (the shapes of ``double *`` arguments, the form of
+its result; the words of its failures are the man page's, p2_status_rule)::
 
-    @entry("p2_join", rules={Degenerate: "x and y coincide"})
+    @entry("p2_join")
     def join(x: ArrayLike, y: ArrayLike, tol: float = DEFAULT_TOL) -> NDArray[np.float64]:
         \"\"\"The line x × y …\"\"\"
 
@@ -25,59 +25,35 @@ One call of the function, whatever the input form:
    object, string, bytes and masked data, a TypeError naming function and
    argument), the core shape checked, its leading dimensions the stack;
 2. the scalars checked (:func:`_core.check_tol`, :func:`_core.integer`,
-   :func:`_core.real_scalar`);
+   :func:`_core.number`);
 3. the stacks broadcast as numpy.linalg broadcasts them (an operand of one
    element has stride 0, no copy);
 4. one call of the C stack loop ``p2py_loop_NAME`` that p2geom_build.py
    generated from the prototype, which calls the C function on each
    element: a scalar call is a stack of one;
 5. a status other than P2_OK raises :func:`_core.error`'s exception: the
-   function, the rule (the entry's, else the C library's), the index of
+   function, the C library's rule of the code (p2_status_rule), the index of
    the failing element of a stack, the argument that holds a NaN;
 6. the outputs in their natural form: a scalar for a scalar call (float,
    int, bool, or the entry's enum), arrays for a stack, then the entry's
    ``result``.
 
-Why this path and not a numpy gufunc (the measurement)
-------------------------------------------------------
-Per-call cost in µs, best of 5 × 20000 calls of the thread's CPU time,
-numpy 2.4, CPython 3.11, cffi 1.15, on the shared 2-core build machine
-(load 2–7; the figures move by ±30 % between runs)::
-
-    input form     np.linalg det   np.matmul    a generic cffi call (prototype)
-                   (3,3) gufunc    (3,3)·(3,)   join   map_point
-    float64            0.80          0.90       0.89     0.89
-    float32            0.81          0.89       1.57     1.65
-    int                1.10          0.84       2.32     1.69
-    list               1.46          1.79       1.39     1.84
-    (1, 3)             1.23          1.61       6.55     7.41  (np.broadcast_shapes: 1.8)
-
-A gufunc costs 0.8–1.8 µs before any checking of its own, refuses
-nothing that numpy casts safely (bool is a "safe" cast to float64), can
-report a C status only through a Python error set inside its loop, and
-needs numpy's headers at build time (numpy >= 2 for the limited API of the
-one abi3 wheel).  The generic cffi call is as fast on float64 and lists;
-its slow cases were the conversions and np.broadcast_shapes, which this
-path avoids (no broadcast_shapes for equal or single-element stacks, one
-astype).  So the path is cffi: one crossing per call, the stack loop
-generated in C, the rules here.  _direct.c's hand copy of numpy's array
-struct (0.19 µs on float64, 5–10 µs on every other form), the
-hand-written loops and the exec-generated wrappers are gone.
-
-The result (``python3 bench/bench_python.py --forms``, same machine)::
-
-    per call, µs    float64 float32  int  list (1, ...) non-contig tol 0-d
-    join              1.27   1.70   1.73  1.99   2.87     1.76     1.73
-    map_point         1.32   1.98   1.94  2.59   3.10     1.97     2.64
-    incident          1.10   1.72   1.72  2.07   2.95     1.84     1.66
-    mat3_inverse      0.96   1.41   1.39  1.91   2.29     1.41     1.45
-    conic_classify    2.28   2.69   2.72  3.10   3.30     2.81     2.81
-
-The floor is the cffi crossing itself: ``p2py_loop_join`` called with
-three ``ffi.from_buffer`` and one ``numpy.empty`` costs 0.6–0.8 µs.
-Lists (whose conversion is 0.2–0.3 µs an argument), stacks of one
-(their shapes are taken apart in Python) and entries of two outputs stay
-above 2 µs; going below needs a call that does not cross through cffi.
+Why this path and not a numpy gufunc
+------------------------------------
+Measured (the figures: bench/README.md, "The one call path"): a gufunc
+(np.linalg.det, np.matmul) costs 0.8–1.8 µs a call before any checking of
+its own, refuses nothing that numpy casts safely (bool is a "safe" cast to
+float64), can report a C status only through a Python error set inside
+its loop, and needs numpy's headers at build time (numpy >= 2 for the
+limited API of the one abi3 wheel).  The generic cffi call is as fast on
+float64 and lists; its slow cases were the conversions and
+np.broadcast_shapes, which this path avoids (no broadcast_shapes for
+equal or single-element stacks, one astype).  So the path is cffi: one
+crossing per call, the stack loop generated in C, the rules here.
+_direct.c's hand copy of numpy's array struct (0.19 µs on float64, 5–10 µs
+on every other form), the hand-written loops and the exec-generated
+wrappers are gone.  The floor is the cffi crossing itself (0.6–0.8 µs);
+lists, stacks of one and entries of two outputs stay above 2 µs.
 """
 from __future__ import annotations
 
@@ -88,7 +64,7 @@ from typing import Any, Callable, Dict, List, NamedTuple, Optional, Tuple
 import numpy as np
 
 from ._core import (F64, _INT_MAX, _INT_MIN, broadcast, check_tol, core, error,
-                    ffi, index_of, integer, lib, real, real_scalar)
+                    ffi, index_of, integer, lib, real, number)
 
 #: The table: every entry by its Python name.
 TABLE: Dict[str, "Entry"] = {}
@@ -155,13 +131,13 @@ class Out(NamedTuple):
 class Entry:
     """One function of the table (see the module docstring)."""
 
-    def __init__(self, stub: Callable, cname: str, rules: Optional[dict], shapes: dict,
+    def __init__(self, stub: Callable, cname: str, shapes: dict,
                  outs: Tuple, forms: Tuple, ranges: dict, result: Optional[Callable],
                  convert: dict, defaults_to: dict, name: Optional[str], labels: dict,
                  reroute: Optional[Tuple] = None):
         import inspect
         self.name = name or stub.__name__
-        self.cname, self.rules, self.result = cname, rules, result
+        self.cname, self.result = cname, result
         self.loop = getattr(lib, "p2py_loop_" + cname[3:], None)
         cargs = ffi.typeof(getattr(lib, cname)).args
         params = list(inspect.signature(stub).parameters.values())
@@ -250,7 +226,7 @@ class Entry:
                 if v is None and default_to is not None:
                     v = args[default_to]
                 if type(v) is not _ndarray or v.dtype is not F64 or not v.flags.c_contiguous:
-                    v = real(v, name, fn)
+                    v = real(v, fn, name)
                 if convert is not None:
                     v = convert(v)
                 if v.shape != shape:  # a stack, or a wrong shape
@@ -260,7 +236,7 @@ class Entry:
             elif kind == 1:
                 cargs.append(v if type(v) is float and 0.0 <= v < _INF else check_tol(v, fn, name))
             elif kind == 2:
-                cargs.append(real_scalar(v, fn, name))
+                cargs.append(number(v, fn, name, finite=False))
             else:
                 cargs.append(integer(v, fn, name, lo, hi))
         rc = self.loop(*cargs)
@@ -278,7 +254,7 @@ class Entry:
         for a, v in zip(self.args, args):
             if a.kind == "array":
                 try:
-                    named[a.name] = real(v, a.name, self.name)
+                    named[a.name] = real(v, self.name, a.name)
                 except (TypeError, ValueError):
                     pass
         return named
@@ -298,7 +274,7 @@ class Entry:
             if kind == 0:
                 if v is None and default_to is not None:
                     v = vals[default_to]
-                v = real(v, name, fn)
+                v = real(v, fn, name)
                 if convert is not None:
                     v = convert(v)
                 if self.reroute and name == self.reroute[0] and v.shape[-1:] == self.reroute[1]:
@@ -312,7 +288,7 @@ class Entry:
             elif kind == 1:
                 v = check_tol(v, fn, name)
             elif kind == 2:
-                v = real_scalar(v, fn, name)
+                v = number(v, fn, name, finite=False)
             else:
                 v = integer(v, fn, name, lo, hi)
             vals[i] = v
@@ -347,23 +323,17 @@ class Entry:
             rc = self.loop(*cargs)
             if rc:
                 raise self._error(rc, index_of(batch, failed[0] if k > 1 else 0), vals)
-        return outs if raw else self._form(outs, True)
+        return outs if raw else self._form(outs)
 
     def _error(self, rc: int, index: Any, vals: Any) -> Exception:
         arrays = vals if isinstance(vals, dict) else {
             self.args[i].name: vals[i] for i in self.arrays}
-        return error(self.name, int(rc), self.rules, index, arrays, self.cname)
+        return error(self.name, int(rc), arrays, index=index, cname=self.cname)
 
-    def _form(self, outs: List[np.ndarray], stacked: bool) -> Any:
-        res = []
-        for o, a in zip(self.outs, outs):
-            if o.form is bool:
-                a = a.astype(bool) if stacked else bool(a)
-            elif not stacked and o.shape == () and o.dtype.names is None:
-                a = float(a) if a.dtype == F64 else int(a)
-                if o.form is not None:
-                    a = o.form(a)
-            res.append(a)
+    def _form(self, outs: List[np.ndarray]) -> Any:
+        """The natural form of a stack's outputs: bool arrays for the
+        entry's bool outputs, then its result."""
+        res = [a.astype(bool) if o.form is bool else a for o, a in zip(self.outs, outs)]
         if self.result is not None:
             return self.result(*res)
         return res[0] if len(res) == 1 else tuple(res)
@@ -464,7 +434,7 @@ def _unrolled(e: Entry) -> Optional[Callable]:
                                dict(zip((n0, n1, n2), given)))
         if single:
             return outs[0].astype(bool) if form is bool else outs[0]
-        return e._form(outs, True)
+        return e._form(outs)
 
     def call(c, tol, o, named):
         """The loop on one element, the error, the result's form."""
@@ -485,7 +455,7 @@ def _unrolled(e: Entry) -> Optional[Callable]:
 
     def t1(a, tol=0.0):
         if type(a) is not _ndarray or a.dtype is not F64 or not a.flags.c_contiguous:
-            a = real(a, n0, fn)
+            a = real(a, fn, n0)
         if a.shape != s0:
             return stack((a,), tol if T else 0.0)
         if T and (type(tol) is not float or not 0.0 <= tol < _INF):
@@ -504,9 +474,9 @@ def _unrolled(e: Entry) -> Optional[Callable]:
 
     def t2(a, b, tol=0.0):
         if type(a) is not _ndarray or a.dtype is not F64 or not a.flags.c_contiguous:
-            a = real(a, n0, fn)
+            a = real(a, fn, n0)
         if type(b) is not _ndarray or b.dtype is not F64 or not b.flags.c_contiguous:
-            b = real(b, n1, fn)
+            b = real(b, fn, n1)
         if a.shape != s0 or b.shape != s1:
             return stack((a, b), tol if T else 0.0)
         if T and (type(tol) is not float or not 0.0 <= tol < _INF):
@@ -525,11 +495,11 @@ def _unrolled(e: Entry) -> Optional[Callable]:
 
     def t3(a, b, c, tol=0.0):
         if type(a) is not _ndarray or a.dtype is not F64 or not a.flags.c_contiguous:
-            a = real(a, n0, fn)
+            a = real(a, fn, n0)
         if type(b) is not _ndarray or b.dtype is not F64 or not b.flags.c_contiguous:
-            b = real(b, n1, fn)
+            b = real(b, fn, n1)
         if type(c) is not _ndarray or c.dtype is not F64 or not c.flags.c_contiguous:
-            c = real(c, n2, fn)
+            c = real(c, fn, n2)
         if a.shape != s0 or b.shape != s1 or c.shape != s2:
             return stack((a, b, c), tol if T else 0.0)
         if T and (type(tol) is not float or not 0.0 <= tol < _INF):
@@ -545,7 +515,7 @@ def _unrolled(e: Entry) -> Optional[Callable]:
     return (t0, t1, t2, t3)[len(arrays)]
 
 
-def entry(cname: str, rules: Optional[dict] = None, shapes: Optional[dict] = None,
+def entry(cname: str, shapes: Optional[dict] = None,
           outs: Tuple = (), forms: Tuple = (), ranges: Optional[dict] = None,
           result: Optional[Callable] = None, convert: Optional[dict] = None,
           defaults_to: Optional[dict] = None, name: Optional[str] = None,
@@ -563,7 +533,7 @@ def entry(cname: str, rules: Optional[dict] = None, shapes: Optional[dict] = Non
     the call when that argument's last dimension is that one instead of its
     core shape's (map_point's inhomogeneous points)."""
     def make(stub: Callable) -> Callable:
-        e = Entry(stub, cname, rules, shapes or {}, outs, forms, ranges or {}, result,
+        e = Entry(stub, cname, shapes or {}, outs, forms, ranges or {}, result,
                   convert or {}, defaults_to or {}, name, labels or {}, reroute)
         code = stub.__code__
         t = _unrolled(e) or _templates(e.__call__)[code.co_argcount]

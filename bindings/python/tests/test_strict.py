@@ -4,6 +4,7 @@ input other than being it is refused, enum and size arguments are never
 truncated, and every error names the function, the argument and the rule."""
 import numpy as np
 import pytest
+from conftest import c_rule
 
 import p2geom as p2
 
@@ -136,13 +137,13 @@ def test_size_arguments_are_not_truncated(n, exc):
 
 def test_tolerances(rng):
     for bad in (-1.0, np.nan, np.inf):
-        with pytest.raises(p2.InvalidArgument, match=r"join: tol must be finite and >= 0"):
+        with pytest.raises(p2.InvalidArgument, match=r"join: tol must be a finite number >= 0"):
             p2.join([1.0, 0, 1], [0, 1.0, 1], tol=bad)
         with pytest.raises(p2.InvalidArgument, match=r"homography: tol"):
             p2.homography(SQ, SQ * 2, method="4pt", tol=bad)
         with pytest.raises(p2.InvalidArgument, match=r"homography_estimate: ftol"):
             p2.homography_estimate(SRC, DST, ftol=bad)
-    with pytest.raises(p2.InvalidArgument, match="join: tol must be finite"):
+    with pytest.raises(p2.InvalidArgument, match="join: tol = an integer of 2001 bits, beyond the range of a double"):
         p2.join([1.0, 0, 1], [0, 1.0, 1], tol=2 ** 2000)  # not cffi's OverflowError
     with pytest.raises(TypeError, match="join: tol must be a real number"):
         p2.join([1.0, 0, 1], [0, 1.0, 1], tol="1e-9")
@@ -163,7 +164,7 @@ def test_errors_name_function_argument_and_rule():
         p2.homography(SRC, DST, weights=-np.ones(10))
     with pytest.raises(p2.NonFinite, match=r"^homography: NaN or infinity in dst$"):
         p2.homography(SRC, np.where(DST > 0.5, np.inf, DST))
-    with pytest.raises(p2.Degenerate, match=r"^homography: the correspondences do not "):
+    with pytest.raises(p2.Degenerate, match=c_rule("homography", "p2_homography_dlt", p2.Degenerate)):
         p2.homography(np.c_[np.arange(10.0), np.arange(10.0)], DST)
     with pytest.raises(p2.InvalidArgument, match=r"^homography_estimate: 3 correspondences"):
         p2.homography_estimate(SRC[:3], DST[:3])
@@ -171,7 +172,7 @@ def test_errors_name_function_argument_and_rule():
         p2.map_points(H, np.ones((4, 3)))
     with pytest.raises(p2.InvalidArgument, match=r"^join: the stacks of x \(2,\), y \(3,\)"):
         p2.join(np.ones((2, 3)), np.ones((3, 3)))
-    with pytest.raises(p2.Degenerate, match=r"^map_points: H is zero"):
+    with pytest.raises(p2.Degenerate, match=c_rule("map_points", "p2_map_points", p2.Degenerate)):
         p2.map_points(np.zeros((3, 3)), SRC)
     e = pytest.raises(p2.Degenerate, p2.join, [1.0, 0, 1], [2.0, 0, 2])
     assert e.value.function == "join" and e.value.code == p2.Degenerate.code
@@ -253,7 +254,7 @@ def test_the_hand_written_calls_name_function_and_rule():
         p2.ellipse_distances([0.0, 0.0, -2.0, 1.0, 0.0], SRC)
     with pytest.raises(p2.Degenerate, match=r"^affine_compose: .*lambda1 or lambda2 is 0"):
         p2.affine_compose(0.1, 0.2, 0.0, 0.0)
-    with pytest.raises(p2.InvalidArgument, match=r"^affine_compose: theta is beyond"):
+    with pytest.raises(p2.InvalidArgument, match=r"^affine_compose: theta = an integer of \d+ bits, beyond the range of a double"):
         p2.affine_compose(2 ** 2000, 0.2, 2.0, 1.0)
     with pytest.raises(TypeError, match=r"^affine_compose: phi must be a real number"):
         p2.affine_compose(0.1, "0.2", 2.0, 1.0)
