@@ -268,8 +268,8 @@ def map_points_flagged(H: ArrayLike, xy: ArrayLike, tol: float = DEFAULT_TOL,
     flags are map_points' bit for bit.  Only H is checked first (NonFinite,
     Degenerate when zero), before anything is written."""
     fn = "map_points_flagged"
-    h = affine_as_h(_core.real_array(H, fn, "H"))
-    a = _core.real_array(xy, fn, "xy")
+    h = affine_as_h(_core.real(H, fn, "H"))
+    a = _core.real(xy, fn, "xy")
     if a.ndim == 3 and a.shape[1] == 1 and a.shape[2] == 2 and h.ndim == 2:
         a = a.reshape(-1, 2)  # cv2's (n, 1, 2)
     lh = _core.core(h, (3, 3), fn, "H")
@@ -284,8 +284,7 @@ def map_points_flagged(H: ArrayLike, xy: ArrayLike, tol: float = DEFAULT_TOL,
     if bad.any():  # every H checked before anything is written
         j = int(np.flatnonzero(bad)[0])
         rc = lib.P2_ENONFINITE if not np.isfinite(h2[j]).all() else lib.P2_EDEGENERATE
-        raise _core.error(fn, int(rc), None, _core.index_of(batch, j), {"H": h},
-                          "p2_map_points_flagged")
+        raise _core.error(fn, int(rc), {"H": h}, _core.index_of(batch, j))
     res = _core.out_array(out, batch + (n, 2), fn, {"xy": a, "H": h}, same_ok=a)
     a2 = a if la == batch else np.ascontiguousarray(np.broadcast_to(a, batch + (n, 2)))
     r3, a3 = res.reshape(-1, n, 2), a2.reshape(-1, n, 2)
@@ -295,6 +294,5 @@ def map_points_flagged(H: ArrayLike, xy: ArrayLike, tol: float = DEFAULT_TOL,
         rc = lib.p2_map_points_flagged(ptr("double *", r3[j]), count, ptr("unsigned char *", f2[j]),
                                        ptr("p2_mat3 *", h2[j]), n, ptr("double *", a3[j]), t)
         if rc:
-            raise _core.error(fn, rc, None, _core.index_of(batch, j), {"H": h, "xy": a},
-                              "p2_map_points_flagged")
+            raise _core.error(fn, rc, {"H": h, "xy": a}, _core.index_of(batch, j))
     return res, flags
