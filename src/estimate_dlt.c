@@ -146,6 +146,42 @@ int p2__dlt_finish(p2_mat3 *h, p2_dlt_info *info, const double *sv, const double
  * determined by the n x 9 matrix B = [P  -XP  -YP]: the rows emitted are
  * B's, and point_reduce turns B's R into the system of A.
  */
+/*
+ * A full block of consecutive weighted points, all of positive weight (the
+ * robust final fit's): the rows of the general loop below, the same
+ * products in the same order, one column at a time so that the loops
+ * vectorise.  0 (q untouched but for its buffer) when a weight is 0.
+ */
+static inline int weighted_block(p2__qr *q, const p2__dlt *d, size_t lo)
+{
+    const p2__sim2 ts = d->ts, td = d->td;
+    const double *a = d->src + 2 * lo, *b = d->dst + 2 * lo;
+    double sw[P2_QR_BLOCK], u[P2_QR_BLOCK], v[P2_QR_BLOCK];
+    int zero = 0;
+    for (int i = 0; i < P2_QR_BLOCK; i++) {
+        sw[i] = p2__sel_sqrtw(&d->sel, lo + (size_t)i);
+        zero |= sw[i] == 0.0;
+    }
+    if (zero)
+        return 0;
+    for (int i = 0; i < P2_QR_BLOCK; i++) {
+        q->blk[0][i] = sw[i] * (ts.s * (a[2 * i] - ts.cx));
+        q->blk[1][i] = sw[i] * (ts.s * (a[2 * i + 1] - ts.cy));
+        q->blk[2][i] = sw[i];
+        u[i] = -(td.s * (b[2 * i] - td.cx));
+        v[i] = -(td.s * (b[2 * i + 1] - td.cy));
+    }
+    for (int i = 0; i < P2_QR_BLOCK; i++) {
+        q->blk[3][i] = u[i] * q->blk[0][i];
+        q->blk[4][i] = u[i] * q->blk[1][i];
+        q->blk[5][i] = u[i] * sw[i];
+        q->blk[6][i] = v[i] * q->blk[0][i];
+        q->blk[7][i] = v[i] * q->blk[1][i];
+        q->blk[8][i] = v[i] * sw[i];
+    }
+    return 1;
+}
+
 P2_CLONES static int point_rows(p2__qr *q, const p2__dlt *d, size_t lo, size_t hi)
 {
     const p2__sim2 ts = d->ts, td = d->td;
@@ -171,6 +207,8 @@ P2_CLONES static int point_rows(p2__qr *q, const p2__dlt *d, size_t lo, size_t h
             q->blk[7][i] = v[i] * q->blk[1][i];
             q->blk[8][i] = v[i];
         }
+        r = P2_QR_BLOCK;
+    } else if (w && !d->sel.idx && hi - lo == P2_QR_BLOCK && weighted_block(q, d, lo)) {
         r = P2_QR_BLOCK;
     } else {
         for (size_t k = lo; k < hi; k++) {
