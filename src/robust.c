@@ -453,6 +453,21 @@ static double lmeds_threshold(double med_r2, size_t n, int m)
     return t > LMEDS_FLOOR ? t : LMEDS_FLOOR;
 }
 
+/* the model of the t-th sample, or the rule that refused it (named 0: any
+ * nonzero rule) */
+static int draw_model(p2_mat3 *g, p2__sampler *smp, const struct state *st, int t, int named)
+{
+    const int m = st->mdl->m;
+    size_t idx[4];
+    double ss[8], sd[8];
+    p2__sampler_draw(smp, idx, t);
+    for (int j = 0; j < m; j++) {
+        memcpy(ss + 2 * j, st->xs + 2 * idx[j], 2 * sizeof *ss);
+        memcpy(sd + 2 * j, st->xd + 2 * idx[j], 2 * sizeof *sd);
+    }
+    return st->mdl->minimal(g, ss, sd, named);
+}
+
 /* the hypothesise-and-verify loop */
 static void search(struct search *r, struct state *st)
 {
@@ -477,16 +492,9 @@ static void search(struct search *r, struct state *st)
         }
         size_t idx[4];
         double ss[8], sd[8];
-        p2__sampler_draw(&smp, idx, t);
-        for (int j = 0; j < m; j++) {
-            memcpy(ss + 2 * j, st->xs + 2 * idx[j], 2 * sizeof *ss);
-            memcpy(sd + 2 * j, st->xd + 2 * idx[j], 2 * sizeof *sd);
-        }
         p2_mat3 g;
-        int bad = st->mdl->minimal(&g, ss, sd);
-        if (bad) {
+        if (draw_model(&g, &smp, st, t, 0)) {
             r->degenerate++;
-            why[bad]++;
             continue;
         }
         size_t count;
@@ -536,7 +544,17 @@ static void search(struct search *r, struct state *st)
                                 set->max_iter);
     }
     r->iterations = t - 1;
-    r->failure = r->degenerate == r->iterations ? main_failure(why) : P2_ROBUST_FAIL_SUPPORT;
+    r->failure = P2_ROBUST_FAIL_SUPPORT;
+    if (r->degenerate == r->iterations) {
+        /* every sample refused: the same samples again (the draws of a
+         * search without a model are its samples alone), each named */
+        p2__sampler_init(&smp, set->seed, st->n, m, st->order, set->max_iter);
+        for (t = 1; t <= r->iterations; t++) {
+            p2_mat3 g;
+            why[draw_model(&g, &smp, st, t, 1)]++;
+        }
+        r->failure = main_failure(why);
+    }
 }
 
 /*
@@ -597,11 +615,11 @@ static double wide_factor(struct state *st, const p2_mat3 *g)
 #define IRLS_ROUNDS 5
 #define IRLS_STOP 2e-3
 
+/* st->mask holds the inliers of g within t (finish's refits leave them) */
 static int irls(struct state *st, p2_mat3 *g)
 {
     const int m = st->mdl->m;
     const double band2 = IRLS_BAND * IRLS_BAND * st->sc.t2;
-    p2__mark(st->mask, &st->sc, g, st->n, st->xs, st->xd);
     double sigma = p2__inlier_sigma(st->cw, &st->sc, g, st->mask, st->n, st->xs, st->xd);
     double c = IRLS_TUNE * sigma, t = sqrt(st->sc.t2);
     c = c < IRLS_MIN * t ? IRLS_MIN * t : c > t ? t : c;
@@ -825,7 +843,7 @@ static int run(struct state *st, p2_mat3 *h, p2_robust_info *info, unsigned char
     size_t count;
     if (n == (size_t)m) {
         /* no redundancy: the exact model through the sample, all inliers */
-        o.failure = st->mdl->minimal(&g, st->xs, st->xd);
+        o.failure = st->mdl->minimal(&g, st->xs, st->xd, 1);
         if (o.failure) {
             put_info(info, &o, 0);
             return P2_EDEGENERATE;

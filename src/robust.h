@@ -19,8 +19,10 @@ typedef struct p2__robust_model {
     int m;  /* the minimal sample size */
     /* the model through the m matches (2m doubles each side, conditioned
      * coordinates): 0, or for a degenerate sample the rule that refused it
-     * (an enum p2_robust_failure) */
-    int (*minimal)(p2_mat3 *h, const double *src, const double *dst);
+     * (an enum p2_robust_failure; named 0: some nonzero rule, without the
+     * tests that name the image, for the search, which names them only
+     * when every sample was refused) */
+    int (*minimal)(p2_mat3 *h, const double *src, const double *dst, int named);
     /* the least-squares model of n weighted matches (the DLT or the fit) */
     int (*refit)(p2_mat3 *h, size_t n, const double *src, const double *dst, const double *w);
     int refines;   /* 1 when the P2_COST_* refinement applies (homographies) */

@@ -69,7 +69,7 @@ static int which_image(const double *src, const double *dst, int k)
  * w_i of one sign, i.e. no point of the sample mapped behind the camera.
  * H is returned with that sign positive.
  */
-static int homography_minimal(p2_mat3 *h, const double *src, const double *dst)
+static int homography_minimal(p2_mat3 *h, const double *src, const double *dst, int named)
 {
     p2_mat3 g;
     int why = 0;
@@ -83,6 +83,8 @@ static int homography_minimal(p2_mat3 *h, const double *src, const double *dst)
         *h = g;
         return 0;
     }
+    if (!named)
+        return why;
     /* refused: a collinear image names the rule (a model through three
      * collinear images is singular or folds, whichever test sees it) */
     return flat(src, 4) ? P2_ROBUST_FAIL_COLLINEAR_SRC
@@ -105,10 +107,10 @@ static int homography_refit(p2_mat3 *h, size_t n, const double *src, const doubl
 
 /* three points collinear in the source (R11 singular) or the destination
  * (A singular) are refused by the fit's own tolerance */
-static int affine_minimal(p2_mat3 *h, const double *src, const double *dst)
+static int affine_minimal(p2_mat3 *h, const double *src, const double *dst, int named)
 {
     if (p2_affine_fit(h, 3, src, dst, NULL, TOL_COLLINEAR) != P2_OK)
-        return which_image(src, dst, 3);
+        return named ? which_image(src, dst, 3) : P2_ROBUST_FAIL_COLLINEAR_SRC;
     return 0;
 }
 
@@ -119,11 +121,11 @@ static int affine_refit(p2_mat3 *h, size_t n, const double *src, const double *d
 }
 
 /* two coincident points in either image are refused by the fit */
-static int similarity_minimal(p2_mat3 *h, const double *src, const double *dst)
+static int similarity_minimal(p2_mat3 *h, const double *src, const double *dst, int named)
 {
     if (p2_similarity_fit(h, 2, src, dst, NULL, P2_ORIENTATION_PRESERVING, TOL_COLLINEAR) !=
         P2_OK)
-        return which_image(src, dst, 2);
+        return named ? which_image(src, dst, 2) : P2_ROBUST_FAIL_COLLINEAR_SRC;
     return 0;
 }
 
@@ -135,11 +137,11 @@ static int similarity_refit(p2_mat3 *h, size_t n, const double *src, const doubl
 
 /* the rigid motion of two matches: the least-squares one (their distances
  * need not agree), refused for two coincident points */
-static int euclidean_minimal(p2_mat3 *h, const double *src, const double *dst)
+static int euclidean_minimal(p2_mat3 *h, const double *src, const double *dst, int named)
 {
     if (p2_euclidean_fit(h, 2, src, dst, NULL, P2_ORIENTATION_PRESERVING, TOL_COLLINEAR) !=
         P2_OK)
-        return which_image(src, dst, 2);
+        return named ? which_image(src, dst, 2) : P2_ROBUST_FAIL_COLLINEAR_SRC;
     return 0;
 }
 
