@@ -261,7 +261,11 @@ int p2__svd_smallest_tri(double *v, double *s, int n, const double *r, double to
         }
     }
     /* the singular values from LAPACK; the iterate when the iteration
-     * contracts by 1/4 a step or faster and settles, else the SVD's vector */
+     * contracts by 1/4 a step or faster and settles, else the SVD's vector
+     * (at once when the iteration ran and did not settle: whatever the
+     * values, the vector is then the SVD's, with its own values) */
+    if (settled == 0)
+        return p2__svd_smallest(v, s, n, n, r);
     int rc = p2__svd(s, NULL, n, n, r);
     if (rc != P2_OK)
         return rc;
