@@ -41,7 +41,7 @@
 
 /* y = A^-T b, A upper triangular n x n row-major, inv its reciprocal
  * pivots (forward substitution) */
-static void solve_upper_t(double *y, const double *a, const double *inv, const double *b, int n)
+P2_INLINE void solve_upper_t(double *y, const double *a, const double *inv, const double *b, int n)
 {
     for (int i = 0; i < n; i++) {
         double acc = b[i];
@@ -52,7 +52,7 @@ static void solve_upper_t(double *y, const double *a, const double *inv, const d
 }
 
 /* y = A^-1 y in place (back substitution) */
-static void solve_upper(double *y, const double *a, const double *inv, int n)
+P2_INLINE void solve_upper(double *y, const double *a, const double *inv, int n)
 {
     for (int i = n - 1; i >= 0; i--) {
         double acc = y[i];
@@ -68,7 +68,7 @@ static void solve_upper(double *y, const double *a, const double *inv, int n)
  * y = R^-T x_prev normalised, with the sign of R x.  The error contracts
  * by (s_n / s_(n-1))^2 a step.
  */
-static int inverse_iteration(double *x, double *y, const double *a, int n)
+P2_INLINE int iterate(double *x, double *y, const double *a, const int n)
 {
     double u[P2_SVD_MAX], z[P2_SVD_MAX], inv[P2_SVD_MAX];
     for (int i = 0; i < n; i++) {
@@ -101,6 +101,13 @@ static int inverse_iteration(double *x, double *y, const double *a, int n)
         }
     }
     return 0;
+}
+
+/* with n a constant for the DLT's 9 unknowns, so that the solves unroll
+ * (the same operations in the same order: the same bits) */
+static int inverse_iteration(double *x, double *y, const double *a, int n)
+{
+    return n == 9 ? iterate(x, y, a, 9) : iterate(x, y, a, n);
 }
 
 /*
