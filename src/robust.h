@@ -58,6 +58,9 @@ int p2__on_one_line(p2__rng *r, size_t k, const double *xy, double tol, size_t f
 
 /* ---- the sampler: uniform, or PROSAC over matches sorted by quality -- */
 
+/* draws below k (robust_sample.c): k and 2^64 mod k */
+typedef struct { uint64_t k, floor; } p2__below;
+
 typedef struct {
     p2__rng rng;
     size_t n;            /* matches */
@@ -67,6 +70,7 @@ typedef struct {
      * Chum and Matas (2005) for the current pool size */
     size_t pool;
     double t_n, t_prime;
+    p2__below all, older; /* below n; below pool - 1 (PROSAC, k 0: not yet) */
 } p2__sampler;
 
 void p2__sampler_init(p2__sampler *s, uint64_t seed, size_t n, int m, const size_t *order,

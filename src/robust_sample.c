@@ -40,16 +40,33 @@ static uint64_t next64(p2__rng *r)
     return out;
 }
 
-/* x mod k over the draws x >= 2^64 mod k: the remaining 2^64 - (2^64 mod k)
+/*
+ * x mod k over the draws x >= 2^64 mod k: the remaining 2^64 - (2^64 mod k)
  * values are a whole number of periods of k, so every residue is equally
- * likely */
-size_t p2__rng_below(p2__rng *r, size_t k)
+ * likely.  The sampler draws thousands of times below one k: its floor
+ * 2^64 mod k (a 64-bit division) is computed once per k (below_of).
+ */
+typedef p2__below below;
+
+static below below_of(size_t k)
 {
-    uint64_t kk = (uint64_t)k, floor = (0 - kk) % kk, x;
+    below b = {(uint64_t)k, (0 - (uint64_t)k) % (uint64_t)k};
+    return b;
+}
+
+static inline size_t draw_below(p2__rng *r, const below *b)
+{
+    uint64_t x;
     do
         x = next64(r);
-    while (x < floor);
-    return (size_t)(x % kk);
+    while (x < b->floor);
+    return (size_t)(x % b->k);
+}
+
+size_t p2__rng_below(p2__rng *r, size_t k)
+{
+    below b = below_of(k);
+    return draw_below(r, &b);
 }
 
 /*
@@ -73,6 +90,8 @@ void p2__sampler_init(p2__sampler *s, uint64_t seed, size_t n, int m, const size
     for (int i = 0; i < m; i++)
         t *= (double)(m - i) / (double)(n - (size_t)i);
     s->t_n = t;
+    s->all = below_of(n);
+    s->older.k = 0; /* none yet */
 }
 
 static void grow(p2__sampler *s, int t)
@@ -88,14 +107,14 @@ static void grow(p2__sampler *s, int t)
     }
 }
 
-/* k distinct indices of [0, range) appended to idx[0 .. have) */
-static void draw_distinct(p2__rng *r, size_t *idx, int have, int k, size_t range)
+/* k distinct indices of [0, b->k) appended to idx[0 .. have) */
+static void draw_distinct(p2__rng *r, size_t *idx, int have, int k, const below *b)
 {
     for (int i = have; i < have + k; i++) {
         size_t x;
         int again;
         do {
-            x = p2__rng_below(r, range);
+            x = draw_below(r, b);
             again = 0;
             for (int j = 0; j < i; j++)
                 again |= idx[j] == x;
@@ -107,15 +126,17 @@ static void draw_distinct(p2__rng *r, size_t *idx, int have, int k, size_t range
 void p2__sampler_draw(p2__sampler *s, size_t *idx, int t)
 {
     if (!s->order) {
-        draw_distinct(&s->rng, idx, 0, s->m, s->n);
+        draw_distinct(&s->rng, idx, 0, s->m, &s->all);
         return;
     }
     grow(s, t);
     if (s->pool < s->n) {
         idx[0] = s->pool - 1; /* the newest of the pool */
-        draw_distinct(&s->rng, idx, 1, s->m - 1, s->pool - 1);
+        if (s->older.k != s->pool - 1)
+            s->older = below_of(s->pool - 1);
+        draw_distinct(&s->rng, idx, 1, s->m - 1, &s->older);
     } else {
-        draw_distinct(&s->rng, idx, 0, s->m, s->n);
+        draw_distinct(&s->rng, idx, 0, s->m, &s->all);
     }
     for (int i = 0; i < s->m; i++)
         idx[i] = s->order[idx[i]];
