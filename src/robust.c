@@ -126,6 +126,18 @@ static int by_quality(const void *pa, const void *pb)
     return (a->i > b->i) - (a->i < b->i);
 }
 
+/* the refits of local optimisation by their inlier sets (lo_refit) */
+#define MEMO 8
+
+struct memo {
+    unsigned char *bits; /* cap slots of `bytes` each, in mask2 */
+    size_t bytes;
+    int cap, used, next;
+    uint64_t key[MEMO];
+    int ok[MEMO];
+    p2_mat3 f[MEMO];
+};
+
 struct state {
     const p2__robust_model *mdl;
     const struct settings *set;
@@ -138,6 +150,9 @@ struct state {
     void *refine_work;
     int lo_runs;
     p2__rng lo_rng;           /* the inner RANSAC's subsets */
+    /* the last local optimisation's refits (none before the first; finish
+     * reads it once, before its marks overwrite mask2) */
+    struct memo memo;
 };
 
 static void carve(struct state *st, void *buf)
@@ -225,16 +240,6 @@ static int samples_needed(size_t inliers, size_t n, int m, double p, double keep
  * (Measured on bench_robust_opencv's grid: 5 to 40 % of LO's refits
  * repeat a set, most at 200 matches with 30 % outliers.)
  */
-#define MEMO 8
-
-struct memo {
-    unsigned char *bits; /* cap slots of `bytes` each */
-    size_t bytes;
-    int cap, used, next;
-    uint64_t key[MEMO];
-    int ok[MEMO];
-    p2_mat3 f[MEMO];
-};
 
 static void memo_init(struct memo *mm, struct state *st)
 {
@@ -360,13 +365,13 @@ static void inner_ransac(struct state *st, p2_mat3 *g, double *cost, size_t *cou
 static void local_opt(struct state *st, p2_mat3 *g, double *cost, size_t *count)
 {
     const int weighted = st->sc.scoring == P2_SCORE_MAGSAC;
-    struct memo mm;
-    memo_init(&mm, st);
+    struct memo *mm = &st->memo;
+    memo_init(mm, st);
     st->lo_runs++;
     for (int it = 0; it < st->set->lo_iter; it++) {
         p2_mat3 f;
         /* a set fitted before: its model cannot beat the best */
-        if (lo_refit(st, &f, &st->sc, g, weighted, weighted ? NULL : &mm) != 1)
+        if (lo_refit(st, &f, &st->sc, g, weighted, weighted ? NULL : mm) != 1)
             break;
         size_t c;
         double s = p2__score(&c, &st->sc, &f, st->n, st->xs, st->xd, *cost, NULL, 0);
@@ -397,7 +402,7 @@ static void local_opt(struct state *st, p2_mat3 *g, double *cost, size_t *count)
                 p2__scorer wide = st->sc;
                 wide.t2 = st->sc.t2 * k * k;
                 p2_mat3 f;
-                int got = lo_refit(st, &f, &wide, &cur, 0, &mm);
+                int got = lo_refit(st, &f, &wide, &cur, 0, mm);
                 if (!got)
                     break;
                 /* scored against the best: the schedule goes on from f
@@ -490,8 +495,6 @@ static void search(struct search *r, struct state *st)
             r->stop = P2_ROBUST_STOP_CONFIDENCE;
             break;
         }
-        size_t idx[4];
-        double ss[8], sd[8];
         p2_mat3 g;
         if (draw_model(&g, &smp, st, t, 0)) {
             r->degenerate++;
@@ -700,9 +703,18 @@ static size_t finish(struct state *st, p2_mat3 *g, int *rc, int *failure)
             *rc = P2_EDEGENERATE;
             return 0;
         }
-        if ((*rc = st->mdl->refit(&f, k, st->cs, st->cd, NULL)) != P2_OK)
-            return 0;
-        (void)p2__orient(&f, k, st->cs);
+        /* the first set may be one local optimisation fitted whole (k <=
+         * LO_FIT): its model, as the refit would give it again */
+        int j = round == 0 && st->memo.cap > 0 && k <= LO_FIT
+                    ? memo_find(&st->memo, st->mask, st->n) : -1;
+        st->memo.cap = 0; /* mask2 is marked below */
+        if (j >= 0 && st->memo.ok[j]) {
+            f = st->memo.f[j];
+        } else {
+            if ((*rc = st->mdl->refit(&f, k, st->cs, st->cd, NULL)) != P2_OK)
+                return 0;
+            (void)p2__orient(&f, k, st->cs);
+        }
         if (polish && refines &&
             p2_homography_refine(&e, NULL, NULL, &f, k, st->cs, st->cd, st->set->cost, NULL,
                                  st->refine_work, st->set->refine_bytes) == P2_OK) {
