@@ -126,6 +126,18 @@ static int by_quality(const void *pa, const void *pb)
     return (a->i > b->i) - (a->i < b->i);
 }
 
+/* the refits of local optimisation by their inlier sets (lo_refit) */
+#define MEMO 8
+
+struct memo {
+    unsigned char *bits; /* cap slots of `bytes` each, in mask2 */
+    size_t bytes;
+    int cap, used, next;
+    uint64_t key[MEMO];
+    int ok[MEMO];
+    p2_mat3 f[MEMO];
+};
+
 struct state {
     const p2__robust_model *mdl;
     const struct settings *set;
@@ -138,6 +150,9 @@ struct state {
     void *refine_work;
     int lo_runs;
     p2__rng lo_rng;           /* the inner RANSAC's subsets */
+    /* the last local optimisation's refits (none before the first; finish
+     * reads it once, before its marks overwrite mask2) */
+    struct memo memo;
 };
 
 static void carve(struct state *st, void *buf)
@@ -213,19 +228,92 @@ static int samples_needed(size_t inliers, size_t n, int m, double p, double keep
 #define LO_STEPS 4
 #define LO_PASSES 2
 
+/*
+ * The unweighted refits of one local optimisation, remembered by their
+ * inlier sets: the refit is a function of the set alone (thinned by a
+ * rule of the set alone), so a set seen before gives the model it gave
+ * then, without the fit.  Nor need that model be scored again: it was
+ * scored against a bound at least the current best's (the best only
+ * improves within one optimisation), so it cannot beat it now.  The sets
+ * are kept as bits in mask2 (free until finish), MEMO of them at most,
+ * the oldest replaced first; a hit is an exact comparison of the bits.
+ * (Measured on bench_robust_opencv's grid: 5 to 40 % of LO's refits
+ * repeat a set, most at 200 matches with 30 % outliers.)
+ */
+
+static void memo_init(struct memo *mm, struct state *st)
+{
+    mm->bits = st->mask2;
+    mm->bytes = (st->n + 7) / 8;
+    size_t cap = st->n / mm->bytes;
+    mm->cap = cap < MEMO ? (int)cap : MEMO;
+    mm->used = mm->next = 0;
+}
+
+/* the slot of the set in mask, packed into slot `next`; -1 when new (it
+ * then stays in `next`, to be filled by memo_keep).  The flags are 0 or 1:
+ * the product gathers eight of them into the top byte without carries
+ * (flag j to bit j). */
+static int memo_find(struct memo *mm, const unsigned char *mask, size_t n)
+{
+    unsigned char *b = mm->bits + (size_t)mm->next * mm->bytes;
+    uint64_t h = 1469598103934665603ull; /* FNV-1a of the bytes */
+    size_t i = 0, j = 0;
+    for (; i + 8 <= n; i += 8, j++) {
+        uint64_t x;
+        memcpy(&x, mask + i, 8);
+        b[j] = (unsigned char)((x * 0x0102040810204080ull) >> 56);
+        h = (h ^ b[j]) * 1099511628211ull;
+    }
+    if (i < n) {
+        unsigned char last = 0;
+        for (int l = 0; i < n; i++, l++)
+            last |= (unsigned char)(mask[i] << l);
+        b[j] = last;
+        h = (h ^ last) * 1099511628211ull;
+    }
+    mm->key[mm->next] = h;
+    for (int k = 0; k < mm->used; k++)
+        if (k != mm->next && mm->key[k] == h &&
+            memcmp(mm->bits + (size_t)k * mm->bytes, b, mm->bytes) == 0)
+            return k;
+    return -1;
+}
+
+static void memo_keep(struct memo *mm, const p2_mat3 *f, int ok)
+{
+    mm->f[mm->next] = *f;
+    mm->ok[mm->next] = ok;
+    if (mm->used < mm->cap)
+        mm->used++;
+    mm->next = (mm->next + 1) % mm->cap;
+}
+
+/* the refit to the inliers of g under sc: 1 for a new model f, 2 for the
+ * model of a set already fitted (mm, NULL for none: f not to be scored
+ * again), 0 for none */
 static int lo_refit(struct state *st, p2_mat3 *f, const p2__scorer *sc, const p2_mat3 *g,
-                    int weighted)
+                    int weighted, struct memo *mm)
 {
     size_t k = p2__mark(st->mask, sc, g, st->n, st->xs, st->xd);
     if (k <= (size_t)st->mdl->m)
         return 0;
+    if (mm && mm->cap > 0) {
+        int j = memo_find(mm, st->mask, st->n);
+        if (j >= 0) {
+            *f = mm->f[j];
+            return mm->ok[j] ? 2 : 0;
+        }
+    }
     /* thinned as it is gathered: no copy of the matches left out */
     k = p2__gather_thin(st->cs, st->cd, st->cw, st->mask, k, LO_FIT, sc, g, st->n, st->xs,
                         st->xd, weighted);
-    if (st->mdl->refit(f, k, st->cs, st->cd, weighted ? st->cw : NULL))
-        return 0;
-    (void)p2__orient(f, k, st->cs);
-    return 1;
+    int ok = st->mdl->refit(f, k, st->cs, st->cd, weighted ? st->cw : NULL) == P2_OK;
+    if (ok)
+        (void)p2__orient(f, k, st->cs);
+    if (mm && mm->cap > 0)
+        memo_keep(mm, f, ok);
+    return ok;
 }
 
 /*
@@ -277,10 +365,13 @@ static void inner_ransac(struct state *st, p2_mat3 *g, double *cost, size_t *cou
 static void local_opt(struct state *st, p2_mat3 *g, double *cost, size_t *count)
 {
     const int weighted = st->sc.scoring == P2_SCORE_MAGSAC;
+    struct memo *mm = &st->memo;
+    memo_init(mm, st);
     st->lo_runs++;
     for (int it = 0; it < st->set->lo_iter; it++) {
         p2_mat3 f;
-        if (!lo_refit(st, &f, &st->sc, g, weighted))
+        /* a set fitted before: its model cannot beat the best */
+        if (lo_refit(st, &f, &st->sc, g, weighted, weighted ? NULL : mm) != 1)
             break;
         size_t c;
         double s = p2__score(&c, &st->sc, &f, st->n, st->xs, st->xd, *cost, NULL, 0);
@@ -311,12 +402,16 @@ static void local_opt(struct state *st, p2_mat3 *g, double *cost, size_t *count)
                 p2__scorer wide = st->sc;
                 wide.t2 = st->sc.t2 * k * k;
                 p2_mat3 f;
-                if (!lo_refit(st, &f, &wide, &cur, 0))
+                int got = lo_refit(st, &f, &wide, &cur, 0, mm);
+                if (!got)
                     break;
                 /* scored against the best: the schedule goes on from f
-                 * whatever its score, which counts only when lower */
+                 * whatever its score, which counts only when lower (a
+                 * model met before cannot be) */
                 size_t c;
-                double s = p2__score(&c, &st->sc, &f, st->n, st->xs, st->xd, *cost, NULL, 0);
+                double s = got == 1 ? p2__score(&c, &st->sc, &f, st->n, st->xs, st->xd, *cost,
+                                                NULL, 0)
+                                    : INFINITY;
                 if (s < *cost)
                     *g = f, *cost = s, *count = c;
                 cur = f;
@@ -363,6 +458,21 @@ static double lmeds_threshold(double med_r2, size_t n, int m)
     return t > LMEDS_FLOOR ? t : LMEDS_FLOOR;
 }
 
+/* the model of the t-th sample, or the rule that refused it (named 0: any
+ * nonzero rule) */
+static int draw_model(p2_mat3 *g, p2__sampler *smp, const struct state *st, int t, int named)
+{
+    const int m = st->mdl->m;
+    size_t idx[4];
+    double ss[8], sd[8];
+    p2__sampler_draw(smp, idx, t);
+    for (int j = 0; j < m; j++) {
+        memcpy(ss + 2 * j, st->xs + 2 * idx[j], 2 * sizeof *ss);
+        memcpy(sd + 2 * j, st->xd + 2 * idx[j], 2 * sizeof *sd);
+    }
+    return st->mdl->minimal(g, ss, sd, named);
+}
+
 /* the hypothesise-and-verify loop */
 static void search(struct search *r, struct state *st)
 {
@@ -385,18 +495,9 @@ static void search(struct search *r, struct state *st)
             r->stop = P2_ROBUST_STOP_CONFIDENCE;
             break;
         }
-        size_t idx[4];
-        double ss[8], sd[8];
-        p2__sampler_draw(&smp, idx, t);
-        for (int j = 0; j < m; j++) {
-            memcpy(ss + 2 * j, st->xs + 2 * idx[j], 2 * sizeof *ss);
-            memcpy(sd + 2 * j, st->xd + 2 * idx[j], 2 * sizeof *sd);
-        }
         p2_mat3 g;
-        int bad = st->mdl->minimal(&g, ss, sd);
-        if (bad) {
+        if (draw_model(&g, &smp, st, t, 0)) {
             r->degenerate++;
-            why[bad]++;
             continue;
         }
         size_t count;
@@ -446,7 +547,17 @@ static void search(struct search *r, struct state *st)
                                 set->max_iter);
     }
     r->iterations = t - 1;
-    r->failure = r->degenerate == r->iterations ? main_failure(why) : P2_ROBUST_FAIL_SUPPORT;
+    r->failure = P2_ROBUST_FAIL_SUPPORT;
+    if (r->degenerate == r->iterations) {
+        /* every sample refused: the same samples again (the draws of a
+         * search without a model are its samples alone), each named */
+        p2__sampler_init(&smp, set->seed, st->n, m, st->order, set->max_iter);
+        for (t = 1; t <= r->iterations; t++) {
+            p2_mat3 g;
+            why[draw_model(&g, &smp, st, t, 1)]++;
+        }
+        r->failure = main_failure(why);
+    }
 }
 
 /*
@@ -507,11 +618,11 @@ static double wide_factor(struct state *st, const p2_mat3 *g)
 #define IRLS_ROUNDS 5
 #define IRLS_STOP 2e-3
 
+/* st->mask holds the inliers of g within t (finish's refits leave them) */
 static int irls(struct state *st, p2_mat3 *g)
 {
     const int m = st->mdl->m;
     const double band2 = IRLS_BAND * IRLS_BAND * st->sc.t2;
-    p2__mark(st->mask, &st->sc, g, st->n, st->xs, st->xd);
     double sigma = p2__inlier_sigma(st->cw, &st->sc, g, st->mask, st->n, st->xs, st->xd);
     double c = IRLS_TUNE * sigma, t = sqrt(st->sc.t2);
     c = c < IRLS_MIN * t ? IRLS_MIN * t : c > t ? t : c;
@@ -592,9 +703,18 @@ static size_t finish(struct state *st, p2_mat3 *g, int *rc, int *failure)
             *rc = P2_EDEGENERATE;
             return 0;
         }
-        if ((*rc = st->mdl->refit(&f, k, st->cs, st->cd, NULL)) != P2_OK)
-            return 0;
-        (void)p2__orient(&f, k, st->cs);
+        /* the first set may be one local optimisation fitted whole (k <=
+         * LO_FIT): its model, as the refit would give it again */
+        int j = round == 0 && st->memo.cap > 0 && k <= LO_FIT
+                    ? memo_find(&st->memo, st->mask, st->n) : -1;
+        st->memo.cap = 0; /* mask2 is marked below */
+        if (j >= 0 && st->memo.ok[j]) {
+            f = st->memo.f[j];
+        } else {
+            if ((*rc = st->mdl->refit(&f, k, st->cs, st->cd, NULL)) != P2_OK)
+                return 0;
+            (void)p2__orient(&f, k, st->cs);
+        }
         if (polish && refines &&
             p2_homography_refine(&e, NULL, NULL, &f, k, st->cs, st->cd, st->set->cost, NULL,
                                  st->refine_work, st->set->refine_bytes) == P2_OK) {
@@ -735,7 +855,7 @@ static int run(struct state *st, p2_mat3 *h, p2_robust_info *info, unsigned char
     size_t count;
     if (n == (size_t)m) {
         /* no redundancy: the exact model through the sample, all inliers */
-        o.failure = st->mdl->minimal(&g, st->xs, st->xd);
+        o.failure = st->mdl->minimal(&g, st->xs, st->xd, 1);
         if (o.failure) {
             put_info(info, &o, 0);
             return P2_EDEGENERATE;

@@ -19,8 +19,10 @@ typedef struct p2__robust_model {
     int m;  /* the minimal sample size */
     /* the model through the m matches (2m doubles each side, conditioned
      * coordinates): 0, or for a degenerate sample the rule that refused it
-     * (an enum p2_robust_failure) */
-    int (*minimal)(p2_mat3 *h, const double *src, const double *dst);
+     * (an enum p2_robust_failure; named 0: some nonzero rule, without the
+     * tests that name the image, for the search, which names them only
+     * when every sample was refused) */
+    int (*minimal)(p2_mat3 *h, const double *src, const double *dst, int named);
     /* the least-squares model of n weighted matches (the DLT or the fit) */
     int (*refit)(p2_mat3 *h, size_t n, const double *src, const double *dst, const double *w);
     int refines;   /* 1 when the P2_COST_* refinement applies (homographies) */
@@ -56,6 +58,9 @@ int p2__on_one_line(p2__rng *r, size_t k, const double *xy, double tol, size_t f
 
 /* ---- the sampler: uniform, or PROSAC over matches sorted by quality -- */
 
+/* draws below k (robust_sample.c): k and 2^64 mod k */
+typedef struct { uint64_t k, floor; } p2__below;
+
 typedef struct {
     p2__rng rng;
     size_t n;            /* matches */
@@ -65,6 +70,7 @@ typedef struct {
      * Chum and Matas (2005) for the current pool size */
     size_t pool;
     double t_n, t_prime;
+    p2__below all, older; /* below n; below pool - 1 (PROSAC, k 0: not yet) */
 } p2__sampler;
 
 void p2__sampler_init(p2__sampler *s, uint64_t seed, size_t n, int m, const size_t *order,
