@@ -165,7 +165,9 @@ static const char t49[] =
      "metric is computed on H / |H|_F, and an entry of that below DBL_MIN would lose "
      "its digits (see Range in p2geom(3)).";
 static const char t50[] =
-     "A size taken from the quadrilateral (width or height 0) is above 2^30.";
+     "A size taken from the quadrilateral (width or height 0) is above 2^30, or the "
+     "entries of H lie so far apart (more than the 2^1074 between the largest double "
+     "and the smallest) that neither natural form holds it (p2_homography_natural(3)).";
 static const char t51[] =
      "A sum c_ij + c_ji exceeds DBL_MAX in magnitude (see Range in p2geom(3)).";
 static const char t52[] =
@@ -319,47 +321,51 @@ static const char t108[] =
 static const char t109[] =
      "The endpoints are all one point.";
 static const char t110[] =
+     "The entries of H lie so far apart (more than the 2^1074 between the largest "
+     "double and the smallest) that neither natural form holds it "
+     "(p2_homography_natural(3)).";
+static const char t111[] =
      "The feet of the lines are distinct but their spread is beyond the range the "
      "conditioning can hold: subnormal (below about 1e-308, where the scale sqrt(2) / "
      "spread exceeds DBL_MAX), or beyond DBL_MAX itself (see Range in p2geom(3)); "
      "never reported as P2_EDEGENERATE.";
-static const char t111[] =
+static const char t112[] =
      "The images are P2_SAMPLE_F32 and an entry of fill lies beyond FLT_MAX in "
      "magnitude (integer types saturate the fill, as they do pixels).";
-static const char t112[] =
-     "The input is the zero vector, which is neither a point nor a line.";
 static const char t113[] =
+     "The input is the zero vector, which is neither a point nor a line.";
+static const char t114[] =
      "The matrix cannot hold the conic's centred constant (p2_conic_axes(3)) or its "
      "vertex (a parabola whose vertex is known to less than 2^-20 of its focal length, "
      "or lies beyond DBL_MAX), or the distance or a foot coordinate exceeds DBL_MAX. "
      "For.";
-static const char t114[] =
-     "The matrix overflows (a vertex near the largest double).";
 static const char t115[] =
+     "The matrix overflows (a vertex near the largest double).";
+static const char t116[] =
      "The pairs do not determine C*': the second smallest singular value of the "
      "conditioned system is <= tol times the largest (repeated or otherwise dependent "
      "pairs), or the feet coincide.";
-static const char t116[] =
+static const char t117[] =
      "The pairs do not determine S: the second smallest singular value of the system "
      "is <= tol times the largest (repeated pairs, or pairs of the same two "
      "directions); or the solution is not a metric: det S <= tol (trace S)^2 (S not "
      "positive definite, as from pairs that no affinity makes orthogonal).";
-static const char t117[] =
+static const char t118[] =
      "The point is ideal, or a line is the line at infinity, to the tolerance tol (or, "
      "with a tiny tol, the distance overflows).";
-static const char t118[] =
+static const char t119[] =
      "The points and feet of a side are distinct but their spread is beyond the range "
      "the conditioning can hold: subnormal (below about 1e-308, where the scale "
      "sqrt(2) / spread exceeds DBL_MAX), or beyond DBL_MAX itself (see Range in "
      "p2geom(3)); never reported as P2_EDEGENERATE. This is checked before the lines "
      "themselves, so that a zero line among such feet gives this code. Or H at unit "
      "norm cannot hold the estimate (see Range).";
-static const char t119[] =
+static const char t120[] =
      "The points are distinct but their spread is beyond the range the conditioning "
      "can hold: subnormal (below about 1e-308, where the scale sqrt(2) / spread "
      "exceeds DBL_MAX), or beyond DBL_MAX itself (see Range in p2geom(3)); never "
      "reported as P2_EDEGENERATE.";
-static const char t120[] =
+static const char t121[] =
      "The points are distinct but their spread is beyond the range the conditioning "
      "can hold: subnormal (below about 1e-308, where the scale sqrt(2) / spread "
      "exceeds DBL_MAX), or beyond DBL_MAX itself (see Range in p2geom(3)); never "
@@ -368,37 +374,37 @@ static const char t120[] =
      "scale, that its vanishing line or translation would round to zero, or so far "
      "that the rounding of its entries moves the images by more than 1e-6 of the "
      "data's spread (see Range).";
-static const char t121[] =
+static const char t122[] =
      "The points are distinct but their spread is beyond the range the conditioning "
      "can hold: subnormal (below about 1e-308, where the scale sqrt(2) / spread "
      "exceeds DBL_MAX), or beyond DBL_MAX itself (see Range in p2geom(3)); never "
      "reported as P2_EDEGENERATE. Or H at unit norm cannot hold the estimate; or, with "
      "a cost, the DLT maps every point to a finite image but its conditioned form, at "
      "this scale of the coordinates, does not (see Range).";
-static const char t122[] =
+static const char t123[] =
      "The points are distinct but their spread is beyond the range the conditioning "
      "can hold: subnormal (below about 1e-308, where the scale sqrt(2) / spread "
      "exceeds DBL_MAX), or beyond DBL_MAX itself (see Range in p2geom(3)); never "
      "reported as P2_EDEGENERATE. Or h0 maps every point to a finite image but its "
      "conditioned form, at this scale of the coordinates, does not; or the refined H, "
      "at unit norm, does not hold the refined map (see Range).";
-static const char t123[] =
+static const char t124[] =
      "The points are distinct but their spread is beyond the range the conditioning "
      "can hold: subnormal (below about 1e-308, where the scale sqrt(2) / spread "
      "exceeds DBL_MAX), or beyond DBL_MAX itself (see Range in p2geom(3)); never "
      "reported as P2_EDEGENERATE. Or the scale k, or t, of the similarity exceeds "
      "DBL_MAX: the spreads of the two sides are more than DBL_MAX apart.";
-static const char t124[] =
+static const char t125[] =
      "The points are distinct but their spread is beyond what the conditioning can "
      "hold (subnormal, or beyond DBL_MAX), or a centre coordinate, a semi-axis, the "
      "radius or *rms exceeds DBL_MAX (three points 1e300 apart, 1e290 off their line, "
      "are on a circle of radius 5e309); see Range in p2geom(3).";
-static const char t125[] =
+static const char t126[] =
      "The points coincide or are collinear to tol or to the rounding of their "
      "conditioned coordinates (the circles: the smallest singular value of the design "
      "matrix at most 64 eps of the largest), or (for the ellipses) their conic is not "
      "an ellipse: five points on no ellipse.";
-static const char t126[] =
+static const char t127[] =
      "The points of an image are distinct but their spread is beyond the range the "
      "conditioning can hold: subnormal (below about 1e-308, where the scale sqrt(2) / "
      "spread exceeds DBL_MAX), or beyond DBL_MAX itself (see Range in p2geom(3)); "
@@ -406,154 +412,154 @@ static const char t126[] =
      "estimate: its vanishing line or translation would round to zero, or the rounding "
      "of its entries alone moves the images of the data by more than 1e-6 of their "
      "spread (data far from the origin; see Range in p2_homography_dlt(3)).";
-static const char t127[] =
-     "The points of either image all coincide, or h0 is zero.";
 static const char t128[] =
+     "The points of either image all coincide, or h0 is zero.";
+static const char t129[] =
      "The points of either image all coincide; the n matches are a degenerate minimal "
      "sample; every sample was degenerate; no model is supported by more than its "
      "sample; or the inliers of the result do not determine it (for a homography or an "
      "affinity, fewer than 2 of them off one line). A random model is never returned.";
-static const char t129[] =
-     "The points of either side coincide or are collinear to the tolerance tol.";
 static const char t130[] =
+     "The points of either side coincide or are collinear to the tolerance tol.";
+static const char t131[] =
      "The points of either side coincide, fewer than three are distinct, or the best H "
      "is singular, to the tolerance tol.";
-static const char t131[] =
-     "The points of either side coincide, or R is undetermined to the tolerance tol.";
 static const char t132[] =
+     "The points of either side coincide, or R is undetermined to the tolerance tol.";
+static const char t133[] =
      "The points of either side coincide, the system has rank below 8, or the best H "
      "is singular, to the tolerance tol.";
-static const char t133[] =
-     "The points of positive weight coincide, or no point has a positive weight.";
 static const char t134[] =
+     "The points of positive weight coincide, or no point has a positive weight.";
+static const char t135[] =
      "The residuals call for a lens-distortion model (the radial term's z-score "
      "exceeds distortion_z); the spread of the image points is subnormal or beyond the "
      "range of a double; or K or a translation is beyond the range of a double.";
-static const char t135[] =
+static const char t136[] =
      "The result overflows, or (for p2_conic_curvature()) the conic's centre lies "
      "beyond the range of a double.";
-static const char t136[] =
-     "The singular value decomposition of the DLT did not converge.";
 static const char t137[] =
+     "The singular value decomposition of the DLT did not converge.";
+static const char t138[] =
      "The spread of the image points is subnormal or beyond the range of a double "
      "(their conditioning cannot be represented), or the translation is beyond it.";
-static const char t138[] =
+static const char t139[] =
      "The symmetric part of c is zero or a line is the zero vector; for "
      "p2_conic_split() the rank is 3; for p2_conic_vertex() the rank is not 2.";
-static const char t139[] =
+static const char t140[] =
      "The symmetric part of c is zero or the vector is zero; for "
      "p2_conic_intersect_line() the line is a component of the conic; for "
      "p2_conic_tangents_from_point() the conic is a line counted twice and x is off it "
      "(every line through x is then tangent), or x is the one real point of a complex "
      "line pair.";
-static const char t140[] =
-     "The symmetric part of c is zero, or a point is the zero vector.";
 static const char t141[] =
-     "The symmetric part of c is zero, or x is the zero vector.";
+     "The symmetric part of c is zero, or a point is the zero vector.";
 static const char t142[] =
+     "The symmetric part of c is zero, or x is the zero vector.";
+static const char t143[] =
      "The symmetric part of c is zero, the vector is zero; for p2_conic_polar() and "
      "p2_conic_tangent() x is a singular point; for p2_conic_tangent() x is not on the "
      "conic; for p2_conic_pole() the conic is degenerate.";
-static const char t143[] =
-     "The symmetric part of c is zero.";
 static const char t144[] =
+     "The symmetric part of c is zero.";
+static const char t145[] =
      "The threshold is beyond the range of a double in the conditioned frame of the "
      "segments (a threshold of 1e200 for segments 1e-200 long).";
-static const char t145[] =
-     "The threshold is beyond the range of a double in the frame of the segments.";
 static const char t146[] =
+     "The threshold is beyond the range of a double in the frame of the segments.";
+static const char t147[] =
      "The views do not determine K: a pencil of conics w (parallel planes, rotations "
      "about the optical axis), a w that is not positive definite, an H that is zero or "
      "sees the plane edge on, image points all equal, or a point behind its camera "
      "under the closed form.";
-static const char t147[] =
-     "The workspace of n segments could not be allocated.";
 static const char t148[] =
-     "The workspace of the gold standard could not be allocated.";
+     "The workspace of n segments could not be allocated.";
 static const char t149[] =
-     "The workspace of the poses could not be allocated.";
+     "The workspace of the gold standard could not be allocated.";
 static const char t150[] =
+     "The workspace of the poses could not be allocated.";
+static const char t151[] =
      "Three corners are collinear to the tolerance, or the corners are not a convex "
      "quadrilateral in the order given (a crossing order puts some of them behind any "
      "H that sends them to the rectangle).";
-static const char t151[] =
+static const char t152[] =
      "Three of the four points, of either quadruple, are collinear (or two coincide) "
      "to the tolerance tol, or H is so extreme that its entries leave the range of a "
      "double.";
-static const char t152[] =
+static const char t153[] =
      "Two corners coincide, three corners are collinear to the tolerance, or the "
      "corners are not a convex quadrilateral in the order given.";
-static const char t153[] =
-     "V33 = 0.";
 static const char t154[] =
-     "X^T C x exceeds DBL_MAX in magnitude (see Range in p2geom(3)).";
+     "V33 = 0.";
 static const char t155[] =
+     "X^T C x exceeds DBL_MAX in magnitude (see Range in p2geom(3)).";
+static const char t156[] =
      "a is not singular, but an entry of its inverse exceeds the range of a double "
      "(entries of a near the smallest subnormal numbers, such as a subnormal multiple "
      "of the identity).";
-static const char t156[] =
-     "a is singular to the tolerance tol.";
 static const char t157[] =
-     "a is the zero matrix.";
+     "a is singular to the tolerance tol.";
 static const char t158[] =
-     "a or b is the zero matrix.";
+     "a is the zero matrix.";
 static const char t159[] =
-     "axis is the zero vector.";
+     "a or b is the zero matrix.";
 static const char t160[] =
+     "axis is the zero vector.";
+static const char t161[] =
      "count, vps or segments is NULL, n < 2 or too large, max_vps is not in 1..8, "
      "threshold is not a finite number > 0, or an option is out of its range "
      "(opt->size too small included).";
-static const char t161[] =
+static const char t162[] =
      "dual is not the image of C*inf to the tolerance: zero, of rank 3 or 1, or not "
      "semi-definite (a real line pair).";
-static const char t162[] =
+static const char t163[] =
      "h is NULL, an array of a non-empty kind is NULL, there are fewer than 4 "
      "correspondences, info->size is too small, or tol is negative, NaN or infinite.";
-static const char t163[] =
+static const char t164[] =
      "h is NULL, src is NULL with n > 0, n is so large that the array size overflows, "
      "or tol is negative, NaN or infinite.";
-static const char t164[] =
+static const char t165[] =
      "h is singular (exactly for p2_p1_map(), 2 |det H| <= tol |H|_F^2 for "
      "p2_p1_fixed_points()); a point is (0, 0); two of the three points coincide.";
-static const char t165[] =
-     "h is singular to the tolerance tol (see p2_mat3_inverse(3)).";
 static const char t166[] =
-     "h is singular to the tolerance tol.";
+     "h is singular to the tolerance tol (see p2_mat3_inverse(3)).";
 static const char t167[] =
+     "h is singular to the tolerance tol.";
+static const char t168[] =
      "h is singular to the tolerance, or lambda1 or lambda2 is 0 "
      "(p2_affine_compose()).";
-static const char t168[] =
-     "h is singular to the tolerance.";
 static const char t169[] =
+     "h is singular to the tolerance.";
+static const char t170[] =
      "h is singular, or h33 = 0 (p2_decompose_sap()), or det A = 0 "
      "(p2_decompose_pas()), to the tolerance.";
-static const char t170[] =
-     "h is the zero matrix, which is no homography.";
 static const char t171[] =
+     "h is the zero matrix, which is no homography.";
+static const char t172[] =
      "h is zero, or singular to rounding (s3 <= 16 eps s1): a plane through a camera's "
      "centre.";
-static const char t172[] =
+static const char t173[] =
      "h is zero, or singular to rounding for P2_METRIC_SYMMETRIC (measured on h with "
      "its rows and columns scaled by powers of two, so that the units of the "
      "coordinates do not count).";
-static const char t173[] =
-     "h is zero.";
 static const char t174[] =
+     "h is zero.";
+static const char t175[] =
      "h is zero; the plane is seen edge on (s2 <= tol s1); the points are all one "
      "point; or a point is behind the camera under the pose of H.";
-static const char t175[] =
+static const char t176[] =
      "h, h0, src, dst or bytes is NULL; n < 4 or so large that the workspace size "
      "overflows; cost is not one of the three (or, for the work size, not P2_COST_NONE "
      "either); info->size or opt->size is smaller than version 1.0 of its struct; "
      "opt->max_iter is negative; opt->ftol or opt->xtol is negative, NaN or infinite; "
      "work is given with work_size below the size needed.";
-static const char t176[] =
+static const char t177[] =
      "h, n_ideal or n_flagged is NULL, out or the input array is NULL with n > 0, n is "
      "so large that the array size overflows, or tol is negative, NaN or infinite.";
-static const char t177[] =
+static const char t178[] =
      "h, src or dst is NULL, n < 4, info->size is smaller than version 1.0 of the "
      "struct, a weight is negative, or tol is negative, NaN or infinite.";
-static const char t178[] =
+static const char t179[] =
      "h, src, dst or bytes is NULL; n is below the sample size (4, 3, 2, 2; 2 for the "
      "work size) or so large that the workspace size overflows; threshold is not a "
      "finite number > 0 (>= 0 with P2_SCORE_LMEDS); info->size or opt->size is smaller "
@@ -563,86 +569,86 @@ static const char t178[] =
      "outside [P2_ROBUST_OFF, 100]; opt->refine is neither P2_ROBUST_IRLS, "
      "P2_ROBUST_OFF nor an enum p2_cost; work is given with work_size below the size "
      "needed.";
-static const char t179[] =
+static const char t180[] =
      "h, status, src or dst is NULL with k > 0, k is so large that the array size "
      "overflows, or tol is negative, NaN or infinite.";
-static const char t180[] =
+static const char t181[] =
      "h, x, l, c or cs is zero; p2_map_point(): H x vanishes to the tolerance; "
      "p2_map_line(), p2_map_conic(): H is singular to the tolerance.";
-static const char t181[] =
-     "h0 maps a point the cost needs to infinity: the start has no finite cost.";
 static const char t182[] =
+     "h0 maps a point the cost needs to infinity: the start has no finite cost.";
+static const char t183[] =
      "inside lies on l to the tolerance, |l. x0| <= tol (|l1 x| + |l2 y| + |l3|): it "
      "would go to infinity.";
-static const char t183[] =
-     "inside lies on the vanishing line of H to the tolerance.";
 static const char t184[] =
+     "inside lies on the vanishing line of H to the tolerance.";
+static const char t185[] =
      "kept, kept_count, motions, k, src or dst is NULL; count is not 1 to 4; n is 0; "
      "or k or k2 is not a camera matrix (see p2_homography_motion(3)).";
-static const char t185[] =
+static const char t186[] =
      "kmat or hs is NULL; k is below the views the flags need; n is 1 to 3, or n > 0 "
      "with plane or image NULL; info or opt has a size below its struct's; an unknown "
      "flag; a distortion_z that is NaN or infinite; tol is negative, NaN or infinite; "
      "or a bad refinement option.";
-static const char t186[] =
-     "l is (0, 0, 0), no line.";
 static const char t187[] =
-     "l is the line at infinity, or its normalised c overflows.";
+     "l is (0, 0, 0), no line.";
 static const char t188[] =
-     "l is the line at infinity, or x is an ideal point, to the tolerance tol.";
+     "l is the line at infinity, or its normalised c overflows.";
 static const char t189[] =
+     "l is the line at infinity, or x is an ideal point, to the tolerance tol.";
+static const char t190[] =
      "motions, count, h or k is NULL; tol is negative, NaN or infinite; or k or k2 is "
      "not a camera matrix: upper triangular with k33 != 0 and, divided by k33, fx > 0 "
      "and fy > 0.";
-static const char t190[] =
+static const char t191[] =
      "n_ideal is NULL, h is NULL with k > 0, out or xy is NULL with k n > 0, k n is so "
      "large that the array size overflows, or tol is negative, NaN or infinite.";
-static const char t191[] =
+static const char t192[] =
      "r, t, h or k is NULL; n is 1 or 2, or n > 0 with src or dst NULL; info has a "
      "size below sizeof(p2_refine_info); tol is negative, NaN or infinite; opt has a "
      "bad size or field; or k is not a camera matrix (see p2_homography_motion(3)).";
-static const char t192[] =
+static const char t193[] =
      "rms, h, src or dst is NULL, n is 0, metric is not one of the five, or src_hat is "
      "NULL for P2_METRIC_REPROJECTION.";
-static const char t193[] =
-     "s = 0.";
 static const char t194[] =
-     "t or xy is NULL, n is 0, or a weight is negative.";
+     "s = 0.";
 static const char t195[] =
+     "t or xy is NULL, n is 0, or a weight is negative.";
+static const char t196[] =
      "vp or segments is NULL, n < 2 or too large for an array of segments, tol is "
      "negative, NaN or infinite, or a weight is negative.";
-static const char t196[] =
-     "work is NULL and the workspace could not be allocated.";
 static const char t197[] =
-     "x is ideal, or so nearly ideal (with a tiny tol) that x1/x3 or x2/x3 overflows.";
+     "work is NULL and the workspace could not be allocated.";
 static const char t198[] =
+     "x is ideal, or so nearly ideal (with a tiny tol) that x1/x3 or x2/x3 overflows.";
+static const char t199[] =
      "|h33| <= tol |a|_F.";
 
 /* sorted by function (strcmp), then by code, decreasing (P2_EINVAL first) */
 static const struct p2__rule rules[] = {
     {"p2_affine_compose", -1, t36},
     {"p2_affine_compose", -2, t65},
-    {"p2_affine_compose", -3, t167},
+    {"p2_affine_compose", -3, t168},
     {"p2_affine_decompose", -1, t36},
     {"p2_affine_decompose", -2, t65},
-    {"p2_affine_decompose", -3, t167},
+    {"p2_affine_decompose", -3, t168},
     {"p2_affine_decompose", -7, t0},
     {"p2_affine_fit", -1, t29},
     {"p2_affine_fit", -2, t8},
-    {"p2_affine_fit", -3, t129},
-    {"p2_affine_fit", -7, t119},
+    {"p2_affine_fit", -3, t130},
+    {"p2_affine_fit", -7, t120},
     {"p2_affine_make", -1, t41},
     {"p2_affine_make", -2, t17},
     {"p2_affine_make", -3, t86},
     {"p2_affine_params", -1, t41},
     {"p2_affine_params", -2, t17},
-    {"p2_affine_params", -3, t168},
+    {"p2_affine_params", -3, t169},
     {"p2_affine_params", -7, t56},
-    {"p2_affine_robust", -1, t178},
+    {"p2_affine_robust", -1, t179},
     {"p2_affine_robust", -2, t77},
-    {"p2_affine_robust", -3, t128},
-    {"p2_affine_robust", -6, t196},
-    {"p2_affine_robust", -7, t126},
+    {"p2_affine_robust", -3, t129},
+    {"p2_affine_robust", -6, t197},
+    {"p2_affine_robust", -7, t127},
     {"p2_angle", -1, t35},
     {"p2_angle", -2, t2},
     {"p2_angle", -3, t22},
@@ -652,25 +658,25 @@ static const struct p2__rule rules[] = {
     {"p2_area_ratio", -3, t22},
     {"p2_area_ratio", -4, t20},
     {"p2_area_ratio", -7, t19},
-    {"p2_calibrate_from_homographies", -1, t185},
+    {"p2_calibrate_from_homographies", -1, t186},
     {"p2_calibrate_from_homographies", -2, t73},
-    {"p2_calibrate_from_homographies", -3, t146},
+    {"p2_calibrate_from_homographies", -3, t147},
     {"p2_calibrate_from_homographies", -5, t93},
-    {"p2_calibrate_from_homographies", -6, t149},
-    {"p2_calibrate_from_homographies", -7, t134},
+    {"p2_calibrate_from_homographies", -6, t150},
+    {"p2_calibrate_from_homographies", -7, t135},
     {"p2_circle_fit", -1, t46},
     {"p2_circle_fit", -2, t2},
-    {"p2_circle_fit", -3, t125},
-    {"p2_circle_fit", -7, t124},
+    {"p2_circle_fit", -3, t126},
+    {"p2_circle_fit", -7, t125},
     {"p2_circle_fit_geometric", -1, t46},
     {"p2_circle_fit_geometric", -2, t2},
-    {"p2_circle_fit_geometric", -3, t125},
-    {"p2_circle_fit_geometric", -7, t124},
+    {"p2_circle_fit_geometric", -3, t126},
+    {"p2_circle_fit_geometric", -7, t125},
     {"p2_class_dof", -1, t40},
     {"p2_class_name", -1, t40},
     {"p2_classify", -1, t40},
     {"p2_classify", -2, t63},
-    {"p2_classify", -3, t166},
+    {"p2_classify", -3, t167},
     {"p2_collinear", -1, t35},
     {"p2_collinear", -2, t6},
     {"p2_collinear", -3, t85},
@@ -688,33 +694,33 @@ static const struct p2__rule rules[] = {
     {"p2_conic_center", -7, t104},
     {"p2_conic_classify", -1, t35},
     {"p2_conic_classify", -2, t82},
-    {"p2_conic_classify", -3, t143},
+    {"p2_conic_classify", -3, t144},
     {"p2_conic_classify", -7, t98},
     {"p2_conic_contains", -1, t35},
     {"p2_conic_contains", -2, t82},
-    {"p2_conic_contains", -3, t141},
+    {"p2_conic_contains", -3, t142},
     {"p2_conic_curvature", -1, t37},
     {"p2_conic_curvature", -2, t82},
     {"p2_conic_curvature", -3, t103},
-    {"p2_conic_curvature", -7, t135},
+    {"p2_conic_curvature", -7, t136},
     {"p2_conic_distance", -1, t45},
     {"p2_conic_distance", -2, t82},
     {"p2_conic_distance", -3, t102},
-    {"p2_conic_distance", -7, t113},
+    {"p2_conic_distance", -7, t114},
     {"p2_conic_dual", -1, t43},
     {"p2_conic_dual", -2, t82},
-    {"p2_conic_dual", -3, t140},
+    {"p2_conic_dual", -3, t141},
     {"p2_conic_eval", -1, t35},
     {"p2_conic_eval", -2, t82},
-    {"p2_conic_eval", -7, t154},
+    {"p2_conic_eval", -7, t155},
     {"p2_conic_fit", -1, t32},
     {"p2_conic_fit", -2, t82},
     {"p2_conic_fit", -3, t54},
-    {"p2_conic_fit", -7, t119},
+    {"p2_conic_fit", -7, t120},
     {"p2_conic_fit_ellipse", -1, t32},
     {"p2_conic_fit_ellipse", -2, t82},
     {"p2_conic_fit_ellipse", -3, t54},
-    {"p2_conic_fit_ellipse", -7, t119},
+    {"p2_conic_fit_ellipse", -7, t120},
     {"p2_conic_from_axes", -1, t42},
     {"p2_conic_from_axes", -2, t82},
     {"p2_conic_from_axes", -3, t101},
@@ -722,42 +728,42 @@ static const struct p2__rule rules[] = {
     {"p2_conic_from_coeffs", -2, t82},
     {"p2_conic_from_lines", -1, t35},
     {"p2_conic_from_lines", -2, t82},
-    {"p2_conic_from_lines", -3, t138},
+    {"p2_conic_from_lines", -3, t139},
     {"p2_conic_intersect", -1, t35},
     {"p2_conic_intersect", -2, t82},
     {"p2_conic_intersect", -3, t1},
     {"p2_conic_intersect_line", -1, t35},
     {"p2_conic_intersect_line", -2, t82},
-    {"p2_conic_intersect_line", -3, t139},
+    {"p2_conic_intersect_line", -3, t140},
     {"p2_conic_is_tangent_line", -1, t35},
     {"p2_conic_is_tangent_line", -2, t82},
-    {"p2_conic_is_tangent_line", -3, t139},
+    {"p2_conic_is_tangent_line", -3, t140},
     {"p2_conic_parabola", -1, t34},
     {"p2_conic_parabola", -2, t82},
-    {"p2_conic_parabola", -3, t159},
-    {"p2_conic_parabola", -7, t114},
+    {"p2_conic_parabola", -3, t160},
+    {"p2_conic_parabola", -7, t115},
     {"p2_conic_polar", -1, t35},
     {"p2_conic_polar", -2, t82},
-    {"p2_conic_polar", -3, t142},
+    {"p2_conic_polar", -3, t143},
     {"p2_conic_pole", -1, t35},
     {"p2_conic_pole", -2, t82},
-    {"p2_conic_pole", -3, t142},
+    {"p2_conic_pole", -3, t143},
     {"p2_conic_rank", -1, t35},
     {"p2_conic_rank", -2, t82},
-    {"p2_conic_rank", -3, t138},
+    {"p2_conic_rank", -3, t139},
     {"p2_conic_rank", -7, t98},
     {"p2_conic_split", -1, t35},
     {"p2_conic_split", -2, t82},
-    {"p2_conic_split", -3, t138},
+    {"p2_conic_split", -3, t139},
     {"p2_conic_split", -7, t98},
     {"p2_conic_symmetrize", -1, t43},
     {"p2_conic_symmetrize", -2, t82},
     {"p2_conic_tangent", -1, t35},
     {"p2_conic_tangent", -2, t82},
-    {"p2_conic_tangent", -3, t142},
+    {"p2_conic_tangent", -3, t143},
     {"p2_conic_tangents_from_point", -1, t35},
     {"p2_conic_tangents_from_point", -2, t82},
-    {"p2_conic_tangents_from_point", -3, t139},
+    {"p2_conic_tangents_from_point", -3, t140},
     {"p2_conic_tangents_from_point", -7, t105},
     {"p2_conic_through_points", -1, t35},
     {"p2_conic_through_points", -2, t82},
@@ -767,7 +773,7 @@ static const struct p2__rule rules[] = {
     {"p2_conic_to_coeffs", -7, t51},
     {"p2_conic_vertex", -1, t35},
     {"p2_conic_vertex", -2, t82},
-    {"p2_conic_vertex", -3, t138},
+    {"p2_conic_vertex", -3, t139},
     {"p2_conic_vertex", -7, t98},
     {"p2_cross_ratio", -1, t35},
     {"p2_cross_ratio", -2, t2},
@@ -779,114 +785,114 @@ static const struct p2__rule rules[] = {
     {"p2_cross_ratio_lines", -7, t107},
     {"p2_decompose_pas", -1, t24},
     {"p2_decompose_pas", -2, t63},
-    {"p2_decompose_pas", -3, t169},
+    {"p2_decompose_pas", -3, t170},
     {"p2_decompose_pas", -7, t12},
     {"p2_decompose_sap", -1, t24},
     {"p2_decompose_sap", -2, t63},
-    {"p2_decompose_sap", -3, t169},
+    {"p2_decompose_sap", -3, t170},
     {"p2_decompose_sap", -7, t91},
     {"p2_dual_conic_circular_points", -1, t43},
     {"p2_dual_conic_from_orthogonal_lines", -1, t31},
     {"p2_dual_conic_from_orthogonal_lines", -2, t13},
-    {"p2_dual_conic_from_orthogonal_lines", -3, t115},
+    {"p2_dual_conic_from_orthogonal_lines", -3, t116},
     {"p2_dual_conic_from_orthogonal_lines", -4, t15},
     {"p2_dual_conic_from_orthogonal_lines", -5, t92},
-    {"p2_dual_conic_from_orthogonal_lines", -7, t110},
+    {"p2_dual_conic_from_orthogonal_lines", -7, t111},
     {"p2_dual_conic_from_orthogonal_lines_affine", -1, t27},
     {"p2_dual_conic_from_orthogonal_lines_affine", -2, t13},
-    {"p2_dual_conic_from_orthogonal_lines_affine", -3, t116},
+    {"p2_dual_conic_from_orthogonal_lines_affine", -3, t117},
     {"p2_dual_conic_from_orthogonal_lines_affine", -4, t14},
     {"p2_dual_conic_from_orthogonal_lines_affine", -5, t92},
     {"p2_dual_conic_from_points", -1, t43},
     {"p2_dual_conic_from_points", -2, t82},
-    {"p2_dual_conic_from_points", -3, t140},
+    {"p2_dual_conic_from_points", -3, t141},
     {"p2_dual_conic_through_lines", -1, t35},
     {"p2_dual_conic_through_lines", -2, t82},
     {"p2_dual_conic_through_lines", -3, t52},
     {"p2_elation_make", -1, t41},
     {"p2_elation_make", -2, t17},
-    {"p2_elation_make", -3, t153},
+    {"p2_elation_make", -3, t154},
     {"p2_elation_params", -1, t41},
     {"p2_elation_params", -2, t17},
-    {"p2_elation_params", -3, t168},
+    {"p2_elation_params", -3, t169},
     {"p2_ellipse_arc_bbox", -1, t37},
     {"p2_ellipse_arc_bbox", -2, t82},
-    {"p2_ellipse_arc_bbox", -7, t135},
+    {"p2_ellipse_arc_bbox", -7, t136},
     {"p2_ellipse_bbox", -1, t37},
     {"p2_ellipse_bbox", -2, t82},
-    {"p2_ellipse_bbox", -7, t135},
+    {"p2_ellipse_bbox", -7, t136},
     {"p2_ellipse_distances", -1, t45},
     {"p2_ellipse_distances", -2, t82},
     {"p2_ellipse_distances", -7, t11},
     {"p2_ellipse_fit", -1, t46},
     {"p2_ellipse_fit", -2, t2},
-    {"p2_ellipse_fit", -3, t125},
-    {"p2_ellipse_fit", -7, t124},
+    {"p2_ellipse_fit", -3, t126},
+    {"p2_ellipse_fit", -7, t125},
     {"p2_ellipse_fit_geometric", -1, t46},
     {"p2_ellipse_fit_geometric", -2, t2},
-    {"p2_ellipse_fit_geometric", -3, t125},
-    {"p2_ellipse_fit_geometric", -7, t124},
+    {"p2_ellipse_fit_geometric", -3, t126},
+    {"p2_ellipse_fit_geometric", -7, t125},
     {"p2_euclidean_fit", -1, t28},
     {"p2_euclidean_fit", -2, t8},
-    {"p2_euclidean_fit", -3, t131},
-    {"p2_euclidean_fit", -7, t123},
-    {"p2_euclidean_robust", -1, t178},
+    {"p2_euclidean_fit", -3, t132},
+    {"p2_euclidean_fit", -7, t124},
+    {"p2_euclidean_robust", -1, t179},
     {"p2_euclidean_robust", -2, t77},
-    {"p2_euclidean_robust", -3, t128},
-    {"p2_euclidean_robust", -6, t196},
-    {"p2_euclidean_robust", -7, t126},
+    {"p2_euclidean_robust", -3, t129},
+    {"p2_euclidean_robust", -6, t197},
+    {"p2_euclidean_robust", -7, t127},
     {"p2_harmonic_conjugate", -1, t35},
     {"p2_harmonic_conjugate", -2, t82},
     {"p2_harmonic_conjugate", -3, t21},
     {"p2_homography_4pt", -1, t35},
     {"p2_homography_4pt", -2, t2},
-    {"p2_homography_4pt", -3, t151},
-    {"p2_homography_4pt_batch", -1, t179},
+    {"p2_homography_4pt", -3, t152},
+    {"p2_homography_4pt_batch", -1, t180},
     {"p2_homography_4pt_batch", -2, t3},
-    {"p2_homography_dlt", -1, t177},
+    {"p2_homography_dlt", -1, t178},
     {"p2_homography_dlt", -2, t8},
-    {"p2_homography_dlt", -3, t132},
+    {"p2_homography_dlt", -3, t133},
     {"p2_homography_dlt", -5, t97},
-    {"p2_homography_dlt", -7, t120},
+    {"p2_homography_dlt", -7, t121},
     {"p2_homography_estimate", -1, t48},
     {"p2_homography_estimate", -2, t76},
     {"p2_homography_estimate", -3, t99},
     {"p2_homography_estimate", -4, t96},
-    {"p2_homography_estimate", -5, t136},
-    {"p2_homography_estimate", -6, t148},
-    {"p2_homography_estimate", -7, t121},
-    {"p2_homography_lines", -1, t162},
+    {"p2_homography_estimate", -5, t137},
+    {"p2_homography_estimate", -6, t149},
+    {"p2_homography_estimate", -7, t122},
+    {"p2_homography_lines", -1, t163},
     {"p2_homography_lines", -2, t2},
     {"p2_homography_lines", -3, t16},
     {"p2_homography_lines", -5, t97},
-    {"p2_homography_lines", -7, t118},
-    {"p2_homography_mixed", -1, t162},
+    {"p2_homography_lines", -7, t119},
+    {"p2_homography_mixed", -1, t163},
     {"p2_homography_mixed", -2, t2},
     {"p2_homography_mixed", -3, t16},
     {"p2_homography_mixed", -5, t97},
-    {"p2_homography_mixed", -7, t118},
-    {"p2_homography_motion", -1, t189},
+    {"p2_homography_mixed", -7, t119},
+    {"p2_homography_motion", -1, t190},
     {"p2_homography_motion", -2, t69},
-    {"p2_homography_motion", -3, t171},
+    {"p2_homography_motion", -3, t172},
     {"p2_homography_motion", -5, t93},
-    {"p2_homography_motion_select", -1, t184},
+    {"p2_homography_motion_select", -1, t185},
     {"p2_homography_motion_select", -2, t78},
-    {"p2_homography_natural", -1, t163},
+    {"p2_homography_natural", -1, t164},
     {"p2_homography_natural", -2, t64},
-    {"p2_homography_natural", -3, t170},
+    {"p2_homography_natural", -3, t171},
     {"p2_homography_natural", -7, t95},
-    {"p2_homography_refine", -1, t175},
+    {"p2_homography_refine", -1, t176},
     {"p2_homography_refine", -2, t72},
-    {"p2_homography_refine", -3, t127},
-    {"p2_homography_refine", -4, t181},
-    {"p2_homography_refine", -6, t196},
-    {"p2_homography_refine", -7, t122},
-    {"p2_homography_refine_work_size", -1, t175},
-    {"p2_homography_robust", -1, t178},
+    {"p2_homography_refine", -3, t128},
+    {"p2_homography_refine", -4, t182},
+    {"p2_homography_refine", -6, t197},
+    {"p2_homography_refine", -7, t123},
+    {"p2_homography_refine_work_size", -1, t176},
+    {"p2_homography_robust", -1, t179},
     {"p2_homography_robust", -2, t77},
-    {"p2_homography_robust", -3, t128},
-    {"p2_homography_robust", -6, t196},
-    {"p2_homography_robust", -7, t126},
+    {"p2_homography_robust", -3, t129},
+    {"p2_homography_robust", -6, t197},
+    {"p2_homography_robust", -7, t127},
     {"p2_incident", -1, t35},
     {"p2_incident", -2, t6},
     {"p2_incident", -3, t85},
@@ -895,7 +901,7 @@ static const struct p2__rule rules[] = {
     {"p2_isometry_make", -2, t17},
     {"p2_isometry_params", -1, t25},
     {"p2_isometry_params", -2, t17},
-    {"p2_isometry_params", -3, t168},
+    {"p2_isometry_params", -3, t169},
     {"p2_isometry_params", -7, t57},
     {"p2_join", -1, t35},
     {"p2_join", -2, t6},
@@ -908,52 +914,52 @@ static const struct p2__rule rules[] = {
     {"p2_line_angle", -1, t35},
     {"p2_line_angle", -2, t6},
     {"p2_line_angle", -3, t85},
-    {"p2_line_angle", -4, t117},
+    {"p2_line_angle", -4, t118},
     {"p2_line_at_infinity", -1, t35},
     {"p2_line_direction", -1, t35},
     {"p2_line_direction", -2, t6},
     {"p2_line_direction", -3, t85},
-    {"p2_line_direction", -4, t188},
+    {"p2_line_direction", -4, t189},
     {"p2_line_normalize", -1, t35},
     {"p2_line_normalize", -2, t7},
-    {"p2_line_normalize", -3, t112},
-    {"p2_line_normalize", -4, t187},
+    {"p2_line_normalize", -3, t113},
+    {"p2_line_normalize", -4, t188},
     {"p2_line_parallel_through", -1, t35},
     {"p2_line_parallel_through", -2, t6},
     {"p2_line_parallel_through", -3, t85},
-    {"p2_line_parallel_through", -4, t188},
+    {"p2_line_parallel_through", -4, t189},
     {"p2_line_perpendicular_through", -1, t35},
     {"p2_line_perpendicular_through", -2, t6},
     {"p2_line_perpendicular_through", -3, t85},
-    {"p2_line_perpendicular_through", -4, t188},
+    {"p2_line_perpendicular_through", -4, t189},
     {"p2_line_segments", -1, t47},
     {"p2_line_segments", -2, t80},
-    {"p2_line_segments", -6, t196},
+    {"p2_line_segments", -6, t197},
     {"p2_line_segments", -7, t94},
     {"p2_line_segments_work_size", -1, t47},
     {"p2_map_conic", -1, t35},
     {"p2_map_conic", -2, t66},
-    {"p2_map_conic", -3, t180},
+    {"p2_map_conic", -3, t181},
     {"p2_map_dual_conic", -1, t35},
     {"p2_map_dual_conic", -2, t66},
-    {"p2_map_dual_conic", -3, t180},
+    {"p2_map_dual_conic", -3, t181},
     {"p2_map_line", -1, t35},
     {"p2_map_line", -2, t66},
-    {"p2_map_line", -3, t180},
+    {"p2_map_line", -3, t181},
     {"p2_map_point", -1, t35},
     {"p2_map_point", -2, t66},
-    {"p2_map_point", -3, t180},
-    {"p2_map_points", -1, t176},
+    {"p2_map_point", -3, t181},
+    {"p2_map_points", -1, t177},
     {"p2_map_points", -2, t62},
-    {"p2_map_points", -3, t173},
-    {"p2_map_points_flagged", -1, t176},
+    {"p2_map_points", -3, t174},
+    {"p2_map_points_flagged", -1, t177},
     {"p2_map_points_flagged", -2, t62},
-    {"p2_map_points_flagged", -3, t173},
-    {"p2_map_points_h", -1, t176},
+    {"p2_map_points_flagged", -3, t174},
+    {"p2_map_points_h", -1, t177},
     {"p2_map_points_h", -2, t62},
-    {"p2_map_points_h", -3, t173},
+    {"p2_map_points_h", -3, t174},
     {"p2_map_points_h", -7, t4},
-    {"p2_map_points_stack", -1, t190},
+    {"p2_map_points_stack", -1, t191},
     {"p2_map_points_stack", -2, t60},
     {"p2_map_points_stack", -3, t81},
     {"p2_mat3_adjugate", -1, t43},
@@ -965,8 +971,8 @@ static const struct p2__rule rules[] = {
     {"p2_mat3_identity", -1, t43},
     {"p2_mat3_inverse", -1, t35},
     {"p2_mat3_inverse", -2, t58},
-    {"p2_mat3_inverse", -3, t156},
-    {"p2_mat3_inverse", -7, t155},
+    {"p2_mat3_inverse", -3, t157},
+    {"p2_mat3_inverse", -7, t156},
     {"p2_mat3_mul", -1, t43},
     {"p2_mat3_mul", -2, t83},
     {"p2_mat3_mul", -7, t79},
@@ -975,62 +981,62 @@ static const struct p2__rule rules[] = {
     {"p2_mat3_mul_vec", -7, t79},
     {"p2_mat3_normalize", -1, t35},
     {"p2_mat3_normalize", -2, t58},
-    {"p2_mat3_normalize", -3, t157},
+    {"p2_mat3_normalize", -3, t158},
     {"p2_mat3_normalize_h33", -1, t35},
     {"p2_mat3_normalize_h33", -2, t58},
-    {"p2_mat3_normalize_h33", -3, t157},
-    {"p2_mat3_normalize_h33", -4, t198},
+    {"p2_mat3_normalize_h33", -3, t158},
+    {"p2_mat3_normalize_h33", -4, t199},
     {"p2_mat3_normalize_h33", -7, t55},
     {"p2_mat3_proportional", -1, t35},
     {"p2_mat3_proportional", -2, t59},
-    {"p2_mat3_proportional", -3, t158},
+    {"p2_mat3_proportional", -3, t159},
     {"p2_mat3_transpose", -1, t43},
     {"p2_mat3_transpose", -2, t83},
     {"p2_meet", -1, t35},
     {"p2_meet", -2, t6},
     {"p2_meet", -3, t84},
-    {"p2_normalize_points", -1, t194},
+    {"p2_normalize_points", -1, t195},
     {"p2_normalize_points", -2, t8},
-    {"p2_normalize_points", -3, t133},
-    {"p2_normalize_points", -7, t119},
+    {"p2_normalize_points", -3, t134},
+    {"p2_normalize_points", -7, t120},
     {"p2_p1_cross_ratio", -1, t35},
     {"p2_p1_cross_ratio", -2, t2},
     {"p2_p1_cross_ratio", -3, t18},
     {"p2_p1_cross_ratio", -7, t107},
     {"p2_p1_fixed_points", -1, t35},
     {"p2_p1_fixed_points", -2, t17},
-    {"p2_p1_fixed_points", -3, t164},
+    {"p2_p1_fixed_points", -3, t165},
     {"p2_p1_from_3pt", -1, t35},
     {"p2_p1_from_3pt", -2, t17},
-    {"p2_p1_from_3pt", -3, t164},
+    {"p2_p1_from_3pt", -3, t165},
     {"p2_p1_harmonic_conjugate", -1, t35},
     {"p2_p1_harmonic_conjugate", -2, t82},
     {"p2_p1_harmonic_conjugate", -3, t21},
     {"p2_p1_homography_dlt", -1, t30},
     {"p2_p1_homography_dlt", -2, t8},
-    {"p2_p1_homography_dlt", -3, t130},
+    {"p2_p1_homography_dlt", -3, t131},
     {"p2_p1_homography_dlt", -5, t97},
-    {"p2_p1_homography_dlt", -7, t119},
+    {"p2_p1_homography_dlt", -7, t120},
     {"p2_p1_map", -1, t35},
     {"p2_p1_map", -2, t17},
-    {"p2_p1_map", -3, t164},
+    {"p2_p1_map", -3, t165},
     {"p2_p1_map", -7, t5},
-    {"p2_plane_pose", -1, t191},
+    {"p2_plane_pose", -1, t192},
     {"p2_plane_pose", -2, t70},
-    {"p2_plane_pose", -3, t174},
+    {"p2_plane_pose", -3, t175},
     {"p2_plane_pose", -5, t93},
-    {"p2_plane_pose", -7, t137},
+    {"p2_plane_pose", -7, t138},
     {"p2_point_is_ideal", -1, t35},
     {"p2_point_is_ideal", -2, t7},
-    {"p2_point_is_ideal", -3, t112},
+    {"p2_point_is_ideal", -3, t113},
     {"p2_point_line_distance", -1, t35},
     {"p2_point_line_distance", -2, t6},
     {"p2_point_line_distance", -3, t85},
-    {"p2_point_line_distance", -4, t117},
+    {"p2_point_line_distance", -4, t118},
     {"p2_point_normalize", -1, t35},
     {"p2_point_normalize", -2, t7},
-    {"p2_point_normalize", -3, t112},
-    {"p2_point_normalize", -4, t197},
+    {"p2_point_normalize", -3, t113},
+    {"p2_point_normalize", -4, t198},
     {"p2_projective_blocks", -1, t41},
     {"p2_projective_blocks", -2, t17},
     {"p2_projective_make", -1, t41},
@@ -1038,61 +1044,63 @@ static const struct p2__rule rules[] = {
     {"p2_projective_make", -3, t87},
     {"p2_rectify_affine", -1, t35},
     {"p2_rectify_affine", -2, t74},
-    {"p2_rectify_affine", -3, t186},
-    {"p2_rectify_affine", -4, t182},
+    {"p2_rectify_affine", -3, t187},
+    {"p2_rectify_affine", -4, t183},
+    {"p2_rectify_affine", -7, t110},
     {"p2_rectify_auto", -1, t26},
     {"p2_rectify_auto", -2, t2},
     {"p2_rectify_auto", -3, t88},
     {"p2_rectify_auto", -6, t53},
-    {"p2_rectify_auto", -7, t145},
+    {"p2_rectify_auto", -7, t146},
     {"p2_rectify_corners", -1, t39},
     {"p2_rectify_corners", -2, t9},
-    {"p2_rectify_corners", -3, t150},
+    {"p2_rectify_corners", -3, t151},
     {"p2_rectify_corners", -7, t50},
     {"p2_rectify_corners_camera", -1, t38},
     {"p2_rectify_corners_camera", -2, t9},
-    {"p2_rectify_corners_camera", -3, t152},
+    {"p2_rectify_corners_camera", -3, t153},
+    {"p2_rectify_corners_camera", -7, t110},
     {"p2_rectify_metric", -1, t35},
     {"p2_rectify_metric", -2, t61},
-    {"p2_rectify_metric", -3, t161},
-    {"p2_rectify_metric", -4, t183},
-    {"p2_residuals", -1, t192},
+    {"p2_rectify_metric", -3, t162},
+    {"p2_rectify_metric", -4, t184},
+    {"p2_residuals", -1, t193},
     {"p2_residuals", -2, t71},
-    {"p2_residuals", -3, t172},
+    {"p2_residuals", -3, t173},
     {"p2_residuals", -4, t23},
     {"p2_residuals", -7, t49},
-    {"p2_robust_work_size", -1, t178},
+    {"p2_robust_work_size", -1, t179},
     {"p2_robust_work_size", -2, t75},
     {"p2_similarity_fit", -1, t28},
     {"p2_similarity_fit", -2, t8},
-    {"p2_similarity_fit", -3, t131},
-    {"p2_similarity_fit", -7, t123},
+    {"p2_similarity_fit", -3, t132},
+    {"p2_similarity_fit", -7, t124},
     {"p2_similarity_make", -1, t25},
     {"p2_similarity_make", -2, t17},
-    {"p2_similarity_make", -3, t193},
+    {"p2_similarity_make", -3, t194},
     {"p2_similarity_params", -1, t25},
     {"p2_similarity_params", -2, t17},
-    {"p2_similarity_params", -3, t168},
+    {"p2_similarity_params", -3, t169},
     {"p2_similarity_params", -7, t57},
-    {"p2_similarity_robust", -1, t178},
+    {"p2_similarity_robust", -1, t179},
     {"p2_similarity_robust", -2, t77},
-    {"p2_similarity_robust", -3, t128},
-    {"p2_similarity_robust", -6, t196},
-    {"p2_similarity_robust", -7, t126},
-    {"p2_vanishing_point_fit", -1, t195},
+    {"p2_similarity_robust", -3, t129},
+    {"p2_similarity_robust", -6, t197},
+    {"p2_similarity_robust", -7, t127},
+    {"p2_vanishing_point_fit", -1, t196},
     {"p2_vanishing_point_fit", -2, t8},
     {"p2_vanishing_point_fit", -3, t89},
-    {"p2_vanishing_point_fit", -6, t147},
+    {"p2_vanishing_point_fit", -6, t148},
     {"p2_vanishing_point_fit", -7, t106},
-    {"p2_vanishing_points", -1, t160},
+    {"p2_vanishing_points", -1, t161},
     {"p2_vanishing_points", -2, t2},
     {"p2_vanishing_points", -3, t109},
-    {"p2_vanishing_points", -6, t147},
-    {"p2_vanishing_points", -7, t144},
+    {"p2_vanishing_points", -6, t148},
+    {"p2_vanishing_points", -7, t145},
     {"p2_warp", -1, t44},
     {"p2_warp", -2, t67},
-    {"p2_warp", -3, t165},
-    {"p2_warp", -7, t111},
+    {"p2_warp", -3, t166},
+    {"p2_warp", -7, t112},
     {"p2_warp_bounds", -1, t33},
     {"p2_warp_bounds", -2, t68},
     {"p2_warp_bounds", -4, t10},

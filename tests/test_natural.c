@@ -440,6 +440,29 @@ static void test_natural_lines_horizon(void)
     }
 }
 
+/* where H's entries lie more than 2^1074 apart neither natural form holds
+ * it: P2_ERANGE, nothing written (the fuzzer's cases) */
+static void test_natural_rectify_range(void)
+{
+    p2_mat3 h = {{{7, 7, 7}, {7, 7, 7}, {7, 7, 7}}};
+    size_t size[2] = {3, 3};
+    int aspect = 5;
+    double focal = 9;
+    /* the vanishing line x = 0 seen from x0 = -1.27e294: H has 1.27e294,
+     * 1 and 7.9e-295 */
+    const p2_vec3 l = {{-1e-6, 0, 0}};
+    const double inside[2] = {-1.2712328748024673e+294, 0};
+    CU_ASSERT_EQUAL(p2_rectify_affine(&h, &l, inside, 0.5), P2_ERANGE);
+    const double c[8] = {2.5673517441512862e-289, 2.5673517441512862e-289, 0, 0,
+                         2.5673517441512862e-289, 2.7802438573415471e+66,
+                         1.2641747413256397e-308, -14.75};
+    const size_t img[2] = {640, 480};
+    CU_ASSERT_EQUAL(p2_rectify_corners(&h, size, c, 15, 7, 2.5673517441512862e-289), P2_ERANGE);
+    CU_ASSERT_EQUAL(p2_rectify_corners_camera(&h, size, &aspect, &focal, c, 15, 7, img,
+                                              2.5673517441512862e-289), P2_ERANGE);
+    CU_ASSERT(h.m[0][0] == 7 && h.m[2][2] == 7 && size[0] == 3 && size[1] == 3);
+}
+
 static CU_TestInfo tests[] = {
     {"natural: every invalid input gets its code, h untouched", test_natural_errors},
     {"natural: the sign by the points' vote, a tie keeps it", test_natural_vote},
@@ -449,6 +472,7 @@ static CU_TestInfo tests[] = {
     {"natural: every estimator's result", test_natural_estimators},
     {"natural: every rectification's result", test_natural_rectify},
     {"natural: lines alone, h33 on the horizon, in any frame", test_natural_lines_horizon},
+    {"natural: entries beyond 2^1074 apart are P2_ERANGE", test_natural_rectify_range},
     CU_TEST_INFO_NULL,
 };
 
