@@ -52,7 +52,7 @@ VALUES = {  # type: (C kind, doubles or ints per element)
 # first counted input: `out` of a map is the shape of what it maps)
 PER_POINT = {"xy": 2, "src": 2, "dst": 2, "src_xy": 2, "dst_xy": 2, "src_hat": 2,
              "out": None, "xyw": 3, "src_lines": 3, "dst_lines": 3, "lines": 3,
-             "w": 1, "per_point": 1, "ideal": 1, "flags": 1, "inliers": 1, "quality": 1,
+             "w": 1, "per_point": 1, "ideal": 1, "flags": 1, "inliers": 1, "mask": 1, "quality": 1,
              "segments": 4, "labels": 1}
 PER_POINT_P1 = {"src": 1, "dst": 1, "x": 2, "y": 2, "w": 1}
 # in the line family (p2_*_lines) src and dst are lines
@@ -74,7 +74,7 @@ WHOLE_CALL = {"n_ideal", "n_flagged", "info", "opt", "work", "bytes", "kmat", "p
 # the 4-point family: src and dst hold 4 points, 8 numbers, per item
 # pointers that may be NULL by their pages (others are NULL now and then too:
 # the page then promises P2_EINVAL)
-OPTIONAL = {"info", "w", "ideal", "flags", "per_point", "src_hat", "opt", "work", "inliers",
+OPTIONAL = {"info", "w", "ideal", "flags", "mask", "per_point", "src_hat", "opt", "work", "inliers",
             "quality", "mult", "k2", "behind", "rotations", "translations", "cov", "rms",
             "labels", "segments"}
 # struct type -> C statements filling `T *v` from the stream `in`; `n` is
