@@ -638,6 +638,95 @@ static void test_map_points_flagged(void)
     CU_ASSERT_EQUAL(c, 0);
 }
 
+/* similarity [s c, -s n, tx; s n, s c, ty; 0 0 1] of angle a */
+static p2_mat3 sim(double s, double a, double tx, double ty)
+{
+    p2_mat3 m = {{{s * cos(a), -s * sin(a), tx}, {s * sin(a), s * cos(a), ty}, {0, 0, 1}}};
+    return m;
+}
+
+/* the rounding bound of coordinate k of the image (u/w, v/w) of (x, y)
+ * by h: eps (|h_k0 x| + |h_k1 y| + |h_k2| + |y_k| (|h20 x| + |h21 y| +
+ * |h22|)) / |w|, the sums' terms being what their roundings scale with */
+static double lane_bound(const p2_mat3 *h, double x, double y, int k, double yk)
+{
+    const double *a = h->m[k], *c = h->m[2];
+    double w = c[0] * x + c[1] * y + c[2];
+    return DBL_EPSILON * (fabs(a[0] * x) + fabs(a[1] * y) + fabs(a[2])
+                          + fabs(yk) * (fabs(c[0] * x) + fabs(c[1] * y) + fabs(c[2]))) / fabs(w);
+}
+
+/* p2_map_points_flagged in another frame and for k H: the source moved by
+ * a seeded similarity S (translated by 1e8 x the points' size, scaled by
+ * 10^+-100), the destination by D; H' = D H S^-1 maps S x to D (H x).
+ * The flags are the same, the images D's of the first frame's to the
+ * rounding of the translations; k H gives the same bits
+ * for k = -2^-900 and the same flags and images to an ulp for k = 3.
+ * The frames are compared with tol = 0, the exact test: with tol > 0 an
+ * image is ideal beyond 1/tol in the destination's own units (the page's
+ * rule), which a scale of 1e100 of the destination crosses by design. */
+static void test_map_points_flagged_frames(void)
+{
+    t_rng r = {206};
+    enum { N = 60 };
+    double xy[2 * N], y0[2 * N], xs[2 * N], ys[2 * N], yk[2 * N];
+    unsigned char f0[N], fs[N], fk[N];
+    for (int t = 0; t < 12; t++) {
+        p2_mat3 h = t_homography(&r);
+        for (int i = 0; i < 2 * N; i++)
+            xy[i] = t_uniform(&r, -5, 5); /* size L = 10 */
+        xy[2 * 7] = NAN;
+        xy[2 * 11 + 1] = INFINITY;
+        size_t c0, cs, ck;
+        CU_ASSERT_EQUAL_FATAL(p2_map_points_flagged(y0, &c0, f0, &h, N, xy, 0.0), P2_OK);
+        double ks = t % 2 ? 1e100 : 1e-100, kd = t % 3 ? 1e-100 : 1e100;
+        double a = t_uniform(&r, -3, 3);
+        p2_mat3 S = sim(ks, a, 1e9 * ks, -1e9 * ks);
+        p2_mat3 D = sim(kd, t_uniform(&r, -3, 3), -1e9 * kd, 1e9 * kd);
+        /* S^-1 = [R^T / s, -R^T t / s], written out (an inverse of this
+         * range is beyond the tolerance tests of a general inverse) */
+        p2_mat3 si = sim(1.0 / ks, -a, 0, 0), dh, hp;
+        si.m[0][2] = -(si.m[0][0] * S.m[0][2] + si.m[0][1] * S.m[1][2]);
+        si.m[1][2] = -(si.m[1][0] * S.m[0][2] + si.m[1][1] * S.m[1][2]);
+        CU_ASSERT_EQUAL_FATAL(p2_mat3_mul(&dh, &D, &h), P2_OK);
+        CU_ASSERT_EQUAL_FATAL(p2_mat3_mul(&hp, &dh, &si), P2_OK);
+        for (int i = 0; i < N; i++) {
+            const double *x = xy + 2 * i, *m = S.m[0], *n = S.m[1];
+            xs[2 * i] = m[0] * x[0] + m[1] * x[1] + m[2];
+            xs[2 * i + 1] = n[0] * x[0] + n[1] * x[1] + n[2];
+        }
+        CU_ASSERT_EQUAL_FATAL(p2_map_points_flagged(ys, &cs, fs, &hp, N, xs, 0.0), P2_OK);
+        CU_ASSERT_EQUAL(cs, c0);
+        CU_ASSERT(memcmp(fs, f0, N) == 0);
+        for (int i = 0; i < N; i++) {
+            if (f0[i] != P2_POINT_FINITE) {
+                CU_ASSERT(isnan(ys[2 * i]) && isnan(ys[2 * i + 1]));
+                continue;
+            }
+            const double *y = y0 + 2 * i, *m = D.m[0], *n = D.m[1];
+            double u = m[0] * y[0] + m[1] * y[1] + m[2], v = n[0] * y[0] + n[1] * y[1] + n[2];
+            /* the roundings of the moved frame, whose terms carry the
+             * translations (H' itself is two products of them) */
+            const double *x = xs + 2 * i;
+            CU_ASSERT(fabs(ys[2 * i] - u) <= 64 * lane_bound(&hp, x[0], x[1], 0, u));
+            CU_ASSERT(fabs(ys[2 * i + 1] - v) <= 64 * lane_bound(&hp, x[0], x[1], 1, v));
+        }
+        /* k H */
+        p2_mat3 hk = mat_scaled(&h, -0x1p-900);
+        CU_ASSERT_EQUAL_FATAL(p2_map_points_flagged(yk, &ck, fk, &hk, N, xy, 0.0), P2_OK);
+        CU_ASSERT(ck == c0 && memcmp(fk, f0, N) == 0);
+        for (int i = 0; i < 2 * N; i++)
+            CU_ASSERT(yk[i] == y0[i] || (isnan(yk[i]) && isnan(y0[i])));
+        hk = mat_scaled(&h, 3.0);
+        CU_ASSERT_EQUAL_FATAL(p2_map_points_flagged(yk, &ck, fk, &hk, N, xy, 0.0), P2_OK);
+        CU_ASSERT(ck == c0 && memcmp(fk, f0, N) == 0);
+        for (int i = 0; i < 2 * N; i++)
+            CU_ASSERT((isnan(yk[i]) && isnan(y0[i])) ||
+                      fabs(yk[i] - y0[i]) <= 8 * lane_bound(&h, xy[i & ~1], xy[i | 1], i & 1,
+                                                            y0[i]));
+    }
+}
+
 static CU_TestInfo tests[] = {
     {"x' = Hx, map then unmap, ideal points, h33 = 0", test_map_point},
     {"l' = H^-T l: incidence preserved, singular H", test_map_line},
@@ -646,6 +735,7 @@ static CU_TestInfo tests[] = {
     {"batch: images at infinity flagged and counted", test_map_points_ideal},
     {"batch of (n, 3) points", test_map_points_h},
     {"batch in one pass: points not finite flagged, not refused", test_map_points_flagged},
+    {"batch in one pass: a change of frame, k H", test_map_points_flagged_frames},
     {"batch: NULL, NaN, Inf, bad tolerances, untouched", test_batch_bad_input},
     {"NULL, NaN, Inf and bad tolerances", test_fixed_bad_input},
     CU_TEST_INFO_NULL,
