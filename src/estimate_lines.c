@@ -76,6 +76,18 @@ static int mixed_condition(p2__sim2 *t, const p2__dlt *d, int side)
 
 const p2__dlt_model p2__dlt_mixed = {2, 3, 9, mixed_condition, mixed_rows, NULL};
 
+/* the natural form's scale for lines alone: h33 judged at the corners
+ * c + (+-1, +-1) / s of their conditioning t (the feet of the lines: the
+ * data's own place and size, so the rule moves with the frame as it does
+ * for points) */
+static int natural_scale_lines(p2_mat3 *h, const p2__sim2 *t, double tol)
+{
+    const double k = 1.0 / t->s;
+    const double corners[8] = {t->cx - k, t->cy - k, t->cx + k, t->cy - k,
+                               t->cx - k, t->cy + k, t->cx + k, t->cy + k};
+    return p2__natural_scale(h, 4, corners, tol);
+}
+
 P2_API int p2_homography_mixed(p2_mat3 *h, p2_dlt_info *info,
                                size_t np, const double *src_xy, const double *dst_xy,
                                size_t nl, const double *src_lines, const double *dst_lines,
@@ -93,16 +105,10 @@ P2_API int p2_homography_mixed(p2_mat3 *h, p2_dlt_info *info,
     p2_mat3 r;
     int rc = p2__dlt_solve(v, sv, &d, &p2__dlt_mixed, info ? 0.0 : tol);
     /* oriented by the finish (points and lines), then the natural form's
-     * scale (orient.h), for the points; lines alone judge h33 at the
-     * corners c + (+-1, +-1) / s of their conditioning (the feet of the
-     * lines: the data's own place and size, so the rule moves with the
-     * frame as it does for points) */
-    const double k = 1.0 / d.ts.s;
-    const double feet[8] = {d.ts.cx - k, d.ts.cy - k, d.ts.cx + k, d.ts.cy - k,
-                            d.ts.cx - k, d.ts.cy + k, d.ts.cx + k, d.ts.cy + k};
+     * scale (orient.h), for the points or for the lines' conditioning */
     if (rc == P2_OK && (rc = p2__dlt_finish(&r, info, sv, v, 9, tol, &d)) == P2_OK &&
         (rc = np > 0 ? p2__natural_scale(&r, np, src_xy, tol)
-                     : p2__natural_scale(&r, 4, feet, tol)) == P2_OK)
+                     : natural_scale_lines(&r, &d.ts, tol)) == P2_OK)
         *h = r;
     return rc;
 }

@@ -12,9 +12,9 @@
  * cannot keep (it would have written part of the output when it meets a
  * NaN).  p2_map_points_flagged is that single pass: a point that is not
  * finite is no failure but a flag of its own (P2_POINT_NONFINITE), which
- * the lane rule computes in the same loop.  What the batch saves besides is
- * the read of each output line that
- * an ordinary store makes first: past P2_MAP_STREAM_BYTES the vector
+ * the lane rule computes in the same loop.  What the batch saves besides
+ * is the read of each output line that an ordinary store makes first:
+ * past P2_MAP_STREAM_BYTES the vector
  * levels write with streaming stores, so that the batch moves 48 bytes a
  * point (16 read twice, 16 written), as many as a memcpy that writes
  * through the caches.  The map itself is branch-free, one reciprocal per
